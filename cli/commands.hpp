@@ -1,0 +1,16 @@
+#pragma once
+// One file per subcommand (DESIGN.md). Each add_*_command registers its options on the
+// app and a callback that does the work; errors are thrown (InputError -> exit 2).
+#include <CLI/CLI.hpp>
+
+namespace dvp::cli {
+
+void add_run_command(CLI::App& app);
+void add_golden_command(CLI::App& app);
+void add_render_command(CLI::App& app);
+void add_figures_command(CLI::App& app);
+void add_video_command(CLI::App& app);
+void add_frames_command(CLI::App& app);
+void add_report_command(CLI::App& app);
+
+}  // namespace dvp::cli

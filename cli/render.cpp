@@ -1,0 +1,94 @@
+// dvp render RUN.json --step N [--backend cairo|gl] [--size WxH] [--view x0,x1,y0,y1]
+//            [--hdv-predictions] -o OUT.{png,svg,pdf}
+// Every argument is checked before the run is read, and the run before anything is
+// drawn: bad input throws InputError (exit 2) and leaves no file.
+#include <charconv>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "dvp/base/error.hpp"
+#include "dvp/render/compose.hpp"
+#include "dvp/render/frame.hpp"
+#include "dvp/render/output.hpp"
+#include "dvp/sim/record.hpp"
+
+namespace dvp::cli {
+namespace {
+
+render::Backend parse_backend(const std::string& s) {
+  if (s == "cairo") return render::Backend::kCairo;
+  if (s == "gl") return render::Backend::kGl;
+  throw InputError("--backend", fmt::format("unknown backend '{}' (expected cairo or gl)", s));
+}
+
+void parse_size(const std::string& s, int& w, int& h) {
+  const auto x = s.find('x');
+  auto number = [&](std::string_view part, int& out) {
+    const auto r = std::from_chars(part.data(), part.data() + part.size(), out);
+    return r.ec == std::errc() && r.ptr == part.data() + part.size() && out > 0 && out <= 16384;
+  };
+  const std::string_view v(s);
+  if (x == std::string::npos || !number(v.substr(0, x), w) || !number(v.substr(x + 1), h)) {
+    throw InputError("--size", fmt::format("'{}' is not WIDTHxHEIGHT in pixels (1..16384 each)", s));
+  }
+}
+
+sim::View parse_view(const std::string& s) {
+  std::vector<double> v;
+  std::size_t i = 0;
+  while (i <= s.size()) {
+    const std::size_t j = std::min(s.find(',', i), s.size());
+    const std::string part = s.substr(i, j - i);
+    double d = 0.0;
+    const auto r = std::from_chars(part.data(), part.data() + part.size(), d);
+    if (part.empty() || r.ec != std::errc() || r.ptr != part.data() + part.size() || !is_finite(d)) {
+      throw InputError("--view", fmt::format("'{}' is not x0,x1,y0,y1 in metres", s));
+    }
+    v.push_back(d);
+    i = j + 1;
+  }
+  if (v.size() != 4 || !(v[0] < v[1]) || !(v[2] < v[3])) {
+    throw InputError("--view", fmt::format("'{}' is not x0,x1,y0,y1 with x0 < x1 and y0 < y1", s));
+  }
+  return {v[0], v[1], v[2], v[3]};
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("render", "Draw one step of a run as a figure-style frame (PNG, SVG or PDF)");
+  struct Args {
+    std::string run, output, backend = "cairo", size = "1600x600", view;
+    int step = 0;
+    bool hdv_predictions = false;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("run", args->run, "Run record (run.json)")->required();
+  cmd->add_option("--step", args->step, "Step to draw (0-based)")->required();
+  cmd->add_option("--backend", args->backend, "cairo (PNG/SVG/PDF) or gl (OSMesa, PNG)")->capture_default_str();
+  cmd->add_option("--size", args->size, "Canvas WIDTHxHEIGHT in pixels (points for SVG/PDF)")->capture_default_str();
+  cmd->add_option("--view", args->view, "Road window x0,x1,y0,y1 in metres (default: the scenario's, else fitted to the run)");
+  cmd->add_flag("--hdv-predictions", args->hdv_predictions, "Also draw HDVs' constant-velocity predictions");
+  cmd->add_option("-o,--output", args->output, "Image to write: .png, .svg or .pdf")->required();
+  cmd->callback([args] {
+    const render::Backend backend = parse_backend(args->backend);
+    render::check_output(args->output, backend);
+    render::FrameOptions options;
+    parse_size(args->size, options.width_px, options.height_px);
+    if (!args->view.empty()) options.view = parse_view(args->view);
+    options.show_hdv_predictions = args->hdv_predictions;
+    const sim::RunRecord run = sim::read_run(args->run);
+    if (run.steps.empty() || args->step < 0 || args->step > run.steps.back().step) {
+      throw InputError(args->run, fmt::format("--step {} is out of range (the run has steps 0..{})", args->step,
+                                              run.steps.empty() ? -1 : run.steps.back().step));
+    }
+    const render::Scene scene = render::compose(run, args->step, render::style_for(options));
+    render::write_scene(scene, args->output, backend);
+  });
+}
+
+}  // namespace dvp::cli

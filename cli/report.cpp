@@ -1,0 +1,145 @@
+// dvp report [SCENARIOS...] [-o DIR] [--jobs N] [--size WxH] [--backend cairo|gl]
+//            [--fps N] [--crf N] [--preset P] [--webm]
+// The main job: every use-case (default: the built-in suite, scenarios/*.toml except
+// weights.toml) is simulated, recorded, rendered, encoded, checked and summarised in
+// DIR/index.html (default out/report). Progress goes to stderr: a bar with stage, item
+// and ETA on a terminal, plain lines otherwise. stdout gets one outcome line per
+// use-case (scenario order, whatever --jobs) and a final line with the counts and the
+// path of index.html.
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "dvp/base/error.hpp"
+#include "dvp/reports/report.hpp"
+#include "frame_args.hpp"
+
+namespace dvp::cli {
+namespace {
+
+std::string clock_text(double seconds) {
+  const long s = std::lround(std::max(0.0, seconds));
+  return fmt::format("{}:{:02d}", s / 60, s % 60);
+}
+
+// Turns ProgressEvents into a redrawn bar (terminal) or one line per stage change.
+class ProgressPrinter {
+ public:
+  explicit ProgressPrinter(int total) : tty_(::isatty(STDERR_FILENO) == 1), fractions_(total, 0.0),
+                                        stages_(total), start_(std::chrono::steady_clock::now()) {}
+
+  void operator()(const reports::ProgressEvent& e) {
+    const auto i = static_cast<std::size_t>(e.index);
+    fractions_[i] = e.fraction;
+    const bool stage_changed = stages_[i] != e.stage;
+    stages_[i] = e.stage;
+    double done = 0.0;
+    int finished = 0;
+    for (const double f : fractions_) {
+      done += f;
+      finished += f >= 1.0 ? 1 : 0;
+    }
+    const double overall = done / static_cast<double>(fractions_.size());
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (tty_) {
+      constexpr int kWidth = 28;
+      const int filled = static_cast<int>(overall * kWidth);
+      const std::string eta = overall > 0.02 ? clock_text(elapsed * (1.0 - overall) / overall) : std::string("--:--");
+      std::string line = fmt::format("\r[{}{}] {:3.0f}% {}/{} {}: {} ETA {}", std::string(filled, '#'),
+                                     std::string(kWidth - filled, '.'), 100.0 * overall, finished, e.total, e.item,
+                                     e.stage, eta);
+      if (line.size() < last_width_) line += std::string(last_width_ - line.size(), ' ');
+      last_width_ = line.size();
+      std::fputs(line.c_str(), stderr);
+      std::fflush(stderr);
+    } else if (stage_changed) {
+      fmt::print(stderr, "report: [{}/{}] {}: {} ({} elapsed)\n", e.index + 1, e.total, e.item, e.stage,
+                 clock_text(elapsed));
+    }
+  }
+
+  void finish() {
+    if (tty_ && last_width_ > 0) std::fputs("\n", stderr);
+  }
+
+ private:
+  bool tty_;
+  std::vector<double> fractions_;
+  std::vector<std::string> stages_;
+  std::chrono::steady_clock::time_point start_;
+  std::size_t last_width_ = 0;
+};
+
+}  // namespace
+
+void add_report_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("report", "Run every use-case and write videos, plots and an HTML summary");
+  struct Args {
+    std::vector<std::string> scenarios;
+    std::string output = "out/report", backend = "cairo", size = "1280x480", preset = "medium";
+    int jobs = 1, fps = 25, crf = 18;
+    bool webm = false;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("scenarios", args->scenarios, "Scenario files (default: the built-in suite in scenarios/)");
+  cmd->add_option("-o,--output", args->output, "Report folder (index.html and one page per use-case)")
+      ->capture_default_str();
+  cmd->add_option("--jobs", args->jobs, "Use-cases run in parallel (the output does not depend on it)")
+      ->capture_default_str();
+  cmd->add_option("--size", args->size, "Video frame WIDTHxHEIGHT in pixels")->capture_default_str();
+  cmd->add_option("--backend", args->backend, "cairo or gl (OSMesa)")->capture_default_str();
+  cmd->add_option("--fps", args->fps, "Video frames per second")->capture_default_str();
+  cmd->add_option("--crf", args->crf, "H.264 constant rate factor 0..51")->capture_default_str();
+  cmd->add_option("--preset", args->preset, "x264 preset")->capture_default_str();
+  cmd->add_flag("--webm", args->webm, "Also encode VP9/WebM as a second <source>");
+  cmd->callback([args] {
+    reports::ReportOptions options;
+    if (args->scenarios.empty()) {
+      options.scenarios = reports::suite_scenarios(DVP_SOURCE_DIR "/scenarios");
+    } else {
+      options.scenarios.assign(args->scenarios.begin(), args->scenarios.end());
+    }
+    options.out_dir = args->output;
+    options.jobs = args->jobs;
+    parse_frame_size(args->size, options.frame.width_px, options.frame.height_px);
+    options.backend = parse_frame_backend(args->backend);
+    options.video.fps = args->fps;
+    options.video.crf = args->crf;
+    options.video.preset = args->preset;
+    options.webm = args->webm;
+    ProgressPrinter printer(static_cast<int>(options.scenarios.size()));
+    reports::ReportResult result;
+    try {
+      result = reports::run_report(options, [&](const reports::ProgressEvent& e) { printer(e); });
+    } catch (...) {
+      printer.finish();
+      throw;
+    }
+    printer.finish();
+    int collided = 0, golden_failed = 0, lane_changes = 0;
+    for (const auto& u : result.use_cases) {
+      fmt::print("{}\n", u.outcome_line);
+      collided += u.page.metrics.collisions > 0 ? 1 : 0;
+      golden_failed += u.page.golden == reports::GoldenStatus::kFail ? 1 : 0;
+      lane_changes += u.page.metrics.lane_changes;
+    }
+    fmt::print("report: {} use-cases, {} with collisions, {} lane changes, {} golden failures, {:.1f} s -> {}\n",
+               result.use_cases.size(), collided, lane_changes, golden_failed, result.totals.wall_s,
+               result.index.string());
+    if (golden_failed > 0) {
+      throw CheckFailed(fmt::format("{} use-case(s) drifted from their golden images; see {}", golden_failed,
+                                    result.index.string()));
+    }
+  });
+}
+
+}  // namespace dvp::cli

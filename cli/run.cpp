@@ -1,0 +1,31 @@
+// dvp run SCENARIO.toml -o RUN.json [--threads N] [--weights FILE]
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "dvp/sim/record.hpp"
+#include "dvp/sim/simulator.hpp"
+#include "scenario_args.hpp"
+
+namespace dvp::cli {
+
+void add_run_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("run", "Simulate a scenario and record every step to run.json");
+  struct Args {
+    std::string scenario, output, weights;
+    int threads = 0;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("scenario", args->scenario, "Scenario file (TOML)")->required();
+  cmd->add_option("-o,--output", args->output, "Run record to write (JSON)")->required();
+  cmd->add_option("--threads", args->threads, "Planning threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--weights", args->weights, "Base weight file instead of the built-in scenarios/weights.toml");
+  cmd->callback([args] {
+    const sim::Scenario scenario = load_scenario_with_weights(args->scenario, args->weights);
+    const sim::RunRecord record = sim::simulate(scenario, {args->threads});
+    sim::write_run(record, args->output);
+    fmt::print("{}\n", outcome_line(record));
+  });
+}
+
+}  // namespace dvp::cli

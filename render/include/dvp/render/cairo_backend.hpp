@@ -1,0 +1,25 @@
+#pragma once
+// Cairo backend: a Scene to an RGBA Image, or to a PNG, SVG or PDF file (vector output
+// for paper figures). Text is DejaVu Sans through FreeType with hinting off and grey
+// antialiasing, so a fresh machine draws the same pixels. Files are written atomically.
+#include <filesystem>
+#include <string>
+
+#include "dvp/render/image.hpp"
+#include "dvp/render/scene.hpp"
+
+namespace dvp::render {
+
+enum class FileFormat { kPng, kSvg, kPdf };
+
+Image draw_cairo(const Scene& scene);
+
+// The encoded bytes of `scene` as PNG, SVG or PDF (deterministic: fixed PDF dates).
+std::string encode_cairo(const Scene& scene, FileFormat format);
+
+// Chooses the format from the extension (.png, .svg, .pdf); throws InputError for any
+// other extension, before anything is written.
+FileFormat format_for_path(const std::filesystem::path& file);
+void write_cairo(const Scene& scene, const std::filesystem::path& file);
+
+}  // namespace dvp::render

@@ -1,0 +1,429 @@
+// The figure composer (Fig. 1-5 style). Everything here is in pixels once the
+// ViewTransform has mapped the world; backends see only the primitives.
+#include "dvp/render/compose.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "dvp/base/error.hpp"
+#include "font.hpp"
+
+namespace dvp::render {
+namespace {
+
+constexpr Rgba kBlack{0, 0, 0, 255};
+constexpr Rgba kAxisColour{40, 40, 40, 255};
+constexpr Rgba kRoadSurface{236, 236, 236, 255};
+constexpr Rgba kRoadEdge{30, 30, 30, 255};
+constexpr Rgba kLaneMarking{120, 120, 120, 255};
+constexpr Rgba kObstacleFill{77, 77, 77, 255};
+constexpr Rgba kObstacleText{255, 255, 255, 255};
+constexpr Rgba kHdvFill{190, 190, 190, 255};
+constexpr Rgba kHdvStroke{85, 85, 85, 255};
+constexpr Rgba kHdvPrediction{150, 150, 150, 255};
+
+// Lane markings: 3 m painted, 3 m gap, anchored to the road (x = 0), not the view.
+constexpr double kDashOn_m = 3.0;
+constexpr double kDashOff_m = 3.0;
+
+Rgba tint(Rgba c, double amount) {  // mix with white; amount 1 = the colour itself
+  auto mix = [&](std::uint8_t v) {
+    return static_cast<std::uint8_t>(std::lround(255.0 - (255.0 - v) * amount));
+  };
+  return {mix(c.r), mix(c.g), mix(c.b), 255};
+}
+
+const sim::StepRecord& step_record(const sim::RunRecord& run, int step) {
+  if (step >= 0 && static_cast<std::size_t>(step) < run.steps.size() && run.steps[step].step == step) {
+    return run.steps[step];
+  }
+  for (const auto& s : run.steps) {
+    if (s.step == step) return s;
+  }
+  const int last = run.steps.empty() ? -1 : run.steps.back().step;
+  throw InputError(fmt::format("step {}", step),
+                   run.steps.empty() ? std::string("the run has no steps")
+                                     : fmt::format("not in the run (steps 0..{})", last));
+}
+
+std::array<sim::Point, 4> corners(const sim::VehicleRecord& v) {
+  const double c = std::cos(v.state.heading), s = std::sin(v.state.heading);
+  const double hl = v.spec.length_m / 2.0, hw = v.spec.width_m / 2.0;
+  std::array<sim::Point, 4> out;
+  const std::array<std::array<double, 2>, 4> k{{{hl, hw}, {-hl, hw}, {-hl, -hw}, {hl, -hw}}};
+  for (std::size_t i = 0; i < 4; ++i) {
+    out[i] = {v.state.x + c * k[i][0] - s * k[i][1], v.state.y + s * k[i][0] + c * k[i][1]};
+  }
+  return out;
+}
+
+bool is_stationary(const sim::RunRecord& run, const std::string& id) {
+  for (const auto& s : run.steps) {
+    for (const auto& v : s.vehicles) {
+      if (v.spec.id == id && std::abs(v.state.speed) > 0.01) return false;
+    }
+  }
+  return true;
+}
+
+double nice_step(double raw) {
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (const double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+    if (m * p >= raw) return m * p;
+  }
+  return 10.0 * p;
+}
+
+std::string tick_label(double v, double step) {
+  int decimals = 0;
+  if (std::abs(step - std::round(step)) > 1e-9) decimals = std::abs(step * 10 - std::round(step * 10)) > 1e-9 ? 2 : 1;
+  if (std::abs(v) < 1e-9) v = 0.0;
+  return fmt::format("{:.{}f}", v, decimals);
+}
+
+struct Metrics {
+  double header_h, left_w, bottom_h, right_w;
+};
+
+Metrics metrics(const Style& style) {
+  const double f = style.font_px;
+  return {std::round(f * 1.9), std::round(f * 3.0), std::round(f * 2.0), std::round(f * 1.2)};
+}
+
+Polyline line(Vec2 a, Vec2 b, Stroke s, Role role) { return Polyline{{a, b}, std::move(s), false, role}; }
+
+}  // namespace
+
+Rgba mev_colour(int mev_index) {
+  // Okabe & Ito (2008): blue, vermillion, bluish green, reddish purple, orange, sky
+  // blue, yellow (last: weakest on white), black.
+  static constexpr std::array<Rgba, 8> kPalette{{{0, 114, 178, 255},
+                                                 {213, 94, 0, 255},
+                                                 {0, 158, 115, 255},
+                                                 {204, 121, 167, 255},
+                                                 {230, 159, 0, 255},
+                                                 {86, 180, 233, 255},
+                                                 {240, 228, 66, 255},
+                                                 {0, 0, 0, 255}}};
+  const auto n = static_cast<int>(kPalette.size());
+  return kPalette[static_cast<std::size_t>(((mev_index % n) + n) % n)];
+}
+
+sim::View fit_view(const sim::RunRecord& run, int first_step, int last_step) {
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0;
+  double y0 = run.scenario.road.y_min_m(), y1 = run.scenario.road.y_max_m();
+  auto add = [&](double x, double y) {
+    x0 = std::min(x0, x);
+    x1 = std::max(x1, x);
+    y0 = std::min(y0, y);
+    y1 = std::max(y1, y);
+  };
+  for (const auto& s : run.steps) {
+    if (s.step < first_step || (last_step >= 0 && s.step > last_step)) continue;
+    for (const auto& v : s.vehicles) {
+      for (const auto& c : corners(v)) add(c.x, c.y);
+      for (const auto* t : {&v.planned, &v.desired}) {
+        if (!t->has_value()) continue;
+        for (const auto& p : (*t)->points) add(p.x, p.y);
+      }
+    }
+  }
+  if (!std::isfinite(x0)) {  // no vehicles: the first 50 m of road
+    x0 = 0.0;
+    x1 = 50.0;
+  }
+  constexpr double kMarginX_m = 1.5, kMarginY_m = 0.6;
+  return {x0 - kMarginX_m, x1 + kMarginX_m, y0 - kMarginY_m, y1 + kMarginY_m};
+}
+
+sim::View resolve_view(const sim::RunRecord& run, const Style& style) {
+  if (style.view) return *style.view;
+  if (run.scenario.view) return *run.scenario.view;
+  return fit_view(run);
+}
+
+ViewTransform ViewTransform::fit(const sim::View& view, const RectPx& plot) {
+  ViewTransform t;
+  t.plot = plot;
+  const double w_m = std::max(view.x_max_m - view.x_min_m, 1e-6);
+  const double h_m = std::max(view.y_max_m - view.y_min_m, 1e-6);
+  t.scale_px_per_m = std::min(plot.w / w_m, plot.h / h_m);
+  const double shown_w = plot.w / t.scale_px_per_m, shown_h = plot.h / t.scale_px_per_m;
+  t.x0_m = (view.x_min_m + view.x_max_m) / 2.0 - shown_w / 2.0;
+  t.y1_m = (view.y_min_m + view.y_max_m) / 2.0 + shown_h / 2.0;
+  return t;
+}
+
+sim::View ViewTransform::visible() const {
+  return {x0_m, x0_m + plot.w / scale_px_per_m, y1_m - plot.h / scale_px_per_m, y1_m};
+}
+
+RectPx plot_area(const RectPx& panel, const Style& style) {
+  const Metrics m = metrics(style);
+  const double x = std::round(panel.x + m.left_w), y = std::round(panel.y + m.header_h);
+  const double r = std::round(panel.x + panel.w - m.right_w), b = std::round(panel.y + panel.h - m.bottom_h);
+  return {x, y, std::max(1.0, r - x), std::max(1.0, b - y)};
+}
+
+double text_width_px(const std::string& utf8, double size_px) { return font::layout(utf8, size_px).advance_px; }
+
+std::vector<std::string> wrap_text(const std::string& utf8, double size_px, double max_width_px) {
+  std::vector<std::string> lines;
+  std::string current;
+  std::size_t i = 0;
+  while (i < utf8.size()) {
+    const std::size_t j = std::min(utf8.find(' ', i), utf8.size());
+    const std::string word = utf8.substr(i, j - i);
+    const std::string trial = current.empty() ? word : current + " " + word;
+    if (!current.empty() && text_width_px(trial, size_px) > max_width_px) {
+      lines.push_back(current);
+      current = word;
+    } else {
+      current = trial;
+    }
+    i = j + 1;
+  }
+  if (!current.empty()) lines.push_back(current);
+  return lines;
+}
+
+void compose_panel(Scene& scene, const sim::RunRecord& run, int step, const sim::View& view,
+                   const RectPx& panel, const Style& style, const std::string& header) {
+  const sim::StepRecord& rec = step_record(run, step);
+  const RectPx plot = plot_area(panel, style);
+  const ViewTransform tf = ViewTransform::fit(view, plot);
+  const sim::View shown = tf.visible();
+  const double s = tf.scale_px_per_m;
+  const sim::Road& road = run.scenario.road;
+  auto& items = scene.items;
+
+  items.push_back(Clip{plot});
+
+  // Road: surface, dashed lane markings, solid edges.
+  {
+    const Vec2 top = tf.to_px(shown.x_min_m, road.y_max_m());
+    const Vec2 bottom = tf.to_px(shown.x_max_m, road.y_min_m());
+    items.push_back(FilledRect{{top.x, top.y, bottom.x - top.x, bottom.y - top.y}, kRoadSurface, Role::kRoadSurface});
+    const double period = kDashOn_m + kDashOff_m;
+    const double x_start = std::floor(shown.x_min_m / period) * period;
+    for (int lane = 1; lane < road.lanes; ++lane) {
+      const double y = lane * road.lane_width_m;
+      items.push_back(line(tf.to_px(x_start, y), tf.to_px(shown.x_max_m + period, y),
+                           Stroke{kLaneMarking, 1.3, {kDashOn_m * s, kDashOff_m * s}}, Role::kLaneMarking));
+    }
+    for (const double y : {road.y_min_m(), road.y_max_m()}) {
+      items.push_back(line(tf.to_px(shown.x_min_m, y), tf.to_px(shown.x_max_m, y), Stroke{kRoadEdge, 2.0, {}},
+                           Role::kRoadEdge));
+    }
+  }
+
+  const double marker_px = std::clamp(0.2 * s, 2.5, 6.0);
+  const double marker_line = marker_px > 4.0 ? 1.5 : 1.2;
+  const double label_px = std::clamp(0.9 * s, 9.0, style.font_px);
+
+  struct Body {
+    const sim::VehicleRecord* v;
+    Rgba colour;
+    bool obstacle;
+  };
+  std::vector<Body> bodies;
+  int mev_index = 0;
+  for (const auto& v : rec.vehicles) {
+    if (v.spec.kind == sim::VehicleKind::kMev) {
+      bodies.push_back({&v, mev_colour(mev_index++), false});
+    } else {
+      bodies.push_back({&v, kHdvStroke, is_stationary(run, v.spec.id)});
+    }
+  }
+
+  // Bodies (oriented rectangles of real length and width).
+  for (const auto& b : bodies) {
+    const auto& v = *b.v;
+    Box box;
+    box.centre = tf.to_px(v.state.x, v.state.y);
+    box.length_px = v.spec.length_m * s;
+    box.width_px = v.spec.width_m * s;
+    box.angle_rad = -v.state.heading;
+    if (v.spec.kind == sim::VehicleKind::kMev) {
+      box.fill = tint(b.colour, 0.3);
+      box.stroke = Stroke{b.colour, 2.0, {}};
+      box.role = Role::kVehicle;
+    } else if (b.obstacle) {
+      box.fill = kObstacleFill;
+      box.stroke = Stroke{kBlack, 2.0, {}};
+      box.role = Role::kObstacle;
+    } else {
+      box.fill = kHdvFill;
+      box.stroke = Stroke{kHdvStroke, 2.0, {}};
+      box.role = Role::kVehicle;
+    }
+    items.push_back(box);
+    if (v.collided) {
+      Box mark = box;
+      mark.length_px += 0.8 * s;
+      mark.width_px += 0.8 * s;
+      mark.fill.reset();
+      mark.stroke = Stroke{kBlack, 3.0, {6.0, 4.0}};
+      mark.role = Role::kCollisionMark;
+      items.push_back(mark);
+    }
+  }
+
+  // Predictions: HDV constant-velocity extrapolation (II.F) when asked, then each MEV's
+  // desired crosses and planned circles.
+  if (style.show_hdv_predictions) {
+    const auto& pred = run.scenario.prediction;
+    for (const auto& b : bodies) {
+      const auto& v = *b.v;
+      if (v.spec.kind != sim::VehicleKind::kHdv || b.obstacle) continue;
+      for (int k = 1; k <= pred.points; ++k) {
+        const double d = v.state.speed * pred.dt_s * k;
+        items.push_back(Circle{tf.to_px(v.state.x + d * std::cos(v.state.heading), v.state.y + d * std::sin(v.state.heading)),
+                               marker_px * 0.6, std::nullopt, kHdvPrediction, Role::kHdvPrediction});
+      }
+    }
+  }
+  for (const auto& b : bodies) {
+    const auto& v = *b.v;
+    if (v.desired) {
+      for (const auto& p : v.desired->points) {
+        items.push_back(Cross{tf.to_px(p.x, p.y), marker_px, Stroke{b.colour, marker_line, {}}, Role::kDesiredPoint});
+      }
+    }
+    if (v.planned) {
+      for (const auto& p : v.planned->points) {
+        items.push_back(Circle{tf.to_px(p.x, p.y), marker_px, Stroke{b.colour, marker_line, {}}, std::nullopt,
+                               Role::kPlannedPoint});
+      }
+    }
+  }
+
+  // Labels last so nothing covers them.
+  for (const auto& b : bodies) {
+    const auto& v = *b.v;
+    const Vec2 c = tf.to_px(v.state.x, v.state.y);
+    const Rgba colour = b.obstacle ? kObstacleText : kBlack;
+    items.push_back(Text{c, v.spec.id, label_px, colour, HAlign::kCentre, VAlign::kMiddle, Role::kVehicleLabel});
+    if (v.collided) {
+      const double above = (std::max(v.spec.length_m, v.spec.width_m) / 2.0 + 0.6) * s;
+      items.push_back(Text{{c.x, c.y - above}, "collided", label_px, kBlack, HAlign::kCentre, VAlign::kBottom,
+                           Role::kCollisionMark});
+    }
+  }
+
+  items.push_back(Clip{std::nullopt});
+
+  // Axes: frame, ticks in metres, unit labels.
+  const double f = style.font_px;
+  const double tick_px = std::round(f * 0.35);
+  const Stroke axis{kAxisColour, 1.0, {}};
+  items.push_back(Polyline{{{plot.x, plot.y}, {plot.x + plot.w, plot.y}, {plot.x + plot.w, plot.y + plot.h}, {plot.x, plot.y + plot.h}},
+                           axis, true, Role::kAxis});
+  {
+    const double step_m = nice_step(std::max(110.0 / s, 1e-3));
+    for (double x = std::ceil(shown.x_min_m / step_m) * step_m; x <= shown.x_max_m + 1e-9; x += step_m) {
+      const Vec2 p = tf.to_px(x, shown.y_min_m);
+      items.push_back(line({p.x, plot.y + plot.h}, {p.x, plot.y + plot.h + tick_px}, axis, Role::kAxis));
+      items.push_back(Text{{p.x, plot.y + plot.h + tick_px + 1.0}, tick_label(x, step_m), f * 0.85, kAxisColour,
+                           HAlign::kCentre, VAlign::kTop, Role::kAxis});
+    }
+    const double ystep_m = nice_step(std::max(f * 1.8 / s, 1e-3));
+    for (double y = std::ceil(shown.y_min_m / ystep_m) * ystep_m; y <= shown.y_max_m + 1e-9; y += ystep_m) {
+      const Vec2 p = tf.to_px(shown.x_min_m, y);
+      items.push_back(line({plot.x - tick_px, p.y}, {plot.x, p.y}, axis, Role::kAxis));
+      items.push_back(Text{{plot.x - tick_px - 2.0, p.y}, tick_label(y, ystep_m), f * 0.85, kAxisColour,
+                           HAlign::kRight, VAlign::kMiddle, Role::kAxis});
+    }
+    items.push_back(Text{{panel.x + 2.0, plot.y + plot.h + tick_px + 1.0}, "x [m]", f * 0.85, kAxisColour,
+                         HAlign::kLeft, VAlign::kTop, Role::kAxis});
+    items.push_back(Text{{panel.x + 2.0, plot.y - f * 0.45}, "y [m]", f * 0.85, kAxisColour, HAlign::kLeft,
+                         VAlign::kBaseline, Role::kAxis});
+  }
+
+  // Header: step/time label at the left, legend at the right.
+  const double baseline = plot.y - f * 0.45;
+  items.push_back(Text{{plot.x + f * 0.5, baseline}, header, f, kBlack, HAlign::kLeft, VAlign::kBaseline, Role::kStepLabel});
+  if (style.show_legend) {
+    const double lf = f * 0.9;
+    const double r = std::clamp(f * 0.3, 3.0, 6.0);
+    const Stroke mark{kAxisColour, 1.5, {}};
+    double x = plot.x + plot.w - text_width_px("desired", lf);
+    items.push_back(Text{{x, baseline}, "desired", lf, kAxisColour, HAlign::kLeft, VAlign::kBaseline, Role::kLegend});
+    x -= r + f * 0.35;
+    items.push_back(Cross{{x, baseline - lf * 0.36}, r, mark, Role::kLegend});
+    x -= r + f * 1.2 + text_width_px("planned", lf);
+    items.push_back(Text{{x, baseline}, "planned", lf, kAxisColour, HAlign::kLeft, VAlign::kBaseline, Role::kLegend});
+    x -= r + f * 0.35;
+    items.push_back(Circle{{x, baseline - lf * 0.36}, r, mark, std::nullopt, Role::kLegend});
+  }
+}
+
+Scene compose(const sim::RunRecord& run, int step, const Style& style) {
+  const sim::StepRecord& rec = step_record(run, step);
+  if (style.width_px <= 0 || style.height_px <= 0) {
+    throw InputError("size", fmt::format("{}x{} is not a positive size", style.width_px, style.height_px));
+  }
+  Scene scene;
+  scene.width_px = style.width_px;
+  scene.height_px = style.height_px;
+  const std::string& title = run.scenario.title.empty() ? run.scenario.name : run.scenario.title;
+  std::string header = fmt::format("step {}   t = {:.2f} s", rec.step, rec.t_s);
+  if (style.show_title && !title.empty()) header = title + "   " + header;
+  compose_panel(scene, run, step, resolve_view(run, style),
+                {0.0, 0.0, static_cast<double>(style.width_px), static_cast<double>(style.height_px)}, style, header);
+  return scene;
+}
+
+Scene compose_figure(const FigureSpec& figure, const Style& style) {
+  if (figure.panels.empty()) throw InputError("figure", "has no panels");
+  sim::View view;
+  if (figure.view) {
+    view = *figure.view;
+  } else {
+    bool first = true;
+    for (const auto& p : figure.panels) {
+      const sim::View v = fit_view(*p.run, p.step, p.step);
+      if (first) {
+        view = v;
+        first = false;
+      } else {
+        view = {std::min(view.x_min_m, v.x_min_m), std::max(view.x_max_m, v.x_max_m),
+                std::min(view.y_min_m, v.y_min_m), std::max(view.y_max_m, v.y_max_m)};
+      }
+    }
+  }
+  const Metrics m = metrics(style);
+  const double width = figure.width_px;
+  const double plot_w = std::round(width - m.left_w) - m.right_w;
+  const double plot_h = std::ceil(plot_w * (view.y_max_m - view.y_min_m) / (view.x_max_m - view.x_min_m));
+  const double panel_h = plot_h + m.header_h + m.bottom_h;
+  const double caption_px = style.font_px * 1.1;
+  const double caption_margin = style.font_px;
+  const auto lines = wrap_text(figure.caption, caption_px, width - 2 * caption_margin);
+  const double line_h = std::round(caption_px * 1.4);
+  const double caption_h = lines.empty() ? 0.0 : lines.size() * line_h + caption_margin;
+
+  Scene scene;
+  scene.width_px = static_cast<int>(width);
+  scene.height_px = static_cast<int>(std::ceil(panel_h * static_cast<double>(figure.panels.size()) + caption_h + caption_margin * 0.5));
+  Style panel_style = style;
+  panel_style.show_title = false;
+  double y = 0.0;
+  for (const auto& p : figure.panels) {
+    compose_panel(scene, *p.run, p.step, view, {0.0, y, width, panel_h}, panel_style, p.header);
+    y += panel_h;
+  }
+  y += caption_margin * 0.5;
+  for (const auto& l : lines) {
+    y += line_h;
+    scene.items.push_back(Text{{caption_margin, y - line_h * 0.3}, l, caption_px, kBlack, HAlign::kLeft,
+                               VAlign::kBaseline, Role::kCaption});
+  }
+  return scene;
+}
+
+}  // namespace dvp::render

@@ -1,0 +1,323 @@
+// OpenGL backend: tessellates the Scene's primitives into triangles on the CPU (strokes
+// as quads with round caps and joins, so no reliance on wide-line support), draws them
+// with the fixed-function pipeline into a multisampled, supersampled framebuffer
+// object, resolves, reads back and box-filters to the scene size. Context creation is
+// in gl_context_osmesa.cpp only.
+#define GL_GLEXT_PROTOTYPES 1
+#include "dvp/render/gl_backend.hpp"
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <type_traits>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "font.hpp"
+#include "gl_context.hpp"
+
+namespace dvp::render {
+namespace {
+
+// Triangles with per-vertex colour, in scene pixels, drawn in submission order.
+class TriangleBatch {
+ public:
+  void clear() {
+    xy_.clear();
+    rgba_.clear();
+  }
+  bool empty() const { return xy_.empty(); }
+
+  void triangle(Vec2 a, Vec2 b, Vec2 c, Rgba col) {
+    for (const Vec2& p : {a, b, c}) {
+      xy_.push_back(static_cast<float>(p.x));
+      xy_.push_back(static_cast<float>(p.y));
+      rgba_.insert(rgba_.end(), {col.r, col.g, col.b, col.a});
+    }
+  }
+  void quad(Vec2 a, Vec2 b, Vec2 c, Vec2 d, Rgba col) {
+    triangle(a, b, c, col);
+    triangle(a, c, d, col);
+  }
+  void disc(Vec2 c, double r, Rgba col) {
+    const int n = segments(r);
+    Vec2 prev{c.x + r, c.y};
+    for (int i = 1; i <= n; ++i) {
+      const double t = 2.0 * std::numbers::pi * i / n;
+      const Vec2 next{c.x + r * std::cos(t), c.y + r * std::sin(t)};
+      triangle(c, prev, next, col);
+      prev = next;
+    }
+  }
+  void ring(Vec2 c, double r_in, double r_out, Rgba col) {
+    r_in = std::max(r_in, 0.0);
+    const int n = segments(r_out);
+    for (int i = 0; i < n; ++i) {
+      const double t0 = 2.0 * std::numbers::pi * i / n, t1 = 2.0 * std::numbers::pi * (i + 1) / n;
+      const Vec2 a{c.x + r_in * std::cos(t0), c.y + r_in * std::sin(t0)};
+      const Vec2 b{c.x + r_out * std::cos(t0), c.y + r_out * std::sin(t0)};
+      const Vec2 d{c.x + r_in * std::cos(t1), c.y + r_in * std::sin(t1)};
+      const Vec2 e{c.x + r_out * std::cos(t1), c.y + r_out * std::sin(t1)};
+      quad(a, b, e, d, col);
+    }
+  }
+  // A solid stroked path: one quad per segment, a disc at every vertex (round joins
+  // and caps, as the Cairo backend draws them).
+  void stroke_path(const std::vector<Vec2>& pts, double width, Rgba col) {
+    const double h = width / 2.0;
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      const Vec2 a = pts[i], b = pts[i + 1];
+      const double len = std::hypot(b.x - a.x, b.y - a.y);
+      if (len <= 0.0) continue;
+      const double nx = -(b.y - a.y) / len * h, ny = (b.x - a.x) / len * h;
+      quad({a.x + nx, a.y + ny}, {b.x + nx, b.y + ny}, {b.x - nx, b.y - ny}, {a.x - nx, a.y - ny}, col);
+    }
+    for (const Vec2& p : pts) disc(p, h, col);
+  }
+  void stroke(const std::vector<Vec2>& pts, bool closed, const Stroke& s) {
+    for (const auto& dash : dash_polyline(pts, closed, s.dash_px)) stroke_path(dash, s.width_px, s.color);
+  }
+
+  void draw() const {
+    if (xy_.empty()) return;
+    glVertexPointer(2, GL_FLOAT, 0, xy_.data());
+    glColorPointer(4, GL_UNSIGNED_BYTE, 0, rgba_.data());
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(xy_.size() / 2));
+  }
+
+  double supersample = 1.0;
+
+ private:
+  int segments(double r) const {
+    const double r_fb = r * supersample;
+    return std::clamp(static_cast<int>(std::ceil(2.0 * std::numbers::pi * r_fb / 1.5)), 8, 256);
+  }
+  std::vector<float> xy_;
+  std::vector<std::uint8_t> rgba_;
+};
+
+std::vector<Vec2> box_corners(const Box& b) {
+  const double c = std::cos(b.angle_rad), s = std::sin(b.angle_rad);
+  const double hl = b.length_px / 2.0, hw = b.width_px / 2.0;
+  const double k[4][2] = {{hl, hw}, {-hl, hw}, {-hl, -hw}, {hl, -hw}};
+  std::vector<Vec2> out;
+  for (const auto& kk : k) out.push_back({b.centre.x + c * kk[0] - s * kk[1], b.centre.y + s * kk[0] + c * kk[1]});
+  return out;
+}
+
+// Framebuffers cached per thread, reallocated when the size changes.
+struct GlState {
+  std::unique_ptr<GlContext> context;
+  int fb_w = 0, fb_h = 0, samples = -1;
+  GLuint msaa_fbo = 0, msaa_rb = 0, resolve_fbo = 0, resolve_rb = 0, text_tex = 0;
+
+  void prepare(int w, int h, int want_samples) {
+    if (!context) {
+      context = GlContext::create();
+      context->make_current(16, 16);
+      glGenTextures(1, &text_tex);
+    } else {
+      context->make_current(16, 16);
+    }
+    GLint max_samples = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    const int s = std::clamp(want_samples, 0, static_cast<int>(max_samples));
+    GLint max_rb = 0;
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_rb);
+    if (w > max_rb || h > max_rb) {
+      throw std::runtime_error(fmt::format("GL: framebuffer {}x{} exceeds the driver's limit {}", w, h, max_rb));
+    }
+    if (w == fb_w && h == fb_h && s == samples) return;
+    release();
+    glGenFramebuffers(1, &msaa_fbo);
+    glGenRenderbuffers(1, &msaa_rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, msaa_rb);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, s, GL_RGBA8, w, h);
+    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_rb);
+    glGenFramebuffers(1, &resolve_fbo);
+    glGenRenderbuffers(1, &resolve_rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, resolve_rb);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_rb);
+    for (const GLuint fbo : {msaa_fbo, resolve_fbo}) {
+      glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        throw std::runtime_error("GL: incomplete framebuffer");
+      }
+    }
+    fb_w = w;
+    fb_h = h;
+    samples = s;
+  }
+  void release() {
+    if (msaa_fbo != 0) glDeleteFramebuffers(1, &msaa_fbo);
+    if (resolve_fbo != 0) glDeleteFramebuffers(1, &resolve_fbo);
+    if (msaa_rb != 0) glDeleteRenderbuffers(1, &msaa_rb);
+    if (resolve_rb != 0) glDeleteRenderbuffers(1, &resolve_rb);
+    msaa_fbo = msaa_rb = resolve_fbo = resolve_rb = 0;
+    fb_w = fb_h = 0;
+  }
+};
+
+GlState& state() {
+  thread_local GlState s;
+  return s;
+}
+
+void draw_text(const Text& t, GLuint tex) {
+  const font::Bitmap bm = font::rasterize(t);
+  if (bm.width == 0 || bm.height == 0) return;
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA8, bm.width, bm.height, 0, GL_ALPHA, GL_UNSIGNED_BYTE, bm.coverage.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glEnable(GL_TEXTURE_2D);
+  glDisableClientState(GL_COLOR_ARRAY);
+  glColor4ub(t.color.r, t.color.g, t.color.b, t.color.a);
+  const auto x0 = static_cast<float>(bm.x0), y0 = static_cast<float>(bm.y0);
+  const auto x1 = static_cast<float>(bm.x0 + bm.width), y1 = static_cast<float>(bm.y0 + bm.height);
+  const float xy[] = {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1};
+  const float uv[] = {0, 0, 1, 0, 1, 1, 0, 0, 1, 1, 0, 1};
+  glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+  glTexCoordPointer(2, GL_FLOAT, 0, uv);
+  glVertexPointer(2, GL_FLOAT, 0, xy);
+  glDrawArrays(GL_TRIANGLES, 0, 6);
+  glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glDisable(GL_TEXTURE_2D);
+}
+
+}  // namespace
+
+Image draw_gl(const Scene& scene, const GlOptions& options) {
+  if (scene.width_px <= 0 || scene.height_px <= 0) throw std::invalid_argument("draw_gl: empty scene size");
+  const int ss = std::max(1, options.supersample);
+  const int W = scene.width_px * ss, H = scene.height_px * ss;
+  GlState& st = state();
+  st.prepare(W, H, options.msaa_samples);
+
+  glBindFramebuffer(GL_FRAMEBUFFER, st.msaa_fbo);
+  glViewport(0, 0, W, H);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  if (st.samples > 0) glEnable(GL_MULTISAMPLE);
+  glClearColor(scene.background.r / 255.0f, scene.background.g / 255.0f, scene.background.b / 255.0f,
+               scene.background.a / 255.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0.0, scene.width_px, scene.height_px, 0.0, -1.0, 1.0);  // scene pixels, y down
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+
+  TriangleBatch batch;
+  batch.supersample = ss;
+  auto flush = [&] {
+    batch.draw();
+    batch.clear();
+  };
+  for (const auto& item : scene.items) {
+    std::visit(
+        [&](const auto& p) {
+          using T = std::decay_t<decltype(p)>;
+          if constexpr (std::is_same_v<T, Polyline>) {
+            batch.stroke(p.points, p.closed, p.stroke);
+          } else if constexpr (std::is_same_v<T, Circle>) {
+            if (p.fill) batch.disc(p.centre, p.radius_px, *p.fill);
+            if (p.stroke) {
+              if (p.stroke->dash_px.empty()) {
+                batch.ring(p.centre, p.radius_px - p.stroke->width_px / 2.0, p.radius_px + p.stroke->width_px / 2.0,
+                           p.stroke->color);
+              } else {
+                std::vector<Vec2> pts;
+                const int n = 64;
+                for (int i = 0; i < n; ++i) {
+                  const double t = 2.0 * std::numbers::pi * i / n;
+                  pts.push_back({p.centre.x + p.radius_px * std::cos(t), p.centre.y + p.radius_px * std::sin(t)});
+                }
+                batch.stroke(pts, true, *p.stroke);
+              }
+            }
+          } else if constexpr (std::is_same_v<T, Cross>) {
+            const double h = p.half_px;
+            const Vec2 c = p.centre;
+            batch.stroke({{c.x - h, c.y - h}, {c.x + h, c.y + h}}, false, p.stroke);
+            batch.stroke({{c.x - h, c.y + h}, {c.x + h, c.y - h}}, false, p.stroke);
+          } else if constexpr (std::is_same_v<T, Box>) {
+            const auto k = box_corners(p);
+            if (p.fill) batch.quad(k[0], k[1], k[2], k[3], *p.fill);
+            if (p.stroke) batch.stroke(k, true, *p.stroke);
+          } else if constexpr (std::is_same_v<T, FilledRect>) {
+            const RectPx& r = p.rect;
+            batch.quad({r.x, r.y}, {r.x + r.w, r.y}, {r.x + r.w, r.y + r.h}, {r.x, r.y + r.h}, p.fill);
+          } else if constexpr (std::is_same_v<T, Text>) {
+            flush();
+            draw_text(p, st.text_tex);
+          } else if constexpr (std::is_same_v<T, Clip>) {
+            flush();
+            if (p.rect) {
+              const auto x0 = static_cast<GLint>(std::lround(p.rect->x * ss));
+              const auto x1 = static_cast<GLint>(std::lround((p.rect->x + p.rect->w) * ss));
+              const auto y0 = static_cast<GLint>(std::lround(p.rect->y * ss));
+              const auto y1 = static_cast<GLint>(std::lround((p.rect->y + p.rect->h) * ss));
+              glEnable(GL_SCISSOR_TEST);
+              glScissor(x0, H - y1, std::max(0, x1 - x0), std::max(0, y1 - y0));  // GL rows count from the bottom
+            } else {
+              glDisable(GL_SCISSOR_TEST);
+            }
+          }
+        },
+        item);
+  }
+  flush();
+  glDisable(GL_SCISSOR_TEST);
+
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, st.msaa_fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, st.resolve_fbo);
+  glBlitFramebuffer(0, 0, W, H, 0, 0, W, H, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, st.resolve_fbo);
+  std::vector<std::uint8_t> fb(static_cast<std::size_t>(W) * H * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, fb.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (const GLenum err = glGetError(); err != GL_NO_ERROR) {
+    throw std::runtime_error(fmt::format("GL: error 0x{:x} while drawing", static_cast<unsigned>(err)));
+  }
+
+  // Box filter ss x ss, flipping GL's bottom-up rows to the Image's top-down order.
+  Image out(scene.width_px, scene.height_px);
+  const int n = ss * ss;
+  for (int y = 0; y < scene.height_px; ++y) {
+    for (int x = 0; x < scene.width_px; ++x) {
+      unsigned sum[4] = {0, 0, 0, 0};
+      for (int dy = 0; dy < ss; ++dy) {
+        const std::size_t row = static_cast<std::size_t>(H - 1 - (y * ss + dy)) * W;
+        for (int dx = 0; dx < ss; ++dx) {
+          const std::uint8_t* p = fb.data() + (row + static_cast<std::size_t>(x * ss + dx)) * 4;
+          for (int c = 0; c < 4; ++c) sum[c] += p[c];
+        }
+      }
+      std::uint8_t* d = out.pixel(x, y);
+      for (int c = 0; c < 4; ++c) d[c] = static_cast<std::uint8_t>((sum[c] + n / 2) / n);
+    }
+  }
+  return out;
+}
+
+}  // namespace dvp::render

@@ -1,0 +1,16 @@
+# dvp_reports (issue 6): MP4/WebM videos, PNG sequences, outcome metrics, SVG plots and
+# the HTML pages of `dvp report`.
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+
+add_library(dvp_reports STATIC
+  src/video_writer.cpp
+  src/png_sequence.cpp
+  src/metrics.cpp
+  src/plot_svg.cpp
+  src/html_report.cpp
+  src/report_pipeline.cpp)
+add_library(dvp::reports ALIAS dvp_reports)
+target_include_directories(dvp_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(dvp_reports PUBLIC dvp::sim dvp::render dvp::image fmt::fmt
+                      PRIVATE dvp_options PkgConfig::LIBAV Threads::Threads)

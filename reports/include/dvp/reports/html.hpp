@@ -1,0 +1,86 @@
+#pragma once
+// The report's HTML pages: index.html (one row per use-case plus run totals) and one
+// page per use-case. Pages are self-contained: inline CSS, no scripts, fonts or remote
+// resources, relative links only, so they open from file:// on an offline machine.
+// Every text that comes from a scenario goes through html_escape().
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "dvp/reports/metrics.hpp"
+
+namespace dvp::reports {
+
+// Escapes & < > " ' for use in element text and in quoted attribute values.
+std::string html_escape(std::string_view text);
+
+// A file-name-safe form of a scenario name: [A-Za-z0-9._-] kept, anything else '_',
+// never empty, never starting with '.'.
+std::string file_stem_for(std::string_view name);
+
+enum class GoldenStatus { kNotChecked, kNoBaseline, kPass, kFail };
+const char* to_string(GoldenStatus status);
+
+struct GoldenFrame {
+  int step = 0;
+  bool pass = true;
+  std::int64_t mismatched = 0;
+  std::int64_t budget = 0;
+  std::string baseline;  // relative paths from the report folder; empty when none
+  std::string actual;
+  std::string diff;
+};
+
+struct KeyFrame {
+  int step = 0;
+  double t_s = 0.0;
+  std::string image;  // relative path
+};
+
+struct PlotLink {
+  std::string title;
+  std::string image;  // relative path to the SVG
+};
+
+// Everything a use-case contributes to the pages; paths are relative to the report
+// folder (index.html's folder) with '/' separators.
+struct UseCasePage {
+  std::string name;
+  std::string title;
+  std::string figure;  // "Fig. 4" or empty
+  std::string scenario_file;
+  RunMetrics metrics;
+  double duration_s = 0.0;  // video duration
+  std::string page;         // "fig4.html"
+  std::string run_json;
+  std::string video_mp4;
+  std::string video_webm;  // optional second <source>
+  std::string thumbnail;
+  std::string figure_image;  // optional multi-panel reproduction of the paper figure
+  std::vector<KeyFrame> key_frames;
+  std::vector<PlotLink> plots;
+  GoldenStatus golden = GoldenStatus::kNotChecked;
+  std::string golden_note;
+  std::vector<GoldenFrame> golden_frames;
+};
+
+struct StageTime {
+  std::string stage;
+  double seconds = 0.0;  // summed over use-cases
+};
+
+struct ReportTotals {
+  std::vector<StageTime> stages;
+  double wall_s = 0.0;
+  int jobs = 1;
+  std::vector<std::pair<std::string, std::string>> versions;  // library, version
+};
+
+// The run-totals table sits between "<!-- timing:begin -->" and "<!-- timing:end -->":
+// it is the only part of the output that differs between two runs of the same input.
+std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTotals& totals);
+std::string use_case_html(const UseCasePage& use_case);
+
+}  // namespace dvp::reports

@@ -1,0 +1,54 @@
+#pragma once
+// Line plots of a run over time for the report pages, composed as a render::Scene (so
+// they are drawn by the project's own Cairo backend, text in the project font) and
+// written as SVG.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dvp/render/scene.hpp"
+#include "dvp/sim/record.hpp"
+
+namespace dvp::reports {
+
+struct Series {
+  std::string label;
+  std::vector<double> x;
+  std::vector<double> y;  // non-finite values break the line
+  render::Rgba colour;
+  bool dashed = false;
+};
+
+struct PlotSpec {
+  std::string title;
+  std::string x_label;
+  std::string y_label;
+  std::vector<Series> series;
+  int width_px = 560;
+  int height_px = 260;
+  // Fixed y range; otherwise fitted to the finite data (with a little margin).
+  std::optional<double> y_min;
+  std::optional<double> y_max;
+};
+
+// "Nice" tick values (1, 2, 2.5 or 5 times a power of ten) covering [lo, hi], about
+// `target` of them. lo == hi gives a small range around the value.
+std::vector<double> nice_ticks(double lo, double hi, int target = 5);
+
+// Axes, ticks and labels as Role::kAxis, one Polyline (Role::kDecoration) per
+// contiguous finite run of each series, a legend (Role::kLegend) and the title.
+// Throws InputError if a series' x and y differ in length.
+render::Scene compose_plot(const PlotSpec& spec);
+
+// compose_plot drawn by the Cairo backend as SVG text.
+std::string plot_svg(const PlotSpec& spec);
+
+// The report's plots of one run, each with a file stem: speed, y, acceleration,
+// minimum separation, planned vs desired cost and importance K, per MEV over time.
+struct NamedPlot {
+  std::string stem;  // "speed", "y", "accel", "separation", "cost", "importance"
+  PlotSpec spec;
+};
+std::vector<NamedPlot> run_plots(const sim::RunRecord& run);
+
+}  // namespace dvp::reports

@@ -1,0 +1,33 @@
+#pragma once
+// PNG sequences (`dvp frames`): frame-00000.png, frame-00001.png, ... in one folder,
+// each written atomically with a fast zlib level (default-level PNG costs ~20x a Cairo
+// frame: DESIGN.md "Known constraints").
+#include <filesystem>
+#include <string>
+
+#include "dvp/render/image.hpp"
+
+namespace dvp::reports {
+
+inline constexpr int kFastPngLevel = 1;
+
+// "frame-00042.png"
+std::string sequence_file_name(int index);
+
+class PngSequenceWriter {
+ public:
+  // Creates `folder` (and parents) if needed; throws InputError if it cannot, or if it
+  // exists and is not a folder. zlib_level 0..9.
+  explicit PngSequenceWriter(std::filesystem::path folder, int zlib_level = kFastPngLevel);
+  // Writes the next frame as folder/frame-NNNNN.png and returns its path.
+  std::filesystem::path push(const render::Image& frame);
+  int frames_written() const { return next_; }
+  const std::filesystem::path& folder() const { return folder_; }
+
+ private:
+  std::filesystem::path folder_;
+  int zlib_level_;
+  int next_ = 0;
+};
+
+}  // namespace dvp::reports

@@ -1,0 +1,88 @@
+#pragma once
+// `dvp report` as a library call: for every scenario, simulate, write run.json, render
+// every step, encode the video, write key frames, plots and the pages, check goldens,
+// then write index.html. Use-cases run on `jobs` threads; each one's files depend only
+// on its scenario and the options, so the output is the same for any `jobs` (except
+// the timing table of index.html, see html.hpp).
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "dvp/render/frame.hpp"
+#include "dvp/reports/html.hpp"
+#include "dvp/reports/video_writer.hpp"
+#include "dvp/sim/record.hpp"
+#include "dvp/sim/scenario.hpp"
+
+namespace dvp::reports {
+
+// What a golden check of one use-case found. Images it wants shown (baseline, actual,
+// diff of failing frames) it writes into `asset_dir` and names relative to the report
+// folder (`asset_rel` is asset_dir relative to it, '/'-separated).
+struct GoldenOutcome {
+  GoldenStatus status = GoldenStatus::kNotChecked;
+  std::string note;
+  std::vector<GoldenFrame> frames;
+};
+using GoldenChecker = std::function<GoldenOutcome(const sim::RunRecord& run, const std::filesystem::path& asset_dir,
+                                                  const std::string& asset_rel)>;
+
+struct ReportOptions {
+  std::vector<std::filesystem::path> scenarios;
+  std::filesystem::path out_dir = "out/report";
+  int jobs = 1;
+  render::FrameOptions frame{1280, 480, std::nullopt, false};  // video frames
+  render::Backend backend = render::Backend::kCairo;
+  VideoOptions video;
+  bool webm = false;   // also encode VP9/WebM as a second <source>
+  int key_frames = 5;  // evenly spaced, first and last included
+  int thumbnail_width_px = 400;
+  GoldenChecker golden;  // empty: golden status "not checked"
+  std::vector<std::pair<std::string, std::string>> versions;  // extra rows (e.g. dvpsim itself)
+};
+
+// Progress of one use-case, reported from worker threads (calls are serialised).
+struct ProgressEvent {
+  int index = 0;  // into ReportOptions::scenarios
+  int total = 0;
+  std::string item;   // scenario name
+  std::string stage;  // "simulate", "render+encode", "plots", "golden", "done"
+  double fraction = 0.0;  // of this use-case, 0..1
+};
+using ProgressFn = std::function<void(const ProgressEvent&)>;
+
+struct UseCaseResult {
+  UseCasePage page;
+  std::string outcome_line;  // outcome_line(name, metrics)
+  std::vector<StageTime> times;
+};
+
+struct ReportResult {
+  std::vector<UseCaseResult> use_cases;  // scenario order
+  ReportTotals totals;
+  std::filesystem::path index;
+};
+
+// The scenarios of the built-in suite: every *.toml in `folder` except weights.toml,
+// sorted by file name. Throws InputError if the folder is missing or has none.
+std::vector<std::filesystem::path> suite_scenarios(const std::filesystem::path& folder);
+
+// Key-frame steps: `count` steps evenly spaced over [0, steps - 1], first and last
+// included, no duplicates.
+std::vector<int> key_frame_steps(int steps, int count);
+
+// Runs the whole report. Scenario errors (InputError) are raised before any work
+// starts; an error in one use-case stops the report and is rethrown (the first in
+// scenario order).
+ReportResult run_report(const ReportOptions& options, const ProgressFn& progress = {});
+
+// One use-case from a record already in memory (what run_report does after
+// simulating): writes the assets under out_dir/<stem>/ and out_dir/<stem>.html.
+UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scenario_file,
+                              const std::string& stem, const ReportOptions& options,
+                              const std::function<void(const std::string& stage, double fraction)>& progress = {});
+
+}  // namespace dvp::reports

@@ -1,0 +1,72 @@
+#pragma once
+// Review videos (issue 6): frames pushed one at a time from memory into libavcodec,
+// muxed by libavformat. Memory stays bounded however long the run (the encoder holds at
+// most its look-ahead window). The file is written under a temporary name in the target
+// folder and renamed over the target by close(); if anything fails, or the writer is
+// destroyed without close(), the temporary file is removed and nothing is left behind.
+//
+// Determinism: the encoder runs single-threaded with bit-exact flags and the muxer writes
+// no creation time, so identical frames give byte-identical files on the same build.
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "dvp/render/image.hpp"
+
+namespace dvp::reports {
+
+enum class VideoCodec {
+  kH264,  // libx264, yuv420p, MP4 with +faststart (the review format)
+  kVp9,   // libvpx-vp9, yuv420p, WebM (second <source> for browsers without H.264)
+};
+
+struct VideoOptions {
+  VideoCodec codec = VideoCodec::kH264;
+  int fps = 25;  // 25 fps = real time at the paper's 40 ms steps
+  // Constant rate factor: 0 (lossless) .. 51 for H.264, 0 .. 63 for VP9. Lower is better.
+  int crf = 18;
+  // x264 preset (speed/size trade-off); ignored for VP9.
+  std::string preset = "medium";
+};
+
+// Throws InputError for bad options (fps <= 0, crf out of range).
+void validate(const VideoOptions& options);
+
+class VideoWriter {
+ public:
+  // Opens the encoder for frames of width x height. Odd sizes are padded to the next
+  // even size by repeating the last column/row (yuv420p needs even sizes).
+  // Throws InputError (one line naming `file`) if the encoder is missing from this
+  // libavcodec build, the folder does not exist or is not writable, or a size is <= 0.
+  VideoWriter(const std::filesystem::path& file, int width, int height, const VideoOptions& options = {});
+  ~VideoWriter();
+  VideoWriter(const VideoWriter&) = delete;
+  VideoWriter& operator=(const VideoWriter&) = delete;
+  VideoWriter(VideoWriter&&) noexcept;
+  VideoWriter& operator=(VideoWriter&&) noexcept;
+
+  // Encodes one frame; it must have the size given at construction. Alpha is ignored
+  // (frames are opaque renders).
+  void push(const render::Image& frame);
+  // Flushes the encoder, writes the trailer (moving the index to the front for MP4) and
+  // renames the temporary file to the target. Throws InputError if no frame was pushed.
+  void close();
+
+  int frames_pushed() const;
+  int encoded_width() const;   // even
+  int encoded_height() const;  // even
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The file extension (".mp4", ".webm") and encoder name ("libx264", "libvpx-vp9").
+const char* extension_for(VideoCodec codec);
+const char* encoder_name(VideoCodec codec);
+// True if this libavcodec build has the encoder.
+bool encoder_available(VideoCodec codec);
+// "libavcodec 59.37.100, libavformat 59.27.100, ..." for the report's totals.
+std::string libav_versions();
+
+}  // namespace dvp::reports

@@ -1,0 +1,182 @@
+// Outcome metrics from a RunRecord: footprint gaps, speeds kept, lane changes.
+#include "dvp/reports/metrics.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "dvp/base/error.hpp"
+
+namespace dvp::reports {
+namespace {
+
+struct Vec {
+  double x;
+  double y;
+};
+Vec operator-(Vec a, Vec b) { return {a.x - b.x, a.y - b.y}; }
+double dot(Vec a, Vec b) { return a.x * b.x + a.y * b.y; }
+
+using Corners = std::array<Vec, 4>;
+
+Corners corners_of(const sim::VehicleRecord& v) {
+  const double c = std::cos(v.state.heading);
+  const double s = std::sin(v.state.heading);
+  const double hl = 0.5 * v.spec.length_m;
+  const double hw = 0.5 * v.spec.width_m;
+  const Vec centre{v.state.x, v.state.y};
+  const std::array<Vec, 4> local{{{hl, hw}, {-hl, hw}, {-hl, -hw}, {hl, -hw}}};
+  Corners out{};
+  for (std::size_t i = 0; i < 4; ++i) {
+    out[i] = {centre.x + c * local[i].x - s * local[i].y, centre.y + s * local[i].x + c * local[i].y};
+  }
+  return out;
+}
+
+// Separating-axis test on the 4 edge normals of two rectangles.
+bool overlap(const Corners& a, const Corners& b) {
+  for (const Corners* poly : {&a, &b}) {
+    for (std::size_t i = 0; i < 2; ++i) {
+      const Vec edge = (*poly)[i + 1] - (*poly)[i];
+      const Vec axis{-edge.y, edge.x};
+      double a_min = std::numeric_limits<double>::infinity(), a_max = -a_min;
+      double b_min = a_min, b_max = -a_min;
+      for (const Vec& p : a) {
+        a_min = std::min(a_min, dot(p, axis));
+        a_max = std::max(a_max, dot(p, axis));
+      }
+      for (const Vec& p : b) {
+        b_min = std::min(b_min, dot(p, axis));
+        b_max = std::max(b_max, dot(p, axis));
+      }
+      if (a_max < b_min || b_max < a_min) return false;
+    }
+  }
+  return true;
+}
+
+double point_segment_distance(Vec p, Vec a, Vec b) {
+  const Vec ab = b - a;
+  const double len2 = dot(ab, ab);
+  double t = len2 > 0.0 ? dot(p - a, ab) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  const Vec d = p - Vec{a.x + t * ab.x, a.y + t * ab.y};
+  return std::sqrt(dot(d, d));
+}
+
+}  // namespace
+
+int lane_index(const sim::Road& road, double y_m) {
+  if (road.lanes <= 0 || !(road.lane_width_m > 0.0)) return 0;
+  const double lane = std::floor((y_m - road.y_min_m()) / road.lane_width_m);
+  return static_cast<int>(std::clamp(lane, 0.0, static_cast<double>(road.lanes - 1)));
+}
+
+double rectangle_gap_m(const sim::VehicleRecord& a, const sim::VehicleRecord& b) {
+  const Corners ca = corners_of(a);
+  const Corners cb = corners_of(b);
+  if (overlap(ca, cb)) return 0.0;
+  // Two disjoint convex polygons: the closest pair has a vertex of one on an edge of
+  // the other.
+  double best = std::numeric_limits<double>::infinity();
+  for (int pass = 0; pass < 2; ++pass) {
+    const Corners& p = pass == 0 ? ca : cb;
+    const Corners& q = pass == 0 ? cb : ca;
+    for (const Vec& v : p) {
+      for (std::size_t i = 0; i < 4; ++i) best = std::min(best, point_segment_distance(v, q[i], q[(i + 1) % 4]));
+    }
+  }
+  return best;
+}
+
+Separation min_separation_at(const sim::StepRecord& step) {
+  Separation out;
+  out.gap_m = std::numeric_limits<double>::infinity();
+  const auto& v = step.vehicles;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    for (std::size_t j = i + 1; j < v.size(); ++j) {
+      if (v[i].spec.kind != sim::VehicleKind::kMev && v[j].spec.kind != sim::VehicleKind::kMev) continue;
+      const double gap = rectangle_gap_m(v[i], v[j]);
+      if (gap < out.gap_m) {
+        out = {gap, step.step, v[i].spec.id, v[j].spec.id};
+      }
+    }
+  }
+  return out;
+}
+
+Separation min_separation(const sim::RunRecord& run) {
+  Separation best;
+  best.gap_m = std::numeric_limits<double>::infinity();
+  for (const auto& step : run.steps) {
+    Separation s = min_separation_at(step);
+    if (s.gap_m < best.gap_m) best = std::move(s);
+  }
+  return best;
+}
+
+std::vector<double> min_separation_series(const sim::RunRecord& run) {
+  std::vector<double> out;
+  out.reserve(run.steps.size());
+  for (const auto& step : run.steps) out.push_back(min_separation_at(step).gap_m);
+  return out;
+}
+
+RunMetrics compute_metrics(const sim::RunRecord& run) {
+  const std::string where = fmt::format("run '{}'", run.scenario.name);
+  if (run.steps.empty()) throw InputError(where, "the run record has no steps");
+  const auto& first = run.steps.front().vehicles;
+  const auto& last = run.steps.back().vehicles;
+  if (first.size() != last.size()) {
+    throw InputError(where, fmt::format("step 0 has {} vehicles but the last step has {}", first.size(), last.size()));
+  }
+  RunMetrics m;
+  m.steps = static_cast<int>(run.steps.size());
+  m.collisions = static_cast<int>(run.collisions.size());
+  m.collision_cost = run.outcome.collision_cost;
+  m.halting_cost = run.outcome.halting_cost;
+  m.score = run.outcome.score;
+  m.min_separation = min_separation(run);
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    const auto& a = first[i];
+    const auto& b = last[i];
+    if (a.spec.id != b.spec.id) {
+      throw InputError(where, fmt::format("vehicle {} is '{}' at step 0 but '{}' at the last step", i, a.spec.id,
+                                          b.spec.id));
+    }
+    if (a.spec.kind == sim::VehicleKind::kHdv) {
+      ++m.hdvs;
+      continue;
+    }
+    ++m.mevs;
+    MevOutcome o;
+    o.id = a.spec.id;
+    o.initial_speed = a.state.speed;
+    o.final_speed = b.state.speed;
+    if (std::abs(a.state.speed) > 1e-9) o.speed_kept = b.state.speed / a.state.speed;
+    o.start_lane = lane_index(run.scenario.road, a.state.y);
+    o.end_lane = lane_index(run.scenario.road, b.state.y);
+    o.collided = std::any_of(run.collisions.begin(), run.collisions.end(),
+                             [&](const sim::CollisionRecord& c) { return c.a == o.id || c.b == o.id; });
+    if (o.changed_lane()) ++m.lane_changes;
+    m.mev.push_back(std::move(o));
+  }
+  return m;
+}
+
+std::string outcome_line(const std::string& name, const RunMetrics& m) {
+  std::string speeds;
+  for (const auto& o : m.mev) {
+    speeds += o.speed_kept ? fmt::format(" {} {:.2f}", o.id, *o.speed_kept) : fmt::format(" {} -", o.id);
+  }
+  const std::string gap =
+      std::isfinite(m.min_separation.gap_m) ? fmt::format("{:.2f} m", m.min_separation.gap_m) : std::string("-");
+  return fmt::format("{}: {} collision{} (cost {:.1f}), speed kept{}, {} lane change{}, min gap {}, score {:.2f}", name,
+                     m.collisions, m.collisions == 1 ? "" : "s", m.collision_cost, speeds.empty() ? " -" : speeds,
+                     m.lane_changes, m.lane_changes == 1 ? "" : "s", gap, m.score);
+}
+
+}  // namespace dvp::reports

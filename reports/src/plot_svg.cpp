@@ -1,0 +1,246 @@
+// Line plots as a render::Scene, written as SVG by the Cairo backend.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "dvp/base/error.hpp"
+#include "dvp/render/cairo_backend.hpp"
+#include "dvp/render/compose.hpp"
+#include "dvp/reports/metrics.hpp"
+#include "dvp/reports/plot.hpp"
+
+namespace dvp::reports {
+namespace {
+
+using render::HAlign;
+using render::Polyline;
+using render::Rgba;
+using render::Role;
+using render::Stroke;
+using render::Text;
+using render::VAlign;
+using render::Vec2;
+
+constexpr double kLeft = 64.0;
+constexpr double kRight = 124.0;  // legend column
+constexpr double kTop = 30.0;
+constexpr double kBottom = 44.0;
+constexpr double kFont = 11.0;
+const Rgba kInk{40, 40, 40, 255};
+const Rgba kGrid{225, 225, 225, 255};
+
+int decimals_for(double step) {
+  if (!(step > 0.0)) return 0;
+  int d = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
+  const double scaled = step * std::pow(10.0, d);
+  if (std::abs(scaled - std::round(scaled)) > 1e-6) ++d;  // 2.5 x 10^k
+  return std::min(d, 6);
+}
+
+std::string tick_text(double v, int decimals) {
+  if (std::abs(v) < 1e-12) v = 0.0;
+  std::string s = fmt::format("{:.{}f}", v, decimals);
+  if (s == "-0" || s.rfind("-0.", 0) == 0) {
+    if (std::stod(s) == 0.0) s.erase(0, 1);
+  }
+  return s;
+}
+
+struct Range {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  void add(double v) {
+    if (!std::isfinite(v)) return;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  bool empty() const { return !(lo <= hi); }
+};
+
+}  // namespace
+
+std::vector<double> nice_ticks(double lo, double hi, int target) {
+  if (!std::isfinite(lo) || !std::isfinite(hi)) return {};
+  if (hi < lo) std::swap(lo, hi);
+  if (hi - lo < 1e-12) {
+    const double pad = std::max(1.0, std::abs(lo) * 0.1);
+    lo -= pad;
+    hi += pad;
+  }
+  target = std::max(2, target);
+  const double raw = (hi - lo) / target;
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = magnitude;
+  for (const double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+    step = m * magnitude;
+    if (raw <= step * (1.0 + 1e-9)) break;
+  }
+  std::vector<double> ticks;
+  const double first = std::floor(lo / step + 1e-9) * step;
+  for (int i = 0; i < 1000; ++i) {
+    const double v = first + i * step;
+    ticks.push_back(v);
+    if (v >= hi - 1e-9 * step) break;
+  }
+  return ticks;
+}
+
+render::Scene compose_plot(const PlotSpec& spec) {
+  Range xr;
+  Range yr;
+  for (const auto& s : spec.series) {
+    if (s.x.size() != s.y.size()) {
+      throw InputError(fmt::format("plot '{}'", spec.title),
+                       fmt::format("series '{}' has {} x values but {} y values", s.label, s.x.size(), s.y.size()));
+    }
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
+        xr.add(s.x[i]);
+        yr.add(s.y[i]);
+      }
+    }
+  }
+  if (xr.empty()) xr = {0.0, 1.0};
+  if (yr.empty()) yr = {0.0, 1.0};
+  if (spec.y_min) yr.lo = *spec.y_min;
+  if (spec.y_max) yr.hi = *spec.y_max;
+  const auto xt = nice_ticks(xr.lo, xr.hi, 6);
+  const auto yt = nice_ticks(yr.lo, yr.hi, 5);
+  const double x0 = xt.front(), x1 = xt.back();
+  const double y0 = spec.y_min ? *spec.y_min : yt.front();
+  const double y1 = spec.y_max ? *spec.y_max : yt.back();
+
+  render::Scene scene;
+  scene.width_px = spec.width_px;
+  scene.height_px = spec.height_px;
+  const render::RectPx plot{kLeft, kTop, spec.width_px - kLeft - kRight, spec.height_px - kTop - kBottom};
+  auto to_px = [&](double x, double y) {
+    return Vec2{plot.x + (x - x0) / (x1 - x0) * plot.w, plot.y + plot.h - (y - y0) / (y1 - y0) * plot.h};
+  };
+
+  scene.items.emplace_back(Text{{plot.x, 18.0}, spec.title, 13.0, kInk, HAlign::kLeft, VAlign::kBaseline, Role::kTitle});
+  const int xd = decimals_for(xt.size() > 1 ? xt[1] - xt[0] : 1.0);
+  const int yd = decimals_for(yt.size() > 1 ? yt[1] - yt[0] : 1.0);
+  for (const double v : xt) {
+    const Vec2 p = to_px(v, y0);
+    scene.items.emplace_back(Polyline{{{p.x, plot.y}, {p.x, plot.y + plot.h}}, Stroke{kGrid, 1.0, {}}, false, Role::kDecoration});
+    scene.items.emplace_back(Polyline{{{p.x, plot.y + plot.h}, {p.x, plot.y + plot.h + 4}}, Stroke{kInk, 1.0, {}}, false, Role::kAxis});
+    scene.items.emplace_back(Text{{p.x, plot.y + plot.h + 16}, tick_text(v, xd), kFont, kInk, HAlign::kCentre, VAlign::kBaseline, Role::kAxis});
+  }
+  for (const double v : yt) {
+    if (v < y0 - 1e-9 || v > y1 + 1e-9) continue;
+    const Vec2 p = to_px(x0, v);
+    scene.items.emplace_back(Polyline{{{plot.x, p.y}, {plot.x + plot.w, p.y}}, Stroke{kGrid, 1.0, {}}, false, Role::kDecoration});
+    scene.items.emplace_back(Polyline{{{plot.x - 4, p.y}, {plot.x, p.y}}, Stroke{kInk, 1.0, {}}, false, Role::kAxis});
+    scene.items.emplace_back(Text{{plot.x - 7, p.y}, tick_text(v, yd), kFont, kInk, HAlign::kRight, VAlign::kMiddle, Role::kAxis});
+  }
+  scene.items.emplace_back(Polyline{{{plot.x, plot.y}, {plot.x + plot.w, plot.y}, {plot.x + plot.w, plot.y + plot.h}, {plot.x, plot.y + plot.h}},
+                                    Stroke{kInk, 1.0, {}}, true, Role::kAxis});
+  scene.items.emplace_back(Text{{plot.x + plot.w / 2, plot.y + plot.h + 34}, spec.x_label, kFont, kInk, HAlign::kCentre, VAlign::kBaseline, Role::kAxis});
+  scene.items.emplace_back(Text{{plot.x - 7, plot.y - 8}, spec.y_label, kFont, kInk, HAlign::kRight, VAlign::kBaseline, Role::kAxis});
+
+  scene.items.emplace_back(render::Clip{plot});
+  for (const auto& s : spec.series) {
+    const Stroke stroke{s.colour, 1.6, s.dashed ? std::vector<double>{5.0, 3.0} : std::vector<double>{}};
+    std::vector<Vec2> run;
+    auto flush = [&] {
+      if (run.size() == 1) run.push_back({run[0].x + 0.5, run[0].y});  // a single point stays visible
+      if (!run.empty()) scene.items.emplace_back(Polyline{run, stroke, false, Role::kDecoration});
+      run.clear();
+    };
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
+        run.push_back(to_px(s.x[i], s.y[i]));
+      } else {
+        flush();
+      }
+    }
+    flush();
+  }
+  scene.items.emplace_back(render::Clip{});
+
+  double ly = plot.y + 8;
+  const double lx = plot.x + plot.w + 10;
+  for (const auto& s : spec.series) {
+    const Stroke stroke{s.colour, 1.6, s.dashed ? std::vector<double>{5.0, 3.0} : std::vector<double>{}};
+    scene.items.emplace_back(Polyline{{{lx, ly}, {lx + 22, ly}}, stroke, false, Role::kLegend});
+    scene.items.emplace_back(Text{{lx + 27, ly}, s.label, kFont, kInk, HAlign::kLeft, VAlign::kMiddle, Role::kLegend});
+    ly += 16;
+  }
+  return scene;
+}
+
+std::string plot_svg(const PlotSpec& spec) { return render::encode_cairo(compose_plot(spec), render::FileFormat::kSvg); }
+
+std::vector<NamedPlot> run_plots(const sim::RunRecord& run) {
+  std::vector<double> t;
+  t.reserve(run.steps.size());
+  for (const auto& s : run.steps) t.push_back(s.t_s);
+  // MEVs in scenario order (index into step.vehicles) with their palette colour.
+  std::vector<std::size_t> mev_index;
+  std::vector<std::string> mev_id;
+  if (!run.steps.empty()) {
+    const auto& first = run.steps.front().vehicles;
+    for (std::size_t i = 0; i < first.size(); ++i) {
+      if (first[i].spec.kind == sim::VehicleKind::kMev) {
+        mev_index.push_back(i);
+        mev_id.push_back(first[i].spec.id);
+      }
+    }
+  }
+  auto per_mev = [&](auto value, bool dashed = false, const std::string& suffix = "") {
+    std::vector<Series> out;
+    for (std::size_t m = 0; m < mev_index.size(); ++m) {
+      Series s;
+      s.label = mev_id[m] + suffix;
+      s.colour = render::mev_colour(static_cast<int>(m));
+      s.dashed = dashed;
+      s.x = t;
+      for (const auto& step : run.steps) {
+        const std::size_t i = mev_index[m];
+        s.y.push_back(i < step.vehicles.size() ? value(step.vehicles[i]) : std::numeric_limits<double>::quiet_NaN());
+      }
+      out.push_back(std::move(s));
+    }
+    return out;
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<NamedPlot> plots;
+  auto add = [&](std::string stem, std::string title, std::string y_label, std::vector<Series> series) {
+    PlotSpec spec;
+    spec.title = std::move(title);
+    spec.x_label = "time (s)";
+    spec.y_label = std::move(y_label);
+    spec.series = std::move(series);
+    plots.push_back({std::move(stem), std::move(spec)});
+  };
+  add("speed", "Speed", "m/s", per_mev([](const sim::VehicleRecord& v) { return v.state.speed; }));
+  add("y", "Lateral position y", "m", per_mev([](const sim::VehicleRecord& v) { return v.state.y; }));
+  add("accel", "Longitudinal acceleration", "m/s\u00b2", per_mev([](const sim::VehicleRecord& v) { return v.state.accel; }));
+  {
+    Series s;
+    s.label = "min gap";
+    s.colour = {40, 40, 40, 255};
+    s.x = t;
+    s.y = min_separation_series(run);
+    std::vector<Series> series{std::move(s)};
+    add("separation", "Minimum separation (rectangle gap, pairs with an MEV)", "m", std::move(series));
+    plots.back().spec.y_min = 0.0;
+  }
+  {
+    auto planned = per_mev([&](const sim::VehicleRecord& v) { return v.planned ? v.planned->cost : nan; }, false, " planned");
+    auto desired = per_mev([&](const sim::VehicleRecord& v) { return v.desired ? v.desired->cost : nan; }, true, " desired");
+    std::vector<Series> series;
+    for (std::size_t m = 0; m < planned.size(); ++m) {
+      series.push_back(std::move(planned[m]));
+      series.push_back(std::move(desired[m]));
+    }
+    add("cost", "Planned (solid) vs desired (dashed) cost", "cost", std::move(series));
+  }
+  add("importance", "Importance K", "K", per_mev([](const sim::VehicleRecord& v) { return v.importance; }));
+  return plots;
+}
+
+}  // namespace dvp::reports

@@ -1,0 +1,298 @@
+// run_report: scenario -> simulate -> run.json -> frames -> video, key frames, figure,
+// plots, golden check -> pages; use-cases in parallel on `jobs` threads.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <map>
+#include <mutex>
+#include <set>
+#include <system_error>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "dvp/base/atomic_file.hpp"
+#include "dvp/base/error.hpp"
+#include "dvp/render/cairo_backend.hpp"
+#include "dvp/render/compose.hpp"
+#include "dvp/render/png.hpp"
+#include "dvp/reports/metrics.hpp"
+#include "dvp/reports/plot.hpp"
+#include "dvp/reports/png_sequence.hpp"
+#include "dvp/reports/report.hpp"
+#include "dvp/sim/simulator.hpp"
+
+namespace dvp::reports {
+namespace fs = std::filesystem;
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Fixed order of the stages in the totals table.
+const std::vector<std::string>& stage_order() {
+  static const std::vector<std::string> order{"simulate", "write run.json", "render", "encode",
+                                              "key frames",  "figure",         "plots",  "golden",
+                                              "page"};
+  return order;
+}
+
+void add_time(std::vector<StageTime>& times, const std::string& stage, double seconds) {
+  for (auto& t : times) {
+    if (t.stage == stage) {
+      t.seconds += seconds;
+      return;
+    }
+  }
+  times.push_back({stage, seconds});
+}
+
+int even(int v) { return std::max(2, v + (v & 1)); }
+
+}  // namespace
+
+std::vector<fs::path> suite_scenarios(const fs::path& folder) {
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) throw InputError(folder.string(), "scenario folder does not exist");
+  std::vector<fs::path> out;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    const auto& p = entry.path();
+    if (entry.is_regular_file() && p.extension() == ".toml" && p.filename() != "weights.toml") out.push_back(p);
+  }
+  std::sort(out.begin(), out.end());
+  if (out.empty()) throw InputError(folder.string(), "no scenario files (*.toml other than weights.toml)");
+  return out;
+}
+
+std::vector<int> key_frame_steps(int steps, int count) {
+  std::vector<int> out;
+  if (steps <= 0 || count <= 0) return out;
+  if (count == 1 || steps == 1) return {0};
+  for (int i = 0; i < count; ++i) {
+    const int s = static_cast<int>(std::lround(static_cast<double>(i) * (steps - 1) / (count - 1)));
+    if (out.empty() || out.back() != s) out.push_back(s);
+  }
+  return out;
+}
+
+UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scenario_file, const std::string& stem,
+                              const ReportOptions& options,
+                              const std::function<void(const std::string&, double)>& progress) {
+  auto report = [&](const std::string& stage, double fraction) {
+    if (progress) progress(stage, fraction);
+  };
+  const fs::path asset_dir = options.out_dir / stem;
+  std::error_code ec;
+  fs::create_directories(asset_dir, ec);
+  if (ec) throw InputError(asset_dir.string(), fmt::format("cannot create the folder: {}", ec.message()));
+  auto rel = [&](const std::string& file) { return stem + "/" + file; };
+
+  UseCaseResult result;
+  UseCasePage& page = result.page;
+  page.name = run.scenario.name;
+  page.title = run.scenario.title;
+  page.figure = run.scenario.figure;
+  page.scenario_file = scenario_file;
+  page.page = stem + ".html";
+
+  auto t0 = Clock::now();
+  sim::write_run(run, asset_dir / "run.json");
+  page.run_json = rel("run.json");
+  add_time(result.times, "write run.json", seconds_since(t0));
+  page.metrics = compute_metrics(run);
+
+  const int steps = static_cast<int>(run.steps.size());
+  const auto keys = key_frame_steps(steps, options.key_frames);
+  std::set<int> key_set(keys.begin(), keys.end());
+  VideoOptions webm_options = options.video;
+  webm_options.codec = VideoCodec::kVp9;
+  webm_options.crf = std::max(options.video.crf, 30);
+  std::optional<VideoWriter> mp4;
+  std::optional<VideoWriter> webm;
+  double render_s = 0.0, encode_s = 0.0, key_s = 0.0;
+  report("render+encode", 0.0);
+  for (int s = 0; s < steps; ++s) {
+    t0 = Clock::now();
+    const render::Image frame = render::render_frame(run, s, options.frame, options.backend);
+    render_s += seconds_since(t0);
+    t0 = Clock::now();
+    if (!mp4) {
+      mp4.emplace(asset_dir / "video.mp4", frame.width, frame.height, options.video);
+      if (options.webm) webm.emplace(asset_dir / "video.webm", frame.width, frame.height, webm_options);
+    }
+    mp4->push(frame);
+    if (webm) webm->push(frame);
+    encode_s += seconds_since(t0);
+    if (key_set.count(s)) {
+      t0 = Clock::now();
+      const std::string file = fmt::format("key-{:05d}.png", s);
+      render::write_png(frame, asset_dir / file, kFastPngLevel);
+      page.key_frames.push_back({s, run.steps[static_cast<std::size_t>(s)].t_s, rel(file)});
+      key_s += seconds_since(t0);
+    }
+    report("render+encode", 0.8 * (s + 1) / steps);
+  }
+  t0 = Clock::now();
+  if (mp4) mp4->close();
+  if (webm) webm->close();
+  encode_s += seconds_since(t0);
+  page.video_mp4 = rel("video.mp4");
+  if (options.webm) page.video_webm = rel("video.webm");
+  page.duration_s = static_cast<double>(steps) / options.video.fps;
+  add_time(result.times, "render", render_s);
+  add_time(result.times, "encode", encode_s);
+
+  // Thumbnail: the step of minimum separation (the moment that matters), else the middle.
+  t0 = Clock::now();
+  int thumb_step = steps / 2;
+  if (page.metrics.min_separation.step >= 0) thumb_step = page.metrics.min_separation.step;
+  render::FrameOptions thumb = options.frame;
+  thumb.width_px = even(options.thumbnail_width_px);
+  thumb.height_px = even(options.thumbnail_width_px * options.frame.height_px / std::max(1, options.frame.width_px));
+  render::write_png(render::render_frame(run, thumb_step, thumb, options.backend), asset_dir / "thumb.png",
+                    kFastPngLevel);
+  page.thumbnail = rel("thumb.png");
+  key_s += seconds_since(t0);
+  add_time(result.times, "key frames", key_s);
+
+  if (!run.scenario.figure.empty()) {
+    t0 = Clock::now();
+    report("figure", 0.82);
+    render::FigureSpec figure;
+    // Up to four panels from the key frames (first, two middle, last).
+    std::vector<int> panel_steps = key_frame_steps(steps, std::min(4, options.key_frames));
+    for (const int s : panel_steps) figure.panels.push_back({&run, s, fmt::format("Step {}", s)});
+    figure.caption = run.scenario.figure + (run.scenario.title.empty() ? "" : ". " + run.scenario.title);
+    figure.width_px = 1200;
+    render::write_png(render::draw_cairo(render::compose_figure(figure)), asset_dir / "figure.png", kFastPngLevel);
+    page.figure_image = rel("figure.png");
+    add_time(result.times, "figure", seconds_since(t0));
+  }
+
+  t0 = Clock::now();
+  report("plots", 0.85);
+  for (const auto& plot : run_plots(run)) {
+    const std::string file = "plot-" + plot.stem + ".svg";
+    write_file_atomically(asset_dir / file, plot_svg(plot.spec));
+    page.plots.push_back({plot.spec.title, rel(file)});
+  }
+  add_time(result.times, "plots", seconds_since(t0));
+
+  t0 = Clock::now();
+  if (options.golden) {
+    report("golden", 0.92);
+    GoldenOutcome golden = options.golden(run, asset_dir, stem);
+    page.golden = golden.status;
+    page.golden_note = std::move(golden.note);
+    page.golden_frames = std::move(golden.frames);
+  }
+  add_time(result.times, "golden", seconds_since(t0));
+
+  t0 = Clock::now();
+  write_file_atomically(options.out_dir / page.page, use_case_html(page));
+  add_time(result.times, "page", seconds_since(t0));
+  result.outcome_line = outcome_line(page.name, page.metrics);
+  return result;
+}
+
+ReportResult run_report(const ReportOptions& options, const ProgressFn& progress) {
+  const auto wall0 = Clock::now();
+  validate(options.video);
+  if (options.jobs < 1) throw InputError("--jobs", fmt::format("expected at least 1, got {}", options.jobs));
+  if (options.scenarios.empty()) throw InputError("dvp report", "no scenarios given");
+  if (options.frame.width_px <= 0 || options.frame.height_px <= 0) {
+    throw InputError("--size", fmt::format("expected a positive size, got {}x{}", options.frame.width_px,
+                                           options.frame.height_px));
+  }
+
+  // Load everything first: a bad scenario is reported before any work starts.
+  std::vector<sim::Scenario> scenarios;
+  std::vector<std::string> stems;
+  std::map<std::string, int> used;
+  for (const auto& file : options.scenarios) {
+    scenarios.push_back(sim::load_scenario(file));
+    std::string stem = file_stem_for(scenarios.back().name);
+    if (stem == "index") stem += "_";
+    const int n = ++used[stem];
+    if (n > 1) stem += fmt::format("-{}", n);
+    stems.push_back(std::move(stem));
+  }
+  std::error_code ec;
+  fs::create_directories(options.out_dir, ec);
+  if (ec || !fs::is_directory(options.out_dir)) {
+    throw InputError(options.out_dir.string(), "cannot create the report folder");
+  }
+
+  const int total = static_cast<int>(scenarios.size());
+  std::mutex progress_mutex;
+  auto emit = [&](int index, const std::string& stage, double fraction) {
+    if (!progress) return;
+    std::lock_guard lock(progress_mutex);
+    progress({index, total, scenarios[static_cast<std::size_t>(index)].name, stage, fraction});
+  };
+
+  std::vector<std::optional<UseCaseResult>> results(scenarios.size());
+  std::vector<std::exception_ptr> errors(scenarios.size());
+  std::atomic<int> next{0};
+  std::atomic<bool> stop{false};
+  const int jobs = std::min(options.jobs, total);
+  sim::SimulatorOptions sim_options;
+  sim_options.threads = jobs > 1 ? 1 : 0;  // use-cases already occupy the cores
+  auto worker = [&] {
+    for (;;) {
+      const int i = next++;
+      if (i >= total || stop) return;
+      const auto idx = static_cast<std::size_t>(i);
+      try {
+        emit(i, "simulate", 0.0);
+        const auto t0 = Clock::now();
+        const sim::RunRecord run = sim::simulate(scenarios[idx], sim_options);
+        const double sim_s = seconds_since(t0);
+        UseCaseResult r = report_use_case(run, options.scenarios[idx].string(), stems[idx], options,
+                                          [&](const std::string& stage, double f) { emit(i, stage, f); });
+        r.times.insert(r.times.begin(), StageTime{"simulate", sim_s});
+        results[idx] = std::move(r);
+        emit(i, "done", 1.0);
+      } catch (...) {
+        errors[idx] = std::current_exception();
+        stop = true;
+      }
+    }
+  };
+  {
+    std::vector<std::jthread> threads;
+    for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
+    worker();
+  }
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+
+  ReportResult out;
+  std::vector<UseCasePage> pages;
+  for (auto& r : results) {
+    pages.push_back(r->page);
+    out.use_cases.push_back(std::move(*r));
+  }
+  for (const auto& stage : stage_order()) {
+    double sum = 0.0;
+    for (const auto& u : out.use_cases) {
+      for (const auto& t : u.times) sum += t.stage == stage ? t.seconds : 0.0;
+    }
+    out.totals.stages.push_back({stage, sum});
+  }
+  out.totals.jobs = jobs;
+  out.totals.versions = options.versions;
+  out.totals.versions.emplace_back("FFmpeg", libav_versions());
+  out.totals.versions.emplace_back("video encoder", fmt::format("{} (crf {}, preset {}, {} fps)", encoder_name(options.video.codec),
+                                                                options.video.crf, options.video.preset, options.video.fps));
+  out.totals.versions.emplace_back("fmt", fmt::format("{}.{}.{}", FMT_VERSION / 10000, FMT_VERSION / 100 % 100, FMT_VERSION % 100));
+  out.totals.versions.emplace_back("compiler", __VERSION__);
+  out.index = options.out_dir / "index.html";
+  out.totals.wall_s = seconds_since(wall0);
+  write_file_atomically(out.index, index_html(pages, out.totals));
+  return out;
+}
+
+}  // namespace dvp::reports

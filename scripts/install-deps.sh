@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages dvpsim needs. Idempotent: when every package is
+# already present it runs neither `apt-get update` nor `apt-get install`.
+# Usage: scripts/install-deps.sh [build|test|bench]   (each set includes the ones before)
+set -euo pipefail
+
+build=(cmake g++ make pkg-config
+       libeigen3-dev libfmt-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
+       libgtest-dev libbenchmark-dev
+       libcairo2-dev libfreetype-dev libpng-dev fonts-dejavu-core libosmesa6-dev
+       libavcodec-dev libavformat-dev libavutil-dev libswscale-dev)
+test=(ffmpeg chromium nodejs)
+bench=(python3-matplotlib imagemagick hyperfine)
+
+want=("${build[@]}")
+case "${1:-build}" in
+  build) ;;
+  test) want+=("${test[@]}") ;;
+  bench) want+=("${test[@]}" "${bench[@]}") ;;
+  *) echo "install-deps.sh: unknown set '$1' (expected build, test or bench)" >&2; exit 2 ;;
+esac
+
+missing=()
+for p in "${want[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+echo "install-deps.sh: installing ${missing[*]}" >&2
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,31 @@
+#pragma once
+// Errors in tiers (DESIGN.md): user input that is wrong (a scenario, a run record, an
+// image, a command-line value) throws InputError, which the CLI prints as one line and
+// turns into exit code 2. Anything else is an internal failure (exit 1).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+namespace dvp {
+
+class InputError : public std::runtime_error {
+ public:
+  // `where` is a file (optionally with :line:column), `what` says what was expected.
+  InputError(const std::string& where, const std::string& what)
+      : std::runtime_error(fmt::format("{}: {}", where, what)) {}
+};
+
+// A check that ran fine on good input but failed (a golden image drifted, a budget was
+// exceeded): exit code 1, one line.
+class CheckFailed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Box2D's b2IsValidFloat: user-supplied numbers must be finite.
+inline bool is_finite(double v) { return std::isfinite(v); }
+
+}  // namespace dvp

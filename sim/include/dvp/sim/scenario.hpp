@@ -1,0 +1,82 @@
+#pragma once
+// A use-case as loaded from scenarios/*.toml: road, prediction settings, weights and
+// vehicles at t = 0. A value type; the run record embeds it fully resolved.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dvp/sim/vehicle.hpp"
+#include "dvp/sim/weights.hpp"
+
+namespace dvp::sim {
+
+struct Road {
+  int lanes = 3;
+  double lane_width_m = 2.5;
+  double y_min_m() const { return 0.0; }
+  double y_max_m() const { return lanes * lane_width_m; }
+  // Lane 0 is the lowest y.
+  double lane_centre_m(int lane) const { return (lane + 0.5) * lane_width_m; }
+  friend bool operator==(const Road&, const Road&) = default;
+};
+
+// II.B/II.D: `points` predicted positions `dt_s` apart (the first at t + dt_s), control
+// changes held for `decimation` points.
+struct Prediction {
+  int points = 23;
+  double dt_s = 0.07;
+  int decimation = 8;
+  int control_blocks() const { return (points + decimation - 1) / decimation; }
+  double horizon_s() const { return points * dt_s; }
+  friend bool operator==(const Prediction&, const Prediction&) = default;
+};
+
+// Optional fixed view for figures and videos, in road metres. Renderers fit the whole
+// run when absent.
+struct View {
+  double x_min_m = 0.0;
+  double x_max_m = 0.0;
+  double y_min_m = 0.0;
+  double y_max_m = 0.0;
+  friend bool operator==(const View&, const View&) = default;
+};
+
+struct VehicleSetup {
+  VehicleSpec spec;
+  VehicleState initial;
+  friend bool operator==(const VehicleSetup&, const VehicleSetup&) = default;
+};
+
+struct Scenario {
+  std::string name;
+  std::string title;
+  std::string figure;  // the paper's figure it reproduces ("Fig. 1"), or empty
+  double duration_s = 6.0;
+  double dt_s = 0.04;
+  std::uint64_t seed = 0;
+  Road road;
+  Prediction prediction;
+  Weights weights;
+  std::optional<View> view;
+  std::vector<VehicleSetup> vehicles;
+  int steps() const;  // number of planning updates: round(duration_s / dt_s)
+  friend bool operator==(const Scenario&, const Scenario&) = default;
+};
+
+// The default weights: scenarios/weights.toml as it was at build time.
+Weights default_weights();
+
+// Parses weights.toml-style text (a flat table of the Weights keys) over `base`.
+// Throws InputError naming `where` on any problem.
+Weights parse_weights(const std::string& toml_text, const std::string& where, Weights base);
+
+// Loads and validates a scenario file over `base_weights`. Throws InputError
+// ("FILE:LINE:COL: problem") for syntax errors, unknown keys, wrong types, NaN/inf,
+// non-positive sizes, zero lanes, vehicles off the road or overlapping at t=0,
+// duplicate ids and missing files.
+Scenario load_scenario(const std::filesystem::path& file,
+                       const Weights& base_weights = default_weights());
+
+}  // namespace dvp::sim

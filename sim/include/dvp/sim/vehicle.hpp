@@ -1,0 +1,46 @@
+#pragma once
+// II.B.1 kinematic vehicle: params (VehicleSpec, never change) apart from state
+// (VehicleState, a small plain struct), as MuJoCo separates mjModel from mjData.
+#include <string>
+
+namespace dvp::sim {
+
+enum class VehicleKind { kMev, kHdv };
+
+struct VehicleSpec {
+  std::string id;
+  VehicleKind kind = VehicleKind::kMev;
+  double length_m = 4.0;
+  double width_m = 1.8;
+  friend bool operator==(const VehicleSpec&, const VehicleSpec&) = default;
+};
+
+// Centre point, heading (rad from +x), speed along the heading, longitudinal
+// acceleration and yaw rate.
+struct VehicleState {
+  double x = 0.0;
+  double y = 0.0;
+  double heading = 0.0;
+  double speed = 0.0;
+  double accel = 0.0;
+  double yaw_rate = 0.0;
+  friend bool operator==(const VehicleState&, const VehicleState&) = default;
+};
+
+// The control outputs are rates of change (II.B.1): longitudinal jerk c_a (m/s^3) and
+// lateral yaw acceleration c_s (rad/s^2).
+struct Controls {
+  double jerk = 0.0;
+  double yaw_accel = 0.0;
+  friend bool operator==(const Controls&, const Controls&) = default;
+};
+
+// Advances `s` by dt under constant controls (semi-implicit Euler: rates first, then
+// the quantities they drive, so a held control acts within the same step).
+inline VehicleState advance(VehicleState s, Controls c, double dt_s);
+
+inline const char* to_string(VehicleKind k) { return k == VehicleKind::kMev ? "mev" : "hdv"; }
+
+}  // namespace dvp::sim
+
+#include "dvp/sim/kinematics.inl"

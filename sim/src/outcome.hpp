@@ -1,0 +1,10 @@
+#pragma once
+#include "dvp/sim/record.hpp"
+
+namespace dvp::sim {
+
+// IV.B.2: the collision cost of each MEV's first collision (eq. (2), un-inflated) plus
+// the halting cost eq. (7) between the first and last recorded speeds.
+Outcome score(const RunRecord& record);
+
+}  // namespace dvp::sim

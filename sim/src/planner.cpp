@@ -1,0 +1,55 @@
+#include "planner.hpp"
+
+namespace dvp::sim {
+
+Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, const PlannerOptions& options,
+              PlannerScratch& scratch, int& evaluations) {
+  const std::size_t blocks = warm.size();
+  scratch.blocks.resize(blocks);
+  std::vector<double> x0(2 * blocks);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    x0[2 * b] = warm[b].jerk / options.jerk_unit;
+    x0[2 * b + 1] = warm[b].yaw_accel / options.yaw_accel_unit;
+  }
+  auto cost = [&](std::span<const double> x) {
+    for (std::size_t b = 0; b < blocks; ++b) {
+      scratch.blocks[b] = {x[2 * b] * options.jerk_unit, x[2 * b + 1] * options.yaw_accel_unit};
+    }
+    return cost::total(context, scratch.blocks, scratch.points);
+  };
+  Plan best;
+  bool have = false;
+  // II.B: first every steering step to the left (+yaw), then to the right; keep the
+  // cheaper. Ties keep the left run, so the choice is deterministic.
+  for (const double steer : {+1.0, -1.0}) {
+    std::vector<double> steps(2 * blocks);
+    for (std::size_t b = 0; b < blocks; ++b) {
+      steps[2 * b] = 1.0;
+      steps[2 * b + 1] = steer;
+    }
+    const TwiddleResult r = twiddle(cost, x0, steps, options.twiddle);
+    evaluations += r.evaluations;
+    if (!have || r.cost < best.cost) {
+      best.cost = r.cost;
+      best.controls.resize(blocks);
+      for (std::size_t b = 0; b < blocks; ++b) {
+        best.controls[b] = {r.x[2 * b] * options.jerk_unit, r.x[2 * b + 1] * options.yaw_accel_unit};
+      }
+      have = true;
+    }
+  }
+  return best;
+}
+
+PlanResult plan_update(const PlanInput& in, const PlannerOptions& options, PlannerScratch& scratch) {
+  cost::CostContext context{in.state,      in.spec.length_m, in.spec.width_m, in.prediction,
+                            in.road,       in.weights,       in.planned_opponents};
+  PlanResult r;
+  r.planned = optimise(context, in.warm_planned, options, scratch, r.evaluations);
+  context.opponents = in.desired_opponents;
+  r.desired = optimise(context, in.warm_desired, options, scratch, r.evaluations);
+  r.importance = cost::importance(r.desired.cost, r.planned.cost);
+  return r;
+}
+
+}  // namespace dvp::sim

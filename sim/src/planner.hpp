@@ -1,0 +1,60 @@
+#pragma once
+// One MEV's update (II.A): optimise the *planned* trajectory (every cost term) and the
+// *desired* one (the same without other MEVs' planned trajectories), each with Twiddle
+// run twice, steering hint left then right, keeping the cheaper (II.B); then the
+// importance K (III.C) to broadcast with them.
+#include <span>
+#include <vector>
+
+#include "cost/total.hpp"
+#include "twiddle.hpp"
+
+namespace dvp::sim {
+
+struct PlannerOptions {
+  // The optimiser works on control changes in these units, so one tolerance fits both.
+  double jerk_unit = 4.0;       // m/s^3 per optimiser unit
+  double yaw_accel_unit = 0.5;  // rad/s^2 per optimiser unit
+  TwiddleOptions twiddle;
+};
+
+struct PlanInput {
+  VehicleSpec spec;
+  VehicleState state;
+  Prediction prediction;
+  Road road;
+  Weights weights;
+  std::span<const cost::Opponent> planned_opponents;  // HDVs, others' planned and desired
+  std::span<const cost::Opponent> desired_opponents;  // HDVs and others' desired
+  // Where Twiddle starts: the previous step's solutions (zeros at step 0). Not the
+  // paper's statement (it is silent); without it the closed loop does not persist in a
+  // manoeuvre (see README, "Design choices").
+  std::span<const Controls> warm_planned;
+  std::span<const Controls> warm_desired;
+};
+
+struct Plan {
+  std::vector<Controls> controls;  // one per control block
+  double cost = 0.0;
+};
+
+struct PlanResult {
+  Plan planned;
+  Plan desired;
+  double importance = 0.0;
+  int evaluations = 0;
+};
+
+// Scratch reused between updates so the hot loop does not allocate.
+struct PlannerScratch {
+  std::vector<TrajectoryPoint> points;
+  std::vector<Controls> blocks;
+};
+
+PlanResult plan_update(const PlanInput& input, const PlannerOptions& options, PlannerScratch& scratch);
+
+// Optimises one trajectory (either mode) from `warm`, both steering hints.
+Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, const PlannerOptions& options,
+              PlannerScratch& scratch, int& evaluations);
+
+}  // namespace dvp::sim

@@ -1,0 +1,58 @@
+#include <algorithm>
+#include <cmath>
+
+#include "trajectory.hpp"
+
+namespace dvp::sim {
+
+void predict(const VehicleState& start, std::span<const Controls> blocks, const Prediction& prediction,
+             std::vector<TrajectoryPoint>& out) {
+  out.resize(static_cast<std::size_t>(prediction.points));
+  VehicleState s = start;
+  for (int i = 0; i < prediction.points; ++i) {
+    const Controls c = blocks[static_cast<std::size_t>(i / prediction.decimation)];
+    s = advance(s, c, prediction.dt_s);
+    auto& p = out[static_cast<std::size_t>(i)];
+    p.state = s;
+    p.controls = c;
+    p.cos_h = std::cos(s.heading);
+    p.sin_h = std::sin(s.heading);
+  }
+}
+
+TrackPoint track_point(const VehicleState& s) {
+  const double c = std::cos(s.heading), sn = std::sin(s.heading);
+  return {s.x, s.y, s.speed * c, s.speed * sn, std::abs(s.speed), c, sn};
+}
+
+void predict_hdv(const VehicleState& sensed, double age_s, const Prediction& prediction, Track& out) {
+  out.points.resize(static_cast<std::size_t>(prediction.points));
+  VehicleState s = advance(sensed, {}, age_s);
+  for (int i = 0; i < prediction.points; ++i) {
+    s = advance(s, {}, prediction.dt_s);
+    out.points[static_cast<std::size_t>(i)] = track_point(s);
+  }
+}
+
+void resample_broadcast(std::span<const VehicleState> broadcast, double age_s, const Prediction& prediction,
+                        Track& out) {
+  out.points.resize(static_cast<std::size_t>(prediction.points));
+  const int last = static_cast<int>(broadcast.size()) - 1;
+  const double dt = prediction.dt_s;
+  for (int i = 0; i < prediction.points; ++i) {
+    // Time since the broadcast, in units of its point spacing.
+    const double u = (age_s + (i + 1) * dt) / dt;
+    const int j = std::clamp(static_cast<int>(std::floor(u)), 0, std::max(last - 1, 0));
+    const double f = last > 0 ? u - j : 0.0;  // > 1 past the end: linear extrapolation
+    const VehicleState& a = broadcast[static_cast<std::size_t>(j)];
+    const VehicleState& b = broadcast[static_cast<std::size_t>(std::min(j + 1, last))];
+    VehicleState s = a;
+    s.x = a.x + f * (b.x - a.x);
+    s.y = a.y + f * (b.y - a.y);
+    s.heading = a.heading + std::min(f, 1.0) * (b.heading - a.heading);
+    s.speed = a.speed + std::min(f, 1.0) * (b.speed - a.speed);
+    out.points[static_cast<std::size_t>(i)] = track_point(s);
+  }
+}
+
+}  // namespace dvp::sim

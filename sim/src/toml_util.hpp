@@ -1,0 +1,68 @@
+#pragma once
+// Small helpers that turn toml++ nodes into checked values with one-line errors
+// ("FILE:LINE:COL: problem").
+#include <toml++/toml.h>
+
+#include <string>
+
+#include "dvp/base/error.hpp"
+#include "dvp/sim/weights.hpp"
+
+namespace dvp::sim::detail {
+
+[[noreturn]] inline void fail_at(const std::string& file, const toml::node& node,
+                                 const std::string& what) {
+  const auto& src = node.source();
+  throw InputError(fmt::format("{}:{}:{}", file, src.begin.line, src.begin.column), what);
+}
+
+inline toml::table parse_toml(const std::string& text, const std::string& file) {
+  try {
+    return toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    throw InputError(fmt::format("{}:{}:{}", file, e.source().begin.line, e.source().begin.column),
+                     std::string(e.description()));
+  }
+}
+
+inline double require_number(const toml::node& node, const std::string& file,
+                             const std::string& key) {
+  double v = 0.0;
+  if (auto i = node.value_exact<int64_t>()) {
+    v = static_cast<double>(*i);
+  } else if (auto d = node.value_exact<double>()) {
+    v = *d;
+  } else {
+    fail_at(file, node, fmt::format("'{}' must be a number", key));
+  }
+  if (!is_finite(v)) fail_at(file, node, fmt::format("'{}' must be finite, got {}", key, v));
+  return v;
+}
+
+inline std::int64_t require_integer(const toml::node& node, const std::string& file,
+                                    const std::string& key) {
+  auto i = node.value_exact<int64_t>();
+  if (!i) fail_at(file, node, fmt::format("'{}' must be an integer", key));
+  return *i;
+}
+
+inline std::string require_string(const toml::node& node, const std::string& file,
+                                  const std::string& key) {
+  auto s = node.value_exact<std::string>();
+  if (!s) fail_at(file, node, fmt::format("'{}' must be a string", key));
+  return *s;
+}
+
+inline const toml::table& require_table(const toml::node& node, const std::string& file,
+                                        const std::string& key) {
+  const auto* t = node.as_table();
+  if (!t) fail_at(file, node, fmt::format("'{}' must be a table", key));
+  return *t;
+}
+
+}  // namespace dvp::sim::detail
+
+namespace dvp::sim {
+// Overrides the keys present in `table` (unknown keys are errors).
+Weights apply_weights_table(const toml::table& table, const std::string& where, Weights w);
+}  // namespace dvp::sim

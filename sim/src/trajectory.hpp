@@ -1,0 +1,55 @@
+#pragma once
+// Predicted trajectories (II.B, II.D) and other actors' trajectories resampled onto a
+// planner's time grid (II.E, II.F).
+#include <span>
+#include <vector>
+
+#include "dvp/sim/scenario.hpp"
+#include "dvp/sim/vehicle.hpp"
+
+namespace dvp::sim {
+
+// One prediction point: the state reached at t0 + (i+1) dt under the held controls,
+// with the controls that acted over that interval and the direction cosines the cost
+// terms need.
+struct TrajectoryPoint {
+  VehicleState state;
+  Controls controls;
+  double cos_h = 1.0;
+  double sin_h = 0.0;
+};
+
+// Rolls the kinematic model forward `prediction.points` steps of `prediction.dt_s`,
+// holding control block b = i / decimation for point i (II.D). `out` is resized, so a
+// reused vector does not allocate after the first call.
+void predict(const VehicleState& start, std::span<const Controls> blocks, const Prediction& prediction,
+             std::vector<TrajectoryPoint>& out);
+
+// Another actor as seen by a planner: positions, velocities and orientation at the
+// planner's own prediction times t_k + (i+1) dt.
+struct TrackPoint {
+  double x = 0.0, y = 0.0;
+  double vx = 0.0, vy = 0.0;
+  double speed = 0.0;
+  double cos_h = 1.0, sin_h = 0.0;
+};
+
+struct Track {
+  std::vector<TrackPoint> points;
+  double half_length_m = 0.0;
+  double half_width_m = 0.0;
+};
+
+TrackPoint track_point(const VehicleState& s);
+
+// II.F: an HDV keeps its speed, heading, acceleration and yaw rate. Predicted from its
+// state sensed `age_s` ago to the planner's times now + (i+1) dt.
+void predict_hdv(const VehicleState& sensed, double age_s, const Prediction& prediction, Track& out);
+
+// II.E: a trajectory broadcast `age_s` ago (its states at t_b + j dt, j = 0..n, j = 0
+// being the sender's state when it planned) resampled by linear interpolation at
+// now + (i+1) dt; times past its end continue at its last velocity.
+void resample_broadcast(std::span<const VehicleState> broadcast, double age_s, const Prediction& prediction,
+                        Track& out);
+
+}  // namespace dvp::sim

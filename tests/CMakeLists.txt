@@ -1,0 +1,20 @@
+# Tests mirror the tree (DESIGN.md): tests/<folder>/..._test.cpp for <folder>/src/....
+# One GoogleTest executable per library so each can be built and run on its own;
+# `dvp_tests` builds them all.
+add_custom_target(dvp_tests)
+
+# dvp_add_test(NAME target SOURCES ... LIBS ... [LABELS ...])
+function(dvp_add_test)
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} dvp_options GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${T_NAME} PRIVATE DVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+  add_dependencies(dvp_tests ${T_NAME})
+endfunction()
+
+foreach(dir sim render golden reports cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

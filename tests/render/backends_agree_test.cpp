@@ -1,0 +1,59 @@
+// DESIGN.md/issue 4: a frame drawn by Cairo and by GL differs in at most 2 % of pixels
+// under a perceptual per-pixel threshold.
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "dvp/render/cairo_backend.hpp"
+#include "dvp/render/compose.hpp"
+#include "dvp/render/gl_backend.hpp"
+#include "pixel_diff.hpp"
+#include "test_runs.hpp"
+
+namespace dvp::render {
+namespace {
+
+using namespace testing;
+
+// pixelmatch's default: 0.1 of the black-white distance, squared (the YIQ measure is
+// quadratic).
+constexpr double kThreshold = 0.1 * 0.1;
+constexpr double kBudget = 0.02;
+
+TEST(BackendsAgree, CairoAndGlFramesDifferInAtMostTwoPercentOfPixels) {
+  const auto run = two_mev_run(4, 23);
+  for (int step : {0, 3}) {
+    const Scene scene = compose(run, step);
+    const DiffCount d = count_differing(draw_cairo(scene), draw_gl(scene), kThreshold);
+    std::printf("[ measured ] step %d, 1600x600: %ld of %ld pixels differ (%.3f %%, budget %.1f %%)\n", step,
+                d.differing, d.total, 100.0 * d.fraction(), 100.0 * kBudget);
+    EXPECT_LE(d.fraction(), kBudget);
+  }
+}
+
+TEST(BackendsAgree, FigureWithCaptionAgreesToo) {
+  const auto run = two_mev_run(4, 23);
+  FigureSpec fig;
+  for (int k = 0; k < 4; ++k) fig.panels.push_back({&run, k, "Step " + std::to_string(k)});
+  fig.caption = "Figure 1. Desired and planned trajectories resulting in cooperation.";
+  const Scene scene = compose_figure(fig);
+  const DiffCount d = count_differing(draw_cairo(scene), draw_gl(scene), kThreshold);
+  std::printf("[ measured ] 4-panel figure %dx%d: %.3f %% of pixels differ\n", scene.width_px, scene.height_px,
+              100.0 * d.fraction());
+  EXPECT_LE(d.fraction(), kBudget);
+}
+
+TEST(BackendsAgree, TheCheckSeesARealDifference) {
+  // The same comparison between two different steps must fail the budget, or the
+  // agreement test above would prove nothing.
+  const auto run = two_mev_run(4, 23);
+  auto moved = run;
+  for (auto& v : moved.steps[3].vehicles) v.state.y += 1.0;
+  const DiffCount d = count_differing(draw_cairo(compose(run, 3)), draw_gl(compose(moved, 3)), kThreshold);
+  std::printf("[ measured ] vehicles moved 1 m: %.3f %% of pixels differ\n", 100.0 * d.fraction());
+  EXPECT_GT(d.fraction(), kBudget);
+  EXPECT_EQ(count_differing(draw_cairo(compose(run, 3)), draw_cairo(compose(run, 3)), 0.0).differing, 0);
+}
+
+}  // namespace
+}  // namespace dvp::render

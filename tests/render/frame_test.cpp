@@ -1,0 +1,47 @@
+#include "dvp/render/frame.hpp"
+
+#include <gtest/gtest.h>
+
+#include "dvp/base/error.hpp"
+#include "dvp/render/cairo_backend.hpp"
+#include "dvp/render/compose.hpp"
+#include "test_runs.hpp"
+
+namespace dvp::render {
+namespace {
+
+using testing::two_mev_run;
+
+TEST(RenderFrame, IsComposeThenBackend) {
+  const auto run = two_mev_run();
+  FrameOptions o;
+  o.width_px = 800;
+  o.height_px = 300;
+  const Image img = render_frame(run, 2, o);
+  EXPECT_EQ(img.width, 800);
+  EXPECT_EQ(img.height, 300);
+  EXPECT_TRUE(img == draw_cairo(compose(run, 2, style_for(o))));
+  const Image gl = render_frame(run, 2, o, Backend::kGl);
+  EXPECT_EQ(gl.width, 800);
+  EXPECT_EQ(gl.rgba.size(), 800u * 300u * 4u);
+}
+
+TEST(RenderFrame, ViewOptionIsHonoured) {
+  const auto run = two_mev_run();
+  FrameOptions o;
+  o.view = sim::View{100.0, 140.0, 0.0, 7.5};  // empty stretch of road: no vehicles
+  const Image far = render_frame(run, 0, o);
+  o.view.reset();
+  EXPECT_FALSE(far == render_frame(run, 0, o));
+}
+
+TEST(RenderFrame, BadStepOrSizeIsAnInputError) {
+  const auto run = two_mev_run(4);
+  EXPECT_THROW(render_frame(run, 7, {}), InputError);
+  FrameOptions o;
+  o.width_px = 0;
+  EXPECT_THROW(render_frame(run, 0, o), InputError);
+}
+
+}  // namespace
+}  // namespace dvp::render

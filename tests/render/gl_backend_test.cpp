@@ -1,0 +1,69 @@
+#include "dvp/render/gl_backend.hpp"
+
+#include <cstdlib>
+
+#include <gtest/gtest.h>
+
+#include "dvp/render/compose.hpp"
+#include "test_runs.hpp"
+#include "test_scenes.hpp"
+
+namespace dvp::render {
+namespace {
+
+using namespace testing;
+
+TEST(GlBackend, DrawsWithoutADisplay) {
+  ::unsetenv("DISPLAY");
+  ::unsetenv("WAYLAND_DISPLAY");
+  const Image img = draw_gl(known_scene());
+  EXPECT_EQ(img.width, 200);
+  EXPECT_EQ(img.height, 100);
+}
+
+TEST(GlBackend, KnownPixelsHaveTheirColours) { expect_known_scene_pixels(draw_gl(known_scene())); }
+
+TEST(GlBackend, EdgesAreAntialiased) {
+  // A disc's rim has pixels strictly between the disc and background colours.
+  const Image img = draw_gl(known_scene());
+  int partial = 0;
+  for (int x = 140; x < 180; ++x) {
+    for (int y = 15; y < 50; ++y) {
+      const Rgba p = at(img, x, y);
+      if (p.r > kGreen.r + 10 && p.r < 245) ++partial;
+    }
+  }
+  EXPECT_GT(partial, 20);
+  // Without multisampling or supersampling the rim is hard-edged.
+  const Image hard = draw_gl(known_scene(), GlOptions{1, 0});
+  int hard_partial = 0;
+  for (int x = 140; x < 180; ++x) {
+    for (int y = 15; y < 50; ++y) {
+      const Rgba p = at(hard, x, y);
+      if (p.r > kGreen.r + 10 && p.r < 245) ++hard_partial;
+    }
+  }
+  EXPECT_EQ(hard_partial, 0);
+}
+
+TEST(GlBackend, SameFrameTwiceGivesIdenticalPixels) {
+  const auto run = two_mev_run();
+  const Scene scene = compose(run, 2);
+  const Image a = draw_gl(scene);
+  const Image b = draw_gl(scene);
+  EXPECT_TRUE(a == b);
+  EXPECT_FALSE(draw_gl(compose(run, 0)) == a);
+}
+
+TEST(GlBackend, SizeChangesBetweenFramesAreHandled) {
+  const auto run = two_mev_run();
+  Style small;
+  small.width_px = 320;
+  small.height_px = 120;
+  EXPECT_EQ(draw_gl(compose(run, 1, small)).width, 320);
+  EXPECT_EQ(draw_gl(compose(run, 1)).width, 1600);
+  EXPECT_EQ(draw_gl(compose(run, 1, small)).height, 120);
+}
+
+}  // namespace
+}  // namespace dvp::render

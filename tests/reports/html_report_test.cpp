@@ -1,0 +1,108 @@
+// HTML pages: escaping and structure, on hand-made page data.
+#include "dvp/reports/html.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace dvp::reports;
+
+namespace {
+
+UseCasePage hostile_page() {
+  UseCasePage u;
+  u.name = "<script>alert(1)</script>";
+  u.title = "<script>alert(1)</script> & \"quotes\" 'too'";
+  u.figure = "<b>Fig. 9</b>";
+  u.scenario_file = "scenarios/<x>.toml";
+  u.page = file_stem_for(u.name) + ".html";
+  u.thumbnail = "t/thumb.png";
+  u.video_mp4 = "t/video.mp4";
+  u.run_json = "t/run.json";
+  u.metrics.mevs = 1;
+  u.metrics.mev.push_back({"<M1>", 10.0, 5.0, 0.5, 0, 1, false});
+  u.metrics.min_separation = {1.5, 3, "<M1>", "H&1"};
+  u.key_frames.push_back({0, 0.0, "t/key-00000.png"});
+  u.plots.push_back({"<plot>", "t/plot-speed.svg"});
+  u.golden = GoldenStatus::kFail;
+  u.golden_note = "<note>";
+  u.golden_frames.push_back({3, false, 10, 0, "t/b.png", "t/a.png", "t/d.png"});
+  return u;
+}
+
+}  // namespace
+
+TEST(HtmlEscape, EscapesTheFiveSpecialCharacters) {
+  EXPECT_EQ(html_escape("<a href=\"x\">'&'</a>"), "&lt;a href=&quot;x&quot;&gt;&#39;&amp;&#39;&lt;/a&gt;");
+  EXPECT_EQ(html_escape("plain text 1.5 m/s"), "plain text 1.5 m/s");
+  EXPECT_EQ(html_escape(""), "");
+}
+
+TEST(HtmlEscape, FileStemsAreSafe) {
+  EXPECT_EQ(file_stem_for("fig1_two-mevs.v2"), "fig1_two-mevs.v2");
+  EXPECT_EQ(file_stem_for("<script>alert(1)</script>"), "_script_alert_1___script_");
+  EXPECT_EQ(file_stem_for("../etc"), "_.._etc");
+  EXPECT_EQ(file_stem_for(""), "_");
+}
+
+TEST(HtmlPages, ScenarioTextIsEscapedEverywhere) {
+  const UseCasePage u = hostile_page();
+  ReportTotals totals;
+  totals.versions.push_back({"<lib>", "1.0"});
+  for (const std::string& html : {index_html({u}, totals), use_case_html(u)}) {
+    EXPECT_EQ(html.find("<script"), std::string::npos);
+    EXPECT_EQ(html.find("<b>"), std::string::npos);
+    EXPECT_EQ(html.find("<M1>"), std::string::npos);
+    EXPECT_EQ(html.find("<note>"), std::string::npos);
+    EXPECT_EQ(html.find("<lib>"), std::string::npos);
+    EXPECT_NE(html.find("&lt;script&gt;alert(1)&lt;/script&gt;"), std::string::npos);
+    // Self-contained: no remote resources.
+    EXPECT_EQ(html.find("http://"), std::string::npos);
+    EXPECT_EQ(html.find("https://"), std::string::npos);
+    EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+  }
+}
+
+TEST(HtmlPages, IndexHasOneRowPerUseCaseAndTheTotals) {
+  UseCasePage a = hostile_page();
+  UseCasePage b = hostile_page();
+  b.name = "second";
+  b.page = "second.html";
+  b.golden = GoldenStatus::kPass;
+  ReportTotals totals;
+  totals.stages = {{"simulate", 1.25}, {"encode", 2.5}};
+  totals.jobs = 2;
+  totals.wall_s = 3.0;
+  const std::string html = index_html({a, b}, totals);
+  const std::string body = html.substr(html.find("<tbody>"), html.find("</tbody>") - html.find("<tbody>"));
+  std::size_t rows = 0;
+  for (std::size_t p = body.find("<tr>"); p != std::string::npos; p = body.find("<tr>", p + 1)) ++rows;
+  EXPECT_EQ(rows, 2u);
+  EXPECT_NE(html.find("href=\"second.html\""), std::string::npos);
+  EXPECT_NE(html.find("FAIL"), std::string::npos);
+  EXPECT_NE(html.find(">pass<"), std::string::npos);
+  EXPECT_NE(html.find("<td>simulate</td><td class=\"num\">1.25</td>"), std::string::npos);
+  EXPECT_NE(html.find("wall time (2 jobs)"), std::string::npos);
+  EXPECT_LT(html.find("<!-- timing:begin -->"), html.find("<!-- timing:end -->"));
+}
+
+TEST(HtmlPages, UseCasePageHasVideoStripPlotsAndGoldenTriplet) {
+  UseCasePage u = hostile_page();
+  u.video_webm = "t/video.webm";
+  u.duration_s = 4.0;
+  const std::string html = use_case_html(u);
+  EXPECT_NE(html.find("<video id=\"video\" controls"), std::string::npos);
+  EXPECT_NE(html.find("<source src=\"t/video.mp4\" type=\"video/mp4\">"), std::string::npos);
+  EXPECT_NE(html.find("<source src=\"t/video.webm\" type=\"video/webm\">"), std::string::npos);
+  EXPECT_NE(html.find("data-duration=\"4.000\""), std::string::npos);
+  EXPECT_NE(html.find("src=\"t/key-00000.png\""), std::string::npos);
+  EXPECT_NE(html.find("src=\"t/plot-speed.svg\""), std::string::npos);
+  // A failing golden frame shows baseline, actual and diff in that order.
+  const auto b = html.find("src=\"t/b.png\"");
+  const auto a = html.find("src=\"t/a.png\"");
+  const auto d = html.find("src=\"t/d.png\"");
+  ASSERT_NE(b, std::string::npos);
+  EXPECT_LT(b, a);
+  EXPECT_LT(a, d);
+  // A passing frame shows no images.
+  u.golden_frames[0].pass = true;
+  EXPECT_EQ(use_case_html(u).find("t/b.png"), std::string::npos);
+}

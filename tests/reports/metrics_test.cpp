@@ -1,0 +1,148 @@
+// Outcome metrics on hand-made run records.
+#include "dvp/reports/metrics.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "dvp/base/error.hpp"
+
+using namespace dvp;
+
+namespace {
+
+sim::VehicleRecord vehicle(const std::string& id, sim::VehicleKind kind, double x, double y, double speed,
+                           double heading = 0.0) {
+  sim::VehicleRecord v;
+  v.spec.id = id;
+  v.spec.kind = kind;
+  v.spec.length_m = 4.0;
+  v.spec.width_m = 2.0;
+  v.state.x = x;
+  v.state.y = y;
+  v.state.speed = speed;
+  v.state.heading = heading;
+  return v;
+}
+
+sim::RunRecord two_step_run() {
+  sim::RunRecord run;
+  run.scenario.name = "t";
+  run.scenario.road.lanes = 3;
+  run.scenario.road.lane_width_m = 2.5;
+  sim::StepRecord s0;
+  s0.vehicles = {vehicle("M1", sim::VehicleKind::kMev, 0, 1.25, 10.0),
+                 vehicle("M2", sim::VehicleKind::kMev, -20, 6.25, 8.0),
+                 vehicle("O1", sim::VehicleKind::kHdv, 30, 1.25, 0.0),
+                 vehicle("O2", sim::VehicleKind::kHdv, 34.5, 1.25, 0.0)};
+  sim::StepRecord s1 = s0;
+  s1.step = 1;
+  s1.t_s = 0.04;
+  s1.vehicles[0].state = {20.0, 3.75, 0.0, 7.5, 0.0, 0.0};  // M1 moved to lane 1
+  s1.vehicles[1].state = {0.0, 6.25, 0.0, 8.0, 0.0, 0.0};
+  run.steps = {s0, s1};
+  run.outcome = {0.0, 2.5, 2.5};
+  return run;
+}
+
+}  // namespace
+
+TEST(Metrics, LaneIndexCountsFromLowestYAndClamps) {
+  sim::Road road;
+  road.lanes = 3;
+  road.lane_width_m = 2.5;
+  EXPECT_EQ(reports::lane_index(road, 0.1), 0);
+  EXPECT_EQ(reports::lane_index(road, 2.49), 0);
+  EXPECT_EQ(reports::lane_index(road, 2.51), 1);
+  EXPECT_EQ(reports::lane_index(road, 7.4), 2);
+  EXPECT_EQ(reports::lane_index(road, -1.0), 0);
+  EXPECT_EQ(reports::lane_index(road, 9.0), 2);
+}
+
+TEST(Metrics, RectangleGapAxisAlignedDiagonalAndOverlap) {
+  using sim::VehicleKind;
+  // Bumper to bumper, 1 m apart along x (lengths 4 m: centres 5 m apart).
+  EXPECT_NEAR(reports::rectangle_gap_m(vehicle("a", VehicleKind::kMev, 0, 0, 0), vehicle("b", VehicleKind::kHdv, 5, 0, 0)),
+              1.0, 1e-12);
+  // Side by side: widths 2 m, centres 3 m apart in y.
+  EXPECT_NEAR(reports::rectangle_gap_m(vehicle("a", VehicleKind::kMev, 0, 0, 0), vehicle("b", VehicleKind::kHdv, 0, 3, 0)),
+              1.0, 1e-12);
+  // Corner to corner: 3 m in x and 4 m in y beyond the boxes -> 5 m.
+  EXPECT_NEAR(reports::rectangle_gap_m(vehicle("a", VehicleKind::kMev, 0, 0, 0), vehicle("b", VehicleKind::kHdv, 7, 6, 0)),
+              5.0, 1e-12);
+  // Overlapping -> 0.
+  EXPECT_EQ(reports::rectangle_gap_m(vehicle("a", VehicleKind::kMev, 0, 0, 0), vehicle("b", VehicleKind::kHdv, 3, 1, 0)),
+            0.0);
+  // A vehicle turned 90 degrees: its half length now lies along y.
+  EXPECT_NEAR(reports::rectangle_gap_m(vehicle("a", VehicleKind::kMev, 0, 0, 0),
+                                       vehicle("b", VehicleKind::kHdv, 0, 4, 0, std::numbers::pi / 2)),
+              1.0, 1e-9);
+  // 45 degrees: the nearest feature is an edge of the turned box against a corner of
+  // the other, closer than the turned box's corner (0.499 m): about 0.404 m.
+  const double gap = reports::rectangle_gap_m(vehicle("a", VehicleKind::kMev, 0, 0, 0),
+                                              vehicle("b", VehicleKind::kHdv, 4.2, 2.2, 0, std::numbers::pi / 4));
+  EXPECT_NEAR(gap, (4.2 + 2.2 - 2.0 * std::sqrt(2.0) - 3.0) / std::sqrt(2.0), 1e-9);
+}
+
+TEST(Metrics, ComputeMetricsCountsAndSpeedsAndLanes) {
+  const auto m = reports::compute_metrics(two_step_run());
+  EXPECT_EQ(m.mevs, 2);
+  EXPECT_EQ(m.hdvs, 2);
+  EXPECT_EQ(m.steps, 2);
+  ASSERT_EQ(m.mev.size(), 2u);
+  EXPECT_EQ(m.mev[0].id, "M1");
+  ASSERT_TRUE(m.mev[0].speed_kept.has_value());
+  EXPECT_DOUBLE_EQ(*m.mev[0].speed_kept, 0.75);
+  EXPECT_EQ(m.mev[0].start_lane, 0);
+  EXPECT_EQ(m.mev[0].end_lane, 1);
+  EXPECT_DOUBLE_EQ(*m.mev[1].speed_kept, 1.0);
+  EXPECT_FALSE(m.mev[1].changed_lane());
+  EXPECT_EQ(m.lane_changes, 1);
+  EXPECT_EQ(m.collisions, 0);
+  EXPECT_DOUBLE_EQ(m.halting_cost, 2.5);
+  // O1 and O2 are 0.5 m apart but that pair has no MEV; the closest MEV pair is M1 at
+  // (20, 3.75) and O1 at (30, 1.25): x gap 6 m, y gap 0.5 m -> sqrt(36.25).
+  EXPECT_NEAR(m.min_separation.gap_m, std::sqrt(36.25), 1e-12);
+  EXPECT_EQ(m.min_separation.step, 1);
+  EXPECT_EQ(m.min_separation.a, "M1");
+  EXPECT_EQ(m.min_separation.b, "O1");
+  const auto series = reports::min_separation_series(two_step_run());
+  ASSERT_EQ(series.size(), 2u);
+  EXPECT_NEAR(series[1], std::sqrt(36.25), 1e-12);
+  EXPECT_GT(series[0], series[1]);
+}
+
+TEST(Metrics, CollisionsMarkTheMevsInvolved) {
+  auto run = two_step_run();
+  run.collisions.push_back({1, "M2", "O1", 120.0});
+  run.outcome.collision_cost = 120.0;
+  const auto m = reports::compute_metrics(run);
+  EXPECT_EQ(m.collisions, 1);
+  EXPECT_DOUBLE_EQ(m.collision_cost, 120.0);
+  EXPECT_FALSE(m.mev[0].collided);
+  EXPECT_TRUE(m.mev[1].collided);
+  const std::string line = reports::outcome_line("t", m);
+  EXPECT_NE(line.find("1 collision (cost 120.0)"), std::string::npos) << line;
+  EXPECT_NE(line.find("M1 0.75"), std::string::npos) << line;
+  EXPECT_NE(line.find("1 lane change,"), std::string::npos) << line;
+}
+
+TEST(Metrics, MevStartingAtRestHasNoSpeedKept) {
+  auto run = two_step_run();
+  run.steps[0].vehicles[1].state.speed = 0.0;
+  const auto m = reports::compute_metrics(run);
+  EXPECT_FALSE(m.mev[1].speed_kept.has_value());
+  EXPECT_NE(reports::outcome_line("t", m).find("M2 -"), std::string::npos);
+}
+
+TEST(Metrics, EmptyOrInconsistentRecordsAreInputErrors) {
+  sim::RunRecord empty;
+  EXPECT_THROW(reports::compute_metrics(empty), InputError);
+  auto run = two_step_run();
+  run.steps[1].vehicles.pop_back();
+  EXPECT_THROW(reports::compute_metrics(run), InputError);
+  run = two_step_run();
+  std::swap(run.steps[1].vehicles[0], run.steps[1].vehicles[1]);
+  EXPECT_THROW(reports::compute_metrics(run), InputError);
+}

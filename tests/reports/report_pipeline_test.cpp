@@ -1,0 +1,210 @@
+// run_report end to end on small scenarios: every linked file exists, scenario text is
+// escaped, the video matches the run, and --jobs does not change the output.
+#include "dvp/reports/report.hpp"
+
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "dvp/base/error.hpp"
+
+namespace fs = std::filesystem;
+using namespace dvp;
+
+namespace {
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / fmt::format("dvp-report-test-{}-{}", name, ::getpid());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string slurp(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A short use-case (0.4 s: 10 updates, 11 recorded steps): two MEVs and an obstacle, like Fig. 1.
+fs::path write_scenario(const fs::path& dir, const std::string& name, const std::string& title,
+                        const std::string& figure) {
+  const fs::path file = dir / (name + ".toml");
+  std::ofstream(file) << fmt::format(R"(name = "{}"
+title = '{}'
+figure = "{}"
+duration_s = 0.4
+seed = 1
+
+[road]
+lanes = 3
+lane_width_m = 2.5
+
+[[vehicles]]
+id = "M1"
+kind = "mev"
+lane = 0
+x = 0.0
+speed = 15.0
+
+[[vehicles]]
+id = "M2"
+kind = "mev"
+lane = 1
+x = 0.0
+speed = 15.0
+
+[[vehicles]]
+id = "H1"
+kind = "hdv"
+lane = 0
+x = 22.0
+speed = 0.0
+)",
+                                     name, title, figure);
+  return file;
+}
+
+reports::ReportOptions small_options(const fs::path& out, std::vector<fs::path> scenarios, int jobs) {
+  reports::ReportOptions o;
+  o.scenarios = std::move(scenarios);
+  o.out_dir = out;
+  o.jobs = jobs;
+  o.frame.width_px = 320;
+  o.frame.height_px = 120;
+  o.thumbnail_width_px = 160;
+  o.key_frames = 3;
+  o.video.preset = "veryfast";
+  return o;
+}
+
+std::vector<std::string> linked_files(const std::string& html) {
+  static const std::regex attr(R"re((?:src|href|poster)="([^"]*)")re");
+  std::vector<std::string> out;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), attr); it != std::sregex_iterator(); ++it) {
+    const std::string link = (*it)[1];
+    if (link.rfind("data:", 0) == 0) continue;
+    out.push_back(link);
+  }
+  return out;
+}
+
+std::string without_timing(std::string html) {
+  const auto a = html.find("<!-- timing:begin -->");
+  const auto b = html.find("<!-- timing:end -->");
+  if (a != std::string::npos && b != std::string::npos) html.erase(a, b - a);
+  return html;
+}
+
+std::map<std::string, std::string> tree(const fs::path& root) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    if (!e.is_regular_file()) continue;
+    const std::string rel = fs::relative(e.path(), root).generic_string();
+    out[rel] = rel == "index.html" ? without_timing(slurp(e.path())) : slurp(e.path());
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(ReportPipeline, KeyFrameStepsAreEvenlySpacedWithEnds) {
+  EXPECT_EQ(reports::key_frame_steps(100, 5), (std::vector<int>{0, 25, 50, 74, 99}));
+  EXPECT_EQ(reports::key_frame_steps(3, 5), (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(reports::key_frame_steps(1, 5), (std::vector<int>{0}));
+  EXPECT_TRUE(reports::key_frame_steps(0, 5).empty());
+}
+
+TEST(ReportPipeline, SuiteSkipsWeightsAndSorts) {
+  const fs::path dir = fresh_dir("suite");
+  std::ofstream(dir / "weights.toml") << "";
+  std::ofstream(dir / "b.toml") << "";
+  std::ofstream(dir / "a.toml") << "";
+  std::ofstream(dir / "notes.txt") << "";
+  EXPECT_EQ(reports::suite_scenarios(dir), (std::vector<fs::path>{dir / "a.toml", dir / "b.toml"}));
+  EXPECT_THROW(reports::suite_scenarios(dir / "missing"), InputError);
+  fs::remove_all(dir);
+}
+
+TEST(ReportPipeline, EveryLinkedFileExistsAndScenarioTextIsEscaped) {
+  const fs::path dir = fresh_dir("links");
+  const auto scenario = write_scenario(dir, "xss", "<script>alert(1)</script>", "Fig. 1");
+  const fs::path out = dir / "out";
+  const auto result = reports::run_report(small_options(out, {scenario}, 1));
+  ASSERT_EQ(result.use_cases.size(), 1u);
+  EXPECT_EQ(result.index, out / "index.html");
+  const auto& page = result.use_cases[0].page;
+  EXPECT_EQ(page.page, "xss.html");
+  EXPECT_EQ(page.key_frames.size(), 3u);
+  EXPECT_EQ(page.plots.size(), 6u);
+  EXPECT_FALSE(page.figure_image.empty());
+  EXPECT_NEAR(page.duration_s, 11 / 25.0, 1e-9);  // step 0 plus 10 updates, one frame each
+  EXPECT_NE(result.use_cases[0].outcome_line.find("xss:"), std::string::npos);
+
+  std::set<std::string> pages{"index.html"};
+  for (const auto& link : linked_files(slurp(out / "index.html"))) {
+    if (link.size() > 5 && link.substr(link.size() - 5) == ".html") pages.insert(link);
+  }
+  EXPECT_EQ(pages.size(), 2u);
+  int checked = 0;
+  for (const auto& p : pages) {
+    const std::string html = slurp(out / p);
+    ASSERT_FALSE(html.empty()) << p;
+    EXPECT_EQ(html.find("<script"), std::string::npos) << p;
+    EXPECT_EQ(html.find("://"), std::string::npos) << p;  // no remote or absolute URLs
+    for (const auto& link : linked_files(html)) {
+      EXPECT_FALSE(fs::path(link).is_absolute()) << link;
+      EXPECT_TRUE(fs::is_regular_file(out / link)) << p << " links to missing " << link;
+      EXPECT_GT(fs::file_size(out / link), 0u) << link;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 1 + 1 + 1 + 1 + 3 + 6 + 1);  // page, thumb, run.json, video, keys, plots, figure
+  EXPECT_NE(slurp(out / "xss.html").find("&lt;script&gt;alert(1)&lt;/script&gt;"), std::string::npos);
+  // The run record was written and reads back.
+  EXPECT_EQ(sim::read_run(out / "xss" / "run.json").steps.size(), 11u);
+  fs::remove_all(dir);
+}
+
+TEST(ReportPipeline, JobsDoNotChangeTheOutput) {
+  const fs::path dir = fresh_dir("jobs");
+  const std::vector<fs::path> scenarios{write_scenario(dir, "one", "First", ""),
+                                        write_scenario(dir, "two", "Second", "Fig. 2")};
+  reports::run_report(small_options(dir / "j1", scenarios, 1));
+  std::vector<reports::ProgressEvent> events;
+  reports::run_report(small_options(dir / "j2", scenarios, 2),
+                      [&](const reports::ProgressEvent& e) { events.push_back(e); });
+  const auto a = tree(dir / "j1");
+  const auto b = tree(dir / "j2");
+  ASSERT_EQ(a.size(), b.size());
+  for (const auto& [name, bytes] : a) {
+    ASSERT_TRUE(b.count(name)) << name;
+    EXPECT_TRUE(bytes == b.at(name)) << name << " differs between --jobs 1 and --jobs 2";
+  }
+  // Progress: each use-case starts with "simulate" and ends with "done" at 1.0.
+  int done = 0;
+  for (const auto& e : events) {
+    EXPECT_EQ(e.total, 2);
+    EXPECT_GE(e.fraction, 0.0);
+    EXPECT_LE(e.fraction, 1.0);
+    done += e.stage == "done" ? 1 : 0;
+  }
+  EXPECT_EQ(done, 2);
+  fs::remove_all(dir);
+}
+
+TEST(ReportPipeline, BadScenarioIsInputErrorBeforeAnyWork) {
+  const fs::path dir = fresh_dir("bad");
+  const fs::path good = write_scenario(dir, "good", "Good", "");
+  const fs::path bad = dir / "bad.toml";
+  std::ofstream(bad) << "name = \n";
+  EXPECT_THROW(reports::run_report(small_options(dir / "out", {good, bad}, 1)), InputError);
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}

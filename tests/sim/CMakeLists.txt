@@ -1,0 +1,21 @@
+dvp_add_test(NAME dvp_sim_tests
+  SOURCES
+    geometry_test.cpp
+    prediction_test.cpp
+    cost_overlap_test.cpp
+    cost_collision_test.cpp
+    cost_importance_test.cpp
+    cost_jerk_test.cpp
+    cost_forward_accel_test.cpp
+    cost_progress_test.cpp
+    cost_lane_keeping_test.cpp
+    cost_road_keeping_test.cpp
+    cost_constraints_test.cpp
+    twiddle_test.cpp
+    planner_test.cpp
+    simulator_test.cpp
+    scenario_load_test.cpp
+    record_json_test.cpp
+  LIBS dvp::sim
+  LABELS unit)
+target_include_directories(dvp_sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/src ${PROJECT_SOURCE_DIR}/sim/src/cost)

@@ -1,0 +1,66 @@
+#include "planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include "dvp/sim/geometry.hpp"
+#include "dvp/sim/scenario.hpp"
+#include "test_util.hpp"
+
+namespace dvp::sim {
+namespace {
+
+PlanInput input_at(const VehicleState& s, std::span<const cost::Opponent> planned,
+                   std::span<const cost::Opponent> desired, std::span<const Controls> warm) {
+  return PlanInput{{"M1", VehicleKind::kMev, 4.0, 1.8}, s, Prediction{}, Road{3, 2.5}, default_weights(),
+                   planned, desired, warm, warm};
+}
+
+TEST(Planner, FreeRoadStaysStraightAtSpeed) {
+  const std::vector<Controls> warm(3);
+  PlannerScratch scratch;
+  const auto r = plan_update(input_at({0, 1.25, 0, 15, 0, 0}, {}, {}, warm), {}, scratch);
+  for (const auto& c : r.planned.controls) {
+    EXPECT_NEAR(c.jerk, 0.0, 0.1);
+    EXPECT_NEAR(c.yaw_accel, 0.0, 0.05);
+  }
+  EXPECT_LT(r.planned.cost, 1.0);
+  EXPECT_GT(r.evaluations, 0);
+}
+
+TEST(Planner, AvoidsAStationaryObstacleAhead) {
+  Track obstacle;
+  predict_hdv({22, 1.25, 0, 0, 0, 0}, 0.04, Prediction{}, obstacle);
+  obstacle.half_length_m = 2.0;
+  obstacle.half_width_m = 0.9;
+  const Weights w = default_weights();
+  const std::vector<cost::Opponent> opp{{&obstacle, w.overlap_hdv, w.collision_hdv}};
+  const std::vector<Controls> warm(3);
+  PlannerScratch scratch;
+  const auto r = plan_update(input_at({0, 1.25, 0, 15, 0, 0}, opp, opp, warm), {}, scratch);
+  std::vector<TrajectoryPoint> pts;
+  predict({0, 1.25, 0, 15, 0, 0}, r.planned.controls, Prediction{}, pts);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    EXPECT_FALSE(boxes_overlap({{pts[i].state.x, pts[i].state.y}, pts[i].state.heading, 2.0, 0.9},
+                               {{22, 1.25}, 0, 2.0, 0.9}))
+        << "point " << i;
+  }
+}
+
+TEST(Planner, DesiredIgnoresOtherMevsPlannedTrajectories) {
+  // Another MEV's planned trajectory right across M1's path: planned mode sees it,
+  // desired mode (II.A) does not, so desired equals the plan on a free road.
+  Track other = test::track_of(std::vector<VehicleState>(23, VehicleState{10, 1.25, 0, 0, 0, 0}));
+  const Weights w = default_weights();
+  const std::vector<cost::Opponent> planned{{&other, w.overlap_planned, w.collision_mev}};
+  const std::vector<Controls> warm(3);
+  PlannerScratch scratch;
+  const auto with = plan_update(input_at({0, 1.25, 0, 15, 0, 0}, planned, {}, warm), {}, scratch);
+  const auto without = plan_update(input_at({0, 1.25, 0, 15, 0, 0}, {}, {}, warm), {}, scratch);
+  EXPECT_EQ(with.desired.controls, without.desired.controls);
+  EXPECT_NE(with.planned.controls, without.planned.controls);
+  EXPECT_GT(with.planned.cost, with.desired.cost);
+  EXPECT_GT(with.importance, 0.0);
+}
+
+}  // namespace
+}  // namespace dvp::sim

@@ -1,0 +1,49 @@
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "trajectory.hpp"
+
+namespace dvp::sim {
+namespace {
+
+TEST(Prediction, ConstantSpeedPointsStartOneStepAhead) {
+  std::vector<TrajectoryPoint> out;
+  const std::vector<Controls> blocks(3);
+  predict({0, 1.25, 0, 15, 0, 0}, blocks, Prediction{}, out);
+  ASSERT_EQ(out.size(), 23u);
+  EXPECT_NEAR(out[0].state.x, 1.05, 1e-12);  // 15 m/s * 0.07 s, as in DESIGN's example
+  EXPECT_NEAR(out[22].state.x, 15 * 23 * 0.07, 1e-9);
+  EXPECT_DOUBLE_EQ(out[22].state.y, 1.25);
+}
+
+TEST(Prediction, ControlBlocksAreHeldForDecimationPoints) {
+  std::vector<TrajectoryPoint> out;
+  const std::vector<Controls> blocks{{1.0, 0.0}, {-2.0, 0.0}, {3.0, 0.0}};
+  predict({}, blocks, Prediction{}, out);
+  for (int i = 0; i < 23; ++i) EXPECT_EQ(out[static_cast<std::size_t>(i)].controls.jerk, blocks[static_cast<std::size_t>(i / 8)].jerk) << i;
+  // Jerk integrates into acceleration: 8 points of +1 m/s^3 over 0.07 s each.
+  EXPECT_NEAR(out[7].state.accel, 8 * 0.07, 1e-12);
+}
+
+TEST(Prediction, HdvKeepsItsMotionAndIsAgedBySensingDelay) {
+  Track t;
+  predict_hdv({10, 3.75, 0, 20, 0, 0}, 0.04, Prediction{}, t);
+  ASSERT_EQ(t.points.size(), 23u);
+  EXPECT_NEAR(t.points[0].x, 10 + 20 * (0.04 + 0.07), 1e-9);
+  EXPECT_NEAR(t.points[0].vx, 20, 1e-12);
+}
+
+TEST(Prediction, BroadcastIsResampledAtTheReceiversTimes) {
+  // A broadcast made one step (0.04 s) ago at 10 m/s along x: its j-th state is at
+  // 0.7 j. The receiver's point i is 0.04 + 0.07 (i + 1) after it.
+  std::vector<VehicleState> b;
+  for (int j = 0; j <= 23; ++j) b.push_back({0.7 * j, 1.0, 0.0, 10.0, 0.0, 0.0});
+  Track t;
+  resample_broadcast(b, 0.04, Prediction{}, t);
+  for (int i = 0; i < 23; ++i) EXPECT_NEAR(t.points[static_cast<std::size_t>(i)].x, 10 * (0.04 + 0.07 * (i + 1)), 1e-9) << i;
+}
+
+}  // namespace
+}  // namespace dvp::sim

@@ -1,0 +1,43 @@
+#include "twiddle.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+namespace dvp::sim {
+namespace {
+
+TEST(Twiddle, FindsTheMinimumOfAShiftedQuadratic) {
+  auto f = [](std::span<const double> x) { return std::pow(x[0] - 3, 2) + 2 * std::pow(x[1] + 1, 2) + 5; };
+  const std::vector<double> x0{0, 0}, steps{1, 1};
+  const auto r = twiddle(f, x0, steps, {.tolerance = 1e-6});
+  EXPECT_NEAR(r.x[0], 3, 1e-3);
+  EXPECT_NEAR(r.x[1], -1, 1e-3);
+  EXPECT_NEAR(r.cost, 5, 1e-6);
+  EXPECT_GT(r.evaluations, 10);
+}
+
+TEST(Twiddle, WorksOnADiscontinuousCost) {
+  auto f = [](std::span<const double> x) { return std::floor(std::abs(x[0] - 7.3)); };
+  const std::vector<double> x0{0}, steps{1};
+  const auto r = twiddle(f, x0, steps, {.tolerance = 1e-3});
+  EXPECT_EQ(r.cost, 0.0);
+}
+
+TEST(Twiddle, StopsAtTheEvaluationBudget) {
+  auto f = [](std::span<const double> x) { return -x[0]; };  // unbounded below
+  const std::vector<double> x0{0}, steps{1};
+  const auto r = twiddle(f, x0, steps, {.max_evaluations = 50});
+  EXPECT_EQ(r.evaluations, 50);
+}
+
+TEST(Twiddle, SignOfTheFirstStepPicksTheValleyFound) {
+  // Two equal minima at -2 and +2: the first step's direction decides (II.B hint).
+  auto f = [](std::span<const double> x) { return std::pow(x[0] * x[0] - 4, 2); };
+  const std::vector<double> x0{0}, left{1}, right{-1};
+  EXPECT_NEAR(twiddle(f, x0, left, {.tolerance = 1e-6}).x[0], 2, 1e-3);
+  EXPECT_NEAR(twiddle(f, x0, right, {.tolerance = 1e-6}).x[0], -2, 1e-3);
+}
+
+}  // namespace
+}  // namespace dvp::sim
