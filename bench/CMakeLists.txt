@@ -9,3 +9,17 @@ target_link_libraries(dvp_bench_golden PRIVATE dvp::golden dvp::image dvp_option
 # with matplotlib (Agg) drawing the same frame from the same run.json.
 add_executable(dvp_bench_render render_frame.cpp)
 target_link_libraries(dvp_bench_render PRIVATE dvp::render dvp::sim dvp_options fmt::fmt)
+
+# Review-video throughput and `dvp report` wall time (issue 6): render+encode in memory
+# against PNG files + the ffmpeg CLI, side by side; `dvp report` with --jobs 1 and 2.
+add_executable(dvp_bench_reports report_video.cpp)
+target_link_libraries(dvp_bench_reports PRIVATE dvp::reports dvp::render dvp::sim dvp_options fmt::fmt)
+target_compile_definitions(dvp_bench_reports PRIVATE DVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           DVP_BINARY="$<TARGET_FILE:dvp>")
+add_dependencies(dvp_bench_reports dvp)
+
+# One MEV's planning update on the 5-MEV use-case (issue 2).
+add_executable(dvp_bench_planner planner_update.cpp)
+target_link_libraries(dvp_bench_planner PRIVATE dvp::sim dvp_options benchmark::benchmark)
+target_include_directories(dvp_bench_planner PRIVATE ${PROJECT_SOURCE_DIR}/sim/src ${PROJECT_SOURCE_DIR}/sim/src/cost)
+target_compile_definitions(dvp_bench_planner PRIVATE DVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -8,14 +8,14 @@
 // Default step: the second panel of Fig. 4 (paper_figure_spec), i.e. mid-manoeuvre.
 // Output: "view x0,x1,y0,y1" (the fitted window, so peers can draw the same one), then
 // one tab-separated line per measurement:  tool  what  median_ms  min_ms  repeats
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "dvp/render/cairo_backend.hpp"
 #include "dvp/render/compose.hpp"
@@ -36,7 +36,8 @@ Timing time_it(int repeat, F&& f) {
   for (int i = 0; i < repeat; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     f();
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(ms.begin(), ms.end());
   const std::size_t n = ms.size();
@@ -61,7 +62,8 @@ int main(int argc, char** argv) {
     } else if (a == "--repeat" && i + 1 < argc) {
       repeat = std::max(1, std::atoi(argv[++i]));
     } else if (a == "--size" && i + 1 < argc) {
-      if (std::sscanf(argv[++i], "%dx%d", &width, &height) != 2 || width <= 0 || height <= 0) return usage();
+      if (std::sscanf(argv[++i], "%dx%d", &width, &height) != 2 || width <= 0 || height <= 0)
+        return usage();
     } else {
       return usage();
     }
@@ -81,8 +83,10 @@ int main(int argc, char** argv) {
     fmt::print("primitives {}\n", scene.items.size());
 
     const Timing compose = time_it(repeat, [&] { (void)dvp::render::compose(run, step, style); });
-    const Timing cairo = time_it(repeat, [&] { (void)dvp::render::draw_cairo(dvp::render::compose(run, step, style)); });
-    const Timing gl = time_it(repeat, [&] { (void)dvp::render::draw_gl(dvp::render::compose(run, step, style)); });
+    const Timing cairo = time_it(
+        repeat, [&] { (void)dvp::render::draw_cairo(dvp::render::compose(run, step, style)); });
+    const Timing gl = time_it(
+        repeat, [&] { (void)dvp::render::draw_gl(dvp::render::compose(run, step, style)); });
     auto line = [&](const char* tool, const char* what, Timing t) {
       fmt::print("{}\t{}\t{:.3f}\t{:.3f}\t{}\n", tool, what, t.median_ms, t.min_ms, repeat);
     };

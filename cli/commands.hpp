@@ -6,6 +6,7 @@
 namespace dvp::cli {
 
 void add_run_command(CLI::App& app);
+void add_check_command(CLI::App& app);
 void add_golden_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_figures_command(CLI::App& app);

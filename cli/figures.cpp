@@ -1,13 +1,13 @@
 // dvp figures [-o DIR] [--scenarios DIR] [--only 1,3] [--width PX] [--threads N]
 // Runs the paper's use-cases and writes fig1..fig5 as PDF, SVG and PNG, laid out like
 // the paper (render/include/dvp/render/paper_figures.hpp says which steps and why).
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <memory>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
@@ -33,17 +33,22 @@ void add_figures_command(CLI::App& app) {
     int threads = 0;
   };
   auto args = std::make_shared<Args>();
-  cmd->add_option("-o,--output", args->out, "Folder to write fig1.pdf, fig1.svg, fig1.png, ...")->capture_default_str();
-  cmd->add_option("--scenarios", args->scenarios, "Folder with the fig*.toml use-cases")->capture_default_str();
-  cmd->add_option("--only", args->only, "Just these figure numbers (e.g. --only 1,3)")->delimiter(',');
+  cmd->add_option("-o,--output", args->out, "Folder to write fig1.pdf, fig1.svg, fig1.png, ...")
+      ->capture_default_str();
+  cmd->add_option("--scenarios", args->scenarios, "Folder with the fig*.toml use-cases")
+      ->capture_default_str();
+  cmd->add_option("--only", args->only, "Just these figure numbers (e.g. --only 1,3)")
+      ->delimiter(',');
   cmd->add_option("--width", args->width_px, "Figure width in pixels (points in PDF/SVG)")
       ->check(CLI::Range(200, 8000))
       ->capture_default_str();
-  cmd->add_option("--threads", args->threads, "Planning threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", args->threads, "Planning threads (0: all cores)")
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([args] {
     const std::set<int> only(args->only.begin(), args->only.end());
     for (const int n : only) {
-      if (n < 1 || n > 5) throw InputError("--only", fmt::format("no Fig. {} in the paper (1..5)", n));
+      if (n < 1 || n > 5)
+        throw InputError("--only", fmt::format("no Fig. {} in the paper (1..5)", n));
     }
     std::error_code ec;
     std::filesystem::create_directories(args->out, ec);
@@ -58,7 +63,8 @@ void add_figures_command(CLI::App& app) {
     std::vector<Job> jobs;
     for (const auto& f : render::paper_figures()) {
       if (!only.empty() && only.count(f.number) == 0) continue;
-      jobs.push_back({f, sim::load_scenario(std::filesystem::path(args->scenarios) / f.scenario_file)});
+      jobs.push_back(
+          {f, sim::load_scenario(std::filesystem::path(args->scenarios) / f.scenario_file)});
     }
     for (const auto& job : jobs) {
       const sim::RunRecord run = sim::simulate(job.scenario, {args->threads});
@@ -67,10 +73,12 @@ void add_figures_command(CLI::App& app) {
       const render::Scene scene = render::compose_figure(spec);
       const auto base = std::filesystem::path(args->out) / fmt::format("fig{}", job.figure.number);
       std::string steps;
-      for (const auto& p : spec.panels) steps += (steps.empty() ? "" : ",") + std::to_string(p.step);
-      for (const char* ext : {".pdf", ".svg", ".png"}) render::write_scene(scene, base.string() + ext);
-      fmt::print("Fig. {}: {} steps {} -> {}.{{pdf,svg,png}}\n", job.figure.number, job.scenario.name, steps,
-                 base.string());
+      for (const auto& p : spec.panels)
+        steps += (steps.empty() ? "" : ",") + std::to_string(p.step);
+      for (const char* ext : {".pdf", ".svg", ".png"})
+        render::write_scene(scene, base.string() + ext);
+      fmt::print("Fig. {}: {} steps {} -> {}.{{pdf,svg,png}}\n", job.figure.number,
+                 job.scenario.name, steps, base.string());
     }
   });
 }

@@ -1,19 +1,27 @@
 // dvp golden diff A.png B.png [-o DIFF.png] [--threshold T] [--include-aa]
 //                  [--max-mismatched N] [--max-mismatched-fraction F]
-//
-// Compares two images with the golden comparator (pixelmatch semantics; A plays the
-// baseline, faded into the diff image) and prints the mismatched pixel count. Exit 0
-// when the count is within the budget (default 0), 1 when not, 2 for bad input.
-// `check` and `update` register on the same `golden` subcommand.
+//   Compares two images with the golden comparator (pixelmatch semantics; A plays the
+//   baseline, faded into the diff image) and prints the mismatched pixel count. Exit 0
+//   when the count is within the budget (default 0), 1 when not, 2 for bad input.
+// dvp golden check [-o DIR] [--manifest FILE] [CASE...]
+//   Renders every manifest case, compares it with its baseline, writes actual and diff
+//   images of failures and DIR/golden.html; exit 1 when any case does not pass.
+// dvp golden update [--missing-only] [--manifest FILE] [CASE...]
+//   The only way baselines change: rewrites those that are missing or (without
+//   --missing-only) fail their tolerance, lists what changed, never touches the rest.
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/golden/check.hpp"
 #include "dvp/golden/compare.hpp"
+#include "dvp/golden/frames.hpp"
+#include "dvp/golden/manifest.hpp"
 #include "dvp/render/png.hpp"
 
 namespace dvp::cli {
@@ -31,7 +39,7 @@ std::string summary_line(const golden::Diff& diff, double threshold) {
   return line;
 }
 
-void add_diff_command(CLI::App& golden_cmd) {
+void add_golden_diff(CLI::App& golden_cmd) {
   auto* cmd = golden_cmd.add_subcommand("diff", "Compare two images; print the mismatched pixel count");
   struct Args {
     std::string a, b, output;
@@ -75,12 +83,90 @@ void add_diff_command(CLI::App& golden_cmd) {
   });
 }
 
+struct ManifestArgs {
+  std::string manifest;
+  std::vector<std::string> cases;
+
+  golden::Manifest load() const {
+    return golden::load_manifest(manifest.empty() ? golden::default_manifest_path() : std::filesystem::path(manifest));
+  }
+};
+
+void add_manifest_options(CLI::App& cmd, ManifestArgs& args) {
+  cmd.add_option("--manifest", args.manifest, "Golden manifest (default: the source tree's golden/manifest.toml)");
+  cmd.add_option("cases", args.cases,
+                 "Cases to use: ids (cairo/fig1_two_mevs/step-0040), id prefixes (cairo, gl/fig1_two_mevs) or "
+                 "scenario names; default all");
+}
+
+void add_golden_check(CLI::App& golden_cmd) {
+  auto* cmd = golden_cmd.add_subcommand("check", "Render every manifest case and compare it with its baseline");
+  struct Args {
+    ManifestArgs manifest;
+    std::string output;
+  };
+  auto args = std::make_shared<Args>();
+  add_manifest_options(*cmd, args->manifest);
+  cmd->add_option("-o,--output", args->output, "Folder for actual and diff images of failures and golden.html");
+  cmd->callback([args] {
+    const golden::Manifest manifest = args->manifest.load();
+    const auto cases = manifest.select(args->manifest.cases);
+    golden::CaseRenderer renderer(manifest);
+    golden::CheckOptions options;
+    options.output_dir = args->output;
+    options.machine_versions = golden::machine_versions();
+    const golden::CheckReport report =
+        golden::check(manifest, cases, [&](const golden::GoldenCase& c) { return renderer(c); }, options);
+    for (const auto& o : report.outcomes) {
+      if (o.status == golden::CaseStatus::kPass) {
+        fmt::print("pass    {}  ({} mismatched, budget {})\n", o.golden_case.id, o.diff ? o.diff->mismatched : 0,
+                   o.diff ? o.diff->budget : 0);
+      } else {
+        fmt::print("{}\n", golden::failure_text(o, report.version_differences));
+      }
+    }
+    fmt::print("{}\n", report.summary());
+    if (!args->output.empty()) fmt::print("report: {}\n", (std::filesystem::path(args->output) / "golden.html").string());
+    if (!report.passed()) throw CheckFailed(fmt::format("golden check failed: {}", report.summary()));
+  });
+}
+
+void add_golden_update(CLI::App& golden_cmd) {
+  auto* cmd = golden_cmd.add_subcommand(
+      "update", "Re-bless baselines: write those that are missing or fail their tolerance (never the others)");
+  struct Args {
+    ManifestArgs manifest;
+    bool missing_only = false;
+  };
+  auto args = std::make_shared<Args>();
+  add_manifest_options(*cmd, args->manifest);
+  cmd->add_flag("--missing-only", args->missing_only, "Only write baselines that do not exist yet");
+  cmd->callback([args] {
+    const golden::Manifest manifest = args->manifest.load();
+    const auto cases = manifest.select(args->manifest.cases);
+    golden::CaseRenderer renderer(manifest);
+    golden::UpdateOptions options;
+    options.missing_only = args->missing_only;
+    options.machine_versions = golden::machine_versions();
+    const golden::UpdateReport report =
+        golden::update(manifest, cases, [&](const golden::GoldenCase& c) { return renderer(c); }, options);
+    for (const auto& c : report.changed) fmt::print("wrote   {}  {}  ({})\n", c.id, c.baseline.string(), c.reason);
+    for (const auto& e : report.errors) fmt::print("ERROR   {}\n", e);
+    fmt::print("{} baselines written, {} unchanged, {} errors{}\n", report.changed.size(), report.unchanged.size(),
+               report.errors.size(),
+               report.changed.empty() ? "" : fmt::format("; versions recorded in {}", manifest.versions_file().string()));
+    if (!report.errors.empty()) throw CheckFailed(fmt::format("golden update: {} cases failed to render", report.errors.size()));
+  });
+}
+
 }  // namespace
 
 void add_golden_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("golden", "Golden-image regression: compare images with baselines");
   cmd->require_subcommand(1);
-  add_diff_command(*cmd);
+  add_golden_diff(*cmd);
+  add_golden_check(*cmd);
+  add_golden_update(*cmd);
 }
 
 }  // namespace dvp::cli

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all");
   dvp::cli::add_run_command(app);
+  dvp::cli::add_check_command(app);
   dvp::cli::add_golden_command(app);
   dvp::cli::add_render_command(app);
   dvp::cli::add_figures_command(app);

@@ -2,12 +2,12 @@
 //            [--hdv-predictions] -o OUT.{png,svg,pdf}
 // Every argument is checked before the run is read, and the run before anything is
 // drawn: bad input throws InputError (exit 2) and leaves no file.
+#include <fmt/format.h>
+
 #include <charconv>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
@@ -33,7 +33,8 @@ void parse_size(const std::string& s, int& w, int& h) {
   };
   const std::string_view v(s);
   if (x == std::string::npos || !number(v.substr(0, x), w) || !number(v.substr(x + 1), h)) {
-    throw InputError("--size", fmt::format("'{}' is not WIDTHxHEIGHT in pixels (1..16384 each)", s));
+    throw InputError("--size",
+                     fmt::format("'{}' is not WIDTHxHEIGHT in pixels (1..16384 each)", s));
   }
 }
 
@@ -45,7 +46,8 @@ sim::View parse_view(const std::string& s) {
     const std::string part = s.substr(i, j - i);
     double d = 0.0;
     const auto r = std::from_chars(part.data(), part.data() + part.size(), d);
-    if (part.empty() || r.ec != std::errc() || r.ptr != part.data() + part.size() || !is_finite(d)) {
+    if (part.empty() || r.ec != std::errc() || r.ptr != part.data() + part.size() ||
+        !is_finite(d)) {
       throw InputError("--view", fmt::format("'{}' is not x0,x1,y0,y1 in metres", s));
     }
     v.push_back(d);
@@ -60,7 +62,8 @@ sim::View parse_view(const std::string& s) {
 }  // namespace
 
 void add_render_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("render", "Draw one step of a run as a figure-style frame (PNG, SVG or PDF)");
+  auto* cmd = app.add_subcommand(
+      "render", "Draw one step of a run as a figure-style frame (PNG, SVG or PDF)");
   struct Args {
     std::string run, output, backend = "cairo", size = "1600x600", view;
     int step = 0;
@@ -69,10 +72,15 @@ void add_render_command(CLI::App& app) {
   auto args = std::make_shared<Args>();
   cmd->add_option("run", args->run, "Run record (run.json)")->required();
   cmd->add_option("--step", args->step, "Step to draw (0-based)")->required();
-  cmd->add_option("--backend", args->backend, "cairo (PNG/SVG/PDF) or gl (OSMesa, PNG)")->capture_default_str();
-  cmd->add_option("--size", args->size, "Canvas WIDTHxHEIGHT in pixels (points for SVG/PDF)")->capture_default_str();
-  cmd->add_option("--view", args->view, "Road window x0,x1,y0,y1 in metres (default: the scenario's, else fitted to the run)");
-  cmd->add_flag("--hdv-predictions", args->hdv_predictions, "Also draw HDVs' constant-velocity predictions");
+  cmd->add_option("--backend", args->backend, "cairo (PNG/SVG/PDF) or gl (OSMesa, PNG)")
+      ->capture_default_str();
+  cmd->add_option("--size", args->size, "Canvas WIDTHxHEIGHT in pixels (points for SVG/PDF)")
+      ->capture_default_str();
+  cmd->add_option(
+      "--view", args->view,
+      "Road window x0,x1,y0,y1 in metres (default: the scenario's, else fitted to the run)");
+  cmd->add_flag("--hdv-predictions", args->hdv_predictions,
+                "Also draw HDVs' constant-velocity predictions");
   cmd->add_option("-o,--output", args->output, "Image to write: .png, .svg or .pdf")->required();
   cmd->callback([args] {
     const render::Backend backend = parse_backend(args->backend);
@@ -83,8 +91,9 @@ void add_render_command(CLI::App& app) {
     options.show_hdv_predictions = args->hdv_predictions;
     const sim::RunRecord run = sim::read_run(args->run);
     if (run.steps.empty() || args->step < 0 || args->step > run.steps.back().step) {
-      throw InputError(args->run, fmt::format("--step {} is out of range (the run has steps 0..{})", args->step,
-                                              run.steps.empty() ? -1 : run.steps.back().step));
+      throw InputError(
+          args->run, fmt::format("--step {} is out of range (the run has steps 0..{})", args->step,
+                                 run.steps.empty() ? -1 : run.steps.back().step));
     }
     const render::Scene scene = render::compose(run, args->step, render::style_for(options));
     render::write_scene(scene, args->output, backend);

@@ -1,7 +1,8 @@
 // dvp report [SCENARIOS...] [-o DIR] [--jobs N] [--size WxH] [--backend cairo|gl]
-//            [--fps N] [--crf N] [--preset P] [--webm]
+//            [--fps N] [--crf N] [--preset P] [--webm] [--manifest FILE] [--no-golden]
 // The main job: every use-case (default: the built-in suite, scenarios/*.toml except
-// weights.toml) is simulated, recorded, rendered, encoded, checked and summarised in
+// weights.toml) is simulated, recorded, rendered, encoded, checked against the golden
+// baselines of golden/manifest.toml and summarised in
 // DIR/index.html (default out/report). Progress goes to stderr: a bar with stage, item
 // and ETA on a terminal, plain lines otherwise. stdout gets one outcome line per
 // use-case (scenario order, whatever --jobs) and a final line with the counts and the
@@ -14,6 +15,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <fmt/format.h>
@@ -86,14 +88,16 @@ void add_report_command(CLI::App& app) {
   struct Args {
     std::vector<std::string> scenarios;
     std::string output = "out/report", backend = "cairo", size = "1280x480", preset = "medium";
-    int jobs = 1, fps = 25, crf = 18;
-    bool webm = false;
+    int jobs = 0, fps = 25, crf = 18;
+    std::string manifest = DVP_SOURCE_DIR "/golden/manifest.toml";
+    bool webm = false, no_golden = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("scenarios", args->scenarios, "Scenario files (default: the built-in suite in scenarios/)");
   cmd->add_option("-o,--output", args->output, "Report folder (index.html and one page per use-case)")
       ->capture_default_str();
-  cmd->add_option("--jobs", args->jobs, "Use-cases run in parallel (the output does not depend on it)")
+  cmd->add_option("--jobs", args->jobs, "Use-cases run in parallel, 0: one per core (the output does not depend on it)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--size", args->size, "Video frame WIDTHxHEIGHT in pixels")->capture_default_str();
   cmd->add_option("--backend", args->backend, "cairo or gl (OSMesa)")->capture_default_str();
@@ -101,6 +105,8 @@ void add_report_command(CLI::App& app) {
   cmd->add_option("--crf", args->crf, "H.264 constant rate factor 0..51")->capture_default_str();
   cmd->add_option("--preset", args->preset, "x264 preset")->capture_default_str();
   cmd->add_flag("--webm", args->webm, "Also encode VP9/WebM as a second <source>");
+  cmd->add_option("--manifest", args->manifest, "Golden manifest to check the use-cases against")->capture_default_str();
+  cmd->add_flag("--no-golden", args->no_golden, "Skip the golden check");
   cmd->callback([args] {
     reports::ReportOptions options;
     if (args->scenarios.empty()) {
@@ -109,13 +115,14 @@ void add_report_command(CLI::App& app) {
       options.scenarios.assign(args->scenarios.begin(), args->scenarios.end());
     }
     options.out_dir = args->output;
-    options.jobs = args->jobs;
+    options.jobs = args->jobs > 0 ? args->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     parse_frame_size(args->size, options.frame.width_px, options.frame.height_px);
     options.backend = parse_frame_backend(args->backend);
     options.video.fps = args->fps;
     options.video.crf = args->crf;
     options.video.preset = args->preset;
     options.webm = args->webm;
+    if (!args->no_golden) options.golden = reports::manifest_golden_checker(args->manifest);
     ProgressPrinter printer(static_cast<int>(options.scenarios.size()));
     reports::ReportResult result;
     try {

@@ -1,6 +1,8 @@
 #include "scenario_args.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -38,4 +40,15 @@ std::string outcome_line(const sim::RunRecord& r) {
                      r.collisions.size(), kept, lane_changes, r.outcome.score);
 }
 
+}  // namespace dvp::cli
+
+namespace dvp::cli {
+std::vector<std::string> builtin_suite() {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(DVP_SOURCE_DIR "/scenarios")) {
+    if (e.path().extension() == ".toml" && e.path().filename() != "weights.toml") files.push_back(e.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
 }  // namespace dvp::cli

@@ -8,9 +8,10 @@ add_library(dvp_reports STATIC
   src/metrics.cpp
   src/plot_svg.cpp
   src/html_report.cpp
-  src/report_pipeline.cpp)
+  src/report_pipeline.cpp
+  src/golden_check.cpp)
 add_library(dvp::reports ALIAS dvp_reports)
 target_include_directories(dvp_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dvp_reports PUBLIC dvp::sim dvp::render dvp::image fmt::fmt
-                      PRIVATE dvp_options PkgConfig::LIBAV Threads::Threads)
+                      PRIVATE dvp::golden_frames dvp_options PkgConfig::LIBAV Threads::Threads)

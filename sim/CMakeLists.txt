@@ -33,8 +33,10 @@ add_library(dvp_sim STATIC
   src/cost/total.cpp
   src/twiddle.cpp
   src/planner.cpp
+  src/simulation.cpp
   src/simulator.cpp
   src/outcome.cpp
+  src/behaviour.cpp
   ${DVP_WEIGHTS_CPP})
 add_library(dvp::sim ALIAS dvp_sim)
 target_include_directories(dvp_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -1,6 +1,12 @@
 // Cairo backend: draws a Scene's primitives in order onto an image, SVG or PDF surface.
 #include "dvp/render/cairo_backend.hpp"
 
+#include <cairo-ft.h>
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -10,12 +16,6 @@
 #include <string_view>
 #include <type_traits>
 #include <vector>
-
-#include <cairo-ft.h>
-#include <cairo-pdf.h>
-#include <cairo-svg.h>
-#include <cairo.h>
-#include <fmt/format.h>
 
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
@@ -29,8 +29,10 @@ namespace {
 cairo_font_face_t* font_face() {
   static cairo_font_face_t* face = [] {
     FT_Face ft = font::open_face();
-    cairo_font_face_t* f = cairo_ft_font_face_create_for_ft_face(ft, FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP);
-    if (cairo_font_face_status(f) != CAIRO_STATUS_SUCCESS) throw std::runtime_error("cairo: cannot create font face");
+    cairo_font_face_t* f =
+        cairo_ft_font_face_create_for_ft_face(ft, FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP);
+    if (cairo_font_face_status(f) != CAIRO_STATUS_SUCCESS)
+      throw std::runtime_error("cairo: cannot create font face");
     return f;
   }();
   return face;
@@ -49,17 +51,21 @@ cairo_font_options_t* font_options() {
   return o;
 }
 
-void set_colour(cairo_t* cr, Rgba c) { cairo_set_source_rgba(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0, c.a / 255.0); }
+void set_colour(cairo_t* cr, Rgba c) {
+  cairo_set_source_rgba(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0, c.a / 255.0);
+}
 
 void apply_stroke(cairo_t* cr, const Stroke& s) {
   set_colour(cr, s.color);
   cairo_set_line_width(cr, s.width_px);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  cairo_set_dash(cr, s.dash_px.empty() ? nullptr : s.dash_px.data(), static_cast<int>(s.dash_px.size()), 0.0);
+  cairo_set_dash(cr, s.dash_px.empty() ? nullptr : s.dash_px.data(),
+                 static_cast<int>(s.dash_px.size()), 0.0);
 }
 
-void fill_then_stroke(cairo_t* cr, const std::optional<Rgba>& fill, const std::optional<Stroke>& stroke) {
+void fill_then_stroke(cairo_t* cr, const std::optional<Rgba>& fill,
+                      const std::optional<Stroke>& stroke) {
   if (fill) {
     set_colour(cr, *fill);
     if (stroke) {
@@ -102,7 +108,8 @@ void draw(cairo_t* cr, const Scene& scene) {
           if constexpr (std::is_same_v<T, Polyline>) {
             if (p.points.size() < 2) return;
             cairo_move_to(cr, p.points[0].x, p.points[0].y);
-            for (std::size_t i = 1; i < p.points.size(); ++i) cairo_line_to(cr, p.points[i].x, p.points[i].y);
+            for (std::size_t i = 1; i < p.points.size(); ++i)
+              cairo_line_to(cr, p.points[i].x, p.points[i].y);
             if (p.closed) cairo_close_path(cr);
             apply_stroke(cr, p.stroke);
             cairo_stroke(cr);
@@ -153,7 +160,8 @@ void draw(cairo_t* cr, const Scene& scene) {
 }
 
 void check(cairo_status_t st, const char* what) {
-  if (st != CAIRO_STATUS_SUCCESS) throw std::runtime_error(fmt::format("cairo: {}: {}", what, cairo_status_to_string(st)));
+  if (st != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error(fmt::format("cairo: {}: {}", what, cairo_status_to_string(st)));
 }
 
 // cairo names SVG groups after a process-wide surface counter ("surface227"), so the
@@ -198,26 +206,48 @@ struct ContextDeleter {
 using SurfacePtr = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
 using ContextPtr = std::unique_ptr<cairo_t, ContextDeleter>;
 
-SurfacePtr draw_image_surface(const Scene& scene) {
-  if (scene.width_px <= 0 || scene.height_px <= 0) throw std::invalid_argument("draw_cairo: empty scene size");
-  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, scene.width_px, scene.height_px));
+SurfacePtr new_image_surface(int width, int height) {
+  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height));
   check(cairo_surface_status(surface.get()), "image surface");
-  ContextPtr cr(cairo_create(surface.get()));
+  return surface;
+}
+
+void draw_into(cairo_surface_t* surface, const Scene& scene) {
+  ContextPtr cr(cairo_create(surface));
   draw(cr.get(), scene);
   check(cairo_status(cr.get()), "drawing");
-  cairo_surface_flush(surface.get());
-  return surface;
+  cairo_surface_flush(surface);
+}
+
+void check_size(const Scene& scene) {
+  if (scene.width_px <= 0 || scene.height_px <= 0)
+    throw std::invalid_argument("draw_cairo: empty scene size");
+}
+
+// One image surface per thread, reused while the size stays the same: fresh multi-MB
+// buffers cost more in page faults than drawing a frame does. draw() paints every
+// pixel first (OPERATOR_SOURCE), so nothing of the previous frame survives.
+cairo_surface_t* reusable_surface(int width, int height) {
+  thread_local SurfacePtr surface;
+  if (!surface || cairo_image_surface_get_width(surface.get()) != width ||
+      cairo_image_surface_get_height(surface.get()) != height) {
+    surface = new_image_surface(width, height);
+  }
+  return surface.get();
 }
 
 }  // namespace
 
 Image draw_cairo(const Scene& scene) {
-  SurfacePtr surface = draw_image_surface(scene);
+  check_size(scene);
+  cairo_surface_t* surface = reusable_surface(scene.width_px, scene.height_px);
+  draw_into(surface, scene);
   Image out(scene.width_px, scene.height_px);
-  const unsigned char* data = cairo_image_surface_get_data(surface.get());
-  const int stride = cairo_image_surface_get_stride(surface.get());
+  const unsigned char* data = cairo_image_surface_get_data(surface);
+  const int stride = cairo_image_surface_get_stride(surface);
   for (int y = 0; y < scene.height_px; ++y) {
-    const auto* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+    const auto* row =
+        reinterpret_cast<const std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
     std::uint8_t* dst = out.pixel(0, y);
     for (int x = 0; x < scene.width_px; ++x, dst += 4) {
       const std::uint32_t p = row[x];  // premultiplied ARGB in native endianness
@@ -237,8 +267,11 @@ Image draw_cairo(const Scene& scene) {
 std::string encode_cairo(const Scene& scene, FileFormat format) {
   std::string bytes;
   if (format == FileFormat::kPng) {
-    SurfacePtr surface = draw_image_surface(scene);
-    check(cairo_surface_write_to_png_stream(surface.get(), append_to_string, &bytes), "PNG encoding");
+    check_size(scene);
+    SurfacePtr surface = new_image_surface(scene.width_px, scene.height_px);
+    draw_into(surface.get(), scene);
+    check(cairo_surface_write_to_png_stream(surface.get(), append_to_string, &bytes),
+          "PNG encoding");
     return bytes;
   }
   const double w = scene.width_px, h = scene.height_px;
@@ -251,8 +284,10 @@ std::string encode_cairo(const Scene& scene, FileFormat format) {
     surface.reset(cairo_pdf_surface_create_for_stream(append_to_string, &bytes, w, h));
     check(cairo_surface_status(surface.get()), "PDF surface");
     // Fixed dates so the same scene always gives the same bytes.
-    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, "2000-01-01T00:00:00Z");
-    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_MOD_DATE, "2000-01-01T00:00:00Z");
+    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE,
+                                   "2000-01-01T00:00:00Z");
+    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_MOD_DATE,
+                                   "2000-01-01T00:00:00Z");
     cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "dvpsim");
   }
   {
@@ -268,11 +303,13 @@ std::string encode_cairo(const Scene& scene, FileFormat format) {
 
 FileFormat format_for_path(const std::filesystem::path& file) {
   std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == ".png") return FileFormat::kPng;
   if (ext == ".svg") return FileFormat::kSvg;
   if (ext == ".pdf") return FileFormat::kPdf;
-  throw InputError(file.string(), fmt::format("unknown output extension '{}' (expected .png, .svg or .pdf)", ext));
+  throw InputError(file.string(),
+                   fmt::format("unknown output extension '{}' (expected .png, .svg or .pdf)", ext));
 }
 
 void write_cairo(const Scene& scene, const std::filesystem::path& file) {

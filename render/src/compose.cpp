@@ -2,12 +2,12 @@
 // ViewTransform has mapped the world; backends see only the primitives.
 #include "dvp/render/compose.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
-
-#include <fmt/format.h>
 
 #include "dvp/base/error.hpp"
 #include "font.hpp"
@@ -38,7 +38,8 @@ Rgba tint(Rgba c, double amount) {  // mix with white; amount 1 = the colour its
 }
 
 const sim::StepRecord& step_record(const sim::RunRecord& run, int step) {
-  if (step >= 0 && static_cast<std::size_t>(step) < run.steps.size() && run.steps[step].step == step) {
+  if (step >= 0 && static_cast<std::size_t>(step) < run.steps.size() &&
+      run.steps[step].step == step) {
     return run.steps[step];
   }
   for (const auto& s : run.steps) {
@@ -80,7 +81,8 @@ double nice_step(double raw) {
 
 std::string tick_label(double v, double step) {
   int decimals = 0;
-  if (std::abs(step - std::round(step)) > 1e-9) decimals = std::abs(step * 10 - std::round(step * 10)) > 1e-9 ? 2 : 1;
+  if (std::abs(step - std::round(step)) > 1e-9)
+    decimals = std::abs(step * 10 - std::round(step * 10)) > 1e-9 ? 2 : 1;
   if (std::abs(v) < 1e-9) v = 0.0;
   return fmt::format("{:.{}f}", v, decimals);
 }
@@ -94,7 +96,9 @@ Metrics metrics(const Style& style) {
   return {std::round(f * 1.9), std::round(f * 3.0), std::round(f * 2.0), std::round(f * 1.2)};
 }
 
-Polyline line(Vec2 a, Vec2 b, Stroke s, Role role) { return Polyline{{a, b}, std::move(s), false, role}; }
+Polyline line(Vec2 a, Vec2 b, Stroke s, Role role) {
+  return Polyline{{a, b}, std::move(s), false, role};
+}
 
 }  // namespace
 
@@ -165,11 +169,14 @@ sim::View ViewTransform::visible() const {
 RectPx plot_area(const RectPx& panel, const Style& style) {
   const Metrics m = metrics(style);
   const double x = std::round(panel.x + m.left_w), y = std::round(panel.y + m.header_h);
-  const double r = std::round(panel.x + panel.w - m.right_w), b = std::round(panel.y + panel.h - m.bottom_h);
+  const double r = std::round(panel.x + panel.w - m.right_w),
+               b = std::round(panel.y + panel.h - m.bottom_h);
   return {x, y, std::max(1.0, r - x), std::max(1.0, b - y)};
 }
 
-double text_width_px(const std::string& utf8, double size_px) { return font::layout(utf8, size_px).advance_px; }
+double text_width_px(const std::string& utf8, double size_px) {
+  return font::layout(utf8, size_px).advance_px;
+}
 
 std::vector<std::string> wrap_text(const std::string& utf8, double size_px, double max_width_px) {
   std::vector<std::string> lines;
@@ -207,17 +214,19 @@ void compose_panel(Scene& scene, const sim::RunRecord& run, int step, const sim:
   {
     const Vec2 top = tf.to_px(shown.x_min_m, road.y_max_m());
     const Vec2 bottom = tf.to_px(shown.x_max_m, road.y_min_m());
-    items.push_back(FilledRect{{top.x, top.y, bottom.x - top.x, bottom.y - top.y}, kRoadSurface, Role::kRoadSurface});
+    items.push_back(FilledRect{
+        {top.x, top.y, bottom.x - top.x, bottom.y - top.y}, kRoadSurface, Role::kRoadSurface});
     const double period = kDashOn_m + kDashOff_m;
     const double x_start = std::floor(shown.x_min_m / period) * period;
     for (int lane = 1; lane < road.lanes; ++lane) {
       const double y = lane * road.lane_width_m;
       items.push_back(line(tf.to_px(x_start, y), tf.to_px(shown.x_max_m + period, y),
-                           Stroke{kLaneMarking, 1.3, {kDashOn_m * s, kDashOff_m * s}}, Role::kLaneMarking));
+                           Stroke{kLaneMarking, 1.3, {kDashOn_m * s, kDashOff_m * s}},
+                           Role::kLaneMarking));
     }
     for (const double y : {road.y_min_m(), road.y_max_m()}) {
-      items.push_back(line(tf.to_px(shown.x_min_m, y), tf.to_px(shown.x_max_m, y), Stroke{kRoadEdge, 2.0, {}},
-                           Role::kRoadEdge));
+      items.push_back(line(tf.to_px(shown.x_min_m, y), tf.to_px(shown.x_max_m, y),
+                           Stroke{kRoadEdge, 2.0, {}}, Role::kRoadEdge));
     }
   }
 
@@ -282,8 +291,10 @@ void compose_panel(Scene& scene, const sim::RunRecord& run, int step, const sim:
       if (v.spec.kind != sim::VehicleKind::kHdv || b.obstacle) continue;
       for (int k = 1; k <= pred.points; ++k) {
         const double d = v.state.speed * pred.dt_s * k;
-        items.push_back(Circle{tf.to_px(v.state.x + d * std::cos(v.state.heading), v.state.y + d * std::sin(v.state.heading)),
-                               marker_px * 0.6, std::nullopt, kHdvPrediction, Role::kHdvPrediction});
+        items.push_back(Circle{tf.to_px(v.state.x + d * std::cos(v.state.heading),
+                                        v.state.y + d * std::sin(v.state.heading)),
+                               marker_px * 0.6, std::nullopt, kHdvPrediction,
+                               Role::kHdvPrediction});
       }
     }
   }
@@ -291,13 +302,14 @@ void compose_panel(Scene& scene, const sim::RunRecord& run, int step, const sim:
     const auto& v = *b.v;
     if (v.desired) {
       for (const auto& p : v.desired->points) {
-        items.push_back(Cross{tf.to_px(p.x, p.y), marker_px, Stroke{b.colour, marker_line, {}}, Role::kDesiredPoint});
+        items.push_back(Cross{tf.to_px(p.x, p.y), marker_px, Stroke{b.colour, marker_line, {}},
+                              Role::kDesiredPoint});
       }
     }
     if (v.planned) {
       for (const auto& p : v.planned->points) {
-        items.push_back(Circle{tf.to_px(p.x, p.y), marker_px, Stroke{b.colour, marker_line, {}}, std::nullopt,
-                               Role::kPlannedPoint});
+        items.push_back(Circle{tf.to_px(p.x, p.y), marker_px, Stroke{b.colour, marker_line, {}},
+                               std::nullopt, Role::kPlannedPoint});
       }
     }
   }
@@ -307,10 +319,16 @@ void compose_panel(Scene& scene, const sim::RunRecord& run, int step, const sim:
     const auto& v = *b.v;
     const Vec2 c = tf.to_px(v.state.x, v.state.y);
     const Rgba colour = b.obstacle ? kObstacleText : kBlack;
-    items.push_back(Text{c, v.spec.id, label_px, colour, HAlign::kCentre, VAlign::kMiddle, Role::kVehicleLabel});
+    items.push_back(Text{c, v.spec.id, label_px, colour, HAlign::kCentre, VAlign::kMiddle,
+                         Role::kVehicleLabel});
     if (v.collided) {
       const double above = (std::max(v.spec.length_m, v.spec.width_m) / 2.0 + 0.6) * s;
-      items.push_back(Text{{c.x, c.y - above}, "collided", label_px, kBlack, HAlign::kCentre, VAlign::kBottom,
+      items.push_back(Text{{c.x, c.y - above},
+                           "collided",
+                           label_px,
+                           kBlack,
+                           HAlign::kCentre,
+                           VAlign::kBottom,
                            Role::kCollisionMark});
     }
   }
@@ -321,42 +339,88 @@ void compose_panel(Scene& scene, const sim::RunRecord& run, int step, const sim:
   const double f = style.font_px;
   const double tick_px = std::round(f * 0.35);
   const Stroke axis{kAxisColour, 1.0, {}};
-  items.push_back(Polyline{{{plot.x, plot.y}, {plot.x + plot.w, plot.y}, {plot.x + plot.w, plot.y + plot.h}, {plot.x, plot.y + plot.h}},
-                           axis, true, Role::kAxis});
+  items.push_back(Polyline{{{plot.x, plot.y},
+                            {plot.x + plot.w, plot.y},
+                            {plot.x + plot.w, plot.y + plot.h},
+                            {plot.x, plot.y + plot.h}},
+                           axis,
+                           true,
+                           Role::kAxis});
   {
     const double step_m = nice_step(std::max(110.0 / s, 1e-3));
-    for (double x = std::ceil(shown.x_min_m / step_m) * step_m; x <= shown.x_max_m + 1e-9; x += step_m) {
+    for (double x = std::ceil(shown.x_min_m / step_m) * step_m; x <= shown.x_max_m + 1e-9;
+         x += step_m) {
       const Vec2 p = tf.to_px(x, shown.y_min_m);
-      items.push_back(line({p.x, plot.y + plot.h}, {p.x, plot.y + plot.h + tick_px}, axis, Role::kAxis));
-      items.push_back(Text{{p.x, plot.y + plot.h + tick_px + 1.0}, tick_label(x, step_m), f * 0.85, kAxisColour,
-                           HAlign::kCentre, VAlign::kTop, Role::kAxis});
+      items.push_back(
+          line({p.x, plot.y + plot.h}, {p.x, plot.y + plot.h + tick_px}, axis, Role::kAxis));
+      items.push_back(Text{{p.x, plot.y + plot.h + tick_px + 1.0},
+                           tick_label(x, step_m),
+                           f * 0.85,
+                           kAxisColour,
+                           HAlign::kCentre,
+                           VAlign::kTop,
+                           Role::kAxis});
     }
     const double ystep_m = nice_step(std::max(f * 1.8 / s, 1e-3));
-    for (double y = std::ceil(shown.y_min_m / ystep_m) * ystep_m; y <= shown.y_max_m + 1e-9; y += ystep_m) {
+    for (double y = std::ceil(shown.y_min_m / ystep_m) * ystep_m; y <= shown.y_max_m + 1e-9;
+         y += ystep_m) {
       const Vec2 p = tf.to_px(shown.x_min_m, y);
       items.push_back(line({plot.x - tick_px, p.y}, {plot.x, p.y}, axis, Role::kAxis));
-      items.push_back(Text{{plot.x - tick_px - 2.0, p.y}, tick_label(y, ystep_m), f * 0.85, kAxisColour,
-                           HAlign::kRight, VAlign::kMiddle, Role::kAxis});
+      items.push_back(Text{{plot.x - tick_px - 2.0, p.y},
+                           tick_label(y, ystep_m),
+                           f * 0.85,
+                           kAxisColour,
+                           HAlign::kRight,
+                           VAlign::kMiddle,
+                           Role::kAxis});
     }
-    items.push_back(Text{{panel.x + 2.0, plot.y + plot.h + tick_px + 1.0}, "x [m]", f * 0.85, kAxisColour,
-                         HAlign::kLeft, VAlign::kTop, Role::kAxis});
-    items.push_back(Text{{panel.x + 2.0, plot.y - f * 0.45}, "y [m]", f * 0.85, kAxisColour, HAlign::kLeft,
-                         VAlign::kBaseline, Role::kAxis});
+    items.push_back(Text{{panel.x + 2.0, plot.y + plot.h + tick_px + 1.0},
+                         "x [m]",
+                         f * 0.85,
+                         kAxisColour,
+                         HAlign::kLeft,
+                         VAlign::kTop,
+                         Role::kAxis});
+    items.push_back(Text{{panel.x + 2.0, plot.y - f * 0.45},
+                         "y [m]",
+                         f * 0.85,
+                         kAxisColour,
+                         HAlign::kLeft,
+                         VAlign::kBaseline,
+                         Role::kAxis});
   }
 
   // Header: step/time label at the left, legend at the right.
   const double baseline = plot.y - f * 0.45;
-  items.push_back(Text{{plot.x + f * 0.5, baseline}, header, f, kBlack, HAlign::kLeft, VAlign::kBaseline, Role::kStepLabel});
+  items.push_back(Text{{plot.x + f * 0.5, baseline},
+                       header,
+                       f,
+                       kBlack,
+                       HAlign::kLeft,
+                       VAlign::kBaseline,
+                       Role::kStepLabel});
   if (style.show_legend) {
     const double lf = f * 0.9;
     const double r = std::clamp(f * 0.3, 3.0, 6.0);
     const Stroke mark{kAxisColour, 1.5, {}};
     double x = plot.x + plot.w - text_width_px("desired", lf);
-    items.push_back(Text{{x, baseline}, "desired", lf, kAxisColour, HAlign::kLeft, VAlign::kBaseline, Role::kLegend});
+    items.push_back(Text{{x, baseline},
+                         "desired",
+                         lf,
+                         kAxisColour,
+                         HAlign::kLeft,
+                         VAlign::kBaseline,
+                         Role::kLegend});
     x -= r + f * 0.35;
     items.push_back(Cross{{x, baseline - lf * 0.36}, r, mark, Role::kLegend});
     x -= r + f * 1.2 + text_width_px("planned", lf);
-    items.push_back(Text{{x, baseline}, "planned", lf, kAxisColour, HAlign::kLeft, VAlign::kBaseline, Role::kLegend});
+    items.push_back(Text{{x, baseline},
+                         "planned",
+                         lf,
+                         kAxisColour,
+                         HAlign::kLeft,
+                         VAlign::kBaseline,
+                         Role::kLegend});
     x -= r + f * 0.35;
     items.push_back(Circle{{x, baseline - lf * 0.36}, r, mark, std::nullopt, Role::kLegend});
   }
@@ -365,7 +429,8 @@ void compose_panel(Scene& scene, const sim::RunRecord& run, int step, const sim:
 Scene compose(const sim::RunRecord& run, int step, const Style& style) {
   const sim::StepRecord& rec = step_record(run, step);
   if (style.width_px <= 0 || style.height_px <= 0) {
-    throw InputError("size", fmt::format("{}x{} is not a positive size", style.width_px, style.height_px));
+    throw InputError("size",
+                     fmt::format("{}x{} is not a positive size", style.width_px, style.height_px));
   }
   Scene scene;
   scene.width_px = style.width_px;
@@ -373,8 +438,10 @@ Scene compose(const sim::RunRecord& run, int step, const Style& style) {
   const std::string& title = run.scenario.title.empty() ? run.scenario.name : run.scenario.title;
   std::string header = fmt::format("step {}   t = {:.2f} s", rec.step, rec.t_s);
   if (style.show_title && !title.empty()) header = title + "   " + header;
-  compose_panel(scene, run, step, resolve_view(run, style),
-                {0.0, 0.0, static_cast<double>(style.width_px), static_cast<double>(style.height_px)}, style, header);
+  compose_panel(
+      scene, run, step, resolve_view(run, style),
+      {0.0, 0.0, static_cast<double>(style.width_px), static_cast<double>(style.height_px)}, style,
+      header);
   return scene;
 }
 
@@ -396,10 +463,18 @@ Scene compose_figure(const FigureSpec& figure, const Style& style) {
       }
     }
   }
+  // At least 4:1, so a few metres of road do not become a page-high panel.
+  if (const double min_w = 4.0 * (view.y_max_m - view.y_min_m);
+      view.x_max_m - view.x_min_m < min_w) {
+    const double c = (view.x_min_m + view.x_max_m) / 2.0;
+    view.x_min_m = c - min_w / 2.0;
+    view.x_max_m = c + min_w / 2.0;
+  }
   const Metrics m = metrics(style);
   const double width = figure.width_px;
   const double plot_w = std::round(width - m.left_w) - m.right_w;
-  const double plot_h = std::ceil(plot_w * (view.y_max_m - view.y_min_m) / (view.x_max_m - view.x_min_m));
+  const double plot_h =
+      std::ceil(plot_w * (view.y_max_m - view.y_min_m) / (view.x_max_m - view.x_min_m));
   const double panel_h = plot_h + m.header_h + m.bottom_h;
   const double caption_px = style.font_px * 1.1;
   const double caption_margin = style.font_px;
@@ -409,19 +484,26 @@ Scene compose_figure(const FigureSpec& figure, const Style& style) {
 
   Scene scene;
   scene.width_px = static_cast<int>(width);
-  scene.height_px = static_cast<int>(std::ceil(panel_h * static_cast<double>(figure.panels.size()) + caption_h + caption_margin * 0.5));
+  scene.height_px = static_cast<int>(std::ceil(panel_h * static_cast<double>(figure.panels.size()) +
+                                               caption_h + caption_margin * 0.5));
   Style panel_style = style;
   panel_style.show_title = false;
   double y = 0.0;
   for (const auto& p : figure.panels) {
     compose_panel(scene, *p.run, p.step, view, {0.0, y, width, panel_h}, panel_style, p.header);
+    panel_style.show_legend = false;  // once, in the top panel, as a key for them all
     y += panel_h;
   }
   y += caption_margin * 0.5;
   for (const auto& l : lines) {
     y += line_h;
-    scene.items.push_back(Text{{caption_margin, y - line_h * 0.3}, l, caption_px, kBlack, HAlign::kLeft,
-                               VAlign::kBaseline, Role::kCaption});
+    scene.items.push_back(Text{{caption_margin, y - line_h * 0.3},
+                               l,
+                               caption_px,
+                               kBlack,
+                               HAlign::kLeft,
+                               VAlign::kBaseline,
+                               Role::kCaption});
   }
   return scene;
 }

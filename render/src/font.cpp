@@ -1,11 +1,11 @@
 #include "font.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
-
-#include <fmt/format.h>
 #include FT_TRUETYPE_TABLES_H
 
 #ifndef DVP_FONT_FILE
@@ -32,7 +32,8 @@ struct Library {
     const std::string path = font_file().string();
     if (FT_New_Face(lib, path.c_str(), 0, &f) != 0) {
       throw std::runtime_error(fmt::format(
-          "{}: cannot load the project font (install fonts-dejavu-core: scripts/install-deps.sh)", path));
+          "{}: cannot load the project font (install fonts-dejavu-core: scripts/install-deps.sh)",
+          path));
     }
     return f;
   }
@@ -115,20 +116,33 @@ Vec2 origin(const Text& text, double advance_px) {
     ascender = units_to_px(face, face->ascender, text.size_px);
     descender = units_to_px(face, face->descender, text.size_px);  // negative
     const auto* os2 = static_cast<const TT_OS2*>(FT_Get_Sfnt_Table(face, FT_SFNT_OS2));
-    cap_height = os2 != nullptr && os2->sCapHeight > 0 ? units_to_px(face, os2->sCapHeight, text.size_px)
-                                                       : 0.73 * text.size_px;
+    cap_height = os2 != nullptr && os2->sCapHeight > 0
+                     ? units_to_px(face, os2->sCapHeight, text.size_px)
+                     : 0.73 * text.size_px;
   }
   Vec2 o = text.anchor;
   switch (text.h_align) {
-    case HAlign::kLeft: break;
-    case HAlign::kCentre: o.x -= advance_px / 2.0; break;
-    case HAlign::kRight: o.x -= advance_px; break;
+    case HAlign::kLeft:
+      break;
+    case HAlign::kCentre:
+      o.x -= advance_px / 2.0;
+      break;
+    case HAlign::kRight:
+      o.x -= advance_px;
+      break;
   }
   switch (text.v_align) {
-    case VAlign::kBaseline: break;
-    case VAlign::kMiddle: o.y += cap_height / 2.0; break;
-    case VAlign::kTop: o.y += ascender; break;
-    case VAlign::kBottom: o.y += descender; break;
+    case VAlign::kBaseline:
+      break;
+    case VAlign::kMiddle:
+      o.y += cap_height / 2.0;
+      break;
+    case VAlign::kTop:
+      o.y += ascender;
+      break;
+    case VAlign::kBottom:
+      o.y += descender;
+      break;
   }
   return o;
 }
@@ -154,8 +168,11 @@ Bitmap rasterize(const Text& text) {
     if (bm.width == 0 || bm.rows == 0) continue;
     const int gx = static_cast<int>(std::lround(o.x + g.x));
     const int gy = static_cast<int>(std::lround(o.y));
-    Piece p{gx + face->glyph->bitmap_left, gy - face->glyph->bitmap_top, static_cast<int>(bm.width),
-            static_cast<int>(bm.rows), {}};
+    Piece p{gx + face->glyph->bitmap_left,
+            gy - face->glyph->bitmap_top,
+            static_cast<int>(bm.width),
+            static_cast<int>(bm.rows),
+            {}};
     p.pixels.resize(static_cast<std::size_t>(p.w) * p.h);
     for (int r = 0; r < p.h; ++r) {
       const unsigned char* row = bm.buffer + static_cast<std::ptrdiff_t>(r) * bm.pitch;
@@ -180,7 +197,8 @@ Bitmap rasterize(const Text& text) {
   for (const auto& p : pieces) {
     for (int r = 0; r < p.h; ++r) {
       for (int c = 0; c < p.w; ++c) {
-        auto& dst = out.coverage[static_cast<std::size_t>(p.top - y0 + r) * out.width + (p.left - x0 + c)];
+        auto& dst =
+            out.coverage[static_cast<std::size_t>(p.top - y0 + r) * out.width + (p.left - x0 + c)];
         const int sum = dst + p.pixels[static_cast<std::size_t>(r) * p.w + c];
         dst = static_cast<std::uint8_t>(std::min(sum, 255));
       }

@@ -3,12 +3,12 @@
 // never looked up through fontconfig. Glyph layout (advances, no kerning, no hinting)
 // is computed here once and used by both backends, so text sits at the same place in
 // Cairo and GL frames.
+#include <ft2build.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
-
-#include <ft2build.h>
 #include FT_FREETYPE_H
 
 #include "dvp/render/scene.hpp"

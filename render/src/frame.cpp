@@ -15,7 +15,8 @@ Style style_for(const FrameOptions& options) {
   return style;
 }
 
-Image render_frame(const sim::RunRecord& run, int step, const FrameOptions& options, Backend backend) {
+Image render_frame(const sim::RunRecord& run, int step, const FrameOptions& options,
+                   Backend backend) {
   const Scene scene = compose(run, step, style_for(options));
   return backend == Backend::kGl ? draw_gl(scene) : draw_cairo(scene);
 }

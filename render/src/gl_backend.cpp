@@ -8,6 +8,7 @@
 
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,8 +16,6 @@
 #include <stdexcept>
 #include <type_traits>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "font.hpp"
 #include "gl_context.hpp"
@@ -75,12 +74,14 @@ class TriangleBatch {
       const double len = std::hypot(b.x - a.x, b.y - a.y);
       if (len <= 0.0) continue;
       const double nx = -(b.y - a.y) / len * h, ny = (b.x - a.x) / len * h;
-      quad({a.x + nx, a.y + ny}, {b.x + nx, b.y + ny}, {b.x - nx, b.y - ny}, {a.x - nx, a.y - ny}, col);
+      quad({a.x + nx, a.y + ny}, {b.x + nx, b.y + ny}, {b.x - nx, b.y - ny}, {a.x - nx, a.y - ny},
+           col);
     }
     for (const Vec2& p : pts) disc(p, h, col);
   }
   void stroke(const std::vector<Vec2>& pts, bool closed, const Stroke& s) {
-    for (const auto& dash : dash_polyline(pts, closed, s.dash_px)) stroke_path(dash, s.width_px, s.color);
+    for (const auto& dash : dash_polyline(pts, closed, s.dash_px))
+      stroke_path(dash, s.width_px, s.color);
   }
 
   void draw() const {
@@ -106,7 +107,8 @@ std::vector<Vec2> box_corners(const Box& b) {
   const double hl = b.length_px / 2.0, hw = b.width_px / 2.0;
   const double k[4][2] = {{hl, hw}, {-hl, hw}, {-hl, -hw}, {hl, -hw}};
   std::vector<Vec2> out;
-  for (const auto& kk : k) out.push_back({b.centre.x + c * kk[0] - s * kk[1], b.centre.y + s * kk[0] + c * kk[1]});
+  for (const auto& kk : k)
+    out.push_back({b.centre.x + c * kk[0] - s * kk[1], b.centre.y + s * kk[0] + c * kk[1]});
   return out;
 }
 
@@ -130,7 +132,8 @@ struct GlState {
     GLint max_rb = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_rb);
     if (w > max_rb || h > max_rb) {
-      throw std::runtime_error(fmt::format("GL: framebuffer {}x{} exceeds the driver's limit {}", w, h, max_rb));
+      throw std::runtime_error(
+          fmt::format("GL: framebuffer {}x{} exceeds the driver's limit {}", w, h, max_rb));
     }
     if (w == fb_w && h == fb_h && s == samples) return;
     release();
@@ -176,7 +179,8 @@ void draw_text(const Text& t, GLuint tex) {
   if (bm.width == 0 || bm.height == 0) return;
   glBindTexture(GL_TEXTURE_2D, tex);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA8, bm.width, bm.height, 0, GL_ALPHA, GL_UNSIGNED_BYTE, bm.coverage.data());
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA8, bm.width, bm.height, 0, GL_ALPHA, GL_UNSIGNED_BYTE,
+               bm.coverage.data());
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -201,7 +205,8 @@ void draw_text(const Text& t, GLuint tex) {
 }  // namespace
 
 Image draw_gl(const Scene& scene, const GlOptions& options) {
-  if (scene.width_px <= 0 || scene.height_px <= 0) throw std::invalid_argument("draw_gl: empty scene size");
+  if (scene.width_px <= 0 || scene.height_px <= 0)
+    throw std::invalid_argument("draw_gl: empty scene size");
   const int ss = std::max(1, options.supersample);
   const int W = scene.width_px * ss, H = scene.height_px * ss;
   GlState& st = state();
@@ -213,8 +218,8 @@ Image draw_gl(const Scene& scene, const GlOptions& options) {
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   if (st.samples > 0) glEnable(GL_MULTISAMPLE);
-  glClearColor(scene.background.r / 255.0f, scene.background.g / 255.0f, scene.background.b / 255.0f,
-               scene.background.a / 255.0f);
+  glClearColor(scene.background.r / 255.0f, scene.background.g / 255.0f,
+               scene.background.b / 255.0f, scene.background.a / 255.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
@@ -242,14 +247,15 @@ Image draw_gl(const Scene& scene, const GlOptions& options) {
             if (p.fill) batch.disc(p.centre, p.radius_px, *p.fill);
             if (p.stroke) {
               if (p.stroke->dash_px.empty()) {
-                batch.ring(p.centre, p.radius_px - p.stroke->width_px / 2.0, p.radius_px + p.stroke->width_px / 2.0,
-                           p.stroke->color);
+                batch.ring(p.centre, p.radius_px - p.stroke->width_px / 2.0,
+                           p.radius_px + p.stroke->width_px / 2.0, p.stroke->color);
               } else {
                 std::vector<Vec2> pts;
                 const int n = 64;
                 for (int i = 0; i < n; ++i) {
                   const double t = 2.0 * std::numbers::pi * i / n;
-                  pts.push_back({p.centre.x + p.radius_px * std::cos(t), p.centre.y + p.radius_px * std::sin(t)});
+                  pts.push_back({p.centre.x + p.radius_px * std::cos(t),
+                                 p.centre.y + p.radius_px * std::sin(t)});
                 }
                 batch.stroke(pts, true, *p.stroke);
               }
@@ -265,7 +271,8 @@ Image draw_gl(const Scene& scene, const GlOptions& options) {
             if (p.stroke) batch.stroke(k, true, *p.stroke);
           } else if constexpr (std::is_same_v<T, FilledRect>) {
             const RectPx& r = p.rect;
-            batch.quad({r.x, r.y}, {r.x + r.w, r.y}, {r.x + r.w, r.y + r.h}, {r.x, r.y + r.h}, p.fill);
+            batch.quad({r.x, r.y}, {r.x + r.w, r.y}, {r.x + r.w, r.y + r.h}, {r.x, r.y + r.h},
+                       p.fill);
           } else if constexpr (std::is_same_v<T, Text>) {
             flush();
             draw_text(p, st.text_tex);
@@ -277,7 +284,8 @@ Image draw_gl(const Scene& scene, const GlOptions& options) {
               const auto y0 = static_cast<GLint>(std::lround(p.rect->y * ss));
               const auto y1 = static_cast<GLint>(std::lround((p.rect->y + p.rect->h) * ss));
               glEnable(GL_SCISSOR_TEST);
-              glScissor(x0, H - y1, std::max(0, x1 - x0), std::max(0, y1 - y0));  // GL rows count from the bottom
+              glScissor(x0, H - y1, std::max(0, x1 - x0),
+                        std::max(0, y1 - y0));  // GL rows count from the bottom
             } else {
               glDisable(GL_SCISSOR_TEST);
             }
@@ -292,12 +300,16 @@ Image draw_gl(const Scene& scene, const GlOptions& options) {
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, st.resolve_fbo);
   glBlitFramebuffer(0, 0, W, H, 0, 0, W, H, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, st.resolve_fbo);
-  std::vector<std::uint8_t> fb(static_cast<std::size_t>(W) * H * 4);
+  // Reused per thread: a fresh 15 MB buffer per frame costs more in page faults than
+  // reading it back.
+  thread_local std::vector<std::uint8_t> fb;
+  fb.resize(static_cast<std::size_t>(W) * H * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, fb.data());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (const GLenum err = glGetError(); err != GL_NO_ERROR) {
-    throw std::runtime_error(fmt::format("GL: error 0x{:x} while drawing", static_cast<unsigned>(err)));
+    throw std::runtime_error(
+        fmt::format("GL: error 0x{:x} while drawing", static_cast<unsigned>(err)));
   }
 
   // Box filter ss x ss, flipping GL's bottom-up rows to the Image's top-down order.

@@ -12,8 +12,15 @@ namespace {
 class OsMesaContext final : public GlContext {
  public:
   OsMesaContext() {
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
-                           OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           0,
+                           OSMESA_STENCIL_BITS,
+                           0,
+                           OSMESA_PROFILE,
+                           OSMESA_COMPAT_PROFILE,
+                           0};
     context_ = OSMesaCreateContextAttribs(attribs, nullptr);
     if (context_ == nullptr) throw std::runtime_error("OSMesa: cannot create an OpenGL context");
   }

@@ -12,7 +12,8 @@ namespace dvp::render {
 void check_output(const std::filesystem::path& file, Backend backend) {
   const FileFormat format = format_for_path(file);
   if (backend == Backend::kGl && format != FileFormat::kPng) {
-    throw InputError(file.string(), "the gl backend draws raster images only: use a .png name or --backend cairo");
+    throw InputError(file.string(),
+                     "the gl backend draws raster images only: use a .png name or --backend cairo");
   }
 }
 

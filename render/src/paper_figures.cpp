@@ -1,10 +1,10 @@
 #include "dvp/render/paper_figures.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <fmt/format.h>
 
 #include "dvp/base/error.hpp"
 
@@ -25,8 +25,9 @@ FigurePanel panel(const sim::RunRecord& run, int index) {
 
 void need_steps(const sim::RunRecord& run, int n, int figure) {
   if (static_cast<int>(run.steps.size()) < n) {
-    throw InputError(run.scenario.name, fmt::format("Fig. {} needs at least {} steps, the run has {}", figure, n,
-                                                    run.steps.size()));
+    throw InputError(run.scenario.name,
+                     fmt::format("Fig. {} needs at least {} steps, the run has {}", figure, n,
+                                 run.steps.size()));
   }
 }
 
@@ -36,19 +37,26 @@ double planned_swerve(const sim::VehicleRecord& v) {
   return v.planned->points.back().y - v.state.y;
 }
 
+// Fig. 4: a vehicle this slow has finished its manoeuvre (braked to a stop).
+constexpr double kHalted_mps = 0.5;
+
 }  // namespace
 
 const std::vector<PaperFigure>& paper_figures() {
   static const std::vector<PaperFigure> kFigures{
       {1, "fig1_two_mevs.toml",
-       "Figure 1. Desired and planned trajectories resulting in cooperation; circles are planned trajectory "
-       "points, crosses are desired trajectory. X-axis extends right, Y-axis up; X and Y directions are shown "
+       "Figure 1. Desired and planned trajectories resulting in cooperation; circles are planned "
+       "trajectory "
+       "points, crosses are desired trajectory. X-axis extends right, Y-axis up; X and Y "
+       "directions are shown "
        "at equal scale, with a lane spacing of {lane} m and vehicle length of {length} m."},
-      {2, "fig2_three_mevs_4_lanes.toml", "Figure 2. Spontaneous cooperation amongst three vehicles"},
+      {2, "fig2_three_mevs_4_lanes.toml",
+       "Figure 2. Spontaneous cooperation amongst three vehicles"},
       {3, "fig3_three_mevs_3_lanes.toml",
        "Figure 3. Safe default behaviour (braking) by M1 if cooperative swerving is not possible"},
       {4, "fig4_five_mevs.toml", "Figure 4. Five MEVs cooperatively avoid obstruction"},
-      {5, "fig5_race_symmetric.toml", "Figure 5. Unwanted oscillatory behaviour emerging in symmetric situation"},
+      {5, "fig5_race_symmetric.toml",
+       "Figure 5. Unwanted oscillatory behaviour emerging in symmetric situation"},
   };
   return kFigures;
 }
@@ -99,6 +107,9 @@ FigureSpec paper_figure_spec(int number, const sim::RunRecord& run) {
       const int k = first_hard_braking_step(run);
       if (k < 0) throw InputError(run.scenario.name, "Fig. 3 needs a vehicle M1");
       spec.panels.push_back(panel(run, k));
+      if (const auto* m1 = find(run.steps[static_cast<std::size_t>(k)], "M1")) {
+        spec.panels.back().header += fmt::format("   M1 braking: a = {:.1f} m/s\u00b2", m1->state.accel);
+      }
       break;
     }
     case 4: {
@@ -114,7 +125,9 @@ FigureSpec paper_figure_spec(int number, const sim::RunRecord& run) {
       for (std::size_t i = 0; i < run.steps.size(); ++i) {
         bool all_past = true;
         for (const auto& v : run.steps[i].vehicles) {
-          if (v.spec.kind == sim::VehicleKind::kMev && v.state.x - v.spec.length_m / 2.0 <= obstacle_x) all_past = false;
+          const bool past = v.state.x - v.spec.length_m / 2.0 > obstacle_x;
+          const bool halted = std::abs(v.state.speed) < kHalted_mps;
+          if (v.spec.kind == sim::VehicleKind::kMev && !past && !halted) all_past = false;
         }
         if (all_past) {
           end = static_cast<int>(i);
@@ -122,7 +135,8 @@ FigureSpec paper_figure_spec(int number, const sim::RunRecord& run) {
         }
       }
       end = std::max(end, 3);
-      for (int k = 0; k < 4; ++k) spec.panels.push_back(panel(run, static_cast<int>(std::lround(end * k / 3.0))));
+      for (int k = 0; k < 4; ++k)
+        spec.panels.push_back(panel(run, static_cast<int>(std::lround(end * k / 3.0))));
       break;
     }
     case 5: {
@@ -148,7 +162,8 @@ FigureSpec paper_figure_spec(int number, const sim::RunRecord& run) {
       for (int k = 0; k < 4; ++k) spec.panels.push_back(panel(run, best + k));
       break;
     }
-    default: break;
+    default:
+      break;
   }
   return spec;
 }

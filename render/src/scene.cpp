@@ -13,8 +13,8 @@ std::vector<std::vector<Vec2>> dash_polyline(const std::vector<Vec2>& points, bo
   if (dash_px.empty() || !(total > 0.0) || path.size() < 2) return {path};
 
   std::vector<std::vector<Vec2>> dashes;
-  std::size_t dash = 0;           // index into dash_px
-  double left = dash_px[0];       // length left in the current dash entry
+  std::size_t dash = 0;      // index into dash_px
+  double left = dash_px[0];  // length left in the current dash entry
   bool on = true;
   std::vector<Vec2> current{path[0]};
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {

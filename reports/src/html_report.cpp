@@ -217,10 +217,12 @@ std::string use_case_html(const UseCasePage& u) {
   if (!u.golden_frames.empty()) {
     h += "<h2>Golden images</h2>\n";
     for (const auto& g : u.golden_frames) {
-      h += fmt::format("<h3>step {}: {} ({} mismatched pixels, budget {})</h3>\n", g.step,
+      h += fmt::format("<h3>{}: {} ({} mismatched pixels, budget {})</h3>\n",
+                       html_escape(g.label.empty() ? fmt::format("step {}", g.step) : g.label),
                        g.pass ? "<span class=\"pass\">pass</span>" : "<span class=\"fail\">FAIL</span>", g.mismatched,
                        g.budget);
       if (g.pass) continue;
+      if (!g.message.empty()) h += fmt::format("<p class=\"meta\">{}</p>\n", html_escape(g.message));
       h += "<div class=\"golden\">\n";
       for (const auto& [label, path] : {std::pair<const char*, const std::string&>{"baseline", g.baseline},
                                         {"actual", g.actual},

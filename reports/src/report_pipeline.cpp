@@ -14,6 +14,7 @@
 
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/golden/frames.hpp"
 #include "dvp/render/cairo_backend.hpp"
 #include "dvp/render/compose.hpp"
 #include "dvp/render/png.hpp"
@@ -65,6 +66,11 @@ std::vector<fs::path> suite_scenarios(const fs::path& folder) {
   return out;
 }
 
+render::FrameOptions with_fixed_view(const sim::RunRecord& run, render::FrameOptions options) {
+  if (!options.view && !run.steps.empty()) options.view = render::resolve_view(run, render::style_for(options));
+  return options;
+}
+
 std::vector<int> key_frame_steps(int steps, int count) {
   std::vector<int> out;
   if (steps <= 0 || count <= 0) return out;
@@ -112,9 +118,10 @@ UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scen
   std::optional<VideoWriter> webm;
   double render_s = 0.0, encode_s = 0.0, key_s = 0.0;
   report("render+encode", 0.0);
+  const render::FrameOptions frame_options = with_fixed_view(run, options.frame);
   for (int s = 0; s < steps; ++s) {
     t0 = Clock::now();
-    const render::Image frame = render::render_frame(run, s, options.frame, options.backend);
+    const render::Image frame = render::render_frame(run, s, frame_options, options.backend);
     render_s += seconds_since(t0);
     t0 = Clock::now();
     if (!mp4) {
@@ -147,7 +154,7 @@ UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scen
   t0 = Clock::now();
   int thumb_step = steps / 2;
   if (page.metrics.min_separation.step >= 0) thumb_step = page.metrics.min_separation.step;
-  render::FrameOptions thumb = options.frame;
+  render::FrameOptions thumb = frame_options;
   thumb.width_px = even(options.thumbnail_width_px);
   thumb.height_px = even(options.thumbnail_width_px * options.frame.height_px / std::max(1, options.frame.width_px));
   render::write_png(render::render_frame(run, thumb_step, thumb, options.backend), asset_dir / "thumb.png",
@@ -182,7 +189,7 @@ UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scen
   t0 = Clock::now();
   if (options.golden) {
     report("golden", 0.92);
-    GoldenOutcome golden = options.golden(run, asset_dir, stem);
+    GoldenOutcome golden = options.golden(run, scenario_file, asset_dir, stem);
     page.golden = golden.status;
     page.golden_note = std::move(golden.note);
     page.golden_frames = std::move(golden.frames);
@@ -284,6 +291,8 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
   }
   out.totals.jobs = jobs;
   out.totals.versions = options.versions;
+  // Renderer libraries and the font (what golden/baselines/VERSIONS records).
+  for (const auto& [lib, version] : golden::machine_versions()) out.totals.versions.emplace_back(lib, version);
   out.totals.versions.emplace_back("FFmpeg", libav_versions());
   out.totals.versions.emplace_back("video encoder", fmt::format("{} (crf {}, preset {}, {} fps)", encoder_name(options.video.codec),
                                                                 options.video.crf, options.video.preset, options.video.fps));

@@ -2,8 +2,14 @@
 
 namespace dvp::sim {
 
-Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, const PlannerOptions& options,
-              PlannerScratch& scratch, int& evaluations) {
+Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, std::span<const Controls> other_warm,
+              const PlannerOptions& options, PlannerScratch& scratch, int& evaluations) {
+  // Start from the cheaper of this mode's previous solution and the other mode's: when
+  // the others have made way, the swerve this vehicle desired is what it now plans.
+  evaluations += 2;
+  if (cost::total(context, other_warm, scratch.points) < cost::total(context, warm, scratch.points)) {
+    warm = other_warm;
+  }
   const std::size_t blocks = warm.size();
   scratch.blocks.resize(blocks);
   std::vector<double> x0(2 * blocks);
@@ -42,12 +48,12 @@ Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, 
 }
 
 PlanResult plan_update(const PlanInput& in, const PlannerOptions& options, PlannerScratch& scratch) {
-  cost::CostContext context{in.state,      in.spec.length_m, in.spec.width_m, in.prediction,
-                            in.road,       in.weights,       in.planned_opponents};
+  cost::CostContext context{in.state,   in.phase_s, in.spec.length_m,     in.spec.width_m,
+                            in.prediction, in.road,  in.weights,          in.planned_opponents};
   PlanResult r;
-  r.planned = optimise(context, in.warm_planned, options, scratch, r.evaluations);
+  r.planned = optimise(context, in.warm_planned, in.warm_desired, options, scratch, r.evaluations);
   context.opponents = in.desired_opponents;
-  r.desired = optimise(context, in.warm_desired, options, scratch, r.evaluations);
+  r.desired = optimise(context, in.warm_desired, in.warm_planned, options, scratch, r.evaluations);
   r.importance = cost::importance(r.desired.cost, r.planned.cost);
   return r;
 }

@@ -21,6 +21,7 @@ struct PlannerOptions {
 struct PlanInput {
   VehicleSpec spec;
   VehicleState state;
+  double phase_s = 0.0;  // time into the current control period; warm starts are aligned to it
   Prediction prediction;
   Road road;
   Weights weights;
@@ -53,8 +54,9 @@ struct PlannerScratch {
 
 PlanResult plan_update(const PlanInput& input, const PlannerOptions& options, PlannerScratch& scratch);
 
-// Optimises one trajectory (either mode) from `warm`, both steering hints.
-Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, const PlannerOptions& options,
-              PlannerScratch& scratch, int& evaluations);
+// Optimises one trajectory (either mode), both steering hints, from the cheaper of
+// `warm` (this mode's previous solution) and `other_warm` (the other mode's).
+Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, std::span<const Controls> other_warm,
+              const PlannerOptions& options, PlannerScratch& scratch, int& evaluations);
 
 }  // namespace dvp::sim

@@ -6,11 +6,12 @@
 namespace dvp::sim {
 
 void predict(const VehicleState& start, std::span<const Controls> blocks, const Prediction& prediction,
-             std::vector<TrajectoryPoint>& out) {
+             double phase_s, std::vector<TrajectoryPoint>& out) {
   out.resize(static_cast<std::size_t>(prediction.points));
   VehicleState s = start;
+  const int last = static_cast<int>(blocks.size()) - 1;
   for (int i = 0; i < prediction.points; ++i) {
-    const Controls c = blocks[static_cast<std::size_t>(i / prediction.decimation)];
+    const Controls c = blocks[static_cast<std::size_t>(std::min(prediction.block_of(phase_s, i), last))];
     s = advance(s, c, prediction.dt_s);
     auto& p = out[static_cast<std::size_t>(i)];
     p.state = s;

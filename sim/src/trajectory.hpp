@@ -20,10 +20,11 @@ struct TrajectoryPoint {
 };
 
 // Rolls the kinematic model forward `prediction.points` steps of `prediction.dt_s`,
-// holding control block b = i / decimation for point i (II.D). `out` is resized, so a
-// reused vector does not allocate after the first call.
+// holding control block prediction.block_of(phase_s, i) over interval i (II.D; blocks
+// past the end of `blocks` hold its last). `out` is resized, so a reused vector does
+// not allocate after the first call.
 void predict(const VehicleState& start, std::span<const Controls> blocks, const Prediction& prediction,
-             std::vector<TrajectoryPoint>& out);
+             double phase_s, std::vector<TrajectoryPoint>& out);
 
 // Another actor as seen by a planner: positions, velocities and orientation at the
 // planner's own prediction times t_k + (i+1) dt.

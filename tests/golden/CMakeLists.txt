@@ -1,7 +1,15 @@
-# Comparator and PNG I/O unit tests (label `unit`). The manifest-driven golden suite
-# (label `golden`) is defined below it.
+# Comparator, PNG I/O, manifest and check/update unit tests (label `unit`), then the
+# manifest-driven golden suite (label `golden`).
 find_package(PNG REQUIRED)
 dvp_add_test(NAME dvp_golden_tests
-  SOURCES compare_test.cpp png_test.cpp png_fixtures.cpp
+  SOURCES compare_test.cpp png_test.cpp png_fixtures.cpp manifest_test.cpp versions_test.cpp check_test.cpp
   LIBS dvp::golden dvp::image PNG::PNG
   LABELS unit)
+
+# One test per golden/manifest.toml case; actual and diff images of failures go to
+# <build>/tests/golden/golden-out/. Bless baselines with `dvp golden update`.
+dvp_add_test(NAME dvp_golden_suite
+  SOURCES golden_suite_test.cpp png_fixtures.cpp
+  LIBS dvp::golden_frames PNG::PNG
+  LABELS golden)
+target_compile_definitions(dvp_golden_suite PRIVATE DVP_GOLDEN_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden-out")

@@ -3,3 +3,11 @@ dvp_add_test(NAME dvp_render_tests
           backends_agree_test.cpp frame_test.cpp paper_figures_test.cpp
   LIBS dvp::render
   LABELS unit)
+
+# The `dvp render` command run as a program (exit codes, no file on bad input).
+dvp_add_test(NAME dvp_render_cli_tests
+  SOURCES cli_render_test.cpp
+  LIBS dvp::sim
+  LABELS unit)
+target_compile_definitions(dvp_render_cli_tests PRIVATE DVP_CLI="$<TARGET_FILE:dvp>")
+add_dependencies(dvp_render_cli_tests dvp)

@@ -1,8 +1,8 @@
 // DESIGN.md/issue 4: a frame drawn by Cairo and by GL differs in at most 2 % of pixels
 // under a perceptual per-pixel threshold.
-#include <cstdio>
-
 #include <gtest/gtest.h>
+
+#include <cstdio>
 
 #include "dvp/render/cairo_backend.hpp"
 #include "dvp/render/compose.hpp"
@@ -25,8 +25,9 @@ TEST(BackendsAgree, CairoAndGlFramesDifferInAtMostTwoPercentOfPixels) {
   for (int step : {0, 3}) {
     const Scene scene = compose(run, step);
     const DiffCount d = count_differing(draw_cairo(scene), draw_gl(scene), kThreshold);
-    std::printf("[ measured ] step %d, 1600x600: %ld of %ld pixels differ (%.3f %%, budget %.1f %%)\n", step,
-                d.differing, d.total, 100.0 * d.fraction(), 100.0 * kBudget);
+    std::printf(
+        "[ measured ] step %d, 1600x600: %ld of %ld pixels differ (%.3f %%, budget %.1f %%)\n",
+        step, d.differing, d.total, 100.0 * d.fraction(), 100.0 * kBudget);
     EXPECT_LE(d.fraction(), kBudget);
   }
 }
@@ -38,8 +39,8 @@ TEST(BackendsAgree, FigureWithCaptionAgreesToo) {
   fig.caption = "Figure 1. Desired and planned trajectories resulting in cooperation.";
   const Scene scene = compose_figure(fig);
   const DiffCount d = count_differing(draw_cairo(scene), draw_gl(scene), kThreshold);
-  std::printf("[ measured ] 4-panel figure %dx%d: %.3f %% of pixels differ\n", scene.width_px, scene.height_px,
-              100.0 * d.fraction());
+  std::printf("[ measured ] 4-panel figure %dx%d: %.3f %% of pixels differ\n", scene.width_px,
+              scene.height_px, 100.0 * d.fraction());
   EXPECT_LE(d.fraction(), kBudget);
 }
 
@@ -49,10 +50,12 @@ TEST(BackendsAgree, TheCheckSeesARealDifference) {
   const auto run = two_mev_run(4, 23);
   auto moved = run;
   for (auto& v : moved.steps[3].vehicles) v.state.y += 1.0;
-  const DiffCount d = count_differing(draw_cairo(compose(run, 3)), draw_gl(compose(moved, 3)), kThreshold);
+  const DiffCount d =
+      count_differing(draw_cairo(compose(run, 3)), draw_gl(compose(moved, 3)), kThreshold);
   std::printf("[ measured ] vehicles moved 1 m: %.3f %% of pixels differ\n", 100.0 * d.fraction());
   EXPECT_GT(d.fraction(), kBudget);
-  EXPECT_EQ(count_differing(draw_cairo(compose(run, 3)), draw_cairo(compose(run, 3)), 0.0).differing, 0);
+  EXPECT_EQ(
+      count_differing(draw_cairo(compose(run, 3)), draw_cairo(compose(run, 3)), 0.0).differing, 0);
 }
 
 }  // namespace

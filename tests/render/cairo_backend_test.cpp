@@ -1,12 +1,12 @@
 #include "dvp/render/cairo_backend.hpp"
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
-#include <unistd.h>
 
 #include "dvp/base/error.hpp"
 #include "dvp/render/compose.hpp"
@@ -70,7 +70,8 @@ using namespace testing;
     }
     i = j + 1;
   }
-  if (!stack.empty()) return ::testing::AssertionFailure() << "<" << stack.back() << "> never closed";
+  if (!stack.empty())
+    return ::testing::AssertionFailure() << "<" << stack.back() << "> never closed";
   if (roots != 1) return ::testing::AssertionFailure() << roots << " root elements";
   return ::testing::AssertionSuccess();
 }
@@ -82,14 +83,17 @@ TEST(XmlCheck, RejectsBrokenDocuments) {
   EXPECT_FALSE(well_formed_xml("<svg></svg><svg></svg>"));
 }
 
-TEST(CairoBackend, KnownPixelsHaveTheirColours) { expect_known_scene_pixels(draw_cairo(known_scene())); }
+TEST(CairoBackend, KnownPixelsHaveTheirColours) {
+  expect_known_scene_pixels(draw_cairo(known_scene()));
+}
 
 TEST(CairoBackend, ComposedFrameShowsRoadAndVehicleColours) {
   const auto run = two_mev_run();
   Style style;
   const Scene scene = compose(run, 0, style);
   const Image img = draw_cairo(scene);
-  const ViewTransform tf = ViewTransform::fit(resolve_view(run, style), plot_area({0, 0, 1600, 600}, style));
+  const ViewTransform tf =
+      ViewTransform::fit(resolve_view(run, style), plot_area({0, 0, 1600, 600}, style));
   // Rear of M1's body: its light tint of Okabe-Ito blue.
   const Vec2 m1 = tf.to_px(-1.5, 1.25 - 0.4);
   const Rgba body = at(img, static_cast<int>(m1.x), static_cast<int>(m1.y));
@@ -98,13 +102,15 @@ TEST(CairoBackend, ComposedFrameShowsRoadAndVehicleColours) {
   EXPECT_LT(body.r, 200);
   // Empty road between M2 and the top edge, at x = 15 m: road surface grey.
   const Vec2 road = tf.to_px(15.0, 6.4);
-  EXPECT_TRUE(near_colour(img, static_cast<int>(road.x), static_cast<int>(road.y), {236, 236, 236, 255}));
+  EXPECT_TRUE(
+      near_colour(img, static_cast<int>(road.x), static_cast<int>(road.y), {236, 236, 236, 255}));
   // Obstacle rear: dark grey.
   const Vec2 h1 = tf.to_px(20.6, 1.25 + 0.4);
   EXPECT_TRUE(near_colour(img, static_cast<int>(h1.x), static_cast<int>(h1.y), {77, 77, 77, 255}));
   // Off the road, below it (y = -0.3 m): white.
   const Vec2 off = tf.to_px(15.0, -0.35);
-  EXPECT_TRUE(near_colour(img, static_cast<int>(off.x), static_cast<int>(off.y), {255, 255, 255, 255}));
+  EXPECT_TRUE(
+      near_colour(img, static_cast<int>(off.x), static_cast<int>(off.y), {255, 255, 255, 255}));
 }
 
 TEST(CairoBackend, PngHasSignatureAndSize) {
@@ -113,7 +119,8 @@ TEST(CairoBackend, PngHasSignatureAndSize) {
   EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
   EXPECT_EQ(png.substr(12, 4), "IHDR");
   auto be32 = [&](std::size_t o) {
-    return (static_cast<unsigned char>(png[o]) << 24) | (static_cast<unsigned char>(png[o + 1]) << 16) |
+    return (static_cast<unsigned char>(png[o]) << 24) |
+           (static_cast<unsigned char>(png[o + 1]) << 16) |
            (static_cast<unsigned char>(png[o + 2]) << 8) | static_cast<unsigned char>(png[o + 3]);
   };
   EXPECT_EQ(be32(16), 200);
@@ -139,7 +146,8 @@ TEST(CairoBackend, PdfHasHeaderXrefAndEofAndEmbedsTheFont) {
   const long offset = std::stol(pdf.substr(sx + 9));
   ASSERT_GT(offset, 0);
   ASSERT_LT(static_cast<std::size_t>(offset), pdf.size());
-  EXPECT_EQ(pdf.compare(static_cast<std::size_t>(offset), 4, "xref"), 0);  // startxref points at the table
+  EXPECT_EQ(pdf.compare(static_cast<std::size_t>(offset), 4, "xref"),
+            0);  // startxref points at the table
   EXPECT_NE(pdf.find("DejaVuSans"), std::string::npos);
   EXPECT_NE(pdf.find("/FontFile"), std::string::npos);
   EXPECT_EQ(pdf.find("fontconfig"), std::string::npos);
@@ -150,13 +158,15 @@ TEST(CairoBackend, SameFrameTwiceGivesIdenticalBytes) {
   const Scene scene = compose(run, 2);
   EXPECT_TRUE(draw_cairo(scene) == draw_cairo(compose(run, 2)));
   for (const auto f : {FileFormat::kPng, FileFormat::kSvg, FileFormat::kPdf}) {
-    EXPECT_TRUE(encode_cairo(scene, f) == encode_cairo(scene, f)) << "format " << static_cast<int>(f);
+    EXPECT_TRUE(encode_cairo(scene, f) == encode_cairo(scene, f))
+        << "format " << static_cast<int>(f);
   }
   EXPECT_FALSE(draw_cairo(compose(run, 0)) == draw_cairo(scene));  // and different steps differ
 }
 
 TEST(CairoBackend, WritesAtomicallyAndRejectsUnknownExtensions) {
-  const auto dir = std::filesystem::temp_directory_path() / ("dvp_render_test_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("dvp_render_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const Scene scene = known_scene();
   EXPECT_THROW(write_cairo(scene, dir / "frame.jpg"), InputError);

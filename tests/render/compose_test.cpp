@@ -1,9 +1,9 @@
 #include "dvp/render/compose.hpp"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <gtest/gtest.h>
 
 #include "dvp/base/error.hpp"
 #include "test_runs.hpp"
@@ -22,7 +22,9 @@ std::vector<T> of(const Scene& s, Role role) {
   return out;
 }
 
-bool inside(const RectPx& r, Vec2 p) { return p.x >= r.x && p.x <= r.x + r.w && p.y >= r.y && p.y <= r.y + r.h; }
+bool inside(const RectPx& r, Vec2 p) {
+  return p.x >= r.x && p.x <= r.x + r.w && p.y >= r.y && p.y <= r.y + r.h;
+}
 
 TEST(Compose, OneCirclePerPlannedPointOneCrossPerDesiredPointOneBoxPerVehicle) {
   const auto run = two_mev_run(4, 23);
@@ -94,8 +96,8 @@ TEST(Compose, MovingHdvIsAVehicleNotAnObstacle) {
 TEST(Compose, FittedViewHoldsEveryVehicleAndPointAtEqualScale) {
   const auto run = two_mev_run();
   const sim::View v = fit_view(run);
-  EXPECT_LE(v.x_min_m, -2.0);   // M1's rear at step 0
-  EXPECT_GE(v.x_max_m, 24.0);   // the obstacle's front; last points at 1.8 + 24.15
+  EXPECT_LE(v.x_min_m, -2.0);  // M1's rear at step 0
+  EXPECT_GE(v.x_max_m, 24.0);  // the obstacle's front; last points at 1.8 + 24.15
   EXPECT_GE(v.x_max_m, 1.8 + 1.05 * 23);
   EXPECT_LE(v.y_min_m, 0.0);
   EXPECT_GE(v.y_max_m, 7.5);
@@ -123,7 +125,7 @@ TEST(Compose, YIsUpAndXIsRight) {
   const Scene s = compose(run, 0);
   const auto bodies = of<Box>(s, Role::kVehicle);
   const auto obstacle = of<Box>(s, Role::kObstacle);
-  EXPECT_LT(bodies[1].centre.y, bodies[0].centre.y);  // M2 (y = 3.75) above M1 (1.25)
+  EXPECT_LT(bodies[1].centre.y, bodies[0].centre.y);    // M2 (y = 3.75) above M1 (1.25)
   EXPECT_GT(obstacle[0].centre.x, bodies[0].centre.x);  // H1 ahead, to the right
 }
 
@@ -164,15 +166,17 @@ TEST(ComposeFigure, StacksPanelsAtOneScaleWithCaptionBelow) {
   const auto run = two_mev_run();
   FigureSpec fig;
   for (int k = 0; k < 4; ++k) fig.panels.push_back({&run, k, "Step " + std::to_string(k)});
-  fig.caption = "Figure 1. Desired and planned trajectories resulting in cooperation; circles are planned "
-                "trajectory points, crosses are desired trajectory.";
+  fig.caption =
+      "Figure 1. Desired and planned trajectories resulting in cooperation; circles are planned "
+      "trajectory points, crosses are desired trajectory.";
   fig.width_px = 1000;
   const Scene s = compose_figure(fig);
   EXPECT_EQ(s.width_px, 1000);
   EXPECT_EQ(of<Circle>(s, Role::kPlannedPoint).size(), 4u * 46u);
   const auto headers = of<Text>(s, Role::kStepLabel);
   ASSERT_EQ(headers.size(), 4u);
-  for (std::size_t i = 1; i < headers.size(); ++i) EXPECT_GT(headers[i].anchor.y, headers[i - 1].anchor.y);
+  for (std::size_t i = 1; i < headers.size(); ++i)
+    EXPECT_GT(headers[i].anchor.y, headers[i - 1].anchor.y);
   const auto caption = of<Text>(s, Role::kCaption);
   ASSERT_GE(caption.size(), 1u);
   EXPECT_EQ(caption[0].utf8.rfind("Figure 1.", 0), 0u);
@@ -181,6 +185,7 @@ TEST(ComposeFigure, StacksPanelsAtOneScaleWithCaptionBelow) {
     EXPECT_LE(line.anchor.x + text_width_px(line.utf8, line.size_px), 1000.0);
     EXPECT_LT(line.anchor.y, s.height_px);
   }
+  EXPECT_EQ(of<Circle>(s, Role::kLegend).size(), 1u);  // one key for all panels
   // Same scale in every panel: M1's body has the same size.
   const auto bodies = of<Box>(s, Role::kVehicle);
   ASSERT_EQ(bodies.size(), 8u);

@@ -1,8 +1,8 @@
 #include "dvp/render/gl_backend.hpp"
 
-#include <cstdlib>
-
 #include <gtest/gtest.h>
+
+#include <cstdlib>
 
 #include "dvp/render/compose.hpp"
 #include "test_runs.hpp"

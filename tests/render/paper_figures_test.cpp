@@ -24,7 +24,8 @@ TEST(PaperFigures, Fig1IsSteps0To3WithLaneSpacingAndLengthInTheCaption) {
   const FigureSpec spec = paper_figure_spec(1, run);
   ASSERT_EQ(spec.panels.size(), 4u);
   for (int k = 0; k < 4; ++k) EXPECT_EQ(spec.panels[k].step, k);
-  EXPECT_NE(spec.caption.find("lane spacing of 2.5 m and vehicle length of 4.0 m"), std::string::npos);
+  EXPECT_NE(spec.caption.find("lane spacing of 2.5 m and vehicle length of 4.0 m"),
+            std::string::npos);
 }
 
 TEST(PaperFigures, Fig2IsStep6) {
@@ -41,6 +42,7 @@ TEST(PaperFigures, Fig3IsTheFirstStepOfHardBraking) {
   run.steps[7].vehicles[0].state.accel = -7.5;
   EXPECT_EQ(first_hard_braking_step(run), 6);
   EXPECT_EQ(paper_figure_spec(3, run).panels.at(0).step, 6);
+  EXPECT_NE(paper_figure_spec(3, run).panels.at(0).header.find("a = -6.5 m/s"), std::string::npos);
   run.steps[6].vehicles[0].state.accel = -4.0;
   run.steps[7].vehicles[0].state.accel = -5.0;
   EXPECT_EQ(first_hard_braking_step(run), 7);  // never -6: the strongest braking
@@ -58,6 +60,18 @@ TEST(PaperFigures, Fig4EndsWhenEveryMevIsPastTheObstacle) {
   EXPECT_EQ(spec.panels[0].step, 0);
   EXPECT_EQ(spec.panels[3].step, 31);  // x - 2 > 22 first at step 31
   EXPECT_LT(spec.panels[1].step, spec.panels[2].step);
+  // A vehicle that brakes to a halt before the obstacle also ends the manoeuvre.
+  for (auto& s : run.steps) {
+    if (s.step >= 12) {
+      s.vehicles[0].state.x = 5.0;
+      s.vehicles[0].state.speed = 0.0;
+    }
+  }
+  EXPECT_EQ(paper_figure_spec(4, run).panels[3].step, 31);  // M2 still has to pass
+  for (auto& s : run.steps) {
+    if (s.step >= 15) s.vehicles[1].state.speed = 0.2;
+  }
+  EXPECT_EQ(paper_figure_spec(4, run).panels[3].step, 15);
 }
 
 TEST(PaperFigures, Fig5FindsTheAlternatingWindow) {

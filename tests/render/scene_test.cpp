@@ -1,15 +1,16 @@
 #include "dvp/render/scene.hpp"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace dvp::render {
 namespace {
 
 double length(const std::vector<Vec2>& p) {
   double l = 0.0;
-  for (std::size_t i = 0; i + 1 < p.size(); ++i) l += std::hypot(p[i + 1].x - p[i].x, p[i + 1].y - p[i].y);
+  for (std::size_t i = 0; i + 1 < p.size(); ++i)
+    l += std::hypot(p[i + 1].x - p[i].x, p[i + 1].y - p[i].y);
   return l;
 }
 

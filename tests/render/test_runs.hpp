@@ -26,7 +26,8 @@ inline sim::VehicleRecord hdv(const std::string& id, double x, double y, double 
   return v;
 }
 
-inline sim::TrajectoryRecord straight(double x, double y, double dy_per_point, int n, double dx = 1.05) {
+inline sim::TrajectoryRecord straight(double x, double y, double dy_per_point, int n,
+                                      double dx = 1.05) {
   sim::TrajectoryRecord t;
   for (int i = 1; i <= n; ++i) t.points.push_back({x + dx * i, y + dy_per_point * i});
   t.cost = 1.0;

@@ -24,12 +24,15 @@ inline Scene known_scene() {
   s.width_px = 200;
   s.height_px = 100;
   s.items.push_back(FilledRect{{10, 10, 40, 40}, kRed, Role::kDecoration});
-  s.items.push_back(Box{{100, 50}, 60, 20, std::acos(-1.0) / 2.0, kBlue, std::nullopt, Role::kVehicle});
+  s.items.push_back(
+      Box{{100, 50}, 60, 20, std::acos(-1.0) / 2.0, kBlue, std::nullopt, Role::kVehicle});
   s.items.push_back(Circle{{160, 30}, 15, std::nullopt, kGreen, Role::kPlannedPoint});
   s.items.push_back(Clip{RectPx{0, 0, 150, 100}});
-  s.items.push_back(Polyline{{{120, 90}, {190, 90}}, Stroke{{0, 0, 0, 255}, 4.0, {}}, false, Role::kRoadEdge});
+  s.items.push_back(
+      Polyline{{{120, 90}, {190, 90}}, Stroke{{0, 0, 0, 255}, 4.0, {}}, false, Role::kRoadEdge});
   s.items.push_back(Clip{std::nullopt});
-  s.items.push_back(Text{{195, 2}, "M1", 12.0, {0, 0, 0, 255}, HAlign::kRight, VAlign::kTop, Role::kVehicleLabel});
+  s.items.push_back(Text{
+      {195, 2}, "M1", 12.0, {0, 0, 0, 255}, HAlign::kRight, VAlign::kTop, Role::kVehicleLabel});
   return s;
 }
 
@@ -38,14 +41,16 @@ inline Rgba at(const Image& img, int x, int y) {
   return {p[0], p[1], p[2], p[3]};
 }
 
-inline ::testing::AssertionResult near_colour(const Image& img, int x, int y, Rgba want, int tol = 0) {
+inline ::testing::AssertionResult near_colour(const Image& img, int x, int y, Rgba want,
+                                              int tol = 0) {
   const Rgba got = at(img, x, y);
-  const int d = std::max({std::abs(got.r - want.r), std::abs(got.g - want.g), std::abs(got.b - want.b),
-                          std::abs(got.a - want.a)});
+  const int d = std::max({std::abs(got.r - want.r), std::abs(got.g - want.g),
+                          std::abs(got.b - want.b), std::abs(got.a - want.a)});
   if (d <= tol) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "pixel (" << x << "," << y << ") is (" << int(got.r) << "," << int(got.g)
-                                       << "," << int(got.b) << "," << int(got.a) << "), expected (" << int(want.r)
-                                       << "," << int(want.g) << "," << int(want.b) << "," << int(want.a) << ")";
+  return ::testing::AssertionFailure()
+         << "pixel (" << x << "," << y << ") is (" << int(got.r) << "," << int(got.g) << ","
+         << int(got.b) << "," << int(got.a) << "), expected (" << int(want.r) << "," << int(want.g)
+         << "," << int(want.b) << "," << int(want.a) << ")";
 }
 
 // Dark pixels (any channel below 128) inside a rectangle: shows text was drawn.
@@ -67,9 +72,9 @@ inline void expect_known_scene_pixels(const Image& img) {
   EXPECT_TRUE(near_colour(img, 30, 30, kRed));
   EXPECT_TRUE(near_colour(img, 11, 11, kRed));
   EXPECT_TRUE(near_colour(img, 55, 30, kWhite));
-  EXPECT_TRUE(near_colour(img, 100, 25, kBlue));   // the turned box is tall...
+  EXPECT_TRUE(near_colour(img, 100, 25, kBlue));  // the turned box is tall...
   EXPECT_TRUE(near_colour(img, 100, 75, kBlue));
-  EXPECT_TRUE(near_colour(img, 80, 50, kWhite));   // ...and narrow
+  EXPECT_TRUE(near_colour(img, 80, 50, kWhite));  // ...and narrow
   EXPECT_TRUE(near_colour(img, 160, 30, kGreen));
   EXPECT_TRUE(near_colour(img, 160, 42, kGreen));
   EXPECT_TRUE(near_colour(img, 160, 48, kWhite));

@@ -24,7 +24,7 @@ UseCasePage hostile_page() {
   u.plots.push_back({"<plot>", "t/plot-speed.svg"});
   u.golden = GoldenStatus::kFail;
   u.golden_note = "<note>";
-  u.golden_frames.push_back({3, false, 10, 0, "t/b.png", "t/a.png", "t/d.png"});
+  u.golden_frames.push_back({"cairo step 3", "<msg>", 3, false, 10, 0, "t/b.png", "t/a.png", "t/d.png"});
   return u;
 }
 
@@ -52,6 +52,7 @@ TEST(HtmlPages, ScenarioTextIsEscapedEverywhere) {
     EXPECT_EQ(html.find("<b>"), std::string::npos);
     EXPECT_EQ(html.find("<M1>"), std::string::npos);
     EXPECT_EQ(html.find("<note>"), std::string::npos);
+    EXPECT_EQ(html.find("<msg>"), std::string::npos);
     EXPECT_EQ(html.find("<lib>"), std::string::npos);
     EXPECT_NE(html.find("&lt;script&gt;alert(1)&lt;/script&gt;"), std::string::npos);
     // Self-contained: no remote resources.

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "dvp/base/error.hpp"
+#include "dvp/sim/simulator.hpp"
 
 namespace fs = std::filesystem;
 using namespace dvp;
@@ -196,6 +197,18 @@ TEST(ReportPipeline, JobsDoNotChangeTheOutput) {
     done += e.stage == "done" ? 1 : 0;
   }
   EXPECT_EQ(done, 2);
+  fs::remove_all(dir);
+}
+
+TEST(ReportPipeline, FixedViewGivesTheSamePixels) {
+  const fs::path dir = fresh_dir("view");
+  const sim::RunRecord run = sim::simulate(sim::load_scenario(write_scenario(dir, "v", "V", "")));
+  render::FrameOptions frame;
+  frame.width_px = 320;
+  frame.height_px = 120;
+  const render::FrameOptions fixed = reports::with_fixed_view(run, frame);
+  ASSERT_TRUE(fixed.view.has_value());
+  for (const int s : {0, 5, 10}) EXPECT_TRUE(render::render_frame(run, s, frame) == render::render_frame(run, s, fixed));
   fs::remove_all(dir);
 }
 

@@ -11,7 +11,7 @@ namespace {
 
 PlanInput input_at(const VehicleState& s, std::span<const cost::Opponent> planned,
                    std::span<const cost::Opponent> desired, std::span<const Controls> warm) {
-  return PlanInput{{"M1", VehicleKind::kMev, 4.0, 1.8}, s, Prediction{}, Road{3, 2.5}, default_weights(),
+  return PlanInput{{"M1", VehicleKind::kMev, 4.0, 1.8}, s, 0.0, Prediction{}, Road{3, 2.5}, default_weights(),
                    planned, desired, warm, warm};
 }
 
@@ -38,7 +38,7 @@ TEST(Planner, AvoidsAStationaryObstacleAhead) {
   PlannerScratch scratch;
   const auto r = plan_update(input_at({0, 1.25, 0, 15, 0, 0}, opp, opp, warm), {}, scratch);
   std::vector<TrajectoryPoint> pts;
-  predict({0, 1.25, 0, 15, 0, 0}, r.planned.controls, Prediction{}, pts);
+  predict({0, 1.25, 0, 15, 0, 0}, r.planned.controls, Prediction{}, 0.0, pts);
   for (std::size_t i = 0; i < pts.size(); ++i) {
     EXPECT_FALSE(boxes_overlap({{pts[i].state.x, pts[i].state.y}, pts[i].state.heading, 2.0, 0.9},
                                {{22, 1.25}, 0, 2.0, 0.9}))

@@ -11,7 +11,7 @@ namespace {
 TEST(Prediction, ConstantSpeedPointsStartOneStepAhead) {
   std::vector<TrajectoryPoint> out;
   const std::vector<Controls> blocks(3);
-  predict({0, 1.25, 0, 15, 0, 0}, blocks, Prediction{}, out);
+  predict({0, 1.25, 0, 15, 0, 0}, blocks, Prediction{}, 0.0, out);
   ASSERT_EQ(out.size(), 23u);
   EXPECT_NEAR(out[0].state.x, 1.05, 1e-12);  // 15 m/s * 0.07 s, as in DESIGN's example
   EXPECT_NEAR(out[22].state.x, 15 * 23 * 0.07, 1e-9);
@@ -21,10 +21,26 @@ TEST(Prediction, ConstantSpeedPointsStartOneStepAhead) {
 TEST(Prediction, ControlBlocksAreHeldForDecimationPoints) {
   std::vector<TrajectoryPoint> out;
   const std::vector<Controls> blocks{{1.0, 0.0}, {-2.0, 0.0}, {3.0, 0.0}};
-  predict({}, blocks, Prediction{}, out);
+  predict({}, blocks, Prediction{}, 0.0, out);
   for (int i = 0; i < 23; ++i) EXPECT_EQ(out[static_cast<std::size_t>(i)].controls.jerk, blocks[static_cast<std::size_t>(i / 8)].jerk) << i;
   // Jerk integrates into acceleration: 8 points of +1 m/s^3 over 0.07 s each.
   EXPECT_NEAR(out[7].state.accel, 8 * 0.07, 1e-12);
+}
+
+TEST(Prediction, ControlBlocksAreAnchoredToTheClock) {
+  // 0.3 s into a 0.56 s period, the first block holds for the 0.26 s left of it: the
+  // intervals starting at 0, 0.07, .., 0.21 s; the next block takes over at 0.28 s.
+  const Prediction p;
+  EXPECT_EQ(p.block_of(0.3, 3), 0);
+  EXPECT_EQ(p.block_of(0.3, 4), 1);
+  EXPECT_EQ(p.blocks_touched(0.0), 3);
+  EXPECT_EQ(p.blocks_touched(0.3), 4);
+  std::vector<TrajectoryPoint> out;
+  const std::vector<Controls> blocks{{1, 0}, {2, 0}, {3, 0}, {4, 0}};
+  predict({}, blocks, p, 0.3, out);
+  EXPECT_EQ(out[3].controls.jerk, 1);
+  EXPECT_EQ(out[4].controls.jerk, 2);
+  EXPECT_EQ(out[22].controls.jerk, 4);
 }
 
 TEST(Prediction, HdvKeepsItsMotionAndIsAgedBySensingDelay) {

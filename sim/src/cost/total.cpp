@@ -5,7 +5,7 @@
 namespace dvp::sim::cost {
 
 double total(const CostContext& c, std::span<const Controls> blocks, std::vector<TrajectoryPoint>& scratch) {
-  predict(c.start, blocks, c.prediction, scratch);
+  predict(c.start, blocks, c.prediction, c.phase_s, scratch);
   const std::span<const TrajectoryPoint> own(scratch);
   const Weights& w = c.weights;
   double sum = long_jerk(own, w.long_jerk) + forward_accel(own, w.forward_accel) + lat_jerk(own, w.lat_jerk) +

@@ -19,6 +19,7 @@ struct Opponent {
 
 struct CostContext {
   VehicleState start;
+  double phase_s = 0.0;  // time into the current control period (Prediction::block_of)
   double length_m = 4.0;
   double width_m = 1.8;
   Prediction prediction;

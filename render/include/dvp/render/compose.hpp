@@ -61,8 +61,8 @@ void compose_panel(Scene& scene, const sim::RunRecord& run, int step, const sim:
 // `step` is not a step of `run`.
 Scene compose(const sim::RunRecord& run, int step, const Style& style = {});
 
-// A multi-panel figure: panels stacked top to bottom at a common scale, then the
-// caption wrapped below.
+// A multi-panel figure: panels stacked top to bottom at a common scale (the legend in
+// the top one only), then the caption wrapped below.
 struct FigurePanel {
   const sim::RunRecord* run = nullptr;
   int step = 0;

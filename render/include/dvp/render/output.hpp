@@ -13,6 +13,7 @@ namespace dvp::render {
 // backend, before anything is drawn or written.
 void check_output(const std::filesystem::path& file, Backend backend);
 
-void write_scene(const Scene& scene, const std::filesystem::path& file, Backend backend = Backend::kCairo);
+void write_scene(const Scene& scene, const std::filesystem::path& file,
+                 Backend backend = Backend::kCairo);
 
 }  // namespace dvp::render

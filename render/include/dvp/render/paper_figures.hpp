@@ -24,13 +24,14 @@ const std::vector<PaperFigure>& paper_figures();
 //  Fig. 3: the first step at which M1's acceleration is <= -6 m/s^2 (braking hard);
 //          if it never is, the step of M1's strongest braking.
 //  Fig. 4: four panels evenly spaced from step 0 to the first step at which every MEV
-//          is past the obstacle (or the last step).
+//          is past the obstacle or has halted (< 0.5 m/s), else the last step.
 //  Fig. 5: four consecutive steps, the first window in which M1's planned lateral
 //          end-point flips direction most often (the alternation of IV.C.2).
 // Throws InputError if the run is too short for the figure or lacks M1.
 FigureSpec paper_figure_spec(int number, const sim::RunRecord& run);
 
 // Fig. 3's rule on its own (exposed for tests): -1 when M1 is absent.
-int first_hard_braking_step(const sim::RunRecord& run, const std::string& id = "M1", double accel_mps2 = -6.0);
+int first_hard_braking_step(const sim::RunRecord& run, const std::string& id = "M1",
+                            double accel_mps2 = -6.0);
 
 }  // namespace dvp::render

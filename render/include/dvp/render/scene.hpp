@@ -36,8 +36,8 @@ struct RectPx {
 };
 
 enum class Role : std::uint8_t {
-  kDecoration,     // frames, panel borders
-  kAxis,           // axis lines, ticks and tick labels
+  kDecoration,  // frames, panel borders
+  kAxis,        // axis lines, ticks and tick labels
   kRoadSurface,
   kRoadEdge,       // solid road boundaries
   kLaneMarking,    // dashed lane separators
@@ -45,8 +45,8 @@ enum class Role : std::uint8_t {
   kObstacle,       // a stationary HDV body
   kCollisionMark,  // the extra marking of a vehicle that has collided
   kVehicleLabel,
-  kPlannedPoint,   // circle
-  kDesiredPoint,   // cross
+  kPlannedPoint,  // circle
+  kDesiredPoint,  // cross
   kHdvPrediction,
   kLegend,
   kStepLabel,

@@ -24,6 +24,8 @@ enum class GoldenStatus { kNotChecked, kNoBaseline, kPass, kFail };
 const char* to_string(GoldenStatus status);
 
 struct GoldenFrame {
+  std::string label;    // "cairo step 40"
+  std::string message;  // why it failed (empty on pass)
   int step = 0;
   bool pass = true;
   std::int64_t mismatched = 0;

@@ -27,8 +27,17 @@ struct GoldenOutcome {
   std::string note;
   std::vector<GoldenFrame> frames;
 };
-using GoldenChecker = std::function<GoldenOutcome(const sim::RunRecord& run, const std::filesystem::path& asset_dir,
-                                                  const std::string& asset_rel)>;
+using GoldenChecker =
+    std::function<GoldenOutcome(const sim::RunRecord& run, const std::filesystem::path& scenario_file,
+                                const std::filesystem::path& asset_dir, const std::string& asset_rel)>;
+
+// The golden check of `dvp golden check` for one use-case: the manifest's cases whose
+// scenario file is `scenario_file` are drawn from the use-case's run (at the manifest's
+// size, by each case's backend) and compared with their baselines; failing frames get
+// baseline, actual and diff PNGs under asset_dir/golden/. A use-case the manifest does
+// not list, or whose baselines are missing, is "no baseline". Throws InputError if the
+// manifest cannot be read.
+GoldenChecker manifest_golden_checker(const std::filesystem::path& manifest_file);
 
 struct ReportOptions {
   std::vector<std::filesystem::path> scenarios;
@@ -69,6 +78,11 @@ struct ReportResult {
 // The scenarios of the built-in suite: every *.toml in `folder` except weights.toml,
 // sorted by file name. Throws InputError if the folder is missing or has none.
 std::vector<std::filesystem::path> suite_scenarios(const std::filesystem::path& folder);
+
+// `options` with the road window resolved once for the whole run (the scenario's view,
+// else fitted to every step), so rendering every step does not refit the window each
+// time. The pixels are the same as with `options`.
+render::FrameOptions with_fixed_view(const sim::RunRecord& run, render::FrameOptions options);
 
 // Key-frame steps: `count` steps evenly spaced over [0, steps - 1], first and last
 // included, no duplicates.

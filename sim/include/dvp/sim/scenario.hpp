@@ -1,6 +1,7 @@
 #pragma once
 // A use-case as loaded from scenarios/*.toml: road, prediction settings, weights and
 // vehicles at t = 0. A value type; the run record embeds it fully resolved.
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -28,7 +29,19 @@ struct Prediction {
   int points = 23;
   double dt_s = 0.07;
   int decimation = 8;
-  int control_blocks() const { return (points + decimation - 1) / decimation; }
+  double block_s() const { return decimation * dt_s; }
+  // II.D decimation, anchored to the clock: control changes are held over fixed periods
+  // of block_s() (0.56 s by default) counted from t = 0, so a plan made now and the
+  // plans made at the next steps share the same blocks. This is how many blocks a
+  // horizon starting `phase_s` into the current period touches.
+  int blocks_touched(double phase_s) const { return block_of(phase_s, points - 1) + 1; }
+  // The block (0 = the current period) that holds the control over interval i, which
+  // starts i * dt_s after a plan made `phase_s` into the current period.
+  int block_of(double phase_s, int i) const {
+    return static_cast<int>(std::floor((phase_s + i * dt_s) / block_s() + 1e-9));
+  }
+  // Period index of time t (for shifting plans when a boundary passes).
+  long period_of(double t_s) const { return static_cast<long>(std::floor(t_s / block_s() + 1e-9)); }
   double horizon_s() const { return points * dt_s; }
   friend bool operator==(const Prediction&, const Prediction&) = default;
 };

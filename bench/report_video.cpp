@@ -1,0 +1,187 @@
+// Review-video throughput and report wall time (issue 6), side by side in one run:
+//
+//   A  in memory: render every step (Cairo) and push it straight into the libx264
+//      encoder (reports::VideoWriter), as `dvp video` and `dvp report` do;
+//   B  via files: render every step and write PNGs (zlib level 1, as `dvp frames`),
+//      then run the ffmpeg command line on them with the same codec settings
+//      (libx264, crf 18, preset medium, yuv420p, 25 fps), once single-threaded like A
+//      and once with ffmpeg's default threads;
+//   C  the wall time of `dvp report` on the built-in suite with --jobs 1 and --jobs 2.
+//
+//   dvp_bench_reports [SCENARIO.toml|RUN.json] [--size WxH] [--repeat N]
+//                     [--report-repeat N] [--no-report]
+//
+// Default input: the built-in Fig. 4 scenario (scenarios/fig4*.toml), else the first
+// scenario of the suite. Output: one tab-separated line per measurement:
+//   what  median  min  unit  repeats
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include "dvp/render/frame.hpp"
+#include "dvp/reports/png_sequence.hpp"
+#include "dvp/reports/report.hpp"
+#include "dvp/reports/video_writer.hpp"
+#include "dvp/sim/record.hpp"
+#include "dvp/sim/simulator.hpp"
+
+namespace fs = std::filesystem;
+using namespace dvp;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Stats {
+  double median = 0.0, min = 0.0;
+};
+
+Stats stats(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return {n % 2 == 1 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2.0, v.front()};
+}
+
+template <class F>
+std::vector<double> time_s(int repeat, F&& f) {
+  std::vector<double> out;
+  for (int i = 0; i < repeat; ++i) {
+    const auto t0 = Clock::now();
+    f();
+    out.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  return out;
+}
+
+void print(const std::string& what, const Stats& s, const std::string& unit, int repeats) {
+  fmt::print("{}\t{:.2f}\t{:.2f}\t{}\t{}\n", what, s.median, s.min, unit, repeats);
+  std::fflush(stdout);
+}
+
+int run_command(const std::string& cmd) {
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) {
+    fmt::print(stderr, "dvp_bench_reports: command failed ({}): {}\n", rc, cmd);
+    std::exit(1);
+  }
+  return rc;
+}
+
+fs::path default_input() {
+  const auto suite = reports::suite_scenarios(DVP_SOURCE_DIR "/scenarios");
+  for (const auto& p : suite) {
+    if (p.filename().string().rfind("fig4", 0) == 0) return p;
+  }
+  fmt::print(stderr, "dvp_bench_reports: no scenarios/fig4*.toml; using {}\n", suite.front().string());
+  return suite.front();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  fs::path input;
+  int width = 1280, height = 480, repeat = 3, report_repeat = 3;
+  bool with_report = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--size" && i + 1 < argc) {
+      if (std::sscanf(argv[++i], "%dx%d", &width, &height) != 2) return 2;
+    } else if (a == "--repeat" && i + 1 < argc) {
+      repeat = std::max(1, std::atoi(argv[++i]));
+    } else if (a == "--report-repeat" && i + 1 < argc) {
+      report_repeat = std::max(1, std::atoi(argv[++i]));
+    } else if (a == "--no-report") {
+      with_report = false;
+    } else if (!a.empty() && a[0] != '-') {
+      input = a;
+    } else {
+      std::fprintf(stderr,
+                   "usage: dvp_bench_reports [SCENARIO.toml|RUN.json] [--size WxH] [--repeat N] "
+                   "[--report-repeat N] [--no-report]\n");
+      return 2;
+    }
+  }
+  try {
+    if (input.empty()) input = default_input();
+    const sim::RunRecord run =
+        input.extension() == ".json" ? sim::read_run(input) : sim::simulate(sim::load_scenario(input));
+    const int frames = static_cast<int>(run.steps.size());
+    const fs::path work = fs::temp_directory_path() / fmt::format("dvp-bench-reports-{}", ::getpid());
+    fs::remove_all(work);
+    fs::create_directories(work);
+    render::FrameOptions frame;
+    frame.width_px = width;
+    frame.height_px = height;
+    frame = reports::with_fixed_view(run, frame);
+    fmt::print(stderr, "dvp_bench_reports: {} ({}), {} frames at {}x{}, {} repeats\n", run.scenario.name,
+               input.filename().string(), frames, width, height, repeat);
+    fmt::print("what\tmedian\tmin\tunit\trepeats\n");
+
+    // A: render + encode in memory.
+    const auto a = time_s(repeat, [&] {
+      reports::VideoWriter writer(work / "a.mp4", width, height);
+      for (int s = 0; s < frames; ++s) writer.push(render::render_frame(run, s, frame));
+      writer.close();
+    });
+    std::vector<double> a_fps;
+    for (const double t : a) a_fps.push_back(frames / t);
+    print("A render+encode in memory (dvp, libx264 1 thread)", stats(a_fps), "frames/s", repeat);
+
+    // Render alone, to separate the two costs.
+    const auto r = time_s(repeat, [&] {
+      for (int s = 0; s < frames; ++s) (void)render::render_frame(run, s, frame);
+    });
+    std::vector<double> r_fps;
+    for (const double t : r) r_fps.push_back(frames / t);
+    print("  of which render only (Cairo)", stats(r_fps), "frames/s", repeat);
+
+    // B: render + PNG files, then the ffmpeg CLI.
+    std::vector<double> png_s, ff1_s, ffn_s, b1_fps, bn_fps;
+    for (int i = 0; i < repeat; ++i) {
+      fs::remove_all(work / "png");
+      const auto t0 = Clock::now();
+      reports::PngSequenceWriter seq(work / "png");
+      for (int s = 0; s < frames; ++s) seq.push(render::render_frame(run, s, frame));
+      const double png = std::chrono::duration<double>(Clock::now() - t0).count();
+      const std::string base = fmt::format(
+          "ffmpeg -v error -y -framerate 25 -i '{}/frame-%05d.png' -c:v libx264 -preset medium -crf 18 "
+          "-pix_fmt yuv420p -movflags +faststart",
+          (work / "png").string());
+      const auto f1 = time_s(1, [&] { run_command(base + " -threads 1 '" + (work / "b1.mp4").string() + "'"); });
+      const auto fn = time_s(1, [&] { run_command(base + " '" + (work / "bn.mp4").string() + "'"); });
+      png_s.push_back(png);
+      ff1_s.push_back(f1[0]);
+      ffn_s.push_back(fn[0]);
+      b1_fps.push_back(frames / (png + f1[0]));
+      bn_fps.push_back(frames / (png + fn[0]));
+    }
+    print("B render+PNG files then ffmpeg CLI -threads 1", stats(b1_fps), "frames/s", repeat);
+    print("B render+PNG files then ffmpeg CLI (default threads)", stats(bn_fps), "frames/s", repeat);
+    print("  of which render+PNG (level 1)", stats(png_s), "s", repeat);
+    print("  of which ffmpeg -threads 1", stats(ff1_s), "s", repeat);
+    print("  of which ffmpeg default threads", stats(ffn_s), "s", repeat);
+
+    // C: dvp report on the built-in suite.
+    if (with_report) {
+      for (const int jobs : {1, 2}) {
+        const auto t = time_s(report_repeat, [&] {
+          run_command(fmt::format("'{}' report -o '{}' --jobs {} > /dev/null 2>&1", DVP_BINARY,
+                                  (work / fmt::format("report-j{}", jobs)).string(), jobs));
+        });
+        print(fmt::format("C dvp report (built-in suite) --jobs {}", jobs), stats(t), "s", report_repeat);
+      }
+    }
+    fs::remove_all(work);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "dvp_bench_reports: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

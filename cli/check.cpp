@@ -1,0 +1,41 @@
+// dvp check [SCENARIOS...]: runs use-cases and prints every paper-behaviour check with
+// its measured value (the tuning loop of issue 3). Exit 1 if any check fails.
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "dvp/base/error.hpp"
+#include "dvp/sim/behaviour.hpp"
+#include "dvp/sim/simulator.hpp"
+#include "scenario_args.hpp"
+
+namespace dvp::cli {
+
+void add_check_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("check", "Run use-cases and print each paper-behaviour check (for tuning)");
+  struct Args {
+    std::vector<std::string> scenarios;
+    std::string weights;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("scenarios", args->scenarios, "Scenario files (default: the built-in suite)");
+  cmd->add_option("--weights", args->weights, "Base weight file instead of the built-in scenarios/weights.toml");
+  cmd->callback([args] {
+    const auto files = args->scenarios.empty() ? builtin_suite() : args->scenarios;
+    int failed = 0, total = 0;
+    for (const auto& f : files) {
+      const auto run = sim::simulate(load_scenario_with_weights(f, args->weights));
+      fmt::print("{}\n", outcome_line(run));
+      for (const auto& c : sim::paper_checks(run)) {
+        fmt::print("  {} {:<66} measured {:.3f}\n", c.pass ? "pass" : "FAIL", c.name, c.measured);
+        failed += !c.pass;
+        ++total;
+      }
+    }
+    fmt::print("{} passed, {} failed\n", total - failed, failed);
+    if (failed) throw CheckFailed(fmt::format("{} of {} behaviour checks failed", failed, total));
+  });
+}
+
+}  // namespace dvp::cli

@@ -1,0 +1,289 @@
+// check / update runners and the golden.html page (see check.hpp).
+#include "dvp/golden/check.hpp"
+
+#include <exception>
+
+#include <fmt/format.h>
+
+#include "dvp/base/atomic_file.hpp"
+#include "dvp/base/error.hpp"
+#include "dvp/render/png.hpp"
+
+namespace dvp::golden {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Files for a case under the output folder: <dir>/<backend>/<scenario>/step-NNNN-<what>.png
+fs::path output_file(const fs::path& dir, const GoldenCase& c, const char* what) {
+  return dir / (c.id + "-" + what + ".png");
+}
+
+std::string describe_diff(const Diff& d, const Tolerance& t) {
+  std::string text = fmt::format("{} mismatched pixels, budget {} ({}); {} anti-aliased; max delta {:.3f}",
+                                 d.mismatched, d.budget, t.describe(), d.anti_aliased, threshold_of_delta(d.max_delta));
+  if (d.mismatch_bounds) {
+    const Region& r = *d.mismatch_bounds;
+    text += fmt::format("; mismatches within x {}..{}, y {}..{}", r.x0, r.x1, r.y0, r.y1);
+  }
+  return text;
+}
+
+void write_failure_files(CaseOutcome& o, const render::Image& actual, const Diff* diff, const fs::path& dir) {
+  if (dir.empty()) return;
+  const GoldenCase& c = o.golden_case;
+  fs::create_directories(output_file(dir, c, "actual").parent_path());
+  o.actual_file = output_file(dir, c, "actual");
+  render::write_png(actual, o.actual_file);
+  if (diff != nullptr && diff->diff_image) {
+    o.diff_file = output_file(dir, c, "diff");
+    render::write_png(*diff->diff_image, o.diff_file);
+  }
+  std::error_code ec;
+  if (fs::is_regular_file(c.baseline, ec)) {
+    o.baseline_copy = output_file(dir, c, "baseline");
+    fs::copy_file(c.baseline, o.baseline_copy, fs::copy_options::overwrite_existing, ec);
+    if (ec) o.baseline_copy.clear();
+  }
+}
+
+std::string relative_to(const fs::path& file, const fs::path& dir) {
+  return file.lexically_relative(dir).generic_string();
+}
+
+}  // namespace
+
+const char* to_string(CaseStatus status) {
+  switch (status) {
+    case CaseStatus::kPass:
+      return "pass";
+    case CaseStatus::kFail:
+      return "FAIL";
+    case CaseStatus::kMissing:
+      return "MISSING";
+    case CaseStatus::kError:
+      return "ERROR";
+  }
+  return "?";
+}
+
+int CheckReport::count(CaseStatus status) const {
+  int n = 0;
+  for (const auto& o : outcomes) n += o.status == status ? 1 : 0;
+  return n;
+}
+
+bool CheckReport::passed() const { return count(CaseStatus::kPass) == static_cast<int>(outcomes.size()); }
+
+std::string CheckReport::summary() const {
+  return fmt::format("{} cases: {} passed, {} failed, {} missing, {} errors", outcomes.size(), count(CaseStatus::kPass),
+                     count(CaseStatus::kFail), count(CaseStatus::kMissing), count(CaseStatus::kError));
+}
+
+CaseOutcome check_case(const GoldenCase& c, const render::Image& actual, const fs::path& output_dir) {
+  CaseOutcome o;
+  o.golden_case = c;
+  std::error_code ec;
+  if (!fs::exists(c.baseline, ec)) {
+    o.status = CaseStatus::kMissing;
+    o.message = fmt::format("baseline {} does not exist", c.baseline.string());
+    write_failure_files(o, actual, nullptr, output_dir);
+    return o;
+  }
+  render::Image baseline;
+  try {
+    baseline = render::read_png(c.baseline);
+  } catch (const InputError& e) {
+    o.status = CaseStatus::kError;
+    o.message = fmt::format("cannot read the baseline: {}", e.what());
+    write_failure_files(o, actual, nullptr, output_dir);
+    return o;
+  }
+  CompareOptions options = c.tolerance.compare_options();
+  options.want_diff_image = !output_dir.empty();
+  try {
+    Diff diff = compare(actual, baseline, options);
+    o.status = diff.within_budget ? CaseStatus::kPass : CaseStatus::kFail;
+    if (o.status == CaseStatus::kFail) {
+      o.message = describe_diff(diff, c.tolerance);
+      write_failure_files(o, actual, &diff, output_dir);
+    }
+    diff.diff_image.reset();
+    o.diff = std::move(diff);
+  } catch (const SizeMismatch& e) {
+    o.status = CaseStatus::kFail;
+    o.message = fmt::format("size differs: actual {}x{}, baseline {}x{}", e.actual_width, e.actual_height,
+                            e.baseline_width, e.baseline_height);
+    write_failure_files(o, actual, nullptr, output_dir);
+  }
+  return o;
+}
+
+CheckReport check(const Manifest& manifest, const std::vector<GoldenCase>& cases, const FrameSource& frames,
+                  const CheckOptions& options) {
+  CheckReport report;
+  for (const auto& c : cases) {
+    std::optional<render::Image> actual;
+    try {
+      actual = frames(c);
+    } catch (const std::exception& e) {
+      CaseOutcome o;
+      o.golden_case = c;
+      o.status = CaseStatus::kError;
+      o.message = fmt::format("rendering failed: {}", e.what());
+      report.outcomes.push_back(std::move(o));
+      continue;
+    }
+    report.outcomes.push_back(check_case(c, *actual, options.output_dir));
+  }
+  if (!report.passed()) {
+    std::error_code ec;
+    if (fs::is_regular_file(manifest.versions_file(), ec)) {
+      try {
+        report.version_differences = version_differences(read_versions(manifest.versions_file()), options.machine_versions);
+      } catch (const InputError& e) {
+        report.version_differences.push_back(e.what());
+      }
+    } else {
+      report.version_differences.push_back(
+          fmt::format("{} does not exist: the versions that drew the baselines are unknown",
+                      manifest.versions_file().string()));
+    }
+  }
+  if (!options.output_dir.empty()) write_html_report(report, manifest, options.output_dir);
+  return report;
+}
+
+std::string failure_text(const CaseOutcome& o, const std::vector<std::string>& version_differences) {
+  std::string text = fmt::format("{} {}: {}", to_string(o.status), o.golden_case.id, o.message);
+  if (!o.actual_file.empty()) text += fmt::format("; actual {}", o.actual_file.string());
+  if (!o.diff_file.empty()) text += fmt::format("; diff {}", o.diff_file.string());
+  if (!version_differences.empty() && o.status != CaseStatus::kMissing) {
+    text += fmt::format("; library versions differ from the baselines' ({})", fmt::join(version_differences, "; "));
+  }
+  text += o.status == CaseStatus::kMissing
+              ? fmt::format("; to create it: dvp golden update --missing-only {}", o.golden_case.id)
+              : fmt::format("; if the change is intended: dvp golden update {}", o.golden_case.id);
+  return text;
+}
+
+UpdateReport update(const Manifest& manifest, const std::vector<GoldenCase>& cases, const FrameSource& frames,
+                    const UpdateOptions& options) {
+  UpdateReport report;
+  for (const auto& c : cases) {
+    std::error_code ec;
+    const bool exists = fs::exists(c.baseline, ec);
+    if (exists && options.missing_only) {
+      report.unchanged.push_back(c.id);
+      continue;
+    }
+    std::optional<render::Image> actual;
+    try {
+      actual = frames(c);
+    } catch (const std::exception& e) {
+      report.errors.push_back(fmt::format("{}: rendering failed: {}", c.id, e.what()));
+      continue;
+    }
+    std::string reason = "new";
+    if (exists) {
+      try {
+        const Diff d = compare(*actual, render::read_png(c.baseline), c.tolerance.compare_options());
+        if (d.within_budget) {
+          report.unchanged.push_back(c.id);
+          continue;
+        }
+        reason = "changed: " + describe_diff(d, c.tolerance);
+      } catch (const SizeMismatch& e) {
+        reason = fmt::format("changed size: {}x{} (was {}x{})", e.actual_width, e.actual_height, e.baseline_width,
+                             e.baseline_height);
+      } catch (const InputError& e) {
+        reason = fmt::format("replaced an unreadable baseline ({})", e.what());
+      }
+    }
+    fs::create_directories(c.baseline.parent_path());
+    render::write_png(*actual, c.baseline, options.zlib_level);
+    report.changed.push_back({c.id, c.baseline, reason});
+  }
+  if (!report.changed.empty() && !options.machine_versions.empty()) {
+    write_versions(options.machine_versions, manifest.versions_file());
+  }
+  return report;
+}
+
+std::string html_escape(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out.push_back(c);
+    }
+  }
+  return out;
+}
+
+void write_html_report(const CheckReport& report, const Manifest& manifest, const fs::path& dir) {
+  fs::create_directories(dir);
+  const auto esc = [](std::string_view s) { return html_escape(s); };
+  std::string html = fmt::format(
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>dvpsim golden images</title>\n"
+      "<style>\nbody{{font-family:sans-serif;margin:1.5em}} table{{border-collapse:collapse}}\n"
+      "td,th{{border:1px solid #ccc;padding:.25em .5em;text-align:left}} .pass{{color:#070}}\n"
+      ".fail{{color:#b00;font-weight:bold}} figure{{display:inline-block;margin:.5em}}\n"
+      "img{{max-width:32vw;border:1px solid #999;image-rendering:pixelated}}\n</style>\n</head>\n<body>\n"
+      "<h1>Golden images</h1>\n<p>{}</p>\n<p>Manifest: <code>{}</code></p>\n",
+      esc(report.summary()), esc(manifest.file.string()));
+  if (!report.version_differences.empty()) {
+    html += "<p>Library versions differ from those that drew the baselines:</p>\n<ul>\n";
+    for (const auto& line : report.version_differences) html += fmt::format("<li>{}</li>\n", esc(line));
+    html += "</ul>\n";
+  }
+  html += "<table>\n<tr><th>case</th><th>result</th><th>mismatched</th><th>anti-aliased</th><th>tolerance</th>"
+          "<th>details</th></tr>\n";
+  for (const auto& o : report.outcomes) {
+    const bool pass = o.status == CaseStatus::kPass;
+    html += fmt::format("<tr><td>{}</td><td class=\"{}\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                        pass ? esc(o.golden_case.id)
+                             : fmt::format("<a href=\"#{}\">{}</a>", esc(o.golden_case.id), esc(o.golden_case.id)),
+                        pass ? "pass" : "fail", to_string(o.status), o.diff ? std::to_string(o.diff->mismatched) : "-",
+                        o.diff ? std::to_string(o.diff->anti_aliased) : "-", esc(o.golden_case.tolerance.describe()),
+                        esc(o.message));
+  }
+  html += "</table>\n";
+  for (const auto& o : report.outcomes) {
+    if (o.status == CaseStatus::kPass) continue;
+    html += fmt::format("<h2 id=\"{}\">{} <span class=\"fail\">{}</span></h2>\n<p>{}</p>\n", esc(o.golden_case.id),
+                        esc(o.golden_case.id), to_string(o.status), esc(o.message));
+    const auto figure = [&](const fs::path& file, const char* caption) {
+      if (file.empty()) {
+        html += fmt::format("<figure><figcaption>{} (none)</figcaption></figure>\n", caption);
+      } else {
+        html += fmt::format("<figure><a href=\"{0}\"><img src=\"{0}\" alt=\"{1}\"></a><figcaption>{1}</figcaption></figure>\n",
+                            esc(relative_to(file, dir)), caption);
+      }
+    };
+    figure(o.baseline_copy, "baseline");
+    figure(o.actual_file, "actual");
+    figure(o.diff_file, "diff");
+    html += fmt::format("<p>If the change is intended: <code>dvp golden update {}</code></p>\n", esc(o.golden_case.id));
+  }
+  html += "</body>\n</html>\n";
+  write_file_atomically(dir / "golden.html", html);
+}
+
+}  // namespace dvp::golden

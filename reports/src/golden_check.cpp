@@ -1,0 +1,82 @@
+// The report's golden check: golden::check_case on frames drawn from the use-case's run.
+#include <system_error>
+
+#include <fmt/format.h>
+
+#include "dvp/golden/check.hpp"
+#include "dvp/golden/frames.hpp"
+#include "dvp/golden/manifest.hpp"
+#include "dvp/reports/report.hpp"
+
+namespace dvp::reports {
+namespace fs = std::filesystem;
+
+namespace {
+
+bool same_file(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  const bool eq = fs::equivalent(a, b, ec);
+  return !ec && eq;
+}
+
+}  // namespace
+
+GoldenChecker manifest_golden_checker(const fs::path& manifest_file) {
+  const golden::Manifest manifest = golden::load_manifest(manifest_file);
+  return [manifest](const sim::RunRecord& run, const fs::path& scenario_file, const fs::path& asset_dir,
+                    const std::string& asset_rel) {
+    GoldenOutcome out;
+    std::vector<golden::GoldenCase> cases;
+    for (auto& c : manifest.cases()) {
+      if (same_file(c.scenario_file, scenario_file)) cases.push_back(std::move(c));
+    }
+    if (cases.empty()) {
+      out.status = GoldenStatus::kNoBaseline;
+      out.note = "not listed in golden/manifest.toml";
+      return out;
+    }
+    const golden::CaseRenderer renderer(manifest);
+    const fs::path golden_dir = asset_dir / "golden";
+    auto rel = [&](const fs::path& file) {
+      return file.empty() ? std::string() : asset_rel + "/" + file.lexically_relative(asset_dir).generic_string();
+    };
+    int failed = 0, missing = 0, passed = 0;
+    for (const auto& c : cases) {
+      const golden::CaseOutcome o = golden::check_case(c, renderer.draw(run, c), golden_dir);
+      if (o.status == golden::CaseStatus::kMissing) {
+        ++missing;
+        continue;
+      }
+      GoldenFrame f;
+      f.step = c.step;
+      f.pass = o.status == golden::CaseStatus::kPass;
+      if (o.diff) {
+        f.mismatched = o.diff->mismatched;
+        f.budget = o.diff->budget;
+      }
+      if (!f.pass) {
+        ++failed;
+        f.baseline = rel(o.baseline_copy);
+        f.actual = rel(o.actual_file);
+        f.diff = rel(o.diff_file);
+      } else {
+        ++passed;
+      }
+      f.label = fmt::format("{} step {}", c.backend, c.step);
+      f.message = o.message;
+      out.frames.push_back(std::move(f));
+    }
+    if (failed > 0) {
+      out.status = GoldenStatus::kFail;
+    } else if (missing > 0) {
+      out.status = GoldenStatus::kNoBaseline;
+    } else {
+      out.status = GoldenStatus::kPass;
+    }
+    out.note = fmt::format("{} of {} frames pass", passed, cases.size());
+    if (missing > 0) out.note += fmt::format(", {} without a baseline (dvp golden update)", missing);
+    return out;
+  };
+}
+
+}  // namespace dvp::reports

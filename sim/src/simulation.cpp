@@ -1,0 +1,195 @@
+#include "simulation.hpp"
+
+#include <algorithm>
+#include <thread>
+
+#include "dvp/sim/geometry.hpp"
+
+namespace dvp::sim {
+namespace {
+
+OrientedBox box_of(const VehicleSpec& spec, const VehicleState& s) {
+  return {{s.x, s.y}, s.heading, spec.length_m / 2, spec.width_m / 2};
+}
+
+std::vector<VehicleState> broadcast_states(const VehicleState& start, const std::vector<TrajectoryPoint>& points) {
+  std::vector<VehicleState> s;
+  s.reserve(points.size() + 1);
+  s.push_back(start);
+  for (const auto& p : points) s.push_back(p.state);
+  return s;
+}
+
+TrajectoryRecord record_of(const std::vector<VehicleState>& states, double cost) {
+  TrajectoryRecord t;
+  t.cost = cost;
+  for (std::size_t j = 1; j < states.size(); ++j) t.points.push_back({states[j].x, states[j].y});
+  return t;
+}
+
+}  // namespace
+
+Simulation::Simulation(const Scenario& scenario) : sc_(scenario) {
+  for (std::size_t i = 0; i < sc_.vehicles.size(); ++i) {
+    actors_.push_back({sc_.vehicles[i].spec, sc_.vehicles[i].initial, false});
+    if (sc_.vehicles[i].spec.kind == VehicleKind::kMev) mev_index_.push_back(i);
+  }
+  const std::size_t n = actors_.size(), m = mev_index_.size();
+  inbox_.resize(n);
+  hdv_track_.resize(n);
+  planned_track_.resize(n);
+  desired_track_.resize(n);
+  planned_opp_.resize(m);
+  desired_opp_.resize(m);
+  warm_planned_.resize(m);
+  warm_desired_.resize(m);
+  scratch_.resize(m);
+  results_.resize(m);
+}
+
+void Simulation::prepare() {
+  const Prediction& pred = sc_.prediction;
+  const Weights& w = sc_.weights;
+  // Control periods are fixed on the clock (Prediction::block_of): when one has passed,
+  // last step's solutions lose their first block, so each plan carries on where the
+  // previous one left off.
+  const double t = step_ * sc_.dt_s;
+  phase_s_ = t - static_cast<double>(pred.period_of(t)) * pred.block_s();
+  const auto blocks = static_cast<std::size_t>(pred.blocks_touched(phase_s_));
+  const long passed = step_ == 0 ? 0 : pred.period_of(t) - pred.period_of((step_ - 1) * sc_.dt_s);
+  for (auto* warm : {&warm_planned_, &warm_desired_}) {
+    for (auto& w_m : *warm) {
+      w_m.erase(w_m.begin(), w_m.begin() + std::min<long>(passed, static_cast<long>(w_m.size())));
+      w_m.resize(blocks);
+    }
+  }
+  // Tracks of the previous step, made once for every receiver (they share time grids).
+  const bool have_previous = !sensed_.empty();
+  for (std::size_t j = 0; j < actors_.size() && have_previous; ++j) {
+    const auto& a = actors_[j];
+    for (Track* t_j : {&hdv_track_[j], &planned_track_[j], &desired_track_[j]}) {
+      t_j->half_length_m = a.spec.length_m / 2;
+      t_j->half_width_m = a.spec.width_m / 2;
+    }
+    if (a.spec.kind == VehicleKind::kHdv) {
+      predict_hdv(sensed_[j], sc_.dt_s, pred, hdv_track_[j]);
+    } else if (inbox_[j]) {
+      resample_broadcast(inbox_[j]->planned, sc_.dt_s, pred, planned_track_[j]);
+      resample_broadcast(inbox_[j]->desired, sc_.dt_s, pred, desired_track_[j]);
+    }
+  }
+  for (std::size_t m = 0; m < mev_index_.size(); ++m) {
+    planned_opp_[m].clear();
+    desired_opp_[m].clear();
+    for (std::size_t j = 0; j < actors_.size() && have_previous; ++j) {
+      if (j == mev_index_[m]) continue;
+      if (actors_[j].spec.kind == VehicleKind::kHdv) {
+        const cost::Opponent o{&hdv_track_[j], w.overlap_hdv, w.collision_hdv};
+        planned_opp_[m].push_back(o);
+        desired_opp_[m].push_back(o);
+      } else if (inbox_[j]) {
+        const double k_imp = inbox_[j]->importance;
+        const cost::Opponent des{&desired_track_[j], w.overlap_desired * k_imp, w.collision_desired * k_imp};
+        planned_opp_[m].push_back({&planned_track_[j], w.overlap_planned, w.collision_mev});
+        planned_opp_[m].push_back(des);
+        desired_opp_[m].push_back(des);
+      }
+    }
+  }
+}
+
+void Simulation::plan_one(std::size_t m) {
+  const auto& a = actors_[mev_index_[m]];
+  auto& res = results_[m];
+  const std::size_t blocks = warm_planned_[m].size();
+  if (a.collided) {  // halted for good: broadcasts standing still, asks for nothing
+    res = PlanResult{{std::vector<Controls>(blocks), 0.0}, {std::vector<Controls>(blocks), 0.0}, 0.0, 0};
+    return;
+  }
+  const PlanInput in{a.spec,           a.state,          phase_s_,         sc_.prediction,
+                     sc_.road,         sc_.weights,      planned_opp_[m],  desired_opp_[m],
+                     warm_planned_[m], warm_desired_[m]};
+  res = plan_update(in, planner_options_, scratch_[m]);
+}
+
+void Simulation::plan(int threads) {
+  // A fixed interleaved split; each m writes only its own slots, so the thread count
+  // cannot change results.
+  const int n = static_cast<int>(mev_index_.size());
+  threads = std::clamp(threads, 1, std::max(n, 1));
+  std::vector<std::jthread> pool;
+  for (int t = 1; t < threads; ++t) {
+    pool.emplace_back([this, t, n, threads] {
+      for (int m = t; m < n; m += threads) plan_one(static_cast<std::size_t>(m));
+    });
+  }
+  for (int m = 0; m < n; m += threads) plan_one(static_cast<std::size_t>(m));
+}
+
+StepRecord Simulation::record() {
+  StepRecord st{step_, step_ * sc_.dt_s, {}};
+  for (const auto& a : actors_) st.vehicles.push_back({a.spec, a.state, a.collided, {}, {}, 0.0});
+  std::vector<std::optional<Message>> outbox(actors_.size());
+  std::vector<TrajectoryPoint> pts;
+  for (std::size_t m = 0; m < mev_index_.size(); ++m) {
+    const std::size_t j = mev_index_[m];
+    const auto& res = results_[m];
+    Message msg;
+    predict(actors_[j].state, res.planned.controls, sc_.prediction, phase_s_, pts);
+    msg.planned = broadcast_states(actors_[j].state, pts);
+    predict(actors_[j].state, res.desired.controls, sc_.prediction, phase_s_, pts);
+    msg.desired = broadcast_states(actors_[j].state, pts);
+    msg.importance = res.importance;
+    st.vehicles[j].planned = record_of(msg.planned, res.planned.cost);
+    st.vehicles[j].desired = record_of(msg.desired, res.desired.cost);
+    st.vehicles[j].importance = res.importance;
+    outbox[j] = std::move(msg);
+    warm_planned_[m] = res.planned.controls;
+    warm_desired_[m] = res.desired.controls;
+  }
+  // Delivered now, first read by prepare() at the next step (II.E one-step delay).
+  inbox_ = std::move(outbox);
+  return st;
+}
+
+void Simulation::commit(std::vector<CollisionRecord>& collisions) {
+  const Weights& w = sc_.weights;
+  sensed_.clear();
+  for (const auto& a : actors_) sensed_.push_back(a.state);
+  for (std::size_t m = 0; m < mev_index_.size(); ++m) {
+    auto& a = actors_[mev_index_[m]];
+    if (a.collided) continue;
+    a.state = advance(a.state, results_[m].planned.controls.front(), sc_.dt_s);
+    if (a.state.speed < 0.0) {  // brakes hold at standstill; the model never reverses
+      a.state.speed = 0.0;
+      a.state.accel = std::max(a.state.accel, 0.0);
+    }
+  }
+  for (auto& a : actors_) {
+    if (a.spec.kind == VehicleKind::kHdv && !a.collided) a.state = advance(a.state, {}, sc_.dt_s);
+  }
+  ++step_;
+  // II.B.1: un-inflated rectangles that overlap stop both vehicles at once; each pair
+  // is recorded once.
+  for (std::size_t i = 0; i < actors_.size(); ++i) {
+    for (std::size_t j = i + 1; j < actors_.size(); ++j) {
+      auto& a = actors_[i];
+      auto& b = actors_[j];
+      if (!boxes_overlap(box_of(a.spec, a.state), box_of(b.spec, b.state))) continue;
+      const bool seen = std::any_of(collisions.begin(), collisions.end(), [&](const CollisionRecord& c) {
+        return c.a == a.spec.id && c.b == b.spec.id;
+      });
+      if (seen) continue;
+      const bool mev_pair = a.spec.kind == VehicleKind::kMev && b.spec.kind == VehicleKind::kMev;
+      const auto ta = track_point(a.state), tb = track_point(b.state);
+      const double severity = cost::collision_severity(ta.vx, ta.vy, tb.vx, tb.vy);
+      collisions.push_back({step_, a.spec.id, b.spec.id, (mev_pair ? w.collision_mev : w.collision_hdv) * severity});
+      for (auto* v : {&a, &b}) {
+        v->collided = true;
+        v->state.speed = v->state.accel = v->state.yaw_rate = 0.0;
+      }
+    }
+  }
+}
+
+}  // namespace dvp::sim

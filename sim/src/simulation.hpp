@@ -1,0 +1,58 @@
+#pragma once
+// The closed loop as explicit phases (II.E; RVO2's doStep): prepare() builds what every
+// MEV can know of the previous step (sensed HDVs, the messages broadcast then); plan()
+// runs every MEV's update from that frozen view; record() makes the step's record and
+// the messages; commit() applies all commands at once and resolves collisions.
+// simulate() drives it; the benchmark times plan_one() on a mid-run snapshot.
+#include <optional>
+#include <vector>
+
+#include "dvp/sim/record.hpp"
+#include "planner.hpp"
+
+namespace dvp::sim {
+
+class Simulation {
+ public:
+  explicit Simulation(const Scenario& scenario);
+
+  int step() const { return step_; }
+  std::size_t mev_count() const { return mev_index_.size(); }
+
+  void prepare();
+  void plan(int threads);
+  // One MEV's update into its result slot; safe to call concurrently for different m.
+  void plan_one(std::size_t m);
+  const PlanResult& result(std::size_t m) const { return results_[m]; }
+  StepRecord record();
+  void commit(std::vector<CollisionRecord>& collisions);
+
+ private:
+  struct Actor {
+    VehicleSpec spec;
+    VehicleState state;
+    bool collided = false;
+  };
+  // What an MEV broadcast: its states at t_b + j dt, j = 0..n (j = 0: when it planned).
+  struct Message {
+    std::vector<VehicleState> planned;
+    std::vector<VehicleState> desired;
+    double importance = 0.0;
+  };
+
+  const Scenario& sc_;
+  int step_ = 0;
+  double phase_s_ = 0.0;
+  std::vector<Actor> actors_;
+  std::vector<std::size_t> mev_index_;
+  std::vector<VehicleState> sensed_;             // previous step, per actor (empty at step 0)
+  std::vector<std::optional<Message>> inbox_;    // previous step's broadcasts, per actor
+  std::vector<Track> hdv_track_, planned_track_, desired_track_;  // per actor, this step
+  std::vector<std::vector<cost::Opponent>> planned_opp_, desired_opp_;  // per MEV
+  std::vector<std::vector<Controls>> warm_planned_, warm_desired_;      // per MEV
+  std::vector<PlannerScratch> scratch_;
+  std::vector<PlanResult> results_;
+  PlannerOptions planner_options_;
+};
+
+}  // namespace dvp::sim

@@ -1,0 +1,122 @@
+// The reports subcommands through the real `dvp` binary: exit codes, one-line errors,
+// nothing half-written, and what they print.
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string out;  // stdout and stderr, in that order
+  std::string err;
+};
+
+Result run(const std::string& args) {
+  static int counter = 0;
+  const fs::path err_file = fs::temp_directory_path() / fmt::format("dvp-cli-err-{}-{}", ::getpid(), counter++);
+  const std::string cmd = fmt::format("'{}' {} 2>'{}'", DVP_BINARY, args, err_file.string());
+  Result r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe) != nullptr) r.out += buf.data();
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  fs::remove(err_file);
+  return r;
+}
+
+class CliReports : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / fmt::format("dvp-cli-reports-{}", ::getpid());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    const Result r = run(fmt::format("run '{}/tests/reports/data/browser_xss.toml' -o '{}'", DVP_SOURCE_DIR,
+                                     (dir_ / "run.json").string()));
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  static fs::path dir_;
+};
+fs::path CliReports::dir_;
+
+}  // namespace
+
+TEST_F(CliReports, VideoWritesAnMp4AndSaysWhat) {
+  const fs::path out = dir_ / "v.mp4";
+  const Result r = run(fmt::format("video '{}' -o '{}' --size 320x120 --fps 10 --preset veryfast",
+                                   (dir_ / "run.json").string(), out.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::is_regular_file(out));
+  // 1 s at 40 ms: 26 steps -> 26 frames, 2.6 s at 10 fps.
+  EXPECT_NE(r.out.find("26 frames, 320x120, 2.60 s at 10 fps (libx264)"), std::string::npos) << r.out;
+}
+
+TEST_F(CliReports, VideoErrorsAreOneLineExit2AndLeaveNothing) {
+  const std::string run_json = (dir_ / "run.json").string();
+  for (const std::string& args :
+       {fmt::format("video '{}' -o '{}/missing/v.mp4'", run_json, dir_.string()),
+        fmt::format("video '{}' -o '{}/v.avi'", run_json, dir_.string()),
+        fmt::format("video '{}' -o '{}/v2.mp4' --crf 99", run_json, dir_.string()),
+        fmt::format("video '{}' -o '{}/v3.mp4' --size 0x10", run_json, dir_.string()),
+        fmt::format("video '{}/nope.json' -o '{}/v4.mp4'", dir_.string(), dir_.string())}) {
+    const Result r = run(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("dvp: ", 0), 0u) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "missing"));
+  for (const auto& e : fs::directory_iterator(dir_)) {
+    const std::string name = e.path().filename().string();
+    EXPECT_EQ(name.find(".tmp-"), std::string::npos) << name;
+    EXPECT_NE(name, "v.avi");
+    EXPECT_NE(name, "v2.mp4");
+    EXPECT_NE(name, "v3.mp4");
+    EXPECT_NE(name, "v4.mp4");
+  }
+}
+
+TEST_F(CliReports, FramesWritesOnePngPerStep) {
+  const fs::path out = dir_ / "frames";
+  const Result r = run(fmt::format("frames '{}' -o '{}' --size 160x60", (dir_ / "run.json").string(), out.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(out)) n += e.path().extension() == ".png" ? 1 : 0;
+  EXPECT_EQ(n, 26);
+  EXPECT_TRUE(fs::is_regular_file(out / "frame-00000.png"));
+  EXPECT_TRUE(fs::is_regular_file(out / "frame-00025.png"));
+  EXPECT_FALSE(fs::exists(out / "frame-00026.png"));
+}
+
+TEST_F(CliReports, ReportPrintsOutcomeLinesAndThePathOfIndex) {
+  const fs::path out = dir_ / "report";
+  const Result r = run(fmt::format("report '{}/tests/reports/data/browser_xss.toml' -o '{}' --size 320x120 --preset veryfast",
+                                   DVP_SOURCE_DIR, out.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("browser_xss: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("speed kept M1 "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("report: 1 use-cases, "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find((out / "index.html").string()), std::string::npos) << r.out;
+  // Not a terminal: plain progress lines, no carriage returns.
+  EXPECT_NE(r.err.find("report: [1/1] browser_xss: simulate"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\r'), std::string::npos);
+  EXPECT_TRUE(fs::is_regular_file(out / "index.html"));
+  const Result bad = run(fmt::format("report '{}/nope.toml' -o '{}'", dir_.string(), (dir_ / "r2").string()));
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_FALSE(fs::exists(dir_ / "r2"));
+}
