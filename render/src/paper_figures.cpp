@@ -83,6 +83,7 @@ FigureSpec paper_figure_spec(int number, const sim::RunRecord& run) {
   }
   FigureSpec spec;
   spec.caption = figs[static_cast<std::size_t>(number - 1)].caption;
+  spec.view = run.scenario.view;  // the scenario's [view], else fitted to the panels
   switch (number) {
     case 1: {
       need_steps(run, 4, 1);

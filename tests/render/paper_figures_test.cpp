@@ -28,6 +28,14 @@ TEST(PaperFigures, Fig1IsSteps0To3WithLaneSpacingAndLengthInTheCaption) {
             std::string::npos);
 }
 
+TEST(PaperFigures, ScenarioViewIsTheFiguresWindow) {
+  auto run = two_mev_run(10);
+  EXPECT_FALSE(paper_figure_spec(1, run).view.has_value());
+  run.scenario.view = sim::View{-5.0, 40.0, -1.0, 8.5};
+  ASSERT_TRUE(paper_figure_spec(1, run).view.has_value());
+  EXPECT_EQ(*paper_figure_spec(1, run).view, *run.scenario.view);
+}
+
 TEST(PaperFigures, Fig2IsStep6) {
   const auto spec = paper_figure_spec(2, two_mev_run(10));
   ASSERT_EQ(spec.panels.size(), 1u);

@@ -16,6 +16,7 @@ dvp_add_test(NAME dvp_sim_tests
     simulator_test.cpp
     scenario_load_test.cpp
     record_json_test.cpp
+    paper_behaviour_test.cpp
   LIBS dvp::sim
   LABELS unit)
 target_include_directories(dvp_sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/src ${PROJECT_SOURCE_DIR}/sim/src/cost)

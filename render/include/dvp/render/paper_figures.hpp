@@ -27,6 +27,7 @@ const std::vector<PaperFigure>& paper_figures();
 //          is past the obstacle or has halted (< 0.5 m/s), else the last step.
 //  Fig. 5: four consecutive steps, the first window in which M1's planned lateral
 //          end-point flips direction most often (the alternation of IV.C.2).
+// The window is the scenario's [view] when it has one, else fitted to the panels.
 // Throws InputError if the run is too short for the figure or lacks M1.
 FigureSpec paper_figure_spec(int number, const sim::RunRecord& run);
 
