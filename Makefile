@@ -22,9 +22,13 @@ report: build
 test: deps-test build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# Every benchmark, each printing its own figures (medians, ratios side by side).
 bench: build
 	scripts/install-deps.sh bench
-	$(BUILD)/bench/dvp_bench
+	$(BUILD)/bench/dvp_bench_planner --benchmark_repetitions=9 --benchmark_report_aggregates_only=true
+	bench/peers/render_side_by_side.sh $(BUILD)
+	bench/peers/compare_peers.sh $(BUILD)
+	$(BUILD)/bench/dvp_bench_reports
 
 clean:
 	rm -rf $(BUILD) out

@@ -13,7 +13,10 @@
 //
 // Default input: the built-in Fig. 4 scenario (scenarios/fig4*.toml), else the first
 // scenario of the suite. Output: one tab-separated line per measurement:
-//   what  median  min  unit  repeats
+//   what  median  best  unit  repeats      (best: highest frames/s, lowest seconds)
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -21,9 +24,6 @@
 #include <filesystem>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
-#include <unistd.h>
 
 #include "dvp/render/frame.hpp"
 #include "dvp/reports/png_sequence.hpp"
@@ -40,13 +40,15 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 struct Stats {
-  double median = 0.0, min = 0.0;
+  double median = 0.0, best = 0.0;
 };
 
-Stats stats(std::vector<double> v) {
+// `higher_is_better`: frames/s (best = max); otherwise seconds (best = min).
+Stats stats(std::vector<double> v, bool higher_is_better) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
-  return {n % 2 == 1 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2.0, v.front()};
+  return {n % 2 == 1 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2.0,
+          higher_is_better ? v.back() : v.front()};
 }
 
 template <class F>
@@ -61,7 +63,7 @@ std::vector<double> time_s(int repeat, F&& f) {
 }
 
 void print(const std::string& what, const Stats& s, const std::string& unit, int repeats) {
-  fmt::print("{}\t{:.2f}\t{:.2f}\t{}\t{}\n", what, s.median, s.min, unit, repeats);
+  fmt::print("{}\t{:.2f}\t{:.2f}\t{}\t{}\n", what, s.median, s.best, unit, repeats);
   std::fflush(stdout);
 }
 
@@ -79,7 +81,8 @@ fs::path default_input() {
   for (const auto& p : suite) {
     if (p.filename().string().rfind("fig4", 0) == 0) return p;
   }
-  fmt::print(stderr, "dvp_bench_reports: no scenarios/fig4*.toml; using {}\n", suite.front().string());
+  fmt::print(stderr, "dvp_bench_reports: no scenarios/fig4*.toml; using {}\n",
+             suite.front().string());
   return suite.front();
 }
 
@@ -110,19 +113,21 @@ int main(int argc, char** argv) {
   }
   try {
     if (input.empty()) input = default_input();
-    const sim::RunRecord run =
-        input.extension() == ".json" ? sim::read_run(input) : sim::simulate(sim::load_scenario(input));
+    const sim::RunRecord run = input.extension() == ".json"
+                                   ? sim::read_run(input)
+                                   : sim::simulate(sim::load_scenario(input));
     const int frames = static_cast<int>(run.steps.size());
-    const fs::path work = fs::temp_directory_path() / fmt::format("dvp-bench-reports-{}", ::getpid());
+    const fs::path work =
+        fs::temp_directory_path() / fmt::format("dvp-bench-reports-{}", ::getpid());
     fs::remove_all(work);
     fs::create_directories(work);
     render::FrameOptions frame;
     frame.width_px = width;
     frame.height_px = height;
     frame = reports::with_fixed_view(run, frame);
-    fmt::print(stderr, "dvp_bench_reports: {} ({}), {} frames at {}x{}, {} repeats\n", run.scenario.name,
-               input.filename().string(), frames, width, height, repeat);
-    fmt::print("what\tmedian\tmin\tunit\trepeats\n");
+    fmt::print(stderr, "dvp_bench_reports: {} ({}), {} frames at {}x{}, {} repeats\n",
+               run.scenario.name, input.filename().string(), frames, width, height, repeat);
+    fmt::print("what\tmedian\tbest\tunit\trepeats\n");
 
     // A: render + encode in memory.
     const auto a = time_s(repeat, [&] {
@@ -132,7 +137,8 @@ int main(int argc, char** argv) {
     });
     std::vector<double> a_fps;
     for (const double t : a) a_fps.push_back(frames / t);
-    print("A render+encode in memory (dvp, libx264 1 thread)", stats(a_fps), "frames/s", repeat);
+    print("A render+encode in memory (dvp, libx264 1 thread)", stats(a_fps, true), "frames/s",
+          repeat);
 
     // Render alone, to separate the two costs.
     const auto r = time_s(repeat, [&] {
@@ -140,7 +146,7 @@ int main(int argc, char** argv) {
     });
     std::vector<double> r_fps;
     for (const double t : r) r_fps.push_back(frames / t);
-    print("  of which render only (Cairo)", stats(r_fps), "frames/s", repeat);
+    print("  of which render only (Cairo)", stats(r_fps, true), "frames/s", repeat);
 
     // B: render + PNG files, then the ffmpeg CLI.
     std::vector<double> png_s, ff1_s, ffn_s, b1_fps, bn_fps;
@@ -151,22 +157,26 @@ int main(int argc, char** argv) {
       for (int s = 0; s < frames; ++s) seq.push(render::render_frame(run, s, frame));
       const double png = std::chrono::duration<double>(Clock::now() - t0).count();
       const std::string base = fmt::format(
-          "ffmpeg -v error -y -framerate 25 -i '{}/frame-%05d.png' -c:v libx264 -preset medium -crf 18 "
+          "ffmpeg -v error -y -framerate 25 -i '{}/frame-%05d.png' -c:v libx264 -preset medium "
+          "-crf 18 "
           "-pix_fmt yuv420p -movflags +faststart",
           (work / "png").string());
-      const auto f1 = time_s(1, [&] { run_command(base + " -threads 1 '" + (work / "b1.mp4").string() + "'"); });
-      const auto fn = time_s(1, [&] { run_command(base + " '" + (work / "bn.mp4").string() + "'"); });
+      const auto f1 = time_s(
+          1, [&] { run_command(base + " -threads 1 '" + (work / "b1.mp4").string() + "'"); });
+      const auto fn =
+          time_s(1, [&] { run_command(base + " '" + (work / "bn.mp4").string() + "'"); });
       png_s.push_back(png);
       ff1_s.push_back(f1[0]);
       ffn_s.push_back(fn[0]);
       b1_fps.push_back(frames / (png + f1[0]));
       bn_fps.push_back(frames / (png + fn[0]));
     }
-    print("B render+PNG files then ffmpeg CLI -threads 1", stats(b1_fps), "frames/s", repeat);
-    print("B render+PNG files then ffmpeg CLI (default threads)", stats(bn_fps), "frames/s", repeat);
-    print("  of which render+PNG (level 1)", stats(png_s), "s", repeat);
-    print("  of which ffmpeg -threads 1", stats(ff1_s), "s", repeat);
-    print("  of which ffmpeg default threads", stats(ffn_s), "s", repeat);
+    print("B render+PNG files then ffmpeg CLI -threads 1", stats(b1_fps, true), "frames/s", repeat);
+    print("B render+PNG files then ffmpeg CLI (default threads)", stats(bn_fps, true), "frames/s",
+          repeat);
+    print("  of which render+PNG (level 1)", stats(png_s, false), "s", repeat);
+    print("  of which ffmpeg -threads 1", stats(ff1_s, false), "s", repeat);
+    print("  of which ffmpeg default threads", stats(ffn_s, false), "s", repeat);
 
     // C: dvp report on the built-in suite.
     if (with_report) {
@@ -175,7 +185,8 @@ int main(int argc, char** argv) {
           run_command(fmt::format("'{}' report -o '{}' --jobs {} > /dev/null 2>&1", DVP_BINARY,
                                   (work / fmt::format("report-j{}", jobs)).string(), jobs));
         });
-        print(fmt::format("C dvp report (built-in suite) --jobs {}", jobs), stats(t), "s", report_repeat);
+        print(fmt::format("C dvp report (built-in suite) --jobs {}", jobs), stats(t, false), "s",
+              report_repeat);
       }
     }
     fs::remove_all(work);

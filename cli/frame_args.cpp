@@ -1,10 +1,10 @@
 #include "frame_args.hpp"
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <string_view>
 #include <system_error>
-
-#include <fmt/format.h>
 
 #include "dvp/base/error.hpp"
 
@@ -25,7 +25,8 @@ void parse_frame_size(const std::string& text, int& width_px, int& height_px) {
   const std::string_view v(text);
   int w = 0, h = 0;
   if (x == std::string::npos || !number(v.substr(0, x), w) || !number(v.substr(x + 1), h)) {
-    throw InputError("--size", fmt::format("'{}' is not WIDTHxHEIGHT in pixels (1..16384 each)", text));
+    throw InputError("--size",
+                     fmt::format("'{}' is not WIDTHxHEIGHT in pixels (1..16384 each)", text));
   }
   width_px = w;
   height_px = h;

@@ -1,9 +1,9 @@
 // dvp frames RUN.json -o DIR [--backend cairo|gl] [--size WxH] [--level 0..9]
 // Every step of the run as DIR/frame-00000.png, ... (fast zlib level by default).
+#include <fmt/format.h>
+
 #include <memory>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
@@ -15,14 +15,17 @@
 namespace dvp::cli {
 
 void add_frames_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("frames", "Write every step of a run as a PNG sequence (frame-00000.png, ...)");
+  auto* cmd = app.add_subcommand(
+      "frames", "Write every step of a run as a PNG sequence (frame-00000.png, ...)");
   struct Args {
     std::string run, output, backend = "cairo", size = "1280x480";
     int level = reports::kFastPngLevel;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("run", args->run, "Run record (run.json)")->required();
-  cmd->add_option("-o,--output", args->output, "Folder to write the frames into (created if missing)")->required();
+  cmd->add_option("-o,--output", args->output,
+                  "Folder to write the frames into (created if missing)")
+      ->required();
   cmd->add_option("--backend", args->backend, "cairo or gl (OSMesa)")->capture_default_str();
   cmd->add_option("--size", args->size, "Frame WIDTHxHEIGHT in pixels")->capture_default_str();
   cmd->add_option("--level", args->level, "zlib level 0..9 (1 is fast)")->capture_default_str();
@@ -39,8 +42,8 @@ void add_frames_command(CLI::App& app) {
     for (std::size_t s = 0; s < run.steps.size(); ++s) {
       writer.push(render::render_frame(run, static_cast<int>(s), frame, backend));
     }
-    fmt::print("{}: {} frames ({}x{})\n", writer.folder().string(), writer.frames_written(), frame.width_px,
-               frame.height_px);
+    fmt::print("{}: {} frames ({}x{})\n", writer.folder().string(), writer.frames_written(),
+               frame.width_px, frame.height_px);
   });
 }
 

@@ -7,6 +7,9 @@
 // and ETA on a terminal, plain lines otherwise. stdout gets one outcome line per
 // use-case (scenario order, whatever --jobs) and a final line with the counts and the
 // path of index.html.
+#include "dvp/reports/report.hpp"
+
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,11 +21,8 @@
 #include <thread>
 #include <vector>
 
-#include <fmt/format.h>
-
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
-#include "dvp/reports/report.hpp"
 #include "frame_args.hpp"
 
 namespace dvp::cli {
@@ -36,8 +36,11 @@ std::string clock_text(double seconds) {
 // Turns ProgressEvents into a redrawn bar (terminal) or one line per stage change.
 class ProgressPrinter {
  public:
-  explicit ProgressPrinter(int total) : tty_(::isatty(STDERR_FILENO) == 1), fractions_(total, 0.0),
-                                        stages_(total), start_(std::chrono::steady_clock::now()) {}
+  explicit ProgressPrinter(int total)
+      : tty_(::isatty(STDERR_FILENO) == 1),
+        fractions_(total, 0.0),
+        stages_(total),
+        start_(std::chrono::steady_clock::now()) {}
 
   void operator()(const reports::ProgressEvent& e) {
     const auto i = static_cast<std::size_t>(e.index);
@@ -51,21 +54,23 @@ class ProgressPrinter {
       finished += f >= 1.0 ? 1 : 0;
     }
     const double overall = done / static_cast<double>(fractions_.size());
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     if (tty_) {
       constexpr int kWidth = 28;
       const int filled = static_cast<int>(overall * kWidth);
-      const std::string eta = overall > 0.02 ? clock_text(elapsed * (1.0 - overall) / overall) : std::string("--:--");
-      std::string line = fmt::format("\r[{}{}] {:3.0f}% {}/{} {}: {} ETA {}", std::string(filled, '#'),
-                                     std::string(kWidth - filled, '.'), 100.0 * overall, finished, e.total, e.item,
-                                     e.stage, eta);
+      const std::string eta =
+          overall > 0.02 ? clock_text(elapsed * (1.0 - overall) / overall) : std::string("--:--");
+      std::string line = fmt::format("\r[{}{}] {:3.0f}% {}/{} {}: {} ETA {}",
+                                     std::string(filled, '#'), std::string(kWidth - filled, '.'),
+                                     100.0 * overall, finished, e.total, e.item, e.stage, eta);
       if (line.size() < last_width_) line += std::string(last_width_ - line.size(), ' ');
       last_width_ = line.size();
       std::fputs(line.c_str(), stderr);
       std::fflush(stderr);
     } else if (stage_changed) {
-      fmt::print(stderr, "report: [{}/{}] {}: {} ({} elapsed)\n", e.index + 1, e.total, e.item, e.stage,
-                 clock_text(elapsed));
+      fmt::print(stderr, "report: [{}/{}] {}: {} ({} elapsed)\n", e.index + 1, e.total, e.item,
+                 e.stage, clock_text(elapsed));
     }
   }
 
@@ -84,7 +89,8 @@ class ProgressPrinter {
 }  // namespace
 
 void add_report_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("report", "Run every use-case and write videos, plots and an HTML summary");
+  auto* cmd = app.add_subcommand("report",
+                                 "Run every use-case and write videos, plots and an HTML summary");
   struct Args {
     std::vector<std::string> scenarios;
     std::string output = "out/report", backend = "cairo", size = "1280x480", preset = "medium";
@@ -93,19 +99,24 @@ void add_report_command(CLI::App& app) {
     bool webm = false, no_golden = false;
   };
   auto args = std::make_shared<Args>();
-  cmd->add_option("scenarios", args->scenarios, "Scenario files (default: the built-in suite in scenarios/)");
-  cmd->add_option("-o,--output", args->output, "Report folder (index.html and one page per use-case)")
+  cmd->add_option("scenarios", args->scenarios,
+                  "Scenario files (default: the built-in suite in scenarios/)");
+  cmd->add_option("-o,--output", args->output,
+                  "Report folder (index.html and one page per use-case)")
       ->capture_default_str();
-  cmd->add_option("--jobs", args->jobs, "Use-cases run in parallel, 0: one per core (the output does not depend on it)")
+  cmd->add_option("--jobs", args->jobs,
+                  "Use-cases run in parallel, 0: one per core (the output does not depend on it)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->add_option("--size", args->size, "Video frame WIDTHxHEIGHT in pixels")->capture_default_str();
+  cmd->add_option("--size", args->size, "Video frame WIDTHxHEIGHT in pixels")
+      ->capture_default_str();
   cmd->add_option("--backend", args->backend, "cairo or gl (OSMesa)")->capture_default_str();
   cmd->add_option("--fps", args->fps, "Video frames per second")->capture_default_str();
   cmd->add_option("--crf", args->crf, "H.264 constant rate factor 0..51")->capture_default_str();
   cmd->add_option("--preset", args->preset, "x264 preset")->capture_default_str();
   cmd->add_flag("--webm", args->webm, "Also encode VP9/WebM as a second <source>");
-  cmd->add_option("--manifest", args->manifest, "Golden manifest to check the use-cases against")->capture_default_str();
+  cmd->add_option("--manifest", args->manifest, "Golden manifest to check the use-cases against")
+      ->capture_default_str();
   cmd->add_flag("--no-golden", args->no_golden, "Skip the golden check");
   cmd->callback([args] {
     reports::ReportOptions options;
@@ -115,7 +126,9 @@ void add_report_command(CLI::App& app) {
       options.scenarios.assign(args->scenarios.begin(), args->scenarios.end());
     }
     options.out_dir = args->output;
-    options.jobs = args->jobs > 0 ? args->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    options.jobs = args->jobs > 0
+                       ? args->jobs
+                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     parse_frame_size(args->size, options.frame.width_px, options.frame.height_px);
     options.backend = parse_frame_backend(args->backend);
     options.video.fps = args->fps;
@@ -139,12 +152,14 @@ void add_report_command(CLI::App& app) {
       golden_failed += u.page.golden == reports::GoldenStatus::kFail ? 1 : 0;
       lane_changes += u.page.metrics.lane_changes;
     }
-    fmt::print("report: {} use-cases, {} with collisions, {} lane changes, {} golden failures, {:.1f} s -> {}\n",
-               result.use_cases.size(), collided, lane_changes, golden_failed, result.totals.wall_s,
-               result.index.string());
+    fmt::print(
+        "report: {} use-cases, {} with collisions, {} lane changes, {} golden failures, {:.1f} s "
+        "-> {}\n",
+        result.use_cases.size(), collided, lane_changes, golden_failed, result.totals.wall_s,
+        result.index.string());
     if (golden_failed > 0) {
-      throw CheckFailed(fmt::format("{} use-case(s) drifted from their golden images; see {}", golden_failed,
-                                    result.index.string()));
+      throw CheckFailed(fmt::format("{} use-case(s) drifted from their golden images; see {}",
+                                    golden_failed, result.index.string()));
     }
   });
 }

@@ -3,11 +3,11 @@
 // Every step of the run is one frame, rendered and pushed straight to the encoder (no
 // PNGs in between). .mp4 is H.264 (libx264), .webm is VP9. Bad input or an unwritable
 // path: one line, exit 2, no file left behind.
+#include <fmt/format.h>
+
 #include <memory>
 #include <optional>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
@@ -19,7 +19,8 @@
 namespace dvp::cli {
 
 void add_video_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("video", "Encode every step of a run as a video (H.264 .mp4 or VP9 .webm)");
+  auto* cmd = app.add_subcommand("video",
+                                 "Encode every step of a run as a video (H.264 .mp4 or VP9 .webm)");
   struct Args {
     std::string run, output, backend = "cairo", size = "1280x480", preset = "medium";
     int fps = 25;
@@ -27,13 +28,18 @@ void add_video_command(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("run", args->run, "Run record (run.json)")->required();
-  cmd->add_option("-o,--output", args->output, "Video to write: .mp4 (H.264) or .webm (VP9)")->required();
-  cmd->add_option("--fps", args->fps, "Frames per second (25 = real time at 40 ms steps)")->capture_default_str();
-  cmd->add_option("--crf", args->crf, "Constant rate factor (lower is better: 0..51 H.264, 0..63 VP9)")
+  cmd->add_option("-o,--output", args->output, "Video to write: .mp4 (H.264) or .webm (VP9)")
+      ->required();
+  cmd->add_option("--fps", args->fps, "Frames per second (25 = real time at 40 ms steps)")
       ->capture_default_str();
-  cmd->add_option("--preset", args->preset, "x264 preset (ultrafast .. veryslow)")->capture_default_str();
+  cmd->add_option("--crf", args->crf,
+                  "Constant rate factor (lower is better: 0..51 H.264, 0..63 VP9)")
+      ->capture_default_str();
+  cmd->add_option("--preset", args->preset, "x264 preset (ultrafast .. veryslow)")
+      ->capture_default_str();
   cmd->add_option("--backend", args->backend, "cairo or gl (OSMesa)")->capture_default_str();
-  cmd->add_option("--size", args->size, "Frame WIDTHxHEIGHT in pixels (odd sizes are padded)")->capture_default_str();
+  cmd->add_option("--size", args->size, "Frame WIDTHxHEIGHT in pixels (odd sizes are padded)")
+      ->capture_default_str();
   cmd->callback([args] {
     reports::VideoOptions options;
     const std::string ext = std::filesystem::path(args->output).extension().string();
@@ -61,8 +67,8 @@ void add_video_command(CLI::App& app) {
       writer->push(image);
     }
     writer->close();
-    fmt::print("{}: {} frames, {}x{}, {:.2f} s at {} fps ({})\n", args->output, writer->frames_pushed(),
-               writer->encoded_width(), writer->encoded_height(),
+    fmt::print("{}: {} frames, {}x{}, {:.2f} s at {} fps ({})\n", args->output,
+               writer->frames_pushed(), writer->encoded_width(), writer->encoded_height(),
                static_cast<double>(writer->frames_pushed()) / options.fps, options.fps,
                reports::encoder_name(options.codec));
   });

@@ -31,7 +31,6 @@ constexpr double kQr = 0.21147017, kQg = 0.52261711, kQb = 0.31114694;
 constexpr double kWy = 0.5053, kWi = 0.299, kWq = 0.1957;
 
 constexpr int kBlockPixels = 16;  // one scan step: 64 bytes, one cache line
-constexpr std::size_t kPrefetchAhead = 256;  // bytes
 
 inline void prefetch([[maybe_unused]] const std::uint8_t* p) {
 #if defined(__GNUC__)
@@ -61,6 +60,23 @@ inline unsigned differing_pixels(const std::uint8_t* a, const std::uint8_t* b) {
   unsigned differing = 0;
   for (int j = 0; j < kBlockPixels; ++j) differing |= (load32(a + 4 * j) != load32(b + 4 * j) ? 1u : 0u) << j;
   return differing;
+#endif
+}
+
+// True when the 16 pixels starting at p are all the same RGBA word.
+inline bool block_uniform(const std::uint8_t* p) {
+#if defined(__SSE2__)
+  const __m128i v = _mm_set1_epi32(static_cast<int>(load32(p)));
+  __m128i all = _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)), v);
+  for (int i = 1; i < 4; ++i) {
+    all = _mm_and_si128(all, _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 16 * i)), v));
+  }
+  return _mm_movemask_epi8(all) == 0xffff;
+#else
+  const std::uint32_t v = load32(p);
+  std::uint32_t differing = 0;
+  for (int j = 1; j < kBlockPixels; ++j) differing |= load32(p + 4 * j) ^ v;
+  return differing == 0;
 #endif
 }
 
@@ -119,25 +135,28 @@ class Comparer {
     out_ = out;
     draw_background_ = out != nullptr && !options_.diff_mask;
     const std::size_t row_bytes = static_cast<std::size_t>(width_) * 4;
-    const std::size_t last_byte = row_bytes * static_cast<std::size_t>(height_) - 1;
     for (int y = 0; y < height_; ++y) {
       const std::size_t row = static_cast<std::size_t>(y) * row_bytes;
       if (!draw_background_ && std::memcmp(img1_ + row, img2_ + row, row_bytes) == 0) continue;
       // The anti-aliasing test of a pixel reads the next row, which the scan has not
-      // reached yet: ask for it a little ahead of the scan.
-      const bool prefetch_next_row = y + 1 < height_;
+      // reached yet. Ask for the row after it, so that by the time the scan is one row
+      // further down, the rows its tests read are already in the cache.
+      const bool prefetch_rows = y + 2 < height_;
       int x = 0;
       for (; x + kBlockPixels <= width_; x += kBlockPixels) {
         const std::size_t k = row + static_cast<std::size_t>(x) * 4;
-        if (prefetch_next_row) {
-          const std::size_t ahead = std::min(k + row_bytes + kPrefetchAhead, last_byte);
-          prefetch(img1_ + ahead);
-          prefetch(img2_ + ahead);
+        if (prefetch_rows) {
+          prefetch(img1_ + k + 2 * row_bytes);
+          prefetch(img2_ + k + 2 * row_bytes);
         }
         const unsigned differing = differing_pixels(img1_ + k, img2_ + k);
         if (draw_background_) {
-          for (int j = 0; j < kBlockPixels; ++j) {
-            if ((differing >> j & 1u) == 0) draw_gray(k + static_cast<std::size_t>(j) * 4);
+          if (differing == 0 && block_uniform(img1_ + k)) {
+            draw_gray_block(k);  // flat areas: one grey for 16 pixels
+          } else {
+            for (int j = 0; j < kBlockPixels; ++j) {
+              if ((differing >> j & 1u) == 0) draw_gray(k + static_cast<std::size_t>(j) * 4);
+            }
           }
         }
         for (unsigned bits = differing; bits != 0; bits &= bits - 1) {
@@ -153,7 +172,16 @@ class Comparer {
   void draw_all_gray(std::uint8_t* out) {
     out_ = out;
     const std::size_t bytes = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4;
-    for (std::size_t k = 0; k < bytes; k += 4) draw_gray(k);
+    constexpr std::size_t kBlockBytes = kBlockPixels * 4;
+    std::size_t k = 0;
+    for (; k + kBlockBytes <= bytes; k += kBlockBytes) {
+      if (block_uniform(img1_ + k)) {
+        draw_gray_block(k);
+      } else {
+        for (std::size_t j = 0; j < kBlockBytes; j += 4) draw_gray(k + j);
+      }
+    }
+    for (; k < bytes; k += 4) draw_gray(k);
   }
 
  private:
@@ -195,6 +223,11 @@ class Comparer {
   // anti-aliased edge? Neighbours are visited column by column (x outer, y inner) as in
   // pixelmatch, which decides which of several equally dark neighbours is "the darkest".
   bool antialiased(const std::uint8_t* img, int x1, int y1) const {
+    // Shortcut, exact: when all 8 neighbours are the same colour they have the same
+    // brightness delta, so either three or more are "equal" or none is darker (or none
+    // brighter) than the centre; pixelmatch answers false in both cases. This is the
+    // usual case for an isolated changed pixel and costs 8 loads instead of 8 deltas.
+    if (x1 > 0 && y1 > 0 && x1 + 1 < width_ && y1 + 1 < height_ && neighbours_uniform(img, x1, y1)) return false;
     const int x0 = std::max(x1 - 1, 0), y0 = std::max(y1 - 1, 0);
     const int x2 = std::min(x1 + 1, width_ - 1), y2 = std::min(y1 + 1, height_ - 1);
     const std::size_t k = offset(x1, y1);
@@ -232,6 +265,18 @@ class Comparer {
     if (min == 0.0 || max == 0.0) return false;  // needs both a darker and a brighter neighbour
     return (has_many_siblings(img1_, min_x, min_y) && has_many_siblings(img2_, min_x, min_y)) ||
            (has_many_siblings(img1_, max_x, max_y) && has_many_siblings(img2_, max_x, max_y));
+  }
+
+  bool neighbours_uniform(const std::uint8_t* img, int x1, int y1) const {
+    const std::size_t row = static_cast<std::size_t>(width_) * 4;
+    const std::uint8_t* above = img + offset(x1 - 1, y1 - 1);
+    const std::uint8_t* here = above + row;
+    const std::uint8_t* below = here + row;
+    const std::uint32_t v = load32(above);
+    const std::uint32_t differing = (load32(above + 4) ^ v) | (load32(above + 8) ^ v) | (load32(here) ^ v) |
+                                    (load32(here + 8) ^ v) | (load32(below) ^ v) | (load32(below + 4) ^ v) |
+                                    (load32(below + 8) ^ v);
+    return differing == 0;
   }
 
   // pixelmatch's hasManySiblings(): three or more of the 8 neighbours (the image border
@@ -276,6 +321,14 @@ class Comparer {
     out_[k + 1] = gray_;
     out_[k + 2] = gray_;
     out_[k + 3] = 255;
+  }
+
+  // Sixteen pixels of one colour, starting at byte k.
+  void draw_gray_block(std::size_t k) {
+    draw_gray(k);
+    std::uint8_t quad[4];
+    std::memcpy(quad, out_ + k, 4);
+    for (int j = 1; j < kBlockPixels; ++j) std::memcpy(out_ + k + static_cast<std::size_t>(j) * 4, quad, 4);
   }
 
   std::uint8_t grey_of(const std::uint8_t* p) const {

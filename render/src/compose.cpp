@@ -462,13 +462,14 @@ Scene compose_figure(const FigureSpec& figure, const Style& style) {
                 std::min(view.y_min_m, v.y_min_m), std::max(view.y_max_m, v.y_max_m)};
       }
     }
-  }
-  // At least 4:1, so a few metres of road do not become a page-high panel.
-  if (const double min_w = 4.0 * (view.y_max_m - view.y_min_m);
-      view.x_max_m - view.x_min_m < min_w) {
-    const double c = (view.x_min_m + view.x_max_m) / 2.0;
-    view.x_min_m = c - min_w / 2.0;
-    view.x_max_m = c + min_w / 2.0;
+    // A fitted window is at least 4:1, so a few metres of road do not make a
+    // page-high panel.
+    if (const double min_w = 4.0 * (view.y_max_m - view.y_min_m);
+        view.x_max_m - view.x_min_m < min_w) {
+      const double c = (view.x_min_m + view.x_max_m) / 2.0;
+      view.x_min_m = c - min_w / 2.0;
+      view.x_max_m = c + min_w / 2.0;
+    }
   }
   const Metrics m = metrics(style);
   const double width = figure.width_px;

@@ -1,7 +1,7 @@
 // The report's golden check: golden::check_case on frames drawn from the use-case's run.
-#include <system_error>
-
 #include <fmt/format.h>
+
+#include <system_error>
 
 #include "dvp/golden/check.hpp"
 #include "dvp/golden/frames.hpp"
@@ -23,8 +23,8 @@ bool same_file(const fs::path& a, const fs::path& b) {
 
 GoldenChecker manifest_golden_checker(const fs::path& manifest_file) {
   const golden::Manifest manifest = golden::load_manifest(manifest_file);
-  return [manifest](const sim::RunRecord& run, const fs::path& scenario_file, const fs::path& asset_dir,
-                    const std::string& asset_rel) {
+  return [manifest](const sim::RunRecord& run, const fs::path& scenario_file,
+                    const fs::path& asset_dir, const std::string& asset_rel) {
     GoldenOutcome out;
     std::vector<golden::GoldenCase> cases;
     for (auto& c : manifest.cases()) {
@@ -38,7 +38,8 @@ GoldenChecker manifest_golden_checker(const fs::path& manifest_file) {
     const golden::CaseRenderer renderer(manifest);
     const fs::path golden_dir = asset_dir / "golden";
     auto rel = [&](const fs::path& file) {
-      return file.empty() ? std::string() : asset_rel + "/" + file.lexically_relative(asset_dir).generic_string();
+      return file.empty() ? std::string()
+                          : asset_rel + "/" + file.lexically_relative(asset_dir).generic_string();
     };
     int failed = 0, missing = 0, passed = 0;
     for (const auto& c : cases) {
@@ -74,7 +75,8 @@ GoldenChecker manifest_golden_checker(const fs::path& manifest_file) {
       out.status = GoldenStatus::kPass;
     }
     out.note = fmt::format("{} of {} frames pass", passed, cases.size());
-    if (missing > 0) out.note += fmt::format(", {} without a baseline (dvp golden update)", missing);
+    if (missing > 0)
+      out.note += fmt::format(", {} without a baseline (dvp golden update)", missing);
     return out;
   };
 }

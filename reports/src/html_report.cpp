@@ -1,7 +1,7 @@
 // index.html and the per-use-case pages. One escape function for all scenario text.
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "dvp/reports/html.hpp"
 
@@ -30,7 +30,8 @@ std::string head(const std::string& title) {
   return fmt::format(
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-      "<title>{}</title>\n<link rel=\"icon\" href=\"data:,\">\n<style>{}</style>\n</head>\n<body>\n",
+      "<title>{}</title>\n<link rel=\"icon\" "
+      "href=\"data:,\">\n<style>{}</style>\n</head>\n<body>\n",
       html_escape(title), kCss);
 }
 
@@ -41,10 +42,14 @@ std::string num(double v, int decimals = 2) {
 
 std::string golden_cell(GoldenStatus s) {
   switch (s) {
-    case GoldenStatus::kPass: return "<span class=\"pass\">pass</span>";
-    case GoldenStatus::kFail: return "<span class=\"fail\">FAIL</span>";
-    case GoldenStatus::kNoBaseline: return "<span class=\"none\">no baseline</span>";
-    case GoldenStatus::kNotChecked: break;
+    case GoldenStatus::kPass:
+      return "<span class=\"pass\">pass</span>";
+    case GoldenStatus::kFail:
+      return "<span class=\"fail\">FAIL</span>";
+    case GoldenStatus::kNoBaseline:
+      return "<span class=\"none\">no baseline</span>";
+    case GoldenStatus::kNotChecked:
+      break;
   }
   return "<span class=\"none\">not checked</span>";
 }
@@ -53,20 +58,23 @@ std::string speeds_kept(const RunMetrics& m) {
   std::string out;
   for (const auto& o : m.mev) {
     if (!out.empty()) out += "<br>";
-    out += fmt::format("{}&nbsp;{}", html_escape(o.id), o.speed_kept ? num(*o.speed_kept) : std::string("&ndash;"));
+    out += fmt::format("{}&nbsp;{}", html_escape(o.id),
+                       o.speed_kept ? num(*o.speed_kept) : std::string("&ndash;"));
   }
   return out.empty() ? "&ndash;" : out;
 }
 
 std::string collisions_cell(const RunMetrics& m) {
   if (m.collisions == 0) return "0";
-  return fmt::format("<span class=\"fail\">{}</span> (cost {})", m.collisions, num(m.collision_cost, 1));
+  return fmt::format("<span class=\"fail\">{}</span> (cost {})", m.collisions,
+                     num(m.collision_cost, 1));
 }
 
 std::string min_gap_cell(const RunMetrics& m) {
   if (!std::isfinite(m.min_separation.gap_m)) return "&ndash;";
-  return fmt::format("{}&nbsp;m<br><span class=\"meta\">{}&ndash;{}, step {}</span>", num(m.min_separation.gap_m),
-                     html_escape(m.min_separation.a), html_escape(m.min_separation.b), m.min_separation.step);
+  return fmt::format("{}&nbsp;m<br><span class=\"meta\">{}&ndash;{}, step {}</span>",
+                     num(m.min_separation.gap_m), html_escape(m.min_separation.a),
+                     html_escape(m.min_separation.b), m.min_separation.step);
 }
 
 }  // namespace
@@ -76,12 +84,23 @@ std::string html_escape(std::string_view text) {
   out.reserve(text.size());
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -90,8 +109,8 @@ std::string html_escape(std::string_view text) {
 std::string file_stem_for(std::string_view name) {
   std::string out;
   for (const char c : name) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
-                    c == '_' || c == '.';
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '-' || c == '_' || c == '.';
     out += ok ? c : '_';
   }
   if (out.empty() || out.front() == '.') out.insert(out.begin(), '_');
@@ -100,10 +119,14 @@ std::string file_stem_for(std::string_view name) {
 
 const char* to_string(GoldenStatus status) {
   switch (status) {
-    case GoldenStatus::kPass: return "pass";
-    case GoldenStatus::kFail: return "fail";
-    case GoldenStatus::kNoBaseline: return "no baseline";
-    case GoldenStatus::kNotChecked: break;
+    case GoldenStatus::kPass:
+      return "pass";
+    case GoldenStatus::kFail:
+      return "fail";
+    case GoldenStatus::kNoBaseline:
+      return "no baseline";
+    case GoldenStatus::kNotChecked:
+      break;
   }
   return "not checked";
 }
@@ -116,15 +139,20 @@ std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTo
     failed += u.golden == GoldenStatus::kFail ? 1 : 0;
   }
   h += "<h1>dvpsim report</h1>\n";
-  h += fmt::format("<p class=\"meta\">{} use-case{}; {} with collisions; {} golden failure{}.</p>\n", use_cases.size(),
-                   use_cases.size() == 1 ? "" : "s", collided, failed, failed == 1 ? "" : "s");
-  h += "<table id=\"use-cases\">\n<thead><tr><th>thumbnail</th><th>name</th><th>title</th><th>paper figure</th>"
-       "<th>MEVs</th><th>HDVs</th><th>collisions</th><th>minimum separation</th><th>speed kept</th>"
-       "<th>lane changes</th><th>halting cost</th><th>score</th><th>golden</th></tr></thead>\n<tbody>\n";
+  h += fmt::format(
+      "<p class=\"meta\">{} use-case{}; {} with collisions; {} golden failure{}.</p>\n",
+      use_cases.size(), use_cases.size() == 1 ? "" : "s", collided, failed, failed == 1 ? "" : "s");
+  h +=
+      "<table id=\"use-cases\">\n<thead><tr><th>thumbnail</th><th>name</th><th>title</th><th>paper "
+      "figure</th>"
+      "<th>MEVs</th><th>HDVs</th><th>collisions</th><th>minimum separation</th><th>speed kept</th>"
+      "<th>lane changes</th><th>halting "
+      "cost</th><th>score</th><th>golden</th></tr></thead>\n<tbody>\n";
   for (const auto& u : use_cases) {
     const auto& m = u.metrics;
     h += fmt::format(
-        "<tr><td><a href=\"{page}\"><img class=\"thumb\" src=\"{thumb}\" alt=\"{name} thumbnail\"></a></td>"
+        "<tr><td><a href=\"{page}\"><img class=\"thumb\" src=\"{thumb}\" alt=\"{name} "
+        "thumbnail\"></a></td>"
         "<td><a href=\"{page}\">{name}</a></td><td>{title}</td><td>{figure}</td>"
         "<td class=\"num\">{mevs}</td><td class=\"num\">{hdvs}</td><td class=\"num\">{coll}</td>"
         "<td class=\"num\">{gap}</td><td class=\"num\">{kept}</td><td class=\"num\">{lanes}</td>"
@@ -133,22 +161,28 @@ std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTo
         fmt::arg("name", html_escape(u.name)), fmt::arg("title", html_escape(u.title)),
         fmt::arg("figure", u.figure.empty() ? std::string("&ndash;") : html_escape(u.figure)),
         fmt::arg("mevs", m.mevs), fmt::arg("hdvs", m.hdvs), fmt::arg("coll", collisions_cell(m)),
-        fmt::arg("gap", min_gap_cell(m)), fmt::arg("kept", speeds_kept(m)), fmt::arg("lanes", m.lane_changes),
-        fmt::arg("halt", num(m.halting_cost)), fmt::arg("score", num(m.score)),
-        fmt::arg("golden", golden_cell(u.golden)));
+        fmt::arg("gap", min_gap_cell(m)), fmt::arg("kept", speeds_kept(m)),
+        fmt::arg("lanes", m.lane_changes), fmt::arg("halt", num(m.halting_cost)),
+        fmt::arg("score", num(m.score)), fmt::arg("golden", golden_cell(u.golden)));
   }
   h += "</tbody>\n</table>\n";
-  h += "<p class=\"meta\">Minimum separation is the smallest gap between vehicle rectangles (pairs with at least one "
-       "MEV). Speed kept is final over initial speed per MEV. A lane change is an MEV whose lane (numbered from 0 at "
+  h += "<p class=\"meta\">Minimum separation is the smallest gap between vehicle rectangles (pairs "
+       "with at least one "
+       "MEV). Speed kept is final over initial speed per MEV. A lane change is an MEV whose lane "
+       "(numbered from 0 at "
        "the lowest y) differs between the first and the last step.</p>\n";
-  h += "<!-- timing:begin -->\n<h2>Run totals</h2>\n<table id=\"totals\">\n<thead><tr><th>stage</th><th>time (s, "
+  h += "<!-- timing:begin -->\n<h2>Run totals</h2>\n<table "
+       "id=\"totals\">\n<thead><tr><th>stage</th><th>time (s, "
        "summed over use-cases)</th></tr></thead>\n<tbody>\n";
   for (const auto& s : totals.stages) {
-    h += fmt::format("<tr><td>{}</td><td class=\"num\">{}</td></tr>\n", html_escape(s.stage), num(s.seconds, 2));
+    h += fmt::format("<tr><td>{}</td><td class=\"num\">{}</td></tr>\n", html_escape(s.stage),
+                     num(s.seconds, 2));
   }
-  h += fmt::format("<tr><th>wall time ({} job{})</th><th class=\"num\">{}</th></tr>\n</tbody>\n</table>\n<!-- timing:end "
-                   "-->\n",
-                   totals.jobs, totals.jobs == 1 ? "" : "s", num(totals.wall_s, 2));
+  h += fmt::format(
+      "<tr><th>wall time ({} job{})</th><th class=\"num\">{}</th></tr>\n</tbody>\n</table>\n<!-- "
+      "timing:end "
+      "-->\n",
+      totals.jobs, totals.jobs == 1 ? "" : "s", num(totals.wall_s, 2));
   h += "<h2>Versions</h2>\n<table id=\"versions\">\n<tbody>\n";
   for (const auto& [lib, version] : totals.versions) {
     h += fmt::format("<tr><td>{}</td><td>{}</td></tr>\n", html_escape(lib), html_escape(version));
@@ -162,9 +196,11 @@ std::string use_case_html(const UseCasePage& u) {
   std::string h = head(u.name + " \u2014 dvpsim report");
   h += "<p><a href=\"index.html\">&larr; all use-cases</a></p>\n";
   h += fmt::format("<h1>{}: {}</h1>\n", html_escape(u.name), html_escape(u.title));
-  h += fmt::format("<p class=\"meta\">{}scenario <code>{}</code>, {} steps, record <a href=\"{}\">run.json</a></p>\n",
-                   u.figure.empty() ? std::string() : "reproduces " + html_escape(u.figure) + "; ",
-                   html_escape(u.scenario_file), m.steps, html_escape(u.run_json));
+  h += fmt::format(
+      "<p class=\"meta\">{}scenario <code>{}</code>, {} steps, record <a "
+      "href=\"{}\">run.json</a></p>\n",
+      u.figure.empty() ? std::string() : "reproduces " + html_escape(u.figure) + "; ",
+      html_escape(u.scenario_file), m.steps, html_escape(u.run_json));
 
   h += "<h2>Outcome</h2>\n<table id=\"outcome\"><tbody>\n";
   h += fmt::format("<tr><th>MEVs / HDVs</th><td>{} / {}</td></tr>\n", m.mevs, m.hdvs);
@@ -174,13 +210,17 @@ std::string use_case_html(const UseCasePage& u) {
   h += fmt::format("<tr><th>halting cost</th><td>{}</td></tr>\n", num(m.halting_cost));
   h += fmt::format("<tr><th>score</th><td>{}</td></tr>\n", num(m.score));
   h += fmt::format("<tr><th>golden</th><td>{}{}</td></tr>\n", golden_cell(u.golden),
-                   u.golden_note.empty() ? std::string() : " <span class=\"meta\">" + html_escape(u.golden_note) + "</span>");
+                   u.golden_note.empty()
+                       ? std::string()
+                       : " <span class=\"meta\">" + html_escape(u.golden_note) + "</span>");
   h += "</tbody></table>\n";
-  h += "<table id=\"mevs\"><thead><tr><th>MEV</th><th>initial speed</th><th>final speed</th><th>speed kept</th>"
+  h += "<table id=\"mevs\"><thead><tr><th>MEV</th><th>initial speed</th><th>final "
+       "speed</th><th>speed kept</th>"
        "<th>lane start &rarr; end</th><th>collided</th></tr></thead><tbody>\n";
   for (const auto& o : m.mev) {
     h += fmt::format(
-        "<tr><td>{}</td><td class=\"num\">{}&nbsp;m/s</td><td class=\"num\">{}&nbsp;m/s</td><td class=\"num\">{}</td>"
+        "<tr><td>{}</td><td class=\"num\">{}&nbsp;m/s</td><td class=\"num\">{}&nbsp;m/s</td><td "
+        "class=\"num\">{}</td>"
         "<td class=\"num\">{} &rarr; {}</td><td>{}</td></tr>\n",
         html_escape(o.id), num(o.initial_speed), num(o.final_speed),
         o.speed_kept ? num(*o.speed_kept) : std::string("&ndash;"), o.start_lane, o.end_lane,
@@ -189,21 +229,26 @@ std::string use_case_html(const UseCasePage& u) {
   h += "</tbody></table>\n";
 
   h += "<h2>Video</h2>\n";
-  h += fmt::format("<video id=\"video\" controls preload=\"metadata\" poster=\"{}\" data-duration=\"{:.3f}\">\n",
-                   html_escape(u.thumbnail), u.duration_s);
+  h += fmt::format(
+      "<video id=\"video\" controls preload=\"metadata\" poster=\"{}\" data-duration=\"{:.3f}\">\n",
+      html_escape(u.thumbnail), u.duration_s);
   h += fmt::format("<source src=\"{}\" type=\"video/mp4\">\n", html_escape(u.video_mp4));
-  if (!u.video_webm.empty()) h += fmt::format("<source src=\"{}\" type=\"video/webm\">\n", html_escape(u.video_webm));
+  if (!u.video_webm.empty())
+    h += fmt::format("<source src=\"{}\" type=\"video/webm\">\n", html_escape(u.video_webm));
   h += fmt::format("<a href=\"{}\">Download the video</a>\n</video>\n", html_escape(u.video_mp4));
 
   if (!u.figure_image.empty()) {
-    h += fmt::format("<h2>Paper figure: {}</h2>\n<img class=\"figure\" src=\"{}\" alt=\"{} reproduction\">\n",
-                     html_escape(u.figure), html_escape(u.figure_image), html_escape(u.figure));
+    h += fmt::format(
+        "<h2>Paper figure: {}</h2>\n<img class=\"figure\" src=\"{}\" alt=\"{} reproduction\">\n",
+        html_escape(u.figure), html_escape(u.figure_image), html_escape(u.figure));
   }
   if (!u.key_frames.empty()) {
     h += "<h2>Key frames</h2>\n<div class=\"strip\">\n";
     for (const auto& k : u.key_frames) {
-      h += fmt::format("<figure><img src=\"{}\" alt=\"step {}\"><figcaption>step {}, t = {:.2f} s</figcaption></figure>\n",
-                       html_escape(k.image), k.step, k.step, k.t_s);
+      h += fmt::format(
+          "<figure><img src=\"{}\" alt=\"step {}\"><figcaption>step {}, t = {:.2f} "
+          "s</figcaption></figure>\n",
+          html_escape(k.image), k.step, k.step, k.t_s);
     }
     h += "</div>\n";
   }
@@ -217,19 +262,23 @@ std::string use_case_html(const UseCasePage& u) {
   if (!u.golden_frames.empty()) {
     h += "<h2>Golden images</h2>\n";
     for (const auto& g : u.golden_frames) {
-      h += fmt::format("<h3>{}: {} ({} mismatched pixels, budget {})</h3>\n",
-                       html_escape(g.label.empty() ? fmt::format("step {}", g.step) : g.label),
-                       g.pass ? "<span class=\"pass\">pass</span>" : "<span class=\"fail\">FAIL</span>", g.mismatched,
-                       g.budget);
+      h += fmt::format(
+          "<h3>{}: {} ({} mismatched pixels, budget {})</h3>\n",
+          html_escape(g.label.empty() ? fmt::format("step {}", g.step) : g.label),
+          g.pass ? "<span class=\"pass\">pass</span>" : "<span class=\"fail\">FAIL</span>",
+          g.mismatched, g.budget);
       if (g.pass) continue;
-      if (!g.message.empty()) h += fmt::format("<p class=\"meta\">{}</p>\n", html_escape(g.message));
+      if (!g.message.empty())
+        h += fmt::format("<p class=\"meta\">{}</p>\n", html_escape(g.message));
       h += "<div class=\"golden\">\n";
-      for (const auto& [label, path] : {std::pair<const char*, const std::string&>{"baseline", g.baseline},
-                                        {"actual", g.actual},
-                                        {"diff", g.diff}}) {
+      for (const auto& [label, path] :
+           {std::pair<const char*, const std::string&>{"baseline", g.baseline},
+            {"actual", g.actual},
+            {"diff", g.diff}}) {
         if (path.empty()) continue;
-        h += fmt::format("<figure><img src=\"{}\" alt=\"{}\"><figcaption>{}</figcaption></figure>\n", html_escape(path),
-                         label, label);
+        h +=
+            fmt::format("<figure><img src=\"{}\" alt=\"{}\"><figcaption>{}</figcaption></figure>\n",
+                        html_escape(path), label, label);
       }
       h += "</div>\n";
     }

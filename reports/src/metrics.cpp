@@ -1,12 +1,12 @@
 // Outcome metrics from a RunRecord: footprint gaps, speeds kept, lane changes.
 #include "dvp/reports/metrics.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
-
-#include <fmt/format.h>
 
 #include "dvp/base/error.hpp"
 
@@ -31,7 +31,8 @@ Corners corners_of(const sim::VehicleRecord& v) {
   const std::array<Vec, 4> local{{{hl, hw}, {-hl, hw}, {-hl, -hw}, {hl, -hw}}};
   Corners out{};
   for (std::size_t i = 0; i < 4; ++i) {
-    out[i] = {centre.x + c * local[i].x - s * local[i].y, centre.y + s * local[i].x + c * local[i].y};
+    out[i] = {centre.x + c * local[i].x - s * local[i].y,
+              centre.y + s * local[i].x + c * local[i].y};
   }
   return out;
 }
@@ -86,7 +87,8 @@ double rectangle_gap_m(const sim::VehicleRecord& a, const sim::VehicleRecord& b)
     const Corners& p = pass == 0 ? ca : cb;
     const Corners& q = pass == 0 ? cb : ca;
     for (const Vec& v : p) {
-      for (std::size_t i = 0; i < 4; ++i) best = std::min(best, point_segment_distance(v, q[i], q[(i + 1) % 4]));
+      for (std::size_t i = 0; i < 4; ++i)
+        best = std::min(best, point_segment_distance(v, q[i], q[(i + 1) % 4]));
     }
   }
   return best;
@@ -98,7 +100,8 @@ Separation min_separation_at(const sim::StepRecord& step) {
   const auto& v = step.vehicles;
   for (std::size_t i = 0; i < v.size(); ++i) {
     for (std::size_t j = i + 1; j < v.size(); ++j) {
-      if (v[i].spec.kind != sim::VehicleKind::kMev && v[j].spec.kind != sim::VehicleKind::kMev) continue;
+      if (v[i].spec.kind != sim::VehicleKind::kMev && v[j].spec.kind != sim::VehicleKind::kMev)
+        continue;
       const double gap = rectangle_gap_m(v[i], v[j]);
       if (gap < out.gap_m) {
         out = {gap, step.step, v[i].spec.id, v[j].spec.id};
@@ -131,7 +134,8 @@ RunMetrics compute_metrics(const sim::RunRecord& run) {
   const auto& first = run.steps.front().vehicles;
   const auto& last = run.steps.back().vehicles;
   if (first.size() != last.size()) {
-    throw InputError(where, fmt::format("step 0 has {} vehicles but the last step has {}", first.size(), last.size()));
+    throw InputError(where, fmt::format("step 0 has {} vehicles but the last step has {}",
+                                        first.size(), last.size()));
   }
   RunMetrics m;
   m.steps = static_cast<int>(run.steps.size());
@@ -144,8 +148,8 @@ RunMetrics compute_metrics(const sim::RunRecord& run) {
     const auto& a = first[i];
     const auto& b = last[i];
     if (a.spec.id != b.spec.id) {
-      throw InputError(where, fmt::format("vehicle {} is '{}' at step 0 but '{}' at the last step", i, a.spec.id,
-                                          b.spec.id));
+      throw InputError(where, fmt::format("vehicle {} is '{}' at step 0 but '{}' at the last step",
+                                          i, a.spec.id, b.spec.id));
     }
     if (a.spec.kind == sim::VehicleKind::kHdv) {
       ++m.hdvs;
@@ -159,8 +163,9 @@ RunMetrics compute_metrics(const sim::RunRecord& run) {
     if (std::abs(a.state.speed) > 1e-9) o.speed_kept = b.state.speed / a.state.speed;
     o.start_lane = lane_index(run.scenario.road, a.state.y);
     o.end_lane = lane_index(run.scenario.road, b.state.y);
-    o.collided = std::any_of(run.collisions.begin(), run.collisions.end(),
-                             [&](const sim::CollisionRecord& c) { return c.a == o.id || c.b == o.id; });
+    o.collided =
+        std::any_of(run.collisions.begin(), run.collisions.end(),
+                    [&](const sim::CollisionRecord& c) { return c.a == o.id || c.b == o.id; });
     if (o.changed_lane()) ++m.lane_changes;
     m.mev.push_back(std::move(o));
   }
@@ -170,13 +175,16 @@ RunMetrics compute_metrics(const sim::RunRecord& run) {
 std::string outcome_line(const std::string& name, const RunMetrics& m) {
   std::string speeds;
   for (const auto& o : m.mev) {
-    speeds += o.speed_kept ? fmt::format(" {} {:.2f}", o.id, *o.speed_kept) : fmt::format(" {} -", o.id);
+    speeds +=
+        o.speed_kept ? fmt::format(" {} {:.2f}", o.id, *o.speed_kept) : fmt::format(" {} -", o.id);
   }
-  const std::string gap =
-      std::isfinite(m.min_separation.gap_m) ? fmt::format("{:.2f} m", m.min_separation.gap_m) : std::string("-");
-  return fmt::format("{}: {} collision{} (cost {:.1f}), speed kept{}, {} lane change{}, min gap {}, score {:.2f}", name,
-                     m.collisions, m.collisions == 1 ? "" : "s", m.collision_cost, speeds.empty() ? " -" : speeds,
-                     m.lane_changes, m.lane_changes == 1 ? "" : "s", gap, m.score);
+  const std::string gap = std::isfinite(m.min_separation.gap_m)
+                              ? fmt::format("{:.2f} m", m.min_separation.gap_m)
+                              : std::string("-");
+  return fmt::format(
+      "{}: {} collision{} (cost {:.1f}), speed kept{}, {} lane change{}, min gap {}, score {:.2f}",
+      name, m.collisions, m.collisions == 1 ? "" : "s", m.collision_cost,
+      speeds.empty() ? " -" : speeds, m.lane_changes, m.lane_changes == 1 ? "" : "s", gap, m.score);
 }
 
 }  // namespace dvp::reports

@@ -1,9 +1,9 @@
 // Line plots as a render::Scene, written as SVG by the Cairo backend.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <fmt/format.h>
 
 #include "dvp/base/error.hpp"
 #include "dvp/render/cairo_backend.hpp"
@@ -93,7 +93,8 @@ render::Scene compose_plot(const PlotSpec& spec) {
   for (const auto& s : spec.series) {
     if (s.x.size() != s.y.size()) {
       throw InputError(fmt::format("plot '{}'", spec.title),
-                       fmt::format("series '{}' has {} x values but {} y values", s.label, s.x.size(), s.y.size()));
+                       fmt::format("series '{}' has {} x values but {} y values", s.label,
+                                   s.x.size(), s.y.size()));
     }
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
@@ -115,38 +116,78 @@ render::Scene compose_plot(const PlotSpec& spec) {
   render::Scene scene;
   scene.width_px = spec.width_px;
   scene.height_px = spec.height_px;
-  const render::RectPx plot{kLeft, kTop, spec.width_px - kLeft - kRight, spec.height_px - kTop - kBottom};
+  const render::RectPx plot{kLeft, kTop, spec.width_px - kLeft - kRight,
+                            spec.height_px - kTop - kBottom};
   auto to_px = [&](double x, double y) {
-    return Vec2{plot.x + (x - x0) / (x1 - x0) * plot.w, plot.y + plot.h - (y - y0) / (y1 - y0) * plot.h};
+    return Vec2{plot.x + (x - x0) / (x1 - x0) * plot.w,
+                plot.y + plot.h - (y - y0) / (y1 - y0) * plot.h};
   };
 
-  scene.items.emplace_back(Text{{plot.x, 18.0}, spec.title, 13.0, kInk, HAlign::kLeft, VAlign::kBaseline, Role::kTitle});
+  scene.items.emplace_back(
+      Text{{plot.x, 18.0}, spec.title, 13.0, kInk, HAlign::kLeft, VAlign::kBaseline, Role::kTitle});
   const int xd = decimals_for(xt.size() > 1 ? xt[1] - xt[0] : 1.0);
   const int yd = decimals_for(yt.size() > 1 ? yt[1] - yt[0] : 1.0);
   for (const double v : xt) {
     const Vec2 p = to_px(v, y0);
-    scene.items.emplace_back(Polyline{{{p.x, plot.y}, {p.x, plot.y + plot.h}}, Stroke{kGrid, 1.0, {}}, false, Role::kDecoration});
-    scene.items.emplace_back(Polyline{{{p.x, plot.y + plot.h}, {p.x, plot.y + plot.h + 4}}, Stroke{kInk, 1.0, {}}, false, Role::kAxis});
-    scene.items.emplace_back(Text{{p.x, plot.y + plot.h + 16}, tick_text(v, xd), kFont, kInk, HAlign::kCentre, VAlign::kBaseline, Role::kAxis});
+    scene.items.emplace_back(Polyline{
+        {{p.x, plot.y}, {p.x, plot.y + plot.h}}, Stroke{kGrid, 1.0, {}}, false, Role::kDecoration});
+    scene.items.emplace_back(Polyline{{{p.x, plot.y + plot.h}, {p.x, plot.y + plot.h + 4}},
+                                      Stroke{kInk, 1.0, {}},
+                                      false,
+                                      Role::kAxis});
+    scene.items.emplace_back(Text{{p.x, plot.y + plot.h + 16},
+                                  tick_text(v, xd),
+                                  kFont,
+                                  kInk,
+                                  HAlign::kCentre,
+                                  VAlign::kBaseline,
+                                  Role::kAxis});
   }
   for (const double v : yt) {
     if (v < y0 - 1e-9 || v > y1 + 1e-9) continue;
     const Vec2 p = to_px(x0, v);
-    scene.items.emplace_back(Polyline{{{plot.x, p.y}, {plot.x + plot.w, p.y}}, Stroke{kGrid, 1.0, {}}, false, Role::kDecoration});
-    scene.items.emplace_back(Polyline{{{plot.x - 4, p.y}, {plot.x, p.y}}, Stroke{kInk, 1.0, {}}, false, Role::kAxis});
-    scene.items.emplace_back(Text{{plot.x - 7, p.y}, tick_text(v, yd), kFont, kInk, HAlign::kRight, VAlign::kMiddle, Role::kAxis});
+    scene.items.emplace_back(Polyline{
+        {{plot.x, p.y}, {plot.x + plot.w, p.y}}, Stroke{kGrid, 1.0, {}}, false, Role::kDecoration});
+    scene.items.emplace_back(
+        Polyline{{{plot.x - 4, p.y}, {plot.x, p.y}}, Stroke{kInk, 1.0, {}}, false, Role::kAxis});
+    scene.items.emplace_back(Text{{plot.x - 7, p.y},
+                                  tick_text(v, yd),
+                                  kFont,
+                                  kInk,
+                                  HAlign::kRight,
+                                  VAlign::kMiddle,
+                                  Role::kAxis});
   }
-  scene.items.emplace_back(Polyline{{{plot.x, plot.y}, {plot.x + plot.w, plot.y}, {plot.x + plot.w, plot.y + plot.h}, {plot.x, plot.y + plot.h}},
-                                    Stroke{kInk, 1.0, {}}, true, Role::kAxis});
-  scene.items.emplace_back(Text{{plot.x + plot.w / 2, plot.y + plot.h + 34}, spec.x_label, kFont, kInk, HAlign::kCentre, VAlign::kBaseline, Role::kAxis});
-  scene.items.emplace_back(Text{{plot.x - 7, plot.y - 8}, spec.y_label, kFont, kInk, HAlign::kRight, VAlign::kBaseline, Role::kAxis});
+  scene.items.emplace_back(Polyline{{{plot.x, plot.y},
+                                     {plot.x + plot.w, plot.y},
+                                     {plot.x + plot.w, plot.y + plot.h},
+                                     {plot.x, plot.y + plot.h}},
+                                    Stroke{kInk, 1.0, {}},
+                                    true,
+                                    Role::kAxis});
+  scene.items.emplace_back(Text{{plot.x + plot.w / 2, plot.y + plot.h + 34},
+                                spec.x_label,
+                                kFont,
+                                kInk,
+                                HAlign::kCentre,
+                                VAlign::kBaseline,
+                                Role::kAxis});
+  scene.items.emplace_back(Text{{plot.x - 7, plot.y - 8},
+                                spec.y_label,
+                                kFont,
+                                kInk,
+                                HAlign::kRight,
+                                VAlign::kBaseline,
+                                Role::kAxis});
 
   scene.items.emplace_back(render::Clip{plot});
   for (const auto& s : spec.series) {
-    const Stroke stroke{s.colour, 1.6, s.dashed ? std::vector<double>{5.0, 3.0} : std::vector<double>{}};
+    const Stroke stroke{s.colour, 1.6,
+                        s.dashed ? std::vector<double>{5.0, 3.0} : std::vector<double>{}};
     std::vector<Vec2> run;
     auto flush = [&] {
-      if (run.size() == 1) run.push_back({run[0].x + 0.5, run[0].y});  // a single point stays visible
+      if (run.size() == 1)
+        run.push_back({run[0].x + 0.5, run[0].y});  // a single point stays visible
       if (!run.empty()) scene.items.emplace_back(Polyline{run, stroke, false, Role::kDecoration});
       run.clear();
     };
@@ -164,15 +205,19 @@ render::Scene compose_plot(const PlotSpec& spec) {
   double ly = plot.y + 8;
   const double lx = plot.x + plot.w + 10;
   for (const auto& s : spec.series) {
-    const Stroke stroke{s.colour, 1.6, s.dashed ? std::vector<double>{5.0, 3.0} : std::vector<double>{}};
+    const Stroke stroke{s.colour, 1.6,
+                        s.dashed ? std::vector<double>{5.0, 3.0} : std::vector<double>{}};
     scene.items.emplace_back(Polyline{{{lx, ly}, {lx + 22, ly}}, stroke, false, Role::kLegend});
-    scene.items.emplace_back(Text{{lx + 27, ly}, s.label, kFont, kInk, HAlign::kLeft, VAlign::kMiddle, Role::kLegend});
+    scene.items.emplace_back(
+        Text{{lx + 27, ly}, s.label, kFont, kInk, HAlign::kLeft, VAlign::kMiddle, Role::kLegend});
     ly += 16;
   }
   return scene;
 }
 
-std::string plot_svg(const PlotSpec& spec) { return render::encode_cairo(compose_plot(spec), render::FileFormat::kSvg); }
+std::string plot_svg(const PlotSpec& spec) {
+  return render::encode_cairo(compose_plot(spec), render::FileFormat::kSvg);
+}
 
 std::vector<NamedPlot> run_plots(const sim::RunRecord& run) {
   std::vector<double> t;
@@ -200,7 +245,8 @@ std::vector<NamedPlot> run_plots(const sim::RunRecord& run) {
       s.x = t;
       for (const auto& step : run.steps) {
         const std::size_t i = mev_index[m];
-        s.y.push_back(i < step.vehicles.size() ? value(step.vehicles[i]) : std::numeric_limits<double>::quiet_NaN());
+        s.y.push_back(i < step.vehicles.size() ? value(step.vehicles[i])
+                                               : std::numeric_limits<double>::quiet_NaN());
       }
       out.push_back(std::move(s));
     }
@@ -208,7 +254,8 @@ std::vector<NamedPlot> run_plots(const sim::RunRecord& run) {
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<NamedPlot> plots;
-  auto add = [&](std::string stem, std::string title, std::string y_label, std::vector<Series> series) {
+  auto add = [&](std::string stem, std::string title, std::string y_label,
+                 std::vector<Series> series) {
     PlotSpec spec;
     spec.title = std::move(title);
     spec.x_label = "time (s)";
@@ -217,8 +264,10 @@ std::vector<NamedPlot> run_plots(const sim::RunRecord& run) {
     plots.push_back({std::move(stem), std::move(spec)});
   };
   add("speed", "Speed", "m/s", per_mev([](const sim::VehicleRecord& v) { return v.state.speed; }));
-  add("y", "Lateral position y", "m", per_mev([](const sim::VehicleRecord& v) { return v.state.y; }));
-  add("accel", "Longitudinal acceleration", "m/s\u00b2", per_mev([](const sim::VehicleRecord& v) { return v.state.accel; }));
+  add("y", "Lateral position y", "m",
+      per_mev([](const sim::VehicleRecord& v) { return v.state.y; }));
+  add("accel", "Longitudinal acceleration", "m/s\u00b2",
+      per_mev([](const sim::VehicleRecord& v) { return v.state.accel; }));
   {
     Series s;
     s.label = "min gap";
@@ -226,12 +275,17 @@ std::vector<NamedPlot> run_plots(const sim::RunRecord& run) {
     s.x = t;
     s.y = min_separation_series(run);
     std::vector<Series> series{std::move(s)};
-    add("separation", "Minimum separation (rectangle gap, pairs with an MEV)", "m", std::move(series));
+    add("separation", "Minimum separation (rectangle gap, pairs with an MEV)", "m",
+        std::move(series));
     plots.back().spec.y_min = 0.0;
   }
   {
-    auto planned = per_mev([&](const sim::VehicleRecord& v) { return v.planned ? v.planned->cost : nan; }, false, " planned");
-    auto desired = per_mev([&](const sim::VehicleRecord& v) { return v.desired ? v.desired->cost : nan; }, true, " desired");
+    auto planned =
+        per_mev([&](const sim::VehicleRecord& v) { return v.planned ? v.planned->cost : nan; },
+                false, " planned");
+    auto desired =
+        per_mev([&](const sim::VehicleRecord& v) { return v.desired ? v.desired->cost : nan; },
+                true, " desired");
     std::vector<Series> series;
     for (std::size_t m = 0; m < planned.size(); ++m) {
       series.push_back(std::move(planned[m]));
@@ -239,7 +293,8 @@ std::vector<NamedPlot> run_plots(const sim::RunRecord& run) {
     }
     add("cost", "Planned (solid) vs desired (dashed) cost", "cost", std::move(series));
   }
-  add("importance", "Importance K", "K", per_mev([](const sim::VehicleRecord& v) { return v.importance; }));
+  add("importance", "Importance K", "K",
+      per_mev([](const sim::VehicleRecord& v) { return v.importance; }));
   return plots;
 }
 

@@ -1,9 +1,9 @@
 // PNG sequences through the project's PNG writer (render/png.hpp) at a fast zlib level.
 #include "dvp/reports/png_sequence.hpp"
 
-#include <system_error>
-
 #include <fmt/format.h>
+
+#include <system_error>
 
 #include "dvp/base/error.hpp"
 #include "dvp/render/png.hpp"

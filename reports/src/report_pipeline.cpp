@@ -1,5 +1,7 @@
 // run_report: scenario -> simulate -> run.json -> frames -> video, key frames, figure,
 // plots, golden check -> pages; use-cases in parallel on `jobs` threads.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -9,8 +11,6 @@
 #include <set>
 #include <system_error>
 #include <thread>
-
-#include <fmt/format.h>
 
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
@@ -29,13 +29,15 @@ namespace fs = std::filesystem;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 // Fixed order of the stages in the totals table.
 const std::vector<std::string>& stage_order() {
-  static const std::vector<std::string> order{"simulate", "write run.json", "render", "encode",
-                                              "key frames",  "figure",         "plots",  "golden",
-                                              "page"};
+  static const std::vector<std::string> order{"simulate", "write run.json", "render",
+                                              "encode",   "key frames",     "figure",
+                                              "plots",    "golden",         "page"};
   return order;
 }
 
@@ -55,19 +57,23 @@ int even(int v) { return std::max(2, v + (v & 1)); }
 
 std::vector<fs::path> suite_scenarios(const fs::path& folder) {
   std::error_code ec;
-  if (!fs::is_directory(folder, ec)) throw InputError(folder.string(), "scenario folder does not exist");
+  if (!fs::is_directory(folder, ec))
+    throw InputError(folder.string(), "scenario folder does not exist");
   std::vector<fs::path> out;
   for (const auto& entry : fs::directory_iterator(folder)) {
     const auto& p = entry.path();
-    if (entry.is_regular_file() && p.extension() == ".toml" && p.filename() != "weights.toml") out.push_back(p);
+    if (entry.is_regular_file() && p.extension() == ".toml" && p.filename() != "weights.toml")
+      out.push_back(p);
   }
   std::sort(out.begin(), out.end());
-  if (out.empty()) throw InputError(folder.string(), "no scenario files (*.toml other than weights.toml)");
+  if (out.empty())
+    throw InputError(folder.string(), "no scenario files (*.toml other than weights.toml)");
   return out;
 }
 
 render::FrameOptions with_fixed_view(const sim::RunRecord& run, render::FrameOptions options) {
-  if (!options.view && !run.steps.empty()) options.view = render::resolve_view(run, render::style_for(options));
+  if (!options.view && !run.steps.empty())
+    options.view = render::resolve_view(run, render::style_for(options));
   return options;
 }
 
@@ -82,8 +88,8 @@ std::vector<int> key_frame_steps(int steps, int count) {
   return out;
 }
 
-UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scenario_file, const std::string& stem,
-                              const ReportOptions& options,
+UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scenario_file,
+                              const std::string& stem, const ReportOptions& options,
                               const std::function<void(const std::string&, double)>& progress) {
   auto report = [&](const std::string& stage, double fraction) {
     if (progress) progress(stage, fraction);
@@ -91,7 +97,8 @@ UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scen
   const fs::path asset_dir = options.out_dir / stem;
   std::error_code ec;
   fs::create_directories(asset_dir, ec);
-  if (ec) throw InputError(asset_dir.string(), fmt::format("cannot create the folder: {}", ec.message()));
+  if (ec)
+    throw InputError(asset_dir.string(), fmt::format("cannot create the folder: {}", ec.message()));
   auto rel = [&](const std::string& file) { return stem + "/" + file; };
 
   UseCaseResult result;
@@ -126,7 +133,8 @@ UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scen
     t0 = Clock::now();
     if (!mp4) {
       mp4.emplace(asset_dir / "video.mp4", frame.width, frame.height, options.video);
-      if (options.webm) webm.emplace(asset_dir / "video.webm", frame.width, frame.height, webm_options);
+      if (options.webm)
+        webm.emplace(asset_dir / "video.webm", frame.width, frame.height, webm_options);
     }
     mp4->push(frame);
     if (webm) webm->push(frame);
@@ -156,9 +164,10 @@ UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scen
   if (page.metrics.min_separation.step >= 0) thumb_step = page.metrics.min_separation.step;
   render::FrameOptions thumb = frame_options;
   thumb.width_px = even(options.thumbnail_width_px);
-  thumb.height_px = even(options.thumbnail_width_px * options.frame.height_px / std::max(1, options.frame.width_px));
-  render::write_png(render::render_frame(run, thumb_step, thumb, options.backend), asset_dir / "thumb.png",
-                    kFastPngLevel);
+  thumb.height_px = even(options.thumbnail_width_px * options.frame.height_px /
+                         std::max(1, options.frame.width_px));
+  render::write_png(render::render_frame(run, thumb_step, thumb, options.backend),
+                    asset_dir / "thumb.png", kFastPngLevel);
   page.thumbnail = rel("thumb.png");
   key_s += seconds_since(t0);
   add_time(result.times, "key frames", key_s);
@@ -170,9 +179,11 @@ UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scen
     // Up to four panels from the key frames (first, two middle, last).
     std::vector<int> panel_steps = key_frame_steps(steps, std::min(4, options.key_frames));
     for (const int s : panel_steps) figure.panels.push_back({&run, s, fmt::format("Step {}", s)});
-    figure.caption = run.scenario.figure + (run.scenario.title.empty() ? "" : ". " + run.scenario.title);
+    figure.caption =
+        run.scenario.figure + (run.scenario.title.empty() ? "" : ". " + run.scenario.title);
     figure.width_px = 1200;
-    render::write_png(render::draw_cairo(render::compose_figure(figure)), asset_dir / "figure.png", kFastPngLevel);
+    render::write_png(render::draw_cairo(render::compose_figure(figure)), asset_dir / "figure.png",
+                      kFastPngLevel);
     page.figure_image = rel("figure.png");
     add_time(result.times, "figure", seconds_since(t0));
   }
@@ -206,11 +217,12 @@ UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scen
 ReportResult run_report(const ReportOptions& options, const ProgressFn& progress) {
   const auto wall0 = Clock::now();
   validate(options.video);
-  if (options.jobs < 1) throw InputError("--jobs", fmt::format("expected at least 1, got {}", options.jobs));
+  if (options.jobs < 1)
+    throw InputError("--jobs", fmt::format("expected at least 1, got {}", options.jobs));
   if (options.scenarios.empty()) throw InputError("dvp report", "no scenarios given");
   if (options.frame.width_px <= 0 || options.frame.height_px <= 0) {
-    throw InputError("--size", fmt::format("expected a positive size, got {}x{}", options.frame.width_px,
-                                           options.frame.height_px));
+    throw InputError("--size", fmt::format("expected a positive size, got {}x{}",
+                                           options.frame.width_px, options.frame.height_px));
   }
 
   // Load everything first: a bad scenario is reported before any work starts.
@@ -256,8 +268,9 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
         const auto t0 = Clock::now();
         const sim::RunRecord run = sim::simulate(scenarios[idx], sim_options);
         const double sim_s = seconds_since(t0);
-        UseCaseResult r = report_use_case(run, options.scenarios[idx].string(), stems[idx], options,
-                                          [&](const std::string& stage, double f) { emit(i, stage, f); });
+        UseCaseResult r =
+            report_use_case(run, options.scenarios[idx].string(), stems[idx], options,
+                            [&](const std::string& stage, double f) { emit(i, stage, f); });
         r.times.insert(r.times.begin(), StageTime{"simulate", sim_s});
         results[idx] = std::move(r);
         emit(i, "done", 1.0);
@@ -292,11 +305,15 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
   out.totals.jobs = jobs;
   out.totals.versions = options.versions;
   // Renderer libraries and the font (what golden/baselines/VERSIONS records).
-  for (const auto& [lib, version] : golden::machine_versions()) out.totals.versions.emplace_back(lib, version);
+  for (const auto& [lib, version] : golden::machine_versions())
+    out.totals.versions.emplace_back(lib, version);
   out.totals.versions.emplace_back("FFmpeg", libav_versions());
-  out.totals.versions.emplace_back("video encoder", fmt::format("{} (crf {}, preset {}, {} fps)", encoder_name(options.video.codec),
-                                                                options.video.crf, options.video.preset, options.video.fps));
-  out.totals.versions.emplace_back("fmt", fmt::format("{}.{}.{}", FMT_VERSION / 10000, FMT_VERSION / 100 % 100, FMT_VERSION % 100));
+  out.totals.versions.emplace_back(
+      "video encoder",
+      fmt::format("{} (crf {}, preset {}, {} fps)", encoder_name(options.video.codec),
+                  options.video.crf, options.video.preset, options.video.fps));
+  out.totals.versions.emplace_back("fmt", fmt::format("{}.{}.{}", FMT_VERSION / 10000,
+                                                      FMT_VERSION / 100 % 100, FMT_VERSION % 100));
   out.totals.versions.emplace_back("compiler", __VERSION__);
   out.index = options.out_dir / "index.html";
   out.totals.wall_s = seconds_since(wall0);

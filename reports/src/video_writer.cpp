@@ -2,6 +2,8 @@
 // libvpx-vp9 -> MP4 (+faststart) or WebM, with FFmpeg's send_frame/receive_packet API.
 #include "dvp/reports/video_writer.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstring>
 #include <mutex>
@@ -9,8 +11,6 @@
 #include <system_error>
 #include <utility>
 #include <vector>
-
-#include <fmt/format.h>
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -42,14 +42,21 @@ std::string version_text(unsigned v) {
 
 }  // namespace
 
-const char* extension_for(VideoCodec codec) { return codec == VideoCodec::kH264 ? ".mp4" : ".webm"; }
-const char* encoder_name(VideoCodec codec) { return codec == VideoCodec::kH264 ? "libx264" : "libvpx-vp9"; }
-bool encoder_available(VideoCodec codec) { return avcodec_find_encoder_by_name(encoder_name(codec)) != nullptr; }
+const char* extension_for(VideoCodec codec) {
+  return codec == VideoCodec::kH264 ? ".mp4" : ".webm";
+}
+const char* encoder_name(VideoCodec codec) {
+  return codec == VideoCodec::kH264 ? "libx264" : "libvpx-vp9";
+}
+bool encoder_available(VideoCodec codec) {
+  return avcodec_find_encoder_by_name(encoder_name(codec)) != nullptr;
+}
 
 std::string libav_versions() {
-  return fmt::format("FFmpeg {} (libavcodec {}, libavformat {}, libavutil {}, libswscale {})", av_version_info(),
-                     version_text(avcodec_version()), version_text(avformat_version()),
-                     version_text(avutil_version()), version_text(swscale_version()));
+  return fmt::format("FFmpeg {} (libavcodec {}, libavformat {}, libavutil {}, libswscale {})",
+                     av_version_info(), version_text(avcodec_version()),
+                     version_text(avformat_version()), version_text(avutil_version()),
+                     version_text(swscale_version()));
 }
 
 void validate(const VideoOptions& options) {
@@ -58,8 +65,8 @@ void validate(const VideoOptions& options) {
   }
   const int max_crf = options.codec == VideoCodec::kH264 ? 51 : 63;
   if (options.crf < 0 || options.crf > max_crf) {
-    throw InputError("--crf", fmt::format("expected 0..{} for {}, got {}", max_crf, encoder_name(options.codec),
-                                          options.crf));
+    throw InputError("--crf", fmt::format("expected 0..{} for {}, got {}", max_crf,
+                                          encoder_name(options.codec), options.crf));
   }
 }
 
@@ -141,7 +148,8 @@ VideoWriter::VideoWriter(const fs::path& file, int width, int height, const Vide
   m.target = file;
   m.options = options;
   validate(options);
-  if (width <= 0 || height <= 0) m.fail(fmt::format("cannot encode frames of {}x{} pixels", width, height));
+  if (width <= 0 || height <= 0)
+    m.fail(fmt::format("cannot encode frames of {}x{} pixels", width, height));
   m.in_width = width;
   m.in_height = height;
   m.out_width = width + (width & 1);
@@ -149,8 +157,9 @@ VideoWriter::VideoWriter(const fs::path& file, int width, int height, const Vide
 
   const AVCodec* codec = avcodec_find_encoder_by_name(encoder_name(options.codec));
   if (codec == nullptr) {
-    m.fail(fmt::format("cannot encode: this FFmpeg build has no {} encoder (install libavcodec with {})",
-                       encoder_name(options.codec), encoder_name(options.codec)));
+    m.fail(fmt::format(
+        "cannot encode: this FFmpeg build has no {} encoder (install libavcodec with {})",
+        encoder_name(options.codec), encoder_name(options.codec)));
   }
   const fs::path parent = file.parent_path().empty() ? fs::path(".") : file.parent_path();
   std::error_code ec;
@@ -161,7 +170,8 @@ VideoWriter::VideoWriter(const fs::path& file, int width, int height, const Vide
 
   const std::string tmp_name = m.tmp.string();
   // The muxer is named explicitly: the temporary name has no usable extension.
-  m.check(avformat_alloc_output_context2(&m.format, nullptr, muxer_name(options.codec), tmp_name.c_str()),
+  m.check(avformat_alloc_output_context2(&m.format, nullptr, muxer_name(options.codec),
+                                         tmp_name.c_str()),
           "creating the muxer");
   m.format->flags |= AVFMT_FLAG_BITEXACT;  // no library version strings or timestamps
 
@@ -192,7 +202,8 @@ VideoWriter::VideoWriter(const fs::path& file, int width, int height, const Vide
     av_opt_set_int(e->priv_data, "cpu-used", 4, 0);
     av_opt_set_int(e->priv_data, "row-mt", 0, 0);
   }
-  m.check(avcodec_open2(e, codec, nullptr), fmt::format("opening the {} encoder", codec->name).c_str());
+  m.check(avcodec_open2(e, codec, nullptr),
+          fmt::format("opening the {} encoder", codec->name).c_str());
 
   m.stream = avformat_new_stream(m.format, nullptr);
   if (m.stream == nullptr) throw std::bad_alloc();
@@ -220,8 +231,8 @@ VideoWriter::VideoWriter(const fs::path& file, int width, int height, const Vide
   m.check(av_frame_get_buffer(m.frame, 0), "allocating a frame");
 
   m.sws = sws_getContext(m.out_width, m.out_height, AV_PIX_FMT_RGBA, m.out_width, m.out_height,
-                         AV_PIX_FMT_YUV420P, SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INP, nullptr, nullptr,
-                         nullptr);
+                         AV_PIX_FMT_YUV420P, SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INP,
+                         nullptr, nullptr, nullptr);
   if (m.sws == nullptr) m.fail("cannot create the RGBA -> yuv420p converter");
   if (m.out_width != m.in_width || m.out_height != m.in_height) {
     m.padded.resize(static_cast<std::size_t>(m.out_width) * m.out_height * 4);
@@ -237,8 +248,8 @@ void VideoWriter::push(const render::Image& image) {
   Impl& m = *impl_;
   if (image.width != m.in_width || image.height != m.in_height ||
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
-    throw std::invalid_argument(fmt::format("VideoWriter::push: frame is {}x{}, the video is {}x{}", image.width,
-                                            image.height, m.in_width, m.in_height));
+    throw std::invalid_argument(fmt::format("VideoWriter::push: frame is {}x{}, the video is {}x{}",
+                                            image.width, image.height, m.in_width, m.in_height));
   }
   const std::uint8_t* source = image.rgba.data();
   if (!m.padded.empty()) {

@@ -13,3 +13,5 @@ dvp_add_test(NAME dvp_golden_suite
   LIBS dvp::golden_frames PNG::PNG
   LABELS golden)
 target_compile_definitions(dvp_golden_suite PRIVATE DVP_GOLDEN_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden-out")
+# The test list comes from the manifest: rebuild (and so re-discover) when it changes.
+set_property(SOURCE golden_suite_test.cpp APPEND PROPERTY OBJECT_DEPENDS ${PROJECT_SOURCE_DIR}/golden/manifest.toml)

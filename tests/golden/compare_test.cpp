@@ -488,3 +488,44 @@ TEST(Compare, ReusedDiffGivesTheSameResultAsAFreshOne) {
 
 }  // namespace
 }  // namespace dvp::golden
+
+namespace dvp::golden {
+namespace {
+
+// pixelmatch's drawGrayPixel, pixel by pixel.
+std::uint8_t ref_grey(const std::uint8_t* p, double alpha) {
+  const double value = 255 + (p[0] * 0.29889531 + p[1] * 0.58662247 + p[2] * 0.11448223 - 255) * alpha * p[3] / 255;
+  return static_cast<std::uint8_t>(static_cast<int>(value));
+}
+
+TEST(Compare, DiffImageGreyMatchesPixelmatchFormulaEverywhere) {
+  // Wide flat runs (whole 16-pixel blocks of one colour) and busy areas, odd width.
+  std::mt19937 rng(3);
+  Image base = flat(150, 40, 30, 160, 90, 200);
+  const Image busy = random_picture(60, 40, rng);
+  for (int y = 0; y < 40; ++y) std::memcpy(base.pixel(70, y), busy.pixel(0, y), 60 * 4);
+  Image actual = base;
+  set(actual, 3, 3, 0, 0, 0);
+  set(actual, 100, 20, 255, 255, 255);
+  for (double alpha : {0.1, 0.5, 1.0}) {
+    CompareOptions opts;
+    opts.want_diff_image = true;
+    opts.alpha = alpha;
+    for (const Image* other : {&base, &actual}) {
+      const Diff d = compare(*other, base, opts);
+      ASSERT_EQ(d.identical, other == &base);
+      for (int y = 0; y < base.height; ++y) {
+        for (int x = 0; x < base.width; ++x) {
+          if (std::memcmp(base.pixel(x, y), other->pixel(x, y), 4) != 0) continue;
+          const std::uint8_t g = ref_grey(base.pixel(x, y), alpha);
+          const auto* p = d.diff_image->pixel(x, y);
+          ASSERT_TRUE(p[0] == g && p[1] == g && p[2] == g && p[3] == 255)
+              << x << "," << y << " alpha " << alpha << ": " << int(p[0]) << " vs " << int(g);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dvp::golden

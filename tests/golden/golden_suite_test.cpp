@@ -3,6 +3,7 @@
 // failure the message names the actual and diff files (under the build folder) and the
 // command that re-blesses the baseline. A second test proves the suite can fail: a frame
 // with one vehicle moved by 0.5 m must not pass.
+#include <cstdlib>
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -18,7 +19,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kManifest = fs::path(DVP_SOURCE_DIR) / "golden" / "manifest.toml";
+// DVP_GOLDEN_MANIFEST in the environment points the suite at another manifest (e.g. a
+// copy with baselines in a temporary folder).
+const fs::path kManifest = std::getenv("DVP_GOLDEN_MANIFEST") != nullptr
+                               ? fs::path(std::getenv("DVP_GOLDEN_MANIFEST"))
+                               : fs::path(DVP_SOURCE_DIR) / "golden" / "manifest.toml";
 const fs::path kOutput = fs::path(DVP_GOLDEN_OUTPUT_DIR);
 
 // Loaded once; a manifest that does not load becomes one failing test, not a crash.

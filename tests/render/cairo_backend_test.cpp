@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "dvp/base/error.hpp"
@@ -162,6 +163,16 @@ TEST(CairoBackend, SameFrameTwiceGivesIdenticalBytes) {
         << "format " << static_cast<int>(f);
   }
   EXPECT_FALSE(draw_cairo(compose(run, 0)) == draw_cairo(scene));  // and different steps differ
+}
+
+TEST(CairoBackend, ThreadsDrawTheSamePixelsInParallel) {
+  const Scene scene = compose(two_mev_run(), 2);
+  const Image expected = draw_cairo(scene);
+  std::vector<Image> got(3);
+  std::vector<std::thread> threads;
+  for (auto& g : got) threads.emplace_back([&scene, &g] { g = draw_cairo(scene); });
+  for (auto& t : threads) t.join();
+  for (const auto& g : got) EXPECT_TRUE(g == expected);
 }
 
 TEST(CairoBackend, WritesAtomicallyAndRejectsUnknownExtensions) {

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <thread>
+#include <vector>
 
 #include "dvp/render/compose.hpp"
 #include "test_runs.hpp"
@@ -63,6 +65,17 @@ TEST(GlBackend, SizeChangesBetweenFramesAreHandled) {
   EXPECT_EQ(draw_gl(compose(run, 1, small)).width, 320);
   EXPECT_EQ(draw_gl(compose(run, 1)).width, 1600);
   EXPECT_EQ(draw_gl(compose(run, 1, small)).height, 120);
+}
+
+TEST(GlBackend, ThreadsDrawTheSamePixelsInParallel) {
+  // Each thread gets its own context (reports/ may render frames concurrently).
+  const Scene scene = compose(two_mev_run(), 2);
+  const Image expected = draw_gl(scene);
+  std::vector<Image> got(3);
+  std::vector<std::thread> threads;
+  for (auto& g : got) threads.emplace_back([&scene, &g] { g = draw_gl(scene); });
+  for (auto& t : threads) t.join();
+  for (const auto& g : got) EXPECT_TRUE(g == expected);
 }
 
 }  // namespace

@@ -1,5 +1,10 @@
 // The reports subcommands through the real `dvp` binary: exit codes, one-line errors,
 // nothing half-written, and what they print.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -7,11 +12,6 @@
 #include <fstream>
 #include <memory>
 #include <string>
-
-#include <fmt/format.h>
-#include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -25,7 +25,8 @@ struct Result {
 
 Result run(const std::string& args) {
   static int counter = 0;
-  const fs::path err_file = fs::temp_directory_path() / fmt::format("dvp-cli-err-{}-{}", ::getpid(), counter++);
+  const fs::path err_file =
+      fs::temp_directory_path() / fmt::format("dvp-cli-err-{}-{}", ::getpid(), counter++);
   const std::string cmd = fmt::format("'{}' {} 2>'{}'", DVP_BINARY, args, err_file.string());
   Result r;
   FILE* pipe = popen(cmd.c_str(), "r");
@@ -46,8 +47,8 @@ class CliReports : public ::testing::Test {
     dir_ = fs::temp_directory_path() / fmt::format("dvp-cli-reports-{}", ::getpid());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    const Result r = run(fmt::format("run '{}/tests/reports/data/browser_xss.toml' -o '{}'", DVP_SOURCE_DIR,
-                                     (dir_ / "run.json").string()));
+    const Result r = run(fmt::format("run '{}/tests/reports/data/browser_xss.toml' -o '{}'",
+                                     DVP_SOURCE_DIR, (dir_ / "run.json").string()));
     ASSERT_EQ(r.code, 0) << r.err;
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
@@ -64,7 +65,8 @@ TEST_F(CliReports, VideoWritesAnMp4AndSaysWhat) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::is_regular_file(out));
   // 1 s at 40 ms: 26 steps -> 26 frames, 2.6 s at 10 fps.
-  EXPECT_NE(r.out.find("26 frames, 320x120, 2.60 s at 10 fps (libx264)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("26 frames, 320x120, 2.60 s at 10 fps (libx264)"), std::string::npos)
+      << r.out;
 }
 
 TEST_F(CliReports, VideoErrorsAreOneLineExit2AndLeaveNothing) {
@@ -93,7 +95,8 @@ TEST_F(CliReports, VideoErrorsAreOneLineExit2AndLeaveNothing) {
 
 TEST_F(CliReports, FramesWritesOnePngPerStep) {
   const fs::path out = dir_ / "frames";
-  const Result r = run(fmt::format("frames '{}' -o '{}' --size 160x60", (dir_ / "run.json").string(), out.string()));
+  const Result r = run(
+      fmt::format("frames '{}' -o '{}' --size 160x60", (dir_ / "run.json").string(), out.string()));
   ASSERT_EQ(r.code, 0) << r.err;
   int n = 0;
   for (const auto& e : fs::directory_iterator(out)) n += e.path().extension() == ".png" ? 1 : 0;
@@ -105,8 +108,9 @@ TEST_F(CliReports, FramesWritesOnePngPerStep) {
 
 TEST_F(CliReports, ReportPrintsOutcomeLinesAndThePathOfIndex) {
   const fs::path out = dir_ / "report";
-  const Result r = run(fmt::format("report '{}/tests/reports/data/browser_xss.toml' -o '{}' --size 320x120 --preset veryfast",
-                                   DVP_SOURCE_DIR, out.string()));
+  const Result r = run(fmt::format(
+      "report '{}/tests/reports/data/browser_xss.toml' -o '{}' --size 320x120 --preset veryfast",
+      DVP_SOURCE_DIR, out.string()));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("browser_xss: "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("speed kept M1 "), std::string::npos) << r.out;
@@ -116,7 +120,8 @@ TEST_F(CliReports, ReportPrintsOutcomeLinesAndThePathOfIndex) {
   EXPECT_NE(r.err.find("report: [1/1] browser_xss: simulate"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find('\r'), std::string::npos);
   EXPECT_TRUE(fs::is_regular_file(out / "index.html"));
-  const Result bad = run(fmt::format("report '{}/nope.toml' -o '{}'", dir_.string(), (dir_ / "r2").string()));
+  const Result bad =
+      run(fmt::format("report '{}/nope.toml' -o '{}'", dir_.string(), (dir_ / "r2").string()));
   EXPECT_EQ(bad.code, 2) << bad.err;
   EXPECT_FALSE(fs::exists(dir_ / "r2"));
 }

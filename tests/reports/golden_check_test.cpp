@@ -1,8 +1,8 @@
 // The report's golden check against a temporary manifest and baselines.
-#include <fstream>
-
 #include <gtest/gtest.h>
 #include <unistd.h>
+
+#include <fstream>
 
 #include "dvp/golden/frames.hpp"
 #include "dvp/golden/manifest.hpp"
@@ -27,7 +27,8 @@ Fixture make_fixture() {
   f.dir = fs::temp_directory_path() / fmt::format("dvp-golden-report-{}", ::getpid());
   fs::remove_all(f.dir);
   fs::create_directories(f.dir / "scenarios");
-  fs::copy_file(fs::path(DVP_SOURCE_DIR) / "tests/reports/data/browser_xss.toml", f.dir / "scenarios/s.toml");
+  fs::copy_file(fs::path(DVP_SOURCE_DIR) / "tests/reports/data/browser_xss.toml",
+                f.dir / "scenarios/s.toml");
   f.scenario = f.dir / "scenarios/s.toml";
   f.manifest = f.dir / "manifest.toml";
   std::ofstream(f.manifest) << R"(schema = "dvpsim.golden/1"

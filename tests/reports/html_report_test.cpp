@@ -1,7 +1,7 @@
 // HTML pages: escaping and structure, on hand-made page data.
-#include "dvp/reports/html.hpp"
-
 #include <gtest/gtest.h>
+
+#include "dvp/reports/html.hpp"
 
 using namespace dvp::reports;
 
@@ -24,14 +24,16 @@ UseCasePage hostile_page() {
   u.plots.push_back({"<plot>", "t/plot-speed.svg"});
   u.golden = GoldenStatus::kFail;
   u.golden_note = "<note>";
-  u.golden_frames.push_back({"cairo step 3", "<msg>", 3, false, 10, 0, "t/b.png", "t/a.png", "t/d.png"});
+  u.golden_frames.push_back(
+      {"cairo step 3", "<msg>", 3, false, 10, 0, "t/b.png", "t/a.png", "t/d.png"});
   return u;
 }
 
 }  // namespace
 
 TEST(HtmlEscape, EscapesTheFiveSpecialCharacters) {
-  EXPECT_EQ(html_escape("<a href=\"x\">'&'</a>"), "&lt;a href=&quot;x&quot;&gt;&#39;&amp;&#39;&lt;/a&gt;");
+  EXPECT_EQ(html_escape("<a href=\"x\">'&'</a>"),
+            "&lt;a href=&quot;x&quot;&gt;&#39;&amp;&#39;&lt;/a&gt;");
   EXPECT_EQ(html_escape("plain text 1.5 m/s"), "plain text 1.5 m/s");
   EXPECT_EQ(html_escape(""), "");
 }
@@ -73,9 +75,11 @@ TEST(HtmlPages, IndexHasOneRowPerUseCaseAndTheTotals) {
   totals.jobs = 2;
   totals.wall_s = 3.0;
   const std::string html = index_html({a, b}, totals);
-  const std::string body = html.substr(html.find("<tbody>"), html.find("</tbody>") - html.find("<tbody>"));
+  const std::string body =
+      html.substr(html.find("<tbody>"), html.find("</tbody>") - html.find("<tbody>"));
   std::size_t rows = 0;
-  for (std::size_t p = body.find("<tr>"); p != std::string::npos; p = body.find("<tr>", p + 1)) ++rows;
+  for (std::size_t p = body.find("<tr>"); p != std::string::npos; p = body.find("<tr>", p + 1))
+    ++rows;
   EXPECT_EQ(rows, 2u);
   EXPECT_NE(html.find("href=\"second.html\""), std::string::npos);
   EXPECT_NE(html.find("FAIL"), std::string::npos);

@@ -1,10 +1,10 @@
 // Outcome metrics on hand-made run records.
 #include "dvp/reports/metrics.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 #include "dvp/base/error.hpp"
 
@@ -12,8 +12,8 @@ using namespace dvp;
 
 namespace {
 
-sim::VehicleRecord vehicle(const std::string& id, sim::VehicleKind kind, double x, double y, double speed,
-                           double heading = 0.0) {
+sim::VehicleRecord vehicle(const std::string& id, sim::VehicleKind kind, double x, double y,
+                           double speed, double heading = 0.0) {
   sim::VehicleRecord v;
   v.spec.id = id;
   v.spec.kind = kind;
@@ -63,25 +63,31 @@ TEST(Metrics, LaneIndexCountsFromLowestYAndClamps) {
 TEST(Metrics, RectangleGapAxisAlignedDiagonalAndOverlap) {
   using sim::VehicleKind;
   // Bumper to bumper, 1 m apart along x (lengths 4 m: centres 5 m apart).
-  EXPECT_NEAR(reports::rectangle_gap_m(vehicle("a", VehicleKind::kMev, 0, 0, 0), vehicle("b", VehicleKind::kHdv, 5, 0, 0)),
+  EXPECT_NEAR(reports::rectangle_gap_m(vehicle("a", VehicleKind::kMev, 0, 0, 0),
+                                       vehicle("b", VehicleKind::kHdv, 5, 0, 0)),
               1.0, 1e-12);
   // Side by side: widths 2 m, centres 3 m apart in y.
-  EXPECT_NEAR(reports::rectangle_gap_m(vehicle("a", VehicleKind::kMev, 0, 0, 0), vehicle("b", VehicleKind::kHdv, 0, 3, 0)),
+  EXPECT_NEAR(reports::rectangle_gap_m(vehicle("a", VehicleKind::kMev, 0, 0, 0),
+                                       vehicle("b", VehicleKind::kHdv, 0, 3, 0)),
               1.0, 1e-12);
   // Corner to corner: 3 m in x and 4 m in y beyond the boxes -> 5 m.
-  EXPECT_NEAR(reports::rectangle_gap_m(vehicle("a", VehicleKind::kMev, 0, 0, 0), vehicle("b", VehicleKind::kHdv, 7, 6, 0)),
+  EXPECT_NEAR(reports::rectangle_gap_m(vehicle("a", VehicleKind::kMev, 0, 0, 0),
+                                       vehicle("b", VehicleKind::kHdv, 7, 6, 0)),
               5.0, 1e-12);
   // Overlapping -> 0.
-  EXPECT_EQ(reports::rectangle_gap_m(vehicle("a", VehicleKind::kMev, 0, 0, 0), vehicle("b", VehicleKind::kHdv, 3, 1, 0)),
+  EXPECT_EQ(reports::rectangle_gap_m(vehicle("a", VehicleKind::kMev, 0, 0, 0),
+                                     vehicle("b", VehicleKind::kHdv, 3, 1, 0)),
             0.0);
   // A vehicle turned 90 degrees: its half length now lies along y.
-  EXPECT_NEAR(reports::rectangle_gap_m(vehicle("a", VehicleKind::kMev, 0, 0, 0),
-                                       vehicle("b", VehicleKind::kHdv, 0, 4, 0, std::numbers::pi / 2)),
-              1.0, 1e-9);
+  EXPECT_NEAR(
+      reports::rectangle_gap_m(vehicle("a", VehicleKind::kMev, 0, 0, 0),
+                               vehicle("b", VehicleKind::kHdv, 0, 4, 0, std::numbers::pi / 2)),
+      1.0, 1e-9);
   // 45 degrees: the nearest feature is an edge of the turned box against a corner of
   // the other, closer than the turned box's corner (0.499 m): about 0.404 m.
-  const double gap = reports::rectangle_gap_m(vehicle("a", VehicleKind::kMev, 0, 0, 0),
-                                              vehicle("b", VehicleKind::kHdv, 4.2, 2.2, 0, std::numbers::pi / 4));
+  const double gap =
+      reports::rectangle_gap_m(vehicle("a", VehicleKind::kMev, 0, 0, 0),
+                               vehicle("b", VehicleKind::kHdv, 4.2, 2.2, 0, std::numbers::pi / 4));
   EXPECT_NEAR(gap, (4.2 + 2.2 - 2.0 * std::sqrt(2.0) - 3.0) / std::sqrt(2.0), 1e-9);
 }
 

@@ -1,13 +1,12 @@
 // SVG line plots: ticks, the Scene's primitives and the SVG text.
-#include "dvp/reports/plot.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <variant>
 
-#include <gtest/gtest.h>
-
 #include "dvp/base/error.hpp"
+#include "dvp/reports/plot.hpp"
 
 using namespace dvp;
 using namespace dvp::reports;
@@ -54,7 +53,8 @@ TEST(Plot, NonFiniteValuesBreakTheLine) {
   // Legend: one sample line and one label per series.
   int legend_text = 0;
   for (const auto& item : scene.items) {
-    if (const auto* t = std::get_if<render::Text>(&item)) legend_text += t->role == render::Role::kLegend ? 1 : 0;
+    if (const auto* t = std::get_if<render::Text>(&item))
+      legend_text += t->role == render::Role::kLegend ? 1 : 0;
   }
   EXPECT_EQ(legend_text, 2);
 }
@@ -102,7 +102,8 @@ TEST(Plot, RunPlotsHaveOneSeriesPerMev) {
   ASSERT_EQ(plots.size(), 6u);
   std::vector<std::string> stems;
   for (const auto& p : plots) stems.push_back(p.stem);
-  EXPECT_EQ(stems, (std::vector<std::string>{"speed", "y", "accel", "separation", "cost", "importance"}));
+  EXPECT_EQ(stems,
+            (std::vector<std::string>{"speed", "y", "accel", "separation", "cost", "importance"}));
   EXPECT_EQ(plots[0].spec.series.size(), 2u);
   EXPECT_EQ(plots[0].spec.series[1].label, "M2");
   EXPECT_DOUBLE_EQ(plots[0].spec.series[0].y[2], 13.0);

@@ -1,10 +1,10 @@
 // PNG sequences: names, fast level, round trip.
 #include "dvp/reports/png_sequence.hpp"
 
-#include <fstream>
-
 #include <gtest/gtest.h>
 #include <unistd.h>
+
+#include <fstream>
 
 #include "dvp/base/error.hpp"
 #include "dvp/render/png.hpp"
@@ -18,14 +18,16 @@ TEST(PngSequence, WritesNumberedFramesThatReadBack) {
   std::vector<dvp::render::Image> frames;
   for (int k = 0; k < 3; ++k) {
     dvp::render::Image img(17, 9);
-    for (std::size_t i = 0; i < img.rgba.size(); ++i) img.rgba[i] = static_cast<std::uint8_t>((i * 7 + k * 31) % 256);
+    for (std::size_t i = 0; i < img.rgba.size(); ++i)
+      img.rgba[i] = static_cast<std::uint8_t>((i * 7 + k * 31) % 256);
     frames.push_back(img);
     EXPECT_EQ(writer.push(img), dir / "frames" / dvp::reports::sequence_file_name(k));
   }
   EXPECT_EQ(writer.frames_written(), 3);
   EXPECT_EQ(dvp::reports::sequence_file_name(42), "frame-00042.png");
   for (int k = 0; k < 3; ++k) {
-    EXPECT_EQ(dvp::render::read_png(dir / "frames" / fmt::format("frame-{:05d}.png", k)), frames[k]);
+    EXPECT_EQ(dvp::render::read_png(dir / "frames" / fmt::format("frame-{:05d}.png", k)),
+              frames[k]);
   }
   // The fast level is what is written: same bytes as encode_png at level 1.
   std::ifstream in(dir / "frames" / "frame-00000.png", std::ios::binary);

@@ -1,6 +1,7 @@
 // run_report end to end on small scenarios: every linked file exists, scenario text is
 // escaped, the video matches the run, and --jobs does not change the output.
-#include "dvp/reports/report.hpp"
+#include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <map>
@@ -8,10 +9,8 @@
 #include <set>
 #include <sstream>
 
-#include <gtest/gtest.h>
-#include <unistd.h>
-
 #include "dvp/base/error.hpp"
+#include "dvp/reports/report.hpp"
 #include "dvp/sim/simulator.hpp"
 
 namespace fs = std::filesystem;
@@ -20,7 +19,8 @@ using namespace dvp;
 namespace {
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / fmt::format("dvp-report-test-{}-{}", name, ::getpid());
+  const fs::path dir =
+      fs::temp_directory_path() / fmt::format("dvp-report-test-{}-{}", name, ::getpid());
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -72,7 +72,8 @@ speed = 0.0
   return file;
 }
 
-reports::ReportOptions small_options(const fs::path& out, std::vector<fs::path> scenarios, int jobs) {
+reports::ReportOptions small_options(const fs::path& out, std::vector<fs::path> scenarios,
+                                     int jobs) {
   reports::ReportOptions o;
   o.scenarios = std::move(scenarios);
   o.out_dir = out;
@@ -88,7 +89,8 @@ reports::ReportOptions small_options(const fs::path& out, std::vector<fs::path> 
 std::vector<std::string> linked_files(const std::string& html) {
   static const std::regex attr(R"re((?:src|href|poster)="([^"]*)")re");
   std::vector<std::string> out;
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), attr); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), attr); it != std::sregex_iterator();
+       ++it) {
     const std::string link = (*it)[1];
     if (link.rfind("data:", 0) == 0) continue;
     out.push_back(link);
@@ -166,8 +168,10 @@ TEST(ReportPipeline, EveryLinkedFileExistsAndScenarioTextIsEscaped) {
       ++checked;
     }
   }
-  EXPECT_GE(checked, 1 + 1 + 1 + 1 + 3 + 6 + 1);  // page, thumb, run.json, video, keys, plots, figure
-  EXPECT_NE(slurp(out / "xss.html").find("&lt;script&gt;alert(1)&lt;/script&gt;"), std::string::npos);
+  EXPECT_GE(checked,
+            1 + 1 + 1 + 1 + 3 + 6 + 1);  // page, thumb, run.json, video, keys, plots, figure
+  EXPECT_NE(slurp(out / "xss.html").find("&lt;script&gt;alert(1)&lt;/script&gt;"),
+            std::string::npos);
   // The run record was written and reads back.
   EXPECT_EQ(sim::read_run(out / "xss" / "run.json").steps.size(), 11u);
   fs::remove_all(dir);
@@ -208,7 +212,8 @@ TEST(ReportPipeline, FixedViewGivesTheSamePixels) {
   frame.height_px = 120;
   const render::FrameOptions fixed = reports::with_fixed_view(run, frame);
   ASSERT_TRUE(fixed.view.has_value());
-  for (const int s : {0, 5, 10}) EXPECT_TRUE(render::render_frame(run, s, frame) == render::render_frame(run, s, fixed));
+  for (const int s : {0, 5, 10})
+    EXPECT_TRUE(render::render_frame(run, s, frame) == render::render_frame(run, s, fixed));
   fs::remove_all(dir);
 }
 

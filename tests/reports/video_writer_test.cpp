@@ -2,6 +2,9 @@
 // deterministic, and errors leave nothing behind.
 #include "dvp/reports/video_writer.hpp"
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -11,9 +14,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
-#include <unistd.h>
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -32,7 +32,8 @@ using dvp::reports::VideoWriter;
 namespace {
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / fmt::format("dvp-video-test-{}-{}", name, ::getpid());
+  const fs::path dir =
+      fs::temp_directory_path() / fmt::format("dvp-video-test-{}-{}", name, ::getpid());
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -125,8 +126,9 @@ std::vector<Image> decode_all(const fs::path& file) {
   auto receive = [&] {
     while (avcodec_receive_frame(dec, frame) == 0) {
       Image img(frame->width, frame->height);
-      sws = sws_getCachedContext(sws, frame->width, frame->height, static_cast<AVPixelFormat>(frame->format),
-                                 frame->width, frame->height, AV_PIX_FMT_RGBA, SWS_BICUBIC | SWS_ACCURATE_RND,
+      sws = sws_getCachedContext(sws, frame->width, frame->height,
+                                 static_cast<AVPixelFormat>(frame->format), frame->width,
+                                 frame->height, AV_PIX_FMT_RGBA, SWS_BICUBIC | SWS_ACCURATE_RND,
                                  nullptr, nullptr, nullptr);
       std::uint8_t* dst[1] = {img.rgba.data()};
       const int stride[1] = {img.width * 4};
@@ -179,7 +181,7 @@ TEST(VideoWriter, Mp4IsH264Yuv420pWithRightFrameCountAndDuration) {
   EXPECT_EQ(probe.at("width"), "320");
   EXPECT_EQ(probe.at("height"), "240");
   EXPECT_EQ(probe.at("nb_read_frames"), "50");
-  EXPECT_NEAR(std::stod(probe.at("duration")), 2.0, 1e-3);         // 50 frames at 25 fps
+  EXPECT_NEAR(std::stod(probe.at("duration")), 2.0, 1e-3);  // 50 frames at 25 fps
   EXPECT_NEAR(std::stod(probe.at("format_duration")), 2.0, 1e-3);
   // +faststart: the index (moov) precedes the media data (mdat).
   const std::string bytes = slurp(file);
@@ -209,7 +211,8 @@ TEST(VideoWriter, DecodeRoundTripIsAbove35dB) {
   const auto decoded = decode_all(file);
   ASSERT_EQ(static_cast<int>(decoded.size()), n);
   double worst = 1e9;
-  for (int k = 0; k < n; ++k) worst = std::min(worst, psnr_rgb(synthetic_frame(w, h, k), decoded[k], w, h));
+  for (int k = 0; k < n; ++k)
+    worst = std::min(worst, psnr_rgb(synthetic_frame(w, h, k), decoded[k], w, h));
   EXPECT_GE(worst, 35.0) << "worst frame PSNR " << worst << " dB";
   // A wrong frame order would be far worse than 35 dB: frame 0 vs decoded frame 20.
   EXPECT_LT(psnr_rgb(synthetic_frame(w, h, 0), decoded[20], w, h), worst);
@@ -246,7 +249,8 @@ TEST(VideoWriter, IdenticalInputGivesIdenticalBytes) {
 }
 
 TEST(VideoWriter, WebmVp9IsValid) {
-  if (!dvp::reports::encoder_available(VideoCodec::kVp9)) GTEST_SKIP() << "no libvpx-vp9 in this libavcodec";
+  if (!dvp::reports::encoder_available(VideoCodec::kVp9))
+    GTEST_SKIP() << "no libvpx-vp9 in this libavcodec";
   const fs::path dir = fresh_dir("vp9");
   VideoOptions options;
   options.codec = VideoCodec::kVp9;

@@ -16,20 +16,12 @@ namespace {
 // What the current planner and weights do not reproduce, and why (README "Paper
 // reproduction" has the measured values).
 const std::map<std::string, std::string> kNotReproduced = {
-    {"fig1_two_mevs/step 3: M1 planned dy (m) >= +1.0",
-     "M1 keeps its braking plan until step 7: at step 3 M2's broadcast swerve still leaves it beside M1 for most "
-     "of the horizon"},
-    {"fig1_two_mevs/run to the end: no collision (count)",
-     "with zeroed collision weights M1 clips M2's corner in the closed loop (both swerve late)"},
-    {"fig1_two_mevs/run to the end: M1 x beyond the obstacle (m) >= 4", "M1 stops in the collision above"},
-    {"fig4_five_mevs/run to the end: no collision (count)", "M3 hits the obstacle: it is boxed in by M2"},
+    {"fig3_three_mevs_3_lanes/run to the end: no collision (count)",
+     "M1 brakes from 15 m/s to a crawl and touches the obstacle at under 0.1 m/s (x = 18.0 m, step 57)"},
+    {"fig4_five_mevs/run to the end: no collision (count)", "M3 hits the obstacle: M2 beside it never makes way"},
     {"fig4_five_mevs/of those, in a different lane at the end (count) >= 1", "no MEV changes lane"},
     {"fig4_five_mevs/MEVs that brake (<= -5 m/s^2) and steer (>= 0.5 m) (count) >= 2",
      "M3 and M5 brake without steering"},
-    {"fig5_race_symmetric/longest run of steps with both MEVs flipping every step >= 6",
-     "the race oscillates, but the longest alternating run is 5 steps"},
-    {"fig5_race_offset_5m/M1 choice flips <= 2", "M1 alternates between gap and brake 4 times"},
-    {"fig5_race_offset_5m/M2 choice flips <= 2", "M2 alternates 3 times before committing"},
 };
 
 // One test per row of issue 3's table: every check of the use-case is asserted; the

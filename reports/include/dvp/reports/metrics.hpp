@@ -48,13 +48,13 @@ struct RunMetrics {
   int mevs = 0;
   int hdvs = 0;
   int steps = 0;
-  int collisions = 0;             // recorded collision events
-  double collision_cost = 0.0;    // outcome.collision_cost (IV.B.2)
-  double halting_cost = 0.0;      // eq. (7)
+  int collisions = 0;           // recorded collision events
+  double collision_cost = 0.0;  // outcome.collision_cost (IV.B.2)
+  double halting_cost = 0.0;    // eq. (7)
   double score = 0.0;
   Separation min_separation;
-  std::vector<MevOutcome> mev;    // scenario order
-  int lane_changes = 0;           // MEVs whose lane at the end differs from the start
+  std::vector<MevOutcome> mev;  // scenario order
+  int lane_changes = 0;         // MEVs whose lane at the end differs from the start
 };
 
 // Throws InputError if the record has no steps or vehicles change between steps.

@@ -27,9 +27,9 @@ struct GoldenOutcome {
   std::string note;
   std::vector<GoldenFrame> frames;
 };
-using GoldenChecker =
-    std::function<GoldenOutcome(const sim::RunRecord& run, const std::filesystem::path& scenario_file,
-                                const std::filesystem::path& asset_dir, const std::string& asset_rel)>;
+using GoldenChecker = std::function<GoldenOutcome(
+    const sim::RunRecord& run, const std::filesystem::path& scenario_file,
+    const std::filesystem::path& asset_dir, const std::string& asset_rel)>;
 
 // The golden check of `dvp golden check` for one use-case: the manifest's cases whose
 // scenario file is `scenario_file` are drawn from the use-case's run (at the manifest's
@@ -49,7 +49,7 @@ struct ReportOptions {
   bool webm = false;   // also encode VP9/WebM as a second <source>
   int key_frames = 5;  // evenly spaced, first and last included
   int thumbnail_width_px = 400;
-  GoldenChecker golden;  // empty: golden status "not checked"
+  GoldenChecker golden;                                       // empty: golden status "not checked"
   std::vector<std::pair<std::string, std::string>> versions;  // extra rows (e.g. dvpsim itself)
 };
 
@@ -57,8 +57,8 @@ struct ReportOptions {
 struct ProgressEvent {
   int index = 0;  // into ReportOptions::scenarios
   int total = 0;
-  std::string item;   // scenario name
-  std::string stage;  // "simulate", "render+encode", "plots", "golden", "done"
+  std::string item;       // scenario name
+  std::string stage;      // "simulate", "render+encode", "plots", "golden", "done"
   double fraction = 0.0;  // of this use-case, 0..1
 };
 using ProgressFn = std::function<void(const ProgressEvent&)>;
@@ -95,8 +95,9 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
 
 // One use-case from a record already in memory (what run_report does after
 // simulating): writes the assets under out_dir/<stem>/ and out_dir/<stem>.html.
-UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scenario_file,
-                              const std::string& stem, const ReportOptions& options,
-                              const std::function<void(const std::string& stage, double fraction)>& progress = {});
+UseCaseResult report_use_case(
+    const sim::RunRecord& run, const std::string& scenario_file, const std::string& stem,
+    const ReportOptions& options,
+    const std::function<void(const std::string& stage, double fraction)>& progress = {});
 
 }  // namespace dvp::reports

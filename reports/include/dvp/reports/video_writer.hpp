@@ -38,7 +38,8 @@ class VideoWriter {
   // even size by repeating the last column/row (yuv420p needs even sizes).
   // Throws InputError (one line naming `file`) if the encoder is missing from this
   // libavcodec build, the folder does not exist or is not writable, or a size is <= 0.
-  VideoWriter(const std::filesystem::path& file, int width, int height, const VideoOptions& options = {});
+  VideoWriter(const std::filesystem::path& file, int width, int height,
+              const VideoOptions& options = {});
   ~VideoWriter();
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;

@@ -1,0 +1,6 @@
+dvp_add_test(NAME dvp_cli_tests
+  SOURCES run_errors_test.cpp
+  LIBS dvp::sim
+  LABELS unit)
+target_compile_definitions(dvp_cli_tests PRIVATE DVP_BINARY="$<TARGET_FILE:dvp>")
+add_dependencies(dvp_cli_tests dvp)

@@ -1,0 +1,82 @@
+// `dvp run` end to end: bad input is one line on stderr naming the file, exit code 2,
+// and no output file; good input writes a record identical for 1 and 2 threads.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string err;
+};
+
+Result dvp(const std::string& args) {
+  const fs::path err = fs::temp_directory_path() / "dvp_cli_stderr.txt";
+  const int status = std::system((std::string(DVP_BINARY) + " " + args + " >/dev/null 2>" + err.string()).c_str());
+  std::ifstream in(err);
+  std::stringstream s;
+  s << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, s.str()};
+}
+
+fs::path scratch_dir() {
+  const auto d = fs::temp_directory_path() / ("dvp_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+TEST(CliRun, MissingScenario) {
+  const auto d = scratch_dir();
+  const auto r = dvp("run " + (d / "nope.toml").string() + " -o " + (d / "run.json").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("nope.toml"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "run.json"));
+}
+
+TEST(CliRun, MalformedScenarioLeavesNothingBehind) {
+  const auto d = scratch_dir();
+  std::ofstream(d / "bad.toml") << "name = \"bad\"\nduration_s = nan\n[road]\nlanes = 3\n";
+  const auto r = dvp("run " + (d / "bad.toml").string() + " -o " + (d / "run.json").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("bad.toml:2:"), std::string::npos) << r.err;
+  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator{}), 1);  // only bad.toml
+}
+
+TEST(CliRun, UnwritableOutput) {
+  const auto d = scratch_dir();
+  const auto r = dvp("run " DVP_SOURCE_DIR "/scenarios/fig1_two_mevs.toml -o " + (d / "missing" / "run.json").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+}
+
+TEST(CliRun, ThreadCountDoesNotChangeTheRecord) {
+  const auto d = scratch_dir();
+  const std::string sc = DVP_SOURCE_DIR "/scenarios/fig4_five_mevs.toml";
+  ASSERT_EQ(dvp("run " + sc + " -o " + (d / "a.json").string() + " --threads 1").code, 0);
+  ASSERT_EQ(dvp("run " + sc + " -o " + (d / "b.json").string() + " --threads 2").code, 0);
+  auto read = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  const auto a = read(d / "a.json");
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_EQ(a, read(d / "b.json"));
+}
+
+}  // namespace
