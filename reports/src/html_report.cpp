@@ -19,7 +19,7 @@ th{background:#f2f2f2}td.num{text-align:right;font-variant-numeric:tabular-nums}
 img.thumb{width:200px;height:auto;display:block}
 .strip{display:flex;flex-wrap:wrap;gap:.6em}.strip figure{margin:0}.strip img{width:300px;height:auto;border:1px solid #ccc}
 figcaption{font-size:.8em;color:#555}
-.plots{display:flex;flex-wrap:wrap;gap:.8em}.plots img{border:1px solid #ddd}
+.plots{display:flex;flex-wrap:wrap;gap:.8em}.plots img{width:560px;max-width:100%;height:auto;border:1px solid #ddd}
 .golden{display:flex;gap:.6em}.golden figure{margin:0}.golden img{max-width:32vw;height:auto;border:1px solid #ccc}
 video{max-width:100%;height:auto;border:1px solid #ccc;background:#000}
 img.figure{max-width:100%;height:auto;border:1px solid #ccc}

@@ -17,6 +17,7 @@
 #include "dvp/golden/frames.hpp"
 #include "dvp/render/cairo_backend.hpp"
 #include "dvp/render/compose.hpp"
+#include "dvp/render/gl_backend.hpp"
 #include "dvp/render/png.hpp"
 #include "dvp/reports/metrics.hpp"
 #include "dvp/reports/plot.hpp"
@@ -166,7 +167,14 @@ UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scen
   thumb.width_px = even(options.thumbnail_width_px);
   thumb.height_px = even(options.thumbnail_width_px * options.frame.height_px /
                          std::max(1, options.frame.width_px));
-  render::write_png(render::render_frame(run, thumb_step, thumb, options.backend),
+  // Small: no title or legend line (they would not be legible), smaller tick labels.
+  render::Style thumb_style = render::style_for(thumb);
+  thumb_style.show_title = false;
+  thumb_style.show_legend = false;
+  thumb_style.font_px = 9.0;
+  const render::Scene thumb_scene = render::compose(run, thumb_step, thumb_style);
+  render::write_png(options.backend == render::Backend::kGl ? render::draw_gl(thumb_scene)
+                                                            : render::draw_cairo(thumb_scene),
                     asset_dir / "thumb.png", kFastPngLevel);
   page.thumbnail = rel("thumb.png");
   key_s += seconds_since(t0);

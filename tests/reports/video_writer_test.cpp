@@ -325,3 +325,31 @@ TEST(VideoWriter, BadOptionsAreInputErrors) {
   fs::remove_all(dir);
   EXPECT_TRUE(dvp::reports::libav_versions().find("libavcodec") != std::string::npos);
 }
+
+namespace {
+// Resident set size of this process, from /proc/self/statm (pages -> bytes).
+long resident_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  long size = 0, resident = 0;
+  statm >> size >> resident;
+  return resident * ::sysconf(_SC_PAGESIZE);
+}
+}  // namespace
+
+TEST(VideoWriter, MemoryStaysBoundedHoweverLongTheRun) {
+  const fs::path dir = fresh_dir("memory");
+  VideoOptions options;
+  options.preset = "ultrafast";
+  VideoWriter writer(dir / "long.mp4", 320, 240, options);
+  const Image a = synthetic_frame(320, 240, 0);
+  const Image b = synthetic_frame(320, 240, 7);
+  for (int k = 0; k < 150; ++k) writer.push(k % 2 ? a : b);  // past the encoder's look-ahead
+  const long after_warmup = resident_bytes();
+  for (int k = 0; k < 600; ++k) writer.push(k % 2 ? a : b);
+  const long after_long = resident_bytes();
+  writer.close();
+  // 600 more frames of 300 KB would be 180 MB if frames were kept; allow 16 MB of noise.
+  EXPECT_LT(after_long - after_warmup, 16L << 20) << "grew by " << (after_long - after_warmup) << " bytes";
+  EXPECT_EQ(writer.frames_pushed(), 750);
+  fs::remove_all(dir);
+}

@@ -23,7 +23,8 @@ Image read_png(const std::filesystem::path& file);
 // Decodes PNG bytes already in memory; `name` is used in error messages.
 Image decode_png(std::string_view bytes, const std::string& name);
 
-// zlib_level 0 (store) .. 9 (smallest). Throws std::invalid_argument if the image's
+// zlib_level 0 (store) .. 9 (smallest); levels 0..3 also skip row filtering (fast, and
+// no larger on rendered frames). Throws std::invalid_argument if the image's
 // buffer does not hold width * height * 4 bytes or a size is not positive.
 std::string encode_png(const Image& image, int zlib_level = 1);
 
