@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/reports/report.hpp"
 #include "dvp/sim/behaviour.hpp"
 #include "dvp/sim/simulator.hpp"
 #include "scenario_args.hpp"
@@ -22,7 +23,10 @@ void add_check_command(CLI::App& app) {
   cmd->add_option("scenarios", args->scenarios, "Scenario files (default: the built-in suite)");
   cmd->add_option("--weights", args->weights, "Base weight file instead of the built-in scenarios/weights.toml");
   cmd->callback([args] {
-    const auto files = args->scenarios.empty() ? builtin_suite() : args->scenarios;
+    std::vector<std::string> files = args->scenarios;
+    if (files.empty()) {
+      for (const auto& f : reports::suite_scenarios(DVP_SOURCE_DIR "/scenarios")) files.push_back(f.string());
+    }
     int failed = 0, total = 0;
     for (const auto& f : files) {
       const auto run = sim::simulate(load_scenario_with_weights(f, args->weights));

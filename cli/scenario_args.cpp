@@ -1,14 +1,12 @@
 #include "scenario_args.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
 
 #include "dvp/base/error.hpp"
+#include "dvp/reports/metrics.hpp"
 
 namespace dvp::cli {
 
@@ -25,30 +23,8 @@ sim::Scenario load_scenario_with_weights(const std::string& scenario, const std:
 }
 
 std::string outcome_line(const sim::RunRecord& r) {
-  std::string kept;
-  int lane_changes = 0;
-  const auto& first = r.steps.front().vehicles;
-  const auto& last = r.steps.back().vehicles;
-  const double lw = r.scenario.road.lane_width_m;
-  for (std::size_t i = 0; i < first.size(); ++i) {
-    if (first[i].spec.kind != sim::VehicleKind::kMev) continue;
-    const double v0 = first[i].state.speed;
-    kept += fmt::format(" {} {:.0f}%", first[i].spec.id, v0 > 0 ? 100.0 * last[i].state.speed / v0 : 100.0);
-    lane_changes += std::floor(first[i].state.y / lw) != std::floor(last[i].state.y / lw);
-  }
-  return fmt::format("{}: collisions {}, speed kept{}, lane changes {}, score {:.2f}", r.scenario.name,
-                     r.collisions.size(), kept, lane_changes, r.outcome.score);
+  return reports::outcome_line(r.scenario.name, reports::compute_metrics(r));
 }
 
 }  // namespace dvp::cli
 
-namespace dvp::cli {
-std::vector<std::string> builtin_suite() {
-  std::vector<std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(DVP_SOURCE_DIR "/scenarios")) {
-    if (e.path().extension() == ".toml" && e.path().filename() != "weights.toml") files.push_back(e.path().string());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
-}  // namespace dvp::cli

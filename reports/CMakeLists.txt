@@ -13,5 +13,5 @@ add_library(dvp_reports STATIC
 add_library(dvp::reports ALIAS dvp_reports)
 target_include_directories(dvp_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(dvp_reports PUBLIC dvp::sim dvp::render dvp::image fmt::fmt
+target_link_libraries(dvp_reports PUBLIC dvp::sim dvp::render dvp::image dvp::golden fmt::fmt
                       PRIVATE dvp::golden_frames dvp_options PkgConfig::LIBAV Threads::Threads)

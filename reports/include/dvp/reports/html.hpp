@@ -9,12 +9,14 @@
 #include <utility>
 #include <vector>
 
+#include "dvp/golden/check.hpp"
 #include "dvp/reports/metrics.hpp"
 
 namespace dvp::reports {
 
-// Escapes & < > " ' for use in element text and in quoted attribute values.
-std::string html_escape(std::string_view text);
+// Escapes & < > " ' for element text and quoted attribute values (one function for
+// every page the project writes: golden.html and the report's).
+using golden::html_escape;
 
 // A file-name-safe form of a scenario name: [A-Za-z0-9._-] kept, anything else '_',
 // never empty, never starting with '.'.
