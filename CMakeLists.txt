@@ -10,7 +10,7 @@ endif()
 
 option(DVP_WERROR "Treat warnings as errors" ON)
 
-# Determinism (DESIGN.md): no -march=native, no -ffast-math; -ffp-contract=off so the
+# Determinism (DESIGN.md): no host-specific ISA flags and no unsafe FP maths; -ffp-contract=off so the
 # compiler never fuses a*b+c differently between builds or machines.
 add_library(dvp_options INTERFACE)
 target_compile_options(dvp_options INTERFACE -Wall -Wextra -Wpedantic -ffp-contract=off
