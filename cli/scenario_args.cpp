@@ -1,11 +1,9 @@
 #include "scenario_args.hpp"
 
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 
-#include "dvp/base/error.hpp"
+#include "dvp/base/whole_file.hpp"
 #include "dvp/reports/metrics.hpp"
 
 namespace dvp::cli {
@@ -13,11 +11,7 @@ namespace dvp::cli {
 sim::Scenario load_scenario_with_weights(const std::string& scenario, const std::string& weights_file) {
   sim::Weights base = sim::default_weights();
   if (!weights_file.empty()) {
-    std::ifstream in(weights_file, std::ios::binary);
-    if (!in) throw InputError(weights_file, "cannot open weight file (missing or unreadable)");
-    std::stringstream text;
-    text << in.rdbuf();
-    base = sim::parse_weights(text.str(), weights_file, base);
+    base = sim::parse_weights(read_whole_file(weights_file, "weight file"), weights_file, base);
   }
   return sim::load_scenario(scenario, base);
 }

@@ -9,6 +9,7 @@
 #include <toml++/toml.h>
 
 #include "dvp/base/error.hpp"
+#include "dvp/base/toml_text.hpp"
 
 namespace dvp::golden {
 namespace {
@@ -156,14 +157,7 @@ std::vector<GoldenCase> Manifest::select(const std::vector<std::string>& selecto
 
 Manifest load_manifest(const fs::path& file) {
   std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) throw InputError(file.string(), "golden manifest does not exist");
-  toml::table root;
-  try {
-    root = toml::parse_file(file.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(fmt::format("{}:{}:{}", file.string(), e.source().begin.line, e.source().begin.column),
-                     std::string(e.description()));
-  }
+  const toml::table root = parse_toml_file(file, "golden manifest");
   reject_unknown_keys(file, root,
                       {"schema", "scenarios_dir", "baselines_dir", "width_px", "height_px", "backends", "entries"},
                       "the manifest");

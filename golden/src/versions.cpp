@@ -3,27 +3,18 @@
 
 #include <array>
 #include <cstdint>
-#include <fstream>
-#include <iterator>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/base/toml_text.hpp"
 
 namespace dvp::golden {
 
 Versions read_versions(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) throw InputError(file.string(), "VERSIONS file does not exist");
-  toml::table root;
-  try {
-    root = toml::parse_file(file.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(fmt::format("{}:{}:{}", file.string(), e.source().begin.line, e.source().begin.column),
-                     std::string(e.description()));
-  }
+  const toml::table root = parse_toml_file(file, "VERSIONS file");
   Versions out;
   for (const auto& [key, value] : root) {
     const auto* s = value.as_string();
@@ -148,11 +139,7 @@ std::string sha256_hex(std::string_view bytes) {
 }
 
 std::string sha256_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), "cannot read file to hash it");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError(file.string(), "read error while hashing");
-  return sha256_hex(bytes);
+  return sha256_hex(read_whole_file(file, "file to hash"));
 }
 
 }  // namespace dvp::golden

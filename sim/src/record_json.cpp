@@ -1,11 +1,10 @@
 // run.json (schema dvpsim.run/1, DESIGN.md): nlohmann::ordered_json keeps the key
 // order fixed and prints doubles as the shortest text that round-trips, so one record
 // always gives the same bytes.
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "dvp/base/atomic_file.hpp"
+#include "dvp/base/whole_file.hpp"
 #include "dvp/sim/record.hpp"
 
 namespace dvp::sim {
@@ -267,11 +266,7 @@ RunRecord parse_run(const std::string& text, const std::string& where) {
 }
 
 RunRecord read_run(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), "cannot open run record (missing or unreadable)");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_run(text.str(), file.string());
+  return parse_run(read_whole_file(file, "run record"), file.string());
 }
 
 }  // namespace dvp::sim

@@ -1,11 +1,9 @@
 // Scenario files (scenarios/*.toml): parsed with toml++, validated at the boundary
 // (DESIGN.md "errors in tiers"); every problem is one InputError "FILE:LINE:COL: ...".
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include "dvp/sim/geometry.hpp"
 #include "dvp/sim/scenario.hpp"
@@ -291,12 +289,7 @@ Scenario parse_scenario(const toml::table& root, const std::string& file,
 int Scenario::steps() const { return static_cast<int>(std::lround(duration_s / dt_s)); }
 
 Scenario load_scenario(const std::filesystem::path& file, const Weights& base_weights) {
-  const std::string name = file.string();
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(name, "cannot open scenario file (missing or unreadable)");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_scenario(detail::parse_toml(text.str(), name), name, base_weights);
+  return parse_scenario(parse_toml_file(file, "scenario file"), file.string(), base_weights);
 }
 
 }  // namespace dvp::sim

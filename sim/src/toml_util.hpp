@@ -6,6 +6,7 @@
 #include <string>
 
 #include "dvp/base/error.hpp"
+#include "dvp/base/toml_text.hpp"
 #include "dvp/sim/weights.hpp"
 
 namespace dvp::sim::detail {
@@ -16,14 +17,7 @@ namespace dvp::sim::detail {
   throw InputError(fmt::format("{}:{}:{}", file, src.begin.line, src.begin.column), what);
 }
 
-inline toml::table parse_toml(const std::string& text, const std::string& file) {
-  try {
-    return toml::parse(text, file);
-  } catch (const toml::parse_error& e) {
-    throw InputError(fmt::format("{}:{}:{}", file, e.source().begin.line, e.source().begin.column),
-                     std::string(e.description()));
-  }
-}
+using dvp::parse_toml;
 
 inline double require_number(const toml::node& node, const std::string& file,
                              const std::string& key) {
