@@ -107,7 +107,10 @@ UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scen
   page.name = run.scenario.name;
   page.title = run.scenario.title;
   page.figure = run.scenario.figure;
-  page.scenario_file = scenario_file;
+  // Named by its folder and file ("scenarios/fig4_five_mevs.toml"), not the absolute
+  // path, so pages read the same on every machine.
+  const fs::path file(scenario_file);
+  page.scenario_file = (file.parent_path().filename() / file.filename()).generic_string();
   page.page = stem + ".html";
 
   auto t0 = Clock::now();

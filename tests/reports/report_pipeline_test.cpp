@@ -144,6 +144,8 @@ TEST(ReportPipeline, EveryLinkedFileExistsAndScenarioTextIsEscaped) {
   EXPECT_EQ(result.index, out / "index.html");
   const auto& page = result.use_cases[0].page;
   EXPECT_EQ(page.page, "xss.html");
+  // The page names the scenario by folder and file, never by a machine's absolute path.
+  EXPECT_EQ(page.scenario_file, dir.filename().string() + "/xss.toml");
   EXPECT_EQ(page.key_frames.size(), 3u);
   EXPECT_EQ(page.plots.size(), 6u);
   EXPECT_FALSE(page.figure_image.empty());

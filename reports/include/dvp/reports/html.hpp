@@ -54,7 +54,7 @@ struct UseCasePage {
   std::string name;
   std::string title;
   std::string figure;  // "Fig. 4" or empty
-  std::string scenario_file;
+  std::string scenario_file;  // "scenarios/fig4_five_mevs.toml"
   RunMetrics metrics;
   double duration_s = 0.0;  // video duration
   std::string page;         // "fig4.html"
