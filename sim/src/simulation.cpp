@@ -160,10 +160,6 @@ void Simulation::commit(std::vector<CollisionRecord>& collisions) {
     auto& a = actors_[mev_index_[m]];
     if (a.collided) continue;
     a.state = advance(a.state, results_[m].planned.controls.front(), sc_.dt_s);
-    if (a.state.speed < 0.0) {  // brakes hold at standstill; the model never reverses
-      a.state.speed = 0.0;
-      a.state.accel = std::max(a.state.accel, 0.0);
-    }
   }
   for (auto& a : actors_) {
     if (a.spec.kind == VehicleKind::kHdv && !a.collided) a.state = advance(a.state, {}, sc_.dt_s);

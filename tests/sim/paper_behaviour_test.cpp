@@ -16,12 +16,8 @@ namespace {
 // What the current planner and weights do not reproduce, and why (README "Paper
 // reproduction" has the measured values).
 const std::map<std::string, std::string> kNotReproduced = {
-    {"fig3_three_mevs_3_lanes/run to the end: no collision (count)",
-     "M1 brakes from 15 m/s to a crawl and touches the obstacle at under 0.1 m/s (x = 18.0 m, step 57)"},
-    {"fig4_five_mevs/run to the end: no collision (count)", "M3 hits the obstacle: M2 beside it never makes way"},
-    {"fig4_five_mevs/of those, in a different lane at the end (count) >= 1", "no MEV changes lane"},
     {"fig4_five_mevs/MEVs that brake (<= -5 m/s^2) and steer (>= 0.5 m) (count) >= 2",
-     "M3 and M5 brake without steering"},
+     "M3 and M5 brake hard (-6.5 and -6.9 m/s^2) but stop in lane 0, steering only 0.43 m and 0.19 m"},
 };
 
 // One test per row of issue 3's table: every check of the use-case is asserted; the

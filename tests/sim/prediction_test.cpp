@@ -18,6 +18,20 @@ TEST(Prediction, ConstantSpeedPointsStartOneStepAhead) {
   EXPECT_DOUBLE_EQ(out[22].state.y, 1.25);
 }
 
+// The predicted vehicle halts as the simulated one does: a plan that brakes to a stop
+// is not charged for reversing, and a halted vehicle does not turn on the spot.
+TEST(Prediction, BrakingHoldsAtStandstill) {
+  std::vector<TrajectoryPoint> out;
+  const std::vector<Controls> blocks(3, Controls{0.0, 1.0});
+  predict({0, 1.25, 0, 1.0, -5.0, 0}, blocks, Prediction{}, 0.0, out);
+  for (const auto& p : out) EXPECT_GE(p.state.speed, 0.0);
+  EXPECT_DOUBLE_EQ(out[22].state.speed, 0.0);
+  EXPECT_DOUBLE_EQ(out[22].state.accel, 0.0);
+  EXPECT_DOUBLE_EQ(out[22].state.yaw_rate, 0.0);
+  EXPECT_DOUBLE_EQ(out[22].state.x, out[10].state.x);
+  EXPECT_DOUBLE_EQ(out[22].state.heading, out[10].state.heading);
+}
+
 TEST(Prediction, ControlBlocksAreHeldForDecimationPoints) {
   std::vector<TrajectoryPoint> out;
   const std::vector<Controls> blocks{{1.0, 0.0}, {-2.0, 0.0}, {3.0, 0.0}};
