@@ -9,7 +9,7 @@ build=(cmake g++ make pkg-config
        libgtest-dev libbenchmark-dev
        libcairo2-dev libfreetype-dev libpng-dev fonts-dejavu-core libosmesa6-dev
        libavcodec-dev libavformat-dev libavutil-dev libswscale-dev)
-test=(ffmpeg chromium nodejs)
+test=(ffmpeg chromium nodejs python3)
 bench=(python3-matplotlib imagemagick hyperfine)
 
 want=("${build[@]}")

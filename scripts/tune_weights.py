@@ -6,7 +6,7 @@ the candidate with `dvp check --weights FILE` (the number of paper-behaviour che
 that pass; ties broken, with --brake-and-steer, by how near Fig. 4 comes to its
 brake-and-steer check, then by the lower sum of the use-cases' IV.B.2 scores) and keeps it
 when it is better. The best set is written, comments intact, to --out after every
-improvement, so the search can be stopped at any time.
+improvement (so the search can be stopped at any time) and at the end.
 
     scripts/tune_weights.py --dvp build/cli/dvp --trials 500 --out /tmp/best.toml \
         --brake-and-steer scenarios/fig4_five_mevs.toml
@@ -28,7 +28,18 @@ TUNABLE = [
     "overlap_max_lateral_m", "collision_hdv", "collision_mev", "collision_desired",
     "long_jerk", "forward_accel", "lat_jerk", "progress", "lane_keeping",
 ]
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 LINE = re.compile(r"^(?P<key>\w+)(?P<eq>\s*=\s*)(?P<value>[-+0-9.eE]+)", re.M)
+
+
+def read_text(path):
+    with open(path) as f:
+        return f.read()
+
+
+def write_text(path, text):
+    with open(path, "w") as f:
+        f.write(text)
 
 
 def read_values(text):
@@ -52,7 +63,7 @@ def brake_and_steer(dvp, weights_file, scenario):
         subprocess.run([dvp, "run", scenario, "--weights", weights_file, "-o", run], capture_output=True)
         if not os.path.exists(run):
             return 0.0
-        steps = json.load(open(run))["steps"]
+        steps = json.loads(read_text(run))["steps"]
     near = []
     for i, v0 in enumerate(steps[0]["vehicles"]):
         if v0["kind"] != "mev":
@@ -82,8 +93,8 @@ def score(dvp, text, scenarios, tie_break_scenario=None):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--dvp", default="build/cli/dvp")
-    ap.add_argument("--start", default="scenarios/weights.toml")
+    ap.add_argument("--dvp", default=os.path.join(ROOT, "build", "cli", "dvp"))
+    ap.add_argument("--start", default=os.path.join(ROOT, "scenarios", "weights.toml"))
     ap.add_argument("--out", required=True)
     ap.add_argument("--trials", type=int, default=200)
     ap.add_argument("--perturb", type=int, default=3, help="weights changed per trial")
@@ -96,7 +107,7 @@ def main():
     a = ap.parse_args()
 
     rng = random.Random(a.seed)
-    text = open(a.start).read()
+    text = read_text(a.start)
     best = read_values(text)
     best_score, _ = score(a.dvp, text, a.scenarios, a.brake_and_steer)
     print(f"start: {best_score[0]} checks pass, brake-and-steer {best_score[1]:.2f}, "
@@ -114,10 +125,11 @@ def main():
             for c, (s, _) in zip(candidates, results):
                 if s > best_score:
                     best, best_score = c, s
-                    open(a.out, "w").write(with_values(text, best))
+                    write_text(a.out, with_values(text, best))
                     changed = {k: round(v, 4) for k, v in c.items() if k in TUNABLE}
                     print(f"trial {trial}: {s[0]} checks pass, brake-and-steer {s[1]:.2f}, "
                           f"score sum {-s[2]:.2f} {changed}", flush=True)
+    write_text(a.out, with_values(text, best))
     print(f"best: {best_score[0]} checks pass, written to {a.out}")
     return 0
 
