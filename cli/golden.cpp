@@ -86,9 +86,23 @@ void add_golden_diff(CLI::App& golden_cmd) {
 struct ManifestArgs {
   std::string manifest;
   std::vector<std::string> cases;
+};
 
-  golden::Manifest load() const {
-    return golden::load_manifest(manifest.empty() ? golden::default_manifest_path() : std::filesystem::path(manifest));
+// What check and update both work on: the manifest, the cases chosen on the command
+// line, and a renderer that draws them.
+struct SelectedCases {
+  golden::Manifest manifest;
+  std::vector<golden::GoldenCase> cases;
+  golden::CaseRenderer renderer;
+
+  explicit SelectedCases(const ManifestArgs& args)
+      : manifest(golden::load_manifest(args.manifest.empty() ? golden::default_manifest_path()
+                                                             : std::filesystem::path(args.manifest))),
+        cases(manifest.select(args.cases)),
+        renderer(manifest) {}
+
+  golden::FrameSource frames() {
+    return [this](const golden::GoldenCase& c) { return renderer(c); };
   }
 };
 
@@ -109,14 +123,11 @@ void add_golden_check(CLI::App& golden_cmd) {
   add_manifest_options(*cmd, args->manifest);
   cmd->add_option("-o,--output", args->output, "Folder for actual and diff images of failures and golden.html");
   cmd->callback([args] {
-    const golden::Manifest manifest = args->manifest.load();
-    const auto cases = manifest.select(args->manifest.cases);
-    golden::CaseRenderer renderer(manifest);
+    SelectedCases selected(args->manifest);
     golden::CheckOptions options;
     options.output_dir = args->output;
     options.machine_versions = golden::machine_versions();
-    const golden::CheckReport report =
-        golden::check(manifest, cases, [&](const golden::GoldenCase& c) { return renderer(c); }, options);
+    const golden::CheckReport report = golden::check(selected.manifest, selected.cases, selected.frames(), options);
     for (const auto& o : report.outcomes) {
       if (o.status == golden::CaseStatus::kPass) {
         fmt::print("pass    {}  ({} mismatched, budget {})\n", o.golden_case.id, o.diff ? o.diff->mismatched : 0,
@@ -142,19 +153,16 @@ void add_golden_update(CLI::App& golden_cmd) {
   add_manifest_options(*cmd, args->manifest);
   cmd->add_flag("--missing-only", args->missing_only, "Only write baselines that do not exist yet");
   cmd->callback([args] {
-    const golden::Manifest manifest = args->manifest.load();
-    const auto cases = manifest.select(args->manifest.cases);
-    golden::CaseRenderer renderer(manifest);
+    SelectedCases selected(args->manifest);
     golden::UpdateOptions options;
     options.missing_only = args->missing_only;
     options.machine_versions = golden::machine_versions();
-    const golden::UpdateReport report =
-        golden::update(manifest, cases, [&](const golden::GoldenCase& c) { return renderer(c); }, options);
+    const golden::UpdateReport report = golden::update(selected.manifest, selected.cases, selected.frames(), options);
     for (const auto& c : report.changed) fmt::print("wrote   {}  {}  ({})\n", c.id, c.baseline.string(), c.reason);
     for (const auto& e : report.errors) fmt::print("ERROR   {}\n", e);
     fmt::print("{} baselines written, {} unchanged, {} errors{}\n", report.changed.size(), report.unchanged.size(),
                report.errors.size(),
-               report.changed.empty() ? "" : fmt::format("; versions recorded in {}", manifest.versions_file().string()));
+               report.changed.empty() ? "" : fmt::format("; versions recorded in {}", selected.manifest.versions_file().string()));
     if (!report.errors.empty()) throw CheckFailed(fmt::format("golden update: {} cases failed to render", report.errors.size()));
   });
 }
