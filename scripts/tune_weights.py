@@ -3,24 +3,22 @@
 
 Each trial perturbs a few weights of the current best by a log-normal factor, scores
 the candidate with `dvp check --weights FILE` (the number of paper-behaviour checks
-that pass; ties broken, with --brake-and-steer, by how near Fig. 4 comes to its
-brake-and-steer check, then by the lower sum of the use-cases' IV.B.2 scores) and keeps it
+that pass; ties broken by the lower sum of the use-cases' IV.B.2 scores) and keeps it
 when it is better. The best set is written, comments intact, to --out after every
 improvement (so the search can be stopped at any time) and at the end.
 
-    scripts/tune_weights.py --dvp build/cli/dvp --trials 500 --out /tmp/best.toml \
-        --brake-and-steer scenarios/fig4_five_mevs.toml
+    scripts/tune_weights.py --dvp build/cli/dvp --trials 500 --out /tmp/best.toml
 """
 import argparse
-import json
 import math
 import os
 import random
 import re
-import subprocess
 import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
+
+from dvp_check import run_check
 
 # The weights the search may change; thresholds and limits stay as the paper sets them.
 TUNABLE = [
@@ -54,41 +52,17 @@ def with_values(text, values):
     return LINE.sub(put, text)
 
 
-def brake_and_steer(dvp, weights_file, scenario):
-    """How near the run of `scenario` comes to two MEVs that both brake (<= -5 m/s^2) and
-    steer (>= 0.5 m): the second largest, over its MEVs, of min(|dy|/0.5, 1) *
-    min(-a_min/5, 1); 1 when Fig. 4's check holds. A tie-break, not a check."""
-    with tempfile.TemporaryDirectory() as d:
-        run = os.path.join(d, "run.json")
-        subprocess.run([dvp, "run", scenario, "--weights", weights_file, "-o", run], capture_output=True)
-        if not os.path.exists(run):
-            return 0.0
-        steps = json.loads(read_text(run))["steps"]
-    near = []
-    for i, v0 in enumerate(steps[0]["vehicles"]):
-        if v0["kind"] != "mev":
-            continue
-        dy = max(abs(s["vehicles"][i]["y"] - v0["y"]) for s in steps)
-        a_min = min(s["vehicles"][i]["accel"] for s in steps)
-        near.append(min(dy / 0.5, 1.0) * min(max(-a_min, 0.0) / 5.0, 1.0))
-    return sorted(near, reverse=True)[1] if len(near) > 1 else 0.0
-
-
-def score(dvp, text, scenarios, tie_break_scenario=None):
-    """(checks passed, optional brake-and-steer nearness, -sum of scores): larger is better."""
+def score(dvp, text, scenarios):
+    """(checks passed, -sum of scores): larger is better."""
     with tempfile.NamedTemporaryFile("w", suffix=".toml", delete=False) as f:
         f.write(text)
     try:
-        out = subprocess.run([dvp, "check", "--weights", f.name, *scenarios],
-                             capture_output=True, text=True).stdout
-        near = brake_and_steer(dvp, f.name, tie_break_scenario) if tie_break_scenario else 0.0
+        r = run_check(dvp, scenarios, f.name)
     finally:
         os.unlink(f.name)
-    passed = re.search(r"^(\d+) passed, (\d+) failed", out, re.M)
-    if not passed:
-        return (-1, 0.0, -math.inf), out
-    total = sum(float(s) for s in re.findall(r", score ([-0-9.e+]+)$", out, re.M))
-    return (int(passed[1]), near, -total), out
+    if r.passed < 0:
+        return (-1, -math.inf), r.error
+    return (r.passed, -r.score_sum), r.output
 
 
 def main():
@@ -101,17 +75,14 @@ def main():
     ap.add_argument("--sigma", type=float, default=0.5, help="std. dev. of the log factor")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--brake-and-steer", metavar="SCENARIO",
-                    help="break ties by how near SCENARIO comes to two MEVs that brake and steer")
     ap.add_argument("scenarios", nargs="*", help="default: the built-in suite")
     a = ap.parse_args()
 
     rng = random.Random(a.seed)
     text = read_text(a.start)
     best = read_values(text)
-    best_score, _ = score(a.dvp, text, a.scenarios, a.brake_and_steer)
-    print(f"start: {best_score[0]} checks pass, brake-and-steer {best_score[1]:.2f}, "
-          f"score sum {-best_score[2]:.2f}", flush=True)
+    best_score, _ = score(a.dvp, text, a.scenarios)
+    print(f"start: {best_score[0]} checks pass, score sum {-best_score[1]:.2f}", flush=True)
     with ThreadPoolExecutor(a.jobs) as pool:
         for trial in range(0, a.trials, a.jobs):
             candidates = []
@@ -120,15 +91,14 @@ def main():
                 for key in rng.sample(TUNABLE, a.perturb):
                     c[key] = best[key] * math.exp(rng.gauss(0.0, a.sigma)) if best[key] else rng.uniform(0, 10)
                 candidates.append(c)
-            results = pool.map(lambda c: score(a.dvp, with_values(text, c), a.scenarios, a.brake_and_steer),
+            results = pool.map(lambda c: score(a.dvp, with_values(text, c), a.scenarios),
                                candidates)
             for c, (s, _) in zip(candidates, results):
                 if s > best_score:
                     best, best_score = c, s
                     write_text(a.out, with_values(text, best))
                     changed = {k: round(v, 4) for k, v in c.items() if k in TUNABLE}
-                    print(f"trial {trial}: {s[0]} checks pass, brake-and-steer {s[1]:.2f}, "
-                          f"score sum {-s[2]:.2f} {changed}", flush=True)
+                    print(f"trial {trial}: {s[0]} checks pass, score sum {-s[1]:.2f} {changed}", flush=True)
     write_text(a.out, with_values(text, best))
     print(f"best: {best_score[0]} checks pass, written to {a.out}")
     return 0

@@ -19,14 +19,17 @@ foreach(dir sim render golden reports cli)
   endif()
 endforeach()
 
-# scripts/tune_weights.py, the weight search of issue 3 (Python, run by ctest).
+# The tuning scripts of issue 3 (Python, run by ctest): the weight search and the
+# layout sweep.
 find_program(DVP_PYTHON3 python3)
-if(DVP_PYTHON3)
-  add_test(NAME dvp_tune_weights
-           COMMAND ${DVP_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tune_weights_test.py $<TARGET_FILE:dvp>
-                   ${PROJECT_SOURCE_DIR})
-else()
-  # No python3: fail loudly rather than skip (make deps-test installs it).
-  add_test(NAME dvp_tune_weights COMMAND ${CMAKE_COMMAND} -E false)
-endif()
-set_tests_properties(dvp_tune_weights PROPERTIES LABELS unit)
+foreach(script tune_weights layout_sweep)
+  if(DVP_PYTHON3)
+    add_test(NAME dvp_${script}
+             COMMAND ${DVP_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/${script}_test.py $<TARGET_FILE:dvp>
+                     ${PROJECT_SOURCE_DIR})
+  else()
+    # No python3: fail loudly rather than skip (make deps-test installs it).
+    add_test(NAME dvp_${script} COMMAND ${CMAKE_COMMAND} -E false)
+  endif()
+  set_tests_properties(dvp_${script} PROPERTIES LABELS unit)
+endforeach()
