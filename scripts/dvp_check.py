@@ -1,11 +1,57 @@
-"""`dvp check` from Python, for the tuning scripts: run it and read its summary."""
+"""`dvp check` from Python, for the tuning scripts: run it and read its summary; and
+the file handling they share (one-line errors, outputs written whole or not at all)."""
+import os
 import re
 import subprocess
+import tempfile
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 SUMMARY = re.compile(r"^(\d+) passed, (\d+) failed", re.M)
 FAIL = re.compile(r"^  FAIL (.*?)\s+measured", re.M)
 SCORE = re.compile(r", score ([-0-9.e+]+)$", re.M)
+
+
+class InputError(Exception):
+    """Bad input named with its file: the scripts print it on one line and exit 2."""
+
+
+def read_text(path):
+    try:
+        with open(path) as f:
+            return f.read()
+    except OSError as e:
+        raise InputError(f"{path}: cannot read ({e.strerror})") from None
+
+
+def write_text(path, text):
+    """Writes to a temporary name beside `path`, then renames: never half a file."""
+    tmp = None
+    try:
+        fd, tmp = tempfile.mkstemp(dir=os.path.dirname(os.path.abspath(path)), prefix=".", suffix=".tmp")
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except OSError as e:
+        if tmp and os.path.exists(tmp):
+            os.unlink(tmp)
+        raise InputError(f"{path}: cannot write ({e.strerror})") from None
+
+
+@contextmanager
+def temporary_toml(text):
+    """The path of a temporary .toml file holding `text`, removed afterwards."""
+    with tempfile.NamedTemporaryFile("w", suffix=".toml", delete=False) as f:
+        f.write(text)
+    try:
+        yield f.name
+    finally:
+        os.unlink(f.name)
+
+
+def require_dvp(dvp):
+    if not (os.path.isfile(dvp) and os.access(dvp, os.X_OK)):
+        raise InputError(f"{dvp}: no dvp executable there (build it: cmake --build build)")
 
 
 @dataclass

@@ -14,23 +14,22 @@ import itertools
 import os
 import re
 import sys
-import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
-from dvp_check import run_check
+from dvp_check import InputError, read_text, require_dvp, run_check, temporary_toml
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 X_LINE = re.compile(r"^x\s*=\s*[-+0-9.eE]+", re.M)
 
 
-def with_x(text, vehicle_id, x):
-    """`text` (a scenario file) with the x of the [[vehicles]] table whose id is
+def with_x(text, vehicle_id, x, name="scenario"):
+    """`text` (the scenario file `name`) with the x of the [[vehicles]] table whose id is
     `vehicle_id` set to `x`; everything else, comments included, unchanged."""
     tables = text.split("[[vehicles]]")
     id_line = re.compile(r'^id\s*=\s*"%s"\s*$' % re.escape(vehicle_id), re.M)
     hits = [i for i, t in enumerate(tables) if i > 0 and id_line.search(t)]
     if len(hits) != 1 or not X_LINE.search(tables[hits[0]]):
-        raise ValueError(f"no [[vehicles]] table with id = \"{vehicle_id}\" and an x")
+        raise InputError(f"{name}: no [[vehicles]] table with id = \"{vehicle_id}\" and an x")
     tables[hits[0]] = X_LINE.sub(f"x = {x:g}", tables[hits[0]], count=1)
     return "[[vehicles]]".join(tables)
 
@@ -46,13 +45,12 @@ def parse_axis(spec):
     return vehicle_id, xs
 
 
-def score_layout(dvp, weights, text):
-    with tempfile.NamedTemporaryFile("w", suffix=".toml", delete=False) as f:
-        f.write(text)
-    try:
-        return run_check(dvp, [f.name], weights)
-    finally:
-        os.unlink(f.name)
+def score_layout(dvp, weights, text, name):
+    """run_check on the layout `text`; dvp's errors name it `name`, not the temporary file."""
+    with temporary_toml(text) as path:
+        r = run_check(dvp, [path], weights)
+        r.error = r.error.replace(path, name)
+    return r
 
 
 def main():
@@ -64,20 +62,24 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     a = ap.parse_args()
     try:
-        with open(a.scenario) as f:
-            base = f.read()
+        require_dvp(a.dvp)
+        base = read_text(a.scenario)
+        as_given = run_check(a.dvp, [a.scenario], a.weights)
+        if as_given.passed < 0:
+            raise InputError(as_given.error)  # dvp's own one-line error, naming the file
         layouts = []
         for xs in itertools.product(*(values for _, values in a.axes)):
             text = base
             for (vehicle_id, _), x in zip(a.axes, xs):
-                text = with_x(text, vehicle_id, x)
+                text = with_x(text, vehicle_id, x, a.scenario)
             layouts.append((" ".join(f"{v}={x:g}" for (v, _), x in zip(a.axes, xs)), text))
-    except (OSError, ValueError) as e:
-        print(f"layout_sweep: {a.scenario}: {e}", file=sys.stderr)
+    except InputError as e:
+        print(f"layout_sweep: {e}", file=sys.stderr)
         return 2
     holding = 0
     with ThreadPoolExecutor(a.jobs) as pool:
-        results = pool.map(lambda layout: score_layout(a.dvp, a.weights, layout[1]), layouts)
+        results = pool.map(lambda layout: score_layout(a.dvp, a.weights, layout[1], f"{a.scenario} [{layout[0]}]"),
+                           layouts)
         for (name, _), r in zip(layouts, results):
             if r.passed < 0:
                 print(f"{name}: not run: {r.error}")

@@ -15,10 +15,9 @@ import os
 import random
 import re
 import sys
-import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
-from dvp_check import run_check
+from dvp_check import InputError, read_text, require_dvp, run_check, temporary_toml, write_text
 
 # The weights the search may change; thresholds and limits stay as the paper sets them.
 TUNABLE = [
@@ -28,16 +27,6 @@ TUNABLE = [
 ]
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 LINE = re.compile(r"^(?P<key>\w+)(?P<eq>\s*=\s*)(?P<value>[-+0-9.eE]+)", re.M)
-
-
-def read_text(path):
-    with open(path) as f:
-        return f.read()
-
-
-def write_text(path, text):
-    with open(path, "w") as f:
-        f.write(text)
 
 
 def read_values(text):
@@ -52,17 +41,18 @@ def with_values(text, values):
     return LINE.sub(put, text)
 
 
-def score(dvp, text, scenarios):
-    """(checks passed, -sum of scores): larger is better."""
-    with tempfile.NamedTemporaryFile("w", suffix=".toml", delete=False) as f:
-        f.write(text)
-    try:
-        r = run_check(dvp, scenarios, f.name)
-    finally:
-        os.unlink(f.name)
+def score_file(dvp, weights_file, scenarios):
+    """(checks passed, -sum of scores): larger is better; and dvp's output, or its error."""
+    r = run_check(dvp, scenarios, weights_file)
     if r.passed < 0:
         return (-1, -math.inf), r.error
     return (r.passed, -r.score_sum), r.output
+
+
+def score(dvp, text, scenarios):
+    """score_file for the weight file `text`."""
+    with temporary_toml(text) as path:
+        return score_file(dvp, path, scenarios)
 
 
 def main():
@@ -78,10 +68,24 @@ def main():
     ap.add_argument("scenarios", nargs="*", help="default: the built-in suite")
     a = ap.parse_args()
 
+    try:
+        return search(a)
+    except InputError as e:
+        print(f"tune_weights: {e}", file=sys.stderr)
+        return 2
+
+
+def search(a):
+    require_dvp(a.dvp)
     rng = random.Random(a.seed)
     text = read_text(a.start)
+    best_score, out = score_file(a.dvp, a.start, a.scenarios)
+    if best_score[0] < 0:
+        raise InputError(out)  # dvp's own one-line error, naming the file
     best = read_values(text)
-    best_score, _ = score(a.dvp, text, a.scenarios)
+    missing = [k for k in TUNABLE if k not in best]
+    if missing:
+        raise InputError(f"{a.start}: no value for {', '.join(missing)}")
     print(f"start: {best_score[0]} checks pass, score sum {-best_score[1]:.2f}", flush=True)
     with ThreadPoolExecutor(a.jobs) as pool:
         for trial in range(0, a.trials, a.jobs):

@@ -28,7 +28,7 @@ class LayoutSweep(unittest.TestCase):
         moved = ls.with_x(text, "M4", -3.25)
         changed = [(a, b) for a, b in zip(text.splitlines(), moved.splitlines()) if a != b]
         self.assertEqual(changed, [("x = -6.5", "x = -3.25")])
-        with self.assertRaises(ValueError):
+        with self.assertRaises(ls.InputError):
             ls.with_x(text, "M9", 0.0)
 
     def test_sweep_scores_each_layout_and_reports_rejected_ones(self):
@@ -36,14 +36,17 @@ class LayoutSweep(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         lines = r.stdout.splitlines()
         self.assertEqual(lines[0], "M3=4.5: 4 of 4 checks pass")
-        self.assertRegex(lines[1], r"^M3=0: not run: dvp: .*overlap at t = 0$")
+        self.assertRegex(lines[1], r"^M3=0: not run: dvp: .*fig4_five_mevs.toml \[M3=0\]:.*overlap at t = 0$")
         self.assertEqual(lines[2], "1 of 2 layouts pass every check")
 
-    def test_bad_axis_is_an_input_error(self):
+    def test_bad_input_is_one_line_and_exit_2(self):
         self.assertEqual(sweep("--x", "M3=").returncode, 2)
-        r = sweep("--x", "M9=1")
-        self.assertEqual(r.returncode, 2)
-        self.assertIn("M9", r.stderr)
+        for args, named in ((["--x", "M9=1"], "M9"), (["--x", "M3=1", "--dvp", "/no/dvp"], "/no/dvp"),
+                            (["--x", "M3=1", "--weights", "/no/weights.toml"], "/no/weights.toml")):
+            r = sweep(*args)
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertEqual(len(r.stderr.splitlines()), 1, r.stderr)
+            self.assertIn(named, r.stderr)
 
 
 if __name__ == "__main__":

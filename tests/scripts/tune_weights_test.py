@@ -41,6 +41,25 @@ class TuneWeights(unittest.TestCase):
             found, report = tw.score(DVP, tw.read_text(out), [FIG1])
             self.assertGreaterEqual(found, start, report)
 
+    def test_bad_input_is_one_line_and_exit_2_with_nothing_written(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "best.toml")
+            unreadable = os.path.join(d, "unreadable.toml")  # dvp rejects it
+            tw.write_text(unreadable, "overlap_hdv = 1e999\n")
+            partial = os.path.join(d, "partial.toml")  # dvp accepts it, but nothing to tune
+            tw.write_text(partial, "overlap_hdv = 80.0\n")
+            for args, named in ((["--start", os.path.join(d, "missing.toml")], "missing.toml"),
+                                (["--start", unreadable], "unreadable.toml"),
+                                (["--start", partial], "partial.toml: no value for overlap_planned"),
+                                (["--dvp", os.path.join(d, "no-dvp")], "no-dvp")):
+                r = subprocess.run([sys.executable, os.path.join(SOURCE, "scripts", "tune_weights.py"),
+                                    *(["--dvp", DVP] if "--dvp" not in args else []), *args,
+                                    "--trials", "1", "--out", out, FIG1], capture_output=True, text=True)
+                self.assertEqual(r.returncode, 2, r.stderr)
+                self.assertEqual(len(r.stderr.splitlines()), 1, r.stderr)
+                self.assertIn(named, r.stderr)
+            self.assertEqual(sorted(os.listdir(d)), ["partial.toml", "unreadable.toml"])
+
 
 if __name__ == "__main__":
     unittest.main(argv=sys.argv[:1])
