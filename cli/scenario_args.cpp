@@ -1,8 +1,5 @@
 #include "scenario_args.hpp"
 
-
-#include <fmt/format.h>
-
 #include "dvp/base/whole_file.hpp"
 #include "dvp/reports/metrics.hpp"
 
@@ -21,4 +18,3 @@ std::string outcome_line(const sim::RunRecord& r) {
 }
 
 }  // namespace dvp::cli
-

@@ -15,4 +15,3 @@ sim::Scenario load_scenario_with_weights(const std::string& scenario, const std:
 std::string outcome_line(const sim::RunRecord& record);
 
 }  // namespace dvp::cli
-

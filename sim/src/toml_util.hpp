@@ -17,8 +17,6 @@ namespace dvp::sim::detail {
   throw InputError(fmt::format("{}:{}:{}", file, src.begin.line, src.begin.column), what);
 }
 
-using dvp::parse_toml;
-
 inline double require_number(const toml::node& node, const std::string& file,
                              const std::string& key) {
   double v = 0.0;

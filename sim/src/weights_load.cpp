@@ -26,7 +26,7 @@ Weights apply_weights_table(const toml::table& table, const std::string& where, 
 }
 
 Weights parse_weights(const std::string& toml_text, const std::string& where, Weights base) {
-  return apply_weights_table(detail::parse_toml(toml_text, where), where, base);
+  return apply_weights_table(parse_toml(toml_text, where), where, base);
 }
 
 Weights default_weights() {
