@@ -156,8 +156,12 @@ std::vector<GoldenCase> Manifest::select(const std::vector<std::string>& selecto
 }
 
 Manifest load_manifest(const fs::path& file) {
+  return parse_manifest(read_whole_file(file, "golden manifest"), file);
+}
+
+Manifest parse_manifest(const std::string& text, const fs::path& file) {
   std::error_code ec;
-  const toml::table root = parse_toml_file(file, "golden manifest");
+  const toml::table root = parse_toml(text, file.string());
   reject_unknown_keys(file, root,
                       {"schema", "scenarios_dir", "baselines_dir", "width_px", "height_px", "backends", "entries"},
                       "the manifest");

@@ -155,7 +155,7 @@ bool write_rows(png_structp png, png_infop info, png_uint_32 width, png_uint_32 
   return true;
 }
 
-std::string read_whole_file(const std::filesystem::path& file) {
+std::string read_png_file(const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) throw InputError(file.string(), "cannot read PNG: file does not exist");
   if (std::filesystem::is_directory(file, ec)) throw InputError(file.string(), "cannot read PNG: is a folder");
@@ -213,7 +213,7 @@ Image decode_png(std::string_view bytes, const std::string& name) {
   return image;
 }
 
-Image read_png(const std::filesystem::path& file) { return decode_png(read_whole_file(file), file.string()); }
+Image read_png(const std::filesystem::path& file) { return decode_png(read_png_file(file), file.string()); }
 
 std::string encode_png(const Image& image, int zlib_level) {
   if (image.width <= 0 || image.height <= 0) {

@@ -289,7 +289,12 @@ Scenario parse_scenario(const toml::table& root, const std::string& file,
 int Scenario::steps() const { return static_cast<int>(std::lround(duration_s / dt_s)); }
 
 Scenario load_scenario(const std::filesystem::path& file, const Weights& base_weights) {
-  return parse_scenario(parse_toml_file(file, "scenario file"), file.string(), base_weights);
+  return parse_scenario_text(read_whole_file(file, "scenario file"), file.string(), base_weights);
+}
+
+Scenario parse_scenario_text(const std::string& toml_text, const std::string& where,
+                             const Weights& base_weights) {
+  return parse_scenario(parse_toml(toml_text, where), where, base_weights);
 }
 
 }  // namespace dvp::sim

@@ -83,5 +83,7 @@ inline constexpr const char* kBackendNames[] = {"cairo", "gl"};
 // types, an unknown backend, a backend without a tolerance, negative steps, duplicate
 // cases, a scenario file that does not exist, an entry with neither steps nor figures.
 Manifest load_manifest(const std::filesystem::path& file);
+// The same from the file's text; `file` names it in errors and anchors relative paths.
+Manifest parse_manifest(const std::string& text, const std::filesystem::path& file);
 
 }  // namespace dvp::golden

@@ -1,21 +1,37 @@
 #pragma once
 // Reading a whole input file at the boundary: one InputError line naming the file when it
-// is missing or unreadable, so every loader reports it the same way.
+// is missing, a folder, unreadable or larger than any input dvpsim reads, so every loader
+// reports it the same way.
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <string>
 #include <string_view>
+#include <system_error>
 
 #include "dvp/base/error.hpp"
 
 namespace dvp {
 
+// No scenario, weight file, manifest, run record or image dvpsim handles comes near this;
+// it bounds what a device node or a runaway file can make a loader allocate.
+inline constexpr std::size_t kMaxInputFileBytes = std::size_t{1} << 30;  // 1 GiB
+
 // `what` names the kind of file for the message ("scenario file", "run record").
 inline std::string read_whole_file(const std::filesystem::path& file, std::string_view what) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) {
+    throw InputError(file.string(), fmt::format("is a folder, expected a {}", what));
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string(), fmt::format("cannot open {} (missing or unreadable)", what));
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string bytes;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    bytes.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (bytes.size() > kMaxInputFileBytes) {
+      throw InputError(file.string(), fmt::format("{} is larger than {} bytes", what, kMaxInputFileBytes));
+    }
+  }
   if (in.bad()) throw InputError(file.string(), fmt::format("read error in {}", what));
   return bytes;
 }

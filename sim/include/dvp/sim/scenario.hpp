@@ -91,5 +91,8 @@ Weights parse_weights(const std::string& toml_text, const std::string& where, We
 // duplicate ids and missing files.
 Scenario load_scenario(const std::filesystem::path& file,
                        const Weights& base_weights = default_weights());
+// The same from a scenario file's text; `where` names it in errors.
+Scenario parse_scenario_text(const std::string& toml_text, const std::string& where,
+                             const Weights& base_weights = default_weights());
 
 }  // namespace dvp::sim
