@@ -18,10 +18,12 @@ void add_check_command(CLI::App& app) {
   struct Args {
     std::vector<std::string> scenarios;
     std::string weights;
+    double max_work = sim::limits::kDefaultMaxWork;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("scenarios", args->scenarios, "Scenario files (default: the built-in suite)");
   cmd->add_option("--weights", args->weights, "Base weight file instead of the built-in scenarios/weights.toml");
+  add_max_work_option(*cmd, args->max_work);
   cmd->callback([args] {
     std::vector<std::string> files = args->scenarios;
     if (files.empty()) {
@@ -29,7 +31,7 @@ void add_check_command(CLI::App& app) {
     }
     int failed = 0, total = 0;
     for (const auto& f : files) {
-      const auto run = sim::simulate(load_scenario_with_weights(f, args->weights));
+      const auto run = sim::simulate(load_scenario_with_weights(f, args->weights, args->max_work));
       fmt::print("{}\n", outcome_line(run));
       for (const auto& c : sim::paper_checks(run)) {
         fmt::print("  {} {:<66} measured {:.3f}\n", c.pass ? "pass" : "FAIL", c.name, c.measured);

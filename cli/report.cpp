@@ -24,6 +24,7 @@
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
 #include "frame_args.hpp"
+#include "scenario_args.hpp"
 
 namespace dvp::cli {
 namespace {
@@ -97,6 +98,7 @@ void add_report_command(CLI::App& app) {
     int jobs = 0, fps = 25, crf = 18;
     std::string manifest = DVP_SOURCE_DIR "/golden/manifest.toml";
     bool webm = false, no_golden = false;
+    double max_work = sim::limits::kDefaultMaxWork;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("scenarios", args->scenarios,
@@ -118,6 +120,7 @@ void add_report_command(CLI::App& app) {
   cmd->add_option("--manifest", args->manifest, "Golden manifest to check the use-cases against")
       ->capture_default_str();
   cmd->add_flag("--no-golden", args->no_golden, "Skip the golden check");
+  add_max_work_option(*cmd, args->max_work);
   cmd->callback([args] {
     reports::ReportOptions options;
     if (args->scenarios.empty()) {
@@ -135,6 +138,7 @@ void add_report_command(CLI::App& app) {
     options.video.crf = args->crf;
     options.video.preset = args->preset;
     options.webm = args->webm;
+    options.max_work = args->max_work;
     if (!args->no_golden) options.golden = reports::manifest_golden_checker(args->manifest);
     ProgressPrinter printer(static_cast<int>(options.scenarios.size()));
     reports::ReportResult result;

@@ -14,14 +14,16 @@ void add_run_command(CLI::App& app) {
   struct Args {
     std::string scenario, output, weights;
     int threads = 0;
+    double max_work = sim::limits::kDefaultMaxWork;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("scenario", args->scenario, "Scenario file (TOML)")->required();
   cmd->add_option("-o,--output", args->output, "Run record to write (JSON)")->required();
   cmd->add_option("--threads", args->threads, "Planning threads (0: all cores)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--weights", args->weights, "Base weight file instead of the built-in scenarios/weights.toml");
+  add_max_work_option(*cmd, args->max_work);
   cmd->callback([args] {
-    const sim::Scenario scenario = load_scenario_with_weights(args->scenario, args->weights);
+    const sim::Scenario scenario = load_scenario_with_weights(args->scenario, args->weights, args->max_work);
     const sim::RunRecord record = sim::simulate(scenario, {args->threads});
     sim::write_run(record, args->output);
     fmt::print("{}\n", outcome_line(record));

@@ -5,12 +5,21 @@
 
 namespace dvp::cli {
 
-sim::Scenario load_scenario_with_weights(const std::string& scenario, const std::string& weights_file) {
+sim::Scenario load_scenario_with_weights(const std::string& scenario, const std::string& weights_file,
+                                         double max_work) {
   sim::Weights base = sim::default_weights();
   if (!weights_file.empty()) {
     base = sim::parse_weights(read_whole_file(weights_file, "weight file"), weights_file, base);
   }
-  return sim::load_scenario(scenario, base);
+  return sim::load_scenario(scenario, base, max_work);
+}
+
+void add_max_work_option(CLI::App& cmd, double& max_work) {
+  cmd.add_option("--max-work", max_work,
+                 "Refuse runs needing more than this many units of work (steps x MEVs x vehicles x prediction "
+                 "points; README \"Bad input\")")
+      ->check(CLI::Range(1.0, 1e15))
+      ->capture_default_str();
 }
 
 std::string outcome_line(const sim::RunRecord& r) {

@@ -36,6 +36,9 @@ void reject_unknown_keys(const fs::path& file, const toml::table& table, std::in
 std::string string_of(const fs::path& file, const toml::node& node, std::string_view key) {
   const auto* s = node.as_string();
   if (s == nullptr) throw InputError(where(file, node), fmt::format("'{}' must be a string", key));
+  if (has_control_character(s->get())) {
+    throw InputError(where(file, node), fmt::format("'{}' must not contain control characters", key));
+  }
   return s->get();
 }
 

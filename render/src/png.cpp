@@ -28,9 +28,13 @@
 namespace dvp::render {
 namespace {
 
-// 2^28 pixels (1 GiB of RGBA): far above any frame, low enough to refuse a hostile header
-// before allocating.
-constexpr std::uint64_t kMaxPixels = std::uint64_t{1} << 28;
+// 2^26 pixels (256 MiB of RGBA, 8192x8192): the largest frame dvp draws, low enough to
+// refuse a hostile header before allocating.
+constexpr std::uint64_t kMaxPixels = std::uint64_t{1} << 26;
+// Deflate cannot expand data by more than about 1032:1 (RFC 1951's longest match per
+// fewest bits), so a file that claims more pixel data than that is truncated or corrupt:
+// refused from its header, before a large image is allocated for it.
+constexpr std::uint64_t kMaxInflateRatio = 1032;
 
 // State shared with the libpng callbacks; trivially destructible (see the file comment).
 struct IoContext {
@@ -104,6 +108,7 @@ struct Header {
   std::size_t row_bytes = 0;
   int channels = 0;
   int bit_depth = 0;
+  std::uint64_t stored_bytes = 0;  // the filtered image data before compression (no interlace)
 };
 
 // Reads the header and sets up the transforms that turn any PNG into RGBA8.
@@ -113,6 +118,9 @@ bool read_header(png_structp png, png_infop info, Header* header) {
   png_read_info(png, info);
   const int color_type = png_get_color_type(png, info);
   const int bit_depth = png_get_bit_depth(png, info);
+  const std::uint64_t bits_per_row = std::uint64_t{png_get_image_width(png, info)} * png_get_channels(png, info) *
+                                     static_cast<std::uint64_t>(bit_depth);
+  header->stored_bytes = std::uint64_t{png_get_image_height(png, info)} * (1 + (bits_per_row + 7) / 8);
   png_set_expand(png);  // palette -> RGB, grey below 8 bits -> 8 bits, tRNS -> alpha
   if (bit_depth == 16) png_set_scale_16(png);  // round(v * 255 / 65535)
   if ((color_type & PNG_COLOR_MASK_COLOR) == 0) png_set_gray_to_rgb(png);
@@ -201,6 +209,11 @@ Image decode_png(std::string_view bytes, const std::string& name) {
       header.width > static_cast<png_uint_32>(std::numeric_limits<int>::max()) ||
       header.height > static_cast<png_uint_32>(std::numeric_limits<int>::max())) {
     throw InputError(name, fmt::format("PNG size {}x{} is out of range", header.width, header.height));
+  }
+  const std::uint64_t compressed_left = bytes.size() - ctx.offset;
+  if (header.stored_bytes > compressed_left * kMaxInflateRatio + 1024) {
+    throw InputError(name, fmt::format("truncated PNG file: its header says {}x{}, more than its {} bytes can hold",
+                                       header.width, header.height, bytes.size()));
   }
   if (header.row_bytes != std::size_t{header.width} * 4) {
     throw InputError(name, fmt::format("unexpected PNG row size {} for width {}", header.row_bytes, header.width));

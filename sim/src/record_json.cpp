@@ -3,8 +3,12 @@
 // always gives the same bytes.
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cstdint>
+
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/whole_file.hpp"
+#include "dvp/sim/limits.hpp"
 #include "dvp/sim/record.hpp"
 
 namespace dvp::sim {
@@ -61,115 +65,190 @@ Json to_json(const TrajectoryRecord& t) {
   return Json{{"points", points}, {"cost", t.cost}};
 }
 
-// --- reading: every access names its JSON path in the error -------------------------
+// --- reading: every value is checked against limits.hpp, and every error names its
+// JSON pointer (RFC 6901, "/steps/3/vehicles/0/x"), so a hand-edited or hostile record
+// fails at load with one line, never later in the renderer.
+
+namespace lim = limits;
+// What a run can reach from plausible starts (limits.hpp): 600 s at 100 m/s is 6e4 m.
+constexpr lim::Range kRecordPositionM = lim::kViewM;
+constexpr lim::Range kRecordMagnitude{-1e6, 1e6};  // speeds, accelerations, headings, rates
+constexpr lim::Range kAnyFinite{-1.7e308, 1.7e308};
+
+// nlohmann's text without its "[json.exception.parse_error.101] " tag.
+std::string library_message(const nlohmann::json::exception& e) {
+  const std::string_view what = e.what();
+  const auto tag_end = what.find("] ");
+  return std::string(tag_end == std::string_view::npos ? what : what.substr(tag_end + 2));
+}
 
 struct Reader {
   const std::string& file;
 
-  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    throw InputError(file, fmt::format("{}: {}", path, what));
+  [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
+    throw InputError(file, fmt::format("{}: {}", pointer.empty() ? "/" : pointer, what));
   }
-  const Json& field(const Json& j, const std::string& path, const char* key) const {
-    if (!j.is_object()) fail(path, "expected an object");
+  static std::string at(const std::string& pointer, std::string_view key) { return fmt::format("{}/{}", pointer, key); }
+  static std::string at(const std::string& pointer, std::size_t index) { return fmt::format("{}/{}", pointer, index); }
+
+  const Json& field(const Json& j, const std::string& pointer, const char* key) const {
+    if (!j.is_object()) fail(pointer, "expected an object");
     const auto it = j.find(key);
-    if (it == j.end()) fail(path, fmt::format("missing field '{}'", key));
+    if (it == j.end()) fail(pointer, fmt::format("missing field '{}'", key));
     return *it;
   }
-  double number(const Json& j, const std::string& path, const char* key) const {
-    const auto& v = field(j, path, key);
-    if (!v.is_number()) fail(path + "." + key, "expected a number");
+  double number(const Json& j, const std::string& pointer, const char* key, lim::Range range = kAnyFinite) const {
+    const auto& v = field(j, pointer, key);
+    if (!v.is_number()) fail(at(pointer, key), "expected a number");
     const double d = v.get<double>();
-    if (!is_finite(d)) fail(path + "." + key, "expected a finite number");
+    if (!is_finite(d)) fail(at(pointer, key), "expected a finite number");
+    if (!range.contains(d)) fail(at(pointer, key), fmt::format("expected {}..{}, got {}", range.min, range.max, d));
     return d;
   }
-  int integer(const Json& j, const std::string& path, const char* key) const {
-    const auto& v = field(j, path, key);
-    if (!v.is_number_integer()) fail(path + "." + key, "expected an integer");
-    return v.get<int>();
+  // Range-checked as a 64-bit value before narrowing, so 4294967299 lanes is never 3.
+  int integer(const Json& j, const std::string& pointer, const char* key, lim::Range range) const {
+    const auto& v = field(j, pointer, key);
+    if (!v.is_number_integer()) fail(at(pointer, key), "expected an integer");
+    // Compared as doubles only after the sign is known: every range bound is far below 2^53.
+    const double d = v.is_number_unsigned() ? static_cast<double>(v.get<std::uint64_t>())
+                                            : static_cast<double>(v.get<std::int64_t>());
+    const bool in = range.contains(d);
+    if (!in) fail(at(pointer, key), fmt::format("expected an integer in {}..{}, got {}", range.min, range.max, v.dump()));
+    return static_cast<int>(v.get<std::int64_t>());
   }
-  std::string string(const Json& j, const std::string& path, const char* key) const {
-    const auto& v = field(j, path, key);
-    if (!v.is_string()) fail(path + "." + key, "expected a string");
-    return v.get<std::string>();
+  std::string string(const Json& j, const std::string& pointer, const char* key) const {
+    const auto& v = field(j, pointer, key);
+    if (!v.is_string()) fail(at(pointer, key), "expected a string");
+    auto s = v.get<std::string>();
+    if (has_control_character(s)) fail(at(pointer, key), "must not contain control characters");
+    return s;
   }
-  const Json& array(const Json& j, const std::string& path, const char* key) const {
-    const auto& v = field(j, path, key);
-    if (!v.is_array()) fail(path + "." + key, "expected an array");
+  const Json& array(const Json& j, const std::string& pointer, const char* key) const {
+    const auto& v = field(j, pointer, key);
+    if (!v.is_array()) fail(at(pointer, key), "expected an array");
     return v;
   }
 
-  VehicleSpec spec(const Json& j, const std::string& path) const {
+  VehicleSpec spec(const Json& j, const std::string& pointer) const {
     VehicleSpec v;
-    v.id = string(j, path, "id");
-    const auto kind = string(j, path, "kind");
+    v.id = string(j, pointer, "id");
+    if (v.id.empty()) fail(at(pointer, "id"), "must not be empty");
+    const auto kind = string(j, pointer, "kind");
     if (kind == "mev")
       v.kind = VehicleKind::kMev;
     else if (kind == "hdv")
       v.kind = VehicleKind::kHdv;
     else
-      fail(path + ".kind", fmt::format("expected \"mev\" or \"hdv\", got \"{}\"", kind));
-    v.length_m = number(j, path, "length_m");
-    v.width_m = number(j, path, "width_m");
-    if (!(v.length_m > 0 && v.width_m > 0)) fail(path, "length_m and width_m must be > 0");
+      fail(at(pointer, "kind"), fmt::format("expected \"mev\" or \"hdv\", got \"{}\"", kind));
+    v.length_m = number(j, pointer, "length_m", lim::kLengthM);
+    v.width_m = number(j, pointer, "width_m", lim::kWidthM);
     return v;
   }
-  VehicleState state(const Json& j, const std::string& path) const {
-    return {number(j, path, "x"),     number(j, path, "y"),     number(j, path, "heading"),
-            number(j, path, "speed"), number(j, path, "accel"), number(j, path, "yaw_rate")};
+  VehicleState state(const Json& j, const std::string& pointer) const {
+    return {number(j, pointer, "x", kRecordPositionM),       number(j, pointer, "y", kRecordPositionM),
+            number(j, pointer, "heading", kRecordMagnitude), number(j, pointer, "speed", kRecordMagnitude),
+            number(j, pointer, "accel", kRecordMagnitude),   number(j, pointer, "yaw_rate", kRecordMagnitude)};
   }
-  TrajectoryRecord trajectory(const Json& j, const std::string& path) const {
+  TrajectoryRecord trajectory(const Json& j, const std::string& pointer, int max_points) const {
     TrajectoryRecord t;
-    t.cost = number(j, path, "cost");
-    const auto& pts = array(j, path, "points");
+    t.cost = number(j, pointer, "cost");
+    const auto& pts = array(j, pointer, "points");
+    if (pts.size() > static_cast<std::size_t>(max_points))
+      fail(at(pointer, "points"), fmt::format("{} points, more than the prediction's {}", pts.size(), max_points));
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const auto& p = pts[i];
-      const auto pp = fmt::format("{}.points[{}]", path, i);
-      if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
-        fail(pp, "expected [x, y]");
-      t.points.push_back({p[0].get<double>(), p[1].get<double>()});
-      if (!is_finite(t.points.back().x) || !is_finite(t.points.back().y))
-        fail(pp, "expected finite numbers");
+      const auto pp = at(at(pointer, "points"), i);
+      if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) fail(pp, "expected [x, y]");
+      const Point q{p[0].get<double>(), p[1].get<double>()};
+      if (!is_finite(q.x) || !is_finite(q.y) || !kRecordPositionM.contains(q.x) || !kRecordPositionM.contains(q.y))
+        fail(pp, fmt::format("expected finite numbers in {}..{}", kRecordPositionM.min, kRecordPositionM.max));
+      t.points.push_back(q);
     }
     return t;
   }
+  View view(const Json& v, const std::string& pointer) const {
+    const View out{number(v, pointer, "x_min_m", lim::kViewM), number(v, pointer, "x_max_m", lim::kViewM),
+                   number(v, pointer, "y_min_m", lim::kViewM), number(v, pointer, "y_max_m", lim::kViewM)};
+    if (!(out.x_max_m > out.x_min_m) || !(out.y_max_m > out.y_min_m))
+      fail(pointer, "expected x_max_m > x_min_m and y_max_m > y_min_m");
+    return out;
+  }
 
   Scenario scenario(const Json& j) const {
-    const std::string path = "scenario";
+    const std::string p = "/scenario";
     Scenario sc;
-    sc.name = string(j, path, "name");
-    sc.title = string(j, path, "title");
-    sc.figure = string(j, path, "figure");
-    sc.duration_s = number(j, path, "duration_s");
-    sc.dt_s = number(j, path, "dt_s");
-    const auto& seed = field(j, path, "seed");
-    if (!seed.is_number_unsigned()) fail(path + ".seed", "expected an unsigned integer");
+    sc.name = string(j, p, "name");
+    sc.title = string(j, p, "title");
+    sc.figure = string(j, p, "figure");
+    sc.duration_s = number(j, p, "duration_s", lim::kDurationS);
+    sc.dt_s = number(j, p, "dt_s", lim::kStepS);
+    const auto& seed = field(j, p, "seed");
+    if (!seed.is_number_unsigned()) fail(at(p, "seed"), "expected an unsigned integer");
     sc.seed = seed.get<std::uint64_t>();
-    const auto& road = field(j, path, "road");
-    sc.road.lanes = integer(road, path + ".road", "lanes");
-    sc.road.lane_width_m = number(road, path + ".road", "lane_width_m");
-    const auto& pred = field(j, path, "prediction");
-    sc.prediction.points = integer(pred, path + ".prediction", "points");
-    sc.prediction.dt_s = number(pred, path + ".prediction", "dt_s");
-    sc.prediction.decimation = integer(pred, path + ".prediction", "decimation");
-    if (sc.road.lanes < 1 || !(sc.road.lane_width_m > 0) || !(sc.dt_s > 0) ||
-        sc.prediction.points < 1 || !(sc.prediction.dt_s > 0) || sc.prediction.decimation < 1) {
-      fail(path, "road, dt_s and prediction must be positive");
-    }
-    const auto& w = field(j, path, "weights");
+    const auto& road = field(j, p, "road");
+    sc.road.lanes = integer(road, at(p, "road"), "lanes", lim::kLanes);
+    sc.road.lane_width_m = number(road, at(p, "road"), "lane_width_m", lim::kLaneWidthM);
+    const auto& pred = field(j, p, "prediction");
+    sc.prediction.points = integer(pred, at(p, "prediction"), "points", lim::kPredictionPoints);
+    sc.prediction.dt_s = number(pred, at(p, "prediction"), "dt_s", lim::kStepS);
+    sc.prediction.decimation = integer(pred, at(p, "prediction"), "decimation", lim::kDecimation);
+    const auto& w = field(j, p, "weights");
     for_each_weight(sc.weights, [&](std::string_view k, double& v) {
-      v = number(w, path + ".weights", std::string(k).c_str());
+      v = number(w, at(p, "weights"), std::string(k).c_str(), lim::weight_range(k));
     });
-    if (j.contains("view")) {
-      const auto& v = j["view"];
-      sc.view = View{number(v, path + ".view", "x_min_m"), number(v, path + ".view", "x_max_m"),
-                     number(v, path + ".view", "y_min_m"), number(v, path + ".view", "y_max_m")};
-    }
-    const auto& vs = array(j, path, "vehicles");
+    if (j.contains("view")) sc.view = view(j["view"], at(p, "view"));
+    const auto& vs = array(j, p, "vehicles");
+    if (vs.empty() || static_cast<double>(vs.size()) > lim::kVehicles.max)
+      fail(at(p, "vehicles"), fmt::format("expected 1..{} vehicles, got {}", lim::kVehicles.max, vs.size()));
     for (std::size_t i = 0; i < vs.size(); ++i) {
-      const auto vp = fmt::format("{}.vehicles[{}]", path, i);
+      const auto vp = at(at(p, "vehicles"), i);
       sc.vehicles.push_back({spec(vs[i], vp), state(vs[i], vp)});
     }
     return sc;
+  }
+
+  // Steps are 0, 1, 2, ... in order, each holding the scenario's vehicles in scenario
+  // order: what the writer makes and what every reader downstream relies on.
+  StepRecord step(const Json& j, std::size_t index, const Scenario& sc) const {
+    const auto sp = at("/steps", index);
+    StepRecord st;
+    st.step = integer(j, sp, "step", {0, lim::kDurationS.max / lim::kStepS.min});
+    if (static_cast<std::size_t>(st.step) != index) fail(at(sp, "step"), fmt::format("expected {}, got {}", index, st.step));
+    st.t_s = number(j, sp, "t_s", {0.0, lim::kDurationS.max + lim::kStepS.max});
+    const auto& vs = array(j, sp, "vehicles");
+    if (vs.size() != sc.vehicles.size())
+      fail(at(sp, "vehicles"), fmt::format("expected the scenario's {} vehicles, got {}", sc.vehicles.size(), vs.size()));
+    for (std::size_t k = 0; k < vs.size(); ++k) {
+      const auto vp = at(at(sp, "vehicles"), k);
+      VehicleRecord v;
+      v.spec = spec(vs[k], vp);
+      if (v.spec.id != sc.vehicles[k].spec.id || v.spec.kind != sc.vehicles[k].spec.kind)
+        fail(at(vp, "id"), fmt::format("expected {} '{}' (scenario order), got {} '{}'",
+                                       to_string(sc.vehicles[k].spec.kind), sc.vehicles[k].spec.id,
+                                       to_string(v.spec.kind), v.spec.id));
+      v.state = state(vs[k], vp);
+      const auto& collided = field(vs[k], vp, "collided");
+      if (!collided.is_boolean()) fail(at(vp, "collided"), "expected true or false");
+      v.collided = collided.get<bool>();
+      const int points = sc.prediction.points;
+      if (vs[k].contains("planned")) v.planned = trajectory(vs[k]["planned"], at(vp, "planned"), points);
+      if (vs[k].contains("desired")) v.desired = trajectory(vs[k]["desired"], at(vp, "desired"), points);
+      if (v.spec.kind == VehicleKind::kMev) v.importance = number(vs[k], vp, "importance");
+      st.vehicles.push_back(std::move(v));
+    }
+    return st;
+  }
+
+  CollisionRecord collision(const Json& j, std::size_t index, const RunRecord& r) const {
+    const auto cp = at("/collisions", index);
+    CollisionRecord c{integer(j, cp, "step", {0, static_cast<double>(r.steps.size())}), string(j, cp, "a"),
+                      string(j, cp, "b"), number(j, cp, "cost")};
+    for (const auto* id : {&c.a, &c.b}) {
+      const bool known = std::any_of(r.scenario.vehicles.begin(), r.scenario.vehicles.end(),
+                                     [&](const VehicleSetup& v) { return v.spec.id == *id; });
+      if (!known) fail(at(cp, id == &c.a ? "a" : "b"), fmt::format("no vehicle '{}' in the scenario", *id));
+    }
+    return c;
   }
 };
 
@@ -223,45 +302,23 @@ RunRecord parse_run(const std::string& text, const std::string& where) {
   try {
     j = Json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(where, fmt::format("not valid JSON (byte {}): {}", e.byte, e.what()));
+    throw InputError(where, fmt::format("not valid JSON (byte {}): {}", e.byte, library_message(e)));
+  } catch (const nlohmann::json::exception& e) {  // e.g. a number too large for a double
+    throw InputError(where, fmt::format("not a usable JSON document: {}", library_message(e)));
   }
   const Reader rd{where};
-  const auto schema = rd.string(j, "(top)", "schema");
-  if (schema != kRunSchema)
-    rd.fail("schema", fmt::format("expected \"{}\", got \"{}\"", kRunSchema, schema));
+  const auto schema = rd.string(j, "", "schema");
+  if (schema != kRunSchema) rd.fail("/schema", fmt::format("expected \"{}\", got \"{}\"", kRunSchema, schema));
   RunRecord r;
-  r.scenario = rd.scenario(rd.field(j, "(top)", "scenario"));
-  const auto& steps = rd.array(j, "(top)", "steps");
-  for (std::size_t i = 0; i < steps.size(); ++i) {
-    const auto sp = fmt::format("steps[{}]", i);
-    StepRecord st;
-    st.step = rd.integer(steps[i], sp, "step");
-    st.t_s = rd.number(steps[i], sp, "t_s");
-    const auto& vs = rd.array(steps[i], sp, "vehicles");
-    for (std::size_t k = 0; k < vs.size(); ++k) {
-      const auto vp = fmt::format("{}.vehicles[{}]", sp, k);
-      VehicleRecord v;
-      v.spec = rd.spec(vs[k], vp);
-      v.state = rd.state(vs[k], vp);
-      const auto& collided = rd.field(vs[k], vp, "collided");
-      if (!collided.is_boolean()) rd.fail(vp + ".collided", "expected true or false");
-      v.collided = collided.get<bool>();
-      if (vs[k].contains("planned")) v.planned = rd.trajectory(vs[k]["planned"], vp + ".planned");
-      if (vs[k].contains("desired")) v.desired = rd.trajectory(vs[k]["desired"], vp + ".desired");
-      if (v.spec.kind == VehicleKind::kMev) v.importance = rd.number(vs[k], vp, "importance");
-      st.vehicles.push_back(std::move(v));
-    }
-    r.steps.push_back(std::move(st));
-  }
-  const auto& cs = rd.array(j, "(top)", "collisions");
-  for (std::size_t i = 0; i < cs.size(); ++i) {
-    const auto cp = fmt::format("collisions[{}]", i);
-    r.collisions.push_back({rd.integer(cs[i], cp, "step"), rd.string(cs[i], cp, "a"),
-                            rd.string(cs[i], cp, "b"), rd.number(cs[i], cp, "cost")});
-  }
-  const auto& o = rd.field(j, "(top)", "outcome");
-  r.outcome = {rd.number(o, "outcome", "collision_cost"), rd.number(o, "outcome", "halting_cost"),
-               rd.number(o, "outcome", "score")};
+  r.scenario = rd.scenario(rd.field(j, "", "scenario"));
+  const auto& steps = rd.array(j, "", "steps");
+  if (steps.empty()) rd.fail("/steps", "the run has no steps");
+  for (std::size_t i = 0; i < steps.size(); ++i) r.steps.push_back(rd.step(steps[i], i, r.scenario));
+  const auto& cs = rd.array(j, "", "collisions");
+  for (std::size_t i = 0; i < cs.size(); ++i) r.collisions.push_back(rd.collision(cs[i], i, r));
+  const auto& o = rd.field(j, "", "outcome");
+  r.outcome = {rd.number(o, "/outcome", "collision_cost"), rd.number(o, "/outcome", "halting_cost"),
+               rd.number(o, "/outcome", "score")};
   return r;
 }
 

@@ -7,6 +7,7 @@
 
 #include "dvp/base/error.hpp"
 #include "dvp/base/toml_text.hpp"
+#include "dvp/sim/limits.hpp"
 #include "dvp/sim/weights.hpp"
 
 namespace dvp::sim::detail {
@@ -38,10 +39,32 @@ inline std::int64_t require_integer(const toml::node& node, const std::string& f
   return *i;
 }
 
+// A number inside `range` (limits.hpp), with its unit in the message.
+inline double require_in(const toml::node& node, const std::string& file, const std::string& key,
+                         limits::Range range, std::string_view unit) {
+  const double v = require_number(node, file, key);
+  if (!range.contains(v)) {
+    fail_at(file, node, fmt::format("'{}' must be in {}..{}{}, got {}", key, range.min, range.max, unit, v));
+  }
+  return v;
+}
+
+// An integer inside `range`, checked before it is narrowed, so 4294967296 is never lane 0.
+inline int require_int_in(const toml::node& node, const std::string& file, const std::string& key,
+                          limits::Range range) {
+  const std::int64_t v = require_integer(node, file, key);
+  if (static_cast<double>(v) < range.min || static_cast<double>(v) > range.max) {
+    fail_at(file, node, fmt::format("'{}' must be an integer in {}..{}, got {}", key, range.min, range.max, v));
+  }
+  return static_cast<int>(v);
+}
+
+// Names and ids are printed in messages, pages and figures: no control characters.
 inline std::string require_string(const toml::node& node, const std::string& file,
                                   const std::string& key) {
   auto s = node.value_exact<std::string>();
   if (!s) fail_at(file, node, fmt::format("'{}' must be a string", key));
+  if (has_control_character(*s)) fail_at(file, node, fmt::format("'{}' must not contain control characters", key));
   return *s;
 }
 

@@ -4,6 +4,9 @@
 
 #include <png.h>
 
+#include <cstdint>
+#include <string_view>
+
 #include <gtest/gtest.h>
 
 #include "dvp/base/error.hpp"
@@ -231,6 +234,32 @@ TEST(Png, CorruptHeaderIsRefused) {
   bad[16] = bad[17] = bad[18] = bad[19] = 0;
   const std::string message = expect_input_error(bad, "ihdr.png");
   EXPECT_NE(message.find("corrupt"), std::string::npos) << message;
+}
+
+// CRC-32 of PNG chunks (ISO 3309), bit by bit: enough for a test's one header.
+std::uint32_t chunk_crc(std::string_view bytes) {
+  std::uint32_t c = 0xffffffffu;
+  for (const char ch : bytes) {
+    c ^= static_cast<unsigned char>(ch);
+    for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xedb88320u ^ (c >> 1) : c >> 1;
+  }
+  return c ^ 0xffffffffu;
+}
+
+TEST(Png, HeaderClaimingMoreThanTheFileHoldsIsRefusedBeforeAllocating) {
+  // A 1 kB file whose (valid, CRC-correct) header says 8192x8192 once allocated 256 MiB
+  // (1.1 GB at 16384x16384) before failing.
+  std::string bad = encode_png(gradient(40, 30), 6);
+  for (const int at : {16, 20}) {  // IHDR width and height, big-endian
+    bad[at] = 0;
+    bad[at + 1] = 0;
+    bad[at + 2] = 0x20;
+    bad[at + 3] = 0;
+  }
+  const std::uint32_t crc = chunk_crc(std::string_view(bad).substr(12, 17));  // "IHDR" + 13 data bytes
+  for (int k = 0; k < 4; ++k) bad[29 + k] = static_cast<char>(crc >> (24 - 8 * k));
+  const std::string message = expect_input_error(bad, "huge.png");
+  EXPECT_NE(message.find("huge.png: truncated PNG file: its header says 8192x8192"), std::string::npos) << message;
 }
 
 TEST(Png, GarbageAfterSignatureIsRefused) {

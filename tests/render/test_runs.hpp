@@ -56,6 +56,9 @@ inline sim::RunRecord two_mev_run(int steps = 4, int points = 23) {
     s.vehicles = {m1, m2, hdv("H1", 22.0, 1.25, 0.0)};
     run.steps.push_back(s);
   }
+  // What the simulator would have written: the resolved weights and the vehicles at t = 0.
+  run.scenario.weights = sim::default_weights();
+  for (const auto& v : run.steps.front().vehicles) run.scenario.vehicles.push_back({v.spec, v.state});
   return run;
 }
 

@@ -15,8 +15,9 @@ dvp_add_test(NAME dvp_sim_tests
     planner_test.cpp
     simulator_test.cpp
     scenario_load_test.cpp
+    limits_test.cpp
     record_json_test.cpp
     paper_behaviour_test.cpp
-  LIBS dvp::sim
+  LIBS dvp::sim nlohmann_json::nlohmann_json
   LABELS unit)
 target_include_directories(dvp_sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/src ${PROJECT_SOURCE_DIR}/sim/src/cost)

@@ -2,6 +2,10 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <functional>
 
 #include "dvp/base/error.hpp"
 #include "dvp/sim/record.hpp"
@@ -64,7 +68,68 @@ TEST(RecordJson, NonNumberNamesTheField) {
   const auto at = text.find("\"speed\":", text.find("\"steps\""));
   const auto end = text.find(',', at);
   text.replace(at, end - at, "\"speed\":null");
-  EXPECT_NE(error_of(text).find("steps[0].vehicles[0].speed: expected a number"), std::string::npos) << error_of(text);
+  EXPECT_NE(error_of(text).find("/steps/0/vehicles/0/speed: expected a number"), std::string::npos) << error_of(text);
+}
+
+// A record edited by hand or by a hostile tool is refused at load, with the JSON pointer
+// of the first bad value, before any renderer sees it (issue 11).
+std::string edited(const std::function<void(nlohmann::json&)>& edit) {
+  auto j = nlohmann::json::parse(to_json_text(small_run()));
+  edit(j);
+  return j.dump();
+}
+
+TEST(RecordJson, IntegersAreCheckedBeforeNarrowing) {
+  EXPECT_EQ(error_of(edited([](auto& j) { j["scenario"]["road"]["lanes"] = 1000000000; })),
+            "run.json: /scenario/road/lanes: expected an integer in 1..16, got 1000000000");
+  EXPECT_NE(error_of(edited([](auto& j) { j["scenario"]["road"]["lanes"] = 4294967299; })).find("got 4294967299"),
+            std::string::npos);
+  EXPECT_NE(error_of(edited([](auto& j) { j["scenario"]["road"]["lanes"] = 0; })).find("got 0"), std::string::npos);
+}
+
+TEST(RecordJson, ValuesOutOfRangeNameTheirPointer) {
+  EXPECT_EQ(error_of(edited([](auto& j) { j["steps"][1]["vehicles"][0]["x"] = 1e308; })),
+            "run.json: /steps/1/vehicles/0/x: expected -100000..100000, got 1e+308");
+  EXPECT_NE(error_of(edited([](auto& j) { j["scenario"]["weights"]["progress"] = -1; }))
+                .find("/scenario/weights/progress: expected 0..1000000000"),
+            std::string::npos);
+  EXPECT_NE(error_of(edited([](auto& j) { j["steps"][0]["vehicles"][0]["planned"]["points"][0][1] = 1e300; }))
+                .find("/steps/0/vehicles/0/planned/points/0: expected finite numbers"),
+            std::string::npos);
+  auto text = to_json_text(small_run());
+  const auto at = text.find("\"x\": 0");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 6, "\"x\": 1e400");
+  EXPECT_EQ(error_of(text), "run.json: not a usable JSON document: number overflow parsing '1e400'");
+}
+
+TEST(RecordJson, StepsMustCountUpFromZero) {
+  EXPECT_EQ(error_of(edited([](auto& j) { std::reverse(j["steps"].begin(), j["steps"].end()); })),
+            "run.json: /steps/0/step: expected 0, got 3");
+  EXPECT_EQ(error_of(edited([](auto& j) { j["steps"][1]["step"] = 0; })), "run.json: /steps/1/step: expected 1, got 0");
+  EXPECT_NE(error_of(edited([](auto& j) {
+              for (auto& s : j["steps"]) s["step"] = -5;
+            })).find("/steps/0/step: expected an integer in 0.."),
+            std::string::npos);
+  EXPECT_EQ(error_of(edited([](auto& j) { j["steps"] = nlohmann::json::array(); })), "run.json: /steps: the run has no steps");
+}
+
+TEST(RecordJson, StepsHoldTheScenarioVehiclesInOrder) {
+  EXPECT_NE(error_of(edited([](auto& j) { j["steps"][1]["vehicles"].erase(1); }))
+                .find("/steps/1/vehicles: expected the scenario's 2 vehicles, got 1"),
+            std::string::npos);
+  EXPECT_NE(error_of(edited([](auto& j) { std::swap(j["steps"][1]["vehicles"][0], j["steps"][1]["vehicles"][1]); }))
+                .find("/steps/1/vehicles/0/id: expected mev 'M1' (scenario order), got hdv 'H1'"),
+            std::string::npos);
+  EXPECT_NE(error_of(edited([](auto& j) {
+              j["collisions"] = nlohmann::json::array({{{"step", 1}, {"a", "M1"}, {"b", "ZZ"}, {"cost", 1.0}}});
+            })).find("/collisions/0/b: no vehicle 'ZZ' in the scenario"),
+            std::string::npos);
+}
+
+TEST(RecordJson, ControlCharactersInNamesAreRefused) {
+  const auto e = error_of(edited([](auto& j) { j["scenario"]["vehicles"][0]["id"] = "M\x1b[31m1"; }));
+  EXPECT_EQ(e, "run.json: /scenario/vehicles/0/id: must not contain control characters");
 }
 
 TEST(RecordJson, MissingFile) {

@@ -102,13 +102,13 @@ TEST_F(ScenarioLoad, NanAndInfinity) {
 }
 
 TEST_F(ScenarioLoad, NonPositiveSizes) {
-  EXPECT_NE(error_of(replace(kGood, "x = 0.0", "x = 0.0\nlength_m = 0")).find("'length_m' must be > 0"), std::string::npos);
-  EXPECT_NE(error_of(replace(kGood, "x = 0.0", "x = 0.0\nwidth_m = -1")).find("'width_m' must be > 0"), std::string::npos);
-  EXPECT_NE(error_of(replace(kGood, "lane_width_m = 2.5", "lane_width_m = 0")).find("must be > 0"), std::string::npos);
+  EXPECT_NE(error_of(replace(kGood, "x = 0.0", "x = 0.0\nlength_m = 0")).find("'length_m' must be in 0.5..30 m, got 0"), std::string::npos);
+  EXPECT_NE(error_of(replace(kGood, "x = 0.0", "x = 0.0\nwidth_m = -1")).find("'width_m' must be in 0.3..5 m, got -1"), std::string::npos);
+  EXPECT_NE(error_of(replace(kGood, "lane_width_m = 2.5", "lane_width_m = 0")).find("'lane_width_m' must be in 1..10 m"), std::string::npos);
 }
 
 TEST_F(ScenarioLoad, ZeroLanes) {
-  EXPECT_NE(error_of(replace(kGood, "lanes = 3", "lanes = 0")).find("'lanes' must be 1..64"), std::string::npos);
+  EXPECT_NE(error_of(replace(kGood, "lanes = 3", "lanes = 0")).find("'lanes' must be an integer in 1..16, got 0"), std::string::npos);
 }
 
 TEST_F(ScenarioLoad, VehicleOffTheRoad) {

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace dvp {
 
@@ -27,5 +28,15 @@ class CheckFailed : public std::runtime_error {
 
 // Box2D's b2IsValidFloat: user-supplied numbers must be finite.
 inline bool is_finite(double v) { return std::isfinite(v); }
+
+// C0 controls and DEL: refused in names and ids at load, since they would break a
+// one-line message, a terminal summary or a page.
+inline bool has_control_character(std::string_view s) {
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) return true;
+  }
+  return false;
+}
 
 }  // namespace dvp

@@ -1,6 +1,7 @@
 #pragma once
 // A use-case as loaded from scenarios/*.toml: road, prediction settings, weights and
 // vehicles at t = 0. A value type; the run record embeds it fully resolved.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -8,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "dvp/sim/limits.hpp"
 #include "dvp/sim/vehicle.hpp"
 #include "dvp/sim/weights.hpp"
 
@@ -37,8 +39,10 @@ struct Prediction {
   int blocks_touched(double phase_s) const { return block_of(phase_s, points - 1) + 1; }
   // The block (0 = the current period) that holds the control over interval i, which
   // starts i * dt_s after a plan made `phase_s` into the current period.
+  // Never below 0: a phase rounded a hair below zero is still the current period (and a
+  // negative index would read before the controls).
   int block_of(double phase_s, int i) const {
-    return static_cast<int>(std::floor((phase_s + i * dt_s) / block_s() + 1e-9));
+    return std::max(0, static_cast<int>(std::floor((phase_s + i * dt_s) / block_s() + 1e-9)));
   }
   // Period index of time t (for shifting plans when a boundary passes).
   long period_of(double t_s) const { return static_cast<long>(std::floor(t_s / block_s() + 1e-9)); }
@@ -89,10 +93,14 @@ Weights parse_weights(const std::string& toml_text, const std::string& where, We
 // ("FILE:LINE:COL: problem") for syntax errors, unknown keys, wrong types, NaN/inf,
 // non-positive sizes, zero lanes, vehicles off the road or overlapping at t=0,
 // duplicate ids and missing files.
+// Every number is checked against limits.hpp, and the run against the work budget
+// `max_work` (limits::kDefaultMaxWork unless `--max-work` raises it).
 Scenario load_scenario(const std::filesystem::path& file,
-                       const Weights& base_weights = default_weights());
+                       const Weights& base_weights = default_weights(),
+                       double max_work = limits::kDefaultMaxWork);
 // The same from a scenario file's text; `where` names it in errors.
 Scenario parse_scenario_text(const std::string& toml_text, const std::string& where,
-                             const Weights& base_weights = default_weights());
+                             const Weights& base_weights = default_weights(),
+                             double max_work = limits::kDefaultMaxWork);
 
 }  // namespace dvp::sim

@@ -1,0 +1,52 @@
+#pragma once
+// Every limit a scenario, weight file or run record is checked against, in one place
+// (README "Bad input" lists them). The ranges are physically plausible for road vehicles
+// and wide enough for any experiment the paper describes; anything outside them is
+// refused at load with one line naming the file and the key, so no later stage (the
+// planner's control blocks, the renderer, the encoder) ever sees a value it cannot handle.
+#include <cstdint>
+#include <string_view>
+
+namespace dvp::sim::limits {
+
+struct Range {
+  double min;
+  double max;
+  bool contains(double v) const { return v >= min && v <= max; }
+};
+
+// Time (s). 40 ms is the paper's update (II), 0.07 s its prediction step (II.B).
+inline constexpr Range kDurationS{0.001, 600.0};
+inline constexpr Range kStepS{0.001, 1.0};          // dt_s and prediction.dt_s
+inline constexpr Range kPredictionPoints{1, 200};   // the paper uses 23
+inline constexpr Range kDecimation{1, 200};         // the paper uses 8 (II.D)
+// Road.
+inline constexpr Range kLanes{1, 16};
+inline constexpr Range kLaneIndex{0, kLanes.max - 1};  // lane 0 is the lowest y
+inline constexpr Range kLaneWidthM{1.0, 10.0};
+// Vehicles.
+inline constexpr Range kVehicles{1, 1024};
+inline constexpr Range kLengthM{0.5, 30.0};
+inline constexpr Range kWidthM{0.3, 5.0};
+inline constexpr Range kPositionXM{-1e4, 1e4};
+inline constexpr Range kSpeedMps{0.0, 100.0};       // 360 km/h
+inline constexpr Range kHeadingRad{-3.2, 3.2};      // [-pi, pi] and a little rounding
+inline constexpr Range kAccelMps2{-20.0, 20.0};
+inline constexpr Range kYawRateRadps{-10.0, 10.0};
+// Views (figures, videos): road metres, any window on the road and its surroundings.
+inline constexpr Range kViewM{-1e5, 1e5};
+
+// Weights (III): finite and non-negative; the cost terms multiply them by squared speeds
+// and reciprocal squared distances, so 1e9 keeps every total far from overflow.
+inline constexpr Range kWeight{0.0, 1e9};
+// The few weights that are physical quantities get their own ranges.
+Range weight_range(std::string_view key);
+
+// The work budget: planning updates x vehicles each MEV considers x prediction points,
+// summed over the run (steps x MEVs x vehicles x points). It bounds both time and the
+// record's size; Fig. 4 needs about 1e5. A step costs about 3 us per unit on one core
+// today, so the default stops a run that would take more than a few minutes. Raised with
+// `--max-work`.
+inline constexpr double kDefaultMaxWork = 1e8;
+
+}  // namespace dvp::sim::limits
