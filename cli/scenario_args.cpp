@@ -7,10 +7,8 @@ namespace dvp::cli {
 
 sim::Scenario load_scenario_with_weights(const std::string& scenario, const std::string& weights_file,
                                          double max_work) {
-  sim::Weights base = sim::default_weights();
-  if (!weights_file.empty()) {
-    base = sim::parse_weights(read_whole_file(weights_file, "weight file"), weights_file, base);
-  }
+  sim::Parameters base;
+  if (!weights_file.empty()) base = sim::parse_parameters(read_whole_file(weights_file, "weight file"), weights_file, base);
   return sim::load_scenario(scenario, base, max_work);
 }
 

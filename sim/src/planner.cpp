@@ -1,9 +1,14 @@
 #include "planner.hpp"
 
 namespace dvp::sim {
+namespace {
+
+TwiddleOptions twiddle_options(const PlannerSettings& s) { return {s.tolerance, s.grow, s.shrink, s.max_evaluations}; }
+
+}  // namespace
 
 Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, std::span<const Controls> other_warm,
-              const PlannerOptions& options, PlannerScratch& scratch, int& evaluations) {
+              const PlannerSettings& settings, PlannerScratch& scratch, int& evaluations) {
   // Start from the cheaper of this mode's previous solution and the other mode's: when
   // the others have made way, the swerve this vehicle desired is what it now plans.
   evaluations += 2;
@@ -14,12 +19,12 @@ Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, 
   scratch.blocks.resize(blocks);
   std::vector<double> x0(2 * blocks);
   for (std::size_t b = 0; b < blocks; ++b) {
-    x0[2 * b] = warm[b].jerk / options.jerk_unit;
-    x0[2 * b + 1] = warm[b].yaw_accel / options.yaw_accel_unit;
+    x0[2 * b] = warm[b].jerk / settings.jerk_unit;
+    x0[2 * b + 1] = warm[b].yaw_accel / settings.yaw_accel_unit;
   }
   auto cost = [&](std::span<const double> x) {
     for (std::size_t b = 0; b < blocks; ++b) {
-      scratch.blocks[b] = {x[2 * b] * options.jerk_unit, x[2 * b + 1] * options.yaw_accel_unit};
+      scratch.blocks[b] = {x[2 * b] * settings.jerk_unit, x[2 * b + 1] * settings.yaw_accel_unit};
     }
     return cost::total(context, scratch.blocks, scratch.points);
   };
@@ -33,13 +38,13 @@ Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, 
       steps[2 * b] = 1.0;
       steps[2 * b + 1] = steer;
     }
-    const TwiddleResult r = twiddle(cost, x0, steps, options.twiddle);
+    const TwiddleResult r = twiddle(cost, x0, steps, twiddle_options(settings));
     evaluations += r.evaluations;
     if (!have || r.cost < best.cost) {
       best.cost = r.cost;
       best.controls.resize(blocks);
       for (std::size_t b = 0; b < blocks; ++b) {
-        best.controls[b] = {r.x[2 * b] * options.jerk_unit, r.x[2 * b + 1] * options.yaw_accel_unit};
+        best.controls[b] = {r.x[2 * b] * settings.jerk_unit, r.x[2 * b + 1] * settings.yaw_accel_unit};
       }
       have = true;
     }
@@ -47,13 +52,13 @@ Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, 
   return best;
 }
 
-PlanResult plan_update(const PlanInput& in, const PlannerOptions& options, PlannerScratch& scratch) {
+PlanResult plan_update(const PlanInput& in, const PlannerSettings& settings, PlannerScratch& scratch) {
   cost::CostContext context{in.state,   in.phase_s, in.spec.length_m,     in.spec.width_m,
                             in.prediction, in.road,  in.weights,          in.planned_opponents};
   PlanResult r;
-  r.planned = optimise(context, in.warm_planned, in.warm_desired, options, scratch, r.evaluations);
+  r.planned = optimise(context, in.warm_planned, in.warm_desired, settings, scratch, r.evaluations);
   context.opponents = in.desired_opponents;
-  r.desired = optimise(context, in.warm_desired, in.warm_planned, options, scratch, r.evaluations);
+  r.desired = optimise(context, in.warm_desired, in.warm_planned, settings, scratch, r.evaluations);
   r.importance = cost::importance(r.desired.cost, r.planned.cost);
   return r;
 }

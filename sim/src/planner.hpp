@@ -7,16 +7,10 @@
 #include <vector>
 
 #include "cost/total.hpp"
+#include "dvp/sim/planner_settings.hpp"
 #include "twiddle.hpp"
 
 namespace dvp::sim {
-
-struct PlannerOptions {
-  // The optimiser works on control changes in these units, so one tolerance fits both.
-  double jerk_unit = 4.0;       // m/s^3 per optimiser unit
-  double yaw_accel_unit = 0.5;  // rad/s^2 per optimiser unit
-  TwiddleOptions twiddle;
-};
 
 struct PlanInput {
   VehicleSpec spec;
@@ -52,11 +46,11 @@ struct PlannerScratch {
   std::vector<Controls> blocks;
 };
 
-PlanResult plan_update(const PlanInput& input, const PlannerOptions& options, PlannerScratch& scratch);
+PlanResult plan_update(const PlanInput& input, const PlannerSettings& settings, PlannerScratch& scratch);
 
 // Optimises one trajectory (either mode), both steering hints, from the cheaper of
 // `warm` (this mode's previous solution) and `other_warm` (the other mode's).
 Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, std::span<const Controls> other_warm,
-              const PlannerOptions& options, PlannerScratch& scratch, int& evaluations);
+              const PlannerSettings& settings, PlannerScratch& scratch, int& evaluations);
 
 }  // namespace dvp::sim

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <type_traits>
 
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/whole_file.hpp"
@@ -34,6 +35,8 @@ Json spec_fields(const VehicleSpec& v) {
 Json to_json(const Scenario& sc) {
   Json weights = Json::object();
   for_each_weight(sc.weights, [&](std::string_view k, double v) { weights[std::string(k)] = v; });
+  Json planner = Json::object();
+  for_each_planner_setting(sc.planner, [&](std::string_view k, auto v) { planner[std::string(k)] = v; });
   Json vehicles = Json::array();
   for (const auto& v : sc.vehicles)
     vehicles.push_back(state_fields(spec_fields(v.spec), v.initial));
@@ -48,7 +51,8 @@ Json to_json(const Scenario& sc) {
           {{"points", sc.prediction.points},
            {"dt_s", sc.prediction.dt_s},
            {"decimation", sc.prediction.decimation}}},
-         {"weights", weights}};
+         {"weights", weights},
+         {"planner", planner}};
   if (sc.view) {
     j["view"] = {{"x_min_m", sc.view->x_min_m},
                  {"x_max_m", sc.view->x_max_m},
@@ -195,6 +199,15 @@ struct Reader {
     const auto& w = field(j, p, "weights");
     for_each_weight(sc.weights, [&](std::string_view k, double& v) {
       v = number(w, at(p, "weights"), std::string(k).c_str(), lim::weight_range(k));
+    });
+    const auto& pl = field(j, p, "planner");
+    for_each_planner_setting(sc.planner, [&](std::string_view k, auto& v) {
+      const std::string key(k);
+      if constexpr (std::is_same_v<std::remove_reference_t<decltype(v)>, int>) {
+        v = integer(pl, at(p, "planner"), key.c_str(), lim::planner_range(k));
+      } else {
+        v = number(pl, at(p, "planner"), key.c_str(), lim::planner_range(k));
+      }
     });
     if (j.contains("view")) sc.view = view(j["view"], at(p, "view"));
     const auto& vs = array(j, p, "vehicles");

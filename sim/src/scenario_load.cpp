@@ -213,10 +213,11 @@ void check_work(const Scenario& sc, const std::string& file, double max_work) {
   }
 }
 
-Scenario parse_scenario(const toml::table& root, const std::string& file, const Weights& base_weights,
+Scenario parse_scenario(const toml::table& root, const std::string& file, const Parameters& base,
                         double max_work) {
   Scenario sc;
-  sc.weights = base_weights;
+  sc.weights = base.weights;
+  sc.planner = base.planner;
   bool has_name = false, has_duration = false, has_road = false, has_vehicles = false;
   std::vector<VehicleInput> inputs;
   visit_keys(root, file, "the scenario",
@@ -251,6 +252,10 @@ Scenario parse_scenario(const toml::table& root, const std::string& file, const 
                   [&](const toml::node& n) {
                     sc.weights = apply_weights_table(require_table(n, file, "weights"), file, sc.weights);
                   }},
+                 {"planner",
+                  [&](const toml::node& n) {
+                    sc.planner = apply_planner_table(require_table(n, file, "planner"), file, sc.planner);
+                  }},
                  {"view", [&](const toml::node& n) { sc.view = parse_view(require_table(n, file, "view"), file); }},
                  {"vehicles",
                   [&](const toml::node& n) {
@@ -278,13 +283,13 @@ Scenario parse_scenario(const toml::table& root, const std::string& file, const 
 
 int Scenario::steps() const { return static_cast<int>(std::lround(duration_s / dt_s)); }
 
-Scenario load_scenario(const std::filesystem::path& file, const Weights& base_weights, double max_work) {
-  return parse_scenario_text(read_whole_file(file, "scenario file"), file.string(), base_weights, max_work);
+Scenario load_scenario(const std::filesystem::path& file, const Parameters& base, double max_work) {
+  return parse_scenario_text(read_whole_file(file, "scenario file"), file.string(), base, max_work);
 }
 
-Scenario parse_scenario_text(const std::string& toml_text, const std::string& where, const Weights& base_weights,
+Scenario parse_scenario_text(const std::string& toml_text, const std::string& where, const Parameters& base,
                              double max_work) {
-  return parse_scenario(parse_toml(toml_text, where), where, base_weights, max_work);
+  return parse_scenario(parse_toml(toml_text, where), where, base, max_work);
 }
 
 }  // namespace dvp::sim

@@ -109,7 +109,7 @@ void Simulation::plan_one(std::size_t m) {
   const PlanInput in{a.spec,           a.state,          phase_s_,         sc_.prediction,
                      sc_.road,         sc_.weights,      planned_opp_[m],  desired_opp_[m],
                      warm_planned_[m], warm_desired_[m]};
-  res = plan_update(in, planner_options_, scratch_[m]);
+  res = plan_update(in, sc_.planner, scratch_[m]);
 }
 
 void Simulation::plan(int threads) {

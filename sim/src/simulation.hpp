@@ -17,7 +17,6 @@ class Simulation {
   explicit Simulation(const Scenario& scenario);
 
   int step() const { return step_; }
-  std::size_t mev_count() const { return mev_index_.size(); }
 
   void prepare();
   void plan(int threads);
@@ -52,7 +51,6 @@ class Simulation {
   std::vector<std::vector<Controls>> warm_planned_, warm_desired_;      // per MEV
   std::vector<PlannerScratch> scratch_;
   std::vector<PlanResult> results_;
-  PlannerOptions planner_options_;
 };
 
 }  // namespace dvp::sim

@@ -8,6 +8,7 @@
 #include "dvp/base/error.hpp"
 #include "dvp/base/toml_text.hpp"
 #include "dvp/sim/limits.hpp"
+#include "dvp/sim/planner_settings.hpp"
 #include "dvp/sim/weights.hpp"
 
 namespace dvp::sim::detail {
@@ -78,6 +79,7 @@ inline const toml::table& require_table(const toml::node& node, const std::strin
 }  // namespace dvp::sim::detail
 
 namespace dvp::sim {
-// Overrides the keys present in `table` (unknown keys are errors).
+// Override the keys present in `table` (unknown keys are errors).
 Weights apply_weights_table(const toml::table& table, const std::string& where, Weights w);
+PlannerSettings apply_planner_table(const toml::table& table, const std::string& where, PlannerSettings p);
 }  // namespace dvp::sim

@@ -1,4 +1,5 @@
-// Weights from TOML (scenarios/weights.toml and a scenario's [weights] table).
+// Weight files (scenarios/weights.toml, `--weights FILE`) and a scenario's [weights] and
+// [planner] tables: every key known, every value inside limits.hpp.
 #include <toml++/toml.h>
 
 #include <string>
@@ -10,20 +11,6 @@
 namespace dvp::sim {
 namespace detail {
 std::string_view default_weights_text();  // generated from scenarios/weights.toml
-}
-
-Weights apply_weights_table(const toml::table& table, const std::string& where, Weights w) {
-  for (const auto& [key, node] : table) {
-    bool known = false;
-    for_each_weight(w, [&](std::string_view name, double& value) {
-      if (name != key.str()) return;
-      known = true;
-      const auto range = limits::weight_range(name);
-      value = detail::require_in(node, where, std::string(name), range, "");
-    });
-    if (!known) detail::fail_at(where, node, fmt::format("unknown weight '{}'", key.str()));
-  }
-  return w;
 }
 
 namespace limits {
@@ -38,16 +25,91 @@ Range weight_range(std::string_view key) {
   if (key == "max_yaw_rate") return {0.0, 20.0};                                    // rad/s
   return kWeight;
 }
+
+Range planner_range(std::string_view key) {
+  if (key == "jerk_unit") return {1e-3, 100.0};       // m/s^3
+  if (key == "yaw_accel_unit") return {1e-4, 10.0};   // rad/s^2
+  if (key == "tolerance") return {1e-6, 10.0};
+  if (key == "grow") return {1.0, 10.0};
+  if (key == "shrink") return {0.01, 0.99};
+  return {10, 1e6};  // max_evaluations
+}
 }  // namespace limits
 
-Weights parse_weights(const std::string& toml_text, const std::string& where, Weights base) {
-  return apply_weights_table(parse_toml(toml_text, where), where, base);
+namespace {
+
+void apply_weight(std::string_view key, const toml::node& node, const std::string& where, Weights& w) {
+  bool known = false;
+  for_each_weight(w, [&](std::string_view name, double& value) {
+    if (name != key) return;
+    known = true;
+    value = detail::require_in(node, where, std::string(name), limits::weight_range(name), "");
+  });
+  if (!known) detail::fail_at(where, node, fmt::format("unknown weight '{}'", key));
 }
 
-Weights default_weights() {
-  static const Weights w = parse_weights(std::string(detail::default_weights_text()),
-                                         "scenarios/weights.toml (built in)", Weights{});
+}  // namespace
+
+Weights apply_weights_table(const toml::table& table, const std::string& where, Weights w) {
+  for (const auto& [key, node] : table) apply_weight(key.str(), node, where, w);
   return w;
 }
+
+PlannerSettings apply_planner_table(const toml::table& table, const std::string& where, PlannerSettings p) {
+  for (const auto& [key, node] : table) {
+    bool known = false;
+    for_each_planner_setting(p, [&](std::string_view name, auto& value) {
+      if (name != key.str()) return;
+      known = true;
+      const auto range = limits::planner_range(name);
+      if constexpr (std::is_same_v<std::remove_reference_t<decltype(value)>, int>) {
+        value = detail::require_int_in(node, where, std::string(name), range);
+      } else {
+        value = detail::require_in(node, where, std::string(name), range, "");
+      }
+    });
+    if (!known) detail::fail_at(where, node, fmt::format("unknown [planner] setting '{}'", key.str()));
+  }
+  return p;
+}
+
+namespace {
+
+// The flat weight keys plus a [planner] table.
+Parameters apply_parameters(const toml::table& root, const std::string& where, Parameters p) {
+  for (const auto& [key, node] : root) {
+    if (key.str() == "planner") {
+      p.planner = apply_planner_table(detail::require_table(node, where, "planner"), where, p.planner);
+    } else {
+      apply_weight(key.str(), node, where, p.weights);
+    }
+  }
+  return p;
+}
+
+}  // namespace
+
+Parameters parse_parameters(const std::string& toml_text, const std::string& where, const Parameters& base) {
+  const toml::table root = parse_toml(toml_text, where);
+  // An empty file (or one of comments only) was once silently the defaults.
+  if (root.empty()) throw InputError(where, "the weight file sets no weight (expected keys such as overlap_hdv = 80.0)");
+  return apply_parameters(root, where, base);
+}
+
+namespace {
+// Parsed once, over all-zero values: every key must be in the shipped file.
+const Parameters& built_in() {
+  static const Parameters p = [] {
+    const std::string where = "scenarios/weights.toml (built in)";
+    const toml::table root = parse_toml(std::string(detail::default_weights_text()), where);
+    Parameters zero{Weights{}, PlannerSettings{}};
+    return apply_parameters(root, where, zero);
+  }();
+  return p;
+}
+}  // namespace
+
+Weights default_weights() { return built_in().weights; }
+PlannerSettings default_planner() { return built_in().planner; }
 
 }  // namespace dvp::sim

@@ -43,7 +43,7 @@ std::string with(const std::string& from, const std::string& to) {
 
 std::string error_of(const std::string& text, double max_work = limits::kDefaultMaxWork) {
   try {
-    parse_scenario_text(text, "case.toml", default_weights(), max_work);
+    parse_scenario_text(text, "case.toml", {}, max_work);
   } catch (const InputError& e) {
     const std::string what = e.what();
     EXPECT_EQ(what.find('\n'), std::string::npos) << what;
@@ -94,8 +94,10 @@ TEST(Limits, WeightsAreFiniteAndNonNegative) {
             std::string::npos);
   EXPECT_NE(error_of(with("collision_hdv = 500.0", "overlap_epsilon_m = 0")).find("'overlap_epsilon_m'"),
             std::string::npos);
-  EXPECT_THROW(parse_weights("progress = -1\n", "w.toml", default_weights()), InputError);
-  EXPECT_THROW(parse_weights("progress = inf\n", "w.toml", default_weights()), InputError);
+  EXPECT_THROW(parse_parameters("progress = -1\n", "w.toml", {}), InputError);
+  EXPECT_THROW(parse_parameters("progress = inf\n", "w.toml", {}), InputError);
+  EXPECT_THROW(parse_parameters("[planner]\ngrow = 0.5\n", "w.toml", {}), InputError);
+  EXPECT_THROW(parse_parameters("# nothing\n", "w.toml", {}), InputError);
 }
 
 TEST(Limits, WorkBudgetRefusesRunsThatWouldNotEnd) {

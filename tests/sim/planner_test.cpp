@@ -18,13 +18,14 @@ PlanInput input_at(const VehicleState& s, std::span<const cost::Opponent> planne
 TEST(Planner, FreeRoadStaysStraightAtSpeed) {
   const std::vector<Controls> warm(3);
   PlannerScratch scratch;
-  const auto r = plan_update(input_at({0, 1.25, 0, 15, 0, 0}, {}, {}, warm), {}, scratch);
+  const auto r = plan_update(input_at({0, 1.25, 0, 15, 0, 0}, {}, {}, warm), default_planner(), scratch);
   for (const auto& c : r.planned.controls) {
     EXPECT_NEAR(c.jerk, 0.0, 0.1);
     EXPECT_NEAR(c.yaw_accel, 0.0, 0.05);
   }
   EXPECT_LT(r.planned.cost, 1.0);
-  EXPECT_GT(r.evaluations, 0);
+  // Converged: four Twiddle runs (two modes, two hints), none stopped by its budget.
+  EXPECT_LT(r.evaluations, default_planner().max_evaluations);
 }
 
 TEST(Planner, AvoidsAStationaryObstacleAhead) {
@@ -36,7 +37,7 @@ TEST(Planner, AvoidsAStationaryObstacleAhead) {
   const std::vector<cost::Opponent> opp{{&obstacle, w.overlap_hdv, w.collision_hdv}};
   const std::vector<Controls> warm(3);
   PlannerScratch scratch;
-  const auto r = plan_update(input_at({0, 1.25, 0, 15, 0, 0}, opp, opp, warm), {}, scratch);
+  const auto r = plan_update(input_at({0, 1.25, 0, 15, 0, 0}, opp, opp, warm), default_planner(), scratch);
   std::vector<TrajectoryPoint> pts;
   predict({0, 1.25, 0, 15, 0, 0}, r.planned.controls, Prediction{}, 0.0, pts);
   for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -54,8 +55,8 @@ TEST(Planner, DesiredIgnoresOtherMevsPlannedTrajectories) {
   const std::vector<cost::Opponent> planned{{&other, w.overlap_planned, w.collision_mev}};
   const std::vector<Controls> warm(3);
   PlannerScratch scratch;
-  const auto with = plan_update(input_at({0, 1.25, 0, 15, 0, 0}, planned, {}, warm), {}, scratch);
-  const auto without = plan_update(input_at({0, 1.25, 0, 15, 0, 0}, {}, {}, warm), {}, scratch);
+  const auto with = plan_update(input_at({0, 1.25, 0, 15, 0, 0}, planned, {}, warm), default_planner(), scratch);
+  const auto without = plan_update(input_at({0, 1.25, 0, 15, 0, 0}, {}, {}, warm), default_planner(), scratch);
   EXPECT_EQ(with.desired.controls, without.desired.controls);
   EXPECT_NE(with.planned.controls, without.planned.controls);
   EXPECT_GT(with.planned.cost, with.desired.cost);

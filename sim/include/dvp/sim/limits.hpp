@@ -41,6 +41,8 @@ inline constexpr Range kViewM{-1e5, 1e5};
 inline constexpr Range kWeight{0.0, 1e9};
 // The few weights that are physical quantities get their own ranges.
 Range weight_range(std::string_view key);
+// The optimiser's settings ([planner], planner_settings.hpp).
+Range planner_range(std::string_view key);
 
 // The work budget: planning updates x vehicles each MEV considers x prediction points,
 // summed over the run (steps x MEVs x vehicles x points). It bounds both time and the

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "dvp/sim/limits.hpp"
+#include "dvp/sim/planner_settings.hpp"
 #include "dvp/sim/vehicle.hpp"
 #include "dvp/sim/weights.hpp"
 
@@ -46,7 +47,6 @@ struct Prediction {
   }
   // Period index of time t (for shifting plans when a boundary passes).
   long period_of(double t_s) const { return static_cast<long>(std::floor(t_s / block_s() + 1e-9)); }
-  double horizon_s() const { return points * dt_s; }
   friend bool operator==(const Prediction&, const Prediction&) = default;
 };
 
@@ -66,6 +66,11 @@ struct VehicleSetup {
   friend bool operator==(const VehicleSetup&, const VehicleSetup&) = default;
 };
 
+// The defaults: scenarios/weights.toml (its flat keys and its [planner] table) as it was
+// at build time. The one source of every default a run's result depends on.
+Weights default_weights();
+PlannerSettings default_planner();
+
 struct Scenario {
   std::string name;
   std::string title;
@@ -75,19 +80,26 @@ struct Scenario {
   std::uint64_t seed = 0;
   Road road;
   Prediction prediction;
-  Weights weights;
+  Weights weights = default_weights();
+  PlannerSettings planner = default_planner();
   std::optional<View> view;
   std::vector<VehicleSetup> vehicles;
   int steps() const;  // number of planning updates: round(duration_s / dt_s)
   friend bool operator==(const Scenario&, const Scenario&) = default;
 };
 
-// The default weights: scenarios/weights.toml as it was at build time.
-Weights default_weights();
+// What a weight file holds (scenarios/weights.toml, `--weights FILE`): the cost weights
+// and the optimiser's settings.
+struct Parameters {
+  Weights weights = default_weights();
+  PlannerSettings planner = default_planner();
+  friend bool operator==(const Parameters&, const Parameters&) = default;
+};
 
-// Parses weights.toml-style text (a flat table of the Weights keys) over `base`.
-// Throws InputError naming `where` on any problem.
-Weights parse_weights(const std::string& toml_text, const std::string& where, Weights base);
+// Parses weights.toml-style text (the Weights keys, and an optional [planner] table)
+// over `base`. Throws InputError naming `where` on any problem, including a file that
+// sets nothing.
+Parameters parse_parameters(const std::string& toml_text, const std::string& where, const Parameters& base);
 
 // Loads and validates a scenario file over `base_weights`. Throws InputError
 // ("FILE:LINE:COL: problem") for syntax errors, unknown keys, wrong types, NaN/inf,
@@ -95,12 +107,10 @@ Weights parse_weights(const std::string& toml_text, const std::string& where, We
 // duplicate ids and missing files.
 // Every number is checked against limits.hpp, and the run against the work budget
 // `max_work` (limits::kDefaultMaxWork unless `--max-work` raises it).
-Scenario load_scenario(const std::filesystem::path& file,
-                       const Weights& base_weights = default_weights(),
+Scenario load_scenario(const std::filesystem::path& file, const Parameters& base = {},
                        double max_work = limits::kDefaultMaxWork);
 // The same from a scenario file's text; `where` names it in errors.
-Scenario parse_scenario_text(const std::string& toml_text, const std::string& where,
-                             const Weights& base_weights = default_weights(),
+Scenario parse_scenario_text(const std::string& toml_text, const std::string& where, const Parameters& base = {},
                              double max_work = limits::kDefaultMaxWork);
 
 }  // namespace dvp::sim

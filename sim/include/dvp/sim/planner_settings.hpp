@@ -1,0 +1,35 @@
+#pragma once
+// The optimiser's settings (II.B): how Twiddle steps through the control changes and
+// when it stops. They change every plan, so they are parameters of a run like the
+// weights: defaults in scenarios/weights.toml's [planner] table, overridable per
+// scenario, written into run.json.
+#include <concepts>
+#include <type_traits>
+
+namespace dvp::sim {
+
+struct PlannerSettings {
+  // II.D control changes are optimised in these units, so one tolerance fits both.
+  double jerk_unit = 0.0;       // m/s^3 per optimiser unit
+  double yaw_accel_unit = 0.0;  // rad/s^2 per optimiser unit
+  // II.B Twiddle (ref. [9]).
+  double tolerance = 0.0;   // converged when the sum of |step| falls below this (optimiser units)
+  double grow = 0.0;        // factor on a step that improved the cost
+  double shrink = 0.0;      // factor on a step that did not (its sign flips too)
+  int max_evaluations = 0;  // per Twiddle run; a hard stop whose result is still used
+  friend bool operator==(const PlannerSettings&, const PlannerSettings&) = default;
+};
+
+// Every setting with its key in [planner] / run.json, in file order (loader and writer).
+template <typename P, typename F>
+requires std::same_as<std::remove_const_t<P>, PlannerSettings>
+void for_each_planner_setting(P& p, F&& f) {
+  f("jerk_unit", p.jerk_unit);
+  f("yaw_accel_unit", p.yaw_accel_unit);
+  f("tolerance", p.tolerance);
+  f("grow", p.grow);
+  f("shrink", p.shrink);
+  f("max_evaluations", p.max_evaluations);
+}
+
+}  // namespace dvp::sim
