@@ -78,23 +78,15 @@ void Simulation::prepare() {
       resample_broadcast(inbox_[j]->desired, sc_.dt_s, pred, desired_track_[j]);
     }
   }
+  // Nothing is known at step 0 (no sensing or message yet), so nobody is avoided.
+  seen_.clear();
+  for (std::size_t j = 0; j < actors_.size() && have_previous; ++j) {
+    const bool mev = actors_[j].spec.kind == VehicleKind::kMev;
+    seen_.push_back({actors_[j].spec.kind, &hdv_track_[j], &planned_track_[j], &desired_track_[j],
+                     mev && inbox_[j] ? std::optional<double>(inbox_[j]->importance) : std::nullopt});
+  }
   for (std::size_t m = 0; m < mev_index_.size(); ++m) {
-    planned_opp_[m].clear();
-    desired_opp_[m].clear();
-    for (std::size_t j = 0; j < actors_.size() && have_previous; ++j) {
-      if (j == mev_index_[m]) continue;
-      if (actors_[j].spec.kind == VehicleKind::kHdv) {
-        const cost::Opponent o{&hdv_track_[j], w.overlap_hdv, w.collision_hdv};
-        planned_opp_[m].push_back(o);
-        desired_opp_[m].push_back(o);
-      } else if (inbox_[j]) {
-        const double k_imp = inbox_[j]->importance;
-        const cost::Opponent des{&desired_track_[j], w.overlap_desired * k_imp, w.collision_desired * k_imp};
-        planned_opp_[m].push_back({&planned_track_[j], w.overlap_planned, w.collision_mev});
-        planned_opp_[m].push_back(des);
-        desired_opp_[m].push_back(des);
-      }
-    }
+    cost::opponents_for(seen_, mev_index_[m], w, planned_opp_[m], desired_opp_[m]);
   }
 }
 

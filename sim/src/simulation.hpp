@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dvp/sim/record.hpp"
+#include "cost/opponents.hpp"
 #include "planner.hpp"
 
 namespace dvp::sim {
@@ -47,6 +48,7 @@ class Simulation {
   std::vector<VehicleState> sensed_;             // previous step, per actor (empty at step 0)
   std::vector<std::optional<Message>> inbox_;    // previous step's broadcasts, per actor
   std::vector<Track> hdv_track_, planned_track_, desired_track_;  // per actor, this step
+  std::vector<cost::Seen> seen_;                                         // per actor, this step
   std::vector<std::vector<cost::Opponent>> planned_opp_, desired_opp_;  // per MEV
   std::vector<std::vector<Controls>> warm_planned_, warm_desired_;      // per MEV
   std::vector<PlannerScratch> scratch_;

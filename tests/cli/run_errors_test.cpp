@@ -1,6 +1,7 @@
 // `dvp run` end to end: bad input is one line on stderr naming the file, exit code 2,
 // and no output file; good input writes a record identical for 1 and 2 threads.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -20,7 +21,10 @@ struct Result {
 };
 
 Result dvp(const std::string& args) {
-  const fs::path err = fs::temp_directory_path() / "dvp_cli_stderr.txt";
+  // Per process and test: checkouts tested side by side share the temporary folder.
+  const fs::path err = fs::temp_directory_path() /
+                       ("dvp_cli_stderr_" + std::to_string(::getpid()) + "_" +
+                        ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt");
   const int status = std::system((std::string(DVP_BINARY) + " " + args + " >/dev/null 2>" + err.string()).c_str());
   std::ifstream in(err);
   std::stringstream s;
@@ -29,7 +33,8 @@ Result dvp(const std::string& args) {
 }
 
 fs::path scratch_dir() {
-  const auto d = fs::temp_directory_path() / ("dvp_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  const auto d = fs::temp_directory_path() / ("dvp_cli_" + std::to_string(::getpid()) + "_" +
+                                              ::testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

@@ -19,8 +19,8 @@ TEST(CostConstraints, FixedCostPerViolatingPoint) {
   auto everything = too_hard;  // breaking two limits at once still counts once
   everything.state.yaw_rate = 6;
   const std::vector pts{ok, too_fast, too_hard, reversing, spinning, everything};
-  EXPECT_DOUBLE_EQ(constraints(pts, {}, 1e4), 5 * 1e4);
-  EXPECT_EQ(constraints(std::vector{ok}, {}, 1e4), 0.0);
+  EXPECT_DOUBLE_EQ(constraints(pts, {2.0, 10.0, 0.0, 5.0}, 1e4), 5 * 1e4);
+  EXPECT_EQ(constraints(std::vector{ok}, {2.0, 10.0, 0.0, 5.0}, 1e4), 0.0);
 }
 
 }  // namespace

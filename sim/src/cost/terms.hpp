@@ -9,10 +9,11 @@
 
 namespace dvp::sim::cost {
 
+// III.A's thresholds (weights.toml's overlap_epsilon_m, _max_distance_m, _max_lateral_m).
 struct OverlapThresholds {
-  double epsilon_m = 0.5;       // floor on the distance
-  double max_distance_m = 12.0; // centre distance beyond which a point costs nothing
-  double max_lateral_m = 2.2;   // |dy| beyond which a point costs nothing
+  double epsilon_m;       // floor on the distance
+  double max_distance_m;  // centre distance beyond which a point costs nothing
+  double max_lateral_m;   // |dy| beyond which a point costs nothing
 };
 
 // III.A, eq. (1): weight * sum_i h_i with h_i = max_{j<=i} 1/d_j^2 (the max-hold trick:
@@ -48,11 +49,12 @@ double lane_keeping(std::span<const TrajectoryPoint> own, const Road& road, doub
 // (width only, not orientation).
 double road_keeping(std::span<const TrajectoryPoint> own, const Road& road, double width_m, double weight);
 
+// III.I's limits (weights.toml's max_forward_accel, max_braking_decel, min_speed, max_yaw_rate).
 struct ConstraintLimits {
-  double max_forward_accel = 2.0;  // m/s^2
-  double max_braking_decel = 10.0; // m/s^2
-  double min_speed = 0.0;          // m/s
-  double max_yaw_rate = 5.0;       // rad/s
+  double max_forward_accel;  // m/s^2
+  double max_braking_decel;  // m/s^2
+  double min_speed;          // m/s
+  double max_yaw_rate;       // rad/s
 };
 // III.I: weight for every point that breaks any limit.
 double constraints(std::span<const TrajectoryPoint> own, const ConstraintLimits& limits, double weight);
