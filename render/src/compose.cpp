@@ -282,19 +282,14 @@ void compose_panel(Scene& scene, const sim::RunRecord& run, int step, const sim:
     }
   }
 
-  // Predictions: HDV constant-velocity extrapolation (II.F) when asked, then each MEV's
-  // desired crosses and planned circles.
+  // Predictions: when asked, each moving HDV's forecast as the planners used it (II.F,
+  // recorded by the simulator), then each MEV's desired crosses and planned circles.
   if (style.show_hdv_predictions) {
-    const auto& pred = run.scenario.prediction;
     for (const auto& b : bodies) {
       const auto& v = *b.v;
-      if (v.spec.kind != sim::VehicleKind::kHdv || b.obstacle) continue;
-      for (int k = 1; k <= pred.points; ++k) {
-        const double d = v.state.speed * pred.dt_s * k;
-        items.push_back(Circle{tf.to_px(v.state.x + d * std::cos(v.state.heading),
-                                        v.state.y + d * std::sin(v.state.heading)),
-                               marker_px * 0.6, std::nullopt, kHdvPrediction,
-                               Role::kHdvPrediction});
+      if (v.spec.kind != sim::VehicleKind::kHdv || b.obstacle || !v.forecast) continue;
+      for (const auto& p : *v.forecast) {
+        items.push_back(Circle{tf.to_px(p.x, p.y), marker_px * 0.6, std::nullopt, kHdvPrediction, Role::kHdvPrediction});
       }
     }
   }

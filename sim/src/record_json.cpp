@@ -63,11 +63,13 @@ Json to_json(const Scenario& sc) {
   return j;
 }
 
-Json to_json(const TrajectoryRecord& t) {
-  Json points = Json::array();
-  for (const auto& p : t.points) points.push_back(Json::array({p.x, p.y}));
-  return Json{{"points", points}, {"cost", t.cost}};
+Json to_json(const std::vector<Point>& points) {
+  Json out = Json::array();
+  for (const auto& p : points) out.push_back(Json::array({p.x, p.y}));
+  return out;
 }
+
+Json to_json(const TrajectoryRecord& t) { return Json{{"points", to_json(t.points)}, {"cost", t.cost}}; }
 
 // --- reading: every value is checked against limits.hpp, and every error names its
 // JSON pointer (RFC 6901, "/steps/3/vehicles/0/x"), so a hand-edited or hostile record
@@ -153,21 +155,27 @@ struct Reader {
             number(j, pointer, "heading", kRecordMagnitude), number(j, pointer, "speed", kRecordMagnitude),
             number(j, pointer, "accel", kRecordMagnitude),   number(j, pointer, "yaw_rate", kRecordMagnitude)};
   }
-  TrajectoryRecord trajectory(const Json& j, const std::string& pointer, int max_points) const {
-    TrajectoryRecord t;
-    t.cost = number(j, pointer, "cost");
-    const auto& pts = array(j, pointer, "points");
+  // [[x, y], ...], at most the prediction's points.
+  std::vector<Point> points(const Json& pts, const std::string& pointer, int max_points) const {
+    if (!pts.is_array()) fail(pointer, "expected an array of [x, y]");
     if (pts.size() > static_cast<std::size_t>(max_points))
-      fail(at(pointer, "points"), fmt::format("{} points, more than the prediction's {}", pts.size(), max_points));
+      fail(pointer, fmt::format("{} points, more than the prediction's {}", pts.size(), max_points));
+    std::vector<Point> out;
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const auto& p = pts[i];
-      const auto pp = at(at(pointer, "points"), i);
+      const auto pp = at(pointer, i);
       if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) fail(pp, "expected [x, y]");
       const Point q{p[0].get<double>(), p[1].get<double>()};
       if (!is_finite(q.x) || !is_finite(q.y) || !kRecordPositionM.contains(q.x) || !kRecordPositionM.contains(q.y))
         fail(pp, fmt::format("expected finite numbers in {}..{}", kRecordPositionM.min, kRecordPositionM.max));
-      t.points.push_back(q);
+      out.push_back(q);
     }
+    return out;
+  }
+  TrajectoryRecord trajectory(const Json& j, const std::string& pointer, int max_points) const {
+    TrajectoryRecord t;
+    t.cost = number(j, pointer, "cost");
+    t.points = points(field(j, pointer, "points"), at(pointer, "points"), max_points);
     return t;
   }
   View view(const Json& v, const std::string& pointer) const {
@@ -243,10 +251,11 @@ struct Reader {
       const auto& collided = field(vs[k], vp, "collided");
       if (!collided.is_boolean()) fail(at(vp, "collided"), "expected true or false");
       v.collided = collided.get<bool>();
-      const int points = sc.prediction.points;
-      if (vs[k].contains("planned")) v.planned = trajectory(vs[k]["planned"], at(vp, "planned"), points);
-      if (vs[k].contains("desired")) v.desired = trajectory(vs[k]["desired"], at(vp, "desired"), points);
+      const int n = sc.prediction.points;
+      if (vs[k].contains("planned")) v.planned = trajectory(vs[k]["planned"], at(vp, "planned"), n);
+      if (vs[k].contains("desired")) v.desired = trajectory(vs[k]["desired"], at(vp, "desired"), n);
       if (v.spec.kind == VehicleKind::kMev) v.importance = number(vs[k], vp, "importance");
+      if (vs[k].contains("forecast")) v.forecast = points(vs[k]["forecast"], at(vp, "forecast"), n);
       st.vehicles.push_back(std::move(v));
     }
     return st;
@@ -278,6 +287,7 @@ std::string to_json_text(const RunRecord& r) {
       if (v.planned) j["planned"] = to_json(*v.planned);
       if (v.desired) j["desired"] = to_json(*v.desired);
       if (v.spec.kind == VehicleKind::kMev) j["importance"] = v.importance;
+      if (v.forecast) j["forecast"] = to_json(*v.forecast);
       vehicles.push_back(std::move(j));
     }
     steps.push_back(Json{{"step", st.step}, {"t_s", st.t_s}, {"vehicles", vehicles}});

@@ -120,7 +120,14 @@ void Simulation::plan(int threads) {
 
 StepRecord Simulation::record() {
   StepRecord st{step_, step_ * sc_.dt_s, {}};
-  for (const auto& a : actors_) st.vehicles.push_back({a.spec, a.state, a.collided, {}, {}, 0.0});
+  for (std::size_t j = 0; j < actors_.size(); ++j) {
+    const auto& a = actors_[j];
+    st.vehicles.push_back({a.spec, a.state, a.collided, {}, {}, 0.0, std::nullopt});
+    if (a.spec.kind == VehicleKind::kHdv && !sensed_.empty()) {
+      auto& forecast = st.vehicles.back().forecast.emplace();
+      for (const auto& p : hdv_track_[j].points) forecast.push_back({p.x, p.y});
+    }
+  }
   std::vector<std::optional<Message>> outbox(actors_.size());
   std::vector<TrajectoryPoint> pts;
   for (std::size_t m = 0; m < mev_index_.size(); ++m) {

@@ -90,7 +90,12 @@ TEST(Compose, MovingHdvIsAVehicleNotAnObstacle) {
   EXPECT_EQ(of<Box>(s, Role::kVehicle).size(), 3u);
   Style style;
   style.show_hdv_predictions = true;
-  EXPECT_EQ(of<Circle>(compose(run, 0, style), Role::kHdvPrediction).size(), 23u);
+  // Drawn from the record's forecast (what the planners used), none where it has none.
+  EXPECT_EQ(of<Circle>(compose(run, 0, style), Role::kHdvPrediction).size(), 0u);
+  run.steps[1].vehicles[2].forecast = std::vector<sim::Point>{{23, 1.25}, {24, 1.25}, {25, 1.25}};
+  const auto marks = of<Circle>(compose(run, 1, style), Role::kHdvPrediction);
+  ASSERT_EQ(marks.size(), 3u);
+  EXPECT_LT(marks[0].centre.x, marks[2].centre.x);
 }
 
 TEST(Compose, FittedViewHoldsEveryVehicleAndPointAtEqualScale) {

@@ -34,6 +34,9 @@ struct VehicleRecord {
   std::optional<TrajectoryRecord> planned;
   std::optional<TrajectoryRecord> desired;
   double importance = 0.0;
+  // HDVs only, from step 1: where every MEV's planner predicted it this step (II.F, from
+  // its state sensed one step earlier), so a picture shows what the planners used.
+  std::optional<std::vector<Point>> forecast;
   friend bool operator==(const VehicleRecord&, const VehicleRecord&) = default;
 };
 
