@@ -16,6 +16,7 @@ add_library(dvp_render STATIC
   src/scene.cpp
   src/font.cpp
   src/compose.cpp
+  src/ticks.cpp
   src/cairo_backend.cpp
   src/gl_context_osmesa.cpp
   src/gl_backend.cpp

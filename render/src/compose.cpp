@@ -1,6 +1,7 @@
 // The figure composer (Fig. 1-5 style). Everything here is in pixels once the
 // ViewTransform has mapped the world; backends see only the primitives.
 #include "dvp/render/compose.hpp"
+#include "dvp/render/ticks.hpp"
 
 #include <fmt/format.h>
 
@@ -69,22 +70,6 @@ bool is_stationary(const sim::RunRecord& run, const std::string& id) {
     }
   }
   return true;
-}
-
-double nice_step(double raw) {
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (const double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
-    if (m * p >= raw) return m * p;
-  }
-  return 10.0 * p;
-}
-
-std::string tick_label(double v, double step) {
-  int decimals = 0;
-  if (std::abs(step - std::round(step)) > 1e-9)
-    decimals = std::abs(step * 10 - std::round(step * 10)) > 1e-9 ? 2 : 1;
-  if (std::abs(v) < 1e-9) v = 0.0;
-  return fmt::format("{:.{}f}", v, decimals);
 }
 
 struct Metrics {

@@ -70,12 +70,6 @@ double point_segment_distance(Vec p, Vec a, Vec b) {
 
 }  // namespace
 
-int lane_index(const sim::Road& road, double y_m) {
-  if (road.lanes <= 0 || !(road.lane_width_m > 0.0)) return 0;
-  const double lane = std::floor((y_m - road.y_min_m()) / road.lane_width_m);
-  return static_cast<int>(std::clamp(lane, 0.0, static_cast<double>(road.lanes - 1)));
-}
-
 double rectangle_gap_m(const sim::VehicleRecord& a, const sim::VehicleRecord& b) {
   const Corners ca = corners_of(a);
   const Corners cb = corners_of(b);
@@ -161,8 +155,8 @@ RunMetrics compute_metrics(const sim::RunRecord& run) {
     o.initial_speed = a.state.speed;
     o.final_speed = b.state.speed;
     if (std::abs(a.state.speed) > 1e-9) o.speed_kept = b.state.speed / a.state.speed;
-    o.start_lane = lane_index(run.scenario.road, a.state.y);
-    o.end_lane = lane_index(run.scenario.road, b.state.y);
+    o.start_lane = run.scenario.road.lane_at(a.state.y);
+    o.end_lane = run.scenario.road.lane_at(b.state.y);
     o.collided =
         std::any_of(run.collisions.begin(), run.collisions.end(),
                     [&](const sim::CollisionRecord& c) { return c.a == o.id || c.b == o.id; });

@@ -8,6 +8,7 @@
 #include "dvp/base/error.hpp"
 #include "dvp/render/cairo_backend.hpp"
 #include "dvp/render/compose.hpp"
+#include "dvp/render/ticks.hpp"
 #include "dvp/reports/metrics.hpp"
 #include "dvp/reports/plot.hpp"
 
@@ -31,23 +32,6 @@ constexpr double kFont = 11.0;
 const Rgba kInk{40, 40, 40, 255};
 const Rgba kGrid{225, 225, 225, 255};
 
-int decimals_for(double step) {
-  if (!(step > 0.0)) return 0;
-  int d = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
-  const double scaled = step * std::pow(10.0, d);
-  if (std::abs(scaled - std::round(scaled)) > 1e-6) ++d;  // 2.5 x 10^k
-  return std::min(d, 6);
-}
-
-std::string tick_text(double v, int decimals) {
-  if (std::abs(v) < 1e-12) v = 0.0;
-  std::string s = fmt::format("{:.{}f}", v, decimals);
-  if (s == "-0" || s.rfind("-0.", 0) == 0) {
-    if (std::stod(s) == 0.0) s.erase(0, 1);
-  }
-  return s;
-}
-
 struct Range {
   double lo = std::numeric_limits<double>::infinity();
   double hi = -std::numeric_limits<double>::infinity();
@@ -70,13 +54,7 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
     hi += pad;
   }
   target = std::max(2, target);
-  const double raw = (hi - lo) / target;
-  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = magnitude;
-  for (const double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
-    step = m * magnitude;
-    if (raw <= step * (1.0 + 1e-9)) break;
-  }
+  const double step = render::nice_step((hi - lo) / target);
   std::vector<double> ticks;
   const double first = std::floor(lo / step + 1e-9) * step;
   for (int i = 0; i < 1000; ++i) {
@@ -125,8 +103,8 @@ render::Scene compose_plot(const PlotSpec& spec) {
 
   scene.items.emplace_back(
       Text{{plot.x, 18.0}, spec.title, 13.0, kInk, HAlign::kLeft, VAlign::kBaseline, Role::kTitle});
-  const int xd = decimals_for(xt.size() > 1 ? xt[1] - xt[0] : 1.0);
-  const int yd = decimals_for(yt.size() > 1 ? yt[1] - yt[0] : 1.0);
+  const double x_step = xt.size() > 1 ? xt[1] - xt[0] : 1.0;
+  const double y_step = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
   for (const double v : xt) {
     const Vec2 p = to_px(v, y0);
     scene.items.emplace_back(Polyline{
@@ -136,7 +114,7 @@ render::Scene compose_plot(const PlotSpec& spec) {
                                       false,
                                       Role::kAxis});
     scene.items.emplace_back(Text{{p.x, plot.y + plot.h + 16},
-                                  tick_text(v, xd),
+                                  render::tick_label(v, x_step),
                                   kFont,
                                   kInk,
                                   HAlign::kCentre,
@@ -151,7 +129,7 @@ render::Scene compose_plot(const PlotSpec& spec) {
     scene.items.emplace_back(
         Polyline{{{plot.x - 4, p.y}, {plot.x, p.y}}, Stroke{kInk, 1.0, {}}, false, Role::kAxis});
     scene.items.emplace_back(Text{{plot.x - 7, p.y},
-                                  tick_text(v, yd),
+                                  render::tick_label(v, y_step),
                                   kFont,
                                   kInk,
                                   HAlign::kRight,

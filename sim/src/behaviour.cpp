@@ -33,10 +33,6 @@ std::vector<std::string> mev_ids(const RunRecord& run) {
   return ids;
 }
 
-int lane_of(const RunRecord& run, double y) {
-  return std::clamp(static_cast<int>(std::floor(y / run.scenario.road.lane_width_m)), 0, run.scenario.road.lanes - 1);
-}
-
 double min_over_run(const RunRecord& run, const std::string& id, double (*f)(const VehicleRecord&, const VehicleRecord&)) {
   double m = INFINITY;
   const auto& first = at(run, 0, id);
@@ -119,7 +115,7 @@ void fig4(Checks& c, const RunRecord& run) {
     const auto& b = at(run, last, id);
     const bool k = b.state.speed >= 0.9 * a.state.speed;
     kept += k;
-    kept_and_changed += k && lane_of(run, a.state.y) != lane_of(run, b.state.y);
+    kept_and_changed += k && run.scenario.road.lane_at(a.state.y) != run.scenario.road.lane_at(b.state.y);
     brake_and_steer += min_accel(run, id) <= -5.0 && max_abs_dy(run, id) >= 0.5;
   }
   c.at_least("MEVs ending at >= 90% of initial speed (count) >= 3", kept, 3);
@@ -135,7 +131,7 @@ std::vector<bool> gap_choices(const RunRecord& run, const std::string& id) {
     const auto& v = at(run, static_cast<int>(k), id);
     const double end_y = trajectory(v, true).points.back().y;
     const double toward = (end_y - v.state.y) * (centre > v.state.y ? 1.0 : -1.0);
-    gap.push_back(toward >= 1.0 || lane_of(run, end_y) == 1);
+    gap.push_back(toward >= 1.0 || run.scenario.road.lane_at(end_y) == 1);
   }
   return gap;
 }
@@ -163,7 +159,7 @@ void fig5_offset(Checks& c, const RunRecord& run) {
   // is in lane 1 comes before M1's (M1 never entering counts as later).
   auto first_in_lane1 = [&](const std::string& id) {
     for (std::size_t k = 0; k < run.steps.size(); ++k) {
-      if (lane_of(run, at(run, static_cast<int>(k), id).state.y) == 1) return static_cast<double>(k);
+      if (run.scenario.road.lane_at(at(run, static_cast<int>(k), id).state.y) == 1) return static_cast<double>(k);
     }
     return static_cast<double>(run.steps.size());
   };

@@ -48,18 +48,6 @@ sim::RunRecord two_step_run() {
 
 }  // namespace
 
-TEST(Metrics, LaneIndexCountsFromLowestYAndClamps) {
-  sim::Road road;
-  road.lanes = 3;
-  road.lane_width_m = 2.5;
-  EXPECT_EQ(reports::lane_index(road, 0.1), 0);
-  EXPECT_EQ(reports::lane_index(road, 2.49), 0);
-  EXPECT_EQ(reports::lane_index(road, 2.51), 1);
-  EXPECT_EQ(reports::lane_index(road, 7.4), 2);
-  EXPECT_EQ(reports::lane_index(road, -1.0), 0);
-  EXPECT_EQ(reports::lane_index(road, 9.0), 2);
-}
-
 TEST(Metrics, RectangleGapAxisAlignedDiagonalAndOverlap) {
   using sim::VehicleKind;
   // Bumper to bumper, 1 m apart along x (lengths 4 m: centres 5 m apart).

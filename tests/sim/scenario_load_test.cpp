@@ -53,6 +53,16 @@ class ScenarioLoad : public ::testing::Test {
   }
 };
 
+TEST(Road, LaneAtCountsFromLowestYAndClamps) {
+  const Road road{3, 2.5};
+  EXPECT_EQ(road.lane_at(0.1), 0);
+  EXPECT_EQ(road.lane_at(2.49), 0);
+  EXPECT_EQ(road.lane_at(2.51), 1);
+  EXPECT_EQ(road.lane_at(7.4), 2);
+  EXPECT_EQ(road.lane_at(-1.0), 0);
+  EXPECT_EQ(road.lane_at(9.0), 2);
+}
+
 TEST_F(ScenarioLoad, GoodFileResolvesLanesAndDefaults) {
   const auto sc = load_scenario(write(kGood));
   EXPECT_EQ(sc.name, "ok");

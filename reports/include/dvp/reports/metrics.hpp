@@ -9,9 +9,6 @@
 
 namespace dvp::reports {
 
-// Lane index of a lateral position: lanes are numbered from 0 at the lowest y, each
-// road.lane_width_m wide; positions off the road clamp to the nearest lane.
-int lane_index(const sim::Road& road, double y_m);
 
 // Gap between two vehicles' footprints: the smallest Euclidean distance between their
 // rotated rectangles (length along the heading, width across it, centred on x, y), in

@@ -23,6 +23,11 @@ struct Road {
   double y_max_m() const { return lanes * lane_width_m; }
   // Lane 0 is the lowest y.
   double lane_centre_m(int lane) const { return (lane + 0.5) * lane_width_m; }
+  // The lane holding lateral position y; positions off the road clamp to the outermost
+  // lane (lane keeping III.G measures them to its centre, lane changes count them in it).
+  int lane_at(double y_m) const {
+    return static_cast<int>(std::clamp(std::floor((y_m - y_min_m()) / lane_width_m), 0.0, lanes - 1.0));
+  }
   friend bool operator==(const Road&, const Road&) = default;
 };
 
