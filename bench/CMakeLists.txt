@@ -1,4 +1,5 @@
-# Filled in by the bench work (see DESIGN.md).
+# The benchmark programs (DESIGN.md "bench/"): each prints its own figures, medians and
+# side-by-side ratios; `make bench` runs them all.
 
 # Golden comparator throughput (issue 5); bench/peers/compare_peers.sh runs it side by
 # side with pixelmatch (npm) and ImageMagick on the same files.

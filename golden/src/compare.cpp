@@ -1,7 +1,8 @@
 // The comparator: pixelmatch 7.x semantics (see compare.hpp), restructured for speed.
 //
-// pixelmatch visits every pixel. Here rows are scanned eight pixels (32 bytes) at a time
-// as 64-bit words; only a block that holds a differing word is looked at pixel by pixel,
+// pixelmatch visits every pixel. Here rows are scanned sixteen pixels (64 bytes, one
+// cache line) at a time, with SSE2 where the target has it and 32-bit words otherwise;
+// only a block that holds a differing pixel is looked at pixel by pixel,
 // and only a pixel whose RGBA word differs is converted to YIQ. Floating-point
 // expressions keep pixelmatch's operand order (and the build uses -ffp-contract=off), so
 // a delta sitting exactly on the threshold falls on the same side as in JavaScript.

@@ -42,9 +42,6 @@ std::string version_text(unsigned v) {
 
 }  // namespace
 
-const char* extension_for(VideoCodec codec) {
-  return codec == VideoCodec::kH264 ? ".mp4" : ".webm";
-}
 const char* encoder_name(VideoCodec codec) {
   return codec == VideoCodec::kH264 ? "libx264" : "libvpx-vp9";
 }

@@ -28,7 +28,7 @@ Image decode_png(std::string_view bytes, const std::string& name);
 // buffer does not hold width * height * 4 bytes or a size is not positive.
 std::string encode_png(const Image& image, int zlib_level = 1);
 
-// encode_png, then dvp::write_atomically (no truncated file is ever left under `file`).
+// encode_png, then dvp::write_file_atomically (no truncated file is ever left under `file`).
 void write_png(const Image& image, const std::filesystem::path& file, int zlib_level = 1);
 
 }  // namespace dvp::render

@@ -62,8 +62,7 @@ class VideoWriter {
   std::unique_ptr<Impl> impl_;
 };
 
-// The file extension (".mp4", ".webm") and encoder name ("libx264", "libvpx-vp9").
-const char* extension_for(VideoCodec codec);
+// The encoder name ("libx264", "libvpx-vp9").
 const char* encoder_name(VideoCodec codec);
 // True if this libavcodec build has the encoder.
 bool encoder_available(VideoCodec codec);
