@@ -183,47 +183,39 @@ std::vector<std::string> wrap_text(const std::string& utf8, double size_px, doub
   return lines;
 }
 
-void compose_panel(Scene& scene, const sim::RunRecord& run, int step, const sim::View& view,
-                   const RectPx& panel, const Style& style, const std::string& header) {
-  const sim::StepRecord& rec = step_record(run, step);
-  const RectPx plot = plot_area(panel, style);
-  const ViewTransform tf = ViewTransform::fit(view, plot);
-  const sim::View shown = tf.visible();
-  const double s = tf.scale_px_per_m;
-  const sim::Road& road = run.scenario.road;
-  auto& items = scene.items;
+namespace {
 
-  items.push_back(Clip{plot});
+// One panel being drawn: its items, its road-to-pixel transform and the sizes of its
+// marks, shared by the layers below (drawn in this order: road, bodies, predictions,
+// labels, then axes and header outside the clip).
+struct Panel {
+  std::vector<Primitive>& items;
+  const RectPx plot;
+  const ViewTransform tf;
+  const sim::View shown;  // the road window actually visible
+  const double s;         // px per metre
+  const double marker_px;
+  const double marker_line;
+  const double label_px;
 
-  // Road: surface, dashed lane markings, solid edges.
-  {
-    const Vec2 top = tf.to_px(shown.x_min_m, road.y_max_m());
-    const Vec2 bottom = tf.to_px(shown.x_max_m, road.y_min_m());
-    items.push_back(FilledRect{
-        {top.x, top.y, bottom.x - top.x, bottom.y - top.y}, kRoadSurface, Role::kRoadSurface});
-    const double period = kDashOn_m + kDashOff_m;
-    const double x_start = std::floor(shown.x_min_m / period) * period;
-    for (int lane = 1; lane < road.lanes; ++lane) {
-      const double y = lane * road.lane_width_m;
-      items.push_back(line(tf.to_px(x_start, y), tf.to_px(shown.x_max_m + period, y),
-                           Stroke{kLaneMarking, 1.3, {kDashOn_m * s, kDashOff_m * s}},
-                           Role::kLaneMarking));
-    }
-    for (const double y : {road.y_min_m(), road.y_max_m()}) {
-      items.push_back(line(tf.to_px(shown.x_min_m, y), tf.to_px(shown.x_max_m, y),
-                           Stroke{kRoadEdge, 2.0, {}}, Role::kRoadEdge));
-    }
-  }
+  Panel(std::vector<Primitive>& out, const sim::View& view, const RectPx& panel, const Style& style)
+      : items(out),
+        plot(plot_area(panel, style)),
+        tf(ViewTransform::fit(view, plot)),
+        shown(tf.visible()),
+        s(tf.scale_px_per_m),
+        marker_px(std::clamp(0.2 * s, 2.5, 6.0)),
+        marker_line(marker_px > 4.0 ? 1.5 : 1.2),
+        label_px(std::clamp(0.9 * s, 9.0, style.font_px)) {}
+};
 
-  const double marker_px = std::clamp(0.2 * s, 2.5, 6.0);
-  const double marker_line = marker_px > 4.0 ? 1.5 : 1.2;
-  const double label_px = std::clamp(0.9 * s, 9.0, style.font_px);
+struct Body {
+  const sim::VehicleRecord* v;
+  Rgba colour;
+  bool obstacle;
+};
 
-  struct Body {
-    const sim::VehicleRecord* v;
-    Rgba colour;
-    bool obstacle;
-  };
+std::vector<Body> bodies_of(const sim::RunRecord& run, const sim::StepRecord& rec) {
   std::vector<Body> bodies;
   int mev_index = 0;
   for (const auto& v : rec.vehicles) {
@@ -233,14 +225,36 @@ void compose_panel(Scene& scene, const sim::RunRecord& run, int step, const sim:
       bodies.push_back({&v, kHdvStroke, is_stationary(run, v.spec.id)});
     }
   }
+  return bodies;
+}
 
-  // Bodies (oriented rectangles of real length and width).
+// Road: surface, dashed lane markings, solid edges.
+void draw_road(Panel& p, const sim::Road& road) {
+  const Vec2 top = p.tf.to_px(p.shown.x_min_m, road.y_max_m());
+  const Vec2 bottom = p.tf.to_px(p.shown.x_max_m, road.y_min_m());
+  p.items.push_back(
+      FilledRect{{top.x, top.y, bottom.x - top.x, bottom.y - top.y}, kRoadSurface, Role::kRoadSurface});
+  const double period = kDashOn_m + kDashOff_m;
+  const double x_start = std::floor(p.shown.x_min_m / period) * period;
+  for (int lane = 1; lane < road.lanes; ++lane) {
+    const double y = lane * road.lane_width_m;
+    p.items.push_back(line(p.tf.to_px(x_start, y), p.tf.to_px(p.shown.x_max_m + period, y),
+                           Stroke{kLaneMarking, 1.3, {kDashOn_m * p.s, kDashOff_m * p.s}}, Role::kLaneMarking));
+  }
+  for (const double y : {road.y_min_m(), road.y_max_m()}) {
+    p.items.push_back(line(p.tf.to_px(p.shown.x_min_m, y), p.tf.to_px(p.shown.x_max_m, y), Stroke{kRoadEdge, 2.0, {}},
+                           Role::kRoadEdge));
+  }
+}
+
+// Bodies: oriented rectangles of real length and width, a dashed mark when collided.
+void draw_bodies(Panel& p, const std::vector<Body>& bodies) {
   for (const auto& b : bodies) {
     const auto& v = *b.v;
     Box box;
-    box.centre = tf.to_px(v.state.x, v.state.y);
-    box.length_px = v.spec.length_m * s;
-    box.width_px = v.spec.width_m * s;
+    box.centre = p.tf.to_px(v.state.x, v.state.y);
+    box.length_px = v.spec.length_m * p.s;
+    box.width_px = v.spec.width_m * p.s;
     box.angle_rad = -v.state.heading;
     if (v.spec.kind == sim::VehicleKind::kMev) {
       box.fill = tint(b.colour, 0.3);
@@ -255,155 +269,129 @@ void compose_panel(Scene& scene, const sim::RunRecord& run, int step, const sim:
       box.stroke = Stroke{kHdvStroke, 2.0, {}};
       box.role = Role::kVehicle;
     }
-    items.push_back(box);
+    p.items.push_back(box);
     if (v.collided) {
       Box mark = box;
-      mark.length_px += 0.8 * s;
-      mark.width_px += 0.8 * s;
+      mark.length_px += 0.8 * p.s;
+      mark.width_px += 0.8 * p.s;
       mark.fill.reset();
       mark.stroke = Stroke{kBlack, 3.0, {6.0, 4.0}};
       mark.role = Role::kCollisionMark;
-      items.push_back(mark);
+      p.items.push_back(mark);
     }
   }
+}
 
-  // Predictions: when asked, each moving HDV's forecast as the planners used it (II.F,
-  // recorded by the simulator), then each MEV's desired crosses and planned circles.
+// Predictions: when asked, each moving HDV's forecast as the planners used it (II.F,
+// recorded by the simulator), then each MEV's desired crosses and planned circles.
+void draw_predictions(Panel& p, const std::vector<Body>& bodies, const Style& style) {
   if (style.show_hdv_predictions) {
     for (const auto& b : bodies) {
       const auto& v = *b.v;
       if (v.spec.kind != sim::VehicleKind::kHdv || b.obstacle || !v.forecast) continue;
-      for (const auto& p : *v.forecast) {
-        items.push_back(Circle{tf.to_px(p.x, p.y), marker_px * 0.6, std::nullopt, kHdvPrediction, Role::kHdvPrediction});
+      for (const auto& q : *v.forecast) {
+        p.items.push_back(
+            Circle{p.tf.to_px(q.x, q.y), p.marker_px * 0.6, std::nullopt, kHdvPrediction, Role::kHdvPrediction});
       }
     }
   }
   for (const auto& b : bodies) {
     const auto& v = *b.v;
+    const Stroke stroke{b.colour, p.marker_line, {}};
     if (v.desired) {
-      for (const auto& p : v.desired->points) {
-        items.push_back(Cross{tf.to_px(p.x, p.y), marker_px, Stroke{b.colour, marker_line, {}},
-                              Role::kDesiredPoint});
+      for (const auto& q : v.desired->points) {
+        p.items.push_back(Cross{p.tf.to_px(q.x, q.y), p.marker_px, stroke, Role::kDesiredPoint});
       }
     }
     if (v.planned) {
-      for (const auto& p : v.planned->points) {
-        items.push_back(Circle{tf.to_px(p.x, p.y), marker_px, Stroke{b.colour, marker_line, {}},
-                               std::nullopt, Role::kPlannedPoint});
+      for (const auto& q : v.planned->points) {
+        p.items.push_back(Circle{p.tf.to_px(q.x, q.y), p.marker_px, stroke, std::nullopt, Role::kPlannedPoint});
       }
     }
   }
+}
 
-  // Labels last so nothing covers them.
+// Labels last so nothing covers them.
+void draw_labels(Panel& p, const std::vector<Body>& bodies) {
   for (const auto& b : bodies) {
     const auto& v = *b.v;
-    const Vec2 c = tf.to_px(v.state.x, v.state.y);
+    const Vec2 c = p.tf.to_px(v.state.x, v.state.y);
     const Rgba colour = b.obstacle ? kObstacleText : kBlack;
-    items.push_back(Text{c, v.spec.id, label_px, colour, HAlign::kCentre, VAlign::kMiddle,
-                         Role::kVehicleLabel});
+    p.items.push_back(Text{c, v.spec.id, p.label_px, colour, HAlign::kCentre, VAlign::kMiddle, Role::kVehicleLabel});
     if (v.collided) {
-      const double above = (std::max(v.spec.length_m, v.spec.width_m) / 2.0 + 0.6) * s;
-      items.push_back(Text{{c.x, c.y - above},
-                           "collided",
-                           label_px,
-                           kBlack,
-                           HAlign::kCentre,
-                           VAlign::kBottom,
-                           Role::kCollisionMark});
+      const double above = (std::max(v.spec.length_m, v.spec.width_m) / 2.0 + 0.6) * p.s;
+      p.items.push_back(Text{{c.x, c.y - above}, "collided", p.label_px, kBlack, HAlign::kCentre, VAlign::kBottom,
+                             Role::kCollisionMark});
     }
   }
+}
 
-  items.push_back(Clip{std::nullopt});
-
-  // Axes: frame, ticks in metres, unit labels.
+// Axes: frame, ticks in metres, unit labels.
+void draw_axes(Panel& p, const RectPx& panel, const Style& style) {
+  const RectPx& plot = p.plot;
   const double f = style.font_px;
   const double tick_px = std::round(f * 0.35);
   const Stroke axis{kAxisColour, 1.0, {}};
-  items.push_back(Polyline{{{plot.x, plot.y},
-                            {plot.x + plot.w, plot.y},
-                            {plot.x + plot.w, plot.y + plot.h},
-                            {plot.x, plot.y + plot.h}},
-                           axis,
-                           true,
-                           Role::kAxis});
-  {
-    const double step_m = nice_step(std::max(110.0 / s, 1e-3));
-    for (double x = std::ceil(shown.x_min_m / step_m) * step_m; x <= shown.x_max_m + 1e-9;
-         x += step_m) {
-      const Vec2 p = tf.to_px(x, shown.y_min_m);
-      items.push_back(
-          line({p.x, plot.y + plot.h}, {p.x, plot.y + plot.h + tick_px}, axis, Role::kAxis));
-      items.push_back(Text{{p.x, plot.y + plot.h + tick_px + 1.0},
-                           tick_label(x, step_m),
-                           f * 0.85,
-                           kAxisColour,
-                           HAlign::kCentre,
-                           VAlign::kTop,
-                           Role::kAxis});
-    }
-    const double ystep_m = nice_step(std::max(f * 1.8 / s, 1e-3));
-    for (double y = std::ceil(shown.y_min_m / ystep_m) * ystep_m; y <= shown.y_max_m + 1e-9;
-         y += ystep_m) {
-      const Vec2 p = tf.to_px(shown.x_min_m, y);
-      items.push_back(line({plot.x - tick_px, p.y}, {plot.x, p.y}, axis, Role::kAxis));
-      items.push_back(Text{{plot.x - tick_px - 2.0, p.y},
-                           tick_label(y, ystep_m),
-                           f * 0.85,
-                           kAxisColour,
-                           HAlign::kRight,
-                           VAlign::kMiddle,
-                           Role::kAxis});
-    }
-    items.push_back(Text{{panel.x + 2.0, plot.y + plot.h + tick_px + 1.0},
-                         "x [m]",
-                         f * 0.85,
-                         kAxisColour,
-                         HAlign::kLeft,
-                         VAlign::kTop,
-                         Role::kAxis});
-    items.push_back(Text{{panel.x + 2.0, plot.y - f * 0.45},
-                         "y [m]",
-                         f * 0.85,
-                         kAxisColour,
-                         HAlign::kLeft,
-                         VAlign::kBaseline,
-                         Role::kAxis});
+  auto tick_text = [&](Vec2 at, std::string label, HAlign h, VAlign v) {
+    p.items.push_back(Text{at, std::move(label), f * 0.85, kAxisColour, h, v, Role::kAxis});
+  };
+  p.items.push_back(Polyline{
+      {{plot.x, plot.y}, {plot.x + plot.w, plot.y}, {plot.x + plot.w, plot.y + plot.h}, {plot.x, plot.y + plot.h}},
+      axis,
+      true,
+      Role::kAxis});
+  const double step_m = nice_step(std::max(110.0 / p.s, 1e-3));
+  for (double x = std::ceil(p.shown.x_min_m / step_m) * step_m; x <= p.shown.x_max_m + 1e-9; x += step_m) {
+    const Vec2 q = p.tf.to_px(x, p.shown.y_min_m);
+    p.items.push_back(line({q.x, plot.y + plot.h}, {q.x, plot.y + plot.h + tick_px}, axis, Role::kAxis));
+    tick_text({q.x, plot.y + plot.h + tick_px + 1.0}, tick_label(x, step_m), HAlign::kCentre, VAlign::kTop);
   }
+  const double ystep_m = nice_step(std::max(f * 1.8 / p.s, 1e-3));
+  for (double y = std::ceil(p.shown.y_min_m / ystep_m) * ystep_m; y <= p.shown.y_max_m + 1e-9; y += ystep_m) {
+    const Vec2 q = p.tf.to_px(p.shown.x_min_m, y);
+    p.items.push_back(line({plot.x - tick_px, q.y}, {plot.x, q.y}, axis, Role::kAxis));
+    tick_text({plot.x - tick_px - 2.0, q.y}, tick_label(y, ystep_m), HAlign::kRight, VAlign::kMiddle);
+  }
+  tick_text({panel.x + 2.0, plot.y + plot.h + tick_px + 1.0}, "x [m]", HAlign::kLeft, VAlign::kTop);
+  tick_text({panel.x + 2.0, plot.y - f * 0.45}, "y [m]", HAlign::kLeft, VAlign::kBaseline);
+}
 
-  // Header: step/time label at the left, legend at the right.
+// Header: step/time label at the left, legend at the right.
+void draw_header(Panel& p, const Style& style, const std::string& header) {
+  const RectPx& plot = p.plot;
+  const double f = style.font_px;
   const double baseline = plot.y - f * 0.45;
-  items.push_back(Text{{plot.x + f * 0.5, baseline},
-                       header,
-                       f,
-                       kBlack,
-                       HAlign::kLeft,
-                       VAlign::kBaseline,
-                       Role::kStepLabel});
-  if (style.show_legend) {
-    const double lf = f * 0.9;
-    const double r = std::clamp(f * 0.3, 3.0, 6.0);
-    const Stroke mark{kAxisColour, 1.5, {}};
-    double x = plot.x + plot.w - text_width_px("desired", lf);
-    items.push_back(Text{{x, baseline},
-                         "desired",
-                         lf,
-                         kAxisColour,
-                         HAlign::kLeft,
-                         VAlign::kBaseline,
-                         Role::kLegend});
-    x -= r + f * 0.35;
-    items.push_back(Cross{{x, baseline - lf * 0.36}, r, mark, Role::kLegend});
-    x -= r + f * 1.2 + text_width_px("planned", lf);
-    items.push_back(Text{{x, baseline},
-                         "planned",
-                         lf,
-                         kAxisColour,
-                         HAlign::kLeft,
-                         VAlign::kBaseline,
-                         Role::kLegend});
-    x -= r + f * 0.35;
-    items.push_back(Circle{{x, baseline - lf * 0.36}, r, mark, std::nullopt, Role::kLegend});
-  }
+  p.items.push_back(
+      Text{{plot.x + f * 0.5, baseline}, header, f, kBlack, HAlign::kLeft, VAlign::kBaseline, Role::kStepLabel});
+  if (!style.show_legend) return;
+  const double lf = f * 0.9;
+  const double r = std::clamp(f * 0.3, 3.0, 6.0);
+  const Stroke mark{kAxisColour, 1.5, {}};
+  double x = plot.x + plot.w - text_width_px("desired", lf);
+  p.items.push_back(Text{{x, baseline}, "desired", lf, kAxisColour, HAlign::kLeft, VAlign::kBaseline, Role::kLegend});
+  x -= r + f * 0.35;
+  p.items.push_back(Cross{{x, baseline - lf * 0.36}, r, mark, Role::kLegend});
+  x -= r + f * 1.2 + text_width_px("planned", lf);
+  p.items.push_back(Text{{x, baseline}, "planned", lf, kAxisColour, HAlign::kLeft, VAlign::kBaseline, Role::kLegend});
+  x -= r + f * 0.35;
+  p.items.push_back(Circle{{x, baseline - lf * 0.36}, r, mark, std::nullopt, Role::kLegend});
+}
+
+}  // namespace
+
+void compose_panel(Scene& scene, const sim::RunRecord& run, int step, const sim::View& view, const RectPx& panel,
+                   const Style& style, const std::string& header) {
+  const sim::StepRecord& rec = step_record(run, step);
+  Panel p(scene.items, view, panel, style);
+  const std::vector<Body> bodies = bodies_of(run, rec);
+  p.items.push_back(Clip{p.plot});
+  draw_road(p, run.scenario.road);
+  draw_bodies(p, bodies);
+  draw_predictions(p, bodies, style);
+  draw_labels(p, bodies);
+  p.items.push_back(Clip{std::nullopt});
+  draw_axes(p, panel, style);
+  draw_header(p, style, header);
 }
 
 Scene compose(const sim::RunRecord& run, int step, const Style& style) {
