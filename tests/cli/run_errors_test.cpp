@@ -1,6 +1,7 @@
 // `dvp run` end to end: bad input is one line on stderr naming the file, exit code 2,
 // and no output file; good input writes a record identical for 1 and 2 threads.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -20,7 +21,8 @@ struct Result {
 };
 
 Result dvp(const std::string& args) {
-  const fs::path err = fs::temp_directory_path() / "dvp_cli_stderr.txt";
+  // One file per process: ctest -j runs the tests of this executable side by side.
+  const fs::path err = fs::temp_directory_path() / ("dvp_cli_stderr_" + std::to_string(::getpid()) + ".txt");
   const int status = std::system((std::string(DVP_BINARY) + " " + args + " >/dev/null 2>" + err.string()).c_str());
   std::ifstream in(err);
   std::stringstream s;
