@@ -9,13 +9,17 @@
 #include <stdexcept>
 #include <string>
 
+#include "dvp/base/printable.hpp"
+
 namespace dvp {
 
 class InputError : public std::runtime_error {
  public:
   // `where` is a file (optionally with :line:column), `what` says what was expected.
+  // Both may quote user text (an id, a key, a path): control characters in them are
+  // escaped (printable.hpp), so the message is always one line.
   InputError(const std::string& where, const std::string& what)
-      : std::runtime_error(fmt::format("{}: {}", where, what)) {}
+      : std::runtime_error(escape_control(fmt::format("{}: {}", where, what))) {}
 };
 
 // A check that ran fine on good input but failed (a golden image drifted, a budget was
