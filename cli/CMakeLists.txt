@@ -7,6 +7,7 @@ add_executable(dvp
   render.cpp
   figures.cpp
   frame_args.cpp video.cpp frames.cpp report.cpp
+  option_checks.cpp
 )
 target_link_libraries(dvp PRIVATE dvp::sim dvp_options CLI11::CLI11 fmt::fmt)
 target_link_libraries(dvp PRIVATE dvp::golden_frames)

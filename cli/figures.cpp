@@ -16,6 +16,7 @@
 #include "dvp/render/paper_figures.hpp"
 #include "dvp/sim/scenario.hpp"
 #include "dvp/sim/simulator.hpp"
+#include "option_checks.hpp"
 
 #ifndef DVP_SOURCE_DIR
 #error "cli/CMakeLists.txt defines DVP_SOURCE_DIR"
@@ -38,18 +39,15 @@ void add_figures_command(CLI::App& app) {
   cmd->add_option("--scenarios", args->scenarios, "Folder with the fig*.toml use-cases")
       ->capture_default_str();
   cmd->add_option("--only", args->only, "Just these figure numbers (e.g. --only 1,3)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(whole_number(1, 5));
   cmd->add_option("--width", args->width_px, "Figure width in pixels (points in PDF/SVG)")
-      ->check(CLI::Range(200, 8000))
+      ->check(whole_number(200, 8000))
       ->capture_default_str();
   cmd->add_option("--threads", args->threads, "Planning threads (0: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whole_number(0));
   cmd->callback([args] {
-    const std::set<int> only(args->only.begin(), args->only.end());
-    for (const int n : only) {
-      if (n < 1 || n > 5)
-        throw InputError("--only", fmt::format("no Fig. {} in the paper (1..5)", n));
-    }
+    const std::set<int> only(args->only.begin(), args->only.end());  // 1..5 (checked)
     std::error_code ec;
     std::filesystem::create_directories(args->out, ec);
     if (!std::filesystem::is_directory(args->out)) {

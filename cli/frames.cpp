@@ -11,6 +11,7 @@
 #include "dvp/reports/report.hpp"
 #include "dvp/sim/record.hpp"
 #include "frame_args.hpp"
+#include "option_checks.hpp"
 
 namespace dvp::cli {
 
@@ -28,7 +29,9 @@ void add_frames_command(CLI::App& app) {
       ->required();
   cmd->add_option("--backend", args->backend, "cairo or gl (OSMesa)")->capture_default_str();
   cmd->add_option("--size", args->size, "Frame WIDTHxHEIGHT in pixels")->capture_default_str();
-  cmd->add_option("--level", args->level, "zlib level 0..9 (1 is fast)")->capture_default_str();
+  cmd->add_option("--level", args->level, "zlib level 0..9 (1 is fast)")
+      ->check(whole_number(0, 9))
+      ->capture_default_str();
   cmd->callback([args] {
     render::FrameOptions frame;
     parse_frame_size(args->size, frame.width_px, frame.height_px);

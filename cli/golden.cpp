@@ -23,6 +23,7 @@
 #include "dvp/golden/frames.hpp"
 #include "dvp/golden/manifest.hpp"
 #include "dvp/render/png.hpp"
+#include "option_checks.hpp"
 
 namespace dvp::cli {
 namespace {
@@ -52,13 +53,13 @@ void add_golden_diff(CLI::App& golden_cmd) {
   cmd->add_option("b", args->b, "Second image (the actual picture)")->required();
   cmd->add_option("-o,--output", args->output, "Write the diff image here (PNG)");
   cmd->add_option("--threshold", args->options.threshold, "Per-pixel YIQ threshold, 0..1 (smaller is stricter)")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(finite_number(0.0, 1.0))
       ->capture_default_str();
   cmd->add_flag("--include-aa", args->options.include_aa, "Count anti-aliased pixels as mismatches");
   cmd->add_option("--max-mismatched", args->max_mismatched, "Mismatched pixels allowed (default 0)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whole_number(std::int64_t{0}));
   cmd->add_option("--max-mismatched-fraction", args->max_fraction, "Fraction of all pixels allowed to mismatch")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(finite_number(0.0, 1.0));
   cmd->callback([args] {
     golden::CompareOptions options = args->options;
     if (args->max_mismatched >= 0) options.max_mismatched_pixels = args->max_mismatched;

@@ -1,5 +1,6 @@
 // dvp: the one command-line program. Exit codes: 0 success, 1 internal failure (or a
-// failed check, e.g. golden drift), 2 bad input (one line on stderr naming the file).
+// failed check, e.g. golden drift), 2 bad input (one line on stderr naming the file or
+// the option). Everything printed here goes through escape_control: one line, always.
 #include <cstdio>
 #include <exception>
 
@@ -8,32 +9,47 @@
 
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/base/printable.hpp"
+#include "option_checks.hpp"
+
+namespace {
+
+void print_error(const std::string& line) { fmt::print(stderr, "dvp: {}\n", dvp::escape_control(line)); }
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"dvpsim: leaderless cooperative collision avoidance (desired vs planned)"};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all");
-  dvp::cli::add_run_command(app);
-  dvp::cli::add_check_command(app);
-  dvp::cli::add_golden_command(app);
-  dvp::cli::add_render_command(app);
-  dvp::cli::add_figures_command(app);
-  dvp::cli::add_video_command(app);
-  dvp::cli::add_frames_command(app);
-  dvp::cli::add_report_command(app);
+  try {
+    dvp::cli::add_run_command(app);
+    dvp::cli::add_check_command(app);
+    dvp::cli::add_golden_command(app);
+    dvp::cli::add_render_command(app);
+    dvp::cli::add_figures_command(app);
+    dvp::cli::add_video_command(app);
+    dvp::cli::add_frames_command(app);
+    dvp::cli::add_report_command(app);
+    dvp::cli::require_checked_numbers(app);
+  } catch (const std::exception& e) {
+    print_error(fmt::format("internal error: {}", e.what()));
+    return 1;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --help-all
+    print_error(dvp::cli::parse_error_line(app, e));
+    return 2;
   } catch (const dvp::InputError& e) {
-    fmt::print(stderr, "dvp: {}\n", e.what());
+    print_error(e.what());
     return 2;
   } catch (const dvp::CheckFailed& e) {
-    fmt::print(stderr, "dvp: {}\n", e.what());
+    print_error(e.what());
     return 1;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "dvp: internal error: {}\n", e.what());
+    print_error(fmt::format("internal error: {}", e.what()));
     return 1;
   }
   return 0;

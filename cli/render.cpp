@@ -15,6 +15,7 @@
 #include "dvp/render/frame.hpp"
 #include "dvp/render/output.hpp"
 #include "dvp/sim/record.hpp"
+#include "option_checks.hpp"
 
 namespace dvp::cli {
 namespace {
@@ -71,7 +72,7 @@ void add_render_command(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("run", args->run, "Run record (run.json)")->required();
-  cmd->add_option("--step", args->step, "Step to draw (0-based)")->required();
+  cmd->add_option("--step", args->step, "Step to draw (0-based)")->required()->check(whole_number(0));
   cmd->add_option("--backend", args->backend, "cairo (PNG/SVG/PDF) or gl (OSMesa, PNG)")
       ->capture_default_str();
   cmd->add_option("--size", args->size, "Canvas WIDTHxHEIGHT in pixels (points for SVG/PDF)")

@@ -24,6 +24,7 @@
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
 #include "frame_args.hpp"
+#include "option_checks.hpp"
 
 namespace dvp::cli {
 namespace {
@@ -106,13 +107,17 @@ void add_report_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--jobs", args->jobs,
                   "Use-cases run in parallel, 0: one per core (the output does not depend on it)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(whole_number(0))
       ->capture_default_str();
   cmd->add_option("--size", args->size, "Video frame WIDTHxHEIGHT in pixels")
       ->capture_default_str();
   cmd->add_option("--backend", args->backend, "cairo or gl (OSMesa)")->capture_default_str();
-  cmd->add_option("--fps", args->fps, "Video frames per second")->capture_default_str();
-  cmd->add_option("--crf", args->crf, "H.264 constant rate factor 0..51")->capture_default_str();
+  cmd->add_option("--fps", args->fps, "Video frames per second")
+      ->check(whole_number(1, 1000))
+      ->capture_default_str();
+  cmd->add_option("--crf", args->crf, "H.264 constant rate factor 0..51")
+      ->check(whole_number(0, 51))
+      ->capture_default_str();
   cmd->add_option("--preset", args->preset, "x264 preset")->capture_default_str();
   cmd->add_flag("--webm", args->webm, "Also encode VP9/WebM as a second <source>");
   cmd->add_option("--manifest", args->manifest, "Golden manifest to check the use-cases against")

@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "dvp/sim/record.hpp"
 #include "dvp/sim/simulator.hpp"
+#include "option_checks.hpp"
 #include "scenario_args.hpp"
 
 namespace dvp::cli {
@@ -18,7 +19,7 @@ void add_run_command(CLI::App& app) {
   auto args = std::make_shared<Args>();
   cmd->add_option("scenario", args->scenario, "Scenario file (TOML)")->required();
   cmd->add_option("-o,--output", args->output, "Run record to write (JSON)")->required();
-  cmd->add_option("--threads", args->threads, "Planning threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", args->threads, "Planning threads (0: all cores)")->check(whole_number(0));
   cmd->add_option("--weights", args->weights, "Base weight file instead of the built-in scenarios/weights.toml");
   cmd->callback([args] {
     const sim::Scenario scenario = load_scenario_with_weights(args->scenario, args->weights);

@@ -15,6 +15,7 @@
 #include "dvp/reports/video_writer.hpp"
 #include "dvp/sim/record.hpp"
 #include "frame_args.hpp"
+#include "option_checks.hpp"
 
 namespace dvp::cli {
 
@@ -31,9 +32,11 @@ void add_video_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "Video to write: .mp4 (H.264) or .webm (VP9)")
       ->required();
   cmd->add_option("--fps", args->fps, "Frames per second (25 = real time at 40 ms steps)")
+      ->check(whole_number(1, 1000))
       ->capture_default_str();
   cmd->add_option("--crf", args->crf,
                   "Constant rate factor (lower is better: 0..51 H.264, 0..63 VP9)")
+      ->check(whole_number(0, 63))
       ->capture_default_str();
   cmd->add_option("--preset", args->preset, "x264 preset (ultrafast .. veryslow)")
       ->capture_default_str();

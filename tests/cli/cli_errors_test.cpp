@@ -40,6 +40,62 @@ class CliErrors : public ::testing::Test {
 };
 fs::path CliErrors::dir_;
 
+// Class A: CLI11 parse and validation errors.
+TEST_F(CliErrors, NumberOptionsAreOneLineNamingTheOption) {
+  expect_one_line({"run", kScenario, "-o", out("x.json"), "--threads", "-1"},
+                  "dvp: --threads: expected a whole number >= 0, got -1");
+  expect_one_line({"run", kScenario, "-o", out("x.json"), "--threads", "abc"},
+                  "dvp: --threads: expected a whole number >= 0, got abc");
+  expect_one_line({"report", "--jobs", "-1"}, "dvp: --jobs: expected a whole number >= 0, got -1");
+  expect_one_line({"render", run_json(), "--step", "1e9", "-o", out("f.png")},
+                  "dvp: --step: expected a whole number >= 0, got 1e9");
+  expect_one_line({"run", kScenario, "-o", out("x.json"), "--threads", std::string(400, '9')},
+                  "dvp: --threads: expected a whole number >= 0, got 999999999999999999999999... (at most "
+                  "2147483647)");
+  expect_one_line({"video", run_json(), "-o", out("v.mp4"), "--fps", "0"},
+                  "dvp: --fps: expected a whole number in 1..1000, got 0");
+  expect_one_line({"figures", "-o", out("figs"), "--only", "1,7"}, "dvp: --only: expected a whole number in 1..5, got 7");
+  EXPECT_FALSE(fs::exists(dir_ / "x.json"));
+  EXPECT_FALSE(fs::exists(dir_ / "figs"));
+}
+
+TEST_F(CliErrors, FloatingOptionsMustBeFiniteAndInRange) {
+  const std::string png = DVP_SOURCE_DIR "/golden/baselines/cairo/fig1_two_mevs/step-0000.png";
+  expect_one_line({"golden", "diff", png, png, "--max-mismatched-fraction", "nan"},
+                  "dvp: --max-mismatched-fraction: expected a finite number in 0..1, got nan");
+  expect_one_line({"golden", "diff", png, png, "--threshold", "inf"},
+                  "dvp: --threshold: expected a finite number in 0..1, got inf");
+  expect_one_line({"golden", "diff", png, png, "--threshold", "1.5"},
+                  "dvp: --threshold: expected a finite number in 0..1, got 1.5");
+  EXPECT_EQ(run_dvp({"golden", "diff", png, png, "--threshold", "0.2", "--max-mismatched-fraction", "0"}).code, 0);
+}
+
+TEST_F(CliErrors, OtherParseErrorsAreOneLine) {
+  expect_one_line({}, "dvp: expected a command (see dvp --help)");
+  expect_one_line({"bogus"}, "dvp: bogus: unknown command (see dvp --help)");
+  expect_one_line({"golden", "bogus"}, "dvp: bogus: unknown command (see dvp golden --help)");
+  expect_one_line({"run", kScenario}, "dvp: --output: required (see dvp run --help)");
+  expect_one_line({"run", kScenario, "-o", out("x.json"), "--bogus"},
+                  "dvp: --bogus: unexpected argument (see dvp run --help)");
+  expect_one_line({"run", kScenario, "-o", out("x.json"), "--threads"}, "dvp: --threads: expected a value after it");
+  expect_some_line({"run", kScenario, "-o", out("x.json"), "a", "b"});
+  expect_some_line({"render", run_json(), "--step", "1", "-o", out("f.png"), "--backend"});
+}
+
+TEST_F(CliErrors, HelpStillPrintsTheFullText) {
+  const DvpResult top = run_dvp({"--help"});
+  EXPECT_EQ(top.code, 0) << top.err;
+  for (const char* sub : {"run", "check", "render", "figures", "video", "frames", "report", "golden"}) {
+    EXPECT_NE(top.out.find(sub), std::string::npos) << sub << "\n" << top.out;
+  }
+  const DvpResult run = run_dvp({"run", "--help"});
+  EXPECT_EQ(run.code, 0) << run.err;
+  EXPECT_NE(run.out.find("--threads"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("--weights"), std::string::npos) << run.out;
+  EXPECT_EQ(run.err, "");
+  EXPECT_EQ(run_dvp({"--help-all"}).code, 0);
+}
+
 // Class D: control characters in user strings.
 TEST(EscapeControl, WritesEveryControlCharacterVisibly) {
   using dvp::escape_control;
