@@ -15,29 +15,11 @@
 #include "dvp/render/frame.hpp"
 #include "dvp/render/output.hpp"
 #include "dvp/sim/record.hpp"
+#include "frame_args.hpp"
 #include "option_checks.hpp"
 
 namespace dvp::cli {
 namespace {
-
-render::Backend parse_backend(const std::string& s) {
-  if (s == "cairo") return render::Backend::kCairo;
-  if (s == "gl") return render::Backend::kGl;
-  throw InputError("--backend", fmt::format("unknown backend '{}' (expected cairo or gl)", s));
-}
-
-void parse_size(const std::string& s, int& w, int& h) {
-  const auto x = s.find('x');
-  auto number = [&](std::string_view part, int& out) {
-    const auto r = std::from_chars(part.data(), part.data() + part.size(), out);
-    return r.ec == std::errc() && r.ptr == part.data() + part.size() && out > 0 && out <= 16384;
-  };
-  const std::string_view v(s);
-  if (x == std::string::npos || !number(v.substr(0, x), w) || !number(v.substr(x + 1), h)) {
-    throw InputError("--size",
-                     fmt::format("'{}' is not WIDTHxHEIGHT in pixels (1..16384 each)", s));
-  }
-}
 
 sim::View parse_view(const std::string& s) {
   std::vector<double> v;
@@ -84,10 +66,10 @@ void add_render_command(CLI::App& app) {
                 "Also draw HDVs' constant-velocity predictions");
   cmd->add_option("-o,--output", args->output, "Image to write: .png, .svg or .pdf")->required();
   cmd->callback([args] {
-    const render::Backend backend = parse_backend(args->backend);
+    const render::Backend backend = parse_frame_backend(args->backend);
     render::check_output(args->output, backend);
     render::FrameOptions options;
-    parse_size(args->size, options.width_px, options.height_px);
+    parse_frame_size(args->size, options.width_px, options.height_px);
     if (!args->view.empty()) options.view = parse_view(args->view);
     options.show_hdv_predictions = args->hdv_predictions;
     const sim::RunRecord run = sim::read_run(args->run);

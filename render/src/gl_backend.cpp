@@ -14,9 +14,11 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <vector>
 
+#include "dvp/base/error.hpp"
 #include "font.hpp"
 #include "gl_context.hpp"
 
@@ -131,12 +133,19 @@ struct GlState {
     const int s = std::clamp(want_samples, 0, static_cast<int>(max_samples));
     GLint max_rb = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_rb);
-    if (w > max_rb || h > max_rb) {
-      throw std::runtime_error(
-          fmt::format("GL: framebuffer {}x{} exceeds the driver's limit {}", w, h, max_rb));
-    }
+    // A size the driver cannot do is the user's choice of size and backend, not a bug:
+    // one InputError line, and the state stays usable for the next, smaller frame.
+    const auto refuse = [&](const std::string& why) {
+      release();
+      throw InputError("--backend gl",
+                       fmt::format("cannot make a {}x{} framebuffer ({}); use a smaller --size or --backend cairo",
+                                   w, h, why));
+    };
+    if (w > max_rb || h > max_rb) refuse(fmt::format("the driver's limit is {} a side", max_rb));
     if (w == fb_w && h == fb_h && s == samples) return;
     release();
+    for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {
+    }  // start from a clean error state
     glGenFramebuffers(1, &msaa_fbo);
     glGenRenderbuffers(1, &msaa_rb);
     glBindRenderbuffer(GL_RENDERBUFFER, msaa_rb);
@@ -149,10 +158,15 @@ struct GlState {
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
     glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_rb);
+    if (const GLenum err = glGetError(); err != GL_NO_ERROR) {
+      refuse(err == GL_OUT_OF_MEMORY ? std::string("out of memory")
+                                     : fmt::format("GL error 0x{:x}", static_cast<unsigned>(err)));
+    }
     for (const GLuint fbo : {msaa_fbo, resolve_fbo}) {
       glBindFramebuffer(GL_FRAMEBUFFER, fbo);
       if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-        throw std::runtime_error("GL: incomplete framebuffer");
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        refuse(fmt::format("{} samples: incomplete framebuffer, out of memory?", s));
       }
     }
     fb_w = w;

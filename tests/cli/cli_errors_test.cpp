@@ -96,6 +96,20 @@ TEST_F(CliErrors, HelpStillPrintsTheFullText) {
   EXPECT_EQ(run_dvp({"--help-all"}).code, 0);
 }
 
+TEST_F(CliErrors, FrameSizeHasOneLimitForEveryCommand) {
+  const std::string too_large = "dvp: --size: 16384x16384 is too large (at most 8192 pixels a side and 33554432 in all)";
+  expect_one_line({"video", run_json(), "-o", out("v.mp4"), "--size", "16384x16384"}, too_large);
+  expect_one_line({"render", run_json(), "--backend", "gl", "--size", "16384x16384", "--step", "1", "-o", out("f.png")},
+                  too_large);
+  expect_one_line({"frames", run_json(), "-o", out("frames"), "--size", "8192x8192"},
+                  "dvp: --size: 8192x8192 is too large (at most 8192 pixels a side and 33554432 in all)");
+  expect_one_line({"render", run_json(), "--size", "9000x10", "--step", "1", "-o", out("f.png")},
+                  "dvp: --size: 9000x10 is too large (at most 8192 pixels a side and 33554432 in all)");
+  expect_one_line({"video", run_json(), "-o", out("v.mp4"), "--size", "0x10"},
+                  "dvp: --size: '0x10' is not WIDTHxHEIGHT in pixels (e.g. 1280x480)");
+  for (const char* f : {"v.mp4", "frames", "f.png"}) EXPECT_FALSE(fs::exists(dir_ / f)) << f;
+}
+
 // Class D: control characters in user strings.
 TEST(EscapeControl, WritesEveryControlCharacterVisibly) {
   using dvp::escape_control;

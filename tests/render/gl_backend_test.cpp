@@ -6,6 +6,7 @@
 #include <thread>
 #include <vector>
 
+#include "dvp/base/error.hpp"
 #include "dvp/render/compose.hpp"
 #include "test_runs.hpp"
 #include "test_scenes.hpp"
@@ -21,6 +22,20 @@ TEST(GlBackend, DrawsWithoutADisplay) {
   const Image img = draw_gl(known_scene());
   EXPECT_EQ(img.width, 200);
   EXPECT_EQ(img.height, 100);
+}
+
+TEST(GlBackend, AFramebufferTheDriverCannotMakeIsOneInputError) {
+  // 200x100 supersampled 200 times: 40000x20000, beyond any driver's renderbuffer limit.
+  try {
+    (void)draw_gl(known_scene(), GlOptions{200, 4});
+    ADD_FAILURE() << "a 40000x20000 framebuffer was accepted";
+  } catch (const dvp::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("--backend gl: cannot make a 40000x20000 framebuffer (the driver's limit is ", 0), 0u)
+        << what;
+  }
+  // The thread's GL state is still usable for a frame of a possible size.
+  expect_known_scene_pixels(draw_gl(known_scene()));
 }
 
 TEST(GlBackend, KnownPixelsHaveTheirColours) { expect_known_scene_pixels(draw_gl(known_scene())); }

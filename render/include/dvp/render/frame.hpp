@@ -2,6 +2,7 @@
 // One step of a run as a figure-style frame: compose(record, step, style) -> Scene,
 // then a backend draws the Scene. This header is the short way for callers (golden/,
 // reports/, cli/) that only want pixels.
+#include <cstdint>
 #include <optional>
 
 #include "dvp/render/image.hpp"
@@ -10,6 +11,15 @@
 namespace dvp::render {
 
 enum class Backend { kCairo, kGl };
+
+// The largest frame dvpsim draws, writes or encodes: each side at most 8192 pixels and
+// at most 2^25 pixels in all (8192x4096; 8K UHD, 7680x4320, fits). Cairo could draw up to
+// 32767 a side, but OSMesa's 4x multisampled framebuffer of 16384x16384 is incomplete,
+// and memory grows with the area: measured here, a GL frame of 8192x8192 takes 2 GB and
+// libx264 (preset medium) 7.3 GB of look-ahead frames to encode it, half that at the
+// limit. Every --size goes through cli/frame_args.cpp, which enforces this.
+inline constexpr int kMaxFrameSidePx = 8192;
+inline constexpr std::int64_t kMaxFramePixels = std::int64_t{1} << 25;
 
 struct FrameOptions {
   int width_px = 1600;

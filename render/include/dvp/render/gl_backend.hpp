@@ -16,7 +16,9 @@ struct GlOptions {
   int msaa_samples = 4;  // per framebuffer pixel (clamped to what the driver offers)
 };
 
-// Throws std::runtime_error if no offscreen GL context can be created.
+// Throws std::runtime_error if no offscreen GL context can be created, and InputError
+// (one line, "--backend gl: ...") if the driver cannot make a framebuffer of the scene's
+// size (beyond its limit, or out of memory).
 Image draw_gl(const Scene& scene, const GlOptions& options = {});
 
 }  // namespace dvp::render
