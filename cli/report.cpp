@@ -1,5 +1,6 @@
 // dvp report [SCENARIOS...] [-o DIR] [--jobs N] [--size WxH] [--backend cairo|gl]
 //            [--fps N] [--crf N] [--preset P] [--webm] [--manifest FILE] [--no-golden]
+//            [--verbose]
 // The main job: every use-case (default: the built-in suite, scenarios/*.toml except
 // weights.toml) is simulated, recorded, rendered, encoded, checked against the golden
 // baselines of golden/manifest.toml and summarised in
@@ -23,6 +24,7 @@
 
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/reports/video_writer.hpp"
 #include "frame_args.hpp"
 #include "option_checks.hpp"
 
@@ -97,7 +99,7 @@ void add_report_command(CLI::App& app) {
     std::string output = "out/report", backend = "cairo", size = "1280x480", preset = "medium";
     int jobs = 0, fps = 25, crf = 18;
     std::string manifest = DVP_SOURCE_DIR "/golden/manifest.toml";
-    bool webm = false, no_golden = false;
+    bool webm = false, no_golden = false, verbose = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("scenarios", args->scenarios,
@@ -123,7 +125,9 @@ void add_report_command(CLI::App& app) {
   cmd->add_option("--manifest", args->manifest, "Golden manifest to check the use-cases against")
       ->capture_default_str();
   cmd->add_flag("--no-golden", args->no_golden, "Skip the golden check");
+  cmd->add_flag("--verbose", args->verbose, "Show the encoder's (libav*, libx264) own log on stderr");
   cmd->callback([args] {
+    reports::set_libav_logging(args->verbose);
     reports::ReportOptions options;
     if (args->scenarios.empty()) {
       options.scenarios = reports::suite_scenarios(DVP_SOURCE_DIR "/scenarios");

@@ -1,5 +1,5 @@
 // dvp video RUN.json -o run.mp4|run.webm [--fps N] [--crf N] [--preset P] [--backend cairo|gl]
-//           [--size WxH]
+//           [--size WxH] [--verbose]
 // Every step of the run is one frame, rendered and pushed straight to the encoder (no
 // PNGs in between). .mp4 is H.264 (libx264), .webm is VP9. Bad input or an unwritable
 // path: one line, exit 2, no file left behind.
@@ -26,6 +26,7 @@ void add_video_command(CLI::App& app) {
     std::string run, output, backend = "cairo", size = "1280x480", preset = "medium";
     int fps = 25;
     int crf = 18;
+    bool verbose = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("run", args->run, "Run record (run.json)")->required();
@@ -43,7 +44,9 @@ void add_video_command(CLI::App& app) {
   cmd->add_option("--backend", args->backend, "cairo or gl (OSMesa)")->capture_default_str();
   cmd->add_option("--size", args->size, "Frame WIDTHxHEIGHT in pixels (odd sizes are padded)")
       ->capture_default_str();
+  cmd->add_flag("--verbose", args->verbose, "Show the encoder's (libav*, libx264) own log on stderr");
   cmd->callback([args] {
+    reports::set_libav_logging(args->verbose);
     reports::VideoOptions options;
     const std::string ext = std::filesystem::path(args->output).extension().string();
     if (ext == ".mp4") {

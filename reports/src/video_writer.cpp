@@ -5,6 +5,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cstdarg>
+#include <cstdio>
 #include <cstring>
 #include <mutex>
 #include <stdexcept>
@@ -22,6 +25,7 @@ extern "C" {
 
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/base/printable.hpp"
 
 namespace dvp::reports {
 namespace fs = std::filesystem;
@@ -59,6 +63,13 @@ std::string libav_versions() {
                      version_text(swscale_version()));
 }
 
+const std::vector<std::string>& x264_presets() {
+  // x264_preset_names (x264.h), fastest first.
+  static const std::vector<std::string> names{"ultrafast", "superfast", "veryfast", "faster", "fast",
+                                              "medium",    "slow",      "slower",   "veryslow", "placebo"};
+  return names;
+}
+
 void validate(const VideoOptions& options) {
   if (options.fps <= 0 || options.fps > 1000) {
     throw InputError("--fps", fmt::format("expected a frame rate in 1..1000, got {}", options.fps));
@@ -68,16 +79,52 @@ void validate(const VideoOptions& options) {
     throw InputError("--crf", fmt::format("expected 0..{} for {}, got {}", max_crf,
                                           encoder_name(options.codec), options.crf));
   }
+  // Checked for VP9 too: the report encodes both from the same options.
+  const auto& presets = x264_presets();
+  if (std::find(presets.begin(), presets.end(), options.preset) == presets.end()) {
+    throw InputError("--preset", fmt::format("unknown x264 preset '{}' (expected {})", options.preset,
+                                             fmt::join(presets, ", ")));
+  }
 }
 
 namespace {
-// libx264 and libavformat log statistics at info level on stderr; keep only errors so
-// the CLI's progress output stays readable.
-void quiet_libav_logging() {
-  static std::once_flag once;
-  std::call_once(once, [] { av_log_set_level(AV_LOG_ERROR); });
+
+// libav* and libx264 log on stderr, in several lines per problem (statistics at info
+// level, an error and then the list of what was possible). The one-line-error promise
+// needs them quiet: by default nothing is printed, and the last error line is kept (per
+// thread, the thread that calls the encoder) to explain a failing call in the
+// InputError. set_libav_logging(true) (dvp video/report --verbose) prints them again.
+std::atomic<bool> libav_verbose{false};
+thread_local std::string last_libav_error;
+
+void libav_log(void* context, int level, const char* format, va_list args) {
+  if (level <= AV_LOG_ERROR) {
+    va_list copy;
+    va_copy(copy, args);
+    char text[512];
+    std::vsnprintf(text, sizeof text, format, copy);
+    va_end(copy);
+    std::string line = text;
+    while (!line.empty() && (line.back() == '\n' || line.back() == ' ')) line.pop_back();
+    const AVClass* cls = context != nullptr ? *static_cast<AVClass**>(context) : nullptr;
+    if (cls != nullptr && cls->item_name != nullptr) line = std::string(cls->item_name(context)) + ": " + line;
+    if (!line.empty()) last_libav_error = escape_control(line);
+  }
+  if (libav_verbose) av_log_default_callback(context, level, format, args);
 }
+
+void install_libav_logging() {
+  static std::once_flag once;
+  std::call_once(once, [] { av_log_set_callback(libav_log); });
+}
+
 }  // namespace
+
+void set_libav_logging(bool verbose) {
+  install_libav_logging();
+  libav_verbose = verbose;
+  av_log_set_level(verbose ? AV_LOG_INFO : AV_LOG_ERROR);
+}
 
 struct VideoWriter::Impl {
   fs::path target;
@@ -101,7 +148,11 @@ struct VideoWriter::Impl {
   [[noreturn]] void fail(const std::string& what) const { throw InputError(target.string(), what); }
 
   void check(int ret, const char* doing) const {
-    if (ret < 0) fail(fmt::format("{} failed: {}", doing, av_error_text(ret)));
+    if (ret >= 0) return;
+    std::string why = av_error_text(ret);
+    if (!last_libav_error.empty()) why += fmt::format(" ({})", last_libav_error);
+    last_libav_error.clear();
+    fail(fmt::format("{} failed: {}", doing, why));
   }
 
   // Sends `f` (nullptr flushes) and writes every packet the encoder returns.
@@ -143,7 +194,8 @@ struct VideoWriter::Impl {
 
 VideoWriter::VideoWriter(const fs::path& file, int width, int height, const VideoOptions& options)
     : impl_(std::make_unique<Impl>()) {
-  quiet_libav_logging();
+  install_libav_logging();
+  last_libav_error.clear();
   Impl& m = *impl_;
   m.target = file;
   m.options = options;

@@ -96,6 +96,18 @@ TEST_F(CliErrors, HelpStillPrintsTheFullText) {
   EXPECT_EQ(run_dvp({"--help-all"}).code, 0);
 }
 
+// Class B: third-party logs and limits.
+TEST_F(CliErrors, VideoPresetIsCheckedUpFront) {
+  expect_one_line({"video", run_json(), "-o", out("v.mp4"), "--preset", "bogus"},
+                  "dvp: --preset: unknown x264 preset 'bogus' (expected ultrafast, superfast, veryfast, faster, fast, "
+                  "medium, slow, slower, veryslow, placebo)");
+  expect_one_line({"report", kShortScenario, "-o", out("rep"), "--preset", "bogus"},
+                  "dvp: --preset: unknown x264 preset 'bogus' (expected ultrafast, superfast, veryfast, faster, fast, "
+                  "medium, slow, slower, veryslow, placebo)");
+  EXPECT_FALSE(fs::exists(dir_ / "v.mp4"));
+  EXPECT_FALSE(fs::exists(dir_ / "rep"));
+}
+
 TEST_F(CliErrors, FrameSizeHasOneLimitForEveryCommand) {
   const std::string too_large = "dvp: --size: 16384x16384 is too large (at most 8192 pixels a side and 33554432 in all)";
   expect_one_line({"video", run_json(), "-o", out("v.mp4"), "--size", "16384x16384"}, too_large);
@@ -108,6 +120,15 @@ TEST_F(CliErrors, FrameSizeHasOneLimitForEveryCommand) {
   expect_one_line({"video", run_json(), "-o", out("v.mp4"), "--size", "0x10"},
                   "dvp: --size: '0x10' is not WIDTHxHEIGHT in pixels (e.g. 1280x480)");
   for (const char* f : {"v.mp4", "frames", "f.png"}) EXPECT_FALSE(fs::exists(dir_ / f)) << f;
+}
+
+TEST_F(CliErrors, EncoderLogsOnlyWithVerbose) {
+  const DvpResult quiet = run_dvp({"video", run_json(), "-o", out("q.mp4"), "--size", "64x32"});
+  EXPECT_EQ(quiet.code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
+  const DvpResult verbose = run_dvp({"video", run_json(), "-o", out("w.mp4"), "--size", "64x32", "--verbose"});
+  EXPECT_EQ(verbose.code, 0) << verbose.err;
+  EXPECT_NE(verbose.err.find("libx264"), std::string::npos) << verbose.err;
 }
 
 // Class D: control characters in user strings.

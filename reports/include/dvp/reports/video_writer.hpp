@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "dvp/render/image.hpp"
 
@@ -29,8 +30,15 @@ struct VideoOptions {
   std::string preset = "medium";
 };
 
-// Throws InputError for bad options (fps <= 0, crf out of range).
+// Throws InputError for bad options (fps <= 0, crf out of range, a preset x264 does not
+// have).
 void validate(const VideoOptions& options);
+// The presets libx264 accepts, fastest first ("ultrafast" .. "placebo").
+const std::vector<std::string>& x264_presets();
+
+// libav* and libx264 print nothing by default (an encoder failure is one InputError
+// line that quotes their last error); verbose restores their log on stderr. Process-wide.
+void set_libav_logging(bool verbose);
 
 class VideoWriter {
  public:
