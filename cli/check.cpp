@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/base/printable.hpp"
 #include "dvp/reports/report.hpp"
 #include "dvp/sim/behaviour.hpp"
 #include "dvp/sim/simulator.hpp"
@@ -32,7 +33,7 @@ void add_check_command(CLI::App& app) {
       const auto run = sim::simulate(load_scenario_with_weights(f, args->weights));
       fmt::print("{}\n", outcome_line(run));
       for (const auto& c : sim::paper_checks(run)) {
-        fmt::print("  {} {:<66} measured {:.3f}\n", c.pass ? "pass" : "FAIL", c.name, c.measured);
+        fmt::print("  {} {:<66} measured {:.3f}\n", c.pass ? "pass" : "FAIL", escape_control(c.name), c.measured);
         failed += !c.pass;
         ++total;
       }

@@ -11,6 +11,7 @@
 
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/base/printable.hpp"
 #include "dvp/render/compose.hpp"
 #include "dvp/render/output.hpp"
 #include "dvp/render/paper_figures.hpp"
@@ -76,7 +77,7 @@ void add_figures_command(CLI::App& app) {
       for (const char* ext : {".pdf", ".svg", ".png"})
         render::write_scene(scene, base.string() + ext);
       fmt::print("Fig. {}: {} steps {} -> {}.{{pdf,svg,png}}\n", job.figure.number,
-                 job.scenario.name, steps, base.string());
+                 escape_control(job.scenario.name), steps, escape_control(base.string()));
     }
   });
 }

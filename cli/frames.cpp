@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/base/printable.hpp"
 #include "dvp/reports/png_sequence.hpp"
 #include "dvp/reports/report.hpp"
 #include "dvp/sim/record.hpp"
@@ -45,7 +46,7 @@ void add_frames_command(CLI::App& app) {
     for (std::size_t s = 0; s < run.steps.size(); ++s) {
       writer.push(render::render_frame(run, static_cast<int>(s), frame, backend));
     }
-    fmt::print("{}: {} frames ({}x{})\n", writer.folder().string(), writer.frames_written(),
+    fmt::print("{}: {} frames ({}x{})\n", escape_control(writer.folder().string()), writer.frames_written(),
                frame.width_px, frame.height_px);
   });
 }

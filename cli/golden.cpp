@@ -18,6 +18,7 @@
 
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/base/printable.hpp"
 #include "dvp/golden/check.hpp"
 #include "dvp/golden/compare.hpp"
 #include "dvp/golden/frames.hpp"
@@ -131,14 +132,16 @@ void add_golden_check(CLI::App& golden_cmd) {
     const golden::CheckReport report = golden::check(selected.manifest, selected.cases, selected.frames(), options);
     for (const auto& o : report.outcomes) {
       if (o.status == golden::CaseStatus::kPass) {
-        fmt::print("pass    {}  ({} mismatched, budget {})\n", o.golden_case.id, o.diff ? o.diff->mismatched : 0,
-                   o.diff ? o.diff->budget : 0);
+        fmt::print("pass    {}  ({} mismatched, budget {})\n", escape_control(o.golden_case.id),
+                   o.diff ? o.diff->mismatched : 0, o.diff ? o.diff->budget : 0);
       } else {
-        fmt::print("{}\n", golden::failure_text(o, report.version_differences));
+        fmt::print("{}\n", escape_control(golden::failure_text(o, report.version_differences)));
       }
     }
     fmt::print("{}\n", report.summary());
-    if (!args->output.empty()) fmt::print("report: {}\n", (std::filesystem::path(args->output) / "golden.html").string());
+    if (!args->output.empty()) {
+      fmt::print("report: {}\n", escape_control((std::filesystem::path(args->output) / "golden.html").string()));
+    }
     if (!report.passed()) throw CheckFailed(fmt::format("golden check failed: {}", report.summary()));
   });
 }
@@ -159,11 +162,16 @@ void add_golden_update(CLI::App& golden_cmd) {
     options.missing_only = args->missing_only;
     options.machine_versions = golden::machine_versions();
     const golden::UpdateReport report = golden::update(selected.manifest, selected.cases, selected.frames(), options);
-    for (const auto& c : report.changed) fmt::print("wrote   {}  {}  ({})\n", c.id, c.baseline.string(), c.reason);
-    for (const auto& e : report.errors) fmt::print("ERROR   {}\n", e);
+    for (const auto& c : report.changed) {
+      fmt::print("wrote   {}  {}  ({})\n", escape_control(c.id), escape_control(c.baseline.string()),
+                 escape_control(c.reason));
+    }
+    for (const auto& e : report.errors) fmt::print("ERROR   {}\n", escape_control(e));
     fmt::print("{} baselines written, {} unchanged, {} errors{}\n", report.changed.size(), report.unchanged.size(),
                report.errors.size(),
-               report.changed.empty() ? "" : fmt::format("; versions recorded in {}", selected.manifest.versions_file().string()));
+               report.changed.empty() ? ""
+                                      : fmt::format("; versions recorded in {}",
+                                                    escape_control(selected.manifest.versions_file().string())));
     if (!report.errors.empty()) throw CheckFailed(fmt::format("golden update: {} cases failed to render", report.errors.size()));
   });
 }

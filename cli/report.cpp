@@ -24,6 +24,7 @@
 
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/base/printable.hpp"
 #include "dvp/reports/video_writer.hpp"
 #include "frame_args.hpp"
 #include "option_checks.hpp"
@@ -66,14 +67,14 @@ class ProgressPrinter {
           overall > 0.02 ? clock_text(elapsed * (1.0 - overall) / overall) : std::string("--:--");
       std::string line = fmt::format("\r[{}{}] {:3.0f}% {}/{} {}: {} ETA {}",
                                      std::string(filled, '#'), std::string(kWidth - filled, '.'),
-                                     100.0 * overall, finished, e.total, e.item, e.stage, eta);
+                                     100.0 * overall, finished, e.total, escape_control(e.item), e.stage, eta);
       if (line.size() < last_width_) line += std::string(last_width_ - line.size(), ' ');
       last_width_ = line.size();
       std::fputs(line.c_str(), stderr);
       std::fflush(stderr);
     } else if (stage_changed) {
-      fmt::print(stderr, "report: [{}/{}] {}: {} ({} elapsed)\n", e.index + 1, e.total, e.item,
-                 e.stage, clock_text(elapsed));
+      fmt::print(stderr, "report: [{}/{}] {}: {} ({} elapsed)\n", e.index + 1, e.total,
+                 escape_control(e.item), e.stage, clock_text(elapsed));
     }
   }
 
@@ -156,7 +157,7 @@ void add_report_command(CLI::App& app) {
     printer.finish();
     int collided = 0, golden_failed = 0, lane_changes = 0;
     for (const auto& u : result.use_cases) {
-      fmt::print("{}\n", u.outcome_line);
+      fmt::print("{}\n", escape_control(u.outcome_line));
       collided += u.page.metrics.collisions > 0 ? 1 : 0;
       golden_failed += u.page.golden == reports::GoldenStatus::kFail ? 1 : 0;
       lane_changes += u.page.metrics.lane_changes;
@@ -165,7 +166,7 @@ void add_report_command(CLI::App& app) {
         "report: {} use-cases, {} with collisions, {} lane changes, {} golden failures, {:.1f} s "
         "-> {}\n",
         result.use_cases.size(), collided, lane_changes, golden_failed, result.totals.wall_s,
-        result.index.string());
+        escape_control(result.index.string()));
     if (golden_failed > 0) {
       throw CheckFailed(fmt::format("{} use-case(s) drifted from their golden images; see {}",
                                     golden_failed, result.index.string()));

@@ -11,6 +11,7 @@
 
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/base/printable.hpp"
 #include "dvp/reports/report.hpp"
 #include "dvp/reports/video_writer.hpp"
 #include "dvp/sim/record.hpp"
@@ -73,7 +74,7 @@ void add_video_command(CLI::App& app) {
       writer->push(image);
     }
     writer->close();
-    fmt::print("{}: {} frames, {}x{}, {:.2f} s at {} fps ({})\n", args->output,
+    fmt::print("{}: {} frames, {}x{}, {:.2f} s at {} fps ({})\n", escape_control(args->output),
                writer->frames_pushed(), writer->encoded_width(), writer->encoded_height(),
                static_cast<double>(writer->frames_pushed()) / options.fps, options.fps,
                reports::encoder_name(options.codec));

@@ -7,6 +7,7 @@
 
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/base/printable.hpp"
 #include "dvp/render/png.hpp"
 
 namespace dvp::golden {
@@ -211,9 +212,12 @@ UpdateReport update(const Manifest& manifest, const std::vector<GoldenCase>& cas
 }
 
 std::string html_escape(std::string_view text) {
+  // Control characters first (XML 1.0 forbids most of C0; a newline would split an id
+  // that should read as one): escape_control writes them as visible \n, \x1b, ...
+  const std::string printable = escape_control(text);
   std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
+  out.reserve(printable.size());
+  for (char c : printable) {
     switch (c) {
       case '&':
         out += "&amp;";

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include FT_TRUETYPE_TABLES_H
 
+#include "dvp/base/printable.hpp"
+
 #ifndef DVP_FONT_FILE
 #define DVP_FONT_FILE "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
 #endif
@@ -92,7 +94,9 @@ Layout layout(const std::string& utf8, double size_px) {
   FT_Face face = lib.face;
   Layout out;
   double pen = 0.0;
-  for (const std::uint32_t cp : decode_utf8(utf8)) {
+  // A control character in a label (an id from a scenario) has no glyph: draw it as its
+  // visible escape ("\n", "\x1b"), as every other output shows it.
+  for (const std::uint32_t cp : decode_utf8(escape_control(utf8))) {
     const FT_UInt index = FT_Get_Char_Index(face, cp);
     double advance = 0.0;
     if (FT_Load_Glyph(face, index, FT_LOAD_NO_SCALE | FT_LOAD_NO_BITMAP) == 0) {

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "dvp/base/error.hpp"
+#include "dvp/base/printable.hpp"
 
 namespace dvp::reports {
 namespace {
@@ -181,10 +182,12 @@ std::string outcome_line(const std::string& name, const RunMetrics& m) {
   const std::string gap = std::isfinite(m.min_separation.gap_m)
                               ? fmt::format("{:.2f} m", m.min_separation.gap_m)
                               : std::string("-");
-  return fmt::format(
+  // Names and ids come from the scenario: printed on a terminal, they must not carry a
+  // newline or an escape sequence.
+  return escape_control(fmt::format(
       "{}: {} collision{} (cost {:.1f}), speed kept{}, {} lane change{}, min gap {}, score {:.2f}",
       name, m.collisions, m.collisions == 1 ? "" : "s", m.collision_cost,
-      speeds.empty() ? " -" : speeds, m.lane_changes, m.lane_changes == 1 ? "" : "s", gap, m.score);
+      speeds.empty() ? " -" : speeds, m.lane_changes, m.lane_changes == 1 ? "" : "s", gap, m.score));
 }
 
 }  // namespace dvp::reports

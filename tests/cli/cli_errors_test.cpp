@@ -159,4 +159,69 @@ TEST_F(CliErrors, ControlCharactersInPathsAreEscapedInErrors) {
   EXPECT_EQ(r.err, "dvp: " + dvp::escape_control(name) + ": cannot open scenario file (missing or unreadable)\n");
 }
 
+// Ids and names with control characters: the loader may refuse them (one line), or
+// accept them; then every summary line and page shows them escaped.
+TEST_F(CliErrors, ControlCharactersInIdsNeverReachTheTerminalOrPagesRaw) {
+  std::ifstream in(kShortScenario);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  replace("name = \"browser_xss\"", "name = \"ctl\\u001b[31mred\"");
+  replace("id = \"M1\"", "id = \"A\\nsecond line\"");
+  const fs::path scenario = dir_ / "control.toml";
+  std::ofstream(scenario) << text;
+  const DvpResult run = run_dvp({"run", scenario.string(), "-o", out("control.json")});
+  if (run.code == 2) {  // refused at load time: one line, escaped
+    EXPECT_EQ(count_lines(run.err), 1) << run.err;
+    EXPECT_FALSE(has_raw_control(run.err)) << run.err;
+    return;
+  }
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_EQ(run.out,
+            "ctl\\x1b[31mred: 0 collisions (cost 0.0), speed kept A\\nsecond line 0.92 M2 1.01, 0 lane changes, min "
+            "gap 0.27 m, score 0.13\n");
+  const DvpResult report =
+      run_dvp({"report", scenario.string(), "-o", out("control-report"), "--size", "160x60", "--no-golden"});
+  ASSERT_EQ(report.code, 0) << report.err;
+  EXPECT_FALSE(has_raw_control(report.out)) << report.out;
+  EXPECT_FALSE(has_raw_control(report.err)) << report.err;
+  int pages = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir_ / "control-report")) {
+    const auto ext = e.path().extension();
+    if (ext != ".html" && ext != ".svg") continue;
+    ++pages;
+    const std::string page = dvp_test::read_text(e.path());
+    EXPECT_FALSE(has_raw_control(page)) << e.path();
+    if (ext == ".html") {
+      EXPECT_NE(page.find("ctl\\x1b[31mred"), std::string::npos) << e.path();
+    }
+  }
+  EXPECT_GE(pages, 3);
+  EXPECT_NE(dvp_test::read_text(dir_ / "control-report" / "index.html").find("A\\nsecond line"), std::string::npos);
+}
+
+// The golden check printout: case ids come from scenario file names.
+TEST_F(CliErrors, GoldenCheckPrintsIdsEscaped) {
+  const fs::path g = dir_ / "golden-control";
+  fs::create_directories(g);
+  fs::copy_file(kShortScenario, g / "x\x1b[31m.toml");
+  std::ofstream(g / "manifest.toml") << "schema = \"dvpsim.golden/1\"\nscenarios_dir = \".\"\nbaselines_dir = "
+                                        "\"baselines\"\nwidth_px = 80\nheight_px = 30\n"
+                                        "[backends.cairo]\nthreshold = 0.1\ninclude_aa = false\n"
+                                        "max_mismatched_pixels = 0\n"
+                                        "[[entries]]\nscenario = \"x\\u001b[31m.toml\"\nsteps = [0]\n"
+                                        "backends = [\"cairo\"]\n";
+  const DvpResult r = run_dvp({"golden", "check", "--manifest", (g / "manifest.toml").string(), "-o",
+                               (g / "out").string()});
+  EXPECT_FALSE(has_raw_control(r.out)) << r.out;
+  EXPECT_FALSE(has_raw_control(r.err)) << r.err;
+  if (r.code == 2) return;  // the manifest refused the name: one line (checked above)
+  EXPECT_EQ(r.code, 1) << r.err;  // the baseline is missing
+  EXPECT_NE(r.out.find("MISSING cairo/x\\x1b[31m/step-0000"), std::string::npos) << r.out;
+  EXPECT_FALSE(has_raw_control(dvp_test::read_text(g / "out" / "golden.html")));
+}
+
 }  // namespace

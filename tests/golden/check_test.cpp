@@ -233,5 +233,10 @@ TEST(HtmlEscape, EscapesEveryMarkupCharacter) {
   EXPECT_EQ(html_escape("plain"), "plain");
 }
 
+TEST(HtmlEscape, WritesControlCharactersVisibly) {
+  // XML 1.0 forbids most C0 characters; a newline or ESC in an id must show, not act.
+  EXPECT_EQ(html_escape(std::string("A\nb\x1b[31m<\0>", 11)), "A\\nb\\x1b[31m&lt;\\x00&gt;");
+}
+
 }  // namespace
 }  // namespace dvp::golden
