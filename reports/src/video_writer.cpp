@@ -127,8 +127,9 @@ void set_libav_logging(bool verbose) {
 }
 
 struct VideoWriter::Impl {
-  fs::path target;
-  fs::path tmp;
+  fs::path target;      // as given (for messages)
+  OutputTarget output;  // where the bytes go (links followed)
+  fs::path tmp;         // the file being encoded into
   VideoOptions options;
   AVFormatContext* format = nullptr;
   AVCodecContext* encoder = nullptr;
@@ -213,12 +214,13 @@ VideoWriter::VideoWriter(const fs::path& file, int width, int height, const Vide
         "cannot encode: this FFmpeg build has no {} encoder (install libavcodec with {})",
         encoder_name(options.codec), encoder_name(options.codec)));
   }
-  const fs::path parent = file.parent_path().empty() ? fs::path(".") : file.parent_path();
-  std::error_code ec;
-  if (!fs::is_directory(parent, ec)) {
-    m.fail(fmt::format("cannot write: folder '{}' does not exist", parent.string()));
-  }
-  m.tmp = temporary_name_for(file);
+  // A folder, a missing folder: InputError. A device or FIFO (-o /dev/null) cannot take
+  // the muxer's seeks: the video is made in the temporary folder and copied into it.
+  m.output = resolve_output(file);
+  m.tmp = m.output.write_through
+              ? fs::temp_directory_path() / fmt::format("dvp-video-{}", temporary_name_for(file).filename().string())
+              : temporary_name_for(m.output.path);
+  const fs::path parent = m.tmp.parent_path();
 
   const std::string tmp_name = m.tmp.string();
   // The muxer is named explicitly: the temporary name has no usable extension.
@@ -335,8 +337,13 @@ void VideoWriter::close() {
     m.file_open = false;
     m.release();
     std::error_code ec;
-    fs::rename(m.tmp, m.target, ec);
-    if (ec) m.fail(fmt::format("cannot write: rename failed ({})", ec.message()));
+    if (m.output.write_through) {
+      copy_bytes_into(m.tmp, m.output.path, m.target);
+      fs::remove(m.tmp, ec);
+    } else {
+      fs::rename(m.tmp, m.output.path, ec);
+      if (ec) m.fail(fmt::format("cannot write: rename failed ({})", ec.message()));
+    }
     m.finished = true;
   } catch (...) {
     // Nothing half-written: drop the temporary file now, not at destruction.

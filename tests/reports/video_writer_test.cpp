@@ -285,12 +285,20 @@ TEST(VideoWriter, MissingFolderIsOneLineInputError) {
 
 TEST(VideoWriter, UnwritableTargetIsInputErrorAndNothingIsLeft) {
   const fs::path dir = fresh_dir("unwritable");
-  // A folder in the way of the file: the rename at close() must fail cleanly.
   const fs::path file = dir / "taken.mp4";
-  fs::create_directories(file / "child");
+  // A folder that appears in the way of the file while encoding: the rename at close()
+  // must fail cleanly.
   VideoWriter writer(file, 64, 64);
   writer.push(synthetic_frame(64, 64, 0));
+  fs::create_directories(file / "child");
   EXPECT_THROW(writer.close(), dvp::InputError);
+  // A folder already there is refused before anything is encoded.
+  try {
+    VideoWriter again(file, 64, 64);
+    ADD_FAILURE() << "a folder as the target was accepted";
+  } catch (const dvp::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a folder"), std::string::npos) << e.what();
+  }
   // Only the blocking folder remains; the temporary file is gone.
   std::vector<fs::path> left;
   for (const auto& e : fs::directory_iterator(dir)) left.push_back(e.path().filename());

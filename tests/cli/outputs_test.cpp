@@ -1,0 +1,135 @@
+// Outputs through the real `dvp` binary: nothing half-written, nothing replaced that is
+// not a regular file, nothing left behind by a signal, no stale frames, no file under a
+// name that lies about its format, no folder created for work that was refused.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "dvp/base/atomic_file.hpp"
+#include "dvp_process.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using dvp_test::count_lines;
+using dvp_test::DvpResult;
+using dvp_test::run_dvp;
+
+const std::string kScenario = DVP_SOURCE_DIR "/scenarios/fig1_two_mevs.toml";
+const std::string kShortScenario = DVP_SOURCE_DIR "/tests/reports/data/browser_xss.toml";
+
+inline bool is_char_device(const fs::path& p) { return fs::is_character_file(fs::symlink_status(p)); }
+
+// Names of temporary files ("*.tmp-*") anywhere under `dir`.
+inline std::vector<std::string> temporaries_under(const fs::path& dir) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.find(".tmp-") != std::string::npos) out.push_back(it->path().string());
+  }
+  return out;
+}
+
+// Starts dvp with `args`, waits until a temporary file exists under `watch`, sends
+// `signal_number` and expects dvp to die of it leaving no temporary file.
+inline void expect_signal_leaves_nothing(const std::vector<std::string>& args, const fs::path& watch, int signal_number) {
+  const fs::path out = watch.string() + ".stdout", err = watch.string() + ".stderr";
+  const pid_t pid = dvp_test::spawn_dvp(args, out, err);
+  // Wait until a temporary file exists, then interrupt.
+  bool seen = false;
+  for (int i = 0; i < 3000 && !seen; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    seen = !temporaries_under(watch).empty();
+  }
+  ASSERT_TRUE(seen) << "no temporary file appeared under " << watch;
+  ::kill(pid, signal_number);
+  const DvpResult r = dvp_test::wait_dvp(pid, out, err);
+  EXPECT_EQ(r.signal, signal_number) << "exit " << r.code << ": " << r.err;
+  EXPECT_TRUE(temporaries_under(watch).empty()) << temporaries_under(watch).front();
+}
+
+class CliOutputs : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = dvp_test::scratch_folder("outputs");
+    for (const auto& [scenario, name] : {std::pair{kScenario, "long.json"}, std::pair{kShortScenario, "short.json"}}) {
+      const DvpResult r = run_dvp({"run", scenario, "-o", (dir_ / name).string()});
+      ASSERT_EQ(r.code, 0) << r.err;
+    }
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  static std::string path(const std::string& name) { return (dir_ / name).string(); }
+  static fs::path dir_;
+};
+fs::path CliOutputs::dir_;
+
+// Class C.1: what the target already is decides how it is written.
+TEST_F(CliOutputs, DevicesAreWrittenThroughNeverReplaced) {
+  const DvpResult null = run_dvp({"run", kShortScenario, "-o", "/dev/null"});
+  EXPECT_EQ(null.code, 0) << null.err;
+  EXPECT_TRUE(is_char_device("/dev/null"));
+  const DvpResult full = run_dvp({"run", kShortScenario, "-o", "/dev/full"});
+  EXPECT_EQ(full.code, 2);
+  EXPECT_EQ(full.err, "dvp: /dev/full: cannot write: write failed (disk full?)\n");
+  EXPECT_TRUE(is_char_device("/dev/full"));
+
+  // A device node of our own (as root), written to under its own folder.
+  const fs::path node = dir_ / "full-node";
+  if (::mknod(node.c_str(), S_IFCHR | 0666, makedev(1, 7)) != 0) GTEST_SKIP() << "mknod needs root";
+  const DvpResult r = run_dvp({"run", kShortScenario, "-o", node.string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "dvp: " + node.string() + ": cannot write: write failed (disk full?)\n");
+  EXPECT_TRUE(is_char_device(node));
+  EXPECT_TRUE(temporaries_under(dir_).empty());
+  fs::remove(node);
+}
+
+TEST_F(CliOutputs, SymlinksAreFollowedAndStayLinks) {
+  fs::create_directories(dir_ / "dest");
+  fs::create_symlink("dest/real.json", dir_ / "link.json");
+  fs::create_symlink("link.json", dir_ / "link2.json");     // a chain
+  fs::create_symlink("dest/new.json", dir_ / "dangling.json");  // to a file not yet there
+  for (const char* name : {"link2.json", "dangling.json"}) {
+    const DvpResult r = run_dvp({"run", kShortScenario, "-o", path(name)});
+    EXPECT_EQ(r.code, 0) << r.err;
+  }
+  EXPECT_TRUE(fs::is_symlink(dir_ / "link.json"));
+  EXPECT_TRUE(fs::is_symlink(dir_ / "link2.json"));
+  EXPECT_TRUE(fs::is_symlink(dir_ / "dangling.json"));
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(dir_ / "dest" / "real.json")));
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(dir_ / "dest" / "new.json")));
+  EXPECT_EQ(dvp_test::read_text(dir_ / "dest" / "real.json"), dvp_test::read_text(dir_ / "short.json"));
+  // A video through a link to /dev/null: made, copied into the device, link untouched.
+  fs::create_symlink("/dev/null", dir_ / "null.mp4");
+  const DvpResult v = run_dvp({"video", path("short.json"), "-o", path("null.mp4"), "--size", "64x32"});
+  EXPECT_EQ(v.code, 0) << v.err;
+  EXPECT_TRUE(fs::is_symlink(dir_ / "null.mp4"));
+  EXPECT_TRUE(is_char_device("/dev/null"));
+  EXPECT_TRUE(temporaries_under(dir_).empty());
+}
+
+TEST_F(CliOutputs, FolderAsTargetIsOneLine) {
+  fs::create_directories(dir_ / "a-folder");
+  fs::create_directories(dir_ / "clip.mp4");
+  const DvpResult run = run_dvp({"run", kShortScenario, "-o", path("a-folder")});
+  EXPECT_EQ(run.code, 2);
+  EXPECT_EQ(run.err, "dvp: " + path("a-folder") + ": cannot write: is a folder\n");
+  const DvpResult video = run_dvp({"video", path("short.json"), "-o", path("clip.mp4"), "--size", "64x32"});
+  EXPECT_EQ(video.code, 2);
+  EXPECT_EQ(video.err, "dvp: " + path("clip.mp4") + ": cannot write: is a folder\n");
+  const DvpResult render = run_dvp({"render", path("short.json"), "--step", "0", "-o", path("a-folder")});
+  EXPECT_EQ(render.code, 2);
+  EXPECT_EQ(count_lines(render.err), 1) << render.err;
+  EXPECT_TRUE(fs::is_directory(dir_ / "a-folder"));
+  EXPECT_TRUE(fs::is_empty(dir_ / "a-folder"));
+}
+
+}  // namespace
