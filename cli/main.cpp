@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
 #include "option_checks.hpp"
@@ -19,6 +20,8 @@ void print_error(const std::string& line) { fmt::print(stderr, "dvp: {}\n", dvp:
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Ctrl-C or a kill during `dvp video` or `dvp report` leaves no temporary file.
+  dvp::install_temporary_file_cleanup();
   CLI::App app{"dvpsim: leaderless cooperative collision avoidance (desired vs planned)"};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all");

@@ -43,8 +43,13 @@ void write_failure_files(CaseOutcome& o, const render::Image& actual, const Diff
   std::error_code ec;
   if (fs::is_regular_file(c.baseline, ec)) {
     o.baseline_copy = output_file(dir, c, "baseline");
-    fs::copy_file(c.baseline, o.baseline_copy, fs::copy_options::overwrite_existing, ec);
-    if (ec) o.baseline_copy.clear();
+    try {
+      write_atomically(o.baseline_copy, [&](const fs::path& file) {
+        fs::copy_file(c.baseline, file, fs::copy_options::overwrite_existing);
+      });
+    } catch (const std::exception&) {
+      o.baseline_copy.clear();  // the page then shows "baseline (none)"
+    }
   }
 }
 

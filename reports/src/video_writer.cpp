@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <system_error>
 #include <utility>
@@ -127,9 +128,9 @@ void set_libav_logging(bool verbose) {
 }
 
 struct VideoWriter::Impl {
-  fs::path target;      // as given (for messages)
-  OutputTarget output;  // where the bytes go (links followed)
-  fs::path tmp;         // the file being encoded into
+  fs::path target;               // as given (for messages)
+  OutputTarget output;           // where the bytes go (links followed)
+  std::optional<TemporaryFile> tmp;  // the file being encoded into
   VideoOptions options;
   AVFormatContext* format = nullptr;
   AVCodecContext* encoder = nullptr;
@@ -185,11 +186,7 @@ struct VideoWriter::Impl {
   }
 
   ~Impl() {
-    release();
-    if (!finished && !tmp.empty()) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-    }
+    release();  // then `tmp` removes the file unless it was committed
   }
 };
 
@@ -217,12 +214,12 @@ VideoWriter::VideoWriter(const fs::path& file, int width, int height, const Vide
   // A folder, a missing folder: InputError. A device or FIFO (-o /dev/null) cannot take
   // the muxer's seeks: the video is made in the temporary folder and copied into it.
   m.output = resolve_output(file);
-  m.tmp = m.output.write_through
-              ? fs::temp_directory_path() / fmt::format("dvp-video-{}", temporary_name_for(file).filename().string())
-              : temporary_name_for(m.output.path);
-  const fs::path parent = m.tmp.parent_path();
+  m.tmp.emplace(m.output.write_through
+                    ? fs::temp_directory_path() / fmt::format("dvp-video-{}", temporary_name_for(file).filename().string())
+                    : temporary_name_for(m.output.path));
+  const fs::path parent = m.tmp->path().parent_path();
 
-  const std::string tmp_name = m.tmp.string();
+  const std::string tmp_name = m.tmp->path().string();
   // The muxer is named explicitly: the temporary name has no usable extension.
   m.check(avformat_alloc_output_context2(&m.format, nullptr, muxer_name(options.codec),
                                          tmp_name.c_str()),
@@ -336,20 +333,18 @@ void VideoWriter::close() {
     m.check(avio_closep(&m.format->pb), "closing the file");
     m.file_open = false;
     m.release();
-    std::error_code ec;
     if (m.output.write_through) {
-      copy_bytes_into(m.tmp, m.output.path, m.target);
-      fs::remove(m.tmp, ec);
+      copy_bytes_into(m.tmp->path(), m.output.path, m.target);
     } else {
-      fs::rename(m.tmp, m.output.path, ec);
-      if (ec) m.fail(fmt::format("cannot write: rename failed ({})", ec.message()));
+      std::error_code ec;
+      if (!m.tmp->commit(m.output.path, ec)) m.fail(fmt::format("cannot write: rename failed ({})", ec.message()));
     }
+    m.tmp.reset();
     m.finished = true;
   } catch (...) {
     // Nothing half-written: drop the temporary file now, not at destruction.
     m.release();
-    std::error_code ec;
-    fs::remove(m.tmp, ec);
+    m.tmp.reset();
     m.finished = true;
     throw;
   }

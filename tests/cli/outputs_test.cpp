@@ -132,4 +132,40 @@ TEST_F(CliOutputs, FolderAsTargetIsOneLine) {
   EXPECT_TRUE(fs::is_empty(dir_ / "a-folder"));
 }
 
+// Class C.2: a signal during a long write leaves no temporary file.
+TEST_F(CliOutputs, SigtermDuringVideoLeavesNoTemporaryFile) {
+  const fs::path folder = dir_ / "sigterm";
+  fs::create_directories(folder);
+  expect_signal_leaves_nothing(
+      {"video", path("long.json"), "-o", (folder / "v.mp4").string(), "--size", "1920x720", "--preset", "slow"},
+      folder, SIGTERM);
+  EXPECT_FALSE(fs::exists(folder / "v.mp4"));
+}
+
+TEST_F(CliOutputs, SigintDuringReportLeavesNoTemporaryFile) {
+  const fs::path folder = dir_ / "sigint";
+  expect_signal_leaves_nothing({"report", kScenario, "-o", folder.string(), "--size", "1920x720", "--preset", "slow",
+                                "--no-golden", "--jobs", "1"},
+                               folder, SIGINT);
+  EXPECT_FALSE(fs::exists(folder / "index.html"));
+}
+
+TEST(TemporaryFiles, TheSignalHandlerRemovesLiveOnes) {
+  const fs::path dir = dvp_test::scratch_folder("registry");
+  const fs::path target = dir / "out.bin";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    dvp::install_temporary_file_cleanup();
+    dvp::TemporaryFile tmp(dvp::temporary_name_for(target));
+    std::ofstream(tmp.path()) << "half";
+    ::raise(SIGTERM);
+    ::_exit(0);  // not reached
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
+  EXPECT_TRUE(fs::is_empty(dir));
+  fs::remove_all(dir);
+}
+
 }  // namespace

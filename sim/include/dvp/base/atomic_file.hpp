@@ -11,8 +11,14 @@
 //   a device, FIFO or socket   -> written through directly (`-o /dev/null` works,
 //                                 /dev/full reports "write failed (disk full?)")
 //   a folder                   -> InputError "... is a folder"
+//
+// Every temporary file lives in a registry while it exists, so SIGINT or SIGTERM (see
+// install_temporary_file_cleanup) removes it before the process dies.
+#include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -28,6 +34,112 @@ inline std::filesystem::path temporary_name_for(const std::filesystem::path& tar
   return target.parent_path() /
          fmt::format(".{}.tmp-{}", target.filename().string(), static_cast<long>(::getpid()));
 }
+
+namespace detail {
+
+// Fixed-size storage a signal handler can read: no allocation, no locks. A slot is free
+// (0), being filled or emptied by its owner (1), live (2) or taken by the handler (3).
+struct TemporaryFileRegistry {
+  static constexpr std::size_t kSlots = 128;
+  static constexpr std::size_t kPathBytes = 4096;
+  std::atomic<int> state[kSlots];
+  char path[kSlots][kPathBytes];
+};
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs lock-free atomics");
+
+inline TemporaryFileRegistry temporary_files;  // zero-initialised, one per program
+
+// Returns the slot, or -1 if the path is too long or every slot is taken (the file is
+// then still removed on errors, just not on a signal).
+inline int register_temporary_file(const std::filesystem::path& file) {
+  std::error_code ec;
+  const std::string name = std::filesystem::absolute(file, ec).string();
+  if (ec || name.size() >= TemporaryFileRegistry::kPathBytes) return -1;
+  auto& r = temporary_files;
+  for (std::size_t i = 0; i < TemporaryFileRegistry::kSlots; ++i) {
+    int expected = 0;
+    if (r.state[i].compare_exchange_strong(expected, 1, std::memory_order_acquire)) {
+      std::memcpy(r.path[i], name.c_str(), name.size() + 1);
+      r.state[i].store(2, std::memory_order_release);
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+inline void unregister_temporary_file(int slot) {
+  if (slot < 0) return;
+  auto& s = temporary_files.state[slot];
+  int expected = 2;
+  // A handler that took the slot (3) is about to end the process: wait for it.
+  while (!s.compare_exchange_weak(expected, 1, std::memory_order_acquire)) expected = 2;
+  temporary_files.path[slot][0] = '\0';
+  s.store(0, std::memory_order_release);
+}
+
+// Async-signal-safe: unlink() every live temporary file.
+inline void remove_temporary_files_now() noexcept {
+  auto& r = temporary_files;
+  for (std::size_t i = 0; i < TemporaryFileRegistry::kSlots; ++i) {
+    int expected = 2;
+    if (r.state[i].compare_exchange_strong(expected, 3, std::memory_order_acquire)) ::unlink(r.path[i]);
+  }
+}
+
+inline void remove_temporary_files_and_reraise(int signal_number) {
+  remove_temporary_files_now();
+  // SA_RESETHAND restored the default action and SA_NODEFER leaves the signal unblocked,
+  // so this ends the process the way the signal would have.
+  ::raise(signal_number);
+}
+
+}  // namespace detail
+
+// Installs handlers for SIGINT, SIGTERM and SIGHUP that remove every live temporary file
+// and then die of the signal with its default action. A signal the process inherited as
+// ignored (nohup, background jobs) stays ignored. Call once, early in main().
+inline void install_temporary_file_cleanup() {
+  for (const int signal_number : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction old {};
+    if (::sigaction(signal_number, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+    struct sigaction action {};
+    action.sa_handler = detail::remove_temporary_files_and_reraise;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESETHAND | SA_NODEFER;
+    ::sigaction(signal_number, &action, nullptr);
+  }
+}
+
+// A temporary file for `target` (temporary_name_for), registered for removal on a signal
+// from before it exists until it is renamed away (commit()) or removed (destructor).
+class TemporaryFile {
+ public:
+  explicit TemporaryFile(std::filesystem::path path)
+      : path_(std::move(path)), slot_(detail::register_temporary_file(path_)) {}
+  ~TemporaryFile() {
+    if (!committed_) {
+      std::error_code ec;
+      std::filesystem::remove(path_, ec);
+    }
+    detail::unregister_temporary_file(slot_);
+  }
+  TemporaryFile(const TemporaryFile&) = delete;
+  TemporaryFile& operator=(const TemporaryFile&) = delete;
+
+  const std::filesystem::path& path() const { return path_; }
+  // Renames the file to `target`; false (and the file removed) if that fails.
+  bool commit(const std::filesystem::path& target, std::error_code& ec) {
+    std::filesystem::rename(path_, target, ec);
+    if (ec) return false;
+    committed_ = true;
+    return true;
+  }
+
+ private:
+  std::filesystem::path path_;
+  int slot_;
+  bool committed_ = false;
+};
 
 // Where an output named `target` is written (see the top of this file).
 struct OutputTarget {
@@ -69,17 +181,10 @@ inline void write_atomically(const std::filesystem::path& target,
     write(out.path);
     return;
   }
-  const auto tmp = temporary_name_for(out.path);
+  TemporaryFile tmp(temporary_name_for(out.path));
+  write(tmp.path());
   std::error_code ec;
-  try {
-    write(tmp);
-  } catch (...) {
-    std::filesystem::remove(tmp, ec);
-    throw;
-  }
-  std::filesystem::rename(tmp, out.path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
+  if (!tmp.commit(out.path, ec)) {
     throw InputError(target.string(), fmt::format("cannot write: rename failed ({})", ec.message()));
   }
 }
