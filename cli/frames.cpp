@@ -46,8 +46,11 @@ void add_frames_command(CLI::App& app) {
     for (std::size_t s = 0; s < run.steps.size(); ++s) {
       writer.push(render::render_frame(run, static_cast<int>(s), frame, backend));
     }
-    fmt::print("{}: {} frames ({}x{})\n", escape_control(writer.folder().string()), writer.frames_written(),
-               frame.width_px, frame.height_px);
+    const int stale = writer.finish();
+    fmt::print("{}: {} frames ({}x{}){}\n", escape_control(writer.folder().string()), writer.frames_written(),
+               frame.width_px, frame.height_px,
+               stale > 0 ? fmt::format(", removed {} stale frame{} of a longer run", stale, stale == 1 ? "" : "s")
+                         : std::string());
   });
 }
 

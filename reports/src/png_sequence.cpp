@@ -3,7 +3,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <string_view>
 #include <system_error>
+#include <vector>
 
 #include "dvp/base/error.hpp"
 #include "dvp/render/png.hpp"
@@ -26,6 +29,40 @@ PngSequenceWriter::PngSequenceWriter(fs::path folder, int zlib_level)
   if (ec || !fs::is_directory(folder_)) {
     throw InputError(folder_.string(), fmt::format("cannot create the folder: {}", ec.message()));
   }
+}
+
+namespace {
+
+// The index of a sequence_file_name ("frame-" + at least 5 digits + ".png"), or -1.
+long long sequence_index(const std::string& name) {
+  constexpr std::string_view kPrefix = "frame-", kSuffix = ".png";
+  if (name.size() < kPrefix.size() + 5 + kSuffix.size() || name.compare(0, kPrefix.size(), kPrefix) != 0 ||
+      name.compare(name.size() - kSuffix.size(), kSuffix.size(), kSuffix) != 0) {
+    return -1;
+  }
+  const std::string digits = name.substr(kPrefix.size(), name.size() - kPrefix.size() - kSuffix.size());
+  if (digits.size() > 12) return -1;
+  long long index = 0;
+  for (const char c : digits) {
+    if (c < '0' || c > '9') return -1;
+    index = index * 10 + (c - '0');
+  }
+  return sequence_file_name(static_cast<int>(std::min<long long>(index, 1LL << 30))) == name ? index : -1;
+}
+
+}  // namespace
+
+int PngSequenceWriter::finish() {
+  std::vector<fs::path> stale;
+  std::error_code ec;
+  for (fs::directory_iterator it(folder_, ec), end; !ec && it != end; it.increment(ec)) {
+    const long long index = sequence_index(it->path().filename().string());
+    std::error_code type_ec;
+    if (index >= next_ && !it->is_directory(type_ec)) stale.push_back(it->path());
+  }
+  int removed = 0;
+  for (const auto& file : stale) removed += fs::remove(file, ec) ? 1 : 0;
+  return removed;
 }
 
 fs::path PngSequenceWriter::push(const render::Image& frame) {

@@ -168,4 +168,24 @@ TEST(TemporaryFiles, TheSignalHandlerRemovesLiveOnes) {
   fs::remove_all(dir);
 }
 
+// Class C.3: a shorter run into the folder of a longer one.
+TEST_F(CliOutputs, FramesRemovesStaleFramesOfALongerRun) {
+  const fs::path folder = dir_ / "frames";
+  ASSERT_EQ(run_dvp({"frames", path("long.json"), "-o", folder.string(), "--size", "40x16"}).code, 0);
+  std::ofstream(folder / "notes.txt") << "keep";
+  std::ofstream(folder / "frame-1.png") << "not ours";
+  const DvpResult r = run_dvp({"frames", path("short.json"), "-o", folder.string(), "--size", "40x16"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, folder.string() + ": 26 frames (40x16), removed 75 stale frames of a longer run\n");
+  int frames = 0, others = 0;
+  for (const auto& e : fs::directory_iterator(folder)) {
+    const std::string name = e.path().filename().string();
+    (name.size() == 15 && name.rfind("frame-", 0) == 0 ? frames : others) += 1;
+  }
+  EXPECT_EQ(frames, 26);
+  EXPECT_EQ(others, 2);  // notes.txt and frame-1.png are not frames of a sequence
+  EXPECT_TRUE(fs::exists(folder / "frame-00025.png"));
+  EXPECT_FALSE(fs::exists(folder / "frame-00026.png"));
+}
+
 }  // namespace

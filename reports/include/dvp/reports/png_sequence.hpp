@@ -21,6 +21,10 @@ class PngSequenceWriter {
   explicit PngSequenceWriter(std::filesystem::path folder, int zlib_level = kFastPngLevel);
   // Writes the next frame as folder/frame-NNNNN.png and returns its path.
   std::filesystem::path push(const render::Image& frame);
+  // Call after the last push(): removes the frame-NNNNN.png files (that name pattern
+  // only, nothing else in the folder) numbered beyond this sequence, left by an earlier,
+  // longer one. Returns how many it removed.
+  int finish();
   int frames_written() const { return next_; }
   const std::filesystem::path& folder() const { return folder_; }
 
