@@ -66,6 +66,9 @@ void add_golden_diff(CLI::App& golden_cmd) {
     if (args->max_mismatched >= 0) options.max_mismatched_pixels = args->max_mismatched;
     if (args->max_fraction >= 0.0) options.max_mismatched_fraction = args->max_fraction;
     options.want_diff_image = !args->output.empty();
+    if (!args->output.empty() && std::filesystem::path(args->output).extension() != ".png") {
+      throw InputError(args->output, "-o must name a .png file (the diff image is a PNG)");
+    }
     const render::Image a = render::read_png(args->a);
     const render::Image b = render::read_png(args->b);
     golden::Diff diff;

@@ -3,6 +3,7 @@
 // the option). Everything printed here goes through escape_control: one line, always.
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -51,6 +52,12 @@ int main(int argc, char** argv) {
   } catch (const dvp::CheckFailed& e) {
     print_error(e.what());
     return 1;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the user named that cannot be created or read (a file where a folder is
+    // needed, no permission): bad input, said in one line.
+    const std::string where = e.path1().empty() ? std::string("file system") : e.path1().string();
+    print_error(fmt::format("{}: {}", where, e.code().message()));
+    return 2;
   } catch (const std::exception& e) {
     print_error(fmt::format("internal error: {}", e.what()));
     return 1;

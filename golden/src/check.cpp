@@ -33,7 +33,7 @@ std::string describe_diff(const Diff& d, const Tolerance& t) {
 void write_failure_files(CaseOutcome& o, const render::Image& actual, const Diff* diff, const fs::path& dir) {
   if (dir.empty()) return;
   const GoldenCase& c = o.golden_case;
-  fs::create_directories(output_file(dir, c, "actual").parent_path());
+  prepare_output_folder(output_file(dir, c, "actual").parent_path());
   o.actual_file = output_file(dir, c, "actual");
   render::write_png(actual, o.actual_file);
   if (diff != nullptr && diff->diff_image) {
@@ -125,8 +125,22 @@ CaseOutcome check_case(const GoldenCase& c, const render::Image& actual, const f
   return o;
 }
 
+void prepare_output_folder(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    throw InputError(dir.string(), "cannot write: exists and is not a folder");
+  }
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir)) {
+    // A parent that is a file, or no permission.
+    throw InputError(dir.string(), fmt::format("cannot create the folder: {}", ec ? ec.message() : "unknown error"));
+  }
+}
+
 CheckReport check(const Manifest& manifest, const std::vector<GoldenCase>& cases, const FrameSource& frames,
                   const CheckOptions& options) {
+  // Before rendering anything: a bad output folder is reported at once.
+  if (!options.output_dir.empty()) prepare_output_folder(options.output_dir);
   CheckReport report;
   for (const auto& c : cases) {
     std::optional<render::Image> actual;
@@ -206,7 +220,7 @@ UpdateReport update(const Manifest& manifest, const std::vector<GoldenCase>& cas
         reason = fmt::format("replaced an unreadable baseline ({})", e.what());
       }
     }
-    fs::create_directories(c.baseline.parent_path());
+    prepare_output_folder(c.baseline.parent_path());
     render::write_png(*actual, c.baseline, options.zlib_level);
     report.changed.push_back({c.id, c.baseline, reason});
   }
@@ -247,7 +261,7 @@ std::string html_escape(std::string_view text) {
 }
 
 void write_html_report(const CheckReport& report, const Manifest& manifest, const fs::path& dir) {
-  fs::create_directories(dir);
+  prepare_output_folder(dir);
   const auto esc = [](std::string_view s) { return html_escape(s); };
   std::string html = fmt::format(
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>dvpsim golden images</title>\n"

@@ -188,4 +188,25 @@ TEST_F(CliOutputs, FramesRemovesStaleFramesOfALongerRun) {
   EXPECT_FALSE(fs::exists(folder / "frame-00026.png"));
 }
 
+// Class C.4-C.6: outputs whose name or folder is wrong are refused before any work.
+TEST_F(CliOutputs, GoldenDiffWritesOnlyPngNames) {
+  const std::string png = DVP_SOURCE_DIR "/golden/baselines/cairo/fig1_two_mevs/step-0000.png";
+  const DvpResult r = run_dvp({"golden", "diff", png, png, "-o", path("diff.jpg")});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "dvp: " + path("diff.jpg") + ": -o must name a .png file (the diff image is a PNG)\n");
+  EXPECT_FALSE(fs::exists(dir_ / "diff.jpg"));
+  EXPECT_EQ(run_dvp({"golden", "diff", png, png, "-o", path("diff.png")}).code, 0);
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "diff.png"));
+}
+
+TEST_F(CliOutputs, GoldenCheckIntoAFileIsOneLine) {
+  std::ofstream(dir_ / "a-file") << "x";
+  const DvpResult r = run_dvp({"golden", "check", "-o", path("a-file"), "cairo/fig1_two_mevs/step-0000"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "dvp: " + path("a-file") + ": cannot write: exists and is not a folder\n");
+  const DvpResult below = run_dvp({"golden", "check", "-o", path("a-file/sub"), "cairo/fig1_two_mevs/step-0000"});
+  EXPECT_EQ(below.code, 2);
+  EXPECT_EQ(below.err, "dvp: " + path("a-file/sub") + ": cannot create the folder: Not a directory\n");
+}
+
 }  // namespace

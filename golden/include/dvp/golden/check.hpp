@@ -49,9 +49,14 @@ CaseOutcome check_case(const GoldenCase& golden_case, const render::Image& actua
                        const std::filesystem::path& output_dir);
 
 // Renders and checks every case (a rendering error fails that case only) and, when
-// output_dir is set, writes output_dir/golden.html.
+// output_dir is set, writes output_dir/golden.html. Throws InputError before rendering
+// anything if output_dir cannot be a folder (prepare_output_folder).
 CheckReport check(const Manifest& manifest, const std::vector<GoldenCase>& cases, const FrameSource& frames,
                   const CheckOptions& options);
+
+// Creates `dir` and its parents if needed; InputError naming it if it exists and is not
+// a folder, or cannot be created.
+void prepare_output_folder(const std::filesystem::path& dir);
 
 // The one-line text a test or the command line prints for a failed case: what failed,
 // the actual and diff files, version differences and the command that re-blesses it.
@@ -84,6 +89,8 @@ UpdateReport update(const Manifest& manifest, const std::vector<GoldenCase>& cas
 // table of all cases with mismatched count, tolerance and pass/fail. Everything
 // user-derived is HTML-escaped.
 void write_html_report(const CheckReport& report, const Manifest& manifest, const std::filesystem::path& output_dir);
+// & < > " ' as entities, and control characters as visible escapes (escape_control:
+// "\n", "\x1b"), so any user text is safe and legal in HTML and XML.
 std::string html_escape(std::string_view text);
 
 }  // namespace dvp::golden
