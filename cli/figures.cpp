@@ -49,12 +49,13 @@ void add_figures_command(CLI::App& app) {
       ->check(whole_number(0));
   cmd->callback([args] {
     const std::set<int> only(args->only.begin(), args->only.end());  // 1..5 (checked)
+    namespace fs = std::filesystem;
     std::error_code ec;
-    std::filesystem::create_directories(args->out, ec);
-    if (!std::filesystem::is_directory(args->out)) {
-      throw InputError(args->out, "cannot create the output folder");
+    if (fs::exists(args->out, ec) && !fs::is_directory(args->out, ec)) {
+      throw InputError(args->out, "cannot write figures: exists and is not a folder");
     }
-    // Load every scenario first so a missing or bad file stops before any work.
+    // Load every scenario first so a missing or bad file stops before any work and
+    // before the output folder is created.
     struct Job {
       render::PaperFigure figure;
       sim::Scenario scenario;
@@ -64,6 +65,10 @@ void add_figures_command(CLI::App& app) {
       if (!only.empty() && only.count(f.number) == 0) continue;
       jobs.push_back(
           {f, sim::load_scenario(std::filesystem::path(args->scenarios) / f.scenario_file)});
+    }
+    fs::create_directories(args->out, ec);
+    if (!fs::is_directory(args->out, ec)) {
+      throw InputError(args->out, fmt::format("cannot create the output folder: {}", ec.message()));
     }
     for (const auto& job : jobs) {
       const sim::RunRecord run = sim::simulate(job.scenario, {args->threads});

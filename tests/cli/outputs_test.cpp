@@ -209,4 +209,12 @@ TEST_F(CliOutputs, GoldenCheckIntoAFileIsOneLine) {
   EXPECT_EQ(below.err, "dvp: " + path("a-file/sub") + ": cannot create the folder: Not a directory\n");
 }
 
+TEST_F(CliOutputs, FiguresRefusedBeforeTheFolderIsCreated) {
+  const DvpResult r = run_dvp({"figures", "-o", path("figs"), "--scenarios", path("no-such-folder")});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("no-such-folder"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "figs"));
+}
+
 }  // namespace
