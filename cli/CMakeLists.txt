@@ -10,6 +10,7 @@ add_executable(dvp
   option_checks.cpp
 )
 target_link_libraries(dvp PRIVATE dvp::sim dvp_options CLI11::CLI11 fmt::fmt)
+target_link_libraries(dvp PRIVATE PkgConfig::TOMLPP)  # scenario_args.cpp reads --weights files
 target_link_libraries(dvp PRIVATE dvp::golden_frames)
 target_link_libraries(dvp PRIVATE dvp::render)
 target_link_libraries(dvp PRIVATE dvp::reports)

@@ -131,6 +131,19 @@ TEST_F(CliErrors, EncoderLogsOnlyWithVerbose) {
   EXPECT_NE(verbose.err.find("libx264"), std::string::npos) << verbose.err;
 }
 
+// --weights: a file that sets nothing is not silently the defaults.
+TEST_F(CliErrors, WeightFileThatSetsNoWeightIsRefused) {
+  const fs::path empty = dir_ / "empty_weights.toml";
+  std::ofstream(empty) << "# nothing but a comment\n\n";
+  expect_one_line({"run", kScenario, "-o", out("w.json"), "--weights", empty.string()},
+                  "dvp: " + empty.string() +
+                      ": the weight file sets no weight (expected lines like 'overlap_hdv = 80.0')");
+  expect_one_line({"check", kScenario, "--weights", empty.string()},
+                  "dvp: " + empty.string() +
+                      ": the weight file sets no weight (expected lines like 'overlap_hdv = 80.0')");
+  EXPECT_FALSE(fs::exists(dir_ / "w.json"));
+}
+
 // Class D: control characters in user strings.
 TEST(EscapeControl, WritesEveryControlCharacterVisibly) {
   using dvp::escape_control;
