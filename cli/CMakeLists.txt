@@ -7,8 +7,10 @@ add_executable(dvp
   render.cpp
   figures.cpp
   frame_args.cpp video.cpp frames.cpp report.cpp
+  option_checks.cpp
 )
 target_link_libraries(dvp PRIVATE dvp::sim dvp_options CLI11::CLI11 fmt::fmt)
+target_link_libraries(dvp PRIVATE PkgConfig::TOMLPP)  # scenario_args.cpp reads --weights files
 target_link_libraries(dvp PRIVATE dvp::golden_frames)
 target_link_libraries(dvp PRIVATE dvp::render)
 target_link_libraries(dvp PRIVATE dvp::reports)

@@ -11,11 +11,13 @@
 
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/base/printable.hpp"
 #include "dvp/render/compose.hpp"
 #include "dvp/render/output.hpp"
 #include "dvp/render/paper_figures.hpp"
 #include "dvp/sim/scenario.hpp"
 #include "dvp/sim/simulator.hpp"
+#include "option_checks.hpp"
 
 #ifndef DVP_SOURCE_DIR
 #error "cli/CMakeLists.txt defines DVP_SOURCE_DIR"
@@ -38,24 +40,22 @@ void add_figures_command(CLI::App& app) {
   cmd->add_option("--scenarios", args->scenarios, "Folder with the fig*.toml use-cases")
       ->capture_default_str();
   cmd->add_option("--only", args->only, "Just these figure numbers (e.g. --only 1,3)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(whole_number(1, 5));
   cmd->add_option("--width", args->width_px, "Figure width in pixels (points in PDF/SVG)")
-      ->check(CLI::Range(200, 8000))
+      ->check(whole_number(200, 8000))
       ->capture_default_str();
   cmd->add_option("--threads", args->threads, "Planning threads (0: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whole_number(0));
   cmd->callback([args] {
-    const std::set<int> only(args->only.begin(), args->only.end());
-    for (const int n : only) {
-      if (n < 1 || n > 5)
-        throw InputError("--only", fmt::format("no Fig. {} in the paper (1..5)", n));
-    }
+    const std::set<int> only(args->only.begin(), args->only.end());  // 1..5 (checked)
+    namespace fs = std::filesystem;
     std::error_code ec;
-    std::filesystem::create_directories(args->out, ec);
-    if (!std::filesystem::is_directory(args->out)) {
-      throw InputError(args->out, "cannot create the output folder");
+    if (fs::exists(args->out, ec) && !fs::is_directory(args->out, ec)) {
+      throw InputError(args->out, "cannot write figures: exists and is not a folder");
     }
-    // Load every scenario first so a missing or bad file stops before any work.
+    // Load every scenario first so a missing or bad file stops before any work and
+    // before the output folder is created.
     struct Job {
       render::PaperFigure figure;
       sim::Scenario scenario;
@@ -65,6 +65,10 @@ void add_figures_command(CLI::App& app) {
       if (!only.empty() && only.count(f.number) == 0) continue;
       jobs.push_back(
           {f, sim::load_scenario(std::filesystem::path(args->scenarios) / f.scenario_file)});
+    }
+    fs::create_directories(args->out, ec);
+    if (!fs::is_directory(args->out, ec)) {
+      throw InputError(args->out, fmt::format("cannot create the output folder: {}", ec.message()));
     }
     for (const auto& job : jobs) {
       const sim::RunRecord run = sim::simulate(job.scenario, {args->threads});
@@ -78,7 +82,7 @@ void add_figures_command(CLI::App& app) {
       for (const char* ext : {".pdf", ".svg", ".png"})
         render::write_scene(scene, base.string() + ext);
       fmt::print("Fig. {}: {} steps {} -> {}.{{pdf,svg,png}}\n", job.figure.number,
-                 job.scenario.name, steps, base.string());
+                 escape_control(job.scenario.name), steps, escape_control(base.string()));
     }
   });
 }

@@ -7,10 +7,12 @@
 
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/base/printable.hpp"
 #include "dvp/reports/png_sequence.hpp"
 #include "dvp/reports/report.hpp"
 #include "dvp/sim/record.hpp"
 #include "frame_args.hpp"
+#include "option_checks.hpp"
 
 namespace dvp::cli {
 
@@ -28,7 +30,9 @@ void add_frames_command(CLI::App& app) {
       ->required();
   cmd->add_option("--backend", args->backend, "cairo or gl (OSMesa)")->capture_default_str();
   cmd->add_option("--size", args->size, "Frame WIDTHxHEIGHT in pixels")->capture_default_str();
-  cmd->add_option("--level", args->level, "zlib level 0..9 (1 is fast)")->capture_default_str();
+  cmd->add_option("--level", args->level, "zlib level 0..9 (1 is fast)")
+      ->check(whole_number(0, 9))
+      ->capture_default_str();
   cmd->callback([args] {
     render::FrameOptions frame;
     parse_frame_size(args->size, frame.width_px, frame.height_px);
@@ -42,8 +46,11 @@ void add_frames_command(CLI::App& app) {
     for (std::size_t s = 0; s < run.steps.size(); ++s) {
       writer.push(render::render_frame(run, static_cast<int>(s), frame, backend));
     }
-    fmt::print("{}: {} frames ({}x{})\n", writer.folder().string(), writer.frames_written(),
-               frame.width_px, frame.height_px);
+    const int stale = writer.finish();
+    fmt::print("{}: {} frames ({}x{}){}\n", escape_control(writer.folder().string()), writer.frames_written(),
+               frame.width_px, frame.height_px,
+               stale > 0 ? fmt::format(", removed {} stale frame{} of a longer run", stale, stale == 1 ? "" : "s")
+                         : std::string());
   });
 }
 

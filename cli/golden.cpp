@@ -18,11 +18,13 @@
 
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/base/printable.hpp"
 #include "dvp/golden/check.hpp"
 #include "dvp/golden/compare.hpp"
 #include "dvp/golden/frames.hpp"
 #include "dvp/golden/manifest.hpp"
 #include "dvp/render/png.hpp"
+#include "option_checks.hpp"
 
 namespace dvp::cli {
 namespace {
@@ -52,18 +54,21 @@ void add_golden_diff(CLI::App& golden_cmd) {
   cmd->add_option("b", args->b, "Second image (the actual picture)")->required();
   cmd->add_option("-o,--output", args->output, "Write the diff image here (PNG)");
   cmd->add_option("--threshold", args->options.threshold, "Per-pixel YIQ threshold, 0..1 (smaller is stricter)")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(finite_number(0.0, 1.0))
       ->capture_default_str();
   cmd->add_flag("--include-aa", args->options.include_aa, "Count anti-aliased pixels as mismatches");
   cmd->add_option("--max-mismatched", args->max_mismatched, "Mismatched pixels allowed (default 0)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whole_number(std::int64_t{0}));
   cmd->add_option("--max-mismatched-fraction", args->max_fraction, "Fraction of all pixels allowed to mismatch")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(finite_number(0.0, 1.0));
   cmd->callback([args] {
     golden::CompareOptions options = args->options;
     if (args->max_mismatched >= 0) options.max_mismatched_pixels = args->max_mismatched;
     if (args->max_fraction >= 0.0) options.max_mismatched_fraction = args->max_fraction;
     options.want_diff_image = !args->output.empty();
+    if (!args->output.empty() && std::filesystem::path(args->output).extension() != ".png") {
+      throw InputError(args->output, "-o must name a .png file (the diff image is a PNG)");
+    }
     const render::Image a = render::read_png(args->a);
     const render::Image b = render::read_png(args->b);
     golden::Diff diff;
@@ -130,14 +135,16 @@ void add_golden_check(CLI::App& golden_cmd) {
     const golden::CheckReport report = golden::check(selected.manifest, selected.cases, selected.frames(), options);
     for (const auto& o : report.outcomes) {
       if (o.status == golden::CaseStatus::kPass) {
-        fmt::print("pass    {}  ({} mismatched, budget {})\n", o.golden_case.id, o.diff ? o.diff->mismatched : 0,
-                   o.diff ? o.diff->budget : 0);
+        fmt::print("pass    {}  ({} mismatched, budget {})\n", escape_control(o.golden_case.id),
+                   o.diff ? o.diff->mismatched : 0, o.diff ? o.diff->budget : 0);
       } else {
-        fmt::print("{}\n", golden::failure_text(o, report.version_differences));
+        fmt::print("{}\n", escape_control(golden::failure_text(o, report.version_differences)));
       }
     }
     fmt::print("{}\n", report.summary());
-    if (!args->output.empty()) fmt::print("report: {}\n", (std::filesystem::path(args->output) / "golden.html").string());
+    if (!args->output.empty()) {
+      fmt::print("report: {}\n", escape_control((std::filesystem::path(args->output) / "golden.html").string()));
+    }
     if (!report.passed()) throw CheckFailed(fmt::format("golden check failed: {}", report.summary()));
   });
 }
@@ -158,11 +165,16 @@ void add_golden_update(CLI::App& golden_cmd) {
     options.missing_only = args->missing_only;
     options.machine_versions = golden::machine_versions();
     const golden::UpdateReport report = golden::update(selected.manifest, selected.cases, selected.frames(), options);
-    for (const auto& c : report.changed) fmt::print("wrote   {}  {}  ({})\n", c.id, c.baseline.string(), c.reason);
-    for (const auto& e : report.errors) fmt::print("ERROR   {}\n", e);
+    for (const auto& c : report.changed) {
+      fmt::print("wrote   {}  {}  ({})\n", escape_control(c.id), escape_control(c.baseline.string()),
+                 escape_control(c.reason));
+    }
+    for (const auto& e : report.errors) fmt::print("ERROR   {}\n", escape_control(e));
     fmt::print("{} baselines written, {} unchanged, {} errors{}\n", report.changed.size(), report.unchanged.size(),
                report.errors.size(),
-               report.changed.empty() ? "" : fmt::format("; versions recorded in {}", selected.manifest.versions_file().string()));
+               report.changed.empty() ? ""
+                                      : fmt::format("; versions recorded in {}",
+                                                    escape_control(selected.manifest.versions_file().string())));
     if (!report.errors.empty()) throw CheckFailed(fmt::format("golden update: {} cases failed to render", report.errors.size()));
   });
 }

@@ -1,5 +1,6 @@
 // dvp report [SCENARIOS...] [-o DIR] [--jobs N] [--size WxH] [--backend cairo|gl]
 //            [--fps N] [--crf N] [--preset P] [--webm] [--manifest FILE] [--no-golden]
+//            [--verbose]
 // The main job: every use-case (default: the built-in suite, scenarios/*.toml except
 // weights.toml) is simulated, recorded, rendered, encoded, checked against the golden
 // baselines of golden/manifest.toml and summarised in
@@ -23,7 +24,10 @@
 
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/base/printable.hpp"
+#include "dvp/reports/video_writer.hpp"
 #include "frame_args.hpp"
+#include "option_checks.hpp"
 #include "scenario_args.hpp"
 
 namespace dvp::cli {
@@ -64,14 +68,14 @@ class ProgressPrinter {
           overall > 0.02 ? clock_text(elapsed * (1.0 - overall) / overall) : std::string("--:--");
       std::string line = fmt::format("\r[{}{}] {:3.0f}% {}/{} {}: {} ETA {}",
                                      std::string(filled, '#'), std::string(kWidth - filled, '.'),
-                                     100.0 * overall, finished, e.total, e.item, e.stage, eta);
+                                     100.0 * overall, finished, e.total, escape_control(e.item), e.stage, eta);
       if (line.size() < last_width_) line += std::string(last_width_ - line.size(), ' ');
       last_width_ = line.size();
       std::fputs(line.c_str(), stderr);
       std::fflush(stderr);
     } else if (stage_changed) {
-      fmt::print(stderr, "report: [{}/{}] {}: {} ({} elapsed)\n", e.index + 1, e.total, e.item,
-                 e.stage, clock_text(elapsed));
+      fmt::print(stderr, "report: [{}/{}] {}: {} ({} elapsed)\n", e.index + 1, e.total,
+                 escape_control(e.item), e.stage, clock_text(elapsed));
     }
   }
 
@@ -97,7 +101,7 @@ void add_report_command(CLI::App& app) {
     std::string output = "out/report", backend = "cairo", size = "1280x480", preset = "medium";
     int jobs = 0, fps = 25, crf = 18;
     std::string manifest = DVP_SOURCE_DIR "/golden/manifest.toml";
-    bool webm = false, no_golden = false;
+    bool webm = false, no_golden = false, verbose = false;
     double max_work = sim::limits::kDefaultMaxWork;
   };
   auto args = std::make_shared<Args>();
@@ -108,20 +112,26 @@ void add_report_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--jobs", args->jobs,
                   "Use-cases run in parallel, 0: one per core (the output does not depend on it)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(whole_number(0))
       ->capture_default_str();
   cmd->add_option("--size", args->size, "Video frame WIDTHxHEIGHT in pixels")
       ->capture_default_str();
   cmd->add_option("--backend", args->backend, "cairo or gl (OSMesa)")->capture_default_str();
-  cmd->add_option("--fps", args->fps, "Video frames per second")->capture_default_str();
-  cmd->add_option("--crf", args->crf, "H.264 constant rate factor 0..51")->capture_default_str();
+  cmd->add_option("--fps", args->fps, "Video frames per second")
+      ->check(whole_number(1, 1000))
+      ->capture_default_str();
+  cmd->add_option("--crf", args->crf, "H.264 constant rate factor 0..51")
+      ->check(whole_number(0, 51))
+      ->capture_default_str();
   cmd->add_option("--preset", args->preset, "x264 preset")->capture_default_str();
   cmd->add_flag("--webm", args->webm, "Also encode VP9/WebM as a second <source>");
   cmd->add_option("--manifest", args->manifest, "Golden manifest to check the use-cases against")
       ->capture_default_str();
   cmd->add_flag("--no-golden", args->no_golden, "Skip the golden check");
   add_max_work_option(*cmd, args->max_work);
+  cmd->add_flag("--verbose", args->verbose, "Show the encoder's (libav*, libx264) own log on stderr");
   cmd->callback([args] {
+    reports::set_libav_logging(args->verbose);
     reports::ReportOptions options;
     if (args->scenarios.empty()) {
       options.scenarios = reports::suite_scenarios(DVP_SOURCE_DIR "/scenarios");
@@ -151,7 +161,7 @@ void add_report_command(CLI::App& app) {
     printer.finish();
     int collided = 0, golden_failed = 0, lane_changes = 0;
     for (const auto& u : result.use_cases) {
-      fmt::print("{}\n", u.outcome_line);
+      fmt::print("{}\n", escape_control(u.outcome_line));
       collided += u.page.metrics.collisions > 0 ? 1 : 0;
       golden_failed += u.page.golden == reports::GoldenStatus::kFail ? 1 : 0;
       lane_changes += u.page.metrics.lane_changes;
@@ -160,7 +170,7 @@ void add_report_command(CLI::App& app) {
         "report: {} use-cases, {} with collisions, {} lane changes, {} golden failures, {:.1f} s "
         "-> {}\n",
         result.use_cases.size(), collided, lane_changes, golden_failed, result.totals.wall_s,
-        result.index.string());
+        escape_control(result.index.string()));
     if (golden_failed > 0) {
       throw CheckFailed(fmt::format("{} use-case(s) drifted from their golden images; see {}",
                                     golden_failed, result.index.string()));

@@ -2,6 +2,7 @@
 
 #include "dvp/base/whole_file.hpp"
 #include "dvp/reports/metrics.hpp"
+#include "option_checks.hpp"
 
 namespace dvp::cli {
 
@@ -16,7 +17,7 @@ void add_max_work_option(CLI::App& cmd, double& max_work) {
   cmd.add_option("--max-work", max_work,
                  "Refuse runs needing more than this many units of work (steps x MEVs x vehicles x prediction "
                  "points; README \"Bad input\")")
-      ->check(CLI::Range(1.0, 1e15))
+      ->check(finite_number(1.0, 1e15))
       ->capture_default_str();
 }
 

@@ -1,5 +1,5 @@
 // dvp video RUN.json -o run.mp4|run.webm [--fps N] [--crf N] [--preset P] [--backend cairo|gl]
-//           [--size WxH]
+//           [--size WxH] [--verbose]
 // Every step of the run is one frame, rendered and pushed straight to the encoder (no
 // PNGs in between). .mp4 is H.264 (libx264), .webm is VP9. Bad input or an unwritable
 // path: one line, exit 2, no file left behind.
@@ -11,10 +11,12 @@
 
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/base/printable.hpp"
 #include "dvp/reports/report.hpp"
 #include "dvp/reports/video_writer.hpp"
 #include "dvp/sim/record.hpp"
 #include "frame_args.hpp"
+#include "option_checks.hpp"
 
 namespace dvp::cli {
 
@@ -25,22 +27,27 @@ void add_video_command(CLI::App& app) {
     std::string run, output, backend = "cairo", size = "1280x480", preset = "medium";
     int fps = 25;
     int crf = 18;
+    bool verbose = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("run", args->run, "Run record (run.json)")->required();
   cmd->add_option("-o,--output", args->output, "Video to write: .mp4 (H.264) or .webm (VP9)")
       ->required();
   cmd->add_option("--fps", args->fps, "Frames per second (25 = real time at 40 ms steps)")
+      ->check(whole_number(1, 1000))
       ->capture_default_str();
   cmd->add_option("--crf", args->crf,
                   "Constant rate factor (lower is better: 0..51 H.264, 0..63 VP9)")
+      ->check(whole_number(0, 63))
       ->capture_default_str();
   cmd->add_option("--preset", args->preset, "x264 preset (ultrafast .. veryslow)")
       ->capture_default_str();
   cmd->add_option("--backend", args->backend, "cairo or gl (OSMesa)")->capture_default_str();
   cmd->add_option("--size", args->size, "Frame WIDTHxHEIGHT in pixels (odd sizes are padded)")
       ->capture_default_str();
+  cmd->add_flag("--verbose", args->verbose, "Show the encoder's (libav*, libx264) own log on stderr");
   cmd->callback([args] {
+    reports::set_libav_logging(args->verbose);
     reports::VideoOptions options;
     const std::string ext = std::filesystem::path(args->output).extension().string();
     if (ext == ".mp4") {
@@ -67,7 +74,7 @@ void add_video_command(CLI::App& app) {
       writer->push(image);
     }
     writer->close();
-    fmt::print("{}: {} frames, {}x{}, {:.2f} s at {} fps ({})\n", args->output,
+    fmt::print("{}: {} frames, {}x{}, {:.2f} s at {} fps ({})\n", escape_control(args->output),
                writer->frames_pushed(), writer->encoded_width(), writer->encoded_height(),
                static_cast<double>(writer->frames_pushed()) / options.fps, options.fps,
                reports::encoder_name(options.codec));

@@ -5,8 +5,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cstdarg>
+#include <cstdio>
 #include <cstring>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <system_error>
 #include <utility>
@@ -22,6 +26,7 @@ extern "C" {
 
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/base/printable.hpp"
 
 namespace dvp::reports {
 namespace fs = std::filesystem;
@@ -56,6 +61,13 @@ std::string libav_versions() {
                      version_text(swscale_version()));
 }
 
+const std::vector<std::string>& x264_presets() {
+  // x264_preset_names (x264.h), fastest first.
+  static const std::vector<std::string> names{"ultrafast", "superfast", "veryfast", "faster", "fast",
+                                              "medium",    "slow",      "slower",   "veryslow", "placebo"};
+  return names;
+}
+
 void validate(const VideoOptions& options) {
   if (options.fps <= 0 || options.fps > 1000) {
     throw InputError("--fps", fmt::format("expected a frame rate in 1..1000, got {}", options.fps));
@@ -65,20 +77,57 @@ void validate(const VideoOptions& options) {
     throw InputError("--crf", fmt::format("expected 0..{} for {}, got {}", max_crf,
                                           encoder_name(options.codec), options.crf));
   }
+  // Checked for VP9 too: the report encodes both from the same options.
+  const auto& presets = x264_presets();
+  if (std::find(presets.begin(), presets.end(), options.preset) == presets.end()) {
+    throw InputError("--preset", fmt::format("unknown x264 preset '{}' (expected {})", options.preset,
+                                             fmt::join(presets, ", ")));
+  }
 }
 
 namespace {
-// libx264 and libavformat log statistics at info level on stderr; keep only errors so
-// the CLI's progress output stays readable.
-void quiet_libav_logging() {
-  static std::once_flag once;
-  std::call_once(once, [] { av_log_set_level(AV_LOG_ERROR); });
+
+// libav* and libx264 log on stderr, in several lines per problem (statistics at info
+// level, an error and then the list of what was possible). The one-line-error promise
+// needs them quiet: by default nothing is printed, and the last error line is kept (per
+// thread, the thread that calls the encoder) to explain a failing call in the
+// InputError. set_libav_logging(true) (dvp video/report --verbose) prints them again.
+std::atomic<bool> libav_verbose{false};
+thread_local std::string last_libav_error;
+
+void libav_log(void* context, int level, const char* format, va_list args) {
+  if (level <= AV_LOG_ERROR) {
+    va_list copy;
+    va_copy(copy, args);
+    char text[512];
+    std::vsnprintf(text, sizeof text, format, copy);
+    va_end(copy);
+    std::string line = text;
+    while (!line.empty() && (line.back() == '\n' || line.back() == ' ')) line.pop_back();
+    const AVClass* cls = context != nullptr ? *static_cast<AVClass**>(context) : nullptr;
+    if (cls != nullptr && cls->item_name != nullptr) line = std::string(cls->item_name(context)) + ": " + line;
+    if (!line.empty()) last_libav_error = escape_control(line);
+  }
+  if (libav_verbose) av_log_default_callback(context, level, format, args);
 }
+
+void install_libav_logging() {
+  static std::once_flag once;
+  std::call_once(once, [] { av_log_set_callback(libav_log); });
+}
+
 }  // namespace
 
+void set_libav_logging(bool verbose) {
+  install_libav_logging();
+  libav_verbose = verbose;
+  av_log_set_level(verbose ? AV_LOG_INFO : AV_LOG_ERROR);
+}
+
 struct VideoWriter::Impl {
-  fs::path target;
-  fs::path tmp;
+  fs::path target;               // as given (for messages)
+  OutputTarget output;           // where the bytes go (links followed)
+  std::optional<TemporaryFile> tmp;  // the file being encoded into
   VideoOptions options;
   AVFormatContext* format = nullptr;
   AVCodecContext* encoder = nullptr;
@@ -98,7 +147,11 @@ struct VideoWriter::Impl {
   [[noreturn]] void fail(const std::string& what) const { throw InputError(target.string(), what); }
 
   void check(int ret, const char* doing) const {
-    if (ret < 0) fail(fmt::format("{} failed: {}", doing, av_error_text(ret)));
+    if (ret >= 0) return;
+    std::string why = av_error_text(ret);
+    if (!last_libav_error.empty()) why += fmt::format(" ({})", last_libav_error);
+    last_libav_error.clear();
+    fail(fmt::format("{} failed: {}", doing, why));
   }
 
   // Sends `f` (nullptr flushes) and writes every packet the encoder returns.
@@ -130,17 +183,14 @@ struct VideoWriter::Impl {
   }
 
   ~Impl() {
-    release();
-    if (!finished && !tmp.empty()) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-    }
+    release();  // then `tmp` removes the file unless it was committed
   }
 };
 
 VideoWriter::VideoWriter(const fs::path& file, int width, int height, const VideoOptions& options)
     : impl_(std::make_unique<Impl>()) {
-  quiet_libav_logging();
+  install_libav_logging();
+  last_libav_error.clear();
   Impl& m = *impl_;
   m.target = file;
   m.options = options;
@@ -158,14 +208,15 @@ VideoWriter::VideoWriter(const fs::path& file, int width, int height, const Vide
         "cannot encode: this FFmpeg build has no {} encoder (install libavcodec with {})",
         encoder_name(options.codec), encoder_name(options.codec)));
   }
-  const fs::path parent = file.parent_path().empty() ? fs::path(".") : file.parent_path();
-  std::error_code ec;
-  if (!fs::is_directory(parent, ec)) {
-    m.fail(fmt::format("cannot write: folder '{}' does not exist", parent.string()));
-  }
-  m.tmp = temporary_name_for(file);
+  // A folder, a missing folder: InputError. A device or FIFO (-o /dev/null) cannot take
+  // the muxer's seeks: the video is made in the temporary folder and copied into it.
+  m.output = resolve_output(file);
+  m.tmp.emplace(m.output.write_through
+                    ? fs::temp_directory_path() / fmt::format("dvp-video-{}", temporary_name_for(file).filename().string())
+                    : temporary_name_for(m.output.path));
+  const fs::path parent = m.tmp->path().parent_path();
 
-  const std::string tmp_name = m.tmp.string();
+  const std::string tmp_name = m.tmp->path().string();
   // The muxer is named explicitly: the temporary name has no usable extension.
   m.check(avformat_alloc_output_context2(&m.format, nullptr, muxer_name(options.codec),
                                          tmp_name.c_str()),
@@ -279,15 +330,18 @@ void VideoWriter::close() {
     m.check(avio_closep(&m.format->pb), "closing the file");
     m.file_open = false;
     m.release();
-    std::error_code ec;
-    fs::rename(m.tmp, m.target, ec);
-    if (ec) m.fail(fmt::format("cannot write: rename failed ({})", ec.message()));
+    if (m.output.write_through) {
+      copy_bytes_into(m.tmp->path(), m.output.path, m.target);
+    } else {
+      std::error_code ec;
+      if (!m.tmp->commit(m.output.path, ec)) m.fail(fmt::format("cannot write: rename failed ({})", ec.message()));
+    }
+    m.tmp.reset();
     m.finished = true;
   } catch (...) {
     // Nothing half-written: drop the temporary file now, not at destruction.
     m.release();
-    std::error_code ec;
-    fs::remove(m.tmp, ec);
+    m.tmp.reset();
     m.finished = true;
     throw;
   }

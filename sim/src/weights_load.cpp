@@ -92,7 +92,7 @@ Parameters apply_parameters(const toml::table& root, const std::string& where, P
 Parameters parse_parameters(const std::string& toml_text, const std::string& where, const Parameters& base) {
   const toml::table root = parse_toml(toml_text, where);
   // An empty file (or one of comments only) was once silently the defaults.
-  if (root.empty()) throw InputError(where, "the weight file sets no weight (expected keys such as overlap_hdv = 80.0)");
+  if (root.empty()) throw InputError(where, "the weight file sets no weight (expected lines like 'overlap_hdv = 80.0')");
   return apply_parameters(root, where, base);
 }
 
