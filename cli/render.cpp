@@ -14,6 +14,7 @@
 #include "dvp/render/compose.hpp"
 #include "dvp/render/frame.hpp"
 #include "dvp/render/output.hpp"
+#include "dvp/sim/limits.hpp"
 #include "dvp/sim/record.hpp"
 #include "frame_args.hpp"
 #include "option_checks.hpp"
@@ -29,9 +30,13 @@ sim::View parse_view(const std::string& s) {
     const std::string part = s.substr(i, j - i);
     double d = 0.0;
     const auto r = std::from_chars(part.data(), part.data() + part.size(), d);
-    if (part.empty() || r.ec != std::errc() || r.ptr != part.data() + part.size() ||
-        !is_finite(d)) {
+    if (part.empty() || r.ec != std::errc() || r.ptr != part.data() + part.size() || !is_finite(d)) {
       throw InputError("--view", fmt::format("'{}' is not x0,x1,y0,y1 in metres", s));
+    }
+    // The same window limits as a scenario's [view] (sim/limits.hpp).
+    if (!sim::limits::kViewM.contains(d)) {
+      throw InputError("--view", fmt::format("{} is outside {}..{} m", part, sim::limits::kViewM.min,
+                                             sim::limits::kViewM.max));
     }
     v.push_back(d);
     i = j + 1;

@@ -78,6 +78,8 @@ TEST_F(CliRender, BadInputExitsTwoWithOneLineAndWritesNothing) {
       "render " + p("run.json") + " --step 0 --backend gl -o " + p("out.svg"),
       "render " + p("run.json") + " --step 0 --size 0x10" + out,
       "render " + p("run.json") + " --step 0 --view 5,1,0,7" + out,
+      // Once a Cairo "invalid value for a dash setting" (exit 1): outside the view limits.
+      "render " + p("run.json") + " --step 0 --view -1e308,1e308,0,5" + out,
   };
   for (const auto& c : cases) {
     EXPECT_EQ(dvp(c), 2) << c;
