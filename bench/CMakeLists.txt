@@ -14,7 +14,7 @@ target_link_libraries(dvp_bench_render PRIVATE dvp::render dvp::sim dvp_options 
 # Review-video throughput and `dvp report` wall time (issue 6): render+encode in memory
 # against PNG files + the ffmpeg CLI, side by side; `dvp report` with --jobs 1 and 2.
 add_executable(dvp_bench_reports report_video.cpp)
-target_link_libraries(dvp_bench_reports PRIVATE dvp::reports dvp::render dvp::sim dvp_options fmt::fmt)
+target_link_libraries(dvp_bench_reports PRIVATE dvp::pipeline dvp_options fmt::fmt)
 target_compile_definitions(dvp_bench_reports PRIVATE DVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            DVP_BINARY="$<TARGET_FILE:dvp>")
 add_dependencies(dvp_bench_reports dvp)

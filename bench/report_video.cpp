@@ -27,7 +27,7 @@
 
 #include "dvp/render/frame.hpp"
 #include "dvp/reports/png_sequence.hpp"
-#include "dvp/reports/report.hpp"
+#include "dvp/pipeline/report.hpp"
 #include "dvp/reports/video_writer.hpp"
 #include "dvp/sim/record.hpp"
 #include "dvp/sim/simulator.hpp"
@@ -77,7 +77,7 @@ int run_command(const std::string& cmd) {
 }
 
 fs::path default_input() {
-  const auto suite = reports::suite_scenarios(DVP_SOURCE_DIR "/scenarios");
+  const auto suite = pipeline::suite_scenarios(DVP_SOURCE_DIR "/scenarios");
   for (const auto& p : suite) {
     if (p.filename().string().rfind("fig4", 0) == 0) return p;
   }
@@ -124,7 +124,7 @@ int main(int argc, char** argv) {
     render::FrameOptions frame;
     frame.width_px = width;
     frame.height_px = height;
-    frame = reports::with_fixed_view(run, frame);
+    frame = render::with_fixed_view(run, frame);
     fmt::print(stderr, "dvp_bench_reports: {} ({}), {} frames at {}x{}, {} repeats\n",
                run.scenario.name, input.filename().string(), frames, width, height, repeat);
     fmt::print("what\tmedian\tbest\tunit\trepeats\n");

@@ -7,7 +7,7 @@
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
-#include "dvp/reports/report.hpp"
+#include "dvp/pipeline/report.hpp"
 #include "dvp/sim/behaviour.hpp"
 #include "dvp/sim/simulator.hpp"
 #include "scenario_args.hpp"
@@ -28,7 +28,7 @@ void add_check_command(CLI::App& app) {
   cmd->callback([args] {
     std::vector<std::string> files = args->scenarios;
     if (files.empty()) {
-      for (const auto& f : reports::suite_scenarios(DVP_SOURCE_DIR "/scenarios")) files.push_back(f.string());
+      for (const auto& f : pipeline::suite_scenarios(tree_in_use().scenarios_dir())) files.push_back(f.string());
     }
     int failed = 0, total = 0;
     for (const auto& f : files) {

@@ -10,26 +10,19 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
-#include "dvp/render/compose.hpp"
-#include "dvp/render/output.hpp"
-#include "dvp/render/paper_figures.hpp"
-#include "dvp/sim/scenario.hpp"
-#include "dvp/sim/simulator.hpp"
+#include "dvp/pipeline/figures.hpp"
 #include "option_checks.hpp"
-
-#ifndef DVP_SOURCE_DIR
-#error "cli/CMakeLists.txt defines DVP_SOURCE_DIR"
-#endif
+#include "scenario_args.hpp"
 
 namespace dvp::cli {
+namespace fs = std::filesystem;
 
 void add_figures_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("figures", "Regenerate the paper's Fig. 1-5 (PDF, SVG and PNG)");
   struct Args {
     std::string out = "out/figures";
-    std::string scenarios = DVP_SOURCE_DIR "/scenarios";
+    std::string scenarios;  // default: the tree's (tree_in_use)
     std::vector<int> only;
     int width_px = 1200;
     int threads = 0;
@@ -37,8 +30,9 @@ void add_figures_command(CLI::App& app) {
   auto args = std::make_shared<Args>();
   cmd->add_option("-o,--output", args->out, "Folder to write fig1.pdf, fig1.svg, fig1.png, ...")
       ->capture_default_str();
-  cmd->add_option("--scenarios", args->scenarios, "Folder with the fig*.toml use-cases")
-      ->capture_default_str();
+  cmd->add_option("--scenarios", args->scenarios,
+                 "Folder with the fig*.toml use-cases (default: scenarios/ of the checkout around the current "
+                 "folder, else the built-in one)");
   cmd->add_option("--only", args->only, "Just these figure numbers (e.g. --only 1,3)")
       ->delimiter(',')
       ->check(whole_number(1, 5));
@@ -48,42 +42,16 @@ void add_figures_command(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "Planning threads (0: all cores)")
       ->check(whole_number(0));
   cmd->callback([args] {
-    const std::set<int> only(args->only.begin(), args->only.end());  // 1..5 (checked)
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (fs::exists(args->out, ec) && !fs::is_directory(args->out, ec)) {
-      throw InputError(args->out, "cannot write figures: exists and is not a folder");
-    }
-    // Load every scenario first so a missing or bad file stops before any work and
-    // before the output folder is created.
-    struct Job {
-      render::PaperFigure figure;
-      sim::Scenario scenario;
-    };
-    std::vector<Job> jobs;
-    for (const auto& f : render::paper_figures()) {
-      if (!only.empty() && only.count(f.number) == 0) continue;
-      jobs.push_back(
-          {f, sim::load_scenario(std::filesystem::path(args->scenarios) / f.scenario_file)});
-    }
-    fs::create_directories(args->out, ec);
-    if (!fs::is_directory(args->out, ec)) {
-      throw InputError(args->out, fmt::format("cannot create the output folder: {}", ec.message()));
-    }
-    for (const auto& job : jobs) {
-      const sim::RunRecord run = sim::simulate(job.scenario, {args->threads});
-      render::FigureSpec spec = render::paper_figure_spec(job.figure.number, run);
-      spec.width_px = args->width_px;
-      const render::Scene scene = render::compose_figure(spec);
-      const auto base = std::filesystem::path(args->out) / fmt::format("fig{}", job.figure.number);
-      std::string steps;
-      for (const auto& p : spec.panels)
-        steps += (steps.empty() ? "" : ",") + std::to_string(p.step);
-      for (const char* ext : {".pdf", ".svg", ".png"})
-        render::write_scene(scene, base.string() + ext);
-      fmt::print("Fig. {}: {} steps {} -> {}.{{pdf,svg,png}}\n", job.figure.number,
-                 escape_control(job.scenario.name), steps, escape_control(base.string()));
-    }
+    pipeline::FiguresOptions options;
+    options.scenarios_dir = args->scenarios.empty() ? tree_in_use().scenarios_dir() : fs::path(args->scenarios);
+    options.out_dir = args->out;
+    options.only = std::set<int>(args->only.begin(), args->only.end());  // 1..5 (checked)
+    options.width_px = args->width_px;
+    options.threads = args->threads;
+    pipeline::write_paper_figures(options, [](const pipeline::FigureWritten& f) {
+      fmt::print("Fig. {}: {} steps {} -> {}.{{pdf,svg,png}}\n", f.number, escape_control(f.scenario), f.steps,
+                 escape_control(f.base.string()));
+    });
   });
 }
 

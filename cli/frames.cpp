@@ -9,7 +9,7 @@
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
 #include "dvp/reports/png_sequence.hpp"
-#include "dvp/reports/report.hpp"
+#include "dvp/pipeline/report.hpp"
 #include "dvp/sim/record.hpp"
 #include "frame_args.hpp"
 #include "option_checks.hpp"
@@ -41,7 +41,7 @@ void add_frames_command(CLI::App& app) {
       throw InputError("--level", fmt::format("expected a zlib level 0..9, got {}", args->level));
     }
     const sim::RunRecord run = sim::read_run(args->run);
-    frame = reports::with_fixed_view(run, frame);
+    frame = render::with_fixed_view(run, frame);
     reports::PngSequenceWriter writer(args->output, args->level);
     for (std::size_t s = 0; s < run.steps.size(); ++s) {
       writer.push(render::render_frame(run, static_cast<int>(s), frame, backend));

@@ -17,11 +17,12 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "scenario_args.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
 #include "dvp/golden/check.hpp"
 #include "dvp/golden/compare.hpp"
-#include "dvp/golden/frames.hpp"
+#include "dvp/pipeline/golden_frames.hpp"
 #include "dvp/golden/manifest.hpp"
 #include "dvp/render/png.hpp"
 #include "option_checks.hpp"
@@ -98,10 +99,10 @@ struct ManifestArgs {
 struct SelectedCases {
   golden::Manifest manifest;
   std::vector<golden::GoldenCase> cases;
-  golden::CaseRenderer renderer;
+  pipeline::CaseRenderer renderer;
 
   explicit SelectedCases(const ManifestArgs& args)
-      : manifest(golden::load_manifest(args.manifest.empty() ? golden::default_manifest_path()
+      : manifest(golden::load_manifest(args.manifest.empty() ? tree_in_use().manifest()
                                                              : std::filesystem::path(args.manifest))),
         cases(manifest.select(args.cases)),
         renderer(manifest) {}
@@ -112,7 +113,7 @@ struct SelectedCases {
 };
 
 void add_manifest_options(CLI::App& cmd, ManifestArgs& args) {
-  cmd.add_option("--manifest", args.manifest, "Golden manifest (default: the source tree's golden/manifest.toml)");
+  cmd.add_option("--manifest", args.manifest, "Golden manifest (default: golden/manifest.toml of the checkout around the current folder, else the built-in one)");
   cmd.add_option("cases", args.cases,
                  "Cases to use: ids (cairo/fig1_two_mevs/step-0040), id prefixes (cairo, gl/fig1_two_mevs) or "
                  "scenario names; default all");
@@ -131,7 +132,7 @@ void add_golden_check(CLI::App& golden_cmd) {
     SelectedCases selected(args->manifest);
     golden::CheckOptions options;
     options.output_dir = args->output;
-    options.machine_versions = golden::machine_versions();
+    options.machine_versions = pipeline::machine_versions();
     const golden::CheckReport report = golden::check(selected.manifest, selected.cases, selected.frames(), options);
     for (const auto& o : report.outcomes) {
       if (o.status == golden::CaseStatus::kPass) {
@@ -163,7 +164,7 @@ void add_golden_update(CLI::App& golden_cmd) {
     SelectedCases selected(args->manifest);
     golden::UpdateOptions options;
     options.missing_only = args->missing_only;
-    options.machine_versions = golden::machine_versions();
+    options.machine_versions = pipeline::machine_versions();
     const golden::UpdateReport report = golden::update(selected.manifest, selected.cases, selected.frames(), options);
     for (const auto& c : report.changed) {
       fmt::print("wrote   {}  {}  ({})\n", escape_control(c.id), escape_control(c.baseline.string()),

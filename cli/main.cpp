@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "scenario_args.hpp"
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
   }
   try {
     app.parse(argc, argv);
+    dvp::cli::print_tree_used();
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --help-all
     print_error(dvp::cli::parse_error_line(app, e));
@@ -50,6 +52,7 @@ int main(int argc, char** argv) {
     print_error(e.what());
     return 2;
   } catch (const dvp::CheckFailed& e) {
+    dvp::cli::print_tree_used();  // which baselines a failed check was against
     print_error(e.what());
     return 1;
   } catch (const std::filesystem::filesystem_error& e) {

@@ -8,7 +8,7 @@
 // and ETA on a terminal, plain lines otherwise. stdout gets one outcome line per
 // use-case (scenario order, whatever --jobs) and a final line with the counts and the
 // path of index.html.
-#include "dvp/reports/report.hpp"
+#include "dvp/pipeline/report.hpp"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -31,6 +31,7 @@
 #include "scenario_args.hpp"
 
 namespace dvp::cli {
+namespace fs = std::filesystem;
 namespace {
 
 std::string clock_text(double seconds) {
@@ -47,7 +48,7 @@ class ProgressPrinter {
         stages_(total),
         start_(std::chrono::steady_clock::now()) {}
 
-  void operator()(const reports::ProgressEvent& e) {
+  void operator()(const pipeline::ProgressEvent& e) {
     const auto i = static_cast<std::size_t>(e.index);
     fractions_[i] = e.fraction;
     const bool stage_changed = stages_[i] != e.stage;
@@ -100,7 +101,7 @@ void add_report_command(CLI::App& app) {
     std::vector<std::string> scenarios;
     std::string output = "out/report", backend = "cairo", size = "1280x480", preset = "medium";
     int jobs = 0, fps = 25, crf = 18;
-    std::string manifest = DVP_SOURCE_DIR "/golden/manifest.toml";
+    std::string manifest;  // default: the tree's (tree_in_use)
     bool webm = false, no_golden = false, verbose = false;
     double max_work = sim::limits::kDefaultMaxWork;
   };
@@ -125,16 +126,17 @@ void add_report_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--preset", args->preset, "x264 preset")->capture_default_str();
   cmd->add_flag("--webm", args->webm, "Also encode VP9/WebM as a second <source>");
-  cmd->add_option("--manifest", args->manifest, "Golden manifest to check the use-cases against")
-      ->capture_default_str();
+  cmd->add_option("--manifest", args->manifest,
+                 "Golden manifest to check the use-cases against (default: golden/manifest.toml of the checkout "
+                 "around the current folder, else the built-in one)");
   cmd->add_flag("--no-golden", args->no_golden, "Skip the golden check");
   add_max_work_option(*cmd, args->max_work);
   cmd->add_flag("--verbose", args->verbose, "Show the encoder's (libav*, libx264) own log on stderr");
   cmd->callback([args] {
     reports::set_libav_logging(args->verbose);
-    reports::ReportOptions options;
+    pipeline::ReportOptions options;
     if (args->scenarios.empty()) {
-      options.scenarios = reports::suite_scenarios(DVP_SOURCE_DIR "/scenarios");
+      options.scenarios = pipeline::suite_scenarios(tree_in_use().scenarios_dir());
     } else {
       options.scenarios.assign(args->scenarios.begin(), args->scenarios.end());
     }
@@ -149,11 +151,14 @@ void add_report_command(CLI::App& app) {
     options.video.preset = args->preset;
     options.webm = args->webm;
     options.max_work = args->max_work;
-    if (!args->no_golden) options.golden = reports::manifest_golden_checker(args->manifest);
+    if (!args->no_golden) {
+      options.golden = pipeline::manifest_golden_checker(args->manifest.empty() ? tree_in_use().manifest()
+                                                                                : fs::path(args->manifest));
+    }
     ProgressPrinter printer(static_cast<int>(options.scenarios.size()));
-    reports::ReportResult result;
+    pipeline::ReportResult result;
     try {
-      result = reports::run_report(options, [&](const reports::ProgressEvent& e) { printer(e); });
+      result = pipeline::run_report(options, [&](const pipeline::ProgressEvent& e) { printer(e); });
     } catch (...) {
       printer.finish();
       throw;

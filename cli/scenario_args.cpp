@@ -1,5 +1,9 @@
 #include "scenario_args.hpp"
 
+#include <fmt/format.h>
+
+#include <optional>
+
 #include "dvp/base/whole_file.hpp"
 #include "dvp/reports/metrics.hpp"
 #include "option_checks.hpp"
@@ -11,6 +15,23 @@ sim::Scenario load_scenario_with_weights(const std::string& scenario, const std:
   sim::Parameters base;
   if (!weights_file.empty()) base = sim::parse_parameters(read_whole_file(weights_file, "weight file"), weights_file, base);
   return sim::load_scenario(scenario, base, max_work);
+}
+
+namespace {
+std::optional<pipeline::Tree>& used_tree() {
+  static std::optional<pipeline::Tree> tree;
+  return tree;
+}
+}  // namespace
+
+pipeline::Tree tree_in_use() {
+  auto& tree = used_tree();
+  if (!tree) tree = pipeline::find_tree();
+  return *tree;
+}
+
+void print_tree_used() {
+  if (used_tree()) fmt::print("{}\n", pipeline::describe(*used_tree()));
 }
 
 void add_max_work_option(CLI::App& cmd, double& max_work) {

@@ -12,7 +12,7 @@
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
-#include "dvp/reports/report.hpp"
+#include "dvp/pipeline/report.hpp"
 #include "dvp/reports/video_writer.hpp"
 #include "dvp/sim/record.hpp"
 #include "frame_args.hpp"
@@ -66,7 +66,7 @@ void add_video_command(CLI::App& app) {
     const render::Backend backend = parse_frame_backend(args->backend);
     const sim::RunRecord run = sim::read_run(args->run);
     if (run.steps.empty()) throw InputError(args->run, "the run has no steps");
-    frame = reports::with_fixed_view(run, frame);
+    frame = render::with_fixed_view(run, frame);
     std::optional<reports::VideoWriter> writer;
     for (std::size_t s = 0; s < run.steps.size(); ++s) {
       const render::Image image = render::render_frame(run, static_cast<int>(s), frame, backend);

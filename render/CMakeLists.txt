@@ -27,5 +27,5 @@ add_library(dvp::render ALIAS dvp_render)
 target_include_directories(dvp_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(dvp_render PRIVATE DVP_FONT_FILE="${DVP_FONT_FILE}")
-target_link_libraries(dvp_render PUBLIC dvp::sim dvp::image
+target_link_libraries(dvp_render PUBLIC dvp::record dvp::image
                       PRIVATE dvp_options PkgConfig::CAIRO PkgConfig::OSMESA Freetype::Freetype fmt::fmt)

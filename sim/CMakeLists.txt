@@ -1,9 +1,3 @@
-# Header-only base shared by every target: errors and atomic file writes.
-add_library(dvp_base INTERFACE)
-add_library(dvp::base ALIAS dvp_base)
-target_include_directories(dvp_base INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(dvp_base INTERFACE fmt::fmt)
-
 # scenarios/weights.toml is the default weight set; it is embedded at build time so a
 # scenario anywhere on disk resolves the same defaults (and a rebuild picks up edits).
 set(DVP_WEIGHTS_TOML ${PROJECT_SOURCE_DIR}/scenarios/weights.toml)
@@ -15,11 +9,24 @@ add_custom_command(
   DEPENDS ${DVP_WEIGHTS_TOML} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   COMMENT "Embedding scenarios/weights.toml")
 
-add_library(dvp_sim STATIC
+# dvp_record: the contract every layer shares (DESIGN.md "Run record"): scenarios,
+# weights and planner settings, run records, their limits, TOML and JSON I/O, and the
+# rectangle geometry the loader checks overlaps with. No simulation code.
+add_library(dvp_record STATIC
   src/scenario_load.cpp
   src/weights_load.cpp
   src/record_json.cpp
   src/geometry.cpp
+  ${DVP_WEIGHTS_CPP})
+add_library(dvp::record ALIAS dvp_record)
+target_include_directories(dvp_record PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(dvp_record PUBLIC dvp_base Eigen3::Eigen fmt::fmt
+                      PRIVATE dvp_options nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
+
+# dvp_sim: the simulator (II-III): prediction, cost terms, Twiddle, the DVP planner, the
+# two-phase loop, scoring (IV.B.2) and the paper-behaviour checks.
+add_library(dvp_sim STATIC
   src/prediction.cpp
   src/cost/overlap.cpp
   src/cost/collision.cpp
@@ -37,10 +44,8 @@ add_library(dvp_sim STATIC
   src/simulation.cpp
   src/simulator.cpp
   src/outcome.cpp
-  src/behaviour.cpp
-  ${DVP_WEIGHTS_CPP})
+  src/behaviour.cpp)
 add_library(dvp::sim ALIAS dvp_sim)
 target_include_directories(dvp_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/src/cost)
-target_link_libraries(dvp_sim PUBLIC dvp_base Eigen3::Eigen fmt::fmt
-                      PRIVATE dvp_options nlohmann_json::nlohmann_json PkgConfig::TOMLPP Threads::Threads)
+target_link_libraries(dvp_sim PUBLIC dvp_record PRIVATE dvp_options Threads::Threads)

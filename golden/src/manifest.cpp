@@ -136,6 +136,15 @@ std::vector<GoldenCase> Manifest::cases() const {
   return out;
 }
 
+std::vector<GoldenCase> Manifest::cases_for_file(const fs::path& scenario_file) const {
+  std::vector<GoldenCase> out;
+  for (auto& c : cases()) {
+    std::error_code ec;
+    if (fs::equivalent(c.scenario_file, scenario_file, ec) && !ec) out.push_back(std::move(c));
+  }
+  return out;
+}
+
 std::vector<GoldenCase> Manifest::select(const std::vector<std::string>& selectors) const {
   const auto all = cases();
   if (selectors.empty()) return all;

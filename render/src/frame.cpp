@@ -1,5 +1,7 @@
 #include "dvp/render/frame.hpp"
 
+#include <algorithm>
+
 #include "dvp/render/cairo_backend.hpp"
 #include "dvp/render/compose.hpp"
 #include "dvp/render/gl_backend.hpp"
@@ -15,10 +17,35 @@ Style style_for(const FrameOptions& options) {
   return style;
 }
 
-Image render_frame(const sim::RunRecord& run, int step, const FrameOptions& options,
-                   Backend backend) {
-  const Scene scene = compose(run, step, style_for(options));
-  return backend == Backend::kGl ? draw_gl(scene) : draw_cairo(scene);
+namespace {
+Image draw(const Scene& scene, Backend backend) { return backend == Backend::kGl ? draw_gl(scene) : draw_cairo(scene); }
+int even(int v) { return std::max(2, v + (v & 1)); }
+}  // namespace
+
+std::optional<Backend> backend_named(std::string_view name) {
+  if (name == "cairo") return Backend::kCairo;
+  if (name == "gl") return Backend::kGl;
+  return std::nullopt;
+}
+
+Image render_frame(const sim::RunRecord& run, int step, const FrameOptions& options, Backend backend) {
+  return draw(compose(run, step, style_for(options)), backend);
+}
+
+FrameOptions with_fixed_view(const sim::RunRecord& run, FrameOptions options) {
+  if (!options.view && !run.steps.empty()) options.view = resolve_view(run, style_for(options));
+  return options;
+}
+
+Image render_thumbnail(const sim::RunRecord& run, int step, const FrameOptions& frame, int width_px, Backend backend) {
+  FrameOptions thumb = frame;
+  thumb.width_px = even(width_px);
+  thumb.height_px = even(width_px * frame.height_px / std::max(1, frame.width_px));
+  Style style = style_for(thumb);
+  style.show_title = false;
+  style.show_legend = false;
+  style.font_px = 9.0;
+  return draw(compose(run, step, style), backend);
 }
 
 }  // namespace dvp::render

@@ -61,6 +61,13 @@ const std::vector<PaperFigure>& paper_figures() {
   return kFigures;
 }
 
+const PaperFigure* paper_figure_for(std::string_view scenario_file) {
+  for (const auto& f : paper_figures()) {
+    if (f.scenario_file == scenario_file) return &f;
+  }
+  return nullptr;
+}
+
 int first_hard_braking_step(const sim::RunRecord& run, const std::string& id, double accel_mps2) {
   int strongest = -1;
   double min_accel = std::numeric_limits<double>::infinity();

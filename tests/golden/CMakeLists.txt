@@ -10,7 +10,7 @@ dvp_add_test(NAME dvp_golden_tests
 # <build>/tests/golden/golden-out/. Bless baselines with `dvp golden update`.
 dvp_add_test(NAME dvp_golden_suite
   SOURCES golden_suite_test.cpp png_fixtures.cpp
-  LIBS dvp::golden_frames PNG::PNG
+  LIBS dvp::pipeline PNG::PNG
   LABELS golden)
 target_compile_definitions(dvp_golden_suite PRIVATE DVP_GOLDEN_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden-out")
 # The test list comes from the manifest: rebuild (and so re-discover) when it changes.

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "dvp/golden/check.hpp"
-#include "dvp/golden/frames.hpp"
+#include "dvp/pipeline/golden_frames.hpp"
 #include "dvp/golden/manifest.hpp"
 #include "dvp/render/png.hpp"
 #include "png_fixtures.hpp"
@@ -30,7 +30,7 @@ const fs::path kOutput = fs::path(DVP_GOLDEN_OUTPUT_DIR);
 struct Suite {
   std::optional<Manifest> manifest;
   std::string error;
-  std::unique_ptr<CaseRenderer> renderer;
+  std::unique_ptr<pipeline::CaseRenderer> renderer;
 };
 
 Suite& suite() {
@@ -38,7 +38,7 @@ Suite& suite() {
     Suite out;
     try {
       out.manifest = load_manifest(kManifest);
-      out.renderer = std::make_unique<CaseRenderer>(*out.manifest);
+      out.renderer = std::make_unique<pipeline::CaseRenderer>(*out.manifest);
     } catch (const std::exception& e) {
       out.error = e.what();
     }
@@ -80,7 +80,7 @@ TEST_P(GoldenCaseTest, MatchesBaseline) {
   if (outcome.status == CaseStatus::kPass) return;
   std::vector<std::string> versions;
   try {
-    versions = version_differences(read_versions(suite().manifest->versions_file()), machine_versions());
+    versions = version_differences(read_versions(suite().manifest->versions_file()), pipeline::machine_versions());
   } catch (const InputError& e) {
     versions.push_back(e.what());
   }
@@ -97,7 +97,7 @@ TEST(GoldenSuiteCanFail, VehicleMovedHalfAMetreFailsTheCheck) {
   const auto cases = suite().manifest->cases();
   ASSERT_FALSE(cases.empty()) << "the manifest lists no case";
   const GoldenCase& c = cases.front();
-  CaseRenderer& renderer = *suite().renderer;
+  pipeline::CaseRenderer& renderer = *suite().renderer;
   const sim::RunRecord& run = renderer.run_for(c);
   sim::RunRecord moved = run;
   ASSERT_LT(static_cast<std::size_t>(c.step), moved.steps.size());

@@ -1,13 +1,9 @@
-# reports/: video writer, metrics, plots, HTML (issue 6).
+# reports/: video writer, metrics, plots, HTML.
 pkg_check_modules(DVP_TEST_LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 dvp_add_test(NAME dvp_reports_tests
   SOURCES video_writer_test.cpp metrics_test.cpp plot_svg_test.cpp html_report_test.cpp png_sequence_test.cpp
-          report_pipeline_test.cpp cli_reports_test.cpp golden_check_test.cpp
-  LIBS dvp::reports dvp::golden_frames PkgConfig::DVP_TEST_LIBAV
+  LIBS dvp::reports PkgConfig::DVP_TEST_LIBAV
   LABELS unit)
-# cli_reports_test.cpp runs the real binary.
-target_compile_definitions(dvp_reports_tests PRIVATE DVP_BINARY="$<TARGET_FILE:dvp>")
-add_dependencies(dvp_reports_tests dvp)
 
 # A real browser (Debian's /usr/bin/chromium, headless, through playwright-core from
 # tests/reports/browser; `make deps-test` installs both): a report of a short scenario is

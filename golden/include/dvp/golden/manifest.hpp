@@ -73,6 +73,9 @@ struct Manifest {
   // ("cairo", "cairo/fig1_two_mevs") or a scenario name ("fig1_two_mevs"). Empty
   // selectors select everything; a selector matching nothing is an InputError.
   std::vector<GoldenCase> select(const std::vector<std::string>& selectors) const;
+  // The cases drawn from `scenario_file` (the same file as the manifest's, wherever it
+  // is named from); empty when the manifest does not list it.
+  std::vector<GoldenCase> cases_for_file(const std::filesystem::path& scenario_file) const;
   std::filesystem::path versions_file() const { return baselines_dir / "VERSIONS"; }
 };
 

@@ -4,6 +4,7 @@
 // reports/, cli/) that only want pixels.
 #include <cstdint>
 #include <optional>
+#include <string_view>
 
 #include "dvp/render/image.hpp"
 #include "dvp/sim/record.hpp"
@@ -11,6 +12,9 @@
 namespace dvp::render {
 
 enum class Backend { kCairo, kGl };
+
+// "cairo" or "gl"; nothing for any other name (callers say where the name came from).
+std::optional<Backend> backend_named(std::string_view name);
 
 // The largest frame dvpsim draws, writes or encodes: each side at most 8192 pixels and
 // at most 2^25 pixels in all (8192x4096; 8K UHD, 7680x4320, fits). Cairo could draw up to
@@ -36,5 +40,16 @@ Style style_for(const FrameOptions& options);
 
 Image render_frame(const sim::RunRecord& run, int step, const FrameOptions& options,
                    Backend backend = Backend::kCairo);
+
+// `options` with the road window resolved once for the whole run (the scenario's view,
+// else fitted to every step), so drawing every step does not refit the window each
+// time. The pixels are the same as with `options`.
+FrameOptions with_fixed_view(const sim::RunRecord& run, FrameOptions options);
+
+// A small picture of `step` in the window of `frame` (with_fixed_view), `width_px` wide
+// at the frame's aspect: no title or legend line (they would not be legible), smaller
+// tick labels. The report's thumbnails.
+Image render_thumbnail(const sim::RunRecord& run, int step, const FrameOptions& frame, int width_px,
+                       Backend backend = Backend::kCairo);
 
 }  // namespace dvp::render

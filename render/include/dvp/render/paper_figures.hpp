@@ -2,6 +2,7 @@
 // The paper's Fig. 1-5 (II.A, IV.C.1-2): which use-case each one shows, which steps go
 // in its panels (chosen from the run record by a stated rule), and its caption.
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dvp/render/compose.hpp"
@@ -17,6 +18,8 @@ struct PaperFigure {
 
 // The five figures in order.
 const std::vector<PaperFigure>& paper_figures();
+// The figure drawn from `scenario_file` (a file name under scenarios/), or nullptr.
+const PaperFigure* paper_figure_for(std::string_view scenario_file);
 
 // Panels and caption for figure `number` drawn from `run`:
 //  Fig. 1: steps 0, 1, 2, 3 (II.A walks through them one by one).

@@ -4,10 +4,10 @@
 
 #include <fstream>
 
-#include "dvp/golden/frames.hpp"
+#include "dvp/pipeline/golden_frames.hpp"
 #include "dvp/golden/manifest.hpp"
 #include "dvp/render/png.hpp"
-#include "dvp/reports/report.hpp"
+#include "dvp/pipeline/report.hpp"
 #include "dvp/sim/simulator.hpp"
 
 namespace fs = std::filesystem;
@@ -52,7 +52,7 @@ backends = ["cairo"]
 
 TEST(GoldenCheck, MissingThenPassingThenFailingBaselines) {
   const Fixture f = make_fixture();
-  const auto checker = reports::manifest_golden_checker(f.manifest);
+  const auto checker = pipeline::manifest_golden_checker(f.manifest);
   const fs::path assets = f.dir / "report" / "s";
   fs::create_directories(assets);
 
@@ -62,7 +62,7 @@ TEST(GoldenCheck, MissingThenPassingThenFailingBaselines) {
 
   // Bless the two frames as `dvp golden update` would (same renderer, same size).
   const golden::Manifest manifest = golden::load_manifest(f.manifest);
-  golden::CaseRenderer renderer(manifest);
+  pipeline::CaseRenderer renderer(manifest);
   for (const auto& c : manifest.cases()) {
     fs::create_directories(c.baseline.parent_path());
     render::write_png(renderer.draw(f.run, c), c.baseline);

@@ -4,38 +4,28 @@
 #include <system_error>
 
 #include "dvp/golden/check.hpp"
-#include "dvp/golden/frames.hpp"
+#include "dvp/pipeline/golden_frames.hpp"
 #include "dvp/golden/manifest.hpp"
-#include "dvp/reports/report.hpp"
+#include "dvp/pipeline/report.hpp"
 
-namespace dvp::reports {
+namespace dvp::pipeline {
 namespace fs = std::filesystem;
 
-namespace {
-
-bool same_file(const fs::path& a, const fs::path& b) {
-  std::error_code ec;
-  const bool eq = fs::equivalent(a, b, ec);
-  return !ec && eq;
-}
-
-}  // namespace
+using reports::GoldenFrame;
+using reports::GoldenStatus;
 
 GoldenChecker manifest_golden_checker(const fs::path& manifest_file) {
   const golden::Manifest manifest = golden::load_manifest(manifest_file);
   return [manifest](const sim::RunRecord& run, const fs::path& scenario_file,
                     const fs::path& asset_dir, const std::string& asset_rel) {
     GoldenOutcome out;
-    std::vector<golden::GoldenCase> cases;
-    for (auto& c : manifest.cases()) {
-      if (same_file(c.scenario_file, scenario_file)) cases.push_back(std::move(c));
-    }
+    const std::vector<golden::GoldenCase> cases = manifest.cases_for_file(scenario_file);
     if (cases.empty()) {
       out.status = GoldenStatus::kNoBaseline;
       out.note = "not listed in golden/manifest.toml";
       return out;
     }
-    const golden::CaseRenderer renderer(manifest);
+    const pipeline::CaseRenderer renderer(manifest);
     const fs::path golden_dir = asset_dir / "golden";
     auto rel = [&](const fs::path& file) {
       return file.empty() ? std::string()
@@ -81,4 +71,4 @@ GoldenChecker manifest_golden_checker(const fs::path& manifest_file) {
   };
 }
 
-}  // namespace dvp::reports
+}  // namespace dvp::pipeline

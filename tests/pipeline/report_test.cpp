@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "dvp/base/error.hpp"
-#include "dvp/reports/report.hpp"
+#include "dvp/pipeline/report.hpp"
 #include "dvp/sim/simulator.hpp"
 
 namespace fs = std::filesystem;
@@ -72,9 +72,9 @@ speed = 0.0
   return file;
 }
 
-reports::ReportOptions small_options(const fs::path& out, std::vector<fs::path> scenarios,
+pipeline::ReportOptions small_options(const fs::path& out, std::vector<fs::path> scenarios,
                                      int jobs) {
-  reports::ReportOptions o;
+  pipeline::ReportOptions o;
   o.scenarios = std::move(scenarios);
   o.out_dir = out;
   o.jobs = jobs;
@@ -118,10 +118,10 @@ std::map<std::string, std::string> tree(const fs::path& root) {
 }  // namespace
 
 TEST(ReportPipeline, KeyFrameStepsAreEvenlySpacedWithEnds) {
-  EXPECT_EQ(reports::key_frame_steps(100, 5), (std::vector<int>{0, 25, 50, 74, 99}));
-  EXPECT_EQ(reports::key_frame_steps(3, 5), (std::vector<int>{0, 1, 2}));
-  EXPECT_EQ(reports::key_frame_steps(1, 5), (std::vector<int>{0}));
-  EXPECT_TRUE(reports::key_frame_steps(0, 5).empty());
+  EXPECT_EQ(pipeline::key_frame_steps(100, 5), (std::vector<int>{0, 25, 50, 74, 99}));
+  EXPECT_EQ(pipeline::key_frame_steps(3, 5), (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(pipeline::key_frame_steps(1, 5), (std::vector<int>{0}));
+  EXPECT_TRUE(pipeline::key_frame_steps(0, 5).empty());
 }
 
 TEST(ReportPipeline, SuiteSkipsWeightsAndSorts) {
@@ -130,8 +130,8 @@ TEST(ReportPipeline, SuiteSkipsWeightsAndSorts) {
   std::ofstream(dir / "b.toml") << "";
   std::ofstream(dir / "a.toml") << "";
   std::ofstream(dir / "notes.txt") << "";
-  EXPECT_EQ(reports::suite_scenarios(dir), (std::vector<fs::path>{dir / "a.toml", dir / "b.toml"}));
-  EXPECT_THROW(reports::suite_scenarios(dir / "missing"), InputError);
+  EXPECT_EQ(pipeline::suite_scenarios(dir), (std::vector<fs::path>{dir / "a.toml", dir / "b.toml"}));
+  EXPECT_THROW(pipeline::suite_scenarios(dir / "missing"), InputError);
   fs::remove_all(dir);
 }
 
@@ -139,7 +139,7 @@ TEST(ReportPipeline, EveryLinkedFileExistsAndScenarioTextIsEscaped) {
   const fs::path dir = fresh_dir("links");
   const auto scenario = write_scenario(dir, "xss", "<script>alert(1)</script>", "Fig. 1");
   const fs::path out = dir / "out";
-  const auto result = reports::run_report(small_options(out, {scenario}, 1));
+  const auto result = pipeline::run_report(small_options(out, {scenario}, 1));
   ASSERT_EQ(result.use_cases.size(), 1u);
   EXPECT_EQ(result.index, out / "index.html");
   const auto& page = result.use_cases[0].page;
@@ -148,7 +148,8 @@ TEST(ReportPipeline, EveryLinkedFileExistsAndScenarioTextIsEscaped) {
   EXPECT_EQ(page.scenario_file, dir.filename().string() + "/xss.toml");
   EXPECT_EQ(page.key_frames.size(), 3u);
   EXPECT_EQ(page.plots.size(), 6u);
-  EXPECT_FALSE(page.figure_image.empty());
+  // Not one of the paper's figure scenarios (render::paper_figure_for): no figure.png.
+  EXPECT_TRUE(page.figure_image.empty());
   EXPECT_NEAR(page.duration_s, 11 / 25.0, 1e-9);  // step 0 plus 10 updates, one frame each
   EXPECT_NE(result.use_cases[0].outcome_line.find("xss:"), std::string::npos);
 
@@ -183,10 +184,10 @@ TEST(ReportPipeline, JobsDoNotChangeTheOutput) {
   const fs::path dir = fresh_dir("jobs");
   const std::vector<fs::path> scenarios{write_scenario(dir, "one", "First", ""),
                                         write_scenario(dir, "two", "Second", "Fig. 2")};
-  reports::run_report(small_options(dir / "j1", scenarios, 1));
-  std::vector<reports::ProgressEvent> events;
-  reports::run_report(small_options(dir / "j2", scenarios, 2),
-                      [&](const reports::ProgressEvent& e) { events.push_back(e); });
+  pipeline::run_report(small_options(dir / "j1", scenarios, 1));
+  std::vector<pipeline::ProgressEvent> events;
+  pipeline::run_report(small_options(dir / "j2", scenarios, 2),
+                      [&](const pipeline::ProgressEvent& e) { events.push_back(e); });
   const auto a = tree(dir / "j1");
   const auto b = tree(dir / "j2");
   ASSERT_EQ(a.size(), b.size());
@@ -212,7 +213,7 @@ TEST(ReportPipeline, FixedViewGivesTheSamePixels) {
   render::FrameOptions frame;
   frame.width_px = 320;
   frame.height_px = 120;
-  const render::FrameOptions fixed = reports::with_fixed_view(run, frame);
+  const render::FrameOptions fixed = render::with_fixed_view(run, frame);
   ASSERT_TRUE(fixed.view.has_value());
   for (const int s : {0, 5, 10})
     EXPECT_TRUE(render::render_frame(run, s, frame) == render::render_frame(run, s, fixed));
@@ -224,7 +225,7 @@ TEST(ReportPipeline, BadScenarioIsInputErrorBeforeAnyWork) {
   const fs::path good = write_scenario(dir, "good", "Good", "");
   const fs::path bad = dir / "bad.toml";
   std::ofstream(bad) << "name = \n";
-  EXPECT_THROW(reports::run_report(small_options(dir / "out", {good, bad}, 1)), InputError);
+  EXPECT_THROW(pipeline::run_report(small_options(dir / "out", {good, bad}, 1)), InputError);
   EXPECT_FALSE(fs::exists(dir / "out"));
   fs::remove_all(dir);
 }

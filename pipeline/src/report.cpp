@@ -12,21 +12,25 @@
 #include <system_error>
 #include <thread>
 
+#include "dvp/pipeline/report.hpp"
+
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
-#include "dvp/golden/frames.hpp"
+#include "dvp/pipeline/golden_frames.hpp"
 #include "dvp/render/cairo_backend.hpp"
 #include "dvp/render/compose.hpp"
-#include "dvp/render/gl_backend.hpp"
+#include "dvp/render/paper_figures.hpp"
 #include "dvp/render/png.hpp"
 #include "dvp/reports/metrics.hpp"
 #include "dvp/reports/plot.hpp"
 #include "dvp/reports/png_sequence.hpp"
-#include "dvp/reports/report.hpp"
 #include "dvp/sim/simulator.hpp"
 
-namespace dvp::reports {
+namespace dvp::pipeline {
 namespace fs = std::filesystem;
+using reports::file_stem_for;
+using reports::StageTime;
+using reports::UseCasePage;
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -52,8 +56,6 @@ void add_time(std::vector<StageTime>& times, const std::string& stage, double se
   times.push_back({stage, seconds});
 }
 
-int even(int v) { return std::max(2, v + (v & 1)); }
-
 }  // namespace
 
 std::vector<fs::path> suite_scenarios(const fs::path& folder) {
@@ -72,12 +74,6 @@ std::vector<fs::path> suite_scenarios(const fs::path& folder) {
   return out;
 }
 
-render::FrameOptions with_fixed_view(const sim::RunRecord& run, render::FrameOptions options) {
-  if (!options.view && !run.steps.empty())
-    options.view = render::resolve_view(run, render::style_for(options));
-  return options;
-}
-
 std::vector<int> key_frame_steps(int steps, int count) {
   std::vector<int> out;
   if (steps <= 0 || count <= 0) return out;
@@ -89,21 +85,132 @@ std::vector<int> key_frame_steps(int steps, int count) {
   return out;
 }
 
+namespace {
+
+// One use-case's stages, each timed into `result.times` (the order of stage_order()).
+struct UseCaseWork {
+  const sim::RunRecord& run;
+  const ReportOptions& options;
+  fs::path asset_dir;
+  std::string stem;
+  UseCaseResult result;
+  const std::function<void(const std::string&, double)>& progress;
+
+  std::string rel(const std::string& file) const { return stem + "/" + file; }
+  void report(const std::string& stage, double fraction) const {
+    if (progress) progress(stage, fraction);
+  }
+  UseCasePage& page() { return result.page; }
+};
+
+// Every step drawn once and pushed to the encoders; key frames are those frames, saved.
+void encode_videos(UseCaseWork& w, const render::FrameOptions& frame_options) {
+  const auto& run = w.run;
+  const auto& options = w.options;
+  const int steps = static_cast<int>(run.steps.size());
+  const auto keys = key_frame_steps(steps, options.key_frames);
+  const std::set<int> key_set(keys.begin(), keys.end());
+  reports::VideoOptions webm_options = options.video;
+  webm_options.codec = reports::VideoCodec::kVp9;
+  webm_options.crf = std::max(options.video.crf, 30);
+  std::optional<reports::VideoWriter> mp4, webm;
+  double render_s = 0.0, encode_s = 0.0, key_s = 0.0;
+  w.report("render+encode", 0.0);
+  for (int s = 0; s < steps; ++s) {
+    auto t0 = Clock::now();
+    const render::Image frame = render::render_frame(run, s, frame_options, options.backend);
+    render_s += seconds_since(t0);
+    t0 = Clock::now();
+    if (!mp4) {
+      mp4.emplace(w.asset_dir / "video.mp4", frame.width, frame.height, options.video);
+      if (options.webm) webm.emplace(w.asset_dir / "video.webm", frame.width, frame.height, webm_options);
+    }
+    mp4->push(frame);
+    if (webm) webm->push(frame);
+    encode_s += seconds_since(t0);
+    if (key_set.count(s)) {
+      t0 = Clock::now();
+      const std::string file = fmt::format("key-{:05d}.png", s);
+      render::write_png(frame, w.asset_dir / file, reports::kFastPngLevel);
+      w.page().key_frames.push_back({s, run.steps[static_cast<std::size_t>(s)].t_s, w.rel(file)});
+      key_s += seconds_since(t0);
+    }
+    w.report("render+encode", 0.8 * (s + 1) / steps);
+  }
+  const auto t0 = Clock::now();
+  if (mp4) mp4->close();
+  if (webm) webm->close();
+  encode_s += seconds_since(t0);
+  w.page().video_mp4 = w.rel("video.mp4");
+  if (options.webm) w.page().video_webm = w.rel("video.webm");
+  w.page().duration_s = static_cast<double>(steps) / options.video.fps;
+  add_time(w.result.times, "render", render_s);
+  add_time(w.result.times, "encode", encode_s);
+  add_time(w.result.times, "key frames", key_s);
+}
+
+// Thumbnail: the step of minimum separation (the moment that matters), else the middle.
+void write_thumbnail(UseCaseWork& w, const render::FrameOptions& frame_options) {
+  const auto t0 = Clock::now();
+  const int steps = static_cast<int>(w.run.steps.size());
+  const int min_step = w.page().metrics.min_separation.step;
+  const int step = min_step >= 0 ? min_step : steps / 2;
+  render::write_png(render::render_thumbnail(w.run, step, frame_options, w.options.thumbnail_width_px,
+                                             w.options.backend),
+                    w.asset_dir / "thumb.png", reports::kFastPngLevel);
+  w.page().thumbnail = w.rel("thumb.png");
+  add_time(w.result.times, "key frames", seconds_since(t0));
+}
+
+// The paper figure the use-case reproduces, by the same rule as `dvp figures` and the
+// golden figure cases (render::paper_figure_spec), in Cairo.
+void write_figure(UseCaseWork& w, const std::string& scenario_file) {
+  const render::PaperFigure* figure = render::paper_figure_for(fs::path(scenario_file).filename().string());
+  if (figure == nullptr) return;
+  const auto t0 = Clock::now();
+  w.report("figure", 0.82);
+  render::FigureSpec spec = render::paper_figure_spec(figure->number, w.run);
+  spec.width_px = 1200;
+  render::write_png(render::draw_cairo(render::compose_figure(spec)), w.asset_dir / "figure.png",
+                    reports::kFastPngLevel);
+  w.page().figure_image = w.rel("figure.png");
+  add_time(w.result.times, "figure", seconds_since(t0));
+}
+
+void write_plots(UseCaseWork& w) {
+  const auto t0 = Clock::now();
+  w.report("plots", 0.85);
+  for (const auto& plot : reports::run_plots(w.run)) {
+    const std::string file = "plot-" + plot.stem + ".svg";
+    write_file_atomically(w.asset_dir / file, reports::plot_svg(plot.spec));
+    w.page().plots.push_back({plot.spec.title, w.rel(file)});
+  }
+  add_time(w.result.times, "plots", seconds_since(t0));
+}
+
+void check_golden(UseCaseWork& w, const std::string& scenario_file) {
+  const auto t0 = Clock::now();
+  if (w.options.golden) {
+    w.report("golden", 0.92);
+    GoldenOutcome golden = w.options.golden(w.run, scenario_file, w.asset_dir, w.stem);
+    w.page().golden = golden.status;
+    w.page().golden_note = std::move(golden.note);
+    w.page().golden_frames = std::move(golden.frames);
+  }
+  add_time(w.result.times, "golden", seconds_since(t0));
+}
+
+}  // namespace
+
 UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scenario_file,
                               const std::string& stem, const ReportOptions& options,
                               const std::function<void(const std::string&, double)>& progress) {
-  auto report = [&](const std::string& stage, double fraction) {
-    if (progress) progress(stage, fraction);
-  };
-  const fs::path asset_dir = options.out_dir / stem;
+  UseCaseWork w{run, options, options.out_dir / stem, stem, {}, progress};
   std::error_code ec;
-  fs::create_directories(asset_dir, ec);
-  if (ec)
-    throw InputError(asset_dir.string(), fmt::format("cannot create the folder: {}", ec.message()));
-  auto rel = [&](const std::string& file) { return stem + "/" + file; };
+  fs::create_directories(w.asset_dir, ec);
+  if (ec) throw InputError(w.asset_dir.string(), fmt::format("cannot create the folder: {}", ec.message()));
 
-  UseCaseResult result;
-  UseCasePage& page = result.page;
+  UseCasePage& page = w.page();
   page.name = run.scenario.name;
   page.title = run.scenario.title;
   page.figure = run.scenario.figure;
@@ -114,120 +221,28 @@ UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scen
   page.page = stem + ".html";
 
   auto t0 = Clock::now();
-  sim::write_run(run, asset_dir / "run.json");
-  page.run_json = rel("run.json");
-  add_time(result.times, "write run.json", seconds_since(t0));
-  page.metrics = compute_metrics(run);
+  sim::write_run(run, w.asset_dir / "run.json");
+  page.run_json = w.rel("run.json");
+  add_time(w.result.times, "write run.json", seconds_since(t0));
+  page.metrics = reports::compute_metrics(run);
 
-  const int steps = static_cast<int>(run.steps.size());
-  const auto keys = key_frame_steps(steps, options.key_frames);
-  std::set<int> key_set(keys.begin(), keys.end());
-  VideoOptions webm_options = options.video;
-  webm_options.codec = VideoCodec::kVp9;
-  webm_options.crf = std::max(options.video.crf, 30);
-  std::optional<VideoWriter> mp4;
-  std::optional<VideoWriter> webm;
-  double render_s = 0.0, encode_s = 0.0, key_s = 0.0;
-  report("render+encode", 0.0);
-  const render::FrameOptions frame_options = with_fixed_view(run, options.frame);
-  for (int s = 0; s < steps; ++s) {
-    t0 = Clock::now();
-    const render::Image frame = render::render_frame(run, s, frame_options, options.backend);
-    render_s += seconds_since(t0);
-    t0 = Clock::now();
-    if (!mp4) {
-      mp4.emplace(asset_dir / "video.mp4", frame.width, frame.height, options.video);
-      if (options.webm)
-        webm.emplace(asset_dir / "video.webm", frame.width, frame.height, webm_options);
-    }
-    mp4->push(frame);
-    if (webm) webm->push(frame);
-    encode_s += seconds_since(t0);
-    if (key_set.count(s)) {
-      t0 = Clock::now();
-      const std::string file = fmt::format("key-{:05d}.png", s);
-      render::write_png(frame, asset_dir / file, kFastPngLevel);
-      page.key_frames.push_back({s, run.steps[static_cast<std::size_t>(s)].t_s, rel(file)});
-      key_s += seconds_since(t0);
-    }
-    report("render+encode", 0.8 * (s + 1) / steps);
-  }
-  t0 = Clock::now();
-  if (mp4) mp4->close();
-  if (webm) webm->close();
-  encode_s += seconds_since(t0);
-  page.video_mp4 = rel("video.mp4");
-  if (options.webm) page.video_webm = rel("video.webm");
-  page.duration_s = static_cast<double>(steps) / options.video.fps;
-  add_time(result.times, "render", render_s);
-  add_time(result.times, "encode", encode_s);
-
-  // Thumbnail: the step of minimum separation (the moment that matters), else the middle.
-  t0 = Clock::now();
-  int thumb_step = steps / 2;
-  if (page.metrics.min_separation.step >= 0) thumb_step = page.metrics.min_separation.step;
-  render::FrameOptions thumb = frame_options;
-  thumb.width_px = even(options.thumbnail_width_px);
-  thumb.height_px = even(options.thumbnail_width_px * options.frame.height_px /
-                         std::max(1, options.frame.width_px));
-  // Small: no title or legend line (they would not be legible), smaller tick labels.
-  render::Style thumb_style = render::style_for(thumb);
-  thumb_style.show_title = false;
-  thumb_style.show_legend = false;
-  thumb_style.font_px = 9.0;
-  const render::Scene thumb_scene = render::compose(run, thumb_step, thumb_style);
-  render::write_png(options.backend == render::Backend::kGl ? render::draw_gl(thumb_scene)
-                                                            : render::draw_cairo(thumb_scene),
-                    asset_dir / "thumb.png", kFastPngLevel);
-  page.thumbnail = rel("thumb.png");
-  key_s += seconds_since(t0);
-  add_time(result.times, "key frames", key_s);
-
-  if (!run.scenario.figure.empty()) {
-    t0 = Clock::now();
-    report("figure", 0.82);
-    render::FigureSpec figure;
-    // Up to four panels from the key frames (first, two middle, last).
-    std::vector<int> panel_steps = key_frame_steps(steps, std::min(4, options.key_frames));
-    for (const int s : panel_steps) figure.panels.push_back({&run, s, fmt::format("Step {}", s)});
-    figure.caption =
-        run.scenario.figure + (run.scenario.title.empty() ? "" : ". " + run.scenario.title);
-    figure.width_px = 1200;
-    render::write_png(render::draw_cairo(render::compose_figure(figure)), asset_dir / "figure.png",
-                      kFastPngLevel);
-    page.figure_image = rel("figure.png");
-    add_time(result.times, "figure", seconds_since(t0));
-  }
+  const render::FrameOptions frame_options = render::with_fixed_view(run, options.frame);
+  encode_videos(w, frame_options);
+  write_thumbnail(w, frame_options);
+  write_figure(w, scenario_file);
+  write_plots(w);
+  check_golden(w, scenario_file);
 
   t0 = Clock::now();
-  report("plots", 0.85);
-  for (const auto& plot : run_plots(run)) {
-    const std::string file = "plot-" + plot.stem + ".svg";
-    write_file_atomically(asset_dir / file, plot_svg(plot.spec));
-    page.plots.push_back({plot.spec.title, rel(file)});
-  }
-  add_time(result.times, "plots", seconds_since(t0));
-
-  t0 = Clock::now();
-  if (options.golden) {
-    report("golden", 0.92);
-    GoldenOutcome golden = options.golden(run, scenario_file, asset_dir, stem);
-    page.golden = golden.status;
-    page.golden_note = std::move(golden.note);
-    page.golden_frames = std::move(golden.frames);
-  }
-  add_time(result.times, "golden", seconds_since(t0));
-
-  t0 = Clock::now();
-  write_file_atomically(options.out_dir / page.page, use_case_html(page));
-  add_time(result.times, "page", seconds_since(t0));
-  result.outcome_line = outcome_line(page.name, page.metrics);
-  return result;
+  write_file_atomically(options.out_dir / page.page, reports::use_case_html(page));
+  add_time(w.result.times, "page", seconds_since(t0));
+  w.result.outcome_line = reports::outcome_line(page.name, page.metrics);
+  return std::move(w.result);
 }
 
 ReportResult run_report(const ReportOptions& options, const ProgressFn& progress) {
   const auto wall0 = Clock::now();
-  validate(options.video);
+  reports::validate(options.video);
   if (options.jobs < 1)
     throw InputError("--jobs", fmt::format("expected at least 1, got {}", options.jobs));
   if (options.scenarios.empty()) throw InputError("dvp report", "no scenarios given");
@@ -316,12 +331,12 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
   out.totals.jobs = jobs;
   out.totals.versions = options.versions;
   // Renderer libraries and the font (what golden/baselines/VERSIONS records).
-  for (const auto& [lib, version] : golden::machine_versions())
+  for (const auto& [lib, version] : pipeline::machine_versions())
     out.totals.versions.emplace_back(lib, version);
-  out.totals.versions.emplace_back("FFmpeg", libav_versions());
+  out.totals.versions.emplace_back("FFmpeg", reports::libav_versions());
   out.totals.versions.emplace_back(
       "video encoder",
-      fmt::format("{} (crf {}, preset {}, {} fps)", encoder_name(options.video.codec),
+      fmt::format("{} (crf {}, preset {}, {} fps)", reports::encoder_name(options.video.codec),
                   options.video.crf, options.video.preset, options.video.fps));
   out.totals.versions.emplace_back("fmt", fmt::format("{}.{}.{}", FMT_VERSION / 10000,
                                                       FMT_VERSION / 100 % 100, FMT_VERSION % 100));
@@ -332,4 +347,4 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
   return out;
 }
 
-}  // namespace dvp::reports
+}  // namespace dvp::pipeline

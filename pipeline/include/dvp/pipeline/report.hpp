@@ -17,15 +17,15 @@
 #include "dvp/sim/record.hpp"
 #include "dvp/sim/scenario.hpp"
 
-namespace dvp::reports {
+namespace dvp::pipeline {
 
 // What a golden check of one use-case found. Images it wants shown (baseline, actual,
 // diff of failing frames) it writes into `asset_dir` and names relative to the report
 // folder (`asset_rel` is asset_dir relative to it, '/'-separated).
 struct GoldenOutcome {
-  GoldenStatus status = GoldenStatus::kNotChecked;
+  reports::GoldenStatus status = reports::GoldenStatus::kNotChecked;
   std::string note;
-  std::vector<GoldenFrame> frames;
+  std::vector<reports::GoldenFrame> frames;
 };
 using GoldenChecker = std::function<GoldenOutcome(
     const sim::RunRecord& run, const std::filesystem::path& scenario_file,
@@ -45,7 +45,7 @@ struct ReportOptions {
   int jobs = 1;
   render::FrameOptions frame{1280, 480, std::nullopt, false};  // video frames
   render::Backend backend = render::Backend::kCairo;
-  VideoOptions video;
+  reports::VideoOptions video;
   bool webm = false;   // also encode VP9/WebM as a second <source>
   int key_frames = 5;  // evenly spaced, first and last included
   double max_work = sim::limits::kDefaultMaxWork;  // per scenario (sim/limits.hpp)
@@ -65,25 +65,20 @@ struct ProgressEvent {
 using ProgressFn = std::function<void(const ProgressEvent&)>;
 
 struct UseCaseResult {
-  UseCasePage page;
+  reports::UseCasePage page;
   std::string outcome_line;  // outcome_line(name, metrics)
-  std::vector<StageTime> times;
+  std::vector<reports::StageTime> times;
 };
 
 struct ReportResult {
   std::vector<UseCaseResult> use_cases;  // scenario order
-  ReportTotals totals;
+  reports::ReportTotals totals;
   std::filesystem::path index;
 };
 
 // The scenarios of the built-in suite: every *.toml in `folder` except weights.toml,
 // sorted by file name. Throws InputError if the folder is missing or has none.
 std::vector<std::filesystem::path> suite_scenarios(const std::filesystem::path& folder);
-
-// `options` with the road window resolved once for the whole run (the scenario's view,
-// else fitted to every step), so rendering every step does not refit the window each
-// time. The pixels are the same as with `options`.
-render::FrameOptions with_fixed_view(const sim::RunRecord& run, render::FrameOptions options);
 
 // Key-frame steps: `count` steps evenly spaced over [0, steps - 1], first and last
 // included, no duplicates.
@@ -101,4 +96,4 @@ UseCaseResult report_use_case(
     const ReportOptions& options,
     const std::function<void(const std::string& stage, double fraction)>& progress = {});
 
-}  // namespace dvp::reports
+}  // namespace dvp::pipeline

@@ -1,5 +1,5 @@
 // Golden case -> picture (see frames.hpp), and the machine's library versions.
-#include "dvp/golden/frames.hpp"
+#include "dvp/pipeline/golden_frames.hpp"
 
 #include <cairo.h>
 #include <ft2build.h>
@@ -18,12 +18,22 @@
 #include "dvp/sim/scenario.hpp"
 #include "dvp/sim/simulator.hpp"
 
-namespace dvp::golden {
+namespace dvp::pipeline {
+namespace {
 
-CaseRenderer::CaseRenderer(const Manifest& manifest)
+// The manifest only names backends it knows (golden::kBackendNames).
+render::Backend backend_of(const golden::GoldenCase& c) {
+  const auto backend = render::backend_named(c.backend);
+  if (!backend) throw InputError("backend", fmt::format("unknown backend '{}' (expected cairo or gl)", c.backend));
+  return *backend;
+}
+
+}  // namespace
+
+CaseRenderer::CaseRenderer(const golden::Manifest& manifest)
     : manifest_file_(manifest.file), width_px_(manifest.width_px), height_px_(manifest.height_px) {}
 
-const sim::RunRecord& CaseRenderer::run_for(const GoldenCase& c) {
+const sim::RunRecord& CaseRenderer::run_for(const golden::GoldenCase& c) {
   auto it = runs_.find(c.scenario_file);
   if (it == runs_.end()) {
     const sim::Scenario scenario = sim::load_scenario(c.scenario_file);
@@ -39,40 +49,29 @@ render::FrameOptions CaseRenderer::frame_options() const {
   return options;
 }
 
-render::Image CaseRenderer::draw(const sim::RunRecord& run, const GoldenCase& c) const {
+render::Image CaseRenderer::draw(const sim::RunRecord& run, const golden::GoldenCase& c) const {
   if (c.figure > 0) {
-    const auto& figures = render::paper_figures();
-    const auto it = std::find_if(figures.begin(), figures.end(),
-                                 [&](const render::PaperFigure& f) { return f.number == c.figure; });
-    if (it == figures.end()) {
-      throw InputError(manifest_file_.string(), fmt::format("case {}: the paper has no figure {}", c.id, c.figure));
-    }
-    if (it->scenario_file != c.scenario) {
-      throw InputError(manifest_file_.string(), fmt::format("case {}: figure {} is drawn from {}, not {}", c.id,
-                                                            c.figure, it->scenario_file, c.scenario));
+    const render::PaperFigure* figure = render::paper_figure_for(c.scenario);
+    if (figure == nullptr || figure->number != c.figure) {
+      throw InputError(manifest_file_.string(),
+                       fmt::format("case {}: the paper's figure {} is not drawn from {}", c.id, c.figure, c.scenario));
     }
     render::FigureSpec spec = render::paper_figure_spec(c.figure, run);
     spec.width_px = width_px_;
     const render::Scene scene = render::compose_figure(spec);
-    return backend_named(c.backend) == render::Backend::kGl ? render::draw_gl(scene) : render::draw_cairo(scene);
+    return backend_of(c) == render::Backend::kGl ? render::draw_gl(scene) : render::draw_cairo(scene);
   }
   if (c.step < 0 || static_cast<std::size_t>(c.step) >= run.steps.size()) {
     throw InputError(manifest_file_.string(), fmt::format("case {}: step {} is past the end of the run ({} steps)",
                                                           c.id, c.step, run.steps.size()));
   }
-  return render::render_frame(run, c.step, frame_options(), backend_named(c.backend));
+  return render::render_frame(run, c.step, frame_options(), backend_of(c));
 }
 
-render::Image CaseRenderer::operator()(const GoldenCase& c) { return draw(run_for(c), c); }
+render::Image CaseRenderer::operator()(const golden::GoldenCase& c) { return draw(run_for(c), c); }
 
-render::Backend backend_named(const std::string& name) {
-  if (name == "cairo") return render::Backend::kCairo;
-  if (name == "gl") return render::Backend::kGl;
-  throw InputError("backend", fmt::format("unknown backend '{}' (expected cairo or gl)", name));
-}
-
-Versions machine_versions() {
-  Versions v;
+golden::Versions machine_versions() {
+  golden::Versions v;
   v["cairo"] = cairo_version_string();
   v["pixman"] = pixman_version_string();
   FT_Library library = nullptr;
@@ -88,13 +87,11 @@ Versions machine_versions() {
   const std::filesystem::path font = DVP_FONT_FILE;
   v["font"] = font.filename().string();
   try {
-    v["font_sha256"] = sha256_file(font);
+    v["font_sha256"] = golden::sha256_file(font);
   } catch (const InputError&) {
     v["font_sha256"] = "missing: " + font.string();
   }
   return v;
 }
 
-std::filesystem::path default_manifest_path() { return DVP_GOLDEN_MANIFEST; }
-
-}  // namespace dvp::golden
+}  // namespace dvp::pipeline

@@ -1,0 +1,26 @@
+# dvp_pipeline (DESIGN.md "pipeline layer"): the only code that chains scenario ->
+# simulate -> record -> draw -> compare -> encode -> write, for `dvp report`,
+# `dvp golden check|update`, `dvp figures` and the golden ctests. Every library below it
+# takes values and returns values.
+pkg_check_modules(PIPELINE_LIBS REQUIRED IMPORTED_TARGET cairo pixman-1 freetype2)
+execute_process(COMMAND dpkg-query -W -f=\${Version} libosmesa6
+                OUTPUT_VARIABLE DVP_MESA_VERSION ERROR_QUIET RESULT_VARIABLE mesa_rc)
+if(NOT mesa_rc EQUAL 0 OR DVP_MESA_VERSION STREQUAL "")
+  pkg_get_variable(DVP_MESA_VERSION osmesa version)
+  set(DVP_MESA_VERSION "osmesa ${DVP_MESA_VERSION}")
+endif()
+
+add_library(dvp_pipeline STATIC
+  src/tree.cpp
+  src/figures.cpp
+  src/golden_frames.cpp
+  src/report.cpp
+  src/report_golden.cpp)
+add_library(dvp::pipeline ALIAS dvp_pipeline)
+target_include_directories(dvp_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dvp_pipeline PUBLIC dvp::sim dvp::render dvp::golden dvp::reports
+                      PRIVATE dvp_options PkgConfig::PIPELINE_LIBS fmt::fmt Threads::Threads)
+target_compile_definitions(dvp_pipeline PRIVATE
+  DVP_MESA_VERSION="${DVP_MESA_VERSION}"
+  DVP_FONT_FILE="${DVP_FONT_FILE}"
+  DVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
