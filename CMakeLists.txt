@@ -38,3 +38,7 @@ add_subdirectory(pipeline)
 add_subdirectory(cli)
 add_subdirectory(tests)
 add_subdirectory(bench)
+
+include(cmake/layering.cmake)
+add_test(NAME dvp_layering COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/layering.cmake)
+set_tests_properties(dvp_layering PROPERTIES LABELS unit)

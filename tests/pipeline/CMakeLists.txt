@@ -1,7 +1,7 @@
 # pipeline/: the report run end to end, its golden check, the tree lookup, and the
 # `dvp report` / `dvp video` / `dvp frames` commands run as programs.
 dvp_add_test(NAME dvp_pipeline_tests
-  SOURCES report_test.cpp report_golden_test.cpp cli_report_test.cpp tree_test.cpp
+  SOURCES report_test.cpp report_golden_test.cpp cli_report_test.cpp cli_tree_test.cpp tree_test.cpp
   LIBS dvp::pipeline
   LABELS unit)
 target_compile_definitions(dvp_pipeline_tests PRIVATE DVP_BINARY="$<TARGET_FILE:dvp>")

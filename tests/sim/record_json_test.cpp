@@ -43,6 +43,21 @@ TEST(RecordJson, RoundTripsExactly) {
   EXPECT_EQ(to_json_text(back), text);
 }
 
+// Every setting that changes a run's result is in run.json: the scenario read back from
+// the record equals the one simulated (Scenario's == covers every field, weights and
+// [planner] included), and simulating it again gives the same record.
+TEST(RecordJson, HoldsEveryResultChangingSetting) {
+  Scenario sc = load_scenario(std::string(DVP_SOURCE_DIR) + "/scenarios/fig4_five_mevs.toml");
+  sc.duration_s = 0.4;
+  sc.planner.tolerance = 0.07;  // off the defaults, so a reader falling back to them is caught
+  sc.weights.overlap_desired = 21.5;
+  sc.seed = 99;
+  const RunRecord run = simulate(sc, {1});
+  const RunRecord back = parse_run(to_json_text(run), "run.json");
+  EXPECT_EQ(back.scenario, sc);
+  EXPECT_EQ(simulate(back.scenario, {1}), run);
+}
+
 TEST(RecordJson, WritesAtomicallyAndReadsBack) {
   const auto dir = std::filesystem::temp_directory_path() / "dvp_record_test";
   std::filesystem::create_directories(dir);
