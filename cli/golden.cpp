@@ -24,6 +24,7 @@
 #include "dvp/golden/compare.hpp"
 #include "dvp/pipeline/golden_frames.hpp"
 #include "dvp/golden/manifest.hpp"
+#include "dvp/reports/html.hpp"
 #include "dvp/render/png.hpp"
 #include "option_checks.hpp"
 
@@ -134,6 +135,7 @@ void add_golden_check(CLI::App& golden_cmd) {
     options.output_dir = args->output;
     options.machine_versions = pipeline::machine_versions();
     const golden::CheckReport report = golden::check(selected.manifest, selected.cases, selected.frames(), options);
+    if (!args->output.empty()) reports::write_golden_page(report, selected.manifest, args->output);
     for (const auto& o : report.outcomes) {
       if (o.status == golden::CaseStatus::kPass) {
         fmt::print("pass    {}  ({} mismatched, budget {})\n", escape_control(o.golden_case.id),

@@ -8,7 +8,8 @@ add_library(dvp_reports STATIC
   src/png_sequence.cpp
   src/metrics.cpp
   src/plot_svg.cpp
-  src/html_report.cpp)
+  src/html_report.cpp
+  src/golden_page.cpp)
 add_library(dvp::reports ALIAS dvp_reports)
 target_include_directories(dvp_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

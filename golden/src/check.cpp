@@ -53,10 +53,6 @@ void write_failure_files(CaseOutcome& o, const render::Image& actual, const Diff
   }
 }
 
-std::string relative_to(const fs::path& file, const fs::path& dir) {
-  return file.lexically_relative(dir).generic_string();
-}
-
 }  // namespace
 
 const char* to_string(CaseStatus status) {
@@ -170,7 +166,6 @@ CheckReport check(const Manifest& manifest, const std::vector<GoldenCase>& cases
                       manifest.versions_file().string()));
     }
   }
-  if (!options.output_dir.empty()) write_html_report(report, manifest, options.output_dir);
   return report;
 }
 
@@ -228,85 +223,6 @@ UpdateReport update(const Manifest& manifest, const std::vector<GoldenCase>& cas
     write_versions(options.machine_versions, manifest.versions_file());
   }
   return report;
-}
-
-std::string html_escape(std::string_view text) {
-  // Control characters first (XML 1.0 forbids most of C0; a newline would split an id
-  // that should read as one): escape_control writes them as visible \n, \x1b, ...
-  const std::string printable = escape_control(text);
-  std::string out;
-  out.reserve(printable.size());
-  for (char c : printable) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out.push_back(c);
-    }
-  }
-  return out;
-}
-
-void write_html_report(const CheckReport& report, const Manifest& manifest, const fs::path& dir) {
-  prepare_output_folder(dir);
-  const auto esc = [](std::string_view s) { return html_escape(s); };
-  std::string html = fmt::format(
-      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>dvpsim golden images</title>\n"
-      "<style>\nbody{{font-family:sans-serif;margin:1.5em}} table{{border-collapse:collapse}}\n"
-      "td,th{{border:1px solid #ccc;padding:.25em .5em;text-align:left}} .pass{{color:#070}}\n"
-      ".fail{{color:#b00;font-weight:bold}} figure{{display:inline-block;margin:.5em}}\n"
-      "img{{max-width:32vw;border:1px solid #999;image-rendering:pixelated}}\n</style>\n</head>\n<body>\n"
-      "<h1>Golden images</h1>\n<p>{}</p>\n<p>Manifest: <code>{}</code></p>\n",
-      esc(report.summary()), esc(manifest.file.string()));
-  if (!report.version_differences.empty()) {
-    html += "<p>Library versions differ from those that drew the baselines:</p>\n<ul>\n";
-    for (const auto& line : report.version_differences) html += fmt::format("<li>{}</li>\n", esc(line));
-    html += "</ul>\n";
-  }
-  html += "<table>\n<tr><th>case</th><th>result</th><th>mismatched</th><th>anti-aliased</th><th>tolerance</th>"
-          "<th>details</th></tr>\n";
-  for (const auto& o : report.outcomes) {
-    const bool pass = o.status == CaseStatus::kPass;
-    html += fmt::format("<tr><td>{}</td><td class=\"{}\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-                        pass ? esc(o.golden_case.id)
-                             : fmt::format("<a href=\"#{}\">{}</a>", esc(o.golden_case.id), esc(o.golden_case.id)),
-                        pass ? "pass" : "fail", to_string(o.status), o.diff ? std::to_string(o.diff->mismatched) : "-",
-                        o.diff ? std::to_string(o.diff->anti_aliased) : "-", esc(o.golden_case.tolerance.describe()),
-                        esc(o.message));
-  }
-  html += "</table>\n";
-  for (const auto& o : report.outcomes) {
-    if (o.status == CaseStatus::kPass) continue;
-    html += fmt::format("<h2 id=\"{}\">{} <span class=\"fail\">{}</span></h2>\n<p>{}</p>\n", esc(o.golden_case.id),
-                        esc(o.golden_case.id), to_string(o.status), esc(o.message));
-    const auto figure = [&](const fs::path& file, const char* caption) {
-      if (file.empty()) {
-        html += fmt::format("<figure><figcaption>{} (none)</figcaption></figure>\n", caption);
-      } else {
-        html += fmt::format("<figure><a href=\"{0}\"><img src=\"{0}\" alt=\"{1}\"></a><figcaption>{1}</figcaption></figure>\n",
-                            esc(relative_to(file, dir)), caption);
-      }
-    };
-    figure(o.baseline_copy, "baseline");
-    figure(o.actual_file, "actual");
-    figure(o.diff_file, "diff");
-    html += fmt::format("<p>If the change is intended: <code>dvp golden update {}</code></p>\n", esc(o.golden_case.id));
-  }
-  html += "</body>\n</html>\n";
-  write_file_atomically(dir / "golden.html", html);
 }
 
 }  // namespace dvp::golden

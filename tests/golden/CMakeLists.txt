@@ -3,7 +3,7 @@
 find_package(PNG REQUIRED)
 dvp_add_test(NAME dvp_golden_tests
   SOURCES compare_test.cpp png_test.cpp png_fixtures.cpp manifest_test.cpp versions_test.cpp check_test.cpp
-  LIBS dvp::golden dvp::image PNG::PNG
+  LIBS dvp::golden dvp::image dvp::reports PNG::PNG
   LABELS unit)
 
 # One test per golden/manifest.toml case; actual and diff images of failures go to

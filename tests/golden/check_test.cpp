@@ -1,6 +1,7 @@
 // golden/src/check.cpp: check and update over a manifest in a temporary folder, with
 // synthetic frames standing in for the renderer.
 #include "dvp/golden/check.hpp"
+#include "dvp/reports/html.hpp"
 
 #include <fstream>
 #include <map>
@@ -150,6 +151,7 @@ TEST_F(CheckTest, ChangedFrameFailsWithFilesHtmlAndVersionNote) {
   EXPECT_NE(text.find("dvp golden update cairo/road/step-0005"), std::string::npos) << text;
   EXPECT_NE(text.find("cairo: baselines drawn with 1.16.0, this machine has 1.18.0"), std::string::npos) << text;
 
+  reports::write_golden_page(r, manifest_, out);  // the page of these verdicts
   const std::string html = dvp::test::read_bytes(out / "golden.html");
   EXPECT_NE(html.find("cairo/road/step-0005-actual.png"), std::string::npos);
   EXPECT_NE(html.find("cairo/road/step-0005-diff.png"), std::string::npos);
@@ -226,16 +228,6 @@ TEST_F(CheckTest, UpdateReportsRenderErrorsAndWritesNothingForThem) {
   ASSERT_EQ(u.errors.size(), 1u);
   EXPECT_NE(u.errors[0].find("cairo/road/step-0005"), std::string::npos);
   EXPECT_FALSE(fs::exists(manifest_.baselines_dir / "cairo" / "road" / "step-0005.png"));
-}
-
-TEST(HtmlEscape, EscapesEveryMarkupCharacter) {
-  EXPECT_EQ(html_escape("<a href=\"x\">'&'</a>"), "&lt;a href=&quot;x&quot;&gt;&#39;&amp;&#39;&lt;/a&gt;");
-  EXPECT_EQ(html_escape("plain"), "plain");
-}
-
-TEST(HtmlEscape, WritesControlCharactersVisibly) {
-  // XML 1.0 forbids most C0 characters; a newline or ESC in an id must show, not act.
-  EXPECT_EQ(html_escape(std::string("A\nb\x1b[31m<\0>", 11)), "A\\nb\\x1b[31m&lt;\\x00&gt;");
 }
 
 }  // namespace

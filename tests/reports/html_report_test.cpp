@@ -38,6 +38,11 @@ TEST(HtmlEscape, EscapesTheFiveSpecialCharacters) {
   EXPECT_EQ(html_escape(""), "");
 }
 
+TEST(HtmlEscape, WritesControlCharactersVisibly) {
+  // XML 1.0 forbids most C0 characters; a newline or ESC in an id must show, not act.
+  EXPECT_EQ(html_escape(std::string("A\nb\x1b[31m<\0>", 11)), "A\\nb\\x1b[31m&lt;\\x00&gt;");
+}
+
 TEST(HtmlEscape, FileStemsAreSafe) {
   EXPECT_EQ(file_stem_for("fig1_two-mevs.v2"), "fig1_two-mevs.v2");
   EXPECT_EQ(file_stem_for("<script>alert(1)</script>"), "_script_alert_1___script_");

@@ -38,7 +38,8 @@ struct CheckReport {
 };
 
 struct CheckOptions {
-  // Where actual, diff and baseline copies of failures and golden.html go; empty: nowhere.
+  // Where actual, diff and baseline copies of failures go; empty: nowhere. (golden.html is
+  // the reports' page of the verdicts, reports::write_golden_page.)
   std::filesystem::path output_dir;
   Versions machine_versions;  // compared with the baselines' VERSIONS on failure
 };
@@ -48,9 +49,9 @@ struct CheckOptions {
 CaseOutcome check_case(const GoldenCase& golden_case, const render::Image& actual,
                        const std::filesystem::path& output_dir);
 
-// Renders and checks every case (a rendering error fails that case only) and, when
-// output_dir is set, writes output_dir/golden.html. Throws InputError before rendering
-// anything if output_dir cannot be a folder (prepare_output_folder).
+// Renders and checks every case (a rendering error fails that case only). Throws
+// InputError before rendering anything if output_dir cannot be a folder
+// (prepare_output_folder).
 CheckReport check(const Manifest& manifest, const std::vector<GoldenCase>& cases, const FrameSource& frames,
                   const CheckOptions& options);
 
@@ -85,12 +86,5 @@ struct UpdateReport {
 UpdateReport update(const Manifest& manifest, const std::vector<GoldenCase>& cases, const FrameSource& frames,
                     const UpdateOptions& options);
 
-// output_dir/golden.html: baseline | actual | diff for every case that did not pass, a
-// table of all cases with mismatched count, tolerance and pass/fail. Everything
-// user-derived is HTML-escaped.
-void write_html_report(const CheckReport& report, const Manifest& manifest, const std::filesystem::path& output_dir);
-// & < > " ' as entities, and control characters as visible escapes (escape_control:
-// "\n", "\x1b"), so any user text is safe and legal in HTML and XML.
-std::string html_escape(std::string_view text);
 
 }  // namespace dvp::golden

@@ -9,14 +9,21 @@
 #include <utility>
 #include <vector>
 
+#include "dvp/base/html_escape.hpp"
 #include "dvp/golden/check.hpp"
+#include "dvp/golden/manifest.hpp"
 #include "dvp/reports/metrics.hpp"
 
 namespace dvp::reports {
 
-// Escapes & < > " ' for element text and quoted attribute values (one function for
-// every page the project writes: golden.html and the report's).
-using golden::html_escape;
+// The one HTML escape (base/html_escape.hpp) of every page the project writes.
+using dvp::html_escape;
+
+// DIR/golden.html for `dvp golden check -o DIR`: a table of every case (mismatched
+// count, tolerance, pass or fail), then baseline | actual | diff of each case that did
+// not pass, with the command that would re-bless it.
+void write_golden_page(const golden::CheckReport& report, const golden::Manifest& manifest,
+                       const std::filesystem::path& dir);
 
 // A file-name-safe form of a scenario name: [A-Za-z0-9._-] kept, anything else '_',
 // never empty, never starting with '.'.
