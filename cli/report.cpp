@@ -168,7 +168,7 @@ void add_report_command(CLI::App& app) {
     for (const auto& u : result.use_cases) {
       fmt::print("{}\n", escape_control(u.outcome_line));
       collided += u.page.metrics.collisions > 0 ? 1 : 0;
-      golden_failed += u.page.golden == reports::GoldenStatus::kFail ? 1 : 0;
+      golden_failed += u.page.golden == golden::CaseStatus::kFail ? 1 : 0;
       lane_changes += u.page.metrics.lane_changes;
     }
     fmt::print(

@@ -12,7 +12,6 @@ namespace dvp::pipeline {
 namespace fs = std::filesystem;
 
 using reports::GoldenFrame;
-using reports::GoldenStatus;
 
 GoldenChecker manifest_golden_checker(const fs::path& manifest_file) {
   const golden::Manifest manifest = golden::load_manifest(manifest_file);
@@ -21,7 +20,7 @@ GoldenChecker manifest_golden_checker(const fs::path& manifest_file) {
     GoldenOutcome out;
     const std::vector<golden::GoldenCase> cases = manifest.cases_for_file(scenario_file);
     if (cases.empty()) {
-      out.status = GoldenStatus::kNoBaseline;
+      out.status = golden::CaseStatus::kMissing;
       out.note = "not listed in golden/manifest.toml";
       return out;
     }
@@ -58,11 +57,11 @@ GoldenChecker manifest_golden_checker(const fs::path& manifest_file) {
       out.frames.push_back(std::move(f));
     }
     if (failed > 0) {
-      out.status = GoldenStatus::kFail;
+      out.status = golden::CaseStatus::kFail;
     } else if (missing > 0) {
-      out.status = GoldenStatus::kNoBaseline;
+      out.status = golden::CaseStatus::kMissing;
     } else {
-      out.status = GoldenStatus::kPass;
+      out.status = golden::CaseStatus::kPass;
     }
     out.note = fmt::format("{} of {} frames pass", passed, cases.size());
     if (missing > 0)

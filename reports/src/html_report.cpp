@@ -14,18 +14,19 @@ std::string num(double v, int decimals = 2) {
   return fmt::format("{:.{}f}", v, decimals);
 }
 
-std::string golden_cell(GoldenStatus s) {
-  switch (s) {
-    case GoldenStatus::kPass:
+// golden's own verdict (golden::CaseStatus), worst of the use-case's frames.
+std::string golden_cell(const std::optional<golden::CaseStatus>& s) {
+  if (!s) return "<span class=\"none\">not checked</span>";
+  switch (*s) {
+    case golden::CaseStatus::kPass:
       return "<span class=\"pass\">pass</span>";
-    case GoldenStatus::kFail:
-      return "<span class=\"fail\">FAIL</span>";
-    case GoldenStatus::kNoBaseline:
+    case golden::CaseStatus::kMissing:
       return "<span class=\"none\">no baseline</span>";
-    case GoldenStatus::kNotChecked:
+    case golden::CaseStatus::kFail:
+    case golden::CaseStatus::kError:
       break;
   }
-  return "<span class=\"none\">not checked</span>";
+  return fmt::format("<span class=\"fail\">{}</span>", golden::to_string(*s));
 }
 
 std::string speeds_kept(const RunMetrics& m) {
@@ -64,26 +65,12 @@ std::string file_stem_for(std::string_view name) {
   return out;
 }
 
-const char* to_string(GoldenStatus status) {
-  switch (status) {
-    case GoldenStatus::kPass:
-      return "pass";
-    case GoldenStatus::kFail:
-      return "fail";
-    case GoldenStatus::kNoBaseline:
-      return "no baseline";
-    case GoldenStatus::kNotChecked:
-      break;
-  }
-  return "not checked";
-}
-
 std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTotals& totals) {
   std::string h = head("dvpsim report");
   int collided = 0, failed = 0;
   for (const auto& u : use_cases) {
     collided += u.metrics.collisions > 0 ? 1 : 0;
-    failed += u.golden == GoldenStatus::kFail ? 1 : 0;
+    failed += u.golden == golden::CaseStatus::kFail ? 1 : 0;
   }
   h += "<h1>dvpsim report</h1>\n";
   h += fmt::format(

@@ -57,7 +57,7 @@ TEST(GoldenCheck, MissingThenPassingThenFailingBaselines) {
   fs::create_directories(assets);
 
   auto missing = checker(f.run, f.scenario, assets, "s");
-  EXPECT_EQ(missing.status, reports::GoldenStatus::kNoBaseline);
+  EXPECT_EQ(missing.status, golden::CaseStatus::kMissing);
   EXPECT_NE(missing.note.find("2 without a baseline"), std::string::npos) << missing.note;
 
   // Bless the two frames as `dvp golden update` would (same renderer, same size).
@@ -68,7 +68,7 @@ TEST(GoldenCheck, MissingThenPassingThenFailingBaselines) {
     render::write_png(renderer.draw(f.run, c), c.baseline);
   }
   auto pass = checker(f.run, f.scenario, assets, "s");
-  EXPECT_EQ(pass.status, reports::GoldenStatus::kPass) << pass.note;
+  EXPECT_EQ(pass.status, golden::CaseStatus::kPass) << pass.note;
   ASSERT_EQ(pass.frames.size(), 2u);
   EXPECT_TRUE(pass.frames[0].pass && pass.frames[1].pass);
 
@@ -83,7 +83,7 @@ TEST(GoldenCheck, MissingThenPassingThenFailingBaselines) {
   }
   render::write_png(drifted, cases[1].baseline);
   auto fail = checker(f.run, f.scenario, assets, "s");
-  EXPECT_EQ(fail.status, reports::GoldenStatus::kFail);
+  EXPECT_EQ(fail.status, golden::CaseStatus::kFail);
   ASSERT_EQ(fail.frames.size(), 2u);
   EXPECT_TRUE(fail.frames[0].pass);
   const auto& bad = fail.frames[1];
@@ -99,7 +99,7 @@ TEST(GoldenCheck, MissingThenPassingThenFailingBaselines) {
   // A scenario the manifest does not list.
   std::ofstream(f.dir / "other.toml") << "";
   auto unlisted = checker(f.run, f.dir / "other.toml", assets, "s");
-  EXPECT_EQ(unlisted.status, reports::GoldenStatus::kNoBaseline);
+  EXPECT_EQ(unlisted.status, golden::CaseStatus::kMissing);
   EXPECT_TRUE(unlisted.frames.empty());
   fs::remove_all(f.dir);
 }

@@ -22,7 +22,7 @@ UseCasePage hostile_page() {
   u.metrics.min_separation = {1.5, 3, "<M1>", "H&1"};
   u.key_frames.push_back({0, 0.0, "t/key-00000.png"});
   u.plots.push_back({"<plot>", "t/plot-speed.svg"});
-  u.golden = GoldenStatus::kFail;
+  u.golden = dvp::golden::CaseStatus::kFail;
   u.golden_note = "<note>";
   u.golden_frames.push_back(
       {"cairo step 3", "<msg>", 3, false, 10, 0, "t/b.png", "t/a.png", "t/d.png"});
@@ -74,7 +74,7 @@ TEST(HtmlPages, IndexHasOneRowPerUseCaseAndTheTotals) {
   UseCasePage b = hostile_page();
   b.name = "second";
   b.page = "second.html";
-  b.golden = GoldenStatus::kPass;
+  b.golden = dvp::golden::CaseStatus::kPass;
   ReportTotals totals;
   totals.stages = {{"simulate", 1.25}, {"encode", 2.5}};
   totals.jobs = 2;

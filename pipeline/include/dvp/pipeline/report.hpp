@@ -23,7 +23,7 @@ namespace dvp::pipeline {
 // diff of failing frames) it writes into `asset_dir` and names relative to the report
 // folder (`asset_rel` is asset_dir relative to it, '/'-separated).
 struct GoldenOutcome {
-  reports::GoldenStatus status = reports::GoldenStatus::kNotChecked;
+  golden::CaseStatus status = golden::CaseStatus::kMissing;
   std::string note;
   std::vector<reports::GoldenFrame> frames;
 };

@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <optional>
 #include <vector>
 
 #include "dvp/base/html_escape.hpp"
@@ -28,9 +29,6 @@ void write_golden_page(const golden::CheckReport& report, const golden::Manifest
 // A file-name-safe form of a scenario name: [A-Za-z0-9._-] kept, anything else '_',
 // never empty, never starting with '.'.
 std::string file_stem_for(std::string_view name);
-
-enum class GoldenStatus { kNotChecked, kNoBaseline, kPass, kFail };
-const char* to_string(GoldenStatus status);
 
 struct GoldenFrame {
   std::string label;    // "cairo step 40"
@@ -72,7 +70,8 @@ struct UseCasePage {
   std::string figure_image;  // optional multi-panel reproduction of the paper figure
   std::vector<KeyFrame> key_frames;
   std::vector<PlotLink> plots;
-  GoldenStatus golden = GoldenStatus::kNotChecked;
+  // The worst verdict of its golden frames (kMissing: no baseline); none: not checked.
+  std::optional<golden::CaseStatus> golden;
   std::string golden_note;
   std::vector<GoldenFrame> golden_frames;
 };
