@@ -65,14 +65,25 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
   return ticks;
 }
 
-render::Scene compose_plot(const PlotSpec& spec) {
-  Range xr;
-  Range yr;
+namespace {
+
+// The data window and its pixel rectangle.
+struct Frame {
+  render::RectPx plot;
+  double x0, x1, y0, y1;
+  std::vector<double> xt, yt;  // ticks
+  Vec2 to_px(double x, double y) const {
+    return Vec2{plot.x + (x - x0) / (x1 - x0) * plot.w, plot.y + plot.h - (y - y0) / (y1 - y0) * plot.h};
+  }
+};
+
+// Fitted to every finite point (the spec's y limits win), on nice ticks.
+Frame frame_for(const PlotSpec& spec) {
+  Range xr, yr;
   for (const auto& s : spec.series) {
     if (s.x.size() != s.y.size()) {
       throw InputError(fmt::format("plot '{}'", spec.title),
-                       fmt::format("series '{}' has {} x values but {} y values", s.label,
-                                   s.x.size(), s.y.size()));
+                       fmt::format("series '{}' has {} x values but {} y values", s.label, s.x.size(), s.y.size()));
     }
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
@@ -85,93 +96,72 @@ render::Scene compose_plot(const PlotSpec& spec) {
   if (yr.empty()) yr = {0.0, 1.0};
   if (spec.y_min) yr.lo = *spec.y_min;
   if (spec.y_max) yr.hi = *spec.y_max;
-  const auto xt = nice_ticks(xr.lo, xr.hi, 6);
-  const auto yt = nice_ticks(yr.lo, yr.hi, 5);
-  const double x0 = xt.front(), x1 = xt.back();
-  const double y0 = spec.y_min ? *spec.y_min : yt.front();
-  const double y1 = spec.y_max ? *spec.y_max : yt.back();
+  Frame f;
+  f.xt = nice_ticks(xr.lo, xr.hi, 6);
+  f.yt = nice_ticks(yr.lo, yr.hi, 5);
+  f.x0 = f.xt.front();
+  f.x1 = f.xt.back();
+  f.y0 = spec.y_min ? *spec.y_min : f.yt.front();
+  f.y1 = spec.y_max ? *spec.y_max : f.yt.back();
+  f.plot = {kLeft, kTop, spec.width_px - kLeft - kRight, spec.height_px - kTop - kBottom};
+  return f;
+}
 
-  render::Scene scene;
-  scene.width_px = spec.width_px;
-  scene.height_px = spec.height_px;
-  const render::RectPx plot{kLeft, kTop, spec.width_px - kLeft - kRight,
-                            spec.height_px - kTop - kBottom};
-  auto to_px = [&](double x, double y) {
-    return Vec2{plot.x + (x - x0) / (x1 - x0) * plot.w,
-                plot.y + plot.h - (y - y0) / (y1 - y0) * plot.h};
-  };
+Text label(Vec2 at, std::string text, HAlign h, VAlign v, Role role = Role::kAxis) {
+  return Text{at, std::move(text), kFont, kInk, h, v, role};
+}
 
-  scene.items.emplace_back(
-      Text{{plot.x, 18.0}, spec.title, 13.0, kInk, HAlign::kLeft, VAlign::kBaseline, Role::kTitle});
-  const double x_step = xt.size() > 1 ? xt[1] - xt[0] : 1.0;
-  const double y_step = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
-  for (const double v : xt) {
-    const Vec2 p = to_px(v, y0);
-    scene.items.emplace_back(Polyline{
-        {{p.x, plot.y}, {p.x, plot.y + plot.h}}, Stroke{kGrid, 1.0, {}}, false, Role::kDecoration});
-    scene.items.emplace_back(Polyline{{{p.x, plot.y + plot.h}, {p.x, plot.y + plot.h + 4}},
-                                      Stroke{kInk, 1.0, {}},
-                                      false,
-                                      Role::kAxis});
-    scene.items.emplace_back(Text{{p.x, plot.y + plot.h + 16},
-                                  render::tick_label(v, x_step),
-                                  kFont,
-                                  kInk,
-                                  HAlign::kCentre,
-                                  VAlign::kBaseline,
-                                  Role::kAxis});
+Polyline segment(Vec2 a, Vec2 b, Rgba colour, Role role) { return Polyline{{a, b}, Stroke{colour, 1.0, {}}, false, role}; }
+
+// Title, grid, ticks, frame and axis labels.
+void draw_axes(render::Scene& scene, const Frame& f, const PlotSpec& spec) {
+  const auto& plot = f.plot;
+  auto& items = scene.items;
+  items.emplace_back(Text{{plot.x, 18.0}, spec.title, 13.0, kInk, HAlign::kLeft, VAlign::kBaseline, Role::kTitle});
+  const double x_step = f.xt.size() > 1 ? f.xt[1] - f.xt[0] : 1.0;
+  const double y_step = f.yt.size() > 1 ? f.yt[1] - f.yt[0] : 1.0;
+  for (const double v : f.xt) {
+    const Vec2 p = f.to_px(v, f.y0);
+    items.emplace_back(segment({p.x, plot.y}, {p.x, plot.y + plot.h}, kGrid, Role::kDecoration));
+    items.emplace_back(segment({p.x, plot.y + plot.h}, {p.x, plot.y + plot.h + 4}, kInk, Role::kAxis));
+    items.emplace_back(label({p.x, plot.y + plot.h + 16}, render::tick_label(v, x_step), HAlign::kCentre,
+                             VAlign::kBaseline));
   }
-  for (const double v : yt) {
-    if (v < y0 - 1e-9 || v > y1 + 1e-9) continue;
-    const Vec2 p = to_px(x0, v);
-    scene.items.emplace_back(Polyline{
-        {{plot.x, p.y}, {plot.x + plot.w, p.y}}, Stroke{kGrid, 1.0, {}}, false, Role::kDecoration});
-    scene.items.emplace_back(
-        Polyline{{{plot.x - 4, p.y}, {plot.x, p.y}}, Stroke{kInk, 1.0, {}}, false, Role::kAxis});
-    scene.items.emplace_back(Text{{plot.x - 7, p.y},
-                                  render::tick_label(v, y_step),
-                                  kFont,
-                                  kInk,
-                                  HAlign::kRight,
-                                  VAlign::kMiddle,
-                                  Role::kAxis});
+  for (const double v : f.yt) {
+    if (v < f.y0 - 1e-9 || v > f.y1 + 1e-9) continue;
+    const Vec2 p = f.to_px(f.x0, v);
+    items.emplace_back(segment({plot.x, p.y}, {plot.x + plot.w, p.y}, kGrid, Role::kDecoration));
+    items.emplace_back(segment({plot.x - 4, p.y}, {plot.x, p.y}, kInk, Role::kAxis));
+    items.emplace_back(label({plot.x - 7, p.y}, render::tick_label(v, y_step), HAlign::kRight, VAlign::kMiddle));
   }
-  scene.items.emplace_back(Polyline{{{plot.x, plot.y},
-                                     {plot.x + plot.w, plot.y},
-                                     {plot.x + plot.w, plot.y + plot.h},
-                                     {plot.x, plot.y + plot.h}},
-                                    Stroke{kInk, 1.0, {}},
-                                    true,
-                                    Role::kAxis});
-  scene.items.emplace_back(Text{{plot.x + plot.w / 2, plot.y + plot.h + 34},
-                                spec.x_label,
-                                kFont,
-                                kInk,
-                                HAlign::kCentre,
-                                VAlign::kBaseline,
-                                Role::kAxis});
-  scene.items.emplace_back(Text{{plot.x - 7, plot.y - 8},
-                                spec.y_label,
-                                kFont,
-                                kInk,
-                                HAlign::kRight,
-                                VAlign::kBaseline,
-                                Role::kAxis});
+  items.emplace_back(Polyline{
+      {{plot.x, plot.y}, {plot.x + plot.w, plot.y}, {plot.x + plot.w, plot.y + plot.h}, {plot.x, plot.y + plot.h}},
+      Stroke{kInk, 1.0, {}},
+      true,
+      Role::kAxis});
+  items.emplace_back(label({plot.x + plot.w / 2, plot.y + plot.h + 34}, spec.x_label, HAlign::kCentre,
+                           VAlign::kBaseline));
+  items.emplace_back(label({plot.x - 7, plot.y - 8}, spec.y_label, HAlign::kRight, VAlign::kBaseline));
+}
 
-  scene.items.emplace_back(render::Clip{plot});
+Stroke series_stroke(const Series& s) {
+  return Stroke{s.colour, 1.6, s.dashed ? std::vector<double>{5.0, 3.0} : std::vector<double>{}};
+}
+
+// One polyline per contiguous finite run of each series, clipped to the plot.
+void draw_series(render::Scene& scene, const Frame& f, const PlotSpec& spec) {
+  scene.items.emplace_back(render::Clip{f.plot});
   for (const auto& s : spec.series) {
-    const Stroke stroke{s.colour, 1.6,
-                        s.dashed ? std::vector<double>{5.0, 3.0} : std::vector<double>{}};
+    const Stroke stroke = series_stroke(s);
     std::vector<Vec2> run;
     auto flush = [&] {
-      if (run.size() == 1)
-        run.push_back({run[0].x + 0.5, run[0].y});  // a single point stays visible
+      if (run.size() == 1) run.push_back({run[0].x + 0.5, run[0].y});  // a single point stays visible
       if (!run.empty()) scene.items.emplace_back(Polyline{run, stroke, false, Role::kDecoration});
       run.clear();
     };
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
-        run.push_back(to_px(s.x[i], s.y[i]));
+        run.push_back(f.to_px(s.x[i], s.y[i]));
       } else {
         flush();
       }
@@ -179,17 +169,28 @@ render::Scene compose_plot(const PlotSpec& spec) {
     flush();
   }
   scene.items.emplace_back(render::Clip{});
+}
 
-  double ly = plot.y + 8;
-  const double lx = plot.x + plot.w + 10;
+void draw_legend(render::Scene& scene, const Frame& f, const PlotSpec& spec) {
+  double ly = f.plot.y + 8;
+  const double lx = f.plot.x + f.plot.w + 10;
   for (const auto& s : spec.series) {
-    const Stroke stroke{s.colour, 1.6,
-                        s.dashed ? std::vector<double>{5.0, 3.0} : std::vector<double>{}};
-    scene.items.emplace_back(Polyline{{{lx, ly}, {lx + 22, ly}}, stroke, false, Role::kLegend});
-    scene.items.emplace_back(
-        Text{{lx + 27, ly}, s.label, kFont, kInk, HAlign::kLeft, VAlign::kMiddle, Role::kLegend});
+    scene.items.emplace_back(Polyline{{{lx, ly}, {lx + 22, ly}}, series_stroke(s), false, Role::kLegend});
+    scene.items.emplace_back(label({lx + 27, ly}, s.label, HAlign::kLeft, VAlign::kMiddle, Role::kLegend));
     ly += 16;
   }
+}
+
+}  // namespace
+
+render::Scene compose_plot(const PlotSpec& spec) {
+  const Frame f = frame_for(spec);
+  render::Scene scene;
+  scene.width_px = spec.width_px;
+  scene.height_px = spec.height_px;
+  draw_axes(scene, f, spec);
+  draw_series(scene, f, spec);
+  draw_legend(scene, f, spec);
   return scene;
 }
 
