@@ -218,22 +218,19 @@ void draw_text(const Text& t, GLuint tex) {
 
 }  // namespace
 
-Image draw_gl(const Scene& scene, const GlOptions& options) {
-  if (scene.width_px <= 0 || scene.height_px <= 0)
-    throw std::invalid_argument("draw_gl: empty scene size");
-  const int ss = std::max(1, options.supersample);
-  const int W = scene.width_px * ss, H = scene.height_px * ss;
-  GlState& st = state();
-  st.prepare(W, H, options.msaa_samples);
+namespace {
 
+// Fresh state for one frame: the multisampled framebuffer cleared to the background,
+// scene pixels with y down, straight-alpha blending.
+void begin_frame(const Scene& scene, const GlState& st, int W, int H) {
   glBindFramebuffer(GL_FRAMEBUFFER, st.msaa_fbo);
   glViewport(0, 0, W, H);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   if (st.samples > 0) glEnable(GL_MULTISAMPLE);
-  glClearColor(scene.background.r / 255.0f, scene.background.g / 255.0f,
-               scene.background.b / 255.0f, scene.background.a / 255.0f);
+  glClearColor(scene.background.r / 255.0f, scene.background.g / 255.0f, scene.background.b / 255.0f,
+               scene.background.a / 255.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
@@ -244,72 +241,74 @@ Image draw_gl(const Scene& scene, const GlOptions& options) {
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_COLOR_ARRAY);
+}
 
-  TriangleBatch batch;
-  batch.supersample = ss;
-  auto flush = [&] {
+// Each primitive as triangles in `batch`; text and clips flush it first (they change GL
+// state the batch's triangles must not see).
+struct PrimitiveDrawer {
+  TriangleBatch& batch;
+  GlState& st;
+  int ss;
+  int H;
+
+  void flush() {
     batch.draw();
     batch.clear();
-  };
-  for (const auto& item : scene.items) {
-    std::visit(
-        [&](const auto& p) {
-          using T = std::decay_t<decltype(p)>;
-          if constexpr (std::is_same_v<T, Polyline>) {
-            batch.stroke(p.points, p.closed, p.stroke);
-          } else if constexpr (std::is_same_v<T, Circle>) {
-            if (p.fill) batch.disc(p.centre, p.radius_px, *p.fill);
-            if (p.stroke) {
-              if (p.stroke->dash_px.empty()) {
-                batch.ring(p.centre, p.radius_px - p.stroke->width_px / 2.0,
-                           p.radius_px + p.stroke->width_px / 2.0, p.stroke->color);
-              } else {
-                std::vector<Vec2> pts;
-                const int n = 64;
-                for (int i = 0; i < n; ++i) {
-                  const double t = 2.0 * std::numbers::pi * i / n;
-                  pts.push_back({p.centre.x + p.radius_px * std::cos(t),
-                                 p.centre.y + p.radius_px * std::sin(t)});
-                }
-                batch.stroke(pts, true, *p.stroke);
-              }
-            }
-          } else if constexpr (std::is_same_v<T, Cross>) {
-            const double h = p.half_px;
-            const Vec2 c = p.centre;
-            batch.stroke({{c.x - h, c.y - h}, {c.x + h, c.y + h}}, false, p.stroke);
-            batch.stroke({{c.x - h, c.y + h}, {c.x + h, c.y - h}}, false, p.stroke);
-          } else if constexpr (std::is_same_v<T, Box>) {
-            const auto k = box_corners(p);
-            if (p.fill) batch.quad(k[0], k[1], k[2], k[3], *p.fill);
-            if (p.stroke) batch.stroke(k, true, *p.stroke);
-          } else if constexpr (std::is_same_v<T, FilledRect>) {
-            const RectPx& r = p.rect;
-            batch.quad({r.x, r.y}, {r.x + r.w, r.y}, {r.x + r.w, r.y + r.h}, {r.x, r.y + r.h},
-                       p.fill);
-          } else if constexpr (std::is_same_v<T, Text>) {
-            flush();
-            draw_text(p, st.text_tex);
-          } else if constexpr (std::is_same_v<T, Clip>) {
-            flush();
-            if (p.rect) {
-              const auto x0 = static_cast<GLint>(std::lround(p.rect->x * ss));
-              const auto x1 = static_cast<GLint>(std::lround((p.rect->x + p.rect->w) * ss));
-              const auto y0 = static_cast<GLint>(std::lround(p.rect->y * ss));
-              const auto y1 = static_cast<GLint>(std::lround((p.rect->y + p.rect->h) * ss));
-              glEnable(GL_SCISSOR_TEST);
-              glScissor(x0, H - y1, std::max(0, x1 - x0),
-                        std::max(0, y1 - y0));  // GL rows count from the bottom
-            } else {
-              glDisable(GL_SCISSOR_TEST);
-            }
-          }
-        },
-        item);
   }
-  flush();
-  glDisable(GL_SCISSOR_TEST);
+  void operator()(const Polyline& p) { batch.stroke(p.points, p.closed, p.stroke); }
+  void operator()(const Circle& p) {
+    if (p.fill) batch.disc(p.centre, p.radius_px, *p.fill);
+    if (!p.stroke) return;
+    if (p.stroke->dash_px.empty()) {
+      batch.ring(p.centre, p.radius_px - p.stroke->width_px / 2.0, p.radius_px + p.stroke->width_px / 2.0,
+                 p.stroke->color);
+      return;
+    }
+    std::vector<Vec2> pts;
+    const int n = 64;
+    for (int i = 0; i < n; ++i) {
+      const double t = 2.0 * std::numbers::pi * i / n;
+      pts.push_back({p.centre.x + p.radius_px * std::cos(t), p.centre.y + p.radius_px * std::sin(t)});
+    }
+    batch.stroke(pts, true, *p.stroke);
+  }
+  void operator()(const Cross& p) {
+    const double h = p.half_px;
+    const Vec2 c = p.centre;
+    batch.stroke({{c.x - h, c.y - h}, {c.x + h, c.y + h}}, false, p.stroke);
+    batch.stroke({{c.x - h, c.y + h}, {c.x + h, c.y - h}}, false, p.stroke);
+  }
+  void operator()(const Box& p) {
+    const auto k = box_corners(p);
+    if (p.fill) batch.quad(k[0], k[1], k[2], k[3], *p.fill);
+    if (p.stroke) batch.stroke(k, true, *p.stroke);
+  }
+  void operator()(const FilledRect& p) {
+    const RectPx& r = p.rect;
+    batch.quad({r.x, r.y}, {r.x + r.w, r.y}, {r.x + r.w, r.y + r.h}, {r.x, r.y + r.h}, p.fill);
+  }
+  void operator()(const Text& p) {
+    flush();
+    draw_text(p, st.text_tex);
+  }
+  void operator()(const Clip& p) {
+    flush();
+    if (!p.rect) {
+      glDisable(GL_SCISSOR_TEST);
+      return;
+    }
+    const auto x0 = static_cast<GLint>(std::lround(p.rect->x * ss));
+    const auto x1 = static_cast<GLint>(std::lround((p.rect->x + p.rect->w) * ss));
+    const auto y0 = static_cast<GLint>(std::lround(p.rect->y * ss));
+    const auto y1 = static_cast<GLint>(std::lround((p.rect->y + p.rect->h) * ss));
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x0, H - y1, std::max(0, x1 - x0), std::max(0, y1 - y0));  // GL rows count from the bottom
+  }
+};
 
+// Resolves the multisampled frame, reads it back, and box-filters ss x ss, flipping GL's
+// bottom-up rows to the Image's top-down order.
+Image read_back(const Scene& scene, const GlState& st, int ss, int W, int H) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, st.msaa_fbo);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, st.resolve_fbo);
   glBlitFramebuffer(0, 0, W, H, 0, 0, W, H, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -322,11 +321,8 @@ Image draw_gl(const Scene& scene, const GlOptions& options) {
   glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, fb.data());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (const GLenum err = glGetError(); err != GL_NO_ERROR) {
-    throw std::runtime_error(
-        fmt::format("GL: error 0x{:x} while drawing", static_cast<unsigned>(err)));
+    throw std::runtime_error(fmt::format("GL: error 0x{:x} while drawing", static_cast<unsigned>(err)));
   }
-
-  // Box filter ss x ss, flipping GL's bottom-up rows to the Image's top-down order.
   Image out(scene.width_px, scene.height_px);
   const int n = ss * ss;
   for (int y = 0; y < scene.height_px; ++y) {
@@ -344,6 +340,24 @@ Image draw_gl(const Scene& scene, const GlOptions& options) {
     }
   }
   return out;
+}
+
+}  // namespace
+
+Image draw_gl(const Scene& scene, const GlOptions& options) {
+  if (scene.width_px <= 0 || scene.height_px <= 0) throw std::invalid_argument("draw_gl: empty scene size");
+  const int ss = std::max(1, options.supersample);
+  const int W = scene.width_px * ss, H = scene.height_px * ss;
+  GlState& st = state();
+  st.prepare(W, H, options.msaa_samples);
+  begin_frame(scene, st, W, H);
+  TriangleBatch batch;
+  batch.supersample = ss;
+  PrimitiveDrawer drawer{batch, st, ss, H};
+  for (const auto& item : scene.items) std::visit(drawer, item);
+  drawer.flush();
+  glDisable(GL_SCISSOR_TEST);
+  return read_back(scene, st, ss, W, H);
 }
 
 }  // namespace dvp::render
