@@ -1,6 +1,6 @@
 # dvp_golden: image comparison (pixelmatch semantics), diff images, the baseline
-# manifest and store, check/update runners and golden.html. Depends on Image + PNG
-# (dvp::image) only: it never renders; the caller supplies the pictures.
+# manifest and store, check/update verdicts (golden.html is a reports page). Image + PNG
+# (dvp::image) only: it never renders; the pipeline supplies the pictures.
 add_library(dvp_golden STATIC
   src/compare.cpp
   src/manifest.cpp
