@@ -56,10 +56,13 @@ Weights apply_weights_table(const toml::table& table, const std::string& where, 
 }
 
 PlannerSettings apply_planner_table(const toml::table& table, const std::string& where, PlannerSettings p) {
-  for (const auto& [key, node] : table) {
+  // Not a structured binding: clang 14 (the fuzz build) cannot capture one in a lambda.
+  for (const auto& entry : table) {
+    const std::string_view key = entry.first.str();
+    const toml::node& node = entry.second;
     bool known = false;
     for_each_planner_setting(p, [&](std::string_view name, auto& value) {
-      if (name != key.str()) return;
+      if (name != key) return;
       known = true;
       const auto range = limits::planner_range(name);
       if constexpr (std::is_same_v<std::remove_reference_t<decltype(value)>, int>) {
@@ -68,7 +71,7 @@ PlannerSettings apply_planner_table(const toml::table& table, const std::string&
         value = detail::require_in(node, where, std::string(name), range, "");
       }
     });
-    if (!known) detail::fail_at(where, node, fmt::format("unknown [planner] setting '{}'", key.str()));
+    if (!known) detail::fail_at(where, node, fmt::format("unknown [planner] setting '{}'", key));
   }
   return p;
 }
