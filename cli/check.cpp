@@ -18,21 +18,20 @@ void add_check_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("check", "Run use-cases and print each paper-behaviour check (for tuning)");
   struct Args {
     std::vector<std::string> scenarios;
-    std::string weights;
-    double max_work = sim::limits::kDefaultMaxWork;
+    ScenarioArgs scenario_args;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("scenarios", args->scenarios, "Scenario files (default: the built-in suite)");
-  cmd->add_option("--weights", args->weights, "Base weight file instead of the built-in scenarios/weights.toml");
-  add_max_work_option(*cmd, args->max_work);
+  add_scenario_options(*cmd, args->scenario_args);
   cmd->callback([args] {
+    const sim::LoadOptions load = args->scenario_args.load_options();
     std::vector<std::string> files = args->scenarios;
     if (files.empty()) {
       for (const auto& f : pipeline::suite_scenarios(tree_in_use().scenarios_dir())) files.push_back(f.string());
     }
     int failed = 0, total = 0;
     for (const auto& f : files) {
-      const auto run = sim::simulate(load_scenario_with_weights(f, args->weights, args->max_work));
+      const auto run = sim::simulate(sim::load_scenario(f, load));
       fmt::print("{}\n", outcome_line(run));
       for (const auto& c : sim::paper_checks(run)) {
         fmt::print("  {} {:<66} measured {:.3f}\n", c.pass ? "pass" : "FAIL", escape_control(c.name), c.measured);

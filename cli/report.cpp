@@ -103,7 +103,7 @@ void add_report_command(CLI::App& app) {
     int jobs = 0, fps = 25, crf = 18;
     std::string manifest;  // default: the tree's (tree_in_use)
     bool webm = false, no_golden = false, verbose = false;
-    double max_work = sim::limits::kDefaultMaxWork;
+    ScenarioArgs scenario_args;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("scenarios", args->scenarios,
@@ -130,7 +130,7 @@ void add_report_command(CLI::App& app) {
                  "Golden manifest to check the use-cases against (default: golden/manifest.toml of the checkout "
                  "around the current folder, else the built-in one)");
   cmd->add_flag("--no-golden", args->no_golden, "Skip the golden check");
-  add_max_work_option(*cmd, args->max_work);
+  add_scenario_options(*cmd, args->scenario_args);
   cmd->add_flag("--verbose", args->verbose, "Show the encoder's (libav*, libx264) own log on stderr");
   cmd->callback([args] {
     reports::set_libav_logging(args->verbose);
@@ -150,7 +150,7 @@ void add_report_command(CLI::App& app) {
     options.video.crf = args->crf;
     options.video.preset = args->preset;
     options.webm = args->webm;
-    options.max_work = args->max_work;
+    options.load = args->scenario_args.load_options();
     if (!args->no_golden) {
       options.golden = pipeline::manifest_golden_checker(args->manifest.empty() ? tree_in_use().manifest()
                                                                                 : fs::path(args->manifest));

@@ -13,18 +13,17 @@ namespace dvp::cli {
 void add_run_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("run", "Simulate a scenario and record every step to run.json");
   struct Args {
-    std::string scenario, output, weights;
+    std::string scenario, output;
     int threads = 0;
-    double max_work = sim::limits::kDefaultMaxWork;
+    ScenarioArgs scenario_args;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("scenario", args->scenario, "Scenario file (TOML)")->required();
   cmd->add_option("-o,--output", args->output, "Run record to write (JSON)")->required();
   cmd->add_option("--threads", args->threads, "Planning threads (0: all cores)")->check(whole_number(0));
-  cmd->add_option("--weights", args->weights, "Base weight file instead of the built-in scenarios/weights.toml");
-  add_max_work_option(*cmd, args->max_work);
+  add_scenario_options(*cmd, args->scenario_args);
   cmd->callback([args] {
-    const sim::Scenario scenario = load_scenario_with_weights(args->scenario, args->weights, args->max_work);
+    const sim::Scenario scenario = sim::load_scenario(args->scenario, args->scenario_args.load_options());
     const sim::RunRecord record = sim::simulate(scenario, {args->threads});
     sim::write_run(record, args->output);
     fmt::print("{}\n", outcome_line(record));

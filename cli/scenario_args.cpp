@@ -10,11 +10,26 @@
 
 namespace dvp::cli {
 
-sim::Scenario load_scenario_with_weights(const std::string& scenario, const std::string& weights_file,
-                                         double max_work) {
-  sim::Parameters base;
-  if (!weights_file.empty()) base = sim::parse_parameters(read_whole_file(weights_file, "weight file"), weights_file, base);
-  return sim::load_scenario(scenario, base, max_work);
+sim::LoadOptions ScenarioArgs::load_options() const {
+  sim::LoadOptions o;
+  if (!weights.empty()) o.base = sim::parse_parameters(read_whole_file(weights, "weight file"), weights, o.base);
+  o.max_work = max_work;
+  o.overrides = overrides;
+  return o;
+}
+
+void add_scenario_options(CLI::App& cmd, ScenarioArgs& args) {
+  cmd.add_option("--weights", args.weights, "Base weight file instead of the built-in scenarios/weights.toml");
+  cmd.add_option("--max-work", args.max_work,
+                 "Refuse runs needing more than this many units of work (steps x MEVs x vehicles x prediction "
+                 "points; README \"Bad input\")")
+      ->check(finite_number(1.0, 1e15))
+      ->capture_default_str();
+  cmd.add_option("--set", args.overrides,
+                 "Override a scenario value, checked as the file is: PATH=VALUE, e.g. weights.overlap_planned=500, "
+                 "vehicles.M1.speed=12, vehicles.*.mode=non_cooperative, road.lanes=4, duration_s=6 (repeatable)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
 namespace {
@@ -32,14 +47,6 @@ pipeline::Tree tree_in_use() {
 
 void print_tree_used() {
   if (used_tree()) fmt::print("{}\n", pipeline::describe(*used_tree()));
-}
-
-void add_max_work_option(CLI::App& cmd, double& max_work) {
-  cmd.add_option("--max-work", max_work,
-                 "Refuse runs needing more than this many units of work (steps x MEVs x vehicles x prediction "
-                 "points; README \"Bad input\")")
-      ->check(finite_number(1.0, 1e15))
-      ->capture_default_str();
 }
 
 std::string outcome_line(const sim::RunRecord& r) {

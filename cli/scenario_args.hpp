@@ -11,10 +11,15 @@
 
 namespace dvp::cli {
 
-// Loads `scenario` over the built-in weights, or over `weights_file` when not empty,
-// refusing runs above `max_work` (sim/limits.hpp).
-sim::Scenario load_scenario_with_weights(const std::string& scenario, const std::string& weights_file,
-                                         double max_work);
+// What every command that runs scenarios takes: `--weights FILE` (the base weights and
+// [planner]), `--max-work N` (limits.hpp) and `--set PATH=VALUE` (repeatable).
+struct ScenarioArgs {
+  std::string weights;
+  double max_work = sim::limits::kDefaultMaxWork;
+  std::vector<std::string> overrides;
+  sim::LoadOptions load_options() const;  // reads the weight file
+};
+void add_scenario_options(CLI::App& cmd, ScenarioArgs& args);
 
 // The checkout whose scenarios/ and golden/manifest.toml the command uses by default
 // (pipeline/tree.hpp), found once per process.
@@ -22,9 +27,6 @@ pipeline::Tree tree_in_use();
 // After a command that used it: its line ("tree /path (found from the current folder)")
 // on stdout, last, so the user sees which scenarios and baselines were used.
 void print_tree_used();
-
-// `--max-work N`: the work budget of limits.hpp, for the commands that run scenarios.
-void add_max_work_option(CLI::App& cmd, double& max_work);
 
 // The one-line outcome printed per use-case (reports::outcome_line of its metrics).
 std::string outcome_line(const sim::RunRecord& record);

@@ -14,6 +14,7 @@ add_custom_command(
 # rectangle geometry the loader checks overlaps with. No simulation code.
 add_library(dvp_record STATIC
   src/scenario_load.cpp
+  src/overrides.cpp
   src/weights_load.cpp
   src/record_json.cpp
   src/geometry.cpp

@@ -256,7 +256,7 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
   std::vector<std::string> stems;
   std::map<std::string, int> used;
   for (const auto& file : options.scenarios) {
-    scenarios.push_back(sim::load_scenario(file, {}, options.max_work));
+    scenarios.push_back(sim::load_scenario(file, options.load));
     std::string stem = file_stem_for(scenarios.back().name);
     if (stem == "index") stem += "_";
     const int n = ++used[stem];

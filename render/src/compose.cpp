@@ -258,7 +258,8 @@ void draw_bodies(Panel& p, const std::vector<Body>& bodies) {
     box.angle_rad = -v.state.heading;
     if (v.spec.kind == sim::VehicleKind::kMev) {
       box.fill = tint(b.colour, 0.3);
-      box.stroke = Stroke{b.colour, 2.0, {}};
+      // A non-cooperative MEV (IV.A) is outlined dashed and labelled "nc".
+      box.stroke = Stroke{b.colour, 2.0, v.spec.cooperating() ? std::vector<double>{} : std::vector<double>{5.0, 3.0}};
       box.role = Role::kVehicle;
     } else if (b.obstacle) {
       box.fill = kObstacleFill;
@@ -317,7 +318,9 @@ void draw_labels(Panel& p, const std::vector<Body>& bodies) {
     const auto& v = *b.v;
     const Vec2 c = p.tf.to_px(v.state.x, v.state.y);
     const Rgba colour = b.obstacle ? kObstacleText : kBlack;
-    p.items.push_back(Text{c, v.spec.id, p.label_px, colour, HAlign::kCentre, VAlign::kMiddle, Role::kVehicleLabel});
+    const bool non_cooperative = v.spec.kind == sim::VehicleKind::kMev && !v.spec.cooperating();
+    p.items.push_back(Text{c, non_cooperative ? v.spec.id + " nc" : v.spec.id, p.label_px, colour, HAlign::kCentre,
+                           VAlign::kMiddle, Role::kVehicleLabel});
     if (v.collided) {
       const double above = (std::max(v.spec.length_m, v.spec.width_m) / 2.0 + 0.6) * p.s;
       p.items.push_back(Text{{c.x, c.y - above}, "collided", p.label_px, kBlack, HAlign::kCentre, VAlign::kBottom,

@@ -57,6 +57,10 @@ PlanResult plan_update(const PlanInput& in, const PlannerSettings& settings, Pla
                             in.prediction, in.road,  in.weights,          in.planned_opponents};
   PlanResult r;
   r.planned = optimise(context, in.warm_planned, in.warm_desired, settings, scratch, r.evaluations);
+  if (in.desired_is_planned) {
+    r.desired = r.planned;
+    return r;
+  }
   context.opponents = in.desired_opponents;
   r.desired = optimise(context, in.warm_desired, in.warm_planned, settings, scratch, r.evaluations);
   r.importance = cost::importance(r.desired.cost, r.planned.cost);

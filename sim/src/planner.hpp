@@ -26,6 +26,9 @@ struct PlanInput {
   // manoeuvre (see README, "Design choices").
   std::span<const Controls> warm_planned;
   std::span<const Controls> warm_desired;
+  // IV.A non-cooperative MEV: one optimisation; its desired trajectory is its planned one
+  // (importance 0: it asks nobody to make way).
+  bool desired_is_planned = false;
 };
 
 struct Plan {

@@ -28,8 +28,9 @@ Json state_fields(Json j, const VehicleState& s) {
 }
 
 Json spec_fields(const VehicleSpec& v) {
-  return Json{
-      {"id", v.id}, {"kind", to_string(v.kind)}, {"length_m", v.length_m}, {"width_m", v.width_m}};
+  Json j{{"id", v.id}, {"kind", to_string(v.kind)}, {"length_m", v.length_m}, {"width_m", v.width_m}};
+  if (v.kind == VehicleKind::kMev) j["mode"] = to_string(v.mode);
+  return j;
 }
 
 Json to_json(const Scenario& sc) {
@@ -60,6 +61,7 @@ Json to_json(const Scenario& sc) {
                  {"y_max_m", sc.view->y_max_m}};
   }
   j["vehicles"] = vehicles;
+  j["overrides"] = sc.overrides;
   return j;
 }
 
@@ -148,6 +150,15 @@ struct Reader {
       fail(at(pointer, "kind"), fmt::format("expected \"mev\" or \"hdv\", got \"{}\"", kind));
     v.length_m = number(j, pointer, "length_m", lim::kLengthM);
     v.width_m = number(j, pointer, "width_m", lim::kWidthM);
+    if (v.kind == VehicleKind::kMev) {
+      const auto mode = string(j, pointer, "mode");
+      if (mode == "cooperative")
+        v.mode = Mode::kCooperative;
+      else if (mode == "non_cooperative")
+        v.mode = Mode::kNonCooperative;
+      else
+        fail(at(pointer, "mode"), fmt::format("expected \"cooperative\" or \"non_cooperative\", got \"{}\"", mode));
+    }
     return v;
   }
   VehicleState state(const Json& j, const std::string& pointer) const {
@@ -225,6 +236,12 @@ struct Reader {
       const auto vp = at(at(p, "vehicles"), i);
       sc.vehicles.push_back({spec(vs[i], vp), state(vs[i], vp)});
     }
+    const auto& overrides = array(j, p, "overrides");
+    for (std::size_t i = 0; i < overrides.size(); ++i) {
+      if (!overrides[i].is_string()) fail(at(at(p, "overrides"), i), "expected a string");
+      sc.overrides.push_back(overrides[i].get<std::string>());
+      if (has_control_character(sc.overrides.back())) fail(at(at(p, "overrides"), i), "must not contain control characters");
+    }
     return sc;
   }
 
@@ -243,7 +260,8 @@ struct Reader {
       const auto vp = at(at(sp, "vehicles"), k);
       VehicleRecord v;
       v.spec = spec(vs[k], vp);
-      if (v.spec.id != sc.vehicles[k].spec.id || v.spec.kind != sc.vehicles[k].spec.kind)
+      if (v.spec.id != sc.vehicles[k].spec.id || v.spec.kind != sc.vehicles[k].spec.kind ||
+          v.spec.mode != sc.vehicles[k].spec.mode)
         fail(at(vp, "id"), fmt::format("expected {} '{}' (scenario order), got {} '{}'",
                                        to_string(sc.vehicles[k].spec.kind), sc.vehicles[k].spec.id,
                                        to_string(v.spec.kind), v.spec.id));

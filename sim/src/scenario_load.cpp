@@ -8,6 +8,7 @@
 
 #include "dvp/sim/geometry.hpp"
 #include "dvp/sim/scenario.hpp"
+#include "overrides.hpp"
 #include "toml_util.hpp"
 
 namespace dvp::sim {
@@ -48,6 +49,7 @@ VehicleInput parse_vehicle(const toml::table& t, const std::string& file) {
   VehicleInput v;
   v.node = &t;
   bool has_id = false, has_kind = false, has_x = false, has_speed = false;
+  const toml::node* mode_node = nullptr;
   auto& spec = v.setup.spec;
   auto& s = v.setup.initial;
   // A handler that reads `key` into `out`, inside `range`.
@@ -73,6 +75,17 @@ VehicleInput parse_vehicle(const toml::table& t, const std::string& file) {
                       fail_at(file, n, fmt::format("'kind' must be \"mev\" or \"hdv\", got \"{}\"", k));
                     has_kind = true;
                   }},
+                 {"mode",
+                  [&](const toml::node& n) {
+                    const auto m = require_string(n, file, "mode");
+                    if (m == "cooperative")
+                      spec.mode = Mode::kCooperative;
+                    else if (m == "non_cooperative")
+                      spec.mode = Mode::kNonCooperative;
+                    else
+                      fail_at(file, n, fmt::format("'mode' must be \"cooperative\" or \"non_cooperative\", got \"{}\"", m));
+                    mode_node = &n;
+                  }},
                  // Checked against the road's lanes once the whole file is read.
                  {"lane", [&](const toml::node& n) { v.lane = require_int_in(n, file, "lane", lim::kLaneIndex); }},
                  {"y", [&](const toml::node& n) { v.y = require_in(n, file, "y", lim::kPositionXM, " m"); }},
@@ -94,6 +107,8 @@ VehicleInput parse_vehicle(const toml::table& t, const std::string& file) {
              });
   if (!has_id) fail_at(file, t, "vehicle needs an 'id'");
   if (!has_kind) fail_at(file, t, fmt::format("vehicle '{}' needs a 'kind' (\"mev\" or \"hdv\")", spec.id));
+  if (mode_node != nullptr && spec.kind == VehicleKind::kHdv)
+    fail_at(file, *mode_node, fmt::format("vehicle '{}': 'mode' is for MEVs (an HDV never cooperates)", spec.id));
   if (!has_x) fail_at(file, t, fmt::format("vehicle '{}' needs an 'x'", spec.id));
   if (!has_speed) fail_at(file, t, fmt::format("vehicle '{}' needs a 'speed'", spec.id));
   if (v.lane.has_value() == v.y.has_value()) {
@@ -283,13 +298,16 @@ Scenario parse_scenario(const toml::table& root, const std::string& file, const 
 
 int Scenario::steps() const { return static_cast<int>(std::lround(duration_s / dt_s)); }
 
-Scenario load_scenario(const std::filesystem::path& file, const Parameters& base, double max_work) {
-  return parse_scenario_text(read_whole_file(file, "scenario file"), file.string(), base, max_work);
+Scenario load_scenario(const std::filesystem::path& file, const LoadOptions& options) {
+  return parse_scenario_text(read_whole_file(file, "scenario file"), file.string(), options);
 }
 
-Scenario parse_scenario_text(const std::string& toml_text, const std::string& where, const Parameters& base,
-                             double max_work) {
-  return parse_scenario(parse_toml(toml_text, where), where, base, max_work);
+Scenario parse_scenario_text(const std::string& toml_text, const std::string& where, const LoadOptions& options) {
+  toml::table root = parse_toml(toml_text, where);
+  apply_overrides(root, options.overrides);
+  Scenario sc = parse_scenario(root, where, options.base, options.max_work);
+  sc.overrides = options.overrides;
+  return sc;
 }
 
 }  // namespace dvp::sim

@@ -33,6 +33,8 @@ Simulation::Simulation(const Scenario& scenario) : sc_(scenario) {
   for (std::size_t i = 0; i < sc_.vehicles.size(); ++i) {
     actors_.push_back({sc_.vehicles[i].spec, sc_.vehicles[i].initial, false});
     if (sc_.vehicles[i].spec.kind == VehicleKind::kMev) mev_index_.push_back(i);
+    if (sc_.vehicles[i].spec.kind == VehicleKind::kMev && !sc_.vehicles[i].spec.cooperating())
+      any_non_cooperative_ = true;
   }
   const std::size_t n = actors_.size(), m = mev_index_.size();
   inbox_.resize(n);
@@ -71,22 +73,34 @@ void Simulation::prepare() {
       t_j->half_length_m = a.spec.length_m / 2;
       t_j->half_width_m = a.spec.width_m / 2;
     }
-    if (a.spec.kind == VehicleKind::kHdv) {
+    // II.F sensing: every vehicle's forecast from its state one step old, for whoever
+    // perceives it as non-cooperating (HDVs by all; any vehicle by a non-cooperative MEV;
+    // a non-cooperative MEV by all, IV.A).
+    if (a.spec.kind == VehicleKind::kHdv || !a.spec.cooperating() || any_non_cooperative_) {
       predict_hdv(sensed_[j], sc_.dt_s, pred, hdv_track_[j]);
-    } else if (inbox_[j]) {
+    }
+    if (inbox_[j]) {
       resample_broadcast(inbox_[j]->planned, sc_.dt_s, pred, planned_track_[j]);
       resample_broadcast(inbox_[j]->desired, sc_.dt_s, pred, desired_track_[j]);
     }
   }
   // Nothing is known at step 0 (no sensing or message yet), so nobody is avoided.
   seen_.clear();
+  seen_alone_.clear();
   for (std::size_t j = 0; j < actors_.size() && have_previous; ++j) {
-    const bool mev = actors_[j].spec.kind == VehicleKind::kMev;
-    seen_.push_back({actors_[j].spec.kind, &hdv_track_[j], &planned_track_[j], &desired_track_[j],
-                     mev && inbox_[j] ? std::optional<double>(inbox_[j]->importance) : std::nullopt});
+    const auto& spec = actors_[j].spec;
+    const auto as_hdv = cost::Seen{VehicleKind::kHdv, &hdv_track_[j], nullptr, nullptr, std::nullopt};
+    seen_.push_back(spec.cooperating() ? cost::Seen{VehicleKind::kMev, &hdv_track_[j], &planned_track_[j],
+                                                    &desired_track_[j],
+                                                    inbox_[j] ? std::optional<double>(inbox_[j]->importance)
+                                                              : std::nullopt}
+                                       : as_hdv);
+    seen_alone_.push_back(as_hdv);
   }
   for (std::size_t m = 0; m < mev_index_.size(); ++m) {
-    cost::opponents_for(seen_, mev_index_[m], w, planned_opp_[m], desired_opp_[m]);
+    const std::size_t self = mev_index_[m];
+    cost::opponents_for(actors_[self].spec.cooperating() ? seen_ : seen_alone_, self, w, planned_opp_[m],
+                        desired_opp_[m]);
   }
 }
 
@@ -100,7 +114,7 @@ void Simulation::plan_one(std::size_t m) {
   }
   const PlanInput in{a.spec,           a.state,          phase_s_,         sc_.prediction,
                      sc_.road,         sc_.weights,      planned_opp_[m],  desired_opp_[m],
-                     warm_planned_[m], warm_desired_[m]};
+                     warm_planned_[m], warm_desired_[m], !a.spec.cooperating()};
   res = plan_update(in, sc_.planner, scratch_[m]);
 }
 
@@ -133,6 +147,15 @@ StepRecord Simulation::record() {
   for (std::size_t m = 0; m < mev_index_.size(); ++m) {
     const std::size_t j = mev_index_[m];
     const auto& res = results_[m];
+    warm_planned_[m] = res.planned.controls;
+    warm_desired_[m] = res.desired.controls;
+    if (!actors_[j].spec.cooperating()) {  // IV.A: records its plan, broadcasts nothing
+      predict(actors_[j].state, res.planned.controls, sc_.prediction, phase_s_, pts);
+      const auto planned = broadcast_states(actors_[j].state, pts);
+      st.vehicles[j].planned = record_of(planned, res.planned.cost);
+      st.vehicles[j].desired = st.vehicles[j].planned;
+      continue;
+    }
     Message msg;
     predict(actors_[j].state, res.planned.controls, sc_.prediction, phase_s_, pts);
     msg.planned = broadcast_states(actors_[j].state, pts);
@@ -143,8 +166,6 @@ StepRecord Simulation::record() {
     st.vehicles[j].desired = record_of(msg.desired, res.desired.cost);
     st.vehicles[j].importance = res.importance;
     outbox[j] = std::move(msg);
-    warm_planned_[m] = res.planned.controls;
-    warm_desired_[m] = res.desired.controls;
   }
   // Delivered now, first read by prepare() at the next step (II.E one-step delay).
   inbox_ = std::move(outbox);

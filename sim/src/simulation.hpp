@@ -48,7 +48,9 @@ class Simulation {
   std::vector<VehicleState> sensed_;             // previous step, per actor (empty at step 0)
   std::vector<std::optional<Message>> inbox_;    // previous step's broadcasts, per actor
   std::vector<Track> hdv_track_, planned_track_, desired_track_;  // per actor, this step
-  std::vector<cost::Seen> seen_;                                         // per actor, this step
+  bool any_non_cooperative_ = false;  // IV.A: some MEV perceives every vehicle as an HDV
+  std::vector<cost::Seen> seen_;        // per actor, as cooperative MEVs see it this step
+  std::vector<cost::Seen> seen_alone_;  // per actor, as a non-cooperative MEV sees it
   std::vector<std::vector<cost::Opponent>> planned_opp_, desired_opp_;  // per MEV
   std::vector<std::vector<Controls>> warm_planned_, warm_desired_;      // per MEV
   std::vector<PlannerScratch> scratch_;

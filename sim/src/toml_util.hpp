@@ -13,9 +13,11 @@
 
 namespace dvp::sim::detail {
 
+// A node that came from `--set PATH=VALUE` (overrides.cpp) is named by that override.
 [[noreturn]] inline void fail_at(const std::string& file, const toml::node& node,
                                  const std::string& what) {
   const auto& src = node.source();
+  if (src.path && src.path->starts_with("--set ")) throw InputError(*src.path, what);
   throw InputError(fmt::format("{}:{}:{}", file, src.begin.line, src.begin.column), what);
 }
 

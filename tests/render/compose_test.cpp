@@ -82,6 +82,20 @@ TEST(Compose, CollidedVehicleIsMarked) {
   EXPECT_EQ(of<Box>(compose(run, 1), Role::kCollisionMark).size(), 0u);
 }
 
+TEST(Compose, NonCooperativeMevIsDashedAndLabelledNc) {
+  auto run = two_mev_run(4, 23);
+  for (auto& st : run.steps) st.vehicles[1].spec.mode = sim::Mode::kNonCooperative;  // M2
+  const Scene s = compose(run, 2);
+  const auto labels = of<Text>(s, Role::kVehicleLabel);
+  ASSERT_EQ(labels.size(), 3u);
+  EXPECT_EQ(labels[0].utf8, "M1");
+  EXPECT_EQ(labels[1].utf8, "M2 nc");
+  const auto boxes = of<Box>(s, Role::kVehicle);
+  ASSERT_EQ(boxes.size(), 2u);
+  EXPECT_TRUE(boxes[0].stroke->dash_px.empty());
+  EXPECT_FALSE(boxes[1].stroke->dash_px.empty());
+}
+
 TEST(Compose, MovingHdvIsAVehicleNotAnObstacle) {
   auto run = two_mev_run();
   for (auto& st : run.steps) st.vehicles[2].state.speed = 5.0;

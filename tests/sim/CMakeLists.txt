@@ -17,6 +17,7 @@ dvp_add_test(NAME dvp_sim_tests
     simulator_test.cpp
     scenario_load_test.cpp
     limits_test.cpp
+    overrides_test.cpp
     record_json_test.cpp
     paper_behaviour_test.cpp
   LIBS dvp::sim nlohmann_json::nlohmann_json

@@ -43,7 +43,9 @@ std::string with(const std::string& from, const std::string& to) {
 
 std::string error_of(const std::string& text, double max_work = limits::kDefaultMaxWork) {
   try {
-    parse_scenario_text(text, "case.toml", {}, max_work);
+    LoadOptions options;
+    options.max_work = max_work;
+    parse_scenario_text(text, "case.toml", options);
   } catch (const InputError& e) {
     const std::string what = e.what();
     EXPECT_EQ(what.find('\n'), std::string::npos) << what;

@@ -54,6 +54,32 @@ TEST(Simulator, MessagesAreFirstUsedOneStepLater) {
   EXPECT_NE(find(both.steps[2], "M2").planned, find(alone.steps[2], "M2").planned);
 }
 
+// IV.A: with M2 non-cooperative, M1 perceives M2 as it perceives an HDV, in both of its
+// optimisations alike, so its planned and desired trajectories agree (with M2
+// cooperating they differ from step 1: desire a swerve, plan to brake, II.A); and M2
+// broadcasts nothing: one trajectory, importance 0.
+TEST(Simulator, ANonCooperativeMevIsSeenAsAnHdvAndBroadcastsNothing) {
+  auto sc = two_mevs_and_obstacle();
+  sc.duration_s = 0.2;
+  const auto cooperating = simulate(sc, {1});
+  EXPECT_NE(find(cooperating.steps[1], "M1").planned->points, find(cooperating.steps[1], "M1").desired->points);
+  sc.vehicles[1].spec.mode = Mode::kNonCooperative;
+  const auto r = simulate(sc, {1});
+  for (const auto& st : r.steps) {
+    const auto& m1 = find(st, "M1");
+    const auto& m2 = find(st, "M2");
+    EXPECT_EQ(m1.planned->points, m1.desired->points) << "step " << st.step;
+    EXPECT_EQ(m2.planned, m2.desired) << "step " << st.step;
+    EXPECT_EQ(m2.importance, 0.0);
+  }
+  // M2 seen as an HDV: M1's plan is the one it makes beside an HDV in M2's place that
+  // M2's own motion matches (M2 keeps its lane at 15 m/s here, having no one to help).
+  auto with_hdv = sc;
+  with_hdv.vehicles[1].spec.kind = VehicleKind::kHdv;
+  const auto h = simulate(with_hdv, {1});
+  EXPECT_EQ(find(r.steps[1], "M1").planned, find(h.steps[1], "M1").planned);
+}
+
 TEST(Simulator, SameScenarioGivesIdenticalBytes) {
   auto sc = two_mevs_and_obstacle();
   sc.duration_s = 0.4;

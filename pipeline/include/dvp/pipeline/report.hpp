@@ -48,7 +48,7 @@ struct ReportOptions {
   reports::VideoOptions video;
   bool webm = false;   // also encode VP9/WebM as a second <source>
   int key_frames = 5;  // evenly spaced, first and last included
-  double max_work = sim::limits::kDefaultMaxWork;  // per scenario (sim/limits.hpp)
+  sim::LoadOptions load;  // the work budget and `--set` overrides, for every scenario
   int thumbnail_width_px = 400;
   GoldenChecker golden;                                       // empty: golden status "not checked"
   std::vector<std::pair<std::string, std::string>> versions;  // extra rows (e.g. dvpsim itself)

@@ -89,6 +89,7 @@ struct Scenario {
   PlannerSettings planner = default_planner();
   std::optional<View> view;
   std::vector<VehicleSetup> vehicles;
+  std::vector<std::string> overrides;  // the `--set PATH=VALUE`s applied, in order
   int steps() const;  // number of planning updates: round(duration_s / dt_s)
   friend bool operator==(const Scenario&, const Scenario&) = default;
 };
@@ -110,12 +111,21 @@ Parameters parse_parameters(const std::string& toml_text, const std::string& whe
 // ("FILE:LINE:COL: problem") for syntax errors, unknown keys, wrong types, NaN/inf,
 // non-positive sizes, zero lanes, vehicles off the road or overlapping at t=0,
 // duplicate ids and missing files.
-// Every number is checked against limits.hpp, and the run against the work budget
-// `max_work` (limits::kDefaultMaxWork unless `--max-work` raises it).
-Scenario load_scenario(const std::filesystem::path& file, const Parameters& base = {},
-                       double max_work = limits::kDefaultMaxWork);
+// How a scenario file is read.
+struct LoadOptions {
+  Parameters base;                          // weights and [planner] under the file's own tables
+  double max_work = limits::kDefaultMaxWork;  // the work budget (`--max-work`)
+  // `--set PATH=VALUE`, applied to the file's TOML before it is validated, so an override
+  // is checked exactly as the file is: `weights.overlap_planned=500`, `planner.tolerance=0.1`,
+  // `vehicles.M1.speed=12`, `vehicles.*.mode=non_cooperative`, `road.lanes=4`,
+  // `duration_s=6`. VALUE is a TOML value (a bare word is taken as a string). An error in
+  // one names it ("--set PATH=VALUE: ..."). Recorded in Scenario::overrides.
+  std::vector<std::string> overrides;
+};
+
+// Every number is checked against limits.hpp, and the run against the work budget.
+Scenario load_scenario(const std::filesystem::path& file, const LoadOptions& options = {});
 // The same from a scenario file's text; `where` names it in errors.
-Scenario parse_scenario_text(const std::string& toml_text, const std::string& where, const Parameters& base = {},
-                             double max_work = limits::kDefaultMaxWork);
+Scenario parse_scenario_text(const std::string& toml_text, const std::string& where, const LoadOptions& options = {});
 
 }  // namespace dvp::sim

@@ -7,12 +7,20 @@ namespace dvp::sim {
 
 enum class VehicleKind { kMev, kHdv };
 
+// IV.A: an MEV cooperates (DVP: broadcasts planned and desired trajectories and avoids
+// others') or not: a non-cooperative MEV runs the same MPC and cost, but perceives every
+// other vehicle as an HDV (II.F, from its state sensed one step earlier), broadcasts
+// nothing, and its planned and desired trajectories are one; the others see it as an HDV.
+enum class Mode { kCooperative, kNonCooperative };
+
 struct VehicleSpec {
   std::string id;
   VehicleKind kind = VehicleKind::kMev;
   double length_m = 4.0;
   double width_m = 1.8;
+  Mode mode = Mode::kCooperative;  // MEVs only
   friend bool operator==(const VehicleSpec&, const VehicleSpec&) = default;
+  bool cooperating() const { return kind == VehicleKind::kMev && mode == Mode::kCooperative; }
 };
 
 // Centre point, heading (rad from +x), speed along the heading, longitudinal
@@ -40,6 +48,7 @@ struct Controls {
 inline VehicleState advance(VehicleState s, Controls c, double dt_s);
 
 inline const char* to_string(VehicleKind k) { return k == VehicleKind::kMev ? "mev" : "hdv"; }
+inline const char* to_string(Mode m) { return m == Mode::kCooperative ? "cooperative" : "non_cooperative"; }
 
 }  // namespace dvp::sim
 
