@@ -11,12 +11,14 @@ add_custom_command(
 
 # dvp_record: the contract every layer shares (DESIGN.md "Run record"): scenarios,
 # weights and planner settings, run records, their limits, TOML and JSON I/O, and the
-# rectangle geometry the loader checks overlaps with. No simulation code.
+# rectangle geometry the loader checks overlaps with, and the IV.B.1 random scenario
+# generator (it only writes and parses scenario text). No simulation code.
 add_library(dvp_record STATIC
   src/scenario_load.cpp
   src/weights_load.cpp
   src/record_json.cpp
   src/geometry.cpp
+  src/generate.cpp
   ${DVP_WEIGHTS_CPP})
 add_library(dvp::record ALIAS dvp_record)
 target_include_directories(dvp_record PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
