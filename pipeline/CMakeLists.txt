@@ -1,6 +1,7 @@
 # dvp_pipeline (DESIGN.md "pipeline layer"): the only code that chains scenario ->
 # simulate -> record -> draw -> compare -> encode -> write, for `dvp report`,
-# `dvp golden check|update`, `dvp figures` and the golden ctests. Every library below it
+# `dvp golden check|update`, `dvp figures`, `dvp generate` (it simulates candidates to
+# skip trivial ones) and the golden ctests. Every library below it
 # takes values and returns values.
 pkg_check_modules(PIPELINE_LIBS REQUIRED IMPORTED_TARGET cairo pixman-1 freetype2)
 execute_process(COMMAND dpkg-query -W -f=\${Version} libosmesa6
@@ -15,7 +16,8 @@ add_library(dvp_pipeline STATIC
   src/figures.cpp
   src/golden_frames.cpp
   src/report.cpp
-  src/report_golden.cpp)
+  src/report_golden.cpp
+  src/generate.cpp)
 add_library(dvp::pipeline ALIAS dvp_pipeline)
 target_include_directories(dvp_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dvp_pipeline PUBLIC dvp::sim dvp::render dvp::golden dvp::reports
