@@ -8,6 +8,7 @@ add_executable(dvp
   figures.cpp
   frame_args.cpp video.cpp frames.cpp report.cpp
   option_checks.cpp
+  generate.cpp
 )
 target_link_libraries(dvp PRIVATE dvp::pipeline dvp_options CLI11::CLI11 fmt::fmt)
 target_compile_definitions(dvp PRIVATE DVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

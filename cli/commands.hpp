@@ -13,5 +13,6 @@ void add_figures_command(CLI::App& app);
 void add_video_command(CLI::App& app);
 void add_frames_command(CLI::App& app);
 void add_report_command(CLI::App& app);
+void add_generate_command(CLI::App& app);
 
 }  // namespace dvp::cli

@@ -1,0 +1,59 @@
+// dvp generate --count N --seed S -o DIR [--keep-trivial]
+// Random scenario files (IV.B.1) that `dvp run` accepts; trivial ones (almost no cost at
+// the first attempt) are skipped unless --keep-trivial (pipeline/generate.hpp).
+#include <fmt/format.h>
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "dvp/base/printable.hpp"
+#include "dvp/pipeline/generate.hpp"
+#include "option_checks.hpp"
+
+namespace dvp::cli {
+
+void add_generate_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("generate", "Write random scenario files (paper IV.B.1), skipping trivial ones");
+  struct Args {
+    std::uint64_t count = 10;
+    std::uint64_t seed = 0;
+    std::string out;
+    bool keep_trivial = false;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("--count", args->count, "How many scenario files to write")
+      ->check(whole_number(1, static_cast<std::int64_t>(pipeline::kMaxCount)))
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed; file i depends only on it and i")
+      ->check(whole_number(0, std::numeric_limits<std::int64_t>::max()))
+      ->capture_default_str();
+  cmd->add_option("-o,--output", args->out, "Folder to write gen_<seed>_<i>.toml into (created if missing)")
+      ->required();
+  cmd->add_flag("--keep-trivial", args->keep_trivial,
+                fmt::format("Write the first candidates without simulating (default: skip those scoring under {})",
+                            pipeline::kTrivialScore));
+  cmd->callback([args] {
+    pipeline::GenerateOptions options;
+    options.count = args->count;
+    options.seed = args->seed;
+    options.out_dir = args->out;
+    options.keep_trivial = args->keep_trivial;
+    const auto summary = pipeline::generate_scenarios(options, [](const pipeline::GeneratedFile& f) {
+      if (f.scored)
+        fmt::print("{} score {:.4f}\n", escape_control(f.file.string()), f.score);
+      else
+        fmt::print("{} (not simulated)\n", escape_control(f.file.string()));
+    });
+    if (args->keep_trivial) {
+      fmt::print("{} scenarios written, trivial ones kept (seed {})\n", summary.written, args->seed);
+    } else {
+      fmt::print("{} scenarios written, {} of {} candidates skipped as trivial (score under {}; seed {})\n",
+                 summary.written, summary.skipped, summary.candidates, pipeline::kTrivialScore, args->seed);
+    }
+  });
+}
+
+}  // namespace dvp::cli
