@@ -27,7 +27,7 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--count", args->count, "How many scenario files to write")
       ->check(whole_number(1, static_cast<std::int64_t>(pipeline::kMaxCount)))
       ->capture_default_str();
-  cmd->add_option("--seed", args->seed, "Seed; file i depends only on it and i")
+  cmd->add_option("--seed", args->seed, "Seed; candidate i (gen_<seed>_<i>.toml) depends only on it and i")
       ->check(whole_number(0, std::numeric_limits<std::int64_t>::max()))
       ->capture_default_str();
   cmd->add_option("-o,--output", args->out, "Folder to write gen_<seed>_<i>.toml into (created if missing)")
