@@ -13,7 +13,10 @@ std::string_view default_weights_text();  // generated from scenarios/weights.to
 }
 
 Weights apply_weights_table(const toml::table& table, const std::string& where, Weights w) {
-  for (const auto& [key, node] : table) {
+  // Not a structured binding: clang 14 (the fuzz build) cannot capture one in a lambda.
+  for (const auto& entry : table) {
+    const auto& key = entry.first;
+    const auto& node = entry.second;
     bool known = false;
     for_each_weight(w, [&](std::string_view name, double& value) {
       if (name != key.str()) return;
