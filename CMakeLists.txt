@@ -9,6 +9,20 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(DVP_WERROR "Treat warnings as errors" ON)
+# Reliability build (issue 11); `make test-sanitize` sets it up.
+option(DVP_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(DVP_SANITIZE)
+  # Any UB report stops the program, so a test or a fuzzer run fails instead of printing.
+  set(dvp_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_compile_options(${dvp_sanitizers})
+  add_link_options(${dvp_sanitizers})
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC's manual: sanitizers raise the rate of false -Wmaybe-uninitialized warnings
+    # (GCC 12 flags std::regex internals in the tests), so that one is off here.
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
+endif()
 
 # Determinism (DESIGN.md): no host-specific ISA flags and no unsafe FP maths; -ffp-contract=off so the
 # compiler never fuses a*b+c differently between builds or machines.

@@ -2,8 +2,9 @@
 # then runs the main job (report) or the whole test suite (test).
 BUILD ?= build
 JOBS ?= $(shell nproc)
+SANITIZE_BUILD ?= build-sanitize
 
-.PHONY: deps deps-test build report test bench clean
+.PHONY: deps deps-test build report test test-sanitize bench clean
 
 deps:
 	scripts/install-deps.sh build
@@ -30,5 +31,18 @@ bench: build
 	bench/peers/compare_peers.sh $(BUILD)
 	$(BUILD)/bench/dvp_bench_reports
 
+# The whole ctest suite again, built by gcc with AddressSanitizer (leaks included) and
+# UBSan; any report fails its test. Leaks inside third-party libraries only are
+# suppressed in tests/sanitizer/lsan.supp. A report exits with code 86, which no test
+# expects from dvp (0, 1 or 2), so a finding in a child process fails its test too.
+test-sanitize: deps-test
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDVP_SANITIZE=ON >/dev/null
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS) --target dvp dvp_tests
+	cd $(SANITIZE_BUILD) && \
+	  ASAN_OPTIONS=detect_leaks=1:exitcode=86 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizer/lsan.supp:print_suppressions=0 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=86 \
+	  ctest --output-on-failure -j $(JOBS)
+
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) $(SANITIZE_BUILD) out
