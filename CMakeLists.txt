@@ -9,10 +9,11 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(DVP_WERROR "Treat warnings as errors" ON)
-# Reliability build (issue 11); `make test-sanitize` sets it up.
+# Reliability builds (issue 11); `make test-sanitize` and `make fuzz` set them up.
 option(DVP_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DVP_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; instruments every target)" OFF)
 
-if(DVP_SANITIZE)
+if(DVP_SANITIZE OR DVP_FUZZ)
   # Any UB report stops the program, so a test or a fuzzer run fails instead of printing.
   set(dvp_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_compile_options(${dvp_sanitizers})
@@ -22,6 +23,18 @@ if(DVP_SANITIZE)
     # (GCC 12 flags std::regex internals in the tests), so that one is off here.
     add_compile_options(-Wno-maybe-uninitialized)
   endif()
+endif()
+if(DVP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "DVP_FUZZ needs clang and libFuzzer: configure with CC=clang CXX=clang++")
+  endif()
+  # Coverage feedback in every library; only the fuzz targets link libFuzzer's main().
+  # toml++ stays Debian's shared library, as in every other build, so it is neither
+  # instrumented nor checked: compiled header-only with these flags, toml++ 3.3.0 itself
+  # asserts on "[=" and reaches TOML_UNREACHABLE on some non-ASCII characters (fixed
+  # upstream by toml++ pull requests 301 and 305), inputs that the shipped library
+  # reports as parse errors (tests/fuzz_regressions/scenario_toml/ keeps both).
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # Determinism (DESIGN.md): no host-specific ISA flags and no unsafe FP maths; -ffp-contract=off so the
@@ -50,3 +63,6 @@ add_subdirectory(reports)
 add_subdirectory(cli)
 add_subdirectory(tests)
 add_subdirectory(bench)
+if(DVP_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -3,8 +3,10 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 SANITIZE_BUILD ?= build-sanitize
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
 
-.PHONY: deps deps-test build report test test-sanitize bench clean
+.PHONY: deps deps-test deps-fuzz build report test test-sanitize fuzz bench clean
 
 deps:
 	scripts/install-deps.sh build
@@ -44,5 +46,18 @@ test-sanitize: deps-test
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=86 \
 	  ctest --output-on-failure -j $(JOBS)
 
+# libFuzzer targets (fuzz/), clang with ASan + UBSan, each run for FUZZ_SECONDS from
+# seeds of the shipped files; the run record seeds come from $(BUILD)'s dvp.
+fuzz: deps-fuzz
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	cmake --build $(BUILD) -j $(JOBS) --target dvp
+	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DDVP_FUZZ=ON -DCMAKE_BUILD_TYPE=Debug \
+	  -DCMAKE_C_FLAGS_DEBUG="-O1 -g" -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" >/dev/null
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target dvp_fuzzers
+	fuzz/run.sh $(FUZZ_BUILD) $(BUILD)/cli/dvp $(FUZZ_SECONDS)
+
+deps-fuzz:
+	scripts/install-deps.sh fuzz
+
 clean:
-	rm -rf $(BUILD) $(SANITIZE_BUILD) out
+	rm -rf $(BUILD) $(SANITIZE_BUILD) $(FUZZ_BUILD) out

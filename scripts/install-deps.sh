@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages dvpsim needs. Idempotent: when every package is
 # already present it runs neither `apt-get update` nor `apt-get install`.
-# Usage: scripts/install-deps.sh [build|test|bench]   (each set includes the ones before)
+# Usage: scripts/install-deps.sh [build|test|bench|fuzz]
+# build ⊂ test ⊂ bench; fuzz is test plus clang, whose compiler-rt package holds libFuzzer
+# and the sanitizer runtimes, and llvm for llvm-symbolizer (readable fuzzer stacks).
 set -euo pipefail
 
 build=(cmake g++ make pkg-config
@@ -11,13 +13,15 @@ build=(cmake g++ make pkg-config
        libavcodec-dev libavformat-dev libavutil-dev libswscale-dev)
 test=(ffmpeg chromium nodejs python3)
 bench=(python3-matplotlib imagemagick hyperfine)
+fuzz=(clang libclang-rt-14-dev llvm)
 
 want=("${build[@]}")
 case "${1:-build}" in
   build) ;;
   test) want+=("${test[@]}") ;;
   bench) want+=("${test[@]}" "${bench[@]}") ;;
-  *) echo "install-deps.sh: unknown set '$1' (expected build, test or bench)" >&2; exit 2 ;;
+  fuzz) want+=("${test[@]}" "${fuzz[@]}") ;;
+  *) echo "install-deps.sh: unknown set '$1' (expected build, test, bench or fuzz)" >&2; exit 2 ;;
 esac
 
 missing=()

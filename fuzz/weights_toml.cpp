@@ -1,0 +1,10 @@
+// libFuzzer target: weight file text -> dvp::sim::parse_weights over the default weights.
+#include <cstddef>
+#include <cstdint>
+
+#include "fuzz_inputs.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  dvp::fuzz::weights_toml({reinterpret_cast<const char*>(data), size});
+  return 0;
+}
