@@ -6,12 +6,18 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <ostream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "fuzz_inputs.hpp"
+
+namespace dvp::fuzz {
+// Names the target in test output ("run_json", not "16-byte object <...>").
+void PrintTo(const Target& target, std::ostream* os) { *os << target.name; }
+}  // namespace dvp::fuzz
 
 namespace {
 
