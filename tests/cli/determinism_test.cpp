@@ -4,6 +4,7 @@
 // whole record of that scenario: it reads back (read_run) as the scenario loaded here,
 // with every step, and writing it again gives the same bytes.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -41,7 +42,9 @@ class Determinism : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Determinism, SameBytesAtEveryThreadCountAndInEveryProcess) {
   const fs::path scenario = fs::path(DVP_SOURCE_DIR) / "scenarios" / (GetParam() + ".toml");
-  const fs::path dir = fs::temp_directory_path() / ("dvp_determinism_" + GetParam());
+  // Per process: checkouts tested side by side share the temporary folder.
+  const fs::path dir =
+      fs::temp_directory_path() / ("dvp_determinism_" + std::to_string(::getpid()) + "_" + GetParam());
   fs::remove_all(dir);
   fs::create_directories(dir);
 
