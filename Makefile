@@ -2,8 +2,11 @@
 # then runs the main job (report) or the whole test suite (test).
 BUILD ?= build
 JOBS ?= $(shell nproc)
+SANITIZE_BUILD ?= build-sanitize
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
 
-.PHONY: deps deps-test build report test bench clean
+.PHONY: deps deps-test deps-fuzz build report test test-sanitize fuzz bench clean
 
 deps:
 	scripts/install-deps.sh build
@@ -30,5 +33,31 @@ bench: build
 	bench/peers/compare_peers.sh $(BUILD)
 	$(BUILD)/bench/dvp_bench_reports
 
+# The whole ctest suite again, built by gcc with AddressSanitizer (leaks included) and
+# UBSan; any report fails its test. Leaks inside third-party libraries only are
+# suppressed in tests/sanitizer/lsan.supp. A report exits with code 86, which no test
+# expects from dvp (0, 1 or 2), so a finding in a child process fails its test too.
+test-sanitize: deps-test
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDVP_SANITIZE=ON >/dev/null
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS) --target dvp dvp_tests
+	cd $(SANITIZE_BUILD) && \
+	  ASAN_OPTIONS=detect_leaks=1:exitcode=86 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizer/lsan.supp:print_suppressions=0 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=86 \
+	  ctest --output-on-failure -j $(JOBS)
+
+# libFuzzer targets (fuzz/), clang with ASan + UBSan, each run for FUZZ_SECONDS from
+# seeds of the shipped files; the run record seeds come from $(BUILD)'s dvp.
+fuzz: deps-fuzz
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	cmake --build $(BUILD) -j $(JOBS) --target dvp
+	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DDVP_FUZZ=ON -DCMAKE_BUILD_TYPE=Debug \
+	  -DCMAKE_C_FLAGS_DEBUG="-O1 -g" -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" >/dev/null
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target dvp_fuzzers
+	fuzz/run.sh $(FUZZ_BUILD) $(BUILD)/cli/dvp $(FUZZ_SECONDS)
+
+deps-fuzz:
+	scripts/install-deps.sh fuzz
+
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) $(SANITIZE_BUILD) $(FUZZ_BUILD) out
