@@ -142,22 +142,16 @@ struct Reader {
     v.id = string(j, pointer, "id");
     if (v.id.empty()) fail(at(pointer, "id"), "must not be empty");
     const auto kind = string(j, pointer, "kind");
-    if (kind == "mev")
-      v.kind = VehicleKind::kMev;
-    else if (kind == "hdv")
-      v.kind = VehicleKind::kHdv;
-    else
-      fail(at(pointer, "kind"), fmt::format("expected \"mev\" or \"hdv\", got \"{}\"", kind));
+    const auto k = kind_named(kind);
+    if (!k) fail(at(pointer, "kind"), fmt::format("expected \"mev\" or \"hdv\", got \"{}\"", kind));
+    v.kind = *k;
     v.length_m = number(j, pointer, "length_m", lim::kLengthM);
     v.width_m = number(j, pointer, "width_m", lim::kWidthM);
     if (v.kind == VehicleKind::kMev) {
       const auto mode = string(j, pointer, "mode");
-      if (mode == "cooperative")
-        v.mode = Mode::kCooperative;
-      else if (mode == "non_cooperative")
-        v.mode = Mode::kNonCooperative;
-      else
-        fail(at(pointer, "mode"), fmt::format("expected \"cooperative\" or \"non_cooperative\", got \"{}\"", mode));
+      const auto m = mode_named(mode);
+      if (!m) fail(at(pointer, "mode"), fmt::format("expected \"cooperative\" or \"non_cooperative\", got \"{}\"", mode));
+      v.mode = *m;
     }
     return v;
   }

@@ -67,23 +67,18 @@ VehicleInput parse_vehicle(const toml::table& t, const std::string& file) {
                  {"kind",
                   [&](const toml::node& n) {
                     const auto k = require_string(n, file, "kind");
-                    if (k == "mev")
-                      spec.kind = VehicleKind::kMev;
-                    else if (k == "hdv")
-                      spec.kind = VehicleKind::kHdv;
-                    else
-                      fail_at(file, n, fmt::format("'kind' must be \"mev\" or \"hdv\", got \"{}\"", k));
+                    const auto kind = kind_named(k);
+                    if (!kind) fail_at(file, n, fmt::format("'kind' must be \"mev\" or \"hdv\", got \"{}\"", k));
+                    spec.kind = *kind;
                     has_kind = true;
                   }},
                  {"mode",
                   [&](const toml::node& n) {
                     const auto m = require_string(n, file, "mode");
-                    if (m == "cooperative")
-                      spec.mode = Mode::kCooperative;
-                    else if (m == "non_cooperative")
-                      spec.mode = Mode::kNonCooperative;
-                    else
+                    const auto mode = mode_named(m);
+                    if (!mode)
                       fail_at(file, n, fmt::format("'mode' must be \"cooperative\" or \"non_cooperative\", got \"{}\"", m));
+                    spec.mode = *mode;
                     mode_node = &n;
                   }},
                  // Checked against the road's lanes once the whole file is read.

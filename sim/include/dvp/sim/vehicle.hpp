@@ -1,7 +1,9 @@
 #pragma once
 // II.B.1 kinematic vehicle: params (VehicleSpec, never change) apart from state
 // (VehicleState, a small plain struct), as MuJoCo separates mjModel from mjData.
+#include <optional>
 #include <string>
+#include <string_view>
 
 namespace dvp::sim {
 
@@ -49,6 +51,18 @@ inline VehicleState advance(VehicleState s, Controls c, double dt_s);
 
 inline const char* to_string(VehicleKind k) { return k == VehicleKind::kMev ? "mev" : "hdv"; }
 inline const char* to_string(Mode m) { return m == Mode::kCooperative ? "cooperative" : "non_cooperative"; }
+
+// The names above back to values (scenario files and run records); nothing for others.
+inline std::optional<VehicleKind> kind_named(std::string_view s) {
+  if (s == "mev") return VehicleKind::kMev;
+  if (s == "hdv") return VehicleKind::kHdv;
+  return std::nullopt;
+}
+inline std::optional<Mode> mode_named(std::string_view s) {
+  if (s == "cooperative") return Mode::kCooperative;
+  if (s == "non_cooperative") return Mode::kNonCooperative;
+  return std::nullopt;
+}
 
 }  // namespace dvp::sim
 
