@@ -9,7 +9,8 @@ add_library(dvp_reports STATIC
   src/metrics.cpp
   src/plot_svg.cpp
   src/html_report.cpp
-  src/golden_page.cpp)
+  src/golden_page.cpp
+  src/sweep.cpp)
 add_library(dvp::reports ALIAS dvp_reports)
 target_include_directories(dvp_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -1,0 +1,85 @@
+#pragma once
+// `dvp sweep` outputs from the rows it is handed (values in, text out): results.csv,
+// summary.json and index.html. The pipeline runs the scenarios; this only tabulates.
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace dvp::reports {
+
+// One finished run of a sweep: scenario x variant.
+struct SweepRow {
+  std::size_t index = 0;  // position in the sweep's fixed order
+  std::string scenario;   // the scenario file's stem
+  std::string variant;
+  int mevs = 0;
+  int hdvs = 0;
+  int collisions = 0;
+  int mev_collisions = 0;  // collisions where both vehicles are MEVs
+  double collision_cost = 0.0;
+  double halting_cost = 0.0;
+  double score = 0.0;
+  double min_gap_m = 0.0;                  // metrics min separation (+inf: no pair)
+  std::optional<double> mean_speed_kept;   // mean over MEVs of final / initial speed
+  int lane_changes = 0;
+  double wall_s = 0.0;
+  bool mev_collided() const { return mev_collisions > 0; }
+  friend bool operator==(const SweepRow&, const SweepRow&) = default;
+};
+
+struct Interval {
+  double low = 0.0;
+  double high = 0.0;
+};
+
+// The Wilson score interval for k successes in n trials at normal quantile z (1.96:
+// 95 %): (p + z^2/2n -+ z sqrt(p(1-p)/n + z^2/4n^2)) / (1 + z^2/n), p = k/n. [0, 1] for
+// n = 0.
+Interval wilson_interval(std::size_t k, std::size_t n, double z = 1.959963984540054);
+
+struct VariantSummary {
+  std::string variant;
+  std::size_t runs = 0;
+  std::size_t mev_collision_runs = 0;  // runs with any MEV-MEV collision
+  double collision_rate = 0.0;         // mev_collision_runs / runs (0 with no runs)
+  Interval collision_interval;         // Wilson, 95 %
+  double halting_cost_mean = 0.0;
+  double halting_cost_median = 0.0;
+};
+
+// Paired over the scenarios run under both variants.
+struct PairSummary {
+  std::string a;
+  std::string b;
+  std::size_t a_only = 0;  // A has an MEV collision, B does not
+  std::size_t b_only = 0;
+  std::size_t both = 0;
+  std::size_t neither = 0;
+};
+
+struct SweepSummary {
+  std::string name;
+  std::size_t runs = 0;
+  std::vector<VariantSummary> variants;  // in the order given
+  std::vector<PairSummary> pairs;        // (v_i, v_j) for i < j
+};
+
+// `variants` gives the order; rows of other variants are ignored.
+SweepSummary summarize_sweep(const std::string& name, const std::vector<std::string>& variants,
+                             const std::vector<SweepRow>& rows);
+
+inline constexpr const char* kSweepCsvHeader =
+    "scenario,variant,mevs,hdvs,collisions,mev_collisions,collision_cost,halting_cost,score,min_gap_m,"
+    "mean_speed_kept,lane_changes,wall_s";
+
+// Header and one line per row, in the order given; numbers shortest round-trip.
+std::string sweep_csv(const std::vector<SweepRow>& rows);
+std::string sweep_summary_json(const SweepSummary& summary);
+// The summary as tables and the `worst` runs by score (highest first, ties by index).
+std::string sweep_page(const SweepSummary& summary, const std::vector<SweepRow>& rows, std::size_t worst = 10);
+
+// "n/a", "0.2366" style: the interval printed for people.
+std::string format_rate(const VariantSummary& v);
+
+}  // namespace dvp::reports

@@ -1,0 +1,200 @@
+#include "dvp/reports/sweep.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "dvp/base/html_escape.hpp"
+#include "page_chrome.hpp"
+
+namespace dvp::reports {
+
+Interval wilson_interval(std::size_t k, std::size_t n, double z) {
+  if (n == 0) return {0.0, 1.0};
+  const double nn = static_cast<double>(n);
+  const double p = static_cast<double>(k) / nn;
+  const double z2 = z * z;
+  const double centre = p + z2 / (2.0 * nn);
+  const double half = z * std::sqrt(p * (1.0 - p) / nn + z2 / (4.0 * nn * nn));
+  const double denom = 1.0 + z2 / nn;
+  return {std::max(0.0, (centre - half) / denom), std::min(1.0, (centre + half) / denom)};
+}
+
+SweepSummary summarize_sweep(const std::string& name, const std::vector<std::string>& variants,
+                             const std::vector<SweepRow>& rows) {
+  SweepSummary s;
+  s.name = name;
+  s.runs = rows.size();
+  // scenario -> variant -> collided
+  std::map<std::string, std::map<std::string, bool>> by_scenario;
+  for (const auto& r : rows) by_scenario[r.scenario][r.variant] = r.mev_collided();
+  for (const auto& v : variants) {
+    VariantSummary vs;
+    vs.variant = v;
+    std::vector<double> halting;
+    for (const auto& r : rows) {
+      if (r.variant != v) continue;
+      ++vs.runs;
+      if (r.mev_collided()) ++vs.mev_collision_runs;
+      halting.push_back(r.halting_cost);
+    }
+    if (vs.runs > 0) {
+      vs.collision_rate = static_cast<double>(vs.mev_collision_runs) / static_cast<double>(vs.runs);
+      double sum = 0.0;
+      for (double h : halting) sum += h;
+      vs.halting_cost_mean = sum / static_cast<double>(halting.size());
+      std::sort(halting.begin(), halting.end());
+      const std::size_t m = halting.size() / 2;
+      vs.halting_cost_median = halting.size() % 2 == 1 ? halting[m] : (halting[m - 1] + halting[m]) / 2.0;
+    }
+    vs.collision_interval = wilson_interval(vs.mev_collision_runs, vs.runs);
+    s.variants.push_back(vs);
+  }
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    for (std::size_t j = i + 1; j < variants.size(); ++j) {
+      PairSummary p;
+      p.a = variants[i];
+      p.b = variants[j];
+      for (const auto& [scenario, results] : by_scenario) {
+        const auto a = results.find(p.a), b = results.find(p.b);
+        if (a == results.end() || b == results.end()) continue;
+        if (a->second && b->second) ++p.both;
+        else if (a->second) ++p.a_only;
+        else if (b->second) ++p.b_only;
+        else ++p.neither;
+      }
+      s.pairs.push_back(p);
+    }
+  }
+  return s;
+}
+
+namespace {
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (unsigned char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
+      default:
+        if (c < 0x20) out += fmt::format("\\u{:04x}", c);
+        else out += static_cast<char>(c);
+    }
+  }
+  return out + "\"";
+}
+
+// JSON has no infinity: a number that is not finite is written as null.
+std::string json_number(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string("null"); }
+
+std::string num(double v) { return fmt::format("{}", v); }
+
+}  // namespace
+
+std::string sweep_csv(const std::vector<SweepRow>& rows) {
+  std::string out = std::string(kSweepCsvHeader) + "\n";
+  for (const auto& r : rows) {
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(r.scenario), csv_field(r.variant), r.mevs,
+                       r.hdvs, r.collisions, r.mev_collisions, num(r.collision_cost), num(r.halting_cost),
+                       num(r.score), num(r.min_gap_m), r.mean_speed_kept ? num(*r.mean_speed_kept) : std::string(),
+                       r.lane_changes, num(r.wall_s));
+  }
+  return out;
+}
+
+std::string sweep_summary_json(const SweepSummary& s) {
+  std::string out = fmt::format("{{\n  \"name\": {},\n  \"runs\": {},\n  \"variants\": [", json_string(s.name), s.runs);
+  for (std::size_t i = 0; i < s.variants.size(); ++i) {
+    const auto& v = s.variants[i];
+    out += fmt::format(
+        "{}\n    {{\"variant\": {}, \"runs\": {}, \"mev_collision_runs\": {}, \"collision_rate\": {}, "
+        "\"collision_rate_95\": [{}, {}], \"halting_cost_mean\": {}, \"halting_cost_median\": {}}}",
+        i ? "," : "", json_string(v.variant), v.runs, v.mev_collision_runs, json_number(v.collision_rate),
+        json_number(v.collision_interval.low), json_number(v.collision_interval.high),
+        json_number(v.halting_cost_mean), json_number(v.halting_cost_median));
+  }
+  out += s.variants.empty() ? "],\n  \"pairs\": [" : "\n  ],\n  \"pairs\": [";
+  for (std::size_t i = 0; i < s.pairs.size(); ++i) {
+    const auto& p = s.pairs[i];
+    out += fmt::format(
+        "{}\n    {{\"a\": {}, \"b\": {}, \"a_collides_only\": {}, \"b_collides_only\": {}, \"both_collide\": {}, "
+        "\"neither_collides\": {}}}",
+        i ? "," : "", json_string(p.a), json_string(p.b), p.a_only, p.b_only, p.both, p.neither);
+  }
+  out += s.pairs.empty() ? "]\n}\n" : "\n  ]\n}\n";
+  return out;
+}
+
+std::string format_rate(const VariantSummary& v) {
+  if (v.runs == 0) return "n/a (no runs)";
+  return fmt::format("{}/{} = {:.4f} [{:.4f}, {:.4f}]", v.mev_collision_runs, v.runs, v.collision_rate,
+                     v.collision_interval.low, v.collision_interval.high);
+}
+
+std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows, std::size_t worst) {
+  std::string out = head(fmt::format("sweep {}", s.name));
+  out += fmt::format("<h1>Sweep {}</h1>\n<p class=\"meta\">{} runs; a run collides when two MEVs collide. "
+                     "Intervals: Wilson score, 95 %.</p>\n",
+                     html_escape(s.name), s.runs);
+  out += "<h2>Variants</h2>\n<table>\n<tr><th>variant</th><th>runs</th><th>runs with an MEV collision</th>"
+         "<th>collision rate [95 %]</th><th>halting cost mean</th><th>halting cost median</th></tr>\n";
+  for (const auto& v : s.variants) {
+    out += fmt::format(
+        "<tr><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
+        "<td class=\"num\">{:.4g}</td><td class=\"num\">{:.4g}</td></tr>\n",
+        html_escape(v.variant), v.runs, v.mev_collision_runs, html_escape(format_rate(v)), v.halting_cost_mean,
+        v.halting_cost_median);
+  }
+  out += "</table>\n";
+  if (!s.pairs.empty()) {
+    out += "<h2>Paired outcomes</h2>\n<table>\n<tr><th>A</th><th>B</th><th>A collides, B not</th>"
+           "<th>B collides, A not</th><th>both</th><th>neither</th></tr>\n";
+    for (const auto& p : s.pairs) {
+      out += fmt::format(
+          "<tr><td>{}</td><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
+          "<td class=\"num\">{}</td></tr>\n",
+          html_escape(p.a), html_escape(p.b), p.a_only, p.b_only, p.both, p.neither);
+    }
+    out += "</table>\n";
+  }
+  std::vector<const SweepRow*> sorted;
+  for (const auto& r : rows) sorted.push_back(&r);
+  std::stable_sort(sorted.begin(), sorted.end(), [](const SweepRow* a, const SweepRow* b) {
+    if (a->score != b->score) return a->score > b->score;
+    return a->index < b->index;
+  });
+  if (sorted.size() > worst) sorted.resize(worst);
+  out += fmt::format("<h2>The {} worst runs by score</h2>\n<table>\n<tr><th>scenario</th><th>variant</th>"
+                     "<th>score</th><th>collision cost</th><th>halting cost</th><th>collisions</th>"
+                     "<th>MEV-MEV</th><th>min gap (m)</th><th>speed kept</th><th>lane changes</th></tr>\n",
+                     sorted.size());
+  for (const SweepRow* r : sorted) {
+    out += fmt::format(
+        "<tr><td>{}</td><td>{}</td><td class=\"num\">{:.4g}</td><td class=\"num\">{:.4g}</td>"
+        "<td class=\"num\">{:.4g}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{:.3g}</td>"
+        "<td class=\"num\">{}</td><td class=\"num\">{}</td></tr>\n",
+        html_escape(r->scenario), html_escape(r->variant), r->score, r->collision_cost, r->halting_cost,
+        r->collisions, r->mev_collisions, r->min_gap_m,
+        r->mean_speed_kept ? fmt::format("{:.3f}", *r->mean_speed_kept) : std::string("-"), r->lane_changes);
+  }
+  out += "</table>\n</body>\n</html>\n";
+  return out;
+}
+
+}  // namespace dvp::reports
