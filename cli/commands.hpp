@@ -14,5 +14,6 @@ void add_video_command(CLI::App& app);
 void add_frames_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_generate_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
 
 }  // namespace dvp::cli

@@ -17,11 +17,12 @@ add_library(dvp_pipeline STATIC
   src/golden_frames.cpp
   src/report.cpp
   src/report_golden.cpp
-  src/generate.cpp)
+  src/generate.cpp
+  src/sweep.cpp)
 add_library(dvp::pipeline ALIAS dvp_pipeline)
 target_include_directories(dvp_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dvp_pipeline PUBLIC dvp::sim dvp::render dvp::golden dvp::reports
-                      PRIVATE dvp_options PkgConfig::PIPELINE_LIBS fmt::fmt Threads::Threads)
+                      PRIVATE dvp_options PkgConfig::PIPELINE_LIBS PkgConfig::TOMLPP nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 target_compile_definitions(dvp_pipeline PRIVATE
   DVP_MESA_VERSION="${DVP_MESA_VERSION}"
   DVP_FONT_FILE="${DVP_FONT_FILE}"

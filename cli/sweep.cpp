@@ -1,0 +1,86 @@
+// dvp sweep SPEC.toml -o DIR [--jobs N] [--resume] [--shard i/n]
+// dvp sweep merge DIR1 DIR2 ... -o DIR
+// Every scenario x variant of a sweep spec (README "Sweeps"; pipeline/sweep.hpp), with
+// results.csv, summary.json and index.html in DIR.
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "dvp/base/error.hpp"
+#include "dvp/base/printable.hpp"
+#include "dvp/pipeline/sweep.hpp"
+#include "option_checks.hpp"
+#include "scenario_args.hpp"
+
+namespace dvp::cli {
+
+namespace {
+
+void print_summary(const pipeline::SweepResult& result, const std::string& out) {
+  for (const auto& v : result.summary.variants) {
+    fmt::print("{}: MEV collision rate {}, halting cost mean {:.4g} median {:.4g}\n", escape_control(v.variant),
+               reports::format_rate(v), v.halting_cost_mean, v.halting_cost_median);
+  }
+  fmt::print("{} runs in {}\n", result.rows.size(), escape_control(out));
+}
+
+}  // namespace
+
+void add_sweep_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("sweep", "Run every scenario x variant of a sweep spec; results.csv, summary.json, "
+                                          "index.html");
+  struct Args {
+    std::string spec;
+    std::string out;
+    int jobs = 0;
+    bool resume = false;
+    std::string shard = "0/1";
+    ScenarioArgs scenario;
+    std::vector<std::string> merge_dirs;
+    std::string merge_out;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("spec", args->spec, "Sweep spec (TOML; README \"Sweeps\")");
+  cmd->add_option("-o,--output", args->out, "Folder for results.csv, summary.json, index.html and runs/");
+  cmd->add_option("--jobs", args->jobs, "Runs at once, each on one thread (0: all cores)")
+      ->check(whole_number(0, 4096))
+      ->capture_default_str();
+  cmd->add_flag("--resume", args->resume, "Keep the runs already finished in the output folder");
+  cmd->add_option("--shard", args->shard, "Run only the runs whose index % n == i (i/n); combine with sweep merge")
+      ->capture_default_str();
+  add_scenario_options(*cmd, args->scenario);
+
+  auto* merge = cmd->add_subcommand("merge", "Combine shard folders of one sweep into one");
+  merge->add_option("dirs", args->merge_dirs, "Shard folders (written by dvp sweep --shard i/n)")->required();
+  merge->add_option("-o,--output", args->merge_out, "Folder for the combined results")->required();
+  merge->callback([args] {
+    std::vector<std::filesystem::path> dirs(args->merge_dirs.begin(), args->merge_dirs.end());
+    const auto result = pipeline::merge_sweeps(dirs, args->merge_out);
+    print_summary(result, args->merge_out);
+  });
+
+  cmd->callback([cmd, merge, args] {
+    if (merge->parsed()) return;
+    if (args->spec.empty()) throw InputError("sweep", "no spec given (dvp sweep SPEC.toml -o DIR)");
+    if (args->out.empty()) throw InputError("-o", "required: the output folder (dvp sweep SPEC.toml -o DIR)");
+    (void)cmd;
+    pipeline::SweepOptions options;
+    options.out_dir = args->out;
+    options.jobs = args->jobs;
+    options.resume = args->resume;
+    std::tie(options.shard_index, options.shard_count) = pipeline::parse_shard(args->shard);
+    options.load = args->scenario.load_options();
+    const auto spec = pipeline::load_sweep_spec(args->spec);
+    const auto result = pipeline::run_sweep(spec, options, [](const std::string& line) {
+      fmt::print(stderr, "{}\n", escape_control(line));
+      std::fflush(stderr);
+    });
+    print_summary(result, args->out);
+  });
+}
+
+}  // namespace dvp::cli
