@@ -32,7 +32,8 @@ namespace {
 constexpr const char* kManifestSchema = "dvpsim.sweep/1";
 constexpr std::uint64_t kMaxGenerated = 10000;
 
-[[noreturn]] void fail_at(const fs::path& file, const toml::node& node, const std::string& what) {
+template <class Located>  // a toml::node or a toml::key
+[[noreturn]] void fail_at(const fs::path& file, const Located& node, const std::string& what) {
   const auto& src = node.source();
   throw InputError(fmt::format("{}:{}:{}", file.string(), src.begin.line, src.begin.column), what);
 }
@@ -234,7 +235,7 @@ SweepSpec parse_sweep_spec(const std::string& text, const fs::path& file) {
           if (!i || *i < 0) fail_at(file, gn, "'seed' must be an integer >= 0");
           spec.generate_seed = static_cast<std::uint64_t>(*i);
         } else {
-          fail_at(file, gn, fmt::format("unknown key 'generate.{}' (expected count, seed)", g));
+          fail_at(file, gk, fmt::format("unknown key 'generate.{}' (expected count, seed)", g));
         }
       }
       if (!have_count) fail_at(file, node, "'generate' needs a count");
@@ -263,7 +264,7 @@ SweepSpec parse_sweep_spec(const std::string& text, const fs::path& file) {
       });
       for (auto& [pos, v] : ordered) spec.variants.push_back(std::move(v));
     } else {
-      fail_at(file, node, fmt::format("unknown key '{}' (expected name, scenarios, generate, variants)", k));
+      fail_at(file, key, fmt::format("unknown key '{}' (expected name, scenarios, generate, variants)", k));
     }
   }
   std::sort(files.begin(), files.end());
@@ -352,7 +353,12 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options,
     const PlannedRun& r = *mine[todo[t]];
     sim::LoadOptions load = options.load;
     load.overrides = r.overrides;
-    scenarios[t] = sim::load_scenario(r.file, load);
+    try {
+      scenarios[t] = sim::load_scenario(r.file, load);
+    } catch (const InputError& e) {
+      // Name the variant whose overrides were applied (the message names the override).
+      throw InputError(fmt::format("{} [variants.{}]", spec.file.string(), r.variant->name), e.what());
+    }
   }
   if (result.resumed > 0 && progress) {
     progress(fmt::format("sweep: {} of {} runs already done in {}", result.resumed, mine.size(),

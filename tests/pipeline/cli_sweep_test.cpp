@@ -1,0 +1,156 @@
+// `dvp sweep` through the real binary, on a tiny spec (two short use-cases, one
+// generated scenario, two variants): the same results.csv for --jobs 1 and 2, --resume
+// redoes nothing, and shards merged give the unsharded sweep.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string out;
+  std::string err;
+};
+
+Result run(const std::string& args) {
+  static int counter = 0;
+  const fs::path err_file = fs::temp_directory_path() / fmt::format("dvp-cli-sweep-err-{}-{}", ::getpid(), counter++);
+  const std::string cmd = fmt::format("'{}' {} 2>'{}'", DVP_BINARY, args, err_file.string());
+  Result r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe) != nullptr) r.out += buf.data();
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  fs::remove(err_file);
+  return r;
+}
+
+std::string read(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// results.csv without its last column (wall_s).
+std::string without_wall(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line, out;
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+int count(const std::string& s, const std::string& what) {
+  int n = 0;
+  for (auto p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
+  return n;
+}
+
+class CliSweep : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           fmt::format("dvp-cli-sweep-{}-{}", ::getpid(), ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    const std::string scenarios = (fs::path(DVP_SOURCE_DIR) / "scenarios").string();
+    std::ofstream(dir_ / "tiny.toml") << fmt::format(
+        "name = \"tiny\"\n"
+        "scenarios = [\"{0}/fig1_two_mevs.toml\", \"{0}/fig5_race_*.toml\"]\n"
+        "[generate]\ncount = 1\nseed = 1\n"
+        "[variants.dvp]\nduration_s = 1\n"
+        "[variants.non_cooperative]\n\"vehicles.*.mode\" = \"non_cooperative\"\nduration_s = 1\n",
+        scenarios);
+    spec_ = (dir_ / "tiny.toml").string();
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+  std::string spec_;
+};
+
+constexpr int kRuns = 8;  // (3 files + 1 generated) x 2 variants
+
+TEST_F(CliSweep, SameResultsForAnyJobsAndResumeRedoesNothing) {
+  const fs::path a = dir_ / "a", b = dir_ / "b";
+  const Result ra = run(fmt::format("sweep '{}' -o '{}' --jobs 1", spec_, a.string()));
+  ASSERT_EQ(ra.code, 0) << ra.err;
+  const Result rb = run(fmt::format("sweep '{}' -o '{}' --jobs 2", spec_, b.string()));
+  ASSERT_EQ(rb.code, 0) << rb.err;
+  const std::string csv = read(a / "results.csv");
+  EXPECT_EQ(count(csv, "\n"), kRuns + 1) << csv;
+  EXPECT_EQ(without_wall(csv), without_wall(read(b / "results.csv")));
+  EXPECT_EQ(read(a / "summary.json"), read(b / "summary.json"));
+  EXPECT_EQ(count(ra.err, "sweep: ["), kRuns) << ra.err;
+  EXPECT_NE(ra.err.find(fmt::format("sweep: [{0}/{0}] ", kRuns)), std::string::npos) << ra.err;
+  EXPECT_NE(csv.find("\nfig1_two_mevs,dvp,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\ngen_1_"), std::string::npos) << csv;
+  EXPECT_NE(read(a / "index.html").find("worst runs by score"), std::string::npos);
+  EXPECT_NE(ra.out.find("dvp: MEV collision rate "), std::string::npos) << ra.out;
+
+  // A resumed sweep on a complete folder runs nothing and writes the same table.
+  const auto mtime = fs::last_write_time(a / "runs" / "0.json");
+  const Result rr = run(fmt::format("sweep '{}' -o '{}' --jobs 2 --resume", spec_, a.string()));
+  ASSERT_EQ(rr.code, 0) << rr.err;
+  EXPECT_EQ(count(rr.err, "sweep: ["), 0) << rr.err;
+  EXPECT_NE(rr.err.find(fmt::format("{0} of {0} runs already done", kRuns)), std::string::npos) << rr.err;
+  EXPECT_EQ(read(a / "results.csv"), csv);
+  EXPECT_EQ(fs::last_write_time(a / "runs" / "0.json"), mtime);
+
+  // Two runs lost: only those are redone.
+  fs::remove(a / "runs" / "3.json");
+  fs::remove(a / "runs" / "6.json");
+  const Result rp = run(fmt::format("sweep '{}' -o '{}' --resume", spec_, a.string()));
+  ASSERT_EQ(rp.code, 0) << rp.err;
+  EXPECT_EQ(count(rp.err, "sweep: ["), 2) << rp.err;
+  EXPECT_EQ(without_wall(read(a / "results.csv")), without_wall(csv));
+}
+
+TEST_F(CliSweep, ShardsMergeIntoTheWholeSweep) {
+  const fs::path whole = dir_ / "whole", s0 = dir_ / "s0", s1 = dir_ / "s1", s2 = dir_ / "s2", merged = dir_ / "m";
+  ASSERT_EQ(run(fmt::format("sweep '{}' -o '{}'", spec_, whole.string())).code, 0);
+  for (int i = 0; i < 3; ++i) {
+    const Result r = run(fmt::format("sweep '{}' -o '{}' --shard {}/3", spec_, (dir_ / fmt::format("s{}", i)).string(), i));
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  EXPECT_EQ(count(read(s0 / "results.csv"), "\n"), 1 + 3);  // runs 0, 3, 6
+  const Result missing = run(fmt::format("sweep merge '{}' '{}' -o '{}'", s0.string(), s1.string(), merged.string()));
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.err.find("run 2 ("), std::string::npos) << missing.err;
+  const Result m =
+      run(fmt::format("sweep merge '{}' '{}' '{}' -o '{}'", s0.string(), s1.string(), s2.string(), merged.string()));
+  ASSERT_EQ(m.code, 0) << m.err;
+  EXPECT_EQ(without_wall(read(merged / "results.csv")), without_wall(read(whole / "results.csv")));
+  EXPECT_EQ(read(merged / "summary.json"), read(whole / "summary.json"));
+}
+
+TEST_F(CliSweep, BadInputIsOneLineWithExitCode2) {
+  std::ofstream(dir_ / "bad.toml") << "scenarios = [\"nope*.toml\"]\n[variants.a]\n";
+  Result r = run(fmt::format("sweep '{}' -o '{}'", (dir_ / "bad.toml").string(), (dir_ / "o").string()));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, fmt::format("dvp: {}:1:14: 'nope*.toml' matches no file\n", (dir_ / "bad.toml").string()));
+  std::ofstream(dir_ / "lanes.toml") << fmt::format("scenarios = [\"{}/fig1_two_mevs.toml\"]\n[variants.wide]\n\"road.lanes\" = 99\n",
+                                                    (fs::path(DVP_SOURCE_DIR) / "scenarios").string());
+  r = run(fmt::format("sweep '{}' -o '{}'", (dir_ / "lanes.toml").string(), (dir_ / "o").string()));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, fmt::format("dvp: {} [variants.wide]: --set road.lanes=99: 'lanes' must be an integer in 1..16, got 99\n",
+                               (dir_ / "lanes.toml").string()));
+  r = run(fmt::format("sweep '{}' -o '{}' --shard 3/3", spec_, (dir_ / "o").string()));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "dvp: --shard: expected i/n with 0 <= i < n <= 100000, got '3/3'\n");
+}
+
+}  // namespace

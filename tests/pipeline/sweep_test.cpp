@@ -1,0 +1,137 @@
+// The sweep's pieces as values: the Wilson interval, the spec's validation, the summary.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "dvp/base/error.hpp"
+#include "dvp/pipeline/sweep.hpp"
+#include "dvp/reports/sweep.hpp"
+
+namespace fs = std::filesystem;
+using dvp::pipeline::parse_sweep_spec;
+
+namespace {
+
+const fs::path kSpec = fs::path(DVP_SOURCE_DIR) / "experiments" / "test.toml";
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_sweep_spec(text, kSpec);
+  } catch (const dvp::InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST(SweepWilson, KnownValues) {
+  auto i = dvp::reports::wilson_interval(0, 10);
+  EXPECT_NEAR(i.low, 0.0, 1e-12);
+  EXPECT_NEAR(i.high, 0.2775, 5e-5);
+  i = dvp::reports::wilson_interval(5, 10);
+  EXPECT_NEAR(i.low, 0.2366, 5e-5);
+  EXPECT_NEAR(i.high, 0.7634, 5e-5);
+  i = dvp::reports::wilson_interval(10, 10);
+  EXPECT_NEAR(i.low, 0.7225, 5e-5);
+  EXPECT_NEAR(i.high, 1.0, 1e-12);
+  i = dvp::reports::wilson_interval(0, 0);
+  EXPECT_EQ(i.low, 0.0);
+  EXPECT_EQ(i.high, 1.0);
+}
+
+TEST(SweepSpec, ParsesScenariosGlobsAndVariantsInFileOrder) {
+  const auto spec = parse_sweep_spec(
+      "name = \"t\"\nscenarios = [\"../scenarios/fig5*.toml\", \"../scenarios/fig1_two_mevs.toml\"]\n"
+      "[generate]\ncount = 2\nseed = 3\n"
+      "[variants.zeta]\n\"vehicles.*.mode\" = \"non_cooperative\"\nduration_s = 1\n"
+      "[variants.alpha]\n[variants.alpha.weights]\noverlap_planned = 500.5\n",
+      kSpec);
+  EXPECT_EQ(spec.name, "t");
+  ASSERT_EQ(spec.scenarios.size(), 3u);
+  EXPECT_EQ(spec.scenarios[0].filename(), "fig1_two_mevs.toml");
+  EXPECT_EQ(spec.scenarios[1].filename(), "fig5_race_offset_5m.toml");
+  EXPECT_EQ(spec.scenarios[2].filename(), "fig5_race_symmetric.toml");
+  ASSERT_TRUE(spec.generate_count);
+  EXPECT_EQ(*spec.generate_count, 2u);
+  EXPECT_EQ(spec.generate_seed, 3u);
+  ASSERT_EQ(spec.variants.size(), 2u);
+  EXPECT_EQ(spec.variants[0].name, "zeta");
+  EXPECT_EQ(spec.variants[0].overrides, (std::vector<std::string>{"vehicles.*.mode=non_cooperative", "duration_s=1"}));
+  EXPECT_EQ(spec.variants[1].name, "alpha");
+  EXPECT_EQ(spec.variants[1].overrides, (std::vector<std::string>{"weights.overlap_planned=500.5"}));
+}
+
+TEST(SweepSpec, OneLineErrorsNamingTheFile) {
+  const std::string f = kSpec.string();
+  const std::string ok_scenarios = "scenarios = [\"../scenarios/fig1*.toml\"]\n";
+  EXPECT_EQ(error_of(ok_scenarios + "bogus = 1\n[variants.a]\n"),
+            f + ":2:1: unknown key 'bogus' (expected name, scenarios, generate, variants)");
+  EXPECT_EQ(error_of("scenarios = \"x\"\n[variants.a]\n"),
+            f + ":1:13: 'scenarios' must be an array of file names or globs");
+  EXPECT_EQ(error_of("scenarios = [1]\n[variants.a]\n"), f + ":1:14: 'scenarios' entries must be strings");
+  EXPECT_EQ(error_of("scenarios = [\"../scenarios/nope*.toml\"]\n[variants.a]\n"),
+            f + ":1:14: '../scenarios/nope*.toml' matches no file");
+  EXPECT_EQ(error_of("scenarios = [\"../scenarios/nope.toml\"]\n[variants.a]\n"),
+            f + ":1:14: no scenario file '../scenarios/nope.toml'");
+  EXPECT_EQ(error_of("scenarios = []\n[variants.a]\n"), f + ": 'scenarios' is empty and nothing is generated");
+  EXPECT_EQ(error_of("[variants.a]\n"), f + ": no scenarios (give 'scenarios' or [generate])");
+  EXPECT_EQ(error_of(ok_scenarios), f + ": no variants (add at least one [variants.NAME] table)");
+  EXPECT_EQ(error_of(ok_scenarios + "variants = 3\n"), f + ":2:12: 'variants' must be a table of tables");
+  EXPECT_EQ(error_of(ok_scenarios + "[variants]\na = 3\n"), f + ":3:5: variant 'a' must be a table of PATH = VALUE");
+  EXPECT_EQ(error_of(ok_scenarios + "[generate]\ncount = 0\n[variants.a]\n"),
+            f + ":3:9: 'count' must be an integer in 1..10000");
+  EXPECT_EQ(error_of(ok_scenarios + "[generate]\ncount = 1\nsead = 1\n[variants.a]\n"),
+            f + ":4:1: unknown key 'generate.sead' (expected count, seed)");
+  EXPECT_EQ(error_of(ok_scenarios + "name = 5\n[variants.a]\n"), f + ":2:8: 'name' must be a non-empty string");
+  const std::string syntax = error_of("scenarios = [\n");
+  EXPECT_EQ(syntax.rfind(f + ":", 0), 0u) << syntax;
+  EXPECT_EQ(syntax.find('\n'), std::string::npos) << syntax;
+}
+
+TEST(SweepSummary, RatesMediansAndPairs) {
+  using dvp::reports::SweepRow;
+  std::vector<SweepRow> rows;
+  auto add = [&](const std::string& s, const std::string& v, int mev_collisions, double halting) {
+    SweepRow r;
+    r.index = rows.size();
+    r.scenario = s;
+    r.variant = v;
+    r.mev_collisions = mev_collisions;
+    r.halting_cost = halting;
+    r.score = halting;
+    rows.push_back(r);
+  };
+  add("s1", "a", 1, 1.0);
+  add("s1", "b", 0, 2.0);
+  add("s2", "a", 1, 3.0);
+  add("s2", "b", 1, 4.0);
+  add("s3", "a", 0, 5.0);
+  add("s3", "b", 0, 6.0);
+  add("s4", "a", 0, 7.0);
+  add("s4", "b", 2, 8.0);
+  const auto s = dvp::reports::summarize_sweep("x", {"a", "b"}, rows);
+  ASSERT_EQ(s.variants.size(), 2u);
+  EXPECT_EQ(s.variants[0].runs, 4u);
+  EXPECT_EQ(s.variants[0].mev_collision_runs, 2u);
+  EXPECT_DOUBLE_EQ(s.variants[0].collision_rate, 0.5);
+  EXPECT_DOUBLE_EQ(s.variants[0].halting_cost_mean, 4.0);
+  EXPECT_DOUBLE_EQ(s.variants[0].halting_cost_median, 4.0);
+  ASSERT_EQ(s.pairs.size(), 1u);
+  EXPECT_EQ(s.pairs[0].a_only, 1u);
+  EXPECT_EQ(s.pairs[0].b_only, 1u);
+  EXPECT_EQ(s.pairs[0].both, 1u);
+  EXPECT_EQ(s.pairs[0].neither, 1u);
+  const std::string csv = dvp::reports::sweep_csv(rows);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), dvp::reports::kSweepCsvHeader);
+  const std::string page = dvp::reports::sweep_page(s, rows, 3);
+  EXPECT_NE(page.find("The 3 worst runs by score"), std::string::npos);
+}
+
+TEST(SweepShard, Parse) {
+  EXPECT_EQ(dvp::pipeline::parse_shard("1/3"), std::make_pair(std::size_t{1}, std::size_t{3}));
+  for (const char* bad : {"3/3", "1", "a/b", "-1/2", "1/0", "1/2/3", " 1/2"}) {
+    EXPECT_THROW(dvp::pipeline::parse_shard(bad), dvp::InputError) << bad;
+  }
+}
