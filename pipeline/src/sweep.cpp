@@ -346,6 +346,22 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options,
     }
     todo.push_back(mine.size() - 1);
   }
+  // DIR/runs holds this shard's runs only (merge takes every file there): without
+  // --resume every old one goes, with it those of other shards or sweeps.
+  {
+    std::set<std::string> keep;
+    if (options.resume) {
+      for (std::size_t m = 0; m < mine.size(); ++m) {
+        if (rows[m]) keep.insert(fmt::format("{}.json", mine[m]->index));
+      }
+    }
+    std::vector<fs::path> stale;
+    for (const auto& e : fs::directory_iterator(options.out_dir / "runs")) {
+      const std::string n = e.path().filename().string();
+      if (e.is_regular_file() && e.path().extension() == ".json" && !keep.count(n)) stale.push_back(e.path());
+    }
+    for (const auto& f : stale) fs::remove(f);
+  }
   // Every scenario x variant to run is loaded first, so a bad override is reported
   // before anything runs (and always the same one).
   std::vector<sim::Scenario> scenarios(todo.size());

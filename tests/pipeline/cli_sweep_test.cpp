@@ -122,11 +122,18 @@ TEST_F(CliSweep, SameResultsForAnyJobsAndResumeRedoesNothing) {
 TEST_F(CliSweep, ShardsMergeIntoTheWholeSweep) {
   const fs::path whole = dir_ / "whole", s0 = dir_ / "s0", s1 = dir_ / "s1", s2 = dir_ / "s2", merged = dir_ / "m";
   ASSERT_EQ(run(fmt::format("sweep '{}' -o '{}'", spec_, whole.string())).code, 0);
-  for (int i = 0; i < 3; ++i) {
+  // Shard 0 resumes from a copy of the whole sweep: it runs nothing and keeps only its runs.
+  fs::copy(whole, s0, fs::copy_options::recursive);
+  const Result r0 = run(fmt::format("sweep '{}' -o '{}' --shard 0/3 --resume", spec_, s0.string()));
+  ASSERT_EQ(r0.code, 0) << r0.err;
+  EXPECT_EQ(count(r0.err, "sweep: ["), 0) << r0.err;
+  for (int i = 1; i < 3; ++i) {
     const Result r = run(fmt::format("sweep '{}' -o '{}' --shard {}/3", spec_, (dir_ / fmt::format("s{}", i)).string(), i));
     ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(count(r.err, "sweep: ["), i == 1 ? 3 : 2) << r.err;
   }
   EXPECT_EQ(count(read(s0 / "results.csv"), "\n"), 1 + 3);  // runs 0, 3, 6
+  EXPECT_EQ(std::distance(fs::directory_iterator(s0 / "runs"), fs::directory_iterator()), 3);
   const Result missing = run(fmt::format("sweep merge '{}' '{}' -o '{}'", s0.string(), s1.string(), merged.string()));
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.err.find("run 2 ("), std::string::npos) << missing.err;
