@@ -129,6 +129,23 @@ TEST(SweepSummary, RatesMediansAndPairs) {
   EXPECT_NE(page.find("The 3 worst runs by score"), std::string::npos);
 }
 
+TEST(SweepSummary, NamesAreQuotedInCsvAndEscapedInHtml) {
+  dvp::reports::SweepRow r;
+  r.scenario = "s";
+  r.variant = "a,\"b\"<script>";
+  r.min_gap_m = 1.5;
+  r.mean_speed_kept = 0.25;
+  r.wall_s = 0.5;
+  const std::string csv = dvp::reports::sweep_csv({r});
+  EXPECT_EQ(csv.substr(csv.find('\n') + 1), "s,\"a,\"\"b\"\"<script>\",0,0,0,0,0,0,0,1.5,0.25,0,0.5\n");
+  const auto s = dvp::reports::summarize_sweep("x<y", {r.variant}, {r});
+  const std::string page = dvp::reports::sweep_page(s, {r});
+  EXPECT_EQ(page.find("<script>"), std::string::npos);
+  EXPECT_NE(page.find("a,&quot;b&quot;&lt;script&gt;"), std::string::npos);
+  EXPECT_NE(dvp::reports::sweep_summary_json(s).find("\"variant\": \"a,\\\"b\\\"<script>\""), std::string::npos)
+      << dvp::reports::sweep_summary_json(s);
+}
+
 TEST(SweepShard, Parse) {
   EXPECT_EQ(dvp::pipeline::parse_shard("1/3"), std::make_pair(std::size_t{1}, std::size_t{3}));
   for (const char* bad : {"3/3", "1", "a/b", "-1/2", "1/0", "1/2/3", " 1/2"}) {
