@@ -147,7 +147,7 @@ SweepRow row_of(const PlannedRun& run, const sim::RunRecord& record, double wall
   std::set<std::string> mev_ids;
   for (const auto& mev : m.mev) mev_ids.insert(mev.id);
   for (const auto& c : record.collisions) {
-    if (mev_ids.count(c.a) && mev_ids.count(c.b)) ++r.mev_collisions;
+    if (mev_ids.count(c.a) || mev_ids.count(c.b)) ++r.mev_collisions;
   }
   r.collision_cost = record.outcome.collision_cost;
   r.halting_cost = record.outcome.halting_cost;

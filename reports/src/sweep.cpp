@@ -182,7 +182,7 @@ std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows,
   if (sorted.size() > worst) sorted.resize(worst);
   out += fmt::format("<h2>The {} worst runs by score</h2>\n<table>\n<tr><th>scenario</th><th>variant</th>"
                      "<th>score</th><th>collision cost</th><th>halting cost</th><th>collisions</th>"
-                     "<th>MEV-MEV</th><th>min gap (m)</th><th>speed kept</th><th>lane changes</th></tr>\n",
+                     "<th>MEV collisions</th><th>min gap (m)</th><th>speed kept</th><th>lane changes</th></tr>\n",
                      sorted.size());
   for (const SweepRow* r : sorted) {
     out += fmt::format(

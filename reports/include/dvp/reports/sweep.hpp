@@ -16,7 +16,7 @@ struct SweepRow {
   int mevs = 0;
   int hdvs = 0;
   int collisions = 0;
-  int mev_collisions = 0;  // collisions where both vehicles are MEVs
+  int mev_collisions = 0;  // collisions an MEV is in (with an HDV or another MEV), IV.B.2
   double collision_cost = 0.0;
   double halting_cost = 0.0;
   double score = 0.0;
@@ -41,7 +41,7 @@ Interval wilson_interval(std::size_t k, std::size_t n, double z = 1.959963984540
 struct VariantSummary {
   std::string variant;
   std::size_t runs = 0;
-  std::size_t mev_collision_runs = 0;  // runs with any MEV-MEV collision
+  std::size_t mev_collision_runs = 0;  // runs in which an MEV collided
   double collision_rate = 0.0;         // mev_collision_runs / runs (0 with no runs)
   Interval collision_interval;         // Wilson, 95 %
   double halting_cost_mean = 0.0;
