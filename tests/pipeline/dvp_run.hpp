@@ -1,0 +1,41 @@
+#pragma once
+// Runs the built `dvp` with `args` (shell words): exit code, stdout and stderr. Shared by
+// the pipeline's command-line tests.
+#include <fmt/format.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+namespace dvp::test {
+
+struct DvpRun {
+  int code = -1;
+  std::string out;
+  std::string err;
+};
+
+inline DvpRun run_dvp(const std::string& args) {
+  static int counter = 0;
+  const std::filesystem::path err_file =
+      std::filesystem::temp_directory_path() / fmt::format("dvp-pipeline-cli-err-{}-{}", ::getpid(), counter++);
+  const std::string cmd = fmt::format("'{}' {} 2>'{}'", DVP_BINARY, args, err_file.string());
+  DvpRun r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe) != nullptr) r.out += buf.data();
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  std::filesystem::remove(err_file);
+  return r;
+}
+
+}  // namespace dvp::test
