@@ -10,7 +10,8 @@ build=(cmake g++ make pkg-config
        libeigen3-dev libfmt-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
        libgtest-dev libbenchmark-dev
        libcairo2-dev libfreetype-dev libpng-dev fonts-dejavu-core libosmesa6-dev
-       libavcodec-dev libavformat-dev libavutil-dev libswscale-dev)
+       libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
+       libopenmpi-dev openmpi-bin)
 test=(ffmpeg chromium nodejs python3)
 bench=(python3-matplotlib imagemagick hyperfine)
 fuzz=(clang libclang-rt-14-dev llvm)
