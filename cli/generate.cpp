@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "dvp/base/printable.hpp"
 #include "dvp/pipeline/generate.hpp"
+#include "dvp/pipeline/ranks.hpp"
 #include "option_checks.hpp"
 
 namespace dvp::cli {
@@ -22,6 +23,7 @@ void add_generate_command(CLI::App& app) {
     std::uint64_t seed = 0;
     std::string out;
     bool keep_trivial = false;
+    int jobs = 0;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("--count", args->count, "How many scenario files to write")
@@ -35,18 +37,25 @@ void add_generate_command(CLI::App& app) {
   cmd->add_flag("--keep-trivial", args->keep_trivial,
                 fmt::format("Write the first candidates without simulating (default: skip those scoring under {})",
                             pipeline::kTrivialScore));
+  cmd->add_option("--jobs", args->jobs, "Candidates simulated at once, each on one thread (0: all cores)")
+      ->check(whole_number(0, 4096))
+      ->capture_default_str();
   cmd->callback([args] {
     pipeline::GenerateOptions options;
+    options.jobs = args->jobs;
     options.count = args->count;
     options.seed = args->seed;
     options.out_dir = args->out;
     options.keep_trivial = args->keep_trivial;
-    const auto summary = pipeline::generate_scenarios(options, [](const pipeline::GeneratedFile& f) {
+    const bool quiet = pipeline::is_secondary_rank();  // under mpirun rank 0 speaks
+    const auto summary = pipeline::generate_scenarios(options, [quiet](const pipeline::GeneratedFile& f) {
+      if (quiet) return;
       if (f.scored)
         fmt::print("{} score {:.4f}\n", escape_control(f.file.string()), f.score);
       else
         fmt::print("{} (not simulated)\n", escape_control(f.file.string()));
     });
+    if (quiet) return;
     if (args->keep_trivial) {
       fmt::print("{} scenarios written, trivial ones kept (seed {})\n", summary.written, args->seed);
     } else {

@@ -13,11 +13,16 @@
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
+#include "dvp/pipeline/ranks.hpp"
 #include "option_checks.hpp"
 
 namespace {
 
-void print_error(const std::string& line) { fmt::print(stderr, "dvp: {}\n", dvp::escape_control(line)); }
+// Under mpirun every rank meets the same error; rank 0 says it for the job.
+void print_error(const std::string& line) {
+  if (dvp::pipeline::is_secondary_rank()) return;
+  fmt::print(stderr, "dvp: {}\n", dvp::escape_control(line));
+}
 
 }  // namespace
 

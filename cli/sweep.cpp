@@ -1,4 +1,5 @@
-// dvp sweep SPEC.toml -o DIR [--jobs N] [--resume] [--shard i/n]
+// dvp sweep SPEC.toml -o DIR [--jobs N] [--resume] [--shard i/n] [--worst N]
+// mpirun -np K dvp sweep SPEC.toml -o DIR   (rank 0 writes and prints)
 // dvp sweep merge DIR1 DIR2 ... -o DIR
 // Every scenario x variant of a sweep spec (README "Sweeps"; pipeline/sweep.hpp), with
 // results.csv, summary.json and index.html in DIR.
@@ -12,8 +13,10 @@
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
+#include "dvp/pipeline/ranks.hpp"
 #include "dvp/pipeline/sweep.hpp"
 #include "option_checks.hpp"
+#include "progress_bar.hpp"
 #include "scenario_args.hpp"
 
 namespace dvp::cli {
@@ -21,6 +24,7 @@ namespace dvp::cli {
 namespace {
 
 void print_summary(const pipeline::SweepResult& result, const std::string& out) {
+  if (pipeline::is_secondary_rank()) return;
   for (const auto& v : result.summary.variants) {
     fmt::print("{}: MEV collision rate {}, halting cost mean {:.4g} median {:.4g}\n", escape_control(v.variant),
                reports::format_rate(v), v.halting_cost_mean, v.halting_cost_median);
@@ -39,8 +43,10 @@ void add_sweep_command(CLI::App& app) {
     int jobs = 0;
     bool resume = false;
     std::string shard = "0/1";
+    std::size_t worst = 5;
     ScenarioArgs scenario;
     std::vector<std::string> merge_dirs;
+    ScenarioArgs merge_scenario;
     std::string merge_out;
   };
   auto args = std::make_shared<Args>();
@@ -52,14 +58,32 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_flag("--resume", args->resume, "Keep the runs already finished in the output folder");
   cmd->add_option("--shard", args->shard, "Run only the runs whose index % n == i (i/n); combine with sweep merge")
       ->capture_default_str();
+  cmd->add_option("--worst", args->worst, "Runs shown as use-case pages with video, highest score first (0: none)")
+      ->check(whole_number(0, 1000))
+      ->capture_default_str();
   add_scenario_options(*cmd, args->scenario);
 
   auto* merge = cmd->add_subcommand("merge", "Combine shard folders of one sweep into one");
   merge->add_option("dirs", args->merge_dirs, "Shard folders (written by dvp sweep --shard i/n)")->required();
   merge->add_option("-o,--output", args->merge_out, "Folder for the combined results")->required();
+  merge->add_option("--worst", args->worst, "Runs shown as use-case pages with video (0: none)")
+      ->check(whole_number(0, 1000))
+      ->capture_default_str();
+  // The worst runs are simulated again for their pages: with the shards' --weights.
+  add_scenario_options(*merge, args->merge_scenario);
   merge->callback([args] {
     std::vector<std::filesystem::path> dirs(args->merge_dirs.begin(), args->merge_dirs.end());
-    const auto result = pipeline::merge_sweeps(dirs, args->merge_out);
+    pipeline::SweepOptions options;
+    options.out_dir = args->merge_out;
+    options.worst = args->worst;
+    options.load = args->merge_scenario.load_options();
+    if (!options.load.overrides.empty()) {
+      throw InputError("--set", "not taken by sweep merge: each run's overrides are in its shard's run file");
+    }
+    ProgressBar bar;
+    const auto result = pipeline::merge_sweeps(dirs, options, [&](const pipeline::SweepProgress& p) {
+      bar.update(p.stage, p.done, p.total, p.item);
+    });
     print_summary(result, args->merge_out);
   });
 
@@ -72,12 +96,17 @@ void add_sweep_command(CLI::App& app) {
     options.out_dir = args->out;
     options.jobs = args->jobs;
     options.resume = args->resume;
+    options.worst = args->worst;
     std::tie(options.shard_index, options.shard_count) = pipeline::parse_shard(args->shard);
     options.load = args->scenario.load_options();
     const auto spec = pipeline::load_sweep_spec(args->spec);
-    const auto result = pipeline::run_sweep(spec, options, [](const std::string& line) {
-      fmt::print(stderr, "{}\n", escape_control(line));
-      std::fflush(stderr);
+    ProgressBar bar;
+    const auto result = pipeline::run_sweep(spec, options, [&](const pipeline::SweepProgress& p) {
+      if (p.stage == "resume") {
+        fmt::print(stderr, "sweep: {} of {} runs already done in {}\n", p.done, p.total, escape_control(p.item));
+      } else {
+        bar.update(p.stage, p.done, p.total, p.item);
+      }
     });
     print_summary(result, args->out);
   });

@@ -18,11 +18,22 @@ add_library(dvp_pipeline STATIC
   src/report.cpp
   src/report_golden.cpp
   src/generate.cpp
-  src/sweep.cpp)
+  src/sweep.cpp
+  src/batch.cpp
+  src/ranks.cpp)
 add_library(dvp::pipeline ALIAS dvp_pipeline)
 target_include_directories(dvp_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dvp_pipeline PUBLIC dvp::sim dvp::render dvp::golden dvp::reports
                       PRIVATE dvp_options PkgConfig::PIPELINE_LIBS PkgConfig::TOMLPP nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
+# OpenMPI (Debian's libopenmpi-dev, in scripts/install-deps.sh): `mpirun -np K dvp sweep`
+# spreads runs over ranks (ranks.hpp). Without it dvp builds and runs as one rank.
+find_package(MPI COMPONENTS C)
+if(MPI_C_FOUND)
+  target_link_libraries(dvp_pipeline PRIVATE MPI::MPI_C)
+  # The C API only: mpi.h in C++ would pull in the long-deprecated C++ bindings.
+  target_compile_definitions(dvp_pipeline PRIVATE DVP_HAVE_MPI OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+endif()
+set(DVP_HAVE_MPI ${MPI_C_FOUND} PARENT_SCOPE)
 target_compile_definitions(dvp_pipeline PRIVATE
   DVP_MESA_VERSION="${DVP_MESA_VERSION}"
   DVP_FONT_FILE="${DVP_FONT_FILE}"

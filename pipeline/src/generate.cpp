@@ -2,30 +2,48 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <charconv>
 #include <system_error>
 
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/pipeline/batch.hpp"
+#include "dvp/pipeline/ranks.hpp"
 #include "dvp/sim/generate.hpp"
 #include "dvp/sim/simulator.hpp"
 
 namespace dvp::pipeline {
 namespace fs = std::filesystem;
 
+namespace {
+
+void make_out_dir(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    throw InputError(dir.string(), "cannot write scenarios: exists and is not a folder");
+  }
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir, ec)) {
+    throw InputError(dir.string(), fmt::format("cannot create the output folder: {}", ec.message()));
+  }
+}
+
+}  // namespace
+
 GenerateSummary generate_scenarios(const GenerateOptions& options,
                                    const std::function<void(const GeneratedFile&)>& written) {
   if (options.count < 1 || options.count > kMaxCount) {
     throw InputError("--count", fmt::format("expected a whole number in 1..{}, got {}", kMaxCount, options.count));
   }
-  std::error_code ec;
-  if (fs::exists(options.out_dir, ec) && !fs::is_directory(options.out_dir, ec)) {
-    throw InputError(options.out_dir.string(), "cannot write scenarios: exists and is not a folder");
-  }
-  fs::create_directories(options.out_dir, ec);
-  if (!fs::is_directory(options.out_dir, ec)) {
-    throw InputError(options.out_dir.string(), fmt::format("cannot create the output folder: {}", ec.message()));
-  }
+  const bool primary = ranks().primary();
+  if (primary) make_out_dir(options.out_dir);
   const std::uint64_t max_candidates = options.keep_trivial ? options.count : options.max_candidates_per_file * options.count;
+  // Candidates are scored a batch at a time, enough to keep every core and rank busy;
+  // they are then taken in index order, so the files kept do not depend on the batch.
+  const std::uint64_t batch =
+      options.keep_trivial ? options.count
+                           : static_cast<std::uint64_t>(std::max(16, 4 * worker_count(options.jobs, 1 << 20) * ranks().size));
   GenerateSummary summary;
   while (summary.written < options.count) {
     if (summary.candidates == max_candidates) {
@@ -34,21 +52,34 @@ GenerateSummary generate_scenarios(const GenerateOptions& options,
                                    "use --keep-trivial",
                                    summary.written, summary.candidates, options.trivial_score, options.seed));
     }
-    const std::uint64_t index = summary.candidates++;
-    const sim::GeneratedScenario g = sim::generate_scenario(options.seed, index);
-    GeneratedFile out{options.out_dir / (g.scenario.name + ".toml"), index, false, 0.0};
+    const std::uint64_t first = summary.candidates;
+    const std::uint64_t n = std::min(batch, max_candidates - first);
+    std::vector<std::string> scores;
     if (!options.keep_trivial) {
-      // One thread: candidates are small, and the score does not depend on it.
-      out.scored = true;
-      out.score = sim::simulate(g.scenario, {1}).outcome.score;
-      if (out.score < options.trivial_score) {
-        ++summary.skipped;
-        continue;
-      }
+      BatchOptions b;
+      b.jobs = options.jobs;
+      b.first = first;
+      // Shortest round-trip text: the score arrives on every rank bit for bit.
+      scores = run_batch(n, b, [&](std::size_t i) {
+        return fmt::format("{}", sim::simulate(sim::generate_scenario(options.seed, first + i).scenario, {1}).outcome.score);
+      });
     }
-    write_file_atomically(out.file, g.toml_text);
-    ++summary.written;
-    if (written) written(out);
+    for (std::uint64_t i = 0; i < n && summary.written < options.count; ++i) {
+      ++summary.candidates;
+      const sim::GeneratedScenario g = sim::generate_scenario(options.seed, first + i);
+      GeneratedFile out{options.out_dir / (g.scenario.name + ".toml"), first + i, false, 0.0, g.toml_text};
+      if (!options.keep_trivial) {
+        out.scored = true;
+        std::from_chars(scores[i].data(), scores[i].data() + scores[i].size(), out.score);
+        if (out.score < options.trivial_score) {
+          ++summary.skipped;
+          continue;
+        }
+      }
+      if (primary) write_file_atomically(out.file, out.toml_text);
+      ++summary.written;
+      if (written) written(out);
+    }
   }
   return summary;
 }

@@ -19,7 +19,10 @@
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/whole_file.hpp"
+#include "dvp/pipeline/batch.hpp"
 #include "dvp/pipeline/generate.hpp"
+#include "dvp/pipeline/ranks.hpp"
+#include "dvp/pipeline/report.hpp"
 #include "dvp/reports/metrics.hpp"
 #include "dvp/sim/simulator.hpp"
 
@@ -99,6 +102,25 @@ nlohmann::json row_json(const SweepRow& r, const std::vector<std::string>& overr
           {"wall_s", r.wall_s}};
 }
 
+SweepRow row_from_json(const nlohmann::json& j) {
+  SweepRow r;
+  r.index = j.at("index").get<std::size_t>();
+  r.scenario = j.at("scenario").get<std::string>();
+  r.variant = j.at("variant").get<std::string>();
+  r.mevs = j.at("mevs").get<int>();
+  r.hdvs = j.at("hdvs").get<int>();
+  r.collisions = j.at("collisions").get<int>();
+  r.mev_collisions = j.at("mev_collisions").get<int>();
+  r.collision_cost = j.at("collision_cost").get<double>();
+  r.halting_cost = j.at("halting_cost").get<double>();
+  r.score = j.at("score").get<double>();
+  r.min_gap_m = j.at("min_gap_m").is_null() ? INFINITY : j.at("min_gap_m").get<double>();
+  if (!j.at("mean_speed_kept").is_null()) r.mean_speed_kept = j.at("mean_speed_kept").get<double>();
+  r.lane_changes = j.at("lane_changes").get<int>();
+  r.wall_s = j.at("wall_s").get<double>();
+  return r;
+}
+
 // The stored row, or empty if the file is missing or unreadable.
 std::optional<std::pair<SweepRow, std::vector<std::string>>> read_row(const fs::path& file) {
   std::error_code ec;
@@ -106,40 +128,62 @@ std::optional<std::pair<SweepRow, std::vector<std::string>>> read_row(const fs::
   try {
     std::ifstream in(file);
     const nlohmann::json j = nlohmann::json::parse(in);
-    SweepRow r;
-    r.index = j.at("index").get<std::size_t>();
-    r.scenario = j.at("scenario").get<std::string>();
-    r.variant = j.at("variant").get<std::string>();
-    r.mevs = j.at("mevs").get<int>();
-    r.hdvs = j.at("hdvs").get<int>();
-    r.collisions = j.at("collisions").get<int>();
-    r.mev_collisions = j.at("mev_collisions").get<int>();
-    r.collision_cost = j.at("collision_cost").get<double>();
-    r.halting_cost = j.at("halting_cost").get<double>();
-    r.score = j.at("score").get<double>();
-    r.min_gap_m = j.at("min_gap_m").is_null() ? INFINITY : j.at("min_gap_m").get<double>();
-    if (!j.at("mean_speed_kept").is_null()) r.mean_speed_kept = j.at("mean_speed_kept").get<double>();
-    r.lane_changes = j.at("lane_changes").get<int>();
-    r.wall_s = j.at("wall_s").get<double>();
-    return std::make_pair(r, j.at("overrides").get<std::vector<std::string>>());
+    return std::make_pair(row_from_json(j), j.at("overrides").get<std::vector<std::string>>());
   } catch (const std::exception&) {
     return std::nullopt;
   }
 }
 
+fs::path run_file(const fs::path& dir, std::size_t index) { return dir / "runs" / fmt::format("{}.json", index); }
+
+// A scenario of the sweep: a file the spec names, or one generated into DIR/scenarios
+// (its text is in memory on every rank, so ranks on other machines need no shared disk).
+struct Source {
+  fs::path file;
+  std::string name;  // the file's stem: what rows carry
+  std::string text;
+  bool generated = false;
+};
+
 struct PlannedRun {
   std::size_t index = 0;
-  fs::path file;
-  std::string scenario;
+  const Source* source = nullptr;
   const SweepVariant* variant = nullptr;
   std::vector<std::string> overrides;
 };
+
+sim::Scenario load_run(const SweepSpec& spec, const PlannedRun& r, sim::LoadOptions load) {
+  load.overrides = r.overrides;
+  try {
+    return r.source->generated ? sim::parse_scenario_text(r.source->text, r.source->file.string(), load)
+                               : sim::load_scenario(r.source->file, load);
+  } catch (const InputError& e) {
+    // Name the variant whose overrides were applied (the message names the override).
+    throw InputError(fmt::format("{} [variants.{}]", spec.file.string(), r.variant->name), e.what());
+  }
+}
+
+// DIR/runs holds this shard's runs only (merge takes every file there): without
+// --resume every old one goes, with it those of other shards or sweeps.
+void remove_stale_runs(const fs::path& dir, const std::vector<const PlannedRun*>& mine,
+                       const std::vector<std::optional<SweepRow>>& kept) {
+  std::set<std::string> keep;
+  for (std::size_t m = 0; m < mine.size(); ++m) {
+    if (kept[m]) keep.insert(run_file(dir, mine[m]->index).filename().string());
+  }
+  std::vector<fs::path> stale;
+  for (const auto& e : fs::directory_iterator(dir / "runs")) {
+    const std::string n = e.path().filename().string();
+    if (e.is_regular_file() && e.path().extension() == ".json" && !keep.count(n)) stale.push_back(e.path());
+  }
+  for (const auto& f : stale) fs::remove(f);
+}
 
 SweepRow row_of(const PlannedRun& run, const sim::RunRecord& record, double wall_s) {
   const reports::RunMetrics m = reports::compute_metrics(record);
   SweepRow r;
   r.index = run.index;
-  r.scenario = run.scenario;
+  r.scenario = run.source->name;
   r.variant = run.variant->name;
   r.mevs = m.mevs;
   r.hdvs = m.hdvs;
@@ -167,19 +211,64 @@ SweepRow row_of(const PlannedRun& run, const sim::RunRecord& record, double wall
   return r;
 }
 
-nlohmann::json manifest_json(const SweepSpec& spec, const std::vector<PlannedRun>& runs) {
+// What `dvp sweep merge` checks shards against and where it finds each scenario:
+// generated ones relative to the sweep folder (each shard has its own copy).
+nlohmann::json manifest_json(const SweepSpec& spec, const std::vector<Source>& sources,
+                             const std::vector<PlannedRun>& runs) {
   nlohmann::json variants = nlohmann::json::array(), list = nlohmann::json::array();
+  nlohmann::json files = nlohmann::json::object();
   for (const auto& v : spec.variants) variants.push_back(v.name);
-  for (const auto& r : runs) list.push_back({r.scenario, r.variant->name});
-  return {{"schema", kManifestSchema}, {"name", spec.name}, {"variants", variants}, {"runs", list}};
+  for (const auto& r : runs) list.push_back({r.source->name, r.variant->name});
+  for (const auto& src : sources) {
+    files[src.name] = src.generated ? nlohmann::json{{"generated", "scenarios/" + src.file.filename().string()}}
+                                    : nlohmann::json{{"file", src.file.string()}};
+  }
+  return {{"schema", kManifestSchema}, {"name", spec.name}, {"variants", variants}, {"runs", list},
+          {"sources", files}};
+}
+
+// The `worst` runs by score, simulated again and written through the report pipeline as
+// use-case pages (video, plots, key frames) beside index.html: DIR/run-<index>.html.
+// A run that comes out different from its row (merge given other --weights than the
+// shards had) is an error, not a page that contradicts the table.
+std::map<std::size_t, std::string> write_worst_pages(const fs::path& dir, const std::vector<SweepRow>& rows,
+                                                     const std::map<std::string, fs::path>& files,
+                                                     const std::vector<std::vector<std::string>>& overrides,
+                                                     const SweepOptions& options, const SweepProgressFn& progress) {
+  std::map<std::size_t, std::string> links;
+  const std::vector<std::size_t> worst = reports::worst_runs(rows, options.worst);
+  ReportOptions report;
+  report.out_dir = dir;
+  std::size_t k = 0;
+  for (const std::size_t w : worst) {
+    const SweepRow& row = rows[w];
+    sim::LoadOptions load = options.load;
+    load.overrides = overrides[w];
+    const fs::path& file = files.at(row.scenario);
+    const sim::RunRecord record = sim::simulate(sim::load_scenario(file, load), {1});
+    if (!(record.outcome.score == row.score)) {
+      throw InputError(file.string(), fmt::format("run {} ({} {}) scores {} now, {} in the sweep: give the same "
+                                                  "--weights and --max-work as the sweep had",
+                                                  row.index, row.scenario, row.variant, record.outcome.score, row.score));
+    }
+    const std::string stem = fmt::format("run-{}", row.index);
+    report_use_case(record, file.string(), stem, report);
+    links[row.index] = stem + ".html";
+    if (progress) progress({"page", ++k, worst.size(), fmt::format("{} {}", row.scenario, row.variant)});
+  }
+  return links;
 }
 
 void write_outputs(const fs::path& dir, const std::string& name, const std::vector<std::string>& variants,
-                   SweepResult& result) {
+                   const std::map<std::string, fs::path>& files, const std::vector<std::vector<std::string>>& overrides,
+                   const SweepOptions& options, SweepResult& result, const SweepProgressFn& progress) {
   result.summary = reports::summarize_sweep(name, variants, result.rows);
+  const auto links = write_worst_pages(dir, result.rows, files, overrides, options, progress);
   write_file_atomically(dir / "results.csv", reports::sweep_csv(result.rows));
   write_file_atomically(dir / "summary.json", reports::sweep_summary_json(result.summary));
-  write_file_atomically(dir / "index.html", reports::sweep_page(result.summary, result.rows));
+  write_file_atomically(dir / reports::kCollisionRatePlot, reports::collision_rate_svg(result.summary));
+  write_file_atomically(dir / reports::kHaltingCostPlot, reports::halting_cost_svg(result.summary, result.rows));
+  write_file_atomically(dir / "index.html", reports::sweep_page(result.summary, result.rows, options.worst, links));
 }
 
 void make_dir(const fs::path& dir) {
@@ -292,51 +381,59 @@ std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
   return {i, n};
 }
 
-SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options,
-                      const std::function<void(const std::string&)>& progress) {
-  make_dir(options.out_dir);
-  make_dir(options.out_dir / "runs");
-  std::vector<fs::path> files = spec.scenarios;
+SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const SweepProgressFn& progress) {
+  const bool primary = ranks().primary();
+  if (primary) {
+    make_dir(options.out_dir);
+    make_dir(options.out_dir / "runs");
+  }
+  std::vector<Source> sources;
+  for (const auto& f : spec.scenarios) sources.push_back({f, f.stem().string(), {}, false});
   if (spec.generate_count) {
     GenerateOptions g;
     g.count = *spec.generate_count;
     g.seed = spec.generate_seed;
     g.out_dir = options.out_dir / "scenarios";
-    generate_scenarios(g, [&](const GeneratedFile& f) { files.push_back(f.file); });
+    g.jobs = options.jobs;
+    std::size_t kept = 0;
+    generate_scenarios(g, [&](const GeneratedFile& f) {
+      sources.push_back({f.file, f.file.stem().string(), f.toml_text, true});
+      if (progress) progress({"generate", ++kept, *spec.generate_count, f.file.stem().string()});
+    });
   }
   // Sorted by the scenario's name (its file stem), which is what the rows carry.
-  std::sort(files.begin(), files.end(), [](const fs::path& a, const fs::path& b) {
-    return a.stem() != b.stem() ? a.stem() < b.stem() : a < b;
+  std::sort(sources.begin(), sources.end(), [](const Source& a, const Source& b) {
+    return a.name != b.name ? a.name < b.name : a.file < b.file;
   });
-  for (std::size_t i = 1; i < files.size(); ++i) {
-    if (files[i].stem() == files[i - 1].stem()) {
-      throw InputError(spec.file.string(), fmt::format("two scenarios named '{}': {} and {}", files[i].stem().string(),
-                                                       files[i - 1].string(), files[i].string()));
+  for (std::size_t i = 1; i < sources.size(); ++i) {
+    if (sources[i].name == sources[i - 1].name) {
+      throw InputError(spec.file.string(), fmt::format("two scenarios named '{}': {} and {}", sources[i].name,
+                                                       sources[i - 1].file.string(), sources[i].file.string()));
     }
   }
   std::vector<PlannedRun> runs;
-  for (const auto& f : files) {
+  for (const auto& src : sources) {
     for (const auto& v : spec.variants) {
-      PlannedRun r{runs.size(), f, f.stem().string(), &v, options.load.overrides};
+      PlannedRun r{runs.size(), &src, &v, options.load.overrides};
       r.overrides.insert(r.overrides.end(), v.overrides.begin(), v.overrides.end());
       runs.push_back(std::move(r));
     }
   }
   SweepResult result;
   result.total = runs.size();
-  write_file_atomically(options.out_dir / "sweep.json", manifest_json(spec, runs).dump(1) + "\n");
+  if (primary) write_file_atomically(options.out_dir / "sweep.json", manifest_json(spec, sources, runs).dump(1) + "\n");
 
   // This shard's runs; the ones already done (with --resume) are read back.
   std::vector<std::optional<SweepRow>> rows;
-  std::vector<std::size_t> todo;  // positions in `mine`
   std::vector<const PlannedRun*> mine;
+  std::vector<std::size_t> todo;  // positions in `mine`
   for (const auto& r : runs) {
     if (r.index % options.shard_count != options.shard_index) continue;
     mine.push_back(&r);
     rows.emplace_back();
     if (options.resume) {
-      if (auto stored = read_row(options.out_dir / "runs" / fmt::format("{}.json", r.index))) {
-        if (stored->first.index == r.index && stored->first.scenario == r.scenario &&
+      if (auto stored = read_row(run_file(options.out_dir, r.index))) {
+        if (stored->first.index == r.index && stored->first.scenario == r.source->name &&
             stored->first.variant == r.variant->name && stored->second == r.overrides) {
           rows.back() = stored->first;
           ++result.resumed;
@@ -346,88 +443,66 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options,
     }
     todo.push_back(mine.size() - 1);
   }
-  // DIR/runs holds this shard's runs only (merge takes every file there): without
-  // --resume every old one goes, with it those of other shards or sweeps.
-  {
-    std::set<std::string> keep;
-    if (options.resume) {
-      for (std::size_t m = 0; m < mine.size(); ++m) {
-        if (rows[m]) keep.insert(fmt::format("{}.json", mine[m]->index));
-      }
-    }
-    std::vector<fs::path> stale;
-    for (const auto& e : fs::directory_iterator(options.out_dir / "runs")) {
-      const std::string n = e.path().filename().string();
-      if (e.is_regular_file() && e.path().extension() == ".json" && !keep.count(n)) stale.push_back(e.path());
-    }
-    for (const auto& f : stale) fs::remove(f);
-  }
+  if (primary) remove_stale_runs(options.out_dir, mine, rows);
   // Every scenario x variant to run is loaded first, so a bad override is reported
-  // before anything runs (and always the same one).
-  std::vector<sim::Scenario> scenarios(todo.size());
-  for (std::size_t t = 0; t < todo.size(); ++t) {
-    const PlannedRun& r = *mine[todo[t]];
-    sim::LoadOptions load = options.load;
-    load.overrides = r.overrides;
-    try {
-      scenarios[t] = sim::load_scenario(r.file, load);
-    } catch (const InputError& e) {
-      // Name the variant whose overrides were applied (the message names the override).
-      throw InputError(fmt::format("{} [variants.{}]", spec.file.string(), r.variant->name), e.what());
-    }
-  }
-  if (result.resumed > 0 && progress) {
-    progress(fmt::format("sweep: {} of {} runs already done in {}", result.resumed, mine.size(),
-                         options.out_dir.string()));
-  }
+  // before anything runs (and always the same one, on every rank).
+  std::vector<sim::Scenario> scenarios;
+  scenarios.reserve(todo.size());
+  for (const std::size_t m : todo) scenarios.push_back(load_run(spec, *mine[m], options.load));
+  if (result.resumed > 0 && progress) progress({"resume", result.resumed, mine.size(), options.out_dir.string()});
 
-  int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  jobs = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), std::max<std::size_t>(1, todo.size())));
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-  std::mutex mutex;
-  std::exception_ptr error;
-  std::size_t finished = 0;
-  auto worker = [&] {
-    while (!stop) {
-      const std::size_t t = next++;
-      if (t >= todo.size()) return;
-      const PlannedRun& r = *mine[todo[t]];
-      try {
-        const auto start = std::chrono::steady_clock::now();
-        const sim::RunRecord record = sim::simulate(scenarios[t], {1});
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        SweepRow row = row_of(r, record, wall);
-        write_file_atomically(options.out_dir / "runs" / fmt::format("{}.json", r.index),
-                              row_json(row, r.overrides).dump() + "\n");
-        std::lock_guard lock(mutex);
-        rows[todo[t]] = row;
-        ++finished;
-        if (progress) {
-          progress(fmt::format("sweep: [{}/{}] {} {}: score {}", finished, todo.size(), row.scenario, row.variant,
-                               row.score));
-        }
-      } catch (...) {
-        std::lock_guard lock(mutex);
-        if (!error) error = std::current_exception();
-        stop = true;
+  // In chunks, so rank 0 has every rank's finished runs on disk (for --resume) after each.
+  const std::size_t chunk = std::max<std::size_t>(64, 16 * static_cast<std::size_t>(ranks().size) *
+                                                          static_cast<std::size_t>(worker_count(options.jobs, 1 << 20)));
+  std::size_t finished = result.resumed;
+  for (std::size_t first = 0; first < todo.size(); first += chunk) {
+    const std::size_t n = std::min(chunk, todo.size() - first);
+    BatchOptions b;
+    b.jobs = options.jobs;
+    b.first = first;
+    std::vector<bool> written(n, false);
+    const std::vector<std::string> texts = run_batch(
+        n, b,
+        [&](std::size_t i) {
+          const PlannedRun& r = *mine[todo[first + i]];
+          const auto start = std::chrono::steady_clock::now();
+          const sim::RunRecord record = sim::simulate(scenarios[first + i], {1});
+          const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          return row_json(row_of(r, record, wall), r.overrides).dump();
+        },
+        [&](std::size_t i, const std::string& text) {
+          if (!primary) return;
+          const PlannedRun& r = *mine[todo[first + i]];
+          write_file_atomically(run_file(options.out_dir, r.index), text + "\n");
+          written[i] = true;
+          if (progress) progress({"run", ++finished, mine.size(), fmt::format("{} {}", r.source->name, r.variant->name)});
+        });
+    for (std::size_t i = 0; i < n; ++i) {
+      const PlannedRun& r = *mine[todo[first + i]];
+      rows[todo[first + i]] = row_from_json(nlohmann::json::parse(texts[i]));
+      if (primary && !written[i]) {
+        write_file_atomically(run_file(options.out_dir, r.index), texts[i] + "\n");
+        if (progress) progress({"run", ++finished, mine.size(), fmt::format("{} {}", r.source->name, r.variant->name)});
       }
     }
-  };
-  std::vector<std::thread> threads;
-  for (int i = 1; i < jobs; ++i) threads.emplace_back(worker);
-  worker();
-  for (auto& th : threads) th.join();
-  if (error) std::rethrow_exception(error);
-  result.done = finished;
-  for (auto& r : rows) result.rows.push_back(*r);
+  }
+  result.done = todo.size();
+  std::vector<std::vector<std::string>> overrides;
+  for (std::size_t m = 0; m < mine.size(); ++m) {
+    result.rows.push_back(*rows[m]);
+    overrides.push_back(mine[m]->overrides);
+  }
+  if (!primary) return result;
   std::vector<std::string> variants;
   for (const auto& v : spec.variants) variants.push_back(v.name);
-  write_outputs(options.out_dir, spec.name, variants, result);
+  std::map<std::string, fs::path> files;
+  for (const auto& src : sources) files[src.name] = src.file;
+  write_outputs(options.out_dir, spec.name, variants, files, overrides, options, result, progress);
   return result;
 }
 
-SweepResult merge_sweeps(const std::vector<fs::path>& dirs, const fs::path& out_dir) {
+SweepResult merge_sweeps(const std::vector<fs::path>& dirs, const SweepOptions& options,
+                         const SweepProgressFn& progress) {
   if (dirs.empty()) throw InputError("sweep merge", "no folders to merge");
   nlohmann::json first;
   std::map<std::size_t, SweepRow> rows;
@@ -437,7 +512,17 @@ SweepResult merge_sweeps(const std::vector<fs::path>& dirs, const fs::path& out_
     nlohmann::json manifest;
     try {
       manifest = nlohmann::json::parse(read_whole_file(manifest_file, "sweep manifest"));
-      if (manifest.at("schema") != kManifestSchema) throw std::runtime_error("schema");
+      if (manifest.at("schema") != kManifestSchema || !manifest.at("runs").is_array() ||
+          !manifest.at("sources").is_object() || !manifest.at("name").is_string() ||
+          !manifest.at("variants").is_array()) {
+        throw std::runtime_error("schema");
+      }
+      for (const auto& run : manifest["runs"]) {
+        if (!run.is_array() || run.size() != 2 || !run[0].is_string() || !run[1].is_string() ||
+            !manifest["sources"].contains(run[0].get<std::string>())) {
+          throw std::runtime_error("runs");
+        }
+      }
     } catch (const InputError&) {
       throw;
     } catch (const std::exception&) {
@@ -473,17 +558,39 @@ SweepResult merge_sweeps(const std::vector<fs::path>& dirs, const fs::path& out_
                                                   list[i][0].get<std::string>(), list[i][1].get<std::string>()));
     }
   }
+  const fs::path& out_dir = options.out_dir;
   make_dir(out_dir);
   make_dir(out_dir / "runs");
+  // The scenarios: the spec's files where they are, the generated ones copied in.
+  std::map<std::string, fs::path> files;
+  for (const auto& [name, source] : first.at("sources").items()) {
+    if (!source.contains("generated")) {
+      files[name] = source.value("file", "");
+      continue;
+    }
+    const fs::path rel = source["generated"].get<std::string>();
+    const fs::path to = out_dir / rel;
+    std::error_code ec;
+    for (const auto& dir : dirs) {
+      if (fs::equivalent(dir / rel, to, ec) || !fs::is_regular_file(dir / rel, ec)) continue;
+      make_dir(to.parent_path());
+      write_file_atomically(to, read_whole_file(dir / rel, "generated scenario"));
+      break;
+    }
+    if (!fs::is_regular_file(to, ec)) throw InputError((dirs.front() / rel).string(), "generated scenario missing");
+    files[name] = to;
+  }
   SweepResult result;
   result.total = list.size();
+  std::vector<std::vector<std::string>> row_overrides;
   for (auto& [i, r] : rows) {
-    write_file_atomically(out_dir / "runs" / fmt::format("{}.json", i), row_json(r, overrides[i]).dump() + "\n");
+    write_file_atomically(run_file(out_dir, i), row_json(r, overrides[i]).dump() + "\n");
     result.rows.push_back(r);
+    row_overrides.push_back(overrides[i]);
   }
   write_file_atomically(out_dir / "sweep.json", first.dump(1) + "\n");
   write_outputs(out_dir, first.at("name").get<std::string>(), first.at("variants").get<std::vector<std::string>>(),
-                result);
+                files, row_overrides, options, result, progress);
   return result;
 }
 

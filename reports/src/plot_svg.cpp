@@ -103,7 +103,11 @@ Frame frame_for(const PlotSpec& spec) {
   f.x1 = f.xt.back();
   f.y0 = spec.y_min ? *spec.y_min : f.yt.front();
   f.y1 = spec.y_max ? *spec.y_max : f.yt.back();
-  f.plot = {kLeft, kTop, spec.width_px - kLeft - kRight, spec.height_px - kTop - kBottom};
+  // The legend column widens for long labels (sweep variants), at about 0.62 em a glyph.
+  std::size_t longest = 0;
+  for (const auto& s : spec.series) longest = std::max(longest, s.label.size());
+  const double right = std::max(kRight, 44.0 + 0.62 * kFont * static_cast<double>(longest));
+  f.plot = {kLeft, kTop, spec.width_px - kLeft - right, spec.height_px - kTop - kBottom};
   return f;
 }
 

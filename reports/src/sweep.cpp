@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "dvp/base/html_escape.hpp"
+#include "dvp/render/compose.hpp"
+#include "dvp/reports/plot.hpp"
 #include "page_chrome.hpp"
 
 namespace dvp::reports {
@@ -147,9 +150,79 @@ std::string format_rate(const VariantSummary& v) {
                      v.collision_interval.low, v.collision_interval.high);
 }
 
-std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows, std::size_t worst) {
+std::vector<std::size_t> worst_runs(const std::vector<SweepRow>& rows, std::size_t count) {
+  std::vector<std::size_t> order(rows.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (rows[a].score != rows[b].score) return rows[a].score > rows[b].score;
+    return rows[a].index < rows[b].index;
+  });
+  if (order.size() > count) order.resize(count);
+  return order;
+}
+
+std::string collision_rate_svg(const SweepSummary& s) {
+  // One vertical bar per variant from the interval's low to its high end, crossed at
+  // the rate: the plot says at a glance whether two variants' intervals overlap.
+  PlotSpec spec;
+  spec.title = "Runs with an MEV collision (95 % Wilson interval)";
+  spec.x_label = "variant: 1, 2, ... in the legend's order";
+  spec.y_label = "rate";
+  spec.y_min = 0.0;
+  for (std::size_t i = 0; i < s.variants.size(); ++i) {
+    const auto& v = s.variants[i];
+    const double x = static_cast<double>(i + 1);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    Series series;
+    series.label = v.variant;
+    series.colour = render::mev_colour(static_cast<int>(i));
+    series.x = {x, x, nan, x - 0.15, x + 0.15};
+    series.y = {v.collision_interval.low, v.collision_interval.high, nan, v.collision_rate, v.collision_rate};
+    spec.series.push_back(std::move(series));
+  }
+  return plot_svg(spec);
+}
+
+std::string halting_cost_svg(const SweepSummary& s, const std::vector<SweepRow>& rows) {
+  // The empirical distribution of halting cost (eq. 7), on log10(1 + cost) since it
+  // spans from 0 (every MEV kept its speed) to hundreds (MEVs stopped).
+  PlotSpec spec;
+  spec.title = "Halting cost per run (eq. 7): share of runs at or below";
+  spec.x_label = "log10(1 + halting cost)";
+  spec.y_label = "share";
+  spec.y_min = 0.0;
+  spec.y_max = 1.0;
+  for (std::size_t i = 0; i < s.variants.size(); ++i) {
+    std::vector<double> costs;
+    for (const auto& r : rows) {
+      if (r.variant == s.variants[i].variant) costs.push_back(std::log10(1.0 + std::max(0.0, r.halting_cost)));
+    }
+    if (costs.empty()) continue;
+    std::sort(costs.begin(), costs.end());
+    Series series;
+    series.label = s.variants[i].variant;
+    series.colour = render::mev_colour(static_cast<int>(i));
+    series.dashed = i % 2 == 1;
+    const double n = static_cast<double>(costs.size());
+    double below = 0.0;
+    series.x.push_back(0.0);
+    series.y.push_back(0.0);
+    for (std::size_t k = 0; k < costs.size(); ++k) {  // a step at each run
+      series.x.push_back(costs[k]);
+      series.y.push_back(below);
+      below = static_cast<double>(k + 1) / n;
+      series.x.push_back(costs[k]);
+      series.y.push_back(below);
+    }
+    spec.series.push_back(std::move(series));
+  }
+  return plot_svg(spec);
+}
+
+std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows, std::size_t worst,
+                       const std::map<std::size_t, std::string>& links) {
   std::string out = head(fmt::format("sweep {}", s.name));
-  out += fmt::format("<h1>Sweep {}</h1>\n<p class=\"meta\">{} runs; a run collides when two MEVs collide. "
+  out += fmt::format("<h1>Sweep {}</h1>\n<p class=\"meta\">{} runs; a run counts as colliding when an MEV is in a collision (with an MEV, an HDV or an obstacle). "
                      "Intervals: Wilson score, 95 %.</p>\n",
                      html_escape(s.name), s.runs);
   out += "<h2>Variants</h2>\n<table>\n<tr><th>variant</th><th>runs</th><th>runs with an MEV collision</th>"
@@ -173,23 +246,25 @@ std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows,
     }
     out += "</table>\n";
   }
-  std::vector<const SweepRow*> sorted;
-  for (const auto& r : rows) sorted.push_back(&r);
-  std::stable_sort(sorted.begin(), sorted.end(), [](const SweepRow* a, const SweepRow* b) {
-    if (a->score != b->score) return a->score > b->score;
-    return a->index < b->index;
-  });
-  if (sorted.size() > worst) sorted.resize(worst);
+  out += fmt::format("<h2>Plots</h2>\n<div class=\"plots\">\n<img src=\"{}\" alt=\"collision rate per variant with "
+                     "its 95 % interval\">\n<img src=\"{}\" alt=\"distribution of halting cost per variant\">\n"
+                     "</div>\n", kCollisionRatePlot, kHaltingCostPlot);
+  const std::vector<std::size_t> sorted = worst_runs(rows, worst);
   out += fmt::format("<h2>The {} worst runs by score</h2>\n<table>\n<tr><th>scenario</th><th>variant</th>"
                      "<th>score</th><th>collision cost</th><th>halting cost</th><th>collisions</th>"
                      "<th>MEV collisions</th><th>min gap (m)</th><th>speed kept</th><th>lane changes</th></tr>\n",
                      sorted.size());
-  for (const SweepRow* r : sorted) {
+  for (const std::size_t w : sorted) {
+    const SweepRow* r = &rows[w];
+    const auto link = links.find(r->index);
+    const std::string scenario = link == links.end() ? html_escape(r->scenario)
+                                                     : fmt::format("<a href=\"{}\">{}</a>", html_escape(link->second),
+                                                                   html_escape(r->scenario));
     out += fmt::format(
         "<tr><td>{}</td><td>{}</td><td class=\"num\">{:.4g}</td><td class=\"num\">{:.4g}</td>"
         "<td class=\"num\">{:.4g}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{:.3g}</td>"
         "<td class=\"num\">{}</td><td class=\"num\">{}</td></tr>\n",
-        html_escape(r->scenario), html_escape(r->variant), r->score, r->collision_cost, r->halting_cost,
+        scenario, html_escape(r->variant), r->score, r->collision_cost, r->halting_cost,
         r->collisions, r->mev_collisions, r->min_gap_m,
         r->mean_speed_kept ? fmt::format("{:.3f}", *r->mean_speed_kept) : std::string("-"), r->lane_changes);
   }

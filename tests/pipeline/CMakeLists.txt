@@ -7,3 +7,7 @@ dvp_add_test(NAME dvp_pipeline_tests
   LABELS unit)
 target_compile_definitions(dvp_pipeline_tests PRIVATE DVP_BINARY="$<TARGET_FILE:dvp>")
 add_dependencies(dvp_pipeline_tests dvp)
+if(DVP_HAVE_MPI)
+  find_program(DVP_MPIEXEC NAMES mpirun mpiexec REQUIRED)
+  target_compile_definitions(dvp_pipeline_tests PRIVATE DVP_MPIRUN="${DVP_MPIEXEC}")
+endif()

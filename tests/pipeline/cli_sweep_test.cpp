@@ -68,26 +68,44 @@ constexpr int kRuns = 8;  // (3 files + 1 generated) x 2 variants
 
 TEST_F(CliSweep, SameResultsForAnyJobsAndResumeRedoesNothing) {
   const fs::path a = dir_ / "a", b = dir_ / "b";
-  const Result ra = run(fmt::format("sweep '{}' -o '{}' --jobs 1", spec_, a.string()));
+  const Result ra = run(fmt::format("sweep '{}' -o '{}' --jobs 1 --worst 2", spec_, a.string()));
   ASSERT_EQ(ra.code, 0) << ra.err;
-  const Result rb = run(fmt::format("sweep '{}' -o '{}' --jobs 2", spec_, b.string()));
+  const Result rb = run(fmt::format("sweep '{}' -o '{}' --jobs 2 --worst 0", spec_, b.string()));
   ASSERT_EQ(rb.code, 0) << rb.err;
   const std::string csv = read(a / "results.csv");
   EXPECT_EQ(count(csv, "\n"), kRuns + 1) << csv;
   EXPECT_EQ(without_wall(csv), without_wall(read(b / "results.csv")));
   EXPECT_EQ(read(a / "summary.json"), read(b / "summary.json"));
-  EXPECT_EQ(count(ra.err, "sweep: ["), kRuns) << ra.err;
-  EXPECT_NE(ra.err.find(fmt::format("sweep: [{0}/{0}] ", kRuns)), std::string::npos) << ra.err;
+  EXPECT_EQ(count(ra.err, "sweep: run ["), kRuns) << ra.err;
+  EXPECT_NE(ra.err.find(fmt::format("sweep: run [{0}/{0}] ", kRuns)), std::string::npos) << ra.err;
   EXPECT_NE(csv.find("\nfig1_two_mevs,dvp,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\ngen_1_"), std::string::npos) << csv;
-  EXPECT_NE(read(a / "index.html").find("worst runs by score"), std::string::npos);
+  // The page: its two plots beside it, and the two worst runs linked to their
+  // use-case pages (video, run.json) drawn through the report pipeline.
+  const std::string page = read(a / "index.html");
+  EXPECT_NE(page.find("The 2 worst runs by score"), std::string::npos);
+  EXPECT_NE(read(a / "collision_rate.svg").find("<svg"), std::string::npos);
+  EXPECT_NE(read(a / "halting_cost.svg").find("<svg"), std::string::npos);
+  EXPECT_EQ(count(page, "<a href=\"run-"), 2) << page;
+  EXPECT_EQ(count(page, ".html\">"), 2) << page;
+  int pages = 0;
+  for (const auto& e : fs::directory_iterator(a)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind("run-", 0) != 0 || e.path().extension() != ".html") continue;
+    ++pages;
+    EXPECT_NE(page.find("href=\"" + n + "\""), std::string::npos) << n;
+    EXPECT_TRUE(fs::is_regular_file(a / e.path().stem() / "video.mp4")) << n;
+    EXPECT_TRUE(fs::is_regular_file(a / e.path().stem() / "run.json")) << n;
+  }
+  EXPECT_EQ(pages, 2);
+  EXPECT_NE(ra.err.find("sweep: page [2/2] "), std::string::npos) << ra.err;
   EXPECT_NE(ra.out.find("dvp: MEV collision rate "), std::string::npos) << ra.out;
 
   // A resumed sweep on a complete folder runs nothing and writes the same table.
   const auto mtime = fs::last_write_time(a / "runs" / "0.json");
-  const Result rr = run(fmt::format("sweep '{}' -o '{}' --jobs 2 --resume", spec_, a.string()));
+  const Result rr = run(fmt::format("sweep '{}' -o '{}' --jobs 2 --resume --worst 0", spec_, a.string()));
   ASSERT_EQ(rr.code, 0) << rr.err;
-  EXPECT_EQ(count(rr.err, "sweep: ["), 0) << rr.err;
+  EXPECT_EQ(count(rr.err, "sweep: run ["), 0) << rr.err;
   EXPECT_NE(rr.err.find(fmt::format("{0} of {0} runs already done", kRuns)), std::string::npos) << rr.err;
   EXPECT_EQ(read(a / "results.csv"), csv);
   EXPECT_EQ(fs::last_write_time(a / "runs" / "0.json"), mtime);
@@ -95,35 +113,74 @@ TEST_F(CliSweep, SameResultsForAnyJobsAndResumeRedoesNothing) {
   // Two runs lost: only those are redone.
   fs::remove(a / "runs" / "3.json");
   fs::remove(a / "runs" / "6.json");
-  const Result rp = run(fmt::format("sweep '{}' -o '{}' --resume", spec_, a.string()));
+  const Result rp = run(fmt::format("sweep '{}' -o '{}' --resume --worst 0", spec_, a.string()));
   ASSERT_EQ(rp.code, 0) << rp.err;
-  EXPECT_EQ(count(rp.err, "sweep: ["), 2) << rp.err;
+  EXPECT_EQ(count(rp.err, "sweep: run ["), 2) << rp.err;
   EXPECT_EQ(without_wall(read(a / "results.csv")), without_wall(csv));
 }
 
 TEST_F(CliSweep, ShardsMergeIntoTheWholeSweep) {
   const fs::path whole = dir_ / "whole", s0 = dir_ / "s0", s1 = dir_ / "s1", s2 = dir_ / "s2", merged = dir_ / "m";
-  ASSERT_EQ(run(fmt::format("sweep '{}' -o '{}'", spec_, whole.string())).code, 0);
+  ASSERT_EQ(run(fmt::format("sweep '{}' -o '{}' --worst 0", spec_, whole.string())).code, 0);
   // Shard 0 resumes from a copy of the whole sweep: it runs nothing and keeps only its runs.
   fs::copy(whole, s0, fs::copy_options::recursive);
-  const Result r0 = run(fmt::format("sweep '{}' -o '{}' --shard 0/3 --resume", spec_, s0.string()));
+  const Result r0 = run(fmt::format("sweep '{}' -o '{}' --shard 0/3 --resume --worst 0", spec_, s0.string()));
   ASSERT_EQ(r0.code, 0) << r0.err;
-  EXPECT_EQ(count(r0.err, "sweep: ["), 0) << r0.err;
+  EXPECT_EQ(count(r0.err, "sweep: run ["), 0) << r0.err;
   for (int i = 1; i < 3; ++i) {
-    const Result r = run(fmt::format("sweep '{}' -o '{}' --shard {}/3", spec_, (dir_ / fmt::format("s{}", i)).string(), i));
+    const Result r =
+        run(fmt::format("sweep '{}' -o '{}' --shard {}/3 --worst 0", spec_, (dir_ / fmt::format("s{}", i)).string(), i));
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(count(r.err, "sweep: ["), i == 1 ? 3 : 2) << r.err;
+    EXPECT_EQ(count(r.err, "sweep: run ["), i == 1 ? 3 : 2) << r.err;
   }
   EXPECT_EQ(count(read(s0 / "results.csv"), "\n"), 1 + 3);  // runs 0, 3, 6
   EXPECT_EQ(std::distance(fs::directory_iterator(s0 / "runs"), fs::directory_iterator()), 3);
-  const Result missing = run(fmt::format("sweep merge '{}' '{}' -o '{}'", s0.string(), s1.string(), merged.string()));
+  const Result missing =
+      run(fmt::format("sweep merge '{}' '{}' -o '{}' --worst 0", s0.string(), s1.string(), merged.string()));
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.err.find("run 2 ("), std::string::npos) << missing.err;
   const Result m =
-      run(fmt::format("sweep merge '{}' '{}' '{}' -o '{}'", s0.string(), s1.string(), s2.string(), merged.string()));
+      run(fmt::format("sweep merge '{}' '{}' '{}' -o '{}' --worst 1", s0.string(), s1.string(), s2.string(), merged.string()));
   ASSERT_EQ(m.code, 0) << m.err;
   EXPECT_EQ(without_wall(read(merged / "results.csv")), without_wall(read(whole / "results.csv")));
   EXPECT_EQ(read(merged / "summary.json"), read(whole / "summary.json"));
+  // The merged folder draws the worst run from its copy of the generated scenario.
+  EXPECT_TRUE(fs::is_regular_file(merged / "scenarios" / "gen_1_00000.toml"));
+  EXPECT_EQ(count(read(merged / "index.html"), "<a href=\"run-"), 1);
+  // Other weights than the shards had would draw a page that contradicts the table.
+  const Result other = run(fmt::format("sweep merge '{}' '{}' '{}' -o '{}' --worst 1 --set duration_s=2", s0.string(),
+                                       s1.string(), s2.string(), merged.string()));
+  EXPECT_EQ(other.code, 2);
+  EXPECT_EQ(other.err, "dvp: --set: not taken by sweep merge: each run's overrides are in its shard's run file\n");
+}
+
+// `mpirun -np 2 dvp sweep` on loopback: the same table as one process, written by rank 0.
+TEST_F(CliSweep, MpiRanksGiveTheSameResults) {
+#ifndef DVP_MPIRUN
+  GTEST_SKIP() << "built without OpenMPI (scripts/install-deps.sh installs libopenmpi-dev)";
+#else
+  // Two ranks on one machine of two cores or fewer need --oversubscribe; root needs
+  // mpirun's explicit consent.
+  const std::string mpirun = fmt::format("'{}' -np 2 --oversubscribe{} '{}'", DVP_MPIRUN,
+                                         ::geteuid() == 0 ? " --allow-run-as-root" : "", DVP_BINARY);
+  const fs::path one = dir_ / "one", two = dir_ / "two";
+  ASSERT_EQ(run(fmt::format("sweep '{}' -o '{}' --jobs 1 --worst 0", spec_, one.string())).code, 0);
+  const Result r =
+      dvp::test::run_command(fmt::format("{} sweep '{}' -o '{}' --jobs 1 --worst 1", mpirun, spec_, two.string()));
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_EQ(without_wall(read(two / "results.csv")), without_wall(read(one / "results.csv")));
+  EXPECT_EQ(read(two / "summary.json"), read(one / "summary.json"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(two / "runs"), fs::directory_iterator()), kRuns);
+  EXPECT_EQ(count(r.out, "dvp: MEV collision rate "), 1) << r.out;  // rank 0 alone prints
+  // A bad override is one line, from rank 0, and the job's exit code is 2.
+  std::ofstream(dir_ / "lanes.toml") << fmt::format("scenarios = [\"{}/fig1_two_mevs.toml\"]\n[variants.wide]\n\"road.lanes\" = 99\n",
+                                                    (fs::path(DVP_SOURCE_DIR) / "scenarios").string());
+  const Result bad = dvp::test::run_command(
+      fmt::format("{} sweep '{}' -o '{}'", mpirun, (dir_ / "lanes.toml").string(), (dir_ / "o").string()));
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_EQ(count(bad.err, "dvp: "), 1) << bad.err;
+  EXPECT_NE(bad.err.find("'lanes' must be an integer in 1..16, got 99"), std::string::npos) << bad.err;
+#endif
 }
 
 TEST_F(CliSweep, BadInputIsOneLineWithExitCode2) {

@@ -1,6 +1,6 @@
 #pragma once
-// Runs the built `dvp` with `args` (shell words): exit code, stdout and stderr. Shared by
-// the pipeline's command-line tests.
+// Runs the built `dvp` with `args` (shell words), or any command line: exit code, stdout
+// and stderr. Shared by the pipeline's command-line tests.
 #include <fmt/format.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -20,11 +20,12 @@ struct DvpRun {
   std::string err;
 };
 
-inline DvpRun run_dvp(const std::string& args) {
+// `command` (a shell command line) with its stdout and stderr.
+inline DvpRun run_command(const std::string& command) {
   static int counter = 0;
   const std::filesystem::path err_file =
       std::filesystem::temp_directory_path() / fmt::format("dvp-pipeline-cli-err-{}-{}", ::getpid(), counter++);
-  const std::string cmd = fmt::format("'{}' {} 2>'{}'", DVP_BINARY, args, err_file.string());
+  const std::string cmd = fmt::format("{} 2>'{}'", command, err_file.string());
   DvpRun r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (pipe == nullptr) return r;
@@ -37,5 +38,7 @@ inline DvpRun run_dvp(const std::string& args) {
   std::filesystem::remove(err_file);
   return r;
 }
+
+inline DvpRun run_dvp(const std::string& args) { return run_command(fmt::format("'{}' {}", DVP_BINARY, args)); }
 
 }  // namespace dvp::test

@@ -21,6 +21,9 @@ class InputError : public std::runtime_error {
   // escaped (printable.hpp), so the message is always one line.
   InputError(const std::string& where, const std::string& what)
       : std::runtime_error(escape_control(fmt::format("{}: {}", where, what))) {}
+  // The message of an InputError thrown elsewhere (another MPI rank), passed on as is.
+  struct Relayed {};
+  InputError(Relayed, const std::string& message) : std::runtime_error(escape_control(message)) {}
 };
 
 // A check that ran fine on good input but failed (a golden image drifted, a budget was

@@ -6,7 +6,8 @@
 // function weights."
 //
 // Candidates 0, 1, 2, ... under the seed are drawn in order; each is simulated (one
-// thread; the result does not depend on it) and kept when its outcome score (IV.B.2:
+// thread each, `jobs` candidates at a time and, under mpirun, over the ranks: batch.hpp;
+// the result does not depend on either) and kept when its outcome score (IV.B.2:
 // collision cost + halting cost eq. 7) is at least kTrivialScore. The file of candidate
 // i is named gen_<seed>_<i>.toml and its bytes depend on (seed, i) only, so the first
 // k files are the same whatever the count.
@@ -39,6 +40,7 @@ struct GenerateOptions {
   std::uint64_t seed = 0;
   std::filesystem::path out_dir;
   bool keep_trivial = false;  // write the first `count` candidates without simulating
+  int jobs = 0;               // candidates simulated at once (0: all cores)
   // `dvp generate` keeps these at their defaults; tests move them.
   double trivial_score = kTrivialScore;
   std::uint64_t max_candidates_per_file = kMaxCandidatesPerFile;
@@ -49,6 +51,7 @@ struct GeneratedFile {
   std::uint64_t index = 0;  // the candidate's index under the seed
   bool scored = false;      // false with keep_trivial (not simulated)
   double score = 0.0;
+  std::string toml_text;  // the file's bytes (every rank has them; rank 0 writes the file)
 };
 
 struct GenerateSummary {
@@ -58,7 +61,7 @@ struct GenerateSummary {
 };
 
 // Writes `count` scenario files into out_dir (created if missing; each written
-// atomically), calling `written` after each. InputError for a count outside
+// atomically; under mpirun by rank 0 only), calling `written` after each, in order. InputError for a count outside
 // 1..kMaxCount, an out_dir that is not a folder, or when max_candidates_per_file x count
 // candidates give fewer than `count` non-trivial ones.
 GenerateSummary generate_scenarios(const GenerateOptions& options,

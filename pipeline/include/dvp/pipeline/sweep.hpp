@@ -1,9 +1,11 @@
 #pragma once
 // `dvp sweep SPEC.toml -o DIR` as a library call: every scenario x variant of a sweep
-// spec (README "Sweeps"), run on worker threads in a fixed order, tabulated by
-// reports/sweep.hpp into DIR/results.csv, summary.json and index.html. Each finished
-// run is also kept as DIR/runs/<index>.json so --resume skips it and `dvp sweep merge`
-// can combine shard folders.
+// spec (README "Sweeps"), run on worker threads and, under mpirun, over the ranks
+// (batch.hpp) in a fixed order, tabulated by reports/sweep.hpp into DIR/results.csv,
+// summary.json and index.html, with the worst runs as use-case pages (video, plots)
+// beside it. Each finished run is also kept as DIR/runs/<index>.json so --resume skips
+// it and `dvp sweep merge` can combine shard folders. Under mpirun rank 0 writes
+// everything; the other ranks only simulate.
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -41,6 +43,7 @@ struct SweepOptions {
   bool resume = false;
   std::size_t shard_index = 0;
   std::size_t shard_count = 1;
+  std::size_t worst = 5;  // runs shown as use-case pages (highest score first); 0: none
   sim::LoadOptions load;  // --weights, --max-work, --set (before the variant's overrides)
 };
 
@@ -52,13 +55,23 @@ struct SweepResult {
   reports::SweepSummary summary;
 };
 
-// `progress` gets one line per finished run ("sweep: [k/N] scenario variant: score S").
-SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options,
-                      const std::function<void(const std::string&)>& progress);
+// Where a sweep is, for a progress bar or plain lines: `done` of `total` in a stage.
+struct SweepProgress {
+  std::string stage;  // "generate" (scenarios kept), "resume" (runs found done), "run", "page"
+  std::size_t done = 0;
+  std::size_t total = 0;
+  std::string item;  // the last one: a scenario, "scenario variant", or the folder
+};
+using SweepProgressFn = std::function<void(const SweepProgress&)>;
 
-// Combines shard folders into `out_dir`; InputError when they are of different sweeps,
-// overlap, or leave runs out.
-SweepResult merge_sweeps(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out_dir);
+// `progress` is called on rank 0 only, one call at a time.
+SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const SweepProgressFn& progress = {});
+
+// Combines shard folders into options.out_dir (and draws the worst runs' pages with
+// options.load, which must be what the shards had); InputError when they are of
+// different sweeps, overlap, or leave runs out.
+SweepResult merge_sweeps(const std::vector<std::filesystem::path>& dirs, const SweepOptions& options,
+                         const SweepProgressFn& progress = {});
 
 // "i/n" with 0 <= i < n; InputError naming --shard otherwise.
 std::pair<std::size_t, std::size_t> parse_shard(const std::string& text);

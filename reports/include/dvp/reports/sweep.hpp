@@ -1,6 +1,7 @@
 #pragma once
 // `dvp sweep` outputs from the rows it is handed (values in, text out): results.csv,
 // summary.json and index.html. The pipeline runs the scenarios; this only tabulates.
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -76,8 +77,20 @@ inline constexpr const char* kSweepCsvHeader =
 // Header and one line per row, in the order given; numbers shortest round-trip.
 std::string sweep_csv(const std::vector<SweepRow>& rows);
 std::string sweep_summary_json(const SweepSummary& summary);
-// The summary as tables and the `worst` runs by score (highest first, ties by index).
-std::string sweep_page(const SweepSummary& summary, const std::vector<SweepRow>& rows, std::size_t worst = 10);
+// Positions in `rows` of the `count` worst runs: highest score first, ties by index.
+std::vector<std::size_t> worst_runs(const std::vector<SweepRow>& rows, std::size_t count);
+
+// The summary as tables and SVG plots (collision rate with its interval, the
+// distribution of halting cost per variant), and the `worst` runs by score, each linked
+// to its use-case page where `links` (row index -> page) has one.
+std::string sweep_page(const SweepSummary& summary, const std::vector<SweepRow>& rows, std::size_t worst = 10,
+                       const std::map<std::size_t, std::string>& links = {});
+
+// The plots of the page, as SVG text, which it shows from these files beside it.
+inline constexpr const char* kCollisionRatePlot = "collision_rate.svg";
+inline constexpr const char* kHaltingCostPlot = "halting_cost.svg";
+std::string collision_rate_svg(const SweepSummary& summary);
+std::string halting_cost_svg(const SweepSummary& summary, const std::vector<SweepRow>& rows);
 
 // "n/a", "0.2366" style: the interval printed for people.
 std::string format_rate(const VariantSummary& v);

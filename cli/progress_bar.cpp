@@ -1,0 +1,77 @@
+#include "progress_bar.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "dvp/base/printable.hpp"
+
+namespace dvp::cli {
+
+namespace {
+
+bool stderr_is_terminal() {
+  const char* term = std::getenv("TERM");
+  return ::isatty(STDERR_FILENO) == 1 && !(term && std::strcmp(term, "dumb") == 0);
+}
+
+}  // namespace
+
+std::string format_duration(double seconds) {
+  const long s = std::lround(std::max(0.0, seconds));
+  if (s >= 3600) return fmt::format("{}h{:02}m", s / 3600, (s % 3600) / 60);
+  if (s >= 60) return fmt::format("{}m{:02}s", s / 60, s % 60);
+  return fmt::format("{}s", s);
+}
+
+ProgressBar::ProgressBar() : terminal_(stderr_is_terminal()) {}
+
+ProgressBar::~ProgressBar() { finish_line(); }
+
+void ProgressBar::finish_line() {
+  if (open_) std::fputc('\n', stderr);
+  open_ = false;
+}
+
+void ProgressBar::update(const std::string& stage, std::size_t done, std::size_t total, const std::string& item) {
+  const auto now = std::chrono::steady_clock::now();
+  if (stage != stage_) {
+    finish_line();
+    stage_ = stage;
+    stage_start_ = now;
+    stage_first_ = done > 0 ? done - 1 : 0;
+    last_draw_ = {};
+  }
+  const std::string what = escape_control(item);
+  if (!terminal_) {
+    fmt::print(stderr, "sweep: {} [{}/{}] {}\n", stage, done, total, what);
+    std::fflush(stderr);
+    return;
+  }
+  const bool last = done >= total;
+  if (!last && now - last_draw_ < std::chrono::milliseconds(100)) return;
+  last_draw_ = now;
+  const double elapsed = std::chrono::duration<double>(now - stage_start_).count();
+  const double rate = elapsed > 0.0 ? static_cast<double>(done - stage_first_) / elapsed : 0.0;
+  const std::size_t width = 30;
+  const std::size_t filled = total ? std::min(width, done * width / total) : width;
+  std::string line = fmt::format("{:<8} [{}{}] {}/{}", stage, std::string(filled, '#'), std::string(width - filled, '.'),
+                                 done, total);
+  if (rate > 0.0) {
+    line += fmt::format("  {:.1f}/s", rate);
+    if (!last) line += "  ETA " + format_duration(static_cast<double>(total - done) / rate);
+  }
+  line += "  " + what.substr(0, 40);
+  // \r back to the start, \033[K clears what a longer previous line left.
+  fmt::print(stderr, "\r{}\033[K", line);
+  std::fflush(stderr);
+  open_ = true;
+  if (last) finish_line();
+}
+
+}  // namespace dvp::cli
