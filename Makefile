@@ -32,6 +32,7 @@ bench: build
 	bench/peers/render_side_by_side.sh $(BUILD)
 	bench/peers/compare_peers.sh $(BUILD)
 	$(BUILD)/bench/dvp_bench_reports
+	bench/sweep_throughput.sh $(BUILD)
 
 # The whole ctest suite again, built by gcc with AddressSanitizer (leaks included) and
 # UBSan; any report fails its test. Leaks inside third-party libraries only are

@@ -29,6 +29,12 @@ std::string format_duration(double seconds) {
   return fmt::format("{}s", s);
 }
 
+std::string bar_cells(double fraction, int width) {
+  const int filled = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * width);
+  return fmt::format("[{}{}]", std::string(static_cast<std::size_t>(filled), '#'),
+                     std::string(static_cast<std::size_t>(width - filled), '.'));
+}
+
 ProgressBar::ProgressBar() : terminal_(stderr_is_terminal()) {}
 
 ProgressBar::~ProgressBar() { finish_line(); }
@@ -58,10 +64,8 @@ void ProgressBar::update(const std::string& stage, std::size_t done, std::size_t
   last_draw_ = now;
   const double elapsed = std::chrono::duration<double>(now - stage_start_).count();
   const double rate = elapsed > 0.0 ? static_cast<double>(done - stage_first_) / elapsed : 0.0;
-  const std::size_t width = 30;
-  const std::size_t filled = total ? std::min(width, done * width / total) : width;
-  std::string line = fmt::format("{:<8} [{}{}] {}/{}", stage, std::string(filled, '#'), std::string(width - filled, '.'),
-                                 done, total);
+  const double fraction = total ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
+  std::string line = fmt::format("{:<8} {} {}/{}", stage, bar_cells(fraction, 30), done, total);
   if (rate > 0.0) {
     line += fmt::format("  {:.1f}/s", rate);
     if (!last) line += "  ETA " + format_duration(static_cast<double>(total - done) / rate);

@@ -32,4 +32,7 @@ class ProgressBar {
 // "1h02m", "2m13s", "9s".
 std::string format_duration(double seconds);
 
+// "[#######.......]": `fraction` (clamped to 0..1) of `width` cells filled.
+std::string bar_cells(double fraction, int width);
+
 }  // namespace dvp::cli

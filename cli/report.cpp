@@ -28,16 +28,12 @@
 #include "dvp/reports/video_writer.hpp"
 #include "frame_args.hpp"
 #include "option_checks.hpp"
+#include "progress_bar.hpp"
 #include "scenario_args.hpp"
 
 namespace dvp::cli {
 namespace fs = std::filesystem;
 namespace {
-
-std::string clock_text(double seconds) {
-  const long s = std::lround(std::max(0.0, seconds));
-  return fmt::format("{}:{:02d}", s / 60, s % 60);
-}
 
 // Turns ProgressEvents into a redrawn bar (terminal) or one line per stage change.
 class ProgressPrinter {
@@ -63,20 +59,17 @@ class ProgressPrinter {
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     if (tty_) {
-      constexpr int kWidth = 28;
-      const int filled = static_cast<int>(overall * kWidth);
       const std::string eta =
-          overall > 0.02 ? clock_text(elapsed * (1.0 - overall) / overall) : std::string("--:--");
-      std::string line = fmt::format("\r[{}{}] {:3.0f}% {}/{} {}: {} ETA {}",
-                                     std::string(filled, '#'), std::string(kWidth - filled, '.'),
-                                     100.0 * overall, finished, e.total, escape_control(e.item), e.stage, eta);
+          overall > 0.02 ? format_duration(elapsed * (1.0 - overall) / overall) : std::string("--");
+      std::string line = fmt::format("\r{} {:3.0f}% {}/{} {}: {} ETA {}", bar_cells(overall, 28), 100.0 * overall,
+                                     finished, e.total, escape_control(e.item), e.stage, eta);
       if (line.size() < last_width_) line += std::string(last_width_ - line.size(), ' ');
       last_width_ = line.size();
       std::fputs(line.c_str(), stderr);
       std::fflush(stderr);
     } else if (stage_changed) {
       fmt::print(stderr, "report: [{}/{}] {}: {} ({} elapsed)\n", e.index + 1, e.total,
-                 escape_control(e.item), e.stage, clock_text(elapsed));
+                 escape_control(e.item), e.stage, format_duration(elapsed));
     }
   }
 

@@ -2,7 +2,7 @@
 # `dvp report` / `dvp video` / `dvp frames` commands run as programs.
 dvp_add_test(NAME dvp_pipeline_tests
   SOURCES report_test.cpp report_golden_test.cpp cli_report_test.cpp cli_tree_test.cpp tree_test.cpp
-    generate_test.cpp cli_generate_test.cpp sweep_test.cpp cli_sweep_test.cpp
+    generate_test.cpp cli_generate_test.cpp sweep_test.cpp cli_sweep_test.cpp batch_test.cpp
   LIBS dvp::pipeline
   LABELS unit)
 target_compile_definitions(dvp_pipeline_tests PRIVATE DVP_BINARY="$<TARGET_FILE:dvp>")

@@ -139,3 +139,42 @@ TEST_F(GenerateScenarios, BadInputIsOneInputError) {
 
 }  // namespace
 }  // namespace dvp::pipeline
+
+namespace dvp::pipeline {
+namespace {
+
+// Candidates are scored a batch at a time (16 here, fewer than the draws needed) on
+// `jobs` threads: the files kept, their scores and the summary are the same for 1 and 2.
+TEST(GenerateJobs, SameFilesForAnyJobs) {
+  const fs::path dir = fs::temp_directory_path() / fmt::format("dvp-generate-jobs-{}", ::getpid());
+  fs::remove_all(dir);
+  std::vector<std::vector<GeneratedFile>> kept;
+  std::vector<GenerateSummary> summaries;
+  for (const int jobs : {1, 2}) {
+    GenerateOptions o;
+    o.count = 10;
+    o.seed = 3;
+    o.jobs = jobs;
+    o.out_dir = dir / fmt::format("j{}", jobs);
+    std::vector<GeneratedFile> files;
+    summaries.push_back(generate_scenarios(o, [&](const GeneratedFile& f) { files.push_back(f); }));
+    kept.push_back(files);
+  }
+  ASSERT_EQ(kept[0].size(), 10u);
+  EXPECT_GT(summaries[0].skipped, 0u);
+  for (std::size_t j = 1; j < kept.size(); ++j) {
+    EXPECT_EQ(summaries[j].candidates, summaries[0].candidates);
+    EXPECT_EQ(summaries[j].skipped, summaries[0].skipped);
+    ASSERT_EQ(kept[j].size(), kept[0].size());
+    for (std::size_t k = 0; k < kept[0].size(); ++k) {
+      EXPECT_EQ(kept[j][k].index, kept[0][k].index);
+      EXPECT_EQ(kept[j][k].score, kept[0][k].score);
+      EXPECT_EQ(kept[j][k].toml_text, kept[0][k].toml_text);
+      EXPECT_EQ(read_text(kept[j][k].file), kept[0][k].toml_text);
+    }
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace dvp::pipeline

@@ -27,3 +27,20 @@ else()
 endif()
 set_tests_properties(dvp_reports_browser PROPERTIES FIXTURES_REQUIRED dvp_browser_report LABELS browser
                      TIMEOUT 180)
+
+# The same checks on a sweep page (its plots, and the worst run's use-case page with video).
+set(DVP_BROWSER_SWEEP ${CMAKE_CURRENT_BINARY_DIR}/browser-sweep)
+add_test(NAME dvp_reports_browser_sweep_run
+         COMMAND $<TARGET_FILE:dvp> sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/browser_sweep.toml
+                 -o ${DVP_BROWSER_SWEEP} --worst 1 --jobs 1)
+set_tests_properties(dvp_reports_browser_sweep_run PROPERTIES FIXTURES_SETUP dvp_browser_sweep LABELS browser
+                     TIMEOUT 300)
+if(DVP_NODE)
+  add_test(NAME dvp_reports_browser_sweep
+           COMMAND ${DVP_NODE} check_report.js ${DVP_BROWSER_SWEEP} ${CMAKE_CURRENT_BINARY_DIR}/browser-sweep-shots
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/browser)
+else()
+  add_test(NAME dvp_reports_browser_sweep COMMAND ${CMAKE_COMMAND} -E false)
+endif()
+set_tests_properties(dvp_reports_browser_sweep PROPERTIES FIXTURES_REQUIRED dvp_browser_sweep LABELS browser
+                     TIMEOUT 180)

@@ -1,6 +1,7 @@
 #!/usr/bin/env node
-// Opens a dvp report in Debian's Chromium (/usr/bin/chromium, headless; never a
-// downloaded browser) through playwright-core, from file://, and checks:
+// Opens a dvp report or a dvp sweep folder (its page links to use-case pages too) in
+// Debian's Chromium (/usr/bin/chromium, headless; never a downloaded browser) through
+// playwright-core, from file://, and checks:
 //   - no console errors or page errors, no failed requests, on index.html and one
 //     use-case page;
 //   - every <img> loaded (naturalWidth > 0);
