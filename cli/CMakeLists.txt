@@ -13,3 +13,6 @@ add_executable(dvp
 )
 target_link_libraries(dvp PRIVATE dvp::pipeline dvp_options CLI11::CLI11 fmt::fmt)
 target_compile_definitions(dvp PRIVATE DVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TARGET dvp_mpi)
+  add_dependencies(dvp dvp_mpi)  # loaded beside dvp under mpirun (pipeline/src/ranks.cpp)
+endif()

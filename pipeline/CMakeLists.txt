@@ -26,12 +26,17 @@ target_include_directories(dvp_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_link_libraries(dvp_pipeline PUBLIC dvp::sim dvp::render dvp::golden dvp::reports
                       PRIVATE dvp_options PkgConfig::PIPELINE_LIBS PkgConfig::TOMLPP nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 # OpenMPI (Debian's libopenmpi-dev, in scripts/install-deps.sh): `mpirun -np K dvp sweep`
-# spreads runs over ranks (ranks.hpp). Without it dvp builds and runs as one rank.
+# spreads runs over ranks (ranks.hpp). Only libdvp_mpi.so links it, written beside the
+# dvp executable and loaded by ranks.cpp when mpirun started the process, so plain
+# `dvp` never loads libmpi. Without OpenMPI, dvp builds and runs as one rank.
 find_package(MPI COMPONENTS C)
+target_link_libraries(dvp_pipeline PRIVATE ${CMAKE_DL_LIBS})
 if(MPI_C_FOUND)
-  target_link_libraries(dvp_pipeline PRIVATE MPI::MPI_C)
+  add_library(dvp_mpi MODULE src/mpi_plugin.cpp)
+  target_link_libraries(dvp_mpi PRIVATE MPI::MPI_C dvp_options)
   # The C API only: mpi.h in C++ would pull in the long-deprecated C++ bindings.
-  target_compile_definitions(dvp_pipeline PRIVATE DVP_HAVE_MPI OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+  target_compile_definitions(dvp_mpi PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+  set_target_properties(dvp_mpi PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/cli)
 endif()
 set(DVP_HAVE_MPI ${MPI_C_FOUND} PARENT_SCOPE)
 target_compile_definitions(dvp_pipeline PRIVATE

@@ -1,18 +1,14 @@
 #include "dvp/pipeline/ranks.hpp"
 
+#include <dlfcn.h>
+#include <fmt/format.h>
+
 #include <cstdlib>
-
-#ifdef DVP_HAVE_MPI
-#include <mpi.h>
-
+#include <filesystem>
 #include <limits>
-#include <mutex>
 #include <stdexcept>
-#endif
 
 namespace dvp::pipeline {
-
-#ifdef DVP_HAVE_MPI
 
 namespace {
 
@@ -22,23 +18,50 @@ bool launched_by_mpirun() {
   return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMIX_RANK") || std::getenv("PMI_RANK");
 }
 
-void finalize() {
-  int finalized = 0;
-  MPI_Finalized(&finalized);
-  if (!finalized) MPI_Finalize();
+// libdvp_mpi.so (mpi_plugin.cpp), beside the dvp executable; loaded once, kept to exit.
+struct Plugin {
+  int (*start)(int*, int*) = nullptr;
+  void (*finish)() = nullptr;
+  int (*lengths)(int, int*) = nullptr;
+  int (*bytes)(const char*, int, char*, const int*, const int*) = nullptr;
+};
+
+template <class F>
+void bind(void* lib, const char* name, F& f) {
+  f = reinterpret_cast<F>(::dlsym(lib, name));
+  if (!f) throw std::runtime_error(fmt::format("libdvp_mpi.so has no {}", name));
 }
+
+Plugin load_plugin() {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const auto file = (ec ? std::filesystem::path() : exe.parent_path()) / "libdvp_mpi.so";
+  // RTLD_GLOBAL: OpenMPI's own components, which it loads in turn, resolve libmpi's symbols.
+  void* lib = ::dlopen(file.c_str(), RTLD_NOW | RTLD_GLOBAL);
+  if (!lib) {
+    const char* why = ::dlerror();
+    throw std::runtime_error(fmt::format("under mpirun, but cannot load {}: {} (built without OpenMPI?)",
+                                         file.string(), why ? why : "?"));
+  }
+  Plugin p;
+  bind(lib, "dvp_mpi_start", p.start);
+  bind(lib, "dvp_mpi_finish", p.finish);
+  bind(lib, "dvp_mpi_allgather_lengths", p.lengths);
+  bind(lib, "dvp_mpi_allgather_bytes", p.bytes);
+  return p;
+}
+
+Plugin* plugin = nullptr;
+
+void finish() { plugin->finish(); }
 
 Ranks start() {
   if (!launched_by_mpirun()) return {};
-  int provided = 0;
-  // Only the main thread calls MPI; worker threads only simulate.
-  if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS) {
-    throw std::runtime_error("MPI_Init_thread failed");
-  }
-  std::atexit(finalize);
+  static Plugin loaded = load_plugin();
+  plugin = &loaded;
   Ranks r;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r.rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &r.size);
+  if (plugin->start(&r.rank, &r.size) != 0) throw std::runtime_error("MPI_Init_thread failed");
+  std::atexit(finish);
   return r;
 }
 
@@ -59,7 +82,7 @@ std::vector<std::string> allgather(const std::string& mine) {
   }
   const int length = static_cast<int>(mine.size());
   std::vector<int> lengths(static_cast<std::size_t>(me.size));
-  MPI_Allgather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  if (plugin->lengths(length, lengths.data()) != 0) throw std::runtime_error("MPI_Allgather failed");
   std::vector<int> offsets(lengths.size());
   long long total = 0;
   for (std::size_t r = 0; r < lengths.size(); ++r) {
@@ -68,21 +91,14 @@ std::vector<std::string> allgather(const std::string& mine) {
   }
   if (total > std::numeric_limits<int>::max()) throw std::runtime_error("allgather: over 2 GiB in all");
   std::string all(static_cast<std::size_t>(total), '\0');
-  MPI_Allgatherv(mine.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR,
-                 MPI_COMM_WORLD);
+  if (plugin->bytes(mine.data(), length, all.data(), lengths.data(), offsets.data()) != 0) {
+    throw std::runtime_error("MPI_Allgatherv failed");
+  }
   std::vector<std::string> out;
   for (std::size_t r = 0; r < lengths.size(); ++r) {
     out.push_back(all.substr(static_cast<std::size_t>(offsets[r]), static_cast<std::size_t>(lengths[r])));
   }
   return out;
 }
-
-#else
-
-Ranks ranks() { return {}; }
-bool is_secondary_rank() { return false; }
-std::vector<std::string> allgather(const std::string& mine) { return {mine}; }
-
-#endif
 
 }  // namespace dvp::pipeline
