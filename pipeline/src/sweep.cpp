@@ -443,6 +443,14 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const 
     }
     todo.push_back(mine.size() - 1);
   }
+  if (ranks().size > 1) {
+    // What is left to run is what rank 0 found on its disk; the other ranks (perhaps on
+    // machines without that disk) take its list, so all run the same batch.
+    nlohmann::json left = nlohmann::json::array();
+    for (const std::size_t m : todo) left.push_back(m);
+    todo = nlohmann::json::parse(allgather(left.dump()).front()).get<std::vector<std::size_t>>();
+    result.resumed = mine.size() - todo.size();
+  }
   if (primary) remove_stale_runs(options.out_dir, mine, rows);
   // Every scenario x variant to run is loaded first, so a bad override is reported
   // before anything runs (and always the same one, on every rank).
@@ -487,12 +495,12 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const 
     }
   }
   result.done = todo.size();
+  if (!primary) return result;  // its rows of runs rank 0 resumed are not read here
   std::vector<std::vector<std::string>> overrides;
   for (std::size_t m = 0; m < mine.size(); ++m) {
     result.rows.push_back(*rows[m]);
     overrides.push_back(mine[m]->overrides);
   }
-  if (!primary) return result;
   std::vector<std::string> variants;
   for (const auto& v : spec.variants) variants.push_back(v.name);
   std::map<std::string, fs::path> files;

@@ -172,6 +172,14 @@ TEST_F(CliSweep, MpiRanksGiveTheSameResults) {
   EXPECT_EQ(read(two / "summary.json"), read(one / "summary.json"));
   EXPECT_EQ(std::distance(fs::directory_iterator(two / "runs"), fs::directory_iterator()), kRuns);
   EXPECT_EQ(count(r.out, "dvp: MEV collision rate "), 1) << r.out;  // rank 0 alone prints
+  // Resumed under mpirun: the ranks run what rank 0 found missing, and only that.
+  fs::remove(two / "runs" / "2.json");
+  fs::remove(two / "runs" / "5.json");
+  const Result resumed =
+      dvp::test::run_command(fmt::format("{} sweep '{}' -o '{}' --worst 0 --resume", mpirun, spec_, two.string()));
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_EQ(count(resumed.err, "sweep: run ["), 2) << resumed.err;
+  EXPECT_EQ(without_wall(read(two / "results.csv")), without_wall(read(one / "results.csv")));
   // A bad override is one line, from rank 0, and the job's exit code is 2.
   std::ofstream(dir_ / "lanes.toml") << fmt::format("scenarios = [\"{}/fig1_two_mevs.toml\"]\n[variants.wide]\n\"road.lanes\" = 99\n",
                                                     (fs::path(DVP_SOURCE_DIR) / "scenarios").string());
