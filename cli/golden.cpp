@@ -3,9 +3,10 @@
 //   Compares two images with the golden comparator (pixelmatch semantics; A plays the
 //   baseline, faded into the diff image) and prints the mismatched pixel count. Exit 0
 //   when the count is within the budget (default 0), 1 when not, 2 for bad input.
-// dvp golden check [-o DIR] [--manifest FILE] [CASE...]
+// dvp golden check [-o DIR] [--junit FILE] [--summary-md FILE] [--manifest FILE] [CASE...]
 //   Renders every manifest case, compares it with its baseline, writes actual and diff
-//   images of failures and DIR/golden.html; exit 1 when any case does not pass.
+//   images of failures and DIR/golden.html (and JUnit XML, a Markdown summary for CI);
+//   exit 1 when any case does not pass.
 // dvp golden update [--missing-only] [--manifest FILE] [CASE...]
 //   The only way baselines change: rewrites those that are missing or (without
 //   --missing-only) fail their tolerance, lists what changed, never touches the rest.
@@ -24,6 +25,8 @@
 #include "dvp/golden/compare.hpp"
 #include "dvp/pipeline/golden_frames.hpp"
 #include "dvp/golden/manifest.hpp"
+#include "dvp/base/atomic_file.hpp"
+#include "dvp/reports/ci_summary.hpp"
 #include "dvp/reports/html.hpp"
 #include "dvp/render/png.hpp"
 #include "option_checks.hpp"
@@ -125,10 +128,15 @@ void add_golden_check(CLI::App& golden_cmd) {
   struct Args {
     ManifestArgs manifest;
     std::string output;
+    std::string junit;
+    std::string summary_md;
   };
   auto args = std::make_shared<Args>();
   add_manifest_options(*cmd, args->manifest);
   cmd->add_option("-o,--output", args->output, "Folder for actual and diff images of failures and golden.html");
+  cmd->add_option("--junit", args->junit, "Write the verdicts as JUnit XML (one testcase per case) for CI");
+  cmd->add_option("--summary-md", args->summary_md,
+                  "Write a Markdown table (failing cases first, diff images inline) for a CI job summary");
   cmd->callback([args] {
     SelectedCases selected(args->manifest);
     golden::CheckOptions options;
@@ -136,6 +144,11 @@ void add_golden_check(CLI::App& golden_cmd) {
     options.machine_versions = pipeline::machine_versions();
     const golden::CheckReport report = golden::check(selected.manifest, selected.cases, selected.frames(), options);
     if (!args->output.empty()) reports::write_golden_page(report, selected.manifest, args->output);
+    if (!args->junit.empty()) write_file_atomically(args->junit, reports::golden_junit(report));
+    if (!args->summary_md.empty()) {
+      write_file_atomically(args->summary_md, reports::golden_summary_markdown(
+                                                  report, std::filesystem::path(args->summary_md).parent_path()));
+    }
     for (const auto& o : report.outcomes) {
       if (o.status == golden::CaseStatus::kPass) {
         fmt::print("pass    {}  ({} mismatched, budget {})\n", escape_control(o.golden_case.id),

@@ -11,10 +11,12 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
 #include "dvp/pipeline/ranks.hpp"
 #include "dvp/pipeline/sweep.hpp"
+#include "dvp/reports/ci_summary.hpp"
 #include "option_checks.hpp"
 #include "progress_bar.hpp"
 #include "scenario_args.hpp"
@@ -23,8 +25,9 @@ namespace dvp::cli {
 
 namespace {
 
-void print_summary(const pipeline::SweepResult& result, const std::string& out) {
+void print_summary(const pipeline::SweepResult& result, const std::string& out, const std::string& summary_md) {
   if (pipeline::is_secondary_rank()) return;
+  if (!summary_md.empty()) write_file_atomically(summary_md, reports::sweep_summary_markdown(result.summary));
   for (const auto& v : result.summary.variants) {
     fmt::print("{}: MEV collision rate {}, halting cost mean {:.4g} median {:.4g}\n", escape_control(v.variant),
                reports::format_rate(v), v.halting_cost_mean, v.halting_cost_median);
@@ -44,6 +47,7 @@ void add_sweep_command(CLI::App& app) {
     bool resume = false;
     std::string shard = "0/1";
     std::size_t worst = 5;
+    std::string summary_md;
     ScenarioArgs scenario;
     std::vector<std::string> merge_dirs;
     ScenarioArgs merge_scenario;
@@ -61,6 +65,7 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--worst", args->worst, "Runs shown as use-case pages with video, highest score first (0: none)")
       ->check(whole_number(0, 1000))
       ->capture_default_str();
+  cmd->add_option("--summary-md", args->summary_md, "Also write the summary as a Markdown table (CI job summaries)");
   add_scenario_options(*cmd, args->scenario);
 
   auto* merge = cmd->add_subcommand("merge", "Combine shard folders of one sweep into one");
@@ -69,6 +74,7 @@ void add_sweep_command(CLI::App& app) {
   merge->add_option("--worst", args->worst, "Runs shown as use-case pages with video (0: none)")
       ->check(whole_number(0, 1000))
       ->capture_default_str();
+  merge->add_option("--summary-md", args->summary_md, "Also write the summary as a Markdown table (CI job summaries)");
   // The worst runs are simulated again for their pages: with the shards' --weights.
   add_scenario_options(*merge, args->merge_scenario);
   merge->callback([args] {
@@ -84,7 +90,7 @@ void add_sweep_command(CLI::App& app) {
     const auto result = pipeline::merge_sweeps(dirs, options, [&](const pipeline::SweepProgress& p) {
       bar.update(p.stage, p.done, p.total, p.item);
     });
-    print_summary(result, args->merge_out);
+    print_summary(result, args->merge_out, args->summary_md);
   });
 
   cmd->callback([cmd, merge, args] {
@@ -108,7 +114,7 @@ void add_sweep_command(CLI::App& app) {
         bar.update(p.stage, p.done, p.total, p.item);
       }
     });
-    print_summary(result, args->out);
+    print_summary(result, args->out, args->summary_md);
   });
 }
 

@@ -12,7 +12,7 @@ build=(cmake g++ make pkg-config
        libcairo2-dev libfreetype-dev libpng-dev fonts-dejavu-core libosmesa6-dev
        libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
        libopenmpi-dev openmpi-bin)
-test=(ffmpeg chromium nodejs python3)
+test=(ffmpeg chromium nodejs python3 libxml2-utils)
 bench=(python3-matplotlib imagemagick hyperfine)
 fuzz=(clang libclang-rt-14-dev llvm)
 

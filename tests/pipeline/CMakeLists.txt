@@ -5,7 +5,8 @@ dvp_add_test(NAME dvp_pipeline_tests
     generate_test.cpp cli_generate_test.cpp sweep_test.cpp cli_sweep_test.cpp batch_test.cpp
   LIBS dvp::pipeline
   LABELS unit)
-target_compile_definitions(dvp_pipeline_tests PRIVATE DVP_BINARY="$<TARGET_FILE:dvp>")
+target_compile_definitions(dvp_pipeline_tests PRIVATE DVP_BINARY="$<TARGET_FILE:dvp>"
+                           DVP_JUNIT_XSD="${PROJECT_SOURCE_DIR}/tests/reports/data/junit.xsd")
 add_dependencies(dvp_pipeline_tests dvp)
 if(DVP_HAVE_MPI)
   find_program(DVP_MPIEXEC NAMES mpirun mpiexec REQUIRED)
