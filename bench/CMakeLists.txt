@@ -24,3 +24,7 @@ add_executable(dvp_bench_planner planner_update.cpp)
 target_link_libraries(dvp_bench_planner PRIVATE dvp::sim dvp_options benchmark::benchmark)
 target_include_directories(dvp_bench_planner PRIVATE ${PROJECT_SOURCE_DIR}/sim/src ${PROJECT_SOURCE_DIR}/sim/src/cost)
 target_compile_definitions(dvp_bench_planner PRIVATE DVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Planner scaling with the number of MEVs on a dense six-lane road (issue 14).
+add_executable(dvp_bench_dense dense_road.cpp)
+target_link_libraries(dvp_bench_dense PRIVATE dvp::sim dvp_options fmt::fmt)

@@ -1,0 +1,96 @@
+// Planner scaling on a dense road (issue 14): six lanes of N MEVs at 12 m/s in rows
+// 14 m apart, two stationary obstacles 40 m ahead of the front row (lanes 1 and 4),
+// simulated to the end as `dvp run` does. Prints the wall time per vehicle-update
+// (one MEV's planned + desired optimisations, II.A) for each N; with --threads T > 1
+// it also runs --threads 1 and checks that both records are identical.
+//   build/bench/dvp_bench_dense [--threads T] [--duration S] [--write DIR] [N...]
+// Default N: 2 8 32 128 256 1022 (1022 MEVs + 2 obstacles: the 1024 vehicles a
+// scenario may hold).
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "dvp/sim/scenario.hpp"
+#include "dvp/sim/simulator.hpp"
+
+namespace {
+
+using namespace dvp::sim;
+
+std::string dense_road_toml(int n, double duration_s) {
+  std::string t = fmt::format(
+      "name = \"dense_road_{}\"\ntitle = \"{} MEVs on six lanes\"\nduration_s = {}\nseed = 1\n\n"
+      "[road]\nlanes = 6\nlane_width_m = 3.0\n",
+      n, n, duration_s);
+  for (int k = 0; k < n; ++k) {
+    t += fmt::format("\n[[vehicles]]\nid = \"M{}\"\nkind = \"mev\"\nlane = {}\nx = {}\nspeed = 12.0\n", k + 1, k % 6,
+                     -14.0 * (k / 6));
+  }
+  for (const int lane : {1, 4}) {
+    t += fmt::format("\n[[vehicles]]\nid = \"H{}\"\nkind = \"hdv\"\nlane = {}\nx = 40.0\nspeed = 0.0\n", lane, lane);
+  }
+  return t;
+}
+
+struct Timed {
+  RunRecord record;
+  double wall_s = 0.0;
+};
+
+Timed timed_run(const Scenario& s, int threads) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Timed r{simulate(s, {threads}), 0.0};
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int threads = 1;
+  double duration_s = 1.0;
+  std::string write_dir;
+  std::vector<int> ns;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--threads" && i + 1 < argc) {
+      threads = std::atoi(argv[++i]);
+    } else if (a == "--duration" && i + 1 < argc) {
+      duration_s = std::atof(argv[++i]);
+    } else if (a == "--write" && i + 1 < argc) {
+      write_dir = argv[++i];
+    } else {
+      ns.push_back(std::atoi(argv[i]));
+    }
+  }
+  if (ns.empty()) ns = {2, 8, 32, 128, 256, 1022};
+  fmt::print("dense road: six lanes, N MEVs at 12 m/s in rows 14 m apart, 2 stationary obstacles 40 m ahead, {} s\n",
+             duration_s);
+  fmt::print("{:>6} {:>8} {:>10} {:>12} {:>14}{}\n", "N", "threads", "updates", "run_s", "ms_per_update",
+             threads > 1 ? "  speedup  identical" : "");
+  for (const int n : ns) {
+    const std::string text = dense_road_toml(n, duration_s);
+    if (!write_dir.empty()) {
+      std::filesystem::create_directories(write_dir);
+      std::ofstream(std::filesystem::path(write_dir) / fmt::format("dense_road_{}.toml", n)) << text;
+    }
+    LoadOptions options;
+    options.max_work = 1e12;  // the benchmark is meant to be big
+    const Scenario s = parse_scenario_text(text, fmt::format("dense_road_{}", n), options);
+    const double updates = static_cast<double>(s.steps() + 1) * n;
+    const Timed r = timed_run(s, threads);
+    fmt::print("{:>6} {:>8} {:>10} {:>12.3f} {:>14.4f}", n, threads, updates, r.wall_s, 1e3 * r.wall_s / updates);
+    if (threads > 1) {
+      const Timed one = timed_run(s, 1);
+      fmt::print("  {:>7.2f}  {}", one.wall_s / r.wall_s, one.record == r.record ? "yes" : "NO");
+      if (!(one.record == r.record)) return 1;
+    }
+    fmt::print("\n");
+  }
+  return 0;
+}
