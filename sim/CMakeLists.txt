@@ -42,7 +42,6 @@ add_library(dvp_sim STATIC
   src/cost/road_keeping.cpp
   src/cost/constraints.cpp
   src/cost/total.cpp
-  src/twiddle.cpp
   src/planner.cpp
   src/simulation.cpp
   src/simulator.cpp

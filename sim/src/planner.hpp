@@ -43,10 +43,12 @@ struct PlanResult {
   int evaluations = 0;
 };
 
-// Scratch reused between updates so the hot loop does not allocate.
+// Scratch reused between updates so the hot loop does not allocate. Results do not
+// depend on what it held before (any worker's scratch may plan any MEV).
 struct PlannerScratch {
-  std::vector<TrajectoryPoint> points;
+  cost::CostScratch cost;
   std::vector<Controls> blocks;
+  std::vector<double> x0, x, steps;  // Twiddle's variables (II.B), in optimiser units
 };
 
 PlanResult plan_update(const PlanInput& input, const PlannerSettings& settings, PlannerScratch& scratch);

@@ -1,24 +1,42 @@
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "trajectory.hpp"
 
 namespace dvp::sim {
+namespace {
+
+Bounds track_bounds(const std::vector<TrackPoint>& p) {
+  return bounds_of(p.size(), [&](std::size_t i) { return p[i].x; }, [&](std::size_t i) { return p[i].y; });
+}
+
+}  // namespace
+
+void predict_from(const VehicleState& start, std::span<const Controls> blocks, const Prediction& prediction,
+                  double phase_s, std::size_t from, std::vector<TrajectoryPoint>& out) {
+  out.resize(static_cast<std::size_t>(prediction.points));
+  VehicleState s = from == 0 ? start : out[from - 1].state;
+  const int last = static_cast<int>(blocks.size()) - 1;
+  for (int i = static_cast<int>(from); i < prediction.points; ++i) {
+    const Controls c = blocks[static_cast<std::size_t>(std::min(prediction.block_of(phase_s, i), last))];
+    s = advance_heading(s, c, prediction.dt_s);
+    auto& p = out[static_cast<std::size_t>(i)];
+    // Every point holds the cosines of its own heading, so equal bits give equal cosines.
+    if (std::bit_cast<std::uint64_t>(s.heading) != std::bit_cast<std::uint64_t>(p.state.heading)) {
+      p.cos_h = std::cos(s.heading);
+      p.sin_h = std::sin(s.heading);
+    }
+    advance_position(s, p.cos_h, p.sin_h, prediction.dt_s);
+    p.state = s;
+    p.controls = c;
+  }
+}
 
 void predict(const VehicleState& start, std::span<const Controls> blocks, const Prediction& prediction,
              double phase_s, std::vector<TrajectoryPoint>& out) {
-  out.resize(static_cast<std::size_t>(prediction.points));
-  VehicleState s = start;
-  const int last = static_cast<int>(blocks.size()) - 1;
-  for (int i = 0; i < prediction.points; ++i) {
-    const Controls c = blocks[static_cast<std::size_t>(std::min(prediction.block_of(phase_s, i), last))];
-    s = advance(s, c, prediction.dt_s);
-    auto& p = out[static_cast<std::size_t>(i)];
-    p.state = s;
-    p.controls = c;
-    p.cos_h = std::cos(s.heading);
-    p.sin_h = std::sin(s.heading);
-  }
+  predict_from(start, blocks, prediction, phase_s, 0, out);
 }
 
 TrackPoint track_point(const VehicleState& s) {
@@ -33,6 +51,7 @@ void predict_hdv(const VehicleState& sensed, double age_s, const Prediction& pre
     s = advance(s, {}, prediction.dt_s);
     out.points[static_cast<std::size_t>(i)] = track_point(s);
   }
+  out.bounds = track_bounds(out.points);
 }
 
 void resample_broadcast(std::span<const VehicleState> broadcast, double age_s, const Prediction& prediction,
@@ -54,6 +73,7 @@ void resample_broadcast(std::span<const VehicleState> broadcast, double age_s, c
     s.speed = a.speed + std::min(f, 1.0) * (b.speed - a.speed);
     out.points[static_cast<std::size_t>(i)] = track_point(s);
   }
+  out.bounds = track_bounds(out.points);
 }
 
 }  // namespace dvp::sim

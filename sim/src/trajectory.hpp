@@ -1,8 +1,12 @@
 #pragma once
 // Predicted trajectories (II.B, II.D) and other actors' trajectories resampled onto a
 // planner's time grid (II.E, II.F).
+#include <limits>
 #include <span>
 #include <vector>
+
+#include <algorithm>
+#include <cmath>
 
 #include "dvp/sim/scenario.hpp"
 #include "dvp/sim/vehicle.hpp"
@@ -25,6 +29,12 @@ struct TrajectoryPoint {
 // not allocate after the first call.
 void predict(const VehicleState& start, std::span<const Controls> blocks, const Prediction& prediction,
              double phase_s, std::vector<TrajectoryPoint>& out);
+// The same from point `from` on, keeping out[0..from) (the points of a candidate whose
+// blocks differ only from there, issue 14). A point whose new heading is bit for bit the
+// one it held keeps its cosines instead of computing them again: Twiddle's jerk steps
+// (II.B) leave the headings as they were.
+void predict_from(const VehicleState& start, std::span<const Controls> blocks, const Prediction& prediction,
+                  double phase_s, std::size_t from, std::vector<TrajectoryPoint>& out);
 
 // Another actor as seen by a planner: positions, velocities and orientation at the
 // planner's own prediction times t_k + (i+1) dt.
@@ -35,11 +45,35 @@ struct TrackPoint {
   double cos_h = 1.0, sin_h = 0.0;
 };
 
+// The smallest axis-aligned box holding some centres; infinite (nothing can be culled
+// against it) when unknown or when a centre is not finite.
+struct Bounds {
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  double x_min = -kInf, x_max = kInf, y_min = -kInf, y_max = kInf;
+};
+
 struct Track {
   std::vector<TrackPoint> points;
   double half_length_m = 0.0;
   double half_width_m = 0.0;
+  Bounds bounds;  // of `points`, set by predict_hdv and resample_broadcast
 };
+
+// The bounds of the centres of `n` points, read by `x_of(i)`, `y_of(i)`.
+template <typename X, typename Y>
+Bounds bounds_of(std::size_t n, X&& x_of, Y&& y_of) {
+  Bounds b{Bounds::kInf, -Bounds::kInf, Bounds::kInf, -Bounds::kInf};
+  bool finite = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = x_of(i), y = y_of(i);
+    finite = finite && std::isfinite(x) && std::isfinite(y);
+    b.x_min = std::min(b.x_min, x);
+    b.x_max = std::max(b.x_max, x);
+    b.y_min = std::min(b.y_min, y);
+    b.y_max = std::max(b.y_max, y);
+  }
+  return finite && n > 0 ? b : Bounds{};
+}
 
 TrackPoint track_point(const VehicleState& s);
 

@@ -3,12 +3,9 @@
 namespace dvp::sim::cost {
 
 double forward_accel(std::span<const TrajectoryPoint> own, double weight) {
-  double sum = 0.0;
-  for (const auto& p : own) {
-    const double av = p.state.accel * p.state.speed;
-    if (av > 0.0) sum += av;
-  }
-  return weight * sum;
+  OwnSums s;
+  for (const auto& p : own) add_forward_accel(s, p);
+  return weight * s.forward_accel;
 }
 
 }  // namespace dvp::sim::cost

@@ -3,15 +3,15 @@
 namespace dvp::sim::cost {
 
 double long_jerk(std::span<const TrajectoryPoint> own, double weight) {
-  double sum = 0.0;
-  for (const auto& p : own) sum += p.controls.jerk * p.controls.jerk;
-  return weight * sum;
+  OwnSums s;
+  for (const auto& p : own) add_long_jerk(s, p);
+  return weight * s.long_jerk;
 }
 
 double lat_jerk(std::span<const TrajectoryPoint> own, double weight) {
-  double sum = 0.0;
-  for (const auto& p : own) sum += p.controls.yaw_accel * p.controls.yaw_accel;
-  return weight * sum;
+  OwnSums s;
+  for (const auto& p : own) add_lat_jerk(s, p);
+  return weight * s.lat_jerk;
 }
 
 }  // namespace dvp::sim::cost

@@ -1,24 +1,58 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dvp/sim/geometry.hpp"
 #include "terms.hpp"
 
 namespace dvp::sim::cost {
 
+PairGeometry pair_geometry(const OverlapThresholds& thresholds, double own_half_length_m, double own_half_width_m,
+                           const Track& other, double inflation_m, double overlap_weight, double collision_weight) {
+  PairGeometry g{thresholds, overlap_weight != 0.0, collision_weight != 0.0};
+  g.hla = own_half_length_m + inflation_m / 2;
+  g.hwa = own_half_width_m + inflation_m / 2;
+  g.hlb = other.half_length_m + inflation_m / 2;
+  g.hwb = other.half_width_m + inflation_m / 2;
+  // The same expression as boxes_overlap's first test, so it rejects the same points.
+  const double ra = g.hla * g.hla + g.hwa * g.hwa;
+  const double rb = g.hlb * g.hlb + g.hwb * g.hwb;
+  g.circle_d2 = ra + rb + 2.0 * std::sqrt(ra * rb);
+  return g;
+}
+
+PairSums pair_terms(std::span<const TrajectoryPoint> own, const Track& other, const PairGeometry& g,
+                    std::size_t from, PairSums s, std::span<PairSums> sums, int& hit) {
+  const OverlapThresholds& t = g.thresholds;
+  const double max_d2 = t.max_distance_m * t.max_distance_m;
+  const double min_d2 = t.epsilon_m * t.epsilon_m;
+  if (hit >= static_cast<int>(from)) hit = -1;
+  for (std::size_t i = from; i < own.size(); ++i) {
+    const auto& a = own[i];
+    const auto& b = other.points[i];
+    const double dx = a.state.x - b.x;
+    const double dy = a.state.y - b.y;
+    // (b - a)'s squared norm in boxes_overlap: the same bits (squares of a negation).
+    const double d2 = dx * dx + dy * dy;
+    if (g.overlap) {
+      if (d2 <= max_d2 && std::abs(dy) <= t.max_lateral_m) s.held = std::max(s.held, 1.0 / std::max(d2, min_d2));
+      s.sum += s.held;
+      if (!sums.empty()) sums[i] = s;
+    }
+    if (g.collision && hit < 0 && d2 < g.circle_d2 &&
+        boxes_overlap(Eigen::Vector2d(b.x - a.state.x, b.y - a.state.y), a.cos_h, a.sin_h, g.hla, g.hwa, b.cos_h,
+                      b.sin_h, g.hlb, g.hwb)) {
+      hit = static_cast<int>(i);
+    }
+  }
+  return s;
+}
+
 double overlap(std::span<const TrajectoryPoint> own, const Track& other, double weight,
                const OverlapThresholds& t) {
   if (weight == 0.0) return 0.0;
-  const double max_d2 = t.max_distance_m * t.max_distance_m;
-  const double min_d2 = t.epsilon_m * t.epsilon_m;
-  double held = 0.0, sum = 0.0;
-  for (std::size_t i = 0; i < own.size(); ++i) {
-    const double dx = own[i].state.x - other.points[i].x;
-    const double dy = own[i].state.y - other.points[i].y;
-    const double d2 = dx * dx + dy * dy;
-    if (d2 <= max_d2 && std::abs(dy) <= t.max_lateral_m) held = std::max(held, 1.0 / std::max(d2, min_d2));
-    sum += held;
-  }
-  return weight * sum;
+  int hit = -1;
+  const PairGeometry g = pair_geometry(t, 0.0, 0.0, other, 0.0, weight, 0.0);
+  return weight * pair_terms(own, other, g, 0, {}, {}, hit).sum;
 }
 
 }  // namespace dvp::sim::cost

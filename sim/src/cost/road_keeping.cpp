@@ -1,17 +1,11 @@
-#include <algorithm>
-
 #include "terms.hpp"
 
 namespace dvp::sim::cost {
 
 double road_keeping(std::span<const TrajectoryPoint> own, const Road& road, double width_m, double weight) {
-  const double lo = road.y_min_m() + width_m / 2, hi = road.y_max_m() - width_m / 2;
-  double sum = 0.0;
-  for (const auto& p : own) {
-    const double e = std::max(0.0, lo - p.state.y) + std::max(0.0, p.state.y - hi);
-    sum += e * e;
-  }
-  return weight * sum;
+  OwnSums s;
+  for (const auto& p : own) add_road_keeping(s, p, road.y_min_m() + width_m / 2, road.y_max_m() - width_m / 2);
+  return weight * s.road_keeping;
 }
 
 }  // namespace dvp::sim::cost

@@ -1,22 +1,178 @@
 #include "total.hpp"
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstring>
 
 namespace dvp::sim::cost {
+namespace {
 
-double total(const CostContext& c, std::span<const Controls> blocks, std::vector<TrajectoryPoint>& scratch) {
-  predict(c.start, blocks, c.prediction, c.phase_s, scratch);
-  const std::span<const TrajectoryPoint> own(scratch);
+// Culling keeps this much more than the exact reach, far above any rounding of the
+// distances it is compared with (positions are within 1e5 m).
+constexpr double kMarginM = 1e-3;
+
+std::size_t cell_of(const CostScratch& s, double x) {
+  const double c = std::floor((x - s.x0) / s.cell_m);
+  const double last = static_cast<double>(s.start.size() - 2);
+  return static_cast<std::size_t>(std::clamp(c, 0.0, last));
+}
+
+// The first point whose control block differs (bit for bit) from the last candidate's.
+std::size_t first_changed_point(std::span<const Controls> blocks, const CostScratch& s) {
+  const std::size_t n = s.point_block.size();
+  if (s.blocks.size() != blocks.size() || s.points.size() != n) return 0;
+  std::size_t b = 0;
+  while (b < blocks.size() && std::memcmp(&blocks[b], &s.blocks[b], sizeof(Controls)) == 0) ++b;
+  const int last = static_cast<int>(blocks.size()) - 1;
+  std::size_t i = 0;
+  while (i < n && static_cast<std::size_t>(std::min(s.point_block[i], last)) < b) ++i;
+  return i;
+}
+
+bool culled(const Bounds& own, const Bounds& other, double rx, double ry) {
+  return other.x_min - own.x_max > rx || own.x_min - other.x_max > rx || other.y_min - own.y_max > ry ||
+         own.y_min - other.y_max > ry;
+}
+
+}  // namespace
+
+void begin(const CostContext& c, CostScratch& s) {
   const Weights& w = c.weights;
-  double sum = long_jerk(own, w.long_jerk) + forward_accel(own, w.forward_accel) + lat_jerk(own, w.lat_jerk) +
-               progress(own, c.start.speed * std::cos(c.start.heading), c.prediction.dt_s, w.progress) +
-               lane_keeping(own, c.road, w.lane_keeping) + road_keeping(own, c.road, c.width_m, w.road_keeping) +
-               constraints(own, {w.max_forward_accel, w.max_braking_decel, w.min_speed, w.max_yaw_rate},
-                           w.constraint_violation);
-  const OverlapThresholds thresholds{w.overlap_epsilon_m, w.overlap_max_distance_m, w.overlap_max_lateral_m};
-  for (const auto& o : c.opponents) {
-    sum += overlap(own, *o.track, o.overlap_weight, thresholds) +
-           collision(own, c.length_m / 2, c.width_m / 2, *o.track, o.collision_weight, w.collision_tolerance_m);
+  const std::size_t n = static_cast<std::size_t>(c.prediction.points), m = c.opponents.size();
+  s.blocks.clear();
+  s.point_block.resize(n);
+  for (std::size_t i = 0; i < n; ++i) s.point_block[i] = c.prediction.block_of(c.phase_s, static_cast<int>(i));
+  s.own.resize(n);
+  s.pairs.resize(n * m);
+  s.hits.assign(m, -1);
+  s.stamp.assign(m, 0);
+  s.candidate = 0;
+  s.geometry.resize(m);
+  s.reach_x.resize(m);
+  s.reach_y.resize(m);
+  const OverlapThresholds t{w.overlap_epsilon_m, w.overlap_max_distance_m, w.overlap_max_lateral_m};
+  double x_lo = Bounds::kInf, x_hi = -Bounds::kInf, extent = 0.0;
+  s.max_reach_x = 0.0;
+  s.everywhere.clear();
+  for (std::size_t o = 0; o < m; ++o) {
+    const Opponent& op = c.opponents[o];
+    const PairGeometry g = pair_geometry(t, c.length_m / 2, c.width_m / 2, *op.track, w.collision_tolerance_m,
+                                         op.overlap_weight, op.collision_weight);
+    s.geometry[o] = g;
+    // III.A counts a point only within max_distance and max_lateral; III.B's rectangles
+    // overlap only within their bounding circles' reach.
+    const double boxes = g.collision ? std::sqrt(g.circle_d2) : 0.0;
+    const double ox = g.overlap ? t.max_distance_m : 0.0;
+    const double oy = g.overlap ? std::min(t.max_lateral_m, t.max_distance_m) : 0.0;
+    s.reach_x[o] = std::max(ox, boxes) + kMarginM;
+    s.reach_y[o] = std::max(oy, boxes) + kMarginM;
+    s.max_reach_x = std::max(s.max_reach_x, s.reach_x[o]);
+    const Bounds& b = op.track->bounds;
+    if (!std::isfinite(b.x_min) || !std::isfinite(b.x_max)) {
+      s.everywhere.push_back(static_cast<int>(o));
+      continue;
+    }
+    x_lo = std::min(x_lo, b.x_min);
+    x_hi = std::max(x_hi, b.x_max);
+    extent += b.x_max - b.x_min;
+  }
+  // About one track per cell, each track in a few cells.
+  const std::size_t bounded = m - s.everywhere.size();
+  std::size_t cells = 1;
+  s.x0 = bounded > 0 ? x_lo : 0.0;
+  s.cell_m = 1.0;
+  if (bounded > 0 && x_hi > x_lo) {
+    s.cell_m = std::max({(x_hi - x_lo) / static_cast<double>(std::min<std::size_t>(bounded, 4096)),
+                         extent / static_cast<double>(bounded), 1e-3});
+    cells = static_cast<std::size_t>((x_hi - x_lo) / s.cell_m) + 1;
+  }
+  s.start.assign(cells + 1, 0);
+  auto span_of = [&](std::size_t o, auto&& f) {
+    const Bounds& b = c.opponents[o].track->bounds;
+    if (!std::isfinite(b.x_min) || !std::isfinite(b.x_max)) return;
+    for (std::size_t k = cell_of(s, b.x_min), e = cell_of(s, b.x_max); k <= e; ++k) f(k);
+  };
+  for (std::size_t o = 0; o < m; ++o) span_of(o, [&](std::size_t k) { ++s.start[k + 1]; });
+  for (std::size_t k = 0; k < cells; ++k) s.start[k + 1] += s.start[k];
+  s.items.resize(static_cast<std::size_t>(s.start[cells]));
+  s.cursor.assign(s.start.begin(), s.start.end() - 1);
+  for (std::size_t o = 0; o < m; ++o) {
+    span_of(o, [&](std::size_t k) { s.items[static_cast<std::size_t>(s.cursor[k]++)] = static_cast<int>(o); });
+  }
+  s.marks.assign((m + 63) / 64, 0);
+}
+
+double total(const CostContext& c, std::span<const Controls> blocks, CostScratch& s) {
+  const std::size_t from = first_changed_point(blocks, s);
+  predict_from(c.start, blocks, c.prediction, c.phase_s, from, s.points);
+  s.blocks.assign(blocks.begin(), blocks.end());
+  const std::uint64_t last_candidate = s.candidate++;
+  const std::span<const TrajectoryPoint> own(s.points);
+  const Weights& w = c.weights;
+  const std::size_t n = own.size();
+
+  OwnSums o;
+  if (from == 0) {
+    o.progress_prev_vx = c.start.speed * std::cos(c.start.heading);
+  } else {
+    o = s.own[from - 1];
+  }
+  const ConstraintLimits limits{w.max_forward_accel, w.max_braking_decel, w.min_speed, w.max_yaw_rate};
+  const double road_lo = c.road.y_min_m() + c.width_m / 2, road_hi = c.road.y_max_m() - c.width_m / 2;
+  for (std::size_t i = from; i < n; ++i) {
+    const TrajectoryPoint& p = own[i];
+    add_long_jerk(o, p);
+    add_forward_accel(o, p);
+    add_lat_jerk(o, p);
+    add_progress(o, p);
+    add_lane_keeping(o, p, c.road);
+    add_road_keeping(o, p, road_lo, road_hi);
+    add_violation(o, p, limits);
+    s.own[i] = o;
+  }
+  // Term by term in the order and with the expressions of terms.hpp's functions.
+  double sum = w.long_jerk * o.long_jerk + w.forward_accel * o.forward_accel + w.lat_jerk * o.lat_jerk +
+               w.progress * o.progress_lost / c.prediction.dt_s + w.lane_keeping * o.lane_keeping +
+               w.road_keeping * o.road_keeping + w.constraint_violation * o.violations;
+
+  // The opponents that may contribute, marked, then visited in their order (the sum's).
+  const Bounds box =
+      bounds_of(n, [&](std::size_t i) { return own[i].state.x; }, [&](std::size_t i) { return own[i].state.y; });
+  if (!std::isfinite(box.x_min)) {
+    for (std::size_t k = 0; k < c.opponents.size(); ++k) s.marks[k / 64] |= std::uint64_t{1} << (k % 64);
+  } else if (!s.items.empty()) {
+    for (std::size_t k = cell_of(s, box.x_min - s.max_reach_x), e = cell_of(s, box.x_max + s.max_reach_x); k <= e; ++k) {
+      for (int j = s.start[k]; j < s.start[k + 1]; ++j) {
+        const auto q = static_cast<std::size_t>(s.items[static_cast<std::size_t>(j)]);
+        s.marks[q / 64] |= std::uint64_t{1} << (q % 64);
+      }
+    }
+  }
+  for (const int q : s.everywhere) s.marks[static_cast<std::size_t>(q) / 64] |= std::uint64_t{1} << (q % 64);
+  for (std::size_t word = 0; word < s.marks.size(); ++word) {
+    std::uint64_t bits = s.marks[word];
+    s.marks[word] = 0;
+    while (bits != 0) {
+      const std::size_t q = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+      bits &= bits - 1;
+      const Opponent& op = c.opponents[q];
+      if (culled(box, op.track->bounds, s.reach_x[q], s.reach_y[q])) continue;
+      const PairGeometry& g = s.geometry[q];
+      const bool fresh = s.stamp[q] == last_candidate && last_candidate != 0 && from > 0;
+      const std::size_t start = fresh ? from : 0;
+      const std::span<PairSums> sums(s.pairs.data() + q * n, n);
+      const PairSums fin = pair_terms(own, *op.track, g, start, start > 0 ? sums[start - 1] : PairSums{}, sums,
+                                      s.hits[q]);
+      s.stamp[q] = last_candidate + 1;
+      const int hit = s.hits[q];
+      const double overlap = g.overlap ? op.overlap_weight * fin.sum : 0.0;
+      const double collision =
+          g.collision && hit >= 0 ? op.collision_weight * hit_severity(own[static_cast<std::size_t>(hit)],
+                                                                       op.track->points[static_cast<std::size_t>(hit)])
+                                  : 0.0;
+      sum += overlap + collision;
+    }
   }
   return sum;
 }

@@ -1,5 +1,6 @@
 #pragma once
 // The full cost of one candidate (paper III: "an arithmetic sum of the components").
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -28,8 +29,38 @@ struct CostContext {
   std::span<const Opponent> opponents;
 };
 
-// Predicts the candidate into `scratch` (reused, no allocation once sized) and sums
-// every term.
-double total(const CostContext& context, std::span<const Controls> blocks, std::vector<TrajectoryPoint>& scratch);
+// What one optimisation keeps between candidates (issue 14), reused without allocating
+// once sized:
+// - the last candidate's blocks, points and every running sum after each point: Twiddle
+//   changes one control block at a time (II.B, II.D), so the next candidate is predicted
+//   and summed again only from that block's first point, bit for bit as from the start;
+// - the opponents indexed by cells along the road, so a candidate visits only those
+//   whose tracks come near it. One whose track's box is farther from the candidate's
+//   points than III.A's max distance or max lateral offset and III.B's rectangles can
+//   reach contributes exactly 0.0 and is skipped: the sum is never -0.0 (weights are
+//   >= 0), so adding +0.0 would have changed nothing.
+struct CostScratch {
+  std::vector<Controls> blocks;  // the last candidate (empty: none yet)
+  std::vector<TrajectoryPoint> points;
+  std::vector<int> point_block;  // Prediction::block_of each point, for the context
+  std::vector<OwnSums> own;      // after each point
+  std::vector<PairSums> pairs;   // opponent o's after point i at o * points + i
+  std::vector<int> hits;         // per opponent
+  std::vector<std::uint64_t> stamp;  // per opponent: the candidate its sums are of
+  std::uint64_t candidate = 0;
+  std::vector<PairGeometry> geometry;  // per opponent
+  std::vector<double> reach_x, reach_y;  // per opponent: culling distances, margin included
+  // Cells of `cell_m` along x from `x0`: the opponents whose track's box meets each
+  // (cell c's are items[start[c]..start[c+1])); `everywhere` holds those with no finite box.
+  double x0 = 0.0, cell_m = 1.0, max_reach_x = 0.0;
+  std::vector<int> start, items, everywhere, cursor;
+  std::vector<std::uint64_t> marks;  // one bit per opponent
+};
+
+// Readies `scratch` for the candidates of one optimisation under `context`.
+void begin(const CostContext& context, CostScratch& scratch);
+
+// Predicts the candidate into scratch.points and sums every term (begin() first).
+double total(const CostContext& context, std::span<const Controls> blocks, CostScratch& scratch);
 
 }  // namespace dvp::sim::cost

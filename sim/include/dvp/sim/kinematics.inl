@@ -4,7 +4,11 @@
 
 namespace dvp::sim {
 
-inline VehicleState advance(VehicleState s, Controls c, double dt_s) {
+// advance() in two parts, so a caller that already knows cos and sin of the new heading
+// (the planner's prediction, when a candidate's heading is the previous one's) need not
+// compute them again; the arithmetic is the same either way.
+// The rates, speed and heading.
+inline VehicleState advance_heading(VehicleState s, Controls c, double dt_s) {
   s.accel += c.jerk * dt_s;
   s.yaw_rate += c.yaw_accel * dt_s;
   s.speed += s.accel * dt_s;
@@ -14,8 +18,17 @@ inline VehicleState advance(VehicleState s, Controls c, double dt_s) {
     s.yaw_rate = 0.0;
   }
   s.heading += s.yaw_rate * dt_s;
-  s.x += s.speed * std::cos(s.heading) * dt_s;
-  s.y += s.speed * std::sin(s.heading) * dt_s;
+  return s;
+}
+// The position, along the new heading (cos_h, sin_h of s.heading).
+inline void advance_position(VehicleState& s, double cos_h, double sin_h, double dt_s) {
+  s.x += s.speed * cos_h * dt_s;
+  s.y += s.speed * sin_h * dt_s;
+}
+
+inline VehicleState advance(VehicleState s, Controls c, double dt_s) {
+  s = advance_heading(s, c, dt_s);
+  advance_position(s, std::cos(s.heading), std::sin(s.heading), dt_s);
   return s;
 }
 
