@@ -32,6 +32,8 @@ bench: build
 	bench/peers/render_side_by_side.sh $(BUILD)
 	bench/peers/compare_peers.sh $(BUILD)
 	$(BUILD)/bench/dvp_bench_reports
+	$(BUILD)/bench/dvp_bench_dense 2 8 32 128 256
+	$(BUILD)/bench/dvp_bench_dense --threads 2 128
 
 # The whole ctest suite again, built by gcc with AddressSanitizer (leaks included) and
 # UBSan; any report fails its test. Leaks inside third-party libraries only are

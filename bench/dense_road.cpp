@@ -4,8 +4,8 @@
 // (one MEV's planned + desired optimisations, II.A) for each N; with --threads T > 1
 // it also runs --threads 1 and checks that both records are identical.
 //   build/bench/dvp_bench_dense [--threads T] [--duration S] [--write DIR] [N...]
-// Default N: 2 8 32 128 256 1022 (1022 MEVs + 2 obstacles: the 1024 vehicles a
-// scenario may hold).
+// Default N: 2 8 32 128 256. 1022 (+ 2 obstacles: the 1024 vehicles a scenario may
+// hold) runs too, but each MEV's cost scratch is sized by its opponents (see issue 14).
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
       ns.push_back(std::atoi(argv[i]));
     }
   }
-  if (ns.empty()) ns = {2, 8, 32, 128, 256, 1022};
+  if (ns.empty()) ns = {2, 8, 32, 128, 256};
   fmt::print("dense road: six lanes, N MEVs at 12 m/s in rows 14 m apart, 2 stationary obstacles 40 m ahead, {} s\n",
              duration_s);
   fmt::print("{:>6} {:>8} {:>10} {:>12} {:>14}{}\n", "N", "threads", "updates", "run_s", "ms_per_update",
