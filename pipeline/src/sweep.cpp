@@ -227,16 +227,31 @@ nlohmann::json manifest_json(const SweepSpec& spec, const std::vector<Source>& s
           {"sources", files}};
 }
 
-// The `worst` runs by score, simulated again and written through the report pipeline as
-// use-case pages (video, plots, key frames) beside index.html: DIR/run-<index>.html.
+// The `worst` runs by score and the first `worst` scenarios each pair of variants
+// disagrees on, simulated again and written through the report pipeline as use-case
+// pages (video, plots, key frames) beside index.html: DIR/run-<index>.html.
 // A run that comes out different from its row (merge given other --weights than the
 // shards had) is an error, not a page that contradicts the table.
 std::map<std::size_t, std::string> write_worst_pages(const fs::path& dir, const std::vector<SweepRow>& rows,
+                                                     const std::vector<std::string>& variants,
                                                      const std::map<std::string, fs::path>& files,
                                                      const std::vector<std::vector<std::string>>& overrides,
                                                      const SweepOptions& options, const SweepProgressFn& progress) {
   std::map<std::size_t, std::string> links;
-  const std::vector<std::size_t> worst = reports::worst_runs(rows, options.worst);
+  // The worst runs, then for each pair of variants the first scenarios they disagree
+  // on, each way: both runs, the collision and the one that avoided it.
+  std::vector<std::size_t> worst = reports::worst_runs(rows, options.worst);
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    for (std::size_t j = 0; j < variants.size(); ++j) {
+      if (i == j) continue;
+      const auto list = reports::disagreements(rows, variants[i], variants[j]);
+      for (std::size_t k = 0; k < list.size() && k < options.worst; ++k) {
+        for (const std::size_t r : {list[k].collided, list[k].avoided}) {
+          if (std::find(worst.begin(), worst.end(), r) == worst.end()) worst.push_back(r);
+        }
+      }
+    }
+  }
   ReportOptions report;
   report.out_dir = dir;
   std::size_t k = 0;
@@ -263,7 +278,7 @@ void write_outputs(const fs::path& dir, const std::string& name, const std::vect
                    const std::map<std::string, fs::path>& files, const std::vector<std::vector<std::string>>& overrides,
                    const SweepOptions& options, SweepResult& result, const SweepProgressFn& progress) {
   result.summary = reports::summarize_sweep(name, variants, result.rows);
-  const auto links = write_worst_pages(dir, result.rows, files, overrides, options, progress);
+  const auto links = write_worst_pages(dir, result.rows, variants, files, overrides, options, progress);
   write_file_atomically(dir / "results.csv", reports::sweep_csv(result.rows));
   write_file_atomically(dir / "summary.json", reports::sweep_summary_json(result.summary));
   write_file_atomically(dir / reports::kCollisionRatePlot, reports::collision_rate_svg(result.summary));

@@ -161,6 +161,20 @@ std::vector<std::size_t> worst_runs(const std::vector<SweepRow>& rows, std::size
   return order;
 }
 
+std::vector<Disagreement> disagreements(const std::vector<SweepRow>& rows, const std::string& a, const std::string& b) {
+  std::map<std::string, std::size_t> of_b;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i].variant == b) of_b[rows[i].scenario] = i;
+  }
+  std::vector<Disagreement> out;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i].variant != a || !rows[i].mev_collided()) continue;
+    const auto other = of_b.find(rows[i].scenario);
+    if (other != of_b.end() && !rows[other->second].mev_collided()) out.push_back({rows[i].scenario, i, other->second});
+  }
+  return out;
+}
+
 std::string collision_rate_svg(const SweepSummary& s) {
   // One vertical bar per variant from the interval's low to its high end, crossed at
   // the rate: the plot says at a glance whether two variants' intervals overlap.
@@ -249,6 +263,30 @@ std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows,
   out += fmt::format("<h2>Plots</h2>\n<div class=\"plots\">\n<img src=\"{}\" alt=\"collision rate per variant with "
                      "its 95 % interval\">\n<img src=\"{}\" alt=\"distribution of halting cost per variant\">\n"
                      "</div>\n", kCollisionRatePlot, kHaltingCostPlot);
+  // A run's name, linked to its page when it has one.
+  const auto run_link = [&](std::size_t row, const std::string& text) {
+    const auto link = links.find(rows[row].index);
+    return link == links.end() ? html_escape(text)
+                               : fmt::format("<a href=\"{}\">{}</a>", html_escape(link->second), html_escape(text));
+  };
+  for (const auto& p : s.pairs) {
+    for (const auto& [a, b] : {std::pair{p.a, p.b}, std::pair{p.b, p.a}}) {
+      const auto list = disagreements(rows, a, b);
+      if (list.empty()) continue;
+      out += fmt::format("<h2>{} collides, {} does not: {} scenarios</h2>\n<table>\n<tr><th>scenario</th>"
+                         "<th>{}: score</th><th>{}: score</th></tr>\n",
+                         html_escape(a), html_escape(b), list.size(), html_escape(a), html_escape(b));
+      for (std::size_t k = 0; k < list.size() && k < 50; ++k) {
+        const auto& d = list[k];
+        out += fmt::format("<tr><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td></tr>\n",
+                           html_escape(d.scenario), run_link(d.collided, fmt::format("{:.4g}", rows[d.collided].score)),
+                           run_link(d.avoided, fmt::format("{:.4g}", rows[d.avoided].score)));
+      }
+      out += list.size() > 50 ? fmt::format("</table>\n<p class=\"meta\">and {} more in results.csv</p>\n",
+                                            list.size() - 50)
+                              : std::string("</table>\n");
+    }
+  }
   const std::vector<std::size_t> sorted = worst_runs(rows, worst);
   out += fmt::format("<h2>The {} worst runs by score</h2>\n<table>\n<tr><th>scenario</th><th>variant</th>"
                      "<th>score</th><th>collision cost</th><th>halting cost</th><th>collisions</th>"
@@ -256,10 +294,7 @@ std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows,
                      sorted.size());
   for (const std::size_t w : sorted) {
     const SweepRow* r = &rows[w];
-    const auto link = links.find(r->index);
-    const std::string scenario = link == links.end() ? html_escape(r->scenario)
-                                                     : fmt::format("<a href=\"{}\">{}</a>", html_escape(link->second),
-                                                                   html_escape(r->scenario));
+    const std::string scenario = run_link(w, r->scenario);
     out += fmt::format(
         "<tr><td>{}</td><td>{}</td><td class=\"num\">{:.4g}</td><td class=\"num\">{:.4g}</td>"
         "<td class=\"num\">{:.4g}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{:.3g}</td>"

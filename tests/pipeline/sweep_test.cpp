@@ -125,8 +125,25 @@ TEST(SweepSummary, RatesMediansAndPairs) {
   EXPECT_EQ(s.pairs[0].neither, 1u);
   const std::string csv = dvp::reports::sweep_csv(rows);
   EXPECT_EQ(csv.substr(0, csv.find('\n')), dvp::reports::kSweepCsvHeader);
-  const std::string page = dvp::reports::sweep_page(s, rows, 3);
+  // s1: a collides, b does not; s4 the other way; each listed, linked where a page is.
+  const auto a_only = dvp::reports::disagreements(rows, "a", "b");
+  ASSERT_EQ(a_only.size(), 1u);
+  EXPECT_EQ(a_only[0].scenario, "s1");
+  EXPECT_EQ(a_only[0].collided, 0u);
+  EXPECT_EQ(a_only[0].avoided, 1u);
+  const auto b_only = dvp::reports::disagreements(rows, "b", "a");
+  ASSERT_EQ(b_only.size(), 1u);
+  EXPECT_EQ(b_only[0].scenario, "s4");
+  EXPECT_EQ(b_only[0].collided, 7u);
+  EXPECT_EQ(b_only[0].avoided, 6u);
+  const std::string page = dvp::reports::sweep_page(s, rows, 3, {{0, "run-0.html"}, {7, "run-7.html"}});
   EXPECT_NE(page.find("The 3 worst runs by score"), std::string::npos);
+  EXPECT_NE(page.find("<h2>a collides, b does not: 1 scenarios</h2>"), std::string::npos) << page;
+  EXPECT_NE(page.find("<h2>b collides, a does not: 1 scenarios</h2>"), std::string::npos) << page;
+  EXPECT_NE(page.find("<tr><td>s1</td><td class=\"num\"><a href=\"run-0.html\">1</a></td><td class=\"num\">2</td>"),
+            std::string::npos)
+      << page;
+  EXPECT_NE(page.find("<a href=\"run-7.html\">s4</a>"), std::string::npos) << page;  // s4 b is the worst run
 }
 
 TEST(SweepSummary, NamesAreQuotedInCsvAndEscapedInHtml) {

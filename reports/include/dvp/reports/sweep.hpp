@@ -80,9 +80,21 @@ std::string sweep_summary_json(const SweepSummary& summary);
 // Positions in `rows` of the `count` worst runs: highest score first, ties by index.
 std::vector<std::size_t> worst_runs(const std::vector<SweepRow>& rows, std::size_t count);
 
+// A scenario on which two variants disagree: run `collided` (of variant A) had an MEV
+// collide, run `avoided` (variant B) did not. Positions in the rows.
+struct Disagreement {
+  std::string scenario;
+  std::size_t collided = 0;
+  std::size_t avoided = 0;
+};
+
+// The scenarios where variant `a` collides and `b` does not, in row order.
+std::vector<Disagreement> disagreements(const std::vector<SweepRow>& rows, const std::string& a, const std::string& b);
+
 // The summary as tables and SVG plots (collision rate with its interval, the
-// distribution of halting cost per variant), and the `worst` runs by score, each linked
-// to its use-case page where `links` (row index -> page) has one.
+// distribution of halting cost per variant), the scenarios each pair of variants
+// disagrees on (up to 50 each way), and the `worst` runs by score; a run is linked to
+// its use-case page where `links` (row index -> page) has one.
 std::string sweep_page(const SweepSummary& summary, const std::vector<SweepRow>& rows, std::size_t worst = 10,
                        const std::map<std::size_t, std::string>& links = {});
 
