@@ -540,6 +540,16 @@ SweepResult merge_sweeps(const std::vector<fs::path>& dirs, const SweepOptions& 
           !manifest.at("variants").is_array()) {
         throw std::runtime_error("schema");
       }
+      for (const auto& [name, source] : manifest["sources"].items()) {
+        // A generated one is scenarios/<name>.toml in the folder, nothing else: merge
+        // copies it, and a crafted path must not reach outside the output folder.
+        const bool file = source.is_object() && source.size() == 1 && source.contains("file") &&
+                          source["file"].is_string();
+        const bool generated = source.is_object() && source.size() == 1 && source.contains("generated") &&
+                               source["generated"] == "scenarios/" + name + ".toml" &&
+                               name.find_first_of("/\\") == std::string::npos && name != "." && name != "..";
+        if (!file && !generated) throw std::runtime_error("sources");
+      }
       for (const auto& run : manifest["runs"]) {
         if (!run.is_array() || run.size() != 2 || !run[0].is_string() || !run[1].is_string() ||
             !manifest["sources"].contains(run[0].get<std::string>())) {
@@ -588,7 +598,7 @@ SweepResult merge_sweeps(const std::vector<fs::path>& dirs, const SweepOptions& 
   std::map<std::string, fs::path> files;
   for (const auto& [name, source] : first.at("sources").items()) {
     if (!source.contains("generated")) {
-      files[name] = source.value("file", "");
+      files[name] = source["file"].get<std::string>();
       continue;
     }
     const fs::path rel = source["generated"].get<std::string>();

@@ -152,6 +152,16 @@ TEST_F(CliSweep, ShardsMergeIntoTheWholeSweep) {
                                        s1.string(), s2.string(), merged.string()));
   EXPECT_EQ(other.code, 2);
   EXPECT_EQ(other.err, "dvp: --set: not taken by sweep merge: each run's overrides are in its shard's run file\n");
+
+  // A crafted manifest whose generated scenario points outside the folder is refused.
+  std::string manifest = read(s0 / "sweep.json");
+  const std::string from = "\"generated\": \"scenarios/gen_1_00000.toml\"";
+  ASSERT_NE(manifest.find(from), std::string::npos) << manifest;
+  manifest.replace(manifest.find(from), from.size(), "\"generated\": \"../../gen_1_00000.toml\"");
+  std::ofstream(s0 / "sweep.json") << manifest;
+  const Result crafted = run(fmt::format("sweep merge '{}' -o '{}' --worst 0", s0.string(), (dir_ / "c").string()));
+  EXPECT_EQ(crafted.code, 2);
+  EXPECT_EQ(crafted.err, fmt::format("dvp: {}: not a sweep manifest (written by dvp sweep)\n", (s0 / "sweep.json").string()));
 }
 
 // `mpirun -np 2 dvp sweep` on loopback: the same table as one process, written by rank 0.
