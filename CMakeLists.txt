@@ -58,6 +58,7 @@ include(GoogleTest)
 
 add_subdirectory(base)
 add_subdirectory(sim)
+add_subdirectory(tune)
 add_subdirectory(render)
 add_subdirectory(golden)
 add_subdirectory(reports)

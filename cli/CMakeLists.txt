@@ -9,7 +9,7 @@ add_executable(dvp
   frame_args.cpp video.cpp frames.cpp report.cpp
   option_checks.cpp
   generate.cpp
-  sweep.cpp progress_bar.cpp
+  sweep.cpp tune.cpp progress_bar.cpp
 )
 target_link_libraries(dvp PRIVATE dvp::pipeline dvp_options CLI11::CLI11 fmt::fmt)
 target_compile_definitions(dvp PRIVATE DVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

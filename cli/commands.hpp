@@ -15,5 +15,6 @@ void add_frames_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_generate_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
+void add_tune_command(CLI::App& app);
 
 }  // namespace dvp::cli

@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
     dvp::cli::add_report_command(app);
     dvp::cli::add_generate_command(app);
     dvp::cli::add_sweep_command(app);
+    dvp::cli::add_tune_command(app);
     dvp::cli::require_checked_numbers(app);
   } catch (const std::exception& e) {
     print_error(fmt::format("internal error: {}", e.what()));

@@ -20,10 +20,12 @@ add_library(dvp_pipeline STATIC
   src/generate.cpp
   src/sweep.cpp
   src/batch.cpp
-  src/ranks.cpp)
+  src/ranks.cpp
+  src/tune_spec.cpp
+  src/tune.cpp)
 add_library(dvp::pipeline ALIAS dvp_pipeline)
 target_include_directories(dvp_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(dvp_pipeline PUBLIC dvp::sim dvp::render dvp::golden dvp::reports
+target_link_libraries(dvp_pipeline PUBLIC dvp::sim dvp::tune dvp::render dvp::golden dvp::reports
                       PRIVATE dvp_options PkgConfig::PIPELINE_LIBS PkgConfig::TOMLPP nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 # OpenMPI (Debian's libopenmpi-dev, in scripts/install-deps.sh): `mpirun -np K dvp sweep`
 # spreads runs over ranks (ranks.hpp). Without it dvp builds and runs as one rank.

@@ -10,7 +10,8 @@ add_library(dvp_reports STATIC
   src/plot_svg.cpp
   src/html_report.cpp
   src/golden_page.cpp
-  src/sweep.cpp)
+  src/sweep.cpp
+  src/tune_page.cpp)
 add_library(dvp::reports ALIAS dvp_reports)
 target_include_directories(dvp_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

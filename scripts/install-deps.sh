@@ -13,7 +13,7 @@ build=(cmake g++ make pkg-config
        libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
        libopenmpi-dev openmpi-bin)
 test=(ffmpeg chromium nodejs python3)
-bench=(python3-matplotlib imagemagick hyperfine)
+bench=(python3-matplotlib imagemagick hyperfine python3-cmaes)
 fuzz=(clang libclang-rt-14-dev llvm)
 
 want=("${build[@]}")

@@ -1,0 +1,118 @@
+// `dvp tune` through the real binary on a tiny budget (two 1-second use-cases to train
+// on, one to validate): the outputs are there and valid, the same for --jobs 1 and 2,
+// --resume simulates nothing again, and bad input is one line with exit code 2.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "dvp/pipeline/tune.hpp"
+#include "dvp/sim/scenario.hpp"
+#include "dvp_run.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// progress.csv without its last column (wall_s).
+std::string without_wall(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line, out;
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+class CliTune : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           fmt::format("dvp-cli-tune-{}-{}", ::getpid(), ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    const std::string sc = std::string(DVP_SOURCE_DIR) + "/scenarios/";
+    std::ofstream(dir_ / "t.toml") << "name = \"tiny\"\nmethod = \"cmaes\"\nseed = 4\nbudget = 16\n"
+                                   << "[weights]\noverlap_planned = { min = 90, max = 9000 }\n"
+                                   << "progress = { min = 0.19, max = 19 }\n"
+                                   << "[training]\nscenarios = [\"" << sc << "fig1_two_mevs.toml\", \"" << sc
+                                   << "fig5_race_offset_5m.toml\"]\noverrides = [\"duration_s=1\"]\n"
+                                   << "[validation]\nscenarios = [\"" << sc
+                                   << "fig3_three_mevs_3_lanes.toml\"]\noverrides = [\"duration_s=1\"]\n"
+                                   << "[objective]\ncollision_penalty = 100\n[cmaes]\npopulation = 4\n"
+                                   << "[ga]\npopulation = 4\n[random]\nbatch = 4\n";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(CliTune, WritesWeightsProgressAndPageTheSameForAnyJobs) {
+  const auto a = dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --jobs 1", (dir_ / "t.toml").string(), (dir_ / "a").string()));
+  ASSERT_EQ(a.code, 0) << a.err;
+  const auto b = dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --jobs 2", (dir_ / "t.toml").string(), (dir_ / "b").string()));
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_NE(a.out.find("tune cmaes: 8 weight sets, 16 training runs"), std::string::npos) << a.out;
+  const std::string wa = read(dir_ / "a" / "weights.toml");
+  EXPECT_EQ(wa, read(dir_ / "b" / "weights.toml"));
+  const std::string pa = read(dir_ / "a" / "progress.csv");
+  EXPECT_EQ(without_wall(pa), without_wall(read(dir_ / "b" / "progress.csv")));
+  // Two batches: the start and 4 samples, then the budget's last 3 (8 weight sets).
+  EXPECT_EQ(std::count(pa.begin(), pa.end(), '\n'), 3) << pa;
+  EXPECT_NE(wa.find("method cmaes, seed 4, budget 16"), std::string::npos) << wa;
+  // A valid --weights file: dvp's own loader reads it.
+  const auto p = dvp::sim::parse_parameters(wa, "weights.toml", {});
+  EXPECT_GE(p.weights.overlap_planned, 90.0);
+  EXPECT_LE(p.weights.overlap_planned, 9000.0);
+  const std::string html = read(dir_ / "a" / "index.html");
+  EXPECT_NE(html.find("<svg"), std::string::npos);
+  EXPECT_NE(html.find("MEV collision rate"), std::string::npos);
+  // A different seed searches elsewhere.
+  const auto c = dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --seed 5", (dir_ / "t.toml").string(), (dir_ / "c").string()));
+  ASSERT_EQ(c.code, 0) << c.err;
+  EXPECT_NE(without_wall(read(dir_ / "c" / "progress.csv")), without_wall(pa));
+}
+
+TEST_F(CliTune, ResumeSimulatesNothingAgainAndEveryMethodRuns) {
+  const std::string spec = (dir_ / "t.toml").string(), out = (dir_ / "o").string();
+  const auto a = dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --method random --budget 8", spec, out));
+  ASSERT_EQ(a.code, 0) << a.err;
+  const std::string first = read(dir_ / "o" / "weights.toml");
+  const auto b = dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --method random --budget 8 --resume", spec, out));
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_NE(b.out.find("8 training runs (8 from the cache)"), std::string::npos) << b.out;
+  EXPECT_EQ(read(dir_ / "o" / "weights.toml"), first);
+  for (const char* m : {"twiddle", "ga"}) {
+    const auto r = dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --method {} --budget 6 --resume", spec, out, m));
+    ASSERT_EQ(r.code, 0) << m << r.err;
+    EXPECT_TRUE(fs::exists(dir_ / "o" / fmt::format("progress_{}.csv", m)));
+  }
+  EXPECT_NE(read(dir_ / "o" / "weights.toml").find("method ga"), std::string::npos);
+  // A changed spec refuses the old cache.
+  std::ofstream(dir_ / "t.toml", std::ios::app) << "\n";
+  const auto c = dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --method random --budget 8 --resume", spec, out));
+  EXPECT_EQ(c.code, 2);
+  EXPECT_NE(c.err.find("cache.json"), std::string::npos) << c.err;
+}
+
+TEST_F(CliTune, BadInputIsOneLineAndExitCode2) {
+  std::ofstream(dir_ / "bad.toml") << "method = \"sgd\"\n";
+  const auto a = dvp::test::run_dvp(fmt::format("tune '{}' -o '{}'", (dir_ / "bad.toml").string(), (dir_ / "x").string()));
+  EXPECT_EQ(a.code, 2);
+  EXPECT_NE(a.err.find("bad.toml:1:"), std::string::npos) << a.err;
+  EXPECT_EQ(std::count(a.err.begin(), a.err.end(), '\n'), 1) << a.err;
+  EXPECT_FALSE(fs::exists(dir_ / "x" / "weights.toml"));
+  const auto b = dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --method sgd", (dir_ / "t.toml").string(), (dir_ / "x").string()));
+  EXPECT_EQ(b.code, 2);
+  EXPECT_NE(b.err.find("--method"), std::string::npos) << b.err;
+  const auto c = dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --budget 0", (dir_ / "t.toml").string(), (dir_ / "x").string()));
+  EXPECT_EQ(c.code, 2);
+}
+
+}  // namespace
