@@ -18,3 +18,6 @@ dvp_add_test(NAME dvp_pipeline_tune_tests
   LABELS unit)
 target_compile_definitions(dvp_pipeline_tune_tests PRIVATE DVP_BINARY="$<TARGET_FILE:dvp>")
 add_dependencies(dvp_pipeline_tune_tests dvp)
+if(DVP_HAVE_MPI)
+  target_compile_definitions(dvp_pipeline_tune_tests PRIVATE DVP_MPIRUN="${DVP_MPIEXEC}")
+endif()

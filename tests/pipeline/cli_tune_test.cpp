@@ -31,6 +31,16 @@ std::string without_wall(const std::string& csv) {
   return out;
 }
 
+}  // namespace
+namespace dvp::test {
+inline int count_of(const std::string& s, const std::string& what) {
+  int n = 0;
+  for (auto p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
+  return n;
+}
+}  // namespace dvp::test
+namespace {
+
 class CliTune : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -100,6 +110,21 @@ TEST_F(CliTune, ResumeSimulatesNothingAgainAndEveryMethodRuns) {
   EXPECT_EQ(c.code, 2);
   EXPECT_NE(c.err.find("cache.json"), std::string::npos) << c.err;
 }
+
+#ifdef DVP_MPIRUN
+TEST_F(CliTune, TwoMpiRanksGiveTheSameWeightsAndProgress) {
+  const std::string spec = (dir_ / "t.toml").string();
+  const auto a = dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --jobs 1", spec, (dir_ / "a").string()));
+  ASSERT_EQ(a.code, 0) << a.err;
+  const auto m = dvp::test::run_command(fmt::format("'{}' -np 2 --oversubscribe --allow-run-as-root '{}' tune '{}' -o '{}' --jobs 1",
+                                                    DVP_MPIRUN, DVP_BINARY, spec, (dir_ / "m").string()));
+  ASSERT_EQ(m.code, 0) << m.err;
+  EXPECT_EQ(read(dir_ / "a" / "weights.toml"), read(dir_ / "m" / "weights.toml"));
+  EXPECT_EQ(without_wall(read(dir_ / "a" / "progress.csv")), without_wall(read(dir_ / "m" / "progress.csv")));
+  // Rank 0 alone prints the summary.
+  EXPECT_EQ(dvp::test::count_of(m.out, "tune cmaes:"), 1) << m.out;
+}
+#endif
 
 TEST_F(CliTune, BadInputIsOneLineAndExitCode2) {
   std::ofstream(dir_ / "bad.toml") << "method = \"sgd\"\n";
