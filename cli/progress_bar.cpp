@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <utility>
 
 #include "dvp/base/printable.hpp"
 
@@ -29,7 +30,7 @@ std::string format_duration(double seconds) {
   return fmt::format("{}s", s);
 }
 
-ProgressBar::ProgressBar() : terminal_(stderr_is_terminal()) {}
+ProgressBar::ProgressBar(std::string command) : command_(std::move(command)), terminal_(stderr_is_terminal()) {}
 
 ProgressBar::~ProgressBar() { finish_line(); }
 
@@ -49,7 +50,7 @@ void ProgressBar::update(const std::string& stage, std::size_t done, std::size_t
   }
   const std::string what = escape_control(item);
   if (!terminal_) {
-    fmt::print(stderr, "sweep: {} [{}/{}] {}\n", stage, done, total, what);
+    fmt::print(stderr, "{}: {} [{}/{}] {}\n", command_, stage, done, total, what);
     std::fflush(stderr);
     return;
   }

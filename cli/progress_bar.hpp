@@ -10,7 +10,8 @@ namespace dvp::cli {
 
 class ProgressBar {
  public:
-  ProgressBar();
+  // `command` starts each plain line ("sweep: run [3/20] ...").
+  explicit ProgressBar(std::string command = "sweep");
   ~ProgressBar();  // ends a bar left on the line
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
@@ -21,6 +22,7 @@ class ProgressBar {
  private:
   void finish_line();
 
+  std::string command_;
   bool terminal_ = false;
   bool open_ = false;  // a bar is drawn without its newline
   std::string stage_;

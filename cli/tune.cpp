@@ -57,7 +57,7 @@ void add_tune_command(CLI::App& app) {
     options.seed = args->seed;
     options.load = args->scenario.load_options();
     const auto spec = pipeline::load_tune_spec(args->spec);
-    ProgressBar bar;
+    ProgressBar bar("tune");
     const auto r = pipeline::run_tune(spec, options, [&](const pipeline::TuneProgress& p) {
       bar.update(p.stage, p.done, p.total, p.item);
     });

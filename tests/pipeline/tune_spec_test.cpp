@@ -88,6 +88,16 @@ TEST(TuneSpec, BadInputIsOneLineNamingTheFile) {
   EXPECT_NE(error_of("method = \n").find("t.toml:1:"), std::string::npos);
 }
 
+TEST(TuneSpec, TheShippedQuickSpecLoads) {
+  const auto s = load_tune_spec(std::string(DVP_SOURCE_DIR) + "/experiments/tune_quick.toml");
+  EXPECT_EQ(s.name, "tune_quick");
+  EXPECT_EQ(s.weights.size(), 8u);
+  EXPECT_EQ(*s.training.generate_count, 4u);
+  EXPECT_NE(s.training.generate_seed, s.validation.generate_seed);  // separate sets
+  EXPECT_EQ(s.training.overrides, std::vector<std::string>{"duration_s=2"});
+  EXPECT_EQ(s.collision_penalty, 100.0);
+}
+
 TEST(TuneSpec, MethodNamesRoundTrip) {
   for (auto m : {TuneMethod::kTwiddle, TuneMethod::kGenetic, TuneMethod::kCmaes, TuneMethod::kRandom}) {
     EXPECT_EQ(parse_method(method_name(m), "x"), m);
