@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <utility>
 
 #include "dvp/base/printable.hpp"
 
@@ -35,7 +36,7 @@ std::string bar_cells(double fraction, int width) {
                      std::string(static_cast<std::size_t>(width - filled), '.'));
 }
 
-ProgressBar::ProgressBar() : terminal_(stderr_is_terminal()) {}
+ProgressBar::ProgressBar(std::string command) : command_(std::move(command)), terminal_(stderr_is_terminal()) {}
 
 ProgressBar::~ProgressBar() { finish_line(); }
 
@@ -55,7 +56,7 @@ void ProgressBar::update(const std::string& stage, std::size_t done, std::size_t
   }
   const std::string what = escape_control(item);
   if (!terminal_) {
-    fmt::print(stderr, "sweep: {} [{}/{}] {}\n", stage, done, total, what);
+    fmt::print(stderr, "{}: {} [{}/{}] {}\n", command_, stage, done, total, what);
     std::fflush(stderr);
     return;
   }
