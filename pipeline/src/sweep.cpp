@@ -1,7 +1,6 @@
 #include "dvp/pipeline/sweep.hpp"
 
 #include <fmt/format.h>
-#include <fnmatch.h>
 
 #include <algorithm>
 #include <atomic>
@@ -18,6 +17,7 @@
 
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
+#include "spec_files.hpp"
 #include "dvp/base/whole_file.hpp"
 #include "dvp/pipeline/batch.hpp"
 #include "dvp/pipeline/generate.hpp"
@@ -34,12 +34,6 @@ namespace {
 
 constexpr const char* kManifestSchema = "dvpsim.sweep/1";
 constexpr std::uint64_t kMaxGenerated = 10000;
-
-template <class Located>  // a toml::node or a toml::key
-[[noreturn]] void fail_at(const fs::path& file, const Located& node, const std::string& what) {
-  const auto& src = node.source();
-  throw InputError(fmt::format("{}:{}:{}", file.string(), src.begin.line, src.begin.column), what);
-}
 
 std::string value_text(const toml::node& node) {
   if (auto s = node.value_exact<std::string>()) return *s;  // a bare word: --set takes it as a string
@@ -60,27 +54,6 @@ void flatten(const toml::table& table, const std::string& prefix, const fs::path
       out.emplace_back(key.source().begin, path + "=" + value_text(node));
     }
   }
-}
-
-std::vector<fs::path> resolve_entry(const fs::path& spec_file, const toml::node& node, const std::string& entry) {
-  const fs::path base = spec_file.parent_path().empty() ? fs::path(".") : spec_file.parent_path();
-  const fs::path pattern = fs::path(entry).is_absolute() ? fs::path(entry) : base / entry;
-  const std::string name = pattern.filename().string();
-  std::vector<fs::path> out;
-  std::error_code ec;
-  if (name.find_first_of("*?[") == std::string::npos) {
-    if (!fs::is_regular_file(pattern, ec)) fail_at(spec_file, node, fmt::format("no scenario file '{}'", entry));
-    out.push_back(pattern);
-    return out;
-  }
-  const fs::path dir = pattern.parent_path();
-  if (!fs::is_directory(dir, ec)) fail_at(spec_file, node, fmt::format("'{}': no folder '{}'", entry, dir.string()));
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    if (!e.is_regular_file()) continue;
-    if (::fnmatch(name.c_str(), e.path().filename().c_str(), FNM_PERIOD) == 0) out.push_back(e.path());
-  }
-  if (out.empty()) fail_at(spec_file, node, fmt::format("'{}' matches no file", entry));
-  return out;
 }
 
 nlohmann::json row_json(const SweepRow& r, const std::vector<std::string>& overrides) {
@@ -320,7 +293,7 @@ SweepSpec parse_sweep_spec(const std::string& text, const fs::path& file) {
       for (const auto& e : *arr) {
         auto s = e.value_exact<std::string>();
         if (!s) fail_at(file, e, "'scenarios' entries must be strings");
-        for (auto& f : resolve_entry(file, e, *s)) files.push_back(std::move(f));
+        for (auto& f : resolve_scenario_entry(file, e, *s)) files.push_back(std::move(f));
       }
     } else if (k == "generate") {
       const auto* t = node.as_table();

@@ -1,13 +1,13 @@
 // The tuning spec of `dvp tune` (README "Tuning"; pipeline/tune.hpp): which weights, on
 // which scenarios (IV.B.1), scored how (IV.B.2), by which method (IV.B.3) and budget.
 #include <fmt/format.h>
-#include <fnmatch.h>
 
 #include <algorithm>
 #include <cmath>
 #include <set>
 
 #include "dvp/base/error.hpp"
+#include "spec_files.hpp"
 #include "dvp/base/toml_text.hpp"
 #include "dvp/base/whole_file.hpp"
 #include "dvp/pipeline/tune.hpp"
@@ -17,12 +17,6 @@ namespace dvp::pipeline {
 namespace fs = std::filesystem;
 
 namespace {
-
-template <class Located>
-[[noreturn]] void fail_at(const fs::path& file, const Located& node, const std::string& what) {
-  const auto& src = node.source();
-  throw InputError(fmt::format("{}:{}:{}", file.string(), src.begin.line, src.begin.column), what);
-}
 
 void only_keys(const fs::path& file, const toml::table& t, const std::set<std::string>& allowed, const std::string& in) {
   for (const auto& [key, node] : t) {
@@ -58,27 +52,6 @@ std::string string_at(const fs::path& file, const toml::node& node, const std::s
   return *v;
 }
 
-std::vector<fs::path> resolve(const fs::path& spec_file, const toml::node& node, const std::string& entry) {
-  const fs::path base = spec_file.parent_path().empty() ? fs::path(".") : spec_file.parent_path();
-  const fs::path pattern = fs::path(entry).is_absolute() ? fs::path(entry) : base / entry;
-  const std::string name = pattern.filename().string();
-  std::vector<fs::path> out;
-  std::error_code ec;
-  if (name.find_first_of("*?[") == std::string::npos) {
-    if (!fs::is_regular_file(pattern, ec)) fail_at(spec_file, node, fmt::format("no scenario file '{}'", entry));
-    return {pattern};
-  }
-  const fs::path dir = pattern.parent_path();
-  if (!fs::is_directory(dir, ec)) fail_at(spec_file, node, fmt::format("'{}': no folder '{}'", entry, dir.string()));
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    if (e.is_regular_file() && ::fnmatch(name.c_str(), e.path().filename().c_str(), FNM_PERIOD) == 0) {
-      out.push_back(e.path());
-    }
-  }
-  if (out.empty()) fail_at(spec_file, node, fmt::format("'{}' matches no file", entry));
-  return out;
-}
-
 ScenarioSet parse_set(const fs::path& file, const toml::table& t, const std::string& name) {
   only_keys(file, t, {"scenarios", "generate", "overrides"}, "[" + name + "]");
   ScenarioSet set;
@@ -86,7 +59,7 @@ ScenarioSet parse_set(const fs::path& file, const toml::table& t, const std::str
     const auto* arr = node->as_array();
     if (!arr) fail_at(file, *node, "'scenarios': expected an array of file names or globs");
     for (const auto& e : *arr) {
-      for (auto& p : resolve(file, e, string_at(file, e, "scenarios"))) set.files.push_back(p);
+      for (auto& p : resolve_scenario_entry(file, e, string_at(file, e, "scenarios"))) set.files.push_back(p);
     }
   }
   std::sort(set.files.begin(), set.files.end());

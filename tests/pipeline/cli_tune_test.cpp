@@ -18,18 +18,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+std::string read(const fs::path& file) { return dvp::test::read_file(file); }
 
 // progress.csv without its last column (wall_s).
-std::string without_wall(const std::string& csv) {
-  std::istringstream in(csv);
-  std::string line, out;
-  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
-  return out;
-}
+std::string without_wall(const std::string& csv) { return dvp::test::without_last_column(csv); }
 
 }  // namespace
 namespace dvp::test {

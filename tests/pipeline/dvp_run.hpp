@@ -41,4 +41,23 @@ inline DvpRun run_command(const std::string& command) {
 
 inline DvpRun run_dvp(const std::string& args) { return run_command(fmt::format("'{}' {}", DVP_BINARY, args)); }
 
+inline std::string read_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A CSV table without its last column (results.csv's and progress.csv's wall_s).
+inline std::string without_last_column(const std::string& csv) {
+  std::string out;
+  std::size_t start = 0;
+  while (start < csv.size()) {
+    std::size_t end = csv.find('\n', start);
+    if (end == std::string::npos) end = csv.size();
+    const std::string line = csv.substr(start, end - start);
+    out += line.substr(0, line.rfind(',')) + "\n";
+    start = end + 1;
+  }
+  return out;
+}
+
 }  // namespace dvp::test
