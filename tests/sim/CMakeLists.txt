@@ -6,6 +6,7 @@ dvp_add_test(NAME dvp_sim_tests
     cost_collision_test.cpp
     cost_importance_test.cpp
     cost_opponents_test.cpp
+    cost_total_test.cpp
     cost_jerk_test.cpp
     cost_forward_accel_test.cpp
     cost_progress_test.cpp

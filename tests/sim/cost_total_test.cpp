@@ -1,0 +1,182 @@
+// total.cpp's shortcuts (issue 14) against the plain evaluation they replace: a candidate
+// summed again only from its first changed block, and opponents culled by distance, must
+// give the same bits as a fresh scratch and as visiting every opponent.
+#include "total.hpp"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "dvp/sim/scenario.hpp"
+
+namespace dvp::sim::cost {
+namespace {
+
+std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+
+// A fresh scratch each time: no earlier candidate, every point predicted and summed.
+double from_scratch(const CostContext& c, std::span<const Controls> blocks) {
+  CostScratch s;
+  begin(c, s);
+  return total(c, blocks, s);
+}
+
+Track hdv_at(const VehicleState& s) {
+  Track t;
+  predict_hdv(s, 0.04, Prediction{}, t);
+  t.half_length_m = 2.0;
+  t.half_width_m = 0.9;
+  return t;
+}
+
+// The same tracks with unknown bounds: none can be culled (total.cpp's `everywhere`).
+std::vector<Track> unbounded(std::vector<Track> tracks) {
+  for (auto& t : tracks) t.bounds = Bounds{};
+  return tracks;
+}
+
+std::vector<Opponent> opponents_of(const std::vector<Track>& tracks, const Weights& w) {
+  std::vector<Opponent> out;
+  for (const auto& t : tracks) out.push_back({&t, w.overlap_hdv, w.collision_hdv});
+  return out;
+}
+
+CostContext context_of(const VehicleState& start, double phase_s, std::span<const Opponent> opponents) {
+  return {start, phase_s, 4.0, 1.8, Prediction{}, Road{3, 2.5}, default_weights(), opponents};
+}
+
+// Opponents around a vehicle at 15 m/s in the middle lane: some it may hit, some it
+// overlaps, some far ahead or behind.
+std::vector<Track> traffic() {
+  std::vector<Track> t;
+  t.push_back(hdv_at({20, 3.75, 0, 0, 0, 0}));
+  t.push_back(hdv_at({12, 1.25, 0, 12, 0, 0}));
+  t.push_back(hdv_at({-6, 6.25, 0, 18, 0.5, 0}));
+  t.push_back(hdv_at({30, 6.25, 0.05, 8, 0, 0.1}));
+  t.push_back(hdv_at({250, 3.75, 0, 10, 0, 0}));
+  t.push_back(hdv_at({-300, 1.25, 0, 30, 0, 0}));
+  t.push_back(hdv_at({5, 3.75, 3.14159, 10, 0, 0}));
+  return t;
+}
+
+TEST(CostTotal, IncrementalSumsEqualAFreshEvaluationForRandomChanges) {
+  const auto tracks = traffic();
+  const auto opp = opponents_of(tracks, default_weights());
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> jerk(-4.0, 4.0), yaw(-0.8, 0.8), unit(0.0, 1.0);
+  // Phases that put block boundaries at different points of the horizon.
+  for (const double phase : {0.0, 0.21, 0.49}) {
+    const CostContext c = context_of({0, 3.75, 0, 15, 0, 0}, phase, opp);
+    const auto n_blocks = static_cast<std::size_t>(c.prediction.blocks_touched(phase));
+    std::vector<Controls> blocks(n_blocks), kept;
+    CostScratch s;
+    begin(c, s);
+    for (int k = 0; k < 600; ++k) {
+      kept = blocks;
+      // Twiddle's one variable at a time, sometimes several, sometimes none, sometimes back.
+      const double r = unit(rng);
+      auto& b = blocks[static_cast<std::size_t>(unit(rng) * static_cast<double>(n_blocks)) % n_blocks];
+      if (r < 0.4) b.jerk = jerk(rng);
+      else if (r < 0.8) b.yaw_accel = yaw(rng);
+      else if (r < 0.9) for (auto& all : blocks) all = {jerk(rng), yaw(rng)};
+      const double incremental = total(c, blocks, s);
+      ASSERT_EQ(bits(incremental), bits(from_scratch(c, blocks))) << "phase " << phase << " candidate " << k;
+      if (unit(rng) < 0.3) blocks = kept;  // a failed step is undone
+    }
+  }
+}
+
+TEST(CostTotal, CulledOpponentsSumEqualsTheUnculledSum) {
+  std::vector<Track> tracks = traffic();
+  // A dense road around the vehicle and far from it, in both directions.
+  for (int i = 0; i < 60; ++i) {
+    tracks.push_back(hdv_at({-400.0 + 14.0 * i, 1.25 + 2.5 * (i % 3), 0, 5.0 + (i % 7), 0, 0}));
+  }
+  const auto loose = unbounded(tracks);
+  const auto culled_opp = opponents_of(tracks, default_weights());
+  const auto all_opp = opponents_of(loose, default_weights());
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> jerk(-4.0, 4.0), yaw(-0.8, 0.8);
+  for (const VehicleState& start : {VehicleState{0, 3.75, 0, 15, 0, 0}, VehicleState{-120, 1.25, 0.1, 25, 1, 0}}) {
+    const CostContext culled = context_of(start, 0.0, culled_opp), all = context_of(start, 0.0, all_opp);
+    CostScratch a, b;
+    begin(culled, a);
+    begin(all, b);
+    for (int k = 0; k < 200; ++k) {
+      const std::vector<Controls> blocks{{jerk(rng), yaw(rng)}, {jerk(rng), yaw(rng)}, {jerk(rng), yaw(rng)}};
+      ASSERT_EQ(bits(total(culled, blocks, a)), bits(total(all, blocks, b))) << "candidate " << k;
+    }
+  }
+}
+
+// Held at one place but with a velocity (eq. (2) needs one to be non-zero): the
+// distances to a vehicle standing at the origin are exact at every point.
+Track held_at(const VehicleState& s) {
+  Track t;
+  t.points.assign(static_cast<std::size_t>(Prediction{}.points), track_point(s));
+  t.bounds = bounds_of(
+      t.points.size(), [&](std::size_t i) { return t.points[i].x; }, [&](std::size_t i) { return t.points[i].y; });
+  t.half_length_m = 2.0;
+  t.half_width_m = 0.9;
+  return t;
+}
+
+// Standing still at the origin, so every point is there.
+struct EdgeCase {
+  VehicleState opponent;
+  double overlap_weight;
+  double collision_weight;
+  bool contributes;
+};
+
+class CostTotalReach : public ::testing::TestWithParam<EdgeCase> {};
+
+TEST_P(CostTotalReach, OpponentJustInsideOrOutsideTheReachSumsTheSame) {
+  const EdgeCase e = GetParam();
+  const std::vector<Track> tracks{held_at(e.opponent)}, loose = unbounded(tracks);
+  const std::vector<Opponent> culled_opp{{&tracks[0], e.overlap_weight, e.collision_weight}};
+  const std::vector<Opponent> all_opp{{&loose[0], e.overlap_weight, e.collision_weight}};
+  const VehicleState start{0, 0, 0, 0, 0, 0};
+  const std::vector<Controls> still(3);
+  const double alone = from_scratch(context_of(start, 0.0, {}), still);
+  const double culled = from_scratch(context_of(start, 0.0, culled_opp), still);
+  const double all = from_scratch(context_of(start, 0.0, all_opp), still);
+  EXPECT_EQ(bits(culled), bits(all));
+  // The case is where it is meant to be: on the contributing side or not.
+  EXPECT_EQ(all > alone, e.contributes) << all << " vs " << alone;
+}
+
+const Weights kW = default_weights();
+const double kMaxD = kW.overlap_max_distance_m;
+const double kInf = std::numeric_limits<double>::infinity();
+// Aligned 4 x 1.8 m boxes grown by the tolerance touch at these centre distances.
+const double kTouch = 4.0 + kW.collision_tolerance_m;
+const double kBeside = 1.8 + kW.collision_tolerance_m;
+
+INSTANTIATE_TEST_SUITE_P(
+    Edges, CostTotalReach,
+    ::testing::Values(
+        // III.A: counted up to max_distance inclusive, along x and along a diagonal.
+        EdgeCase{{kMaxD, 0, 0, 5, 0, 0}, kW.overlap_hdv, 0.0, true},
+        EdgeCase{{std::nextafter(kMaxD, kInf), 0, 0, 5, 0, 0}, kW.overlap_hdv, 0.0, false},
+        EdgeCase{{-kMaxD, 0, 0, 5, 0, 0}, kW.overlap_hdv, 0.0, true},
+        EdgeCase{{kMaxD + 5e-4, 0, 0, 5, 0, 0}, kW.overlap_hdv, 0.0, false},
+        EdgeCase{{kMaxD + 2e-3, 0, 0, 5, 0, 0}, kW.overlap_hdv, 0.0, false},
+        EdgeCase{{std::sqrt(kMaxD * kMaxD - 1.0), 1.0, 0, 0, 0, 0}, kW.overlap_hdv, 0.0, true},
+        // III.A's lateral limit.
+        EdgeCase{{0, kW.overlap_max_lateral_m, 0, 0, 0, 0}, kW.overlap_hdv, 0.0, true},
+        EdgeCase{{0, std::nextafter(kW.overlap_max_lateral_m, kInf), 0, 0, 0, 0}, kW.overlap_hdv, 0.0, false},
+        // III.B alone: the grown rectangles overlap by a hair, or miss by one.
+        EdgeCase{{std::nextafter(kTouch, 0.0), 0, 0, 5, 0, 0}, 0.0, kW.collision_hdv, true},
+        EdgeCase{{-std::nextafter(kTouch, 0.0), 0, 0, 5, 0, 0}, 0.0, kW.collision_hdv, true},
+        EdgeCase{{kTouch + 1e-6, 0, 0, 5, 0, 0}, 0.0, kW.collision_hdv, false},
+        EdgeCase{{0, std::nextafter(kBeside, 0.0), 0, 5, 0, 0}, 0.0, kW.collision_hdv, true},
+        EdgeCase{{0, -kBeside - 1e-6, 0, 5, 0, 0}, 0.0, kW.collision_hdv, false}));
+
+}  // namespace
+}  // namespace dvp::sim::cost
