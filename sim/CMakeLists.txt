@@ -44,6 +44,7 @@ add_library(dvp_sim STATIC
   src/cost/total.cpp
   src/planner.cpp
   src/simulation.cpp
+  src/worker_pool.cpp
   src/simulator.cpp
   src/outcome.cpp
   src/behaviour.cpp)

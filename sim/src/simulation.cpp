@@ -1,7 +1,6 @@
 #include "simulation.hpp"
 
 #include <algorithm>
-#include <thread>
 
 #include "dvp/sim/geometry.hpp"
 
@@ -45,7 +44,7 @@ Simulation::Simulation(const Scenario& scenario) : sc_(scenario) {
   desired_opp_.resize(m);
   warm_planned_.resize(m);
   warm_desired_.resize(m);
-  scratch_.resize(m);
+  scratch_.resize(1);
   results_.resize(m);
 }
 
@@ -104,7 +103,7 @@ void Simulation::prepare() {
   }
 }
 
-void Simulation::plan_one(std::size_t m) {
+void Simulation::plan_one(std::size_t m, int worker) {
   const auto& a = actors_[mev_index_[m]];
   auto& res = results_[m];
   const std::size_t blocks = warm_planned_[m].size();
@@ -115,21 +114,21 @@ void Simulation::plan_one(std::size_t m) {
   const PlanInput in{a.spec,           a.state,          phase_s_,         sc_.prediction,
                      sc_.road,         sc_.weights,      planned_opp_[m],  desired_opp_[m],
                      warm_planned_[m], warm_desired_[m], !a.spec.cooperating()};
-  res = plan_update(in, sc_.planner, scratch_[m]);
+  res = plan_update(in, sc_.planner, scratch_[static_cast<std::size_t>(worker)]);
 }
 
 void Simulation::plan(int threads) {
-  // A fixed interleaved split; each m writes only its own slots, so the thread count
-  // cannot change results.
-  const int n = static_cast<int>(mev_index_.size());
-  threads = std::clamp(threads, 1, std::max(n, 1));
-  std::vector<std::jthread> pool;
-  for (int t = 1; t < threads; ++t) {
-    pool.emplace_back([this, t, n, threads] {
-      for (int m = t; m < n; m += threads) plan_one(static_cast<std::size_t>(m));
-    });
+  // Each m writes only its own result slot and no result depends on what a scratch held
+  // before (planner.hpp), so neither the thread count nor which worker takes which MEV
+  // can change results.
+  const std::size_t n = mev_index_.size();
+  threads = std::clamp(threads, 1, std::max(static_cast<int>(n), 1));
+  if (!pool_ || pool_->workers() != threads) {
+    pool_.reset();
+    pool_ = std::make_unique<WorkerPool>(threads);
+    scratch_.resize(static_cast<std::size_t>(threads));
   }
-  for (int m = 0; m < n; m += threads) plan_one(static_cast<std::size_t>(m));
+  pool_->run(n, [this](int worker, std::size_t m) { plan_one(m, worker); });
 }
 
 StepRecord Simulation::record() {

@@ -4,12 +4,14 @@
 // runs every MEV's update from that frozen view; record() makes the step's record and
 // the messages; commit() applies all commands at once and resolves collisions.
 // simulate() drives it; the benchmark times plan_one() on a mid-run snapshot.
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "dvp/sim/record.hpp"
 #include "cost/opponents.hpp"
 #include "planner.hpp"
+#include "worker_pool.hpp"
 
 namespace dvp::sim {
 
@@ -21,8 +23,10 @@ class Simulation {
 
   void prepare();
   void plan(int threads);
-  // One MEV's update into its result slot; safe to call concurrently for different m.
-  void plan_one(std::size_t m);
+  // One MEV's update into its result slot with worker `worker`'s scratch (of plan()'s
+  // last thread count; 0 always exists); safe to call concurrently for different m and
+  // different workers.
+  void plan_one(std::size_t m, int worker = 0);
   const PlanResult& result(std::size_t m) const { return results_[m]; }
   StepRecord record();
   void commit(std::vector<CollisionRecord>& collisions);
@@ -53,7 +57,10 @@ class Simulation {
   std::vector<cost::Seen> seen_alone_;  // per actor, as a non-cooperative MEV sees it
   std::vector<std::vector<cost::Opponent>> planned_opp_, desired_opp_;  // per MEV
   std::vector<std::vector<Controls>> warm_planned_, warm_desired_;      // per MEV
+  // One scratch per worker, not per MEV: each holds running sums for every opponent
+  // (total.hpp), so one per MEV grew as N^2 (issue 14).
   std::vector<PlannerScratch> scratch_;
+  std::unique_ptr<WorkerPool> pool_;
   std::vector<PlanResult> results_;
 };
 
