@@ -1,6 +1,7 @@
 #include "simulation.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "dvp/sim/geometry.hpp"
 
@@ -31,6 +32,7 @@ TrajectoryRecord record_of(const std::vector<VehicleState>& states, double cost)
 Simulation::Simulation(const Scenario& scenario) : sc_(scenario) {
   for (std::size_t i = 0; i < sc_.vehicles.size(); ++i) {
     actors_.push_back({sc_.vehicles[i].spec, sc_.vehicles[i].initial, false});
+    radius_.push_back(std::hypot(sc_.vehicles[i].spec.length_m, sc_.vehicles[i].spec.width_m) / 2);
     if (sc_.vehicles[i].spec.kind == VehicleKind::kMev) mev_index_.push_back(i);
     if (sc_.vehicles[i].spec.kind == VehicleKind::kMev && !sc_.vehicles[i].spec.cooperating())
       any_non_cooperative_ = true;
@@ -185,11 +187,16 @@ void Simulation::commit(std::vector<CollisionRecord>& collisions) {
   }
   ++step_;
   // II.B.1: un-inflated rectangles that overlap stop both vehicles at once; each pair
-  // is recorded once.
+  // is recorded once. A pair whose centres are farther apart along x than their bounding
+  // circles reach (plus a margin far above the rounding of boxes_overlap's own circle
+  // test) cannot overlap, so it skips the box test: exact, and cheap on a dense road
+  // (issue 14). A non-finite x fails the comparison and gets the full test.
+  constexpr double kMarginM = 1e-6;
   for (std::size_t i = 0; i < actors_.size(); ++i) {
     for (std::size_t j = i + 1; j < actors_.size(); ++j) {
       auto& a = actors_[i];
       auto& b = actors_[j];
+      if (std::abs(a.state.x - b.state.x) > radius_[i] + radius_[j] + kMarginM) continue;
       if (!boxes_overlap(box_of(a.spec, a.state), box_of(b.spec, b.state))) continue;
       const bool seen = std::any_of(collisions.begin(), collisions.end(), [&](const CollisionRecord& c) {
         return c.a == a.spec.id && c.b == b.spec.id;

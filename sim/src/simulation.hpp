@@ -62,6 +62,7 @@ class Simulation {
   std::vector<PlannerScratch> scratch_;
   std::unique_ptr<WorkerPool> pool_;
   std::vector<PlanResult> results_;
+  std::vector<double> radius_;  // per actor: its rectangle's bounding circle (commit())
 };
 
 }  // namespace dvp::sim

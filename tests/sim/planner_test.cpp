@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
+
 #include "dvp/sim/geometry.hpp"
 #include "dvp/sim/scenario.hpp"
 #include "test_util.hpp"
@@ -61,6 +64,34 @@ TEST(Planner, DesiredIgnoresOtherMevsPlannedTrajectories) {
   EXPECT_NE(with.planned.controls, without.planned.controls);
   EXPECT_GT(with.planned.cost, with.desired.cost);
   EXPECT_GT(with.importance, 0.0);
+}
+
+// One scratch per worker plans any MEV (issue 14): a scratch that planned another
+// vehicle, with more opponents and other blocks, gives the same bits as a fresh one.
+TEST(Planner, ResultsDoNotDependOnWhatTheScratchHeld) {
+  const Weights w = default_weights();
+  std::vector<Track> tracks(4);
+  for (std::size_t k = 0; k < tracks.size(); ++k) {
+    predict_hdv({14.0 + 6.0 * static_cast<double>(k), 1.25 + 2.5 * static_cast<double>(k % 3), 0, 3, 0, 0}, 0.04,
+                Prediction{}, tracks[k]);
+    tracks[k].half_length_m = 2.0;
+    tracks[k].half_width_m = 0.9;
+  }
+  std::vector<cost::Opponent> many, few;
+  for (const auto& t : tracks) many.push_back({&t, w.overlap_hdv, w.collision_hdv});
+  few.push_back(many[1]);
+  const std::vector<Controls> warm(3), other_warm{{1.0, 0.2}, {-0.5, 0.0}, {0.0, -0.1}};
+  const auto a = input_at({0, 1.25, 0, 15, 0, 0}, few, few, warm);
+  const auto b = input_at({-5, 3.75, 0.05, 12, 0.5, 0}, many, many, other_warm);
+  PlannerScratch fresh, used;
+  const auto want = plan_update(a, default_planner(), fresh);
+  plan_update(b, default_planner(), used);
+  const auto got = plan_update(a, default_planner(), used);
+  EXPECT_EQ(got.planned.controls, want.planned.controls);
+  EXPECT_EQ(got.desired.controls, want.desired.controls);
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(got.planned.cost), std::bit_cast<std::uint64_t>(want.planned.cost));
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(got.importance), std::bit_cast<std::uint64_t>(want.importance));
+  EXPECT_EQ(got.evaluations, want.evaluations);
 }
 
 }  // namespace
