@@ -42,17 +42,14 @@ Simulation::Simulation(const Scenario& scenario) : sc_(scenario) {
   hdv_track_.resize(n);
   planned_track_.resize(n);
   desired_track_.resize(n);
-  planned_opp_.resize(m);
-  desired_opp_.resize(m);
   warm_planned_.resize(m);
   warm_desired_.resize(m);
-  scratch_.resize(1);
+  workers_.resize(1);
   results_.resize(m);
 }
 
 void Simulation::prepare() {
   const Prediction& pred = sc_.prediction;
-  const Weights& w = sc_.weights;
   // Control periods are fixed on the clock (Prediction::block_of): when one has passed,
   // last step's solutions lose their first block, so each plan carries on where the
   // previous one left off.
@@ -98,11 +95,6 @@ void Simulation::prepare() {
                                        : as_hdv);
     seen_alone_.push_back(as_hdv);
   }
-  for (std::size_t m = 0; m < mev_index_.size(); ++m) {
-    const std::size_t self = mev_index_[m];
-    cost::opponents_for(actors_[self].spec.cooperating() ? seen_ : seen_alone_, self, w, planned_opp_[m],
-                        desired_opp_[m]);
-  }
 }
 
 void Simulation::plan_one(std::size_t m, int worker) {
@@ -113,10 +105,13 @@ void Simulation::plan_one(std::size_t m, int worker) {
     res = PlanResult{{std::vector<Controls>(blocks), 0.0}, {std::vector<Controls>(blocks), 0.0}, 0.0, 0};
     return;
   }
+  Worker& w = workers_[static_cast<std::size_t>(worker)];
+  cost::opponents_for(a.spec.cooperating() ? seen_ : seen_alone_, mev_index_[m], sc_.weights, w.planned_opp,
+                      w.desired_opp);
   const PlanInput in{a.spec,           a.state,          phase_s_,         sc_.prediction,
-                     sc_.road,         sc_.weights,      planned_opp_[m],  desired_opp_[m],
+                     sc_.road,         sc_.weights,      w.planned_opp,    w.desired_opp,
                      warm_planned_[m], warm_desired_[m], !a.spec.cooperating()};
-  res = plan_update(in, sc_.planner, scratch_[static_cast<std::size_t>(worker)]);
+  res = plan_update(in, sc_.planner, w.scratch);
 }
 
 void Simulation::plan(int threads) {
@@ -128,7 +123,7 @@ void Simulation::plan(int threads) {
   if (!pool_ || pool_->workers() != threads) {
     pool_.reset();
     pool_ = std::make_unique<WorkerPool>(threads);
-    scratch_.resize(static_cast<std::size_t>(threads));
+    workers_.resize(static_cast<std::size_t>(threads));
   }
   pool_->run(n, [this](int worker, std::size_t m) { plan_one(m, worker); });
 }

@@ -55,11 +55,15 @@ class Simulation {
   bool any_non_cooperative_ = false;  // IV.A: some MEV perceives every vehicle as an HDV
   std::vector<cost::Seen> seen_;        // per actor, as cooperative MEVs see it this step
   std::vector<cost::Seen> seen_alone_;  // per actor, as a non-cooperative MEV sees it
-  std::vector<std::vector<cost::Opponent>> planned_opp_, desired_opp_;  // per MEV
   std::vector<std::vector<Controls>> warm_planned_, warm_desired_;      // per MEV
-  // One scratch per worker, not per MEV: each holds running sums for every opponent
-  // (total.hpp), so one per MEV grew as N^2 (issue 14).
-  std::vector<PlannerScratch> scratch_;
+  // Per worker, not per MEV (issue 14): a scratch holds running sums for every opponent
+  // (total.hpp) and the lists hold every other vehicle (II.A), so one per MEV grew as
+  // N^2; made in plan_one(), the lists are also made in parallel.
+  struct Worker {
+    PlannerScratch scratch;
+    std::vector<cost::Opponent> planned_opp, desired_opp;
+  };
+  std::vector<Worker> workers_;
   std::unique_ptr<WorkerPool> pool_;
   std::vector<PlanResult> results_;
   std::vector<double> radius_;  // per actor: its rectangle's bounding circle (commit())
