@@ -1,6 +1,7 @@
 #include "worker_pool.hpp"
 
 #include <algorithm>
+#include <exception>
 
 namespace dvp::sim {
 
@@ -35,10 +36,19 @@ void WorkerPool::run(std::size_t n, const std::function<void(int, std::size_t)>&
     ++generation_;
   }
   wake_.notify_all();
-  take_items(0);
+  // A job that throws here stops the handing out, and the threads are waited for
+  // before the exception leaves: they must not run `job` once it is gone.
+  std::exception_ptr failed;
+  try {
+    take_items(0);
+  } catch (...) {
+    failed = std::current_exception();
+    next_.store(n);
+  }
   std::unique_lock lock(mutex_);
   done_.wait(lock, [this] { return busy_ == 0; });
   job_ = nullptr;
+  if (failed) std::rethrow_exception(failed);
 }
 
 void WorkerPool::serve(int worker) {

@@ -25,7 +25,9 @@ class WorkerPool {
   WorkerPool& operator=(const WorkerPool&) = delete;
 
   int workers() const { return workers_; }
-  // Runs job(worker, item) for every item in [0, n) and returns once all are done.
+  // Runs job(worker, item) for every item in [0, n) and returns once all are done. An
+  // exception from the calling thread's items is rethrown after the others finish; one
+  // from a started thread ends the program, as from any std::thread.
   void run(std::size_t n, const std::function<void(int, std::size_t)>& job);
 
  private:

@@ -13,9 +13,11 @@
 #include <vector>
 
 #include "dvp/sim/scenario.hpp"
+#include "test_util.hpp"
 
 namespace dvp::sim::cost {
 namespace {
+using test::hdv_at;
 
 std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
 
@@ -24,14 +26,6 @@ double from_scratch(const CostContext& c, std::span<const Controls> blocks) {
   CostScratch s;
   begin(c, s);
   return total(c, blocks, s);
-}
-
-Track hdv_at(const VehicleState& s) {
-  Track t;
-  predict_hdv(s, 0.04, Prediction{}, t);
-  t.half_length_m = 2.0;
-  t.half_width_m = 0.9;
-  return t;
 }
 
 // The same tracks with unknown bounds: none can be culled (total.cpp's `everywhere`).

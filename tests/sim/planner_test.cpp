@@ -70,13 +70,8 @@ TEST(Planner, DesiredIgnoresOtherMevsPlannedTrajectories) {
 // vehicle, with more opponents and other blocks, gives the same bits as a fresh one.
 TEST(Planner, ResultsDoNotDependOnWhatTheScratchHeld) {
   const Weights w = default_weights();
-  std::vector<Track> tracks(4);
-  for (std::size_t k = 0; k < tracks.size(); ++k) {
-    predict_hdv({14.0 + 6.0 * static_cast<double>(k), 1.25 + 2.5 * static_cast<double>(k % 3), 0, 3, 0, 0}, 0.04,
-                Prediction{}, tracks[k]);
-    tracks[k].half_length_m = 2.0;
-    tracks[k].half_width_m = 0.9;
-  }
+  std::vector<Track> tracks;
+  for (int k = 0; k < 4; ++k) tracks.push_back(test::hdv_at({14.0 + 6.0 * k, 1.25 + 2.5 * (k % 3), 0, 3, 0, 0}));
   std::vector<cost::Opponent> many, few;
   for (const auto& t : tracks) many.push_back({&t, w.overlap_hdv, w.collision_hdv});
   few.push_back(many[1]);

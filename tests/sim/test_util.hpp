@@ -23,4 +23,13 @@ inline Track track_of(std::vector<VehicleState> states, double length = 4.0, dou
   return t;
 }
 
+// A 4 x 1.8 m HDV's forecast (II.F) from `sensed`, 0.04 s old, on the default grid.
+inline Track hdv_at(const VehicleState& sensed) {
+  Track t;
+  predict_hdv(sensed, 0.04, Prediction{}, t);
+  t.half_length_m = 2.0;
+  t.half_width_m = 0.9;
+  return t;
+}
+
 }  // namespace dvp::sim::test
