@@ -1,7 +1,7 @@
 #include "simulation.hpp"
 
 #include <algorithm>
-#include <thread>
+#include <cmath>
 
 #include "dvp/sim/geometry.hpp"
 
@@ -32,6 +32,7 @@ TrajectoryRecord record_of(const std::vector<VehicleState>& states, double cost)
 Simulation::Simulation(const Scenario& scenario) : sc_(scenario) {
   for (std::size_t i = 0; i < sc_.vehicles.size(); ++i) {
     actors_.push_back({sc_.vehicles[i].spec, sc_.vehicles[i].initial, false});
+    radius_.push_back(std::hypot(sc_.vehicles[i].spec.length_m, sc_.vehicles[i].spec.width_m) / 2);
     if (sc_.vehicles[i].spec.kind == VehicleKind::kMev) mev_index_.push_back(i);
     if (sc_.vehicles[i].spec.kind == VehicleKind::kMev && !sc_.vehicles[i].spec.cooperating())
       any_non_cooperative_ = true;
@@ -41,17 +42,14 @@ Simulation::Simulation(const Scenario& scenario) : sc_(scenario) {
   hdv_track_.resize(n);
   planned_track_.resize(n);
   desired_track_.resize(n);
-  planned_opp_.resize(m);
-  desired_opp_.resize(m);
   warm_planned_.resize(m);
   warm_desired_.resize(m);
-  scratch_.resize(m);
+  workers_.resize(1);
   results_.resize(m);
 }
 
 void Simulation::prepare() {
   const Prediction& pred = sc_.prediction;
-  const Weights& w = sc_.weights;
   // Control periods are fixed on the clock (Prediction::block_of): when one has passed,
   // last step's solutions lose their first block, so each plan carries on where the
   // previous one left off.
@@ -97,14 +95,9 @@ void Simulation::prepare() {
                                        : as_hdv);
     seen_alone_.push_back(as_hdv);
   }
-  for (std::size_t m = 0; m < mev_index_.size(); ++m) {
-    const std::size_t self = mev_index_[m];
-    cost::opponents_for(actors_[self].spec.cooperating() ? seen_ : seen_alone_, self, w, planned_opp_[m],
-                        desired_opp_[m]);
-  }
 }
 
-void Simulation::plan_one(std::size_t m) {
+void Simulation::plan_one(std::size_t m, int worker) {
   const auto& a = actors_[mev_index_[m]];
   auto& res = results_[m];
   const std::size_t blocks = warm_planned_[m].size();
@@ -112,24 +105,27 @@ void Simulation::plan_one(std::size_t m) {
     res = PlanResult{{std::vector<Controls>(blocks), 0.0}, {std::vector<Controls>(blocks), 0.0}, 0.0, 0};
     return;
   }
+  Worker& w = workers_[static_cast<std::size_t>(worker)];
+  cost::opponents_for(a.spec.cooperating() ? seen_ : seen_alone_, mev_index_[m], sc_.weights, w.planned_opp,
+                      w.desired_opp);
   const PlanInput in{a.spec,           a.state,          phase_s_,         sc_.prediction,
-                     sc_.road,         sc_.weights,      planned_opp_[m],  desired_opp_[m],
+                     sc_.road,         sc_.weights,      w.planned_opp,    w.desired_opp,
                      warm_planned_[m], warm_desired_[m], !a.spec.cooperating()};
-  res = plan_update(in, sc_.planner, scratch_[m]);
+  res = plan_update(in, sc_.planner, w.scratch);
 }
 
 void Simulation::plan(int threads) {
-  // A fixed interleaved split; each m writes only its own slots, so the thread count
-  // cannot change results.
-  const int n = static_cast<int>(mev_index_.size());
-  threads = std::clamp(threads, 1, std::max(n, 1));
-  std::vector<std::jthread> pool;
-  for (int t = 1; t < threads; ++t) {
-    pool.emplace_back([this, t, n, threads] {
-      for (int m = t; m < n; m += threads) plan_one(static_cast<std::size_t>(m));
-    });
+  // Each m writes only its own result slot and no result depends on what a scratch held
+  // before (planner.hpp), so neither the thread count nor which worker takes which MEV
+  // can change results.
+  const std::size_t n = mev_index_.size();
+  threads = std::clamp(threads, 1, std::max(static_cast<int>(n), 1));
+  if (!pool_ || pool_->workers() != threads) {
+    pool_.reset();
+    pool_ = std::make_unique<WorkerPool>(threads);
+    workers_.resize(static_cast<std::size_t>(threads));
   }
-  for (int m = 0; m < n; m += threads) plan_one(static_cast<std::size_t>(m));
+  pool_->run(n, [this](int worker, std::size_t m) { plan_one(m, worker); });
 }
 
 StepRecord Simulation::record() {
@@ -186,11 +182,16 @@ void Simulation::commit(std::vector<CollisionRecord>& collisions) {
   }
   ++step_;
   // II.B.1: un-inflated rectangles that overlap stop both vehicles at once; each pair
-  // is recorded once.
+  // is recorded once. A pair whose centres are farther apart along x than their bounding
+  // circles reach (plus a margin far above the rounding of boxes_overlap's own circle
+  // test) cannot overlap, so it skips the box test: exact, and cheap on a dense road
+  // (issue 14). A non-finite x fails the comparison and gets the full test.
+  constexpr double kMarginM = 1e-6;
   for (std::size_t i = 0; i < actors_.size(); ++i) {
     for (std::size_t j = i + 1; j < actors_.size(); ++j) {
       auto& a = actors_[i];
       auto& b = actors_[j];
+      if (std::abs(a.state.x - b.state.x) > radius_[i] + radius_[j] + kMarginM) continue;
       if (!boxes_overlap(box_of(a.spec, a.state), box_of(b.spec, b.state))) continue;
       const bool seen = std::any_of(collisions.begin(), collisions.end(), [&](const CollisionRecord& c) {
         return c.a == a.spec.id && c.b == b.spec.id;
