@@ -161,10 +161,7 @@ TEST_F(CliSweep, MpiRanksGiveTheSameResults) {
 #ifndef DVP_MPIRUN
   GTEST_SKIP() << "built without OpenMPI (scripts/install-deps.sh installs libopenmpi-dev)";
 #else
-  // Two ranks on one machine of two cores or fewer need --oversubscribe; root needs
-  // mpirun's explicit consent.
-  const std::string mpirun = fmt::format("'{}' -np 2 --oversubscribe{} '{}'", DVP_MPIRUN,
-                                         ::geteuid() == 0 ? " --allow-run-as-root" : "", DVP_BINARY);
+  const std::string mpirun = dvp::test::mpirun_two_ranks();
   const fs::path one = dir_ / "one", two = dir_ / "two";
   ASSERT_EQ(run(fmt::format("sweep '{}' -o '{}' --jobs 1 --worst 0", spec_, one.string())).code, 0);
   const Result r =

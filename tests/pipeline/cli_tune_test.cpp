@@ -108,8 +108,8 @@ TEST_F(CliTune, TwoMpiRanksGiveTheSameWeightsAndProgress) {
   const std::string spec = (dir_ / "t.toml").string();
   const auto a = dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --jobs 1", spec, (dir_ / "a").string()));
   ASSERT_EQ(a.code, 0) << a.err;
-  const auto m = dvp::test::run_command(fmt::format("'{}' -np 2 --oversubscribe --allow-run-as-root '{}' tune '{}' -o '{}' --jobs 1",
-                                                    DVP_MPIRUN, DVP_BINARY, spec, (dir_ / "m").string()));
+  const auto m = dvp::test::run_command(
+      fmt::format("{} tune '{}' -o '{}' --jobs 1", dvp::test::mpirun_two_ranks(), spec, (dir_ / "m").string()));
   ASSERT_EQ(m.code, 0) << m.err;
   EXPECT_EQ(read(dir_ / "a" / "weights.toml"), read(dir_ / "m" / "weights.toml"));
   EXPECT_EQ(without_wall(read(dir_ / "a" / "progress.csv")), without_wall(read(dir_ / "m" / "progress.csv")));

@@ -41,6 +41,19 @@ inline DvpRun run_command(const std::string& command) {
 
 inline DvpRun run_dvp(const std::string& args) { return run_command(fmt::format("'{}' {}", DVP_BINARY, args)); }
 
+#ifdef DVP_MPIRUN
+// "mpirun -np 2 ... dvp", to which the test adds dvp's arguments. Two ranks on a machine
+// of two cores or fewer need --oversubscribe, and root needs mpirun's explicit consent.
+// OpenMPI unloads its components at MPI_Finalize, so LeakSanitizer (make test-sanitize)
+// reports their setup allocations as "<unknown module>", which no suppression can name:
+// leak detection is off in these processes (ASan's other checks stay on, exit code 86);
+// the same dvp code is leak-checked by the tests without MPI.
+inline std::string mpirun_two_ranks() {
+  return fmt::format("ASAN_OPTIONS=detect_leaks=0:exitcode=86 '{}' -np 2 --oversubscribe{} '{}'", DVP_MPIRUN,
+                     ::geteuid() == 0 ? " --allow-run-as-root" : "", DVP_BINARY);
+}
+#endif
+
 inline std::string read_file(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
