@@ -54,6 +54,10 @@ GenerateSummary generate_scenarios(const GenerateOptions& options,
     }
     const std::uint64_t first = summary.candidates;
     const std::uint64_t n = std::min(batch, max_candidates - first);
+    // Each candidate drawn once: simulated from here, and written from here.
+    std::vector<sim::GeneratedScenario> drawn;
+    drawn.reserve(n);
+    for (std::uint64_t i = 0; i < n; ++i) drawn.push_back(sim::generate_scenario(options.seed, first + i));
     std::vector<std::string> scores;
     if (!options.keep_trivial) {
       BatchOptions b;
@@ -61,12 +65,12 @@ GenerateSummary generate_scenarios(const GenerateOptions& options,
       b.first = first;
       // Shortest round-trip text: the score arrives on every rank bit for bit.
       scores = run_batch(n, b, [&](std::size_t i) {
-        return fmt::format("{}", sim::simulate(sim::generate_scenario(options.seed, first + i).scenario, {1}).outcome.score);
+        return fmt::format("{}", sim::simulate(drawn[i].scenario, {1}).outcome.score);
       });
     }
     for (std::uint64_t i = 0; i < n && summary.written < options.count; ++i) {
       ++summary.candidates;
-      const sim::GeneratedScenario g = sim::generate_scenario(options.seed, first + i);
+      const sim::GeneratedScenario& g = drawn[i];
       GeneratedFile out{options.out_dir / (g.scenario.name + ".toml"), first + i, false, 0.0, g.toml_text};
       if (!options.keep_trivial) {
         out.scored = true;

@@ -456,7 +456,15 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const 
     BatchOptions b;
     b.jobs = options.jobs;
     b.first = first;
+    // Rank 0 keeps each finished run on disk: its own as they finish, the others' after
+    // the chunk.
     std::vector<bool> written(n, false);
+    const auto keep = [&](std::size_t i, const std::string& text) {
+      const PlannedRun& r = *mine[todo[first + i]];
+      write_file_atomically(run_file(options.out_dir, r.index), text + "\n");
+      written[i] = true;
+      if (progress) progress({"run", ++finished, mine.size(), fmt::format("{} {}", r.source->name, r.variant->name)});
+    };
     const std::vector<std::string> texts = run_batch(
         n, b,
         [&](std::size_t i) {
@@ -467,19 +475,11 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const 
           return row_json(row_of(r, record, wall), r.overrides).dump();
         },
         [&](std::size_t i, const std::string& text) {
-          if (!primary) return;
-          const PlannedRun& r = *mine[todo[first + i]];
-          write_file_atomically(run_file(options.out_dir, r.index), text + "\n");
-          written[i] = true;
-          if (progress) progress({"run", ++finished, mine.size(), fmt::format("{} {}", r.source->name, r.variant->name)});
+          if (primary) keep(i, text);
         });
     for (std::size_t i = 0; i < n; ++i) {
-      const PlannedRun& r = *mine[todo[first + i]];
       rows[todo[first + i]] = row_from_json(nlohmann::json::parse(texts[i]));
-      if (primary && !written[i]) {
-        write_file_atomically(run_file(options.out_dir, r.index), texts[i] + "\n");
-        if (progress) progress({"run", ++finished, mine.size(), fmt::format("{} {}", r.source->name, r.variant->name)});
-      }
+      if (primary && !written[i]) keep(i, texts[i]);
     }
   }
   result.done = todo.size();
