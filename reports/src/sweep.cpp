@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 
+#include "dvp/base/csv.hpp"
 #include "dvp/base/html_escape.hpp"
 #include "dvp/render/compose.hpp"
 #include "dvp/reports/plot.hpp"
@@ -75,16 +76,6 @@ SweepSummary summarize_sweep(const std::string& name, const std::vector<std::str
 }
 
 namespace {
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
 
 std::string json_string(const std::string& s) {
   std::string out = "\"";

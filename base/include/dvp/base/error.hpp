@@ -33,6 +33,13 @@ class CheckFailed : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A path the user named that cannot be created or read (a file where a folder is needed,
+// no permission) is bad input too: this is its one line, "PATH: reason".
+inline std::string filesystem_error_line(const std::filesystem::filesystem_error& e) {
+  const std::string where = e.path1().empty() ? std::string("file system") : e.path1().string();
+  return escape_control(fmt::format("{}: {}", where, e.code().message()));
+}
+
 // Box2D's b2IsValidFloat: user-supplied numbers must be finite.
 inline bool is_finite(double v) { return std::isfinite(v); }
 
