@@ -10,6 +10,7 @@ add_executable(dvp
   option_checks.cpp
   generate.cpp
   sweep.cpp tune.cpp progress_bar.cpp
+  export.cpp import.cpp
 )
 target_link_libraries(dvp PRIVATE dvp::pipeline dvp_options CLI11::CLI11 fmt::fmt)
 target_compile_definitions(dvp PRIVATE DVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

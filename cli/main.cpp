@@ -44,6 +44,8 @@ int main(int argc, char** argv) {
     dvp::cli::add_generate_command(app);
     dvp::cli::add_sweep_command(app);
     dvp::cli::add_tune_command(app);
+    dvp::cli::add_export_command(app);
+    dvp::cli::add_import_command(app);
     dvp::cli::require_checked_numbers(app);
   } catch (const std::exception& e) {
     print_error(fmt::format("internal error: {}", e.what()));
@@ -66,8 +68,7 @@ int main(int argc, char** argv) {
   } catch (const std::filesystem::filesystem_error& e) {
     // A path the user named that cannot be created or read (a file where a folder is
     // needed, no permission): bad input, said in one line.
-    const std::string where = e.path1().empty() ? std::string("file system") : e.path1().string();
-    print_error(fmt::format("{}: {}", where, e.code().message()));
+    print_error(dvp::filesystem_error_line(e));
     return 2;
   } catch (const std::exception& e) {
     print_error(fmt::format("internal error: {}", e.what()));

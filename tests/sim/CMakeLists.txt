@@ -23,6 +23,7 @@ dvp_add_test(NAME dvp_sim_tests
     limits_test.cpp
     overrides_test.cpp
     record_json_test.cpp
+    states_csv_test.cpp
     paper_behaviour_test.cpp
   LIBS dvp::sim nlohmann_json::nlohmann_json
   LABELS unit)

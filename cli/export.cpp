@@ -1,0 +1,52 @@
+// dvp export RUN.json --format csv -o STEPS.csv [--points POINTS.csv]
+// A run record as tidy tables (reports/tidy_export.hpp): one row per vehicle per step,
+// and with --points the long table of every broadcast prediction point. Both outputs
+// are checked before either is written, and each is written atomically, so bad input
+// (exit 2) leaves no file.
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "dvp/base/atomic_file.hpp"
+#include "dvp/base/error.hpp"
+#include "dvp/reports/tidy_export.hpp"
+#include "dvp/sim/record.hpp"
+
+namespace dvp::cli {
+
+void add_export_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("export", "Write a run record as tidy CSV tables (one row per vehicle per step)");
+  struct Args {
+    std::string run, format = "csv", output, points;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("run", args->run, "Run record (run.json)")->required();
+  cmd->add_option("--format", args->format, "csv (parquet is not available: see the README)")->capture_default_str();
+  cmd->add_option("-o,--output", args->output, "Table of vehicle states per step to write")->required();
+  cmd->add_option("--points", args->points,
+                  "Also write the long table of predicted points (step, id, trajectory, k, t, x, y) here");
+  cmd->callback([args] {
+    if (args->format == "parquet") {
+      throw InputError("--format", "parquet is not available: Debian 12 packages no Apache Arrow/Parquet library "
+                                   "(libarrow, pyarrow); use --format csv");
+    }
+    if (args->format != "csv") {
+      throw InputError("--format", fmt::format("unknown format '{}' (expected csv)", args->format));
+    }
+    if (!args->points.empty()) {
+      std::error_code ec;
+      if (std::filesystem::path(args->points) == std::filesystem::path(args->output) ||
+          std::filesystem::equivalent(args->points, args->output, ec)) {
+        throw InputError("--points", fmt::format("'{}' is also the -o file", args->points));
+      }
+      resolve_output(args->points);
+    }
+    resolve_output(args->output);
+    const sim::RunRecord run = sim::read_run(args->run);
+    write_file_atomically(args->output, reports::vehicle_steps_csv(run));
+    if (!args->points.empty()) write_file_atomically(args->points, reports::predicted_points_csv(run));
+  });
+}
+
+}  // namespace dvp::cli

@@ -1,0 +1,57 @@
+// dvp import csv STATES.csv -o SCENARIO.toml [--name NAME] [--lanes N] [--lane-width M]
+//                [--duration S]
+// Initial states from a plain CSV (sim/states_csv.hpp: columns id, kind, x, speed, lane
+// or y, optionally heading, mode, length_m, width_m) as a scenario file `dvp run`
+// accepts. The scenario is checked as `dvp run` would check it before anything is
+// written; bad input (exit 2) names FILE:LINE and leaves no file.
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "dvp/base/atomic_file.hpp"
+#include "dvp/base/printable.hpp"
+#include "dvp/base/whole_file.hpp"
+#include "dvp/sim/limits.hpp"
+#include "dvp/sim/states_csv.hpp"
+#include "option_checks.hpp"
+
+namespace dvp::cli {
+
+void add_import_command(CLI::App& app) {
+  auto* import = app.add_subcommand("import", "Convert other tools' data into dvpsim's formats");
+  import->require_subcommand(1);
+  auto* cmd = import->add_subcommand("csv", "Initial states (id, kind, x, speed, lane or y) as a scenario TOML");
+  struct Args {
+    std::string csv, output, name;
+    sim::StatesCsvOptions options;
+  };
+  auto args = std::make_shared<Args>();
+  namespace lim = sim::limits;
+  cmd->add_option("states", args->csv, "CSV of initial states, one vehicle a row (README \"Importing\")")->required();
+  cmd->add_option("-o,--output", args->output, "Scenario file to write (TOML)")->required();
+  cmd->add_option("--name", args->name, "Scenario name (default: the CSV's file name without .csv)");
+  cmd->add_option("--lanes", args->options.lanes, "Lanes of the road")
+      ->check(whole_number(static_cast<std::int64_t>(lim::kLanes.min), static_cast<std::int64_t>(lim::kLanes.max)))
+      ->capture_default_str();
+  cmd->add_option("--lane-width", args->options.lane_width_m, "Lane width (m)")
+      ->check(finite_number(lim::kLaneWidthM.min, lim::kLaneWidthM.max))
+      ->capture_default_str();
+  cmd->add_option("--duration", args->options.duration_s, "Simulated time (s)")
+      ->check(finite_number(lim::kDurationS.min, lim::kDurationS.max))
+      ->capture_default_str();
+  cmd->callback([args] {
+    resolve_output(args->output);
+    sim::StatesCsvOptions options = args->options;
+    options.name = args->name.empty() ? std::filesystem::path(args->csv).stem().string() : args->name;
+    const auto converted =
+        sim::convert_states_csv(read_whole_file(args->csv, "states CSV"), args->csv, options);
+    write_file_atomically(args->output, converted.toml_text);
+    fmt::print("{}: {} vehicles, {} lanes of {} m, {} s\n", escape_control(args->output),
+               converted.scenario.vehicles.size(), options.lanes, options.lane_width_m, options.duration_s);
+  });
+}
+
+}  // namespace dvp::cli

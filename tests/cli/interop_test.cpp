@@ -1,0 +1,95 @@
+// `dvp export` and `dvp import csv` end to end: bad input is one line naming the file
+// (and line), exit code 2, and no output file; good input round-trips through `dvp run`.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "dvp_process.hpp"
+
+namespace {
+
+using namespace dvp_test;
+
+// A short run of Fig. 1 (0.2 s), written by `dvp run`.
+fs::path short_run(const fs::path& d) {
+  const fs::path run = d / "run.json";
+  const auto r = run_dvp({"run", std::string(DVP_SOURCE_DIR) + "/scenarios/fig1_two_mevs.toml", "-o", run.string(),
+                          "--set", "duration_s=0.2"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  return run;
+}
+
+bool has_entries(const fs::path& d, std::size_t expected) {
+  return static_cast<std::size_t>(std::distance(fs::directory_iterator(d), fs::directory_iterator())) == expected;
+}
+
+TEST(CliExport, WritesBothTables) {
+  const auto d = scratch_folder("export-ok");
+  const auto run = short_run(d);
+  const auto r = run_dvp({"export", run.string(), "--format", "csv", "-o", (d / "steps.csv").string(), "--points",
+                          (d / "points.csv").string()});
+  EXPECT_EQ(r.code, 0) << r.err;
+  const std::string steps = read_text(d / "steps.csv");
+  EXPECT_EQ(steps.rfind("step,t,id,kind,mode,x,y,heading,speed,accel,importance,planned_cost,desired_cost,collided\n", 0),
+            0u);
+  // 5 steps (0.2 s / 0.04 s, and step 0) of 3 vehicles, and the header.
+  EXPECT_EQ(count_lines(steps), 1 + 6 * 3);
+  EXPECT_EQ(read_text(d / "points.csv").rfind("step,id,trajectory,k,t,x,y\n", 0), 0u);
+}
+
+TEST(CliExport, BadInputIsOneLineAndNoFile) {
+  const auto d = scratch_folder("export-bad");
+  const std::string out = (d / "steps.csv").string();
+  expect_one_line({"export", (d / "nope.json").string(), "-o", out},
+                  "dvp: " + (d / "nope.json").string() + ": cannot open run record (missing or unreadable)");
+  std::ofstream(d / "corrupt.json") << "{\"schema\": \"dvpsim.run/1\", \"scenario\": ";
+  const DvpResult corrupt = run_dvp({"export", (d / "corrupt.json").string(), "-o", out});
+  EXPECT_EQ(corrupt.code, 2);
+  EXPECT_EQ(count_lines(corrupt.err), 1) << corrupt.err;
+  EXPECT_EQ(corrupt.err.rfind("dvp: " + (d / "corrupt.json").string() + ":", 0), 0u) << corrupt.err;
+  const auto run = short_run(d);
+  expect_one_line({"export", run.string(), "--format", "parquet", "-o", out},
+                  "dvp: --format: parquet is not available: Debian 12 packages no Apache Arrow/Parquet library "
+                  "(libarrow, pyarrow); use --format csv");
+  expect_one_line({"export", run.string(), "--format", "xlsx", "-o", out},
+                  "dvp: --format: unknown format 'xlsx' (expected csv)");
+  // A --points file that cannot be written: neither table is written.
+  const DvpResult no_folder =
+      run_dvp({"export", run.string(), "-o", out, "--points", (d / "missing" / "points.csv").string()});
+  EXPECT_EQ(no_folder.code, 2) << no_folder.err;
+  EXPECT_EQ(count_lines(no_folder.err), 1) << no_folder.err;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_TRUE(has_entries(d, 2u));  // corrupt.json and run.json: no table, no temporary file
+}
+
+TEST(CliImportCsv, ConvertsAndTheScenarioRuns) {
+  const auto d = scratch_folder("import-ok");
+  std::ofstream(d / "log.csv") << "id,kind,lane,x,speed\nM1,mev,0,0,15\nM2,mev,1,0,15\nH1,hdv,0,22,0\n";
+  const auto r = run_dvp({"import", "csv", (d / "log.csv").string(), "-o", (d / "log.toml").string(), "--lanes", "3",
+                          "--duration", "0.2"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  const auto run = run_dvp({"run", (d / "log.toml").string(), "-o", (d / "run.json").string()});
+  EXPECT_EQ(run.code, 0) << run.err;
+  EXPECT_NE(read_text(d / "run.json").find("\"name\": \"log\""), std::string::npos);
+}
+
+TEST(CliImportCsv, BadCsvIsOneLineNamingFileAndLine) {
+  const auto d = scratch_folder("import-bad");
+  const std::string csv = (d / "log.csv").string(), out = (d / "log.toml").string();
+  const auto expect = [&](const std::string& text, const std::string& line) {
+    std::ofstream(csv, std::ios::trunc) << text;
+    expect_one_line({"import", "csv", csv, "-o", out}, "dvp: " + csv + line);
+    EXPECT_FALSE(fs::exists(out));
+  };
+  expect("id,kind,lane,x\nM1,mev,0,0\n", ":1: missing column 'speed'");
+  expect("id,kind,lane,x,speed\nM1,mev,0,nan,15\n", ":2: x: 'nan' is not a finite number");
+  expect("id,kind,lane,x,speed\nM1,bus,0,0,15\n", ":2: kind: 'bus' is not mev or hdv");
+  expect("id,kind,lane,x,speed\nM1,mev,0,0,15\nM1,mev,1,0,15\n", ":3: duplicate id 'M1' (first on line 2)");
+  expect_one_line({"import", "csv", (d / "nope.csv").string(), "-o", out},
+                  "dvp: " + (d / "nope.csv").string() + ": cannot open states CSV (missing or unreadable)");
+  EXPECT_TRUE(has_entries(d, 1u));  // log.csv only
+}
+
+}  // namespace
