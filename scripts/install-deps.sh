@@ -11,9 +11,12 @@ build=(cmake g++ make pkg-config
        libgtest-dev libbenchmark-dev
        libcairo2-dev libfreetype-dev libpng-dev fonts-dejavu-core libosmesa6-dev
        libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
-       libopenmpi-dev openmpi-bin)
-test=(ffmpeg chromium nodejs python3 libxml2-utils)
-bench=(python3-matplotlib imagemagick hyperfine python3-cmaes)
+       libopenmpi-dev openmpi-bin
+       pybind11-dev python3-dev)
+# numpy for the dvpsim module's arrays, pandas and matplotlib for its tests and the
+# README's notebook example.
+test=(ffmpeg chromium nodejs python3 libxml2-utils python3-numpy python3-pandas python3-matplotlib)
+bench=(imagemagick hyperfine python3-cmaes)
 fuzz=(clang libclang-rt-14-dev llvm)
 
 want=("${build[@]}")

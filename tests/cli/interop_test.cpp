@@ -32,8 +32,9 @@ TEST(CliExport, WritesBothTables) {
                           (d / "points.csv").string()});
   EXPECT_EQ(r.code, 0) << r.err;
   const std::string steps = read_text(d / "steps.csv");
-  EXPECT_EQ(steps.rfind("step,t,id,kind,mode,x,y,heading,speed,accel,importance,planned_cost,desired_cost,collided\n", 0),
-            0u);
+  const std::string header =
+      "step,t,id,kind,mode,x,y,heading,speed,accel,importance,planned_cost,desired_cost,collided\n";
+  EXPECT_EQ(steps.rfind(header, 0), 0u);
   // 5 steps (0.2 s / 0.04 s, and step 0) of 3 vehicles, and the header.
   EXPECT_EQ(count_lines(steps), 1 + 6 * 3);
   EXPECT_EQ(read_text(d / "points.csv").rfind("step,id,trajectory,k,t,x,y\n", 0), 0u);

@@ -1,0 +1,229 @@
+// The dvpsim Python module: a thin binding over the libraries `dvp` itself uses
+// (dvp_sim for scenarios and runs, dvp_render for frames, dvp_golden for comparisons),
+// so a notebook gets the CLI's results, bytes and error messages. The GIL is released
+// while simulating, drawing and comparing, so Python threads run those in parallel.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "dvp/base/error.hpp"
+#include "dvp/base/whole_file.hpp"
+#include "dvp/golden/compare.hpp"
+#include "dvp/render/frame.hpp"
+#include "dvp/render/png.hpp"
+#include "dvp/sim/record.hpp"
+#include "dvp/sim/scenario.hpp"
+#include "dvp/sim/simulator.hpp"
+#include "record_arrays.hpp"
+
+namespace py = pybind11;
+
+namespace dvp::python {
+namespace {
+
+// `--set PATH=VALUE` from a dict entry: VALUE is TOML text, as on the command line. A
+// str is passed as typed (a bare word is taken as a string, as there); numbers and bools
+// are written the way TOML reads them.
+std::string override_text(const std::string& path, const py::handle& value) {
+  std::string text;
+  if (py::isinstance<py::bool_>(value)) text = value.cast<bool>() ? "true" : "false";
+  else if (py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value))
+    text = py::repr(value).cast<std::string>();
+  else if (py::isinstance<py::str>(value)) text = value.cast<std::string>();
+  else throw py::type_error(fmt::format("set['{}']: expected a str, int, float or bool", path));
+  return path + "=" + text;
+}
+
+sim::Scenario load_scenario(const std::filesystem::path& file, const std::optional<py::dict>& set,
+                            const std::optional<std::filesystem::path>& weights, double max_work) {
+  // The same LoadOptions `dvp run --weights FILE --max-work N --set ...` builds.
+  sim::LoadOptions o;
+  if (weights) {
+    o.base = sim::parse_parameters(read_whole_file(*weights, "weight file"), weights->string(), o.base);
+  }
+  o.max_work = max_work;
+  if (set) {
+    for (const auto& [key, value] : *set) o.overrides.push_back(override_text(py::str(key), value));
+  }
+  py::gil_scoped_release release;
+  return sim::load_scenario(file, o);
+}
+
+Record run(const sim::Scenario& scenario, int threads) {
+  if (threads < 0) throw InputError("threads", fmt::format("expected a whole number >= 0, got {}", threads));
+  sim::RunRecord record;
+  {
+    py::gil_scoped_release release;
+    record = sim::simulate(scenario, {threads});
+  }
+  return Record(std::move(record));
+}
+
+Record load_run(const std::filesystem::path& file) {
+  sim::RunRecord record;
+  {
+    py::gil_scoped_release release;
+    record = sim::read_run(file);
+  }
+  return Record(std::move(record));
+}
+
+// An Image handed to numpy without a copy: the array owns it through a capsule.
+py::array to_array(render::Image image) {
+  auto* owned = new render::Image(std::move(image));
+  py::capsule owner(owned, [](void* p) { delete static_cast<render::Image*>(p); });
+  return py::array_t<std::uint8_t>({owned->height, owned->width, 4}, owned->rgba.data(), owner);
+}
+
+using RgbaArray = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>;
+using ImageArg = std::variant<std::filesystem::path, RgbaArray>;
+
+// A PNG file (read as `dvp golden diff` reads it) or an (h, w, 4) uint8 array; `name`
+// says which argument in errors.
+render::Image image_of(const ImageArg& arg, const std::string& name) {
+  if (const auto* file = std::get_if<std::filesystem::path>(&arg)) return render::read_png(*file);
+  const auto& a = std::get<1>(arg);
+  if (a.ndim() != 3 || a.shape(2) != 4 || a.shape(0) < 1 || a.shape(1) < 1) {
+    std::string shape;
+    for (py::ssize_t i = 0; i < a.ndim(); ++i) shape += (i ? ", " : "") + std::to_string(a.shape(i));
+    throw InputError(name, fmt::format("expected an (h, w, 4) uint8 RGBA array, got shape ({})", shape));
+  }
+  render::Image image(static_cast<int>(a.shape(1)), static_cast<int>(a.shape(0)));
+  std::copy(a.data(), a.data() + image.rgba.size(), image.rgba.begin());
+  return image;
+}
+
+std::string name_of(const ImageArg& arg, const char* fallback) {
+  const auto* file = std::get_if<std::filesystem::path>(&arg);
+  return file ? file->string() : fallback;
+}
+
+py::array render_step(const Record& record, int step, const std::string& backend_name, std::pair<int, int> size,
+                      const std::optional<std::vector<double>>& view, bool hdv_predictions) {
+  const auto backend = render::backend_named(backend_name);
+  if (!backend) throw InputError("backend", fmt::format("unknown backend '{}' (expected cairo or gl)", backend_name));
+  const auto [w, h] = size;
+  if (w < 1 || h < 1 || w > render::kMaxFrameSidePx || h > render::kMaxFrameSidePx ||
+      static_cast<std::int64_t>(w) * h > render::kMaxFramePixels) {
+    throw InputError("size", fmt::format("{}x{} is not a frame size (each side 1..{} pixels, at most {} in all)", w, h,
+                                         render::kMaxFrameSidePx, render::kMaxFramePixels));
+  }
+  const sim::RunRecord& run = record.run();
+  if (run.steps.empty() || step < 0 || step > run.steps.back().step) {
+    throw InputError(run.scenario.name, fmt::format("step {} is out of range (the run has steps 0..{})", step,
+                                                    run.steps.empty() ? -1 : run.steps.back().step));
+  }
+  render::FrameOptions options;
+  options.width_px = w;
+  options.height_px = h;
+  if (view) {
+    const auto& v = *view;
+    if (v.size() != 4 || !(v[0] < v[1]) || !(v[2] < v[3]) || !is_finite(v[0] + v[1] + v[2] + v[3])) {
+      throw InputError("view", "expected (x0, x1, y0, y1) in metres with x0 < x1 and y0 < y1");
+    }
+    options.view = sim::View{v[0], v[1], v[2], v[3]};
+  }
+  options.show_hdv_predictions = hdv_predictions;
+  render::Image image;
+  {
+    py::gil_scoped_release release;
+    image = render::render_frame(run, step, options, *backend);
+  }
+  return to_array(std::move(image));
+}
+
+// `dvp golden diff A B`: `a` is the baseline (faded into the diff image), `b` the actual.
+py::tuple compare(const ImageArg& a_arg, const ImageArg& b_arg, double threshold, bool include_aa) {
+  const render::Image a = image_of(a_arg, "a");
+  const render::Image b = image_of(b_arg, "b");
+  golden::CompareOptions options;
+  options.threshold = threshold;
+  options.include_aa = include_aa;
+  options.want_diff_image = true;
+  golden::Diff diff;
+  try {
+    py::gil_scoped_release release;
+    diff = golden::compare(b, a, options);
+  } catch (const golden::SizeMismatch& e) {
+    throw InputError(fmt::format("{} vs {}", name_of(a_arg, "a"), name_of(b_arg, "b")),
+                     fmt::format("image sizes differ: {}x{} against {}x{}", e.baseline_width, e.baseline_height,
+                                 e.actual_width, e.actual_height));
+  }
+  return py::make_tuple(diff.mismatched, to_array(std::move(*diff.diff_image)));
+}
+
+void bind_scenario(py::module_& m) {
+  py::class_<sim::Scenario>(m, "Scenario", "A loaded, validated scenario (dvpsim.load_scenario)")
+      .def_readonly("name", &sim::Scenario::name)
+      .def_readonly("title", &sim::Scenario::title)
+      .def_readonly("duration_s", &sim::Scenario::duration_s)
+      .def_readonly("dt_s", &sim::Scenario::dt_s)
+      .def_readonly("overrides", &sim::Scenario::overrides)
+      .def_property_readonly("steps", &sim::Scenario::steps)
+      .def_property_readonly("lanes", [](const sim::Scenario& s) { return s.road.lanes; })
+      .def_property_readonly("lane_width_m", [](const sim::Scenario& s) { return s.road.lane_width_m; })
+      .def_property_readonly("ids", [](const sim::Scenario& s) {
+        std::vector<std::string> ids;
+        for (const auto& v : s.vehicles) ids.push_back(v.spec.id);
+        return ids;
+      })
+      .def("__repr__", [](const sim::Scenario& s) {
+        return fmt::format("<dvpsim.Scenario '{}': {} vehicles, {} s>", s.name, s.vehicles.size(), s.duration_s);
+      });
+}
+
+}  // namespace
+}  // namespace dvp::python
+
+PYBIND11_MODULE(dvpsim, m) {
+  namespace dp = dvp::python;
+  m.doc() = "dvpsim: cooperative collision avoidance with desired vs planned trajectories";
+  // Bad input, which `dvp` exits 2 for, with the CLI's one-line message; a ValueError,
+  // so generic handlers catch it too. A check that ran and failed (`dvp` exit 1) is a
+  // CheckFailed. Never freed: they must outlive the interpreter's own teardown.
+  static auto* input_error = new py::exception<dvp::InputError>(m, "InputError", PyExc_ValueError);
+  static auto* check_failed = new py::exception<dvp::CheckFailed>(m, "CheckFailed", PyExc_RuntimeError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const dvp::InputError& e) {
+      (*input_error)(e.what());
+    } catch (const dvp::CheckFailed& e) {
+      (*check_failed)(e.what());
+    } catch (const std::filesystem::filesystem_error& e) {
+      (*input_error)(dvp::filesystem_error_line(e).c_str());
+    }
+  });
+
+  dp::bind_scenario(m);
+  dp::bind_record(m);
+  m.def("load_scenario", &dp::load_scenario, py::arg("path"), py::kw_only(), py::arg("set") = py::none(),
+        py::arg("weights") = py::none(), py::arg("max_work") = dvp::sim::limits::kDefaultMaxWork,
+        "Load and check a scenario file as `dvp run` does; set={'vehicles.M1.speed': 12} is --set");
+  m.def("run", &dp::run, py::arg("scenario"), py::kw_only(), py::arg("threads") = 0,
+        "Simulate a scenario (threads: planning threads, 0 = all cores); the GIL is released meanwhile");
+  m.def("load_run", &dp::load_run, py::arg("path"), "Read a run.json written by `dvp run` or Record.to_json");
+  m.def("render", &dp::render_step, py::arg("record"), py::arg("step"), py::kw_only(), py::arg("backend") = "cairo",
+        py::arg("size") = std::pair<int, int>{1600, 600}, py::arg("view") = py::none(),
+        py::arg("hdv_predictions") = false,
+        "One step as `dvp render` draws it: an (h, w, 4) uint8 RGBA array; size=(w, h)");
+  m.def("compare", &dp::compare, py::arg("a"), py::arg("b"), py::kw_only(), py::arg("threshold") = 0.1,
+        py::arg("include_aa") = false,
+        "`dvp golden diff a b`: (mismatched pixel count, diff image); a, b are PNG paths or RGBA arrays");
+  m.def(
+      "read_png", [](const std::filesystem::path& file) { return dp::to_array(dvp::render::read_png(file)); },
+      py::arg("path"), "A PNG file as an (h, w, 4) uint8 RGBA array");
+}

@@ -1,0 +1,276 @@
+"""The dvpsim Python module against the dvp command line it binds (ctest dvp_python_module).
+
+Environment: PYTHONPATH holds the built module, DVP the dvp binary, DVP_SOURCE_DIR the
+checkout (scenarios/).
+"""
+import json
+import os
+import re
+import subprocess
+import tempfile
+import threading
+import time
+import unittest
+
+import numpy as np
+
+import dvpsim
+
+DVP = os.environ["DVP"]
+SCENARIOS = os.path.join(os.environ["DVP_SOURCE_DIR"], "scenarios")
+FIG1 = os.path.join(SCENARIOS, "fig1_two_mevs.toml")
+
+
+def dvp(*args):
+    """Runs dvp; returns (exit code, stdout, stderr)."""
+    p = subprocess.run([DVP, *args], capture_output=True, text=True)
+    return p.returncode, p.stdout, p.stderr
+
+
+def cli_error(*args):
+    """The one-line message dvp prints for bad input (exit 2), without "dvp: "."""
+    code, _, err = dvp(*args)
+    assert code == 2, (args, code, err)
+    assert err.startswith("dvp: ") and err.count("\n") == 1, err
+    return err[len("dvp: "):-1]
+
+
+class Scratch(unittest.TestCase):
+    def setUp(self):
+        self._dir = tempfile.TemporaryDirectory(prefix="dvpsim-test-")
+        self.dir = self._dir.name
+
+    def tearDown(self):
+        self._dir.cleanup()
+
+    def path(self, name):
+        return os.path.join(self.dir, name)
+
+
+class Records(Scratch):
+    @classmethod
+    def setUpClass(cls):
+        cls.scenario = dvpsim.load_scenario(FIG1, set={"duration_s": 1.0})
+        cls.rec = dvpsim.run(cls.scenario, threads=1)
+
+    def test_arrays_hold_the_run_json_values(self):
+        self.rec.to_json(self.path("run.json"))
+        with open(self.path("run.json")) as f:
+            j = json.load(f)
+        rec = self.rec
+        steps = j["steps"]
+        self.assertEqual(len(rec), len(steps))
+        self.assertEqual(rec.ids, [v["id"] for v in j["scenario"]["vehicles"]])
+        self.assertEqual(rec.kinds, ["mev", "mev", "hdv"])
+        self.assertEqual(rec.modes, ["cooperative", "cooperative", None])
+        self.assertEqual(rec.mevs, [0, 1])
+        p = j["scenario"]["prediction"]["points"]
+        self.assertEqual(rec.states.shape, (len(steps), 3, 6))
+        self.assertEqual(rec.planned.shape, (len(steps), 3, p, 2))
+        for i, st in enumerate(steps):
+            self.assertEqual(rec.step[i], st["step"])
+            self.assertEqual(rec.t[i], st["t_s"])
+            for k, v in enumerate(st["vehicles"]):
+                for f, name in enumerate(dvpsim.Record.state_fields):
+                    self.assertEqual(rec.states[i, k, f], v[name], (i, k, name))
+                    self.assertEqual(getattr(rec, name)[i, k], v[name])
+                self.assertEqual(rec.collided[i, k], v["collided"])
+                if v["kind"] == "mev":
+                    self.assertEqual(rec.importance[i, k], v["importance"])
+                    for traj in ("planned", "desired"):
+                        self.assertEqual(getattr(rec, traj + "_cost")[i, k], v[traj]["cost"])
+                        pts = np.array(v[traj]["points"])
+                        np.testing.assert_array_equal(getattr(rec, traj)[i, k], pts)
+                else:
+                    self.assertTrue(np.isnan(rec.importance[i, k]))
+                    self.assertTrue(np.isnan(rec.planned_cost[i, k]))
+                    self.assertTrue(np.isnan(rec.desired[i, k]).all())
+                    if "forecast" in v:
+                        pts = np.array(v["forecast"])
+                        np.testing.assert_array_equal(rec.forecast[i, k], pts)
+        self.assertEqual(rec.outcome["score"], j["outcome"]["score"])
+        self.assertEqual(len(rec.collisions), len(j["collisions"]))
+
+    def test_arrays_are_built_once_and_read_only(self):
+        rec = self.rec
+        self.assertIs(rec.speed, rec.speed)
+        self.assertIs(rec.planned, rec.planned)
+        # The state columns are views into states, not copies.
+        self.assertIs(rec.speed.base, rec.states)
+        self.assertTrue(np.shares_memory(rec.x, rec.states))
+        with self.assertRaises(ValueError):
+            rec.speed[0, 0] = 1.0
+
+    def test_to_json_is_the_bytes_of_dvp_run(self):
+        self.rec.to_json(self.path("py.json"))
+        code, _, err = dvp("run", FIG1, "--set", "duration_s=1.0", "-o", self.path("cli.json"))
+        self.assertEqual(code, 0, err)
+        with open(self.path("py.json"), "rb") as a, open(self.path("cli.json"), "rb") as b:
+            self.assertEqual(a.read(), b.read())
+        # And read back, the same record writes the same bytes.
+        dvpsim.load_run(self.path("cli.json")).to_json(self.path("again.json"))
+        with open(self.path("again.json"), "rb") as a, open(self.path("cli.json"), "rb") as b:
+            self.assertEqual(a.read(), b.read())
+
+    def test_set_mirrors_the_cli_overrides(self):
+        sets = {"duration_s": 0.4, "vehicles.M1.speed": 12, "vehicles.*.mode": "non_cooperative",
+                "weights.overlap_planned": 500.5}
+        sc = dvpsim.load_scenario(FIG1, set=sets)
+        self.assertEqual(sc.overrides, ["duration_s=0.4", "vehicles.M1.speed=12",
+                                        "vehicles.*.mode=non_cooperative", "weights.overlap_planned=500.5"])
+        dvpsim.run(sc).to_json(self.path("py.json"))
+        args = [a for k, v in [("duration_s", "0.4"), ("vehicles.M1.speed", "12"),
+                               ("vehicles.*.mode", "non_cooperative"), ("weights.overlap_planned", "500.5")]
+                for a in ("--set", f"{k}={v}")]
+        code, _, err = dvp("run", FIG1, *args, "-o", self.path("cli.json"))
+        self.assertEqual(code, 0, err)
+        with open(self.path("py.json"), "rb") as a, open(self.path("cli.json"), "rb") as b:
+            self.assertEqual(a.read(), b.read())
+
+
+class Frames(Scratch):
+    @classmethod
+    def setUpClass(cls):
+        cls.rec = dvpsim.run(dvpsim.load_scenario(FIG1, set={"duration_s": 0.6}))
+
+    def cli_frame(self, step, *args):
+        self.rec.to_json(self.path("run.json"))
+        out = self.path(f"frame{step}.png")
+        code, _, err = dvp("render", self.path("run.json"), "--step", str(step), *args, "-o", out)
+        self.assertEqual(code, 0, err)
+        return out
+
+    def test_render_is_the_dvp_render_png(self):
+        img = dvpsim.render(self.rec, 10)
+        self.assertEqual(img.shape, (600, 1600, 4))
+        self.assertEqual(img.dtype, np.uint8)
+        png = self.cli_frame(10)
+        np.testing.assert_array_equal(img, dvpsim.read_png(png))
+        # Read by another decoder too (matplotlib's, floats 0..1).
+        import matplotlib.image
+        np.testing.assert_array_equal(img, np.rint(matplotlib.image.imread(png) * 255).astype(np.uint8))
+
+    def test_render_size_and_backend(self):
+        img = dvpsim.render(self.rec, 3, backend="gl", size=(800, 300))
+        self.assertEqual(img.shape, (300, 800, 4))
+        np.testing.assert_array_equal(img, dvpsim.read_png(self.cli_frame(3, "--backend", "gl", "--size", "800x300")))
+
+    def test_compare_has_dvp_golden_diff_semantics(self):
+        a, b = self.cli_frame(2), self.cli_frame(12)
+        for threshold in (0.1, 0.3):
+            code, out, err = dvp("golden", "diff", a, b, "--threshold", str(threshold), "-o", self.path("diff.png"))
+            self.assertEqual(code, 1, err)  # the frames differ: over the default budget of 0
+            expected = int(re.match(r"(\d+) mismatched pixels", out).group(1))
+            self.assertGreater(expected, 0)
+            count, diff = dvpsim.compare(a, b, threshold=threshold)
+            self.assertEqual(count, expected)
+            np.testing.assert_array_equal(diff, dvpsim.read_png(self.path("diff.png")))
+            # Arrays give what their files give.
+            count2, diff2 = dvpsim.compare(dvpsim.read_png(a), dvpsim.read_png(b), threshold=threshold)
+            self.assertEqual(count2, count)
+            np.testing.assert_array_equal(diff2, diff)
+        same, diff = dvpsim.compare(a, a)
+        self.assertEqual(same, 0)
+        self.assertEqual(diff.shape, (600, 1600, 4))
+
+
+class Errors(Scratch):
+    def assert_same_message(self, call, *cli_args):
+        expected = cli_error(*cli_args)
+        with self.assertRaises(dvpsim.InputError) as e:
+            call()
+        self.assertEqual(str(e.exception), expected)
+        self.assertIsInstance(e.exception, ValueError)
+
+    def test_messages_are_the_cli_lines(self):
+        nope = self.path("nope.toml")
+        out = self.path("out.json")
+        self.assert_same_message(lambda: dvpsim.load_scenario(nope), "run", nope, "-o", out)
+        self.assert_same_message(lambda: dvpsim.load_scenario(FIG1, set={"vehicles.M9.speed": 3}),
+                                 "run", FIG1, "--set", "vehicles.M9.speed=3", "-o", out)
+        self.assert_same_message(lambda: dvpsim.load_scenario(FIG1, set={"duration_s": float("nan")}),
+                                 "run", FIG1, "--set", "duration_s=nan", "-o", out)
+        with open(self.path("bad.toml"), "w") as f:
+            f.write('name = "bad"\nduration_s = -1\n')
+        self.assert_same_message(lambda: dvpsim.load_scenario(self.path("bad.toml")),
+                                 "run", self.path("bad.toml"), "-o", out)
+        with open(self.path("corrupt.json"), "w") as f:
+            f.write('{"schema": "dvpsim.run/1", "steps": [')
+        self.assert_same_message(lambda: dvpsim.load_run(self.path("corrupt.json")),
+                                 "render", self.path("corrupt.json"), "--step", "0", "-o", self.path("f.png"))
+        self.assertFalse(os.path.exists(out))
+
+    def test_compare_sizes_and_render_steps(self):
+        rec = dvpsim.run(dvpsim.load_scenario(FIG1, set={"duration_s": 0.2}))
+        rec.to_json(self.path("run.json"))
+        a, b = self.path("a.png"), self.path("b.png")
+        self.assertEqual(dvp("render", self.path("run.json"), "--step", "0", "--size", "80x40", "-o", a)[0], 0)
+        self.assertEqual(dvp("render", self.path("run.json"), "--step", "0", "--size", "40x80", "-o", b)[0], 0)
+        self.assert_same_message(lambda: dvpsim.compare(a, b), "golden", "diff", a, b)
+        with self.assertRaisesRegex(dvpsim.InputError,
+                                    r"^fig1_two_mevs: step 99 is out of range \(the run has steps 0\.\.5\)$"):
+            dvpsim.render(rec, 99)
+        with self.assertRaisesRegex(dvpsim.InputError, r"^backend: unknown backend 'vulkan' \(expected cairo or gl\)$"):
+            dvpsim.render(rec, 0, backend="vulkan")
+        with self.assertRaisesRegex(dvpsim.InputError, r"^threads: expected a whole number >= 0, got -1$"):
+            dvpsim.run(rec.scenario, threads=-1)
+        with self.assertRaisesRegex(dvpsim.InputError,
+                                    r"^a: expected an \(h, w, 4\) uint8 RGBA array, got shape \(4, 4\)$"):
+            dvpsim.compare(np.zeros((4, 4), np.uint8), np.zeros((4, 4, 4), np.uint8))
+
+
+class Threads(Scratch):
+    def ticks_during(self, work):
+        """Runs work() on a thread; counts how often this thread ran in the middle half of it."""
+        span = {}
+
+        def worker():
+            span["start"] = time.perf_counter()
+            work()
+            span["end"] = time.perf_counter()
+
+        ticks = []
+        t = threading.Thread(target=worker)
+        t.start()
+        while t.is_alive():
+            ticks.append(time.perf_counter())
+            time.sleep(0.001)
+        t.join()
+        length = span["end"] - span["start"]
+        lo, hi = span["start"] + length / 4, span["end"] - length / 4
+        return length, sum(lo < x < hi for x in ticks)
+
+    def test_gil_is_released_while_simulating_and_drawing(self):
+        sc = dvpsim.load_scenario(os.path.join(SCENARIOS, "fig4_five_mevs.toml"), set={"duration_s": 2.0})
+        out = {}
+        length, ticks = self.ticks_during(lambda: out.setdefault("rec", dvpsim.run(sc, threads=1)))
+        self.assertGreater(length, 0.05)
+        # Held, the GIL would keep this thread out for the whole run: no tick at all.
+        self.assertGreater(ticks, 5, f"{ticks} ticks in a {length:.2f} s run")
+        length, ticks = self.ticks_during(lambda: dvpsim.render(out["rec"], 10, size=(8192, 4096)))
+        self.assertGreater(length, 0.05)
+        self.assertGreater(ticks, 5, f"{ticks} ticks in a {length:.2f} s render")
+
+    def test_runs_on_python_threads_match_one_run(self):
+        sc = dvpsim.load_scenario(FIG1, set={"duration_s": 0.8})
+        dvpsim.run(sc, threads=1).to_json(self.path("one.json"))
+        with open(self.path("one.json"), "rb") as f:
+            expected = f.read()
+        results = [None] * 4
+
+        def job(i):
+            results[i] = dvpsim.run(sc, threads=i % 2 + 1)
+
+        threads = [threading.Thread(target=job, args=(i,)) for i in range(4)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        for i, rec in enumerate(results):
+            rec.to_json(self.path(f"t{i}.json"))
+            with open(self.path(f"t{i}.json"), "rb") as f:
+                self.assertEqual(f.read(), expected, f"thread {i}")
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
