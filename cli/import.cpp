@@ -30,7 +30,9 @@ void add_import_command(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   namespace lim = sim::limits;
-  cmd->add_option("states", args->csv, "CSV of initial states, one vehicle a row (README \"Importing\")")->required();
+  cmd->add_option("states", args->csv,
+                  "CSV of initial states, one vehicle a row (README \"Python, tidy tables and CSV scenarios\")")
+      ->required();
   cmd->add_option("-o,--output", args->output, "Scenario file to write (TOML)")->required();
   cmd->add_option("--name", args->name, "Scenario name (default: the CSV's file name without .csv)");
   cmd->add_option("--lanes", args->options.lanes, "Lanes of the road")

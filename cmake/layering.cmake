@@ -7,6 +7,8 @@
 #   render/  draws what the record holds: never the simulator, golden, reports or pipeline;
 #   sim/     nothing above it;
 #   tune/    the optimisers of IV.B: nothing of the project (the pipeline supplies the objective).
+#   python/  the dvpsim module binds sim, render and golden as `dvp` uses them: never the
+#            pipeline or reports (a notebook chains the stages itself).
 # Only pipeline/ (and cli/, bench/, tests/) chain the stages.
 
 if(CMAKE_SCRIPT_MODE_FILE)
@@ -29,12 +31,13 @@ if(CMAKE_SCRIPT_MODE_FILE)
   forbid(render "#include \"dvp/(golden|reports|pipeline)/|#include \"dvp/sim/(simulator|behaviour)\\.hpp"
          "render draws what the record holds")
   forbid(sim "#include \"dvp/(render|golden|reports|pipeline)/" "sim is the bottom layer")
+  forbid(python "#include \"dvp/(pipeline|reports)/" "the Python module binds sim, render and golden only")
   forbid(tune "#include \"dvp/(base|sim|render|golden|reports|pipeline)/" "tune is optimisation alone: points in, values out")
   if(violations)
     list(JOIN violations "\n  " text)
     message(FATAL_ERROR "layering: ${text}")
   endif()
-  message(STATUS "layering: golden, reports, render, sim and tune include only what their layer may")
+  message(STATUS "layering: golden, reports, render, sim, tune and python include only what their layer may")
 else()
   # Configure time: the link graph says the same.
   foreach(pair "dvp_golden;dvp::sim|dvp::record|dvp::render|dvp::reports|dvp::pipeline"

@@ -127,6 +127,21 @@ class Records(Scratch):
         with open(self.path("py.json"), "rb") as a, open(self.path("cli.json"), "rb") as b:
             self.assertEqual(a.read(), b.read())
 
+    def test_weights_and_max_work_are_the_cli_options(self):
+        with open(self.path("w.toml"), "w") as f:
+            f.write("overlap_planned = 250.0\n")
+        sc = dvpsim.load_scenario(FIG1, set={"duration_s": 0.4}, weights=self.path("w.toml"))
+        dvpsim.run(sc).to_json(self.path("py.json"))
+        code, _, err = dvp("run", FIG1, "--set", "duration_s=0.4", "--weights", self.path("w.toml"),
+                           "-o", self.path("cli.json"))
+        self.assertEqual(code, 0, err)
+        with open(self.path("py.json"), "rb") as a, open(self.path("cli.json"), "rb") as b:
+            self.assertEqual(a.read(), b.read())
+        out = self.path("out.json")
+        with self.assertRaises(dvpsim.InputError) as e:
+            dvpsim.load_scenario(FIG1, max_work=10)
+        self.assertEqual(str(e.exception), cli_error("run", FIG1, "--max-work", "10", "-o", out))
+
 
 class Frames(Scratch):
     @classmethod
@@ -154,6 +169,12 @@ class Frames(Scratch):
         img = dvpsim.render(self.rec, 3, backend="gl", size=(800, 300))
         self.assertEqual(img.shape, (300, 800, 4))
         np.testing.assert_array_equal(img, dvpsim.read_png(self.cli_frame(3, "--backend", "gl", "--size", "800x300")))
+
+    def test_render_view_and_hdv_predictions(self):
+        img = dvpsim.render(self.rec, 4, size=(640, 240), view=(-5.0, 40.0, -1.0, 8.5), hdv_predictions=True)
+        png = self.cli_frame(4, "--size", "640x240", "--view", "-5,40,-1,8.5", "--hdv-predictions")
+        np.testing.assert_array_equal(img, dvpsim.read_png(png))
+        self.assertFalse(np.array_equal(img, dvpsim.render(self.rec, 4, size=(640, 240))))
 
     def test_compare_has_dvp_golden_diff_semantics(self):
         a, b = self.cli_frame(2), self.cli_frame(12)
