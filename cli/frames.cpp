@@ -1,5 +1,7 @@
 // dvp frames RUN.json -o DIR [--backend cairo|gl] [--size WxH] [--level 0..9]
-// Every step of the run as DIR/frame-00000.png, ... (fast zlib level by default).
+//            [--camera follow|fit|fixed] [--view x0,x1,y0,y1] [--hud]
+// Every step of the run as DIR/frame-00000.png, ... (fast zlib level by default), as
+// `dvp video` draws them (readable marks, the camera's window), the HUD on request.
 #include <fmt/format.h>
 
 #include <memory>
@@ -20,8 +22,9 @@ void add_frames_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "frames", "Write every step of a run as a PNG sequence (frame-00000.png, ...)");
   struct Args {
-    std::string run, output, backend = "cairo", size = "1280x480";
+    std::string run, output, backend = "cairo", size = "1280x480", camera = "follow", view;
     int level = reports::kFastPngLevel;
+    bool hud = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("run", args->run, "Run record (run.json)")->required();
@@ -29,7 +32,10 @@ void add_frames_command(CLI::App& app) {
                   "Folder to write the frames into (created if missing)")
       ->required();
   cmd->add_option("--backend", args->backend, "cairo or gl (OSMesa)")->capture_default_str();
-  cmd->add_option("--size", args->size, "Frame WIDTHxHEIGHT in pixels")->capture_default_str();
+  cmd->add_option("--size", args->size, "Frame WIDTHxHEIGHT in pixels (--camera follow keeps the width only)")
+      ->capture_default_str();
+  add_camera_options(*cmd, args->camera, args->view);
+  cmd->add_flag("--hud", args->hud, "Draw the per-MEV band (speed, acceleration, K, plan = desire) as videos do");
   cmd->add_option("--level", args->level, "zlib level 0..9 (1 is fast)")
       ->check(whole_number(0, 9))
       ->capture_default_str();
@@ -40,15 +46,19 @@ void add_frames_command(CLI::App& app) {
     if (args->level < 0 || args->level > 9) {
       throw InputError("--level", fmt::format("expected a zlib level 0..9, got {}", args->level));
     }
+    const render::CameraMode camera = parse_frame_camera(args->camera);
+    const std::optional<sim::View> window = camera_window(camera, args->view);
+    frame.readable_marks = true;
+    frame.hud = args->hud;
     const sim::RunRecord run = sim::read_run(args->run);
-    frame = render::with_fixed_view(run, frame);
+    const render::CameraShot shot = render::camera_shot(run, camera, frame, window);
     reports::PngSequenceWriter writer(args->output, args->level);
     for (std::size_t s = 0; s < run.steps.size(); ++s) {
-      writer.push(render::render_frame(run, static_cast<int>(s), frame, backend));
+      writer.push(render::render_frame(run, static_cast<int>(s), render::frame_at(frame, shot, s), backend));
     }
     const int stale = writer.finish();
     fmt::print("{}: {} frames ({}x{}){}\n", escape_control(writer.folder().string()), writer.frames_written(),
-               frame.width_px, frame.height_px,
+               shot.width_px, shot.height_px,
                stale > 0 ? fmt::format(", removed {} stale frame{} of a longer run", stale, stale == 1 ? "" : "s")
                          : std::string());
   });

@@ -4,7 +4,6 @@
 // drawn: bad input throws InputError (exit 2) and leaves no file.
 #include <fmt/format.h>
 
-#include <charconv>
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,40 +13,11 @@
 #include "dvp/render/compose.hpp"
 #include "dvp/render/frame.hpp"
 #include "dvp/render/output.hpp"
-#include "dvp/sim/limits.hpp"
 #include "dvp/sim/record.hpp"
 #include "frame_args.hpp"
 #include "option_checks.hpp"
 
 namespace dvp::cli {
-namespace {
-
-sim::View parse_view(const std::string& s) {
-  std::vector<double> v;
-  std::size_t i = 0;
-  while (i <= s.size()) {
-    const std::size_t j = std::min(s.find(',', i), s.size());
-    const std::string part = s.substr(i, j - i);
-    double d = 0.0;
-    const auto r = std::from_chars(part.data(), part.data() + part.size(), d);
-    if (part.empty() || r.ec != std::errc() || r.ptr != part.data() + part.size() || !is_finite(d)) {
-      throw InputError("--view", fmt::format("'{}' is not x0,x1,y0,y1 in metres", s));
-    }
-    // The same window limits as a scenario's [view] (sim/limits.hpp).
-    if (!sim::limits::kViewM.contains(d)) {
-      throw InputError("--view", fmt::format("{} is outside {}..{} m", part, sim::limits::kViewM.min,
-                                             sim::limits::kViewM.max));
-    }
-    v.push_back(d);
-    i = j + 1;
-  }
-  if (v.size() != 4 || !(v[0] < v[1]) || !(v[2] < v[3])) {
-    throw InputError("--view", fmt::format("'{}' is not x0,x1,y0,y1 with x0 < x1 and y0 < y1", s));
-  }
-  return {v[0], v[1], v[2], v[3]};
-}
-
-}  // namespace
 
 void add_render_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(

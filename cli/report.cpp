@@ -92,7 +92,8 @@ void add_report_command(CLI::App& app) {
                                  "Run every use-case and write videos, plots and an HTML summary");
   struct Args {
     std::vector<std::string> scenarios;
-    std::string output = "out/report", backend = "cairo", size = "1280x480", preset = "medium";
+    std::string output = "out/report", backend = "cairo", size = "1280x480", preset = "medium", camera = "follow",
+                view;
     int jobs = 0, fps = 25, crf = 18;
     std::string manifest;  // default: the tree's (tree_in_use)
     bool webm = false, no_golden = false, verbose = false;
@@ -108,8 +109,9 @@ void add_report_command(CLI::App& app) {
                   "Use-cases run in parallel, 0: one per core (the output does not depend on it)")
       ->check(whole_number(0))
       ->capture_default_str();
-  cmd->add_option("--size", args->size, "Video frame WIDTHxHEIGHT in pixels")
+  cmd->add_option("--size", args->size, "Video frame WIDTHxHEIGHT in pixels (--camera follow keeps the width only)")
       ->capture_default_str();
+  add_camera_options(*cmd, args->camera, args->view);
   cmd->add_option("--backend", args->backend, "cairo or gl (OSMesa)")->capture_default_str();
   cmd->add_option("--fps", args->fps, "Video frames per second")
       ->check(whole_number(1, 1000))
@@ -139,6 +141,8 @@ void add_report_command(CLI::App& app) {
                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     parse_frame_size(args->size, options.frame.width_px, options.frame.height_px);
     options.backend = parse_frame_backend(args->backend);
+    options.camera = parse_frame_camera(args->camera);
+    options.camera_view = camera_window(options.camera, args->view);
     options.video.fps = args->fps;
     options.video.crf = args->crf;
     options.video.preset = args->preset;

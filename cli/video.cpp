@@ -1,6 +1,7 @@
 // dvp video RUN.json -o run.mp4|run.webm [--fps N] [--crf N] [--preset P] [--backend cairo|gl]
-//           [--size WxH] [--verbose]
-// Every step of the run is one frame, rendered and pushed straight to the encoder (no
+//           [--size WxH] [--camera follow|fit|fixed] [--view x0,x1,y0,y1] [--verbose]
+// Review frames: readable marks and the per-MEV HUD (render/hud.hpp), in the camera's
+// window (render/camera.hpp; follow chooses the frame height). Every step of the run is one frame, rendered and pushed straight to the encoder (no
 // PNGs in between). .mp4 is H.264 (libx264), .webm is VP9. Bad input or an unwritable
 // path: one line, exit 2, no file left behind.
 #include <fmt/format.h>
@@ -24,7 +25,7 @@ void add_video_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("video",
                                  "Encode every step of a run as a video (H.264 .mp4 or VP9 .webm)");
   struct Args {
-    std::string run, output, backend = "cairo", size = "1280x480", preset = "medium";
+    std::string run, output, backend = "cairo", size = "1280x480", preset = "medium", camera = "follow", view;
     int fps = 25;
     int crf = 18;
     bool verbose = false;
@@ -43,8 +44,10 @@ void add_video_command(CLI::App& app) {
   cmd->add_option("--preset", args->preset, "x264 preset (ultrafast .. veryslow)")
       ->capture_default_str();
   cmd->add_option("--backend", args->backend, "cairo or gl (OSMesa)")->capture_default_str();
-  cmd->add_option("--size", args->size, "Frame WIDTHxHEIGHT in pixels (odd sizes are padded)")
+  cmd->add_option("--size", args->size,
+                  "Frame WIDTHxHEIGHT in pixels (odd sizes are padded; --camera follow keeps the width only)")
       ->capture_default_str();
+  add_camera_options(*cmd, args->camera, args->view);
   cmd->add_flag("--verbose", args->verbose, "Show the encoder's (libav*, libx264) own log on stderr");
   cmd->callback([args] {
     reports::set_libav_logging(args->verbose);
@@ -64,12 +67,17 @@ void add_video_command(CLI::App& app) {
     render::FrameOptions frame;
     parse_frame_size(args->size, frame.width_px, frame.height_px);
     const render::Backend backend = parse_frame_backend(args->backend);
+    const render::CameraMode camera = parse_frame_camera(args->camera);
+    const std::optional<sim::View> window = camera_window(camera, args->view);
+    frame.readable_marks = true;
+    frame.hud = true;
     const sim::RunRecord run = sim::read_run(args->run);
     if (run.steps.empty()) throw InputError(args->run, "the run has no steps");
-    frame = render::with_fixed_view(run, frame);
+    const render::CameraShot shot = render::camera_shot(run, camera, frame, window);
     std::optional<reports::VideoWriter> writer;
     for (std::size_t s = 0; s < run.steps.size(); ++s) {
-      const render::Image image = render::render_frame(run, static_cast<int>(s), frame, backend);
+      const render::Image image =
+          render::render_frame(run, static_cast<int>(s), render::frame_at(frame, shot, s), backend);
       if (!writer) writer.emplace(args->output, image.width, image.height, options);
       writer->push(image);
     }

@@ -16,6 +16,8 @@ add_library(dvp_render STATIC
   src/scene.cpp
   src/font.cpp
   src/compose.cpp
+  src/camera.cpp
+  src/hud.cpp
   src/ticks.cpp
   src/cairo_backend.cpp
   src/gl_context_osmesa.cpp

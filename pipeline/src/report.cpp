@@ -104,7 +104,7 @@ struct UseCaseWork {
 };
 
 // Every step drawn once and pushed to the encoders; key frames are those frames, saved.
-void encode_videos(UseCaseWork& w, const render::FrameOptions& frame_options) {
+void encode_videos(UseCaseWork& w, const render::FrameOptions& frame_options, const render::CameraShot& shot) {
   const auto& run = w.run;
   const auto& options = w.options;
   const int steps = static_cast<int>(run.steps.size());
@@ -118,7 +118,8 @@ void encode_videos(UseCaseWork& w, const render::FrameOptions& frame_options) {
   w.report("render+encode", 0.0);
   for (int s = 0; s < steps; ++s) {
     auto t0 = Clock::now();
-    const render::Image frame = render::render_frame(run, s, frame_options, options.backend);
+    const render::Image frame = render::render_frame(
+        run, s, render::frame_at(frame_options, shot, static_cast<std::size_t>(s)), options.backend);
     render_s += seconds_since(t0);
     t0 = Clock::now();
     if (!mp4) {
@@ -226,9 +227,9 @@ UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scen
   add_time(w.result.times, "write run.json", seconds_since(t0));
   page.metrics = reports::compute_metrics(run);
 
-  const render::FrameOptions frame_options = render::with_fixed_view(run, options.frame);
-  encode_videos(w, frame_options);
-  write_thumbnail(w, frame_options);
+  encode_videos(w, options.frame, render::camera_shot(run, options.camera, options.frame, options.camera_view));
+  // Thumbnails show the whole run (a follow window at 400 px would be a sliver).
+  write_thumbnail(w, render::with_fixed_view(run, options.frame));
   write_figure(w, scenario_file);
   write_plots(w);
   check_golden(w, scenario_file);

@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "dvp/base/error.hpp"
+#include "dvp/render/hud.hpp"
 #include "font.hpp"
 
 namespace dvp::render {
@@ -26,6 +27,7 @@ constexpr Rgba kObstacleText{255, 255, 255, 255};
 constexpr Rgba kHdvFill{190, 190, 190, 255};
 constexpr Rgba kHdvStroke{85, 85, 85, 255};
 constexpr Rgba kHdvPrediction{150, 150, 150, 255};
+constexpr Rgba kCollisionRed{200, 0, 0, 255};  // readable marks only
 
 // Lane markings: 3 m painted, 3 m gap, anchored to the road (x = 0), not the view.
 constexpr double kDashOn_m = 3.0;
@@ -196,7 +198,9 @@ struct Panel {
   const double s;         // px per metre
   const double marker_px;
   const double marker_line;
+  const double cross_px;  // half side of a desired cross
   const double label_px;
+  const bool readable;
 
   Panel(std::vector<Primitive>& out, const sim::View& view, const RectPx& panel, const Style& style)
       : items(out),
@@ -204,9 +208,12 @@ struct Panel {
         tf(ViewTransform::fit(view, plot)),
         shown(tf.visible()),
         s(tf.scale_px_per_m),
-        marker_px(std::clamp(0.2 * s, 2.5, 6.0)),
-        marker_line(marker_px > 4.0 ? 1.5 : 1.2),
-        label_px(std::clamp(0.9 * s, 9.0, style.font_px)) {}
+        marker_px(style.readable_marks ? std::clamp(0.22 * s, 2.5, 7.0) : std::clamp(0.2 * s, 2.5, 6.0)),
+        marker_line(style.readable_marks ? 1.6 : marker_px > 4.0 ? 1.5 : 1.2),
+        // Readable: a cross a third larger than the circle, so one over the other shows both.
+        cross_px(style.readable_marks ? marker_px * 1.35 : marker_px),
+        label_px(std::clamp(0.9 * s, 9.0, style.font_px)),
+        readable(style.readable_marks) {}
 };
 
 struct Body {
@@ -276,7 +283,7 @@ void draw_bodies(Panel& p, const std::vector<Body>& bodies) {
       mark.length_px += 0.8 * p.s;
       mark.width_px += 0.8 * p.s;
       mark.fill.reset();
-      mark.stroke = Stroke{kBlack, 3.0, {6.0, 4.0}};
+      mark.stroke = Stroke{p.readable ? kCollisionRed : kBlack, 3.0, {6.0, 4.0}};
       mark.role = Role::kCollisionMark;
       p.items.push_back(mark);
     }
@@ -300,8 +307,14 @@ void draw_predictions(Panel& p, const std::vector<Body>& bodies, const Style& st
     const auto& v = *b.v;
     const Stroke stroke{b.colour, p.marker_line, {}};
     if (v.desired) {
-      for (const auto& q : v.desired->points) {
-        p.items.push_back(Cross{p.tf.to_px(q.x, q.y), p.marker_px, stroke, Role::kDesiredPoint});
+      const auto& d = v.desired->points;
+      for (std::size_t i = 0; i < d.size(); ++i) {
+        // Readable marks: where desire and plan coincide the circle alone stands for both.
+        if (p.readable && v.planned && i < v.planned->points.size() &&
+            std::hypot(d[i].x - v.planned->points[i].x, d[i].y - v.planned->points[i].y) <= kSameMarkM) {
+          continue;
+        }
+        p.items.push_back(Cross{p.tf.to_px(d[i].x, d[i].y), p.cross_px, stroke, Role::kDesiredPoint});
       }
     }
     if (v.planned) {
@@ -323,7 +336,8 @@ void draw_labels(Panel& p, const std::vector<Body>& bodies) {
                            VAlign::kMiddle, Role::kVehicleLabel});
     if (v.collided) {
       const double above = (std::max(v.spec.length_m, v.spec.width_m) / 2.0 + 0.6) * p.s;
-      p.items.push_back(Text{{c.x, c.y - above}, "collided", p.label_px, kBlack, HAlign::kCentre, VAlign::kBottom,
+      p.items.push_back(Text{{c.x, c.y - above}, "collided", p.label_px, p.readable ? kCollisionRed : kBlack,
+                           HAlign::kCentre, VAlign::kBottom,
                              Role::kCollisionMark});
     }
   }
@@ -370,8 +384,9 @@ void draw_header(Panel& p, const Style& style, const std::string& header) {
   const double lf = f * 0.9;
   const double r = std::clamp(f * 0.3, 3.0, 6.0);
   const Stroke mark{kAxisColour, 1.5, {}};
-  double x = plot.x + plot.w - text_width_px("desired", lf);
-  p.items.push_back(Text{{x, baseline}, "desired", lf, kAxisColour, HAlign::kLeft, VAlign::kBaseline, Role::kLegend});
+  const std::string desired = style.readable_marks ? "desired (where \u2260 planned)" : "desired";
+  double x = plot.x + plot.w - text_width_px(desired, lf);
+  p.items.push_back(Text{{x, baseline}, desired, lf, kAxisColour, HAlign::kLeft, VAlign::kBaseline, Role::kLegend});
   x -= r + f * 0.35;
   p.items.push_back(Cross{{x, baseline - lf * 0.36}, r, mark, Role::kLegend});
   x -= r + f * 1.2 + text_width_px("planned", lf);
@@ -409,10 +424,11 @@ Scene compose(const sim::RunRecord& run, int step, const Style& style) {
   const std::string& title = run.scenario.title.empty() ? run.scenario.name : run.scenario.title;
   std::string header = fmt::format("step {}   t = {:.2f} s", rec.step, rec.t_s);
   if (style.show_title && !title.empty()) header = title + "   " + header;
-  compose_panel(
-      scene, run, step, resolve_view(run, style),
-      {0.0, 0.0, static_cast<double>(style.width_px), static_cast<double>(style.height_px)}, style,
-      header);
+  const double hud_h = std::min(hud_height_px(run, style), static_cast<double>(style.height_px) / 2.0);
+  const double panel_h = static_cast<double>(style.height_px) - hud_h;
+  compose_panel(scene, run, step, resolve_view(run, style), {0.0, 0.0, static_cast<double>(style.width_px), panel_h},
+                style, header);
+  if (hud_h > 0.0) compose_hud(scene, rec, {0.0, panel_h, static_cast<double>(style.width_px), hud_h}, style);
   return scene;
 }
 

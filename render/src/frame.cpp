@@ -14,6 +14,8 @@ Style style_for(const FrameOptions& options) {
   style.height_px = options.height_px;
   style.view = options.view;
   style.show_hdv_predictions = options.show_hdv_predictions;
+  style.readable_marks = options.readable_marks;
+  style.hud = options.hud;
   return style;
 }
 

@@ -171,10 +171,12 @@ TEST(TemporaryFiles, TheSignalHandlerRemovesLiveOnes) {
 // Class C.3: a shorter run into the folder of a longer one.
 TEST_F(CliOutputs, FramesRemovesStaleFramesOfALongerRun) {
   const fs::path folder = dir_ / "frames";
-  ASSERT_EQ(run_dvp({"frames", path("long.json"), "-o", folder.string(), "--size", "40x16"}).code, 0);
+  // --camera fit: the size asked for (follow would choose the height).
+  ASSERT_EQ(run_dvp({"frames", path("long.json"), "-o", folder.string(), "--size", "40x16", "--camera", "fit"}).code, 0);
   std::ofstream(folder / "notes.txt") << "keep";
   std::ofstream(folder / "frame-1.png") << "not ours";
-  const DvpResult r = run_dvp({"frames", path("short.json"), "-o", folder.string(), "--size", "40x16"});
+  const DvpResult r =
+      run_dvp({"frames", path("short.json"), "-o", folder.string(), "--size", "40x16", "--camera", "fit"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out, folder.string() + ": 26 frames (40x16), removed 75 stale frames of a longer run\n");
   int frames = 0, others = 0;

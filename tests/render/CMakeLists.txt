@@ -4,6 +4,13 @@ dvp_add_test(NAME dvp_render_tests
   LIBS dvp::render dvp::golden
   LABELS unit)
 
+# The camera of review videos (camera.hpp), with Fig. 4 simulated for the issue-18
+# measurement.
+dvp_add_test(NAME dvp_render_camera_tests
+  SOURCES camera_test.cpp
+  LIBS dvp::render dvp::sim
+  LABELS unit)
+
 # The `dvp render` command run as a program (exit codes, no file on bad input).
 dvp_add_test(NAME dvp_render_cli_tests
   SOURCES cli_render_test.cpp

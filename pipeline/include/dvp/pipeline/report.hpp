@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "dvp/render/camera.hpp"
 #include "dvp/render/frame.hpp"
 #include "dvp/reports/html.hpp"
 #include "dvp/reports/video_writer.hpp"
@@ -43,7 +44,11 @@ struct ReportOptions {
   std::vector<std::filesystem::path> scenarios;
   std::filesystem::path out_dir = "out/report";
   int jobs = 1;
-  render::FrameOptions frame{1280, 480, std::nullopt, false};  // video frames
+  // Video frames and key frames: readable marks and the HUD, in the camera's window
+  // (follow keeps frame.width_px and fits the height to the road; fixed: camera_view).
+  render::FrameOptions frame{1280, 480, std::nullopt, false, true, true};
+  render::CameraMode camera = render::CameraMode::kFollow;
+  std::optional<sim::View> camera_view;
   render::Backend backend = render::Backend::kCairo;
   reports::VideoOptions video;
   bool webm = false;   // also encode VP9/WebM as a second <source>

@@ -21,6 +21,11 @@ struct Style {
   bool show_title = true;   // the scenario title in the header line
   bool show_legend = true;  // "o planned  x desired"
   double font_px = 14.0;
+  // Review frames (videos, key frames; off for golden frames and figures, whose pixels
+  // stay as they were): bigger marks, a desired cross only where it is more than
+  // kSameMarkM (hud.hpp) from the planned point, the legend saying so, collisions in red.
+  bool readable_marks = false;
+  bool hud = false;  // the per-MEV band under the plot (hud.hpp)
 };
 
 // A window covering every vehicle body and trajectory point of steps [first, last]

@@ -32,6 +32,8 @@ struct FrameOptions {
   // the whole run (fixed for every step so videos do not jitter).
   std::optional<sim::View> view;
   bool show_hdv_predictions = false;
+  bool readable_marks = false;  // Style::readable_marks
+  bool hud = false;             // Style::hud
 };
 
 struct Style;

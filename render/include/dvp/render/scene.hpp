@@ -52,6 +52,7 @@ enum class Role : std::uint8_t {
   kStepLabel,
   kTitle,
   kCaption,
+  kHud,  // the per-MEV band of review videos (hud.hpp)
 };
 
 // Line style. An empty dash pattern is a solid line; otherwise alternating on/off
