@@ -9,6 +9,7 @@ add_library(dvp_reports STATIC
   src/metrics.cpp
   src/plot_svg.cpp
   src/html_report.cpp
+  src/step_data.cpp
   src/golden_page.cpp
   src/sweep.cpp
   src/ci_summary.cpp

@@ -19,11 +19,13 @@
 #include "dvp/pipeline/golden_frames.hpp"
 #include "dvp/render/cairo_backend.hpp"
 #include "dvp/render/compose.hpp"
+#include "dvp/render/hud.hpp"
 #include "dvp/render/paper_figures.hpp"
 #include "dvp/render/png.hpp"
 #include "dvp/reports/metrics.hpp"
 #include "dvp/reports/plot.hpp"
 #include "dvp/reports/png_sequence.hpp"
+#include "dvp/reports/step_data.hpp"
 #include "dvp/sim/simulator.hpp"
 
 namespace dvp::pipeline {
@@ -40,9 +42,8 @@ double seconds_since(Clock::time_point t0) {
 
 // Fixed order of the stages in the totals table.
 const std::vector<std::string>& stage_order() {
-  static const std::vector<std::string> order{"simulate", "write run.json", "render",
-                                              "encode",   "key frames",     "figure",
-                                              "plots",    "golden",         "page"};
+  static const std::vector<std::string> order{"simulate", "write run.json", "render", "encode", "key frames",
+                                              "figure",   "plots",          "golden", "non-cooperative", "page"};
   return order;
 }
 
@@ -85,6 +86,29 @@ std::vector<int> key_frame_steps(int steps, int count) {
   return out;
 }
 
+std::vector<std::pair<std::string, int>> moment_steps(const sim::RunRecord& run, const reports::RunMetrics& metrics) {
+  std::vector<std::pair<std::string, int>> out;
+  for (std::size_t k = 0; k < run.steps.size() && out.empty(); ++k) {
+    for (const auto& v : run.steps[k].vehicles) {
+      if (v.spec.kind == sim::VehicleKind::kMev && !render::plan_equals_desire(v)) {
+        out.emplace_back("first plan change", static_cast<int>(k));
+        break;
+      }
+    }
+  }
+  const int last = static_cast<int>(run.steps.size()) - 1;
+  auto add = [&](const char* what, int step) {
+    if (step < 0 || step > last) return;
+    for (const auto& o : out) {
+      if (o.second == step) return;
+    }
+    out.emplace_back(what, step);
+  };
+  add("closest approach", metrics.min_separation.step);
+  add("end", last);
+  return out;
+}
+
 namespace {
 
 // One use-case's stages, each timed into `result.times` (the order of stage_order()).
@@ -109,7 +133,9 @@ void encode_videos(UseCaseWork& w, const render::FrameOptions& frame_options, co
   const auto& options = w.options;
   const int steps = static_cast<int>(run.steps.size());
   const auto keys = key_frame_steps(steps, options.key_frames);
-  const std::set<int> key_set(keys.begin(), keys.end());
+  const auto moments = moment_steps(run, w.page().metrics);
+  std::set<int> key_set(keys.begin(), keys.end());
+  for (const auto& m : moments) key_set.insert(m.second);
   reports::VideoOptions webm_options = options.video;
   webm_options.codec = reports::VideoCodec::kVp9;
   webm_options.crf = std::max(options.video.crf, 30);
@@ -133,7 +159,11 @@ void encode_videos(UseCaseWork& w, const render::FrameOptions& frame_options, co
       t0 = Clock::now();
       const std::string file = fmt::format("key-{:05d}.png", s);
       render::write_png(frame, w.asset_dir / file, reports::kFastPngLevel);
-      w.page().key_frames.push_back({s, run.steps[static_cast<std::size_t>(s)].t_s, w.rel(file)});
+      const reports::KeyFrame key{s, run.steps[static_cast<std::size_t>(s)].t_s, w.rel(file)};
+      if (std::find(keys.begin(), keys.end(), s) != keys.end()) w.page().key_frames.push_back(key);
+      for (const auto& m : moments) {
+        if (m.second == s) w.page().moments.push_back({m.first, key});
+      }
       key_s += seconds_since(t0);
     }
     w.report("render+encode", 0.8 * (s + 1) / steps);
@@ -145,6 +175,17 @@ void encode_videos(UseCaseWork& w, const render::FrameOptions& frame_options, co
   w.page().video_mp4 = w.rel("video.mp4");
   if (options.webm) w.page().video_webm = w.rel("video.webm");
   w.page().duration_s = static_cast<double>(steps) / options.video.fps;
+  w.page().fps = options.video.fps;
+  // Moments in their order (first plan change, closest approach, end), not step order.
+  std::sort(w.page().moments.begin(), w.page().moments.end(), [&](const auto& a, const auto& b) {
+    auto rank = [&](const reports::Moment& m) {
+      for (std::size_t i = 0; i < moments.size(); ++i) {
+        if (moments[i].first == m.what) return i;
+      }
+      return moments.size();
+    };
+    return rank(a) < rank(b);
+  });
   add_time(w.result.times, "render", render_s);
   add_time(w.result.times, "encode", encode_s);
   add_time(w.result.times, "key frames", key_s);
@@ -189,6 +230,29 @@ void write_plots(UseCaseWork& w) {
   add_time(w.result.times, "plots", seconds_since(t0));
 }
 
+// The non-cooperative run beside this one: its outcome and a smaller video, same camera.
+void encode_non_cooperative(UseCaseWork& w, const sim::RunRecord& nc) {
+  const auto t0 = Clock::now();
+  w.report("non-cooperative", 0.9);
+  render::FrameOptions frame = w.options.frame;
+  frame.width_px = std::min(frame.width_px, w.options.non_cooperative_width_px);
+  frame.height_px = std::max(2, frame.height_px * frame.width_px / std::max(1, w.options.frame.width_px));
+  frame.show_title = false;  // the title and the legend do not both fit at this width
+  const render::CameraShot shot = render::camera_shot(nc, w.options.camera, frame, w.options.camera_view);
+  std::optional<reports::VideoWriter> video;
+  for (std::size_t s = 0; s < nc.steps.size(); ++s) {
+    const render::Image image =
+        render::render_frame(nc, static_cast<int>(s), render::frame_at(frame, shot, s), w.options.backend);
+    if (!video) video.emplace(w.asset_dir / "video-nc.mp4", image.width, image.height, w.options.video);
+    video->push(image);
+  }
+  if (video) video->close();
+  sim::write_run(nc, w.asset_dir / "run-nc.json");
+  w.page().non_cooperative = reports::Comparison{
+      reports::compute_metrics(nc), w.rel("video-nc.mp4"), static_cast<double>(nc.steps.size()) / w.options.video.fps};
+  add_time(w.result.times, "non-cooperative", seconds_since(t0));
+}
+
 void check_golden(UseCaseWork& w, const std::string& scenario_file) {
   const auto t0 = Clock::now();
   if (w.options.golden) {
@@ -205,7 +269,8 @@ void check_golden(UseCaseWork& w, const std::string& scenario_file) {
 
 UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scenario_file,
                               const std::string& stem, const ReportOptions& options,
-                              const std::function<void(const std::string&, double)>& progress) {
+                              const std::function<void(const std::string&, double)>& progress,
+                              const sim::RunRecord* non_cooperative) {
   UseCaseWork w{run, options, options.out_dir / stem, stem, {}, progress};
   std::error_code ec;
   fs::create_directories(w.asset_dir, ec);
@@ -226,6 +291,7 @@ UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scen
   page.run_json = w.rel("run.json");
   add_time(w.result.times, "write run.json", seconds_since(t0));
   page.metrics = reports::compute_metrics(run);
+  page.step_data = reports::step_data_json(run);
 
   encode_videos(w, options.frame, render::camera_shot(run, options.camera, options.frame, options.camera_view));
   // Thumbnails show the whole run (a follow window at 400 px would be a sliver).
@@ -233,6 +299,7 @@ UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scen
   write_figure(w, scenario_file);
   write_plots(w);
   check_golden(w, scenario_file);
+  if (non_cooperative != nullptr) encode_non_cooperative(w, *non_cooperative);
 
   t0 = Clock::now();
   write_file_atomically(options.out_dir / page.page, reports::use_case_html(page));
@@ -253,11 +320,14 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
   }
 
   // Load everything first: a bad scenario is reported before any work starts.
-  std::vector<sim::Scenario> scenarios;
+  std::vector<sim::Scenario> scenarios, non_cooperative;
+  sim::LoadOptions nc_load = options.load;
+  nc_load.overrides.push_back("vehicles.*.mode=non_cooperative");
   std::vector<std::string> stems;
   std::map<std::string, int> used;
   for (const auto& file : options.scenarios) {
     scenarios.push_back(sim::load_scenario(file, options.load));
+    if (options.non_cooperative) non_cooperative.push_back(sim::load_scenario(file, nc_load));
     std::string stem = file_stem_for(scenarios.back().name);
     if (stem == "index") stem += "_";
     const int n = ++used[stem];
@@ -295,10 +365,18 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
         const auto t0 = Clock::now();
         const sim::RunRecord run = sim::simulate(scenarios[idx], sim_options);
         const double sim_s = seconds_since(t0);
-        UseCaseResult r =
-            report_use_case(run, options.scenarios[idx].string(), stems[idx], options,
-                            [&](const std::string& stage, double f) { emit(i, stage, f); });
+        std::optional<sim::RunRecord> nc;
+        double nc_s = 0.0;
+        if (options.non_cooperative) {
+          const auto t1 = Clock::now();
+          nc = sim::simulate(non_cooperative[idx], sim_options);
+          nc_s = seconds_since(t1);
+        }
+        UseCaseResult r = report_use_case(
+            run, options.scenarios[idx].string(), stems[idx], options,
+            [&](const std::string& stage, double f) { emit(i, stage, f); }, nc ? &*nc : nullptr);
         r.times.insert(r.times.begin(), StageTime{"simulate", sim_s});
+        add_time(r.times, "non-cooperative", nc_s);
         results[idx] = std::move(r);
         emit(i, "done", 1.0);
       } catch (...) {

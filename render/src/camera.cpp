@@ -23,7 +23,7 @@ namespace {
 // planners of Fig. 1-5 react to first).
 constexpr double kInteractionM = 12.0;
 constexpr double kMarginM = 2.0;       // beyond the outermost body
-constexpr double kMinWindowM = 30.0;   // a lone vehicle is not drawn road-height tall
+constexpr double kMinWindowM = 45.0;   // close vehicles are not drawn road-height tall
 constexpr double kSmoothingS = 0.8;    // time constant of the centre's smoothing
 constexpr double kRoadMarginM = 0.6;   // above and below the road (as fit_view)
 

@@ -16,6 +16,7 @@ Style style_for(const FrameOptions& options) {
   style.show_hdv_predictions = options.show_hdv_predictions;
   style.readable_marks = options.readable_marks;
   style.hud = options.hud;
+  style.show_title = options.show_title;
   return style;
 }
 

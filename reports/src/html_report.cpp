@@ -5,6 +5,7 @@
 
 #include "dvp/reports/html.hpp"
 #include "page_chrome.hpp"
+#include "scrubber_js.hpp"
 
 namespace dvp::reports {
 namespace {
@@ -52,6 +53,55 @@ std::string min_gap_cell(const RunMetrics& m) {
                      html_escape(m.min_separation.b), m.min_separation.step);
 }
 
+std::string non_cooperative_cell(const UseCasePage& u) {
+  if (!u.non_cooperative) return "&ndash;";
+  const RunMetrics& m = u.non_cooperative->metrics;
+  return fmt::format("collisions {}<br><span class=\"meta\">score {}</span>", collisions_cell(m), num(m.score));
+}
+
+// The outcome rows of one run, as (heading, cell).
+std::vector<std::pair<std::string, std::string>> outcome_rows(const RunMetrics& m) {
+  return {{"MEVs / HDVs", fmt::format("{} / {}", m.mevs, m.hdvs)},
+          {"collisions", collisions_cell(m)},
+          {"minimum separation", min_gap_cell(m)},
+          {"speed kept", speeds_kept(m)},
+          {"lane changes", fmt::format("{}", m.lane_changes)},
+          {"halting cost", num(m.halting_cost)},
+          {"score", num(m.score)}};
+}
+
+// `controls`: the browser's own; the scrubber drives the main video, whose controls
+// would cover the HUD band at the bottom of the frame.
+std::string video_element(const std::string& id, const std::string& mp4, const std::string& webm, double duration_s,
+                          bool controls) {
+  std::string h = fmt::format(
+      "<video id=\"{}\" class=\"scrub\"{} muted preload=\"auto\" data-duration=\"{:.3f}\">\n", id,
+      controls ? " controls" : "", duration_s);
+  h += fmt::format("<source src=\"{}\" type=\"video/mp4\">\n", html_escape(mp4));
+  if (!webm.empty()) h += fmt::format("<source src=\"{}\" type=\"video/webm\">\n", html_escape(webm));
+  h += fmt::format("<a href=\"{}\">Download the video</a>\n</video>\n", html_escape(mp4));
+  return h;
+}
+
+// The slider, its buttons, the step table and the data they read; the script itself
+// goes at the end of the page, after every video it drives (scrubber_js.hpp).
+std::string scrubber(const UseCasePage& u) {
+  std::string h = fmt::format(
+      "<div class=\"scrubber\"><button id=\"scrub-play\" type=\"button\">play</button>\n"
+      "<input id=\"scrub\" type=\"range\" min=\"0\" max=\"{}\" value=\"0\" step=\"1\" data-fps=\"{}\" "
+      "aria-label=\"step\">\n<span id=\"scrub-label\">step 0</span></div>\n",
+      std::max(0, u.metrics.steps - 1), u.fps);
+  h += "<p class=\"meta\">Drag the slider or use the arrow keys (space plays and pauses); every video on this "
+       "page shows the step. The table is the DVP run's state at that step: position, speed, acceleration, the "
+       "cost of the planned and the desired trajectory, importance K, and whether the plan equals the desire "
+       "(every point within 5 cm; the video then draws only the planned circles).</p>\n";
+  h += "<table id=\"step-table\"><thead><tr><th>vehicle</th><th>x [m]</th><th>y [m]</th><th>speed [m/s]</th>"
+       "<th>accel. [m/s&sup2;]</th><th>planned cost</th><th>desired cost</th><th>K</th><th>plan = desire</th>"
+       "<th>collided</th></tr></thead><tbody></tbody></table>\n";
+  h += "<script id=\"step-data\" type=\"application/json\">" + u.step_data + "</script>\n";
+  return h;
+}
+
 }  // namespace
 
 std::string file_stem_for(std::string_view name) {
@@ -79,7 +129,8 @@ std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTo
   h +=
       "<table id=\"use-cases\">\n<thead><tr><th>thumbnail</th><th>name</th><th>title</th><th>paper "
       "figure</th>"
-      "<th>MEVs</th><th>HDVs</th><th>collisions</th><th>minimum separation</th><th>speed kept</th>"
+      "<th>MEVs</th><th>HDVs</th><th>collisions</th><th>non-cooperative</th><th>minimum separation</th>"
+      "<th>speed kept</th>"
       "<th>lane changes</th><th>halting "
       "cost</th><th>score</th><th>golden</th></tr></thead>\n<tbody>\n";
   for (const auto& u : use_cases) {
@@ -89,12 +140,13 @@ std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTo
         "thumbnail\"></a></td>"
         "<td><a href=\"{page}\">{name}</a></td><td>{title}</td><td>{figure}</td>"
         "<td class=\"num\">{mevs}</td><td class=\"num\">{hdvs}</td><td class=\"num\">{coll}</td>"
+        "<td class=\"num\">{nc}</td>"
         "<td class=\"num\">{gap}</td><td class=\"num\">{kept}</td><td class=\"num\">{lanes}</td>"
         "<td class=\"num\">{halt}</td><td class=\"num\">{score}</td><td>{golden}</td></tr>\n",
         fmt::arg("page", html_escape(u.page)), fmt::arg("thumb", html_escape(u.thumbnail)),
         fmt::arg("name", html_escape(u.name)), fmt::arg("title", html_escape(u.title)),
         fmt::arg("figure", u.figure.empty() ? std::string("&ndash;") : html_escape(u.figure)),
-        fmt::arg("mevs", m.mevs), fmt::arg("hdvs", m.hdvs), fmt::arg("coll", collisions_cell(m)),
+        fmt::arg("mevs", m.mevs), fmt::arg("hdvs", m.hdvs), fmt::arg("coll", collisions_cell(m)), fmt::arg("nc", non_cooperative_cell(u)),
         fmt::arg("gap", min_gap_cell(m)), fmt::arg("kept", speeds_kept(m)),
         fmt::arg("lanes", m.lane_changes), fmt::arg("halt", num(m.halting_cost)),
         fmt::arg("score", num(m.score)), fmt::arg("golden", golden_cell(u.golden)));
@@ -104,7 +156,26 @@ std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTo
        "with at least one "
        "MEV). Speed kept is final over initial speed per MEV. A lane change is an MEV whose lane "
        "(numbered from 0 at "
-       "the lowest y) differs between the first and the last step.</p>\n";
+       "the lowest y) differs between the first and the last step. Non-cooperative: the same scenario with every MEV "
+       "non-cooperative (IV.A).</p>\n";
+  bool any_moments = false;
+  for (const auto& u : use_cases) any_moments = any_moments || !u.moments.empty();
+  if (any_moments) {
+    h += "<h2>Moments that matter</h2>\n<table id=\"overview\"><tbody>\n";
+    for (const auto& u : use_cases) {
+      h += fmt::format("<tr><th><a href=\"{}\">{}</a></th><td><div class=\"strip\">\n", html_escape(u.page),
+                       html_escape(u.name));
+      for (const auto& mo : u.moments) {
+        h += fmt::format(
+            "<figure><a href=\"{}\"><img class=\"moment\" src=\"{}\" alt=\"{} {}\"></a><figcaption>{}: step {}, "
+            "t = {:.2f} s</figcaption></figure>\n",
+            html_escape(u.page), html_escape(mo.frame.image), html_escape(u.name), html_escape(mo.what),
+            html_escape(mo.what), mo.frame.step, mo.frame.t_s);
+      }
+      h += "</div></td></tr>\n";
+    }
+    h += "</tbody></table>\n";
+  }
   h += "<!-- timing:begin -->\n<h2>Run totals</h2>\n<table "
        "id=\"totals\">\n<thead><tr><th>stage</th><th>time (s, "
        "summed over use-cases)</th></tr></thead>\n<tbody>\n";
@@ -136,17 +207,21 @@ std::string use_case_html(const UseCasePage& u) {
       u.figure.empty() ? std::string() : "reproduces " + html_escape(u.figure) + "; ",
       html_escape(u.scenario_file), m.steps, html_escape(u.run_json));
 
-  h += "<h2>Outcome</h2>\n<table id=\"outcome\"><tbody>\n";
-  h += fmt::format("<tr><th>MEVs / HDVs</th><td>{} / {}</td></tr>\n", m.mevs, m.hdvs);
-  h += fmt::format("<tr><th>collisions</th><td>{}</td></tr>\n", collisions_cell(m));
-  h += fmt::format("<tr><th>minimum separation</th><td>{}</td></tr>\n", min_gap_cell(m));
-  h += fmt::format("<tr><th>lane changes</th><td>{}</td></tr>\n", m.lane_changes);
-  h += fmt::format("<tr><th>halting cost</th><td>{}</td></tr>\n", num(m.halting_cost));
-  h += fmt::format("<tr><th>score</th><td>{}</td></tr>\n", num(m.score));
-  h += fmt::format("<tr><th>golden</th><td>{}{}</td></tr>\n", golden_cell(u.golden),
+  const std::optional<Comparison>& nc = u.non_cooperative;
+  h += "<h2>Outcome</h2>\n<table id=\"outcome\">";
+  if (nc) h += "<thead><tr><th></th><th>DVP (as the scenario says)</th><th>every MEV non-cooperative</th></tr></thead>";
+  h += "<tbody>\n";
+  const auto rows = outcome_rows(m);
+  const auto nc_rows = nc ? outcome_rows(nc->metrics) : decltype(rows){};
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    h += fmt::format("<tr><th>{}</th><td>{}</td>{}</tr>\n", rows[i].first, rows[i].second,
+                     nc ? "<td>" + nc_rows[i].second + "</td>" : std::string());
+  }
+  h += fmt::format("<tr><th>golden</th><td>{}{}</td>{}</tr>\n", golden_cell(u.golden),
                    u.golden_note.empty()
                        ? std::string()
-                       : " <span class=\"meta\">" + html_escape(u.golden_note) + "</span>");
+                       : " <span class=\"meta\">" + html_escape(u.golden_note) + "</span>",
+                   nc ? "<td>&ndash;</td>" : "");
   h += "</tbody></table>\n";
   h += "<table id=\"mevs\"><thead><tr><th>MEV</th><th>initial speed</th><th>final "
        "speed</th><th>speed kept</th>"
@@ -162,14 +237,17 @@ std::string use_case_html(const UseCasePage& u) {
   }
   h += "</tbody></table>\n";
 
-  h += "<h2>Video</h2>\n";
-  h += fmt::format(
-      "<video id=\"video\" controls preload=\"metadata\" poster=\"{}\" data-duration=\"{:.3f}\">\n",
-      html_escape(u.thumbnail), u.duration_s);
-  h += fmt::format("<source src=\"{}\" type=\"video/mp4\">\n", html_escape(u.video_mp4));
-  if (!u.video_webm.empty())
-    h += fmt::format("<source src=\"{}\" type=\"video/webm\">\n", html_escape(u.video_webm));
-  h += fmt::format("<a href=\"{}\">Download the video</a>\n</video>\n", html_escape(u.video_mp4));
+  h += "<h2>Step by step</h2>\n";
+  h += video_element("video", u.video_mp4, u.video_webm, u.duration_s, u.step_data.empty());
+  if (!u.step_data.empty()) h += scrubber(u);
+  if (nc) {
+    h += "<h2>Cooperation side by side</h2>\n<div class=\"side\">\n<figure>";
+    h += video_element("video-dvp", u.video_mp4, u.video_webm, u.duration_s, true);
+    h += "<figcaption>DVP: the scenario as written</figcaption></figure>\n<figure>";
+    h += video_element("video-nc", nc->video_mp4, "", nc->duration_s, true);
+    h += "<figcaption>every MEV non-cooperative (IV.A): no broadcasts, others predicted as HDVs</figcaption>"
+         "</figure>\n</div>\n";
+  }
 
   if (!u.figure_image.empty()) {
     h += fmt::format(
@@ -217,6 +295,7 @@ std::string use_case_html(const UseCasePage& u) {
       h += "</div>\n";
     }
   }
+  if (!u.step_data.empty()) h += std::string("<script>") + kScrubberJs + "</script>\n";
   h += "</body>\n</html>\n";
   return h;
 }

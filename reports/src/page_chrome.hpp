@@ -23,6 +23,10 @@ figcaption{font-size:.8em;color:#555}
 .plots{display:flex;flex-wrap:wrap;gap:.8em}.plots img{width:560px;max-width:100%;height:auto;border:1px solid #ddd}
 .golden{display:flex;gap:.6em}.golden figure{margin:0}.golden img{max-width:32vw;height:auto;border:1px solid #ccc}
 video{max-width:100%;height:auto;border:1px solid #ccc;background:#000}
+#video{width:100%}.scrubber{display:flex;align-items:center;gap:.8em;margin:.4em 0}
+#scrub{flex:1}#scrub-label{font-variant-numeric:tabular-nums;min-width:14em}.differs{color:#b00020}
+.side{display:flex;gap:.6em}.side figure{flex:1;margin:0}.side video{width:100%}
+img.moment{width:360px;height:auto;border:1px solid #ccc}
 img.figure{max-width:100%;height:auto;border:1px solid #ccc}
 .meta{color:#555;font-size:.9em}
 figure{display:inline-block;margin:.5em}img.golden{max-width:32vw;border:1px solid #999;image-rendering:pixelated}

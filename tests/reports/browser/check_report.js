@@ -7,6 +7,10 @@
 //   - every <img> loaded (naturalWidth > 0);
 //   - the <video> metadata loads, its duration matches data-duration, and a frame decodes;
 //   - no script runs (no dialog opens; the test scenario is titled <script>alert(1)</script>);
+//   - on a use-case page with a step scrubber (issue 18): moving the slider seeks every
+//     video to that step (currentTime), changes the pixels of the video on screen and the
+//     step table; the arrow keys step; with a non-cooperative run beside it, the outcome
+//     table has both columns and the second video loads and follows the slider;
 //   - a screenshot of each page is saved.
 // Usage: node check_report.js REPORT_DIR SCREENSHOT_DIR
 // Exit 0 when every check passes, 1 otherwise (one line per failure on stderr).
@@ -79,11 +83,80 @@ async function checkPage(context, file, shot) {
       console.log(`${name}: video ${path.basename(video.src)} ${video.width}x${video.height}, ${video.duration} s`);
     }
   }
+  if (video) {
+    if (await page.$('#scrub')) await checkScrubber(page, name, shot);
+    else fail(`${name}: a use-case page without a step scrubber`);
+  }
   await page.screenshot({ path: shot, fullPage: true });
   console.log(`${name}: screenshot ${shot}`);
   const links = await page.evaluate(() => Array.from(document.querySelectorAll('a[href$=".html"]')).map((a) => a.getAttribute('href')));
   await page.close();
   return { links, hasVideo: !!video };
+}
+
+async function checkScrubber(page, name, shot) {
+  const state = () => page.evaluate(() => ({
+    step: parseInt(document.getElementById('scrub').value, 10),
+    max: parseInt(document.getElementById('scrub').max, 10),
+    fps: parseFloat(document.getElementById('scrub').dataset.fps),
+    label: document.getElementById('scrub-label').textContent,
+    table: document.querySelector('#step-table tbody').textContent,
+    rows: document.querySelectorAll('#step-table tbody tr').length,
+    times: Array.from(document.querySelectorAll('video.scrub')).map((v) => v.currentTime),
+  }));
+  // Every video has its metadata and a frame before the slider moves.
+  await page.evaluate(() => Promise.all(Array.from(document.querySelectorAll('video.scrub')).map((v) =>
+    new Promise((resolve) => {
+      if (v.readyState >= 2) return resolve();
+      v.addEventListener('loadeddata', resolve, { once: true });
+      setTimeout(resolve, 10000);
+    }))));
+  const seekTo = (k) => page.evaluate((step) => Promise.all(Array.from(document.querySelectorAll('video.scrub')).map((v) =>
+    new Promise((resolve) => {
+      v.addEventListener('seeked', () => resolve(true), { once: true });
+      setTimeout(() => resolve(false), 10000);
+      const s = document.getElementById('scrub');
+      if (v === document.querySelector('video.scrub')) { s.value = String(step); s.dispatchEvent(new Event('input')); }
+    }))), k);
+  const before = await state();
+  const pixels0 = await page.locator('#video').screenshot();
+  if (before.rows === 0) fail(`${name}: the step table is empty at step 0`);
+  const target = Math.floor(before.max * 0.6);
+  const seeked = await seekTo(target);
+  if (!seeked.every((x) => x)) fail(`${name}: not every video seeked after moving the slider (${seeked})`);
+  await page.waitForTimeout(300);
+  const after = await state();
+  const pixels1 = await page.locator('#video').screenshot();
+  if (after.step !== target) fail(`${name}: slider at ${after.step}, expected ${target}`);
+  for (const t of after.times) {
+    if (!(Math.abs(t - (target + 0.5) / after.fps) < 1e-3)) fail(`${name}: a video is at ${t} s, expected step ${target}`);
+  }
+  if (after.table === before.table) fail(`${name}: the step table did not change with the slider`);
+  if (after.label === before.label) fail(`${name}: the step label did not change with the slider`);
+  if (Buffer.compare(pixels0, pixels1) === 0) fail(`${name}: the video shows the same pixels at step 0 and step ${target}`);
+  await page.locator('#scrub').focus();
+  await page.keyboard.press('ArrowLeft');
+  const left = await state();
+  if (left.step !== target - 1) fail(`${name}: ArrowLeft moved the slider to ${left.step}, expected ${target - 1}`);
+  if (left.table === after.table) fail(`${name}: the step table did not change with ArrowLeft`);
+  await page.locator('#scrub').focus();
+  await page.keyboard.press('ArrowRight');
+  if ((await state()).step !== target) fail(`${name}: ArrowRight did not step back to ${target}`);
+  const side = await page.evaluate(async () => {
+    const v = document.getElementById('video-nc');
+    if (v && v.readyState < 2) {  // still seeking after the arrow keys
+      await new Promise((resolve) => { v.addEventListener('seeked', resolve, { once: true }); setTimeout(resolve, 10000); });
+    }
+    return { nc: !!v, ncReady: v ? v.readyState : -1,
+             heads: Array.from(document.querySelectorAll('#outcome thead th')).map((th) => th.textContent) };
+  });
+  if (side.nc) {
+    if (side.heads.length !== 3) fail(`${name}: the outcome table has ${side.heads.length} columns, expected 3`);
+    if (side.ncReady < 2) fail(`${name}: the non-cooperative video has no frame (readyState ${side.ncReady})`);
+  }
+  await page.locator('#video').screenshot({ path: shot.replace(/\.png$/, '-frame.png') });
+  console.log(`${name}: scrubber step 0 -> ${target} (${after.label}), ${after.rows} table rows, ` +
+              `${after.times.length} videos seeked${side.nc ? ', non-cooperative run beside it' : ''}`);
 }
 
 (async () => {

@@ -55,6 +55,10 @@ struct ReportOptions {
   int key_frames = 5;  // evenly spaced, first and last included
   sim::LoadOptions load;  // the work budget and `--set` overrides, for every scenario
   int thumbnail_width_px = 400;
+  // run_report: also run every scenario with every MEV non-cooperative (IV.A) and show
+  // both on its page; that run's video is this wide (smaller: it is the second one).
+  bool non_cooperative = true;
+  int non_cooperative_width_px = 640;
   GoldenChecker golden;                                       // empty: golden status "not checked"
   std::vector<std::pair<std::string, std::string>> versions;  // extra rows (e.g. dvpsim itself)
 };
@@ -95,10 +99,18 @@ std::vector<int> key_frame_steps(int steps, int count);
 ReportResult run_report(const ReportOptions& options, const ProgressFn& progress = {});
 
 // One use-case from a record already in memory (what run_report does after
-// simulating): writes the assets under out_dir/<stem>/ and out_dir/<stem>.html.
+// simulating): writes the assets under out_dir/<stem>/ and out_dir/<stem>.html;
+// `non_cooperative`, when given, is the same scenario with every MEV non-cooperative
+// (its video and outcome go beside the run's).
 UseCaseResult report_use_case(
     const sim::RunRecord& run, const std::string& scenario_file, const std::string& stem,
     const ReportOptions& options,
-    const std::function<void(const std::string& stage, double fraction)>& progress = {});
+    const std::function<void(const std::string& stage, double fraction)>& progress = {},
+    const sim::RunRecord* non_cooperative = nullptr);
+
+// The index's overview moments of a run: the first step at which an MEV's plan differs
+// from its desire (none when it never does), the step of minimum separation, the last
+// step; (label, step) in that order, a step once.
+std::vector<std::pair<std::string, int>> moment_steps(const sim::RunRecord& run, const reports::RunMetrics& metrics);
 
 }  // namespace dvp::pipeline

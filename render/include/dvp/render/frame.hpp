@@ -34,6 +34,7 @@ struct FrameOptions {
   bool show_hdv_predictions = false;
   bool readable_marks = false;  // Style::readable_marks
   bool hud = false;             // Style::hud
+  bool show_title = true;       // Style::show_title
 };
 
 struct Style;

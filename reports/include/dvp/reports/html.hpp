@@ -1,7 +1,9 @@
 #pragma once
 // The report's HTML pages: index.html (one row per use-case plus run totals) and one
-// page per use-case. Pages are self-contained: inline CSS, no scripts, fonts or remote
-// resources, relative links only, so they open from file:// on an offline machine.
+// page per use-case. Pages are self-contained: inline CSS, no fonts or remote resources,
+// relative links only, so they open from file:// on an offline machine; the one script
+// is the use-case page's inline step scrubber (scrubber_js.hpp), which reads only data
+// embedded in the page.
 // Every text that comes from a scenario goes through html_escape().
 #include <cstdint>
 #include <string>
@@ -48,6 +50,19 @@ struct KeyFrame {
   std::string image;  // relative path
 };
 
+// The same scenario run with every MEV non-cooperative (IV.A), beside the DVP run.
+struct Comparison {
+  RunMetrics metrics;
+  std::string video_mp4;  // relative path
+  double duration_s = 0.0;
+};
+
+// A key frame of the index's overview strip: a moment that matters.
+struct Moment {
+  std::string what;  // "first plan change", "closest approach", "end"
+  KeyFrame frame;
+};
+
 struct PlotLink {
   std::string title;
   std::string image;  // relative path to the SVG
@@ -69,7 +84,13 @@ struct UseCasePage {
   std::string thumbnail;
   std::string figure_image;  // optional multi-panel reproduction of the paper figure
   std::vector<KeyFrame> key_frames;
+  std::vector<Moment> moments;  // the index's overview strip
   std::vector<PlotLink> plots;
+  // The step scrubber: step_data_json(run) (empty: no scrubber) and the video's frame
+  // rate (step k is shown at (k + 0.5) / fps s).
+  std::string step_data;
+  int fps = 25;
+  std::optional<Comparison> non_cooperative;
   // The worst verdict of its golden frames (kMissing: no baseline); none: not checked.
   std::optional<golden::CaseStatus> golden;
   std::string golden_note;
