@@ -1,6 +1,6 @@
 // dvp report [SCENARIOS...] [-o DIR] [--jobs N] [--size WxH] [--backend cairo|gl]
 //            [--fps N] [--crf N] [--preset P] [--webm] [--manifest FILE] [--no-golden]
-//            [--verbose]
+//            [--camera follow|fit|fixed] [--view x0,x1,y0,y1] [--no-non-cooperative] [--verbose]
 // The main job: every use-case (default: the built-in suite, scenarios/*.toml except
 // weights.toml) is simulated, recorded, rendered, encoded, checked against the golden
 // baselines of golden/manifest.toml and summarised in
@@ -96,7 +96,7 @@ void add_report_command(CLI::App& app) {
                 view;
     int jobs = 0, fps = 25, crf = 18;
     std::string manifest;  // default: the tree's (tree_in_use)
-    bool webm = false, no_golden = false, verbose = false;
+    bool webm = false, no_golden = false, no_non_cooperative = false, verbose = false;
     ScenarioArgs scenario_args;
   };
   auto args = std::make_shared<Args>();
@@ -125,6 +125,8 @@ void add_report_command(CLI::App& app) {
                  "Golden manifest to check the use-cases against (default: golden/manifest.toml of the checkout "
                  "around the current folder, else the built-in one)");
   cmd->add_flag("--no-golden", args->no_golden, "Skip the golden check");
+  cmd->add_flag("--no-non-cooperative", args->no_non_cooperative,
+                "Skip the second run of each use-case with every MEV non-cooperative");
   add_scenario_options(*cmd, args->scenario_args);
   cmd->add_flag("--verbose", args->verbose, "Show the encoder's (libav*, libx264) own log on stderr");
   cmd->callback([args] {
@@ -147,6 +149,7 @@ void add_report_command(CLI::App& app) {
     options.video.crf = args->crf;
     options.video.preset = args->preset;
     options.webm = args->webm;
+    options.non_cooperative = !args->no_non_cooperative;
     options.load = args->scenario_args.load_options();
     if (!args->no_golden) {
       options.golden = pipeline::manifest_golden_checker(args->manifest.empty() ? tree_in_use().manifest()

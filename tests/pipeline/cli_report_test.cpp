@@ -41,13 +41,19 @@ fs::path CliReports::dir_;
 
 TEST_F(CliReports, VideoWritesAnMp4AndSaysWhat) {
   const fs::path out = dir_ / "v.mp4";
-  const Result r = run(fmt::format("video '{}' -o '{}' --size 320x120 --fps 10 --preset veryfast",
+  const Result r = run(fmt::format("video '{}' -o '{}' --size 320x120 --fps 10 --preset veryfast --camera fit",
                                    (dir_ / "run.json").string(), out.string()));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::is_regular_file(out));
   // 1 s at 40 ms: 26 steps -> 26 frames, 2.6 s at 10 fps.
   EXPECT_NE(r.out.find("26 frames, 320x120, 2.60 s at 10 fps (libx264)"), std::string::npos)
       << r.out;
+  // The default camera (follow) keeps the width and fits the height to the road.
+  const Result f = run(fmt::format("video '{}' -o '{}' --size 320x120 --fps 10 --preset veryfast",
+                                   (dir_ / "run.json").string(), (dir_ / "f.mp4").string()));
+  ASSERT_EQ(f.code, 0) << f.err;
+  EXPECT_NE(f.out.find("26 frames, 320x"), std::string::npos) << f.out;
+  EXPECT_EQ(f.out.find("320x120"), std::string::npos) << f.out;
 }
 
 TEST_F(CliReports, VideoErrorsAreOneLineExit2AndLeaveNothing) {

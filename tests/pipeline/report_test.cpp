@@ -124,6 +124,31 @@ TEST(ReportPipeline, KeyFrameStepsAreEvenlySpacedWithEnds) {
   EXPECT_TRUE(pipeline::key_frame_steps(0, 5).empty());
 }
 
+TEST(ReportPipeline, MomentsAreFirstPlanChangeClosestApproachAndEnd) {
+  sim::RunRecord run;
+  for (int k = 0; k < 5; ++k) {
+    sim::StepRecord step;
+    step.step = k;
+    sim::VehicleRecord m;
+    m.spec.id = "M1";
+    m.spec.kind = sim::VehicleKind::kMev;
+    m.planned = sim::TrajectoryRecord{{{1.0, 0.0}}, 0.0};
+    m.desired = m.planned;
+    if (k >= 2) m.desired->points[0].y = 1.0;  // desire differs from step 2 on
+    step.vehicles.push_back(m);
+    run.steps.push_back(step);
+  }
+  reports::RunMetrics metrics;
+  metrics.min_separation.step = 3;
+  using M = std::vector<std::pair<std::string, int>>;
+  EXPECT_EQ(pipeline::moment_steps(run, metrics), (M{{"first plan change", 2}, {"closest approach", 3}, {"end", 4}}));
+  metrics.min_separation.step = 4;  // a step once
+  EXPECT_EQ(pipeline::moment_steps(run, metrics), (M{{"first plan change", 2}, {"closest approach", 4}}));
+  for (auto& s : run.steps) s.vehicles[0].desired = s.vehicles[0].planned;
+  metrics.min_separation.step = -1;  // no pair
+  EXPECT_EQ(pipeline::moment_steps(run, metrics), (M{{"end", 4}}));
+}
+
 TEST(ReportPipeline, SuiteSkipsWeightsAndSorts) {
   const fs::path dir = fresh_dir("suite");
   std::ofstream(dir / "weights.toml") << "";
@@ -162,7 +187,11 @@ TEST(ReportPipeline, EveryLinkedFileExistsAndScenarioTextIsEscaped) {
   for (const auto& p : pages) {
     const std::string html = slurp(out / p);
     ASSERT_FALSE(html.empty()) << p;
-    EXPECT_EQ(html.find("<script"), std::string::npos) << p;
+    // The index has no script; a use-case page its step scrubber only: the data and
+    // the inline script (reports/src/scrubber_js.hpp).
+    std::size_t scripts = 0;
+    for (auto at = html.find("<script"); at != std::string::npos; at = html.find("<script", at + 1)) ++scripts;
+    EXPECT_EQ(scripts, p == "index.html" ? 0u : 2u) << p;
     EXPECT_EQ(html.find("://"), std::string::npos) << p;  // no remote or absolute URLs
     for (const auto& link : linked_files(html)) {
       EXPECT_FALSE(fs::path(link).is_absolute()) << link;
@@ -177,6 +206,17 @@ TEST(ReportPipeline, EveryLinkedFileExistsAndScenarioTextIsEscaped) {
             std::string::npos);
   // The run record was written and reads back.
   EXPECT_EQ(sim::read_run(out / "xss" / "run.json").steps.size(), 11u);
+  // The non-cooperative run beside it: its outcome, video and record.
+  ASSERT_TRUE(page.non_cooperative.has_value());
+  EXPECT_EQ(page.non_cooperative->video_mp4, "xss/video-nc.mp4");
+  EXPECT_GT(fs::file_size(out / "xss" / "video-nc.mp4"), 0u);
+  for (const auto& v : sim::read_run(out / "xss" / "run-nc.json").steps.front().vehicles) {
+    if (v.spec.kind == sim::VehicleKind::kMev) {
+      EXPECT_FALSE(v.spec.cooperating()) << v.spec.id;
+    }
+  }
+  EXPECT_FALSE(page.moments.empty());
+  EXPECT_EQ(page.moments.back().frame.step, 10);  // the end (maybe also the closest approach)
   fs::remove_all(dir);
 }
 

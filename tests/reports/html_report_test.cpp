@@ -99,7 +99,8 @@ TEST(HtmlPages, UseCasePageHasVideoStripPlotsAndGoldenTriplet) {
   u.video_webm = "t/video.webm";
   u.duration_s = 4.0;
   const std::string html = use_case_html(u);
-  EXPECT_NE(html.find("<video id=\"video\" controls"), std::string::npos);
+  // No step data (no scrubber to drive it): the browser's own controls.
+  EXPECT_NE(html.find("<video id=\"video\" class=\"scrub\" controls"), std::string::npos);
   EXPECT_NE(html.find("<source src=\"t/video.mp4\" type=\"video/mp4\">"), std::string::npos);
   EXPECT_NE(html.find("<source src=\"t/video.webm\" type=\"video/webm\">"), std::string::npos);
   EXPECT_NE(html.find("data-duration=\"4.000\""), std::string::npos);

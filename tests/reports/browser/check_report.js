@@ -11,7 +11,8 @@
 //     video to that step (currentTime), changes the pixels of the video on screen and the
 //     step table; the arrow keys step; with a non-cooperative run beside it, the outcome
 //     table has both columns and the second video loads and follows the slider;
-//   - a screenshot of each page is saved.
+//   - a screenshot of each page is saved (and of a use-case page's first screen, its
+//     video frame after scrubbing).
 // Usage: node check_report.js REPORT_DIR SCREENSHOT_DIR
 // Exit 0 when every check passes, 1 otherwise (one line per failure on stderr).
 'use strict';
@@ -155,6 +156,10 @@ async function checkScrubber(page, name, shot) {
     if (side.ncReady < 2) fail(`${name}: the non-cooperative video has no frame (readyState ${side.ncReady})`);
   }
   await page.locator('#video').screenshot({ path: shot.replace(/\.png$/, '-frame.png') });
+  // What a reader sees first (the README's picture of the page): the scrubber and its table.
+  await page.locator('h2', { hasText: 'Step by step' }).scrollIntoViewIfNeeded();
+  await page.evaluate(() => document.querySelector('#outcome').scrollIntoView());
+  await page.screenshot({ path: shot.replace(/\.png$/, '-top.png') });
   console.log(`${name}: scrubber step 0 -> ${target} (${after.label}), ${after.rows} table rows, ` +
               `${after.times.length} videos seeked${side.nc ? ', non-cooperative run beside it' : ''}`);
 }
