@@ -239,11 +239,15 @@ void encode_non_cooperative(UseCaseWork& w, const sim::RunRecord& nc) {
   frame.height_px = std::max(2, frame.height_px * frame.width_px / std::max(1, w.options.frame.width_px));
   frame.show_title = false;  // the title and the legend do not both fit at this width
   const render::CameraShot shot = render::camera_shot(nc, w.options.camera, frame, w.options.camera_view);
+  // The second video of the page: x264's veryfast preset (unless a faster one was asked
+  // for) keeps `dvp report` near its time without it, at a quality a 640 px video shows.
+  reports::VideoOptions video_options = w.options.video;
+  if (video_options.preset != "ultrafast" && video_options.preset != "superfast") video_options.preset = "veryfast";
   std::optional<reports::VideoWriter> video;
   for (std::size_t s = 0; s < nc.steps.size(); ++s) {
     const render::Image image =
         render::render_frame(nc, static_cast<int>(s), render::frame_at(frame, shot, s), w.options.backend);
-    if (!video) video.emplace(w.asset_dir / "video-nc.mp4", image.width, image.height, w.options.video);
+    if (!video) video.emplace(w.asset_dir / "video-nc.mp4", image.width, image.height, video_options);
     video->push(image);
   }
   if (video) video->close();
@@ -294,8 +298,10 @@ UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scen
   page.step_data = reports::step_data_json(run);
 
   encode_videos(w, options.frame, render::camera_shot(run, options.camera, options.frame, options.camera_view));
-  // Thumbnails show the whole run (a follow window at 400 px would be a sliver).
-  write_thumbnail(w, render::with_fixed_view(run, options.frame));
+  // Thumbnails show the whole run (a follow window at 400 px would be a sliver), no HUD.
+  render::FrameOptions thumb = options.frame;
+  thumb.hud = false;
+  write_thumbnail(w, render::with_fixed_view(run, thumb));
   write_figure(w, scenario_file);
   write_plots(w);
   check_golden(w, scenario_file);

@@ -157,8 +157,7 @@ async function checkScrubber(page, name, shot) {
   }
   await page.locator('#video').screenshot({ path: shot.replace(/\.png$/, '-frame.png') });
   // What a reader sees first (the README's picture of the page): the scrubber and its table.
-  await page.locator('h2', { hasText: 'Step by step' }).scrollIntoViewIfNeeded();
-  await page.evaluate(() => document.querySelector('#outcome').scrollIntoView());
+  await page.evaluate(() => Array.from(document.querySelectorAll('h2')).find((h) => h.textContent === 'Step by step').scrollIntoView());
   await page.screenshot({ path: shot.replace(/\.png$/, '-top.png') });
   console.log(`${name}: scrubber step 0 -> ${target} (${after.label}), ${after.rows} table rows, ` +
               `${after.times.length} videos seeked${side.nc ? ', non-cooperative run beside it' : ''}`);
