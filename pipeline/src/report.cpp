@@ -253,7 +253,8 @@ void encode_non_cooperative(UseCaseWork& w, const sim::RunRecord& nc) {
   if (video) video->close();
   sim::write_run(nc, w.asset_dir / "run-nc.json");
   w.page().non_cooperative = reports::Comparison{
-      reports::compute_metrics(nc), w.rel("video-nc.mp4"), static_cast<double>(nc.steps.size()) / w.options.video.fps};
+      reports::compute_metrics(nc), w.rel("video-nc.mp4"), static_cast<double>(nc.steps.size()) / w.options.video.fps,
+      w.rel("run-nc.json")};
   add_time(w.result.times, "non-cooperative", seconds_since(t0));
 }
 

@@ -245,8 +245,9 @@ std::string use_case_html(const UseCasePage& u) {
     h += video_element("video-dvp", u.video_mp4, u.video_webm, u.duration_s, true);
     h += "<figcaption>DVP: the scenario as written</figcaption></figure>\n<figure>";
     h += video_element("video-nc", nc->video_mp4, "", nc->duration_s, true);
-    h += "<figcaption>every MEV non-cooperative (IV.A): no broadcasts, others predicted as HDVs</figcaption>"
-         "</figure>\n</div>\n";
+    h += "<figcaption>every MEV non-cooperative (IV.A): no broadcasts, others predicted as HDVs";
+    if (!nc->run_json.empty()) h += fmt::format("; record <a href=\"{}\">run-nc.json</a>", html_escape(nc->run_json));
+    h += "</figcaption></figure>\n</div>\n";
   }
 
   if (!u.figure_image.empty()) {

@@ -83,7 +83,7 @@ TEST(StepData, UseCasePageEmbedsTheDataAndOneScriptAndShowsBothRuns) {
   RunMetrics nc;
   nc.collisions = 2;
   nc.score = 99.0;
-  u.non_cooperative = Comparison{nc, "case/video-nc.mp4", 0.12};
+  u.non_cooperative = Comparison{nc, "case/video-nc.mp4", 0.12, "case/run-nc.json"};
   u.moments.push_back({"closest approach", {2, 0.08, "case/key-00002.png"}});
   const std::string html = use_case_html(u);
   auto count = [&](const std::string& what) {
@@ -102,6 +102,7 @@ TEST(StepData, UseCasePageEmbedsTheDataAndOneScriptAndShowsBothRuns) {
   EXPECT_NE(html.find("<th>every MEV non-cooperative</th>"), std::string::npos);
   EXPECT_NE(html.find("<span class=\"fail\">2</span>"), std::string::npos);
   EXPECT_NE(html.find("src=\"case/video-nc.mp4\""), std::string::npos);
+  EXPECT_NE(html.find("href=\"case/run-nc.json\""), std::string::npos);
   EXPECT_EQ(count("<video"), 3u);
   const std::string index = index_html({u}, {});
   EXPECT_NE(index.find("<th>non-cooperative</th>"), std::string::npos);

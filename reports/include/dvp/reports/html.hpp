@@ -55,6 +55,7 @@ struct Comparison {
   RunMetrics metrics;
   std::string video_mp4;  // relative path
   double duration_s = 0.0;
+  std::string run_json;  // its record, relative path; empty: none written
 };
 
 // A key frame of the index's overview strip: a moment that matters.
