@@ -310,8 +310,7 @@ void draw_predictions(Panel& p, const std::vector<Body>& bodies, const Style& st
       const auto& d = v.desired->points;
       for (std::size_t i = 0; i < d.size(); ++i) {
         // Readable marks: where desire and plan coincide the circle alone stands for both.
-        if (p.readable && v.planned && i < v.planned->points.size() &&
-            std::hypot(d[i].x - v.planned->points[i].x, d[i].y - v.planned->points[i].y) <= kSameMarkM) {
+        if (p.readable && v.planned && i < v.planned->points.size() && same_mark(d[i], v.planned->points[i])) {
           continue;
         }
         p.items.push_back(Cross{p.tf.to_px(d[i].x, d[i].y), p.cross_px, stroke, Role::kDesiredPoint});
@@ -337,8 +336,7 @@ void draw_labels(Panel& p, const std::vector<Body>& bodies) {
     if (v.collided) {
       const double above = (std::max(v.spec.length_m, v.spec.width_m) / 2.0 + 0.6) * p.s;
       p.items.push_back(Text{{c.x, c.y - above}, "collided", p.label_px, p.readable ? kCollisionRed : kBlack,
-                           HAlign::kCentre, VAlign::kBottom,
-                             Role::kCollisionMark});
+                             HAlign::kCentre, VAlign::kBottom, Role::kCollisionMark});
     }
   }
 }

@@ -36,7 +36,7 @@ bool plan_equals_desire(const sim::VehicleRecord& v) {
   const auto& d = v.desired->points;
   if (p.size() != d.size()) return false;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (std::hypot(p[i].x - d[i].x, p[i].y - d[i].y) > kSameMarkM) return false;
+    if (!same_mark(d[i], p[i])) return false;
   }
   return true;
 }

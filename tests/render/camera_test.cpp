@@ -157,6 +157,33 @@ TEST(CameraTest, ReadableMarksDrawACrossOnlyWhereDesireDiffersFromPlan) {
   EXPECT_EQ(crosses, 2 * 23);
 }
 
+TEST(CameraTest, HudBandGivesEachMevItsSpeedAccelerationImportanceAndPlanVersusDesire) {
+  auto run = testing::two_mev_run(4);
+  auto& m1 = run.steps[2].vehicles[0];  // M1's desire differs from its plan (a swerve)
+  m1.state.accel = -2.5;
+  m1.importance = 0.75;
+  run.steps[2].vehicles[1].desired = run.steps[2].vehicles[1].planned;
+  Style style = frame_style(1280);
+  const double band = hud_height_px(run, style);
+  ASSERT_GT(band, 0.0);
+  std::vector<std::string> texts;
+  double top = 1e9;
+  for (const auto& item : compose(run, 2, style).items) {
+    if (const auto* t = std::get_if<Text>(&item); t && t->role == Role::kHud) texts.push_back(t->utf8);
+    if (const auto* b = std::get_if<FilledRect>(&item); b && b->role == Role::kHud) top = std::min(top, b->rect.y);
+  }
+  EXPECT_EQ(texts, (std::vector<std::string>{"M1  15.00 m/s  -2.50 m/s\u00b2", "K 0.75  plan \u2260 desire",
+                                             "M2  15.00 m/s  +0.00 m/s\u00b2", "K 0.00  plan = desire"}));
+  EXPECT_DOUBLE_EQ(top, style.height_px - band);  // the band is the frame's bottom
+  style.hud = false;
+  EXPECT_EQ(hud_height_px(run, style), 0.0);
+  for (const auto& item : compose(run, 2, style).items) {
+    if (const auto* t = std::get_if<Text>(&item)) {
+      EXPECT_NE(t->role, Role::kHud);
+    }
+  }
+}
+
 // Issue 18, done when: a follow-camera frame of Fig. 4 at step 33, 1280 px wide, shows
 // every MEV at least 60 px long, measured in the drawn pixels of its body colour.
 TEST(CameraTest, Fig4Step33EveryMevIsAtLeastSixtyPixelsLongAt1280) {

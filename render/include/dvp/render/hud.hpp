@@ -14,6 +14,11 @@ struct Style;
 // and under a marker's radius in the follow view.
 inline constexpr double kSameMarkM = 0.05;
 
+// Whether a desired and a planned point are drawn as one mark.
+inline bool same_mark(const sim::Point& a, const sim::Point& b) {
+  return (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) <= kSameMarkM * kSameMarkM;
+}
+
 // True when `v` broadcast both trajectories and every desired point is within
 // kSameMarkM of the planned point of the same index (a non-cooperative MEV: true).
 bool plan_equals_desire(const sim::VehicleRecord& v);
