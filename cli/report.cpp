@@ -1,6 +1,6 @@
 // dvp report [SCENARIOS...] [-o DIR] [--jobs N] [--size WxH] [--backend cairo|gl]
 //            [--fps N] [--crf N] [--preset P] [--webm] [--manifest FILE] [--no-golden]
-//            [--verbose]
+//            [--camera follow|fit|fixed] [--view x0,x1,y0,y1] [--no-non-cooperative] [--verbose]
 // The main job: every use-case (default: the built-in suite, scenarios/*.toml except
 // weights.toml) is simulated, recorded, rendered, encoded, checked against the golden
 // baselines of golden/manifest.toml and summarised in
@@ -92,10 +92,11 @@ void add_report_command(CLI::App& app) {
                                  "Run every use-case and write videos, plots and an HTML summary");
   struct Args {
     std::vector<std::string> scenarios;
-    std::string output = "out/report", backend = "cairo", size = "1280x480", preset = "medium";
+    std::string output = "out/report", backend = "cairo", size = "1280x480", preset = "medium", camera = "follow",
+                view;
     int jobs = 0, fps = 25, crf = 18;
     std::string manifest;  // default: the tree's (tree_in_use)
-    bool webm = false, no_golden = false, verbose = false;
+    bool webm = false, no_golden = false, no_non_cooperative = false, verbose = false;
     ScenarioArgs scenario_args;
   };
   auto args = std::make_shared<Args>();
@@ -108,8 +109,9 @@ void add_report_command(CLI::App& app) {
                   "Use-cases run in parallel, 0: one per core (the output does not depend on it)")
       ->check(whole_number(0))
       ->capture_default_str();
-  cmd->add_option("--size", args->size, "Video frame WIDTHxHEIGHT in pixels")
+  cmd->add_option("--size", args->size, "Video frame WIDTHxHEIGHT in pixels (--camera follow keeps the width only)")
       ->capture_default_str();
+  add_camera_options(*cmd, args->camera, args->view);
   cmd->add_option("--backend", args->backend, "cairo or gl (OSMesa)")->capture_default_str();
   cmd->add_option("--fps", args->fps, "Video frames per second")
       ->check(whole_number(1, 1000))
@@ -123,6 +125,8 @@ void add_report_command(CLI::App& app) {
                  "Golden manifest to check the use-cases against (default: golden/manifest.toml of the checkout "
                  "around the current folder, else the built-in one)");
   cmd->add_flag("--no-golden", args->no_golden, "Skip the golden check");
+  cmd->add_flag("--no-non-cooperative", args->no_non_cooperative,
+                "Skip the second run of each use-case with every MEV non-cooperative");
   add_scenario_options(*cmd, args->scenario_args);
   cmd->add_flag("--verbose", args->verbose, "Show the encoder's (libav*, libx264) own log on stderr");
   cmd->callback([args] {
@@ -139,10 +143,13 @@ void add_report_command(CLI::App& app) {
                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     parse_frame_size(args->size, options.frame.width_px, options.frame.height_px);
     options.backend = parse_frame_backend(args->backend);
+    options.camera = parse_frame_camera(args->camera);
+    options.camera_view = camera_window(options.camera, args->view);
     options.video.fps = args->fps;
     options.video.crf = args->crf;
     options.video.preset = args->preset;
     options.webm = args->webm;
+    options.non_cooperative = !args->no_non_cooperative;
     options.load = args->scenario_args.load_options();
     if (!args->no_golden) {
       options.golden = pipeline::manifest_golden_checker(args->manifest.empty() ? tree_in_use().manifest()
