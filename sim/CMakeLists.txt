@@ -20,6 +20,7 @@ add_library(dvp_record STATIC
   src/record_json.cpp
   src/geometry.cpp
   src/generate.cpp
+  src/collision_class.cpp
   ${DVP_WEIGHTS_CPP})
 add_library(dvp::record ALIAS dvp_record)
 target_include_directories(dvp_record PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -24,6 +24,7 @@
 #include "dvp/pipeline/ranks.hpp"
 #include "dvp/pipeline/report.hpp"
 #include "dvp/reports/metrics.hpp"
+#include "dvp/sim/collision_class.hpp"
 #include "dvp/sim/simulator.hpp"
 
 namespace dvp::pipeline {
@@ -72,7 +73,10 @@ nlohmann::json row_json(const SweepRow& r, const std::vector<std::string>& overr
           {"min_gap_m", num(r.min_gap_m)},
           {"mean_speed_kept", r.mean_speed_kept ? nlohmann::json(*r.mean_speed_kept) : nlohmann::json(nullptr)},
           {"lane_changes", r.lane_changes},
-          {"wall_s", r.wall_s}};
+          {"wall_s", r.wall_s},
+          {"avoidable_collisions", r.avoidable_collisions},
+          {"mev_mev_collisions", r.mev_mev_collisions},
+          {"other_mev_collisions", r.other_mev_collisions}};
 }
 
 SweepRow row_from_json(const nlohmann::json& j) {
@@ -91,6 +95,9 @@ SweepRow row_from_json(const nlohmann::json& j) {
   if (!j.at("mean_speed_kept").is_null()) r.mean_speed_kept = j.at("mean_speed_kept").get<double>();
   r.lane_changes = j.at("lane_changes").get<int>();
   r.wall_s = j.at("wall_s").get<double>();
+  r.avoidable_collisions = j.at("avoidable_collisions").get<int>();
+  r.mev_mev_collisions = j.at("mev_mev_collisions").get<int>();
+  r.other_mev_collisions = j.at("other_mev_collisions").get<int>();
   return r;
 }
 
@@ -161,10 +168,13 @@ SweepRow row_of(const PlannedRun& run, const sim::RunRecord& record, double wall
   r.mevs = m.mevs;
   r.hdvs = m.hdvs;
   r.collisions = m.collisions;
-  std::set<std::string> mev_ids;
-  for (const auto& mev : m.mev) mev_ids.insert(mev.id);
-  for (const auto& c : record.collisions) {
-    if (mev_ids.count(c.a) || mev_ids.count(c.b)) ++r.mev_collisions;
+  for (const auto& c : sim::classify_collisions(record)) {
+    ++r.mev_collisions;
+    switch (c.kind) {
+      case sim::CollisionClass::kAvoidableByBraking: ++r.avoidable_collisions; break;
+      case sim::CollisionClass::kMevMev: ++r.mev_mev_collisions; break;
+      case sim::CollisionClass::kOther: ++r.other_mev_collisions; break;
+    }
   }
   r.collision_cost = record.outcome.collision_cost;
   r.halting_cost = record.outcome.halting_cost;
@@ -200,8 +210,8 @@ nlohmann::json manifest_json(const SweepSpec& spec, const std::vector<Source>& s
           {"sources", files}};
 }
 
-// The `worst` runs by score and the first `worst` scenarios each pair of variants
-// disagrees on, simulated again and written through the report pipeline as use-case
+// The `worst` runs by score, the runs with a collision braking would have avoided, and
+// the first `worst` scenarios each pair of variants disagrees on, simulated again and written through the report pipeline as use-case
 // pages (video, plots, key frames) beside index.html: DIR/run-<index>.html.
 // A run that comes out different from its row (merge given other --weights than the
 // shards had) is an error, not a page that contradicts the table.
@@ -214,6 +224,11 @@ std::map<std::size_t, std::string> write_worst_pages(const fs::path& dir, const 
   // The worst runs, then for each pair of variants the first scenarios they disagree
   // on, each way: both runs, the collision and the one that avoided it.
   std::vector<std::size_t> worst = reports::worst_runs(rows, options.worst);
+  // Issue 16: every run with a collision braking would have avoided gets its page (video),
+  // as many as the page lists.
+  for (const std::size_t r : reports::avoidable_runs(rows, reports::kListedRuns)) {
+    if (std::find(worst.begin(), worst.end(), r) == worst.end()) worst.push_back(r);
+  }
   for (std::size_t i = 0; i < variants.size(); ++i) {
     for (std::size_t j = 0; j < variants.size(); ++j) {
       if (i == j) continue;

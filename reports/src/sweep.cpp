@@ -41,6 +41,10 @@ SweepSummary summarize_sweep(const std::string& name, const std::vector<std::str
       if (r.variant != v) continue;
       ++vs.runs;
       if (r.mev_collided()) ++vs.mev_collision_runs;
+      if (r.avoidable_collisions > 0) ++vs.avoidable_runs;
+      vs.avoidable_collisions += r.avoidable_collisions;
+      vs.mev_mev_collisions += r.mev_mev_collisions;
+      vs.other_mev_collisions += r.other_mev_collisions;
       halting.push_back(r.halting_cost);
     }
     if (vs.runs > 0) {
@@ -53,6 +57,7 @@ SweepSummary summarize_sweep(const std::string& name, const std::vector<std::str
       vs.halting_cost_median = halting.size() % 2 == 1 ? halting[m] : (halting[m - 1] + halting[m]) / 2.0;
     }
     vs.collision_interval = wilson_interval(vs.mev_collision_runs, vs.runs);
+    vs.avoidable_interval = wilson_interval(vs.avoidable_runs, vs.runs);
     s.variants.push_back(vs);
   }
   for (std::size_t i = 0; i < variants.size(); ++i) {
@@ -108,15 +113,23 @@ std::string json_number(double v) { return std::isfinite(v) ? fmt::format("{}", 
 
 std::string num(double v) { return fmt::format("{}", v); }
 
+// The end of a table the page lists at most kListedRuns rows of.
+std::string more_in_csv(std::size_t rows) {
+  return rows > kListedRuns ? fmt::format("</table>\n<p class=\"meta\">and {} more in results.csv</p>\n",
+                                          rows - kListedRuns)
+                            : std::string("</table>\n");
+}
+
 }  // namespace
 
 std::string sweep_csv(const std::vector<SweepRow>& rows) {
   std::string out = std::string(kSweepCsvHeader) + "\n";
   for (const auto& r : rows) {
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(r.scenario), csv_field(r.variant), r.mevs,
-                       r.hdvs, r.collisions, r.mev_collisions, num(r.collision_cost), num(r.halting_cost),
-                       num(r.score), num(r.min_gap_m), r.mean_speed_kept ? num(*r.mean_speed_kept) : std::string(),
-                       r.lane_changes, num(r.wall_s));
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(r.scenario),
+                       csv_field(r.variant), r.mevs, r.hdvs, r.collisions, r.mev_collisions, num(r.collision_cost),
+                       num(r.halting_cost), num(r.score), num(r.min_gap_m),
+                       r.mean_speed_kept ? num(*r.mean_speed_kept) : std::string(), r.lane_changes, num(r.wall_s),
+                       r.avoidable_collisions, r.mev_mev_collisions, r.other_mev_collisions);
   }
   return out;
 }
@@ -127,10 +140,14 @@ std::string sweep_summary_json(const SweepSummary& s) {
     const auto& v = s.variants[i];
     out += fmt::format(
         "{}\n    {{\"variant\": {}, \"runs\": {}, \"mev_collision_runs\": {}, \"collision_rate\": {}, "
-        "\"collision_rate_95\": [{}, {}], \"halting_cost_mean\": {}, \"halting_cost_median\": {}}}",
+        "\"collision_rate_95\": [{}, {}], \"halting_cost_mean\": {}, \"halting_cost_median\": {}, "
+        "\"avoidable_runs\": {}, \"avoidable_rate_95\": [{}, {}], \"collisions_by_class\": "
+        "{{\"avoidable_by_braking\": {}, \"mev_mev\": {}, \"other\": {}}}}}",
         i ? "," : "", json_string(v.variant), v.runs, v.mev_collision_runs, json_number(v.collision_rate),
         json_number(v.collision_interval.low), json_number(v.collision_interval.high),
-        json_number(v.halting_cost_mean), json_number(v.halting_cost_median));
+        json_number(v.halting_cost_mean), json_number(v.halting_cost_median), v.avoidable_runs,
+        json_number(v.avoidable_interval.low), json_number(v.avoidable_interval.high), v.avoidable_collisions,
+        v.mev_mev_collisions, v.other_mev_collisions);
   }
   out += s.variants.empty() ? "],\n  \"pairs\": [" : "\n  ],\n  \"pairs\": [";
   for (std::size_t i = 0; i < s.pairs.size(); ++i) {
@@ -159,6 +176,14 @@ std::vector<std::size_t> worst_runs(const std::vector<SweepRow>& rows, std::size
   });
   if (order.size() > count) order.resize(count);
   return order;
+}
+
+std::vector<std::size_t> avoidable_runs(const std::vector<SweepRow>& rows, std::size_t count) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < rows.size() && out.size() < count; ++i) {
+    if (rows[i].avoidable_collisions > 0) out.push_back(i);
+  }
+  return out;
 }
 
 std::vector<Disagreement> disagreements(const std::vector<SweepRow>& rows, const std::string& a, const std::string& b) {
@@ -240,13 +265,25 @@ std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows,
                      "Intervals: Wilson score, 95 %.</p>\n",
                      html_escape(s.name), s.runs);
   out += "<h2>Variants</h2>\n<table>\n<tr><th>variant</th><th>runs</th><th>runs with an MEV collision</th>"
-         "<th>collision rate [95 %]</th><th>halting cost mean</th><th>halting cost median</th></tr>\n";
+         "<th>collision rate [95 %]</th><th>halting cost mean</th><th>halting cost median</th>"
+         "<th>runs with a collision braking would have avoided [95 %]</th></tr>\n";
   for (const auto& v : s.variants) {
     out += fmt::format(
         "<tr><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
-        "<td class=\"num\">{:.4g}</td><td class=\"num\">{:.4g}</td></tr>\n",
+        "<td class=\"num\">{:.4g}</td><td class=\"num\">{:.4g}</td><td class=\"num\">{} [{:.4f}, {:.4f}]</td></tr>\n",
         html_escape(v.variant), v.runs, v.mev_collision_runs, html_escape(format_rate(v)), v.halting_cost_mean,
-        v.halting_cost_median);
+        v.halting_cost_median, v.avoidable_runs, v.avoidable_interval.low, v.avoidable_interval.high);
+  }
+  out += "</table>\n";
+  // Issue 16: each MEV collision by class (sim/collision_class.hpp).
+  out += "<h2>MEV collisions by class</h2>\n<p class=\"meta\">Avoidable by braking: some MEV of it, braking "
+         "straight from t = 0 at no more than 80 % of its max_braking_decel while the other drove as it did, "
+         "would have missed it. MEV-MEV and other: the rest, between two MEVs or with an HDV or obstacle.</p>\n"
+         "<table>\n<tr><th>variant</th><th>avoidable by braking</th><th>MEV-MEV</th><th>other</th></tr>\n";
+  for (const auto& v : s.variants) {
+    out += fmt::format("<tr><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
+                       "</tr>\n",
+                       html_escape(v.variant), v.avoidable_collisions, v.mev_mev_collisions, v.other_mev_collisions);
   }
   out += "</table>\n";
   if (!s.pairs.empty()) {
@@ -269,6 +306,21 @@ std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows,
     return link == links.end() ? html_escape(text)
                                : fmt::format("<a href=\"{}\">{}</a>", html_escape(link->second), html_escape(text));
   };
+  const std::vector<std::size_t> avoidable = avoidable_runs(rows, rows.size());
+  if (!avoidable.empty()) {
+    out += fmt::format("<h2>Runs with a collision braking straight would have avoided: {}</h2>\n<table>\n"
+                       "<tr><th>scenario</th><th>variant</th><th>avoidable</th><th>MEV-MEV</th><th>other</th>"
+                       "<th>score</th></tr>\n",
+                       avoidable.size());
+    for (std::size_t k = 0; k < avoidable.size() && k < kListedRuns; ++k) {
+      const SweepRow& r = rows[avoidable[k]];
+      out += fmt::format("<tr><td>{}</td><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
+                         "<td class=\"num\">{}</td><td class=\"num\">{:.4g}</td></tr>\n",
+                         run_link(avoidable[k], r.scenario), html_escape(r.variant), r.avoidable_collisions,
+                         r.mev_mev_collisions, r.other_mev_collisions, r.score);
+    }
+    out += more_in_csv(avoidable.size());
+  }
   for (const auto& p : s.pairs) {
     for (const auto& [a, b] : {std::pair{p.a, p.b}, std::pair{p.b, p.a}}) {
       const auto list = disagreements(rows, a, b);
@@ -276,15 +328,13 @@ std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows,
       out += fmt::format("<h2>{} collides, {} does not: {} scenarios</h2>\n<table>\n<tr><th>scenario</th>"
                          "<th>{}: score</th><th>{}: score</th></tr>\n",
                          html_escape(a), html_escape(b), list.size(), html_escape(a), html_escape(b));
-      for (std::size_t k = 0; k < list.size() && k < 50; ++k) {
+      for (std::size_t k = 0; k < list.size() && k < kListedRuns; ++k) {
         const auto& d = list[k];
         out += fmt::format("<tr><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td></tr>\n",
                            html_escape(d.scenario), run_link(d.collided, fmt::format("{:.4g}", rows[d.collided].score)),
                            run_link(d.avoided, fmt::format("{:.4g}", rows[d.avoided].score)));
       }
-      out += list.size() > 50 ? fmt::format("</table>\n<p class=\"meta\">and {} more in results.csv</p>\n",
-                                            list.size() - 50)
-                              : std::string("</table>\n");
+      out += more_in_csv(list.size());
     }
   }
   const std::vector<std::size_t> sorted = worst_runs(rows, worst);

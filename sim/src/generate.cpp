@@ -71,6 +71,19 @@ struct Layout {
 
 OrientedBox box_of(const Drawn& d) { return {{d.x, d.y}, 0.0, gr::kLengthM / 2, gr::kWidthM / 2}; }
 
+// generate.hpp's safe start for one pair (both at heading 0, of the ranges' size).
+bool safe_start(const Drawn& a, const Drawn& b) {
+  if (std::abs(a.y - b.y) >= gr::kWidthM + gr::kSideClearanceM) return true;
+  const Drawn& behind = a.x <= b.x ? a : b;
+  const Drawn& ahead = a.x <= b.x ? b : a;
+  const double gap = ahead.x - behind.x - gr::kLengthM;
+  const double closing = std::max(0.0, behind.speed - ahead.speed);
+  // Two HDVs hold their speeds for the whole run.
+  if (!behind.mev && !ahead.mev) return gap >= closing * gr::kDurationS + gr::kMinGapM;
+  // The gap closes by the area under the relative speed, falling linearly to 0.
+  return gap >= closing * closing / (2 * gr::kSafeStartDecelMps2) + gr::kMinGapM;
+}
+
 void place_laterally(Drawn& d, const Road& road, SplitMix64& rng) {
   d.at_centre = !rng.chance(gr::kLateralOffsetChance);
   const double centre = road.lane_centre_m(d.lane);
@@ -87,7 +100,7 @@ bool draw_layout(SplitMix64& rng, Layout& out) {
   const int hdvs = rng.integer(0, gr::kMaxVehicles - mevs);
   const auto free = [&out](const Drawn& d) {
     for (const auto& other : out.vehicles) {
-      if (boxes_overlap(box_of(d), box_of(other))) return false;
+      if (boxes_overlap(box_of(d), box_of(other)) || !safe_start(d, other)) return false;
     }
     return true;
   };

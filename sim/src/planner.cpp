@@ -18,11 +18,6 @@ Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, 
   }
   const std::size_t blocks = warm.size();
   scratch.blocks.resize(blocks);
-  scratch.x0.resize(2 * blocks);
-  for (std::size_t b = 0; b < blocks; ++b) {
-    scratch.x0[2 * b] = warm[b].jerk / settings.jerk_unit;
-    scratch.x0[2 * b + 1] = warm[b].yaw_accel / settings.yaw_accel_unit;
-  }
   auto cost = [&](std::span<const double> x) {
     for (std::size_t b = 0; b < blocks; ++b) {
       scratch.blocks[b] = {x[2 * b] * settings.jerk_unit, x[2 * b + 1] * settings.yaw_accel_unit};
@@ -31,26 +26,47 @@ Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, 
   };
   Plan best;
   bool have = false;
-  // II.B: first every steering step to the left (+yaw), then to the right; keep the
-  // cheaper. Ties keep the left run, so the choice is deterministic.
-  for (const double steer : {+1.0, -1.0}) {
-    scratch.x.assign(scratch.x0.begin(), scratch.x0.end());
+  auto twiddle_from = [&](std::span<const Controls> start, double steer) {
+    scratch.x.resize(2 * blocks);
     scratch.steps.resize(2 * blocks);
     for (std::size_t b = 0; b < blocks; ++b) {
+      scratch.x[2 * b] = start[b].jerk / settings.jerk_unit;
+      scratch.x[2 * b + 1] = start[b].yaw_accel / settings.yaw_accel_unit;
       scratch.steps[2 * b] = 1.0;
       scratch.steps[2 * b + 1] = steer;
     }
     const double c = twiddle_in_place(cost, scratch.x, scratch.steps, twiddle_options(settings), evaluations);
-    if (!have || c < best.cost) {
-      best.cost = c;
-      best.controls.resize(blocks);
-      for (std::size_t b = 0; b < blocks; ++b) {
-        best.controls[b] = {scratch.x[2 * b] * settings.jerk_unit, scratch.x[2 * b + 1] * settings.yaw_accel_unit};
-      }
-      have = true;
+    if (have && !(c < best.cost)) return;
+    best.cost = c;
+    best.controls.resize(blocks);
+    for (std::size_t b = 0; b < blocks; ++b) {
+      best.controls[b] = {scratch.x[2 * b] * settings.jerk_unit, scratch.x[2 * b + 1] * settings.yaw_accel_unit};
     }
+    have = true;
+  };
+  // II.B: first every steering step to the left (+yaw), then to the right; keep the
+  // cheaper. Ties keep the earlier run, so the choice is deterministic.
+  twiddle_from(warm, +1.0);
+  twiddle_from(warm, -1.0);
+  // Issue 16 (an extension): Twiddle moves one control at a time, so from a warm start
+  // that runs into something it can settle on a cheaper crash rather than find braking,
+  // which changes the first block a lot. When braking straight is cheaper than what the
+  // two runs found, a third run starts there; otherwise it costs one evaluation.
+  if (settings.brake_start_decel > 0.0) {
+    brake_straight(context, settings.brake_start_decel, scratch.brake);
+    ++evaluations;
+    if (cost::total(context, scratch.brake, scratch.cost) < best.cost) twiddle_from(scratch.brake, +1.0);
   }
   return best;
+}
+
+void brake_straight(const cost::CostContext& context, double decel, std::vector<Controls>& out) {
+  const Prediction& p = context.prediction;
+  out.assign(static_cast<std::size_t>(p.blocks_touched(context.phase_s)), Controls{});
+  int in_first = 0;
+  while (in_first < p.points && p.block_of(context.phase_s, in_first) == 0) ++in_first;
+  const double t = in_first * p.dt_s;
+  out[0] = {(-decel - context.start.accel) / t, -context.start.yaw_rate / t};
 }
 
 PlanResult plan_update(const PlanInput& in, const PlannerSettings& settings, PlannerScratch& scratch) {

@@ -48,7 +48,8 @@ struct PlanResult {
 struct PlannerScratch {
   cost::CostScratch cost;
   std::vector<Controls> blocks;
-  std::vector<double> x0, x, steps;  // Twiddle's variables (II.B), in optimiser units
+  std::vector<double> x, steps;  // Twiddle's variables (II.B), in optimiser units
+  std::vector<Controls> brake;   // brake_straight's start
 };
 
 PlanResult plan_update(const PlanInput& input, const PlannerSettings& settings, PlannerScratch& scratch);
@@ -57,5 +58,10 @@ PlanResult plan_update(const PlanInput& input, const PlannerSettings& settings, 
 // `warm` (this mode's previous solution) and `other_warm` (the other mode's).
 Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, std::span<const Controls> other_warm,
               const PlannerSettings& settings, PlannerScratch& scratch, int& evaluations);
+
+// Braking straight from `context.start` (issue 16): the control blocks that reach
+// `decel` m/s^2 and a zero yaw rate by the end of the current control period and then
+// hold both (the kinematics stop at standstill).
+void brake_straight(const cost::CostContext& context, double decel, std::vector<Controls>& out);
 
 }  // namespace dvp::sim

@@ -32,6 +32,7 @@ Range planner_range(std::string_view key) {
   if (key == "tolerance") return {1e-6, 10.0};
   if (key == "grow") return {1.0, 10.0};
   if (key == "shrink") return {0.01, 0.99};
+  if (key == "brake_start_decel") return {0.0, 20.0};  // m/s^2, 0 = off
   return {10, 1e6};  // max_evaluations
 }
 }  // namespace limits

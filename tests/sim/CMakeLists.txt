@@ -17,6 +17,7 @@ dvp_add_test(NAME dvp_sim_tests
     cost_constraints_test.cpp
     twiddle_test.cpp
     generate_test.cpp
+    collision_class_test.cpp
     planner_test.cpp
     simulator_test.cpp
     scenario_load_test.cpp

@@ -89,5 +89,57 @@ TEST(Planner, ResultsDoNotDependOnWhatTheScratchHeld) {
   EXPECT_EQ(got.evaluations, want.evaluations);
 }
 
+// Issue 16: the third start brakes straight, reaching the deceleration and a zero yaw
+// rate by the end of the current control period, then holds both.
+TEST(Planner, BrakeStraightReachesTheDecelerationAndStopsTurning) {
+  const Prediction p;
+  const double phase = 0.2;  // into the current period: 0.36 s of it left
+  const cost::CostContext c{{0, 1.25, 0.02, 10, 0.5, 0.1}, phase, 4.0, 1.8, p, Road{3, 2.5}, default_weights(), {}};
+  std::vector<Controls> blocks;
+  brake_straight(c, 8.0, blocks);
+  ASSERT_EQ(blocks.size(), static_cast<std::size_t>(p.blocks_touched(phase)));
+  std::vector<TrajectoryPoint> pts;
+  predict(c.start, blocks, p, phase, pts);
+  int i = 0;
+  while (p.block_of(phase, i) == 0) ++i;
+  EXPECT_NEAR(pts[static_cast<std::size_t>(i - 1)].state.accel, -8.0, 1e-9);
+  EXPECT_NEAR(pts[static_cast<std::size_t>(i - 1)].state.yaw_rate, 0.0, 1e-12);
+  for (std::size_t b = 1; b < blocks.size(); ++b) EXPECT_EQ(blocks[b], Controls{});
+  EXPECT_EQ(pts.back().state.speed, 0.0);  // 10 m/s at 8 m/s^2 stops within 1.61 s
+}
+
+// The third run only adds a candidate: where the two runs found a way round, it costs
+// one evaluation and changes nothing; where they settle on a crash, it finds braking.
+TEST(Planner, TheBrakeStartRunsOnlyWhenBrakingIsCheaper) {
+  const Weights w = default_weights();
+  const Track obstacle = test::hdv_at({20, 1.25, 0, 0, 0, 0});
+  const Track beside = test::hdv_at({8, 3.75, 0, 12, 0, 0});
+  const std::vector<cost::Opponent> opp{{&obstacle, w.overlap_hdv, w.collision_hdv},
+                                        {&beside, w.overlap_hdv, w.collision_hdv}};
+  const std::vector<Controls> warm(3);
+  PlannerSettings two = default_planner(), three = default_planner();
+  two.brake_start_decel = 0.0;
+  three.brake_start_decel = 8.0;
+  PlannerScratch scratch;
+  const auto in = input_at({0, 1.25, 0, 14, 0, 0}, opp, opp, warm);
+  const auto a = plan_update(in, two, scratch);
+  const auto b = plan_update(in, three, scratch);
+  EXPECT_EQ(b.planned.controls, a.planned.controls);
+  EXPECT_EQ(b.evaluations, a.evaluations + 2);  // one per mode
+  // Boxed in: the lane beside is taken all along, so swerving is no way out.
+  const Track alongside = test::hdv_at({2, 3.75, 0, 14, 0, 0});
+  const std::vector<cost::Opponent> boxed{{&obstacle, w.overlap_hdv, w.collision_hdv},
+                                          {&alongside, w.overlap_hdv, w.collision_hdv}};
+  const auto in2 = input_at({0, 1.25, 0, 14, 0, 0}, boxed, boxed, warm);
+  const auto c = plan_update(in2, two, scratch);
+  const auto d = plan_update(in2, three, scratch);
+  EXPECT_LT(d.planned.cost, c.planned.cost);
+  std::vector<TrajectoryPoint> pts;
+  predict(in2.state, d.planned.controls, Prediction{}, 0.0, pts);
+  for (const auto& p : pts) {
+    EXPECT_FALSE(boxes_overlap({{p.state.x, p.state.y}, p.state.heading, 2.0, 0.9}, {{20, 1.25}, 0, 2.0, 0.9}));
+  }
+}
+
 }  // namespace
 }  // namespace dvp::sim

@@ -18,6 +18,10 @@ struct SweepRow {
   int hdvs = 0;
   int collisions = 0;
   int mev_collisions = 0;  // collisions an MEV is in (with an HDV or another MEV), IV.B.2
+  // mev_collisions by class (sim/collision_class.hpp, issue 16); they sum to it.
+  int avoidable_collisions = 0;  // some MEV of it could have braked straight
+  int mev_mev_collisions = 0;
+  int other_mev_collisions = 0;
   double collision_cost = 0.0;
   double halting_cost = 0.0;
   double score = 0.0;
@@ -45,6 +49,9 @@ struct VariantSummary {
   std::size_t mev_collision_runs = 0;  // runs in which an MEV collided
   double collision_rate = 0.0;         // mev_collision_runs / runs (0 with no runs)
   Interval collision_interval;         // Wilson, 95 %
+  std::size_t avoidable_runs = 0;      // runs with a collision braking straight would have avoided
+  Interval avoidable_interval;         // Wilson, 95 %, of avoidable_runs / runs
+  int avoidable_collisions = 0, mev_mev_collisions = 0, other_mev_collisions = 0;  // summed over runs
   double halting_cost_mean = 0.0;
   double halting_cost_median = 0.0;
 };
@@ -72,11 +79,14 @@ SweepSummary summarize_sweep(const std::string& name, const std::vector<std::str
 
 inline constexpr const char* kSweepCsvHeader =
     "scenario,variant,mevs,hdvs,collisions,mev_collisions,collision_cost,halting_cost,score,min_gap_m,"
-    "mean_speed_kept,lane_changes,wall_s";
+    "mean_speed_kept,lane_changes,wall_s,avoidable_collisions,mev_mev_collisions,other_mev_collisions";
 
 // Header and one line per row, in the order given; numbers shortest round-trip.
 std::string sweep_csv(const std::vector<SweepRow>& rows);
 std::string sweep_summary_json(const SweepSummary& summary);
+// Positions in `rows` of the runs with a collision braking straight would have avoided,
+// in row order, at most `count`.
+std::vector<std::size_t> avoidable_runs(const std::vector<SweepRow>& rows, std::size_t count);
 // Positions in `rows` of the `count` worst runs: highest score first, ties by index.
 std::vector<std::size_t> worst_runs(const std::vector<SweepRow>& rows, std::size_t count);
 
@@ -91,9 +101,14 @@ struct Disagreement {
 // The scenarios where variant `a` collides and `b` does not, in row order.
 std::vector<Disagreement> disagreements(const std::vector<SweepRow>& rows, const std::string& a, const std::string& b);
 
+// The most runs any table of the sweep page lists (the rest are in results.csv); also
+// how many runs with an avoidable collision get a page of their own.
+inline constexpr std::size_t kListedRuns = 50;
+
 // The summary as tables and SVG plots (collision rate with its interval, the
 // distribution of halting cost per variant), the scenarios each pair of variants
-// disagrees on (up to 50 each way), and the `worst` runs by score; a run is linked to
+// disagrees on (up to kListedRuns each way), the runs with a collision braking would have
+// avoided (issue 16, up to kListedRuns), and the `worst` runs by score; a run is linked to
 // its use-case page where `links` (row index -> page) has one.
 std::string sweep_page(const SweepSummary& summary, const std::vector<SweepRow>& rows, std::size_t worst = 10,
                        const std::map<std::size_t, std::string>& links = {});

@@ -21,7 +21,7 @@ namespace dvp::sim {
 
 // Written in each file's header; bump it when any range or the sampling order changes
 // (the same seed then gives different files).
-inline constexpr const char* kGeneratorVersion = "dvpsim.generate/1";
+inline constexpr const char* kGeneratorVersion = "dvpsim.generate/2";
 
 namespace generate_ranges {
 // Road.
@@ -47,6 +47,18 @@ inline constexpr double kHdvStationaryChance = 0.5;
 // up to kLateralOffsetM either way (a 1.8 m car in a 2.5 m lane stays on the road).
 inline constexpr double kLateralOffsetChance = 0.5;
 inline constexpr double kLateralOffsetM = 0.3;
+// A safe start (version 2, issue 16): two vehicles whose sides are less than
+// kSideClearanceM apart share a lane, and the one behind must be able to come down to the
+// speed of the one ahead, braking straight at kSafeStartDecelMps2, and still be kMinGapM
+// short of it (the one ahead holding its speed). Version 1 drew starts, such as a car
+// 0.4 m behind a slower one, that no driver or planner could resolve, so a collision
+// rate measured on them said little about the planner. And since HDVs hold their speed
+// (they do not react, II.F), an HDV is never drawn where it would run into another HDV
+// within the run: the one behind would need to brake, and a crash ahead of an MEV
+// (a car stopping dead) is beyond what the paper's HDV model lets any planner foresee.
+inline constexpr double kSideClearanceM = 0.3;
+inline constexpr double kSafeStartDecelMps2 = 6.0;
+inline constexpr double kMinGapM = 1.0;
 // Heading, acceleration and yaw rate are 0; weights and [prediction] are the defaults.
 inline constexpr double kDurationS = 6.0;
 // Draws per vehicle before the whole layout is drawn again (no overlap at t = 0).

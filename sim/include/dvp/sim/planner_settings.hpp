@@ -17,6 +17,10 @@ struct PlannerSettings {
   double grow = 0.0;        // factor on a step that improved the cost
   double shrink = 0.0;      // factor on a step that did not (its sign flips too)
   int max_evaluations = 0;  // per Twiddle run; a hard stop whose result is still used
+  // A third Twiddle run from braking straight (an extension of II.B, issue 16): the
+  // deceleration it reaches by the end of the current control period, m/s^2; 0 = off
+  // (the paper's two runs only).
+  double brake_start_decel = 0.0;
   friend bool operator==(const PlannerSettings&, const PlannerSettings&) = default;
 };
 
@@ -30,6 +34,7 @@ void for_each_planner_setting(P& p, F&& f) {
   f("grow", p.grow);
   f("shrink", p.shrink);
   f("max_evaluations", p.max_evaluations);
+  f("brake_start_decel", p.brake_start_decel);
 }
 
 }  // namespace dvp::sim
