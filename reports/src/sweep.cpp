@@ -128,8 +128,8 @@ std::string sweep_csv(const std::vector<SweepRow>& rows) {
     out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(r.scenario),
                        csv_field(r.variant), r.mevs, r.hdvs, r.collisions, r.mev_collisions, num(r.collision_cost),
                        num(r.halting_cost), num(r.score), num(r.min_gap_m),
-                       r.mean_speed_kept ? num(*r.mean_speed_kept) : std::string(), r.lane_changes, num(r.wall_s),
-                       r.avoidable_collisions, r.mev_mev_collisions, r.other_mev_collisions);
+                       r.mean_speed_kept ? num(*r.mean_speed_kept) : std::string(), r.lane_changes,
+                       r.avoidable_collisions, r.mev_mev_collisions, r.other_mev_collisions, num(r.wall_s));
   }
   return out;
 }

@@ -137,7 +137,7 @@ TEST_F(CliSweep, ShardsMergeIntoTheWholeSweep) {
   EXPECT_EQ(without_wall(read(merged / "results.csv")), without_wall(read(whole / "results.csv")));
   EXPECT_EQ(read(merged / "summary.json"), read(whole / "summary.json"));
   // The merged folder draws the worst run from its copy of the generated scenario.
-  EXPECT_TRUE(fs::is_regular_file(merged / "scenarios" / "gen_1_00000.toml"));
+  EXPECT_TRUE(fs::is_regular_file(merged / "scenarios" / "gen_1_00001.toml"));
   EXPECT_EQ(count(read(merged / "index.html"), "<a href=\"run-"), 1);
   // Other weights than the shards had would draw a page that contradicts the table.
   const Result other = run(fmt::format("sweep merge '{}' '{}' '{}' -o '{}' --worst 1 --set duration_s=2", s0.string(),
@@ -147,9 +147,9 @@ TEST_F(CliSweep, ShardsMergeIntoTheWholeSweep) {
 
   // A crafted manifest whose generated scenario points outside the folder is refused.
   std::string manifest = read(s0 / "sweep.json");
-  const std::string from = "\"generated\": \"scenarios/gen_1_00000.toml\"";
+  const std::string from = "\"generated\": \"scenarios/gen_1_00001.toml\"";
   ASSERT_NE(manifest.find(from), std::string::npos) << manifest;
-  manifest.replace(manifest.find(from), from.size(), "\"generated\": \"../../gen_1_00000.toml\"");
+  manifest.replace(manifest.find(from), from.size(), "\"generated\": \"../../gen_1_00001.toml\"");
   std::ofstream(s0 / "sweep.json") << manifest;
   const Result crafted = run(fmt::format("sweep merge '{}' -o '{}' --worst 0", s0.string(), (dir_ / "c").string()));
   EXPECT_EQ(crafted.code, 2);

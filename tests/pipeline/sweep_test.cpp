@@ -153,8 +153,12 @@ TEST(SweepSummary, NamesAreQuotedInCsvAndEscapedInHtml) {
   r.min_gap_m = 1.5;
   r.mean_speed_kept = 0.25;
   r.wall_s = 0.5;
+  r.mev_collisions = 6;
+  r.avoidable_collisions = 1;
+  r.mev_mev_collisions = 2;
+  r.other_mev_collisions = 3;
   const std::string csv = dvp::reports::sweep_csv({r});
-  EXPECT_EQ(csv.substr(csv.find('\n') + 1), "s,\"a,\"\"b\"\"<script>\",0,0,0,0,0,0,0,1.5,0.25,0,0.5\n");
+  EXPECT_EQ(csv.substr(csv.find('\n') + 1), "s,\"a,\"\"b\"\"<script>\",0,0,0,6,0,0,0,1.5,0.25,0,1,2,3,0.5\n");
   const auto s = dvp::reports::summarize_sweep("x<y", {r.variant}, {r});
   const std::string page = dvp::reports::sweep_page(s, {r});
   EXPECT_EQ(page.find("<script>"), std::string::npos);
@@ -168,4 +172,38 @@ TEST(SweepShard, Parse) {
   for (const char* bad : {"3/3", "1", "a/b", "-1/2", "1/0", "1/2/3", " 1/2"}) {
     EXPECT_THROW(dvp::pipeline::parse_shard(bad), dvp::InputError) << bad;
   }
+}
+
+// Issue 16: the classes of MEV collisions are summed per variant, the runs with one
+// braking would have avoided counted with their interval and listed, linked to pages.
+TEST(SweepSummary, AvoidableCollisionsAreCountedAndListed) {
+  std::vector<dvp::reports::SweepRow> rows(4);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    rows[i].index = i;
+    rows[i].scenario = "gen_" + std::to_string(i);
+    rows[i].variant = "dvp";
+  }
+  rows[1].mev_collisions = rows[1].avoidable_collisions = 2;
+  rows[2].mev_collisions = rows[2].mev_mev_collisions = 1;
+  rows[3].mev_collisions = 2;
+  rows[3].avoidable_collisions = rows[3].other_mev_collisions = 1;
+  const auto s = dvp::reports::summarize_sweep("x", {"dvp"}, rows);
+  ASSERT_EQ(s.variants.size(), 1u);
+  const auto& v = s.variants[0];
+  EXPECT_EQ(v.mev_collision_runs, 3u);
+  EXPECT_EQ(v.avoidable_runs, 2u);
+  EXPECT_EQ(v.avoidable_collisions, 3);
+  EXPECT_EQ(v.mev_mev_collisions, 1);
+  EXPECT_EQ(v.other_mev_collisions, 1);
+  const auto want = dvp::reports::wilson_interval(2, 4);
+  EXPECT_EQ(v.avoidable_interval.low, want.low);
+  EXPECT_EQ(v.avoidable_interval.high, want.high);
+  EXPECT_EQ(dvp::reports::avoidable_runs(rows, 10), (std::vector<std::size_t>{1, 3}));
+  EXPECT_EQ(dvp::reports::avoidable_runs(rows, 1), (std::vector<std::size_t>{1}));
+  const std::string page = dvp::reports::sweep_page(s, rows, 10, {{1, "run-1.html"}});
+  EXPECT_NE(page.find("Runs with a collision braking straight would have avoided: 2"), std::string::npos);
+  EXPECT_NE(page.find("<a href=\"run-1.html\">gen_1</a>"), std::string::npos);
+  const std::string json = dvp::reports::sweep_summary_json(s);
+  EXPECT_NE(json.find("\"collisions_by_class\": {\"avoidable_by_braking\": 3, \"mev_mev\": 1, \"other\": 1}"),
+            std::string::npos);
 }

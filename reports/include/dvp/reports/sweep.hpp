@@ -79,7 +79,7 @@ SweepSummary summarize_sweep(const std::string& name, const std::vector<std::str
 
 inline constexpr const char* kSweepCsvHeader =
     "scenario,variant,mevs,hdvs,collisions,mev_collisions,collision_cost,halting_cost,score,min_gap_m,"
-    "mean_speed_kept,lane_changes,wall_s,avoidable_collisions,mev_mev_collisions,other_mev_collisions";
+    "mean_speed_kept,lane_changes,avoidable_collisions,mev_mev_collisions,other_mev_collisions,wall_s";
 
 // Header and one line per row, in the order given; numbers shortest round-trip.
 std::string sweep_csv(const std::vector<SweepRow>& rows);
