@@ -29,6 +29,8 @@ bool clear(const RunRecord& r, std::size_t braking, std::size_t other, int colli
   const double v0 = b0.state.speed, stop_s = decel > 0.0 ? v0 / decel : std::numeric_limits<double>::infinity();
   VehicleState o = r.steps.front().vehicles[other].state;
   for (const StepRecord& step : r.steps) {
+    // read_run refuses such records; one built in code is not indexed past its end.
+    if (step.vehicles.size() != r.steps.front().vehicles.size()) continue;
     if (step.step < collision_step) {
       o = step.vehicles[other].state;
     } else {  // after the collision: on at the velocity it had just before
