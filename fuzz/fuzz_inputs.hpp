@@ -14,6 +14,7 @@
 #include "dvp/render/png.hpp"
 #include "dvp/sim/record.hpp"
 #include "dvp/sim/scenario.hpp"
+#include "dvp/sim/states_csv.hpp"
 
 #ifndef DVP_SOURCE_DIR
 #error "DVP_SOURCE_DIR must name the source tree (golden_manifest resolves scenarios from it)"
@@ -63,6 +64,14 @@ inline void golden_manifest(std::string_view bytes) {
   }
 }
 
+// A CSV of initial states (`dvp import csv`), converted and parsed back.
+inline void states_csv(std::string_view bytes) {
+  try {
+    (void)sim::convert_states_csv(std::string(bytes), "fuzz.csv", {"fuzz", 3, 2.5, 6.0});
+  } catch (const InputError&) {
+  }
+}
+
 struct Target {
   const char* name;  // fuzz/<name>.cpp, tests/fuzz_regressions/<name>/
   void (*run)(std::string_view bytes);
@@ -70,7 +79,7 @@ struct Target {
 
 inline constexpr Target kTargets[] = {
     {"scenario_toml", scenario_toml}, {"weights_toml", weights_toml},       {"run_json", run_json},
-    {"png_decode", png_decode},       {"golden_manifest", golden_manifest},
+    {"png_decode", png_decode},       {"golden_manifest", golden_manifest}, {"states_csv", states_csv},
 };
 
 }  // namespace dvp::fuzz

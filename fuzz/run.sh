@@ -2,7 +2,8 @@
 # `make fuzz`: seeds every libFuzzer target of fuzz/ from the shipped files and runs each
 # for SECONDS. Usage: fuzz/run.sh FUZZ_BUILD_DIR DVP_BINARY SECONDS
 #
-# Seeds: scenarios/*.toml, scenarios/weights.toml, golden/manifest.toml, a few golden
+# Seeds: scenarios/*.toml, scenarios/weights.toml, golden/manifest.toml, the CSVs of
+# tests/fuzz_regressions/states_csv/, a few golden
 # baselines plus small PNGs of every colour type (png_seeds.py), and run records written
 # by `DVP_BINARY run`, all regenerated under FUZZ_BUILD_DIR/seeds/;
 # tests/fuzz_regressions/<target>/ is read as well. What a run adds stays in
@@ -21,10 +22,11 @@ out=$1 dvp=$2 seconds=$3
 
 seeds=$out/seeds
 rm -rf "$seeds"
-mkdir -p "$seeds"/{scenario_toml,weights_toml,run_json,png_decode,golden_manifest} "$out/logs"
+mkdir -p "$seeds"/{scenario_toml,weights_toml,run_json,png_decode,golden_manifest,states_csv} "$out/logs"
 cp "$root"/scenarios/*.toml "$seeds/scenario_toml/"
 cp "$root/scenarios/weights.toml" "$seeds/weights_toml/"
 cp "$root/golden/manifest.toml" "$seeds/golden_manifest/"
+cp "$root"/tests/fuzz_regressions/states_csv/*.csv "$seeds/states_csv/"
 for b in cairo/fig1_two_mevs/step-0000 gl/fig1_two_mevs/step-0040 cairo/fig4_five_mevs/step-0060; do
   cp "$root/golden/baselines/$b.png" "$seeds/png_decode/${b//\//-}.png"
 done
@@ -38,7 +40,7 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 status=0
 # target:max_len (text 64 kB, PNGs 256 kB)
-for spec in scenario_toml:65536 weights_toml:65536 run_json:65536 png_decode:262144 golden_manifest:65536; do
+for spec in scenario_toml:65536 weights_toml:65536 run_json:65536 png_decode:262144 golden_manifest:65536 states_csv:65536; do
   t=${spec%%:*} max_len=${spec#*:}
   mkdir -p "$out/corpus/$t" "$out/artifacts/$t"
   dirs=("$out/corpus/$t" "$seeds/$t")
