@@ -44,8 +44,8 @@ bool clear(const RunRecord& r, std::size_t braking, std::size_t other, int colli
     if (boxes_overlap(mine, box_at(step.vehicles[other].spec, o.x, o.y, o.heading))) return false;
     for (std::size_t j = 0; j < step.vehicles.size(); ++j) {
       const VehicleRecord& v = step.vehicles[j];
-      const VehicleState& v0 = r.steps.front().vehicles[j].state;
-      if (j == braking || j == other || (v0.x - b0.state.x) * c + (v0.y - b0.state.y) * s <= 0.0) continue;
+      const VehicleState& from = r.steps.front().vehicles[j].state;
+      if (j == braking || j == other || (from.x - b0.state.x) * c + (from.y - b0.state.y) * s <= 0.0) continue;
       if (boxes_overlap(mine, box_at(v.spec, v.state.x, v.state.y, v.state.heading))) return false;
     }
   }
