@@ -210,7 +210,8 @@ TEST(ReportPipeline, EveryLinkedFileExistsAndScenarioTextIsEscaped) {
   ASSERT_TRUE(page.non_cooperative.has_value());
   EXPECT_EQ(page.non_cooperative->video_mp4, "xss/video-nc.mp4");
   EXPECT_GT(fs::file_size(out / "xss" / "video-nc.mp4"), 0u);
-  for (const auto& v : sim::read_run(out / "xss" / "run-nc.json").steps.front().vehicles) {
+  const sim::RunRecord non_cooperative = sim::read_run(out / "xss" / "run-nc.json");
+  for (const auto& v : non_cooperative.steps.front().vehicles) {
     if (v.spec.kind == sim::VehicleKind::kMev) {
       EXPECT_FALSE(v.spec.cooperating()) << v.spec.id;
     }
