@@ -14,8 +14,7 @@
 namespace dvp::cli {
 
 render::Backend parse_frame_backend(const std::string& name) {
-  if (name == "cairo") return render::Backend::kCairo;
-  if (name == "gl") return render::Backend::kGl;
+  if (const auto backend = render::backend_named(name)) return *backend;
   throw InputError("--backend", fmt::format("unknown backend '{}' (expected cairo or gl)", name));
 }
 
@@ -30,11 +29,7 @@ void parse_frame_size(const std::string& text, int& width_px, int& height_px) {
   if (x == std::string::npos || !number(v.substr(0, x), w) || !number(v.substr(x + 1), h)) {
     throw InputError("--size", fmt::format("'{}' is not WIDTHxHEIGHT in pixels (e.g. 1280x480)", text));
   }
-  if (w > render::kMaxFrameSidePx || h > render::kMaxFrameSidePx ||
-      static_cast<std::int64_t>(w) * h > render::kMaxFramePixels) {
-    throw InputError("--size", fmt::format("{}x{} is too large (at most {} pixels a side and {} in all)", w, h,
-                                           render::kMaxFrameSidePx, render::kMaxFramePixels));
-  }
+  render::check_frame_size(w, h, "--size");
   width_px = w;
   height_px = h;
 }

@@ -116,11 +116,7 @@ py::array render_step(const Record& record, int step, const std::string& backend
   const auto backend = render::backend_named(backend_name);
   if (!backend) throw InputError("backend", fmt::format("unknown backend '{}' (expected cairo or gl)", backend_name));
   const auto [w, h] = size;
-  if (w < 1 || h < 1 || w > render::kMaxFrameSidePx || h > render::kMaxFrameSidePx ||
-      static_cast<std::int64_t>(w) * h > render::kMaxFramePixels) {
-    throw InputError("size", fmt::format("{}x{} is not a frame size (each side 1..{} pixels, at most {} in all)", w, h,
-                                         render::kMaxFrameSidePx, render::kMaxFramePixels));
-  }
+  render::check_frame_size(w, h, "size");
   const sim::RunRecord& run = record.run();
   if (run.steps.empty() || step < 0 || step > run.steps.back().step) {
     throw InputError(run.scenario.name, fmt::format("step {} is out of range (the run has steps 0..{})", step,

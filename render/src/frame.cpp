@@ -1,6 +1,10 @@
 #include "dvp/render/frame.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+
+#include "dvp/base/error.hpp"
 
 #include "dvp/render/cairo_backend.hpp"
 #include "dvp/render/compose.hpp"
@@ -29,6 +33,14 @@ std::optional<Backend> backend_named(std::string_view name) {
   if (name == "cairo") return Backend::kCairo;
   if (name == "gl") return Backend::kGl;
   return std::nullopt;
+}
+
+void check_frame_size(int w, int h, const std::string& where) {
+  if (w < 1 || h < 1) throw InputError(where, fmt::format("{}x{} is not a frame size (each side at least 1 pixel)", w, h));
+  if (w > kMaxFrameSidePx || h > kMaxFrameSidePx || static_cast<std::int64_t>(w) * h > kMaxFramePixels) {
+    throw InputError(where, fmt::format("{}x{} is too large (at most {} pixels a side and {} in all)", w, h,
+                                        kMaxFrameSidePx, kMaxFramePixels));
+  }
 }
 
 Image render_frame(const sim::RunRecord& run, int step, const FrameOptions& options, Backend backend) {

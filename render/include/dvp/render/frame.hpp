@@ -4,6 +4,7 @@
 // reports/, cli/) that only want pixels.
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "dvp/render/image.hpp"
@@ -21,9 +22,14 @@ std::optional<Backend> backend_named(std::string_view name);
 // 32767 a side, but OSMesa's 4x multisampled framebuffer of 16384x16384 is incomplete,
 // and memory grows with the area: measured here, a GL frame of 8192x8192 takes 2 GB and
 // libx264 (preset medium) 7.3 GB of look-ahead frames to encode it, half that at the
-// limit. Every --size goes through cli/frame_args.cpp, which enforces this.
+// limit. Every --size (cli/frame_args.cpp) and the Python module's size go through
+// check_frame_size.
 inline constexpr int kMaxFrameSidePx = 8192;
 inline constexpr std::int64_t kMaxFramePixels = std::int64_t{1} << 25;
+
+// Throws InputError naming `where` (the option) unless both sides are at least 1 and the
+// frame is within the limits above.
+void check_frame_size(int width_px, int height_px, const std::string& where);
 
 struct FrameOptions {
   int width_px = 1600;
