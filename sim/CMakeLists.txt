@@ -42,6 +42,7 @@ add_library(dvp_sim STATIC
   src/cost/progress.cpp
   src/cost/lane_keeping.cpp
   src/cost/road_keeping.cpp
+  src/cost/stickiness.cpp
   src/cost/constraints.cpp
   src/cost/total.cpp
   src/planner.cpp

@@ -76,7 +76,10 @@ nlohmann::json row_json(const SweepRow& r, const std::vector<std::string>& overr
           {"wall_s", r.wall_s},
           {"avoidable_collisions", r.avoidable_collisions},
           {"mev_mev_collisions", r.mev_mev_collisions},
-          {"other_mev_collisions", r.other_mev_collisions}};
+          {"other_mev_collisions", r.other_mev_collisions},
+          {"max_plan_flips", r.max_plan_flips},
+          {"mevs_passed", r.mevs_passed},
+          {"lost_messages", r.lost_messages}};
 }
 
 SweepRow row_from_json(const nlohmann::json& j) {
@@ -98,6 +101,9 @@ SweepRow row_from_json(const nlohmann::json& j) {
   r.avoidable_collisions = j.at("avoidable_collisions").get<int>();
   r.mev_mev_collisions = j.at("mev_mev_collisions").get<int>();
   r.other_mev_collisions = j.at("other_mev_collisions").get<int>();
+  r.max_plan_flips = j.at("max_plan_flips").get<int>();
+  r.mevs_passed = j.at("mevs_passed").get<int>();
+  r.lost_messages = j.at("lost_messages").get<long>();
   return r;
 }
 
@@ -190,6 +196,9 @@ SweepRow row_of(const PlannedRun& run, const sim::RunRecord& record, double wall
   }
   if (n > 0) r.mean_speed_kept = sum / n;
   r.lane_changes = m.lane_changes;
+  r.max_plan_flips = m.max_plan_flips;
+  r.mevs_passed = m.mevs_passed;
+  r.lost_messages = m.lost_messages;
   r.wall_s = wall_s;
   return r;
 }

@@ -303,9 +303,17 @@ void draw_predictions(Panel& p, const std::vector<Body>& bodies, const Style& st
       }
     }
   }
+  int receivers = 0;  // cooperating MEVs: each hears every other's broadcast
+  for (const auto& b : bodies) receivers += b.v->spec.cooperating();
   for (const auto& b : bodies) {
     const auto& v = *b.v;
-    const Stroke stroke{b.colour, p.marker_line, {}};
+    Stroke stroke{b.colour, p.marker_line, {}};
+    // Issue 17: a broadcast the V2V link lost on its way to some receivers is drawn
+    // faded, down to a quarter of its opacity when nobody got it.
+    if (!v.lost_by.empty() && receivers > 1) {
+      const double got = 1.0 - static_cast<double>(v.lost_by.size()) / (receivers - 1);
+      stroke.color.a = static_cast<std::uint8_t>(std::lround(stroke.color.a * (0.25 + 0.75 * std::clamp(got, 0.0, 1.0))));
+    }
     if (v.desired) {
       const auto& d = v.desired->points;
       for (std::size_t i = 0; i < d.size(); ++i) {

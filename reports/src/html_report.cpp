@@ -61,13 +61,18 @@ std::string non_cooperative_cell(const UseCasePage& u) {
 
 // The outcome rows of one run, as (heading, cell).
 std::vector<std::pair<std::string, std::string>> outcome_rows(const RunMetrics& m) {
-  return {{"MEVs / HDVs", fmt::format("{} / {}", m.mevs, m.hdvs)},
-          {"collisions", collisions_cell(m)},
-          {"minimum separation", min_gap_cell(m)},
-          {"speed kept", speeds_kept(m)},
-          {"lane changes", fmt::format("{}", m.lane_changes)},
-          {"halting cost", num(m.halting_cost)},
-          {"score", num(m.score)}};
+  std::vector<std::pair<std::string, std::string>> rows{{"MEVs / HDVs", fmt::format("{} / {}", m.mevs, m.hdvs)},
+                                                        {"collisions", collisions_cell(m)},
+                                                        {"minimum separation", min_gap_cell(m)},
+                                                        {"speed kept", speeds_kept(m)},
+                                                        {"lane changes", fmt::format("{}", m.lane_changes)},
+                                                        {"halting cost", num(m.halting_cost)},
+                                                        {"score", num(m.score)}};
+  // Issue 17: only where the link lost something (the paper's link loses nothing).
+  if (m.lost_messages > 0) {
+    rows.emplace_back("V2V messages lost", fmt::format("{} of {}", m.lost_messages, m.messages));
+  }
+  return rows;
 }
 
 // `controls`: the browser's own; the scrubber drives the main video, whose controls

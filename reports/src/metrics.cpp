@@ -123,6 +123,23 @@ std::vector<double> min_separation_series(const sim::RunRecord& run) {
   return out;
 }
 
+std::vector<bool> lane_change_plans(const sim::RunRecord& run, std::size_t mev) {
+  std::vector<bool> out;
+  const auto& road = run.scenario.road;
+  for (const auto& st : run.steps) {
+    const auto& v = st.vehicles[mev];
+    out.push_back(v.planned && !v.planned->points.empty() &&
+                  road.lane_at(v.planned->points.back().y) != road.lane_at(v.state.y));
+  }
+  return out;
+}
+
+int plan_flips(const std::vector<bool>& plans) {
+  int n = 0;
+  for (std::size_t k = 1; k < plans.size(); ++k) n += plans[k] != plans[k - 1];
+  return n;
+}
+
 RunMetrics compute_metrics(const sim::RunRecord& run) {
   const std::string where = fmt::format("run '{}'", run.scenario.name);
   if (run.steps.empty()) throw InputError(where, "the run record has no steps");
@@ -161,8 +178,26 @@ RunMetrics compute_metrics(const sim::RunRecord& run) {
     o.collided =
         std::any_of(run.collisions.begin(), run.collisions.end(),
                     [&](const sim::CollisionRecord& c) { return c.a == o.id || c.b == o.id; });
+    o.plan_flips = plan_flips(lane_change_plans(run, i));
+    o.passed = true;
+    for (std::size_t j = 0; j < first.size(); ++j) {
+      if (first[j].spec.kind == sim::VehicleKind::kHdv && first[j].state.x > a.state.x && last[j].state.x >= b.state.x)
+        o.passed = false;
+    }
     if (o.changed_lane()) ++m.lane_changes;
+    m.max_plan_flips = std::max(m.max_plan_flips, o.plan_flips);
+    m.mevs_passed += o.passed;
     m.mev.push_back(std::move(o));
+  }
+  // Every cooperating MEV receives every other's broadcast from step 0 on.
+  long receivers = 0;
+  for (const auto& v : first) receivers += v.spec.kind == sim::VehicleKind::kMev && v.spec.cooperating();
+  for (const auto& st : run.steps) {
+    for (const auto& v : st.vehicles) {
+      if (v.spec.kind != sim::VehicleKind::kMev || !v.spec.cooperating()) continue;
+      m.messages += receivers - 1;
+      m.lost_messages += static_cast<long>(v.lost_by.size());
+    }
   }
   return m;
 }

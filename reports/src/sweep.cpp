@@ -116,11 +116,12 @@ std::string more_in_csv(std::size_t rows) {
 std::string sweep_csv(const std::vector<SweepRow>& rows) {
   std::string out = std::string(kSweepCsvHeader) + "\n";
   for (const auto& r : rows) {
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(r.scenario),
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(r.scenario),
                        csv_field(r.variant), r.mevs, r.hdvs, r.collisions, r.mev_collisions, num(r.collision_cost),
                        num(r.halting_cost), num(r.score), num(r.min_gap_m),
                        r.mean_speed_kept ? num(*r.mean_speed_kept) : std::string(), r.lane_changes,
-                       r.avoidable_collisions, r.mev_mev_collisions, r.other_mev_collisions, num(r.wall_s));
+                       r.avoidable_collisions, r.mev_mev_collisions, r.other_mev_collisions, r.max_plan_flips,
+                       r.mevs_passed, r.lost_messages, num(r.wall_s));
   }
   return out;
 }

@@ -169,6 +169,19 @@ void fig5_offset(Checks& c, const RunRecord& run) {
   c.at_most("M2 choice flips <= 2", flips(gap_choices(run, "M2")), 2);
 }
 
+// Issue 17: the same race with IV.C.2's remedies on resolves: one MEV takes the gap, the
+// other gives way behind its obstruction, and neither flips more than twice (the first
+// change of plan, into the gap, counts as one).
+void fig5_mitigated(Checks& c, const RunRecord& run) {
+  no_collision(c, run);
+  c.at_most("M1 choice flips <= 2", flips(gap_choices(run, "M1")), 2);
+  c.at_most("M2 choice flips <= 2", flips(gap_choices(run, "M2")), 2);
+  const int last = static_cast<int>(run.steps.size()) - 1;
+  int through = 0;
+  for (const auto& id : mev_ids(run)) through += at(run, last, id).state.x > 30.0;  // past the obstructions at 25 m
+  c.add("exactly one MEV past the obstructions through the gap (count)", through, through == 1);
+}
+
 bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
 
 }  // namespace
@@ -194,6 +207,7 @@ std::vector<BehaviourCheck> paper_checks(const RunRecord& run) {
   else if (starts_with(n, "fig3_three_mevs_3_lanes")) fig3(c, run);
   else if (starts_with(n, "fig4_five_mevs")) fig4(c, run);
   else if (n == "fig5_race_symmetric") fig5_symmetric(c, run);
+  else if (n == "fig5_race_symmetric_mitigated") fig5_mitigated(c, run);
   else if (n == "fig5_race_offset_5m") fig5_offset(c, run);
   return c.list;
 }

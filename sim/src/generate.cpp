@@ -9,31 +9,18 @@
 #include <vector>
 
 #include "dvp/sim/geometry.hpp"
+#include "splitmix.hpp"
 
 namespace dvp::sim {
 namespace {
 
 namespace gr = generate_ranges;
 
-// splitmix64 (Steele, Lea & Flood 2014; the reference code of xoshiro's authors): a
-// 64-bit state advanced by a constant and a fixed finaliser, so the stream depends on
-// nothing but the seed.
-constexpr std::uint64_t kGolden = 0x9e3779b97f4a7c15ULL;
-constexpr std::uint64_t mix64(std::uint64_t z) {
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-class SplitMix64 {
+// The generator's stream (splitmix.hpp) with the draws the ranges need.
+class Rng {
  public:
-  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    state_ += kGolden;
-    return mix64(state_);
-  }
-  // Uniform in [0, 1): the top 53 bits as a double's mantissa, exact on any IEEE machine.
-  double unit() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  explicit Rng(std::uint64_t seed) : stream_(seed) {}
+  double unit() { return stream_.unit(); }
   double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
   double uniform(limits::Range r) { return uniform(r.min, r.max); }
   // Uniform in lo..hi (inclusive); the ranges here are a few values wide.
@@ -41,7 +28,7 @@ class SplitMix64 {
   bool chance(double p) { return unit() < p; }
 
  private:
-  std::uint64_t state_;
+  SplitMix64 stream_;
 };
 
 // To 0.01 (m or m/s), and never -0 (so "-0.0" is never written).
@@ -84,14 +71,14 @@ bool safe_start(const Drawn& a, const Drawn& b) {
   return gap >= closing * closing / (2 * gr::kSafeStartDecelMps2) + gr::kMinGapM;
 }
 
-void place_laterally(Drawn& d, const Road& road, SplitMix64& rng) {
+void place_laterally(Drawn& d, const Road& road, Rng& rng) {
   d.at_centre = !rng.chance(gr::kLateralOffsetChance);
   const double centre = road.lane_centre_m(d.lane);
   d.y = d.at_centre ? centre : centi(centre + rng.uniform(-gr::kLateralOffsetM, gr::kLateralOffsetM));
 }
 
 // One full draw; false if some vehicle found no free place in kPlacementTries draws.
-bool draw_layout(SplitMix64& rng, Layout& out) {
+bool draw_layout(Rng& rng, Layout& out) {
   out = {};
   out.lanes = rng.integer(gr::kMinLanes, gr::kMaxLanes);
   out.lane_width_m = centi(rng.uniform(gr::kLaneWidthM));
@@ -174,7 +161,7 @@ GeneratedScenario generate_scenario(std::uint64_t seed, std::uint64_t index) {
   g.seed = seed;
   g.index = index;
   g.candidate_seed = candidate_seed(seed, index);
-  SplitMix64 rng(g.candidate_seed);
+  Rng rng(g.candidate_seed);
   Layout layout;
   // A free place is found at the first draw almost always; a crowded draw starts over.
   constexpr int kLayoutTries = 1000;

@@ -1,5 +1,7 @@
 #include "planner.hpp"
 
+#include "splitmix.hpp"
+
 namespace dvp::sim {
 namespace {
 
@@ -8,13 +10,19 @@ TwiddleOptions twiddle_options(const PlannerSettings& s) { return {s.tolerance, 
 }  // namespace
 
 Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, std::span<const Controls> other_warm,
-              const PlannerSettings& settings, PlannerScratch& scratch, int& evaluations) {
+              const PlannerSettings& settings, std::uint64_t noise_key, PlannerScratch& scratch, int& evaluations) {
   cost::begin(context, scratch.cost);
   // Start from the cheaper of this mode's previous solution and the other mode's: when
   // the others have made way, the swerve this vehicle desired is what it now plans.
   evaluations += 2;
   if (cost::total(context, other_warm, scratch.cost) < cost::total(context, warm, scratch.cost)) {
     warm = other_warm;
+  }
+  // IV.C.2: two vehicles in mirror-image situations otherwise make the same choice at the
+  // same step; a small random move of the start lets one of them win.
+  if (settings.noise > 0.0) {
+    add_noise(warm, settings.noise, settings, noise_key, scratch.noisy);
+    warm = scratch.noisy;
   }
   const std::size_t blocks = warm.size();
   scratch.blocks.resize(blocks);
@@ -60,6 +68,16 @@ Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, 
   return best;
 }
 
+void add_noise(std::span<const Controls> start, double noise, const PlannerSettings& settings, std::uint64_t key,
+               std::vector<Controls>& out) {
+  out.assign(start.begin(), start.end());
+  auto draw = [&](std::size_t b, std::uint64_t variable) { return noise * (2.0 * keyed_unit(key, {b, variable}) - 1.0); };
+  for (std::size_t b = 0; b < out.size(); ++b) {
+    out[b].jerk += draw(b, 0) * settings.jerk_unit;
+    out[b].yaw_accel += draw(b, 1) * settings.yaw_accel_unit;
+  }
+}
+
 void brake_straight(const cost::CostContext& context, double decel, std::vector<Controls>& out) {
   const Prediction& p = context.prediction;
   out.assign(static_cast<std::size_t>(p.blocks_touched(context.phase_s)), Controls{});
@@ -72,14 +90,19 @@ void brake_straight(const cost::CostContext& context, double decel, std::vector<
 PlanResult plan_update(const PlanInput& in, const PlannerSettings& settings, PlannerScratch& scratch) {
   cost::CostContext context{in.state,   in.phase_s, in.spec.length_m,     in.spec.width_m,
                             in.prediction, in.road,  in.weights,          in.planned_opponents};
+  context.stickiness = settings.stickiness;
+  context.previous = in.previous_planned;
+  // The two modes' noise differs (the key's last fold), so neither copies the other's.
+  const std::uint64_t planned_key = mix64(in.noise_key + 1), desired_key = mix64(in.noise_key + 2);
   PlanResult r;
-  r.planned = optimise(context, in.warm_planned, in.warm_desired, settings, scratch, r.evaluations);
+  r.planned = optimise(context, in.warm_planned, in.warm_desired, settings, planned_key, scratch, r.evaluations);
   if (in.desired_is_planned) {
     r.desired = r.planned;
     return r;
   }
   context.opponents = in.desired_opponents;
-  r.desired = optimise(context, in.warm_desired, in.warm_planned, settings, scratch, r.evaluations);
+  context.previous = in.previous_desired;
+  r.desired = optimise(context, in.warm_desired, in.warm_planned, settings, desired_key, scratch, r.evaluations);
   r.importance = cost::importance(r.desired.cost, r.planned.cost);
   return r;
 }

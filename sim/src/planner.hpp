@@ -3,6 +3,7 @@
 // *desired* one (the same without other MEVs' planned trajectories), each with Twiddle
 // run twice, steering hint left then right, keeping the cheaper (II.B); then the
 // importance K (III.C) to broadcast with them.
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -29,6 +30,13 @@ struct PlanInput {
   // IV.A non-cooperative MEV: one optimisation; its desired trajectory is its planned one
   // (importance 0: it asks nobody to make way).
   bool desired_is_planned = false;
+  // Issue 17's remedies (IV.C.2), used only when their settings are on: this vehicle's
+  // own previous planned and desired trajectories on this plan's time grid (stickiness;
+  // none at step 0), and the key of this update's noise draws (the scenario's seed, the
+  // step and the vehicle, folded by the caller).
+  const Track* previous_planned = nullptr;
+  const Track* previous_desired = nullptr;
+  std::uint64_t noise_key = 0;
 };
 
 struct Plan {
@@ -50,14 +58,22 @@ struct PlannerScratch {
   std::vector<Controls> blocks;
   std::vector<double> x, steps;  // Twiddle's variables (II.B), in optimiser units
   std::vector<Controls> brake;   // brake_straight's start
+  std::vector<Controls> noisy;   // the noised start (issue 17)
 };
 
 PlanResult plan_update(const PlanInput& input, const PlannerSettings& settings, PlannerScratch& scratch);
 
 // Optimises one trajectory (either mode), both steering hints, from the cheaper of
 // `warm` (this mode's previous solution) and `other_warm` (the other mode's).
+// `noise_key` seeds the start's noise (settings.noise; 0 = none).
 Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, std::span<const Controls> other_warm,
-              const PlannerSettings& settings, PlannerScratch& scratch, int& evaluations);
+              const PlannerSettings& settings, std::uint64_t noise_key, PlannerScratch& scratch, int& evaluations);
+
+// Issue 17, IV.C.2's stochastic noise: `start` moved by a uniform draw in
+// [-noise, +noise] optimiser units per variable, one draw per (key, block, variable).
+void add_noise(std::span<const Controls> start, double noise, const PlannerSettings& settings, std::uint64_t key,
+               std::vector<Controls>& out);
+
 
 // Braking straight from `context.start` (issue 16): the control blocks that reach
 // `decel` m/s^2 and a zero yaw rate by the end of the current control period and then

@@ -53,7 +53,11 @@ Json to_json(const Scenario& sc) {
            {"dt_s", sc.prediction.dt_s},
            {"decimation", sc.prediction.decimation}}},
          {"weights", weights},
-         {"planner", planner}};
+         {"planner", planner},
+         {"v2v",
+          {{"latency_steps", sc.v2v.latency_steps},
+           {"loss", sc.v2v.loss},
+           {"timeout_steps", sc.v2v.timeout_steps}}}};
   if (sc.view) {
     j["view"] = {{"x_min_m", sc.view->x_min_m},
                  {"x_max_m", sc.view->x_max_m},
@@ -222,6 +226,13 @@ struct Reader {
         v = number(pl, at(p, "planner"), key.c_str(), lim::planner_range(k));
       }
     });
+    // Records from before issue 17 have no v2v: the paper's link.
+    if (j.contains("v2v")) {
+      const auto& v = j["v2v"];
+      const auto vp = at(p, "v2v");
+      sc.v2v = {integer(v, vp, "latency_steps", lim::kLatencySteps), number(v, vp, "loss", lim::kLoss),
+                integer(v, vp, "timeout_steps", lim::kTimeoutSteps)};
+    }
     if (j.contains("view")) sc.view = view(j["view"], at(p, "view"));
     const auto& vs = array(j, p, "vehicles");
     if (vs.empty() || static_cast<double>(vs.size()) > lim::kVehicles.max)
@@ -268,9 +279,26 @@ struct Reader {
       if (vs[k].contains("desired")) v.desired = trajectory(vs[k]["desired"], at(vp, "desired"), n);
       if (v.spec.kind == VehicleKind::kMev) v.importance = number(vs[k], vp, "importance");
       if (vs[k].contains("forecast")) v.forecast = points(vs[k]["forecast"], at(vp, "forecast"), n);
+      if (vs[k].contains("lost_by")) v.lost_by = receivers(vs[k]["lost_by"], at(vp, "lost_by"), sc);
       st.vehicles.push_back(std::move(v));
     }
     return st;
+  }
+
+  // lost_by: MEV ids of the scenario.
+  std::vector<std::string> receivers(const Json& j, const std::string& p, const Scenario& sc) const {
+    if (!j.is_array()) fail(p, "expected an array of vehicle ids");
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      if (!j[i].is_string()) fail(at(p, i), "expected a vehicle id");
+      const auto id = j[i].get<std::string>();
+      const bool mev = std::any_of(sc.vehicles.begin(), sc.vehicles.end(), [&](const VehicleSetup& v) {
+        return v.spec.id == id && v.spec.kind == VehicleKind::kMev;
+      });
+      if (!mev) fail(at(p, i), fmt::format("no MEV '{}' in the scenario", id));
+      out.push_back(id);
+    }
+    return out;
   }
 
   CollisionRecord collision(const Json& j, std::size_t index, const RunRecord& r) const {
@@ -300,6 +328,7 @@ std::string to_json_text(const RunRecord& r) {
       if (v.desired) j["desired"] = to_json(*v.desired);
       if (v.spec.kind == VehicleKind::kMev) j["importance"] = v.importance;
       if (v.forecast) j["forecast"] = to_json(*v.forecast);
+      if (!v.lost_by.empty()) j["lost_by"] = v.lost_by;
       vehicles.push_back(std::move(j));
     }
     steps.push_back(Json{{"step", st.step}, {"t_s", st.t_s}, {"vehicles", vehicles}});

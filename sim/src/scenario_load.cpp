@@ -138,6 +138,25 @@ Prediction parse_prediction(const toml::table& t, const std::string& file) {
   return p;
 }
 
+V2v parse_v2v(const toml::table& t, const std::string& file) {
+  V2v v;
+  visit_keys(t, file, "[v2v]",
+             {
+                 {"latency_steps",
+                  [&](const toml::node& m) { v.latency_steps = require_int_in(m, file, "latency_steps", lim::kLatencySteps); }},
+                 {"loss", [&](const toml::node& m) { v.loss = require_in(m, file, "loss", lim::kLoss, ""); }},
+                 {"timeout_steps",
+                  [&](const toml::node& m) { v.timeout_steps = require_int_in(m, file, "timeout_steps", lim::kTimeoutSteps); }},
+             });
+  // A message is at least latency_steps old when it arrives, so a shorter timeout would
+  // never use one.
+  if (v.timeout_steps < v.latency_steps) {
+    fail_at(file, t, fmt::format("[v2v] timeout_steps {} is below latency_steps {}: no message would ever be used",
+                                 v.timeout_steps, v.latency_steps));
+  }
+  return v;
+}
+
 View parse_view(const toml::table& t, const std::string& file) {
   View v;
   int seen = 0;
@@ -267,6 +286,7 @@ Scenario parse_scenario(const toml::table& root, const std::string& file, const 
                     sc.planner = apply_planner_table(require_table(n, file, "planner"), file, sc.planner);
                   }},
                  {"view", [&](const toml::node& n) { sc.view = parse_view(require_table(n, file, "view"), file); }},
+                 {"v2v", [&](const toml::node& n) { sc.v2v = parse_v2v(require_table(n, file, "v2v"), file); }},
                  {"vehicles",
                   [&](const toml::node& n) {
                     const auto* arr = n.as_array();

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dvp/sim/geometry.hpp"
+#include "splitmix.hpp"
 
 namespace dvp::sim {
 namespace {
@@ -27,7 +28,14 @@ TrajectoryRecord record_of(const std::vector<VehicleState>& states, double cost)
   return t;
 }
 
+// Purposes of the seeded draws (splitmix.hpp's keys), so noise and loss never share one.
+constexpr std::uint64_t kNoiseDraw = 1, kLossDraw = 2;
+
 }  // namespace
+
+bool v2v_lost(const V2v& link, std::uint64_t seed, int sent, std::size_t sender, std::size_t receiver) {
+  return link.loss > 0.0 && keyed_unit(seed, {kLossDraw, static_cast<std::uint64_t>(sent), sender, receiver}) < link.loss;
+}
 
 Simulation::Simulation(const Scenario& scenario) : sc_(scenario) {
   for (std::size_t i = 0; i < sc_.vehicles.size(); ++i) {
@@ -38,7 +46,14 @@ Simulation::Simulation(const Scenario& scenario) : sc_(scenario) {
       any_non_cooperative_ = true;
   }
   const std::size_t n = actors_.size(), m = mev_index_.size();
-  inbox_.resize(n);
+  history_.assign(static_cast<std::size_t>(sc_.v2v.timeout_steps) + 1, std::vector<std::optional<Message>>(n));
+  if (sc_.v2v.loss > 0.0) {
+    received_.assign(m, std::vector<int>(n, -1));
+    heard_.resize(n);
+  }
+  own_last_.resize(m);
+  own_planned_track_.resize(m);
+  own_desired_track_.resize(m);
   hdv_track_.resize(n);
   planned_track_.resize(n);
   desired_track_.resize(n);
@@ -63,9 +78,13 @@ void Simulation::prepare() {
       w_m.resize(blocks);
     }
   }
-  // Tracks of the previous step, made once for every receiver (they share time grids).
-  const bool have_previous = !sensed_.empty();
-  for (std::size_t j = 0; j < actors_.size() && have_previous; ++j) {
+  if (sensed_.empty()) {  // step 0: nothing is known (no sensing or message yet), so nobody is avoided
+    seen_.clear();
+    seen_alone_.clear();
+    return;
+  }
+  const V2v& link = sc_.v2v;
+  for (std::size_t j = 0; j < actors_.size(); ++j) {
     const auto& a = actors_[j];
     for (Track* t_j : {&hdv_track_[j], &planned_track_[j], &desired_track_[j]}) {
       t_j->half_length_m = a.spec.length_m / 2;
@@ -73,27 +92,115 @@ void Simulation::prepare() {
     }
     // II.F sensing: every vehicle's forecast from its state one step old, for whoever
     // perceives it as non-cooperating (HDVs by all; any vehicle by a non-cooperative MEV;
-    // a non-cooperative MEV by all, IV.A).
-    if (a.spec.kind == VehicleKind::kHdv || !a.spec.cooperating() || any_non_cooperative_) {
+    // a non-cooperative MEV by all, IV.A; an MEV whose messages do not arrive, issue 17).
+    const bool link_may_fail = link.loss > 0.0 || step_ < link.latency_steps;
+    if (a.spec.kind == VehicleKind::kHdv || !a.spec.cooperating() || any_non_cooperative_ || link_may_fail) {
       predict_hdv(sensed_[j], sc_.dt_s, pred, hdv_track_[j]);
     }
-    if (inbox_[j]) {
-      resample_broadcast(inbox_[j]->planned, sc_.dt_s, pred, planned_track_[j]);
-      resample_broadcast(inbox_[j]->desired, sc_.dt_s, pred, desired_track_[j]);
+  }
+  // Stickiness (issue 17): each MEV's own plans of the previous step on this step's grid;
+  // its own memory, not a message, so the link's faults do not touch it.
+  for (std::size_t m = 0; m < mev_index_.size() && sc_.planner.stickiness > 0.0; ++m) {
+    const auto& spec = actors_[mev_index_[m]].spec;
+    for (Track* t : {&own_planned_track_[m], &own_desired_track_[m]}) {
+      t->half_length_m = spec.length_m / 2;
+      t->half_width_m = spec.width_m / 2;
+    }
+    resample_broadcast(own_last_[m].planned, sc_.dt_s, pred, own_planned_track_[m]);
+    resample_broadcast(own_last_[m].desired, sc_.dt_s, pred, own_desired_track_[m]);
+  }
+  // II.E: the broadcasts made latency_steps ago arrive now (one step in the paper).
+  const int sent = step_ - link.latency_steps;
+  if (link.loss > 0.0) {
+    prepare_lossy_view(sent);
+  } else {
+    prepare_shared_view(sent);
+  }
+  seen_alone_.clear();
+  for (std::size_t j = 0; j < actors_.size(); ++j) {
+    seen_alone_.push_back(cost::Seen{VehicleKind::kHdv, &hdv_track_[j], nullptr, nullptr, std::nullopt, sensed_lane(j)});
+  }
+}
+
+int Simulation::sensed_lane(std::size_t j) const { return sc_.road.lane_at(sensed_[j].y); }
+
+const Simulation::Message* Simulation::message(std::size_t sender, int sent) const {
+  if (sent < 0) return nullptr;
+  const auto& slot = history_[static_cast<std::size_t>(sent) % history_.size()][sender];
+  return slot && slot->sent_step == sent ? &*slot : nullptr;
+}
+
+std::optional<int> Simulation::heard_from(std::size_t m, std::size_t actor) const {
+  if (sensed_.empty()) return std::nullopt;
+  const int sent = received_.empty() ? step_ - sc_.v2v.latency_steps : received_[m][actor];
+  if (sent < 0 || step_ - sent > sc_.v2v.timeout_steps || !message(actor, sent)) return std::nullopt;
+  return sent;
+}
+
+void Simulation::prepare_shared_view(int sent) {
+  // Every receiver holds the same messages: tracks made once for all (they share time grids).
+  const Prediction& pred = sc_.prediction;
+  const double age_s = static_cast<double>(step_ - sent) * sc_.dt_s;
+  seen_.clear();
+  for (std::size_t j = 0; j < actors_.size(); ++j) {
+    const auto& spec = actors_[j].spec;
+    const Message* msg = spec.cooperating() ? message(j, sent) : nullptr;
+    if (msg) {
+      resample_broadcast(msg->planned, age_s, pred, planned_track_[j]);
+      resample_broadcast(msg->desired, age_s, pred, desired_track_[j]);
+      seen_.push_back({VehicleKind::kMev, &hdv_track_[j], &planned_track_[j], &desired_track_[j], msg->importance,
+                       sensed_lane(j)});
+    } else {
+      seen_.push_back({VehicleKind::kHdv, &hdv_track_[j], nullptr, nullptr, std::nullopt, sensed_lane(j)});
     }
   }
-  // Nothing is known at step 0 (no sensing or message yet), so nobody is avoided.
-  seen_.clear();
-  seen_alone_.clear();
-  for (std::size_t j = 0; j < actors_.size() && have_previous; ++j) {
-    const auto& spec = actors_[j].spec;
-    const auto as_hdv = cost::Seen{VehicleKind::kHdv, &hdv_track_[j], nullptr, nullptr, std::nullopt};
-    seen_.push_back(spec.cooperating() ? cost::Seen{VehicleKind::kMev, &hdv_track_[j], &planned_track_[j],
-                                                    &desired_track_[j],
-                                                    inbox_[j] ? std::optional<double>(inbox_[j]->importance)
-                                                              : std::nullopt}
-                                       : as_hdv);
-    seen_alone_.push_back(as_hdv);
+}
+
+void Simulation::prepare_lossy_view(int sent) {
+  const Prediction& pred = sc_.prediction;
+  for (std::size_t m = 0; m < mev_index_.size(); ++m) {
+    if (!actors_[mev_index_[m]].spec.cooperating()) continue;
+    for (std::size_t j = 0; j < actors_.size(); ++j) {
+      if (j != mev_index_[m] && message(j, sent) && !v2v_lost(sc_.v2v, sc_.seed, sent, j, mev_index_[m]))
+        received_[m][j] = sent;
+    }
+  }
+  // The tracks of every message some receiver still uses, once per (sender, step).
+  for (std::size_t j = 0; j < actors_.size(); ++j) {
+    auto& heard = heard_[j];
+    std::size_t used = 0;
+    for (std::size_t m = 0; m < mev_index_.size(); ++m) {
+      const auto h_m = heard_from(m, j);
+      if (!h_m) continue;
+      const int r = *h_m;
+      if (std::any_of(heard.begin(), heard.begin() + static_cast<long>(used), [&](const Heard& h) { return h.sent_step == r; }))
+        continue;
+      if (used == heard.size()) heard.emplace_back();
+      Heard& h = heard[used++];
+      h.sent_step = r;
+      const double age_s = static_cast<double>(step_ - r) * sc_.dt_s;
+      for (Track* t : {&h.planned, &h.desired}) {
+        t->half_length_m = actors_[j].spec.length_m / 2;
+        t->half_width_m = actors_[j].spec.width_m / 2;
+      }
+      resample_broadcast(message(j, r)->planned, age_s, pred, h.planned);
+      resample_broadcast(message(j, r)->desired, age_s, pred, h.desired);
+    }
+    heard.resize(used);
+  }
+}
+
+void Simulation::seen_by(std::size_t m, std::vector<cost::Seen>& out) const {
+  out.clear();
+  for (std::size_t j = 0; j < actors_.size(); ++j) {
+    const auto r = heard_from(m, j);
+    const auto it = std::find_if(heard_[j].begin(), heard_[j].end(), [&](const Heard& h) { return r && h.sent_step == *r; });
+    if (it != heard_[j].end()) {
+      out.push_back(
+          {VehicleKind::kMev, &hdv_track_[j], &it->planned, &it->desired, message(j, *r)->importance, sensed_lane(j)});
+    } else {  // no message, or too old: perceived as an HDV (II.F)
+      out.push_back({VehicleKind::kHdv, &hdv_track_[j], nullptr, nullptr, std::nullopt, sensed_lane(j)});
+    }
   }
 }
 
@@ -106,11 +213,20 @@ void Simulation::plan_one(std::size_t m, int worker) {
     return;
   }
   Worker& w = workers_[static_cast<std::size_t>(worker)];
-  cost::opponents_for(a.spec.cooperating() ? seen_ : seen_alone_, mev_index_[m], sc_.weights, w.planned_opp,
-                      w.desired_opp);
-  const PlanInput in{a.spec,           a.state,          phase_s_,         sc_.prediction,
-                     sc_.road,         sc_.weights,      w.planned_opp,    w.desired_opp,
-                     warm_planned_[m], warm_desired_[m], !a.spec.cooperating()};
+  const bool per_receiver = !received_.empty() && a.spec.cooperating() && !sensed_.empty();
+  if (per_receiver) seen_by(m, w.seen);
+  cost::opponents_for(per_receiver ? w.seen : a.spec.cooperating() ? seen_ : seen_alone_, mev_index_[m], sc_.weights,
+                      sc_.planner.lane_priority, w.planned_opp, w.desired_opp);
+  PlanInput in{a.spec,           a.state,          phase_s_,         sc_.prediction,
+               sc_.road,         sc_.weights,      w.planned_opp,    w.desired_opp,
+               warm_planned_[m], warm_desired_[m], !a.spec.cooperating()};
+  if (sc_.planner.stickiness > 0.0 && !sensed_.empty()) {
+    in.previous_planned = &own_planned_track_[m];
+    in.previous_desired = &own_desired_track_[m];
+  }
+  if (sc_.planner.noise > 0.0) {
+    in.noise_key = keyed_bits(sc_.seed, {kNoiseDraw, static_cast<std::uint64_t>(step_), mev_index_[m]});
+  }
   res = plan_update(in, sc_.planner, w.scratch);
 }
 
@@ -132,13 +248,13 @@ StepRecord Simulation::record() {
   StepRecord st{step_, step_ * sc_.dt_s, {}};
   for (std::size_t j = 0; j < actors_.size(); ++j) {
     const auto& a = actors_[j];
-    st.vehicles.push_back({a.spec, a.state, a.collided, {}, {}, 0.0, std::nullopt});
+    st.vehicles.push_back({a.spec, a.state, a.collided, {}, {}, 0.0, std::nullopt, {}});
     if (a.spec.kind == VehicleKind::kHdv && !sensed_.empty()) {
       auto& forecast = st.vehicles.back().forecast.emplace();
       for (const auto& p : hdv_track_[j].points) forecast.push_back({p.x, p.y});
     }
   }
-  std::vector<std::optional<Message>> outbox(actors_.size());
+  auto& outbox = history_[static_cast<std::size_t>(step_) % history_.size()];
   std::vector<TrajectoryPoint> pts;
   for (std::size_t m = 0; m < mev_index_.size(); ++m) {
     const std::size_t j = mev_index_[m];
@@ -147,12 +263,15 @@ StepRecord Simulation::record() {
     warm_desired_[m] = res.desired.controls;
     if (!actors_[j].spec.cooperating()) {  // IV.A: records its plan, broadcasts nothing
       predict(actors_[j].state, res.planned.controls, sc_.prediction, phase_s_, pts);
-      const auto planned = broadcast_states(actors_[j].state, pts);
+      auto planned = broadcast_states(actors_[j].state, pts);
       st.vehicles[j].planned = record_of(planned, res.planned.cost);
       st.vehicles[j].desired = st.vehicles[j].planned;
+      outbox[j].reset();
+      if (sc_.planner.stickiness > 0.0) own_last_[m] = {step_, planned, std::move(planned), 0.0};
       continue;
     }
     Message msg;
+    msg.sent_step = step_;
     predict(actors_[j].state, res.planned.controls, sc_.prediction, phase_s_, pts);
     msg.planned = broadcast_states(actors_[j].state, pts);
     predict(actors_[j].state, res.desired.controls, sc_.prediction, phase_s_, pts);
@@ -161,10 +280,14 @@ StepRecord Simulation::record() {
     st.vehicles[j].planned = record_of(msg.planned, res.planned.cost);
     st.vehicles[j].desired = record_of(msg.desired, res.desired.cost);
     st.vehicles[j].importance = res.importance;
+    for (const std::size_t r : mev_index_) {
+      if (r != j && actors_[r].spec.cooperating() && v2v_lost(sc_.v2v, sc_.seed, step_, j, r))
+        st.vehicles[j].lost_by.push_back(actors_[r].spec.id);
+    }
+    if (sc_.planner.stickiness > 0.0) own_last_[m] = msg;
     outbox[j] = std::move(msg);
   }
-  // Delivered now, first read by prepare() at the next step (II.E one-step delay).
-  inbox_ = std::move(outbox);
+  // Kept, first read by prepare() latency_steps later (II.E: one step in the paper).
   return st;
 }
 

@@ -44,7 +44,7 @@ class CliSweep : public ::testing::Test {
     const std::string scenarios = (fs::path(DVP_SOURCE_DIR) / "scenarios").string();
     std::ofstream(dir_ / "tiny.toml") << fmt::format(
         "name = \"tiny\"\n"
-        "scenarios = [\"{0}/fig1_two_mevs.toml\", \"{0}/fig5_race_*.toml\"]\n"
+        "scenarios = [\"{0}/fig1_two_mevs.toml\", \"{0}/fig5_race_symmetric*.toml\"]\n"
         "[generate]\ncount = 1\nseed = 1\n"
         "[variants.dvp]\nduration_s = 1\n"
         "[variants.non_cooperative]\n\"vehicles.*.mode\" = \"non_cooperative\"\nduration_s = 1\n",

@@ -49,10 +49,11 @@ TEST(SweepSpec, ParsesScenariosGlobsAndVariantsInFileOrder) {
       "[variants.alpha]\n[variants.alpha.weights]\noverlap_planned = 500.5\n",
       kSpec);
   EXPECT_EQ(spec.name, "t");
-  ASSERT_EQ(spec.scenarios.size(), 3u);
+  ASSERT_EQ(spec.scenarios.size(), 4u);
   EXPECT_EQ(spec.scenarios[0].filename(), "fig1_two_mevs.toml");
   EXPECT_EQ(spec.scenarios[1].filename(), "fig5_race_offset_5m.toml");
   EXPECT_EQ(spec.scenarios[2].filename(), "fig5_race_symmetric.toml");
+  EXPECT_EQ(spec.scenarios[3].filename(), "fig5_race_symmetric_mitigated.toml");
   ASSERT_TRUE(spec.generate_count);
   EXPECT_EQ(*spec.generate_count, 2u);
   EXPECT_EQ(spec.generate_seed, 3u);
@@ -157,8 +158,11 @@ TEST(SweepSummary, NamesAreQuotedInCsvAndEscapedInHtml) {
   r.avoidable_collisions = 1;
   r.mev_mev_collisions = 2;
   r.other_mev_collisions = 3;
+  r.max_plan_flips = 4;
+  r.mevs_passed = 5;
+  r.lost_messages = 7;
   const std::string csv = dvp::reports::sweep_csv({r});
-  EXPECT_EQ(csv.substr(csv.find('\n') + 1), "s,\"a,\"\"b\"\"<script>\",0,0,0,6,0,0,0,1.5,0.25,0,1,2,3,0.5\n");
+  EXPECT_EQ(csv.substr(csv.find('\n') + 1), "s,\"a,\"\"b\"\"<script>\",0,0,0,6,0,0,0,1.5,0.25,0,1,2,3,4,5,7,0.5\n");
   const auto s = dvp::reports::summarize_sweep("x<y", {r.variant}, {r});
   const std::string page = dvp::reports::sweep_page(s, {r});
   EXPECT_EQ(page.find("<script>"), std::string::npos);

@@ -63,6 +63,18 @@ TEST(Compose, PointsAreInTheirVehiclesColours) {
   EXPECT_NE(mev_colour(0), mev_colour(1));
 }
 
+// Issue 17: a broadcast the V2V link lost is drawn faded, by how many receivers lost it;
+// one nobody lost keeps its colour exactly.
+TEST(Compose, LostBroadcastIsFaded) {
+  auto run = two_mev_run();
+  run.steps[2].vehicles[1].lost_by = {"M1"};  // M2's broadcast, lost by its one receiver
+  const Scene s = compose(run, 2);
+  const auto circles = of<Circle>(s, Role::kPlannedPoint);
+  ASSERT_EQ(circles.size(), 46u);
+  EXPECT_EQ(circles.front().stroke->color, mev_colour(0));
+  EXPECT_EQ(circles.back().stroke->color.a, std::lround(mev_colour(1).a * 0.25));
+}
+
 TEST(Compose, CollidedVehicleIsMarked) {
   auto run = two_mev_run();
   run.steps[2].vehicles[1].collided = true;  // M2

@@ -140,3 +140,30 @@ TEST(Metrics, EmptyOrInconsistentRecordsAreInputErrors) {
   std::swap(run.steps[1].vehicles[0], run.steps[1].vehicles[1]);
   EXPECT_THROW(reports::compute_metrics(run), InputError);
 }
+
+// Issue 17: a plan flips when it switches between ending in another lane and keeping the
+// lane; each MEV's count, and the run's broadcasts and the ones the V2V link lost.
+TEST(Metrics, PlanFlipsPassingAndLostMessages) {
+  auto run = two_step_run();
+  run.steps.push_back(run.steps[1]);
+  run.steps.back().step = 2;
+  auto plan_to = [](double y) { return sim::TrajectoryRecord{{{1.0, y}}, 0.0}; };
+  // M1: keep (ends in lane 0 while in lane 0), change (lane 2 while in lane 1), keep.
+  run.steps[0].vehicles[0].planned = plan_to(1.25);
+  run.steps[1].vehicles[0].planned = plan_to(6.25);
+  run.steps[2].vehicles[0].planned = plan_to(3.75);
+  EXPECT_EQ(reports::lane_change_plans(run, 0), (std::vector<bool>{false, true, false}));
+  run.steps[2].vehicles[1].lost_by = {"M1"};
+  const auto m = reports::compute_metrics(run);
+  EXPECT_EQ(m.mev[0].plan_flips, 2);
+  EXPECT_EQ(m.mev[1].plan_flips, 0);  // no plan recorded: never a lane change
+  EXPECT_EQ(m.max_plan_flips, 2);
+  EXPECT_EQ(m.messages, 6);  // 3 steps x 2 cooperating MEVs x 1 receiver each
+  EXPECT_EQ(m.lost_messages, 1);
+  // M1 ends at x = 20, behind O1 (30) and O2 (34.5), which started ahead of it.
+  EXPECT_FALSE(m.mev[0].passed);
+  EXPECT_FALSE(m.mev[1].passed);
+  EXPECT_EQ(m.mevs_passed, 0);
+  run.steps[2].vehicles[0].state.x = 40.0;
+  EXPECT_TRUE(reports::compute_metrics(run).mev[0].passed);
+}

@@ -23,7 +23,7 @@ std::vector<std::string> lines_of(const std::string& text) {
 
 sim::RunRecord small_run() {
   sim::RunRecord run;
-  run.scenario.name = "t";
+  run.scenario.name = std::string("t");  // not from a literal: GCC 12 warns falsely (-Wrestrict, PR 105651)
   run.scenario.prediction.points = 2;
   run.scenario.prediction.dt_s = 0.07;
   sim::VehicleRecord mev;

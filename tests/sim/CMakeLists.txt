@@ -14,6 +14,9 @@ dvp_add_test(NAME dvp_sim_tests
     cost_progress_test.cpp
     cost_lane_keeping_test.cpp
     cost_road_keeping_test.cpp
+    cost_stickiness_test.cpp
+    planner_remedies_test.cpp
+    v2v_test.cpp
     cost_constraints_test.cpp
     twiddle_test.cpp
     generate_test.cpp

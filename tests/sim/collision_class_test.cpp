@@ -28,7 +28,7 @@ RunRecord straight_run(std::vector<std::pair<VehicleSpec, VehicleState>> vehicle
       const int moving = std::min(k, collision_step);
       v.x += v0.speed * moving * kDt;
       if (k >= collision_step) v.speed = 0.0;
-      st.vehicles.push_back({s, v, k >= collision_step, {}, {}, 0.0, std::nullopt});
+      st.vehicles.push_back({s, v, k >= collision_step, {}, {}, 0.0, std::nullopt, {}});
     }
     r.steps.push_back(st);
   }

@@ -23,7 +23,7 @@ TEST(CostOpponents, PlannedAndDesiredAvoidWhatIIASays) {
       {VehicleKind::kMev, nullptr, &m2_planned, &m2_desired, 0.5},
   };
   std::vector<Opponent> planned, desired;
-  opponents_for(seen, 0, w, planned, desired);
+  opponents_for(seen, 0, w, 0.0, planned, desired);
   ASSERT_EQ(planned.size(), 3u);
   EXPECT_EQ(planned[0].track, &hdv);
   EXPECT_EQ(planned[0].overlap_weight, 1);
@@ -46,7 +46,7 @@ TEST(CostOpponents, AnMevWithoutAMessageIsNotAvoided) {
   const std::vector<Seen> seen{{VehicleKind::kMev, nullptr, &t, &t, 1.0},
                                {VehicleKind::kMev, nullptr, &t, &t, std::nullopt}};
   std::vector<Opponent> planned{{&t, 1, 1}}, desired;
-  opponents_for(seen, 0, Weights{}, planned, desired);
+  opponents_for(seen, 0, Weights{}, 0.0, planned, desired);
   EXPECT_TRUE(planned.empty());
   EXPECT_TRUE(desired.empty());
 }

@@ -1,6 +1,7 @@
 // Acceptance: the paper's qualitative results (issue 3's table), one test per check,
 // on runs the simulator produces in-process from the shipped scenario files. Every
-// check of a use-case is asserted; all 29 hold with the shipped weights.
+// check of a use-case is asserted; all 29 hold with the shipped weights, and issue 17's
+// 4 for the symmetric race with the remedies on.
 #include <string>
 
 #include <gtest/gtest.h>
@@ -23,7 +24,8 @@ TEST_P(PaperBehaviour, Holds) {
 
 INSTANTIATE_TEST_SUITE_P(Paper, PaperBehaviour,
                          ::testing::Values("fig1_two_mevs", "fig2_three_mevs_4_lanes", "fig3_three_mevs_3_lanes",
-                                           "fig4_five_mevs", "fig5_race_symmetric", "fig5_race_offset_5m"),
+                                           "fig4_five_mevs", "fig5_race_symmetric", "fig5_race_offset_5m",
+                                           "fig5_race_symmetric_mitigated"),
                          [](const auto& info) { return info.param; });
 
 }  // namespace

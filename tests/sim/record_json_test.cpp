@@ -52,10 +52,31 @@ TEST(RecordJson, HoldsEveryResultChangingSetting) {
   sc.planner.tolerance = 0.07;  // off the defaults, so a reader falling back to them is caught
   sc.weights.overlap_desired = 21.5;
   sc.seed = 99;
+  sc.v2v = {2, 0.25, 7};  // issue 17's faults, off the paper's link
+  sc.planner.stickiness = 1.5;
+  sc.planner.lane_priority = 2.0;
+  sc.planner.noise = 0.05;
   const RunRecord run = simulate(sc, {1});
   const RunRecord back = parse_run(to_json_text(run), "run.json");
   EXPECT_EQ(back.scenario, sc);
   EXPECT_EQ(simulate(back.scenario, {1}), run);
+  // The lost broadcasts are in the record, by receiver (and so survive the round trip).
+  std::size_t lost = 0;
+  for (const auto& st : run.steps) {
+    for (const auto& v : st.vehicles) lost += v.lost_by.size();
+  }
+  EXPECT_GT(lost, 0u);
+}
+
+// A record from before issue 17 has no v2v: the paper's link. A lost_by naming a vehicle
+// that is not an MEV of the scenario is refused.
+TEST(RecordJson, V2vIsOptionalAndLostByNamesMevs) {
+  auto j = nlohmann::json::parse(to_json_text(small_run()));
+  j["scenario"].erase("v2v");
+  EXPECT_EQ(parse_run(j.dump(), "run.json").scenario.v2v, V2v{});
+  j["steps"][1]["vehicles"][0]["lost_by"] = {"H1"};
+  EXPECT_NE(error_of(j.dump()).find("/steps/1/vehicles/0/lost_by/0: no MEV 'H1'"), std::string::npos)
+      << error_of(j.dump());
 }
 
 TEST(RecordJson, WritesAtomicallyAndReadsBack) {

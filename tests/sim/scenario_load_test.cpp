@@ -81,6 +81,19 @@ TEST_F(ScenarioLoad, WeightOverridesApplyToSingleKeys) {
   EXPECT_EQ(over.weights.overlap_hdv, sc.weights.overlap_hdv);
 }
 
+// Issue 17's [v2v] table: the paper's link by default; each key checked.
+TEST_F(ScenarioLoad, V2vTableDefaultsToThePapersLinkAndIsChecked) {
+  EXPECT_EQ(load_scenario(write(kGood)).v2v, (V2v{1, 0.0, 10}));
+  const auto sc = load_scenario(write(replace(kGood, "[road]", "[v2v]\nlatency_steps = 3\nloss = 0.2\ntimeout_steps = 5\n[road]")));
+  EXPECT_EQ(sc.v2v, (V2v{3, 0.2, 5}));
+  EXPECT_NE(error_of(replace(kGood, "[road]", "[v2v]\nloss = 1.5\n[road]")).find("'loss' must be in 0..1"), std::string::npos);
+  EXPECT_NE(error_of(replace(kGood, "[road]", "[v2v]\nlatency_steps = 0\n[road]")).find("latency_steps"), std::string::npos);
+  EXPECT_NE(error_of(replace(kGood, "[road]", "[v2v]\nlatency_steps = 4\ntimeout_steps = 3\n[road]"))
+                .find("timeout_steps 3 is below latency_steps 4"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace(kGood, "[road]", "[v2v]\nlos = 0.1\n[road]")).find("unknown key 'los'"), std::string::npos);
+}
+
 TEST_F(ScenarioLoad, MissingFile) {
   try {
     load_scenario("/nonexistent/nope.toml");

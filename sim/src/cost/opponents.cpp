@@ -2,8 +2,13 @@
 
 namespace dvp::sim::cost {
 
-void opponents_for(std::span<const Seen> seen, std::size_t self, const Weights& w, std::vector<Opponent>& planned,
-                   std::vector<Opponent>& desired) {
+double lane_priority_factor(int receiver_lane, int sender_lane, double lane_priority) {
+  if (lane_priority == 0.0 || receiver_lane == sender_lane) return 1.0;
+  return sender_lane > receiver_lane ? 1.0 + lane_priority : 1.0 / (1.0 + lane_priority);
+}
+
+void opponents_for(std::span<const Seen> seen, std::size_t self, const Weights& w, double lane_priority,
+                   std::vector<Opponent>& planned, std::vector<Opponent>& desired) {
   planned.clear();
   desired.clear();
   for (std::size_t j = 0; j < seen.size(); ++j) {
@@ -15,8 +20,9 @@ void opponents_for(std::span<const Seen> seen, std::size_t self, const Weights& 
       desired.push_back(o);
     } else if (s.importance) {
       // III.C: the sender's importance K scales both desired-trajectory weights.
-      const Opponent d{s.desired, w.overlap_desired * *s.importance, w.collision_desired * *s.importance};
-      planned.push_back({s.planned, w.overlap_planned, w.collision_mev});
+      const double f = lane_priority_factor(seen[self].lane, s.lane, lane_priority);
+      const Opponent d{s.desired, w.overlap_desired * *s.importance * f, w.collision_desired * *s.importance * f};
+      planned.push_back({s.planned, w.overlap_planned * f, w.collision_mev * f});  // f = 1: exact
       planned.push_back(d);
       desired.push_back(d);
     }

@@ -18,12 +18,19 @@ struct Seen {
   const Track* planned = nullptr;  // MEVs with a message: their broadcast trajectories
   const Track* desired = nullptr;
   std::optional<double> importance;  // MEVs: K from their message; none, no message
+  int lane = 0;                      // the lane it was sensed in (lane priority, issue 17)
 };
+
+// Issue 17, IV.C.2's lane priority: the factor on a receiver's weights for a sender's
+// planned and desired trajectories. Lane 0 (lowest y) is the legal slow lane, whose vehicles brake
+// most readily: a receiver gives way (1 + p) times as strongly to a sender in a higher
+// lane, and 1 / (1 + p) times to one in a lower lane; 1 in the same lane or with p = 0.
+double lane_priority_factor(int receiver_lane, int sender_lane, double lane_priority);
 
 // Fills `planned` and `desired` (cleared first, reused without allocating once sized)
 // for the vehicle at `self` among `seen` (its own entry is skipped). MEVs without a
 // message yet (step 0) are not avoided.
-void opponents_for(std::span<const Seen> seen, std::size_t self, const Weights& w, std::vector<Opponent>& planned,
-                   std::vector<Opponent>& desired);
+void opponents_for(std::span<const Seen> seen, std::size_t self, const Weights& w, double lane_priority,
+                   std::vector<Opponent>& planned, std::vector<Opponent>& desired);
 
 }  // namespace dvp::sim::cost

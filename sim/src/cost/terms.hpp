@@ -66,6 +66,7 @@ struct OwnSums {
   double long_jerk = 0.0, forward_accel = 0.0, lat_jerk = 0.0;
   double progress_prev_vx = 0.0, progress_lost = 0.0;  // III.F: the x-velocity before the next point
   double lane_keeping = 0.0, road_keeping = 0.0;
+  double stickiness = 0.0;
   int violations = 0;
 };
 // III.I's limits (weights.toml's max_forward_accel, max_braking_decel, min_speed, max_yaw_rate).
@@ -97,6 +98,12 @@ inline void add_road_keeping(OwnSums& s, const TrajectoryPoint& p, double lo, do
   const double e = std::max(0.0, lo - p.state.y) + std::max(0.0, p.state.y - hi);
   s.road_keeping += e * e;
 }
+// Issue 17 (IV.C.2's "stickiness"): q is the point of the vehicle's own previous plan at
+// the same time.
+inline void add_stickiness(OwnSums& s, const TrajectoryPoint& p, const TrackPoint& q) {
+  const double dx = p.state.x - q.x, dy = p.state.y - q.y;
+  s.stickiness += dx * dx + dy * dy;
+}
 inline void add_violation(OwnSums& s, const TrajectoryPoint& p, const ConstraintLimits& l) {
   const auto& v = p.state;
   s.violations += (v.accel > l.max_forward_accel || v.accel < -l.max_braking_decel || v.speed < l.min_speed ||
@@ -117,6 +124,11 @@ double lane_keeping(std::span<const TrajectoryPoint> own, const Road& road, doub
 // III.H: weight * sum e^2 with e how far y is beyond [y_min + w/2, y_max - w/2]
 // (width only, not orientation).
 double road_keeping(std::span<const TrajectoryPoint> own, const Road& road, double width_m, double weight);
+
+// Issue 17, IV.C.2's memory of the trajectory chosen at the previous step:
+// weight * sum_i |p_i - q_i|^2 with q_i the vehicle's own previous trajectory of the same
+// mode, time-aligned to this plan's points (m^2).
+double stickiness(std::span<const TrajectoryPoint> own, const Track& previous, double weight);
 
 // III.I: weight for every point that breaks any limit.
 double constraints(std::span<const TrajectoryPoint> own, const ConstraintLimits& limits, double weight);

@@ -120,6 +120,7 @@ double total(const CostContext& c, std::span<const Controls> blocks, CostScratch
   }
   const ConstraintLimits limits{w.max_forward_accel, w.max_braking_decel, w.min_speed, w.max_yaw_rate};
   const double road_lo = c.road.y_min_m() + c.width_m / 2, road_hi = c.road.y_max_m() - c.width_m / 2;
+  const Track* previous = c.stickiness > 0.0 ? c.previous : nullptr;
   for (std::size_t i = from; i < n; ++i) {
     const TrajectoryPoint& p = own[i];
     add_long_jerk(o, p);
@@ -129,12 +130,15 @@ double total(const CostContext& c, std::span<const Controls> blocks, CostScratch
     add_lane_keeping(o, p, c.road);
     add_road_keeping(o, p, road_lo, road_hi);
     add_violation(o, p, limits);
+    if (previous) add_stickiness(o, p, previous->points[i]);
     s.own[i] = o;
   }
   // Term by term in the order and with the expressions of terms.hpp's functions.
   double sum = w.long_jerk * o.long_jerk + w.forward_accel * o.forward_accel + w.lat_jerk * o.lat_jerk +
                w.progress * o.progress_lost / c.prediction.dt_s + w.lane_keeping * o.lane_keeping +
                w.road_keeping * o.road_keeping + w.constraint_violation * o.violations;
+  // Off (the paper's cost), nothing is added, so the sum keeps its bits.
+  if (previous) sum += c.stickiness * o.stickiness;
 
   // The opponents that may contribute, marked, then visited in their order (the sum's).
   const Bounds box =

@@ -27,6 +27,10 @@ struct CostContext {
   Road road;
   Weights weights;
   std::span<const Opponent> opponents;
+  // Issue 17's stickiness: the vehicle's own previous trajectory of this mode on this
+  // plan's time grid (none at step 0), and its weight.
+  const Track* previous = nullptr;
+  double stickiness = 0.0;
 };
 
 // What one optimisation keeps between candidates (issue 14), reused without allocating

@@ -38,6 +38,12 @@ struct MevOutcome {
   int start_lane = 0;
   int end_lane = 0;
   bool collided = false;
+  // IV.C.2's oscillation (issue 17): how often its broadcast plan switched between
+  // changing lane (the planned trajectory ends in another lane than the vehicle is in)
+  // and keeping it (braking or carrying on), over consecutive steps.
+  int plan_flips = 0;
+  // It ends ahead of every HDV that started ahead of it (it got past what was in its way).
+  bool passed = false;
   bool changed_lane() const { return start_lane != end_lane; }
 };
 
@@ -52,7 +58,17 @@ struct RunMetrics {
   Separation min_separation;
   std::vector<MevOutcome> mev;  // scenario order
   int lane_changes = 0;         // MEVs whose lane at the end differs from the start
+  int max_plan_flips = 0;       // over MEVs
+  int mevs_passed = 0;
+  // V2V loss (issue 17): broadcasts sent to a cooperating receiver, and those lost.
+  long messages = 0;
+  long lost_messages = 0;
 };
+
+// Per step, whether `mev`'s planned trajectory ends in another lane than it is in (0 for
+// a step without a plan); and the number of changes between consecutive steps.
+std::vector<bool> lane_change_plans(const sim::RunRecord& run, std::size_t mev);
+int plan_flips(const std::vector<bool>& plans);
 
 // Throws InputError if the record has no steps or vehicles change between steps.
 RunMetrics compute_metrics(const sim::RunRecord& run);

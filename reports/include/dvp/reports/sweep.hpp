@@ -28,6 +28,11 @@ struct SweepRow {
   double min_gap_m = 0.0;                  // metrics min separation (+inf: no pair)
   std::optional<double> mean_speed_kept;   // mean over MEVs of final / initial speed
   int lane_changes = 0;
+  // Issue 17: the most plan flips of any MEV (metrics.hpp), the MEVs that got past the
+  // HDVs ahead of them, and the broadcasts the V2V link lost.
+  int max_plan_flips = 0;
+  int mevs_passed = 0;
+  long lost_messages = 0;
   double wall_s = 0.0;
   bool mev_collided() const { return mev_collisions > 0; }
   friend bool operator==(const SweepRow&, const SweepRow&) = default;
@@ -79,7 +84,8 @@ SweepSummary summarize_sweep(const std::string& name, const std::vector<std::str
 
 inline constexpr const char* kSweepCsvHeader =
     "scenario,variant,mevs,hdvs,collisions,mev_collisions,collision_cost,halting_cost,score,min_gap_m,"
-    "mean_speed_kept,lane_changes,avoidable_collisions,mev_mev_collisions,other_mev_collisions,wall_s";
+    "mean_speed_kept,lane_changes,avoidable_collisions,mev_mev_collisions,other_mev_collisions,max_plan_flips,"
+    "mevs_passed,lost_messages,wall_s";
 
 // Header and one line per row, in the order given; numbers shortest round-trip.
 std::string sweep_csv(const std::vector<SweepRow>& rows);

@@ -16,7 +16,7 @@ struct BehaviourCheck {
 };
 
 // Checks for the use-case the run's scenario name belongs to (fig1_two_mevs[_full],
-// fig2_..., fig3_..., fig4_..., fig5_race_symmetric, fig5_race_offset_5m); empty for
+// fig2_..., fig3_..., fig4_..., fig5_race_symmetric, fig5_race_offset_5m, and issue 17's fig5_race_symmetric_mitigated); empty for
 // any other scenario.
 std::vector<BehaviourCheck> paper_checks(const RunRecord& run);
 

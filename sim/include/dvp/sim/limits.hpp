@@ -36,6 +36,11 @@ inline constexpr Range kYawRateRadps{-10.0, 10.0};
 // Views (figures, videos): road metres, any window on the road and its surroundings.
 inline constexpr Range kViewM{-1e5, 1e5};
 
+// V2V faults ([v2v], issue 17): delays and ages in steps, loss a probability.
+inline constexpr Range kLatencySteps{1, 100};
+inline constexpr Range kTimeoutSteps{1, 1000};
+inline constexpr Range kLoss{0.0, 1.0};
+
 // Weights (III): finite and non-negative; the cost terms multiply them by squared speeds
 // and reciprocal squared distances, so 1e9 keeps every total far from overflow.
 inline constexpr Range kWeight{0.0, 1e9};

@@ -21,6 +21,16 @@ struct PlannerSettings {
   // deceleration it reaches by the end of the current control period, m/s^2; 0 = off
   // (the paper's two runs only).
   double brake_start_decel = 0.0;
+  // The remedies IV.C.2 proposes for the symmetric race (issue 17), all 0 = off:
+  // noise: each Twiddle start is perturbed by a uniform draw in [-noise, +noise]
+  //   optimiser units per variable, seeded by the scenario's seed, the step and the vehicle;
+  // stickiness: weight on the squared distance (m^2) from the trajectory of the same mode
+  //   this vehicle itself planned at the previous step, time-aligned (cost/stickiness.cpp);
+  // lane_priority: p in cost::lane_priority_factor, the weight a receiver gives another
+  //   MEV's trajectories by their lanes (lane 0, the legal "slow" lane, gives way).
+  double noise = 0.0;
+  double stickiness = 0.0;
+  double lane_priority = 0.0;
   friend bool operator==(const PlannerSettings&, const PlannerSettings&) = default;
 };
 
@@ -35,6 +45,9 @@ void for_each_planner_setting(P& p, F&& f) {
   f("shrink", p.shrink);
   f("max_evaluations", p.max_evaluations);
   f("brake_start_decel", p.brake_start_decel);
+  f("noise", p.noise);
+  f("stickiness", p.stickiness);
+  f("lane_priority", p.lane_priority);
 }
 
 }  // namespace dvp::sim

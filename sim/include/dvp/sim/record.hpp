@@ -37,6 +37,9 @@ struct VehicleRecord {
   // HDVs only, from step 1: where every MEV's planner predicted it this step (II.F, from
   // its state sensed one step earlier), so a picture shows what the planners used.
   std::optional<std::vector<Point>> forecast;
+  // MEVs, under V2V loss (issue 17): the receivers that lost this step's broadcast, in
+  // scenario order (written only when some did).
+  std::vector<std::string> lost_by;
   friend bool operator==(const VehicleRecord&, const VehicleRecord&) = default;
 };
 

@@ -65,6 +65,20 @@ struct View {
   friend bool operator==(const View&, const View&) = default;
 };
 
+// The V2V link (I.B, II.E; issue 17's faults). The paper's link delivers every broadcast
+// exactly one step later. Here a broadcast made at step k reaches a receiver at step
+// k + latency_steps, unless it is lost (probability `loss`, drawn per sender, receiver and
+// step from the scenario's seed). A receiver uses the newest message it has, aged and
+// resampled to its own prediction times; once that is older than `timeout_steps` (or
+// before any arrives) it perceives the sender as it does an HDV (II.F: the forecast from
+// its state sensed one step earlier).
+struct V2v {
+  int latency_steps = 1;
+  double loss = 0.0;
+  int timeout_steps = 10;
+  friend bool operator==(const V2v&, const V2v&) = default;
+};
+
 struct VehicleSetup {
   VehicleSpec spec;
   VehicleState initial;
@@ -87,6 +101,7 @@ struct Scenario {
   Prediction prediction;
   Weights weights = default_weights();
   PlannerSettings planner = default_planner();
+  V2v v2v;
   std::optional<View> view;
   std::vector<VehicleSetup> vehicles;
   std::vector<std::string> overrides;  // the `--set PATH=VALUE`s applied, in order
