@@ -4,3 +4,11 @@ add_library(dvp_base INTERFACE)
 add_library(dvp::base ALIAS dvp_base)
 target_include_directories(dvp_base INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dvp_base INTERFACE fmt::fmt)
+
+# dvp_plugin: finds and opens the plugins (plugin.hpp). They are all written to
+# DVP_PLUGIN_DIR, the dvp executable's folder in the build tree.
+set(DVP_PLUGIN_DIR ${PROJECT_BINARY_DIR}/cli CACHE INTERNAL "Where the plugins are built (beside dvp)")
+add_library(dvp_plugin STATIC src/plugin.cpp)
+add_library(dvp::plugin ALIAS dvp_plugin)
+target_link_libraries(dvp_plugin PUBLIC dvp::base PRIVATE dvp_options fmt::fmt ${CMAKE_DL_LIBS})
+target_compile_definitions(dvp_plugin PRIVATE DVP_PLUGIN_DIR="${DVP_PLUGIN_DIR}")

@@ -31,7 +31,7 @@ void add_frames_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->output,
                   "Folder to write the frames into (created if missing)")
       ->required();
-  cmd->add_option("--backend", args->backend, "cairo or gl (OSMesa)")->capture_default_str();
+  cmd->add_option("--backend", args->backend, "cairo or gl (Mesa llvmpipe through EGL or OSMesa)")->capture_default_str();
   cmd->add_option("--size", args->size, "Frame WIDTHxHEIGHT in pixels (--camera follow keeps the width only)")
       ->capture_default_str();
   add_camera_options(*cmd, args->camera, args->view);

@@ -10,8 +10,10 @@
 
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/base/printable.hpp"
 #include "dvp/render/compose.hpp"
 #include "dvp/render/frame.hpp"
+#include "dvp/render/gl_backend.hpp"
 #include "dvp/render/output.hpp"
 #include "dvp/sim/record.hpp"
 #include "frame_args.hpp"
@@ -30,7 +32,7 @@ void add_render_command(CLI::App& app) {
   auto args = std::make_shared<Args>();
   cmd->add_option("run", args->run, "Run record (run.json)")->required();
   cmd->add_option("--step", args->step, "Step to draw (0-based)")->required()->check(whole_number(0));
-  cmd->add_option("--backend", args->backend, "cairo (PNG/SVG/PDF) or gl (OSMesa, PNG)")
+  cmd->add_option("--backend", args->backend, "cairo (PNG/SVG/PDF) or gl (PNG; Mesa llvmpipe through EGL or OSMesa)")
       ->capture_default_str();
   cmd->add_option("--size", args->size, "Canvas WIDTHxHEIGHT in pixels (points for SVG/PDF)")
       ->capture_default_str();
@@ -55,6 +57,11 @@ void add_render_command(CLI::App& app) {
     }
     const render::Scene scene = render::compose(run, args->step, render::style_for(options));
     render::write_scene(scene, args->output, backend);
+    // Which GL provider drew it (EGL or OSMesa, the driver and its version): a GL frame
+    // differs with the driver, so the user is told what made this one.
+    if (backend == render::Backend::kGl) {
+      fmt::print("{}: drawn by {}\n", escape_control(args->output), escape_control(render::gl_provider_description()));
+    }
   });
 }
 

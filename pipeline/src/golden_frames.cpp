@@ -84,6 +84,7 @@ golden::Versions machine_versions() {
     v["freetype"] = "unknown";
   }
   v["mesa"] = DVP_MESA_VERSION;
+  v["gl_provider"] = render::gl_provider();  // egl or osmesa: both llvmpipe, recorded all the same
   const std::filesystem::path font = DVP_FONT_FILE;
   v["font"] = font.filename().string();
   try {

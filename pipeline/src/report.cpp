@@ -19,6 +19,7 @@
 #include "dvp/pipeline/golden_frames.hpp"
 #include "dvp/render/cairo_backend.hpp"
 #include "dvp/render/compose.hpp"
+#include "dvp/render/gl_backend.hpp"
 #include "dvp/render/hud.hpp"
 #include "dvp/render/paper_figures.hpp"
 #include "dvp/render/png.hpp"
@@ -419,6 +420,10 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
   // Renderer libraries and the font (what golden/baselines/VERSIONS records).
   for (const auto& [lib, version] : pipeline::machine_versions())
     out.totals.versions.emplace_back(lib, version);
+  // What drew the GL frames (the golden GL cases, or every frame with --backend gl).
+  if (options.backend == render::Backend::kGl || options.golden) {
+    out.totals.versions.emplace_back("GL provider", render::gl_provider_description());
+  }
   out.totals.versions.emplace_back("FFmpeg", reports::libav_versions());
   out.totals.versions.emplace_back(
       "video encoder",

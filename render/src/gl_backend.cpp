@@ -1,8 +1,8 @@
 // OpenGL backend: tessellates the Scene's primitives into triangles on the CPU (strokes
 // as quads with round caps and joins, so no reliance on wide-line support), draws them
 // with the fixed-function pipeline into a multisampled, supersampled framebuffer
-// object, resolves, reads back and box-filters to the scene size. Context creation is
-// in gl_context_osmesa.cpp only.
+// object, resolves, reads back and box-filters to the scene size. Built into each GL
+// provider plugin (gl_plugin.hpp); context creation is in gl_context_*.cpp only.
 #define GL_GLEXT_PROTOTYPES 1
 #include "dvp/render/gl_backend.hpp"
 
@@ -21,6 +21,7 @@
 #include "dvp/base/error.hpp"
 #include "font.hpp"
 #include "gl_context.hpp"
+#include "gl_plugin.hpp"
 
 namespace dvp::render {
 namespace {
@@ -344,7 +345,7 @@ Image read_back(const Scene& scene, const GlState& st, int ss, int W, int H) {
 
 }  // namespace
 
-Image draw_gl(const Scene& scene, const GlOptions& options) {
+Image draw_in_gl_context(const Scene& scene, const GlOptions& options) {
   if (scene.width_px <= 0 || scene.height_px <= 0) throw std::invalid_argument("draw_gl: empty scene size");
   const int ss = std::max(1, options.supersample);
   const int W = scene.width_px * ss, H = scene.height_px * ss;
@@ -360,4 +361,21 @@ Image draw_gl(const Scene& scene, const GlOptions& options) {
   return read_back(scene, st, ss, W, H);
 }
 
+std::string describe_gl_context() {
+  GlState& st = state();
+  if (!st.context) st.prepare(16, 16, 0);
+  st.context->make_current(16, 16);
+  const auto text = [](GLenum name) {
+    const auto* s = reinterpret_cast<const char*>(glGetString(name));
+    return std::string(s != nullptr ? s : "?");
+  };
+  return fmt::format("{}: {}, OpenGL {}", GlContext::provider(), text(GL_RENDERER), text(GL_VERSION));
+}
+
 }  // namespace dvp::render
+
+extern "C" const dvp::render::GlPlugin* dvp_gl_plugin() {
+  static const dvp::render::GlPlugin plugin{dvp::render::kGlPluginAbi, dvp::render::draw_in_gl_context,
+                                            dvp::render::describe_gl_context};
+  return &plugin;
+}

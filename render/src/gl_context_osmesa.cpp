@@ -45,5 +45,6 @@ class OsMesaContext final : public GlContext {
 }  // namespace
 
 std::unique_ptr<GlContext> GlContext::create() { return std::make_unique<OsMesaContext>(); }
+const char* GlContext::provider() { return "OSMesa"; }
 
 }  // namespace dvp::render

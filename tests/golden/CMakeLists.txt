@@ -15,3 +15,12 @@ dvp_add_test(NAME dvp_golden_suite
 target_compile_definitions(dvp_golden_suite PRIVATE DVP_GOLDEN_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden-out")
 # The test list comes from the manifest: rebuild (and so re-discover) when it changes.
 set_property(SOURCE golden_suite_test.cpp APPEND PROPERTY OBJECT_DEPENDS ${PROJECT_SOURCE_DIR}/golden/manifest.toml)
+
+# The GL golden cases again with each GL provider other than the build's default, so
+# EGL and OSMesa both match the baselines.
+foreach(provider ${DVP_GL_PROVIDERS})
+  if(NOT provider STREQUAL DVP_GL_DEFAULT_PROVIDER)
+    add_test(NAME dvp_golden_gl_${provider} COMMAND dvp_golden_suite --gtest_filter=Manifest/GoldenCaseTest.*/gl_*)
+    set_tests_properties(dvp_golden_gl_${provider} PROPERTIES ENVIRONMENT DVP_GL_PROVIDER=${provider} LABELS golden)
+  endif()
+endforeach()

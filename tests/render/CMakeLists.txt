@@ -18,3 +18,12 @@ dvp_add_test(NAME dvp_render_cli_tests
   LABELS unit)
 target_compile_definitions(dvp_render_cli_tests PRIVATE DVP_CLI="$<TARGET_FILE:dvp>")
 add_dependencies(dvp_render_cli_tests dvp)
+
+# Every GL provider the build has passes the same GL tests: the default one above, each
+# other one here (DVP_GL_PROVIDER picks it; render/src/gl_loader.cpp).
+foreach(provider ${DVP_GL_PROVIDERS})
+  if(NOT provider STREQUAL DVP_GL_DEFAULT_PROVIDER)
+    add_test(NAME dvp_render_gl_${provider} COMMAND dvp_render_tests --gtest_filter=GlBackend.*:BackendsAgree.*)
+    set_tests_properties(dvp_render_gl_${provider} PROPERTIES ENVIRONMENT DVP_GL_PROVIDER=${provider} LABELS unit)
+  endif()
+endforeach()
