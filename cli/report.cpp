@@ -94,7 +94,7 @@ void add_report_command(CLI::App& app) {
     std::vector<std::string> scenarios;
     std::string output = "out/report", backend = "cairo", size = "1280x480", preset = "medium", camera = "follow",
                 view;
-    int jobs = 0, fps = 25, crf = 18;
+    int jobs = 0, fps = 25, crf = 18, threads = 0;
     std::string manifest;  // default: the tree's (tree_in_use)
     bool webm = false, no_golden = false, no_non_cooperative = false, verbose = false;
     ScenarioArgs scenario_args;
@@ -112,7 +112,7 @@ void add_report_command(CLI::App& app) {
   cmd->add_option("--size", args->size, "Video frame WIDTHxHEIGHT in pixels (--camera follow keeps the width only)")
       ->capture_default_str();
   add_camera_options(*cmd, args->camera, args->view);
-  cmd->add_option("--backend", args->backend, "cairo or gl (OSMesa)")->capture_default_str();
+  cmd->add_option("--backend", args->backend, "cairo or gl (Mesa llvmpipe through EGL or OSMesa)")->capture_default_str();
   cmd->add_option("--fps", args->fps, "Video frames per second")
       ->check(whole_number(1, 1000))
       ->capture_default_str();
@@ -120,6 +120,10 @@ void add_report_command(CLI::App& app) {
       ->check(whole_number(0, 51))
       ->capture_default_str();
   cmd->add_option("--preset", args->preset, "x264 preset")->capture_default_str();
+  cmd->add_option("--threads", args->threads,
+                  "Threads of each video encoder, 0 = one per core (the bytes depend on the count)")
+      ->check(whole_number(0, reports::kMaxEncoderThreads))
+      ->capture_default_str();
   cmd->add_flag("--webm", args->webm, "Also encode VP9/WebM as a second <source>");
   cmd->add_option("--manifest", args->manifest,
                  "Golden manifest to check the use-cases against (default: golden/manifest.toml of the checkout "
@@ -148,6 +152,7 @@ void add_report_command(CLI::App& app) {
     options.video.fps = args->fps;
     options.video.crf = args->crf;
     options.video.preset = args->preset;
+    options.video.threads = args->threads;
     options.webm = args->webm;
     options.non_cooperative = !args->no_non_cooperative;
     options.load = args->scenario_args.load_options();

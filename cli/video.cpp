@@ -28,6 +28,7 @@ void add_video_command(CLI::App& app) {
     std::string run, output, backend = "cairo", size = "1280x480", preset = "medium", camera = "follow", view;
     int fps = 25;
     int crf = 18;
+    int threads = 0;
     bool verbose = false;
   };
   auto args = std::make_shared<Args>();
@@ -43,11 +44,15 @@ void add_video_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--preset", args->preset, "x264 preset (ultrafast .. veryslow)")
       ->capture_default_str();
-  cmd->add_option("--backend", args->backend, "cairo or gl (OSMesa)")->capture_default_str();
+  cmd->add_option("--backend", args->backend, "cairo or gl (Mesa llvmpipe through EGL or OSMesa)")->capture_default_str();
   cmd->add_option("--size", args->size,
                   "Frame WIDTHxHEIGHT in pixels (odd sizes are padded; --camera follow keeps the width only)")
       ->capture_default_str();
   add_camera_options(*cmd, args->camera, args->view);
+  cmd->add_option("--threads", args->threads,
+                  "Encoder threads, 0 = one per core (the bytes depend on the count, not on the run)")
+      ->check(whole_number(0, reports::kMaxEncoderThreads))
+      ->capture_default_str();
   cmd->add_flag("--verbose", args->verbose, "Show the encoder's (libav*, libx264) own log on stderr");
   cmd->callback([args] {
     reports::set_libav_logging(args->verbose);
@@ -63,6 +68,7 @@ void add_video_command(CLI::App& app) {
     options.fps = args->fps;
     options.crf = args->crf;
     options.preset = args->preset;
+    options.threads = args->threads;
     reports::validate(options);
     render::FrameOptions frame;
     parse_frame_size(args->size, frame.width_px, frame.height_px);

@@ -248,6 +248,27 @@ TEST(VideoWriter, IdenticalInputGivesIdenticalBytes) {
   fs::remove_all(dir);
 }
 
+// x264's frame threads are deterministic for a fixed thread count (video_writer.hpp):
+// the same frames on the same count give the same bytes, whichever count it is and
+// however the threads were scheduled (the machine's load differs between the runs).
+TEST(VideoWriter, IdenticalInputGivesIdenticalBytesAtEachThreadCount) {
+  const fs::path dir = fresh_dir("thread-determinism");
+  for (const int threads : {1, 2, 4}) {
+    VideoOptions options;
+    options.threads = threads;
+    options.preset = "veryfast";
+    const std::string n = std::to_string(threads);
+    encode(dir / ("a" + n + ".mp4"), 320, 240, 40, options);
+    encode(dir / ("b" + n + ".mp4"), 320, 240, 40, options);
+    const std::string a = slurp(dir / ("a" + n + ".mp4"));
+    ASSERT_FALSE(a.empty());
+    EXPECT_TRUE(a == slurp(dir / ("b" + n + ".mp4"))) << threads << " threads";
+  }
+  // The count is in effect: x264's frame threads change the bitstream.
+  EXPECT_FALSE(slurp(dir / "a1.mp4") == slurp(dir / "a4.mp4"));
+  fs::remove_all(dir);
+}
+
 TEST(VideoWriter, WebmVp9IsValid) {
   if (!dvp::reports::encoder_available(VideoCodec::kVp9))
     GTEST_SKIP() << "no libvpx-vp9 in this libavcodec";

@@ -5,8 +5,20 @@
 // folder and renamed over the target by close(); if anything fails, or the writer is
 // destroyed without close(), the temporary file is removed and nothing is left behind.
 //
-// Determinism: the encoder runs single-threaded with bit-exact flags and the muxer writes
-// no creation time, so identical frames give byte-identical files on the same build.
+// The codec libraries live in a plugin beside dvp (libdvp_video.so), opened on the first
+// video; a missing plugin is an InputError naming it.
+//
+// Threads and determinism: x264 runs frame threads (each thread encodes a whole frame,
+// staggered one motion-search band behind the frame it references) and lets the caller
+// go on drawing the next frame meanwhile. x264 is deterministic for a fixed number of
+// threads (its --non-deterministic switch is off): the thread count changes the bytes
+// (each thread's reference rows and the rate control's delayed feedback depend on it),
+// the run does not. Sliced threads would cut each frame into one slice per thread,
+// again fixed by the count, at a higher bit rate for the same quality and less speed.
+// So identical frames with the same VideoOptions::threads (and build) give
+// byte-identical files; the default, one thread per core, gives the same bytes on any
+// machine with that many cores. VP9 (libvpx) encodes tile columns on the threads, also
+// fixed by the count. The muxer writes no creation time.
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -28,7 +40,14 @@ struct VideoOptions {
   int crf = 18;
   // x264 preset (speed/size trade-off); ignored for VP9.
   std::string preset = "medium";
+  // Encoder threads; 0 is one per core (std::thread::hardware_concurrency, at most
+  // kMaxEncoderThreads). The bytes of a video depend on this count (see above).
+  int threads = 0;
 };
+
+inline constexpr int kMaxEncoderThreads = 16;
+// The thread count `options` asks for, 0 resolved to the number of cores.
+int encoder_threads(const VideoOptions& options);
 
 // Throws InputError for bad options (fps <= 0, crf out of range, a preset x264 does not
 // have).
