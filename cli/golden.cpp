@@ -74,8 +74,14 @@ void add_golden_diff(CLI::App& golden_cmd) {
     if (!args->output.empty() && std::filesystem::path(args->output).extension() != ".png") {
       throw InputError(args->output, "-o must name a .png file (the diff image is a PNG)");
     }
-    const render::Image a = render::read_png(args->a);
-    const render::Image b = render::read_png(args->b);
+    // Byte-identical files hold identical pixels: the first is decoded (so every check
+    // on it runs) and stands for both, which halves the work of the common case.
+    const std::string a_bytes = render::read_png_bytes(args->a);
+    const std::string b_bytes = render::read_png_bytes(args->b);
+    const render::Image a = render::decode_png(a_bytes, args->a);
+    const std::optional<render::Image> b_decoded =
+        b_bytes == a_bytes ? std::nullopt : std::optional<render::Image>(render::decode_png(b_bytes, args->b));
+    const render::Image& b = b_decoded ? *b_decoded : a;
     golden::Diff diff;
     try {
       diff = golden::compare(b, a, options);

@@ -5,9 +5,11 @@
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <thread>
 #include <vector>
@@ -199,6 +201,23 @@ TEST_F(CliOutputs, GoldenDiffWritesOnlyPngNames) {
   EXPECT_FALSE(fs::exists(dir_ / "diff.jpg"));
   EXPECT_EQ(run_dvp({"golden", "diff", png, png, "-o", path("diff.png")}).code, 0);
   EXPECT_TRUE(fs::is_regular_file(dir_ / "diff.png"));
+}
+
+// Byte-identical files are decoded once (cli/golden.cpp): still checked, still compared.
+TEST_F(CliOutputs, GoldenDiffOfIdenticalFilesStillChecksThem) {
+  const std::string png = DVP_SOURCE_DIR "/golden/baselines/cairo/fig1_two_mevs/step-0000.png";
+  const DvpResult same = run_dvp({"golden", "diff", png, png});
+  EXPECT_EQ(same.code, 0) << same.err;
+  EXPECT_NE(same.out.find("0 mismatched pixels"), std::string::npos) << same.out;
+  EXPECT_NE(same.out.find(", identical"), std::string::npos) << same.out;
+  std::ifstream in(png, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x55);  // inside IDAT: bad CRC
+  std::ofstream(dir_ / "bad.png", std::ios::binary) << bytes;
+  const DvpResult bad = run_dvp({"golden", "diff", path("bad.png"), path("bad.png")});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.err.rfind("dvp: " + path("bad.png") + ": corrupt PNG file", 0), 0u) << bad.err;
+  EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1);
 }
 
 TEST_F(CliOutputs, GoldenCheckIntoAFileIsOneLine) {

@@ -19,6 +19,9 @@
 namespace dvp::render {
 
 Image read_png(const std::filesystem::path& file);
+// The file's bytes, not yet checked (read_png is decode_png of them); InputError as
+// read_png for a missing or unreadable file.
+std::string read_png_bytes(const std::filesystem::path& file);
 
 // Decodes PNG bytes already in memory; `name` is used in error messages.
 Image decode_png(std::string_view bytes, const std::string& name);
