@@ -1,5 +1,5 @@
 // Frame drawing time (issue 4): compose + draw one step of a run at 1600x600 with the
-// Cairo and the GL (OSMesa/llvmpipe) backends, frame into an RGBA Image in memory (no
+// Cairo and the GL (llvmpipe through EGL or OSMesa) backends, frame into an RGBA Image in memory (no
 // file encoding). bench/peers/render_side_by_side.sh runs this and matplotlib (Agg)
 // drawing the same frame from the same run.json in one go.
 //
@@ -83,16 +83,44 @@ int main(int argc, char** argv) {
     fmt::print("primitives {}\n", scene.items.size());
 
     const Timing compose = time_it(repeat, [&] { (void)dvp::render::compose(run, step, style); });
-    const Timing cairo = time_it(
-        repeat, [&] { (void)dvp::render::draw_cairo(dvp::render::compose(run, step, style)); });
-    const Timing gl = time_it(
-        repeat, [&] { (void)dvp::render::draw_gl(dvp::render::compose(run, step, style)); });
     auto line = [&](const char* tool, const char* what, Timing t) {
       fmt::print("{}\t{}\t{:.3f}\t{:.3f}\t{}\n", tool, what, t.median_ms, t.min_ms, repeat);
     };
     line("dvp", "compose", compose);
-    line("dvp-cairo", "compose+draw", cairo);
-    line("dvp-gl", "compose+draw", gl);
+    // Interleaved in each repeat, so load from other processes hits all alike. Beside
+    // the default GL frame (4x MSAA): the same frame without multisampling (what MSAA
+    // costs) and a frame with the background only (the fixed cost of a frame: clear,
+    // resolve, read back), which say where the GL time goes.
+    dvp::render::Scene empty = scene;
+    empty.items.clear();
+    std::vector<double> cairo_ms, gl_ms, gl_noaa_ms, gl_empty_ms, ratio;
+    const auto ms_of = [](auto&& f) {
+      const auto t0 = std::chrono::steady_clock::now();
+      f();
+      return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    };
+    (void)dvp::render::draw_gl(scene);  // warm-up: context, framebuffers, font faces
+    (void)dvp::render::draw_gl(scene, dvp::render::GlOptions{1, 0});
+    for (int i = 0; i < repeat; ++i) {
+      cairo_ms.push_back(ms_of([&] { (void)dvp::render::draw_cairo(dvp::render::compose(run, step, style)); }));
+      gl_ms.push_back(ms_of([&] { (void)dvp::render::draw_gl(dvp::render::compose(run, step, style)); }));
+      gl_noaa_ms.push_back(ms_of([&] {
+        (void)dvp::render::draw_gl(dvp::render::compose(run, step, style), dvp::render::GlOptions{1, 0});
+      }));
+      gl_empty_ms.push_back(ms_of([&] { (void)dvp::render::draw_gl(empty); }));
+      ratio.push_back(gl_ms.back() / cairo_ms.back());
+    }
+    const auto summary = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      const std::size_t n = v.size();
+      return Timing{n % 2 == 1 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2.0, v.front()};
+    };
+    line("dvp-cairo", "compose+draw", summary(cairo_ms));
+    line("dvp-gl", "compose+draw", summary(gl_ms));
+    line("dvp-gl", "compose+draw, no MSAA", summary(gl_noaa_ms));
+    line("dvp-gl", "background only (clear, resolve, read back)", summary(gl_empty_ms));
+    line("dvp-gl/cairo", "ratio (target <= 2)", summary(ratio));
+    fmt::print("gl provider\t{}\n", dvp::render::gl_provider_description());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dvp_bench_render: %s\n", e.what());
     return 2;

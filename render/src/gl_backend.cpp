@@ -314,11 +314,29 @@ Image read_back(const Scene& scene, const GlState& st, int ss, int W, int H) {
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, st.resolve_fbo);
   glBlitFramebuffer(0, 0, W, H, 0, 0, W, H, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, st.resolve_fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  if (ss == 1) {
+    // No filter to apply: read straight into the image and put the rows in top-down
+    // order in place. The general loop below cost more than the drawing at 1600x600
+    // (a division per channel per pixel); this is a memcpy-speed pass.
+    Image out(scene.width_px, scene.height_px);
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (const GLenum err = glGetError(); err != GL_NO_ERROR) {
+      throw std::runtime_error(fmt::format("GL: error 0x{:x} while drawing", static_cast<unsigned>(err)));
+    }
+    const std::size_t row = static_cast<std::size_t>(W) * 4;
+    for (int top = 0, bottom = H - 1; top < bottom; ++top, --bottom) {
+      std::swap_ranges(out.rgba.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(top)),
+                       out.rgba.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(top + 1)),
+                       out.rgba.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(bottom)));
+    }
+    return out;
+  }
   // Reused per thread: a fresh 15 MB buffer per frame costs more in page faults than
   // reading it back.
   thread_local std::vector<std::uint8_t> fb;
   fb.resize(static_cast<std::size_t>(W) * H * 4);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, fb.data());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (const GLenum err = glGetError(); err != GL_NO_ERROR) {
