@@ -358,6 +358,14 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
 
   std::vector<std::optional<UseCaseResult>> results(scenarios.size());
   std::vector<std::exception_ptr> errors(scenarios.size());
+  // Longest first (steps, the frames to draw and encode, are most of a use-case's cost):
+  // the last use-case to start is then a short one, and the jobs finish together. Pages
+  // are filed by index, so the order changes the wall time only.
+  std::vector<std::size_t> order(scenarios.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return scenarios[a].steps() > scenarios[b].steps();
+  });
   std::atomic<int> next{0};
   std::atomic<bool> stop{false};
   const int jobs = std::min(options.jobs, total);
@@ -365,9 +373,10 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
   sim_options.threads = jobs > 1 ? 1 : 0;  // use-cases already occupy the cores
   auto worker = [&] {
     for (;;) {
-      const int i = next++;
-      if (i >= total || stop) return;
-      const auto idx = static_cast<std::size_t>(i);
+      const int n = next++;
+      if (n >= total || stop) return;
+      const std::size_t idx = order[static_cast<std::size_t>(n)];
+      const int i = static_cast<int>(idx);
       try {
         emit(i, "simulate", 0.0);
         const auto t0 = Clock::now();
