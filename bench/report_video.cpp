@@ -6,7 +6,12 @@
 //      then run the ffmpeg command line on them with the same codec settings
 //      (libx264, crf 18, preset medium, yuv420p, 25 fps), once single-threaded like A
 //      and once with ffmpeg's default threads;
-//   C  the wall time of `dvp report` on the built-in suite with --jobs 1 and --jobs 2.
+//   C  the wall time of `dvp report` on the built-in suite with --jobs 1 and --jobs 2;
+//   D  per x264 preset (medium, the default, and veryfast): dvp's render+encode in
+//      memory (VideoWriter, one encoder thread per core), the same frames pre-rendered
+//      and pushed (encode alone), and ffmpeg's libx264 alone on the same frames
+//      pre-rendered as raw yuv420p (default threads), interleaved in each repeat, with
+//      frames/s, file sizes and dvp / ffmpeg ratios.
 //
 //   dvp_bench_reports [SCENARIO.toml|RUN.json] [--size WxH] [--repeat N]
 //                     [--report-repeat N] [--no-report]
@@ -137,7 +142,7 @@ int main(int argc, char** argv) {
     });
     std::vector<double> a_fps;
     for (const double t : a) a_fps.push_back(frames / t);
-    print("A render+encode in memory (dvp, libx264 1 thread)", stats(a_fps, true), "frames/s",
+    print("A render+encode in memory (dvp, libx264 one thread per core)", stats(a_fps, true), "frames/s",
           repeat);
 
     // Render alone, to separate the two costs.
@@ -177,6 +182,57 @@ int main(int argc, char** argv) {
     print("  of which render+PNG (level 1)", stats(png_s, false), "s", repeat);
     print("  of which ffmpeg -threads 1", stats(ff1_s, false), "s", repeat);
     print("  of which ffmpeg default threads", stats(ffn_s, false), "s", repeat);
+
+    // D: presets; dvp against ffmpeg's libx264 alone on raw yuv420p.
+    {
+      std::vector<render::Image> images;
+      for (int s = 0; s < frames; ++s) images.push_back(render::render_frame(run, s, frame));
+      {
+        std::FILE* raw = std::fopen((work / "frames.rgba").c_str(), "wb");
+        for (const auto& im : images) std::fwrite(im.rgba.data(), 1, im.rgba.size(), raw);
+        std::fclose(raw);
+      }
+      run_command(fmt::format("ffmpeg -v error -y -f rawvideo -pix_fmt rgba -s {}x{} -i '{}' -f rawvideo -pix_fmt yuv420p '{}'",
+                              width, height, (work / "frames.rgba").string(), (work / "frames.yuv").string()));
+      for (const std::string preset : {"medium", "veryfast"}) {
+        reports::VideoOptions options;
+        options.preset = preset;
+        std::vector<double> dvp_fps, enc_fps, ff_fps, ratio, enc_ratio;
+        for (int i = 0; i < repeat; ++i) {
+          const double d = time_s(1, [&] {
+            reports::VideoWriter writer(work / "d.mp4", width, height, options);
+            for (int s = 0; s < frames; ++s) writer.push(render::render_frame(run, s, frame));
+            writer.close();
+          })[0];
+          const double e = time_s(1, [&] {
+            reports::VideoWriter writer(work / "e.mp4", width, height, options);
+            for (const auto& im : images) writer.push(im);
+            writer.close();
+          })[0];
+          const double f = time_s(1, [&] {
+            run_command(fmt::format("ffmpeg -v error -y -f rawvideo -pix_fmt yuv420p -s {}x{} -framerate 25 -i '{}' "
+                                    "-c:v libx264 -preset {} -crf 18 -movflags +faststart '{}'",
+                                    width, height, (work / "frames.yuv").string(), preset,
+                                    (work / "f.mp4").string()));
+          })[0];
+          dvp_fps.push_back(frames / d);
+          enc_fps.push_back(frames / e);
+          ff_fps.push_back(frames / f);
+          ratio.push_back(f / d);
+          enc_ratio.push_back(f / e);
+        }
+        print(fmt::format("D {} dvp render+encode (file {} kB)", preset, fs::file_size(work / "d.mp4") / 1000),
+              stats(dvp_fps, true), "frames/s", repeat);
+        print(fmt::format("D {} dvp encode alone, pre-rendered frames", preset), stats(enc_fps, true), "frames/s",
+              repeat);
+        print(fmt::format("D {} ffmpeg libx264 alone on raw yuv420p (file {} kB)", preset,
+                          fs::file_size(work / "f.mp4") / 1000),
+              stats(ff_fps, true), "frames/s", repeat);
+        print(fmt::format("D {} ratio dvp render+encode / ffmpeg alone (target >= 0.8)", preset), stats(ratio, true),
+              "x", repeat);
+        print(fmt::format("D {} ratio dvp encode alone / ffmpeg alone", preset), stats(enc_ratio, true), "x", repeat);
+      }
+    }
 
     // C: dvp report on the built-in suite.
     if (with_report) {
