@@ -31,6 +31,7 @@ bench: build
 	$(BUILD)/bench/dvp_bench_planner --benchmark_repetitions=9 --benchmark_report_aggregates_only=true
 	bench/peers/render_side_by_side.sh $(BUILD)
 	bench/peers/compare_peers.sh $(BUILD)
+	bench/peers/startup_side_by_side.sh $(BUILD)
 	$(BUILD)/bench/dvp_bench_reports
 	$(BUILD)/bench/dvp_bench_dense 2 8 32 128 256
 	$(BUILD)/bench/dvp_bench_dense --threads 2 128

@@ -9,7 +9,8 @@ set -euo pipefail
 build=(cmake g++ make pkg-config
        libeigen3-dev libfmt-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
        libgtest-dev libbenchmark-dev
-       libcairo2-dev libfreetype-dev libpng-dev fonts-dejavu-core libosmesa6-dev
+       libcairo2-dev libfreetype-dev libpng-dev fonts-dejavu-core
+       libegl-dev libegl-mesa0 libopengl-dev libosmesa6-dev
        libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
        libopenmpi-dev openmpi-bin
        pybind11-dev python3-dev)
