@@ -12,3 +12,12 @@ add_library(dvp_plugin STATIC src/plugin.cpp)
 add_library(dvp::plugin ALIAS dvp_plugin)
 target_link_libraries(dvp_plugin PUBLIC dvp::base PRIVATE dvp_options fmt::fmt ${CMAKE_DL_LIBS})
 target_compile_definitions(dvp_plugin PRIVATE DVP_PLUGIN_DIR="${DVP_PLUGIN_DIR}")
+
+# Plugins link every library they use (--no-undefined catches one left out), except in
+# the sanitizer and fuzz builds, where clang leaves the sanitizer runtime to the
+# executable.
+if(DVP_SANITIZE OR DVP_FUZZ)
+  set(dvp_plugin_link_checks "" PARENT_SCOPE)
+else()
+  set(dvp_plugin_link_checks -Wl,--no-undefined PARENT_SCOPE)
+endif()

@@ -40,7 +40,7 @@ function(dvp_add_gl_provider name context_source)
   target_include_directories(dvp_gl_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_definitions(dvp_gl_${name} PRIVATE DVP_FONT_FILE="${DVP_FONT_FILE}")
   target_link_libraries(dvp_gl_${name} PRIVATE dvp::base dvp_options Freetype::Freetype fmt::fmt ${ARGN})
-  target_link_options(dvp_gl_${name} PRIVATE -Wl,--as-needed -Wl,--no-undefined)
+  target_link_options(dvp_gl_${name} PRIVATE -Wl,--as-needed ${dvp_plugin_link_checks})
   set_target_properties(dvp_gl_${name} PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${DVP_PLUGIN_DIR})
   add_dependencies(dvp_render dvp_gl_${name})  # whatever draws can find it
 endfunction()

@@ -27,6 +27,6 @@ add_library(dvp_video MODULE src/video_encoder.cpp src/rgba_to_yuv.cpp src/video
 target_include_directories(dvp_video PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
                            ${PROJECT_SOURCE_DIR}/render/include)
 target_link_libraries(dvp_video PRIVATE dvp::base dvp_options fmt::fmt PkgConfig::LIBAV)
-target_link_options(dvp_video PRIVATE -Wl,--as-needed -Wl,--no-undefined)
+target_link_options(dvp_video PRIVATE -Wl,--as-needed ${dvp_plugin_link_checks})
 set_target_properties(dvp_video PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${DVP_PLUGIN_DIR})
 add_dependencies(dvp_reports dvp_video)  # whatever encodes can find it
