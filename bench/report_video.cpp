@@ -8,7 +8,7 @@
 //      and once with ffmpeg's default threads;
 //   C  the wall time of `dvp report` on the built-in suite with --jobs 1 and --jobs 2;
 //   D  per x264 preset (medium, the default, and veryfast): dvp's render+encode in
-//      memory (VideoWriter, one encoder thread per core), the same frames pre-rendered
+//      memory (VideoWriter, x264 default threads), the same frames pre-rendered
 //      and pushed (encode alone), and ffmpeg's libx264 alone on the same frames
 //      pre-rendered as raw yuv420p (default threads), interleaved in each repeat, with
 //      frames/s, file sizes and dvp / ffmpeg ratios.
@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
     });
     std::vector<double> a_fps;
     for (const double t : a) a_fps.push_back(frames / t);
-    print("A render+encode in memory (dvp, libx264 one thread per core)", stats(a_fps, true), "frames/s",
+    print("A render+encode in memory (dvp, libx264 1.5 threads per core)", stats(a_fps, true), "frames/s",
           repeat);
 
     // Render alone, to separate the two costs.

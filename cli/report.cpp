@@ -121,7 +121,7 @@ void add_report_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--preset", args->preset, "x264 preset")->capture_default_str();
   cmd->add_option("--threads", args->threads,
-                  "Threads of each video encoder, 0 = one per core (the bytes depend on the count)")
+                  "Threads of each video encoder, 0 = 1.5 per core as x264 chooses (the bytes depend on the count)")
       ->check(whole_number(0, reports::kMaxEncoderThreads))
       ->capture_default_str();
   cmd->add_flag("--webm", args->webm, "Also encode VP9/WebM as a second <source>");

@@ -50,7 +50,7 @@ void add_video_command(CLI::App& app) {
       ->capture_default_str();
   add_camera_options(*cmd, args->camera, args->view);
   cmd->add_option("--threads", args->threads,
-                  "Encoder threads, 0 = one per core (the bytes depend on the count, not on the run)")
+                  "Encoder threads, 0 = 1.5 per core as x264 chooses (the bytes depend on the count, not on the run)")
       ->check(whole_number(0, reports::kMaxEncoderThreads))
       ->capture_default_str();
   cmd->add_flag("--verbose", args->verbose, "Show the encoder's (libav*, libx264) own log on stderr");

@@ -35,14 +35,18 @@ void validate(const VideoOptions& options) {
                                              fmt::join(presets, ", ")));
   }
   if (options.threads < 0 || options.threads > kMaxEncoderThreads) {
-    throw InputError("--threads", fmt::format("expected 0 (one per core) .. {}, got {}", kMaxEncoderThreads,
+    throw InputError("--threads", fmt::format("expected 0 (1.5 per core) .. {}, got {}", kMaxEncoderThreads,
                                               options.threads));
   }
 }
 
 int encoder_threads(const VideoOptions& options) {
   if (options.threads > 0) return options.threads;
-  return std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, kMaxEncoderThreads);
+  // x264's own automatic count (and so ffmpeg's default): 1.5 per core. One more frame
+  // in flight than cores keeps the cores busy while the caller draws the next frame
+  // (Fig. 4 at 1280x480 on 2 cores: 2.33-2.39 s with 3 threads, 2.51-2.64 s with 2).
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  return std::clamp(cores + cores / 2, 1, kMaxEncoderThreads);
 }
 
 }  // namespace dvp::reports

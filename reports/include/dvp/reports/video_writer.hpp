@@ -16,7 +16,7 @@
 // the run does not. Sliced threads would cut each frame into one slice per thread,
 // again fixed by the count, at a higher bit rate for the same quality and less speed.
 // So identical frames with the same VideoOptions::threads (and build) give
-// byte-identical files; the default, one thread per core, gives the same bytes on any
+// byte-identical files; the default, 1.5 threads per core, gives the same bytes on any
 // machine with that many cores. VP9 (libvpx) encodes tile columns on the threads, also
 // fixed by the count. The muxer writes no creation time.
 #include <filesystem>
@@ -40,13 +40,13 @@ struct VideoOptions {
   int crf = 18;
   // x264 preset (speed/size trade-off); ignored for VP9.
   std::string preset = "medium";
-  // Encoder threads; 0 is one per core (std::thread::hardware_concurrency, at most
+  // Encoder threads; 0 is x264's automatic count, 1.5 per core (at most
   // kMaxEncoderThreads). The bytes of a video depend on this count (see above).
   int threads = 0;
 };
 
 inline constexpr int kMaxEncoderThreads = 16;
-// The thread count `options` asks for, 0 resolved to the number of cores.
+// The thread count `options` asks for, 0 resolved to 1.5 per core.
 int encoder_threads(const VideoOptions& options);
 
 // Throws InputError for bad options (fps <= 0, crf out of range, a preset x264 does not
