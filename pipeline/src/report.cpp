@@ -19,6 +19,7 @@
 #include "dvp/pipeline/golden_frames.hpp"
 #include "dvp/render/cairo_backend.hpp"
 #include "dvp/render/compose.hpp"
+#include "dvp/render/gl_backend.hpp"
 #include "dvp/render/hud.hpp"
 #include "dvp/render/paper_figures.hpp"
 #include "dvp/render/png.hpp"
@@ -357,6 +358,14 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
 
   std::vector<std::optional<UseCaseResult>> results(scenarios.size());
   std::vector<std::exception_ptr> errors(scenarios.size());
+  // Longest first (steps, the frames to draw and encode, are most of a use-case's cost):
+  // the last use-case to start is then a short one, and the jobs finish together. Pages
+  // are filed by index, so the order changes the wall time only.
+  std::vector<std::size_t> order(scenarios.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return scenarios[a].steps() > scenarios[b].steps();
+  });
   std::atomic<int> next{0};
   std::atomic<bool> stop{false};
   const int jobs = std::min(options.jobs, total);
@@ -364,9 +373,10 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
   sim_options.threads = jobs > 1 ? 1 : 0;  // use-cases already occupy the cores
   auto worker = [&] {
     for (;;) {
-      const int i = next++;
-      if (i >= total || stop) return;
-      const auto idx = static_cast<std::size_t>(i);
+      const int n = next++;
+      if (n >= total || stop) return;
+      const std::size_t idx = order[static_cast<std::size_t>(n)];
+      const int i = static_cast<int>(idx);
       try {
         emit(i, "simulate", 0.0);
         const auto t0 = Clock::now();
@@ -419,6 +429,10 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
   // Renderer libraries and the font (what golden/baselines/VERSIONS records).
   for (const auto& [lib, version] : pipeline::machine_versions())
     out.totals.versions.emplace_back(lib, version);
+  // What drew the GL frames (the golden GL cases, or every frame with --backend gl).
+  if (options.backend == render::Backend::kGl || options.golden) {
+    out.totals.versions.emplace_back("GL provider", render::gl_provider_description());
+  }
   out.totals.versions.emplace_back("FFmpeg", reports::libav_versions());
   out.totals.versions.emplace_back(
       "video encoder",
