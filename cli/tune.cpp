@@ -1,24 +1,102 @@
 // dvp tune SPEC.toml -o DIR [--jobs N] [--method M] [--budget N] [--seed S] [--resume]
 // mpirun -np K dvp tune SPEC.toml -o DIR   (rank 0 writes and prints)
-// Meta-optimisation of the cost weights (IV.B; pipeline/tune.hpp, README "Tuning").
+// dvp tune SPEC.toml --evaluate POINTS.csv|- [--unit] [--on training|validation] [-o DIR]
+// Meta-optimisation of the cost weights (IV.B; pipeline/tune.hpp, README "Tuning"), and
+// its objective for weight sets given from outside (pipeline/tune_evaluate.hpp).
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <filesystem>
+#include <iostream>
 #include <memory>
+#include <sstream>
 #include <optional>
 #include <string>
 
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
+#include "dvp/base/whole_file.hpp"
 #include "dvp/pipeline/ranks.hpp"
 #include "dvp/pipeline/tune.hpp"
+#include "dvp/pipeline/tune_evaluate.hpp"
 #include "dvp/reports/sweep.hpp"
 #include "option_checks.hpp"
 #include "progress_bar.hpp"
 #include "scenario_args.hpp"
 
 namespace dvp::cli {
+
+namespace {
+
+// A folder removed with everything in it when this goes out of scope: where --evaluate
+// without -o writes the spec's generated scenarios.
+struct ScratchFolder {
+  std::filesystem::path path;
+  ~ScratchFolder() {
+    std::error_code ec;
+    if (!path.empty()) std::filesystem::remove_all(path, ec);
+  }
+};
+
+// Scores each batch of `in` (a header line, then weight sets; a blank line ends a
+// batch) and prints its rows. From a file every line is read and checked before the
+// first run; from a pipe each batch is answered before the next one is read.
+void evaluate_points(const pipeline::TuneSpec& spec, pipeline::TuneEvaluateOptions options, const std::string& points) {
+  if (pipeline::ranks().size > 1) {
+    throw InputError("--evaluate", "scores in one process (use --jobs), not under mpirun");
+  }
+  const bool piped = points == "-";
+  const std::string where = piped ? "-" : points;
+  std::istringstream file_lines;
+  if (!piped) file_lines.str(read_whole_file(points, "points file"));
+  std::istream& in = piped ? std::cin : file_lines;
+  ScratchFolder scratch;
+  if (options.out_dir.empty()) {
+    scratch.path = std::filesystem::temp_directory_path() / fmt::format("dvp-evaluate-{}", ::getpid());
+    options.out_dir = scratch.path;
+  }
+  pipeline::TuneEvaluator evaluator(spec, options);
+  std::string line;
+  std::size_t line_number = 0;
+  std::vector<std::string> names;
+  while (names.empty() && std::getline(in, line)) {
+    ++line_number;
+    names = pipeline::parse_points_header(line, where, spec, options.unit);
+  }
+  if (names.empty()) throw InputError(where, "empty: expected a header line of weight names, then weight sets");
+  std::vector<std::vector<std::vector<double>>> batches(1);
+  std::size_t point = 0, rows = 0;
+  bool header_printed = false;
+  const auto answer = [&](const std::vector<std::vector<double>>& batch) {
+    if (batch.empty()) return;
+    const auto scores = evaluator.evaluate(names, batch);
+    if (!header_printed) fmt::print("{}", pipeline::evaluation_csv_header());
+    header_printed = true;
+    for (const auto& s : scores) fmt::print("{}", pipeline::evaluation_csv_row(point++, s));
+    std::fflush(stdout);
+  };
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) {
+      if (piped) {
+        answer(batches.back());
+        batches.back().clear();
+      } else if (!batches.back().empty()) {
+        batches.emplace_back();
+      }
+      continue;
+    }
+    batches.back().push_back(pipeline::parse_points_row(line, where, line_number, names, options.unit));
+    ++rows;
+  }
+  if (rows == 0) throw InputError(where, "no weight sets after the header line");
+  for (const auto& b : batches) answer(b);
+}
+
+}  // namespace
 
 void add_tune_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("tune", "Tune the cost weights (IV.B) with twiddle, ga, cmaes or random search; "
@@ -32,6 +110,9 @@ void add_tune_command(CLI::App& app) {
     std::optional<std::size_t> budget;
     std::optional<std::uint64_t> seed;
     ScenarioArgs scenario;
+    std::string evaluate;
+    bool unit = false;
+    std::string on = "training";
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("spec", args->spec, "Tuning spec (TOML; README \"Tuning\")");
@@ -44,9 +125,32 @@ void add_tune_command(CLI::App& app) {
       ->check(whole_number(1, 10000000));
   cmd->add_option("--seed", args->seed, "Seed (overrides the spec's)")->check(whole_number(0, INT64_MAX));
   cmd->add_flag("--resume", args->resume, "Reuse the runs already scored in the output folder (cache.json)");
+  cmd->add_option("--evaluate", args->evaluate,
+                  "Score the weight sets of a CSV file (or - for standard input: batches end at a blank line) with "
+                  "the spec's objective, print one CSV row each, and tune nothing");
+  cmd->add_flag("--unit", args->unit, "With --evaluate: values are [0,1] coordinates of the spec's tuned weights");
+  cmd->add_option("--on", args->on, "With --evaluate: the training or the validation set")
+      ->check(CLI::IsMember({"training", "validation"}))
+      ->capture_default_str();
   add_scenario_options(*cmd, args->scenario);
   cmd->callback([args] {
     if (args->spec.empty()) throw InputError("tune", "no spec given (dvp tune SPEC.toml -o DIR)");
+    if (args->evaluate.empty() && (args->unit || args->on != "training")) {
+      throw InputError(args->unit ? "--unit" : "--on", "only with --evaluate");
+    }
+    if (!args->evaluate.empty()) {
+      if (args->resume || !args->method.empty() || args->budget || args->seed) {
+        throw InputError("--evaluate", "tunes nothing: --method, --budget, --seed and --resume do not apply");
+      }
+      pipeline::TuneEvaluateOptions options;
+      options.out_dir = args->out;
+      options.jobs = args->jobs;
+      options.load = args->scenario.load_options();
+      options.unit = args->unit;
+      options.validation = args->on == "validation";
+      evaluate_points(pipeline::load_tune_spec(args->spec), options, args->evaluate);
+      return;
+    }
     if (args->out.empty()) throw InputError("-o", "required: the output folder (dvp tune SPEC.toml -o DIR)");
     pipeline::TuneOptions options;
     options.out_dir = args->out;

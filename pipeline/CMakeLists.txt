@@ -22,7 +22,9 @@ add_library(dvp_pipeline STATIC
   src/batch.cpp
   src/ranks.cpp
   src/tune_spec.cpp
-  src/tune.cpp)
+  src/tune_objective.cpp
+  src/tune.cpp
+  src/tune_evaluate.cpp)
 add_library(dvp::pipeline ALIAS dvp_pipeline)
 target_include_directories(dvp_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dvp_pipeline PUBLIC dvp::sim dvp::tune dvp::render dvp::golden dvp::reports

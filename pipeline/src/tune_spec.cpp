@@ -121,7 +121,7 @@ TuneMethod parse_method(const std::string& text, const std::string& where) {
 TuneSpec parse_tune_spec(const std::string& text, const fs::path& file) {
   const toml::table t = parse_toml(text, file.string());
   only_keys(file, t,
-            {"name", "method", "seed", "budget", "weights", "training", "validation", "objective", "twiddle", "ga",
+            {"name", "method", "seed", "budget", "validation_every", "weights", "training", "validation", "objective", "twiddle", "ga",
              "cmaes", "random"},
             "the spec");
   TuneSpec s;
@@ -143,6 +143,7 @@ TuneSpec parse_tune_spec(const std::string& text, const fs::path& file) {
   }
   if (const auto* n = t.get("seed")) s.seed = whole_at(file, *n, "seed", 0, INT64_MAX);
   if (const auto* n = t.get("budget")) s.budget = whole_at(file, *n, "budget", 1, 10000000);
+  if (const auto* n = t.get("validation_every")) s.validation_every = whole_at(file, *n, "validation_every", 1, 10000000);
   // [weights.NAME] = { min, max, scale }
   if (const auto* n = t.get("weights")) {
     const auto* w = n->as_table();

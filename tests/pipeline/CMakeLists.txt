@@ -12,9 +12,10 @@ if(DVP_HAVE_MPI)
   find_program(DVP_MPIEXEC NAMES mpirun mpiexec REQUIRED)
   target_compile_definitions(dvp_pipeline_tests PRIVATE DVP_MPIRUN="${DVP_MPIEXEC}")
 endif()
-# dvp tune: the spec parser, and the command end to end on a tiny budget.
+# dvp tune: the spec parser, and the command (tuning and --evaluate) end to end on a
+# tiny budget.
 dvp_add_test(NAME dvp_pipeline_tune_tests
-  SOURCES tune_spec_test.cpp cli_tune_test.cpp
+  SOURCES tune_spec_test.cpp cli_tune_test.cpp cli_tune_evaluate_test.cpp
   LIBS dvp::pipeline
   LABELS unit)
 target_compile_definitions(dvp_pipeline_tune_tests PRIVATE DVP_BINARY="$<TARGET_FILE:dvp>")

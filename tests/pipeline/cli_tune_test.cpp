@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -101,6 +102,32 @@ TEST_F(CliTune, ResumeSimulatesNothingAgainAndEveryMethodRuns) {
   const auto c = dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --method random --budget 8 --resume", spec, out));
   EXPECT_EQ(c.code, 2);
   EXPECT_NE(c.err.find("cache.json"), std::string::npos) << c.err;
+}
+
+// validation_every: the current best is scored on the validation set at the first row,
+// then only after that many training runs, and always at the end.
+TEST_F(CliTune, ValidationEveryScoresTheBestLessOftenAndAlwaysAtTheEnd) {
+  const std::string spec = "validation_every = 1000\n" + read(dir_ / "t.toml");  // a top-level key: first
+  std::ofstream(dir_ / "t.toml") << spec;
+  const auto a = dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --method twiddle --budget 10 --jobs 2",
+                                                (dir_ / "t.toml").string(), (dir_ / "o").string()));
+  ASSERT_EQ(a.code, 0) << a.err;
+  std::istringstream csv(read(dir_ / "o" / "progress.csv"));
+  std::string line;
+  std::vector<std::string> validation;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::istringstream row(line);
+    for (std::string x; std::getline(row, x, ',');) f.push_back(x);
+    validation.push_back(f.at(7));
+  }
+  ASSERT_GE(validation.size(), 4u);
+  for (std::size_t i = 1; i + 1 < validation.size(); ++i) EXPECT_EQ(validation[i], validation[0]) << i;
+  // The last row is the end point's, as the summary says.
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(a.out, m, std::regex("validation objective: start \\S+, tuned (\\S+);"))) << a.out;
+  EXPECT_EQ(fmt::format("{:.6g}", std::stod(validation.back())), m[1].str());
 }
 
 #ifdef DVP_MPIRUN

@@ -53,6 +53,10 @@ struct TuneSpec {
   TuneMethod method = TuneMethod::kCmaes;
   std::uint64_t seed = 1;
   std::size_t budget = 100;  // training simulations (runs), the same for every method
+  // progress.csv scores the current best on the validation set when it changed and at
+  // least this many training runs were made since the last time (and at the end); rows
+  // in between repeat the last value. 1: at every batch (Twiddle: every weight set).
+  std::size_t validation_every = 1;
   std::vector<TunedWeight> weights;
   ScenarioSet training;
   ScenarioSet validation;
