@@ -56,6 +56,7 @@ TEST(TuneSpec, ReadsMethodWeightsAndObjective) {
                                  "t.toml");
   EXPECT_EQ(s.method, TuneMethod::kTwiddle);
   EXPECT_EQ(s.budget, 40u);
+  EXPECT_EQ(s.validation_every, 1u);  // the default: every batch
   ASSERT_EQ(s.weights.size(), 2u);
   EXPECT_EQ(s.weights[0].name, "overlap_hdv");  // weights.toml order
   EXPECT_FALSE(s.weights[1].log);
@@ -78,6 +79,7 @@ TEST(TuneSpec, BadInputIsOneLineNamingTheFile) {
   EXPECT_NE(error_of("[weights]\nprogress = { min = 1, max = 2e10 }\n" + sets()).find("progress.max"),
             std::string::npos);
   EXPECT_NE(error_of("budget = 0\n" + sets()).find("'budget'"), std::string::npos);
+  EXPECT_NE(error_of("validation_every = 0\n" + sets()).find("t.toml:1:"), std::string::npos);
   EXPECT_NE(error_of("[validation]\ngenerate = { count = 1 }\n").find("needs a [training] table"), std::string::npos);
   EXPECT_NE(error_of("[training]\nscenarios = [\"/nonexistent/x.toml\"]\n[validation]\ngenerate = { count = 1 }\n")
                 .find("no scenario file"),
@@ -96,6 +98,20 @@ TEST(TuneSpec, TheShippedQuickSpecLoads) {
   EXPECT_NE(s.training.generate_seed, s.validation.generate_seed);  // separate sets
   EXPECT_EQ(s.training.overrides, std::vector<std::string>{"duration_s=2"});
   EXPECT_EQ(s.collision_penalty, 100.0);
+}
+
+TEST(TuneSpec, TheShippedSpecsBehindTheReadmeLoad) {
+  const auto s = load_tune_spec(std::string(DVP_SOURCE_DIR) + "/experiments/tune.toml");
+  EXPECT_EQ(s.budget, 1024u);
+  EXPECT_EQ(s.validation_every, 256u);
+  EXPECT_EQ(*s.validation.generate_count, 100u);
+  EXPECT_NE(s.training.generate_seed, s.validation.generate_seed);
+  const auto c = load_tune_spec(std::string(DVP_SOURCE_DIR) + "/experiments/tune_checks.toml");
+  EXPECT_EQ(c.checks, ChecksMode::kConstraint);
+  EXPECT_EQ(c.budget, 704u);
+  EXPECT_EQ(c.training.files.size(), 6u);  // the six use-cases, whose 29 checks are the constraint
+  EXPECT_EQ(c.training.generate_seed, s.training.generate_seed);
+  EXPECT_EQ(c.validation.generate_seed, s.validation.generate_seed);
 }
 
 TEST(TuneSpec, MethodNamesRoundTrip) {
