@@ -1,73 +1,55 @@
 #!/usr/bin/env python3
-"""Random search over the cost weights (issue 3's tuning loop).
+"""Search the cost weights on the use-cases, scored by the paper checks: `dvp tune`.
 
-Each trial perturbs a few weights of the current best by a log-normal factor, scores
-the candidate with `dvp check --weights FILE` (the number of paper-behaviour checks
-that pass; ties broken by the lower sum of the use-cases' IV.B.2 scores) and keeps it
-when it is better. The best set is written, comments intact, to --out after every
-improvement (so the search can be stopped at any time) and at the end.
+A thin caller of `dvp tune` (README "Tuning"): it writes a tuning spec whose training
+and validation sets are the given use-cases (default: the shipped suite) and whose
+objective is the IV.B.2 score plus a large penalty per failed paper check (so more
+checks holding always wins, and among equals the lower score), runs it from the start
+weights, and copies the tuned weights.toml (a --weights file whose header records the
+search and its scores) to --out. The weights tuned are dvp tune's default: every
+III.A-III.I weight with a positive shipped value, from a tenth to ten times it.
 
-    scripts/tune_weights.py --dvp build/cli/dvp --trials 500 --out /tmp/best.toml
+    scripts/tune_weights.py --dvp build/cli/dvp --trials 200 --out /tmp/best.toml
+
+A trial is one weight set scored on every use-case. --folder keeps dvp tune's own
+outputs (progress.csv, index.html, cache.json; --resume continues there).
 """
 import argparse
-import math
+import glob
+import json
 import os
-import random
-import re
+import subprocess
 import sys
-from concurrent.futures import ThreadPoolExecutor
+import tempfile
 
-from dvp_check import InputError, read_text, require_dvp, run_check, temporary_toml, write_text
+from dvp_check import InputError, read_text, require_dvp, write_text
 
-# The weights the search may change; thresholds and limits stay as the paper sets them.
-TUNABLE = [
-    "overlap_hdv", "overlap_planned", "overlap_desired", "overlap_max_distance_m",
-    "overlap_max_lateral_m", "collision_hdv", "collision_mev", "collision_desired",
-    "long_jerk", "forward_accel", "lat_jerk", "progress", "lane_keeping",
-]
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-LINE = re.compile(r"^(?P<key>\w+)(?P<eq>\s*=\s*)(?P<value>[-+0-9.eE]+)", re.M)
+# Per failed check and run: above any IV.B.2 score of the use-cases (at most a few
+# hundred), so the checks come first, as they did for the earlier random search.
+CHECK_PENALTY = 10000
 
 
-def read_values(text):
-    return {m["key"]: float(m["value"]) for m in LINE.finditer(text)}
-
-
-def with_values(text, values):
-    def put(m):
-        if m["key"] not in TUNABLE:
-            return m.group(0)
-        return f"{m['key']}{m['eq']}{values[m['key']]:.6g}"
-    return LINE.sub(put, text)
-
-
-def score_file(dvp, weights_file, scenarios):
-    """(checks passed, -sum of scores): larger is better; and dvp's output, or its error."""
-    r = run_check(dvp, scenarios, weights_file)
-    if r.passed < 0:
-        return (-1, -math.inf), r.error
-    return (r.passed, -r.score_sum), r.output
-
-
-def score(dvp, text, scenarios):
-    """score_file for the weight file `text`."""
-    with temporary_toml(text) as path:
-        return score_file(dvp, path, scenarios)
+def spec_text(scenarios, method, seed, budget):
+    files = json.dumps([os.path.abspath(s) for s in scenarios])
+    return (f'name = "tune_weights"\nmethod = "{method}"\nseed = {seed}\nbudget = {budget}\n\n'
+            f"[training]\nscenarios = {files}\n\n[validation]\nscenarios = {files}\n\n"
+            f'[objective]\nchecks = "penalty"\ncheck_penalty = {CHECK_PENALTY}\n')
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--dvp", default=os.path.join(ROOT, "build", "cli", "dvp"))
-    ap.add_argument("--start", default=os.path.join(ROOT, "scenarios", "weights.toml"))
+    ap.add_argument("--start", help="start weights (default: the built-in scenarios/weights.toml)")
     ap.add_argument("--out", required=True)
-    ap.add_argument("--trials", type=int, default=200)
-    ap.add_argument("--perturb", type=int, default=3, help="weights changed per trial")
-    ap.add_argument("--sigma", type=float, default=0.5, help="std. dev. of the log factor")
+    ap.add_argument("--trials", type=int, default=200, help="weight sets to score")
+    ap.add_argument("--method", default="random", choices=["random", "cmaes", "ga", "twiddle"])
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("scenarios", nargs="*", help="default: the built-in suite")
+    ap.add_argument("--folder", help="keep dvp tune's outputs here (default: a temporary folder)")
+    ap.add_argument("--resume", action="store_true", help="reuse the runs already scored in --folder")
+    ap.add_argument("scenarios", nargs="*", help="default: the shipped use-cases")
     a = ap.parse_args()
-
     try:
         return search(a)
     except InputError as e:
@@ -77,34 +59,29 @@ def main():
 
 def search(a):
     require_dvp(a.dvp)
-    rng = random.Random(a.seed)
-    text = read_text(a.start)
-    best_score, out = score_file(a.dvp, a.start, a.scenarios)
-    if best_score[0] < 0:
-        raise InputError(out)  # dvp's own one-line error, naming the file
-    best = read_values(text)
-    missing = [k for k in TUNABLE if k not in best]
-    if missing:
-        raise InputError(f"{a.start}: no value for {', '.join(missing)}")
-    print(f"start: {best_score[0]} checks pass, score sum {-best_score[1]:.2f}", flush=True)
-    with ThreadPoolExecutor(a.jobs) as pool:
-        for trial in range(0, a.trials, a.jobs):
-            candidates = []
-            for _ in range(a.jobs):
-                c = dict(best)
-                for key in rng.sample(TUNABLE, a.perturb):
-                    c[key] = best[key] * math.exp(rng.gauss(0.0, a.sigma)) if best[key] else rng.uniform(0, 10)
-                candidates.append(c)
-            results = pool.map(lambda c: score(a.dvp, with_values(text, c), a.scenarios),
-                               candidates)
-            for c, (s, _) in zip(candidates, results):
-                if s > best_score:
-                    best, best_score = c, s
-                    write_text(a.out, with_values(text, best))
-                    changed = {k: round(v, 4) for k, v in c.items() if k in TUNABLE}
-                    print(f"trial {trial}: {s[0]} checks pass, score sum {-s[1]:.2f} {changed}", flush=True)
-    write_text(a.out, with_values(text, best))
-    print(f"best: {best_score[0]} checks pass, written to {a.out}")
+    if a.trials < 1:
+        raise InputError(f"--trials: expected a whole number >= 1, got {a.trials}")
+    if a.resume and not a.folder:
+        raise InputError("--resume: needs --folder")
+    scenarios = a.scenarios or sorted(glob.glob(os.path.join(ROOT, "scenarios", "fig*.toml")))
+    for s in scenarios:
+        read_text(s)  # one line naming it if it cannot be read
+    if a.start:
+        read_text(a.start)
+    with tempfile.TemporaryDirectory() as scratch:
+        folder = a.folder or os.path.join(scratch, "tune")
+        spec = os.path.join(scratch, "tune_weights.toml")
+        write_text(spec, spec_text(scenarios, a.method, a.seed, a.trials * len(scenarios)))
+        cmd = [a.dvp, "tune", spec, "-o", folder, "--jobs", str(a.jobs)]
+        cmd += ["--weights", a.start] if a.start else []
+        cmd += ["--resume"] if a.resume else []
+        r = subprocess.run(cmd, capture_output=True, text=True)
+        if r.returncode != 0:
+            lines = r.stderr.strip().splitlines()
+            raise InputError(lines[-1] if lines else f"dvp tune exited with code {r.returncode}")
+        print(r.stdout, end="")
+        write_text(a.out, read_text(os.path.join(folder, "weights.toml")))
+    print(f"best written to {a.out}")
     return 0
 
 
