@@ -35,6 +35,8 @@ bench: build
 	$(BUILD)/bench/dvp_bench_dense 2 8 32 128 256
 	$(BUILD)/bench/dvp_bench_dense --threads 2 128
 	bench/sweep_throughput.sh $(BUILD)
+	bench/tune_throughput.sh $(BUILD)
+	bench/peers/tune_side_by_side.sh $(BUILD)
 
 # The whole ctest suite again, built by gcc with AddressSanitizer (leaks included) and
 # UBSan; any report fails its test. Leaks inside third-party libraries only are
