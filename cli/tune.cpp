@@ -61,12 +61,9 @@ void evaluate_points(const pipeline::TuneSpec& spec, pipeline::TuneEvaluateOptio
   pipeline::TuneEvaluator evaluator(spec, options);
   std::string line;
   std::size_t line_number = 0;
-  std::vector<std::string> names;
-  while (names.empty() && std::getline(in, line)) {
-    ++line_number;
-    names = pipeline::parse_points_header(line, where, spec, options.unit);
-  }
-  if (names.empty()) throw InputError(where, "empty: expected a header line of weight names, then weight sets");
+  if (!std::getline(in, line)) throw InputError(where, "empty: expected a header line of weight names, then weight sets");
+  ++line_number;
+  const std::vector<std::string> names = pipeline::parse_points_header(line, where, spec, options.unit);
   std::vector<std::vector<std::vector<double>>> batches(1);
   std::size_t point = 0, rows = 0;
   bool header_printed = false;

@@ -107,7 +107,11 @@ TuneOutcome Tuner::run() {
     if (fs::is_regular_file(cache_file, ec)) {
       try {
         const auto j = nlohmann::json::parse(read_whole_file(cache_file, "tune cache"));
-        if (j.at("schema") != kCacheSchema) throw std::runtime_error("schema");
+        if (j.at("schema") != kCacheSchema) {
+          throw InputError(cache_file.string(), fmt::format("schema {}, not {}: written by another dvp version; use a "
+                                                            "fresh folder or drop --resume",
+                                                            j.at("schema").dump(), kCacheSchema));
+        }
         if (j.at("spec_hash") != spec_hash_) {
           throw InputError(cache_file.string(), "tuned with another spec, --weights, --set or --max-work; use a "
                                                 "fresh folder or drop --resume");

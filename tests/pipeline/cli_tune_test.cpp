@@ -157,6 +157,13 @@ TEST_F(CliTune, BadInputIsOneLineAndExitCode2) {
   EXPECT_NE(b.err.find("--method"), std::string::npos) << b.err;
   const auto c = dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --budget 0", (dir_ / "t.toml").string(), (dir_ / "x").string()));
   EXPECT_EQ(c.code, 2);
+  // A cache of the earlier schema (keys of the tuned weights only) is refused, by name.
+  fs::create_directories(dir_ / "old");
+  std::ofstream(dir_ / "old" / "cache.json") << R"({"schema": "dvpsim.tune-cache/1", "spec_hash": "0", "entries": {}})";
+  const auto d = dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --resume", (dir_ / "t.toml").string(), (dir_ / "old").string()));
+  EXPECT_EQ(d.code, 2);
+  EXPECT_NE(d.err.find("cache.json: schema \"dvpsim.tune-cache/1\", not dvpsim.tune-cache/2"), std::string::npos) << d.err;
+  EXPECT_EQ(std::count(d.err.begin(), d.err.end(), '\n'), 1) << d.err;
 }
 
 }  // namespace
