@@ -51,7 +51,8 @@ def v2v(path):
     print("| latency (steps) | loss | runs | runs with an MEV collision | rate [95 %] | mean halting cost | lost |")
     print("|---|---|---|---|---|---|---|")
     for variant, rows in rows_by_variant(path).items():
-        parts = variant.split("_")  # latency_L_loss_P
+        m = re.fullmatch(r"latency_(\d+)_loss_(\d+)", variant)  # experiments/v2v*.toml's names
+        parts = ["", m.group(1), "", m.group(2)] if m else ["", "1", "", "0"]  # else the paper's link
         n = len(rows)
         k = sum(int(r["mev_collisions"]) > 0 for r in rows)
         lo, hi = wilson(k, n)
