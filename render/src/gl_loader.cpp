@@ -25,14 +25,7 @@ const GlPlugin& plugin() {
     // baselines are llvmpipe's pixels, as OSMesa draws them. Set once, before Mesa
     // is loaded and reads it; a value the user set is kept.
     if (provider == "egl") ::setenv("LIBGL_ALWAYS_SOFTWARE", "1", 0);
-    void* lib = open_plugin(file, "--backend gl");
-    using Entry = const GlPlugin* (*)();
-    const auto entry = reinterpret_cast<Entry>(plugin_symbol(lib, file, "dvp_gl_plugin"));
-    const GlPlugin* p = entry();
-    if (p == nullptr || p->abi != kGlPluginAbi) {
-      throw InputError(file, "not a plugin of this dvp build: its interface version differs (rebuild)");
-    }
-    return *p;
+    return load_plugin<GlPlugin>(file, "--backend gl", "dvp_gl_plugin", kGlPluginAbi);
   }();
   return loaded;
 }

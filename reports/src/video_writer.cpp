@@ -24,14 +24,7 @@ constexpr const char* kPluginFile = "libdvp_video.so";
 const VideoPlugin& plugin() {
   // A failed load throws out of the initialiser, so the next call tries again.
   static const VideoPlugin& loaded = []() -> const VideoPlugin& {
-    void* lib = open_plugin(kPluginFile, "video encoding");
-    using Entry = const VideoPlugin* (*)();
-    const auto entry = reinterpret_cast<Entry>(plugin_symbol(lib, kPluginFile, "dvp_video_plugin"));
-    const VideoPlugin* p = entry();
-    if (p == nullptr || p->abi != kVideoPluginAbi) {
-      throw InputError(kPluginFile, "not a plugin of this dvp build: its interface version differs (rebuild)");
-    }
-    return *p;
+    return load_plugin<VideoPlugin>(kPluginFile, "video encoding", "dvp_video_plugin", kVideoPluginAbi);
   }();
   return loaded;
 }

@@ -5,6 +5,8 @@
 // every other command starts without loading them.
 #include <string>
 
+#include "dvp/base/error.hpp"
+
 namespace dvp {
 
 // Opens the plugin `file_name` (e.g. "libdvp_video.so"). It is looked for in the folder
@@ -18,5 +20,19 @@ void* open_plugin(const std::string& file_name, const std::string& needed_for);
 // The address of `symbol` in a plugin opened by open_plugin; InputError if it is absent
 // (a plugin from another build).
 void* plugin_symbol(void* plugin, const std::string& file_name, const char* symbol);
+
+// Opens `file_name` and returns the interface its `entry` function gives, checked to be
+// of this build (its `abi` field equals `abi`); InputError otherwise.
+template <typename Plugin>
+const Plugin& load_plugin(const std::string& file_name, const std::string& needed_for, const char* entry, int abi) {
+  void* lib = open_plugin(file_name, needed_for);
+  using Entry = const Plugin* (*)();
+  const auto get = reinterpret_cast<Entry>(plugin_symbol(lib, file_name, entry));
+  const Plugin* p = get();
+  if (p == nullptr || p->abi != abi) {
+    throw InputError(file_name, "not a plugin of this dvp build: its interface version differs (rebuild)");
+  }
+  return *p;
+}
 
 }  // namespace dvp
