@@ -34,8 +34,9 @@ def rows_by_variant(path):
 
 
 def oscillation(path):
-    print("| variant | runs | resolved | 95 % interval | mean max flips | runs with a collision | mean MEVs past |")
-    print("|---|---|---|---|---|---|---|")
+    print("| variant | runs | resolved | 95 % interval | mean max flips | runs with a collision | mean MEVs past "
+          "| mean speed kept |")
+    print("|---|---|---|---|---|---|---|---|")
     for variant, rows in rows_by_variant(path).items():
         n = len(rows)
         ok = sum(int(r["mev_collisions"]) == 0 and int(r["max_plan_flips"]) <= 2 and int(r["mevs_passed"]) >= 1
@@ -44,7 +45,9 @@ def oscillation(path):
         flips = sum(int(r["max_plan_flips"]) for r in rows) / n
         coll = sum(int(r["mev_collisions"]) > 0 for r in rows)
         passed = sum(int(r["mevs_passed"]) for r in rows) / n
-        print(f"| {variant} | {n} | {ok} | [{lo:.2f}, {hi:.2f}] | {flips:.1f} | {coll} | {passed:.2f} |")
+        kept = [float(r["mean_speed_kept"]) for r in rows if r["mean_speed_kept"]]
+        speed = f"{sum(kept) / len(kept):.2f}" if kept else "-"
+        print(f"| {variant} | {n} | {ok} | [{lo:.2f}, {hi:.2f}] | {flips:.1f} | {coll} | {passed:.2f} | {speed} |")
 
 
 def v2v(path):
