@@ -116,18 +116,28 @@ TEST_F(CliRender, FiguresWritesPdfSvgAndPngForFig1) {
 
 // Mesa (with libLLVM) and the codec stack are plugins: a Cairo frame loads neither, a GL
 // frame loads its provider only (the dynamic loader lists every object it opens).
+// Sanitizer builds link the codec stack at start-up (reports/CMakeLists.txt says why),
+// so there only the GL provider's loading is lazy.
+#ifdef __SANITIZE_ADDRESS__
+constexpr bool kCodecsAtStartUp = true;
+#else
+constexpr bool kCodecsAtStartUp = false;
+#endif
+
 TEST_F(CliRender, OnlyAGlFrameLoadsTheGlProvider) {
   const auto loaded = [](const std::string& log, const std::string& lib) { return log.find(lib) != std::string::npos; };
   ASSERT_EQ(dvp("--help", "LD_DEBUG=files"), 0);
-  for (const char* lib : {"libdvp_gl_", "libLLVM", "libOSMesa", "libEGL", "libavcodec", "libx264", "libdvp_video"})
+  for (const char* lib : {"libdvp_gl_", "libLLVM", "libOSMesa", "libEGL", "libavcodec", "libx264", "libdvp_video"}) {
+    if (kCodecsAtStartUp && (std::string(lib) == "libavcodec" || std::string(lib) == "libx264")) continue;
     EXPECT_FALSE(loaded(err_, lib)) << "dvp --help loads " << lib;
+  }
   ASSERT_EQ(dvp("render " + p("run.json") + " --step 1 -o " + p("a.png"), "LD_DEBUG=files"), 0) << err_;
   EXPECT_FALSE(loaded(err_, "libdvp_gl_"));
-  EXPECT_FALSE(loaded(err_, "libavcodec"));
+  EXPECT_TRUE(kCodecsAtStartUp || !loaded(err_, "libavcodec"));
   ASSERT_EQ(dvp("render " + p("run.json") + " --step 1 --backend gl --size 320x120 -o " + p("b.png"), "LD_DEBUG=files"),
             0);
   EXPECT_TRUE(loaded(err_, "libdvp_gl_"));
-  EXPECT_FALSE(loaded(err_, "libavcodec"));
+  EXPECT_TRUE(kCodecsAtStartUp || !loaded(err_, "libavcodec"));
 }
 
 // `dvp render --backend gl` says which provider drew the frame; DVP_GL_PROVIDER picks
