@@ -21,7 +21,7 @@ Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, 
   // IV.C.2: two vehicles in mirror-image situations otherwise make the same choice at the
   // same step; a small random move of the start lets one of them win.
   if (settings.noise > 0.0) {
-    add_noise(warm, settings.noise, settings, noise_key, scratch.noisy);
+    add_noise(warm, settings, noise_key, scratch.noisy);
     warm = scratch.noisy;
   }
   const std::size_t blocks = warm.size();
@@ -68,10 +68,12 @@ Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, 
   return best;
 }
 
-void add_noise(std::span<const Controls> start, double noise, const PlannerSettings& settings, std::uint64_t key,
+void add_noise(std::span<const Controls> start, const PlannerSettings& settings, std::uint64_t key,
                std::vector<Controls>& out) {
   out.assign(start.begin(), start.end());
-  auto draw = [&](std::size_t b, std::uint64_t variable) { return noise * (2.0 * keyed_unit(key, {b, variable}) - 1.0); };
+  auto draw = [&](std::size_t b, std::uint64_t variable) {
+    return settings.noise * (2.0 * keyed_unit(key, {b, variable}) - 1.0);
+  };
   for (std::size_t b = 0; b < out.size(); ++b) {
     out[b].jerk += draw(b, 0) * settings.jerk_unit;
     out[b].yaw_accel += draw(b, 1) * settings.yaw_accel_unit;

@@ -70,8 +70,9 @@ Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, 
               const PlannerSettings& settings, std::uint64_t noise_key, PlannerScratch& scratch, int& evaluations);
 
 // Issue 17, IV.C.2's stochastic noise: `start` moved by a uniform draw in
-// [-noise, +noise] optimiser units per variable, one draw per (key, block, variable).
-void add_noise(std::span<const Controls> start, double noise, const PlannerSettings& settings, std::uint64_t key,
+// [-settings.noise, +settings.noise] optimiser units per variable, one draw per (key,
+// block, variable).
+void add_noise(std::span<const Controls> start, const PlannerSettings& settings, std::uint64_t key,
                std::vector<Controls>& out);
 
 

@@ -28,6 +28,12 @@ TrajectoryRecord record_of(const std::vector<VehicleState>& states, double cost)
   return t;
 }
 
+// A track of `spec`'s vehicle: its rectangle's half sizes (III.B).
+void size_for(Track& t, const VehicleSpec& spec) {
+  t.half_length_m = spec.length_m / 2;
+  t.half_width_m = spec.width_m / 2;
+}
+
 // Purposes of the seeded draws (splitmix.hpp's keys), so noise and loss never share one.
 constexpr std::uint64_t kNoiseDraw = 1, kLossDraw = 2;
 
@@ -86,10 +92,7 @@ void Simulation::prepare() {
   const V2v& link = sc_.v2v;
   for (std::size_t j = 0; j < actors_.size(); ++j) {
     const auto& a = actors_[j];
-    for (Track* t_j : {&hdv_track_[j], &planned_track_[j], &desired_track_[j]}) {
-      t_j->half_length_m = a.spec.length_m / 2;
-      t_j->half_width_m = a.spec.width_m / 2;
-    }
+    for (Track* t_j : {&hdv_track_[j], &planned_track_[j], &desired_track_[j]}) size_for(*t_j, a.spec);
     // II.F sensing: every vehicle's forecast from its state one step old, for whoever
     // perceives it as non-cooperating (HDVs by all; any vehicle by a non-cooperative MEV;
     // a non-cooperative MEV by all, IV.A; an MEV whose messages do not arrive, issue 17).
@@ -101,11 +104,7 @@ void Simulation::prepare() {
   // Stickiness (issue 17): each MEV's own plans of the previous step on this step's grid;
   // its own memory, not a message, so the link's faults do not touch it.
   for (std::size_t m = 0; m < mev_index_.size() && sc_.planner.stickiness > 0.0; ++m) {
-    const auto& spec = actors_[mev_index_[m]].spec;
-    for (Track* t : {&own_planned_track_[m], &own_desired_track_[m]}) {
-      t->half_length_m = spec.length_m / 2;
-      t->half_width_m = spec.width_m / 2;
-    }
+    for (Track* t : {&own_planned_track_[m], &own_desired_track_[m]}) size_for(*t, actors_[mev_index_[m]].spec);
     resample_broadcast(own_last_[m].planned, sc_.dt_s, pred, own_planned_track_[m]);
     resample_broadcast(own_last_[m].desired, sc_.dt_s, pred, own_desired_track_[m]);
   }
@@ -179,10 +178,7 @@ void Simulation::prepare_lossy_view(int sent) {
       Heard& h = heard[used++];
       h.sent_step = r;
       const double age_s = static_cast<double>(step_ - r) * sc_.dt_s;
-      for (Track* t : {&h.planned, &h.desired}) {
-        t->half_length_m = actors_[j].spec.length_m / 2;
-        t->half_width_m = actors_[j].spec.width_m / 2;
-      }
+      for (Track* t : {&h.planned, &h.desired}) size_for(*t, actors_[j].spec);
       resample_broadcast(message(j, r)->planned, age_s, pred, h.planned);
       resample_broadcast(message(j, r)->desired, age_s, pred, h.desired);
     }

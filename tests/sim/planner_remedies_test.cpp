@@ -13,11 +13,12 @@ namespace {
 
 TEST(PlannerNoise, MovesEachVariableWithinItsBoundAndOnlyByItsKey) {
   PlannerSettings p = default_planner();
+  p.noise = 0.2;
   const std::vector<Controls> start{{1.0, 0.1}, {-2.0, 0.0}, {0.0, -0.2}};
   std::vector<Controls> a, b, c;
-  add_noise(start, 0.2, p, 7, a);
-  add_noise(start, 0.2, p, 7, b);
-  add_noise(start, 0.2, p, 8, c);
+  add_noise(start, p, 7, a);
+  add_noise(start, p, 7, b);
+  add_noise(start, p, 8, c);
   ASSERT_EQ(a.size(), start.size());
   bool moved = false, differs = false;
   for (std::size_t i = 0; i < start.size(); ++i) {
