@@ -26,11 +26,11 @@ Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, 
   }
   const std::size_t blocks = warm.size();
   scratch.blocks.resize(blocks);
-  auto cost = [&](std::span<const double> x) {
+  auto cost = [&](std::span<const double> x, double bound) {
     for (std::size_t b = 0; b < blocks; ++b) {
       scratch.blocks[b] = {x[2 * b] * settings.jerk_unit, x[2 * b + 1] * settings.yaw_accel_unit};
     }
-    return cost::total(context, scratch.blocks, scratch.cost);
+    return cost::total(context, scratch.blocks, scratch.cost, bound);
   };
   Plan best;
   bool have = false;

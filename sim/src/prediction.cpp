@@ -8,8 +8,18 @@
 namespace dvp::sim {
 namespace {
 
-Bounds track_bounds(const std::vector<TrackPoint>& p) {
-  return bounds_of(p.size(), [&](std::size_t i) { return p[i].x; }, [&](std::size_t i) { return p[i].y; });
+// Sets the track's bounds and heading maxima from its points.
+void bound(Track& t) {
+  const auto& p = t.points;
+  t.bounds = bounds_of(p.size(), [&](std::size_t i) { return p[i].x; }, [&](std::size_t i) { return p[i].y; });
+  bool finite = !p.empty();
+  t.max_abs_sin = t.max_abs_cos = 0.0;
+  for (const TrackPoint& q : p) {
+    finite = finite && std::isfinite(q.sin_h) && std::isfinite(q.cos_h);
+    t.max_abs_sin = std::max(t.max_abs_sin, std::abs(q.sin_h));
+    t.max_abs_cos = std::max(t.max_abs_cos, std::abs(q.cos_h));
+  }
+  if (!finite) t.max_abs_sin = t.max_abs_cos = 1.0;  // unknown: it may point anywhere
 }
 
 }  // namespace
@@ -51,7 +61,7 @@ void predict_hdv(const VehicleState& sensed, double age_s, const Prediction& pre
     s = advance(s, {}, prediction.dt_s);
     out.points[static_cast<std::size_t>(i)] = track_point(s);
   }
-  out.bounds = track_bounds(out.points);
+  bound(out);
 }
 
 void resample_broadcast(std::span<const VehicleState> broadcast, double age_s, const Prediction& prediction,
@@ -73,7 +83,7 @@ void resample_broadcast(std::span<const VehicleState> broadcast, double age_s, c
     s.speed = a.speed + std::min(f, 1.0) * (b.speed - a.speed);
     out.points[static_cast<std::size_t>(i)] = track_point(s);
   }
-  out.bounds = track_bounds(out.points);
+  bound(out);
 }
 
 }  // namespace dvp::sim

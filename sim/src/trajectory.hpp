@@ -57,6 +57,11 @@ struct Track {
   double half_length_m = 0.0;
   double half_width_m = 0.0;
   Bounds bounds;  // of `points`, set by predict_hdv and resample_broadcast
+  // The largest |sin| and |cos| of the headings over `points`, set with `bounds` (1 when
+  // unknown): the rectangle reaches at most half_length * max_abs_sin + half_width *
+  // max_abs_cos from its centre across the road, which culls a neighbour in the next
+  // lane from III.B (issue 14).
+  double max_abs_sin = 1.0, max_abs_cos = 1.0;
 };
 
 // The bounds of the centres of `n` points, read by `x_of(i)`, `y_of(i)`.

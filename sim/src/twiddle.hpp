@@ -4,7 +4,9 @@
 // reversed and diminished. Converged when the sum of |step| falls below `tolerance`.
 // Needs no gradient, continuity or differentiability of the cost.
 #include <cmath>
+#include <limits>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 namespace dvp::sim {
@@ -21,10 +23,22 @@ struct TwiddleOptions {
 // the last steps. Returns the cost at the final `x` and adds the evaluations made to
 // `evaluations`. A template on the cost, so the planner's inner loop makes no indirect
 // call and allocates nothing (issue 14).
+//
+// A cost callable as cost(x, bound) is told the cost to beat: a step is kept only when
+// its cost is below `bound`, so where the true cost is not, any value >= bound decides
+// the same (issue 14: the planner stops summing once its non-negative terms reach it).
+// The first call's bound is +infinity, so the cost returned is always a true one.
 template <typename Cost>
 double twiddle_in_place(Cost&& cost, std::span<double> x, std::span<double> step, const TwiddleOptions& options,
                         int& evaluations) {
-  double best = cost(std::span<const double>(x));
+  auto evaluate = [&](double bound) {
+    if constexpr (std::is_invocable_v<Cost&, std::span<const double>, double>) {
+      return cost(std::span<const double>(x), bound);
+    } else {
+      return cost(std::span<const double>(x));
+    }
+  };
+  double best = evaluate(std::numeric_limits<double>::infinity());
   int made = 1;
   auto total_step = [&] {
     double s = 0.0;
@@ -35,7 +49,7 @@ double twiddle_in_place(Cost&& cost, std::span<double> x, std::span<double> step
     for (std::size_t i = 0; i < x.size() && made < options.max_evaluations; ++i) {
       const double kept = x[i];
       x[i] = kept + step[i];
-      const double c = cost(std::span<const double>(x));
+      const double c = evaluate(best);
       ++made;
       if (c < best) {
         best = c;

@@ -30,6 +30,17 @@ std::size_t first_changed_point(std::span<const Controls> blocks, const CostScra
   return i;
 }
 
+// How many leading points of the current candidate an opponent's sums still hold.
+std::size_t kept_points(const CostScratch& s, std::size_t q) {
+  // Looking further back than this costs more than summing again.
+  constexpr std::uint64_t kLookBack = 32;
+  const std::uint64_t k = s.stamp[q];
+  if (k == 0 || s.candidate - k > kLookBack) return 0;
+  std::uint32_t kept = s.changed_from[s.candidate];
+  for (std::uint64_t j = k + 1; j < s.candidate; ++j) kept = std::min(kept, s.changed_from[j]);
+  return kept;
+}
+
 bool culled(const Bounds& own, const Bounds& other, double rx, double ry) {
   return other.x_min - own.x_max > rx || own.x_min - other.x_max > rx || other.y_min - own.y_max > ry ||
          own.y_min - other.y_max > ry;
@@ -48,9 +59,12 @@ void begin(const CostContext& c, CostScratch& s) {
   s.hits.assign(m, -1);
   s.stamp.assign(m, 0);
   s.candidate = 0;
+  s.changed_from.assign(1, 0);
   s.geometry.resize(m);
   s.reach_x.resize(m);
-  s.reach_y.resize(m);
+  s.lateral_y.resize(m);
+  s.circle_y.resize(m);
+  s.extent_y.resize(m);
   const OverlapThresholds t{w.overlap_epsilon_m, w.overlap_max_distance_m, w.overlap_max_lateral_m};
   double x_lo = Bounds::kInf, x_hi = -Bounds::kInf, extent = 0.0;
   s.max_reach_x = 0.0;
@@ -66,7 +80,11 @@ void begin(const CostContext& c, CostScratch& s) {
     const double ox = g.overlap ? t.max_distance_m : 0.0;
     const double oy = g.overlap ? std::min(t.max_lateral_m, t.max_distance_m) : 0.0;
     s.reach_x[o] = std::max(ox, boxes) + kMarginM;
-    s.reach_y[o] = std::max(oy, boxes) + kMarginM;
+    s.lateral_y[o] = oy;
+    s.circle_y[o] = boxes;
+    s.extent_y[o] = g.collision ? g.hlb * op.track->max_abs_sin + g.hwb * op.track->max_abs_cos : 0.0;
+    s.own_hla = g.hla;
+    s.own_hwa = g.hwa;
     s.max_reach_x = std::max(s.max_reach_x, s.reach_x[o]);
     const Bounds& b = op.track->bounds;
     if (!std::isfinite(b.x_min) || !std::isfinite(b.x_max)) {
@@ -103,11 +121,12 @@ void begin(const CostContext& c, CostScratch& s) {
   s.marks.assign((m + 63) / 64, 0);
 }
 
-double total(const CostContext& c, std::span<const Controls> blocks, CostScratch& s) {
+double total(const CostContext& c, std::span<const Controls> blocks, CostScratch& s, double bound) {
   const std::size_t from = first_changed_point(blocks, s);
   predict_from(c.start, blocks, c.prediction, c.phase_s, from, s.points);
   s.blocks.assign(blocks.begin(), blocks.end());
-  const std::uint64_t last_candidate = s.candidate++;
+  ++s.candidate;
+  s.changed_from.push_back(static_cast<std::uint32_t>(from));
   const std::span<const TrajectoryPoint> own(s.points);
   const Weights& w = c.weights;
   const std::size_t n = own.size();
@@ -139,6 +158,7 @@ double total(const CostContext& c, std::span<const Controls> blocks, CostScratch
                w.road_keeping * o.road_keeping + w.constraint_violation * o.violations;
   // Off (the paper's cost), nothing is added, so the sum keeps its bits.
   if (previous) sum += c.stickiness * o.stickiness;
+  if (sum >= bound) return sum;
 
   // The opponents that may contribute, marked, then visited in their order (the sum's).
   const Bounds box =
@@ -153,6 +173,16 @@ double total(const CostContext& c, std::span<const Controls> blocks, CostScratch
       }
     }
   }
+  // The candidate's rectangle's half extent across the road (Track::max_abs_sin).
+  double own_sin = 0.0, own_cos = 0.0;
+  bool finite = n > 0;
+  for (const TrajectoryPoint& p : own) {
+    finite = finite && std::isfinite(p.sin_h) && std::isfinite(p.cos_h);
+    own_sin = std::max(own_sin, std::abs(p.sin_h));
+    own_cos = std::max(own_cos, std::abs(p.cos_h));
+  }
+  if (!finite) own_sin = own_cos = 1.0;
+  const double own_extent = s.own_hla * own_sin + s.own_hwa * own_cos;
   for (const int q : s.everywhere) s.marks[static_cast<std::size_t>(q) / 64] |= std::uint64_t{1} << (q % 64);
   for (std::size_t word = 0; word < s.marks.size(); ++word) {
     std::uint64_t bits = s.marks[word];
@@ -161,14 +191,16 @@ double total(const CostContext& c, std::span<const Controls> blocks, CostScratch
       const std::size_t q = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
       bits &= bits - 1;
       const Opponent& op = c.opponents[q];
-      if (culled(box, op.track->bounds, s.reach_x[q], s.reach_y[q])) continue;
+      // Two rectangles whose extents across the road are apart cannot overlap; the
+      // margin keeps that far above the rounding of boxes_overlap's axis tests.
+      const double reach_y = std::max(s.lateral_y[q], std::min(s.circle_y[q], own_extent + s.extent_y[q])) + kMarginM;
+      if (culled(box, op.track->bounds, s.reach_x[q], reach_y)) continue;
       const PairGeometry& g = s.geometry[q];
-      const bool fresh = s.stamp[q] == last_candidate && last_candidate != 0 && from > 0;
-      const std::size_t start = fresh ? from : 0;
+      const std::size_t start = kept_points(s, q);
       const std::span<PairSums> sums(s.pairs.data() + q * n, n);
       const PairSums fin = pair_terms(own, *op.track, g, start, start > 0 ? sums[start - 1] : PairSums{}, sums,
                                       s.hits[q]);
-      s.stamp[q] = last_candidate + 1;
+      s.stamp[q] = s.candidate;
       const int hit = s.hits[q];
       const double overlap = g.overlap ? op.overlap_weight * fin.sum : 0.0;
       const double collision =
@@ -176,6 +208,10 @@ double total(const CostContext& c, std::span<const Controls> blocks, CostScratch
                                                                        op.track->points[static_cast<std::size_t>(hit)])
                                   : 0.0;
       sum += overlap + collision;
+      if (sum >= bound) {
+        std::fill(s.marks.begin() + static_cast<std::ptrdiff_t>(word), s.marks.end(), std::uint64_t{0});
+        return sum;
+      }
     }
   }
   return sum;

@@ -1,6 +1,7 @@
 #pragma once
 // The full cost of one candidate (paper III: "an arithmetic sum of the components").
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -50,10 +51,19 @@ struct CostScratch {
   std::vector<OwnSums> own;      // after each point
   std::vector<PairSums> pairs;   // opponent o's after point i at o * points + i
   std::vector<int> hits;         // per opponent
-  std::vector<std::uint64_t> stamp;  // per opponent: the candidate its sums are of
+  std::vector<std::uint64_t> stamp;  // per opponent: the candidate its sums are of (0: none)
   std::uint64_t candidate = 0;
+  // Per candidate (1, 2, ...): the first point that differs from the one before. An
+  // opponent last summed for candidate k keeps its sums before the least of these
+  // since k: an opponent skipped (culled, or past a stop at the bound) is not summed
+  // from the start again when it is next visited.
+  std::vector<std::uint32_t> changed_from;
   std::vector<PairGeometry> geometry;  // per opponent
-  std::vector<double> reach_x, reach_y;  // per opponent: culling distances, margin included
+  // Per opponent, culling distances: along x (margin included), across the road for
+  // III.A, and for III.B its bounding circles' reach and its rectangle's half extent
+  // across the road (Track::max_abs_sin); 0 where the term's weight is.
+  std::vector<double> reach_x, lateral_y, circle_y, extent_y;
+  double own_hla = 0.0, own_hwa = 0.0;  // the planner's half sizes, inflated (III.B)
   // Cells of `cell_m` along x from `x0`: the opponents whose track's box meets each
   // (cell c's are items[start[c]..start[c+1])); `everywhere` holds those with no finite box.
   double x0 = 0.0, cell_m = 1.0, max_reach_x = 0.0;
@@ -65,6 +75,11 @@ struct CostScratch {
 void begin(const CostContext& context, CostScratch& scratch);
 
 // Predicts the candidate into scratch.points and sums every term (begin() first).
-double total(const CostContext& context, std::span<const Controls> blocks, CostScratch& scratch);
+// Every term is >= 0 (weights are, limits.hpp), and a sum of non-negative doubles never
+// falls as terms are added, so once the sum reaches `bound` the candidate cannot cost
+// less: the sum so far (>= bound) is returned without the remaining opponents. Below
+// `bound` (always, with the default) the result is the full sum, bit for bit.
+double total(const CostContext& context, std::span<const Controls> blocks, CostScratch& scratch,
+             double bound = std::numeric_limits<double>::infinity());
 
 }  // namespace dvp::sim::cost
