@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 namespace dvp::sim::cost {
 namespace {
@@ -46,6 +47,42 @@ bool culled(const Bounds& own, const Bounds& other, double rx, double ry) {
          own.y_min - other.y_max > ry;
 }
 
+bool inside(const Bounds& a, const Bounds& b) {
+  return a.x_min >= b.x_min && a.x_max <= b.x_max && a.y_min >= b.y_min && a.y_max <= b.y_max;
+}
+
+// The opponents, in their order (the sum's), that a candidate whose points lie in `box`
+// may have to sum: those not culled from a window around the box at their widest reach.
+// Twiddle's candidates move little, so the list is kept until one leaves the window.
+const std::vector<int>& near_opponents(const CostContext& c, const Bounds& box, CostScratch& s) {
+  // How far the window reaches beyond the candidate that made it.
+  constexpr double kSlackXM = 2.0, kSlackYM = 0.5;
+  if (std::isfinite(box.x_min) && inside(box, s.window)) return s.near;
+  s.near.clear();
+  const std::size_t m = c.opponents.size();
+  if (!std::isfinite(box.x_min)) {  // nothing can be culled against it
+    s.window = Bounds{Bounds::kInf, -Bounds::kInf, Bounds::kInf, -Bounds::kInf};
+    for (std::size_t q = 0; q < m; ++q) s.near.push_back(static_cast<int>(q));
+    return s.near;
+  }
+  s.window = {box.x_min - kSlackXM, box.x_max + kSlackXM, box.y_min - kSlackYM, box.y_max + kSlackYM};
+  auto mark = [&](std::size_t q) { s.marks[q / 64] |= std::uint64_t{1} << (q % 64); };
+  if (!s.items.empty()) {
+    for (std::size_t k = cell_of(s, s.window.x_min - s.max_reach_x), e = cell_of(s, s.window.x_max + s.max_reach_x);
+         k <= e; ++k) {
+      for (int j = s.start[k]; j < s.start[k + 1]; ++j) mark(static_cast<std::size_t>(s.items[static_cast<std::size_t>(j)]));
+    }
+  }
+  for (const int q : s.everywhere) mark(static_cast<std::size_t>(q));
+  for (std::size_t word = 0; word < s.marks.size(); ++word) {
+    for (std::uint64_t bits = std::exchange(s.marks[word], 0); bits != 0; bits &= bits - 1) {
+      const std::size_t q = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+      if (!culled(s.window, c.opponents[q].track->bounds, s.reach_x[q], s.reach_y_max[q])) s.near.push_back(static_cast<int>(q));
+    }
+  }
+  return s.near;
+}
+
 }  // namespace
 
 void begin(const CostContext& c, CostScratch& s) {
@@ -65,6 +102,8 @@ void begin(const CostContext& c, CostScratch& s) {
   s.lateral_y.resize(m);
   s.circle_y.resize(m);
   s.extent_y.resize(m);
+  s.reach_y_max.resize(m);
+  s.window = Bounds{Bounds::kInf, -Bounds::kInf, Bounds::kInf, -Bounds::kInf};  // empty: none yet
   const OverlapThresholds t{w.overlap_epsilon_m, w.overlap_max_distance_m, w.overlap_max_lateral_m};
   double x_lo = Bounds::kInf, x_hi = -Bounds::kInf, extent = 0.0;
   s.max_reach_x = 0.0;
@@ -83,6 +122,7 @@ void begin(const CostContext& c, CostScratch& s) {
     s.lateral_y[o] = oy;
     s.circle_y[o] = boxes;
     s.extent_y[o] = g.collision ? g.hlb * op.track->max_abs_sin + g.hwb * op.track->max_abs_cos : 0.0;
+    s.reach_y_max[o] = std::max(oy, boxes) + kMarginM;
     s.own_hla = g.hla;
     s.own_hwa = g.hwa;
     s.max_reach_x = std::max(s.max_reach_x, s.reach_x[o]);
@@ -160,19 +200,8 @@ double total(const CostContext& c, std::span<const Controls> blocks, CostScratch
   if (previous) sum += c.stickiness * o.stickiness;
   if (sum >= bound) return sum;
 
-  // The opponents that may contribute, marked, then visited in their order (the sum's).
   const Bounds box =
       bounds_of(n, [&](std::size_t i) { return own[i].state.x; }, [&](std::size_t i) { return own[i].state.y; });
-  if (!std::isfinite(box.x_min)) {
-    for (std::size_t k = 0; k < c.opponents.size(); ++k) s.marks[k / 64] |= std::uint64_t{1} << (k % 64);
-  } else if (!s.items.empty()) {
-    for (std::size_t k = cell_of(s, box.x_min - s.max_reach_x), e = cell_of(s, box.x_max + s.max_reach_x); k <= e; ++k) {
-      for (int j = s.start[k]; j < s.start[k + 1]; ++j) {
-        const auto q = static_cast<std::size_t>(s.items[static_cast<std::size_t>(j)]);
-        s.marks[q / 64] |= std::uint64_t{1} << (q % 64);
-      }
-    }
-  }
   // The candidate's rectangle's half extent across the road (Track::max_abs_sin).
   double own_sin = 0.0, own_cos = 0.0;
   bool finite = n > 0;
@@ -183,36 +212,27 @@ double total(const CostContext& c, std::span<const Controls> blocks, CostScratch
   }
   if (!finite) own_sin = own_cos = 1.0;
   const double own_extent = s.own_hla * own_sin + s.own_hwa * own_cos;
-  for (const int q : s.everywhere) s.marks[static_cast<std::size_t>(q) / 64] |= std::uint64_t{1} << (q % 64);
-  for (std::size_t word = 0; word < s.marks.size(); ++word) {
-    std::uint64_t bits = s.marks[word];
-    s.marks[word] = 0;
-    while (bits != 0) {
-      const std::size_t q = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
-      bits &= bits - 1;
-      const Opponent& op = c.opponents[q];
-      // Two rectangles whose extents across the road are apart cannot overlap; the
-      // margin keeps that far above the rounding of boxes_overlap's axis tests.
-      const double reach_y = std::max(s.lateral_y[q], std::min(s.circle_y[q], own_extent + s.extent_y[q])) + kMarginM;
-      if (culled(box, op.track->bounds, s.reach_x[q], reach_y)) continue;
-      const PairGeometry& g = s.geometry[q];
-      const std::size_t start = kept_points(s, q);
-      const std::span<PairSums> sums(s.pairs.data() + q * n, n);
-      const PairSums fin = pair_terms(own, *op.track, g, start, start > 0 ? sums[start - 1] : PairSums{}, sums,
-                                      s.hits[q]);
-      s.stamp[q] = s.candidate;
-      const int hit = s.hits[q];
-      const double overlap = g.overlap ? op.overlap_weight * fin.sum : 0.0;
-      const double collision =
-          g.collision && hit >= 0 ? op.collision_weight * hit_severity(own[static_cast<std::size_t>(hit)],
-                                                                       op.track->points[static_cast<std::size_t>(hit)])
-                                  : 0.0;
-      sum += overlap + collision;
-      if (sum >= bound) {
-        std::fill(s.marks.begin() + static_cast<std::ptrdiff_t>(word), s.marks.end(), std::uint64_t{0});
-        return sum;
-      }
-    }
+  for (const int k : near_opponents(c, box, s)) {
+    const auto q = static_cast<std::size_t>(k);
+    const Opponent& op = c.opponents[q];
+    // Two rectangles whose extents across the road are apart cannot overlap; the
+    // margin keeps that far above the rounding of boxes_overlap's axis tests.
+    const double reach_y = std::max(s.lateral_y[q], std::min(s.circle_y[q], own_extent + s.extent_y[q])) + kMarginM;
+    if (culled(box, op.track->bounds, s.reach_x[q], reach_y)) continue;
+    const PairGeometry& g = s.geometry[q];
+    const std::size_t start = kept_points(s, q);
+    const std::span<PairSums> sums(s.pairs.data() + q * n, n);
+    const PairSums fin = pair_terms(own, *op.track, g, start, start > 0 ? sums[start - 1] : PairSums{}, sums,
+                                    s.hits[q]);
+    s.stamp[q] = s.candidate;
+    const int hit = s.hits[q];
+    const double overlap = g.overlap ? op.overlap_weight * fin.sum : 0.0;
+    const double collision =
+        g.collision && hit >= 0 ? op.collision_weight * hit_severity(own[static_cast<std::size_t>(hit)],
+                                                                     op.track->points[static_cast<std::size_t>(hit)])
+                                : 0.0;
+    sum += overlap + collision;
+    if (sum >= bound) return sum;
   }
   return sum;
 }

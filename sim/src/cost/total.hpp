@@ -63,12 +63,16 @@ struct CostScratch {
   // III.A, and for III.B its bounding circles' reach and its rectangle's half extent
   // across the road (Track::max_abs_sin); 0 where the term's weight is.
   std::vector<double> reach_x, lateral_y, circle_y, extent_y;
+  std::vector<double> reach_y_max;  // the widest across the road, margin included
   double own_hla = 0.0, own_hwa = 0.0;  // the planner's half sizes, inflated (III.B)
   // Cells of `cell_m` along x from `x0`: the opponents whose track's box meets each
   // (cell c's are items[start[c]..start[c+1])); `everywhere` holds those with no finite box.
   double x0 = 0.0, cell_m = 1.0, max_reach_x = 0.0;
   std::vector<int> start, items, everywhere, cursor;
   std::vector<std::uint64_t> marks;  // one bit per opponent
+  // The opponents a candidate inside `window` may have to sum, in order (near_opponents).
+  Bounds window;
+  std::vector<int> near;
 };
 
 // Readies `scratch` for the candidates of one optimisation under `context`.
