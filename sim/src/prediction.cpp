@@ -6,10 +6,8 @@
 #include "trajectory.hpp"
 
 namespace dvp::sim {
-namespace {
 
-// Sets the track's bounds and heading maxima from its points.
-void bound(Track& t) {
+void bound_track(Track& t) {
   const auto& p = t.points;
   t.bounds = bounds_of(p.size(), [&](std::size_t i) { return p[i].x; }, [&](std::size_t i) { return p[i].y; });
   bool finite = !p.empty();
@@ -21,8 +19,6 @@ void bound(Track& t) {
   }
   if (!finite) t.max_abs_sin = t.max_abs_cos = 1.0;  // unknown: it may point anywhere
 }
-
-}  // namespace
 
 void predict_from(const VehicleState& start, std::span<const Controls> blocks, const Prediction& prediction,
                   double phase_s, std::size_t from, std::vector<TrajectoryPoint>& out) {
@@ -61,7 +57,7 @@ void predict_hdv(const VehicleState& sensed, double age_s, const Prediction& pre
     s = advance(s, {}, prediction.dt_s);
     out.points[static_cast<std::size_t>(i)] = track_point(s);
   }
-  bound(out);
+  bound_track(out);
 }
 
 void resample_broadcast(std::span<const VehicleState> broadcast, double age_s, const Prediction& prediction,
@@ -83,7 +79,7 @@ void resample_broadcast(std::span<const VehicleState> broadcast, double age_s, c
     s.speed = a.speed + std::min(f, 1.0) * (b.speed - a.speed);
     out.points[static_cast<std::size_t>(i)] = track_point(s);
   }
-  bound(out);
+  bound_track(out);
 }
 
 }  // namespace dvp::sim

@@ -82,6 +82,9 @@ Bounds bounds_of(std::size_t n, X&& x_of, Y&& y_of) {
 
 TrackPoint track_point(const VehicleState& s);
 
+// Sets `bounds`, `max_abs_sin` and `max_abs_cos` from the track's points.
+void bound_track(Track& t);
+
 // II.F: an HDV keeps its speed, heading, acceleration and yaw rate. Predicted from its
 // state sensed `age_s` ago to the planner's times now + (i+1) dt.
 void predict_hdv(const VehicleState& sensed, double age_s, const Prediction& prediction, Track& out);

@@ -108,13 +108,77 @@ TEST(CostTotal, CulledOpponentsSumEqualsTheUnculledSum) {
   }
 }
 
+// Twiddle's bound (issue 14): below it a candidate's cost is exact, at or above it any
+// value >= bound will do; and a candidate stopped early leaves nothing wrong behind for
+// the next ones.
+TEST(CostTotal, ABoundStopsOnlyCandidatesThatCannotBeatIt) {
+  std::vector<Track> tracks = traffic();
+  for (int i = 0; i < 40; ++i) tracks.push_back(hdv_at({-60.0 + 4.0 * i, 1.25 + 2.5 * (i % 3), 0, 14.0, 0, 0}));
+  const auto opp = opponents_of(tracks, default_weights());
+  const CostContext c = context_of({0, 3.75, 0, 15, 0, 0}, 0.21, opp);
+  const auto n_blocks = static_cast<std::size_t>(c.prediction.blocks_touched(0.21));
+  std::mt19937 rng(16);
+  std::uniform_real_distribution<double> jerk(-4.0, 4.0), yaw(-0.8, 0.8), unit(0.0, 1.0);
+  std::vector<Controls> blocks(n_blocks);
+  CostScratch s;
+  begin(c, s);
+  int stopped = 0, exact = 0;
+  for (int k = 0; k < 800; ++k) {
+    auto& b = blocks[static_cast<std::size_t>(unit(rng) * static_cast<double>(n_blocks)) % n_blocks];
+    (unit(rng) < 0.5 ? b.jerk : b.yaw_accel) = unit(rng) < 0.5 ? jerk(rng) : yaw(rng);
+    const double fresh = from_scratch(c, blocks);
+    // Bounds below, at and above the true cost, and none.
+    const double r = unit(rng);
+    const double bound = r < 0.3 ? fresh * unit(rng) : r < 0.4 ? fresh : r < 0.8 ? fresh * (1 + unit(rng)) : std::numeric_limits<double>::infinity();
+    const double got = total(c, blocks, s, bound);
+    if (fresh < bound) {
+      ASSERT_EQ(bits(got), bits(fresh)) << "candidate " << k;
+      ++exact;
+    } else {
+      ASSERT_GE(got, bound) << "candidate " << k;
+      stopped += bits(got) != bits(fresh);
+    }
+  }
+  // Both kinds happened, and some candidates really were cut short.
+  EXPECT_GT(exact, 200);
+  EXPECT_GT(stopped, 50);
+}
+
+// The cull across the road by the rectangles' extent (Track::max_abs_sin): a vehicle in
+// the next lane, turned or not, is culled only where its sum is exactly what visiting it gives.
+TEST(CostTotal, NextLaneCullSumsTheSameAsVisitingForAnyHeading) {
+  const Weights w = default_weights();
+  const VehicleState start{0, 0, 0, 12, 0, 0};
+  const std::vector<Controls> straight(3), turning{{0, 0.6}, {0, -0.6}, {0, 0}};
+  int contributes = 0, free = 0;
+  for (const double heading : {0.0, 0.05, 0.3, 1.0, 1.5707963267948966}) {
+    for (double y = 1.0; y < 6.0; y += 0.0137) {
+      Track t;
+      predict_hdv({0.5, y, heading, 12, 0, 0}, 0.0, Prediction{}, t);
+      t.half_length_m = 2.0;
+      t.half_width_m = 0.9;
+      const std::vector<Track> tracks{t}, loose = unbounded(tracks);
+      // Collision only: III.A's lateral limit would hide the extent cull.
+      const std::vector<Opponent> culled_opp{{&tracks[0], 0.0, w.collision_hdv}};
+      const std::vector<Opponent> all_opp{{&loose[0], 0.0, w.collision_hdv}};
+      for (const auto& blocks : {straight, turning}) {
+        const double culled = from_scratch(context_of(start, 0.0, culled_opp), blocks);
+        const double all = from_scratch(context_of(start, 0.0, all_opp), blocks);
+        ASSERT_EQ(bits(culled), bits(all)) << "heading " << heading << " y " << y;
+        (all > from_scratch(context_of(start, 0.0, {}), blocks) ? contributes : free) += 1;
+      }
+    }
+  }
+  EXPECT_GT(contributes, 50);
+  EXPECT_GT(free, 50);
+}
+
 // Held at one place but with a velocity (eq. (2) needs one to be non-zero): the
 // distances to a vehicle standing at the origin are exact at every point.
 Track held_at(const VehicleState& s) {
   Track t;
   t.points.assign(static_cast<std::size_t>(Prediction{}.points), track_point(s));
-  t.bounds = bounds_of(
-      t.points.size(), [&](std::size_t i) { return t.points[i].x; }, [&](std::size_t i) { return t.points[i].y; });
+  bound_track(t);
   t.half_length_m = 2.0;
   t.half_width_m = 0.9;
   return t;

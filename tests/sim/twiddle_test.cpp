@@ -39,5 +39,24 @@ TEST(Twiddle, SignOfTheFirstStepPicksTheValleyFound) {
   EXPECT_NEAR(twiddle(f, x0, right, {.tolerance = 1e-6}).x[0], -2, 1e-3);
 }
 
+TEST(Twiddle, ACostToldTheBoundMayAnswerAnythingAboveItAndNothingChanges) {
+  auto f = [](std::span<const double> x) { return std::pow(x[0] - 1.7, 2) + std::abs(x[1] * x[0] + 0.3) + 1; };
+  int told = 0;
+  // Where the true cost is not below the bound, it answers the bound plus junk.
+  auto bounded = [&](std::span<const double> x, double bound) {
+    const double c = f(x);
+    if (c < bound) return c;
+    ++told;
+    return bound + 1e6 * (told % 3);
+  };
+  const std::vector<double> x0{0, 0}, steps{1, -1};
+  const auto plain = twiddle(f, x0, steps, {.tolerance = 1e-6});
+  const auto cut = twiddle(bounded, x0, steps, {.tolerance = 1e-6});
+  EXPECT_EQ(cut.x, plain.x);
+  EXPECT_EQ(cut.cost, plain.cost);
+  EXPECT_EQ(cut.evaluations, plain.evaluations);
+  EXPECT_GT(told, 10);
+}
+
 }  // namespace
 }  // namespace dvp::sim
