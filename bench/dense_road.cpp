@@ -3,9 +3,12 @@
 // simulated to the end as `dvp run` does. Prints the wall time per vehicle-update
 // (one MEV's planned + desired optimisations, II.A) for each N; with --threads T > 1
 // it also runs --threads 1 and checks that both records are identical.
-//   build/bench/dvp_bench_dense [--threads T] [--duration S] [--write DIR] [N...]
+// Each run is repeated (--repeat R, default 5; with T > 1 the two thread counts
+// alternate) and the median is printed, as a 2-core machine is noisy.
+//   build/bench/dvp_bench_dense [--threads T] [--duration S] [--repeat R] [--write DIR] [N...]
 // Default N: 2 8 32 128 256. 1022 (+ 2 obstacles: the 1024 vehicles a scenario may
 // hold) runs too, but each MEV's cost scratch is sized by its opponents (see issue 14).
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -49,10 +52,16 @@ Timed timed_run(const Scenario& s, int threads) {
   return r;
 }
 
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t h = v.size() / 2;
+  return v.size() % 2 == 1 ? v[h] : (v[h - 1] + v[h]) / 2;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  int threads = 1;
+  int threads = 1, repeat = 5;
   double duration_s = 1.0;
   std::string write_dir;
   std::vector<int> ns;
@@ -60,6 +69,8 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--threads" && i + 1 < argc) {
       threads = std::atoi(argv[++i]);
+    } else if (a == "--repeat" && i + 1 < argc) {
+      repeat = std::max(1, std::atoi(argv[++i]));
     } else if (a == "--duration" && i + 1 < argc) {
       duration_s = std::atof(argv[++i]);
     } else if (a == "--write" && i + 1 < argc) {
@@ -71,6 +82,7 @@ int main(int argc, char** argv) {
   if (ns.empty()) ns = {2, 8, 32, 128, 256};
   fmt::print("dense road: six lanes, N MEVs at 12 m/s in rows 14 m apart, 2 stationary obstacles 40 m ahead, {} s\n",
              duration_s);
+  fmt::print("median of {} runs each\n", repeat);
   fmt::print("{:>6} {:>8} {:>10} {:>12} {:>14}{}\n", "N", "threads", "updates", "run_s", "ms_per_update",
              threads > 1 ? "  speedup  identical" : "");
   for (const int n : ns) {
@@ -83,14 +95,22 @@ int main(int argc, char** argv) {
     options.max_work = 1e12;  // the benchmark is meant to be big
     const Scenario s = parse_scenario_text(text, fmt::format("dense_road_{}", n), options);
     const double updates = static_cast<double>(s.steps() + 1) * n;
-    const Timed r = timed_run(s, threads);
-    fmt::print("{:>6} {:>8} {:>10} {:>12.3f} {:>14.4f}", n, threads, updates, r.wall_s, 1e3 * r.wall_s / updates);
-    if (threads > 1) {
-      const Timed one = timed_run(s, 1);
-      fmt::print("  {:>7.2f}  {}", one.wall_s / r.wall_s, one.record == r.record ? "yes" : "NO");
-      if (!(one.record == r.record)) return 1;
+    std::vector<double> wall, speedup;
+    bool identical = true;
+    for (int k = 0; k < repeat; ++k) {
+      const Timed r = timed_run(s, threads);
+      wall.push_back(r.wall_s);
+      if (threads > 1) {
+        const Timed one = timed_run(s, 1);
+        speedup.push_back(one.wall_s / r.wall_s);
+        identical = identical && one.record == r.record;
+      }
     }
+    const double w = median(wall);
+    fmt::print("{:>6} {:>8} {:>10} {:>12.3f} {:>14.4f}", n, threads, updates, w, 1e3 * w / updates);
+    if (threads > 1) fmt::print("  {:>7.2f}  {}", median(speedup), identical ? "yes" : "NO");
     fmt::print("\n");
+    if (!identical) return 1;
   }
   return 0;
 }

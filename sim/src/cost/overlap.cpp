@@ -26,25 +26,39 @@ PairSums pair_terms(std::span<const TrajectoryPoint> own, const Track& other, co
   const double max_d2 = t.max_distance_m * t.max_distance_m;
   const double min_d2 = t.epsilon_m * t.epsilon_m;
   if (hit >= static_cast<int>(from)) hit = -1;
-  for (std::size_t i = from; i < own.size(); ++i) {
-    const auto& a = own[i];
-    const auto& b = other.points[i];
-    const double dx = a.state.x - b.x;
-    const double dy = a.state.y - b.y;
-    // (b - a)'s squared norm in boxes_overlap: the same bits (squares of a negation).
-    const double d2 = dx * dx + dy * dy;
-    if (g.overlap) {
-      if (d2 <= max_d2 && std::abs(dy) <= t.max_lateral_m) s.held = std::max(s.held, 1.0 / std::max(d2, min_d2));
-      s.sum += s.held;
-      if (!sums.empty()) sums[i] = s;
-    }
-    if (g.collision && hit < 0 && d2 < g.circle_d2 &&
-        boxes_overlap(Eigen::Vector2d(b.x - a.state.x, b.y - a.state.y), a.cos_h, a.sin_h, g.hla, g.hwa, b.cos_h,
-                      b.sin_h, g.hlb, g.hwb)) {
-      hit = static_cast<int>(i);
+  // (b - a)'s squared norm in boxes_overlap: the same bits (squares of a negation).
+  auto d2_at = [&](std::size_t i, double& dy) {
+    const double dx = own[i].state.x - other.points[i].x;
+    dy = own[i].state.y - other.points[i].y;
+    return dx * dx + dy * dy;
+  };
+  // III.A and III.B in loops of their own: with no call in it, the overlap loop carries
+  // its running sums in registers, and the threshold is a select, not a branch that
+  // traffic makes unpredictable (issue 14). Same expressions, so the same bits.
+  double held = s.held, sum = s.sum;
+  if (g.overlap) {
+    for (std::size_t i = from; i < own.size(); ++i) {
+      double dy;
+      const double d2 = d2_at(i, dy);
+      const double near = std::max(held, 1.0 / std::max(d2, min_d2));
+      held = (d2 <= max_d2) & (std::abs(dy) <= t.max_lateral_m) ? near : held;
+      sum += held;
+      if (!sums.empty()) sums[i] = {held, sum};
     }
   }
-  return s;
+  if (g.collision && hit < 0) {
+    for (std::size_t i = from; i < own.size(); ++i) {
+      double dy;
+      const auto& a = own[i];
+      const auto& b = other.points[i];
+      if (d2_at(i, dy) < g.circle_d2 && boxes_overlap(Eigen::Vector2d(b.x - a.state.x, b.y - a.state.y), a.cos_h,
+                                                       a.sin_h, g.hla, g.hwa, b.cos_h, b.sin_h, g.hlb, g.hwb)) {
+        hit = static_cast<int>(i);
+        break;
+      }
+    }
+  }
+  return {held, sum};
 }
 
 double overlap(std::span<const TrajectoryPoint> own, const Track& other, double weight,
