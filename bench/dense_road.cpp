@@ -3,8 +3,8 @@
 // simulated to the end as `dvp run` does. Prints the wall time per vehicle-update
 // (one MEV's planned + desired optimisations, II.A) for each N; with --threads T > 1
 // it also runs --threads 1 and checks that both records are identical.
-// Each run is repeated (--repeat R, default 5; with T > 1 the two thread counts
-// alternate) and the median is printed, as a 2-core machine is noisy.
+// Each run is repeated (--repeat R times, default 5, and for at least 1 s; with T > 1 the
+// two thread counts alternate) and the median is printed, as a 2-core machine is noisy.
 //   build/bench/dvp_bench_dense [--threads T] [--duration S] [--repeat R] [--write DIR] [N...]
 // Default N: 2 8 32 128 256. 1022 (+ 2 obstacles: the 1024 vehicles a scenario may
 // hold) runs too, but each MEV's cost scratch is sized by its opponents (see issue 14).
@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
   if (ns.empty()) ns = {2, 8, 32, 128, 256};
   fmt::print("dense road: six lanes, N MEVs at 12 m/s in rows 14 m apart, 2 stationary obstacles 40 m ahead, {} s\n",
              duration_s);
-  fmt::print("median of {} runs each\n", repeat);
+  fmt::print("median of at least {} runs and 1 s each\n", repeat);
   fmt::print("{:>6} {:>8} {:>10} {:>12} {:>14}{}\n", "N", "threads", "updates", "run_s", "ms_per_update",
              threads > 1 ? "  speedup  identical" : "");
   for (const int n : ns) {
@@ -97,9 +97,12 @@ int main(int argc, char** argv) {
     const double updates = static_cast<double>(s.steps() + 1) * n;
     std::vector<double> wall, speedup;
     bool identical = true;
-    for (int k = 0; k < repeat; ++k) {
+    // Small N runs for milliseconds: those repeat until they have taken a second.
+    double spent = 0.0;
+    for (int k = 0; k < repeat || (spent < 1.0 && k < 1000); ++k) {
       const Timed r = timed_run(s, threads);
       wall.push_back(r.wall_s);
+      spent += r.wall_s;
       if (threads > 1) {
         const Timed one = timed_run(s, 1);
         speedup.push_back(one.wall_s / r.wall_s);

@@ -47,6 +47,28 @@ bool culled(const Bounds& own, const Bounds& other, double rx, double ry) {
          own.y_min - other.y_max > ry;
 }
 
+// Opponent q's pair geometry and culling distances, once per optimisation.
+void ready(const CostContext& c, CostScratch& s, std::size_t q) {
+  if (s.ready[q]) return;
+  s.ready[q] = 1;
+  const Weights& w = c.weights;
+  const Opponent& op = c.opponents[q];
+  const OverlapThresholds t{w.overlap_epsilon_m, w.overlap_max_distance_m, w.overlap_max_lateral_m};
+  const PairGeometry g = pair_geometry(t, c.length_m / 2, c.width_m / 2, *op.track, w.collision_tolerance_m,
+                                       op.overlap_weight, op.collision_weight);
+  s.geometry[q] = g;
+  // III.A counts a point only within max_distance and max_lateral; III.B's rectangles
+  // overlap only within their bounding circles' reach.
+  const double boxes = g.collision ? std::sqrt(g.circle_d2) : 0.0;
+  const double ox = g.overlap ? t.max_distance_m : 0.0;
+  const double oy = g.overlap ? std::min(t.max_lateral_m, t.max_distance_m) : 0.0;
+  s.reach_x[q] = std::max(ox, boxes) + kMarginM;
+  s.lateral_y[q] = oy;
+  s.circle_y[q] = boxes;
+  s.extent_y[q] = g.collision ? g.hlb * op.track->max_abs_sin + g.hwb * op.track->max_abs_cos : 0.0;
+  s.reach_y_max[q] = std::max(oy, boxes) + kMarginM;
+}
+
 bool inside(const Bounds& a, const Bounds& b) {
   return a.x_min >= b.x_min && a.x_max <= b.x_max && a.y_min >= b.y_min && a.y_max <= b.y_max;
 }
@@ -62,7 +84,10 @@ const std::vector<int>& near_opponents(const CostContext& c, const Bounds& box, 
   const std::size_t m = c.opponents.size();
   if (!std::isfinite(box.x_min)) {  // nothing can be culled against it
     s.window = Bounds{Bounds::kInf, -Bounds::kInf, Bounds::kInf, -Bounds::kInf};
-    for (std::size_t q = 0; q < m; ++q) s.near.push_back(static_cast<int>(q));
+    for (std::size_t q = 0; q < m; ++q) {
+      ready(c, s, q);
+      s.near.push_back(static_cast<int>(q));
+    }
     return s.near;
   }
   s.window = {box.x_min - kSlackXM, box.x_max + kSlackXM, box.y_min - kSlackYM, box.y_max + kSlackYM};
@@ -77,6 +102,7 @@ const std::vector<int>& near_opponents(const CostContext& c, const Bounds& box, 
   for (std::size_t word = 0; word < s.marks.size(); ++word) {
     for (std::uint64_t bits = std::exchange(s.marks[word], 0); bits != 0; bits &= bits - 1) {
       const std::size_t q = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+      ready(c, s, q);
       if (!culled(s.window, c.opponents[q].track->bounds, s.reach_x[q], s.reach_y_max[q])) s.near.push_back(static_cast<int>(q));
     }
   }
@@ -104,28 +130,21 @@ void begin(const CostContext& c, CostScratch& s) {
   s.extent_y.resize(m);
   s.reach_y_max.resize(m);
   s.window = Bounds{Bounds::kInf, -Bounds::kInf, Bounds::kInf, -Bounds::kInf};  // empty: none yet
-  const OverlapThresholds t{w.overlap_epsilon_m, w.overlap_max_distance_m, w.overlap_max_lateral_m};
-  double x_lo = Bounds::kInf, x_hi = -Bounds::kInf, extent = 0.0;
-  s.max_reach_x = 0.0;
+  s.ready.assign(m, 0);
+  s.own_hla = c.length_m / 2 + w.collision_tolerance_m / 2;  // as pair_geometry grows them
+  s.own_hwa = c.width_m / 2 + w.collision_tolerance_m / 2;
+  double x_lo = Bounds::kInf, x_hi = -Bounds::kInf, extent = 0.0, widest_rb = 0.0;
+  bool any_overlap = false;
   s.everywhere.clear();
   for (std::size_t o = 0; o < m; ++o) {
     const Opponent& op = c.opponents[o];
-    const PairGeometry g = pair_geometry(t, c.length_m / 2, c.width_m / 2, *op.track, w.collision_tolerance_m,
-                                         op.overlap_weight, op.collision_weight);
-    s.geometry[o] = g;
-    // III.A counts a point only within max_distance and max_lateral; III.B's rectangles
-    // overlap only within their bounding circles' reach.
-    const double boxes = g.collision ? std::sqrt(g.circle_d2) : 0.0;
-    const double ox = g.overlap ? t.max_distance_m : 0.0;
-    const double oy = g.overlap ? std::min(t.max_lateral_m, t.max_distance_m) : 0.0;
-    s.reach_x[o] = std::max(ox, boxes) + kMarginM;
-    s.lateral_y[o] = oy;
-    s.circle_y[o] = boxes;
-    s.extent_y[o] = g.collision ? g.hlb * op.track->max_abs_sin + g.hwb * op.track->max_abs_cos : 0.0;
-    s.reach_y_max[o] = std::max(oy, boxes) + kMarginM;
-    s.own_hla = g.hla;
-    s.own_hwa = g.hwa;
-    s.max_reach_x = std::max(s.max_reach_x, s.reach_x[o]);
+    // Only what the cells need; the rest when a candidate first comes near (ready()).
+    any_overlap = any_overlap || op.overlap_weight != 0.0;
+    if (op.collision_weight != 0.0) {
+      const double hlb = op.track->half_length_m + w.collision_tolerance_m / 2;
+      const double hwb = op.track->half_width_m + w.collision_tolerance_m / 2;
+      widest_rb = std::max(widest_rb, hlb * hlb + hwb * hwb);
+    }
     const Bounds& b = op.track->bounds;
     if (!std::isfinite(b.x_min) || !std::isfinite(b.x_max)) {
       s.everywhere.push_back(static_cast<int>(o));
@@ -135,6 +154,11 @@ void begin(const CostContext& c, CostScratch& s) {
     x_hi = std::max(x_hi, b.x_max);
     extent += b.x_max - b.x_min;
   }
+  // At least every opponent's reach_x: the circle test's expression grows with rb.
+  const double ra = s.own_hla * s.own_hla + s.own_hwa * s.own_hwa;
+  s.max_reach_x = std::max(any_overlap ? w.overlap_max_distance_m : 0.0,
+                           widest_rb > 0.0 ? std::sqrt(ra + widest_rb + 2.0 * std::sqrt(ra * widest_rb)) : 0.0) +
+                  kMarginM;
   // About one track per cell, each track in a few cells.
   const std::size_t bounded = m - s.everywhere.size();
   std::size_t cells = 1;

@@ -58,7 +58,8 @@ struct CostScratch {
   // since k: an opponent skipped (culled, or past a stop at the bound) is not summed
   // from the start again when it is next visited.
   std::vector<std::uint32_t> changed_from;
-  std::vector<PairGeometry> geometry;  // per opponent
+  std::vector<PairGeometry> geometry;  // per opponent, with the distances below once ready
+  std::vector<char> ready;
   // Per opponent, culling distances: along x (margin included), across the road for
   // III.A, and for III.B its bounding circles' reach and its rectangle's half extent
   // across the road (Track::max_abs_sin); 0 where the term's weight is.
