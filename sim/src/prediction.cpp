@@ -2,6 +2,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 
 #include "trajectory.hpp"
 
@@ -29,10 +30,18 @@ void predict_from(const VehicleState& start, std::span<const Controls> blocks, c
     const Controls c = blocks[static_cast<std::size_t>(std::min(prediction.block_of(phase_s, i), last))];
     s = advance_heading(s, c, prediction.dt_s);
     auto& p = out[static_cast<std::size_t>(i)];
-    // Every point holds the cosines of its own heading, so equal bits give equal cosines.
-    if (std::bit_cast<std::uint64_t>(s.heading) != std::bit_cast<std::uint64_t>(p.state.heading)) {
-      p.cos_h = std::cos(s.heading);
-      p.sin_h = std::sin(s.heading);
+    // Every point holds the cosines of its own heading and of the one before, so equal
+    // bits give equal cosines.
+    const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+    if (bits(s.heading) != bits(p.state.heading)) {
+      std::swap(p.previous_cos, p.cos_h);
+      std::swap(p.previous_sin, p.sin_h);
+      const bool undone = bits(s.heading) == bits(p.previous_heading);
+      p.previous_heading = p.state.heading;
+      if (!undone) {
+        p.cos_h = std::cos(s.heading);
+        p.sin_h = std::sin(s.heading);
+      }
     }
     advance_position(s, p.cos_h, p.sin_h, prediction.dt_s);
     p.state = s;

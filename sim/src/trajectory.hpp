@@ -21,6 +21,9 @@ struct TrajectoryPoint {
   Controls controls;
   double cos_h = 1.0;
   double sin_h = 0.0;
+  // The heading this point held before, with its cosines (predict_from): a step of
+  // Twiddle's that fails is undone (II.B), and the heading it returns to is this one.
+  double previous_heading = 0.0, previous_cos = 1.0, previous_sin = 0.0;
 };
 
 // Rolls the kinematic model forward `prediction.points` steps of `prediction.dt_s`,
@@ -32,7 +35,8 @@ void predict(const VehicleState& start, std::span<const Controls> blocks, const 
 // The same from point `from` on, keeping out[0..from) (the points of a candidate whose
 // blocks differ only from there, issue 14). A point whose new heading is bit for bit the
 // one it held keeps its cosines instead of computing them again: Twiddle's jerk steps
-// (II.B) leave the headings as they were.
+// (II.B) leave the headings as they were; one equal to the heading it held before that
+// takes that one's (an undone yaw step).
 void predict_from(const VehicleState& start, std::span<const Controls> blocks, const Prediction& prediction,
                   double phase_s, std::size_t from, std::vector<TrajectoryPoint>& out);
 

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -73,6 +74,29 @@ TEST(Prediction, BroadcastIsResampledAtTheReceiversTimes) {
   Track t;
   resample_broadcast(b, 0.04, Prediction{}, t);
   for (int i = 0; i < 23; ++i) EXPECT_NEAR(t.points[static_cast<std::size_t>(i)].x, 10 * (0.04 + 0.07 * (i + 1)), 1e-9) << i;
+}
+
+// predict_from keeps cosines it has (issue 14): after yaw steps made, undone and made
+// again, every point's cosines are those of its heading, as a fresh prediction gives.
+TEST(Prediction, PartialPredictionKeepsEachPointsCosinesRight) {
+  const VehicleState start{0, 1.25, 0.02, 11, 0.3, 0.1};
+  std::vector<Controls> blocks{{1, 0.2}, {-2, -0.4}, {0, 0.3}, {3, 0}, {0, -0.2}, {1, 0.1}};
+  std::vector<TrajectoryPoint> kept, fresh;
+  predict(start, blocks, Prediction{}, 0.13, kept);
+  const std::vector<std::pair<std::size_t, double>> steps{{2, 0.5}, {2, 0.3}, {1, 1.0}, {1, -0.4}, {2, 0.5},
+                                                          {4, -0.9}, {4, -0.2}, {0, 0.0}, {4, -0.9}, {0, 0.2}};
+  for (const auto& [b, yaw] : steps) {
+    blocks[b].yaw_accel = yaw;
+    int from = 0;
+    while (from < Prediction{}.points && Prediction{}.block_of(0.13, from) < static_cast<int>(b)) ++from;
+    predict_from(start, blocks, Prediction{}, 0.13, static_cast<std::size_t>(from), kept);
+    predict(start, blocks, Prediction{}, 0.13, fresh);
+    for (std::size_t i = 0; i < fresh.size(); ++i) {
+      ASSERT_EQ(kept[i].state.heading, fresh[i].state.heading) << i;
+      ASSERT_EQ(kept[i].cos_h, std::cos(fresh[i].state.heading)) << "block " << b << " point " << i;
+      ASSERT_EQ(kept[i].sin_h, std::sin(fresh[i].state.heading)) << "block " << b << " point " << i;
+    }
+  }
 }
 
 }  // namespace
