@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
+#include "dvp/sim/geometry.hpp"
 #include "terms.hpp"
 #include "test_util.hpp"
 
@@ -32,6 +36,39 @@ TEST(CostCollision, InflationCatchesNearMisses) {
 TEST(CostCollision, ZeroWeightCostsNothing) {
   const std::vector<TrajectoryPoint> own{at(0, 0, 10)};
   EXPECT_EQ(collision(own, 2.0, 0.9, track_of({{0, 0, 0, 0, 0, 0}}), 0.0, 0.3), 0.0);
+}
+
+// The cost's shortcuts before the rectangle test (issue 14) never change what the
+// test says, for any two headings and right at contact: a hit exactly where
+// boxes_overlap finds one.
+TEST(CostCollision, HitsExactlyWhereTheRectanglesOverlapAtAnyHeading) {
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> angle(-3.14159265358979, 3.14159265358979), unit(0.0, 1.0);
+  const double inflation = 0.3, hla = 2.0 + inflation / 2, hwa = 0.9 + inflation / 2;
+  const double hlb = 2.25 + inflation / 2, hwb = 1.0 + inflation / 2;
+  int hits = 0, misses = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double ha = angle(rng), hb = angle(rng), dir = angle(rng);
+    const TrajectoryPoint a = test::at(10.0, 3.0, 12.0, ha);
+    auto overlap_at = [&](double r) {
+      const double bx = 10.0 + r * std::cos(dir), by = 3.0 + r * std::sin(dir);
+      return boxes_overlap(Eigen::Vector2d(bx - 10.0, by - 3.0), a.cos_h, a.sin_h, hla, hwa, std::cos(hb), std::sin(hb),
+                           hlb, hwb);
+    };
+    // The contact distance along `dir`, then a hair, a millimetre or more either side.
+    double lo = 0.0, hi = 10.0;
+    for (int b = 0; b < 60; ++b) (overlap_at((lo + hi) / 2) ? lo : hi) = (lo + hi) / 2;
+    const double offsets[] = {-1e-2, -1e-3, -1e-9, 0.0, 1e-9, 1e-3, 1.1e-3, 1e-2};
+    const double r = hi + offsets[k % 8] * (0.5 + unit(rng));
+    const VehicleState bs{10.0 + r * std::cos(dir), 3.0 + r * std::sin(dir), hb, 8.0, 0.0, 0.0};
+    const Track b = track_of({bs}, 2 * 2.25, 2 * 1.0);
+    const bool expected = overlap_at(r);
+    ASSERT_EQ(collision({&a, 1}, 2.0, 0.9, b, 1.0, inflation) > 0.0, expected)
+        << "ha " << ha << " hb " << hb << " dir " << dir << " r " << r;
+    (expected ? hits : misses) += 1;
+  }
+  EXPECT_GT(hits, 5000);
+  EXPECT_GT(misses, 5000);
 }
 
 }  // namespace

@@ -20,6 +20,22 @@ PairGeometry pair_geometry(const OverlapThresholds& thresholds, double own_half_
   return g;
 }
 
+namespace {
+
+// Rectangles whose extents along the road's x or y axis are apart by more than a
+// millimetre do not overlap; boxes_overlap's own axes then separate them by far more than
+// its rounding, so skipping it changes no result. Neighbours in the next lane, side by
+// side, mostly end here (issue 14).
+bool apart_along_the_road_axes(const TrajectoryPoint& a, const TrackPoint& b, const PairGeometry& g) {
+  constexpr double kMarginM = 1e-3;
+  const double ca = std::abs(a.cos_h), sa = std::abs(a.sin_h), cb = std::abs(b.cos_h), sb = std::abs(b.sin_h);
+  const double reach_x = g.hla * ca + g.hwa * sa + g.hlb * cb + g.hwb * sb;
+  const double reach_y = g.hla * sa + g.hwa * ca + g.hlb * sb + g.hwb * cb;
+  return std::abs(a.state.x - b.x) > reach_x + kMarginM || std::abs(a.state.y - b.y) > reach_y + kMarginM;
+}
+
+}  // namespace
+
 PairSums pair_terms(std::span<const TrajectoryPoint> own, const Track& other, const PairGeometry& g,
                     std::size_t from, PairSums s, std::span<PairSums> sums, int& hit) {
   const OverlapThresholds& t = g.thresholds;
@@ -51,8 +67,9 @@ PairSums pair_terms(std::span<const TrajectoryPoint> own, const Track& other, co
       double dy;
       const auto& a = own[i];
       const auto& b = other.points[i];
-      if (d2_at(i, dy) < g.circle_d2 && boxes_overlap(Eigen::Vector2d(b.x - a.state.x, b.y - a.state.y), a.cos_h,
-                                                       a.sin_h, g.hla, g.hwa, b.cos_h, b.sin_h, g.hlb, g.hwb)) {
+      if (!(d2_at(i, dy) < g.circle_d2) || apart_along_the_road_axes(a, b, g)) continue;
+      if (boxes_overlap(Eigen::Vector2d(b.x - a.state.x, b.y - a.state.y), a.cos_h, a.sin_h, g.hla, g.hwa, b.cos_h,
+                        b.sin_h, g.hlb, g.hwb)) {
         hit = static_cast<int>(i);
         break;
       }
