@@ -14,7 +14,8 @@ namespace {
 constexpr double kMarginM = 1e-3;
 
 std::size_t cell_of(const CostScratch& s, double x) {
-  const double c = std::floor((x - s.x0) / s.cell_m);
+  // Any rule that never decreases along x serves, if cells are filled and looked up by it.
+  const double c = std::floor((x - s.x0) * s.per_cell);
   const double last = static_cast<double>(s.start.size() - 2);
   return static_cast<std::size_t>(std::clamp(c, 0.0, last));
 }
@@ -117,18 +118,20 @@ void begin(const CostContext& c, CostScratch& s) {
   s.blocks.clear();
   s.point_block.resize(n);
   for (std::size_t i = 0; i < n; ++i) s.point_block[i] = c.prediction.block_of(c.phase_s, static_cast<int>(i));
-  s.own.resize(n);
-  s.pairs.resize(n * m);
+  // Sized up only: the planned and desired optimisations alternate on one scratch with
+  // different opponent counts, and shrinking then growing would zero the difference
+  // every time. What they hold is read only once written for this optimisation.
+  auto at_least = [](auto& v, std::size_t size) {
+    if (v.size() < size) v.resize(size);
+  };
+  at_least(s.own, n);
+  at_least(s.pairs, n * m);
   s.hits.assign(m, -1);
   s.stamp.assign(m, 0);
   s.candidate = 0;
   s.changed_from.assign(1, 0);
-  s.geometry.resize(m);
-  s.reach_x.resize(m);
-  s.lateral_y.resize(m);
-  s.circle_y.resize(m);
-  s.extent_y.resize(m);
-  s.reach_y_max.resize(m);
+  for (auto* v : {&s.reach_x, &s.lateral_y, &s.circle_y, &s.extent_y, &s.reach_y_max}) at_least(*v, m);
+  at_least(s.geometry, m);
   s.window = Bounds{Bounds::kInf, -Bounds::kInf, Bounds::kInf, -Bounds::kInf};  // empty: none yet
   s.ready.assign(m, 0);
   s.own_hla = c.length_m / 2 + w.collision_tolerance_m / 2;  // as pair_geometry grows them
@@ -169,6 +172,7 @@ void begin(const CostContext& c, CostScratch& s) {
                          extent / static_cast<double>(bounded), 1e-3});
     cells = static_cast<std::size_t>((x_hi - x_lo) / s.cell_m) + 1;
   }
+  s.per_cell = 1.0 / s.cell_m;
   s.start.assign(cells + 1, 0);
   auto span_of = [&](std::size_t o, auto&& f) {
     const Bounds& b = c.opponents[o].track->bounds;

@@ -68,7 +68,7 @@ struct CostScratch {
   double own_hla = 0.0, own_hwa = 0.0;  // the planner's half sizes, inflated (III.B)
   // Cells of `cell_m` along x from `x0`: the opponents whose track's box meets each
   // (cell c's are items[start[c]..start[c+1])); `everywhere` holds those with no finite box.
-  double x0 = 0.0, cell_m = 1.0, max_reach_x = 0.0;
+  double x0 = 0.0, cell_m = 1.0, per_cell = 1.0, max_reach_x = 0.0;
   std::vector<int> start, items, everywhere, cursor;
   std::vector<std::uint64_t> marks;  // one bit per opponent
   // The opponents a candidate inside `window` may have to sum, in order (near_opponents).
