@@ -24,6 +24,7 @@ std::vector<VehicleState> broadcast_states(const VehicleState& start, const std:
 TrajectoryRecord record_of(const std::vector<VehicleState>& states, double cost) {
   TrajectoryRecord t;
   t.cost = cost;
+  t.points.reserve(states.size());
   for (std::size_t j = 1; j < states.size(); ++j) t.points.push_back({states[j].x, states[j].y});
   return t;
 }
@@ -242,6 +243,7 @@ void Simulation::plan(int threads) {
 
 StepRecord Simulation::record() {
   StepRecord st{step_, step_ * sc_.dt_s, {}};
+  st.vehicles.reserve(actors_.size());
   for (std::size_t j = 0; j < actors_.size(); ++j) {
     const auto& a = actors_[j];
     st.vehicles.push_back({a.spec, a.state, a.collided, {}, {}, 0.0, std::nullopt, {}});
