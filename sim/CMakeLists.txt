@@ -37,6 +37,7 @@ add_library(dvp_sim STATIC
   src/cost/collision.cpp
   src/cost/importance.cpp
   src/cost/opponents.cpp
+  src/cost/cells.cpp
   src/cost/jerk.cpp
   src/cost/forward_accel.cpp
   src/cost/progress.cpp

@@ -94,6 +94,8 @@ PlanResult plan_update(const PlanInput& in, const PlannerSettings& settings, Pla
                             in.prediction, in.road,  in.weights,          in.planned_opponents};
   context.stickiness = settings.stickiness;
   context.previous = in.previous_planned;
+  context.cells = in.cells;
+  context.first = in.first_planned;
   // The two modes' noise differs (the key's last fold), so neither copies the other's.
   const std::uint64_t planned_key = mix64(in.noise_key + 1), desired_key = mix64(in.noise_key + 2);
   PlanResult r;
@@ -104,6 +106,7 @@ PlanResult plan_update(const PlanInput& in, const PlannerSettings& settings, Pla
   }
   context.opponents = in.desired_opponents;
   context.previous = in.previous_desired;
+  context.first = in.first_desired;
   r.desired = optimise(context, in.warm_desired, in.warm_planned, settings, desired_key, scratch, r.evaluations);
   r.importance = cost::importance(r.desired.cost, r.planned.cost);
   return r;

@@ -37,6 +37,10 @@ struct PlanInput {
   const Track* previous_planned = nullptr;
   const Track* previous_desired = nullptr;
   std::uint64_t noise_key = 0;
+  // Issue 14, optional: every actor's tracks sorted into cells this step, and where each
+  // actor's opponents start in the two lists (cost::CostContext::cells, first).
+  const cost::Cells* cells = nullptr;
+  std::span<const int> first_planned{}, first_desired{};
 };
 
 struct Plan {

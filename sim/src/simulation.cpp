@@ -120,6 +120,28 @@ void Simulation::prepare() {
   for (std::size_t j = 0; j < actors_.size(); ++j) {
     seen_alone_.push_back(cost::Seen{VehicleKind::kHdv, &hdv_track_[j], nullptr, nullptr, std::nullopt, sensed_lane(j)});
   }
+  if (link.loss == 0.0) sort_into_cells(seen_, cells_);
+  if (any_non_cooperative_) sort_into_cells(seen_alone_, cells_alone_);
+}
+
+void Simulation::sort_into_cells(const std::vector<cost::Seen>& seen, cost::Cells& out) {
+  // Each actor's entry covers every track its opponents use (cost::opponents_for).
+  boxes_.clear();
+  out.widest_half_length_m = out.widest_half_width_m = 0.0;
+  for (std::size_t j = 0; j < seen.size(); ++j) {
+    const cost::Seen& s = seen[j];
+    Bounds b{Bounds::kInf, -Bounds::kInf, Bounds::kInf, -Bounds::kInf};  // no opponents
+    for (const Track* t : {s.kind == VehicleKind::kHdv ? s.hdv : nullptr, s.importance ? s.planned : nullptr,
+                           s.importance ? s.desired : nullptr}) {
+      if (!t) continue;
+      b = {std::min(b.x_min, t->bounds.x_min), std::max(b.x_max, t->bounds.x_max),
+           std::min(b.y_min, t->bounds.y_min), std::max(b.y_max, t->bounds.y_max)};
+      out.widest_half_length_m = std::max(out.widest_half_length_m, t->half_length_m);
+      out.widest_half_width_m = std::max(out.widest_half_width_m, t->half_width_m);
+    }
+    boxes_.push_back(b);
+  }
+  cost::sort_into_cells(boxes_, out);
 }
 
 int Simulation::sensed_lane(std::size_t j) const { return sc_.road.lane_at(sensed_[j].y); }
@@ -212,14 +234,20 @@ void Simulation::plan_one(std::size_t m, int worker) {
   Worker& w = workers_[static_cast<std::size_t>(worker)];
   const bool per_receiver = !received_.empty() && a.spec.cooperating() && !sensed_.empty();
   if (per_receiver) seen_by(m, w.seen);
+  const bool shared = !per_receiver && (a.spec.cooperating() ? received_.empty() : any_non_cooperative_);
   cost::opponents_for(per_receiver ? w.seen : a.spec.cooperating() ? seen_ : seen_alone_, mev_index_[m], sc_.weights,
-                      sc_.planner.lane_priority, w.planned_opp, w.desired_opp);
+                      sc_.planner.lane_priority, w.planned_opp, w.desired_opp, &w.first_planned, &w.first_desired);
   PlanInput in{a.spec,           a.state,          phase_s_,         sc_.prediction,
                sc_.road,         sc_.weights,      w.planned_opp,    w.desired_opp,
                warm_planned_[m], warm_desired_[m], !a.spec.cooperating()};
   if (sc_.planner.stickiness > 0.0 && !sensed_.empty()) {
     in.previous_planned = &own_planned_track_[m];
     in.previous_desired = &own_desired_track_[m];
+  }
+  if (shared && !sensed_.empty()) {
+    in.cells = a.spec.cooperating() ? &cells_ : &cells_alone_;
+    in.first_planned = w.first_planned;
+    in.first_desired = w.first_desired;
   }
   if (sc_.planner.noise > 0.0) {
     in.noise_key = keyed_bits(sc_.seed, {kNoiseDraw, static_cast<std::uint64_t>(step_), mev_index_[m]});

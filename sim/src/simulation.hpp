@@ -88,6 +88,11 @@ class Simulation {
   std::vector<Track> own_planned_track_, own_desired_track_;
   std::vector<cost::Seen> seen_;        // per actor, as cooperative MEVs see it this step
   std::vector<cost::Seen> seen_alone_;  // per actor, as a non-cooperative MEV sees it
+  // Issue 14: the tracks of seen_ and of seen_alone_ sorted into cells once per step,
+  // shared by every MEV's optimisations (not under V2V loss, where receivers differ).
+  cost::Cells cells_, cells_alone_;
+  std::vector<Bounds> boxes_;
+  void sort_into_cells(const std::vector<cost::Seen>& seen, cost::Cells& out);
   std::vector<std::vector<Controls>> warm_planned_, warm_desired_;      // per MEV
   // Per worker, not per MEV (issue 14): a scratch holds running sums for every opponent
   // (total.hpp) and the lists hold every other vehicle (II.A), so one per MEV grew as
@@ -96,6 +101,7 @@ class Simulation {
     PlannerScratch scratch;
     std::vector<cost::Opponent> planned_opp, desired_opp;
     std::vector<cost::Seen> seen;  // under V2V loss: what this worker's MEV knows
+    std::vector<int> first_planned, first_desired;  // where each actor's opponents start
   };
   std::vector<Worker> workers_;
   std::unique_ptr<WorkerPool> pool_;

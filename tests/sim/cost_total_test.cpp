@@ -108,6 +108,57 @@ TEST(CostTotal, CulledOpponentsSumEqualsTheUnculledSum) {
   }
 }
 
+// Cells shared by every MEV (issue 14): opponents grouped by actor, found through the
+// actors' cells, sum as with cells of their own.
+TEST(CostTotal, SharedActorCellsSumAsTheOpponentsOwnCells) {
+  std::vector<Track> tracks = traffic();
+  for (int i = 0; i < 50; ++i) tracks.push_back(hdv_at({-300.0 + 13.0 * i, 1.25 + 2.5 * (i % 3), 0, 6.0 + (i % 5), 0, 0}));
+  tracks.push_back(unbounded({hdv_at({40, 3.75, 0, 0, 0, 0})})[0]);
+  const Weights w = default_weights();
+  // Actor a has opponents 2a and 2a + 1 when a is odd (an MEV: planned and desired),
+  // one when even (an HDV); the actor's box covers its opponents' tracks.
+  std::vector<Opponent> opp;
+  std::vector<int> first;
+  std::vector<Bounds> boxes;
+  Cells cells;
+  for (std::size_t a = 0, t = 0; t < tracks.size(); ++a) {
+    first.push_back(static_cast<int>(opp.size()));
+    Bounds b = tracks[t].bounds;
+    opp.push_back({&tracks[t++], w.overlap_hdv, w.collision_hdv});
+    if (a % 2 == 1 && t < tracks.size()) {
+      const Bounds& c = tracks[t].bounds;
+      b = {std::min(b.x_min, c.x_min), std::max(b.x_max, c.x_max), std::min(b.y_min, c.y_min), std::max(b.y_max, c.y_max)};
+      opp.push_back({&tracks[t++], w.overlap_planned, w.collision_mev});
+    }
+    boxes.push_back(b);
+  }
+  first.push_back(static_cast<int>(opp.size()));
+  sort_into_cells(boxes, cells);
+  for (const auto& t : tracks) {
+    cells.widest_half_length_m = std::max(cells.widest_half_length_m, t.half_length_m);
+    cells.widest_half_width_m = std::max(cells.widest_half_width_m, t.half_width_m);
+  }
+  std::mt19937 rng(140);
+  std::uniform_real_distribution<double> jerk(-4.0, 4.0), yaw(-0.8, 0.8);
+  for (const VehicleState& start : {VehicleState{0, 3.75, 0, 15, 0, 0}, VehicleState{-150, 1.25, 0.1, 12, 1, 0}}) {
+    const CostContext own = context_of(start, 0.0, opp);
+    CostContext shared = own;
+    shared.cells = &cells;
+    shared.first = first;
+    CostScratch a, b;
+    begin(own, a);
+    begin(shared, b);
+    for (int k = 0; k < 300; ++k) {
+      const std::vector<Controls> blocks{{jerk(rng), yaw(rng)}, {jerk(rng), yaw(rng)}, {jerk(rng), yaw(rng)}};
+      ASSERT_EQ(bits(total(own, blocks, a)), bits(total(shared, blocks, b))) << "candidate " << k;
+      if (k % 50 == 49) {  // a new optimisation on the same scratches
+        begin(own, a);
+        begin(shared, b);
+      }
+    }
+  }
+}
+
 // Twiddle's bound (issue 14): below it a candidate's cost is exact, at or above it any
 // value >= bound will do; and a candidate stopped early leaves nothing wrong behind for
 // the next ones.

@@ -8,10 +8,16 @@ double lane_priority_factor(int receiver_lane, int sender_lane, double lane_prio
 }
 
 void opponents_for(std::span<const Seen> seen, std::size_t self, const Weights& w, double lane_priority,
-                   std::vector<Opponent>& planned, std::vector<Opponent>& desired) {
+                   std::vector<Opponent>& planned, std::vector<Opponent>& desired,
+                   std::vector<int>* first_planned, std::vector<int>* first_desired) {
   planned.clear();
   desired.clear();
-  for (std::size_t j = 0; j < seen.size(); ++j) {
+  if (first_planned) first_planned->clear();
+  if (first_desired) first_desired->clear();
+  for (std::size_t j = 0; j <= seen.size(); ++j) {
+    if (first_planned) first_planned->push_back(static_cast<int>(planned.size()));
+    if (first_desired) first_desired->push_back(static_cast<int>(desired.size()));
+    if (j == seen.size()) break;
     const Seen& s = seen[j];
     if (j == self) continue;
     if (s.kind == VehicleKind::kHdv) {

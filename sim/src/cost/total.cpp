@@ -13,13 +13,6 @@ namespace {
 // distances it is compared with (positions are within 1e5 m).
 constexpr double kMarginM = 1e-3;
 
-std::size_t cell_of(const CostScratch& s, double x) {
-  // Any rule that never decreases along x serves, if cells are filled and looked up by it.
-  const double c = std::floor((x - s.x0) * s.per_cell);
-  const double last = static_cast<double>(s.start.size() - 2);
-  return static_cast<std::size_t>(std::clamp(c, 0.0, last));
-}
-
 // The first point whose control block differs (bit for bit) from the last candidate's.
 std::size_t first_changed_point(std::span<const Controls> blocks, const CostScratch& s) {
   const std::size_t n = s.point_block.size();
@@ -37,9 +30,10 @@ std::size_t kept_points(const CostScratch& s, std::size_t q) {
   // Looking further back than this costs more than summing again.
   constexpr std::uint64_t kLookBack = 32;
   const std::uint64_t k = s.stamp[q];
-  if (k == 0 || s.candidate - k > kLookBack) return 0;
-  std::uint32_t kept = s.changed_from[s.candidate];
-  for (std::uint64_t j = k + 1; j < s.candidate; ++j) kept = std::min(kept, s.changed_from[j]);
+  if (k <= s.first_candidate || s.candidate - k > kLookBack) return 0;
+  const auto at = [&](std::uint64_t j) { return s.changed_from[j - s.first_candidate - 1]; };
+  std::uint32_t kept = at(s.candidate);
+  for (std::uint64_t j = k + 1; j < s.candidate; ++j) kept = std::min(kept, at(j));
   return kept;
 }
 
@@ -50,8 +44,8 @@ bool culled(const Bounds& own, const Bounds& other, double rx, double ry) {
 
 // Opponent q's pair geometry and culling distances, once per optimisation.
 void ready(const CostContext& c, CostScratch& s, std::size_t q) {
-  if (s.ready[q]) return;
-  s.ready[q] = 1;
+  if (s.ready[q] == s.generation) return;
+  s.ready[q] = s.generation;
   const Weights& w = c.weights;
   const Opponent& op = c.opponents[q];
   const OverlapThresholds t{w.overlap_epsilon_m, w.overlap_max_distance_m, w.overlap_max_lateral_m};
@@ -92,21 +86,16 @@ const std::vector<int>& near_opponents(const CostContext& c, const Bounds& box, 
     return s.near;
   }
   s.window = {box.x_min - kSlackXM, box.x_max + kSlackXM, box.y_min - kSlackYM, box.y_max + kSlackYM};
-  auto mark = [&](std::size_t q) { s.marks[q / 64] |= std::uint64_t{1} << (q % 64); };
-  if (!s.items.empty()) {
-    for (std::size_t k = cell_of(s, s.window.x_min - s.max_reach_x), e = cell_of(s, s.window.x_max + s.max_reach_x);
-         k <= e; ++k) {
-      for (int j = s.start[k]; j < s.start[k + 1]; ++j) mark(static_cast<std::size_t>(s.items[static_cast<std::size_t>(j)]));
-    }
-  }
-  for (const int q : s.everywhere) mark(static_cast<std::size_t>(q));
-  for (std::size_t word = 0; word < s.marks.size(); ++word) {
-    for (std::uint64_t bits = std::exchange(s.marks[word], 0); bits != 0; bits &= bits - 1) {
-      const std::size_t q = word * 64 + static_cast<std::size_t>(std::countr_zero(bits));
-      ready(c, s, q);
-      if (!culled(s.window, c.opponents[q].track->bounds, s.reach_x[q], s.reach_y_max[q])) s.near.push_back(static_cast<int>(q));
-    }
-  }
+  auto consider = [&](std::size_t q) {
+    ready(c, s, q);
+    if (!culled(s.window, c.opponents[q].track->bounds, s.reach_x[q], s.reach_y_max[q])) s.near.push_back(static_cast<int>(q));
+  };
+  // Entries ascend, and so do an actor's opponents: the list keeps the opponents' order.
+  for_each_near(c.cells ? *c.cells : s.own_cells, s.window.x_min, s.window.x_max, s.max_reach_x, s.marks,
+                [&](std::size_t e) {
+                  if (!c.cells) return consider(e);
+                  for (int q = c.first[e]; q < c.first[e + 1]; ++q) consider(static_cast<std::size_t>(q));
+                });
   return s.near;
 }
 
@@ -118,75 +107,46 @@ void begin(const CostContext& c, CostScratch& s) {
   s.blocks.clear();
   s.point_block.resize(n);
   for (std::size_t i = 0; i < n; ++i) s.point_block[i] = c.prediction.block_of(c.phase_s, static_cast<int>(i));
-  // Sized up only: the planned and desired optimisations alternate on one scratch with
-  // different opponent counts, and shrinking then growing would zero the difference
-  // every time. What they hold is read only once written for this optimisation.
+  // Per-opponent state is sized up only and never cleared: what it holds is read only
+  // once made for this optimisation (ready, stamp), so begin() costs nothing per opponent
+  // when the context brings its cells (issue 14).
   auto at_least = [](auto& v, std::size_t size) {
     if (v.size() < size) v.resize(size);
   };
   at_least(s.own, n);
   at_least(s.pairs, n * m);
-  s.hits.assign(m, -1);
-  s.stamp.assign(m, 0);
-  s.candidate = 0;
-  s.changed_from.assign(1, 0);
   for (auto* v : {&s.reach_x, &s.lateral_y, &s.circle_y, &s.extent_y, &s.reach_y_max}) at_least(*v, m);
   at_least(s.geometry, m);
+  at_least(s.hits, m);
+  at_least(s.stamp, m);
+  at_least(s.ready, m);
+  s.first_candidate = s.candidate;
+  s.changed_from.clear();
+  if (++s.generation == 0) {  // wrapped: nothing made before may pass for this optimisation's
+    std::fill(s.ready.begin(), s.ready.end(), 0);
+    s.generation = 1;
+  }
   s.window = Bounds{Bounds::kInf, -Bounds::kInf, Bounds::kInf, -Bounds::kInf};  // empty: none yet
-  s.ready.assign(m, 0);
   s.own_hla = c.length_m / 2 + w.collision_tolerance_m / 2;  // as pair_geometry grows them
   s.own_hwa = c.width_m / 2 + w.collision_tolerance_m / 2;
-  double x_lo = Bounds::kInf, x_hi = -Bounds::kInf, extent = 0.0, widest_rb = 0.0;
-  bool any_overlap = false;
-  s.everywhere.clear();
-  for (std::size_t o = 0; o < m; ++o) {
-    const Opponent& op = c.opponents[o];
-    // Only what the cells need; the rest when a candidate first comes near (ready()).
-    any_overlap = any_overlap || op.overlap_weight != 0.0;
-    if (op.collision_weight != 0.0) {
-      const double hlb = op.track->half_length_m + w.collision_tolerance_m / 2;
-      const double hwb = op.track->half_width_m + w.collision_tolerance_m / 2;
-      widest_rb = std::max(widest_rb, hlb * hlb + hwb * hwb);
+  if (!c.cells) {
+    s.boxes.resize(m);
+    s.own_cells.widest_half_length_m = s.own_cells.widest_half_width_m = 0.0;
+    for (std::size_t o = 0; o < m; ++o) {
+      const Track& t = *c.opponents[o].track;
+      s.boxes[o] = t.bounds;
+      s.own_cells.widest_half_length_m = std::max(s.own_cells.widest_half_length_m, t.half_length_m);
+      s.own_cells.widest_half_width_m = std::max(s.own_cells.widest_half_width_m, t.half_width_m);
     }
-    const Bounds& b = op.track->bounds;
-    if (!std::isfinite(b.x_min) || !std::isfinite(b.x_max)) {
-      s.everywhere.push_back(static_cast<int>(o));
-      continue;
-    }
-    x_lo = std::min(x_lo, b.x_min);
-    x_hi = std::max(x_hi, b.x_max);
-    extent += b.x_max - b.x_min;
+    sort_into_cells(s.boxes, s.own_cells);
   }
-  // At least every opponent's reach_x: the circle test's expression grows with rb.
-  const double ra = s.own_hla * s.own_hla + s.own_hwa * s.own_hwa;
-  s.max_reach_x = std::max(any_overlap ? w.overlap_max_distance_m : 0.0,
-                           widest_rb > 0.0 ? std::sqrt(ra + widest_rb + 2.0 * std::sqrt(ra * widest_rb)) : 0.0) +
-                  kMarginM;
-  // About one track per cell, each track in a few cells.
-  const std::size_t bounded = m - s.everywhere.size();
-  std::size_t cells = 1;
-  s.x0 = bounded > 0 ? x_lo : 0.0;
-  s.cell_m = 1.0;
-  if (bounded > 0 && x_hi > x_lo) {
-    s.cell_m = std::max({(x_hi - x_lo) / static_cast<double>(std::min<std::size_t>(bounded, 4096)),
-                         extent / static_cast<double>(bounded), 1e-3});
-    cells = static_cast<std::size_t>((x_hi - x_lo) / s.cell_m) + 1;
-  }
-  s.per_cell = 1.0 / s.cell_m;
-  s.start.assign(cells + 1, 0);
-  auto span_of = [&](std::size_t o, auto&& f) {
-    const Bounds& b = c.opponents[o].track->bounds;
-    if (!std::isfinite(b.x_min) || !std::isfinite(b.x_max)) return;
-    for (std::size_t k = cell_of(s, b.x_min), e = cell_of(s, b.x_max); k <= e; ++k) f(k);
-  };
-  for (std::size_t o = 0; o < m; ++o) span_of(o, [&](std::size_t k) { ++s.start[k + 1]; });
-  for (std::size_t k = 0; k < cells; ++k) s.start[k + 1] += s.start[k];
-  s.items.resize(static_cast<std::size_t>(s.start[cells]));
-  s.cursor.assign(s.start.begin(), s.start.end() - 1);
-  for (std::size_t o = 0; o < m; ++o) {
-    span_of(o, [&](std::size_t k) { s.items[static_cast<std::size_t>(s.cursor[k]++)] = static_cast<int>(o); });
-  }
-  s.marks.assign((m + 63) / 64, 0);
+  // At least every opponent's reach_x (ready()): III.A's max distance, or the bounding
+  // circles' reach, whose expression grows with the other's half sizes.
+  const Cells& cells = c.cells ? *c.cells : s.own_cells;
+  const double hlb = cells.widest_half_length_m + w.collision_tolerance_m / 2;
+  const double hwb = cells.widest_half_width_m + w.collision_tolerance_m / 2;
+  const double ra = s.own_hla * s.own_hla + s.own_hwa * s.own_hwa, rb = hlb * hlb + hwb * hwb;
+  s.max_reach_x = std::max(w.overlap_max_distance_m, std::sqrt(ra + rb + 2.0 * std::sqrt(ra * rb))) + kMarginM;
 }
 
 double total(const CostContext& c, std::span<const Controls> blocks, CostScratch& s, double bound) {

@@ -5,6 +5,7 @@
 #include <span>
 #include <vector>
 
+#include "cells.hpp"
 #include "terms.hpp"
 
 namespace dvp::sim::cost {
@@ -32,6 +33,11 @@ struct CostContext {
   // plan's time grid (none at step 0), and its weight.
   const Track* previous = nullptr;
   double stickiness = 0.0;
+  // Issue 14: the actors' tracks sorted into cells once per step and shared by every
+  // MEV, entry j standing for opponents[first[j]..first[j+1]) (in the opponents' order).
+  // None: begin() sorts the opponents themselves.
+  const Cells* cells = nullptr;
+  std::span<const int> first{};
 };
 
 // What one optimisation keeps between candidates (issue 14), reused without allocating
@@ -51,26 +57,29 @@ struct CostScratch {
   std::vector<OwnSums> own;      // after each point
   std::vector<PairSums> pairs;   // opponent o's after point i at o * points + i
   std::vector<int> hits;         // per opponent
-  std::vector<std::uint64_t> stamp;  // per opponent: the candidate its sums are of (0: none)
-  std::uint64_t candidate = 0;
-  // Per candidate (1, 2, ...): the first point that differs from the one before. An
-  // opponent last summed for candidate k keeps its sums before the least of these
-  // since k: an opponent skipped (culled, or past a stop at the bound) is not summed
-  // from the start again when it is next visited.
+  // Per opponent: the candidate its sums are of (candidates are numbered across
+  // optimisations, so one of an earlier optimisation is older than first_candidate).
+  std::vector<std::uint64_t> stamp;
+  std::uint64_t candidate = 0, first_candidate = 0;
+  // Per candidate of this optimisation: the first point that differs from the one
+  // before. An opponent last summed for candidate k keeps its sums before the least of
+  // these since k: an opponent skipped (culled, or past a stop at the bound) is not
+  // summed from the start again when it is next visited.
   std::vector<std::uint32_t> changed_from;
-  std::vector<PairGeometry> geometry;  // per opponent, with the distances below once ready
-  std::vector<char> ready;
-  // Per opponent, culling distances: along x (margin included), across the road for
+  // Per opponent, made when a candidate first comes near it (ready[q] == generation):
+  // pair geometry and culling distances, along x (margin included), across the road for
   // III.A, and for III.B its bounding circles' reach and its rectangle's half extent
   // across the road (Track::max_abs_sin); 0 where the term's weight is.
+  std::uint32_t generation = 0;
+  std::vector<std::uint32_t> ready;
+  std::vector<PairGeometry> geometry;
   std::vector<double> reach_x, lateral_y, circle_y, extent_y;
   std::vector<double> reach_y_max;  // the widest across the road, margin included
   double own_hla = 0.0, own_hwa = 0.0;  // the planner's half sizes, inflated (III.B)
-  // Cells of `cell_m` along x from `x0`: the opponents whose track's box meets each
-  // (cell c's are items[start[c]..start[c+1])); `everywhere` holds those with no finite box.
-  double x0 = 0.0, cell_m = 1.0, per_cell = 1.0, max_reach_x = 0.0;
-  std::vector<int> start, items, everywhere, cursor;
-  std::vector<std::uint64_t> marks;  // one bit per opponent
+  double max_reach_x = 0.0;             // at least every opponent's reach_x
+  Cells own_cells;                      // the opponents', when the context has none
+  std::vector<Bounds> boxes;            // their bounds, to sort them
+  std::vector<std::uint64_t> marks;     // one bit per cell entry
   // The opponents a candidate inside `window` may have to sum, in order (near_opponents).
   Bounds window;
   std::vector<int> near;
