@@ -33,7 +33,7 @@ bench: build
 	bench/peers/compare_peers.sh $(BUILD)
 	bench/peers/startup_side_by_side.sh $(BUILD)
 	$(BUILD)/bench/dvp_bench_reports
-	$(BUILD)/bench/dvp_bench_dense 2 8 32 128 256
+	$(BUILD)/bench/dvp_bench_dense 2 8 32 128 256 1022
 	$(BUILD)/bench/dvp_bench_dense --threads 2 128
 	bench/sweep_throughput.sh $(BUILD)
 	bench/tune_throughput.sh $(BUILD)

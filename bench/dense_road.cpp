@@ -3,8 +3,10 @@
 // simulated to the end as `dvp run` does. Prints the wall time per vehicle-update
 // (one MEV's planned + desired optimisations, II.A) for each N; with --threads T > 1
 // it also runs --threads 1 and checks that both records are identical.
-// Each run is repeated (--repeat R times, default 5, and for at least 1 s; with T > 1 the
-// two thread counts alternate) and the median is printed, as a 2-core machine is noisy.
+// The machine's speed drifts, so every N is run once per round (--repeat R rounds, default
+// 5; a small N is run again until a round has timed it for 0.2 s), with T > 1 each run
+// followed by one at --threads 1, and medians are printed: per N, and of the round-by-round
+// ratios to N = 8 (the issue's flatness) and between thread counts.
 //   build/bench/dvp_bench_dense [--threads T] [--duration S] [--repeat R] [--write DIR] [N...]
 // Default N: 2 8 32 128 256. 1022 (+ 2 obstacles: the 1024 vehicles a scenario may
 // hold) runs too, but each MEV's cost scratch is sized by its opponents (see issue 14).
@@ -82,9 +84,17 @@ int main(int argc, char** argv) {
   if (ns.empty()) ns = {2, 8, 32, 128, 256};
   fmt::print("dense road: six lanes, N MEVs at 12 m/s in rows 14 m apart, 2 stationary obstacles 40 m ahead, {} s\n",
              duration_s);
-  fmt::print("median of at least {} runs and 1 s each\n", repeat);
-  fmt::print("{:>6} {:>8} {:>10} {:>12} {:>14}{}\n", "N", "threads", "updates", "run_s", "ms_per_update",
+  fmt::print("medians of {} rounds; x_N8: time per update over N = 8's in the same round\n", repeat);
+  fmt::print("{:>6} {:>8} {:>10} {:>12} {:>14} {:>9}{}\n", "N", "threads", "updates", "run_s", "ms_per_update", "x_N8",
              threads > 1 ? "  speedup  identical" : "");
+  struct Case {
+    int n;
+    Scenario scenario;
+    double updates;
+    std::vector<double> per_update_ms, speedup;
+    bool identical = true;
+  };
+  std::vector<Case> cases;
   for (const int n : ns) {
     const std::string text = dense_road_toml(n, duration_s);
     if (!write_dir.empty()) {
@@ -93,27 +103,44 @@ int main(int argc, char** argv) {
     }
     LoadOptions options;
     options.max_work = 1e12;  // the benchmark is meant to be big
-    const Scenario s = parse_scenario_text(text, fmt::format("dense_road_{}", n), options);
+    Scenario s = parse_scenario_text(text, fmt::format("dense_road_{}", n), options);
     const double updates = static_cast<double>(s.steps() + 1) * n;
-    std::vector<double> wall, speedup;
-    bool identical = true;
-    // Small N runs for milliseconds: those repeat until they have taken a second.
-    double spent = 0.0;
-    for (int k = 0; k < repeat || (spent < 1.0 && k < 1000); ++k) {
-      const Timed r = timed_run(s, threads);
-      wall.push_back(r.wall_s);
-      spent += r.wall_s;
-      if (threads > 1) {
-        const Timed one = timed_run(s, 1);
-        speedup.push_back(one.wall_s / r.wall_s);
-        identical = identical && one.record == r.record;
+    cases.push_back({n, std::move(s), updates, {}, {}, true});
+  }
+  // Every N once per round, so that the ratios between N (and between thread counts)
+  // compare runs made moments apart on a machine whose speed drifts.
+  for (int round = 0; round < repeat; ++round) {
+    for (Case& c : cases) {
+      // Small N runs for milliseconds: a round times it for at least 0.2 s.
+      std::vector<double> wall;
+      for (double spent = 0.0; spent < 0.2 || wall.empty();) {
+        const Timed r = timed_run(c.scenario, threads);
+        wall.push_back(r.wall_s);
+        spent += r.wall_s;
+        if (threads > 1) {
+          const Timed one = timed_run(c.scenario, 1);
+          c.speedup.push_back(one.wall_s / r.wall_s);
+          c.identical = c.identical && one.record == r.record;
+        }
       }
+      c.per_update_ms.push_back(1e3 * median(wall) / c.updates);
     }
-    const double w = median(wall);
-    fmt::print("{:>6} {:>8} {:>10} {:>12.3f} {:>14.4f}", n, threads, updates, w, 1e3 * w / updates);
-    if (threads > 1) fmt::print("  {:>7.2f}  {}", median(speedup), identical ? "yes" : "NO");
+  }
+  // The flatness the issue asks about: each N's time per update over N = 8's (or the
+  // smallest N's), round by round.
+  const auto base = std::find_if(cases.begin(), cases.end(), [](const Case& c) { return c.n == 8; });
+  const Case& ref = base != cases.end() ? *base : cases.front();
+  for (const Case& c : cases) {
+    std::vector<double> ratio;
+    for (int round = 0; round < repeat; ++round) {
+      ratio.push_back(c.per_update_ms[static_cast<std::size_t>(round)] / ref.per_update_ms[static_cast<std::size_t>(round)]);
+    }
+    const double ms = median(c.per_update_ms);
+    fmt::print("{:>6} {:>8} {:>10} {:>12.3f} {:>14.4f} {:>9.2f}", c.n, threads, c.updates, ms * c.updates / 1e3, ms,
+               median(ratio));
+    if (threads > 1) fmt::print("  {:>7.2f}  {}", median(c.speedup), c.identical ? "yes" : "NO");
     fmt::print("\n");
-    if (!identical) return 1;
+    if (!c.identical) return 1;
   }
   return 0;
 }
