@@ -11,14 +11,10 @@ namespace dvp::sim {
 void bound_track(Track& t) {
   const auto& p = t.points;
   t.bounds = bounds_of(p.size(), [&](std::size_t i) { return p[i].x; }, [&](std::size_t i) { return p[i].y; });
-  bool finite = !p.empty();
-  t.max_abs_sin = t.max_abs_cos = 0.0;
-  for (const TrackPoint& q : p) {
-    finite = finite && std::isfinite(q.sin_h) && std::isfinite(q.cos_h);
-    t.max_abs_sin = std::max(t.max_abs_sin, std::abs(q.sin_h));
-    t.max_abs_cos = std::max(t.max_abs_cos, std::abs(q.cos_h));
-  }
-  if (!finite) t.max_abs_sin = t.max_abs_cos = 1.0;  // unknown: it may point anywhere
+  const HeadingMaxima h = heading_maxima(p.size(), [&](std::size_t i) { return p[i].sin_h; },
+                                          [&](std::size_t i) { return p[i].cos_h; });
+  t.max_abs_sin = h.abs_sin;
+  t.max_abs_cos = h.abs_cos;
 }
 
 void predict_from(const VehicleState& start, std::span<const Controls> blocks, const Prediction& prediction,

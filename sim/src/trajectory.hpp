@@ -84,6 +84,25 @@ Bounds bounds_of(std::size_t n, X&& x_of, Y&& y_of) {
   return finite && n > 0 ? b : Bounds{};
 }
 
+// The largest |sin| and |cos| of `n` headings, read by `sin_of(i)`, `cos_of(i)`: what a
+// rectangle's extent across the road is bounded by (Track::max_abs_sin). 1 and 1 (any
+// heading) when unknown or not finite.
+struct HeadingMaxima {
+  double abs_sin = 1.0, abs_cos = 1.0;
+};
+template <typename S, typename C>
+HeadingMaxima heading_maxima(std::size_t n, S&& sin_of, C&& cos_of) {
+  HeadingMaxima h{0.0, 0.0};
+  bool finite = n > 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double sn = sin_of(i), cs = cos_of(i);
+    finite = finite && std::isfinite(sn) && std::isfinite(cs);
+    h.abs_sin = std::max(h.abs_sin, std::abs(sn));
+    h.abs_cos = std::max(h.abs_cos, std::abs(cs));
+  }
+  return finite ? h : HeadingMaxima{};
+}
+
 TrackPoint track_point(const VehicleState& s);
 
 // Sets `bounds`, `max_abs_sin` and `max_abs_cos` from the track's points.

@@ -191,15 +191,9 @@ double total(const CostContext& c, std::span<const Controls> blocks, CostScratch
   const Bounds box =
       bounds_of(n, [&](std::size_t i) { return own[i].state.x; }, [&](std::size_t i) { return own[i].state.y; });
   // The candidate's rectangle's half extent across the road (Track::max_abs_sin).
-  double own_sin = 0.0, own_cos = 0.0;
-  bool finite = n > 0;
-  for (const TrajectoryPoint& p : own) {
-    finite = finite && std::isfinite(p.sin_h) && std::isfinite(p.cos_h);
-    own_sin = std::max(own_sin, std::abs(p.sin_h));
-    own_cos = std::max(own_cos, std::abs(p.cos_h));
-  }
-  if (!finite) own_sin = own_cos = 1.0;
-  const double own_extent = s.own_hla * own_sin + s.own_hwa * own_cos;
+  const HeadingMaxima h =
+      heading_maxima(n, [&](std::size_t i) { return own[i].sin_h; }, [&](std::size_t i) { return own[i].cos_h; });
+  const double own_extent = s.own_hla * h.abs_sin + s.own_hwa * h.abs_cos;
   for (const int k : near_opponents(c, box, s)) {
     const auto q = static_cast<std::size_t>(k);
     const Opponent& op = c.opponents[q];
