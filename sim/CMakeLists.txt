@@ -46,6 +46,7 @@ add_library(dvp_sim STATIC
   src/cost/constraints.cpp
   src/cost/total.cpp
   src/planner.cpp
+  src/safe_default.cpp
   src/simulation.cpp
   src/worker_pool.cpp
   src/simulator.cpp

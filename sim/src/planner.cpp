@@ -1,5 +1,6 @@
 #include "planner.hpp"
 
+#include "safe_default.hpp"
 #include "splitmix.hpp"
 
 namespace dvp::sim {
@@ -98,6 +99,11 @@ PlanResult plan_update(const PlanInput& in, const PlannerSettings& settings, Pla
   const std::uint64_t planned_key = mix64(in.noise_key + 1), desired_key = mix64(in.noise_key + 2);
   PlanResult r;
   r.planned = optimise(context, in.warm_planned, in.warm_desired, settings, planned_key, scratch, r.evaluations);
+  // Only the planned trajectory is executed, so only it falls back to the safe default.
+  if (settings.safe_default_decel > 0.0) {
+    apply_safe_default(context, settings.safe_default_decel, settings.safe_default_ahead, scratch, r.planned,
+                       r.evaluations);
+  }
   if (in.desired_is_planned) {
     r.desired = r.planned;
     return r;

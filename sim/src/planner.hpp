@@ -59,6 +59,8 @@ struct PlannerScratch {
   std::vector<double> x, steps;  // Twiddle's variables (II.B), in optimiser units
   std::vector<Controls> brake;   // brake_straight's start
   std::vector<Controls> noisy;   // the noised start (issue 17)
+  std::vector<TrajectoryPoint> checked, tail;  // the trajectories apply_safe_default checks
+  std::vector<Controls> brake_tail;            // and the braking after a plan's first points
 };
 
 PlanResult plan_update(const PlanInput& input, const PlannerSettings& settings, PlannerScratch& scratch);

@@ -37,7 +37,9 @@ Json to_json(const Scenario& sc) {
   Json weights = Json::object();
   for_each_weight(sc.weights, [&](std::string_view k, double v) { weights[std::string(k)] = v; });
   Json planner = Json::object();
-  for_each_planner_setting(sc.planner, [&](std::string_view k, auto v) { planner[std::string(k)] = v; });
+  for_each_planner_setting(sc.planner, [&](std::string_view k, auto v) {
+    if (!recorded_only_when_on(k) || v != 0) planner[std::string(k)] = v;
+  });
   Json vehicles = Json::array();
   for (const auto& v : sc.vehicles)
     vehicles.push_back(state_fields(spec_fields(v.spec), v.initial));
@@ -220,7 +222,9 @@ struct Reader {
     const auto& pl = field(j, p, "planner");
     for_each_planner_setting(sc.planner, [&](std::string_view k, auto& v) {
       const std::string key(k);
-      if constexpr (std::is_same_v<std::remove_reference_t<decltype(v)>, int>) {
+      if (recorded_only_when_on(k) && !pl.contains(key)) {
+        v = 0;
+      } else if constexpr (std::is_same_v<std::remove_reference_t<decltype(v)>, int>) {
         v = integer(pl, at(p, "planner"), key.c_str(), lim::planner_range(k));
       } else {
         v = number(pl, at(p, "planner"), key.c_str(), lim::planner_range(k));

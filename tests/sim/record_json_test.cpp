@@ -56,6 +56,8 @@ TEST(RecordJson, HoldsEveryResultChangingSetting) {
   sc.planner.stickiness = 1.5;
   sc.planner.lane_priority = 2.0;
   sc.planner.noise = 0.05;
+  sc.planner.safe_default_decel = 7.5;  // issue 16's, written only when on
+  sc.planner.safe_default_ahead = 2;
   const RunRecord run = simulate(sc, {1});
   const RunRecord back = parse_run(to_json_text(run), "run.json");
   EXPECT_EQ(back.scenario, sc);
@@ -77,6 +79,24 @@ TEST(RecordJson, V2vIsOptionalAndLostByNamesMevs) {
   j["steps"][1]["vehicles"][0]["lost_by"] = {"H1"};
   EXPECT_NE(error_of(j.dump()).find("/steps/1/vehicles/0/lost_by/0: no MEV 'H1'"), std::string::npos)
       << error_of(j.dump());
+}
+
+// Issue 16's safe default is written only when on, so the records of runs without it keep
+// the bytes they had before it existed; absent, it reads as off; present, it is checked.
+TEST(RecordJson, SafeDefaultIsWrittenOnlyWhenOn) {
+  const auto text = to_json_text(small_run());
+  EXPECT_EQ(text.find("safe_default"), std::string::npos);
+  EXPECT_EQ(parse_run(text, "run.json").scenario.planner.safe_default_decel, 0.0);
+  auto j = nlohmann::json::parse(text);
+  j["scenario"]["planner"]["safe_default_decel"] = 8.0;
+  j["scenario"]["planner"]["safe_default_ahead"] = 1;
+  const RunRecord on = parse_run(j.dump(), "run.json");
+  EXPECT_EQ(on.scenario.planner.safe_default_decel, 8.0);
+  EXPECT_EQ(on.scenario.planner.safe_default_ahead, 1);
+  EXPECT_NE(to_json_text(on).find("safe_default_ahead"), std::string::npos);
+  EXPECT_EQ(parse_run(to_json_text(on), "run.json"), on);
+  j["scenario"]["planner"]["safe_default_decel"] = 21.0;
+  EXPECT_NE(error_of(j.dump()).find("safe_default_decel"), std::string::npos) << error_of(j.dump());
 }
 
 TEST(RecordJson, WritesAtomicallyAndReadsBack) {

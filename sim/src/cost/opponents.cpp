@@ -21,8 +21,9 @@ void opponents_for(std::span<const Seen> seen, std::size_t self, const Weights& 
     } else if (s.importance) {
       // III.C: the sender's importance K scales both desired-trajectory weights.
       const double f = lane_priority_factor(seen[self].lane, s.lane, lane_priority);
-      const Opponent d{s.desired, w.overlap_desired * *s.importance * f, w.collision_desired * *s.importance * f};
-      planned.push_back({s.planned, w.overlap_planned * f, w.collision_mev * f});  // f = 1: exact
+      const Opponent d{s.desired, w.overlap_desired * *s.importance * f, w.collision_desired * *s.importance * f,
+                       Opponent::Source::kDesired};
+      planned.push_back({s.planned, w.overlap_planned * f, w.collision_mev * f, Opponent::Source::kPlanned});  // f = 1: exact
       planned.push_back(d);
       desired.push_back(d);
     }

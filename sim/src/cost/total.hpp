@@ -16,6 +16,9 @@ struct Opponent {
   const Track* track = nullptr;
   double overlap_weight = 0.0;
   double collision_weight = 0.0;
+  // What the track is (issue 16's safe default tells them apart): another MEV's desired
+  // trajectory is what it would like to do, not what it will do.
+  enum class Source : unsigned char { kHdv, kPlanned, kDesired } source = Source::kHdv;
 };
 
 struct CostContext {

@@ -4,6 +4,7 @@
 // weights: defaults in scenarios/weights.toml's [planner] table, overridable per
 // scenario, written into run.json.
 #include <concepts>
+#include <string_view>
 #include <type_traits>
 
 namespace dvp::sim {
@@ -21,6 +22,18 @@ struct PlannerSettings {
   // deceleration it reaches by the end of the current control period, m/s^2; 0 = off
   // (the paper's two runs only).
   double brake_start_decel = 0.0;
+  // The safe default (II.A, Fig. 3: "the default behaviour is the safe behaviour, should
+  // cooperation fail"), as a check on the executed plan (an extension, issue 16): when the
+  // planned trajectory runs into an HDV's forecast or another MEV's broadcast planned
+  // trajectory (III.B's rectangles, as scored) and braking straight at some deceleration up
+  // to this one (m/s^2) runs into none of them, the vehicle plans, broadcasts and
+  // executes that braking instead; 0 = off.
+  double safe_default_decel = 0.0;
+  // With the safe default on, a plan also falls back to it when braking straight at
+  // safe_default_decel after the plan's first `safe_default_ahead` prediction points would
+  // run into something (the plan gives up the safe default); 0 = only its own trajectory
+  // is checked.
+  int safe_default_ahead = 0;
   // The remedies IV.C.2 proposes for the symmetric race (issue 17), all 0 = off:
   // noise: each Twiddle start is perturbed by a uniform draw in [-noise, +noise]
   //   optimiser units per variable, seeded by the scenario's seed, the step and the vehicle;
@@ -45,9 +58,18 @@ void for_each_planner_setting(P& p, F&& f) {
   f("shrink", p.shrink);
   f("max_evaluations", p.max_evaluations);
   f("brake_start_decel", p.brake_start_decel);
+  f("safe_default_decel", p.safe_default_decel);
+  f("safe_default_ahead", p.safe_default_ahead);
   f("noise", p.noise);
   f("stickiness", p.stickiness);
   f("lane_priority", p.lane_priority);
+}
+
+// Settings added after run records froze their planner block: written into run.json
+// only when on, and read as off when absent, so the records of runs without them keep
+// their bytes.
+inline bool recorded_only_when_on(std::string_view key) {
+  return key == "safe_default_decel" || key == "safe_default_ahead";
 }
 
 }  // namespace dvp::sim
