@@ -9,8 +9,6 @@
 #include "dvp/render/png.hpp"
 
 #include <png.h>
-#include <sys/mman.h>
-#include <unistd.h>
 
 #include <csetjmp>
 #include <cstdio>
@@ -165,29 +163,6 @@ bool write_rows(png_structp png, png_infop info, png_uint_32 width, png_uint_32 
   return true;
 }
 
-// A decoded frame is megabytes of fresh memory. Touched page by page (by the zero fill,
-// then by libpng), its page faults cost more than inflating it: 40 % of `dvp golden
-// diff` on a 1600x600 pair, measured on this project's (virtual) machines. Linux 5.14+
-// maps the whole buffer in one call (MADV_POPULATE_WRITE), with huge pages where the
-// system allows them on request; elsewhere the advice fails and the pages fault in as
-// before. Only the speed depends on it, never the pixels.
-void resize_prefaulted(std::vector<std::uint8_t>& pixels, std::size_t size) {
-  pixels.reserve(size);
-#if defined(MADV_POPULATE_WRITE) && defined(MADV_HUGEPAGE)
-  const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
-  if (size >= (std::size_t{1} << 20) && page > 0) {
-    const auto data = reinterpret_cast<std::uintptr_t>(pixels.data());
-    const std::uintptr_t begin = (data + page - 1) & ~(page - 1), end = (data + size) & ~(page - 1);
-    if (end > begin) {
-      auto* start = reinterpret_cast<void*>(begin);
-      (void)::madvise(start, end - begin, MADV_HUGEPAGE);
-      (void)::madvise(start, end - begin, MADV_POPULATE_WRITE);
-    }
-  }
-#endif
-  pixels.resize(size);
-}
-
 }  // namespace
 
 std::string read_png_bytes(const std::filesystem::path& file) {
@@ -247,7 +222,8 @@ Image decode_png(std::string_view bytes, const std::string& name) {
   Image image;
   image.width = static_cast<int>(header.width);
   image.height = static_cast<int>(header.height);
-  resize_prefaulted(image.rgba, std::size_t{header.height} * header.row_bytes);
+  // On huge pages (pixel_allocator.hpp): filling fresh memory costs more than inflating it.
+  image.rgba.resize(std::size_t{header.height} * header.row_bytes);
   std::vector<png_bytep> rows(header.height);
   for (png_uint_32 y = 0; y < header.height; ++y) rows[y] = image.rgba.data() + std::size_t{y} * header.row_bytes;
   if (!read_rows(handles.png, rows.data())) throw fail("image data");

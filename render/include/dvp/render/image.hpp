@@ -3,14 +3,17 @@
 #include <cstdint>
 #include <vector>
 
+#include "dvp/render/pixel_allocator.hpp"
+
 namespace dvp::render {
 
 struct Image {
   int width = 0;
   int height = 0;
   // Row-major, top row first, 4 bytes per pixel (R, G, B, A), straight (not
-  // premultiplied) alpha. Size is width * height * 4.
-  std::vector<std::uint8_t> rgba;
+  // premultiplied) alpha. Size is width * height * 4. Large buffers sit on huge pages
+  // (pixel_allocator.hpp).
+  std::vector<std::uint8_t, PixelAllocator<std::uint8_t>> rgba;
 
   Image() = default;
   Image(int w, int h) : width(w), height(h), rgba(static_cast<std::size_t>(w) * h * 4, 0) {}
