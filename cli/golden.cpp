@@ -10,9 +10,12 @@
 // dvp golden update [--missing-only] [--manifest FILE] [CASE...]
 //   The only way baselines change: rewrites those that are missing or (without
 //   --missing-only) fail their tolerance, lists what changed, never touches the rest.
+#include <exception>
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -44,6 +47,35 @@ std::string summary_line(const golden::Diff& diff, double threshold) {
                                  golden::threshold_of_delta(diff.max_delta), threshold, diff.budget);
   if (diff.identical) line += ", identical";
   return line;
+}
+
+// Two different files are decoded at once, the second on a thread of its own: decoding
+// is most of `dvp golden diff`'s time, and the two inflate independently. When both
+// files are bad, the first one's error is the one reported, as when decoding in turn.
+std::pair<render::Image, std::optional<render::Image>> decode_pair(const std::string& a_bytes, const std::string& a_name,
+                                                                   const std::string& b_bytes, const std::string& b_name) {
+  if (a_bytes == b_bytes) return {render::decode_png(a_bytes, a_name), std::nullopt};
+  std::optional<render::Image> b;
+  std::exception_ptr b_error;
+  std::exception_ptr a_error;
+  render::Image a;
+  {
+    std::jthread second([&] {
+      try {
+        b = render::decode_png(b_bytes, b_name);
+      } catch (...) {
+        b_error = std::current_exception();
+      }
+    });
+    try {
+      a = render::decode_png(a_bytes, a_name);
+    } catch (...) {
+      a_error = std::current_exception();
+    }
+  }  // joins the second decoder
+  if (a_error) std::rethrow_exception(a_error);
+  if (b_error) std::rethrow_exception(b_error);
+  return {std::move(a), std::move(b)};
 }
 
 void add_golden_diff(CLI::App& golden_cmd) {
@@ -78,9 +110,7 @@ void add_golden_diff(CLI::App& golden_cmd) {
     // on it runs) and stands for both, which halves the work of the common case.
     const std::string a_bytes = render::read_png_bytes(args->a);
     const std::string b_bytes = render::read_png_bytes(args->b);
-    const render::Image a = render::decode_png(a_bytes, args->a);
-    const std::optional<render::Image> b_decoded =
-        b_bytes == a_bytes ? std::nullopt : std::optional<render::Image>(render::decode_png(b_bytes, args->b));
+    const auto [a, b_decoded] = decode_pair(a_bytes, args->a, b_bytes, args->b);
     const render::Image& b = b_decoded ? *b_decoded : a;
     golden::Diff diff;
     try {

@@ -220,6 +220,33 @@ TEST_F(CliOutputs, GoldenDiffOfIdenticalFilesStillChecksThem) {
   EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1);
 }
 
+// Different files are decoded at the same time (cli/golden.cpp): a bad one is still one
+// line naming it, whichever side it is on, and when both are bad the first is named.
+TEST_F(CliOutputs, GoldenDiffOfDifferentFilesNamesTheBadOne) {
+  const std::string png = DVP_SOURCE_DIR "/golden/baselines/cairo/fig1_two_mevs/step-0000.png";
+  const std::string other = DVP_SOURCE_DIR "/golden/baselines/cairo/fig1_two_mevs/step-0040.png";
+  const DvpResult good = run_dvp({"golden", "diff", png, other});
+  EXPECT_EQ(good.code, 1) << good.err;
+  EXPECT_NE(good.out.find("mismatched pixels of"), std::string::npos) << good.out;
+  std::ifstream in(png, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x55);  // inside IDAT: bad CRC
+  std::ofstream(dir_ / "corrupt.png", std::ios::binary) << bytes;
+  std::ofstream(dir_ / "cut.png", std::ios::binary) << bytes.substr(0, bytes.size() / 3);
+  const auto expect_refused = [&](const std::vector<std::string>& args, const std::string& start) {
+    const DvpResult r = run_dvp(args);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_EQ(r.err.rfind(start, 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.out, "");
+  };
+  expect_refused({"golden", "diff", png, path("corrupt.png")}, "dvp: " + path("corrupt.png") + ": corrupt PNG file");
+  expect_refused({"golden", "diff", path("corrupt.png"), png}, "dvp: " + path("corrupt.png") + ": corrupt PNG file");
+  expect_refused({"golden", "diff", other, path("cut.png")}, "dvp: " + path("cut.png") + ": truncated PNG file");
+  expect_refused({"golden", "diff", path("cut.png"), path("corrupt.png")}, "dvp: " + path("cut.png") + ": truncated PNG file");
+  expect_refused({"golden", "diff", path("corrupt.png"), path("cut.png")}, "dvp: " + path("corrupt.png") + ": corrupt PNG file");
+}
+
 TEST_F(CliOutputs, GoldenCheckIntoAFileIsOneLine) {
   std::ofstream(dir_ / "a-file") << "x";
   const DvpResult r = run_dvp({"golden", "check", "-o", path("a-file"), "cairo/fig1_two_mevs/step-0000"});
