@@ -34,14 +34,23 @@ for kind in same diff; do
     -n "dvp golden diff" "$dvp golden diff $a $b" \
     -n "pixelmatch (node)" "$pm $a $b" \
     -n "imagemagick compare" "compare -metric AE $a $b null:" >/dev/null 2>&1
+  echo "load after the $kind pair: $(cut -d' ' -f1-3 /proc/loadavg)"
   python3 - "$work/$kind.json" "$kind" <<'PY'
 import json, sys
 res = {r["command"]: r for r in json.load(open(sys.argv[1]))["results"]}
 med = {k: r["median"] * 1000 for k, r in res.items()}
 d = med["dvp golden diff"]
+# Issue 19's targets: golden diff >= 8x pixelmatch and >= 4x ImageMagick, --help <= 10 ms.
+target = {"pixelmatch (node)": 8.0, "imagemagick compare": 4.0}
 print(f"1600x600 {sys.argv[2]} pair, median ms (whole process):")
 for k, v in med.items():
-    ratio = "" if k.startswith("dvp") else f"  dvp golden diff is {v / d:.1f}x faster"
-    print(f"  {k:22s} {v:8.1f}{ratio}")
+    if k == "dvp --help":
+        note = f"  (target <= 10 ms: {'met' if v <= 10 else 'not met'})"
+    elif k in target:
+        note = (f"  dvp golden diff is {v / d:.1f}x faster (target >= {target[k]:.0f}x: "
+                f"{'met' if v / d >= target[k] else 'not met'})")
+    else:
+        note = ""
+    print(f"  {k:22s} {v:8.1f}{note}")
 PY
 done
