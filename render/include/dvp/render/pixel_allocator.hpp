@@ -22,6 +22,21 @@
 #include <sys/mman.h>
 #endif
 
+// AddressSanitizer puts red zones around heap blocks only: in sanitizer (and fuzzing)
+// builds every buffer comes from the ordinary allocator, so an overrun is still caught.
+#if defined(__SANITIZE_ADDRESS__)
+#define DVP_PIXELS_ON_HUGE_PAGES 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define DVP_PIXELS_ON_HUGE_PAGES 0
+#endif
+#endif
+#if !defined(DVP_PIXELS_ON_HUGE_PAGES) && defined(__linux__) && defined(MADV_HUGEPAGE)
+#define DVP_PIXELS_ON_HUGE_PAGES 1
+#elif !defined(DVP_PIXELS_ON_HUGE_PAGES)
+#define DVP_PIXELS_ON_HUGE_PAGES 0
+#endif
+
 namespace dvp::render {
 
 namespace pixel_memory {
@@ -29,7 +44,7 @@ namespace pixel_memory {
 inline constexpr std::size_t kHugePage = std::size_t{2} << 20;
 
 inline bool mapped(std::size_t bytes) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
+#if DVP_PIXELS_ON_HUGE_PAGES
   return bytes >= kHugePage;
 #else
   (void)bytes;
@@ -39,7 +54,7 @@ inline bool mapped(std::size_t bytes) {
 
 inline std::size_t mapped_length(std::size_t bytes) { return (bytes + kHugePage - 1) & ~(kHugePage - 1); }
 
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
+#if DVP_PIXELS_ON_HUGE_PAGES
 // `bytes` rounded up to whole huge pages, at a huge-page boundary: map one huge page
 // more than that and unmap what lies outside the aligned part.
 inline void* map(std::size_t bytes) {
@@ -72,14 +87,14 @@ struct PixelAllocator {
 
   T* allocate(std::size_t n) {
     if (n > std::numeric_limits<std::size_t>::max() / sizeof(T)) throw std::bad_array_new_length();
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
+#if DVP_PIXELS_ON_HUGE_PAGES
     if (pixel_memory::mapped(n * sizeof(T))) return static_cast<T*>(pixel_memory::map(n * sizeof(T)));
 #endif
     return std::allocator<T>{}.allocate(n);
   }
 
   void deallocate(T* p, std::size_t n) noexcept {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
+#if DVP_PIXELS_ON_HUGE_PAGES
     if (pixel_memory::mapped(n * sizeof(T))) {
       pixel_memory::unmap(p, n * sizeof(T));
       return;
@@ -88,10 +103,8 @@ struct PixelAllocator {
     std::allocator<T>{}.deallocate(p, n);
   }
 
-  template <class U>
-  friend bool operator==(const PixelAllocator&, const PixelAllocator<U>&) noexcept {
-    return true;
-  }
+  // Stateless: memory from one allocator can be freed by any other.
+  friend bool operator==(const PixelAllocator&, const PixelAllocator&) noexcept { return true; }
 };
 
 }  // namespace dvp::render
