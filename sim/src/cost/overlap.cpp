@@ -57,7 +57,8 @@ PairSums pair_terms(std::span<const TrajectoryPoint> own, const Track& other, co
       double dy;
       const double d2 = d2_at(i, dy);
       const double near = std::max(held, 1.0 / std::max(d2, min_d2));
-      held = (d2 <= max_d2) & (std::abs(dy) <= t.max_lateral_m) ? near : held;
+      const bool counted = (d2 <= max_d2) & (std::abs(dy) <= t.max_lateral_m);
+      held = counted ? near : held;
       sum += held;
       if (!sums.empty()) sums[i] = {held, sum};
     }
