@@ -33,10 +33,10 @@ void brake_after(const cost::CostContext& context, std::span<const Controls> pla
   if (ahead <= 0 || ahead >= p.points) return;
   cost::CostContext tail = context;
   tail.start = scratch.checked[static_cast<std::size_t>(ahead - 1)].state;
-  // The braking's own current period: the phase the plan has reached, counted the way
-  // Prediction::block_of counts it.
+  // The braking's own current period: the phase the plan has reached, counted on the
+  // clock's periods as Simulation::prepare() counts them.
   const double phase = context.phase_s + ahead * p.dt_s;
-  tail.phase_s = std::max(0.0, phase - p.block_s() * std::floor(phase / p.block_s() + 1e-9));
+  tail.phase_s = std::max(0.0, phase - static_cast<double>(p.period_of(phase)) * p.block_s());
   tail.prediction.points = p.points - ahead;
   brake_straight(tail, decel, scratch.brake_tail);
   predict(tail.start, scratch.brake_tail, tail.prediction, tail.phase_s, scratch.tail);
