@@ -61,7 +61,6 @@ void ready(const CostContext& c, CostScratch& s, std::size_t q) {
   s.lateral_y[q] = oy;
   s.circle_y[q] = boxes;
   s.extent_y[q] = g.collision ? g.hlb * op.track->max_abs_sin + g.hwb * op.track->max_abs_cos : 0.0;
-  s.reach_y_max[q] = std::max(oy, boxes) + kMarginM;
 }
 
 bool inside(const Bounds& a, const Bounds& b) {
@@ -88,7 +87,9 @@ const std::vector<int>& near_opponents(const CostContext& c, const Bounds& box, 
   s.window = {box.x_min - kSlackXM, box.x_max + kSlackXM, box.y_min - kSlackYM, box.y_max + kSlackYM};
   auto consider = [&](std::size_t q) {
     ready(c, s, q);
-    if (!culled(s.window, c.opponents[q].track->bounds, s.reach_x[q], s.reach_y_max[q])) s.near.push_back(static_cast<int>(q));
+    // At its widest across the road: whatever the candidate's own extent.
+    const double reach_y = std::max(s.lateral_y[q], s.circle_y[q]) + kMarginM;
+    if (!culled(s.window, c.opponents[q].track->bounds, s.reach_x[q], reach_y)) s.near.push_back(static_cast<int>(q));
   };
   // Entries ascend, and so do an actor's opponents: the list keeps the opponents' order.
   for_each_near(c.cells ? *c.cells : s.own_cells, s.window.x_min, s.window.x_max, s.max_reach_x, s.marks,
@@ -115,7 +116,7 @@ void begin(const CostContext& c, CostScratch& s) {
   };
   at_least(s.own, n);
   at_least(s.pairs, n * m);
-  for (auto* v : {&s.reach_x, &s.lateral_y, &s.circle_y, &s.extent_y, &s.reach_y_max}) at_least(*v, m);
+  for (auto* v : {&s.reach_x, &s.lateral_y, &s.circle_y, &s.extent_y}) at_least(*v, m);
   at_least(s.geometry, m);
   at_least(s.hits, m);
   at_least(s.stamp, m);
