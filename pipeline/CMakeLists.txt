@@ -3,7 +3,7 @@
 # `dvp golden check|update`, `dvp figures`, `dvp generate` (it simulates candidates to
 # skip trivial ones) and the golden ctests. Every library below it
 # takes values and returns values.
-pkg_check_modules(PIPELINE_LIBS REQUIRED IMPORTED_TARGET cairo pixman-1 freetype2)
+pkg_check_modules(PIPELINE_LIBS REQUIRED IMPORTED_TARGET freetype2)
 execute_process(COMMAND dpkg-query -W -f=\${Version} libosmesa6
                 OUTPUT_VARIABLE DVP_MESA_VERSION ERROR_QUIET RESULT_VARIABLE mesa_rc)
 if(NOT mesa_rc EQUAL 0 OR DVP_MESA_VERSION STREQUAL "")

@@ -3,7 +3,7 @@
 # dvp_image (Image + PNG I/O) comes from image.cmake, written by the golden work.
 include(${CMAKE_CURRENT_SOURCE_DIR}/image.cmake)
 
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft cairo-svg cairo-pdf)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft cairo-svg cairo-pdf pixman-1)
 find_package(Freetype REQUIRED)
 
 set(DVP_FONT_FILE "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH
@@ -16,7 +16,7 @@ add_library(dvp_render STATIC
   src/camera.cpp
   src/hud.cpp
   src/ticks.cpp
-  src/cairo_backend.cpp
+  src/cairo_loader.cpp
   src/gl_loader.cpp
   src/frame.cpp
   src/output.cpp
@@ -26,7 +26,23 @@ target_include_directories(dvp_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(dvp_render PRIVATE DVP_FONT_FILE="${DVP_FONT_FILE}")
 target_link_libraries(dvp_render PUBLIC dvp::record dvp::image
-                      PRIVATE dvp_options dvp::plugin PkgConfig::CAIRO Freetype::Freetype fmt::fmt)
+                      PRIVATE dvp_options dvp::plugin Freetype::Freetype fmt::fmt)
+
+# libdvp_cairo.so (src/cairo_plugin.hpp): the Cairo backend beside dvp, so only a command
+# that draws loads Cairo and the 14 libraries it brings. Its own copy of the font code,
+# as the GL providers have.
+add_library(dvp_cairo MODULE src/cairo_backend.cpp src/font.cpp)
+target_include_directories(dvp_cairo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(dvp_cairo PRIVATE DVP_FONT_FILE="${DVP_FONT_FILE}")
+target_link_libraries(dvp_cairo PRIVATE dvp::base dvp_options PkgConfig::CAIRO Freetype::Freetype fmt::fmt)
+target_link_options(dvp_cairo PRIVATE -Wl,--as-needed ${dvp_plugin_link_checks})
+set_target_properties(dvp_cairo PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${DVP_PLUGIN_DIR})
+add_dependencies(dvp_render dvp_cairo)  # whatever draws can find it
+# Sanitizer builds load Cairo's stack at start-up, as the codec stack (reports/): LSan
+# crashes at exit on the dynamic TLS of libraries that came in through dlopen.
+if(DVP_SANITIZE)
+  target_link_libraries(dvp_render PUBLIC "-Wl,--no-as-needed" PkgConfig::CAIRO)
+endif()
 
 # The GL providers (src/gl_plugin.hpp): the drawing code on one context provider each,
 # as plugins beside dvp, so only a GL frame loads Mesa (and llvmpipe's libLLVM). EGL on

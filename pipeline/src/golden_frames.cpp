@@ -1,10 +1,8 @@
 // Golden case -> picture (see frames.hpp), and the machine's library versions.
 #include "dvp/pipeline/golden_frames.hpp"
 
-#include <cairo.h>
 #include <ft2build.h>
 #include FT_FREETYPE_H
-#include <pixman.h>
 
 #include <algorithm>
 
@@ -72,8 +70,9 @@ render::Image CaseRenderer::operator()(const golden::GoldenCase& c) { return dra
 
 golden::Versions machine_versions() {
   golden::Versions v;
-  v["cairo"] = cairo_version_string();
-  v["pixman"] = pixman_version_string();
+  const render::CairoVersions cairo = render::cairo_versions();
+  v["cairo"] = cairo.cairo;
+  v["pixman"] = cairo.pixman;
   FT_Library library = nullptr;
   if (FT_Init_FreeType(&library) == 0) {
     FT_Int major = 0, minor = 0, patch = 0;

@@ -1,11 +1,12 @@
 // Cairo backend: draws a Scene's primitives in order onto an image, SVG or PDF surface.
-#include "dvp/render/cairo_backend.hpp"
-
+// Built into the Cairo plugin only (cairo_plugin.hpp); dvp reaches it through
+// cairo_loader.cpp.
 #include <cairo-ft.h>
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <cairo.h>
 #include <fmt/format.h>
+#include <pixman.h>
 
 #include <algorithm>
 #include <cmath>
@@ -17,8 +18,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "dvp/base/atomic_file.hpp"
-#include "dvp/base/error.hpp"
+#include "cairo_plugin.hpp"
 #include "font.hpp"
 
 namespace dvp::render {
@@ -221,7 +221,7 @@ void draw_into(cairo_surface_t* surface, const Scene& scene) {
 
 void check_size(const Scene& scene) {
   if (scene.width_px <= 0 || scene.height_px <= 0)
-    throw std::invalid_argument("draw_cairo: empty scene size");
+    throw std::invalid_argument("draw_with_cairo: empty scene size");
 }
 
 // One image surface per thread, reused while the size stays the same: fresh multi-MB
@@ -238,7 +238,7 @@ cairo_surface_t* reusable_surface(int width, int height) {
 
 }  // namespace
 
-Image draw_cairo(const Scene& scene) {
+Image draw_with_cairo(const Scene& scene) {
   check_size(scene);
   cairo_surface_t* surface = reusable_surface(scene.width_px, scene.height_px);
   draw_into(surface, scene);
@@ -264,7 +264,7 @@ Image draw_cairo(const Scene& scene) {
   return out;
 }
 
-std::string encode_cairo(const Scene& scene, FileFormat format) {
+std::string encode_with_cairo(const Scene& scene, FileFormat format) {
   std::string bytes;
   if (format == FileFormat::kPng) {
     check_size(scene);
@@ -301,21 +301,12 @@ std::string encode_cairo(const Scene& scene, FileFormat format) {
   return format == FileFormat::kSvg ? renumber_svg_surfaces(bytes) : bytes;
 }
 
-FileFormat format_for_path(const std::filesystem::path& file) {
-  std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext == ".png") return FileFormat::kPng;
-  if (ext == ".svg") return FileFormat::kSvg;
-  if (ext == ".pdf") return FileFormat::kPdf;
-  throw InputError(file.string(),
-                   fmt::format("unknown output extension '{}' (expected .png, .svg or .pdf)", ext));
-}
-
-void write_cairo(const Scene& scene, const std::filesystem::path& file) {
-  const FileFormat format = format_for_path(file);
-  const std::string bytes = encode_cairo(scene, format);
-  write_file_atomically(file, bytes);
-}
+CairoVersions cairo_library_versions() { return {cairo_version_string(), pixman_version_string()}; }
 
 }  // namespace dvp::render
+
+extern "C" const dvp::render::CairoPlugin* dvp_cairo_plugin() {
+  static const dvp::render::CairoPlugin plugin{dvp::render::kCairoPluginAbi, dvp::render::draw_with_cairo,
+                                               dvp::render::encode_with_cairo, dvp::render::cairo_library_versions};
+  return &plugin;
+}

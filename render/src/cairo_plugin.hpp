@@ -1,0 +1,31 @@
+#pragma once
+// The one entry point of the Cairo plugin, libdvp_cairo.so: the Cairo backend
+// (cairo_backend.cpp) beside dvp, opened by cairo_loader.cpp the first time a frame, a
+// figure or a plot is drawn. Cairo brings 14 shared libraries (pixman, fontconfig,
+// expat, X11, xcb and theirs) that a command which draws nothing (`dvp --help`,
+// `dvp run`, `dvp golden diff`) need not load (issue 19: start-up). As with the GL
+// providers (gl_plugin.hpp), plugin and executable come from one build, so C++ types
+// cross the boundary and the ABI number catches a plugin left from another build.
+#include <string>
+
+#include "dvp/render/cairo_backend.hpp"
+
+namespace dvp::render {
+
+inline constexpr int kCairoPluginAbi = 1;
+
+struct CairoPlugin {
+  int abi = kCairoPluginAbi;
+  Image (*draw)(const Scene& scene) = nullptr;
+  std::string (*encode)(const Scene& scene, FileFormat format) = nullptr;
+  CairoVersions (*versions)() = nullptr;
+};
+
+// Defined by the plugin (cairo_backend.cpp); dvp calls them through CairoPlugin only.
+Image draw_with_cairo(const Scene& scene);
+std::string encode_with_cairo(const Scene& scene, FileFormat format);
+CairoVersions cairo_library_versions();
+
+}  // namespace dvp::render
+
+extern "C" const dvp::render::CairoPlugin* dvp_cairo_plugin();
