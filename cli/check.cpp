@@ -14,8 +14,9 @@
 
 namespace dvp::cli {
 
-void add_check_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("check", "Run use-cases and print each paper-behaviour check (for tuning)");
+namespace {
+
+void add_options(CLI::App* cmd) {
   struct Args {
     std::vector<std::string> scenarios;
     ScenarioArgs scenario_args;
@@ -43,5 +44,9 @@ void add_check_command(CLI::App& app) {
     if (failed) throw CheckFailed(fmt::format("{} of {} behaviour checks failed", failed, total));
   });
 }
+
+}  // namespace
+
+const Command kCheckCommand{"check", "Run use-cases and print each paper-behaviour check (for tuning)", add_options};
 
 }  // namespace dvp::cli

@@ -1,22 +1,29 @@
 #pragma once
-// One file per subcommand (DESIGN.md). Each add_*_command registers its options on the
-// app and a callback that does the work; errors are thrown (InputError -> exit 2).
+// One file per subcommand (DESIGN.md). Each defines its Command: the name and the line
+// `dvp --help` shows, and add_options, which registers the options, any nested
+// subcommands and a callback that does the work; errors are thrown (InputError -> exit 2).
 #include <CLI/CLI.hpp>
 
 namespace dvp::cli {
 
-void add_run_command(CLI::App& app);
-void add_check_command(CLI::App& app);
-void add_golden_command(CLI::App& app);
-void add_render_command(CLI::App& app);
-void add_figures_command(CLI::App& app);
-void add_video_command(CLI::App& app);
-void add_frames_command(CLI::App& app);
-void add_report_command(CLI::App& app);
-void add_generate_command(CLI::App& app);
-void add_sweep_command(CLI::App& app);
-void add_tune_command(CLI::App& app);
-void add_export_command(CLI::App& app);
-void add_import_command(CLI::App& app);
+struct Command {
+  const char* name;
+  const char* description;
+  void (*add_options)(CLI::App* cmd);
+};
+
+extern const Command kRunCommand;
+extern const Command kCheckCommand;
+extern const Command kGoldenCommand;
+extern const Command kRenderCommand;
+extern const Command kFiguresCommand;
+extern const Command kVideoCommand;
+extern const Command kFramesCommand;
+extern const Command kReportCommand;
+extern const Command kGenerateCommand;
+extern const Command kSweepCommand;
+extern const Command kTuneCommand;
+extern const Command kExportCommand;
+extern const Command kImportCommand;
 
 }  // namespace dvp::cli

@@ -15,8 +15,9 @@
 
 namespace dvp::cli {
 
-void add_export_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("export", "Write a run record as tidy CSV tables (one row per vehicle per step)");
+namespace {
+
+void add_options(CLI::App* cmd) {
   struct Args {
     std::string run, format = "csv", output, points;
   };
@@ -48,5 +49,11 @@ void add_export_command(CLI::App& app) {
     if (!args->points.empty()) write_file_atomically(args->points, reports::predicted_points_csv(run));
   });
 }
+
+}  // namespace
+
+const Command kExportCommand{"export",
+                             "Write a run record as tidy CSV tables (one row per vehicle per step)",
+                             add_options};
 
 }  // namespace dvp::cli

@@ -18,8 +18,9 @@
 namespace dvp::cli {
 namespace fs = std::filesystem;
 
-void add_figures_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("figures", "Regenerate the paper's Fig. 1-5 (PDF, SVG and PNG)");
+namespace {
+
+void add_options(CLI::App* cmd) {
   struct Args {
     std::string out = "out/figures";
     std::string scenarios;  // default: the tree's (tree_in_use)
@@ -54,5 +55,9 @@ void add_figures_command(CLI::App& app) {
     });
   });
 }
+
+}  // namespace
+
+const Command kFiguresCommand{"figures", "Regenerate the paper's Fig. 1-5 (PDF, SVG and PNG)", add_options};
 
 }  // namespace dvp::cli

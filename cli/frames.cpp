@@ -18,9 +18,9 @@
 
 namespace dvp::cli {
 
-void add_frames_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "frames", "Write every step of a run as a PNG sequence (frame-00000.png, ...)");
+namespace {
+
+void add_options(CLI::App* cmd) {
   struct Args {
     std::string run, output, backend = "cairo", size = "1280x480", camera = "follow", view;
     int level = reports::kFastPngLevel;
@@ -63,5 +63,11 @@ void add_frames_command(CLI::App& app) {
                          : std::string());
   });
 }
+
+}  // namespace
+
+const Command kFramesCommand{"frames",
+                             "Write every step of a run as a PNG sequence (frame-00000.png, ...)",
+                             add_options};
 
 }  // namespace dvp::cli

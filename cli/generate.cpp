@@ -16,8 +16,9 @@
 
 namespace dvp::cli {
 
-void add_generate_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("generate", "Write random scenario files (paper IV.B.1), skipping trivial ones");
+namespace {
+
+void add_options(CLI::App* cmd) {
   struct Args {
     std::uint64_t count = 10;
     std::uint64_t seed = 0;
@@ -64,5 +65,11 @@ void add_generate_command(CLI::App& app) {
     }
   });
 }
+
+}  // namespace
+
+const Command kGenerateCommand{"generate",
+                               "Write random scenario files (paper IV.B.1), skipping trivial ones",
+                               add_options};
 
 }  // namespace dvp::cli

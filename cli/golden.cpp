@@ -231,14 +231,15 @@ void add_golden_update(CLI::App& golden_cmd) {
   });
 }
 
-}  // namespace
-
-void add_golden_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("golden", "Golden-image regression: compare images with baselines");
+void add_options(CLI::App* cmd) {
   cmd->require_subcommand(1);
   add_golden_diff(*cmd);
   add_golden_check(*cmd);
   add_golden_update(*cmd);
 }
+
+}  // namespace
+
+const Command kGoldenCommand{"golden", "Golden-image regression: compare images with baselines", add_options};
 
 }  // namespace dvp::cli

@@ -20,8 +20,9 @@
 
 namespace dvp::cli {
 
-void add_import_command(CLI::App& app) {
-  auto* import = app.add_subcommand("import", "Convert other tools' data into dvpsim's formats");
+namespace {
+
+void add_options(CLI::App* import) {
   import->require_subcommand(1);
   auto* cmd = import->add_subcommand("csv", "Initial states (id, kind, x, speed, lane or y) as a scenario TOML");
   struct Args {
@@ -55,5 +56,9 @@ void add_import_command(CLI::App& app) {
                converted.scenario.vehicles.size(), options.lanes, options.lane_width_m, options.duration_s);
   });
 }
+
+}  // namespace
+
+const Command kImportCommand{"import", "Convert other tools' data into dvpsim's formats", add_options};
 
 }  // namespace dvp::cli

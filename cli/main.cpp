@@ -1,7 +1,10 @@
 // dvp: the one command-line program. Exit codes: 0 success, 1 internal failure (or a
 // failed check, e.g. golden drift), 2 bad input (one line on stderr naming the file or
 // the option). Everything printed here goes through escape_control: one line, always.
+#include <algorithm>
 #include <cstdio>
+#include <iterator>
+#include <string>
 #include <exception>
 #include <filesystem>
 
@@ -24,6 +27,25 @@ void print_error(const std::string& line) {
   fmt::print(stderr, "dvp: {}\n", dvp::escape_control(line));
 }
 
+// Every command with its line for `dvp --help`, but the options (CLI11 objects of a
+// kilobyte or more each, a sixth of the start-up's page faults) only of the command
+// named on the line: all of them for --help-all or a line that names none (so its
+// error is the same), none for --help.
+void add_commands(CLI::App& app, const std::string& first) {
+  using namespace dvp::cli;
+  static constexpr const Command* kCommands[] = {
+      &kRunCommand,    &kCheckCommand,  &kGoldenCommand,   &kRenderCommand, &kFiguresCommand,
+      &kVideoCommand,  &kFramesCommand, &kReportCommand,   &kGenerateCommand, &kSweepCommand,
+      &kTuneCommand,   &kExportCommand, &kImportCommand};
+  const bool names_one = std::any_of(std::begin(kCommands), std::end(kCommands),
+                                     [&](const Command* c) { return first == c->name; });
+  const bool help = first == "--help" || first == "-h";
+  for (const Command* c : kCommands) {
+    CLI::App* cmd = app.add_subcommand(c->name, c->description);
+    if (names_one ? first == c->name : !help) c->add_options(cmd);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -33,19 +55,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all");
   try {
-    dvp::cli::add_run_command(app);
-    dvp::cli::add_check_command(app);
-    dvp::cli::add_golden_command(app);
-    dvp::cli::add_render_command(app);
-    dvp::cli::add_figures_command(app);
-    dvp::cli::add_video_command(app);
-    dvp::cli::add_frames_command(app);
-    dvp::cli::add_report_command(app);
-    dvp::cli::add_generate_command(app);
-    dvp::cli::add_sweep_command(app);
-    dvp::cli::add_tune_command(app);
-    dvp::cli::add_export_command(app);
-    dvp::cli::add_import_command(app);
+    add_commands(app, argc > 1 ? argv[1] : "");
     dvp::cli::require_checked_numbers(app);
   } catch (const std::exception& e) {
     print_error(fmt::format("internal error: {}", e.what()));

@@ -21,9 +21,9 @@
 
 namespace dvp::cli {
 
-void add_render_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "render", "Draw one step of a run as a figure-style frame (PNG, SVG or PDF)");
+namespace {
+
+void add_options(CLI::App* cmd) {
   struct Args {
     std::string run, output, backend = "cairo", size = "1600x600", view;
     int step = 0;
@@ -64,5 +64,9 @@ void add_render_command(CLI::App& app) {
     }
   });
 }
+
+}  // namespace
+
+const Command kRenderCommand{"render", "Draw one step of a run as a figure-style frame (PNG, SVG or PDF)", add_options};
 
 }  // namespace dvp::cli

@@ -85,11 +85,7 @@ class ProgressPrinter {
   std::size_t last_width_ = 0;
 };
 
-}  // namespace
-
-void add_report_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("report",
-                                 "Run every use-case and write videos, plots and an HTML summary");
+void add_options(CLI::App* cmd) {
   struct Args {
     std::vector<std::string> scenarios;
     std::string output = "out/report", backend = "cairo", size = "1280x480", preset = "medium", camera = "follow",
@@ -187,5 +183,9 @@ void add_report_command(CLI::App& app) {
     }
   });
 }
+
+}  // namespace
+
+const Command kReportCommand{"report", "Run every use-case and write videos, plots and an HTML summary", add_options};
 
 }  // namespace dvp::cli

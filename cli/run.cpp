@@ -10,8 +10,9 @@
 
 namespace dvp::cli {
 
-void add_run_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("run", "Simulate a scenario and record every step to run.json");
+namespace {
+
+void add_options(CLI::App* cmd) {
   struct Args {
     std::string scenario, output;
     int threads = 0;
@@ -29,5 +30,9 @@ void add_run_command(CLI::App& app) {
     fmt::print("{}\n", outcome_line(record));
   });
 }
+
+}  // namespace
+
+const Command kRunCommand{"run", "Simulate a scenario and record every step to run.json", add_options};
 
 }  // namespace dvp::cli

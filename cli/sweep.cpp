@@ -35,11 +35,7 @@ void print_summary(const pipeline::SweepResult& result, const std::string& out, 
   fmt::print("{} runs in {}\n", result.rows.size(), escape_control(out));
 }
 
-}  // namespace
-
-void add_sweep_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("sweep", "Run every scenario x variant of a sweep spec; results.csv, summary.json, "
-                                          "index.html");
+void add_options(CLI::App* cmd) {
   struct Args {
     std::string spec;
     std::string out;
@@ -117,5 +113,11 @@ void add_sweep_command(CLI::App& app) {
     print_summary(result, args->out, args->summary_md);
   });
 }
+
+}  // namespace
+
+const Command kSweepCommand{"sweep",
+                            "Run every scenario x variant of a sweep spec; results.csv, summary.json, index.html",
+                            add_options};
 
 }  // namespace dvp::cli

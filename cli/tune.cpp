@@ -93,11 +93,7 @@ void evaluate_points(const pipeline::TuneSpec& spec, pipeline::TuneEvaluateOptio
   for (const auto& b : batches) answer(b);
 }
 
-}  // namespace
-
-void add_tune_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("tune", "Tune the cost weights (IV.B) with twiddle, ga, cmaes or random search; "
-                                         "weights.toml, progress.csv, index.html");
+void add_options(CLI::App* cmd) {
   struct Args {
     std::string spec;
     std::string out;
@@ -181,5 +177,12 @@ void add_tune_command(CLI::App& app) {
     fmt::print("weights in {}\n", escape_control((std::filesystem::path(args->out) / "weights.toml").string()));
   });
 }
+
+}  // namespace
+
+const Command kTuneCommand{"tune",
+                           "Tune the cost weights (IV.B) with twiddle, ga, cmaes or random search; "
+                           "weights.toml, progress.csv, index.html",
+                           add_options};
 
 }  // namespace dvp::cli

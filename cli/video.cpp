@@ -21,9 +21,9 @@
 
 namespace dvp::cli {
 
-void add_video_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("video",
-                                 "Encode every step of a run as a video (H.264 .mp4 or VP9 .webm)");
+namespace {
+
+void add_options(CLI::App* cmd) {
   struct Args {
     std::string run, output, backend = "cairo", size = "1280x480", preset = "medium", camera = "follow", view;
     int fps = 25;
@@ -94,5 +94,9 @@ void add_video_command(CLI::App& app) {
                reports::encoder_name(options.codec));
   });
 }
+
+}  // namespace
+
+const Command kVideoCommand{"video", "Encode every step of a run as a video (H.264 .mp4 or VP9 .webm)", add_options};
 
 }  // namespace dvp::cli

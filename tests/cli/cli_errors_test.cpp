@@ -93,7 +93,15 @@ TEST_F(CliErrors, HelpStillPrintsTheFullText) {
   EXPECT_NE(run.out.find("--threads"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("--weights"), std::string::npos) << run.out;
   EXPECT_EQ(run.err, "");
-  EXPECT_EQ(run_dvp({"--help-all"}).code, 0);
+  // Only the named command's options are built (main.cpp); a nested command has its own.
+  const DvpResult diff = run_dvp({"golden", "diff", "--help"});
+  EXPECT_EQ(diff.code, 0) << diff.err;
+  EXPECT_NE(diff.out.find("--threshold"), std::string::npos) << diff.out;
+  const DvpResult all = run_dvp({"--help-all"});
+  EXPECT_EQ(all.code, 0) << all.err;
+  for (const char* option : {"--threads", "--camera", "--preset", "--jobs"}) {
+    EXPECT_NE(all.out.find(option), std::string::npos) << option << "\n" << all.out;
+  }
 }
 
 // Class B: third-party logs and limits.
