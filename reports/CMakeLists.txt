@@ -4,6 +4,7 @@
 add_library(dvp_reports STATIC
   src/video_options.cpp
   src/video_writer.cpp
+  src/draw_ahead.cpp
   src/png_sequence.cpp
   src/metrics.cpp
   src/plot_svg.cpp

@@ -1,7 +1,7 @@
 # reports/: video writer, metrics, plots, HTML.
 pkg_check_modules(DVP_TEST_LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 dvp_add_test(NAME dvp_reports_tests
-  SOURCES video_writer_test.cpp metrics_test.cpp plot_svg_test.cpp html_report_test.cpp png_sequence_test.cpp
+  SOURCES video_writer_test.cpp draw_ahead_test.cpp metrics_test.cpp plot_svg_test.cpp html_report_test.cpp png_sequence_test.cpp
     ci_summary_test.cpp tidy_export_test.cpp step_data_test.cpp
   LIBS dvp::reports PkgConfig::DVP_TEST_LIBAV nlohmann_json::nlohmann_json
   LABELS unit)

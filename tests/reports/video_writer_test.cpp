@@ -22,6 +22,7 @@ extern "C" {
 }
 
 #include "dvp/base/error.hpp"
+#include "dvp/reports/draw_ahead.hpp"
 
 namespace fs = std::filesystem;
 using dvp::render::Image;
@@ -266,6 +267,56 @@ TEST(VideoWriter, IdenticalInputGivesIdenticalBytesAtEachThreadCount) {
   }
   // The count is in effect: x264's frame threads change the bitstream.
   EXPECT_FALSE(slurp(dir / "a1.mp4") == slurp(dir / "a4.mp4"));
+  fs::remove_all(dir);
+}
+
+// Drawing ahead (draw_ahead.hpp) hands the encoder the same frames in the same order as
+// drawing in turn, so the bytes are those of the serial path, at a fixed thread count.
+TEST(VideoWriter, FramesDrawnAheadGiveTheBytesOfFramesDrawnInTurn) {
+  const fs::path dir = fresh_dir("draw-ahead");
+  VideoOptions options;
+  options.threads = 3;
+  options.preset = "veryfast";
+  for (const int ahead : {0, 2}) {
+    VideoWriter writer(dir / fmt::format("ahead{}.mp4", ahead), 160, 96, options);
+    dvp::reports::draw_ahead(
+        30, [](int k) { return synthetic_frame(160, 96, k); },
+        [&](int, const Image& frame) { writer.push(frame); }, ahead);
+    writer.close();
+  }
+  const std::string serial = slurp(dir / "ahead0.mp4");
+  ASSERT_FALSE(serial.empty());
+  EXPECT_TRUE(serial == slurp(dir / "ahead2.mp4"));
+  fs::remove_all(dir);
+}
+
+// A frame that fails to draw (an InputError, as a bad run gives) reaches the caller as
+// that error, and the video it was going into leaves no file, temporary or final.
+TEST(VideoWriter, DrawingErrorLeavesNoFile) {
+  const fs::path dir = fresh_dir("draw-error");
+  for (const int ahead : {0, 2}) {
+    int pushed = 0;
+    try {
+      VideoWriter writer(dir / "run.mp4", 96, 64);
+      dvp::reports::draw_ahead(
+          20,
+          [](int k) {
+            if (k == 5) throw dvp::InputError("run.json", "step 5: no such frame");
+            return synthetic_frame(96, 64, k);
+          },
+          [&](int, const Image& frame) {
+            writer.push(frame);
+            ++pushed;
+          },
+          ahead);
+      writer.close();
+      FAIL() << "no exception, ahead " << ahead;
+    } catch (const dvp::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("step 5: no such frame"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(pushed, 5) << "ahead " << ahead;
+    EXPECT_TRUE(fs::is_empty(dir)) << "ahead " << ahead;
+  }
   fs::remove_all(dir);
 }
 
