@@ -1,8 +1,8 @@
 // dvp video RUN.json -o run.mp4|run.webm [--fps N] [--crf N] [--preset P] [--backend cairo|gl]
 //           [--size WxH] [--camera follow|fit|fixed] [--view x0,x1,y0,y1] [--verbose]
 // Review frames: readable marks and the per-MEV HUD (render/hud.hpp), in the camera's
-// window (render/camera.hpp; follow chooses the frame height). Every step of the run is one frame, rendered and pushed straight to the encoder (no
-// PNGs in between). .mp4 is H.264 (libx264), .webm is VP9. Bad input or an unwritable
+// window (render/camera.hpp; follow chooses the frame height). Every step of the run is one frame, drawn a frame or
+// two ahead on a thread of its own and pushed straight to the encoder (pipeline/run_video.hpp; no PNGs in between). .mp4 is H.264 (libx264), .webm is VP9. Bad input or an unwritable
 // path: one line, exit 2, no file left behind.
 #include <fmt/format.h>
 
@@ -14,6 +14,7 @@
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
 #include "dvp/pipeline/report.hpp"
+#include "dvp/pipeline/run_video.hpp"
 #include "dvp/reports/video_writer.hpp"
 #include "dvp/sim/record.hpp"
 #include "frame_args.hpp"
@@ -80,17 +81,9 @@ void add_video_command(CLI::App& app) {
     const sim::RunRecord run = sim::read_run(args->run);
     if (run.steps.empty()) throw InputError(args->run, "the run has no steps");
     const render::CameraShot shot = render::camera_shot(run, camera, frame, window);
-    std::optional<reports::VideoWriter> writer;
-    for (std::size_t s = 0; s < run.steps.size(); ++s) {
-      const render::Image image =
-          render::render_frame(run, static_cast<int>(s), render::frame_at(frame, shot, s), backend);
-      if (!writer) writer.emplace(args->output, image.width, image.height, options);
-      writer->push(image);
-    }
-    writer->close();
-    fmt::print("{}: {} frames, {}x{}, {:.2f} s at {} fps ({})\n", escape_control(args->output),
-               writer->frames_pushed(), writer->encoded_width(), writer->encoded_height(),
-               static_cast<double>(writer->frames_pushed()) / options.fps, options.fps,
+    const pipeline::RunVideo video = pipeline::write_run_video(run, frame, shot, backend, args->output, options);
+    fmt::print("{}: {} frames, {}x{}, {:.2f} s at {} fps ({})\n", escape_control(args->output), video.frames,
+               video.width, video.height, static_cast<double>(video.frames) / options.fps, options.fps,
                reports::encoder_name(options.codec));
   });
 }

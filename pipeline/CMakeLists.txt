@@ -16,6 +16,7 @@ add_library(dvp_pipeline STATIC
   src/figures.cpp
   src/golden_frames.cpp
   src/report.cpp
+  src/run_video.cpp
   src/report_golden.cpp
   src/generate.cpp
   src/sweep.cpp

@@ -17,12 +17,14 @@
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/pipeline/golden_frames.hpp"
+#include "dvp/pipeline/run_video.hpp"
 #include "dvp/render/cairo_backend.hpp"
 #include "dvp/render/compose.hpp"
 #include "dvp/render/gl_backend.hpp"
 #include "dvp/render/hud.hpp"
 #include "dvp/render/paper_figures.hpp"
 #include "dvp/render/png.hpp"
+#include "dvp/reports/draw_ahead.hpp"
 #include "dvp/reports/metrics.hpp"
 #include "dvp/reports/plot.hpp"
 #include "dvp/reports/png_sequence.hpp"
@@ -141,38 +143,42 @@ void encode_videos(UseCaseWork& w, const render::FrameOptions& frame_options, co
   webm_options.codec = reports::VideoCodec::kVp9;
   webm_options.crf = std::max(options.video.crf, 30);
   std::optional<reports::VideoWriter> mp4, webm;
-  double render_s = 0.0, encode_s = 0.0, key_s = 0.0;
+  double key_s = 0.0;
   w.report("render+encode", 0.0);
-  for (int s = 0; s < steps; ++s) {
-    auto t0 = Clock::now();
-    const render::Image frame = render::render_frame(
-        run, s, render::frame_at(frame_options, shot, static_cast<std::size_t>(s)), options.backend);
-    render_s += seconds_since(t0);
-    t0 = Clock::now();
-    if (!mp4) {
-      mp4.emplace(w.asset_dir / "video.mp4", frame.width, frame.height, options.video);
-      if (options.webm) webm.emplace(w.asset_dir / "video.webm", frame.width, frame.height, webm_options);
-    }
-    mp4->push(frame);
-    if (webm) webm->push(frame);
-    encode_s += seconds_since(t0);
-    if (key_set.count(s)) {
-      t0 = Clock::now();
-      const std::string file = fmt::format("key-{:05d}.png", s);
-      render::write_png(frame, w.asset_dir / file, reports::kFastPngLevel);
-      const reports::KeyFrame key{s, run.steps[static_cast<std::size_t>(s)].t_s, w.rel(file)};
-      if (std::find(keys.begin(), keys.end(), s) != keys.end()) w.page().key_frames.push_back(key);
-      for (const auto& m : moments) {
-        if (m.second == s) w.page().moments.push_back({m.first, key});
-      }
-      key_s += seconds_since(t0);
-    }
-    w.report("render+encode", 0.8 * (s + 1) / steps);
-  }
+  // Drawn ahead on a thread of their own (draw_ahead.hpp); pushed, and saved as key
+  // frames, here in step order.
+  reports::DrawAheadTimes times = reports::draw_ahead(
+      steps,
+      [&](int s) {
+        return render::render_frame(run, s, render::frame_at(frame_options, shot, static_cast<std::size_t>(s)),
+                                    options.backend);
+      },
+      [&](int s, const render::Image& frame) {
+        if (!mp4) {
+          mp4.emplace(w.asset_dir / "video.mp4", frame.width, frame.height, options.video);
+          if (options.webm) webm.emplace(w.asset_dir / "video.webm", frame.width, frame.height, webm_options);
+        }
+        mp4->push(frame);
+        if (webm) webm->push(frame);
+        if (key_set.count(s)) {
+          const auto t0 = Clock::now();
+          const std::string file = fmt::format("key-{:05d}.png", s);
+          render::write_png(frame, w.asset_dir / file, reports::kFastPngLevel);
+          const reports::KeyFrame key{s, run.steps[static_cast<std::size_t>(s)].t_s, w.rel(file)};
+          if (std::find(keys.begin(), keys.end(), s) != keys.end()) w.page().key_frames.push_back(key);
+          for (const auto& m : moments) {
+            if (m.second == s) w.page().moments.push_back({m.first, key});
+          }
+          key_s += seconds_since(t0);
+        }
+        w.report("render+encode", 0.8 * (s + 1) / steps);
+      });
   const auto t0 = Clock::now();
   if (mp4) mp4->close();
   if (webm) webm->close();
-  encode_s += seconds_since(t0);
+  // The encoding thread's time, key frames apart; drawing overlaps it (both are busy
+  // times, so render + encode is more than the stage's wall time).
+  const double encode_s = times.consume_s - key_s + seconds_since(t0);
   w.page().video_mp4 = w.rel("video.mp4");
   if (options.webm) w.page().video_webm = w.rel("video.webm");
   w.page().duration_s = static_cast<double>(steps) / options.video.fps;
@@ -187,7 +193,7 @@ void encode_videos(UseCaseWork& w, const render::FrameOptions& frame_options, co
     };
     return rank(a) < rank(b);
   });
-  add_time(w.result.times, "render", render_s);
+  add_time(w.result.times, "render", times.draw_s);
   add_time(w.result.times, "encode", encode_s);
   add_time(w.result.times, "key frames", key_s);
 }
@@ -244,14 +250,7 @@ void encode_non_cooperative(UseCaseWork& w, const sim::RunRecord& nc) {
   // for) keeps `dvp report` near its time without it, at a quality a 640 px video shows.
   reports::VideoOptions video_options = w.options.video;
   if (video_options.preset != "ultrafast" && video_options.preset != "superfast") video_options.preset = "veryfast";
-  std::optional<reports::VideoWriter> video;
-  for (std::size_t s = 0; s < nc.steps.size(); ++s) {
-    const render::Image image =
-        render::render_frame(nc, static_cast<int>(s), render::frame_at(frame, shot, s), w.options.backend);
-    if (!video) video.emplace(w.asset_dir / "video-nc.mp4", image.width, image.height, video_options);
-    video->push(image);
-  }
-  if (video) video->close();
+  write_run_video(nc, frame, shot, w.options.backend, w.asset_dir / "video-nc.mp4", video_options);
   sim::write_run(nc, w.asset_dir / "run-nc.json");
   w.page().non_cooperative = reports::Comparison{
       reports::compute_metrics(nc), w.rel("video-nc.mp4"), static_cast<double>(nc.steps.size()) / w.options.video.fps,
