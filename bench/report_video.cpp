@@ -1,25 +1,34 @@
 // Review-video throughput and report wall time (issue 6), side by side in one run:
 //
 //   A  in memory: render every step (Cairo) and push it straight into the libx264
-//      encoder (reports::VideoWriter), as `dvp video` and `dvp report` do;
+//      encoder, drawn ahead on a thread of its own (pipeline::write_run_video, the code
+//      of `dvp video` and `dvp report`);
 //   B  via files: render every step and write PNGs (zlib level 1, as `dvp frames`),
 //      then run the ffmpeg command line on them with the same codec settings
 //      (libx264, crf 18, preset medium, yuv420p, 25 fps), once single-threaded like A
 //      and once with ffmpeg's default threads;
 //   C  the wall time of `dvp report` on the built-in suite with --jobs 1 and --jobs 2;
 //   D  per x264 preset (medium, the default, and veryfast): dvp's render+encode in
-//      memory (VideoWriter, x264 default threads), the same frames pre-rendered
-//      and pushed (encode alone), and ffmpeg's libx264 alone on the same frames
-//      pre-rendered as raw yuv420p (default threads), interleaved in each repeat, with
-//      frames/s, file sizes and dvp / ffmpeg ratios.
+//      memory as `dvp video` runs it (write_run_video, drawn --ahead frames ahead,
+//      x264 default threads), the same drawn in turn on the encoding thread (ahead 0,
+//      the path before issue 19), the same frames pre-rendered and pushed (encode
+//      alone), and ffmpeg's libx264 alone on the same frames pre-rendered as raw
+//      yuv420p (default threads), interleaved in each repeat, with frames/s, file sizes
+//      and dvp / ffmpeg ratios.
 //
-//   dvp_bench_reports [SCENARIO.toml|RUN.json] [--size WxH] [--repeat N]
-//                     [--report-repeat N] [--no-report]
+//   dvp_bench_reports [SCENARIO.toml|RUN.json] [--size WxH] [--ahead N] [--threads N]
+//                     [--repeat N] [--report-repeat N] [--no-report]
+//
+// --threads: dvp's x264 threads in D (0, the default, is 1.5 per core; ffmpeg keeps its
+// default, also 1.5 per core). D also prints each variant's CPU seconds (user + system,
+// ffmpeg's as a child): on 2 busy cores the wall time is at least half of them.
 //
 // Default input: the built-in Fig. 4 scenario (scenarios/fig4*.toml), else the first
-// scenario of the suite. Output: one tab-separated line per measurement:
+// scenario of the suite. Frames are `dvp video`'s (readable marks, HUD) with
+// `--camera fit`, which keeps --size (follow would choose the height). Output: one tab-separated line per measurement:
 //   what  median  best  unit  repeats      (best: highest frames/s, lowest seconds)
 #include <fmt/format.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -27,12 +36,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
 #include "dvp/render/frame.hpp"
 #include "dvp/reports/png_sequence.hpp"
 #include "dvp/pipeline/report.hpp"
+#include "dvp/pipeline/run_video.hpp"
+#include "dvp/render/camera.hpp"
 #include "dvp/reports/video_writer.hpp"
 #include "dvp/sim/record.hpp"
 #include "dvp/sim/simulator.hpp"
@@ -67,6 +80,27 @@ std::vector<double> time_s(int repeat, F&& f) {
   return out;
 }
 
+// CPU seconds (user + system) of this process and of its waited-for children (ffmpeg).
+double cpu_s() {
+  double sum = 0.0;
+  for (const int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
+    rusage u{};
+    ::getrusage(who, &u);
+    sum += static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
+  }
+  return sum;
+}
+
+// Wall seconds of f(), and its CPU seconds added to `cpu`.
+template <class F>
+double timed(std::vector<double>& cpu, F&& f) {
+  const double c0 = cpu_s();
+  const double wall = time_s(1, f)[0];
+  cpu.push_back(cpu_s() - c0);
+  return wall;
+}
+
 void print(const std::string& what, const Stats& s, const std::string& unit, int repeats) {
   fmt::print("{}\t{:.2f}\t{:.2f}\t{}\t{}\n", what, s.median, s.best, unit, repeats);
   std::fflush(stdout);
@@ -79,6 +113,12 @@ int run_command(const std::string& cmd) {
     std::exit(1);
   }
   return rc;
+}
+
+bool same_bytes(const fs::path& a, const fs::path& b) {
+  std::ifstream fa(a, std::ios::binary), fb(b, std::ios::binary);
+  return std::equal(std::istreambuf_iterator<char>(fa), std::istreambuf_iterator<char>(),
+                    std::istreambuf_iterator<char>(fb), std::istreambuf_iterator<char>());
 }
 
 fs::path default_input() {
@@ -95,12 +135,16 @@ fs::path default_input() {
 
 int main(int argc, char** argv) {
   fs::path input;
-  int width = 1280, height = 480, repeat = 3, report_repeat = 3;
+  int width = 1280, height = 480, repeat = 3, report_repeat = 3, ahead = reports::kFramesAhead, threads = 0;
   bool with_report = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--size" && i + 1 < argc) {
       if (std::sscanf(argv[++i], "%dx%d", &width, &height) != 2) return 2;
+    } else if (a == "--threads" && i + 1 < argc) {
+      threads = std::clamp(std::atoi(argv[++i]), 0, reports::kMaxEncoderThreads);
+    } else if (a == "--ahead" && i + 1 < argc) {
+      ahead = std::max(0, std::atoi(argv[++i]));
     } else if (a == "--repeat" && i + 1 < argc) {
       repeat = std::max(1, std::atoi(argv[++i]));
     } else if (a == "--report-repeat" && i + 1 < argc) {
@@ -111,7 +155,8 @@ int main(int argc, char** argv) {
       input = a;
     } else {
       std::fprintf(stderr,
-                   "usage: dvp_bench_reports [SCENARIO.toml|RUN.json] [--size WxH] [--repeat N] "
+                   "usage: dvp_bench_reports [SCENARIO.toml|RUN.json] [--size WxH] [--ahead N] [--threads N] "
+                   "[--repeat N] "
                    "[--report-repeat N] [--no-report]\n");
       return 2;
     }
@@ -126,20 +171,26 @@ int main(int argc, char** argv) {
         fs::temp_directory_path() / fmt::format("dvp-bench-reports-{}", ::getpid());
     fs::remove_all(work);
     fs::create_directories(work);
+    // `dvp video --camera fit --size WxH`'s frames (cli/video.cpp).
     render::FrameOptions frame;
     frame.width_px = width;
     frame.height_px = height;
-    frame = render::with_fixed_view(run, frame);
-    fmt::print(stderr, "dvp_bench_reports: {} ({}), {} frames at {}x{}, {} repeats\n",
-               run.scenario.name, input.filename().string(), frames, width, height, repeat);
+    frame.readable_marks = true;
+    frame.hud = true;
+    const render::CameraShot shot = render::camera_shot(run, render::CameraMode::kFit, frame);
+    const auto draw = [&](int s) {
+      return render::render_frame(run, s, render::frame_at(frame, shot, static_cast<std::size_t>(s)));
+    };
+    const auto encode_run = [&](const fs::path& file, const reports::VideoOptions& options, int frames_ahead) {
+      pipeline::write_run_video(run, frame, shot, render::Backend::kCairo, file, options, frames_ahead);
+    };
+    fmt::print(stderr, "dvp_bench_reports: {} ({}), {} frames at {}x{}, drawn {} ahead, {} x264 threads, {} repeats\n",
+               run.scenario.name, input.filename().string(), frames, width, height, ahead,
+               reports::encoder_threads(reports::VideoOptions{.threads = threads}), repeat);
     fmt::print("what\tmedian\tbest\tunit\trepeats\n");
 
     // A: render + encode in memory.
-    const auto a = time_s(repeat, [&] {
-      reports::VideoWriter writer(work / "a.mp4", width, height);
-      for (int s = 0; s < frames; ++s) writer.push(render::render_frame(run, s, frame));
-      writer.close();
-    });
+    const auto a = time_s(repeat, [&] { encode_run(work / "a.mp4", {}, ahead); });
     std::vector<double> a_fps;
     for (const double t : a) a_fps.push_back(frames / t);
     print("A render+encode in memory (dvp, libx264 1.5 threads per core)", stats(a_fps, true), "frames/s",
@@ -147,7 +198,7 @@ int main(int argc, char** argv) {
 
     // Render alone, to separate the two costs.
     const auto r = time_s(repeat, [&] {
-      for (int s = 0; s < frames; ++s) (void)render::render_frame(run, s, frame);
+      for (int s = 0; s < frames; ++s) (void)draw(s);
     });
     std::vector<double> r_fps;
     for (const double t : r) r_fps.push_back(frames / t);
@@ -159,7 +210,7 @@ int main(int argc, char** argv) {
       fs::remove_all(work / "png");
       const auto t0 = Clock::now();
       reports::PngSequenceWriter seq(work / "png");
-      for (int s = 0; s < frames; ++s) seq.push(render::render_frame(run, s, frame));
+      for (int s = 0; s < frames; ++s) seq.push(draw(s));
       const double png = std::chrono::duration<double>(Clock::now() - t0).count();
       const std::string base = fmt::format(
           "ffmpeg -v error -y -framerate 25 -i '{}/frame-%05d.png' -c:v libx264 -preset medium "
@@ -186,7 +237,7 @@ int main(int argc, char** argv) {
     // D: presets; dvp against ffmpeg's libx264 alone on raw yuv420p.
     {
       std::vector<render::Image> images;
-      for (int s = 0; s < frames; ++s) images.push_back(render::render_frame(run, s, frame));
+      for (int s = 0; s < frames; ++s) images.push_back(draw(s));
       {
         std::FILE* raw = std::fopen((work / "frames.rgba").c_str(), "wb");
         for (const auto& im : images) std::fwrite(im.rgba.data(), 1, im.rgba.size(), raw);
@@ -197,40 +248,55 @@ int main(int argc, char** argv) {
       for (const std::string preset : {"medium", "veryfast"}) {
         reports::VideoOptions options;
         options.preset = preset;
-        std::vector<double> dvp_fps, enc_fps, ff_fps, ratio, enc_ratio;
+        options.threads = threads;
+        std::vector<double> dvp_fps, serial_fps, enc_fps, ff_fps, ratio, serial_ratio, enc_ratio;
+        std::vector<double> d_cpu, d0_cpu, e_cpu, f_cpu;
         for (int i = 0; i < repeat; ++i) {
-          const double d = time_s(1, [&] {
-            reports::VideoWriter writer(work / "d.mp4", width, height, options);
-            for (int s = 0; s < frames; ++s) writer.push(render::render_frame(run, s, frame));
-            writer.close();
-          })[0];
-          const double e = time_s(1, [&] {
+          const double d = timed(d_cpu, [&] { encode_run(work / "d.mp4", options, ahead); });
+          const double d0 = timed(d0_cpu, [&] { encode_run(work / "d0.mp4", options, 0); });
+          const double e = timed(e_cpu, [&] {
             reports::VideoWriter writer(work / "e.mp4", width, height, options);
             for (const auto& im : images) writer.push(im);
             writer.close();
-          })[0];
-          const double f = time_s(1, [&] {
+          });
+          const double f = timed(f_cpu, [&] {
             run_command(fmt::format("ffmpeg -v error -y -f rawvideo -pix_fmt yuv420p -s {}x{} -framerate 25 -i '{}' "
                                     "-c:v libx264 -preset {} -crf 18 -movflags +faststart '{}'",
                                     width, height, (work / "frames.yuv").string(), preset,
                                     (work / "f.mp4").string()));
-          })[0];
+          });
           dvp_fps.push_back(frames / d);
+          serial_fps.push_back(frames / d0);
+          serial_ratio.push_back(f / d0);
           enc_fps.push_back(frames / e);
           ff_fps.push_back(frames / f);
           ratio.push_back(f / d);
           enc_ratio.push_back(f / e);
         }
-        print(fmt::format("D {} dvp render+encode (file {} kB)", preset, fs::file_size(work / "d.mp4") / 1000),
+        print(fmt::format("D {} dvp render+encode, drawn {} ahead (file {} kB)", preset, ahead,
+                          fs::file_size(work / "d.mp4") / 1000),
               stats(dvp_fps, true), "frames/s", repeat);
+        // Drawing ahead must not change a byte (draw_ahead.hpp): checked on every run.
+        print(fmt::format("D {} dvp render+encode, drawn in turn ({} bytes)", preset,
+                          same_bytes(work / "d.mp4", work / "d0.mp4") ? "same" : "DIFFERENT"),
+              stats(serial_fps, true), "frames/s", repeat);
         print(fmt::format("D {} dvp encode alone, pre-rendered frames", preset), stats(enc_fps, true), "frames/s",
               repeat);
         print(fmt::format("D {} ffmpeg libx264 alone on raw yuv420p (file {} kB)", preset,
                           fs::file_size(work / "f.mp4") / 1000),
               stats(ff_fps, true), "frames/s", repeat);
-        print(fmt::format("D {} ratio dvp render+encode / ffmpeg alone (target >= 0.8)", preset), stats(ratio, true),
-              "x", repeat);
+        print(fmt::format("D {} ratio dvp render+encode, drawn {} ahead / ffmpeg alone (target >= 0.8)", preset,
+                          ahead),
+              stats(ratio, true), "x", repeat);
+        print(fmt::format("D {} ratio dvp render+encode, drawn in turn / ffmpeg alone", preset),
+              stats(serial_ratio, true), "x", repeat);
         print(fmt::format("D {} ratio dvp encode alone / ffmpeg alone", preset), stats(enc_ratio, true), "x", repeat);
+        print(fmt::format("D {} CPU dvp render+encode, drawn {} ahead", preset, ahead), stats(d_cpu, false), "s CPU",
+              repeat);
+        print(fmt::format("D {} CPU dvp render+encode, drawn in turn", preset), stats(d0_cpu, false), "s CPU", repeat);
+        print(fmt::format("D {} CPU dvp encode alone", preset), stats(e_cpu, false), "s CPU", repeat);
+        print(fmt::format("D {} CPU ffmpeg alone (its start and raw input included)", preset), stats(f_cpu, false),
+              "s CPU", repeat);
       }
     }
 
