@@ -1,11 +1,13 @@
 // dvp video RUN.json -o run.mp4|run.webm [--fps N] [--crf N] [--preset P] [--backend cairo|gl]
 //           [--size WxH] [--camera follow|fit|fixed] [--view x0,x1,y0,y1] [--verbose]
 // Review frames: readable marks and the per-MEV HUD (render/hud.hpp), in the camera's
-// window (render/camera.hpp; follow chooses the frame height). Every step of the run is one frame, drawn a frame or
-// two ahead on a thread of its own and pushed straight to the encoder (pipeline/run_video.hpp; no PNGs in between). .mp4 is H.264 (libx264), .webm is VP9. Bad input or an unwritable
-// path: one line, exit 2, no file left behind.
+// window (render/camera.hpp; follow chooses the frame height). Every step of the run is
+// one frame, drawn a frame or two ahead on a thread of its own and pushed straight to
+// the encoder (pipeline/run_video.hpp; no PNGs in between). .mp4 is H.264 (libx264),
+// .webm is VP9. Bad input or an unwritable path: one line, exit 2, no file left behind.
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -13,7 +15,6 @@
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
-#include "dvp/pipeline/report.hpp"
 #include "dvp/pipeline/run_video.hpp"
 #include "dvp/reports/video_writer.hpp"
 #include "dvp/sim/record.hpp"
