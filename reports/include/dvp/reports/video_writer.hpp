@@ -10,7 +10,9 @@
 //
 // Threads and determinism: x264 runs frame threads (each thread encodes a whole frame,
 // staggered one motion-search band behind the frame it references) and lets the caller
-// go on drawing the next frame meanwhile. x264 is deterministic for a fixed number of
+// go on meanwhile, until all of them are busy: push() then waits, which is why the
+// callers draw their frames ahead on another thread (draw_ahead.hpp). push() itself
+// belongs to one thread at a time. x264 is deterministic for a fixed number of
 // threads (its --non-deterministic switch is off): the thread count changes the bytes
 // (each thread's reference rows and the rate control's delayed feedback depend on it),
 // the run does not. Sliced threads would cut each frame into one slice per thread,
