@@ -7,12 +7,16 @@
 
 #include <atomic>
 #include <chrono>
+#include <filesystem>
 #include <future>
+#include <optional>
 #include <stdexcept>
 #include <thread>
+#include <unistd.h>
 #include <vector>
 
 #include "dvp/base/error.hpp"
+#include "dvp/reports/video_writer.hpp"
 
 using dvp::InputError;
 using dvp::render::Image;
@@ -131,6 +135,28 @@ TEST(DrawAhead, ConsumerErrorStopsTheDrawingWithoutHanging) {
     // The drawing stopped near the failure, not at the end of the run.
     EXPECT_LE(started.load(), 3 + ahead + 1) << "ahead " << ahead;
   }
+}
+
+// The same with a real encoder: a frame of the wrong size makes VideoWriter::push throw
+// while frames keep coming; the call returns with that error and the video's temporary
+// file is gone once the writer is.
+TEST(DrawAhead, EncoderErrorReturnsAndLeavesNoFile) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("dvp-draw-ahead-test-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  finishes_within(std::chrono::seconds(60), [&] {
+    dvp::reports::VideoOptions options;
+    options.preset = "ultrafast";
+    std::optional<dvp::reports::VideoWriter> writer(std::in_place, dir / "run.mp4", 64, 48, options);
+    EXPECT_THROW(draw_ahead(
+                     500, [](int k) { return k == 3 ? Image(32, 48) : Image(64, 48); },
+                     [&](int, const Image& frame) { writer->push(frame); }),
+                 std::invalid_argument);
+    writer.reset();
+  });
+  EXPECT_TRUE(fs::is_empty(dir));
+  fs::remove_all(dir);
 }
 
 TEST(DrawAhead, NoFramesCallsNeither) {
