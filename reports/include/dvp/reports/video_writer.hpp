@@ -20,7 +20,9 @@
 // So identical frames with the same VideoOptions::threads (and build) give
 // byte-identical files; the default, 1.5 threads per core, gives the same bytes on any
 // machine with that many cores. VP9 (libvpx) encodes tile columns on the threads, also
-// fixed by the count. The muxer writes no creation time.
+// fixed by the count. The muxer writes no creation time. Nor do the bytes depend on
+// the videos encoded before in the process: x264's AVX code reads bytes of its buffers
+// it never wrote, so the plugin has malloc fill every block (video_encoder.cpp).
 #include <filesystem>
 #include <memory>
 #include <string>
