@@ -110,6 +110,13 @@ std::string slurp(const fs::path& file) {
   return ss.str();
 }
 
+// Both videos were written, and hold the same bytes.
+void expect_same_bytes(const fs::path& a, const fs::path& b) {
+  const std::string bytes = slurp(a);
+  ASSERT_FALSE(bytes.empty()) << a;
+  EXPECT_TRUE(bytes == slurp(b)) << a << " and " << b << " differ";
+}
+
 // Decodes every frame of `file` back to RGBA through libavcodec + swscale.
 std::vector<Image> decode_all(const fs::path& file) {
   std::vector<Image> frames;
@@ -243,9 +250,7 @@ TEST(VideoWriter, IdenticalInputGivesIdenticalBytes) {
   const fs::path dir = fresh_dir("determinism");
   encode(dir / "a.mp4", 320, 240, 20);
   encode(dir / "b.mp4", 320, 240, 20);
-  const std::string a = slurp(dir / "a.mp4");
-  ASSERT_FALSE(a.empty());
-  EXPECT_TRUE(a == slurp(dir / "b.mp4"));
+  expect_same_bytes(dir / "a.mp4", dir / "b.mp4");
   fs::remove_all(dir);
 }
 
@@ -261,9 +266,7 @@ TEST(VideoWriter, IdenticalInputGivesIdenticalBytesAtEachThreadCount) {
     const std::string n = std::to_string(threads);
     encode(dir / ("a" + n + ".mp4"), 320, 240, 40, options);
     encode(dir / ("b" + n + ".mp4"), 320, 240, 40, options);
-    const std::string a = slurp(dir / ("a" + n + ".mp4"));
-    ASSERT_FALSE(a.empty());
-    EXPECT_TRUE(a == slurp(dir / ("b" + n + ".mp4"))) << threads << " threads";
+    expect_same_bytes(dir / ("a" + n + ".mp4"), dir / ("b" + n + ".mp4"));
   }
   // The count is in effect: x264's frame threads change the bitstream.
   EXPECT_FALSE(slurp(dir / "a1.mp4") == slurp(dir / "a4.mp4"));
@@ -289,9 +292,7 @@ TEST(VideoWriter, BytesDoNotDependOnTheHeapsHistory) {
   other.threads = 3;
   encode(dir / "other.mp4", 320, 240, 20, other);
   encode(dir / "b.mp4", 320, 240, 40, options);
-  const std::string a = slurp(dir / "a.mp4");
-  ASSERT_FALSE(a.empty());
-  EXPECT_TRUE(a == slurp(dir / "b.mp4"));
+  expect_same_bytes(dir / "a.mp4", dir / "b.mp4");
   fs::remove_all(dir);
 }
 
@@ -309,9 +310,7 @@ TEST(VideoWriter, FramesDrawnAheadGiveTheBytesOfFramesDrawnInTurn) {
         [&](int, const Image& frame) { writer.push(frame); }, ahead);
     writer.close();
   }
-  const std::string serial = slurp(dir / "ahead0.mp4");
-  ASSERT_FALSE(serial.empty());
-  EXPECT_TRUE(serial == slurp(dir / "ahead2.mp4"));
+  expect_same_bytes(dir / "ahead0.mp4", dir / "ahead2.mp4");
   fs::remove_all(dir);
 }
 
