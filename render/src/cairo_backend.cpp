@@ -224,27 +224,26 @@ void check_size(const Scene& scene) {
     throw std::invalid_argument("draw_with_cairo: empty scene size");
 }
 
-// One image surface per thread, reused while the size stays the same: fresh multi-MB
-// buffers cost more in page faults than drawing a frame does. draw() paints every
-// pixel first (OPERATOR_SOURCE), so nothing of the previous frame survives.
-cairo_surface_t* reusable_surface(int width, int height) {
-  thread_local SurfacePtr surface;
-  if (!surface || cairo_image_surface_get_width(surface.get()) != width ||
-      cairo_image_surface_get_height(surface.get()) != height) {
-    surface = new_image_surface(width, height);
-  }
-  return surface.get();
+// A surface on `pixels`, sized to the frame. draw() paints every pixel first
+// (OPERATOR_SOURCE), so nothing of the previous frame survives.
+SurfacePtr surface_on(CairoPixels& pixels, int width, int height) {
+  const int stride = cairo_format_stride_for_width(CAIRO_FORMAT_ARGB32, width);
+  if (stride <= 0) throw std::invalid_argument("draw_with_cairo: scene too wide");
+  pixels.resize(static_cast<std::size_t>(stride) * static_cast<std::size_t>(height));
+  SurfacePtr surface(cairo_image_surface_create_for_data(pixels.data(), CAIRO_FORMAT_ARGB32, width, height, stride));
+  check(cairo_surface_status(surface.get()), "image surface");
+  return surface;
 }
 
 }  // namespace
 
-Image draw_with_cairo(const Scene& scene) {
+Image draw_with_cairo(const Scene& scene, CairoPixels& pixels) {
   check_size(scene);
-  cairo_surface_t* surface = reusable_surface(scene.width_px, scene.height_px);
-  draw_into(surface, scene);
+  const SurfacePtr surface = surface_on(pixels, scene.width_px, scene.height_px);
+  draw_into(surface.get(), scene);
   Image out(scene.width_px, scene.height_px);
-  const unsigned char* data = cairo_image_surface_get_data(surface);
-  const int stride = cairo_image_surface_get_stride(surface);
+  const unsigned char* data = cairo_image_surface_get_data(surface.get());
+  const int stride = cairo_image_surface_get_stride(surface.get());
   for (int y = 0; y < scene.height_px; ++y) {
     const auto* row =
         reinterpret_cast<const std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);

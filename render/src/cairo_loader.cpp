@@ -26,7 +26,10 @@ const CairoPlugin& plugin() {
 
 }  // namespace
 
-Image draw_cairo(const Scene& scene) { return plugin().draw(scene); }
+Image draw_cairo(const Scene& scene) {
+  thread_local CairoPixels pixels;  // one per thread (cairo_plugin.hpp says why here)
+  return plugin().draw(scene, pixels);
+}
 
 std::string encode_cairo(const Scene& scene, FileFormat format) { return plugin().encode(scene, format); }
 

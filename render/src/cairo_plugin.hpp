@@ -6,23 +6,33 @@
 // `dvp run`, `dvp golden diff`) need not load (issue 19: start-up). As with the GL
 // providers (gl_plugin.hpp), plugin and executable come from one build, so C++ types
 // cross the boundary and the ABI number catches a plugin left from another build.
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "dvp/render/cairo_backend.hpp"
+#include "dvp/render/pixel_allocator.hpp"
 
 namespace dvp::render {
 
-inline constexpr int kCairoPluginAbi = 1;
+inline constexpr int kCairoPluginAbi = 2;
+
+// The premultiplied ARGB32 pixels Cairo draws a frame into. The caller keeps one per
+// thread (cairo_loader.cpp), reused while the size stays the same: fresh multi-MB
+// buffers cost more in page faults than drawing a frame does. The plugin itself holds
+// no thread-local state, because LeakSanitizer (GCC 12, glibc 2.36) crashes at exit
+// scanning a dlopen'd library's thread-local storage once threads have used it.
+using CairoPixels = std::vector<std::uint8_t, PixelAllocator<std::uint8_t>>;
 
 struct CairoPlugin {
   int abi = kCairoPluginAbi;
-  Image (*draw)(const Scene& scene) = nullptr;
+  Image (*draw)(const Scene& scene, CairoPixels& pixels) = nullptr;
   std::string (*encode)(const Scene& scene, FileFormat format) = nullptr;
   CairoVersions (*versions)() = nullptr;
 };
 
 // Defined by the plugin (cairo_backend.cpp); dvp calls them through CairoPlugin only.
-Image draw_with_cairo(const Scene& scene);
+Image draw_with_cairo(const Scene& scene, CairoPixels& pixels);
 std::string encode_with_cairo(const Scene& scene, FileFormat format);
 CairoVersions cairo_library_versions();
 
