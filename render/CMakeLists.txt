@@ -37,6 +37,9 @@ target_compile_definitions(dvp_cairo PRIVATE DVP_FONT_FILE="${DVP_FONT_FILE}")
 target_link_libraries(dvp_cairo PRIVATE dvp::base dvp_options PkgConfig::CAIRO Freetype::Freetype fmt::fmt)
 target_link_options(dvp_cairo PRIVATE -Wl,--as-needed ${dvp_plugin_link_checks})
 set_target_properties(dvp_cairo PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${DVP_PLUGIN_DIR})
+# Calls between the plugin's own functions bind directly, as they did inside dvp: with
+# interposition allowed, a Fig. 4 frame took 6 % longer (bench/render_frame.cpp).
+target_compile_options(dvp_cairo PRIVATE -fno-semantic-interposition)
 add_dependencies(dvp_render dvp_cairo)  # whatever draws can find it
 # Sanitizer builds load Cairo's stack at start-up, as the codec stack (reports/): LSan
 # crashes at exit on the dynamic TLS of libraries that came in through dlopen.
