@@ -2,7 +2,6 @@
 // libx264 (frame threads) or libvpx-vp9 -> MP4 (+faststart) or WebM, with FFmpeg's
 // send_frame/receive_packet API, into the file dvp names.
 #include <fmt/format.h>
-#include <malloc.h>
 
 #include <atomic>
 #include <cstdarg>
@@ -81,21 +80,6 @@ void install_libav_logging() {
   std::call_once(once, [] { av_log_set_callback(libav_log); });
 }
 
-// x264's AVX code reads bytes of its own buffers that it never wrote, and a block the
-// heap hands back holds whatever was freed there: the same frames gave other bytes after
-// another video in the same process (as in `dvp report`), at one thread as at three.
-// With x264's assembly limited to SSE4.2, or with MALLOC_PERTURB_ set, they did not.
-// glibc's M_PERTURB fills every block malloc returns with one byte (and every block
-// freed with another), so those bytes, and the video, no longer depend on the heap's
-// history. Process-wide, from the first video on; the cost is a memset per allocation
-// and release outside glibc's small-block cache.
-void fill_heap_blocks() {
-#ifdef M_PERTURB
-  static const int set = mallopt(M_PERTURB, 0x5a);
-  (void)set;
-#endif
-}
-
 }  // namespace
 
 void set_logging(bool verbose) {
@@ -142,7 +126,6 @@ LibavEncoder::LibavEncoder(const std::string& file, const std::string& target, i
                            const VideoOptions& options)
     : target_(target), in_width_(width), in_height_(height) {
   install_libav_logging();
-  fill_heap_blocks();
   last_libav_error.clear();
   const AVCodec* codec = avcodec_find_encoder_by_name(encoder_name(options.codec));
   if (codec == nullptr) {

@@ -273,29 +273,6 @@ TEST(VideoWriter, IdenticalInputGivesIdenticalBytesAtEachThreadCount) {
   fs::remove_all(dir);
 }
 
-// The bytes do not depend on what the process did before: x264's AVX code reads bytes of
-// its buffers it never wrote, and blocks the heap hands back hold whatever was freed
-// there (video_encoder.cpp). The same frames are encoded before and after another video,
-// at one thread, so thread timing plays no part.
-TEST(VideoWriter, BytesDoNotDependOnTheHeapsHistory) {
-#ifdef __SANITIZE_ADDRESS__
-  GTEST_SKIP() << "AddressSanitizer's allocator fills only the first 4 KiB of a block";
-#endif
-  const fs::path dir = fresh_dir("heap-history");
-  VideoOptions options;
-  options.threads = 1;
-  options.preset = "veryfast";
-  encode(dir / "a.mp4", 320, 240, 40, options);
-  // Another video in between leaves x264's freed buffers on the heap (the report does
-  // this: a dozen videos in one process).
-  VideoOptions other;
-  other.threads = 3;
-  encode(dir / "other.mp4", 320, 240, 20, other);
-  encode(dir / "b.mp4", 320, 240, 40, options);
-  expect_same_bytes(dir / "a.mp4", dir / "b.mp4");
-  fs::remove_all(dir);
-}
-
 // Drawing ahead (draw_ahead.hpp) hands the encoder the same frames in the same order as
 // drawing in turn, so the bytes are those of the serial path, at a fixed thread count.
 TEST(VideoWriter, FramesDrawnAheadGiveTheBytesOfFramesDrawnInTurn) {

@@ -20,9 +20,11 @@
 // So identical frames with the same VideoOptions::threads (and build) give
 // byte-identical files; the default, 1.5 threads per core, gives the same bytes on any
 // machine with that many cores. VP9 (libvpx) encodes tile columns on the threads, also
-// fixed by the count. The muxer writes no creation time. Nor do the bytes depend on
-// the videos encoded before in the process: x264's AVX code reads bytes of its buffers
-// it never wrote, so the plugin has malloc fill every block (video_encoder.cpp).
+// fixed by the count. The muxer writes no creation time.
+// Not guaranteed: the same bytes for a video encoded after others in one process (as
+// `dvp report` does). x264's AVX code reads bytes of its own buffers that it never
+// wrote, so what earlier videos left on the heap can change a later one; glibc's
+// M_PERTURB removed that, but made Mesa's llvmpipe crash in the report's GL frames.
 #include <filesystem>
 #include <memory>
 #include <string>
