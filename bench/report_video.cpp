@@ -36,11 +36,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 #include <vector>
 
+#include "dvp/base/whole_file.hpp"
 #include "dvp/render/frame.hpp"
 #include "dvp/reports/png_sequence.hpp"
 #include "dvp/pipeline/report.hpp"
@@ -116,9 +115,7 @@ int run_command(const std::string& cmd) {
 }
 
 bool same_bytes(const fs::path& a, const fs::path& b) {
-  std::ifstream fa(a, std::ios::binary), fb(b, std::ios::binary);
-  return std::equal(std::istreambuf_iterator<char>(fa), std::istreambuf_iterator<char>(),
-                    std::istreambuf_iterator<char>(fb), std::istreambuf_iterator<char>());
+  return read_whole_file(a, "video") == read_whole_file(b, "video");
 }
 
 fs::path default_input() {

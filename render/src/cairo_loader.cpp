@@ -17,11 +17,7 @@ namespace dvp::render {
 namespace {
 
 const CairoPlugin& plugin() {
-  // A failed load throws out of the initialiser, so the next call tries again.
-  static const CairoPlugin& loaded = []() -> const CairoPlugin& {
-    return load_plugin<CairoPlugin>("libdvp_cairo.so", "drawing with Cairo", "dvp_cairo_plugin", kCairoPluginAbi);
-  }();
-  return loaded;
+  return loaded_plugin<CairoPlugin>("libdvp_cairo.so", "drawing with Cairo", "dvp_cairo_plugin", kCairoPluginAbi);
 }
 
 }  // namespace

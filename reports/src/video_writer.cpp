@@ -22,11 +22,7 @@ namespace {
 constexpr const char* kPluginFile = "libdvp_video.so";
 
 const VideoPlugin& plugin() {
-  // A failed load throws out of the initialiser, so the next call tries again.
-  static const VideoPlugin& loaded = []() -> const VideoPlugin& {
-    return load_plugin<VideoPlugin>(kPluginFile, "video encoding", "dvp_video_plugin", kVideoPluginAbi);
-  }();
-  return loaded;
+  return loaded_plugin<VideoPlugin>(kPluginFile, "video encoding", "dvp_video_plugin", kVideoPluginAbi);
 }
 
 }  // namespace

@@ -35,4 +35,12 @@ const Plugin& load_plugin(const std::string& file_name, const std::string& neede
   return *p;
 }
 
+// load_plugin once per process: the first successful load is kept for every later call.
+// A failed load throws out of the initialiser, so the next call tries again.
+template <typename Plugin>
+const Plugin& loaded_plugin(const std::string& file_name, const std::string& needed_for, const char* entry, int abi) {
+  static const Plugin& loaded = load_plugin<Plugin>(file_name, needed_for, entry, abi);
+  return loaded;
+}
+
 }  // namespace dvp
