@@ -43,11 +43,17 @@ bench: build
 # UBSan; any report fails its test. Leaks inside third-party libraries only are
 # suppressed in tests/sanitizer/lsan.supp. A report exits with code 86, which no test
 # expects from dvp (0, 1 or 2), so a finding in a child process fails its test too.
+# intercept_tls_get_addr=0: GCC 12's runtime (as LLVM's before 17) takes a dynamic TLS
+# block that malloc placed 16 bytes into a page for a glibc <= 2.24 header, records the
+# two words before it as a range, and LeakSanitizer's tracer then dies scanning it
+# ("Tracer caught signal 11") at the exit of a test that passed; it hit one process in
+# about 500 in CI. The cost: dynamic TLS is no longer a root of its own, which no
+# project code relies on (the plugins keep no thread-local state).
 test-sanitize: deps-test
 	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDVP_SANITIZE=ON >/dev/null
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS) --target dvp dvp_tests
 	cd $(SANITIZE_BUILD) && \
-	  ASAN_OPTIONS=detect_leaks=1:exitcode=86 \
+	  ASAN_OPTIONS=detect_leaks=1:exitcode=86:intercept_tls_get_addr=0 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizer/lsan.supp:print_suppressions=0 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=86 \
 	  ctest --output-on-failure -j $(JOBS)

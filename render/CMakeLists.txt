@@ -41,11 +41,6 @@ set_target_properties(dvp_cairo PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY
 # interposition allowed, a Fig. 4 frame took 6 % longer (bench/render_frame.cpp).
 target_compile_options(dvp_cairo PRIVATE -fno-semantic-interposition)
 add_dependencies(dvp_render dvp_cairo)  # whatever draws can find it
-# Sanitizer builds load Cairo's stack at start-up, as the codec stack (reports/): LSan
-# crashes at exit on the dynamic TLS of libraries that came in through dlopen.
-if(DVP_SANITIZE)
-  target_link_libraries(dvp_render PUBLIC "-Wl,--no-as-needed" PkgConfig::CAIRO)
-endif()
 
 # The GL providers (src/gl_plugin.hpp): the drawing code on one context provider each,
 # as plugins beside dvp, so only a GL frame loads Mesa (and llvmpipe's libLLVM). EGL on

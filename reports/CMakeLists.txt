@@ -30,11 +30,4 @@ target_include_directories(dvp_video PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(dvp_video PRIVATE dvp::base dvp_options fmt::fmt PkgConfig::LIBAV)
 target_link_options(dvp_video PRIVATE -Wl,--as-needed ${dvp_plugin_link_checks})
 set_target_properties(dvp_video PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${DVP_PLUGIN_DIR})
-# Sanitizer builds load the codec stack at start-up instead: LeakSanitizer (GCC 12 on
-# glibc 2.36) crashes at exit scanning the dynamic TLS of libraries that came in through
-# dlopen ("Tracer caught signal 11"). Loaded first, they get static TLS, and the plugin's
-# dlopen finds them already there; the plugin path itself is unchanged.
-if(DVP_SANITIZE)
-  target_link_libraries(dvp_reports PUBLIC "-Wl,--no-as-needed" PkgConfig::LIBAV)
-endif()
 add_dependencies(dvp_reports dvp_video)  # whatever encodes can find it

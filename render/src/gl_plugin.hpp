@@ -12,7 +12,9 @@
 
 namespace dvp::render {
 
-inline constexpr int kGlPluginAbi = 1;
+// 2: Image pixels on PixelAllocator; a plugin from before allocates them otherwise, and
+// dvp freeing such a frame crashed.
+inline constexpr int kGlPluginAbi = 2;
 
 struct GlPlugin {
   int abi = kGlPluginAbi;

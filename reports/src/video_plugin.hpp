@@ -15,7 +15,8 @@
 
 namespace dvp::reports {
 
-inline constexpr int kVideoPluginAbi = 1;
+// 2: Image pixels on PixelAllocator (frames cross the boundary by reference).
+inline constexpr int kVideoPluginAbi = 2;
 
 class VideoEncoder {
  public:

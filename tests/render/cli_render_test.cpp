@@ -116,34 +116,23 @@ TEST_F(CliRender, FiguresWritesPdfSvgAndPngForFig1) {
 
 // Cairo, Mesa (with libLLVM) and the codec stack are plugins: `dvp --help` loads none of
 // them, a Cairo frame loads Cairo only, a GL frame its provider only (the dynamic loader
-// lists every object it opens). Sanitizer builds link the Cairo and codec stacks at
-// start-up (render/ and reports/CMakeLists.txt say why), so there only the plugins
-// themselves and the GL provider's libraries come in on use.
-#ifdef __SANITIZE_ADDRESS__
-constexpr bool kStacksAtStartUp = true;
-#else
-constexpr bool kStacksAtStartUp = false;
-#endif
-
+// lists every object it opens).
 TEST_F(CliRender, OnlyACommandThatDrawsLoadsItsBackend) {
   const auto loaded = [](const std::string& log, const std::string& lib) { return log.find(lib) != std::string::npos; };
-  const auto linked_at_start = [](const std::string& lib) {
-    return kStacksAtStartUp && (lib == "libavcodec" || lib == "libx264" || lib == "libcairo" || lib == "libX11");
-  };
   ASSERT_EQ(dvp("--help", "LD_DEBUG=files"), 0);
   for (const std::string lib : {"libdvp_cairo", "libcairo", "libX11", "libdvp_gl_", "libLLVM", "libOSMesa", "libEGL",
                                 "libavcodec", "libx264", "libdvp_video"}) {
-    EXPECT_TRUE(linked_at_start(lib) || !loaded(err_, lib)) << "dvp --help loads " << lib;
+    EXPECT_FALSE(loaded(err_, lib)) << "dvp --help loads " << lib;
   }
   ASSERT_EQ(dvp("render " + p("run.json") + " --step 1 -o " + p("a.png"), "LD_DEBUG=files"), 0) << err_;
   EXPECT_TRUE(loaded(err_, "libdvp_cairo"));
   EXPECT_FALSE(loaded(err_, "libdvp_gl_"));
-  EXPECT_TRUE(linked_at_start("libavcodec") || !loaded(err_, "libavcodec"));
+  EXPECT_FALSE(loaded(err_, "libavcodec"));
   ASSERT_EQ(dvp("render " + p("run.json") + " --step 1 --backend gl --size 320x120 -o " + p("b.png"), "LD_DEBUG=files"),
             0);
   EXPECT_TRUE(loaded(err_, "libdvp_gl_"));
-  EXPECT_TRUE(linked_at_start("libcairo") || !loaded(err_, "libcairo"));
-  EXPECT_TRUE(linked_at_start("libavcodec") || !loaded(err_, "libavcodec"));
+  EXPECT_FALSE(loaded(err_, "libcairo"));
+  EXPECT_FALSE(loaded(err_, "libavcodec"));
 }
 
 // `dvp render --backend gl` says which provider drew the frame; DVP_GL_PROVIDER picks

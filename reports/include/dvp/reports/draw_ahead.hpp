@@ -20,16 +20,7 @@ namespace dvp::reports {
 // Frames drawn and not yet consumed, at most. One frame ahead lets drawing overlap the
 // encoder's wait; more covers the jitter of both (Fig. 4, 1280x480, 2 cores, preset
 // medium: README "video presets against ffmpeg", bench/report_video.cpp --ahead N).
-//
-// Sanitizer builds draw in turn by default: LeakSanitizer (GCC 12, glibc 2.36) crashes
-// at exit ("Tracer caught signal 11") scanning the thread-local storage of a process in
-// which several videos were drawn on threads that have ended, as `dvp report` draws
-// them. draw_ahead_test and the video writer tests still run the drawing thread there.
-#if defined(__SANITIZE_ADDRESS__)
-inline constexpr int kFramesAhead = 0;
-#else
 inline constexpr int kFramesAhead = 2;
-#endif
 
 struct DrawAheadTimes {
   double draw_s = 0.0;     // the drawing thread's time in `draw`
