@@ -88,25 +88,24 @@ int main(int argc, char** argv) {
     };
     line("dvp", "compose", compose);
     // Interleaved in each repeat, so load from other processes hits all alike. Beside
-    // the default GL frame (4x MSAA): the same frame without multisampling (what MSAA
-    // costs) and a frame with the background only (the fixed cost of a frame: clear,
-    // resolve, read back), which say where the GL time goes.
+    // the default GL frame: the same frame hard-edged (what computing coverage costs)
+    // and a frame with the background only (the fixed cost of a frame: clear, read
+    // back), which say where the GL time goes. The 4x multisampled frames before
+    // issue 19 are measured by this program at commit 6f20362.
     dvp::render::Scene empty = scene;
     empty.items.clear();
-    std::vector<double> cairo_ms, gl_ms, gl_noaa_ms, gl_empty_ms, ratio;
+    const dvp::render::GlOptions hard{1, false};
+    std::vector<double> cairo_ms, gl_ms, gl_hard_ms, gl_empty_ms, ratio;
     const auto ms_of = [](auto&& f) {
       const auto t0 = std::chrono::steady_clock::now();
       f();
       return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     };
-    (void)dvp::render::draw_gl(scene);  // warm-up: context, framebuffers, font faces
-    (void)dvp::render::draw_gl(scene, dvp::render::GlOptions{1, 0});
+    (void)dvp::render::draw_gl(scene);  // warm-up: context, framebuffer, font faces
     for (int i = 0; i < repeat; ++i) {
       cairo_ms.push_back(ms_of([&] { (void)dvp::render::draw_cairo(dvp::render::compose(run, step, style)); }));
       gl_ms.push_back(ms_of([&] { (void)dvp::render::draw_gl(dvp::render::compose(run, step, style)); }));
-      gl_noaa_ms.push_back(ms_of([&] {
-        (void)dvp::render::draw_gl(dvp::render::compose(run, step, style), dvp::render::GlOptions{1, 0});
-      }));
+      gl_hard_ms.push_back(ms_of([&] { (void)dvp::render::draw_gl(dvp::render::compose(run, step, style), hard); }));
       gl_empty_ms.push_back(ms_of([&] { (void)dvp::render::draw_gl(empty); }));
       ratio.push_back(gl_ms.back() / cairo_ms.back());
     }
@@ -117,8 +116,8 @@ int main(int argc, char** argv) {
     };
     line("dvp-cairo", "compose+draw", summary(cairo_ms));
     line("dvp-gl", "compose+draw", summary(gl_ms));
-    line("dvp-gl", "compose+draw, no MSAA", summary(gl_noaa_ms));
-    line("dvp-gl", "background only (clear, resolve, read back)", summary(gl_empty_ms));
+    line("dvp-gl", "compose+draw, hard edges", summary(gl_hard_ms));
+    line("dvp-gl", "background only (clear, read back)", summary(gl_empty_ms));
     line("dvp-gl/cairo", "ratio (target <= 2)", summary(ratio));
     fmt::print("gl provider\t{}\n", dvp::render::gl_provider_description());
   } catch (const std::exception& e) {

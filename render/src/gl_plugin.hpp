@@ -14,7 +14,8 @@ namespace dvp::render {
 
 // 2: Image pixels on PixelAllocator; a plugin from before allocates them otherwise, and
 // dvp freeing such a frame crashed.
-inline constexpr int kGlPluginAbi = 2;
+// 3: GlOptions without multisampling.
+inline constexpr int kGlPluginAbi = 3;
 
 struct GlPlugin {
   int abi = kGlPluginAbi;

@@ -27,7 +27,7 @@ TEST(GlBackend, DrawsWithoutADisplay) {
 TEST(GlBackend, AFramebufferTheDriverCannotMakeIsOneInputError) {
   // 200x100 supersampled 200 times: 40000x20000, beyond any driver's renderbuffer limit.
   try {
-    (void)draw_gl(known_scene(), GlOptions{200, 4});
+    (void)draw_gl(known_scene(), GlOptions{200});
     ADD_FAILURE() << "a 40000x20000 framebuffer was accepted";
   } catch (const dvp::InputError& e) {
     const std::string what = e.what();
@@ -51,8 +51,8 @@ TEST(GlBackend, EdgesAreAntialiased) {
     }
   }
   EXPECT_GT(partial, 20);
-  // Without multisampling or supersampling the rim is hard-edged.
-  const Image hard = draw_gl(known_scene(), GlOptions{1, 0});
+  // Without smooth edges or supersampling the rim is hard-edged.
+  const Image hard = draw_gl(known_scene(), GlOptions{1, false});
   int hard_partial = 0;
   for (int x = 140; x < 180; ++x) {
     for (int y = 15; y < 50; ++y) {
@@ -61,6 +61,32 @@ TEST(GlBackend, EdgesAreAntialiased) {
     }
   }
   EXPECT_EQ(hard_partial, 0);
+}
+
+// The fragment shader's coverage: a pixel a straight edge cuts gets the share of it the
+// shape covers (what Cairo gives it), along x and along y alike, and a disc's rim falls
+// off over one pixel around its radius.
+TEST(GlBackend, APixelAnEdgeCutsGetsTheShareItCovers) {
+  Scene scene{40, 40, {255, 255, 255, 255}, {}};
+  scene.items.push_back(FilledRect{{10.25, 5.0, 10.5, 20.5}, {0, 0, 0, 255}});
+  const Image img = draw_gl(scene);
+  const auto grey = [&](int x, int y) { return static_cast<int>(img.pixel(x, y)[0]); };
+  EXPECT_NEAR(grey(10, 10), 64, 2);   // 0.75 of it black
+  EXPECT_NEAR(grey(20, 10), 64, 2);   // [20, 20.75]
+  EXPECT_NEAR(grey(15, 25), 128, 2);  // [25, 25.5]
+  EXPECT_EQ(grey(15, 10), 0);
+  EXPECT_EQ(grey(9, 10), 255);
+  EXPECT_EQ(grey(21, 10), 255);
+  EXPECT_EQ(grey(15, 4), 255);
+
+  Scene round{40, 40, {255, 255, 255, 255}, {}};
+  round.items.push_back(Circle{{20.0, 20.0}, 10.25, std::nullopt, Rgba{0, 0, 0, 255}});
+  const Image disc = draw_gl(round);
+  const auto rim = [&](int x, int y) { return static_cast<int>(disc.pixel(x, y)[0]); };
+  EXPECT_EQ(rim(29, 20), 0);          // pixel centre (9.5, 0.5) from the disc's
+  EXPECT_NEAR(rim(30, 20), 194, 2);   // (10.5, 0.5), 10.512 from it: 0.238 inside the rim
+  EXPECT_NEAR(rim(20, 9), 194, 2);    // the same across
+  EXPECT_EQ(rim(31, 20), 255);
 }
 
 TEST(GlBackend, SameFrameTwiceGivesIdenticalPixels) {

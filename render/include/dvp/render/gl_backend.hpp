@@ -1,9 +1,9 @@
 #pragma once
 // OpenGL backend on an offscreen context (Mesa's llvmpipe through EGL surfaceless or
 // OSMesa: no display, no GPU), in a plugin opened on the first GL frame.
-// Antialiased by 4x multisampling (optionally on a supersampled framebuffer, resolved
-// and box-filtered to the Scene's size). Text uses the same FreeType glyph bitmaps as the
-// Cairo backend, drawn as textures.
+// Antialiased by coverage computed per pixel in a fragment shader (optionally also on a
+// supersampled framebuffer, box-filtered to the Scene's size). Text uses the same
+// FreeType glyph bitmaps as the Cairo backend, drawn as textures.
 #include <string>
 
 #include "dvp/render/image.hpp"
@@ -12,11 +12,11 @@
 namespace dvp::render {
 
 struct GlOptions {
-  // Framebuffer is `supersample` x the scene size per axis. 1 (plain 4x MSAA) already
-  // agrees with Cairo on all but ~0.05 % of a 1600x600 frame's pixels at half the time
-  // of 2 (measured on llvmpipe: 24 ms against 51 ms).
+  // Framebuffer is `supersample` x the scene size per axis, box-filtered down.
   int supersample = 1;
-  int msaa_samples = 4;  // per framebuffer pixel (clamped to what the driver offers)
+  // Each framebuffer pixel gets the share of it a shape covers, computed in the fragment
+  // shader (gl_backend.cpp); false covers the pixels whose centres are inside, wholly.
+  bool smooth_edges = true;
 };
 
 // Throws std::runtime_error if no offscreen GL context can be created, and InputError
