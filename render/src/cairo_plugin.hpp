@@ -17,11 +17,10 @@ namespace dvp::render {
 
 inline constexpr int kCairoPluginAbi = 2;
 
-// The premultiplied ARGB32 pixels Cairo draws a frame into. The caller keeps one per
-// thread (cairo_loader.cpp), reused while the size stays the same: fresh multi-MB
-// buffers cost more in page faults than drawing a frame does. The plugin itself holds
-// no thread-local state, because LeakSanitizer (GCC 12, glibc 2.36) crashes at exit
-// scanning a dlopen'd library's thread-local storage once threads have used it.
+// The premultiplied ARGB32 pixels Cairo draws a frame into, on PixelAllocator (huge
+// pages from 2 MiB, as Image's). The caller keeps one per thread (cairo_loader.cpp),
+// reused while the size stays the same: fresh multi-MB buffers cost more in page faults
+// than drawing a frame does. So the plugin holds no state of its own.
 using CairoPixels = std::vector<std::uint8_t, PixelAllocator<std::uint8_t>>;
 
 struct CairoPlugin {

@@ -17,7 +17,6 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 #include "dvp/base/error.hpp"
