@@ -5,11 +5,18 @@
 // it also runs --threads 1 and checks that both records are identical.
 // The machine's speed drifts, so every N is run once per round (--repeat R rounds, default
 // 5; a small N is run again until a round has timed it for 0.2 s), with T > 1 each run
-// followed by one at --threads 1, and medians are printed: per N, and of the round-by-round
+// followed by --threads 1 runs, and medians are printed: per N, and of the round-by-round
 // ratios to N = 8 (the issue's flatness) and between thread counts.
+// The cores of a virtual machine need not be equally fast (on this project's 2-core VMs
+// one was 40 % slower than the other for minutes at a time), and a lone thread lands on
+// either, so the --threads 1 runs are pinned to each core in turn: `speedup` is over the
+// fastest core's, and `ideal` what T threads would reach with no loss at all on these
+// cores (the sum of each core's single-thread rate over the fastest's; 2.00 on equal cores).
 //   build/bench/dvp_bench_dense [--threads T] [--duration S] [--repeat R] [--write DIR] [N...]
 // Default N: 2 8 32 128 256. 1022 (+ 2 obstacles: the 1024 vehicles a scenario may
 // hold) runs too, but each MEV's cost scratch is sized by its opponents (see issue 14).
+#include <sched.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
@@ -54,6 +61,31 @@ Timed timed_run(const Scenario& s, int threads) {
   return r;
 }
 
+// The cores this process may run on.
+std::vector<int> allowed_cpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  std::vector<int> out;
+  if (sched_getaffinity(0, sizeof set, &set) != 0) return out;
+  for (int c = 0; c < CPU_SETSIZE; ++c) {
+    if (CPU_ISSET(c, &set)) out.push_back(c);
+  }
+  return out;
+}
+
+// Runs f() with the calling thread on `cpus` only (a --threads 1 run has no other).
+template <typename F>
+auto on_cpus(const std::vector<int>& cpus, F&& f) {
+  cpu_set_t set, old;
+  CPU_ZERO(&set);
+  for (const int c : cpus) CPU_SET(c, &set);
+  sched_getaffinity(0, sizeof old, &old);
+  sched_setaffinity(0, sizeof set, &set);
+  auto r = f();
+  sched_setaffinity(0, sizeof old, &old);
+  return r;
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t h = v.size() / 2;
@@ -86,12 +118,14 @@ int main(int argc, char** argv) {
              duration_s);
   fmt::print("medians of {} rounds; x_N8: time per update over N = 8's in the same round\n", repeat);
   fmt::print("{:>6} {:>8} {:>10} {:>12} {:>14} {:>9}{}\n", "N", "threads", "updates", "run_s", "ms_per_update", "x_N8",
-             threads > 1 ? "  speedup  identical" : "");
+             threads > 1 ? "  speedup    ideal  identical  (threads 1 ms_per_update by core)" : "");
+  const std::vector<int> cpus = allowed_cpus();
   struct Case {
     int n;
     Scenario scenario;
     double updates;
-    std::vector<double> per_update_ms, speedup;
+    std::vector<double> per_update_ms, speedup, ideal;
+    std::vector<std::vector<double>> one_ms;  // per core, --threads 1
     bool identical = true;
   };
   std::vector<Case> cases;
@@ -105,7 +139,7 @@ int main(int argc, char** argv) {
     options.max_work = 1e12;  // the benchmark is meant to be big
     Scenario s = parse_scenario_text(text, fmt::format("dense_road_{}", n), options);
     const double updates = static_cast<double>(s.steps() + 1) * n;
-    cases.push_back({n, std::move(s), updates, {}, {}, true});
+    cases.push_back({n, std::move(s), updates, {}, {}, {}, std::vector<std::vector<double>>(cpus.size()), true});
   }
   // Every N once per round, so that the ratios between N (and between thread counts)
   // compare runs made moments apart on a machine whose speed drifts.
@@ -118,9 +152,16 @@ int main(int argc, char** argv) {
         wall.push_back(r.wall_s);
         spent += r.wall_s;
         if (threads > 1) {
-          const Timed one = timed_run(c.scenario, 1);
-          c.speedup.push_back(one.wall_s / r.wall_s);
-          c.identical = c.identical && one.record == r.record;
+          double fastest = 0.0, rate = 0.0;
+          for (std::size_t k = 0; k < cpus.size(); ++k) {
+            const Timed one = on_cpus({cpus[k]}, [&] { return timed_run(c.scenario, 1); });
+            c.one_ms[k].push_back(1e3 * one.wall_s / c.updates);
+            c.identical = c.identical && one.record == r.record;
+            fastest = k == 0 ? one.wall_s : std::min(fastest, one.wall_s);
+            rate += 1.0 / one.wall_s;
+          }
+          c.speedup.push_back(fastest / r.wall_s);
+          c.ideal.push_back(std::min<double>(threads, rate * fastest));
         }
       }
       c.per_update_ms.push_back(1e3 * median(wall) / c.updates);
@@ -138,7 +179,10 @@ int main(int argc, char** argv) {
     const double ms = median(c.per_update_ms);
     fmt::print("{:>6} {:>8} {:>10} {:>12.3f} {:>14.4f} {:>9.2f}", c.n, threads, c.updates, ms * c.updates / 1e3, ms,
                median(ratio));
-    if (threads > 1) fmt::print("  {:>7.2f}  {}", median(c.speedup), c.identical ? "yes" : "NO");
+    if (threads > 1) {
+      fmt::print("  {:>7.2f}  {:>7.2f}  {:>9}  ", median(c.speedup), median(c.ideal), c.identical ? "yes" : "NO");
+      for (std::size_t k = 0; k < cpus.size(); ++k) fmt::print(" cpu{} {:.4f}", cpus[k], median(c.one_ms[k]));
+    }
     fmt::print("\n");
     if (!c.identical) return 1;
   }

@@ -17,14 +17,18 @@ void bound_track(Track& t) {
   t.max_abs_cos = h.abs_cos;
 }
 
-void predict_from(const VehicleState& start, std::span<const Controls> blocks, const Prediction& prediction,
-                  double phase_s, std::size_t from, std::vector<TrajectoryPoint>& out) {
-  out.resize(static_cast<std::size_t>(prediction.points));
+namespace {
+
+// predict_from's loop, with point i's block as block_of(i) gives it.
+template <typename BlockOf>
+void roll(const VehicleState& start, std::span<const Controls> blocks, int points, double dt_s, std::size_t from,
+          BlockOf&& block_of, std::vector<TrajectoryPoint>& out) {
+  out.resize(static_cast<std::size_t>(points));
   VehicleState s = from == 0 ? start : out[from - 1].state;
   const int last = static_cast<int>(blocks.size()) - 1;
-  for (int i = static_cast<int>(from); i < prediction.points; ++i) {
-    const Controls c = blocks[static_cast<std::size_t>(std::min(prediction.block_of(phase_s, i), last))];
-    s = advance_heading(s, c, prediction.dt_s);
+  for (int i = static_cast<int>(from); i < points; ++i) {
+    const Controls c = blocks[static_cast<std::size_t>(std::min(block_of(i), last))];
+    s = advance_heading(s, c, dt_s);
     auto& p = out[static_cast<std::size_t>(i)];
     // Every point holds the cosines of its own heading and of the one before, so equal
     // bits give equal cosines.
@@ -39,15 +43,24 @@ void predict_from(const VehicleState& start, std::span<const Controls> blocks, c
         p.sin_h = std::sin(s.heading);
       }
     }
-    advance_position(s, p.cos_h, p.sin_h, prediction.dt_s);
+    advance_position(s, p.cos_h, p.sin_h, dt_s);
     p.state = s;
     p.controls = c;
   }
 }
 
+}  // namespace
+
+void predict_from(const VehicleState& start, std::span<const Controls> blocks, std::span<const int> point_block,
+                  double dt_s, std::size_t from, std::vector<TrajectoryPoint>& out) {
+  roll(start, blocks, static_cast<int>(point_block.size()), dt_s, from,
+       [&](int i) { return point_block[static_cast<std::size_t>(i)]; }, out);
+}
+
 void predict(const VehicleState& start, std::span<const Controls> blocks, const Prediction& prediction,
              double phase_s, std::vector<TrajectoryPoint>& out) {
-  predict_from(start, blocks, prediction, phase_s, 0, out);
+  roll(start, blocks, prediction.points, prediction.dt_s, 0, [&](int i) { return prediction.block_of(phase_s, i); },
+       out);
 }
 
 TrackPoint track_point(const VehicleState& s) {

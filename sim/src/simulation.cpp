@@ -13,12 +13,12 @@ OrientedBox box_of(const VehicleSpec& spec, const VehicleState& s) {
   return {{s.x, s.y}, s.heading, spec.length_m / 2, spec.width_m / 2};
 }
 
-std::vector<VehicleState> broadcast_states(const VehicleState& start, const std::vector<TrajectoryPoint>& points) {
-  std::vector<VehicleState> s;
-  s.reserve(points.size() + 1);
-  s.push_back(start);
-  for (const auto& p : points) s.push_back(p.state);
-  return s;
+// The states a plan reaches, from where it starts (what a message holds).
+void broadcast_states(const VehicleState& start, const std::vector<TrajectoryPoint>& points,
+                      std::vector<VehicleState>& out) {
+  out.clear();
+  out.push_back(start);
+  for (const auto& p : points) out.push_back(p.state);
 }
 
 TrajectoryRecord record_of(const std::vector<VehicleState>& states, double cost) {
@@ -255,6 +255,27 @@ void Simulation::plan_one(std::size_t m, int worker) {
   res = plan_update(in, sc_.planner, w.scratch);
 }
 
+void Simulation::make_message(std::size_t m, int worker) {
+  const auto& a = actors_[mev_index_[m]];
+  const PlanResult& res = results_[m];
+  std::vector<TrajectoryPoint>& points = workers_[static_cast<std::size_t>(worker)].points;
+  Made& made = made_[m];
+  Message& msg = made.message;
+  msg.sent_step = step_;
+  predict(a.state, res.planned.controls, sc_.prediction, phase_s_, points);
+  broadcast_states(a.state, points, msg.planned);
+  made.planned = record_of(msg.planned, res.planned.cost);
+  if (a.spec.cooperating()) {
+    predict(a.state, res.desired.controls, sc_.prediction, phase_s_, points);
+    broadcast_states(a.state, points, msg.desired);
+    made.desired = record_of(msg.desired, res.desired.cost);
+  } else {  // IV.A: it desires what it plans (plan_update)
+    msg.desired = msg.planned;
+    made.desired = made.planned;
+  }
+  msg.importance = res.importance;
+}
+
 void Simulation::plan(int threads) {
   // Each m writes only its own result slot and no result depends on what a scratch held
   // before (planner.hpp), so neither the thread count nor which worker takes which MEV
@@ -266,7 +287,11 @@ void Simulation::plan(int threads) {
     pool_ = std::make_unique<WorkerPool>(threads);
     workers_.resize(static_cast<std::size_t>(threads));
   }
-  pool_->run(n, [this](int worker, std::size_t m) { plan_one(m, worker); });
+  made_.resize(n);
+  pool_->run(n, [this](int worker, std::size_t m) {
+    plan_one(m, worker);
+    make_message(m, worker);
+  });
 }
 
 StepRecord Simulation::record() {
@@ -281,37 +306,31 @@ StepRecord Simulation::record() {
     }
   }
   auto& outbox = history_[static_cast<std::size_t>(step_) % history_.size()];
-  std::vector<TrajectoryPoint> pts;
   for (std::size_t m = 0; m < mev_index_.size(); ++m) {
     const std::size_t j = mev_index_[m];
     const auto& res = results_[m];
     warm_planned_[m] = res.planned.controls;
     warm_desired_[m] = res.desired.controls;
+    Message& msg = made_[m].message;
+    st.vehicles[j].planned = std::move(made_[m].planned);
+    st.vehicles[j].desired = std::move(made_[m].desired);
+    if (sc_.planner.stickiness > 0.0) own_last_[m] = msg;
     if (!actors_[j].spec.cooperating()) {  // IV.A: records its plan, broadcasts nothing
-      predict(actors_[j].state, res.planned.controls, sc_.prediction, phase_s_, pts);
-      auto planned = broadcast_states(actors_[j].state, pts);
-      st.vehicles[j].planned = record_of(planned, res.planned.cost);
-      st.vehicles[j].desired = st.vehicles[j].planned;
       outbox[j].reset();
-      if (sc_.planner.stickiness > 0.0) own_last_[m] = {step_, planned, std::move(planned), 0.0};
       continue;
     }
-    Message msg;
-    msg.sent_step = step_;
-    predict(actors_[j].state, res.planned.controls, sc_.prediction, phase_s_, pts);
-    msg.planned = broadcast_states(actors_[j].state, pts);
-    predict(actors_[j].state, res.desired.controls, sc_.prediction, phase_s_, pts);
-    msg.desired = broadcast_states(actors_[j].state, pts);
-    msg.importance = res.importance;
-    st.vehicles[j].planned = record_of(msg.planned, res.planned.cost);
-    st.vehicles[j].desired = record_of(msg.desired, res.desired.cost);
     st.vehicles[j].importance = res.importance;
     for (const std::size_t r : mev_index_) {
       if (r != j && actors_[r].spec.cooperating() && v2v_lost(sc_.v2v, sc_.seed, step_, j, r))
         st.vehicles[j].lost_by.push_back(actors_[r].spec.id);
     }
-    if (sc_.planner.stickiness > 0.0) own_last_[m] = msg;
-    outbox[j] = std::move(msg);
+    // The slot's message of timeout_steps + 1 steps ago goes back to made_, whose
+    // vectors make_message() then refills without allocating.
+    if (outbox[j]) {
+      std::swap(*outbox[j], msg);
+    } else {
+      outbox[j] = std::move(msg);
+    }
   }
   // Kept, first read by prepare() latency_steps later (II.E: one step in the paper).
   return st;

@@ -32,6 +32,9 @@ class Simulation {
   // last thread count; 0 always exists); safe to call concurrently for different m and
   // different workers.
   void plan_one(std::size_t m, int worker = 0);
+  // MEV m's message and records of this step from its result (plan() makes both in
+  // parallel, so only what every MEV shares is left to record()).
+  void make_message(std::size_t m, int worker);
   const PlanResult& result(std::size_t m) const { return results_[m]; }
   StepRecord record();
   void commit(std::vector<CollisionRecord>& collisions);
@@ -102,10 +105,17 @@ class Simulation {
     std::vector<cost::Opponent> planned_opp, desired_opp;
     std::vector<cost::Seen> seen;  // under V2V loss: what this worker's MEV knows
     std::vector<int> first_planned, first_desired;  // where each actor's opponents start
+    std::vector<TrajectoryPoint> points;             // make_message()'s predictions
   };
   std::vector<Worker> workers_;
   std::unique_ptr<WorkerPool> pool_;
   std::vector<PlanResult> results_;
+  // Per MEV: this step's message and records, made from results_ in plan().
+  struct Made {
+    Message message;
+    TrajectoryRecord planned, desired;
+  };
+  std::vector<Made> made_;
   std::vector<double> radius_;  // per actor: its rectangle's bounding circle (commit())
 };
 

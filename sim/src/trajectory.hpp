@@ -33,12 +33,13 @@ struct TrajectoryPoint {
 void predict(const VehicleState& start, std::span<const Controls> blocks, const Prediction& prediction,
              double phase_s, std::vector<TrajectoryPoint>& out);
 // The same from point `from` on, keeping out[0..from) (the points of a candidate whose
-// blocks differ only from there, issue 14). A point whose new heading is bit for bit the
-// one it held keeps its cosines instead of computing them again: Twiddle's jerk steps
-// (II.B) leave the headings as they were; one equal to the heading it held before that
-// takes that one's (an undone yaw step).
-void predict_from(const VehicleState& start, std::span<const Controls> blocks, const Prediction& prediction,
-                  double phase_s, std::size_t from, std::vector<TrajectoryPoint>& out);
+// blocks differ only from there, issue 14), with point i's block given (point_block[i],
+// block_of's, which the planner works out once per optimisation, not per candidate).
+// A point whose new heading is bit for bit the one it held keeps its cosines instead of
+// computing them again: Twiddle's jerk steps (II.B) leave the headings as they were;
+// one equal to the heading it held before that takes that one's (an undone yaw step).
+void predict_from(const VehicleState& start, std::span<const Controls> blocks, std::span<const int> point_block,
+                  double dt_s, std::size_t from, std::vector<TrajectoryPoint>& out);
 
 // Another actor as seen by a planner: positions, velocities and orientation at the
 // planner's own prediction times t_k + (i+1) dt.

@@ -83,13 +83,15 @@ TEST(Prediction, PartialPredictionKeepsEachPointsCosinesRight) {
   std::vector<Controls> blocks{{1, 0.2}, {-2, -0.4}, {0, 0.3}, {3, 0}, {0, -0.2}, {1, 0.1}};
   std::vector<TrajectoryPoint> kept, fresh;
   predict(start, blocks, Prediction{}, 0.13, kept);
+  std::vector<int> point_block;
+  for (int i = 0; i < Prediction{}.points; ++i) point_block.push_back(Prediction{}.block_of(0.13, i));
   const std::vector<std::pair<std::size_t, double>> steps{{2, 0.5}, {2, 0.3}, {1, 1.0}, {1, -0.4}, {2, 0.5},
                                                           {4, -0.9}, {4, -0.2}, {0, 0.0}, {4, -0.9}, {0, 0.2}};
   for (const auto& [b, yaw] : steps) {
     blocks[b].yaw_accel = yaw;
     int from = 0;
     while (from < Prediction{}.points && Prediction{}.block_of(0.13, from) < static_cast<int>(b)) ++from;
-    predict_from(start, blocks, Prediction{}, 0.13, static_cast<std::size_t>(from), kept);
+    predict_from(start, blocks, point_block, Prediction{}.dt_s, static_cast<std::size_t>(from), kept);
     predict(start, blocks, Prediction{}, 0.13, fresh);
     for (std::size_t i = 0; i < fresh.size(); ++i) {
       ASSERT_EQ(kept[i].state.heading, fresh[i].state.heading) << i;

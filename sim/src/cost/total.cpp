@@ -152,7 +152,7 @@ void begin(const CostContext& c, CostScratch& s) {
 
 double total(const CostContext& c, std::span<const Controls> blocks, CostScratch& s, double bound) {
   const std::size_t from = first_changed_point(blocks, s);
-  predict_from(c.start, blocks, c.prediction, c.phase_s, from, s.points);
+  predict_from(c.start, blocks, s.point_block, c.prediction.dt_s, from, s.points);
   s.blocks.assign(blocks.begin(), blocks.end());
   ++s.candidate;
   s.changed_from.push_back(static_cast<std::uint32_t>(from));
