@@ -1,8 +1,9 @@
 #pragma once
 // The closed loop as explicit phases (II.E; RVO2's doStep): prepare() builds what every
 // MEV can know of the previous step (sensed HDVs, the messages broadcast then); plan()
-// runs every MEV's update from that frozen view; record() makes the step's record and
-// the messages; commit() applies all commands at once and resolves collisions.
+// runs every MEV's update from that frozen view and makes its message; record() files
+// the step's record and the messages; commit() applies all commands at once and
+// resolves collisions.
 // simulate() drives it; the benchmark times plan_one() on a mid-run snapshot.
 #include <memory>
 #include <optional>
