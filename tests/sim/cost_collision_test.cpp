@@ -71,5 +71,36 @@ TEST(CostCollision, HitsExactlyWhereTheRectanglesOverlapAtAnyHeading) {
   EXPECT_GT(misses, 5000);
 }
 
+// With III.A on, pair_terms skips its rectangle search when no point came within the
+// bounding circles' reach (issue 14): it must find the same first hit, from any point
+// on, as the search alone does.
+TEST(CostCollision, OverlapOnFindsTheSameFirstHitAsTheSearchAlone) {
+  std::mt19937 rng(19);
+  std::uniform_real_distribution<double> gap(-2.0, 12.0), side(-3.0, 3.0), turn(-0.4, 0.4);
+  const OverlapThresholds t{0.5, 19.1, 1.99};
+  int hits = 0, misses = 0;
+  for (int k = 0; k < 5000; ++k) {
+    std::vector<TrajectoryPoint> own;
+    std::vector<VehicleState> other;
+    const double dx = gap(rng), dy = side(rng), heading = turn(rng);
+    for (int i = 0; i < 23; ++i) {
+      own.push_back(test::at(1.0 * i, 0.1 * i * heading, 12.0, heading));
+      other.push_back({dx + 0.6 * i, dy - 0.05 * i, -heading, 8.0, 0.0, 0.0});
+    }
+    const Track b = test::track_of(other);
+    const std::size_t from = static_cast<std::size_t>(k % 23);
+    const PairGeometry alone = pair_geometry(t, 2.0, 0.9, b, 0.3, 0.0, 1.0);
+    const PairGeometry both = pair_geometry(t, 2.0, 0.9, b, 0.3, 1.0, 1.0);
+    std::vector<PairSums> sums(own.size());
+    int hit_alone = -1, hit_both = -1;
+    pair_terms(own, b, alone, from, {}, {}, hit_alone);
+    pair_terms(own, b, both, from, {}, sums, hit_both);
+    ASSERT_EQ(hit_both, hit_alone) << "dx " << dx << " dy " << dy << " heading " << heading << " from " << from;
+    (hit_alone >= 0 ? hits : misses) += 1;
+  }
+  EXPECT_GT(hits, 500);
+  EXPECT_GT(misses, 500);
+}
+
 }  // namespace
 }  // namespace dvp::sim::cost

@@ -52,6 +52,10 @@ PairSums pair_terms(std::span<const TrajectoryPoint> own, const Track& other, co
   // its running sums in registers, and the threshold is a select, not a branch that
   // traffic makes unpredictable (issue 14). Same expressions, so the same bits.
   double held = s.held, sum = s.sum;
+  // Whether some point from `from` on is inside the bounding circles' reach, the
+  // collision loop's first test: with the same d2 bits, none means that loop finds no
+  // hit, so it is not run. Neighbours a row ahead or behind mostly end here (issue 14).
+  bool any_close = !g.overlap;
   if (g.overlap) {
     for (std::size_t i = from; i < own.size(); ++i) {
       double dy;
@@ -60,10 +64,11 @@ PairSums pair_terms(std::span<const TrajectoryPoint> own, const Track& other, co
       const bool counted = (d2 <= max_d2) & (std::abs(dy) <= t.max_lateral_m);
       held = counted ? near : held;
       sum += held;
+      any_close |= d2 < g.circle_d2;
       if (!sums.empty()) sums[i] = {held, sum};
     }
   }
-  if (g.collision && hit < 0) {
+  if (g.collision && hit < 0 && any_close) {
     for (std::size_t i = from; i < own.size(); ++i) {
       double dy;
       const auto& a = own[i];
