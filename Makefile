@@ -47,8 +47,9 @@ bench: build
 # block that malloc placed 16 bytes into a page for a glibc <= 2.24 header, records the
 # two words before it as a range, and LeakSanitizer's tracer then dies scanning it
 # ("Tracer caught signal 11") at the exit of a test that passed; it hit one process in
-# about 500 in CI. The cost: dynamic TLS is no longer a root of its own, which no
-# project code relies on (the plugins keep no thread-local state).
+# about 500 in CI. The cost: dynamic TLS is no longer a root of its own. The one piece
+# of thread-local state in the plugins, the GL backend's per-thread context
+# (gl_backend.cpp), is freed when its thread ends, before the leak check runs.
 test-sanitize: deps-test
 	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDVP_SANITIZE=ON >/dev/null
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS) --target dvp dvp_tests

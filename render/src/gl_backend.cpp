@@ -177,18 +177,24 @@ GLuint compile_program() {
     if (ok != GL_TRUE) {
       char log[1024] = {};
       glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+      glDeleteShader(shader);
       throw std::runtime_error(fmt::format("GL: shader does not compile: {}", log));
     }
     return shader;
   };
   const GLuint program = glCreateProgram();
-  glAttachShader(program, compile(GL_VERTEX_SHADER, kVertexShader));
-  glAttachShader(program, compile(GL_FRAGMENT_SHADER, kFragmentShader));
+  const GLuint vertex = compile(GL_VERTEX_SHADER, kVertexShader);
+  const GLuint fragment = compile(GL_FRAGMENT_SHADER, kFragmentShader);
+  glAttachShader(program, vertex);
+  glAttachShader(program, fragment);
   glBindAttribLocation(program, ShapeBatch::kPosition, "position");
   glBindAttribLocation(program, ShapeBatch::kColour, "colour");
   glBindAttribLocation(program, ShapeBatch::kLocal, "local");
   glBindAttribLocation(program, ShapeBatch::kExtent, "extent");
   glLinkProgram(program);
+  // Flagged for deletion: they go with the program.
+  glDeleteShader(vertex);
+  glDeleteShader(fragment);
   GLint ok = GL_FALSE;
   glGetProgramiv(program, GL_LINK_STATUS, &ok);
   if (ok != GL_TRUE) throw std::runtime_error("GL: shape program does not link");

@@ -326,11 +326,8 @@ StepRecord Simulation::record() {
     }
     // The slot's message of timeout_steps + 1 steps ago goes back to made_, whose
     // vectors make_message() then refills without allocating.
-    if (outbox[j]) {
-      std::swap(*outbox[j], msg);
-    } else {
-      outbox[j] = std::move(msg);
-    }
+    if (!outbox[j]) outbox[j].emplace();
+    std::swap(*outbox[j], msg);
   }
   // Kept, first read by prepare() latency_steps later (II.E: one step in the paper).
   return st;
