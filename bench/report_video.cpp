@@ -16,6 +16,13 @@
 //      yuv420p (default threads), interleaved in each repeat, with frames/s, file sizes
 //      and dvp / ffmpeg ratios.
 //
+//   E  the report's floor: every use-case of the built-in suite drawn as `dvp report`
+//      draws its two videos (pipeline::main_video, non_cooperative_video), the frames
+//      kept in memory, then encoded alone with the report's settings. The encoding's CPU
+//      seconds over the cores is a wall time that no schedule of the report's work can
+//      beat while it makes these videos (issue 19's 3 s target); C's report over it says
+//      how close the report comes.
+//
 //   dvp_bench_reports [SCENARIO.toml|RUN.json] [--size WxH] [--ahead N] [--threads N]
 //                     [--repeat N] [--report-repeat N] [--no-report]
 //
@@ -126,6 +133,44 @@ fs::path default_input() {
   fmt::print(stderr, "dvp_bench_reports: no scenarios/fig4*.toml; using {}\n",
              suite.front().string());
   return suite.front();
+}
+
+// E's sums over the suite, in CPU seconds.
+struct ReportFloor {
+  int frames = 0;
+  double draw_cpu_s = 0.0, main_encode_cpu_s = 0.0, nc_encode_cpu_s = 0.0;
+};
+
+ReportFloor report_floor(const fs::path& work) {
+  const pipeline::ReportOptions options;  // `dvp report`'s defaults
+  ReportFloor floor;
+  std::vector<double> cpu;
+  for (const auto& file : pipeline::suite_scenarios(DVP_SOURCE_DIR "/scenarios")) {
+    const sim::RunRecord run = sim::simulate(sim::load_scenario(file, options.load));
+    const sim::RunRecord nc = sim::simulate(sim::load_scenario(file, pipeline::non_cooperative_load(options)));
+    for (const bool cooperative : {true, false}) {
+      const sim::RunRecord& r = cooperative ? run : nc;
+      const pipeline::PageVideo v =
+          cooperative ? pipeline::main_video(r, options) : pipeline::non_cooperative_video(r, options);
+      std::vector<render::Image> images;
+      cpu.clear();
+      timed(cpu, [&] {
+        for (std::size_t s = 0; s < r.steps.size(); ++s) {
+          images.push_back(render::render_frame(r, static_cast<int>(s), render::frame_at(v.frame, v.shot, s),
+                                                options.backend));
+        }
+      });
+      floor.draw_cpu_s += cpu.back();
+      timed(cpu, [&] {
+        reports::VideoWriter writer(work / "floor.mp4", images.front().width, images.front().height, v.video);
+        for (const auto& im : images) writer.push(im);
+        writer.close();
+      });
+      (cooperative ? floor.main_encode_cpu_s : floor.nc_encode_cpu_s) += cpu.back();
+      floor.frames += static_cast<int>(images.size());
+    }
+  }
+  return floor;
 }
 
 }  // namespace
@@ -297,16 +342,37 @@ int main(int argc, char** argv) {
       }
     }
 
-    // C: dvp report on the built-in suite.
+    // C: dvp report on the built-in suite, each repeat beside E's floor.
     if (with_report) {
-      for (const int jobs : {1, 2}) {
-        const auto t = time_s(report_repeat, [&] {
-          run_command(fmt::format("'{}' report -o '{}' --jobs {} > /dev/null 2>&1", DVP_BINARY,
-                                  (work / fmt::format("report-j{}", jobs)).string(), jobs));
-        });
-        print(fmt::format("C dvp report (built-in suite) --jobs {}", jobs), stats(t, false), "s",
-              report_repeat);
+      const double cores = static_cast<double>(std::max(1L, ::sysconf(_SC_NPROCESSORS_ONLN)));
+      std::vector<double> main_cpu, nc_cpu, draw_cpu, encode_floor, c1, c2, over_floor;
+      int floor_frames = 0;
+      for (int i = 0; i < report_repeat; ++i) {
+        const ReportFloor f = report_floor(work);
+        floor_frames = f.frames;
+        main_cpu.push_back(f.main_encode_cpu_s);
+        nc_cpu.push_back(f.nc_encode_cpu_s);
+        draw_cpu.push_back(f.draw_cpu_s);
+        encode_floor.push_back((f.main_encode_cpu_s + f.nc_encode_cpu_s) / cores);
+        for (const int jobs : {1, 2}) {
+          const double t = time_s(1, [&] {
+            run_command(fmt::format("'{}' report -o '{}' --jobs {} > /dev/null 2>&1", DVP_BINARY,
+                                    (work / fmt::format("report-j{}", jobs)).string(), jobs));
+          })[0];
+          (jobs == 1 ? c1 : c2).push_back(t);
+          if (jobs == 2) over_floor.push_back(t / encode_floor.back());
+        }
       }
+      print("C dvp report (built-in suite) --jobs 1", stats(c1, false), "s", report_repeat);
+      print("C dvp report (built-in suite) --jobs 2", stats(c2, false), "s", report_repeat);
+      print(fmt::format("E report's {} frames drawn alone", floor_frames), stats(draw_cpu, false), "s CPU",
+            report_repeat);
+      print("E report's main videos encoded alone (medium)", stats(main_cpu, false), "s CPU", report_repeat);
+      print("E report's non-cooperative videos encoded alone (veryfast)", stats(nc_cpu, false), "s CPU",
+            report_repeat);
+      print(fmt::format("E floor: the encoding alone over {} cores (target 3 s)", cores), stats(encode_floor, false),
+            "s", report_repeat);
+      print("E ratio C --jobs 2 / floor", stats(over_floor, false), "x", report_repeat);
     }
     fs::remove_all(work);
   } catch (const std::exception& e) {

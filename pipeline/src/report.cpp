@@ -112,6 +112,28 @@ std::vector<std::pair<std::string, int>> moment_steps(const sim::RunRecord& run,
   return out;
 }
 
+PageVideo main_video(const sim::RunRecord& run, const ReportOptions& options) {
+  return {options.frame, render::camera_shot(run, options.camera, options.frame, options.camera_view), options.video};
+}
+
+PageVideo non_cooperative_video(const sim::RunRecord& nc, const ReportOptions& options) {
+  render::FrameOptions frame = options.frame;
+  frame.width_px = std::min(frame.width_px, options.non_cooperative_width_px);
+  frame.height_px = std::max(2, frame.height_px * frame.width_px / std::max(1, options.frame.width_px));
+  frame.show_title = false;  // the title and the legend do not both fit at this width
+  // x264's veryfast preset (unless a faster one was asked for) keeps `dvp report` near
+  // its time without this video, at a quality a 640 px video shows.
+  reports::VideoOptions video = options.video;
+  if (video.preset != "ultrafast" && video.preset != "superfast") video.preset = "veryfast";
+  return {frame, render::camera_shot(nc, options.camera, frame, options.camera_view), video};
+}
+
+sim::LoadOptions non_cooperative_load(const ReportOptions& options) {
+  sim::LoadOptions load = options.load;
+  load.overrides.push_back("vehicles.*.mode=non_cooperative");
+  return load;
+}
+
 namespace {
 
 // One use-case's stages, each timed into `result.times` (the order of stage_order()).
@@ -131,9 +153,12 @@ struct UseCaseWork {
 };
 
 // Every step drawn once and pushed to the encoders; key frames are those frames, saved.
-void encode_videos(UseCaseWork& w, const render::FrameOptions& frame_options, const render::CameraShot& shot) {
+void encode_videos(UseCaseWork& w) {
   const auto& run = w.run;
   const auto& options = w.options;
+  const PageVideo page_video = main_video(run, options);
+  const render::FrameOptions& frame_options = page_video.frame;
+  const render::CameraShot& shot = page_video.shot;
   const int steps = static_cast<int>(run.steps.size());
   const auto keys = key_frame_steps(steps, options.key_frames);
   const auto moments = moment_steps(run, w.page().metrics);
@@ -155,7 +180,7 @@ void encode_videos(UseCaseWork& w, const render::FrameOptions& frame_options, co
       },
       [&](int s, const render::Image& frame) {
         if (!mp4) {
-          mp4.emplace(w.asset_dir / "video.mp4", frame.width, frame.height, options.video);
+          mp4.emplace(w.asset_dir / "video.mp4", frame.width, frame.height, page_video.video);
           if (options.webm) webm.emplace(w.asset_dir / "video.webm", frame.width, frame.height, webm_options);
         }
         mp4->push(frame);
@@ -241,16 +266,8 @@ void write_plots(UseCaseWork& w) {
 void encode_non_cooperative(UseCaseWork& w, const sim::RunRecord& nc) {
   const auto t0 = Clock::now();
   w.report("non-cooperative", 0.9);
-  render::FrameOptions frame = w.options.frame;
-  frame.width_px = std::min(frame.width_px, w.options.non_cooperative_width_px);
-  frame.height_px = std::max(2, frame.height_px * frame.width_px / std::max(1, w.options.frame.width_px));
-  frame.show_title = false;  // the title and the legend do not both fit at this width
-  const render::CameraShot shot = render::camera_shot(nc, w.options.camera, frame, w.options.camera_view);
-  // The second video of the page: x264's veryfast preset (unless a faster one was asked
-  // for) keeps `dvp report` near its time without it, at a quality a 640 px video shows.
-  reports::VideoOptions video_options = w.options.video;
-  if (video_options.preset != "ultrafast" && video_options.preset != "superfast") video_options.preset = "veryfast";
-  write_run_video(nc, frame, shot, w.options.backend, w.asset_dir / "video-nc.mp4", video_options);
+  const PageVideo v = non_cooperative_video(nc, w.options);
+  write_run_video(nc, v.frame, v.shot, w.options.backend, w.asset_dir / "video-nc.mp4", v.video);
   sim::write_run(nc, w.asset_dir / "run-nc.json");
   w.page().non_cooperative = reports::Comparison{
       reports::compute_metrics(nc), w.rel("video-nc.mp4"), static_cast<double>(nc.steps.size()) / w.options.video.fps,
@@ -298,7 +315,7 @@ UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scen
   page.metrics = reports::compute_metrics(run);
   page.step_data = reports::step_data_json(run);
 
-  encode_videos(w, options.frame, render::camera_shot(run, options.camera, options.frame, options.camera_view));
+  encode_videos(w);
   // Thumbnails show the whole run (a follow window at 400 px would be a sliver), no HUD.
   render::FrameOptions thumb = options.frame;
   thumb.hud = false;
@@ -328,8 +345,7 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
 
   // Load everything first: a bad scenario is reported before any work starts.
   std::vector<sim::Scenario> scenarios, non_cooperative;
-  sim::LoadOptions nc_load = options.load;
-  nc_load.overrides.push_back("vehicles.*.mode=non_cooperative");
+  const sim::LoadOptions nc_load = non_cooperative_load(options);
   std::vector<std::string> stems;
   std::map<std::string, int> used;
   for (const auto& file : options.scenarios) {

@@ -261,6 +261,30 @@ TEST(ReportPipeline, FixedViewGivesTheSamePixels) {
   fs::remove_all(dir);
 }
 
+TEST(ReportPipeline, NonCooperativeVideoIsTheSmallerFasterOne) {
+  const fs::path dir = fresh_dir("nc-video");
+  const fs::path file = write_scenario(dir, "nc", "NC", "");
+  pipeline::ReportOptions options;
+  const sim::Scenario nc = sim::load_scenario(file, pipeline::non_cooperative_load(options));
+  for (const auto& v : nc.vehicles) {
+    if (v.spec.kind == sim::VehicleKind::kMev) {
+      EXPECT_EQ(v.spec.mode, sim::Mode::kNonCooperative) << v.spec.id;
+    }
+  }
+  const sim::RunRecord run = sim::simulate(nc);
+  const pipeline::PageVideo main = pipeline::main_video(run, options);
+  EXPECT_EQ(main.frame.width_px, 1280);
+  EXPECT_EQ(main.video.preset, "medium");
+  const pipeline::PageVideo second = pipeline::non_cooperative_video(run, options);
+  EXPECT_EQ(second.frame.width_px, 640);
+  EXPECT_EQ(second.frame.height_px, 240);
+  EXPECT_FALSE(second.frame.show_title);
+  EXPECT_EQ(second.video.preset, "veryfast");
+  options.video.preset = "ultrafast";  // a faster preset asked for is kept
+  EXPECT_EQ(pipeline::non_cooperative_video(run, options).video.preset, "ultrafast");
+  fs::remove_all(dir);
+}
+
 TEST(ReportPipeline, BadScenarioIsInputErrorBeforeAnyWork) {
   const fs::path dir = fresh_dir("bad");
   const fs::path good = write_scenario(dir, "good", "Good", "");

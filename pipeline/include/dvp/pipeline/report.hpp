@@ -108,6 +108,21 @@ UseCaseResult report_use_case(
     const std::function<void(const std::string& stage, double fraction)>& progress = {},
     const sim::RunRecord* non_cooperative = nullptr);
 
+// What a use-case's page encodes: its run's frames in `shot`, and the encoder settings.
+// The report draws them; issue 19's benchmark (bench/report_video.cpp) draws the same to
+// time encoding them alone, the report's floor.
+struct PageVideo {
+  render::FrameOptions frame;
+  render::CameraShot shot;
+  reports::VideoOptions video;
+};
+// The page's main video, of the cooperative run.
+PageVideo main_video(const sim::RunRecord& run, const ReportOptions& options);
+// The smaller second video, of the non-cooperative run, and the load that makes its
+// scenario (every MEV non-cooperative).
+PageVideo non_cooperative_video(const sim::RunRecord& nc, const ReportOptions& options);
+sim::LoadOptions non_cooperative_load(const ReportOptions& options);
+
 // The index's overview moments of a run: the first step at which an MEV's plan differs
 // from its desire (none when it never does), the step of minimum separation, the last
 // step; (label, step) in that order, a step once.
