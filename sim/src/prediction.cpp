@@ -10,7 +10,8 @@ namespace dvp::sim {
 
 void bound_track(Track& t) {
   const auto& p = t.points;
-  t.bounds = bounds_of(p.size(), [&](std::size_t i) { return p[i].x; }, [&](std::size_t i) { return p[i].y; });
+  t.bounds = run_bounds_of(p.size(), [&](std::size_t i) { return p[i].x; }, [&](std::size_t i) { return p[i].y; },
+                           t.run_bounds);
   const HeadingMaxima h = heading_maxima(p.size(), [&](std::size_t i) { return p[i].sin_h; },
                                           [&](std::size_t i) { return p[i].cos_h; });
   t.max_abs_sin = h.abs_sin;

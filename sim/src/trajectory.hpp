@@ -1,6 +1,7 @@
 #pragma once
 // Predicted trajectories (II.B, II.D) and other actors' trajectories resampled onto a
 // planner's time grid (II.E, II.F).
+#include <array>
 #include <limits>
 #include <span>
 #include <vector>
@@ -57,11 +58,20 @@ struct Bounds {
   double x_min = -kInf, x_max = kInf, y_min = -kInf, y_max = kInf;
 };
 
+// The horizon cut into this many runs of consecutive points, each with its own bounds:
+// two trajectories whose runs are apart at the same times are apart at every time, even
+// where their whole boxes are not (issue 14: a neighbour in the next lane a row ahead,
+// while the candidate swerves behind it). Run k is points [run_begin(n, k), run_begin(n, k + 1)).
+inline constexpr std::size_t kRuns = 3;
+constexpr std::size_t run_begin(std::size_t n, std::size_t k) { return n * k / kRuns; }
+using RunBounds = std::array<Bounds, kRuns>;
+
 struct Track {
   std::vector<TrackPoint> points;
   double half_length_m = 0.0;
   double half_width_m = 0.0;
   Bounds bounds;  // of `points`, set by predict_hdv and resample_broadcast
+  RunBounds run_bounds;  // of each run of `points` (kRuns), set with `bounds`
   // The largest |sin| and |cos| of the headings over `points`, set with `bounds` (1 when
   // unknown): the rectangle reaches at most half_length * max_abs_sin + half_width *
   // max_abs_cos from its centre across the road, which culls a neighbour in the next
@@ -85,6 +95,26 @@ Bounds bounds_of(std::size_t n, X&& x_of, Y&& y_of) {
   return finite && n > 0 ? b : Bounds{};
 }
 
+// bounds_of for each run of the `n` points (kRuns), and their union, which is bounds_of
+// all `n`, bit for bit (min and max round nothing), when every run holds a point.
+template <typename X, typename Y>
+Bounds run_bounds_of(std::size_t n, X&& x_of, Y&& y_of, RunBounds& runs) {
+  for (std::size_t k = 0; k < kRuns; ++k) {
+    const std::size_t a = run_begin(n, k);
+    runs[k] = bounds_of(run_begin(n, k + 1) - a, [&](std::size_t i) { return x_of(a + i); },
+                        [&](std::size_t i) { return y_of(a + i); });
+  }
+  if (n < kRuns) return bounds_of(n, x_of, y_of);
+  Bounds b = runs[0];
+  for (std::size_t k = 1; k < kRuns; ++k) {
+    b.x_min = std::min(b.x_min, runs[k].x_min);
+    b.x_max = std::max(b.x_max, runs[k].x_max);
+    b.y_min = std::min(b.y_min, runs[k].y_min);
+    b.y_max = std::max(b.y_max, runs[k].y_max);
+  }
+  return b;
+}
+
 // The largest |sin| and |cos| of `n` headings, read by `sin_of(i)`, `cos_of(i)`: what a
 // rectangle's extent across the road is bounded by (Track::max_abs_sin). 1 and 1 (any
 // heading) when unknown or not finite.
@@ -106,7 +136,7 @@ HeadingMaxima heading_maxima(std::size_t n, S&& sin_of, C&& cos_of) {
 
 TrackPoint track_point(const VehicleState& s);
 
-// Sets `bounds`, `max_abs_sin` and `max_abs_cos` from the track's points.
+// Sets `bounds`, `run_bounds`, `max_abs_sin` and `max_abs_cos` from the track's points.
 void bound_track(Track& t);
 
 // II.F: an HDV keeps its speed, heading, acceleration and yaw rate. Predicted from its

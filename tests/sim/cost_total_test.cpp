@@ -30,7 +30,10 @@ double from_scratch(const CostContext& c, std::span<const Controls> blocks) {
 
 // The same tracks with unknown bounds: none can be culled (total.cpp's `everywhere`).
 std::vector<Track> unbounded(std::vector<Track> tracks) {
-  for (auto& t : tracks) t.bounds = Bounds{};
+  for (auto& t : tracks) {
+    t.bounds = Bounds{};
+    t.run_bounds = RunBounds{};
+  }
   return tracks;
 }
 
@@ -222,6 +225,66 @@ TEST(CostTotal, NextLaneCullSumsTheSameAsVisitingForAnyHeading) {
   }
   EXPECT_GT(contributes, 50);
   EXPECT_GT(free, 50);
+}
+
+// Crossing traffic (issue 14's run-by-run cull, Track::run_bounds): an opponent crossing
+// the road ahead has a box that overlaps the candidate's over the horizon, but where it
+// crosses the candidate's lane it is often far ahead of or behind where the candidate is
+// at that time. Culled run by run, the sum keeps its bits.
+TEST(CostTotal, RunCullSumsTheSameAsVisitingForCrossingTraffic) {
+  const Weights w = default_weights();
+  const VehicleState start{0, 0, 0, 12, 0, 0};
+  const std::vector<Controls> straight(3), turning{{0, 0.6}, {0, -0.6}, {0, 0}};
+  int contributes = 0, free = 0;
+  for (const double speed : {8.0, 12.0, 16.0}) {
+    for (const double side : {1.0, -1.0}) {
+      for (double x = -18.0; x < 38.0; x += 0.37) {
+        Track t;
+        predict_hdv({x, 8.0 * side, -side * 1.5707963267948966, speed, 0, 0}, 0.0, Prediction{}, t);
+        t.half_length_m = 2.0;
+        t.half_width_m = 0.9;
+        const std::vector<Track> tracks{t}, loose = unbounded(tracks);
+        const std::vector<Opponent> culled_opp{{&tracks[0], w.overlap_hdv, w.collision_hdv}};
+        const std::vector<Opponent> all_opp{{&loose[0], w.overlap_hdv, w.collision_hdv}};
+        for (const auto& blocks : {straight, turning}) {
+          const double culled = from_scratch(context_of(start, 0.0, culled_opp), blocks);
+          const double all = from_scratch(context_of(start, 0.0, all_opp), blocks);
+          ASSERT_EQ(bits(culled), bits(all)) << "speed " << speed << " side " << side << " x " << x;
+          (all > from_scratch(context_of(start, 0.0, {}), blocks) ? contributes : free) += 1;
+        }
+      }
+    }
+  }
+  EXPECT_GT(contributes, 100);
+  EXPECT_GT(free, 100);
+}
+
+// The runs' union is the whole box, bit for bit, for any count of points (fewer than
+// kRuns too) and with a point that is not finite; each run's box holds its points.
+TEST(CostTotal, RunBoundsUniteToTheWholeBounds) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> coordinate(-100.0, 100.0);
+  auto same = [](const Bounds& a, const Bounds& b) {
+    return bits(a.x_min) == bits(b.x_min) && bits(a.x_max) == bits(b.x_max) && bits(a.y_min) == bits(b.y_min) &&
+           bits(a.y_max) == bits(b.y_max);
+  };
+  for (std::size_t n = 0; n < 30; ++n) {
+    for (const bool with_nan : {false, true}) {
+      std::vector<double> x(n), y(n);
+      for (std::size_t i = 0; i < n; ++i) x[i] = coordinate(rng), y[i] = coordinate(rng);
+      if (with_nan && n > 0) y[n / 2] = std::numeric_limits<double>::quiet_NaN();
+      auto x_of = [&](std::size_t i) { return x[i]; };
+      auto y_of = [&](std::size_t i) { return y[i]; };
+      RunBounds runs;
+      EXPECT_TRUE(same(run_bounds_of(n, x_of, y_of, runs), bounds_of(n, x_of, y_of))) << n << " " << with_nan;
+      for (std::size_t k = 0; k < kRuns; ++k) {
+        for (std::size_t i = run_begin(n, k); i < run_begin(n, k + 1); ++i) {
+          if (with_nan) continue;
+          EXPECT_TRUE(runs[k].x_min <= x[i] && x[i] <= runs[k].x_max && runs[k].y_min <= y[i] && y[i] <= runs[k].y_max);
+        }
+      }
+    }
+  }
 }
 
 // Held at one place but with a velocity (eq. (2) needs one to be non-zero): the

@@ -42,6 +42,14 @@ bool culled(const Bounds& own, const Bounds& other, double rx, double ry) {
          own.y_min - other.y_max > ry;
 }
 
+// Culled run by run: no point is within reach of the other's at the same time.
+bool culled(const RunBounds& own, const RunBounds& other, double rx, double ry) {
+  for (std::size_t k = 0; k < kRuns; ++k) {
+    if (!culled(own[k], other[k], rx, ry)) return false;
+  }
+  return true;
+}
+
 // Opponent q's pair geometry and culling distances, once per optimisation.
 void ready(const CostContext& c, CostScratch& s, std::size_t q) {
   if (s.ready[q] == s.generation) return;
@@ -189,8 +197,9 @@ double total(const CostContext& c, std::span<const Controls> blocks, CostScratch
   if (previous) sum += c.stickiness * o.stickiness;
   if (sum >= bound) return sum;
 
-  const Bounds box =
-      bounds_of(n, [&](std::size_t i) { return own[i].state.x; }, [&](std::size_t i) { return own[i].state.y; });
+  RunBounds runs;
+  const Bounds box = run_bounds_of(
+      n, [&](std::size_t i) { return own[i].state.x; }, [&](std::size_t i) { return own[i].state.y; }, runs);
   // The candidate's rectangle's half extent across the road (Track::max_abs_sin).
   const HeadingMaxima h =
       heading_maxima(n, [&](std::size_t i) { return own[i].sin_h; }, [&](std::size_t i) { return own[i].cos_h; });
@@ -202,6 +211,7 @@ double total(const CostContext& c, std::span<const Controls> blocks, CostScratch
     // margin keeps that far above the rounding of boxes_overlap's axis tests.
     const double reach_y = std::max(s.lateral_y[q], std::min(s.circle_y[q], own_extent + s.extent_y[q])) + kMarginM;
     if (culled(box, op.track->bounds, s.reach_x[q], reach_y)) continue;
+    if (op.track->points.size() == n && culled(runs, op.track->run_bounds, s.reach_x[q], reach_y)) continue;
     const PairGeometry& g = s.geometry[q];
     const std::size_t start = kept_points(s, q);
     const std::span<PairSums> sums(s.pairs.data() + q * n, n);
