@@ -152,15 +152,18 @@ ReportFloor report_floor(const fs::path& work) {
       const sim::RunRecord& r = cooperative ? run : nc;
       const pipeline::PageVideo v =
           cooperative ? pipeline::main_video(r, options) : pipeline::non_cooperative_video(r, options);
-      std::vector<render::Image> images;
+      const auto draw = [&](std::size_t s) {
+        return render::render_frame(r, static_cast<int>(s), render::frame_at(v.frame, v.shot, s), options.backend);
+      };
+      // Timed as the report draws: each frame's buffer freed before the next is drawn.
+      // Kept frames would each cost fresh pages, which the report does not pay.
       cpu.clear();
       timed(cpu, [&] {
-        for (std::size_t s = 0; s < r.steps.size(); ++s) {
-          images.push_back(render::render_frame(r, static_cast<int>(s), render::frame_at(v.frame, v.shot, s),
-                                                options.backend));
-        }
+        for (std::size_t s = 0; s < r.steps.size(); ++s) (void)draw(s);
       });
       floor.draw_cpu_s += cpu.back();
+      std::vector<render::Image> images;
+      for (std::size_t s = 0; s < r.steps.size(); ++s) images.push_back(draw(s));
       timed(cpu, [&] {
         reports::VideoWriter writer(work / "floor.mp4", images.front().width, images.front().height, v.video);
         for (const auto& im : images) writer.push(im);
