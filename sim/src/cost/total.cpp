@@ -127,6 +127,7 @@ void begin(const CostContext& c, CostScratch& s) {
   for (auto* v : {&s.reach_x, &s.lateral_y, &s.circle_y, &s.extent_y}) at_least(*v, m);
   at_least(s.geometry, m);
   at_least(s.hits, m);
+  at_least(s.severity, m);
   at_least(s.stamp, m);
   at_least(s.ready, m);
   s.first_candidate = s.candidate;
@@ -215,15 +216,17 @@ double total(const CostContext& c, std::span<const Controls> blocks, CostScratch
     const PairGeometry& g = s.geometry[q];
     const std::size_t start = kept_points(s, q);
     const std::span<PairSums> sums(s.pairs.data() + q * n, n);
+    const int kept_hit = s.hits[q];
     const PairSums fin = pair_terms(own, *op.track, g, start, start > 0 ? sums[start - 1] : PairSums{}, sums,
                                     s.hits[q]);
     s.stamp[q] = s.candidate;
     const int hit = s.hits[q];
+    if (hit >= 0 && (hit != kept_hit || static_cast<std::size_t>(hit) >= start)) {
+      const auto i = static_cast<std::size_t>(hit);
+      s.severity[q] = hit_severity(own[i], op.track->points[i]);
+    }
     const double overlap = g.overlap ? op.overlap_weight * fin.sum : 0.0;
-    const double collision =
-        g.collision && hit >= 0 ? op.collision_weight * hit_severity(own[static_cast<std::size_t>(hit)],
-                                                                     op.track->points[static_cast<std::size_t>(hit)])
-                                : 0.0;
+    const double collision = g.collision && hit >= 0 ? op.collision_weight * s.severity[q] : 0.0;
     sum += overlap + collision;
     if (sum >= bound) return sum;
   }

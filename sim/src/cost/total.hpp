@@ -60,6 +60,9 @@ struct CostScratch {
   std::vector<OwnSums> own;      // after each point
   std::vector<PairSums> pairs;   // opponent o's after point i at o * points + i
   std::vector<int> hits;         // per opponent
+  // Per opponent: eq. (2) at its hit. A hit kept from the opponent's last sums is at a
+  // point that did not change since, so its severity is kept too (hypot is not cheap).
+  std::vector<double> severity;
   // Per opponent: the candidate its sums are of (candidates are numbered across
   // optimisations, so one of an earlier optimisation is older than first_candidate).
   std::vector<std::uint64_t> stamp;
