@@ -164,9 +164,9 @@ void encode_videos(UseCaseWork& w) {
   const auto moments = moment_steps(run, w.page().metrics);
   std::set<int> key_set(keys.begin(), keys.end());
   for (const auto& m : moments) key_set.insert(m.second);
-  reports::VideoOptions webm_options = options.video;
+  reports::VideoOptions webm_options = page_video.video;
   webm_options.codec = reports::VideoCodec::kVp9;
-  webm_options.crf = std::max(options.video.crf, 30);
+  webm_options.crf = std::max(page_video.video.crf, 30);
   std::optional<reports::VideoWriter> mp4, webm;
   double key_s = 0.0;
   w.report("render+encode", 0.0);

@@ -277,9 +277,8 @@ TEST(CostTotal, RunBoundsUniteToTheWholeBounds) {
       auto y_of = [&](std::size_t i) { return y[i]; };
       RunBounds runs;
       EXPECT_TRUE(same(run_bounds_of(n, x_of, y_of, runs), bounds_of(n, x_of, y_of))) << n << " " << with_nan;
-      for (std::size_t k = 0; k < kRuns; ++k) {
+      for (std::size_t k = 0; k < kRuns && !with_nan; ++k) {
         for (std::size_t i = run_begin(n, k); i < run_begin(n, k + 1); ++i) {
-          if (with_nan) continue;
           EXPECT_TRUE(runs[k].x_min <= x[i] && x[i] <= runs[k].x_max && runs[k].y_min <= y[i] && y[i] <= runs[k].y_max);
         }
       }
