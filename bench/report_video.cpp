@@ -107,6 +107,23 @@ double timed(std::vector<double>& cpu, F&& f) {
   return wall;
 }
 
+// CPU seconds of f() alone.
+template <class F>
+double cpu_seconds_of(F&& f) {
+  std::vector<double> cpu;
+  timed(cpu, f);
+  return cpu.back();
+}
+
+// Frames already drawn, encoded alone into `file` (nothing for no frames).
+void encode_frames(const fs::path& file, const std::vector<render::Image>& images,
+                   const reports::VideoOptions& options) {
+  if (images.empty()) return;
+  reports::VideoWriter writer(file, images.front().width, images.front().height, options);
+  for (const auto& im : images) writer.push(im);
+  writer.close();
+}
+
 void print(const std::string& what, const Stats& s, const std::string& unit, int repeats) {
   fmt::print("{}\t{:.2f}\t{:.2f}\t{}\t{}\n", what, s.median, s.best, unit, repeats);
   std::fflush(stdout);
@@ -144,7 +161,6 @@ struct ReportFloor {
 ReportFloor report_floor(const fs::path& work) {
   const pipeline::ReportOptions options;  // `dvp report`'s defaults
   ReportFloor floor;
-  std::vector<double> cpu;
   for (const auto& file : pipeline::suite_scenarios(DVP_SOURCE_DIR "/scenarios")) {
     const sim::RunRecord run = sim::simulate(sim::load_scenario(file, options.load));
     const sim::RunRecord nc = sim::simulate(sim::load_scenario(file, pipeline::non_cooperative_load(options)));
@@ -157,19 +173,13 @@ ReportFloor report_floor(const fs::path& work) {
       };
       // Timed as the report draws: each frame's buffer freed before the next is drawn.
       // Kept frames would each cost fresh pages, which the report does not pay.
-      cpu.clear();
-      timed(cpu, [&] {
+      floor.draw_cpu_s += cpu_seconds_of([&] {
         for (std::size_t s = 0; s < r.steps.size(); ++s) (void)draw(s);
       });
-      floor.draw_cpu_s += cpu.back();
       std::vector<render::Image> images;
       for (std::size_t s = 0; s < r.steps.size(); ++s) images.push_back(draw(s));
-      timed(cpu, [&] {
-        reports::VideoWriter writer(work / "floor.mp4", images.front().width, images.front().height, v.video);
-        for (const auto& im : images) writer.push(im);
-        writer.close();
-      });
-      (cooperative ? floor.main_encode_cpu_s : floor.nc_encode_cpu_s) += cpu.back();
+      (cooperative ? floor.main_encode_cpu_s : floor.nc_encode_cpu_s) +=
+          cpu_seconds_of([&] { encode_frames(work / "floor.mp4", images, v.video); });
       floor.frames += static_cast<int>(images.size());
     }
   }
@@ -299,11 +309,7 @@ int main(int argc, char** argv) {
         for (int i = 0; i < repeat; ++i) {
           const double d = timed(d_cpu, [&] { encode_run(work / "d.mp4", options, ahead); });
           const double d0 = timed(d0_cpu, [&] { encode_run(work / "d0.mp4", options, 0); });
-          const double e = timed(e_cpu, [&] {
-            reports::VideoWriter writer(work / "e.mp4", width, height, options);
-            for (const auto& im : images) writer.push(im);
-            writer.close();
-          });
+          const double e = timed(e_cpu, [&] { encode_frames(work / "e.mp4", images, options); });
           const double f = timed(f_cpu, [&] {
             run_command(fmt::format("ffmpeg -v error -y -f rawvideo -pix_fmt yuv420p -s {}x{} -framerate 25 -i '{}' "
                                     "-c:v libx264 -preset {} -crf 18 -movflags +faststart '{}'",
