@@ -1,6 +1,7 @@
 // One vehicle-update (issue 2's benchmark): an MEV's planned + desired optimisations,
 // each with both steering hints (II.A, II.B), on the 5-MEV use-case (Fig. 4) from a
-// mid-manoeuvre snapshot. Prints the median time per update and cost evaluations.
+// mid-manoeuvre snapshot. Prints the median time per update and cost evaluations, and
+// the floor of that time with as many evaluations (BM_VehicleAlone).
 //   build/bench/dvp_bench_planner --benchmark_repetitions=9 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -43,6 +44,38 @@ void BM_VehicleUpdate(benchmark::State& state) {
 }
 // Step 25 (1.0 s): every MEV sees all others and the obstacle. M1..M5 = 0..4.
 BENCHMARK(BM_VehicleUpdate)->ArgsProduct({{25}, {0, 1, 2, 3, 4}})->ArgNames({"step", "mev"})->Unit(benchmark::kMicrosecond);
+
+// The floor under BM_VehicleUpdate with the same Twiddle (issue 14): the same MEV's
+// update from the same state and warm start with no other actor, so an evaluation only
+// predicts the candidate and sums its own terms, which every evaluation with others
+// does too. `floor` is that time per evaluation times the evaluations of the update
+// with the others: with as many evaluations, no faster pair terms bring it lower.
+void BM_VehicleAlone(benchmark::State& state) {
+  static Snapshot snap(static_cast<int>(state.range(0)));
+  const auto m = static_cast<std::size_t>(state.range(1));
+  snap.sim.plan_one(m);
+  const int with_others = snap.sim.result(m).evaluations;
+  dvp::sim::PlanInput in = snap.sim.plan_input(m);
+  in.planned_opponents = in.desired_opponents = {};
+  in.cells = nullptr;
+  in.first_planned = in.first_desired = {};
+  dvp::sim::PlannerScratch scratch;
+  int evaluations = 0;
+  for (auto _ : state) {
+    const dvp::sim::PlanResult r = dvp::sim::plan_update(in, snap.scenario.planner, scratch);
+    evaluations = r.evaluations;
+    benchmark::DoNotOptimize(r.planned.cost);
+  }
+  const auto runs = static_cast<double>(state.iterations());
+  state.counters["evaluations"] = evaluations;
+  state.counters["us_per_eval"] = benchmark::Counter(static_cast<double>(evaluations) * runs,
+                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert,
+                                                     benchmark::Counter::kIs1000);
+  state.counters["floor"] = benchmark::Counter(static_cast<double>(evaluations) * runs / with_others,
+                                               benchmark::Counter::kIsRate | benchmark::Counter::kInvert,
+                                               benchmark::Counter::kIs1000);
+}
+BENCHMARK(BM_VehicleAlone)->ArgsProduct({{25}, {0, 1, 2, 3, 4}})->ArgNames({"step", "mev"})->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -226,11 +226,16 @@ void Simulation::seen_by(std::size_t m, std::vector<cost::Seen>& out) const {
 void Simulation::plan_one(std::size_t m, int worker) {
   const auto& a = actors_[mev_index_[m]];
   auto& res = results_[m];
-  const std::size_t blocks = warm_planned_[m].size();
   if (a.collided) {  // halted for good: broadcasts standing still, asks for nothing
+    const std::size_t blocks = warm_planned_[m].size();
     res = PlanResult{{std::vector<Controls>(blocks), 0.0}, {std::vector<Controls>(blocks), 0.0}, 0.0, 0};
     return;
   }
+  res = plan_update(plan_input(m, worker), sc_.planner, workers_[static_cast<std::size_t>(worker)].scratch);
+}
+
+PlanInput Simulation::plan_input(std::size_t m, int worker) {
+  const auto& a = actors_[mev_index_[m]];
   Worker& w = workers_[static_cast<std::size_t>(worker)];
   const bool per_receiver = !received_.empty() && a.spec.cooperating() && !sensed_.empty();
   if (per_receiver) seen_by(m, w.seen);
@@ -252,7 +257,7 @@ void Simulation::plan_one(std::size_t m, int worker) {
   if (sc_.planner.noise > 0.0) {
     in.noise_key = keyed_bits(sc_.seed, {kNoiseDraw, static_cast<std::uint64_t>(step_), mev_index_[m]});
   }
-  res = plan_update(in, sc_.planner, w.scratch);
+  return in;
 }
 
 void Simulation::make_message(std::size_t m, int worker) {

@@ -33,6 +33,9 @@ class Simulation {
   // last thread count; 0 always exists); safe to call concurrently for different m and
   // different workers.
   void plan_one(std::size_t m, int worker = 0);
+  // What plan_one() gives the planner for MEV m (not halted), its opponent lists held by
+  // worker `worker` until that worker plans again.
+  PlanInput plan_input(std::size_t m, int worker = 0);
   // MEV m's message and records of this step from its result (plan() makes both in
   // parallel, so only what every MEV shares is left to record()).
   void make_message(std::size_t m, int worker);
