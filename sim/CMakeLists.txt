@@ -33,6 +33,7 @@ target_link_libraries(dvp_record PUBLIC dvp_base Eigen3::Eigen fmt::fmt
 # two-phase loop, scoring (IV.B.2) and the paper-behaviour checks.
 add_library(dvp_sim STATIC
   src/prediction.cpp
+  src/cost_memo.cpp
   src/cost/overlap.cpp
   src/cost/collision.cpp
   src/cost/importance.cpp

@@ -1,5 +1,7 @@
 #include "planner.hpp"
 
+#include <limits>
+
 #include "safe_default.hpp"
 #include "splitmix.hpp"
 
@@ -8,15 +10,27 @@ namespace {
 
 TwiddleOptions twiddle_options(const PlannerSettings& s) { return {s.tolerance, s.grow, s.shrink, s.max_evaluations}; }
 
+// cost::total, or the cost this optimisation already summed for the same blocks where it
+// decides the same (CostMemo).
+double summed(const cost::CostContext& context, std::span<const Controls> blocks, PlannerScratch& scratch,
+              double bound = std::numeric_limits<double>::infinity()) {
+  const CostMemo::Found found = scratch.memo.find(blocks, bound);
+  if (found.cost) return *found.cost;
+  const double c = cost::total(context, blocks, scratch.cost, bound);
+  scratch.memo.keep(found, blocks, c, bound);
+  return c;
+}
+
 }  // namespace
 
 Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, std::span<const Controls> other_warm,
               const PlannerSettings& settings, std::uint64_t noise_key, PlannerScratch& scratch, int& evaluations) {
   cost::begin(context, scratch.cost);
+  scratch.memo.clear();
   // Start from the cheaper of this mode's previous solution and the other mode's: when
   // the others have made way, the swerve this vehicle desired is what it now plans.
   evaluations += 2;
-  if (cost::total(context, other_warm, scratch.cost) < cost::total(context, warm, scratch.cost)) {
+  if (summed(context, other_warm, scratch) < summed(context, warm, scratch)) {
     warm = other_warm;
   }
   // IV.C.2: two vehicles in mirror-image situations otherwise make the same choice at the
@@ -31,7 +45,7 @@ Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, 
     for (std::size_t b = 0; b < blocks; ++b) {
       scratch.blocks[b] = {x[2 * b] * settings.jerk_unit, x[2 * b + 1] * settings.yaw_accel_unit};
     }
-    return cost::total(context, scratch.blocks, scratch.cost, bound);
+    return summed(context, scratch.blocks, scratch, bound);
   };
   Plan best;
   bool have = false;
@@ -64,7 +78,7 @@ Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, 
   if (settings.brake_start_decel > 0.0) {
     brake_straight(context, settings.brake_start_decel, scratch.brake);
     ++evaluations;
-    if (cost::total(context, scratch.brake, scratch.cost) < best.cost) twiddle_from(scratch.brake, +1.0);
+    if (summed(context, scratch.brake, scratch) < best.cost) twiddle_from(scratch.brake, +1.0);
   }
   return best;
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cost/total.hpp"
+#include "cost_memo.hpp"
 #include "dvp/sim/planner_settings.hpp"
 #include "twiddle.hpp"
 
@@ -59,6 +60,7 @@ struct PlanResult {
 // depend on what it held before (any worker's scratch may plan any MEV).
 struct PlannerScratch {
   cost::CostScratch cost;
+  CostMemo memo;  // this optimisation's candidates' costs
   std::vector<Controls> blocks;
   std::vector<double> x, steps;  // Twiddle's variables (II.B), in optimiser units
   std::vector<Controls> brake;   // brake_straight's start

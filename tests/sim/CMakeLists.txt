@@ -22,6 +22,7 @@ dvp_add_test(NAME dvp_sim_tests
     generate_test.cpp
     collision_class_test.cpp
     planner_test.cpp
+    cost_memo_test.cpp
     safe_default_test.cpp
     simulator_test.cpp
     scenario_load_test.cpp
