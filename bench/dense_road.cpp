@@ -18,6 +18,7 @@
 #include <sched.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -86,6 +87,13 @@ auto on_cpus(const std::vector<int>& cpus, F&& f) {
   return r;
 }
 
+// A whole positive integer no greater than `most`, or 0.
+int count_of(const std::string& text, int most) {
+  int v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  return ec == std::errc{} && end == text.data() + text.size() && v > 0 && v <= most ? v : 0;
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t h = v.size() / 2;
@@ -99,18 +107,30 @@ int main(int argc, char** argv) {
   double duration_s = 1.0;
   std::string write_dir;
   std::vector<int> ns;
+  constexpr const char* kUsage = "usage: {} [--threads T] [--duration S] [--repeat R] [--write DIR] [N...]\n";
+  // The 1024 vehicles a scenario may hold, two of them the obstacles.
+  constexpr int kMostMevs = 1022;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--threads" && i + 1 < argc) {
-      threads = std::atoi(argv[++i]);
-    } else if (a == "--repeat" && i + 1 < argc) {
-      repeat = std::max(1, std::atoi(argv[++i]));
-    } else if (a == "--duration" && i + 1 < argc) {
+    const bool valued = i + 1 < argc;
+    if (a == "--help" || a == "-h") {
+      fmt::print(kUsage, argv[0]);
+      return 0;
+    } else if (a == "--threads" && valued) {
+      threads = count_of(argv[++i], 64);
+    } else if (a == "--repeat" && valued) {
+      repeat = count_of(argv[++i], 1000);
+    } else if (a == "--duration" && valued) {
       duration_s = std::atof(argv[++i]);
-    } else if (a == "--write" && i + 1 < argc) {
+    } else if (a == "--write" && valued) {
       write_dir = argv[++i];
     } else {
-      ns.push_back(std::atoi(argv[i]));
+      ns.push_back(count_of(a, kMostMevs));
+    }
+    if (threads == 0 || repeat == 0 || !(duration_s > 0.0 && duration_s <= 60.0) || (!ns.empty() && ns.back() == 0)) {
+      fmt::print(stderr, "{}: bad argument {} (N: 1 to {} MEVs)\n", argv[0], argv[i], kMostMevs);
+      fmt::print(stderr, kUsage, argv[0]);
+      return 2;
     }
   }
   if (ns.empty()) ns = {2, 8, 32, 128, 256};
