@@ -74,8 +74,8 @@ PairSums pair_terms(std::span<const TrajectoryPoint> own, const Track& other, co
       const auto& a = own[i];
       const auto& b = other.points[i];
       if (!(d2_at(i, dy) < g.circle_d2) || apart_along_the_road_axes(a, b, g)) continue;
-      if (boxes_overlap(Eigen::Vector2d(b.x - a.state.x, b.y - a.state.y), a.cos_h, a.sin_h, g.hla, g.hwa, b.cos_h,
-                        b.sin_h, g.hlb, g.hwb)) {
+      if (boxes_overlap_on_axes(Eigen::Vector2d(b.x - a.state.x, b.y - a.state.y), a.cos_h, a.sin_h, g.hla, g.hwa,
+                                b.cos_h, b.sin_h, g.hlb, g.hwb)) {
         hit = static_cast<int>(i);
         break;
       }
