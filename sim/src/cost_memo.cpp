@@ -46,7 +46,7 @@ std::size_t CostMemo::slot_of(std::span<const Controls> blocks) const {
 
 CostMemo::Found CostMemo::find(std::span<const Controls> blocks, double bound) {
   if (costs_.empty()) width_ = blocks.size();
-  if (2 * (costs_.size() + 1) > slots_.size()) {  // room for one more first
+  if (2 * (costs_.size() + 1) > slots_.size() && costs_.size() < kMostKept) {  // room for one more first
     slots_.assign(std::max<std::size_t>(1024, 2 * slots_.size()), 0u);
     for (std::size_t k = 0; k < costs_.size(); ++k) {
       slots_[slot_of(std::span(keys_).subspan(k * width_, width_))] = static_cast<std::uint32_t>(k + 1);
@@ -64,6 +64,7 @@ void CostMemo::keep(const Found& found, std::span<const Controls> blocks, double
   if (found.slot >= slots_.size()) return;  // another width: not kept
   std::uint32_t& k = slots_[found.slot];
   if (k == 0) {
+    if (costs_.size() == kMostKept) return;
     keys_.insert(keys_.end(), blocks.begin(), blocks.end());
     costs_.push_back(cost);
     bounds_.push_back(bound);

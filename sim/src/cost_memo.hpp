@@ -16,6 +16,9 @@ namespace dvp::sim {
 
 class CostMemo {
  public:
+  // Candidates past this many in one optimisation are summed and not kept, so a Twiddle
+  // budget far above the default (4000 per run) cannot make the memo hold gigabytes.
+  static constexpr std::size_t kMostKept = std::size_t{1} << 15;
   // Forgets every cost: the next optimisation's context is another.
   void clear();
   // Where `blocks` are kept or would be, and their kept cost if a sum under `bound` may

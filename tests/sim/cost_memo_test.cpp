@@ -90,6 +90,15 @@ TEST(CostMemo, KeepsThousandsOfCandidatesOnTwiddlesGrid) {
   }
 }
 
+TEST(CostMemo, PastItsMostKeptCandidatesTheRestAreSummed) {
+  CostMemo memo;
+  auto candidate = [](std::size_t k) { return std::vector<Controls>{{static_cast<double>(k), 0.0}}; };
+  for (std::size_t k = 0; k < CostMemo::kMostKept + 100; ++k) keep(memo, candidate(k), 1.0, kNone);
+  EXPECT_NE(find(memo, candidate(CostMemo::kMostKept - 1), kNone), nullptr);
+  EXPECT_EQ(find(memo, candidate(CostMemo::kMostKept), kNone), nullptr);
+  EXPECT_EQ(find(memo, candidate(CostMemo::kMostKept + 99), kNone), nullptr);
+}
+
 // The planner with its memo against summing every candidate: the same plans and costs,
 // bit for bit, in traffic (both steering runs and the brake start repeat candidates).
 TEST(CostMemo, ThePlannerPlansTheSameAsSummingEveryCandidate) {
