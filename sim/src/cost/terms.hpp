@@ -5,9 +5,11 @@
 // below), so total.cpp can keep it after every point and sum a candidate that differs
 // only from some point on again from there, bit for bit (issue 14).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <span>
 
+#include "dvp/sim/limits.hpp"
 #include "dvp/sim/scenario.hpp"
 #include "trajectory.hpp"
 
@@ -89,8 +91,25 @@ inline void add_progress(OwnSums& s, const TrajectoryPoint& p) {
   s.progress_lost += std::max(0.0, s.progress_prev_vx - vx);
   s.progress_prev_vx = vx;
 }
-inline void add_lane_keeping(OwnSums& s, const TrajectoryPoint& p, const Road& road) {
-  const double e = p.state.y - road.lane_centre_m(road.lane_at(p.state.y));
+// III.G's lanes as Road::lane_at and lane_centre_m give them, without a division per
+// point (issue 14): lane_at does not fall as y grows, so a point is in lane
+// k or above exactly when y is at least the least y that lane_at puts there, found once
+// per road; the centres are lane_centre_m's, bit for bit.
+inline constexpr int kMostLanes = static_cast<int>(limits::kLanes.max);
+struct LaneCentres {
+  int lanes = 1;
+  std::array<double, kMostLanes> start{};  // start[k]: the least y with lane_at(y) >= k, k >= 1
+  std::array<double, kMostLanes> centre{};
+};
+LaneCentres lane_centres(const Road& road);
+// y - road.lane_centre_m(road.lane_at(y)), bit for bit.
+inline double lane_error(const LaneCentres& l, double y) {
+  int lane = 0;
+  for (int k = 1; k < l.lanes; ++k) lane += y >= l.start[static_cast<std::size_t>(k)];
+  return y - l.centre[static_cast<std::size_t>(lane)];
+}
+inline void add_lane_keeping(OwnSums& s, const TrajectoryPoint& p, const LaneCentres& lanes) {
+  const double e = lane_error(lanes, p.state.y);
   s.lane_keeping += e * e;
 }
 // lo, hi: III.H's y_min + w/2 and y_max - w/2.

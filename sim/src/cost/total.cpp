@@ -137,6 +137,7 @@ void begin(const CostContext& c, CostScratch& s) {
     s.generation = 1;
   }
   s.window = Bounds{Bounds::kInf, -Bounds::kInf, Bounds::kInf, -Bounds::kInf};  // empty: none yet
+  s.lanes = lane_centres(c.road);
   s.own_hla = c.length_m / 2 + w.collision_tolerance_m / 2;  // as pair_geometry grows them
   s.own_hwa = c.width_m / 2 + w.collision_tolerance_m / 2;
   if (!c.cells) {
@@ -184,7 +185,7 @@ double total(const CostContext& c, std::span<const Controls> blocks, CostScratch
     add_forward_accel(o, p);
     add_lat_jerk(o, p);
     add_progress(o, p);
-    add_lane_keeping(o, p, c.road);
+    add_lane_keeping(o, p, s.lanes);
     add_road_keeping(o, p, road_lo, road_hi);
     add_violation(o, p, limits);
     if (previous) add_stickiness(o, p, previous->points[i]);

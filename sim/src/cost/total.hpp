@@ -80,6 +80,7 @@ struct CostScratch {
   std::vector<std::uint32_t> ready;
   std::vector<PairGeometry> geometry;
   std::vector<double> reach_x, lateral_y, circle_y, extent_y;
+  LaneCentres lanes;                    // the context's road's (III.G)
   double own_hla = 0.0, own_hwa = 0.0;  // the planner's half sizes, inflated (III.B)
   double max_reach_x = 0.0;             // at least every opponent's reach_x
   Cells own_cells;                      // the opponents', when the context has none
