@@ -192,10 +192,16 @@ int main(int argc, char** argv) {
   fs::path input;
   int width = 1280, height = 480, repeat = 3, report_repeat = 3, ahead = reports::kFramesAhead, threads = 0;
   bool with_report = true;
+  auto usage = [] {
+    std::fprintf(stderr,
+                 "usage: dvp_bench_reports [SCENARIO.toml|RUN.json] [--size WxH] [--ahead N] [--threads N] "
+                 "[--repeat N] [--report-repeat N] [--no-report]\n");
+    return 2;
+  };
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--size" && i + 1 < argc) {
-      if (std::sscanf(argv[++i], "%dx%d", &width, &height) != 2) return 2;
+      if (std::sscanf(argv[++i], "%dx%d", &width, &height) != 2 || width <= 0 || height <= 0) return usage();
     } else if (a == "--threads" && i + 1 < argc) {
       threads = std::clamp(std::atoi(argv[++i]), 0, reports::kMaxEncoderThreads);
     } else if (a == "--ahead" && i + 1 < argc) {
@@ -209,11 +215,7 @@ int main(int argc, char** argv) {
     } else if (!a.empty() && a[0] != '-') {
       input = a;
     } else {
-      std::fprintf(stderr,
-                   "usage: dvp_bench_reports [SCENARIO.toml|RUN.json] [--size WxH] [--ahead N] [--threads N] "
-                   "[--repeat N] "
-                   "[--report-repeat N] [--no-report]\n");
-      return 2;
+      return usage();
     }
   }
   try {
