@@ -64,7 +64,7 @@ void CostMemo::keep(const Found& found, std::span<const Controls> blocks, double
   if (found.slot >= slots_.size()) return;  // another width: not kept
   std::uint32_t& k = slots_[found.slot];
   if (k == 0) {
-    if (costs_.size() == kMostKept) return;
+    if (costs_.size() == kMostKept || keys_.size() + width_ > kMostKeptBlocks) return;
     keys_.insert(keys_.end(), blocks.begin(), blocks.end());
     costs_.push_back(cost);
     bounds_.push_back(bound);

@@ -16,9 +16,11 @@ namespace dvp::sim {
 
 class CostMemo {
  public:
-  // Candidates past this many in one optimisation are summed and not kept, so a Twiddle
-  // budget far above the default (4000 per run) cannot make the memo hold gigabytes.
+  // Candidates past this many in one optimisation, or past this many blocks in all, are
+  // summed and not kept: a Twiddle budget far above the default (4000 evaluations per
+  // run) or a horizon of many blocks keeps the memo within about 3 MB (2 MB of blocks).
   static constexpr std::size_t kMostKept = std::size_t{1} << 15;
+  static constexpr std::size_t kMostKeptBlocks = std::size_t{1} << 17;
   // Forgets every cost: the next optimisation's context is another.
   void clear();
   // Where `blocks` are kept or would be, and their kept cost if a sum under `bound` may

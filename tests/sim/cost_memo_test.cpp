@@ -90,13 +90,24 @@ TEST(CostMemo, KeepsThousandsOfCandidatesOnTwiddlesGrid) {
   }
 }
 
-TEST(CostMemo, PastItsMostKeptCandidatesTheRestAreSummed) {
+TEST(CostMemo, PastItsMostKeptCandidatesOrBlocksTheRestAreSummed) {
   CostMemo memo;
   auto candidate = [](std::size_t k) { return std::vector<Controls>{{static_cast<double>(k), 0.0}}; };
   for (std::size_t k = 0; k < CostMemo::kMostKept + 100; ++k) keep(memo, candidate(k), 1.0, kNone);
   EXPECT_NE(find(memo, candidate(CostMemo::kMostKept - 1), kNone), nullptr);
   EXPECT_EQ(find(memo, candidate(CostMemo::kMostKept), kNone), nullptr);
   EXPECT_EQ(find(memo, candidate(CostMemo::kMostKept + 99), kNone), nullptr);
+  // The longest horizon's 201 blocks (200 points, decimation 1): fewer candidates fit.
+  memo.clear();
+  constexpr std::size_t kWide = 201, kFit = CostMemo::kMostKeptBlocks / kWide;
+  auto wide = [&](std::size_t k) {
+    std::vector<Controls> blocks(kWide);
+    blocks[k % kWide].jerk = static_cast<double>(k + 1);
+    return blocks;
+  };
+  for (std::size_t k = 0; k < kFit + 10; ++k) keep(memo, wide(k), 1.0, kNone);
+  EXPECT_NE(find(memo, wide(kFit - 1), kNone), nullptr);
+  EXPECT_EQ(find(memo, wide(kFit), kNone), nullptr);
 }
 
 // The planner with its memo against summing every candidate: the same plans and costs,
