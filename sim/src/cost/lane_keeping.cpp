@@ -1,3 +1,5 @@
+#include <limits>
+
 #include "terms.hpp"
 
 namespace dvp::sim::cost {
@@ -8,9 +10,10 @@ LaneCentres lane_centres(const Road& road) {
   for (int k = 0; k < l.lanes; ++k) l.centre[static_cast<std::size_t>(k)] = road.lane_centre_m(k);
   for (int k = 1; k < l.lanes; ++k) {
     // From the boundary's nearest double, a few ulps at most to the first y in lane k.
+    constexpr double kUp = std::numeric_limits<double>::infinity(), kDown = -kUp;
     double y = k * road.lane_width_m;
-    while (road.lane_at(y) < k) y = std::nextafter(y, Bounds::kInf);
-    while (road.lane_at(std::nextafter(y, -Bounds::kInf)) >= k) y = std::nextafter(y, -Bounds::kInf);
+    while (road.lane_at(y) < k) y = std::nextafter(y, kUp);
+    while (road.lane_at(std::nextafter(y, kDown)) >= k) y = std::nextafter(y, kDown);
     l.start[static_cast<std::size_t>(k)] = y;
   }
   return l;
