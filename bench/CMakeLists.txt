@@ -28,3 +28,13 @@ target_compile_definitions(dvp_bench_planner PRIVATE DVP_SOURCE_DIR="${PROJECT_S
 # Planner scaling with the number of MEVs on a dense six-lane road (issue 14).
 add_executable(dvp_bench_dense dense_road.cpp)
 target_link_libraries(dvp_bench_dense PRIVATE dvp::sim dvp_options fmt::fmt)
+
+# The planner's optimality gap: its cost against a much larger search's on the same
+# closed-loop planning states (use-cases and generated runs). pipeline/include only for
+# the trivial-score constant of `dvp generate` (a header constant: nothing is linked).
+add_executable(dvp_bench_optimality optimality_gap.cpp optimality_search.cpp)
+target_link_libraries(dvp_bench_optimality PRIVATE dvp::sim dvp_options fmt::fmt nlohmann_json::nlohmann_json
+                      Threads::Threads)
+target_include_directories(dvp_bench_optimality PRIVATE ${PROJECT_SOURCE_DIR}/sim/src ${PROJECT_SOURCE_DIR}/sim/src/cost
+                           ${PROJECT_SOURCE_DIR}/pipeline/include)
+target_compile_definitions(dvp_bench_optimality PRIVATE DVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
