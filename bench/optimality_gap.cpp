@@ -159,6 +159,13 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+// Control blocks as [jerk m/s^3, yaw acceleration rad/s^2] pairs.
+nlohmann::json controls_json(const std::vector<Controls>& blocks) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Controls& c : blocks) out.push_back({c.jerk, c.yaw_accel});
+  return out;
+}
+
 // JSON numbers cannot be infinite or NaN.
 nlohmann::json number(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
@@ -439,6 +446,7 @@ int main(int argc, char** argv) {
     std::size_t sample;
   };
   std::vector<std::pair<std::string, std::vector<Row>>> worst_rows;
+  std::vector<std::string> origin_lines;
   for (const PlanMode mode : {PlanMode::kPlanned, PlanMode::kDesired}) {
     std::vector<Row> rows;
     std::vector<double> ratios;
@@ -485,7 +493,12 @@ int main(int argc, char** argv) {
         to_string(mode),
         std::vector<Row>(rows.begin(), rows.begin() + std::min<std::size_t>(5, rows.size())));
     nlohmann::json from = nlohmann::json::object();
-    for (const auto& [o, n] : origins) from[o] = n;
+    std::string from_text;
+    for (const auto& [o, n] : origins) {
+      from[o] = n;
+      from_text += fmt::format(" {} {}", o, n);
+    }
+    origin_lines.push_back(fmt::format("  {} reference found by:{}", to_string(mode), from_text));
     modes[to_string(mode)] = {{"states", ratios.size()},
                               {"ratio_median", number(med)},
                               {"ratio_p95", number(p95)},
@@ -504,6 +517,7 @@ int main(int argc, char** argv) {
       "returned (0: the same cost, the same context)\n"
       "  twiddle_fix: states where Twiddle restarted from the planner's answer gains more than 5 "
       "%\n");
+  for (const std::string& line : origin_lines) fmt::print("{}\n", line);
   for (const auto& [mode, rows] : worst_rows) {
     fmt::print("worst {} states:\n", mode);
     for (const Row& row : rows) {
@@ -540,7 +554,9 @@ int main(int argc, char** argv) {
                               {"reference_from", dvp::bench::to_string(r->origin)},
                               {"best_random", number(r->best_random)},
                               {"planner_twiddled", number(r->planner_twiddled)},
-                              {"search_evaluations", r->evaluations}};
+                              {"search_evaluations", r->evaluations},
+                              {"planner_controls", controls_json(mine.controls)},
+                              {"reference_controls", controls_json(r->controls)}};
       }
       per_state.push_back(std::move(e));
     }
