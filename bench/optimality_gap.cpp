@@ -273,7 +273,7 @@ int main(int argc, char** argv) {
   // 2. The states: each run again, the inputs of the sampled MEVs taken after plan() (which
   // applies nothing) and before record() and commit().
   std::vector<Sample> samples;
-  long replay_mismatches = 0;
+  long replay_mismatches = 0, context_mismatches = 0;
   for (std::size_t si = 0; si < sources.size(); ++si) {
     const Source& src = sources[si];
     Simulation sim(src.scenario);
@@ -357,9 +357,12 @@ int main(int argc, char** argv) {
       const PlanInput& in = s.state->input();
       const auto context = dvp::bench::context_for(in, settings, mode);
       const auto range = dvp::bench::control_range(context, cover_jerk, cover_yaw);
+      // Extra starts: both warm starts, and the planner's answer of the other mode (the
+      // planner starts each mode from the cheaper of its own and the other's warm start).
       const std::vector<std::vector<Controls>> warm{
           {in.warm_planned.begin(), in.warm_planned.end()},
-          {in.warm_desired.begin(), in.warm_desired.end()}};
+          {in.warm_desired.begin(), in.warm_desired.end()},
+          mode == PlanMode::kPlanned ? s.mine.desired.controls : s.mine.planned.controls};
       dvp::bench::SearchOptions options;
       options.random = random;
       options.key =
@@ -407,9 +410,9 @@ int main(int argc, char** argv) {
   }
   const double median_us = median(us), median_evals = median(evals);
   fmt::print(
-      "search per state and mode: {} uniform draws, the best 20 and the best 5 of {} structured "
-      "candidates "
-      "Twiddled (both hints), and the planner's answer Twiddled\n",
+      "search per state and mode: {} uniform draws; Twiddle (both hints) from the best 20 draws, "
+      "the best of each 5000 draws, the best 5 of {} structured candidates and the planner's "
+      "answer\n",
       random,
       samples.empty()
           ? 0
@@ -463,6 +466,7 @@ int main(int argc, char** argv) {
       shifted += dvp::bench::shifted_ratio(r->cost);
       within += ratio <= 1.05;
       ctx_diff += r->planner_cost != mine.cost;
+      context_mismatches += r->planner_cost != mine.cost;
       // Twiddle restarted from the planner's own answer gains more than 5 %: it had stopped short.
       twiddle_fix += dvp::bench::gap_ratio(mine.cost, r->planner_twiddled) > 1.05;
       ++origins[dvp::bench::to_string(r->origin)];
@@ -606,5 +610,13 @@ int main(int argc, char** argv) {
     std::ofstream(json_file) << out.dump(2) << "\n";
     fmt::print("wrote {}\n", json_file);
   }
-  return replay_mismatches == 0 ? 0 : 1;
+  // Either mismatch makes the ratios meaningless: the copies are not the loop's inputs, or
+  // context_for no longer builds plan_update's context (planner.cpp changed how).
+  if (replay_mismatches > 0 || context_mismatches > 0) {
+    fmt::print(stderr,
+               "{}: {} closed-loop replay and {} context mismatches: the figures are not valid\n",
+               argv[0], replay_mismatches, context_mismatches);
+    return 1;
+  }
+  return 0;
 }

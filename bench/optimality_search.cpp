@@ -250,17 +250,28 @@ SearchResult reference_search(const cost::CostContext& context,
   structured.resize(std::min<std::size_t>(structured.size(),
                                           static_cast<std::size_t>(options.structured_restarts)));
 
-  // Uniform draws: the best `keep` kept in a max-heap, the worst of them on top; a draw
-  // is summed only until it reaches that one's cost (cost::total's bound).
+  // Uniform draws: the best `keep` kept in a max-heap, the worst of them on top, and the
+  // best of each run of options.chunk draws (starts spread over the draws, not only the
+  // few best, which may lie in one basin). A draw is summed only until it reaches the
+  // larger of the heap's top and its chunk's best so far (cost::total's bound): below
+  // it, every cost compared is a true one.
   const auto keep = static_cast<std::size_t>(std::max(options.random_restarts, 1));
-  std::vector<Candidate> best;
+  const long chunk = std::max<long>(options.chunk, 1);
+  std::vector<Candidate> best, chunk_best;
+  Candidate in_chunk{kInf, {}};
   sim::SplitMix64 rng(options.key);
   std::vector<Controls> draw;
   for (long i = 0; i < options.random; ++i) {
     random_controls(rng, range, settings, draw);
-    const double bound = best.size() == keep ? best.front().cost : kInf;
+    const double top = best.size() == keep ? best.front().cost : kInf;
+    const double bound = std::max(top, in_chunk.cost);
     const double c = evaluate(draw, bound);
-    if (!(c < bound)) continue;
+    if (c < in_chunk.cost) in_chunk = {c, draw};
+    if ((i + 1) % chunk == 0 || i + 1 == options.random) {
+      chunk_best.push_back(std::move(in_chunk));
+      in_chunk = {kInf, {}};
+    }
+    if (!(c < top)) continue;
     if (best.size() == keep) {
       std::pop_heap(best.begin(), best.end(), cheaper);
       best.back() = {c, draw};
@@ -274,6 +285,13 @@ SearchResult reference_search(const cost::CostContext& context,
   if (!best.empty()) consider(best.front().cost, best.front().controls, Origin::kRandom);
   best.resize(std::min<std::size_t>(
       best.size(), static_cast<std::size_t>(std::max(options.random_restarts, 0))));
+  // A chunk's best that is among the best already is not started twice.
+  for (Candidate& c : chunk_best) {
+    const bool known = std::any_of(best.begin(), best.end(), [&](const Candidate& b) {
+      return b.cost == c.cost && b.controls == c.controls;
+    });
+    if (!known && c.cost < kInf) best.push_back(std::move(c));
+  }
 
   // Twiddle, both steering hints, from each.
   std::vector<Controls> out;

@@ -12,8 +12,8 @@
 //   - uniformly drawn control sequences (each block's jerk and yaw acceleration), keyed
 //     draws of splitmix64, so the result depends on the seed and the state only;
 // then runs Twiddle with the planner's options, both steering hints, from the best
-// random and structured candidates and from the planner's answer. The cheapest of all is
-// the reference.
+// random draws, the best of each chunk of draws, the best structured candidates and the
+// planner's answer. The cheapest of all is the reference.
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -109,6 +109,7 @@ std::vector<std::vector<sim::Controls>> structured_candidates(
 struct SearchOptions {
   long random = 100000;         // uniform draws
   int random_restarts = 20;     // Twiddle from the best this many of them
+  long chunk = 5000;            // and from the best of each run of this many draws
   int structured_restarts = 5;  // and from the best this many structured candidates
   std::uint64_t key = 0;        // the draws' key (the benchmark folds seed, state and mode)
 };
