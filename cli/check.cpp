@@ -1,20 +1,32 @@
-// dvp check [SCENARIOS...]: runs use-cases and prints every paper-behaviour check with
-// its measured value (the tuning loop of issue 3). Exit 1 if any check fails.
-#include <filesystem>
-
+// dvp check [SCENARIOS...]: runs each scenario and measures the acceptance criteria its
+// [[expect]] tables declare (sim/criteria.hpp), one line per criterion with its measured
+// value, for tuning and for acceptance. Exit 1 if any criterion fails or a file declares
+// none; exit 2, before anything runs, for a file that does not load.
 #include <fmt/format.h>
+
+#include <filesystem>
 
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
 #include "dvp/pipeline/report.hpp"
-#include "dvp/sim/behaviour.hpp"
+#include "dvp/sim/criteria.hpp"
 #include "dvp/sim/simulator.hpp"
 #include "scenario_args.hpp"
 
 namespace dvp::cli {
 
 namespace {
+
+// "  pass <description> measured 1.234  (detail) -- paper": scripts/dvp_check.py reads
+// the status word, the description and the measured value.
+std::string criterion_line(const sim::CriterionResult& r) {
+  std::string line = fmt::format("  {} {:<66} measured {:.3f}", r.pass ? "pass" : "FAIL",
+                                 escape_control(r.description), r.measured);
+  if (!r.detail.empty()) line += fmt::format("  ({})", escape_control(r.detail));
+  if (!r.paper.empty()) line += fmt::format("  -- {}", escape_control(r.paper));
+  return line;
+}
 
 void add_options(CLI::App* cmd) {
   struct Args {
@@ -28,25 +40,42 @@ void add_options(CLI::App* cmd) {
     const sim::LoadOptions load = args->scenario_args.load_options();
     std::vector<std::string> files = args->scenarios;
     if (files.empty()) {
-      for (const auto& f : pipeline::suite_scenarios(tree_in_use().scenarios_dir())) files.push_back(f.string());
+      for (const auto& f : pipeline::suite_scenarios(tree_in_use().scenarios_dir()))
+        files.push_back(f.string());
     }
-    int failed = 0, total = 0;
-    for (const auto& f : files) {
-      const auto run = sim::simulate(sim::load_scenario(f, load));
+    std::vector<sim::Scenario> scenarios;
+    for (const auto& f : files) scenarios.push_back(sim::load_scenario(f, load));
+    // A file without criteria counts as one failure: it cannot pass acceptance.
+    int failed = 0, total = 0, empty = 0;
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      if (scenarios[i].expect.empty()) {
+        fmt::print("{}: no [[expect]] criteria\n", escape_control(files[i]));
+        ++empty;
+        ++failed;
+        ++total;
+        continue;
+      }
+      const auto run = sim::simulate(scenarios[i]);
       fmt::print("{}\n", outcome_line(run));
-      for (const auto& c : sim::paper_checks(run)) {
-        fmt::print("  {} {:<66} measured {:.3f}\n", c.pass ? "pass" : "FAIL", escape_control(c.name), c.measured);
-        failed += !c.pass;
+      for (const auto& r : sim::evaluate_criteria(run)) {
+        fmt::print("{}\n", criterion_line(r));
+        failed += !r.pass;
         ++total;
       }
     }
     fmt::print("{} passed, {} failed\n", total - failed, failed);
-    if (failed) throw CheckFailed(fmt::format("{} of {} behaviour checks failed", failed, total));
+    if (failed || empty) {
+      throw CheckFailed(empty ? fmt::format("{} of {} criteria failed, {} file(s) declaring none",
+                                            failed - empty, total - empty, empty)
+                              : fmt::format("{} of {} criteria failed", failed, total));
+    }
   });
 }
 
 }  // namespace
 
-const Command kCheckCommand{"check", "Run use-cases and print each paper-behaviour check (for tuning)", add_options};
+const Command kCheckCommand{
+    "check", "Run scenarios and measure each acceptance criterion they declare ([[expect]])",
+    add_options};
 
 }  // namespace dvp::cli

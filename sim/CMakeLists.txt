@@ -11,8 +11,9 @@ add_custom_command(
 
 # dvp_record: the contract every layer shares (DESIGN.md "Run record"): scenarios,
 # weights and planner settings, run records, their limits, TOML and JSON I/O, and the
-# rectangle geometry the loader checks overlaps with, and the IV.B.1 random scenario
-# generator (it only writes and parses scenario text). No simulation code.
+# rectangle geometry the loader checks overlaps with, the IV.B.1 random scenario
+# generator (it only writes and parses scenario text), and the acceptance criteria
+# scenarios declare, measured on records. No simulation code.
 add_library(dvp_record STATIC
   src/scenario_load.cpp
   src/overrides.cpp
@@ -22,6 +23,11 @@ add_library(dvp_record STATIC
   src/generate.cpp
   src/states_csv.cpp
   src/collision_class.cpp
+  src/criterion_kinds.cpp
+  src/criteria.cpp
+  src/criteria_plans.cpp
+  src/criteria_motion.cpp
+  src/criteria_traffic.cpp
   ${DVP_WEIGHTS_CPP})
 add_library(dvp::record ALIAS dvp_record)
 target_include_directories(dvp_record PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -30,7 +36,7 @@ target_link_libraries(dvp_record PUBLIC dvp_base Eigen3::Eigen fmt::fmt
                       PRIVATE dvp_options nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
 
 # dvp_sim: the simulator (II-III): prediction, cost terms, Twiddle, the DVP planner, the
-# two-phase loop, scoring (IV.B.2) and the paper-behaviour checks.
+# two-phase loop and scoring (IV.B.2).
 add_library(dvp_sim STATIC
   src/prediction.cpp
   src/cost_memo.cpp
@@ -52,8 +58,7 @@ add_library(dvp_sim STATIC
   src/simulation.cpp
   src/worker_pool.cpp
   src/simulator.cpp
-  src/outcome.cpp
-  src/behaviour.cpp)
+  src/outcome.cpp)
 add_library(dvp::sim ALIAS dvp_sim)
 target_include_directories(dvp_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/src/cost)

@@ -12,7 +12,7 @@
 #include "dvp/base/whole_file.hpp"
 #include "dvp/pipeline/batch.hpp"
 #include "dvp/pipeline/generate.hpp"
-#include "dvp/sim/behaviour.hpp"
+#include "dvp/sim/criteria.hpp"
 #include "dvp/sim/simulator.hpp"
 
 namespace dvp::pipeline::tune_objective {
@@ -91,7 +91,8 @@ RunScore score_run(const TuneSpec& spec, const sim::RunRecord& run) {
     sum += dv * dv;
   }
   r.halting_cost = spec.halting * sum;
-  for (const auto& c : sim::paper_checks(run)) {
+  // The scenario's own acceptance criteria ([[expect]]); generated scenarios have none.
+  for (const auto& c : sim::evaluate_criteria(run)) {
     ++r.checks_total;
     if (c.pass) ++r.checks_passed;
   }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <type_traits>
+#include <variant>
 
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/whole_file.hpp"
@@ -30,6 +31,27 @@ Json state_fields(Json j, const VehicleState& s) {
 Json spec_fields(const VehicleSpec& v) {
   Json j{{"id", v.id}, {"kind", to_string(v.kind)}, {"length_m", v.length_m}, {"width_m", v.width_m}};
   if (v.kind == VehicleKind::kMev) j["mode"] = to_string(v.mode);
+  return j;
+}
+
+// Keys in the kind's field order, each as its type writes it (steps and lanes as integers).
+Json to_json(const Criterion& c) {
+  Json j{{"kind", c.kind}, {"paper", c.paper}};
+  const KindSpec* kind = criterion_kind(c.kind);
+  for (const auto& f : kind ? kind->fields : std::vector<FieldSpec>{}) {
+    const auto it = c.fields.find(f.key);
+    if (it == c.fields.end()) continue;
+    std::visit(
+        [&](const auto& v) {
+          if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>) {
+            if (f.type == FieldType::kInteger) j[f.key] = static_cast<std::int64_t>(v);
+            else j[f.key] = v;
+          } else {
+            j[f.key] = v;
+          }
+        },
+        it->second);
+  }
   return j;
 }
 
@@ -68,6 +90,12 @@ Json to_json(const Scenario& sc) {
   }
   j["vehicles"] = vehicles;
   j["overrides"] = sc.overrides;
+  // Only when there are some, so records of scenarios without criteria keep their bytes.
+  if (!sc.expect.empty()) {
+    Json expect = Json::array();
+    for (const auto& c : sc.expect) expect.push_back(to_json(c));
+    j["expect"] = expect;
+  }
   return j;
 }
 
@@ -251,7 +279,38 @@ struct Reader {
       sc.overrides.push_back(overrides[i].get<std::string>());
       if (has_control_character(sc.overrides.back())) fail(at(at(p, "overrides"), i), "must not contain control characters");
     }
+    // Records of scenarios without criteria have no "expect".
+    if (j.contains("expect")) {
+      const auto& expect = array(j, p, "expect");
+      for (std::size_t i = 0; i < expect.size(); ++i)
+        sc.expect.push_back(criterion(expect[i], at(at(p, "expect"), i), sc));
+    }
     return sc;
+  }
+
+  // A criterion as to_json writes it, held to the rules the scenario loader applies.
+  Criterion criterion(const Json& j, const std::string& pointer, const Scenario& sc) const {
+    Criterion c;
+    c.kind = string(j, pointer, "kind");
+    c.paper = string(j, pointer, "paper");
+    for (const auto& [key, v] : j.items()) {
+      if (key == "kind" || key == "paper") continue;
+      const auto vp = at(pointer, key);
+      if (v.is_boolean()) {
+        c.fields[key] = v.get<bool>();
+      } else if (v.is_number()) {
+        c.fields[key] = v.get<double>();
+      } else if (v.is_string()) {
+        c.fields[key] = v.get<std::string>();
+        if (has_control_character(v.get<std::string>())) fail(vp, "must not contain control characters");
+      } else if (v.is_array() && std::all_of(v.begin(), v.end(), [](const Json& e) { return e.is_string(); })) {
+        c.fields[key] = v.get<std::vector<std::string>>();
+      } else {
+        fail(vp, "expected a flag, a number, a string or a list of vehicle ids");
+      }
+    }
+    if (auto problem = criterion_problem(c, sc); !problem.empty()) fail(pointer, problem);
+    return c;
   }
 
   // Steps are 0, 1, 2, ... in order, each holding the scenario's vehicles in scenario

@@ -177,6 +177,67 @@ View parse_view(const toml::table& t, const std::string& file) {
   return v;
 }
 
+// [[expect]] N (kind): how messages name a criterion of the file.
+std::string criterion_name(std::size_t index, const std::string& kind) {
+  return kind.empty() ? fmt::format("[[expect]] {}", index + 1) : fmt::format("[[expect]] {} ({})", index + 1, kind);
+}
+
+struct CriterionInput {
+  Criterion criterion;
+  const toml::node* node = nullptr;
+};
+
+CriterionValue criterion_value(const FieldSpec& f, const toml::node& n, const std::string& file) {
+  switch (f.type) {
+    case FieldType::kFlag:
+      if (auto b = n.value_exact<bool>()) return *b;
+      fail_at(file, n, fmt::format("'{}' must be true or false", f.key));
+    case FieldType::kNumber: return require_number(n, file, f.key);
+    case FieldType::kInteger: {
+      const auto i = require_integer(n, file, f.key);
+      if (i < 0 || i > 1000000000) fail_at(file, n, fmt::format("'{}' must be an integer in 0..1e9, got {}", f.key, i));
+      return static_cast<double>(i);
+    }
+    case FieldType::kWord:
+    case FieldType::kId: return require_string(n, file, f.key);
+    case FieldType::kIds: {
+      const auto* arr = n.as_array();
+      if (!arr) fail_at(file, n, fmt::format("'{}' must be a list of vehicle ids, e.g. [\"M1\", \"M2\"]", f.key));
+      std::vector<std::string> ids;
+      for (const auto& e : *arr) ids.push_back(require_string(e, file, f.key));
+      return ids;
+    }
+  }
+  fail_at(file, n, fmt::format("'{}': unsupported field type", f.key));
+}
+
+// One [[expect]] table: its kind first, since the kind decides which keys it may have.
+// Whether the criterion fits the scenario is checked once the vehicles are placed.
+CriterionInput parse_criterion(const toml::table& t, const std::string& file, std::size_t index) {
+  CriterionInput in{{}, &t};
+  auto& c = in.criterion;
+  const toml::node* kind_node = t.get("kind");
+  if (!kind_node) fail_at(file, t, fmt::format("{} needs a 'kind'", criterion_name(index, "")));
+  c.kind = require_string(*kind_node, file, "kind");
+  const KindSpec* kind = criterion_kind(c.kind);
+  if (!kind) fail_at(file, *kind_node, fmt::format("{}: {}", criterion_name(index, ""), criterion_problem(c, {})));
+  for (const auto& [key, node] : t) {
+    if (key.str() == "kind") continue;
+    if (key.str() == "paper") {
+      c.paper = require_string(node, file, "paper");
+      continue;
+    }
+    const FieldSpec* f = criterion_field(*kind, key.str());
+    if (!f) {
+      fail_at(file, node,
+              fmt::format("unknown key '{}' in {} (its keys: {})", key.str(), criterion_name(index, c.kind),
+                          criterion_keys(*kind)));
+    }
+    c.fields[std::string(key.str())] = criterion_value(*f, node, file);
+  }
+  return in;
+}
+
 OrientedBox box_of(const VehicleSetup& v) {
   return {{v.initial.x, v.initial.y}, v.initial.heading, v.spec.length_m / 2, v.spec.width_m / 2};
 }
@@ -249,6 +310,7 @@ Scenario parse_scenario(const toml::table& root, const std::string& file, const 
   sc.planner = base.planner;
   bool has_name = false, has_duration = false, has_road = false, has_vehicles = false;
   std::vector<VehicleInput> inputs;
+  std::vector<CriterionInput> criteria;
   visit_keys(root, file, "the scenario",
              {
                  {"name",
@@ -296,6 +358,13 @@ Scenario parse_scenario(const toml::table& root, const std::string& file, const 
                     for (const auto& e : *arr) inputs.push_back(parse_vehicle(require_table(e, file, "vehicles"), file));
                     has_vehicles = true;
                   }},
+                 {"expect",
+                  [&](const toml::node& n) {
+                    const auto* arr = n.as_array();
+                    if (!arr) fail_at(file, n, "'expect' must be an array of tables ([[expect]])");
+                    for (const auto& e : *arr)
+                      criteria.push_back(parse_criterion(require_table(e, file, "expect"), file, criteria.size()));
+                  }},
              });
   if (!has_name) throw InputError(file, "missing 'name'");
   if (sc.name.empty()) throw InputError(file, "'name' must not be empty");
@@ -303,6 +372,12 @@ Scenario parse_scenario(const toml::table& root, const std::string& file, const 
   if (!has_road) throw InputError(file, "missing [road] table");
   if (!has_vehicles || inputs.empty()) throw InputError(file, "no vehicles: add at least one [[vehicles]] table");
   sc.vehicles = place_vehicles(inputs, sc.road, file);
+  for (std::size_t i = 0; i < criteria.size(); ++i) {
+    const auto& c = criteria[i].criterion;
+    if (auto problem = criterion_problem(c, sc); !problem.empty())
+      fail_at(file, *criteria[i].node, fmt::format("{}: {}", criterion_name(i, c.kind), problem));
+    sc.expect.push_back(c);
+  }
   if (sc.steps() < 1)
     throw InputError(file, fmt::format("duration_s {} is shorter than one step of {} s", sc.duration_s, sc.dt_s));
   check_work(sc, file, max_work);

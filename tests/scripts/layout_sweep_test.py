@@ -35,7 +35,7 @@ class LayoutSweep(unittest.TestCase):
         r = sweep("--x", "M3=4.5,0")
         self.assertEqual(r.returncode, 0, r.stderr)
         lines = r.stdout.splitlines()
-        self.assertEqual(lines[0], "M3=4.5: 4 of 4 checks pass")
+        self.assertEqual(lines[0], "M3=4.5: 11 of 11 checks pass")
         self.assertRegex(lines[1], r"^M3=0: not run: dvp: .*fig4_five_mevs.toml \[M3=0\]:.*overlap at t = 0$")
         self.assertEqual(lines[2], "1 of 2 layouts pass every check")
 

@@ -35,7 +35,7 @@ class TuneWeights(unittest.TestCase):
 
     def test_short_search_writes_a_weight_file_dvp_accepts(self):
         start = run_check(DVP, [FIG1])
-        self.assertEqual((start.passed, start.failed), (10, 0))  # Fig. 1 has ten checks, all holding
+        self.assertEqual((start.passed, start.failed), (16, 0))  # Fig. 1 declares 16 criteria, all holding
         with tempfile.TemporaryDirectory() as d:
             out = os.path.join(d, "best.toml")
             r = tune("--dvp", DVP, "--trials", "3", "--out", out, "--seed", "7", "--folder", os.path.join(d, "t"), FIG1)
@@ -44,7 +44,7 @@ class TuneWeights(unittest.TestCase):
             with open(out) as f:
                 self.assertIn("method random, seed 7, budget 3 training runs", f.read())
             found = run_check(DVP, [FIG1], out)
-            self.assertEqual((found.passed, found.failed), (10, 0), found.output)
+            self.assertEqual((found.passed, found.failed), (16, 0), found.output)
             self.assertTrue(os.path.exists(os.path.join(d, "t", "progress.csv")))  # --folder keeps dvp tune's files
 
     def test_bad_input_is_one_line_and_exit_2_with_nothing_written(self):

@@ -30,6 +30,8 @@ dvp_add_test(NAME dvp_sim_tests
     overrides_test.cpp
     record_json_test.cpp
     states_csv_test.cpp
+    criteria_test.cpp
+    criteria_load_test.cpp
     paper_behaviour_test.cpp
   LIBS dvp::sim nlohmann_json::nlohmann_json
   LABELS unit)

@@ -9,8 +9,9 @@
 // first collision, eq. 2, priced with the spec's fixed scoring weights, not the
 // candidate's, so a tuner cannot lower the score by cheapening collisions), plus
 // `collision_penalty` for each MEV that collided, plus the halting cost of eq. (7);
-// averaged over the scenarios. Optionally the paper checks of the use-cases in the set
-// (`dvp check`) add a penalty per failed check, or, as a constraint, `kInfeasible`.
+// averaged over the scenarios. Optionally the acceptance criteria the set's scenarios
+// declare ([[expect]], `dvp check`) add a penalty per failed criterion, or, as a
+// constraint, `kInfeasible`.
 #include <cstdint>
 #include <filesystem>
 #include <functional>

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "dvp/sim/criterion.hpp"
 #include "dvp/sim/limits.hpp"
 #include "dvp/sim/planner_settings.hpp"
 #include "dvp/sim/vehicle.hpp"
@@ -105,9 +106,17 @@ struct Scenario {
   std::optional<View> view;
   std::vector<VehicleSetup> vehicles;
   std::vector<std::string> overrides;  // the `--set PATH=VALUE`s applied, in order
+  // The acceptance criteria its [[expect]] tables declare, in file order (criteria.hpp
+  // measures them on a run).
+  std::vector<Criterion> expect;
   int steps() const;  // number of planning updates: round(duration_s / dt_s)
   friend bool operator==(const Scenario&, const Scenario&) = default;
 };
+
+// The problem with criterion `c` in scenario `sc` (an unknown kind or key, a field of
+// the wrong type, a vehicle or lane the scenario does not have, a missing field or
+// bound), or the empty string when it can be measured on the scenario's runs.
+std::string criterion_problem(const Criterion& c, const Scenario& sc);
 
 // What a weight file holds (scenarios/weights.toml, `--weights FILE`): the cost weights
 // and the optimiser's settings.
