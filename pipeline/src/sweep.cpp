@@ -25,6 +25,7 @@
 #include "dvp/pipeline/report.hpp"
 #include "dvp/reports/metrics.hpp"
 #include "dvp/sim/collision_class.hpp"
+#include "dvp/sim/criteria.hpp"
 #include "dvp/sim/simulator.hpp"
 
 namespace dvp::pipeline {
@@ -79,7 +80,10 @@ nlohmann::json row_json(const SweepRow& r, const std::vector<std::string>& overr
           {"other_mev_collisions", r.other_mev_collisions},
           {"max_plan_flips", r.max_plan_flips},
           {"mevs_passed", r.mevs_passed},
-          {"lost_messages", r.lost_messages}};
+          {"lost_messages", r.lost_messages},
+          {"criteria_passed", r.criteria_passed},
+          {"criteria_failed", r.criteria_failed},
+          {"stranded_mevs", r.stranded_mevs}};
 }
 
 SweepRow row_from_json(const nlohmann::json& j) {
@@ -104,6 +108,9 @@ SweepRow row_from_json(const nlohmann::json& j) {
   r.max_plan_flips = j.at("max_plan_flips").get<int>();
   r.mevs_passed = j.at("mevs_passed").get<int>();
   r.lost_messages = j.at("lost_messages").get<long>();
+  r.criteria_passed = j.at("criteria_passed").get<int>();
+  r.criteria_failed = j.at("criteria_failed").get<int>();
+  r.stranded_mevs = j.at("stranded_mevs").get<int>();
   return r;
 }
 
@@ -199,6 +206,8 @@ SweepRow row_of(const PlannedRun& run, const sim::RunRecord& record, double wall
   r.max_plan_flips = m.max_plan_flips;
   r.mevs_passed = m.mevs_passed;
   r.lost_messages = m.lost_messages;
+  for (const auto& c : sim::evaluate_criteria(record)) ++(c.pass ? r.criteria_passed : r.criteria_failed);
+  r.stranded_mevs = static_cast<int>(sim::stranded_mevs(record).size());
   r.wall_s = wall_s;
   return r;
 }

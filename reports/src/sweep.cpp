@@ -46,6 +46,9 @@ SweepSummary summarize_sweep(const std::string& name, const std::vector<std::str
       vs.avoidable_collisions += r.avoidable_collisions;
       vs.mev_mev_collisions += r.mev_mev_collisions;
       vs.other_mev_collisions += r.other_mev_collisions;
+      vs.criteria_passed += r.criteria_passed;
+      vs.criteria_failed += r.criteria_failed;
+      vs.stranded_mevs += r.stranded_mevs;
       halting.push_back(r.halting_cost);
     }
     if (vs.runs > 0) {
@@ -116,12 +119,13 @@ std::string more_in_csv(std::size_t rows) {
 std::string sweep_csv(const std::vector<SweepRow>& rows) {
   std::string out = std::string(kSweepCsvHeader) + "\n";
   for (const auto& r : rows) {
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(r.scenario),
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(r.scenario),
                        csv_field(r.variant), r.mevs, r.hdvs, r.collisions, r.mev_collisions, num(r.collision_cost),
                        num(r.halting_cost), num(r.score), num(r.min_gap_m),
                        r.mean_speed_kept ? num(*r.mean_speed_kept) : std::string(), r.lane_changes,
                        r.avoidable_collisions, r.mev_mev_collisions, r.other_mev_collisions, r.max_plan_flips,
-                       r.mevs_passed, r.lost_messages, num(r.wall_s));
+                       r.mevs_passed, r.lost_messages, r.criteria_passed, r.criteria_failed, r.stranded_mevs,
+                       num(r.wall_s));
   }
   return out;
 }
@@ -134,12 +138,13 @@ std::string sweep_summary_json(const SweepSummary& s) {
         "{}\n    {{\"variant\": {}, \"runs\": {}, \"mev_collision_runs\": {}, \"collision_rate\": {}, "
         "\"collision_rate_95\": [{}, {}], \"halting_cost_mean\": {}, \"halting_cost_median\": {}, "
         "\"avoidable_runs\": {}, \"avoidable_rate_95\": [{}, {}], \"collisions_by_class\": "
-        "{{\"avoidable_by_braking\": {}, \"mev_mev\": {}, \"other\": {}}}}}",
+        "{{\"avoidable_by_braking\": {}, \"mev_mev\": {}, \"other\": {}}}, \"criteria_passed\": {}, "
+        "\"criteria_failed\": {}, \"stranded_mevs\": {}}}",
         i ? "," : "", json_string(v.variant), v.runs, v.mev_collision_runs, json_number(v.collision_rate),
         json_number(v.collision_interval.low), json_number(v.collision_interval.high),
         json_number(v.halting_cost_mean), json_number(v.halting_cost_median), v.avoidable_runs,
         json_number(v.avoidable_interval.low), json_number(v.avoidable_interval.high), v.avoidable_collisions,
-        v.mev_mev_collisions, v.other_mev_collisions);
+        v.mev_mev_collisions, v.other_mev_collisions, v.criteria_passed, v.criteria_failed, v.stranded_mevs);
   }
   out += s.variants.empty() ? "],\n  \"pairs\": [" : "\n  ],\n  \"pairs\": [";
   for (std::size_t i = 0; i < s.pairs.size(); ++i) {
@@ -276,6 +281,17 @@ std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows,
     out += fmt::format("<tr><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
                        "</tr>\n",
                        html_escape(v.variant), v.avoidable_collisions, v.mev_mev_collisions, v.other_mev_collisions);
+  }
+  out += "</table>\n";
+  // The scenarios' own [[expect]] criteria and the stranded MEVs (sim/criteria.hpp).
+  out += "<h2>Acceptance criteria</h2>\n<p class=\"meta\">The criteria the scenario files declare "
+         "([[expect]]; generated scenarios declare none), summed over the runs, and the MEVs stranded: "
+         "below 0.1 m/s for 5 s with room to move on.</p>\n"
+         "<table>\n<tr><th>variant</th><th>criteria passed</th><th>criteria failed</th><th>stranded MEVs</th></tr>\n";
+  for (const auto& v : s.variants) {
+    out += fmt::format("<tr><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
+                       "</tr>\n",
+                       html_escape(v.variant), v.criteria_passed, v.criteria_failed, v.stranded_mevs);
   }
   out += "</table>\n";
   if (!s.pairs.empty()) {

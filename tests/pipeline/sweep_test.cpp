@@ -161,8 +161,12 @@ TEST(SweepSummary, NamesAreQuotedInCsvAndEscapedInHtml) {
   r.max_plan_flips = 4;
   r.mevs_passed = 5;
   r.lost_messages = 7;
+  r.criteria_passed = 8;
+  r.criteria_failed = 9;
+  r.stranded_mevs = 1;
   const std::string csv = dvp::reports::sweep_csv({r});
-  EXPECT_EQ(csv.substr(csv.find('\n') + 1), "s,\"a,\"\"b\"\"<script>\",0,0,0,6,0,0,0,1.5,0.25,0,1,2,3,4,5,7,0.5\n");
+  EXPECT_EQ(csv.substr(csv.find('\n') + 1),
+            "s,\"a,\"\"b\"\"<script>\",0,0,0,6,0,0,0,1.5,0.25,0,1,2,3,4,5,7,8,9,1,0.5\n");
   const auto s = dvp::reports::summarize_sweep("x<y", {r.variant}, {r});
   const std::string page = dvp::reports::sweep_page(s, {r});
   EXPECT_EQ(page.find("<script>"), std::string::npos);
@@ -210,4 +214,29 @@ TEST(SweepSummary, AvoidableCollisionsAreCountedAndListed) {
   const std::string json = dvp::reports::sweep_summary_json(s);
   EXPECT_NE(json.find("\"collisions_by_class\": {\"avoidable_by_braking\": 3, \"mev_mev\": 1, \"other\": 1}"),
             std::string::npos);
+}
+
+// The acceptance criteria and stranded MEVs of each run are summed per variant.
+TEST(SweepSummary, CriteriaAndStrandedMevsAreSummedPerVariant) {
+  std::vector<dvp::reports::SweepRow> rows(3);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    rows[i].index = i;
+    rows[i].scenario = "s" + std::to_string(i);
+    rows[i].variant = i < 2 ? "dvp" : "nc";
+    rows[i].criteria_passed = 3;
+    rows[i].criteria_failed = static_cast<int>(i);
+    rows[i].stranded_mevs = i == 1 ? 2 : 0;
+  }
+  const auto s = dvp::reports::summarize_sweep("x", {"dvp", "nc"}, rows);
+  ASSERT_EQ(s.variants.size(), 2u);
+  EXPECT_EQ(s.variants[0].criteria_passed, 6);
+  EXPECT_EQ(s.variants[0].criteria_failed, 1);
+  EXPECT_EQ(s.variants[0].stranded_mevs, 2);
+  EXPECT_EQ(s.variants[1].criteria_failed, 2);
+  EXPECT_NE(dvp::reports::sweep_page(s, rows).find("<tr><td>dvp</td><td class=\"num\">6</td><td class=\"num\">1</td>"
+                                                   "<td class=\"num\">2</td></tr>"),
+            std::string::npos);
+  EXPECT_NE(dvp::reports::sweep_summary_json(s).find("\"criteria_passed\": 6, \"criteria_failed\": 1, \"stranded_mevs\": 2}"),
+            std::string::npos)
+      << dvp::reports::sweep_summary_json(s);
 }

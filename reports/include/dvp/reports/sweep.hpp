@@ -33,6 +33,11 @@ struct SweepRow {
   int max_plan_flips = 0;
   int mevs_passed = 0;
   long lost_messages = 0;
+  // The scenario's acceptance criteria ([[expect]]; none for generated scenarios) that
+  // held and that failed on this run, and its stranded MEVs (sim/criteria.hpp).
+  int criteria_passed = 0;
+  int criteria_failed = 0;
+  int stranded_mevs = 0;
   double wall_s = 0.0;
   bool mev_collided() const { return mev_collisions > 0; }
   friend bool operator==(const SweepRow&, const SweepRow&) = default;
@@ -57,6 +62,7 @@ struct VariantSummary {
   std::size_t avoidable_runs = 0;      // runs with a collision braking straight would have avoided
   Interval avoidable_interval;         // Wilson, 95 %, of avoidable_runs / runs
   int avoidable_collisions = 0, mev_mev_collisions = 0, other_mev_collisions = 0;  // summed over runs
+  int criteria_passed = 0, criteria_failed = 0, stranded_mevs = 0;                 // summed over runs
   double halting_cost_mean = 0.0;
   double halting_cost_median = 0.0;
 };
@@ -85,7 +91,7 @@ SweepSummary summarize_sweep(const std::string& name, const std::vector<std::str
 inline constexpr const char* kSweepCsvHeader =
     "scenario,variant,mevs,hdvs,collisions,mev_collisions,collision_cost,halting_cost,score,min_gap_m,"
     "mean_speed_kept,lane_changes,avoidable_collisions,mev_mev_collisions,other_mev_collisions,max_plan_flips,"
-    "mevs_passed,lost_messages,wall_s";
+    "mevs_passed,lost_messages,criteria_passed,criteria_failed,stranded_mevs,wall_s";
 
 // Header and one line per row, in the order given; numbers shortest round-trip.
 std::string sweep_csv(const std::vector<SweepRow>& rows);
