@@ -14,7 +14,7 @@
 // worst, the worst five states, the share within 5 %) beside the median time per update;
 // --json FILE writes the same numbers and every state's costs.
 //   build/bench/dvp_bench_optimality [--states N] [--random N] [--seed S] [--threads T]
-//                                    [--repeat R] [--json FILE]
+//                                    [--repeat R] [--json FILE] [--weights FILE]
 #include <fmt/core.h>
 #include <sched.h>
 #include <sys/utsname.h>
@@ -35,6 +35,7 @@
 #include <thread>
 #include <vector>
 
+#include "dvp/base/whole_file.hpp"
 #include "dvp/pipeline/generate.hpp"  // kTrivialScore only (a header constant: nothing linked)
 #include "dvp/sim/generate.hpp"
 #include "dvp/sim/scenario.hpp"
@@ -49,14 +50,17 @@ using dvp::bench::PlanMode;
 using Clock = std::chrono::steady_clock;
 
 constexpr const char* kUsage =
-    "usage: {} [--states N] [--random N] [--seed S] [--threads T] [--repeat R] [--json FILE]\n";
+    "usage: {} [--states N] [--random N] [--seed S] [--threads T] [--repeat R] [--json FILE]\n"
+    "       [--weights FILE]\n";
 constexpr const char* kOptions =
     "  --states N   planning states to sample, at least (default 240)\n"
     "  --random N   uniform control sequences per state and mode (default 100000)\n"
     "  --seed S     generated scenarios' seed and the draws' key (default 1)\n"
     "  --threads T  reference searches in parallel (default: the cores this process may use)\n"
     "  --repeat R   timed plan_update runs per state, the median kept (default 3)\n"
-    "  --json FILE  also write the figures and every state's costs as JSON\n";
+    "  --json FILE  also write the figures and every state's costs as JSON\n"
+    "  --weights F  weights and [planner] settings over the shipped ones (a weights.toml-style file),\n"
+    "               under each use-case's own tables, e.g. to compare planner settings\n";
 
 // Draws' purposes (splitmix.hpp keys).
 constexpr std::uint64_t kRandomDraw = 1;
@@ -181,6 +185,7 @@ int main(int argc, char** argv) {
   const std::vector<int> cpus = allowed_cpus();
   int threads = std::max<int>(1, static_cast<int>(cpus.size()));
   std::string json_file;
+  dvp::sim::Parameters parameters;
   std::string command = argv[0];
   for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
   for (int i = 1; i < argc; ++i) {
@@ -213,6 +218,14 @@ int main(int argc, char** argv) {
       if (ok) repeat = static_cast<int>(*v);
     } else if (a == "--json" && valued) {
       json_file = argv[++i];
+    } else if (a == "--weights" && valued) {
+      const std::string file = argv[++i];
+      try {
+        parameters = dvp::sim::parse_parameters(dvp::read_whole_file(file, "weights"), file, parameters);
+      } catch (const std::exception& e) {
+        fmt::print(stderr, "{}: {}\n", argv[0], e.what());
+        return 2;
+      }
     } else {
       ok = false;
     }
@@ -244,7 +257,9 @@ int main(int argc, char** argv) {
   std::sort(files.begin(), files.end());
   long use_case_updates = 0;
   for (const auto& f : files) {
-    sources.push_back(source_of(f.stem().string(), false, load_scenario(f), threads));
+    dvp::sim::LoadOptions load;
+    load.base = parameters;
+    sources.push_back(source_of(f.stem().string(), false, load_scenario(f, load), threads));
     use_case_updates += sources.back().updates;
   }
   long generated_updates = 0;
@@ -255,6 +270,8 @@ int main(int argc, char** argv) {
        (generated_updates < use_case_updates || generated_runs < kMinGenerated);
        ++index) {
     GeneratedScenario g = generate_scenario(seed, index);
+    g.scenario.weights = parameters.weights;
+    g.scenario.planner = parameters.planner;
     ++tried;
     Source s = source_of(generated_name(seed, index), true, std::move(g.scenario), threads);
     if (s.score < dvp::pipeline::kTrivialScore) {

@@ -70,19 +70,7 @@ const char* to_string(Origin o) {
 
 cost::CostContext context_for(const sim::PlanInput& in, const sim::PlannerSettings& settings,
                               PlanMode mode) {
-  // As plan_update builds it (planner.cpp).
-  cost::CostContext context{in.state,      in.phase_s, in.spec.length_m, in.spec.width_m,
-                            in.prediction, in.road,    in.weights,       in.planned_opponents};
-  context.stickiness = settings.stickiness;
-  context.previous = in.previous_planned;
-  context.cells = in.cells;
-  context.first = in.first_planned;
-  if (mode == PlanMode::kDesired) {
-    context.opponents = in.desired_opponents;
-    context.previous = in.previous_desired;
-    context.first = in.first_desired;
-  }
-  return context;
+  return sim::planning_context(in, settings, mode == PlanMode::kDesired);
 }
 
 ControlRange control_range(const cost::CostContext& context, std::span<const double> cover_jerk,

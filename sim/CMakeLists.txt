@@ -48,6 +48,8 @@ add_library(dvp_sim STATIC
   src/cost/jerk.cpp
   src/cost/forward_accel.cpp
   src/cost/progress.cpp
+  src/cost/speed_deficit.cpp
+  src/starts.cpp
   src/cost/lane_keeping.cpp
   src/cost/road_keeping.cpp
   src/cost/stickiness.cpp

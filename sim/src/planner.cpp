@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "safe_default.hpp"
+#include "starts.hpp"
 #include "splitmix.hpp"
 
 namespace dvp::sim {
@@ -80,6 +81,20 @@ Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, 
     ++evaluations;
     if (summed(context, scratch.brake, scratch) < best.cost) twiddle_from(scratch.brake, +1.0);
   }
+  // An extension of II.B (starts.hpp): the warm start holds Twiddle in its basin, so a
+  // third run starts from the cheapest whole manoeuvre the road allows, when that is
+  // cheaper than what the two runs found.
+  if (settings.manoeuvre_starts) {
+    manoeuvre_starts(context, scratch.points, scratch.starts);
+    std::size_t cheapest = 0;
+    double least = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < scratch.starts.size; ++k) {
+      ++evaluations;
+      const double c = summed(context, scratch.starts.blocks[k], scratch);
+      if (c < least) least = c, cheapest = k;
+    }
+    if (least < best.cost) twiddle_from(scratch.starts.blocks[cheapest], scratch.starts.steer[cheapest]);
+  }
   return best;
 }
 
@@ -95,22 +110,24 @@ void add_noise(std::span<const Controls> start, const PlannerSettings& settings,
   }
 }
 
-void brake_straight(const cost::CostContext& context, double decel, std::vector<Controls>& out) {
-  const Prediction& p = context.prediction;
-  out.assign(static_cast<std::size_t>(p.blocks_touched(context.phase_s)), Controls{});
-  int in_first = 0;
-  while (in_first < p.points && p.block_of(context.phase_s, in_first) == 0) ++in_first;
-  const double t = in_first * p.dt_s;
-  out[0] = {(-decel - context.start.accel) / t, -context.start.yaw_rate / t};
-}
-
-PlanResult plan_update(const PlanInput& in, const PlannerSettings& settings, PlannerScratch& scratch) {
+cost::CostContext planning_context(const PlanInput& in, const PlannerSettings& settings, bool desired) {
   cost::CostContext context{in.state,   in.phase_s, in.spec.length_m,     in.spec.width_m,
                             in.prediction, in.road,  in.weights,          in.planned_opponents};
+  context.cruise_mps = in.cruise_mps;
   context.stickiness = settings.stickiness;
   context.previous = in.previous_planned;
   context.cells = in.cells;
   context.first = in.first_planned;
+  if (desired) {
+    context.opponents = in.desired_opponents;
+    context.previous = in.previous_desired;
+    context.first = in.first_desired;
+  }
+  return context;
+}
+
+PlanResult plan_update(const PlanInput& in, const PlannerSettings& settings, PlannerScratch& scratch) {
+  cost::CostContext context = planning_context(in, settings, false);
   // The two modes' noise differs (the key's last fold), so neither copies the other's.
   const std::uint64_t planned_key = mix64(in.noise_key + 1), desired_key = mix64(in.noise_key + 2);
   PlanResult r;
@@ -124,9 +141,7 @@ PlanResult plan_update(const PlanInput& in, const PlannerSettings& settings, Pla
     r.desired = r.planned;
     return r;
   }
-  context.opponents = in.desired_opponents;
-  context.previous = in.previous_desired;
-  context.first = in.first_desired;
+  context = planning_context(in, settings, true);
   r.desired = optimise(context, in.warm_desired, in.warm_planned, settings, desired_key, scratch, r.evaluations);
   r.importance = cost::importance(r.desired.cost, r.planned.cost);
   return r;

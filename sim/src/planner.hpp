@@ -10,6 +10,7 @@
 #include "cost/total.hpp"
 #include "cost_memo.hpp"
 #include "dvp/sim/planner_settings.hpp"
+#include "starts.hpp"
 #include "twiddle.hpp"
 
 namespace dvp::sim {
@@ -31,6 +32,7 @@ struct PlanInput {
   // IV.A non-cooperative MEV: one optimisation; its desired trajectory is its planned one
   // (importance 0: it asks nobody to make way).
   bool desired_is_planned = false;
+  double cruise_mps = 0.0;  // its speed at the start of the run (cost::CostContext::cruise_mps)
   // Issue 17's remedies (IV.C.2), used only when their settings are on: this vehicle's
   // own previous planned and desired trajectories on this plan's time grid (stickiness;
   // none at step 0), and the key of this update's noise draws (the scenario's seed, the
@@ -65,9 +67,15 @@ struct PlannerScratch {
   std::vector<double> x, steps;  // Twiddle's variables (II.B), in optimiser units
   std::vector<Controls> brake;   // brake_straight's start
   std::vector<Controls> noisy;   // the noised start (issue 17)
+  Starts starts;                 // manoeuvre_starts
+  std::vector<TrajectoryPoint> points;  // manoeuvre_starts' predictions
   std::vector<TrajectoryPoint> checked, tail;  // the trajectories apply_safe_default checks
   std::vector<Controls> brake_tail;            // and the braking after a plan's first points
 };
+
+// The cost context of one mode's optimisation of `input` (the desired one's opponents and
+// previous trajectory when `desired`).
+cost::CostContext planning_context(const PlanInput& input, const PlannerSettings& settings, bool desired);
 
 PlanResult plan_update(const PlanInput& input, const PlannerSettings& settings, PlannerScratch& scratch);
 
@@ -83,10 +91,5 @@ Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, 
 void add_noise(std::span<const Controls> start, const PlannerSettings& settings, std::uint64_t key,
                std::vector<Controls>& out);
 
-
-// Braking straight from `context.start` (issue 16): the control blocks that reach
-// `decel` m/s^2 and a zero yaw rate by the end of the current control period and then
-// hold both (the kinematics stop at standstill).
-void brake_straight(const cost::CostContext& context, double decel, std::vector<Controls>& out);
 
 }  // namespace dvp::sim

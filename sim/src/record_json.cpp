@@ -37,6 +37,7 @@ Json spec_fields(const VehicleSpec& v) {
 // Keys in the kind's field order, each as its type writes it (steps and lanes as integers).
 Json to_json(const Criterion& c) {
   Json j{{"kind", c.kind}, {"paper", c.paper}};
+  if (!c.open.empty()) j["open"] = c.open;
   const KindSpec* kind = criterion_kind(c.kind);
   for (const auto& f : kind ? kind->fields : std::vector<FieldSpec>{}) {
     const auto it = c.fields.find(f.key);
@@ -57,7 +58,9 @@ Json to_json(const Criterion& c) {
 
 Json to_json(const Scenario& sc) {
   Json weights = Json::object();
-  for_each_weight(sc.weights, [&](std::string_view k, double v) { weights[std::string(k)] = v; });
+  for_each_weight(sc.weights, [&](std::string_view k, double v) {
+    if (!weight_recorded_only_when_on(k) || v != 0) weights[std::string(k)] = v;
+  });
   Json planner = Json::object();
   for_each_planner_setting(sc.planner, [&](std::string_view k, auto v) {
     if (!recorded_only_when_on(k) || v != 0) planner[std::string(k)] = v;
@@ -245,7 +248,8 @@ struct Reader {
     sc.prediction.decimation = integer(pred, at(p, "prediction"), "decimation", lim::kDecimation);
     const auto& w = field(j, p, "weights");
     for_each_weight(sc.weights, [&](std::string_view k, double& v) {
-      v = number(w, at(p, "weights"), std::string(k).c_str(), lim::weight_range(k));
+      if (weight_recorded_only_when_on(k) && !w.contains(std::string(k))) v = 0.0;
+      else v = number(w, at(p, "weights"), std::string(k).c_str(), lim::weight_range(k));
     });
     const auto& pl = field(j, p, "planner");
     for_each_planner_setting(sc.planner, [&](std::string_view k, auto& v) {
@@ -293,8 +297,9 @@ struct Reader {
     Criterion c;
     c.kind = string(j, pointer, "kind");
     c.paper = string(j, pointer, "paper");
+    if (j.contains("open")) c.open = string(j, pointer, "open");
     for (const auto& [key, v] : j.items()) {
-      if (key == "kind" || key == "paper") continue;
+      if (key == "kind" || key == "paper" || key == "open") continue;
       const auto vp = at(pointer, key);
       if (v.is_boolean()) {
         c.fields[key] = v.get<bool>();

@@ -245,6 +245,7 @@ PlanInput Simulation::plan_input(std::size_t m, int worker) {
   PlanInput in{a.spec,           a.state,          phase_s_,         sc_.prediction,
                sc_.road,         sc_.weights,      w.planned_opp,    w.desired_opp,
                warm_planned_[m], warm_desired_[m], !a.spec.cooperating()};
+  in.cruise_mps = sc_.vehicles[mev_index_[m]].initial.speed;
   if (sc_.planner.stickiness > 0.0 && !sensed_.empty()) {
     in.previous_planned = &own_planned_track_[m];
     in.previous_desired = &own_desired_track_[m];

@@ -34,6 +34,7 @@ Range planner_range(std::string_view key) {
   if (key == "shrink") return {0.01, 0.99};
   if (key == "brake_start_decel") return {0.0, 20.0};  // m/s^2, 0 = off
   if (key == "safe_default_decel") return {0.0, 20.0}; // m/s^2, 0 = off
+  if (key == "manoeuvre_starts") return {0, 1};        // off or on
   if (key == "safe_default_ahead") return {0, 200};    // prediction points, at most kPredictionPoints
   if (key == "noise") return {0.0, 10.0};              // optimiser units
   if (key == "stickiness") return kWeight;

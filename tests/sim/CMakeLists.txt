@@ -12,6 +12,9 @@ dvp_add_test(NAME dvp_sim_tests
     cost_jerk_test.cpp
     cost_forward_accel_test.cpp
     cost_progress_test.cpp
+    cost_speed_deficit_test.cpp
+    starts_test.cpp
+    planner_starts_test.cpp
     cost_lane_keeping_test.cpp
     cost_road_keeping_test.cpp
     cost_stickiness_test.cpp

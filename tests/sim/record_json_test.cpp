@@ -58,6 +58,8 @@ TEST(RecordJson, HoldsEveryResultChangingSetting) {
   sc.planner.noise = 0.05;
   sc.planner.safe_default_decel = 7.5;  // issue 16's, written only when on
   sc.planner.safe_default_ahead = 2;
+  sc.planner.manoeuvre_starts = 1;  // the extensions, written only when on
+  sc.weights.speed_deficit = 0.01;
   const RunRecord run = simulate(sc, {1});
   const RunRecord back = parse_run(to_json_text(run), "run.json");
   EXPECT_EQ(back.scenario, sc);
@@ -97,6 +99,22 @@ TEST(RecordJson, SafeDefaultIsWrittenOnlyWhenOn) {
   EXPECT_EQ(parse_run(to_json_text(on), "run.json"), on);
   j["scenario"]["planner"]["safe_default_decel"] = 21.0;
   EXPECT_NE(error_of(j.dump()).find("safe_default_decel"), std::string::npos) << error_of(j.dump());
+}
+
+// The planner extensions likewise: absent, off; present, checked.
+TEST(RecordJson, ExtensionsAreWrittenOnlyWhenOn) {
+  const auto text = to_json_text(small_run());
+  EXPECT_EQ(text.find("speed_deficit"), std::string::npos);
+  EXPECT_EQ(text.find("manoeuvre_starts"), std::string::npos);
+  auto j = nlohmann::json::parse(text);
+  j["scenario"]["weights"]["speed_deficit"] = 0.02;
+  j["scenario"]["planner"]["manoeuvre_starts"] = 1;
+  const RunRecord on = parse_run(j.dump(), "run.json");
+  EXPECT_EQ(on.scenario.weights.speed_deficit, 0.02);
+  EXPECT_EQ(on.scenario.planner.manoeuvre_starts, 1);
+  EXPECT_EQ(parse_run(to_json_text(on), "run.json"), on);
+  j["scenario"]["planner"]["manoeuvre_starts"] = 2;
+  EXPECT_NE(error_of(j.dump()).find("manoeuvre_starts"), std::string::npos) << error_of(j.dump());
 }
 
 TEST(RecordJson, WritesAtomicallyAndReadsBack) {

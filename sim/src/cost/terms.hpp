@@ -67,6 +67,7 @@ double importance(double desired_cost, double planned_cost);
 struct OwnSums {
   double long_jerk = 0.0, forward_accel = 0.0, lat_jerk = 0.0;
   double progress_prev_vx = 0.0, progress_lost = 0.0;  // III.F: the x-velocity before the next point
+  double speed_deficit = 0.0;
   double lane_keeping = 0.0, road_keeping = 0.0;
   double stickiness = 0.0;
   int violations = 0;
@@ -90,6 +91,12 @@ inline void add_progress(OwnSums& s, const TrajectoryPoint& p) {
   const double vx = p.state.speed * p.cos_h;
   s.progress_lost += std::max(0.0, s.progress_prev_vx - vx);
   s.progress_prev_vx = vx;
+}
+// III.F extended to the speed lost rather than its rate (speed_deficit.cpp): `cruise` is
+// the speed the vehicle keeps when nothing is in its way.
+inline void add_speed_deficit(OwnSums& s, const TrajectoryPoint& p, double cruise) {
+  const double d = std::max(0.0, cruise - p.state.speed * p.cos_h);
+  s.speed_deficit += d * d;
 }
 // III.G's lanes as Road::lane_at and lane_centre_m give them, without a division per
 // point (issue 14): lane_at does not fall as y grows, so a point is in lane
@@ -138,6 +145,9 @@ double lat_jerk(std::span<const TrajectoryPoint> own, double weight);
 // III.F: weight * sum max(0, -(vx_i - vx_{i-1}) / dt), deceleration along +x only;
 // `start_vx` is the x-velocity before the first point.
 double progress(std::span<const TrajectoryPoint> own, double start_vx, double dt_s, double weight);
+// III.F extended: weight * sum max(0, cruise - vx)^2, how far the x-velocity falls short
+// of the vehicle's cruise speed at each point ((m/s)^2).
+double speed_deficit(std::span<const TrajectoryPoint> own, double cruise_mps, double weight);
 // III.G: weight * sum (y - nearest lane centre)^2; no lane is preferred.
 double lane_keeping(std::span<const TrajectoryPoint> own, const Road& road, double weight);
 // III.H: weight * sum e^2 with e how far y is beyond [y_min + w/2, y_max - w/2]

@@ -185,6 +185,7 @@ double total(const CostContext& c, std::span<const Controls> blocks, CostScratch
     add_forward_accel(o, p);
     add_lat_jerk(o, p);
     add_progress(o, p);
+    add_speed_deficit(o, p, c.cruise_mps);
     add_lane_keeping(o, p, s.lanes);
     add_road_keeping(o, p, road_lo, road_hi);
     add_violation(o, p, limits);
@@ -193,7 +194,8 @@ double total(const CostContext& c, std::span<const Controls> blocks, CostScratch
   }
   // Term by term in the order and with the expressions of terms.hpp's functions.
   double sum = w.long_jerk * o.long_jerk + w.forward_accel * o.forward_accel + w.lat_jerk * o.lat_jerk +
-               w.progress * o.progress_lost / c.prediction.dt_s + w.lane_keeping * o.lane_keeping +
+               w.progress * o.progress_lost / c.prediction.dt_s + w.speed_deficit * o.speed_deficit +
+               w.lane_keeping * o.lane_keeping +
                w.road_keeping * o.road_keeping + w.constraint_violation * o.violations;
   // Off (the paper's cost), nothing is added, so the sum keeps its bits.
   if (previous) sum += c.stickiness * o.stickiness;

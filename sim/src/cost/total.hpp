@@ -32,6 +32,9 @@ struct CostContext {
   Road road;
   Weights weights;
   std::span<const Opponent> opponents;
+  // III.F extended (speed_deficit.cpp): the speed this vehicle keeps when its way is
+  // free, its speed at the start of the run (eq. (7)'s v_initial).
+  double cruise_mps = 0.0;
   // Issue 17's stickiness: the vehicle's own previous trajectory of this mode on this
   // plan's time grid (none at step 0), and its weight.
   const Track* previous = nullptr;

@@ -22,6 +22,10 @@ struct PlannerSettings {
   // deceleration it reaches by the end of the current control period, m/s^2; 0 = off
   // (the paper's two runs only).
   double brake_start_decel = 0.0;
+  // A third Twiddle run from the cheapest whole manoeuvre (braking straight, braking into
+  // each adjacent lane; sim/src/starts.hpp), when it is cheaper than the two runs' result:
+  // an extension of II.B; 0 = off (the paper's two runs only).
+  int manoeuvre_starts = 0;
   // The safe default (II.A, Fig. 3: "the default behaviour is the safe behaviour, should
   // cooperation fail"), as a check on the executed plan (an extension, issue 16): when the
   // planned trajectory runs into an HDV's forecast or another MEV's broadcast planned
@@ -58,6 +62,7 @@ void for_each_planner_setting(P& p, F&& f) {
   f("shrink", p.shrink);
   f("max_evaluations", p.max_evaluations);
   f("brake_start_decel", p.brake_start_decel);
+  f("manoeuvre_starts", p.manoeuvre_starts);
   f("safe_default_decel", p.safe_default_decel);
   f("safe_default_ahead", p.safe_default_ahead);
   f("noise", p.noise);
@@ -69,7 +74,7 @@ void for_each_planner_setting(P& p, F&& f) {
 // only when on, and read as off when absent, so the records of runs without them keep
 // their bytes.
 inline bool recorded_only_when_on(std::string_view key) {
-  return key == "safe_default_decel" || key == "safe_default_ahead";
+  return key == "safe_default_decel" || key == "safe_default_ahead" || key == "manoeuvre_starts";
 }
 
 }  // namespace dvp::sim

@@ -26,6 +26,7 @@ struct Weights {
   double forward_accel = 0.0;
   double lat_jerk = 0.0;
   double progress = 0.0;
+  double speed_deficit = 0.0;  // III.F carried over to the loss of speed itself (speed_deficit.cpp)
   double lane_keeping = 0.0;
   double road_keeping = 0.0;
   // III.I
@@ -58,6 +59,7 @@ void for_each_weight(W& w, F&& f) {
   f("forward_accel", w.forward_accel);
   f("lat_jerk", w.lat_jerk);
   f("progress", w.progress);
+  f("speed_deficit", w.speed_deficit);
   f("lane_keeping", w.lane_keeping);
   f("road_keeping", w.road_keeping);
   f("constraint_violation", w.constraint_violation);
@@ -67,5 +69,10 @@ void for_each_weight(W& w, F&& f) {
   f("max_yaw_rate", w.max_yaw_rate);
   f("halting", w.halting);
 }
+
+// Weights added after run records froze their weights block: written into run.json only
+// when on, and read as off when absent, so the records of runs without them keep their
+// bytes.
+inline bool weight_recorded_only_when_on(std::string_view key) { return key == "speed_deficit"; }
 
 }  // namespace dvp::sim
