@@ -21,10 +21,14 @@ namespace {
 // "  pass <description> measured 1.234  (detail) -- paper": scripts/dvp_check.py reads
 // the status word, the description and the measured value.
 std::string criterion_line(const sim::CriterionResult& r) {
-  std::string line = fmt::format("  {} {:<66} measured {:.3f}", r.pass ? "pass" : "FAIL",
-                                 escape_control(r.description), r.measured);
+  // An open criterion (a known deviation) reads "open" while it fails as expected and
+  // "FIXED" once it holds, which fails the check until its `open` note is removed.
+  const char* status = r.open.empty() ? (r.pass ? "pass" : "FAIL") : (r.pass ? "FIXED" : "open");
+  std::string line =
+      fmt::format("  {} {:<66} measured {:.3f}", status, escape_control(r.description), r.measured);
   if (!r.detail.empty()) line += fmt::format("  ({})", escape_control(r.detail));
   if (!r.paper.empty()) line += fmt::format("  -- {}", escape_control(r.paper));
+  if (!r.open.empty()) line += fmt::format("  [open: {}]", escape_control(r.open));
   return line;
 }
 
@@ -46,7 +50,7 @@ void add_options(CLI::App* cmd) {
     std::vector<sim::Scenario> scenarios;
     for (const auto& f : files) scenarios.push_back(sim::load_scenario(f, load));
     // A file without criteria counts as one failure: it cannot pass acceptance.
-    int failed = 0, total = 0, empty = 0;
+    int failed = 0, total = 0, empty = 0, open = 0;
     for (std::size_t i = 0; i < files.size(); ++i) {
       if (scenarios[i].expect.empty()) {
         fmt::print("{}: no [[expect]] criteria\n", escape_control(files[i]));
@@ -59,11 +63,13 @@ void add_options(CLI::App* cmd) {
       fmt::print("{}\n", outcome_line(run));
       for (const auto& r : sim::evaluate_criteria(run)) {
         fmt::print("{}\n", criterion_line(r));
-        failed += !r.pass;
+        failed += !r.accepted();
+        open += !r.open.empty() && !r.pass;
         ++total;
       }
     }
-    fmt::print("{} passed, {} failed\n", total - failed, failed);
+    // Open criteria that fail as expected are counted as skipped, not passed.
+    fmt::print("{} passed, {} failed, {} skipped\n", total - failed - open, failed, open);
     if (failed || empty) {
       throw CheckFailed(empty ? fmt::format("{} of {} criteria failed, {} file(s) declaring none",
                                             failed - empty, total - empty, empty)

@@ -57,6 +57,7 @@ CriterionResult bounded(const Criterion& c, std::string description, double meas
           measured,
           within_bounds(c, measured),
           std::move(detail),
+          {},
           {}};
 }
 
@@ -92,6 +93,7 @@ CriterionResult evaluate_criterion(const Criterion& c, const RunRecord& run) {
   r.description = c.kind;
   r.measured = NAN;
   r.paper = c.paper;
+  r.open = c.open;
   if (run.steps.empty()) {
     r.detail = "the run has no steps";
     return r;
@@ -104,6 +106,7 @@ CriterionResult evaluate_criterion(const Criterion& c, const RunRecord& run) {
     if (c.kind == e.kind) {
       r = e.measure(c, run);
       r.paper = c.paper;
+      r.open = c.open;
       return r;
     }
   }

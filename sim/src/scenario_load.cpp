@@ -227,6 +227,10 @@ CriterionInput parse_criterion(const toml::table& t, const std::string& file, st
       c.paper = require_string(node, file, "paper");
       continue;
     }
+    if (key.str() == "open") {
+      c.open = require_string(node, file, "open");
+      continue;
+    }
     const FieldSpec* f = criterion_field(*kind, key.str());
     if (!f) {
       fail_at(file, node,

@@ -50,15 +50,29 @@ TEST_F(Check, PrintsEachCriterionAndPassesWhenAllHold) {
   EXPECT_NE(r.out.find("  pass M1 speed never falls below 5 m/s (minimum, m/s)"), std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("measured 10.000"), std::string::npos) << r.out;
-  EXPECT_TRUE(r.out.ends_with("2 passed, 0 failed\n")) << r.out;
+  EXPECT_TRUE(r.out.ends_with("2 passed, 0 failed, 0 skipped\n")) << r.out;
 }
 
 TEST_F(Check, AFailingCriterionIsExitOne) {
   const DvpResult r = run_dvp({"check", write("fails.toml", lone_mev(kHolds + kFails))});
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_NE(r.out.find("  FAIL M1 final speed (m/s) >= 20"), std::string::npos) << r.out;
-  EXPECT_TRUE(r.out.ends_with("2 passed, 1 failed\n")) << r.out;
+  EXPECT_TRUE(r.out.ends_with("2 passed, 1 failed, 0 skipped\n")) << r.out;
   EXPECT_EQ(r.err, "dvp: 1 of 3 criteria failed\n");
+}
+
+// A known deviation: expected to fail (counted as skipped), and a failure once it holds.
+TEST_F(Check, AnOpenCriterionIsExpectedToFailAndReportedOnceItHolds) {
+  const std::string open = "open = \"not reached yet\"\n";
+  DvpResult r = run_dvp({"check", write("open.toml", lone_mev(kHolds + kFails + open))});
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("  open M1 final speed (m/s) >= 20"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[open: not reached yet]"), std::string::npos) << r.out;
+  EXPECT_TRUE(r.out.ends_with("2 passed, 0 failed, 1 skipped\n")) << r.out;
+  r = run_dvp({"check", write("fixed.toml", lone_mev(kHolds + "[[expect]]\nkind = \"no_collision\"\npaper = \"p\"\n" + open))});
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("  FIXED no collision (count)"), std::string::npos) << r.out;
+  EXPECT_TRUE(r.out.ends_with("2 passed, 1 failed, 0 skipped\n")) << r.out;
 }
 
 TEST_F(Check, AFileWithoutCriteriaIsAFailure) {
@@ -66,7 +80,7 @@ TEST_F(Check, AFileWithoutCriteriaIsAFailure) {
   const DvpResult r = run_dvp({"check", write("ok.toml", lone_mev(kHolds)), none});
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_NE(r.out.find(none + ": no [[expect]] criteria\n"), std::string::npos) << r.out;
-  EXPECT_TRUE(r.out.ends_with("2 passed, 1 failed\n")) << r.out;
+  EXPECT_TRUE(r.out.ends_with("2 passed, 1 failed, 0 skipped\n")) << r.out;
   EXPECT_EQ(r.err, "dvp: 0 of 2 criteria failed, 1 file(s) declaring none\n");
 }
 

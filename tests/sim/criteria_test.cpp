@@ -56,7 +56,7 @@ CriterionValue word(const char* s) { return std::string(s); }
 CriterionValue list(std::vector<std::string> ids) { return ids; }
 
 Criterion make(const char* kind, std::map<std::string, CriterionValue, std::less<>> fields) {
-  return {kind, "a test", std::move(fields)};
+  return {kind, "a test", std::move(fields), {}};
 }
 
 CriterionResult measure(const RunRecord& run, const Criterion& c) {

@@ -51,7 +51,10 @@ class PaperBehaviour : public ::testing::TestWithParam<std::string> {};
 TEST_P(PaperBehaviour, Holds) {
   const auto run = simulate(load_scenario(kScenarios / GetParam()), {2});
   for (const auto& r : evaluate_criteria(run)) {
-    EXPECT_TRUE(r.pass) << GetParam() << ": " << r.description << " - measured " << r.measured
+    // An open criterion (a known deviation, docs/results/fidelity.md) must still fail:
+    // once it holds, its note goes.
+    EXPECT_TRUE(r.accepted()) << GetParam() << ": " << r.description << " - measured " << r.measured
+                              << (r.open.empty() ? "" : "\n  holds now: remove its open note: " + r.open)
                         << (r.detail.empty() ? "" : " (" + r.detail + ")")
                         << "\n  paper: " << r.paper;
   }

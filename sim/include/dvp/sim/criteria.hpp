@@ -21,6 +21,9 @@ struct CriterionResult {
   bool pass = false;
   std::string detail;  // what explains the measure, e.g. "M2 at step 41, M1 never"; may be empty
   std::string paper;   // the criterion's `paper`
+  std::string open;    // the criterion's `open`: a known deviation, expected to fail
+  // What acceptance makes of it: a criterion holds, or fails as its `open` note expects.
+  bool accepted() const { return open.empty() ? pass : !pass; }
 };
 
 // One criterion on one run. A criterion that does not fit the run's scenario (see

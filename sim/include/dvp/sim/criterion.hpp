@@ -19,6 +19,10 @@ struct Criterion {
   std::string kind;   // "passes", "trajectory", ...
   std::string paper;  // the paper's section and, briefly, what it says
   std::map<std::string, CriterionValue, std::less<>> fields;  // every other key
+  // Not empty: a known deviation, what the model does instead. `dvp check` and the tests
+  // then expect the criterion to fail, and report it once it holds, so the note is
+  // removed when the model is fixed (docs/results/fidelity.md lists them).
+  std::string open;
 
   bool has(std::string_view key) const { return fields.find(key) != fields.end(); }
   // A field's value, or `fallback` when the criterion does not set it (the kind's
