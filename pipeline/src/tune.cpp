@@ -117,6 +117,11 @@ TuneOutcome Tuner::run() {
                                                 "fresh folder or drop --resume");
         }
         objective_.cache() = j.at("entries").get<std::map<std::string, std::string>>();
+        for (const auto& [key, value] : objective_.cache()) {
+          if (!tune_objective::parse_score(value))
+            throw InputError(cache_file.string(), fmt::format("entry {}: not a run's result: {}",
+                                                              nlohmann::json(key).dump(), nlohmann::json(value).dump()));
+        }
       } catch (const InputError&) {
         throw;
       } catch (const std::exception& e) {

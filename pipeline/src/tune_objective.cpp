@@ -21,12 +21,23 @@ std::string encode(const RunScore& r) {
   return fmt::format("{} {} {} {} {}", r.collision_cost, r.halting_cost, r.mevs_collided, r.checks_passed, r.checks_total);
 }
 
-RunScore decode(const std::string& s) {
+std::optional<RunScore> parse_score(const std::string& s) {
   RunScore r;
   std::istringstream in(s);
   in >> r.collision_cost >> r.halting_cost >> r.mevs_collided >> r.checks_passed >> r.checks_total;
-  if (!in) throw std::runtime_error("tune: a run's result did not decode: " + s);
+  if (!in || !(in >> std::ws).eof()) return std::nullopt;
+  // What encode() can write: finite costs that are sums of non-negative terms, counts.
+  const bool cost_ok = std::isfinite(r.collision_cost) && r.collision_cost >= 0.0 && std::isfinite(r.halting_cost) &&
+                       r.halting_cost >= 0.0;
+  const bool counts_ok = r.mevs_collided >= 0 && r.checks_passed >= 0 && r.checks_passed <= r.checks_total;
+  if (!cost_ok || !counts_ok) return std::nullopt;
   return r;
+}
+
+RunScore decode(const std::string& s) {
+  const auto r = parse_score(s);
+  if (!r) throw std::runtime_error("tune: a run's result did not decode: " + s);
+  return *r;
 }
 
 double objective_of(const TuneSpec& spec, const RunScore& r) {

@@ -38,6 +38,9 @@ struct RunScore {
 // A run's score as it travels between ranks and sits in cache.json, and back.
 std::string encode(const RunScore& r);
 RunScore decode(const std::string& s);
+// The same, or nothing for text encode() cannot have written (a malformed or out-of-range
+// cache entry).
+std::optional<RunScore> parse_score(const std::string& s);
 
 // The objective value of one run: collision cost + collision_penalty per MEV that
 // collided + halting cost, plus the paper-check penalty or kInfeasible.

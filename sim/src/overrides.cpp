@@ -40,6 +40,9 @@ toml::table snippet(const std::string& key, const std::string& value, const std:
 
 void apply_one(toml::table& root, const std::string& text) {
   const std::string label = "--set " + text;
+  // A newline would let one --set carry a second assignment that the list of overrides
+  // does not show; no key or value needs a control character.
+  if (has_control_character(text)) throw InputError(label, "must not contain control characters");
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0) throw InputError(label, "expected PATH=VALUE");
   const std::string path = text.substr(0, eq), value = text.substr(eq + 1);

@@ -1,5 +1,6 @@
 // `dvp run` end to end: bad input is one line on stderr naming the file, exit code 2,
 // and no output file; good input writes a record identical for 1 and 2 threads.
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -48,6 +49,25 @@ TEST(CliRun, MissingScenario) {
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("nope.toml"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "run.json"));
+}
+
+// A FIFO would block the read until a writer came and /dev/zero never ends; a file past
+// the input limit is refused by its size, before a byte is read.
+TEST(CliRun, NonRegularAndOversizedInputsAreRefusedAtOnce) {
+  const auto d = scratch_dir();
+  ASSERT_EQ(::mkfifo((d / "pipe.toml").c_str(), 0600), 0);
+  for (const std::string& in : {(d / "pipe.toml").string(), std::string("/dev/zero")}) {
+    const auto r = dvp("run " + in + " -o " + (d / "run.json").string());
+    EXPECT_EQ(r.code, 2) << in;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(in + ": is not a regular file, expected a "), std::string::npos) << r.err;
+  }
+  { std::ofstream(d / "huge.toml"); }
+  fs::resize_file(d / "huge.toml", (std::uintmax_t{1} << 30) + 1);  // sparse: no disk used
+  const auto r = dvp("run " + (d / "huge.toml").string() + " -o " + (d / "run.json").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("is larger than 1073741824 bytes"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d / "run.json"));
 }
 

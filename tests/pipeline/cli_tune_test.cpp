@@ -104,6 +104,24 @@ TEST_F(CliTune, ResumeSimulatesNothingAgainAndEveryMethodRuns) {
   EXPECT_NE(c.err.find("cache.json"), std::string::npos) << c.err;
 }
 
+// A cache entry that encode() cannot have written (malformed, or out of range) is bad
+// input under --resume: one line naming cache.json, never an internal error or a result.
+TEST_F(CliTune, ResumeRefusesATamperedCacheEntry) {
+  const std::string spec = (dir_ / "t.toml").string(), out = (dir_ / "o").string();
+  ASSERT_EQ(dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --method random --budget 4", spec, out)).code, 0);
+  const std::string cache = read(dir_ / "o" / "cache.json");
+  const std::regex entry(R"("-?[0-9][^"]* [^"]+ [0-9]+ [0-9]+ [0-9]+")");
+  ASSERT_TRUE(std::regex_search(cache, entry)) << cache;
+  for (const char* bad : {"hello", "", "5", "0 nan 0 9 10", "0 -1000000000 0 9 10", "0 0 0 99 10", "0 0 0 1 1 7"}) {
+    std::ofstream(dir_ / "o" / "cache.json")
+        << std::regex_replace(cache, entry, fmt::format("\"{}\"", bad), std::regex_constants::format_first_only);
+    const auto r = dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --method random --budget 4 --resume", spec, out));
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.out << r.err;
+    EXPECT_NE(r.err.find("cache.json: entry "), std::string::npos) << bad << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
 // validation_every: the current best is scored on the validation set at the first row,
 // then only after that many training runs, and always at the end.
 TEST_F(CliTune, ValidationEveryScoresTheBestLessOftenAndAlwaysAtTheEnd) {

@@ -84,6 +84,8 @@ TEST(Overrides, BadOnesAreCheckedAsTheFileIsAndNameTheOverride) {
   EXPECT_EQ(error_of("colour=red"), "--set colour=red: unknown key 'colour' in the scenario");
   EXPECT_EQ(error_of("duration_s"), "--set duration_s: expected PATH=VALUE");
   EXPECT_EQ(error_of("=3"), "--set =3: expected PATH=VALUE");
+  // One override, one assignment: a newline cannot smuggle in a second.
+  EXPECT_EQ(error_of("road.lanes=4\nseed=5"), "--set road.lanes=4\\nseed=5: must not contain control characters");
   EXPECT_NE(error_of("duration_s=1e6").find("--set duration_s=1e6: 'duration_s' must be in"), std::string::npos);
 }
 

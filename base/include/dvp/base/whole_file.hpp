@@ -19,8 +19,21 @@ inline constexpr std::size_t kMaxInputFileBytes = std::size_t{1} << 30;  // 1 Gi
 // `what` names the kind of file for the message ("scenario file", "run record").
 inline std::string read_whole_file(const std::filesystem::path& file, std::string_view what) {
   std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) {
+  const auto status = std::filesystem::status(file, ec);
+  if (std::filesystem::is_directory(status)) {
     throw InputError(file.string(), fmt::format("is a folder, expected a {}", what));
+  }
+  // A FIFO would block the open until some writer came, and a device such as /dev/zero
+  // never ends: an input is a regular file (a link to one is followed), sized before it is
+  // read.
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    throw InputError(file.string(), fmt::format("is not a regular file, expected a {}", what));
+  }
+  if (std::filesystem::is_regular_file(status)) {
+    const auto size = std::filesystem::file_size(file, ec);
+    if (!ec && size > kMaxInputFileBytes) {
+      throw InputError(file.string(), fmt::format("{} is larger than {} bytes", what, kMaxInputFileBytes));
+    }
   }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string(), fmt::format("cannot open {} (missing or unreadable)", what));
