@@ -23,7 +23,7 @@ void add_scenario_options(CLI::App& cmd, ScenarioArgs& args) {
   cmd.add_option("--max-work", args.max_work,
                  "Refuse runs needing more than this many units of work (steps x MEVs x vehicles x prediction "
                  "points; README \"Bad input\")")
-      ->check(finite_number(1.0, 1e15))
+      ->check(finite_number(sim::limits::kMaxWork.min, sim::limits::kMaxWork.max))
       ->capture_default_str();
   cmd.add_option("--set", args.overrides,
                  "Override a scenario value, checked as the file is: PATH=VALUE, e.g. weights.overlap_planned=500, "

@@ -37,12 +37,23 @@ namespace {
 // `--set PATH=VALUE` from a dict entry: VALUE is TOML text, as on the command line. A
 // str is passed as typed (a bare word is taken as a string, as there); numbers and bools
 // are written the way TOML reads them.
+// A str as UTF-8; a lone surrogate ("\ud800") has none, which is bad input, not a crash.
+std::string utf8_of(const py::handle& value, const std::string& path) {
+  Py_ssize_t size = 0;
+  const char* bytes = PyUnicode_AsUTF8AndSize(value.ptr(), &size);
+  if (!bytes) {
+    PyErr_Clear();
+    throw InputError(fmt::format("set['{}']", path), "not valid text (a lone surrogate has no UTF-8)");
+  }
+  return std::string(bytes, static_cast<std::size_t>(size));
+}
+
 std::string override_text(const std::string& path, const py::handle& value) {
   std::string text;
   if (py::isinstance<py::bool_>(value)) text = value.cast<bool>() ? "true" : "false";
   else if (py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value))
     text = py::repr(value).cast<std::string>();
-  else if (py::isinstance<py::str>(value)) text = value.cast<std::string>();
+  else if (py::isinstance<py::str>(value)) text = utf8_of(value, path);
   else throw py::type_error(fmt::format("set['{}']: expected a str, int, float or bool", path));
   return path + "=" + text;
 }
@@ -56,7 +67,10 @@ sim::Scenario load_scenario(const std::filesystem::path& file, const std::option
   }
   o.max_work = max_work;
   if (set) {
-    for (const auto& [key, value] : *set) o.overrides.push_back(override_text(py::str(key), value));
+    for (const auto& [key, value] : *set) {
+      const std::string k = utf8_of(py::str(key), "?");
+      o.overrides.push_back(override_text(k, value));
+    }
   }
   py::gil_scoped_release release;
   return sim::load_scenario(file, o);
@@ -89,13 +103,20 @@ py::array to_array(render::Image image) {
 }
 
 using RgbaArray = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>;
-using ImageArg = std::variant<std::filesystem::path, RgbaArray>;
+// Any array, so that one of another dtype is refused rather than cast (300.0 would wrap
+// to 44 and compare equal to it).
+using ImageArg = std::variant<std::filesystem::path, py::array>;
 
 // A PNG file (read as `dvp golden diff` reads it) or an (h, w, 4) uint8 array; `name`
 // says which argument in errors.
 render::Image image_of(const ImageArg& arg, const std::string& name) {
   if (const auto* file = std::get_if<std::filesystem::path>(&arg)) return render::read_png(*file);
-  const auto& a = std::get<1>(arg);
+  const auto& any = std::get<1>(arg);
+  if (!any.dtype().is(py::dtype::of<std::uint8_t>())) {
+    throw InputError(name, fmt::format("expected an (h, w, 4) uint8 RGBA array, got dtype {}",
+                                       py::str(any.dtype()).cast<std::string>()));
+  }
+  const auto a = RgbaArray::ensure(any);  // C order: the bytes as they are
   if (a.ndim() != 3 || a.shape(2) != 4 || a.shape(0) < 1 || a.shape(1) < 1) {
     std::string shape;
     for (py::ssize_t i = 0; i < a.ndim(); ++i) shape += (i ? ", " : "") + std::to_string(a.shape(i));

@@ -296,6 +296,11 @@ std::vector<VehicleSetup> place_vehicles(std::vector<VehicleInput>& inputs, cons
 
 // The work budget (limits.hpp): refused before anything runs.
 void check_work(const Scenario& sc, const std::string& file, double max_work) {
+  // The budget itself is an input: NaN would let every run through, as would infinity.
+  if (!(max_work >= limits::kMaxWork.min && max_work <= limits::kMaxWork.max)) {
+    throw InputError("max_work", fmt::format("expected a finite number in {:g}..{:g}, got {}", limits::kMaxWork.min,
+                                             limits::kMaxWork.max, max_work));
+  }
   std::size_t mevs = 0;
   for (const auto& v : sc.vehicles) mevs += v.spec.kind == VehicleKind::kMev ? 1 : 0;
   const double work = static_cast<double>(sc.steps()) * static_cast<double>(std::max<std::size_t>(mevs, 1)) *

@@ -141,6 +141,13 @@ class Records(Scratch):
         with self.assertRaises(dvpsim.InputError) as e:
             dvpsim.load_scenario(FIG1, max_work=10)
         self.assertEqual(str(e.exception), cli_error("run", FIG1, "--max-work", "10", "-o", out))
+        # The budget is refused as the CLI refuses it, not taken as no budget at all.
+        for bad in (float("nan"), float("inf"), 1e300, 0.5):
+            with self.assertRaisesRegex(dvpsim.InputError, r"^max_work: expected a finite number in 1\.\.1e\+15"):
+                dvpsim.load_scenario(FIG1, max_work=bad)
+        # Text that has no UTF-8 (a lone surrogate) is bad input, not a cast error.
+        with self.assertRaisesRegex(dvpsim.InputError, r"^set\['name'\]: not valid text"):
+            dvpsim.load_scenario(FIG1, set={"name": "\ud800"})
 
 
 class Frames(Scratch):
@@ -238,6 +245,12 @@ class Errors(Scratch):
         with self.assertRaisesRegex(dvpsim.InputError,
                                     r"^a: expected an \(h, w, 4\) uint8 RGBA array, got shape \(4, 4\)$"):
             dvpsim.compare(np.zeros((4, 4), np.uint8), np.zeros((4, 4, 4), np.uint8))
+        # Only uint8: other dtypes would be cast modulo 256 (300.0 to 44) and compare equal.
+        for a, b in ((np.full((2, 2, 4), 300.0), np.full((2, 2, 4), 44.0)),
+                     (np.full((2, 2, 4), 256, np.int64), np.zeros((2, 2, 4), np.int64)),
+                     (np.full((2, 2, 4), np.nan), np.zeros((2, 2, 4)))):
+            with self.assertRaisesRegex(dvpsim.InputError, r"^a: expected an \(h, w, 4\) uint8 RGBA array, got dtype "):
+                dvpsim.compare(a, b)
 
 
 class Threads(Scratch):

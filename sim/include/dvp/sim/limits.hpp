@@ -55,5 +55,6 @@ Range planner_range(std::string_view key);
 // today, so the default stops a run that would take more than a few minutes. Raised with
 // `--max-work`.
 inline constexpr double kDefaultMaxWork = 1e8;
+inline constexpr Range kMaxWork{1.0, 1e15};  // what `--max-work` (and max_work in Python) may be
 
 }  // namespace dvp::sim::limits
