@@ -60,12 +60,17 @@ void add_options(CLI::App* cmd) {
     reports::set_libav_logging(args->verbose);
     reports::VideoOptions options;
     const std::string ext = std::filesystem::path(args->output).extension().string();
-    if (ext == ".mp4") {
+    // A device or FIFO (`-o /dev/null`) has no extension to go by: it gets the MP4.
+    std::error_code ec;
+    const auto st = std::filesystem::status(args->output, ec);
+    const bool device = std::filesystem::exists(st) && !std::filesystem::is_regular_file(st) &&
+                        !std::filesystem::is_directory(st);
+    if (ext == ".mp4" || (device && ext != ".webm")) {
       options.codec = reports::VideoCodec::kH264;
     } else if (ext == ".webm") {
       options.codec = reports::VideoCodec::kVp9;
     } else {
-      throw InputError(args->output, "unknown video format (expected a .mp4 or .webm file name)");
+      throw InputError(args->output, "unknown video format (expected a .mp4 or .webm file name, or a device such as /dev/null)");
     }
     options.fps = args->fps;
     options.crf = args->crf;

@@ -116,6 +116,13 @@ TEST_F(CliOutputs, SymlinksAreFollowedAndStayLinks) {
   EXPECT_TRUE(fs::is_symlink(dir_ / "null.mp4"));
   EXPECT_TRUE(is_char_device("/dev/null"));
   EXPECT_TRUE(temporaries_under(dir_).empty());
+  // /dev/null itself has no extension: a device gets the MP4; a plain file still needs one.
+  const DvpResult null = run_dvp({"video", path("short.json"), "-o", "/dev/null", "--size", "64x32"});
+  EXPECT_EQ(null.code, 0) << null.err;
+  EXPECT_TRUE(is_char_device("/dev/null"));
+  const DvpResult plain = run_dvp({"video", path("short.json"), "-o", path("clip.avi"), "--size", "64x32"});
+  EXPECT_EQ(plain.code, 2);
+  EXPECT_NE(plain.err.find("unknown video format"), std::string::npos) << plain.err;
 }
 
 TEST_F(CliOutputs, FolderAsTargetIsOneLine) {
