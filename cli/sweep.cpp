@@ -25,6 +25,12 @@ namespace dvp::cli {
 
 namespace {
 
+// The Markdown summary is written last: a folder or a missing folder there is refused
+// before the sweep runs, not after.
+void check_summary_target(const std::string& summary_md) {
+  if (!summary_md.empty()) (void)resolve_output(summary_md);
+}
+
 void print_summary(const pipeline::SweepResult& result, const std::string& out, const std::string& summary_md) {
   if (pipeline::is_secondary_rank()) return;
   if (!summary_md.empty()) write_file_atomically(summary_md, reports::sweep_summary_markdown(result.summary));
@@ -74,6 +80,7 @@ void add_options(CLI::App* cmd) {
   // The worst runs are simulated again for their pages: with the shards' --weights.
   add_scenario_options(*merge, args->merge_scenario);
   merge->callback([args] {
+    check_summary_target(args->summary_md);
     std::vector<std::filesystem::path> dirs(args->merge_dirs.begin(), args->merge_dirs.end());
     pipeline::SweepOptions options;
     options.out_dir = args->merge_out;
@@ -93,6 +100,7 @@ void add_options(CLI::App* cmd) {
     if (merge->parsed()) return;
     if (args->spec.empty()) throw InputError("sweep", "no spec given (dvp sweep SPEC.toml -o DIR)");
     if (args->out.empty()) throw InputError("-o", "required: the output folder (dvp sweep SPEC.toml -o DIR)");
+    check_summary_target(args->summary_md);
     (void)cmd;
     pipeline::SweepOptions options;
     options.out_dir = args->out;

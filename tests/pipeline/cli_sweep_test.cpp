@@ -204,6 +204,12 @@ TEST_F(CliSweep, BadInputIsOneLineWithExitCode2) {
   r = run(fmt::format("sweep '{}' -o '{}' --shard 3/3", spec_, (dir_ / "o").string()));
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err, "dvp: --shard: expected i/n with 0 <= i < n <= 100000, got '3/3'\n");
+  // The Markdown summary is written last; a folder there is refused before anything runs.
+  fs::create_directories(dir_ / "md");
+  r = run(fmt::format("sweep '{}' -o '{}' --summary-md '{}'", spec_, (dir_ / "o2").string(), (dir_ / "md").string()));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, fmt::format("dvp: {}: cannot write: is a folder\n", (dir_ / "md").string()));
+  EXPECT_FALSE(fs::exists(dir_ / "o2"));
 }
 
 }  // namespace
