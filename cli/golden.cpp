@@ -145,7 +145,9 @@ struct SelectedCases {
       : manifest(golden::load_manifest(args.manifest.empty() ? tree_in_use().manifest()
                                                              : std::filesystem::path(args.manifest))),
         cases(manifest.select(args.cases)),
-        renderer(manifest) {}
+        renderer(manifest) {
+    for (const auto& c : cases) renderer.validate(c);
+  }
 
   golden::FrameSource frames() {
     return [this](const golden::GoldenCase& c) { return renderer(c); };

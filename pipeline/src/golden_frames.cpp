@@ -47,21 +47,36 @@ render::FrameOptions CaseRenderer::frame_options() const {
   return options;
 }
 
-render::Image CaseRenderer::draw(const sim::RunRecord& run, const golden::GoldenCase& c) const {
+void CaseRenderer::check_case(const sim::RunRecord& run, const golden::GoldenCase& c) const {
   if (c.figure > 0) {
     const render::PaperFigure* figure = render::paper_figure_for(c.scenario);
     if (figure == nullptr || figure->number != c.figure) {
       throw InputError(manifest_file_.string(),
                        fmt::format("case {}: the paper's figure {} is not drawn from {}", c.id, c.figure, c.scenario));
     }
+  } else if (c.step < 0 || static_cast<std::size_t>(c.step) >= run.steps.size()) {
+    throw InputError(manifest_file_.string(), fmt::format("case {}: step {} is past the end of the run ({} steps)",
+                                                          c.id, c.step, run.steps.size()));
+  }
+}
+
+void CaseRenderer::validate(const golden::GoldenCase& c) {
+  try {
+    check_case(run_for(c), c);
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    if (message.starts_with(manifest_file_.string() + ": case ")) throw;
+    throw InputError(manifest_file_.string(), fmt::format("case {}: {}", c.id, message));
+  }
+}
+
+render::Image CaseRenderer::draw(const sim::RunRecord& run, const golden::GoldenCase& c) const {
+  check_case(run, c);
+  if (c.figure > 0) {
     render::FigureSpec spec = render::paper_figure_spec(c.figure, run);
     spec.width_px = width_px_;
     const render::Scene scene = render::compose_figure(spec);
     return backend_of(c) == render::Backend::kGl ? render::draw_gl(scene) : render::draw_cairo(scene);
-  }
-  if (c.step < 0 || static_cast<std::size_t>(c.step) >= run.steps.size()) {
-    throw InputError(manifest_file_.string(), fmt::format("case {}: step {} is past the end of the run ({} steps)",
-                                                          c.id, c.step, run.steps.size()));
   }
   return render::render_frame(run, c.step, frame_options(), backend_of(c));
 }

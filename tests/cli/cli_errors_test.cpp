@@ -224,6 +224,33 @@ TEST_F(CliErrors, ControlCharactersInIdsNeverReachTheTerminalOrPagesRaw) {
   EXPECT_NE(dvp_test::read_text(dir_ / "control-report" / "index.html").find("A\\nsecond line"), std::string::npos);
 }
 
+// A manifest case that cannot be drawn is bad input, refused before any case is checked
+// or any baseline written: one line naming the manifest and the case, exit 2.
+TEST_F(CliErrors, GoldenCasesThatCannotBeDrawnAreBadInput) {
+  const fs::path g = dir_ / "golden-bad";
+  fs::create_directories(g);
+  fs::copy_file(kShortScenario, g / "short.toml");
+  std::ofstream(g / "nan.toml") << "name = \"nan\"\nduration_s = nan\n";
+  const std::string head = "schema = \"dvpsim.golden/1\"\nscenarios_dir = \".\"\nbaselines_dir = \"baselines\"\n"
+                           "width_px = 80\nheight_px = 30\n[backends.cairo]\nthreshold = 0.1\ninclude_aa = false\n"
+                           "max_mismatched_pixels = 0\n";
+  const std::string manifest = (g / "manifest.toml").string();
+  for (const auto& [entry, message] :
+       {std::pair{"[[entries]]\nscenario = \"short.toml\"\nsteps = [99999]\nbackends = [\"cairo\"]\n",
+                  ": case cairo/short/step-99999: step 99999 is past the end of the run"},
+        std::pair{"[[entries]]\nscenario = \"nan.toml\"\nsteps = [0]\nbackends = [\"cairo\"]\n",
+                  ": case cairo/nan/step-0000: "}}) {
+    std::ofstream(manifest) << head << entry;
+    for (const char* verb : {"check", "update"}) {
+      const DvpResult r = run_dvp({"golden", verb, "--manifest", manifest});
+      EXPECT_EQ(r.code, 2) << verb << ": " << r.out << r.err;
+      EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+      EXPECT_NE(r.err.find(manifest + message), std::string::npos) << r.err;
+      EXPECT_FALSE(fs::exists(g / "baselines")) << verb;
+    }
+  }
+}
+
 // The golden check printout: case ids come from scenario file names.
 TEST_F(CliErrors, GoldenCheckPrintsIdsEscaped) {
   const fs::path g = dir_ / "golden-control";

@@ -21,6 +21,11 @@ class CaseRenderer {
   // The case's frame. Throws InputError for a bad scenario or a step past the run's end.
   render::Image operator()(const golden::GoldenCase& golden_case);
 
+  // Throws InputError naming the manifest and the case when the case cannot be drawn (a
+  // bad scenario, a step past the run's end, a figure its scenario does not make), so
+  // bad input is refused before any case is checked or any baseline written.
+  void validate(const golden::GoldenCase& golden_case);
+
   // The (cached) run of the case's scenario.
   const sim::RunRecord& run_for(const golden::GoldenCase& golden_case);
   // Draws `run` as the case would be drawn (tests move a vehicle and redraw).
@@ -29,6 +34,8 @@ class CaseRenderer {
   render::FrameOptions frame_options() const;
 
  private:
+  void check_case(const sim::RunRecord& run, const golden::GoldenCase& golden_case) const;
+
   std::filesystem::path manifest_file_;
   int width_px_;
   int height_px_;
