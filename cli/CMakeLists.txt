@@ -13,7 +13,7 @@ add_executable(dvp
   export.cpp import.cpp
 )
 target_link_libraries(dvp PRIVATE dvp::pipeline dvp_options CLI11::CLI11 fmt::fmt)
-target_compile_definitions(dvp PRIVATE DVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(dvp PRIVATE DVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DVP_VERSION="${PROJECT_VERSION}")
 if(TARGET dvp_mpi)
   add_dependencies(dvp dvp_mpi)  # loaded beside dvp under mpirun (pipeline/src/ranks.cpp)
 endif()

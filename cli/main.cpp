@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
   CLI::App app{"dvpsim: leaderless cooperative collision avoidance (desired vs planned)"};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all");
+  app.set_version_flag("--version", "dvp " DVP_VERSION " (run records dvpsim.run/1)");
   try {
     add_commands(app, argc > 1 ? argv[1] : "");
     dvp::cli::require_checked_numbers(app);

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -105,6 +106,13 @@ TEST_F(CliErrors, HelpStillPrintsTheFullText) {
 }
 
 // Class B: third-party logs and limits.
+TEST_F(CliErrors, VersionIsOneLineAndExitZero) {
+  const DvpResult r = run_dvp({"--version"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(std::regex_match(r.out, std::regex("dvp [0-9]+\\.[0-9]+(\\.[0-9]+)? \\(run records dvpsim\\.run/1\\)\n")))
+      << r.out;
+}
+
 TEST_F(CliErrors, VideoPresetIsCheckedUpFront) {
   expect_one_line({"video", run_json(), "-o", out("v.mp4"), "--preset", "bogus"},
                   "dvp: --preset: unknown x264 preset 'bogus' (expected ultrafast, superfast, veryfast, faster, fast, "
