@@ -174,7 +174,13 @@ void add_options(CLI::App* cmd) {
       fmt::print("paper checks on validation use-cases: start {} / {}, tuned {} / {}\n", r.checks_passed_start,
                  r.checks_total, r.checks_passed_best, r.checks_total);
     }
-    fmt::print("weights in {}\n", escape_control((std::filesystem::path(args->out) / "weights.toml").string()));
+    // The tuned set is the training set's best; on the validation set it may be worse,
+    // which a user choosing weights must be told (IV.B.3: the weights did not converge).
+    const std::string verdict = r.validation_best > r.validation_start   ? "worse than the start on validation"
+                                : r.validation_best < r.validation_start ? "better than the start on validation"
+                                                                         : "no better than the start on validation";
+    fmt::print("tuned weights ({}) in {}\n", verdict,
+               escape_control((std::filesystem::path(args->out) / "weights.toml").string()));
   });
 }
 

@@ -145,6 +145,13 @@ TEST_F(CliTune, ValidationEveryScoresTheBestLessOftenAndAlwaysAtTheEnd) {
   // The last row is the end point's, as the summary says.
   std::smatch m;
   ASSERT_TRUE(std::regex_search(a.out, m, std::regex("validation objective: start \\S+, tuned (\\S+);"))) << a.out;
+  // The closing line says how the tuned set did on validation, never only "weights in".
+  std::smatch v;
+  ASSERT_TRUE(std::regex_search(a.out, v, std::regex("validation objective: start (\\S+), tuned (\\S+);"))) << a.out;
+  const double start = std::stod(v[1]), tuned = std::stod(v[2]);
+  // Compared as printed (6 digits): equal text leaves the verdict to the digits not shown.
+  const std::string verdict = tuned > start ? "(worse than" : tuned < start ? "(better than" : "(";
+  EXPECT_NE(a.out.find("tuned weights " + verdict), std::string::npos) << a.out;
   EXPECT_EQ(fmt::format("{:.6g}", std::stod(validation.back())), m[1].str());
 }
 
