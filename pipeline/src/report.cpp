@@ -293,6 +293,10 @@ UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scen
                               const std::string& stem, const ReportOptions& options,
                               const std::function<void(const std::string&, double)>& progress,
                               const sim::RunRecord* non_cooperative) {
+  // The cameras refuse a frame too large to draw (a tall road under the follow camera):
+  // asked first, so a refused use-case leaves no folder and no run.json behind.
+  (void)main_video(run, options);
+  if (non_cooperative != nullptr) (void)non_cooperative_video(*non_cooperative, options);
   UseCaseWork w{run, options, options.out_dir / stem, stem, {}, progress};
   std::error_code ec;
   fs::create_directories(w.asset_dir, ec);

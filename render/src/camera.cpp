@@ -133,7 +133,19 @@ CameraShot camera_shot(const sim::RunRecord& run, CameraMode mode, const Style& 
     throw InputError("size", fmt::format("{}x{} is not a positive size", style.width_px, style.height_px));
   }
   if (run.steps.empty()) return {style.width_px, style.height_px, 0.0, {}};
-  if (mode == CameraMode::kFollow) return follow(run, style);
+  if (mode == CameraMode::kFollow) {
+    // The follow camera's height comes from the road: a tall one at a small vehicle's
+    // scale can ask for more than any frame may be, refused here before a pixel is drawn.
+    CameraShot shot = follow(run, style);
+    const std::int64_t w = shot.width_px, h = shot.height_px;
+    if (h > kMaxFrameSidePx || w * h > kMaxFramePixels) {
+      throw InputError(run.scenario.name,
+                       fmt::format("the follow camera's frame for this road would be {}x{} pixels, above the limit "
+                                   "({} a side, {} in all); give a smaller --size or --camera fit",
+                                   w, h, kMaxFrameSidePx, kMaxFramePixels));
+    }
+    return shot;
+  }
   CameraShot shot{style.width_px, style.height_px, 0.0, {}};
   Style s = style;
   if (mode == CameraMode::kFixed) s.view = fixed;

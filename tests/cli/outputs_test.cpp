@@ -125,6 +125,31 @@ TEST_F(CliOutputs, SymlinksAreFollowedAndStayLinks) {
   EXPECT_NE(plain.err.find("unknown video format"), std::string::npos) << plain.err;
 }
 
+// A tall road under the follow camera (16 lanes of 10 m, a 0.5 m MEV) would need a frame
+// of 1280 x ~20700 pixels: refused before anything is drawn or written, for every command.
+TEST_F(CliOutputs, AFrameTooTallForTheLimitIsRefusedBeforeAnythingIsWritten) {
+  fs::create_directories(dir_ / "tall");
+  std::ofstream(dir_ / "tall" / "tall.toml") << "name = \"tall\"\nduration_s = 0.2\n[road]\nlanes = 16\n"
+                                                "lane_width_m = 10.0\n[[vehicles]]\nid = \"M1\"\nkind = \"mev\"\n"
+                                                "lane = 0\nx = 0.0\nspeed = 5.0\nlength_m = 0.5\nwidth_m = 0.5\n";
+  ASSERT_EQ(run_dvp({"run", path("tall/tall.toml"), "-o", path("tall.json")}).code, 0);
+  const std::vector<std::vector<std::string>> commands = {
+      {"video", path("tall.json"), "-o", path("tall.mp4")},
+      {"frames", path("tall.json"), "-o", path("frames")},
+      {"report", path("tall/tall.toml"), "-o", path("report")}};
+  for (const auto& c : commands) {
+    const DvpResult r = run_dvp(c);
+    EXPECT_EQ(r.code, 2) << c[0] << ": " << r.err;
+    // One error line (the report's progress lines come before it).
+    EXPECT_EQ(r.err.find("dvp: "), r.err.rfind("dvp: ")) << r.err;
+    EXPECT_NE(r.err.find("dvp: tall: the follow camera's frame for this road would be 1280x"), std::string::npos)
+        << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "tall.mp4"));
+  EXPECT_FALSE(fs::exists(dir_ / "frames"));
+  EXPECT_FALSE(fs::exists(dir_ / "report" / "tall"));
+}
+
 TEST_F(CliOutputs, FolderAsTargetIsOneLine) {
   fs::create_directories(dir_ / "a-folder");
   fs::create_directories(dir_ / "clip.mp4");
