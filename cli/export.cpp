@@ -45,8 +45,13 @@ void add_options(CLI::App* cmd) {
     }
     resolve_output(args->output);
     const sim::RunRecord run = sim::read_run(args->run);
-    write_file_atomically(args->output, reports::vehicle_steps_csv(run));
-    if (!args->points.empty()) write_file_atomically(args->points, reports::predicted_points_csv(run));
+    // Both outputs or neither: -o is renamed into place only once --points is written, so
+    // a failure there leaves the old -o file as it was.
+    const std::string steps = reports::vehicle_steps_csv(run);
+    write_atomically(args->output, [&](const std::filesystem::path& file) {
+      write_bytes(file, steps, args->output);
+      if (!args->points.empty()) write_file_atomically(args->points, reports::predicted_points_csv(run));
+    });
   });
 }
 

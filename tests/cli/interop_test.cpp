@@ -63,6 +63,13 @@ TEST(CliExport, BadInputIsOneLineAndNoFile) {
   EXPECT_EQ(count_lines(no_folder.err), 1) << no_folder.err;
   EXPECT_FALSE(fs::exists(out));
   EXPECT_TRUE(has_entries(d, 2u));  // corrupt.json and run.json: no table, no temporary file
+  // One that fails while being written (/dev/full): the earlier -o file is left as it was.
+  std::ofstream(out) << "old\n";
+  const DvpResult full = run_dvp({"export", run.string(), "-o", out, "--points", "/dev/full"});
+  EXPECT_EQ(full.code, 2) << full.err;
+  EXPECT_EQ(full.err, "dvp: /dev/full: cannot write: write failed (disk full?)\n");
+  EXPECT_EQ(read_text(out), "old\n");
+  EXPECT_TRUE(has_entries(d, 3u));  // and no temporary file
 }
 
 TEST(CliImportCsv, ConvertsAndTheScenarioRuns) {

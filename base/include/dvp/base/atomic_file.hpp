@@ -189,15 +189,20 @@ inline void write_atomically(const std::filesystem::path& target,
   }
 }
 
+// Writes `bytes` into `file` (a temporary for `target`, or a device); InputError naming
+// `target` if that fails.
+inline void write_bytes(const std::filesystem::path& file, std::string_view bytes,
+                        const std::filesystem::path& target) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  if (!out) throw InputError(target.string(), "cannot write: cannot open file");
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  out.close();
+  if (!out) throw InputError(target.string(), "cannot write: write failed (disk full?)");
+}
+
 // The common case: a whole text or binary blob.
 inline void write_file_atomically(const std::filesystem::path& target, std::string_view bytes) {
-  write_atomically(target, [&](const std::filesystem::path& file) {
-    std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(target.string(), "cannot write: cannot open file");
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (!out) throw InputError(target.string(), "cannot write: write failed (disk full?)");
-  });
+  write_atomically(target, [&](const std::filesystem::path& file) { write_bytes(file, bytes, target); });
 }
 
 // Copies the bytes of `from` into `to` (an existing file or device, opened for writing
