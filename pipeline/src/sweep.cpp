@@ -404,10 +404,11 @@ std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
 
 SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const SweepProgressFn& progress) {
   const bool primary = ranks().primary();
-  if (primary) {
-    make_dir(options.out_dir);
-    make_dir(options.out_dir / "runs");
-  }
+  // Bad input (two scenarios of one name, an override a scenario refuses) is found before
+  // sweep.json and runs/ are written; a folder this sweep made for its generated
+  // scenarios goes with it.
+  std::error_code ec;
+  const bool existed = fs::exists(options.out_dir, ec);
   std::vector<Source> sources;
   for (const auto& f : spec.scenarios) sources.push_back({f, f.stem().string(), {}, false});
   if (spec.generate_count) {
@@ -426,19 +427,29 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const 
   std::sort(sources.begin(), sources.end(), [](const Source& a, const Source& b) {
     return a.name != b.name ? a.name < b.name : a.file < b.file;
   });
-  for (std::size_t i = 1; i < sources.size(); ++i) {
-    if (sources[i].name == sources[i - 1].name) {
-      throw InputError(spec.file.string(), fmt::format("two scenarios named '{}': {} and {}", sources[i].name,
-                                                       sources[i - 1].file.string(), sources[i].file.string()));
-    }
-  }
   std::vector<PlannedRun> runs;
-  for (const auto& src : sources) {
-    for (const auto& v : spec.variants) {
-      PlannedRun r{runs.size(), &src, &v, options.load.overrides};
-      r.overrides.insert(r.overrides.end(), v.overrides.begin(), v.overrides.end());
-      runs.push_back(std::move(r));
+  try {
+    for (std::size_t i = 1; i < sources.size(); ++i) {
+      if (sources[i].name == sources[i - 1].name) {
+        throw InputError(spec.file.string(), fmt::format("two scenarios named '{}': {} and {}", sources[i].name,
+                                                         sources[i - 1].file.string(), sources[i].file.string()));
+      }
     }
+    for (const auto& src : sources) {
+      for (const auto& v : spec.variants) {
+        PlannedRun r{runs.size(), &src, &v, options.load.overrides};
+        r.overrides.insert(r.overrides.end(), v.overrides.begin(), v.overrides.end());
+        (void)load_run(spec, r, options.load);
+        runs.push_back(std::move(r));
+      }
+    }
+  } catch (const InputError&) {
+    if (primary && !existed) fs::remove_all(options.out_dir, ec);
+    throw;
+  }
+  if (primary) {
+    make_dir(options.out_dir);
+    make_dir(options.out_dir / "runs");
   }
   SweepResult result;
   result.total = runs.size();

@@ -201,6 +201,7 @@ TEST_F(CliSweep, BadInputIsOneLineWithExitCode2) {
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err, fmt::format("dvp: {} [variants.wide]: --set road.lanes=99: 'lanes' must be an integer in 1..16, got 99\n",
                                (dir_ / "lanes.toml").string()));
+  EXPECT_FALSE(fs::exists(dir_ / "o"));  // refused before sweep.json and runs/ are written
   r = run(fmt::format("sweep '{}' -o '{}' --shard 3/3", spec_, (dir_ / "o").string()));
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err, "dvp: --shard: expected i/n with 0 <= i < n <= 100000, got '3/3'\n");
