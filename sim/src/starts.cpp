@@ -18,8 +18,10 @@ constexpr double kMostYawAccel = 4.0;
 void shaped(const cost::CostContext& context, std::vector<Controls>& blocks, double a) {
   const Prediction& p = context.prediction;
   const bool late = p.block_of(context.phase_s, p.decimation / 2) > 0;
-  const std::span<const double> shape = late ? std::span<const double>(kLateSwerveShape) : kSwerveShape;
-  for (std::size_t b = 0; b < blocks.size() && b < shape.size(); ++b) blocks[b].yaw_accel += a * shape[b];
+  const std::span<const double> shape =
+      late ? std::span<const double>(kLateSwerveShape) : kSwerveShape;
+  for (std::size_t b = 0; b < blocks.size() && b < shape.size(); ++b)
+    blocks[b].yaw_accel += a * shape[b];
 }
 
 }  // namespace
@@ -33,8 +35,9 @@ void brake_straight(const cost::CostContext& context, double decel, std::vector<
   out[0] = {(-decel - context.start.accel) / t, -context.start.yaw_rate / t};
 }
 
-void brake_and_swerve(const cost::CostContext& context, double decel, double target_y, double most_yaw_accel,
-                      std::vector<TrajectoryPoint>& points, std::vector<Controls>& out) {
+void brake_and_swerve(const cost::CostContext& context, double decel, double target_y,
+                      double most_yaw_accel, std::vector<TrajectoryPoint>& points,
+                      std::vector<Controls>& out) {
   auto end_y = [&](double a) {
     brake_straight(context, decel, out);
     shaped(context, out, a);
@@ -44,7 +47,8 @@ void brake_and_swerve(const cost::CostContext& context, double decel, double tar
   // Secant steps on the end point's y; the response is close to linear in `a`.
   double a0 = 0.0, a1 = 1.0, y0 = end_y(a0), y1 = end_y(a1);
   for (int k = 0; k < 2 && std::abs(y1 - y0) > 1e-9; ++k) {
-    const double a = std::clamp(a1 + (target_y - y1) * (a1 - a0) / (y1 - y0), -most_yaw_accel, most_yaw_accel);
+    const double a =
+        std::clamp(a1 + (target_y - y1) * (a1 - a0) / (y1 - y0), -most_yaw_accel, most_yaw_accel);
     a0 = a1, y0 = y1;
     a1 = a, y1 = end_y(a);
   }
@@ -53,7 +57,8 @@ void brake_and_swerve(const cost::CostContext& context, double decel, double tar
   shaped(context, out, a);
 }
 
-void manoeuvre_starts(const cost::CostContext& context, std::vector<TrajectoryPoint>& points, Starts& out) {
+void manoeuvre_starts(const cost::CostContext& context, std::vector<TrajectoryPoint>& points,
+                      Starts& out) {
   const double full = context.weights.max_braking_decel;
   const Road& road = context.road;
   const int lane = road.lane_at(context.start.y);
@@ -69,7 +74,8 @@ void manoeuvre_starts(const cost::CostContext& context, std::vector<TrajectoryPo
   for (const int target : {lane + 1, lane - 1}) {
     if (target < 0 || target >= road.lanes) continue;
     const double steer = target > lane ? +1.0 : -1.0;
-    brake_and_swerve(context, full / 2, road.lane_centre_m(target), kMostYawAccel, points, next(steer));
+    brake_and_swerve(context, full / 2, road.lane_centre_m(target), kMostYawAccel, points,
+                     next(steer));
   }
 }
 

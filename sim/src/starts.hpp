@@ -25,8 +25,9 @@ void brake_straight(const cost::CostContext& context, double decel, std::vector<
 // straightening and back, a lane change under braking. `a` is chosen so
 // the horizon's last point ends near `target_y` (two secant steps from a = 0 and 1; the
 // response is nearly linear in `a`), within +-`most_yaw_accel`.
-void brake_and_swerve(const cost::CostContext& context, double decel, double target_y, double most_yaw_accel,
-                      std::vector<TrajectoryPoint>& points, std::vector<Controls>& out);
+void brake_and_swerve(const cost::CostContext& context, double decel, double target_y,
+                      double most_yaw_accel, std::vector<TrajectoryPoint>& points,
+                      std::vector<Controls>& out);
 
 // The manoeuvres above for the context's road: braking straight at half and all of the
 // III.I braking limit, and at half of it into each adjacent lane (none past the road's
@@ -36,6 +37,7 @@ struct Starts {
   std::vector<double> steer;  // the steering hint each is twiddled with: +1 left, -1 right
   std::size_t size = 0;
 };
-void manoeuvre_starts(const cost::CostContext& context, std::vector<TrajectoryPoint>& points, Starts& out);
+void manoeuvre_starts(const cost::CostContext& context, std::vector<TrajectoryPoint>& points,
+                      Starts& out);
 
 }  // namespace dvp::sim

@@ -43,9 +43,11 @@ TEST(SpeedDeficit, TheOffsetRacesFollowerMovesOnOnceTheGapIsFree) {
   LoadOptions o;
   o.overrides = {"duration_s=10"};
   const auto x_of_m1 = [&](const RunRecord& r) { return r.steps.back().vehicles[0].state.x; };
-  const RunRecord stays = simulate(load_scenario(DVP_SOURCE_DIR "/scenarios/fig5_race_offset_5m.toml", o));
+  const RunRecord stays =
+      simulate(load_scenario(DVP_SOURCE_DIR "/scenarios/fig5_race_offset_5m.toml", o));
   o.overrides.push_back("weights.speed_deficit=0.02");
-  const RunRecord moves = simulate(load_scenario(DVP_SOURCE_DIR "/scenarios/fig5_race_offset_5m.toml", o));
+  const RunRecord moves =
+      simulate(load_scenario(DVP_SOURCE_DIR "/scenarios/fig5_race_offset_5m.toml", o));
   EXPECT_LT(x_of_m1(stays), 23.0);  // H1's rear
   EXPECT_GT(x_of_m1(moves), 27.0);  // H1's front
   EXPECT_TRUE(moves.collisions.empty());

@@ -22,7 +22,8 @@ TEST(Starts, BrakingStraightReachesItsDecelerationByTheEndOfTheFirstBlock) {
   brake_straight(c, 8.0, blocks);
   std::vector<TrajectoryPoint> points;
   predict(c.start, blocks, c.prediction, c.phase_s, points);
-  EXPECT_NEAR(points[static_cast<std::size_t>(c.prediction.decimation - 1)].state.accel, -8.0, 1e-9);
+  EXPECT_NEAR(points[static_cast<std::size_t>(c.prediction.decimation - 1)].state.accel, -8.0,
+              1e-9);
   for (const auto& p : points) EXPECT_DOUBLE_EQ(p.state.y, 1.25);
 }
 
