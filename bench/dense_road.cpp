@@ -29,6 +29,7 @@
 #include <fmt/core.h>
 
 #include "dvp/sim/scenario.hpp"
+#include "cpus.hpp"
 #include "dvp/sim/simulator.hpp"
 
 namespace {
@@ -62,17 +63,7 @@ Timed timed_run(const Scenario& s, int threads) {
   return r;
 }
 
-// The cores this process may run on.
-std::vector<int> allowed_cpus() {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  std::vector<int> out;
-  if (sched_getaffinity(0, sizeof set, &set) != 0) return out;
-  for (int c = 0; c < CPU_SETSIZE; ++c) {
-    if (CPU_ISSET(c, &set)) out.push_back(c);
-  }
-  return out;
-}
+using dvp::bench::allowed_cpus;
 
 // Runs f() with the calling thread on `cpus` only (a --threads 1 run has no other).
 template <typename F>

@@ -40,6 +40,7 @@
 #include "dvp/sim/generate.hpp"
 #include "dvp/sim/scenario.hpp"
 #include "dvp/sim/simulator.hpp"
+#include "cpus.hpp"
 #include "optimality_search.hpp"
 #include "simulation.hpp"
 
@@ -136,16 +137,7 @@ std::optional<long long> whole(const std::string& text, long long least, long lo
 
 double median(std::vector<double> v) { return dvp::bench::quantile(std::move(v), 0.5); }
 
-std::vector<int> allowed_cpus() {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  std::vector<int> out;
-  if (sched_getaffinity(0, sizeof set, &set) != 0) return out;
-  for (int c = 0; c < CPU_SETSIZE; ++c) {
-    if (CPU_ISSET(c, &set)) out.push_back(c);
-  }
-  return out;
-}
+using dvp::bench::allowed_cpus;
 
 std::string cpu_model() {
   std::ifstream in("/proc/cpuinfo");
