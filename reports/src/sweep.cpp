@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -112,6 +113,19 @@ std::string more_in_csv(std::size_t rows) {
   return rows > kListedRuns ? fmt::format("</table>\n<p class=\"meta\">and {} more in results.csv</p>\n",
                                           rows - kListedRuns)
                             : std::string("</table>\n");
+}
+
+// One row per variant: its name and three counts (cells of `counts(variant)`), and the
+// table's end.
+template <typename Counts>
+void three_counts(std::string& out, const SweepSummary& s, Counts&& counts) {
+  for (const auto& v : s.variants) {
+    const auto c = counts(v);
+    out += fmt::format("<tr><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
+                       "</tr>\n",
+                       html_escape(v.variant), c[0], c[1], c[2]);
+  }
+  out += "</table>\n";
 }
 
 }  // namespace
@@ -277,23 +291,17 @@ std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows,
          "straight from t = 0 at no more than 80 % of its max_braking_decel while the other drove as it did, "
          "would have missed it. MEV-MEV and other: the rest, between two MEVs or with an HDV or obstacle.</p>\n"
          "<table>\n<tr><th>variant</th><th>avoidable by braking</th><th>MEV-MEV</th><th>other</th></tr>\n";
-  for (const auto& v : s.variants) {
-    out += fmt::format("<tr><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
-                       "</tr>\n",
-                       html_escape(v.variant), v.avoidable_collisions, v.mev_mev_collisions, v.other_mev_collisions);
-  }
-  out += "</table>\n";
+  three_counts(out, s, [](const auto& v) {
+    return std::array{v.avoidable_collisions, v.mev_mev_collisions, v.other_mev_collisions};
+  });
   // The scenarios' own [[expect]] criteria and the stranded MEVs (sim/criteria.hpp).
   out += "<h2>Acceptance criteria</h2>\n<p class=\"meta\">The criteria the scenario files declare "
          "([[expect]]; generated scenarios declare none), summed over the runs, and the MEVs stranded: "
          "below 0.1 m/s for 5 s with room to move on.</p>\n"
          "<table>\n<tr><th>variant</th><th>criteria passed</th><th>criteria failed</th><th>stranded MEVs</th></tr>\n";
-  for (const auto& v : s.variants) {
-    out += fmt::format("<tr><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
-                       "</tr>\n",
-                       html_escape(v.variant), v.criteria_passed, v.criteria_failed, v.stranded_mevs);
-  }
-  out += "</table>\n";
+  three_counts(out, s, [](const auto& v) {
+    return std::array{v.criteria_passed, v.criteria_failed, v.stranded_mevs};
+  });
   if (!s.pairs.empty()) {
     out += "<h2>Paired outcomes</h2>\n<table>\n<tr><th>A</th><th>B</th><th>A collides, B not</th>"
            "<th>B collides, A not</th><th>both</th><th>neither</th></tr>\n";
