@@ -47,7 +47,7 @@ void add_options(CLI::App* cmd) {
     std::string out;
     int jobs = 0;
     bool resume = false;
-    std::string shard = "0/1";
+    std::string shard = "1/1";
     std::size_t worst = 5;
     std::string summary_md;
     ScenarioArgs scenario;
@@ -62,7 +62,7 @@ void add_options(CLI::App* cmd) {
       ->check(whole_number(0, 4096))
       ->capture_default_str();
   cmd->add_flag("--resume", args->resume, "Keep the runs already finished in the output folder");
-  cmd->add_option("--shard", args->shard, "Run only the runs whose index % n == i (i/n); combine with sweep merge")
+  cmd->add_option("--shard", args->shard, "Run only shard i of n (1 <= i <= n: the runs whose index % n == i - 1); combine with sweep merge")
       ->capture_default_str();
   cmd->add_option("--worst", args->worst, "Runs shown as use-case pages with video, highest score first (0: none)")
       ->check(whole_number(0, 1000))

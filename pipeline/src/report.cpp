@@ -306,6 +306,8 @@ UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scen
   page.name = run.scenario.name;
   page.title = run.scenario.title;
   page.figure = run.scenario.figure;
+  page.variant = options.variant;
+  page.back_label = options.back_label;
   // Named by its folder and file ("scenarios/fig4_five_mevs.toml"), not the absolute
   // path, so pages read the same on every machine.
   const fs::path file(scenario_file);

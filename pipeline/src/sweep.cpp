@@ -1,6 +1,7 @@
 #include "dvp/pipeline/sweep.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <atomic>
@@ -260,6 +261,7 @@ std::map<std::size_t, std::string> write_worst_pages(const fs::path& dir, const 
   }
   ReportOptions report;
   report.out_dir = dir;
+  report.back_label = "the sweep";
   std::size_t k = 0;
   for (const std::size_t w : worst) {
     const SweepRow& row = rows[w];
@@ -273,6 +275,8 @@ std::map<std::size_t, std::string> write_worst_pages(const fs::path& dir, const 
                                                   row.index, row.scenario, row.variant, record.outcome.score, row.score));
     }
     const std::string stem = fmt::format("run-{}", row.index);
+    report.variant = row.variant;
+    if (!overrides[w].empty()) report.variant += ": " + fmt::format("{}", fmt::join(overrides[w], ", "));
     report_use_case(record, file.string(), stem, report);
     links[row.index] = stem + ".html";
     if (progress) progress({"page", ++k, worst.size(), fmt::format("{} {}", row.scenario, row.variant)});
@@ -396,10 +400,12 @@ std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
   std::istringstream in(text);
   std::string rest;
   if (text.find_first_not_of("0123456789/") != std::string::npos || !(in >> i >> slash >> n) || slash != '/' ||
-      (in >> rest) || n < 1 || i >= n || n > 100000) {
-    throw InputError("--shard", fmt::format("expected i/n with 0 <= i < n <= 100000, got '{}'", text));
+      (in >> rest) || n < 1 || i > n || n > 100000) {
+    throw InputError("--shard", fmt::format("expected i/n with 1 <= i <= n <= 100000, got '{}'", text));
   }
-  return {i, n};
+  // Shards count from 1, as Playwright's, Jest's and Vitest's --shard do.
+  if (i == 0) throw InputError("--shard", fmt::format("shards count from 1 (1/{} is the first), got '{}'", n, text));
+  return {i - 1, n};
 }
 
 SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const SweepProgressFn& progress) {

@@ -97,7 +97,8 @@ std::string scrubber(const UseCasePage& u) {
       "aria-label=\"step\">\n<span id=\"scrub-label\">step 0</span></div>\n",
       std::max(0, u.metrics.steps - 1), u.fps);
   h += "<p class=\"meta\">Drag the slider or use the arrow keys (space plays and pauses); every video on this "
-       "page shows the step. The table is the DVP run's state at that step: position, speed, acceleration, the "
+       "page shows the step. The table is the " + std::string(u.non_cooperative ? "DVP run's" : "run's") +
+       " state at that step: position, speed, acceleration, the "
        "cost of the planned and the desired trajectory, importance K, and whether the plan equals the desire "
        "(every point within 5 cm; the video then draws only the planned circles).</p>\n";
   h += "<table id=\"step-table\"><thead><tr><th>vehicle</th><th>x [m]</th><th>y [m]</th><th>speed [m/s]</th>"
@@ -203,9 +204,11 @@ std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTo
 
 std::string use_case_html(const UseCasePage& u) {
   const auto& m = u.metrics;
-  std::string h = head(u.name + " \u2014 dvpsim report");
-  h += "<p><a href=\"index.html\">&larr; all use-cases</a></p>\n";
+  const std::string variant = u.variant.empty() ? std::string() : " \u2014 " + u.variant;
+  std::string h = head(u.name + variant + " \u2014 dvpsim report");
+  h += fmt::format("<p><a href=\"index.html\">&larr; {}</a></p>\n", html_escape(u.back_label));
   h += fmt::format("<h1>{}: {}</h1>\n", html_escape(u.name), html_escape(u.title));
+  if (!u.variant.empty()) h += fmt::format("<p class=\"variant\">variant {}</p>\n", html_escape(u.variant));
   h += fmt::format(
       "<p class=\"meta\">{}scenario <code>{}</code>, {} steps, record <a "
       "href=\"{}\">run.json</a></p>\n",

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -97,10 +98,16 @@ Frame frame_for(const PlotSpec& spec) {
   if (spec.y_min) yr.lo = *spec.y_min;
   if (spec.y_max) yr.hi = *spec.y_max;
   Frame f;
-  f.xt = nice_ticks(xr.lo, xr.hi, 6);
   f.yt = nice_ticks(yr.lo, yr.hi, 5);
-  f.x0 = f.xt.front();
-  f.x1 = f.xt.back();
+  if (spec.x_categories.empty()) {
+    f.xt = nice_ticks(xr.lo, xr.hi, 6);
+    f.x0 = f.xt.front();
+    f.x1 = f.xt.back();
+  } else {
+    for (std::size_t k = 0; k < spec.x_categories.size(); ++k) f.xt.push_back(static_cast<double>(k + 1));
+    f.x0 = 0.5;
+    f.x1 = static_cast<double>(spec.x_categories.size()) + 0.5;
+  }
   f.y0 = spec.y_min ? *spec.y_min : f.yt.front();
   f.y1 = spec.y_max ? *spec.y_max : f.yt.back();
   // The legend column widens for long labels (sweep variants), at about 0.62 em a glyph.
@@ -124,12 +131,13 @@ void draw_axes(render::Scene& scene, const Frame& f, const PlotSpec& spec) {
   items.emplace_back(Text{{plot.x, 18.0}, spec.title, 13.0, kInk, HAlign::kLeft, VAlign::kBaseline, Role::kTitle});
   const double x_step = f.xt.size() > 1 ? f.xt[1] - f.xt[0] : 1.0;
   const double y_step = f.yt.size() > 1 ? f.yt[1] - f.yt[0] : 1.0;
-  for (const double v : f.xt) {
+  for (std::size_t k = 0; k < f.xt.size(); ++k) {
+    const double v = f.xt[k];
     const Vec2 p = f.to_px(v, f.y0);
     items.emplace_back(segment({p.x, plot.y}, {p.x, plot.y + plot.h}, kGrid, Role::kDecoration));
     items.emplace_back(segment({p.x, plot.y + plot.h}, {p.x, plot.y + plot.h + 4}, kInk, Role::kAxis));
-    items.emplace_back(label({p.x, plot.y + plot.h + 16}, render::tick_label(v, x_step), HAlign::kCentre,
-                             VAlign::kBaseline));
+    std::string text = spec.x_categories.empty() ? render::tick_label(v, x_step) : spec.x_categories[k];
+    items.emplace_back(label({p.x, plot.y + plot.h + 16}, std::move(text), HAlign::kCentre, VAlign::kBaseline));
   }
   for (const double v : f.yt) {
     if (v < f.y0 - 1e-9 || v > f.y1 + 1e-9) continue;
@@ -200,6 +208,32 @@ render::Scene compose_plot(const PlotSpec& spec) {
 
 std::string plot_svg(const PlotSpec& spec) {
   return render::encode_cairo(compose_plot(spec), render::FileFormat::kSvg);
+}
+
+std::string plot_svg_inline(const PlotSpec& spec, std::string_view id_prefix) {
+  const std::string svg = plot_svg(spec);
+  const auto at = svg.find("<svg");
+  std::string_view rest = at == std::string::npos ? std::string_view(svg) : std::string_view(svg).substr(at);
+  // The three forms Cairo's SVG surface writes: the id itself, an xlink:href to it and
+  // a url() in a clip-path, mask or fill.
+  static constexpr std::array<std::string_view, 3> kForms = {"id=\"", "href=\"#", "url(#"};
+  std::string out;
+  out.reserve(rest.size() + rest.size() / 16);
+  while (!rest.empty()) {
+    std::size_t next = std::string_view::npos, length = 0;
+    for (const auto form : kForms) {
+      const auto k = rest.find(form);
+      if (k < next) next = k, length = form.size();
+    }
+    if (next == std::string_view::npos) {
+      out += rest;
+      break;
+    }
+    out += rest.substr(0, next + length);
+    out += id_prefix;
+    rest.remove_prefix(next + length);
+  }
+  return out;
 }
 
 std::vector<NamedPlot> run_plots(const sim::RunRecord& run) {

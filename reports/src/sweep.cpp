@@ -108,6 +108,12 @@ std::string json_number(double v) { return std::isfinite(v) ? fmt::format("{}", 
 
 std::string num(double v) { return fmt::format("{}", v); }
 
+// A number for people: always fixed-point with `decimals` places (never 1.2e+04 beside
+// 12.5 in one column); "none" where there is nothing to measure (no pair: +inf gap).
+std::string fixed(double v, int decimals) {
+  return std::isfinite(v) ? fmt::format("{:.{}f}", v, decimals) : std::string("none");
+}
+
 // The end of a table the page lists at most kListedRuns rows of.
 std::string more_in_csv(std::size_t rows) {
   return rows > kListedRuns ? fmt::format("</table>\n<p class=\"meta\">and {} more in results.csv</p>\n",
@@ -216,10 +222,14 @@ std::string collision_rate_svg(const SweepSummary& s) {
   // the rate: the plot says at a glance whether two variants' intervals overlap.
   PlotSpec spec;
   spec.title = "Runs with an MEV collision (95 % Wilson interval)";
-  spec.x_label = "variant: 1, 2, ... in the legend's order";
+  spec.x_label = "variant";
   spec.y_label = "rate";
-  spec.y_min = 0.0;
+  // A little room below 0, so a variant with no collision is drawn above the axis line.
+  double top = 0.0;
+  for (const auto& v : s.variants) top = std::max(top, v.collision_interval.high);
+  spec.y_min = -0.04 * std::max(top, 0.05);
   for (std::size_t i = 0; i < s.variants.size(); ++i) {
+    spec.x_categories.push_back(s.variants[i].variant);
     const auto& v = s.variants[i];
     const double x = static_cast<double>(i + 1);
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -273,7 +283,10 @@ std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows,
                        const std::map<std::size_t, std::string>& links) {
   std::string out = head(fmt::format("sweep {}", s.name));
   out += fmt::format("<h1>Sweep {}</h1>\n<p class=\"meta\">{} runs; a run counts as colliding when an MEV is in a collision (with an MEV, an HDV or an obstacle). "
-                     "Intervals: Wilson score, 95 %.</p>\n",
+                     "Intervals: Wilson score, 95 %.</p>\n"
+                     "<p class=\"meta\">Files: <a href=\"results.csv\">results.csv</a> (one row per run), "
+                     "<a href=\"summary.json\">summary.json</a> (these tables), <a href=\"sweep.json\">sweep.json</a> "
+                     "(the runs and their overrides).</p>\n",
                      html_escape(s.name), s.runs);
   out += "<h2>Variants</h2>\n<table>\n<tr><th>variant</th><th>runs</th><th>runs with an MEV collision</th>"
          "<th>collision rate [95 %]</th><th>halting cost mean</th><th>halting cost median</th>"
@@ -281,9 +294,9 @@ std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows,
   for (const auto& v : s.variants) {
     out += fmt::format(
         "<tr><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
-        "<td class=\"num\">{:.4g}</td><td class=\"num\">{:.4g}</td><td class=\"num\">{} [{:.4f}, {:.4f}]</td></tr>\n",
-        html_escape(v.variant), v.runs, v.mev_collision_runs, html_escape(format_rate(v)), v.halting_cost_mean,
-        v.halting_cost_median, v.avoidable_runs, v.avoidable_interval.low, v.avoidable_interval.high);
+        "<td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{} [{:.4f}, {:.4f}]</td></tr>\n",
+        html_escape(v.variant), v.runs, v.mev_collision_runs, html_escape(format_rate(v)), fixed(v.halting_cost_mean, 2),
+        fixed(v.halting_cost_median, 2), v.avoidable_runs, v.avoidable_interval.low, v.avoidable_interval.high);
   }
   out += "</table>\n";
   // Issue 16: each MEV collision by class (sim/collision_class.hpp).
@@ -331,9 +344,9 @@ std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows,
     for (std::size_t k = 0; k < avoidable.size() && k < kListedRuns; ++k) {
       const SweepRow& r = rows[avoidable[k]];
       out += fmt::format("<tr><td>{}</td><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
-                         "<td class=\"num\">{}</td><td class=\"num\">{:.4g}</td></tr>\n",
+                         "<td class=\"num\">{}</td><td class=\"num\">{}</td></tr>\n",
                          run_link(avoidable[k], r.scenario), html_escape(r.variant), r.avoidable_collisions,
-                         r.mev_mev_collisions, r.other_mev_collisions, r.score);
+                         r.mev_mev_collisions, r.other_mev_collisions, fixed(r.score, 2));
     }
     out += more_in_csv(avoidable.size());
   }
@@ -347,29 +360,39 @@ std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows,
       for (std::size_t k = 0; k < list.size() && k < kListedRuns; ++k) {
         const auto& d = list[k];
         out += fmt::format("<tr><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td></tr>\n",
-                           html_escape(d.scenario), run_link(d.collided, fmt::format("{:.4g}", rows[d.collided].score)),
-                           run_link(d.avoided, fmt::format("{:.4g}", rows[d.avoided].score)));
+                           html_escape(d.scenario), run_link(d.collided, fixed(rows[d.collided].score, 2)),
+                           run_link(d.avoided, fixed(rows[d.avoided].score, 2)));
       }
       out += more_in_csv(list.size());
     }
   }
+  // The worst runs, then every run in the sweep's order (the first kListedAllRuns).
+  const auto run_table = [&](const std::string& heading, const std::vector<std::size_t>& list, std::size_t most) {
+    out += fmt::format("<h2>{}</h2>\n<table>\n<tr><th>scenario</th><th>variant</th><th>score</th>"
+                       "<th>collision cost</th><th>halting cost</th><th>collisions</th><th>MEV collisions</th>"
+                       "<th>min gap (m)</th><th>speed kept</th><th>lane changes</th><th>stranded MEVs</th></tr>\n",
+                       html_escape(heading));
+    for (std::size_t k = 0; k < list.size() && k < most; ++k) {
+      const SweepRow& r = rows[list[k]];
+      out += fmt::format(
+          "<tr><td>{}</td><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
+          "<td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
+          "<td class=\"num\">{}</td><td class=\"num\">{}</td></tr>\n",
+          run_link(list[k], r.scenario), html_escape(r.variant), fixed(r.score, 2), fixed(r.collision_cost, 2),
+          fixed(r.halting_cost, 2), r.collisions, r.mev_collisions, fixed(r.min_gap_m, 2),
+          r.mean_speed_kept ? fixed(*r.mean_speed_kept, 3) : std::string("-"), r.lane_changes, r.stranded_mevs);
+    }
+    out += list.size() > most ? fmt::format("</table>\n<p class=\"meta\">and {} more in <a href=\"results.csv\">"
+                                            "results.csv</a></p>\n",
+                                            list.size() - most)
+                              : std::string("</table>\n");
+  };
   const std::vector<std::size_t> sorted = worst_runs(rows, worst);
-  out += fmt::format("<h2>The {} worst runs by score</h2>\n<table>\n<tr><th>scenario</th><th>variant</th>"
-                     "<th>score</th><th>collision cost</th><th>halting cost</th><th>collisions</th>"
-                     "<th>MEV collisions</th><th>min gap (m)</th><th>speed kept</th><th>lane changes</th></tr>\n",
-                     sorted.size());
-  for (const std::size_t w : sorted) {
-    const SweepRow* r = &rows[w];
-    const std::string scenario = run_link(w, r->scenario);
-    out += fmt::format(
-        "<tr><td>{}</td><td>{}</td><td class=\"num\">{:.4g}</td><td class=\"num\">{:.4g}</td>"
-        "<td class=\"num\">{:.4g}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{:.3g}</td>"
-        "<td class=\"num\">{}</td><td class=\"num\">{}</td></tr>\n",
-        scenario, html_escape(r->variant), r->score, r->collision_cost, r->halting_cost,
-        r->collisions, r->mev_collisions, r->min_gap_m,
-        r->mean_speed_kept ? fmt::format("{:.3f}", *r->mean_speed_kept) : std::string("-"), r->lane_changes);
-  }
-  out += "</table>\n</body>\n</html>\n";
+  run_table(fmt::format("The {} worst runs by score", sorted.size()), sorted, sorted.size());
+  std::vector<std::size_t> all(rows.size());
+  for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
+  run_table(fmt::format("All {} runs", rows.size()), all, kListedAllRuns);
+  out += "</body>\n</html>\n";
   return out;
 }
 

@@ -49,9 +49,7 @@ std::string plot_of(const std::vector<TuneMethodTrace>& traces, bool validation)
     spec.series.push_back(best);
     if (!validation) spec.series.push_back(mean);
   }
-  std::string svg = plot_svg(spec);
-  const auto at = svg.find("<svg");  // inline: no XML declaration
-  return at == std::string::npos ? svg : svg.substr(at);
+  return plot_svg_inline(spec, validation ? "validation-" : "training-");
 }
 
 }  // namespace

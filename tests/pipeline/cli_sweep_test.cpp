@@ -78,8 +78,9 @@ TEST_F(CliSweep, SameResultsForAnyJobsAndResumeRedoesNothing) {
   EXPECT_NE(page.find("The 2 worst runs by score"), std::string::npos);
   EXPECT_NE(read(a / "collision_rate.svg").find("<svg"), std::string::npos);
   EXPECT_NE(read(a / "halting_cost.svg").find("<svg"), std::string::npos);
-  EXPECT_EQ(count(page, "<a href=\"run-"), 2) << page;
-  EXPECT_EQ(count(page, ".html\">"), 2) << page;
+  // Each linked twice: in the worst runs and in the table of all runs.
+  EXPECT_EQ(count(page, "<a href=\"run-"), 4) << page;
+  EXPECT_EQ(count(page, ".html\">"), 4) << page;
   int pages = 0;
   for (const auto& e : fs::directory_iterator(a)) {
     const std::string n = e.path().filename().string();
@@ -114,14 +115,14 @@ TEST_F(CliSweep, SameResultsForAnyJobsAndResumeRedoesNothing) {
 TEST_F(CliSweep, ShardsMergeIntoTheWholeSweep) {
   const fs::path whole = dir_ / "whole", s0 = dir_ / "s0", s1 = dir_ / "s1", s2 = dir_ / "s2", merged = dir_ / "m";
   ASSERT_EQ(run(fmt::format("sweep '{}' -o '{}' --worst 0", spec_, whole.string())).code, 0);
-  // Shard 0 resumes from a copy of the whole sweep: it runs nothing and keeps only its runs.
+  // The first shard resumes from a copy of the whole sweep: it runs nothing and keeps only its runs.
   fs::copy(whole, s0, fs::copy_options::recursive);
-  const Result r0 = run(fmt::format("sweep '{}' -o '{}' --shard 0/3 --resume --worst 0", spec_, s0.string()));
+  const Result r0 = run(fmt::format("sweep '{}' -o '{}' --shard 1/3 --resume --worst 0", spec_, s0.string()));
   ASSERT_EQ(r0.code, 0) << r0.err;
   EXPECT_EQ(count(r0.err, "sweep: run ["), 0) << r0.err;
   for (int i = 1; i < 3; ++i) {
     const Result r =
-        run(fmt::format("sweep '{}' -o '{}' --shard {}/3 --worst 0", spec_, (dir_ / fmt::format("s{}", i)).string(), i));
+        run(fmt::format("sweep '{}' -o '{}' --shard {}/3 --worst 0", spec_, (dir_ / fmt::format("s{}", i)).string(), i + 1));
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(count(r.err, "sweep: run ["), i == 1 ? 3 : 2) << r.err;
   }
@@ -138,7 +139,7 @@ TEST_F(CliSweep, ShardsMergeIntoTheWholeSweep) {
   EXPECT_EQ(read(merged / "summary.json"), read(whole / "summary.json"));
   // The merged folder draws the worst run from its copy of the generated scenario.
   EXPECT_TRUE(fs::is_regular_file(merged / "scenarios" / "gen_1_00001.toml"));
-  EXPECT_EQ(count(read(merged / "index.html"), "<a href=\"run-"), 1);
+  EXPECT_EQ(count(read(merged / "index.html"), "<a href=\"run-"), 2);  // in the worst runs and in all runs
   // Other weights than the shards had would draw a page that contradicts the table.
   const Result other = run(fmt::format("sweep merge '{}' '{}' '{}' -o '{}' --worst 1 --set duration_s=2", s0.string(),
                                        s1.string(), s2.string(), merged.string()));
@@ -202,9 +203,12 @@ TEST_F(CliSweep, BadInputIsOneLineWithExitCode2) {
   EXPECT_EQ(r.err, fmt::format("dvp: {} [variants.wide]: --set road.lanes=99: 'lanes' must be an integer in 1..16, got 99\n",
                                (dir_ / "lanes.toml").string()));
   EXPECT_FALSE(fs::exists(dir_ / "o"));  // refused before sweep.json and runs/ are written
-  r = run(fmt::format("sweep '{}' -o '{}' --shard 3/3", spec_, (dir_ / "o").string()));
+  r = run(fmt::format("sweep '{}' -o '{}' --shard 0/3", spec_, (dir_ / "o").string()));
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.err, "dvp: --shard: expected i/n with 0 <= i < n <= 100000, got '3/3'\n");
+  EXPECT_EQ(r.err, "dvp: --shard: shards count from 1 (1/3 is the first), got '0/3'\n");
+  r = run(fmt::format("sweep '{}' -o '{}' --shard 4/3", spec_, (dir_ / "o").string()));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "dvp: --shard: expected i/n with 1 <= i <= n <= 100000, got '4/3'\n");
   // The Markdown summary is written last; a folder there is refused before anything runs.
   fs::create_directories(dir_ / "md");
   r = run(fmt::format("sweep '{}' -o '{}' --summary-md '{}'", spec_, (dir_ / "o2").string(), (dir_ / "md").string()));

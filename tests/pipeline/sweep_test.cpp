@@ -1,4 +1,5 @@
 // The sweep's pieces as values: the Wilson interval, the spec's validation, the summary.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -141,10 +142,15 @@ TEST(SweepSummary, RatesMediansAndPairs) {
   EXPECT_NE(page.find("The 3 worst runs by score"), std::string::npos);
   EXPECT_NE(page.find("<h2>a collides, b does not: 1 scenarios</h2>"), std::string::npos) << page;
   EXPECT_NE(page.find("<h2>b collides, a does not: 1 scenarios</h2>"), std::string::npos) << page;
-  EXPECT_NE(page.find("<tr><td>s1</td><td class=\"num\"><a href=\"run-0.html\">1</a></td><td class=\"num\">2</td>"),
+  EXPECT_NE(page.find("<tr><td>s1</td><td class=\"num\"><a href=\"run-0.html\">1.00</a></td><td class=\"num\">2.00</td>"),
             std::string::npos)
       << page;
   EXPECT_NE(page.find("<a href=\"run-7.html\">s4</a>"), std::string::npos) << page;  // s4 b is the worst run
+  // Every run in one table, the files beside the page linked, numbers in one notation.
+  EXPECT_NE(page.find(fmt::format("<h2>All {} runs</h2>", rows.size())), std::string::npos) << page;
+  for (const char* file : {"results.csv", "summary.json", "sweep.json"})
+    EXPECT_NE(page.find(fmt::format("<a href=\"{}\">{}</a>", file, file)), std::string::npos) << file;
+  EXPECT_EQ(page.find("e+"), std::string::npos) << page;
 }
 
 TEST(SweepSummary, NamesAreQuotedInCsvAndEscapedInHtml) {
@@ -176,8 +182,9 @@ TEST(SweepSummary, NamesAreQuotedInCsvAndEscapedInHtml) {
 }
 
 TEST(SweepShard, Parse) {
-  EXPECT_EQ(dvp::pipeline::parse_shard("1/3"), std::make_pair(std::size_t{1}, std::size_t{3}));
-  for (const char* bad : {"3/3", "1", "a/b", "-1/2", "1/0", "1/2/3", " 1/2"}) {
+  EXPECT_EQ(dvp::pipeline::parse_shard("1/3"), std::make_pair(std::size_t{0}, std::size_t{3}));
+  EXPECT_EQ(dvp::pipeline::parse_shard("3/3"), std::make_pair(std::size_t{2}, std::size_t{3}));
+  for (const char* bad : {"0/3", "4/3", "1", "a/b", "-1/2", "1/0", "1/2/3", " 1/2"}) {
     EXPECT_THROW(dvp::pipeline::parse_shard(bad), dvp::InputError) << bad;
   }
 }

@@ -117,3 +117,24 @@ TEST(HtmlPages, UseCasePageHasVideoStripPlotsAndGoldenTriplet) {
   u.golden_frames[0].pass = true;
   EXPECT_EQ(use_case_html(u).find("t/b.png"), std::string::npos);
 }
+
+// A sweep's pages: a run and its twin in another variant differ in title and say which
+// variant and overrides they show; the back link names the sweep it leads to.
+TEST(HtmlPages, SweepRunPageNamesItsVariantAndLeadsBackToTheSweep) {
+  UseCasePage u = hostile_page();
+  u.name = "gen_5_00001";
+  u.title = "generated";
+  u.step_data = "[]";
+  EXPECT_NE(use_case_html(u).find("&larr; all use-cases</a>"), std::string::npos);
+  UseCasePage twin = u;
+  u.variant = "paper";
+  twin.variant = "noncoop: mevs.cooperative=false";
+  twin.back_label = "the sweep";
+  const std::string a = use_case_html(u), b = use_case_html(twin);
+  EXPECT_NE(a.find("<title>gen_5_00001 \u2014 paper \u2014 dvpsim report</title>"), std::string::npos) << a;
+  EXPECT_NE(b.find("<p class=\"variant\">variant noncoop: mevs.cooperative=false</p>"), std::string::npos);
+  EXPECT_NE(b.find("&larr; the sweep</a>"), std::string::npos);
+  // No non-cooperative twin on the page: the step table is the run's own state.
+  EXPECT_EQ(b.find("DVP run's state"), std::string::npos);
+  EXPECT_NE(b.find("The table is the run's state"), std::string::npos);
+}

@@ -1,6 +1,7 @@
 // SVG line plots: ticks, the Scene's primitives and the SVG text.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <variant>
@@ -74,6 +75,23 @@ TEST(Plot, SvgOutputIsAnSvgDocument) {
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
   EXPECT_EQ(svg.find("http-equiv"), std::string::npos);
   EXPECT_EQ(plot_svg(spec), svg);  // deterministic
+}
+
+// A sweep's variants are names, not numbers: one tick per variant, labelled with it.
+TEST(Plot, CategoriesLabelTheXTicks) {
+  PlotSpec spec;
+  spec.title = "rate";
+  spec.x_categories = {"paper", "noncoop"};
+  spec.series.push_back({"paper", {1, 1}, {0.1, 0.2}, {0, 0, 0, 255}, false});
+  spec.series.push_back({"noncoop", {2, 2}, {0.3, 0.4}, {255, 0, 0, 255}, false});
+  std::vector<std::string> axis;
+  for (const auto& item : compose_plot(spec).items) {
+    const auto* t = std::get_if<render::Text>(&item);
+    if (t && t->role == render::Role::kAxis) axis.push_back(t->utf8);
+  }
+  EXPECT_NE(std::find(axis.begin(), axis.end(), "paper"), axis.end());
+  EXPECT_NE(std::find(axis.begin(), axis.end(), "noncoop"), axis.end());
+  EXPECT_EQ(std::find(axis.begin(), axis.end(), "1.5"), axis.end());  // no numeric x tick
 }
 
 TEST(Plot, RunPlotsHaveOneSeriesPerMev) {

@@ -61,6 +61,9 @@ struct ReportOptions {
   int non_cooperative_width_px = 640;
   GoldenChecker golden;                                       // empty: golden status "not checked"
   std::vector<std::pair<std::string, std::string>> versions;  // extra rows (e.g. dvpsim itself)
+  // The page of one run of a sweep (reports::UseCasePage::variant, back_label).
+  std::string variant;
+  std::string back_label = "all use-cases";
 };
 
 // Progress of one use-case, reported from worker threads (calls are serialised).

@@ -73,7 +73,8 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const 
 SweepResult merge_sweeps(const std::vector<std::filesystem::path>& dirs, const SweepOptions& options,
                          const SweepProgressFn& progress = {});
 
-// "i/n" with 0 <= i < n; InputError naming --shard otherwise.
+// "i/n" with 1 <= i <= n, as the zero-based shard index i - 1 and n; InputError naming
+// --shard otherwise.
 std::pair<std::size_t, std::size_t> parse_shard(const std::string& text);
 
 }  // namespace dvp::pipeline

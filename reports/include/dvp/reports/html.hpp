@@ -76,6 +76,10 @@ struct UseCasePage {
   std::string title;
   std::string figure;  // "Fig. 4" or empty
   std::string scenario_file;  // "scenarios/fig4_five_mevs.toml"
+  // A sweep's run: its variant and that variant's overrides ("noncoop: mevs.cooperative=false"),
+  // in the title and under it, so a run and its twin in another variant are told apart.
+  std::string variant;
+  std::string back_label = "all use-cases";  // the link to index.html
   RunMetrics metrics;
   double duration_s = 0.0;  // video duration
   std::string page;         // "fig4.html"

@@ -4,6 +4,7 @@
 // written as SVG.
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dvp/render/scene.hpp"
@@ -29,6 +30,9 @@ struct PlotSpec {
   // Fixed y range; otherwise fitted to the finite data (with a little margin).
   std::optional<double> y_min;
   std::optional<double> y_max;
+  // Named x positions (a sweep's variants): category k sits at x = k + 1, labelled with
+  // its name, and the axis runs from 0.5 to n + 0.5; empty: a numeric x axis.
+  std::vector<std::string> x_categories;
 };
 
 // "Nice" tick values (1, 2, 2.5 or 5 times a power of ten) covering [lo, hi], about
@@ -42,6 +46,11 @@ render::Scene compose_plot(const PlotSpec& spec);
 
 // compose_plot drawn by the Cairo backend as SVG text.
 std::string plot_svg(const PlotSpec& spec);
+
+// plot_svg for a page that holds several plots inline: no XML declaration, and every id
+// (Cairo names glyphs and clips glyph0-0, clip1, ... in each file) and every reference
+// to one starts with `id_prefix`, so one plot never draws with another's glyphs.
+std::string plot_svg_inline(const PlotSpec& spec, std::string_view id_prefix);
 
 // The report's plots of one run, each with a file stem: speed, y, acceleration,
 // minimum separation, planned vs desired cost and importance K, per MEV over time.

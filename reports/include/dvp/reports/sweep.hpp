@@ -120,13 +120,16 @@ inline constexpr std::size_t kListedRuns = 50;
 // The summary as tables and SVG plots (collision rate with its interval, the
 // distribution of halting cost per variant), the scenarios each pair of variants
 // disagrees on (up to kListedRuns each way), the runs with a collision braking would have
-// avoided (issue 16, up to kListedRuns), and the `worst` runs by score; a run is linked to
+// avoided (up to kListedRuns), the `worst` runs by score and every run (up to
+// kListedAllRuns), with links to the files beside it; a run is linked to
 // its use-case page where `links` (row index -> page) has one.
 std::string sweep_page(const SweepSummary& summary, const std::vector<SweepRow>& rows, std::size_t worst = 10,
                        const std::map<std::size_t, std::string>& links = {});
 
 // The plots of the page, as SVG text, which it shows from these files beside it.
 inline constexpr const char* kCollisionRatePlot = "collision_rate.svg";
+// The page's table of every run lists at most this many (results.csv has them all).
+inline constexpr std::size_t kListedAllRuns = 500;
 inline constexpr const char* kHaltingCostPlot = "halting_cost.svg";
 std::string collision_rate_svg(const SweepSummary& summary);
 std::string halting_cost_svg(const SweepSummary& summary, const std::vector<SweepRow>& rows);
