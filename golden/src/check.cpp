@@ -173,8 +173,9 @@ std::string failure_text(const CaseOutcome& o, const std::vector<std::string>& v
   std::string text = fmt::format("{} {}: {}", to_string(o.status), o.golden_case.id, o.message);
   if (!o.actual_file.empty()) text += fmt::format("; actual {}", o.actual_file.string());
   if (!o.diff_file.empty()) text += fmt::format("; diff {}", o.diff_file.string());
-  if (!version_differences.empty() && o.status != CaseStatus::kMissing) {
-    text += fmt::format("; library versions differ from the baselines' ({})", fmt::join(version_differences, "; "));
+  const std::vector<std::string> differences = differences_for_backend(version_differences, o.golden_case.backend);
+  if (!differences.empty() && o.status != CaseStatus::kMissing) {
+    text += fmt::format("; library versions differ from the baselines' ({})", fmt::join(differences, "; "));
   }
   text += o.status == CaseStatus::kMissing
               ? fmt::format("; to create it: dvp golden update --missing-only {}", o.golden_case.id)

@@ -1,6 +1,7 @@
 // golden/baselines/VERSIONS reading, writing and comparison; SHA-256 for the font hash.
 #include "dvp/golden/versions.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 
@@ -58,6 +59,19 @@ std::vector<std::string> version_differences(const Versions& baselines, const Ve
   }
   for (const auto& [key, value] : machine) {
     if (!baselines.contains(key)) out.push_back(fmt::format("{}: not recorded for the baselines, this machine has {}", key, value));
+  }
+  return out;
+}
+
+std::vector<std::string> differences_for_backend(const std::vector<std::string>& differences,
+                                                 std::string_view backend) {
+  static constexpr std::array<std::string_view, 2> kGlOnly = {"mesa:", "gl_provider:"};
+  std::vector<std::string> out;
+  for (const auto& line : differences) {
+    const bool gl_only = std::any_of(kGlOnly.begin(), kGlOnly.end(), [&](std::string_view key) {
+      return std::string_view(line).substr(0, key.size()) == key;
+    });
+    if (!gl_only || backend == "gl") out.push_back(line);
   }
   return out;
 }

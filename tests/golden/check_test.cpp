@@ -150,6 +150,15 @@ TEST_F(CheckTest, ChangedFrameFailsWithFilesHtmlAndVersionNote) {
   EXPECT_NE(text.find(failed->diff_file.string()), std::string::npos) << text;
   EXPECT_NE(text.find("dvp golden update cairo/road/step-0005"), std::string::npos) << text;
   EXPECT_NE(text.find("cairo: baselines drawn with 1.16.0, this machine has 1.18.0"), std::string::npos) << text;
+  // Mesa and the GL provider do not draw Cairo frames: a Cairo case does not blame them.
+  const std::vector<std::string> with_gl = {"gl_provider: not recorded for the baselines, this machine has egl",
+                                            "mesa: baselines drawn with 22.3.6, this machine has 23.0.0",
+                                            "freetype: baselines drawn with 2.12.1, this machine has 2.13.0"};
+  const std::string cairo_text = failure_text(*failed, with_gl);
+  EXPECT_EQ(cairo_text.find("gl_provider"), std::string::npos) << cairo_text;
+  EXPECT_EQ(cairo_text.find("mesa"), std::string::npos) << cairo_text;
+  EXPECT_NE(cairo_text.find("freetype: baselines drawn with 2.12.1"), std::string::npos) << cairo_text;
+  EXPECT_EQ(differences_for_backend(with_gl, "gl"), with_gl);
 
   reports::write_golden_page(r, manifest_, out);  // the page of these verdicts
   const std::string html = dvp::test::read_bytes(out / "golden.html");

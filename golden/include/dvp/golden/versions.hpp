@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace dvp::golden {
@@ -21,6 +22,11 @@ void write_versions(const Versions& versions, const std::filesystem::path& file)
 // One line per key whose value differs or that only one side has, e.g.
 // "cairo: baselines drawn with 1.16.0, this machine has 1.18.0". Empty when equal.
 std::vector<std::string> version_differences(const Versions& baselines, const Versions& machine);
+
+// The lines of version_differences that can move the pixels of a case drawn by `backend`
+// ("cairo" | "gl"): Mesa and the GL provider draw only the OpenGL frames.
+std::vector<std::string> differences_for_backend(const std::vector<std::string>& differences,
+                                                 std::string_view backend);
 
 // Lower-case hex SHA-256 (FIPS 180-4) of bytes or of a file's content (InputError if the
 // file cannot be read).
