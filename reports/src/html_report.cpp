@@ -216,6 +216,10 @@ std::string use_case_html(const UseCasePage& u) {
       html_escape(u.scenario_file), m.steps, html_escape(u.run_json));
 
   const std::optional<Comparison>& nc = u.non_cooperative;
+  // The video and its slider come first: at 1440x900 both are on the first screen.
+  h += "<h2>Step by step</h2>\n";
+  h += video_element("video", u.video_mp4, u.video_webm, u.duration_s, u.step_data.empty());
+  if (!u.step_data.empty()) h += scrubber(u);
   h += "<h2>Outcome</h2>\n<table id=\"outcome\">";
   if (nc) h += "<thead><tr><th></th><th>DVP (as the scenario says)</th><th>every MEV non-cooperative</th></tr></thead>";
   h += "<tbody>\n";
@@ -245,14 +249,14 @@ std::string use_case_html(const UseCasePage& u) {
   }
   h += "</tbody></table>\n";
 
-  h += "<h2>Step by step</h2>\n";
-  h += video_element("video", u.video_mp4, u.video_webm, u.duration_s, u.step_data.empty());
-  if (!u.step_data.empty()) h += scrubber(u);
   if (nc) {
     h += "<h2>Cooperation side by side</h2>\n<div class=\"side\">\n<figure>";
-    h += video_element("video-dvp", u.video_mp4, u.video_webm, u.duration_s, true);
+    // The slider drives both; without it, the browser's own controls (which cover the
+    // bottom rows: the x axis and the HUD) are the only way to move them.
+    const bool controls = u.step_data.empty();
+    h += video_element("video-dvp", u.video_mp4, u.video_webm, u.duration_s, controls);
     h += "<figcaption>DVP: the scenario as written</figcaption></figure>\n<figure>";
-    h += video_element("video-nc", nc->video_mp4, "", nc->duration_s, true);
+    h += video_element("video-nc", nc->video_mp4, "", nc->duration_s, controls);
     h += "<figcaption>every MEV non-cooperative (IV.A): no broadcasts, others predicted as HDVs";
     if (!nc->run_json.empty()) h += fmt::format("; record <a href=\"{}\">run-nc.json</a>", html_escape(nc->run_json));
     h += "</figcaption></figure>\n</div>\n";
@@ -267,9 +271,9 @@ std::string use_case_html(const UseCasePage& u) {
     h += "<h2>Key frames</h2>\n<div class=\"strip\">\n";
     for (const auto& k : u.key_frames) {
       h += fmt::format(
-          "<figure><img src=\"{}\" alt=\"step {}\"><figcaption>step {}, t = {:.2f} "
-          "s</figcaption></figure>\n",
-          html_escape(k.image), k.step, k.step, k.t_s);
+          "<figure><a href=\"{0}\"><img src=\"{0}\" alt=\"step {1}\"></a><figcaption>step {1}, t = {2:.2f} "
+          "s (click for full size)</figcaption></figure>\n",
+          html_escape(k.image), k.step, k.t_s);
     }
     h += "</div>\n";
   }

@@ -104,6 +104,10 @@ TEST(StepData, UseCasePageEmbedsTheDataAndOneScriptAndShowsBothRuns) {
   EXPECT_NE(html.find("src=\"case/video-nc.mp4\""), std::string::npos);
   EXPECT_NE(html.find("href=\"case/run-nc.json\""), std::string::npos);
   EXPECT_EQ(count("<video"), 3u);
+  // The slider drives every video: no native controls over their HUD rows.
+  EXPECT_EQ(count("class=\"scrub\" controls"), 0u);
+  // The video and its slider come before the outcome tables.
+  EXPECT_LT(html.find("id=\"scrub\""), html.find("id=\"outcome\""));
   const std::string index = index_html({u}, {});
   EXPECT_NE(index.find("<th>non-cooperative</th>"), std::string::npos);
   EXPECT_NE(index.find("score 99.00"), std::string::npos);

@@ -84,7 +84,22 @@ async function checkPage(context, file, shot) {
       console.log(`${name}: video ${path.basename(video.src)} ${video.width}x${video.height}, ${video.duration} s`);
     }
   }
+  // Every id once on the page (inline SVGs bring their own: glyphs, clips).
+  const twice = await page.evaluate(() => {
+    const seen = new Set(), out = [];
+    for (const e of document.querySelectorAll('[id]')) { if (seen.has(e.id)) out.push(e.id); seen.add(e.id); }
+    return out;
+  });
+  if (twice.length > 0) fail(`${name}: ids used more than once: ${twice.slice(0, 5).join(', ')}`);
   if (video) {
+    // The first screen shows the video and its slider, before any scrolling.
+    const fold = await page.evaluate(() => ['#video', '#scrub'].map((sel) => {
+      const e = document.querySelector(sel);
+      if (!e) return `${sel} missing`;
+      const r = e.getBoundingClientRect();
+      return r.top >= 0 && r.bottom <= window.innerHeight ? '' : `${sel} spans ${Math.round(r.top)}..${Math.round(r.bottom)} px`;
+    }).filter((s) => s));
+    if (fold.length > 0) fail(`${name}: not on the first screen at ${page.viewportSize().width}x${page.viewportSize().height}: ${fold.join('; ')}`);
     if (await page.$('#scrub')) await checkScrubber(page, name, shot);
     else fail(`${name}: a use-case page without a step scrubber`);
   }
@@ -171,7 +186,7 @@ async function checkScrubber(page, name, shot) {
   const context = await chromium.launchPersistentContext(profile, {
     executablePath: '/usr/bin/chromium',
     headless: true,
-    viewport: { width: 1400, height: 900 },
+    viewport: { width: 1440, height: 900 },
     args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
            '--disable-component-update', '--disable-sync'],
   });
