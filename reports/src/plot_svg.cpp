@@ -297,18 +297,22 @@ std::vector<NamedPlot> run_plots(const sim::RunRecord& run) {
     plots.back().spec.y_min = 0.0;
   }
   {
+    // On log10(1 + cost): one collision in the prediction costs tens of thousands and
+    // would flatten every other step on a linear axis.
+    const auto log_cost = [](double c) { return c >= 0.0 ? std::log10(1.0 + c) : std::numeric_limits<double>::quiet_NaN(); };
     auto planned =
-        per_mev([&](const sim::VehicleRecord& v) { return v.planned ? v.planned->cost : nan; },
+        per_mev([&](const sim::VehicleRecord& v) { return v.planned ? log_cost(v.planned->cost) : nan; },
                 false, " planned");
     auto desired =
-        per_mev([&](const sim::VehicleRecord& v) { return v.desired ? v.desired->cost : nan; },
+        per_mev([&](const sim::VehicleRecord& v) { return v.desired ? log_cost(v.desired->cost) : nan; },
                 true, " desired");
     std::vector<Series> series;
     for (std::size_t m = 0; m < planned.size(); ++m) {
       series.push_back(std::move(planned[m]));
       series.push_back(std::move(desired[m]));
     }
-    add("cost", "Planned (solid) vs desired (dashed) cost", "cost", std::move(series));
+    add("cost", "Planned (solid) vs desired (dashed) cost", "log10(1 + cost)", std::move(series));
+    plots.back().spec.y_min = 0.0;
   }
   add("importance", "Importance K", "K",
       per_mev([](const sim::VehicleRecord& v) { return v.importance; }));

@@ -129,5 +129,7 @@ TEST(Plot, RunPlotsHaveOneSeriesPerMev) {
   ASSERT_EQ(plots[4].spec.series.size(), 4u);  // planned and desired per MEV
   EXPECT_FALSE(plots[4].spec.series[0].dashed);
   EXPECT_TRUE(plots[4].spec.series[1].dashed);
-  EXPECT_DOUBLE_EQ(plots[4].spec.series[1].y[1], 6.0);
+  // Cost on log10(1 + cost), so a collision's spike leaves the other steps readable.
+  EXPECT_DOUBLE_EQ(plots[4].spec.series[1].y[1], std::log10(7.0));
+  EXPECT_EQ(plots[4].spec.y_label, "log10(1 + cost)");
 }
