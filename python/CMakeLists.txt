@@ -21,5 +21,6 @@ find_package(pybind11 2.10 CONFIG REQUIRED)
 # outside -Werror) and no stripping; the libraries are built as for dvp.
 pybind11_add_module(dvpsim NO_EXTRAS module.cpp record_arrays.cpp)
 target_link_libraries(dvpsim PRIVATE dvp::sim dvp::render dvp::golden dvp_options fmt::fmt)
+target_compile_definitions(dvpsim PRIVATE DVP_VERSION="${PROJECT_VERSION}")  # dvpsim.__version__
 set_target_properties(dvpsim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set(DVP_PYTHON_MODULE_DIR ${CMAKE_CURRENT_BINARY_DIR} PARENT_SCOPE)

@@ -208,14 +208,25 @@ void bind_scenario(py::module_& m) {
 PYBIND11_MODULE(dvpsim, m) {
   namespace dp = dvp::python;
   m.doc() = "dvpsim: cooperative collision avoidance with desired vs planned trajectories";
+  m.attr("__version__") = DVP_VERSION;  // CMakeLists.txt's project version, as `dvp --version`
   // Bad input, which `dvp` exits 2 for, with the CLI's one-line message; a ValueError,
   // so generic handlers catch it too. A check that ran and failed (`dvp` exit 1) is a
   // CheckFailed. Never freed: they must outlive the interpreter's own teardown.
   static auto* input_error = new py::exception<dvp::InputError>(m, "InputError", PyExc_ValueError);
   static auto* check_failed = new py::exception<dvp::CheckFailed>(m, "CheckFailed", PyExc_RuntimeError);
+  // A missing file is an InputError with the CLI's line and a FileNotFoundError, so
+  // either handler catches it.
+  py::dict attributes;
+  attributes["__module__"] = "dvpsim";
+  attributes["__doc__"] = "A file dvpsim was given does not exist (an InputError and a FileNotFoundError)";
+  static auto* missing_file = new py::object(py::module_::import("builtins").attr("type")(
+      "MissingFileError", py::make_tuple(*input_error, py::handle(PyExc_FileNotFoundError)), attributes));
+  m.attr("MissingFileError") = *missing_file;
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
+    } catch (const dvp::MissingFile& e) {
+      PyErr_SetString(missing_file->ptr(), e.what());
     } catch (const dvp::InputError& e) {
       (*input_error)(e.what());
     } catch (const dvp::CheckFailed& e) {
@@ -232,6 +243,14 @@ PYBIND11_MODULE(dvpsim, m) {
         "Load and check a scenario file as `dvp run` does; set={'vehicles.M1.speed': 12} is --set");
   m.def("run", &dp::run, py::arg("scenario"), py::kw_only(), py::arg("threads") = 0,
         "Simulate a scenario (threads: planning threads, 0 = all cores); the GIL is released meanwhile");
+  m.def(
+      "run",
+      [](const std::filesystem::path& file, int threads) {
+        return dp::run(dp::load_scenario(file, std::nullopt, std::nullopt, dvp::sim::limits::kDefaultMaxWork),
+                       threads);
+      },
+      py::arg("scenario"), py::kw_only(), py::arg("threads") = 0,
+      "Load a scenario file as `dvp run` does (no overrides) and simulate it");
   m.def("load_run", &dp::load_run, py::arg("path"), "Read a run.json written by `dvp run` or Record.to_json");
   m.def("render", &dp::render_step, py::arg("record"), py::arg("step"), py::kw_only(), py::arg("backend") = "cairo",
         py::arg("size") = std::pair<int, int>{1600, 600}, py::arg("view") = py::none(),

@@ -15,8 +15,8 @@ build=(cmake g++ make pkg-config
        libopenmpi-dev openmpi-bin
        pybind11-dev python3-dev)
 # numpy for the dvpsim module's arrays, pandas and matplotlib for its tests and the
-# README's notebook example.
-test=(ffmpeg chromium nodejs python3 libxml2-utils python3-numpy python3-pandas python3-matplotlib)
+# README's notebook example, pip for `python3 -m pip install .` of the module.
+test=(ffmpeg chromium nodejs python3 libxml2-utils python3-numpy python3-pandas python3-matplotlib python3-pip)
 bench=(imagemagick hyperfine python3-cmaes)
 fuzz=(clang libclang-rt-14-dev llvm)
 

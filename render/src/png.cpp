@@ -167,7 +167,7 @@ bool write_rows(png_structp png, png_infop info, png_uint_32 width, png_uint_32 
 
 std::string read_png_bytes(const std::filesystem::path& file) {
   std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) throw InputError(file.string(), "cannot read PNG: file does not exist");
+  if (!std::filesystem::exists(file, ec)) throw MissingFile(file.string(), "cannot read PNG: file does not exist");
   if (std::filesystem::is_directory(file, ec)) throw InputError(file.string(), "cannot read PNG: is a folder");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string(), "cannot read PNG: cannot open file");

@@ -1,7 +1,8 @@
-"""The dvpsim Python module against the dvp command line it binds (ctest dvp_python_module).
+"""The dvpsim Python module against the dvp command line it binds (ctest dvp_python_module,
+and dvp_python_module_installed for the copy `pip install .` installs).
 
-Environment: PYTHONPATH holds the built module, DVP the dvp binary, DVP_SOURCE_DIR the
-checkout (scenarios/).
+Environment: PYTHONPATH holds the module, DVP the dvp binary, DVP_SOURCE_DIR the
+checkout (scenarios/); DVP_INSTALLED, when set, the folder pip installed the module into.
 """
 import json
 import os
@@ -45,6 +46,19 @@ class Scratch(unittest.TestCase):
 
     def path(self, name):
         return os.path.join(self.dir, name)
+
+
+class Module(unittest.TestCase):
+    def test_version_is_the_dvp_version(self):
+        code, out, _ = dvp("--version")
+        self.assertEqual(code, 0)
+        self.assertEqual(out.split()[1], dvpsim.__version__)
+
+    def test_installed_copy_is_the_one_imported(self):
+        installed = os.environ.get("DVP_INSTALLED")
+        if not installed:
+            self.skipTest("the module as built (ctest dvp_python_module_installed runs the installed one)")
+        self.assertEqual(os.path.dirname(os.path.realpath(dvpsim.__file__)), os.path.realpath(installed))
 
 
 class Records(Scratch):
@@ -100,6 +114,12 @@ class Records(Scratch):
         self.assertTrue(np.shares_memory(rec.x, rec.states))
         with self.assertRaises(ValueError):
             rec.speed[0, 0] = 1.0
+
+    def test_run_takes_a_path(self):
+        dvpsim.run(FIG1, threads=1).to_json(self.path("a.json"))
+        dvpsim.run(dvpsim.load_scenario(FIG1), threads=1).to_json(self.path("b.json"))
+        with open(self.path("a.json"), "rb") as a, open(self.path("b.json"), "rb") as b:
+            self.assertEqual(a.read(), b.read())
 
     def test_to_json_is_the_bytes_of_dvp_run(self):
         self.rec.to_json(self.path("py.json"))
@@ -227,6 +247,23 @@ class Errors(Scratch):
         self.assert_same_message(lambda: dvpsim.load_run(self.path("corrupt.json")),
                                  "render", self.path("corrupt.json"), "--step", "0", "-o", self.path("f.png"))
         self.assertFalse(os.path.exists(out))
+
+    def test_a_missing_file_is_also_a_file_not_found_error(self):
+        nope = self.path("nope.toml")
+        for call in (lambda: dvpsim.load_scenario(nope), lambda: dvpsim.run(nope),
+                     lambda: dvpsim.load_run(self.path("nope.json")), lambda: dvpsim.read_png(self.path("nope.png"))):
+            with self.assertRaises(FileNotFoundError) as e:
+                call()
+            self.assertIsInstance(e.exception, dvpsim.InputError)
+            self.assertIsInstance(e.exception, dvpsim.MissingFileError)
+        self.assertEqual(str(e.exception), cli_error("golden", "diff", self.path("nope.png"), self.path("nope.png"),
+                                                     "-o", self.path("d.png")))
+        # A file that exists but is bad is an InputError only.
+        with open(self.path("bad.toml"), "w") as f:
+            f.write("duration_s = -1\n")
+        with self.assertRaises(dvpsim.InputError) as e:
+            dvpsim.load_scenario(self.path("bad.toml"))
+        self.assertNotIsInstance(e.exception, FileNotFoundError)
 
     def test_compare_sizes_and_render_steps(self):
         rec = dvpsim.run(dvpsim.load_scenario(FIG1, set={"duration_s": 0.2}))

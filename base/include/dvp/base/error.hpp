@@ -26,6 +26,13 @@ class InputError : public std::runtime_error {
   InputError(Relayed, const std::string& message) : std::runtime_error(escape_control(message)) {}
 };
 
+// Bad input of one kind: the file named does not exist. The CLI treats it as any
+// InputError; the Python module raises it as a FileNotFoundError too.
+class MissingFile : public InputError {
+ public:
+  using InputError::InputError;
+};
+
 // A check that ran fine on good input but failed (a golden image drifted, a budget was
 // exceeded): exit code 1, one line.
 class CheckFailed : public std::runtime_error {

@@ -36,6 +36,9 @@ inline std::string read_whole_file(const std::filesystem::path& file, std::strin
     }
   }
   std::ifstream in(file, std::ios::binary);
+  if (!in && !std::filesystem::exists(status)) {
+    throw MissingFile(file.string(), fmt::format("cannot open {} (missing or unreadable)", what));
+  }
   if (!in) throw InputError(file.string(), fmt::format("cannot open {} (missing or unreadable)", what));
   std::string bytes;
   char chunk[1 << 16];
