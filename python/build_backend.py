@@ -84,17 +84,34 @@ def get_requires_for_build_wheel(config_settings=None):
     return []
 
 
+def _dist_info(project):
+    """The wheel's .dist-info folder name and its METADATA and WHEEL files."""
+    tag = "-".join(_tag())
+    name = f"{project['name']}-{project['version']}.dist-info"
+    return name, {
+        "METADATA": _metadata(project).encode(),
+        "WHEEL": (f"Wheel-Version: 1.0\nGenerator: dvpsim build_backend\n"
+                  f"Root-Is-Purelib: false\nTag: {tag}\n").encode(),
+    }
+
+
+def prepare_metadata_for_build_wheel(metadata_directory, config_settings=None):
+    """The metadata without building: pip asks for it before the wheel."""
+    name, files = _dist_info(_project())
+    folder = Path(metadata_directory) / name
+    folder.mkdir(parents=True, exist_ok=True)
+    for file, data in files.items():
+        (folder / file).write_bytes(data)
+    return name
+
+
 def build_wheel(wheel_directory, config_settings=None, metadata_directory=None):
     project = _project()
     module = _build_module(config_settings)
     tag = "-".join(_tag())
-    dist_info = f"{project['name']}-{project['version']}.dist-info"
-    files = {
-        module.name: module.read_bytes(),
-        f"{dist_info}/METADATA": _metadata(project).encode(),
-        f"{dist_info}/WHEEL": (f"Wheel-Version: 1.0\nGenerator: dvpsim build_backend\n"
-                               f"Root-Is-Purelib: false\nTag: {tag}\n").encode(),
-    }
+    dist_info, meta = _dist_info(project)
+    files = {module.name: module.read_bytes()}
+    files.update({f"{dist_info}/{file}": data for file, data in meta.items()})
     record = [_record_line(name, data) for name, data in files.items()] + [f"{dist_info}/RECORD,,"]
     files[f"{dist_info}/RECORD"] = ("\n".join(record) + "\n").encode()
     wheel = f"{project['name']}-{project['version']}-{tag}.whl"

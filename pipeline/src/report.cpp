@@ -91,22 +91,42 @@ std::vector<int> key_frame_steps(int steps, int count) {
 
 std::vector<std::pair<std::string, int>> moment_steps(const sim::RunRecord& run, const reports::RunMetrics& metrics) {
   std::vector<std::pair<std::string, int>> out;
-  for (std::size_t k = 0; k < run.steps.size() && out.empty(); ++k) {
-    for (const auto& v : run.steps[k].vehicles) {
-      if (v.spec.kind == sim::VehicleKind::kMev && !render::plan_equals_desire(v)) {
-        out.emplace_back("first plan change", static_cast<int>(k));
-        break;
-      }
-    }
-  }
   const int last = static_cast<int>(run.steps.size()) - 1;
-  auto add = [&](const char* what, int step) {
+  auto add = [&](std::string what, int step) {
     if (step < 0 || step > last) return;
     for (const auto& o : out) {
       if (o.second == step) return;
     }
-    out.emplace_back(what, step);
+    out.emplace_back(std::move(what), step);
   };
+  if (run.steps.empty()) return out;
+  const sim::Road& road = run.scenario.road;
+  const auto& start = run.steps.front().vehicles;
+  // The first MEV whose centre is in another lane than at the start: the swerve.
+  [&] {
+    for (std::size_t k = 1; k < run.steps.size(); ++k) {
+      const auto& now = run.steps[k].vehicles;
+      for (std::size_t i = 0; i < now.size() && i < start.size(); ++i) {
+        if (now[i].spec.kind == sim::VehicleKind::kMev && road.lane_at(now[i].state.y) != road.lane_at(start[i].state.y)) {
+          add(fmt::format("{} changes lane", now[i].spec.id), static_cast<int>(k));
+          return;
+        }
+      }
+    }
+  }();
+  // The hardest braking of any MEV, when one brakes harder than gentle slowing.
+  constexpr double kHardBrakingMps2 = -3.0;
+  double least = kHardBrakingMps2;
+  int at = -1;
+  std::string who;
+  for (std::size_t k = 0; k < run.steps.size(); ++k) {
+    for (const auto& v : run.steps[k].vehicles) {
+      if (v.spec.kind == sim::VehicleKind::kMev && v.state.accel < least) {
+        least = v.state.accel, at = static_cast<int>(k), who = v.spec.id;
+      }
+    }
+  }
+  if (at >= 0) add(fmt::format("{} brakes hardest ({:.1f} m/s\u00b2)", who, least), at);
   add("closest approach", metrics.min_separation.step);
   add("end", last);
   return out;

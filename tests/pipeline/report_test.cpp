@@ -124,29 +124,35 @@ TEST(ReportPipeline, KeyFrameStepsAreEvenlySpacedWithEnds) {
   EXPECT_TRUE(pipeline::key_frame_steps(0, 5).empty());
 }
 
-TEST(ReportPipeline, MomentsAreFirstPlanChangeClosestApproachAndEnd) {
+TEST(ReportPipeline, MomentsAreLaneChangeHardestBrakingClosestApproachAndEnd) {
   sim::RunRecord run;
-  for (int k = 0; k < 5; ++k) {
+  run.scenario.road.lanes = 3;
+  run.scenario.road.lane_width_m = 2.5;
+  for (int k = 0; k < 6; ++k) {
     sim::StepRecord step;
     step.step = k;
-    sim::VehicleRecord m;
-    m.spec.id = "M1";
+    sim::VehicleRecord h, m;
+    h.spec.id = "H1";
+    h.spec.kind = sim::VehicleKind::kHdv;
+    h.state.y = k >= 1 ? 4.0 : 1.25;  // an HDV's lane change is not a moment
+    m.spec.id = "M2";
     m.spec.kind = sim::VehicleKind::kMev;
-    m.planned = sim::TrajectoryRecord{{{1.0, 0.0}}, 0.0};
-    m.desired = m.planned;
-    if (k >= 2) m.desired->points[0].y = 1.0;  // desire differs from step 2 on
-    step.vehicles.push_back(m);
+    m.state.y = k >= 2 ? 3.0 : 1.25;  // lane 0 -> 1 at step 2
+    m.state.accel = k == 4 ? -7.5 : -1.0;
+    step.vehicles = {h, m};
     run.steps.push_back(step);
   }
   reports::RunMetrics metrics;
   metrics.min_separation.step = 3;
   using M = std::vector<std::pair<std::string, int>>;
-  EXPECT_EQ(pipeline::moment_steps(run, metrics), (M{{"first plan change", 2}, {"closest approach", 3}, {"end", 4}}));
+  EXPECT_EQ(pipeline::moment_steps(run, metrics),
+            (M{{"M2 changes lane", 2}, {"M2 brakes hardest (-7.5 m/s\u00b2)", 4}, {"closest approach", 3}, {"end", 5}}));
   metrics.min_separation.step = 4;  // a step once
-  EXPECT_EQ(pipeline::moment_steps(run, metrics), (M{{"first plan change", 2}, {"closest approach", 4}}));
-  for (auto& s : run.steps) s.vehicles[0].desired = s.vehicles[0].planned;
+  EXPECT_EQ(pipeline::moment_steps(run, metrics),
+            (M{{"M2 changes lane", 2}, {"M2 brakes hardest (-7.5 m/s\u00b2)", 4}, {"end", 5}}));
+  for (auto& s : run.steps) s.vehicles[1].state = {};  // in its lane, gentle
   metrics.min_separation.step = -1;  // no pair
-  EXPECT_EQ(pipeline::moment_steps(run, metrics), (M{{"end", 4}}));
+  EXPECT_EQ(pipeline::moment_steps(run, metrics), (M{{"end", 5}}));
 }
 
 TEST(ReportPipeline, SuiteSkipsWeightsAndSorts) {

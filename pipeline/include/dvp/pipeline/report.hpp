@@ -126,9 +126,9 @@ PageVideo main_video(const sim::RunRecord& run, const ReportOptions& options);
 PageVideo non_cooperative_video(const sim::RunRecord& nc, const ReportOptions& options);
 sim::LoadOptions non_cooperative_load(const ReportOptions& options);
 
-// The index's overview moments of a run: the first step at which an MEV's plan differs
-// from its desire (none when it never does), the step of minimum separation, the last
-// step; (label, step) in that order, a step once.
+// The index's overview moments of a run: the first step at which an MEV is in another
+// lane than at the start, the step of the hardest braking of an MEV (below -3 m/s^2), the
+// step of minimum separation, the last step; (label, step) in that order, a step once.
 std::vector<std::pair<std::string, int>> moment_steps(const sim::RunRecord& run, const reports::RunMetrics& metrics);
 
 }  // namespace dvp::pipeline
