@@ -10,7 +10,7 @@ if(NOT TARGET dvpsim)
   return()  # sanitizer and fuzz builds have no module (python/CMakeLists.txt)
 endif()
 add_test(NAME dvp_python_module COMMAND ${DVP_MODULE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/dvpsim_test.py)
-add_test(NAME dvp_python_readme_example
-         COMMAND ${DVP_MODULE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/readme_example_test.py ${PROJECT_SOURCE_DIR})
-set_tests_properties(dvp_python_module dvp_python_readme_example
+add_test(NAME dvp_python_docs_example
+         COMMAND ${DVP_MODULE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs_example_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(dvp_python_module dvp_python_docs_example
                      PROPERTIES ENVIRONMENT "${env}" LABELS unit TIMEOUT 300)

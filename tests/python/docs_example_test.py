@@ -1,8 +1,8 @@
-"""The README's notebook example (python/example_speeds.py), run as a user would run it
-from the checkout (ctest dvp_python_readme_example). The README holds the file's text
+"""The notebook example of docs/python.md (python/example_speeds.py), run as a user would
+run it from the checkout (ctest dvp_python_docs_example). The page holds the file's text
 verbatim, so the two cannot drift apart.
 
-Usage: readme_example_test.py SOURCE_DIR (PYTHONPATH holds the built module).
+Usage: docs_example_test.py SOURCE_DIR (PYTHONPATH holds the built module).
 """
 import os
 import subprocess
@@ -18,10 +18,10 @@ import numpy as np  # noqa: E402
 source = sys.argv[1]
 with open(os.path.join(source, "python", "example_speeds.py")) as f:
     example = f.read()
-with open(os.path.join(source, "README.md")) as f:
-    readme = f.read()
+with open(os.path.join(source, "docs", "python.md")) as f:
+    page = f.read()
 assert len(example.splitlines()) == 5, "the example is five lines"
-assert "```python\n" + example + "```\n" in readme, "README.md does not hold python/example_speeds.py verbatim"
+assert "```python\n" + example + "```\n" in page, "docs/python.md does not hold python/example_speeds.py verbatim"
 
 with tempfile.TemporaryDirectory(prefix="dvpsim-example-") as d:
     # The example names scenarios/ relative to the checkout; the picture lands here.
@@ -35,4 +35,4 @@ with tempfile.TemporaryDirectory(prefix="dvpsim-example-") as d:
         want = [int(colour[i:i + 2], 16) for i in (1, 3, 5)]
         n = int((rgb == want).all(axis=2).sum())
         assert n > 200, f"line colour {colour}: {n} pixels"
-print("README example: ok")
+print("docs/python.md example: ok")
