@@ -9,7 +9,7 @@ add_custom_command(
   DEPENDS ${DVP_WEIGHTS_TOML} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   COMMENT "Embedding scenarios/weights.toml")
 
-# dvp_record: the contract every layer shares (DESIGN.md "Run record"): scenarios,
+# dvp_record: the contract every layer shares (docs/run-record.md): scenarios,
 # weights and planner settings, run records, their limits, TOML and JSON I/O, and the
 # rectangle geometry the loader checks overlaps with, the IV.B.1 random scenario
 # generator (it only writes and parses scenario text), and the acceptance criteria

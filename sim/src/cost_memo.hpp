@@ -1,5 +1,5 @@
 #pragma once
-// The costs one optimisation has already summed, by its candidates' bits (issue 14).
+// The costs one optimisation has already summed, by its candidates' bits.
 // Twiddle comes back to candidates it has tried (II.B): its second run, steering the
 // other way, starts where the first did and tries the same first step; a step undone
 // and tried again from the same place is the same candidate. 8-25 % of the candidates

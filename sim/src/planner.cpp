@@ -72,7 +72,7 @@ Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, 
   // cheaper. Ties keep the earlier run, so the choice is deterministic.
   twiddle_from(warm, +1.0);
   twiddle_from(warm, -1.0);
-  // Issue 16 (an extension): Twiddle moves one control at a time, so from a warm start
+  // The brake start (an extension): Twiddle moves one control at a time, so from a warm start
   // that runs into something it can settle on a cheaper crash rather than find braking,
   // which changes the first block a lot. When braking straight is cheaper than what the
   // two runs found, a third run starts there; otherwise it costs one evaluation.

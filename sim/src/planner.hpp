@@ -26,21 +26,21 @@ struct PlanInput {
   std::span<const cost::Opponent> desired_opponents;  // HDVs and others' desired
   // Where Twiddle starts: the previous step's solutions (zeros at step 0). Not the
   // paper's statement (it is silent); without it the closed loop does not persist in a
-  // manoeuvre (see README, "Design choices").
+  // manoeuvre (docs/paper.md#design-choices-the-paper-leaves-open).
   std::span<const Controls> warm_planned;
   std::span<const Controls> warm_desired;
   // IV.A non-cooperative MEV: one optimisation; its desired trajectory is its planned one
   // (importance 0: it asks nobody to make way).
   bool desired_is_planned = false;
   double cruise_mps = 0.0;  // its speed at the start of the run (cost::CostContext::cruise_mps)
-  // Issue 17's remedies (IV.C.2), used only when their settings are on: this vehicle's
+  // IV.C.2's remedies, used only when their settings are on: this vehicle's
   // own previous planned and desired trajectories on this plan's time grid (stickiness;
   // none at step 0), and the key of this update's noise draws (the scenario's seed, the
   // step and the vehicle, folded by the caller).
   const Track* previous_planned = nullptr;
   const Track* previous_desired = nullptr;
   std::uint64_t noise_key = 0;
-  // Issue 14, optional: every actor's tracks sorted into cells this step, and where each
+  // Optional: every actor's tracks sorted into cells this step, and where each
   // actor's opponents start in the two lists (cost::CostContext::cells, first).
   const cost::Cells* cells = nullptr;
   std::span<const int> first_planned{}, first_desired{};
@@ -66,7 +66,7 @@ struct PlannerScratch {
   std::vector<Controls> blocks;
   std::vector<double> x, steps;  // Twiddle's variables (II.B), in optimiser units
   std::vector<Controls> brake;   // brake_straight's start
-  std::vector<Controls> noisy;   // the noised start (issue 17)
+  std::vector<Controls> noisy;   // the noised start (IV.C.2)
   Starts starts;                 // manoeuvre_starts
   std::vector<TrajectoryPoint> points;  // manoeuvre_starts' predictions
   std::vector<TrajectoryPoint> checked, tail;  // the trajectories apply_safe_default checks
@@ -85,7 +85,7 @@ PlanResult plan_update(const PlanInput& input, const PlannerSettings& settings, 
 Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, std::span<const Controls> other_warm,
               const PlannerSettings& settings, std::uint64_t noise_key, PlannerScratch& scratch, int& evaluations);
 
-// Issue 17, IV.C.2's stochastic noise: `start` moved by a uniform draw in
+// IV.C.2's stochastic noise: `start` moved by a uniform draw in
 // [-settings.noise, +settings.noise] optimiser units per variable, one draw per (key,
 // block, variable).
 void add_noise(std::span<const Controls> start, const PlannerSettings& settings, std::uint64_t key,

@@ -1,4 +1,4 @@
-// run.json (schema dvpsim.run/1, DESIGN.md): nlohmann::ordered_json keeps the key
+// run.json (schema dvpsim.run/1, docs/run-record.md): nlohmann::ordered_json keeps the key
 // order fixed and prints doubles as the shortest text that round-trips, so one record
 // always gives the same bytes.
 #include <nlohmann/json.hpp>
@@ -262,7 +262,7 @@ struct Reader {
         v = number(pl, at(p, "planner"), key.c_str(), lim::planner_range(k));
       }
     });
-    // Records from before issue 17 have no v2v: the paper's link.
+    // Records written before [v2v] existed have none: the paper's link.
     if (j.contains("v2v")) {
       const auto& v = j["v2v"];
       const auto vp = at(p, "v2v");

@@ -1,11 +1,12 @@
 #pragma once
-// The safe default as a check on the executed plan (issue 16, an extension). The paper
+// The safe default as a check on the executed plan (an extension). The paper
 // relies on braking being "the safe default behaviour, should cooperation fail" (II.A,
 // Fig. 3), but only through the cost: the collision weights of eq. (2) make a side-swipe of
 // another MEV (collision_mev) some ninety times cheaper than hitting an obstacle, so a
 // plan that runs into another MEV's broadcast plan can be cheaper than braking, and two
-// MEVs can keep such plans for a second until they meet (README, "Safety on random
-// traffic"). The check looks at what the plan predicts, not at what it costs.
+// MEVs can keep such plans for a second until they meet
+// (docs/results/safety.md#what-the-collisions-are). The check looks at what the plan
+// predicts, not at what it costs.
 #include <span>
 
 #include "planner.hpp"

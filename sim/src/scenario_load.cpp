@@ -1,5 +1,5 @@
 // Scenario files (scenarios/*.toml): parsed with toml++, validated at the boundary
-// (DESIGN.md "errors in tiers"); every problem is one InputError "FILE:LINE:COL: ...".
+// (docs/design.md#errors-and-outputs); every problem is one InputError "FILE:LINE:COL: ...".
 #include <algorithm>
 #include <cmath>
 #include <functional>

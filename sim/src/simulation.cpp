@@ -96,13 +96,13 @@ void Simulation::prepare() {
     for (Track* t_j : {&hdv_track_[j], &planned_track_[j], &desired_track_[j]}) size_for(*t_j, a.spec);
     // II.F sensing: every vehicle's forecast from its state one step old, for whoever
     // perceives it as non-cooperating (HDVs by all; any vehicle by a non-cooperative MEV;
-    // a non-cooperative MEV by all, IV.A; an MEV whose messages do not arrive, issue 17).
+    // a non-cooperative MEV by all, IV.A; an MEV whose messages do not arrive, [v2v]).
     const bool link_may_fail = link.loss > 0.0 || step_ < link.latency_steps;
     if (a.spec.kind == VehicleKind::kHdv || !a.spec.cooperating() || any_non_cooperative_ || link_may_fail) {
       predict_hdv(sensed_[j], sc_.dt_s, pred, hdv_track_[j]);
     }
   }
-  // Stickiness (issue 17): each MEV's own plans of the previous step on this step's grid;
+  // Stickiness (IV.C.2): each MEV's own plans of the previous step on this step's grid;
   // its own memory, not a message, so the link's faults do not touch it.
   for (std::size_t m = 0; m < mev_index_.size() && sc_.planner.stickiness > 0.0; ++m) {
     for (Track* t : {&own_planned_track_[m], &own_desired_track_[m]}) size_for(*t, actors_[mev_index_[m]].spec);
@@ -356,7 +356,7 @@ void Simulation::commit(std::vector<CollisionRecord>& collisions) {
   // is recorded once. A pair whose centres are farther apart along x than their bounding
   // circles reach (plus a margin far above the rounding of boxes_overlap's own circle
   // test) cannot overlap, so it skips the box test: exact, and cheap on a dense road
-  // (issue 14). A non-finite x fails the comparison and gets the full test.
+  // too. A non-finite x fails the comparison and gets the full test.
   constexpr double kMarginM = 1e-6;
   for (std::size_t i = 0; i < actors_.size(); ++i) {
     for (std::size_t j = i + 1; j < actors_.size(); ++j) {

@@ -16,7 +16,7 @@
 
 namespace dvp::sim {
 
-// Issue 17: whether the V2V link lost the broadcast `sender` (an actor index) made at step
+// Whether the V2V link lost the broadcast `sender` (an actor index) made at step
 // `sent` on its way to `receiver`: one draw per triple from the scenario's seed, so it
 // does not depend on threads or on which receivers exist.
 bool v2v_lost(const V2v& link, std::uint64_t seed, int sent, std::size_t sender, std::size_t receiver);
@@ -43,7 +43,7 @@ class Simulation {
   StepRecord record();
   void commit(std::vector<CollisionRecord>& collisions);
   // After prepare(): the step of the broadcast from `actor` that MEV `m` uses this step;
-  // none when it has no fresh one (I.B, II.E; issue 17's faults) and perceives `actor` as
+  // none when it has no fresh one (I.B, II.E; the link's faults) and perceives `actor` as
   // an HDV, or `actor` broadcasts nothing.
   std::optional<int> heard_from(std::size_t m, std::size_t actor) const;
 
@@ -89,19 +89,19 @@ class Simulation {
   // from each actor (-1: none); per actor, the tracks of the messages in use.
   std::vector<std::vector<int>> received_;
   std::vector<std::vector<Heard>> heard_;
-  // Stickiness (issue 17): per MEV, what it planned last step and its tracks on this
+  // Stickiness (IV.C.2): per MEV, what it planned last step and its tracks on this
   // step's grid.
   std::vector<Message> own_last_;
   std::vector<Track> own_planned_track_, own_desired_track_;
   std::vector<cost::Seen> seen_;        // per actor, as cooperative MEVs see it this step
   std::vector<cost::Seen> seen_alone_;  // per actor, as a non-cooperative MEV sees it
-  // Issue 14: the tracks of seen_ and of seen_alone_ sorted into cells once per step,
+  // The tracks of seen_ and of seen_alone_ sorted into cells once per step,
   // shared by every MEV's optimisations (not under V2V loss, where receivers differ).
   cost::Cells cells_, cells_alone_;
   std::vector<Bounds> boxes_;
   void sort_into_cells(const std::vector<cost::Seen>& seen, cost::Cells& out);
   std::vector<std::vector<Controls>> warm_planned_, warm_desired_;      // per MEV
-  // Per worker, not per MEV (issue 14): a scratch holds running sums for every opponent
+  // Per worker, not per MEV: a scratch holds running sums for every opponent
   // (total.hpp) and the lists hold every other vehicle (II.A), so one per MEV grew as
   // N^2; made in plan_one(), the lists are also made in parallel.
   struct Worker {

@@ -2,7 +2,7 @@
 // splitmix64 (Steele, Lea & Flood 2014; the reference code of xoshiro's authors): a
 // 64-bit state advanced by a constant and a fixed finaliser, so a stream depends on
 // nothing but its seed, on any machine. The generator (IV.B.1) draws streams; the
-// planner's noise and the V2V loss (issue 17) draw one value per key, so a draw does not
+// planner's noise and the V2V loss draw one value per key, so a draw does not
 // depend on the order in which threads make them.
 #include <cstdint>
 #include <initializer_list>

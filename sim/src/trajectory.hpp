@@ -34,7 +34,7 @@ struct TrajectoryPoint {
 void predict(const VehicleState& start, std::span<const Controls> blocks, const Prediction& prediction,
              double phase_s, std::vector<TrajectoryPoint>& out);
 // The same from point `from` on, keeping out[0..from) (the points of a candidate whose
-// blocks differ only from there, issue 14), with point i's block given (point_block[i],
+// blocks differ only from there), with point i's block given (point_block[i],
 // block_of's, which the planner works out once per optimisation, not per candidate).
 // A point whose new heading is bit for bit the one it held keeps its cosines instead of
 // computing them again: Twiddle's jerk steps (II.B) leave the headings as they were;
@@ -60,7 +60,7 @@ struct Bounds {
 
 // The horizon cut into this many runs of consecutive points, each with its own bounds:
 // two trajectories whose runs are apart at the same times are apart at every time, even
-// where their whole boxes are not (issue 14: a neighbour in the next lane a row ahead,
+// where their whole boxes are not (a neighbour in the next lane a row ahead,
 // while the candidate swerves behind it). Run k is points [run_begin(n, k), run_begin(n, k + 1)).
 inline constexpr std::size_t kRuns = 3;
 constexpr std::size_t run_begin(std::size_t n, std::size_t k) { return n * k / kRuns; }
@@ -75,7 +75,7 @@ struct Track {
   // The largest |sin| and |cos| of the headings over `points`, set with `bounds` (1 when
   // unknown): the rectangle reaches at most half_length * max_abs_sin + half_width *
   // max_abs_cos from its centre across the road, which culls a neighbour in the next
-  // lane from III.B (issue 14).
+  // lane from III.B.
   double max_abs_sin = 1.0, max_abs_cos = 1.0;
 };
 

@@ -22,11 +22,11 @@ struct TwiddleOptions {
 // step, sign included (the steering hint of II.B is a sign choice here), and is left at
 // the last steps. Returns the cost at the final `x` and adds the evaluations made to
 // `evaluations`. A template on the cost, so the planner's inner loop makes no indirect
-// call and allocates nothing (issue 14).
+// call and allocates nothing.
 //
 // A cost callable as cost(x, bound) is told the cost to beat: a step is kept only when
 // its cost is below `bound`, so where the true cost is not, any value >= bound decides
-// the same (issue 14: the planner stops summing once its non-negative terms reach it).
+// the same (the planner stops summing once its non-negative terms reach it).
 // The first call's bound is +infinity, so the cost returned is always a true one.
 template <typename Cost>
 double twiddle_in_place(Cost&& cost, std::span<double> x, std::span<double> step, const TwiddleOptions& options,

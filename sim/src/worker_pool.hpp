@@ -1,6 +1,6 @@
 #pragma once
-// Threads kept for the whole run (issue 14): starting them at every step cost a dense
-// road more than it gained. run() hands out the items by an atomic index, so the workers
+// Threads kept for the whole run: starting them at every step would cost a dense road
+// more than it gains. run() hands out the items by an atomic index, so the workers
 // share the load however unevenly it falls (an MEV near an obstacle takes longer to plan,
 // II.B). Which worker runs which item varies from run to run; callers make results
 // independent of it (each item writes only its own slots, a worker's scratch holds

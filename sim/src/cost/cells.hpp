@@ -1,5 +1,5 @@
 #pragma once
-// Tracks sorted into cells along the road (issue 14), so that a candidate trajectory looks
+// Tracks sorted into cells along the road, so that a candidate trajectory looks
 // only at the tracks near it. Either built for one optimisation over its opponents, or
 // once per step over the actors and shared by every MEV's optimisations, each actor's
 // entry standing for its opponents (cost::CostContext::first).

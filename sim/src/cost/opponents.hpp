@@ -18,10 +18,10 @@ struct Seen {
   const Track* planned = nullptr;  // MEVs with a message: their broadcast trajectories
   const Track* desired = nullptr;
   std::optional<double> importance;  // MEVs: K from their message; none, no message
-  int lane = 0;                      // the lane it was sensed in (lane priority, issue 17)
+  int lane = 0;                      // the lane it was sensed in (lane priority)
 };
 
-// Issue 17, IV.C.2's lane priority: the factor on a receiver's weights for a sender's
+// IV.C.2's lane priority: the factor on a receiver's weights for a sender's
 // planned and desired trajectories. Lane 0 (lowest y) is the legal slow lane, whose vehicles brake
 // most readily: a receiver gives way (1 + p) times as strongly to a sender in a higher
 // lane, and 1 / (1 + p) times to one in a lower lane; 1 in the same lane or with p = 0.

@@ -25,7 +25,7 @@ namespace {
 // Rectangles whose extents along the road's x or y axis are apart by more than a
 // millimetre do not overlap; boxes_overlap's own axes then separate them by far more than
 // its rounding, so skipping it changes no result. Neighbours in the next lane, side by
-// side, mostly end here (issue 14).
+// side, mostly end here.
 bool apart_along_the_road_axes(const TrajectoryPoint& a, const TrackPoint& b, const PairGeometry& g) {
   constexpr double kMarginM = 1e-3;
   const double ca = std::abs(a.cos_h), sa = std::abs(a.sin_h), cb = std::abs(b.cos_h), sb = std::abs(b.sin_h);
@@ -50,11 +50,11 @@ PairSums pair_terms(std::span<const TrajectoryPoint> own, const Track& other, co
   };
   // III.A and III.B in loops of their own: with no call in it, the overlap loop carries
   // its running sums in registers, and the threshold is a select, not a branch that
-  // traffic makes unpredictable (issue 14). Same expressions, so the same bits.
+  // traffic makes unpredictable. Same expressions, so the same bits.
   double held = s.held, sum = s.sum;
   // Whether some point from `from` on is inside the bounding circles' reach, the
   // collision loop's first test: with the same d2 bits, none means that loop finds no
-  // hit, so it is not run. Neighbours a row ahead or behind mostly end here (issue 14).
+  // hit, so it is not run. Neighbours a row ahead or behind mostly end here.
   bool any_close = !g.overlap;
   if (g.overlap) {
     for (std::size_t i = from; i < own.size(); ++i) {

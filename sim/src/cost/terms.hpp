@@ -3,7 +3,8 @@
 // points (`own`, at t + (i+1) dt) and returns its weighted contribution; the planner sums
 // them (total.cpp). None allocates. Each sum over points is a running sum (the structs
 // below), so total.cpp can keep it after every point and sum a candidate that differs
-// only from some point on again from there, bit for bit (issue 14).
+// only from some point on again from there, bit for bit
+// (docs/design.md#exact-shortcuts-in-the-cost).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -99,7 +100,7 @@ inline void add_speed_deficit(OwnSums& s, const TrajectoryPoint& p, double cruis
   s.speed_deficit += d * d;
 }
 // III.G's lanes as Road::lane_at and lane_centre_m give them, without a division per
-// point (issue 14): lane_at does not fall as y grows, so a point is in lane
+// point: lane_at does not fall as y grows, so a point is in lane
 // k or above exactly when y is at least the least y that lane_at puts there, found once
 // per road; the centres are lane_centre_m's, bit for bit.
 inline constexpr int kMostLanes = static_cast<int>(limits::kLanes.max);
@@ -124,7 +125,7 @@ inline void add_road_keeping(OwnSums& s, const TrajectoryPoint& p, double lo, do
   const double e = std::max(0.0, lo - p.state.y) + std::max(0.0, p.state.y - hi);
   s.road_keeping += e * e;
 }
-// Issue 17 (IV.C.2's "stickiness"): q is the point of the vehicle's own previous plan at
+// IV.C.2's "stickiness": q is the point of the vehicle's own previous plan at
 // the same time.
 inline void add_stickiness(OwnSums& s, const TrajectoryPoint& p, const TrackPoint& q) {
   const double dx = p.state.x - q.x, dy = p.state.y - q.y;
@@ -154,7 +155,7 @@ double lane_keeping(std::span<const TrajectoryPoint> own, const Road& road, doub
 // (width only, not orientation).
 double road_keeping(std::span<const TrajectoryPoint> own, const Road& road, double width_m, double weight);
 
-// Issue 17, IV.C.2's memory of the trajectory chosen at the previous step:
+// IV.C.2's memory of the trajectory chosen at the previous step:
 // weight * sum_i |p_i - q_i|^2 with q_i the vehicle's own previous trajectory of the same
 // mode, time-aligned to this plan's points (m^2).
 double stickiness(std::span<const TrajectoryPoint> own, const Track& previous, double weight);

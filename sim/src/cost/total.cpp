@@ -118,7 +118,7 @@ void begin(const CostContext& c, CostScratch& s) {
   for (std::size_t i = 0; i < n; ++i) s.point_block[i] = c.prediction.block_of(c.phase_s, static_cast<int>(i));
   // Per-opponent state is sized up only and never cleared: what it holds is read only
   // once made for this optimisation (ready, stamp), so begin() costs nothing per opponent
-  // when the context brings its cells (issue 14).
+  // when the context brings its cells.
   auto at_least = [](auto& v, std::size_t size) {
     if (v.size() < size) v.resize(size);
   };

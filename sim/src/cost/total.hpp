@@ -18,7 +18,7 @@ struct Opponent {
   const Track* track = nullptr;
   double overlap_weight = 0.0;
   double collision_weight = 0.0;
-  // What the track is (issue 16's safe default tells them apart): another MEV's desired
+  // What the track is (the safe default tells them apart): another MEV's desired
   // trajectory is what it would like to do, not what it will do.
   enum class Source : unsigned char { kHdv, kPlanned, kDesired } source = Source::kHdv;
 };
@@ -35,19 +35,19 @@ struct CostContext {
   // III.F extended (speed_deficit.cpp): the speed this vehicle keeps when its way is
   // free, its speed at the start of the run (eq. (7)'s v_initial).
   double cruise_mps = 0.0;
-  // Issue 17's stickiness: the vehicle's own previous trajectory of this mode on this
+  // IV.C.2's stickiness: the vehicle's own previous trajectory of this mode on this
   // plan's time grid (none at step 0), and its weight.
   const Track* previous = nullptr;
   double stickiness = 0.0;
-  // Issue 14: the actors' tracks sorted into cells once per step and shared by every
+  // The actors' tracks sorted into cells once per step and shared by every
   // MEV, entry j standing for opponents[first[j]..first[j+1]) (in the opponents' order).
   // None: begin() sorts the opponents themselves.
   const Cells* cells = nullptr;
   std::span<const int> first{};
 };
 
-// What one optimisation keeps between candidates (issue 14), reused without allocating
-// once sized:
+// What one optimisation keeps between candidates (docs/design.md#exact-shortcuts-in-the-cost),
+// reused without allocating once sized:
 // - the last candidate's blocks, points and every running sum after each point: Twiddle
 //   changes one control block at a time (II.B, II.D), so the next candidate is predicted
 //   and summed again only from that block's first point, bit for bit as from the start;

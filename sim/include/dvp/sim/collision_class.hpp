@@ -1,5 +1,5 @@
 #pragma once
-// Why an MEV collision happened (issue 16), judged from the run record alone, so a sweep
+// Why an MEV collision happened, judged from the run record alone, so a sweep
 // can say which collisions the planner should have avoided.
 //
 // An MEV of a collision "could have braked" when, braking straight (heading held) at a

@@ -47,12 +47,13 @@ inline constexpr double kHdvStationaryChance = 0.5;
 // up to kLateralOffsetM either way (a 1.8 m car in a 2.5 m lane stays on the road).
 inline constexpr double kLateralOffsetChance = 0.5;
 inline constexpr double kLateralOffsetM = 0.3;
-// A safe start (version 2, issue 16): two vehicles whose sides are less than
+// A safe start (generator version 2): two vehicles whose sides are less than
 // kSideClearanceM apart share a lane, and the one behind must be able to come down to the
 // speed of the one ahead, braking straight at kSafeStartDecelMps2, and still be kMinGapM
-// short of it (the one ahead holding its speed). Version 1 drew starts, such as a car
-// 0.4 m behind a slower one, that no driver or planner could resolve, so a collision
-// rate measured on them said little about the planner. And since HDVs hold their speed
+// short of it (the one ahead holding its speed). Starts such as a car 0.4 m behind a
+// slower one, which no driver or planner could resolve, are not drawn: a collision rate
+// measured on them says little about the planner
+// (docs/results/safety.md#what-version-1-of-the-generator-showed). And since HDVs hold their speed
 // (they do not react, II.F), an HDV is never drawn where it would run into another HDV
 // within the run: the one behind would need to brake, and a crash ahead of an MEV
 // (a car stopping dead) is beyond what the paper's HDV model lets any planner foresee.

@@ -24,7 +24,7 @@ bool boxes_overlap(Eigen::Vector2d d, double ca, double sa, double hla, double h
                    double sb, double hlb, double hwb);
 
 // Its separating-axis part, for a caller that has made boxes_overlap's first test, the
-// bounding circles', with the same bits (the planner's rectangle search, issue 14): no
+// bounding circles', with the same bits (the planner's rectangle search): no
 // edge normal of either box separates them.
 inline bool boxes_overlap_on_axes(const Eigen::Vector2d& d, double ca, double sa, double hla, double hwa, double cb,
                                   double sb, double hlb, double hwb) {

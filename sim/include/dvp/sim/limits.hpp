@@ -1,6 +1,6 @@
 #pragma once
 // Every limit a scenario, weight file or run record is checked against, in one place
-// (README "Bad input" lists them). The ranges are physically plausible for road vehicles
+// (docs/scenarios.md#limits lists them). The ranges are physically plausible for road vehicles
 // and wide enough for any experiment the paper describes; anything outside them is
 // refused at load with one line naming the file and the key, so no later stage (the
 // planner's control blocks, the renderer, the encoder) ever sees a value it cannot handle.
@@ -36,7 +36,7 @@ inline constexpr Range kYawRateRadps{-10.0, 10.0};
 // Views (figures, videos): road metres, any window on the road and its surroundings.
 inline constexpr Range kViewM{-1e5, 1e5};
 
-// V2V faults ([v2v], issue 17): delays and ages in steps, loss a probability.
+// V2V faults ([v2v]): delays and ages in steps, loss a probability.
 inline constexpr Range kLatencySteps{1, 100};
 inline constexpr Range kTimeoutSteps{1, 1000};
 inline constexpr Range kLoss{0.0, 1.0};
@@ -51,8 +51,9 @@ Range planner_range(std::string_view key);
 
 // The work budget: planning updates x vehicles each MEV considers x prediction points,
 // summed over the run (steps x MEVs x vehicles x points). It bounds both time and the
-// record's size; Fig. 4 needs about 1e5. A step costs about 3 us per unit on one core
-// today, so the default stops a run that would take more than a few minutes. Raised with
+// record's size; Fig. 4 needs about 1e5. A unit costs a few microseconds on one core
+// (docs/benchmarks.md#figures-the-code-relies-on), so the default stops a run that would
+// take more than a few minutes. Raised with
 // `--max-work`.
 inline constexpr double kDefaultMaxWork = 1e8;
 inline constexpr Range kMaxWork{1.0, 1e15};  // what `--max-work` (and max_work in Python) may be

@@ -18,7 +18,7 @@ struct PlannerSettings {
   double grow = 0.0;        // factor on a step that improved the cost
   double shrink = 0.0;      // factor on a step that did not (its sign flips too)
   int max_evaluations = 0;  // per Twiddle run; a hard stop whose result is still used
-  // A third Twiddle run from braking straight (an extension of II.B, issue 16): the
+  // A third Twiddle run from braking straight (an extension of II.B): the
   // deceleration it reaches by the end of the current control period, m/s^2; 0 = off
   // (the paper's two runs only).
   double brake_start_decel = 0.0;
@@ -27,7 +27,7 @@ struct PlannerSettings {
   // an extension of II.B; 0 = off (the paper's two runs only).
   int manoeuvre_starts = 0;
   // The safe default (II.A, Fig. 3: "the default behaviour is the safe behaviour, should
-  // cooperation fail"), as a check on the executed plan (an extension, issue 16): when the
+  // cooperation fail"), as a check on the executed plan (an extension): when the
   // planned trajectory runs into an HDV's forecast or another MEV's broadcast planned
   // trajectory (III.B's rectangles, as scored) and braking straight at some deceleration up
   // to this one (m/s^2) runs into none of them, the vehicle plans, broadcasts and
@@ -38,7 +38,7 @@ struct PlannerSettings {
   // run into something (the plan gives up the safe default); 0 = only its own trajectory
   // is checked.
   int safe_default_ahead = 0;
-  // The remedies IV.C.2 proposes for the symmetric race (issue 17), all 0 = off:
+  // The remedies IV.C.2 proposes for the symmetric race, all 0 = off:
   // noise: each Twiddle start is perturbed by a uniform draw in [-noise, +noise]
   //   optimiser units per variable, seeded by the scenario's seed, the step and the vehicle;
   // stickiness: weight on the squared distance (m^2) from the trajectory of the same mode

@@ -1,5 +1,5 @@
 #pragma once
-// The run record (run.json, schema "dvpsim.run/1" in DESIGN.md): the contract between
+// The run record (run.json, schema "dvpsim.run/1", docs/run-record.md): the contract between
 // sim and everything downstream. Fields are only ever added.
 #include <filesystem>
 #include <optional>
@@ -37,7 +37,7 @@ struct VehicleRecord {
   // HDVs only, from step 1: where every MEV's planner predicted it this step (II.F, from
   // its state sensed one step earlier), so a picture shows what the planners used.
   std::optional<std::vector<Point>> forecast;
-  // MEVs, under V2V loss (issue 17): the receivers that lost this step's broadcast, in
+  // MEVs, under V2V loss: the receivers that lost this step's broadcast, in
   // scenario order (written only when some did).
   std::vector<std::string> lost_by;
   friend bool operator==(const VehicleRecord&, const VehicleRecord&) = default;

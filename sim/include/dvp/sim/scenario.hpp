@@ -66,7 +66,7 @@ struct View {
   friend bool operator==(const View&, const View&) = default;
 };
 
-// The V2V link (I.B, II.E; issue 17's faults). The paper's link delivers every broadcast
+// The V2V link and its faults (I.B, II.E). The paper's link delivers every broadcast
 // exactly one step later. Here a broadcast made at step k reaches a receiver at step
 // k + latency_steps, unless it is lost (probability `loss`, drawn per sender, receiver and
 // step from the scenario's seed). A receiver uses the newest message it has, aged and
