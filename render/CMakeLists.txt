@@ -1,5 +1,5 @@
 # dvp_render: Scene display list, figure composer, Cairo and OpenGL backends, the project
-# font through FreeType (DESIGN.md "render/").
+# font through FreeType (docs/design.md#drawing).
 # dvp_image (Image + PNG I/O) comes from image.cmake, written by the golden work.
 include(${CMAKE_CURRENT_SOURCE_DIR}/image.cmake)
 

@@ -1,6 +1,6 @@
 # dvp_image: PNG reading and writing for dvp::render::Image (render/include/dvp/render/png.hpp).
 # Its own small target so golden/ can depend on Image + PNG without linking the renderer
-# (DESIGN.md: golden depends on Image only). Included from render/CMakeLists.txt.
+# (docs/design.md#layers: golden depends on Image only). Included from render/CMakeLists.txt.
 find_package(PNG REQUIRED)
 
 add_library(dvp_image STATIC ${CMAKE_CURRENT_LIST_DIR}/src/png.cpp)

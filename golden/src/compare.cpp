@@ -432,7 +432,7 @@ void compare(const render::Image& actual, const render::Image& baseline, const C
     }
     out = diff.diff_image->rgba.data();
   }
-  // Fast path (DESIGN.md): byte equality before any per-pixel work.
+  // Fast path (docs/design.md#known-constraints): byte equality before any per-pixel work.
   if (actual.rgba.empty() || std::memcmp(actual.rgba.data(), baseline.rgba.data(), actual.rgba.size()) == 0) {
     diff.identical = true;
     if (out != nullptr && !options.diff_mask) comparer.draw_all_gray(out);

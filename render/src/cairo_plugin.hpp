@@ -3,7 +3,7 @@
 // (cairo_backend.cpp) beside dvp, opened by cairo_loader.cpp the first time a frame, a
 // figure or a plot is drawn. Cairo brings 14 shared libraries (pixman, fontconfig,
 // expat, X11, xcb and theirs) that a command which draws nothing (`dvp --help`,
-// `dvp run`, `dvp golden diff`) need not load (issue 19: start-up). As with the GL
+// `dvp run`, `dvp golden diff`) need not load at start-up. As with the GL
 // providers (gl_plugin.hpp), plugin and executable come from one build, so C++ types
 // cross the boundary and the ABI number catches a plugin left from another build.
 #include <cstdint>

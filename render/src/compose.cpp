@@ -308,7 +308,7 @@ void draw_predictions(Panel& p, const std::vector<Body>& bodies, const Style& st
   for (const auto& b : bodies) {
     const auto& v = *b.v;
     Stroke stroke{b.colour, p.marker_line, {}};
-    // Issue 17: a broadcast the V2V link lost on its way to some receivers is drawn
+    // A broadcast the V2V link lost on its way to some receivers is drawn
     // faded, down to a quarter of its opacity when nobody got it.
     if (!v.lost_by.empty() && receivers > 1) {
       const double got = 1.0 - static_cast<double>(v.lost_by.size()) / (receivers - 1);

@@ -31,10 +31,10 @@ namespace {
 // each pixel the share of it the shape covers. Coverage is the overlap of the pixel's
 // 1-px box with the shape: along both axes for a rectangle, along the radius for a disc
 // or ring. Straight edges get exactly Cairo's value; curves and corners come close.
-// Why (issue 19, Fig. 4 at 1600x600 on llvmpipe): 4x multisampling, the antialiasing
-// before, took 4.3x Cairo's frame time, most of it clearing and resolving the samples;
-// tessellated discs with a fringe of alpha along every edge tripled the triangles and
-// took 2.2x; these quads take 1.4x.
+// Why (Fig. 4 at 1600x600 on llvmpipe, docs/benchmarks.md#figures-the-code-relies-on): 4x
+// multisampling takes 4.3x Cairo's frame time, most of it clearing and resolving the
+// samples; tessellated discs with a fringe of alpha along every edge triple the triangles
+// and take 2.2x; these quads take 1.4x.
 class ShapeBatch {
  public:
   // `supersample`: framebuffer pixels per scene pixel, the unit of coverage.

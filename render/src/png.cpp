@@ -155,7 +155,7 @@ bool write_rows(png_structp png, png_infop info, png_uint_32 width, png_uint_32 
   png_set_compression_level(png, zlib_level);
   // At the fast levels skip libpng's adaptive row filters: on rendered frames (flat
   // colours, few gradients) that halves encoding time and the file is no larger
-  // (800x300 frame: 6.3 ms / 28.9 kB against 12.8 ms / 30.5 kB at level 1).
+  // (docs/benchmarks.md#figures-the-code-relies-on).
   if (zlib_level <= 3) png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
   png_write_info(png, info);
   png_write_image(png, rows);

@@ -68,7 +68,7 @@ std::vector<std::pair<std::string, std::string>> outcome_rows(const RunMetrics& 
                                                         {"lane changes", fmt::format("{}", m.lane_changes)},
                                                         {"halting cost", num(m.halting_cost)},
                                                         {"score", num(m.score)}};
-  // Issue 17: only where the link lost something (the paper's link loses nothing).
+  // Only where the V2V link lost something (the paper's link loses nothing).
   if (m.lost_messages > 0) {
     rows.emplace_back("V2V messages lost", fmt::format("{} of {}", m.lost_messages, m.messages));
   }

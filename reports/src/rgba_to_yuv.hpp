@@ -1,10 +1,10 @@
 #pragma once
 // RGBA -> yuv420p, BT.601 limited range (what the stream's colour tags say), in 16-bit
 // fixed point: the same bytes on every machine (no CPU-dependent SIMD path to choose)
-// and 1.4-1.5x faster than swscale's accurate-rounding bicubic path it replaces
-// (1280x480: 0.70 ms against 1.0 ms, -O3, this project's machine).
-// Chroma is the mean of each 2x2 block (MPEG-2 siting); a frame of odd size is padded
-// by repeating its last column and row, as the encoder needs even sizes.
+// and faster than swscale's accurate-rounding bicubic path
+// (docs/benchmarks.md#figures-the-code-relies-on). Chroma is the mean of each 2x2 block (MPEG-2
+// siting); a frame of odd size is padded by repeating its last column and row, as the encoder needs
+// even sizes.
 #include <cstdint>
 
 namespace dvp::reports {

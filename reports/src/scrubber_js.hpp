@@ -1,5 +1,5 @@
 #pragma once
-// The step scrubber of a use-case page (issue 18), inline so the page works from
+// The step scrubber of a use-case page, inline so the page works from
 // file:// with no other file: a slider over every step (plus play/pause and the arrow
 // keys) seeks every <video class="scrub"> to the middle of that step's frame and fills
 // the step table from the page's <script id="step-data" type="application/json">.

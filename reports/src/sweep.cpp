@@ -286,7 +286,7 @@ std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows,
         v.halting_cost_median, v.avoidable_runs, v.avoidable_interval.low, v.avoidable_interval.high);
   }
   out += "</table>\n";
-  // Issue 16: each MEV collision by class (sim/collision_class.hpp).
+  // Each MEV collision by class (sim/collision_class.hpp).
   out += "<h2>MEV collisions by class</h2>\n<p class=\"meta\">Avoidable by braking: some MEV of it, braking "
          "straight from t = 0 at no more than 80 % of its max_braking_decel while the other drove as it did, "
          "would have missed it. MEV-MEV and other: the rest, between two MEVs or with an HDV or obstacle.</p>\n"

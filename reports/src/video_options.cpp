@@ -43,10 +43,9 @@ void validate(const VideoOptions& options) {
 int encoder_threads(const VideoOptions& options) {
   if (options.threads > 0) return options.threads;
   // x264's own automatic count (and so ffmpeg's default): 1.5 per core. One more frame
-  // in flight than cores keeps the cores busy while frames wait for their references
-  // (Fig. 4 at 1280x480 on 2 cores: 2.33-2.39 s with 3 threads, 2.51-2.64 s with 2).
-  // Re-measured with the frames drawn ahead (draw_ahead.hpp; README "video presets
-  // against ffmpeg"): 4 threads were no faster than 3, 2 were slower.
+  // in flight than cores keeps the cores busy while frames wait for their references;
+  // with the frames drawn ahead (draw_ahead.hpp), 4 threads are no faster than 3 on 2
+  // cores and 2 are slower (docs/benchmarks.md#figures-the-code-relies-on).
   const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   return std::clamp(cores + cores / 2, 1, kMaxEncoderThreads);
 }

@@ -1,6 +1,6 @@
 #pragma once
 // `dvp golden check` and `dvp golden update` as library calls. The caller supplies the
-// pictures through a FrameSource (golden never renders: DESIGN.md), so the same code
+// pictures through a FrameSource (golden never renders: docs/design.md#layers), so the same code
 // serves the command line, the GoogleTest suite and tests with fake frames.
 #include <filesystem>
 #include <functional>

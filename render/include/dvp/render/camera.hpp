@@ -1,7 +1,7 @@
 #pragma once
 // The camera of videos and key frames: a pure function of the run record and the
-// frame size giving the road window of every step (issue 18).
-//   fit     the whole run in one window (every step the same; the old video view);
+// frame size giving the road window of every step.
+//   fit     the whole run in one window (every step the same);
 //   fixed   a window the caller gives (--view);
 //   follow  a window of constant scale (no zoom pumping) whose centre follows the MEVs
 //           and the vehicles they interact with, smoothed over the whole run forwards

@@ -20,10 +20,10 @@ std::optional<Backend> backend_named(std::string_view name);
 // The largest frame dvpsim draws, writes or encodes: each side at most 8192 pixels and
 // at most 2^25 pixels in all (8192x4096; 8K UHD, 7680x4320, fits). Cairo could draw up to
 // 32767 a side, but OSMesa's 4x multisampled framebuffer of 16384x16384 is incomplete,
-// and memory grows with the area: measured here, a GL frame of 8192x8192 takes 2 GB and
-// libx264 (preset medium) 7.3 GB of look-ahead frames to encode it, half that at the
-// limit. Every --size (cli/frame_args.cpp) and the Python module's size go through
-// check_frame_size.
+// and memory grows with the area: a GL frame of 8192x8192 takes gigabytes, and libx264
+// (preset medium) several times that for its look-ahead frames
+// (docs/benchmarks.md#figures-the-code-relies-on). Every --size (cli/frame_args.cpp) and
+// the Python module's size go through check_frame_size.
 inline constexpr int kMaxFrameSidePx = 8192;
 inline constexpr std::int64_t kMaxFramePixels = std::int64_t{1} << 25;
 

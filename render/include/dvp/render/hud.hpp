@@ -1,5 +1,5 @@
 #pragma once
-// The heads-up display of review videos (issue 18): a band under the plot with one
+// The heads-up display of review videos: a band under the plot with one
 // cell per MEV (speed, acceleration, importance K, whether its plan equals its desire),
 // and the rule the readable marks and the report's step table share for "equal".
 #include "dvp/render/scene.hpp"

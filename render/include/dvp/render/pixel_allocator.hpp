@@ -1,10 +1,9 @@
 #pragma once
 // The allocator of Image's pixels: a frame is megabytes of fresh memory, and the first
-// touch of each 4 KiB page of it is what costs, not the writing. On this project's
-// virtual machines (the guest's page tables shadowed by the host) a page costs about
-// 10 us on first touch even when prefaulted: a 1600x600 frame took 11-15 ms to fill
-// the first time, 6.5 ms with MADV_POPULATE_WRITE, and 0.3-0.4 ms on 2 MiB huge pages,
-// which is a third of `dvp golden diff` on a pair. Transparent huge pages need the
+// touch of each 4 KiB page of it is what costs, not the writing. On a virtual machine
+// (the guest's page tables shadowed by the host) a page can cost about 10 us on first
+// touch even when prefaulted, so a frame fills many times faster on 2 MiB huge pages
+// (docs/benchmarks.md#figures-the-code-relies-on). Transparent huge pages need the
 // buffer to cover whole 2 MiB-aligned blocks, which malloc's mappings never do (their
 // header comes first), so buffers of 2 MiB and more are mapped here: rounded up to
 // whole 2 MiB blocks, aligned to them, and marked MADV_HUGEPAGE. Smaller ones, and

@@ -9,7 +9,8 @@
 // half-decoded.
 //
 // Writing is 8-bit RGBA, non-interlaced, no ancillary chunks, so the same Image always
-// gives the same bytes with the same zlib level (the default, 1, is fast: DESIGN.md).
+// gives the same bytes with the same zlib level (the default, 1, is fast:
+// docs/design.md#known-constraints).
 #include <filesystem>
 #include <string>
 #include <string_view>

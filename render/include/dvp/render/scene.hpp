@@ -1,5 +1,5 @@
 #pragma once
-// The display list a backend draws (DESIGN.md "state, then scene, then backend"): plain
+// The display list a backend draws (docs/design.md#drawing: state, then scene, then backend): plain
 // primitives in pixel coordinates (x right, y down, origin at the top-left corner of the
 // canvas; for SVG/PDF one pixel is one point). A backend sees primitives, never vehicles.
 // Each primitive carries a Role naming what it depicts, so tests and tools can count

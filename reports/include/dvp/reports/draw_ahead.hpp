@@ -1,7 +1,8 @@
 #pragma once
-// Frames drawn ahead of the encoder (issue 19). x264's frame threads make the thread
-// that pushes a frame wait while they are all busy; drawn on that thread, a frame
-// (Cairo: 3.7 ms at 1280x480) was time the encoder waited for and the cores idled.
+// Frames drawn ahead of the encoder. x264's frame threads make the thread that pushes a
+// frame wait while they are all busy; a frame drawn on that thread (a few milliseconds
+// with Cairo, docs/benchmarks.md#figures-the-code-relies-on) is time the encoder waits
+// for while the cores idle.
 // Here one thread of its own draws frames in order, at most `ahead` frames ahead, while
 // the calling thread hands them, still in order, to the encoder: the same frames in the
 // same order, so the same bytes as drawing and encoding in turn.
@@ -19,7 +20,7 @@ namespace dvp::reports {
 
 // Frames drawn and not yet consumed, at most. One frame ahead lets drawing overlap the
 // encoder's wait; more covers the jitter of both (Fig. 4, 1280x480, 2 cores, preset
-// medium: README "video presets against ffmpeg", bench/report_video.cpp --ahead N).
+// medium: docs/benchmarks.md#results, bench/report_video.cpp --ahead N).
 inline constexpr int kFramesAhead = 2;
 
 struct DrawAheadTimes {

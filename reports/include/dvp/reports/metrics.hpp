@@ -1,5 +1,5 @@
 #pragma once
-// Outcome metrics of one run, computed from its RunRecord alone (issue 6): what a
+// Outcome metrics of one run, computed from its RunRecord alone: what a
 // reviewer reads in the report's index row and what `make report` prints per use-case.
 #include <optional>
 #include <string>
@@ -38,7 +38,7 @@ struct MevOutcome {
   int start_lane = 0;
   int end_lane = 0;
   bool collided = false;
-  // IV.C.2's oscillation (issue 17): how often its broadcast plan switched between
+  // IV.C.2's oscillation: how often its broadcast plan switched between
   // changing lane (the planned trajectory ends in another lane than the vehicle is in)
   // and keeping it (braking or carrying on), over consecutive steps.
   int plan_flips = 0;
@@ -60,7 +60,7 @@ struct RunMetrics {
   int lane_changes = 0;         // MEVs whose lane at the end differs from the start
   int max_plan_flips = 0;       // over MEVs
   int mevs_passed = 0;
-  // V2V loss (issue 17): broadcasts sent to a cooperating receiver, and those lost.
+  // V2V loss: broadcasts sent to a cooperating receiver, and those lost.
   long messages = 0;
   long lost_messages = 0;
 };

@@ -1,7 +1,7 @@
 #pragma once
 // PNG sequences (`dvp frames`): frame-00000.png, frame-00001.png, ... in one folder,
 // each written atomically with a fast zlib level (default-level PNG costs ~20x a Cairo
-// frame: DESIGN.md "Known constraints").
+// frame: docs/design.md#known-constraints).
 #include <filesystem>
 #include <string>
 

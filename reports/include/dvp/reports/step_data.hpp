@@ -1,5 +1,5 @@
 #pragma once
-// The data behind a use-case page's step scrubber (issue 18): every step's vehicle
+// The data behind a use-case page's step scrubber: every step's vehicle
 // states, planned and desired costs and importance, as compact JSON embedded in the
 // page (<script type="application/json">), so the page needs no other file to show
 // them. Shape (numbers rounded for the table: metres to mm, costs to 4 significant

@@ -18,7 +18,7 @@ struct SweepRow {
   int hdvs = 0;
   int collisions = 0;
   int mev_collisions = 0;  // collisions an MEV is in (with an HDV or another MEV), IV.B.2
-  // mev_collisions by class (sim/collision_class.hpp, issue 16); they sum to it.
+  // mev_collisions by class (sim/collision_class.hpp); they sum to it.
   int avoidable_collisions = 0;  // some MEV of it could have braked straight
   int mev_mev_collisions = 0;
   int other_mev_collisions = 0;
@@ -28,7 +28,7 @@ struct SweepRow {
   double min_gap_m = 0.0;                  // metrics min separation (+inf: no pair)
   std::optional<double> mean_speed_kept;   // mean over MEVs of final / initial speed
   int lane_changes = 0;
-  // Issue 17: the most plan flips of any MEV (metrics.hpp), the MEVs that got past the
+  // The most plan flips of any MEV (metrics.hpp), the MEVs that got past the
   // HDVs ahead of them, and the broadcasts the V2V link lost.
   int max_plan_flips = 0;
   int mevs_passed = 0;
@@ -120,7 +120,7 @@ inline constexpr std::size_t kListedRuns = 50;
 // The summary as tables and SVG plots (collision rate with its interval, the
 // distribution of halting cost per variant), the scenarios each pair of variants
 // disagrees on (up to kListedRuns each way), the runs with a collision braking would have
-// avoided (issue 16, up to kListedRuns), and the `worst` runs by score; a run is linked to
+// avoided (up to kListedRuns), and the `worst` runs by score; a run is linked to
 // its use-case page where `links` (row index -> page) has one.
 std::string sweep_page(const SweepSummary& summary, const std::vector<SweepRow>& rows, std::size_t worst = 10,
                        const std::map<std::size_t, std::string>& links = {});

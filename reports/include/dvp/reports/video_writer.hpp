@@ -1,5 +1,5 @@
 #pragma once
-// Review videos (issue 6): frames pushed one at a time from memory into libavcodec,
+// Review videos: frames pushed one at a time from memory into libavcodec,
 // muxed by libavformat. Memory stays bounded however long the run (the encoder holds at
 // most its look-ahead window). The file is written under a temporary name in the target
 // folder and renamed over the target by close(); if anything fails, or the writer is
