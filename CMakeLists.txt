@@ -11,7 +11,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(DVP_WERROR "Treat warnings as errors" ON)
-# Reliability builds (issue 11); `make test-sanitize` and `make fuzz` set them up.
+# Reliability builds; `make test-sanitize` and `make fuzz` set them up.
 option(DVP_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DVP_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; instruments every target)" OFF)
 
@@ -39,7 +39,7 @@ if(DVP_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
-# Determinism (DESIGN.md): no host-specific ISA flags and no unsafe FP maths; -ffp-contract=off so the
+# Determinism (docs/design.md#determinism): no host-specific ISA flags and no unsafe FP maths; -ffp-contract=off so the
 # compiler never fuses a*b+c differently between builds or machines.
 add_library(dvp_options INTERFACE)
 target_compile_options(dvp_options INTERFACE -Wall -Wextra -Wpedantic -ffp-contract=off

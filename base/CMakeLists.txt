@@ -1,4 +1,4 @@
-# dvp_base: the header-only helpers every layer shares (DESIGN.md): one-line input
+# dvp_base: the header-only helpers every layer shares (docs/design.md#layers): one-line input
 # errors, control-character escaping, whole-file reads, atomic writes, TOML parsing.
 add_library(dvp_base INTERFACE)
 add_library(dvp::base ALIAS dvp_base)

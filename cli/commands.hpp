@@ -1,7 +1,7 @@
 #pragma once
-// One file per subcommand (DESIGN.md). Each defines its Command: the name and the line
-// `dvp --help` shows, and add_options, which registers the options, any nested
-// subcommands and a callback that does the work; errors are thrown (InputError -> exit 2).
+// One file per subcommand (docs/design.md#the-command-line). Each defines its Command: the name and
+// the line `dvp --help` shows, and add_options, which registers the options, any nested subcommands
+// and a callback that does the work; errors are thrown (InputError -> exit 2).
 #include <CLI/CLI.hpp>
 
 namespace dvp::cli {

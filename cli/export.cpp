@@ -23,7 +23,7 @@ void add_options(CLI::App* cmd) {
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("run", args->run, "Run record (run.json)")->required();
-  cmd->add_option("--format", args->format, "csv (parquet is not available: see the README)")->capture_default_str();
+  cmd->add_option("--format", args->format, "csv (parquet is not available: see docs/python.md)")->capture_default_str();
   cmd->add_option("-o,--output", args->output, "Table of vehicle states per step to write")->required();
   cmd->add_option("--points", args->points,
                   "Also write the long table of predicted points (step, id, trajectory, k, t, x, y) here");

@@ -32,7 +32,7 @@ void add_options(CLI::App* import) {
   auto args = std::make_shared<Args>();
   namespace lim = sim::limits;
   cmd->add_option("states", args->csv,
-                  "CSV of initial states, one vehicle a row (README \"Python, tidy tables and CSV scenarios\")")
+                  "CSV of initial states, one vehicle a row (docs/scenarios.md)")
       ->required();
   cmd->add_option("-o,--output", args->output, "Scenario file to write (TOML)")->required();
   cmd->add_option("--name", args->name, "Scenario name (default: the CSV's file name without .csv)");

@@ -1,5 +1,5 @@
 #pragma once
-// Command-line input is user input (DESIGN.md, errors in tiers): every number an option
+// Command-line input is user input (docs/design.md#errors-and-outputs): every number an option
 // takes is range-checked with a short message naming what was expected, and every
 // parse error becomes one line "dvp: --flag: problem" with exit code 2.
 #include <CLI/CLI.hpp>

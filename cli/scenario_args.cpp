@@ -22,7 +22,7 @@ void add_scenario_options(CLI::App& cmd, ScenarioArgs& args) {
   cmd.add_option("--weights", args.weights, "Base weight file instead of the built-in scenarios/weights.toml");
   cmd.add_option("--max-work", args.max_work,
                  "Refuse runs needing more than this many units of work (steps x MEVs x vehicles x prediction "
-                 "points; README \"Bad input\")")
+                 "points; docs/scenarios.md#limits)")
       ->check(finite_number(sim::limits::kMaxWork.min, sim::limits::kMaxWork.max))
       ->capture_default_str();
   cmd.add_option("--set", args.overrides,

@@ -1,7 +1,7 @@
 // dvp sweep SPEC.toml -o DIR [--jobs N] [--resume] [--shard i/n] [--worst N]
 // mpirun -np K dvp sweep SPEC.toml -o DIR   (rank 0 writes and prints)
 // dvp sweep merge DIR1 DIR2 ... -o DIR
-// Every scenario x variant of a sweep spec (README "Sweeps"; pipeline/sweep.hpp), with
+// Every scenario x variant of a sweep spec (docs/sweeps.md; pipeline/sweep.hpp), with
 // results.csv, summary.json and index.html in DIR.
 #include <fmt/format.h>
 
@@ -56,7 +56,7 @@ void add_options(CLI::App* cmd) {
     std::string merge_out;
   };
   auto args = std::make_shared<Args>();
-  cmd->add_option("spec", args->spec, "Sweep spec (TOML; README \"Sweeps\")");
+  cmd->add_option("spec", args->spec, "Sweep spec (TOML; docs/sweeps.md)");
   cmd->add_option("-o,--output", args->out, "Folder for results.csv, summary.json, index.html and runs/");
   cmd->add_option("--jobs", args->jobs, "Runs at once, each on one thread (0: all cores)")
       ->check(whole_number(0, 4096))

@@ -1,7 +1,7 @@
 // dvp tune SPEC.toml -o DIR [--jobs N] [--method M] [--budget N] [--seed S] [--resume]
 // mpirun -np K dvp tune SPEC.toml -o DIR   (rank 0 writes and prints)
 // dvp tune SPEC.toml --evaluate POINTS.csv|- [--unit] [--on training|validation] [-o DIR]
-// Meta-optimisation of the cost weights (IV.B; pipeline/tune.hpp, README "Tuning"), and
+// Meta-optimisation of the cost weights (IV.B; pipeline/tune.hpp, docs/tuning.md), and
 // its objective for weight sets given from outside (pipeline/tune_evaluate.hpp).
 #include <fmt/format.h>
 
@@ -108,7 +108,7 @@ void add_options(CLI::App* cmd) {
     std::string on = "training";
   };
   auto args = std::make_shared<Args>();
-  cmd->add_option("spec", args->spec, "Tuning spec (TOML; README \"Tuning\")");
+  cmd->add_option("spec", args->spec, "Tuning spec (TOML; docs/tuning.md)");
   cmd->add_option("-o,--output", args->out, "Folder for weights.toml, progress.csv, index.html and cache.json");
   cmd->add_option("--jobs", args->jobs, "Runs at once, each on one thread (0: all cores)")
       ->check(whole_number(0, 4096))

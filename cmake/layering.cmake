@@ -1,4 +1,4 @@
-# The layers of DESIGN.md, checked (ctest dvp_layering runs this with -P; the top-level
+# The layers of docs/design.md#layers, checked (ctest dvp_layering runs this with -P; the top-level
 # CMakeLists.txt includes it to check the link graph at configure time):
 #   golden/  images in, verdicts out: nothing of the simulator, the drawing code, reports
 #            or the pipeline (Image and PNG I/O only from render/);

@@ -1,4 +1,4 @@
-# dvp_pipeline (DESIGN.md "pipeline layer"): the only code that chains scenario ->
+# dvp_pipeline (docs/design.md#layers): the only code that chains scenario ->
 # simulate -> record -> draw -> compare -> encode -> write, for `dvp report`,
 # `dvp golden check|update`, `dvp figures`, `dvp generate` (it simulates candidates to
 # skip trivial ones) and the golden ctests. Every library below it

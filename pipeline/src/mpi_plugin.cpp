@@ -1,6 +1,6 @@
 // libdvp_mpi.so: the only code that links OpenMPI. ranks.cpp loads it with dlopen when
 // mpirun started the process, so a plain `dvp` never loads libmpi and its dependencies
-// (about 15 ms of dynamic loading on every start, measured with LD_DEBUG=statistics).
+// (milliseconds of dynamic loading on every start: docs/benchmarks.md#figures-the-code-relies-on).
 // C linkage, plain types: the boundary is looked up by name.
 #include <mpi.h>
 

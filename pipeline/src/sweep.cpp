@@ -242,7 +242,7 @@ std::map<std::size_t, std::string> write_worst_pages(const fs::path& dir, const 
   // The worst runs, then for each pair of variants the first scenarios they disagree
   // on, each way: both runs, the collision and the one that avoided it.
   std::vector<std::size_t> worst = reports::worst_runs(rows, options.worst);
-  // Issue 16: every run with a collision braking would have avoided gets its page (video),
+  // Every run with a collision braking would have avoided gets its page (video),
   // as many as the page lists.
   for (const std::size_t r : reports::avoidable_runs(rows, reports::kListedRuns)) {
     if (std::find(worst.begin(), worst.end(), r) == worst.end()) worst.push_back(r);

@@ -263,7 +263,7 @@ TuneOutcome Tuner::run() {
   write_file_atomically(options_.out_dir / fmt::format("progress_{}.csv", method), progress_text);
 
   std::string header = fmt::format(
-      "# Cost weights tuned by `dvp tune` (IV.B meta-optimisation; README \"Tuning\").\n"
+      "# Cost weights tuned by `dvp tune` (IV.B meta-optimisation; docs/tuning.md).\n"
       "# spec {} ({}), method {}, seed {}, budget {} training runs ({} weight sets scored on {} training and {} "
       "validation scenarios)\n"
       "# training objective (IV.B.2 score per run): start {:.6g}, tuned {:.6g}\n"

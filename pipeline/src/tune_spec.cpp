@@ -1,4 +1,4 @@
-// The tuning spec of `dvp tune` (README "Tuning"; pipeline/tune.hpp): which weights, on
+// The tuning spec of `dvp tune` (docs/tuning.md; pipeline/tune.hpp): which weights, on
 // which scenarios (IV.B.1), scored how (IV.B.2), by which method (IV.B.3) and budget.
 #include <fmt/format.h>
 

@@ -1,7 +1,7 @@
 #pragma once
-// Nothing half-written (DESIGN.md): every output is written to "<name>.tmp-<pid>" in the
-// same folder, then renamed over the target, so a crash or an error never leaves a
-// truncated file under the real name.
+// Nothing half-written (docs/design.md#errors-and-outputs): every output is written to
+// "<name>.tmp-<pid>" in the same folder, then renamed over the target, so a crash or an
+// error never leaves a truncated file under the real name.
 //
 // What the target already is decides how it is written, and it is never replaced by
 // something else:

@@ -1,6 +1,6 @@
 #pragma once
-// Errors in tiers (DESIGN.md): user input that is wrong (a scenario, a run record, an
-// image, a command-line value) throws InputError, which the CLI prints as one line and
+// Errors in tiers (docs/design.md#errors-and-outputs): user input that is wrong (a scenario, a run
+// record, an image, a command-line value) throws InputError, which the CLI prints as one line and
 // turns into exit code 2. Anything else is an internal failure (exit 1).
 #include <fmt/format.h>
 

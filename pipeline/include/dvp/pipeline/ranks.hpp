@@ -1,6 +1,6 @@
 #pragma once
 // The processes of one job: a single process, or the ranks that `mpirun -np K dvp ...`
-// started (README "Sweeps on many machines"). MPI is set up on first use, and only when
+// started (docs/sweeps.md#threads-and-mpi). MPI is set up on first use, and only when
 // the process was started by mpirun, so plain `dvp` never pays for it; it is finalised
 // at exit. Without OpenMPI at build time there is always one rank.
 #include <string>

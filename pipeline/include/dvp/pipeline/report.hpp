@@ -109,7 +109,7 @@ UseCaseResult report_use_case(
     const sim::RunRecord* non_cooperative = nullptr);
 
 // What a use-case's page encodes: its run's frames in `shot`, and the encoder settings.
-// The report draws them; issue 19's benchmark (bench/report_video.cpp) draws the same to
+// The report draws them; the video benchmark (bench/report_video.cpp) draws the same to
 // time encoding them alone, the report's floor.
 struct PageVideo {
   render::FrameOptions frame;

@@ -1,6 +1,6 @@
 #pragma once
 // `dvp sweep SPEC.toml -o DIR` as a library call: every scenario x variant of a sweep
-// spec (README "Sweeps"), run on worker threads and, under mpirun, over the ranks
+// spec (docs/sweeps.md), run on worker threads and, under mpirun, over the ranks
 // (batch.hpp) in a fixed order, tabulated by reports/sweep.hpp into DIR/results.csv,
 // summary.json and index.html, with the worst runs as use-case pages (video, plots)
 // beside it. Each finished run is also kept as DIR/runs/<index>.json so --resume skips

@@ -84,7 +84,7 @@ struct TuneSpec {
   std::size_t random_batch = 8;
 };
 
-// Reads and validates a spec (README "Tuning"): InputError "SPEC:LINE:COL: problem" for
+// Reads and validates a spec (docs/tuning.md): InputError "SPEC:LINE:COL: problem" for
 // bad TOML, unknown keys or methods, a weight that is not a weights.toml key or whose
 // bounds leave its limits (limits.hpp), a log scale with min <= 0, no scenarios.
 TuneSpec load_tune_spec(const std::filesystem::path& file);

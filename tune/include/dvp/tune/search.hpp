@@ -3,7 +3,7 @@
 // (the pipeline maps each coordinate to a weight on a linear or log scale), asks for
 // objective values a batch of points at a time (each batch can be evaluated in
 // parallel, and the same seed asks for the same batches), minimises, and stops at a
-// budget of evaluations. Options in, Result out (DESIGN.md).
+// budget of evaluations. Options in, Result out (docs/design.md#conventions).
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>

@@ -16,7 +16,7 @@ namespace dvp::tune {
 
 struct TwiddleOptions {
   double initial_step = 0.1;  // in unit-cube coordinates, for every weight
-  double grow = 1.5;          // a step that improved (the planner's Twiddle, README)
+  double grow = 1.5;          // a step that improved (as the planner's Twiddle, II.B)
   double shrink = 0.5;        // a step that did not; its sign flips too
   double tolerance = 1e-3;    // sum of |step| at convergence
   bool stochastic = true;
