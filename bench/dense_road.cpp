@@ -1,4 +1,4 @@
-// Planner scaling on a dense road (issue 14): six lanes of N MEVs at 12 m/s in rows
+// Planner scaling on a dense road: six lanes of N MEVs at 12 m/s in rows
 // 14 m apart, two stationary obstacles 40 m ahead of the front row (lanes 1 and 4),
 // simulated to the end as `dvp run` does. Prints the wall time per vehicle-update
 // (one MEV's planned + desired optimisations, II.A) for each N; with --threads T > 1
@@ -6,15 +6,15 @@
 // The machine's speed drifts, so every N is run once per round (--repeat R rounds, default
 // 5; a small N is run again until a round has timed it for 0.2 s), with T > 1 each run
 // followed by --threads 1 runs, and medians are printed: per N, and of the round-by-round
-// ratios to N = 8 (the issue's flatness) and between thread counts.
-// The cores of a virtual machine need not be equally fast (on this project's 2-core VMs
-// one was 40 % slower than the other for minutes at a time), and a lone thread lands on
+// ratios to N = 8 (how flat the time per update stays) and between thread counts.
+// The cores of a virtual machine need not be equally fast (one can be 40 % slower than
+// the other for minutes at a time: docs/benchmarks.md#results), and a lone thread lands on
 // either, so the --threads 1 runs are pinned to each core in turn: `speedup` is over the
 // fastest core's, and `ideal` what T threads would reach with no loss at all on these
 // cores (the sum of each core's single-thread rate over the fastest's; 2.00 on equal cores).
 //   build/bench/dvp_bench_dense [--threads T] [--duration S] [--repeat R] [--write DIR] [N...]
 // Default N: 2 8 32 128 256. 1022 (+ 2 obstacles: the 1024 vehicles a scenario may
-// hold) runs too, but each MEV's cost scratch is sized by its opponents (see issue 14).
+// hold) runs too, but each MEV's cost scratch is sized by its opponents (sim/src/cost/total.hpp).
 #include <sched.h>
 
 #include <algorithm>

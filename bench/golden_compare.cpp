@@ -1,4 +1,4 @@
-// Golden comparator throughput (issue 5): Mpx/s of dvp::golden::compare on identical and
+// Golden comparator throughput: Mpx/s of dvp::golden::compare on identical and
 // on 1 %-different pairs at 1600x600 and 4096x2160.
 //
 //   dvp_bench_golden --generate DIR   write the pairs as PNG files (deterministic)

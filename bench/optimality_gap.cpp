@@ -620,7 +620,8 @@ int main(int argc, char** argv) {
     fmt::print("wrote {}\n", json_file);
   }
   // Either mismatch makes the ratios meaningless: the copies are not the loop's inputs, or
-  // context_for no longer builds plan_update's context (planner.cpp changed how).
+  // context_for does not build the context plan_update builds (planner.cpp builds it
+  // another way).
   if (replay_mismatches > 0 || context_mismatches > 0) {
     fmt::print(stderr,
                "{}: {} closed-loop replay and {} context mismatches: the figures are not valid\n",

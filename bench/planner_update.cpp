@@ -1,4 +1,4 @@
-// One vehicle-update (issue 2's benchmark): an MEV's planned + desired optimisations,
+// One vehicle-update: an MEV's planned + desired optimisations,
 // each with both steering hints (II.A, II.B), on the 5-MEV use-case (Fig. 4) from a
 // mid-manoeuvre snapshot. Prints the median time per update and cost evaluations, and
 // the floor of that time with as many evaluations (BM_VehicleAlone).
@@ -45,7 +45,7 @@ void BM_VehicleUpdate(benchmark::State& state) {
 // Step 25 (1.0 s): every MEV sees all others and the obstacle. M1..M5 = 0..4.
 BENCHMARK(BM_VehicleUpdate)->ArgsProduct({{25}, {0, 1, 2, 3, 4}})->ArgNames({"step", "mev"})->Unit(benchmark::kMicrosecond);
 
-// The floor under BM_VehicleUpdate with the same Twiddle (issue 14): the same MEV's
+// The floor under BM_VehicleUpdate with the same Twiddle: the same MEV's
 // update from the same state and warm start with no other actor, so an evaluation only
 // predicts the candidate and sums its own terms, which every evaluation with others
 // does too. `floor` is that time per evaluation times the evaluations of the update

@@ -1,4 +1,4 @@
-// Frame drawing time (issue 4): compose + draw one step of a run at 1600x600 with the
+// Frame drawing time: compose + draw one step of a run at 1600x600 with the
 // Cairo and the GL (llvmpipe through EGL or OSMesa) backends, frame into an RGBA Image in memory (no
 // file encoding). bench/peers/render_side_by_side.sh runs this and matplotlib (Agg)
 // drawing the same frame from the same run.json in one go.
@@ -90,8 +90,7 @@ int main(int argc, char** argv) {
     // Interleaved in each repeat, so load from other processes hits all alike. Beside
     // the default GL frame: the same frame hard-edged (what computing coverage costs)
     // and a frame with the background only (the fixed cost of a frame: clear, read
-    // back), which say where the GL time goes. The 4x multisampled frames before
-    // issue 19 are measured by this program at commit 6f20362.
+    // back), which say where the GL time goes.
     dvp::render::Scene empty = scene;
     empty.items.clear();
     const dvp::render::GlOptions hard{1, false};

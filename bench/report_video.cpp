@@ -1,4 +1,4 @@
-// Review-video throughput and report wall time (issue 6), side by side in one run:
+// Review-video throughput and report wall time, side by side in one run:
 //
 //   A  in memory: render every step (Cairo) and push it straight into the libx264
 //      encoder, drawn ahead on a thread of its own (pipeline::write_run_video, the code
@@ -10,18 +10,17 @@
 //   C  the wall time of `dvp report` on the built-in suite with --jobs 1 and --jobs 2;
 //   D  per x264 preset (medium, the default, and veryfast): dvp's render+encode in
 //      memory as `dvp video` runs it (write_run_video, drawn --ahead frames ahead,
-//      x264 default threads), the same drawn in turn on the encoding thread (ahead 0,
-//      the path before issue 19), the same frames pre-rendered and pushed (encode
-//      alone), and ffmpeg's libx264 alone on the same frames pre-rendered as raw
-//      yuv420p (default threads), interleaved in each repeat, with frames/s, file sizes
-//      and dvp / ffmpeg ratios.
+//      x264 default threads), the same drawn in turn on the encoding thread (ahead 0),
+//      the same frames pre-rendered and pushed (encode alone), and ffmpeg's libx264
+//      alone on the same frames pre-rendered as raw yuv420p (default threads),
+//      interleaved in each repeat, with frames/s, file sizes and dvp / ffmpeg ratios.
 //
 //   E  the report's floor: every use-case of the built-in suite drawn as `dvp report`
 //      draws its two videos (pipeline::main_video, non_cooperative_video), the frames
 //      kept in memory, then encoded alone with the report's settings. The encoding's CPU
 //      seconds over the cores is a wall time that no schedule of the report's work can
-//      beat while it makes these videos (issue 19's 3 s target); C's report over it says
-//      how close the report comes.
+//      beat while it makes these videos; C's report over it says how close the report
+//      comes.
 //
 //   dvp_bench_reports [SCENARIO.toml|RUN.json] [--size WxH] [--ahead N] [--threads N]
 //                     [--repeat N] [--report-repeat N] [--no-report]

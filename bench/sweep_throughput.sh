@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 13 benchmark: sweep throughput (runs per second) of one spec with --jobs 1,
+# Sweep throughput (runs per second) of one spec with --jobs 1,
 # --jobs 2 and `mpirun -np 2` (one thread per rank), interleaved in one go so the three
 # see the same machine. Each sweep starts from an empty folder, so the time includes
 # generating the spec's scenarios (which simulates their candidates) and writing the

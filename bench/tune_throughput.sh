@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 15 benchmark: tuning throughput of `dvp tune` with --jobs 1, --jobs 2 and
+# Tuning throughput of `dvp tune` with --jobs 1, --jobs 2 and
 # `mpirun -np 2` (one thread per rank), interleaved in one go so the three see the same
 # machine. Throughput is timed between the first and the last row of progress.csv, so it
 # counts training runs only: not the scenario generation before them, nor the validation

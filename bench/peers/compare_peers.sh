@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Golden comparator against its peers, side by side in one run (issue 5):
+# Golden comparator against its peers, side by side in one run:
 #   dvp::golden::compare (bench/golden_compare.cpp), the pixelmatch npm package and
 #   ImageMagick's `compare -metric AE`, on the same identical and 1 %-different PNG pairs
 #   at 1600x600 and 4096x2160.

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Issue 4 benchmark: one frame of the Fig. 4 run at 1600x600, drawn by dvp (Cairo and
-# GL/OSMesa backends) and by matplotlib (Agg) from the same run.json, in one go.
+# Frame drawing benchmark: one frame of the Fig. 4 run at 1600x600, drawn by dvp (Cairo and
+# GL backends) and by matplotlib (Agg) from the same run.json, in one go.
 #
 #   bench/peers/render_side_by_side.sh [BUILD_DIR] [SCENARIO]
 #

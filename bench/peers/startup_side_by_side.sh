@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Whole-process times (issue 19), side by side in one run with hyperfine: `dvp --help`,
+# Whole-process times, side by side in one run with hyperfine: `dvp --help`,
 # and `dvp golden diff` on a 1600x600 pair (identical and 1 %-different, the pairs of
 # bench/golden_compare.cpp) against the pixelmatch CLI (node) and ImageMagick's
 # `compare -metric AE` on the same files. Prints medians and dvp's speed-up over each.
@@ -40,7 +40,7 @@ import json, sys
 res = {r["command"]: r for r in json.load(open(sys.argv[1]))["results"]}
 med = {k: r["median"] * 1000 for k, r in res.items()}
 d = med["dvp golden diff"]
-# Issue 19's targets: golden diff >= 8x pixelmatch and >= 4x ImageMagick, --help <= 10 ms.
+# The targets: golden diff >= 8x pixelmatch and >= 4x ImageMagick, --help <= 10 ms.
 target = {"pixelmatch (node)": 8.0, "imagemagick compare": 4.0}
 print(f"1600x600 {sys.argv[2]} pair, median ms (whole process):")
 for k, v in med.items():

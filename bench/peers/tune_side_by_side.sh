@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 15 peer comparison: `dvp tune --method cmaes` (C++, tune/cmaes.cpp) and Debian's
+# Peer comparison: `dvp tune --method cmaes` (C++, tune/cmaes.cpp) and Debian's
 # python3-cmaes (bench/peers/tune_cmaes.py, the objective scored by `dvp tune --evaluate`)
 # on the same spec, seed by seed, at the same budget: the best training objective after
 # the same number of weight sets, and the validation objective of each one's best.
