@@ -35,7 +35,7 @@ for cut in fig1_two_mevs:0.12 fig4_five_mevs:0.04; do
   sed "s/^duration_s = .*/duration_s = ${cut#*:}/" "$root/scenarios/${cut%%:*}.toml" >"$seeds/${cut%%:*}.toml"
   "$dvp" run "$seeds/${cut%%:*}.toml" -o "$seeds/run_json/${cut%%:*}.json" >/dev/null
 done
-# Issue 17's [v2v] table and a record with lost broadcasts (lost_by), which no shipped
+# A [v2v] table and a record with lost broadcasts (lost_by), which no shipped
 # scenario has.
 { cat "$seeds/fig1_two_mevs.toml"; printf '\n[v2v]\nlatency_steps = 2\nloss = 0.3\ntimeout_steps = 4\n'; } \
   >"$seeds/scenario_toml/fig1_v2v_faults.toml"

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Shows that two dvp binaries record byte-identical runs (issue 14's invariant): every
+# Shows that two dvp binaries record byte-identical runs (the invariant of the cost's
+# shortcuts, docs/design.md#exact-shortcuts-in-the-cost): every
 # shipped use-case (scenarios/fig*.toml) and 30 generated scenarios (seed 7), each at
 # --threads 1 and --threads 2, plus the generated scenario files themselves (their
 # skipping depends on simulated scores). Exits 1 on the first set with a difference.

@@ -2,7 +2,7 @@
 """Sweep a use-case's starting positions and score each layout with `dvp check`.
 
 The paper gives no distances for its use-cases; this is how Fig. 4's layout was chosen
-and how its sensitivity was measured (README "Paper reproduction"). Each --x ID=V1,V2,...
+and how its sensitivity was measured (docs/results/reproduction.md). Each --x ID=V1,V2,...
 sets the x (m) of vehicle ID; every combination is written to a copy of SCENARIO, run
 with `dvp check`, and reported on one line: how many checks pass, and which fail.
 Layouts dvp rejects (vehicles overlapping at t = 0) are reported with dvp's error.

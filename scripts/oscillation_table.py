@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Issue 17's tables from a sweep's results.csv (README "Open problems").
+"""The oscillation and V2V tables from a sweep's results.csv (docs/results/open-problems.md,
+docs/results/v2v.md).
 
   scripts/oscillation_table.py out/oscillation/results.csv        per variant: resolved races
   scripts/oscillation_table.py --v2v out/v2v/results.csv          latency x loss grid

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Search the cost weights on the use-cases, scored by the paper checks: `dvp tune`.
 
-A thin caller of `dvp tune` (README "Tuning"): it writes a tuning spec whose training
+A thin caller of `dvp tune` (docs/tuning.md): it writes a tuning spec whose training
 and validation sets are the given use-cases (default: the shipped suite) and whose
 objective is the IV.B.2 score plus a large penalty per failed paper check (so more
 checks holding always wins, and among equals the lower score), runs it from the start
