@@ -1,4 +1,5 @@
-# Tests mirror the tree (DESIGN.md): tests/<folder>/..._test.cpp for <folder>/src/....
+# Tests mirror the tree (docs/design.md#conventions): tests/<folder>/..._test.cpp for
+# <folder>/src/....
 # One GoogleTest executable per library so each can be built and run on its own;
 # `dvp_tests` builds them all.
 add_custom_target(dvp_tests)
@@ -19,8 +20,7 @@ foreach(dir sim tune render golden reports pipeline cli python fuzz bench)
   endif()
 endforeach()
 
-# The tuning scripts of issue 3 (Python, run by ctest): the weight search and the
-# layout sweep.
+# The tuning scripts (Python, run by ctest): the weight search and the layout sweep.
 find_program(DVP_PYTHON3 python3)
 foreach(script tune_weights layout_sweep)
   if(DVP_PYTHON3)

@@ -1,4 +1,4 @@
-// DESIGN.md "Determinism": the same scenario and build give a bit-identical run.json
+// docs/design.md#determinism: the same scenario and build give a bit-identical run.json
 // whatever the thread count. For every shipped use-case, `dvp run` in separate processes
 // at --threads 1 (twice), 2 and 8 must write the same bytes, and those bytes must be a
 // whole record of that scenario: it reads back (read_run) as the scenario loaded here,

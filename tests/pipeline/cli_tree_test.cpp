@@ -1,6 +1,6 @@
 // A copied checkout is checked against its own scenarios and baselines, with no flag:
 // `dvp golden check` run inside a copy whose Fig. 1 has a vehicle moved fails there,
-// and says which tree it used (issue 12); its --junit and --summary-md outputs for CI.
+// and says which tree it used; its --junit and --summary-md outputs for CI.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>

@@ -182,7 +182,7 @@ TEST(SweepShard, Parse) {
   }
 }
 
-// Issue 16: the classes of MEV collisions are summed per variant, the runs with one
+// The classes of MEV collisions are summed per variant, the runs with one
 // braking would have avoided counted with their interval and listed, linked to pages.
 TEST(SweepSummary, AvoidableCollisionsAreCountedAndListed) {
   std::vector<dvp::reports::SweepRow> rows(4);

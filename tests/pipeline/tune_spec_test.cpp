@@ -100,7 +100,7 @@ TEST(TuneSpec, TheShippedQuickSpecLoads) {
   EXPECT_EQ(s.collision_penalty, 100.0);
 }
 
-TEST(TuneSpec, TheShippedSpecsBehindTheReadmeLoad) {
+TEST(TuneSpec, TheShippedSpecsBehindTheResultsLoad) {
   const auto s = load_tune_spec(std::string(DVP_SOURCE_DIR) + "/experiments/tune.toml");
   EXPECT_EQ(s.budget, 1024u);
   EXPECT_EQ(s.validation_every, 256u);

@@ -4,8 +4,8 @@ dvp_add_test(NAME dvp_render_tests
   LIBS dvp::render dvp::golden
   LABELS unit)
 
-# The camera of review videos (camera.hpp), with Fig. 4 simulated for the issue-18
-# measurement.
+# The camera of review videos (camera.hpp), with Fig. 4 simulated for the measurement
+# of its vehicles at step 33.
 dvp_add_test(NAME dvp_render_camera_tests
   SOURCES camera_test.cpp
   LIBS dvp::render dvp::sim

@@ -1,4 +1,4 @@
-// DESIGN.md/issue 4: a frame drawn by Cairo and by GL differs in at most 2 % of pixels
+// docs/design.md#determinism: a frame drawn by Cairo and by GL differs in at most 2 % of pixels
 // under a perceptual per-pixel threshold.
 #include <gtest/gtest.h>
 

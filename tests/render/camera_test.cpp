@@ -1,5 +1,5 @@
 // The camera (camera.hpp): follow moves smoothly at one scale and keeps every MEV in
-// view; fit and fixed are one window; and the issue-18 measurement on Fig. 4 step 33.
+// view; fit and fixed are one window; and the vehicles measured on Fig. 4 step 33.
 #include "dvp/render/camera.hpp"
 
 #include <gtest/gtest.h>
@@ -184,7 +184,7 @@ TEST(CameraTest, HudBandGivesEachMevItsSpeedAccelerationImportanceAndPlanVersusD
   }
 }
 
-// Issue 18, done when: a follow-camera frame of Fig. 4 at step 33, 1280 px wide, shows
+// A follow-camera frame of Fig. 4 at step 33, 1280 px wide, shows
 // every MEV at least 60 px long, measured in the drawn pixels of its body colour.
 TEST(CameraTest, Fig4Step33EveryMevIsAtLeastSixtyPixelsLongAt1280) {
   const auto run = sim::simulate(sim::load_scenario(DVP_SOURCE_DIR "/scenarios/fig4_five_mevs.toml"), {2});

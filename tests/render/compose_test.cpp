@@ -63,7 +63,7 @@ TEST(Compose, PointsAreInTheirVehiclesColours) {
   EXPECT_NE(mev_colour(0), mev_colour(1));
 }
 
-// Issue 17: a broadcast the V2V link lost is drawn faded, by how many receivers lost it;
+// A broadcast the V2V link lost is drawn faded, by how many receivers lost it;
 // one nobody lost keeps its colour exactly.
 TEST(Compose, LostBroadcastIsFaded) {
   auto run = two_mev_run();

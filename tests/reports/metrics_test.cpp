@@ -141,7 +141,7 @@ TEST(Metrics, EmptyOrInconsistentRecordsAreInputErrors) {
   EXPECT_THROW(reports::compute_metrics(run), InputError);
 }
 
-// Issue 17: a plan flips when it switches between ending in another lane and keeping the
+// A plan flips when it switches between ending in another lane and keeping the
 // lane; each MEV's count, and the run's broadcasts and the ones the V2V link lost.
 TEST(Metrics, PlanFlipsPassingAndLostMessages) {
   auto run = two_step_run();

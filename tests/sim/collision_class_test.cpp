@@ -1,4 +1,4 @@
-// sim::classify_collisions (issue 16): each MEV collision is avoidable by braking,
+// sim::classify_collisions: each MEV collision is avoidable by braking,
 // MEV-MEV or other, by the criterion of collision_class.hpp, on hand-made records.
 #include "dvp/sim/collision_class.hpp"
 

@@ -38,7 +38,7 @@ TEST(CostCollision, ZeroWeightCostsNothing) {
   EXPECT_EQ(collision(own, 2.0, 0.9, track_of({{0, 0, 0, 0, 0, 0}}), 0.0, 0.3), 0.0);
 }
 
-// The cost's shortcuts before the rectangle test (issue 14) never change what the
+// The cost's shortcuts before the rectangle test never change what the
 // test says, for any two headings and right at contact: a hit exactly where
 // boxes_overlap finds one.
 TEST(CostCollision, HitsExactlyWhereTheRectanglesOverlapAtAnyHeading) {
@@ -72,7 +72,7 @@ TEST(CostCollision, HitsExactlyWhereTheRectanglesOverlapAtAnyHeading) {
 }
 
 // With III.A on, pair_terms skips its rectangle search when no point came within the
-// bounding circles' reach (issue 14): it must find the same first hit, from any point
+// bounding circles' reach: it must find the same first hit, from any point
 // on, as the search alone does.
 TEST(CostCollision, OverlapOnFindsTheSameFirstHitAsTheSearchAlone) {
   std::mt19937 rng(19);

@@ -23,7 +23,7 @@ TEST(CostLaneKeeping, OffTheRoadMeasuresToTheOuterLane) {
   EXPECT_DOUBLE_EQ(lane_keeping(std::vector{at(0, -1.0)}, road, 1.0), 2.25 * 2.25);
 }
 
-// lane_error (issue 14) against the division it replaces, bit for bit, on both sides of
+// lane_error against the division it stands in for, bit for bit, on both sides of
 // every boundary and far off the road, for widths whose boundaries are not doubles.
 TEST(CostLaneKeeping, LaneErrorIsTheDivisionsBitForBit) {
   for (const Road road : {Road{3, 2.5}, Road{6, 3.7}, Road{16, 1.1}, Road{5, 10.0 / 3.0}, Road{1, 3.0}, Road{2, 2.9}}) {

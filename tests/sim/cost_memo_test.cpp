@@ -1,4 +1,4 @@
-// CostMemo (issue 14): a kept cost is given again only where it decides as a new sum
+// CostMemo: a kept cost is given again only where it decides as a new sum
 // would, and a candidate is the same only bit for bit.
 #include "cost_memo.hpp"
 

@@ -1,4 +1,4 @@
-// Issue 17's stickiness term (IV.C.2's memory of the previous step's choice), by hand,
+// The stickiness term (IV.C.2's memory of the previous step's choice), by hand,
 // and as total() sums it.
 #include <gtest/gtest.h>
 

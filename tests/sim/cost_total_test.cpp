@@ -1,4 +1,4 @@
-// total.cpp's shortcuts (issue 14) against the plain evaluation they replace: a candidate
+// total.cpp's shortcuts against the plain evaluation they stand in for: a candidate
 // summed again only from its first changed block, and opponents culled by distance, must
 // give the same bits as a fresh scratch and as visiting every opponent.
 #include "total.hpp"
@@ -111,7 +111,7 @@ TEST(CostTotal, CulledOpponentsSumEqualsTheUnculledSum) {
   }
 }
 
-// Cells shared by every MEV (issue 14): opponents grouped by actor, found through the
+// Cells shared by every MEV: opponents grouped by actor, found through the
 // actors' cells, sum as with cells of their own.
 TEST(CostTotal, SharedActorCellsSumAsTheOpponentsOwnCells) {
   std::vector<Track> tracks = traffic();
@@ -162,7 +162,7 @@ TEST(CostTotal, SharedActorCellsSumAsTheOpponentsOwnCells) {
   }
 }
 
-// Twiddle's bound (issue 14): below it a candidate's cost is exact, at or above it any
+// Twiddle's bound: below it a candidate's cost is exact, at or above it any
 // value >= bound will do; and a candidate stopped early leaves nothing wrong behind for
 // the next ones.
 TEST(CostTotal, ABoundStopsOnlyCandidatesThatCannotBeatIt) {
@@ -227,7 +227,7 @@ TEST(CostTotal, NextLaneCullSumsTheSameAsVisitingForAnyHeading) {
   EXPECT_GT(free, 50);
 }
 
-// Crossing traffic (issue 14's run-by-run cull, Track::run_bounds): an opponent crossing
+// Crossing traffic (the run-by-run cull, Track::run_bounds): an opponent crossing
 // the road ahead has a box that overlaps the candidate's over the horizon, but where it
 // crosses the candidate's lane it is often far ahead of or behind where the candidate is
 // at that time. Culled run by run, the sum keeps its bits.

@@ -1,7 +1,7 @@
 // limits.hpp at the loaders' boundary: every number a scenario or weight file carries is
 // range-checked (integers before narrowing), the work budget refuses runs that would not
 // end in reasonable time, and names carry no control characters. One test per class of
-// hostile input (issue 11); each error is one line naming the file, line and key.
+// hostile input; each error is one line naming the file, line and key.
 #include <string>
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Issue 17's remedies for IV.C.2's oscillation: the optimiser's start noise and the lane
+// The remedies for IV.C.2's oscillation: the optimiser's start noise and the lane
 // priority, as functions; the stickiness term has its own test (cost_stickiness_test).
 #include <gtest/gtest.h>
 

@@ -66,7 +66,7 @@ TEST(Planner, DesiredIgnoresOtherMevsPlannedTrajectories) {
   EXPECT_GT(with.importance, 0.0);
 }
 
-// One scratch per worker plans any MEV (issue 14): a scratch that planned another
+// One scratch per worker plans any MEV: a scratch that planned another
 // vehicle, with more opponents and other blocks, gives the same bits as a fresh one.
 TEST(Planner, ResultsDoNotDependOnWhatTheScratchHeld) {
   const Weights w = default_weights();
@@ -89,7 +89,7 @@ TEST(Planner, ResultsDoNotDependOnWhatTheScratchHeld) {
   EXPECT_EQ(got.evaluations, want.evaluations);
 }
 
-// Issue 16: the third start brakes straight, reaching the deceleration and a zero yaw
+// The brake start brakes straight, reaching the deceleration and a zero yaw
 // rate by the end of the current control period, then holds both.
 TEST(Planner, BrakeStraightReachesTheDecelerationAndStopsTurning) {
   const Prediction p;

@@ -76,7 +76,7 @@ TEST(Prediction, BroadcastIsResampledAtTheReceiversTimes) {
   for (int i = 0; i < 23; ++i) EXPECT_NEAR(t.points[static_cast<std::size_t>(i)].x, 10 * (0.04 + 0.07 * (i + 1)), 1e-9) << i;
 }
 
-// predict_from keeps cosines it has (issue 14): after yaw steps made, undone and made
+// predict_from keeps cosines it has: after yaw steps made, undone and made
 // again, every point's cosines are those of its heading, as a fresh prediction gives.
 TEST(Prediction, PartialPredictionKeepsEachPointsCosinesRight) {
   const VehicleState start{0, 1.25, 0.02, 11, 0.3, 0.1};

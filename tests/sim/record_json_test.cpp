@@ -52,11 +52,11 @@ TEST(RecordJson, HoldsEveryResultChangingSetting) {
   sc.planner.tolerance = 0.07;  // off the defaults, so a reader falling back to them is caught
   sc.weights.overlap_desired = 21.5;
   sc.seed = 99;
-  sc.v2v = {2, 0.25, 7};  // issue 17's faults, off the paper's link
+  sc.v2v = {2, 0.25, 7};  // a faulty link, off the paper's
   sc.planner.stickiness = 1.5;
   sc.planner.lane_priority = 2.0;
   sc.planner.noise = 0.05;
-  sc.planner.safe_default_decel = 7.5;  // issue 16's, written only when on
+  sc.planner.safe_default_decel = 7.5;  // written only when on
   sc.planner.safe_default_ahead = 2;
   sc.planner.manoeuvre_starts = 1;  // the extensions, written only when on
   sc.weights.speed_deficit = 0.01;
@@ -72,7 +72,7 @@ TEST(RecordJson, HoldsEveryResultChangingSetting) {
   EXPECT_GT(lost, 0u);
 }
 
-// A record from before issue 17 has no v2v: the paper's link. A lost_by naming a vehicle
+// A record written before [v2v] existed has none: the paper's link. A lost_by naming a vehicle
 // that is not an MEV of the scenario is refused.
 TEST(RecordJson, V2vIsOptionalAndLostByNamesMevs) {
   auto j = nlohmann::json::parse(to_json_text(small_run()));
@@ -83,7 +83,7 @@ TEST(RecordJson, V2vIsOptionalAndLostByNamesMevs) {
       << error_of(j.dump());
 }
 
-// Issue 16's safe default is written only when on, so the records of runs without it keep
+// The safe default is written only when on, so the records of runs without it keep
 // the bytes they had before it existed; absent, it reads as off; present, it is checked.
 TEST(RecordJson, SafeDefaultIsWrittenOnlyWhenOn) {
   const auto text = to_json_text(small_run());
@@ -146,7 +146,7 @@ TEST(RecordJson, NonNumberNamesTheField) {
 }
 
 // A record edited by hand or by a hostile tool is refused at load, with the JSON pointer
-// of the first bad value, before any renderer sees it (issue 11).
+// of the first bad value, before any renderer sees it.
 std::string edited(const std::function<void(nlohmann::json&)>& edit) {
   auto j = nlohmann::json::parse(to_json_text(small_run()));
   edit(j);

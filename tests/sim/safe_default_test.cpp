@@ -1,4 +1,4 @@
-// Issue 16's safe default as a check on the executed plan (II.A's "the default behaviour
+// The safe default as a check on the executed plan (II.A's "the default behaviour
 // is the safe behaviour"): what counts as running into something, and when a plan gives
 // way to braking straight.
 #include "safe_default.hpp"

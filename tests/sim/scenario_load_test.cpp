@@ -81,7 +81,7 @@ TEST_F(ScenarioLoad, WeightOverridesApplyToSingleKeys) {
   EXPECT_EQ(over.weights.overlap_hdv, sc.weights.overlap_hdv);
 }
 
-// Issue 17's [v2v] table: the paper's link by default; each key checked.
+// The [v2v] table: the paper's link by default; each key checked.
 TEST_F(ScenarioLoad, V2vTableDefaultsToThePapersLinkAndIsChecked) {
   EXPECT_EQ(load_scenario(write(kGood)).v2v, (V2v{1, 0.0, 10}));
   const auto sc = load_scenario(write(replace(kGood, "[road]", "[v2v]\nlatency_steps = 3\nloss = 0.2\ntimeout_steps = 5\n[road]")));

@@ -1,5 +1,5 @@
-// Simulation's phases (II.E) where issue 14 changed them: the worker pool and per-worker
-// scratch in plan(), the x pre-check of commit()'s pairwise collision test.
+// Simulation's phases (II.E) where they do more than the paper's loop: the worker pool and
+// per-worker scratch in plan(), the x pre-check of commit()'s pairwise collision test.
 #include "simulation.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Issue 17's V2V faults (I.B, II.E): latency, loss and the timeout after which a receiver
+// The V2V link's faults (I.B, II.E): latency, loss and the timeout after which a receiver
 // perceives a silent sender as an HDV, checked on Simulation's phases step by step
 // against an independent account of what each receiver should hold.
 #include <fmt/format.h>

@@ -9,7 +9,7 @@ namespace dvp::sim {
 namespace {
 
 // Every item exactly once per run, by a worker in range, run after run (the pool is
-// kept for a whole simulation, issue 14).
+// kept for a whole simulation).
 TEST(WorkerPool, RunsEveryItemOnceByAWorkerInRange) {
   for (const int workers : {1, 2, 3, 5}) {
     WorkerPool pool(workers);

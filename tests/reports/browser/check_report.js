@@ -7,7 +7,7 @@
 //   - every <img> loaded (naturalWidth > 0);
 //   - the <video> metadata loads, its duration matches data-duration, and a frame decodes;
 //   - no script runs (no dialog opens; the test scenario is titled <script>alert(1)</script>);
-//   - on a use-case page with a step scrubber (issue 18): moving the slider seeks every
+//   - on a use-case page with a step scrubber: moving the slider seeks every
 //     video to that step (currentTime), changes the pixels of the video on screen and the
 //     step table; the arrow keys step; with a non-cooperative run beside it, the outcome
 //     table has both columns and the second video loads and follows the slider;
@@ -156,7 +156,7 @@ async function checkScrubber(page, name, shot) {
     if (side.ncReady < 2) fail(`${name}: the non-cooperative video has no frame (readyState ${side.ncReady})`);
   }
   await page.locator('#video').screenshot({ path: shot.replace(/\.png$/, '-frame.png') });
-  // What a reader sees first (the README's picture of the page): the scrubber and its table.
+  // What a reader sees first (the picture of docs/reports.md): the scrubber and its table.
   await page.evaluate(() => Array.from(document.querySelectorAll('h2')).find((h) => h.textContent === 'Step by step').scrollIntoView());
   await page.screenshot({ path: shot.replace(/\.png$/, '-top.png') });
   console.log(`${name}: scrubber step 0 -> ${target} (${after.label}), ${after.rows} table rows, ` +
