@@ -6,7 +6,7 @@ SANITIZE_BUILD ?= build-sanitize
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 
-.PHONY: deps deps-test deps-fuzz build report test test-sanitize fuzz bench clean
+.PHONY: deps deps-test deps-fuzz deps-format build report test test-sanitize fuzz bench format format-check clean
 
 deps:
 	scripts/install-deps.sh build
@@ -48,7 +48,7 @@ bench: build
 # block that malloc placed 16 bytes into a page for a glibc <= 2.24 header, records the
 # two words before it as a range, and LeakSanitizer's tracer then dies scanning it
 # ("Tracer caught signal 11") at the exit of a test that passed; it hit one process in
-# about 500 in CI. The cost: dynamic TLS is no longer a root of its own. The one piece
+# about 500 in CI. The cost: dynamic TLS is then not a root of its own. The one piece
 # of thread-local state in the plugins, the GL backend's per-thread context
 # (gl_backend.cpp), is freed when its thread ends, before the leak check runs.
 test-sanitize: deps-test
@@ -72,6 +72,18 @@ fuzz: deps-fuzz
 
 deps-fuzz:
 	scripts/install-deps.sh fuzz
+
+# clang-format 14 with .clang-format over every C++ file of the source folders
+# (scripts/format.sh); format-check rewrites nothing, lists the files that differ and
+# fails if any does.
+deps-format:
+	scripts/install-deps.sh format
+
+format: deps-format
+	scripts/format.sh
+
+format-check: deps-format
+	scripts/format.sh --check
 
 clean:
 	rm -rf $(BUILD) $(SANITIZE_BUILD) $(FUZZ_BUILD) out

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages dvpsim needs. Idempotent: when every package is
 # already present it runs neither `apt-get update` nor `apt-get install`.
-# Usage: scripts/install-deps.sh [build|test|bench|fuzz]
+# Usage: scripts/install-deps.sh [build|test|bench|fuzz|format]
 # build ⊂ test ⊂ bench; fuzz is test plus clang, whose compiler-rt package holds libFuzzer
-# and the sanitizer runtimes, and llvm for llvm-symbolizer (readable fuzzer stacks).
+# and the sanitizer runtimes, and llvm for llvm-symbolizer (readable fuzzer stacks);
+# format is clang-format 14 alone (make format, make format-check).
 set -euo pipefail
 
 build=(cmake g++ make pkg-config
@@ -15,10 +16,11 @@ build=(cmake g++ make pkg-config
        libopenmpi-dev openmpi-bin
        pybind11-dev python3-dev)
 # numpy for the dvpsim module's arrays, pandas and matplotlib for its tests and the
-# README's notebook example.
+# notebook example of docs/python.md.
 test=(ffmpeg chromium nodejs python3 libxml2-utils python3-numpy python3-pandas python3-matplotlib)
 bench=(imagemagick hyperfine python3-cmaes)
 fuzz=(clang libclang-rt-14-dev llvm)
+format=(clang-format-14)
 
 want=("${build[@]}")
 case "${1:-build}" in
@@ -26,7 +28,8 @@ case "${1:-build}" in
   test) want+=("${test[@]}") ;;
   bench) want+=("${test[@]}" "${bench[@]}") ;;
   fuzz) want+=("${test[@]}" "${fuzz[@]}") ;;
-  *) echo "install-deps.sh: unknown set '$1' (expected build, test, bench or fuzz)" >&2; exit 2 ;;
+  format) want=("${format[@]}") ;;
+  *) echo "install-deps.sh: unknown set '$1' (expected build, test, bench, fuzz or format)" >&2; exit 2 ;;
 esac
 
 missing=()
