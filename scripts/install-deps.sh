@@ -16,8 +16,9 @@ build=(cmake g++ make pkg-config
        libopenmpi-dev openmpi-bin
        pybind11-dev python3-dev)
 # numpy for the dvpsim module's arrays, pandas and matplotlib for its tests and the
-# notebook example of docs/python.md.
-test=(ffmpeg chromium nodejs python3 libxml2-utils python3-numpy python3-pandas python3-matplotlib)
+# notebook example of docs/python.md, jsonschema for the run record's schema test.
+test=(ffmpeg chromium nodejs python3 libxml2-utils python3-numpy python3-pandas python3-matplotlib
+      python3-jsonschema)
 bench=(imagemagick hyperfine python3-cmaes)
 fuzz=(clang libclang-rt-14-dev llvm)
 format=(clang-format-14)

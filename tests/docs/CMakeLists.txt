@@ -1,13 +1,18 @@
 # The documentation checked (Python, run by ctest): links and the code's citations of
-# docs/ resolve, and no history in code or docs.
+# docs/ resolve, no history in code or docs, and every run record validates against
+# docs/run-record.schema.json (Debian's python3-jsonschema, scripts/install-deps.sh test).
 find_program(DVP_PYTHON3 python3)
 if(NOT DVP_PYTHON3)
   # No python3: fail loudly rather than skip (make deps-test installs it).
-  foreach(name dvp_docs_links dvp_docs_history)
+  foreach(name dvp_docs_links dvp_docs_history dvp_run_record_schema)
     add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E false)
   endforeach()
   return()
 endif()
 add_test(NAME dvp_docs_links COMMAND ${DVP_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_links.py ${PROJECT_SOURCE_DIR})
 add_test(NAME dvp_docs_history COMMAND ${DVP_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_history.py ${PROJECT_SOURCE_DIR})
+add_test(NAME dvp_run_record_schema
+         COMMAND ${DVP_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/run_record_schema_test.py $<TARGET_FILE:dvp>
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(dvp_docs_links dvp_docs_history PROPERTIES LABELS unit TIMEOUT 60)
+set_tests_properties(dvp_run_record_schema PROPERTIES LABELS unit TIMEOUT 900)
