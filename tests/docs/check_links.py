@@ -143,8 +143,8 @@ for f in docs:
             check_target(f, n, full, anchor, f"link {target}")
 
 for f in files:
-    if f == "tests/docs/check_links.py":  # its own text describes the forms it checks
-        continue
+    if f in ("tests/docs/check_links.py", "tests/docs/check_links_selftest.py"):
+        continue  # their text holds the forms checked, broken on purpose
     with open(os.path.join(root, f), encoding="utf-8", errors="replace") as fh:
         text = fh.read()
     for n, line in enumerate(text.splitlines(), 1):
