@@ -18,7 +18,7 @@ struct SweepRow {
   int hdvs = 0;
   int collisions = 0;
   int mev_collisions = 0;  // collisions an MEV is in (with an HDV or another MEV), IV.B.2
-  // mev_collisions by class (sim/collision_class.hpp, issue 16); they sum to it.
+  // mev_collisions by class (sim/collision_class.hpp); they sum to it.
   int avoidable_collisions = 0;  // some MEV of it could have braked straight
   int mev_mev_collisions = 0;
   int other_mev_collisions = 0;
@@ -28,7 +28,7 @@ struct SweepRow {
   double min_gap_m = 0.0;                  // metrics min separation (+inf: no pair)
   std::optional<double> mean_speed_kept;   // mean over MEVs of final / initial speed
   int lane_changes = 0;
-  // Issue 17: the most plan flips of any MEV (metrics.hpp), the MEVs that got past the
+  // The most plan flips of any MEV (metrics.hpp), the MEVs that got past the
   // HDVs ahead of them, and the broadcasts the V2V link lost.
   int max_plan_flips = 0;
   int mevs_passed = 0;
