@@ -22,6 +22,7 @@ add_library(dvp_record STATIC
   src/geometry.cpp
   src/generate.cpp
   src/states_csv.cpp
+  src/recorded_track.cpp
   src/collision_class.cpp
   src/criterion_kinds.cpp
   src/criteria.cpp

@@ -56,6 +56,20 @@ Json to_json(const Criterion& c) {
   return j;
 }
 
+// Columns, as a scenario file writes them.
+Json to_json(const RecordedTrack& t) {
+  Json cols{{"t_s", Json::array()}, {"x", Json::array()}, {"y", Json::array()}, {"heading", Json::array()},
+            {"speed", Json::array()}};
+  for (const auto& p : t.samples) {
+    cols["t_s"].push_back(p.t_s);
+    cols["x"].push_back(p.x);
+    cols["y"].push_back(p.y);
+    cols["heading"].push_back(p.heading);
+    cols["speed"].push_back(p.speed);
+  }
+  return cols;
+}
+
 Json to_json(const Scenario& sc) {
   Json weights = Json::object();
   for_each_weight(sc.weights, [&](std::string_view k, double v) {
@@ -66,8 +80,12 @@ Json to_json(const Scenario& sc) {
     if (!recorded_only_when_on(k) || v != 0) planner[std::string(k)] = v;
   });
   Json vehicles = Json::array();
-  for (const auto& v : sc.vehicles)
-    vehicles.push_back(state_fields(spec_fields(v.spec), v.initial));
+  for (const auto& v : sc.vehicles) {
+    Json j = state_fields(spec_fields(v.spec), v.initial);
+    // Only for a vehicle that has one, so records of scenarios without tracks keep their bytes.
+    if (v.track) j["track"] = to_json(*v.track);
+    vehicles.push_back(std::move(j));
+  }
   Json j{{"name", sc.name},
          {"title", sc.title},
          {"figure", sc.figure},
@@ -220,6 +238,32 @@ struct Reader {
     t.points = points(field(j, pointer, "points"), at(pointer, "points"), max_points);
     return t;
   }
+  // Columns of equal length, held to the rules a scenario file's track is.
+  RecordedTrack track(const Json& j, const std::string& pointer) const {
+    static constexpr const char* kColumns[] = {"t_s", "x", "y", "heading", "speed"};
+    std::size_t n = 0;
+    for (const char* c : kColumns) {
+      const auto& col = array(j, pointer, c);
+      if (static_cast<double>(col.size()) > lim::kTrackSamples.max)
+        fail(at(pointer, c), fmt::format("{} samples, more than the limit of {}", col.size(), lim::kTrackSamples.max));
+      if (c != kColumns[0] && col.size() != n) fail(at(pointer, c), fmt::format("expected {} samples, got {}", n, col.size()));
+      n = col.size();
+    }
+    RecordedTrack t;
+    t.samples.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      double* fields[] = {&t.samples[i].t_s, &t.samples[i].x, &t.samples[i].y, &t.samples[i].heading,
+                          &t.samples[i].speed};
+      for (std::size_t c = 0; c < 5; ++c) {
+        const auto& v = j[kColumns[c]][i];
+        if (!v.is_number()) fail(at(at(pointer, kColumns[c]), i), "expected a number");
+        *fields[c] = v.get<double>();
+      }
+    }
+    std::size_t sample = 0;
+    if (auto problem = track_problem(t, sample); !problem.empty()) fail(pointer, problem);
+    return t;
+  }
   View view(const Json& v, const std::string& pointer) const {
     const View out{number(v, pointer, "x_min_m", lim::kViewM), number(v, pointer, "x_max_m", lim::kViewM),
                    number(v, pointer, "y_min_m", lim::kViewM), number(v, pointer, "y_max_m", lim::kViewM)};
@@ -275,7 +319,9 @@ struct Reader {
       fail(at(p, "vehicles"), fmt::format("expected 1..{} vehicles, got {}", lim::kVehicles.max, vs.size()));
     for (std::size_t i = 0; i < vs.size(); ++i) {
       const auto vp = at(at(p, "vehicles"), i);
-      sc.vehicles.push_back({spec(vs[i], vp), state(vs[i], vp)});
+      VehicleSetup v{spec(vs[i], vp), state(vs[i], vp), std::nullopt};
+      if (vs[i].contains("track")) v.track = track(vs[i]["track"], at(vp, "track"));
+      sc.vehicles.push_back(std::move(v));
     }
     const auto& overrides = array(j, p, "overrides");
     for (std::size_t i = 0; i < overrides.size(); ++i) {

@@ -1,11 +1,13 @@
 // Scenario files (scenarios/*.toml): parsed with toml++, validated at the boundary
 // (DESIGN.md "errors in tiers"); every problem is one InputError "FILE:LINE:COL: ...".
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <map>
 #include <set>
 
+#include "dvp/base/whole_file.hpp"
 #include "dvp/sim/geometry.hpp"
 #include "dvp/sim/scenario.hpp"
 #include "overrides.hpp"
@@ -43,18 +45,76 @@ struct VehicleInput {
   std::optional<int> lane;
   std::optional<double> y;
   const toml::node* node = nullptr;
+  bool omit = false;  // `omit = true`: left out of the scenario (a sweep's variant without it)
 };
+
+// `track = { t_s = [...], x = [...], y = [...], heading = [...], speed = [...] }`: one
+// column per key, all of the same length.
+RecordedTrack parse_track_table(const toml::table& t, const std::string& file, const std::string& id) {
+  constexpr std::array<const char*, 5> kColumns{"t_s", "x", "y", "heading", "speed"};
+  std::array<const toml::array*, 5> columns{};
+  for (const auto& [key, node] : t) {
+    const auto it = std::find(kColumns.begin(), kColumns.end(), key.str());
+    if (it == kColumns.end())
+      fail_at(file, node, fmt::format("vehicle '{}': unknown key '{}' in 'track' (its keys: t_s, x, y, heading, speed)",
+                                      id, key.str()));
+    const auto* arr = node.as_array();
+    if (!arr) fail_at(file, node, fmt::format("vehicle '{}': track '{}' must be an array of numbers", id, key.str()));
+    if (static_cast<double>(arr->size()) > lim::kTrackSamples.max)
+      fail_at(file, node, fmt::format("vehicle '{}': track '{}' has {} samples, more than the limit of {}", id,
+                                      key.str(), arr->size(), lim::kTrackSamples.max));
+    columns[static_cast<std::size_t>(it - kColumns.begin())] = arr;
+  }
+  for (std::size_t c = 0; c < kColumns.size(); ++c) {
+    if (!columns[c]) fail_at(file, t, fmt::format("vehicle '{}': 'track' needs '{}'", id, kColumns[c]));
+    if (columns[c]->size() != columns[0]->size())
+      fail_at(file, *columns[c], fmt::format("vehicle '{}': track '{}' has {} samples, 't_s' has {}", id, kColumns[c],
+                                             columns[c]->size(), columns[0]->size()));
+  }
+  RecordedTrack track;
+  track.samples.resize(columns[0]->size());
+  for (std::size_t i = 0; i < track.samples.size(); ++i) {
+    auto& p = track.samples[i];
+    double* fields[] = {&p.t_s, &p.x, &p.y, &p.heading, &p.speed};
+    for (std::size_t c = 0; c < kColumns.size(); ++c) {
+      const toml::node& n = *columns[c]->get(i);
+      *fields[c] = require_number(n, file, fmt::format("track.{}", kColumns[c]));
+    }
+  }
+  std::size_t sample = 0;
+  if (auto problem = track_problem(track, sample); !problem.empty()) {
+    const toml::node* at = track.samples.empty() ? static_cast<const toml::node*>(&t) : columns[0]->get(sample);
+    fail_at(file, *at, fmt::format("vehicle '{}': track {}", id, problem));
+  }
+  return track;
+}
+
+// `track = "FILE.csv"`: a CSV beside the scenario (a path relative to its folder).
+RecordedTrack read_track_csv(const toml::node& n, const std::string& file, const std::string& id) {
+  const auto name = require_string(n, file, "track");
+  if (name.empty()) fail_at(file, n, fmt::format("vehicle '{}': 'track' must name a CSV file", id));
+  const std::filesystem::path csv = std::filesystem::path(file).parent_path() / name;
+  RecordedTrack track = parse_track_csv(read_whole_file(csv, "track CSV"), csv.string());
+  std::size_t sample = 0;
+  if (auto problem = track_problem(track, sample); !problem.empty()) throw InputError(csv.string(), problem);
+  return track;
+}
 
 VehicleInput parse_vehicle(const toml::table& t, const std::string& file) {
   VehicleInput v;
   v.node = &t;
   bool has_id = false, has_kind = false, has_x = false, has_speed = false;
   const toml::node* mode_node = nullptr;
+  const toml::node* track_node = nullptr;
+  std::vector<std::string> state_keys;  // the initial state's keys given, refused with a track
   auto& spec = v.setup.spec;
   auto& s = v.setup.initial;
   // A handler that reads `key` into `out`, inside `range`.
-  auto number = [&file](double& out, const char* key, lim::Range range, const char* unit) {
-    return [&out, &file, key, range, unit](const toml::node& n) { out = require_in(n, file, key, range, unit); };
+  auto number = [&file, &state_keys](double& out, const char* key, lim::Range range, const char* unit) {
+    return [&out, &file, &state_keys, key, range, unit](const toml::node& n) {
+      out = require_in(n, file, key, range, unit);
+      state_keys.emplace_back(key);
+    };
   };
   visit_keys(t, file, "[[vehicles]]",
              {
@@ -82,17 +142,35 @@ VehicleInput parse_vehicle(const toml::table& t, const std::string& file) {
                     mode_node = &n;
                   }},
                  // Checked against the road's lanes once the whole file is read.
-                 {"lane", [&](const toml::node& n) { v.lane = require_int_in(n, file, "lane", lim::kLaneIndex); }},
-                 {"y", [&](const toml::node& n) { v.y = require_in(n, file, "y", lim::kPositionXM, " m"); }},
+                 {"lane",
+                  [&](const toml::node& n) {
+                    v.lane = require_int_in(n, file, "lane", lim::kLaneIndex);
+                    state_keys.emplace_back("lane");
+                  }},
+                 {"y",
+                  [&](const toml::node& n) {
+                    v.y = require_in(n, file, "y", lim::kPositionXM, " m");
+                    state_keys.emplace_back("y");
+                  }},
                  {"x",
                   [&](const toml::node& n) {
                     s.x = require_in(n, file, "x", lim::kPositionXM, " m");
                     has_x = true;
+                    state_keys.emplace_back("x");
                   }},
                  {"speed",
                   [&](const toml::node& n) {
                     s.speed = require_in(n, file, "speed", lim::kSpeedMps, " m/s");
                     has_speed = true;
+                    state_keys.emplace_back("speed");
+                  }},
+                 // Read once the id is known, so its errors can name the vehicle.
+                 {"track", [&](const toml::node& n) { track_node = &n; }},
+                 {"omit",
+                  [&](const toml::node& n) {
+                    const auto b = n.value_exact<bool>();
+                    if (!b) fail_at(file, n, "'omit' must be true or false");
+                    v.omit = *b;
                   }},
                  {"heading", number(s.heading, "heading", lim::kHeadingRad, " rad")},
                  {"accel", number(s.accel, "accel", lim::kAccelMps2, " m/s^2")},
@@ -104,6 +182,16 @@ VehicleInput parse_vehicle(const toml::table& t, const std::string& file) {
   if (!has_kind) fail_at(file, t, fmt::format("vehicle '{}' needs a 'kind' (\"mev\" or \"hdv\")", spec.id));
   if (mode_node != nullptr && spec.kind == VehicleKind::kHdv)
     fail_at(file, *mode_node, fmt::format("vehicle '{}': 'mode' is for MEVs (an HDV never cooperates)", spec.id));
+  if (track_node) {
+    if (!state_keys.empty())
+      fail_at(file, t, fmt::format("vehicle '{}': '{}' comes from its track (its first sample)", spec.id,
+                                   state_keys.front()));
+    v.setup.track = track_node->is_table() ? parse_track_table(*track_node->as_table(), file, spec.id)
+                                           : read_track_csv(*track_node, file, spec.id);
+    s = state_on_track(*v.setup.track, 0.0);
+    v.y = s.y;
+    return v;
+  }
   if (!has_x) fail_at(file, t, fmt::format("vehicle '{}' needs an 'x'", spec.id));
   if (!has_speed) fail_at(file, t, fmt::format("vehicle '{}' needs a 'speed'", spec.id));
   if (v.lane.has_value() == v.y.has_value()) {
@@ -252,9 +340,11 @@ std::vector<VehicleSetup> place_vehicles(std::vector<VehicleInput>& inputs, cons
                                          const std::string& file) {
   std::vector<VehicleSetup> out;
   std::set<std::string> ids;
+  std::vector<const VehicleInput*> placed;
   for (auto& in : inputs) {
     auto& v = in.setup;
     if (!ids.insert(v.spec.id).second) fail_at(file, *in.node, fmt::format("duplicate vehicle id '{}'", v.spec.id));
+    if (in.omit) continue;
     if (in.lane) {
       if (*in.lane < 0 || *in.lane >= road.lanes) {
         fail_at(file, *in.node,
@@ -265,13 +355,16 @@ std::vector<VehicleSetup> place_vehicles(std::vector<VehicleInput>& inputs, cons
     } else {
       v.initial.y = *in.y;
     }
-    const double half_w = v.spec.width_m / 2;
+    // A recorded car may straddle an edge line at t = 0 (its track is the truth): only its
+    // centre needs to be on the road.
+    const double half_w = v.track ? 0.0 : v.spec.width_m / 2;
     if (v.initial.y - half_w < road.y_min_m() - 1e-9 || v.initial.y + half_w > road.y_max_m() + 1e-9) {
       fail_at(file, *in.node,
               fmt::format("vehicle '{}' is off the road: y = {} with width {} on a road from y = {} to {}", v.spec.id,
                           v.initial.y, v.spec.width_m, road.y_min_m(), road.y_max_m()));
     }
     out.push_back(v);
+    placed.push_back(&in);
   }
   // A sweep along x: only vehicles whose x ranges meet can overlap (O(n log n) for the
   // 1024 vehicles a file may hold, instead of every pair).
@@ -286,7 +379,7 @@ std::vector<VehicleSetup> place_vehicles(std::vector<VehicleInput>& inputs, cons
       if (order[q].first > out[i].initial.x + reach(i)) break;
       if (boxes_overlap(box_of(out[i]), box_of(out[j]))) {
         const auto [first, second] = std::minmax(i, j);
-        fail_at(file, *inputs[second].node,
+        fail_at(file, *placed[second]->node,
                 fmt::format("vehicles '{}' and '{}' overlap at t = 0", out[first].spec.id, out[second].spec.id));
       }
     }
@@ -381,6 +474,12 @@ Scenario parse_scenario(const toml::table& root, const std::string& file, const 
   if (!has_road) throw InputError(file, "missing [road] table");
   if (!has_vehicles || inputs.empty()) throw InputError(file, "no vehicles: add at least one [[vehicles]] table");
   sc.vehicles = place_vehicles(inputs, sc.road, file);
+  if (sc.vehicles.empty()) throw InputError(file, "no vehicles: every [[vehicles]] table has omit = true");
+  double samples = 0;
+  for (const auto& v : sc.vehicles) samples += v.track ? static_cast<double>(v.track->samples.size()) : 0.0;
+  if (samples > lim::kTrackSamplesPerScenario)
+    throw InputError(file, fmt::format("the tracks hold {} samples, more than the limit of {:g} in one scenario",
+                                       samples, lim::kTrackSamplesPerScenario));
   for (std::size_t i = 0; i < criteria.size(); ++i) {
     const auto& c = criteria[i].criterion;
     if (auto problem = criterion_problem(c, sc); !problem.empty())

@@ -348,8 +348,15 @@ void Simulation::commit(std::vector<CollisionRecord>& collisions) {
     if (a.collided) continue;
     a.state = advance(a.state, results_[m].planned.controls.front(), sc_.dt_s);
   }
-  for (auto& a : actors_) {
-    if (a.spec.kind == VehicleKind::kHdv && !a.collided) a.state = advance(a.state, {}, sc_.dt_s);
+  // II.F: an HDV keeps its speed and heading, unless it replays a recorded track; a
+  // replayed HDV is placed where its recording has it at the next step's time (never
+  // integrated, so it meets every sample exactly). A collision halts either for good.
+  const double next_t = (step_ + 1) * sc_.dt_s;
+  for (std::size_t j = 0; j < actors_.size(); ++j) {
+    auto& a = actors_[j];
+    if (a.spec.kind != VehicleKind::kHdv || a.collided) continue;
+    const VehicleSetup& setup = sc_.vehicles[j];
+    a.state = setup.follows_track() ? state_on_track(*setup.track, next_t) : advance(a.state, {}, sc_.dt_s);
   }
   ++step_;
   // II.B.1: un-inflated rectangles that overlap stop both vehicles at once; each pair

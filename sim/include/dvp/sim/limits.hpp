@@ -33,6 +33,12 @@ inline constexpr Range kSpeedMps{0.0, 100.0};       // 360 km/h
 inline constexpr Range kHeadingRad{-3.2, 3.2};      // [-pi, pi] and a little rounding
 inline constexpr Range kAccelMps2{-20.0, 20.0};
 inline constexpr Range kYawRateRadps{-10.0, 10.0};
+// Recorded tracks (recorded_track.hpp): samples per vehicle, and in one scenario (a
+// US-101 recording of 57 cars over 8 s holds about 5000), with times inside a run's
+// longest duration.
+inline constexpr Range kTrackSamples{1, 100000};
+inline constexpr double kTrackSamplesPerScenario = 2e6;
+inline constexpr Range kTrackTimeS{0.0, kDurationS.max};
 // Views (figures, videos): road metres, any window on the road and its surroundings.
 inline constexpr Range kViewM{-1e5, 1e5};
 

@@ -12,6 +12,7 @@
 #include "dvp/sim/criterion.hpp"
 #include "dvp/sim/limits.hpp"
 #include "dvp/sim/planner_settings.hpp"
+#include "dvp/sim/recorded_track.hpp"
 #include "dvp/sim/vehicle.hpp"
 #include "dvp/sim/weights.hpp"
 
@@ -80,9 +81,14 @@ struct V2v {
   friend bool operator==(const V2v&, const V2v&) = default;
 };
 
+// A vehicle at t = 0. With a recorded track, its initial state is the track's first
+// sample; an HDV then follows the track (recorded_track.hpp) instead of II.F's constant
+// velocity, and an MEV plans from that start, its track kept only as the recording.
 struct VehicleSetup {
   VehicleSpec spec;
   VehicleState initial;
+  std::optional<RecordedTrack> track{};  // initialised, so {spec, initial} still builds one
+  bool follows_track() const { return track.has_value() && spec.kind == VehicleKind::kHdv; }
   friend bool operator==(const VehicleSetup&, const VehicleSetup&) = default;
 };
 
