@@ -113,7 +113,7 @@ VehicleInput parse_vehicle(const toml::table& t, const std::string& file) {
   auto number = [&file, &state_keys](double& out, const char* key, lim::Range range, const char* unit) {
     return [&out, &file, &state_keys, key, range, unit](const toml::node& n) {
       out = require_in(n, file, key, range, unit);
-      state_keys.emplace_back(key);
+      if (std::string_view(key) != "length_m" && std::string_view(key) != "width_m") state_keys.emplace_back(key);
     };
   };
   visit_keys(t, file, "[[vehicles]]",

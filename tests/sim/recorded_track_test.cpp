@@ -213,6 +213,9 @@ TEST_F(TrackFiles, BadInlineTracksNameTheScenario) {
   EXPECT_NE(e.find("track 'speed' has 1 samples, 't_s' has 6"), std::string::npos) << e;
   e = error_of(replace(kReplay, "[vehicles.track]", "x = 3.0\n[vehicles.track]"));
   EXPECT_NE(e.find("'x' comes from its track"), std::string::npos) << e;
+  EXPECT_EQ(error_of(replace(kReplay, "[vehicles.track]",
+                             "length_m = 4.5\nwidth_m = 2.0\n[vehicles.track]")),
+            "");
 }
 
 TEST_F(TrackFiles, AnMevStartsFromItsTrackAndPlans) {
