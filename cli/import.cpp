@@ -14,6 +14,7 @@
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/printable.hpp"
 #include "dvp/base/whole_file.hpp"
+#include "dvp/sim/commonroad.hpp"
 #include "dvp/sim/limits.hpp"
 #include "dvp/sim/states_csv.hpp"
 #include "option_checks.hpp"
@@ -21,6 +22,40 @@
 namespace dvp::cli {
 
 namespace {
+
+// dvp import commonroad FILE.xml -o SCENARIO.toml [--mev ego|all|none|ID,...] [--duration S]
+//                       [--name NAME]
+void add_commonroad(CLI::App* import) {
+  auto* cmd = import->add_subcommand(
+      "commonroad", "A CommonRoad scenario (2018b, 2020a): its straight road, recorded vehicles replayed");
+  struct Args {
+    std::string xml, output, name, mev = "ego";
+    double duration_s = 0.0;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("scenario", args->xml, "CommonRoad scenario file (XML; docs/commonroad.md)")->required();
+  cmd->add_option("-o,--output", args->output, "Scenario file to write (TOML)")->required();
+  cmd->add_option("--mev", args->mev,
+                  "Which vehicles plan: ego (the planning problem's), all (every recorded car too), none (the ego "
+                  "left out: the recording alone), or ego plus obstacle ids (ID,ID,...)")
+      ->capture_default_str();
+  auto* duration = cmd->add_option("--duration", args->duration_s, "Simulated time (s; default: the recording's)")
+                       ->check(finite_number(sim::limits::kDurationS.min, sim::limits::kDurationS.max));
+  cmd->add_option("--name", args->name, "Scenario name (default: the file's benchmarkID)");
+  cmd->callback([args, duration] {
+    resolve_output(args->output);
+    sim::CommonRoadOptions options{args->name, args->mev, std::nullopt};
+    if (duration->count() > 0) options.duration_s = args->duration_s;
+    const auto imported =
+        sim::import_commonroad(read_whole_file(args->xml, "CommonRoad scenario"), args->xml, options);
+    write_file_atomically(args->output, imported.toml_text);
+    const auto& s = imported.summary;
+    fmt::print("{}: {} lanes of {:.2f} m (straight within {:.2f} m over {:.0f} m), {} MEVs, {} replayed, {} "
+               "stationary, {} left out, {} s\n",
+               escape_control(args->output), s.lanes, s.lane_width_m, s.boundary_offset_m, s.section_length_m,
+               s.mevs, s.replayed, s.stationary, s.off_section + s.late + s.not_vehicles, s.duration_s);
+  });
+}
 
 void add_options(CLI::App* import) {
   import->require_subcommand(1);
@@ -55,6 +90,7 @@ void add_options(CLI::App* import) {
     fmt::print("{}: {} vehicles, {} lanes of {} m, {} s\n", escape_control(args->output),
                converted.scenario.vehicles.size(), options.lanes, options.lane_width_m, options.duration_s);
   });
+  add_commonroad(import);
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 # libFuzzer targets (DVP_FUZZ=ON, clang): one per loader of user input, each a few lines
 # around fuzz_inputs.hpp. The top-level CMakeLists.txt already compiles every library
 # with ASan, UBSan and fuzzer coverage; `make fuzz` (fuzz/run.sh) seeds and runs them.
-foreach(target scenario_toml weights_toml run_json png_decode golden_manifest states_csv)
+foreach(target scenario_toml weights_toml run_json png_decode golden_manifest states_csv commonroad_xml)
   add_executable(dvp_fuzz_${target} ${target}.cpp)
   target_link_libraries(dvp_fuzz_${target} PRIVATE dvp::sim dvp::image dvp::golden dvp_options)
   target_compile_definitions(dvp_fuzz_${target} PRIVATE DVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

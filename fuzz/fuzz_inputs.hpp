@@ -12,6 +12,7 @@
 #include "dvp/base/error.hpp"
 #include "dvp/golden/manifest.hpp"
 #include "dvp/render/png.hpp"
+#include "dvp/sim/commonroad.hpp"
 #include "dvp/sim/record.hpp"
 #include "dvp/sim/scenario.hpp"
 #include "dvp/sim/states_csv.hpp"
@@ -72,6 +73,14 @@ inline void states_csv(std::string_view bytes) {
   }
 }
 
+// A CommonRoad scenario (`dvp import commonroad`), converted and parsed back.
+inline void commonroad_xml(std::string_view bytes) {
+  try {
+    (void)sim::import_commonroad(std::string(bytes), "fuzz.xml", {});
+  } catch (const InputError&) {
+  }
+}
+
 struct Target {
   const char* name;  // fuzz/<name>.cpp, tests/fuzz_regressions/<name>/
   void (*run)(std::string_view bytes);
@@ -80,6 +89,7 @@ struct Target {
 inline constexpr Target kTargets[] = {
     {"scenario_toml", scenario_toml}, {"weights_toml", weights_toml},       {"run_json", run_json},
     {"png_decode", png_decode},       {"golden_manifest", golden_manifest}, {"states_csv", states_csv},
+    {"commonroad_xml", commonroad_xml},
 };
 
 }  // namespace dvp::fuzz

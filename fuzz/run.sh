@@ -22,7 +22,7 @@ out=$1 dvp=$2 seconds=$3
 
 seeds=$out/seeds
 rm -rf "$seeds"
-mkdir -p "$seeds"/{scenario_toml,weights_toml,run_json,png_decode,golden_manifest,states_csv} "$out/logs"
+mkdir -p "$seeds"/{scenario_toml,weights_toml,run_json,png_decode,golden_manifest,states_csv,commonroad_xml} "$out/logs"
 cp "$root"/scenarios/*.toml "$seeds/scenario_toml/"
 cp "$root/scenarios/weights.toml" "$seeds/weights_toml/"
 cp "$root/golden/manifest.toml" "$seeds/golden_manifest/"
@@ -44,8 +44,8 @@ done
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 status=0
-# target:max_len (text 64 kB, PNGs 256 kB)
-for spec in scenario_toml:65536 weights_toml:65536 run_json:65536 png_decode:262144 golden_manifest:65536 states_csv:65536; do
+# target:max_len (text 64 kB, PNGs 256 kB, CommonRoad files 1 MB: the public ones are 0.2-0.8 MB)
+for spec in scenario_toml:65536 weights_toml:65536 run_json:65536 png_decode:262144 golden_manifest:65536 states_csv:65536 commonroad_xml:1048576; do
   t=${spec%%:*} max_len=${spec#*:}
   mkdir -p "$out/corpus/$t" "$out/artifacts/$t"
   dirs=("$out/corpus/$t" "$seeds/$t")

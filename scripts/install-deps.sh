@@ -13,7 +13,8 @@ build=(cmake g++ make pkg-config
        libegl-dev libegl-mesa0 libopengl-dev libosmesa6-dev
        libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
        libopenmpi-dev openmpi-bin
-       pybind11-dev python3-dev)
+       pybind11-dev python3-dev
+       libpugixml-dev)
 # numpy for the dvpsim module's arrays, pandas and matplotlib for its tests and the
 # README's notebook example.
 test=(ffmpeg chromium nodejs python3 libxml2-utils python3-numpy python3-pandas python3-matplotlib)

@@ -23,6 +23,9 @@ add_library(dvp_record STATIC
   src/generate.cpp
   src/states_csv.cpp
   src/recorded_track.cpp
+  src/commonroad_xml.cpp
+  src/commonroad_road.cpp
+  src/commonroad_import.cpp
   src/collision_class.cpp
   src/criterion_kinds.cpp
   src/criteria.cpp
@@ -34,7 +37,7 @@ add_library(dvp::record ALIAS dvp_record)
 target_include_directories(dvp_record PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dvp_record PUBLIC dvp_base Eigen3::Eigen fmt::fmt
-                      PRIVATE dvp_options nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
+                      PRIVATE dvp_options nlohmann_json::nlohmann_json PkgConfig::TOMLPP pugixml::pugixml)
 
 # dvp_sim: the simulator (II-III): prediction, cost terms, Twiddle, the DVP planner, the
 # two-phase loop and scoring (IV.B.2).

@@ -13,6 +13,7 @@
 #include "dvp/base/csv.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/sim/limits.hpp"
+#include "toml_write.hpp"
 
 namespace dvp::sim {
 namespace {
@@ -21,22 +22,8 @@ namespace lim = limits;
 
 constexpr std::array kColumns{"id", "kind", "x", "speed", "lane", "y", "heading", "mode", "length_m", "width_m"};
 
-// A TOML float: shortest round-trip form, with ".0" when it would read as an integer.
-std::string toml_float(double v) {
-  std::string s = fmt::format("{}", v);
-  if (s.find_first_of(".en") == std::string::npos) s += ".0";
-  return s;
-}
-
-// A TOML basic string.
-std::string toml_string(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
+using detail::toml_float;
+using detail::toml_string;
 
 std::string trimmed(std::string_view s) {
   const auto b = s.find_first_not_of(" \t");
