@@ -3,7 +3,7 @@
 # for SECONDS. Usage: fuzz/run.sh FUZZ_BUILD_DIR DVP_BINARY SECONDS
 #
 # Seeds: scenarios/*.toml, scenarios/weights.toml, golden/manifest.toml, the CSVs of
-# tests/fuzz_regressions/states_csv/, a few golden
+# tests/fuzz_regressions/states_csv/, the CommonRoad files of tests/data/commonroad/, a few golden
 # baselines plus small PNGs of every colour type (png_seeds.py), and run records written
 # by `DVP_BINARY run`, all regenerated under FUZZ_BUILD_DIR/seeds/;
 # tests/fuzz_regressions/<target>/ is read as well. What a run adds stays in
@@ -27,6 +27,7 @@ cp "$root"/scenarios/*.toml "$seeds/scenario_toml/"
 cp "$root/scenarios/weights.toml" "$seeds/weights_toml/"
 cp "$root/golden/manifest.toml" "$seeds/golden_manifest/"
 cp "$root"/tests/fuzz_regressions/states_csv/*.csv "$seeds/states_csv/"
+cp "$root"/tests/data/commonroad/*.xml "$seeds/commonroad_xml/"
 for b in cairo/fig1_two_mevs/step-0000 gl/fig1_two_mevs/step-0040 cairo/fig4_five_mevs/step-0060; do
   cp "$root/golden/baselines/$b.png" "$seeds/png_decode/${b//\//-}.png"
 done

@@ -1,4 +1,4 @@
-// `dvp export` and `dvp import csv` end to end: bad input is one line naming the file
+// `dvp export`, `dvp import csv` and `dvp import commonroad` end to end: bad input is one line naming the file
 // (and line), exit code 2, and no output file; good input round-trips through `dvp run`.
 #include <gtest/gtest.h>
 
@@ -98,6 +98,34 @@ TEST(CliImportCsv, BadCsvIsOneLineNamingFileAndLine) {
   expect_one_line({"import", "csv", (d / "nope.csv").string(), "-o", out},
                   "dvp: " + (d / "nope.csv").string() + ": cannot open states CSV (missing or unreadable)");
   EXPECT_TRUE(has_entries(d, 1u));  // log.csv only
+}
+
+TEST(CliImportCommonRoad, ImportsAPublicScenarioAndItRuns) {
+  const auto d = scratch_folder("import-commonroad");
+  const std::string xml = std::string(DVP_SOURCE_DIR) + "/tests/data/commonroad/USA_US101-3_3_T-1.xml";
+  const auto r = run_dvp({"import", "commonroad", xml, "-o", (d / "us101.toml").string(), "--mev", "none"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("6 lanes of 3.49 m"), std::string::npos) << r.out;
+  const auto run = run_dvp({"run", (d / "us101.toml").string(), "-o", (d / "run.json").string()});
+  EXPECT_EQ(run.code, 0) << run.err;
+  EXPECT_NE(run.out.find("0 collisions"), std::string::npos) << run.out;
+  EXPECT_NE(read_text(d / "run.json").find("\"track\""), std::string::npos);
+}
+
+TEST(CliImportCommonRoad, RefusalIsOneLineAndNoFile) {
+  const auto d = scratch_folder("import-commonroad-bad");
+  const std::string xml = (d / "s.xml").string(), out = (d / "s.toml").string();
+  std::ofstream(xml) << "<commonRoad commonRoadVersion=\"2020a\" timeStepSize=\"0.1\"><lanelet id=\"1\">";
+  expect_one_line({"import", "commonroad", xml, "-o", out},
+                  "dvp: " + xml + ": not well-formed XML (byte 72): Start-end tags mismatch");
+  std::ofstream(xml, std::ios::trunc) << "<commonRoad commonRoadVersion=\"2020a\" timeStepSize=\"0.1\"/>";
+  expect_one_line({"import", "commonroad", xml, "-o", out},
+                  "dvp: " + xml + ": no planning problem: its initial state is what finds the road and the MEV");
+  const std::string us101 = std::string(DVP_SOURCE_DIR) + "/tests/data/commonroad/USA_US101-3_3_T-1.xml";
+  expect_one_line({"import", "commonroad", us101, "-o", out, "--mev", "ego,4"},
+                  "dvp: --mev: " + us101 + " has no dynamic obstacle '4' on the imported road");
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_TRUE(has_entries(d, 1u));  // s.xml only: no scenario, no temporary file
 }
 
 }  // namespace

@@ -38,6 +38,7 @@ dvp_add_test(NAME dvp_sim_tests
     paper_behaviour_test.cpp
     recorded_track_test.cpp
     commonroad_test.cpp
+    commonroad_data_test.cpp
   LIBS dvp::sim nlohmann_json::nlohmann_json
   LABELS unit)
 target_include_directories(dvp_sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/src ${PROJECT_SOURCE_DIR}/sim/src/cost)
