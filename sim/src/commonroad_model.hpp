@@ -29,6 +29,8 @@ struct State {
   Vec2 position;
   double heading = 0.0;
   double speed = 0.0;
+  bool has_speed =
+      false;  // false: no <velocity> (the reader then takes the speed its positions imply)
 };
 
 struct Obstacle {

@@ -221,6 +221,11 @@ Section find_section(const File& file, Vec2 start, double start_heading, const s
     throw InputError(
         where, fmt::format("the section's lanes are {:.2f} m wide, outside {}..{} m",
                            sec.lane_width_m, limits::kLaneWidthM.min, limits::kLaneWidthM.max));
+  if (sec.length_m < kCommonRoadMinSectionM)
+    throw InputError(
+        where, fmt::format("the straight section holding the planning problem is {:.0f} m long, "
+                           "shorter than the {} m a road needs (an intersection's approach?)",
+                           sec.length_m, kCommonRoadMinSectionM));
   const Lanelet* worst = nullptr;
   for (std::size_t k = 0; k < bounds.size(); ++k) {
     for (const auto& [p, l] : bounds[k]) {

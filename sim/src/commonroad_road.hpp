@@ -27,7 +27,8 @@ struct Section {
 // Throws InputError naming `where` when no lanelet holds `start`, or the section holding
 // it cannot be represented: oncoming traffic beside it, merging lanes, a curve or uneven
 // lanes (a boundary point farther than kCommonRoadMaxBoundaryOffsetM from the straight
-// road), more lanes or wider ones than limits.hpp allows.
+// road), a section shorter than kCommonRoadMinSectionM, more lanes or wider ones than
+// limits.hpp allows.
 Section find_section(const File& file, Vec2 start, double start_heading, const std::string& where);
 
 // An angle in (-pi, pi].

@@ -26,7 +26,7 @@ constexpr std::size_t kMaxElements = 100000;
 
 class Reader {
  public:
-  explicit Reader(const std::string& where) : where_(where) {}
+  Reader(const std::string& where, double time_step_s) : where_(where), time_step_s_(time_step_s) {}
 
   [[noreturn]] void fail(const std::string& what) const { throw InputError(where_, what); }
 
@@ -109,7 +109,7 @@ class Reader {
     l.right_of = neighbour(n, "adjacentRight", what);
     return l;
   }
-  State state(const pugi::xml_node& n, const std::string& what, bool moving) const {
+  State state(const pugi::xml_node& n, const std::string& what) const {
     State s;
     const auto pos = n.child("position");
     if (!pos) fail(fmt::format("{} has no <position>", what));
@@ -123,10 +123,10 @@ class Reader {
     s.position = {child_number(point, "x", what + " position"),
                   child_number(point, "y", what + " position")};
     if (const auto o = n.child("orientation")) s.heading = value(o, what + " orientation");
-    if (const auto v = n.child("velocity"))
+    if (const auto v = n.child("velocity")) {
       s.speed = value(v, what + " velocity");
-    else if (moving)
-      fail(fmt::format("{} has no <velocity>", what));
+      s.has_speed = true;
+    }
     const auto t = n.child("time");
     if (!t) fail(fmt::format("{} has no <time>", what));
     if (!t.child("exact")) fail(fmt::format("{}: a time interval cannot be replayed", what));
@@ -160,17 +160,30 @@ class Reader {
     shape(n, o, what);
     const auto init = n.child("initialState");
     if (!init) fail(fmt::format("{} has no <initialState>", what));
-    o.states.push_back(state(init, what + " initial state", false));
+    o.states.push_back(state(init, what + " initial state"));
     if (dynamic) {
       for (const auto s : n.child("trajectory").children("state")) {
         if (static_cast<double>(o.states.size()) >= limits::kTrackSamples.max)
           fail(fmt::format("{}: more than the limit of {} trajectory states", what,
                            limits::kTrackSamples.max));
-        o.states.push_back(
-            state(s, fmt::format("{} trajectory state {}", what, o.states.size()), true));
+        o.states.push_back(state(s, fmt::format("{} trajectory state {}", what, o.states.size())));
+        // Some files repeat the initial state as the trajectory's first.
+        if (o.states.size() == 2 && o.states[1].step == o.states[0].step) {
+          o.states.pop_back();
+          continue;
+        }
         if (o.states.back().step <= o.states[o.states.size() - 2].step)
           fail(fmt::format("{}: trajectory time steps must increase, got {} after {}", what,
                            o.states.back().step, o.states[o.states.size() - 2].step));
+      }
+      // A state without <velocity> (some state types give none): the speed its positions
+      // imply, to the next state (the last: from the one before).
+      for (std::size_t k = 0; k < o.states.size() && o.states.size() > 1; ++k) {
+        if (o.states[k].has_speed) continue;
+        const std::size_t a = k + 1 < o.states.size() ? k : k - 1, b = a + 1;
+        const Vec2 pa = o.states[a].position, pb = o.states[b].position;
+        o.states[k].speed = std::hypot(pb.x - pa.x, pb.y - pa.y) /
+                            ((o.states[b].step - o.states[a].step) * time_step_s_);
       }
     }
     return o;
@@ -178,6 +191,7 @@ class Reader {
 
  private:
   const std::string& where_;
+  double time_step_s_;
 };
 
 }  // namespace
@@ -189,21 +203,25 @@ File parse_xml(const std::string& text, const std::string& where) {
   if (!parsed)
     throw InputError(where, fmt::format("not well-formed XML (byte {}): {}", parsed.offset,
                                         parsed.description()));
-  const Reader rd(where);
   const auto root = doc.child("commonRoad");
-  if (!root) rd.fail("not a CommonRoad scenario (no <commonRoad> element)");
-  File f;
-  f.version = root.attribute("commonRoadVersion").as_string();
-  if (f.version != "2018b" && f.version != "2020a")
-    rd.fail(fmt::format("commonRoadVersion '{}' cannot be imported (2018b and 2020a can)",
-                        escape_control(f.version.substr(0, 40))));
-  f.benchmark_id = root.attribute("benchmarkID").as_string();
+  if (!root) throw InputError(where, "not a CommonRoad scenario (no <commonRoad> element)");
+  const std::string version = root.attribute("commonRoadVersion").as_string();
+  if (version != "2018b" && version != "2020a")
+    throw InputError(where,
+                     fmt::format("commonRoadVersion '{}' cannot be imported (2018b and 2020a can)",
+                                 escape_control(version.substr(0, 40))));
   const auto ts = root.attribute("timeStepSize");
-  if (!ts) rd.fail("<commonRoad> has no timeStepSize");
-  f.time_step_s = rd.number(std::string_view(ts.value()), "timeStepSize");
-  if (!(f.time_step_s >= limits::kStepS.min && f.time_step_s <= 10.0))
-    rd.fail(
-        fmt::format("timeStepSize must be in {}..10 s, got {}", limits::kStepS.min, f.time_step_s));
+  if (!ts) throw InputError(where, "<commonRoad> has no timeStepSize");
+  const double time_step_s =
+      Reader(where, 0.0).number(std::string_view(ts.value()), "timeStepSize");
+  if (!(time_step_s >= limits::kStepS.min && time_step_s <= 10.0))
+    throw InputError(where, fmt::format("timeStepSize must be in {}..10 s, got {}",
+                                        limits::kStepS.min, time_step_s));
+  const Reader rd(where, time_step_s);
+  File f;
+  f.version = version;
+  f.benchmark_id = root.attribute("benchmarkID").as_string();
+  f.time_step_s = time_step_s;
   std::size_t elements = 0;
   const auto count = [&] {
     if (++elements > kMaxElements)
@@ -236,7 +254,7 @@ File parse_xml(const std::string& text, const std::string& where) {
       p.id = rd.id(n, "planningProblem");
       const auto init = n.child("initialState");
       if (!init) rd.fail(fmt::format("planning problem {} has no <initialState>", p.id));
-      p.initial = rd.state(init, fmt::format("planning problem {} initial state", p.id), false);
+      p.initial = rd.state(init, fmt::format("planning problem {} initial state", p.id));
       f.problems.push_back(p);
     }
   }

@@ -23,6 +23,7 @@ struct Road {
   double width = 3.5;
   double theta = 0.6;
   double bend = 0.0;
+  double spacing = 10.0;  // between boundary points, 6 to a slice
   std::string version = "2020a";
   std::string extra_lanelet_xml;  // inside the first slice's lane 0
   std::string obstacles;          // replaces the default obstacle
@@ -38,7 +39,7 @@ std::string point(const Road& r, double s, double d) {
 
 std::string bound(const Road& r, double s0, double d) {
   std::string b;
-  for (int i = 0; i <= 6; ++i) b += point(r, s0 + i * 10, d);
+  for (int i = 0; i <= 6; ++i) b += point(r, s0 + i * r.spacing, d);
   return b;
 }
 
@@ -63,8 +64,8 @@ std::string xml(const Road& r) {
     for (int k = 0; k < r.lanes; ++k) {
       const int id = 1 + 10 * slice + k;
       t += fmt::format("<lanelet id=\"{}\"><leftBound>{}</leftBound><rightBound>{}</rightBound>",
-                       id, bound(r, -30 + 60 * slice, (k + 1) * r.width),
-                       bound(r, -30 + 60 * slice, k * r.width));
+                       id, bound(r, r.spacing * (6 * slice - 3), (k + 1) * r.width),
+                       bound(r, r.spacing * (6 * slice - 3), k * r.width));
       if (slice == 1) t += fmt::format("<predecessor ref=\"{}\"/>", id - 10);
       if (slice == 0) t += fmt::format("<successor ref=\"{}\"/>", id + 10);
       if (k > 0) t += fmt::format("<adjacentRight ref=\"{}\" drivingDir=\"same\"/>", id - 1);
@@ -160,7 +161,29 @@ TEST(CommonRoadImport, MevChoice) {
             std::string::npos);
 }
 
+TEST(CommonRoadImport, TrajectoriesAsSomeFilesWriteThem) {
+  // The initial state repeated as the trajectory's first, and states without <velocity>:
+  // their speed is the one their positions imply.
+  Road r;
+  std::string text = xml(r);
+  text.replace(text.find("<trajectory>"), 12,
+               "<trajectory><state>" + state(r, 0, 20, 1.75, 10) + "</state>");
+  for (auto at = text.find("<velocity><exact>10</exact></velocity>"); at != std::string::npos;
+       at = text.find("<velocity><exact>10</exact></velocity>"))
+    text.erase(at, 38);
+  const auto sc = import_commonroad(text, "test.xml", {}).scenario;
+  const auto& track = sc.vehicles[1].track->samples;
+  ASSERT_EQ(track.size(), 21u);
+  EXPECT_NEAR(track[0].speed, std::hypot(1.0, 0.175) / 0.1, 1e-6);
+  EXPECT_NEAR(track[20].speed, std::hypot(1.0, 0.175) / 0.1, 1e-6);
+}
+
 TEST(CommonRoadImport, RefusesWhatTheRoadCannotHold) {
+  Road short_road;
+  short_road.spacing = 3.0;
+  EXPECT_NE(refusal(xml(short_road)).find("is 36 m long, shorter than the 50 m a road needs"),
+            std::string::npos)
+      << refusal(xml(short_road));
   Road curved;
   curved.bend = 8.0;
   EXPECT_NE(refusal(xml(curved)).find("not a straight road of even lanes"), std::string::npos)

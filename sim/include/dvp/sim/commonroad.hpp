@@ -21,6 +21,10 @@ namespace dvp::sim {
 // 2.8 km or more) and uneven lane widths alike.
 inline constexpr double kCommonRoadMaxBoundaryOffsetM = 1.0;
 
+// The shortest straight section taken for a road: a shorter one is an intersection's
+// approach or a stub between junctions, and a run would leave it at once.
+inline constexpr double kCommonRoadMinSectionM = 50.0;
+
 struct CommonRoadOptions {
   std::string name;         // the scenario's name (default: the file's benchmarkID)
   std::string mev = "ego";  // ego, all, none, or ego plus a comma-separated list of obstacle ids
