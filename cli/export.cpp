@@ -1,8 +1,11 @@
 // dvp export RUN.json --format csv -o STEPS.csv [--points POINTS.csv]
+// dvp export RUN.json --format commonroad -o OUT.xml
 // A run record as tidy tables (reports/tidy_export.hpp): one row per vehicle per step,
-// and with --points the long table of every broadcast prediction point. Both outputs
-// are checked before either is written, and each is written atomically, so bad input
-// (exit 2) leaves no file.
+// and with --points the long table of every broadcast prediction point; or as a
+// CommonRoad 2020a scenario (reports/commonroad_export.hpp). Every output is checked
+// before any is written, and each is written atomically, so bad input (exit 2) leaves
+// no file.
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -10,6 +13,7 @@
 #include "commands.hpp"
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/reports/commonroad_export.hpp"
 #include "dvp/reports/tidy_export.hpp"
 #include "dvp/sim/record.hpp"
 
@@ -23,7 +27,10 @@ void add_options(CLI::App* cmd) {
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("run", args->run, "Run record (run.json)")->required();
-  cmd->add_option("--format", args->format, "csv (parquet is not available: see the README)")->capture_default_str();
+  cmd->add_option("--format", args->format,
+                  "csv, or commonroad (a CommonRoad 2020a scenario, docs/commonroad.md); parquet is not available: "
+                  "see the README")
+      ->capture_default_str();
   cmd->add_option("-o,--output", args->output, "Table of vehicle states per step to write")->required();
   cmd->add_option("--points", args->points,
                   "Also write the long table of predicted points (step, id, trajectory, k, t, x, y) here");
@@ -32,8 +39,20 @@ void add_options(CLI::App* cmd) {
       throw InputError("--format", "parquet is not available: Debian 12 packages no Apache Arrow/Parquet library "
                                    "(libarrow, pyarrow); use --format csv");
     }
+    if (args->format == "commonroad") {
+      if (!args->points.empty()) throw InputError("--points", "is for --format csv (a CommonRoad file has no plans)");
+      resolve_output(args->output);
+      const sim::RunRecord run = sim::read_run(args->run);
+      // The scenario's date attribute: today, in UTC.
+      const auto today = std::chrono::floor<std::chrono::days>(std::chrono::system_clock::now());
+      const std::chrono::year_month_day ymd{today};
+      const std::string date = fmt::format("{:04}-{:02}-{:02}", static_cast<int>(ymd.year()),
+                                           static_cast<unsigned>(ymd.month()), static_cast<unsigned>(ymd.day()));
+      write_file_atomically(args->output, reports::commonroad_xml(run, date));
+      return;
+    }
     if (args->format != "csv") {
-      throw InputError("--format", fmt::format("unknown format '{}' (expected csv)", args->format));
+      throw InputError("--format", fmt::format("unknown format '{}' (expected csv or commonroad)", args->format));
     }
     if (!args->points.empty()) {
       std::error_code ec;
@@ -58,7 +77,7 @@ void add_options(CLI::App* cmd) {
 }  // namespace
 
 const Command kExportCommand{"export",
-                             "Write a run record as tidy CSV tables (one row per vehicle per step)",
+                             "Write a run record as tidy CSV tables or a CommonRoad scenario",
                              add_options};
 
 }  // namespace dvp::cli

@@ -1,7 +1,9 @@
-// `dvp export`, `dvp import csv` and `dvp import commonroad` end to end: bad input is one line naming the file
-// (and line), exit code 2, and no output file; good input round-trips through `dvp run`.
+// `dvp export`, `dvp import csv` and `dvp import commonroad` end to end: bad input is one
+// line naming the file (and line), exit code 2, and no output file; good input round-trips
+// through `dvp run`, and an exported CommonRoad file is valid against CommonRoad's schema.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -55,7 +57,7 @@ TEST(CliExport, BadInputIsOneLineAndNoFile) {
                   "dvp: --format: parquet is not available: Debian 12 packages no Apache Arrow/Parquet library "
                   "(libarrow, pyarrow); use --format csv");
   expect_one_line({"export", run.string(), "--format", "xlsx", "-o", out},
-                  "dvp: --format: unknown format 'xlsx' (expected csv)");
+                  "dvp: --format: unknown format 'xlsx' (expected csv or commonroad)");
   // A --points file that cannot be written: neither table is written.
   const DvpResult no_folder =
       run_dvp({"export", run.string(), "-o", out, "--points", (d / "missing" / "points.csv").string()});
@@ -70,6 +72,48 @@ TEST(CliExport, BadInputIsOneLineAndNoFile) {
   EXPECT_EQ(full.err, "dvp: /dev/full: cannot write: write failed (disk full?)\n");
   EXPECT_EQ(read_text(out), "old\n");
   EXPECT_TRUE(has_entries(d, 3u));  // and no temporary file
+}
+
+// xmllint (Debian's libxml2-utils) on `xml` against CommonRoad's 2020a schema; its
+// verdict line ("... validates" or the first error).
+std::pair<int, std::string> xmllint_verdict(const fs::path& xml) {
+  const fs::path xsd = fs::path(DVP_SOURCE_DIR) / "tests" / "data" / "commonroad" / "XML_commonRoad_XSD.xsd";
+  const fs::path log = xml.string() + ".xmllint";
+  const std::string cmd = "xmllint --noout --schema '" + xsd.string() + "' '" + xml.string() + "' > '" +
+                          log.string() + "' 2>&1";
+  const int status = std::system(cmd.c_str());
+  const std::string text = read_text(log);
+  fs::remove(log);
+  return {status, text.substr(0, text.find('\n'))};
+}
+
+TEST(CliExportCommonRoad, ValidAgainstCommonRoadsSchema) {
+  const auto d = scratch_folder("export-commonroad");
+  const auto run = short_run(d);
+  const auto r = run_dvp({"export", run.string(), "--format", "commonroad", "-o", (d / "fig1.xml").string()});
+  EXPECT_EQ(r.code, 0) << r.err;
+  const auto [status, verdict] = xmllint_verdict(d / "fig1.xml");
+  EXPECT_EQ(status, 0) << verdict;
+  EXPECT_NE(verdict.find("validates"), std::string::npos) << verdict;
+  // An imported US-101 run with replayed cars.
+  const std::string toml = std::string(DVP_SOURCE_DIR) + "/tests/data/commonroad/USA_US101-3_3_T-1.toml";
+  EXPECT_EQ(run_dvp({"run", toml, "-o", (d / "us101.json").string(), "--set", "duration_s=1"}).code, 0);
+  EXPECT_EQ(run_dvp({"export", (d / "us101.json").string(), "--format", "commonroad", "-o",
+                     (d / "us101.xml").string()})
+                .code,
+            0);
+  const auto [status2, verdict2] = xmllint_verdict(d / "us101.xml");
+  EXPECT_EQ(status2, 0) << verdict2;
+  EXPECT_NE(read_text(d / "us101.xml").find("<dynamicObstacle id=\"112\">"), std::string::npos);  // 13 vehicles
+}
+
+TEST(CliExportCommonRoad, PointsAreForCsv) {
+  const auto d = scratch_folder("export-commonroad-bad");
+  const auto run = short_run(d);
+  expect_one_line({"export", run.string(), "--format", "commonroad", "-o", (d / "x.xml").string(), "--points",
+                   (d / "p.csv").string()},
+                  "dvp: --points: is for --format csv (a CommonRoad file has no plans)");
+  EXPECT_TRUE(has_entries(d, 1u));  // run.json only
 }
 
 TEST(CliImportCsv, ConvertsAndTheScenarioRuns) {
