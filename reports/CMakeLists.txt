@@ -15,7 +15,8 @@ add_library(dvp_reports STATIC
   src/ci_summary.cpp
   src/tune_page.cpp
   src/tidy_export.cpp
-  src/commonroad_export.cpp)
+  src/commonroad_export.cpp
+  src/criticality.cpp)
 add_library(dvp::reports ALIAS dvp_reports)
 target_include_directories(dvp_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

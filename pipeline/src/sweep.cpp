@@ -83,7 +83,10 @@ nlohmann::json row_json(const SweepRow& r, const std::vector<std::string>& overr
           {"lost_messages", r.lost_messages},
           {"criteria_passed", r.criteria_passed},
           {"criteria_failed", r.criteria_failed},
-          {"stranded_mevs", r.stranded_mevs}};
+          {"stranded_mevs", r.stranded_mevs},
+          {"min_ttc_s", r.min_ttc_s ? nlohmann::json(*r.min_ttc_s) : nlohmann::json(nullptr)},
+          {"min_thw_s", r.min_thw_s ? nlohmann::json(*r.min_thw_s) : nlohmann::json(nullptr)},
+          {"ttc_below_s", r.ttc_below_s}};
 }
 
 SweepRow row_from_json(const nlohmann::json& j) {
@@ -111,6 +114,10 @@ SweepRow row_from_json(const nlohmann::json& j) {
   r.criteria_passed = j.at("criteria_passed").get<int>();
   r.criteria_failed = j.at("criteria_failed").get<int>();
   r.stranded_mevs = j.at("stranded_mevs").get<int>();
+  // Rows kept by a sweep from before the criticality measures have none.
+  if (j.contains("min_ttc_s") && !j.at("min_ttc_s").is_null()) r.min_ttc_s = j.at("min_ttc_s").get<double>();
+  if (j.contains("min_thw_s") && !j.at("min_thw_s").is_null()) r.min_thw_s = j.at("min_thw_s").get<double>();
+  if (j.contains("ttc_below_s")) r.ttc_below_s = j.at("ttc_below_s").get<double>();
   return r;
 }
 
@@ -208,6 +215,9 @@ SweepRow row_of(const PlannedRun& run, const sim::RunRecord& record, double wall
   r.lost_messages = m.lost_messages;
   for (const auto& c : sim::evaluate_criteria(record)) ++(c.pass ? r.criteria_passed : r.criteria_failed);
   r.stranded_mevs = static_cast<int>(sim::stranded_mevs(record).size());
+  r.min_ttc_s = m.criticality.min_ttc_s;
+  r.min_thw_s = m.criticality.min_thw_s;
+  r.ttc_below_s = m.criticality.ttc_below_s;
   r.wall_s = wall_s;
   return r;
 }

@@ -53,6 +53,17 @@ std::string min_gap_cell(const RunMetrics& m) {
                      html_escape(m.min_separation.b), m.min_separation.step);
 }
 
+// Criticality (criticality.hpp): the run's smallest TTC and THW to the vehicle ahead in
+// the same lane, and the time below the TTC threshold, then each MEV's.
+std::string criticality_cell(const RunMetrics& m) {
+  const auto s = [](const std::optional<double>& v) { return v ? fmt::format("{}&nbsp;s", num(*v)) : "&ndash;"; };
+  std::string out = fmt::format("{} / {}<br><span class=\"meta\">below {}&nbsp;s for {}&nbsp;s", s(m.criticality.min_ttc_s),
+                                s(m.criticality.min_thw_s), num(kTtcThresholdS), num(m.criticality.ttc_below_s));
+  for (const auto& o : m.mev)
+    out += fmt::format("<br>{}: {} / {}", html_escape(o.id), s(o.criticality.min_ttc_s), s(o.criticality.min_thw_s));
+  return out + "</span>";
+}
+
 std::string non_cooperative_cell(const UseCasePage& u) {
   if (!u.non_cooperative) return "&ndash;";
   const RunMetrics& m = u.non_cooperative->metrics;
@@ -66,6 +77,7 @@ std::vector<std::pair<std::string, std::string>> outcome_rows(const RunMetrics& 
                                                         {"minimum separation", min_gap_cell(m)},
                                                         {"speed kept", speeds_kept(m)},
                                                         {"lane changes", fmt::format("{}", m.lane_changes)},
+                                                        {"minimum TTC / THW", criticality_cell(m)},
                                                         {"halting cost", num(m.halting_cost)},
                                                         {"score", num(m.score)}};
   // Issue 17: only where the link lost something (the paper's link loses nothing).

@@ -156,6 +156,8 @@ RunMetrics compute_metrics(const sim::RunRecord& run) {
   m.halting_cost = run.outcome.halting_cost;
   m.score = run.outcome.score;
   m.min_separation = min_separation(run);
+  const std::vector<MevCriticality> criticality = mev_criticality(run);
+  m.criticality = run_criticality(criticality);
   for (std::size_t i = 0; i < first.size(); ++i) {
     const auto& a = first[i];
     const auto& b = last[i];
@@ -179,6 +181,7 @@ RunMetrics compute_metrics(const sim::RunRecord& run) {
         std::any_of(run.collisions.begin(), run.collisions.end(),
                     [&](const sim::CollisionRecord& c) { return c.a == o.id || c.b == o.id; });
     o.plan_flips = plan_flips(lane_change_plans(run, i));
+    if (m.mev.size() < criticality.size()) o.criticality = criticality[m.mev.size()].measures;
     o.passed = true;
     for (std::size_t j = 0; j < first.size(); ++j) {
       if (first[j].spec.kind == sim::VehicleKind::kHdv && first[j].state.x > a.state.x && last[j].state.x >= b.state.x)

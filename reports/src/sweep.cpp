@@ -133,13 +133,14 @@ void three_counts(std::string& out, const SweepSummary& s, Counts&& counts) {
 std::string sweep_csv(const std::vector<SweepRow>& rows) {
   std::string out = std::string(kSweepCsvHeader) + "\n";
   for (const auto& r : rows) {
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(r.scenario),
+    const auto opt = [](const std::optional<double>& v) { return v ? num(*v) : std::string(); };
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(r.scenario),
                        csv_field(r.variant), r.mevs, r.hdvs, r.collisions, r.mev_collisions, num(r.collision_cost),
                        num(r.halting_cost), num(r.score), num(r.min_gap_m),
                        r.mean_speed_kept ? num(*r.mean_speed_kept) : std::string(), r.lane_changes,
                        r.avoidable_collisions, r.mev_mev_collisions, r.other_mev_collisions, r.max_plan_flips,
                        r.mevs_passed, r.lost_messages, r.criteria_passed, r.criteria_failed, r.stranded_mevs,
-                       num(r.wall_s));
+                       opt(r.min_ttc_s), opt(r.min_thw_s), num(r.ttc_below_s), num(r.wall_s));
   }
   return out;
 }

@@ -164,9 +164,16 @@ TEST(SweepSummary, NamesAreQuotedInCsvAndEscapedInHtml) {
   r.criteria_passed = 8;
   r.criteria_failed = 9;
   r.stranded_mevs = 1;
-  const std::string csv = dvp::reports::sweep_csv({r});
+  std::string csv = dvp::reports::sweep_csv({r});
+  // No TTC or THW measured: empty fields.
   EXPECT_EQ(csv.substr(csv.find('\n') + 1),
-            "s,\"a,\"\"b\"\"<script>\",0,0,0,6,0,0,0,1.5,0.25,0,1,2,3,4,5,7,8,9,1,0.5\n");
+            "s,\"a,\"\"b\"\"<script>\",0,0,0,6,0,0,0,1.5,0.25,0,1,2,3,4,5,7,8,9,1,,,0,0.5\n");
+  r.min_ttc_s = 1.25;
+  r.min_thw_s = 0.75;
+  r.ttc_below_s = 0.08;
+  csv = dvp::reports::sweep_csv({r});
+  EXPECT_EQ(csv.substr(csv.find('\n') + 1),
+            "s,\"a,\"\"b\"\"<script>\",0,0,0,6,0,0,0,1.5,0.25,0,1,2,3,4,5,7,8,9,1,1.25,0.75,0.08,0.5\n");
   const auto s = dvp::reports::summarize_sweep("x<y", {r.variant}, {r});
   const std::string page = dvp::reports::sweep_page(s, {r});
   EXPECT_EQ(page.find("<script>"), std::string::npos);

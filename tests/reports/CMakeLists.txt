@@ -2,7 +2,7 @@
 pkg_check_modules(DVP_TEST_LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 dvp_add_test(NAME dvp_reports_tests
   SOURCES video_writer_test.cpp draw_ahead_test.cpp metrics_test.cpp plot_svg_test.cpp html_report_test.cpp png_sequence_test.cpp
-    ci_summary_test.cpp tidy_export_test.cpp commonroad_export_test.cpp step_data_test.cpp
+    ci_summary_test.cpp tidy_export_test.cpp commonroad_export_test.cpp criticality_test.cpp step_data_test.cpp
   LIBS dvp::reports PkgConfig::DVP_TEST_LIBAV nlohmann_json::nlohmann_json
   LABELS unit)
 target_compile_definitions(dvp_reports_tests PRIVATE DVP_JUNIT_XSD="${CMAKE_CURRENT_SOURCE_DIR}/data/junit.xsd")

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "dvp/reports/criticality.hpp"
 #include "dvp/sim/record.hpp"
 
 namespace dvp::reports {
@@ -44,6 +45,7 @@ struct MevOutcome {
   int plan_flips = 0;
   // It ends ahead of every HDV that started ahead of it (it got past what was in its way).
   bool passed = false;
+  Criticality criticality{};  // TTC and THW to the vehicle ahead in its lane (criticality.hpp)
   bool changed_lane() const { return start_lane != end_lane; }
 };
 
@@ -63,6 +65,7 @@ struct RunMetrics {
   // V2V loss (issue 17): broadcasts sent to a cooperating receiver, and those lost.
   long messages = 0;
   long lost_messages = 0;
+  Criticality criticality{};  // over the MEVs (run_criticality)
 };
 
 // Per step, whether `mev`'s planned trajectory ends in another lane than it is in (0 for

@@ -38,6 +38,12 @@ struct SweepRow {
   int criteria_passed = 0;
   int criteria_failed = 0;
   int stranded_mevs = 0;
+  // Criticality over the MEVs (criticality.hpp): the smallest TTC and THW to the vehicle
+  // ahead in the same lane (empty: none was measured), and the time with TTC below
+  // kTtcThresholdS, summed over the MEVs.
+  std::optional<double> min_ttc_s;
+  std::optional<double> min_thw_s;
+  double ttc_below_s = 0.0;
   double wall_s = 0.0;
   bool mev_collided() const { return mev_collisions > 0; }
   friend bool operator==(const SweepRow&, const SweepRow&) = default;
@@ -91,7 +97,7 @@ SweepSummary summarize_sweep(const std::string& name, const std::vector<std::str
 inline constexpr const char* kSweepCsvHeader =
     "scenario,variant,mevs,hdvs,collisions,mev_collisions,collision_cost,halting_cost,score,min_gap_m,"
     "mean_speed_kept,lane_changes,avoidable_collisions,mev_mev_collisions,other_mev_collisions,max_plan_flips,"
-    "mevs_passed,lost_messages,criteria_passed,criteria_failed,stranded_mevs,wall_s";
+    "mevs_passed,lost_messages,criteria_passed,criteria_failed,stranded_mevs,min_ttc_s,min_thw_s,ttc_below_s,wall_s";
 
 // Header and one line per row, in the order given; numbers shortest round-trip.
 std::string sweep_csv(const std::vector<SweepRow>& rows);

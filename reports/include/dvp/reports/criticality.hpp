@@ -1,0 +1,41 @@
+#pragma once
+// Criticality measures as CommonRoad-CriMe and esmini users read them, per MEV and per
+// run, from a RunRecord alone: time-to-collision (TTC) and time headway (THW) to the
+// vehicle ahead in the same lane, and the time spent below a TTC threshold (time exposed
+// TTC). Along the road (+x), bumper to bumper:
+//   gap     = x_ahead - x - (length + length_ahead) / 2
+//   TTC     = gap / (v - v_ahead)   only while closing in (v > v_ahead)
+//   THW     = gap / v               only while moving (v > 0)
+// with v the speed along x (speed * cos heading). "The same lane" is the lane holding
+// each centre (Road::lane_at); the vehicle ahead is the nearest one in it whose rear is
+// ahead of the front (gap > 0: one alongside, as in a lane change, is not ahead), an MEV
+// or an HDV. A collided MEV is halted (II.B.1) and measured no more.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dvp/sim/record.hpp"
+
+namespace dvp::reports {
+
+// The threshold of the time below it (s): the usual 1.5 s of time-exposed TTC studies.
+inline constexpr double kTtcThresholdS = 1.5;
+
+struct Criticality {
+  std::optional<double> min_ttc_s;  // none: never closing in on a vehicle ahead in its lane
+  std::optional<double> min_thw_s;  // none: never moving behind a vehicle in its lane
+  double ttc_below_s = 0.0;  // time with TTC below kTtcThresholdS (a run's: summed over MEVs)
+  friend bool operator==(const Criticality&, const Criticality&) = default;
+};
+
+struct MevCriticality {
+  std::string id;
+  Criticality measures;
+};
+
+// One entry per MEV, in scenario order.
+std::vector<MevCriticality> mev_criticality(const sim::RunRecord& run);
+// The smallest TTC and THW of any MEV, and the times below the threshold summed.
+Criticality run_criticality(const std::vector<MevCriticality>& mevs);
+
+}  // namespace dvp::reports
