@@ -14,7 +14,8 @@ build=(cmake g++ make pkg-config
        libegl-dev libegl-mesa0 libopengl-dev libosmesa6-dev
        libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
        libopenmpi-dev openmpi-bin
-       pybind11-dev python3-dev)
+       pybind11-dev python3-dev
+       libpugixml-dev)
 # numpy for the dvpsim module's arrays, pandas and matplotlib for its tests and the
 # notebook example of docs/python.md, jsonschema for the run record's schema test, pip for
 # `python3 -m pip install .` of the module.
