@@ -7,6 +7,7 @@
 #include <chrono>
 #include <exception>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -16,8 +17,8 @@
 #include <toml++/toml.h>
 
 #include "dvp/base/atomic_file.hpp"
+#include "dvp/base/digest.hpp"
 #include "dvp/base/error.hpp"
-#include "spec_files.hpp"
 #include "dvp/base/whole_file.hpp"
 #include "dvp/pipeline/batch.hpp"
 #include "dvp/pipeline/generate.hpp"
@@ -27,6 +28,8 @@
 #include "dvp/sim/collision_class.hpp"
 #include "dvp/sim/criteria.hpp"
 #include "dvp/sim/simulator.hpp"
+#include "run_inputs.hpp"
+#include "spec_files.hpp"
 
 namespace dvp::pipeline {
 namespace fs = std::filesystem;
@@ -34,7 +37,8 @@ using reports::SweepRow;
 
 namespace {
 
-constexpr const char* kManifestSchema = "dvpsim.sweep/1";
+// Version 2: with the digest of the sweep's inputs, which every run file carries too.
+constexpr const char* kManifestSchema = "dvpsim.sweep/2";
 constexpr std::uint64_t kMaxGenerated = 10000;
 
 std::string value_text(const toml::node& node) {
@@ -114,16 +118,37 @@ SweepRow row_from_json(const nlohmann::json& j) {
   return r;
 }
 
-// The stored row, or empty if the file is missing or unreadable.
-std::optional<std::pair<SweepRow, std::vector<std::string>>> read_row(const fs::path& file) {
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) return std::nullopt;
+// A run file: the row and its overrides, the digest of the inputs of the sweep that ran
+// it, and a digest of all that, so a file edited since is told from one dvp wrote.
+std::string run_file_text(const std::string& row_text, const std::string& inputs) {
+  nlohmann::json j = nlohmann::json::parse(row_text);
+  j["inputs"] = inputs;
+  j["digest"] = digest_hex(j.dump());
+  return j.dump() + "\n";
+}
+
+struct StoredRun {
+  SweepRow row;
+  std::vector<std::string> overrides;
+  std::string inputs;
+};
+
+// InputError naming the file for anything but a run file as dvp wrote it.
+StoredRun read_run_file(const fs::path& file) {
+  nlohmann::json j;
+  const std::string text = read_whole_file(file, "sweep run file");
   try {
-    std::ifstream in(file);
-    const nlohmann::json j = nlohmann::json::parse(in);
-    return std::make_pair(row_from_json(j), j.at("overrides").get<std::vector<std::string>>());
+    j = nlohmann::json::parse(text);
+    const std::string digest = j.at("digest").get<std::string>();
+    j.erase("digest");
+    if (digest != digest_hex(j.dump())) {
+      throw InputError(file.string(), "does not match its digest (edited since dvp wrote it); delete it to run it again");
+    }
+    return {row_from_json(j), j.at("overrides").get<std::vector<std::string>>(), j.at("inputs").get<std::string>()};
+  } catch (const InputError&) {
+    throw;
   } catch (const std::exception&) {
-    return std::nullopt;
+    throw InputError(file.string(), "not a sweep run file (written by dvp sweep); delete it to run it again");
   }
 }
 
@@ -156,20 +181,90 @@ sim::Scenario load_run(const SweepSpec& spec, const PlannedRun& r, sim::LoadOpti
   }
 }
 
-// DIR/runs holds this shard's runs only (merge takes every file there): without
-// --resume every old one goes, with it those of other shards or sweeps.
-void remove_stale_runs(const fs::path& dir, const std::vector<const PlannedRun*>& mine,
-                       const std::vector<std::optional<SweepRow>>& kept) {
+// DIR/runs holds this shard's runs only (merge takes every file there): the files of
+// other shards or of runs the sweep does not have go. This shard's own are kept, to be
+// resumed or overwritten as their runs finish (through a symbolic link, which stays one);
+// until then one of another sweep is told by the inputs digest it carries.
+void remove_stale_runs(const fs::path& dir, const std::vector<const PlannedRun*>& mine) {
   std::set<std::string> keep;
-  for (std::size_t m = 0; m < mine.size(); ++m) {
-    if (kept[m]) keep.insert(run_file(dir, mine[m]->index).filename().string());
-  }
+  for (const PlannedRun* r : mine) keep.insert(run_file(dir, r->index).filename().string());
   std::vector<fs::path> stale;
   for (const auto& e : fs::directory_iterator(dir / "runs")) {
     const std::string n = e.path().filename().string();
-    if (e.is_regular_file() && e.path().extension() == ".json" && !keep.count(n)) stale.push_back(e.path());
+    std::error_code ec;
+    if (!e.is_directory(ec) && e.path().extension() == ".json" && !keep.count(n)) stale.push_back(e.path());
   }
   for (const auto& f : stale) fs::remove(f);
+}
+
+// The digest of everything that decides the sweep's runs: the spec, the bytes of every
+// scenario file it names, --weights, --max-work, --set and the dvp version (which with
+// the spec's count and seed decides the generated scenarios).
+std::string inputs_digest(const SweepSpec& spec, const SweepOptions& options) {
+  std::string text = spec.text + "\n--\n" + load_options_text(options.load);
+  for (const auto& f : spec.scenarios) text += "\n--\n" + f.string() + "\n" + read_whole_file(f, "scenario file");
+  return digest_hex(text);
+}
+
+// Runs `check` on rank 0 alone (it reads DIR, which the other ranks may not see); an
+// InputError from it is thrown on every rank, so all stop with the same line.
+void check_on_rank_zero(const std::function<void()>& check) {
+  std::string refused;
+  if (ranks().primary()) {
+    try {
+      check();
+    } catch (const InputError& e) {
+      if (ranks().size == 1) throw;
+      refused = e.what();
+    }
+  }
+  if (ranks().size > 1) {
+    const std::string first = allgather(refused).front();
+    if (!first.empty()) throw InputError(InputError::Relayed{}, first);
+  }
+}
+
+// --resume continues only a sweep of the same inputs: DIR/sweep.json, if there, must be
+// of this dvp and carry their digest.
+void check_resumable(const fs::path& dir, const std::string& inputs) {
+  const fs::path file = dir / "sweep.json";
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(file, ec))) return;
+  nlohmann::json manifest;
+  try {
+    manifest = nlohmann::json::parse(read_whole_file(file, "sweep manifest"));
+    (void)manifest.at("schema");
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception&) {
+    throw InputError(file.string(), "not a sweep manifest (written by dvp sweep)");
+  }
+  if (manifest["schema"] != kManifestSchema) {
+    throw InputError(file.string(), fmt::format("schema {}, not {}: written by another dvp version; use a fresh "
+                                                "folder or drop --resume",
+                                                manifest["schema"].dump(), kManifestSchema));
+  }
+  if (!manifest.contains("inputs") || manifest["inputs"] != inputs) {
+    throw InputError(file.string(), "the sweep ran with another spec, scenario file, --weights, --set, --max-work "
+                                    "or dvp version; use a fresh folder or drop --resume");
+  }
+}
+
+// Run `r`'s row as DIR/runs keeps it, or nothing when the file is missing or holds a run
+// of other inputs (it is then run again). InputError for a file dvp did not write so.
+std::optional<SweepRow> resumed_row(const fs::path& file, const PlannedRun& r, const std::string& inputs) {
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(file, ec))) return std::nullopt;
+  const StoredRun stored = read_run_file(file);
+  if (stored.inputs != inputs) return std::nullopt;
+  const SweepRow& row = stored.row;
+  if (row.index != r.index || row.scenario != r.source->name || row.variant != r.variant->name ||
+      stored.overrides != r.overrides) {
+    throw InputError(file.string(), fmt::format("holds run {} ({} {}), not run {} ({} {}); delete it to run it again",
+                                                row.index, row.scenario, row.variant, r.index, r.source->name,
+                                                r.variant->name));
+  }
+  return row;
 }
 
 SweepRow row_of(const PlannedRun& run, const sim::RunRecord& record, double wall_s) {
@@ -215,7 +310,7 @@ SweepRow row_of(const PlannedRun& run, const sim::RunRecord& record, double wall
 // What `dvp sweep merge` checks shards against and where it finds each scenario:
 // generated ones relative to the sweep folder (each shard has its own copy).
 nlohmann::json manifest_json(const SweepSpec& spec, const std::vector<Source>& sources,
-                             const std::vector<PlannedRun>& runs) {
+                             const std::vector<PlannedRun>& runs, const std::string& inputs) {
   nlohmann::json variants = nlohmann::json::array(), list = nlohmann::json::array();
   nlohmann::json files = nlohmann::json::object();
   for (const auto& v : spec.variants) variants.push_back(v.name);
@@ -225,7 +320,7 @@ nlohmann::json manifest_json(const SweepSpec& spec, const std::vector<Source>& s
                                     : nlohmann::json{{"file", src.file.string()}};
   }
   return {{"schema", kManifestSchema}, {"name", spec.name}, {"variants", variants}, {"runs", list},
-          {"sources", files}};
+          {"sources", files}, {"inputs", inputs}};
 }
 
 // The `worst` runs by score, the runs with a collision braking would have avoided, and
@@ -310,6 +405,7 @@ SweepSpec parse_sweep_spec(const std::string& text, const fs::path& file) {
   }
   SweepSpec spec;
   spec.file = file;
+  spec.text = text;
   spec.name = file.stem().string();
   std::vector<fs::path> files;
   bool have_scenarios = false;
@@ -409,6 +505,9 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const 
   // scenarios goes with it.
   std::error_code ec;
   const bool existed = fs::exists(options.out_dir, ec);
+  // --resume is refused before anything is generated into DIR.
+  const std::string inputs = inputs_digest(spec, options);
+  if (options.resume) check_on_rank_zero([&] { check_resumable(options.out_dir, inputs); });
   std::vector<Source> sources;
   for (const auto& f : spec.scenarios) sources.push_back({f, f.stem().string(), {}, false});
   if (spec.generate_count) {
@@ -447,43 +546,37 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const 
     if (primary && !existed) fs::remove_all(options.out_dir, ec);
     throw;
   }
-  if (primary) {
-    make_dir(options.out_dir);
-    make_dir(options.out_dir / "runs");
-  }
   SweepResult result;
   result.total = runs.size();
-  if (primary) write_file_atomically(options.out_dir / "sweep.json", manifest_json(spec, sources, runs).dump(1) + "\n");
-
-  // This shard's runs; the ones already done (with --resume) are read back.
+  // This shard's runs. With --resume rank 0 reads back the ones already done, and the
+  // other ranks (perhaps on machines without that disk) take its list of what is left,
+  // or its refusal, so all run the same batch or stop with the same line.
   std::vector<std::optional<SweepRow>> rows;
   std::vector<const PlannedRun*> mine;
-  std::vector<std::size_t> todo;  // positions in `mine`
   for (const auto& r : runs) {
     if (r.index % options.shard_count != options.shard_index) continue;
     mine.push_back(&r);
     rows.emplace_back();
-    if (options.resume) {
-      if (auto stored = read_row(run_file(options.out_dir, r.index))) {
-        if (stored->first.index == r.index && stored->first.scenario == r.source->name &&
-            stored->first.variant == r.variant->name && stored->second == r.overrides) {
-          rows.back() = stored->first;
-          ++result.resumed;
-          continue;
-        }
+  }
+  std::vector<std::size_t> todo;  // positions in `mine`
+  check_on_rank_zero([&] {
+    for (std::size_t m = 0; m < mine.size(); ++m) {
+      if (options.resume) {
+        rows[m] = resumed_row(run_file(options.out_dir, mine[m]->index), *mine[m], inputs);
+        if (rows[m]) continue;
       }
+      todo.push_back(m);
     }
-    todo.push_back(mine.size() - 1);
-  }
+    make_dir(options.out_dir);
+    make_dir(options.out_dir / "runs");
+    write_file_atomically(options.out_dir / "sweep.json", manifest_json(spec, sources, runs, inputs).dump(1) + "\n");
+    remove_stale_runs(options.out_dir, mine);
+  });
   if (ranks().size > 1) {
-    // What is left to run is what rank 0 found on its disk; the other ranks (perhaps on
-    // machines without that disk) take its list, so all run the same batch.
-    nlohmann::json left = nlohmann::json::array();
-    for (const std::size_t m : todo) left.push_back(m);
+    nlohmann::json left = todo;
     todo = nlohmann::json::parse(allgather(left.dump()).front()).get<std::vector<std::size_t>>();
-    result.resumed = mine.size() - todo.size();
   }
-  if (primary) remove_stale_runs(options.out_dir, mine, rows);
+  result.resumed = mine.size() - todo.size();
   // Every scenario x variant to run is loaded first, so a bad override is reported
   // before anything runs (and always the same one, on every rank).
   std::vector<sim::Scenario> scenarios;
@@ -505,7 +598,7 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const 
     std::vector<bool> written(n, false);
     const auto keep = [&](std::size_t i, const std::string& text) {
       const PlannedRun& r = *mine[todo[first + i]];
-      write_file_atomically(run_file(options.out_dir, r.index), text + "\n");
+      write_file_atomically(run_file(options.out_dir, r.index), run_file_text(text, inputs));
       written[i] = true;
       if (progress) progress({"run", ++finished, mine.size(), fmt::format("{} {}", r.source->name, r.variant->name)});
     };
@@ -554,7 +647,7 @@ SweepResult merge_sweeps(const std::vector<fs::path>& dirs, const SweepOptions& 
       manifest = nlohmann::json::parse(read_whole_file(manifest_file, "sweep manifest"));
       if (manifest.at("schema") != kManifestSchema || !manifest.at("runs").is_array() ||
           !manifest.at("sources").is_object() || !manifest.at("name").is_string() ||
-          !manifest.at("variants").is_array()) {
+          !manifest.at("variants").is_array() || !manifest.at("inputs").is_string()) {
         throw std::runtime_error("schema");
       }
       for (const auto& [name, source] : manifest["sources"].items()) {
@@ -586,19 +679,19 @@ SweepResult merge_sweeps(const std::vector<fs::path>& dirs, const SweepOptions& 
     const auto& list = manifest.at("runs");
     for (const auto& e : fs::directory_iterator(dir / "runs")) {
       if (e.path().extension() != ".json") continue;
-      auto stored = read_row(e.path());
-      if (!stored) throw InputError(e.path().string(), "not a sweep run file");
-      const SweepRow& r = stored->first;
-      if (r.index >= list.size() || list[r.index][0] != r.scenario || list[r.index][1] != r.variant) {
+      const StoredRun stored = read_run_file(e.path());
+      const SweepRow& r = stored.row;
+      if (stored.inputs != manifest["inputs"] || r.index >= list.size() || list[r.index][0] != r.scenario ||
+          list[r.index][1] != r.variant) {
         throw InputError(e.path().string(), "run does not belong to this sweep");
       }
       if (rows.count(r.index)) {
-        if (overrides[r.index] != stored->second || !(rows[r.index].score == r.score))
+        if (overrides[r.index] != stored.overrides || !(rows[r.index].score == r.score))
           throw InputError(e.path().string(), fmt::format("run {} is also in another folder, different", r.index));
         continue;
       }
       rows[r.index] = r;
-      overrides[r.index] = stored->second;
+      overrides[r.index] = stored.overrides;
     }
   }
   const auto& list = first.at("runs");
@@ -634,7 +727,7 @@ SweepResult merge_sweeps(const std::vector<fs::path>& dirs, const SweepOptions& 
   result.total = list.size();
   std::vector<std::vector<std::string>> row_overrides;
   for (auto& [i, r] : rows) {
-    write_file_atomically(run_file(out_dir, i), row_json(r, overrides[i]).dump() + "\n");
+    write_file_atomically(run_file(out_dir, i), run_file_text(row_json(r, overrides[i]).dump(), first["inputs"].get<std::string>()));
     result.rows.push_back(r);
     row_overrides.push_back(overrides[i]);
   }

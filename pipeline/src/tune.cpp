@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dvp/base/atomic_file.hpp"
+#include "dvp/base/digest.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/whole_file.hpp"
 #include "dvp/pipeline/ranks.hpp"
@@ -19,6 +20,7 @@
 #include "dvp/tune/genetic.hpp"
 #include "dvp/tune/random_search.hpp"
 #include "dvp/tune/twiddle.hpp"
+#include "run_inputs.hpp"
 #include "tune_objective.hpp"
 
 namespace dvp::pipeline {
@@ -31,31 +33,15 @@ using tune_objective::RunScore;
 using tune_objective::unit_of;
 using tune_objective::weight_of;
 
-// Version 2: runs keyed by every weight's value (version 1: the tuned weights' only).
-constexpr const char* kCacheSchema = "dvpsim.tune-cache/2";
-
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
+// Version 3: with a digest of the entries (version 2: without; version 1: runs keyed by
+// the tuned weights' values only).
+constexpr const char* kCacheSchema = "dvpsim.tune-cache/3";
 
 void make_dir(const fs::path& dir) {
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw InputError(dir.string(), "exists and is not a folder");
   fs::create_directories(dir, ec);
   if (!fs::is_directory(dir, ec)) throw InputError(dir.string(), fmt::format("cannot create the folder: {}", ec.message()));
-}
-
-std::string parameters_toml(const sim::Parameters& p) {
-  std::string out;
-  for_each_weight(p.weights, [&](const char* key, const double& v) { out += fmt::format("{} = {}\n", key, v); });
-  out += "\n[planner]\n";
-  for_each_planner_setting(p.planner, [&](const char* key, const auto& v) { out += fmt::format("{} = {}\n", key, v); });
-  return out;
 }
 
 class Tuner {
@@ -72,6 +58,10 @@ class Tuner {
   sim::Parameters parameters_at(const tune::Point& u) const { return tune_objective::parameters_at(spec_, start_, u); }
   double mean_objective(const std::vector<RunScore>& runs) const { return tune_objective::mean_objective(spec_, runs); }
   void save_cache();
+  // Of the spec hash and every entry, so a result edited by hand is refused on resume.
+  std::string entries_digest() {
+    return digest_hex(spec_hash_ + "\n" + nlohmann::json(objective_.cache()).dump());
+  }
 
   const TuneSpec& spec_;
   const TuneOptions& options_;
@@ -90,6 +80,7 @@ void Tuner::save_cache() {
   j["schema"] = kCacheSchema;
   j["spec_hash"] = spec_hash_;
   j["entries"] = objective_.cache();
+  j["digest"] = entries_digest();
   write_file_atomically(options_.out_dir / "cache.json", j.dump(1) + "\n");
 }
 
@@ -97,14 +88,18 @@ TuneOutcome Tuner::run() {
   const auto t0 = std::chrono::steady_clock::now();
   const bool primary = ranks().primary();
   if (primary) make_dir(options_.out_dir);
-  // The cache is valid for the same spec text, start weights and command-line loading.
-  std::string load_text = parameters_toml(start_) + fmt::format("{}", options_.load.max_work);
-  for (const auto& o : options_.load.overrides) load_text += "\n" + o;
-  spec_hash_ = fmt::format("{:016x}", fnv1a(spec_.text + "\n--\n" + load_text));
+  // The cache is valid for the same spec text, scenario files, start weights,
+  // command-line loading and dvp version (generated scenarios follow from the spec).
+  std::string inputs = spec_.text + "\n--\n" + load_options_text(options_.load);
+  for (const auto* set : {&spec_.training, &spec_.validation}) {
+    for (const auto& f : set->files) inputs += "\n--\n" + f.string() + "\n" + read_whole_file(f, "scenario file");
+  }
+  spec_hash_ = digest_hex(inputs);
   const fs::path cache_file = options_.out_dir / "cache.json";
   if (options_.resume) {
     std::error_code ec;
-    if (fs::is_regular_file(cache_file, ec)) {
+    // Anything there but a regular file (a folder, a FIFO) is refused by read_whole_file.
+    if (fs::exists(fs::symlink_status(cache_file, ec))) {
       try {
         const auto j = nlohmann::json::parse(read_whole_file(cache_file, "tune cache"));
         if (j.at("schema") != kCacheSchema) {
@@ -113,14 +108,19 @@ TuneOutcome Tuner::run() {
                                                             j.at("schema").dump(), kCacheSchema));
         }
         if (j.at("spec_hash") != spec_hash_) {
-          throw InputError(cache_file.string(), "tuned with another spec, --weights, --set or --max-work; use a "
-                                                "fresh folder or drop --resume");
+          throw InputError(cache_file.string(), "tuned with another spec, scenario file, --weights, --set, --max-work "
+                                                "or dvp version; use a fresh folder or drop --resume");
         }
         objective_.cache() = j.at("entries").get<std::map<std::string, std::string>>();
         for (const auto& [key, value] : objective_.cache()) {
           if (!tune_objective::parse_score(value))
             throw InputError(cache_file.string(), fmt::format("entry {}: not a run's result: {}",
                                                               nlohmann::json(key).dump(), nlohmann::json(value).dump()));
+        }
+        // A well-formed result edited by hand (a lower score, fewer collisions).
+        if (j.at("digest") != entries_digest()) {
+          throw InputError(cache_file.string(), "its entries do not match their digest (edited?); use a fresh folder "
+                                                "or drop --resume");
         }
       } catch (const InputError&) {
         throw;

@@ -3,6 +3,7 @@
 // redoes nothing, and shards merged give the unsharded sweep.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -188,6 +189,118 @@ TEST_F(CliSweep, MpiRanksGiveTheSameResults) {
   EXPECT_EQ(count(bad.err, "dvp: "), 1) << bad.err;
   EXPECT_NE(bad.err.find("'lanes' must be an integer in 1..16, got 99"), std::string::npos) << bad.err;
 #endif
+}
+
+// A small sweep of its own for the resume checks: one copied scenario, two variants.
+class CliSweepResume : public CliSweep {
+ protected:
+  void SetUp() override {
+    CliSweep::SetUp();
+    fs::copy_file(fs::path(DVP_SOURCE_DIR) / "scenarios" / "fig1_two_mevs.toml", dir_ / "fig1.toml");
+    std::ofstream(dir_ / "small.toml") << "scenarios = [\"fig1.toml\"]\n[variants.a]\nduration_s = 0.5\n"
+                                       << "[variants.b]\nduration_s = 0.6\n";
+    small_ = (dir_ / "small.toml").string();
+    out_ = dir_ / "o";
+    ASSERT_EQ(run(fmt::format("sweep '{}' -o '{}' --worst 0", small_, out_.string())).code, 0);
+    csv_ = read(out_ / "results.csv");
+  }
+  Result resume(const std::string& more = "") {
+    return run(fmt::format("sweep '{}' -o '{}' --worst 0 --resume {}", small_, out_.string(), more));
+  }
+  std::string small_;
+  fs::path out_;
+  std::string csv_;
+};
+
+// Anything that decides a run (the spec, a scenario file, --weights, --set, --max-work)
+// differing from what the folder was swept with: one line naming sweep.json, exit 2, and
+// the folder as it was.
+TEST_F(CliSweepResume, RefusesOtherInputs) {
+  const std::string line = fmt::format(
+      "dvp: {}: the sweep ran with another spec, scenario file, --weights, --set, --max-work or dvp version; use a "
+      "fresh folder or drop --resume\n",
+      (out_ / "sweep.json").string());
+  std::ofstream(dir_ / "w.toml") << "collision_hdv = 1\n";
+  const std::string manifest = read(out_ / "sweep.json");
+  for (const std::string& more : {fmt::format("--weights '{}'", (dir_ / "w.toml").string()),
+                                  std::string("--set seed=7"), std::string("--max-work 1e9")}) {
+    const Result r = resume(more);
+    EXPECT_EQ(r.code, 2) << more << r.err;
+    EXPECT_EQ(r.err, line) << more;
+    EXPECT_EQ(read(out_ / "sweep.json"), manifest);
+    EXPECT_EQ(read(out_ / "results.csv"), csv_);
+  }
+  ASSERT_EQ(resume().code, 0);  // the same inputs: fine
+  std::ofstream(dir_ / "fig1.toml", std::ios::app) << "# an edit\n";
+  Result r = resume();
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, line);
+  std::ofstream(small_, std::ios::app) << "# an edit\n";
+  r = resume();
+  EXPECT_EQ(r.err, line);
+  // A folder of an older dvp (no inputs recorded) is refused by its schema.
+  std::ofstream(out_ / "sweep.json") << R"({"schema": "dvpsim.sweep/1", "runs": []})";
+  r = resume();
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, fmt::format("dvp: {}: schema \"dvpsim.sweep/1\", not dvpsim.sweep/2: written by another dvp "
+                               "version; use a fresh folder or drop --resume\n",
+                               (out_ / "sweep.json").string()));
+}
+
+// A run file edited since dvp wrote it is refused by its digest, naming it, by --resume
+// and by merge; so is one that is not a run file at all or not a regular file.
+TEST_F(CliSweepResume, RefusesAnEditedRunFile) {
+  const fs::path file = out_ / "runs" / "1.json";
+  const std::string text = read(file);
+  const auto at = text.find("\"score\":");
+  ASSERT_NE(at, std::string::npos) << text;
+  std::string edited = text;
+  edited.replace(at, text.find(',', at) - at, "\"score\":-999");
+  std::ofstream(file, std::ios::trunc) << edited;
+  const std::string line =
+      fmt::format("dvp: {}: does not match its digest (edited since dvp wrote it); delete it to run it again\n",
+                  file.string());
+  Result r = resume();
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, line);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(read(out_ / "results.csv"), csv_);
+  r = run(fmt::format("sweep merge '{}' -o '{}' --worst 0", out_.string(), (dir_ / "m").string()));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, line);
+  std::ofstream(file, std::ios::trunc) << "{\"score\": 1}\n";
+  r = resume();
+  EXPECT_EQ(r.err, fmt::format("dvp: {}: not a sweep run file (written by dvp sweep); delete it to run it again\n",
+                               file.string()));
+  // Deleted, it is run again.
+  fs::remove(file);
+  r = resume();
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(count(r.err, "sweep: run ["), 1) << r.err;
+  EXPECT_EQ(without_wall(read(out_ / "results.csv")), without_wall(csv_));
+  // A FIFO there is refused at once, not waited on.
+  fs::remove(file);
+  ASSERT_EQ(::mkfifo(file.c_str(), 0644), 0);
+  r = resume();
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, fmt::format("dvp: {}: is not a regular file, expected a sweep run file\n", file.string()));
+}
+
+// A run file that is a symbolic link stays one: a new sweep writes through it, --resume
+// reads through it.
+TEST_F(CliSweepResume, ARunFileThatIsALinkStaysALink) {
+  const fs::path file = out_ / "runs" / "0.json", elsewhere = dir_ / "kept-0.json";
+  fs::rename(file, elsewhere);
+  fs::create_symlink(elsewhere, file);
+  Result r = resume();
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(count(r.err, "sweep: run ["), 0) << r.err;
+  std::ofstream(elsewhere, std::ios::trunc) << "";  // a new sweep overwrites it, through the link
+  r = run(fmt::format("sweep '{}' -o '{}' --worst 0", small_, out_.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(file));
+  EXPECT_NE(read(elsewhere).find("\"digest\""), std::string::npos);
+  EXPECT_EQ(without_wall(read(out_ / "results.csv")), without_wall(csv_));
 }
 
 TEST_F(CliSweep, BadInputIsOneLineWithExitCode2) {

@@ -3,6 +3,7 @@
 // --resume simulates nothing again, and bad input is one line with exit code 2.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -122,6 +123,50 @@ TEST_F(CliTune, ResumeRefusesATamperedCacheEntry) {
   }
 }
 
+// A well-formed result edited by hand (no collision cost, no halting cost) is refused
+// by the entries' digest; so is a cache of other inputs (a scenario file changed, other
+// --weights), and a FIFO where cache.json belongs is refused, not waited on.
+TEST_F(CliTune, ResumeRefusesAnEditedResultOtherInputsAndAFifo) {
+  fs::copy_file(std::string(DVP_SOURCE_DIR) + "/scenarios/fig1_two_mevs.toml", dir_ / "fig1.toml");
+  std::string spec_text = read(dir_ / "t.toml");
+  const std::string shipped = std::string(DVP_SOURCE_DIR) + "/scenarios/fig1_two_mevs.toml";
+  spec_text.replace(spec_text.find(shipped), shipped.size(), (dir_ / "fig1.toml").string());
+  std::ofstream(dir_ / "t.toml", std::ios::trunc) << spec_text;
+  const std::string spec = (dir_ / "t.toml").string(), out = (dir_ / "o").string();
+  const std::string resume = fmt::format("tune '{}' -o '{}' --method random --budget 4 --resume", spec, out);
+  ASSERT_EQ(dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --method random --budget 4", spec, out)).code, 0);
+  const fs::path cache_file = dir_ / "o" / "cache.json";
+  const std::string cache = read(cache_file);
+  const std::regex entry(R"("-?[0-9][^"]* [^"]+ [0-9]+ [0-9]+ [0-9]+")");
+  ASSERT_TRUE(std::regex_search(cache, entry)) << cache;
+  std::ofstream(cache_file, std::ios::trunc)
+      << std::regex_replace(cache, entry, "\"0 0 0 0 0\"", std::regex_constants::format_first_only);
+  auto r = dvp::test::run_dvp(resume);
+  EXPECT_EQ(r.code, 2) << r.out << r.err;
+  EXPECT_EQ(r.err, fmt::format("dvp: {}: its entries do not match their digest (edited?); use a fresh folder or "
+                               "drop --resume\n",
+                               cache_file.string()));
+  std::ofstream(cache_file, std::ios::trunc) << cache;
+  ASSERT_EQ(dvp::test::run_dvp(resume).code, 0);
+  const std::string other = fmt::format(
+      "dvp: {}: tuned with another spec, scenario file, --weights, --set, --max-work or dvp version; use a fresh "
+      "folder or drop --resume\n",
+      cache_file.string());
+  std::ofstream(dir_ / "w.toml") << "progress = 2\n";
+  r = dvp::test::run_dvp(resume + fmt::format(" --weights '{}'", (dir_ / "w.toml").string()));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, other);
+  std::ofstream(dir_ / "fig1.toml", std::ios::app) << "# an edit\n";
+  r = dvp::test::run_dvp(resume);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, other);
+  fs::remove(cache_file);
+  ASSERT_EQ(::mkfifo(cache_file.c_str(), 0644), 0);
+  r = dvp::test::run_dvp(resume);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, fmt::format("dvp: {}: is not a regular file, expected a tune cache\n", cache_file.string()));
+}
+
 // validation_every: the current best is scored on the validation set at the first row,
 // then only after that many training runs, and always at the end.
 TEST_F(CliTune, ValidationEveryScoresTheBestLessOftenAndAlwaysAtTheEnd) {
@@ -187,7 +232,7 @@ TEST_F(CliTune, BadInputIsOneLineAndExitCode2) {
   std::ofstream(dir_ / "old" / "cache.json") << R"({"schema": "dvpsim.tune-cache/1", "spec_hash": "0", "entries": {}})";
   const auto d = dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --resume", (dir_ / "t.toml").string(), (dir_ / "old").string()));
   EXPECT_EQ(d.code, 2);
-  EXPECT_NE(d.err.find("cache.json: schema \"dvpsim.tune-cache/1\", not dvpsim.tune-cache/2"), std::string::npos) << d.err;
+  EXPECT_NE(d.err.find("cache.json: schema \"dvpsim.tune-cache/1\", not dvpsim.tune-cache/3"), std::string::npos) << d.err;
   EXPECT_EQ(std::count(d.err.begin(), d.err.end(), '\n'), 1) << d.err;
 }
 

@@ -25,6 +25,7 @@ struct SweepVariant {
 
 struct SweepSpec {
   std::filesystem::path file;
+  std::string text;  // the spec's bytes (part of what --resume checks is unchanged)
   std::string name;
   std::vector<std::filesystem::path> scenarios;  // the files and globs resolved, sorted
   std::optional<std::uint64_t> generate_count;
