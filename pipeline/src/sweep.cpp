@@ -481,6 +481,14 @@ SweepSpec parse_sweep_spec(const std::string& text, const fs::path& file) {
                                                    : "no scenarios (give 'scenarios' or [generate])");
   }
   if (spec.variants.empty()) throw InputError(file.string(), "no variants (add at least one [variants.NAME] table)");
+  // Checked before any scenario is generated or loaded.
+  const std::uint64_t scenarios = spec.scenarios.size() + spec.generate_count.value_or(0);
+  if (scenarios * spec.variants.size() > kMaxSweepRuns) {
+    throw InputError(file.string(), fmt::format("{} scenarios x {} variants make {} runs, more than the {} a sweep may "
+                                                "have; split it into several specs",
+                                                scenarios, spec.variants.size(), scenarios * spec.variants.size(),
+                                                kMaxSweepRuns));
+  }
   return spec;
 }
 

@@ -86,6 +86,13 @@ TEST(SweepSpec, OneLineErrorsNamingTheFile) {
   EXPECT_EQ(error_of(ok_scenarios + "[generate]\ncount = 1\nsead = 1\n[variants.a]\n"),
             f + ":4:1: unknown key 'generate.sead' (expected count, seed)");
   EXPECT_EQ(error_of(ok_scenarios + "name = 5\n[variants.a]\n"), f + ":2:8: 'name' must be a non-empty string");
+  // 10000 generated and one file, 10 variants: a run too many.
+  std::string variants;
+  for (int i = 0; i < 10; ++i) variants += "[variants.v" + std::to_string(i) + "]\n";
+  EXPECT_EQ(error_of(ok_scenarios + "[generate]\ncount = 9999\n" + variants), "(no error)");
+  EXPECT_EQ(error_of(ok_scenarios + "[generate]\ncount = 10000\n" + variants),
+            f + ": 10001 scenarios x 10 variants make 100010 runs, more than the 100000 a sweep may have; split "
+                "it into several specs");
   const std::string syntax = error_of("scenarios = [\n");
   EXPECT_EQ(syntax.rfind(f + ":", 0), 0u) << syntax;
   EXPECT_EQ(syntax.find('\n'), std::string::npos) << syntax;

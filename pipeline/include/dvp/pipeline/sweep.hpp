@@ -18,6 +18,10 @@
 
 namespace dvp::pipeline {
 
+// Scenarios x variants: a larger sweep is refused when its spec is read (as many as
+// --shard can split, and far more than any experiment here needs).
+inline constexpr std::uint64_t kMaxSweepRuns = 100000;
+
 struct SweepVariant {
   std::string name;
   std::vector<std::string> overrides;  // PATH=VALUE, as --set
@@ -34,7 +38,8 @@ struct SweepSpec {
 };
 
 // Reads and validates a spec; InputError ("SPEC:LINE:COL: problem") for bad TOML, unknown
-// keys, wrong types, a glob or file that matches nothing, no scenarios, no variants.
+// keys, wrong types, a glob or file that matches nothing, no scenarios, no variants, more
+// than kMaxSweepRuns runs.
 SweepSpec load_sweep_spec(const std::filesystem::path& file);
 SweepSpec parse_sweep_spec(const std::string& toml_text, const std::filesystem::path& file);
 
