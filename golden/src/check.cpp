@@ -184,6 +184,13 @@ std::string failure_text(const CaseOutcome& o, const std::vector<std::string>& v
 
 UpdateReport update(const Manifest& manifest, const std::vector<GoldenCase>& cases, const FrameSource& frames,
                     const UpdateOptions& options) {
+  // Every target is checked before any baseline is written, so a folder, a FIFO or a
+  // read-only folder where one belongs leaves all of them as they were.
+  for (const auto& c : cases) {
+    std::error_code ec;
+    if (!(options.missing_only && fs::exists(c.baseline, ec))) check_file_target(c.baseline);
+  }
+  if (!options.machine_versions.empty()) check_file_target(manifest.versions_file());
   UpdateReport report;
   for (const auto& c : cases) {
     std::error_code ec;

@@ -3,6 +3,8 @@
 #include "dvp/golden/check.hpp"
 #include "dvp/reports/html.hpp"
 
+#include <sys/stat.h>
+
 #include <fstream>
 #include <map>
 
@@ -219,6 +221,47 @@ TEST_F(CheckTest, UpdateRewritesOnlyFailingBaselinesAndNeverTouchesTheOthers) {
     EXPECT_EQ(dvp::test::read_bytes(c.baseline), bytes_before[c.id]) << c.id << " was rewritten";
   }
   EXPECT_TRUE(run_check().passed());
+}
+
+// A target that cannot be a baseline (a folder, a FIFO) is refused before any baseline
+// is written: the ones earlier in the manifest that would change stay as they were.
+TEST_F(CheckTest, UpdateChecksEveryTargetBeforeWritingAny) {
+  bless();
+  const auto cases = manifest_.cases();
+  ASSERT_GE(cases.size(), 2u);
+  const fs::path first = cases.front().baseline, last = cases.back().baseline;
+  const std::string first_bytes = dvp::test::read_bytes(first);
+  offsets_[cases.front().id] = 3;  // fails its budget: would be rewritten
+  fs::remove(last);
+  fs::create_directories(last);
+  try {
+    bless();
+    ADD_FAILURE() << "a folder as a baseline was not refused";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), last.string() + ": cannot write: is a folder");
+  }
+  EXPECT_EQ(dvp::test::read_bytes(first), first_bytes);
+  fs::remove(last);
+  ASSERT_EQ(::mkfifo(last.c_str(), 0644), 0);
+  try {
+    bless();
+    ADD_FAILURE() << "a FIFO as a baseline was not refused";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), last.string() + ": cannot write: is not a regular file");
+  }
+  EXPECT_EQ(dvp::test::read_bytes(first), first_bytes);
+  // A file where the baseline's folder must be.
+  fs::remove(last);
+  fs::remove_all(last.parent_path());
+  dvp::test::write_bytes(last.parent_path(), "");
+  try {
+    bless();
+    ADD_FAILURE() << "a file as a baseline folder was not refused";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              last.string() + ": cannot write: '" + last.parent_path().string() + "' is not a folder");
+  }
+  EXPECT_EQ(dvp::test::read_bytes(first), first_bytes);
 }
 
 TEST_F(CheckTest, UpdateReportsRenderErrorsAndWritesNothingForThem) {

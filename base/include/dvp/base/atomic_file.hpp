@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -147,19 +148,30 @@ struct OutputTarget {
   bool write_through = false;  // a device, FIFO or socket: written directly
 };
 
-// Throws InputError naming `target` for a folder, a link loop or a missing folder.
-inline OutputTarget resolve_output(const std::filesystem::path& target) {
+namespace detail {
+
+// `target` with every symbolic link followed; InputError naming it for a link loop.
+inline std::filesystem::path follow_links(const std::filesystem::path& target) {
   namespace fs = std::filesystem;
   fs::path p = target;
   std::error_code ec;
   for (int hops = 0;; ++hops) {
     const fs::file_status link = fs::symlink_status(p, ec);
-    if (ec || !fs::is_symlink(link)) break;
+    if (ec || !fs::is_symlink(link)) return p;
     if (hops == 40) throw InputError(target.string(), "cannot write: too many levels of symbolic links");
     const fs::path next = fs::read_symlink(p, ec);
     if (ec) throw InputError(target.string(), fmt::format("cannot write: {}", ec.message()));
     p = next.is_absolute() ? next : p.parent_path() / next;
   }
+}
+
+}  // namespace detail
+
+// Throws InputError naming `target` for a folder, a link loop or a missing folder.
+inline OutputTarget resolve_output(const std::filesystem::path& target) {
+  namespace fs = std::filesystem;
+  const fs::path p = detail::follow_links(target);
+  std::error_code ec;
   const fs::file_status st = fs::status(p, ec);
   if (fs::is_directory(st)) throw InputError(target.string(), "cannot write: is a folder");
   if (fs::exists(st) && !fs::is_regular_file(st)) return {p, true};
@@ -168,6 +180,30 @@ inline OutputTarget resolve_output(const std::filesystem::path& target) {
     throw InputError(target.string(), fmt::format("cannot write: folder '{}' does not exist", parent.string()));
   }
   return {p, false};
+}
+
+// Checks, before anything is written, that `target` can become a regular file whose
+// missing folders are created first (create_directories): InputError naming it for a
+// folder, a device or FIFO, a link loop, a file where a folder must be, or a folder that
+// cannot be written into (the system's reason: "Read-only file system", "Permission
+// denied").
+inline void check_file_target(const std::filesystem::path& target) {
+  namespace fs = std::filesystem;
+  const fs::path p = detail::follow_links(target);
+  std::error_code ec;
+  const fs::file_status st = fs::status(p, ec);
+  if (fs::is_directory(st)) throw InputError(target.string(), "cannot write: is a folder");
+  if (fs::exists(st) && !fs::is_regular_file(st)) throw InputError(target.string(), "cannot write: is not a regular file");
+  fs::path folder = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  while (!fs::exists(fs::status(folder, ec)) && folder.has_relative_path() && folder.parent_path() != folder) {
+    folder = folder.parent_path().empty() ? fs::path(".") : folder.parent_path();
+  }
+  if (!fs::is_directory(folder, ec)) {
+    throw InputError(target.string(), fmt::format("cannot write: '{}' is not a folder", folder.string()));
+  }
+  if (::access(folder.c_str(), W_OK) != 0) {
+    throw InputError(target.string(), fmt::format("cannot write into '{}': {}", folder.string(), std::strerror(errno)));
+  }
 }
 
 // Calls write(path) with a temporary path next to the (resolved) target and on success
