@@ -268,6 +268,7 @@ int main(int argc, char** argv) {
       const auto t0 = Clock::now();
       reports::PngSequenceWriter seq(work / "png");
       for (int s = 0; s < frames; ++s) seq.push(draw(s));
+      seq.finish();
       const double png = std::chrono::duration<double>(Clock::now() - t0).count();
       const std::string base = fmt::format(
           "ffmpeg -v error -y -framerate 25 -i '{}/frame-%05d.png' -c:v libx264 -preset medium "

@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <charconv>
+#include <optional>
 #include <system_error>
 
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/base/staged_folder.hpp"
 #include "dvp/pipeline/batch.hpp"
 #include "dvp/pipeline/ranks.hpp"
 #include "dvp/sim/generate.hpp"
@@ -18,15 +20,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void make_out_dir(const fs::path& dir) {
+// The files go into a staging folder and appear in `dir` together once all are written
+// (staged_folder.hpp), so a failure part-way leaves no partial set.
+void make_out_dir(const fs::path& dir, std::optional<StagedFolder>& staged) {
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
     throw InputError(dir.string(), "cannot write scenarios: exists and is not a folder");
   }
-  fs::create_directories(dir, ec);
-  if (!fs::is_directory(dir, ec)) {
-    throw InputError(dir.string(), fmt::format("cannot create the output folder: {}", ec.message()));
-  }
+  staged.emplace(dir, StagedFolder::Mode::kMerge);
 }
 
 }  // namespace
@@ -37,7 +38,8 @@ GenerateSummary generate_scenarios(const GenerateOptions& options,
     throw InputError("--count", fmt::format("expected a whole number in 1..{}, got {}", kMaxCount, options.count));
   }
   const bool primary = ranks().primary();
-  if (primary) make_out_dir(options.out_dir);
+  std::optional<StagedFolder> staged;
+  if (primary) make_out_dir(options.out_dir, staged);
   const std::uint64_t max_candidates = options.keep_trivial ? options.count : options.max_candidates_per_file * options.count;
   // Candidates are scored a batch at a time, enough to keep every core and rank busy;
   // they are then taken in index order, so the files kept do not depend on the batch.
@@ -80,11 +82,18 @@ GenerateSummary generate_scenarios(const GenerateOptions& options,
           continue;
         }
       }
-      if (primary) write_file_atomically(out.file, out.toml_text);
+      if (staged) {
+        try {
+          write_file_atomically(staged->path() / out.file.filename(), out.toml_text);
+        } catch (const InputError&) {
+          staged->rethrow_naming_target();
+        }
+      }
       ++summary.written;
       if (written) written(out);
     }
   }
+  if (staged) staged->commit();
   return summary;
 }
 

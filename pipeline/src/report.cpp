@@ -16,6 +16,7 @@
 
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/base/staged_folder.hpp"
 #include "dvp/pipeline/golden_frames.hpp"
 #include "dvp/pipeline/run_video.hpp"
 #include "dvp/render/cairo_backend.hpp"
@@ -297,10 +298,11 @@ UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scen
   // asked first, so a refused use-case leaves no folder and no run.json behind.
   (void)main_video(run, options);
   if (non_cooperative != nullptr) (void)non_cooperative_video(*non_cooperative, options);
-  UseCaseWork w{run, options, options.out_dir / stem, stem, {}, progress};
-  std::error_code ec;
-  fs::create_directories(w.asset_dir, ec);
-  if (ec) throw InputError(w.asset_dir.string(), fmt::format("cannot create the folder: {}", ec.message()));
+  // Its files are written into a staging folder that takes the place of DIR/<stem> once
+  // all are there: a use-case that fails part-way (an encoder error, a full disk) leaves
+  // no run.json or video of its own, and the folder of an earlier report as it was.
+  StagedFolder staged(options.out_dir / stem, StagedFolder::Mode::kReplace);
+  UseCaseWork w{run, options, staged.path(), stem, {}, progress};
 
   UseCasePage& page = w.page();
   page.name = run.scenario.name;
@@ -313,23 +315,28 @@ UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scen
   page.page = stem + ".html";
 
   auto t0 = Clock::now();
-  sim::write_run(run, w.asset_dir / "run.json");
-  page.run_json = w.rel("run.json");
-  add_time(w.result.times, "write run.json", seconds_since(t0));
-  page.metrics = reports::compute_metrics(run);
-  page.step_data = reports::step_data_json(run);
+  try {
+    sim::write_run(run, w.asset_dir / "run.json");
+    page.run_json = w.rel("run.json");
+    add_time(w.result.times, "write run.json", seconds_since(t0));
+    page.metrics = reports::compute_metrics(run);
+    page.step_data = reports::step_data_json(run);
 
-  encode_videos(w);
-  // Thumbnails show the whole run (a follow window at 400 px would be a sliver), no HUD.
-  render::FrameOptions thumb = options.frame;
-  thumb.hud = false;
-  write_thumbnail(w, render::with_fixed_view(run, thumb));
-  write_figure(w, scenario_file);
-  write_plots(w);
-  check_golden(w, scenario_file);
-  if (non_cooperative != nullptr) encode_non_cooperative(w, *non_cooperative);
+    encode_videos(w);
+    // Thumbnails show the whole run (a follow window at 400 px would be a sliver), no HUD.
+    render::FrameOptions thumb = options.frame;
+    thumb.hud = false;
+    write_thumbnail(w, render::with_fixed_view(run, thumb));
+    write_figure(w, scenario_file);
+    write_plots(w);
+    check_golden(w, scenario_file);
+    if (non_cooperative != nullptr) encode_non_cooperative(w, *non_cooperative);
+  } catch (const InputError&) {
+    staged.rethrow_naming_target();
+  }
 
   t0 = Clock::now();
+  staged.commit();
   write_file_atomically(options.out_dir / page.page, reports::use_case_html(page));
   add_time(w.result.times, "page", seconds_since(t0));
   w.result.outcome_line = reports::outcome_line(page.name, page.metrics);
@@ -362,9 +369,11 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
     stems.push_back(std::move(stem));
   }
   std::error_code ec;
+  const bool existed = fs::exists(options.out_dir, ec);
   fs::create_directories(options.out_dir, ec);
   if (ec || !fs::is_directory(options.out_dir)) {
-    throw InputError(options.out_dir.string(), "cannot create the report folder");
+    throw InputError(options.out_dir.string(),
+                     fmt::format("cannot create the report folder: {}", ec ? ec.message() : "not a folder"));
   }
 
   const int total = static_cast<int>(scenarios.size());
@@ -427,7 +436,11 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
     worker();
   }
   for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);
+    if (!e) continue;
+    // A report folder this run made goes with it (the use-cases done before are of a
+    // report that never got its index).
+    if (!existed) fs::remove_all(options.out_dir, ec);
+    std::rethrow_exception(e);
   }
 
   ReportResult out;

@@ -25,10 +25,7 @@ PngSequenceWriter::PngSequenceWriter(fs::path folder, int zlib_level)
   if (fs::exists(folder_, ec) && !fs::is_directory(folder_, ec)) {
     throw InputError(folder_.string(), "cannot write frames: exists and is not a folder");
   }
-  fs::create_directories(folder_, ec);
-  if (ec || !fs::is_directory(folder_)) {
-    throw InputError(folder_.string(), fmt::format("cannot create the folder: {}", ec.message()));
-  }
+  staged_ = std::make_unique<StagedFolder>(folder_, StagedFolder::Mode::kMerge);
 }
 
 namespace {
@@ -53,6 +50,7 @@ long long sequence_index(const std::string& name) {
 }  // namespace
 
 int PngSequenceWriter::finish() {
+  staged_->commit();
   std::vector<fs::path> stale;
   std::error_code ec;
   for (fs::directory_iterator it(folder_, ec), end; !ec && it != end; it.increment(ec)) {
@@ -66,10 +64,14 @@ int PngSequenceWriter::finish() {
 }
 
 fs::path PngSequenceWriter::push(const render::Image& frame) {
-  const fs::path file = folder_ / sequence_file_name(next_);
-  render::write_png(frame, file, zlib_level_);
+  const std::string name = sequence_file_name(next_);
+  try {
+    render::write_png(frame, staged_->path() / name, zlib_level_);
+  } catch (const InputError&) {
+    staged_->rethrow_naming_target();
+  }
   ++next_;
-  return file;
+  return folder_ / name;
 }
 
 }  // namespace dvp::reports

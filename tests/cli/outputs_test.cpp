@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "dvp/base/atomic_file.hpp"
+#include "dvp/base/staged_folder.hpp"
 #include "dvp_process.hpp"
 
 namespace {
@@ -199,6 +200,35 @@ TEST(TemporaryFiles, TheSignalHandlerRemovesLiveOnes) {
   ::waitpid(pid, &status, 0);
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
   EXPECT_TRUE(fs::is_empty(dir));
+  fs::remove_all(dir);
+}
+
+// A staging folder (staged_folder.hpp) goes on a signal with everything in it, and the
+// folder it was for stays as it was.
+TEST(TemporaryFiles, TheSignalHandlerRemovesAStagingFolder) {
+  const fs::path dir = dvp_test::scratch_folder("staging");
+  fs::create_directories(dir / "old");
+  std::ofstream(dir / "old" / "note.txt") << "kept";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    dvp::install_temporary_file_cleanup();
+    dvp::StagedFolder fresh(dir / "new", dvp::StagedFolder::Mode::kMerge);
+    dvp::StagedFolder merged(dir / "old", dvp::StagedFolder::Mode::kMerge);
+    for (const auto* staged : {&fresh, &merged}) {
+      fs::create_directories(staged->path() / "sub");
+      std::ofstream(staged->path() / "a.png") << "half";
+      std::ofstream(staged->path() / "sub" / "b.png") << "half";
+    }
+    ::raise(SIGTERM);
+    ::_exit(0);  // not reached
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
+  std::vector<std::string> left;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) left.push_back(e.path().lexically_relative(dir).string());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"old", "old/note.txt"}));
   fs::remove_all(dir);
 }
 

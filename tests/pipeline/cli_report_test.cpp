@@ -112,3 +112,38 @@ TEST_F(CliReports, ReportPrintsOutcomeLinesAndThePathOfIndex) {
   EXPECT_EQ(bad.code, 2) << bad.err;
   EXPECT_FALSE(fs::exists(dir_ / "r2"));
 }
+
+// `dvp frames`, `dvp generate` and a use-case of `dvp report` that fill the disk part-way
+// (a 40 KiB tmpfs, mounted in a user and mount namespace of their own) stop with one line
+// naming the file they could not write, exit 2, and leave no partial set: a new folder
+// is not there, an old one holds what it held.
+TEST_F(CliReports, AFullDiskPartWayLeavesNoPartialSet) {
+  if (dvp::test::run_command("unshare -rm true").code != 0) GTEST_SKIP() << "no user namespaces here";
+  const fs::path mnt = dir_ / "small";
+  fs::create_directories(mnt);
+  const std::string dvp = DVP_BINARY, m = mnt.string();
+  const std::string script = fmt::format(
+      "mount -t tmpfs -o size=40k tmpfs '{m}' || exit 99; mkdir '{m}/old'; echo kept > '{m}/old/note.txt';"
+      "'{dvp}' frames '{run}' -o '{m}/f' --size 160x60 >/dev/null 2>>'{m}/../err'; echo frames=\\$?;"
+      "'{dvp}' frames '{run}' -o '{m}/old' --size 160x60 >/dev/null 2>>'{m}/../err'; echo old=\\$?;"
+      "'{dvp}' generate --count 100 --keep-trivial -o '{m}/g' >/dev/null 2>>'{m}/../err'; echo generate=\\$?;"
+      "'{dvp}' report '{src}/tests/reports/data/browser_xss.toml' -o '{m}/r' --size 320x120 --preset veryfast "
+      "--no-golden --no-non-cooperative >/dev/null 2>/dev/null; echo report=\\$?;"
+      "'{dvp}' report '{src}/tests/reports/data/browser_xss.toml' -o '{m}/old' --size 320x120 --preset veryfast "
+      "--no-golden --no-non-cooperative >/dev/null 2>/dev/null; echo report_old=\\$?;"
+      "ls -A '{m}' '{m}/old'",
+      fmt::arg("m", m), fmt::arg("dvp", dvp), fmt::arg("run", (dir_ / "run.json").string()),
+      fmt::arg("src", DVP_SOURCE_DIR));
+  fs::remove(dir_ / "err");
+  const Result r = dvp::test::run_command(fmt::format("unshare -rm sh -c \"{}\"", script));
+  EXPECT_EQ(r.out, fmt::format("frames=2\nold=2\ngenerate=2\nreport=2\nreport_old=2\n{0}:\nold\n\n{0}/old:\nnote.txt\n",
+                               m))
+      << r.err;
+  const std::string err = dvp::test::read_file(dir_ / "err");
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 3) << err;
+  EXPECT_NE(err.find(fmt::format("dvp: {}/f/frame-", m)), std::string::npos) << err;
+  EXPECT_NE(err.find(fmt::format("dvp: {}/old/frame-", m)), std::string::npos) << err;
+  EXPECT_NE(err.find(fmt::format("dvp: {}/g/gen_0_", m)), std::string::npos) << err;
+  EXPECT_NE(err.find(".png: cannot write: write failed (disk full?)\n"), std::string::npos) << err;
+  EXPECT_EQ(err.find(".tmp-"), std::string::npos) << err;
+}

@@ -14,11 +14,14 @@
 //
 // Every temporary file lives in a registry while it exists, so SIGINT or SIGTERM (see
 // install_temporary_file_cleanup) removes it before the process dies.
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -44,6 +47,7 @@ struct TemporaryFileRegistry {
   static constexpr std::size_t kSlots = 128;
   static constexpr std::size_t kPathBytes = 4096;
   std::atomic<int> state[kSlots];
+  bool folder[kSlots];  // a staging folder (staged_folder.hpp): removed with what it holds
   char path[kSlots][kPathBytes];
 };
 static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs lock-free atomics");
@@ -52,7 +56,7 @@ inline TemporaryFileRegistry temporary_files;  // zero-initialised, one per prog
 
 // Returns the slot, or -1 if the path is too long or every slot is taken (the file is
 // then still removed on errors, just not on a signal).
-inline int register_temporary_file(const std::filesystem::path& file) {
+inline int register_temporary_file(const std::filesystem::path& file, bool folder = false) {
   std::error_code ec;
   const std::string name = std::filesystem::absolute(file, ec).string();
   if (ec || name.size() >= TemporaryFileRegistry::kPathBytes) return -1;
@@ -61,6 +65,7 @@ inline int register_temporary_file(const std::filesystem::path& file) {
     int expected = 0;
     if (r.state[i].compare_exchange_strong(expected, 1, std::memory_order_acquire)) {
       std::memcpy(r.path[i], name.c_str(), name.size() + 1);
+      r.folder[i] = folder;
       r.state[i].store(2, std::memory_order_release);
       return static_cast<int>(i);
     }
@@ -78,12 +83,57 @@ inline void unregister_temporary_file(int slot) {
   s.store(0, std::memory_order_release);
 }
 
-// Async-signal-safe: unlink() every live temporary file.
+// The record getdents64 fills (linux_dirent64 of getdents(2)).
+struct DirectoryEntry64 {
+  std::uint64_t inode;
+  std::int64_t offset;
+  unsigned short length;
+  unsigned char type;
+  char name[1];
+};
+
+// Async-signal-safe (system calls only, no allocation): removes `name` in the folder
+// `parent` (a descriptor, or AT_FDCWD), a file or a folder with everything in it, at most
+// 16 levels deep. Links are removed, never followed.
+inline void remove_tree_now(int parent, const char* name, int depth) noexcept {
+  if (::unlinkat(parent, name, 0) == 0 || depth > 16) return;
+  const int fd = ::openat(parent, name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) return;
+  alignas(8) char buffer[2048];
+  // Entries go while the folder is read: read it again from the start until nothing is
+  // left to remove (or nothing more can be).
+  for (int pass = 0; pass < 64; ++pass) {
+    bool removed_any = false;
+    ::lseek(fd, 0, SEEK_SET);
+    for (;;) {
+      const long n = ::syscall(SYS_getdents64, fd, buffer, sizeof buffer);
+      if (n <= 0) break;
+      for (long at = 0; at < n;) {
+        const auto* e = reinterpret_cast<const DirectoryEntry64*>(buffer + at);
+        at += e->length;
+        if (std::strcmp(e->name, ".") == 0 || std::strcmp(e->name, "..") == 0) continue;
+        remove_tree_now(fd, e->name, depth + 1);
+        removed_any = true;
+      }
+    }
+    if (!removed_any) break;
+  }
+  ::close(fd);
+  ::unlinkat(parent, name, AT_REMOVEDIR);
+}
+
+// Async-signal-safe: unlink() every live temporary file, and remove every staging folder.
 inline void remove_temporary_files_now() noexcept {
   auto& r = temporary_files;
   for (std::size_t i = 0; i < TemporaryFileRegistry::kSlots; ++i) {
     int expected = 2;
-    if (r.state[i].compare_exchange_strong(expected, 3, std::memory_order_acquire)) ::unlink(r.path[i]);
+    if (r.state[i].compare_exchange_strong(expected, 3, std::memory_order_acquire)) {
+      if (r.folder[i]) {
+        remove_tree_now(AT_FDCWD, r.path[i], 0);
+      } else {
+        ::unlink(r.path[i]);
+      }
+    }
   }
 }
 
