@@ -13,8 +13,6 @@
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <stdexcept>
 #include <type_traits>
@@ -24,6 +22,7 @@
 
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/base/whole_file.hpp"
 
 namespace dvp::render {
 namespace {
@@ -169,11 +168,9 @@ std::string read_png_bytes(const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) throw InputError(file.string(), "cannot read PNG: file does not exist");
   if (std::filesystem::is_directory(file, ec)) throw InputError(file.string(), "cannot read PNG: is a folder");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), "cannot read PNG: cannot open file");
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError(file.string(), "cannot read PNG: read error");
-  return bytes;
+  // A FIFO or a device is refused, not waited on or read without end; the size is
+  // bounded before anything is read.
+  return read_whole_file(file, "PNG file");
 }
 
 Image decode_png(std::string_view bytes, const std::string& name) {

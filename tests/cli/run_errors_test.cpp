@@ -7,6 +7,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
+#include <iterator>
+#include <utility>
 #include <sstream>
 #include <string>
 
@@ -69,6 +72,28 @@ TEST(CliRun, NonRegularAndOversizedInputsAreRefusedAtOnce) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("is larger than 1073741824 bytes"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d / "run.json"));
+}
+
+// The same for every other kind of input: a run record, a weight file, a golden
+// manifest, and a PNG (which was read to its end, so a FIFO blocked and /dev/zero never
+// ended).
+TEST(CliRun, EveryKindOfInputRefusesAFifo) {
+  const auto d = scratch_dir();
+  ASSERT_EQ(::mkfifo((d / "pipe").c_str(), 0600), 0);
+  const std::string pipe = (d / "pipe").string(), png = DVP_SOURCE_DIR "/golden/baselines/cairo/fig1_two_mevs/step-0000.png";
+  for (const auto& [args, what] : std::initializer_list<std::pair<std::string, std::string>>{
+           {"render " + pipe + " --step 0 -o " + (d / "a.png").string(), "run record"},
+           {"run " DVP_SOURCE_DIR "/scenarios/fig1_two_mevs.toml --weights " + pipe + " -o " + (d / "r.json").string(),
+            "weight file"},
+           {"golden check --manifest " + pipe, "golden manifest"},
+           {"golden diff " + pipe + " " + png, "PNG file"},
+           {"golden diff " + png + " /dev/zero", "PNG file"}}) {
+    const auto r = dvp(args);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(": is not a regular file, expected a " + what), std::string::npos) << args << ": " << r.err;
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator{}), 1);  // only the FIFO
 }
 
 TEST(CliRun, MalformedScenarioLeavesNothingBehind) {
