@@ -5,8 +5,11 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <exception>
+#include <optional>
 #include <type_traits>
 #include <variant>
+#include <vector>
 
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/whole_file.hpp"
@@ -369,12 +372,12 @@ struct Reader {
     return out;
   }
 
-  CollisionRecord collision(const Json& j, std::size_t index, const RunRecord& r) const {
+  CollisionRecord collision(const Json& j, std::size_t index, const Scenario& sc, std::size_t steps) const {
     const auto cp = at("/collisions", index);
-    CollisionRecord c{integer(j, cp, "step", {0, static_cast<double>(r.steps.size())}), string(j, cp, "a"),
+    CollisionRecord c{integer(j, cp, "step", {0, static_cast<double>(steps)}), string(j, cp, "a"),
                       string(j, cp, "b"), number(j, cp, "cost")};
     for (const auto* id : {&c.a, &c.b}) {
-      const bool known = std::any_of(r.scenario.vehicles.begin(), r.scenario.vehicles.end(),
+      const bool known = std::any_of(sc.vehicles.begin(), sc.vehicles.end(),
                                      [&](const VehicleSetup& v) { return v.spec.id == *id; });
       if (!known) fail(at(cp, id == &c.a ? "a" : "b"), fmt::format("no vehicle '{}' in the scenario", *id));
     }
@@ -429,29 +432,303 @@ void write_run(const RunRecord& record, const std::filesystem::path& file) {
   write_file_atomically(file, to_json_text(record));
 }
 
-RunRecord parse_run(const std::string& text, const std::string& where) {
-  Json j;
-  try {
-    j = Json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(where, fmt::format("not valid JSON (byte {}): {}", e.byte, library_message(e)));
-  } catch (const nlohmann::json::exception& e) {  // e.g. a number too large for a double
-    throw InputError(where, fmt::format("not a usable JSON document: {}", library_message(e)));
+namespace {
+
+// Reading without the whole JSON tree in memory: a SAX handler builds the document but
+// for the elements of /steps and /collisions, each built on its own, turned into the
+// record at once and dropped. The tree of a record is several times its text (many
+// small values: 27 times for steps of empty objects), so memory is bounded by the text
+// and the record read from it, plus one step's tree. Every tree is capped in values:
+// the document outside those arrays (kMaxOtherValues) and a step (what the scenario's
+// vehicles and prediction points can fill, twice over). A record that passes a cap is
+// refused the moment it does.
+//
+// Errors keep the order of a whole-tree read: a JSON syntax error first, then the
+// schema, the scenario, the steps, the collisions, the outcome. A record whose steps or
+// collisions come before what checks them (the scenario, the number of steps) is read a
+// second time, with those known from the first.
+constexpr std::size_t kMaxOtherValues = std::size_t{1} << 20;
+constexpr std::size_t kMaxCollisionValues = 64;
+
+class RecordSax {
+ public:
+  using number_integer_t = Json::number_integer_t;
+  using number_unsigned_t = Json::number_unsigned_t;
+  using number_float_t = Json::number_float_t;
+  using string_t = Json::string_t;
+  using binary_t = Json::binary_t;
+
+  // `scenario` and `steps`: what a first reading found (a second one knows them up front).
+  RecordSax(const Reader& rd, const std::optional<Scenario>& scenario, std::optional<std::size_t> steps)
+      : rd_(rd), scenario_(scenario), known_steps_(steps) {}
+
+  bool null() { return scalar(Json(nullptr)); }
+  bool boolean(bool v) { return scalar(Json(v)); }
+  bool number_integer(number_integer_t v) { return scalar(Json(v)); }
+  bool number_unsigned(number_unsigned_t v) { return scalar(Json(v)); }
+  bool number_float(number_float_t v, const string_t&) { return scalar(Json(v)); }
+  bool string(string_t& v) { return scalar(Json(std::move(v))); }
+  bool binary(binary_t& v) { return scalar(Json(std::move(v))); }
+  bool start_object(std::size_t) { return open(Json::object()); }
+  bool start_array(std::size_t) { return open(Json::array()); }
+  bool key(string_t& k) {
+    if (depth_ == 1) top_key_ = k;
+    if (skip_depth_ > 0) return true;
+    Json& top = *stack().back();
+    slot_ = &top[k];
+    return true;
   }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) {
+    if (dynamic_cast<const nlohmann::detail::parse_error*>(&e) != nullptr) {
+      syntax_ = fmt::format("not valid JSON (byte {}): {}", position, library_message(e));
+    } else {  // e.g. a number too large for a double
+      syntax_ = fmt::format("not a usable JSON document: {}", library_message(e));
+    }
+    return false;
+  }
+
+  // After sax_parse: the record, or the first error in the order of a whole-tree read.
+  bool needs_second_reading() const { return second_reading_; }
+  std::size_t steps_read() const { return steps_seen_; }
+  const std::optional<Scenario>& scenario() const { return scenario_; }
+  void check_before_steps() {
+    if (!syntax_.empty()) throw InputError(rd_.file, syntax_);
+    if (stopped_) std::rethrow_exception(stopped_);
+    const auto schema = rd_.string(doc_, "", "schema");
+    if (schema != kRunSchema) rd_.fail("/schema", fmt::format("expected \"{}\", got \"{}\"", kRunSchema, schema));
+    if (scenario_error_) std::rethrow_exception(scenario_error_);
+    if (!scenario_) scenario_ = rd_.scenario(rd_.field(doc_, "", "scenario"));
+    (void)rd_.array(doc_, "", "steps");
+    if (steps_seen_ == 0) rd_.fail("/steps", "the run has no steps");
+  }
+  RunRecord finish() {
+    if (step_error_) std::rethrow_exception(step_error_);
+    (void)rd_.array(doc_, "", "collisions");
+    if (collision_error_) std::rethrow_exception(collision_error_);
+    RunRecord r;
+    r.scenario = std::move(*scenario_);
+    r.steps = std::move(steps_);
+    r.collisions = std::move(collisions_);
+    const auto& o = rd_.field(doc_, "", "outcome");
+    r.outcome = {rd_.number(o, "/outcome", "collision_cost"), rd_.number(o, "/outcome", "halting_cost"),
+                 rd_.number(o, "/outcome", "score")};
+    return r;
+  }
+
+ private:
+  enum class Cut { kNone, kSteps, kCollisions };
+
+  std::vector<Json*>& stack() { return in_unit_ ? unit_stack_ : doc_stack_; }
+
+  // Counts a value against its tree's cap; false (the reading stops) past it.
+  bool count() {
+    if (skip_depth_ > 0 || (in_unit_ && skipping_unit_)) return true;
+    if (in_unit_) {
+      if (++unit_values_ <= unit_cap_) return true;
+      const std::size_t index = cut_ == Cut::kSteps ? steps_seen_ : collisions_seen_;
+      stop(InputError(rd_.file, fmt::format("{}: more than {} JSON values, more than a {} of this scenario can hold",
+                                            Reader::at(cut_ == Cut::kSteps ? "/steps" : "/collisions", index),
+                                            unit_cap_, cut_ == Cut::kSteps ? "step" : "collision")));
+      return false;
+    }
+    if (++doc_values_ <= kMaxOtherValues) return true;
+    stop(InputError(rd_.file, fmt::format("/: more than {} JSON values outside /steps and /collisions",
+                                          kMaxOtherValues)));
+    return false;
+  }
+  void stop(const InputError& e) { stopped_ = std::make_exception_ptr(e); }
+
+  bool starts_unit() const { return cut_ != Cut::kNone && depth_ == 2 && !in_unit_; }
+
+  // A new element of /steps or /collisions: built, or skipped when it cannot be read yet
+  // (or an earlier one failed).
+  void begin_unit() {
+    in_unit_ = true;
+    unit_stack_.clear();
+    unit_ = Json();
+    unit_values_ = 0;
+    if (cut_ == Cut::kSteps) {
+      if (!scenario_ || step_error_) return skip();
+      const Scenario& sc = *scenario_;
+      std::size_t mevs = 0;
+      for (const auto& v : sc.vehicles) mevs += v.spec.kind == VehicleKind::kMev ? 1 : 0;
+      // A vehicle: a dozen numbers, planned and desired trajectories and a forecast of
+      // `points` [x, y] each, and the receivers that lost its broadcast.
+      const std::size_t per_vehicle = 24 + 9 * static_cast<std::size_t>(sc.prediction.points) + mevs;
+      unit_cap_ = 2 * (8 + sc.vehicles.size() * (per_vehicle + 8));
+    } else {
+      if (!scenario_ || !steps_known() || collision_error_) return skip();
+      unit_cap_ = kMaxCollisionValues;
+    }
+  }
+  void skip() {
+    if (!scenario_ || (cut_ == Cut::kCollisions && !steps_known())) second_reading_ = true;
+    skipping_unit_ = true;
+  }
+  bool steps_known() const { return known_steps_.has_value() || steps_closed_; }
+  std::size_t step_count() const { return known_steps_ ? *known_steps_ : steps_seen_; }
+
+  Json* insert(Json&& v) {
+    auto& st = stack();
+    Json& root = in_unit_ ? unit_ : doc_;
+    if (st.empty()) {
+      root = std::move(v);
+      return &root;
+    }
+    Json& top = *st.back();
+    if (top.is_array()) {
+      top.push_back(std::move(v));
+      return &top.back();
+    }
+    *slot_ = std::move(v);
+    return slot_;
+  }
+
+  bool scalar(Json&& v) {
+    if (starts_unit()) {
+      begin_unit();
+      if (!count()) return false;
+      if (!skipping_unit_) unit_ = std::move(v);
+      end_unit();
+      return true;
+    }
+    if (!count()) return false;
+    if (skip_depth_ > 0 || (in_unit_ && skipping_unit_)) return true;
+    insert(std::move(v));
+    return true;
+  }
+
+  bool open(Json&& container) {
+    if (starts_unit()) begin_unit();
+    if (!count()) return false;
+    ++depth_;
+    if (skip_depth_ > 0 || (in_unit_ && skipping_unit_)) {
+      ++skip_depth_;
+      return true;
+    }
+    const bool array = container.is_array();
+    Json* c = insert(std::move(container));
+    stack().push_back(c);
+    if (depth_ == 2 && !in_unit_ && array && doc_.is_object() && (top_key_ == "steps" || top_key_ == "collisions")) {
+      // A repeated key replaces the earlier array, as it does in a whole tree.
+      cut_ = top_key_ == "steps" ? Cut::kSteps : Cut::kCollisions;
+      if (cut_ == Cut::kSteps) {
+        steps_.clear();
+        steps_seen_ = 0;
+        steps_closed_ = false;
+        step_error_ = nullptr;
+      } else {
+        collisions_.clear();
+        collisions_seen_ = 0;
+        collision_error_ = nullptr;
+      }
+    }
+    return true;
+  }
+
+  bool close() {
+    --depth_;
+    if (skip_depth_ > 0) {
+      --skip_depth_;
+      if (skip_depth_ == 0 && in_unit_) end_unit();
+      return true;
+    }
+    stack().pop_back();
+    if (in_unit_) {
+      if (unit_stack_.empty()) end_unit();
+      return true;
+    }
+    if (depth_ == 1 && cut_ != Cut::kNone) {
+      if (cut_ == Cut::kSteps) steps_closed_ = true;
+      cut_ = Cut::kNone;
+    } else if (depth_ == 1 && top_key_ == "scenario" && doc_.is_object() && !scenario_) {
+      try {
+        scenario_ = rd_.scenario(doc_["scenario"]);
+      } catch (const InputError&) {
+        scenario_error_ = std::current_exception();
+      }
+    }
+    return true;
+  }
+
+  void end_unit() {
+    in_unit_ = false;
+    const bool skipped = skipping_unit_;
+    skipping_unit_ = false;
+    if (cut_ == Cut::kSteps) {
+      const std::size_t index = steps_seen_++;
+      if (skipped) return;
+      try {
+        // What the writer makes: one step per planning update and one for the start.
+        const std::size_t most = static_cast<std::size_t>(scenario_->steps()) + 1;
+        if (index >= most) {
+          rd_.fail("/steps", fmt::format("more steps than the {} the scenario's duration_s and dt_s make", most));
+        }
+        steps_.push_back(rd_.step(unit_, index, *scenario_));
+      } catch (const InputError&) {
+        step_error_ = std::current_exception();
+      }
+    } else {
+      const std::size_t index = collisions_seen_++;
+      if (skipped) return;
+      try {
+        const std::size_t n = scenario_->vehicles.size();
+        if (index >= n * (n - 1) / 2) {
+          rd_.fail("/collisions", fmt::format("more collisions than the {} pairs of the scenario's vehicles",
+                                              n * (n - 1) / 2));
+        }
+        collisions_.push_back(rd_.collision(unit_, index, *scenario_, step_count()));
+      } catch (const InputError&) {
+        collision_error_ = std::current_exception();
+      }
+    }
+    unit_ = Json();
+  }
+
+  const Reader& rd_;
+  std::optional<Scenario> scenario_;
+  std::optional<std::size_t> known_steps_;
+  std::string syntax_;
+  std::exception_ptr stopped_, scenario_error_, step_error_, collision_error_;
+  bool second_reading_ = false;
+
+  Json doc_;
+  std::vector<Json*> doc_stack_;
+  std::size_t doc_values_ = 0;
+  Json* slot_ = nullptr;
+  int depth_ = 0;
+  std::string top_key_;
+  Cut cut_ = Cut::kNone;
+
+  bool in_unit_ = false;
+  bool skipping_unit_ = false;
+  int skip_depth_ = 0;
+  Json unit_;
+  std::vector<Json*> unit_stack_;
+  std::size_t unit_values_ = 0;
+  std::size_t unit_cap_ = 0;
+
+  std::vector<StepRecord> steps_;
+  std::size_t steps_seen_ = 0;
+  bool steps_closed_ = false;
+  std::vector<CollisionRecord> collisions_;
+  std::size_t collisions_seen_ = 0;
+};
+
+}  // namespace
+
+RunRecord parse_run(const std::string& text, const std::string& where) {
   const Reader rd{where};
-  const auto schema = rd.string(j, "", "schema");
-  if (schema != kRunSchema) rd.fail("/schema", fmt::format("expected \"{}\", got \"{}\"", kRunSchema, schema));
-  RunRecord r;
-  r.scenario = rd.scenario(rd.field(j, "", "scenario"));
-  const auto& steps = rd.array(j, "", "steps");
-  if (steps.empty()) rd.fail("/steps", "the run has no steps");
-  for (std::size_t i = 0; i < steps.size(); ++i) r.steps.push_back(rd.step(steps[i], i, r.scenario));
-  const auto& cs = rd.array(j, "", "collisions");
-  for (std::size_t i = 0; i < cs.size(); ++i) r.collisions.push_back(rd.collision(cs[i], i, r));
-  const auto& o = rd.field(j, "", "outcome");
-  r.outcome = {rd.number(o, "/outcome", "collision_cost"), rd.number(o, "/outcome", "halting_cost"),
-               rd.number(o, "/outcome", "score")};
-  return r;
+  RecordSax first(rd, std::nullopt, std::nullopt);
+  (void)Json::sax_parse(text, &first);
+  first.check_before_steps();
+  if (!first.needs_second_reading()) return first.finish();
+  RecordSax second(rd, first.scenario(), first.steps_read());
+  (void)Json::sax_parse(text, &second);
+  second.check_before_steps();
+  return second.finish();
 }
 
 RunRecord read_run(const std::filesystem::path& file) {

@@ -96,6 +96,41 @@ TEST(CliRun, EveryKindOfInputRefusesAFifo) {
   EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator{}), 1);  // only the FIFO
 }
 
+// A run record of 64 MiB whose steps are empty objects: read as a whole tree it took 27
+// times its size (2.8 GB for 100 MB) before the first step was found wrong; read a step
+// at a time it stays near its size, so under a 700 MB address-space limit it is one line
+// and exit 2, not an abort.
+TEST(CliRun, ARecordOfManyEmptyStepsIsRefusedInBoundedMemory) {
+  const auto d = scratch_dir();
+  ASSERT_EQ(dvp("run " DVP_SOURCE_DIR "/tests/reports/data/browser_xss.toml -o " + (d / "small.json").string()).code, 0);
+  std::ifstream in(d / "small.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = text.find("\"steps\": [");
+  ASSERT_NE(at, std::string::npos);
+  {
+    std::ofstream out(d / "empty.json", std::ios::binary);
+    out << text.substr(0, at) << "\"steps\": [";
+    const std::string chunk = [] {
+      std::string c;
+      for (int i = 0; i < 4096; ++i) c += "{},";
+      return c;
+    }();
+    for (int i = 0; i < (64 << 20) / static_cast<int>(chunk.size()); ++i) out << chunk;
+    out << "{}]}";
+  }
+  const fs::path err = d / "err.txt";
+  const int status = std::system(("ulimit -v 700000; exec " + std::string(DVP_BINARY) + " export " +
+                                  (d / "empty.json").string() + " -o " + (d / "out.csv").string() + " 2>" + err.string())
+                                     .c_str());
+  std::ifstream e(err);
+  std::stringstream message;
+  message << e.rdbuf();
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << status << ": " << message.str();
+  EXPECT_EQ(message.str(), "dvp: " + (d / "empty.json").string() + ": /steps/0: missing field 'step'\n");
+  EXPECT_FALSE(fs::exists(d / "out.csv"));
+  fs::remove_all(d);
+}
+
 TEST(CliRun, MalformedScenarioLeavesNothingBehind) {
   const auto d = scratch_dir();
   std::ofstream(d / "bad.toml") << "name = \"bad\"\nduration_s = nan\n[road]\nlanes = 3\n";

@@ -201,6 +201,31 @@ TEST(RecordJson, StepsHoldTheScenarioVehiclesInOrder) {
             std::string::npos);
 }
 
+// A record is read a step at a time (record_json.cpp): what one step's tree, the rest
+// of the document and the number of steps may hold is bounded, and a record past a
+// bound is refused the moment it passes it.
+TEST(RecordJson, WhatARecordMayHoldIsBounded) {
+  EXPECT_EQ(error_of(edited([](auto& j) { j["steps"].push_back(j["steps"].back()); })),
+            "run.json: /steps: more steps than the 4 the scenario's duration_s and dt_s make");
+  EXPECT_EQ(error_of(edited([&](auto& j) { j["steps"][1]["vehicles"][0]["extra"] = std::vector<int>(100000, 0); })),
+            "run.json: /steps/1: more than 976 JSON values, more than a step of this scenario can hold");
+  EXPECT_EQ(error_of(edited([](auto& j) { j["extra"] = std::vector<int>(1 << 20, 0); })),
+            "run.json: /: more than 1048576 JSON values outside /steps and /collisions");
+  EXPECT_EQ(error_of(edited([](auto& j) {
+              j["collisions"] = nlohmann::json::array({{{"step", 1}, {"a", "M1"}, {"b", "H1"}, {"cost", 1.0}},
+                                                       {{"step", 2}, {"a", "M1"}, {"b", "H1"}, {"cost", 1.0}}});
+            })),
+            "run.json: /collisions: more collisions than the 1 pairs of the scenario's vehicles");
+  // Empty steps are found wrong at the first, and a syntax error still comes first.
+  auto text = to_json_text(small_run());
+  const auto at = text.find("\"steps\": [");
+  const std::string empty = text.substr(0, at) + "\"steps\": [{}, {}, {}]}";
+  EXPECT_EQ(error_of(empty), "run.json: /steps/0: missing field 'step'");
+  EXPECT_EQ(error_of(empty.substr(0, empty.size() - 1)).rfind("run.json: not valid JSON (byte ", 0), 0u);
+  // Steps before the scenario (keys sorted by another tool) read the same.
+  EXPECT_EQ(parse_run(nlohmann::json::parse(text).dump(), "run.json"), small_run());
+}
+
 TEST(RecordJson, ControlCharactersInNamesAreRefused) {
   const auto e = error_of(edited([](auto& j) { j["scenario"]["vehicles"][0]["id"] = "M\x1b[31m1"; }));
   EXPECT_EQ(e, "run.json: /scenario/vehicles/0/id: must not contain control characters");

@@ -2,6 +2,7 @@
 // Reading a whole input file at the boundary: one InputError line naming the file when it
 // is missing, a folder, unreadable or larger than any input dvpsim reads, so every loader
 // reports it the same way.
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -29,15 +30,19 @@ inline std::string read_whole_file(const std::filesystem::path& file, std::strin
   if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
     throw InputError(file.string(), fmt::format("is not a regular file, expected a {}", what));
   }
+  std::uintmax_t size = 0;
   if (std::filesystem::is_regular_file(status)) {
-    const auto size = std::filesystem::file_size(file, ec);
-    if (!ec && size > kMaxInputFileBytes) {
+    size = std::filesystem::file_size(file, ec);
+    if (ec) size = 0;
+    if (size > kMaxInputFileBytes) {
       throw InputError(file.string(), fmt::format("{} is larger than {} bytes", what, kMaxInputFileBytes));
     }
   }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string(), fmt::format("cannot open {} (missing or unreadable)", what));
   std::string bytes;
+  // Sized once: growing by doubling would hold up to twice the file while copying.
+  bytes.reserve(static_cast<std::size_t>(size));
   char chunk[1 << 16];
   while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
     bytes.append(chunk, static_cast<std::size_t>(in.gcount()));
