@@ -12,7 +12,7 @@ namespace dvp::cli {
 
 sim::LoadOptions ScenarioArgs::load_options() const {
   sim::LoadOptions o;
-  if (!weights.empty()) o.base = sim::parse_parameters(read_whole_file(weights, "weight file"), weights, o.base);
+  if (!weights.empty()) o.base = sim::parse_parameters(read_whole_file(weights, "weight file", kMaxTomlFileBytes), weights, o.base);
   o.max_work = max_work;
   o.overrides = overrides;
   return o;

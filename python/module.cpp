@@ -63,7 +63,7 @@ sim::Scenario load_scenario(const std::filesystem::path& file, const std::option
   // The same LoadOptions `dvp run --weights FILE --max-work N --set ...` builds.
   sim::LoadOptions o;
   if (weights) {
-    o.base = sim::parse_parameters(read_whole_file(*weights, "weight file"), weights->string(), o.base);
+    o.base = sim::parse_parameters(read_whole_file(*weights, "weight file", kMaxTomlFileBytes), weights->string(), o.base);
   }
   o.max_work = max_work;
   if (set) {

@@ -168,7 +168,7 @@ std::vector<GoldenCase> Manifest::select(const std::vector<std::string>& selecto
 }
 
 Manifest load_manifest(const fs::path& file) {
-  return parse_manifest(read_whole_file(file, "golden manifest"), file);
+  return parse_manifest(read_whole_file(file, "golden manifest", kMaxTomlFileBytes), file);
 }
 
 Manifest parse_manifest(const std::string& text, const fs::path& file) {

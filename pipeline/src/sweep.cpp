@@ -136,7 +136,7 @@ struct StoredRun {
 // InputError naming the file for anything but a run file as dvp wrote it.
 StoredRun read_run_file(const fs::path& file) {
   nlohmann::json j;
-  const std::string text = read_whole_file(file, "sweep run file");
+  const std::string text = read_whole_file(file, "sweep run file", kMaxRunFileBytes);
   try {
     j = nlohmann::json::parse(text);
     const std::string digest = j.at("digest").get<std::string>();
@@ -202,7 +202,7 @@ void remove_stale_runs(const fs::path& dir, const std::vector<const PlannedRun*>
 // the spec's count and seed decides the generated scenarios).
 std::string inputs_digest(const SweepSpec& spec, const SweepOptions& options) {
   std::string text = spec.text + "\n--\n" + load_options_text(options.load);
-  for (const auto& f : spec.scenarios) text += "\n--\n" + f.string() + "\n" + read_whole_file(f, "scenario file");
+  for (const auto& f : spec.scenarios) text += "\n--\n" + f.string() + "\n" + read_whole_file(f, "scenario file", kMaxTomlFileBytes);
   return digest_hex(text);
 }
 
@@ -232,7 +232,7 @@ void check_resumable(const fs::path& dir, const std::string& inputs) {
   if (!fs::exists(fs::symlink_status(file, ec))) return;
   nlohmann::json manifest;
   try {
-    manifest = nlohmann::json::parse(read_whole_file(file, "sweep manifest"));
+    manifest = nlohmann::json::parse(read_whole_file(file, "sweep manifest", kMaxSideJsonBytes));
     (void)manifest.at("schema");
   } catch (const InputError&) {
     throw;
@@ -492,7 +492,7 @@ SweepSpec parse_sweep_spec(const std::string& text, const fs::path& file) {
   return spec;
 }
 
-SweepSpec load_sweep_spec(const fs::path& file) { return parse_sweep_spec(read_whole_file(file, "sweep spec"), file); }
+SweepSpec load_sweep_spec(const fs::path& file) { return parse_sweep_spec(read_whole_file(file, "sweep spec", kMaxTomlFileBytes), file); }
 
 std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
   std::size_t i = 0, n = 0;
@@ -652,7 +652,7 @@ SweepResult merge_sweeps(const std::vector<fs::path>& dirs, const SweepOptions& 
     const fs::path manifest_file = dir / "sweep.json";
     nlohmann::json manifest;
     try {
-      manifest = nlohmann::json::parse(read_whole_file(manifest_file, "sweep manifest"));
+      manifest = nlohmann::json::parse(read_whole_file(manifest_file, "sweep manifest", kMaxSideJsonBytes));
       if (manifest.at("schema") != kManifestSchema || !manifest.at("runs").is_array() ||
           !manifest.at("sources").is_object() || !manifest.at("name").is_string() ||
           !manifest.at("variants").is_array() || !manifest.at("inputs").is_string()) {
@@ -725,7 +725,7 @@ SweepResult merge_sweeps(const std::vector<fs::path>& dirs, const SweepOptions& 
     for (const auto& dir : dirs) {
       if (fs::equivalent(dir / rel, to, ec) || !fs::is_regular_file(dir / rel, ec)) continue;
       make_dir(to.parent_path());
-      write_file_atomically(to, read_whole_file(dir / rel, "generated scenario"));
+      write_file_atomically(to, read_whole_file(dir / rel, "generated scenario", kMaxTomlFileBytes));
       break;
     }
     if (!fs::is_regular_file(to, ec)) throw InputError((dirs.front() / rel).string(), "generated scenario missing");

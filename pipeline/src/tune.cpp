@@ -92,7 +92,7 @@ TuneOutcome Tuner::run() {
   // command-line loading and dvp version (generated scenarios follow from the spec).
   std::string inputs = spec_.text + "\n--\n" + load_options_text(options_.load);
   for (const auto* set : {&spec_.training, &spec_.validation}) {
-    for (const auto& f : set->files) inputs += "\n--\n" + f.string() + "\n" + read_whole_file(f, "scenario file");
+    for (const auto& f : set->files) inputs += "\n--\n" + f.string() + "\n" + read_whole_file(f, "scenario file", kMaxTomlFileBytes);
   }
   spec_hash_ = digest_hex(inputs);
   const fs::path cache_file = options_.out_dir / "cache.json";
@@ -101,7 +101,7 @@ TuneOutcome Tuner::run() {
     // Anything there but a regular file (a folder, a FIFO) is refused by read_whole_file.
     if (fs::exists(fs::symlink_status(cache_file, ec))) {
       try {
-        const auto j = nlohmann::json::parse(read_whole_file(cache_file, "tune cache"));
+        const auto j = nlohmann::json::parse(read_whole_file(cache_file, "tune cache", kMaxSideJsonBytes));
         if (j.at("schema") != kCacheSchema) {
           throw InputError(cache_file.string(), fmt::format("schema {}, not {}: written by another dvp version; use a "
                                                             "fresh folder or drop --resume",

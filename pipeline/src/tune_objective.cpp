@@ -151,7 +151,7 @@ Objective::Objective(const TuneSpec& spec, ObjectiveOptions options) : spec_(spe
 std::vector<Case> Objective::load_set(const ScenarioSet& set, const std::string& label) {
   std::vector<Case> out;
   for (const auto& f : set.files) {
-    out.push_back({f.stem().string(), f.string(), read_whole_file(f, "scenario")});
+    out.push_back({f.stem().string(), f.string(), read_whole_file(f, "scenario", kMaxTomlFileBytes)});
   }
   if (set.generate_count) {
     if (options_.progress) options_.progress({"generate", 0, *set.generate_count, label});

@@ -233,6 +233,6 @@ TuneSpec parse_tune_spec(const std::string& text, const fs::path& file) {
   return s;
 }
 
-TuneSpec load_tune_spec(const fs::path& file) { return parse_tune_spec(read_whole_file(file, "tuning spec"), file); }
+TuneSpec load_tune_spec(const fs::path& file) { return parse_tune_spec(read_whole_file(file, "tuning spec", kMaxTomlFileBytes), file); }
 
 }  // namespace dvp::pipeline

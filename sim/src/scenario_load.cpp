@@ -398,7 +398,7 @@ Scenario parse_scenario(const toml::table& root, const std::string& file, const 
 int Scenario::steps() const { return static_cast<int>(std::lround(duration_s / dt_s)); }
 
 Scenario load_scenario(const std::filesystem::path& file, const LoadOptions& options) {
-  return parse_scenario_text(read_whole_file(file, "scenario file"), file.string(), options);
+  return parse_scenario_text(read_whole_file(file, "scenario file", kMaxTomlFileBytes), file.string(), options);
 }
 
 Scenario parse_scenario_text(const std::string& toml_text, const std::string& where, const LoadOptions& options) {

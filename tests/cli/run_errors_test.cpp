@@ -66,11 +66,23 @@ TEST(CliRun, NonRegularAndOversizedInputsAreRefusedAtOnce) {
     EXPECT_EQ(lines(r.err), 1) << r.err;
     EXPECT_NE(r.err.find(in + ": is not a regular file, expected a "), std::string::npos) << r.err;
   }
-  { std::ofstream(d / "huge.toml"); }
-  fs::resize_file(d / "huge.toml", (std::uintmax_t{1} << 30) + 1);  // sparse: no disk used
-  const auto r = dvp("run " + (d / "huge.toml").string() + " -o " + (d / "run.json").string());
+  { std::ofstream(d / "huge.json"); }
+  fs::resize_file(d / "huge.json", (std::uintmax_t{1} << 30) + 1);  // sparse: no disk used
+  const auto r = dvp("render " + (d / "huge.json").string() + " --step 0 -o " + (d / "a.png").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("is larger than 1073741824 bytes"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "a.png"));
+  { std::ofstream(d / "huge.toml"); }
+  // A TOML input is parsed into a tree of about 40 bytes per byte: it may be 16 MiB.
+  fs::resize_file(d / "huge.toml", (std::uintmax_t{16} << 20) + 1);
+  for (const std::string& args : {"run " + (d / "huge.toml").string(),
+                                  "run " DVP_SOURCE_DIR "/scenarios/fig1_two_mevs.toml --weights " +
+                                      (d / "huge.toml").string()}) {
+    const auto t = dvp(args + " -o " + (d / "run.json").string());
+    EXPECT_EQ(t.code, 2) << args;
+    EXPECT_EQ(lines(t.err), 1) << t.err;
+    EXPECT_NE(t.err.find(" is larger than 16777216 bytes"), std::string::npos) << t.err;
+  }
   EXPECT_FALSE(fs::exists(d / "run.json"));
 }
 

@@ -23,7 +23,7 @@ inline toml::table parse_toml(const std::string& text, const std::string& where)
 }
 
 inline toml::table parse_toml_file(const std::filesystem::path& file, std::string_view what) {
-  return parse_toml(read_whole_file(file, what), file.string());
+  return parse_toml(read_whole_file(file, what, kMaxTomlFileBytes), file.string());
 }
 
 }  // namespace dvp

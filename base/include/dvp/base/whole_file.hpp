@@ -16,9 +16,18 @@ namespace dvp {
 // No scenario, weight file, manifest, run record or image dvpsim handles comes near this;
 // it bounds what a device node or a runaway file can make a loader allocate.
 inline constexpr std::size_t kMaxInputFileBytes = std::size_t{1} << 30;  // 1 GiB
+// Files parsed into a tree whole (toml++ and nlohmann build about 40 and 27 bytes per
+// byte of small values) get tighter bounds, far above what dvp writes or a person types:
+// TOML (scenarios, weight files, sweep and tuning specs, the golden manifest) 16 MiB;
+// the JSON beside a sweep or tune (sweep.json, cache.json) 64 MiB, a sweep's run file
+// 1 MiB.
+inline constexpr std::size_t kMaxTomlFileBytes = std::size_t{16} << 20;
+inline constexpr std::size_t kMaxSideJsonBytes = std::size_t{64} << 20;
+inline constexpr std::size_t kMaxRunFileBytes = std::size_t{1} << 20;
 
 // `what` names the kind of file for the message ("scenario file", "run record").
-inline std::string read_whole_file(const std::filesystem::path& file, std::string_view what) {
+inline std::string read_whole_file(const std::filesystem::path& file, std::string_view what,
+                                   std::size_t max_bytes = kMaxInputFileBytes) {
   std::error_code ec;
   const auto status = std::filesystem::status(file, ec);
   if (std::filesystem::is_directory(status)) {
@@ -34,9 +43,7 @@ inline std::string read_whole_file(const std::filesystem::path& file, std::strin
   if (std::filesystem::is_regular_file(status)) {
     size = std::filesystem::file_size(file, ec);
     if (ec) size = 0;
-    if (size > kMaxInputFileBytes) {
-      throw InputError(file.string(), fmt::format("{} is larger than {} bytes", what, kMaxInputFileBytes));
-    }
+    if (size > max_bytes) throw InputError(file.string(), fmt::format("{} is larger than {} bytes", what, max_bytes));
   }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string(), fmt::format("cannot open {} (missing or unreadable)", what));
@@ -46,8 +53,8 @@ inline std::string read_whole_file(const std::filesystem::path& file, std::strin
   char chunk[1 << 16];
   while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
     bytes.append(chunk, static_cast<std::size_t>(in.gcount()));
-    if (bytes.size() > kMaxInputFileBytes) {
-      throw InputError(file.string(), fmt::format("{} is larger than {} bytes", what, kMaxInputFileBytes));
+    if (bytes.size() > max_bytes) {
+      throw InputError(file.string(), fmt::format("{} is larger than {} bytes", what, max_bytes));
     }
   }
   if (in.bad()) throw InputError(file.string(), fmt::format("read error in {}", what));
