@@ -134,7 +134,7 @@ TEST_F(GenerateScenarios, BadInputIsOneInputError) {
   never.max_candidates_per_file = 2;
   EXPECT_EQ(message(never),
             "--count: only 0 of 2 candidates scored 1e+18 or more (seed 1); ask for fewer files or use --keep-trivial");
-  EXPECT_TRUE(fs::is_empty(dir_ / "never"));
+  EXPECT_FALSE(fs::exists(dir_ / "never"));  // staged: a failed generation leaves no folder
 }
 
 }  // namespace
