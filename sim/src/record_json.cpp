@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cstdint>
 #include <exception>
+#include <fstream>
+#include <ostream>
+#include <sstream>
 #include <optional>
 #include <type_traits>
 #include <variant>
@@ -387,23 +390,45 @@ struct Reader {
 
 }  // namespace
 
-std::string to_json_text(const RunRecord& r) {
-  const auto& sc = r.scenario;
-  Json steps = Json::array();
-  for (const auto& st : r.steps) {
-    Json vehicles = Json::array();
-    for (const auto& v : st.vehicles) {
-      Json j = state_fields(spec_fields(v.spec), v.state);
-      j["collided"] = v.collided;
-      if (v.planned) j["planned"] = to_json(*v.planned);
-      if (v.desired) j["desired"] = to_json(*v.desired);
-      if (v.spec.kind == VehicleKind::kMev) j["importance"] = v.importance;
-      if (v.forecast) j["forecast"] = to_json(*v.forecast);
-      if (!v.lost_by.empty()) j["lost_by"] = v.lost_by;
-      vehicles.push_back(std::move(j));
-    }
-    steps.push_back(Json{{"step", st.step}, {"t_s", st.t_s}, {"vehicles", vehicles}});
+namespace {
+
+Json step_json(const StepRecord& st) {
+  Json vehicles = Json::array();
+  for (const auto& v : st.vehicles) {
+    Json j = state_fields(spec_fields(v.spec), v.state);
+    j["collided"] = v.collided;
+    if (v.planned) j["planned"] = to_json(*v.planned);
+    if (v.desired) j["desired"] = to_json(*v.desired);
+    if (v.spec.kind == VehicleKind::kMev) j["importance"] = v.importance;
+    if (v.forecast) j["forecast"] = to_json(*v.forecast);
+    if (!v.lost_by.empty()) j["lost_by"] = v.lost_by;
+    vehicles.push_back(std::move(j));
   }
+  return Json{{"step", st.step}, {"t_s", st.t_s}, {"vehicles", vehicles}};
+}
+
+// `text` (a value printed with indent 1) moved `depth` levels in: every line but the
+// first gets `depth` more spaces, as the value would have inside the whole document.
+void put_indented(std::ostream& out, const std::string& text, int depth) {
+  const std::string pad(static_cast<std::size_t>(depth), ' ');
+  std::size_t start = 0;
+  for (std::size_t nl = text.find('\n'); nl != std::string::npos; nl = text.find('\n', start)) {
+    out.write(text.data() + start, static_cast<std::streamsize>(nl + 1 - start));
+    out << pad;
+    start = nl + 1;
+  }
+  out.write(text.data() + start, static_cast<std::streamsize>(text.size() - start));
+}
+
+}  // namespace
+
+// The same bytes as the whole document printed with indent 1, one step's tree at a time:
+// the tree of a record is several times its text, and never whole in memory. The steps
+// are spliced in where an empty array stands in the rest of the document; that marker
+// (a line of one space and "steps": []) is unique, since no string value holds a raw
+// line feed.
+void write_json(const RunRecord& r, std::ostream& out) {
+  const auto& sc = r.scenario;
   Json collisions = Json::array();
   for (const auto& c : r.collisions)
     collisions.push_back(Json{{"step", c.step}, {"a", c.a}, {"b", c.b}, {"cost", c.cost}});
@@ -419,17 +444,70 @@ std::string to_json_text(const RunRecord& r) {
                  {"lane_width_m", sc.road.lane_width_m},
                  {"y_min_m", sc.road.y_min_m()},
                  {"y_max_m", sc.road.y_max_m()}}},
-               {"steps", steps},
+               {"steps", Json::array()},
                {"collisions", collisions},
                {"outcome",
                 {{"collision_cost", r.outcome.collision_cost},
                  {"halting_cost", r.outcome.halting_cost},
                  {"score", r.outcome.score}}}};
-  return j.dump(1) + "\n";
+  const std::string rest = j.dump(1);
+  const std::string marker = "\n \"steps\": []";
+  const std::size_t at = rest.find(marker);
+  out.write(rest.data(), static_cast<std::streamsize>(at));
+  out << "\n \"steps\": [";
+  for (std::size_t k = 0; k < r.steps.size(); ++k) {
+    out << (k == 0 ? "\n  " : ",\n  ");
+    put_indented(out, step_json(r.steps[k]).dump(1), 2);
+  }
+  out << (r.steps.empty() ? "]" : "\n ]");
+  const std::size_t after = at + marker.size();
+  out.write(rest.data() + after, static_cast<std::streamsize>(rest.size() - after));
+  out << "\n";
+}
+
+std::uint64_t record_bytes_bound(const Scenario& sc) {
+  // Widths in write_json's layout (indent 1), numbers at their longest (24 characters,
+  // "-1.2345678901234567e-308"), strings at twice their bytes (a quote or a backslash is
+  // escaped): a vehicle's own fields at depth 5, a point of a trajectory at depth 7.
+  constexpr std::uint64_t kStep = 96, kVehicle = 512, kTrajectory = 96, kPoint = 86, kList = 32, kCollision = 96;
+  const std::uint64_t points = static_cast<std::uint64_t>(sc.prediction.points);
+  std::uint64_t mev_ids = 0, ids = 0;
+  for (const auto& v : sc.vehicles) {
+    ids += v.spec.id.size();
+    if (v.spec.kind == VehicleKind::kMev) mev_ids += 10 + 2 * v.spec.id.size();
+  }
+  std::uint64_t step = kStep;
+  for (const auto& v : sc.vehicles) {
+    step += kVehicle + 2 * v.spec.id.size();
+    if (v.spec.kind == VehicleKind::kMev) {
+      step += 2 * (kTrajectory + points * kPoint);
+      if (sc.v2v.loss > 0.0) step += kList + mev_ids;  // lost_by: the receivers
+    } else {
+      step += kList + points * kPoint;  // the forecast
+    }
+  }
+  const std::uint64_t n = sc.vehicles.size();
+  const std::uint64_t collisions = n * (n - 1) / 2 * kCollision + 2 * (n > 0 ? n - 1 : 0) * ids;
+  RunRecord head;
+  head.scenario = sc;
+  const std::uint64_t rest = to_json_text(head).size();
+  return rest + (static_cast<std::uint64_t>(sc.steps()) + 1) * step + collisions;
+}
+
+std::string to_json_text(const RunRecord& record) {
+  std::ostringstream out;
+  write_json(record, out);
+  return std::move(out).str();
 }
 
 void write_run(const RunRecord& record, const std::filesystem::path& file) {
-  write_file_atomically(file, to_json_text(record));
+  write_atomically(file, [&](const std::filesystem::path& to) {
+    std::ofstream out(to, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(file.string(), "cannot write: cannot open file");
+    write_json(record, out);
+    out.close();
+    if (!out) throw InputError(file.string(), "cannot write: write failed (disk full?)");
+  });
 }
 
 namespace {

@@ -6,7 +6,9 @@
 #include <map>
 #include <set>
 
+#include "dvp/base/whole_file.hpp"
 #include "dvp/sim/geometry.hpp"
+#include "dvp/sim/record.hpp"
 #include "dvp/sim/scenario.hpp"
 #include "overrides.hpp"
 #include "toml_util.hpp"
@@ -310,6 +312,22 @@ void check_work(const Scenario& sc, const std::string& file, double max_work) {
                                        "prediction points), above the limit of {:.3g}; raise it with --max-work",
                                        work, sc.steps(), mevs, sc.vehicles.size(), sc.prediction.points, max_work));
   }
+  // The run's work is counted after each step (simulate), so one step's planning may not
+  // take more than the budget, or the default budget when that is larger (a run stops
+  // within one step of passing its budget): each MEV optimises two trajectories, each by
+  // Twiddle runs of up to max_evaluations (two, and one more for each extension that is
+  // on), plus a few single evaluations (the extensions' starts, the safe default's).
+  const int runs = 2 + (sc.planner.brake_start_decel > 0.0 ? 1 : 0) + (sc.planner.manoeuvre_starts ? 1 : 0);
+  const double evaluations = 2.0 * (runs * static_cast<double>(sc.planner.max_evaluations) + 16.0);
+  const double step = static_cast<double>(mevs) * evaluations * static_cast<double>(sc.vehicles.size() + 1) *
+                      sc.prediction.points / limits::kEvaluationsPerWorkUnit;
+  if (step > std::max(max_work, limits::kDefaultMaxWork)) {
+    throw InputError(file, fmt::format("one planning update could take {:.3g} units of work ({} MEVs x {:.3g} cost "
+                                       "evaluations x ({} vehicles + 1) x {} prediction points / {:g}), above the limit "
+                                       "of {:.3g}; lower [planner] max_evaluations or raise --max-work",
+                                       step, mevs, evaluations, sc.vehicles.size(), sc.prediction.points,
+                                       limits::kEvaluationsPerWorkUnit, std::max(max_work, limits::kDefaultMaxWork)));
+  }
 }
 
 Scenario parse_scenario(const toml::table& root, const std::string& file, const Parameters& base,
@@ -390,6 +408,7 @@ Scenario parse_scenario(const toml::table& root, const std::string& file, const 
   if (sc.steps() < 1)
     throw InputError(file, fmt::format("duration_s {} is shorter than one step of {} s", sc.duration_s, sc.dt_s));
   check_work(sc, file, max_work);
+  sc.max_work.units = max_work;
   return sc;
 }
 
@@ -406,6 +425,13 @@ Scenario parse_scenario_text(const std::string& toml_text, const std::string& wh
   apply_overrides(root, options.overrides);
   Scenario sc = parse_scenario(root, where, options.base, options.max_work);
   sc.overrides = options.overrides;
+  // Whatever the work budget: a record larger than dvp reads is never written.
+  if (const std::uint64_t bytes = record_bytes_bound(sc); bytes > kMaxInputFileBytes) {
+    throw InputError(where, fmt::format("its run record could take {:.3g} bytes ({} steps x {} vehicles, {} prediction "
+                                        "points), more than the {} dvp reads back; shorten duration_s, or raise dt_s",
+                                        static_cast<double>(bytes), sc.steps() + 1, sc.vehicles.size(),
+                                        sc.prediction.points, kMaxInputFileBytes));
+  }
   return sc;
 }
 

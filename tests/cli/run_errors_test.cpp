@@ -143,6 +143,21 @@ TEST(CliRun, ARecordOfManyEmptyStepsIsRefusedInBoundedMemory) {
   fs::remove_all(d);
 }
 
+// The work limit counts what the planner does: Fig. 4 with a planner set to search far
+// longer (43 s against 0.2 s before, for the same load-time estimate) stops once its cost
+// evaluations pass --max-work, one line, exit 2, no record.
+TEST(CliRun, APlannerPastTheWorkLimitStopsTheRun) {
+  const auto d = scratch_dir();
+  const auto r = dvp("run " DVP_SOURCE_DIR "/scenarios/fig4_five_mevs.toml --set planner.max_evaluations=100000 "
+                     "--set planner.tolerance=1e-6 --set planner.shrink=0.99 --set planner.grow=10 --max-work 2e5 -o " +
+                     (d / "run.json").string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("dvp: fig4_five_mevs: the planner passed the work limit of 2e+05 units at step ", 0), 0u)
+      << r.err;
+  EXPECT_FALSE(fs::exists(d / "run.json"));
+}
+
 TEST(CliRun, MalformedScenarioLeavesNothingBehind) {
   const auto d = scratch_dir();
   std::ofstream(d / "bad.toml") << "name = \"bad\"\nduration_s = nan\n[road]\nlanes = 3\n";

@@ -116,6 +116,51 @@ TEST(Limits, WorkBudgetRefusesRunsThatWouldNotEnd) {
             std::string::npos);
 }
 
+// The record's size has a bound of its own, above any --max-work: 600 s at 1 ms would
+// write a record larger than dvp reads.
+TEST(Limits, ARecordLargerThanDvpReadsIsRefusedWhateverTheBudget) {
+  const auto e = error_of(with("duration_s = 1.0", "duration_s = 600\ndt_s = 0.001"), 1e15);
+  EXPECT_EQ(e.rfind("case.toml: its run record could take ", 0), 0u) << e;
+  EXPECT_NE(e.find(" bytes (600001 steps x 2 vehicles, 23 prediction points), more than the 1073741824 dvp reads "
+                   "back; shorten duration_s, or raise dt_s"),
+            std::string::npos)
+      << e;
+  EXPECT_EQ(error_of(with("duration_s = 1.0", "duration_s = 60\ndt_s = 0.001"), 1e15), "");
+}
+
+// What the planner really does counts: a planner set to search far longer than the
+// default is stopped once its evaluations pass the budget, not at the end of the run, and
+// a setting under which one planning update alone could pass it is refused at load.
+TEST(Limits, ThePlannerIsStoppedAtTheWorkBudget) {
+  const std::string heavy = kGood + std::string("[planner]\nmax_evaluations = 100000\ntolerance = 1e-6\n"
+                                                "shrink = 0.99\ngrow = 10\n");
+  LoadOptions options;
+  options.max_work = 2000;  // above the load-time estimate of 1150
+  const Scenario sc = parse_scenario_text(heavy, "case.toml", options);
+  try {
+    (void)simulate(sc, {1});
+    ADD_FAILURE() << "the run was not stopped";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("ok: the planner passed the work limit of 2e+03 units at step 0 of 25 (", 0), 0u) << what;
+    EXPECT_NE(what.find(" cost evaluations x (2 vehicles + 1) x 23 prediction points / 500); raise it with --max-work"),
+              std::string::npos)
+        << what;
+  }
+  // Within its budget the same run is the same as ever: the count does not change it.
+  const Scenario plain = parse_scenario_text(kGood, "case.toml", {});
+  EXPECT_EQ(simulate(plain, {1}), simulate(parse_scenario_text(kGood, "case.toml", options), {1}));
+  std::string many = "name = \"many\"\nduration_s = 0.2\n[road]\nlanes = 3\n[prediction]\npoints = 200\n"
+                     "[planner]\nmax_evaluations = 1000000\n";
+  for (int i = 0; i < 10; ++i) {
+    many += "[[vehicles]]\nid = \"M" + std::to_string(i) + "\"\nkind = \"mev\"\nlane = 0\nx = " + std::to_string(i * 10) +
+            "\nspeed = 10\n";
+  }
+  EXPECT_EQ(error_of(many), "case.toml: one planning update could take 1.76e+08 units of work (10 MEVs x 4e+06 cost "
+                            "evaluations x (10 vehicles + 1) x 200 prediction points / 500), above the limit of 1e+08; "
+                            "lower [planner] max_evaluations or raise --max-work");
+}
+
 TEST(Limits, VehicleCountIsCapped) {
   std::string text = "name = \"many\"\nduration_s = 0.04\n[road]\nlanes = 3\n";
   for (int i = 0; i < 1025; ++i) {

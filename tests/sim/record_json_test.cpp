@@ -226,6 +226,30 @@ TEST(RecordJson, WhatARecordMayHoldIsBounded) {
   EXPECT_EQ(parse_run(nlohmann::json::parse(text).dump(), "run.json"), small_run());
 }
 
+// record_bytes_bound is what lets the loader promise that every record dvp writes it
+// reads back: it must hold for every scenario, at the widest a record gets (ids that
+// need escaping, every broadcast lost, collisions).
+TEST(RecordJson, TheBytesBoundHoldsForEveryShippedScenarioAndAWideOne) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(DVP_SOURCE_DIR) / "scenarios")) {
+    if (e.path().extension() == ".toml" && e.path().filename() != "weights.toml") files.push_back(e.path());
+  }
+  ASSERT_GE(files.size(), 7u);
+  for (const auto& f : files) {
+    const Scenario sc = load_scenario(f);
+    const std::size_t bytes = to_json_text(simulate(sc, {1})).size();
+    EXPECT_GE(record_bytes_bound(sc), bytes) << f;
+    EXPECT_LE(record_bytes_bound(sc), 4 * bytes) << f;  // and not far above it
+  }
+  LoadOptions wide;
+  wide.overrides = {"v2v.loss=1", "v2v.timeout_steps=100", "v2v.latency_steps=1"};
+  Scenario sc = load_scenario(std::filesystem::path(DVP_SOURCE_DIR) / "scenarios" / "fig5_race_symmetric.toml", wide);
+  for (auto& v : sc.vehicles) v.spec.id = "\"quoted\\" + v.spec.id + "\"";
+  const RunRecord r = simulate(sc, {1});
+  ASSERT_FALSE(r.collisions.empty());
+  EXPECT_GE(record_bytes_bound(sc), to_json_text(r).size());
+}
+
 TEST(RecordJson, ControlCharactersInNamesAreRefused) {
   const auto e = error_of(edited([](auto& j) { j["scenario"]["vehicles"][0]["id"] = "M\x1b[31m1"; }));
   EXPECT_EQ(e, "run.json: /scenario/vehicles/0/id: must not contain control characters");

@@ -49,11 +49,18 @@ Range weight_range(std::string_view key);
 // The optimiser's settings ([planner], planner_settings.hpp).
 Range planner_range(std::string_view key);
 
-// The work budget: planning updates x vehicles each MEV considers x prediction points,
-// summed over the run (steps x MEVs x vehicles x points). It bounds both time and the
-// record's size; Fig. 4 needs about 1e5. A step costs about 3 us per unit on one core
-// today, so the default stops a run that would take more than a few minutes. Raised with
-// `--max-work`.
+// The work budget. A unit is what one MEV's planning update costs per vehicle and per
+// prediction point at kEvaluationsPerWorkUnit cost evaluations (each evaluation sums the
+// cost terms over the points, for every vehicle and for the MEV's own trajectory, which
+// costs about one vehicle more). It is checked twice: at load, as steps x MEVs x
+// vehicles x points (Fig. 4 needs 1e5; the shipped scenarios' planners use 80 to 90 % of
+// that), and as the run goes, as the cost evaluations the planner really made x
+// (vehicles + 1) x points / kEvaluationsPerWorkUnit, so no planner setting
+// (max_evaluations, tolerance, decimation, points) runs past it: a run that passes it
+// stops with exit 2. A unit costs 2.5 to 4 us on one core today, so the default stops a
+// run at 4 to 7 minutes. Raised with `--max-work`. The record's size has a bound of its
+// own (record_bytes_bound, record.hpp).
+inline constexpr double kEvaluationsPerWorkUnit = 500.0;
 inline constexpr double kDefaultMaxWork = 1e8;
 inline constexpr Range kMaxWork{1.0, 1e15};  // what `--max-work` (and max_work in Python) may be
 

@@ -1,7 +1,9 @@
 #pragma once
 // The run record (run.json, schema "dvpsim.run/1" in DESIGN.md): the contract between
 // sim and everything downstream. Fields are only ever added.
+#include <cstdint>
 #include <filesystem>
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
@@ -77,6 +79,13 @@ struct RunRecord {
 // Serialises with a fixed key order and shortest round-trip number formatting, so the
 // same record always gives the same bytes.
 std::string to_json_text(const RunRecord& record);
+// The same text into `out`, a step at a time (no tree of the whole record is built).
+void write_json(const RunRecord& record, std::ostream& out);
+// The most bytes the record of a run of `sc` can take (every number at its longest,
+// every optional trajectory there, every pair of vehicles collided). The loader refuses a
+// scenario whose bound is above the input limit (kMaxInputFileBytes, 1 GiB), whatever
+// --max-work says, so every record dvp writes it can read back.
+std::uint64_t record_bytes_bound(const Scenario& sc);
 // Writes atomically (temporary name, then rename).
 void write_run(const RunRecord& record, const std::filesystem::path& file);
 // Reads and validates; throws InputError naming the file and the offending field for a

@@ -91,6 +91,14 @@ struct VehicleSetup {
 Weights default_weights();
 PlannerSettings default_planner();
 
+// The work budget a scenario was loaded with (`--max-work`, limits.hpp): simulate() stops
+// a run whose planner passes it. Not part of what the scenario is: any two compare equal,
+// and run records do not hold it (one read back has the default).
+struct WorkBudget {
+  double units = limits::kDefaultMaxWork;
+  friend bool operator==(const WorkBudget&, const WorkBudget&) { return true; }
+};
+
 struct Scenario {
   std::string name;
   std::string title;
@@ -109,6 +117,7 @@ struct Scenario {
   // The acceptance criteria its [[expect]] tables declare, in file order (criteria.hpp
   // measures them on a run).
   std::vector<Criterion> expect;
+  WorkBudget max_work;
   int steps() const;  // number of planning updates: round(duration_s / dt_s)
   friend bool operator==(const Scenario&, const Scenario&) = default;
 };
