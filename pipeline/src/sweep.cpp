@@ -388,9 +388,12 @@ void write_outputs(const fs::path& dir, const std::string& name, const std::vect
 }
 
 void make_dir(const fs::path& dir) {
-  std::error_code ec;
+  std::error_code ec, status_ec;
   fs::create_directories(dir, ec);
-  if (!fs::is_directory(dir, ec)) throw InputError(dir.string(), "cannot create the output folder");
+  if (!fs::is_directory(dir, status_ec)) {
+    throw InputError(dir.string(), fmt::format("cannot create the output folder: {}",
+                                               ec ? ec.message() : "exists and is not a folder"));
+  }
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
 #include <exception>
 #include <fstream>
@@ -502,8 +503,9 @@ std::string to_json_text(const RunRecord& record) {
 
 void write_run(const RunRecord& record, const std::filesystem::path& file) {
   write_atomically(file, [&](const std::filesystem::path& to) {
+    errno = 0;
     std::ofstream out(to, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(file.string(), "cannot write: cannot open file");
+    if (!out) throw_cannot_open(file);
     write_json(record, out);
     out.close();
     if (!out) throw InputError(file.string(), "cannot write: write failed (disk full?)");

@@ -147,3 +147,28 @@ TEST_F(CliReports, AFullDiskPartWayLeavesNoPartialSet) {
   EXPECT_NE(err.find(".png: cannot write: write failed (disk full?)\n"), std::string::npos) << err;
   EXPECT_EQ(err.find(".tmp-"), std::string::npos) << err;
 }
+
+// A read-only folder is reported as the system names it ("Read-only file system"), not as
+// a missing file, by every kind of output.
+TEST_F(CliReports, AReadOnlyFolderIsNamedSo) {
+  if (dvp::test::run_command("unshare -rm true").code != 0) GTEST_SKIP() << "no user namespaces here";
+  const fs::path mnt = dir_ / "read-only";
+  fs::create_directories(mnt);
+  std::ofstream(dir_ / "ro-spec.toml") << "scenarios = [\"" << DVP_SOURCE_DIR
+                                       << "/scenarios/fig1_two_mevs.toml\"]\n[variants.a]\nduration_s = 0.2\n";
+  const std::string dvp = DVP_BINARY, m = mnt.string(), run = (dir_ / "run.json").string();
+  const std::string script = fmt::format(
+      "mount -t tmpfs -o ro,size=64k tmpfs '{m}' || exit 99;"
+      "'{dvp}' run '{src}/tests/reports/data/browser_xss.toml' -o '{m}/x.json' >/dev/null;"
+      "'{dvp}' render '{run}' --step 0 -o '{m}/a.png'; '{dvp}' export '{run}' -o '{m}/e.csv';"
+      "'{dvp}' frames '{run}' -o '{m}/f'; '{dvp}' sweep '{spec}' -o '{m}/s' --worst 0; true",
+      fmt::arg("m", m), fmt::arg("dvp", dvp), fmt::arg("run", run), fmt::arg("src", DVP_SOURCE_DIR),
+      fmt::arg("spec", (dir_ / "ro-spec.toml").string()));
+  const Result r = dvp::test::run_command(fmt::format("unshare -rm sh -c \"{}\"", script));
+  EXPECT_EQ(r.err, fmt::format("dvp: {0}/x.json: cannot write: Read-only file system\n"
+                               "dvp: {0}/a.png: cannot write: Read-only file system\n"
+                               "dvp: {0}/e.csv: cannot write: Read-only file system\n"
+                               "dvp: {0}/f: cannot create the folder: Read-only file system\n"
+                               "dvp: {0}/s: cannot create the output folder: Read-only file system\n",
+                               m));
+}

@@ -275,12 +275,21 @@ inline void write_atomically(const std::filesystem::path& target,
   }
 }
 
+// For a file that did not open for writing: InputError naming `target` with the system's
+// reason ("Read-only file system", "Permission denied"), read from errno at once.
+[[noreturn]] inline void throw_cannot_open(const std::filesystem::path& target) {
+  const int error = errno;
+  throw InputError(target.string(),
+                   fmt::format("cannot write: {}", error != 0 ? std::strerror(error) : "cannot open file"));
+}
+
 // Writes `bytes` into `file` (a temporary for `target`, or a device); InputError naming
 // `target` if that fails.
 inline void write_bytes(const std::filesystem::path& file, std::string_view bytes,
                         const std::filesystem::path& target) {
+  errno = 0;
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError(target.string(), "cannot write: cannot open file");
+  if (!out) throw_cannot_open(target);
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   out.close();
   if (!out) throw InputError(target.string(), "cannot write: write failed (disk full?)");
@@ -296,8 +305,10 @@ inline void write_file_atomically(const std::filesystem::path& target, std::stri
 inline void copy_bytes_into(const std::filesystem::path& from, const std::filesystem::path& to,
                             const std::filesystem::path& target) {
   std::ifstream in(from, std::ios::binary);
+  if (!in) throw InputError(target.string(), "cannot write: cannot read what it is copied from");
+  errno = 0;
   std::ofstream out(to, std::ios::binary | std::ios::trunc);
-  if (!in || !out) throw InputError(target.string(), "cannot write: cannot open file");
+  if (!out) throw_cannot_open(target);
   char chunk[1 << 16];
   while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
     if (!out.write(chunk, in.gcount())) break;
