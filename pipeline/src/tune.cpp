@@ -58,6 +58,8 @@ class Tuner {
   sim::Parameters parameters_at(const tune::Point& u) const { return tune_objective::parameters_at(spec_, start_, u); }
   double mean_objective(const std::vector<RunScore>& runs) const { return tune_objective::mean_objective(spec_, runs); }
   void save_cache();
+  // Everything before the first run: the folder, the resume cache, the scenario sets.
+  void prepare(bool primary);
   // Of the spec hash and every entry, so a result edited by hand is refused on resume.
   std::string entries_digest() {
     return digest_hex(spec_hash_ + "\n" + nlohmann::json(objective_.cache()).dump());
@@ -84,9 +86,7 @@ void Tuner::save_cache() {
   write_file_atomically(options_.out_dir / "cache.json", j.dump(1) + "\n");
 }
 
-TuneOutcome Tuner::run() {
-  const auto t0 = std::chrono::steady_clock::now();
-  const bool primary = ranks().primary();
+void Tuner::prepare(bool primary) {
   if (primary) make_dir(options_.out_dir);
   // The cache is valid for the same spec text, scenario files, start weights,
   // command-line loading and dvp version (generated scenarios follow from the spec).
@@ -128,6 +128,25 @@ TuneOutcome Tuner::run() {
         throw InputError(cache_file.string(), fmt::format("not a dvp tune cache: {}", e.what()));
       }
     }
+  }
+  // Both sets loaded (and generated) and checked with their overrides.
+  (void)objective_.cases(false);
+  (void)objective_.cases(true);
+}
+
+TuneOutcome Tuner::run() {
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool primary = ranks().primary();
+  // Bad input found before tuning starts (a spec override a scenario refuses, a cache of
+  // other inputs) leaves no folder this run made.
+  std::error_code exists_ec;
+  const bool existed = fs::exists(options_.out_dir, exists_ec);
+  try {
+    prepare(primary);
+  } catch (const InputError&) {
+    std::error_code ec;
+    if (primary && !existed) fs::remove_all(options_.out_dir, ec);
+    throw;
   }
   const std::size_t n_train = objective_.cases(false).size();
   const std::size_t n_validation = objective_.cases(true).size();

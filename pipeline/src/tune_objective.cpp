@@ -168,11 +168,18 @@ std::vector<Case> Objective::load_set(const ScenarioSet& set, const std::string&
       if (options_.progress) options_.progress({"generate", ++done, *set.generate_count, label});
     });
   }
-  // Validate every scenario with the set's overrides before any tuning run.
+  // Validate every scenario with the set's overrides before any tuning run. One the
+  // command line's --set alone does not refuse is the spec's: named by the spec and its
+  // set, as a sweep names its variant.
   for (const auto& c : out) {
     sim::LoadOptions lo = options_.load;
-    for (const auto& o : set.overrides) lo.overrides.push_back(o);
     (void)sim::parse_scenario_text(c.text, c.where, lo);
+    for (const auto& o : set.overrides) lo.overrides.push_back(o);
+    try {
+      (void)sim::parse_scenario_text(c.text, c.where, lo);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{} [{}]", spec_.file.string(), label), e.what());
+    }
   }
   return out;
 }

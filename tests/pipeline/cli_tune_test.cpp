@@ -227,6 +227,17 @@ TEST_F(CliTune, BadInputIsOneLineAndExitCode2) {
   EXPECT_NE(b.err.find("--method"), std::string::npos) << b.err;
   const auto c = dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --budget 0", (dir_ / "t.toml").string(), (dir_ / "x").string()));
   EXPECT_EQ(c.code, 2);
+  // A spec override a scenario refuses names the spec and its set, and leaves no folder.
+  std::string lanes = read(dir_ / "t.toml");
+  const std::string duration = "overrides = [\"duration_s=1\"]";
+  lanes.replace(lanes.find(duration), duration.size(), "overrides = [\"road.lanes=99\"]");
+  std::ofstream(dir_ / "lanes.toml") << lanes;
+  const auto l = dvp::test::run_dvp(fmt::format("tune '{}' -o '{}'", (dir_ / "lanes.toml").string(),
+                                                (dir_ / "lanes-out").string()));
+  EXPECT_EQ(l.code, 2);
+  EXPECT_EQ(l.err, fmt::format("dvp: {} [training]: --set road.lanes=99: 'lanes' must be an integer in 1..16, got 99\n",
+                               (dir_ / "lanes.toml").string()));
+  EXPECT_FALSE(fs::exists(dir_ / "lanes-out"));
   // A cache of the earlier schema (keys of the tuned weights only) is refused, by name.
   fs::create_directories(dir_ / "old");
   std::ofstream(dir_ / "old" / "cache.json") << R"({"schema": "dvpsim.tune-cache/1", "spec_hash": "0", "entries": {}})";
