@@ -108,6 +108,7 @@ class LibavEncoder final : public VideoEncoder {
     last_libav_error.clear();
     fail(fmt::format("{} failed: {}", doing, why));
   }
+  void set_up(const std::string& file, int width, int height, const VideoOptions& options);
   void encode(const AVFrame* f);
   void release();
 
@@ -125,6 +126,17 @@ class LibavEncoder final : public VideoEncoder {
 LibavEncoder::LibavEncoder(const std::string& file, const std::string& target, int width, int height,
                            const VideoOptions& options)
     : target_(target), in_width_(width), in_height_(height) {
+  // A constructor that throws runs no destructor: what set_up() allocated before it failed
+  // (the muxer, the encoder and its library's state) is freed here.
+  try {
+    set_up(file, width, height, options);
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+void LibavEncoder::set_up(const std::string& file, int width, int height, const VideoOptions& options) {
   install_libav_logging();
   last_libav_error.clear();
   const AVCodec* codec = avcodec_find_encoder_by_name(encoder_name(options.codec));

@@ -381,6 +381,23 @@ TEST(VideoWriter, UnwritableTargetIsInputErrorAndNothingIsLeft) {
   fs::remove_all(dir);
 }
 
+// libx264 refuses a frame taller than 16384 pixels when it opens: one line, no file, and
+// (under `make test-sanitize`) nothing the muxer or the encoder allocated before it is
+// leaked.
+TEST(VideoWriter, AnEncoderThatFailsToOpenIsAnInputErrorAndFreesWhatItMade) {
+  const fs::path dir = fresh_dir("fails-to-open");
+  try {
+    VideoWriter writer(dir / "tall.mp4", 16, 20000);
+    ADD_FAILURE() << "libx264 opened a 16x20000 frame";
+  } catch (const dvp::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind((dir / "tall.mp4").string() + ": opening the libx264 encoder failed: ", 0), 0u) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
+  EXPECT_TRUE(fs::is_empty(dir));
+  fs::remove_all(dir);
+}
+
 TEST(VideoWriter, AbandonedWriterLeavesNothing) {
   const fs::path dir = fresh_dir("abandon");
   {
