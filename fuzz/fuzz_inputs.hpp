@@ -11,6 +11,7 @@
 
 #include "dvp/base/error.hpp"
 #include "dvp/golden/manifest.hpp"
+#include "dvp/pipeline/sweep.hpp"
 #include "dvp/render/png.hpp"
 #include "dvp/sim/record.hpp"
 #include "dvp/sim/scenario.hpp"
@@ -72,6 +73,14 @@ inline void states_csv(std::string_view bytes) {
   }
 }
 
+// A sweep's run file (DIR/runs/<k>.json, read back by --resume and merge).
+inline void sweep_run(std::string_view bytes) {
+  try {
+    (void)pipeline::parse_sweep_run_file(std::string(bytes), "fuzz.json");
+  } catch (const InputError&) {
+  }
+}
+
 struct Target {
   const char* name;  // fuzz/<name>.cpp, tests/fuzz_regressions/<name>/
   void (*run)(std::string_view bytes);
@@ -80,6 +89,7 @@ struct Target {
 inline constexpr Target kTargets[] = {
     {"scenario_toml", scenario_toml}, {"weights_toml", weights_toml},       {"run_json", run_json},
     {"png_decode", png_decode},       {"golden_manifest", golden_manifest}, {"states_csv", states_csv},
+    {"sweep_run", sweep_run},
 };
 
 }  // namespace dvp::fuzz

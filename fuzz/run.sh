@@ -3,7 +3,7 @@
 # for SECONDS. Usage: fuzz/run.sh FUZZ_BUILD_DIR DVP_BINARY SECONDS
 #
 # Seeds: scenarios/*.toml, scenarios/weights.toml, golden/manifest.toml, the CSVs of
-# tests/fuzz_regressions/states_csv/, a few golden
+# tests/fuzz_regressions/states_csv/, the run files of a small sweep, a few golden
 # baselines plus small PNGs of every colour type (png_seeds.py), and run records written
 # by `DVP_BINARY run`, all regenerated under FUZZ_BUILD_DIR/seeds/;
 # tests/fuzz_regressions/<target>/ is read as well. What a run adds stays in
@@ -22,7 +22,7 @@ out=$1 dvp=$2 seconds=$3
 
 seeds=$out/seeds
 rm -rf "$seeds"
-mkdir -p "$seeds"/{scenario_toml,weights_toml,run_json,png_decode,golden_manifest,states_csv} "$out/logs"
+mkdir -p "$seeds"/{scenario_toml,weights_toml,run_json,png_decode,golden_manifest,states_csv,sweep_run} "$out/logs"
 cp "$root"/scenarios/*.toml "$seeds/scenario_toml/"
 cp "$root/scenarios/weights.toml" "$seeds/weights_toml/"
 cp "$root/golden/manifest.toml" "$seeds/golden_manifest/"
@@ -41,11 +41,18 @@ done
   >"$seeds/scenario_toml/fig1_v2v_faults.toml"
 "$dvp" run "$seeds/scenario_toml/fig1_v2v_faults.toml" -o "$seeds/run_json/fig1_v2v_faults.json" >/dev/null
 
+# A sweep's run files, from a sweep of Fig. 1 cut as above in two variants.
+printf 'scenarios = ["%s"]\n[variants.a]\n[variants.b]\n"vehicles.*.mode" = "non_cooperative"\n' \
+  "$seeds/fig1_two_mevs.toml" >"$seeds/sweep.toml"
+"$dvp" sweep "$seeds/sweep.toml" -o "$seeds/sweep" --worst 0 >/dev/null 2>&1
+cp "$seeds"/sweep/runs/*.json "$seeds/sweep_run/"
+
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 status=0
 # target:max_len (text 64 kB, PNGs 256 kB)
-for spec in scenario_toml:65536 weights_toml:65536 run_json:65536 png_decode:262144 golden_manifest:65536 states_csv:65536; do
+for spec in scenario_toml:65536 weights_toml:65536 run_json:65536 png_decode:262144 golden_manifest:65536 states_csv:65536 \
+            sweep_run:65536; do
   t=${spec%%:*} max_len=${spec#*:}
   mkdir -p "$out/corpus/$t" "$out/artifacts/$t"
   dirs=("$out/corpus/$t" "$seeds/$t")

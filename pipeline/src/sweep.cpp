@@ -127,29 +127,10 @@ std::string run_file_text(const std::string& row_text, const std::string& inputs
   return j.dump() + "\n";
 }
 
-struct StoredRun {
-  SweepRow row;
-  std::vector<std::string> overrides;
-  std::string inputs;
-};
+using StoredRun = SweepRunFile;
 
-// InputError naming the file for anything but a run file as dvp wrote it.
 StoredRun read_run_file(const fs::path& file) {
-  nlohmann::json j;
-  const std::string text = read_whole_file(file, "sweep run file", kMaxRunFileBytes);
-  try {
-    j = nlohmann::json::parse(text);
-    const std::string digest = j.at("digest").get<std::string>();
-    j.erase("digest");
-    if (digest != digest_hex(j.dump())) {
-      throw InputError(file.string(), "does not match its digest (edited since dvp wrote it); delete it to run it again");
-    }
-    return {row_from_json(j), j.at("overrides").get<std::vector<std::string>>(), j.at("inputs").get<std::string>()};
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception&) {
-    throw InputError(file.string(), "not a sweep run file (written by dvp sweep); delete it to run it again");
-  }
+  return parse_sweep_run_file(read_whole_file(file, "sweep run file", kMaxRunFileBytes), file.string());
 }
 
 fs::path run_file(const fs::path& dir, std::size_t index) { return dir / "runs" / fmt::format("{}.json", index); }
@@ -397,6 +378,23 @@ void make_dir(const fs::path& dir) {
 }
 
 }  // namespace
+
+SweepRunFile parse_sweep_run_file(const std::string& text, const std::string& where) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+    const std::string digest = j.at("digest").get<std::string>();
+    j.erase("digest");
+    if (digest != digest_hex(j.dump())) {
+      throw InputError(where, "does not match its digest (edited since dvp wrote it); delete it to run it again");
+    }
+    return {row_from_json(j), j.at("overrides").get<std::vector<std::string>>(), j.at("inputs").get<std::string>()};
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception&) {
+    throw InputError(where, "not a sweep run file (written by dvp sweep); delete it to run it again");
+  }
+}
 
 SweepSpec parse_sweep_spec(const std::string& text, const fs::path& file) {
   toml::table root;

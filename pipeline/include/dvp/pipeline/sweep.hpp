@@ -79,6 +79,17 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const 
 SweepResult merge_sweeps(const std::vector<std::filesystem::path>& dirs, const SweepOptions& options,
                          const SweepProgressFn& progress = {});
 
+// A run file (DIR/runs/<k>.json): the run's row and overrides, and the digest of the
+// inputs of the sweep that ran it. The file carries a digest of all that too: InputError
+// naming `where` for text that is not a run file or does not match its digest (edited
+// since dvp wrote it).
+struct SweepRunFile {
+  reports::SweepRow row;
+  std::vector<std::string> overrides;
+  std::string inputs;
+};
+SweepRunFile parse_sweep_run_file(const std::string& text, const std::string& where);
+
 // "i/n" with 0 <= i < n; InputError naming --shard otherwise.
 std::pair<std::size_t, std::size_t> parse_shard(const std::string& text);
 
