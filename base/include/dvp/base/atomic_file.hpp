@@ -14,10 +14,14 @@
 //
 // Every temporary file lives in a registry while it exists, so SIGINT or SIGTERM (see
 // install_temporary_file_cleanup) removes it before the process dies.
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -43,6 +47,7 @@ struct TemporaryFileRegistry {
   static constexpr std::size_t kSlots = 128;
   static constexpr std::size_t kPathBytes = 4096;
   std::atomic<int> state[kSlots];
+  bool folder[kSlots];  // a staging folder (staged_folder.hpp): removed with what it holds
   char path[kSlots][kPathBytes];
 };
 static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs lock-free atomics");
@@ -51,7 +56,7 @@ inline TemporaryFileRegistry temporary_files;  // zero-initialised, one per prog
 
 // Returns the slot, or -1 if the path is too long or every slot is taken (the file is
 // then still removed on errors, just not on a signal).
-inline int register_temporary_file(const std::filesystem::path& file) {
+inline int register_temporary_file(const std::filesystem::path& file, bool folder = false) {
   std::error_code ec;
   const std::string name = std::filesystem::absolute(file, ec).string();
   if (ec || name.size() >= TemporaryFileRegistry::kPathBytes) return -1;
@@ -60,6 +65,7 @@ inline int register_temporary_file(const std::filesystem::path& file) {
     int expected = 0;
     if (r.state[i].compare_exchange_strong(expected, 1, std::memory_order_acquire)) {
       std::memcpy(r.path[i], name.c_str(), name.size() + 1);
+      r.folder[i] = folder;
       r.state[i].store(2, std::memory_order_release);
       return static_cast<int>(i);
     }
@@ -77,12 +83,57 @@ inline void unregister_temporary_file(int slot) {
   s.store(0, std::memory_order_release);
 }
 
-// Async-signal-safe: unlink() every live temporary file.
+// The record getdents64 fills (linux_dirent64 of getdents(2)).
+struct DirectoryEntry64 {
+  std::uint64_t inode;
+  std::int64_t offset;
+  unsigned short length;
+  unsigned char type;
+  char name[1];
+};
+
+// Async-signal-safe (system calls only, no allocation): removes `name` in the folder
+// `parent` (a descriptor, or AT_FDCWD), a file or a folder with everything in it, at most
+// 16 levels deep. Links are removed, never followed.
+inline void remove_tree_now(int parent, const char* name, int depth) noexcept {
+  if (::unlinkat(parent, name, 0) == 0 || depth > 16) return;
+  const int fd = ::openat(parent, name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) return;
+  alignas(8) char buffer[2048];
+  // Entries go while the folder is read: read it again from the start until nothing is
+  // left to remove (or nothing more can be).
+  for (int pass = 0; pass < 64; ++pass) {
+    bool removed_any = false;
+    ::lseek(fd, 0, SEEK_SET);
+    for (;;) {
+      const long n = ::syscall(SYS_getdents64, fd, buffer, sizeof buffer);
+      if (n <= 0) break;
+      for (long at = 0; at < n;) {
+        const auto* e = reinterpret_cast<const DirectoryEntry64*>(buffer + at);
+        at += e->length;
+        if (std::strcmp(e->name, ".") == 0 || std::strcmp(e->name, "..") == 0) continue;
+        remove_tree_now(fd, e->name, depth + 1);
+        removed_any = true;
+      }
+    }
+    if (!removed_any) break;
+  }
+  ::close(fd);
+  ::unlinkat(parent, name, AT_REMOVEDIR);
+}
+
+// Async-signal-safe: unlink() every live temporary file, and remove every staging folder.
 inline void remove_temporary_files_now() noexcept {
   auto& r = temporary_files;
   for (std::size_t i = 0; i < TemporaryFileRegistry::kSlots; ++i) {
     int expected = 2;
-    if (r.state[i].compare_exchange_strong(expected, 3, std::memory_order_acquire)) ::unlink(r.path[i]);
+    if (r.state[i].compare_exchange_strong(expected, 3, std::memory_order_acquire)) {
+      if (r.folder[i]) {
+        remove_tree_now(AT_FDCWD, r.path[i], 0);
+      } else {
+        ::unlink(r.path[i]);
+      }
+    }
   }
 }
 
@@ -147,19 +198,30 @@ struct OutputTarget {
   bool write_through = false;  // a device, FIFO or socket: written directly
 };
 
-// Throws InputError naming `target` for a folder, a link loop or a missing folder.
-inline OutputTarget resolve_output(const std::filesystem::path& target) {
+namespace detail {
+
+// `target` with every symbolic link followed; InputError naming it for a link loop.
+inline std::filesystem::path follow_links(const std::filesystem::path& target) {
   namespace fs = std::filesystem;
   fs::path p = target;
   std::error_code ec;
   for (int hops = 0;; ++hops) {
     const fs::file_status link = fs::symlink_status(p, ec);
-    if (ec || !fs::is_symlink(link)) break;
+    if (ec || !fs::is_symlink(link)) return p;
     if (hops == 40) throw InputError(target.string(), "cannot write: too many levels of symbolic links");
     const fs::path next = fs::read_symlink(p, ec);
     if (ec) throw InputError(target.string(), fmt::format("cannot write: {}", ec.message()));
     p = next.is_absolute() ? next : p.parent_path() / next;
   }
+}
+
+}  // namespace detail
+
+// Throws InputError naming `target` for a folder, a link loop or a missing folder.
+inline OutputTarget resolve_output(const std::filesystem::path& target) {
+  namespace fs = std::filesystem;
+  const fs::path p = detail::follow_links(target);
+  std::error_code ec;
   const fs::file_status st = fs::status(p, ec);
   if (fs::is_directory(st)) throw InputError(target.string(), "cannot write: is a folder");
   if (fs::exists(st) && !fs::is_regular_file(st)) return {p, true};
@@ -168,6 +230,30 @@ inline OutputTarget resolve_output(const std::filesystem::path& target) {
     throw InputError(target.string(), fmt::format("cannot write: folder '{}' does not exist", parent.string()));
   }
   return {p, false};
+}
+
+// Checks, before anything is written, that `target` can become a regular file whose
+// missing folders are created first (create_directories): InputError naming it for a
+// folder, a device or FIFO, a link loop, a file where a folder must be, or a folder that
+// cannot be written into (the system's reason: "Read-only file system", "Permission
+// denied").
+inline void check_file_target(const std::filesystem::path& target) {
+  namespace fs = std::filesystem;
+  const fs::path p = detail::follow_links(target);
+  std::error_code ec;
+  const fs::file_status st = fs::status(p, ec);
+  if (fs::is_directory(st)) throw InputError(target.string(), "cannot write: is a folder");
+  if (fs::exists(st) && !fs::is_regular_file(st)) throw InputError(target.string(), "cannot write: is not a regular file");
+  fs::path folder = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  while (!fs::exists(fs::status(folder, ec)) && folder.has_relative_path() && folder.parent_path() != folder) {
+    folder = folder.parent_path().empty() ? fs::path(".") : folder.parent_path();
+  }
+  if (!fs::is_directory(folder, ec)) {
+    throw InputError(target.string(), fmt::format("cannot write: '{}' is not a folder", folder.string()));
+  }
+  if (::access(folder.c_str(), W_OK) != 0) {
+    throw InputError(target.string(), fmt::format("cannot write into '{}': {}", folder.string(), std::strerror(errno)));
+  }
 }
 
 // Calls write(path) with a temporary path next to the (resolved) target and on success
@@ -189,12 +275,21 @@ inline void write_atomically(const std::filesystem::path& target,
   }
 }
 
+// For a file that did not open for writing: InputError naming `target` with the system's
+// reason ("Read-only file system", "Permission denied"), read from errno at once.
+[[noreturn]] inline void throw_cannot_open(const std::filesystem::path& target) {
+  const int error = errno;
+  throw InputError(target.string(),
+                   fmt::format("cannot write: {}", error != 0 ? std::strerror(error) : "cannot open file"));
+}
+
 // Writes `bytes` into `file` (a temporary for `target`, or a device); InputError naming
 // `target` if that fails.
 inline void write_bytes(const std::filesystem::path& file, std::string_view bytes,
                         const std::filesystem::path& target) {
+  errno = 0;
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError(target.string(), "cannot write: cannot open file");
+  if (!out) throw_cannot_open(target);
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   out.close();
   if (!out) throw InputError(target.string(), "cannot write: write failed (disk full?)");
@@ -210,8 +305,10 @@ inline void write_file_atomically(const std::filesystem::path& target, std::stri
 inline void copy_bytes_into(const std::filesystem::path& from, const std::filesystem::path& to,
                             const std::filesystem::path& target) {
   std::ifstream in(from, std::ios::binary);
+  if (!in) throw InputError(target.string(), "cannot write: cannot read what it is copied from");
+  errno = 0;
   std::ofstream out(to, std::ios::binary | std::ios::trunc);
-  if (!in || !out) throw InputError(target.string(), "cannot write: cannot open file");
+  if (!out) throw_cannot_open(target);
   char chunk[1 << 16];
   while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
     if (!out.write(chunk, in.gcount())) break;

@@ -18,6 +18,10 @@
 
 namespace dvp::pipeline {
 
+// Scenarios x variants: a larger sweep is refused when its spec is read (as many as
+// --shard can split, and far more than any experiment here needs).
+inline constexpr std::uint64_t kMaxSweepRuns = 100000;
+
 struct SweepVariant {
   std::string name;
   std::vector<std::string> overrides;  // PATH=VALUE, as --set
@@ -25,6 +29,7 @@ struct SweepVariant {
 
 struct SweepSpec {
   std::filesystem::path file;
+  std::string text;  // the spec's bytes (part of what --resume checks is unchanged)
   std::string name;
   std::vector<std::filesystem::path> scenarios;  // the files and globs resolved, sorted
   std::optional<std::uint64_t> generate_count;
@@ -33,7 +38,8 @@ struct SweepSpec {
 };
 
 // Reads and validates a spec; InputError ("SPEC:LINE:COL: problem") for bad TOML, unknown
-// keys, wrong types, a glob or file that matches nothing, no scenarios, no variants.
+// keys, wrong types, a glob or file that matches nothing, no scenarios, no variants, more
+// than kMaxSweepRuns runs.
 SweepSpec load_sweep_spec(const std::filesystem::path& file);
 SweepSpec parse_sweep_spec(const std::string& toml_text, const std::filesystem::path& file);
 
@@ -72,6 +78,17 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const 
 // different sweeps, overlap, or leave runs out.
 SweepResult merge_sweeps(const std::vector<std::filesystem::path>& dirs, const SweepOptions& options,
                          const SweepProgressFn& progress = {});
+
+// A run file (DIR/runs/<k>.json): the run's row and overrides, and the digest of the
+// inputs of the sweep that ran it. The file carries a digest of all that too: InputError
+// naming `where` for text that is not a run file or does not match its digest (edited
+// since dvp wrote it).
+struct SweepRunFile {
+  reports::SweepRow row;
+  std::vector<std::string> overrides;
+  std::string inputs;
+};
+SweepRunFile parse_sweep_run_file(const std::string& text, const std::string& where);
 
 // "i/n" with 1 <= i <= n, as the zero-based shard index i - 1 and n; InputError naming
 // --shard otherwise.
