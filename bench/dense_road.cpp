@@ -15,6 +15,7 @@
 //   build/bench/dvp_bench_dense [--threads T] [--duration S] [--repeat R] [--write DIR] [N...]
 // Default N: 2 8 32 128 256. 1022 (+ 2 obstacles: the 1024 vehicles a scenario may
 // hold) runs too, but each MEV's cost scratch is sized by its opponents (sim/src/cost/total.hpp).
+#include <fmt/core.h>
 #include <sched.h>
 
 #include <algorithm>
@@ -26,10 +27,8 @@
 #include <string>
 #include <vector>
 
-#include <fmt/core.h>
-
-#include "dvp/sim/scenario.hpp"
 #include "cpus.hpp"
+#include "dvp/sim/scenario.hpp"
 #include "dvp/sim/simulator.hpp"
 
 namespace {
@@ -42,11 +41,14 @@ std::string dense_road_toml(int n, double duration_s) {
       "[road]\nlanes = 6\nlane_width_m = 3.0\n",
       n, n, duration_s);
   for (int k = 0; k < n; ++k) {
-    t += fmt::format("\n[[vehicles]]\nid = \"M{}\"\nkind = \"mev\"\nlane = {}\nx = {}\nspeed = 12.0\n", k + 1, k % 6,
-                     -14.0 * (k / 6));
+    t += fmt::format(
+        "\n[[vehicles]]\nid = \"M{}\"\nkind = \"mev\"\nlane = {}\nx = {}\nspeed = 12.0\n", k + 1,
+        k % 6, -14.0 * (k / 6));
   }
   for (const int lane : {1, 4}) {
-    t += fmt::format("\n[[vehicles]]\nid = \"H{}\"\nkind = \"hdv\"\nlane = {}\nx = 40.0\nspeed = 0.0\n", lane, lane);
+    t += fmt::format(
+        "\n[[vehicles]]\nid = \"H{}\"\nkind = \"hdv\"\nlane = {}\nx = 40.0\nspeed = 0.0\n", lane,
+        lane);
   }
   return t;
 }
@@ -98,7 +100,8 @@ int main(int argc, char** argv) {
   double duration_s = 1.0;
   std::string write_dir;
   std::vector<int> ns;
-  constexpr const char* kUsage = "usage: {} [--threads T] [--duration S] [--repeat R] [--write DIR] [N...]\n";
+  constexpr const char* kUsage =
+      "usage: {} [--threads T] [--duration S] [--repeat R] [--write DIR] [N...]\n";
   // The 1024 vehicles a scenario may hold, two of them the obstacles.
   constexpr int kMostMevs = 1022;
   for (int i = 1; i < argc; ++i) {
@@ -118,17 +121,22 @@ int main(int argc, char** argv) {
     } else {
       ns.push_back(count_of(a, kMostMevs));
     }
-    if (threads == 0 || repeat == 0 || !(duration_s > 0.0 && duration_s <= 60.0) || (!ns.empty() && ns.back() == 0)) {
+    if (threads == 0 || repeat == 0 || !(duration_s > 0.0 && duration_s <= 60.0) ||
+        (!ns.empty() && ns.back() == 0)) {
       fmt::print(stderr, "{}: bad argument {} (N: 1 to {} MEVs)\n", argv[0], argv[i], kMostMevs);
       fmt::print(stderr, kUsage, argv[0]);
       return 2;
     }
   }
   if (ns.empty()) ns = {2, 8, 32, 128, 256};
-  fmt::print("dense road: six lanes, N MEVs at 12 m/s in rows 14 m apart, 2 stationary obstacles 40 m ahead, {} s\n",
-             duration_s);
-  fmt::print("medians of {} rounds; x_N8: time per update over N = 8's in the same round\n", repeat);
-  fmt::print("{:>6} {:>8} {:>10} {:>12} {:>14} {:>9}{}\n", "N", "threads", "updates", "run_s", "ms_per_update", "x_N8",
+  fmt::print(
+      "dense road: six lanes, N MEVs at 12 m/s in rows 14 m apart, 2 stationary obstacles 40 m "
+      "ahead, {} s\n",
+      duration_s);
+  fmt::print("medians of {} rounds; x_N8: time per update over N = 8's in the same round\n",
+             repeat);
+  fmt::print("{:>6} {:>8} {:>10} {:>12} {:>14} {:>9}{}\n", "N", "threads", "updates", "run_s",
+             "ms_per_update", "x_N8",
              threads > 1 ? "  speedup    ideal  identical  (threads 1 ms_per_update by core)" : "");
   const std::vector<int> cpus = allowed_cpus();
   struct Case {
@@ -144,13 +152,21 @@ int main(int argc, char** argv) {
     const std::string text = dense_road_toml(n, duration_s);
     if (!write_dir.empty()) {
       std::filesystem::create_directories(write_dir);
-      std::ofstream(std::filesystem::path(write_dir) / fmt::format("dense_road_{}.toml", n)) << text;
+      std::ofstream(std::filesystem::path(write_dir) / fmt::format("dense_road_{}.toml", n))
+          << text;
     }
     LoadOptions options;
     options.max_work = 1e12;  // the benchmark is meant to be big
     Scenario s = parse_scenario_text(text, fmt::format("dense_road_{}", n), options);
     const double updates = static_cast<double>(s.steps() + 1) * n;
-    cases.push_back({n, std::move(s), updates, {}, {}, {}, std::vector<std::vector<double>>(cpus.size()), true});
+    cases.push_back({n,
+                     std::move(s),
+                     updates,
+                     {},
+                     {},
+                     {},
+                     std::vector<std::vector<double>>(cpus.size()),
+                     true});
   }
   // Every N once per round, so that the ratios between N (and between thread counts)
   // compare runs made moments apart on a machine whose speed drifts.
@@ -180,19 +196,23 @@ int main(int argc, char** argv) {
   }
   // The flatness the issue asks about: each N's time per update over N = 8's (or the
   // smallest N's), round by round.
-  const auto base = std::find_if(cases.begin(), cases.end(), [](const Case& c) { return c.n == 8; });
+  const auto base =
+      std::find_if(cases.begin(), cases.end(), [](const Case& c) { return c.n == 8; });
   const Case& ref = base != cases.end() ? *base : cases.front();
   for (const Case& c : cases) {
     std::vector<double> ratio;
     for (int round = 0; round < repeat; ++round) {
-      ratio.push_back(c.per_update_ms[static_cast<std::size_t>(round)] / ref.per_update_ms[static_cast<std::size_t>(round)]);
+      ratio.push_back(c.per_update_ms[static_cast<std::size_t>(round)] /
+                      ref.per_update_ms[static_cast<std::size_t>(round)]);
     }
     const double ms = median(c.per_update_ms);
-    fmt::print("{:>6} {:>8} {:>10} {:>12.3f} {:>14.4f} {:>9.2f}", c.n, threads, c.updates, ms * c.updates / 1e3, ms,
-               median(ratio));
+    fmt::print("{:>6} {:>8} {:>10} {:>12.3f} {:>14.4f} {:>9.2f}", c.n, threads, c.updates,
+               ms * c.updates / 1e3, ms, median(ratio));
     if (threads > 1) {
-      fmt::print("  {:>7.2f}  {:>7.2f}  {:>9}  ", median(c.speedup), median(c.ideal), c.identical ? "yes" : "NO");
-      for (std::size_t k = 0; k < cpus.size(); ++k) fmt::print(" cpu{} {:.4f}", cpus[k], median(c.one_ms[k]));
+      fmt::print("  {:>7.2f}  {:>7.2f}  {:>9}  ", median(c.speedup), median(c.ideal),
+                 c.identical ? "yes" : "NO");
+      for (std::size_t k = 0; k < cpus.size(); ++k)
+        fmt::print(" cpu{} {:.4f}", cpus[k], median(c.one_ms[k]));
     }
     fmt::print("\n");
     if (!c.identical) return 1;

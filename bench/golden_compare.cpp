@@ -12,6 +12,8 @@
 //   mode "compare": the comparison alone, images already decoded (pixelmatch's match()
 //                   is timed the same way);
 //   mode "files":   read both PNGs and compare, what a command-line tool does.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -21,8 +23,6 @@
 #include <random>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "dvp/golden/compare.hpp"
 #include "dvp/render/png.hpp"
@@ -51,7 +51,8 @@ Image frame_like(int w, int h, std::mt19937& rng) {
     }
   }
   std::uniform_int_distribution<int> px(0, w - 1), py(0, h - 1), radius(3, 40), colour(0, 4);
-  const std::uint8_t palette[5][3] = {{20, 20, 20}, {200, 40, 40}, {40, 90, 220}, {120, 120, 120}, {30, 170, 60}};
+  const std::uint8_t palette[5][3] = {
+      {20, 20, 20}, {200, 40, 40}, {40, 90, 220}, {120, 120, 120}, {30, 170, 60}};
   const int shapes = w * h / 4000;
   for (int s = 0; s < shapes; ++s) {
     const int cx = px(rng), cy = py(rng), r = radius(rng);
@@ -76,7 +77,8 @@ Image frame_like(int w, int h, std::mt19937& rng) {
 // 1 % of the pixels, at distinct random positions, get their colour inverted.
 Image one_percent_different(const Image& base, std::mt19937& rng) {
   Image out = base;
-  const std::size_t n = static_cast<std::size_t>(base.width) * static_cast<std::size_t>(base.height);
+  const std::size_t n =
+      static_cast<std::size_t>(base.width) * static_cast<std::size_t>(base.height);
   std::vector<std::uint32_t> index(n);
   for (std::size_t i = 0; i < n; ++i) index[i] = static_cast<std::uint32_t>(i);
   const std::size_t changed = n / 100;
@@ -119,8 +121,10 @@ double median_ms(int repeat, F&& f) {
   return ms[ms.size() / 2];
 }
 
-void report(const std::string& pair, const char* mode, double ms, std::int64_t pixels, std::int64_t mismatched) {
-  fmt::print("dvp\t{}\t{}\t{:.3f}\t{:.1f}\t{}\n", pair, mode, ms, static_cast<double>(pixels) / ms / 1000.0, mismatched);
+void report(const std::string& pair, const char* mode, double ms, std::int64_t pixels,
+            std::int64_t mismatched) {
+  fmt::print("dvp\t{}\t{}\t{:.3f}\t{:.1f}\t{}\n", pair, mode, ms,
+             static_cast<double>(pixels) / ms / 1000.0, mismatched);
   std::fflush(stdout);
 }
 
@@ -136,7 +140,8 @@ void run(const std::filesystem::path& dir, int repeat) {
       const std::int64_t pixels = std::int64_t{s.width} * s.height;
       dvp::golden::CompareOptions options;  // pixelmatch defaults: threshold 0.1, AA detection on
       std::int64_t mismatched = -1;
-      double ms = median_ms(repeat, [&] { mismatched = dvp::golden::compare(other, base, options).mismatched; });
+      double ms = median_ms(
+          repeat, [&] { mismatched = dvp::golden::compare(other, base, options).mismatched; });
       report(pair, "compare", ms, pixels, mismatched);
 
       // The diff image's buffer is reused between runs, as pixelmatch's output array is.
@@ -150,7 +155,8 @@ void run(const std::filesystem::path& dir, int repeat) {
 
       options.want_diff_image = false;
       ms = median_ms(std::max(3, repeat / 4), [&] {
-        mismatched = dvp::golden::compare(dvp::render::read_png(other_file), dvp::render::read_png(base_file), options)
+        mismatched = dvp::golden::compare(dvp::render::read_png(other_file),
+                                          dvp::render::read_png(base_file), options)
                          .mismatched;
       });
       report(pair, "files", ms, pixels, mismatched);

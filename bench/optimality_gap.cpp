@@ -35,12 +35,12 @@
 #include <thread>
 #include <vector>
 
+#include "cpus.hpp"
 #include "dvp/base/whole_file.hpp"
 #include "dvp/pipeline/generate.hpp"  // kTrivialScore only (a header constant: nothing linked)
 #include "dvp/sim/generate.hpp"
 #include "dvp/sim/scenario.hpp"
 #include "dvp/sim/simulator.hpp"
-#include "cpus.hpp"
 #include "optimality_search.hpp"
 #include "simulation.hpp"
 
@@ -60,7 +60,8 @@ constexpr const char* kOptions =
     "  --threads T  reference searches in parallel (default: the cores this process may use)\n"
     "  --repeat R   timed plan_update runs per state, the median kept (default 3)\n"
     "  --json FILE  also write the figures and every state's costs as JSON\n"
-    "  --weights F  weights and [planner] settings over the shipped ones (a weights.toml-style file),\n"
+    "  --weights F  weights and [planner] settings over the shipped ones (a weights.toml-style "
+    "file),\n"
     "               under each use-case's own tables, e.g. to compare planner settings\n";
 
 // Draws' purposes (splitmix.hpp keys).
@@ -213,7 +214,8 @@ int main(int argc, char** argv) {
     } else if (a == "--weights" && valued) {
       const std::string file = argv[++i];
       try {
-        parameters = dvp::sim::parse_parameters(dvp::read_whole_file(file, "weights"), file, parameters);
+        parameters =
+            dvp::sim::parse_parameters(dvp::read_whole_file(file, "weights"), file, parameters);
       } catch (const std::exception& e) {
         fmt::print(stderr, "{}: {}\n", argv[0], e.what());
         return 2;

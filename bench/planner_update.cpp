@@ -14,7 +14,8 @@ using dvp::sim::Simulation;
 
 // Advances fig4_five_mevs to `step` exactly as simulate() does.
 struct Snapshot {
-  dvp::sim::Scenario scenario = dvp::sim::load_scenario(DVP_SOURCE_DIR "/scenarios/fig4_five_mevs.toml");
+  dvp::sim::Scenario scenario =
+      dvp::sim::load_scenario(DVP_SOURCE_DIR "/scenarios/fig4_five_mevs.toml");
   std::vector<dvp::sim::CollisionRecord> collisions;
   Simulation sim{scenario};
   explicit Snapshot(int step) {
@@ -38,12 +39,15 @@ void BM_VehicleUpdate(benchmark::State& state) {
     benchmark::DoNotOptimize(snap.sim.result(m).planned.cost);
   }
   state.counters["evaluations"] = evaluations;
-  state.counters["us_per_eval"] =
-      benchmark::Counter(static_cast<double>(evaluations) * static_cast<double>(state.iterations()),
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
+  state.counters["us_per_eval"] = benchmark::Counter(
+      static_cast<double>(evaluations) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
 }
 // Step 25 (1.0 s): every MEV sees all others and the obstacle. M1..M5 = 0..4.
-BENCHMARK(BM_VehicleUpdate)->ArgsProduct({{25}, {0, 1, 2, 3, 4}})->ArgNames({"step", "mev"})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_VehicleUpdate)
+    ->ArgsProduct({{25}, {0, 1, 2, 3, 4}})
+    ->ArgNames({"step", "mev"})
+    ->Unit(benchmark::kMicrosecond);
 
 // The floor under BM_VehicleUpdate with the same Twiddle: the same MEV's
 // update from the same state and warm start with no other actor, so an evaluation only
@@ -68,14 +72,17 @@ void BM_VehicleAlone(benchmark::State& state) {
   }
   const auto runs = static_cast<double>(state.iterations());
   state.counters["evaluations"] = evaluations;
-  state.counters["us_per_eval"] = benchmark::Counter(static_cast<double>(evaluations) * runs,
-                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert,
-                                                     benchmark::Counter::kIs1000);
-  state.counters["floor"] = benchmark::Counter(static_cast<double>(evaluations) * runs / with_others,
-                                               benchmark::Counter::kIsRate | benchmark::Counter::kInvert,
-                                               benchmark::Counter::kIs1000);
+  state.counters["us_per_eval"] = benchmark::Counter(
+      static_cast<double>(evaluations) * runs,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
+  state.counters["floor"] = benchmark::Counter(
+      static_cast<double>(evaluations) * runs / with_others,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
 }
-BENCHMARK(BM_VehicleAlone)->ArgsProduct({{25}, {0, 1, 2, 3, 4}})->ArgNames({"step", "mev"})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_VehicleAlone)
+    ->ArgsProduct({{25}, {0, 1, 2, 3, 4}})
+    ->ArgNames({"step", "mev"})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

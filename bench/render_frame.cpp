@@ -1,7 +1,7 @@
 // Frame drawing time: compose + draw one step of a run at 1600x600 with the
-// Cairo and the GL (llvmpipe through EGL or OSMesa) backends, frame into an RGBA Image in memory (no
-// file encoding). bench/peers/render_side_by_side.sh runs this and matplotlib (Agg)
-// drawing the same frame from the same run.json in one go.
+// Cairo and the GL (llvmpipe through EGL or OSMesa) backends, frame into an RGBA Image in memory
+// (no file encoding). bench/peers/render_side_by_side.sh runs this and matplotlib (Agg) drawing the
+// same frame from the same run.json in one go.
 //
 //   dvp_bench_render RUN.json [--step N] [--size WxH] [--repeat N]
 //
@@ -98,13 +98,17 @@ int main(int argc, char** argv) {
     const auto ms_of = [](auto&& f) {
       const auto t0 = std::chrono::steady_clock::now();
       f();
-      return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+          .count();
     };
     (void)dvp::render::draw_gl(scene);  // warm-up: context, framebuffer, font faces
     for (int i = 0; i < repeat; ++i) {
-      cairo_ms.push_back(ms_of([&] { (void)dvp::render::draw_cairo(dvp::render::compose(run, step, style)); }));
-      gl_ms.push_back(ms_of([&] { (void)dvp::render::draw_gl(dvp::render::compose(run, step, style)); }));
-      gl_hard_ms.push_back(ms_of([&] { (void)dvp::render::draw_gl(dvp::render::compose(run, step, style), hard); }));
+      cairo_ms.push_back(
+          ms_of([&] { (void)dvp::render::draw_cairo(dvp::render::compose(run, step, style)); }));
+      gl_ms.push_back(
+          ms_of([&] { (void)dvp::render::draw_gl(dvp::render::compose(run, step, style)); }));
+      gl_hard_ms.push_back(
+          ms_of([&] { (void)dvp::render::draw_gl(dvp::render::compose(run, step, style), hard); }));
       gl_empty_ms.push_back(ms_of([&] { (void)dvp::render::draw_gl(empty); }));
       ratio.push_back(gl_ms.back() / cairo_ms.back());
     }

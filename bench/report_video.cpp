@@ -31,7 +31,8 @@
 //
 // Default input: the built-in Fig. 4 scenario (scenarios/fig4*.toml), else the first
 // scenario of the suite. Frames are `dvp video`'s (readable marks, HUD) with
-// `--camera fit`, which keeps --size (follow would choose the height). Output: one tab-separated line per measurement:
+// `--camera fit`, which keeps --size (follow would choose the height). Output: one tab-separated
+// line per measurement:
 //   what  median  best  unit  repeats      (best: highest frames/s, lowest seconds)
 #include <fmt/format.h>
 #include <sys/resource.h>
@@ -46,11 +47,11 @@
 #include <vector>
 
 #include "dvp/base/whole_file.hpp"
-#include "dvp/render/frame.hpp"
-#include "dvp/reports/png_sequence.hpp"
 #include "dvp/pipeline/report.hpp"
 #include "dvp/pipeline/run_video.hpp"
 #include "dvp/render/camera.hpp"
+#include "dvp/render/frame.hpp"
+#include "dvp/reports/png_sequence.hpp"
 #include "dvp/reports/video_writer.hpp"
 #include "dvp/sim/record.hpp"
 #include "dvp/sim/simulator.hpp"
@@ -162,13 +163,15 @@ ReportFloor report_floor(const fs::path& work) {
   ReportFloor floor;
   for (const auto& file : pipeline::suite_scenarios(DVP_SOURCE_DIR "/scenarios")) {
     const sim::RunRecord run = sim::simulate(sim::load_scenario(file, options.load));
-    const sim::RunRecord nc = sim::simulate(sim::load_scenario(file, pipeline::non_cooperative_load(options)));
+    const sim::RunRecord nc =
+        sim::simulate(sim::load_scenario(file, pipeline::non_cooperative_load(options)));
     for (const bool cooperative : {true, false}) {
       const sim::RunRecord& r = cooperative ? run : nc;
-      const pipeline::PageVideo v =
-          cooperative ? pipeline::main_video(r, options) : pipeline::non_cooperative_video(r, options);
+      const pipeline::PageVideo v = cooperative ? pipeline::main_video(r, options)
+                                                : pipeline::non_cooperative_video(r, options);
       const auto draw = [&](std::size_t s) {
-        return render::render_frame(r, static_cast<int>(s), render::frame_at(v.frame, v.shot, s), options.backend);
+        return render::render_frame(r, static_cast<int>(s), render::frame_at(v.frame, v.shot, s),
+                                    options.backend);
       };
       // Timed as the report draws: each frame's buffer freed before the next is drawn.
       // Kept frames would each cost fresh pages, which the report does not pay.
@@ -189,18 +192,21 @@ ReportFloor report_floor(const fs::path& work) {
 
 int main(int argc, char** argv) {
   fs::path input;
-  int width = 1280, height = 480, repeat = 3, report_repeat = 3, ahead = reports::kFramesAhead, threads = 0;
+  int width = 1280, height = 480, repeat = 3, report_repeat = 3, ahead = reports::kFramesAhead,
+      threads = 0;
   bool with_report = true;
   auto usage = [] {
-    std::fprintf(stderr,
-                 "usage: dvp_bench_reports [SCENARIO.toml|RUN.json] [--size WxH] [--ahead N] [--threads N] "
-                 "[--repeat N] [--report-repeat N] [--no-report]\n");
+    std::fprintf(
+        stderr,
+        "usage: dvp_bench_reports [SCENARIO.toml|RUN.json] [--size WxH] [--ahead N] [--threads N] "
+        "[--repeat N] [--report-repeat N] [--no-report]\n");
     return 2;
   };
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--size" && i + 1 < argc) {
-      if (std::sscanf(argv[++i], "%dx%d", &width, &height) != 2 || width <= 0 || height <= 0) return usage();
+      if (std::sscanf(argv[++i], "%dx%d", &width, &height) != 2 || width <= 0 || height <= 0)
+        return usage();
     } else if (a == "--threads" && i + 1 < argc) {
       threads = std::clamp(std::atoi(argv[++i]), 0, reports::kMaxEncoderThreads);
     } else if (a == "--ahead" && i + 1 < argc) {
@@ -235,12 +241,17 @@ int main(int argc, char** argv) {
     frame.hud = true;
     const render::CameraShot shot = render::camera_shot(run, render::CameraMode::kFit, frame);
     const auto draw = [&](int s) {
-      return render::render_frame(run, s, render::frame_at(frame, shot, static_cast<std::size_t>(s)));
+      return render::render_frame(run, s,
+                                  render::frame_at(frame, shot, static_cast<std::size_t>(s)));
     };
-    const auto encode_run = [&](const fs::path& file, const reports::VideoOptions& options, int frames_ahead) {
-      pipeline::write_run_video(run, frame, shot, render::Backend::kCairo, file, options, frames_ahead);
+    const auto encode_run = [&](const fs::path& file, const reports::VideoOptions& options,
+                                int frames_ahead) {
+      pipeline::write_run_video(run, frame, shot, render::Backend::kCairo, file, options,
+                                frames_ahead);
     };
-    fmt::print(stderr, "dvp_bench_reports: {} ({}), {} frames at {}x{}, drawn {} ahead, {} x264 threads, {} repeats\n",
+    fmt::print(stderr,
+               "dvp_bench_reports: {} ({}), {} frames at {}x{}, drawn {} ahead, {} x264 threads, "
+               "{} repeats\n",
                run.scenario.name, input.filename().string(), frames, width, height, ahead,
                reports::encoder_threads(reports::VideoOptions{.threads = threads}), repeat);
     fmt::print("what\tmedian\tbest\tunit\trepeats\n");
@@ -249,8 +260,8 @@ int main(int argc, char** argv) {
     const auto a = time_s(repeat, [&] { encode_run(work / "a.mp4", {}, ahead); });
     std::vector<double> a_fps;
     for (const double t : a) a_fps.push_back(frames / t);
-    print("A render+encode in memory (dvp, libx264 1.5 threads per core)", stats(a_fps, true), "frames/s",
-          repeat);
+    print("A render+encode in memory (dvp, libx264 1.5 threads per core)", stats(a_fps, true),
+          "frames/s", repeat);
 
     // Render alone, to separate the two costs.
     const auto r = time_s(repeat, [&] {
@@ -300,8 +311,10 @@ int main(int argc, char** argv) {
         for (const auto& im : images) std::fwrite(im.rgba.data(), 1, im.rgba.size(), raw);
         std::fclose(raw);
       }
-      run_command(fmt::format("ffmpeg -v error -y -f rawvideo -pix_fmt rgba -s {}x{} -i '{}' -f rawvideo -pix_fmt yuv420p '{}'",
-                              width, height, (work / "frames.rgba").string(), (work / "frames.yuv").string()));
+      run_command(fmt::format(
+          "ffmpeg -v error -y -f rawvideo -pix_fmt rgba -s {}x{} -i '{}' -f rawvideo -pix_fmt "
+          "yuv420p '{}'",
+          width, height, (work / "frames.rgba").string(), (work / "frames.yuv").string()));
       for (const std::string preset : {"medium", "veryfast"}) {
         reports::VideoOptions options;
         options.preset = preset;
@@ -313,10 +326,10 @@ int main(int argc, char** argv) {
           const double d0 = timed(d0_cpu, [&] { encode_run(work / "d0.mp4", options, 0); });
           const double e = timed(e_cpu, [&] { encode_frames(work / "e.mp4", images, options); });
           const double f = timed(f_cpu, [&] {
-            run_command(fmt::format("ffmpeg -v error -y -f rawvideo -pix_fmt yuv420p -s {}x{} -framerate 25 -i '{}' "
-                                    "-c:v libx264 -preset {} -crf 18 -movflags +faststart '{}'",
-                                    width, height, (work / "frames.yuv").string(), preset,
-                                    (work / "f.mp4").string()));
+            run_command(fmt::format(
+                "ffmpeg -v error -y -f rawvideo -pix_fmt yuv420p -s {}x{} -framerate 25 -i '{}' "
+                "-c:v libx264 -preset {} -crf 18 -movflags +faststart '{}'",
+                width, height, (work / "frames.yuv").string(), preset, (work / "f.mp4").string()));
           });
           dvp_fps.push_back(frames / d);
           serial_fps.push_back(frames / d0);
@@ -333,23 +346,27 @@ int main(int argc, char** argv) {
         print(fmt::format("D {} dvp render+encode, drawn in turn ({} bytes)", preset,
                           same_bytes(work / "d.mp4", work / "d0.mp4") ? "same" : "DIFFERENT"),
               stats(serial_fps, true), "frames/s", repeat);
-        print(fmt::format("D {} dvp encode alone, pre-rendered frames", preset), stats(enc_fps, true), "frames/s",
-              repeat);
+        print(fmt::format("D {} dvp encode alone, pre-rendered frames", preset),
+              stats(enc_fps, true), "frames/s", repeat);
         print(fmt::format("D {} ffmpeg libx264 alone on raw yuv420p (file {} kB)", preset,
                           fs::file_size(work / "f.mp4") / 1000),
               stats(ff_fps, true), "frames/s", repeat);
-        print(fmt::format("D {} ratio dvp render+encode, drawn {} ahead / ffmpeg alone (target >= 0.8)", preset,
-                          ahead),
+        print(fmt::format(
+                  "D {} ratio dvp render+encode, drawn {} ahead / ffmpeg alone (target >= 0.8)",
+                  preset, ahead),
               stats(ratio, true), "x", repeat);
         print(fmt::format("D {} ratio dvp render+encode, drawn in turn / ffmpeg alone", preset),
               stats(serial_ratio, true), "x", repeat);
-        print(fmt::format("D {} ratio dvp encode alone / ffmpeg alone", preset), stats(enc_ratio, true), "x", repeat);
-        print(fmt::format("D {} CPU dvp render+encode, drawn {} ahead", preset, ahead), stats(d_cpu, false), "s CPU",
+        print(fmt::format("D {} ratio dvp encode alone / ffmpeg alone", preset),
+              stats(enc_ratio, true), "x", repeat);
+        print(fmt::format("D {} CPU dvp render+encode, drawn {} ahead", preset, ahead),
+              stats(d_cpu, false), "s CPU", repeat);
+        print(fmt::format("D {} CPU dvp render+encode, drawn in turn", preset),
+              stats(d0_cpu, false), "s CPU", repeat);
+        print(fmt::format("D {} CPU dvp encode alone", preset), stats(e_cpu, false), "s CPU",
               repeat);
-        print(fmt::format("D {} CPU dvp render+encode, drawn in turn", preset), stats(d0_cpu, false), "s CPU", repeat);
-        print(fmt::format("D {} CPU dvp encode alone", preset), stats(e_cpu, false), "s CPU", repeat);
-        print(fmt::format("D {} CPU ffmpeg alone (its start and raw input included)", preset), stats(f_cpu, false),
-              "s CPU", repeat);
+        print(fmt::format("D {} CPU ffmpeg alone (its start and raw input included)", preset),
+              stats(f_cpu, false), "s CPU", repeat);
       }
     }
 
@@ -376,13 +393,14 @@ int main(int argc, char** argv) {
       }
       print("C dvp report (built-in suite) --jobs 1", stats(c1, false), "s", report_repeat);
       print("C dvp report (built-in suite) --jobs 2", stats(c2, false), "s", report_repeat);
-      print(fmt::format("E report's {} frames drawn alone", floor_frames), stats(draw_cpu, false), "s CPU",
+      print(fmt::format("E report's {} frames drawn alone", floor_frames), stats(draw_cpu, false),
+            "s CPU", report_repeat);
+      print("E report's main videos encoded alone (medium)", stats(main_cpu, false), "s CPU",
             report_repeat);
-      print("E report's main videos encoded alone (medium)", stats(main_cpu, false), "s CPU", report_repeat);
-      print("E report's non-cooperative videos encoded alone (veryfast)", stats(nc_cpu, false), "s CPU",
-            report_repeat);
-      print(fmt::format("E floor: the encoding alone over {} cores (target 3 s)", cores), stats(encode_floor, false),
-            "s", report_repeat);
+      print("E report's non-cooperative videos encoded alone (veryfast)", stats(nc_cpu, false),
+            "s CPU", report_repeat);
+      print(fmt::format("E floor: the encoding alone over {} cores (target 3 s)", cores),
+            stats(encode_floor, false), "s", report_repeat);
       print("E ratio C --jobs 2 / floor", stats(over_floor, false), "x", report_repeat);
     }
     fs::remove_all(work);

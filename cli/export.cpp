@@ -28,31 +28,39 @@ void add_options(CLI::App* cmd) {
   auto args = std::make_shared<Args>();
   cmd->add_option("run", args->run, "Run record (run.json)")->required();
   cmd->add_option("--format", args->format,
-                  "csv, or commonroad (a CommonRoad 2020a scenario, docs/commonroad.md); parquet is not available: "
+                  "csv, or commonroad (a CommonRoad 2020a scenario, docs/commonroad.md); parquet "
+                  "is not available: "
                   "see docs/python.md")
       ->capture_default_str();
-  cmd->add_option("-o,--output", args->output, "Table of vehicle states per step to write")->required();
-  cmd->add_option("--points", args->points,
-                  "Also write the long table of predicted points (step, id, trajectory, k, t, x, y) here");
+  cmd->add_option("-o,--output", args->output, "Table of vehicle states per step to write")
+      ->required();
+  cmd->add_option(
+      "--points", args->points,
+      "Also write the long table of predicted points (step, id, trajectory, k, t, x, y) here");
   cmd->callback([args] {
     if (args->format == "parquet") {
-      throw InputError("--format", "parquet is not available: Debian 12 packages no Apache Arrow/Parquet library "
-                                   "(libarrow, pyarrow); use --format csv");
+      throw InputError(
+          "--format",
+          "parquet is not available: Debian 12 packages no Apache Arrow/Parquet library "
+          "(libarrow, pyarrow); use --format csv");
     }
     if (args->format == "commonroad") {
-      if (!args->points.empty()) throw InputError("--points", "is for --format csv (a CommonRoad file has no plans)");
+      if (!args->points.empty())
+        throw InputError("--points", "is for --format csv (a CommonRoad file has no plans)");
       resolve_output(args->output);
       const sim::RunRecord run = sim::read_run(args->run);
       // The scenario's date attribute: today, in UTC.
       const auto today = std::chrono::floor<std::chrono::days>(std::chrono::system_clock::now());
       const std::chrono::year_month_day ymd{today};
-      const std::string date = fmt::format("{:04}-{:02}-{:02}", static_cast<int>(ymd.year()),
-                                           static_cast<unsigned>(ymd.month()), static_cast<unsigned>(ymd.day()));
+      const std::string date =
+          fmt::format("{:04}-{:02}-{:02}", static_cast<int>(ymd.year()),
+                      static_cast<unsigned>(ymd.month()), static_cast<unsigned>(ymd.day()));
       write_file_atomically(args->output, reports::commonroad_xml(run, date));
       return;
     }
     if (args->format != "csv") {
-      throw InputError("--format", fmt::format("unknown format '{}' (expected csv or commonroad)", args->format));
+      throw InputError("--format", fmt::format("unknown format '{}' (expected csv or commonroad)",
+                                               args->format));
     }
     if (!args->points.empty()) {
       std::error_code ec;
@@ -69,15 +77,15 @@ void add_options(CLI::App* cmd) {
     const std::string steps = reports::vehicle_steps_csv(run);
     write_atomically(args->output, [&](const std::filesystem::path& file) {
       write_bytes(file, steps, args->output);
-      if (!args->points.empty()) write_file_atomically(args->points, reports::predicted_points_csv(run));
+      if (!args->points.empty())
+        write_file_atomically(args->points, reports::predicted_points_csv(run));
     });
   });
 }
 
 }  // namespace
 
-const Command kExportCommand{"export",
-                             "Write a run record as tidy CSV tables or a CommonRoad scenario",
-                             add_options};
+const Command kExportCommand{
+    "export", "Write a run record as tidy CSV tables or a CommonRoad scenario", add_options};
 
 }  // namespace dvp::cli

@@ -27,7 +27,8 @@ void parse_frame_size(const std::string& text, int& width_px, int& height_px) {
   const std::string_view v(text);
   int w = 0, h = 0;
   if (x == std::string::npos || !number(v.substr(0, x), w) || !number(v.substr(x + 1), h)) {
-    throw InputError("--size", fmt::format("'{}' is not WIDTHxHEIGHT in pixels (e.g. 1280x480)", text));
+    throw InputError("--size",
+                     fmt::format("'{}' is not WIDTHxHEIGHT in pixels (e.g. 1280x480)", text));
   }
   render::check_frame_size(w, h, "--size");
   width_px = w;
@@ -42,13 +43,14 @@ sim::View parse_view(const std::string& s) {
     const std::string part = s.substr(i, j - i);
     double d = 0.0;
     const auto r = std::from_chars(part.data(), part.data() + part.size(), d);
-    if (part.empty() || r.ec != std::errc() || r.ptr != part.data() + part.size() || !is_finite(d)) {
+    if (part.empty() || r.ec != std::errc() || r.ptr != part.data() + part.size() ||
+        !is_finite(d)) {
       throw InputError("--view", fmt::format("'{}' is not x0,x1,y0,y1 in metres", s));
     }
     // The same window limits as a scenario's [view] (sim/limits.hpp).
     if (!sim::limits::kViewM.contains(d)) {
-      throw InputError("--view", fmt::format("{} is outside {}..{} m", part, sim::limits::kViewM.min,
-                                             sim::limits::kViewM.max));
+      throw InputError("--view", fmt::format("{} is outside {}..{} m", part,
+                                             sim::limits::kViewM.min, sim::limits::kViewM.max));
     }
     v.push_back(d);
     i = j + 1;
@@ -59,25 +61,28 @@ sim::View parse_view(const std::string& s) {
   return {v[0], v[1], v[2], v[3]};
 }
 
-
 render::CameraMode parse_frame_camera(const std::string& name) {
   if (const auto mode = render::camera_named(name)) return *mode;
-  throw InputError("--camera", fmt::format("unknown camera '{}' (expected follow, fit or fixed)", name));
+  throw InputError("--camera",
+                   fmt::format("unknown camera '{}' (expected follow, fit or fixed)", name));
 }
 
 std::optional<sim::View> camera_window(render::CameraMode camera, const std::string& view) {
   if (view.empty()) {
-    if (camera == render::CameraMode::kFixed) throw InputError("--camera", "fixed needs --view x0,x1,y0,y1");
+    if (camera == render::CameraMode::kFixed)
+      throw InputError("--camera", "fixed needs --view x0,x1,y0,y1");
     return std::nullopt;
   }
-  if (camera != render::CameraMode::kFixed) throw InputError("--view", "a window is for --camera fixed only");
+  if (camera != render::CameraMode::kFixed)
+    throw InputError("--view", "a window is for --camera fixed only");
   return parse_view(view);
 }
 
 void add_camera_options(CLI::App& cmd, std::string& camera, std::string& view) {
-  cmd.add_option("--camera", camera,
-                 "follow (a smooth window on the MEVs at one scale, frame height fitted to the road), "
-                 "fit (the whole run) or fixed (--view)")
+  cmd.add_option(
+         "--camera", camera,
+         "follow (a smooth window on the MEVs at one scale, frame height fitted to the road), "
+         "fit (the whole run) or fixed (--view)")
       ->capture_default_str();
   cmd.add_option("--view", view, "Road window x0,x1,y0,y1 in metres, with --camera fixed");
 }

@@ -1,10 +1,8 @@
 #pragma once
 // Options shared by the subcommands that draw frames (render, video, frames, report).
-#include <string>
-
 #include <CLI/CLI.hpp>
-
 #include <optional>
+#include <string>
 
 #include "dvp/render/camera.hpp"
 #include "dvp/render/frame.hpp"

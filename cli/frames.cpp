@@ -10,8 +10,8 @@
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
-#include "dvp/reports/png_sequence.hpp"
 #include "dvp/pipeline/report.hpp"
+#include "dvp/reports/png_sequence.hpp"
 #include "dvp/sim/record.hpp"
 #include "frame_args.hpp"
 #include "option_checks.hpp"
@@ -31,11 +31,14 @@ void add_options(CLI::App* cmd) {
   cmd->add_option("-o,--output", args->output,
                   "Folder to write the frames into (created if missing)")
       ->required();
-  cmd->add_option("--backend", args->backend, "cairo or gl (Mesa llvmpipe through EGL or OSMesa)")->capture_default_str();
-  cmd->add_option("--size", args->size, "Frame WIDTHxHEIGHT in pixels (--camera follow keeps the width only)")
+  cmd->add_option("--backend", args->backend, "cairo or gl (Mesa llvmpipe through EGL or OSMesa)")
+      ->capture_default_str();
+  cmd->add_option("--size", args->size,
+                  "Frame WIDTHxHEIGHT in pixels (--camera follow keeps the width only)")
       ->capture_default_str();
   add_camera_options(*cmd, args->camera, args->view);
-  cmd->add_flag("--hud", args->hud, "Draw the per-MEV band (speed, acceleration, K, plan = desire) as videos do");
+  cmd->add_flag("--hud", args->hud,
+                "Draw the per-MEV band (speed, acceleration, K, plan = desire) as videos do");
   cmd->add_option("--level", args->level, "zlib level 0..9 (1 is fast)")
       ->check(whole_number(0, 9))
       ->capture_default_str();
@@ -54,20 +57,21 @@ void add_options(CLI::App* cmd) {
     const render::CameraShot shot = render::camera_shot(run, camera, frame, window);
     reports::PngSequenceWriter writer(args->output, args->level);
     for (std::size_t s = 0; s < run.steps.size(); ++s) {
-      writer.push(render::render_frame(run, static_cast<int>(s), render::frame_at(frame, shot, s), backend));
+      writer.push(render::render_frame(run, static_cast<int>(s), render::frame_at(frame, shot, s),
+                                       backend));
     }
     const int stale = writer.finish();
-    fmt::print("{}: {} frames ({}x{}){}\n", escape_control(writer.folder().string()), writer.frames_written(),
-               shot.width_px, shot.height_px,
-               stale > 0 ? fmt::format(", removed {} stale frame{} of a longer run", stale, stale == 1 ? "" : "s")
+    fmt::print("{}: {} frames ({}x{}){}\n", escape_control(writer.folder().string()),
+               writer.frames_written(), shot.width_px, shot.height_px,
+               stale > 0 ? fmt::format(", removed {} stale frame{} of a longer run", stale,
+                                       stale == 1 ? "" : "s")
                          : std::string());
   });
 }
 
 }  // namespace
 
-const Command kFramesCommand{"frames",
-                             "Write every step of a run as a PNG sequence (frame-00000.png, ...)",
-                             add_options};
+const Command kFramesCommand{
+    "frames", "Write every step of a run as a PNG sequence (frame-00000.png, ...)", add_options};
 
 }  // namespace dvp::cli

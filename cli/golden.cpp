@@ -10,6 +10,8 @@
 // dvp golden update [--missing-only] [--manifest FILE] [CASE...]
 //   The only way baselines change: rewrites those that are missing or (without
 //   --missing-only) fail their tolerance, lists what changed, never touches the rest.
+#include <fmt/format.h>
+
 #include <exception>
 #include <memory>
 #include <optional>
@@ -18,33 +20,32 @@
 #include <utility>
 #include <vector>
 
-#include <fmt/format.h>
-
 #include "commands.hpp"
-#include "scenario_args.hpp"
+#include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
 #include "dvp/golden/check.hpp"
 #include "dvp/golden/compare.hpp"
-#include "dvp/pipeline/golden_frames.hpp"
 #include "dvp/golden/manifest.hpp"
-#include "dvp/base/atomic_file.hpp"
+#include "dvp/pipeline/golden_frames.hpp"
+#include "dvp/render/png.hpp"
 #include "dvp/reports/ci_summary.hpp"
 #include "dvp/reports/html.hpp"
-#include "dvp/render/png.hpp"
 #include "option_checks.hpp"
+#include "scenario_args.hpp"
 
 namespace dvp::cli {
 namespace {
 
 std::string summary_line(const golden::Diff& diff, double threshold) {
   const double percent = diff.pixel_count() > 0 ? 100.0 * static_cast<double>(diff.mismatched) /
-                                                       static_cast<double>(diff.pixel_count())
-                                                 : 0.0;
-  std::string line = fmt::format("{} mismatched pixels of {} ({:.4f}%), {} anti-aliased, max delta {:.4f} "
-                                 "(as a threshold; allowed {}), budget {}",
-                                 diff.mismatched, diff.pixel_count(), percent, diff.anti_aliased,
-                                 golden::threshold_of_delta(diff.max_delta), threshold, diff.budget);
+                                                      static_cast<double>(diff.pixel_count())
+                                                : 0.0;
+  std::string line = fmt::format(
+      "{} mismatched pixels of {} ({:.4f}%), {} anti-aliased, max delta {:.4f} "
+      "(as a threshold; allowed {}), budget {}",
+      diff.mismatched, diff.pixel_count(), percent, diff.anti_aliased,
+      golden::threshold_of_delta(diff.max_delta), threshold, diff.budget);
   if (diff.identical) line += ", identical";
   return line;
 }
@@ -52,8 +53,10 @@ std::string summary_line(const golden::Diff& diff, double threshold) {
 // Two different files are decoded at once, the second on a thread of its own: decoding
 // is most of `dvp golden diff`'s time, and the two inflate independently. When both
 // files are bad, the first one's error is the one reported, as when decoding in turn.
-std::pair<render::Image, std::optional<render::Image>> decode_pair(const std::string& a_bytes, const std::string& a_name,
-                                                                   const std::string& b_bytes, const std::string& b_name) {
+std::pair<render::Image, std::optional<render::Image>> decode_pair(const std::string& a_bytes,
+                                                                   const std::string& a_name,
+                                                                   const std::string& b_bytes,
+                                                                   const std::string& b_name) {
   if (a_bytes == b_bytes) return {render::decode_png(a_bytes, a_name), std::nullopt};
   std::optional<render::Image> b;
   std::exception_ptr b_error;
@@ -79,7 +82,8 @@ std::pair<render::Image, std::optional<render::Image>> decode_pair(const std::st
 }
 
 void add_golden_diff(CLI::App& golden_cmd) {
-  auto* cmd = golden_cmd.add_subcommand("diff", "Compare two images; print the mismatched pixel count");
+  auto* cmd =
+      golden_cmd.add_subcommand("diff", "Compare two images; print the mismatched pixel count");
   struct Args {
     std::string a, b, output;
     golden::CompareOptions options;
@@ -87,16 +91,20 @@ void add_golden_diff(CLI::App& golden_cmd) {
     double max_fraction = -1.0;
   };
   auto args = std::make_shared<Args>();
-  cmd->add_option("a", args->a, "First image (the baseline; faded into the diff image)")->required();
+  cmd->add_option("a", args->a, "First image (the baseline; faded into the diff image)")
+      ->required();
   cmd->add_option("b", args->b, "Second image (the actual picture)")->required();
   cmd->add_option("-o,--output", args->output, "Write the diff image here (PNG)");
-  cmd->add_option("--threshold", args->options.threshold, "Per-pixel YIQ threshold, 0..1 (smaller is stricter)")
+  cmd->add_option("--threshold", args->options.threshold,
+                  "Per-pixel YIQ threshold, 0..1 (smaller is stricter)")
       ->check(finite_number(0.0, 1.0))
       ->capture_default_str();
-  cmd->add_flag("--include-aa", args->options.include_aa, "Count anti-aliased pixels as mismatches");
+  cmd->add_flag("--include-aa", args->options.include_aa,
+                "Count anti-aliased pixels as mismatches");
   cmd->add_option("--max-mismatched", args->max_mismatched, "Mismatched pixels allowed (default 0)")
       ->check(whole_number(std::int64_t{0}));
-  cmd->add_option("--max-mismatched-fraction", args->max_fraction, "Fraction of all pixels allowed to mismatch")
+  cmd->add_option("--max-mismatched-fraction", args->max_fraction,
+                  "Fraction of all pixels allowed to mismatch")
       ->check(finite_number(0.0, 1.0));
   cmd->callback([args] {
     golden::CompareOptions options = args->options;
@@ -117,14 +125,14 @@ void add_golden_diff(CLI::App& golden_cmd) {
       diff = golden::compare(b, a, options);
     } catch (const golden::SizeMismatch& e) {
       throw InputError(fmt::format("{} vs {}", args->a, args->b),
-                       fmt::format("image sizes differ: {}x{} against {}x{}", e.baseline_width, e.baseline_height,
-                                   e.actual_width, e.actual_height));
+                       fmt::format("image sizes differ: {}x{} against {}x{}", e.baseline_width,
+                                   e.baseline_height, e.actual_width, e.actual_height));
     }
     if (diff.diff_image) render::write_png(*diff.diff_image, args->output);
     fmt::print("{}\n", summary_line(diff, options.threshold));
     if (!diff.within_budget) {
-      throw CheckFailed(fmt::format("{} vs {}: {} mismatched pixels exceed the budget of {}", args->a, args->b,
-                                    diff.mismatched, diff.budget));
+      throw CheckFailed(fmt::format("{} vs {}: {} mismatched pixels exceed the budget of {}",
+                                    args->a, args->b, diff.mismatched, diff.budget));
     }
   });
 }
@@ -142,8 +150,9 @@ struct SelectedCases {
   pipeline::CaseRenderer renderer;
 
   explicit SelectedCases(const ManifestArgs& args)
-      : manifest(golden::load_manifest(args.manifest.empty() ? tree_in_use().manifest()
-                                                             : std::filesystem::path(args.manifest))),
+      : manifest(golden::load_manifest(args.manifest.empty()
+                                           ? tree_in_use().manifest()
+                                           : std::filesystem::path(args.manifest))),
         cases(manifest.select(args.cases)),
         renderer(manifest) {
     for (const auto& c : cases) renderer.validate(c);
@@ -155,14 +164,18 @@ struct SelectedCases {
 };
 
 void add_manifest_options(CLI::App& cmd, ManifestArgs& args) {
-  cmd.add_option("--manifest", args.manifest, "Golden manifest (default: golden/manifest.toml of the checkout around the current folder, else the built-in one)");
-  cmd.add_option("cases", args.cases,
-                 "Cases to use: ids (cairo/fig1_two_mevs/step-0040), id prefixes (cairo, gl/fig1_two_mevs) or "
-                 "scenario names; default all");
+  cmd.add_option("--manifest", args.manifest,
+                 "Golden manifest (default: golden/manifest.toml of the checkout around the "
+                 "current folder, else the built-in one)");
+  cmd.add_option(
+      "cases", args.cases,
+      "Cases to use: ids (cairo/fig1_two_mevs/step-0040), id prefixes (cairo, gl/fig1_two_mevs) or "
+      "scenario names; default all");
 }
 
 void add_golden_check(CLI::App& golden_cmd) {
-  auto* cmd = golden_cmd.add_subcommand("check", "Render every manifest case and compare it with its baseline");
+  auto* cmd = golden_cmd.add_subcommand(
+      "check", "Render every manifest case and compare it with its baseline");
   struct Args {
     ManifestArgs manifest;
     std::string output;
@@ -171,21 +184,26 @@ void add_golden_check(CLI::App& golden_cmd) {
   };
   auto args = std::make_shared<Args>();
   add_manifest_options(*cmd, args->manifest);
-  cmd->add_option("-o,--output", args->output, "Folder for actual and diff images of failures and golden.html");
-  cmd->add_option("--junit", args->junit, "Write the verdicts as JUnit XML (one testcase per case) for CI");
-  cmd->add_option("--summary-md", args->summary_md,
-                  "Write a Markdown table (failing cases first, diff images inline) for a CI job summary");
+  cmd->add_option("-o,--output", args->output,
+                  "Folder for actual and diff images of failures and golden.html");
+  cmd->add_option("--junit", args->junit,
+                  "Write the verdicts as JUnit XML (one testcase per case) for CI");
+  cmd->add_option(
+      "--summary-md", args->summary_md,
+      "Write a Markdown table (failing cases first, diff images inline) for a CI job summary");
   cmd->callback([args] {
     SelectedCases selected(args->manifest);
     golden::CheckOptions options;
     options.output_dir = args->output;
     options.machine_versions = pipeline::machine_versions();
-    const golden::CheckReport report = golden::check(selected.manifest, selected.cases, selected.frames(), options);
+    const golden::CheckReport report =
+        golden::check(selected.manifest, selected.cases, selected.frames(), options);
     if (!args->output.empty()) reports::write_golden_page(report, selected.manifest, args->output);
     if (!args->junit.empty()) write_file_atomically(args->junit, reports::golden_junit(report));
     if (!args->summary_md.empty()) {
-      write_file_atomically(args->summary_md, reports::golden_summary_markdown(
-                                                  report, std::filesystem::path(args->summary_md).parent_path()));
+      write_file_atomically(args->summary_md,
+                            reports::golden_summary_markdown(
+                                report, std::filesystem::path(args->summary_md).parent_path()));
     }
     for (const auto& o : report.outcomes) {
       if (o.status == golden::CaseStatus::kPass) {
@@ -197,15 +215,18 @@ void add_golden_check(CLI::App& golden_cmd) {
     }
     fmt::print("{}\n", report.summary());
     if (!args->output.empty()) {
-      fmt::print("report: {}\n", escape_control((std::filesystem::path(args->output) / "golden.html").string()));
+      fmt::print("report: {}\n",
+                 escape_control((std::filesystem::path(args->output) / "golden.html").string()));
     }
-    if (!report.passed()) throw CheckFailed(fmt::format("golden check failed: {}", report.summary()));
+    if (!report.passed())
+      throw CheckFailed(fmt::format("golden check failed: {}", report.summary()));
   });
 }
 
 void add_golden_update(CLI::App& golden_cmd) {
-  auto* cmd = golden_cmd.add_subcommand(
-      "update", "Re-bless baselines: write those that are missing or fail their tolerance (never the others)");
+  auto* cmd = golden_cmd.add_subcommand("update",
+                                        "Re-bless baselines: write those that are missing or fail "
+                                        "their tolerance (never the others)");
   struct Args {
     ManifestArgs manifest;
     bool missing_only = false;
@@ -218,18 +239,22 @@ void add_golden_update(CLI::App& golden_cmd) {
     golden::UpdateOptions options;
     options.missing_only = args->missing_only;
     options.machine_versions = pipeline::machine_versions();
-    const golden::UpdateReport report = golden::update(selected.manifest, selected.cases, selected.frames(), options);
+    const golden::UpdateReport report =
+        golden::update(selected.manifest, selected.cases, selected.frames(), options);
     for (const auto& c : report.changed) {
-      fmt::print("wrote   {}  {}  ({})\n", escape_control(c.id), escape_control(c.baseline.string()),
-                 escape_control(c.reason));
+      fmt::print("wrote   {}  {}  ({})\n", escape_control(c.id),
+                 escape_control(c.baseline.string()), escape_control(c.reason));
     }
     for (const auto& e : report.errors) fmt::print("ERROR   {}\n", escape_control(e));
-    fmt::print("{} baselines written, {} unchanged, {} errors{}\n", report.changed.size(), report.unchanged.size(),
-               report.errors.size(),
-               report.changed.empty() ? ""
-                                      : fmt::format("; versions recorded in {}",
-                                                    escape_control(selected.manifest.versions_file().string())));
-    if (!report.errors.empty()) throw CheckFailed(fmt::format("golden update: {} cases failed to render", report.errors.size()));
+    fmt::print("{} baselines written, {} unchanged, {} errors{}\n", report.changed.size(),
+               report.unchanged.size(), report.errors.size(),
+               report.changed.empty()
+                   ? ""
+                   : fmt::format("; versions recorded in {}",
+                                 escape_control(selected.manifest.versions_file().string())));
+    if (!report.errors.empty())
+      throw CheckFailed(
+          fmt::format("golden update: {} cases failed to render", report.errors.size()));
   });
 }
 
@@ -242,6 +267,7 @@ void add_options(CLI::App* cmd) {
 
 }  // namespace
 
-const Command kGoldenCommand{"golden", "Golden-image regression: compare images with baselines", add_options};
+const Command kGoldenCommand{"golden", "Golden-image regression: compare images with baselines",
+                             add_options};
 
 }  // namespace dvp::cli

@@ -4,11 +4,11 @@
 // or y, optionally heading, mode, length_m, width_m) as a scenario file `dvp run`
 // accepts. The scenario is checked as `dvp run` would check it before anything is
 // written; bad input (exit 2) names FILE:LINE and leaves no file.
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <memory>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "commands.hpp"
 #include "dvp/base/atomic_file.hpp"
@@ -27,39 +27,48 @@ namespace {
 //                       [--name NAME]
 void add_commonroad(CLI::App* import) {
   auto* cmd = import->add_subcommand(
-      "commonroad", "A CommonRoad scenario (2018b, 2020a): its straight road, recorded vehicles replayed");
+      "commonroad",
+      "A CommonRoad scenario (2018b, 2020a): its straight road, recorded vehicles replayed");
   struct Args {
     std::string xml, output, name, mev = "ego";
     double duration_s = 0.0;
   };
   auto args = std::make_shared<Args>();
-  cmd->add_option("scenario", args->xml, "CommonRoad scenario file (XML; docs/commonroad.md)")->required();
+  cmd->add_option("scenario", args->xml, "CommonRoad scenario file (XML; docs/commonroad.md)")
+      ->required();
   cmd->add_option("-o,--output", args->output, "Scenario file to write (TOML)")->required();
   cmd->add_option("--mev", args->mev,
-                  "Which vehicles plan: ego (the planning problem's), all (every recorded car too), none (the ego "
+                  "Which vehicles plan: ego (the planning problem's), all (every recorded car "
+                  "too), none (the ego "
                   "left out: the recording alone), or ego plus obstacle ids (ID,ID,...)")
       ->capture_default_str();
-  auto* duration = cmd->add_option("--duration", args->duration_s, "Simulated time (s; default: the recording's)")
-                       ->check(finite_number(sim::limits::kDurationS.min, sim::limits::kDurationS.max));
+  auto* duration =
+      cmd->add_option("--duration", args->duration_s,
+                      "Simulated time (s; default: the recording's)")
+          ->check(finite_number(sim::limits::kDurationS.min, sim::limits::kDurationS.max));
   cmd->add_option("--name", args->name, "Scenario name (default: the file's benchmarkID)");
   cmd->callback([args, duration] {
     resolve_output(args->output);
     sim::CommonRoadOptions options{args->name, args->mev, std::nullopt};
     if (duration->count() > 0) options.duration_s = args->duration_s;
-    const auto imported =
-        sim::import_commonroad(read_whole_file(args->xml, "CommonRoad scenario"), args->xml, options);
+    const auto imported = sim::import_commonroad(read_whole_file(args->xml, "CommonRoad scenario"),
+                                                 args->xml, options);
     write_file_atomically(args->output, imported.toml_text);
     const auto& s = imported.summary;
-    fmt::print("{}: {} lanes of {:.2f} m (straight within {:.2f} m over {:.0f} m), {} MEVs, {} replayed, {} "
-               "stationary, {} left out, {} s\n",
-               escape_control(args->output), s.lanes, s.lane_width_m, s.boundary_offset_m, s.section_length_m,
-               s.mevs, s.replayed, s.stationary, s.off_section + s.late + s.not_vehicles, s.duration_s);
+    fmt::print(
+        "{}: {} lanes of {:.2f} m (straight within {:.2f} m over {:.0f} m), {} MEVs, {} replayed, "
+        "{} "
+        "stationary, {} left out, {} s\n",
+        escape_control(args->output), s.lanes, s.lane_width_m, s.boundary_offset_m,
+        s.section_length_m, s.mevs, s.replayed, s.stationary,
+        s.off_section + s.late + s.not_vehicles, s.duration_s);
   });
 }
 
 void add_options(CLI::App* import) {
   import->require_subcommand(1);
-  auto* cmd = import->add_subcommand("csv", "Initial states (id, kind, x, speed, lane or y) as a scenario TOML");
+  auto* cmd = import->add_subcommand(
+      "csv", "Initial states (id, kind, x, speed, lane or y) as a scenario TOML");
   struct Args {
     std::string csv, output, name;
     sim::StatesCsvOptions options;
@@ -70,9 +79,11 @@ void add_options(CLI::App* import) {
                   "CSV of initial states, one vehicle a row (docs/scenarios.md)")
       ->required();
   cmd->add_option("-o,--output", args->output, "Scenario file to write (TOML)")->required();
-  cmd->add_option("--name", args->name, "Scenario name (default: the CSV's file name without .csv)");
+  cmd->add_option("--name", args->name,
+                  "Scenario name (default: the CSV's file name without .csv)");
   cmd->add_option("--lanes", args->options.lanes, "Lanes of the road")
-      ->check(whole_number(static_cast<std::int64_t>(lim::kLanes.min), static_cast<std::int64_t>(lim::kLanes.max)))
+      ->check(whole_number(static_cast<std::int64_t>(lim::kLanes.min),
+                           static_cast<std::int64_t>(lim::kLanes.max)))
       ->capture_default_str();
   cmd->add_option("--lane-width", args->options.lane_width_m, "Lane width (m)")
       ->check(finite_number(lim::kLaneWidthM.min, lim::kLaneWidthM.max))
@@ -83,18 +94,21 @@ void add_options(CLI::App* import) {
   cmd->callback([args] {
     resolve_output(args->output);
     sim::StatesCsvOptions options = args->options;
-    options.name = args->name.empty() ? std::filesystem::path(args->csv).stem().string() : args->name;
+    options.name =
+        args->name.empty() ? std::filesystem::path(args->csv).stem().string() : args->name;
     const auto converted =
         sim::convert_states_csv(read_whole_file(args->csv, "states CSV"), args->csv, options);
     write_file_atomically(args->output, converted.toml_text);
     fmt::print("{}: {} vehicles, {} lanes of {} m, {} s\n", escape_control(args->output),
-               converted.scenario.vehicles.size(), options.lanes, options.lane_width_m, options.duration_s);
+               converted.scenario.vehicles.size(), options.lanes, options.lane_width_m,
+               options.duration_s);
   });
   add_commonroad(import);
 }
 
 }  // namespace
 
-const Command kImportCommand{"import", "Convert other tools' data into dvpsim's formats", add_options};
+const Command kImportCommand{"import", "Convert other tools' data into dvpsim's formats",
+                             add_options};
 
 }  // namespace dvp::cli

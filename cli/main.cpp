@@ -1,23 +1,23 @@
 // dvp: the one command-line program. Exit codes: 0 success, 1 internal failure (or a
 // failed check, e.g. golden drift), 2 bad input (one line on stderr naming the file or
 // the option). Everything printed here goes through escape_control: one line, always.
-#include <algorithm>
-#include <cstdio>
-#include <iterator>
-#include <string>
-#include <exception>
-#include <filesystem>
-
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <iterator>
+#include <string>
+
 #include "commands.hpp"
-#include "scenario_args.hpp"
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
 #include "dvp/pipeline/ranks.hpp"
 #include "option_checks.hpp"
+#include "scenario_args.hpp"
 
 namespace {
 
@@ -34,9 +34,9 @@ void print_error(const std::string& line) {
 void add_commands(CLI::App& app, const std::string& first) {
   using namespace dvp::cli;
   static constexpr const Command* kCommands[] = {
-      &kRunCommand,    &kCheckCommand,  &kGoldenCommand,   &kRenderCommand, &kFiguresCommand,
-      &kVideoCommand,  &kFramesCommand, &kReportCommand,   &kGenerateCommand, &kSweepCommand,
-      &kTuneCommand,   &kExportCommand, &kImportCommand};
+      &kRunCommand,   &kCheckCommand,  &kGoldenCommand, &kRenderCommand,   &kFiguresCommand,
+      &kVideoCommand, &kFramesCommand, &kReportCommand, &kGenerateCommand, &kSweepCommand,
+      &kTuneCommand,  &kExportCommand, &kImportCommand};
   const bool names_one = std::any_of(std::begin(kCommands), std::end(kCommands),
                                      [&](const Command* c) { return first == c->name; });
   const bool help = first == "--help" || first == "-h";

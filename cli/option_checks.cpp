@@ -43,12 +43,14 @@ CLI::Validator whole_number(std::int64_t min, std::int64_t max) {
         const auto r = std::from_chars(text.data(), end, v);
         if (r.ptr == end && r.ec == std::errc() && v >= min && v <= max) return {};
         std::string message = fmt::format("expected a whole number {}, got {}", range, shown(text));
-        const bool too_large = (r.ptr == end && r.ec == std::errc::result_out_of_range && text[0] != '-') ||
-                               (r.ptr == end && r.ec == std::errc() && v > max);
+        const bool too_large =
+            (r.ptr == end && r.ec == std::errc::result_out_of_range && text[0] != '-') ||
+            (r.ptr == end && r.ec == std::errc() && v > max);
         if (too_large && max >= kNoRealMax) message += fmt::format(" (at most {})", max);
         return message;
       },
-      max >= kNoRealMax ? fmt::format(">={}", min) : fmt::format("{}..{}", min, max), kValidatorName);
+      max >= kNoRealMax ? fmt::format(">={}", min) : fmt::format("{}..{}", min, max),
+      kValidatorName);
 }
 
 CLI::Validator finite_number(double min, double max) {
@@ -58,7 +60,8 @@ CLI::Validator finite_number(double min, double max) {
         double v = 0.0;
         const char* end = text.data() + text.size();
         const auto r = std::from_chars(text.data(), end, v);
-        if (r.ptr == end && r.ec == std::errc() && std::isfinite(v) && v >= min && v <= max) return {};
+        if (r.ptr == end && r.ec == std::errc() && std::isfinite(v) && v >= min && v <= max)
+          return {};
         return fmt::format("expected a finite number {}, got {}", range, shown(text));
       },
       fmt::format("{}..{}", min, max), kValidatorName);
@@ -67,17 +70,19 @@ CLI::Validator finite_number(double min, double max) {
 void require_checked_numbers(CLI::App& app) {
   for (CLI::Option* opt : app.get_options()) {
     const std::string type = opt->get_type_name();
-    const bool numeric = type.rfind("INT", 0) == 0 || type.rfind("UINT", 0) == 0 || type.rfind("FLOAT", 0) == 0 ||
-                         type.rfind("NUMBER", 0) == 0;
+    const bool numeric = type.rfind("INT", 0) == 0 || type.rfind("UINT", 0) == 0 ||
+                         type.rfind("FLOAT", 0) == 0 || type.rfind("NUMBER", 0) == 0;
     if (!numeric) continue;
     try {
       opt->get_validator(kValidatorName);
     } catch (const CLI::OptionNotFound&) {
-      throw std::logic_error(fmt::format("{} {} takes a number without whole_number() or finite_number()",
-                                         app.get_name().empty() ? "dvp" : app.get_name(), opt->get_name()));
+      throw std::logic_error(
+          fmt::format("{} {} takes a number without whole_number() or finite_number()",
+                      app.get_name().empty() ? "dvp" : app.get_name(), opt->get_name()));
     }
   }
-  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) require_checked_numbers(*sub);
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    require_checked_numbers(*sub);
 }
 
 namespace {
@@ -106,7 +111,9 @@ std::string joined(const std::vector<std::string>& words) {
   return out;
 }
 
-bool starts_with(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
+bool starts_with(std::string_view s, std::string_view prefix) {
+  return s.substr(0, prefix.size()) == prefix;
+}
 bool ends_with(std::string_view s, std::string_view suffix) {
   return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
 }
@@ -137,7 +144,8 @@ std::string reword(const CLI::App& app, std::string_view msg) {
       if (!left.empty()) return fmt::format("{}: unknown command ({})", shown(left.front()), help);
       return fmt::format("expected a command ({})", help);
     }
-    if (ends_with(msg, " is required") && msg.find(' ') == msg.size() - std::string_view(" is required").size()) {
+    if (ends_with(msg, " is required") &&
+        msg.find(' ') == msg.size() - std::string_view(" is required").size()) {
       return fmt::format("{}: required ({})", msg.substr(0, msg.find(' ')), help);
     }
   }
@@ -147,7 +155,8 @@ std::string reword(const CLI::App& app, std::string_view msg) {
       if (starts_with(msg, lead)) {
         msg.remove_prefix(lead.size());
         const std::vector<std::string> left = deepest(app).remaining();
-        return fmt::format("{}: unexpected argument{} ({})", left.empty() ? std::string(msg) : joined(left),
+        return fmt::format("{}: unexpected argument{} ({})",
+                           left.empty() ? std::string(msg) : joined(left),
                            left.size() > 1 ? "s" : "", help);
       }
     }

@@ -3,7 +3,6 @@
 // takes is range-checked with a short message naming what was expected, and every
 // parse error becomes one line "dvp: --flag: problem" with exit code 2.
 #include <CLI/CLI.hpp>
-
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -15,7 +14,8 @@ namespace dvp::cli {
 CLI::Validator whole_number(std::int64_t min, std::int64_t max);
 template <class T>
 CLI::Validator whole_number(T min) {
-  return whole_number(static_cast<std::int64_t>(min), static_cast<std::int64_t>(std::numeric_limits<T>::max()));
+  return whole_number(static_cast<std::int64_t>(min),
+                      static_cast<std::int64_t>(std::numeric_limits<T>::max()));
 }
 
 // A finite number in min..max: "--threshold: expected a finite number in 0..1, got nan".

@@ -36,7 +36,8 @@ std::string bar_cells(double fraction, int width) {
                      std::string(static_cast<std::size_t>(width - filled), '.'));
 }
 
-ProgressBar::ProgressBar(std::string command) : command_(std::move(command)), terminal_(stderr_is_terminal()) {}
+ProgressBar::ProgressBar(std::string command)
+    : command_(std::move(command)), terminal_(stderr_is_terminal()) {}
 
 ProgressBar::~ProgressBar() { finish_line(); }
 
@@ -45,7 +46,8 @@ void ProgressBar::finish_line() {
   open_ = false;
 }
 
-void ProgressBar::update(const std::string& stage, std::size_t done, std::size_t total, const std::string& item) {
+void ProgressBar::update(const std::string& stage, std::size_t done, std::size_t total,
+                         const std::string& item) {
   const auto now = std::chrono::steady_clock::now();
   if (stage != stage_) {
     finish_line();

@@ -17,7 +17,8 @@ class ProgressBar {
   ProgressBar& operator=(const ProgressBar&) = delete;
 
   // `done` of `total` in `stage`; a new stage starts a new bar (and its own rate).
-  void update(const std::string& stage, std::size_t done, std::size_t total, const std::string& item);
+  void update(const std::string& stage, std::size_t done, std::size_t total,
+              const std::string& item);
 
  private:
   void finish_line();

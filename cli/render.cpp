@@ -31,8 +31,11 @@ void add_options(CLI::App* cmd) {
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("run", args->run, "Run record (run.json)")->required();
-  cmd->add_option("--step", args->step, "Step to draw (0-based)")->required()->check(whole_number(0));
-  cmd->add_option("--backend", args->backend, "cairo (PNG/SVG/PDF) or gl (PNG; Mesa llvmpipe through EGL or OSMesa)")
+  cmd->add_option("--step", args->step, "Step to draw (0-based)")
+      ->required()
+      ->check(whole_number(0));
+  cmd->add_option("--backend", args->backend,
+                  "cairo (PNG/SVG/PDF) or gl (PNG; Mesa llvmpipe through EGL or OSMesa)")
       ->capture_default_str();
   cmd->add_option("--size", args->size, "Canvas WIDTHxHEIGHT in pixels (points for SVG/PDF)")
       ->capture_default_str();
@@ -60,13 +63,15 @@ void add_options(CLI::App* cmd) {
     // Which GL provider drew it (EGL or OSMesa, the driver and its version): a GL frame
     // differs with the driver, so the user is told what made this one.
     if (backend == render::Backend::kGl) {
-      fmt::print("{}: drawn by {}\n", escape_control(args->output), escape_control(render::gl_provider_description()));
+      fmt::print("{}: drawn by {}\n", escape_control(args->output),
+                 escape_control(render::gl_provider_description()));
     }
   });
 }
 
 }  // namespace
 
-const Command kRenderCommand{"render", "Draw one step of a run as a figure-style frame (PNG, SVG or PDF)", add_options};
+const Command kRenderCommand{
+    "render", "Draw one step of a run as a figure-style frame (PNG, SVG or PDF)", add_options};
 
 }  // namespace dvp::cli

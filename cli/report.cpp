@@ -61,8 +61,9 @@ class ProgressPrinter {
     if (tty_) {
       const std::string eta =
           overall > 0.02 ? format_duration(elapsed * (1.0 - overall) / overall) : std::string("--");
-      std::string line = fmt::format("\r{} {:3.0f}% {}/{} {}: {} ETA {}", bar_cells(overall, 28), 100.0 * overall,
-                                     finished, e.total, escape_control(e.item), e.stage, eta);
+      std::string line =
+          fmt::format("\r{} {:3.0f}% {}/{} {}: {} ETA {}", bar_cells(overall, 28), 100.0 * overall,
+                      finished, e.total, escape_control(e.item), e.stage, eta);
       if (line.size() < last_width_) line += std::string(last_width_ - line.size(), ' ');
       last_width_ = line.size();
       std::fputs(line.c_str(), stderr);
@@ -88,8 +89,8 @@ class ProgressPrinter {
 void add_options(CLI::App* cmd) {
   struct Args {
     std::vector<std::string> scenarios;
-    std::string output = "out/report", backend = "cairo", size = "1280x480", preset = "medium", camera = "follow",
-                view;
+    std::string output = "out/report", backend = "cairo", size = "1280x480", preset = "medium",
+                camera = "follow", view;
     int jobs = 0, fps = 25, crf = 18, threads = 0;
     std::string manifest;  // default: the tree's (tree_in_use)
     bool webm = false, no_golden = false, no_non_cooperative = false, verbose = false;
@@ -105,10 +106,12 @@ void add_options(CLI::App* cmd) {
                   "Use-cases run in parallel, 0: one per core (the output does not depend on it)")
       ->check(whole_number(0))
       ->capture_default_str();
-  cmd->add_option("--size", args->size, "Video frame WIDTHxHEIGHT in pixels (--camera follow keeps the width only)")
+  cmd->add_option("--size", args->size,
+                  "Video frame WIDTHxHEIGHT in pixels (--camera follow keeps the width only)")
       ->capture_default_str();
   add_camera_options(*cmd, args->camera, args->view);
-  cmd->add_option("--backend", args->backend, "cairo or gl (Mesa llvmpipe through EGL or OSMesa)")->capture_default_str();
+  cmd->add_option("--backend", args->backend, "cairo or gl (Mesa llvmpipe through EGL or OSMesa)")
+      ->capture_default_str();
   cmd->add_option("--fps", args->fps, "Video frames per second")
       ->check(whole_number(1, 1000))
       ->capture_default_str();
@@ -117,18 +120,21 @@ void add_options(CLI::App* cmd) {
       ->capture_default_str();
   cmd->add_option("--preset", args->preset, "x264 preset")->capture_default_str();
   cmd->add_option("--threads", args->threads,
-                  "Threads of each video encoder, 0 = 1.5 per core as x264 chooses (the bytes depend on the count)")
+                  "Threads of each video encoder, 0 = 1.5 per core as x264 chooses (the bytes "
+                  "depend on the count)")
       ->check(whole_number(0, reports::kMaxEncoderThreads))
       ->capture_default_str();
   cmd->add_flag("--webm", args->webm, "Also encode VP9/WebM as a second <source>");
   cmd->add_option("--manifest", args->manifest,
-                 "Golden manifest to check the use-cases against (default: golden/manifest.toml of the checkout "
-                 "around the current folder, else the built-in one)");
+                  "Golden manifest to check the use-cases against (default: golden/manifest.toml "
+                  "of the checkout "
+                  "around the current folder, else the built-in one)");
   cmd->add_flag("--no-golden", args->no_golden, "Skip the golden check");
   cmd->add_flag("--no-non-cooperative", args->no_non_cooperative,
                 "Skip the second run of each use-case with every MEV non-cooperative");
   add_scenario_options(*cmd, args->scenario_args);
-  cmd->add_flag("--verbose", args->verbose, "Show the encoder's (libav*, libx264) own log on stderr");
+  cmd->add_flag("--verbose", args->verbose,
+                "Show the encoder's (libav*, libx264) own log on stderr");
   cmd->callback([args] {
     reports::set_libav_logging(args->verbose);
     pipeline::ReportOptions options;
@@ -153,8 +159,8 @@ void add_options(CLI::App* cmd) {
     options.non_cooperative = !args->no_non_cooperative;
     options.load = args->scenario_args.load_options();
     if (!args->no_golden) {
-      options.golden = pipeline::manifest_golden_checker(args->manifest.empty() ? tree_in_use().manifest()
-                                                                                : fs::path(args->manifest));
+      options.golden = pipeline::manifest_golden_checker(
+          args->manifest.empty() ? tree_in_use().manifest() : fs::path(args->manifest));
     }
     ProgressPrinter printer(static_cast<int>(options.scenarios.size()));
     pipeline::ReportResult result;
@@ -186,6 +192,7 @@ void add_options(CLI::App* cmd) {
 
 }  // namespace
 
-const Command kReportCommand{"report", "Run every use-case and write videos, plots and an HTML summary", add_options};
+const Command kReportCommand{
+    "report", "Run every use-case and write videos, plots and an HTML summary", add_options};
 
 }  // namespace dvp::cli

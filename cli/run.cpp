@@ -21,10 +21,12 @@ void add_options(CLI::App* cmd) {
   auto args = std::make_shared<Args>();
   cmd->add_option("scenario", args->scenario, "Scenario file (TOML)")->required();
   cmd->add_option("-o,--output", args->output, "Run record to write (JSON)")->required();
-  cmd->add_option("--threads", args->threads, "Planning threads (0: all cores)")->check(whole_number(0));
+  cmd->add_option("--threads", args->threads, "Planning threads (0: all cores)")
+      ->check(whole_number(0));
   add_scenario_options(*cmd, args->scenario_args);
   cmd->callback([args] {
-    const sim::Scenario scenario = sim::load_scenario(args->scenario, args->scenario_args.load_options());
+    const sim::Scenario scenario =
+        sim::load_scenario(args->scenario, args->scenario_args.load_options());
     const sim::RunRecord record = sim::simulate(scenario, {args->threads});
     sim::write_run(record, args->output);
     fmt::print("{}\n", outcome_line(record));
@@ -33,6 +35,7 @@ void add_options(CLI::App* cmd) {
 
 }  // namespace
 
-const Command kRunCommand{"run", "Simulate a scenario and record every step to run.json", add_options};
+const Command kRunCommand{"run", "Simulate a scenario and record every step to run.json",
+                          add_options};
 
 }  // namespace dvp::cli

@@ -12,22 +12,28 @@ namespace dvp::cli {
 
 sim::LoadOptions ScenarioArgs::load_options() const {
   sim::LoadOptions o;
-  if (!weights.empty()) o.base = sim::parse_parameters(read_whole_file(weights, "weight file", kMaxTomlFileBytes), weights, o.base);
+  if (!weights.empty())
+    o.base = sim::parse_parameters(read_whole_file(weights, "weight file", kMaxTomlFileBytes),
+                                   weights, o.base);
   o.max_work = max_work;
   o.overrides = overrides;
   return o;
 }
 
 void add_scenario_options(CLI::App& cmd, ScenarioArgs& args) {
-  cmd.add_option("--weights", args.weights, "Base weight file instead of the built-in scenarios/weights.toml");
+  cmd.add_option("--weights", args.weights,
+                 "Base weight file instead of the built-in scenarios/weights.toml");
   cmd.add_option("--max-work", args.max_work,
-                 "Refuse runs needing more than this many units of work (steps x MEVs x vehicles x prediction "
+                 "Refuse runs needing more than this many units of work (steps x MEVs x vehicles x "
+                 "prediction "
                  "points; docs/scenarios.md#limits)")
       ->check(finite_number(sim::limits::kMaxWork.min, sim::limits::kMaxWork.max))
       ->capture_default_str();
   cmd.add_option("--set", args.overrides,
-                 "Override a scenario value, checked as the file is: PATH=VALUE, e.g. weights.overlap_planned=500, "
-                 "vehicles.M1.speed=12, vehicles.*.mode=non_cooperative, road.lanes=4, duration_s=6 (repeatable)")
+                 "Override a scenario value, checked as the file is: PATH=VALUE, e.g. "
+                 "weights.overlap_planned=500, "
+                 "vehicles.M1.speed=12, vehicles.*.mode=non_cooperative, road.lanes=4, "
+                 "duration_s=6 (repeatable)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }

@@ -1,8 +1,7 @@
 #pragma once
 // Shared by the subcommands that take scenarios.
-#include <string>
-
 #include <CLI/CLI.hpp>
+#include <string>
 #include <vector>
 
 #include "dvp/pipeline/tree.hpp"

@@ -3,16 +3,17 @@
 // dvp tune SPEC.toml --evaluate POINTS.csv|- [--unit] [--on training|validation] [-o DIR]
 // Meta-optimisation of the cost weights (IV.B; pipeline/tune.hpp, docs/tuning.md), and
 // its objective for weight sets given from outside (pipeline/tune_evaluate.hpp).
-#include <fmt/format.h>
+#include "dvp/pipeline/tune.hpp"
 
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "commands.hpp"
@@ -20,7 +21,6 @@
 #include "dvp/base/printable.hpp"
 #include "dvp/base/whole_file.hpp"
 #include "dvp/pipeline/ranks.hpp"
-#include "dvp/pipeline/tune.hpp"
 #include "dvp/pipeline/tune_evaluate.hpp"
 #include "dvp/reports/sweep.hpp"
 #include "option_checks.hpp"
@@ -44,7 +44,8 @@ struct ScratchFolder {
 // Scores each batch of `in` (a header line, then weight sets; a blank line ends a
 // batch) and prints its rows. From a file every line is read and checked before the
 // first run; from a pipe each batch is answered before the next one is read.
-void evaluate_points(const pipeline::TuneSpec& spec, pipeline::TuneEvaluateOptions options, const std::string& points) {
+void evaluate_points(const pipeline::TuneSpec& spec, pipeline::TuneEvaluateOptions options,
+                     const std::string& points) {
   if (pipeline::ranks().size > 1) {
     throw InputError("--evaluate", "scores in one process (use --jobs), not under mpirun");
   }
@@ -55,15 +56,18 @@ void evaluate_points(const pipeline::TuneSpec& spec, pipeline::TuneEvaluateOptio
   std::istream& in = piped ? std::cin : file_lines;
   ScratchFolder scratch;
   if (options.out_dir.empty()) {
-    scratch.path = std::filesystem::temp_directory_path() / fmt::format("dvp-evaluate-{}", ::getpid());
+    scratch.path =
+        std::filesystem::temp_directory_path() / fmt::format("dvp-evaluate-{}", ::getpid());
     options.out_dir = scratch.path;
   }
   pipeline::TuneEvaluator evaluator(spec, options);
   std::string line;
   std::size_t line_number = 0;
-  if (!std::getline(in, line)) throw InputError(where, "empty: expected a header line of weight names, then weight sets");
+  if (!std::getline(in, line))
+    throw InputError(where, "empty: expected a header line of weight names, then weight sets");
   ++line_number;
-  const std::vector<std::string> names = pipeline::parse_points_header(line, where, spec, options.unit);
+  const std::vector<std::string> names =
+      pipeline::parse_points_header(line, where, spec, options.unit);
   std::vector<std::vector<std::vector<double>>> batches(1);
   std::size_t point = 0, rows = 0;
   bool header_printed = false;
@@ -86,7 +90,8 @@ void evaluate_points(const pipeline::TuneSpec& spec, pipeline::TuneEvaluateOptio
       }
       continue;
     }
-    batches.back().push_back(pipeline::parse_points_row(line, where, line_number, names, options.unit));
+    batches.back().push_back(
+        pipeline::parse_points_row(line, where, line_number, names, options.unit));
     ++rows;
   }
   if (rows == 0) throw InputError(where, "no weight sets after the header line");
@@ -109,19 +114,25 @@ void add_options(CLI::App* cmd) {
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("spec", args->spec, "Tuning spec (TOML; docs/tuning.md)");
-  cmd->add_option("-o,--output", args->out, "Folder for weights.toml, progress.csv, index.html and cache.json");
+  cmd->add_option("-o,--output", args->out,
+                  "Folder for weights.toml, progress.csv, index.html and cache.json");
   cmd->add_option("--jobs", args->jobs, "Runs at once, each on one thread (0: all cores)")
       ->check(whole_number(0, 4096))
       ->capture_default_str();
   cmd->add_option("--method", args->method, "twiddle, ga, cmaes or random (overrides the spec's)");
-  cmd->add_option("--budget", args->budget, "Training runs (simulations) at most (overrides the spec's)")
+  cmd->add_option("--budget", args->budget,
+                  "Training runs (simulations) at most (overrides the spec's)")
       ->check(whole_number(1, 10000000));
-  cmd->add_option("--seed", args->seed, "Seed (overrides the spec's)")->check(whole_number(0, INT64_MAX));
-  cmd->add_flag("--resume", args->resume, "Reuse the runs already scored in the output folder (cache.json)");
+  cmd->add_option("--seed", args->seed, "Seed (overrides the spec's)")
+      ->check(whole_number(0, INT64_MAX));
+  cmd->add_flag("--resume", args->resume,
+                "Reuse the runs already scored in the output folder (cache.json)");
   cmd->add_option("--evaluate", args->evaluate,
-                  "Score the weight sets of a CSV file (or - for standard input: batches end at a blank line) with "
+                  "Score the weight sets of a CSV file (or - for standard input: batches end at a "
+                  "blank line) with "
                   "the spec's objective, print one CSV row each, and tune nothing");
-  cmd->add_flag("--unit", args->unit, "With --evaluate: values are [0,1] coordinates of the spec's tuned weights");
+  cmd->add_flag("--unit", args->unit,
+                "With --evaluate: values are [0,1] coordinates of the spec's tuned weights");
   cmd->add_option("--on", args->on, "With --evaluate: the training or the validation set")
       ->check(CLI::IsMember({"training", "validation"}))
       ->capture_default_str();
@@ -133,7 +144,8 @@ void add_options(CLI::App* cmd) {
     }
     if (!args->evaluate.empty()) {
       if (args->resume || !args->method.empty() || args->budget || args->seed) {
-        throw InputError("--evaluate", "tunes nothing: --method, --budget, --seed and --resume do not apply");
+        throw InputError("--evaluate",
+                         "tunes nothing: --method, --budget, --seed and --resume do not apply");
       }
       pipeline::TuneEvaluateOptions options;
       options.out_dir = args->out;
@@ -144,7 +156,8 @@ void add_options(CLI::App* cmd) {
       evaluate_points(pipeline::load_tune_spec(args->spec), options, args->evaluate);
       return;
     }
-    if (args->out.empty()) throw InputError("-o", "required: the output folder (dvp tune SPEC.toml -o DIR)");
+    if (args->out.empty())
+      throw InputError("-o", "required: the output folder (dvp tune SPEC.toml -o DIR)");
     pipeline::TuneOptions options;
     options.out_dir = args->out;
     options.jobs = args->jobs;
@@ -163,22 +176,29 @@ void add_options(CLI::App* cmd) {
       const auto ci = reports::wilson_interval(k, r.validation_runs);
       return fmt::format("{}/{} [{:.3f}, {:.3f}]", k, r.validation_runs, ci.low, ci.high);
     };
-    fmt::print("tune {}: {} weight sets, {} training runs ({} from the cache), {:.1f} s, {:.2f} runs/s{}\n",
-               pipeline::method_name(r.method), r.evaluations, r.runs, r.resumed, r.wall_s,
-               r.wall_s > 0 ? static_cast<double>(r.runs - std::min(r.runs, r.resumed)) / r.wall_s : 0.0,
-               r.method == pipeline::TuneMethod::kTwiddle ? (r.converged ? ", converged" : ", not converged") : "");
+    fmt::print(
+        "tune {}: {} weight sets, {} training runs ({} from the cache), {:.1f} s, {:.2f} "
+        "runs/s{}\n",
+        pipeline::method_name(r.method), r.evaluations, r.runs, r.resumed, r.wall_s,
+        r.wall_s > 0 ? static_cast<double>(r.runs - std::min(r.runs, r.resumed)) / r.wall_s : 0.0,
+        r.method == pipeline::TuneMethod::kTwiddle
+            ? (r.converged ? ", converged" : ", not converged")
+            : "");
     fmt::print("training objective: start {:.6g}, tuned {:.6g}\n", r.train_start, r.train_best);
-    fmt::print("validation objective: start {:.6g}, tuned {:.6g}; MEV collision rate start {}, tuned {}\n",
-               r.validation_start, r.validation_best, rate(r.validation_collided_start), rate(r.validation_collided_best));
+    fmt::print(
+        "validation objective: start {:.6g}, tuned {:.6g}; MEV collision rate start {}, tuned {}\n",
+        r.validation_start, r.validation_best, rate(r.validation_collided_start),
+        rate(r.validation_collided_best));
     if (r.checks_total > 0) {
-      fmt::print("paper checks on validation use-cases: start {} / {}, tuned {} / {}\n", r.checks_passed_start,
-                 r.checks_total, r.checks_passed_best, r.checks_total);
+      fmt::print("paper checks on validation use-cases: start {} / {}, tuned {} / {}\n",
+                 r.checks_passed_start, r.checks_total, r.checks_passed_best, r.checks_total);
     }
     // The tuned set is the training set's best; on the validation set it may be worse,
     // which a user choosing weights must be told (IV.B.3: the weights did not converge).
-    const std::string verdict = r.validation_best > r.validation_start   ? "worse than the start on validation"
-                                : r.validation_best < r.validation_start ? "better than the start on validation"
-                                                                         : "no better than the start on validation";
+    const std::string verdict =
+        r.validation_best > r.validation_start   ? "worse than the start on validation"
+        : r.validation_best < r.validation_start ? "better than the start on validation"
+                                                 : "no better than the start on validation";
     fmt::print("tuned weights ({}) in {}\n", verdict,
                escape_control((std::filesystem::path(args->out) / "weights.toml").string()));
   });

@@ -27,7 +27,8 @@ namespace {
 
 void add_options(CLI::App* cmd) {
   struct Args {
-    std::string run, output, backend = "cairo", size = "1280x480", preset = "medium", camera = "follow", view;
+    std::string run, output, backend = "cairo", size = "1280x480", preset = "medium",
+                             camera = "follow", view;
     int fps = 25;
     int crf = 18;
     int threads = 0;
@@ -46,16 +47,20 @@ void add_options(CLI::App* cmd) {
       ->capture_default_str();
   cmd->add_option("--preset", args->preset, "x264 preset (ultrafast .. veryslow)")
       ->capture_default_str();
-  cmd->add_option("--backend", args->backend, "cairo or gl (Mesa llvmpipe through EGL or OSMesa)")->capture_default_str();
+  cmd->add_option("--backend", args->backend, "cairo or gl (Mesa llvmpipe through EGL or OSMesa)")
+      ->capture_default_str();
   cmd->add_option("--size", args->size,
-                  "Frame WIDTHxHEIGHT in pixels (odd sizes are padded; --camera follow keeps the width only)")
+                  "Frame WIDTHxHEIGHT in pixels (odd sizes are padded; --camera follow keeps the "
+                  "width only)")
       ->capture_default_str();
   add_camera_options(*cmd, args->camera, args->view);
   cmd->add_option("--threads", args->threads,
-                  "Encoder threads, 0 = 1.5 per core as x264 chooses (the bytes depend on the count, not on the run)")
+                  "Encoder threads, 0 = 1.5 per core as x264 chooses (the bytes depend on the "
+                  "count, not on the run)")
       ->check(whole_number(0, reports::kMaxEncoderThreads))
       ->capture_default_str();
-  cmd->add_flag("--verbose", args->verbose, "Show the encoder's (libav*, libx264) own log on stderr");
+  cmd->add_flag("--verbose", args->verbose,
+                "Show the encoder's (libav*, libx264) own log on stderr");
   cmd->callback([args] {
     reports::set_libav_logging(args->verbose);
     reports::VideoOptions options;
@@ -70,7 +75,9 @@ void add_options(CLI::App* cmd) {
     } else if (ext == ".webm") {
       options.codec = reports::VideoCodec::kVp9;
     } else {
-      throw InputError(args->output, "unknown video format (expected a .mp4 or .webm file name, or a device such as /dev/null)");
+      throw InputError(args->output,
+                       "unknown video format (expected a .mp4 or .webm file name, or a device such "
+                       "as /dev/null)");
     }
     options.fps = args->fps;
     options.crf = args->crf;
@@ -87,15 +94,18 @@ void add_options(CLI::App* cmd) {
     const sim::RunRecord run = sim::read_run(args->run);
     if (run.steps.empty()) throw InputError(args->run, "the run has no steps");
     const render::CameraShot shot = render::camera_shot(run, camera, frame, window);
-    const pipeline::RunVideo video = pipeline::write_run_video(run, frame, shot, backend, args->output, options);
-    fmt::print("{}: {} frames, {}x{}, {:.2f} s at {} fps ({})\n", escape_control(args->output), video.frames,
-               video.width, video.height, static_cast<double>(video.frames) / options.fps, options.fps,
+    const pipeline::RunVideo video =
+        pipeline::write_run_video(run, frame, shot, backend, args->output, options);
+    fmt::print("{}: {} frames, {}x{}, {:.2f} s at {} fps ({})\n", escape_control(args->output),
+               video.frames, video.width, video.height,
+               static_cast<double>(video.frames) / options.fps, options.fps,
                reports::encoder_name(options.codec));
   });
 }
 
 }  // namespace
 
-const Command kVideoCommand{"video", "Encode every step of a run as a video (H.264 .mp4 or VP9 .webm)", add_options};
+const Command kVideoCommand{
+    "video", "Encode every step of a run as a video (H.264 .mp4 or VP9 .webm)", add_options};
 
 }  // namespace dvp::cli

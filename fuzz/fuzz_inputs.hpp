@@ -60,8 +60,8 @@ inline void png_decode(std::string_view bytes) {
 // scenarios_dir and baselines_dir resolve to the repository's folders.
 inline void golden_manifest(std::string_view bytes) {
   try {
-    (void)golden::parse_manifest(std::string(bytes),
-                                 std::filesystem::path(DVP_SOURCE_DIR) / "golden" / "manifest.toml");
+    (void)golden::parse_manifest(
+        std::string(bytes), std::filesystem::path(DVP_SOURCE_DIR) / "golden" / "manifest.toml");
   } catch (const InputError&) {
   }
 }
@@ -96,9 +96,14 @@ struct Target {
 };
 
 inline constexpr Target kTargets[] = {
-    {"scenario_toml", scenario_toml}, {"weights_toml", weights_toml},       {"run_json", run_json},
-    {"png_decode", png_decode},       {"golden_manifest", golden_manifest}, {"states_csv", states_csv},
-    {"commonroad_xml", commonroad_xml}, {"sweep_run", sweep_run},
+    {"scenario_toml", scenario_toml},
+    {"weights_toml", weights_toml},
+    {"run_json", run_json},
+    {"png_decode", png_decode},
+    {"golden_manifest", golden_manifest},
+    {"states_csv", states_csv},
+    {"commonroad_xml", commonroad_xml},
+    {"sweep_run", sweep_run},
 };
 
 }  // namespace dvp::fuzz

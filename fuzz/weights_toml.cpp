@@ -1,4 +1,5 @@
-// libFuzzer target: weight file text -> dvp::sim::parse_parameters over the default weights and [planner].
+// libFuzzer target: weight file text -> dvp::sim::parse_parameters over the default weights and
+// [planner].
 #include <cstddef>
 #include <cstdint>
 

@@ -2,12 +2,11 @@
 // (dvp_sim for scenarios and runs, dvp_render for frames, dvp_golden for comparisons),
 // so a notebook gets the CLI's results, bytes and error messages. The GIL is released
 // while simulating, drawing and comparing, so Python threads run those in parallel.
+#include <fmt/format.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
-
-#include <fmt/format.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -43,18 +42,22 @@ std::string utf8_of(const py::handle& value, const std::string& path) {
   const char* bytes = PyUnicode_AsUTF8AndSize(value.ptr(), &size);
   if (!bytes) {
     PyErr_Clear();
-    throw InputError(fmt::format("set['{}']", path), "not valid text (a lone surrogate has no UTF-8)");
+    throw InputError(fmt::format("set['{}']", path),
+                     "not valid text (a lone surrogate has no UTF-8)");
   }
   return std::string(bytes, static_cast<std::size_t>(size));
 }
 
 std::string override_text(const std::string& path, const py::handle& value) {
   std::string text;
-  if (py::isinstance<py::bool_>(value)) text = value.cast<bool>() ? "true" : "false";
+  if (py::isinstance<py::bool_>(value))
+    text = value.cast<bool>() ? "true" : "false";
   else if (py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value))
     text = py::repr(value).cast<std::string>();
-  else if (py::isinstance<py::str>(value)) text = utf8_of(value, path);
-  else throw py::type_error(fmt::format("set['{}']: expected a str, int, float or bool", path));
+  else if (py::isinstance<py::str>(value))
+    text = utf8_of(value, path);
+  else
+    throw py::type_error(fmt::format("set['{}']: expected a str, int, float or bool", path));
   return path + "=" + text;
 }
 
@@ -63,7 +66,8 @@ sim::Scenario load_scenario(const std::filesystem::path& file, const std::option
   // The same LoadOptions `dvp run --weights FILE --max-work N --set ...` builds.
   sim::LoadOptions o;
   if (weights) {
-    o.base = sim::parse_parameters(read_whole_file(*weights, "weight file", kMaxTomlFileBytes), weights->string(), o.base);
+    o.base = sim::parse_parameters(read_whole_file(*weights, "weight file", kMaxTomlFileBytes),
+                                   weights->string(), o.base);
   }
   o.max_work = max_work;
   if (set) {
@@ -77,7 +81,8 @@ sim::Scenario load_scenario(const std::filesystem::path& file, const std::option
 }
 
 Record run(const sim::Scenario& scenario, int threads) {
-  if (threads < 0) throw InputError("threads", fmt::format("expected a whole number >= 0, got {}", threads));
+  if (threads < 0)
+    throw InputError("threads", fmt::format("expected a whole number >= 0, got {}", threads));
   sim::RunRecord record;
   {
     py::gil_scoped_release release;
@@ -119,8 +124,10 @@ render::Image image_of(const ImageArg& arg, const std::string& name) {
   const auto a = RgbaArray::ensure(any);  // C order: the bytes as they are
   if (a.ndim() != 3 || a.shape(2) != 4 || a.shape(0) < 1 || a.shape(1) < 1) {
     std::string shape;
-    for (py::ssize_t i = 0; i < a.ndim(); ++i) shape += (i ? ", " : "") + std::to_string(a.shape(i));
-    throw InputError(name, fmt::format("expected an (h, w, 4) uint8 RGBA array, got shape ({})", shape));
+    for (py::ssize_t i = 0; i < a.ndim(); ++i)
+      shape += (i ? ", " : "") + std::to_string(a.shape(i));
+    throw InputError(name,
+                     fmt::format("expected an (h, w, 4) uint8 RGBA array, got shape ({})", shape));
   }
   render::Image image(static_cast<int>(a.shape(1)), static_cast<int>(a.shape(0)));
   std::copy(a.data(), a.data() + image.rgba.size(), image.rgba.begin());
@@ -132,23 +139,28 @@ std::string name_of(const ImageArg& arg, const char* fallback) {
   return file ? file->string() : fallback;
 }
 
-py::array render_step(const Record& record, int step, const std::string& backend_name, std::pair<int, int> size,
-                      const std::optional<std::vector<double>>& view, bool hdv_predictions) {
+py::array render_step(const Record& record, int step, const std::string& backend_name,
+                      std::pair<int, int> size, const std::optional<std::vector<double>>& view,
+                      bool hdv_predictions) {
   const auto backend = render::backend_named(backend_name);
-  if (!backend) throw InputError("backend", fmt::format("unknown backend '{}' (expected cairo or gl)", backend_name));
+  if (!backend)
+    throw InputError("backend",
+                     fmt::format("unknown backend '{}' (expected cairo or gl)", backend_name));
   const auto [w, h] = size;
   render::check_frame_size(w, h, "size");
   const sim::RunRecord& run = record.run();
   if (run.steps.empty() || step < 0 || step > run.steps.back().step) {
-    throw InputError(run.scenario.name, fmt::format("step {} is out of range (the run has steps 0..{})", step,
-                                                    run.steps.empty() ? -1 : run.steps.back().step));
+    throw InputError(run.scenario.name,
+                     fmt::format("step {} is out of range (the run has steps 0..{})", step,
+                                 run.steps.empty() ? -1 : run.steps.back().step));
   }
   render::FrameOptions options;
   options.width_px = w;
   options.height_px = h;
   if (view) {
     const auto& v = *view;
-    if (v.size() != 4 || !(v[0] < v[1]) || !(v[2] < v[3]) || !is_finite(v[0] + v[1] + v[2] + v[3])) {
+    if (v.size() != 4 || !(v[0] < v[1]) || !(v[2] < v[3]) ||
+        !is_finite(v[0] + v[1] + v[2] + v[3])) {
       throw InputError("view", "expected (x0, x1, y0, y1) in metres with x0 < x1 and y0 < y1");
     }
     options.view = sim::View{v[0], v[1], v[2], v[3]};
@@ -176,8 +188,8 @@ py::tuple compare(const ImageArg& a_arg, const ImageArg& b_arg, double threshold
     diff = golden::compare(b, a, options);
   } catch (const golden::SizeMismatch& e) {
     throw InputError(fmt::format("{} vs {}", name_of(a_arg, "a"), name_of(b_arg, "b")),
-                     fmt::format("image sizes differ: {}x{} against {}x{}", e.baseline_width, e.baseline_height,
-                                 e.actual_width, e.actual_height));
+                     fmt::format("image sizes differ: {}x{} against {}x{}", e.baseline_width,
+                                 e.baseline_height, e.actual_width, e.actual_height));
   }
   return py::make_tuple(diff.mismatched, to_array(std::move(*diff.diff_image)));
 }
@@ -191,14 +203,17 @@ void bind_scenario(py::module_& m) {
       .def_readonly("overrides", &sim::Scenario::overrides)
       .def_property_readonly("steps", &sim::Scenario::steps)
       .def_property_readonly("lanes", [](const sim::Scenario& s) { return s.road.lanes; })
-      .def_property_readonly("lane_width_m", [](const sim::Scenario& s) { return s.road.lane_width_m; })
-      .def_property_readonly("ids", [](const sim::Scenario& s) {
-        std::vector<std::string> ids;
-        for (const auto& v : s.vehicles) ids.push_back(v.spec.id);
-        return ids;
-      })
+      .def_property_readonly("lane_width_m",
+                             [](const sim::Scenario& s) { return s.road.lane_width_m; })
+      .def_property_readonly("ids",
+                             [](const sim::Scenario& s) {
+                               std::vector<std::string> ids;
+                               for (const auto& v : s.vehicles) ids.push_back(v.spec.id);
+                               return ids;
+                             })
       .def("__repr__", [](const sim::Scenario& s) {
-        return fmt::format("<dvpsim.Scenario '{}': {} vehicles, {} s>", s.name, s.vehicles.size(), s.duration_s);
+        return fmt::format("<dvpsim.Scenario '{}': {} vehicles, {} s>", s.name, s.vehicles.size(),
+                           s.duration_s);
       });
 }
 
@@ -213,14 +228,19 @@ PYBIND11_MODULE(dvpsim, m) {
   // so generic handlers catch it too. A check that ran and failed (`dvp` exit 1) is a
   // CheckFailed. Never freed: they must outlive the interpreter's own teardown.
   static auto* input_error = new py::exception<dvp::InputError>(m, "InputError", PyExc_ValueError);
-  static auto* check_failed = new py::exception<dvp::CheckFailed>(m, "CheckFailed", PyExc_RuntimeError);
+  static auto* check_failed =
+      new py::exception<dvp::CheckFailed>(m, "CheckFailed", PyExc_RuntimeError);
   // A missing file is an InputError with the CLI's line and a FileNotFoundError, so
   // either handler catches it.
   py::dict attributes;
   attributes["__module__"] = "dvpsim";
-  attributes["__doc__"] = "A file dvpsim was given does not exist (an InputError and a FileNotFoundError)";
-  static auto* missing_file = new py::object(py::module_::import("builtins").attr("type")(
-      "MissingFileError", py::make_tuple(*input_error, py::handle(PyExc_FileNotFoundError)), attributes));
+  attributes["__doc__"] =
+      "A file dvpsim was given does not exist (an InputError and a FileNotFoundError)";
+  static auto* missing_file = new py::object(
+      py::module_::import("builtins")
+          .attr("type")("MissingFileError",
+                        py::make_tuple(*input_error, py::handle(PyExc_FileNotFoundError)),
+                        attributes));
   m.attr("MissingFileError") = *missing_file;
   py::register_exception_translator([](std::exception_ptr p) {
     try {
@@ -238,28 +258,34 @@ PYBIND11_MODULE(dvpsim, m) {
 
   dp::bind_scenario(m);
   dp::bind_record(m);
-  m.def("load_scenario", &dp::load_scenario, py::arg("path"), py::kw_only(), py::arg("set") = py::none(),
-        py::arg("weights") = py::none(), py::arg("max_work") = dvp::sim::limits::kDefaultMaxWork,
+  m.def("load_scenario", &dp::load_scenario, py::arg("path"), py::kw_only(),
+        py::arg("set") = py::none(), py::arg("weights") = py::none(),
+        py::arg("max_work") = dvp::sim::limits::kDefaultMaxWork,
         "Load and check a scenario file as `dvp run` does; set={'vehicles.M1.speed': 12} is --set");
   m.def("run", &dp::run, py::arg("scenario"), py::kw_only(), py::arg("threads") = 0,
-        "Simulate a scenario (threads: planning threads, 0 = all cores); the GIL is released meanwhile");
+        "Simulate a scenario (threads: planning threads, 0 = all cores); the GIL is released "
+        "meanwhile");
   m.def(
       "run",
       [](const std::filesystem::path& file, int threads) {
-        return dp::run(dp::load_scenario(file, std::nullopt, std::nullopt, dvp::sim::limits::kDefaultMaxWork),
-                       threads);
+        return dp::run(
+            dp::load_scenario(file, std::nullopt, std::nullopt, dvp::sim::limits::kDefaultMaxWork),
+            threads);
       },
       py::arg("scenario"), py::kw_only(), py::arg("threads") = 0,
       "Load a scenario file as `dvp run` does (no overrides) and simulate it");
-  m.def("load_run", &dp::load_run, py::arg("path"), "Read a run.json written by `dvp run` or Record.to_json");
-  m.def("render", &dp::render_step, py::arg("record"), py::arg("step"), py::kw_only(), py::arg("backend") = "cairo",
-        py::arg("size") = std::pair<int, int>{1600, 600}, py::arg("view") = py::none(),
-        py::arg("hdv_predictions") = false,
+  m.def("load_run", &dp::load_run, py::arg("path"),
+        "Read a run.json written by `dvp run` or Record.to_json");
+  m.def("render", &dp::render_step, py::arg("record"), py::arg("step"), py::kw_only(),
+        py::arg("backend") = "cairo", py::arg("size") = std::pair<int, int>{1600, 600},
+        py::arg("view") = py::none(), py::arg("hdv_predictions") = false,
         "One step as `dvp render` draws it: an (h, w, 4) uint8 RGBA array; size=(w, h)");
-  m.def("compare", &dp::compare, py::arg("a"), py::arg("b"), py::kw_only(), py::arg("threshold") = 0.1,
-        py::arg("include_aa") = false,
-        "`dvp golden diff a b`: (mismatched pixel count, diff image); a, b are PNG paths or RGBA arrays");
+  m.def("compare", &dp::compare, py::arg("a"), py::arg("b"), py::kw_only(),
+        py::arg("threshold") = 0.1, py::arg("include_aa") = false,
+        "`dvp golden diff a b`: (mismatched pixel count, diff image); a, b are PNG paths or RGBA "
+        "arrays");
   m.def(
-      "read_png", [](const std::filesystem::path& file) { return dp::to_array(dvp::render::read_png(file)); },
+      "read_png",
+      [](const std::filesystem::path& file) { return dp::to_array(dvp::render::read_png(file)); },
       py::arg("path"), "A PNG file as an (h, w, 4) uint8 RGBA array");
 }

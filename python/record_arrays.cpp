@@ -15,7 +15,8 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // The columns of Record.states, in VehicleState's order.
-constexpr std::array<const char*, 6> kStateFields{"x", "y", "heading", "speed", "accel", "yaw_rate"};
+constexpr std::array<const char*, 6> kStateFields{"x",     "y",     "heading",
+                                                  "speed", "accel", "yaw_rate"};
 
 py::object read_only(py::array a) {
   a.attr("setflags")(py::arg("write") = false);
@@ -26,7 +27,8 @@ py::object read_only(py::array a) {
 // holds none.
 template <class F>
 py::object per_vehicle(const sim::RunRecord& r, F value) {
-  const auto s = static_cast<py::ssize_t>(r.steps.size()), v = static_cast<py::ssize_t>(r.scenario.vehicles.size());
+  const auto s = static_cast<py::ssize_t>(r.steps.size()),
+             v = static_cast<py::ssize_t>(r.scenario.vehicles.size());
   py::array_t<double> a({s, v});
   auto out = a.mutable_unchecked<2>();
   for (py::ssize_t i = 0; i < s; ++i)
@@ -37,7 +39,8 @@ py::object per_vehicle(const sim::RunRecord& r, F value) {
 // (steps, vehicles, prediction points, 2): x, y of each point; NaN where `points` gives none.
 template <class F>
 py::object per_point(const sim::RunRecord& r, F points) {
-  const auto s = static_cast<py::ssize_t>(r.steps.size()), v = static_cast<py::ssize_t>(r.scenario.vehicles.size());
+  const auto s = static_cast<py::ssize_t>(r.steps.size()),
+             v = static_cast<py::ssize_t>(r.scenario.vehicles.size());
   const auto p = static_cast<py::ssize_t>(r.scenario.prediction.points);
   py::array_t<double> a({s, v, p, py::ssize_t{2}});
   auto out = a.mutable_unchecked<4>();
@@ -70,7 +73,8 @@ py::object Record::array(const std::string& name) {
 
 py::object Record::build(const std::string& name) {
   const sim::RunRecord& r = *run_;
-  const auto s = static_cast<py::ssize_t>(r.steps.size()), v = static_cast<py::ssize_t>(r.scenario.vehicles.size());
+  const auto s = static_cast<py::ssize_t>(r.steps.size()),
+             v = static_cast<py::ssize_t>(r.scenario.vehicles.size());
   if (name == "step" || name == "t") {
     if (name == "step") {
       py::array_t<std::int64_t> a(s);
@@ -88,7 +92,8 @@ py::object Record::build(const std::string& name) {
       for (py::ssize_t j = 0; j < v; ++j) {
         const auto& st = r.steps[i].vehicles[j].state;
         const std::array<double, 6> values{st.x, st.y, st.heading, st.speed, st.accel, st.yaw_rate};
-        for (std::size_t f = 0; f < values.size(); ++f) out(i, j, static_cast<py::ssize_t>(f)) = values[f];
+        for (std::size_t f = 0; f < values.size(); ++f)
+          out(i, j, static_cast<py::ssize_t>(f)) = values[f];
       }
     }
     return read_only(a);
@@ -110,15 +115,20 @@ py::object Record::build(const std::string& name) {
     });
   }
   if (name == "planned_cost") {
-    return per_vehicle(r, [](const sim::VehicleRecord& x) { return x.planned ? x.planned->cost : kNaN; });
+    return per_vehicle(
+        r, [](const sim::VehicleRecord& x) { return x.planned ? x.planned->cost : kNaN; });
   }
   if (name == "desired_cost") {
-    return per_vehicle(r, [](const sim::VehicleRecord& x) { return x.desired ? x.desired->cost : kNaN; });
+    return per_vehicle(
+        r, [](const sim::VehicleRecord& x) { return x.desired ? x.desired->cost : kNaN; });
   }
-  if (name == "planned") return per_point(r, [](const sim::VehicleRecord& x) { return points_of(x.planned); });
-  if (name == "desired") return per_point(r, [](const sim::VehicleRecord& x) { return points_of(x.desired); });
+  if (name == "planned")
+    return per_point(r, [](const sim::VehicleRecord& x) { return points_of(x.planned); });
+  if (name == "desired")
+    return per_point(r, [](const sim::VehicleRecord& x) { return points_of(x.desired); });
   if (name == "forecast") {
-    return per_point(r, [](const sim::VehicleRecord& x) { return x.forecast ? &*x.forecast : nullptr; });
+    return per_point(
+        r, [](const sim::VehicleRecord& x) { return x.forecast ? &*x.forecast : nullptr; });
   }
   throw std::logic_error("no record array named " + name);
 }
@@ -135,8 +145,9 @@ importance, costs and trajectories; an MEV's forecast):
   collided (S, V) bool, importance (S, V), planned_cost, desired_cost (S, V)
   planned, desired (S, V, P, 2): broadcast points (x, y), point k at t + (k + 1) * prediction dt
   forecast (S, V, P, 2): where the MEVs' planners predicted each HDV)");
-  for (const char* name : {"step", "t", "states", "x", "y", "heading", "speed", "accel", "yaw_rate", "collided",
-                           "importance", "planned_cost", "desired_cost", "planned", "desired", "forecast"}) {
+  for (const char* name :
+       {"step", "t", "states", "x", "y", "heading", "speed", "accel", "yaw_rate", "collided",
+        "importance", "planned_cost", "desired_cost", "planned", "desired", "forecast"}) {
     c.def_property_readonly(name, [n = std::string(name)](Record& r) { return r.array(n); });
   }
   c.def_property_readonly_static("state_fields", [](const py::object&) {
@@ -156,32 +167,41 @@ importance, costs and trajectories; an MEV's forecast):
     for (const auto& v : r.run().scenario.vehicles) l.append(sim::to_string(v.spec.kind));
     return l;
   });
-  c.def_property_readonly("modes", [](const Record& r) {
-    py::list l;
-    for (const auto& v : r.run().scenario.vehicles) {
-      if (v.spec.kind == sim::VehicleKind::kMev) l.append(sim::to_string(v.spec.mode));
-      else l.append(py::none());
-    }
-    return l;
-  }, "Each vehicle's mode (None for HDVs)");
-  c.def_property_readonly("mevs", [](const Record& r) {
-    py::list l;
-    const auto& vs = r.run().scenario.vehicles;
-    for (std::size_t j = 0; j < vs.size(); ++j)
-      if (vs[j].spec.kind == sim::VehicleKind::kMev) l.append(j);
-    return l;
-  }, "Column indices (into the (S, V) arrays) of the MEVs");
+  c.def_property_readonly(
+      "modes",
+      [](const Record& r) {
+        py::list l;
+        for (const auto& v : r.run().scenario.vehicles) {
+          if (v.spec.kind == sim::VehicleKind::kMev)
+            l.append(sim::to_string(v.spec.mode));
+          else
+            l.append(py::none());
+        }
+        return l;
+      },
+      "Each vehicle's mode (None for HDVs)");
+  c.def_property_readonly(
+      "mevs",
+      [](const Record& r) {
+        py::list l;
+        const auto& vs = r.run().scenario.vehicles;
+        for (std::size_t j = 0; j < vs.size(); ++j)
+          if (vs[j].spec.kind == sim::VehicleKind::kMev) l.append(j);
+        return l;
+      },
+      "Column indices (into the (S, V) arrays) of the MEVs");
   c.def_property_readonly("collisions", [](const Record& r) {
     py::list l;
     for (const auto& x : r.run().collisions) {
-      l.append(py::dict(py::arg("step") = x.step, py::arg("a") = x.a, py::arg("b") = x.b, py::arg("cost") = x.cost));
+      l.append(py::dict(py::arg("step") = x.step, py::arg("a") = x.a, py::arg("b") = x.b,
+                        py::arg("cost") = x.cost));
     }
     return l;
   });
   c.def_property_readonly("outcome", [](const Record& r) {
     const auto& o = r.run().outcome;
-    return py::dict(py::arg("collision_cost") = o.collision_cost, py::arg("halting_cost") = o.halting_cost,
-                    py::arg("score") = o.score);
+    return py::dict(py::arg("collision_cost") = o.collision_cost,
+                    py::arg("halting_cost") = o.halting_cost, py::arg("score") = o.score);
   });
   c.def("__len__", [](const Record& r) { return r.run().steps.size(); });
   c.def(
@@ -192,7 +212,8 @@ importance, costs and trajectories; an MEV's forecast):
       },
       py::arg("path"), "Write run.json (the same bytes as `dvp run`), atomically");
   c.def("__repr__", [](const Record& r) {
-    return "<dvpsim.Record '" + r.run().scenario.name + "': " + std::to_string(r.run().steps.size()) + " steps, " +
+    return "<dvpsim.Record '" + r.run().scenario.name +
+           "': " + std::to_string(r.run().steps.size()) + " steps, " +
            std::to_string(r.run().scenario.vehicles.size()) + " vehicles>";
   });
 }

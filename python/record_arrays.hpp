@@ -14,7 +14,8 @@ namespace dvp::python {
 
 class Record {
  public:
-  explicit Record(sim::RunRecord run) : run_(std::make_shared<const sim::RunRecord>(std::move(run))) {}
+  explicit Record(sim::RunRecord run)
+      : run_(std::make_shared<const sim::RunRecord>(std::move(run))) {}
   const sim::RunRecord& run() const { return *run_; }
   // The array called `name` (see bind_record for the list), built on first use.
   pybind11::object array(const std::string& name);

@@ -26,17 +26,21 @@ void* open_plugin(const std::string& file_name, const std::string& needed_for) {
     // providers' GL entry points never meet.
     if (void* lib = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL)) return lib;
     const char* error = ::dlerror();
-    throw InputError(file.string(), fmt::format("cannot load this plugin, needed for {}: {}", needed_for,
-                                                error != nullptr ? error : "unknown dlopen error"));
+    throw InputError(file.string(),
+                     fmt::format("cannot load this plugin, needed for {}: {}", needed_for,
+                                 error != nullptr ? error : "unknown dlopen error"));
   }
-  throw InputError(candidates.front().string(),
-                   fmt::format("plugin not found, needed for {} (it is built beside dvp: cmake --build)", needed_for));
+  throw InputError(
+      candidates.front().string(),
+      fmt::format("plugin not found, needed for {} (it is built beside dvp: cmake --build)",
+                  needed_for));
 }
 
 void* plugin_symbol(void* plugin, const std::string& file_name, const char* symbol) {
   void* address = ::dlsym(plugin, symbol);
   if (address == nullptr) {
-    throw InputError(file_name, fmt::format("not a plugin of this dvp build: it has no {}", symbol));
+    throw InputError(file_name,
+                     fmt::format("not a plugin of this dvp build: it has no {}", symbol));
   }
   return address;
 }

@@ -1,9 +1,9 @@
 // check / update runners and the golden.html page (see check.hpp).
 #include "dvp/golden/check.hpp"
 
-#include <exception>
-
 #include <fmt/format.h>
+
+#include <exception>
 
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
@@ -21,8 +21,9 @@ fs::path output_file(const fs::path& dir, const GoldenCase& c, const char* what)
 }
 
 std::string describe_diff(const Diff& d, const Tolerance& t) {
-  std::string text = fmt::format("{} mismatched pixels, budget {} ({}); {} anti-aliased; max delta {:.3f}",
-                                 d.mismatched, d.budget, t.describe(), d.anti_aliased, threshold_of_delta(d.max_delta));
+  std::string text = fmt::format(
+      "{} mismatched pixels, budget {} ({}); {} anti-aliased; max delta {:.3f}", d.mismatched,
+      d.budget, t.describe(), d.anti_aliased, threshold_of_delta(d.max_delta));
   if (d.mismatch_bounds) {
     const Region& r = *d.mismatch_bounds;
     text += fmt::format("; mismatches within x {}..{}, y {}..{}", r.x0, r.x1, r.y0, r.y1);
@@ -30,7 +31,8 @@ std::string describe_diff(const Diff& d, const Tolerance& t) {
   return text;
 }
 
-void write_failure_files(CaseOutcome& o, const render::Image& actual, const Diff* diff, const fs::path& dir) {
+void write_failure_files(CaseOutcome& o, const render::Image& actual, const Diff* diff,
+                         const fs::path& dir) {
   if (dir.empty()) return;
   const GoldenCase& c = o.golden_case;
   prepare_output_folder(output_file(dir, c, "actual").parent_path());
@@ -75,14 +77,18 @@ int CheckReport::count(CaseStatus status) const {
   return n;
 }
 
-bool CheckReport::passed() const { return count(CaseStatus::kPass) == static_cast<int>(outcomes.size()); }
-
-std::string CheckReport::summary() const {
-  return fmt::format("{} cases: {} passed, {} failed, {} missing, {} errors", outcomes.size(), count(CaseStatus::kPass),
-                     count(CaseStatus::kFail), count(CaseStatus::kMissing), count(CaseStatus::kError));
+bool CheckReport::passed() const {
+  return count(CaseStatus::kPass) == static_cast<int>(outcomes.size());
 }
 
-CaseOutcome check_case(const GoldenCase& c, const render::Image& actual, const fs::path& output_dir) {
+std::string CheckReport::summary() const {
+  return fmt::format("{} cases: {} passed, {} failed, {} missing, {} errors", outcomes.size(),
+                     count(CaseStatus::kPass), count(CaseStatus::kFail),
+                     count(CaseStatus::kMissing), count(CaseStatus::kError));
+}
+
+CaseOutcome check_case(const GoldenCase& c, const render::Image& actual,
+                       const fs::path& output_dir) {
   CaseOutcome o;
   o.golden_case = c;
   std::error_code ec;
@@ -114,8 +120,8 @@ CaseOutcome check_case(const GoldenCase& c, const render::Image& actual, const f
     o.diff = std::move(diff);
   } catch (const SizeMismatch& e) {
     o.status = CaseStatus::kFail;
-    o.message = fmt::format("size differs: actual {}x{}, baseline {}x{}", e.actual_width, e.actual_height,
-                            e.baseline_width, e.baseline_height);
+    o.message = fmt::format("size differs: actual {}x{}, baseline {}x{}", e.actual_width,
+                            e.actual_height, e.baseline_width, e.baseline_height);
     write_failure_files(o, actual, nullptr, output_dir);
   }
   return o;
@@ -129,12 +135,13 @@ void prepare_output_folder(const fs::path& dir) {
   fs::create_directories(dir, ec);
   if (!fs::is_directory(dir)) {
     // A parent that is a file, or no permission.
-    throw InputError(dir.string(), fmt::format("cannot create the folder: {}", ec ? ec.message() : "unknown error"));
+    throw InputError(dir.string(), fmt::format("cannot create the folder: {}",
+                                               ec ? ec.message() : "unknown error"));
   }
 }
 
-CheckReport check(const Manifest& manifest, const std::vector<GoldenCase>& cases, const FrameSource& frames,
-                  const CheckOptions& options) {
+CheckReport check(const Manifest& manifest, const std::vector<GoldenCase>& cases,
+                  const FrameSource& frames, const CheckOptions& options) {
   // Before rendering anything: a bad output folder is reported at once.
   if (!options.output_dir.empty()) prepare_output_folder(options.output_dir);
   CheckReport report;
@@ -156,7 +163,8 @@ CheckReport check(const Manifest& manifest, const std::vector<GoldenCase>& cases
     std::error_code ec;
     if (fs::is_regular_file(manifest.versions_file(), ec)) {
       try {
-        report.version_differences = version_differences(read_versions(manifest.versions_file()), options.machine_versions);
+        report.version_differences =
+            version_differences(read_versions(manifest.versions_file()), options.machine_versions);
       } catch (const InputError& e) {
         report.version_differences.push_back(e.what());
       }
@@ -169,13 +177,16 @@ CheckReport check(const Manifest& manifest, const std::vector<GoldenCase>& cases
   return report;
 }
 
-std::string failure_text(const CaseOutcome& o, const std::vector<std::string>& version_differences) {
+std::string failure_text(const CaseOutcome& o,
+                         const std::vector<std::string>& version_differences) {
   std::string text = fmt::format("{} {}: {}", to_string(o.status), o.golden_case.id, o.message);
   if (!o.actual_file.empty()) text += fmt::format("; actual {}", o.actual_file.string());
   if (!o.diff_file.empty()) text += fmt::format("; diff {}", o.diff_file.string());
-  const std::vector<std::string> differences = differences_for_backend(version_differences, o.golden_case.backend);
+  const std::vector<std::string> differences =
+      differences_for_backend(version_differences, o.golden_case.backend);
   if (!differences.empty() && o.status != CaseStatus::kMissing) {
-    text += fmt::format("; library versions differ from the baselines' ({})", fmt::join(differences, "; "));
+    text += fmt::format("; library versions differ from the baselines' ({})",
+                        fmt::join(differences, "; "));
   }
   text += o.status == CaseStatus::kMissing
               ? fmt::format("; to create it: dvp golden update --missing-only {}", o.golden_case.id)
@@ -183,8 +194,8 @@ std::string failure_text(const CaseOutcome& o, const std::vector<std::string>& v
   return text;
 }
 
-UpdateReport update(const Manifest& manifest, const std::vector<GoldenCase>& cases, const FrameSource& frames,
-                    const UpdateOptions& options) {
+UpdateReport update(const Manifest& manifest, const std::vector<GoldenCase>& cases,
+                    const FrameSource& frames, const UpdateOptions& options) {
   // Every target is checked before any baseline is written, so a folder, a FIFO or a
   // read-only folder where one belongs leaves all of them as they were.
   for (const auto& c : cases) {
@@ -210,15 +221,16 @@ UpdateReport update(const Manifest& manifest, const std::vector<GoldenCase>& cas
     std::string reason = "new";
     if (exists) {
       try {
-        const Diff d = compare(*actual, render::read_png(c.baseline), c.tolerance.compare_options());
+        const Diff d =
+            compare(*actual, render::read_png(c.baseline), c.tolerance.compare_options());
         if (d.within_budget) {
           report.unchanged.push_back(c.id);
           continue;
         }
         reason = "changed: " + describe_diff(d, c.tolerance);
       } catch (const SizeMismatch& e) {
-        reason = fmt::format("changed size: {}x{} (was {}x{})", e.actual_width, e.actual_height, e.baseline_width,
-                             e.baseline_height);
+        reason = fmt::format("changed size: {}x{} (was {}x{})", e.actual_width, e.actual_height,
+                             e.baseline_width, e.baseline_height);
       } catch (const InputError& e) {
         reason = fmt::format("replaced an unreadable baseline ({})", e.what());
       }

@@ -8,6 +8,8 @@
 // a delta sitting exactly on the threshold falls on the same side as in JavaScript.
 #include "dvp/golden/compare.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -15,8 +17,6 @@
 #include <optional>
 #include <stdexcept>
 #include <utility>
-
-#include <fmt/format.h>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -59,7 +59,8 @@ inline unsigned differing_pixels(const std::uint8_t* a, const std::uint8_t* b) {
   return ~equal & 0xffffu;
 #else
   unsigned differing = 0;
-  for (int j = 0; j < kBlockPixels; ++j) differing |= (load32(a + 4 * j) != load32(b + 4 * j) ? 1u : 0u) << j;
+  for (int j = 0; j < kBlockPixels; ++j)
+    differing |= (load32(a + 4 * j) != load32(b + 4 * j) ? 1u : 0u) << j;
   return differing;
 #endif
 }
@@ -70,7 +71,8 @@ inline bool block_uniform(const std::uint8_t* p) {
   const __m128i v = _mm_set1_epi32(static_cast<int>(load32(p)));
   __m128i all = _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)), v);
   for (int i = 1; i < 4; ++i) {
-    all = _mm_and_si128(all, _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 16 * i)), v));
+    all = _mm_and_si128(
+        all, _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 16 * i)), v));
   }
   return _mm_movemask_epi8(all) == 0xffff;
 #else
@@ -88,13 +90,16 @@ struct Deltas {
   double r, g, b;
 };
 
-inline Deltas channel_deltas(int r1, int g1, int b1, int a1, const std::uint8_t* p2, std::size_t k) {
+inline Deltas channel_deltas(int r1, int g1, int b1, int a1, const std::uint8_t* p2,
+                             std::size_t k) {
   const int r2 = p2[0], g2 = p2[1], b2 = p2[2], a2 = p2[3];
   if (a1 < 255 || a2 < 255) {
     const double kd = static_cast<double>(k);
     const int rb = 48 + 159 * static_cast<int>(k % 2);
-    const int gb = 48 + 159 * static_cast<int>(static_cast<std::int64_t>(kd / 1.618033988749895) % 2);
-    const int bb = 48 + 159 * static_cast<int>(static_cast<std::int64_t>(kd / 2.618033988749895) % 2);
+    const int gb =
+        48 + 159 * static_cast<int>(static_cast<std::int64_t>(kd / 1.618033988749895) % 2);
+    const int bb =
+        48 + 159 * static_cast<int>(static_cast<std::int64_t>(kd / 2.618033988749895) % 2);
     const int da = a1 - a2;
     return {static_cast<double>(r1 * a1 - r2 * a2 - rb * da) / 255,
             static_cast<double>(g1 * a1 - g2 * a2 - gb * da) / 255,
@@ -115,15 +120,18 @@ inline double color_delta(const std::uint8_t* p1, const std::uint8_t* p2, std::s
 }
 
 // Brightness difference between the centre pixel (c*, at byte offset k) and a neighbour.
-inline double brightness_delta(int cr, int cg, int cb, int ca, const std::uint8_t* neighbour, std::size_t k) {
-  if (cr == neighbour[0] && cg == neighbour[1] && cb == neighbour[2] && ca == neighbour[3]) return 0.0;
+inline double brightness_delta(int cr, int cg, int cb, int ca, const std::uint8_t* neighbour,
+                               std::size_t k) {
+  if (cr == neighbour[0] && cg == neighbour[1] && cb == neighbour[2] && ca == neighbour[3])
+    return 0.0;
   const Deltas d = channel_deltas(cr, cg, cb, ca, neighbour, k);
   return d.r * kYr + d.g * kYg + d.b * kYb;
 }
 
 class Comparer {
  public:
-  Comparer(const render::Image& actual, const render::Image& baseline, const CompareOptions& options)
+  Comparer(const render::Image& actual, const render::Image& baseline,
+           const CompareOptions& options)
       : img1_(baseline.rgba.data()),
         img2_(actual.rgba.data()),
         width_(baseline.width),
@@ -172,7 +180,8 @@ class Comparer {
   // The identical fast path with a diff image: the faded baseline only.
   void draw_all_gray(std::uint8_t* out) {
     out_ = out;
-    const std::size_t bytes = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4;
+    const std::size_t bytes =
+        static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4;
     constexpr std::size_t kBlockBytes = kBlockPixels * 4;
     std::size_t k = 0;
     for (; k + kBlockBytes <= bytes; k += kBlockBytes) {
@@ -217,7 +226,9 @@ class Comparer {
       r.x1 = std::max(r.x1, x);
       r.y1 = y;  // rows are visited in order
     }
-    if (out_ != nullptr) draw(k, delta < 0 ? options_.diff_color_alt.value_or(options_.diff_color) : options_.diff_color);
+    if (out_ != nullptr)
+      draw(k,
+           delta < 0 ? options_.diff_color_alt.value_or(options_.diff_color) : options_.diff_color);
   }
 
   // pixelmatch's antialiased(): is the pixel (x1, y1) of `img` likely part of an
@@ -228,7 +239,8 @@ class Comparer {
     // brightness delta, so either three or more are "equal" or none is darker (or none
     // brighter) than the centre; pixelmatch answers false in both cases. This is the
     // usual case for an isolated changed pixel and costs 8 loads instead of 8 deltas.
-    if (x1 > 0 && y1 > 0 && x1 + 1 < width_ && y1 + 1 < height_ && neighbours_uniform(img, x1, y1)) return false;
+    if (x1 > 0 && y1 > 0 && x1 + 1 < width_ && y1 + 1 < height_ && neighbours_uniform(img, x1, y1))
+      return false;
     const int x0 = std::max(x1 - 1, 0), y0 = std::max(y1 - 1, 0);
     const int x2 = std::min(x1 + 1, width_ - 1), y2 = std::min(y1 + 1, height_ - 1);
     const std::size_t k = offset(x1, y1);
@@ -274,8 +286,9 @@ class Comparer {
     const std::uint8_t* here = above + row;
     const std::uint8_t* below = here + row;
     const std::uint32_t v = load32(above);
-    const std::uint32_t differing = (load32(above + 4) ^ v) | (load32(above + 8) ^ v) | (load32(here) ^ v) |
-                                    (load32(here + 8) ^ v) | (load32(below) ^ v) | (load32(below + 4) ^ v) |
+    const std::uint32_t differing = (load32(above + 4) ^ v) | (load32(above + 8) ^ v) |
+                                    (load32(here) ^ v) | (load32(here + 8) ^ v) |
+                                    (load32(below) ^ v) | (load32(below + 4) ^ v) |
                                     (load32(below + 8) ^ v);
     return differing == 0;
   }
@@ -298,7 +311,9 @@ class Comparer {
   }
 
   std::size_t offset(int x, int y) const {
-    return (static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)) * 4;
+    return (static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
+            static_cast<std::size_t>(x)) *
+           4;
   }
 
   void draw(std::size_t k, const Rgb& colour) {
@@ -329,7 +344,8 @@ class Comparer {
     draw_gray(k);
     std::uint8_t quad[4];
     std::memcpy(quad, out_ + k, 4);
-    for (int j = 1; j < kBlockPixels; ++j) std::memcpy(out_ + k + static_cast<std::size_t>(j) * 4, quad, 4);
+    for (int j = 1; j < kBlockPixels; ++j)
+      std::memcpy(out_ + k + static_cast<std::size_t>(j) * 4, quad, 4);
   }
 
   std::uint8_t grey_of(const std::uint8_t* p) const {
@@ -353,18 +369,21 @@ class Comparer {
 
 void check_buffer(const render::Image& image, const char* which) {
   if (image.width < 0 || image.height < 0 ||
-      image.rgba.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4) {
-    throw std::invalid_argument(fmt::format("compare: {} image {}x{} has {} bytes of pixels, expected {}", which,
-                                            image.width, image.height, image.rgba.size(),
-                                            static_cast<std::size_t>(std::max(image.width, 0)) *
-                                                static_cast<std::size_t>(std::max(image.height, 0)) * 4));
+      image.rgba.size() !=
+          static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4) {
+    throw std::invalid_argument(
+        fmt::format("compare: {} image {}x{} has {} bytes of pixels, expected {}", which,
+                    image.width, image.height, image.rgba.size(),
+                    static_cast<std::size_t>(std::max(image.width, 0)) *
+                        static_cast<std::size_t>(std::max(image.height, 0)) * 4));
   }
 }
 
 }  // namespace
 
 SizeMismatch::SizeMismatch(int aw, int ah, int bw, int bh)
-    : InputError("compare", fmt::format("image sizes differ: actual is {}x{}, baseline is {}x{}", aw, ah, bw, bh)),
+    : InputError("compare", fmt::format("image sizes differ: actual is {}x{}, baseline is {}x{}",
+                                        aw, ah, bw, bh)),
       actual_width(aw),
       actual_height(ah),
       baseline_width(bw),
@@ -373,16 +392,18 @@ SizeMismatch::SizeMismatch(int aw, int ah, int bw, int bh)
 void validate(const CompareOptions& options) {
   const auto in_unit = [](double v) { return is_finite(v) && v >= 0.0 && v <= 1.0; };
   if (!in_unit(options.threshold)) {
-    throw InputError("compare options", fmt::format("threshold {} is not in 0..1", options.threshold));
-  }
-  if (!in_unit(options.alpha)) throw InputError("compare options", fmt::format("alpha {} is not in 0..1", options.alpha));
-  if (options.max_mismatched_pixels && *options.max_mismatched_pixels < 0) {
     throw InputError("compare options",
-                     fmt::format("max_mismatched_pixels {} is negative", *options.max_mismatched_pixels));
+                     fmt::format("threshold {} is not in 0..1", options.threshold));
+  }
+  if (!in_unit(options.alpha))
+    throw InputError("compare options", fmt::format("alpha {} is not in 0..1", options.alpha));
+  if (options.max_mismatched_pixels && *options.max_mismatched_pixels < 0) {
+    throw InputError("compare options", fmt::format("max_mismatched_pixels {} is negative",
+                                                    *options.max_mismatched_pixels));
   }
   if (options.max_mismatched_fraction && !in_unit(*options.max_mismatched_fraction)) {
-    throw InputError("compare options",
-                     fmt::format("max_mismatched_fraction {} is not in 0..1", *options.max_mismatched_fraction));
+    throw InputError("compare options", fmt::format("max_mismatched_fraction {} is not in 0..1",
+                                                    *options.max_mismatched_fraction));
   }
 }
 
@@ -391,23 +412,25 @@ std::int64_t mismatch_budget(const CompareOptions& options, std::int64_t pixel_c
   std::int64_t budget = pixel_count;
   if (options.max_mismatched_pixels) budget = std::min(budget, *options.max_mismatched_pixels);
   if (options.max_mismatched_fraction) {
-    budget = std::min(budget, static_cast<std::int64_t>(std::floor(*options.max_mismatched_fraction *
-                                                                    static_cast<double>(pixel_count))));
+    budget =
+        std::min(budget, static_cast<std::int64_t>(std::floor(*options.max_mismatched_fraction *
+                                                              static_cast<double>(pixel_count))));
   }
   return budget;
 }
 
 double threshold_of_delta(double delta) { return std::sqrt(std::max(delta, 0.0) / kMaxYiqDelta); }
 
-void compare(const render::Image& actual, const render::Image& baseline, const CompareOptions& options,
-             Diff& diff) {
+void compare(const render::Image& actual, const render::Image& baseline,
+             const CompareOptions& options, Diff& diff) {
   validate(options);
   check_buffer(actual, "actual");
   check_buffer(baseline, "baseline");
   if (actual.width != baseline.width || actual.height != baseline.height) {
     throw SizeMismatch(actual.width, actual.height, baseline.width, baseline.height);
   }
-  const bool reuse = options.want_diff_image && diff.diff_image && diff.diff_image->width == baseline.width &&
+  const bool reuse = options.want_diff_image && diff.diff_image &&
+                     diff.diff_image->width == baseline.width &&
                      diff.diff_image->height == baseline.height &&
                      diff.diff_image->rgba.size() == baseline.rgba.size();
   if (!reuse) diff.diff_image.reset();
@@ -433,7 +456,8 @@ void compare(const render::Image& actual, const render::Image& baseline, const C
     out = diff.diff_image->rgba.data();
   }
   // Fast path (docs/design.md#known-constraints): byte equality before any per-pixel work.
-  if (actual.rgba.empty() || std::memcmp(actual.rgba.data(), baseline.rgba.data(), actual.rgba.size()) == 0) {
+  if (actual.rgba.empty() ||
+      std::memcmp(actual.rgba.data(), baseline.rgba.data(), actual.rgba.size()) == 0) {
     diff.identical = true;
     if (out != nullptr && !options.diff_mask) comparer.draw_all_gray(out);
     return;
@@ -442,7 +466,8 @@ void compare(const render::Image& actual, const render::Image& baseline, const C
   diff.within_budget = diff.mismatched <= diff.budget;
 }
 
-Diff compare(const render::Image& actual, const render::Image& baseline, const CompareOptions& options) {
+Diff compare(const render::Image& actual, const render::Image& baseline,
+             const CompareOptions& options) {
   Diff diff;
   compare(actual, baseline, options, diff);
   return diff;

@@ -1,12 +1,12 @@
 // golden/baselines/VERSIONS reading, writing and comparison; SHA-256 for the font hash.
 #include "dvp/golden/versions.hpp"
 
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
-
-#include <fmt/format.h>
-#include <toml++/toml.h>
 
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
@@ -52,13 +52,17 @@ std::vector<std::string> version_differences(const Versions& baselines, const Ve
   for (const auto& [key, value] : baselines) {
     const auto it = machine.find(key);
     if (it == machine.end()) {
-      out.push_back(fmt::format("{}: baselines drawn with {}, unknown on this machine", key, value));
+      out.push_back(
+          fmt::format("{}: baselines drawn with {}, unknown on this machine", key, value));
     } else if (it->second != value) {
-      out.push_back(fmt::format("{}: baselines drawn with {}, this machine has {}", key, value, it->second));
+      out.push_back(
+          fmt::format("{}: baselines drawn with {}, this machine has {}", key, value, it->second));
     }
   }
   for (const auto& [key, value] : machine) {
-    if (!baselines.contains(key)) out.push_back(fmt::format("{}: not recorded for the baselines, this machine has {}", key, value));
+    if (!baselines.contains(key))
+      out.push_back(
+          fmt::format("{}: not recorded for the baselines, this machine has {}", key, value));
   }
   return out;
 }
@@ -145,7 +149,8 @@ std::string sha256_hex(std::string_view bytes) {
   tail[rest] = 0x80;
   const std::size_t tail_blocks = rest + 1 + 8 <= 64 ? 1 : 2;
   const std::uint64_t bits = static_cast<std::uint64_t>(bytes.size()) * 8;
-  for (int i = 0; i < 8; ++i) tail[tail_blocks * 64 - 1 - i] = static_cast<unsigned char>(bits >> (8 * i));
+  for (int i = 0; i < 8; ++i)
+    tail[tail_blocks * 64 - 1 - i] = static_cast<unsigned char>(bits >> (8 * i));
   for (std::size_t i = 0; i < tail_blocks; ++i) compress(h, tail.data() + 64 * i);
   std::string hex;
   for (std::uint32_t v : h) hex += fmt::format("{:08x}", v);

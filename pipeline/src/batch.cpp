@@ -47,9 +47,10 @@ int worker_count(int jobs, std::size_t items) {
   return static_cast<int>(std::max<std::size_t>(1, std::min(want, items)));
 }
 
-std::vector<std::string> run_batch(std::size_t count, const BatchOptions& options,
-                                   const std::function<std::string(std::size_t)>& work,
-                                   const std::function<void(std::size_t, const std::string&)>& done) {
+std::vector<std::string> run_batch(
+    std::size_t count, const BatchOptions& options,
+    const std::function<std::string(std::size_t)>& work,
+    const std::function<void(std::size_t, const std::string&)>& done) {
   const Ranks me = ranks();
   const auto size = static_cast<std::size_t>(me.size);
   std::vector<std::size_t> mine;

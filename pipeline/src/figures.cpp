@@ -15,7 +15,8 @@
 namespace dvp::pipeline {
 namespace fs = std::filesystem;
 
-void write_paper_figures(const FiguresOptions& options, const std::function<void(const FigureWritten&)>& written) {
+void write_paper_figures(const FiguresOptions& options,
+                         const std::function<void(const FigureWritten&)>& written) {
   std::error_code ec;
   if (fs::exists(options.out_dir, ec) && !fs::is_directory(options.out_dir, ec)) {
     throw InputError(options.out_dir.string(), "cannot write figures: exists and is not a folder");
@@ -31,19 +32,22 @@ void write_paper_figures(const FiguresOptions& options, const std::function<void
   }
   fs::create_directories(options.out_dir, ec);
   if (!fs::is_directory(options.out_dir, ec)) {
-    throw InputError(options.out_dir.string(), fmt::format("cannot create the output folder: {}", ec.message()));
+    throw InputError(options.out_dir.string(),
+                     fmt::format("cannot create the output folder: {}", ec.message()));
   }
   for (const auto& job : jobs) {
     const sim::RunRecord run = sim::simulate(job.scenario, {options.threads});
     render::FigureSpec spec = render::paper_figure_spec(job.figure.number, run);
     spec.width_px = options.width_px;
     const render::Scene scene = render::compose_figure(spec);
-    FigureWritten out{job.figure.number, job.scenario.name, "", options.out_dir / fmt::format("fig{}", job.figure.number)};
+    FigureWritten out{job.figure.number, job.scenario.name, "",
+                      options.out_dir / fmt::format("fig{}", job.figure.number)};
     for (const auto& p : spec.panels) {
       if (!out.steps.empty()) out.steps += ',';
       out.steps += std::to_string(p.step);
     }
-    for (const char* ext : {".pdf", ".svg", ".png"}) render::write_scene(scene, out.base.string() + ext);
+    for (const char* ext : {".pdf", ".svg", ".png"})
+      render::write_scene(scene, out.base.string() + ext);
     if (written) written(out);
   }
 }

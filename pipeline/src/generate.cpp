@@ -35,31 +35,37 @@ void make_out_dir(const fs::path& dir, std::optional<StagedFolder>& staged) {
 GenerateSummary generate_scenarios(const GenerateOptions& options,
                                    const std::function<void(const GeneratedFile&)>& written) {
   if (options.count < 1 || options.count > kMaxCount) {
-    throw InputError("--count", fmt::format("expected a whole number in 1..{}, got {}", kMaxCount, options.count));
+    throw InputError("--count", fmt::format("expected a whole number in 1..{}, got {}", kMaxCount,
+                                            options.count));
   }
   const bool primary = ranks().primary();
   std::optional<StagedFolder> staged;
   if (primary) make_out_dir(options.out_dir, staged);
-  const std::uint64_t max_candidates = options.keep_trivial ? options.count : options.max_candidates_per_file * options.count;
+  const std::uint64_t max_candidates =
+      options.keep_trivial ? options.count : options.max_candidates_per_file * options.count;
   // Candidates are scored a batch at a time, enough to keep every core and rank busy;
   // they are then taken in index order, so the files kept do not depend on the batch.
   const std::uint64_t batch =
       options.keep_trivial ? options.count
-                           : static_cast<std::uint64_t>(std::max(16, 4 * worker_count(options.jobs, 1 << 20) * ranks().size));
+                           : static_cast<std::uint64_t>(std::max(
+                                 16, 4 * worker_count(options.jobs, 1 << 20) * ranks().size));
   GenerateSummary summary;
   while (summary.written < options.count) {
     if (summary.candidates == max_candidates) {
-      throw InputError("--count",
-                       fmt::format("only {} of {} candidates scored {} or more (seed {}); ask for fewer files or "
-                                   "use --keep-trivial",
-                                   summary.written, summary.candidates, options.trivial_score, options.seed));
+      throw InputError(
+          "--count",
+          fmt::format(
+              "only {} of {} candidates scored {} or more (seed {}); ask for fewer files or "
+              "use --keep-trivial",
+              summary.written, summary.candidates, options.trivial_score, options.seed));
     }
     const std::uint64_t first = summary.candidates;
     const std::uint64_t n = std::min(batch, max_candidates - first);
     // Each candidate drawn once: simulated from here, and written from here.
     std::vector<sim::GeneratedScenario> drawn;
     drawn.reserve(n);
-    for (std::uint64_t i = 0; i < n; ++i) drawn.push_back(sim::generate_scenario(options.seed, first + i));
+    for (std::uint64_t i = 0; i < n; ++i)
+      drawn.push_back(sim::generate_scenario(options.seed, first + i));
     std::vector<std::string> scores;
     if (!options.keep_trivial) {
       BatchOptions b;
@@ -73,7 +79,8 @@ GenerateSummary generate_scenarios(const GenerateOptions& options,
     for (std::uint64_t i = 0; i < n && summary.written < options.count; ++i) {
       ++summary.candidates;
       const sim::GeneratedScenario& g = drawn[i];
-      GeneratedFile out{options.out_dir / (g.scenario.name + ".toml"), first + i, false, 0.0, g.toml_text};
+      GeneratedFile out{options.out_dir / (g.scenario.name + ".toml"), first + i, false, 0.0,
+                        g.toml_text};
       if (!options.keep_trivial) {
         out.scored = true;
         std::from_chars(scores[i].data(), scores[i].data() + scores[i].size(), out.score);

@@ -4,9 +4,9 @@
 #include <ft2build.h>
 #include FT_FREETYPE_H
 
-#include <algorithm>
-
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "dvp/base/error.hpp"
 #include "dvp/render/cairo_backend.hpp"
@@ -22,7 +22,9 @@ namespace {
 // The manifest only names backends it knows (golden::kBackendNames).
 render::Backend backend_of(const golden::GoldenCase& c) {
   const auto backend = render::backend_named(c.backend);
-  if (!backend) throw InputError("backend", fmt::format("unknown backend '{}' (expected cairo or gl)", c.backend));
+  if (!backend)
+    throw InputError("backend",
+                     fmt::format("unknown backend '{}' (expected cairo or gl)", c.backend));
   return *backend;
 }
 
@@ -52,11 +54,13 @@ void CaseRenderer::check_case(const sim::RunRecord& run, const golden::GoldenCas
     const render::PaperFigure* figure = render::paper_figure_for(c.scenario);
     if (figure == nullptr || figure->number != c.figure) {
       throw InputError(manifest_file_.string(),
-                       fmt::format("case {}: the paper's figure {} is not drawn from {}", c.id, c.figure, c.scenario));
+                       fmt::format("case {}: the paper's figure {} is not drawn from {}", c.id,
+                                   c.figure, c.scenario));
     }
   } else if (c.step < 0 || static_cast<std::size_t>(c.step) >= run.steps.size()) {
-    throw InputError(manifest_file_.string(), fmt::format("case {}: step {} is past the end of the run ({} steps)",
-                                                          c.id, c.step, run.steps.size()));
+    throw InputError(manifest_file_.string(),
+                     fmt::format("case {}: step {} is past the end of the run ({} steps)", c.id,
+                                 c.step, run.steps.size()));
   }
 }
 
@@ -76,7 +80,8 @@ render::Image CaseRenderer::draw(const sim::RunRecord& run, const golden::Golden
     render::FigureSpec spec = render::paper_figure_spec(c.figure, run);
     spec.width_px = width_px_;
     const render::Scene scene = render::compose_figure(spec);
-    return backend_of(c) == render::Backend::kGl ? render::draw_gl(scene) : render::draw_cairo(scene);
+    return backend_of(c) == render::Backend::kGl ? render::draw_gl(scene)
+                                                 : render::draw_cairo(scene);
   }
   return render::render_frame(run, c.step, frame_options(), backend_of(c));
 }

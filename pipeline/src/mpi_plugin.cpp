@@ -24,12 +24,16 @@ void dvp_mpi_finish() {
 
 // Every rank's length, into lengths[0..size).
 int dvp_mpi_allgather_lengths(int length, int* lengths) {
-  return MPI_Allgather(&length, 1, MPI_INT, lengths, 1, MPI_INT, MPI_COMM_WORLD) == MPI_SUCCESS ? 0 : 1;
+  return MPI_Allgather(&length, 1, MPI_INT, lengths, 1, MPI_INT, MPI_COMM_WORLD) == MPI_SUCCESS ? 0
+                                                                                                : 1;
 }
 
 // Every rank's bytes, at offsets[r] in `all`.
-int dvp_mpi_allgather_bytes(const char* mine, int length, char* all, const int* lengths, const int* offsets) {
-  return MPI_Allgatherv(mine, length, MPI_CHAR, all, lengths, offsets, MPI_CHAR, MPI_COMM_WORLD) == MPI_SUCCESS ? 0
-                                                                                                                 : 1;
+int dvp_mpi_allgather_bytes(const char* mine, int length, char* all, const int* lengths,
+                            const int* offsets) {
+  return MPI_Allgatherv(mine, length, MPI_CHAR, all, lengths, offsets, MPI_CHAR, MPI_COMM_WORLD) ==
+                 MPI_SUCCESS
+             ? 0
+             : 1;
 }
 }

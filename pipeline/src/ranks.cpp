@@ -40,8 +40,9 @@ Plugin load_plugin() {
   void* lib = ::dlopen(file.c_str(), RTLD_NOW | RTLD_GLOBAL);
   if (!lib) {
     const char* why = ::dlerror();
-    throw std::runtime_error(fmt::format("under mpirun, but cannot load {}: {} (built without OpenMPI?)",
-                                         file.string(), why ? why : "?"));
+    throw std::runtime_error(
+        fmt::format("under mpirun, but cannot load {}: {} (built without OpenMPI?)", file.string(),
+                    why ? why : "?"));
   }
   Plugin p;
   bind(lib, "dvp_mpi_start", p.start);
@@ -82,21 +83,24 @@ std::vector<std::string> allgather(const std::string& mine) {
   }
   const int length = static_cast<int>(mine.size());
   std::vector<int> lengths(static_cast<std::size_t>(me.size));
-  if (plugin->lengths(length, lengths.data()) != 0) throw std::runtime_error("MPI_Allgather failed");
+  if (plugin->lengths(length, lengths.data()) != 0)
+    throw std::runtime_error("MPI_Allgather failed");
   std::vector<int> offsets(lengths.size());
   long long total = 0;
   for (std::size_t r = 0; r < lengths.size(); ++r) {
     offsets[r] = static_cast<int>(total);
     total += lengths[r];
   }
-  if (total > std::numeric_limits<int>::max()) throw std::runtime_error("allgather: over 2 GiB in all");
+  if (total > std::numeric_limits<int>::max())
+    throw std::runtime_error("allgather: over 2 GiB in all");
   std::string all(static_cast<std::size_t>(total), '\0');
   if (plugin->bytes(mine.data(), length, all.data(), lengths.data(), offsets.data()) != 0) {
     throw std::runtime_error("MPI_Allgatherv failed");
   }
   std::vector<std::string> out;
   for (std::size_t r = 0; r < lengths.size(); ++r) {
-    out.push_back(all.substr(static_cast<std::size_t>(offsets[r]), static_cast<std::size_t>(lengths[r])));
+    out.push_back(
+        all.substr(static_cast<std::size_t>(offsets[r]), static_cast<std::size_t>(lengths[r])));
   }
   return out;
 }

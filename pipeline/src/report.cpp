@@ -1,5 +1,7 @@
 // run_report: scenario -> simulate -> run.json -> frames -> video, key frames, figure,
 // plots, golden check -> pages; use-cases in parallel on `jobs` threads.
+#include "dvp/pipeline/report.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -11,8 +13,6 @@
 #include <set>
 #include <system_error>
 #include <thread>
-
-#include "dvp/pipeline/report.hpp"
 
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
@@ -46,8 +46,9 @@ double seconds_since(Clock::time_point t0) {
 
 // Fixed order of the stages in the totals table.
 const std::vector<std::string>& stage_order() {
-  static const std::vector<std::string> order{"simulate", "write run.json", "render", "encode", "key frames",
-                                              "figure",   "plots",          "golden", "non-cooperative", "page"};
+  static const std::vector<std::string> order{
+      "simulate", "write run.json", "render", "encode",          "key frames",
+      "figure",   "plots",          "golden", "non-cooperative", "page"};
   return order;
 }
 
@@ -90,7 +91,8 @@ std::vector<int> key_frame_steps(int steps, int count) {
   return out;
 }
 
-std::vector<std::pair<std::string, int>> moment_steps(const sim::RunRecord& run, const reports::RunMetrics& metrics) {
+std::vector<std::pair<std::string, int>> moment_steps(const sim::RunRecord& run,
+                                                      const reports::RunMetrics& metrics) {
   std::vector<std::pair<std::string, int>> out;
   const int last = static_cast<int>(run.steps.size()) - 1;
   auto add = [&](std::string what, int step) {
@@ -108,7 +110,8 @@ std::vector<std::pair<std::string, int>> moment_steps(const sim::RunRecord& run,
     for (std::size_t k = 1; k < run.steps.size(); ++k) {
       const auto& now = run.steps[k].vehicles;
       for (std::size_t i = 0; i < now.size() && i < start.size(); ++i) {
-        if (now[i].spec.kind == sim::VehicleKind::kMev && road.lane_at(now[i].state.y) != road.lane_at(start[i].state.y)) {
+        if (now[i].spec.kind == sim::VehicleKind::kMev &&
+            road.lane_at(now[i].state.y) != road.lane_at(start[i].state.y)) {
           add(fmt::format("{} changes lane", now[i].spec.id), static_cast<int>(k));
           return;
         }
@@ -134,13 +137,16 @@ std::vector<std::pair<std::string, int>> moment_steps(const sim::RunRecord& run,
 }
 
 PageVideo main_video(const sim::RunRecord& run, const ReportOptions& options) {
-  return {options.frame, render::camera_shot(run, options.camera, options.frame, options.camera_view), options.video};
+  return {options.frame,
+          render::camera_shot(run, options.camera, options.frame, options.camera_view),
+          options.video};
 }
 
 PageVideo non_cooperative_video(const sim::RunRecord& nc, const ReportOptions& options) {
   render::FrameOptions frame = options.frame;
   frame.width_px = std::min(frame.width_px, options.non_cooperative_width_px);
-  frame.height_px = std::max(2, frame.height_px * frame.width_px / std::max(1, options.frame.width_px));
+  frame.height_px =
+      std::max(2, frame.height_px * frame.width_px / std::max(1, options.frame.width_px));
   frame.show_title = false;  // the title and the legend do not both fit at this width
   // x264's veryfast preset (unless a faster one was asked for) keeps `dvp report` near
   // its time without this video, at a quality a 640 px video shows.
@@ -196,13 +202,15 @@ void encode_videos(UseCaseWork& w) {
   reports::DrawAheadTimes times = reports::draw_ahead(
       steps,
       [&](int s) {
-        return render::render_frame(run, s, render::frame_at(frame_options, shot, static_cast<std::size_t>(s)),
-                                    options.backend);
+        return render::render_frame(
+            run, s, render::frame_at(frame_options, shot, static_cast<std::size_t>(s)),
+            options.backend);
       },
       [&](int s, const render::Image& frame) {
         if (!mp4) {
           mp4.emplace(w.asset_dir / "video.mp4", frame.width, frame.height, page_video.video);
-          if (options.webm) webm.emplace(w.asset_dir / "video.webm", frame.width, frame.height, webm_options);
+          if (options.webm)
+            webm.emplace(w.asset_dir / "video.webm", frame.width, frame.height, webm_options);
         }
         mp4->push(frame);
         if (webm) webm->push(frame);
@@ -211,7 +219,8 @@ void encode_videos(UseCaseWork& w) {
           const std::string file = fmt::format("key-{:05d}.png", s);
           render::write_png(frame, w.asset_dir / file, reports::kFastPngLevel);
           const reports::KeyFrame key{s, run.steps[static_cast<std::size_t>(s)].t_s, w.rel(file)};
-          if (std::find(keys.begin(), keys.end(), s) != keys.end()) w.page().key_frames.push_back(key);
+          if (std::find(keys.begin(), keys.end(), s) != keys.end())
+            w.page().key_frames.push_back(key);
           for (const auto& m : moments) {
             if (m.second == s) w.page().moments.push_back({m.first, key});
           }
@@ -250,8 +259,8 @@ void write_thumbnail(UseCaseWork& w, const render::FrameOptions& frame_options) 
   const int steps = static_cast<int>(w.run.steps.size());
   const int min_step = w.page().metrics.min_separation.step;
   const int step = min_step >= 0 ? min_step : steps / 2;
-  render::write_png(render::render_thumbnail(w.run, step, frame_options, w.options.thumbnail_width_px,
-                                             w.options.backend),
+  render::write_png(render::render_thumbnail(w.run, step, frame_options,
+                                             w.options.thumbnail_width_px, w.options.backend),
                     w.asset_dir / "thumb.png", reports::kFastPngLevel);
   w.page().thumbnail = w.rel("thumb.png");
   add_time(w.result.times, "key frames", seconds_since(t0));
@@ -260,7 +269,8 @@ void write_thumbnail(UseCaseWork& w, const render::FrameOptions& frame_options) 
 // The paper figure the use-case reproduces, by the same rule as `dvp figures` and the
 // golden figure cases (render::paper_figure_spec), in Cairo.
 void write_figure(UseCaseWork& w, const std::string& scenario_file) {
-  const render::PaperFigure* figure = render::paper_figure_for(fs::path(scenario_file).filename().string());
+  const render::PaperFigure* figure =
+      render::paper_figure_for(fs::path(scenario_file).filename().string());
   if (figure == nullptr) return;
   const auto t0 = Clock::now();
   w.report("figure", 0.82);
@@ -291,8 +301,8 @@ void encode_non_cooperative(UseCaseWork& w, const sim::RunRecord& nc) {
   write_run_video(nc, v.frame, v.shot, w.options.backend, w.asset_dir / "video-nc.mp4", v.video);
   sim::write_run(nc, w.asset_dir / "run-nc.json");
   w.page().non_cooperative = reports::Comparison{
-      reports::compute_metrics(nc), w.rel("video-nc.mp4"), static_cast<double>(nc.steps.size()) / w.options.video.fps,
-      w.rel("run-nc.json")};
+      reports::compute_metrics(nc), w.rel("video-nc.mp4"),
+      static_cast<double>(nc.steps.size()) / w.options.video.fps, w.rel("run-nc.json")};
   add_time(w.result.times, "non-cooperative", seconds_since(t0));
 }
 
@@ -394,8 +404,8 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
   const bool existed = fs::exists(options.out_dir, ec);
   fs::create_directories(options.out_dir, ec);
   if (ec || !fs::is_directory(options.out_dir)) {
-    throw InputError(options.out_dir.string(),
-                     fmt::format("cannot create the report folder: {}", ec ? ec.message() : "not a folder"));
+    throw InputError(options.out_dir.string(), fmt::format("cannot create the report folder: {}",
+                                                           ec ? ec.message() : "not a folder"));
   }
 
   const int total = static_cast<int>(scenarios.size());

@@ -4,8 +4,8 @@
 #include <system_error>
 
 #include "dvp/golden/check.hpp"
-#include "dvp/pipeline/golden_frames.hpp"
 #include "dvp/golden/manifest.hpp"
+#include "dvp/pipeline/golden_frames.hpp"
 #include "dvp/pipeline/report.hpp"
 
 namespace dvp::pipeline {

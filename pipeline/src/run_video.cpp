@@ -8,12 +8,16 @@ namespace dvp::pipeline {
 
 RunVideo write_run_video(const sim::RunRecord& run, const render::FrameOptions& frame,
                          const render::CameraShot& shot, render::Backend backend,
-                         const std::filesystem::path& file, const reports::VideoOptions& options, int ahead) {
+                         const std::filesystem::path& file, const reports::VideoOptions& options,
+                         int ahead) {
   std::optional<reports::VideoWriter> writer;
   RunVideo out;
   out.times = reports::draw_ahead(
       static_cast<int>(run.steps.size()),
-      [&](int s) { return render::render_frame(run, s, render::frame_at(frame, shot, static_cast<std::size_t>(s)), backend); },
+      [&](int s) {
+        return render::render_frame(
+            run, s, render::frame_at(frame, shot, static_cast<std::size_t>(s)), backend);
+      },
       [&](int, const render::Image& image) {
         // Opened on the first frame, with its size (odd sizes are the writer's to pad).
         if (!writer) writer.emplace(file, image.width, image.height, options);
@@ -23,7 +27,8 @@ RunVideo write_run_video(const sim::RunRecord& run, const render::FrameOptions& 
   if (!writer) return out;
   const auto t0 = std::chrono::steady_clock::now();
   writer->close();
-  out.times.consume_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.times.consume_s +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.frames = writer->frames_pushed();
   out.width = writer->encoded_width();
   out.height = writer->encoded_height();

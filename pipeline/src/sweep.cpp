@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <toml++/toml.h>
 
 #include <algorithm>
 #include <atomic>
@@ -15,7 +16,6 @@
 #include <set>
 #include <sstream>
 #include <thread>
-#include <toml++/toml.h>
 
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/digest.hpp"
@@ -43,7 +43,8 @@ constexpr const char* kManifestSchema = "dvpsim.sweep/2";
 constexpr std::uint64_t kMaxGenerated = 10000;
 
 std::string value_text(const toml::node& node) {
-  if (auto s = node.value_exact<std::string>()) return *s;  // a bare word: --set takes it as a string
+  if (auto s = node.value_exact<std::string>())
+    return *s;  // a bare word: --set takes it as a string
   std::ostringstream os;
   node.visit([&](const auto& v) { os << v; });
   return os.str();
@@ -53,18 +54,22 @@ std::string value_text(const toml::node& node) {
 void flatten(const toml::table& table, const std::string& prefix, const fs::path& file,
              std::vector<std::pair<toml::source_position, std::string>>& out) {
   for (const auto& [key, node] : table) {
-    const std::string path = prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
+    const std::string path =
+        prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
     if (const auto* t = node.as_table()) {
       flatten(*t, path, file, out);
     } else {
-      if (node.is_array_of_tables()) fail_at(file, node, fmt::format("'{}': arrays of tables cannot be set", path));
+      if (node.is_array_of_tables())
+        fail_at(file, node, fmt::format("'{}': arrays of tables cannot be set", path));
       out.emplace_back(key.source().begin, path + "=" + value_text(node));
     }
   }
 }
 
 nlohmann::json row_json(const SweepRow& r, const std::vector<std::string>& overrides) {
-  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  auto num = [](double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+  };
   return {{"index", r.index},
           {"scenario", r.scenario},
           {"variant", r.variant},
@@ -77,7 +82,8 @@ nlohmann::json row_json(const SweepRow& r, const std::vector<std::string>& overr
           {"halting_cost", r.halting_cost},
           {"score", r.score},
           {"min_gap_m", num(r.min_gap_m)},
-          {"mean_speed_kept", r.mean_speed_kept ? nlohmann::json(*r.mean_speed_kept) : nlohmann::json(nullptr)},
+          {"mean_speed_kept",
+           r.mean_speed_kept ? nlohmann::json(*r.mean_speed_kept) : nlohmann::json(nullptr)},
           {"lane_changes", r.lane_changes},
           {"wall_s", r.wall_s},
           {"avoidable_collisions", r.avoidable_collisions},
@@ -120,8 +126,10 @@ SweepRow row_from_json(const nlohmann::json& j) {
   r.criteria_failed = j.at("criteria_failed").get<int>();
   r.stranded_mevs = j.at("stranded_mevs").get<int>();
   // Rows kept by a sweep from before the criticality measures have none.
-  if (j.contains("min_ttc_s") && !j.at("min_ttc_s").is_null()) r.min_ttc_s = j.at("min_ttc_s").get<double>();
-  if (j.contains("min_thw_s") && !j.at("min_thw_s").is_null()) r.min_thw_s = j.at("min_thw_s").get<double>();
+  if (j.contains("min_ttc_s") && !j.at("min_ttc_s").is_null())
+    r.min_ttc_s = j.at("min_ttc_s").get<double>();
+  if (j.contains("min_thw_s") && !j.at("min_thw_s").is_null())
+    r.min_thw_s = j.at("min_thw_s").get<double>();
   if (j.contains("ttc_below_s")) r.ttc_below_s = j.at("ttc_below_s").get<double>();
   return r;
 }
@@ -138,10 +146,13 @@ std::string run_file_text(const std::string& row_text, const std::string& inputs
 using StoredRun = SweepRunFile;
 
 StoredRun read_run_file(const fs::path& file) {
-  return parse_sweep_run_file(read_whole_file(file, "sweep run file", kMaxRunFileBytes), file.string());
+  return parse_sweep_run_file(read_whole_file(file, "sweep run file", kMaxRunFileBytes),
+                              file.string());
 }
 
-fs::path run_file(const fs::path& dir, std::size_t index) { return dir / "runs" / fmt::format("{}.json", index); }
+fs::path run_file(const fs::path& dir, std::size_t index) {
+  return dir / "runs" / fmt::format("{}.json", index);
+}
 
 // A scenario of the sweep: a file the spec names, or one generated into DIR/scenarios
 // (its text is in memory on every rank, so ranks on other machines need no shared disk).
@@ -162,11 +173,13 @@ struct PlannedRun {
 sim::Scenario load_run(const SweepSpec& spec, const PlannedRun& r, sim::LoadOptions load) {
   load.overrides = r.overrides;
   try {
-    return r.source->generated ? sim::parse_scenario_text(r.source->text, r.source->file.string(), load)
-                               : sim::load_scenario(r.source->file, load);
+    return r.source->generated
+               ? sim::parse_scenario_text(r.source->text, r.source->file.string(), load)
+               : sim::load_scenario(r.source->file, load);
   } catch (const InputError& e) {
     // Name the variant whose overrides were applied (the message names the override).
-    throw InputError(fmt::format("{} [variants.{}]", spec.file.string(), r.variant->name), e.what());
+    throw InputError(fmt::format("{} [variants.{}]", spec.file.string(), r.variant->name),
+                     e.what());
   }
 }
 
@@ -181,7 +194,8 @@ void remove_stale_runs(const fs::path& dir, const std::vector<const PlannedRun*>
   for (const auto& e : fs::directory_iterator(dir / "runs")) {
     const std::string n = e.path().filename().string();
     std::error_code ec;
-    if (!e.is_directory(ec) && e.path().extension() == ".json" && !keep.count(n)) stale.push_back(e.path());
+    if (!e.is_directory(ec) && e.path().extension() == ".json" && !keep.count(n))
+      stale.push_back(e.path());
   }
   for (const auto& f : stale) fs::remove(f);
 }
@@ -191,7 +205,8 @@ void remove_stale_runs(const fs::path& dir, const std::vector<const PlannedRun*>
 // the spec's count and seed decides the generated scenarios).
 std::string inputs_digest(const SweepSpec& spec, const SweepOptions& options) {
   std::string text = spec.text + "\n--\n" + load_options_text(options.load);
-  for (const auto& f : spec.scenarios) text += "\n--\n" + f.string() + "\n" + read_whole_file(f, "scenario file", kMaxTomlFileBytes);
+  for (const auto& f : spec.scenarios)
+    text += "\n--\n" + f.string() + "\n" + read_whole_file(f, "scenario file", kMaxTomlFileBytes);
   return digest_hex(text);
 }
 
@@ -229,19 +244,22 @@ void check_resumable(const fs::path& dir, const std::string& inputs) {
     throw InputError(file.string(), "not a sweep manifest (written by dvp sweep)");
   }
   if (manifest["schema"] != kManifestSchema) {
-    throw InputError(file.string(), fmt::format("schema {}, not {}: written by another dvp version; use a fresh "
-                                                "folder or drop --resume",
-                                                manifest["schema"].dump(), kManifestSchema));
+    throw InputError(file.string(),
+                     fmt::format("schema {}, not {}: written by another dvp version; use a fresh "
+                                 "folder or drop --resume",
+                                 manifest["schema"].dump(), kManifestSchema));
   }
   if (!manifest.contains("inputs") || manifest["inputs"] != inputs) {
-    throw InputError(file.string(), "the sweep ran with another spec, scenario file, --weights, --set, --max-work "
-                                    "or dvp version; use a fresh folder or drop --resume");
+    throw InputError(file.string(),
+                     "the sweep ran with another spec, scenario file, --weights, --set, --max-work "
+                     "or dvp version; use a fresh folder or drop --resume");
   }
 }
 
 // Run `r`'s row as DIR/runs keeps it, or nothing when the file is missing or holds a run
 // of other inputs (it is then run again). InputError for a file dvp did not write so.
-std::optional<SweepRow> resumed_row(const fs::path& file, const PlannedRun& r, const std::string& inputs) {
+std::optional<SweepRow> resumed_row(const fs::path& file, const PlannedRun& r,
+                                    const std::string& inputs) {
   std::error_code ec;
   if (!fs::exists(fs::symlink_status(file, ec))) return std::nullopt;
   const StoredRun stored = read_run_file(file);
@@ -249,9 +267,11 @@ std::optional<SweepRow> resumed_row(const fs::path& file, const PlannedRun& r, c
   const SweepRow& row = stored.row;
   if (row.index != r.index || row.scenario != r.source->name || row.variant != r.variant->name ||
       stored.overrides != r.overrides) {
-    throw InputError(file.string(), fmt::format("holds run {} ({} {}), not run {} ({} {}); delete it to run it again",
-                                                row.index, row.scenario, row.variant, r.index, r.source->name,
-                                                r.variant->name));
+    throw InputError(
+        file.string(),
+        fmt::format("holds run {} ({} {}), not run {} ({} {}); delete it to run it again",
+                    row.index, row.scenario, row.variant, r.index, r.source->name,
+                    r.variant->name));
   }
   return row;
 }
@@ -268,9 +288,15 @@ SweepRow row_of(const PlannedRun& run, const sim::RunRecord& record, double wall
   for (const auto& c : sim::classify_collisions(record)) {
     ++r.mev_collisions;
     switch (c.kind) {
-      case sim::CollisionClass::kAvoidableByBraking: ++r.avoidable_collisions; break;
-      case sim::CollisionClass::kMevMev: ++r.mev_mev_collisions; break;
-      case sim::CollisionClass::kOther: ++r.other_mev_collisions; break;
+      case sim::CollisionClass::kAvoidableByBraking:
+        ++r.avoidable_collisions;
+        break;
+      case sim::CollisionClass::kMevMev:
+        ++r.mev_mev_collisions;
+        break;
+      case sim::CollisionClass::kOther:
+        ++r.other_mev_collisions;
+        break;
     }
   }
   r.collision_cost = record.outcome.collision_cost;
@@ -290,7 +316,8 @@ SweepRow row_of(const PlannedRun& run, const sim::RunRecord& record, double wall
   r.max_plan_flips = m.max_plan_flips;
   r.mevs_passed = m.mevs_passed;
   r.lost_messages = m.lost_messages;
-  for (const auto& c : sim::evaluate_criteria(record)) ++(c.pass ? r.criteria_passed : r.criteria_failed);
+  for (const auto& c : sim::evaluate_criteria(record))
+    ++(c.pass ? r.criteria_passed : r.criteria_failed);
   r.stranded_mevs = static_cast<int>(sim::stranded_mevs(record).size());
   r.min_ttc_s = m.criticality.min_ttc_s;
   r.min_thw_s = m.criticality.min_thw_s;
@@ -308,23 +335,24 @@ nlohmann::json manifest_json(const SweepSpec& spec, const std::vector<Source>& s
   for (const auto& v : spec.variants) variants.push_back(v.name);
   for (const auto& r : runs) list.push_back({r.source->name, r.variant->name});
   for (const auto& src : sources) {
-    files[src.name] = src.generated ? nlohmann::json{{"generated", "scenarios/" + src.file.filename().string()}}
-                                    : nlohmann::json{{"file", src.file.string()}};
+    files[src.name] =
+        src.generated ? nlohmann::json{{"generated", "scenarios/" + src.file.filename().string()}}
+                      : nlohmann::json{{"file", src.file.string()}};
   }
   return {{"schema", kManifestSchema}, {"name", spec.name}, {"variants", variants}, {"runs", list},
-          {"sources", files}, {"inputs", inputs}};
+          {"sources", files},          {"inputs", inputs}};
 }
 
 // The `worst` runs by score, the runs with a collision braking would have avoided, and
-// the first `worst` scenarios each pair of variants disagrees on, simulated again and written through the report pipeline as use-case
-// pages (video, plots, key frames) beside index.html: DIR/run-<index>.html.
-// A run that comes out different from its row (merge given other --weights than the
-// shards had) is an error, not a page that contradicts the table.
-std::map<std::size_t, std::string> write_worst_pages(const fs::path& dir, const std::vector<SweepRow>& rows,
-                                                     const std::vector<std::string>& variants,
-                                                     const std::map<std::string, fs::path>& files,
-                                                     const std::vector<std::vector<std::string>>& overrides,
-                                                     const SweepOptions& options, const SweepProgressFn& progress) {
+// the first `worst` scenarios each pair of variants disagrees on, simulated again and written
+// through the report pipeline as use-case pages (video, plots, key frames) beside index.html:
+// DIR/run-<index>.html. A run that comes out different from its row (merge given other --weights
+// than the shards had) is an error, not a page that contradicts the table.
+std::map<std::size_t, std::string> write_worst_pages(
+    const fs::path& dir, const std::vector<SweepRow>& rows,
+    const std::vector<std::string>& variants, const std::map<std::string, fs::path>& files,
+    const std::vector<std::vector<std::string>>& overrides, const SweepOptions& options,
+    const SweepProgressFn& progress) {
   std::map<std::size_t, std::string> links;
   // The worst runs, then for each pair of variants the first scenarios they disagree
   // on, each way: both runs, the collision and the one that avoided it.
@@ -356,30 +384,41 @@ std::map<std::size_t, std::string> write_worst_pages(const fs::path& dir, const 
     const fs::path& file = files.at(row.scenario);
     const sim::RunRecord record = sim::simulate(sim::load_scenario(file, load), {1});
     if (!(record.outcome.score == row.score)) {
-      throw InputError(file.string(), fmt::format("run {} ({} {}) scores {} now, {} in the sweep: give the same "
-                                                  "--weights and --max-work as the sweep had",
-                                                  row.index, row.scenario, row.variant, record.outcome.score, row.score));
+      throw InputError(
+          file.string(),
+          fmt::format("run {} ({} {}) scores {} now, {} in the sweep: give the same "
+                      "--weights and --max-work as the sweep had",
+                      row.index, row.scenario, row.variant, record.outcome.score, row.score));
     }
     const std::string stem = fmt::format("run-{}", row.index);
     report.variant = row.variant;
-    if (!overrides[w].empty()) report.variant += ": " + fmt::format("{}", fmt::join(overrides[w], ", "));
+    if (!overrides[w].empty())
+      report.variant += ": " + fmt::format("{}", fmt::join(overrides[w], ", "));
     report_use_case(record, file.string(), stem, report);
     links[row.index] = stem + ".html";
-    if (progress) progress({"page", ++k, worst.size(), fmt::format("{} {}", row.scenario, row.variant)});
+    if (progress)
+      progress({"page", ++k, worst.size(), fmt::format("{} {}", row.scenario, row.variant)});
   }
   return links;
 }
 
-void write_outputs(const fs::path& dir, const std::string& name, const std::vector<std::string>& variants,
-                   const std::map<std::string, fs::path>& files, const std::vector<std::vector<std::string>>& overrides,
-                   const SweepOptions& options, SweepResult& result, const SweepProgressFn& progress) {
+void write_outputs(const fs::path& dir, const std::string& name,
+                   const std::vector<std::string>& variants,
+                   const std::map<std::string, fs::path>& files,
+                   const std::vector<std::vector<std::string>>& overrides,
+                   const SweepOptions& options, SweepResult& result,
+                   const SweepProgressFn& progress) {
   result.summary = reports::summarize_sweep(name, variants, result.rows);
-  const auto links = write_worst_pages(dir, result.rows, variants, files, overrides, options, progress);
+  const auto links =
+      write_worst_pages(dir, result.rows, variants, files, overrides, options, progress);
   write_file_atomically(dir / "results.csv", reports::sweep_csv(result.rows));
   write_file_atomically(dir / "summary.json", reports::sweep_summary_json(result.summary));
-  write_file_atomically(dir / reports::kCollisionRatePlot, reports::collision_rate_svg(result.summary));
-  write_file_atomically(dir / reports::kHaltingCostPlot, reports::halting_cost_svg(result.summary, result.rows));
-  write_file_atomically(dir / "index.html", reports::sweep_page(result.summary, result.rows, options.worst, links));
+  write_file_atomically(dir / reports::kCollisionRatePlot,
+                        reports::collision_rate_svg(result.summary));
+  write_file_atomically(dir / reports::kHaltingCostPlot,
+                        reports::halting_cost_svg(result.summary, result.rows));
+  write_file_atomically(dir / "index.html",
+                        reports::sweep_page(result.summary, result.rows, options.worst, links));
 }
 
 void make_dir(const fs::path& dir) {
@@ -400,13 +439,17 @@ SweepRunFile parse_sweep_run_file(const std::string& text, const std::string& wh
     const std::string digest = j.at("digest").get<std::string>();
     j.erase("digest");
     if (digest != digest_hex(j.dump())) {
-      throw InputError(where, "does not match its digest (edited since dvp wrote it); delete it to run it again");
+      throw InputError(
+          where,
+          "does not match its digest (edited since dvp wrote it); delete it to run it again");
     }
-    return {row_from_json(j), j.at("overrides").get<std::vector<std::string>>(), j.at("inputs").get<std::string>()};
+    return {row_from_json(j), j.at("overrides").get<std::vector<std::string>>(),
+            j.at("inputs").get<std::string>()};
   } catch (const InputError&) {
     throw;
   } catch (const std::exception&) {
-    throw InputError(where, "not a sweep run file (written by dvp sweep); delete it to run it again");
+    throw InputError(where,
+                     "not a sweep run file (written by dvp sweep); delete it to run it again");
   }
 }
 
@@ -415,8 +458,9 @@ SweepSpec parse_sweep_spec(const std::string& text, const fs::path& file) {
   try {
     root = toml::parse(text, file.string());
   } catch (const toml::parse_error& e) {
-    throw InputError(fmt::format("{}:{}:{}", file.string(), e.source().begin.line, e.source().begin.column),
-                     std::string(e.description()));
+    throw InputError(
+        fmt::format("{}:{}:{}", file.string(), e.source().begin.line, e.source().begin.column),
+        std::string(e.description()));
   }
   SweepSpec spec;
   spec.file = file;
@@ -428,7 +472,8 @@ SweepSpec parse_sweep_spec(const std::string& text, const fs::path& file) {
     const std::string k(key.str());
     if (k == "name") {
       auto s = node.value_exact<std::string>();
-      if (!s || s->empty() || has_control_character(*s)) fail_at(file, node, "'name' must be a non-empty string");
+      if (!s || s->empty() || has_control_character(*s))
+        fail_at(file, node, "'name' must be a non-empty string");
       spec.name = *s;
     } else if (k == "scenarios") {
       const auto* arr = node.as_array();
@@ -468,62 +513,77 @@ SweepSpec parse_sweep_spec(const std::string& text, const fs::path& file) {
       for (const auto& [vk, vn] : *t) {
         const auto* vt = vn.as_table();
         const std::string vname(vk.str());
-        if (!vt) fail_at(file, vn, fmt::format("variant '{}' must be a table of PATH = VALUE", vname));
-        if (vname.empty() || has_control_character(vname)) fail_at(file, vn, "a variant name must be printable");
+        if (!vt)
+          fail_at(file, vn, fmt::format("variant '{}' must be a table of PATH = VALUE", vname));
+        if (vname.empty() || has_control_character(vname))
+          fail_at(file, vn, "a variant name must be printable");
         SweepVariant v;
         v.name = vname;
         std::vector<std::pair<toml::source_position, std::string>> sets;
         flatten(*vt, "", file, sets);
         std::stable_sort(sets.begin(), sets.end(), [](const auto& a, const auto& b) {
-          return a.first.line != b.first.line ? a.first.line < b.first.line : a.first.column < b.first.column;
+          return a.first.line != b.first.line ? a.first.line < b.first.line
+                                              : a.first.column < b.first.column;
         });
         for (auto& [pos, text] : sets) v.overrides.push_back(std::move(text));
         ordered.emplace_back(vk.source().begin, std::move(v));
       }
       std::stable_sort(ordered.begin(), ordered.end(), [](const auto& a, const auto& b) {
-        return a.first.line != b.first.line ? a.first.line < b.first.line : a.first.column < b.first.column;
+        return a.first.line != b.first.line ? a.first.line < b.first.line
+                                            : a.first.column < b.first.column;
       });
       for (auto& [pos, v] : ordered) spec.variants.push_back(std::move(v));
     } else {
-      fail_at(file, key, fmt::format("unknown key '{}' (expected name, scenarios, generate, variants)", k));
+      fail_at(file, key,
+              fmt::format("unknown key '{}' (expected name, scenarios, generate, variants)", k));
     }
   }
   std::sort(files.begin(), files.end());
   files.erase(std::unique(files.begin(), files.end()), files.end());
   spec.scenarios = std::move(files);
   if (spec.scenarios.empty() && !spec.generate_count) {
-    throw InputError(file.string(), have_scenarios ? "'scenarios' is empty and nothing is generated"
-                                                   : "no scenarios (give 'scenarios' or [generate])");
+    throw InputError(file.string(), have_scenarios
+                                        ? "'scenarios' is empty and nothing is generated"
+                                        : "no scenarios (give 'scenarios' or [generate])");
   }
-  if (spec.variants.empty()) throw InputError(file.string(), "no variants (add at least one [variants.NAME] table)");
+  if (spec.variants.empty())
+    throw InputError(file.string(), "no variants (add at least one [variants.NAME] table)");
   // Checked before any scenario is generated or loaded.
   const std::uint64_t scenarios = spec.scenarios.size() + spec.generate_count.value_or(0);
   if (scenarios * spec.variants.size() > kMaxSweepRuns) {
-    throw InputError(file.string(), fmt::format("{} scenarios x {} variants make {} runs, more than the {} a sweep may "
-                                                "have; split it into several specs",
-                                                scenarios, spec.variants.size(), scenarios * spec.variants.size(),
-                                                kMaxSweepRuns));
+    throw InputError(
+        file.string(),
+        fmt::format("{} scenarios x {} variants make {} runs, more than the {} a sweep may "
+                    "have; split it into several specs",
+                    scenarios, spec.variants.size(), scenarios * spec.variants.size(),
+                    kMaxSweepRuns));
   }
   return spec;
 }
 
-SweepSpec load_sweep_spec(const fs::path& file) { return parse_sweep_spec(read_whole_file(file, "sweep spec", kMaxTomlFileBytes), file); }
+SweepSpec load_sweep_spec(const fs::path& file) {
+  return parse_sweep_spec(read_whole_file(file, "sweep spec", kMaxTomlFileBytes), file);
+}
 
 std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
   std::size_t i = 0, n = 0;
   char slash = 0;
   std::istringstream in(text);
   std::string rest;
-  if (text.find_first_not_of("0123456789/") != std::string::npos || !(in >> i >> slash >> n) || slash != '/' ||
-      (in >> rest) || n < 1 || i > n || n > 100000) {
-    throw InputError("--shard", fmt::format("expected i/n with 1 <= i <= n <= 100000, got '{}'", text));
+  if (text.find_first_not_of("0123456789/") != std::string::npos || !(in >> i >> slash >> n) ||
+      slash != '/' || (in >> rest) || n < 1 || i > n || n > 100000) {
+    throw InputError("--shard",
+                     fmt::format("expected i/n with 1 <= i <= n <= 100000, got '{}'", text));
   }
   // Shards count from 1, as Playwright's, Jest's and Vitest's --shard do.
-  if (i == 0) throw InputError("--shard", fmt::format("shards count from 1 (1/{} is the first), got '{}'", n, text));
+  if (i == 0)
+    throw InputError("--shard",
+                     fmt::format("shards count from 1 (1/{} is the first), got '{}'", n, text));
   return {i - 1, n};
 }
 
-SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const SweepProgressFn& progress) {
+SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options,
+                      const SweepProgressFn& progress) {
   const bool primary = ranks().primary();
   // Bad input (two scenarios of one name, an override a scenario refuses) is found before
   // sweep.json and runs/ are written; a folder this sweep made for its generated
@@ -555,8 +615,9 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const 
   try {
     for (std::size_t i = 1; i < sources.size(); ++i) {
       if (sources[i].name == sources[i - 1].name) {
-        throw InputError(spec.file.string(), fmt::format("two scenarios named '{}': {} and {}", sources[i].name,
-                                                         sources[i - 1].file.string(), sources[i].file.string()));
+        throw InputError(spec.file.string(),
+                         fmt::format("two scenarios named '{}': {} and {}", sources[i].name,
+                                     sources[i - 1].file.string(), sources[i].file.string()));
       }
     }
     for (const auto& src : sources) {
@@ -594,7 +655,8 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const 
     }
     make_dir(options.out_dir);
     make_dir(options.out_dir / "runs");
-    write_file_atomically(options.out_dir / "sweep.json", manifest_json(spec, sources, runs, inputs).dump(1) + "\n");
+    write_file_atomically(options.out_dir / "sweep.json",
+                          manifest_json(spec, sources, runs, inputs).dump(1) + "\n");
     remove_stale_runs(options.out_dir, mine);
   });
   if (ranks().size > 1) {
@@ -607,11 +669,13 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const 
   std::vector<sim::Scenario> scenarios;
   scenarios.reserve(todo.size());
   for (const std::size_t m : todo) scenarios.push_back(load_run(spec, *mine[m], options.load));
-  if (result.resumed > 0 && progress) progress({"resume", result.resumed, mine.size(), options.out_dir.string()});
+  if (result.resumed > 0 && progress)
+    progress({"resume", result.resumed, mine.size(), options.out_dir.string()});
 
   // In chunks, so rank 0 has every rank's finished runs on disk (for --resume) after each.
-  const std::size_t chunk = std::max<std::size_t>(64, 16 * static_cast<std::size_t>(ranks().size) *
-                                                          static_cast<std::size_t>(worker_count(options.jobs, 1 << 20)));
+  const std::size_t chunk =
+      std::max<std::size_t>(64, 16 * static_cast<std::size_t>(ranks().size) *
+                                    static_cast<std::size_t>(worker_count(options.jobs, 1 << 20)));
   std::size_t finished = result.resumed;
   for (std::size_t first = 0; first < todo.size(); first += chunk) {
     const std::size_t n = std::min(chunk, todo.size() - first);
@@ -625,7 +689,9 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const 
       const PlannedRun& r = *mine[todo[first + i]];
       write_file_atomically(run_file(options.out_dir, r.index), run_file_text(text, inputs));
       written[i] = true;
-      if (progress) progress({"run", ++finished, mine.size(), fmt::format("{} {}", r.source->name, r.variant->name)});
+      if (progress)
+        progress({"run", ++finished, mine.size(),
+                  fmt::format("{} {}", r.source->name, r.variant->name)});
     };
     const std::vector<std::string> texts = run_batch(
         n, b,
@@ -633,7 +699,8 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const 
           const PlannedRun& r = *mine[todo[first + i]];
           const auto start = std::chrono::steady_clock::now();
           const sim::RunRecord record = sim::simulate(scenarios[first + i], {1});
-          const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          const double wall =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           return row_json(row_of(r, record, wall), r.overrides).dump();
         },
         [&](std::size_t i, const std::string& text) {
@@ -669,7 +736,8 @@ SweepResult merge_sweeps(const std::vector<fs::path>& dirs, const SweepOptions& 
     const fs::path manifest_file = dir / "sweep.json";
     nlohmann::json manifest;
     try {
-      manifest = nlohmann::json::parse(read_whole_file(manifest_file, "sweep manifest", kMaxSideJsonBytes));
+      manifest = nlohmann::json::parse(
+          read_whole_file(manifest_file, "sweep manifest", kMaxSideJsonBytes));
       if (manifest.at("schema") != kManifestSchema || !manifest.at("runs").is_array() ||
           !manifest.at("sources").is_object() || !manifest.at("name").is_string() ||
           !manifest.at("variants").is_array() || !manifest.at("inputs").is_string()) {
@@ -680,9 +748,10 @@ SweepResult merge_sweeps(const std::vector<fs::path>& dirs, const SweepOptions& 
         // copies it, and a crafted path must not reach outside the output folder.
         const bool file = source.is_object() && source.size() == 1 && source.contains("file") &&
                           source["file"].is_string();
-        const bool generated = source.is_object() && source.size() == 1 && source.contains("generated") &&
-                               source["generated"] == "scenarios/" + name + ".toml" &&
-                               name.find_first_of("/\\") == std::string::npos && name != "." && name != "..";
+        const bool generated =
+            source.is_object() && source.size() == 1 && source.contains("generated") &&
+            source["generated"] == "scenarios/" + name + ".toml" &&
+            name.find_first_of("/\\") == std::string::npos && name != "." && name != "..";
         if (!file && !generated) throw std::runtime_error("sources");
       }
       for (const auto& run : manifest["runs"]) {
@@ -699,20 +768,22 @@ SweepResult merge_sweeps(const std::vector<fs::path>& dirs, const SweepOptions& 
     if (first.is_null()) {
       first = manifest;
     } else if (manifest != first) {
-      throw InputError(dir.string(), fmt::format("a different sweep than {}", dirs.front().string()));
+      throw InputError(dir.string(),
+                       fmt::format("a different sweep than {}", dirs.front().string()));
     }
     const auto& list = manifest.at("runs");
     for (const auto& e : fs::directory_iterator(dir / "runs")) {
       if (e.path().extension() != ".json") continue;
       const StoredRun stored = read_run_file(e.path());
       const SweepRow& r = stored.row;
-      if (stored.inputs != manifest["inputs"] || r.index >= list.size() || list[r.index][0] != r.scenario ||
-          list[r.index][1] != r.variant) {
+      if (stored.inputs != manifest["inputs"] || r.index >= list.size() ||
+          list[r.index][0] != r.scenario || list[r.index][1] != r.variant) {
         throw InputError(e.path().string(), "run does not belong to this sweep");
       }
       if (rows.count(r.index)) {
         if (overrides[r.index] != stored.overrides || !(rows[r.index].score == r.score))
-          throw InputError(e.path().string(), fmt::format("run {} is also in another folder, different", r.index));
+          throw InputError(e.path().string(),
+                           fmt::format("run {} is also in another folder, different", r.index));
         continue;
       }
       rows[r.index] = r;
@@ -722,8 +793,9 @@ SweepResult merge_sweeps(const std::vector<fs::path>& dirs, const SweepOptions& 
   const auto& list = first.at("runs");
   for (std::size_t i = 0; i < list.size(); ++i) {
     if (!rows.count(i)) {
-      throw InputError("sweep merge", fmt::format("run {} ({} {}) is in none of the folders", i,
-                                                  list[i][0].get<std::string>(), list[i][1].get<std::string>()));
+      throw InputError("sweep merge",
+                       fmt::format("run {} ({} {}) is in none of the folders", i,
+                                   list[i][0].get<std::string>(), list[i][1].get<std::string>()));
     }
   }
   const fs::path& out_dir = options.out_dir;
@@ -742,23 +814,27 @@ SweepResult merge_sweeps(const std::vector<fs::path>& dirs, const SweepOptions& 
     for (const auto& dir : dirs) {
       if (fs::equivalent(dir / rel, to, ec) || !fs::is_regular_file(dir / rel, ec)) continue;
       make_dir(to.parent_path());
-      write_file_atomically(to, read_whole_file(dir / rel, "generated scenario", kMaxTomlFileBytes));
+      write_file_atomically(to,
+                            read_whole_file(dir / rel, "generated scenario", kMaxTomlFileBytes));
       break;
     }
-    if (!fs::is_regular_file(to, ec)) throw InputError((dirs.front() / rel).string(), "generated scenario missing");
+    if (!fs::is_regular_file(to, ec))
+      throw InputError((dirs.front() / rel).string(), "generated scenario missing");
     files[name] = to;
   }
   SweepResult result;
   result.total = list.size();
   std::vector<std::vector<std::string>> row_overrides;
   for (auto& [i, r] : rows) {
-    write_file_atomically(run_file(out_dir, i), run_file_text(row_json(r, overrides[i]).dump(), first["inputs"].get<std::string>()));
+    write_file_atomically(run_file(out_dir, i), run_file_text(row_json(r, overrides[i]).dump(),
+                                                              first["inputs"].get<std::string>()));
     result.rows.push_back(r);
     row_overrides.push_back(overrides[i]);
   }
   write_file_atomically(out_dir / "sweep.json", first.dump(1) + "\n");
-  write_outputs(out_dir, first.at("name").get<std::string>(), first.at("variants").get<std::vector<std::string>>(),
-                files, row_overrides, options, result, progress);
+  write_outputs(out_dir, first.at("name").get<std::string>(),
+                first.at("variants").get<std::vector<std::string>>(), files, row_overrides, options,
+                result, progress);
   return result;
 }
 

@@ -13,7 +13,8 @@ Tree find_tree(const fs::path& start) {
   std::error_code ec;
   fs::path dir = fs::absolute(start, ec);
   for (int depth = 0; !ec && !dir.empty() && depth < 256; ++depth) {
-    if (fs::is_regular_file(dir / "golden" / "manifest.toml", ec) && fs::is_directory(dir / "scenarios", ec)) {
+    if (fs::is_regular_file(dir / "golden" / "manifest.toml", ec) &&
+        fs::is_directory(dir / "scenarios", ec)) {
       return {dir.lexically_normal(), false};
     }
     if (fs::exists(dir / ".git", ec) || dir == dir.parent_path()) break;

@@ -1,6 +1,8 @@
 // `dvp tune` (pipeline/tune.hpp): one of the tuners of tune/ driving the IV.B.2
 // objective (tune_objective.hpp) a batch at a time, a resume cache, and DIR/weights.toml,
 // progress.csv and index.html.
+#include "dvp/pipeline/tune.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -14,7 +16,6 @@
 #include "dvp/base/error.hpp"
 #include "dvp/base/whole_file.hpp"
 #include "dvp/pipeline/ranks.hpp"
-#include "dvp/pipeline/tune.hpp"
 #include "dvp/reports/tune_page.hpp"
 #include "dvp/tune/cmaes.hpp"
 #include "dvp/tune/genetic.hpp"
@@ -39,24 +40,35 @@ constexpr const char* kCacheSchema = "dvpsim.tune-cache/3";
 
 void make_dir(const fs::path& dir) {
   std::error_code ec;
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw InputError(dir.string(), "exists and is not a folder");
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw InputError(dir.string(), "exists and is not a folder");
   fs::create_directories(dir, ec);
-  if (!fs::is_directory(dir, ec)) throw InputError(dir.string(), fmt::format("cannot create the folder: {}", ec.message()));
+  if (!fs::is_directory(dir, ec))
+    throw InputError(dir.string(), fmt::format("cannot create the folder: {}", ec.message()));
 }
 
 class Tuner {
  public:
-  Tuner(const TuneSpec& spec, const TuneOptions& options, const std::function<void(const TuneProgress&)>& progress)
-      : spec_(spec), options_(options), progress_(progress), method_(options.method.value_or(spec.method)),
-        seed_(options.seed.value_or(spec.seed)), budget_(options.budget.value_or(spec.budget)),
+  Tuner(const TuneSpec& spec, const TuneOptions& options,
+        const std::function<void(const TuneProgress&)>& progress)
+      : spec_(spec),
+        options_(options),
+        progress_(progress),
+        method_(options.method.value_or(spec.method)),
+        seed_(options.seed.value_or(spec.seed)),
+        budget_(options.budget.value_or(spec.budget)),
         start_(options.load.base),
         objective_(spec, {options.out_dir, options.jobs, options.load, progress}) {}
 
   TuneOutcome run();
 
  private:
-  sim::Parameters parameters_at(const tune::Point& u) const { return tune_objective::parameters_at(spec_, start_, u); }
-  double mean_objective(const std::vector<RunScore>& runs) const { return tune_objective::mean_objective(spec_, runs); }
+  sim::Parameters parameters_at(const tune::Point& u) const {
+    return tune_objective::parameters_at(spec_, start_, u);
+  }
+  double mean_objective(const std::vector<RunScore>& runs) const {
+    return tune_objective::mean_objective(spec_, runs);
+  }
   void save_cache();
   // Everything before the first run: the folder, the resume cache, the scenario sets.
   void prepare(bool primary);
@@ -92,7 +104,9 @@ void Tuner::prepare(bool primary) {
   // command-line loading and dvp version (generated scenarios follow from the spec).
   std::string inputs = spec_.text + "\n--\n" + load_options_text(options_.load);
   for (const auto* set : {&spec_.training, &spec_.validation}) {
-    for (const auto& f : set->files) inputs += "\n--\n" + f.string() + "\n" + read_whole_file(f, "scenario file", kMaxTomlFileBytes);
+    for (const auto& f : set->files)
+      inputs +=
+          "\n--\n" + f.string() + "\n" + read_whole_file(f, "scenario file", kMaxTomlFileBytes);
   }
   spec_hash_ = digest_hex(inputs);
   const fs::path cache_file = options_.out_dir / "cache.json";
@@ -101,26 +115,31 @@ void Tuner::prepare(bool primary) {
     // Anything there but a regular file (a folder, a FIFO) is refused by read_whole_file.
     if (fs::exists(fs::symlink_status(cache_file, ec))) {
       try {
-        const auto j = nlohmann::json::parse(read_whole_file(cache_file, "tune cache", kMaxSideJsonBytes));
+        const auto j =
+            nlohmann::json::parse(read_whole_file(cache_file, "tune cache", kMaxSideJsonBytes));
         if (j.at("schema") != kCacheSchema) {
-          throw InputError(cache_file.string(), fmt::format("schema {}, not {}: written by another dvp version; use a "
-                                                            "fresh folder or drop --resume",
-                                                            j.at("schema").dump(), kCacheSchema));
+          throw InputError(cache_file.string(),
+                           fmt::format("schema {}, not {}: written by another dvp version; use a "
+                                       "fresh folder or drop --resume",
+                                       j.at("schema").dump(), kCacheSchema));
         }
         if (j.at("spec_hash") != spec_hash_) {
-          throw InputError(cache_file.string(), "tuned with another spec, scenario file, --weights, --set, --max-work "
-                                                "or dvp version; use a fresh folder or drop --resume");
+          throw InputError(cache_file.string(),
+                           "tuned with another spec, scenario file, --weights, --set, --max-work "
+                           "or dvp version; use a fresh folder or drop --resume");
         }
         objective_.cache() = j.at("entries").get<std::map<std::string, std::string>>();
         for (const auto& [key, value] : objective_.cache()) {
           if (!tune_objective::parse_score(value))
-            throw InputError(cache_file.string(), fmt::format("entry {}: not a run's result: {}",
-                                                              nlohmann::json(key).dump(), nlohmann::json(value).dump()));
+            throw InputError(cache_file.string(),
+                             fmt::format("entry {}: not a run's result: {}",
+                                         nlohmann::json(key).dump(), nlohmann::json(value).dump()));
         }
         // A well-formed result edited by hand (a lower score, fewer collisions).
         if (j.at("digest") != entries_digest()) {
-          throw InputError(cache_file.string(), "its entries do not match their digest (edited?); use a fresh folder "
-                                                "or drop --resume");
+          throw InputError(cache_file.string(),
+                           "its entries do not match their digest (edited?); use a fresh folder "
+                           "or drop --resume");
         }
       } catch (const InputError&) {
         throw;
@@ -158,7 +177,8 @@ TuneOutcome Tuner::run() {
   search.budget = std::max<std::size_t>(1, budget_ / runs_per_eval);
   search.start = tune::Point(static_cast<Eigen::Index>(spec_.weights.size()));
   for (std::size_t i = 0; i < spec_.weights.size(); ++i) {
-    search.start[static_cast<Eigen::Index>(i)] = unit_of(spec_.weights[i], weight_of(start_.weights, spec_.weights[i].name));
+    search.start[static_cast<Eigen::Index>(i)] =
+        unit_of(spec_.weights[i], weight_of(start_.weights, spec_.weights[i].name));
   }
 
   std::vector<reports::TuneProgressRow> rows;
@@ -172,7 +192,8 @@ TuneOutcome Tuner::run() {
       for (std::size_t c = 0; c < n_train; ++c) cases.push_back(c);
     } else {
       // IV.B.1: pass `sample - 1` is scored on the next scenarios of the training set.
-      for (std::size_t k = 0; k < per_pass; ++k) cases.push_back(((sample - 1) * per_pass + k) % n_train);
+      for (std::size_t k = 0; k < per_pass; ++k)
+        cases.push_back(((sample - 1) * per_pass + k) % n_train);
     }
     for (const auto& p : points) {
       const auto params = parameters_at(p);
@@ -181,8 +202,9 @@ TuneOutcome Tuner::run() {
     const auto scores = objective_.score(items, false);
     std::vector<double> values;
     for (std::size_t i = 0; i < points.size(); ++i) {
-      std::vector<RunScore> mine(scores.begin() + static_cast<std::ptrdiff_t>(i * cases.size()),
-                                 scores.begin() + static_cast<std::ptrdiff_t>((i + 1) * cases.size()));
+      std::vector<RunScore> mine(
+          scores.begin() + static_cast<std::ptrdiff_t>(i * cases.size()),
+          scores.begin() + static_cast<std::ptrdiff_t>((i + 1) * cases.size()));
       values.push_back(mean_objective(mine));
     }
     return values;
@@ -201,7 +223,8 @@ TuneOutcome Tuner::run() {
     if (b.batch == 0 && b.sample == 0) train_start = b.values.front();
     const auto params = parameters_at(b.best);
     std::string key;
-    for (const auto& w : spec_.weights) key += fmt::format("{},", weight_of(params.weights, w.name));
+    for (const auto& w : spec_.weights)
+      key += fmt::format("{},", weight_of(params.weights, w.name));
     const bool due = rows.empty() || r.runs >= validated_at + spec_.validation_every;
     if (!validation_of.count(key) && due) {
       validation_of[key] = mean_objective(objective_.on_set(params, true));
@@ -214,7 +237,8 @@ TuneOutcome Tuner::run() {
       save_cache();
       write_file_atomically(options_.out_dir / "progress.csv", reports::tune_progress_csv(rows));
     }
-    if (progress_) progress_({"train", std::min(r.runs, budget_), budget_, fmt::format("best {:.5g}", r.best)});
+    if (progress_)
+      progress_({"train", std::min(r.runs, budget_), budget_, fmt::format("best {:.5g}", r.best)});
   };
 
   tune::SearchResult result;
@@ -258,13 +282,18 @@ TuneOutcome Tuner::run() {
   out.converged = result.converged;
   out.best = parameters_at(result.best);
   // Twiddle's stochastic value is on one sample: score the end point on the whole set.
-  out.train_best = stochastic ? mean_objective(objective_.on_set(out.best, false)) : result.best_value;
-  out.train_start = std::isnan(train_start) ? mean_objective(objective_.on_set(start_, false)) : train_start;
+  out.train_best =
+      stochastic ? mean_objective(objective_.on_set(out.best, false)) : result.best_value;
+  out.train_start =
+      std::isnan(train_start) ? mean_objective(objective_.on_set(start_, false)) : train_start;
   const auto val_best = objective_.on_set(out.best, true);
   const auto val_start = objective_.on_set(start_, true);
-  if (!rows.empty()) rows.back().validation = mean_objective(val_best);  // the end point, always scored
-  const auto best_row = tune_objective::score_row(spec_, fmt::format("tuned ({})", method_name(method_)), val_best);
-  const auto start_row = tune_objective::score_row(spec_, "start (shipped or --weights)", val_start);
+  if (!rows.empty())
+    rows.back().validation = mean_objective(val_best);  // the end point, always scored
+  const auto best_row =
+      tune_objective::score_row(spec_, fmt::format("tuned ({})", method_name(method_)), val_best);
+  const auto start_row =
+      tune_objective::score_row(spec_, "start (shipped or --weights)", val_start);
   out.validation_best = best_row.objective;
   out.validation_start = start_row.objective;
   out.validation_runs = best_row.runs;
@@ -283,16 +312,19 @@ TuneOutcome Tuner::run() {
 
   std::string header = fmt::format(
       "# Cost weights tuned by `dvp tune` (IV.B meta-optimisation; docs/tuning.md).\n"
-      "# spec {} ({}), method {}, seed {}, budget {} training runs ({} weight sets scored on {} training and {} "
+      "# spec {} ({}), method {}, seed {}, budget {} training runs ({} weight sets scored on {} "
+      "training and {} "
       "validation scenarios)\n"
       "# training objective (IV.B.2 score per run): start {:.6g}, tuned {:.6g}\n"
-      "# validation objective: start {:.6g}, tuned {:.6g}; MEV collisions in {} / {} (start) and {} / {} (tuned) runs\n"
+      "# validation objective: start {:.6g}, tuned {:.6g}; MEV collisions in {} / {} (start) and "
+      "{} / {} (tuned) runs\n"
       "# paper checks on validation use-cases: start {} / {}, tuned {} / {}\n"
       "# tuned: {}\n\n",
-      spec_.file.string(), spec_.name, method, seed_, budget_, out.evaluations, n_train, n_validation,
-      out.train_start, out.train_best, out.validation_start, out.validation_best, out.validation_collided_start,
-      out.validation_runs, out.validation_collided_best, out.validation_runs, out.checks_passed_start, out.checks_total,
-      out.checks_passed_best, out.checks_total, [&] {
+      spec_.file.string(), spec_.name, method, seed_, budget_, out.evaluations, n_train,
+      n_validation, out.train_start, out.train_best, out.validation_start, out.validation_best,
+      out.validation_collided_start, out.validation_runs, out.validation_collided_best,
+      out.validation_runs, out.checks_passed_start, out.checks_total, out.checks_passed_best,
+      out.checks_total, [&] {
         std::string names;
         for (const auto& w : spec_.weights) names += (names.empty() ? "" : ", ") + w.name;
         return names;
@@ -302,19 +334,24 @@ TuneOutcome Tuner::run() {
   reports::TunePage page;
   page.title = fmt::format("dvp tune: {}", spec_.name);
   page.spec = spec_.file.string();
-  page.summary = fmt::format("Last run: {}, seed {}, budget {} training runs ({} weight sets, {} training and {} "
-                             "validation scenarios){}.",
-                             method, seed_, budget_, out.evaluations, n_train, n_validation,
-                             method_ == TuneMethod::kTwiddle ? (out.converged ? "; Twiddle converged" : "; Twiddle did not converge") : "");
+  page.summary = fmt::format(
+      "Last run: {}, seed {}, budget {} training runs ({} weight sets, {} training and {} "
+      "validation scenarios){}.",
+      method, seed_, budget_, out.evaluations, n_train, n_validation,
+      method_ == TuneMethod::kTwiddle
+          ? (out.converged ? "; Twiddle converged" : "; Twiddle did not converge")
+          : "");
   for (const char* m : {"twiddle", "ga", "cmaes", "random"}) {
     const fs::path f = options_.out_dir / fmt::format("progress_{}.csv", m);
     std::error_code ec;
     if (!fs::is_regular_file(f, ec)) continue;
-    page.traces.push_back({m, reports::parse_tune_progress_csv(read_whole_file(f, "progress"), f.string())});
+    page.traces.push_back(
+        {m, reports::parse_tune_progress_csv(read_whole_file(f, "progress"), f.string())});
   }
   page.scores = {best_row, start_row};
   for (const auto& w : spec_.weights) {
-    page.weights.push_back({w.name, {weight_of(out.best.weights, w.name), weight_of(start_.weights, w.name)}});
+    page.weights.push_back(
+        {w.name, {weight_of(out.best.weights, w.name), weight_of(start_.weights, w.name)}});
   }
   write_file_atomically(options_.out_dir / "index.html", reports::tune_index_html(page));
   return out;

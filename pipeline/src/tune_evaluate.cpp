@@ -28,7 +28,8 @@ std::vector<std::string> fields_of(const std::string& line) {
   std::size_t from = 0;
   while (true) {
     const auto comma = line.find(',', from);
-    out.push_back(trimmed(line.substr(from, comma == std::string::npos ? std::string::npos : comma - from)));
+    out.push_back(
+        trimmed(line.substr(from, comma == std::string::npos ? std::string::npos : comma - from)));
     if (comma == std::string::npos) return out;
     from = comma + 1;
   }
@@ -43,39 +44,45 @@ const TunedWeight* tuned(const TuneSpec& spec, const std::string& name) {
 
 }  // namespace
 
-std::vector<std::string> parse_points_header(const std::string& line, const std::string& where, const TuneSpec& spec,
-                                             bool unit) {
+std::vector<std::string> parse_points_header(const std::string& line, const std::string& where,
+                                             const TuneSpec& spec, bool unit) {
   const auto fail = [&](const std::string& problem) { throw InputError(where + ":1", problem); };
   std::set<std::string> known;
   const sim::Weights shipped = sim::default_weights();
   for_each_weight(shipped, [&](const char* key, const double&) { known.insert(key); });
   const std::vector<std::string> names = fields_of(line);
-  if (trimmed(line).empty()) fail("expected a header line of weight names, e.g. overlap_hdv,progress");
+  if (trimmed(line).empty())
+    fail("expected a header line of weight names, e.g. overlap_hdv,progress");
   std::set<std::string> seen;
   for (const auto& n : names) {
     if (n.empty()) fail("an empty column name in the header");
     if (!known.count(n)) fail(fmt::format("'{}' is not a weight (scenarios/weights.toml)", n));
     if (unit && !tuned(spec, n)) {
-      fail(fmt::format("'{}' is not a tuned weight of {} (--unit takes the spec's weights)", n, spec.file.string()));
+      fail(fmt::format("'{}' is not a tuned weight of {} (--unit takes the spec's weights)", n,
+                       spec.file.string()));
     }
     if (!seen.insert(n).second) fail(fmt::format("'{}' is given twice", n));
   }
   if (unit) {
     for (const auto& w : spec.weights) {
-      if (!seen.count(w.name)) fail(fmt::format("--unit: no column for '{}', a tuned weight of {}", w.name, spec.file.string()));
+      if (!seen.count(w.name))
+        fail(fmt::format("--unit: no column for '{}', a tuned weight of {}", w.name,
+                         spec.file.string()));
     }
   }
   return names;
 }
 
-std::vector<double> parse_points_row(const std::string& line, const std::string& where, std::size_t line_number,
-                                     const std::vector<std::string>& names, bool unit) {
+std::vector<double> parse_points_row(const std::string& line, const std::string& where,
+                                     std::size_t line_number, const std::vector<std::string>& names,
+                                     bool unit) {
   const auto fail = [&](const std::string& problem) {
     throw InputError(fmt::format("{}:{}", where, line_number), problem);
   };
   const std::vector<std::string> fields = fields_of(line);
   if (fields.size() != names.size()) {
-    fail(fmt::format("expected {} values (one per header column), got {}", names.size(), fields.size()));
+    fail(fmt::format("expected {} values (one per header column), got {}", names.size(),
+                     fields.size()));
   }
   std::vector<double> out;
   for (std::size_t i = 0; i < fields.size(); ++i) {
@@ -87,7 +94,8 @@ std::vector<double> parse_points_row(const std::string& line, const std::string&
     }
     const auto range = unit ? sim::limits::Range{0.0, 1.0} : sim::limits::weight_range(names[i]);
     if (!range.contains(v)) {
-      fail(fmt::format("'{}' must be in {}..{}{}, got {}", names[i], range.min, range.max, unit ? " (--unit)" : "", v));
+      fail(fmt::format("'{}' must be in {}..{}{}, got {}", names[i], range.min, range.max,
+                       unit ? " (--unit)" : "", v));
     }
     out.push_back(v);
   }
@@ -96,7 +104,9 @@ std::vector<double> parse_points_row(const std::string& line, const std::string&
 
 struct TuneEvaluator::Impl {
   Impl(const TuneSpec& s, TuneEvaluateOptions o)
-      : spec(s), options(std::move(o)), objective(s, {options.out_dir, options.jobs, options.load, {}}) {}
+      : spec(s),
+        options(std::move(o)),
+        objective(s, {options.out_dir, options.jobs, options.load, {}}) {}
   const TuneSpec& spec;
   TuneEvaluateOptions options;
   tune_objective::Objective objective;
@@ -107,10 +117,12 @@ TuneEvaluator::TuneEvaluator(const TuneSpec& spec, TuneEvaluateOptions options)
 
 TuneEvaluator::~TuneEvaluator() = default;
 
-std::size_t TuneEvaluator::scenarios() { return impl_->objective.cases(impl_->options.validation).size(); }
+std::size_t TuneEvaluator::scenarios() {
+  return impl_->objective.cases(impl_->options.validation).size();
+}
 
-std::vector<reports::TuneScore> TuneEvaluator::evaluate(const std::vector<std::string>& names,
-                                                        const std::vector<std::vector<double>>& rows) {
+std::vector<reports::TuneScore> TuneEvaluator::evaluate(
+    const std::vector<std::string>& names, const std::vector<std::vector<double>>& rows) {
   const TuneSpec& spec = impl_->spec;
   const bool validation = impl_->options.validation;
   const std::size_t n = scenarios();
@@ -126,8 +138,9 @@ std::vector<reports::TuneScore> TuneEvaluator::evaluate(const std::vector<std::s
   const auto runs = impl_->objective.score(items, validation);
   std::vector<reports::TuneScore> out;
   for (std::size_t r = 0; r < rows.size(); ++r) {
-    const std::vector<tune_objective::RunScore> mine(runs.begin() + static_cast<std::ptrdiff_t>(r * n),
-                                                     runs.begin() + static_cast<std::ptrdiff_t>((r + 1) * n));
+    const std::vector<tune_objective::RunScore> mine(
+        runs.begin() + static_cast<std::ptrdiff_t>(r * n),
+        runs.begin() + static_cast<std::ptrdiff_t>((r + 1) * n));
     out.push_back(tune_objective::score_row(spec, "", mine));
   }
   return out;
@@ -138,8 +151,8 @@ std::string evaluation_csv_header() {
 }
 
 std::string evaluation_csv_row(std::size_t point, const reports::TuneScore& s) {
-  return fmt::format("{},{},{},{},{},{},{}\n", point, s.objective, s.runs, s.collided, s.halting_cost_mean,
-                     s.checks_passed, s.checks_total);
+  return fmt::format("{},{},{},{},{},{},{}\n", point, s.objective, s.runs, s.collided,
+                     s.halting_cost_mean, s.checks_passed, s.checks_total);
 }
 
 }  // namespace dvp::pipeline

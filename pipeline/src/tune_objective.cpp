@@ -18,7 +18,8 @@
 namespace dvp::pipeline::tune_objective {
 
 std::string encode(const RunScore& r) {
-  return fmt::format("{} {} {} {} {}", r.collision_cost, r.halting_cost, r.mevs_collided, r.checks_passed, r.checks_total);
+  return fmt::format("{} {} {} {} {}", r.collision_cost, r.halting_cost, r.mevs_collided,
+                     r.checks_passed, r.checks_total);
 }
 
 std::optional<RunScore> parse_score(const std::string& s) {
@@ -27,9 +28,10 @@ std::optional<RunScore> parse_score(const std::string& s) {
   in >> r.collision_cost >> r.halting_cost >> r.mevs_collided >> r.checks_passed >> r.checks_total;
   if (!in || !(in >> std::ws).eof()) return std::nullopt;
   // What encode() can write: finite costs that are sums of non-negative terms, counts.
-  const bool cost_ok = std::isfinite(r.collision_cost) && r.collision_cost >= 0.0 && std::isfinite(r.halting_cost) &&
-                       r.halting_cost >= 0.0;
-  const bool counts_ok = r.mevs_collided >= 0 && r.checks_passed >= 0 && r.checks_passed <= r.checks_total;
+  const bool cost_ok = std::isfinite(r.collision_cost) && r.collision_cost >= 0.0 &&
+                       std::isfinite(r.halting_cost) && r.halting_cost >= 0.0;
+  const bool counts_ok =
+      r.mevs_collided >= 0 && r.checks_passed >= 0 && r.checks_passed <= r.checks_total;
   if (!cost_ok || !counts_ok) return std::nullopt;
   return r;
 }
@@ -54,7 +56,8 @@ double mean_objective(const TuneSpec& spec, const std::vector<RunScore>& runs) {
   return runs.empty() ? 0.0 : s / static_cast<double>(runs.size());
 }
 
-reports::TuneScore score_row(const TuneSpec& spec, const std::string& label, const std::vector<RunScore>& runs) {
+reports::TuneScore score_row(const TuneSpec& spec, const std::string& label,
+                             const std::vector<RunScore>& runs) {
   reports::TuneScore s;
   s.label = label;
   s.objective = mean_objective(spec, runs);
@@ -80,11 +83,13 @@ RunScore score_run(const TuneSpec& spec, const sim::RunRecord& run) {
   RunScore r;
   if (run.steps.empty()) return r;
   std::map<std::string, bool> is_mev;
-  for (const auto& v : run.steps.front().vehicles) is_mev[v.spec.id] = v.spec.kind == sim::VehicleKind::kMev;
+  for (const auto& v : run.steps.front().vehicles)
+    is_mev[v.spec.id] = v.spec.kind == sim::VehicleKind::kMev;
   std::map<std::string, bool> scored;
   for (const auto& c : run.collisions) {
     const bool mev_pair = is_mev[c.a] && is_mev[c.b];
-    const double used = mev_pair ? run.scenario.weights.collision_mev : run.scenario.weights.collision_hdv;
+    const double used =
+        mev_pair ? run.scenario.weights.collision_mev : run.scenario.weights.collision_hdv;
     const double price = mev_pair ? spec.collision_mev : spec.collision_hdv;
     for (const auto* id : {&c.a, &c.b}) {
       if (!is_mev[*id] || scored[*id]) continue;
@@ -138,20 +143,24 @@ double weight_of(const sim::Weights& w, const std::string& name) {
   return weight_ref(copy, name);
 }
 
-sim::Parameters parameters_at(const TuneSpec& spec, const sim::Parameters& start, const tune::Point& u) {
+sim::Parameters parameters_at(const TuneSpec& spec, const sim::Parameters& start,
+                              const tune::Point& u) {
   sim::Parameters p = start;
   for (std::size_t i = 0; i < spec.weights.size(); ++i) {
-    weight_ref(p.weights, spec.weights[i].name) = value_at(spec.weights[i], u[static_cast<Eigen::Index>(i)]);
+    weight_ref(p.weights, spec.weights[i].name) =
+        value_at(spec.weights[i], u[static_cast<Eigen::Index>(i)]);
   }
   return p;
 }
 
-Objective::Objective(const TuneSpec& spec, ObjectiveOptions options) : spec_(spec), options_(std::move(options)) {}
+Objective::Objective(const TuneSpec& spec, ObjectiveOptions options)
+    : spec_(spec), options_(std::move(options)) {}
 
 std::vector<Case> Objective::load_set(const ScenarioSet& set, const std::string& label) {
   std::vector<Case> out;
   for (const auto& f : set.files) {
-    out.push_back({f.stem().string(), f.string(), read_whole_file(f, "scenario", kMaxTomlFileBytes)});
+    out.push_back(
+        {f.stem().string(), f.string(), read_whole_file(f, "scenario", kMaxTomlFileBytes)});
   }
   if (set.generate_count) {
     if (options_.progress) options_.progress({"generate", 0, *set.generate_count, label});
@@ -186,7 +195,9 @@ std::vector<Case> Objective::load_set(const ScenarioSet& set, const std::string&
 
 const std::vector<Case>& Objective::cases(bool validation) {
   auto& set = validation ? validation_ : training_;
-  if (!set) set = load_set(validation ? spec_.validation : spec_.training, validation ? "validation" : "training");
+  if (!set)
+    set = load_set(validation ? spec_.validation : spec_.training,
+                   validation ? "validation" : "training");
   return *set;
 }
 
@@ -198,15 +209,16 @@ std::string Objective::key_of(const sim::Parameters& p) const {
   return k;
 }
 
-std::vector<RunScore> Objective::score(const std::vector<std::pair<sim::Parameters, std::size_t>>& items,
-                                       bool validation) {
+std::vector<RunScore> Objective::score(
+    const std::vector<std::pair<sim::Parameters, std::size_t>>& items, bool validation) {
   const auto& list = cases(validation);
   const auto& set = validation ? spec_.validation : spec_.training;
   std::vector<RunScore> out(items.size());
   std::vector<std::size_t> todo;
   std::vector<std::string> keys(items.size());
   for (std::size_t i = 0; i < items.size(); ++i) {
-    keys[i] = fmt::format("{}|{}|{}", validation ? 'v' : 't', list[items[i].second].name, key_of(items[i].first));
+    keys[i] = fmt::format("{}|{}|{}", validation ? 'v' : 't', list[items[i].second].name,
+                          key_of(items[i].first));
     const auto hit = cache_.find(keys[i]);
     if (hit != cache_.end()) {
       out[i] = decode(hit->second);

@@ -48,7 +48,8 @@ double objective_of(const TuneSpec& spec, const RunScore& r);
 // The mean over runs (0 for none).
 double mean_objective(const TuneSpec& spec, const std::vector<RunScore>& runs);
 // The validation-table row of a weight set scored on a set's runs.
-reports::TuneScore score_row(const TuneSpec& spec, const std::string& label, const std::vector<RunScore>& runs);
+reports::TuneScore score_row(const TuneSpec& spec, const std::string& label,
+                             const std::vector<RunScore>& runs);
 
 // A tuned weight's value at unit coordinate u (clamped into [0, 1]), and back.
 double value_at(const TunedWeight& w, double u);
@@ -57,12 +58,13 @@ double unit_of(const TunedWeight& w, double v);
 double& weight_ref(sim::Weights& w, const std::string& name);
 double weight_of(const sim::Weights& w, const std::string& name);
 // `start` with the spec's tuned weights at the unit point u.
-sim::Parameters parameters_at(const TuneSpec& spec, const sim::Parameters& start, const tune::Point& u);
+sim::Parameters parameters_at(const TuneSpec& spec, const sim::Parameters& start,
+                              const tune::Point& u);
 
 struct ObjectiveOptions {
   std::filesystem::path out_dir;  // generated scenarios go to out_dir/scenarios/<set>/
   int jobs = 0;
-  sim::LoadOptions load;  // --weights (base), --max-work, --set
+  sim::LoadOptions load;                              // --weights (base), --max-work, --set
   std::function<void(const TuneProgress&)> progress;  // generation progress, optional
 };
 
@@ -75,7 +77,8 @@ class Objective {
   const std::vector<Case>& cases(bool validation);
   // Scores every (parameters, case index) pair of the training or validation set, from
   // the cache or by simulating (all at once, in parallel).
-  std::vector<RunScore> score(const std::vector<std::pair<sim::Parameters, std::size_t>>& items, bool validation);
+  std::vector<RunScore> score(const std::vector<std::pair<sim::Parameters, std::size_t>>& items,
+                              bool validation);
   // Every case of a set with one weight set.
   std::vector<RunScore> on_set(const sim::Parameters& p, bool validation);
 

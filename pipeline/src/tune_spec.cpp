@@ -7,36 +7,42 @@
 #include <set>
 
 #include "dvp/base/error.hpp"
-#include "spec_files.hpp"
 #include "dvp/base/toml_text.hpp"
 #include "dvp/base/whole_file.hpp"
 #include "dvp/pipeline/tune.hpp"
 #include "dvp/sim/limits.hpp"
+#include "spec_files.hpp"
 
 namespace dvp::pipeline {
 namespace fs = std::filesystem;
 
 namespace {
 
-void only_keys(const fs::path& file, const toml::table& t, const std::set<std::string>& allowed, const std::string& in) {
+void only_keys(const fs::path& file, const toml::table& t, const std::set<std::string>& allowed,
+               const std::string& in) {
   for (const auto& [key, node] : t) {
-    if (!allowed.count(std::string(key.str()))) fail_at(file, key, fmt::format("unknown key '{}' in {}", key.str(), in));
+    if (!allowed.count(std::string(key.str())))
+      fail_at(file, key, fmt::format("unknown key '{}' in {}", key.str(), in));
   }
 }
 
-double number_at(const fs::path& file, const toml::node& node, const std::string& key, double lo, double hi) {
+double number_at(const fs::path& file, const toml::node& node, const std::string& key, double lo,
+                 double hi) {
   std::optional<double> v = node.value<double>();
-  if (!v || node.is_boolean() || node.is_string()) fail_at(file, node, fmt::format("'{}': expected a number", key));
+  if (!v || node.is_boolean() || node.is_string())
+    fail_at(file, node, fmt::format("'{}': expected a number", key));
   if (!std::isfinite(*v) || *v < lo || *v > hi) {
-    fail_at(file, node, fmt::format("'{}': expected a finite number in {}..{}, got {}", key, lo, hi, *v));
+    fail_at(file, node,
+            fmt::format("'{}': expected a finite number in {}..{}, got {}", key, lo, hi, *v));
   }
   return *v;
 }
 
-std::uint64_t whole_at(const fs::path& file, const toml::node& node, const std::string& key, std::int64_t lo,
-                       std::int64_t hi) {
+std::uint64_t whole_at(const fs::path& file, const toml::node& node, const std::string& key,
+                       std::int64_t lo, std::int64_t hi) {
   const auto v = node.value_exact<std::int64_t>();
-  if (!v || *v < lo || *v > hi) fail_at(file, node, fmt::format("'{}': expected a whole number in {}..{}", key, lo, hi));
+  if (!v || *v < lo || *v > hi)
+    fail_at(file, node, fmt::format("'{}': expected a whole number in {}..{}", key, lo, hi));
   return static_cast<std::uint64_t>(*v);
 }
 
@@ -59,7 +65,8 @@ ScenarioSet parse_set(const fs::path& file, const toml::table& t, const std::str
     const auto* arr = node->as_array();
     if (!arr) fail_at(file, *node, "'scenarios': expected an array of file names or globs");
     for (const auto& e : *arr) {
-      for (auto& p : resolve_scenario_entry(file, e, string_at(file, e, "scenarios"))) set.files.push_back(p);
+      for (auto& p : resolve_scenario_entry(file, e, string_at(file, e, "scenarios")))
+        set.files.push_back(p);
     }
   }
   std::sort(set.files.begin(), set.files.end());
@@ -71,18 +78,21 @@ ScenarioSet parse_set(const fs::path& file, const toml::table& t, const std::str
     const auto* count = g->get("count");
     if (!count) fail_at(file, *node, "'generate': needs a count");
     set.generate_count = whole_at(file, *count, "count", 1, 10000);
-    if (const auto* s = g->get("seed")) set.generate_seed = whole_at(file, *s, "seed", 0, INT64_MAX);
+    if (const auto* s = g->get("seed"))
+      set.generate_seed = whole_at(file, *s, "seed", 0, INT64_MAX);
   }
   if (const auto* node = t.get("overrides")) {
     const auto* arr = node->as_array();
     if (!arr) fail_at(file, *node, "'overrides': expected an array of \"PATH=VALUE\" strings");
     for (const auto& e : *arr) {
       const std::string o = string_at(file, e, "overrides");
-      if (o.find('=') == std::string::npos) fail_at(file, e, fmt::format("'{}': expected PATH=VALUE", o));
+      if (o.find('=') == std::string::npos)
+        fail_at(file, e, fmt::format("'{}': expected PATH=VALUE", o));
       set.overrides.push_back(o);
     }
   }
-  if (set.files.empty() && !set.generate_count) fail_at(file, t, fmt::format("[{}]: no scenarios", name));
+  if (set.files.empty() && !set.generate_count)
+    fail_at(file, t, fmt::format("[{}]: no scenarios", name));
   return set;
 }
 
@@ -94,7 +104,8 @@ std::vector<TunedWeight> default_tuned(const sim::Weights& shipped) {
   for_each_weight(shipped, [&](const char* key, const double& v) {
     if (std::string(key) == "halting" || v <= 0.0) return;
     const auto range = sim::limits::weight_range(key);
-    out.push_back({key, std::max(v / 10.0, std::max(range.min, 1e-9)), std::min(v * 10.0, range.max), true});
+    out.push_back(
+        {key, std::max(v / 10.0, std::max(range.min, 1e-9)), std::min(v * 10.0, range.max), true});
   });
   return out;
 }
@@ -103,16 +114,21 @@ std::vector<TunedWeight> default_tuned(const sim::Weights& shipped) {
 
 std::string method_name(TuneMethod m) {
   switch (m) {
-    case TuneMethod::kTwiddle: return "twiddle";
-    case TuneMethod::kGenetic: return "ga";
-    case TuneMethod::kCmaes: return "cmaes";
-    case TuneMethod::kRandom: return "random";
+    case TuneMethod::kTwiddle:
+      return "twiddle";
+    case TuneMethod::kGenetic:
+      return "ga";
+    case TuneMethod::kCmaes:
+      return "cmaes";
+    case TuneMethod::kRandom:
+      return "random";
   }
   return "?";
 }
 
 TuneMethod parse_method(const std::string& text, const std::string& where) {
-  for (auto m : {TuneMethod::kTwiddle, TuneMethod::kGenetic, TuneMethod::kCmaes, TuneMethod::kRandom}) {
+  for (auto m :
+       {TuneMethod::kTwiddle, TuneMethod::kGenetic, TuneMethod::kCmaes, TuneMethod::kRandom}) {
     if (text == method_name(m)) return m;
   }
   throw InputError(where, fmt::format("unknown method '{}' (twiddle, ga, cmaes or random)", text));
@@ -121,8 +137,8 @@ TuneMethod parse_method(const std::string& text, const std::string& where) {
 TuneSpec parse_tune_spec(const std::string& text, const fs::path& file) {
   const toml::table t = parse_toml(text, file.string());
   only_keys(file, t,
-            {"name", "method", "seed", "budget", "validation_every", "weights", "training", "validation", "objective", "twiddle", "ga",
-             "cmaes", "random"},
+            {"name", "method", "seed", "budget", "validation_every", "weights", "training",
+             "validation", "objective", "twiddle", "ga", "cmaes", "random"},
             "the spec");
   TuneSpec s;
   s.file = file;
@@ -138,12 +154,15 @@ TuneSpec parse_tune_spec(const std::string& text, const fs::path& file) {
     try {
       s.method = parse_method(string_at(file, *n, "method"), file.string());
     } catch (const InputError& e) {
-      fail_at(file, *n, fmt::format("unknown method '{}' (twiddle, ga, cmaes or random)", string_at(file, *n, "method")));
+      fail_at(file, *n,
+              fmt::format("unknown method '{}' (twiddle, ga, cmaes or random)",
+                          string_at(file, *n, "method")));
     }
   }
   if (const auto* n = t.get("seed")) s.seed = whole_at(file, *n, "seed", 0, INT64_MAX);
   if (const auto* n = t.get("budget")) s.budget = whole_at(file, *n, "budget", 1, 10000000);
-  if (const auto* n = t.get("validation_every")) s.validation_every = whole_at(file, *n, "validation_every", 1, 10000000);
+  if (const auto* n = t.get("validation_every"))
+    s.validation_every = whole_at(file, *n, "validation_every", 1, 10000000);
   // [weights.NAME] = { min, max, scale }
   if (const auto* n = t.get("weights")) {
     const auto* w = n->as_table();
@@ -154,54 +173,73 @@ TuneSpec parse_tune_spec(const std::string& text, const fs::path& file) {
     for_each_weight(shipped, [&](const char* key, const double&) { order.push_back(key); });
     for (const auto& [key, node] : *w) {
       const std::string k(key.str());
-      if (!known.count(k)) fail_at(file, key, fmt::format("'{}' is not a weight (scenarios/weights.toml)", k));
+      if (!known.count(k))
+        fail_at(file, key, fmt::format("'{}' is not a weight (scenarios/weights.toml)", k));
       const auto* b = node.as_table();
-      if (!b) fail_at(file, node, fmt::format("'{}': expected {{ min = ..., max = ..., scale = \"log\" }}", k));
+      if (!b)
+        fail_at(file, node,
+                fmt::format("'{}': expected {{ min = ..., max = ..., scale = \"log\" }}", k));
       only_keys(file, *b, {"min", "max", "scale"}, "weight '" + k + "'");
       const auto range = sim::limits::weight_range(k);
       TunedWeight tw{k, 0.0, 0.0, true};
-      if (!b->get("min") || !b->get("max")) fail_at(file, node, fmt::format("'{}': needs min and max", k));
+      if (!b->get("min") || !b->get("max"))
+        fail_at(file, node, fmt::format("'{}': needs min and max", k));
       tw.min = number_at(file, *b->get("min"), k + ".min", range.min, range.max);
       tw.max = number_at(file, *b->get("max"), k + ".max", range.min, range.max);
       if (const auto* sc = b->get("scale")) {
         const std::string scale = string_at(file, *sc, k + ".scale");
-        if (scale != "log" && scale != "linear") fail_at(file, *sc, fmt::format("'{}.scale': log or linear", k));
+        if (scale != "log" && scale != "linear")
+          fail_at(file, *sc, fmt::format("'{}.scale': log or linear", k));
         tw.log = scale == "log";
       }
       if (!(tw.max > tw.min)) fail_at(file, node, fmt::format("'{}': max must be above min", k));
-      if (tw.log && tw.min <= 0.0) fail_at(file, node, fmt::format("'{}': a log scale needs min > 0", k));
+      if (tw.log && tw.min <= 0.0)
+        fail_at(file, node, fmt::format("'{}': a log scale needs min > 0", k));
       s.weights.push_back(tw);
     }
     // In weights.toml order, whatever the spec's.
     std::sort(s.weights.begin(), s.weights.end(), [&](const TunedWeight& a, const TunedWeight& b) {
-      return std::find(order.begin(), order.end(), a.name) < std::find(order.begin(), order.end(), b.name);
+      return std::find(order.begin(), order.end(), a.name) <
+             std::find(order.begin(), order.end(), b.name);
     });
     if (s.weights.empty()) fail_at(file, *n, "'weights': no weight to tune");
   } else {
     s.weights = default_tuned(shipped);
   }
   const auto* tr = t.get("training");
-  if (!tr || !tr->as_table()) throw InputError(file.string(), "needs a [training] table (scenarios, generate)");
+  if (!tr || !tr->as_table())
+    throw InputError(file.string(), "needs a [training] table (scenarios, generate)");
   s.training = parse_set(file, *tr->as_table(), "training");
   const auto* va = t.get("validation");
-  if (!va || !va->as_table()) throw InputError(file.string(), "needs a [validation] table (scenarios, generate)");
+  if (!va || !va->as_table())
+    throw InputError(file.string(), "needs a [validation] table (scenarios, generate)");
   s.validation = parse_set(file, *va->as_table(), "validation");
   if (const auto* n = t.get("objective")) {
     const auto* o = n->as_table();
     if (!o) fail_at(file, *n, "'objective': expected a table");
-    only_keys(file, *o, {"collision_hdv", "collision_mev", "collision_penalty", "halting", "checks", "check_penalty"},
+    only_keys(file, *o,
+              {"collision_hdv", "collision_mev", "collision_penalty", "halting", "checks",
+               "check_penalty"},
               "[objective]");
-    if (const auto* v = o->get("collision_hdv")) s.collision_hdv = number_at(file, *v, "collision_hdv", 0, 1e9);
-    if (const auto* v = o->get("collision_mev")) s.collision_mev = number_at(file, *v, "collision_mev", 0, 1e9);
-    if (const auto* v = o->get("collision_penalty")) s.collision_penalty = number_at(file, *v, "collision_penalty", 0, 1e9);
+    if (const auto* v = o->get("collision_hdv"))
+      s.collision_hdv = number_at(file, *v, "collision_hdv", 0, 1e9);
+    if (const auto* v = o->get("collision_mev"))
+      s.collision_mev = number_at(file, *v, "collision_mev", 0, 1e9);
+    if (const auto* v = o->get("collision_penalty"))
+      s.collision_penalty = number_at(file, *v, "collision_penalty", 0, 1e9);
     if (const auto* v = o->get("halting")) s.halting = number_at(file, *v, "halting", 0, 1e9);
-    if (const auto* v = o->get("check_penalty")) s.check_penalty = number_at(file, *v, "check_penalty", 0, 1e9);
+    if (const auto* v = o->get("check_penalty"))
+      s.check_penalty = number_at(file, *v, "check_penalty", 0, 1e9);
     if (const auto* v = o->get("checks")) {
       const std::string c = string_at(file, *v, "checks");
-      if (c == "off") s.checks = ChecksMode::kOff;
-      else if (c == "penalty") s.checks = ChecksMode::kPenalty;
-      else if (c == "constraint") s.checks = ChecksMode::kConstraint;
-      else fail_at(file, *v, fmt::format("'checks': off, penalty or constraint, got '{}'", c));
+      if (c == "off")
+        s.checks = ChecksMode::kOff;
+      else if (c == "penalty")
+        s.checks = ChecksMode::kPenalty;
+      else if (c == "constraint")
+        s.checks = ChecksMode::kConstraint;
+      else
+        fail_at(file, *v, fmt::format("'checks': off, penalty or constraint, got '{}'", c));
     }
   }
   auto table = [&](const char* name, const std::set<std::string>& keys) -> const toml::table* {
@@ -213,18 +251,25 @@ TuneSpec parse_tune_spec(const std::string& text, const fs::path& file) {
     return tt;
   };
   if (const auto* tw = table("twiddle", {"initial_step", "stochastic", "scenarios_per_pass"})) {
-    if (const auto* v = tw->get("initial_step")) s.twiddle_step = number_at(file, *v, "initial_step", 1e-6, 1);
-    if (const auto* v = tw->get("stochastic")) s.twiddle_stochastic = bool_at(file, *v, "stochastic");
-    if (const auto* v = tw->get("scenarios_per_pass")) s.twiddle_scenarios_per_pass = whole_at(file, *v, "scenarios_per_pass", 1, 10000);
+    if (const auto* v = tw->get("initial_step"))
+      s.twiddle_step = number_at(file, *v, "initial_step", 1e-6, 1);
+    if (const auto* v = tw->get("stochastic"))
+      s.twiddle_stochastic = bool_at(file, *v, "stochastic");
+    if (const auto* v = tw->get("scenarios_per_pass"))
+      s.twiddle_scenarios_per_pass = whole_at(file, *v, "scenarios_per_pass", 1, 10000);
   }
   if (const auto* g = table("ga", {"population", "niche_radius", "niches", "mutation_sigma"})) {
-    if (const auto* v = g->get("population")) s.ga_population = whole_at(file, *v, "population", 2, 100000);
-    if (const auto* v = g->get("niche_radius")) s.ga_niche_radius = number_at(file, *v, "niche_radius", 1e-6, 1);
+    if (const auto* v = g->get("population"))
+      s.ga_population = whole_at(file, *v, "population", 2, 100000);
+    if (const auto* v = g->get("niche_radius"))
+      s.ga_niche_radius = number_at(file, *v, "niche_radius", 1e-6, 1);
     if (const auto* v = g->get("niches")) s.ga_niches = whole_at(file, *v, "niches", 1, 100000);
-    if (const auto* v = g->get("mutation_sigma")) s.ga_mutation_sigma = number_at(file, *v, "mutation_sigma", 0, 1);
+    if (const auto* v = g->get("mutation_sigma"))
+      s.ga_mutation_sigma = number_at(file, *v, "mutation_sigma", 0, 1);
   }
   if (const auto* c = table("cmaes", {"population", "sigma"})) {
-    if (const auto* v = c->get("population")) s.cmaes_population = whole_at(file, *v, "population", 2, 100000);
+    if (const auto* v = c->get("population"))
+      s.cmaes_population = whole_at(file, *v, "population", 2, 100000);
     if (const auto* v = c->get("sigma")) s.cmaes_sigma = number_at(file, *v, "sigma", 1e-6, 1);
   }
   if (const auto* r = table("random", {"batch"})) {
@@ -233,6 +278,8 @@ TuneSpec parse_tune_spec(const std::string& text, const fs::path& file) {
   return s;
 }
 
-TuneSpec load_tune_spec(const fs::path& file) { return parse_tune_spec(read_whole_file(file, "tuning spec", kMaxTomlFileBytes), file); }
+TuneSpec load_tune_spec(const fs::path& file) {
+  return parse_tune_spec(read_whole_file(file, "tuning spec", kMaxTomlFileBytes), file);
+}
 
 }  // namespace dvp::pipeline

@@ -230,7 +230,8 @@ SurfacePtr surface_on(CairoPixels& pixels, int width, int height) {
   const int stride = cairo_format_stride_for_width(CAIRO_FORMAT_ARGB32, width);
   if (stride <= 0) throw std::invalid_argument("draw_with_cairo: scene too wide");
   pixels.resize(static_cast<std::size_t>(stride) * static_cast<std::size_t>(height));
-  SurfacePtr surface(cairo_image_surface_create_for_data(pixels.data(), CAIRO_FORMAT_ARGB32, width, height, stride));
+  SurfacePtr surface(cairo_image_surface_create_for_data(pixels.data(), CAIRO_FORMAT_ARGB32, width,
+                                                         height, stride));
   check(cairo_surface_status(surface.get()), "image surface");
   return surface;
 }
@@ -305,7 +306,8 @@ CairoVersions cairo_library_versions() { return {cairo_version_string(), pixman_
 }  // namespace dvp::render
 
 extern "C" const dvp::render::CairoPlugin* dvp_cairo_plugin() {
-  static const dvp::render::CairoPlugin plugin{dvp::render::kCairoPluginAbi, dvp::render::draw_with_cairo,
-                                               dvp::render::encode_with_cairo, dvp::render::cairo_library_versions};
+  static const dvp::render::CairoPlugin plugin{
+      dvp::render::kCairoPluginAbi, dvp::render::draw_with_cairo, dvp::render::encode_with_cairo,
+      dvp::render::cairo_library_versions};
   return &plugin;
 }

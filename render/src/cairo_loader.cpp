@@ -17,7 +17,8 @@ namespace dvp::render {
 namespace {
 
 const CairoPlugin& plugin() {
-  return loaded_plugin<CairoPlugin>("libdvp_cairo.so", "drawing with Cairo", "dvp_cairo_plugin", kCairoPluginAbi);
+  return loaded_plugin<CairoPlugin>("libdvp_cairo.so", "drawing with Cairo", "dvp_cairo_plugin",
+                                    kCairoPluginAbi);
 }
 
 }  // namespace
@@ -27,7 +28,9 @@ Image draw_cairo(const Scene& scene) {
   return plugin().draw(scene, pixels);
 }
 
-std::string encode_cairo(const Scene& scene, FileFormat format) { return plugin().encode(scene, format); }
+std::string encode_cairo(const Scene& scene, FileFormat format) {
+  return plugin().encode(scene, format);
+}
 
 CairoVersions cairo_versions() { return plugin().versions(); }
 

@@ -22,10 +22,10 @@ namespace {
 // than a prediction horizon at urban speed would be the whole road; this is what the
 // planners of Fig. 1-5 react to first).
 constexpr double kInteractionM = 12.0;
-constexpr double kMarginM = 2.0;       // beyond the outermost body
-constexpr double kMinWindowM = 45.0;   // close vehicles are not drawn road-height tall
-constexpr double kSmoothingS = 0.8;    // time constant of the centre's smoothing
-constexpr double kRoadMarginM = 0.6;   // above and below the road (as fit_view)
+constexpr double kMarginM = 2.0;      // beyond the outermost body
+constexpr double kMinWindowM = 45.0;  // close vehicles are not drawn road-height tall
+constexpr double kSmoothingS = 0.8;   // time constant of the centre's smoothing
+constexpr double kRoadMarginM = 0.6;  // above and below the road (as fit_view)
 
 struct Interval {
   double lo = std::numeric_limits<double>::infinity();
@@ -47,7 +47,8 @@ double half_extent_x(const sim::VehicleRecord& v) {
 Interval interest(const sim::StepRecord& step) {
   Interval mevs;
   for (const auto& v : step.vehicles) {
-    if (v.spec.kind == sim::VehicleKind::kMev) mevs.add(v.state.x - half_extent_x(v), v.state.x + half_extent_x(v));
+    if (v.spec.kind == sim::VehicleKind::kMev)
+      mevs.add(v.state.x - half_extent_x(v), v.state.x + half_extent_x(v));
   }
   Interval out = mevs;
   for (const auto& v : step.vehicles) {
@@ -104,7 +105,8 @@ CameraShot follow(const sim::RunRecord& run, const Style& style) {
   for (std::size_t k = 1; k < c.size(); ++k) c[k] = c[k - 1] + a * (c[k] - c[k - 1]);
   for (std::size_t k = c.size(); k-- > 1;) c[k - 1] = c[k] + a * (c[k - 1] - c[k]);
 
-  const double y0 = run.scenario.road.y_min_m() - kRoadMarginM, y1 = run.scenario.road.y_max_m() + kRoadMarginM;
+  const double y0 = run.scenario.road.y_min_m() - kRoadMarginM,
+               y1 = run.scenario.road.y_max_m() + kRoadMarginM;
   const double plot_h = std::ceil((y1 - y0) * shot.scale_px_per_m);
   const int h = static_cast<int>(plot_h + chrome_height_px(run, style));
   shot.height_px = std::max(2, h + (h & 1));
@@ -128,9 +130,11 @@ std::optional<CameraMode> camera_named(std::string_view name) {
 
 CameraShot camera_shot(const sim::RunRecord& run, CameraMode mode, const Style& style,
                        const std::optional<sim::View>& fixed) {
-  if (mode == CameraMode::kFixed && !fixed) throw InputError("--view", "--camera fixed needs a window x0,x1,y0,y1");
+  if (mode == CameraMode::kFixed && !fixed)
+    throw InputError("--view", "--camera fixed needs a window x0,x1,y0,y1");
   if (style.width_px <= 0 || style.height_px <= 0) {
-    throw InputError("size", fmt::format("{}x{} is not a positive size", style.width_px, style.height_px));
+    throw InputError("size",
+                     fmt::format("{}x{} is not a positive size", style.width_px, style.height_px));
   }
   if (run.steps.empty()) return {style.width_px, style.height_px, 0.0, {}};
   if (mode == CameraMode::kFollow) {
@@ -139,10 +143,12 @@ CameraShot camera_shot(const sim::RunRecord& run, CameraMode mode, const Style& 
     CameraShot shot = follow(run, style);
     const std::int64_t w = shot.width_px, h = shot.height_px;
     if (h > kMaxFrameSidePx || w * h > kMaxFramePixels) {
-      throw InputError(run.scenario.name,
-                       fmt::format("the follow camera's frame for this road would be {}x{} pixels, above the limit "
-                                   "({} a side, {} in all); give a smaller --size or --camera fit",
-                                   w, h, kMaxFrameSidePx, kMaxFramePixels));
+      throw InputError(
+          run.scenario.name,
+          fmt::format(
+              "the follow camera's frame for this road would be {}x{} pixels, above the limit "
+              "({} a side, {} in all); give a smaller --size or --camera fit",
+              w, h, kMaxFrameSidePx, kMaxFramePixels));
     }
     return shot;
   }

@@ -1,7 +1,6 @@
 // The figure composer (Fig. 1-5 style). Everything here is in pixels once the
 // ViewTransform has mapped the world; backends see only the primitives.
 #include "dvp/render/compose.hpp"
-#include "dvp/render/ticks.hpp"
 
 #include <fmt/format.h>
 
@@ -12,6 +11,7 @@
 
 #include "dvp/base/error.hpp"
 #include "dvp/render/hud.hpp"
+#include "dvp/render/ticks.hpp"
 #include "font.hpp"
 
 namespace dvp::render {
@@ -208,8 +208,11 @@ struct Panel {
         tf(ViewTransform::fit(view, plot)),
         shown(tf.visible()),
         s(tf.scale_px_per_m),
-        marker_px(style.readable_marks ? std::clamp(0.22 * s, 2.5, 7.0) : std::clamp(0.2 * s, 2.5, 6.0)),
-        marker_line(style.readable_marks ? 1.6 : marker_px > 4.0 ? 1.5 : 1.2),
+        marker_px(style.readable_marks ? std::clamp(0.22 * s, 2.5, 7.0)
+                                       : std::clamp(0.2 * s, 2.5, 6.0)),
+        marker_line(style.readable_marks ? 1.6
+                    : marker_px > 4.0    ? 1.5
+                                         : 1.2),
         // Readable: a cross a third larger than the circle, so one over the other shows both.
         cross_px(style.readable_marks ? marker_px * 1.35 : marker_px),
         label_px(std::clamp(0.9 * s, 9.0, style.font_px)),
@@ -239,18 +242,19 @@ std::vector<Body> bodies_of(const sim::RunRecord& run, const sim::StepRecord& re
 void draw_road(Panel& p, const sim::Road& road) {
   const Vec2 top = p.tf.to_px(p.shown.x_min_m, road.y_max_m());
   const Vec2 bottom = p.tf.to_px(p.shown.x_max_m, road.y_min_m());
-  p.items.push_back(
-      FilledRect{{top.x, top.y, bottom.x - top.x, bottom.y - top.y}, kRoadSurface, Role::kRoadSurface});
+  p.items.push_back(FilledRect{
+      {top.x, top.y, bottom.x - top.x, bottom.y - top.y}, kRoadSurface, Role::kRoadSurface});
   const double period = kDashOn_m + kDashOff_m;
   const double x_start = std::floor(p.shown.x_min_m / period) * period;
   for (int lane = 1; lane < road.lanes; ++lane) {
     const double y = lane * road.lane_width_m;
     p.items.push_back(line(p.tf.to_px(x_start, y), p.tf.to_px(p.shown.x_max_m + period, y),
-                           Stroke{kLaneMarking, 1.3, {kDashOn_m * p.s, kDashOff_m * p.s}}, Role::kLaneMarking));
+                           Stroke{kLaneMarking, 1.3, {kDashOn_m * p.s, kDashOff_m * p.s}},
+                           Role::kLaneMarking));
   }
   for (const double y : {road.y_min_m(), road.y_max_m()}) {
-    p.items.push_back(line(p.tf.to_px(p.shown.x_min_m, y), p.tf.to_px(p.shown.x_max_m, y), Stroke{kRoadEdge, 2.0, {}},
-                           Role::kRoadEdge));
+    p.items.push_back(line(p.tf.to_px(p.shown.x_min_m, y), p.tf.to_px(p.shown.x_max_m, y),
+                           Stroke{kRoadEdge, 2.0, {}}, Role::kRoadEdge));
   }
 }
 
@@ -266,7 +270,9 @@ void draw_bodies(Panel& p, const std::vector<Body>& bodies) {
     if (v.spec.kind == sim::VehicleKind::kMev) {
       box.fill = tint(b.colour, 0.3);
       // A non-cooperative MEV (IV.A) is outlined dashed and labelled "nc".
-      box.stroke = Stroke{b.colour, 2.0, v.spec.cooperating() ? std::vector<double>{} : std::vector<double>{5.0, 3.0}};
+      box.stroke =
+          Stroke{b.colour, 2.0,
+                 v.spec.cooperating() ? std::vector<double>{} : std::vector<double>{5.0, 3.0}};
       box.role = Role::kVehicle;
     } else if (b.obstacle) {
       box.fill = kObstacleFill;
@@ -298,8 +304,8 @@ void draw_predictions(Panel& p, const std::vector<Body>& bodies, const Style& st
       const auto& v = *b.v;
       if (v.spec.kind != sim::VehicleKind::kHdv || b.obstacle || !v.forecast) continue;
       for (const auto& q : *v.forecast) {
-        p.items.push_back(
-            Circle{p.tf.to_px(q.x, q.y), p.marker_px * 0.6, std::nullopt, kHdvPrediction, Role::kHdvPrediction});
+        p.items.push_back(Circle{p.tf.to_px(q.x, q.y), p.marker_px * 0.6, std::nullopt,
+                                 kHdvPrediction, Role::kHdvPrediction});
       }
     }
   }
@@ -312,21 +318,25 @@ void draw_predictions(Panel& p, const std::vector<Body>& bodies, const Style& st
     // faded, down to a quarter of its opacity when nobody got it.
     if (!v.lost_by.empty() && receivers > 1) {
       const double got = 1.0 - static_cast<double>(v.lost_by.size()) / (receivers - 1);
-      stroke.color.a = static_cast<std::uint8_t>(std::lround(stroke.color.a * (0.25 + 0.75 * std::clamp(got, 0.0, 1.0))));
+      stroke.color.a = static_cast<std::uint8_t>(
+          std::lround(stroke.color.a * (0.25 + 0.75 * std::clamp(got, 0.0, 1.0))));
     }
     if (v.desired) {
       const auto& d = v.desired->points;
       for (std::size_t i = 0; i < d.size(); ++i) {
         // Readable marks: where desire and plan coincide the circle alone stands for both.
-        if (p.readable && v.planned && i < v.planned->points.size() && same_mark(d[i], v.planned->points[i])) {
+        if (p.readable && v.planned && i < v.planned->points.size() &&
+            same_mark(d[i], v.planned->points[i])) {
           continue;
         }
-        p.items.push_back(Cross{p.tf.to_px(d[i].x, d[i].y), p.cross_px, stroke, Role::kDesiredPoint});
+        p.items.push_back(
+            Cross{p.tf.to_px(d[i].x, d[i].y), p.cross_px, stroke, Role::kDesiredPoint});
       }
     }
     if (v.planned) {
       for (const auto& q : v.planned->points) {
-        p.items.push_back(Circle{p.tf.to_px(q.x, q.y), p.marker_px, stroke, std::nullopt, Role::kPlannedPoint});
+        p.items.push_back(
+            Circle{p.tf.to_px(q.x, q.y), p.marker_px, stroke, std::nullopt, Role::kPlannedPoint});
       }
     }
   }
@@ -339,12 +349,17 @@ void draw_labels(Panel& p, const std::vector<Body>& bodies) {
     const Vec2 c = p.tf.to_px(v.state.x, v.state.y);
     const Rgba colour = b.obstacle ? kObstacleText : kBlack;
     const bool non_cooperative = v.spec.kind == sim::VehicleKind::kMev && !v.spec.cooperating();
-    p.items.push_back(Text{c, non_cooperative ? v.spec.id + " nc" : v.spec.id, p.label_px, colour, HAlign::kCentre,
-                           VAlign::kMiddle, Role::kVehicleLabel});
+    p.items.push_back(Text{c, non_cooperative ? v.spec.id + " nc" : v.spec.id, p.label_px, colour,
+                           HAlign::kCentre, VAlign::kMiddle, Role::kVehicleLabel});
     if (v.collided) {
       const double above = (std::max(v.spec.length_m, v.spec.width_m) / 2.0 + 0.6) * p.s;
-      p.items.push_back(Text{{c.x, c.y - above}, "collided", p.label_px, p.readable ? kCollisionRed : kBlack,
-                             HAlign::kCentre, VAlign::kBottom, Role::kCollisionMark});
+      p.items.push_back(Text{{c.x, c.y - above},
+                             "collided",
+                             p.label_px,
+                             p.readable ? kCollisionRed : kBlack,
+                             HAlign::kCentre,
+                             VAlign::kBottom,
+                             Role::kCollisionMark});
     }
   }
 }
@@ -358,22 +373,29 @@ void draw_axes(Panel& p, const RectPx& panel, const Style& style) {
   auto tick_text = [&](Vec2 at, std::string label, HAlign h, VAlign v) {
     p.items.push_back(Text{at, std::move(label), f * 0.85, kAxisColour, h, v, Role::kAxis});
   };
-  p.items.push_back(Polyline{
-      {{plot.x, plot.y}, {plot.x + plot.w, plot.y}, {plot.x + plot.w, plot.y + plot.h}, {plot.x, plot.y + plot.h}},
-      axis,
-      true,
-      Role::kAxis});
+  p.items.push_back(Polyline{{{plot.x, plot.y},
+                              {plot.x + plot.w, plot.y},
+                              {plot.x + plot.w, plot.y + plot.h},
+                              {plot.x, plot.y + plot.h}},
+                             axis,
+                             true,
+                             Role::kAxis});
   const double step_m = nice_step(std::max(110.0 / p.s, 1e-3));
-  for (double x = std::ceil(p.shown.x_min_m / step_m) * step_m; x <= p.shown.x_max_m + 1e-9; x += step_m) {
+  for (double x = std::ceil(p.shown.x_min_m / step_m) * step_m; x <= p.shown.x_max_m + 1e-9;
+       x += step_m) {
     const Vec2 q = p.tf.to_px(x, p.shown.y_min_m);
-    p.items.push_back(line({q.x, plot.y + plot.h}, {q.x, plot.y + plot.h + tick_px}, axis, Role::kAxis));
-    tick_text({q.x, plot.y + plot.h + tick_px + 1.0}, tick_label(x, step_m), HAlign::kCentre, VAlign::kTop);
+    p.items.push_back(
+        line({q.x, plot.y + plot.h}, {q.x, plot.y + plot.h + tick_px}, axis, Role::kAxis));
+    tick_text({q.x, plot.y + plot.h + tick_px + 1.0}, tick_label(x, step_m), HAlign::kCentre,
+              VAlign::kTop);
   }
   const double ystep_m = nice_step(std::max(f * 1.8 / p.s, 1e-3));
-  for (double y = std::ceil(p.shown.y_min_m / ystep_m) * ystep_m; y <= p.shown.y_max_m + 1e-9; y += ystep_m) {
+  for (double y = std::ceil(p.shown.y_min_m / ystep_m) * ystep_m; y <= p.shown.y_max_m + 1e-9;
+       y += ystep_m) {
     const Vec2 q = p.tf.to_px(p.shown.x_min_m, y);
     p.items.push_back(line({plot.x - tick_px, q.y}, {plot.x, q.y}, axis, Role::kAxis));
-    tick_text({plot.x - tick_px - 2.0, q.y}, tick_label(y, ystep_m), HAlign::kRight, VAlign::kMiddle);
+    tick_text({plot.x - tick_px - 2.0, q.y}, tick_label(y, ystep_m), HAlign::kRight,
+              VAlign::kMiddle);
   }
   tick_text({panel.x + 2.0, plot.y + plot.h + tick_px + 1.0}, "x [m]", HAlign::kLeft, VAlign::kTop);
   tick_text({panel.x + 2.0, plot.y - f * 0.45}, "y [m]", HAlign::kLeft, VAlign::kBaseline);
@@ -384,27 +406,34 @@ void draw_header(Panel& p, const Style& style, const std::string& header) {
   const RectPx& plot = p.plot;
   const double f = style.font_px;
   const double baseline = plot.y - f * 0.45;
-  p.items.push_back(
-      Text{{plot.x + f * 0.5, baseline}, header, f, kBlack, HAlign::kLeft, VAlign::kBaseline, Role::kStepLabel});
+  p.items.push_back(Text{{plot.x + f * 0.5, baseline},
+                         header,
+                         f,
+                         kBlack,
+                         HAlign::kLeft,
+                         VAlign::kBaseline,
+                         Role::kStepLabel});
   if (!style.show_legend) return;
   const double lf = f * 0.9;
   const double r = std::clamp(f * 0.3, 3.0, 6.0);
   const Stroke mark{kAxisColour, 1.5, {}};
   const std::string desired = style.readable_marks ? "desired (where \u2260 planned)" : "desired";
   double x = plot.x + plot.w - text_width_px(desired, lf);
-  p.items.push_back(Text{{x, baseline}, desired, lf, kAxisColour, HAlign::kLeft, VAlign::kBaseline, Role::kLegend});
+  p.items.push_back(Text{
+      {x, baseline}, desired, lf, kAxisColour, HAlign::kLeft, VAlign::kBaseline, Role::kLegend});
   x -= r + f * 0.35;
   p.items.push_back(Cross{{x, baseline - lf * 0.36}, r, mark, Role::kLegend});
   x -= r + f * 1.2 + text_width_px("planned", lf);
-  p.items.push_back(Text{{x, baseline}, "planned", lf, kAxisColour, HAlign::kLeft, VAlign::kBaseline, Role::kLegend});
+  p.items.push_back(Text{
+      {x, baseline}, "planned", lf, kAxisColour, HAlign::kLeft, VAlign::kBaseline, Role::kLegend});
   x -= r + f * 0.35;
   p.items.push_back(Circle{{x, baseline - lf * 0.36}, r, mark, std::nullopt, Role::kLegend});
 }
 
 }  // namespace
 
-void compose_panel(Scene& scene, const sim::RunRecord& run, int step, const sim::View& view, const RectPx& panel,
-                   const Style& style, const std::string& header) {
+void compose_panel(Scene& scene, const sim::RunRecord& run, int step, const sim::View& view,
+                   const RectPx& panel, const Style& style, const std::string& header) {
   const sim::StepRecord& rec = step_record(run, step);
   Panel p(scene.items, view, panel, style);
   const std::vector<Body> bodies = bodies_of(run, rec);
@@ -430,11 +459,13 @@ Scene compose(const sim::RunRecord& run, int step, const Style& style) {
   const std::string& title = run.scenario.title.empty() ? run.scenario.name : run.scenario.title;
   std::string header = fmt::format("step {}   t = {:.2f} s", rec.step, rec.t_s);
   if (style.show_title && !title.empty()) header = title + "   " + header;
-  const double hud_h = std::min(hud_height_px(run, style), static_cast<double>(style.height_px) / 2.0);
+  const double hud_h =
+      std::min(hud_height_px(run, style), static_cast<double>(style.height_px) / 2.0);
   const double panel_h = static_cast<double>(style.height_px) - hud_h;
-  compose_panel(scene, run, step, resolve_view(run, style), {0.0, 0.0, static_cast<double>(style.width_px), panel_h},
-                style, header);
-  if (hud_h > 0.0) compose_hud(scene, rec, {0.0, panel_h, static_cast<double>(style.width_px), hud_h}, style);
+  compose_panel(scene, run, step, resolve_view(run, style),
+                {0.0, 0.0, static_cast<double>(style.width_px), panel_h}, style, header);
+  if (hud_h > 0.0)
+    compose_hud(scene, rec, {0.0, panel_h, static_cast<double>(style.width_px), hud_h}, style);
   return scene;
 }
 

@@ -5,7 +5,6 @@
 #include <algorithm>
 
 #include "dvp/base/error.hpp"
-
 #include "dvp/render/cairo_backend.hpp"
 #include "dvp/render/compose.hpp"
 #include "dvp/render/gl_backend.hpp"
@@ -25,7 +24,9 @@ Style style_for(const FrameOptions& options) {
 }
 
 namespace {
-Image draw(const Scene& scene, Backend backend) { return backend == Backend::kGl ? draw_gl(scene) : draw_cairo(scene); }
+Image draw(const Scene& scene, Backend backend) {
+  return backend == Backend::kGl ? draw_gl(scene) : draw_cairo(scene);
+}
 int even(int v) { return std::max(2, v + (v & 1)); }
 }  // namespace
 
@@ -36,14 +37,19 @@ std::optional<Backend> backend_named(std::string_view name) {
 }
 
 void check_frame_size(int w, int h, const std::string& where) {
-  if (w < 1 || h < 1) throw InputError(where, fmt::format("{}x{} is not a frame size (each side at least 1 pixel)", w, h));
-  if (w > kMaxFrameSidePx || h > kMaxFrameSidePx || static_cast<std::int64_t>(w) * h > kMaxFramePixels) {
-    throw InputError(where, fmt::format("{}x{} is too large (at most {} pixels a side and {} in all)", w, h,
-                                        kMaxFrameSidePx, kMaxFramePixels));
+  if (w < 1 || h < 1)
+    throw InputError(where,
+                     fmt::format("{}x{} is not a frame size (each side at least 1 pixel)", w, h));
+  if (w > kMaxFrameSidePx || h > kMaxFrameSidePx ||
+      static_cast<std::int64_t>(w) * h > kMaxFramePixels) {
+    throw InputError(
+        where, fmt::format("{}x{} is too large (at most {} pixels a side and {} in all)", w, h,
+                           kMaxFrameSidePx, kMaxFramePixels));
   }
 }
 
-Image render_frame(const sim::RunRecord& run, int step, const FrameOptions& options, Backend backend) {
+Image render_frame(const sim::RunRecord& run, int step, const FrameOptions& options,
+                   Backend backend) {
   return draw(compose(run, step, style_for(options)), backend);
 }
 
@@ -52,7 +58,8 @@ FrameOptions with_fixed_view(const sim::RunRecord& run, FrameOptions options) {
   return options;
 }
 
-Image render_thumbnail(const sim::RunRecord& run, int step, const FrameOptions& frame, int width_px, Backend backend) {
+Image render_thumbnail(const sim::RunRecord& run, int step, const FrameOptions& frame, int width_px,
+                       Backend backend) {
   FrameOptions thumb = frame;
   thumb.width_px = even(width_px);
   thumb.height_px = even(width_px * frame.height_px / std::max(1, frame.width_px));

@@ -68,7 +68,8 @@ class ShapeBatch {
       if (len <= 0.0) continue;
       // Its ends are the discs' to cover: no coverage falls off along the segment.
       const Vec2 u{(b.x - a.x) / len, (b.y - a.y) / len};
-      quad({(a.x + b.x) / 2.0, (a.y + b.y) / 2.0}, u, len / 2.0, h + pad(), col, {1e9, h * ss_, -1.0, 0.0});
+      quad({(a.x + b.x) / 2.0, (a.y + b.y) / 2.0}, u, len / 2.0, h + pad(), col,
+           {1e9, h * ss_, -1.0, 0.0});
     }
     for (const Vec2& p : pts) disc(p, h, col);
   }
@@ -96,7 +97,7 @@ class ShapeBatch {
   }
 
  private:
-  static constexpr int kFloats = 8;  // position 2, local 2, extent 4
+  static constexpr int kFloats = 8;         // position 2, local 2, extent 4
   double pad() const { return 1.0 / ss_; }  // one framebuffer pixel, in scene pixels
 
   // A quad centred on c with half sizes `ha` along the unit axis u and `hb` across it;
@@ -107,10 +108,12 @@ class ShapeBatch {
     const double corner[6][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, -1}, {1, 1}, {-1, 1}};
     for (const auto& k : corner) {
       const double a = k[0] * ha, b = k[1] * hb;
-      attributes_.insert(attributes_.end(),
-                         {static_cast<float>(c.x + u.x * a + v.x * b), static_cast<float>(c.y + u.y * a + v.y * b),
-                          static_cast<float>(a * ss_), static_cast<float>(b * ss_), static_cast<float>(extent[0]),
-                          static_cast<float>(extent[1]), static_cast<float>(extent[2]), static_cast<float>(extent[3])});
+      attributes_.insert(
+          attributes_.end(),
+          {static_cast<float>(c.x + u.x * a + v.x * b), static_cast<float>(c.y + u.y * a + v.y * b),
+           static_cast<float>(a * ss_), static_cast<float>(b * ss_), static_cast<float>(extent[0]),
+           static_cast<float>(extent[1]), static_cast<float>(extent[2]),
+           static_cast<float>(extent[3])});
       rgba_.insert(rgba_.end(), {col.r, col.g, col.b, col.a});
     }
   }
@@ -225,9 +228,11 @@ struct GlState {
     // one InputError line, and the state stays usable for the next, smaller frame.
     const auto refuse = [&](const std::string& why) {
       release();
-      throw InputError("--backend gl",
-                       fmt::format("cannot make a {}x{} framebuffer ({}); use a smaller --size or --backend cairo",
-                                   w, h, why));
+      throw InputError(
+          "--backend gl",
+          fmt::format(
+              "cannot make a {}x{} framebuffer ({}); use a smaller --size or --backend cairo", w, h,
+              why));
     };
     if (w > max_rb || h > max_rb) refuse(fmt::format("the driver's limit is {} a side", max_rb));
     if (w == fb_w && h == fb_h) return;
@@ -306,8 +311,8 @@ void begin_frame(const Scene& scene, const GlState& st, int W, int H, bool smoot
   glUseProgram(st.program);
   glUniform1f(st.smooth, smooth ? 1.0f : 0.0f);
   glUseProgram(0);
-  glClearColor(scene.background.r / 255.0f, scene.background.g / 255.0f, scene.background.b / 255.0f,
-               scene.background.a / 255.0f);
+  glClearColor(scene.background.r / 255.0f, scene.background.g / 255.0f,
+               scene.background.b / 255.0f, scene.background.a / 255.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
@@ -335,15 +340,16 @@ struct PrimitiveDrawer {
     if (p.fill) batch.disc(p.centre, p.radius_px, *p.fill);
     if (!p.stroke) return;
     if (p.stroke->dash_px.empty()) {
-      batch.ring(p.centre, p.radius_px - p.stroke->width_px / 2.0, p.radius_px + p.stroke->width_px / 2.0,
-                 p.stroke->color);
+      batch.ring(p.centre, p.radius_px - p.stroke->width_px / 2.0,
+                 p.radius_px + p.stroke->width_px / 2.0, p.stroke->color);
       return;
     }
     std::vector<Vec2> pts;
     const int n = 64;
     for (int i = 0; i < n; ++i) {
       const double t = 2.0 * std::numbers::pi * i / n;
-      pts.push_back({p.centre.x + p.radius_px * std::cos(t), p.centre.y + p.radius_px * std::sin(t)});
+      pts.push_back(
+          {p.centre.x + p.radius_px * std::cos(t), p.centre.y + p.radius_px * std::sin(t)});
     }
     batch.stroke(pts, true, *p.stroke);
   }
@@ -355,8 +361,8 @@ struct PrimitiveDrawer {
   }
   void operator()(const Box& p) {
     if (p.fill) {
-      batch.rect(p.centre, {std::cos(p.angle_rad), std::sin(p.angle_rad)}, p.length_px / 2.0, p.width_px / 2.0,
-                 *p.fill);
+      batch.rect(p.centre, {std::cos(p.angle_rad), std::sin(p.angle_rad)}, p.length_px / 2.0,
+                 p.width_px / 2.0, *p.fill);
     }
     if (p.stroke) batch.stroke(box_corners(p), true, *p.stroke);
   }
@@ -379,7 +385,8 @@ struct PrimitiveDrawer {
     const auto y0 = static_cast<GLint>(std::lround(p.rect->y * ss));
     const auto y1 = static_cast<GLint>(std::lround((p.rect->y + p.rect->h) * ss));
     glEnable(GL_SCISSOR_TEST);
-    glScissor(x0, H - y1, std::max(0, x1 - x0), std::max(0, y1 - y0));  // GL rows count from the bottom
+    glScissor(x0, H - y1, std::max(0, x1 - x0),
+              std::max(0, y1 - y0));  // GL rows count from the bottom
   }
 };
 
@@ -396,13 +403,15 @@ Image read_back(const Scene& scene, const GlState& st, int ss, int W, int H) {
     glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (const GLenum err = glGetError(); err != GL_NO_ERROR) {
-      throw std::runtime_error(fmt::format("GL: error 0x{:x} while drawing", static_cast<unsigned>(err)));
+      throw std::runtime_error(
+          fmt::format("GL: error 0x{:x} while drawing", static_cast<unsigned>(err)));
     }
     const std::size_t row = static_cast<std::size_t>(W) * 4;
     for (int top = 0, bottom = H - 1; top < bottom; ++top, --bottom) {
-      std::swap_ranges(out.rgba.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(top)),
-                       out.rgba.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(top + 1)),
-                       out.rgba.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(bottom)));
+      std::swap_ranges(
+          out.rgba.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(top)),
+          out.rgba.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(top + 1)),
+          out.rgba.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(bottom)));
     }
     return out;
   }
@@ -413,7 +422,8 @@ Image read_back(const Scene& scene, const GlState& st, int ss, int W, int H) {
   glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, fb.data());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (const GLenum err = glGetError(); err != GL_NO_ERROR) {
-    throw std::runtime_error(fmt::format("GL: error 0x{:x} while drawing", static_cast<unsigned>(err)));
+    throw std::runtime_error(
+        fmt::format("GL: error 0x{:x} while drawing", static_cast<unsigned>(err)));
   }
   Image out(scene.width_px, scene.height_px);
   const int n = ss * ss;
@@ -437,7 +447,8 @@ Image read_back(const Scene& scene, const GlState& st, int ss, int W, int H) {
 }  // namespace
 
 Image draw_in_gl_context(const Scene& scene, const GlOptions& options) {
-  if (scene.width_px <= 0 || scene.height_px <= 0) throw std::invalid_argument("draw_gl: empty scene size");
+  if (scene.width_px <= 0 || scene.height_px <= 0)
+    throw std::invalid_argument("draw_gl: empty scene size");
   const int ss = std::max(1, options.supersample);
   const int W = scene.width_px * ss, H = scene.height_px * ss;
   GlState& st = state();
@@ -459,13 +470,14 @@ std::string describe_gl_context() {
     const auto* s = reinterpret_cast<const char*>(glGetString(name));
     return std::string(s != nullptr ? s : "?");
   };
-  return fmt::format("{}: {}, OpenGL {}", GlContext::provider(), text(GL_RENDERER), text(GL_VERSION));
+  return fmt::format("{}: {}, OpenGL {}", GlContext::provider(), text(GL_RENDERER),
+                     text(GL_VERSION));
 }
 
 }  // namespace dvp::render
 
 extern "C" const dvp::render::GlPlugin* dvp_gl_plugin() {
-  static const dvp::render::GlPlugin plugin{dvp::render::kGlPluginAbi, dvp::render::draw_in_gl_context,
-                                            dvp::render::describe_gl_context};
+  static const dvp::render::GlPlugin plugin{
+      dvp::render::kGlPluginAbi, dvp::render::draw_in_gl_context, dvp::render::describe_gl_context};
   return &plugin;
 }

@@ -17,7 +17,8 @@ namespace dvp::render {
 namespace {
 
 [[noreturn]] void fail(const std::string& what) {
-  throw std::runtime_error(fmt::format("EGL: {} (error 0x{:x})", what, static_cast<unsigned>(eglGetError())));
+  throw std::runtime_error(
+      fmt::format("EGL: {} (error 0x{:x})", what, static_cast<unsigned>(eglGetError())));
 }
 
 // One display per process, initialised on first use; eglTerminate is left to exit
@@ -25,11 +26,12 @@ namespace {
 EGLDisplay surfaceless_display() {
   static const EGLDisplay display = [] {
     const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-    if (client == nullptr || std::string(client).find("EGL_MESA_platform_surfaceless") == std::string::npos) {
+    if (client == nullptr ||
+        std::string(client).find("EGL_MESA_platform_surfaceless") == std::string::npos) {
       fail("this libEGL has no Mesa surfaceless platform (install libegl-mesa0)");
     }
-    const auto get_display =
-        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    const auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+        eglGetProcAddress("eglGetPlatformDisplayEXT"));
     if (get_display == nullptr) fail("no eglGetPlatformDisplayEXT");
     EGLDisplay d = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (d == EGL_NO_DISPLAY) fail("cannot open the surfaceless display");
@@ -44,13 +46,23 @@ class EglContext final : public GlContext {
  public:
   EglContext() : display_(surfaceless_display()) {
     if (!eglBindAPI(EGL_OPENGL_API)) fail("no desktop OpenGL API");
-    const EGLint config_attribs[] = {EGL_SURFACE_TYPE,    EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                     EGL_RED_SIZE,        8,               EGL_GREEN_SIZE,      8,
-                                     EGL_BLUE_SIZE,       8,               EGL_ALPHA_SIZE,      8,
+    const EGLint config_attribs[] = {EGL_SURFACE_TYPE,
+                                     EGL_PBUFFER_BIT,
+                                     EGL_RENDERABLE_TYPE,
+                                     EGL_OPENGL_BIT,
+                                     EGL_RED_SIZE,
+                                     8,
+                                     EGL_GREEN_SIZE,
+                                     8,
+                                     EGL_BLUE_SIZE,
+                                     8,
+                                     EGL_ALPHA_SIZE,
+                                     8,
                                      EGL_NONE};
     EGLConfig config = nullptr;
     EGLint count = 0;
-    if (!eglChooseConfig(display_, config_attribs, &config, 1, &count) || count < 1) fail("no RGBA8 config");
+    if (!eglChooseConfig(display_, config_attribs, &config, 1, &count) || count < 1)
+      fail("no RGBA8 config");
     // The fixed-function pipeline of gl_backend.cpp needs the compatibility profile.
     const EGLint context_attribs[] = {EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                       EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_NONE};
@@ -58,7 +70,8 @@ class EglContext final : public GlContext {
     if (context_ == EGL_NO_CONTEXT) fail("cannot create an OpenGL context");
   }
   ~EglContext() override {
-    if (eglGetCurrentContext() == context_) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (eglGetCurrentContext() == context_)
+      eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(display_, context_);
   }
   EglContext(const EglContext&) = delete;
@@ -67,7 +80,8 @@ class EglContext final : public GlContext {
   void make_current(int, int) override {
     // Surfaceless: no default framebuffer at all, so the size does not matter.
     if (eglGetCurrentContext() == context_) return;
-    if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) fail("cannot make the context current");
+    if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
+      fail("cannot make the context current");
   }
 
  private:

@@ -37,13 +37,16 @@ std::string gl_provider() {
   if (chosen == nullptr || *chosen == '\0') return DVP_GL_DEFAULT_PROVIDER;
   const std::string name = chosen;
   if (name != "egl" && name != "osmesa") {
-    throw InputError("DVP_GL_PROVIDER", fmt::format("unknown GL provider '{}' (expected egl or osmesa)", name));
+    throw InputError("DVP_GL_PROVIDER",
+                     fmt::format("unknown GL provider '{}' (expected egl or osmesa)", name));
   }
   return name;
 }
 
 std::string gl_provider_description() { return plugin().describe(); }
 
-Image draw_gl(const Scene& scene, const GlOptions& options) { return plugin().draw(scene, options); }
+Image draw_gl(const Scene& scene, const GlOptions& options) {
+  return plugin().draw(scene, options);
+}
 
 }  // namespace dvp::render

@@ -19,8 +19,9 @@ constexpr Rgba kDiffers{190, 40, 20, 255};
 double line_px(const Style& style) { return std::round(style.font_px * 1.25); }
 
 int mev_count(const std::vector<sim::VehicleRecord>& vehicles) {
-  return static_cast<int>(std::count_if(vehicles.begin(), vehicles.end(),
-                                        [](const auto& v) { return v.spec.kind == sim::VehicleKind::kMev; }));
+  return static_cast<int>(std::count_if(vehicles.begin(), vehicles.end(), [](const auto& v) {
+    return v.spec.kind == sim::VehicleKind::kMev;
+  }));
 }
 
 int cells_per_row(int mevs, const Style& style) {
@@ -49,7 +50,8 @@ double hud_height_px(const sim::RunRecord& run, const Style& style) {
   return rows * 2.0 * line_px(style) + std::round(style.font_px * 0.8);
 }
 
-void compose_hud(Scene& scene, const sim::StepRecord& step, const RectPx& band, const Style& style) {
+void compose_hud(Scene& scene, const sim::StepRecord& step, const RectPx& band,
+                 const Style& style) {
   const int mevs = mev_count(step.vehicles);
   if (mevs == 0 || band.h <= 0.0) return;
   const FilledRect background{band, kBand, Role::kHud};
@@ -69,15 +71,24 @@ void compose_hud(Scene& scene, const sim::StepRecord& step, const RectPx& band, 
     const double tx = x + f * 1.2;
     const std::string nc = v.spec.cooperating() ? "" : " nc";
     scene.items.push_back(Text{{tx, y + lh - 3.0},
-                               fmt::format("{}{}  {:.2f} m/s  {:+.2f} m/s\u00b2", v.spec.id, nc, v.state.speed,
-                                           v.state.accel),
-                               f, kText, HAlign::kLeft, VAlign::kBaseline, Role::kHud});
+                               fmt::format("{}{}  {:.2f} m/s  {:+.2f} m/s\u00b2", v.spec.id, nc,
+                                           v.state.speed, v.state.accel),
+                               f,
+                               kText,
+                               HAlign::kLeft,
+                               VAlign::kBaseline,
+                               Role::kHud});
     const bool same = plan_equals_desire(v);
     const std::string plan = !v.spec.cooperating() ? "non-cooperative"
                              : same                ? "plan = desire"
                                                    : "plan \u2260 desire";
-    scene.items.push_back(Text{{tx, y + 2.0 * lh - 3.0}, fmt::format("K {:.2f}  {}", v.importance, plan), f,
-                               same ? kText : kDiffers, HAlign::kLeft, VAlign::kBaseline, Role::kHud});
+    scene.items.push_back(Text{{tx, y + 2.0 * lh - 3.0},
+                               fmt::format("K {:.2f}  {}", v.importance, plan),
+                               f,
+                               same ? kText : kDiffers,
+                               HAlign::kLeft,
+                               VAlign::kBaseline,
+                               Role::kHud});
   }
 }
 

@@ -116,7 +116,8 @@ FigureSpec paper_figure_spec(int number, const sim::RunRecord& run) {
       if (k < 0) throw InputError(run.scenario.name, "Fig. 3 needs a vehicle M1");
       spec.panels.push_back(panel(run, k));
       if (const auto* m1 = find(run.steps[static_cast<std::size_t>(k)], "M1")) {
-        spec.panels.back().header += fmt::format("   M1 braking: a = {:.1f} m/s\u00b2", m1->state.accel);
+        spec.panels.back().header +=
+            fmt::format("   M1 braking: a = {:.1f} m/s\u00b2", m1->state.accel);
       }
       break;
     }

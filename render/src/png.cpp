@@ -8,6 +8,7 @@
 // then throws an ordinary C++ exception. No exception ever crosses a libpng frame.
 #include "dvp/render/png.hpp"
 
+#include <fmt/format.h>
 #include <png.h>
 
 #include <csetjmp>
@@ -17,8 +18,6 @@
 #include <stdexcept>
 #include <type_traits>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
@@ -48,7 +47,8 @@ static_assert(std::is_trivially_destructible_v<IoContext>);
 
 [[noreturn]] void on_error(png_structp png, png_const_charp message) {
   auto* ctx = static_cast<IoContext*>(png_get_error_ptr(png));
-  std::snprintf(ctx->message, sizeof ctx->message, "%s", message != nullptr ? message : "unknown error");
+  std::snprintf(ctx->message, sizeof ctx->message, "%s",
+                message != nullptr ? message : "unknown error");
   png_longjmp(png, 1);
 }
 
@@ -117,9 +117,11 @@ bool read_header(png_structp png, png_infop info, Header* header) {
   png_read_info(png, info);
   const int color_type = png_get_color_type(png, info);
   const int bit_depth = png_get_bit_depth(png, info);
-  const std::uint64_t bits_per_row = std::uint64_t{png_get_image_width(png, info)} * png_get_channels(png, info) *
+  const std::uint64_t bits_per_row = std::uint64_t{png_get_image_width(png, info)} *
+                                     png_get_channels(png, info) *
                                      static_cast<std::uint64_t>(bit_depth);
-  header->stored_bytes = std::uint64_t{png_get_image_height(png, info)} * (1 + (bits_per_row + 7) / 8);
+  header->stored_bytes =
+      std::uint64_t{png_get_image_height(png, info)} * (1 + (bits_per_row + 7) / 8);
   png_set_expand(png);  // palette -> RGB, grey below 8 bits -> 8 bits, tRNS -> alpha
   if (bit_depth == 16) png_set_scale_16(png);  // round(v * 255 / 65535)
   if ((color_type & PNG_COLOR_MASK_COLOR) == 0) png_set_gray_to_rgb(png);
@@ -146,8 +148,8 @@ bool read_rows(png_structp png, png_bytepp rows) {
   return true;
 }
 
-bool write_rows(png_structp png, png_infop info, png_uint_32 width, png_uint_32 height, int zlib_level,
-                png_bytepp rows) {
+bool write_rows(png_structp png, png_infop info, png_uint_32 width, png_uint_32 height,
+                int zlib_level, png_bytepp rows) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
@@ -166,8 +168,10 @@ bool write_rows(png_structp png, png_infop info, png_uint_32 width, png_uint_32 
 
 std::string read_png_bytes(const std::filesystem::path& file) {
   std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) throw MissingFile(file.string(), "cannot read PNG: file does not exist");
-  if (std::filesystem::is_directory(file, ec)) throw InputError(file.string(), "cannot read PNG: is a folder");
+  if (!std::filesystem::exists(file, ec))
+    throw MissingFile(file.string(), "cannot read PNG: file does not exist");
+  if (std::filesystem::is_directory(file, ec))
+    throw InputError(file.string(), "cannot read PNG: is a folder");
   // A FIFO or a device is refused, not waited on or read without end; the size is
   // bounded before anything is read.
   return read_whole_file(file, "PNG file");
@@ -178,8 +182,9 @@ Image decode_png(std::string_view bytes, const std::string& name) {
   if (bytes.empty()) throw InputError(name, "not a PNG file: the file is empty");
   if (bytes.size() < kSignatureBytes ||
       png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, kSignatureBytes) != 0) {
-    throw InputError(name, bytes.size() < kSignatureBytes ? "not a PNG file: truncated before the end of the signature"
-                                                         : "not a PNG file: bad signature");
+    throw InputError(name, bytes.size() < kSignatureBytes
+                               ? "not a PNG file: truncated before the end of the signature"
+                               : "not a PNG file: bad signature");
   }
   IoContext ctx;
   ctx.data = reinterpret_cast<const unsigned char*>(bytes.data());
@@ -190,30 +195,37 @@ Image decode_png(std::string_view bytes, const std::string& name) {
 
   const auto fail = [&](const char* stage) {
     const bool truncated = std::strcmp(ctx.message, "file is truncated") == 0;
-    return InputError(name, truncated ? fmt::format("truncated PNG file ({} bytes; ended while reading the {})",
-                                                    bytes.size(), stage)
-                                      : fmt::format("corrupt PNG file: {} (while reading the {})", ctx.message, stage));
+    return InputError(
+        name, truncated
+                  ? fmt::format("truncated PNG file ({} bytes; ended while reading the {})",
+                                bytes.size(), stage)
+                  : fmt::format("corrupt PNG file: {} (while reading the {})", ctx.message, stage));
   };
 
   Header header;
   if (!read_header(handles.png, handles.info, &header)) throw fail("header");
   if (header.channels != 4 || header.bit_depth != 8) {
-    throw InputError(name, fmt::format("unsupported PNG layout ({} channels of {} bits after conversion)",
-                                       header.channels, header.bit_depth));
+    throw InputError(name,
+                     fmt::format("unsupported PNG layout ({} channels of {} bits after conversion)",
+                                 header.channels, header.bit_depth));
   }
   const std::uint64_t pixels = std::uint64_t{header.width} * header.height;
   if (header.width == 0 || header.height == 0 || pixels > kMaxPixels ||
       header.width > static_cast<png_uint_32>(std::numeric_limits<int>::max()) ||
       header.height > static_cast<png_uint_32>(std::numeric_limits<int>::max())) {
-    throw InputError(name, fmt::format("PNG size {}x{} is out of range", header.width, header.height));
+    throw InputError(name,
+                     fmt::format("PNG size {}x{} is out of range", header.width, header.height));
   }
   const std::uint64_t compressed_left = bytes.size() - ctx.offset;
   if (header.stored_bytes > compressed_left * kMaxInflateRatio + 1024) {
-    throw InputError(name, fmt::format("truncated PNG file: its header says {}x{}, more than its {} bytes can hold",
-                                       header.width, header.height, bytes.size()));
+    throw InputError(
+        name,
+        fmt::format("truncated PNG file: its header says {}x{}, more than its {} bytes can hold",
+                    header.width, header.height, bytes.size()));
   }
   if (header.row_bytes != std::size_t{header.width} * 4) {
-    throw InputError(name, fmt::format("unexpected PNG row size {} for width {}", header.row_bytes, header.width));
+    throw InputError(name, fmt::format("unexpected PNG row size {} for width {}", header.row_bytes,
+                                       header.width));
   }
 
   Image image;
@@ -222,25 +234,30 @@ Image decode_png(std::string_view bytes, const std::string& name) {
   // On huge pages (pixel_allocator.hpp): filling fresh memory costs more than inflating it.
   image.rgba.resize(std::size_t{header.height} * header.row_bytes);
   std::vector<png_bytep> rows(header.height);
-  for (png_uint_32 y = 0; y < header.height; ++y) rows[y] = image.rgba.data() + std::size_t{y} * header.row_bytes;
+  for (png_uint_32 y = 0; y < header.height; ++y)
+    rows[y] = image.rgba.data() + std::size_t{y} * header.row_bytes;
   if (!read_rows(handles.png, rows.data())) throw fail("image data");
   return image;
 }
 
-Image read_png(const std::filesystem::path& file) { return decode_png(read_png_bytes(file), file.string()); }
+Image read_png(const std::filesystem::path& file) {
+  return decode_png(read_png_bytes(file), file.string());
+}
 
 std::string encode_png(const Image& image, int zlib_level) {
   if (image.width <= 0 || image.height <= 0) {
-    throw std::invalid_argument(fmt::format("encode_png: image size {}x{} is empty", image.width, image.height));
+    throw std::invalid_argument(
+        fmt::format("encode_png: image size {}x{} is empty", image.width, image.height));
   }
   const std::size_t row_bytes = static_cast<std::size_t>(image.width) * 4;
   if (image.rgba.size() != row_bytes * static_cast<std::size_t>(image.height)) {
-    throw std::invalid_argument(fmt::format("encode_png: buffer holds {} bytes, {}x{} RGBA needs {}",
-                                            image.rgba.size(), image.width, image.height,
-                                            row_bytes * static_cast<std::size_t>(image.height)));
+    throw std::invalid_argument(
+        fmt::format("encode_png: buffer holds {} bytes, {}x{} RGBA needs {}", image.rgba.size(),
+                    image.width, image.height, row_bytes * static_cast<std::size_t>(image.height)));
   }
   if (zlib_level < 0 || zlib_level > 9) {
-    throw std::invalid_argument(fmt::format("encode_png: zlib level {} is not in 0..9", zlib_level));
+    throw std::invalid_argument(
+        fmt::format("encode_png: zlib level {} is not in 0..9", zlib_level));
   }
   std::string out;
   out.reserve(image.rgba.size() / 4 + 1024);

@@ -29,7 +29,8 @@ double nice_step(double raw) {
 
 std::string tick_label(double v, double step) {
   std::string s = fmt::format("{:.{}f}", v, decimals_for(step));
-  if (s.starts_with('-') && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);  // "-0.0"
+  if (s.starts_with('-') && s.find_first_not_of("-0.") == std::string::npos)
+    s.erase(0, 1);  // "-0.0"
   return s;
 }
 

@@ -15,19 +15,22 @@ namespace dvp::reports {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 // What the two threads share, under `mutex`.
 struct Queue {
   std::mutex mutex;
   std::condition_variable changed;  // a frame queued or taken, the drawing ended, or stop
   std::deque<render::Image> frames;
-  bool drawn_all = false;           // the drawing thread has ended (error or not)
-  bool stop = false;                // the consumer gave up: draw nothing more
-  std::exception_ptr error;         // what the drawing threw, for the consumer
+  bool drawn_all = false;    // the drawing thread has ended (error or not)
+  bool stop = false;         // the consumer gave up: draw nothing more
+  std::exception_ptr error;  // what the drawing threw, for the consumer
 };
 
-void draw_frames(Queue& q, int count, int ahead, const std::function<render::Image(int)>& draw, double& draw_s) {
+void draw_frames(Queue& q, int count, int ahead, const std::function<render::Image(int)>& draw,
+                 double& draw_s) {
   for (int k = 0; k < count; ++k) {
     {
       std::unique_lock lock(q.mutex);
@@ -72,7 +75,8 @@ struct DrawingThread {
 }  // namespace
 
 DrawAheadTimes draw_ahead(int count, const std::function<render::Image(int)>& draw,
-                          const std::function<void(int, const render::Image&)>& consume, int ahead) {
+                          const std::function<void(int, const render::Image&)>& consume,
+                          int ahead) {
   DrawAheadTimes times;
   if (ahead < 1) {
     for (int k = 0; k < count; ++k) {
@@ -98,7 +102,8 @@ DrawAheadTimes draw_ahead(int count, const std::function<render::Image(int)>& dr
         times.wait_s += seconds_since(t0);
         // Every frame drawn before a failure is consumed first, as in turn.
         if (q.frames.empty()) {
-          if (!q.error) throw std::logic_error("draw_ahead: the drawing ended early without an error");
+          if (!q.error)
+            throw std::logic_error("draw_ahead: the drawing ended early without an error");
           std::rethrow_exception(q.error);
         }
         frame = std::move(q.frames.front());

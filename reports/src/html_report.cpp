@@ -56,30 +56,36 @@ std::string min_gap_cell(const RunMetrics& m) {
 // Criticality (criticality.hpp): the run's smallest TTC and THW to the vehicle ahead in
 // the same lane, and the time below the TTC threshold, then each MEV's.
 std::string criticality_cell(const RunMetrics& m) {
-  const auto s = [](const std::optional<double>& v) { return v ? fmt::format("{}&nbsp;s", num(*v)) : "&ndash;"; };
-  std::string out = fmt::format("{} / {}<br><span class=\"meta\">below {}&nbsp;s for {}&nbsp;s", s(m.criticality.min_ttc_s),
-                                s(m.criticality.min_thw_s), num(kTtcThresholdS), num(m.criticality.ttc_below_s));
+  const auto s = [](const std::optional<double>& v) {
+    return v ? fmt::format("{}&nbsp;s", num(*v)) : "&ndash;";
+  };
+  std::string out = fmt::format("{} / {}<br><span class=\"meta\">below {}&nbsp;s for {}&nbsp;s",
+                                s(m.criticality.min_ttc_s), s(m.criticality.min_thw_s),
+                                num(kTtcThresholdS), num(m.criticality.ttc_below_s));
   for (const auto& o : m.mev)
-    out += fmt::format("<br>{}: {} / {}", html_escape(o.id), s(o.criticality.min_ttc_s), s(o.criticality.min_thw_s));
+    out += fmt::format("<br>{}: {} / {}", html_escape(o.id), s(o.criticality.min_ttc_s),
+                       s(o.criticality.min_thw_s));
   return out + "</span>";
 }
 
 std::string non_cooperative_cell(const UseCasePage& u) {
   if (!u.non_cooperative) return "&ndash;";
   const RunMetrics& m = u.non_cooperative->metrics;
-  return fmt::format("collisions {}<br><span class=\"meta\">score {}</span>", collisions_cell(m), num(m.score));
+  return fmt::format("collisions {}<br><span class=\"meta\">score {}</span>", collisions_cell(m),
+                     num(m.score));
 }
 
 // The outcome rows of one run, as (heading, cell).
 std::vector<std::pair<std::string, std::string>> outcome_rows(const RunMetrics& m) {
-  std::vector<std::pair<std::string, std::string>> rows{{"MEVs / HDVs", fmt::format("{} / {}", m.mevs, m.hdvs)},
-                                                        {"collisions", collisions_cell(m)},
-                                                        {"minimum separation", min_gap_cell(m)},
-                                                        {"speed kept", speeds_kept(m)},
-                                                        {"lane changes", fmt::format("{}", m.lane_changes)},
-                                                        {"minimum TTC / THW", criticality_cell(m)},
-                                                        {"halting cost", num(m.halting_cost)},
-                                                        {"score", num(m.score)}};
+  std::vector<std::pair<std::string, std::string>> rows{
+      {"MEVs / HDVs", fmt::format("{} / {}", m.mevs, m.hdvs)},
+      {"collisions", collisions_cell(m)},
+      {"minimum separation", min_gap_cell(m)},
+      {"speed kept", speeds_kept(m)},
+      {"lane changes", fmt::format("{}", m.lane_changes)},
+      {"minimum TTC / THW", criticality_cell(m)},
+      {"halting cost", num(m.halting_cost)},
+      {"score", num(m.score)}};
   // Only where the V2V link lost something (the paper's link loses nothing).
   if (m.lost_messages > 0) {
     rows.emplace_back("V2V messages lost", fmt::format("{} of {}", m.lost_messages, m.messages));
@@ -89,13 +95,14 @@ std::vector<std::pair<std::string, std::string>> outcome_rows(const RunMetrics& 
 
 // `controls`: the browser's own; the scrubber drives the main video, whose controls
 // would cover the HUD band at the bottom of the frame.
-std::string video_element(const std::string& id, const std::string& mp4, const std::string& webm, double duration_s,
-                          bool controls) {
+std::string video_element(const std::string& id, const std::string& mp4, const std::string& webm,
+                          double duration_s, bool controls) {
   std::string h = fmt::format(
       "<video id=\"{}\" class=\"scrub\"{} muted preload=\"auto\" data-duration=\"{:.3f}\">\n", id,
       controls ? " controls" : "", duration_s);
   h += fmt::format("<source src=\"{}\" type=\"video/mp4\">\n", html_escape(mp4));
-  if (!webm.empty()) h += fmt::format("<source src=\"{}\" type=\"video/webm\">\n", html_escape(webm));
+  if (!webm.empty())
+    h += fmt::format("<source src=\"{}\" type=\"video/webm\">\n", html_escape(webm));
   h += fmt::format("<a href=\"{}\">Download the video</a>\n</video>\n", html_escape(mp4));
   return h;
 }
@@ -105,16 +112,22 @@ std::string video_element(const std::string& id, const std::string& mp4, const s
 std::string scrubber(const UseCasePage& u) {
   std::string h = fmt::format(
       "<div class=\"scrubber\"><button id=\"scrub-play\" type=\"button\">play</button>\n"
-      "<input id=\"scrub\" type=\"range\" min=\"0\" max=\"{}\" value=\"0\" step=\"1\" data-fps=\"{}\" "
+      "<input id=\"scrub\" type=\"range\" min=\"0\" max=\"{}\" value=\"0\" step=\"1\" "
+      "data-fps=\"{}\" "
       "aria-label=\"step\">\n<span id=\"scrub-label\">step 0</span></div>\n",
       std::max(0, u.metrics.steps - 1), u.fps);
-  h += "<p class=\"meta\">Drag the slider or use the arrow keys (space plays and pauses); every video on this "
-       "page shows the step. The table is the " + std::string(u.non_cooperative ? "DVP run's" : "run's") +
+  h += "<p class=\"meta\">Drag the slider or use the arrow keys (space plays and pauses); every "
+       "video on this "
+       "page shows the step. The table is the " +
+       std::string(u.non_cooperative ? "DVP run's" : "run's") +
        " state at that step: position, speed, acceleration, the "
-       "cost of the planned and the desired trajectory, importance K, and whether the plan equals the desire "
+       "cost of the planned and the desired trajectory, importance K, and whether the plan equals "
+       "the desire "
        "(every point within 5 cm; the video then draws only the planned circles).</p>\n";
-  h += "<table id=\"step-table\"><thead><tr><th>vehicle</th><th>x [m]</th><th>y [m]</th><th>speed [m/s]</th>"
-       "<th>accel. [m/s&sup2;]</th><th>planned cost</th><th>desired cost</th><th>K</th><th>plan = desire</th>"
+  h += "<table id=\"step-table\"><thead><tr><th>vehicle</th><th>x [m]</th><th>y [m]</th><th>speed "
+       "[m/s]</th>"
+       "<th>accel. [m/s&sup2;]</th><th>planned cost</th><th>desired cost</th><th>K</th><th>plan = "
+       "desire</th>"
        "<th>collided</th></tr></thead><tbody></tbody></table>\n";
   h += "<script id=\"step-data\" type=\"application/json\">" + u.step_data + "</script>\n";
   return h;
@@ -147,7 +160,8 @@ std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTo
   h +=
       "<table id=\"use-cases\">\n<thead><tr><th>thumbnail</th><th>name</th><th>title</th><th>paper "
       "figure</th>"
-      "<th>MEVs</th><th>HDVs</th><th>collisions</th><th>non-cooperative</th><th>minimum separation</th>"
+      "<th>MEVs</th><th>HDVs</th><th>collisions</th><th>non-cooperative</th><th>minimum "
+      "separation</th>"
       "<th>speed kept</th>"
       "<th>lane changes</th><th>halting "
       "cost</th><th>score</th><th>golden</th></tr></thead>\n<tbody>\n";
@@ -164,31 +178,34 @@ std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTo
         fmt::arg("page", html_escape(u.page)), fmt::arg("thumb", html_escape(u.thumbnail)),
         fmt::arg("name", html_escape(u.name)), fmt::arg("title", html_escape(u.title)),
         fmt::arg("figure", u.figure.empty() ? std::string("&ndash;") : html_escape(u.figure)),
-        fmt::arg("mevs", m.mevs), fmt::arg("hdvs", m.hdvs), fmt::arg("coll", collisions_cell(m)), fmt::arg("nc", non_cooperative_cell(u)),
-        fmt::arg("gap", min_gap_cell(m)), fmt::arg("kept", speeds_kept(m)),
-        fmt::arg("lanes", m.lane_changes), fmt::arg("halt", num(m.halting_cost)),
-        fmt::arg("score", num(m.score)), fmt::arg("golden", golden_cell(u.golden)));
+        fmt::arg("mevs", m.mevs), fmt::arg("hdvs", m.hdvs), fmt::arg("coll", collisions_cell(m)),
+        fmt::arg("nc", non_cooperative_cell(u)), fmt::arg("gap", min_gap_cell(m)),
+        fmt::arg("kept", speeds_kept(m)), fmt::arg("lanes", m.lane_changes),
+        fmt::arg("halt", num(m.halting_cost)), fmt::arg("score", num(m.score)),
+        fmt::arg("golden", golden_cell(u.golden)));
   }
   h += "</tbody>\n</table>\n";
   h += "<p class=\"meta\">Minimum separation is the smallest gap between vehicle rectangles (pairs "
        "with at least one "
        "MEV). Speed kept is final over initial speed per MEV. A lane change is an MEV whose lane "
        "(numbered from 0 at "
-       "the lowest y) differs between the first and the last step. Non-cooperative: the same scenario with every MEV "
+       "the lowest y) differs between the first and the last step. Non-cooperative: the same "
+       "scenario with every MEV "
        "non-cooperative (IV.A).</p>\n";
   bool any_moments = false;
   for (const auto& u : use_cases) any_moments = any_moments || !u.moments.empty();
   if (any_moments) {
     h += "<h2>Moments that matter</h2>\n<table id=\"overview\"><tbody>\n";
     for (const auto& u : use_cases) {
-      h += fmt::format("<tr><th><a href=\"{}\">{}</a></th><td><div class=\"strip\">\n", html_escape(u.page),
-                       html_escape(u.name));
+      h += fmt::format("<tr><th><a href=\"{}\">{}</a></th><td><div class=\"strip\">\n",
+                       html_escape(u.page), html_escape(u.name));
       for (const auto& mo : u.moments) {
         h += fmt::format(
-            "<figure><a href=\"{}\"><img class=\"moment\" src=\"{}\" alt=\"{} {}\"></a><figcaption>{}: step {}, "
+            "<figure><a href=\"{}\"><img class=\"moment\" src=\"{}\" alt=\"{} "
+            "{}\"></a><figcaption>{}: step {}, "
             "t = {:.2f} s</figcaption></figure>\n",
-            html_escape(u.page), html_escape(mo.frame.image), html_escape(u.name), html_escape(mo.what),
-            html_escape(mo.what), mo.frame.step, mo.frame.t_s);
+            html_escape(u.page), html_escape(mo.frame.image), html_escape(u.name),
+            html_escape(mo.what), html_escape(mo.what), mo.frame.step, mo.frame.t_s);
       }
       h += "</div></td></tr>\n";
     }
@@ -220,7 +237,8 @@ std::string use_case_html(const UseCasePage& u) {
   std::string h = head(u.name + variant + " \u2014 dvpsim report");
   h += fmt::format("<p><a href=\"index.html\">&larr; {}</a></p>\n", html_escape(u.back_label));
   h += fmt::format("<h1>{}: {}</h1>\n", html_escape(u.name), html_escape(u.title));
-  if (!u.variant.empty()) h += fmt::format("<p class=\"variant\">variant {}</p>\n", html_escape(u.variant));
+  if (!u.variant.empty())
+    h += fmt::format("<p class=\"variant\">variant {}</p>\n", html_escape(u.variant));
   h += fmt::format(
       "<p class=\"meta\">{}scenario <code>{}</code>, {} steps, record <a "
       "href=\"{}\">run.json</a></p>\n",
@@ -233,7 +251,9 @@ std::string use_case_html(const UseCasePage& u) {
   h += video_element("video", u.video_mp4, u.video_webm, u.duration_s, u.step_data.empty());
   if (!u.step_data.empty()) h += scrubber(u);
   h += "<h2>Outcome</h2>\n<table id=\"outcome\">";
-  if (nc) h += "<thead><tr><th></th><th>DVP (as the scenario says)</th><th>every MEV non-cooperative</th></tr></thead>";
+  if (nc)
+    h += "<thead><tr><th></th><th>DVP (as the scenario says)</th><th>every MEV "
+         "non-cooperative</th></tr></thead>";
   h += "<tbody>\n";
   const auto rows = outcome_rows(m);
   const auto nc_rows = nc ? outcome_rows(nc->metrics) : decltype(rows){};
@@ -270,7 +290,8 @@ std::string use_case_html(const UseCasePage& u) {
     h += "<figcaption>DVP: the scenario as written</figcaption></figure>\n<figure>";
     h += video_element("video-nc", nc->video_mp4, "", nc->duration_s, controls);
     h += "<figcaption>every MEV non-cooperative (IV.A): no broadcasts, others predicted as HDVs";
-    if (!nc->run_json.empty()) h += fmt::format("; record <a href=\"{}\">run-nc.json</a>", html_escape(nc->run_json));
+    if (!nc->run_json.empty())
+      h += fmt::format("; record <a href=\"{}\">run-nc.json</a>", html_escape(nc->run_json));
     h += "</figcaption></figure>\n</div>\n";
   }
 
@@ -283,7 +304,8 @@ std::string use_case_html(const UseCasePage& u) {
     h += "<h2>Key frames</h2>\n<div class=\"strip\">\n";
     for (const auto& k : u.key_frames) {
       h += fmt::format(
-          "<figure><a href=\"{0}\"><img src=\"{0}\" alt=\"step {1}\"></a><figcaption>step {1}, t = {2:.2f} "
+          "<figure><a href=\"{0}\"><img src=\"{0}\" alt=\"step {1}\"></a><figcaption>step {1}, t = "
+          "{2:.2f} "
           "s (click for full size)</figcaption></figure>\n",
           html_escape(k.image), k.step, k.t_s);
     }

@@ -184,7 +184,8 @@ RunMetrics compute_metrics(const sim::RunRecord& run) {
     if (m.mev.size() < criticality.size()) o.criticality = criticality[m.mev.size()].measures;
     o.passed = true;
     for (std::size_t j = 0; j < first.size(); ++j) {
-      if (first[j].spec.kind == sim::VehicleKind::kHdv && first[j].state.x > a.state.x && last[j].state.x >= b.state.x)
+      if (first[j].spec.kind == sim::VehicleKind::kHdv && first[j].state.x > a.state.x &&
+          last[j].state.x >= b.state.x)
         o.passed = false;
     }
     if (o.changed_lane()) ++m.lane_changes;
@@ -194,7 +195,8 @@ RunMetrics compute_metrics(const sim::RunRecord& run) {
   }
   // Every cooperating MEV receives every other's broadcast from step 0 on.
   long receivers = 0;
-  for (const auto& v : first) receivers += v.spec.kind == sim::VehicleKind::kMev && v.spec.cooperating();
+  for (const auto& v : first)
+    receivers += v.spec.kind == sim::VehicleKind::kMev && v.spec.cooperating();
   for (const auto& st : run.steps) {
     for (const auto& v : st.vehicles) {
       if (v.spec.kind != sim::VehicleKind::kMev || !v.spec.cooperating()) continue;
@@ -219,7 +221,8 @@ std::string outcome_line(const std::string& name, const RunMetrics& m) {
   return escape_control(fmt::format(
       "{}: {} collision{} (cost {:.1f}), speed kept{}, {} lane change{}, min gap {}, score {:.2f}",
       name, m.collisions, m.collisions == 1 ? "" : "s", m.collision_cost,
-      speeds.empty() ? " -" : speeds, m.lane_changes, m.lane_changes == 1 ? "" : "s", gap, m.score));
+      speeds.empty() ? " -" : speeds, m.lane_changes, m.lane_changes == 1 ? "" : "s", gap,
+      m.score));
 }
 
 }  // namespace dvp::reports

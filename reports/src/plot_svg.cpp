@@ -74,7 +74,8 @@ struct Frame {
   double x0, x1, y0, y1;
   std::vector<double> xt, yt;  // ticks
   Vec2 to_px(double x, double y) const {
-    return Vec2{plot.x + (x - x0) / (x1 - x0) * plot.w, plot.y + plot.h - (y - y0) / (y1 - y0) * plot.h};
+    return Vec2{plot.x + (x - x0) / (x1 - x0) * plot.w,
+                plot.y + plot.h - (y - y0) / (y1 - y0) * plot.h};
   }
 };
 
@@ -84,7 +85,8 @@ Frame frame_for(const PlotSpec& spec) {
   for (const auto& s : spec.series) {
     if (s.x.size() != s.y.size()) {
       throw InputError(fmt::format("plot '{}'", spec.title),
-                       fmt::format("series '{}' has {} x values but {} y values", s.label, s.x.size(), s.y.size()));
+                       fmt::format("series '{}' has {} x values but {} y values", s.label,
+                                   s.x.size(), s.y.size()));
     }
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
@@ -104,7 +106,8 @@ Frame frame_for(const PlotSpec& spec) {
     f.x0 = f.xt.front();
     f.x1 = f.xt.back();
   } else {
-    for (std::size_t k = 0; k < spec.x_categories.size(); ++k) f.xt.push_back(static_cast<double>(k + 1));
+    for (std::size_t k = 0; k < spec.x_categories.size(); ++k)
+      f.xt.push_back(static_cast<double>(k + 1));
     f.x0 = 0.5;
     f.x1 = static_cast<double>(spec.x_categories.size()) + 0.5;
   }
@@ -122,38 +125,48 @@ Text label(Vec2 at, std::string text, HAlign h, VAlign v, Role role = Role::kAxi
   return Text{at, std::move(text), kFont, kInk, h, v, role};
 }
 
-Polyline segment(Vec2 a, Vec2 b, Rgba colour, Role role) { return Polyline{{a, b}, Stroke{colour, 1.0, {}}, false, role}; }
+Polyline segment(Vec2 a, Vec2 b, Rgba colour, Role role) {
+  return Polyline{{a, b}, Stroke{colour, 1.0, {}}, false, role};
+}
 
 // Title, grid, ticks, frame and axis labels.
 void draw_axes(render::Scene& scene, const Frame& f, const PlotSpec& spec) {
   const auto& plot = f.plot;
   auto& items = scene.items;
-  items.emplace_back(Text{{plot.x, 18.0}, spec.title, 13.0, kInk, HAlign::kLeft, VAlign::kBaseline, Role::kTitle});
+  items.emplace_back(
+      Text{{plot.x, 18.0}, spec.title, 13.0, kInk, HAlign::kLeft, VAlign::kBaseline, Role::kTitle});
   const double x_step = f.xt.size() > 1 ? f.xt[1] - f.xt[0] : 1.0;
   const double y_step = f.yt.size() > 1 ? f.yt[1] - f.yt[0] : 1.0;
   for (std::size_t k = 0; k < f.xt.size(); ++k) {
     const double v = f.xt[k];
     const Vec2 p = f.to_px(v, f.y0);
     items.emplace_back(segment({p.x, plot.y}, {p.x, plot.y + plot.h}, kGrid, Role::kDecoration));
-    items.emplace_back(segment({p.x, plot.y + plot.h}, {p.x, plot.y + plot.h + 4}, kInk, Role::kAxis));
-    std::string text = spec.x_categories.empty() ? render::tick_label(v, x_step) : spec.x_categories[k];
-    items.emplace_back(label({p.x, plot.y + plot.h + 16}, std::move(text), HAlign::kCentre, VAlign::kBaseline));
+    items.emplace_back(
+        segment({p.x, plot.y + plot.h}, {p.x, plot.y + plot.h + 4}, kInk, Role::kAxis));
+    std::string text =
+        spec.x_categories.empty() ? render::tick_label(v, x_step) : spec.x_categories[k];
+    items.emplace_back(
+        label({p.x, plot.y + plot.h + 16}, std::move(text), HAlign::kCentre, VAlign::kBaseline));
   }
   for (const double v : f.yt) {
     if (v < f.y0 - 1e-9 || v > f.y1 + 1e-9) continue;
     const Vec2 p = f.to_px(f.x0, v);
     items.emplace_back(segment({plot.x, p.y}, {plot.x + plot.w, p.y}, kGrid, Role::kDecoration));
     items.emplace_back(segment({plot.x - 4, p.y}, {plot.x, p.y}, kInk, Role::kAxis));
-    items.emplace_back(label({plot.x - 7, p.y}, render::tick_label(v, y_step), HAlign::kRight, VAlign::kMiddle));
+    items.emplace_back(
+        label({plot.x - 7, p.y}, render::tick_label(v, y_step), HAlign::kRight, VAlign::kMiddle));
   }
-  items.emplace_back(Polyline{
-      {{plot.x, plot.y}, {plot.x + plot.w, plot.y}, {plot.x + plot.w, plot.y + plot.h}, {plot.x, plot.y + plot.h}},
-      Stroke{kInk, 1.0, {}},
-      true,
-      Role::kAxis});
-  items.emplace_back(label({plot.x + plot.w / 2, plot.y + plot.h + 34}, spec.x_label, HAlign::kCentre,
-                           VAlign::kBaseline));
-  items.emplace_back(label({plot.x - 7, plot.y - 8}, spec.y_label, HAlign::kRight, VAlign::kBaseline));
+  items.emplace_back(Polyline{{{plot.x, plot.y},
+                               {plot.x + plot.w, plot.y},
+                               {plot.x + plot.w, plot.y + plot.h},
+                               {plot.x, plot.y + plot.h}},
+                              Stroke{kInk, 1.0, {}},
+                              true,
+                              Role::kAxis});
+  items.emplace_back(label({plot.x + plot.w / 2, plot.y + plot.h + 34}, spec.x_label,
+                           HAlign::kCentre, VAlign::kBaseline));
+  items.emplace_back(
+      label({plot.x - 7, plot.y - 8}, spec.y_label, HAlign::kRight, VAlign::kBaseline));
 }
 
 Stroke series_stroke(const Series& s) {
@@ -167,7 +180,8 @@ void draw_series(render::Scene& scene, const Frame& f, const PlotSpec& spec) {
     const Stroke stroke = series_stroke(s);
     std::vector<Vec2> run;
     auto flush = [&] {
-      if (run.size() == 1) run.push_back({run[0].x + 0.5, run[0].y});  // a single point stays visible
+      if (run.size() == 1)
+        run.push_back({run[0].x + 0.5, run[0].y});  // a single point stays visible
       if (!run.empty()) scene.items.emplace_back(Polyline{run, stroke, false, Role::kDecoration});
       run.clear();
     };
@@ -187,8 +201,10 @@ void draw_legend(render::Scene& scene, const Frame& f, const PlotSpec& spec) {
   double ly = f.plot.y + 8;
   const double lx = f.plot.x + f.plot.w + 10;
   for (const auto& s : spec.series) {
-    scene.items.emplace_back(Polyline{{{lx, ly}, {lx + 22, ly}}, series_stroke(s), false, Role::kLegend});
-    scene.items.emplace_back(label({lx + 27, ly}, s.label, HAlign::kLeft, VAlign::kMiddle, Role::kLegend));
+    scene.items.emplace_back(
+        Polyline{{{lx, ly}, {lx + 22, ly}}, series_stroke(s), false, Role::kLegend});
+    scene.items.emplace_back(
+        label({lx + 27, ly}, s.label, HAlign::kLeft, VAlign::kMiddle, Role::kLegend));
     ly += 16;
   }
 }
@@ -213,7 +229,8 @@ std::string plot_svg(const PlotSpec& spec) {
 std::string plot_svg_inline(const PlotSpec& spec, std::string_view id_prefix) {
   const std::string svg = plot_svg(spec);
   const auto at = svg.find("<svg");
-  std::string_view rest = at == std::string::npos ? std::string_view(svg) : std::string_view(svg).substr(at);
+  std::string_view rest =
+      at == std::string::npos ? std::string_view(svg) : std::string_view(svg).substr(at);
   // The three forms Cairo's SVG surface writes: the id itself, an xlink:href to it and
   // a url() in a clip-path, mask or fill.
   static constexpr std::array<std::string_view, 3> kForms = {"id=\"", "href=\"#", "url(#"};
@@ -299,13 +316,15 @@ std::vector<NamedPlot> run_plots(const sim::RunRecord& run) {
   {
     // On log10(1 + cost): one collision in the prediction costs tens of thousands and
     // would flatten every other step on a linear axis.
-    const auto log_cost = [](double c) { return c >= 0.0 ? std::log10(1.0 + c) : std::numeric_limits<double>::quiet_NaN(); };
-    auto planned =
-        per_mev([&](const sim::VehicleRecord& v) { return v.planned ? log_cost(v.planned->cost) : nan; },
-                false, " planned");
-    auto desired =
-        per_mev([&](const sim::VehicleRecord& v) { return v.desired ? log_cost(v.desired->cost) : nan; },
-                true, " desired");
+    const auto log_cost = [](double c) {
+      return c >= 0.0 ? std::log10(1.0 + c) : std::numeric_limits<double>::quiet_NaN();
+    };
+    auto planned = per_mev(
+        [&](const sim::VehicleRecord& v) { return v.planned ? log_cost(v.planned->cost) : nan; },
+        false, " planned");
+    auto desired = per_mev(
+        [&](const sim::VehicleRecord& v) { return v.desired ? log_cost(v.desired->cost) : nan; },
+        true, " desired");
     std::vector<Series> series;
     for (std::size_t m = 0; m < planned.size(); ++m) {
       series.push_back(std::move(planned[m]));

@@ -33,18 +33,21 @@ namespace {
 // The index of a sequence_file_name ("frame-" + at least 5 digits + ".png"), or -1.
 long long sequence_index(const std::string& name) {
   constexpr std::string_view kPrefix = "frame-", kSuffix = ".png";
-  if (name.size() < kPrefix.size() + 5 + kSuffix.size() || name.compare(0, kPrefix.size(), kPrefix) != 0 ||
+  if (name.size() < kPrefix.size() + 5 + kSuffix.size() ||
+      name.compare(0, kPrefix.size(), kPrefix) != 0 ||
       name.compare(name.size() - kSuffix.size(), kSuffix.size(), kSuffix) != 0) {
     return -1;
   }
-  const std::string digits = name.substr(kPrefix.size(), name.size() - kPrefix.size() - kSuffix.size());
+  const std::string digits =
+      name.substr(kPrefix.size(), name.size() - kPrefix.size() - kSuffix.size());
   if (digits.size() > 12) return -1;
   long long index = 0;
   for (const char c : digits) {
     if (c < '0' || c > '9') return -1;
     index = index * 10 + (c - '0');
   }
-  return sequence_file_name(static_cast<int>(std::min<long long>(index, 1LL << 30))) == name ? index : -1;
+  return sequence_file_name(static_cast<int>(std::min<long long>(index, 1LL << 30))) == name ? index
+                                                                                             : -1;
 }
 
 }  // namespace

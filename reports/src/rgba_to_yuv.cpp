@@ -23,7 +23,8 @@ void luma_row(const std::uint8_t* rgba, int width, std::uint8_t* y) {
 
 // One row of chroma from two rows of RGBA: the mean of each 2x2 block, `pairs` of them,
 // all inside the frame.
-void chroma_row(const std::uint8_t* r0, const std::uint8_t* r1, int pairs, std::uint8_t* u, std::uint8_t* v) {
+void chroma_row(const std::uint8_t* r0, const std::uint8_t* r1, int pairs, std::uint8_t* u,
+                std::uint8_t* v) {
   for (int i = 0; i < pairs; ++i) {
     const std::uint8_t* a = r0 + static_cast<std::ptrdiff_t>(i) * 8;
     const std::uint8_t* b = r1 + static_cast<std::ptrdiff_t>(i) * 8;

@@ -73,10 +73,10 @@ std::string step_data_json(const sim::RunRecord& run) {
     for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
       const auto& v = s.vehicles[i];
       const bool mev = v.spec.kind == sim::VehicleKind::kMev;
-      out += fmt::format("{}[{},{},{},{},{},{},{},{},{}]", i ? "," : "", fixed(v.state.x, 3), fixed(v.state.y, 3),
-                         fixed(v.state.speed, 3), fixed(v.state.accel, 3), cost(v.planned), cost(v.desired),
-                         mev ? fixed(v.importance, 3) : "null", mev && render::plan_equals_desire(v) ? 1 : 0,
-                         v.collided ? 1 : 0);
+      out += fmt::format("{}[{},{},{},{},{},{},{},{},{}]", i ? "," : "", fixed(v.state.x, 3),
+                         fixed(v.state.y, 3), fixed(v.state.speed, 3), fixed(v.state.accel, 3),
+                         cost(v.planned), cost(v.desired), mev ? fixed(v.importance, 3) : "null",
+                         mev && render::plan_equals_desire(v) ? 1 : 0, v.collided ? 1 : 0);
     }
     out += "]]";
   }

@@ -59,7 +59,8 @@ SweepSummary summarize_sweep(const std::string& name, const std::vector<std::str
       vs.halting_cost_mean = sum / static_cast<double>(halting.size());
       std::sort(halting.begin(), halting.end());
       const std::size_t m = halting.size() / 2;
-      vs.halting_cost_median = halting.size() % 2 == 1 ? halting[m] : (halting[m - 1] + halting[m]) / 2.0;
+      vs.halting_cost_median =
+          halting.size() % 2 == 1 ? halting[m] : (halting[m - 1] + halting[m]) / 2.0;
     }
     vs.collision_interval = wilson_interval(vs.mev_collision_runs, vs.runs);
     vs.avoidable_interval = wilson_interval(vs.avoidable_runs, vs.runs);
@@ -73,10 +74,14 @@ SweepSummary summarize_sweep(const std::string& name, const std::vector<std::str
       for (const auto& [scenario, results] : by_scenario) {
         const auto a = results.find(p.a), b = results.find(p.b);
         if (a == results.end() || b == results.end()) continue;
-        if (a->second && b->second) ++p.both;
-        else if (a->second) ++p.a_only;
-        else if (b->second) ++p.b_only;
-        else ++p.neither;
+        if (a->second && b->second)
+          ++p.both;
+        else if (a->second)
+          ++p.a_only;
+        else if (b->second)
+          ++p.b_only;
+        else
+          ++p.neither;
       }
       s.pairs.push_back(p);
     }
@@ -90,21 +95,35 @@ std::string json_string(const std::string& s) {
   std::string out = "\"";
   for (unsigned char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
-        if (c < 0x20) out += fmt::format("\\u{:04x}", c);
-        else out += static_cast<char>(c);
+        if (c < 0x20)
+          out += fmt::format("\\u{:04x}", c);
+        else
+          out += static_cast<char>(c);
     }
   }
   return out + "\"";
 }
 
 // JSON has no infinity: a number that is not finite is written as null.
-std::string json_number(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string("null"); }
+std::string json_number(double v) {
+  return std::isfinite(v) ? fmt::format("{}", v) : std::string("null");
+}
 
 std::string num(double v) { return fmt::format("{}", v); }
 
@@ -116,9 +135,10 @@ std::string fixed(double v, int decimals) {
 
 // The end of a table the page lists at most kListedRuns rows of.
 std::string more_in_csv(std::size_t rows) {
-  return rows > kListedRuns ? fmt::format("</table>\n<p class=\"meta\">and {} more in results.csv</p>\n",
-                                          rows - kListedRuns)
-                            : std::string("</table>\n");
+  return rows > kListedRuns
+             ? fmt::format("</table>\n<p class=\"meta\">and {} more in results.csv</p>\n",
+                           rows - kListedRuns)
+             : std::string("</table>\n");
 }
 
 // One row per variant: its name and three counts (cells of `counts(variant)`), and the
@@ -127,9 +147,10 @@ template <typename Counts>
 void three_counts(std::string& out, const SweepSummary& s, Counts&& counts) {
   for (const auto& v : s.variants) {
     const auto c = counts(v);
-    out += fmt::format("<tr><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
-                       "</tr>\n",
-                       html_escape(v.variant), c[0], c[1], c[2]);
+    out += fmt::format(
+        "<tr><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
+        "</tr>\n",
+        html_escape(v.variant), c[0], c[1], c[2]);
   }
   out += "</table>\n";
 }
@@ -140,38 +161,44 @@ std::string sweep_csv(const std::vector<SweepRow>& rows) {
   std::string out = std::string(kSweepCsvHeader) + "\n";
   for (const auto& r : rows) {
     const auto opt = [](const std::optional<double>& v) { return v ? num(*v) : std::string(); };
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(r.scenario),
-                       csv_field(r.variant), r.mevs, r.hdvs, r.collisions, r.mev_collisions, num(r.collision_cost),
-                       num(r.halting_cost), num(r.score), num(r.min_gap_m),
-                       r.mean_speed_kept ? num(*r.mean_speed_kept) : std::string(), r.lane_changes,
-                       r.avoidable_collisions, r.mev_mev_collisions, r.other_mev_collisions, r.max_plan_flips,
-                       r.mevs_passed, r.lost_messages, r.criteria_passed, r.criteria_failed, r.stranded_mevs,
-                       opt(r.min_ttc_s), opt(r.min_thw_s), num(r.ttc_below_s), num(r.wall_s));
+    out += fmt::format(
+        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+        csv_field(r.scenario), csv_field(r.variant), r.mevs, r.hdvs, r.collisions, r.mev_collisions,
+        num(r.collision_cost), num(r.halting_cost), num(r.score), num(r.min_gap_m),
+        r.mean_speed_kept ? num(*r.mean_speed_kept) : std::string(), r.lane_changes,
+        r.avoidable_collisions, r.mev_mev_collisions, r.other_mev_collisions, r.max_plan_flips,
+        r.mevs_passed, r.lost_messages, r.criteria_passed, r.criteria_failed, r.stranded_mevs,
+        opt(r.min_ttc_s), opt(r.min_thw_s), num(r.ttc_below_s), num(r.wall_s));
   }
   return out;
 }
 
 std::string sweep_summary_json(const SweepSummary& s) {
-  std::string out = fmt::format("{{\n  \"name\": {},\n  \"runs\": {},\n  \"variants\": [", json_string(s.name), s.runs);
+  std::string out = fmt::format("{{\n  \"name\": {},\n  \"runs\": {},\n  \"variants\": [",
+                                json_string(s.name), s.runs);
   for (std::size_t i = 0; i < s.variants.size(); ++i) {
     const auto& v = s.variants[i];
     out += fmt::format(
-        "{}\n    {{\"variant\": {}, \"runs\": {}, \"mev_collision_runs\": {}, \"collision_rate\": {}, "
+        "{}\n    {{\"variant\": {}, \"runs\": {}, \"mev_collision_runs\": {}, \"collision_rate\": "
+        "{}, "
         "\"collision_rate_95\": [{}, {}], \"halting_cost_mean\": {}, \"halting_cost_median\": {}, "
         "\"avoidable_runs\": {}, \"avoidable_rate_95\": [{}, {}], \"collisions_by_class\": "
-        "{{\"avoidable_by_braking\": {}, \"mev_mev\": {}, \"other\": {}}}, \"criteria_passed\": {}, "
+        "{{\"avoidable_by_braking\": {}, \"mev_mev\": {}, \"other\": {}}}, \"criteria_passed\": "
+        "{}, "
         "\"criteria_failed\": {}, \"stranded_mevs\": {}}}",
-        i ? "," : "", json_string(v.variant), v.runs, v.mev_collision_runs, json_number(v.collision_rate),
-        json_number(v.collision_interval.low), json_number(v.collision_interval.high),
-        json_number(v.halting_cost_mean), json_number(v.halting_cost_median), v.avoidable_runs,
-        json_number(v.avoidable_interval.low), json_number(v.avoidable_interval.high), v.avoidable_collisions,
-        v.mev_mev_collisions, v.other_mev_collisions, v.criteria_passed, v.criteria_failed, v.stranded_mevs);
+        i ? "," : "", json_string(v.variant), v.runs, v.mev_collision_runs,
+        json_number(v.collision_rate), json_number(v.collision_interval.low),
+        json_number(v.collision_interval.high), json_number(v.halting_cost_mean),
+        json_number(v.halting_cost_median), v.avoidable_runs, json_number(v.avoidable_interval.low),
+        json_number(v.avoidable_interval.high), v.avoidable_collisions, v.mev_mev_collisions,
+        v.other_mev_collisions, v.criteria_passed, v.criteria_failed, v.stranded_mevs);
   }
   out += s.variants.empty() ? "],\n  \"pairs\": [" : "\n  ],\n  \"pairs\": [";
   for (std::size_t i = 0; i < s.pairs.size(); ++i) {
     const auto& p = s.pairs[i];
     out += fmt::format(
-        "{}\n    {{\"a\": {}, \"b\": {}, \"a_collides_only\": {}, \"b_collides_only\": {}, \"both_collide\": {}, "
+        "{}\n    {{\"a\": {}, \"b\": {}, \"a_collides_only\": {}, \"b_collides_only\": {}, "
+        "\"both_collide\": {}, "
         "\"neither_collides\": {}}}",
         i ? "," : "", json_string(p.a), json_string(p.b), p.a_only, p.b_only, p.both, p.neither);
   }
@@ -181,8 +208,8 @@ std::string sweep_summary_json(const SweepSummary& s) {
 
 std::string format_rate(const VariantSummary& v) {
   if (v.runs == 0) return "n/a (no runs)";
-  return fmt::format("{}/{} = {:.4f} [{:.4f}, {:.4f}]", v.mev_collision_runs, v.runs, v.collision_rate,
-                     v.collision_interval.low, v.collision_interval.high);
+  return fmt::format("{}/{} = {:.4f} [{:.4f}, {:.4f}]", v.mev_collision_runs, v.runs,
+                     v.collision_rate, v.collision_interval.low, v.collision_interval.high);
 }
 
 std::vector<std::size_t> worst_runs(const std::vector<SweepRow>& rows, std::size_t count) {
@@ -204,7 +231,8 @@ std::vector<std::size_t> avoidable_runs(const std::vector<SweepRow>& rows, std::
   return out;
 }
 
-std::vector<Disagreement> disagreements(const std::vector<SweepRow>& rows, const std::string& a, const std::string& b) {
+std::vector<Disagreement> disagreements(const std::vector<SweepRow>& rows, const std::string& a,
+                                        const std::string& b) {
   std::map<std::string, std::size_t> of_b;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (rows[i].variant == b) of_b[rows[i].scenario] = i;
@@ -213,7 +241,8 @@ std::vector<Disagreement> disagreements(const std::vector<SweepRow>& rows, const
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (rows[i].variant != a || !rows[i].mev_collided()) continue;
     const auto other = of_b.find(rows[i].scenario);
-    if (other != of_b.end() && !rows[other->second].mev_collided()) out.push_back({rows[i].scenario, i, other->second});
+    if (other != of_b.end() && !rows[other->second].mev_collided())
+      out.push_back({rows[i].scenario, i, other->second});
   }
   return out;
 }
@@ -238,7 +267,8 @@ std::string collision_rate_svg(const SweepSummary& s) {
     series.label = v.variant;
     series.colour = render::mev_colour(static_cast<int>(i));
     series.x = {x, x, nan, x - 0.15, x + 0.15};
-    series.y = {v.collision_interval.low, v.collision_interval.high, nan, v.collision_rate, v.collision_rate};
+    series.y = {v.collision_interval.low, v.collision_interval.high, nan, v.collision_rate,
+                v.collision_rate};
     spec.series.push_back(std::move(series));
   }
   return plot_svg(spec);
@@ -256,7 +286,8 @@ std::string halting_cost_svg(const SweepSummary& s, const std::vector<SweepRow>&
   for (std::size_t i = 0; i < s.variants.size(); ++i) {
     std::vector<double> costs;
     for (const auto& r : rows) {
-      if (r.variant == s.variants[i].variant) costs.push_back(std::log10(1.0 + std::max(0.0, r.halting_cost)));
+      if (r.variant == s.variants[i].variant)
+        costs.push_back(std::log10(1.0 + std::max(0.0, r.halting_cost)));
     }
     if (costs.empty()) continue;
     std::sort(costs.begin(), costs.end());
@@ -283,71 +314,94 @@ std::string halting_cost_svg(const SweepSummary& s, const std::vector<SweepRow>&
 std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows, std::size_t worst,
                        const std::map<std::size_t, std::string>& links) {
   std::string out = head(fmt::format("sweep {}", s.name));
-  out += fmt::format("<h1>Sweep {}</h1>\n<p class=\"meta\">{} runs; a run counts as colliding when an MEV is in a collision (with an MEV, an HDV or an obstacle). "
-                     "Intervals: Wilson score, 95 %.</p>\n"
-                     "<p class=\"meta\">Files: <a href=\"results.csv\">results.csv</a> (one row per run), "
-                     "<a href=\"summary.json\">summary.json</a> (these tables), <a href=\"sweep.json\">sweep.json</a> "
-                     "(the runs and their overrides).</p>\n",
-                     html_escape(s.name), s.runs);
-  out += "<h2>Variants</h2>\n<table>\n<tr><th>variant</th><th>runs</th><th>runs with an MEV collision</th>"
-         "<th>collision rate [95 %]</th><th>halting cost mean</th><th>halting cost median</th>"
-         "<th>runs with a collision braking would have avoided [95 %]</th></tr>\n";
+  out += fmt::format(
+      "<h1>Sweep {}</h1>\n<p class=\"meta\">{} runs; a run counts as colliding when an MEV is in a "
+      "collision (with an MEV, an HDV or an obstacle). "
+      "Intervals: Wilson score, 95 %.</p>\n"
+      "<p class=\"meta\">Files: <a href=\"results.csv\">results.csv</a> (one row per run), "
+      "<a href=\"summary.json\">summary.json</a> (these tables), <a "
+      "href=\"sweep.json\">sweep.json</a> "
+      "(the runs and their overrides).</p>\n",
+      html_escape(s.name), s.runs);
+  out +=
+      "<h2>Variants</h2>\n<table>\n<tr><th>variant</th><th>runs</th><th>runs with an MEV "
+      "collision</th>"
+      "<th>collision rate [95 %]</th><th>halting cost mean</th><th>halting cost median</th>"
+      "<th>runs with a collision braking would have avoided [95 %]</th></tr>\n";
   for (const auto& v : s.variants) {
     out += fmt::format(
         "<tr><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
-        "<td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{} [{:.4f}, {:.4f}]</td></tr>\n",
-        html_escape(v.variant), v.runs, v.mev_collision_runs, html_escape(format_rate(v)), fixed(v.halting_cost_mean, 2),
-        fixed(v.halting_cost_median, 2), v.avoidable_runs, v.avoidable_interval.low, v.avoidable_interval.high);
+        "<td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{} [{:.4f}, "
+        "{:.4f}]</td></tr>\n",
+        html_escape(v.variant), v.runs, v.mev_collision_runs, html_escape(format_rate(v)),
+        fixed(v.halting_cost_mean, 2), fixed(v.halting_cost_median, 2), v.avoidable_runs,
+        v.avoidable_interval.low, v.avoidable_interval.high);
   }
   out += "</table>\n";
   // Each MEV collision by class (sim/collision_class.hpp).
-  out += "<h2>MEV collisions by class</h2>\n<p class=\"meta\">Avoidable by braking: some MEV of it, braking "
-         "straight from t = 0 at no more than 80 % of its max_braking_decel while the other drove as it did, "
-         "would have missed it. MEV-MEV and other: the rest, between two MEVs or with an HDV or obstacle.</p>\n"
-         "<table>\n<tr><th>variant</th><th>avoidable by braking</th><th>MEV-MEV</th><th>other</th></tr>\n";
+  out +=
+      "<h2>MEV collisions by class</h2>\n<p class=\"meta\">Avoidable by braking: some MEV of it, "
+      "braking "
+      "straight from t = 0 at no more than 80 % of its max_braking_decel while the other drove as "
+      "it did, "
+      "would have missed it. MEV-MEV and other: the rest, between two MEVs or with an HDV or "
+      "obstacle.</p>\n"
+      "<table>\n<tr><th>variant</th><th>avoidable by "
+      "braking</th><th>MEV-MEV</th><th>other</th></tr>\n";
   three_counts(out, s, [](const auto& v) {
     return std::array{v.avoidable_collisions, v.mev_mev_collisions, v.other_mev_collisions};
   });
   // The scenarios' own [[expect]] criteria and the stranded MEVs (sim/criteria.hpp).
-  out += "<h2>Acceptance criteria</h2>\n<p class=\"meta\">The criteria the scenario files declare "
-         "([[expect]]; generated scenarios declare none), summed over the runs, and the MEVs stranded: "
-         "below 0.1 m/s for 5 s with room to move on.</p>\n"
-         "<table>\n<tr><th>variant</th><th>criteria passed</th><th>criteria failed</th><th>stranded MEVs</th></tr>\n";
+  out +=
+      "<h2>Acceptance criteria</h2>\n<p class=\"meta\">The criteria the scenario files declare "
+      "([[expect]]; generated scenarios declare none), summed over the runs, and the MEVs "
+      "stranded: "
+      "below 0.1 m/s for 5 s with room to move on.</p>\n"
+      "<table>\n<tr><th>variant</th><th>criteria passed</th><th>criteria failed</th><th>stranded "
+      "MEVs</th></tr>\n";
   three_counts(out, s, [](const auto& v) {
     return std::array{v.criteria_passed, v.criteria_failed, v.stranded_mevs};
   });
   if (!s.pairs.empty()) {
-    out += "<h2>Paired outcomes</h2>\n<table>\n<tr><th>A</th><th>B</th><th>A collides, B not</th>"
-           "<th>B collides, A not</th><th>both</th><th>neither</th></tr>\n";
+    out +=
+        "<h2>Paired outcomes</h2>\n<table>\n<tr><th>A</th><th>B</th><th>A collides, B not</th>"
+        "<th>B collides, A not</th><th>both</th><th>neither</th></tr>\n";
     for (const auto& p : s.pairs) {
       out += fmt::format(
-          "<tr><td>{}</td><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
+          "<tr><td>{}</td><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td "
+          "class=\"num\">{}</td>"
           "<td class=\"num\">{}</td></tr>\n",
           html_escape(p.a), html_escape(p.b), p.a_only, p.b_only, p.both, p.neither);
     }
     out += "</table>\n";
   }
-  out += fmt::format("<h2>Plots</h2>\n<div class=\"plots\">\n<img src=\"{}\" alt=\"collision rate per variant with "
-                     "its 95 % interval\">\n<img src=\"{}\" alt=\"distribution of halting cost per variant\">\n"
-                     "</div>\n", kCollisionRatePlot, kHaltingCostPlot);
+  out += fmt::format(
+      "<h2>Plots</h2>\n<div class=\"plots\">\n<img src=\"{}\" alt=\"collision rate per variant "
+      "with "
+      "its 95 % interval\">\n<img src=\"{}\" alt=\"distribution of halting cost per variant\">\n"
+      "</div>\n",
+      kCollisionRatePlot, kHaltingCostPlot);
   // A run's name, linked to its page when it has one.
   const auto run_link = [&](std::size_t row, const std::string& text) {
     const auto link = links.find(rows[row].index);
-    return link == links.end() ? html_escape(text)
-                               : fmt::format("<a href=\"{}\">{}</a>", html_escape(link->second), html_escape(text));
+    return link == links.end()
+               ? html_escape(text)
+               : fmt::format("<a href=\"{}\">{}</a>", html_escape(link->second), html_escape(text));
   };
   const std::vector<std::size_t> avoidable = avoidable_runs(rows, rows.size());
   if (!avoidable.empty()) {
-    out += fmt::format("<h2>Runs with a collision braking straight would have avoided: {}</h2>\n<table>\n"
-                       "<tr><th>scenario</th><th>variant</th><th>avoidable</th><th>MEV-MEV</th><th>other</th>"
-                       "<th>score</th></tr>\n",
-                       avoidable.size());
+    out += fmt::format(
+        "<h2>Runs with a collision braking straight would have avoided: {}</h2>\n<table>\n"
+        "<tr><th>scenario</th><th>variant</th><th>avoidable</th><th>MEV-MEV</th><th>other</th>"
+        "<th>score</th></tr>\n",
+        avoidable.size());
     for (std::size_t k = 0; k < avoidable.size() && k < kListedRuns; ++k) {
       const SweepRow& r = rows[avoidable[k]];
-      out += fmt::format("<tr><td>{}</td><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
-                         "<td class=\"num\">{}</td><td class=\"num\">{}</td></tr>\n",
-                         run_link(avoidable[k], r.scenario), html_escape(r.variant), r.avoidable_collisions,
-                         r.mev_mev_collisions, r.other_mev_collisions, fixed(r.score, 2));
+      out += fmt::format(
+          "<tr><td>{}</td><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
+          "<td class=\"num\">{}</td><td class=\"num\">{}</td></tr>\n",
+          run_link(avoidable[k], r.scenario), html_escape(r.variant), r.avoidable_collisions,
+          r.mev_mev_collisions, r.other_mev_collisions, fixed(r.score, 2));
     }
     out += more_in_csv(avoidable.size());
   }
@@ -355,38 +409,48 @@ std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows,
     for (const auto& [a, b] : {std::pair{p.a, p.b}, std::pair{p.b, p.a}}) {
       const auto list = disagreements(rows, a, b);
       if (list.empty()) continue;
-      out += fmt::format("<h2>{} collides, {} does not: {} scenarios</h2>\n<table>\n<tr><th>scenario</th>"
-                         "<th>{}: score</th><th>{}: score</th></tr>\n",
-                         html_escape(a), html_escape(b), list.size(), html_escape(a), html_escape(b));
+      out += fmt::format(
+          "<h2>{} collides, {} does not: {} scenarios</h2>\n<table>\n<tr><th>scenario</th>"
+          "<th>{}: score</th><th>{}: score</th></tr>\n",
+          html_escape(a), html_escape(b), list.size(), html_escape(a), html_escape(b));
       for (std::size_t k = 0; k < list.size() && k < kListedRuns; ++k) {
         const auto& d = list[k];
-        out += fmt::format("<tr><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td></tr>\n",
-                           html_escape(d.scenario), run_link(d.collided, fixed(rows[d.collided].score, 2)),
-                           run_link(d.avoided, fixed(rows[d.avoided].score, 2)));
+        out += fmt::format(
+            "<tr><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td></tr>\n",
+            html_escape(d.scenario), run_link(d.collided, fixed(rows[d.collided].score, 2)),
+            run_link(d.avoided, fixed(rows[d.avoided].score, 2)));
       }
       out += more_in_csv(list.size());
     }
   }
   // The worst runs, then every run in the sweep's order (the first kListedAllRuns).
-  const auto run_table = [&](const std::string& heading, const std::vector<std::size_t>& list, std::size_t most) {
-    out += fmt::format("<h2>{}</h2>\n<table>\n<tr><th>scenario</th><th>variant</th><th>score</th>"
-                       "<th>collision cost</th><th>halting cost</th><th>collisions</th><th>MEV collisions</th>"
-                       "<th>min gap (m)</th><th>speed kept</th><th>lane changes</th><th>stranded MEVs</th></tr>\n",
-                       html_escape(heading));
+  const auto run_table = [&](const std::string& heading, const std::vector<std::size_t>& list,
+                             std::size_t most) {
+    out += fmt::format(
+        "<h2>{}</h2>\n<table>\n<tr><th>scenario</th><th>variant</th><th>score</th>"
+        "<th>collision cost</th><th>halting cost</th><th>collisions</th><th>MEV collisions</th>"
+        "<th>min gap (m)</th><th>speed kept</th><th>lane changes</th><th>stranded MEVs</th></tr>\n",
+        html_escape(heading));
     for (std::size_t k = 0; k < list.size() && k < most; ++k) {
       const SweepRow& r = rows[list[k]];
       out += fmt::format(
-          "<tr><td>{}</td><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
-          "<td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
+          "<tr><td>{}</td><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td "
+          "class=\"num\">{}</td>"
+          "<td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td "
+          "class=\"num\">{}</td>"
           "<td class=\"num\">{}</td><td class=\"num\">{}</td></tr>\n",
-          run_link(list[k], r.scenario), html_escape(r.variant), fixed(r.score, 2), fixed(r.collision_cost, 2),
-          fixed(r.halting_cost, 2), r.collisions, r.mev_collisions, fixed(r.min_gap_m, 2),
-          r.mean_speed_kept ? fixed(*r.mean_speed_kept, 3) : std::string("-"), r.lane_changes, r.stranded_mevs);
+          run_link(list[k], r.scenario), html_escape(r.variant), fixed(r.score, 2),
+          fixed(r.collision_cost, 2), fixed(r.halting_cost, 2), r.collisions, r.mev_collisions,
+          fixed(r.min_gap_m, 2),
+          r.mean_speed_kept ? fixed(*r.mean_speed_kept, 3) : std::string("-"), r.lane_changes,
+          r.stranded_mevs);
     }
-    out += list.size() > most ? fmt::format("</table>\n<p class=\"meta\">and {} more in <a href=\"results.csv\">"
-                                            "results.csv</a></p>\n",
-                                            list.size() - most)
-                              : std::string("</table>\n");
+    out += list.size() > most
+               ? fmt::format(
+                     "</table>\n<p class=\"meta\">and {} more in <a href=\"results.csv\">"
+                     "results.csv</a></p>\n",
+                     list.size() - most)
+               : std::string("</table>\n");
   };
   const std::vector<std::size_t> sorted = worst_runs(rows, worst);
   run_table(fmt::format("The {} worst runs by score", sorted.size()), sorted, sorted.size());

@@ -17,11 +17,12 @@ std::string vehicle_steps_csv(const sim::RunRecord& run) {
     for (const auto& v : st.vehicles) {
       const bool mev = v.spec.kind == sim::VehicleKind::kMev;
       const auto& s = v.state;
-      out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", st.step, num(st.t_s), csv_field(v.spec.id),
-                         sim::to_string(v.spec.kind), mev ? sim::to_string(v.spec.mode) : "", num(s.x), num(s.y),
-                         num(s.heading), num(s.speed), num(s.accel), mev ? num(v.importance) : std::string(),
-                         v.planned ? num(v.planned->cost) : std::string(),
-                         v.desired ? num(v.desired->cost) : std::string(), v.collided ? "true" : "false");
+      out += fmt::format(
+          "{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", st.step, num(st.t_s), csv_field(v.spec.id),
+          sim::to_string(v.spec.kind), mev ? sim::to_string(v.spec.mode) : "", num(s.x), num(s.y),
+          num(s.heading), num(s.speed), num(s.accel), mev ? num(v.importance) : std::string(),
+          v.planned ? num(v.planned->cost) : std::string(),
+          v.desired ? num(v.desired->cost) : std::string(), v.collided ? "true" : "false");
     }
   }
   return out;
@@ -33,12 +34,14 @@ std::string predicted_points_csv(const sim::RunRecord& run) {
   for (const auto& st : run.steps) {
     for (const auto& v : st.vehicles) {
       const std::string id = csv_field(v.spec.id);
-      for (const auto& [name, trajectory] : {std::pair{"planned", &v.planned}, std::pair{"desired", &v.desired}}) {
+      for (const auto& [name, trajectory] :
+           {std::pair{"planned", &v.planned}, std::pair{"desired", &v.desired}}) {
         if (!*trajectory) continue;
         const auto& points = (*trajectory)->points;
         for (std::size_t k = 0; k < points.size(); ++k) {
           out += fmt::format("{},{},{},{},{},{},{}\n", st.step, id, name, k,
-                             num(st.t_s + static_cast<double>(k + 1) * dt), num(points[k].x), num(points[k].y));
+                             num(st.t_s + static_cast<double>(k + 1) * dt), num(points[k].x),
+                             num(points[k].y));
         }
       }
     }

@@ -8,22 +8,24 @@
 
 #include "dvp/base/error.hpp"
 #include "dvp/base/html_escape.hpp"
-#include "dvp/reports/plot.hpp"
 #include "dvp/render/compose.hpp"
+#include "dvp/reports/plot.hpp"
 #include "page_chrome.hpp"
 
 namespace dvp::reports {
 
 namespace {
 
-constexpr const char* kHeader = "batch,evaluations,runs,sample,batch_best,batch_mean,best,validation,wall_s";
+constexpr const char* kHeader =
+    "batch,evaluations,runs,sample,batch_best,batch_mean,best,validation,wall_s";
 
 double number(const std::string& field, const std::string& where, std::size_t line) {
   double v = 0.0;
   const auto* end = field.data() + field.size();
   const auto [p, ec] = std::from_chars(field.data(), end, v);
   if (ec != std::errc() || p != end) {
-    throw InputError(fmt::format("{}:{}", where, line), fmt::format("expected a number, got '{}'", field));
+    throw InputError(fmt::format("{}:{}", where, line),
+                     fmt::format("expected a number, got '{}'", field));
   }
   return v;
 }
@@ -57,16 +59,18 @@ std::string plot_of(const std::vector<TuneMethodTrace>& traces, bool validation)
 std::string tune_progress_csv(const std::vector<TuneProgressRow>& rows) {
   std::string out = std::string(kHeader) + "\n";
   for (const auto& r : rows) {
-    out += fmt::format("{},{},{},{},{},{},{},{},{:.3f}\n", r.batch, r.evaluations, r.runs, r.sample, r.batch_best,
-                       r.batch_mean, r.best, r.validation, r.wall_s);
+    out += fmt::format("{},{},{},{},{},{},{},{},{:.3f}\n", r.batch, r.evaluations, r.runs, r.sample,
+                       r.batch_best, r.batch_mean, r.best, r.validation, r.wall_s);
   }
   return out;
 }
 
-std::vector<TuneProgressRow> parse_tune_progress_csv(const std::string& text, const std::string& where) {
+std::vector<TuneProgressRow> parse_tune_progress_csv(const std::string& text,
+                                                     const std::string& where) {
   std::istringstream in(text);
   std::string line;
-  if (!std::getline(in, line) || line != kHeader) throw InputError(where, "not a dvp tune progress.csv");
+  if (!std::getline(in, line) || line != kHeader)
+    throw InputError(where, "not a dvp tune progress.csv");
   std::vector<TuneProgressRow> rows;
   std::size_t n = 1;
   while (std::getline(in, line)) {
@@ -93,27 +97,34 @@ std::vector<TuneProgressRow> parse_tune_progress_csv(const std::string& text, co
 
 std::string tune_index_html(const TunePage& page) {
   std::string h = head(page.title);
-  h += fmt::format("<h1>{}</h1>\n<p class=\"meta\">spec {}</p>\n<p>{}</p>\n", html_escape(page.title),
-                   html_escape(page.spec), html_escape(page.summary));
-  h += "<h2>Validation set</h2>\n<table>\n<tr><th>weights</th><th>objective per run</th><th>runs</th>"
-       "<th>MEV collision rate (95 % Wilson)</th><th>halting cost mean</th><th>paper checks passed</th></tr>\n";
+  h += fmt::format("<h1>{}</h1>\n<p class=\"meta\">spec {}</p>\n<p>{}</p>\n",
+                   html_escape(page.title), html_escape(page.spec), html_escape(page.summary));
+  h += "<h2>Validation set</h2>\n<table>\n<tr><th>weights</th><th>objective per "
+       "run</th><th>runs</th>"
+       "<th>MEV collision rate (95 % Wilson)</th><th>halting cost mean</th><th>paper checks "
+       "passed</th></tr>\n";
   for (const auto& s : page.scores) {
     const auto ci = wilson_interval(s.collided, s.runs);
-    const double rate = s.runs ? static_cast<double>(s.collided) / static_cast<double>(s.runs) : 0.0;
-    h += fmt::format("<tr><td>{}</td><td>{:.5g}</td><td>{}</td><td>{}/{} = {:.3f} [{:.3f}, {:.3f}]</td><td>{:.4g}</td>"
-                     "<td>{}</td></tr>\n",
-                     html_escape(s.label), s.objective, s.runs, s.collided, s.runs, rate, ci.low, ci.high,
-                     s.halting_cost_mean,
-                     s.checks_total ? fmt::format("{} of {}", s.checks_passed, s.checks_total) : "no use-cases");
+    const double rate =
+        s.runs ? static_cast<double>(s.collided) / static_cast<double>(s.runs) : 0.0;
+    h += fmt::format(
+        "<tr><td>{}</td><td>{:.5g}</td><td>{}</td><td>{}/{} = {:.3f} [{:.3f}, "
+        "{:.3f}]</td><td>{:.4g}</td>"
+        "<td>{}</td></tr>\n",
+        html_escape(s.label), s.objective, s.runs, s.collided, s.runs, rate, ci.low, ci.high,
+        s.halting_cost_mean,
+        s.checks_total ? fmt::format("{} of {}", s.checks_passed, s.checks_total) : "no use-cases");
   }
   h += "</table>\n<h2>Convergence</h2>\n";
   if (!page.traces.empty()) {
     h += "<figure>" + plot_of(page.traces, false) + "</figure>\n";
     h += "<figure>" + plot_of(page.traces, true) + "</figure>\n";
   }
-  h += "<h2>Weights</h2>\n<table>\n<tr><th>weight</th><th>tuned</th><th>shipped</th><th>ratio</th></tr>\n";
+  h += "<h2>Weights</h2>\n<table>\n<tr><th>weight</th><th>tuned</th><th>shipped</th><th>ratio</"
+       "th></tr>\n";
   for (const auto& [name, v] : page.weights) {
-    h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", html_escape(name), v.first, v.second,
+    h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", html_escape(name),
+                     v.first, v.second,
                      v.second != 0.0 ? fmt::format("{:.3g}", v.first / v.second) : "");
   }
   h += "</table>\n</body>\n</html>\n";

@@ -39,7 +39,9 @@ std::string version_text(unsigned v) {
   return fmt::format("{}.{}.{}", AV_VERSION_MAJOR(v), AV_VERSION_MINOR(v), AV_VERSION_MICRO(v));
 }
 
-bool available(VideoCodec codec) { return avcodec_find_encoder_by_name(encoder_name(codec)) != nullptr; }
+bool available(VideoCodec codec) {
+  return avcodec_find_encoder_by_name(encoder_name(codec)) != nullptr;
+}
 
 std::string versions() {
   return fmt::format("FFmpeg {} (libavcodec {}, libavformat {}, libavutil {})", av_version_info(),
@@ -69,7 +71,8 @@ void libav_log(void* context, int level, const char* format, va_list args) {
     std::string line = text;
     while (!line.empty() && (line.back() == '\n' || line.back() == ' ')) line.pop_back();
     const AVClass* cls = context != nullptr ? *static_cast<AVClass**>(context) : nullptr;
-    if (cls != nullptr && cls->item_name != nullptr) line = std::string(cls->item_name(context)) + ": " + line;
+    if (cls != nullptr && cls->item_name != nullptr)
+      line = std::string(cls->item_name(context)) + ": " + line;
     if (!line.empty()) last_libav_error = escape_control(line);
   }
   if (libav_verbose) av_log_default_callback(context, level, format, args);
@@ -123,8 +126,8 @@ class LibavEncoder final : public VideoEncoder {
   bool file_open_ = false;
 };
 
-LibavEncoder::LibavEncoder(const std::string& file, const std::string& target, int width, int height,
-                           const VideoOptions& options)
+LibavEncoder::LibavEncoder(const std::string& file, const std::string& target, int width,
+                           int height, const VideoOptions& options)
     : target_(target), in_width_(width), in_height_(height) {
   // A constructor that throws runs no destructor: what set_up() allocated before it failed
   // (the muxer, the encoder and its library's state) is freed here.
@@ -136,13 +139,15 @@ LibavEncoder::LibavEncoder(const std::string& file, const std::string& target, i
   }
 }
 
-void LibavEncoder::set_up(const std::string& file, int width, int height, const VideoOptions& options) {
+void LibavEncoder::set_up(const std::string& file, int width, int height,
+                          const VideoOptions& options) {
   install_libav_logging();
   last_libav_error.clear();
   const AVCodec* codec = avcodec_find_encoder_by_name(encoder_name(options.codec));
   if (codec == nullptr) {
-    fail(fmt::format("cannot encode: this FFmpeg build has no {} encoder (install libavcodec with {})",
-                     encoder_name(options.codec), encoder_name(options.codec)));
+    fail(fmt::format(
+        "cannot encode: this FFmpeg build has no {} encoder (install libavcodec with {})",
+        encoder_name(options.codec), encoder_name(options.codec)));
   }
   // The muxer is named explicitly: the temporary name has no usable extension.
   check(avformat_alloc_output_context2(&format_, nullptr, muxer_name(options.codec), file.c_str()),
@@ -179,7 +184,8 @@ void LibavEncoder::set_up(const std::string& file, int width, int height, const 
     // Tile columns on the threads (fixed by the count); row-mt stays off.
     av_opt_set_int(e->priv_data, "row-mt", 0, 0);
   }
-  check(avcodec_open2(e, codec, nullptr), fmt::format("opening the {} encoder", codec->name).c_str());
+  check(avcodec_open2(e, codec, nullptr),
+        fmt::format("opening the {} encoder", codec->name).c_str());
 
   stream_ = avformat_new_stream(format_, nullptr);
   if (stream_ == nullptr) throw std::bad_alloc();
@@ -228,8 +234,8 @@ void LibavEncoder::push(const render::Image& image) {
   // then, from libavcodec's pool.
   check(av_frame_make_writable(frame_), "preparing a frame");
   rgba_to_yuv420(image.rgba.data(), in_width_, in_height_,
-                 Yuv420Planes{frame_->data[0], frame_->data[1], frame_->data[2], frame_->linesize[0],
-                              frame_->linesize[1], frame_->linesize[2]});
+                 Yuv420Planes{frame_->data[0], frame_->data[1], frame_->data[2],
+                              frame_->linesize[0], frame_->linesize[1], frame_->linesize[2]});
   frame_->pts = next_pts_++;
   encode(frame_);
 }
@@ -257,8 +263,8 @@ void LibavEncoder::release() {
 
 namespace {
 
-std::unique_ptr<VideoEncoder> open(const std::string& file, const std::string& target, int width, int height,
-                                   const VideoOptions& options) {
+std::unique_ptr<VideoEncoder> open(const std::string& file, const std::string& target, int width,
+                                   int height, const VideoOptions& options) {
   return std::make_unique<LibavEncoder>(file, target, width, height, options);
 }
 

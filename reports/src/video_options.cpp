@@ -10,12 +10,15 @@
 
 namespace dvp::reports {
 
-const char* encoder_name(VideoCodec codec) { return codec == VideoCodec::kH264 ? "libx264" : "libvpx-vp9"; }
+const char* encoder_name(VideoCodec codec) {
+  return codec == VideoCodec::kH264 ? "libx264" : "libvpx-vp9";
+}
 
 const std::vector<std::string>& x264_presets() {
   // x264_preset_names (x264.h), fastest first.
-  static const std::vector<std::string> names{"ultrafast", "superfast", "veryfast", "faster", "fast",
-                                              "medium",    "slow",      "slower",   "veryslow", "placebo"};
+  static const std::vector<std::string> names{"ultrafast", "superfast", "veryfast", "faster",
+                                              "fast",      "medium",    "slow",     "slower",
+                                              "veryslow",  "placebo"};
   return names;
 }
 
@@ -31,12 +34,12 @@ void validate(const VideoOptions& options) {
   // Checked for VP9 too: the report encodes both from the same options.
   const auto& presets = x264_presets();
   if (std::find(presets.begin(), presets.end(), options.preset) == presets.end()) {
-    throw InputError("--preset", fmt::format("unknown x264 preset '{}' (expected {})", options.preset,
-                                             fmt::join(presets, ", ")));
+    throw InputError("--preset", fmt::format("unknown x264 preset '{}' (expected {})",
+                                             options.preset, fmt::join(presets, ", ")));
   }
   if (options.threads < 0 || options.threads > kMaxEncoderThreads) {
-    throw InputError("--threads", fmt::format("expected 0 (1.5 per core) .. {}, got {}", kMaxEncoderThreads,
-                                              options.threads));
+    throw InputError("--threads", fmt::format("expected 0 (1.5 per core) .. {}, got {}",
+                                              kMaxEncoderThreads, options.threads));
   }
 }
 

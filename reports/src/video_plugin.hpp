@@ -31,7 +31,8 @@ struct VideoPlugin {
   int abi = kVideoPluginAbi;
   // Encodes into `file` (created), frames of width x height. Errors are InputError
   // naming `target` (the name the user gave).
-  std::unique_ptr<VideoEncoder> (*open)(const std::string& file, const std::string& target, int width, int height,
+  std::unique_ptr<VideoEncoder> (*open)(const std::string& file, const std::string& target,
+                                        int width, int height,
                                         const VideoOptions& options) = nullptr;
   bool (*encoder_available)(VideoCodec codec) = nullptr;
   std::string (*versions)() = nullptr;

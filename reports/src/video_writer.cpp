@@ -22,7 +22,8 @@ namespace {
 constexpr const char* kPluginFile = "libdvp_video.so";
 
 const VideoPlugin& plugin() {
-  return loaded_plugin<VideoPlugin>(kPluginFile, "video encoding", "dvp_video_plugin", kVideoPluginAbi);
+  return loaded_plugin<VideoPlugin>(kPluginFile, "video encoding", "dvp_video_plugin",
+                                    kVideoPluginAbi);
 }
 
 }  // namespace
@@ -49,13 +50,15 @@ VideoWriter::VideoWriter(const fs::path& file, int width, int height, const Vide
   Impl& m = *impl_;
   m.target = file;
   validate(options);
-  if (width <= 0 || height <= 0) m.fail(fmt::format("cannot encode frames of {}x{} pixels", width, height));
+  if (width <= 0 || height <= 0)
+    m.fail(fmt::format("cannot encode frames of {}x{} pixels", width, height));
   m.width = width;
   m.height = height;
   const VideoPlugin& codecs = plugin();
   if (!codecs.encoder_available(options.codec)) {
-    m.fail(fmt::format("cannot encode: this FFmpeg build has no {} encoder (install libavcodec with {})",
-                       encoder_name(options.codec), encoder_name(options.codec)));
+    m.fail(fmt::format(
+        "cannot encode: this FFmpeg build has no {} encoder (install libavcodec with {})",
+        encoder_name(options.codec), encoder_name(options.codec)));
   }
   // A folder, a missing folder: InputError. A device or FIFO (-o /dev/null) cannot take
   // the muxer's seeks: the video is made in the temporary folder and copied into it.
@@ -76,8 +79,8 @@ void VideoWriter::push(const render::Image& image) {
   Impl& m = *impl_;
   if (image.width != m.width || image.height != m.height ||
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
-    throw std::invalid_argument(fmt::format("VideoWriter::push: frame is {}x{}, the video is {}x{}", image.width,
-                                            image.height, m.width, m.height));
+    throw std::invalid_argument(fmt::format("VideoWriter::push: frame is {}x{}, the video is {}x{}",
+                                            image.width, image.height, m.width, m.height));
   }
   m.encoder->push(image);
   ++m.frames;
@@ -94,7 +97,8 @@ void VideoWriter::close() {
       copy_bytes_into(m.tmp->path(), m.output.path, m.target);
     } else {
       std::error_code ec;
-      if (!m.tmp->commit(m.output.path, ec)) m.fail(fmt::format("cannot write: rename failed ({})", ec.message()));
+      if (!m.tmp->commit(m.output.path, ec))
+        m.fail(fmt::format("cannot write: rename failed ({})", ec.message()));
     }
     m.tmp.reset();
     m.finished = true;

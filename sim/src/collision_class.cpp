@@ -23,10 +23,12 @@ std::size_t index_of(const RunRecord& r, const std::string& id) {
 // Whether `braking` stopping straight at `decel` from t = 0 stays clear of `other`, and
 // of every third vehicle that starts ahead of it (braking into something else avoids
 // nothing; one that comes from behind and runs into it is that one's doing).
-bool clear(const RunRecord& r, std::size_t braking, std::size_t other, int collision_step, double decel) {
+bool clear(const RunRecord& r, std::size_t braking, std::size_t other, int collision_step,
+           double decel) {
   const VehicleRecord& b0 = r.steps.front().vehicles[braking];
   const double c = std::cos(b0.state.heading), s = std::sin(b0.state.heading);
-  const double v0 = b0.state.speed, stop_s = decel > 0.0 ? v0 / decel : std::numeric_limits<double>::infinity();
+  const double v0 = b0.state.speed,
+               stop_s = decel > 0.0 ? v0 / decel : std::numeric_limits<double>::infinity();
   VehicleState o = r.steps.front().vehicles[other].state;
   for (const StepRecord& step : r.steps) {
     // read_run refuses such records; one built in code is not indexed past its end.
@@ -45,7 +47,9 @@ bool clear(const RunRecord& r, std::size_t braking, std::size_t other, int colli
     for (std::size_t j = 0; j < step.vehicles.size(); ++j) {
       const VehicleRecord& v = step.vehicles[j];
       const VehicleState& from = r.steps.front().vehicles[j].state;
-      if (j == braking || j == other || (from.x - b0.state.x) * c + (from.y - b0.state.y) * s <= 0.0) continue;
+      if (j == braking || j == other ||
+          (from.x - b0.state.x) * c + (from.y - b0.state.y) * s <= 0.0)
+        continue;
       if (boxes_overlap(mine, box_at(v.spec, v.state.x, v.state.y, v.state.heading))) return false;
     }
   }
@@ -56,14 +60,18 @@ bool clear(const RunRecord& r, std::size_t braking, std::size_t other, int colli
 
 std::string_view to_string(CollisionClass c) {
   switch (c) {
-    case CollisionClass::kAvoidableByBraking: return "avoidable_by_braking";
-    case CollisionClass::kMevMev: return "mev_mev";
-    case CollisionClass::kOther: return "other";
+    case CollisionClass::kAvoidableByBraking:
+      return "avoidable_by_braking";
+    case CollisionClass::kMevMev:
+      return "mev_mev";
+    case CollisionClass::kOther:
+      return "other";
   }
   return "other";
 }
 
-double braking_needed(const RunRecord& r, std::size_t braking, std::size_t other, int collision_step) {
+double braking_needed(const RunRecord& r, std::size_t braking, std::size_t other,
+                      int collision_step) {
   // Scanned upwards, since harder braking is not always clearer (it can stop in the way
   // of a third vehicle that a gentler stop leaves room for), then refined in the step
   // where it first clears.
@@ -90,7 +98,8 @@ std::vector<ClassifiedCollision> classify_collisions(const RunRecord& r) {
   for (const CollisionRecord& c : r.collisions) {
     const std::size_t a = index_of(r, c.a), b = index_of(r, c.b);
     if (a == vehicles.size() || b == vehicles.size()) continue;
-    const bool a_mev = vehicles[a].spec.kind == VehicleKind::kMev, b_mev = vehicles[b].spec.kind == VehicleKind::kMev;
+    const bool a_mev = vehicles[a].spec.kind == VehicleKind::kMev,
+               b_mev = vehicles[b].spec.kind == VehicleKind::kMev;
     if (!a_mev && !b_mev) continue;
     double needed = std::numeric_limits<double>::infinity();
     if (a_mev) needed = std::min(needed, braking_needed(r, a, b, c.step));

@@ -13,7 +13,8 @@ std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
 // Bits, not values: a candidate is the same only if every block is (-0.0 is not 0.0).
 bool same(const Controls* a, std::span<const Controls> b) {
   for (std::size_t i = 0; i < b.size(); ++i) {
-    if (bits(a[i].jerk) != bits(b[i].jerk) || bits(a[i].yaw_accel) != bits(b[i].yaw_accel)) return false;
+    if (bits(a[i].jerk) != bits(b[i].jerk) || bits(a[i].yaw_accel) != bits(b[i].yaw_accel))
+      return false;
   }
   return true;
 }
@@ -23,7 +24,8 @@ bool same(const Controls* a, std::span<const Controls> b) {
 // splitmix64's finaliser spreads them over the low bits the mask keeps.
 std::uint64_t hash_of(std::span<const Controls> blocks) {
   std::uint64_t h = 0;
-  for (const Controls& c : blocks) h = (std::rotl(h, 23) ^ bits(c.jerk) ^ std::rotl(bits(c.yaw_accel), 32)) * kGolden;
+  for (const Controls& c : blocks)
+    h = (std::rotl(h, 23) ^ bits(c.jerk) ^ std::rotl(bits(c.yaw_accel), 32)) * kGolden;
   return mix64(h);
 }
 
@@ -46,10 +48,12 @@ std::size_t CostMemo::slot_of(std::span<const Controls> blocks) const {
 
 CostMemo::Found CostMemo::find(std::span<const Controls> blocks, double bound) {
   if (costs_.empty()) width_ = blocks.size();
-  if (2 * (costs_.size() + 1) > slots_.size() && costs_.size() < kMostKept) {  // room for one more first
+  if (2 * (costs_.size() + 1) > slots_.size() &&
+      costs_.size() < kMostKept) {  // room for one more first
     slots_.assign(std::max<std::size_t>(1024, 2 * slots_.size()), 0u);
     for (std::size_t k = 0; k < costs_.size(); ++k) {
-      slots_[slot_of(std::span(keys_).subspan(k * width_, width_))] = static_cast<std::uint32_t>(k + 1);
+      slots_[slot_of(std::span(keys_).subspan(k * width_, width_))] =
+          static_cast<std::uint32_t>(k + 1);
     }
   }
   if (blocks.size() != width_) return {slots_.size(), nullptr};
@@ -60,7 +64,8 @@ CostMemo::Found CostMemo::find(std::span<const Controls> blocks, double bound) {
   return {i, cost < bounds_[k - 1] || cost >= bound ? &cost : nullptr};
 }
 
-void CostMemo::keep(const Found& found, std::span<const Controls> blocks, double cost, double bound) {
+void CostMemo::keep(const Found& found, std::span<const Controls> blocks, double cost,
+                    double bound) {
   if (found.slot >= slots_.size()) return;  // another width: not kept
   std::uint32_t& k = slots_[found.slot];
   if (k == 0) {

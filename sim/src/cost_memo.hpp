@@ -37,7 +37,8 @@ class CostMemo {
   void keep(const Found& found, std::span<const Controls> blocks, double cost, double bound);
 
  private:
-  std::size_t slot_of(std::span<const Controls> blocks) const;  // its slot or the empty one it would take
+  std::size_t slot_of(
+      std::span<const Controls> blocks) const;  // its slot or the empty one it would take
   std::size_t width_ = 0;               // blocks per candidate (the same in one optimisation)
   std::vector<Controls> keys_;          // candidate k's blocks at k * width_
   std::vector<double> costs_, bounds_;  // per candidate

@@ -74,7 +74,8 @@ bool safe_start(const Drawn& a, const Drawn& b) {
 void place_laterally(Drawn& d, const Road& road, Rng& rng) {
   d.at_centre = !rng.chance(gr::kLateralOffsetChance);
   const double centre = road.lane_centre_m(d.lane);
-  d.y = d.at_centre ? centre : centi(centre + rng.uniform(-gr::kLateralOffsetM, gr::kLateralOffsetM));
+  d.y =
+      d.at_centre ? centre : centi(centre + rng.uniform(-gr::kLateralOffsetM, gr::kLateralOffsetM));
 }
 
 // One full draw; false if some vehicle found no free place in kPlacementTries draws.
@@ -117,20 +118,24 @@ bool draw_layout(Rng& rng, Layout& out) {
   return true;
 }
 
-std::string to_toml(const Layout& layout, std::uint64_t seed, std::uint64_t index, std::uint64_t file_seed) {
+std::string to_toml(const Layout& layout, std::uint64_t seed, std::uint64_t index,
+                    std::uint64_t file_seed) {
   int mevs = 0;
   for (const auto& v : layout.vehicles) mevs += v.mev ? 1 : 0;
   const int hdvs = static_cast<int>(layout.vehicles.size()) - mevs;
   std::string t;
   t += fmt::format("# A random scenario (paper IV.B.1), written by {}.\n", kGeneratorVersion);
-  t += fmt::format("# --seed {}, candidate {}, candidate seed {} (the `seed` key below).\n", seed, index, file_seed);
-  t += "# Ranges: sim/include/dvp/sim/generate.hpp. Weights: the defaults (scenarios/weights.toml).\n";
+  t += fmt::format("# --seed {}, candidate {}, candidate seed {} (the `seed` key below).\n", seed,
+                   index, file_seed);
+  t += "# Ranges: sim/include/dvp/sim/generate.hpp. Weights: the defaults "
+       "(scenarios/weights.toml).\n";
   t += fmt::format("name = \"{}\"\n", generated_name(seed, index));
-  t += fmt::format("title = \"Random scenario: {} lanes, {} MEV{}, {} HDV{}\"\n", layout.lanes, mevs,
-                   mevs == 1 ? "" : "s", hdvs, hdvs == 1 ? "" : "s");
+  t += fmt::format("title = \"Random scenario: {} lanes, {} MEV{}, {} HDV{}\"\n", layout.lanes,
+                   mevs, mevs == 1 ? "" : "s", hdvs, hdvs == 1 ? "" : "s");
   t += fmt::format("duration_s = {}\n", toml_float(gr::kDurationS));
   t += fmt::format("seed = {}\n", file_seed);
-  t += fmt::format("\n[road]\nlanes = {}\nlane_width_m = {}\n", layout.lanes, toml_float(layout.lane_width_m));
+  t += fmt::format("\n[road]\nlanes = {}\nlane_width_m = {}\n", layout.lanes,
+                   toml_float(layout.lane_width_m));
   int m = 0, h = 0;
   for (const auto& v : layout.vehicles) {
     t += "\n[[vehicles]]\n";
@@ -143,7 +148,8 @@ std::string to_toml(const Layout& layout, std::uint64_t seed, std::uint64_t inde
                        centi(v.y - Road{layout.lanes, layout.lane_width_m}.lane_centre_m(v.lane)));
     t += fmt::format("x = {}\n", toml_float(v.x));
     t += fmt::format("speed = {}\n", toml_float(v.speed));
-    t += fmt::format("length_m = {}\nwidth_m = {}\n", toml_float(gr::kLengthM), toml_float(gr::kWidthM));
+    t += fmt::format("length_m = {}\nwidth_m = {}\n", toml_float(gr::kLengthM),
+                     toml_float(gr::kWidthM));
   }
   return t;
 }
@@ -154,7 +160,9 @@ std::uint64_t candidate_seed(std::uint64_t seed, std::uint64_t index) {
   return mix64(mix64(seed + kGolden) ^ (index * kGolden + 0x632be59bd9b4e019ULL)) >> 1;
 }
 
-std::string generated_name(std::uint64_t seed, std::uint64_t index) { return fmt::format("gen_{}_{:05}", seed, index); }
+std::string generated_name(std::uint64_t seed, std::uint64_t index) {
+  return fmt::format("gen_{}_{:05}", seed, index);
+}
 
 GeneratedScenario generate_scenario(std::uint64_t seed, std::uint64_t index) {
   GeneratedScenario g;
@@ -167,7 +175,8 @@ GeneratedScenario generate_scenario(std::uint64_t seed, std::uint64_t index) {
   constexpr int kLayoutTries = 1000;
   int tries = 0;
   while (!draw_layout(rng, layout)) {
-    if (++tries == kLayoutTries) throw std::logic_error("generate_scenario: no layout without overlaps");
+    if (++tries == kLayoutTries)
+      throw std::logic_error("generate_scenario: no layout without overlaps");
   }
   g.toml_text = to_toml(layout, seed, index, g.candidate_seed);
   g.scenario = parse_scenario_text(g.toml_text, generated_name(seed, index) + ".toml");

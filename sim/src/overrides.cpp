@@ -2,9 +2,10 @@
 // document named after itself and moved into the scenario's table before validation, so
 // a bad value fails exactly as it would in the file, and its error names the override
 // (toml_util.hpp's fail_at reads the node's source name).
+#include "overrides.hpp"
+
 #include <sstream>
 
-#include "overrides.hpp"
 #include "toml_util.hpp"
 
 namespace dvp::sim {

@@ -1,8 +1,8 @@
 #pragma once
+#include <toml++/toml.h>
+
 #include <string>
 #include <vector>
-
-#include <toml++/toml.h>
 
 namespace dvp::sim {
 

@@ -3,18 +3,20 @@
 #include <limits>
 
 #include "safe_default.hpp"
-#include "starts.hpp"
 #include "splitmix.hpp"
+#include "starts.hpp"
 
 namespace dvp::sim {
 namespace {
 
-TwiddleOptions twiddle_options(const PlannerSettings& s) { return {s.tolerance, s.grow, s.shrink, s.max_evaluations}; }
+TwiddleOptions twiddle_options(const PlannerSettings& s) {
+  return {s.tolerance, s.grow, s.shrink, s.max_evaluations};
+}
 
 // cost::total, or the cost this optimisation already summed for the same blocks where it
 // decides the same (CostMemo).
-double summed(const cost::CostContext& context, std::span<const Controls> blocks, PlannerScratch& scratch,
-              double bound = std::numeric_limits<double>::infinity()) {
+double summed(const cost::CostContext& context, std::span<const Controls> blocks,
+              PlannerScratch& scratch, double bound = std::numeric_limits<double>::infinity()) {
   const CostMemo::Found found = scratch.memo.find(blocks, bound);
   if (found.cost) return *found.cost;
   const double c = cost::total(context, blocks, scratch.cost, bound);
@@ -24,8 +26,9 @@ double summed(const cost::CostContext& context, std::span<const Controls> blocks
 
 }  // namespace
 
-Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, std::span<const Controls> other_warm,
-              const PlannerSettings& settings, std::uint64_t noise_key, PlannerScratch& scratch, int& evaluations) {
+Plan optimise(const cost::CostContext& context, std::span<const Controls> warm,
+              std::span<const Controls> other_warm, const PlannerSettings& settings,
+              std::uint64_t noise_key, PlannerScratch& scratch, int& evaluations) {
   cost::begin(context, scratch.cost);
   scratch.memo.clear();
   // Start from the cheaper of this mode's previous solution and the other mode's: when
@@ -59,12 +62,14 @@ Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, 
       scratch.steps[2 * b] = 1.0;
       scratch.steps[2 * b + 1] = steer;
     }
-    const double c = twiddle_in_place(cost, scratch.x, scratch.steps, twiddle_options(settings), evaluations);
+    const double c =
+        twiddle_in_place(cost, scratch.x, scratch.steps, twiddle_options(settings), evaluations);
     if (have && !(c < best.cost)) return;
     best.cost = c;
     best.controls.resize(blocks);
     for (std::size_t b = 0; b < blocks; ++b) {
-      best.controls[b] = {scratch.x[2 * b] * settings.jerk_unit, scratch.x[2 * b + 1] * settings.yaw_accel_unit};
+      best.controls[b] = {scratch.x[2 * b] * settings.jerk_unit,
+                          scratch.x[2 * b + 1] * settings.yaw_accel_unit};
     }
     have = true;
   };
@@ -93,7 +98,8 @@ Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, 
       const double c = summed(context, scratch.starts.blocks[k], scratch);
       if (c < least) least = c, cheapest = k;
     }
-    if (least < best.cost) twiddle_from(scratch.starts.blocks[cheapest], scratch.starts.steer[cheapest]);
+    if (least < best.cost)
+      twiddle_from(scratch.starts.blocks[cheapest], scratch.starts.steer[cheapest]);
   }
   return best;
 }
@@ -110,9 +116,10 @@ void add_noise(std::span<const Controls> start, const PlannerSettings& settings,
   }
 }
 
-cost::CostContext planning_context(const PlanInput& in, const PlannerSettings& settings, bool desired) {
-  cost::CostContext context{in.state,   in.phase_s, in.spec.length_m,     in.spec.width_m,
-                            in.prediction, in.road,  in.weights,          in.planned_opponents};
+cost::CostContext planning_context(const PlanInput& in, const PlannerSettings& settings,
+                                   bool desired) {
+  cost::CostContext context{in.state,      in.phase_s, in.spec.length_m, in.spec.width_m,
+                            in.prediction, in.road,    in.weights,       in.planned_opponents};
   context.cruise_mps = in.cruise_mps;
   context.stickiness = settings.stickiness;
   context.previous = in.previous_planned;
@@ -126,23 +133,26 @@ cost::CostContext planning_context(const PlanInput& in, const PlannerSettings& s
   return context;
 }
 
-PlanResult plan_update(const PlanInput& in, const PlannerSettings& settings, PlannerScratch& scratch) {
+PlanResult plan_update(const PlanInput& in, const PlannerSettings& settings,
+                       PlannerScratch& scratch) {
   cost::CostContext context = planning_context(in, settings, false);
   // The two modes' noise differs (the key's last fold), so neither copies the other's.
   const std::uint64_t planned_key = mix64(in.noise_key + 1), desired_key = mix64(in.noise_key + 2);
   PlanResult r;
-  r.planned = optimise(context, in.warm_planned, in.warm_desired, settings, planned_key, scratch, r.evaluations);
+  r.planned = optimise(context, in.warm_planned, in.warm_desired, settings, planned_key, scratch,
+                       r.evaluations);
   // Only the planned trajectory is executed, so only it falls back to the safe default.
   if (settings.safe_default_decel > 0.0) {
-    apply_safe_default(context, settings.safe_default_decel, settings.safe_default_ahead, scratch, r.planned,
-                       r.evaluations);
+    apply_safe_default(context, settings.safe_default_decel, settings.safe_default_ahead, scratch,
+                       r.planned, r.evaluations);
   }
   if (in.desired_is_planned) {
     r.desired = r.planned;
     return r;
   }
   context = planning_context(in, settings, true);
-  r.desired = optimise(context, in.warm_desired, in.warm_planned, settings, desired_key, scratch, r.evaluations);
+  r.desired = optimise(context, in.warm_desired, in.warm_planned, settings, desired_key, scratch,
+                       r.evaluations);
   r.importance = cost::importance(r.desired.cost, r.planned.cost);
   return r;
 }

@@ -64,32 +64,34 @@ struct PlannerScratch {
   cost::CostScratch cost;
   CostMemo memo;  // this optimisation's candidates' costs
   std::vector<Controls> blocks;
-  std::vector<double> x, steps;  // Twiddle's variables (II.B), in optimiser units
-  std::vector<Controls> brake;   // brake_straight's start
-  std::vector<Controls> noisy;   // the noised start (IV.C.2)
-  Starts starts;                 // manoeuvre_starts
-  std::vector<TrajectoryPoint> points;  // manoeuvre_starts' predictions
+  std::vector<double> x, steps;                // Twiddle's variables (II.B), in optimiser units
+  std::vector<Controls> brake;                 // brake_straight's start
+  std::vector<Controls> noisy;                 // the noised start (IV.C.2)
+  Starts starts;                               // manoeuvre_starts
+  std::vector<TrajectoryPoint> points;         // manoeuvre_starts' predictions
   std::vector<TrajectoryPoint> checked, tail;  // the trajectories apply_safe_default checks
   std::vector<Controls> brake_tail;            // and the braking after a plan's first points
 };
 
 // The cost context of one mode's optimisation of `input` (the desired one's opponents and
 // previous trajectory when `desired`).
-cost::CostContext planning_context(const PlanInput& input, const PlannerSettings& settings, bool desired);
+cost::CostContext planning_context(const PlanInput& input, const PlannerSettings& settings,
+                                   bool desired);
 
-PlanResult plan_update(const PlanInput& input, const PlannerSettings& settings, PlannerScratch& scratch);
+PlanResult plan_update(const PlanInput& input, const PlannerSettings& settings,
+                       PlannerScratch& scratch);
 
 // Optimises one trajectory (either mode), both steering hints, from the cheaper of
 // `warm` (this mode's previous solution) and `other_warm` (the other mode's).
 // `noise_key` seeds the start's noise (settings.noise; 0 = none).
-Plan optimise(const cost::CostContext& context, std::span<const Controls> warm, std::span<const Controls> other_warm,
-              const PlannerSettings& settings, std::uint64_t noise_key, PlannerScratch& scratch, int& evaluations);
+Plan optimise(const cost::CostContext& context, std::span<const Controls> warm,
+              std::span<const Controls> other_warm, const PlannerSettings& settings,
+              std::uint64_t noise_key, PlannerScratch& scratch, int& evaluations);
 
 // IV.C.2's stochastic noise: `start` moved by a uniform draw in
 // [-settings.noise, +settings.noise] optimiser units per variable, one draw per (key,
 // block, variable).
 void add_noise(std::span<const Controls> start, const PlannerSettings& settings, std::uint64_t key,
                std::vector<Controls>& out);
-
 
 }  // namespace dvp::sim

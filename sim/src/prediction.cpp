@@ -10,10 +10,12 @@ namespace dvp::sim {
 
 void bound_track(Track& t) {
   const auto& p = t.points;
-  t.bounds = run_bounds_of(p.size(), [&](std::size_t i) { return p[i].x; }, [&](std::size_t i) { return p[i].y; },
-                           t.run_bounds);
-  const HeadingMaxima h = heading_maxima(p.size(), [&](std::size_t i) { return p[i].sin_h; },
-                                          [&](std::size_t i) { return p[i].cos_h; });
+  t.bounds = run_bounds_of(
+      p.size(), [&](std::size_t i) { return p[i].x; }, [&](std::size_t i) { return p[i].y; },
+      t.run_bounds);
+  const HeadingMaxima h = heading_maxima(
+      p.size(), [&](std::size_t i) { return p[i].sin_h; },
+      [&](std::size_t i) { return p[i].cos_h; });
   t.max_abs_sin = h.abs_sin;
   t.max_abs_cos = h.abs_cos;
 }
@@ -22,8 +24,8 @@ namespace {
 
 // predict_from's loop, with point i's block as block_of(i) gives it.
 template <typename BlockOf>
-void roll(const VehicleState& start, std::span<const Controls> blocks, int points, double dt_s, std::size_t from,
-          BlockOf&& block_of, std::vector<TrajectoryPoint>& out) {
+void roll(const VehicleState& start, std::span<const Controls> blocks, int points, double dt_s,
+          std::size_t from, BlockOf&& block_of, std::vector<TrajectoryPoint>& out) {
   out.resize(static_cast<std::size_t>(points));
   VehicleState s = from == 0 ? start : out[from - 1].state;
   const int last = static_cast<int>(blocks.size()) - 1;
@@ -52,16 +54,19 @@ void roll(const VehicleState& start, std::span<const Controls> blocks, int point
 
 }  // namespace
 
-void predict_from(const VehicleState& start, std::span<const Controls> blocks, std::span<const int> point_block,
-                  double dt_s, std::size_t from, std::vector<TrajectoryPoint>& out) {
-  roll(start, blocks, static_cast<int>(point_block.size()), dt_s, from,
-       [&](int i) { return point_block[static_cast<std::size_t>(i)]; }, out);
+void predict_from(const VehicleState& start, std::span<const Controls> blocks,
+                  std::span<const int> point_block, double dt_s, std::size_t from,
+                  std::vector<TrajectoryPoint>& out) {
+  roll(
+      start, blocks, static_cast<int>(point_block.size()), dt_s, from,
+      [&](int i) { return point_block[static_cast<std::size_t>(i)]; }, out);
 }
 
-void predict(const VehicleState& start, std::span<const Controls> blocks, const Prediction& prediction,
-             double phase_s, std::vector<TrajectoryPoint>& out) {
-  roll(start, blocks, prediction.points, prediction.dt_s, 0, [&](int i) { return prediction.block_of(phase_s, i); },
-       out);
+void predict(const VehicleState& start, std::span<const Controls> blocks,
+             const Prediction& prediction, double phase_s, std::vector<TrajectoryPoint>& out) {
+  roll(
+      start, blocks, prediction.points, prediction.dt_s, 0,
+      [&](int i) { return prediction.block_of(phase_s, i); }, out);
 }
 
 TrackPoint track_point(const VehicleState& s) {
@@ -69,7 +74,8 @@ TrackPoint track_point(const VehicleState& s) {
   return {s.x, s.y, s.speed * c, s.speed * sn, std::abs(s.speed), c, sn};
 }
 
-void predict_hdv(const VehicleState& sensed, double age_s, const Prediction& prediction, Track& out) {
+void predict_hdv(const VehicleState& sensed, double age_s, const Prediction& prediction,
+                 Track& out) {
   out.points.resize(static_cast<std::size_t>(prediction.points));
   VehicleState s = advance(sensed, {}, age_s);
   for (int i = 0; i < prediction.points; ++i) {
@@ -79,8 +85,8 @@ void predict_hdv(const VehicleState& sensed, double age_s, const Prediction& pre
   bound_track(out);
 }
 
-void resample_broadcast(std::span<const VehicleState> broadcast, double age_s, const Prediction& prediction,
-                        Track& out) {
+void resample_broadcast(std::span<const VehicleState> broadcast, double age_s,
+                        const Prediction& prediction, Track& out) {
   out.points.resize(static_cast<std::size_t>(prediction.points));
   const int last = static_cast<int>(broadcast.size()) - 1;
   const double dt = prediction.dt_s;

@@ -1,16 +1,15 @@
 // run.json (schema dvpsim.run/1, docs/run-record.md): nlohmann::ordered_json keeps the key
 // order fixed and prints doubles as the shortest text that round-trips, so one record
 // always gives the same bytes.
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cerrno>
 #include <cstdint>
 #include <exception>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <sstream>
-#include <optional>
 #include <type_traits>
 #include <variant>
 #include <vector>
@@ -36,7 +35,8 @@ Json state_fields(Json j, const VehicleState& s) {
 }
 
 Json spec_fields(const VehicleSpec& v) {
-  Json j{{"id", v.id}, {"kind", to_string(v.kind)}, {"length_m", v.length_m}, {"width_m", v.width_m}};
+  Json j{
+      {"id", v.id}, {"kind", to_string(v.kind)}, {"length_m", v.length_m}, {"width_m", v.width_m}};
   if (v.kind == VehicleKind::kMev) j["mode"] = to_string(v.mode);
   return j;
 }
@@ -52,8 +52,10 @@ Json to_json(const Criterion& c) {
     std::visit(
         [&](const auto& v) {
           if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>) {
-            if (f.type == FieldType::kInteger) j[f.key] = static_cast<std::int64_t>(v);
-            else j[f.key] = v;
+            if (f.type == FieldType::kInteger)
+              j[f.key] = static_cast<std::int64_t>(v);
+            else
+              j[f.key] = v;
           } else {
             j[f.key] = v;
           }
@@ -65,7 +67,10 @@ Json to_json(const Criterion& c) {
 
 // Columns, as a scenario file writes them.
 Json to_json(const RecordedTrack& t) {
-  Json cols{{"t_s", Json::array()}, {"x", Json::array()}, {"y", Json::array()}, {"heading", Json::array()},
+  Json cols{{"t_s", Json::array()},
+            {"x", Json::array()},
+            {"y", Json::array()},
+            {"heading", Json::array()},
             {"speed", Json::array()}};
   for (const auto& p : t.samples) {
     cols["t_s"].push_back(p.t_s);
@@ -133,7 +138,9 @@ Json to_json(const std::vector<Point>& points) {
   return out;
 }
 
-Json to_json(const TrajectoryRecord& t) { return Json{{"points", to_json(t.points)}, {"cost", t.cost}}; }
+Json to_json(const TrajectoryRecord& t) {
+  return Json{{"points", to_json(t.points)}, {"cost", t.cost}};
+}
 
 // --- reading: every value is checked against limits.hpp, and every error names its
 // JSON pointer (RFC 6901, "/steps/3/vehicles/0/x"), so a hand-edited or hostile record
@@ -158,8 +165,12 @@ struct Reader {
   [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
     throw InputError(file, fmt::format("{}: {}", pointer.empty() ? "/" : pointer, what));
   }
-  static std::string at(const std::string& pointer, std::string_view key) { return fmt::format("{}/{}", pointer, key); }
-  static std::string at(const std::string& pointer, std::size_t index) { return fmt::format("{}/{}", pointer, index); }
+  static std::string at(const std::string& pointer, std::string_view key) {
+    return fmt::format("{}/{}", pointer, key);
+  }
+  static std::string at(const std::string& pointer, std::size_t index) {
+    return fmt::format("{}/{}", pointer, index);
+  }
 
   const Json& field(const Json& j, const std::string& pointer, const char* key) const {
     if (!j.is_object()) fail(pointer, "expected an object");
@@ -167,12 +178,14 @@ struct Reader {
     if (it == j.end()) fail(pointer, fmt::format("missing field '{}'", key));
     return *it;
   }
-  double number(const Json& j, const std::string& pointer, const char* key, lim::Range range = kAnyFinite) const {
+  double number(const Json& j, const std::string& pointer, const char* key,
+                lim::Range range = kAnyFinite) const {
     const auto& v = field(j, pointer, key);
     if (!v.is_number()) fail(at(pointer, key), "expected a number");
     const double d = v.get<double>();
     if (!is_finite(d)) fail(at(pointer, key), "expected a finite number");
-    if (!range.contains(d)) fail(at(pointer, key), fmt::format("expected {}..{}, got {}", range.min, range.max, d));
+    if (!range.contains(d))
+      fail(at(pointer, key), fmt::format("expected {}..{}, got {}", range.min, range.max, d));
     return d;
   }
   // Range-checked as a 64-bit value before narrowing, so 4294967299 lanes is never 3.
@@ -183,7 +196,9 @@ struct Reader {
     const double d = v.is_number_unsigned() ? static_cast<double>(v.get<std::uint64_t>())
                                             : static_cast<double>(v.get<std::int64_t>());
     const bool in = range.contains(d);
-    if (!in) fail(at(pointer, key), fmt::format("expected an integer in {}..{}, got {}", range.min, range.max, v.dump()));
+    if (!in)
+      fail(at(pointer, key),
+           fmt::format("expected an integer in {}..{}, got {}", range.min, range.max, v.dump()));
     return static_cast<int>(v.get<std::int64_t>());
   }
   std::string string(const Json& j, const std::string& pointer, const char* key) const {
@@ -212,29 +227,38 @@ struct Reader {
     if (v.kind == VehicleKind::kMev) {
       const auto mode = string(j, pointer, "mode");
       const auto m = mode_named(mode);
-      if (!m) fail(at(pointer, "mode"), fmt::format("expected \"cooperative\" or \"non_cooperative\", got \"{}\"", mode));
+      if (!m)
+        fail(at(pointer, "mode"),
+             fmt::format("expected \"cooperative\" or \"non_cooperative\", got \"{}\"", mode));
       v.mode = *m;
     }
     return v;
   }
   VehicleState state(const Json& j, const std::string& pointer) const {
-    return {number(j, pointer, "x", kRecordPositionM),       number(j, pointer, "y", kRecordPositionM),
-            number(j, pointer, "heading", kRecordMagnitude), number(j, pointer, "speed", kRecordMagnitude),
-            number(j, pointer, "accel", kRecordMagnitude),   number(j, pointer, "yaw_rate", kRecordMagnitude)};
+    return {number(j, pointer, "x", kRecordPositionM),
+            number(j, pointer, "y", kRecordPositionM),
+            number(j, pointer, "heading", kRecordMagnitude),
+            number(j, pointer, "speed", kRecordMagnitude),
+            number(j, pointer, "accel", kRecordMagnitude),
+            number(j, pointer, "yaw_rate", kRecordMagnitude)};
   }
   // [[x, y], ...], at most the prediction's points.
   std::vector<Point> points(const Json& pts, const std::string& pointer, int max_points) const {
     if (!pts.is_array()) fail(pointer, "expected an array of [x, y]");
     if (pts.size() > static_cast<std::size_t>(max_points))
-      fail(pointer, fmt::format("{} points, more than the prediction's {}", pts.size(), max_points));
+      fail(pointer,
+           fmt::format("{} points, more than the prediction's {}", pts.size(), max_points));
     std::vector<Point> out;
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const auto& p = pts[i];
       const auto pp = at(pointer, i);
-      if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) fail(pp, "expected [x, y]");
+      if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+        fail(pp, "expected [x, y]");
       const Point q{p[0].get<double>(), p[1].get<double>()};
-      if (!is_finite(q.x) || !is_finite(q.y) || !kRecordPositionM.contains(q.x) || !kRecordPositionM.contains(q.y))
-        fail(pp, fmt::format("expected finite numbers in {}..{}", kRecordPositionM.min, kRecordPositionM.max));
+      if (!is_finite(q.x) || !is_finite(q.y) || !kRecordPositionM.contains(q.x) ||
+          !kRecordPositionM.contains(q.y))
+        fail(pp, fmt::format("expected finite numbers in {}..{}", kRecordPositionM.min,
+                             kRecordPositionM.max));
       out.push_back(q);
     }
     return out;
@@ -252,15 +276,17 @@ struct Reader {
     for (const char* c : kColumns) {
       const auto& col = array(j, pointer, c);
       if (static_cast<double>(col.size()) > lim::kTrackSamples.max)
-        fail(at(pointer, c), fmt::format("{} samples, more than the limit of {}", col.size(), lim::kTrackSamples.max));
-      if (c != kColumns[0] && col.size() != n) fail(at(pointer, c), fmt::format("expected {} samples, got {}", n, col.size()));
+        fail(at(pointer, c), fmt::format("{} samples, more than the limit of {}", col.size(),
+                                         lim::kTrackSamples.max));
+      if (c != kColumns[0] && col.size() != n)
+        fail(at(pointer, c), fmt::format("expected {} samples, got {}", n, col.size()));
       n = col.size();
     }
     RecordedTrack t;
     t.samples.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-      double* fields[] = {&t.samples[i].t_s, &t.samples[i].x, &t.samples[i].y, &t.samples[i].heading,
-                          &t.samples[i].speed};
+      double* fields[] = {&t.samples[i].t_s, &t.samples[i].x, &t.samples[i].y,
+                          &t.samples[i].heading, &t.samples[i].speed};
       for (std::size_t c = 0; c < 5; ++c) {
         const auto& v = j[kColumns[c]][i];
         if (!v.is_number()) fail(at(at(pointer, kColumns[c]), i), "expected a number");
@@ -272,8 +298,9 @@ struct Reader {
     return t;
   }
   View view(const Json& v, const std::string& pointer) const {
-    const View out{number(v, pointer, "x_min_m", lim::kViewM), number(v, pointer, "x_max_m", lim::kViewM),
-                   number(v, pointer, "y_min_m", lim::kViewM), number(v, pointer, "y_max_m", lim::kViewM)};
+    const View out{
+        number(v, pointer, "x_min_m", lim::kViewM), number(v, pointer, "x_max_m", lim::kViewM),
+        number(v, pointer, "y_min_m", lim::kViewM), number(v, pointer, "y_max_m", lim::kViewM)};
     if (!(out.x_max_m > out.x_min_m) || !(out.y_max_m > out.y_min_m))
       fail(pointer, "expected x_max_m > x_min_m and y_max_m > y_min_m");
     return out;
@@ -299,8 +326,10 @@ struct Reader {
     sc.prediction.decimation = integer(pred, at(p, "prediction"), "decimation", lim::kDecimation);
     const auto& w = field(j, p, "weights");
     for_each_weight(sc.weights, [&](std::string_view k, double& v) {
-      if (weight_recorded_only_when_on(k) && !w.contains(std::string(k))) v = 0.0;
-      else v = number(w, at(p, "weights"), std::string(k).c_str(), lim::weight_range(k));
+      if (weight_recorded_only_when_on(k) && !w.contains(std::string(k)))
+        v = 0.0;
+      else
+        v = number(w, at(p, "weights"), std::string(k).c_str(), lim::weight_range(k));
     });
     const auto& pl = field(j, p, "planner");
     for_each_planner_setting(sc.planner, [&](std::string_view k, auto& v) {
@@ -317,13 +346,15 @@ struct Reader {
     if (j.contains("v2v")) {
       const auto& v = j["v2v"];
       const auto vp = at(p, "v2v");
-      sc.v2v = {integer(v, vp, "latency_steps", lim::kLatencySteps), number(v, vp, "loss", lim::kLoss),
+      sc.v2v = {integer(v, vp, "latency_steps", lim::kLatencySteps),
+                number(v, vp, "loss", lim::kLoss),
                 integer(v, vp, "timeout_steps", lim::kTimeoutSteps)};
     }
     if (j.contains("view")) sc.view = view(j["view"], at(p, "view"));
     const auto& vs = array(j, p, "vehicles");
     if (vs.empty() || static_cast<double>(vs.size()) > lim::kVehicles.max)
-      fail(at(p, "vehicles"), fmt::format("expected 1..{} vehicles, got {}", lim::kVehicles.max, vs.size()));
+      fail(at(p, "vehicles"),
+           fmt::format("expected 1..{} vehicles, got {}", lim::kVehicles.max, vs.size()));
     for (std::size_t i = 0; i < vs.size(); ++i) {
       const auto vp = at(at(p, "vehicles"), i);
       VehicleSetup v{spec(vs[i], vp), state(vs[i], vp), std::nullopt};
@@ -334,7 +365,8 @@ struct Reader {
     for (std::size_t i = 0; i < overrides.size(); ++i) {
       if (!overrides[i].is_string()) fail(at(at(p, "overrides"), i), "expected a string");
       sc.overrides.push_back(overrides[i].get<std::string>());
-      if (has_control_character(sc.overrides.back())) fail(at(at(p, "overrides"), i), "must not contain control characters");
+      if (has_control_character(sc.overrides.back()))
+        fail(at(at(p, "overrides"), i), "must not contain control characters");
     }
     // Records of scenarios without criteria have no "expect".
     if (j.contains("expect")) {
@@ -360,8 +392,10 @@ struct Reader {
         c.fields[key] = v.get<double>();
       } else if (v.is_string()) {
         c.fields[key] = v.get<std::string>();
-        if (has_control_character(v.get<std::string>())) fail(vp, "must not contain control characters");
-      } else if (v.is_array() && std::all_of(v.begin(), v.end(), [](const Json& e) { return e.is_string(); })) {
+        if (has_control_character(v.get<std::string>()))
+          fail(vp, "must not contain control characters");
+      } else if (v.is_array() &&
+                 std::all_of(v.begin(), v.end(), [](const Json& e) { return e.is_string(); })) {
         c.fields[key] = v.get<std::vector<std::string>>();
       } else {
         fail(vp, "expected a flag, a number, a string or a list of vehicle ids");
@@ -377,11 +411,13 @@ struct Reader {
     const auto sp = at("/steps", index);
     StepRecord st;
     st.step = integer(j, sp, "step", {0, lim::kDurationS.max / lim::kStepS.min});
-    if (static_cast<std::size_t>(st.step) != index) fail(at(sp, "step"), fmt::format("expected {}, got {}", index, st.step));
+    if (static_cast<std::size_t>(st.step) != index)
+      fail(at(sp, "step"), fmt::format("expected {}, got {}", index, st.step));
     st.t_s = number(j, sp, "t_s", {0.0, lim::kDurationS.max + lim::kStepS.max});
     const auto& vs = array(j, sp, "vehicles");
     if (vs.size() != sc.vehicles.size())
-      fail(at(sp, "vehicles"), fmt::format("expected the scenario's {} vehicles, got {}", sc.vehicles.size(), vs.size()));
+      fail(at(sp, "vehicles"), fmt::format("expected the scenario's {} vehicles, got {}",
+                                           sc.vehicles.size(), vs.size()));
     for (std::size_t k = 0; k < vs.size(); ++k) {
       const auto vp = at(at(sp, "vehicles"), k);
       VehicleRecord v;
@@ -407,29 +443,33 @@ struct Reader {
   }
 
   // lost_by: MEV ids of the scenario.
-  std::vector<std::string> receivers(const Json& j, const std::string& p, const Scenario& sc) const {
+  std::vector<std::string> receivers(const Json& j, const std::string& p,
+                                     const Scenario& sc) const {
     if (!j.is_array()) fail(p, "expected an array of vehicle ids");
     std::vector<std::string> out;
     for (std::size_t i = 0; i < j.size(); ++i) {
       if (!j[i].is_string()) fail(at(p, i), "expected a vehicle id");
       const auto id = j[i].get<std::string>();
-      const bool mev = std::any_of(sc.vehicles.begin(), sc.vehicles.end(), [&](const VehicleSetup& v) {
-        return v.spec.id == id && v.spec.kind == VehicleKind::kMev;
-      });
+      const bool mev =
+          std::any_of(sc.vehicles.begin(), sc.vehicles.end(), [&](const VehicleSetup& v) {
+            return v.spec.id == id && v.spec.kind == VehicleKind::kMev;
+          });
       if (!mev) fail(at(p, i), fmt::format("no MEV '{}' in the scenario", id));
       out.push_back(id);
     }
     return out;
   }
 
-  CollisionRecord collision(const Json& j, std::size_t index, const Scenario& sc, std::size_t steps) const {
+  CollisionRecord collision(const Json& j, std::size_t index, const Scenario& sc,
+                            std::size_t steps) const {
     const auto cp = at("/collisions", index);
     CollisionRecord c{integer(j, cp, "step", {0, static_cast<double>(steps)}), string(j, cp, "a"),
                       string(j, cp, "b"), number(j, cp, "cost")};
     for (const auto* id : {&c.a, &c.b}) {
       const bool known = std::any_of(sc.vehicles.begin(), sc.vehicles.end(),
                                      [&](const VehicleSetup& v) { return v.spec.id == *id; });
-      if (!known) fail(at(cp, id == &c.a ? "a" : "b"), fmt::format("no vehicle '{}' in the scenario", *id));
+      if (!known)
+        fail(at(cp, id == &c.a ? "a" : "b"), fmt::format("no vehicle '{}' in the scenario", *id));
     }
     return c;
   }
@@ -516,7 +556,8 @@ std::uint64_t record_bytes_bound(const Scenario& sc) {
   // Widths in write_json's layout (indent 1), numbers at their longest (24 characters,
   // "-1.2345678901234567e-308"), strings at twice their bytes (a quote or a backslash is
   // escaped): a vehicle's own fields at depth 5, a point of a trajectory at depth 7.
-  constexpr std::uint64_t kStep = 96, kVehicle = 512, kTrajectory = 96, kPoint = 86, kList = 32, kCollision = 96;
+  constexpr std::uint64_t kStep = 96, kVehicle = 512, kTrajectory = 96, kPoint = 86, kList = 32,
+                          kCollision = 96;
   const std::uint64_t points = static_cast<std::uint64_t>(sc.prediction.points);
   std::uint64_t mev_ids = 0, ids = 0;
   for (const auto& v : sc.vehicles) {
@@ -585,7 +626,8 @@ class RecordSax {
   using binary_t = Json::binary_t;
 
   // `scenario` and `steps`: what a first reading found (a second one knows them up front).
-  RecordSax(const Reader& rd, const std::optional<Scenario>& scenario, std::optional<std::size_t> steps)
+  RecordSax(const Reader& rd, const std::optional<Scenario>& scenario,
+            std::optional<std::size_t> steps)
       : rd_(rd), scenario_(scenario), known_steps_(steps) {}
 
   bool null() { return scalar(Json(nullptr)); }
@@ -623,7 +665,8 @@ class RecordSax {
     if (!syntax_.empty()) throw InputError(rd_.file, syntax_);
     if (stopped_) std::rethrow_exception(stopped_);
     const auto schema = rd_.string(doc_, "", "schema");
-    if (schema != kRunSchema) rd_.fail("/schema", fmt::format("expected \"{}\", got \"{}\"", kRunSchema, schema));
+    if (schema != kRunSchema)
+      rd_.fail("/schema", fmt::format("expected \"{}\", got \"{}\"", kRunSchema, schema));
     if (scenario_error_) std::rethrow_exception(scenario_error_);
     if (!scenario_) scenario_ = rd_.scenario(rd_.field(doc_, "", "scenario"));
     (void)rd_.array(doc_, "", "steps");
@@ -638,8 +681,8 @@ class RecordSax {
     r.steps = std::move(steps_);
     r.collisions = std::move(collisions_);
     const auto& o = rd_.field(doc_, "", "outcome");
-    r.outcome = {rd_.number(o, "/outcome", "collision_cost"), rd_.number(o, "/outcome", "halting_cost"),
-                 rd_.number(o, "/outcome", "score")};
+    r.outcome = {rd_.number(o, "/outcome", "collision_cost"),
+                 rd_.number(o, "/outcome", "halting_cost"), rd_.number(o, "/outcome", "score")};
     return r;
   }
 
@@ -654,14 +697,17 @@ class RecordSax {
     if (in_unit_) {
       if (++unit_values_ <= unit_cap_) return true;
       const std::size_t index = cut_ == Cut::kSteps ? steps_seen_ : collisions_seen_;
-      stop(InputError(rd_.file, fmt::format("{}: more than {} JSON values, more than a {} of this scenario can hold",
-                                            Reader::at(cut_ == Cut::kSteps ? "/steps" : "/collisions", index),
-                                            unit_cap_, cut_ == Cut::kSteps ? "step" : "collision")));
+      stop(InputError(
+          rd_.file,
+          fmt::format("{}: more than {} JSON values, more than a {} of this scenario can hold",
+                      Reader::at(cut_ == Cut::kSteps ? "/steps" : "/collisions", index), unit_cap_,
+                      cut_ == Cut::kSteps ? "step" : "collision")));
       return false;
     }
     if (++doc_values_ <= kMaxOtherValues) return true;
-    stop(InputError(rd_.file, fmt::format("/: more than {} JSON values outside /steps and /collisions",
-                                          kMaxOtherValues)));
+    stop(InputError(rd_.file,
+                    fmt::format("/: more than {} JSON values outside /steps and /collisions",
+                                kMaxOtherValues)));
     return false;
   }
   void stop(const InputError& e) { stopped_ = std::make_exception_ptr(e); }
@@ -682,7 +728,8 @@ class RecordSax {
       for (const auto& v : sc.vehicles) mevs += v.spec.kind == VehicleKind::kMev ? 1 : 0;
       // A vehicle: a dozen numbers, planned and desired trajectories and a forecast of
       // `points` [x, y] each, and the receivers that lost its broadcast.
-      const std::size_t per_vehicle = 24 + 9 * static_cast<std::size_t>(sc.prediction.points) + mevs;
+      const std::size_t per_vehicle =
+          24 + 9 * static_cast<std::size_t>(sc.prediction.points) + mevs;
       unit_cap_ = 2 * (8 + sc.vehicles.size() * (per_vehicle + 8));
     } else {
       if (!scenario_ || !steps_known() || collision_error_) return skip();
@@ -737,7 +784,8 @@ class RecordSax {
     const bool array = container.is_array();
     Json* c = insert(std::move(container));
     stack().push_back(c);
-    if (depth_ == 2 && !in_unit_ && array && doc_.is_object() && (top_key_ == "steps" || top_key_ == "collisions")) {
+    if (depth_ == 2 && !in_unit_ && array && doc_.is_object() &&
+        (top_key_ == "steps" || top_key_ == "collisions")) {
       // A repeated key replaces the earlier array, as it does in a whole tree.
       cut_ = top_key_ == "steps" ? Cut::kSteps : Cut::kCollisions;
       if (cut_ == Cut::kSteps) {
@@ -790,7 +838,9 @@ class RecordSax {
         // What the writer makes: one step per planning update and one for the start.
         const std::size_t most = static_cast<std::size_t>(scenario_->steps()) + 1;
         if (index >= most) {
-          rd_.fail("/steps", fmt::format("more steps than the {} the scenario's duration_s and dt_s make", most));
+          rd_.fail(
+              "/steps",
+              fmt::format("more steps than the {} the scenario's duration_s and dt_s make", most));
         }
         steps_.push_back(rd_.step(unit_, index, *scenario_));
       } catch (const InputError&) {
@@ -802,8 +852,9 @@ class RecordSax {
       try {
         const std::size_t n = scenario_->vehicles.size();
         if (index >= n * (n - 1) / 2) {
-          rd_.fail("/collisions", fmt::format("more collisions than the {} pairs of the scenario's vehicles",
-                                              n * (n - 1) / 2));
+          rd_.fail("/collisions",
+                   fmt::format("more collisions than the {} pairs of the scenario's vehicles",
+                               n * (n - 1) / 2));
         }
         collisions_.push_back(rd_.collision(unit_, index, *scenario_, step_count()));
       } catch (const InputError&) {

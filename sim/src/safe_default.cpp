@@ -5,13 +5,14 @@
 
 namespace dvp::sim {
 
-bool runs_into_any(std::span<const TrajectoryPoint> own, double own_half_length_m, double own_half_width_m,
-                   std::span<const cost::Opponent> opponents, double inflation_m) {
+bool runs_into_any(std::span<const TrajectoryPoint> own, double own_half_length_m,
+                   double own_half_width_m, std::span<const cost::Opponent> opponents,
+                   double inflation_m) {
   for (const cost::Opponent& o : opponents) {
     if (o.source == cost::Opponent::Source::kDesired) continue;
     // Weight 1 only switches the rectangle test on; no cost is formed.
-    const cost::PairGeometry g =
-        cost::pair_geometry({}, own_half_length_m, own_half_width_m, *o.track, inflation_m, 0.0, 1.0);
+    const cost::PairGeometry g = cost::pair_geometry({}, own_half_length_m, own_half_width_m,
+                                                     *o.track, inflation_m, 0.0, 1.0);
     int hit = -1;
     cost::pair_terms(own, *o.track, g, 0, {}, {}, hit);
     if (hit < 0) continue;
@@ -19,15 +20,16 @@ bool runs_into_any(std::span<const TrajectoryPoint> own, double own_half_length_
     // plan one step later (II.E). An HDV does not (II.F), so it counts.
     const TrajectoryPoint& a = own[static_cast<std::size_t>(hit)];
     const TrackPoint& b = o.track->points[static_cast<std::size_t>(hit)];
-    if (o.source == cost::Opponent::Source::kPlanned && (b.x - a.state.x) * a.cos_h + (b.y - a.state.y) * a.sin_h < 0.0)
+    if (o.source == cost::Opponent::Source::kPlanned &&
+        (b.x - a.state.x) * a.cos_h + (b.y - a.state.y) * a.sin_h < 0.0)
       continue;
     return true;
   }
   return false;
 }
 
-void brake_after(const cost::CostContext& context, std::span<const Controls> plan, int ahead, double decel,
-                 PlannerScratch& scratch) {
+void brake_after(const cost::CostContext& context, std::span<const Controls> plan, int ahead,
+                 double decel, PlannerScratch& scratch) {
   const Prediction& p = context.prediction;
   predict(context.start, plan, p, context.phase_s, scratch.checked);
   if (ahead <= 0 || ahead >= p.points) return;
@@ -43,8 +45,8 @@ void brake_after(const cost::CostContext& context, std::span<const Controls> pla
   std::copy(scratch.tail.begin(), scratch.tail.end(), scratch.checked.begin() + ahead);
 }
 
-bool apply_safe_default(const cost::CostContext& context, double max_decel, int ahead, PlannerScratch& scratch,
-                        Plan& planned, int& evaluations) {
+bool apply_safe_default(const cost::CostContext& context, double max_decel, int ahead,
+                        PlannerScratch& scratch, Plan& planned, int& evaluations) {
   // The rectangles as scored (III.B: the tolerance is for planning, not for judging an
   // outcome): with it, a pass the planner keeps a hair wider than the tolerance, as in
   // Fig. 1's cooperative swerve, would count as a collision.

@@ -19,14 +19,15 @@ namespace dvp::sim {
 // overlap with another MEV's planned trajectory whose centre is then behind this one's
 // (along its heading) does not count: that MEV runs into this one and, hearing this plan
 // a step later (II.E), is the one to brake.
-bool runs_into_any(std::span<const TrajectoryPoint> own, double own_half_length_m, double own_half_width_m,
-                   std::span<const cost::Opponent> opponents, double inflation_m);
+bool runs_into_any(std::span<const TrajectoryPoint> own, double own_half_length_m,
+                   double own_half_width_m, std::span<const cost::Opponent> opponents,
+                   double inflation_m);
 
 // Into scratch.checked: the trajectory of `plan` for its first `ahead` prediction points,
 // then braking straight (brake_straight at `decel`) from the state it has reached, on
 // the plan's time grid; `plan` itself when `ahead` is 0 (or not below the points).
-void brake_after(const cost::CostContext& context, std::span<const Controls> plan, int ahead, double decel,
-                 PlannerScratch& scratch);
+void brake_after(const cost::CostContext& context, std::span<const Controls> plan, int ahead,
+                 double decel, PlannerScratch& scratch);
 
 // A plan is unsafe when its trajectory runs into something (runs_into_any, the
 // rectangles as scored, not inflated) or, with `ahead` > 0, when braking
@@ -35,7 +36,7 @@ void brake_after(const cost::CostContext& context, std::span<const Controls> pla
 // braking straight now (brake_straight) at max_decel / 4, / 2, 3/4 or all of it is not,
 // replaces it by the cheapest of those that is safe and returns true; otherwise leaves it
 // and returns false.
-bool apply_safe_default(const cost::CostContext& context, double max_decel, int ahead, PlannerScratch& scratch,
-                        Plan& planned, int& evaluations);
+bool apply_safe_default(const cost::CostContext& context, double max_decel, int ahead,
+                        PlannerScratch& scratch, Plan& planned, int& evaluations);
 
 }  // namespace dvp::sim

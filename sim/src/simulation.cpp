@@ -40,8 +40,10 @@ constexpr std::uint64_t kNoiseDraw = 1, kLossDraw = 2;
 
 }  // namespace
 
-bool v2v_lost(const V2v& link, std::uint64_t seed, int sent, std::size_t sender, std::size_t receiver) {
-  return link.loss > 0.0 && keyed_unit(seed, {kLossDraw, static_cast<std::uint64_t>(sent), sender, receiver}) < link.loss;
+bool v2v_lost(const V2v& link, std::uint64_t seed, int sent, std::size_t sender,
+              std::size_t receiver) {
+  return link.loss > 0.0 && keyed_unit(seed, {kLossDraw, static_cast<std::uint64_t>(sent), sender,
+                                              receiver}) < link.loss;
 }
 
 Simulation::Simulation(const Scenario& scenario) : sc_(scenario) {
@@ -53,7 +55,8 @@ Simulation::Simulation(const Scenario& scenario) : sc_(scenario) {
       any_non_cooperative_ = true;
   }
   const std::size_t n = actors_.size(), m = mev_index_.size();
-  history_.assign(static_cast<std::size_t>(sc_.v2v.timeout_steps) + 1, std::vector<std::optional<Message>>(n));
+  history_.assign(static_cast<std::size_t>(sc_.v2v.timeout_steps) + 1,
+                  std::vector<std::optional<Message>>(n));
   if (sc_.v2v.loss > 0.0) {
     received_.assign(m, std::vector<int>(n, -1));
     heard_.resize(n);
@@ -85,7 +88,8 @@ void Simulation::prepare() {
       w_m.resize(blocks);
     }
   }
-  if (sensed_.empty()) {  // step 0: nothing is known (no sensing or message yet), so nobody is avoided
+  if (sensed_
+          .empty()) {  // step 0: nothing is known (no sensing or message yet), so nobody is avoided
     seen_.clear();
     seen_alone_.clear();
     return;
@@ -93,19 +97,22 @@ void Simulation::prepare() {
   const V2v& link = sc_.v2v;
   for (std::size_t j = 0; j < actors_.size(); ++j) {
     const auto& a = actors_[j];
-    for (Track* t_j : {&hdv_track_[j], &planned_track_[j], &desired_track_[j]}) size_for(*t_j, a.spec);
+    for (Track* t_j : {&hdv_track_[j], &planned_track_[j], &desired_track_[j]})
+      size_for(*t_j, a.spec);
     // II.F sensing: every vehicle's forecast from its state one step old, for whoever
     // perceives it as non-cooperating (HDVs by all; any vehicle by a non-cooperative MEV;
     // a non-cooperative MEV by all, IV.A; an MEV whose messages do not arrive, [v2v]).
     const bool link_may_fail = link.loss > 0.0 || step_ < link.latency_steps;
-    if (a.spec.kind == VehicleKind::kHdv || !a.spec.cooperating() || any_non_cooperative_ || link_may_fail) {
+    if (a.spec.kind == VehicleKind::kHdv || !a.spec.cooperating() || any_non_cooperative_ ||
+        link_may_fail) {
       predict_hdv(sensed_[j], sc_.dt_s, pred, hdv_track_[j]);
     }
   }
   // Stickiness (IV.C.2): each MEV's own plans of the previous step on this step's grid;
   // its own memory, not a message, so the link's faults do not touch it.
   for (std::size_t m = 0; m < mev_index_.size() && sc_.planner.stickiness > 0.0; ++m) {
-    for (Track* t : {&own_planned_track_[m], &own_desired_track_[m]}) size_for(*t, actors_[mev_index_[m]].spec);
+    for (Track* t : {&own_planned_track_[m], &own_desired_track_[m]})
+      size_for(*t, actors_[mev_index_[m]].spec);
     resample_broadcast(own_last_[m].planned, sc_.dt_s, pred, own_planned_track_[m]);
     resample_broadcast(own_last_[m].desired, sc_.dt_s, pred, own_desired_track_[m]);
   }
@@ -118,7 +125,8 @@ void Simulation::prepare() {
   }
   seen_alone_.clear();
   for (std::size_t j = 0; j < actors_.size(); ++j) {
-    seen_alone_.push_back(cost::Seen{VehicleKind::kHdv, &hdv_track_[j], nullptr, nullptr, std::nullopt, sensed_lane(j)});
+    seen_alone_.push_back(cost::Seen{VehicleKind::kHdv, &hdv_track_[j], nullptr, nullptr,
+                                     std::nullopt, sensed_lane(j)});
   }
   if (link.loss == 0.0) sort_into_cells(seen_, cells_);
   if (any_non_cooperative_) sort_into_cells(seen_alone_, cells_alone_);
@@ -131,8 +139,9 @@ void Simulation::sort_into_cells(const std::vector<cost::Seen>& seen, cost::Cell
   for (std::size_t j = 0; j < seen.size(); ++j) {
     const cost::Seen& s = seen[j];
     Bounds b{Bounds::kInf, -Bounds::kInf, Bounds::kInf, -Bounds::kInf};  // no opponents
-    for (const Track* t : {s.kind == VehicleKind::kHdv ? s.hdv : nullptr, s.importance ? s.planned : nullptr,
-                           s.importance ? s.desired : nullptr}) {
+    for (const Track* t :
+         {s.kind == VehicleKind::kHdv ? s.hdv : nullptr, s.importance ? s.planned : nullptr,
+          s.importance ? s.desired : nullptr}) {
       if (!t) continue;
       b = {std::min(b.x_min, t->bounds.x_min), std::max(b.x_max, t->bounds.x_max),
            std::min(b.y_min, t->bounds.y_min), std::max(b.y_max, t->bounds.y_max)};
@@ -155,7 +164,8 @@ const Simulation::Message* Simulation::message(std::size_t sender, int sent) con
 std::optional<int> Simulation::heard_from(std::size_t m, std::size_t actor) const {
   if (sensed_.empty()) return std::nullopt;
   const int sent = received_.empty() ? step_ - sc_.v2v.latency_steps : received_[m][actor];
-  if (sent < 0 || step_ - sent > sc_.v2v.timeout_steps || !message(actor, sent)) return std::nullopt;
+  if (sent < 0 || step_ - sent > sc_.v2v.timeout_steps || !message(actor, sent))
+    return std::nullopt;
   return sent;
 }
 
@@ -170,10 +180,11 @@ void Simulation::prepare_shared_view(int sent) {
     if (msg) {
       resample_broadcast(msg->planned, age_s, pred, planned_track_[j]);
       resample_broadcast(msg->desired, age_s, pred, desired_track_[j]);
-      seen_.push_back({VehicleKind::kMev, &hdv_track_[j], &planned_track_[j], &desired_track_[j], msg->importance,
-                       sensed_lane(j)});
+      seen_.push_back({VehicleKind::kMev, &hdv_track_[j], &planned_track_[j], &desired_track_[j],
+                       msg->importance, sensed_lane(j)});
     } else {
-      seen_.push_back({VehicleKind::kHdv, &hdv_track_[j], nullptr, nullptr, std::nullopt, sensed_lane(j)});
+      seen_.push_back(
+          {VehicleKind::kHdv, &hdv_track_[j], nullptr, nullptr, std::nullopt, sensed_lane(j)});
     }
   }
 }
@@ -183,7 +194,8 @@ void Simulation::prepare_lossy_view(int sent) {
   for (std::size_t m = 0; m < mev_index_.size(); ++m) {
     if (!actors_[mev_index_[m]].spec.cooperating()) continue;
     for (std::size_t j = 0; j < actors_.size(); ++j) {
-      if (j != mev_index_[m] && message(j, sent) && !v2v_lost(sc_.v2v, sc_.seed, sent, j, mev_index_[m]))
+      if (j != mev_index_[m] && message(j, sent) &&
+          !v2v_lost(sc_.v2v, sc_.seed, sent, j, mev_index_[m]))
         received_[m][j] = sent;
     }
   }
@@ -195,7 +207,8 @@ void Simulation::prepare_lossy_view(int sent) {
       const auto h_m = heard_from(m, j);
       if (!h_m) continue;
       const int r = *h_m;
-      if (std::any_of(heard.begin(), heard.begin() + static_cast<long>(used), [&](const Heard& h) { return h.sent_step == r; }))
+      if (std::any_of(heard.begin(), heard.begin() + static_cast<long>(used),
+                      [&](const Heard& h) { return h.sent_step == r; }))
         continue;
       if (used == heard.size()) heard.emplace_back();
       Heard& h = heard[used++];
@@ -213,12 +226,14 @@ void Simulation::seen_by(std::size_t m, std::vector<cost::Seen>& out) const {
   out.clear();
   for (std::size_t j = 0; j < actors_.size(); ++j) {
     const auto r = heard_from(m, j);
-    const auto it = std::find_if(heard_[j].begin(), heard_[j].end(), [&](const Heard& h) { return r && h.sent_step == *r; });
+    const auto it = std::find_if(heard_[j].begin(), heard_[j].end(),
+                                 [&](const Heard& h) { return r && h.sent_step == *r; });
     if (it != heard_[j].end()) {
-      out.push_back(
-          {VehicleKind::kMev, &hdv_track_[j], &it->planned, &it->desired, message(j, *r)->importance, sensed_lane(j)});
+      out.push_back({VehicleKind::kMev, &hdv_track_[j], &it->planned, &it->desired,
+                     message(j, *r)->importance, sensed_lane(j)});
     } else {  // no message, or too old: perceived as an HDV (II.F)
-      out.push_back({VehicleKind::kHdv, &hdv_track_[j], nullptr, nullptr, std::nullopt, sensed_lane(j)});
+      out.push_back(
+          {VehicleKind::kHdv, &hdv_track_[j], nullptr, nullptr, std::nullopt, sensed_lane(j)});
     }
   }
 }
@@ -228,10 +243,12 @@ void Simulation::plan_one(std::size_t m, int worker) {
   auto& res = results_[m];
   if (a.collided) {  // halted for good: broadcasts standing still, asks for nothing
     const std::size_t blocks = warm_planned_[m].size();
-    res = PlanResult{{std::vector<Controls>(blocks), 0.0}, {std::vector<Controls>(blocks), 0.0}, 0.0, 0};
+    res = PlanResult{
+        {std::vector<Controls>(blocks), 0.0}, {std::vector<Controls>(blocks), 0.0}, 0.0, 0};
     return;
   }
-  res = plan_update(plan_input(m, worker), sc_.planner, workers_[static_cast<std::size_t>(worker)].scratch);
+  res = plan_update(plan_input(m, worker), sc_.planner,
+                    workers_[static_cast<std::size_t>(worker)].scratch);
 }
 
 PlanInput Simulation::plan_input(std::size_t m, int worker) {
@@ -239,12 +256,24 @@ PlanInput Simulation::plan_input(std::size_t m, int worker) {
   Worker& w = workers_[static_cast<std::size_t>(worker)];
   const bool per_receiver = !received_.empty() && a.spec.cooperating() && !sensed_.empty();
   if (per_receiver) seen_by(m, w.seen);
-  const bool shared = !per_receiver && (a.spec.cooperating() ? received_.empty() : any_non_cooperative_);
-  cost::opponents_for(per_receiver ? w.seen : a.spec.cooperating() ? seen_ : seen_alone_, mev_index_[m], sc_.weights,
-                      sc_.planner.lane_priority, w.planned_opp, w.desired_opp, &w.first_planned, &w.first_desired);
-  PlanInput in{a.spec,           a.state,          phase_s_,         sc_.prediction,
-               sc_.road,         sc_.weights,      w.planned_opp,    w.desired_opp,
-               warm_planned_[m], warm_desired_[m], !a.spec.cooperating()};
+  const bool shared =
+      !per_receiver && (a.spec.cooperating() ? received_.empty() : any_non_cooperative_);
+  cost::opponents_for(per_receiver           ? w.seen
+                      : a.spec.cooperating() ? seen_
+                                             : seen_alone_,
+                      mev_index_[m], sc_.weights, sc_.planner.lane_priority, w.planned_opp,
+                      w.desired_opp, &w.first_planned, &w.first_desired);
+  PlanInput in{a.spec,
+               a.state,
+               phase_s_,
+               sc_.prediction,
+               sc_.road,
+               sc_.weights,
+               w.planned_opp,
+               w.desired_opp,
+               warm_planned_[m],
+               warm_desired_[m],
+               !a.spec.cooperating()};
   in.cruise_mps = sc_.vehicles[mev_index_[m]].initial.speed;
   if (sc_.planner.stickiness > 0.0 && !sensed_.empty()) {
     in.previous_planned = &own_planned_track_[m];
@@ -256,7 +285,8 @@ PlanInput Simulation::plan_input(std::size_t m, int worker) {
     in.first_desired = w.first_desired;
   }
   if (sc_.planner.noise > 0.0) {
-    in.noise_key = keyed_bits(sc_.seed, {kNoiseDraw, static_cast<std::uint64_t>(step_), mev_index_[m]});
+    in.noise_key =
+        keyed_bits(sc_.seed, {kNoiseDraw, static_cast<std::uint64_t>(step_), mev_index_[m]});
   }
   return in;
 }
@@ -356,7 +386,8 @@ void Simulation::commit(std::vector<CollisionRecord>& collisions) {
     auto& a = actors_[j];
     if (a.spec.kind != VehicleKind::kHdv || a.collided) continue;
     const VehicleSetup& setup = sc_.vehicles[j];
-    a.state = setup.follows_track() ? state_on_track(*setup.track, next_t) : advance(a.state, {}, sc_.dt_s);
+    a.state = setup.follows_track() ? state_on_track(*setup.track, next_t)
+                                    : advance(a.state, {}, sc_.dt_s);
   }
   ++step_;
   // II.B.1: un-inflated rectangles that overlap stop both vehicles at once; each pair
@@ -371,14 +402,15 @@ void Simulation::commit(std::vector<CollisionRecord>& collisions) {
       auto& b = actors_[j];
       if (std::abs(a.state.x - b.state.x) > radius_[i] + radius_[j] + kMarginM) continue;
       if (!boxes_overlap(box_of(a.spec, a.state), box_of(b.spec, b.state))) continue;
-      const bool seen = std::any_of(collisions.begin(), collisions.end(), [&](const CollisionRecord& c) {
-        return c.a == a.spec.id && c.b == b.spec.id;
-      });
+      const bool seen = std::any_of(
+          collisions.begin(), collisions.end(),
+          [&](const CollisionRecord& c) { return c.a == a.spec.id && c.b == b.spec.id; });
       if (seen) continue;
       const bool mev_pair = a.spec.kind == VehicleKind::kMev && b.spec.kind == VehicleKind::kMev;
       const auto ta = track_point(a.state), tb = track_point(b.state);
       const double severity = cost::collision_severity(ta.vx, ta.vy, tb.vx, tb.vy);
-      collisions.push_back({step_, a.spec.id, b.spec.id, (mev_pair ? w.collision_mev : w.collision_hdv) * severity});
+      collisions.push_back(
+          {step_, a.spec.id, b.spec.id, (mev_pair ? w.collision_mev : w.collision_hdv) * severity});
       for (auto* v : {&a, &b}) {
         v->collided = true;
         v->state.speed = v->state.accel = v->state.yaw_rate = 0.0;

@@ -9,8 +9,8 @@
 #include <optional>
 #include <vector>
 
-#include "dvp/sim/record.hpp"
 #include "cost/opponents.hpp"
+#include "dvp/sim/record.hpp"
 #include "planner.hpp"
 #include "worker_pool.hpp"
 
@@ -19,7 +19,8 @@ namespace dvp::sim {
 // Whether the V2V link lost the broadcast `sender` (an actor index) made at step
 // `sent` on its way to `receiver`: one draw per triple from the scenario's seed, so it
 // does not depend on threads or on which receivers exist.
-bool v2v_lost(const V2v& link, std::uint64_t seed, int sent, std::size_t sender, std::size_t receiver);
+bool v2v_lost(const V2v& link, std::uint64_t seed, int sent, std::size_t sender,
+              std::size_t receiver);
 
 class Simulation {
  public:
@@ -100,16 +101,16 @@ class Simulation {
   cost::Cells cells_, cells_alone_;
   std::vector<Bounds> boxes_;
   void sort_into_cells(const std::vector<cost::Seen>& seen, cost::Cells& out);
-  std::vector<std::vector<Controls>> warm_planned_, warm_desired_;      // per MEV
+  std::vector<std::vector<Controls>> warm_planned_, warm_desired_;  // per MEV
   // Per worker, not per MEV: a scratch holds running sums for every opponent
   // (total.hpp) and the lists hold every other vehicle (II.A), so one per MEV grew as
   // N^2; made in plan_one(), the lists are also made in parallel.
   struct Worker {
     PlannerScratch scratch;
     std::vector<cost::Opponent> planned_opp, desired_opp;
-    std::vector<cost::Seen> seen;  // under V2V loss: what this worker's MEV knows
+    std::vector<cost::Seen> seen;                   // under V2V loss: what this worker's MEV knows
     std::vector<int> first_planned, first_desired;  // where each actor's opponents start
-    std::vector<TrajectoryPoint> points;             // make_message()'s predictions
+    std::vector<TrajectoryPoint> points;            // make_message()'s predictions
   };
   std::vector<Worker> workers_;
   std::unique_ptr<WorkerPool> pool_;

@@ -47,7 +47,8 @@ inline double require_in(const toml::node& node, const std::string& file, const 
                          limits::Range range, std::string_view unit) {
   const double v = require_number(node, file, key);
   if (!range.contains(v)) {
-    fail_at(file, node, fmt::format("'{}' must be in {}..{}{}, got {}", key, range.min, range.max, unit, v));
+    fail_at(file, node,
+            fmt::format("'{}' must be in {}..{}{}, got {}", key, range.min, range.max, unit, v));
   }
   return v;
 }
@@ -57,7 +58,8 @@ inline int require_int_in(const toml::node& node, const std::string& file, const
                           limits::Range range) {
   const std::int64_t v = require_integer(node, file, key);
   if (static_cast<double>(v) < range.min || static_cast<double>(v) > range.max) {
-    fail_at(file, node, fmt::format("'{}' must be an integer in {}..{}, got {}", key, range.min, range.max, v));
+    fail_at(file, node,
+            fmt::format("'{}' must be an integer in {}..{}, got {}", key, range.min, range.max, v));
   }
   return static_cast<int>(v);
 }
@@ -67,7 +69,8 @@ inline std::string require_string(const toml::node& node, const std::string& fil
                                   const std::string& key) {
   auto s = node.value_exact<std::string>();
   if (!s) fail_at(file, node, fmt::format("'{}' must be a string", key));
-  if (has_control_character(*s)) fail_at(file, node, fmt::format("'{}' must not contain control characters", key));
+  if (has_control_character(*s))
+    fail_at(file, node, fmt::format("'{}' must not contain control characters", key));
   return *s;
 }
 
@@ -83,5 +86,6 @@ inline const toml::table& require_table(const toml::node& node, const std::strin
 namespace dvp::sim {
 // Override the keys present in `table` (unknown keys are errors).
 Weights apply_weights_table(const toml::table& table, const std::string& where, Weights w);
-PlannerSettings apply_planner_table(const toml::table& table, const std::string& where, PlannerSettings p);
+PlannerSettings apply_planner_table(const toml::table& table, const std::string& where,
+                                    PlannerSettings p);
 }  // namespace dvp::sim

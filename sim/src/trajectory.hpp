@@ -1,13 +1,12 @@
 #pragma once
 // Predicted trajectories (II.B, II.D) and other actors' trajectories resampled onto a
 // planner's time grid (II.E, II.F).
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <span>
 #include <vector>
-
-#include <algorithm>
-#include <cmath>
 
 #include "dvp/sim/scenario.hpp"
 #include "dvp/sim/vehicle.hpp"
@@ -31,16 +30,17 @@ struct TrajectoryPoint {
 // holding control block prediction.block_of(phase_s, i) over interval i (II.D; blocks
 // past the end of `blocks` hold its last). `out` is resized, so a reused vector does
 // not allocate after the first call.
-void predict(const VehicleState& start, std::span<const Controls> blocks, const Prediction& prediction,
-             double phase_s, std::vector<TrajectoryPoint>& out);
+void predict(const VehicleState& start, std::span<const Controls> blocks,
+             const Prediction& prediction, double phase_s, std::vector<TrajectoryPoint>& out);
 // The same from point `from` on, keeping out[0..from) (the points of a candidate whose
 // blocks differ only from there), with point i's block given (point_block[i],
 // block_of's, which the planner works out once per optimisation, not per candidate).
 // A point whose new heading is bit for bit the one it held keeps its cosines instead of
 // computing them again: Twiddle's jerk steps (II.B) leave the headings as they were;
 // one equal to the heading it held before that takes that one's (an undone yaw step).
-void predict_from(const VehicleState& start, std::span<const Controls> blocks, std::span<const int> point_block,
-                  double dt_s, std::size_t from, std::vector<TrajectoryPoint>& out);
+void predict_from(const VehicleState& start, std::span<const Controls> blocks,
+                  std::span<const int> point_block, double dt_s, std::size_t from,
+                  std::vector<TrajectoryPoint>& out);
 
 // Another actor as seen by a planner: positions, velocities and orientation at the
 // planner's own prediction times t_k + (i+1) dt.
@@ -70,7 +70,7 @@ struct Track {
   std::vector<TrackPoint> points;
   double half_length_m = 0.0;
   double half_width_m = 0.0;
-  Bounds bounds;  // of `points`, set by predict_hdv and resample_broadcast
+  Bounds bounds;         // of `points`, set by predict_hdv and resample_broadcast
   RunBounds run_bounds;  // of each run of `points` (kRuns), set with `bounds`
   // The largest |sin| and |cos| of the headings over `points`, set with `bounds` (1 when
   // unknown): the rectangle reaches at most half_length * max_abs_sin + half_width *
@@ -101,8 +101,9 @@ template <typename X, typename Y>
 Bounds run_bounds_of(std::size_t n, X&& x_of, Y&& y_of, RunBounds& runs) {
   for (std::size_t k = 0; k < kRuns; ++k) {
     const std::size_t a = run_begin(n, k);
-    runs[k] = bounds_of(run_begin(n, k + 1) - a, [&](std::size_t i) { return x_of(a + i); },
-                        [&](std::size_t i) { return y_of(a + i); });
+    runs[k] = bounds_of(
+        run_begin(n, k + 1) - a, [&](std::size_t i) { return x_of(a + i); },
+        [&](std::size_t i) { return y_of(a + i); });
   }
   if (n < kRuns) return bounds_of(n, x_of, y_of);
   Bounds b = runs[0];
@@ -141,12 +142,13 @@ void bound_track(Track& t);
 
 // II.F: an HDV keeps its speed, heading, acceleration and yaw rate. Predicted from its
 // state sensed `age_s` ago to the planner's times now + (i+1) dt.
-void predict_hdv(const VehicleState& sensed, double age_s, const Prediction& prediction, Track& out);
+void predict_hdv(const VehicleState& sensed, double age_s, const Prediction& prediction,
+                 Track& out);
 
 // II.E: a trajectory broadcast `age_s` ago (its states at t_b + j dt, j = 0..n, j = 0
 // being the sender's state when it planned) resampled by linear interpolation at
 // now + (i+1) dt; times past its end continue at its last velocity.
-void resample_broadcast(std::span<const VehicleState> broadcast, double age_s, const Prediction& prediction,
-                        Track& out);
+void resample_broadcast(std::span<const VehicleState> broadcast, double age_s,
+                        const Prediction& prediction, Track& out);
 
 }  // namespace dvp::sim

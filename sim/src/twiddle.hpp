@@ -29,8 +29,8 @@ struct TwiddleOptions {
 // the same (the planner stops summing once its non-negative terms reach it).
 // The first call's bound is +infinity, so the cost returned is always a true one.
 template <typename Cost>
-double twiddle_in_place(Cost&& cost, std::span<double> x, std::span<double> step, const TwiddleOptions& options,
-                        int& evaluations) {
+double twiddle_in_place(Cost&& cost, std::span<double> x, std::span<double> step,
+                        const TwiddleOptions& options, int& evaluations) {
   auto evaluate = [&](double bound) {
     if constexpr (std::is_invocable_v<Cost&, std::span<const double>, double>) {
       return cost(std::span<const double>(x), bound);
@@ -72,8 +72,8 @@ struct TwiddleResult {
 
 // The same from `x0`, returning the solution.
 template <typename Cost>
-TwiddleResult twiddle(Cost&& cost, std::span<const double> x0, std::span<const double> initial_steps,
-                      const TwiddleOptions& options = {}) {
+TwiddleResult twiddle(Cost&& cost, std::span<const double> x0,
+                      std::span<const double> initial_steps, const TwiddleOptions& options = {}) {
   TwiddleResult r{std::vector<double>(x0.begin(), x0.end()), 0.0, 0};
   std::vector<double> step(initial_steps.begin(), initial_steps.end());
   r.cost = twiddle_in_place(cost, r.x, step, options, r.evaluations);

@@ -17,35 +17,37 @@ namespace limits {
 Range weight_range(std::string_view key) {
   // Distances (m): the epsilon floors 1/d^2 (III.A), so it must stay above zero.
   if (key == "overlap_epsilon_m") return {1e-3, 100.0};
-  if (key == "overlap_max_distance_m" || key == "overlap_max_lateral_m" || key == "collision_tolerance_m")
+  if (key == "overlap_max_distance_m" || key == "overlap_max_lateral_m" ||
+      key == "collision_tolerance_m")
     return {0.0, 1000.0};
   // III.I constraint limits, in their own units.
   if (key == "max_forward_accel" || key == "max_braking_decel") return {0.0, 50.0};  // m/s^2
-  if (key == "min_speed") return kSpeedMps;                                         // m/s
-  if (key == "max_yaw_rate") return {0.0, 20.0};                                    // rad/s
+  if (key == "min_speed") return kSpeedMps;                                          // m/s
+  if (key == "max_yaw_rate") return {0.0, 20.0};                                     // rad/s
   return kWeight;
 }
 
 Range planner_range(std::string_view key) {
-  if (key == "jerk_unit") return {1e-3, 100.0};       // m/s^3
-  if (key == "yaw_accel_unit") return {1e-4, 10.0};   // rad/s^2
+  if (key == "jerk_unit") return {1e-3, 100.0};      // m/s^3
+  if (key == "yaw_accel_unit") return {1e-4, 10.0};  // rad/s^2
   if (key == "tolerance") return {1e-6, 10.0};
   if (key == "grow") return {1.0, 10.0};
   if (key == "shrink") return {0.01, 0.99};
-  if (key == "brake_start_decel") return {0.0, 20.0};  // m/s^2, 0 = off
-  if (key == "safe_default_decel") return {0.0, 20.0}; // m/s^2, 0 = off
-  if (key == "manoeuvre_starts") return {0, 1};        // off or on
-  if (key == "safe_default_ahead") return {0, 200};    // prediction points, at most kPredictionPoints
-  if (key == "noise") return {0.0, 10.0};              // optimiser units
+  if (key == "brake_start_decel") return {0.0, 20.0};   // m/s^2, 0 = off
+  if (key == "safe_default_decel") return {0.0, 20.0};  // m/s^2, 0 = off
+  if (key == "manoeuvre_starts") return {0, 1};         // off or on
+  if (key == "safe_default_ahead") return {0, 200};  // prediction points, at most kPredictionPoints
+  if (key == "noise") return {0.0, 10.0};            // optimiser units
   if (key == "stickiness") return kWeight;
-  if (key == "lane_priority") return {0.0, 100.0};     // factor on III.F's weight
-  return {10, 1e6};  // max_evaluations
+  if (key == "lane_priority") return {0.0, 100.0};  // factor on III.F's weight
+  return {10, 1e6};                                 // max_evaluations
 }
 }  // namespace limits
 
 namespace {
 
-void apply_weight(std::string_view key, const toml::node& node, const std::string& where, Weights& w) {
+void apply_weight(std::string_view key, const toml::node& node, const std::string& where,
+                  Weights& w) {
   bool known = false;
   for_each_weight(w, [&](std::string_view name, double& value) {
     if (name != key) return;
@@ -62,7 +64,8 @@ Weights apply_weights_table(const toml::table& table, const std::string& where, 
   return w;
 }
 
-PlannerSettings apply_planner_table(const toml::table& table, const std::string& where, PlannerSettings p) {
+PlannerSettings apply_planner_table(const toml::table& table, const std::string& where,
+                                    PlannerSettings p) {
   // Not a structured binding: clang 14 (the fuzz build) cannot capture one in a lambda.
   for (const auto& entry : table) {
     const std::string_view key = entry.first.str();
@@ -89,7 +92,8 @@ namespace {
 Parameters apply_parameters(const toml::table& root, const std::string& where, Parameters p) {
   for (const auto& [key, node] : root) {
     if (key.str() == "planner") {
-      p.planner = apply_planner_table(detail::require_table(node, where, "planner"), where, p.planner);
+      p.planner =
+          apply_planner_table(detail::require_table(node, where, "planner"), where, p.planner);
     } else {
       apply_weight(key.str(), node, where, p.weights);
     }
@@ -99,10 +103,13 @@ Parameters apply_parameters(const toml::table& root, const std::string& where, P
 
 }  // namespace
 
-Parameters parse_parameters(const std::string& toml_text, const std::string& where, const Parameters& base) {
+Parameters parse_parameters(const std::string& toml_text, const std::string& where,
+                            const Parameters& base) {
   const toml::table root = parse_toml(toml_text, where);
   // An empty file (or one of comments only) was once silently the defaults.
-  if (root.empty()) throw InputError(where, "the weight file sets no weight (expected lines like 'overlap_hdv = 80.0')");
+  if (root.empty())
+    throw InputError(where,
+                     "the weight file sets no weight (expected lines like 'overlap_hdv = 80.0')");
   return apply_parameters(root, where, base);
 }
 

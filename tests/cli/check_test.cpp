@@ -69,7 +69,10 @@ TEST_F(Check, AnOpenCriterionIsExpectedToFailAndReportedOnceItHolds) {
   EXPECT_NE(r.out.find("  open M1 final speed (m/s) >= 20"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("[open: not reached yet]"), std::string::npos) << r.out;
   EXPECT_TRUE(r.out.ends_with("2 passed, 0 failed, 1 skipped\n")) << r.out;
-  r = run_dvp({"check", write("fixed.toml", lone_mev(kHolds + "[[expect]]\nkind = \"no_collision\"\npaper = \"p\"\n" + open))});
+  r = run_dvp(
+      {"check",
+       write("fixed.toml",
+             lone_mev(kHolds + "[[expect]]\nkind = \"no_collision\"\npaper = \"p\"\n" + open))});
   EXPECT_EQ(r.code, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("  FIXED no collision (count)"), std::string::npos) << r.out;
   EXPECT_TRUE(r.out.ends_with("2 passed, 1 failed, 0 skipped\n")) << r.out;

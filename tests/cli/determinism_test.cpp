@@ -3,6 +3,7 @@
 // at --threads 1 (twice), 2 and 8 must write the same bytes, and those bytes must be a
 // whole record of that scenario: it reads back (read_run) as the scenario loaded here,
 // with every step, and writing it again gives the same bytes.
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,8 +14,6 @@
 #include <iterator>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "dvp/sim/record.hpp"
 #include "dvp/sim/scenario.hpp"
@@ -27,7 +26,8 @@ std::vector<std::string> use_cases() {
   std::vector<std::string> out;
   for (const auto& e : fs::directory_iterator(fs::path(DVP_SOURCE_DIR) / "scenarios")) {
     const auto name = e.path().filename().string();
-    if (e.path().extension() == ".toml" && name != "weights.toml") out.push_back(e.path().stem().string());
+    if (e.path().extension() == ".toml" && name != "weights.toml")
+      out.push_back(e.path().stem().string());
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -43,8 +43,8 @@ class Determinism : public ::testing::TestWithParam<std::string> {};
 TEST_P(Determinism, SameBytesAtEveryThreadCountAndInEveryProcess) {
   const fs::path scenario = fs::path(DVP_SOURCE_DIR) / "scenarios" / (GetParam() + ".toml");
   // Per process: checkouts tested side by side share the temporary folder.
-  const fs::path dir =
-      fs::temp_directory_path() / ("dvp_determinism_" + std::to_string(::getpid()) + "_" + GetParam());
+  const fs::path dir = fs::temp_directory_path() /
+                       ("dvp_determinism_" + std::to_string(::getpid()) + "_" + GetParam());
   fs::remove_all(dir);
   fs::create_directories(dir);
 
@@ -52,11 +52,12 @@ TEST_P(Determinism, SameBytesAtEveryThreadCountAndInEveryProcess) {
     int threads;
     fs::path out;
   };
-  const std::vector<Run> runs = {{1, dir / "t1.json"}, {1, dir / "t1-again.json"}, {2, dir / "t2.json"},
-                                 {8, dir / "t8.json"}};
+  const std::vector<Run> runs = {
+      {1, dir / "t1.json"}, {1, dir / "t1-again.json"}, {2, dir / "t2.json"}, {8, dir / "t8.json"}};
   for (const auto& r : runs) {
-    const std::string cmd = std::string(DVP_BINARY) + " run " + scenario.string() + " -o " + r.out.string() +
-                            " --threads " + std::to_string(r.threads) + " >/dev/null";
+    const std::string cmd = std::string(DVP_BINARY) + " run " + scenario.string() + " -o " +
+                            r.out.string() + " --threads " + std::to_string(r.threads) +
+                            " >/dev/null";
     const int status = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
   }
@@ -65,7 +66,8 @@ TEST_P(Determinism, SameBytesAtEveryThreadCountAndInEveryProcess) {
   for (std::size_t i = 1; i < runs.size(); ++i) {
     // Not EXPECT_EQ on the strings: a failure would print two records of ~1 MB.
     EXPECT_TRUE(read_bytes(runs[i].out) == first)
-        << runs[i].out << " (--threads " << runs[i].threads << ") differs from " << runs[0].out << " (--threads 1)";
+        << runs[i].out << " (--threads " << runs[i].threads << ") differs from " << runs[0].out
+        << " (--threads 1)";
   }
 
   const dvp::sim::Scenario loaded = dvp::sim::load_scenario(scenario);
@@ -73,7 +75,8 @@ TEST_P(Determinism, SameBytesAtEveryThreadCountAndInEveryProcess) {
   EXPECT_TRUE(record.scenario == loaded) << "the record does not embed the scenario as loaded";
   ASSERT_EQ(record.steps.size(), static_cast<std::size_t>(loaded.steps()) + 1);
   for (const auto& step : record.steps) EXPECT_EQ(step.vehicles.size(), loaded.vehicles.size());
-  EXPECT_TRUE(dvp::sim::to_json_text(record) == first) << "reading and writing the record again changes its bytes";
+  EXPECT_TRUE(dvp::sim::to_json_text(record) == first)
+      << "reading and writing the record again changes its bytes";
   fs::remove_all(dir);
 }
 

@@ -30,7 +30,9 @@ inline std::string read_text(const fs::path& file) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-inline int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+inline int count_lines(const std::string& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
 
 // True if `s` holds a C0 control character other than the line feeds ending its lines,
 // or DEL.
@@ -42,7 +44,8 @@ inline bool has_raw_control(const std::string& s) {
 }
 
 // Starts dvp with `args`, stdout and stderr to the given files. Default signal actions.
-inline pid_t spawn_dvp(const std::vector<std::string>& args, const fs::path& out_file, const fs::path& err_file) {
+inline pid_t spawn_dvp(const std::vector<std::string>& args, const fs::path& out_file,
+                       const fs::path& err_file) {
   std::vector<std::string> argv_text{DVP_BINARY};
   argv_text.insert(argv_text.end(), args.begin(), args.end());
   const pid_t pid = ::fork();
@@ -77,8 +80,8 @@ inline DvpResult wait_dvp(pid_t pid, const fs::path& out_file, const fs::path& e
 
 inline DvpResult run_dvp(const std::vector<std::string>& args) {
   static int counter = 0;
-  const fs::path base = fs::temp_directory_path() /
-                        ("dvp-cli-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  const fs::path base = fs::temp_directory_path() / ("dvp-cli-test-" + std::to_string(::getpid()) +
+                                                     "-" + std::to_string(counter++));
   const fs::path out = base.string() + ".out", err = base.string() + ".err";
   return wait_dvp(spawn_dvp(args, out, err), out, err);
 }
@@ -107,7 +110,8 @@ inline void expect_some_line(const std::vector<std::string>& args) {
 
 // A fresh, empty folder for one test.
 inline fs::path scratch_folder(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("dvp-cli-" + name + "-" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("dvp-cli-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

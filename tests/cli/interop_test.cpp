@@ -17,21 +17,22 @@ using namespace dvp_test;
 // A short run of Fig. 1 (0.2 s), written by `dvp run`.
 fs::path short_run(const fs::path& d) {
   const fs::path run = d / "run.json";
-  const auto r = run_dvp({"run", std::string(DVP_SOURCE_DIR) + "/scenarios/fig1_two_mevs.toml", "-o", run.string(),
-                          "--set", "duration_s=0.2"});
+  const auto r = run_dvp({"run", std::string(DVP_SOURCE_DIR) + "/scenarios/fig1_two_mevs.toml",
+                          "-o", run.string(), "--set", "duration_s=0.2"});
   EXPECT_EQ(r.code, 0) << r.err;
   return run;
 }
 
 bool has_entries(const fs::path& d, std::size_t expected) {
-  return static_cast<std::size_t>(std::distance(fs::directory_iterator(d), fs::directory_iterator())) == expected;
+  return static_cast<std::size_t>(
+             std::distance(fs::directory_iterator(d), fs::directory_iterator())) == expected;
 }
 
 TEST(CliExport, WritesBothTables) {
   const auto d = scratch_folder("export-ok");
   const auto run = short_run(d);
-  const auto r = run_dvp({"export", run.string(), "--format", "csv", "-o", (d / "steps.csv").string(), "--points",
-                          (d / "points.csv").string()});
+  const auto r = run_dvp({"export", run.string(), "--format", "csv", "-o",
+                          (d / "steps.csv").string(), "--points", (d / "points.csv").string()});
   EXPECT_EQ(r.code, 0) << r.err;
   const std::string steps = read_text(d / "steps.csv");
   const std::string header =
@@ -45,22 +46,24 @@ TEST(CliExport, WritesBothTables) {
 TEST(CliExport, BadInputIsOneLineAndNoFile) {
   const auto d = scratch_folder("export-bad");
   const std::string out = (d / "steps.csv").string();
-  expect_one_line({"export", (d / "nope.json").string(), "-o", out},
-                  "dvp: " + (d / "nope.json").string() + ": cannot open run record (missing or unreadable)");
+  expect_one_line(
+      {"export", (d / "nope.json").string(), "-o", out},
+      "dvp: " + (d / "nope.json").string() + ": cannot open run record (missing or unreadable)");
   std::ofstream(d / "corrupt.json") << "{\"schema\": \"dvpsim.run/1\", \"scenario\": ";
   const DvpResult corrupt = run_dvp({"export", (d / "corrupt.json").string(), "-o", out});
   EXPECT_EQ(corrupt.code, 2);
   EXPECT_EQ(count_lines(corrupt.err), 1) << corrupt.err;
   EXPECT_EQ(corrupt.err.rfind("dvp: " + (d / "corrupt.json").string() + ":", 0), 0u) << corrupt.err;
   const auto run = short_run(d);
-  expect_one_line({"export", run.string(), "--format", "parquet", "-o", out},
-                  "dvp: --format: parquet is not available: Debian 12 packages no Apache Arrow/Parquet library "
-                  "(libarrow, pyarrow); use --format csv");
+  expect_one_line(
+      {"export", run.string(), "--format", "parquet", "-o", out},
+      "dvp: --format: parquet is not available: Debian 12 packages no Apache Arrow/Parquet library "
+      "(libarrow, pyarrow); use --format csv");
   expect_one_line({"export", run.string(), "--format", "xlsx", "-o", out},
                   "dvp: --format: unknown format 'xlsx' (expected csv or commonroad)");
   // A --points file that cannot be written: neither table is written.
-  const DvpResult no_folder =
-      run_dvp({"export", run.string(), "-o", out, "--points", (d / "missing" / "points.csv").string()});
+  const DvpResult no_folder = run_dvp(
+      {"export", run.string(), "-o", out, "--points", (d / "missing" / "points.csv").string()});
   EXPECT_EQ(no_folder.code, 2) << no_folder.err;
   EXPECT_EQ(count_lines(no_folder.err), 1) << no_folder.err;
   EXPECT_FALSE(fs::exists(out));
@@ -77,10 +80,11 @@ TEST(CliExport, BadInputIsOneLineAndNoFile) {
 // xmllint (Debian's libxml2-utils) on `xml` against CommonRoad's 2020a schema; its
 // verdict line ("... validates" or the first error).
 std::pair<int, std::string> xmllint_verdict(const fs::path& xml) {
-  const fs::path xsd = fs::path(DVP_SOURCE_DIR) / "tests" / "data" / "commonroad" / "XML_commonRoad_XSD.xsd";
+  const fs::path xsd =
+      fs::path(DVP_SOURCE_DIR) / "tests" / "data" / "commonroad" / "XML_commonRoad_XSD.xsd";
   const fs::path log = xml.string() + ".xmllint";
-  const std::string cmd = "xmllint --noout --schema '" + xsd.string() + "' '" + xml.string() + "' > '" +
-                          log.string() + "' 2>&1";
+  const std::string cmd = "xmllint --noout --schema '" + xsd.string() + "' '" + xml.string() +
+                          "' > '" + log.string() + "' 2>&1";
   const int status = std::system(cmd.c_str());
   const std::string text = read_text(log);
   fs::remove(log);
@@ -90,37 +94,42 @@ std::pair<int, std::string> xmllint_verdict(const fs::path& xml) {
 TEST(CliExportCommonRoad, ValidAgainstCommonRoadsSchema) {
   const auto d = scratch_folder("export-commonroad");
   const auto run = short_run(d);
-  const auto r = run_dvp({"export", run.string(), "--format", "commonroad", "-o", (d / "fig1.xml").string()});
+  const auto r =
+      run_dvp({"export", run.string(), "--format", "commonroad", "-o", (d / "fig1.xml").string()});
   EXPECT_EQ(r.code, 0) << r.err;
   const auto [status, verdict] = xmllint_verdict(d / "fig1.xml");
   EXPECT_EQ(status, 0) << verdict;
   EXPECT_NE(verdict.find("validates"), std::string::npos) << verdict;
   // An imported US-101 run with replayed cars.
-  const std::string toml = std::string(DVP_SOURCE_DIR) + "/tests/data/commonroad/USA_US101-3_3_T-1.toml";
-  EXPECT_EQ(run_dvp({"run", toml, "-o", (d / "us101.json").string(), "--set", "duration_s=1"}).code, 0);
+  const std::string toml =
+      std::string(DVP_SOURCE_DIR) + "/tests/data/commonroad/USA_US101-3_3_T-1.toml";
+  EXPECT_EQ(run_dvp({"run", toml, "-o", (d / "us101.json").string(), "--set", "duration_s=1"}).code,
+            0);
   EXPECT_EQ(run_dvp({"export", (d / "us101.json").string(), "--format", "commonroad", "-o",
                      (d / "us101.xml").string()})
                 .code,
             0);
   const auto [status2, verdict2] = xmllint_verdict(d / "us101.xml");
   EXPECT_EQ(status2, 0) << verdict2;
-  EXPECT_NE(read_text(d / "us101.xml").find("<dynamicObstacle id=\"112\">"), std::string::npos);  // 13 vehicles
+  EXPECT_NE(read_text(d / "us101.xml").find("<dynamicObstacle id=\"112\">"),
+            std::string::npos);  // 13 vehicles
 }
 
 TEST(CliExportCommonRoad, PointsAreForCsv) {
   const auto d = scratch_folder("export-commonroad-bad");
   const auto run = short_run(d);
-  expect_one_line({"export", run.string(), "--format", "commonroad", "-o", (d / "x.xml").string(), "--points",
-                   (d / "p.csv").string()},
+  expect_one_line({"export", run.string(), "--format", "commonroad", "-o", (d / "x.xml").string(),
+                   "--points", (d / "p.csv").string()},
                   "dvp: --points: is for --format csv (a CommonRoad file has no plans)");
   EXPECT_TRUE(has_entries(d, 1u));  // run.json only
 }
 
 TEST(CliImportCsv, ConvertsAndTheScenarioRuns) {
   const auto d = scratch_folder("import-ok");
-  std::ofstream(d / "log.csv") << "id,kind,lane,x,speed\nM1,mev,0,0,15\nM2,mev,1,0,15\nH1,hdv,0,22,0\n";
-  const auto r = run_dvp({"import", "csv", (d / "log.csv").string(), "-o", (d / "log.toml").string(), "--lanes", "3",
-                          "--duration", "0.2"});
+  std::ofstream(d / "log.csv")
+      << "id,kind,lane,x,speed\nM1,mev,0,0,15\nM2,mev,1,0,15\nH1,hdv,0,22,0\n";
+  const auto r = run_dvp({"import", "csv", (d / "log.csv").string(), "-o",
+                          (d / "log.toml").string(), "--lanes", "3", "--duration", "0.2"});
   EXPECT_EQ(r.code, 0) << r.err;
   const auto run = run_dvp({"run", (d / "log.toml").string(), "-o", (d / "run.json").string()});
   EXPECT_EQ(run.code, 0) << run.err;
@@ -138,16 +147,20 @@ TEST(CliImportCsv, BadCsvIsOneLineNamingFileAndLine) {
   expect("id,kind,lane,x\nM1,mev,0,0\n", ":1: missing column 'speed'");
   expect("id,kind,lane,x,speed\nM1,mev,0,nan,15\n", ":2: x: 'nan' is not a finite number");
   expect("id,kind,lane,x,speed\nM1,bus,0,0,15\n", ":2: kind: 'bus' is not mev or hdv");
-  expect("id,kind,lane,x,speed\nM1,mev,0,0,15\nM1,mev,1,0,15\n", ":3: duplicate id 'M1' (first on line 2)");
-  expect_one_line({"import", "csv", (d / "nope.csv").string(), "-o", out},
-                  "dvp: " + (d / "nope.csv").string() + ": cannot open states CSV (missing or unreadable)");
+  expect("id,kind,lane,x,speed\nM1,mev,0,0,15\nM1,mev,1,0,15\n",
+         ":3: duplicate id 'M1' (first on line 2)");
+  expect_one_line(
+      {"import", "csv", (d / "nope.csv").string(), "-o", out},
+      "dvp: " + (d / "nope.csv").string() + ": cannot open states CSV (missing or unreadable)");
   EXPECT_TRUE(has_entries(d, 1u));  // log.csv only
 }
 
 TEST(CliImportCommonRoad, ImportsAPublicScenarioAndItRuns) {
   const auto d = scratch_folder("import-commonroad");
-  const std::string xml = std::string(DVP_SOURCE_DIR) + "/tests/data/commonroad/USA_US101-3_3_T-1.xml";
-  const auto r = run_dvp({"import", "commonroad", xml, "-o", (d / "us101.toml").string(), "--mev", "none"});
+  const std::string xml =
+      std::string(DVP_SOURCE_DIR) + "/tests/data/commonroad/USA_US101-3_3_T-1.xml";
+  const auto r =
+      run_dvp({"import", "commonroad", xml, "-o", (d / "us101.toml").string(), "--mev", "none"});
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("6 lanes of 3.49 m"), std::string::npos) << r.out;
   const auto run = run_dvp({"run", (d / "us101.toml").string(), "-o", (d / "run.json").string()});
@@ -159,13 +172,18 @@ TEST(CliImportCommonRoad, ImportsAPublicScenarioAndItRuns) {
 TEST(CliImportCommonRoad, RefusalIsOneLineAndNoFile) {
   const auto d = scratch_folder("import-commonroad-bad");
   const std::string xml = (d / "s.xml").string(), out = (d / "s.toml").string();
-  std::ofstream(xml) << "<commonRoad commonRoadVersion=\"2020a\" timeStepSize=\"0.1\"><lanelet id=\"1\">";
+  std::ofstream(xml)
+      << "<commonRoad commonRoadVersion=\"2020a\" timeStepSize=\"0.1\"><lanelet id=\"1\">";
   expect_one_line({"import", "commonroad", xml, "-o", out},
                   "dvp: " + xml + ": not well-formed XML (byte 72): Start-end tags mismatch");
-  std::ofstream(xml, std::ios::trunc) << "<commonRoad commonRoadVersion=\"2020a\" timeStepSize=\"0.1\"/>";
-  expect_one_line({"import", "commonroad", xml, "-o", out},
-                  "dvp: " + xml + ": no planning problem: its initial state is what finds the road and the MEV");
-  const std::string us101 = std::string(DVP_SOURCE_DIR) + "/tests/data/commonroad/USA_US101-3_3_T-1.xml";
+  std::ofstream(xml, std::ios::trunc)
+      << "<commonRoad commonRoadVersion=\"2020a\" timeStepSize=\"0.1\"/>";
+  expect_one_line(
+      {"import", "commonroad", xml, "-o", out},
+      "dvp: " + xml +
+          ": no planning problem: its initial state is what finds the road and the MEV");
+  const std::string us101 =
+      std::string(DVP_SOURCE_DIR) + "/tests/data/commonroad/USA_US101-3_3_T-1.xml";
   expect_one_line({"import", "commonroad", us101, "-o", out, "--mev", "ego,4"},
                   "dvp: --mev: " + us101 + " has no dynamic obstacle '4' on the imported road");
   EXPECT_FALSE(fs::exists(out));

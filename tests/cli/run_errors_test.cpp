@@ -1,5 +1,6 @@
 // `dvp run` end to end: bad input is one line on stderr naming the file, exit code 2,
 // and no output file; good input writes a record identical for 1 and 2 threads.
+#include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -9,11 +10,9 @@
 #include <fstream>
 #include <initializer_list>
 #include <iterator>
-#include <utility>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
+#include <utility>
 
 namespace {
 
@@ -29,7 +28,8 @@ Result dvp(const std::string& args) {
   const fs::path err = fs::temp_directory_path() /
                        ("dvp_cli_stderr_" + std::to_string(::getpid()) + "_" +
                         ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt");
-  const int status = std::system((std::string(DVP_BINARY) + " " + args + " >/dev/null 2>" + err.string()).c_str());
+  const int status =
+      std::system((std::string(DVP_BINARY) + " " + args + " >/dev/null 2>" + err.string()).c_str());
   std::ifstream in(err);
   std::stringstream s;
   s << in.rdbuf();
@@ -37,8 +37,9 @@ Result dvp(const std::string& args) {
 }
 
 fs::path scratch_dir() {
-  const auto d = fs::temp_directory_path() / ("dvp_cli_" + std::to_string(::getpid()) + "_" +
-                                              ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  const auto d =
+      fs::temp_directory_path() / ("dvp_cli_" + std::to_string(::getpid()) + "_" +
+                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -68,7 +69,8 @@ TEST(CliRun, NonRegularAndOversizedInputsAreRefusedAtOnce) {
   }
   { std::ofstream(d / "huge.json"); }
   fs::resize_file(d / "huge.json", (std::uintmax_t{1} << 30) + 1);  // sparse: no disk used
-  const auto r = dvp("render " + (d / "huge.json").string() + " --step 0 -o " + (d / "a.png").string());
+  const auto r =
+      dvp("render " + (d / "huge.json").string() + " --step 0 -o " + (d / "a.png").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("is larger than 1073741824 bytes"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d / "a.png"));
@@ -92,10 +94,12 @@ TEST(CliRun, NonRegularAndOversizedInputsAreRefusedAtOnce) {
 TEST(CliRun, EveryKindOfInputRefusesAFifo) {
   const auto d = scratch_dir();
   ASSERT_EQ(::mkfifo((d / "pipe").c_str(), 0600), 0);
-  const std::string pipe = (d / "pipe").string(), png = DVP_SOURCE_DIR "/golden/baselines/cairo/fig1_two_mevs/step-0000.png";
+  const std::string pipe = (d / "pipe").string(),
+                    png = DVP_SOURCE_DIR "/golden/baselines/cairo/fig1_two_mevs/step-0000.png";
   for (const auto& [args, what] : std::initializer_list<std::pair<std::string, std::string>>{
            {"render " + pipe + " --step 0 -o " + (d / "a.png").string(), "run record"},
-           {"run " DVP_SOURCE_DIR "/scenarios/fig1_two_mevs.toml --weights " + pipe + " -o " + (d / "r.json").string(),
+           {"run " DVP_SOURCE_DIR "/scenarios/fig1_two_mevs.toml --weights " + pipe + " -o " +
+                (d / "r.json").string(),
             "weight file"},
            {"golden check --manifest " + pipe, "golden manifest"},
            {"golden diff " + pipe + " " + png, "PNG file"},
@@ -103,9 +107,11 @@ TEST(CliRun, EveryKindOfInputRefusesAFifo) {
     const auto r = dvp(args);
     EXPECT_EQ(r.code, 2) << args << ": " << r.err;
     EXPECT_EQ(lines(r.err), 1) << r.err;
-    EXPECT_NE(r.err.find(": is not a regular file, expected a " + what), std::string::npos) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(": is not a regular file, expected a " + what), std::string::npos)
+        << args << ": " << r.err;
   }
-  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator{}), 1);  // only the FIFO
+  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator{}),
+            1);  // only the FIFO
 }
 
 // A run record of 64 MiB whose steps are empty objects: read as a whole tree it took 27
@@ -114,7 +120,10 @@ TEST(CliRun, EveryKindOfInputRefusesAFifo) {
 // and exit 2, not an abort.
 TEST(CliRun, ARecordOfManyEmptyStepsIsRefusedInBoundedMemory) {
   const auto d = scratch_dir();
-  ASSERT_EQ(dvp("run " DVP_SOURCE_DIR "/tests/reports/data/browser_xss.toml -o " + (d / "small.json").string()).code, 0);
+  ASSERT_EQ(dvp("run " DVP_SOURCE_DIR "/tests/reports/data/browser_xss.toml -o " +
+                (d / "small.json").string())
+                .code,
+            0);
   std::ifstream in(d / "small.json");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto at = text.find("\"steps\": [");
@@ -132,13 +141,15 @@ TEST(CliRun, ARecordOfManyEmptyStepsIsRefusedInBoundedMemory) {
   }
   const fs::path err = d / "err.txt";
   const int status = std::system(("ulimit -v 700000; exec " + std::string(DVP_BINARY) + " export " +
-                                  (d / "empty.json").string() + " -o " + (d / "out.csv").string() + " 2>" + err.string())
+                                  (d / "empty.json").string() + " -o " + (d / "out.csv").string() +
+                                  " 2>" + err.string())
                                      .c_str());
   std::ifstream e(err);
   std::stringstream message;
   message << e.rdbuf();
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << status << ": " << message.str();
-  EXPECT_EQ(message.str(), "dvp: " + (d / "empty.json").string() + ": /steps/0: missing field 'step'\n");
+  EXPECT_EQ(message.str(),
+            "dvp: " + (d / "empty.json").string() + ": /steps/0: missing field 'step'\n");
   EXPECT_FALSE(fs::exists(d / "out.csv"));
   fs::remove_all(d);
 }
@@ -148,12 +159,17 @@ TEST(CliRun, ARecordOfManyEmptyStepsIsRefusedInBoundedMemory) {
 // evaluations pass --max-work, one line, exit 2, no record.
 TEST(CliRun, APlannerPastTheWorkLimitStopsTheRun) {
   const auto d = scratch_dir();
-  const auto r = dvp("run " DVP_SOURCE_DIR "/scenarios/fig4_five_mevs.toml --set planner.max_evaluations=100000 "
-                     "--set planner.tolerance=1e-6 --set planner.shrink=0.99 --set planner.grow=10 --max-work 2e5 -o " +
+  const auto r = dvp("run " DVP_SOURCE_DIR
+                     "/scenarios/fig4_five_mevs.toml --set planner.max_evaluations=100000 "
+                     "--set planner.tolerance=1e-6 --set planner.shrink=0.99 --set planner.grow=10 "
+                     "--max-work 2e5 -o " +
                      (d / "run.json").string());
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
-  EXPECT_EQ(r.err.rfind("dvp: fig4_five_mevs: the planner passed the work limit of 2e+05 units at step ", 0), 0u)
+  EXPECT_EQ(
+      r.err.rfind("dvp: fig4_five_mevs: the planner passed the work limit of 2e+05 units at step ",
+                  0),
+      0u)
       << r.err;
   EXPECT_FALSE(fs::exists(d / "run.json"));
 }
@@ -165,12 +181,14 @@ TEST(CliRun, MalformedScenarioLeavesNothingBehind) {
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("bad.toml:2:"), std::string::npos) << r.err;
-  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator{}), 1);  // only bad.toml
+  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator{}),
+            1);  // only bad.toml
 }
 
 TEST(CliRun, UnwritableOutput) {
   const auto d = scratch_dir();
-  const auto r = dvp("run " DVP_SOURCE_DIR "/scenarios/fig1_two_mevs.toml -o " + (d / "missing" / "run.json").string());
+  const auto r = dvp("run " DVP_SOURCE_DIR "/scenarios/fig1_two_mevs.toml -o " +
+                     (d / "missing" / "run.json").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(lines(r.err), 1) << r.err;
 }

@@ -2,6 +2,8 @@
 // to crash, or that pin an edge case) through the same calls as the fuzz targets, in
 // the normal build: each must end in dvp::InputError or load fine. Any other exception
 // fails the test; a crash fails the test executable.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -9,8 +11,6 @@
 #include <ostream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "fuzz_inputs.hpp"
 

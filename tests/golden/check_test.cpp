@@ -1,16 +1,15 @@
 // golden/src/check.cpp: check and update over a manifest in a temporary folder, with
 // synthetic frames standing in for the renderer.
 #include "dvp/golden/check.hpp"
-#include "dvp/reports/html.hpp"
 
+#include <gtest/gtest.h>
 #include <sys/stat.h>
 
 #include <fstream>
 #include <map>
 
-#include <gtest/gtest.h>
-
 #include "dvp/render/png.hpp"
+#include "dvp/reports/html.hpp"
 #include "png_fixtures.hpp"
 
 namespace dvp::golden {
@@ -101,7 +100,8 @@ TEST_F(CheckTest, MissingBaselinesFailThenUpdateCreatesThemAndCheckPasses) {
   CheckReport r = run_check();
   EXPECT_FALSE(r.passed());
   EXPECT_EQ(r.count(CaseStatus::kMissing), 5);
-  EXPECT_NE(failure_text(r.outcomes[0], r.version_differences).find("dvp golden update --missing-only cairo/road/step-0000"),
+  EXPECT_NE(failure_text(r.outcomes[0], r.version_differences)
+                .find("dvp golden update --missing-only cairo/road/step-0000"),
             std::string::npos);
 
   const UpdateReport u = bless(true);
@@ -144,22 +144,27 @@ TEST_F(CheckTest, ChangedFrameFailsWithFilesHtmlAndVersionNote) {
   // The diff image paints the 20 mismatches red.
   const Image diff = render::read_png(failed->diff_file);
   int red = 0;
-  for (std::size_t i = 0; i < diff.rgba.size(); i += 4) red += diff.rgba[i] == 255 && diff.rgba[i + 1] == 0 ? 1 : 0;
+  for (std::size_t i = 0; i < diff.rgba.size(); i += 4)
+    red += diff.rgba[i] == 255 && diff.rgba[i + 1] == 0 ? 1 : 0;
   EXPECT_EQ(red, 20);
 
   const std::string text = failure_text(*failed, r.version_differences);
   EXPECT_NE(text.find(failed->actual_file.string()), std::string::npos) << text;
   EXPECT_NE(text.find(failed->diff_file.string()), std::string::npos) << text;
   EXPECT_NE(text.find("dvp golden update cairo/road/step-0005"), std::string::npos) << text;
-  EXPECT_NE(text.find("cairo: baselines drawn with 1.16.0, this machine has 1.18.0"), std::string::npos) << text;
+  EXPECT_NE(text.find("cairo: baselines drawn with 1.16.0, this machine has 1.18.0"),
+            std::string::npos)
+      << text;
   // Mesa and the GL provider do not draw Cairo frames: a Cairo case does not blame them.
-  const std::vector<std::string> with_gl = {"gl_provider: not recorded for the baselines, this machine has egl",
-                                            "mesa: baselines drawn with 22.3.6, this machine has 23.0.0",
-                                            "freetype: baselines drawn with 2.12.1, this machine has 2.13.0"};
+  const std::vector<std::string> with_gl = {
+      "gl_provider: not recorded for the baselines, this machine has egl",
+      "mesa: baselines drawn with 22.3.6, this machine has 23.0.0",
+      "freetype: baselines drawn with 2.12.1, this machine has 2.13.0"};
   const std::string cairo_text = failure_text(*failed, with_gl);
   EXPECT_EQ(cairo_text.find("gl_provider"), std::string::npos) << cairo_text;
   EXPECT_EQ(cairo_text.find("mesa"), std::string::npos) << cairo_text;
-  EXPECT_NE(cairo_text.find("freetype: baselines drawn with 2.12.1"), std::string::npos) << cairo_text;
+  EXPECT_NE(cairo_text.find("freetype: baselines drawn with 2.12.1"), std::string::npos)
+      << cairo_text;
   EXPECT_EQ(differences_for_backend(with_gl, "gl"), with_gl);
 
   reports::write_golden_page(r, manifest_, out);  // the page of these verdicts
@@ -177,13 +182,16 @@ TEST_F(CheckTest, ChangedFrameFailsWithFilesHtmlAndVersionNote) {
 TEST_F(CheckTest, SizeChangeAndRenderErrorFailOnlyTheirCase) {
   bless();
   broken_ = "gl/road/step-0000";
-  dvp::render::write_png(picture(32, 24, 0, 0), manifest_.baselines_dir / "cairo" / "road" / "step-0000.png");
+  dvp::render::write_png(picture(32, 24, 0, 0),
+                         manifest_.baselines_dir / "cairo" / "road" / "step-0000.png");
   const CheckReport r = run_check();
   EXPECT_EQ(r.count(CaseStatus::kPass), 3);
   EXPECT_EQ(r.count(CaseStatus::kFail), 1);
   EXPECT_EQ(r.count(CaseStatus::kError), 1);
-  EXPECT_NE(r.outcomes[0].message.find("actual 64x24, baseline 32x24"), std::string::npos) << r.outcomes[0].message;
-  EXPECT_NE(r.outcomes[2].message.find("renderer exploded"), std::string::npos) << r.outcomes[2].message;
+  EXPECT_NE(r.outcomes[0].message.find("actual 64x24, baseline 32x24"), std::string::npos)
+      << r.outcomes[0].message;
+  EXPECT_NE(r.outcomes[2].message.find("renderer exploded"), std::string::npos)
+      << r.outcomes[2].message;
 }
 
 TEST_F(CheckTest, CorruptBaselineIsAnErrorNotACrash) {
@@ -219,7 +227,8 @@ TEST_F(CheckTest, UpdateRewritesOnlyFailingBaselinesAndNeverTouchesTheOthers) {
   const UpdateReport u = bless();
   ASSERT_EQ(u.changed.size(), 1u);
   EXPECT_EQ(u.changed[0].id, "cairo/road/step-0000");
-  EXPECT_NE(u.changed[0].reason.find("changed: 60 mismatched pixels"), std::string::npos) << u.changed[0].reason;
+  EXPECT_NE(u.changed[0].reason.find("changed: 60 mismatched pixels"), std::string::npos)
+      << u.changed[0].reason;
   EXPECT_EQ(u.unchanged.size(), 4u);
   for (const auto& c : manifest_.cases()) {
     if (c.id == "cairo/road/step-0000") {
@@ -267,8 +276,8 @@ TEST_F(CheckTest, UpdateChecksEveryTargetBeforeWritingAny) {
     bless();
     ADD_FAILURE() << "a file as a baseline folder was not refused";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              last.string() + ": cannot write: '" + last.parent_path().string() + "' is not a folder");
+    EXPECT_EQ(std::string(e.what()), last.string() + ": cannot write: '" +
+                                         last.parent_path().string() + "' is not a folder");
   }
   EXPECT_EQ(dvp::test::read_bytes(first), first_bytes);
 }

@@ -1,11 +1,11 @@
 // The comparator (golden/src/compare.cpp): pixelmatch 7.x semantics, budget, diff image.
 #include "dvp/golden/compare.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstring>
 #include <random>
-
-#include <gtest/gtest.h>
 
 namespace dvp::golden {
 namespace {
@@ -26,7 +26,8 @@ Image flat(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_t b, std::ui
   return img;
 }
 
-void set(Image& img, int x, int y, std::uint8_t r, std::uint8_t g, std::uint8_t b, std::uint8_t a = 255) {
+void set(Image& img, int x, int y, std::uint8_t r, std::uint8_t g, std::uint8_t b,
+         std::uint8_t a = 255) {
   auto* p = img.pixel(x, y);
   p[0] = r;
   p[1] = g;
@@ -47,7 +48,8 @@ Image edge(int w, int h, int edge_x) {
 // ---- A plain, unoptimised transcription of pixelmatch 7.x's index.js, pixel by pixel,
 // used as the reference the blocked scan in compare.cpp must agree with. -------------
 
-double ref_color_delta(const Image& i1, const Image& i2, std::size_t k, std::size_t m, bool y_only) {
+double ref_color_delta(const Image& i1, const Image& i2, std::size_t k, std::size_t m,
+                       bool y_only) {
   const double r1 = i1.rgba[k], g1 = i1.rgba[k + 1], b1 = i1.rgba[k + 2], a1 = i1.rgba[k + 3];
   const double r2 = i2.rgba[m], g2 = i2.rgba[m + 1], b2 = i2.rgba[m + 2], a2 = i2.rgba[m + 3];
   double dr = r1 - r2, dg = g1 - g2, db = b1 - b2;
@@ -55,8 +57,12 @@ double ref_color_delta(const Image& i1, const Image& i2, std::size_t k, std::siz
   if (dr == 0 && dg == 0 && db == 0 && da == 0) return 0;
   if (a1 < 255 || a2 < 255) {
     const double rb = 48 + 159 * static_cast<double>(k % 2);
-    const double gb = 48 + 159 * static_cast<double>(static_cast<long>(static_cast<double>(k) / 1.618033988749895) % 2);
-    const double bb = 48 + 159 * static_cast<double>(static_cast<long>(static_cast<double>(k) / 2.618033988749895) % 2);
+    const double gb =
+        48 + 159 * static_cast<double>(
+                       static_cast<long>(static_cast<double>(k) / 1.618033988749895) % 2);
+    const double bb =
+        48 + 159 * static_cast<double>(
+                       static_cast<long>(static_cast<double>(k) / 2.618033988749895) % 2);
     dr = (r1 * a1 - r2 * a2 - rb * da) / 255;
     dg = (g1 * a1 - g2 * a2 - gb * da) / 255;
     db = (b1 * a1 - b2 * a2 - bb * da) / 255;
@@ -95,7 +101,8 @@ bool ref_antialiased(const Image& img, int x1, int y1, const Image& a, const Ima
   for (int x = x0; x <= x2; ++x) {
     for (int y = y0; y <= y2; ++y) {
       if (x == x1 && y == y1) continue;
-      const double delta = ref_color_delta(img, img, pos, (static_cast<std::size_t>(y) * w + x) * 4, true);
+      const double delta =
+          ref_color_delta(img, img, pos, (static_cast<std::size_t>(y) * w + x) * 4, true);
       if (delta == 0) {
         if (++zeroes > 2) return false;
       } else if (delta < min) {
@@ -122,7 +129,8 @@ RefResult ref_pixelmatch(const Image& img1, const Image& img2, double threshold,
       const std::size_t pos = (static_cast<std::size_t>(y) * img1.width + x) * 4;
       const double delta = ref_color_delta(img1, img2, pos, pos, false);
       if (std::abs(delta) > max_delta) {
-        if (!include_aa && (ref_antialiased(img1, x, y, img1, img2) || ref_antialiased(img2, x, y, img2, img1))) {
+        if (!include_aa &&
+            (ref_antialiased(img1, x, y, img1, img2) || ref_antialiased(img2, x, y, img2, img1))) {
           ++r.aa;
         } else {
           ++r.mismatched;
@@ -136,8 +144,12 @@ RefResult ref_pixelmatch(const Image& img1, const Image& img2, double threshold,
 // Blobs of a few colours with soft edges, some transparency: many AA candidates.
 Image random_picture(int w, int h, std::mt19937& rng) {
   Image img = flat(w, h, 255, 255, 255);
-  std::uniform_int_distribution<int> coord_x(0, w - 1), coord_y(0, h - 1), radius(1, 6), colour(0, 4);
-  const std::uint8_t palette[5][4] = {{0, 0, 0, 255}, {200, 30, 30, 255}, {30, 90, 220, 255}, {128, 128, 128, 255},
+  std::uniform_int_distribution<int> coord_x(0, w - 1), coord_y(0, h - 1), radius(1, 6),
+      colour(0, 4);
+  const std::uint8_t palette[5][4] = {{0, 0, 0, 255},
+                                      {200, 30, 30, 255},
+                                      {30, 90, 220, 255},
+                                      {128, 128, 128, 255},
                                       {10, 200, 40, 120}};
   for (int blob = 0; blob < w * h / 40; ++blob) {
     const int cx = coord_x(rng), cy = coord_y(rng), rad = radius(rng);
@@ -148,7 +160,8 @@ Image random_picture(int w, int h, std::mt19937& rng) {
         if (d > 1) continue;
         const double cover = d < 0 ? 1.0 : 1.0 - d;
         auto* p = img.pixel(x, y);
-        for (int ch = 0; ch < 3; ++ch) p[ch] = static_cast<std::uint8_t>(std::lround(p[ch] * (1 - cover) + c[ch] * cover));
+        for (int ch = 0; ch < 3; ++ch)
+          p[ch] = static_cast<std::uint8_t>(std::lround(p[ch] * (1 - cover) + c[ch] * cover));
         p[3] = cover >= 1.0 ? c[3] : p[3];
       }
     }
@@ -216,7 +229,8 @@ TEST(Compare, ThresholdJustAboveAndBelowTheDelta) {
   const Image base = flat(5, 5, 10, 20, 30);
   Image actual = base;
   set(actual, 2, 2, 90, 40, 200);
-  const double delta = std::abs(ref_color_delta(base, actual, (2 * 5 + 2) * 4, (2 * 5 + 2) * 4, false));
+  const double delta =
+      std::abs(ref_color_delta(base, actual, (2 * 5 + 2) * 4, (2 * 5 + 2) * 4, false));
   const double t = std::sqrt(delta / kMaxYiqDelta);
   CompareOptions opts;
   opts.threshold = t * 1.0001;
@@ -351,7 +365,8 @@ TEST(Compare, DiffImageFadesBaselineAndPaintsRedAndYellow) {
   ASSERT_EQ(out.width, w);
   EXPECT_EQ(d.mismatched, 1);
   // The mismatch: red.
-  EXPECT_EQ(std::vector<std::uint8_t>(out.pixel(2, 2), out.pixel(2, 2) + 4), (std::vector<std::uint8_t>{255, 0, 0, 255}));
+  EXPECT_EQ(std::vector<std::uint8_t>(out.pixel(2, 2), out.pixel(2, 2) + 4),
+            (std::vector<std::uint8_t>{255, 0, 0, 255}));
   // The moved anti-aliased columns: yellow.
   for (int y = 0; y < h; ++y) {
     EXPECT_EQ(std::vector<std::uint8_t>(out.pixel(10, y), out.pixel(10, y) + 4),
@@ -408,7 +423,8 @@ TEST(Compare, IdenticalWithDiffImageIsTheFadedBaseline) {
   // Away from the changed pixel both diff images show the same faded baseline.
   for (int y = 0; y < 15; ++y) {
     for (int x = 0; x < 31; ++x) {
-      ASSERT_EQ(std::memcmp(same.diff_image->pixel(x, y), other.diff_image->pixel(x, y), 4), 0) << x << "," << y;
+      ASSERT_EQ(std::memcmp(same.diff_image->pixel(x, y), other.diff_image->pixel(x, y), 4), 0)
+          << x << "," << y;
     }
   }
 }
@@ -437,7 +453,8 @@ TEST(Compare, AgreesWithPlainPixelmatchTranscriptionOnRandomPictures) {
         opts.want_diff_image = (round % 2) == 0;
         const Diff d = compare(actual, base, opts);
         const RefResult r = ref_pixelmatch(base, actual, threshold, include_aa);
-        ASSERT_EQ(d.mismatched, r.mismatched) << "round " << round << " threshold " << threshold << " aa " << include_aa;
+        ASSERT_EQ(d.mismatched, r.mismatched)
+            << "round " << round << " threshold " << threshold << " aa " << include_aa;
         ASSERT_EQ(d.anti_aliased, r.aa) << "round " << round << " threshold " << threshold;
         // The count does not depend on which image is the baseline.
         ASSERT_EQ(compare(base, actual, opts).mismatched, d.mismatched);
@@ -494,7 +511,8 @@ namespace {
 
 // pixelmatch's drawGrayPixel, pixel by pixel.
 std::uint8_t ref_grey(const std::uint8_t* p, double alpha) {
-  const double value = 255 + (p[0] * 0.29889531 + p[1] * 0.58662247 + p[2] * 0.11448223 - 255) * alpha * p[3] / 255;
+  const double value =
+      255 + (p[0] * 0.29889531 + p[1] * 0.58662247 + p[2] * 0.11448223 - 255) * alpha * p[3] / 255;
   return static_cast<std::uint8_t>(static_cast<int>(value));
 }
 

@@ -3,14 +3,14 @@
 // failure the message names the actual and diff files (under the build folder) and the
 // command that re-blesses the baseline. A second test proves the suite can fail: a frame
 // with one vehicle moved by 0.5 m must not pass.
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <memory>
 
-#include <gtest/gtest.h>
-
 #include "dvp/golden/check.hpp"
-#include "dvp/pipeline/golden_frames.hpp"
 #include "dvp/golden/manifest.hpp"
+#include "dvp/pipeline/golden_frames.hpp"
 #include "dvp/render/png.hpp"
 #include "png_fixtures.hpp"
 
@@ -55,7 +55,8 @@ std::vector<std::string> case_ids() {
 }
 
 const GoldenCase& case_with_id(const std::string& id) {
-  static const std::vector<GoldenCase> all = suite().manifest ? suite().manifest->cases() : std::vector<GoldenCase>{};
+  static const std::vector<GoldenCase> all =
+      suite().manifest ? suite().manifest->cases() : std::vector<GoldenCase>{};
   for (const auto& c : all) {
     if (c.id == id) return c;
   }
@@ -80,7 +81,8 @@ TEST_P(GoldenCaseTest, MatchesBaseline) {
   if (outcome.status == CaseStatus::kPass) return;
   std::vector<std::string> versions;
   try {
-    versions = version_differences(read_versions(suite().manifest->versions_file()), pipeline::machine_versions());
+    versions = version_differences(read_versions(suite().manifest->versions_file()),
+                                   pipeline::machine_versions());
   } catch (const InputError& e) {
     versions.push_back(e.what());
   }
@@ -111,16 +113,19 @@ TEST(GoldenSuiteCanFail, VehicleMovedHalfAMetreFailsTheCheck) {
   GoldenCase pinned = c;
   pinned.baseline = dir.path() / "baseline.png";
   render::write_png(original, pinned.baseline);
-  EXPECT_EQ(check_case(pinned, original, {}).status, CaseStatus::kPass) << "the unmodified frame must pass";
+  EXPECT_EQ(check_case(pinned, original, {}).status, CaseStatus::kPass)
+      << "the unmodified frame must pass";
   const CaseOutcome outcome = check_case(pinned, changed, dir.path() / "out");
-  EXPECT_EQ(outcome.status, CaseStatus::kFail) << "a vehicle moved by 0.5 m passed: " << outcome.message;
+  EXPECT_EQ(outcome.status, CaseStatus::kFail)
+      << "a vehicle moved by 0.5 m passed: " << outcome.message;
   ASSERT_TRUE(outcome.diff.has_value());
   EXPECT_GT(outcome.diff->mismatched, 50);
   EXPECT_TRUE(fs::exists(outcome.diff_file));
 
   std::error_code ec;
   if (fs::exists(c.baseline, ec)) {
-    EXPECT_NE(check_case(c, changed, {}).status, CaseStatus::kPass) << "the moved frame matches " << c.baseline;
+    EXPECT_NE(check_case(c, changed, {}).status, CaseStatus::kPass)
+        << "the moved frame matches " << c.baseline;
   }
 }
 

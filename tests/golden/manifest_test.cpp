@@ -1,9 +1,9 @@
 // golden/src/manifest.cpp: loading, case expansion, selection, and one-line errors.
 #include "dvp/golden/manifest.hpp"
 
-#include <fstream>
-
 #include <gtest/gtest.h>
+
+#include <fstream>
 
 #include "png_fixtures.hpp"
 
@@ -74,12 +74,15 @@ TEST_F(ManifestTest, ExpandsEntriesIntoCasesWithIdsAndBaselinePaths) {
   EXPECT_EQ(cases[1].id, "cairo/one/step-0007");
   EXPECT_EQ(cases[2].id, "gl/one/step-0000");
   EXPECT_EQ(cases[4].id, "gl/two/step-0123");
-  EXPECT_EQ(cases[4].baseline, (dir_.path() / "golden" / "baselines" / "gl" / "two" / "step-0123.png").lexically_normal());
+  EXPECT_EQ(
+      cases[4].baseline,
+      (dir_.path() / "golden" / "baselines" / "gl" / "two" / "step-0123.png").lexically_normal());
   EXPECT_EQ(cases[4].scenario_file, (dir_.path() / "scenarios" / "two.toml").lexically_normal());
   EXPECT_EQ(cases[0].tolerance.max_mismatched_pixels, 0);
   EXPECT_TRUE(cases[2].tolerance.include_aa);
   EXPECT_DOUBLE_EQ(*cases[2].tolerance.max_mismatched_fraction, 0.01);
-  EXPECT_EQ(m.versions_file(), (dir_.path() / "golden" / "baselines" / "VERSIONS").lexically_normal());
+  EXPECT_EQ(m.versions_file(),
+            (dir_.path() / "golden" / "baselines" / "VERSIONS").lexically_normal());
 }
 
 TEST_F(ManifestTest, SelectsByIdPrefixOrScenario) {
@@ -89,7 +92,7 @@ TEST_F(ManifestTest, SelectsByIdPrefixOrScenario) {
   EXPECT_EQ(m.select({"gl/one"}).size(), 2u);
   EXPECT_EQ(m.select({"two"}).size(), 2u);
   EXPECT_EQ(m.select({"gl/one/step-0007", "gl"}).size(), 3u);  // no duplicates
-  EXPECT_THROW((void)m.select({"cai"}), InputError);             // not a whole path element
+  EXPECT_THROW((void)m.select({"cai"}), InputError);           // not a whole path element
   EXPECT_THROW((void)m.select({"nothing"}), InputError);
 }
 
@@ -100,16 +103,25 @@ TEST_F(ManifestTest, ErrorsNameTheFileLineAndProblem) {
     EXPECT_NE(e.find("manifest.toml"), std::string::npos) << e;
     EXPECT_NE(e.find(needle), std::string::npos) << "expected '" << needle << "' in: " << e;
   };
-  expect(base + "[[entries]]\nscenario = \"one.toml\"\nsteps = [0]\nbackends = [\"gl\"]\n", "no [backends.gl]");
-  expect(base + "[[entries]]\nscenario = \"nope.toml\"\nsteps = [0]\nbackends = [\"cairo\"]\n", "not found");
-  expect(base + "[[entries]]\nscenario = \"one.toml\"\nsteps = [-1]\nbackends = [\"cairo\"]\n", "step must be");
-  expect(base + "[[entries]]\nscenario = \"one.toml\"\nsteps = []\nbackends = [\"cairo\"]\n", "non-empty");
-  expect(base + "[[entries]]\nscenario = \"one.toml\"\nbackends = [\"cairo\"]\n", "'steps' and/or 'figures'");
-  expect(base + "[[entries]]\nscenario = \"one.toml\"\nfigures = [0]\nbackends = [\"cairo\"]\n", "figure number");
-  expect(base + "[[entries]]\nscenario = \"one.toml\"\nsteps = [1, 1]\nbackends = [\"cairo\"]\n", "listed twice");
-  expect(base + "[[entries]]\nscenario = \"one.toml\"\nstep = [1]\nbackends = [\"cairo\"]\n", "unknown key 'step'");
+  expect(base + "[[entries]]\nscenario = \"one.toml\"\nsteps = [0]\nbackends = [\"gl\"]\n",
+         "no [backends.gl]");
+  expect(base + "[[entries]]\nscenario = \"nope.toml\"\nsteps = [0]\nbackends = [\"cairo\"]\n",
+         "not found");
+  expect(base + "[[entries]]\nscenario = \"one.toml\"\nsteps = [-1]\nbackends = [\"cairo\"]\n",
+         "step must be");
+  expect(base + "[[entries]]\nscenario = \"one.toml\"\nsteps = []\nbackends = [\"cairo\"]\n",
+         "non-empty");
+  expect(base + "[[entries]]\nscenario = \"one.toml\"\nbackends = [\"cairo\"]\n",
+         "'steps' and/or 'figures'");
+  expect(base + "[[entries]]\nscenario = \"one.toml\"\nfigures = [0]\nbackends = [\"cairo\"]\n",
+         "figure number");
+  expect(base + "[[entries]]\nscenario = \"one.toml\"\nsteps = [1, 1]\nbackends = [\"cairo\"]\n",
+         "listed twice");
+  expect(base + "[[entries]]\nscenario = \"one.toml\"\nstep = [1]\nbackends = [\"cairo\"]\n",
+         "unknown key 'step'");
   expect(base + "[backends.vulkan]\nthreshold = 0.1\n[[entries]]\n", "unknown backend 'vulkan'");
-  expect("schema = \"dvpsim.golden/1\"\n[backends.cairo]\nthreshold = 3\n[[entries]]\n", "threshold 3");
+  expect("schema = \"dvpsim.golden/1\"\n[backends.cairo]\nthreshold = 3\n[[entries]]\n",
+         "threshold 3");
   expect("schema = \"other\"\n", "unsupported schema");
   expect("schema = \"dvpsim.golden/1\"\nwidth_px = \"big\"\n", "must be an integer");
   const std::string syntax = error_of(base + "[[entries]\n");

@@ -1,14 +1,13 @@
 #include "png_fixtures.hpp"
 
 #include <png.h>
+#include <unistd.h>
 
 #include <csetjmp>
 #include <fstream>
 #include <iterator>
 #include <random>
 #include <stdexcept>
-
-#include <unistd.h>
 
 namespace dvp::test {
 namespace {
@@ -22,12 +21,15 @@ void no_flush(png_structp) {}
 bool encode(png_structp png, png_infop info, const RawPng* raw, png_bytepp rows, png_colorp palette,
             png_color_16p trns_colour) {
   if (setjmp(png_jmpbuf(png))) return false;
-  png_set_IHDR(png, info, static_cast<png_uint_32>(raw->width), static_cast<png_uint_32>(raw->height), raw->bit_depth,
-               raw->color_type, raw->interlaced ? PNG_INTERLACE_ADAM7 : PNG_INTERLACE_NONE,
+  png_set_IHDR(png, info, static_cast<png_uint_32>(raw->width),
+               static_cast<png_uint_32>(raw->height), raw->bit_depth, raw->color_type,
+               raw->interlaced ? PNG_INTERLACE_ADAM7 : PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  if (palette != nullptr) png_set_PLTE(png, info, palette, static_cast<int>(raw->palette_rgb.size() / 3));
+  if (palette != nullptr)
+    png_set_PLTE(png, info, palette, static_cast<int>(raw->palette_rgb.size() / 3));
   if (!raw->trns_alpha.empty()) {
-    png_set_tRNS(png, info, raw->trns_alpha.data(), static_cast<int>(raw->trns_alpha.size()), nullptr);
+    png_set_tRNS(png, info, raw->trns_alpha.data(), static_cast<int>(raw->trns_alpha.size()),
+                 nullptr);
   } else if (trns_colour != nullptr) {
     png_set_tRNS(png, info, nullptr, 0, trns_colour);
   }
@@ -50,7 +52,8 @@ std::string encode_raw_png(const RawPng& raw) {
   for (std::size_t y = 0; y < rows.size(); ++y) rows[y] = base + y * row_bytes;
   std::vector<png_color> palette;
   for (std::size_t i = 0; i + 2 < raw.palette_rgb.size(); i += 3) {
-    palette.push_back(png_color{raw.palette_rgb[i], raw.palette_rgb[i + 1], raw.palette_rgb[i + 2]});
+    palette.push_back(
+        png_color{raw.palette_rgb[i], raw.palette_rgb[i + 1], raw.palette_rgb[i + 2]});
   }
   png_color_16 trns{};
   trns.gray = raw.trns_grey.value_or(0);

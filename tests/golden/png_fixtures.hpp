@@ -17,8 +17,8 @@ struct RawPng {
   bool interlaced = false;
   // Packed rows as the PNG stores them (16-bit samples big-endian), height * row bytes.
   std::vector<std::uint8_t> rows;
-  std::vector<std::uint8_t> palette_rgb;  // 3 bytes per entry
-  std::vector<std::uint8_t> trns_alpha;   // palette images: alpha per entry
+  std::vector<std::uint8_t> palette_rgb;   // 3 bytes per entry
+  std::vector<std::uint8_t> trns_alpha;    // palette images: alpha per entry
   std::optional<std::uint16_t> trns_grey;  // grey images: the transparent grey value
 };
 

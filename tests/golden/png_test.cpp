@@ -2,12 +2,11 @@
 // damaged files refused with one error naming the file.
 #include "dvp/render/png.hpp"
 
+#include <gtest/gtest.h>
 #include <png.h>
 
 #include <cstdint>
 #include <string_view>
-
-#include <gtest/gtest.h>
 
 #include "dvp/base/error.hpp"
 #include "png_fixtures.hpp"
@@ -84,7 +83,8 @@ TEST(Png, EncodeRejectsInconsistentImage) {
 
 TEST(Png, Reads16BitRgbaWithRounding) {
   RawPng raw{3, 1, PNG_COLOR_TYPE_RGB_ALPHA, 16, false, {}, {}, {}, {}};
-  const unsigned samples[] = {0, 65535, 0x1234, 0x8080, 0x7f7f, 0x00ff, 0xff00, 0x807f, 300, 65000, 128, 0xabcd};
+  const unsigned samples[] = {0,      65535,  0x1234, 0x8080, 0x7f7f, 0x00ff,
+                              0xff00, 0x807f, 300,    65000,  128,    0xabcd};
   for (unsigned s : samples) {
     raw.rows.push_back(static_cast<std::uint8_t>(s >> 8));
     raw.rows.push_back(static_cast<std::uint8_t>(s & 0xff));
@@ -101,7 +101,8 @@ TEST(Png, Reads16BitRgbaWithRounding) {
 TEST(Png, Reads16BitGreyAsOpaqueRgb) {
   RawPng raw{2, 1, PNG_COLOR_TYPE_GRAY, 16, false, {0x40, 0x00, 0xff, 0xff}, {}, {}, {}};
   const Image img = decode_png(dvp::test::encode_raw_png(raw), "grey16.png");
-  const std::uint8_t expected[] = {scaled(0x4000), scaled(0x4000), scaled(0x4000), 255, 255, 255, 255, 255};
+  const std::uint8_t expected[] = {
+      scaled(0x4000), scaled(0x4000), scaled(0x4000), 255, 255, 255, 255, 255};
   ASSERT_EQ(img.rgba.size(), 8u);
   for (std::size_t i = 0; i < 8; ++i) EXPECT_EQ(img.rgba[i], expected[i]) << i;
 }
@@ -184,7 +185,8 @@ TEST(Png, MissingFileNamesTheFile) {
 
 TEST(Png, EmptyAndNonPngFilesAreRefused) {
   EXPECT_NE(expect_input_error("", "empty.png").find("empty"), std::string::npos);
-  EXPECT_NE(expect_input_error("GIF89a not a png at all", "x.gif").find("bad signature"), std::string::npos);
+  EXPECT_NE(expect_input_error("GIF89a not a png at all", "x.gif").find("bad signature"),
+            std::string::npos);
   EXPECT_NE(expect_input_error("\x89PNG", "short.png").find("not a PNG"), std::string::npos);
 }
 
@@ -194,7 +196,8 @@ TEST(Png, TruncatedFilesAreRefusedAtEveryCut) {
   // Every cut from just after the signature to just before the end (IEND is the last
   // 12 bytes, so the final cuts lose only the end chunk).
   int refused = 0;
-  for (std::size_t cut = 8; cut < good.size(); cut += (cut < 64 || cut + 64 > good.size()) ? 1 : 17) {
+  for (std::size_t cut = 8; cut < good.size();
+       cut += (cut < 64 || cut + 64 > good.size()) ? 1 : 17) {
     const std::string message = expect_input_error(good.substr(0, cut), "cut.png");
     EXPECT_NE(message.find("cut.png"), std::string::npos) << message;
     EXPECT_NE(message.find("truncated"), std::string::npos) << "cut at " << cut << ": " << message;
@@ -256,10 +259,13 @@ TEST(Png, HeaderClaimingMoreThanTheFileHoldsIsRefusedBeforeAllocating) {
     bad[at + 2] = 0x20;
     bad[at + 3] = 0;
   }
-  const std::uint32_t crc = chunk_crc(std::string_view(bad).substr(12, 17));  // "IHDR" + 13 data bytes
+  const std::uint32_t crc =
+      chunk_crc(std::string_view(bad).substr(12, 17));  // "IHDR" + 13 data bytes
   for (int k = 0; k < 4; ++k) bad[29 + k] = static_cast<char>(crc >> (24 - 8 * k));
   const std::string message = expect_input_error(bad, "huge.png");
-  EXPECT_NE(message.find("huge.png: truncated PNG file: its header says 8192x8192"), std::string::npos) << message;
+  EXPECT_NE(message.find("huge.png: truncated PNG file: its header says 8192x8192"),
+            std::string::npos)
+      << message;
 }
 
 TEST(Png, GarbageAfterSignatureIsRefused) {

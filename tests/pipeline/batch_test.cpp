@@ -1,6 +1,8 @@
 // pipeline::run_batch on one process: results in item order whatever the thread count,
 // `done` once per item, and the first failing item's error (by item number), with
 // InputError kept as such (exit code 2 in the CLI).
+#include "dvp/pipeline/batch.hpp"
+
 #include <gtest/gtest.h>
 
 #include <set>
@@ -8,7 +10,6 @@
 #include <string>
 
 #include "dvp/base/error.hpp"
-#include "dvp/pipeline/batch.hpp"
 
 namespace dvp::pipeline {
 namespace {

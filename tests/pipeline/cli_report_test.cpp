@@ -41,8 +41,9 @@ fs::path CliReports::dir_;
 
 TEST_F(CliReports, VideoWritesAnMp4AndSaysWhat) {
   const fs::path out = dir_ / "v.mp4";
-  const Result r = run(fmt::format("video '{}' -o '{}' --size 320x120 --fps 10 --preset veryfast --camera fit",
-                                   (dir_ / "run.json").string(), out.string()));
+  const Result r =
+      run(fmt::format("video '{}' -o '{}' --size 320x120 --fps 10 --preset veryfast --camera fit",
+                      (dir_ / "run.json").string(), out.string()));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::is_regular_file(out));
   // 1 s at 40 ms: 26 steps -> 26 frames, 2.6 s at 10 fps.
@@ -118,26 +119,35 @@ TEST_F(CliReports, ReportPrintsOutcomeLinesAndThePathOfIndex) {
 // naming the file they could not write, exit 2, and leave no partial set: a new folder
 // is not there, an old one holds what it held.
 TEST_F(CliReports, AFullDiskPartWayLeavesNoPartialSet) {
-  if (dvp::test::run_command("unshare -rm true").code != 0) GTEST_SKIP() << "no user namespaces here";
+  if (dvp::test::run_command("unshare -rm true").code != 0)
+    GTEST_SKIP() << "no user namespaces here";
   const fs::path mnt = dir_ / "small";
   fs::create_directories(mnt);
   const std::string dvp = DVP_BINARY, m = mnt.string();
   const std::string script = fmt::format(
-      "mount -t tmpfs -o size=40k tmpfs '{m}' || exit 99; mkdir '{m}/old'; echo kept > '{m}/old/note.txt';"
-      "'{dvp}' frames '{run}' -o '{m}/f' --size 160x60 >/dev/null 2>>'{m}/../err'; echo frames=\\$?;"
+      "mount -t tmpfs -o size=40k tmpfs '{m}' || exit 99; mkdir '{m}/old'; echo kept > "
+      "'{m}/old/note.txt';"
+      "'{dvp}' frames '{run}' -o '{m}/f' --size 160x60 >/dev/null 2>>'{m}/../err'; echo "
+      "frames=\\$?;"
       "'{dvp}' frames '{run}' -o '{m}/old' --size 160x60 >/dev/null 2>>'{m}/../err'; echo old=\\$?;"
-      "'{dvp}' generate --count 100 --keep-trivial -o '{m}/g' >/dev/null 2>>'{m}/../err'; echo generate=\\$?;"
-      "'{dvp}' report '{src}/tests/reports/data/browser_xss.toml' -o '{m}/r' --size 320x120 --preset veryfast "
+      "'{dvp}' generate --count 100 --keep-trivial -o '{m}/g' >/dev/null 2>>'{m}/../err'; echo "
+      "generate=\\$?;"
+      "'{dvp}' report '{src}/tests/reports/data/browser_xss.toml' -o '{m}/r' --size 320x120 "
+      "--preset veryfast "
       "--no-golden --no-non-cooperative >/dev/null 2>/dev/null; echo report=\\$?;"
-      "'{dvp}' report '{src}/tests/reports/data/browser_xss.toml' -o '{m}/old' --size 320x120 --preset veryfast "
+      "'{dvp}' report '{src}/tests/reports/data/browser_xss.toml' -o '{m}/old' --size 320x120 "
+      "--preset veryfast "
       "--no-golden --no-non-cooperative >/dev/null 2>/dev/null; echo report_old=\\$?;"
       "ls -A '{m}' '{m}/old'",
       fmt::arg("m", m), fmt::arg("dvp", dvp), fmt::arg("run", (dir_ / "run.json").string()),
       fmt::arg("src", DVP_SOURCE_DIR));
   fs::remove(dir_ / "err");
   const Result r = dvp::test::run_command(fmt::format("unshare -rm sh -c \"{}\"", script));
-  EXPECT_EQ(r.out, fmt::format("frames=2\nold=2\ngenerate=2\nreport=2\nreport_old=2\n{0}:\nold\n\n{0}/old:\nnote.txt\n",
-                               m))
+  EXPECT_EQ(
+      r.out,
+      fmt::format(
+          "frames=2\nold=2\ngenerate=2\nreport=2\nreport_old=2\n{0}:\nold\n\n{0}/old:\nnote.txt\n",
+          m))
       << r.err;
   const std::string err = dvp::test::read_file(dir_ / "err");
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 3) << err;
@@ -151,11 +161,13 @@ TEST_F(CliReports, AFullDiskPartWayLeavesNoPartialSet) {
 // A read-only folder is reported as the system names it ("Read-only file system"), not as
 // a missing file, by every kind of output.
 TEST_F(CliReports, AReadOnlyFolderIsNamedSo) {
-  if (dvp::test::run_command("unshare -rm true").code != 0) GTEST_SKIP() << "no user namespaces here";
+  if (dvp::test::run_command("unshare -rm true").code != 0)
+    GTEST_SKIP() << "no user namespaces here";
   const fs::path mnt = dir_ / "read-only";
   fs::create_directories(mnt);
-  std::ofstream(dir_ / "ro-spec.toml") << "scenarios = [\"" << DVP_SOURCE_DIR
-                                       << "/scenarios/fig1_two_mevs.toml\"]\n[variants.a]\nduration_s = 0.2\n";
+  std::ofstream(dir_ / "ro-spec.toml")
+      << "scenarios = [\"" << DVP_SOURCE_DIR
+      << "/scenarios/fig1_two_mevs.toml\"]\n[variants.a]\nduration_s = 0.2\n";
   const std::string dvp = DVP_BINARY, m = mnt.string(), run = (dir_ / "run.json").string();
   const std::string script = fmt::format(
       "mount -t tmpfs -o ro,size=64k tmpfs '{m}' || exit 99;"
@@ -165,10 +177,11 @@ TEST_F(CliReports, AReadOnlyFolderIsNamedSo) {
       fmt::arg("m", m), fmt::arg("dvp", dvp), fmt::arg("run", run), fmt::arg("src", DVP_SOURCE_DIR),
       fmt::arg("spec", (dir_ / "ro-spec.toml").string()));
   const Result r = dvp::test::run_command(fmt::format("unshare -rm sh -c \"{}\"", script));
-  EXPECT_EQ(r.err, fmt::format("dvp: {0}/x.json: cannot write: Read-only file system\n"
-                               "dvp: {0}/a.png: cannot write: Read-only file system\n"
-                               "dvp: {0}/e.csv: cannot write: Read-only file system\n"
-                               "dvp: {0}/f: cannot create the folder: Read-only file system\n"
-                               "dvp: {0}/s: cannot create the output folder: Read-only file system\n",
-                               m));
+  EXPECT_EQ(r.err,
+            fmt::format("dvp: {0}/x.json: cannot write: Read-only file system\n"
+                        "dvp: {0}/a.png: cannot write: Read-only file system\n"
+                        "dvp: {0}/e.csv: cannot write: Read-only file system\n"
+                        "dvp: {0}/f: cannot create the folder: Read-only file system\n"
+                        "dvp: {0}/s: cannot create the output folder: Read-only file system\n",
+                        m));
 }

@@ -39,7 +39,8 @@ class CliSweep : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           fmt::format("dvp-cli-sweep-{}-{}", ::getpid(), ::testing::UnitTest::GetInstance()->current_test_info()->name());
+           fmt::format("dvp-cli-sweep-{}-{}", ::getpid(),
+                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     const std::string scenarios = (fs::path(DVP_SOURCE_DIR) / "scenarios").string();
@@ -97,10 +98,12 @@ TEST_F(CliSweep, SameResultsForAnyJobsAndResumeRedoesNothing) {
 
   // A resumed sweep on a complete folder runs nothing and writes the same table.
   const auto mtime = fs::last_write_time(a / "runs" / "0.json");
-  const Result rr = run(fmt::format("sweep '{}' -o '{}' --jobs 2 --resume --worst 0", spec_, a.string()));
+  const Result rr =
+      run(fmt::format("sweep '{}' -o '{}' --jobs 2 --resume --worst 0", spec_, a.string()));
   ASSERT_EQ(rr.code, 0) << rr.err;
   EXPECT_EQ(count(rr.err, "sweep: run ["), 0) << rr.err;
-  EXPECT_NE(rr.err.find(fmt::format("{0} of {0} runs already done", kRuns)), std::string::npos) << rr.err;
+  EXPECT_NE(rr.err.find(fmt::format("{0} of {0} runs already done", kRuns)), std::string::npos)
+      << rr.err;
   EXPECT_EQ(read(a / "results.csv"), csv);
   EXPECT_EQ(fs::last_write_time(a / "runs" / "0.json"), mtime);
 
@@ -114,38 +117,45 @@ TEST_F(CliSweep, SameResultsForAnyJobsAndResumeRedoesNothing) {
 }
 
 TEST_F(CliSweep, ShardsMergeIntoTheWholeSweep) {
-  const fs::path whole = dir_ / "whole", s0 = dir_ / "s0", s1 = dir_ / "s1", s2 = dir_ / "s2", merged = dir_ / "m";
+  const fs::path whole = dir_ / "whole", s0 = dir_ / "s0", s1 = dir_ / "s1", s2 = dir_ / "s2",
+                 merged = dir_ / "m";
   ASSERT_EQ(run(fmt::format("sweep '{}' -o '{}' --worst 0", spec_, whole.string())).code, 0);
-  // The first shard resumes from a copy of the whole sweep: it runs nothing and keeps only its runs.
+  // The first shard resumes from a copy of the whole sweep: it runs nothing and keeps only its
+  // runs.
   fs::copy(whole, s0, fs::copy_options::recursive);
-  const Result r0 = run(fmt::format("sweep '{}' -o '{}' --shard 1/3 --resume --worst 0", spec_, s0.string()));
+  const Result r0 =
+      run(fmt::format("sweep '{}' -o '{}' --shard 1/3 --resume --worst 0", spec_, s0.string()));
   ASSERT_EQ(r0.code, 0) << r0.err;
   EXPECT_EQ(count(r0.err, "sweep: run ["), 0) << r0.err;
   for (int i = 1; i < 3; ++i) {
-    const Result r =
-        run(fmt::format("sweep '{}' -o '{}' --shard {}/3 --worst 0", spec_, (dir_ / fmt::format("s{}", i)).string(), i + 1));
+    const Result r = run(fmt::format("sweep '{}' -o '{}' --shard {}/3 --worst 0", spec_,
+                                     (dir_ / fmt::format("s{}", i)).string(), i + 1));
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(count(r.err, "sweep: run ["), i == 1 ? 3 : 2) << r.err;
   }
   EXPECT_EQ(count(read(s0 / "results.csv"), "\n"), 1 + 3);  // runs 0, 3, 6
   EXPECT_EQ(std::distance(fs::directory_iterator(s0 / "runs"), fs::directory_iterator()), 3);
-  const Result missing =
-      run(fmt::format("sweep merge '{}' '{}' -o '{}' --worst 0", s0.string(), s1.string(), merged.string()));
+  const Result missing = run(fmt::format("sweep merge '{}' '{}' -o '{}' --worst 0", s0.string(),
+                                         s1.string(), merged.string()));
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.err.find("run 2 ("), std::string::npos) << missing.err;
-  const Result m =
-      run(fmt::format("sweep merge '{}' '{}' '{}' -o '{}' --worst 1", s0.string(), s1.string(), s2.string(), merged.string()));
+  const Result m = run(fmt::format("sweep merge '{}' '{}' '{}' -o '{}' --worst 1", s0.string(),
+                                   s1.string(), s2.string(), merged.string()));
   ASSERT_EQ(m.code, 0) << m.err;
   EXPECT_EQ(without_wall(read(merged / "results.csv")), without_wall(read(whole / "results.csv")));
   EXPECT_EQ(read(merged / "summary.json"), read(whole / "summary.json"));
   // The merged folder draws the worst run from its copy of the generated scenario.
   EXPECT_TRUE(fs::is_regular_file(merged / "scenarios" / "gen_1_00001.toml"));
-  EXPECT_EQ(count(read(merged / "index.html"), "<a href=\"run-"), 2);  // in the worst runs and in all runs
+  EXPECT_EQ(count(read(merged / "index.html"), "<a href=\"run-"),
+            2);  // in the worst runs and in all runs
   // Other weights than the shards had would draw a page that contradicts the table.
-  const Result other = run(fmt::format("sweep merge '{}' '{}' '{}' -o '{}' --worst 1 --set duration_s=2", s0.string(),
-                                       s1.string(), s2.string(), merged.string()));
+  const Result other =
+      run(fmt::format("sweep merge '{}' '{}' '{}' -o '{}' --worst 1 --set duration_s=2",
+                      s0.string(), s1.string(), s2.string(), merged.string()));
   EXPECT_EQ(other.code, 2);
-  EXPECT_EQ(other.err, "dvp: --set: not taken by sweep merge: each run's overrides are in its shard's run file\n");
+  EXPECT_EQ(
+      other.err,
+      "dvp: --set: not taken by sweep merge: each run's overrides are in its shard's run file\n");
 
   // A crafted manifest whose generated scenario points outside the folder is refused.
   std::string manifest = read(s0 / "sweep.json");
@@ -153,9 +163,11 @@ TEST_F(CliSweep, ShardsMergeIntoTheWholeSweep) {
   ASSERT_NE(manifest.find(from), std::string::npos) << manifest;
   manifest.replace(manifest.find(from), from.size(), "\"generated\": \"../../gen_1_00001.toml\"");
   std::ofstream(s0 / "sweep.json") << manifest;
-  const Result crafted = run(fmt::format("sweep merge '{}' -o '{}' --worst 0", s0.string(), (dir_ / "c").string()));
+  const Result crafted =
+      run(fmt::format("sweep merge '{}' -o '{}' --worst 0", s0.string(), (dir_ / "c").string()));
   EXPECT_EQ(crafted.code, 2);
-  EXPECT_EQ(crafted.err, fmt::format("dvp: {}: not a sweep manifest (written by dvp sweep)\n", (s0 / "sweep.json").string()));
+  EXPECT_EQ(crafted.err, fmt::format("dvp: {}: not a sweep manifest (written by dvp sweep)\n",
+                                     (s0 / "sweep.json").string()));
 }
 
 // `mpirun -np 2 dvp sweep` on loopback: the same table as one process, written by rank 0.
@@ -166,8 +178,8 @@ TEST_F(CliSweep, MpiRanksGiveTheSameResults) {
   const std::string mpirun = dvp::test::mpirun_two_ranks();
   const fs::path one = dir_ / "one", two = dir_ / "two";
   ASSERT_EQ(run(fmt::format("sweep '{}' -o '{}' --jobs 1 --worst 0", spec_, one.string())).code, 0);
-  const Result r =
-      dvp::test::run_command(fmt::format("{} sweep '{}' -o '{}' --jobs 1 --worst 1", mpirun, spec_, two.string()));
+  const Result r = dvp::test::run_command(
+      fmt::format("{} sweep '{}' -o '{}' --jobs 1 --worst 1", mpirun, spec_, two.string()));
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_EQ(without_wall(read(two / "results.csv")), without_wall(read(one / "results.csv")));
   EXPECT_EQ(read(two / "summary.json"), read(one / "summary.json"));
@@ -176,19 +188,21 @@ TEST_F(CliSweep, MpiRanksGiveTheSameResults) {
   // Resumed under mpirun: the ranks run what rank 0 found missing, and only that.
   fs::remove(two / "runs" / "2.json");
   fs::remove(two / "runs" / "5.json");
-  const Result resumed =
-      dvp::test::run_command(fmt::format("{} sweep '{}' -o '{}' --worst 0 --resume", mpirun, spec_, two.string()));
+  const Result resumed = dvp::test::run_command(
+      fmt::format("{} sweep '{}' -o '{}' --worst 0 --resume", mpirun, spec_, two.string()));
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   EXPECT_EQ(count(resumed.err, "sweep: run ["), 2) << resumed.err;
   EXPECT_EQ(without_wall(read(two / "results.csv")), without_wall(read(one / "results.csv")));
   // A bad override is one line, from rank 0, and the job's exit code is 2.
-  std::ofstream(dir_ / "lanes.toml") << fmt::format("scenarios = [\"{}/fig1_two_mevs.toml\"]\n[variants.wide]\n\"road.lanes\" = 99\n",
-                                                    (fs::path(DVP_SOURCE_DIR) / "scenarios").string());
-  const Result bad = dvp::test::run_command(
-      fmt::format("{} sweep '{}' -o '{}'", mpirun, (dir_ / "lanes.toml").string(), (dir_ / "o").string()));
+  std::ofstream(dir_ / "lanes.toml") << fmt::format(
+      "scenarios = [\"{}/fig1_two_mevs.toml\"]\n[variants.wide]\n\"road.lanes\" = 99\n",
+      (fs::path(DVP_SOURCE_DIR) / "scenarios").string());
+  const Result bad = dvp::test::run_command(fmt::format(
+      "{} sweep '{}' -o '{}'", mpirun, (dir_ / "lanes.toml").string(), (dir_ / "o").string()));
   EXPECT_EQ(bad.code, 2) << bad.err;
   EXPECT_EQ(count(bad.err, "dvp: "), 1) << bad.err;
-  EXPECT_NE(bad.err.find("'lanes' must be an integer in 1..16, got 99"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("'lanes' must be an integer in 1..16, got 99"), std::string::npos)
+      << bad.err;
 #endif
 }
 
@@ -197,16 +211,19 @@ class CliSweepResume : public CliSweep {
  protected:
   void SetUp() override {
     CliSweep::SetUp();
-    fs::copy_file(fs::path(DVP_SOURCE_DIR) / "scenarios" / "fig1_two_mevs.toml", dir_ / "fig1.toml");
-    std::ofstream(dir_ / "small.toml") << "scenarios = [\"fig1.toml\"]\n[variants.a]\nduration_s = 0.5\n"
-                                       << "[variants.b]\nduration_s = 0.6\n";
+    fs::copy_file(fs::path(DVP_SOURCE_DIR) / "scenarios" / "fig1_two_mevs.toml",
+                  dir_ / "fig1.toml");
+    std::ofstream(dir_ / "small.toml")
+        << "scenarios = [\"fig1.toml\"]\n[variants.a]\nduration_s = 0.5\n"
+        << "[variants.b]\nduration_s = 0.6\n";
     small_ = (dir_ / "small.toml").string();
     out_ = dir_ / "o";
     ASSERT_EQ(run(fmt::format("sweep '{}' -o '{}' --worst 0", small_, out_.string())).code, 0);
     csv_ = read(out_ / "results.csv");
   }
   Result resume(const std::string& more = "") {
-    return run(fmt::format("sweep '{}' -o '{}' --worst 0 --resume {}", small_, out_.string(), more));
+    return run(
+        fmt::format("sweep '{}' -o '{}' --worst 0 --resume {}", small_, out_.string(), more));
   }
   std::string small_;
   fs::path out_;
@@ -218,7 +235,8 @@ class CliSweepResume : public CliSweep {
 // the folder as it was.
 TEST_F(CliSweepResume, RefusesOtherInputs) {
   const std::string line = fmt::format(
-      "dvp: {}: the sweep ran with another spec, scenario file, --weights, --set, --max-work or dvp version; use a "
+      "dvp: {}: the sweep ran with another spec, scenario file, --weights, --set, --max-work or "
+      "dvp version; use a "
       "fresh folder or drop --resume\n",
       (out_ / "sweep.json").string());
   std::ofstream(dir_ / "w.toml") << "collision_hdv = 1\n";
@@ -243,9 +261,11 @@ TEST_F(CliSweepResume, RefusesOtherInputs) {
   std::ofstream(out_ / "sweep.json") << R"({"schema": "dvpsim.sweep/1", "runs": []})";
   r = resume();
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.err, fmt::format("dvp: {}: schema \"dvpsim.sweep/1\", not dvpsim.sweep/2: written by another dvp "
-                               "version; use a fresh folder or drop --resume\n",
-                               (out_ / "sweep.json").string()));
+  EXPECT_EQ(
+      r.err,
+      fmt::format("dvp: {}: schema \"dvpsim.sweep/1\", not dvpsim.sweep/2: written by another dvp "
+                  "version; use a fresh folder or drop --resume\n",
+                  (out_ / "sweep.json").string()));
 }
 
 // A run file edited since dvp wrote it is refused by its digest, naming it, by --resume
@@ -258,9 +278,9 @@ TEST_F(CliSweepResume, RefusesAnEditedRunFile) {
   std::string edited = text;
   edited.replace(at, text.find(',', at) - at, "\"score\":-999");
   std::ofstream(file, std::ios::trunc) << edited;
-  const std::string line =
-      fmt::format("dvp: {}: does not match its digest (edited since dvp wrote it); delete it to run it again\n",
-                  file.string());
+  const std::string line = fmt::format(
+      "dvp: {}: does not match its digest (edited since dvp wrote it); delete it to run it again\n",
+      file.string());
   Result r = resume();
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err, line);
@@ -271,8 +291,10 @@ TEST_F(CliSweepResume, RefusesAnEditedRunFile) {
   EXPECT_EQ(r.err, line);
   std::ofstream(file, std::ios::trunc) << "{\"score\": 1}\n";
   r = resume();
-  EXPECT_EQ(r.err, fmt::format("dvp: {}: not a sweep run file (written by dvp sweep); delete it to run it again\n",
-                               file.string()));
+  EXPECT_EQ(r.err,
+            fmt::format(
+                "dvp: {}: not a sweep run file (written by dvp sweep); delete it to run it again\n",
+                file.string()));
   // Deleted, it is run again.
   fs::remove(file);
   r = resume();
@@ -284,7 +306,8 @@ TEST_F(CliSweepResume, RefusesAnEditedRunFile) {
   ASSERT_EQ(::mkfifo(file.c_str(), 0644), 0);
   r = resume();
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.err, fmt::format("dvp: {}: is not a regular file, expected a sweep run file\n", file.string()));
+  EXPECT_EQ(r.err, fmt::format("dvp: {}: is not a regular file, expected a sweep run file\n",
+                               file.string()));
 }
 
 // A run file that is a symbolic link stays one: a new sweep writes through it, --resume
@@ -306,14 +329,18 @@ TEST_F(CliSweepResume, ARunFileThatIsALinkStaysALink) {
 
 TEST_F(CliSweep, BadInputIsOneLineWithExitCode2) {
   std::ofstream(dir_ / "bad.toml") << "scenarios = [\"nope*.toml\"]\n[variants.a]\n";
-  Result r = run(fmt::format("sweep '{}' -o '{}'", (dir_ / "bad.toml").string(), (dir_ / "o").string()));
+  Result r =
+      run(fmt::format("sweep '{}' -o '{}'", (dir_ / "bad.toml").string(), (dir_ / "o").string()));
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.err, fmt::format("dvp: {}:1:14: 'nope*.toml' matches no file\n", (dir_ / "bad.toml").string()));
-  std::ofstream(dir_ / "lanes.toml") << fmt::format("scenarios = [\"{}/fig1_two_mevs.toml\"]\n[variants.wide]\n\"road.lanes\" = 99\n",
-                                                    (fs::path(DVP_SOURCE_DIR) / "scenarios").string());
+  EXPECT_EQ(r.err, fmt::format("dvp: {}:1:14: 'nope*.toml' matches no file\n",
+                               (dir_ / "bad.toml").string()));
+  std::ofstream(dir_ / "lanes.toml") << fmt::format(
+      "scenarios = [\"{}/fig1_two_mevs.toml\"]\n[variants.wide]\n\"road.lanes\" = 99\n",
+      (fs::path(DVP_SOURCE_DIR) / "scenarios").string());
   r = run(fmt::format("sweep '{}' -o '{}'", (dir_ / "lanes.toml").string(), (dir_ / "o").string()));
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.err, fmt::format("dvp: {} [variants.wide]: --set road.lanes=99: 'lanes' must be an integer in 1..16, got 99\n",
+  EXPECT_EQ(r.err, fmt::format("dvp: {} [variants.wide]: --set road.lanes=99: 'lanes' must be an "
+                               "integer in 1..16, got 99\n",
                                (dir_ / "lanes.toml").string()));
   EXPECT_FALSE(fs::exists(dir_ / "o"));  // refused before sweep.json and runs/ are written
   r = run(fmt::format("sweep '{}' -o '{}' --shard 0/3", spec_, (dir_ / "o").string()));
@@ -324,7 +351,8 @@ TEST_F(CliSweep, BadInputIsOneLineWithExitCode2) {
   EXPECT_EQ(r.err, "dvp: --shard: expected i/n with 1 <= i <= n <= 100000, got '4/3'\n");
   // The Markdown summary is written last; a folder there is refused before anything runs.
   fs::create_directories(dir_ / "md");
-  r = run(fmt::format("sweep '{}' -o '{}' --summary-md '{}'", spec_, (dir_ / "o2").string(), (dir_ / "md").string()));
+  r = run(fmt::format("sweep '{}' -o '{}' --summary-md '{}'", spec_, (dir_ / "o2").string(),
+                      (dir_ / "md").string()));
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err, fmt::format("dvp: {}: cannot write: is a folder\n", (dir_ / "md").string()));
   EXPECT_FALSE(fs::exists(dir_ / "o2"));

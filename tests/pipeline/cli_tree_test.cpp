@@ -24,7 +24,8 @@ struct Result {
 // Runs dvp in `dir`; stdout and stderr together.
 Result dvp_in(const fs::path& dir, const std::string& args) {
   const fs::path out = dir / "dvp-output.txt";
-  const std::string cmd = fmt::format("cd '{}' && '{}' {} >'{}' 2>&1", dir.string(), DVP_BINARY, args, out.string());
+  const std::string cmd =
+      fmt::format("cd '{}' && '{}' {} >'{}' 2>&1", dir.string(), DVP_BINARY, args, out.string());
   const int status = std::system(cmd.c_str());
   std::ifstream in(out);
   std::stringstream s;
@@ -40,7 +41,8 @@ std::string read(const fs::path& p) {
 }
 
 TEST(CliTree, GoldenCheckInACopiedCheckoutUsesTheCopy) {
-  const fs::path copy = fs::temp_directory_path() / fmt::format("dvp-copied-checkout-{}", ::getpid());
+  const fs::path copy =
+      fs::temp_directory_path() / fmt::format("dvp-copied-checkout-{}", ::getpid());
   fs::remove_all(copy);
   fs::create_directories(copy / ".git");
   fs::copy(fs::path(DVP_SOURCE_DIR) / "scenarios", copy / "scenarios", fs::copy_options::recursive);
@@ -48,11 +50,13 @@ TEST(CliTree, GoldenCheckInACopiedCheckoutUsesTheCopy) {
   fs::create_directories(copy / "work");
 
   // Unchanged, the copy passes its own baselines.
-  const Result same =
-      dvp_in(copy / "work", "golden check cairo/fig1_two_mevs --junit pass.xml --summary-md pass.md");
+  const Result same = dvp_in(
+      copy / "work", "golden check cairo/fig1_two_mevs --junit pass.xml --summary-md pass.md");
   EXPECT_EQ(same.code, 0) << same.out;
-  EXPECT_NE(read(copy / "work" / "pass.md").find("### Golden images: all passed"), std::string::npos);
-  EXPECT_NE(same.out.find(fmt::format("tree {} (found from the current folder)", copy.string())), std::string::npos)
+  EXPECT_NE(read(copy / "work" / "pass.md").find("### Golden images: all passed"),
+            std::string::npos);
+  EXPECT_NE(same.out.find(fmt::format("tree {} (found from the current folder)", copy.string())),
+            std::string::npos)
       << same.out;
 
   // M2 starts half a lane higher: every frame of Fig. 1 moves.
@@ -64,8 +68,9 @@ TEST(CliTree, GoldenCheckInACopiedCheckoutUsesTheCopy) {
   std::ofstream(fig1) << text;
   // The CI outputs of the failing check: JUnit failures naming the images (valid against
   // the common schema) and a Markdown table with the diffs inline (they sit below it).
-  const Result moved = dvp_in(copy / "work",
-                              "golden check cairo/fig1_two_mevs -o out --junit out/junit.xml --summary-md out/summary.md");
+  const Result moved = dvp_in(
+      copy / "work",
+      "golden check cairo/fig1_two_mevs -o out --junit out/junit.xml --summary-md out/summary.md");
   EXPECT_EQ(moved.code, 1) << moved.out;
   const std::string junit = read(copy / "work" / "out" / "junit.xml");
   EXPECT_NE(junit.find("<failure message="), std::string::npos) << junit;
@@ -75,7 +80,8 @@ TEST(CliTree, GoldenCheckInACopiedCheckoutUsesTheCopy) {
   EXPECT_NE(md.find("| FAIL |"), std::string::npos) << md;
   EXPECT_NE(md.find("<img src=\""), std::string::npos) << md;
   for (const fs::path& xml : {copy / "work" / "pass.xml", copy / "work" / "out" / "junit.xml"}) {
-    const std::string cmd = fmt::format("xmllint --noout --schema '{}' '{}'", DVP_JUNIT_XSD, xml.string());
+    const std::string cmd =
+        fmt::format("xmllint --noout --schema '{}' '{}'", DVP_JUNIT_XSD, xml.string());
     EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
   }
   EXPECT_NE(moved.out.find("FAIL"), std::string::npos) << moved.out;

@@ -20,8 +20,9 @@ namespace {
 class CliTuneEvaluate : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / fmt::format("dvp-cli-tune-evaluate-{}-{}", ::getpid(),
-                                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           fmt::format("dvp-cli-tune-evaluate-{}-{}", ::getpid(),
+                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     const std::string sc = std::string(DVP_SOURCE_DIR) + "/scenarios/";
@@ -41,7 +42,8 @@ class CliTuneEvaluate : public ::testing::Test {
     return (dir_ / name).string();
   }
   dvp::test::DvpRun evaluate(const std::string& file, const std::string& more = "") const {
-    return dvp::test::run_dvp(fmt::format("tune '{}' --evaluate '{}' --jobs 2 {}", spec(), file, more));
+    return dvp::test::run_dvp(
+        fmt::format("tune '{}' --evaluate '{}' --jobs 2 {}", spec(), file, more));
   }
   fs::path dir_;
 };
@@ -60,10 +62,13 @@ std::vector<double> objectives(const std::string& csv) {
 std::string six_digits(double v) { return fmt::format("{:.6g}", v); }
 
 TEST_F(CliTuneEvaluate, ScoresWeightSetsAsTheTunerDoes) {
-  const auto t = dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --jobs 1", spec(), (dir_ / "o").string()));
+  const auto t =
+      dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --jobs 1", spec(), (dir_ / "o").string()));
   ASSERT_EQ(t.code, 0) << t.err;
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(t.out, m, std::regex("training objective: start (\\S+), tuned (\\S+)"))) << t.out;
+  ASSERT_TRUE(
+      std::regex_search(t.out, m, std::regex("training objective: start (\\S+), tuned (\\S+)")))
+      << t.out;
   const std::string start = m[1], tuned = m[2];
   // The tuned set, as weights.toml wrote it (shortest round-trip values).
   const std::string w = dvp::test::read_file(dir_ / "o" / "weights.toml");
@@ -72,8 +77,9 @@ TEST_F(CliTuneEvaluate, ScoresWeightSetsAsTheTunerDoes) {
   ASSERT_TRUE(std::regex_search(w, progress, std::regex("\nprogress = (\\S+)\n")));
   // Row 0: the weights as shipped (nothing named: an empty header is not allowed, so
   // name one weight at its shipped value); row 1: the tuned set.
-  const auto a = evaluate(points("p.csv", fmt::format("overlap_planned,progress\n895.28,1.90851\n{},{}\n",
-                                                      planned[1].str(), progress[1].str())));
+  const auto a =
+      evaluate(points("p.csv", fmt::format("overlap_planned,progress\n895.28,1.90851\n{},{}\n",
+                                           planned[1].str(), progress[1].str())));
   ASSERT_EQ(a.code, 0) << a.err;
   const auto v = objectives(a.out);
   ASSERT_EQ(v.size(), 2u) << a.out;
@@ -86,7 +92,8 @@ TEST_F(CliTuneEvaluate, ScoresWeightSetsAsTheTunerDoes) {
   const auto x = evaluate(points("x.csv", "progress,overlap_planned\n0.5,900\n"));
   ASSERT_EQ(u.code, 0) << u.err;
   ASSERT_EQ(x.code, 0) << x.err;
-  EXPECT_NEAR(objectives(u.out).at(0), objectives(x.out).at(0), 1e-3 * std::abs(objectives(x.out).at(0)) + 1e-9);
+  EXPECT_NEAR(objectives(u.out).at(0), objectives(x.out).at(0),
+              1e-3 * std::abs(objectives(x.out).at(0)) + 1e-9);
   // --on validation: the validation set (one scenario).
   const auto val = evaluate(points("p.csv", "progress\n1.90851\n"), "--on validation");
   ASSERT_EQ(val.code, 0) << val.err;
@@ -96,7 +103,8 @@ TEST_F(CliTuneEvaluate, ScoresWeightSetsAsTheTunerDoes) {
 
 TEST_F(CliTuneEvaluate, AnswersEachBatchOfAStream) {
   const auto r = dvp::test::run_command(
-      fmt::format("printf 'progress\\n1\\n2\\n\\n3\\n' | '{}' tune '{}' --evaluate - --jobs 2", DVP_BINARY, spec()));
+      fmt::format("printf 'progress\\n1\\n2\\n\\n3\\n' | '{}' tune '{}' --evaluate - --jobs 2",
+                  DVP_BINARY, spec()));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(objectives(r.out).size(), 3u) << r.out;
   EXPECT_NE(r.out.find("\n2,"), std::string::npos) << r.out;
@@ -116,12 +124,16 @@ TEST_F(CliTuneEvaluate, MalformedPointsAreOneLineNamingFileAndLine) {
       {"unknown.csv", "progress,speedy\n1,2\n", "", "unknown.csv:1: 'speedy' is not a weight"},
       {"twice.csv", "progress,progress\n1,2\n", "", "twice.csv:1: 'progress' is given twice"},
       {"short.csv", "progress,overlap_hdv\n1,80\n1\n", "", "short.csv:3: expected 2 values"},
-      {"word.csv", "progress\n1\nfast\n", "", "word.csv:3: 'progress': expected a finite number, got 'fast'"},
+      {"word.csv", "progress\n1\nfast\n", "",
+       "word.csv:3: 'progress': expected a finite number, got 'fast'"},
       {"nan.csv", "progress\nnan\n", "", "nan.csv:2: 'progress': expected a finite number"},
       {"range.csv", "overlap_hdv\n-1\n", "", "range.csv:2: 'overlap_hdv' must be in"},
-      {"unit_range.csv", "progress,overlap_planned\n0.5,1.5\n", "--unit", "unit_range.csv:2: 'overlap_planned' must be in 0..1"},
-      {"unit_other.csv", "progress,overlap_planned,overlap_hdv\n0,0,0\n", "--unit", "unit_other.csv:1: 'overlap_hdv' is not a tuned weight"},
-      {"unit_missing.csv", "progress\n0\n", "--unit", "unit_missing.csv:1: --unit: no column for 'overlap_planned'"},
+      {"unit_range.csv", "progress,overlap_planned\n0.5,1.5\n", "--unit",
+       "unit_range.csv:2: 'overlap_planned' must be in 0..1"},
+      {"unit_other.csv", "progress,overlap_planned,overlap_hdv\n0,0,0\n", "--unit",
+       "unit_other.csv:1: 'overlap_hdv' is not a tuned weight"},
+      {"unit_missing.csv", "progress\n0\n", "--unit",
+       "unit_missing.csv:1: --unit: no column for 'overlap_planned'"},
   };
   for (const auto& b : bad) {
     const auto r = evaluate(points(b.name, b.text), b.more);
@@ -134,7 +146,8 @@ TEST_F(CliTuneEvaluate, MalformedPointsAreOneLineNamingFileAndLine) {
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.err.find("missing.csv"), std::string::npos) << missing.err;
   // Options that only mean something with (or without) --evaluate.
-  const auto unit = dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --unit", spec(), (dir_ / "o").string()));
+  const auto unit =
+      dvp::test::run_dvp(fmt::format("tune '{}' -o '{}' --unit", spec(), (dir_ / "o").string()));
   EXPECT_EQ(unit.code, 2);
   EXPECT_NE(unit.err.find("--unit: only with --evaluate"), std::string::npos) << unit.err;
   const auto budget = evaluate(points("p.csv", "progress\n1\n"), "--budget 4");

@@ -24,7 +24,8 @@ struct DvpRun {
 inline DvpRun run_command(const std::string& command) {
   static int counter = 0;
   const std::filesystem::path err_file =
-      std::filesystem::temp_directory_path() / fmt::format("dvp-pipeline-cli-err-{}-{}", ::getpid(), counter++);
+      std::filesystem::temp_directory_path() /
+      fmt::format("dvp-pipeline-cli-err-{}-{}", ::getpid(), counter++);
   const std::string cmd = fmt::format("{} 2>'{}'", command, err_file.string());
   DvpRun r;
   FILE* pipe = popen(cmd.c_str(), "r");
@@ -39,7 +40,9 @@ inline DvpRun run_command(const std::string& command) {
   return r;
 }
 
-inline DvpRun run_dvp(const std::string& args) { return run_command(fmt::format("'{}' {}", DVP_BINARY, args)); }
+inline DvpRun run_dvp(const std::string& args) {
+  return run_command(fmt::format("'{}' {}", DVP_BINARY, args));
+}
 
 #ifdef DVP_MPIRUN
 // "mpirun -np 2 ... dvp", to which the test adds dvp's arguments. Two ranks on a machine
@@ -49,8 +52,8 @@ inline DvpRun run_dvp(const std::string& args) { return run_command(fmt::format(
 // leak detection is off in these processes (ASan's other checks stay on, exit code 86);
 // the same dvp code is leak-checked by the tests without MPI.
 inline std::string mpirun_two_ranks() {
-  return fmt::format("ASAN_OPTIONS=detect_leaks=0:exitcode=86 '{}' -np 2 --oversubscribe{} '{}'", DVP_MPIRUN,
-                     ::geteuid() == 0 ? " --allow-run-as-root" : "", DVP_BINARY);
+  return fmt::format("ASAN_OPTIONS=detect_leaks=0:exitcode=86 '{}' -np 2 --oversubscribe{} '{}'",
+                     DVP_MPIRUN, ::geteuid() == 0 ? " --allow-run-as-root" : "", DVP_BINARY);
 }
 #endif
 

@@ -29,11 +29,13 @@ std::string read_text(const fs::path& file) {
 // Every file of `dir`, by name.
 std::map<std::string, std::string> files_in(const fs::path& dir) {
   std::map<std::string, std::string> out;
-  for (const auto& e : fs::directory_iterator(dir)) out[e.path().filename().string()] = read_text(e.path());
+  for (const auto& e : fs::directory_iterator(dir))
+    out[e.path().filename().string()] = read_text(e.path());
   return out;
 }
 
-GenerateOptions options(std::uint64_t count, std::uint64_t seed, const fs::path& dir, bool keep_trivial) {
+GenerateOptions options(std::uint64_t count, std::uint64_t seed, const fs::path& dir,
+                        bool keep_trivial) {
   GenerateOptions o;
   o.count = count;
   o.seed = seed;
@@ -46,13 +48,15 @@ class GenerateScenarios : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           fmt::format("dvp-generate-{}-{}", ::getpid(), ::testing::UnitTest::GetInstance()->current_test_info()->name());
+           fmt::format("dvp-generate-{}-{}", ::getpid(),
+                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::vector<GeneratedFile> run(GenerateOptions o, GenerateSummary* summary = nullptr) {
     std::vector<GeneratedFile> files;
-    const GenerateSummary s = generate_scenarios(o, [&](const GeneratedFile& f) { files.push_back(f); });
+    const GenerateSummary s =
+        generate_scenarios(o, [&](const GeneratedFile& f) { files.push_back(f); });
     if (summary) *summary = s;
     return files;
   }
@@ -80,11 +84,13 @@ TEST_F(GenerateScenarios, KeepTrivialWritesTheFirstCandidatesAndTheDefaultSkipsT
   }
   const std::size_t trivial = kept.size() - nontrivial_indices.size();
   ASSERT_GT(trivial, 0u) << "pick a seed whose first candidates hold a trivial one";
-  ASSERT_GT(nontrivial_indices.size(), 0u) << "pick a seed whose first candidates hold a non-trivial one";
+  ASSERT_GT(nontrivial_indices.size(), 0u)
+      << "pick a seed whose first candidates hold a non-trivial one";
 
   // Without --keep-trivial: the non-trivial ones among the same candidates, same bytes,
   // every score at the threshold or above, and the trivial ones before the last skipped.
-  const auto nontrivial = run(options(nontrivial_indices.size(), kSeed, dir_ / "default", false), &summary);
+  const auto nontrivial =
+      run(options(nontrivial_indices.size(), kSeed, dir_ / "default", false), &summary);
   ASSERT_EQ(nontrivial.size(), nontrivial_indices.size());
   EXPECT_EQ(summary.candidates, nontrivial_indices.back() + 1);
   EXPECT_EQ(summary.skipped, summary.candidates - nontrivial.size());
@@ -122,8 +128,10 @@ TEST_F(GenerateScenarios, BadInputIsOneInputError) {
     }
     return "no error";
   };
-  EXPECT_EQ(message(options(0, 1, dir_, true)), "--count: expected a whole number in 1..100000, got 0");
-  EXPECT_EQ(message(options(kMaxCount + 1, 1, dir_, true)), "--count: expected a whole number in 1..100000, got 100001");
+  EXPECT_EQ(message(options(0, 1, dir_, true)),
+            "--count: expected a whole number in 1..100000, got 0");
+  EXPECT_EQ(message(options(kMaxCount + 1, 1, dir_, true)),
+            "--count: expected a whole number in 1..100000, got 100001");
   fs::create_directories(dir_);
   std::ofstream(dir_ / "file") << "x";
   EXPECT_EQ(message(options(1, 1, dir_ / "file", true)),
@@ -133,7 +141,8 @@ TEST_F(GenerateScenarios, BadInputIsOneInputError) {
   never.trivial_score = 1e18;
   never.max_candidates_per_file = 2;
   EXPECT_EQ(message(never),
-            "--count: only 0 of 2 candidates scored 1e+18 or more (seed 1); ask for fewer files or use --keep-trivial");
+            "--count: only 0 of 2 candidates scored 1e+18 or more (seed 1); ask for fewer files or "
+            "use --keep-trivial");
   EXPECT_FALSE(fs::exists(dir_ / "never"));  // staged: a failed generation leaves no folder
 }
 

@@ -4,10 +4,10 @@
 
 #include <fstream>
 
-#include "dvp/pipeline/golden_frames.hpp"
 #include "dvp/golden/manifest.hpp"
-#include "dvp/render/png.hpp"
+#include "dvp/pipeline/golden_frames.hpp"
 #include "dvp/pipeline/report.hpp"
+#include "dvp/render/png.hpp"
 #include "dvp/sim/simulator.hpp"
 
 namespace fs = std::filesystem;

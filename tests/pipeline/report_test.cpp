@@ -1,5 +1,7 @@
 // run_report end to end on small scenarios: every linked file exists, scenario text is
 // escaped, the video matches the run, and --jobs does not change the output.
+#include "dvp/pipeline/report.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -10,7 +12,6 @@
 #include <sstream>
 
 #include "dvp/base/error.hpp"
-#include "dvp/pipeline/report.hpp"
 #include "dvp/sim/simulator.hpp"
 
 namespace fs = std::filesystem;
@@ -73,7 +74,7 @@ speed = 0.0
 }
 
 pipeline::ReportOptions small_options(const fs::path& out, std::vector<fs::path> scenarios,
-                                     int jobs) {
+                                      int jobs) {
   pipeline::ReportOptions o;
   o.scenarios = std::move(scenarios);
   o.out_dir = out;
@@ -145,13 +146,15 @@ TEST(ReportPipeline, MomentsAreLaneChangeHardestBrakingClosestApproachAndEnd) {
   reports::RunMetrics metrics;
   metrics.min_separation.step = 3;
   using M = std::vector<std::pair<std::string, int>>;
-  EXPECT_EQ(pipeline::moment_steps(run, metrics),
-            (M{{"M2 changes lane", 2}, {"M2 brakes hardest (-7.5 m/s\u00b2)", 4}, {"closest approach", 3}, {"end", 5}}));
+  EXPECT_EQ(pipeline::moment_steps(run, metrics), (M{{"M2 changes lane", 2},
+                                                     {"M2 brakes hardest (-7.5 m/s\u00b2)", 4},
+                                                     {"closest approach", 3},
+                                                     {"end", 5}}));
   metrics.min_separation.step = 4;  // a step once
   EXPECT_EQ(pipeline::moment_steps(run, metrics),
             (M{{"M2 changes lane", 2}, {"M2 brakes hardest (-7.5 m/s\u00b2)", 4}, {"end", 5}}));
   for (auto& s : run.steps) s.vehicles[1].state = {};  // in its lane, gentle
-  metrics.min_separation.step = -1;  // no pair
+  metrics.min_separation.step = -1;                    // no pair
   EXPECT_EQ(pipeline::moment_steps(run, metrics), (M{{"end", 5}}));
 }
 
@@ -161,7 +164,8 @@ TEST(ReportPipeline, SuiteSkipsWeightsAndSorts) {
   std::ofstream(dir / "b.toml") << "";
   std::ofstream(dir / "a.toml") << "";
   std::ofstream(dir / "notes.txt") << "";
-  EXPECT_EQ(pipeline::suite_scenarios(dir), (std::vector<fs::path>{dir / "a.toml", dir / "b.toml"}));
+  EXPECT_EQ(pipeline::suite_scenarios(dir),
+            (std::vector<fs::path>{dir / "a.toml", dir / "b.toml"}));
   EXPECT_THROW(pipeline::suite_scenarios(dir / "missing"), InputError);
   fs::remove_all(dir);
 }
@@ -196,7 +200,8 @@ TEST(ReportPipeline, EveryLinkedFileExistsAndScenarioTextIsEscaped) {
     // The index has no script; a use-case page its step scrubber only: the data and
     // the inline script (reports/src/scrubber_js.hpp).
     std::size_t scripts = 0;
-    for (auto at = html.find("<script"); at != std::string::npos; at = html.find("<script", at + 1)) ++scripts;
+    for (auto at = html.find("<script"); at != std::string::npos; at = html.find("<script", at + 1))
+      ++scripts;
     EXPECT_EQ(scripts, p == "index.html" ? 0u : 2u) << p;
     EXPECT_EQ(html.find("://"), std::string::npos) << p;  // no remote or absolute URLs
     for (const auto& link : linked_files(html)) {
@@ -234,7 +239,7 @@ TEST(ReportPipeline, JobsDoNotChangeTheOutput) {
   pipeline::run_report(small_options(dir / "j1", scenarios, 1));
   std::vector<pipeline::ProgressEvent> events;
   pipeline::run_report(small_options(dir / "j2", scenarios, 2),
-                      [&](const pipeline::ProgressEvent& e) { events.push_back(e); });
+                       [&](const pipeline::ProgressEvent& e) { events.push_back(e); });
   const auto a = tree(dir / "j1");
   const auto b = tree(dir / "j2");
   ASSERT_EQ(a.size(), b.size());

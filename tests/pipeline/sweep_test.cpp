@@ -1,4 +1,6 @@
 // The sweep's pieces as values: the Wilson interval, the spec's validation, the summary.
+#include "dvp/pipeline/sweep.hpp"
+
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -6,7 +8,6 @@
 #include <string>
 
 #include "dvp/base/error.hpp"
-#include "dvp/pipeline/sweep.hpp"
 #include "dvp/reports/sweep.hpp"
 
 namespace fs = std::filesystem;
@@ -44,7 +45,8 @@ TEST(SweepWilson, KnownValues) {
 
 TEST(SweepSpec, ParsesScenariosGlobsAndVariantsInFileOrder) {
   const auto spec = parse_sweep_spec(
-      "name = \"t\"\nscenarios = [\"../scenarios/fig5*.toml\", \"../scenarios/fig1_two_mevs.toml\"]\n"
+      "name = \"t\"\nscenarios = [\"../scenarios/fig5*.toml\", "
+      "\"../scenarios/fig1_two_mevs.toml\"]\n"
       "[generate]\ncount = 2\nseed = 3\n"
       "[variants.zeta]\n\"vehicles.*.mode\" = \"non_cooperative\"\nduration_s = 1\n"
       "[variants.alpha]\n[variants.alpha.weights]\noverlap_planned = 500.5\n",
@@ -60,9 +62,11 @@ TEST(SweepSpec, ParsesScenariosGlobsAndVariantsInFileOrder) {
   EXPECT_EQ(spec.generate_seed, 3u);
   ASSERT_EQ(spec.variants.size(), 2u);
   EXPECT_EQ(spec.variants[0].name, "zeta");
-  EXPECT_EQ(spec.variants[0].overrides, (std::vector<std::string>{"vehicles.*.mode=non_cooperative", "duration_s=1"}));
+  EXPECT_EQ(spec.variants[0].overrides,
+            (std::vector<std::string>{"vehicles.*.mode=non_cooperative", "duration_s=1"}));
   EXPECT_EQ(spec.variants[1].name, "alpha");
-  EXPECT_EQ(spec.variants[1].overrides, (std::vector<std::string>{"weights.overlap_planned=500.5"}));
+  EXPECT_EQ(spec.variants[1].overrides,
+            (std::vector<std::string>{"weights.overlap_planned=500.5"}));
 }
 
 TEST(SweepSpec, OneLineErrorsNamingTheFile) {
@@ -72,27 +76,33 @@ TEST(SweepSpec, OneLineErrorsNamingTheFile) {
             f + ":2:1: unknown key 'bogus' (expected name, scenarios, generate, variants)");
   EXPECT_EQ(error_of("scenarios = \"x\"\n[variants.a]\n"),
             f + ":1:13: 'scenarios' must be an array of file names or globs");
-  EXPECT_EQ(error_of("scenarios = [1]\n[variants.a]\n"), f + ":1:14: 'scenarios' entries must be strings");
+  EXPECT_EQ(error_of("scenarios = [1]\n[variants.a]\n"),
+            f + ":1:14: 'scenarios' entries must be strings");
   EXPECT_EQ(error_of("scenarios = [\"../scenarios/nope*.toml\"]\n[variants.a]\n"),
             f + ":1:14: '../scenarios/nope*.toml' matches no file");
   EXPECT_EQ(error_of("scenarios = [\"../scenarios/nope.toml\"]\n[variants.a]\n"),
             f + ":1:14: no scenario file '../scenarios/nope.toml'");
-  EXPECT_EQ(error_of("scenarios = []\n[variants.a]\n"), f + ": 'scenarios' is empty and nothing is generated");
+  EXPECT_EQ(error_of("scenarios = []\n[variants.a]\n"),
+            f + ": 'scenarios' is empty and nothing is generated");
   EXPECT_EQ(error_of("[variants.a]\n"), f + ": no scenarios (give 'scenarios' or [generate])");
   EXPECT_EQ(error_of(ok_scenarios), f + ": no variants (add at least one [variants.NAME] table)");
-  EXPECT_EQ(error_of(ok_scenarios + "variants = 3\n"), f + ":2:12: 'variants' must be a table of tables");
-  EXPECT_EQ(error_of(ok_scenarios + "[variants]\na = 3\n"), f + ":3:5: variant 'a' must be a table of PATH = VALUE");
+  EXPECT_EQ(error_of(ok_scenarios + "variants = 3\n"),
+            f + ":2:12: 'variants' must be a table of tables");
+  EXPECT_EQ(error_of(ok_scenarios + "[variants]\na = 3\n"),
+            f + ":3:5: variant 'a' must be a table of PATH = VALUE");
   EXPECT_EQ(error_of(ok_scenarios + "[generate]\ncount = 0\n[variants.a]\n"),
             f + ":3:9: 'count' must be an integer in 1..10000");
   EXPECT_EQ(error_of(ok_scenarios + "[generate]\ncount = 1\nsead = 1\n[variants.a]\n"),
             f + ":4:1: unknown key 'generate.sead' (expected count, seed)");
-  EXPECT_EQ(error_of(ok_scenarios + "name = 5\n[variants.a]\n"), f + ":2:8: 'name' must be a non-empty string");
+  EXPECT_EQ(error_of(ok_scenarios + "name = 5\n[variants.a]\n"),
+            f + ":2:8: 'name' must be a non-empty string");
   // 10000 generated and one file, 10 variants: a run too many.
   std::string variants;
   for (int i = 0; i < 10; ++i) variants += "[variants.v" + std::to_string(i) + "]\n";
   EXPECT_EQ(error_of(ok_scenarios + "[generate]\ncount = 9999\n" + variants), "(no error)");
   EXPECT_EQ(error_of(ok_scenarios + "[generate]\ncount = 10000\n" + variants),
-            f + ": 10001 scenarios x 10 variants make 100010 runs, more than the 100000 a sweep may have; split "
+            f + ": 10001 scenarios x 10 variants make 100010 runs, more than the 100000 a sweep "
+                "may have; split "
                 "it into several specs");
   const std::string syntax = error_of("scenarios = [\n");
   EXPECT_EQ(syntax.rfind(f + ":", 0), 0u) << syntax;
@@ -145,18 +155,22 @@ TEST(SweepSummary, RatesMediansAndPairs) {
   EXPECT_EQ(b_only[0].scenario, "s4");
   EXPECT_EQ(b_only[0].collided, 7u);
   EXPECT_EQ(b_only[0].avoided, 6u);
-  const std::string page = dvp::reports::sweep_page(s, rows, 3, {{0, "run-0.html"}, {7, "run-7.html"}});
+  const std::string page =
+      dvp::reports::sweep_page(s, rows, 3, {{0, "run-0.html"}, {7, "run-7.html"}});
   EXPECT_NE(page.find("The 3 worst runs by score"), std::string::npos);
   EXPECT_NE(page.find("<h2>a collides, b does not: 1 scenarios</h2>"), std::string::npos) << page;
   EXPECT_NE(page.find("<h2>b collides, a does not: 1 scenarios</h2>"), std::string::npos) << page;
-  EXPECT_NE(page.find("<tr><td>s1</td><td class=\"num\"><a href=\"run-0.html\">1.00</a></td><td class=\"num\">2.00</td>"),
+  EXPECT_NE(page.find("<tr><td>s1</td><td class=\"num\"><a href=\"run-0.html\">1.00</a></td><td "
+                      "class=\"num\">2.00</td>"),
             std::string::npos)
       << page;
-  EXPECT_NE(page.find("<a href=\"run-7.html\">s4</a>"), std::string::npos) << page;  // s4 b is the worst run
+  EXPECT_NE(page.find("<a href=\"run-7.html\">s4</a>"), std::string::npos)
+      << page;  // s4 b is the worst run
   // Every run in one table, the files beside the page linked, numbers in one notation.
   EXPECT_NE(page.find(fmt::format("<h2>All {} runs</h2>", rows.size())), std::string::npos) << page;
   for (const char* file : {"results.csv", "summary.json", "sweep.json"})
-    EXPECT_NE(page.find(fmt::format("<a href=\"{}\">{}</a>", file, file)), std::string::npos) << file;
+    EXPECT_NE(page.find(fmt::format("<a href=\"{}\">{}</a>", file, file)), std::string::npos)
+        << file;
   EXPECT_EQ(page.find("e+"), std::string::npos) << page;
 }
 
@@ -185,13 +199,15 @@ TEST(SweepSummary, NamesAreQuotedInCsvAndEscapedInHtml) {
   r.min_thw_s = 0.75;
   r.ttc_below_s = 0.08;
   csv = dvp::reports::sweep_csv({r});
-  EXPECT_EQ(csv.substr(csv.find('\n') + 1),
-            "s,\"a,\"\"b\"\"<script>\",0,0,0,6,0,0,0,1.5,0.25,0,1,2,3,4,5,7,8,9,1,1.25,0.75,0.08,0.5\n");
+  EXPECT_EQ(
+      csv.substr(csv.find('\n') + 1),
+      "s,\"a,\"\"b\"\"<script>\",0,0,0,6,0,0,0,1.5,0.25,0,1,2,3,4,5,7,8,9,1,1.25,0.75,0.08,0.5\n");
   const auto s = dvp::reports::summarize_sweep("x<y", {r.variant}, {r});
   const std::string page = dvp::reports::sweep_page(s, {r});
   EXPECT_EQ(page.find("<script>"), std::string::npos);
   EXPECT_NE(page.find("a,&quot;b&quot;&lt;script&gt;"), std::string::npos);
-  EXPECT_NE(dvp::reports::sweep_summary_json(s).find("\"variant\": \"a,\\\"b\\\"<script>\""), std::string::npos)
+  EXPECT_NE(dvp::reports::sweep_summary_json(s).find("\"variant\": \"a,\\\"b\\\"<script>\""),
+            std::string::npos)
       << dvp::reports::sweep_summary_json(s);
 }
 
@@ -230,11 +246,14 @@ TEST(SweepSummary, AvoidableCollisionsAreCountedAndListed) {
   EXPECT_EQ(dvp::reports::avoidable_runs(rows, 10), (std::vector<std::size_t>{1, 3}));
   EXPECT_EQ(dvp::reports::avoidable_runs(rows, 1), (std::vector<std::size_t>{1}));
   const std::string page = dvp::reports::sweep_page(s, rows, 10, {{1, "run-1.html"}});
-  EXPECT_NE(page.find("Runs with a collision braking straight would have avoided: 2"), std::string::npos);
+  EXPECT_NE(page.find("Runs with a collision braking straight would have avoided: 2"),
+            std::string::npos);
   EXPECT_NE(page.find("<a href=\"run-1.html\">gen_1</a>"), std::string::npos);
   const std::string json = dvp::reports::sweep_summary_json(s);
-  EXPECT_NE(json.find("\"collisions_by_class\": {\"avoidable_by_braking\": 3, \"mev_mev\": 1, \"other\": 1}"),
-            std::string::npos);
+  EXPECT_NE(
+      json.find(
+          "\"collisions_by_class\": {\"avoidable_by_braking\": 3, \"mev_mev\": 1, \"other\": 1}"),
+      std::string::npos);
 }
 
 // The acceptance criteria and stranded MEVs of each run are summed per variant.
@@ -254,10 +273,12 @@ TEST(SweepSummary, CriteriaAndStrandedMevsAreSummedPerVariant) {
   EXPECT_EQ(s.variants[0].criteria_failed, 1);
   EXPECT_EQ(s.variants[0].stranded_mevs, 2);
   EXPECT_EQ(s.variants[1].criteria_failed, 2);
-  EXPECT_NE(dvp::reports::sweep_page(s, rows).find("<tr><td>dvp</td><td class=\"num\">6</td><td class=\"num\">1</td>"
-                                                   "<td class=\"num\">2</td></tr>"),
+  EXPECT_NE(dvp::reports::sweep_page(s, rows).find(
+                "<tr><td>dvp</td><td class=\"num\">6</td><td class=\"num\">1</td>"
+                "<td class=\"num\">2</td></tr>"),
             std::string::npos);
-  EXPECT_NE(dvp::reports::sweep_summary_json(s).find("\"criteria_passed\": 6, \"criteria_failed\": 1, \"stranded_mevs\": 2}"),
+  EXPECT_NE(dvp::reports::sweep_summary_json(s).find(
+                "\"criteria_passed\": 6, \"criteria_failed\": 1, \"stranded_mevs\": 2}"),
             std::string::npos)
       << dvp::reports::sweep_summary_json(s);
 }

@@ -2,12 +2,11 @@
 // repository, else the built-in one.
 #include "dvp/pipeline/tree.hpp"
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-
-#include <gtest/gtest.h>
 
 namespace dvp::pipeline {
 namespace {
@@ -43,7 +42,7 @@ TEST(Tree, FoundFromAFolderInsideACheckout) {
 
 TEST(Tree, TheWalkStopsAtARepositoryRoot) {
   Scratch s;
-  s.checkout(s.root);                             // a checkout above ...
+  s.checkout(s.root);                                 // a checkout above ...
   fs::create_directories(s.root / "other" / ".git");  // ... a repository without one
   const Tree t = find_tree(s.root / "other");
   EXPECT_TRUE(t.built_in);

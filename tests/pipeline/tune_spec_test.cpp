@@ -13,7 +13,8 @@ namespace {
 const std::string kScenario = std::string(DVP_SOURCE_DIR) + "/scenarios/fig1_two_mevs.toml";
 
 std::string sets() {
-  return "[training]\nscenarios = [\"" + kScenario + "\"]\n[validation]\ngenerate = { count = 2, seed = 3 }\n";
+  return "[training]\nscenarios = [\"" + kScenario +
+         "\"]\n[validation]\ngenerate = { count = 2, seed = 3 }\n";
 }
 
 std::string error_of(const std::string& text) {
@@ -48,12 +49,14 @@ TEST(TuneSpec, DefaultsTuneEveryPositivePlannerWeightOnALogScale) {
 }
 
 TEST(TuneSpec, ReadsMethodWeightsAndObjective) {
-  const auto s = parse_tune_spec("method = \"twiddle\"\nbudget = 40\nseed = 9\n"
-                                 "[weights]\nprogress = { min = 0.1, max = 10, scale = \"linear\" }\n"
-                                 "overlap_hdv = { min = 1, max = 100 }\n"
-                                 "[objective]\nchecks = \"constraint\"\ncollision_penalty = 5\n"
-                                 "[twiddle]\nstochastic = false\n" + sets(),
-                                 "t.toml");
+  const auto s = parse_tune_spec(
+      "method = \"twiddle\"\nbudget = 40\nseed = 9\n"
+      "[weights]\nprogress = { min = 0.1, max = 10, scale = \"linear\" }\n"
+      "overlap_hdv = { min = 1, max = 100 }\n"
+      "[objective]\nchecks = \"constraint\"\ncollision_penalty = 5\n"
+      "[twiddle]\nstochastic = false\n" +
+          sets(),
+      "t.toml");
   EXPECT_EQ(s.method, TuneMethod::kTwiddle);
   EXPECT_EQ(s.budget, 40u);
   EXPECT_EQ(s.validation_every, 1u);  // the default: every batch
@@ -70,23 +73,30 @@ TEST(TuneSpec, BadInputIsOneLineNamingTheFile) {
     EXPECT_NE(e.find("t.toml:1:"), std::string::npos) << e;
     EXPECT_NE(e.find("unknown method 'sgd'"), std::string::npos) << e;
   }
-  EXPECT_NE(error_of("[weights]\nbogus = { min = 1, max = 2 }\n" + sets()).find("'bogus' is not a weight"),
+  EXPECT_NE(error_of("[weights]\nbogus = { min = 1, max = 2 }\n" + sets())
+                .find("'bogus' is not a weight"),
             std::string::npos);
-  EXPECT_NE(error_of("[weights]\nprogress = { min = 0, max = 2 }\n" + sets()).find("log scale needs min > 0"),
+  EXPECT_NE(error_of("[weights]\nprogress = { min = 0, max = 2 }\n" + sets())
+                .find("log scale needs min > 0"),
             std::string::npos);
-  EXPECT_NE(error_of("[weights]\nprogress = { min = 3, max = 2 }\n" + sets()).find("max must be above min"),
+  EXPECT_NE(error_of("[weights]\nprogress = { min = 3, max = 2 }\n" + sets())
+                .find("max must be above min"),
             std::string::npos);
-  EXPECT_NE(error_of("[weights]\nprogress = { min = 1, max = 2e10 }\n" + sets()).find("progress.max"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("[weights]\nprogress = { min = 1, max = 2e10 }\n" + sets()).find("progress.max"),
+      std::string::npos);
   EXPECT_NE(error_of("budget = 0\n" + sets()).find("'budget'"), std::string::npos);
   EXPECT_NE(error_of("validation_every = 0\n" + sets()).find("t.toml:1:"), std::string::npos);
-  EXPECT_NE(error_of("[validation]\ngenerate = { count = 1 }\n").find("needs a [training] table"), std::string::npos);
-  EXPECT_NE(error_of("[training]\nscenarios = [\"/nonexistent/x.toml\"]\n[validation]\ngenerate = { count = 1 }\n")
+  EXPECT_NE(error_of("[validation]\ngenerate = { count = 1 }\n").find("needs a [training] table"),
+            std::string::npos);
+  EXPECT_NE(error_of("[training]\nscenarios = [\"/nonexistent/x.toml\"]\n[validation]\ngenerate = "
+                     "{ count = 1 }\n")
                 .find("no scenario file"),
             std::string::npos);
   EXPECT_NE(error_of("typo = 1\n" + sets()).find("unknown key 'typo'"), std::string::npos);
-  EXPECT_NE(error_of("[objective]\nchecks = \"maybe\"\n" + sets()).find("off, penalty or constraint"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("[objective]\nchecks = \"maybe\"\n" + sets()).find("off, penalty or constraint"),
+      std::string::npos);
   EXPECT_NE(error_of("method = \n").find("t.toml:1:"), std::string::npos);
 }
 
@@ -115,7 +125,8 @@ TEST(TuneSpec, TheShippedSpecsBehindTheResultsLoad) {
 }
 
 TEST(TuneSpec, MethodNamesRoundTrip) {
-  for (auto m : {TuneMethod::kTwiddle, TuneMethod::kGenetic, TuneMethod::kCmaes, TuneMethod::kRandom}) {
+  for (auto m :
+       {TuneMethod::kTwiddle, TuneMethod::kGenetic, TuneMethod::kCmaes, TuneMethod::kRandom}) {
     EXPECT_EQ(parse_method(method_name(m), "x"), m);
   }
   EXPECT_THROW(parse_method("GA", "--method"), InputError);

@@ -4,10 +4,10 @@
 
 #include <cstdio>
 
+#include "dvp/golden/compare.hpp"
 #include "dvp/render/cairo_backend.hpp"
 #include "dvp/render/compose.hpp"
 #include "dvp/render/gl_backend.hpp"
-#include "dvp/golden/compare.hpp"
 #include "test_runs.hpp"
 
 namespace dvp::render {
@@ -63,8 +63,7 @@ TEST(BackendsAgree, TheCheckSeesARealDifference) {
   const auto run = two_mev_run(4, 23);
   auto moved = run;
   for (auto& v : moved.steps[3].vehicles) v.state.y += 1.0;
-  const DiffCount d =
-      count_differing(draw_cairo(compose(run, 3)), draw_gl(compose(moved, 3)));
+  const DiffCount d = count_differing(draw_cairo(compose(run, 3)), draw_gl(compose(moved, 3)));
   std::printf("[ measured ] vehicles moved 1 m: %.3f %% of pixels differ\n", 100.0 * d.fraction());
   EXPECT_GT(d.fraction(), kBudget);
   EXPECT_EQ(

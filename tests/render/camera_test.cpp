@@ -41,7 +41,8 @@ double max_step_motion(const sim::RunRecord& run) {
   double out = 0.0;
   for (std::size_t k = 1; k < run.steps.size(); ++k) {
     for (std::size_t i = 0; i < run.steps[k].vehicles.size(); ++i) {
-      out = std::max(out, std::abs(run.steps[k].vehicles[i].state.x - run.steps[k - 1].vehicles[i].state.x));
+      out = std::max(
+          out, std::abs(run.steps[k].vehicles[i].state.x - run.steps[k - 1].vehicles[i].state.x));
     }
   }
   return out;
@@ -89,7 +90,10 @@ TEST(CameraTest, FollowScaleGivesSixtyPixelVehiclesAndTheRoadFillsTheFrameHeight
     // The road fills the plot's height (the rest is its 0.6 m margins), and at 1280 px
     // and more, most of the frame's (header, axis labels and HUD take the rest).
     const double frame_h = static_cast<double>(shot.height_px);
-    const double plot_px = plot_area({0.0, 0.0, static_cast<double>(width), frame_h - hud_height_px(run, style)}, style).h;
+    const double plot_px =
+        plot_area({0.0, 0.0, static_cast<double>(width), frame_h - hud_height_px(run, style)},
+                  style)
+            .h;
     EXPECT_GT(road_px / plot_px, 0.85) << width << "x" << shot.height_px;
     if (width >= 1280) {
       EXPECT_GT(road_px / frame_h, 0.45) << width << "x" << shot.height_px;
@@ -128,7 +132,8 @@ TEST(CameraTest, ReadableMarksDrawACrossOnlyWhereDesireDiffersFromPlan) {
   // M1: desired = planned except its last 5 points; M2: identical.
   auto& m1 = run.steps[2].vehicles[0];
   m1.desired = m1.planned;
-  for (std::size_t i = m1.desired->points.size() - 5; i < m1.desired->points.size(); ++i) m1.desired->points[i].y += 0.5;
+  for (std::size_t i = m1.desired->points.size() - 5; i < m1.desired->points.size(); ++i)
+    m1.desired->points[i].y += 0.5;
   run.steps[2].vehicles[1].desired = run.steps[2].vehicles[1].planned;
   Style style = frame_style(1280);
   int crosses = 0, circles = 0;
@@ -169,11 +174,14 @@ TEST(CameraTest, HudBandGivesEachMevItsSpeedAccelerationImportanceAndPlanVersusD
   std::vector<std::string> texts;
   double top = 1e9;
   for (const auto& item : compose(run, 2, style).items) {
-    if (const auto* t = std::get_if<Text>(&item); t && t->role == Role::kHud) texts.push_back(t->utf8);
-    if (const auto* b = std::get_if<FilledRect>(&item); b && b->role == Role::kHud) top = std::min(top, b->rect.y);
+    if (const auto* t = std::get_if<Text>(&item); t && t->role == Role::kHud)
+      texts.push_back(t->utf8);
+    if (const auto* b = std::get_if<FilledRect>(&item); b && b->role == Role::kHud)
+      top = std::min(top, b->rect.y);
   }
-  EXPECT_EQ(texts, (std::vector<std::string>{"M1  15.00 m/s  -2.50 m/s\u00b2", "K 0.75  plan \u2260 desire",
-                                             "M2  15.00 m/s  +0.00 m/s\u00b2", "K 0.00  plan = desire"}));
+  EXPECT_EQ(texts, (std::vector<std::string>{
+                       "M1  15.00 m/s  -2.50 m/s\u00b2", "K 0.75  plan \u2260 desire",
+                       "M2  15.00 m/s  +0.00 m/s\u00b2", "K 0.00  plan = desire"}));
   EXPECT_DOUBLE_EQ(top, style.height_px - band);  // the band is the frame's bottom
   style.hud = false;
   EXPECT_EQ(hud_height_px(run, style), 0.0);
@@ -187,7 +195,8 @@ TEST(CameraTest, HudBandGivesEachMevItsSpeedAccelerationImportanceAndPlanVersusD
 // A follow-camera frame of Fig. 4 at step 33, 1280 px wide, shows
 // every MEV at least 60 px long, measured in the drawn pixels of its body colour.
 TEST(CameraTest, Fig4Step33EveryMevIsAtLeastSixtyPixelsLongAt1280) {
-  const auto run = sim::simulate(sim::load_scenario(DVP_SOURCE_DIR "/scenarios/fig4_five_mevs.toml"), {2});
+  const auto run =
+      sim::simulate(sim::load_scenario(DVP_SOURCE_DIR "/scenarios/fig4_five_mevs.toml"), {2});
   const Style style = frame_style(1280);
   const CameraShot shot = camera_shot(run, CameraMode::kFollow, style);
   Style at = style;
@@ -209,7 +218,8 @@ TEST(CameraTest, Fig4Step33EveryMevIsAtLeastSixtyPixelsLongAt1280) {
     int first = -1, last = -1, count = 0;
     for (int x = 0; x < image.width; ++x) {
       const std::uint8_t* p = image.pixel(x, row);
-      if (std::abs(p[0] - box->fill->r) <= 2 && std::abs(p[1] - box->fill->g) <= 2 && std::abs(p[2] - box->fill->b) <= 2) {
+      if (std::abs(p[0] - box->fill->r) <= 2 && std::abs(p[1] - box->fill->g) <= 2 &&
+          std::abs(p[2] - box->fill->b) <= 2) {
         if (first < 0) first = x;
         last = x;
         ++count;

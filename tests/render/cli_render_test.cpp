@@ -33,8 +33,8 @@ class CliRender : public ::testing::Test {
   // Runs dvp with `args` (after environment assignments `env`); returns the exit code,
   // stdout in out_ and stderr in err_.
   int dvp(const std::string& args, const std::string& env = "") {
-    const std::string cmd = env + " " + std::string(DVP_CLI) + " " + args + " >" + (dir_ / "out.txt").string() +
-                            " 2>" + (dir_ / "err.txt").string();
+    const std::string cmd = env + " " + std::string(DVP_CLI) + " " + args + " >" +
+                            (dir_ / "out.txt").string() + " 2>" + (dir_ / "err.txt").string();
     const int status = std::system(cmd.c_str());
     out_ = slurp("out.txt");
     err_ = slurp("err.txt");
@@ -48,7 +48,8 @@ class CliRender : public ::testing::Test {
   int files() const {
     int n = 0;
     for (const auto& e : fs::directory_iterator(dir_))
-      n += e.path().filename() != "run.json" && e.path().filename() != "err.txt" && e.path().filename() != "out.txt";
+      n += e.path().filename() != "run.json" && e.path().filename() != "err.txt" &&
+           e.path().filename() != "out.txt";
     return n;
   }
 
@@ -118,18 +119,23 @@ TEST_F(CliRender, FiguresWritesPdfSvgAndPngForFig1) {
 // them, a Cairo frame loads Cairo only, a GL frame its provider only (the dynamic loader
 // lists every object it opens).
 TEST_F(CliRender, OnlyACommandThatDrawsLoadsItsBackend) {
-  const auto loaded = [](const std::string& log, const std::string& lib) { return log.find(lib) != std::string::npos; };
+  const auto loaded = [](const std::string& log, const std::string& lib) {
+    return log.find(lib) != std::string::npos;
+  };
   ASSERT_EQ(dvp("--help", "LD_DEBUG=files"), 0);
-  for (const std::string lib : {"libdvp_cairo", "libcairo", "libX11", "libdvp_gl_", "libLLVM", "libOSMesa", "libEGL",
-                                "libavcodec", "libx264", "libdvp_video"}) {
+  for (const std::string lib : {"libdvp_cairo", "libcairo", "libX11", "libdvp_gl_", "libLLVM",
+                                "libOSMesa", "libEGL", "libavcodec", "libx264", "libdvp_video"}) {
     EXPECT_FALSE(loaded(err_, lib)) << "dvp --help loads " << lib;
   }
-  ASSERT_EQ(dvp("render " + p("run.json") + " --step 1 -o " + p("a.png"), "LD_DEBUG=files"), 0) << err_;
+  ASSERT_EQ(dvp("render " + p("run.json") + " --step 1 -o " + p("a.png"), "LD_DEBUG=files"), 0)
+      << err_;
   EXPECT_TRUE(loaded(err_, "libdvp_cairo"));
   EXPECT_FALSE(loaded(err_, "libdvp_gl_"));
   EXPECT_FALSE(loaded(err_, "libavcodec"));
-  ASSERT_EQ(dvp("render " + p("run.json") + " --step 1 --backend gl --size 320x120 -o " + p("b.png"), "LD_DEBUG=files"),
-            0);
+  ASSERT_EQ(
+      dvp("render " + p("run.json") + " --step 1 --backend gl --size 320x120 -o " + p("b.png"),
+          "LD_DEBUG=files"),
+      0);
   EXPECT_TRUE(loaded(err_, "libdvp_gl_"));
   EXPECT_FALSE(loaded(err_, "libcairo"));
   EXPECT_FALSE(loaded(err_, "libavcodec"));
@@ -141,18 +147,22 @@ TEST_F(CliRender, GlFrameNamesItsProvider) {
   const fs::path plugins = fs::path(DVP_CLI).parent_path();
   if (!fs::exists(plugins / "libdvp_gl_egl.so") || !fs::exists(plugins / "libdvp_gl_osmesa.so"))
     GTEST_SKIP() << "this build has one GL provider";
-  ASSERT_EQ(dvp("render " + p("run.json") + " --step 1 --backend gl --size 320x120 -o " + p("egl.png"),
-                "DVP_GL_PROVIDER=egl"),
-            0)
+  ASSERT_EQ(
+      dvp("render " + p("run.json") + " --step 1 --backend gl --size 320x120 -o " + p("egl.png"),
+          "DVP_GL_PROVIDER=egl"),
+      0)
       << err_;
   EXPECT_NE(out_.find("drawn by EGL surfaceless: llvmpipe"), std::string::npos) << out_;
-  ASSERT_EQ(dvp("render " + p("run.json") + " --step 1 --backend gl --size 320x120 -o " + p("osmesa.png"),
-                "DVP_GL_PROVIDER=osmesa"),
-            0)
+  ASSERT_EQ(
+      dvp("render " + p("run.json") + " --step 1 --backend gl --size 320x120 -o " + p("osmesa.png"),
+          "DVP_GL_PROVIDER=osmesa"),
+      0)
       << err_;
   EXPECT_NE(out_.find("drawn by OSMesa: llvmpipe"), std::string::npos) << out_;
   EXPECT_EQ(slurp("egl.png"), slurp("osmesa.png"));  // the same llvmpipe draws both
-  EXPECT_EQ(dvp("render " + p("run.json") + " --step 1 --backend gl -o " + p("bad.png"), "DVP_GL_PROVIDER=vulkan"), 2);
+  EXPECT_EQ(dvp("render " + p("run.json") + " --step 1 --backend gl -o " + p("bad.png"),
+                "DVP_GL_PROVIDER=vulkan"),
+            2);
   EXPECT_EQ(std::count(err_.begin(), err_.end(), '\n'), 1) << err_;
   EXPECT_NE(err_.find("DVP_GL_PROVIDER: unknown GL provider 'vulkan'"), std::string::npos) << err_;
   EXPECT_FALSE(fs::exists(dir_ / "bad.png"));

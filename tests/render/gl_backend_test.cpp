@@ -31,7 +31,9 @@ TEST(GlBackend, AFramebufferTheDriverCannotMakeIsOneInputError) {
     ADD_FAILURE() << "a 40000x20000 framebuffer was accepted";
   } catch (const dvp::InputError& e) {
     const std::string what = e.what();
-    EXPECT_EQ(what.rfind("--backend gl: cannot make a 40000x20000 framebuffer (the driver's limit is ", 0), 0u)
+    EXPECT_EQ(what.rfind(
+                  "--backend gl: cannot make a 40000x20000 framebuffer (the driver's limit is ", 0),
+              0u)
         << what;
   }
   // The thread's GL state is still usable for a frame of a possible size.
@@ -83,9 +85,9 @@ TEST(GlBackend, APixelAnEdgeCutsGetsTheShareItCovers) {
   round.items.push_back(Circle{{20.0, 20.0}, 10.25, std::nullopt, Rgba{0, 0, 0, 255}});
   const Image disc = draw_gl(round);
   const auto rim = [&](int x, int y) { return static_cast<int>(disc.pixel(x, y)[0]); };
-  EXPECT_EQ(rim(29, 20), 0);          // pixel centre (9.5, 0.5) from the disc's
-  EXPECT_NEAR(rim(30, 20), 194, 2);   // (10.5, 0.5), 10.512 from it: 0.238 inside the rim
-  EXPECT_NEAR(rim(20, 9), 194, 2);    // the same across
+  EXPECT_EQ(rim(29, 20), 0);         // pixel centre (9.5, 0.5) from the disc's
+  EXPECT_NEAR(rim(30, 20), 194, 2);  // (10.5, 0.5), 10.512 from it: 0.238 inside the rim
+  EXPECT_NEAR(rim(20, 9), 194, 2);   // the same across
   EXPECT_EQ(rim(31, 20), 255);
 }
 

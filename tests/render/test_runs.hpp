@@ -58,7 +58,8 @@ inline sim::RunRecord two_mev_run(int steps = 4, int points = 23) {
   }
   // What the simulator would have written: the resolved weights and the vehicles at t = 0.
   run.scenario.weights = sim::default_weights();
-  for (const auto& v : run.steps.front().vehicles) run.scenario.vehicles.push_back({v.spec, v.state});
+  for (const auto& v : run.steps.front().vehicles)
+    run.scenario.vehicles.push_back({v.spec, v.state});
   return run;
 }
 

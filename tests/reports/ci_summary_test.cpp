@@ -2,6 +2,8 @@
 // each status (and markup and a pipe in the message): counts, escaping, failing cases
 // first, diff images inline only when they sit beside the Markdown file, and the XML
 // valid against tests/reports/data/junit.xsd (xmllint, from libxml2-utils).
+#include "dvp/reports/ci_summary.hpp"
+
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -9,8 +11,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-
-#include "dvp/reports/ci_summary.hpp"
 
 namespace dvp::reports {
 namespace {
@@ -34,7 +34,8 @@ golden::CheckReport mixed_report(const fs::path& dir) {
   pass.diff = golden::Diff{};
   pass.diff->budget = 5;
   r.outcomes.push_back(pass);
-  CaseOutcome fail = outcome("gl/fig4/step-0033", CaseStatus::kFail, "37 mismatched > budget 5 <b>|x</b>");
+  CaseOutcome fail =
+      outcome("gl/fig4/step-0033", CaseStatus::kFail, "37 mismatched > budget 5 <b>|x</b>");
   fail.diff = golden::Diff{};
   fail.diff->mismatched = 37;
   fail.diff->budget = 5;
@@ -51,14 +52,19 @@ TEST(CiSummary, JunitCountsEscapesAndValidates) {
   const fs::path dir = fs::temp_directory_path() / fmt::format("dvp-ci-summary-{}", ::getpid());
   fs::create_directories(dir);
   const std::string xml = golden_junit(mixed_report(dir));
-  EXPECT_NE(xml.find("<testsuite name=\"golden\" tests=\"4\" failures=\"2\" errors=\"1\" skipped=\"0\">"),
-            std::string::npos)
+  EXPECT_NE(
+      xml.find("<testsuite name=\"golden\" tests=\"4\" failures=\"2\" errors=\"1\" skipped=\"0\">"),
+      std::string::npos)
       << xml;
-  EXPECT_NE(xml.find("<testcase classname=\"golden.cairo\" name=\"cairo/fig1/step-0000\"/>"), std::string::npos);
-  EXPECT_NE(xml.find("<failure message=\"37 mismatched &gt; budget 5 &lt;b&gt;|x&lt;/b&gt;\" type=\"FAIL\">"),
-            std::string::npos)
+  EXPECT_NE(xml.find("<testcase classname=\"golden.cairo\" name=\"cairo/fig1/step-0000\"/>"),
+            std::string::npos);
+  EXPECT_NE(
+      xml.find(
+          "<failure message=\"37 mismatched &gt; budget 5 &lt;b&gt;|x&lt;/b&gt;\" type=\"FAIL\">"),
+      std::string::npos)
       << xml;
-  EXPECT_NE(xml.find("37 mismatched pixels, budget 5\nactual: " + (dir / "gl/fig4/step-0033.actual.png").string()),
+  EXPECT_NE(xml.find("37 mismatched pixels, budget 5\nactual: " +
+                     (dir / "gl/fig4/step-0033.actual.png").string()),
             std::string::npos)
       << xml;
   EXPECT_NE(xml.find("<error message=\"cannot read run\""), std::string::npos);
@@ -66,9 +72,11 @@ TEST(CiSummary, JunitCountsEscapesAndValidates) {
   EXPECT_EQ(xml.find("<b>"), std::string::npos);
 
   std::ofstream(dir / "junit.xml") << xml;
-  std::ofstream(dir / "pass.xml") << golden_junit(golden::CheckReport{{mixed_report(dir).outcomes.front()}, {}});
+  std::ofstream(dir / "pass.xml") << golden_junit(
+      golden::CheckReport{{mixed_report(dir).outcomes.front()}, {}});
   for (const char* file : {"junit.xml", "pass.xml"}) {
-    const std::string cmd = fmt::format("xmllint --noout --schema '{}' '{}' 2>&1", DVP_JUNIT_XSD, (dir / file).string());
+    const std::string cmd = fmt::format("xmllint --noout --schema '{}' '{}' 2>&1", DVP_JUNIT_XSD,
+                                        (dir / file).string());
     EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
   }
   fs::remove_all(dir);
@@ -77,9 +85,13 @@ TEST(CiSummary, JunitCountsEscapesAndValidates) {
 TEST(CiSummary, MarkdownFailingFirstWithInlineDiffs) {
   const fs::path dir = "/tmp/ci-md";
   const std::string md = golden_summary_markdown(mixed_report(dir), dir);
-  EXPECT_EQ(md.rfind("### Golden images: FAILED\n\n4 cases: 1 passed, 1 failed, 1 missing, 1 errors", 0), 0u) << md;
+  EXPECT_EQ(
+      md.rfind("### Golden images: FAILED\n\n4 cases: 1 passed, 1 failed, 1 missing, 1 errors", 0),
+      0u)
+      << md;
   const auto error = md.find("| `cairo/fig3/step-0020` | ERROR |");
-  const auto fail = md.find("| `gl/fig4/step-0033` | FAIL | 37 mismatched > budget 5 <b>\\|x</b> |");
+  const auto fail =
+      md.find("| `gl/fig4/step-0033` | FAIL | 37 mismatched > budget 5 <b>\\|x</b> |");
   const auto missing = md.find("| `cairo/fig2/step-0010` | MISSING |");
   const auto pass = md.find("| `cairo/fig1/step-0000` | pass | 0 mismatched pixels, budget 5 |");
   ASSERT_NE(error, std::string::npos) << md;
@@ -89,9 +101,11 @@ TEST(CiSummary, MarkdownFailingFirstWithInlineDiffs) {
   EXPECT_LT(error, fail);
   EXPECT_LT(fail, missing);
   EXPECT_LT(missing, pass);
-  EXPECT_NE(md.find("<img src=\"gl/fig4/step-0033.diff.png\" width=\"240\">"), std::string::npos) << md;
+  EXPECT_NE(md.find("<img src=\"gl/fig4/step-0033.diff.png\" width=\"240\">"), std::string::npos)
+      << md;
   // Elsewhere than beside the images: no broken inline picture.
-  EXPECT_EQ(golden_summary_markdown(mixed_report(dir), "/elsewhere").find("<img"), std::string::npos);
+  EXPECT_EQ(golden_summary_markdown(mixed_report(dir), "/elsewhere").find("<img"),
+            std::string::npos);
 }
 
 TEST(CiSummary, SweepMarkdown) {
@@ -109,7 +123,9 @@ TEST(CiSummary, SweepMarkdown) {
   s.variants.push_back(v);
   s.pairs.push_back({"a|b", "c", 1, 3, 1, 5});
   const std::string md = sweep_summary_markdown(s);
-  EXPECT_NE(md.find("| a\\|b | 10 | 2/10 = 0.2000 [0.0567, 0.5098] | 19.7 | 15.75 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| a\\|b | 10 | 2/10 = 0.2000 [0.0567, 0.5098] | 19.7 | 15.75 |"),
+            std::string::npos)
+      << md;
   EXPECT_NE(md.find("| a\\|b | c | 1 | 3 | 1 | 5 |"), std::string::npos) << md;
 }
 

@@ -4,6 +4,7 @@
 #include "dvp/reports/draw_ahead.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -12,7 +13,6 @@
 #include <optional>
 #include <stdexcept>
 #include <thread>
-#include <unistd.h>
 #include <vector>
 
 #include "dvp/base/error.hpp"
@@ -52,7 +52,8 @@ TEST(DrawAhead, FramesArriveInOrderAtEveryDepth) {
   for (const int ahead : {0, 1, 2, 5}) {
     std::vector<int> got;
     draw_ahead(
-        40, frame_number, [&](int k, const Image& image) {
+        40, frame_number,
+        [&](int k, const Image& image) {
           EXPECT_EQ(image.rgba[0], k);
           got.push_back(k);
         },
@@ -142,13 +143,15 @@ TEST(DrawAhead, ConsumerErrorStopsTheDrawingWithoutHanging) {
 // file is gone once the writer is.
 TEST(DrawAhead, EncoderErrorReturnsAndLeavesNoFile) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("dvp-draw-ahead-test-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("dvp-draw-ahead-test-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   finishes_within(std::chrono::seconds(60), [&] {
     dvp::reports::VideoOptions options;
     options.preset = "ultrafast";
-    std::optional<dvp::reports::VideoWriter> writer(std::in_place, dir / "run.mp4", 64, 48, options);
+    std::optional<dvp::reports::VideoWriter> writer(std::in_place, dir / "run.mp4", 64, 48,
+                                                    options);
     EXPECT_THROW(draw_ahead(
                      500, [](int k) { return k == 3 ? Image(32, 48) : Image(64, 48); },
                      [&](int, const Image& frame) { writer->push(frame); }),
@@ -162,7 +165,12 @@ TEST(DrawAhead, EncoderErrorReturnsAndLeavesNoFile) {
 TEST(DrawAhead, NoFramesCallsNeither) {
   int calls = 0;
   const auto times = draw_ahead(
-      0, [&](int k) { ++calls; return frame_number(k); }, [&](int, const Image&) { ++calls; });
+      0,
+      [&](int k) {
+        ++calls;
+        return frame_number(k);
+      },
+      [&](int, const Image&) { ++calls; });
   EXPECT_EQ(calls, 0);
   EXPECT_EQ(times.draw_s, 0.0);
 }

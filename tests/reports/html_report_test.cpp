@@ -131,8 +131,11 @@ TEST(HtmlPages, SweepRunPageNamesItsVariantAndLeadsBackToTheSweep) {
   twin.variant = "noncoop: mevs.cooperative=false";
   twin.back_label = "the sweep";
   const std::string a = use_case_html(u), b = use_case_html(twin);
-  EXPECT_NE(a.find("<title>gen_5_00001 \u2014 paper \u2014 dvpsim report</title>"), std::string::npos) << a;
-  EXPECT_NE(b.find("<p class=\"variant\">variant noncoop: mevs.cooperative=false</p>"), std::string::npos);
+  EXPECT_NE(a.find("<title>gen_5_00001 \u2014 paper \u2014 dvpsim report</title>"),
+            std::string::npos)
+      << a;
+  EXPECT_NE(b.find("<p class=\"variant\">variant noncoop: mevs.cooperative=false</p>"),
+            std::string::npos);
   EXPECT_NE(b.find("&larr; the sweep</a>"), std::string::npos);
   // No non-cooperative twin on the page: the step table is the run's own state.
   EXPECT_EQ(b.find("DVP run's state"), std::string::npos);

@@ -4,6 +4,7 @@
 #include "dvp/reports/step_data.hpp"
 
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 
 #include "dvp/reports/html.hpp"
@@ -53,14 +54,14 @@ TEST(StepData, EveryStepAndVehicleWithCostsImportanceAndPlanEqualsDesire) {
   const auto& step1 = j.at("steps")[1];
   EXPECT_DOUBLE_EQ(step1[0].get<double>(), 0.04);
   const auto& m = step1[1][0];
-  EXPECT_DOUBLE_EQ(m[0].get<double>(), 2.0);    // x
-  EXPECT_DOUBLE_EQ(m[2].get<double>(), 8.0);    // speed
-  EXPECT_DOUBLE_EQ(m[3].get<double>(), -0.5);   // accel
-  EXPECT_DOUBLE_EQ(m[4].get<double>(), 12.5);   // planned cost
-  EXPECT_DOUBLE_EQ(m[5].get<double>(), 3.25);   // desired cost
-  EXPECT_DOUBLE_EQ(m[6].get<double>(), 0.75);   // K
-  EXPECT_EQ(m[7], 1);                           // plan = desire
-  EXPECT_EQ(j.at("steps")[2][1][0][7], 0);      // not at step 2
+  EXPECT_DOUBLE_EQ(m[0].get<double>(), 2.0);   // x
+  EXPECT_DOUBLE_EQ(m[2].get<double>(), 8.0);   // speed
+  EXPECT_DOUBLE_EQ(m[3].get<double>(), -0.5);  // accel
+  EXPECT_DOUBLE_EQ(m[4].get<double>(), 12.5);  // planned cost
+  EXPECT_DOUBLE_EQ(m[5].get<double>(), 3.25);  // desired cost
+  EXPECT_DOUBLE_EQ(m[6].get<double>(), 0.75);  // K
+  EXPECT_EQ(m[7], 1);                          // plan = desire
+  EXPECT_EQ(j.at("steps")[2][1][0][7], 0);     // not at step 2
   const auto& h = step1[1][1];
   EXPECT_TRUE(h[4].is_null());  // HDVs have no costs or importance
   EXPECT_TRUE(h[6].is_null());
@@ -92,7 +93,8 @@ TEST(StepData, UseCasePageEmbedsTheDataAndOneScriptAndShowsBothRuns) {
     return n;
   };
   EXPECT_EQ(count("<script"), 2u);  // the data and the scrubber, nothing else
-  EXPECT_EQ(count("<script id=\"step-data\" type=\"application/json\">" + u.step_data + "</script>"), 1u);
+  EXPECT_EQ(
+      count("<script id=\"step-data\" type=\"application/json\">" + u.step_data + "</script>"), 1u);
   EXPECT_NE(html.find("id=\"scrub\" type=\"range\" min=\"0\" max=\"2\""), std::string::npos);
   EXPECT_NE(html.find("data-fps=\"25\""), std::string::npos);
   EXPECT_NE(html.find("id=\"step-table\""), std::string::npos);

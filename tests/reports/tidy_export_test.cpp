@@ -23,7 +23,8 @@ std::vector<std::string> lines_of(const std::string& text) {
 
 sim::RunRecord small_run() {
   sim::RunRecord run;
-  run.scenario.name = std::string("t");  // not from a literal: GCC 12 warns falsely (-Wrestrict, PR 105651)
+  run.scenario.name =
+      std::string("t");  // not from a literal: GCC 12 warns falsely (-Wrestrict, PR 105651)
   run.scenario.prediction.points = 2;
   run.scenario.prediction.dt_s = 0.07;
   sim::VehicleRecord mev;
@@ -39,7 +40,8 @@ sim::RunRecord small_run() {
   hdv.spec.kind = sim::VehicleKind::kHdv;
   hdv.state = {22.0, 1.25, 0.0, 0.0, 0.0, 0.0};
   hdv.collided = true;
-  hdv.forecast = std::vector<sim::Point>{{22.0, 1.25}, {22.0, 1.25}};  // not a broadcast: not exported
+  hdv.forecast =
+      std::vector<sim::Point>{{22.0, 1.25}, {22.0, 1.25}};  // not a broadcast: not exported
   sim::StepRecord s0{0, 0.0, {mev, hdv}};
   sim::StepRecord s1{1, 0.04, {mev, hdv}};
   run.steps = {s0, s1};
@@ -50,7 +52,9 @@ TEST(TidyExport, OneRowPerVehiclePerStep) {
   const auto lines = lines_of(reports::vehicle_steps_csv(small_run()));
   ASSERT_EQ(lines.size(), 5u);
   EXPECT_EQ(lines[0], reports::kVehicleStepsCsvHeader);
-  EXPECT_EQ(lines[1], "0,0,\"M,1\",mev,non_cooperative,0.30000000000000004,1.25,-0.015,15,-2.5,0.75,3.5,1e-07,false");
+  EXPECT_EQ(lines[1],
+            "0,0,\"M,1\",mev,non_cooperative,0.30000000000000004,1.25,-0.015,15,-2.5,0.75,3.5,1e-"
+            "07,false");
   EXPECT_EQ(lines[2], "0,0,H1,hdv,,22,1.25,0,0,0,,,,true");
   EXPECT_EQ(lines[3].substr(0, 7), "1,0.04,");
   // Shortest round-trip form: the text reads back to the very same double.
@@ -73,7 +77,8 @@ TEST(TidyExport, PredictedPointsLongTable) {
 TEST(TidyExport, EmptyRunHasTheHeaderOnly) {
   sim::RunRecord run;
   EXPECT_EQ(reports::vehicle_steps_csv(run), std::string(reports::kVehicleStepsCsvHeader) + "\n");
-  EXPECT_EQ(reports::predicted_points_csv(run), std::string(reports::kPredictedPointsCsvHeader) + "\n");
+  EXPECT_EQ(reports::predicted_points_csv(run),
+            std::string(reports::kPredictedPointsCsvHeader) + "\n");
 }
 
 }  // namespace

@@ -1,11 +1,11 @@
 // The tuning page: its two convergence plots are inline SVG, each with its own ids.
+#include "dvp/reports/tune_page.hpp"
+
 #include <gtest/gtest.h>
 
 #include <regex>
 #include <set>
 #include <string>
-
-#include "dvp/reports/tune_page.hpp"
 
 using namespace dvp::reports;
 
@@ -33,7 +33,8 @@ TunePage two_methods() {
 
 std::set<std::string> matches(const std::string& text, const std::regex& re) {
   std::set<std::string> out;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator();
+       ++it)
     out.insert((*it)[1]);
   return out;
 }
@@ -46,7 +47,9 @@ TEST(TunePage, EveryInlineSvgIdIsUniqueAndEveryReferenceResolves) {
   const std::string html = tune_index_html(two_methods());
   const std::regex id(R"re(\bid="([^"]+)")re");
   std::size_t count = 0;
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), id); it != std::sregex_iterator(); ++it) ++count;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), id); it != std::sregex_iterator();
+       ++it)
+    ++count;
   const std::set<std::string> ids = matches(html, id);
   ASSERT_GT(ids.size(), 10u);
   EXPECT_EQ(ids.size(), count) << "an id appears twice";

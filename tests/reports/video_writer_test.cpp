@@ -391,7 +391,9 @@ TEST(VideoWriter, AnEncoderThatFailsToOpenIsAnInputErrorAndFreesWhatItMade) {
     ADD_FAILURE() << "libx264 opened a 16x20000 frame";
   } catch (const dvp::InputError& e) {
     const std::string what = e.what();
-    EXPECT_EQ(what.rfind((dir / "tall.mp4").string() + ": opening the libx264 encoder failed: ", 0), 0u) << what;
+    EXPECT_EQ(what.rfind((dir / "tall.mp4").string() + ": opening the libx264 encoder failed: ", 0),
+              0u)
+        << what;
     EXPECT_EQ(what.find('\n'), std::string::npos) << what;
   }
   EXPECT_TRUE(fs::is_empty(dir));
@@ -447,7 +449,8 @@ TEST(VideoWriter, MemoryStaysBoundedHoweverLongTheRun) {
   const long after_long = resident_bytes();
   writer.close();
   // 600 more frames of 300 KB would be 180 MB if frames were kept; allow 16 MB of noise.
-  EXPECT_LT(after_long - after_warmup, 16L << 20) << "grew by " << (after_long - after_warmup) << " bytes";
+  EXPECT_LT(after_long - after_warmup, 16L << 20)
+      << "grew by " << (after_long - after_warmup) << " bytes";
   EXPECT_EQ(writer.frames_pushed(), 750);
   fs::remove_all(dir);
 }

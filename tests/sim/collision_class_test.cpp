@@ -17,7 +17,8 @@ VehicleSpec spec(const char* id, VehicleKind kind) { return {id, kind, 4.0, 1.8}
 
 // A record of `steps` steps in which each vehicle moves at constant velocity (its
 // initial state's speed along x), stopping where the collision at `collision_step` is.
-RunRecord straight_run(std::vector<std::pair<VehicleSpec, VehicleState>> vehicles, int steps, int collision_step) {
+RunRecord straight_run(std::vector<std::pair<VehicleSpec, VehicleState>> vehicles, int steps,
+                       int collision_step) {
   RunRecord r;
   r.scenario.dt_s = kDt;
   r.scenario.weights = default_weights();

@@ -52,8 +52,8 @@ TEST(CostCollision, HitsExactlyWhereTheRectanglesOverlapAtAnyHeading) {
     const TrajectoryPoint a = test::at(10.0, 3.0, 12.0, ha);
     auto overlap_at = [&](double r) {
       const double bx = 10.0 + r * std::cos(dir), by = 3.0 + r * std::sin(dir);
-      return boxes_overlap(Eigen::Vector2d(bx - 10.0, by - 3.0), a.cos_h, a.sin_h, hla, hwa, std::cos(hb), std::sin(hb),
-                           hlb, hwb);
+      return boxes_overlap(Eigen::Vector2d(bx - 10.0, by - 3.0), a.cos_h, a.sin_h, hla, hwa,
+                           std::cos(hb), std::sin(hb), hlb, hwb);
     };
     // The contact distance along `dir`, then a hair, a millimetre or more either side.
     double lo = 0.0, hi = 10.0;
@@ -95,7 +95,8 @@ TEST(CostCollision, OverlapOnFindsTheSameFirstHitAsTheSearchAlone) {
     int hit_alone = -1, hit_both = -1;
     pair_terms(own, b, alone, from, {}, {}, hit_alone);
     pair_terms(own, b, both, from, {}, sums, hit_both);
-    ASSERT_EQ(hit_both, hit_alone) << "dx " << dx << " dy " << dy << " heading " << heading << " from " << from;
+    ASSERT_EQ(hit_both, hit_alone)
+        << "dx " << dx << " dy " << dy << " heading " << heading << " from " << from;
     (hit_alone >= 0 ? hits : misses) += 1;
   }
   EXPECT_GT(hits, 500);

@@ -26,11 +26,13 @@ TEST(CostLaneKeeping, OffTheRoadMeasuresToTheOuterLane) {
 // lane_error against the division it stands in for, bit for bit, on both sides of
 // every boundary and far off the road, for widths whose boundaries are not doubles.
 TEST(CostLaneKeeping, LaneErrorIsTheDivisionsBitForBit) {
-  for (const Road road : {Road{3, 2.5}, Road{6, 3.7}, Road{16, 1.1}, Road{5, 10.0 / 3.0}, Road{1, 3.0}, Road{2, 2.9}}) {
+  for (const Road road : {Road{3, 2.5}, Road{6, 3.7}, Road{16, 1.1}, Road{5, 10.0 / 3.0},
+                          Road{1, 3.0}, Road{2, 2.9}}) {
     const LaneCentres lanes = lane_centres(road);
     auto check = [&](double y) {
       const double expected = y - road.lane_centre_m(road.lane_at(y));
-      ASSERT_EQ(std::bit_cast<std::uint64_t>(lane_error(lanes, y)), std::bit_cast<std::uint64_t>(expected))
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(lane_error(lanes, y)),
+                std::bit_cast<std::uint64_t>(expected))
           << road.lanes << " lanes of " << road.lane_width_m << " m, y " << y;
     };
     for (int k = 0; k <= road.lanes; ++k) {
@@ -44,8 +46,9 @@ TEST(CostLaneKeeping, LaneErrorIsTheDivisionsBitForBit) {
       }
       check(boundary + road.lane_width_m / 2);
     }
-    for (const double y : {0.0, -0.0, -1.0, -1e5, 1e5, road.y_max_m() + 0.5, std::numeric_limits<double>::infinity(),
-                           -std::numeric_limits<double>::infinity()}) {
+    for (const double y :
+         {0.0, -0.0, -1.0, -1e5, 1e5, road.y_max_m() + 0.5, std::numeric_limits<double>::infinity(),
+          -std::numeric_limits<double>::infinity()}) {
       check(y);
     }
   }

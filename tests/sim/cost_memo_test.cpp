@@ -61,7 +61,7 @@ TEST(CostMemo, CandidatesAreTheSameOnlyBitForBit) {
   EXPECT_EQ(find(memo, {{-0.0, 0.5}, {1.0, 0.0}}, kNone), nullptr);
   EXPECT_EQ(find(memo, {{0.0, 0.5}, {1.0, std::nextafter(0.0, 1.0)}}, kNone), nullptr);
   EXPECT_EQ(find(memo, {{0.5, 0.0}, {0.0, 1.0}}, kNone), nullptr);  // the same values, moved
-  EXPECT_EQ(find(memo, {{0.0, 0.5}}, kNone), nullptr);               // fewer blocks
+  EXPECT_EQ(find(memo, {{0.0, 0.5}}, kNone), nullptr);              // fewer blocks
   EXPECT_NE(find(memo, {{0.0, 0.5}, {1.0, 0.0}}, kNone), nullptr);
 }
 
@@ -79,7 +79,8 @@ TEST(CostMemo, ClearForgetsEveryCost) {
 TEST(CostMemo, KeepsThousandsOfCandidatesOnTwiddlesGrid) {
   CostMemo memo;
   auto candidate = [](int k) {
-    return std::vector<Controls>{{0.5 * (k % 40), 0.25 * (k / 40 % 40)}, {1.5 * (k / 1600), 0.0}, {0.0, 1.0}};
+    return std::vector<Controls>{
+        {0.5 * (k % 40), 0.25 * (k / 40 % 40)}, {1.5 * (k / 1600), 0.0}, {0.0, 1.0}};
   };
   constexpr int kCount = 6000;
   for (int k = 0; k < kCount; ++k) keep(memo, candidate(k), k, kNone);
@@ -92,7 +93,9 @@ TEST(CostMemo, KeepsThousandsOfCandidatesOnTwiddlesGrid) {
 
 TEST(CostMemo, PastItsMostKeptCandidatesOrBlocksTheRestAreSummed) {
   CostMemo memo;
-  auto candidate = [](std::size_t k) { return std::vector<Controls>{{static_cast<double>(k), 0.0}}; };
+  auto candidate = [](std::size_t k) {
+    return std::vector<Controls>{{static_cast<double>(k), 0.0}};
+  };
   for (std::size_t k = 0; k < CostMemo::kMostKept + 100; ++k) keep(memo, candidate(k), 1.0, kNone);
   EXPECT_NE(find(memo, candidate(CostMemo::kMostKept - 1), kNone), nullptr);
   EXPECT_EQ(find(memo, candidate(CostMemo::kMostKept), kNone), nullptr);
@@ -114,12 +117,14 @@ TEST(CostMemo, PastItsMostKeptCandidatesOrBlocksTheRestAreSummed) {
 // bit for bit, in traffic (both steering runs and the brake start repeat candidates).
 TEST(CostMemo, ThePlannerPlansTheSameAsSummingEveryCandidate) {
   // An obstacle ahead, a slower vehicle in the next lane and a faster one behind in it.
-  const std::vector<Track> tracks{test::hdv_at({22, 1.25, 0, 0, 0, 0}), test::hdv_at({8, 3.75, 0, 11, 0, 0}),
+  const std::vector<Track> tracks{test::hdv_at({22, 1.25, 0, 0, 0, 0}),
+                                  test::hdv_at({8, 3.75, 0, 11, 0, 0}),
                                   test::hdv_at({-10, 3.75, 0, 18, 0, 0})};
   const Weights w = default_weights();
   std::vector<cost::Opponent> opp;
   for (const Track& t : tracks) opp.push_back({&t, w.overlap_hdv, w.collision_hdv});
-  const cost::CostContext c{{0, 1.25, 0, 15, 0, 0}, 0.0, 4.0, 1.8, Prediction{}, Road{3, 2.5}, w, opp};
+  const cost::CostContext c{{0, 1.25, 0, 15, 0, 0}, 0.0,          4.0, 1.8,
+                            Prediction{},           Road{3, 2.5}, w,   opp};
   PlannerSettings settings = default_planner();
   settings.brake_start_decel = 6.0;
   PlannerScratch scratch;
@@ -127,7 +132,8 @@ TEST(CostMemo, ThePlannerPlansTheSameAsSummingEveryCandidate) {
   // Warm from a solution, as the closed loop starts (planner.hpp): the runs then reject
   // most steps alike and try the same candidates.
   const std::vector<Controls> zeros(static_cast<std::size_t>(c.prediction.blocks_touched(0.0)));
-  const std::vector<Controls> warm = optimise(c, zeros, zeros, settings, 0, scratch, evaluations).controls;
+  const std::vector<Controls> warm =
+      optimise(c, zeros, zeros, settings, 0, scratch, evaluations).controls;
   evaluations = 0;
   const Plan memo = optimise(c, warm, warm, settings, 0, scratch, evaluations);
   // Twiddle's two runs and the brake start as optimise() makes them, each candidate summed.
@@ -138,11 +144,13 @@ TEST(CostMemo, ThePlannerPlansTheSameAsSummingEveryCandidate) {
   std::set<std::vector<double>> tried;
   int repeats = 0;
   auto sum = [&](std::span<const double> x, double bound) {
-    for (std::size_t b = 0; b < n; ++b) blocks[b] = {x[2 * b] * settings.jerk_unit, x[2 * b + 1] * settings.yaw_accel_unit};
+    for (std::size_t b = 0; b < n; ++b)
+      blocks[b] = {x[2 * b] * settings.jerk_unit, x[2 * b + 1] * settings.yaw_accel_unit};
     repeats += !tried.emplace(x.begin(), x.end()).second;
     return cost::total(c, blocks, s, bound);
   };
-  const TwiddleOptions options{settings.tolerance, settings.grow, settings.shrink, settings.max_evaluations};
+  const TwiddleOptions options{settings.tolerance, settings.grow, settings.shrink,
+                               settings.max_evaluations};
   Plan plain{{}, kNone};
   int plain_evaluations = 2;
   auto run = [&](std::span<const Controls> start, double steer) {
@@ -155,7 +163,9 @@ TEST(CostMemo, ThePlannerPlansTheSameAsSummingEveryCandidate) {
     if (!(cost < plain.cost)) return;
     plain.cost = cost;
     plain.controls.clear();
-    for (std::size_t b = 0; b < n; ++b) plain.controls.push_back({x[2 * b] * settings.jerk_unit, x[2 * b + 1] * settings.yaw_accel_unit});
+    for (std::size_t b = 0; b < n; ++b)
+      plain.controls.push_back(
+          {x[2 * b] * settings.jerk_unit, x[2 * b + 1] * settings.yaw_accel_unit});
   };
   run(warm, +1.0);
   run(warm, -1.0);
@@ -169,7 +179,8 @@ TEST(CostMemo, ThePlannerPlansTheSameAsSummingEveryCandidate) {
   EXPECT_EQ(std::bit_cast<std::uint64_t>(memo.cost), std::bit_cast<std::uint64_t>(plain.cost));
   ASSERT_EQ(memo.controls.size(), plain.controls.size());
   for (std::size_t b = 0; b < n; ++b) {
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(memo.controls[b].jerk), std::bit_cast<std::uint64_t>(plain.controls[b].jerk));
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(memo.controls[b].jerk),
+              std::bit_cast<std::uint64_t>(plain.controls[b].jerk));
     EXPECT_EQ(std::bit_cast<std::uint64_t>(memo.controls[b].yaw_accel),
               std::bit_cast<std::uint64_t>(plain.controls[b].yaw_accel));
   }

@@ -1,6 +1,6 @@
-#include <numbers>
-
 #include <gtest/gtest.h>
+
+#include <numbers>
 
 #include "terms.hpp"
 #include "test_util.hpp"

@@ -14,7 +14,8 @@ TEST(CostRoadKeeping, ZeroWhileTheWidthFitsTheRoad) {
 
 TEST(CostRoadKeeping, SquaredExcessBeyondTheLastTouchingY) {
   const Road road{3, 2.5};
-  EXPECT_NEAR(road_keeping(std::vector{at(0, 0.4), at(0, 7.1)}, road, 1.8, 1000), 1000 * (0.25 + 0.25), 1e-9);
+  EXPECT_NEAR(road_keeping(std::vector{at(0, 0.4), at(0, 7.1)}, road, 1.8, 1000),
+              1000 * (0.25 + 0.25), 1e-9);
 }
 
 }  // namespace

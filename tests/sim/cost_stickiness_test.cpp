@@ -11,7 +11,8 @@ namespace {
 using test::at;
 
 TEST(CostStickiness, WeightTimesSquaredDistanceToThePreviousPlanAtTheSameTimes) {
-  const Track previous = test::track_of({{0, 1.25, 0, 0, 0, 0}, {1, 1.25, 0, 0, 0, 0}, {2, 1.25, 0, 0, 0, 0}});
+  const Track previous =
+      test::track_of({{0, 1.25, 0, 0, 0, 0}, {1, 1.25, 0, 0, 0, 0}, {2, 1.25, 0, 0, 0, 0}});
   const std::vector pts{at(0, 1.25), at(1.5, 1.25), at(2, 3.25)};
   EXPECT_DOUBLE_EQ(stickiness(pts, previous, 3.0), 3.0 * (0.0 + 0.25 + 4.0));
   const std::vector same{at(0, 1.25), at(1, 1.25), at(2, 1.25)};
@@ -29,7 +30,8 @@ TEST(CostStickiness, TotalAddsTheTermOnlyWhenItsWeightIsOn) {
   predict(c.start, blocks, c.prediction, 0.0, pts);
   // The previous plan: the same points moved 0.5 m sideways.
   Track previous;
-  for (const auto& p : pts) previous.points.push_back(track_point({p.state.x, p.state.y + 0.5, 0, 0, 0, 0}));
+  for (const auto& p : pts)
+    previous.points.push_back(track_point({p.state.x, p.state.y + 0.5, 0, 0, 0, 0}));
   CostScratch s;
   begin(c, s);
   const double without = total(c, blocks, s);

@@ -1,8 +1,6 @@
 // total.cpp's shortcuts against the plain evaluation they stand in for: a candidate
 // summed again only from its first changed block, and opponents culled by distance, must
 // give the same bits as a fresh scratch and as visiting every opponent.
-#include "total.hpp"
-
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -14,6 +12,7 @@
 
 #include "dvp/sim/scenario.hpp"
 #include "test_util.hpp"
+#include "total.hpp"
 
 namespace dvp::sim::cost {
 namespace {
@@ -43,7 +42,8 @@ std::vector<Opponent> opponents_of(const std::vector<Track>& tracks, const Weigh
   return out;
 }
 
-CostContext context_of(const VehicleState& start, double phase_s, std::span<const Opponent> opponents) {
+CostContext context_of(const VehicleState& start, double phase_s,
+                       std::span<const Opponent> opponents) {
   return {start, phase_s, 4.0, 1.8, Prediction{}, Road{3, 2.5}, default_weights(), opponents};
 }
 
@@ -77,12 +77,17 @@ TEST(CostTotal, IncrementalSumsEqualAFreshEvaluationForRandomChanges) {
       kept = blocks;
       // Twiddle's one variable at a time, sometimes several, sometimes none, sometimes back.
       const double r = unit(rng);
-      auto& b = blocks[static_cast<std::size_t>(unit(rng) * static_cast<double>(n_blocks)) % n_blocks];
-      if (r < 0.4) b.jerk = jerk(rng);
-      else if (r < 0.8) b.yaw_accel = yaw(rng);
-      else if (r < 0.9) for (auto& all : blocks) all = {jerk(rng), yaw(rng)};
+      auto& b =
+          blocks[static_cast<std::size_t>(unit(rng) * static_cast<double>(n_blocks)) % n_blocks];
+      if (r < 0.4)
+        b.jerk = jerk(rng);
+      else if (r < 0.8)
+        b.yaw_accel = yaw(rng);
+      else if (r < 0.9)
+        for (auto& all : blocks) all = {jerk(rng), yaw(rng)};
       const double incremental = total(c, blocks, s);
-      ASSERT_EQ(bits(incremental), bits(from_scratch(c, blocks))) << "phase " << phase << " candidate " << k;
+      ASSERT_EQ(bits(incremental), bits(from_scratch(c, blocks)))
+          << "phase " << phase << " candidate " << k;
       if (unit(rng) < 0.3) blocks = kept;  // a failed step is undone
     }
   }
@@ -99,13 +104,16 @@ TEST(CostTotal, CulledOpponentsSumEqualsTheUnculledSum) {
   const auto all_opp = opponents_of(loose, default_weights());
   std::mt19937 rng(41);
   std::uniform_real_distribution<double> jerk(-4.0, 4.0), yaw(-0.8, 0.8);
-  for (const VehicleState& start : {VehicleState{0, 3.75, 0, 15, 0, 0}, VehicleState{-120, 1.25, 0.1, 25, 1, 0}}) {
-    const CostContext culled = context_of(start, 0.0, culled_opp), all = context_of(start, 0.0, all_opp);
+  for (const VehicleState& start :
+       {VehicleState{0, 3.75, 0, 15, 0, 0}, VehicleState{-120, 1.25, 0.1, 25, 1, 0}}) {
+    const CostContext culled = context_of(start, 0.0, culled_opp),
+                      all = context_of(start, 0.0, all_opp);
     CostScratch a, b;
     begin(culled, a);
     begin(all, b);
     for (int k = 0; k < 200; ++k) {
-      const std::vector<Controls> blocks{{jerk(rng), yaw(rng)}, {jerk(rng), yaw(rng)}, {jerk(rng), yaw(rng)}};
+      const std::vector<Controls> blocks{
+          {jerk(rng), yaw(rng)}, {jerk(rng), yaw(rng)}, {jerk(rng), yaw(rng)}};
       ASSERT_EQ(bits(total(culled, blocks, a)), bits(total(all, blocks, b))) << "candidate " << k;
     }
   }
@@ -115,7 +123,8 @@ TEST(CostTotal, CulledOpponentsSumEqualsTheUnculledSum) {
 // actors' cells, sum as with cells of their own.
 TEST(CostTotal, SharedActorCellsSumAsTheOpponentsOwnCells) {
   std::vector<Track> tracks = traffic();
-  for (int i = 0; i < 50; ++i) tracks.push_back(hdv_at({-300.0 + 13.0 * i, 1.25 + 2.5 * (i % 3), 0, 6.0 + (i % 5), 0, 0}));
+  for (int i = 0; i < 50; ++i)
+    tracks.push_back(hdv_at({-300.0 + 13.0 * i, 1.25 + 2.5 * (i % 3), 0, 6.0 + (i % 5), 0, 0}));
   tracks.push_back(unbounded({hdv_at({40, 3.75, 0, 0, 0, 0})})[0]);
   const Weights w = default_weights();
   // Actor a has opponents 2a and 2a + 1 when a is odd (an MEV: planned and desired),
@@ -130,7 +139,8 @@ TEST(CostTotal, SharedActorCellsSumAsTheOpponentsOwnCells) {
     opp.push_back({&tracks[t++], w.overlap_hdv, w.collision_hdv});
     if (a % 2 == 1 && t < tracks.size()) {
       const Bounds& c = tracks[t].bounds;
-      b = {std::min(b.x_min, c.x_min), std::max(b.x_max, c.x_max), std::min(b.y_min, c.y_min), std::max(b.y_max, c.y_max)};
+      b = {std::min(b.x_min, c.x_min), std::max(b.x_max, c.x_max), std::min(b.y_min, c.y_min),
+           std::max(b.y_max, c.y_max)};
       opp.push_back({&tracks[t++], w.overlap_planned, w.collision_mev});
     }
     boxes.push_back(b);
@@ -143,7 +153,8 @@ TEST(CostTotal, SharedActorCellsSumAsTheOpponentsOwnCells) {
   }
   std::mt19937 rng(140);
   std::uniform_real_distribution<double> jerk(-4.0, 4.0), yaw(-0.8, 0.8);
-  for (const VehicleState& start : {VehicleState{0, 3.75, 0, 15, 0, 0}, VehicleState{-150, 1.25, 0.1, 12, 1, 0}}) {
+  for (const VehicleState& start :
+       {VehicleState{0, 3.75, 0, 15, 0, 0}, VehicleState{-150, 1.25, 0.1, 12, 1, 0}}) {
     const CostContext own = context_of(start, 0.0, opp);
     CostContext shared = own;
     shared.cells = &cells;
@@ -152,7 +163,8 @@ TEST(CostTotal, SharedActorCellsSumAsTheOpponentsOwnCells) {
     begin(own, a);
     begin(shared, b);
     for (int k = 0; k < 300; ++k) {
-      const std::vector<Controls> blocks{{jerk(rng), yaw(rng)}, {jerk(rng), yaw(rng)}, {jerk(rng), yaw(rng)}};
+      const std::vector<Controls> blocks{
+          {jerk(rng), yaw(rng)}, {jerk(rng), yaw(rng)}, {jerk(rng), yaw(rng)}};
       ASSERT_EQ(bits(total(own, blocks, a)), bits(total(shared, blocks, b))) << "candidate " << k;
       if (k % 50 == 49) {  // a new optimisation on the same scratches
         begin(own, a);
@@ -167,7 +179,8 @@ TEST(CostTotal, SharedActorCellsSumAsTheOpponentsOwnCells) {
 // the next ones.
 TEST(CostTotal, ABoundStopsOnlyCandidatesThatCannotBeatIt) {
   std::vector<Track> tracks = traffic();
-  for (int i = 0; i < 40; ++i) tracks.push_back(hdv_at({-60.0 + 4.0 * i, 1.25 + 2.5 * (i % 3), 0, 14.0, 0, 0}));
+  for (int i = 0; i < 40; ++i)
+    tracks.push_back(hdv_at({-60.0 + 4.0 * i, 1.25 + 2.5 * (i % 3), 0, 14.0, 0, 0}));
   const auto opp = opponents_of(tracks, default_weights());
   const CostContext c = context_of({0, 3.75, 0, 15, 0, 0}, 0.21, opp);
   const auto n_blocks = static_cast<std::size_t>(c.prediction.blocks_touched(0.21));
@@ -178,12 +191,16 @@ TEST(CostTotal, ABoundStopsOnlyCandidatesThatCannotBeatIt) {
   begin(c, s);
   int stopped = 0, exact = 0;
   for (int k = 0; k < 800; ++k) {
-    auto& b = blocks[static_cast<std::size_t>(unit(rng) * static_cast<double>(n_blocks)) % n_blocks];
+    auto& b =
+        blocks[static_cast<std::size_t>(unit(rng) * static_cast<double>(n_blocks)) % n_blocks];
     (unit(rng) < 0.5 ? b.jerk : b.yaw_accel) = unit(rng) < 0.5 ? jerk(rng) : yaw(rng);
     const double fresh = from_scratch(c, blocks);
     // Bounds below, at and above the true cost, and none.
     const double r = unit(rng);
-    const double bound = r < 0.3 ? fresh * unit(rng) : r < 0.4 ? fresh : r < 0.8 ? fresh * (1 + unit(rng)) : std::numeric_limits<double>::infinity();
+    const double bound = r < 0.3   ? fresh * unit(rng)
+                         : r < 0.4 ? fresh
+                         : r < 0.8 ? fresh * (1 + unit(rng))
+                                   : std::numeric_limits<double>::infinity();
     const double got = total(c, blocks, s, bound);
     if (fresh < bound) {
       ASSERT_EQ(bits(got), bits(fresh)) << "candidate " << k;
@@ -265,8 +282,8 @@ TEST(CostTotal, RunBoundsUniteToTheWholeBounds) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> coordinate(-100.0, 100.0);
   auto same = [](const Bounds& a, const Bounds& b) {
-    return bits(a.x_min) == bits(b.x_min) && bits(a.x_max) == bits(b.x_max) && bits(a.y_min) == bits(b.y_min) &&
-           bits(a.y_max) == bits(b.y_max);
+    return bits(a.x_min) == bits(b.x_min) && bits(a.x_max) == bits(b.x_max) &&
+           bits(a.y_min) == bits(b.y_min) && bits(a.y_max) == bits(b.y_max);
   };
   for (std::size_t n = 0; n < 30; ++n) {
     for (const bool with_nan : {false, true}) {
@@ -276,10 +293,12 @@ TEST(CostTotal, RunBoundsUniteToTheWholeBounds) {
       auto x_of = [&](std::size_t i) { return x[i]; };
       auto y_of = [&](std::size_t i) { return y[i]; };
       RunBounds runs;
-      EXPECT_TRUE(same(run_bounds_of(n, x_of, y_of, runs), bounds_of(n, x_of, y_of))) << n << " " << with_nan;
+      EXPECT_TRUE(same(run_bounds_of(n, x_of, y_of, runs), bounds_of(n, x_of, y_of)))
+          << n << " " << with_nan;
       for (std::size_t k = 0; k < kRuns && !with_nan; ++k) {
         for (std::size_t i = run_begin(n, k); i < run_begin(n, k + 1); ++i) {
-          EXPECT_TRUE(runs[k].x_min <= x[i] && x[i] <= runs[k].x_max && runs[k].y_min <= y[i] && y[i] <= runs[k].y_max);
+          EXPECT_TRUE(runs[k].x_min <= x[i] && x[i] <= runs[k].x_max && runs[k].y_min <= y[i] &&
+                      y[i] <= runs[k].y_max);
         }
       }
     }
@@ -341,7 +360,10 @@ INSTANTIATE_TEST_SUITE_P(
         EdgeCase{{std::sqrt(kMaxD * kMaxD - 1.0), 1.0, 0, 0, 0, 0}, kW.overlap_hdv, 0.0, true},
         // III.A's lateral limit.
         EdgeCase{{0, kW.overlap_max_lateral_m, 0, 0, 0, 0}, kW.overlap_hdv, 0.0, true},
-        EdgeCase{{0, std::nextafter(kW.overlap_max_lateral_m, kInf), 0, 0, 0, 0}, kW.overlap_hdv, 0.0, false},
+        EdgeCase{{0, std::nextafter(kW.overlap_max_lateral_m, kInf), 0, 0, 0, 0},
+                 kW.overlap_hdv,
+                 0.0,
+                 false},
         // III.B alone: the grown rectangles overlap by a hair, or miss by one.
         EdgeCase{{std::nextafter(kTouch, 0.0), 0, 0, 5, 0, 0}, 0.0, kW.collision_hdv, true},
         EdgeCase{{-std::nextafter(kTouch, 0.0), 0, 0, 5, 0, 0}, 0.0, kW.collision_hdv, true},

@@ -66,8 +66,9 @@ TEST(Generate, EveryCandidateLoadsAndRespectsTheRanges) {
     EXPECT_EQ(sc.seed, candidate_seed(7, i));
     EXPECT_EQ(sc.duration_s, gr::kDurationS);
     EXPECT_NE(g.toml_text.find(kGeneratorVersion), std::string::npos);
-    EXPECT_NE(g.toml_text.find(fmt::format("--seed 7, candidate {}, candidate seed {}", i, sc.seed)),
-              std::string::npos);
+    EXPECT_NE(
+        g.toml_text.find(fmt::format("--seed 7, candidate {}, candidate seed {}", i, sc.seed)),
+        std::string::npos);
     EXPECT_GE(sc.road.lanes, gr::kMinLanes);
     EXPECT_LE(sc.road.lanes, gr::kMaxLanes);
     EXPECT_TRUE(gr::kLaneWidthM.contains(sc.road.lane_width_m));
@@ -89,12 +90,14 @@ TEST(Generate, EveryCandidateLoadsAndRespectsTheRanges) {
         mev_x.push_back(v.initial.x);
       } else {
         EXPECT_EQ(v.spec.id, fmt::format("H{}", ++hdvs));
-        EXPECT_TRUE(v.initial.speed == 0.0 || gr::kHdvSpeedMps.contains(v.initial.speed)) << v.initial.speed;
+        EXPECT_TRUE(v.initial.speed == 0.0 || gr::kHdvSpeedMps.contains(v.initial.speed))
+            << v.initial.speed;
         (v.initial.speed == 0.0 ? stationary : moving) = true;
         bool ahead_of_one = false;  // 18..40 m ahead of some MEV (0.01 m rounding aside)
         for (const double x : mev_x) {
           const double ahead = v.initial.x - x;
-          ahead_of_one = ahead_of_one || (ahead >= gr::kHdvAheadM.min - 0.011 && ahead <= gr::kHdvAheadM.max + 0.011);
+          ahead_of_one = ahead_of_one || (ahead >= gr::kHdvAheadM.min - 0.011 &&
+                                          ahead <= gr::kHdvAheadM.max + 0.011);
         }
         EXPECT_TRUE(ahead_of_one) << v.initial.x;
       }
@@ -123,14 +126,19 @@ TEST(Generate, EveryCandidateStartsSafe) {
       for (std::size_t b = 0; b < sc.vehicles.size(); ++b) {
         const VehicleState& behind = sc.vehicles[a].initial;
         const VehicleState& ahead = sc.vehicles[b].initial;
-        if (a == b || behind.x > ahead.x || std::abs(behind.y - ahead.y) >= gr::kWidthM + gr::kSideClearanceM) continue;
+        if (a == b || behind.x > ahead.x ||
+            std::abs(behind.y - ahead.y) >= gr::kWidthM + gr::kSideClearanceM)
+          continue;
         ++close_pairs;
         const double closing = std::max(0.0, behind.speed - ahead.speed);
-        if (sc.vehicles[a].spec.kind == VehicleKind::kHdv && sc.vehicles[b].spec.kind == VehicleKind::kHdv) {
-          EXPECT_GE(ahead.x - behind.x - gr::kLengthM, closing * gr::kDurationS + gr::kMinGapM) << "HDVs never meet";
+        if (sc.vehicles[a].spec.kind == VehicleKind::kHdv &&
+            sc.vehicles[b].spec.kind == VehicleKind::kHdv) {
+          EXPECT_GE(ahead.x - behind.x - gr::kLengthM, closing * gr::kDurationS + gr::kMinGapM)
+              << "HDVs never meet";
           continue;
         }
-        EXPECT_GE(ahead.x - behind.x - gr::kLengthM, closing * closing / (2 * gr::kSafeStartDecelMps2) + gr::kMinGapM)
+        EXPECT_GE(ahead.x - behind.x - gr::kLengthM,
+                  closing * closing / (2 * gr::kSafeStartDecelMps2) + gr::kMinGapM)
             << sc.name << " " << sc.vehicles[a].spec.id << " behind " << sc.vehicles[b].spec.id;
       }
     }

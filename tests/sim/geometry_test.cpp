@@ -1,9 +1,9 @@
 #include "dvp/sim/geometry.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 namespace dvp::sim {
 namespace {

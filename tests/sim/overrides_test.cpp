@@ -1,9 +1,9 @@
 // `--set PATH=VALUE` (LoadOptions::overrides): applied to the file's TOML before
 // validation, so a bad override fails exactly as the file would, naming the override;
 // the applied overrides are recorded in the scenario (and so in run.json).
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "dvp/base/error.hpp"
 #include "dvp/sim/scenario.hpp"
@@ -51,9 +51,9 @@ std::string error_of(const std::string& override) {
 }
 
 TEST(Overrides, SetWeightsPlannerRoadTimeAndVehicles) {
-  const Scenario sc = with({"weights.overlap_planned=500", "planner.tolerance=0.1", "road.lanes=4",
-                            "duration_s=6", "vehicles.M1.speed=12", "vehicles.*.mode=non_cooperative",
-                            "vehicles.M2.x=-6.5"});
+  const Scenario sc =
+      with({"weights.overlap_planned=500", "planner.tolerance=0.1", "road.lanes=4", "duration_s=6",
+            "vehicles.M1.speed=12", "vehicles.*.mode=non_cooperative", "vehicles.M2.x=-6.5"});
   EXPECT_EQ(sc.weights.overlap_planned, 500.0);
   EXPECT_EQ(sc.weights.overlap_hdv, default_weights().overlap_hdv);  // the rest untouched
   EXPECT_EQ(sc.planner.tolerance, 0.1);
@@ -70,23 +70,32 @@ TEST(Overrides, SetWeightsPlannerRoadTimeAndVehicles) {
   EXPECT_EQ(sc.overrides.front(), "weights.overlap_planned=500");
 }
 
-TEST(Overrides, LaterOverridesWin) { EXPECT_EQ(with({"duration_s=2", "duration_s=3"}).duration_s, 3.0); }
+TEST(Overrides, LaterOverridesWin) {
+  EXPECT_EQ(with({"duration_s=2", "duration_s=3"}).duration_s, 3.0);
+}
 
 TEST(Overrides, BadOnesAreCheckedAsTheFileIsAndNameTheOverride) {
   EXPECT_EQ(error_of("weights.bogus=1"), "--set weights.bogus=1: unknown weight 'bogus'");
-  EXPECT_EQ(error_of("road.lanes=99"), "--set road.lanes=99: 'lanes' must be an integer in 1..16, got 99");
-  EXPECT_EQ(error_of("vehicles.M1.speed=fast"), "--set vehicles.M1.speed=fast: 'speed' must be a number");
-  EXPECT_EQ(error_of("vehicles.M9.speed=1"), "--set vehicles.M9.speed=1: no vehicle 'M9' in the scenario");
+  EXPECT_EQ(error_of("road.lanes=99"),
+            "--set road.lanes=99: 'lanes' must be an integer in 1..16, got 99");
+  EXPECT_EQ(error_of("vehicles.M1.speed=fast"),
+            "--set vehicles.M1.speed=fast: 'speed' must be a number");
+  EXPECT_EQ(error_of("vehicles.M9.speed=1"),
+            "--set vehicles.M9.speed=1: no vehicle 'M9' in the scenario");
   EXPECT_EQ(error_of("vehicles.H1.mode=non_cooperative"),
-            "--set vehicles.H1.mode=non_cooperative: vehicle 'H1': 'mode' is for MEVs (an HDV never cooperates)");
+            "--set vehicles.H1.mode=non_cooperative: vehicle 'H1': 'mode' is for MEVs (an HDV "
+            "never cooperates)");
   EXPECT_EQ(error_of("vehicles.M1.mode=sometimes"),
-            "--set vehicles.M1.mode=sometimes: 'mode' must be \"cooperative\" or \"non_cooperative\", got \"sometimes\"");
+            "--set vehicles.M1.mode=sometimes: 'mode' must be \"cooperative\" or "
+            "\"non_cooperative\", got \"sometimes\"");
   EXPECT_EQ(error_of("colour=red"), "--set colour=red: unknown key 'colour' in the scenario");
   EXPECT_EQ(error_of("duration_s"), "--set duration_s: expected PATH=VALUE");
   EXPECT_EQ(error_of("=3"), "--set =3: expected PATH=VALUE");
   // One override, one assignment: a newline cannot smuggle in a second.
-  EXPECT_EQ(error_of("road.lanes=4\nseed=5"), "--set road.lanes=4\\nseed=5: must not contain control characters");
-  EXPECT_NE(error_of("duration_s=1e6").find("--set duration_s=1e6: 'duration_s' must be in"), std::string::npos);
+  EXPECT_EQ(error_of("road.lanes=4\nseed=5"),
+            "--set road.lanes=4\\nseed=5: must not contain control characters");
+  EXPECT_NE(error_of("duration_s=1e6").find("--set duration_s=1e6: 'duration_s' must be in"),
+            std::string::npos);
 }
 
 TEST(Overrides, AModeInTheFileIsCheckedToo) {

@@ -54,9 +54,10 @@ TEST_P(PaperBehaviour, Holds) {
     // An open criterion (a known deviation, docs/results/fidelity.md) must still fail:
     // once it holds, its note goes.
     EXPECT_TRUE(r.accepted()) << GetParam() << ": " << r.description << " - measured " << r.measured
-                              << (r.open.empty() ? "" : "\n  holds now: remove its open note: " + r.open)
-                        << (r.detail.empty() ? "" : " (" + r.detail + ")")
-                        << "\n  paper: " << r.paper;
+                              << (r.open.empty() ? ""
+                                                 : "\n  holds now: remove its open note: " + r.open)
+                              << (r.detail.empty() ? "" : " (" + r.detail + ")")
+                              << "\n  paper: " << r.paper;
   }
 }
 

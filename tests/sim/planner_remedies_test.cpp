@@ -41,7 +41,11 @@ TEST(PlannerNoise, TheSameKeyPlansTheSameBits) {
   const std::vector<Controls> warm(3);
   const VehicleSpec spec{"M1", VehicleKind::kMev, 4.0, 1.8};
   auto plan = [&](std::uint64_t key) {
-    PlanInput in{spec, {0, 1.25, 0, 15, 0, 0}, 0.0, Prediction{}, Road{3, 2.5}, default_weights(), {}, {}, warm, warm};
+    PlanInput in{spec,         {0, 1.25, 0, 15, 0, 0},
+                 0.0,          Prediction{},
+                 Road{3, 2.5}, default_weights(),
+                 {},           {},
+                 warm,         warm};
     in.noise_key = key;
     PlannerScratch s;
     return plan_update(in, p, s);
@@ -53,10 +57,10 @@ TEST(PlannerNoise, TheSameKeyPlansTheSameBits) {
 }
 
 TEST(LanePriority, TheSlowLaneGivesWayToHigherLanes) {
-  EXPECT_EQ(cost::lane_priority_factor(0, 2, 3.0), 4.0);         // lane 0 yields to lane 2
-  EXPECT_EQ(cost::lane_priority_factor(2, 0, 3.0), 1.0 / 4.0);   // lane 2 less to lane 0
+  EXPECT_EQ(cost::lane_priority_factor(0, 2, 3.0), 4.0);        // lane 0 yields to lane 2
+  EXPECT_EQ(cost::lane_priority_factor(2, 0, 3.0), 1.0 / 4.0);  // lane 2 less to lane 0
   EXPECT_EQ(cost::lane_priority_factor(1, 1, 3.0), 1.0);
-  EXPECT_EQ(cost::lane_priority_factor(0, 2, 0.0), 1.0);         // off
+  EXPECT_EQ(cost::lane_priority_factor(0, 2, 0.0), 1.0);  // off
 }
 
 TEST(LanePriority, ScalesOnlyTheWeightsOfOtherMevsTrajectories) {

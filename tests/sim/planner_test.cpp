@@ -14,14 +14,23 @@ namespace {
 
 PlanInput input_at(const VehicleState& s, std::span<const cost::Opponent> planned,
                    std::span<const cost::Opponent> desired, std::span<const Controls> warm) {
-  return PlanInput{{"M1", VehicleKind::kMev, 4.0, 1.8}, s, 0.0, Prediction{}, Road{3, 2.5}, default_weights(),
-                   planned, desired, warm, warm};
+  return PlanInput{{"M1", VehicleKind::kMev, 4.0, 1.8},
+                   s,
+                   0.0,
+                   Prediction{},
+                   Road{3, 2.5},
+                   default_weights(),
+                   planned,
+                   desired,
+                   warm,
+                   warm};
 }
 
 TEST(Planner, FreeRoadStaysStraightAtSpeed) {
   const std::vector<Controls> warm(3);
   PlannerScratch scratch;
-  const auto r = plan_update(input_at({0, 1.25, 0, 15, 0, 0}, {}, {}, warm), default_planner(), scratch);
+  const auto r =
+      plan_update(input_at({0, 1.25, 0, 15, 0, 0}, {}, {}, warm), default_planner(), scratch);
   for (const auto& c : r.planned.controls) {
     EXPECT_NEAR(c.jerk, 0.0, 0.1);
     EXPECT_NEAR(c.yaw_accel, 0.0, 0.05);
@@ -40,7 +49,8 @@ TEST(Planner, AvoidsAStationaryObstacleAhead) {
   const std::vector<cost::Opponent> opp{{&obstacle, w.overlap_hdv, w.collision_hdv}};
   const std::vector<Controls> warm(3);
   PlannerScratch scratch;
-  const auto r = plan_update(input_at({0, 1.25, 0, 15, 0, 0}, opp, opp, warm), default_planner(), scratch);
+  const auto r =
+      plan_update(input_at({0, 1.25, 0, 15, 0, 0}, opp, opp, warm), default_planner(), scratch);
   std::vector<TrajectoryPoint> pts;
   predict({0, 1.25, 0, 15, 0, 0}, r.planned.controls, Prediction{}, 0.0, pts);
   for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -58,8 +68,10 @@ TEST(Planner, DesiredIgnoresOtherMevsPlannedTrajectories) {
   const std::vector<cost::Opponent> planned{{&other, w.overlap_planned, w.collision_mev}};
   const std::vector<Controls> warm(3);
   PlannerScratch scratch;
-  const auto with = plan_update(input_at({0, 1.25, 0, 15, 0, 0}, planned, {}, warm), default_planner(), scratch);
-  const auto without = plan_update(input_at({0, 1.25, 0, 15, 0, 0}, {}, {}, warm), default_planner(), scratch);
+  const auto with =
+      plan_update(input_at({0, 1.25, 0, 15, 0, 0}, planned, {}, warm), default_planner(), scratch);
+  const auto without =
+      plan_update(input_at({0, 1.25, 0, 15, 0, 0}, {}, {}, warm), default_planner(), scratch);
   EXPECT_EQ(with.desired.controls, without.desired.controls);
   EXPECT_NE(with.planned.controls, without.planned.controls);
   EXPECT_GT(with.planned.cost, with.desired.cost);
@@ -71,7 +83,8 @@ TEST(Planner, DesiredIgnoresOtherMevsPlannedTrajectories) {
 TEST(Planner, ResultsDoNotDependOnWhatTheScratchHeld) {
   const Weights w = default_weights();
   std::vector<Track> tracks;
-  for (int k = 0; k < 4; ++k) tracks.push_back(test::hdv_at({14.0 + 6.0 * k, 1.25 + 2.5 * (k % 3), 0, 3, 0, 0}));
+  for (int k = 0; k < 4; ++k)
+    tracks.push_back(test::hdv_at({14.0 + 6.0 * k, 1.25 + 2.5 * (k % 3), 0, 3, 0, 0}));
   std::vector<cost::Opponent> many, few;
   for (const auto& t : tracks) many.push_back({&t, w.overlap_hdv, w.collision_hdv});
   few.push_back(many[1]);
@@ -84,8 +97,10 @@ TEST(Planner, ResultsDoNotDependOnWhatTheScratchHeld) {
   const auto got = plan_update(a, default_planner(), used);
   EXPECT_EQ(got.planned.controls, want.planned.controls);
   EXPECT_EQ(got.desired.controls, want.desired.controls);
-  EXPECT_EQ(std::bit_cast<std::uint64_t>(got.planned.cost), std::bit_cast<std::uint64_t>(want.planned.cost));
-  EXPECT_EQ(std::bit_cast<std::uint64_t>(got.importance), std::bit_cast<std::uint64_t>(want.importance));
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(got.planned.cost),
+            std::bit_cast<std::uint64_t>(want.planned.cost));
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(got.importance),
+            std::bit_cast<std::uint64_t>(want.importance));
   EXPECT_EQ(got.evaluations, want.evaluations);
 }
 
@@ -94,7 +109,8 @@ TEST(Planner, ResultsDoNotDependOnWhatTheScratchHeld) {
 TEST(Planner, BrakeStraightReachesTheDecelerationAndStopsTurning) {
   const Prediction p;
   const double phase = 0.2;  // into the current period: 0.36 s of it left
-  const cost::CostContext c{{0, 1.25, 0.02, 10, 0.5, 0.1}, phase, 4.0, 1.8, p, Road{3, 2.5}, default_weights(), {}};
+  const cost::CostContext c{
+      {0, 1.25, 0.02, 10, 0.5, 0.1}, phase, 4.0, 1.8, p, Road{3, 2.5}, default_weights(), {}};
   std::vector<Controls> blocks;
   brake_straight(c, 8.0, blocks);
   ASSERT_EQ(blocks.size(), static_cast<std::size_t>(p.blocks_touched(phase)));
@@ -137,7 +153,8 @@ TEST(Planner, TheBrakeStartRunsOnlyWhenBrakingIsCheaper) {
   std::vector<TrajectoryPoint> pts;
   predict(in2.state, d.planned.controls, Prediction{}, 0.0, pts);
   for (const auto& p : pts) {
-    EXPECT_FALSE(boxes_overlap({{p.state.x, p.state.y}, p.state.heading, 2.0, 0.9}, {{20, 1.25}, 0, 2.0, 0.9}));
+    EXPECT_FALSE(boxes_overlap({{p.state.x, p.state.y}, p.state.heading, 2.0, 0.9},
+                               {{20, 1.25}, 0, 2.0, 0.9}));
   }
 }
 

@@ -1,8 +1,8 @@
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <utility>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "trajectory.hpp"
 
@@ -37,7 +37,10 @@ TEST(Prediction, ControlBlocksAreHeldForDecimationPoints) {
   std::vector<TrajectoryPoint> out;
   const std::vector<Controls> blocks{{1.0, 0.0}, {-2.0, 0.0}, {3.0, 0.0}};
   predict({}, blocks, Prediction{}, 0.0, out);
-  for (int i = 0; i < 23; ++i) EXPECT_EQ(out[static_cast<std::size_t>(i)].controls.jerk, blocks[static_cast<std::size_t>(i / 8)].jerk) << i;
+  for (int i = 0; i < 23; ++i)
+    EXPECT_EQ(out[static_cast<std::size_t>(i)].controls.jerk,
+              blocks[static_cast<std::size_t>(i / 8)].jerk)
+        << i;
   // Jerk integrates into acceleration: 8 points of +1 m/s^3 over 0.07 s each.
   EXPECT_NEAR(out[7].state.accel, 8 * 0.07, 1e-12);
 }
@@ -73,7 +76,8 @@ TEST(Prediction, BroadcastIsResampledAtTheReceiversTimes) {
   for (int j = 0; j <= 23; ++j) b.push_back({0.7 * j, 1.0, 0.0, 10.0, 0.0, 0.0});
   Track t;
   resample_broadcast(b, 0.04, Prediction{}, t);
-  for (int i = 0; i < 23; ++i) EXPECT_NEAR(t.points[static_cast<std::size_t>(i)].x, 10 * (0.04 + 0.07 * (i + 1)), 1e-9) << i;
+  for (int i = 0; i < 23; ++i)
+    EXPECT_NEAR(t.points[static_cast<std::size_t>(i)].x, 10 * (0.04 + 0.07 * (i + 1)), 1e-9) << i;
 }
 
 // predict_from keeps cosines it has: after yaw steps made, undone and made
@@ -84,14 +88,18 @@ TEST(Prediction, PartialPredictionKeepsEachPointsCosinesRight) {
   std::vector<TrajectoryPoint> kept, fresh;
   predict(start, blocks, Prediction{}, 0.13, kept);
   std::vector<int> point_block;
-  for (int i = 0; i < Prediction{}.points; ++i) point_block.push_back(Prediction{}.block_of(0.13, i));
-  const std::vector<std::pair<std::size_t, double>> steps{{2, 0.5}, {2, 0.3}, {1, 1.0}, {1, -0.4}, {2, 0.5},
-                                                          {4, -0.9}, {4, -0.2}, {0, 0.0}, {4, -0.9}, {0, 0.2}};
+  for (int i = 0; i < Prediction{}.points; ++i)
+    point_block.push_back(Prediction{}.block_of(0.13, i));
+  const std::vector<std::pair<std::size_t, double>> steps{
+      {2, 0.5},  {2, 0.3},  {1, 1.0}, {1, -0.4}, {2, 0.5},
+      {4, -0.9}, {4, -0.2}, {0, 0.0}, {4, -0.9}, {0, 0.2}};
   for (const auto& [b, yaw] : steps) {
     blocks[b].yaw_accel = yaw;
     int from = 0;
-    while (from < Prediction{}.points && Prediction{}.block_of(0.13, from) < static_cast<int>(b)) ++from;
-    predict_from(start, blocks, point_block, Prediction{}.dt_s, static_cast<std::size_t>(from), kept);
+    while (from < Prediction{}.points && Prediction{}.block_of(0.13, from) < static_cast<int>(b))
+      ++from;
+    predict_from(start, blocks, point_block, Prediction{}.dt_s, static_cast<std::size_t>(from),
+                 kept);
     predict(start, blocks, Prediction{}, 0.13, fresh);
     for (std::size_t i = 0; i < fresh.size(); ++i) {
       ASSERT_EQ(kept[i].state.heading, fresh[i].state.heading) << i;

@@ -1,11 +1,10 @@
-#include <filesystem>
-#include <fstream>
-
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <functional>
+#include <nlohmann/json.hpp>
 
 #include "dvp/base/error.hpp"
 #include "dvp/sim/record.hpp"
@@ -79,7 +78,8 @@ TEST(RecordJson, V2vIsOptionalAndLostByNamesMevs) {
   j["scenario"].erase("v2v");
   EXPECT_EQ(parse_run(j.dump(), "run.json").scenario.v2v, V2v{});
   j["steps"][1]["vehicles"][0]["lost_by"] = {"H1"};
-  EXPECT_NE(error_of(j.dump()).find("/steps/1/vehicles/0/lost_by/0: no MEV 'H1'"), std::string::npos)
+  EXPECT_NE(error_of(j.dump()).find("/steps/1/vehicles/0/lost_by/0: no MEV 'H1'"),
+            std::string::npos)
       << error_of(j.dump());
 }
 
@@ -123,7 +123,8 @@ TEST(RecordJson, WritesAtomicallyAndReadsBack) {
   const auto file = dir / "run.json";
   write_run(small_run(), file);
   EXPECT_EQ(read_run(file), small_run());
-  for (const auto& e : std::filesystem::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "run.json");
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename(), "run.json");
 }
 
 TEST(RecordJson, WrongSchema) {
@@ -142,7 +143,8 @@ TEST(RecordJson, NonNumberNamesTheField) {
   const auto at = text.find("\"speed\":", text.find("\"steps\""));
   const auto end = text.find(',', at);
   text.replace(at, end - at, "\"speed\":null");
-  EXPECT_NE(error_of(text).find("/steps/0/vehicles/0/speed: expected a number"), std::string::npos) << error_of(text);
+  EXPECT_NE(error_of(text).find("/steps/0/vehicles/0/speed: expected a number"), std::string::npos)
+      << error_of(text);
 }
 
 // A record edited by hand or by a hostile tool is refused at load, with the JSON pointer
@@ -156,47 +158,58 @@ std::string edited(const std::function<void(nlohmann::json&)>& edit) {
 TEST(RecordJson, IntegersAreCheckedBeforeNarrowing) {
   EXPECT_EQ(error_of(edited([](auto& j) { j["scenario"]["road"]["lanes"] = 1000000000; })),
             "run.json: /scenario/road/lanes: expected an integer in 1..16, got 1000000000");
-  EXPECT_NE(error_of(edited([](auto& j) { j["scenario"]["road"]["lanes"] = 4294967299; })).find("got 4294967299"),
+  EXPECT_NE(error_of(edited([](auto& j) {
+              j["scenario"]["road"]["lanes"] = 4294967299;
+            })).find("got 4294967299"),
             std::string::npos);
-  EXPECT_NE(error_of(edited([](auto& j) { j["scenario"]["road"]["lanes"] = 0; })).find("got 0"), std::string::npos);
+  EXPECT_NE(error_of(edited([](auto& j) { j["scenario"]["road"]["lanes"] = 0; })).find("got 0"),
+            std::string::npos);
 }
 
 TEST(RecordJson, ValuesOutOfRangeNameTheirPointer) {
   EXPECT_EQ(error_of(edited([](auto& j) { j["steps"][1]["vehicles"][0]["x"] = 1e308; })),
             "run.json: /steps/1/vehicles/0/x: expected -100000..100000, got 1e+308");
-  EXPECT_NE(error_of(edited([](auto& j) { j["scenario"]["weights"]["progress"] = -1; }))
-                .find("/scenario/weights/progress: expected 0..1000000000"),
+  EXPECT_NE(error_of(edited([](auto& j) {
+              j["scenario"]["weights"]["progress"] = -1;
+            })).find("/scenario/weights/progress: expected 0..1000000000"),
             std::string::npos);
-  EXPECT_NE(error_of(edited([](auto& j) { j["steps"][0]["vehicles"][0]["planned"]["points"][0][1] = 1e300; }))
-                .find("/steps/0/vehicles/0/planned/points/0: expected finite numbers"),
+  EXPECT_NE(error_of(edited([](auto& j) {
+              j["steps"][0]["vehicles"][0]["planned"]["points"][0][1] = 1e300;
+            })).find("/steps/0/vehicles/0/planned/points/0: expected finite numbers"),
             std::string::npos);
   auto text = to_json_text(small_run());
   const auto at = text.find("\"x\": 0");
   ASSERT_NE(at, std::string::npos);
   text.replace(at, 6, "\"x\": 1e400");
-  EXPECT_EQ(error_of(text), "run.json: not a usable JSON document: number overflow parsing '1e400'");
+  EXPECT_EQ(error_of(text),
+            "run.json: not a usable JSON document: number overflow parsing '1e400'");
 }
 
 TEST(RecordJson, StepsMustCountUpFromZero) {
   EXPECT_EQ(error_of(edited([](auto& j) { std::reverse(j["steps"].begin(), j["steps"].end()); })),
             "run.json: /steps/0/step: expected 0, got 3");
-  EXPECT_EQ(error_of(edited([](auto& j) { j["steps"][1]["step"] = 0; })), "run.json: /steps/1/step: expected 1, got 0");
+  EXPECT_EQ(error_of(edited([](auto& j) { j["steps"][1]["step"] = 0; })),
+            "run.json: /steps/1/step: expected 1, got 0");
   EXPECT_NE(error_of(edited([](auto& j) {
               for (auto& s : j["steps"]) s["step"] = -5;
             })).find("/steps/0/step: expected an integer in 0.."),
             std::string::npos);
-  EXPECT_EQ(error_of(edited([](auto& j) { j["steps"] = nlohmann::json::array(); })), "run.json: /steps: the run has no steps");
+  EXPECT_EQ(error_of(edited([](auto& j) { j["steps"] = nlohmann::json::array(); })),
+            "run.json: /steps: the run has no steps");
 }
 
 TEST(RecordJson, StepsHoldTheScenarioVehiclesInOrder) {
-  EXPECT_NE(error_of(edited([](auto& j) { j["steps"][1]["vehicles"].erase(1); }))
-                .find("/steps/1/vehicles: expected the scenario's 2 vehicles, got 1"),
-            std::string::npos);
-  EXPECT_NE(error_of(edited([](auto& j) { std::swap(j["steps"][1]["vehicles"][0], j["steps"][1]["vehicles"][1]); }))
-                .find("/steps/1/vehicles/0/id: expected mev 'M1' (scenario order), got hdv 'H1'"),
+  EXPECT_NE(error_of(edited([](auto& j) {
+              j["steps"][1]["vehicles"].erase(1);
+            })).find("/steps/1/vehicles: expected the scenario's 2 vehicles, got 1"),
             std::string::npos);
   EXPECT_NE(error_of(edited([](auto& j) {
-              j["collisions"] = nlohmann::json::array({{{"step", 1}, {"a", "M1"}, {"b", "ZZ"}, {"cost", 1.0}}});
+              std::swap(j["steps"][1]["vehicles"][0], j["steps"][1]["vehicles"][1]);
+            })).find("/steps/1/vehicles/0/id: expected mev 'M1' (scenario order), got hdv 'H1'"),
+            std::string::npos);
+  EXPECT_NE(error_of(edited([](auto& j) {
+              j["collisions"] =
+                  nlohmann::json::array({{{"step", 1}, {"a", "M1"}, {"b", "ZZ"}, {"cost", 1.0}}});
             })).find("/collisions/0/b: no vehicle 'ZZ' in the scenario"),
             std::string::npos);
 }
@@ -207,13 +220,16 @@ TEST(RecordJson, StepsHoldTheScenarioVehiclesInOrder) {
 TEST(RecordJson, WhatARecordMayHoldIsBounded) {
   EXPECT_EQ(error_of(edited([](auto& j) { j["steps"].push_back(j["steps"].back()); })),
             "run.json: /steps: more steps than the 4 the scenario's duration_s and dt_s make");
-  EXPECT_EQ(error_of(edited([&](auto& j) { j["steps"][1]["vehicles"][0]["extra"] = std::vector<int>(100000, 0); })),
-            "run.json: /steps/1: more than 976 JSON values, more than a step of this scenario can hold");
+  EXPECT_EQ(
+      error_of(edited(
+          [&](auto& j) { j["steps"][1]["vehicles"][0]["extra"] = std::vector<int>(100000, 0); })),
+      "run.json: /steps/1: more than 976 JSON values, more than a step of this scenario can hold");
   EXPECT_EQ(error_of(edited([](auto& j) { j["extra"] = std::vector<int>(1 << 20, 0); })),
             "run.json: /: more than 1048576 JSON values outside /steps and /collisions");
   EXPECT_EQ(error_of(edited([](auto& j) {
-              j["collisions"] = nlohmann::json::array({{{"step", 1}, {"a", "M1"}, {"b", "H1"}, {"cost", 1.0}},
-                                                       {{"step", 2}, {"a", "M1"}, {"b", "H1"}, {"cost", 1.0}}});
+              j["collisions"] =
+                  nlohmann::json::array({{{"step", 1}, {"a", "M1"}, {"b", "H1"}, {"cost", 1.0}},
+                                         {{"step", 2}, {"a", "M1"}, {"b", "H1"}, {"cost", 1.0}}});
             })),
             "run.json: /collisions: more collisions than the 1 pairs of the scenario's vehicles");
   // Empty steps are found wrong at the first, and a syntax error still comes first.
@@ -221,7 +237,8 @@ TEST(RecordJson, WhatARecordMayHoldIsBounded) {
   const auto at = text.find("\"steps\": [");
   const std::string empty = text.substr(0, at) + "\"steps\": [{}, {}, {}]}";
   EXPECT_EQ(error_of(empty), "run.json: /steps/0: missing field 'step'");
-  EXPECT_EQ(error_of(empty.substr(0, empty.size() - 1)).rfind("run.json: not valid JSON (byte ", 0), 0u);
+  EXPECT_EQ(error_of(empty.substr(0, empty.size() - 1)).rfind("run.json: not valid JSON (byte ", 0),
+            0u);
   // Steps before the scenario (keys sorted by another tool) read the same.
   EXPECT_EQ(parse_run(nlohmann::json::parse(text).dump(), "run.json"), small_run());
 }
@@ -231,8 +248,10 @@ TEST(RecordJson, WhatARecordMayHoldIsBounded) {
 // need escaping, every broadcast lost, collisions).
 TEST(RecordJson, TheBytesBoundHoldsForEveryShippedScenarioAndAWideOne) {
   std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(DVP_SOURCE_DIR) / "scenarios")) {
-    if (e.path().extension() == ".toml" && e.path().filename() != "weights.toml") files.push_back(e.path());
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::filesystem::path(DVP_SOURCE_DIR) / "scenarios")) {
+    if (e.path().extension() == ".toml" && e.path().filename() != "weights.toml")
+      files.push_back(e.path());
   }
   ASSERT_GE(files.size(), 7u);
   for (const auto& f : files) {
@@ -243,7 +262,8 @@ TEST(RecordJson, TheBytesBoundHoldsForEveryShippedScenarioAndAWideOne) {
   }
   LoadOptions wide;
   wide.overrides = {"v2v.loss=1", "v2v.timeout_steps=100", "v2v.latency_steps=1"};
-  Scenario sc = load_scenario(std::filesystem::path(DVP_SOURCE_DIR) / "scenarios" / "fig5_race_symmetric.toml", wide);
+  Scenario sc = load_scenario(
+      std::filesystem::path(DVP_SOURCE_DIR) / "scenarios" / "fig5_race_symmetric.toml", wide);
   for (auto& v : sc.vehicles) v.spec.id = "\"quoted\\" + v.spec.id + "\"";
   const RunRecord r = simulate(sc, {1});
   ASSERT_FALSE(r.collisions.empty());
@@ -251,13 +271,12 @@ TEST(RecordJson, TheBytesBoundHoldsForEveryShippedScenarioAndAWideOne) {
 }
 
 TEST(RecordJson, ControlCharactersInNamesAreRefused) {
-  const auto e = error_of(edited([](auto& j) { j["scenario"]["vehicles"][0]["id"] = "M\x1b[31m1"; }));
+  const auto e =
+      error_of(edited([](auto& j) { j["scenario"]["vehicles"][0]["id"] = "M\x1b[31m1"; }));
   EXPECT_EQ(e, "run.json: /scenario/vehicles/0/id: must not contain control characters");
 }
 
-TEST(RecordJson, MissingFile) {
-  EXPECT_THROW(read_run("/nonexistent/run.json"), InputError);
-}
+TEST(RecordJson, MissingFile) { EXPECT_THROW(read_run("/nonexistent/run.json"), InputError); }
 
 }  // namespace
 }  // namespace dvp::sim

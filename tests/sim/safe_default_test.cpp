@@ -27,14 +27,19 @@ TEST(SafeDefault, RunsIntoWhatIsAheadWhateverItsWeights) {
   const auto pts = straight_at_15();
   const Track ahead = standing_at(20, 1.25);
   // Weights 0 (Fig. 1-3's zeroed collision weights): the rectangles still meet.
-  EXPECT_TRUE(runs_into_any(pts, 2.0, 0.9, std::vector<cost::Opponent>{{&ahead, 0.0, 0.0, Source::kHdv}}, 0.0));
-  EXPECT_TRUE(runs_into_any(pts, 2.0, 0.9, std::vector<cost::Opponent>{{&ahead, 0.0, 0.0, Source::kPlanned}}, 0.0));
+  EXPECT_TRUE(runs_into_any(pts, 2.0, 0.9,
+                            std::vector<cost::Opponent>{{&ahead, 0.0, 0.0, Source::kHdv}}, 0.0));
+  EXPECT_TRUE(runs_into_any(
+      pts, 2.0, 0.9, std::vector<cost::Opponent>{{&ahead, 0.0, 0.0, Source::kPlanned}}, 0.0));
   // Another MEV's desired trajectory is not what it will do.
-  EXPECT_FALSE(runs_into_any(pts, 2.0, 0.9, std::vector<cost::Opponent>{{&ahead, 1.0, 1.0, Source::kDesired}}, 0.0));
+  EXPECT_FALSE(runs_into_any(
+      pts, 2.0, 0.9, std::vector<cost::Opponent>{{&ahead, 1.0, 1.0, Source::kDesired}}, 0.0));
   // In the next lane, 2.5 m across: 0.7 m apart, so only a 0.8 m inflation closes it.
   const Track beside = standing_at(20, 3.75);
-  EXPECT_FALSE(runs_into_any(pts, 2.0, 0.9, std::vector<cost::Opponent>{{&beside, 1.0, 1.0, Source::kHdv}}, 0.0));
-  EXPECT_TRUE(runs_into_any(pts, 2.0, 0.9, std::vector<cost::Opponent>{{&beside, 1.0, 1.0, Source::kHdv}}, 0.8));
+  EXPECT_FALSE(runs_into_any(pts, 2.0, 0.9,
+                             std::vector<cost::Opponent>{{&beside, 1.0, 1.0, Source::kHdv}}, 0.0));
+  EXPECT_TRUE(runs_into_any(pts, 2.0, 0.9,
+                            std::vector<cost::Opponent>{{&beside, 1.0, 1.0, Source::kHdv}}, 0.8));
 }
 
 TEST(SafeDefault, AnMevFromBehindIsTheOneToBrakeButAnHdvIsNot) {
@@ -42,8 +47,10 @@ TEST(SafeDefault, AnMevFromBehindIsTheOneToBrakeButAnHdvIsNot) {
   std::vector<TrajectoryPoint> still;
   predict({0, 1.25, 0, 0, 0, 0}, std::vector<Controls>(3), Prediction{}, 0.0, still);
   const Track behind = test::hdv_at({-15, 1.25, 0, 20, 0, 0});
-  EXPECT_FALSE(runs_into_any(still, 2.0, 0.9, std::vector<cost::Opponent>{{&behind, 1.0, 1.0, Source::kPlanned}}, 0.0));
-  EXPECT_TRUE(runs_into_any(still, 2.0, 0.9, std::vector<cost::Opponent>{{&behind, 1.0, 1.0, Source::kHdv}}, 0.0));
+  EXPECT_FALSE(runs_into_any(
+      still, 2.0, 0.9, std::vector<cost::Opponent>{{&behind, 1.0, 1.0, Source::kPlanned}}, 0.0));
+  EXPECT_TRUE(runs_into_any(still, 2.0, 0.9,
+                            std::vector<cost::Opponent>{{&behind, 1.0, 1.0, Source::kHdv}}, 0.0));
 }
 
 cost::CostContext context_at(const VehicleState& s, std::span<const cost::Opponent> opponents) {
@@ -77,13 +84,15 @@ TEST(SafeDefault, AClearPlanOrAHopelessOneIsLeftAsItIs) {
   const Track far = standing_at(60, 1.25);  // beyond the 1.61 s horizon at 15 m/s
   const std::vector<cost::Opponent> clear{{&far, 1.0, 1.0, Source::kHdv}};
   Plan plan{std::vector<Controls>(3), 7.0};
-  EXPECT_FALSE(apply_safe_default(context_at({0, 1.25, 0, 15, 0, 0}, clear), 8.0, 0, scratch, plan, evaluations));
+  EXPECT_FALSE(apply_safe_default(context_at({0, 1.25, 0, 15, 0, 0}, clear), 8.0, 0, scratch, plan,
+                                  evaluations));
   EXPECT_EQ(plan.controls, std::vector<Controls>(3));
   EXPECT_EQ(plan.cost, 7.0);
   // 8 m ahead at 15 m/s: no braking up to 8 m/s^2 stops short, so the plan stays.
   const Track near = standing_at(12, 1.25);
   const std::vector<cost::Opponent> hopeless{{&near, 1.0, 1.0, Source::kHdv}};
-  EXPECT_FALSE(apply_safe_default(context_at({0, 1.25, 0, 15, 0, 0}, hopeless), 8.0, 0, scratch, plan, evaluations));
+  EXPECT_FALSE(apply_safe_default(context_at({0, 1.25, 0, 15, 0, 0}, hopeless), 8.0, 0, scratch,
+                                  plan, evaluations));
   EXPECT_EQ(plan.cost, 7.0);
   EXPECT_EQ(evaluations, 0);
 }

@@ -2,12 +2,11 @@
 // per-worker scratch in plan(), the x pre-check of commit()'s pairwise collision test.
 #include "simulation.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "dvp/sim/simulator.hpp"
 
@@ -52,7 +51,8 @@ TEST(Simulation, SameRecordAtEveryThreadCount) {
   const Scenario sc = crowd();
   const RunRecord one = simulate(sc, {1});
   EXPECT_FALSE(one.collisions.empty());  // the halted path is exercised
-  for (const int threads : {2, 3, 16}) EXPECT_TRUE(simulate(sc, {threads}) == one) << threads << " threads";
+  for (const int threads : {2, 3, 16})
+    EXPECT_TRUE(simulate(sc, {threads}) == one) << threads << " threads";
 }
 
 // plan() may change its thread count between steps; the scratch each worker gets then
@@ -67,7 +67,8 @@ TEST(Simulation, SameResultsWhenTheThreadCountChangesBetweenSteps) {
     a.plan(1);
     b.plan(1 + k % 3);
     for (std::size_t m = 0; m < 15; ++m) {
-      ASSERT_EQ(a.result(m).planned.controls, b.result(m).planned.controls) << "step " << k << " MEV " << m;
+      ASSERT_EQ(a.result(m).planned.controls, b.result(m).planned.controls)
+          << "step " << k << " MEV " << m;
       ASSERT_EQ(a.result(m).importance, b.result(m).importance);
     }
     EXPECT_TRUE(a.record() == b.record());

@@ -1,8 +1,8 @@
 #include "dvp/sim/simulator.hpp"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "dvp/sim/record.hpp"
 
@@ -32,7 +32,9 @@ const VehicleRecord& find(const StepRecord& s, const std::string& id) {
   return s.vehicles.front();
 }
 
-double dy(const VehicleRecord& v, const TrajectoryRecord& t) { return t.points.back().y - v.state.y; }
+double dy(const VehicleRecord& v, const TrajectoryRecord& t) {
+  return t.points.back().y - v.state.y;
+}
 
 TEST(Simulator, NothingIsSensedAtStepZero) {
   const auto r = simulate(two_mevs_and_obstacle());
@@ -62,7 +64,8 @@ TEST(Simulator, ANonCooperativeMevIsSeenAsAnHdvAndBroadcastsNothing) {
   auto sc = two_mevs_and_obstacle();
   sc.duration_s = 0.2;
   const auto cooperating = simulate(sc, {1});
-  EXPECT_NE(find(cooperating.steps[1], "M1").planned->points, find(cooperating.steps[1], "M1").desired->points);
+  EXPECT_NE(find(cooperating.steps[1], "M1").planned->points,
+            find(cooperating.steps[1], "M1").desired->points);
   sc.vehicles[1].spec.mode = Mode::kNonCooperative;
   const auto r = simulate(sc, {1});
   for (const auto& st : r.steps) {

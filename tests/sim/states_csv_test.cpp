@@ -55,22 +55,29 @@ TEST(StatesCsv, ConvertsASample) {
 TEST(StatesCsv, EveryProblemNamesFileAndLine) {
   const std::string header = "id,kind,lane,x,speed\n";
   EXPECT_EQ(error_of("id,kind,lane,x\nM1,mev,0,0\n"), "states.csv:1: missing column 'speed'");
-  EXPECT_EQ(error_of("id,kind,x,speed\nM1,mev,0,1\n"), "states.csv:1: missing column 'lane' or 'y' (one is needed)");
+  EXPECT_EQ(error_of("id,kind,x,speed\nM1,mev,0,1\n"),
+            "states.csv:1: missing column 'lane' or 'y' (one is needed)");
   EXPECT_NE(error_of("id,kind,lane,x,speed,colour\n").find("states.csv:1: unknown column 'colour'"),
             std::string::npos);
-  EXPECT_EQ(error_of(header + "M1,mev,0,nan,15\n"), "states.csv:2: x: 'nan' is not a finite number");
-  EXPECT_EQ(error_of(header + "M1,mev,0,0,fast\n"), "states.csv:2: speed: 'fast' is not a finite number");
+  EXPECT_EQ(error_of(header + "M1,mev,0,nan,15\n"),
+            "states.csv:2: x: 'nan' is not a finite number");
+  EXPECT_EQ(error_of(header + "M1,mev,0,0,fast\n"),
+            "states.csv:2: speed: 'fast' is not a finite number");
   EXPECT_EQ(error_of(header + "M1,car,0,0,15\n"), "states.csv:2: kind: 'car' is not mev or hdv");
-  EXPECT_EQ(error_of(header + "M1,mev,0,0,15\n\nM1,mev,1,0,15\n"), "states.csv:4: duplicate id 'M1' (first on line 2)");
-  EXPECT_EQ(error_of(header + "M1,mev,0,0\n"), "states.csv:2: expected 5 fields (as the header), got 4");
-  EXPECT_EQ(error_of(header + "M1,mev,3,0,15\n"), "states.csv:2: lane: '3' is not a lane of the 3-lane road (0..2)");
+  EXPECT_EQ(error_of(header + "M1,mev,0,0,15\n\nM1,mev,1,0,15\n"),
+            "states.csv:4: duplicate id 'M1' (first on line 2)");
+  EXPECT_EQ(error_of(header + "M1,mev,0,0\n"),
+            "states.csv:2: expected 5 fields (as the header), got 4");
+  EXPECT_EQ(error_of(header + "M1,mev,3,0,15\n"),
+            "states.csv:2: lane: '3' is not a lane of the 3-lane road (0..2)");
   EXPECT_EQ(error_of(header + "M1,mev,0,0,-1\n"), "states.csv:2: speed: -1 is outside 0..100 m/s");
   EXPECT_EQ(error_of("id,kind,lane,y,x,speed\nM1,mev,0,1.25,0,15\n"),
             "states.csv:2: vehicle 'M1' needs exactly one of lane or y");
   EXPECT_EQ(error_of(header + "\"M1,mev,0,0,15\n"), "states.csv:2: unclosed quote");
   EXPECT_EQ(error_of("id,kind,lane,x,speed,mode\nH1,hdv,0,0,0,cooperative\n"),
             "states.csv:2: mode: 'cooperative' is for MEVs (an HDV never cooperates)");
-  EXPECT_EQ(error_of(""), "states.csv: no header line (expected columns id,kind,x,speed and lane or y)");
+  EXPECT_EQ(error_of(""),
+            "states.csv: no header line (expected columns id,kind,x,speed and lane or y)");
   EXPECT_EQ(error_of(header), "states.csv: no vehicle rows after the header");
 }
 

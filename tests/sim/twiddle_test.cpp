@@ -1,14 +1,16 @@
 #include "twiddle.hpp"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace dvp::sim {
 namespace {
 
 TEST(Twiddle, FindsTheMinimumOfAShiftedQuadratic) {
-  auto f = [](std::span<const double> x) { return std::pow(x[0] - 3, 2) + 2 * std::pow(x[1] + 1, 2) + 5; };
+  auto f = [](std::span<const double> x) {
+    return std::pow(x[0] - 3, 2) + 2 * std::pow(x[1] + 1, 2) + 5;
+  };
   const std::vector<double> x0{0, 0}, steps{1, 1};
   const auto r = twiddle(f, x0, steps, {.tolerance = 1e-6});
   EXPECT_NEAR(r.x[0], 3, 1e-3);
@@ -40,7 +42,9 @@ TEST(Twiddle, SignOfTheFirstStepPicksTheValleyFound) {
 }
 
 TEST(Twiddle, ACostToldTheBoundMayAnswerAnythingAboveItAndNothingChanges) {
-  auto f = [](std::span<const double> x) { return std::pow(x[0] - 1.7, 2) + std::abs(x[1] * x[0] + 0.3) + 1; };
+  auto f = [](std::span<const double> x) {
+    return std::pow(x[0] - 1.7, 2) + std::abs(x[1] * x[0] + 0.3) + 1;
+  };
   int told = 0;
   // Where the true cost is not below the bound, it answers the bound plus junk.
   auto bounded = [&](std::span<const double> x, double bound) {

@@ -20,8 +20,8 @@ Scenario three_mevs(const V2v& link, double duration_s = 2.0) {
   sc.seed = 5;
   sc.v2v = link;
   for (int i = 0; i < 3; ++i) {
-    sc.vehicles.push_back(
-        {{fmt::format("M{}", i + 1), VehicleKind::kMev, 4.0, 1.8}, {-6.0 * i, 1.25 + 2.5 * i, 0, 12, 0, 0}});
+    sc.vehicles.push_back({{fmt::format("M{}", i + 1), VehicleKind::kMev, 4.0, 1.8},
+                           {-6.0 * i, 1.25 + 2.5 * i, 0, 12, 0, 0}});
   }
   sc.vehicles.push_back({{"H1", VehicleKind::kHdv, 4.0, 1.8}, {30, 3.75, 0, 0, 0, 0}});
   return sc;
@@ -81,20 +81,22 @@ TEST(V2v, ALostMessageIsNotUsedAndAnOldOneTimesOut) {
           if (!v2v_lost(link, sc.seed, sent, j, m)) newest = sent;
         }
         if (step == 0 || (newest && step - *newest > link.timeout_steps)) newest.reset();
-        EXPECT_EQ(sim.heard_from(m, j), newest) << "receiver " << m << " sender " << j << " step " << step;
+        EXPECT_EQ(sim.heard_from(m, j), newest)
+            << "receiver " << m << " sender " << j << " step " << step;
         if (newest && step - *newest > link.latency_steps) ++aged;
         if (!newest && step > link.latency_steps) ++fallback;
       }
     }
   });
-  EXPECT_GT(aged, 0);     // the test met messages older than the latency
+  EXPECT_GT(aged, 0);      // the test met messages older than the latency
   EXPECT_GT(fallback, 0);  // and senders perceived as HDVs after the timeout
   // What was lost is recorded with the step it was sent at, by receiver.
   for (const auto& st : r.steps) {
     for (std::size_t j = 0; j < 3; ++j) {
       std::vector<std::string> expected;
       for (std::size_t m = 0; m < 3; ++m) {
-        if (m != j && v2v_lost(link, sc.seed, st.step, j, m)) expected.push_back(sc.vehicles[m].spec.id);
+        if (m != j && v2v_lost(link, sc.seed, st.step, j, m))
+          expected.push_back(sc.vehicles[m].spec.id);
       }
       EXPECT_EQ(st.vehicles[j].lost_by, expected) << "step " << st.step;
     }

@@ -22,7 +22,8 @@ TEST(WorkerPool, RunsEveryItemOnceByAWorkerInRange) {
           ++runs[i];
         });
         EXPECT_TRUE(in_range);
-        for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(runs[i].load(), 1) << workers << " workers, item " << i;
+        for (std::size_t i = 0; i < n; ++i)
+          ASSERT_EQ(runs[i].load(), 1) << workers << " workers, item " << i;
       }
     }
   }

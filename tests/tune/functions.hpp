@@ -10,7 +10,8 @@ namespace dvp::tune::test {
 
 inline Point centre_point(Eigen::Index n) {
   Point c(n);
-  for (Eigen::Index i = 0; i < n; ++i) c[i] = 0.3 + 0.4 * static_cast<double>(i) / static_cast<double>(n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    c[i] = 0.3 + 0.4 * static_cast<double>(i) / static_cast<double>(n);
   return c;
 }
 

@@ -14,7 +14,8 @@ TEST(TuneTwiddle, ConvergesOnAQuadraticWithTheFullObjective) {
   TwiddleOptions t;
   t.stochastic = false;
   std::size_t evaluations = 0;
-  const auto r = twiddle(test::batch_of([&](const Point& x) { return test::sphere(x, c); }, &evaluations), s, t);
+  const auto r = twiddle(
+      test::batch_of([&](const Point& x) { return test::sphere(x, c); }, &evaluations), s, t);
   EXPECT_TRUE(r.converged);
   EXPECT_LT((r.best - c).norm(), 0.01);
   EXPECT_LT(r.best_value, 1e-4);
@@ -29,7 +30,8 @@ TEST(TuneTwiddle, StochasticModeScoresEachPassOnANewSample) {
   BatchObjective f = [&](const std::vector<Point>& points, std::size_t sample) {
     samples.push_back(sample);
     std::vector<double> out;
-    for (const auto& p : points) out.push_back(test::sphere(p, c) + 0.001 * static_cast<double>(sample % 3));
+    for (const auto& p : points)
+      out.push_back(test::sphere(p, c) + 0.001 * static_cast<double>(sample % 3));
     return out;
   };
   SearchOptions s;

@@ -17,18 +17,21 @@ Point reflect_unit(Point x) {
   return x;
 }
 
-SearchResult cmaes(const BatchObjective& objective, const SearchOptions& search, const CmaesOptions& options) {
+SearchResult cmaes(const BatchObjective& objective, const SearchOptions& search,
+                   const CmaesOptions& options) {
   History history(search, objective);
   Rng rng(search.seed);
   const Eigen::Index n = search.start.size();
   const double nd = static_cast<double>(n);
-  const std::size_t lambda =
-      options.population > 0 ? options.population : 4 + static_cast<std::size_t>(std::floor(3.0 * std::log(nd)));
+  const std::size_t lambda = options.population > 0
+                                 ? options.population
+                                 : 4 + static_cast<std::size_t>(std::floor(3.0 * std::log(nd)));
   const std::size_t mu = lambda / 2;
   // Recombination weights (tutorial eq. 49, positive part).
   Eigen::VectorXd w(static_cast<Eigen::Index>(mu));
   for (std::size_t i = 0; i < mu; ++i) {
-    w[static_cast<Eigen::Index>(i)] = std::log((static_cast<double>(lambda) + 1.0) / 2.0) - std::log(i + 1.0);
+    w[static_cast<Eigen::Index>(i)] =
+        std::log((static_cast<double>(lambda) + 1.0) / 2.0) - std::log(i + 1.0);
   }
   w /= w.sum();
   const double mueff = 1.0 / w.squaredNorm();
@@ -37,7 +40,8 @@ SearchResult cmaes(const BatchObjective& objective, const SearchOptions& search,
   const double ds = 1.0 + 2.0 * std::max(0.0, std::sqrt((mueff - 1.0) / (nd + 1.0)) - 1.0) + cs;
   const double cc = (4.0 + mueff / nd) / (nd + 4.0 + 2.0 * mueff / nd);
   const double c1 = 2.0 / ((nd + 1.3) * (nd + 1.3) + mueff);
-  const double cmu = std::min(1.0 - c1, 2.0 * (mueff - 2.0 + 1.0 / mueff) / ((nd + 2.0) * (nd + 2.0) + mueff));
+  const double cmu =
+      std::min(1.0 - c1, 2.0 * (mueff - 2.0 + 1.0 / mueff) / ((nd + 2.0) * (nd + 2.0) + mueff));
   const double chi_n = std::sqrt(nd) * (1.0 - 1.0 / (4.0 * nd) + 1.0 / (21.0 * nd * nd));
 
   Point mean = clamp_unit(search.start);
@@ -58,21 +62,26 @@ SearchResult cmaes(const BatchObjective& objective, const SearchOptions& search,
       batch.push_back(samples.back());
     }
     std::vector<double> values = history.evaluate(batch);
-    if (first) values.erase(values.begin(), values.begin() + std::min<std::ptrdiff_t>(1, std::ssize(values)));
+    if (first)
+      values.erase(values.begin(),
+                   values.begin() + std::min<std::ptrdiff_t>(1, std::ssize(values)));
     first = false;
     if (values.size() < lambda) break;  // the budget ran out inside this generation
     std::vector<std::size_t> order(lambda);
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return values[a] < values[b]; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return values[a] < values[b]; });
     const Point old_mean = mean;
     mean.setZero();
-    for (std::size_t i = 0; i < mu; ++i) mean += w[static_cast<Eigen::Index>(i)] * samples[order[i]];
+    for (std::size_t i = 0; i < mu; ++i)
+      mean += w[static_cast<Eigen::Index>(i)] * samples[order[i]];
     const Eigen::VectorXd y_w = (mean - old_mean) / sigma;
     ps = (1.0 - cs) * ps + std::sqrt(cs * (2.0 - cs) * mueff) * (C_inv_sqrt * y_w);
     ++generation;
     const double ps_norm = ps.norm();
     const double h_sigma_bound =
-        (1.4 + 2.0 / (nd + 1.0)) * chi_n * std::sqrt(1.0 - std::pow(1.0 - cs, 2.0 * static_cast<double>(generation)));
+        (1.4 + 2.0 / (nd + 1.0)) * chi_n *
+        std::sqrt(1.0 - std::pow(1.0 - cs, 2.0 * static_cast<double>(generation)));
     const double h_sigma = ps_norm < h_sigma_bound ? 1.0 : 0.0;
     pc = (1.0 - cc) * pc + h_sigma * std::sqrt(cc * (2.0 - cc) * mueff) * y_w;
     Eigen::MatrixXd rank_mu = Eigen::MatrixXd::Zero(n, n);

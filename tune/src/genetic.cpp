@@ -20,7 +20,8 @@ std::vector<double> shared_fitness(const std::vector<Point>& ranked, const Genet
                                    std::vector<std::size_t>* peaks_out) {
   const std::size_t p = ranked.size();
   std::vector<double> fitness(p);
-  for (std::size_t i = 0; i < p; ++i) fitness[i] = static_cast<double>(p - i) / static_cast<double>(p);
+  for (std::size_t i = 0; i < p; ++i)
+    fitness[i] = static_cast<double>(p - i) / static_cast<double>(p);
   // [10] dynamic peak identification, best first.
   std::vector<std::size_t> peaks;
   std::vector<long> niche_of(p, -1);
@@ -50,7 +51,8 @@ std::vector<double> shared_fitness(const std::vector<Point>& ranked, const Genet
     } else {
       for (std::size_t j = 0; j < p; ++j) {
         const double d = distance(ranked[i], ranked[j]);
-        if (d < options.niche_radius) count += 1.0 - std::pow(d / options.niche_radius, options.sharing_alpha);
+        if (d < options.niche_radius)
+          count += 1.0 - std::pow(d / options.niche_radius, options.sharing_alpha);
       }
     }
     shared[i] = fitness[i] / std::max(count, 1.0);
@@ -59,7 +61,8 @@ std::vector<double> shared_fitness(const std::vector<Point>& ranked, const Genet
   return shared;
 }
 
-SearchResult genetic(const BatchObjective& objective, const SearchOptions& search, const GeneticOptions& options) {
+SearchResult genetic(const BatchObjective& objective, const SearchOptions& search,
+                     const GeneticOptions& options) {
   History history(search, objective);
   Rng rng(search.seed);
   const auto n = search.start.size();
@@ -76,7 +79,8 @@ SearchResult genetic(const BatchObjective& objective, const SearchOptions& searc
   while (history.left() > 0 && !population.empty()) {
     std::vector<std::size_t> order(population.size());
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return values[a] < values[b]; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return values[a] < values[b]; });
     std::vector<Point> ranked;
     for (auto i : order) ranked.push_back(population[i]);
     std::vector<std::size_t> peaks;
@@ -104,7 +108,8 @@ SearchResult genetic(const BatchObjective& objective, const SearchOptions& searc
         }
       }
       for (Eigen::Index d = 0; d < n; ++d) {
-        if (rng.uniform() < 1.0 / static_cast<double>(n)) child[d] += options.mutation_sigma * rng.normal();
+        if (rng.uniform() < 1.0 / static_cast<double>(n))
+          child[d] += options.mutation_sigma * rng.normal();
       }
       children.push_back(clamp_unit(child));
     }

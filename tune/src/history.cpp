@@ -6,9 +6,11 @@ namespace dvp::tune {
 
 Point clamp_unit(Point p) { return p.cwiseMax(0.0).cwiseMin(1.0); }
 
-std::vector<double> History::evaluate(const std::vector<Point>& points, std::size_t sample, bool report_now) {
+std::vector<double> History::evaluate(const std::vector<Point>& points, std::size_t sample,
+                                      bool report_now) {
   std::vector<Point> batch;
-  for (std::size_t i = 0; i < points.size() && i < left(); ++i) batch.push_back(clamp_unit(points[i]));
+  for (std::size_t i = 0; i < points.size() && i < left(); ++i)
+    batch.push_back(clamp_unit(points[i]));
   if (batch.empty()) return {};
   std::vector<double> values = objective_(batch, sample);
   values.resize(batch.size());

@@ -5,7 +5,8 @@
 
 namespace dvp::tune {
 
-SearchResult twiddle(const BatchObjective& objective, const SearchOptions& search, const TwiddleOptions& options) {
+SearchResult twiddle(const BatchObjective& objective, const SearchOptions& search,
+                     const TwiddleOptions& options) {
   History history(search, objective);
   const auto n = static_cast<std::size_t>(search.start.size());
   Point x = clamp_unit(search.start);

@@ -32,14 +32,18 @@ void sort_into_cells(std::span<const Bounds> boxes, Cells& out) {
   out.start.assign(cells + 1, 0);
   auto span_of = [&](std::size_t e, auto&& f) {
     if (!finite(boxes[e])) return;
-    for (std::size_t k = cell_of(out, boxes[e].x_min), last = cell_of(out, boxes[e].x_max); k <= last; ++k) f(k);
+    for (std::size_t k = cell_of(out, boxes[e].x_min), last = cell_of(out, boxes[e].x_max);
+         k <= last; ++k)
+      f(k);
   };
   for (std::size_t e = 0; e < m; ++e) span_of(e, [&](std::size_t k) { ++out.start[k + 1]; });
   for (std::size_t k = 0; k < cells; ++k) out.start[k + 1] += out.start[k];
   out.items.resize(static_cast<std::size_t>(out.start[cells]));
   out.cursor.assign(out.start.begin(), out.start.end() - 1);
   for (std::size_t e = 0; e < m; ++e) {
-    span_of(e, [&](std::size_t k) { out.items[static_cast<std::size_t>(out.cursor[k]++)] = static_cast<int>(e); });
+    span_of(e, [&](std::size_t k) {
+      out.items[static_cast<std::size_t>(out.cursor[k]++)] = static_cast<int>(e);
+    });
   }
 }
 

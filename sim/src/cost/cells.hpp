@@ -29,8 +29,8 @@ void sort_into_cells(std::span<const Bounds> boxes, Cells& out);
 // along x (and for every entry without finite bounds), in ascending order. `marks` is
 // scratch, left all zero.
 template <typename F>
-void for_each_near(const Cells& cells, double x_lo, double x_hi, double reach, std::vector<std::uint64_t>& marks,
-                   F&& f);
+void for_each_near(const Cells& cells, double x_lo, double x_hi, double reach,
+                   std::vector<std::uint64_t>& marks, F&& f);
 
 }  // namespace dvp::sim::cost
 

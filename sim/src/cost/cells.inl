@@ -14,13 +14,17 @@ inline std::size_t cell_of(const Cells& c, double x) {
 }
 
 template <typename F>
-void for_each_near(const Cells& cells, double x_lo, double x_hi, double reach, std::vector<std::uint64_t>& marks,
-                   F&& f) {
+void for_each_near(const Cells& cells, double x_lo, double x_hi, double reach,
+                   std::vector<std::uint64_t>& marks, F&& f) {
   marks.assign((cells.entries + 63) / 64, 0);
-  auto mark = [&](int e) { marks[static_cast<std::size_t>(e) / 64] |= std::uint64_t{1} << (e % 64); };
+  auto mark = [&](int e) {
+    marks[static_cast<std::size_t>(e) / 64] |= std::uint64_t{1} << (e % 64);
+  };
   if (!cells.items.empty()) {
-    for (std::size_t k = cell_of(cells, x_lo - reach), e = cell_of(cells, x_hi + reach); k <= e; ++k) {
-      for (int j = cells.start[k]; j < cells.start[k + 1]; ++j) mark(cells.items[static_cast<std::size_t>(j)]);
+    for (std::size_t k = cell_of(cells, x_lo - reach), e = cell_of(cells, x_hi + reach); k <= e;
+         ++k) {
+      for (int j = cells.start[k]; j < cells.start[k + 1]; ++j)
+        mark(cells.items[static_cast<std::size_t>(j)]);
     }
   }
   for (const int e : cells.everywhere) mark(e);

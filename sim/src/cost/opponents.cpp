@@ -7,9 +7,10 @@ double lane_priority_factor(int receiver_lane, int sender_lane, double lane_prio
   return sender_lane > receiver_lane ? 1.0 + lane_priority : 1.0 / (1.0 + lane_priority);
 }
 
-void opponents_for(std::span<const Seen> seen, std::size_t self, const Weights& w, double lane_priority,
-                   std::vector<Opponent>& planned, std::vector<Opponent>& desired,
-                   std::vector<int>* first_planned, std::vector<int>* first_desired) {
+void opponents_for(std::span<const Seen> seen, std::size_t self, const Weights& w,
+                   double lane_priority, std::vector<Opponent>& planned,
+                   std::vector<Opponent>& desired, std::vector<int>* first_planned,
+                   std::vector<int>* first_desired) {
   planned.clear();
   desired.clear();
   if (first_planned) first_planned->clear();
@@ -27,9 +28,10 @@ void opponents_for(std::span<const Seen> seen, std::size_t self, const Weights& 
     } else if (s.importance) {
       // III.C: the sender's importance K scales both desired-trajectory weights.
       const double f = lane_priority_factor(seen[self].lane, s.lane, lane_priority);
-      const Opponent d{s.desired, w.overlap_desired * *s.importance * f, w.collision_desired * *s.importance * f,
-                       Opponent::Source::kDesired};
-      planned.push_back({s.planned, w.overlap_planned * f, w.collision_mev * f, Opponent::Source::kPlanned});  // f = 1: exact
+      const Opponent d{s.desired, w.overlap_desired * *s.importance * f,
+                       w.collision_desired * *s.importance * f, Opponent::Source::kDesired};
+      planned.push_back({s.planned, w.overlap_planned * f, w.collision_mev * f,
+                         Opponent::Source::kPlanned});  // f = 1: exact
       planned.push_back(d);
       desired.push_back(d);
     }

@@ -32,8 +32,9 @@ double lane_priority_factor(int receiver_lane, int sender_lane, double lane_prio
 // message yet (step 0) are not avoided. `first_planned` and `first_desired`, when given,
 // get where each actor's opponents start in each list (and the lists' sizes last), for
 // CostContext::first.
-void opponents_for(std::span<const Seen> seen, std::size_t self, const Weights& w, double lane_priority,
-                   std::vector<Opponent>& planned, std::vector<Opponent>& desired,
-                   std::vector<int>* first_planned = nullptr, std::vector<int>* first_desired = nullptr);
+void opponents_for(std::span<const Seen> seen, std::size_t self, const Weights& w,
+                   double lane_priority, std::vector<Opponent>& planned,
+                   std::vector<Opponent>& desired, std::vector<int>* first_planned = nullptr,
+                   std::vector<int>* first_desired = nullptr);
 
 }  // namespace dvp::sim::cost

@@ -6,8 +6,9 @@
 
 namespace dvp::sim::cost {
 
-PairGeometry pair_geometry(const OverlapThresholds& thresholds, double own_half_length_m, double own_half_width_m,
-                           const Track& other, double inflation_m, double overlap_weight, double collision_weight) {
+PairGeometry pair_geometry(const OverlapThresholds& thresholds, double own_half_length_m,
+                           double own_half_width_m, const Track& other, double inflation_m,
+                           double overlap_weight, double collision_weight) {
   PairGeometry g{thresholds, overlap_weight != 0.0, collision_weight != 0.0};
   g.hla = own_half_length_m + inflation_m / 2;
   g.hwa = own_half_width_m + inflation_m / 2;
@@ -26,12 +27,15 @@ namespace {
 // millimetre do not overlap; boxes_overlap's own axes then separate them by far more than
 // its rounding, so skipping it changes no result. Neighbours in the next lane, side by
 // side, mostly end here.
-bool apart_along_the_road_axes(const TrajectoryPoint& a, const TrackPoint& b, const PairGeometry& g) {
+bool apart_along_the_road_axes(const TrajectoryPoint& a, const TrackPoint& b,
+                               const PairGeometry& g) {
   constexpr double kMarginM = 1e-3;
-  const double ca = std::abs(a.cos_h), sa = std::abs(a.sin_h), cb = std::abs(b.cos_h), sb = std::abs(b.sin_h);
+  const double ca = std::abs(a.cos_h), sa = std::abs(a.sin_h), cb = std::abs(b.cos_h),
+               sb = std::abs(b.sin_h);
   const double reach_x = g.hla * ca + g.hwa * sa + g.hlb * cb + g.hwb * sb;
   const double reach_y = g.hla * sa + g.hwa * ca + g.hlb * sb + g.hwb * cb;
-  return std::abs(a.state.x - b.x) > reach_x + kMarginM || std::abs(a.state.y - b.y) > reach_y + kMarginM;
+  return std::abs(a.state.x - b.x) > reach_x + kMarginM ||
+         std::abs(a.state.y - b.y) > reach_y + kMarginM;
 }
 
 }  // namespace
@@ -74,8 +78,8 @@ PairSums pair_terms(std::span<const TrajectoryPoint> own, const Track& other, co
       const auto& a = own[i];
       const auto& b = other.points[i];
       if (!(d2_at(i, dy) < g.circle_d2) || apart_along_the_road_axes(a, b, g)) continue;
-      if (boxes_overlap_on_axes(Eigen::Vector2d(b.x - a.state.x, b.y - a.state.y), a.cos_h, a.sin_h, g.hla, g.hwa,
-                                b.cos_h, b.sin_h, g.hlb, g.hwb)) {
+      if (boxes_overlap_on_axes(Eigen::Vector2d(b.x - a.state.x, b.y - a.state.y), a.cos_h, a.sin_h,
+                                g.hla, g.hwa, b.cos_h, b.sin_h, g.hlb, g.hwb)) {
         hit = static_cast<int>(i);
         break;
       }

@@ -36,8 +36,9 @@ struct PairGeometry {
   double hla = 0.0, hwa = 0.0, hlb = 0.0, hwb = 0.0;  // half sizes, grown by half the tolerance
   double circle_d2 = 0.0;  // boxes_overlap's bounding-circle test, computed once per pair
 };
-PairGeometry pair_geometry(const OverlapThresholds& thresholds, double own_half_length_m, double own_half_width_m,
-                           const Track& other, double inflation_m, double overlap_weight, double collision_weight);
+PairGeometry pair_geometry(const OverlapThresholds& thresholds, double own_half_length_m,
+                           double own_half_width_m, const Track& other, double inflation_m,
+                           double overlap_weight, double collision_weight);
 // Sums points from..own.size()-1 on from `start` (the sums after point from - 1), writing
 // each point's sums into `sums` when it is not empty, and returns the last. `hit` is the
 // first overlapping point, -1 for none; one at or after `from` is looked for again.
@@ -54,8 +55,8 @@ double overlap(std::span<const TrajectoryPoint> own, const Track& other, double 
 // III.B, eq. (2): weight * (|v_A - v_B|^2 + v_min^2 / 4) at the first matched time at
 // which the rectangles overlap (each length and width grown by `inflation_m`); 0 if
 // they never do. Counted once per pair.
-double collision(std::span<const TrajectoryPoint> own, double own_half_length_m, double own_half_width_m,
-                 const Track& other, double weight, double inflation_m);
+double collision(std::span<const TrajectoryPoint> own, double own_half_length_m,
+                 double own_half_width_m, const Track& other, double weight, double inflation_m);
 
 // Eq. (2) for two states (used both by `collision` and for scoring real collisions).
 double collision_severity(double vax, double vay, double vbx, double vby);
@@ -67,7 +68,8 @@ double importance(double desired_cost, double planned_cost);
 // The running sums of the own-trajectory terms (III.D-III.I) through some point.
 struct OwnSums {
   double long_jerk = 0.0, forward_accel = 0.0, lat_jerk = 0.0;
-  double progress_prev_vx = 0.0, progress_lost = 0.0;  // III.F: the x-velocity before the next point
+  double progress_prev_vx = 0.0,
+         progress_lost = 0.0;  // III.F: the x-velocity before the next point
   double speed_deficit = 0.0;
   double lane_keeping = 0.0, road_keeping = 0.0;
   double stickiness = 0.0;
@@ -80,7 +82,9 @@ struct ConstraintLimits {
   double min_speed;          // m/s
   double max_yaw_rate;       // rad/s
 };
-inline void add_long_jerk(OwnSums& s, const TrajectoryPoint& p) { s.long_jerk += p.controls.jerk * p.controls.jerk; }
+inline void add_long_jerk(OwnSums& s, const TrajectoryPoint& p) {
+  s.long_jerk += p.controls.jerk * p.controls.jerk;
+}
 inline void add_lat_jerk(OwnSums& s, const TrajectoryPoint& p) {
   s.lat_jerk += p.controls.yaw_accel * p.controls.yaw_accel;
 }
@@ -133,8 +137,8 @@ inline void add_stickiness(OwnSums& s, const TrajectoryPoint& p, const TrackPoin
 }
 inline void add_violation(OwnSums& s, const TrajectoryPoint& p, const ConstraintLimits& l) {
   const auto& v = p.state;
-  s.violations += (v.accel > l.max_forward_accel || v.accel < -l.max_braking_decel || v.speed < l.min_speed ||
-                   std::abs(v.yaw_rate) > l.max_yaw_rate);
+  s.violations += (v.accel > l.max_forward_accel || v.accel < -l.max_braking_decel ||
+                   v.speed < l.min_speed || std::abs(v.yaw_rate) > l.max_yaw_rate);
 }
 
 // III.D, eq. (4): weight * sum c_a^2.
@@ -153,7 +157,8 @@ double speed_deficit(std::span<const TrajectoryPoint> own, double cruise_mps, do
 double lane_keeping(std::span<const TrajectoryPoint> own, const Road& road, double weight);
 // III.H: weight * sum e^2 with e how far y is beyond [y_min + w/2, y_max - w/2]
 // (width only, not orientation).
-double road_keeping(std::span<const TrajectoryPoint> own, const Road& road, double width_m, double weight);
+double road_keeping(std::span<const TrajectoryPoint> own, const Road& road, double width_m,
+                    double weight);
 
 // IV.C.2's memory of the trajectory chosen at the previous step:
 // weight * sum_i |p_i - q_i|^2 with q_i the vehicle's own previous trajectory of the same
@@ -161,6 +166,7 @@ double road_keeping(std::span<const TrajectoryPoint> own, const Road& road, doub
 double stickiness(std::span<const TrajectoryPoint> own, const Track& previous, double weight);
 
 // III.I: weight for every point that breaks any limit.
-double constraints(std::span<const TrajectoryPoint> own, const ConstraintLimits& limits, double weight);
+double constraints(std::span<const TrajectoryPoint> own, const ConstraintLimits& limits,
+                   double weight);
 
 }  // namespace dvp::sim::cost

@@ -38,8 +38,8 @@ std::size_t kept_points(const CostScratch& s, std::size_t q) {
 }
 
 bool culled(const Bounds& own, const Bounds& other, double rx, double ry) {
-  return other.x_min - own.x_max > rx || own.x_min - other.x_max > rx || other.y_min - own.y_max > ry ||
-         own.y_min - other.y_max > ry;
+  return other.x_min - own.x_max > rx || own.x_min - other.x_max > rx ||
+         other.y_min - own.y_max > ry || own.y_min - other.y_max > ry;
 }
 
 // Culled run by run: no point is within reach of the other's at the same time.
@@ -57,8 +57,9 @@ void ready(const CostContext& c, CostScratch& s, std::size_t q) {
   const Weights& w = c.weights;
   const Opponent& op = c.opponents[q];
   const OverlapThresholds t{w.overlap_epsilon_m, w.overlap_max_distance_m, w.overlap_max_lateral_m};
-  const PairGeometry g = pair_geometry(t, c.length_m / 2, c.width_m / 2, *op.track, w.collision_tolerance_m,
-                                       op.overlap_weight, op.collision_weight);
+  const PairGeometry g =
+      pair_geometry(t, c.length_m / 2, c.width_m / 2, *op.track, w.collision_tolerance_m,
+                    op.overlap_weight, op.collision_weight);
   s.geometry[q] = g;
   // III.A counts a point only within max_distance and max_lateral; III.B's rectangles
   // overlap only within their bounding circles' reach.
@@ -92,18 +93,21 @@ const std::vector<int>& near_opponents(const CostContext& c, const Bounds& box, 
     }
     return s.near;
   }
-  s.window = {box.x_min - kSlackXM, box.x_max + kSlackXM, box.y_min - kSlackYM, box.y_max + kSlackYM};
+  s.window = {box.x_min - kSlackXM, box.x_max + kSlackXM, box.y_min - kSlackYM,
+              box.y_max + kSlackYM};
   auto consider = [&](std::size_t q) {
     ready(c, s, q);
     // At its widest across the road: whatever the candidate's own extent.
     const double reach_y = std::max(s.lateral_y[q], s.circle_y[q]) + kMarginM;
-    if (!culled(s.window, c.opponents[q].track->bounds, s.reach_x[q], reach_y)) s.near.push_back(static_cast<int>(q));
+    if (!culled(s.window, c.opponents[q].track->bounds, s.reach_x[q], reach_y))
+      s.near.push_back(static_cast<int>(q));
   };
   // Entries ascend, and so do an actor's opponents: the list keeps the opponents' order.
-  for_each_near(c.cells ? *c.cells : s.own_cells, s.window.x_min, s.window.x_max, s.max_reach_x, s.marks,
-                [&](std::size_t e) {
+  for_each_near(c.cells ? *c.cells : s.own_cells, s.window.x_min, s.window.x_max, s.max_reach_x,
+                s.marks, [&](std::size_t e) {
                   if (!c.cells) return consider(e);
-                  for (int q = c.first[e]; q < c.first[e + 1]; ++q) consider(static_cast<std::size_t>(q));
+                  for (int q = c.first[e]; q < c.first[e + 1]; ++q)
+                    consider(static_cast<std::size_t>(q));
                 });
   return s.near;
 }
@@ -115,7 +119,8 @@ void begin(const CostContext& c, CostScratch& s) {
   const std::size_t n = static_cast<std::size_t>(c.prediction.points), m = c.opponents.size();
   s.blocks.clear();
   s.point_block.resize(n);
-  for (std::size_t i = 0; i < n; ++i) s.point_block[i] = c.prediction.block_of(c.phase_s, static_cast<int>(i));
+  for (std::size_t i = 0; i < n; ++i)
+    s.point_block[i] = c.prediction.block_of(c.phase_s, static_cast<int>(i));
   // Per-opponent state is sized up only and never cleared: what it holds is read only
   // once made for this optimisation (ready, stamp), so begin() costs nothing per opponent
   // when the context brings its cells.
@@ -146,7 +151,8 @@ void begin(const CostContext& c, CostScratch& s) {
     for (std::size_t o = 0; o < m; ++o) {
       const Track& t = *c.opponents[o].track;
       s.boxes[o] = t.bounds;
-      s.own_cells.widest_half_length_m = std::max(s.own_cells.widest_half_length_m, t.half_length_m);
+      s.own_cells.widest_half_length_m =
+          std::max(s.own_cells.widest_half_length_m, t.half_length_m);
       s.own_cells.widest_half_width_m = std::max(s.own_cells.widest_half_width_m, t.half_width_m);
     }
     sort_into_cells(s.boxes, s.own_cells);
@@ -157,7 +163,8 @@ void begin(const CostContext& c, CostScratch& s) {
   const double hlb = cells.widest_half_length_m + w.collision_tolerance_m / 2;
   const double hwb = cells.widest_half_width_m + w.collision_tolerance_m / 2;
   const double ra = s.own_hla * s.own_hla + s.own_hwa * s.own_hwa, rb = hlb * hlb + hwb * hwb;
-  s.max_reach_x = std::max(w.overlap_max_distance_m, std::sqrt(ra + rb + 2.0 * std::sqrt(ra * rb))) + kMarginM;
+  s.max_reach_x =
+      std::max(w.overlap_max_distance_m, std::sqrt(ra + rb + 2.0 * std::sqrt(ra * rb))) + kMarginM;
 }
 
 double total(const CostContext& c, std::span<const Controls> blocks, CostScratch& s, double bound) {
@@ -176,8 +183,10 @@ double total(const CostContext& c, std::span<const Controls> blocks, CostScratch
   } else {
     o = s.own[from - 1];
   }
-  const ConstraintLimits limits{w.max_forward_accel, w.max_braking_decel, w.min_speed, w.max_yaw_rate};
-  const double road_lo = c.road.y_min_m() + c.width_m / 2, road_hi = c.road.y_max_m() - c.width_m / 2;
+  const ConstraintLimits limits{w.max_forward_accel, w.max_braking_decel, w.min_speed,
+                                w.max_yaw_rate};
+  const double road_lo = c.road.y_min_m() + c.width_m / 2,
+               road_hi = c.road.y_max_m() - c.width_m / 2;
   const Track* previous = c.stickiness > 0.0 ? c.previous : nullptr;
   for (std::size_t i = from; i < n; ++i) {
     const TrajectoryPoint& p = own[i];
@@ -193,9 +202,9 @@ double total(const CostContext& c, std::span<const Controls> blocks, CostScratch
     s.own[i] = o;
   }
   // Term by term in the order and with the expressions of terms.hpp's functions.
-  double sum = w.long_jerk * o.long_jerk + w.forward_accel * o.forward_accel + w.lat_jerk * o.lat_jerk +
-               w.progress * o.progress_lost / c.prediction.dt_s + w.speed_deficit * o.speed_deficit +
-               w.lane_keeping * o.lane_keeping +
+  double sum = w.long_jerk * o.long_jerk + w.forward_accel * o.forward_accel +
+               w.lat_jerk * o.lat_jerk + w.progress * o.progress_lost / c.prediction.dt_s +
+               w.speed_deficit * o.speed_deficit + w.lane_keeping * o.lane_keeping +
                w.road_keeping * o.road_keeping + w.constraint_violation * o.violations;
   // Off (the paper's cost), nothing is added, so the sum keeps its bits.
   if (previous) sum += c.stickiness * o.stickiness;
@@ -203,25 +212,28 @@ double total(const CostContext& c, std::span<const Controls> blocks, CostScratch
 
   RunBounds runs;
   const Bounds box = run_bounds_of(
-      n, [&](std::size_t i) { return own[i].state.x; }, [&](std::size_t i) { return own[i].state.y; }, runs);
+      n, [&](std::size_t i) { return own[i].state.x; },
+      [&](std::size_t i) { return own[i].state.y; }, runs);
   // The candidate's rectangle's half extent across the road (Track::max_abs_sin).
-  const HeadingMaxima h =
-      heading_maxima(n, [&](std::size_t i) { return own[i].sin_h; }, [&](std::size_t i) { return own[i].cos_h; });
+  const HeadingMaxima h = heading_maxima(
+      n, [&](std::size_t i) { return own[i].sin_h; }, [&](std::size_t i) { return own[i].cos_h; });
   const double own_extent = s.own_hla * h.abs_sin + s.own_hwa * h.abs_cos;
   for (const int k : near_opponents(c, box, s)) {
     const auto q = static_cast<std::size_t>(k);
     const Opponent& op = c.opponents[q];
     // Two rectangles whose extents across the road are apart cannot overlap; the
     // margin keeps that far above the rounding of boxes_overlap's axis tests.
-    const double reach_y = std::max(s.lateral_y[q], std::min(s.circle_y[q], own_extent + s.extent_y[q])) + kMarginM;
+    const double reach_y =
+        std::max(s.lateral_y[q], std::min(s.circle_y[q], own_extent + s.extent_y[q])) + kMarginM;
     if (culled(box, op.track->bounds, s.reach_x[q], reach_y)) continue;
-    if (op.track->points.size() == n && culled(runs, op.track->run_bounds, s.reach_x[q], reach_y)) continue;
+    if (op.track->points.size() == n && culled(runs, op.track->run_bounds, s.reach_x[q], reach_y))
+      continue;
     const PairGeometry& g = s.geometry[q];
     const std::size_t start = kept_points(s, q);
     const std::span<PairSums> sums(s.pairs.data() + q * n, n);
     const int kept_hit = s.hits[q];
-    const PairSums fin = pair_terms(own, *op.track, g, start, start > 0 ? sums[start - 1] : PairSums{}, sums,
-                                    s.hits[q]);
+    const PairSums fin = pair_terms(own, *op.track, g, start,
+                                    start > 0 ? sums[start - 1] : PairSums{}, sums, s.hits[q]);
     s.stamp[q] = s.candidate;
     const int hit = s.hits[q];
     if (hit >= 0 && (hit != kept_hit || static_cast<std::size_t>(hit) >= start)) {

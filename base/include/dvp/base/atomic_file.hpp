@@ -208,7 +208,8 @@ inline std::filesystem::path follow_links(const std::filesystem::path& target) {
   for (int hops = 0;; ++hops) {
     const fs::file_status link = fs::symlink_status(p, ec);
     if (ec || !fs::is_symlink(link)) return p;
-    if (hops == 40) throw InputError(target.string(), "cannot write: too many levels of symbolic links");
+    if (hops == 40)
+      throw InputError(target.string(), "cannot write: too many levels of symbolic links");
     const fs::path next = fs::read_symlink(p, ec);
     if (ec) throw InputError(target.string(), fmt::format("cannot write: {}", ec.message()));
     p = next.is_absolute() ? next : p.parent_path() / next;
@@ -227,7 +228,8 @@ inline OutputTarget resolve_output(const std::filesystem::path& target) {
   if (fs::exists(st) && !fs::is_regular_file(st)) return {p, true};
   const fs::path parent = p.parent_path().empty() ? fs::path(".") : p.parent_path();
   if (!fs::is_directory(parent, ec)) {
-    throw InputError(target.string(), fmt::format("cannot write: folder '{}' does not exist", parent.string()));
+    throw InputError(target.string(),
+                     fmt::format("cannot write: folder '{}' does not exist", parent.string()));
   }
   return {p, false};
 }
@@ -243,16 +245,20 @@ inline void check_file_target(const std::filesystem::path& target) {
   std::error_code ec;
   const fs::file_status st = fs::status(p, ec);
   if (fs::is_directory(st)) throw InputError(target.string(), "cannot write: is a folder");
-  if (fs::exists(st) && !fs::is_regular_file(st)) throw InputError(target.string(), "cannot write: is not a regular file");
+  if (fs::exists(st) && !fs::is_regular_file(st))
+    throw InputError(target.string(), "cannot write: is not a regular file");
   fs::path folder = p.parent_path().empty() ? fs::path(".") : p.parent_path();
-  while (!fs::exists(fs::status(folder, ec)) && folder.has_relative_path() && folder.parent_path() != folder) {
+  while (!fs::exists(fs::status(folder, ec)) && folder.has_relative_path() &&
+         folder.parent_path() != folder) {
     folder = folder.parent_path().empty() ? fs::path(".") : folder.parent_path();
   }
   if (!fs::is_directory(folder, ec)) {
-    throw InputError(target.string(), fmt::format("cannot write: '{}' is not a folder", folder.string()));
+    throw InputError(target.string(),
+                     fmt::format("cannot write: '{}' is not a folder", folder.string()));
   }
   if (::access(folder.c_str(), W_OK) != 0) {
-    throw InputError(target.string(), fmt::format("cannot write into '{}': {}", folder.string(), std::strerror(errno)));
+    throw InputError(target.string(), fmt::format("cannot write into '{}': {}", folder.string(),
+                                                  std::strerror(errno)));
   }
 }
 
@@ -271,7 +277,8 @@ inline void write_atomically(const std::filesystem::path& target,
   write(tmp.path());
   std::error_code ec;
   if (!tmp.commit(out.path, ec)) {
-    throw InputError(target.string(), fmt::format("cannot write: rename failed ({})", ec.message()));
+    throw InputError(target.string(),
+                     fmt::format("cannot write: rename failed ({})", ec.message()));
   }
 }
 
@@ -279,8 +286,9 @@ inline void write_atomically(const std::filesystem::path& target,
 // reason ("Read-only file system", "Permission denied"), read from errno at once.
 [[noreturn]] inline void throw_cannot_open(const std::filesystem::path& target) {
   const int error = errno;
-  throw InputError(target.string(),
-                   fmt::format("cannot write: {}", error != 0 ? std::strerror(error) : "cannot open file"));
+  throw InputError(
+      target.string(),
+      fmt::format("cannot write: {}", error != 0 ? std::strerror(error) : "cannot open file"));
 }
 
 // Writes `bytes` into `file` (a temporary for `target`, or a device); InputError naming
@@ -297,7 +305,8 @@ inline void write_bytes(const std::filesystem::path& file, std::string_view byte
 
 // The common case: a whole text or binary blob.
 inline void write_file_atomically(const std::filesystem::path& target, std::string_view bytes) {
-  write_atomically(target, [&](const std::filesystem::path& file) { write_bytes(file, bytes, target); });
+  write_atomically(target,
+                   [&](const std::filesystem::path& file) { write_bytes(file, bytes, target); });
 }
 
 // Copies the bytes of `from` into `to` (an existing file or device, opened for writing
@@ -314,7 +323,8 @@ inline void copy_bytes_into(const std::filesystem::path& from, const std::filesy
     if (!out.write(chunk, in.gcount())) break;
   }
   out.close();
-  if (!out || in.bad()) throw InputError(target.string(), "cannot write: write failed (disk full?)");
+  if (!out || in.bad())
+    throw InputError(target.string(), "cannot write: write failed (disk full?)");
 }
 
 }  // namespace dvp

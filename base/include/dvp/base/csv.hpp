@@ -23,7 +23,8 @@ inline std::string csv_field(std::string_view s) {
 // The fields of one line (without its line break). On a malformed line (a quote inside
 // an unquoted field, text after a closing quote, an unclosed quote) returns nothing and
 // says why in `problem`.
-inline std::optional<std::vector<std::string>> split_csv_line(std::string_view line, std::string& problem) {
+inline std::optional<std::vector<std::string>> split_csv_line(std::string_view line,
+                                                              std::string& problem) {
   std::vector<std::string> fields;
   std::size_t i = 0;
   while (true) {

@@ -24,13 +24,15 @@ void* plugin_symbol(void* plugin, const std::string& file_name, const char* symb
 // Opens `file_name` and returns the interface its `entry` function gives, checked to be
 // of this build (its `abi` field equals `abi`); InputError otherwise.
 template <typename Plugin>
-const Plugin& load_plugin(const std::string& file_name, const std::string& needed_for, const char* entry, int abi) {
+const Plugin& load_plugin(const std::string& file_name, const std::string& needed_for,
+                          const char* entry, int abi) {
   void* lib = open_plugin(file_name, needed_for);
   using Entry = const Plugin* (*)();
   const auto get = reinterpret_cast<Entry>(plugin_symbol(lib, file_name, entry));
   const Plugin* p = get();
   if (p == nullptr || p->abi != abi) {
-    throw InputError(file_name, "not a plugin of this dvp build: its interface version differs (rebuild)");
+    throw InputError(file_name,
+                     "not a plugin of this dvp build: its interface version differs (rebuild)");
   }
   return *p;
 }
@@ -38,7 +40,8 @@ const Plugin& load_plugin(const std::string& file_name, const std::string& neede
 // load_plugin once per process: the first successful load is kept for every later call.
 // A failed load throws out of the initialiser, so the next call tries again.
 template <typename Plugin>
-const Plugin& loaded_plugin(const std::string& file_name, const std::string& needed_for, const char* entry, int abi) {
+const Plugin& loaded_plugin(const std::string& file_name, const std::string& needed_for,
+                            const char* entry, int abi) {
   static const Plugin& loaded = load_plugin<Plugin>(file_name, needed_for, entry, abi);
   return loaded;
 }

@@ -16,7 +16,8 @@ inline void append_hex_escape(std::string& out, unsigned value, int digits, char
   static constexpr char kHex[] = "0123456789abcdef";
   out.push_back('\\');
   out.push_back(kind);
-  for (int shift = 4 * (digits - 1); shift >= 0; shift -= 4) out.push_back(kHex[(value >> shift) & 0xf]);
+  for (int shift = 4 * (digits - 1); shift >= 0; shift -= 4)
+    out.push_back(kHex[(value >> shift) & 0xf]);
 }
 
 // Length of the valid UTF-8 sequence starting at s[i] (1..4), or 0 if it is not one

@@ -2,11 +2,11 @@
 // TOML input (scenarios, weights, the golden manifest, VERSIONS) parsed with toml++; a
 // syntax error becomes one InputError "FILE:LINE:COL: description". Include only from
 // targets that link toml++.
+#include <toml++/toml.h>
+
 #include <filesystem>
 #include <string>
 #include <string_view>
-
-#include <toml++/toml.h>
 
 #include "dvp/base/error.hpp"
 #include "dvp/base/whole_file.hpp"

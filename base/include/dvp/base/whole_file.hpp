@@ -43,13 +43,15 @@ inline std::string read_whole_file(const std::filesystem::path& file, std::strin
   if (std::filesystem::is_regular_file(status)) {
     size = std::filesystem::file_size(file, ec);
     if (ec) size = 0;
-    if (size > max_bytes) throw InputError(file.string(), fmt::format("{} is larger than {} bytes", what, max_bytes));
+    if (size > max_bytes)
+      throw InputError(file.string(), fmt::format("{} is larger than {} bytes", what, max_bytes));
   }
   std::ifstream in(file, std::ios::binary);
   if (!in && !std::filesystem::exists(status)) {
     throw MissingFile(file.string(), fmt::format("cannot open {} (missing or unreadable)", what));
   }
-  if (!in) throw InputError(file.string(), fmt::format("cannot open {} (missing or unreadable)", what));
+  if (!in)
+    throw InputError(file.string(), fmt::format("cannot open {} (missing or unreadable)", what));
   std::string bytes;
   // Sized once: growing by doubling would hold up to twice the file while copying.
   bytes.reserve(static_cast<std::size_t>(size));

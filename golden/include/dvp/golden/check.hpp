@@ -23,8 +23,9 @@ const char* to_string(CaseStatus status);
 struct CaseOutcome {
   GoldenCase golden_case;
   CaseStatus status = CaseStatus::kError;
-  std::optional<Diff> diff;  // when both pictures were there and the sizes matched (no diff image kept)
-  std::string message;       // one line: why it failed (empty on pass)
+  std::optional<Diff>
+      diff;             // when both pictures were there and the sizes matched (no diff image kept)
+  std::string message;  // one line: why it failed (empty on pass)
   // Written for every case that did not pass, when an output folder was given:
   std::filesystem::path actual_file, diff_file, baseline_copy;
 };
@@ -33,7 +34,7 @@ struct CheckReport {
   std::vector<CaseOutcome> outcomes;
   std::vector<std::string> version_differences;  // baselines' VERSIONS vs this machine
   int count(CaseStatus status) const;
-  bool passed() const;  // every case passed
+  bool passed() const;          // every case passed
   std::string summary() const;  // "12 cases: 11 passed, 1 failed, 0 missing, 0 errors"
 };
 
@@ -52,8 +53,8 @@ CaseOutcome check_case(const GoldenCase& golden_case, const render::Image& actua
 // Renders and checks every case (a rendering error fails that case only). Throws
 // InputError before rendering anything if output_dir cannot be a folder
 // (prepare_output_folder).
-CheckReport check(const Manifest& manifest, const std::vector<GoldenCase>& cases, const FrameSource& frames,
-                  const CheckOptions& options);
+CheckReport check(const Manifest& manifest, const std::vector<GoldenCase>& cases,
+                  const FrameSource& frames, const CheckOptions& options);
 
 // Creates `dir` and its parents if needed; InputError naming it if it exists and is not
 // a folder, or cannot be created.
@@ -61,7 +62,8 @@ void prepare_output_folder(const std::filesystem::path& dir);
 
 // The one-line text a test or the command line prints for a failed case: what failed,
 // the actual and diff files, version differences and the command that re-blesses it.
-std::string failure_text(const CaseOutcome& outcome, const std::vector<std::string>& version_differences);
+std::string failure_text(const CaseOutcome& outcome,
+                         const std::vector<std::string>& version_differences);
 
 struct UpdateOptions {
   bool missing_only = false;  // only write baselines that do not exist yet
@@ -83,8 +85,7 @@ struct UpdateReport {
 
 // Rewrites only the baselines that are missing or (unless missing_only) fail their
 // tolerance; a baseline that passes is never rewritten, not even touched.
-UpdateReport update(const Manifest& manifest, const std::vector<GoldenCase>& cases, const FrameSource& frames,
-                    const UpdateOptions& options);
-
+UpdateReport update(const Manifest& manifest, const std::vector<GoldenCase>& cases,
+                    const FrameSource& frames, const UpdateOptions& options);
 
 }  // namespace dvp::golden

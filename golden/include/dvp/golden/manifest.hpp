@@ -52,8 +52,8 @@ struct GoldenCase {
   std::string backend;   // "cairo" | "gl"
   std::string scenario;  // "fig1_two_mevs.toml"
   std::filesystem::path scenario_file;
-  int step = 0;    // the frame's step (when figure == 0)
-  int figure = 0;  // > 0: the paper's figure with this number instead of a frame
+  int step = 0;                    // the frame's step (when figure == 0)
+  int figure = 0;                  // > 0: the paper's figure with this number instead of a frame
   std::filesystem::path baseline;  // absolute or relative to the working folder
   Tolerance tolerance;
 };

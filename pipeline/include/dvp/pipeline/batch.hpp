@@ -23,9 +23,10 @@ struct BatchOptions {
 // worker thread; `done(i, result)` runs on the rank that did item i, one call at a time
 // (progress, a file per finished item). If any item throws on any rank, every rank
 // throws: the first error by item number, as an InputError when it was one.
-std::vector<std::string> run_batch(std::size_t count, const BatchOptions& options,
-                                   const std::function<std::string(std::size_t)>& work,
-                                   const std::function<void(std::size_t, const std::string&)>& done = {});
+std::vector<std::string> run_batch(
+    std::size_t count, const BatchOptions& options,
+    const std::function<std::string(std::size_t)>& work,
+    const std::function<void(std::size_t, const std::string&)>& done = {});
 
 // `jobs` as given, or the core count for 0; never more than `items` (at least 1).
 int worker_count(int jobs, std::size_t items);

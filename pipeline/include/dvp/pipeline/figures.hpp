@@ -19,13 +19,14 @@ struct FiguresOptions {
 
 struct FigureWritten {
   int number = 0;
-  std::string scenario;  // its name
-  std::string steps;     // the panels' steps, "0,1,2,3"
+  std::string scenario;        // its name
+  std::string steps;           // the panels' steps, "0,1,2,3"
   std::filesystem::path base;  // out_dir/figN (.pdf, .svg, .png)
 };
 
 // Loads every chosen scenario before creating anything (a bad one is an InputError and
 // leaves no folder), then writes each figure, calling `written` after each.
-void write_paper_figures(const FiguresOptions& options, const std::function<void(const FigureWritten&)>& written);
+void write_paper_figures(const FiguresOptions& options,
+                         const std::function<void(const FigureWritten&)>& written);
 
 }  // namespace dvp::pipeline

@@ -61,9 +61,9 @@ struct GenerateSummary {
 };
 
 // Writes `count` scenario files into out_dir (created if missing; each written
-// atomically; under mpirun by rank 0 only), calling `written` after each, in order. InputError for a count outside
-// 1..kMaxCount, an out_dir that is not a folder, or when max_candidates_per_file x count
-// candidates give fewer than `count` non-trivial ones.
+// atomically; under mpirun by rank 0 only), calling `written` after each, in order. InputError for
+// a count outside 1..kMaxCount, an out_dir that is not a folder, or when max_candidates_per_file x
+// count candidates give fewer than `count` non-trivial ones.
 GenerateSummary generate_scenarios(const GenerateOptions& options,
                                    const std::function<void(const GeneratedFile&)>& written);
 

@@ -51,8 +51,8 @@ struct ReportOptions {
   std::optional<sim::View> camera_view;
   render::Backend backend = render::Backend::kCairo;
   reports::VideoOptions video;
-  bool webm = false;   // also encode VP9/WebM as a second <source>
-  int key_frames = 5;  // evenly spaced, first and last included
+  bool webm = false;      // also encode VP9/WebM as a second <source>
+  int key_frames = 5;     // evenly spaced, first and last included
   sim::LoadOptions load;  // the work budget and `--set` overrides, for every scenario
   int thumbnail_width_px = 400;
   // run_report: also run every scenario with every MEV non-cooperative (IV.A) and show
@@ -129,6 +129,7 @@ sim::LoadOptions non_cooperative_load(const ReportOptions& options);
 // The index's overview moments of a run: the first step at which an MEV is in another
 // lane than at the start, the step of the hardest braking of an MEV (below -3 m/s^2), the
 // step of minimum separation, the last step; (label, step) in that order, a step once.
-std::vector<std::pair<std::string, int>> moment_steps(const sim::RunRecord& run, const reports::RunMetrics& metrics);
+std::vector<std::pair<std::string, int>> moment_steps(const sim::RunRecord& run,
+                                                      const reports::RunMetrics& metrics);
 
 }  // namespace dvp::pipeline

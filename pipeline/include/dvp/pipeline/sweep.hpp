@@ -54,9 +54,9 @@ struct SweepOptions {
 };
 
 struct SweepResult {
-  std::size_t total = 0;    // runs in the whole sweep
-  std::size_t done = 0;     // run now
-  std::size_t resumed = 0;  // taken from DIR/runs
+  std::size_t total = 0;                // runs in the whole sweep
+  std::size_t done = 0;                 // run now
+  std::size_t resumed = 0;              // taken from DIR/runs
   std::vector<reports::SweepRow> rows;  // this shard's, in order
   reports::SweepSummary summary;
 };
@@ -71,13 +71,14 @@ struct SweepProgress {
 using SweepProgressFn = std::function<void(const SweepProgress&)>;
 
 // `progress` is called on rank 0 only, one call at a time.
-SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const SweepProgressFn& progress = {});
+SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options,
+                      const SweepProgressFn& progress = {});
 
 // Combines shard folders into options.out_dir (and draws the worst runs' pages with
 // options.load, which must be what the shards had); InputError when they are of
 // different sweeps, overlap, or leave runs out.
-SweepResult merge_sweeps(const std::vector<std::filesystem::path>& dirs, const SweepOptions& options,
-                         const SweepProgressFn& progress = {});
+SweepResult merge_sweeps(const std::vector<std::filesystem::path>& dirs,
+                         const SweepOptions& options, const SweepProgressFn& progress = {});
 
 // A run file (DIR/runs/<k>.json): the run's row and overrides, and the digest of the
 // inputs of the sweep that ran it. The file carries a digest of all that too: InputError

@@ -94,7 +94,7 @@ struct TuneOptions {
   std::filesystem::path out_dir;
   int jobs = 0;
   bool resume = false;
-  std::optional<TuneMethod> method;  // --method: overrides the spec's
+  std::optional<TuneMethod> method;   // --method: overrides the spec's
   std::optional<std::size_t> budget;  // --budget
   std::optional<std::uint64_t> seed;  // --seed
   sim::LoadOptions load;  // --weights (the start point and the "shipped" column), --max-work, --set

@@ -26,12 +26,13 @@ namespace dvp::pipeline {
 // The header line; InputError "WHERE:1: problem" for an empty header, a name that is
 // not a weight (or, with `unit`, not a tuned weight of the spec), a name given twice, or
 // (with `unit`) a tuned weight missing.
-std::vector<std::string> parse_points_header(const std::string& line, const std::string& where, const TuneSpec& spec,
-                                             bool unit);
+std::vector<std::string> parse_points_header(const std::string& line, const std::string& where,
+                                             const TuneSpec& spec, bool unit);
 // One weight set, in the header's order; InputError "WHERE:LINE: problem" for a wrong
 // number of fields, a field that is not a finite number, or a value out of range.
-std::vector<double> parse_points_row(const std::string& line, const std::string& where, std::size_t line_number,
-                                     const std::vector<std::string>& names, bool unit);
+std::vector<double> parse_points_row(const std::string& line, const std::string& where,
+                                     std::size_t line_number, const std::vector<std::string>& names,
+                                     bool unit);
 
 struct TuneEvaluateOptions {
   std::filesystem::path out_dir;  // generated scenarios go to out_dir/scenarios/<set>/

@@ -23,7 +23,7 @@ enum class CameraMode : std::uint8_t { kFollow, kFit, kFixed };
 std::optional<CameraMode> camera_named(std::string_view name);
 
 struct CameraShot {
-  int width_px = 0;              // the frame every view was made for
+  int width_px = 0;  // the frame every view was made for
   int height_px = 0;
   double scale_px_per_m = 0.0;   // follow: the one scale of the whole run
   std::vector<sim::View> views;  // one per entry of run.steps

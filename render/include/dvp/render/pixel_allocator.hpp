@@ -51,15 +51,19 @@ inline bool mapped(std::size_t bytes) {
 #endif
 }
 
-inline std::size_t mapped_length(std::size_t bytes) { return (bytes + kHugePage - 1) & ~(kHugePage - 1); }
+inline std::size_t mapped_length(std::size_t bytes) {
+  return (bytes + kHugePage - 1) & ~(kHugePage - 1);
+}
 
 #if DVP_PIXELS_ON_HUGE_PAGES
 // `bytes` rounded up to whole huge pages, at a huge-page boundary: map one huge page
 // more than that and unmap what lies outside the aligned part.
 inline void* map(std::size_t bytes) {
   const std::size_t length = mapped_length(bytes);
-  if (length < bytes || length > std::numeric_limits<std::size_t>::max() - kHugePage) throw std::bad_alloc();
-  void* raw = ::mmap(nullptr, length + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (length < bytes || length > std::numeric_limits<std::size_t>::max() - kHugePage)
+    throw std::bad_alloc();
+  void* raw = ::mmap(nullptr, length + kHugePage, PROT_READ | PROT_WRITE,
+                     MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (raw == MAP_FAILED) throw std::bad_alloc();
   const auto begin = reinterpret_cast<std::uintptr_t>(raw);
   const std::uintptr_t aligned = (begin + kHugePage - 1) & ~(std::uintptr_t{kHugePage} - 1);
@@ -87,7 +91,8 @@ struct PixelAllocator {
   T* allocate(std::size_t n) {
     if (n > std::numeric_limits<std::size_t>::max() / sizeof(T)) throw std::bad_array_new_length();
 #if DVP_PIXELS_ON_HUGE_PAGES
-    if (pixel_memory::mapped(n * sizeof(T))) return static_cast<T*>(pixel_memory::map(n * sizeof(T)));
+    if (pixel_memory::mapped(n * sizeof(T)))
+      return static_cast<T*>(pixel_memory::map(n * sizeof(T)));
 #endif
     return std::allocator<T>{}.allocate(n);
   }

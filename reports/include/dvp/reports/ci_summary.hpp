@@ -18,7 +18,8 @@ namespace dvp::reports {
 std::string golden_junit(const golden::CheckReport& report);
 
 // Image paths are written relative to `markdown_dir` (where the file will be).
-std::string golden_summary_markdown(const golden::CheckReport& report, const std::filesystem::path& markdown_dir);
+std::string golden_summary_markdown(const golden::CheckReport& report,
+                                    const std::filesystem::path& markdown_dir);
 
 std::string sweep_summary_markdown(const SweepSummary& summary);
 

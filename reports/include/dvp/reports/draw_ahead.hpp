@@ -33,6 +33,7 @@ struct DrawAheadTimes {
 // in order, on the calling thread. `ahead` < 1 draws on the calling thread, in turn (the
 // serial order the drawing-ahead path must match).
 DrawAheadTimes draw_ahead(int count, const std::function<render::Image(int)>& draw,
-                          const std::function<void(int, const render::Image&)>& consume, int ahead = kFramesAhead);
+                          const std::function<void(int, const render::Image&)>& consume,
+                          int ahead = kFramesAhead);
 
 }  // namespace dvp::reports

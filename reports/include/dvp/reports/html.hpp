@@ -6,10 +6,10 @@
 // embedded in the page.
 // Every text that comes from a scenario goes through html_escape().
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
-#include <optional>
 #include <vector>
 
 #include "dvp/base/html_escape.hpp"
@@ -74,7 +74,7 @@ struct PlotLink {
 struct UseCasePage {
   std::string name;
   std::string title;
-  std::string figure;  // "Fig. 4" or empty
+  std::string figure;         // "Fig. 4" or empty
   std::string scenario_file;  // "scenarios/fig4_five_mevs.toml"
   // A sweep's run: its variant and that variant's overrides ("noncoop: mevs.cooperative=false"),
   // in the title and under it, so a run and its twin in another variant are told apart.

@@ -10,7 +10,6 @@
 
 namespace dvp::reports {
 
-
 // Gap between two vehicles' footprints: the smallest Euclidean distance between their
 // rotated rectangles (length along the heading, width across it, centred on x, y), in
 // metres; 0 when they touch or overlap.

@@ -25,8 +25,8 @@ struct SweepRow {
   double collision_cost = 0.0;
   double halting_cost = 0.0;
   double score = 0.0;
-  double min_gap_m = 0.0;                  // metrics min separation (+inf: no pair)
-  std::optional<double> mean_speed_kept;   // mean over MEVs of final / initial speed
+  double min_gap_m = 0.0;                 // metrics min separation (+inf: no pair)
+  std::optional<double> mean_speed_kept;  // mean over MEVs of final / initial speed
   int lane_changes = 0;
   // The most plan flips of any MEV (metrics.hpp), the MEVs that got past the
   // HDVs ahead of them, and the broadcasts the V2V link lost.
@@ -67,8 +67,9 @@ struct VariantSummary {
   Interval collision_interval;         // Wilson, 95 %
   std::size_t avoidable_runs = 0;      // runs with a collision braking straight would have avoided
   Interval avoidable_interval;         // Wilson, 95 %, of avoidable_runs / runs
-  int avoidable_collisions = 0, mev_mev_collisions = 0, other_mev_collisions = 0;  // summed over runs
-  int criteria_passed = 0, criteria_failed = 0, stranded_mevs = 0;                 // summed over runs
+  int avoidable_collisions = 0, mev_mev_collisions = 0,
+      other_mev_collisions = 0;                                     // summed over runs
+  int criteria_passed = 0, criteria_failed = 0, stranded_mevs = 0;  // summed over runs
   double halting_cost_mean = 0.0;
   double halting_cost_median = 0.0;
 };
@@ -95,9 +96,12 @@ SweepSummary summarize_sweep(const std::string& name, const std::vector<std::str
                              const std::vector<SweepRow>& rows);
 
 inline constexpr const char* kSweepCsvHeader =
-    "scenario,variant,mevs,hdvs,collisions,mev_collisions,collision_cost,halting_cost,score,min_gap_m,"
-    "mean_speed_kept,lane_changes,avoidable_collisions,mev_mev_collisions,other_mev_collisions,max_plan_flips,"
-    "mevs_passed,lost_messages,criteria_passed,criteria_failed,stranded_mevs,min_ttc_s,min_thw_s,ttc_below_s,wall_s";
+    "scenario,variant,mevs,hdvs,collisions,mev_collisions,collision_cost,halting_cost,score,min_"
+    "gap_m,"
+    "mean_speed_kept,lane_changes,avoidable_collisions,mev_mev_collisions,other_mev_collisions,max_"
+    "plan_flips,"
+    "mevs_passed,lost_messages,criteria_passed,criteria_failed,stranded_mevs,min_ttc_s,min_thw_s,"
+    "ttc_below_s,wall_s";
 
 // Header and one line per row, in the order given; numbers shortest round-trip.
 std::string sweep_csv(const std::vector<SweepRow>& rows);
@@ -117,7 +121,8 @@ struct Disagreement {
 };
 
 // The scenarios where variant `a` collides and `b` does not, in row order.
-std::vector<Disagreement> disagreements(const std::vector<SweepRow>& rows, const std::string& a, const std::string& b);
+std::vector<Disagreement> disagreements(const std::vector<SweepRow>& rows, const std::string& a,
+                                        const std::string& b);
 
 // The most runs any table of the sweep page lists (the rest are in results.csv); also
 // how many runs with an avoidable collision get a page of their own.
@@ -129,7 +134,8 @@ inline constexpr std::size_t kListedRuns = 50;
 // avoided (up to kListedRuns), the `worst` runs by score and every run (up to
 // kListedAllRuns), with links to the files beside it; a run is linked to
 // its use-case page where `links` (row index -> page) has one.
-std::string sweep_page(const SweepSummary& summary, const std::vector<SweepRow>& rows, std::size_t worst = 10,
+std::string sweep_page(const SweepSummary& summary, const std::vector<SweepRow>& rows,
+                       std::size_t worst = 10,
                        const std::map<std::size_t, std::string>& links = {});
 
 // The plots of the page, as SVG text, which it shows from these files beside it.

@@ -17,15 +17,15 @@ struct TuneProgressRow {
   std::size_t sample = 0;       // 0: the whole training set; Twiddle's pass + 1 otherwise
   double batch_best = 0.0;      // training objective, this batch
   double batch_mean = 0.0;
-  double best = 0.0;            // the method's current best (Twiddle: its current point)
-  double validation = 0.0;      // validation objective of the current best
+  double best = 0.0;        // the method's current best (Twiddle: its current point)
+  double validation = 0.0;  // validation objective of the current best
   double wall_s = 0.0;
 };
 
 // The validation-set numbers of one weight set.
 struct TuneScore {
-  std::string label;               // "tuned (cmaes)", "shipped"
-  double objective = 0.0;          // mean IV.B.2 score (+ penalties) per run
+  std::string label;       // "tuned (cmaes)", "shipped"
+  double objective = 0.0;  // mean IV.B.2 score (+ penalties) per run
   std::size_t runs = 0;
   std::size_t collided = 0;        // runs in which an MEV collided
   double halting_cost_mean = 0.0;  // eq. (7)
@@ -50,7 +50,8 @@ struct TunePage {
 std::string tune_progress_csv(const std::vector<TuneProgressRow>& rows);
 // Reads what tune_progress_csv wrote (for the other methods' traces in one folder);
 // InputError naming `where` for anything else.
-std::vector<TuneProgressRow> parse_tune_progress_csv(const std::string& text, const std::string& where);
+std::vector<TuneProgressRow> parse_tune_progress_csv(const std::string& text,
+                                                     const std::string& where);
 std::string tune_index_html(const TunePage& page);
 
 }  // namespace dvp::reports

@@ -42,6 +42,7 @@ std::vector<ClassifiedCollision> classify_collisions(const RunRecord& record);
 // The least deceleration from t = 0 by which vehicle `braking` (index in the scenario's
 // order) braking straight avoids vehicle `other` as recorded; +inf when none up to
 // kMaxBrakingSearchMps2 does, 0 when holding its speed already does.
-double braking_needed(const RunRecord& record, std::size_t braking, std::size_t other, int collision_step);
+double braking_needed(const RunRecord& record, std::size_t braking, std::size_t other,
+                      int collision_step);
 
 }  // namespace dvp::sim

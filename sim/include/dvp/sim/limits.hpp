@@ -17,9 +17,9 @@ struct Range {
 
 // Time (s). 40 ms is the paper's update (II), 0.07 s its prediction step (II.B).
 inline constexpr Range kDurationS{0.001, 600.0};
-inline constexpr Range kStepS{0.001, 1.0};          // dt_s and prediction.dt_s
-inline constexpr Range kPredictionPoints{1, 200};   // the paper uses 23
-inline constexpr Range kDecimation{1, 200};         // the paper uses 8 (II.D)
+inline constexpr Range kStepS{0.001, 1.0};         // dt_s and prediction.dt_s
+inline constexpr Range kPredictionPoints{1, 200};  // the paper uses 23
+inline constexpr Range kDecimation{1, 200};        // the paper uses 8 (II.D)
 // Road.
 inline constexpr Range kLanes{1, 16};
 inline constexpr Range kLaneIndex{0, kLanes.max - 1};  // lane 0 is the lowest y
@@ -29,8 +29,8 @@ inline constexpr Range kVehicles{1, 1024};
 inline constexpr Range kLengthM{0.5, 30.0};
 inline constexpr Range kWidthM{0.3, 5.0};
 inline constexpr Range kPositionXM{-1e4, 1e4};
-inline constexpr Range kSpeedMps{0.0, 100.0};       // 360 km/h
-inline constexpr Range kHeadingRad{-3.2, 3.2};      // [-pi, pi] and a little rounding
+inline constexpr Range kSpeedMps{0.0, 100.0};   // 360 km/h
+inline constexpr Range kHeadingRad{-3.2, 3.2};  // [-pi, pi] and a little rounding
 inline constexpr Range kAccelMps2{-20.0, 20.0};
 inline constexpr Range kYawRateRadps{-10.0, 10.0};
 // Recorded tracks (recorded_track.hpp): samples per vehicle, and in one scenario (a

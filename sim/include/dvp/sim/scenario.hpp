@@ -28,7 +28,8 @@ struct Road {
   // The lane holding lateral position y; positions off the road clamp to the outermost
   // lane (lane keeping III.G measures them to its centre, lane changes count them in it).
   int lane_at(double y_m) const {
-    return static_cast<int>(std::clamp(std::floor((y_m - y_min_m()) / lane_width_m), 0.0, lanes - 1.0));
+    return static_cast<int>(
+        std::clamp(std::floor((y_m - y_min_m()) / lane_width_m), 0.0, lanes - 1.0));
   }
   friend bool operator==(const Road&, const Road&) = default;
 };
@@ -144,7 +145,8 @@ struct Parameters {
 // Parses weights.toml-style text (the Weights keys, and an optional [planner] table)
 // over `base`. Throws InputError naming `where` on any problem, including a file that
 // sets nothing.
-Parameters parse_parameters(const std::string& toml_text, const std::string& where, const Parameters& base);
+Parameters parse_parameters(const std::string& toml_text, const std::string& where,
+                            const Parameters& base);
 
 // Loads and validates a scenario file over `base_weights`. Throws InputError
 // ("FILE:LINE:COL: problem") for syntax errors, unknown keys, wrong types, NaN/inf,
@@ -152,7 +154,7 @@ Parameters parse_parameters(const std::string& toml_text, const std::string& whe
 // duplicate ids and missing files.
 // How a scenario file is read.
 struct LoadOptions {
-  Parameters base;                          // weights and [planner] under the file's own tables
+  Parameters base;                            // weights and [planner] under the file's own tables
   double max_work = limits::kDefaultMaxWork;  // the work budget (`--max-work`)
   // `--set PATH=VALUE`, applied to the file's TOML before it is validated, so an override
   // is checked exactly as the file is: `weights.overlap_planned=500`, `planner.tolerance=0.1`,
@@ -165,6 +167,7 @@ struct LoadOptions {
 // Every number is checked against limits.hpp, and the run against the work budget.
 Scenario load_scenario(const std::filesystem::path& file, const LoadOptions& options = {});
 // The same from a scenario file's text; `where` names it in errors.
-Scenario parse_scenario_text(const std::string& toml_text, const std::string& where, const LoadOptions& options = {});
+Scenario parse_scenario_text(const std::string& toml_text, const std::string& where,
+                             const LoadOptions& options = {});
 
 }  // namespace dvp::sim

@@ -50,7 +50,9 @@ struct Controls {
 inline VehicleState advance(VehicleState s, Controls c, double dt_s);
 
 inline const char* to_string(VehicleKind k) { return k == VehicleKind::kMev ? "mev" : "hdv"; }
-inline const char* to_string(Mode m) { return m == Mode::kCooperative ? "cooperative" : "non_cooperative"; }
+inline const char* to_string(Mode m) {
+  return m == Mode::kCooperative ? "cooperative" : "non_cooperative";
+}
 
 // The names above back to values (scenario files and run records); nothing for others.
 inline std::optional<VehicleKind> kind_named(std::string_view s) {

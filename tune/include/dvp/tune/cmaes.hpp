@@ -15,7 +15,8 @@ struct CmaesOptions {
   double sigma = 0.2;          // initial step size, unit-cube coordinates
 };
 
-SearchResult cmaes(const BatchObjective& objective, const SearchOptions& search, const CmaesOptions& options = {});
+SearchResult cmaes(const BatchObjective& objective, const SearchOptions& search,
+                   const CmaesOptions& options = {});
 
 // Reflects x into [0, 1] coordinate by coordinate (for tests).
 Point reflect_unit(Point x);

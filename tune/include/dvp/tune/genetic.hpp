@@ -20,16 +20,17 @@ namespace dvp::tune {
 
 struct GeneticOptions {
   std::size_t population = 16;
-  double crossover = 0.9;      // probability that a child is a crossover of its parents
-  double blend = 0.5;          // BLX-alpha's alpha
-  double mutation_sigma = 0.1; // in unit-cube coordinates
-  double niche_radius = 0.15;  // sigma_share, normalised distance
+  double crossover = 0.9;       // probability that a child is a crossover of its parents
+  double blend = 0.5;           // BLX-alpha's alpha
+  double mutation_sigma = 0.1;  // in unit-cube coordinates
+  double niche_radius = 0.15;   // sigma_share, normalised distance
   double sharing_alpha = 1.0;
-  std::size_t niches = 4;      // q, the most dynamic peaks
-  std::size_t elites = 2;      // niche peaks copied into the next generation
+  std::size_t niches = 4;  // q, the most dynamic peaks
+  std::size_t elites = 2;  // niche peaks copied into the next generation
 };
 
-SearchResult genetic(const BatchObjective& objective, const SearchOptions& search, const GeneticOptions& options = {});
+SearchResult genetic(const BatchObjective& objective, const SearchOptions& search,
+                     const GeneticOptions& options = {});
 
 // Step 2-3 on their own (for tests): the shared fitness of a population already sorted
 // best first.

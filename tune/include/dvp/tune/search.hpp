@@ -18,7 +18,8 @@ using Point = Eigen::VectorXd;
 // always 0 for a full objective; Twiddle's stochastic mode (IV.B.1, "after each pass
 // through the parameters, a new scenario was presented") passes its pass number, and
 // the caller picks that pass's scenarios.
-using BatchObjective = std::function<std::vector<double>(const std::vector<Point>& points, std::size_t sample)>;
+using BatchObjective =
+    std::function<std::vector<double>(const std::vector<Point>& points, std::size_t sample)>;
 
 // After every batch: how far the search is and where its best point is.
 struct BatchReport {
@@ -50,12 +51,14 @@ struct SearchResult {
 // bookkeeping every tuner does the same way.
 class History {
  public:
-  History(const SearchOptions& options, const BatchObjective& objective) : options_(options), objective_(objective) {}
+  History(const SearchOptions& options, const BatchObjective& objective)
+      : options_(options), objective_(objective) {}
   // Evaluates a batch of clamped points (at most the budget left: points beyond it are
   // dropped) on `sample`, keeps the best (of sample 0 only) and, unless `report` is
   // false, tells the observer with that best. Returns the values of the points
   // evaluated.
-  std::vector<double> evaluate(const std::vector<Point>& points, std::size_t sample = 0, bool report = true);
+  std::vector<double> evaluate(const std::vector<Point>& points, std::size_t sample = 0,
+                               bool report = true);
   // Tells the observer about the last batch with `best` as the tuner's current point.
   void report(const Point& best, double best_value);
   std::size_t left() const { return options_.budget - result_.evaluations; }

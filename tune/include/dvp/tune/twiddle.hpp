@@ -22,6 +22,7 @@ struct TwiddleOptions {
   bool stochastic = true;
 };
 
-SearchResult twiddle(const BatchObjective& objective, const SearchOptions& search, const TwiddleOptions& options = {});
+SearchResult twiddle(const BatchObjective& objective, const SearchOptions& search,
+                     const TwiddleOptions& options = {});
 
 }  // namespace dvp::tune
