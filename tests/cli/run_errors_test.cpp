@@ -119,6 +119,10 @@ TEST(CliRun, EveryKindOfInputRefusesAFifo) {
 // at a time it stays near its size, so under a 700 MB address-space limit it is one line
 // and exit 2, not an abort.
 TEST(CliRun, ARecordOfManyEmptyStepsIsRefusedInBoundedMemory) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP()
+      << "AddressSanitizer reserves far more address space than the ulimit -v this test sets";
+#endif
   const auto d = scratch_dir();
   ASSERT_EQ(dvp("run " DVP_SOURCE_DIR "/tests/reports/data/browser_xss.toml -o " +
                 (d / "small.json").string())
