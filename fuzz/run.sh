@@ -43,8 +43,9 @@ done
 "$dvp" run "$seeds/scenario_toml/fig1_v2v_faults.toml" -o "$seeds/run_json/fig1_v2v_faults.json" >/dev/null
 
 # A sweep's run files, from a sweep of Fig. 1 cut as above in two variants.
-printf 'scenarios = ["%s"]\n[variants.a]\n[variants.b]\n"vehicles.*.mode" = "non_cooperative"\n' \
-  "$seeds/fig1_two_mevs.toml" >"$seeds/sweep.toml"
+# The spec names its scenario relative to its own folder, as sweep specs do.
+printf 'scenarios = ["fig1_two_mevs.toml"]\n[variants.a]\n[variants.b]\n"vehicles.*.mode" = "non_cooperative"\n' \
+  >"$seeds/sweep.toml"
 "$dvp" sweep "$seeds/sweep.toml" -o "$seeds/sweep" --worst 0 >/dev/null 2>&1
 cp "$seeds"/sweep/runs/*.json "$seeds/sweep_run/"
 
