@@ -60,12 +60,6 @@ std::string sample_problem(const std::vector<TrackSample>& s, std::size_t i) {
   throw InputError(fmt::format("{}:{}", where, line), what);
 }
 
-std::string trimmed(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string_view::npos) return {};
-  return std::string(s.substr(b, s.find_last_not_of(" \t") - b + 1));
-}
-
 }  // namespace
 
 VehicleState state_on_track(const RecordedTrack& track, double t_s) {
@@ -125,49 +119,44 @@ RecordedTrack parse_track_csv(const std::string& text, const std::string& where)
   constexpr std::array<const char*, 5> kColumns{"t_s", "x", "y", "heading", "speed"};
   RecordedTrack track;
   std::map<std::string, std::size_t> index;
-  std::size_t columns = 0, line_no = 0, pos = 0;
+  std::size_t columns = 0, line_no = 0;
   const auto fail = [&](const std::string& what) { fail_line(where, line_no, what); };
-  while (pos < text.size()) {
-    ++line_no;
-    const std::size_t end = std::min(text.find('\n', pos), text.size());
-    std::string_view line(text.data() + pos, end - pos);
-    pos = end + 1;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    const std::string content = trimmed(line);
-    if (content.empty() || content.front() == '#') continue;
-    std::string problem;
-    auto fields = split_csv_line(line, problem);
-    if (!fields) fail(problem);
-    for (auto& f : *fields) f = trimmed(f);
-    if (columns == 0) {
-      for (std::size_t i = 0; i < fields->size(); ++i) {
-        const auto& name = (*fields)[i];
-        if (std::find(kColumns.begin(), kColumns.end(), name) == kColumns.end())
-          fail(fmt::format("unknown column '{}' (expected t_s, x, y, heading, speed)", name));
-        if (!index.emplace(name, i).second) fail(fmt::format("column '{}' appears twice", name));
-      }
-      for (const char* c : kColumns)
-        if (!index.count(c)) fail(fmt::format("missing column '{}'", c));
-      columns = fields->size();
-      continue;
-    }
-    if (fields->size() != columns)
-      fail(fmt::format("expected {} fields (as the header), got {}", columns, fields->size()));
-    if (static_cast<double>(track.samples.size()) >= lim::kTrackSamples.max)
-      fail(fmt::format("more than the limit of {} samples", lim::kTrackSamples.max));
-    const auto number = [&](const char* name) {
-      const std::string& t = (*fields)[index.at(name)];
-      double v = 0.0;
-      const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
-      if (r.ec != std::errc() || r.ptr != t.data() + t.size() || !std::isfinite(v))
-        fail(fmt::format("{}: '{}' is not a finite number", name, t));
-      return v;
-    };
-    track.samples.push_back(
-        {number("t_s"), number("x"), number("y"), number("heading"), number("speed")});
-    if (auto problem = sample_problem(track.samples, track.samples.size() - 1); !problem.empty())
-      fail(problem);
-  }
+  for_each_csv_row(
+      text, line_no,
+      [&](std::vector<std::string>& row) {
+        const auto* fields = &row;
+        if (columns == 0) {
+          for (std::size_t i = 0; i < fields->size(); ++i) {
+            const auto& name = (*fields)[i];
+            if (std::find(kColumns.begin(), kColumns.end(), name) == kColumns.end())
+              fail(fmt::format("unknown column '{}' (expected t_s, x, y, heading, speed)", name));
+            if (!index.emplace(name, i).second)
+              fail(fmt::format("column '{}' appears twice", name));
+          }
+          for (const char* c : kColumns)
+            if (!index.count(c)) fail(fmt::format("missing column '{}'", c));
+          columns = fields->size();
+          return;
+        }
+        if (fields->size() != columns)
+          fail(fmt::format("expected {} fields (as the header), got {}", columns, fields->size()));
+        if (static_cast<double>(track.samples.size()) >= lim::kTrackSamples.max)
+          fail(fmt::format("more than the limit of {} samples", lim::kTrackSamples.max));
+        const auto number = [&](const char* name) {
+          const std::string& t = (*fields)[index.at(name)];
+          double v = 0.0;
+          const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+          if (r.ec != std::errc() || r.ptr != t.data() + t.size() || !std::isfinite(v))
+            fail(fmt::format("{}: '{}' is not a finite number", name, t));
+          return v;
+        };
+        track.samples.push_back(
+            {number("t_s"), number("x"), number("y"), number("heading"), number("speed")});
+        if (auto problem = sample_problem(track.samples, track.samples.size() - 1);
+            !problem.empty())
+          fail(problem);
+      },
+      fail);
   if (columns == 0)
     throw InputError(where, "no header line (expected columns t_s, x, y, heading, speed)");
   if (track.samples.empty()) throw InputError(where, "no samples after the header");

@@ -26,13 +26,6 @@ constexpr std::array kColumns{"id", "kind",    "x",    "speed",    "lane",
 using detail::toml_float;
 using detail::toml_string;
 
-std::string trimmed(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(" \t");
-  return std::string(s.substr(b, e - b + 1));
-}
-
 struct Row {
   std::string id, kind, mode;
   double x = 0.0, speed = 0.0, heading = 0.0, length_m = 4.0, width_m = 1.8;
@@ -48,28 +41,19 @@ class Reader {
   std::vector<Row> read(const std::string& text) {
     std::vector<Row> rows;
     std::map<std::string, std::size_t> first_line_of_id;
-    std::size_t pos = 0;
-    while (pos < text.size()) {
-      ++line_;
-      const std::size_t end = std::min(text.find('\n', pos), text.size());
-      std::string_view line(text.data() + pos, end - pos);
-      pos = end + 1;
-      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-      const std::string content = trimmed(line);
-      if (content.empty() || content.front() == '#') continue;
-      std::string problem;
-      auto fields = split_csv_line(line, problem);
-      if (!fields) fail(problem);
-      for (auto& f : *fields) f = trimmed(f);
-      if (columns_.empty()) {
-        header(*fields);
-        continue;
-      }
-      Row r = row(*fields);
-      const auto [it, fresh] = first_line_of_id.emplace(r.id, line_);
-      if (!fresh) fail(fmt::format("duplicate id '{}' (first on line {})", r.id, it->second));
-      rows.push_back(std::move(r));
-    }
+    for_each_csv_row(
+        text, line_,
+        [&](const std::vector<std::string>& fields) {
+          if (columns_.empty()) {
+            header(fields);
+            return;
+          }
+          Row r = row(fields);
+          const auto [it, fresh] = first_line_of_id.emplace(r.id, line_);
+          if (!fresh) fail(fmt::format("duplicate id '{}' (first on line {})", r.id, it->second));
+          rows.push_back(std::move(r));
+        },
+        [&](const std::string& problem) { fail(problem); });
     if (columns_.empty())
       throw InputError(where_, "no header line (expected columns id,kind,x,speed and lane or y)");
     if (rows.empty()) throw InputError(where_, "no vehicle rows after the header");

@@ -3,6 +3,7 @@
 // export`) and the one it reads (`dvp import csv`): a field holding a comma, a quote or
 // a line break is quoted, quotes doubled. Records never span lines here: a line break
 // inside a quoted field is refused on reading (no table dvpsim reads needs one).
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -63,6 +64,36 @@ inline std::optional<std::vector<std::string>> split_csv_line(std::string_view l
     fields.push_back(std::move(field));
     if (i >= line.size()) return fields;
     ++i;  // the comma
+  }
+}
+
+// `s` without its leading and trailing blanks (spaces, tabs).
+inline std::string trimmed(std::string_view s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string_view::npos) return {};
+  return std::string(s.substr(b, s.find_last_not_of(" \t") - b + 1));
+}
+
+// The tables dvpsim reads (`dvp import csv`, recorded tracks): calls `row(fields)` for
+// every line of `text` that is neither blank nor a '#' comment, with its fields split and
+// trimmed; `line` counts the lines read (1 = the first) for messages. A malformed line
+// calls `fail(problem)`, which throws.
+template <typename Row, typename Fail>
+void for_each_csv_row(const std::string& text, std::size_t& line, Row&& row, Fail&& fail) {
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    ++line;
+    const std::size_t end = std::min(text.find('\n', pos), text.size());
+    std::string_view content(text.data() + pos, end - pos);
+    pos = end + 1;
+    if (!content.empty() && content.back() == '\r') content.remove_suffix(1);
+    const std::string bare = trimmed(content);
+    if (bare.empty() || bare.front() == '#') continue;
+    std::string problem;
+    auto fields = split_csv_line(content, problem);
+    if (!fields) fail(problem);
+    for (auto& f : *fields) f = trimmed(f);
+    row(*fields);
   }
 }
 
