@@ -266,6 +266,7 @@ int main(int argc, char** argv) {
     GeneratedScenario g = generate_scenario(seed, index);
     g.scenario.weights = parameters.weights;
     g.scenario.planner = parameters.planner;
+    g.scenario.profile = Profile::kPaper;  // the base parameters replace what the safe profile set
     ++tried;
     Source s = source_of(generated_name(seed, index), true, std::move(g.scenario), threads);
     if (s.score < dvp::pipeline::kTrivialScore) {

@@ -26,6 +26,7 @@ void add_options(CLI::App* cmd) {
     std::string out;
     bool keep_trivial = false;
     int jobs = 0;
+    std::string style = "default";
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("--count", args->count, "How many scenario files to write")
@@ -43,6 +44,12 @@ void add_options(CLI::App* cmd) {
       fmt::format(
           "Write the first candidates without simulating (default: skip those scoring under {})",
           pipeline::kTrivialScore));
+  cmd->add_option("--style", args->style,
+                  "default: IV.B.1's traffic (up to 6 vehicles); dense: up to 10, with slow "
+                  "traffic and cut-ins (dense_<seed>_<i>.toml; "
+                  "docs/scenarios.md#random-scenarios-dvp-generate)")
+      ->check(CLI::IsMember({"default", "dense"}))
+      ->capture_default_str();
   cmd->add_option("--jobs", args->jobs,
                   "Candidates simulated at once, each on one thread (0: all cores)")
       ->check(whole_number(0, 4096))
@@ -54,6 +61,7 @@ void add_options(CLI::App* cmd) {
     options.seed = args->seed;
     options.out_dir = args->out;
     options.keep_trivial = args->keep_trivial;
+    options.style = *sim::generator_style_named(args->style);
     const bool quiet = pipeline::is_secondary_rank();  // under mpirun rank 0 speaks
     const auto summary =
         pipeline::generate_scenarios(options, [quiet](const pipeline::GeneratedFile& f) {

@@ -18,9 +18,11 @@ add_library(dvp_record STATIC
   src/scenario_load.cpp
   src/overrides.cpp
   src/weights_load.cpp
+  src/profile.cpp
   src/record_json.cpp
   src/geometry.cpp
   src/generate.cpp
+  src/generate_dense.cpp
   src/states_csv.cpp
   src/recorded_track.cpp
   src/commonroad_xml.cpp

@@ -65,7 +65,7 @@ GenerateSummary generate_scenarios(const GenerateOptions& options,
     std::vector<sim::GeneratedScenario> drawn;
     drawn.reserve(n);
     for (std::uint64_t i = 0; i < n; ++i)
-      drawn.push_back(sim::generate_scenario(options.seed, first + i));
+      drawn.push_back(sim::generate_scenario(options.seed, first + i, options.style));
     std::vector<std::string> scores;
     if (!options.keep_trivial) {
       BatchOptions b;
@@ -73,7 +73,8 @@ GenerateSummary generate_scenarios(const GenerateOptions& options,
       b.first = first;
       // Shortest round-trip text: the score arrives on every rank bit for bit.
       scores = run_batch(n, b, [&](std::size_t i) {
-        return fmt::format("{}", sim::simulate(drawn[i].scenario, {1}).outcome.score);
+        const sim::Scenario paper = sim::generated_under(drawn[i], sim::Profile::kPaper);
+        return fmt::format("{}", sim::simulate(paper, {1}).outcome.score);
       });
     }
     for (std::uint64_t i = 0; i < n && summary.written < options.count; ++i) {

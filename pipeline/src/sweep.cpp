@@ -500,8 +500,13 @@ SweepSpec parse_sweep_spec(const std::string& text, const fs::path& file) {
         } else if (g == "seed") {
           if (!i || *i < 0) fail_at(file, gn, "'seed' must be an integer >= 0");
           spec.generate_seed = static_cast<std::uint64_t>(*i);
+        } else if (g == "style") {
+          const auto style = sim::generator_style_named(gn.value_or(std::string()));
+          if (!style) fail_at(file, gn, "'style' must be \"default\" or \"dense\"");
+          spec.generate_style = *style;
         } else {
-          fail_at(file, gk, fmt::format("unknown key 'generate.{}' (expected count, seed)", g));
+          fail_at(file, gk,
+                  fmt::format("unknown key 'generate.{}' (expected count, seed, style)", g));
         }
       }
       if (!have_count) fail_at(file, node, "'generate' needs a count");
@@ -599,6 +604,7 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options,
     GenerateOptions g;
     g.count = *spec.generate_count;
     g.seed = spec.generate_seed;
+    g.style = spec.generate_style;
     g.out_dir = options.out_dir / "scenarios";
     g.jobs = options.jobs;
     std::size_t kept = 0;

@@ -167,6 +167,7 @@ std::vector<Case> Objective::load_set(const ScenarioSet& set, const std::string&
     GenerateOptions g;
     g.count = *set.generate_count;
     g.seed = set.generate_seed;
+    g.style = set.generate_style;
     g.jobs = options_.jobs;
     g.out_dir = options_.out_dir / "scenarios" / label;
     // IV.B.1 trivial-scenario skipping, as `dvp generate` does it (with the default

@@ -74,12 +74,17 @@ ScenarioSet parse_set(const fs::path& file, const toml::table& t, const std::str
   if (const auto* node = t.get("generate")) {
     const auto* g = node->as_table();
     if (!g) fail_at(file, *node, "'generate': expected a table (count, seed)");
-    only_keys(file, *g, {"count", "seed"}, "[" + name + ".generate]");
+    only_keys(file, *g, {"count", "seed", "style"}, "[" + name + ".generate]");
     const auto* count = g->get("count");
     if (!count) fail_at(file, *node, "'generate': needs a count");
     set.generate_count = whole_at(file, *count, "count", 1, 10000);
     if (const auto* s = g->get("seed"))
       set.generate_seed = whole_at(file, *s, "seed", 0, INT64_MAX);
+    if (const auto* s = g->get("style")) {
+      const auto style = sim::generator_style_named(string_at(file, *s, "style"));
+      if (!style) fail_at(file, *s, "'style': expected \"default\" or \"dense\"");
+      set.generate_style = *style;
+    }
   }
   if (const auto* node = t.get("overrides")) {
     const auto* arr = node->as_array();

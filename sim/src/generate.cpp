@@ -9,74 +9,13 @@
 #include <vector>
 
 #include "dvp/sim/geometry.hpp"
-#include "splitmix.hpp"
+#include "generate_draw.hpp"
 
 namespace dvp::sim {
 namespace {
 
 namespace gr = generate_ranges;
-
-// The generator's stream (splitmix.hpp) with the draws the ranges need.
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : stream_(seed) {}
-  double unit() { return stream_.unit(); }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
-  double uniform(limits::Range r) { return uniform(r.min, r.max); }
-  // Uniform in lo..hi (inclusive); the ranges here are a few values wide.
-  int integer(int lo, int hi) { return lo + static_cast<int>(unit() * (hi - lo + 1)); }
-  bool chance(double p) { return unit() < p; }
-
- private:
-  SplitMix64 stream_;
-};
-
-// To 0.01 (m or m/s), and never -0 (so "-0.0" is never written).
-double centi(double v) { return std::round(v * 100.0) / 100.0 + 0.0; }
-
-// A TOML float: fmt's shortest round-trip form, with ".0" when it would read as an integer.
-std::string toml_float(double v) {
-  std::string s = fmt::format("{}", v);
-  if (s.find_first_of(".en") == std::string::npos) s += ".0";
-  return s;
-}
-
-struct Drawn {
-  bool mev = true;
-  int lane = 0;
-  bool at_centre = true;
-  double x = 0.0;
-  double y = 0.0;
-  double speed = 0.0;
-};
-
-struct Layout {
-  int lanes = 0;
-  double lane_width_m = 0.0;
-  std::vector<Drawn> vehicles;  // MEVs first
-};
-
-OrientedBox box_of(const Drawn& d) { return {{d.x, d.y}, 0.0, gr::kLengthM / 2, gr::kWidthM / 2}; }
-
-// generate.hpp's safe start for one pair (both at heading 0, of the ranges' size).
-bool safe_start(const Drawn& a, const Drawn& b) {
-  if (std::abs(a.y - b.y) >= gr::kWidthM + gr::kSideClearanceM) return true;
-  const Drawn& behind = a.x <= b.x ? a : b;
-  const Drawn& ahead = a.x <= b.x ? b : a;
-  const double gap = ahead.x - behind.x - gr::kLengthM;
-  const double closing = std::max(0.0, behind.speed - ahead.speed);
-  // Two HDVs hold their speeds for the whole run.
-  if (!behind.mev && !ahead.mev) return gap >= closing * gr::kDurationS + gr::kMinGapM;
-  // The gap closes by the area under the relative speed, falling linearly to 0.
-  return gap >= closing * closing / (2 * gr::kSafeStartDecelMps2) + gr::kMinGapM;
-}
-
-void place_laterally(Drawn& d, const Road& road, Rng& rng) {
-  d.at_centre = !rng.chance(gr::kLateralOffsetChance);
-  const double centre = road.lane_centre_m(d.lane);
-  d.y =
-      d.at_centre ? centre : centi(centre + rng.uniform(-gr::kLateralOffsetM, gr::kLateralOffsetM));
-}
+using namespace generate_draw;
 
 // One full draw; false if some vehicle found no free place in kPlacementTries draws.
 bool draw_layout(Rng& rng, Layout& out) {
@@ -88,7 +27,8 @@ bool draw_layout(Rng& rng, Layout& out) {
   const int hdvs = rng.integer(0, gr::kMaxVehicles - mevs);
   const auto free = [&out](const Drawn& d) {
     for (const auto& other : out.vehicles) {
-      if (boxes_overlap(box_of(d), box_of(other)) || !safe_start(d, other)) return false;
+      if (boxes_overlap(box_of(d), box_of(other)) || !safe_start(d, other, gr::kDurationS))
+        return false;
     }
     return true;
   };
@@ -160,27 +100,49 @@ std::uint64_t candidate_seed(std::uint64_t seed, std::uint64_t index) {
   return mix64(mix64(seed + kGolden) ^ (index * kGolden + 0x632be59bd9b4e019ULL)) >> 1;
 }
 
-std::string generated_name(std::uint64_t seed, std::uint64_t index) {
-  return fmt::format("gen_{}_{:05}", seed, index);
+std::string_view to_string(GeneratorStyle s) {
+  return s == GeneratorStyle::kDense ? "dense" : "default";
 }
 
-GeneratedScenario generate_scenario(std::uint64_t seed, std::uint64_t index) {
+std::optional<GeneratorStyle> generator_style_named(std::string_view name) {
+  if (name == "default") return GeneratorStyle::kDefault;
+  if (name == "dense") return GeneratorStyle::kDense;
+  return std::nullopt;
+}
+
+std::string generated_name(std::uint64_t seed, std::uint64_t index, GeneratorStyle style) {
+  return fmt::format("{}_{}_{:05}", style == GeneratorStyle::kDense ? "dense" : "gen", seed, index);
+}
+
+GeneratedScenario generate_scenario(std::uint64_t seed, std::uint64_t index, GeneratorStyle style) {
   GeneratedScenario g;
   g.seed = seed;
   g.index = index;
+  g.style = style;
   g.candidate_seed = candidate_seed(seed, index);
-  Rng rng(g.candidate_seed);
-  Layout layout;
   // A free place is found at the first draw almost always; a crowded draw starts over.
   constexpr int kLayoutTries = 1000;
-  int tries = 0;
-  while (!draw_layout(rng, layout)) {
-    if (++tries == kLayoutTries)
-      throw std::logic_error("generate_scenario: no layout without overlaps");
+  if (style == GeneratorStyle::kDense) {
+    g.toml_text = dense_toml(seed, index, g.candidate_seed);
+  } else {
+    Rng rng(g.candidate_seed);
+    Layout layout;
+    int tries = 0;
+    while (!draw_layout(rng, layout)) {
+      if (++tries == kLayoutTries)
+        throw std::logic_error("generate_scenario: no layout without overlaps");
+    }
+    g.toml_text = to_toml(layout, seed, index, g.candidate_seed);
   }
-  g.toml_text = to_toml(layout, seed, index, g.candidate_seed);
-  g.scenario = parse_scenario_text(g.toml_text, generated_name(seed, index) + ".toml");
+  g.scenario = parse_scenario_text(g.toml_text, generated_name(seed, index, style) + ".toml");
   return g;
+}
+
+Scenario generated_under(const GeneratedScenario& g, Profile p) {
+  LoadOptions options;
+  options.overrides = {"profile=" + std::string(to_string(p))};
+  return parse_scenario_text(g.toml_text, generated_name(g.seed, g.index, g.style) + ".toml",
+                             options);
 }
 
 }  // namespace dvp::sim

@@ -101,6 +101,7 @@ Json to_json(const Scenario& sc) {
   Json j{{"name", sc.name},
          {"title", sc.title},
          {"figure", sc.figure},
+         {"profile", std::string(to_string(sc.profile))},
          {"duration_s", sc.duration_s},
          {"dt_s", sc.dt_s},
          {"seed", sc.seed},
@@ -312,6 +313,14 @@ struct Reader {
     sc.name = string(j, p, "name");
     sc.title = string(j, p, "title");
     sc.figure = string(j, p, "figure");
+    // Records written before profiles existed hold the paper's planner (their weights and
+    // planner blocks below say so in full).
+    if (j.contains("profile")) {
+      const std::string name = string(j, p, "profile");
+      const auto profile = profile_named(name);
+      if (!profile) fail(at(p, "profile"), "expected \"paper\" or \"safe\"");
+      sc.profile = *profile;
+    }
     sc.duration_s = number(j, p, "duration_s", lim::kDurationS);
     sc.dt_s = number(j, p, "dt_s", lim::kStepS);
     const auto& seed = field(j, p, "seed");

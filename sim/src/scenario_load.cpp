@@ -485,6 +485,17 @@ Scenario parse_scenario(const toml::table& root, const std::string& file, const 
   Scenario sc;
   sc.weights = base.weights;
   sc.planner = base.planner;
+  // The profile first, whatever the key order: the file's own [weights] and [planner]
+  // tables go over it.
+  sc.profile = kDefaultProfile;
+  if (const toml::node* n = root.get("profile")) {
+    const std::string name = require_string(*n, file, "profile");
+    const auto profile = profile_named(name);
+    if (!profile)
+      fail_at(file, *n, fmt::format("'profile' must be \"paper\" or \"safe\", got \"{}\"", name));
+    sc.profile = *profile;
+  }
+  apply_profile(sc.profile, sc.weights, sc.planner);
   bool has_name = false, has_duration = false, has_road = false, has_vehicles = false;
   std::vector<VehicleInput> inputs;
   std::vector<CriterionInput> criteria;
@@ -497,6 +508,7 @@ Scenario parse_scenario(const toml::table& root, const std::string& file, const 
              has_name = true;
            }},
           {"title", [&](const toml::node& n) { sc.title = require_string(n, file, "title"); }},
+          {"profile", [](const toml::node&) {}},  // read above
           {"figure", [&](const toml::node& n) { sc.figure = require_string(n, file, "figure"); }},
           {"duration_s",
            [&](const toml::node& n) {

@@ -16,6 +16,8 @@
 #include <functional>
 #include <string>
 
+#include "dvp/sim/generate.hpp"
+
 namespace dvp::pipeline {
 
 // "Almost no cost overall": below 0.5. With the default weights (halting 0.1 per
@@ -40,7 +42,8 @@ struct GenerateOptions {
   std::uint64_t seed = 0;
   std::filesystem::path out_dir;
   bool keep_trivial = false;  // write the first `count` candidates without simulating
-  int jobs = 0;               // candidates simulated at once (0: all cores)
+  sim::GeneratorStyle style = sim::GeneratorStyle::kDefault;
+  int jobs = 0;  // candidates simulated at once (0: all cores)
   // `dvp generate` keeps these at their defaults; tests move them.
   double trivial_score = kTrivialScore;
   std::uint64_t max_candidates_per_file = kMaxCandidatesPerFile;

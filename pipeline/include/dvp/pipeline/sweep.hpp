@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "dvp/reports/sweep.hpp"
+#include "dvp/sim/generate.hpp"
 #include "dvp/sim/scenario.hpp"
 
 namespace dvp::pipeline {
@@ -34,7 +35,8 @@ struct SweepSpec {
   std::vector<std::filesystem::path> scenarios;  // the files and globs resolved, sorted
   std::optional<std::uint64_t> generate_count;
   std::uint64_t generate_seed = 0;
-  std::vector<SweepVariant> variants;  // in spec order
+  sim::GeneratorStyle generate_style = sim::GeneratorStyle::kDefault;  // [generate] style
+  std::vector<SweepVariant> variants;                                  // in spec order
 };
 
 // Reads and validates a spec; InputError ("SPEC:LINE:COL: problem") for bad TOML, unknown

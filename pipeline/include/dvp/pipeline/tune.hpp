@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "dvp/sim/generate.hpp"
 #include "dvp/sim/scenario.hpp"
 
 namespace dvp::pipeline {
@@ -40,6 +41,7 @@ struct ScenarioSet {
   std::vector<std::filesystem::path> files;  // resolved, sorted
   std::optional<std::uint64_t> generate_count;
   std::uint64_t generate_seed = 0;
+  sim::GeneratorStyle generate_style = sim::GeneratorStyle::kDefault;  // [generate] style
   std::vector<std::string> overrides;  // PATH=VALUE for every scenario of the set
 };
 

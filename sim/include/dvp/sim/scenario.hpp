@@ -12,6 +12,7 @@
 #include "dvp/sim/criterion.hpp"
 #include "dvp/sim/limits.hpp"
 #include "dvp/sim/planner_settings.hpp"
+#include "dvp/sim/profile.hpp"
 #include "dvp/sim/recorded_track.hpp"
 #include "dvp/sim/vehicle.hpp"
 #include "dvp/sim/weights.hpp"
@@ -115,6 +116,10 @@ struct Scenario {
   std::uint64_t seed = 0;
   Road road;
   Prediction prediction;
+  // The behaviour profile (profile.hpp) the weights and planner settings below were
+  // resolved with: a scenario file that names none gets kDefaultProfile; one built in
+  // code is the paper's planner unless it says otherwise.
+  Profile profile = Profile::kPaper;
   Weights weights = default_weights();
   PlannerSettings planner = default_planner();
   V2v v2v;
