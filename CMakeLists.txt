@@ -60,8 +60,10 @@ enable_testing()
 include(GoogleTest)
 
 add_subdirectory(base)
+add_subdirectory(record)
 add_subdirectory(sim)
 add_subdirectory(tune)
+add_subdirectory(image)
 add_subdirectory(render)
 add_subdirectory(golden)
 add_subdirectory(reports)
@@ -74,6 +76,5 @@ if(DVP_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
+# The layers as link rules, checked here and by ctest's dvp_layering (docs/design.md#layers).
 include(cmake/layering.cmake)
-add_test(NAME dvp_layering COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/layering.cmake)
-set_tests_properties(dvp_layering PROPERTIES LABELS unit)

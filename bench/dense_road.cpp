@@ -28,11 +28,12 @@
 #include <vector>
 
 #include "cpus.hpp"
-#include "dvp/sim/scenario.hpp"
+#include "dvp/record/scenario.hpp"
 #include "dvp/sim/simulator.hpp"
 
 namespace {
 
+using namespace dvp::record;
 using namespace dvp::sim;
 
 std::string dense_road_toml(int n, double duration_s) {

@@ -25,11 +25,11 @@
 #include <vector>
 
 #include "dvp/golden/compare.hpp"
-#include "dvp/render/png.hpp"
+#include "dvp/image/png.hpp"
 
 namespace {
 
-using dvp::render::Image;
+using dvp::image::Image;
 
 struct Size {
   int width, height;
@@ -102,9 +102,9 @@ void generate(const std::filesystem::path& dir) {
     const Image base = frame_like(s.width, s.height, rng);
     const Image diff = one_percent_different(base, rng);
     const std::string name = pair_name(s);
-    dvp::render::write_png(base, dir / (name + "-base.png"));
-    dvp::render::write_png(base, dir / (name + "-same.png"));
-    dvp::render::write_png(diff, dir / (name + "-diff.png"));
+    dvp::image::write_png(base, dir / (name + "-base.png"));
+    dvp::image::write_png(base, dir / (name + "-same.png"));
+    dvp::image::write_png(diff, dir / (name + "-diff.png"));
   }
 }
 
@@ -132,10 +132,10 @@ void run(const std::filesystem::path& dir, int repeat) {
   for (Size s : kSizes) {
     const std::string name = pair_name(s);
     const auto base_file = dir / (name + "-base.png");
-    const Image base = dvp::render::read_png(base_file);
+    const Image base = dvp::image::read_png(base_file);
     for (const char* kind : {"same", "diff"}) {
       const auto other_file = dir / (name + "-" + kind + ".png");
-      const Image other = dvp::render::read_png(other_file);
+      const Image other = dvp::image::read_png(other_file);
       const std::string pair = name + "-" + kind;
       const std::int64_t pixels = std::int64_t{s.width} * s.height;
       dvp::golden::CompareOptions options;  // pixelmatch defaults: threshold 0.1, AA detection on
@@ -155,8 +155,8 @@ void run(const std::filesystem::path& dir, int repeat) {
 
       options.want_diff_image = false;
       ms = median_ms(std::max(3, repeat / 4), [&] {
-        mismatched = dvp::golden::compare(dvp::render::read_png(other_file),
-                                          dvp::render::read_png(base_file), options)
+        mismatched = dvp::golden::compare(dvp::image::read_png(other_file),
+                                          dvp::image::read_png(base_file), options)
                          .mismatched;
       });
       report(pair, "files", ms, pixels, mismatched);

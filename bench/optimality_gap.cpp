@@ -1,7 +1,7 @@
 // The planner's optimality gap: how far from the best cost its Twiddle (II.B) ends, on
 // real planning states. Each MEV's planning inputs are sampled from closed-loop runs of
 // the shipped use-cases (scenarios/fig*.toml) and of generated scenarios (IV.B.1,
-// sim::generate_scenario under --seed, the trivial ones skipped as `dvp generate` skips
+// record::generate_scenario under --seed, the trivial ones skipped as `dvp generate` skips
 // them): every k-th step of every MEV still driving, k chosen so that at least --states
 // states are drawn. On each state:
 //   - plan_update as the loop calls it, timed (--repeat runs, the median), its planned
@@ -38,14 +38,15 @@
 #include "cpus.hpp"
 #include "dvp/base/whole_file.hpp"
 #include "dvp/pipeline/generate.hpp"  // kTrivialScore only (a header constant: nothing linked)
-#include "dvp/sim/generate.hpp"
-#include "dvp/sim/scenario.hpp"
+#include "dvp/record/generate.hpp"
+#include "dvp/record/scenario.hpp"
 #include "dvp/sim/simulator.hpp"
 #include "optimality_search.hpp"
 #include "simulation.hpp"
 
 namespace {
 
+using namespace dvp::record;
 using namespace dvp::sim;
 using dvp::bench::PlanMode;
 using Clock = std::chrono::steady_clock;
@@ -178,7 +179,7 @@ int main(int argc, char** argv) {
   const std::vector<int> cpus = allowed_cpus();
   int threads = std::max<int>(1, static_cast<int>(cpus.size()));
   std::string json_file;
-  dvp::sim::Parameters parameters;
+  dvp::record::Parameters parameters;
   std::string command = argv[0];
   for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
   for (int i = 1; i < argc; ++i) {
@@ -215,7 +216,7 @@ int main(int argc, char** argv) {
       const std::string file = argv[++i];
       try {
         parameters =
-            dvp::sim::parse_parameters(dvp::read_whole_file(file, "weights"), file, parameters);
+            dvp::record::parse_parameters(dvp::read_whole_file(file, "weights"), file, parameters);
       } catch (const std::exception& e) {
         fmt::print(stderr, "{}: {}\n", argv[0], e.what());
         return 2;
@@ -251,7 +252,7 @@ int main(int argc, char** argv) {
   std::sort(files.begin(), files.end());
   long use_case_updates = 0;
   for (const auto& f : files) {
-    dvp::sim::LoadOptions load;
+    dvp::record::LoadOptions load;
     load.base = parameters;
     sources.push_back(source_of(f.stem().string(), false, load_scenario(f, load), threads));
     use_case_updates += sources.back().updates;
@@ -377,7 +378,7 @@ int main(int argc, char** argv) {
       dvp::bench::SearchOptions options;
       options.random = random;
       options.key =
-          keyed_bits(seed, {kRandomDraw, tasks[t].sample, static_cast<std::uint64_t>(mode)});
+          dvp::keyed_bits(seed, {kRandomDraw, tasks[t].sample, static_cast<std::uint64_t>(mode)});
       const Plan& mine = mode == PlanMode::kPlanned ? s.mine.planned : s.mine.desired;
       s.search[static_cast<std::size_t>(mode)] = dvp::bench::reference_search(
           context, settings, mine.controls, warm, range, options, scratch);

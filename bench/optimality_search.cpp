@@ -9,7 +9,7 @@
 
 namespace dvp::bench {
 
-using sim::Controls;
+using record::Controls;
 namespace cost = sim::cost;
 
 PlanningState::PlanningState(const sim::PlanInput& in)
@@ -68,14 +68,14 @@ const char* to_string(Origin o) {
   return "?";
 }
 
-cost::CostContext context_for(const sim::PlanInput& in, const sim::PlannerSettings& settings,
+cost::CostContext context_for(const sim::PlanInput& in, const record::PlannerSettings& settings,
                               PlanMode mode) {
   return sim::planning_context(in, settings, mode == PlanMode::kDesired);
 }
 
 ControlRange control_range(const cost::CostContext& context, std::span<const double> cover_jerk,
                            std::span<const double> cover_yaw) {
-  const sim::Prediction& p = context.prediction;
+  const record::Prediction& p = context.prediction;
   const auto blocks = static_cast<std::size_t>(p.blocks_touched(context.phase_s));
   int in_first = 0;
   while (in_first < p.points && p.block_of(context.phase_s, in_first) == 0) ++in_first;
@@ -91,8 +91,8 @@ ControlRange control_range(const cost::CostContext& context, std::span<const dou
   return r;
 }
 
-void random_controls(sim::SplitMix64& rng, const ControlRange& range,
-                     const sim::PlannerSettings& settings, std::vector<Controls>& out) {
+void random_controls(dvp::SplitMix64& rng, const ControlRange& range,
+                     const record::PlannerSettings& settings, std::vector<Controls>& out) {
   out.resize(range.jerk.size());
   for (std::size_t b = 0; b < out.size(); ++b) {
     const double j = (2.0 * rng.unit() - 1.0) * range.jerk[b];
@@ -142,7 +142,7 @@ std::vector<std::vector<Controls>> structured_candidates(const cost::CostContext
   static const std::vector<std::vector<double>> kShapes = {
       {1, -1, -1, 1}, {1, -1, 0, 0}, {1, -2, 1, 0}};
   constexpr double kMostYawAccel = 4.0;  // rad/s^2
-  const sim::Road& road = context.road;
+  const record::Road& road = context.road;
   const int lane = road.lane_at(context.start.y);
   for (const int target : {lane - 1, lane + 1}) {
     if (target < 0 || target >= road.lanes) continue;
@@ -160,7 +160,7 @@ std::vector<std::vector<Controls>> structured_candidates(const cost::CostContext
   return out;
 }
 
-double twiddle_from(const cost::CostContext& context, const sim::PlannerSettings& settings,
+double twiddle_from(const cost::CostContext& context, const record::PlannerSettings& settings,
                     std::span<const Controls> start, double steer, cost::CostScratch& scratch,
                     std::vector<Controls>& out, long& evaluations) {
   const std::size_t blocks = start.size();
@@ -201,7 +201,7 @@ bool cheaper(const Candidate& a, const Candidate& b) { return a.cost < b.cost; }
 }  // namespace
 
 SearchResult reference_search(const cost::CostContext& context,
-                              const sim::PlannerSettings& settings,
+                              const record::PlannerSettings& settings,
                               std::span<const Controls> planner_answer,
                               std::span<const std::vector<Controls>> extra_starts,
                               const ControlRange& range, const SearchOptions& options,
@@ -247,7 +247,7 @@ SearchResult reference_search(const cost::CostContext& context,
   const long chunk = std::max<long>(options.chunk, 1);
   std::vector<Candidate> best, chunk_best;
   Candidate in_chunk{kInf, {}};
-  sim::SplitMix64 rng(options.key);
+  dvp::SplitMix64 rng(options.key);
   std::vector<Controls> draw;
   for (long i = 0; i < options.random; ++i) {
     random_controls(rng, range, settings, draw);

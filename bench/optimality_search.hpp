@@ -21,8 +21,8 @@
 #include <vector>
 
 #include "cost/total.hpp"
+#include "dvp/base/splitmix.hpp"
 #include "planner.hpp"
-#include "splitmix.hpp"
 
 namespace dvp::bench {
 
@@ -40,7 +40,7 @@ class PlanningState {
  private:
   std::vector<sim::Track> tracks_;
   std::vector<sim::cost::Opponent> planned_, desired_;
-  std::vector<sim::Controls> warm_planned_, warm_desired_;
+  std::vector<record::Controls> warm_planned_, warm_desired_;
   std::optional<sim::Track> previous_planned_, previous_desired_;
   std::optional<sim::cost::Cells> cells_;
   std::vector<int> first_planned_, first_desired_;
@@ -53,8 +53,8 @@ const char* to_string(PlanMode m);
 // The context plan_update (planner.cpp) optimises `mode` under: planned with the planned
 // opponents, desired with the desired ones; stickiness and this mode's previous track;
 // the shared cells and this mode's entry offsets.
-sim::cost::CostContext context_for(const sim::PlanInput& in, const sim::PlannerSettings& settings,
-                                   PlanMode mode);
+sim::cost::CostContext context_for(const sim::PlanInput& in,
+                                   const record::PlannerSettings& settings, PlanMode mode);
 
 // The half-widths of the uniform draws, per control block, in optimiser units
 // (PlannerSettings::jerk_unit, yaw_accel_unit): block b's jerk is drawn in
@@ -78,8 +78,8 @@ ControlRange control_range(const sim::cost::CostContext& context,
                            std::span<const double> cover_yaw = {});
 
 // One uniform draw of every block's controls within `range` (out is resized to its blocks).
-void random_controls(sim::SplitMix64& rng, const ControlRange& range,
-                     const sim::PlannerSettings& settings, std::vector<sim::Controls>& out);
+void random_controls(dvp::SplitMix64& rng, const ControlRange& range,
+                     const record::PlannerSettings& settings, std::vector<record::Controls>& out);
 
 // Braking straight (planner.hpp's brake_straight) at each deceleration.
 inline constexpr double kBrakeDecels[] = {0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0};
@@ -93,7 +93,7 @@ inline constexpr double kSwerveScales[] = {0.6, 1.0, 1.5};
 // `shape[b]` on block b's yaw acceleration (shape entries past its end are 0).
 void brake_and_swerve(const sim::cost::CostContext& context, double decel,
                       std::span<const double> shape, double amplitude,
-                      std::vector<sim::Controls>& out);
+                      std::vector<record::Controls>& out);
 
 // The amplitude for brake_and_swerve whose last prediction point is nearest `target_y`
 // (bisection; |amplitude| at most `most`).
@@ -103,7 +103,7 @@ double swerve_amplitude(const sim::cost::CostContext& context, double decel,
 // The structured candidates for `context`: holding the controls (all zero), braking
 // straight at kBrakeDecels, and for each lane next to the one the vehicle is in, each
 // swerve shape, kSwerveDecels and kSwerveScales.
-std::vector<std::vector<sim::Controls>> structured_candidates(
+std::vector<std::vector<record::Controls>> structured_candidates(
     const sim::cost::CostContext& context);
 
 struct SearchOptions {
@@ -127,7 +127,7 @@ const char* to_string(Origin o);
 
 struct SearchResult {
   double cost = 0.0;  // the reference: the least cost found
-  std::vector<sim::Controls> controls;
+  std::vector<record::Controls> controls;
   Origin origin = Origin::kPlanner;
   double planner_cost = 0.0;      // the planner's answer's cost under `context`, recomputed
   double best_random = 0.0;       // the best uniform draw's cost, before Twiddle
@@ -140,18 +140,18 @@ struct SearchResult {
 // evaluated with the structured candidates. Never worse than the planner's answer, which
 // it includes.
 SearchResult reference_search(const sim::cost::CostContext& context,
-                              const sim::PlannerSettings& settings,
-                              std::span<const sim::Controls> planner_answer,
-                              std::span<const std::vector<sim::Controls>> extra_starts,
+                              const record::PlannerSettings& settings,
+                              std::span<const record::Controls> planner_answer,
+                              std::span<const std::vector<record::Controls>> extra_starts,
                               const ControlRange& range, const SearchOptions& options,
                               sim::cost::CostScratch& scratch);
 
 // Twiddle as optimise() runs it (planner.cpp): the planner's options, first steps of 1
 // unit, steering step `steer` (+1 left, -1 right), from `start`. Returns the cost; the
 // solution into `out`.
-double twiddle_from(const sim::cost::CostContext& context, const sim::PlannerSettings& settings,
-                    std::span<const sim::Controls> start, double steer,
-                    sim::cost::CostScratch& scratch, std::vector<sim::Controls>& out,
+double twiddle_from(const sim::cost::CostContext& context, const record::PlannerSettings& settings,
+                    std::span<const record::Controls> start, double steer,
+                    sim::cost::CostScratch& scratch, std::vector<record::Controls>& out,
                     long& evaluations);
 
 // The gap: planner / reference, or (planner + 1) / (reference + 1) where the reference

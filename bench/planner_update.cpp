@@ -5,7 +5,7 @@
 //   build/bench/dvp_bench_planner --benchmark_repetitions=9 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include "dvp/sim/scenario.hpp"
+#include "dvp/record/scenario.hpp"
 #include "simulation.hpp"
 
 namespace {
@@ -14,9 +14,9 @@ using dvp::sim::Simulation;
 
 // Advances fig4_five_mevs to `step` exactly as simulate() does.
 struct Snapshot {
-  dvp::sim::Scenario scenario =
-      dvp::sim::load_scenario(DVP_SOURCE_DIR "/scenarios/fig4_five_mevs.toml");
-  std::vector<dvp::sim::CollisionRecord> collisions;
+  dvp::record::Scenario scenario =
+      dvp::record::load_scenario(DVP_SOURCE_DIR "/scenarios/fig4_five_mevs.toml");
+  std::vector<dvp::record::CollisionRecord> collisions;
   Simulation sim{scenario};
   explicit Snapshot(int step) {
     for (int k = 0; k < step; ++k) {

@@ -17,11 +17,11 @@
 #include <string>
 #include <vector>
 
+#include "dvp/record/record.hpp"
 #include "dvp/render/cairo_backend.hpp"
 #include "dvp/render/compose.hpp"
 #include "dvp/render/gl_backend.hpp"
 #include "dvp/render/paper_figures.hpp"
-#include "dvp/sim/record.hpp"
 
 namespace {
 
@@ -69,14 +69,14 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    const dvp::sim::RunRecord run = dvp::sim::read_run(run_file);
+    const dvp::record::RunRecord run = dvp::record::read_run(run_file);
     if (step < 0) {
       step = run.steps.size() >= 4 ? dvp::render::paper_figure_spec(4, run).panels.at(1).step : 0;
     }
     dvp::render::Style style;
     style.width_px = width;
     style.height_px = height;
-    const dvp::sim::View v = dvp::render::resolve_view(run, style);
+    const dvp::record::View v = dvp::render::resolve_view(run, style);
     fmt::print("view {},{},{},{}\n", v.x_min_m, v.x_max_m, v.y_min_m, v.y_max_m);
     fmt::print("step {}\nsize {}x{}\n", step, width, height);
     const dvp::render::Scene scene = dvp::render::compose(run, step, style);

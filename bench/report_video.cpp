@@ -49,11 +49,11 @@
 #include "dvp/base/whole_file.hpp"
 #include "dvp/pipeline/report.hpp"
 #include "dvp/pipeline/run_video.hpp"
+#include "dvp/record/record.hpp"
 #include "dvp/render/camera.hpp"
 #include "dvp/render/frame.hpp"
 #include "dvp/reports/png_sequence.hpp"
 #include "dvp/reports/video_writer.hpp"
-#include "dvp/sim/record.hpp"
 #include "dvp/sim/simulator.hpp"
 
 namespace fs = std::filesystem;
@@ -116,7 +116,7 @@ double cpu_seconds_of(F&& f) {
 }
 
 // Frames already drawn, encoded alone into `file` (nothing for no frames).
-void encode_frames(const fs::path& file, const std::vector<render::Image>& images,
+void encode_frames(const fs::path& file, const std::vector<image::Image>& images,
                    const reports::VideoOptions& options) {
   if (images.empty()) return;
   reports::VideoWriter writer(file, images.front().width, images.front().height, options);
@@ -162,11 +162,11 @@ ReportFloor report_floor(const fs::path& work) {
   const pipeline::ReportOptions options;  // `dvp report`'s defaults
   ReportFloor floor;
   for (const auto& file : pipeline::suite_scenarios(DVP_SOURCE_DIR "/scenarios")) {
-    const sim::RunRecord run = sim::simulate(sim::load_scenario(file, options.load));
-    const sim::RunRecord nc =
-        sim::simulate(sim::load_scenario(file, pipeline::non_cooperative_load(options)));
+    const record::RunRecord run = sim::simulate(record::load_scenario(file, options.load));
+    const record::RunRecord nc =
+        sim::simulate(record::load_scenario(file, pipeline::non_cooperative_load(options)));
     for (const bool cooperative : {true, false}) {
-      const sim::RunRecord& r = cooperative ? run : nc;
+      const record::RunRecord& r = cooperative ? run : nc;
       const pipeline::PageVideo v = cooperative ? pipeline::main_video(r, options)
                                                 : pipeline::non_cooperative_video(r, options);
       const auto draw = [&](std::size_t s) {
@@ -178,7 +178,7 @@ ReportFloor report_floor(const fs::path& work) {
       floor.draw_cpu_s += cpu_seconds_of([&] {
         for (std::size_t s = 0; s < r.steps.size(); ++s) (void)draw(s);
       });
-      std::vector<render::Image> images;
+      std::vector<image::Image> images;
       for (std::size_t s = 0; s < r.steps.size(); ++s) images.push_back(draw(s));
       (cooperative ? floor.main_encode_cpu_s : floor.nc_encode_cpu_s) +=
           cpu_seconds_of([&] { encode_frames(work / "floor.mp4", images, v.video); });
@@ -225,9 +225,9 @@ int main(int argc, char** argv) {
   }
   try {
     if (input.empty()) input = default_input();
-    const sim::RunRecord run = input.extension() == ".json"
-                                   ? sim::read_run(input)
-                                   : sim::simulate(sim::load_scenario(input));
+    const record::RunRecord run = input.extension() == ".json"
+                                      ? record::read_run(input)
+                                      : sim::simulate(record::load_scenario(input));
     const int frames = static_cast<int>(run.steps.size());
     const fs::path work =
         fs::temp_directory_path() / fmt::format("dvp-bench-reports-{}", ::getpid());
@@ -304,7 +304,7 @@ int main(int argc, char** argv) {
 
     // D: presets; dvp against ffmpeg's libx264 alone on raw yuv420p.
     {
-      std::vector<render::Image> images;
+      std::vector<image::Image> images;
       for (int s = 0; s < frames; ++s) images.push_back(draw(s));
       {
         std::FILE* raw = std::fopen((work / "frames.rgba").c_str(), "wb");

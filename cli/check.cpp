@@ -10,7 +10,7 @@
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
 #include "dvp/pipeline/report.hpp"
-#include "dvp/sim/criteria.hpp"
+#include "dvp/record/criteria.hpp"
 #include "dvp/sim/simulator.hpp"
 #include "scenario_args.hpp"
 
@@ -20,7 +20,7 @@ namespace {
 
 // "  pass <description> measured 1.234  (detail) -- paper": scripts/dvp_check.py reads
 // the status word, the description and the measured value.
-std::string criterion_line(const sim::CriterionResult& r) {
+std::string criterion_line(const record::CriterionResult& r) {
   // An open criterion (a known deviation) reads "open" while it fails as expected and
   // "FIXED" once it holds, which fails the check until its `open` note is removed.
   const char* status = r.open.empty() ? (r.pass ? "pass" : "FAIL") : (r.pass ? "FIXED" : "open");
@@ -41,14 +41,14 @@ void add_options(CLI::App* cmd) {
   cmd->add_option("scenarios", args->scenarios, "Scenario files (default: the built-in suite)");
   add_scenario_options(*cmd, args->scenario_args);
   cmd->callback([args] {
-    const sim::LoadOptions load = args->scenario_args.load_options();
+    const record::LoadOptions load = args->scenario_args.load_options();
     std::vector<std::string> files = args->scenarios;
     if (files.empty()) {
       for (const auto& f : pipeline::suite_scenarios(tree_in_use().scenarios_dir()))
         files.push_back(f.string());
     }
-    std::vector<sim::Scenario> scenarios;
-    for (const auto& f : files) scenarios.push_back(sim::load_scenario(f, load));
+    std::vector<record::Scenario> scenarios;
+    for (const auto& f : files) scenarios.push_back(record::load_scenario(f, load));
     // A file without criteria counts as one failure: it cannot pass acceptance.
     int failed = 0, total = 0, empty = 0, open = 0;
     for (std::size_t i = 0; i < files.size(); ++i) {
@@ -61,7 +61,7 @@ void add_options(CLI::App* cmd) {
       }
       const auto run = sim::simulate(scenarios[i]);
       fmt::print("{}\n", outcome_line(run));
-      for (const auto& r : sim::evaluate_criteria(run)) {
+      for (const auto& r : record::evaluate_criteria(run)) {
         fmt::print("{}\n", criterion_line(r));
         failed += !r.accepted();
         open += !r.open.empty() && !r.pass;

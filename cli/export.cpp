@@ -13,9 +13,9 @@
 #include "commands.hpp"
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
+#include "dvp/record/record.hpp"
 #include "dvp/reports/commonroad_export.hpp"
 #include "dvp/reports/tidy_export.hpp"
-#include "dvp/sim/record.hpp"
 
 namespace dvp::cli {
 
@@ -48,7 +48,7 @@ void add_options(CLI::App* cmd) {
       if (!args->points.empty())
         throw InputError("--points", "is for --format csv (a CommonRoad file has no plans)");
       resolve_output(args->output);
-      const sim::RunRecord run = sim::read_run(args->run);
+      const record::RunRecord run = record::read_run(args->run);
       // The scenario's date attribute: today, in UTC.
       const auto today = std::chrono::floor<std::chrono::days>(std::chrono::system_clock::now());
       const std::chrono::year_month_day ymd{today};
@@ -71,7 +71,7 @@ void add_options(CLI::App* cmd) {
       resolve_output(args->points);
     }
     resolve_output(args->output);
-    const sim::RunRecord run = sim::read_run(args->run);
+    const record::RunRecord run = record::read_run(args->run);
     // Both outputs or neither: -o is renamed into place only once --points is written, so
     // a failure there leaves the old -o file as it was.
     const std::string steps = reports::vehicle_steps_csv(run);

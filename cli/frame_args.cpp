@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "dvp/base/error.hpp"
-#include "dvp/sim/limits.hpp"
+#include "dvp/record/limits.hpp"
 
 namespace dvp::cli {
 
@@ -35,7 +35,7 @@ void parse_frame_size(const std::string& text, int& width_px, int& height_px) {
   height_px = h;
 }
 
-sim::View parse_view(const std::string& s) {
+record::View parse_view(const std::string& s) {
   std::vector<double> v;
   std::size_t i = 0;
   while (i <= s.size()) {
@@ -48,9 +48,10 @@ sim::View parse_view(const std::string& s) {
       throw InputError("--view", fmt::format("'{}' is not x0,x1,y0,y1 in metres", s));
     }
     // The same window limits as a scenario's [view] (sim/limits.hpp).
-    if (!sim::limits::kViewM.contains(d)) {
-      throw InputError("--view", fmt::format("{} is outside {}..{} m", part,
-                                             sim::limits::kViewM.min, sim::limits::kViewM.max));
+    if (!record::limits::kViewM.contains(d)) {
+      throw InputError("--view",
+                       fmt::format("{} is outside {}..{} m", part, record::limits::kViewM.min,
+                                   record::limits::kViewM.max));
     }
     v.push_back(d);
     i = j + 1;
@@ -67,7 +68,7 @@ render::CameraMode parse_frame_camera(const std::string& name) {
                    fmt::format("unknown camera '{}' (expected follow, fit or fixed)", name));
 }
 
-std::optional<sim::View> camera_window(render::CameraMode camera, const std::string& view) {
+std::optional<record::View> camera_window(render::CameraMode camera, const std::string& view) {
   if (view.empty()) {
     if (camera == render::CameraMode::kFixed)
       throw InputError("--camera", "fixed needs --view x0,x1,y0,y1");

@@ -16,11 +16,11 @@ render::Backend parse_frame_backend(const std::string& name);
 void parse_frame_size(const std::string& text, int& width_px, int& height_px);
 
 // "x0,x1,y0,y1" in metres within sim/limits.hpp's window limits; InputError on --view.
-sim::View parse_view(const std::string& text);
+record::View parse_view(const std::string& text);
 // --camera and --view (video, frames, report): the window of --camera fixed, nothing
 // for follow and fit; InputError when fixed has no --view or another camera has one.
 void add_camera_options(CLI::App& cmd, std::string& camera, std::string& view);
 render::CameraMode parse_frame_camera(const std::string& name);  // InputError on --camera
-std::optional<sim::View> camera_window(render::CameraMode camera, const std::string& view);
+std::optional<record::View> camera_window(render::CameraMode camera, const std::string& view);
 
 }  // namespace dvp::cli

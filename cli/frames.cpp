@@ -11,8 +11,8 @@
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
 #include "dvp/pipeline/report.hpp"
+#include "dvp/record/record.hpp"
 #include "dvp/reports/png_sequence.hpp"
-#include "dvp/sim/record.hpp"
 #include "frame_args.hpp"
 #include "option_checks.hpp"
 
@@ -50,10 +50,10 @@ void add_options(CLI::App* cmd) {
       throw InputError("--level", fmt::format("expected a zlib level 0..9, got {}", args->level));
     }
     const render::CameraMode camera = parse_frame_camera(args->camera);
-    const std::optional<sim::View> window = camera_window(camera, args->view);
+    const std::optional<record::View> window = camera_window(camera, args->view);
     frame.readable_marks = true;
     frame.hud = args->hud;
-    const sim::RunRecord run = sim::read_run(args->run);
+    const record::RunRecord run = record::read_run(args->run);
     const render::CameraShot shot = render::camera_shot(run, camera, frame, window);
     reports::PngSequenceWriter writer(args->output, args->level);
     for (std::size_t s = 0; s < run.steps.size(); ++s) {

@@ -27,8 +27,8 @@
 #include "dvp/golden/check.hpp"
 #include "dvp/golden/compare.hpp"
 #include "dvp/golden/manifest.hpp"
+#include "dvp/image/png.hpp"
 #include "dvp/pipeline/golden_frames.hpp"
-#include "dvp/render/png.hpp"
 #include "dvp/reports/ci_summary.hpp"
 #include "dvp/reports/html.hpp"
 #include "option_checks.hpp"
@@ -53,25 +53,25 @@ std::string summary_line(const golden::Diff& diff, double threshold) {
 // Two different files are decoded at once, the second on a thread of its own: decoding
 // is most of `dvp golden diff`'s time, and the two inflate independently. When both
 // files are bad, the first one's error is the one reported, as when decoding in turn.
-std::pair<render::Image, std::optional<render::Image>> decode_pair(const std::string& a_bytes,
-                                                                   const std::string& a_name,
-                                                                   const std::string& b_bytes,
-                                                                   const std::string& b_name) {
-  if (a_bytes == b_bytes) return {render::decode_png(a_bytes, a_name), std::nullopt};
-  std::optional<render::Image> b;
+std::pair<image::Image, std::optional<image::Image>> decode_pair(const std::string& a_bytes,
+                                                                 const std::string& a_name,
+                                                                 const std::string& b_bytes,
+                                                                 const std::string& b_name) {
+  if (a_bytes == b_bytes) return {image::decode_png(a_bytes, a_name), std::nullopt};
+  std::optional<image::Image> b;
   std::exception_ptr b_error;
   std::exception_ptr a_error;
-  render::Image a;
+  image::Image a;
   {
     std::jthread second([&] {
       try {
-        b = render::decode_png(b_bytes, b_name);
+        b = image::decode_png(b_bytes, b_name);
       } catch (...) {
         b_error = std::current_exception();
       }
     });
     try {
-      a = render::decode_png(a_bytes, a_name);
+      a = image::decode_png(a_bytes, a_name);
     } catch (...) {
       a_error = std::current_exception();
     }
@@ -116,10 +116,10 @@ void add_golden_diff(CLI::App& golden_cmd) {
     }
     // Byte-identical files hold identical pixels: the first is decoded (so every check
     // on it runs) and stands for both, which halves the work of the common case.
-    const std::string a_bytes = render::read_png_bytes(args->a);
-    const std::string b_bytes = render::read_png_bytes(args->b);
+    const std::string a_bytes = image::read_png_bytes(args->a);
+    const std::string b_bytes = image::read_png_bytes(args->b);
     const auto [a, b_decoded] = decode_pair(a_bytes, args->a, b_bytes, args->b);
-    const render::Image& b = b_decoded ? *b_decoded : a;
+    const image::Image& b = b_decoded ? *b_decoded : a;
     golden::Diff diff;
     try {
       diff = golden::compare(b, a, options);
@@ -128,7 +128,7 @@ void add_golden_diff(CLI::App& golden_cmd) {
                        fmt::format("image sizes differ: {}x{} against {}x{}", e.baseline_width,
                                    e.baseline_height, e.actual_width, e.actual_height));
     }
-    if (diff.diff_image) render::write_png(*diff.diff_image, args->output);
+    if (diff.diff_image) image::write_png(*diff.diff_image, args->output);
     fmt::print("{}\n", summary_line(diff, options.threshold));
     if (!diff.within_budget) {
       throw CheckFailed(fmt::format("{} vs {}: {} mismatched pixels exceed the budget of {}",

@@ -14,9 +14,9 @@
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/printable.hpp"
 #include "dvp/base/whole_file.hpp"
-#include "dvp/sim/commonroad.hpp"
-#include "dvp/sim/limits.hpp"
-#include "dvp/sim/states_csv.hpp"
+#include "dvp/record/commonroad.hpp"
+#include "dvp/record/limits.hpp"
+#include "dvp/record/states_csv.hpp"
 #include "option_checks.hpp"
 
 namespace dvp::cli {
@@ -45,14 +45,14 @@ void add_commonroad(CLI::App* import) {
   auto* duration =
       cmd->add_option("--duration", args->duration_s,
                       "Simulated time (s; default: the recording's)")
-          ->check(finite_number(sim::limits::kDurationS.min, sim::limits::kDurationS.max));
+          ->check(finite_number(record::limits::kDurationS.min, record::limits::kDurationS.max));
   cmd->add_option("--name", args->name, "Scenario name (default: the file's benchmarkID)");
   cmd->callback([args, duration] {
     resolve_output(args->output);
-    sim::CommonRoadOptions options{args->name, args->mev, std::nullopt};
+    record::CommonRoadOptions options{args->name, args->mev, std::nullopt};
     if (duration->count() > 0) options.duration_s = args->duration_s;
-    const auto imported = sim::import_commonroad(read_whole_file(args->xml, "CommonRoad scenario"),
-                                                 args->xml, options);
+    const auto imported = record::import_commonroad(
+        read_whole_file(args->xml, "CommonRoad scenario"), args->xml, options);
     write_file_atomically(args->output, imported.toml_text);
     const auto& s = imported.summary;
     fmt::print(
@@ -71,10 +71,10 @@ void add_options(CLI::App* import) {
       "csv", "Initial states (id, kind, x, speed, lane or y) as a scenario TOML");
   struct Args {
     std::string csv, output, name;
-    sim::StatesCsvOptions options;
+    record::StatesCsvOptions options;
   };
   auto args = std::make_shared<Args>();
-  namespace lim = sim::limits;
+  namespace lim = record::limits;
   cmd->add_option("states", args->csv,
                   "CSV of initial states, one vehicle a row (docs/scenarios.md)")
       ->required();
@@ -93,11 +93,11 @@ void add_options(CLI::App* import) {
       ->capture_default_str();
   cmd->callback([args] {
     resolve_output(args->output);
-    sim::StatesCsvOptions options = args->options;
+    record::StatesCsvOptions options = args->options;
     options.name =
         args->name.empty() ? std::filesystem::path(args->csv).stem().string() : args->name;
     const auto converted =
-        sim::convert_states_csv(read_whole_file(args->csv, "states CSV"), args->csv, options);
+        record::convert_states_csv(read_whole_file(args->csv, "states CSV"), args->csv, options);
     write_file_atomically(args->output, converted.toml_text);
     fmt::print("{}: {} vehicles, {} lanes of {} m, {} s\n", escape_control(args->output),
                converted.scenario.vehicles.size(), options.lanes, options.lane_width_m,

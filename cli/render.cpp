@@ -11,11 +11,11 @@
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
+#include "dvp/record/record.hpp"
 #include "dvp/render/compose.hpp"
 #include "dvp/render/frame.hpp"
 #include "dvp/render/gl_backend.hpp"
 #include "dvp/render/output.hpp"
-#include "dvp/sim/record.hpp"
 #include "frame_args.hpp"
 #include "option_checks.hpp"
 
@@ -52,7 +52,7 @@ void add_options(CLI::App* cmd) {
     parse_frame_size(args->size, options.width_px, options.height_px);
     if (!args->view.empty()) options.view = parse_view(args->view);
     options.show_hdv_predictions = args->hdv_predictions;
-    const sim::RunRecord run = sim::read_run(args->run);
+    const record::RunRecord run = record::read_run(args->run);
     if (run.steps.empty() || args->step < 0 || args->step > run.steps.back().step) {
       throw InputError(
           args->run, fmt::format("--step {} is out of range (the run has steps 0..{})", args->step,

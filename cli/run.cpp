@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "dvp/sim/record.hpp"
+#include "dvp/record/record.hpp"
 #include "dvp/sim/simulator.hpp"
 #include "option_checks.hpp"
 #include "scenario_args.hpp"
@@ -25,10 +25,10 @@ void add_options(CLI::App* cmd) {
       ->check(whole_number(0));
   add_scenario_options(*cmd, args->scenario_args);
   cmd->callback([args] {
-    const sim::Scenario scenario =
-        sim::load_scenario(args->scenario, args->scenario_args.load_options());
-    const sim::RunRecord record = sim::simulate(scenario, {args->threads});
-    sim::write_run(record, args->output);
+    const record::Scenario scenario =
+        record::load_scenario(args->scenario, args->scenario_args.load_options());
+    const record::RunRecord record = sim::simulate(scenario, {args->threads});
+    record::write_run(record, args->output);
     fmt::print("{}\n", outcome_line(record));
   });
 }

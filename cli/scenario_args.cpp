@@ -10,11 +10,11 @@
 
 namespace dvp::cli {
 
-sim::LoadOptions ScenarioArgs::load_options() const {
-  sim::LoadOptions o;
+record::LoadOptions ScenarioArgs::load_options() const {
+  record::LoadOptions o;
   if (!weights.empty())
-    o.base = sim::parse_parameters(read_whole_file(weights, "weight file", kMaxTomlFileBytes),
-                                   weights, o.base);
+    o.base = record::parse_parameters(read_whole_file(weights, "weight file", kMaxTomlFileBytes),
+                                      weights, o.base);
   o.max_work = max_work;
   o.overrides = overrides;
   return o;
@@ -27,7 +27,7 @@ void add_scenario_options(CLI::App& cmd, ScenarioArgs& args) {
                  "Refuse runs needing more than this many units of work (steps x MEVs x vehicles x "
                  "prediction "
                  "points; docs/scenarios.md#limits)")
-      ->check(finite_number(sim::limits::kMaxWork.min, sim::limits::kMaxWork.max))
+      ->check(finite_number(record::limits::kMaxWork.min, record::limits::kMaxWork.max))
       ->capture_default_str();
   cmd.add_option("--set", args.overrides,
                  "Override a scenario value, checked as the file is: PATH=VALUE, e.g. "
@@ -55,7 +55,7 @@ void print_tree_used() {
   if (used_tree()) fmt::print("{}\n", pipeline::describe(*used_tree()));
 }
 
-std::string outcome_line(const sim::RunRecord& r) {
+std::string outcome_line(const record::RunRecord& r) {
   return reports::outcome_line(r.scenario.name, reports::compute_metrics(r));
 }
 

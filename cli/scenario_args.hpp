@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "dvp/pipeline/tree.hpp"
-#include "dvp/sim/record.hpp"
-#include "dvp/sim/scenario.hpp"
+#include "dvp/record/record.hpp"
+#include "dvp/record/scenario.hpp"
 
 namespace dvp::cli {
 
@@ -14,9 +14,9 @@ namespace dvp::cli {
 // [planner]), `--max-work N` (limits.hpp) and `--set PATH=VALUE` (repeatable).
 struct ScenarioArgs {
   std::string weights;
-  double max_work = sim::limits::kDefaultMaxWork;
+  double max_work = record::limits::kDefaultMaxWork;
   std::vector<std::string> overrides;
-  sim::LoadOptions load_options() const;  // reads the weight file
+  record::LoadOptions load_options() const;  // reads the weight file
 };
 void add_scenario_options(CLI::App& cmd, ScenarioArgs& args);
 
@@ -28,6 +28,6 @@ pipeline::Tree tree_in_use();
 void print_tree_used();
 
 // The one-line outcome printed per use-case (reports::outcome_line of its metrics).
-std::string outcome_line(const sim::RunRecord& record);
+std::string outcome_line(const record::RunRecord& record);
 
 }  // namespace dvp::cli

@@ -16,8 +16,8 @@
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
 #include "dvp/pipeline/run_video.hpp"
+#include "dvp/record/record.hpp"
 #include "dvp/reports/video_writer.hpp"
-#include "dvp/sim/record.hpp"
 #include "frame_args.hpp"
 #include "option_checks.hpp"
 
@@ -88,10 +88,10 @@ void add_options(CLI::App* cmd) {
     parse_frame_size(args->size, frame.width_px, frame.height_px);
     const render::Backend backend = parse_frame_backend(args->backend);
     const render::CameraMode camera = parse_frame_camera(args->camera);
-    const std::optional<sim::View> window = camera_window(camera, args->view);
+    const std::optional<record::View> window = camera_window(camera, args->view);
     frame.readable_marks = true;
     frame.hud = true;
-    const sim::RunRecord run = sim::read_run(args->run);
+    const record::RunRecord run = record::read_run(args->run);
     if (run.steps.empty()) throw InputError(args->run, "the run has no steps");
     const render::CameraShot shot = render::camera_shot(run, camera, frame, window);
     const pipeline::RunVideo video =

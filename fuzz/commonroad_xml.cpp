@@ -1,4 +1,4 @@
-// libFuzzer target: CommonRoad XML -> dvp::sim::import_commonroad (`dvp import commonroad`).
+// libFuzzer target: CommonRoad XML -> dvp::record::import_commonroad (`dvp import commonroad`).
 #include <cstddef>
 #include <cstdint>
 

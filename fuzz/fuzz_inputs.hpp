@@ -11,12 +11,12 @@
 
 #include "dvp/base/error.hpp"
 #include "dvp/golden/manifest.hpp"
+#include "dvp/image/png.hpp"
 #include "dvp/pipeline/sweep.hpp"
-#include "dvp/render/png.hpp"
-#include "dvp/sim/commonroad.hpp"
-#include "dvp/sim/record.hpp"
-#include "dvp/sim/scenario.hpp"
-#include "dvp/sim/states_csv.hpp"
+#include "dvp/record/commonroad.hpp"
+#include "dvp/record/record.hpp"
+#include "dvp/record/scenario.hpp"
+#include "dvp/record/states_csv.hpp"
 
 #ifndef DVP_SOURCE_DIR
 #error "DVP_SOURCE_DIR must name the source tree (golden_manifest resolves scenarios from it)"
@@ -27,7 +27,7 @@ namespace dvp::fuzz {
 // A scenario file (scenarios/*.toml); parsing only, never simulating (too slow per input).
 inline void scenario_toml(std::string_view bytes) {
   try {
-    (void)sim::parse_scenario_text(std::string(bytes), "fuzz.toml");
+    (void)record::parse_scenario_text(std::string(bytes), "fuzz.toml");
   } catch (const InputError&) {
   }
 }
@@ -35,7 +35,7 @@ inline void scenario_toml(std::string_view bytes) {
 // A weight file (scenarios/weights.toml) over the built-in defaults.
 inline void weights_toml(std::string_view bytes) {
   try {
-    (void)sim::parse_parameters(std::string(bytes), "fuzz.toml", sim::Parameters{});
+    (void)record::parse_parameters(std::string(bytes), "fuzz.toml", record::Parameters{});
   } catch (const InputError&) {
   }
 }
@@ -43,7 +43,7 @@ inline void weights_toml(std::string_view bytes) {
 // A run record (run.json).
 inline void run_json(std::string_view bytes) {
   try {
-    (void)sim::parse_run(std::string(bytes), "fuzz.json");
+    (void)record::parse_run(std::string(bytes), "fuzz.json");
   } catch (const InputError&) {
   }
 }
@@ -51,7 +51,7 @@ inline void run_json(std::string_view bytes) {
 // PNG bytes (golden baselines, rendered frames).
 inline void png_decode(std::string_view bytes) {
   try {
-    (void)render::decode_png(bytes, "fuzz.png");
+    (void)image::decode_png(bytes, "fuzz.png");
   } catch (const InputError&) {
   }
 }
@@ -69,7 +69,7 @@ inline void golden_manifest(std::string_view bytes) {
 // A CSV of initial states (`dvp import csv`), converted and parsed back.
 inline void states_csv(std::string_view bytes) {
   try {
-    (void)sim::convert_states_csv(std::string(bytes), "fuzz.csv", {"fuzz", 3, 2.5, 6.0});
+    (void)record::convert_states_csv(std::string(bytes), "fuzz.csv", {"fuzz", 3, 2.5, 6.0});
   } catch (const InputError&) {
   }
 }
@@ -77,7 +77,7 @@ inline void states_csv(std::string_view bytes) {
 // A CommonRoad scenario (`dvp import commonroad`), converted and parsed back.
 inline void commonroad_xml(std::string_view bytes) {
   try {
-    (void)sim::import_commonroad(std::string(bytes), "fuzz.xml", {});
+    (void)record::import_commonroad(std::string(bytes), "fuzz.xml", {});
   } catch (const InputError&) {
   }
 }

@@ -1,4 +1,4 @@
-// libFuzzer target: PNG bytes -> dvp::render::decode_png.
+// libFuzzer target: PNG bytes -> dvp::image::decode_png.
 #include <cstddef>
 #include <cstdint>
 

@@ -1,4 +1,4 @@
-// libFuzzer target: run.json text -> dvp::sim::parse_run.
+// libFuzzer target: run.json text -> dvp::record::parse_run.
 #include <cstddef>
 #include <cstdint>
 

@@ -1,4 +1,4 @@
-// libFuzzer target: scenario file text -> dvp::sim::parse_scenario_text.
+// libFuzzer target: scenario file text -> dvp::record::parse_scenario_text.
 #include <cstddef>
 #include <cstdint>
 

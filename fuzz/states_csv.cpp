@@ -1,4 +1,4 @@
-// libFuzzer target: initial states CSV text -> dvp::sim::convert_states_csv (`dvp import csv`).
+// libFuzzer target: initial states CSV text -> dvp::record::convert_states_csv (`dvp import csv`).
 #include <cstddef>
 #include <cstdint>
 

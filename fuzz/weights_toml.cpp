@@ -1,4 +1,4 @@
-// libFuzzer target: weight file text -> dvp::sim::parse_parameters over the default weights and
+// libFuzzer target: weight file text -> dvp::record::parse_parameters over the default weights and
 // [planner].
 #include <cstddef>
 #include <cstdint>

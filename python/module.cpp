@@ -21,10 +21,10 @@
 #include "dvp/base/error.hpp"
 #include "dvp/base/whole_file.hpp"
 #include "dvp/golden/compare.hpp"
+#include "dvp/image/png.hpp"
+#include "dvp/record/record.hpp"
+#include "dvp/record/scenario.hpp"
 #include "dvp/render/frame.hpp"
-#include "dvp/render/png.hpp"
-#include "dvp/sim/record.hpp"
-#include "dvp/sim/scenario.hpp"
 #include "dvp/sim/simulator.hpp"
 #include "record_arrays.hpp"
 
@@ -61,13 +61,15 @@ std::string override_text(const std::string& path, const py::handle& value) {
   return path + "=" + text;
 }
 
-sim::Scenario load_scenario(const std::filesystem::path& file, const std::optional<py::dict>& set,
-                            const std::optional<std::filesystem::path>& weights, double max_work) {
+record::Scenario load_scenario(const std::filesystem::path& file,
+                               const std::optional<py::dict>& set,
+                               const std::optional<std::filesystem::path>& weights,
+                               double max_work) {
   // The same LoadOptions `dvp run --weights FILE --max-work N --set ...` builds.
-  sim::LoadOptions o;
+  record::LoadOptions o;
   if (weights) {
-    o.base = sim::parse_parameters(read_whole_file(*weights, "weight file", kMaxTomlFileBytes),
-                                   weights->string(), o.base);
+    o.base = record::parse_parameters(read_whole_file(*weights, "weight file", kMaxTomlFileBytes),
+                                      weights->string(), o.base);
   }
   o.max_work = max_work;
   if (set) {
@@ -77,13 +79,13 @@ sim::Scenario load_scenario(const std::filesystem::path& file, const std::option
     }
   }
   py::gil_scoped_release release;
-  return sim::load_scenario(file, o);
+  return record::load_scenario(file, o);
 }
 
-Record run(const sim::Scenario& scenario, int threads) {
+Record run(const record::Scenario& scenario, int threads) {
   if (threads < 0)
     throw InputError("threads", fmt::format("expected a whole number >= 0, got {}", threads));
-  sim::RunRecord record;
+  record::RunRecord record;
   {
     py::gil_scoped_release release;
     record = sim::simulate(scenario, {threads});
@@ -92,18 +94,18 @@ Record run(const sim::Scenario& scenario, int threads) {
 }
 
 Record load_run(const std::filesystem::path& file) {
-  sim::RunRecord record;
+  record::RunRecord record;
   {
     py::gil_scoped_release release;
-    record = sim::read_run(file);
+    record = record::read_run(file);
   }
   return Record(std::move(record));
 }
 
 // An Image handed to numpy without a copy: the array owns it through a capsule.
-py::array to_array(render::Image image) {
-  auto* owned = new render::Image(std::move(image));
-  py::capsule owner(owned, [](void* p) { delete static_cast<render::Image*>(p); });
+py::array to_array(image::Image image) {
+  auto* owned = new image::Image(std::move(image));
+  py::capsule owner(owned, [](void* p) { delete static_cast<image::Image*>(p); });
   return py::array_t<std::uint8_t>({owned->height, owned->width, 4}, owned->rgba.data(), owner);
 }
 
@@ -114,8 +116,8 @@ using ImageArg = std::variant<std::filesystem::path, py::array>;
 
 // A PNG file (read as `dvp golden diff` reads it) or an (h, w, 4) uint8 array; `name`
 // says which argument in errors.
-render::Image image_of(const ImageArg& arg, const std::string& name) {
-  if (const auto* file = std::get_if<std::filesystem::path>(&arg)) return render::read_png(*file);
+image::Image image_of(const ImageArg& arg, const std::string& name) {
+  if (const auto* file = std::get_if<std::filesystem::path>(&arg)) return image::read_png(*file);
   const auto& any = std::get<1>(arg);
   if (!any.dtype().is(py::dtype::of<std::uint8_t>())) {
     throw InputError(name, fmt::format("expected an (h, w, 4) uint8 RGBA array, got dtype {}",
@@ -129,7 +131,7 @@ render::Image image_of(const ImageArg& arg, const std::string& name) {
     throw InputError(name,
                      fmt::format("expected an (h, w, 4) uint8 RGBA array, got shape ({})", shape));
   }
-  render::Image image(static_cast<int>(a.shape(1)), static_cast<int>(a.shape(0)));
+  image::Image image(static_cast<int>(a.shape(1)), static_cast<int>(a.shape(0)));
   std::copy(a.data(), a.data() + image.rgba.size(), image.rgba.begin());
   return image;
 }
@@ -148,7 +150,7 @@ py::array render_step(const Record& record, int step, const std::string& backend
                      fmt::format("unknown backend '{}' (expected cairo or gl)", backend_name));
   const auto [w, h] = size;
   render::check_frame_size(w, h, "size");
-  const sim::RunRecord& run = record.run();
+  const record::RunRecord& run = record.run();
   if (run.steps.empty() || step < 0 || step > run.steps.back().step) {
     throw InputError(run.scenario.name,
                      fmt::format("step {} is out of range (the run has steps 0..{})", step,
@@ -163,10 +165,10 @@ py::array render_step(const Record& record, int step, const std::string& backend
         !is_finite(v[0] + v[1] + v[2] + v[3])) {
       throw InputError("view", "expected (x0, x1, y0, y1) in metres with x0 < x1 and y0 < y1");
     }
-    options.view = sim::View{v[0], v[1], v[2], v[3]};
+    options.view = record::View{v[0], v[1], v[2], v[3]};
   }
   options.show_hdv_predictions = hdv_predictions;
-  render::Image image;
+  image::Image image;
   {
     py::gil_scoped_release release;
     image = render::render_frame(run, step, options, *backend);
@@ -176,8 +178,8 @@ py::array render_step(const Record& record, int step, const std::string& backend
 
 // `dvp golden diff A B`: `a` is the baseline (faded into the diff image), `b` the actual.
 py::tuple compare(const ImageArg& a_arg, const ImageArg& b_arg, double threshold, bool include_aa) {
-  const render::Image a = image_of(a_arg, "a");
-  const render::Image b = image_of(b_arg, "b");
+  const image::Image a = image_of(a_arg, "a");
+  const image::Image b = image_of(b_arg, "b");
   golden::CompareOptions options;
   options.threshold = threshold;
   options.include_aa = include_aa;
@@ -195,23 +197,23 @@ py::tuple compare(const ImageArg& a_arg, const ImageArg& b_arg, double threshold
 }
 
 void bind_scenario(py::module_& m) {
-  py::class_<sim::Scenario>(m, "Scenario", "A loaded, validated scenario (dvpsim.load_scenario)")
-      .def_readonly("name", &sim::Scenario::name)
-      .def_readonly("title", &sim::Scenario::title)
-      .def_readonly("duration_s", &sim::Scenario::duration_s)
-      .def_readonly("dt_s", &sim::Scenario::dt_s)
-      .def_readonly("overrides", &sim::Scenario::overrides)
-      .def_property_readonly("steps", &sim::Scenario::steps)
-      .def_property_readonly("lanes", [](const sim::Scenario& s) { return s.road.lanes; })
+  py::class_<record::Scenario>(m, "Scenario", "A loaded, validated scenario (dvpsim.load_scenario)")
+      .def_readonly("name", &record::Scenario::name)
+      .def_readonly("title", &record::Scenario::title)
+      .def_readonly("duration_s", &record::Scenario::duration_s)
+      .def_readonly("dt_s", &record::Scenario::dt_s)
+      .def_readonly("overrides", &record::Scenario::overrides)
+      .def_property_readonly("steps", &record::Scenario::steps)
+      .def_property_readonly("lanes", [](const record::Scenario& s) { return s.road.lanes; })
       .def_property_readonly("lane_width_m",
-                             [](const sim::Scenario& s) { return s.road.lane_width_m; })
+                             [](const record::Scenario& s) { return s.road.lane_width_m; })
       .def_property_readonly("ids",
-                             [](const sim::Scenario& s) {
+                             [](const record::Scenario& s) {
                                std::vector<std::string> ids;
                                for (const auto& v : s.vehicles) ids.push_back(v.spec.id);
                                return ids;
                              })
-      .def("__repr__", [](const sim::Scenario& s) {
+      .def("__repr__", [](const record::Scenario& s) {
         return fmt::format("<dvpsim.Scenario '{}': {} vehicles, {} s>", s.name, s.vehicles.size(),
                            s.duration_s);
       });
@@ -260,7 +262,7 @@ PYBIND11_MODULE(dvpsim, m) {
   dp::bind_record(m);
   m.def("load_scenario", &dp::load_scenario, py::arg("path"), py::kw_only(),
         py::arg("set") = py::none(), py::arg("weights") = py::none(),
-        py::arg("max_work") = dvp::sim::limits::kDefaultMaxWork,
+        py::arg("max_work") = dvp::record::limits::kDefaultMaxWork,
         "Load and check a scenario file as `dvp run` does; set={'vehicles.M1.speed': 12} is --set");
   m.def("run", &dp::run, py::arg("scenario"), py::kw_only(), py::arg("threads") = 0,
         "Simulate a scenario (threads: planning threads, 0 = all cores); the GIL is released "
@@ -268,9 +270,9 @@ PYBIND11_MODULE(dvpsim, m) {
   m.def(
       "run",
       [](const std::filesystem::path& file, int threads) {
-        return dp::run(
-            dp::load_scenario(file, std::nullopt, std::nullopt, dvp::sim::limits::kDefaultMaxWork),
-            threads);
+        return dp::run(dp::load_scenario(file, std::nullopt, std::nullopt,
+                                         dvp::record::limits::kDefaultMaxWork),
+                       threads);
       },
       py::arg("scenario"), py::kw_only(), py::arg("threads") = 0,
       "Load a scenario file as `dvp run` does (no overrides) and simulate it");
@@ -286,6 +288,6 @@ PYBIND11_MODULE(dvpsim, m) {
         "arrays");
   m.def(
       "read_png",
-      [](const std::filesystem::path& file) { return dp::to_array(dvp::render::read_png(file)); },
+      [](const std::filesystem::path& file) { return dp::to_array(dvp::image::read_png(file)); },
       py::arg("path"), "A PNG file as an (h, w, 4) uint8 RGBA array");
 }

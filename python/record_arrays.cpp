@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "dvp/sim/record.hpp"
+#include "dvp/record/record.hpp"
 
 namespace py = pybind11;
 
@@ -26,7 +26,7 @@ py::object read_only(py::array a) {
 // (steps, vehicles) of one number per vehicle per step; `value` gives NaN where the record
 // holds none.
 template <class F>
-py::object per_vehicle(const sim::RunRecord& r, F value) {
+py::object per_vehicle(const record::RunRecord& r, F value) {
   const auto s = static_cast<py::ssize_t>(r.steps.size()),
              v = static_cast<py::ssize_t>(r.scenario.vehicles.size());
   py::array_t<double> a({s, v});
@@ -38,7 +38,7 @@ py::object per_vehicle(const sim::RunRecord& r, F value) {
 
 // (steps, vehicles, prediction points, 2): x, y of each point; NaN where `points` gives none.
 template <class F>
-py::object per_point(const sim::RunRecord& r, F points) {
+py::object per_point(const record::RunRecord& r, F points) {
   const auto s = static_cast<py::ssize_t>(r.steps.size()),
              v = static_cast<py::ssize_t>(r.scenario.vehicles.size());
   const auto p = static_cast<py::ssize_t>(r.scenario.prediction.points);
@@ -46,7 +46,7 @@ py::object per_point(const sim::RunRecord& r, F points) {
   auto out = a.mutable_unchecked<4>();
   for (py::ssize_t i = 0; i < s; ++i) {
     for (py::ssize_t j = 0; j < v; ++j) {
-      const std::vector<sim::Point>* pts = points(r.steps[i].vehicles[j]);
+      const std::vector<record::Point>* pts = points(r.steps[i].vehicles[j]);
       for (py::ssize_t k = 0; k < p; ++k) {
         const bool have = pts != nullptr && k < static_cast<py::ssize_t>(pts->size());
         out(i, j, k, 0) = have ? (*pts)[k].x : kNaN;
@@ -57,7 +57,7 @@ py::object per_point(const sim::RunRecord& r, F points) {
   return read_only(a);
 }
 
-const std::vector<sim::Point>* points_of(const std::optional<sim::TrajectoryRecord>& t) {
+const std::vector<record::Point>* points_of(const std::optional<record::TrajectoryRecord>& t) {
   return t ? &t->points : nullptr;
 }
 
@@ -72,7 +72,7 @@ py::object Record::array(const std::string& name) {
 }
 
 py::object Record::build(const std::string& name) {
-  const sim::RunRecord& r = *run_;
+  const record::RunRecord& r = *run_;
   const auto s = static_cast<py::ssize_t>(r.steps.size()),
              v = static_cast<py::ssize_t>(r.scenario.vehicles.size());
   if (name == "step" || name == "t") {
@@ -110,25 +110,25 @@ py::object Record::build(const std::string& name) {
     return read_only(a);
   }
   if (name == "importance") {
-    return per_vehicle(r, [](const sim::VehicleRecord& x) {
-      return x.spec.kind == sim::VehicleKind::kMev ? x.importance : kNaN;
+    return per_vehicle(r, [](const record::VehicleRecord& x) {
+      return x.spec.kind == record::VehicleKind::kMev ? x.importance : kNaN;
     });
   }
   if (name == "planned_cost") {
     return per_vehicle(
-        r, [](const sim::VehicleRecord& x) { return x.planned ? x.planned->cost : kNaN; });
+        r, [](const record::VehicleRecord& x) { return x.planned ? x.planned->cost : kNaN; });
   }
   if (name == "desired_cost") {
     return per_vehicle(
-        r, [](const sim::VehicleRecord& x) { return x.desired ? x.desired->cost : kNaN; });
+        r, [](const record::VehicleRecord& x) { return x.desired ? x.desired->cost : kNaN; });
   }
   if (name == "planned")
-    return per_point(r, [](const sim::VehicleRecord& x) { return points_of(x.planned); });
+    return per_point(r, [](const record::VehicleRecord& x) { return points_of(x.planned); });
   if (name == "desired")
-    return per_point(r, [](const sim::VehicleRecord& x) { return points_of(x.desired); });
+    return per_point(r, [](const record::VehicleRecord& x) { return points_of(x.desired); });
   if (name == "forecast") {
     return per_point(
-        r, [](const sim::VehicleRecord& x) { return x.forecast ? &*x.forecast : nullptr; });
+        r, [](const record::VehicleRecord& x) { return x.forecast ? &*x.forecast : nullptr; });
   }
   throw std::logic_error("no record array named " + name);
 }
@@ -164,7 +164,7 @@ importance, costs and trajectories; an MEV's forecast):
   });
   c.def_property_readonly("kinds", [](const Record& r) {
     py::list l;
-    for (const auto& v : r.run().scenario.vehicles) l.append(sim::to_string(v.spec.kind));
+    for (const auto& v : r.run().scenario.vehicles) l.append(record::to_string(v.spec.kind));
     return l;
   });
   c.def_property_readonly(
@@ -172,8 +172,8 @@ importance, costs and trajectories; an MEV's forecast):
       [](const Record& r) {
         py::list l;
         for (const auto& v : r.run().scenario.vehicles) {
-          if (v.spec.kind == sim::VehicleKind::kMev)
-            l.append(sim::to_string(v.spec.mode));
+          if (v.spec.kind == record::VehicleKind::kMev)
+            l.append(record::to_string(v.spec.mode));
           else
             l.append(py::none());
         }
@@ -186,7 +186,7 @@ importance, costs and trajectories; an MEV's forecast):
         py::list l;
         const auto& vs = r.run().scenario.vehicles;
         for (std::size_t j = 0; j < vs.size(); ++j)
-          if (vs[j].spec.kind == sim::VehicleKind::kMev) l.append(j);
+          if (vs[j].spec.kind == record::VehicleKind::kMev) l.append(j);
         return l;
       },
       "Column indices (into the (S, V) arrays) of the MEVs");
@@ -208,7 +208,7 @@ importance, costs and trajectories; an MEV's forecast):
       "to_json",
       [](const Record& r, const std::string& path) {
         py::gil_scoped_release release;
-        sim::write_run(r.run(), path);
+        record::write_run(r.run(), path);
       },
       py::arg("path"), "Write run.json (the same bytes as `dvp run`), atomically");
   c.def("__repr__", [](const Record& r) {

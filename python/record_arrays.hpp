@@ -8,21 +8,21 @@
 #include <memory>
 #include <string>
 
-#include "dvp/sim/record.hpp"
+#include "dvp/record/record.hpp"
 
 namespace dvp::python {
 
 class Record {
  public:
-  explicit Record(sim::RunRecord run)
-      : run_(std::make_shared<const sim::RunRecord>(std::move(run))) {}
-  const sim::RunRecord& run() const { return *run_; }
+  explicit Record(record::RunRecord run)
+      : run_(std::make_shared<const record::RunRecord>(std::move(run))) {}
+  const record::RunRecord& run() const { return *run_; }
   // The array called `name` (see bind_record for the list), built on first use.
   pybind11::object array(const std::string& name);
 
  private:
   pybind11::object build(const std::string& name);
-  std::shared_ptr<const sim::RunRecord> run_;
+  std::shared_ptr<const record::RunRecord> run_;
   pybind11::dict cache_;
 };
 

@@ -1,8 +1,5 @@
 # dvp_render: Scene display list, figure composer, Cairo and OpenGL backends, the project
 # font through FreeType (docs/design.md#drawing).
-# dvp_image (Image + PNG I/O) comes from image.cmake, written by the golden work.
-include(${CMAKE_CURRENT_SOURCE_DIR}/image.cmake)
-
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft cairo-svg cairo-pdf pixman-1)
 find_package(Freetype REQUIRED)
 
@@ -32,7 +29,8 @@ target_link_libraries(dvp_render PUBLIC dvp::record dvp::image
 # that draws loads Cairo and the 14 libraries it brings. Its own copy of the font code,
 # as the GL providers have.
 add_library(dvp_cairo MODULE src/cairo_backend.cpp src/font.cpp)
-target_include_directories(dvp_cairo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(dvp_cairo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
+                           ${PROJECT_SOURCE_DIR}/image/include)
 target_compile_definitions(dvp_cairo PRIVATE DVP_FONT_FILE="${DVP_FONT_FILE}")
 target_link_libraries(dvp_cairo PRIVATE dvp::base dvp_options PkgConfig::CAIRO Freetype::Freetype fmt::fmt)
 target_link_options(dvp_cairo PRIVATE -Wl,--as-needed ${dvp_plugin_link_checks})
@@ -51,7 +49,8 @@ pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
 find_package(OpenGL COMPONENTS OpenGL EGL)
 function(dvp_add_gl_provider name context_source)
   add_library(dvp_gl_${name} MODULE src/gl_backend.cpp src/font.cpp src/scene.cpp ${context_source})
-  target_include_directories(dvp_gl_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_include_directories(dvp_gl_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
+                             ${PROJECT_SOURCE_DIR}/image/include)
   target_compile_definitions(dvp_gl_${name} PRIVATE DVP_FONT_FILE="${DVP_FONT_FILE}")
   target_link_libraries(dvp_gl_${name} PRIVATE dvp::base dvp_options Freetype::Freetype fmt::fmt ${ARGN})
   target_link_options(dvp_gl_${name} PRIVATE -Wl,--as-needed ${dvp_plugin_link_checks})

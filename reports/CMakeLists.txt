@@ -28,7 +28,7 @@ target_link_libraries(dvp_reports PUBLIC dvp::record dvp::render dvp::image dvp:
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil)
 add_library(dvp_video MODULE src/video_encoder.cpp src/rgba_to_yuv.cpp src/video_options.cpp)
 target_include_directories(dvp_video PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
-                           ${PROJECT_SOURCE_DIR}/render/include)
+                           ${PROJECT_SOURCE_DIR}/image/include)
 target_link_libraries(dvp_video PRIVATE dvp::base dvp_options fmt::fmt PkgConfig::LIBAV)
 target_link_options(dvp_video PRIVATE -Wl,--as-needed ${dvp_plugin_link_checks})
 set_target_properties(dvp_video PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${DVP_PLUGIN_DIR})

@@ -22,7 +22,7 @@ if [ -z "$cf" ]; then
 fi
 command -v "$cf" >/dev/null || { echo "format.sh: $cf not found (scripts/install-deps.sh format installs it)" >&2; exit 2; }
 
-folders=(base sim tune render golden reports pipeline cli python bench fuzz tests)
+folders=(base record sim tune image render golden reports pipeline cli python bench fuzz tests)
 mapfile -d '' files < <(find "${folders[@]}" -name node_modules -prune -o -type f \
                           \( -name '*.cpp' -o -name '*.hpp' -o -name '*.inl' \) -print0 | sort -z)
 

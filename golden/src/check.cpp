@@ -8,7 +8,7 @@
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
-#include "dvp/render/png.hpp"
+#include "dvp/image/png.hpp"
 
 namespace dvp::golden {
 namespace {
@@ -31,16 +31,16 @@ std::string describe_diff(const Diff& d, const Tolerance& t) {
   return text;
 }
 
-void write_failure_files(CaseOutcome& o, const render::Image& actual, const Diff* diff,
+void write_failure_files(CaseOutcome& o, const image::Image& actual, const Diff* diff,
                          const fs::path& dir) {
   if (dir.empty()) return;
   const GoldenCase& c = o.golden_case;
   prepare_output_folder(output_file(dir, c, "actual").parent_path());
   o.actual_file = output_file(dir, c, "actual");
-  render::write_png(actual, o.actual_file);
+  image::write_png(actual, o.actual_file);
   if (diff != nullptr && diff->diff_image) {
     o.diff_file = output_file(dir, c, "diff");
-    render::write_png(*diff->diff_image, o.diff_file);
+    image::write_png(*diff->diff_image, o.diff_file);
   }
   std::error_code ec;
   if (fs::is_regular_file(c.baseline, ec)) {
@@ -87,7 +87,7 @@ std::string CheckReport::summary() const {
                      count(CaseStatus::kMissing), count(CaseStatus::kError));
 }
 
-CaseOutcome check_case(const GoldenCase& c, const render::Image& actual,
+CaseOutcome check_case(const GoldenCase& c, const image::Image& actual,
                        const fs::path& output_dir) {
   CaseOutcome o;
   o.golden_case = c;
@@ -98,9 +98,9 @@ CaseOutcome check_case(const GoldenCase& c, const render::Image& actual,
     write_failure_files(o, actual, nullptr, output_dir);
     return o;
   }
-  render::Image baseline;
+  image::Image baseline;
   try {
-    baseline = render::read_png(c.baseline);
+    baseline = image::read_png(c.baseline);
   } catch (const InputError& e) {
     o.status = CaseStatus::kError;
     o.message = fmt::format("cannot read the baseline: {}", e.what());
@@ -146,7 +146,7 @@ CheckReport check(const Manifest& manifest, const std::vector<GoldenCase>& cases
   if (!options.output_dir.empty()) prepare_output_folder(options.output_dir);
   CheckReport report;
   for (const auto& c : cases) {
-    std::optional<render::Image> actual;
+    std::optional<image::Image> actual;
     try {
       actual = frames(c);
     } catch (const std::exception& e) {
@@ -211,7 +211,7 @@ UpdateReport update(const Manifest& manifest, const std::vector<GoldenCase>& cas
       report.unchanged.push_back(c.id);
       continue;
     }
-    std::optional<render::Image> actual;
+    std::optional<image::Image> actual;
     try {
       actual = frames(c);
     } catch (const std::exception& e) {
@@ -221,8 +221,7 @@ UpdateReport update(const Manifest& manifest, const std::vector<GoldenCase>& cas
     std::string reason = "new";
     if (exists) {
       try {
-        const Diff d =
-            compare(*actual, render::read_png(c.baseline), c.tolerance.compare_options());
+        const Diff d = compare(*actual, image::read_png(c.baseline), c.tolerance.compare_options());
         if (d.within_budget) {
           report.unchanged.push_back(c.id);
           continue;
@@ -236,7 +235,7 @@ UpdateReport update(const Manifest& manifest, const std::vector<GoldenCase>& cas
       }
     }
     prepare_output_folder(c.baseline.parent_path());
-    render::write_png(*actual, c.baseline, options.zlib_level);
+    image::write_png(*actual, c.baseline, options.zlib_level);
     report.changed.push_back({c.id, c.baseline, reason});
   }
   if (!report.changed.empty() && !options.machine_versions.empty()) {

@@ -130,8 +130,7 @@ inline double brightness_delta(int cr, int cg, int cb, int ca, const std::uint8_
 
 class Comparer {
  public:
-  Comparer(const render::Image& actual, const render::Image& baseline,
-           const CompareOptions& options)
+  Comparer(const image::Image& actual, const image::Image& baseline, const CompareOptions& options)
       : img1_(baseline.rgba.data()),
         img2_(actual.rgba.data()),
         width_(baseline.width),
@@ -367,7 +366,7 @@ class Comparer {
   std::uint8_t gray_ = 0;
 };
 
-void check_buffer(const render::Image& image, const char* which) {
+void check_buffer(const image::Image& image, const char* which) {
   if (image.width < 0 || image.height < 0 ||
       image.rgba.size() !=
           static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4) {
@@ -421,7 +420,7 @@ std::int64_t mismatch_budget(const CompareOptions& options, std::int64_t pixel_c
 
 double threshold_of_delta(double delta) { return std::sqrt(std::max(delta, 0.0) / kMaxYiqDelta); }
 
-void compare(const render::Image& actual, const render::Image& baseline,
+void compare(const image::Image& actual, const image::Image& baseline,
              const CompareOptions& options, Diff& diff) {
   validate(options);
   check_buffer(actual, "actual");
@@ -466,7 +465,7 @@ void compare(const render::Image& actual, const render::Image& baseline,
   diff.within_budget = diff.mismatched <= diff.budget;
 }
 
-Diff compare(const render::Image& actual, const render::Image& baseline,
+Diff compare(const image::Image& actual, const image::Image& baseline,
              const CompareOptions& options) {
   Diff diff;
   compare(actual, baseline, options, diff);

@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "dvp/base/error.hpp"
+#include "dvp/record/scenario.hpp"
 #include "dvp/render/compose.hpp"
 #include "dvp/render/output.hpp"
 #include "dvp/render/paper_figures.hpp"
-#include "dvp/sim/scenario.hpp"
 #include "dvp/sim/simulator.hpp"
 
 namespace dvp::pipeline {
@@ -23,12 +23,12 @@ void write_paper_figures(const FiguresOptions& options,
   }
   struct Job {
     render::PaperFigure figure;
-    sim::Scenario scenario;
+    record::Scenario scenario;
   };
   std::vector<Job> jobs;
   for (const auto& f : render::paper_figures()) {
     if (!options.only.empty() && options.only.count(f.number) == 0) continue;
-    jobs.push_back({f, sim::load_scenario(options.scenarios_dir / f.scenario_file)});
+    jobs.push_back({f, record::load_scenario(options.scenarios_dir / f.scenario_file)});
   }
   fs::create_directories(options.out_dir, ec);
   if (!fs::is_directory(options.out_dir, ec)) {
@@ -36,7 +36,7 @@ void write_paper_figures(const FiguresOptions& options,
                      fmt::format("cannot create the output folder: {}", ec.message()));
   }
   for (const auto& job : jobs) {
-    const sim::RunRecord run = sim::simulate(job.scenario, {options.threads});
+    const record::RunRecord run = sim::simulate(job.scenario, {options.threads});
     render::FigureSpec spec = render::paper_figure_spec(job.figure.number, run);
     spec.width_px = options.width_px;
     const render::Scene scene = render::compose_figure(spec);

@@ -12,7 +12,7 @@
 #include "dvp/base/staged_folder.hpp"
 #include "dvp/pipeline/batch.hpp"
 #include "dvp/pipeline/ranks.hpp"
-#include "dvp/sim/generate.hpp"
+#include "dvp/record/generate.hpp"
 #include "dvp/sim/simulator.hpp"
 
 namespace dvp::pipeline {
@@ -62,10 +62,10 @@ GenerateSummary generate_scenarios(const GenerateOptions& options,
     const std::uint64_t first = summary.candidates;
     const std::uint64_t n = std::min(batch, max_candidates - first);
     // Each candidate drawn once: simulated from here, and written from here.
-    std::vector<sim::GeneratedScenario> drawn;
+    std::vector<record::GeneratedScenario> drawn;
     drawn.reserve(n);
     for (std::uint64_t i = 0; i < n; ++i)
-      drawn.push_back(sim::generate_scenario(options.seed, first + i));
+      drawn.push_back(record::generate_scenario(options.seed, first + i));
     std::vector<std::string> scores;
     if (!options.keep_trivial) {
       BatchOptions b;
@@ -78,7 +78,7 @@ GenerateSummary generate_scenarios(const GenerateOptions& options,
     }
     for (std::uint64_t i = 0; i < n && summary.written < options.count; ++i) {
       ++summary.candidates;
-      const sim::GeneratedScenario& g = drawn[i];
+      const record::GeneratedScenario& g = drawn[i];
       GeneratedFile out{options.out_dir / (g.scenario.name + ".toml"), first + i, false, 0.0,
                         g.toml_text};
       if (!options.keep_trivial) {

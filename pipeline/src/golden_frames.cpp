@@ -9,11 +9,11 @@
 #include <algorithm>
 
 #include "dvp/base/error.hpp"
+#include "dvp/record/scenario.hpp"
 #include "dvp/render/cairo_backend.hpp"
 #include "dvp/render/compose.hpp"
 #include "dvp/render/gl_backend.hpp"
 #include "dvp/render/paper_figures.hpp"
-#include "dvp/sim/scenario.hpp"
 #include "dvp/sim/simulator.hpp"
 
 namespace dvp::pipeline {
@@ -33,10 +33,10 @@ render::Backend backend_of(const golden::GoldenCase& c) {
 CaseRenderer::CaseRenderer(const golden::Manifest& manifest)
     : manifest_file_(manifest.file), width_px_(manifest.width_px), height_px_(manifest.height_px) {}
 
-const sim::RunRecord& CaseRenderer::run_for(const golden::GoldenCase& c) {
+const record::RunRecord& CaseRenderer::run_for(const golden::GoldenCase& c) {
   auto it = runs_.find(c.scenario_file);
   if (it == runs_.end()) {
-    const sim::Scenario scenario = sim::load_scenario(c.scenario_file);
+    const record::Scenario scenario = record::load_scenario(c.scenario_file);
     it = runs_.emplace(c.scenario_file, sim::simulate(scenario)).first;
   }
   return it->second;
@@ -49,7 +49,7 @@ render::FrameOptions CaseRenderer::frame_options() const {
   return options;
 }
 
-void CaseRenderer::check_case(const sim::RunRecord& run, const golden::GoldenCase& c) const {
+void CaseRenderer::check_case(const record::RunRecord& run, const golden::GoldenCase& c) const {
   if (c.figure > 0) {
     const render::PaperFigure* figure = render::paper_figure_for(c.scenario);
     if (figure == nullptr || figure->number != c.figure) {
@@ -74,7 +74,7 @@ void CaseRenderer::validate(const golden::GoldenCase& c) {
   }
 }
 
-render::Image CaseRenderer::draw(const sim::RunRecord& run, const golden::GoldenCase& c) const {
+image::Image CaseRenderer::draw(const record::RunRecord& run, const golden::GoldenCase& c) const {
   check_case(run, c);
   if (c.figure > 0) {
     render::FigureSpec spec = render::paper_figure_spec(c.figure, run);
@@ -86,7 +86,7 @@ render::Image CaseRenderer::draw(const sim::RunRecord& run, const golden::Golden
   return render::render_frame(run, c.step, frame_options(), backend_of(c));
 }
 
-render::Image CaseRenderer::operator()(const golden::GoldenCase& c) { return draw(run_for(c), c); }
+image::Image CaseRenderer::operator()(const golden::GoldenCase& c) { return draw(run_for(c), c); }
 
 golden::Versions machine_versions() {
   golden::Versions v;

@@ -17,6 +17,7 @@
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/staged_folder.hpp"
+#include "dvp/image/png.hpp"
 #include "dvp/pipeline/golden_frames.hpp"
 #include "dvp/pipeline/run_video.hpp"
 #include "dvp/render/cairo_backend.hpp"
@@ -24,7 +25,6 @@
 #include "dvp/render/gl_backend.hpp"
 #include "dvp/render/hud.hpp"
 #include "dvp/render/paper_figures.hpp"
-#include "dvp/render/png.hpp"
 #include "dvp/reports/draw_ahead.hpp"
 #include "dvp/reports/metrics.hpp"
 #include "dvp/reports/plot.hpp"
@@ -91,7 +91,7 @@ std::vector<int> key_frame_steps(int steps, int count) {
   return out;
 }
 
-std::vector<std::pair<std::string, int>> moment_steps(const sim::RunRecord& run,
+std::vector<std::pair<std::string, int>> moment_steps(const record::RunRecord& run,
                                                       const reports::RunMetrics& metrics) {
   std::vector<std::pair<std::string, int>> out;
   const int last = static_cast<int>(run.steps.size()) - 1;
@@ -103,14 +103,14 @@ std::vector<std::pair<std::string, int>> moment_steps(const sim::RunRecord& run,
     out.emplace_back(std::move(what), step);
   };
   if (run.steps.empty()) return out;
-  const sim::Road& road = run.scenario.road;
+  const record::Road& road = run.scenario.road;
   const auto& start = run.steps.front().vehicles;
   // The first MEV whose centre is in another lane than at the start: the swerve.
   [&] {
     for (std::size_t k = 1; k < run.steps.size(); ++k) {
       const auto& now = run.steps[k].vehicles;
       for (std::size_t i = 0; i < now.size() && i < start.size(); ++i) {
-        if (now[i].spec.kind == sim::VehicleKind::kMev &&
+        if (now[i].spec.kind == record::VehicleKind::kMev &&
             road.lane_at(now[i].state.y) != road.lane_at(start[i].state.y)) {
           add(fmt::format("{} changes lane", now[i].spec.id), static_cast<int>(k));
           return;
@@ -125,7 +125,7 @@ std::vector<std::pair<std::string, int>> moment_steps(const sim::RunRecord& run,
   std::string who;
   for (std::size_t k = 0; k < run.steps.size(); ++k) {
     for (const auto& v : run.steps[k].vehicles) {
-      if (v.spec.kind == sim::VehicleKind::kMev && v.state.accel < least) {
+      if (v.spec.kind == record::VehicleKind::kMev && v.state.accel < least) {
         least = v.state.accel, at = static_cast<int>(k), who = v.spec.id;
       }
     }
@@ -136,13 +136,13 @@ std::vector<std::pair<std::string, int>> moment_steps(const sim::RunRecord& run,
   return out;
 }
 
-PageVideo main_video(const sim::RunRecord& run, const ReportOptions& options) {
+PageVideo main_video(const record::RunRecord& run, const ReportOptions& options) {
   return {options.frame,
           render::camera_shot(run, options.camera, options.frame, options.camera_view),
           options.video};
 }
 
-PageVideo non_cooperative_video(const sim::RunRecord& nc, const ReportOptions& options) {
+PageVideo non_cooperative_video(const record::RunRecord& nc, const ReportOptions& options) {
   render::FrameOptions frame = options.frame;
   frame.width_px = std::min(frame.width_px, options.non_cooperative_width_px);
   frame.height_px =
@@ -155,8 +155,8 @@ PageVideo non_cooperative_video(const sim::RunRecord& nc, const ReportOptions& o
   return {frame, render::camera_shot(nc, options.camera, frame, options.camera_view), video};
 }
 
-sim::LoadOptions non_cooperative_load(const ReportOptions& options) {
-  sim::LoadOptions load = options.load;
+record::LoadOptions non_cooperative_load(const ReportOptions& options) {
+  record::LoadOptions load = options.load;
   load.overrides.push_back("vehicles.*.mode=non_cooperative");
   return load;
 }
@@ -165,7 +165,7 @@ namespace {
 
 // One use-case's stages, each timed into `result.times` (the order of stage_order()).
 struct UseCaseWork {
-  const sim::RunRecord& run;
+  const record::RunRecord& run;
   const ReportOptions& options;
   fs::path asset_dir;
   std::string stem;
@@ -206,7 +206,7 @@ void encode_videos(UseCaseWork& w) {
             run, s, render::frame_at(frame_options, shot, static_cast<std::size_t>(s)),
             options.backend);
       },
-      [&](int s, const render::Image& frame) {
+      [&](int s, const image::Image& frame) {
         if (!mp4) {
           mp4.emplace(w.asset_dir / "video.mp4", frame.width, frame.height, page_video.video);
           if (options.webm)
@@ -217,7 +217,7 @@ void encode_videos(UseCaseWork& w) {
         if (key_set.count(s)) {
           const auto t0 = Clock::now();
           const std::string file = fmt::format("key-{:05d}.png", s);
-          render::write_png(frame, w.asset_dir / file, reports::kFastPngLevel);
+          image::write_png(frame, w.asset_dir / file, reports::kFastPngLevel);
           const reports::KeyFrame key{s, run.steps[static_cast<std::size_t>(s)].t_s, w.rel(file)};
           if (std::find(keys.begin(), keys.end(), s) != keys.end())
             w.page().key_frames.push_back(key);
@@ -259,9 +259,9 @@ void write_thumbnail(UseCaseWork& w, const render::FrameOptions& frame_options) 
   const int steps = static_cast<int>(w.run.steps.size());
   const int min_step = w.page().metrics.min_separation.step;
   const int step = min_step >= 0 ? min_step : steps / 2;
-  render::write_png(render::render_thumbnail(w.run, step, frame_options,
-                                             w.options.thumbnail_width_px, w.options.backend),
-                    w.asset_dir / "thumb.png", reports::kFastPngLevel);
+  image::write_png(render::render_thumbnail(w.run, step, frame_options,
+                                            w.options.thumbnail_width_px, w.options.backend),
+                   w.asset_dir / "thumb.png", reports::kFastPngLevel);
   w.page().thumbnail = w.rel("thumb.png");
   add_time(w.result.times, "key frames", seconds_since(t0));
 }
@@ -276,8 +276,8 @@ void write_figure(UseCaseWork& w, const std::string& scenario_file) {
   w.report("figure", 0.82);
   render::FigureSpec spec = render::paper_figure_spec(figure->number, w.run);
   spec.width_px = 1200;
-  render::write_png(render::draw_cairo(render::compose_figure(spec)), w.asset_dir / "figure.png",
-                    reports::kFastPngLevel);
+  image::write_png(render::draw_cairo(render::compose_figure(spec)), w.asset_dir / "figure.png",
+                   reports::kFastPngLevel);
   w.page().figure_image = w.rel("figure.png");
   add_time(w.result.times, "figure", seconds_since(t0));
 }
@@ -294,12 +294,12 @@ void write_plots(UseCaseWork& w) {
 }
 
 // The non-cooperative run beside this one: its outcome and a smaller video, same camera.
-void encode_non_cooperative(UseCaseWork& w, const sim::RunRecord& nc) {
+void encode_non_cooperative(UseCaseWork& w, const record::RunRecord& nc) {
   const auto t0 = Clock::now();
   w.report("non-cooperative", 0.9);
   const PageVideo v = non_cooperative_video(nc, w.options);
   write_run_video(nc, v.frame, v.shot, w.options.backend, w.asset_dir / "video-nc.mp4", v.video);
-  sim::write_run(nc, w.asset_dir / "run-nc.json");
+  record::write_run(nc, w.asset_dir / "run-nc.json");
   w.page().non_cooperative = reports::Comparison{
       reports::compute_metrics(nc), w.rel("video-nc.mp4"),
       static_cast<double>(nc.steps.size()) / w.options.video.fps, w.rel("run-nc.json")};
@@ -320,10 +320,10 @@ void check_golden(UseCaseWork& w, const std::string& scenario_file) {
 
 }  // namespace
 
-UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scenario_file,
+UseCaseResult report_use_case(const record::RunRecord& run, const std::string& scenario_file,
                               const std::string& stem, const ReportOptions& options,
                               const std::function<void(const std::string&, double)>& progress,
-                              const sim::RunRecord* non_cooperative) {
+                              const record::RunRecord* non_cooperative) {
   // The cameras refuse a frame too large to draw (a tall road under the follow camera):
   // asked first, so a refused use-case leaves no folder and no run.json behind.
   (void)main_video(run, options);
@@ -348,7 +348,7 @@ UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scen
 
   auto t0 = Clock::now();
   try {
-    sim::write_run(run, w.asset_dir / "run.json");
+    record::write_run(run, w.asset_dir / "run.json");
     page.run_json = w.rel("run.json");
     add_time(w.result.times, "write run.json", seconds_since(t0));
     page.metrics = reports::compute_metrics(run);
@@ -387,13 +387,13 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
   }
 
   // Load everything first: a bad scenario is reported before any work starts.
-  std::vector<sim::Scenario> scenarios, non_cooperative;
-  const sim::LoadOptions nc_load = non_cooperative_load(options);
+  std::vector<record::Scenario> scenarios, non_cooperative;
+  const record::LoadOptions nc_load = non_cooperative_load(options);
   std::vector<std::string> stems;
   std::map<std::string, int> used;
   for (const auto& file : options.scenarios) {
-    scenarios.push_back(sim::load_scenario(file, options.load));
-    if (options.non_cooperative) non_cooperative.push_back(sim::load_scenario(file, nc_load));
+    scenarios.push_back(record::load_scenario(file, options.load));
+    if (options.non_cooperative) non_cooperative.push_back(record::load_scenario(file, nc_load));
     std::string stem = file_stem_for(scenarios.back().name);
     if (stem == "index") stem += "_";
     const int n = ++used[stem];
@@ -440,9 +440,9 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
       try {
         emit(i, "simulate", 0.0);
         const auto t0 = Clock::now();
-        const sim::RunRecord run = sim::simulate(scenarios[idx], sim_options);
+        const record::RunRecord run = sim::simulate(scenarios[idx], sim_options);
         const double sim_s = seconds_since(t0);
-        std::optional<sim::RunRecord> nc;
+        std::optional<record::RunRecord> nc;
         double nc_s = 0.0;
         if (options.non_cooperative) {
           const auto t1 = Clock::now();

@@ -15,7 +15,7 @@ using reports::GoldenFrame;
 
 GoldenChecker manifest_golden_checker(const fs::path& manifest_file) {
   const golden::Manifest manifest = golden::load_manifest(manifest_file);
-  return [manifest](const sim::RunRecord& run, const fs::path& scenario_file,
+  return [manifest](const record::RunRecord& run, const fs::path& scenario_file,
                     const fs::path& asset_dir, const std::string& asset_rel) {
     GoldenOutcome out;
     const std::vector<golden::GoldenCase> cases = manifest.cases_for_file(scenario_file);

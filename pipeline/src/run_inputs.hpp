@@ -7,8 +7,8 @@
 
 #include <string>
 
-#include "dvp/sim/record.hpp"
-#include "dvp/sim/scenario.hpp"
+#include "dvp/record/record.hpp"
+#include "dvp/record/scenario.hpp"
 
 namespace dvp::pipeline {
 
@@ -18,11 +18,11 @@ namespace dvp::pipeline {
 
 // As `dvp --version` prints it.
 inline std::string dvp_version() {
-  return fmt::format("dvp {} (run records {})", DVP_VERSION, sim::kRunSchema);
+  return fmt::format("dvp {} (run records {})", DVP_VERSION, record::kRunSchema);
 }
 
 // A weights file (weights.toml form) holding every weight and planner setting of `p`.
-inline std::string parameters_toml(const sim::Parameters& p) {
+inline std::string parameters_toml(const record::Parameters& p) {
   std::string out;
   for_each_weight(p.weights, [&](const char* key, const double& v) {
     out += fmt::format("{} = {}\n", key, v);
@@ -33,7 +33,7 @@ inline std::string parameters_toml(const sim::Parameters& p) {
   return out;
 }
 
-inline std::string load_options_text(const sim::LoadOptions& load) {
+inline std::string load_options_text(const record::LoadOptions& load) {
   std::string text = dvp_version() + "\n" + parameters_toml(load.base) +
                      fmt::format("max_work = {}\n", load.max_work);
   for (const auto& o : load.overrides) text += "--set " + o + "\n";

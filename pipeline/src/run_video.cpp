@@ -6,7 +6,7 @@
 
 namespace dvp::pipeline {
 
-RunVideo write_run_video(const sim::RunRecord& run, const render::FrameOptions& frame,
+RunVideo write_run_video(const record::RunRecord& run, const render::FrameOptions& frame,
                          const render::CameraShot& shot, render::Backend backend,
                          const std::filesystem::path& file, const reports::VideoOptions& options,
                          int ahead) {
@@ -18,7 +18,7 @@ RunVideo write_run_video(const sim::RunRecord& run, const render::FrameOptions& 
         return render::render_frame(
             run, s, render::frame_at(frame, shot, static_cast<std::size_t>(s)), backend);
       },
-      [&](int, const render::Image& image) {
+      [&](int, const image::Image& image) {
         // Opened on the first frame, with its size (odd sizes are the writer's to pad).
         if (!writer) writer.emplace(file, image.width, image.height, options);
         writer->push(image);

@@ -25,9 +25,9 @@
 #include "dvp/pipeline/generate.hpp"
 #include "dvp/pipeline/ranks.hpp"
 #include "dvp/pipeline/report.hpp"
+#include "dvp/record/collision_class.hpp"
+#include "dvp/record/criteria.hpp"
 #include "dvp/reports/metrics.hpp"
-#include "dvp/sim/collision_class.hpp"
-#include "dvp/sim/criteria.hpp"
 #include "dvp/sim/simulator.hpp"
 #include "run_inputs.hpp"
 #include "spec_files.hpp"
@@ -170,12 +170,12 @@ struct PlannedRun {
   std::vector<std::string> overrides;
 };
 
-sim::Scenario load_run(const SweepSpec& spec, const PlannedRun& r, sim::LoadOptions load) {
+record::Scenario load_run(const SweepSpec& spec, const PlannedRun& r, record::LoadOptions load) {
   load.overrides = r.overrides;
   try {
     return r.source->generated
-               ? sim::parse_scenario_text(r.source->text, r.source->file.string(), load)
-               : sim::load_scenario(r.source->file, load);
+               ? record::parse_scenario_text(r.source->text, r.source->file.string(), load)
+               : record::load_scenario(r.source->file, load);
   } catch (const InputError& e) {
     // Name the variant whose overrides were applied (the message names the override).
     throw InputError(fmt::format("{} [variants.{}]", spec.file.string(), r.variant->name),
@@ -276,7 +276,7 @@ std::optional<SweepRow> resumed_row(const fs::path& file, const PlannedRun& r,
   return row;
 }
 
-SweepRow row_of(const PlannedRun& run, const sim::RunRecord& record, double wall_s) {
+SweepRow row_of(const PlannedRun& run, const record::RunRecord& record, double wall_s) {
   const reports::RunMetrics m = reports::compute_metrics(record);
   SweepRow r;
   r.index = run.index;
@@ -285,16 +285,16 @@ SweepRow row_of(const PlannedRun& run, const sim::RunRecord& record, double wall
   r.mevs = m.mevs;
   r.hdvs = m.hdvs;
   r.collisions = m.collisions;
-  for (const auto& c : sim::classify_collisions(record)) {
+  for (const auto& c : record::classify_collisions(record)) {
     ++r.mev_collisions;
     switch (c.kind) {
-      case sim::CollisionClass::kAvoidableByBraking:
+      case record::CollisionClass::kAvoidableByBraking:
         ++r.avoidable_collisions;
         break;
-      case sim::CollisionClass::kMevMev:
+      case record::CollisionClass::kMevMev:
         ++r.mev_mev_collisions;
         break;
-      case sim::CollisionClass::kOther:
+      case record::CollisionClass::kOther:
         ++r.other_mev_collisions;
         break;
     }
@@ -316,9 +316,9 @@ SweepRow row_of(const PlannedRun& run, const sim::RunRecord& record, double wall
   r.max_plan_flips = m.max_plan_flips;
   r.mevs_passed = m.mevs_passed;
   r.lost_messages = m.lost_messages;
-  for (const auto& c : sim::evaluate_criteria(record))
+  for (const auto& c : record::evaluate_criteria(record))
     ++(c.pass ? r.criteria_passed : r.criteria_failed);
-  r.stranded_mevs = static_cast<int>(sim::stranded_mevs(record).size());
+  r.stranded_mevs = static_cast<int>(record::stranded_mevs(record).size());
   r.min_ttc_s = m.criticality.min_ttc_s;
   r.min_thw_s = m.criticality.min_thw_s;
   r.ttc_below_s = m.criticality.ttc_below_s;
@@ -379,10 +379,10 @@ std::map<std::size_t, std::string> write_worst_pages(
   std::size_t k = 0;
   for (const std::size_t w : worst) {
     const SweepRow& row = rows[w];
-    sim::LoadOptions load = options.load;
+    record::LoadOptions load = options.load;
     load.overrides = overrides[w];
     const fs::path& file = files.at(row.scenario);
-    const sim::RunRecord record = sim::simulate(sim::load_scenario(file, load), {1});
+    const record::RunRecord record = sim::simulate(record::load_scenario(file, load), {1});
     if (!(record.outcome.score == row.score)) {
       throw InputError(
           file.string(),
@@ -666,7 +666,7 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options,
   result.resumed = mine.size() - todo.size();
   // Every scenario x variant to run is loaded first, so a bad override is reported
   // before anything runs (and always the same one, on every rank).
-  std::vector<sim::Scenario> scenarios;
+  std::vector<record::Scenario> scenarios;
   scenarios.reserve(todo.size());
   for (const std::size_t m : todo) scenarios.push_back(load_run(spec, *mine[m], options.load));
   if (result.resumed > 0 && progress)
@@ -698,7 +698,7 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options,
         [&](std::size_t i) {
           const PlannedRun& r = *mine[todo[first + i]];
           const auto start = std::chrono::steady_clock::now();
-          const sim::RunRecord record = sim::simulate(scenarios[first + i], {1});
+          const record::RunRecord record = sim::simulate(scenarios[first + i], {1});
           const double wall =
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           return row_json(row_of(r, record, wall), r.overrides).dump();

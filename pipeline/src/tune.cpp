@@ -63,7 +63,7 @@ class Tuner {
   TuneOutcome run();
 
  private:
-  sim::Parameters parameters_at(const tune::Point& u) const {
+  record::Parameters parameters_at(const tune::Point& u) const {
     return tune_objective::parameters_at(spec_, start_, u);
   }
   double mean_objective(const std::vector<RunScore>& runs) const {
@@ -83,7 +83,7 @@ class Tuner {
   TuneMethod method_;
   std::uint64_t seed_;
   std::size_t budget_;
-  sim::Parameters start_;
+  record::Parameters start_;
   Objective objective_;
   std::string spec_hash_;
 };
@@ -186,7 +186,7 @@ TuneOutcome Tuner::run() {
   double train_start = NAN;
   std::size_t validated_at = 0;  // training runs when the validation column was last scored
   tune::BatchObjective objective = [&](const std::vector<tune::Point>& points, std::size_t sample) {
-    std::vector<std::pair<sim::Parameters, std::size_t>> items;
+    std::vector<std::pair<record::Parameters, std::size_t>> items;
     std::vector<std::size_t> cases;
     if (sample == 0) {
       for (std::size_t c = 0; c < n_train; ++c) cases.push_back(c);

@@ -10,7 +10,7 @@
 #include <set>
 
 #include "dvp/base/error.hpp"
-#include "dvp/sim/limits.hpp"
+#include "dvp/record/limits.hpp"
 #include "tune_objective.hpp"
 
 namespace dvp::pipeline {
@@ -48,7 +48,7 @@ std::vector<std::string> parse_points_header(const std::string& line, const std:
                                              const TuneSpec& spec, bool unit) {
   const auto fail = [&](const std::string& problem) { throw InputError(where + ":1", problem); };
   std::set<std::string> known;
-  const sim::Weights shipped = sim::default_weights();
+  const record::Weights shipped = record::default_weights();
   for_each_weight(shipped, [&](const char* key, const double&) { known.insert(key); });
   const std::vector<std::string> names = fields_of(line);
   if (trimmed(line).empty())
@@ -92,7 +92,8 @@ std::vector<double> parse_points_row(const std::string& line, const std::string&
     if (f.empty() || ec != std::errc() || end != f.data() + f.size() || !std::isfinite(v)) {
       fail(fmt::format("'{}': expected a finite number, got '{}'", names[i], f));
     }
-    const auto range = unit ? sim::limits::Range{0.0, 1.0} : sim::limits::weight_range(names[i]);
+    const auto range =
+        unit ? record::limits::Range{0.0, 1.0} : record::limits::weight_range(names[i]);
     if (!range.contains(v)) {
       fail(fmt::format("'{}' must be in {}..{}{}, got {}", names[i], range.min, range.max,
                        unit ? " (--unit)" : "", v));
@@ -126,9 +127,9 @@ std::vector<reports::TuneScore> TuneEvaluator::evaluate(
   const TuneSpec& spec = impl_->spec;
   const bool validation = impl_->options.validation;
   const std::size_t n = scenarios();
-  std::vector<std::pair<sim::Parameters, std::size_t>> items;
+  std::vector<std::pair<record::Parameters, std::size_t>> items;
   for (const auto& row : rows) {
-    sim::Parameters p = impl_->options.load.base;
+    record::Parameters p = impl_->options.load.base;
     for (std::size_t i = 0; i < names.size() && i < row.size(); ++i) {
       double& w = tune_objective::weight_ref(p.weights, names[i]);
       w = impl_->options.unit ? tune_objective::value_at(*tuned(spec, names[i]), row[i]) : row[i];

@@ -12,7 +12,7 @@
 #include "dvp/base/whole_file.hpp"
 #include "dvp/pipeline/batch.hpp"
 #include "dvp/pipeline/generate.hpp"
-#include "dvp/sim/criteria.hpp"
+#include "dvp/record/criteria.hpp"
 #include "dvp/sim/simulator.hpp"
 
 namespace dvp::pipeline::tune_objective {
@@ -79,12 +79,12 @@ namespace {
 // each MEV's first collision (as sim::score sums it), its severity recovered from the
 // cost the run recorded under the candidate's weight; a pair the run weighted at 0 has
 // no recorded severity and counts through collision_penalty only.
-RunScore score_run(const TuneSpec& spec, const sim::RunRecord& run) {
+RunScore score_run(const TuneSpec& spec, const record::RunRecord& run) {
   RunScore r;
   if (run.steps.empty()) return r;
   std::map<std::string, bool> is_mev;
   for (const auto& v : run.steps.front().vehicles)
-    is_mev[v.spec.id] = v.spec.kind == sim::VehicleKind::kMev;
+    is_mev[v.spec.id] = v.spec.kind == record::VehicleKind::kMev;
   std::map<std::string, bool> scored;
   for (const auto& c : run.collisions) {
     const bool mev_pair = is_mev[c.a] && is_mev[c.b];
@@ -102,13 +102,13 @@ RunScore score_run(const TuneSpec& spec, const sim::RunRecord& run) {
   const auto& last = run.steps.back().vehicles;
   double sum = 0.0;
   for (std::size_t i = 0; i < first.size() && i < last.size(); ++i) {
-    if (first[i].spec.kind != sim::VehicleKind::kMev) continue;
+    if (first[i].spec.kind != record::VehicleKind::kMev) continue;
     const double dv = last[i].state.speed - first[i].state.speed;
     sum += dv * dv;
   }
   r.halting_cost = spec.halting * sum;
   // The scenario's own acceptance criteria ([[expect]]); generated scenarios have none.
-  for (const auto& c : sim::evaluate_criteria(run)) {
+  for (const auto& c : record::evaluate_criteria(run)) {
     ++r.checks_total;
     if (c.pass) ++r.checks_passed;
   }
@@ -129,7 +129,7 @@ double unit_of(const TunedWeight& w, double v) {
   return (v - w.min) / (w.max - w.min);
 }
 
-double& weight_ref(sim::Weights& w, const std::string& name) {
+double& weight_ref(record::Weights& w, const std::string& name) {
   double* out = nullptr;
   for_each_weight(w, [&](const char* key, double& v) {
     if (name == key) out = &v;
@@ -138,14 +138,14 @@ double& weight_ref(sim::Weights& w, const std::string& name) {
   return *out;
 }
 
-double weight_of(const sim::Weights& w, const std::string& name) {
-  sim::Weights copy = w;
+double weight_of(const record::Weights& w, const std::string& name) {
+  record::Weights copy = w;
   return weight_ref(copy, name);
 }
 
-sim::Parameters parameters_at(const TuneSpec& spec, const sim::Parameters& start,
-                              const tune::Point& u) {
-  sim::Parameters p = start;
+record::Parameters parameters_at(const TuneSpec& spec, const record::Parameters& start,
+                                 const tune::Point& u) {
+  record::Parameters p = start;
   for (std::size_t i = 0; i < spec.weights.size(); ++i) {
     weight_ref(p.weights, spec.weights[i].name) =
         value_at(spec.weights[i], u[static_cast<Eigen::Index>(i)]);
@@ -181,11 +181,11 @@ std::vector<Case> Objective::load_set(const ScenarioSet& set, const std::string&
   // command line's --set alone does not refuse is the spec's: named by the spec and its
   // set, as a sweep names its variant.
   for (const auto& c : out) {
-    sim::LoadOptions lo = options_.load;
-    (void)sim::parse_scenario_text(c.text, c.where, lo);
+    record::LoadOptions lo = options_.load;
+    (void)record::parse_scenario_text(c.text, c.where, lo);
     for (const auto& o : set.overrides) lo.overrides.push_back(o);
     try {
-      (void)sim::parse_scenario_text(c.text, c.where, lo);
+      (void)record::parse_scenario_text(c.text, c.where, lo);
     } catch (const InputError& e) {
       throw InputError(fmt::format("{} [{}]", spec_.file.string(), label), e.what());
     }
@@ -203,14 +203,14 @@ const std::vector<Case>& Objective::cases(bool validation) {
 
 // Every weight's value, shortest round-trip: two weight sets share a key only when
 // they are the same.
-std::string Objective::key_of(const sim::Parameters& p) const {
+std::string Objective::key_of(const record::Parameters& p) const {
   std::string k;
   for_each_weight(p.weights, [&](const char*, const double& v) { k += fmt::format("{},", v); });
   return k;
 }
 
 std::vector<RunScore> Objective::score(
-    const std::vector<std::pair<sim::Parameters, std::size_t>>& items, bool validation) {
+    const std::vector<std::pair<record::Parameters, std::size_t>>& items, bool validation) {
   const auto& list = cases(validation);
   const auto& set = validation ? spec_.validation : spec_.training;
   std::vector<RunScore> out(items.size());
@@ -234,10 +234,10 @@ std::vector<RunScore> Objective::score(
   ++batches_run_;
   const auto results = run_batch(todo.size(), b, [&](std::size_t k) {
     const auto& [params, c] = items[todo[k]];
-    sim::LoadOptions lo = options_.load;
+    record::LoadOptions lo = options_.load;
     lo.base = params;
     for (const auto& o : set.overrides) lo.overrides.push_back(o);
-    const sim::Scenario sc = sim::parse_scenario_text(list[c].text, list[c].where, lo);
+    const record::Scenario sc = record::parse_scenario_text(list[c].text, list[c].where, lo);
     return encode(score_run(spec_, sim::simulate(sc, {1})));
   });
   for (std::size_t k = 0; k < todo.size(); ++k) {
@@ -247,8 +247,8 @@ std::vector<RunScore> Objective::score(
   return out;
 }
 
-std::vector<RunScore> Objective::on_set(const sim::Parameters& p, bool validation) {
-  std::vector<std::pair<sim::Parameters, std::size_t>> items;
+std::vector<RunScore> Objective::on_set(const record::Parameters& p, bool validation) {
+  std::vector<std::pair<record::Parameters, std::size_t>> items;
   for (std::size_t c = 0; c < cases(validation).size(); ++c) items.emplace_back(p, c);
   return score(items, validation);
 }

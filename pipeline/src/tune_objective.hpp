@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "dvp/pipeline/tune.hpp"
+#include "dvp/record/scenario.hpp"
 #include "dvp/reports/tune_page.hpp"
-#include "dvp/sim/scenario.hpp"
 #include "dvp/tune/search.hpp"
 
 namespace dvp::pipeline::tune_objective {
@@ -55,16 +55,16 @@ reports::TuneScore score_row(const TuneSpec& spec, const std::string& label,
 double value_at(const TunedWeight& w, double u);
 double unit_of(const TunedWeight& w, double v);
 // The weight called `name` (a weights.toml key; std::logic_error for any other).
-double& weight_ref(sim::Weights& w, const std::string& name);
-double weight_of(const sim::Weights& w, const std::string& name);
+double& weight_ref(record::Weights& w, const std::string& name);
+double weight_of(const record::Weights& w, const std::string& name);
 // `start` with the spec's tuned weights at the unit point u.
-sim::Parameters parameters_at(const TuneSpec& spec, const sim::Parameters& start,
-                              const tune::Point& u);
+record::Parameters parameters_at(const TuneSpec& spec, const record::Parameters& start,
+                                 const tune::Point& u);
 
 struct ObjectiveOptions {
   std::filesystem::path out_dir;  // generated scenarios go to out_dir/scenarios/<set>/
   int jobs = 0;
-  sim::LoadOptions load;                              // --weights (base), --max-work, --set
+  record::LoadOptions load;                           // --weights (base), --max-work, --set
   std::function<void(const TuneProgress&)> progress;  // generation progress, optional
 };
 
@@ -77,10 +77,10 @@ class Objective {
   const std::vector<Case>& cases(bool validation);
   // Scores every (parameters, case index) pair of the training or validation set, from
   // the cache or by simulating (all at once, in parallel).
-  std::vector<RunScore> score(const std::vector<std::pair<sim::Parameters, std::size_t>>& items,
+  std::vector<RunScore> score(const std::vector<std::pair<record::Parameters, std::size_t>>& items,
                               bool validation);
   // Every case of a set with one weight set.
-  std::vector<RunScore> on_set(const sim::Parameters& p, bool validation);
+  std::vector<RunScore> on_set(const record::Parameters& p, bool validation);
 
   // "t|case|weights" or "v|case|weights" -> encoded RunScore (cache.json's entries).
   std::map<std::string, std::string>& cache() { return cache_; }
@@ -88,7 +88,7 @@ class Objective {
 
  private:
   std::vector<Case> load_set(const ScenarioSet& set, const std::string& label);
-  std::string key_of(const sim::Parameters& p) const;
+  std::string key_of(const record::Parameters& p) const;
 
   const TuneSpec& spec_;
   ObjectiveOptions options_;

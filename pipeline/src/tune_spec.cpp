@@ -10,7 +10,7 @@
 #include "dvp/base/toml_text.hpp"
 #include "dvp/base/whole_file.hpp"
 #include "dvp/pipeline/tune.hpp"
-#include "dvp/sim/limits.hpp"
+#include "dvp/record/limits.hpp"
 #include "spec_files.hpp"
 
 namespace dvp::pipeline {
@@ -99,11 +99,11 @@ ScenarioSet parse_set(const fs::path& file, const toml::table& t, const std::str
 // The default tuned set: every III.A-III.I weight with a positive shipped value, on a log
 // scale from a tenth to ten times it (within its limits). halting is IV.B.2's scoring
 // weight, not a planner weight, and weights at 0 cannot be scaled.
-std::vector<TunedWeight> default_tuned(const sim::Weights& shipped) {
+std::vector<TunedWeight> default_tuned(const record::Weights& shipped) {
   std::vector<TunedWeight> out;
   for_each_weight(shipped, [&](const char* key, const double& v) {
     if (std::string(key) == "halting" || v <= 0.0) return;
-    const auto range = sim::limits::weight_range(key);
+    const auto range = record::limits::weight_range(key);
     out.push_back(
         {key, std::max(v / 10.0, std::max(range.min, 1e-9)), std::min(v * 10.0, range.max), true});
   });
@@ -144,7 +144,7 @@ TuneSpec parse_tune_spec(const std::string& text, const fs::path& file) {
   s.file = file;
   s.text = text;
   s.name = file.stem().string();
-  const sim::Weights shipped = sim::default_weights();
+  const record::Weights shipped = record::default_weights();
   s.collision_hdv = shipped.collision_hdv;
   s.collision_mev = shipped.collision_mev;
   s.halting = shipped.halting;
@@ -180,7 +180,7 @@ TuneSpec parse_tune_spec(const std::string& text, const fs::path& file) {
         fail_at(file, node,
                 fmt::format("'{}': expected {{ min = ..., max = ..., scale = \"log\" }}", k));
       only_keys(file, *b, {"min", "max", "scale"}, "weight '" + k + "'");
-      const auto range = sim::limits::weight_range(k);
+      const auto range = record::limits::weight_range(k);
       TunedWeight tw{k, 0.0, 0.0, true};
       if (!b->get("min") || !b->get("max"))
         fail_at(file, node, fmt::format("'{}': needs min and max", k));

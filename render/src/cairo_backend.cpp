@@ -238,11 +238,11 @@ SurfacePtr surface_on(CairoPixels& pixels, int width, int height) {
 
 }  // namespace
 
-Image draw_with_cairo(const Scene& scene, CairoPixels& pixels) {
+image::Image draw_with_cairo(const Scene& scene, CairoPixels& pixels) {
   check_size(scene);
   const SurfacePtr surface = surface_on(pixels, scene.width_px, scene.height_px);
   draw_into(surface.get(), scene);
-  Image out(scene.width_px, scene.height_px);
+  image::Image out(scene.width_px, scene.height_px);
   const unsigned char* data = cairo_image_surface_get_data(surface.get());
   const int stride = cairo_image_surface_get_stride(surface.get());
   for (int y = 0; y < scene.height_px; ++y) {

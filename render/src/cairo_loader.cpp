@@ -23,7 +23,7 @@ const CairoPlugin& plugin() {
 
 }  // namespace
 
-Image draw_cairo(const Scene& scene) {
+image::Image draw_cairo(const Scene& scene) {
   thread_local CairoPixels pixels;  // one per thread (cairo_plugin.hpp says why here)
   return plugin().draw(scene, pixels);
 }

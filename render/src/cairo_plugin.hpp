@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "dvp/image/pixel_allocator.hpp"
 #include "dvp/render/cairo_backend.hpp"
-#include "dvp/render/pixel_allocator.hpp"
 
 namespace dvp::render {
 
@@ -21,17 +21,17 @@ inline constexpr int kCairoPluginAbi = 2;
 // pages from 2 MiB, as Image's). The caller keeps one per thread (cairo_loader.cpp),
 // reused while the size stays the same: fresh multi-MB buffers cost more in page faults
 // than drawing a frame does. So the plugin holds no state of its own.
-using CairoPixels = std::vector<std::uint8_t, PixelAllocator<std::uint8_t>>;
+using CairoPixels = std::vector<std::uint8_t, image::PixelAllocator<std::uint8_t>>;
 
 struct CairoPlugin {
   int abi = kCairoPluginAbi;
-  Image (*draw)(const Scene& scene, CairoPixels& pixels) = nullptr;
+  image::Image (*draw)(const Scene& scene, CairoPixels& pixels) = nullptr;
   std::string (*encode)(const Scene& scene, FileFormat format) = nullptr;
   CairoVersions (*versions)() = nullptr;
 };
 
 // Defined by the plugin (cairo_backend.cpp); dvp calls them through CairoPlugin only.
-Image draw_with_cairo(const Scene& scene, CairoPixels& pixels);
+image::Image draw_with_cairo(const Scene& scene, CairoPixels& pixels);
 std::string encode_with_cairo(const Scene& scene, FileFormat format);
 CairoVersions cairo_library_versions();
 

@@ -37,17 +37,17 @@ struct Interval {
   bool empty() const { return !(lo <= hi); }
 };
 
-double half_extent_x(const sim::VehicleRecord& v) {
+double half_extent_x(const record::VehicleRecord& v) {
   return 0.5 * (std::abs(std::cos(v.state.heading)) * v.spec.length_m +
                 std::abs(std::sin(v.state.heading)) * v.spec.width_m);
 }
 
 // The x interval that matters at one step: every MEV body, and every other vehicle
 // within kInteractionM of one; without MEVs, every vehicle.
-Interval interest(const sim::StepRecord& step) {
+Interval interest(const record::StepRecord& step) {
   Interval mevs;
   for (const auto& v : step.vehicles) {
-    if (v.spec.kind == sim::VehicleKind::kMev)
+    if (v.spec.kind == record::VehicleKind::kMev)
       mevs.add(v.state.x - half_extent_x(v), v.state.x + half_extent_x(v));
   }
   Interval out = mevs;
@@ -61,10 +61,10 @@ Interval interest(const sim::StepRecord& step) {
   return out;
 }
 
-double min_mev_length(const sim::RunRecord& run) {
+double min_mev_length(const record::RunRecord& run) {
   double out = std::numeric_limits<double>::infinity();
   for (const auto& v : run.steps.front().vehicles) {
-    if (v.spec.kind == sim::VehicleKind::kMev) out = std::min(out, v.spec.length_m);
+    if (v.spec.kind == record::VehicleKind::kMev) out = std::min(out, v.spec.length_m);
   }
   if (!std::isfinite(out)) {
     for (const auto& v : run.steps.front().vehicles) out = std::min(out, v.spec.length_m);
@@ -73,13 +73,13 @@ double min_mev_length(const sim::RunRecord& run) {
 }
 
 // Pixels of the frame outside the plot (header and axis labels), and of the HUD band.
-double chrome_height_px(const sim::RunRecord& run, const Style& style) {
+double chrome_height_px(const record::RunRecord& run, const Style& style) {
   constexpr double kProbe = 1000.0;
   const RectPx plot = plot_area({0.0, 0.0, static_cast<double>(style.width_px), kProbe}, style);
   return kProbe - plot.h + hud_height_px(run, style);
 }
 
-CameraShot follow(const sim::RunRecord& run, const Style& style) {
+CameraShot follow(const record::RunRecord& run, const Style& style) {
   CameraShot shot;
   shot.width_px = style.width_px;
   const double plot_w = plot_area({0.0, 0.0, static_cast<double>(style.width_px), 1000.0}, style).w;
@@ -128,8 +128,8 @@ std::optional<CameraMode> camera_named(std::string_view name) {
   return std::nullopt;
 }
 
-CameraShot camera_shot(const sim::RunRecord& run, CameraMode mode, const Style& style,
-                       const std::optional<sim::View>& fixed) {
+CameraShot camera_shot(const record::RunRecord& run, CameraMode mode, const Style& style,
+                       const std::optional<record::View>& fixed) {
   if (mode == CameraMode::kFixed && !fixed)
     throw InputError("--view", "--camera fixed needs a window x0,x1,y0,y1");
   if (style.width_px <= 0 || style.height_px <= 0) {
@@ -155,7 +155,7 @@ CameraShot camera_shot(const sim::RunRecord& run, CameraMode mode, const Style& 
   CameraShot shot{style.width_px, style.height_px, 0.0, {}};
   Style s = style;
   if (mode == CameraMode::kFixed) s.view = fixed;
-  const sim::View view = resolve_view(run, s);
+  const record::View view = resolve_view(run, s);
   shot.views.assign(run.steps.size(), view);
   const double panel_h = static_cast<double>(style.height_px) - hud_height_px(run, style);
   const RectPx plot = plot_area({0.0, 0.0, static_cast<double>(style.width_px), panel_h}, style);
@@ -163,8 +163,8 @@ CameraShot camera_shot(const sim::RunRecord& run, CameraMode mode, const Style& 
   return shot;
 }
 
-CameraShot camera_shot(const sim::RunRecord& run, CameraMode mode, const FrameOptions& options,
-                       const std::optional<sim::View>& fixed) {
+CameraShot camera_shot(const record::RunRecord& run, CameraMode mode, const FrameOptions& options,
+                       const std::optional<record::View>& fixed) {
   FrameOptions o = options;
   if (mode == CameraMode::kFit) o.view.reset();  // the scenario's [view], else the whole run
   return camera_shot(run, mode, style_for(o), fixed);

@@ -40,7 +40,7 @@ Rgba tint(Rgba c, double amount) {  // mix with white; amount 1 = the colour its
   return {mix(c.r), mix(c.g), mix(c.b), 255};
 }
 
-const sim::StepRecord& step_record(const sim::RunRecord& run, int step) {
+const record::StepRecord& step_record(const record::RunRecord& run, int step) {
   if (step >= 0 && static_cast<std::size_t>(step) < run.steps.size() &&
       run.steps[step].step == step) {
     return run.steps[step];
@@ -54,10 +54,10 @@ const sim::StepRecord& step_record(const sim::RunRecord& run, int step) {
                                      : fmt::format("not in the run (steps 0..{})", last));
 }
 
-std::array<sim::Point, 4> corners(const sim::VehicleRecord& v) {
+std::array<record::Point, 4> corners(const record::VehicleRecord& v) {
   const double c = std::cos(v.state.heading), s = std::sin(v.state.heading);
   const double hl = v.spec.length_m / 2.0, hw = v.spec.width_m / 2.0;
-  std::array<sim::Point, 4> out;
+  std::array<record::Point, 4> out;
   const std::array<std::array<double, 2>, 4> k{{{hl, hw}, {-hl, hw}, {-hl, -hw}, {hl, -hw}}};
   for (std::size_t i = 0; i < 4; ++i) {
     out[i] = {v.state.x + c * k[i][0] - s * k[i][1], v.state.y + s * k[i][0] + c * k[i][1]};
@@ -65,7 +65,7 @@ std::array<sim::Point, 4> corners(const sim::VehicleRecord& v) {
   return out;
 }
 
-bool is_stationary(const sim::RunRecord& run, const std::string& id) {
+bool is_stationary(const record::RunRecord& run, const std::string& id) {
   for (const auto& s : run.steps) {
     for (const auto& v : s.vehicles) {
       if (v.spec.id == id && std::abs(v.state.speed) > 0.01) return false;
@@ -104,7 +104,7 @@ Rgba mev_colour(int mev_index) {
   return kPalette[static_cast<std::size_t>(((mev_index % n) + n) % n)];
 }
 
-sim::View fit_view(const sim::RunRecord& run, int first_step, int last_step) {
+record::View fit_view(const record::RunRecord& run, int first_step, int last_step) {
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0;
   double y0 = run.scenario.road.y_min_m(), y1 = run.scenario.road.y_max_m();
   auto add = [&](double x, double y) {
@@ -131,13 +131,13 @@ sim::View fit_view(const sim::RunRecord& run, int first_step, int last_step) {
   return {x0 - kMarginX_m, x1 + kMarginX_m, y0 - kMarginY_m, y1 + kMarginY_m};
 }
 
-sim::View resolve_view(const sim::RunRecord& run, const Style& style) {
+record::View resolve_view(const record::RunRecord& run, const Style& style) {
   if (style.view) return *style.view;
   if (run.scenario.view) return *run.scenario.view;
   return fit_view(run);
 }
 
-ViewTransform ViewTransform::fit(const sim::View& view, const RectPx& plot) {
+ViewTransform ViewTransform::fit(const record::View& view, const RectPx& plot) {
   ViewTransform t;
   t.plot = plot;
   const double w_m = std::max(view.x_max_m - view.x_min_m, 1e-6);
@@ -149,7 +149,7 @@ ViewTransform ViewTransform::fit(const sim::View& view, const RectPx& plot) {
   return t;
 }
 
-sim::View ViewTransform::visible() const {
+record::View ViewTransform::visible() const {
   return {x0_m, x0_m + plot.w / scale_px_per_m, y1_m - plot.h / scale_px_per_m, y1_m};
 }
 
@@ -194,15 +194,16 @@ struct Panel {
   std::vector<Primitive>& items;
   const RectPx plot;
   const ViewTransform tf;
-  const sim::View shown;  // the road window actually visible
-  const double s;         // px per metre
+  const record::View shown;  // the road window actually visible
+  const double s;            // px per metre
   const double marker_px;
   const double marker_line;
   const double cross_px;  // half side of a desired cross
   const double label_px;
   const bool readable;
 
-  Panel(std::vector<Primitive>& out, const sim::View& view, const RectPx& panel, const Style& style)
+  Panel(std::vector<Primitive>& out, const record::View& view, const RectPx& panel,
+        const Style& style)
       : items(out),
         plot(plot_area(panel, style)),
         tf(ViewTransform::fit(view, plot)),
@@ -220,16 +221,16 @@ struct Panel {
 };
 
 struct Body {
-  const sim::VehicleRecord* v;
+  const record::VehicleRecord* v;
   Rgba colour;
   bool obstacle;
 };
 
-std::vector<Body> bodies_of(const sim::RunRecord& run, const sim::StepRecord& rec) {
+std::vector<Body> bodies_of(const record::RunRecord& run, const record::StepRecord& rec) {
   std::vector<Body> bodies;
   int mev_index = 0;
   for (const auto& v : rec.vehicles) {
-    if (v.spec.kind == sim::VehicleKind::kMev) {
+    if (v.spec.kind == record::VehicleKind::kMev) {
       bodies.push_back({&v, mev_colour(mev_index++), false});
     } else {
       bodies.push_back({&v, kHdvStroke, is_stationary(run, v.spec.id)});
@@ -239,7 +240,7 @@ std::vector<Body> bodies_of(const sim::RunRecord& run, const sim::StepRecord& re
 }
 
 // Road: surface, dashed lane markings, solid edges.
-void draw_road(Panel& p, const sim::Road& road) {
+void draw_road(Panel& p, const record::Road& road) {
   const Vec2 top = p.tf.to_px(p.shown.x_min_m, road.y_max_m());
   const Vec2 bottom = p.tf.to_px(p.shown.x_max_m, road.y_min_m());
   p.items.push_back(FilledRect{
@@ -267,7 +268,7 @@ void draw_bodies(Panel& p, const std::vector<Body>& bodies) {
     box.length_px = v.spec.length_m * p.s;
     box.width_px = v.spec.width_m * p.s;
     box.angle_rad = -v.state.heading;
-    if (v.spec.kind == sim::VehicleKind::kMev) {
+    if (v.spec.kind == record::VehicleKind::kMev) {
       box.fill = tint(b.colour, 0.3);
       // A non-cooperative MEV (IV.A) is outlined dashed and labelled "nc".
       box.stroke =
@@ -302,7 +303,7 @@ void draw_predictions(Panel& p, const std::vector<Body>& bodies, const Style& st
   if (style.show_hdv_predictions) {
     for (const auto& b : bodies) {
       const auto& v = *b.v;
-      if (v.spec.kind != sim::VehicleKind::kHdv || b.obstacle || !v.forecast) continue;
+      if (v.spec.kind != record::VehicleKind::kHdv || b.obstacle || !v.forecast) continue;
       for (const auto& q : *v.forecast) {
         p.items.push_back(Circle{p.tf.to_px(q.x, q.y), p.marker_px * 0.6, std::nullopt,
                                  kHdvPrediction, Role::kHdvPrediction});
@@ -348,7 +349,7 @@ void draw_labels(Panel& p, const std::vector<Body>& bodies) {
     const auto& v = *b.v;
     const Vec2 c = p.tf.to_px(v.state.x, v.state.y);
     const Rgba colour = b.obstacle ? kObstacleText : kBlack;
-    const bool non_cooperative = v.spec.kind == sim::VehicleKind::kMev && !v.spec.cooperating();
+    const bool non_cooperative = v.spec.kind == record::VehicleKind::kMev && !v.spec.cooperating();
     p.items.push_back(Text{c, non_cooperative ? v.spec.id + " nc" : v.spec.id, p.label_px, colour,
                            HAlign::kCentre, VAlign::kMiddle, Role::kVehicleLabel});
     if (v.collided) {
@@ -432,9 +433,9 @@ void draw_header(Panel& p, const Style& style, const std::string& header) {
 
 }  // namespace
 
-void compose_panel(Scene& scene, const sim::RunRecord& run, int step, const sim::View& view,
+void compose_panel(Scene& scene, const record::RunRecord& run, int step, const record::View& view,
                    const RectPx& panel, const Style& style, const std::string& header) {
-  const sim::StepRecord& rec = step_record(run, step);
+  const record::StepRecord& rec = step_record(run, step);
   Panel p(scene.items, view, panel, style);
   const std::vector<Body> bodies = bodies_of(run, rec);
   p.items.push_back(Clip{p.plot});
@@ -447,8 +448,8 @@ void compose_panel(Scene& scene, const sim::RunRecord& run, int step, const sim:
   draw_header(p, style, header);
 }
 
-Scene compose(const sim::RunRecord& run, int step, const Style& style) {
-  const sim::StepRecord& rec = step_record(run, step);
+Scene compose(const record::RunRecord& run, int step, const Style& style) {
+  const record::StepRecord& rec = step_record(run, step);
   if (style.width_px <= 0 || style.height_px <= 0) {
     throw InputError("size",
                      fmt::format("{}x{} is not a positive size", style.width_px, style.height_px));
@@ -471,13 +472,13 @@ Scene compose(const sim::RunRecord& run, int step, const Style& style) {
 
 Scene compose_figure(const FigureSpec& figure, const Style& style) {
   if (figure.panels.empty()) throw InputError("figure", "has no panels");
-  sim::View view;
+  record::View view;
   if (figure.view) {
     view = *figure.view;
   } else {
     bool first = true;
     for (const auto& p : figure.panels) {
-      const sim::View v = fit_view(*p.run, p.step, p.step);
+      const record::View v = fit_view(*p.run, p.step, p.step);
       if (first) {
         view = v;
         first = false;

@@ -24,7 +24,7 @@ Style style_for(const FrameOptions& options) {
 }
 
 namespace {
-Image draw(const Scene& scene, Backend backend) {
+image::Image draw(const Scene& scene, Backend backend) {
   return backend == Backend::kGl ? draw_gl(scene) : draw_cairo(scene);
 }
 int even(int v) { return std::max(2, v + (v & 1)); }
@@ -48,18 +48,18 @@ void check_frame_size(int w, int h, const std::string& where) {
   }
 }
 
-Image render_frame(const sim::RunRecord& run, int step, const FrameOptions& options,
-                   Backend backend) {
+image::Image render_frame(const record::RunRecord& run, int step, const FrameOptions& options,
+                          Backend backend) {
   return draw(compose(run, step, style_for(options)), backend);
 }
 
-FrameOptions with_fixed_view(const sim::RunRecord& run, FrameOptions options) {
+FrameOptions with_fixed_view(const record::RunRecord& run, FrameOptions options) {
   if (!options.view && !run.steps.empty()) options.view = resolve_view(run, style_for(options));
   return options;
 }
 
-Image render_thumbnail(const sim::RunRecord& run, int step, const FrameOptions& frame, int width_px,
-                       Backend backend) {
+image::Image render_thumbnail(const record::RunRecord& run, int step, const FrameOptions& frame,
+                              int width_px, Backend backend) {
   FrameOptions thumb = frame;
   thumb.width_px = even(width_px);
   thumb.height_px = even(width_px * frame.height_px / std::max(1, frame.width_px));

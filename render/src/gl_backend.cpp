@@ -392,14 +392,14 @@ struct PrimitiveDrawer {
 
 // Reads the frame back and box-filters ss x ss, flipping GL's
 // bottom-up rows to the Image's top-down order.
-Image read_back(const Scene& scene, const GlState& st, int ss, int W, int H) {
+image::Image read_back(const Scene& scene, const GlState& st, int ss, int W, int H) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, st.fbo);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   if (ss == 1) {
     // No filter to apply: read straight into the image and put the rows in top-down
     // order in place. The general loop below cost more than the drawing at 1600x600
     // (a division per channel per pixel); this is a memcpy-speed pass.
-    Image out(scene.width_px, scene.height_px);
+    image::Image out(scene.width_px, scene.height_px);
     glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (const GLenum err = glGetError(); err != GL_NO_ERROR) {
@@ -425,7 +425,7 @@ Image read_back(const Scene& scene, const GlState& st, int ss, int W, int H) {
     throw std::runtime_error(
         fmt::format("GL: error 0x{:x} while drawing", static_cast<unsigned>(err)));
   }
-  Image out(scene.width_px, scene.height_px);
+  image::Image out(scene.width_px, scene.height_px);
   const int n = ss * ss;
   for (int y = 0; y < scene.height_px; ++y) {
     for (int x = 0; x < scene.width_px; ++x) {
@@ -446,7 +446,7 @@ Image read_back(const Scene& scene, const GlState& st, int ss, int W, int H) {
 
 }  // namespace
 
-Image draw_in_gl_context(const Scene& scene, const GlOptions& options) {
+image::Image draw_in_gl_context(const Scene& scene, const GlOptions& options) {
   if (scene.width_px <= 0 || scene.height_px <= 0)
     throw std::invalid_argument("draw_gl: empty scene size");
   const int ss = std::max(1, options.supersample);

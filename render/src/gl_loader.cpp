@@ -45,7 +45,7 @@ std::string gl_provider() {
 
 std::string gl_provider_description() { return plugin().describe(); }
 
-Image draw_gl(const Scene& scene, const GlOptions& options) {
+image::Image draw_gl(const Scene& scene, const GlOptions& options) {
   return plugin().draw(scene, options);
 }
 

@@ -19,14 +19,14 @@ inline constexpr int kGlPluginAbi = 3;
 
 struct GlPlugin {
   int abi = kGlPluginAbi;
-  Image (*draw)(const Scene& scene, const GlOptions& options) = nullptr;
+  image::Image (*draw)(const Scene& scene, const GlOptions& options) = nullptr;
   // "EGL surfaceless: llvmpipe (LLVM 15.0.6, 256 bits), OpenGL 4.5 (Compatibility
   // Profile) Mesa 22.3.6" (creates the calling thread's context if needed).
   std::string (*describe)() = nullptr;
 };
 
 // Defined by the plugin's drawing code on top of its GlContext (gl_backend.cpp).
-Image draw_in_gl_context(const Scene& scene, const GlOptions& options);
+image::Image draw_in_gl_context(const Scene& scene, const GlOptions& options);
 std::string describe_gl_context();
 
 }  // namespace dvp::render

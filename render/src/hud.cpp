@@ -18,9 +18,9 @@ constexpr Rgba kDiffers{190, 40, 20, 255};
 
 double line_px(const Style& style) { return std::round(style.font_px * 1.25); }
 
-int mev_count(const std::vector<sim::VehicleRecord>& vehicles) {
+int mev_count(const std::vector<record::VehicleRecord>& vehicles) {
   return static_cast<int>(std::count_if(vehicles.begin(), vehicles.end(), [](const auto& v) {
-    return v.spec.kind == sim::VehicleKind::kMev;
+    return v.spec.kind == record::VehicleKind::kMev;
   }));
 }
 
@@ -30,7 +30,7 @@ int cells_per_row(int mevs, const Style& style) {
 
 }  // namespace
 
-bool plan_equals_desire(const sim::VehicleRecord& v) {
+bool plan_equals_desire(const record::VehicleRecord& v) {
   if (!v.spec.cooperating()) return true;
   if (!v.planned || !v.desired) return !v.planned && !v.desired;
   const auto& p = v.planned->points;
@@ -42,7 +42,7 @@ bool plan_equals_desire(const sim::VehicleRecord& v) {
   return true;
 }
 
-double hud_height_px(const sim::RunRecord& run, const Style& style) {
+double hud_height_px(const record::RunRecord& run, const Style& style) {
   if (!style.hud || run.steps.empty()) return 0.0;
   const int mevs = mev_count(run.steps.front().vehicles);
   if (mevs == 0) return 0.0;
@@ -50,7 +50,7 @@ double hud_height_px(const sim::RunRecord& run, const Style& style) {
   return rows * 2.0 * line_px(style) + std::round(style.font_px * 0.8);
 }
 
-void compose_hud(Scene& scene, const sim::StepRecord& step, const RectPx& band,
+void compose_hud(Scene& scene, const record::StepRecord& step, const RectPx& band,
                  const Style& style) {
   const int mevs = mev_count(step.vehicles);
   if (mevs == 0 || band.h <= 0.0) return;
@@ -61,7 +61,7 @@ void compose_hud(Scene& scene, const sim::StepRecord& step, const RectPx& band,
   const double pad = std::round(style.font_px * 0.4);
   int k = 0;
   for (const auto& v : step.vehicles) {
-    if (v.spec.kind != sim::VehicleKind::kMev) continue;
+    if (v.spec.kind != record::VehicleKind::kMev) continue;
     const double x = band.x + (k % per_row) * cell_w + pad;
     const double y = band.y + pad + (k / per_row) * 2.0 * lh;
     const Rgba colour = mev_colour(k);

@@ -3,9 +3,9 @@
 #include <fmt/format.h>
 
 #include "dvp/base/error.hpp"
+#include "dvp/image/png.hpp"
 #include "dvp/render/cairo_backend.hpp"
 #include "dvp/render/gl_backend.hpp"
-#include "dvp/render/png.hpp"
 
 namespace dvp::render {
 
@@ -20,7 +20,7 @@ void check_output(const std::filesystem::path& file, Backend backend) {
 void write_scene(const Scene& scene, const std::filesystem::path& file, Backend backend) {
   check_output(file, backend);
   if (format_for_path(file) == FileFormat::kPng) {
-    write_png(backend == Backend::kGl ? draw_gl(scene) : draw_cairo(scene), file);
+    image::write_png(backend == Backend::kGl ? draw_gl(scene) : draw_cairo(scene), file);
   } else {
     write_cairo(scene, file);
   }

@@ -11,19 +11,19 @@
 namespace dvp::render {
 namespace {
 
-const sim::VehicleRecord* find(const sim::StepRecord& s, const std::string& id) {
+const record::VehicleRecord* find(const record::StepRecord& s, const std::string& id) {
   for (const auto& v : s.vehicles) {
     if (v.spec.id == id) return &v;
   }
   return nullptr;
 }
 
-FigurePanel panel(const sim::RunRecord& run, int index) {
+FigurePanel panel(const record::RunRecord& run, int index) {
   const auto& s = run.steps.at(static_cast<std::size_t>(index));
   return {&run, s.step, fmt::format("Step {}   t = {:.2f} s", s.step, s.t_s)};
 }
 
-void need_steps(const sim::RunRecord& run, int n, int figure) {
+void need_steps(const record::RunRecord& run, int n, int figure) {
   if (static_cast<int>(run.steps.size()) < n) {
     throw InputError(run.scenario.name,
                      fmt::format("Fig. {} needs at least {} steps, the run has {}", figure, n,
@@ -32,7 +32,7 @@ void need_steps(const sim::RunRecord& run, int n, int figure) {
 }
 
 // Lateral offset of the planned trajectory's last point from the vehicle (m).
-double planned_swerve(const sim::VehicleRecord& v) {
+double planned_swerve(const record::VehicleRecord& v) {
   if (!v.planned || v.planned->points.empty()) return 0.0;
   return v.planned->points.back().y - v.state.y;
 }
@@ -68,7 +68,8 @@ const PaperFigure* paper_figure_for(std::string_view scenario_file) {
   return nullptr;
 }
 
-int first_hard_braking_step(const sim::RunRecord& run, const std::string& id, double accel_mps2) {
+int first_hard_braking_step(const record::RunRecord& run, const std::string& id,
+                            double accel_mps2) {
   int strongest = -1;
   double min_accel = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < run.steps.size(); ++i) {
@@ -83,7 +84,7 @@ int first_hard_braking_step(const sim::RunRecord& run, const std::string& id, do
   return strongest;
 }
 
-FigureSpec paper_figure_spec(int number, const sim::RunRecord& run) {
+FigureSpec paper_figure_spec(int number, const record::RunRecord& run) {
   const auto& figs = paper_figures();
   if (number < 1 || number > static_cast<int>(figs.size())) {
     throw InputError("figure", fmt::format("no Fig. {} in the paper (1..5)", number));
@@ -126,7 +127,7 @@ FigureSpec paper_figure_spec(int number, const sim::RunRecord& run) {
       // The obstacle: the first stationary HDV at step 0.
       double obstacle_x = std::numeric_limits<double>::infinity();
       for (const auto& v : run.steps[0].vehicles) {
-        if (v.spec.kind == sim::VehicleKind::kHdv && std::abs(v.state.speed) < 0.01) {
+        if (v.spec.kind == record::VehicleKind::kHdv && std::abs(v.state.speed) < 0.01) {
           obstacle_x = std::min(obstacle_x, v.state.x);
         }
       }
@@ -136,7 +137,7 @@ FigureSpec paper_figure_spec(int number, const sim::RunRecord& run) {
         for (const auto& v : run.steps[i].vehicles) {
           const bool past = v.state.x - v.spec.length_m / 2.0 > obstacle_x;
           const bool halted = std::abs(v.state.speed) < kHalted_mps;
-          if (v.spec.kind == sim::VehicleKind::kMev && !past && !halted) all_past = false;
+          if (v.spec.kind == record::VehicleKind::kMev && !past && !halted) all_past = false;
         }
         if (all_past) {
           end = static_cast<int>(i);

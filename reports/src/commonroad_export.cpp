@@ -27,7 +27,7 @@ std::string exact(const char* name, const std::string& value) {
 }
 
 // A state's elements, as CommonRoad's state and initialState types take them.
-std::string state(const sim::VehicleState& s, int step) {
+std::string state(const record::VehicleState& s, int step) {
   return fmt::format("<position>{}</position>{}{}{}{}{}", point(s.x, s.y),
                      exact("orientation", decimal(s.heading)), exact("time", std::to_string(step)),
                      exact("velocity", decimal(s.speed)), exact("acceleration", decimal(s.accel)),
@@ -36,7 +36,7 @@ std::string state(const sim::VehicleState& s, int step) {
 
 }  // namespace
 
-std::string commonroad_xml(const sim::RunRecord& run, const std::string& date) {
+std::string commonroad_xml(const record::RunRecord& run, const std::string& date) {
   const auto& sc = run.scenario;
   if (run.steps.size() < 2)
     throw InputError(sc.name, "a run of a single step has no trajectory to export");
@@ -84,7 +84,7 @@ std::string commonroad_xml(const sim::RunRecord& run, const std::string& date) {
   }
   std::size_t ego = 0;
   for (std::size_t i = 0; i < sc.vehicles.size(); ++i) {
-    if (sc.vehicles[i].spec.kind == sim::VehicleKind::kMev) {
+    if (sc.vehicles[i].spec.kind == record::VehicleKind::kMev) {
       ego = i;
       break;
     }

@@ -12,14 +12,14 @@ void keep_min(std::optional<double>& into, double v) {
 
 }  // namespace
 
-std::vector<MevCriticality> mev_criticality(const sim::RunRecord& run) {
+std::vector<MevCriticality> mev_criticality(const record::RunRecord& run) {
   const auto& sc = run.scenario;
   std::vector<MevCriticality> out;
   std::vector<std::size_t> mev_index;
   if (run.steps.empty()) return out;
   const auto& first = run.steps.front().vehicles;  // what the steps hold, in scenario order
   for (std::size_t i = 0; i < first.size(); ++i) {
-    if (first[i].spec.kind != sim::VehicleKind::kMev) continue;
+    if (first[i].spec.kind != record::VehicleKind::kMev) continue;
     out.push_back({first[i].spec.id, {}});
     mev_index.push_back(i);
   }
@@ -41,7 +41,7 @@ std::vector<MevCriticality> mev_criticality(const sim::RunRecord& run) {
       // The nearest vehicle in the lane whose rear is ahead of this one's front: one
       // alongside (overlapping along x, as in a lane change) is not ahead.
       const auto& me = vs[i];
-      const sim::VehicleRecord* ahead = nullptr;
+      const record::VehicleRecord* ahead = nullptr;
       double gap = 0.0;
       for (std::size_t r = rank[i] + 1;
            r < order.size() && order[r].first.first == order[rank[i]].first.first; ++r) {

@@ -23,13 +23,13 @@ double seconds_since(Clock::time_point t0) {
 struct Queue {
   std::mutex mutex;
   std::condition_variable changed;  // a frame queued or taken, the drawing ended, or stop
-  std::deque<render::Image> frames;
+  std::deque<image::Image> frames;
   bool drawn_all = false;    // the drawing thread has ended (error or not)
   bool stop = false;         // the consumer gave up: draw nothing more
   std::exception_ptr error;  // what the drawing threw, for the consumer
 };
 
-void draw_frames(Queue& q, int count, int ahead, const std::function<render::Image(int)>& draw,
+void draw_frames(Queue& q, int count, int ahead, const std::function<image::Image(int)>& draw,
                  double& draw_s) {
   for (int k = 0; k < count; ++k) {
     {
@@ -39,7 +39,7 @@ void draw_frames(Queue& q, int count, int ahead, const std::function<render::Ima
     }
     try {
       const auto t0 = Clock::now();
-      render::Image frame = draw(k);
+      image::Image frame = draw(k);
       draw_s += seconds_since(t0);
       std::lock_guard lock(q.mutex);
       q.frames.push_back(std::move(frame));
@@ -74,14 +74,13 @@ struct DrawingThread {
 
 }  // namespace
 
-DrawAheadTimes draw_ahead(int count, const std::function<render::Image(int)>& draw,
-                          const std::function<void(int, const render::Image&)>& consume,
-                          int ahead) {
+DrawAheadTimes draw_ahead(int count, const std::function<image::Image(int)>& draw,
+                          const std::function<void(int, const image::Image&)>& consume, int ahead) {
   DrawAheadTimes times;
   if (ahead < 1) {
     for (int k = 0; k < count; ++k) {
       auto t0 = Clock::now();
-      const render::Image frame = draw(k);
+      const image::Image frame = draw(k);
       times.draw_s += seconds_since(t0);
       t0 = Clock::now();
       consume(k, frame);
@@ -94,7 +93,7 @@ DrawAheadTimes draw_ahead(int count, const std::function<render::Image(int)>& dr
   {
     DrawingThread drawing{q, std::thread([&] { draw_frames(q, count, ahead, draw, draw_s); })};
     for (int k = 0; k < count; ++k) {
-      render::Image frame;
+      image::Image frame;
       {
         const auto t0 = Clock::now();
         std::unique_lock lock(q.mutex);

@@ -23,7 +23,7 @@ double dot(Vec a, Vec b) { return a.x * b.x + a.y * b.y; }
 
 using Corners = std::array<Vec, 4>;
 
-Corners corners_of(const sim::VehicleRecord& v) {
+Corners corners_of(const record::VehicleRecord& v) {
   const double c = std::cos(v.state.heading);
   const double s = std::sin(v.state.heading);
   const double hl = 0.5 * v.spec.length_m;
@@ -71,7 +71,7 @@ double point_segment_distance(Vec p, Vec a, Vec b) {
 
 }  // namespace
 
-double rectangle_gap_m(const sim::VehicleRecord& a, const sim::VehicleRecord& b) {
+double rectangle_gap_m(const record::VehicleRecord& a, const record::VehicleRecord& b) {
   const Corners ca = corners_of(a);
   const Corners cb = corners_of(b);
   if (overlap(ca, cb)) return 0.0;
@@ -89,13 +89,14 @@ double rectangle_gap_m(const sim::VehicleRecord& a, const sim::VehicleRecord& b)
   return best;
 }
 
-Separation min_separation_at(const sim::StepRecord& step) {
+Separation min_separation_at(const record::StepRecord& step) {
   Separation out;
   out.gap_m = std::numeric_limits<double>::infinity();
   const auto& v = step.vehicles;
   for (std::size_t i = 0; i < v.size(); ++i) {
     for (std::size_t j = i + 1; j < v.size(); ++j) {
-      if (v[i].spec.kind != sim::VehicleKind::kMev && v[j].spec.kind != sim::VehicleKind::kMev)
+      if (v[i].spec.kind != record::VehicleKind::kMev &&
+          v[j].spec.kind != record::VehicleKind::kMev)
         continue;
       const double gap = rectangle_gap_m(v[i], v[j]);
       if (gap < out.gap_m) {
@@ -106,7 +107,7 @@ Separation min_separation_at(const sim::StepRecord& step) {
   return out;
 }
 
-Separation min_separation(const sim::RunRecord& run) {
+Separation min_separation(const record::RunRecord& run) {
   Separation best;
   best.gap_m = std::numeric_limits<double>::infinity();
   for (const auto& step : run.steps) {
@@ -116,14 +117,14 @@ Separation min_separation(const sim::RunRecord& run) {
   return best;
 }
 
-std::vector<double> min_separation_series(const sim::RunRecord& run) {
+std::vector<double> min_separation_series(const record::RunRecord& run) {
   std::vector<double> out;
   out.reserve(run.steps.size());
   for (const auto& step : run.steps) out.push_back(min_separation_at(step).gap_m);
   return out;
 }
 
-std::vector<bool> lane_change_plans(const sim::RunRecord& run, std::size_t mev) {
+std::vector<bool> lane_change_plans(const record::RunRecord& run, std::size_t mev) {
   std::vector<bool> out;
   const auto& road = run.scenario.road;
   for (const auto& st : run.steps) {
@@ -140,7 +141,7 @@ int plan_flips(const std::vector<bool>& plans) {
   return n;
 }
 
-RunMetrics compute_metrics(const sim::RunRecord& run) {
+RunMetrics compute_metrics(const record::RunRecord& run) {
   const std::string where = fmt::format("run '{}'", run.scenario.name);
   if (run.steps.empty()) throw InputError(where, "the run record has no steps");
   const auto& first = run.steps.front().vehicles;
@@ -165,7 +166,7 @@ RunMetrics compute_metrics(const sim::RunRecord& run) {
       throw InputError(where, fmt::format("vehicle {} is '{}' at step 0 but '{}' at the last step",
                                           i, a.spec.id, b.spec.id));
     }
-    if (a.spec.kind == sim::VehicleKind::kHdv) {
+    if (a.spec.kind == record::VehicleKind::kHdv) {
       ++m.hdvs;
       continue;
     }
@@ -179,12 +180,12 @@ RunMetrics compute_metrics(const sim::RunRecord& run) {
     o.end_lane = run.scenario.road.lane_at(b.state.y);
     o.collided =
         std::any_of(run.collisions.begin(), run.collisions.end(),
-                    [&](const sim::CollisionRecord& c) { return c.a == o.id || c.b == o.id; });
+                    [&](const record::CollisionRecord& c) { return c.a == o.id || c.b == o.id; });
     o.plan_flips = plan_flips(lane_change_plans(run, i));
     if (m.mev.size() < criticality.size()) o.criticality = criticality[m.mev.size()].measures;
     o.passed = true;
     for (std::size_t j = 0; j < first.size(); ++j) {
-      if (first[j].spec.kind == sim::VehicleKind::kHdv && first[j].state.x > a.state.x &&
+      if (first[j].spec.kind == record::VehicleKind::kHdv && first[j].state.x > a.state.x &&
           last[j].state.x >= b.state.x)
         o.passed = false;
     }
@@ -196,10 +197,10 @@ RunMetrics compute_metrics(const sim::RunRecord& run) {
   // Every cooperating MEV receives every other's broadcast from step 0 on.
   long receivers = 0;
   for (const auto& v : first)
-    receivers += v.spec.kind == sim::VehicleKind::kMev && v.spec.cooperating();
+    receivers += v.spec.kind == record::VehicleKind::kMev && v.spec.cooperating();
   for (const auto& st : run.steps) {
     for (const auto& v : st.vehicles) {
-      if (v.spec.kind != sim::VehicleKind::kMev || !v.spec.cooperating()) continue;
+      if (v.spec.kind != record::VehicleKind::kMev || !v.spec.cooperating()) continue;
       m.messages += receivers - 1;
       m.lost_messages += static_cast<long>(v.lost_by.size());
     }

@@ -253,7 +253,7 @@ std::string plot_svg_inline(const PlotSpec& spec, std::string_view id_prefix) {
   return out;
 }
 
-std::vector<NamedPlot> run_plots(const sim::RunRecord& run) {
+std::vector<NamedPlot> run_plots(const record::RunRecord& run) {
   std::vector<double> t;
   t.reserve(run.steps.size());
   for (const auto& s : run.steps) t.push_back(s.t_s);
@@ -263,7 +263,7 @@ std::vector<NamedPlot> run_plots(const sim::RunRecord& run) {
   if (!run.steps.empty()) {
     const auto& first = run.steps.front().vehicles;
     for (std::size_t i = 0; i < first.size(); ++i) {
-      if (first[i].spec.kind == sim::VehicleKind::kMev) {
+      if (first[i].spec.kind == record::VehicleKind::kMev) {
         mev_index.push_back(i);
         mev_id.push_back(first[i].spec.id);
       }
@@ -297,11 +297,12 @@ std::vector<NamedPlot> run_plots(const sim::RunRecord& run) {
     spec.series = std::move(series);
     plots.push_back({std::move(stem), std::move(spec)});
   };
-  add("speed", "Speed", "m/s", per_mev([](const sim::VehicleRecord& v) { return v.state.speed; }));
+  add("speed", "Speed", "m/s",
+      per_mev([](const record::VehicleRecord& v) { return v.state.speed; }));
   add("y", "Lateral position y", "m",
-      per_mev([](const sim::VehicleRecord& v) { return v.state.y; }));
+      per_mev([](const record::VehicleRecord& v) { return v.state.y; }));
   add("accel", "Longitudinal acceleration", "m/s\u00b2",
-      per_mev([](const sim::VehicleRecord& v) { return v.state.accel; }));
+      per_mev([](const record::VehicleRecord& v) { return v.state.accel; }));
   {
     Series s;
     s.label = "min gap";
@@ -320,10 +321,10 @@ std::vector<NamedPlot> run_plots(const sim::RunRecord& run) {
       return c >= 0.0 ? std::log10(1.0 + c) : std::numeric_limits<double>::quiet_NaN();
     };
     auto planned = per_mev(
-        [&](const sim::VehicleRecord& v) { return v.planned ? log_cost(v.planned->cost) : nan; },
+        [&](const record::VehicleRecord& v) { return v.planned ? log_cost(v.planned->cost) : nan; },
         false, " planned");
     auto desired = per_mev(
-        [&](const sim::VehicleRecord& v) { return v.desired ? log_cost(v.desired->cost) : nan; },
+        [&](const record::VehicleRecord& v) { return v.desired ? log_cost(v.desired->cost) : nan; },
         true, " desired");
     std::vector<Series> series;
     for (std::size_t m = 0; m < planned.size(); ++m) {
@@ -334,7 +335,7 @@ std::vector<NamedPlot> run_plots(const sim::RunRecord& run) {
     plots.back().spec.y_min = 0.0;
   }
   add("importance", "Importance K", "K",
-      per_mev([](const sim::VehicleRecord& v) { return v.importance; }));
+      per_mev([](const record::VehicleRecord& v) { return v.importance; }));
   return plots;
 }
 

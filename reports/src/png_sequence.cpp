@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "dvp/base/error.hpp"
-#include "dvp/render/png.hpp"
+#include "dvp/image/png.hpp"
 
 namespace dvp::reports {
 namespace fs = std::filesystem;
@@ -66,10 +66,10 @@ int PngSequenceWriter::finish() {
   return removed;
 }
 
-fs::path PngSequenceWriter::push(const render::Image& frame) {
+fs::path PngSequenceWriter::push(const image::Image& frame) {
   const std::string name = sequence_file_name(next_);
   try {
-    render::write_png(frame, staged_->path() / name, zlib_level_);
+    image::write_png(frame, staged_->path() / name, zlib_level_);
   } catch (const InputError&) {
     staged_->rethrow_naming_target();
   }

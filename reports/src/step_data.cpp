@@ -40,14 +40,14 @@ std::string fixed(double v, int decimals) {
   return s == "-0" ? "0" : s;
 }
 
-std::string cost(const std::optional<sim::TrajectoryRecord>& t) {
+std::string cost(const std::optional<record::TrajectoryRecord>& t) {
   if (!t || !std::isfinite(t->cost)) return "null";
   return fmt::format("{:.4g}", t->cost);
 }
 
 }  // namespace
 
-std::string step_data_json(const sim::RunRecord& run) {
+std::string step_data_json(const record::RunRecord& run) {
   std::string out = fmt::format("{{\"dt\":{},\"ids\":[", fixed(run.scenario.dt_s, 6));
   const auto* first = run.steps.empty() ? nullptr : &run.steps.front();
   if (first) {
@@ -55,7 +55,7 @@ std::string step_data_json(const sim::RunRecord& run) {
       const auto& spec = first->vehicles[i].spec;
       if (i > 0) out += ',';
       std::string id = spec.id;
-      if (spec.kind == sim::VehicleKind::kMev && !spec.cooperating()) id += " nc";
+      if (spec.kind == record::VehicleKind::kMev && !spec.cooperating()) id += " nc";
       out += json_string(id);
     }
   }
@@ -63,7 +63,7 @@ std::string step_data_json(const sim::RunRecord& run) {
   if (first) {
     for (std::size_t i = 0; i < first->vehicles.size(); ++i) {
       if (i > 0) out += ',';
-      out += first->vehicles[i].spec.kind == sim::VehicleKind::kMev ? '1' : '0';
+      out += first->vehicles[i].spec.kind == record::VehicleKind::kMev ? '1' : '0';
     }
   }
   out += "],\"steps\":[";
@@ -72,7 +72,7 @@ std::string step_data_json(const sim::RunRecord& run) {
     out += fmt::format("{}[{},[", k ? "," : "", fixed(s.t_s, 3));
     for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
       const auto& v = s.vehicles[i];
-      const bool mev = v.spec.kind == sim::VehicleKind::kMev;
+      const bool mev = v.spec.kind == record::VehicleKind::kMev;
       out += fmt::format("{}[{},{},{},{},{},{},{},{},{}]", i ? "," : "", fixed(v.state.x, 3),
                          fixed(v.state.y, 3), fixed(v.state.speed, 3), fixed(v.state.accel, 3),
                          cost(v.planned), cost(v.desired), mev ? fixed(v.importance, 3) : "null",

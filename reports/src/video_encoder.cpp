@@ -99,7 +99,7 @@ class LibavEncoder final : public VideoEncoder {
   LibavEncoder(const LibavEncoder&) = delete;
   LibavEncoder& operator=(const LibavEncoder&) = delete;
 
-  void push(const render::Image& image) override;
+  void push(const image::Image& image) override;
   void finish() override;
 
  private:
@@ -228,7 +228,7 @@ void LibavEncoder::encode(const AVFrame* f) {
   }
 }
 
-void LibavEncoder::push(const render::Image& image) {
+void LibavEncoder::push(const image::Image& image) {
   last_libav_error.clear();
   // The encoder may still hold the previous frame's buffer (frame threads): a fresh one
   // then, from libavcodec's pool.

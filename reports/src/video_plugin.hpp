@@ -10,7 +10,7 @@
 #include <memory>
 #include <string>
 
-#include "dvp/render/image.hpp"
+#include "dvp/image/image.hpp"
 #include "dvp/reports/video_writer.hpp"
 
 namespace dvp::reports {
@@ -22,7 +22,7 @@ class VideoEncoder {
  public:
   virtual ~VideoEncoder() = default;
   // One frame of the size given to open (odd sizes are padded by the encoder).
-  virtual void push(const render::Image& frame) = 0;
+  virtual void push(const image::Image& frame) = 0;
   // Flushes the encoder and writes the trailer; the file is complete when it returns.
   virtual void finish() = 0;
 };

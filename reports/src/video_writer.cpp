@@ -74,7 +74,7 @@ VideoWriter::~VideoWriter() = default;
 VideoWriter::VideoWriter(VideoWriter&&) noexcept = default;
 VideoWriter& VideoWriter::operator=(VideoWriter&&) noexcept = default;
 
-void VideoWriter::push(const render::Image& image) {
+void VideoWriter::push(const image::Image& image) {
   if (!impl_ || impl_->finished) throw std::logic_error("VideoWriter::push after close()");
   Impl& m = *impl_;
   if (image.width != m.width || image.height != m.height ||

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <bit>
 
-#include "splitmix.hpp"
+#include "dvp/base/splitmix.hpp"
 
 namespace dvp::sim {
 namespace {

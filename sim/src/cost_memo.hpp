@@ -10,7 +10,8 @@
 #include <span>
 #include <vector>
 
-#include "dvp/sim/vehicle.hpp"
+#include "dvp/record/vehicle.hpp"
+#include "record_names.hpp"
 
 namespace dvp::sim {
 

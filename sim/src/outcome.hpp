@@ -1,5 +1,6 @@
 #pragma once
-#include "dvp/sim/record.hpp"
+#include "dvp/record/record.hpp"
+#include "record_names.hpp"
 
 namespace dvp::sim {
 

@@ -2,8 +2,8 @@
 
 #include <limits>
 
+#include "dvp/base/splitmix.hpp"
 #include "safe_default.hpp"
-#include "splitmix.hpp"
 #include "starts.hpp"
 
 namespace dvp::sim {

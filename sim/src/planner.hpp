@@ -9,7 +9,8 @@
 
 #include "cost/total.hpp"
 #include "cost_memo.hpp"
-#include "dvp/sim/planner_settings.hpp"
+#include "dvp/record/planner_settings.hpp"
+#include "record_names.hpp"
 #include "starts.hpp"
 #include "twiddle.hpp"
 

@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "dvp/sim/geometry.hpp"
-#include "splitmix.hpp"
+#include "dvp/base/splitmix.hpp"
+#include "dvp/record/geometry.hpp"
+#include "record_names.hpp"
 
 namespace dvp::sim {
 namespace {

@@ -10,8 +10,9 @@
 #include <vector>
 
 #include "cost/opponents.hpp"
-#include "dvp/sim/record.hpp"
+#include "dvp/record/record.hpp"
 #include "planner.hpp"
+#include "record_names.hpp"
 #include "worker_pool.hpp"
 
 namespace dvp::sim {

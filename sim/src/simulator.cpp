@@ -5,8 +5,9 @@
 #include <thread>
 
 #include "dvp/base/error.hpp"
-#include "dvp/sim/limits.hpp"
+#include "dvp/record/limits.hpp"
 #include "outcome.hpp"
+#include "record_names.hpp"
 #include "simulation.hpp"
 
 namespace dvp::sim {

@@ -8,8 +8,9 @@
 #include <span>
 #include <vector>
 
-#include "dvp/sim/scenario.hpp"
-#include "dvp/sim/vehicle.hpp"
+#include "dvp/record/scenario.hpp"
+#include "dvp/record/vehicle.hpp"
+#include "record_names.hpp"
 
 namespace dvp::sim {
 

@@ -6,15 +6,15 @@
 #include <cmath>
 #include <vector>
 
-#include "dvp/sim/scenario.hpp"
+#include "dvp/record/scenario.hpp"
 #include "simulation.hpp"
 
 namespace dvp::bench {
 namespace {
 
-using sim::Controls;
+using record::Controls;
+using record::VehicleState;
 using sim::PlanInput;
-using sim::VehicleState;
 namespace cost = sim::cost;
 
 // M1 at 15 m/s in lane 1 of three, an obstacle `ahead` m in front in the same lane.
@@ -23,19 +23,19 @@ struct Obstacle {
   std::vector<cost::Opponent> opponents;
   std::vector<Controls> warm = std::vector<Controls>(3);
   explicit Obstacle(double ahead) {
-    sim::predict_hdv({ahead, 3.75, 0, 0, 0, 0}, 0.04, sim::Prediction{}, track);
+    sim::predict_hdv({ahead, 3.75, 0, 0, 0, 0}, 0.04, record::Prediction{}, track);
     track.half_length_m = 2.0;
     track.half_width_m = 0.9;
-    const sim::Weights w = sim::default_weights();
+    const record::Weights w = record::default_weights();
     opponents.push_back({&track, w.overlap_hdv, w.collision_hdv});
   }
   PlanInput input() const {
-    return PlanInput{{"M1", sim::VehicleKind::kMev, 4.0, 1.8},
+    return PlanInput{{"M1", record::VehicleKind::kMev, 4.0, 1.8},
                      {0, 3.75, 0, 15, 0, 0},
                      0.0,
-                     sim::Prediction{},
-                     sim::Road{3, 2.5},
-                     sim::default_weights(),
+                     record::Prediction{},
+                     record::Road{3, 2.5},
+                     record::default_weights(),
                      opponents,
                      opponents,
                      warm,
@@ -46,11 +46,11 @@ struct Obstacle {
 TEST(OptimalitySearch, RandomControlsStayWithinTheirRanges) {
   const Obstacle o(22.0);
   const PlanInput in = o.input();
-  const sim::PlannerSettings s = sim::default_planner();
+  const record::PlannerSettings s = record::default_planner();
   const auto context = context_for(in, s, PlanMode::kPlanned);
   const ControlRange range = control_range(context);
   ASSERT_EQ(range.jerk.size(), 3u);
-  sim::SplitMix64 rng(7);
+  dvp::SplitMix64 rng(7);
   std::vector<Controls> c;
   std::vector<double> most_jerk(3, 0.0), most_yaw(3, 0.0);
   for (int i = 0; i < 20000; ++i) {
@@ -69,7 +69,7 @@ TEST(OptimalitySearch, RandomControlsStayWithinTheirRanges) {
     EXPECT_GT(most_yaw[b], 0.99);
   }
   // The same key draws the same sequence.
-  sim::SplitMix64 a(11), b(11);
+  dvp::SplitMix64 a(11), b(11);
   std::vector<Controls> ca, cb;
   random_controls(a, range, s, ca);
   random_controls(b, range, s, cb);
@@ -79,7 +79,7 @@ TEST(OptimalitySearch, RandomControlsStayWithinTheirRanges) {
 TEST(OptimalitySearch, ControlRangeCoversWhatTwiddleReachesAndAShortFirstBlock) {
   const Obstacle o(22.0);
   PlanInput in = o.input();
-  const sim::PlannerSettings s = sim::default_planner();
+  const record::PlannerSettings s = record::default_planner();
   const auto full = control_range(context_for(in, s, PlanMode::kPlanned));
   for (std::size_t b = 0; b < full.jerk.size(); ++b) {
     EXPECT_DOUBLE_EQ(full.jerk[b], kJerkFloorUnits);
@@ -91,7 +91,7 @@ TEST(OptimalitySearch, ControlRangeCoversWhatTwiddleReachesAndAShortFirstBlock) 
   EXPECT_DOUBLE_EQ(covered.yaw[0], 9.0);
   EXPECT_DOUBLE_EQ(covered.jerk[0], kJerkFloorUnits);
   // One prediction step left of the current period: block 0 is 8 times shorter.
-  const sim::Prediction p;
+  const record::Prediction p;
   in.phase_s = p.block_s() - p.dt_s;
   const auto late = control_range(context_for(in, s, PlanMode::kPlanned));
   EXPECT_NEAR(late.jerk[0], kJerkFloorUnits * p.decimation, 1e-9);
@@ -101,7 +101,7 @@ TEST(OptimalitySearch, ControlRangeCoversWhatTwiddleReachesAndAShortFirstBlock) 
 
 TEST(OptimalitySearch, SwerveEndsOnTheAdjacentLanesCentre) {
   const Obstacle o(22.0);
-  const auto context = context_for(o.input(), sim::default_planner(), PlanMode::kPlanned);
+  const auto context = context_for(o.input(), record::default_planner(), PlanMode::kPlanned);
   const std::vector<double> shape{1, -1, 0, 0};
   std::vector<Controls> c;
   std::vector<sim::TrajectoryPoint> points;
@@ -117,7 +117,7 @@ TEST(OptimalitySearch, SwerveEndsOnTheAdjacentLanesCentre) {
 }
 
 TEST(OptimalitySearch, ReferenceIsNeverWorseThanThePlannersAnswerAndIsATrueCost) {
-  const sim::PlannerSettings s = sim::default_planner();
+  const record::PlannerSettings s = record::default_planner();
   for (const double ahead : {12.0, 22.0, 60.0}) {
     const Obstacle o(ahead);
     const PlanInput in = o.input();
@@ -152,9 +152,10 @@ TEST(OptimalitySearch, ReferenceIsNeverWorseThanThePlannersAnswerAndIsATrueCost)
 }
 
 TEST(OptimalitySearch, PlanningStateOutlivesTheSimulationStep) {
-  const sim::Scenario sc = sim::load_scenario(DVP_SOURCE_DIR "/scenarios/fig4_five_mevs.toml");
+  const record::Scenario sc =
+      record::load_scenario(DVP_SOURCE_DIR "/scenarios/fig4_five_mevs.toml");
   sim::Simulation simulation(sc);
-  std::vector<sim::CollisionRecord> collisions;
+  std::vector<record::CollisionRecord> collisions;
   for (int k = 0; k < 25; ++k) {
     simulation.prepare();
     simulation.plan(1);

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "dvp/sim/record.hpp"
-#include "dvp/sim/scenario.hpp"
+#include "dvp/record/record.hpp"
+#include "dvp/record/scenario.hpp"
 
 namespace {
 
@@ -70,12 +70,12 @@ TEST_P(Determinism, SameBytesAtEveryThreadCountAndInEveryProcess) {
         << " (--threads 1)";
   }
 
-  const dvp::sim::Scenario loaded = dvp::sim::load_scenario(scenario);
-  const dvp::sim::RunRecord record = dvp::sim::parse_run(first, runs[0].out.string());
+  const dvp::record::Scenario loaded = dvp::record::load_scenario(scenario);
+  const dvp::record::RunRecord record = dvp::record::parse_run(first, runs[0].out.string());
   EXPECT_TRUE(record.scenario == loaded) << "the record does not embed the scenario as loaded";
   ASSERT_EQ(record.steps.size(), static_cast<std::size_t>(loaded.steps()) + 1);
   for (const auto& step : record.steps) EXPECT_EQ(step.vehicles.size(), loaded.vehicles.size());
-  EXPECT_TRUE(dvp::sim::to_json_text(record) == first)
+  EXPECT_TRUE(dvp::record::to_json_text(record) == first)
       << "reading and writing the record again changes its bytes";
   fs::remove_all(dir);
 }

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <map>
 
-#include "dvp/render/png.hpp"
+#include "dvp/image/png.hpp"
 #include "dvp/reports/html.hpp"
 #include "png_fixtures.hpp"
 
@@ -16,7 +16,7 @@ namespace dvp::golden {
 namespace {
 
 using dvp::test::TempDir;
-using render::Image;
+using image::Image;
 
 namespace fs = std::filesystem;
 
@@ -140,9 +140,9 @@ TEST_F(CheckTest, ChangedFrameFailsWithFilesHtmlAndVersionNote) {
   EXPECT_TRUE(fs::exists(failed->actual_file));
   EXPECT_TRUE(fs::exists(failed->diff_file));
   EXPECT_TRUE(fs::exists(failed->baseline_copy));
-  EXPECT_EQ(render::read_png(failed->actual_file), picture(64, 24, 5, 1));
+  EXPECT_EQ(image::read_png(failed->actual_file), picture(64, 24, 5, 1));
   // The diff image paints the 20 mismatches red.
-  const Image diff = render::read_png(failed->diff_file);
+  const Image diff = image::read_png(failed->diff_file);
   int red = 0;
   for (std::size_t i = 0; i < diff.rgba.size(); i += 4)
     red += diff.rgba[i] == 255 && diff.rgba[i + 1] == 0 ? 1 : 0;
@@ -182,8 +182,8 @@ TEST_F(CheckTest, ChangedFrameFailsWithFilesHtmlAndVersionNote) {
 TEST_F(CheckTest, SizeChangeAndRenderErrorFailOnlyTheirCase) {
   bless();
   broken_ = "gl/road/step-0000";
-  dvp::render::write_png(picture(32, 24, 0, 0),
-                         manifest_.baselines_dir / "cairo" / "road" / "step-0000.png");
+  dvp::image::write_png(picture(32, 24, 0, 0),
+                        manifest_.baselines_dir / "cairo" / "road" / "step-0000.png");
   const CheckReport r = run_check();
   EXPECT_EQ(r.count(CaseStatus::kPass), 3);
   EXPECT_EQ(r.count(CaseStatus::kFail), 1);
@@ -232,7 +232,7 @@ TEST_F(CheckTest, UpdateRewritesOnlyFailingBaselinesAndNeverTouchesTheOthers) {
   EXPECT_EQ(u.unchanged.size(), 4u);
   for (const auto& c : manifest_.cases()) {
     if (c.id == "cairo/road/step-0000") {
-      EXPECT_EQ(render::read_png(c.baseline), picture(64, 24, 0, 3));
+      EXPECT_EQ(image::read_png(c.baseline), picture(64, 24, 0, 3));
       continue;
     }
     EXPECT_EQ(fs::last_write_time(c.baseline), before[c.id]) << c.id << " was touched";

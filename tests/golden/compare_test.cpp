@@ -10,7 +10,7 @@
 namespace dvp::golden {
 namespace {
 
-using render::Image;
+using image::Image;
 
 Image flat(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_t b, std::uint8_t a = 255) {
   Image img(w, h);

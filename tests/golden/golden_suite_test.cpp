@@ -10,8 +10,8 @@
 
 #include "dvp/golden/check.hpp"
 #include "dvp/golden/manifest.hpp"
+#include "dvp/image/png.hpp"
 #include "dvp/pipeline/golden_frames.hpp"
-#include "dvp/render/png.hpp"
 #include "png_fixtures.hpp"
 
 namespace dvp::golden {
@@ -76,7 +76,7 @@ class GoldenCaseTest : public ::testing::TestWithParam<std::string> {};
 TEST_P(GoldenCaseTest, MatchesBaseline) {
   ASSERT_TRUE(suite().manifest.has_value()) << kManifest.string() << ": " << suite().error;
   const GoldenCase& c = case_with_id(GetParam());
-  const render::Image actual = (*suite().renderer)(c);
+  const image::Image actual = (*suite().renderer)(c);
   const CaseOutcome outcome = check_case(c, actual, kOutput);
   if (outcome.status == CaseStatus::kPass) return;
   std::vector<std::string> versions;
@@ -100,19 +100,19 @@ TEST(GoldenSuiteCanFail, VehicleMovedHalfAMetreFailsTheCheck) {
   ASSERT_FALSE(cases.empty()) << "the manifest lists no case";
   const GoldenCase& c = cases.front();
   pipeline::CaseRenderer& renderer = *suite().renderer;
-  const sim::RunRecord& run = renderer.run_for(c);
-  sim::RunRecord moved = run;
+  const record::RunRecord& run = renderer.run_for(c);
+  record::RunRecord moved = run;
   ASSERT_LT(static_cast<std::size_t>(c.step), moved.steps.size());
   ASSERT_FALSE(moved.steps[static_cast<std::size_t>(c.step)].vehicles.empty());
   moved.steps[static_cast<std::size_t>(c.step)].vehicles.front().state.x += 0.5;
 
-  const render::Image original = renderer.draw(run, c);
-  const render::Image changed = renderer.draw(moved, c);
+  const image::Image original = renderer.draw(run, c);
+  const image::Image changed = renderer.draw(moved, c);
 
   dvp::test::TempDir dir;
   GoldenCase pinned = c;
   pinned.baseline = dir.path() / "baseline.png";
-  render::write_png(original, pinned.baseline);
+  image::write_png(original, pinned.baseline);
   EXPECT_EQ(check_case(pinned, original, {}).status, CaseStatus::kPass)
       << "the unmodified frame must pass";
   const CaseOutcome outcome = check_case(pinned, changed, dir.path() / "out");

@@ -1,6 +1,6 @@
-// PNG I/O (render/src/png.cpp): every colour type and depth normalised to RGBA8, and
+// PNG I/O (image/src/png.cpp): every colour type and depth normalised to RGBA8, and
 // damaged files refused with one error naming the file.
-#include "dvp/render/png.hpp"
+#include "dvp/image/png.hpp"
 
 #include <gtest/gtest.h>
 #include <png.h>
@@ -11,7 +11,7 @@
 #include "dvp/base/error.hpp"
 #include "png_fixtures.hpp"
 
-namespace dvp::render {
+namespace dvp::image {
 namespace {
 
 using dvp::test::RawPng;
@@ -276,4 +276,4 @@ TEST(Png, GarbageAfterSignatureIsRefused) {
 }
 
 }  // namespace
-}  // namespace dvp::render
+}  // namespace dvp::image

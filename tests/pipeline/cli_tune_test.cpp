@@ -13,7 +13,7 @@
 #include <string>
 
 #include "dvp/pipeline/tune.hpp"
-#include "dvp/sim/scenario.hpp"
+#include "dvp/record/scenario.hpp"
 #include "dvp_run.hpp"
 
 namespace fs = std::filesystem;
@@ -75,7 +75,7 @@ TEST_F(CliTune, WritesWeightsProgressAndPageTheSameForAnyJobs) {
   EXPECT_EQ(std::count(pa.begin(), pa.end(), '\n'), 3) << pa;
   EXPECT_NE(wa.find("method cmaes, seed 4, budget 16"), std::string::npos) << wa;
   // A valid --weights file: dvp's own loader reads it.
-  const auto p = dvp::sim::parse_parameters(wa, "weights.toml", {});
+  const auto p = dvp::record::parse_parameters(wa, "weights.toml", {});
   EXPECT_GE(p.weights.overlap_planned, 90.0);
   EXPECT_LE(p.weights.overlap_planned, 9000.0);
   const std::string html = read(dir_ / "a" / "index.html");

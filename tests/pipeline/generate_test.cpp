@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "dvp/base/error.hpp"
-#include "dvp/sim/generate.hpp"
-#include "dvp/sim/scenario.hpp"
+#include "dvp/record/generate.hpp"
+#include "dvp/record/scenario.hpp"
 #include "dvp/sim/simulator.hpp"
 
 namespace dvp::pipeline {
@@ -77,9 +77,9 @@ TEST_F(GenerateScenarios, KeepTrivialWritesTheFirstCandidatesAndTheDefaultSkipsT
   for (std::size_t i = 0; i < kept.size(); ++i) {
     EXPECT_EQ(kept[i].index, i);
     EXPECT_FALSE(kept[i].scored);
-    EXPECT_EQ(kept[i].file, dir_ / "kept" / (sim::generated_name(kSeed, i) + ".toml"));
+    EXPECT_EQ(kept[i].file, dir_ / "kept" / (record::generated_name(kSeed, i) + ".toml"));
     // The file as written, simulated as `dvp run` would.
-    const sim::Scenario sc = sim::load_scenario(kept[i].file);
+    const record::Scenario sc = record::load_scenario(kept[i].file);
     if (sim::simulate(sc, {1}).outcome.score >= kTrivialScore) nontrivial_indices.push_back(i);
   }
   const std::size_t trivial = kept.size() - nontrivial_indices.size();

@@ -5,9 +5,9 @@
 #include <fstream>
 
 #include "dvp/golden/manifest.hpp"
+#include "dvp/image/png.hpp"
 #include "dvp/pipeline/golden_frames.hpp"
 #include "dvp/pipeline/report.hpp"
-#include "dvp/render/png.hpp"
 #include "dvp/sim/simulator.hpp"
 
 namespace fs = std::filesystem;
@@ -19,7 +19,7 @@ struct Fixture {
   fs::path dir;
   fs::path scenario;
   fs::path manifest;
-  sim::RunRecord run;
+  record::RunRecord run;
 };
 
 Fixture make_fixture() {
@@ -44,7 +44,7 @@ scenario = "s.toml"
 steps = [0, 5]
 backends = ["cairo"]
 )";
-  f.run = sim::simulate(sim::load_scenario(f.scenario));
+  f.run = sim::simulate(record::load_scenario(f.scenario));
   return f;
 }
 
@@ -65,7 +65,7 @@ TEST(GoldenCheck, MissingThenPassingThenFailingBaselines) {
   pipeline::CaseRenderer renderer(manifest);
   for (const auto& c : manifest.cases()) {
     fs::create_directories(c.baseline.parent_path());
-    render::write_png(renderer.draw(f.run, c), c.baseline);
+    image::write_png(renderer.draw(f.run, c), c.baseline);
   }
   auto pass = checker(f.run, f.scenario, assets, "s");
   EXPECT_EQ(pass.status, golden::CaseStatus::kPass) << pass.note;
@@ -74,14 +74,14 @@ TEST(GoldenCheck, MissingThenPassingThenFailingBaselines) {
 
   // Drift one baseline: that frame fails and gets baseline | actual | diff files.
   const auto cases = manifest.cases();
-  render::Image drifted = render::read_png(cases[1].baseline);
+  image::Image drifted = image::read_png(cases[1].baseline);
   for (int y = 10; y < 30; ++y) {
     for (int x = 10; x < 40; ++x) {
       std::uint8_t* p = drifted.pixel(x, y);
       p[0] = p[1] = p[2] = 0;
     }
   }
-  render::write_png(drifted, cases[1].baseline);
+  image::write_png(drifted, cases[1].baseline);
   auto fail = checker(f.run, f.scenario, assets, "s");
   EXPECT_EQ(fail.status, golden::CaseStatus::kFail);
   ASSERT_EQ(fail.frames.size(), 2u);

@@ -126,18 +126,18 @@ TEST(ReportPipeline, KeyFrameStepsAreEvenlySpacedWithEnds) {
 }
 
 TEST(ReportPipeline, MomentsAreLaneChangeHardestBrakingClosestApproachAndEnd) {
-  sim::RunRecord run;
+  record::RunRecord run;
   run.scenario.road.lanes = 3;
   run.scenario.road.lane_width_m = 2.5;
   for (int k = 0; k < 6; ++k) {
-    sim::StepRecord step;
+    record::StepRecord step;
     step.step = k;
-    sim::VehicleRecord h, m;
+    record::VehicleRecord h, m;
     h.spec.id = "H1";
-    h.spec.kind = sim::VehicleKind::kHdv;
+    h.spec.kind = record::VehicleKind::kHdv;
     h.state.y = k >= 1 ? 4.0 : 1.25;  // an HDV's lane change is not a moment
     m.spec.id = "M2";
-    m.spec.kind = sim::VehicleKind::kMev;
+    m.spec.kind = record::VehicleKind::kMev;
     m.state.y = k >= 2 ? 3.0 : 1.25;  // lane 0 -> 1 at step 2
     m.state.accel = k == 4 ? -7.5 : -1.0;
     step.vehicles = {h, m};
@@ -216,14 +216,14 @@ TEST(ReportPipeline, EveryLinkedFileExistsAndScenarioTextIsEscaped) {
   EXPECT_NE(slurp(out / "xss.html").find("&lt;script&gt;alert(1)&lt;/script&gt;"),
             std::string::npos);
   // The run record was written and reads back.
-  EXPECT_EQ(sim::read_run(out / "xss" / "run.json").steps.size(), 11u);
+  EXPECT_EQ(record::read_run(out / "xss" / "run.json").steps.size(), 11u);
   // The non-cooperative run beside it: its outcome, video and record.
   ASSERT_TRUE(page.non_cooperative.has_value());
   EXPECT_EQ(page.non_cooperative->video_mp4, "xss/video-nc.mp4");
   EXPECT_GT(fs::file_size(out / "xss" / "video-nc.mp4"), 0u);
-  const sim::RunRecord non_cooperative = sim::read_run(out / "xss" / "run-nc.json");
+  const record::RunRecord non_cooperative = record::read_run(out / "xss" / "run-nc.json");
   for (const auto& v : non_cooperative.steps.front().vehicles) {
-    if (v.spec.kind == sim::VehicleKind::kMev) {
+    if (v.spec.kind == record::VehicleKind::kMev) {
       EXPECT_FALSE(v.spec.cooperating()) << v.spec.id;
     }
   }
@@ -261,7 +261,8 @@ TEST(ReportPipeline, JobsDoNotChangeTheOutput) {
 
 TEST(ReportPipeline, FixedViewGivesTheSamePixels) {
   const fs::path dir = fresh_dir("view");
-  const sim::RunRecord run = sim::simulate(sim::load_scenario(write_scenario(dir, "v", "V", "")));
+  const record::RunRecord run =
+      sim::simulate(record::load_scenario(write_scenario(dir, "v", "V", "")));
   render::FrameOptions frame;
   frame.width_px = 320;
   frame.height_px = 120;
@@ -276,13 +277,13 @@ TEST(ReportPipeline, NonCooperativeVideoIsTheSmallerFasterOne) {
   const fs::path dir = fresh_dir("nc-video");
   const fs::path file = write_scenario(dir, "nc", "NC", "");
   pipeline::ReportOptions options;
-  const sim::Scenario nc = sim::load_scenario(file, pipeline::non_cooperative_load(options));
+  const record::Scenario nc = record::load_scenario(file, pipeline::non_cooperative_load(options));
   for (const auto& v : nc.vehicles) {
-    if (v.spec.kind == sim::VehicleKind::kMev) {
-      EXPECT_EQ(v.spec.mode, sim::Mode::kNonCooperative) << v.spec.id;
+    if (v.spec.kind == record::VehicleKind::kMev) {
+      EXPECT_EQ(v.spec.mode, record::Mode::kNonCooperative) << v.spec.id;
     }
   }
-  const sim::RunRecord run = sim::simulate(nc);
+  const record::RunRecord run = sim::simulate(nc);
   const pipeline::PageVideo main = pipeline::main_video(run, options);
   EXPECT_EQ(main.frame.width_px, 1280);
   EXPECT_EQ(main.video.preset, "medium");

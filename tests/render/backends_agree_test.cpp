@@ -25,7 +25,7 @@ struct DiffCount {
   double fraction() const { return total == 0 ? 0.0 : static_cast<double>(differing) / total; }
 };
 
-DiffCount count_differing(const Image& a, const Image& b, double threshold = 0.1) {
+DiffCount count_differing(const image::Image& a, const image::Image& b, double threshold = 0.1) {
   golden::CompareOptions options;
   options.threshold = threshold;
   options.include_aa = true;

@@ -92,7 +92,7 @@ TEST(CairoBackend, ComposedFrameShowsRoadAndVehicleColours) {
   const auto run = two_mev_run();
   Style style;
   const Scene scene = compose(run, 0, style);
-  const Image img = draw_cairo(scene);
+  const image::Image img = draw_cairo(scene);
   const ViewTransform tf =
       ViewTransform::fit(resolve_view(run, style), plot_area({0, 0, 1600, 600}, style));
   // Rear of M1's body: its light tint of Okabe-Ito blue.
@@ -167,8 +167,8 @@ TEST(CairoBackend, SameFrameTwiceGivesIdenticalBytes) {
 
 TEST(CairoBackend, ThreadsDrawTheSamePixelsInParallel) {
   const Scene scene = compose(two_mev_run(), 2);
-  const Image expected = draw_cairo(scene);
-  std::vector<Image> got(3);
+  const image::Image expected = draw_cairo(scene);
+  std::vector<image::Image> got(3);
   std::vector<std::thread> threads;
   for (auto& g : got) threads.emplace_back([&scene, &g] { g = draw_cairo(scene); });
   for (auto& t : threads) t.join();

@@ -18,12 +18,12 @@ namespace {
 
 // M1 at 15 m/s, M2 braking from 15 m/s to a stop, an obstacle ahead: the MEVs drift
 // apart by tens of metres, so a window that ignored one of them would lose it.
-sim::RunRecord diverging_run(int steps = 150) {
-  sim::RunRecord run = testing::two_mev_run(1);
+record::RunRecord diverging_run(int steps = 150) {
+  record::RunRecord run = testing::two_mev_run(1);
   run.steps.clear();
   double x2 = 0.0, v2 = 15.0;
   for (int k = 0; k < steps; ++k) {
-    sim::StepRecord s;
+    record::StepRecord s;
     s.step = k;
     s.t_s = 0.04 * k;
     auto m1 = testing::mev("M1", 15.0 * 0.04 * k, 1.25);
@@ -37,7 +37,7 @@ sim::RunRecord diverging_run(int steps = 150) {
   return run;
 }
 
-double max_step_motion(const sim::RunRecord& run) {
+double max_step_motion(const record::RunRecord& run) {
   double out = 0.0;
   for (std::size_t k = 1; k < run.steps.size(); ++k) {
     for (std::size_t i = 0; i < run.steps[k].vehicles.size(); ++i) {
@@ -70,7 +70,7 @@ TEST(CameraTest, FollowHasOneScaleMovesNoFasterThanTheVehiclesAndKeepsEveryMevIn
       EXPECT_LE(std::abs(v.x_min_m - shot.views[k - 1].x_min_m), bound) << "step " << k;
     }
     for (const auto& veh : run.steps[k].vehicles) {
-      if (veh.spec.kind != sim::VehicleKind::kMev) continue;
+      if (veh.spec.kind != record::VehicleKind::kMev) continue;
       EXPECT_GE(veh.state.x - veh.spec.length_m / 2.0, v.x_min_m) << veh.spec.id << " step " << k;
       EXPECT_LE(veh.state.x + veh.spec.length_m / 2.0, v.x_max_m) << veh.spec.id << " step " << k;
     }
@@ -117,9 +117,9 @@ TEST(CameraTest, FitAndFixedAreOneWindowForTheWholeRun) {
   const CameraShot fit = camera_shot(run, CameraMode::kFit, style);
   ASSERT_EQ(fit.views.size(), 20u);
   EXPECT_EQ(fit.height_px, 480);
-  const sim::View whole = fit_view(run);
+  const record::View whole = fit_view(run);
   for (const auto& v : fit.views) EXPECT_EQ(v, whole);
-  const sim::View window{-5.0, 45.0, -1.0, 9.0};
+  const record::View window{-5.0, 45.0, -1.0, 9.0};
   const CameraShot fixed = camera_shot(run, CameraMode::kFixed, style, window);
   for (const auto& v : fixed.views) EXPECT_EQ(v, window);
   EXPECT_THROW(camera_shot(run, CameraMode::kFixed, style), InputError);
@@ -196,14 +196,14 @@ TEST(CameraTest, HudBandGivesEachMevItsSpeedAccelerationImportanceAndPlanVersusD
 // every MEV at least 60 px long, measured in the drawn pixels of its body colour.
 TEST(CameraTest, Fig4Step33EveryMevIsAtLeastSixtyPixelsLongAt1280) {
   const auto run =
-      sim::simulate(sim::load_scenario(DVP_SOURCE_DIR "/scenarios/fig4_five_mevs.toml"), {2});
+      sim::simulate(record::load_scenario(DVP_SOURCE_DIR "/scenarios/fig4_five_mevs.toml"), {2});
   const Style style = frame_style(1280);
   const CameraShot shot = camera_shot(run, CameraMode::kFollow, style);
   Style at = style;
   at.height_px = shot.height_px;
   at.view = shot.views[33];
   const Scene scene = compose(run, 33, at);
-  const Image image = draw_cairo(scene);
+  const image::Image image = draw_cairo(scene);
   ASSERT_EQ(image.width, 1280);
   int mevs = 0;
   for (const auto& item : scene.items) {

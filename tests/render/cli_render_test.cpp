@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-#include "dvp/sim/record.hpp"
+#include "dvp/record/record.hpp"
 #include "test_runs.hpp"
 
 #ifndef DVP_CLI
@@ -26,7 +26,7 @@ class CliRender : public ::testing::Test {
   void SetUp() override {
     dir_ = fs::temp_directory_path() / ("dvp_cli_render_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
-    sim::write_run(testing::two_mev_run(4), dir_ / "run.json");
+    record::write_run(testing::two_mev_run(4), dir_ / "run.json");
   }
   void TearDown() override { fs::remove_all(dir_); }
 

@@ -96,7 +96,7 @@ TEST(Compose, CollidedVehicleIsMarked) {
 
 TEST(Compose, NonCooperativeMevIsDashedAndLabelledNc) {
   auto run = two_mev_run(4, 23);
-  for (auto& st : run.steps) st.vehicles[1].spec.mode = sim::Mode::kNonCooperative;  // M2
+  for (auto& st : run.steps) st.vehicles[1].spec.mode = record::Mode::kNonCooperative;  // M2
   const Scene s = compose(run, 2);
   const auto labels = of<Text>(s, Role::kVehicleLabel);
   ASSERT_EQ(labels.size(), 3u);
@@ -118,7 +118,8 @@ TEST(Compose, MovingHdvIsAVehicleNotAnObstacle) {
   style.show_hdv_predictions = true;
   // Drawn from the record's forecast (what the planners used), none where it has none.
   EXPECT_EQ(of<Circle>(compose(run, 0, style), Role::kHdvPrediction).size(), 0u);
-  run.steps[1].vehicles[2].forecast = std::vector<sim::Point>{{23, 1.25}, {24, 1.25}, {25, 1.25}};
+  run.steps[1].vehicles[2].forecast =
+      std::vector<record::Point>{{23, 1.25}, {24, 1.25}, {25, 1.25}};
   const auto marks = of<Circle>(compose(run, 1, style), Role::kHdvPrediction);
   ASSERT_EQ(marks.size(), 3u);
   EXPECT_LT(marks[0].centre.x, marks[2].centre.x);
@@ -126,7 +127,7 @@ TEST(Compose, MovingHdvIsAVehicleNotAnObstacle) {
 
 TEST(Compose, FittedViewHoldsEveryVehicleAndPointAtEqualScale) {
   const auto run = two_mev_run();
-  const sim::View v = fit_view(run);
+  const record::View v = fit_view(run);
   EXPECT_LE(v.x_min_m, -2.0);  // M1's rear at step 0
   EXPECT_GE(v.x_max_m, 24.0);  // the obstacle's front; last points at 1.8 + 24.15
   EXPECT_GE(v.x_max_m, 1.8 + 1.05 * 23);
@@ -169,13 +170,13 @@ TEST(Compose, HeadingTurnsTheBox) {
 
 TEST(Compose, ScenarioViewAndStyleViewOverrideTheFit) {
   auto run = two_mev_run();
-  run.scenario.view = sim::View{10.0, 30.0, -5.0, 12.5};
+  run.scenario.view = record::View{10.0, 30.0, -5.0, 12.5};
   const RectPx plot = plot_area({0, 0, 1600, 600}, Style{});
-  const sim::View scen = ViewTransform::fit(resolve_view(run, Style{}), plot).visible();
+  const record::View scen = ViewTransform::fit(resolve_view(run, Style{}), plot).visible();
   EXPECT_NEAR((scen.x_min_m + scen.x_max_m) / 2.0, 20.0, 1e-9);
   Style style;
-  style.view = sim::View{-10.0, 90.0, 0.0, 7.5};
-  const sim::View cli = ViewTransform::fit(resolve_view(run, style), plot).visible();
+  style.view = record::View{-10.0, 90.0, 0.0, 7.5};
+  const record::View cli = ViewTransform::fit(resolve_view(run, style), plot).visible();
   EXPECT_NEAR(cli.x_min_m, -10.0, 1e-9);  // 100 m wide: x limits the scale
   EXPECT_NEAR(cli.x_max_m, 90.0, 1e-9);
 }

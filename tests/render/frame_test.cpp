@@ -17,11 +17,11 @@ TEST(RenderFrame, IsComposeThenBackend) {
   FrameOptions o;
   o.width_px = 800;
   o.height_px = 300;
-  const Image img = render_frame(run, 2, o);
+  const image::Image img = render_frame(run, 2, o);
   EXPECT_EQ(img.width, 800);
   EXPECT_EQ(img.height, 300);
   EXPECT_TRUE(img == draw_cairo(compose(run, 2, style_for(o))));
-  const Image gl = render_frame(run, 2, o, Backend::kGl);
+  const image::Image gl = render_frame(run, 2, o, Backend::kGl);
   EXPECT_EQ(gl.width, 800);
   EXPECT_EQ(gl.rgba.size(), 800u * 300u * 4u);
 }
@@ -29,8 +29,8 @@ TEST(RenderFrame, IsComposeThenBackend) {
 TEST(RenderFrame, ViewOptionIsHonoured) {
   const auto run = two_mev_run();
   FrameOptions o;
-  o.view = sim::View{100.0, 140.0, 0.0, 7.5};  // empty stretch of road: no vehicles
-  const Image far = render_frame(run, 0, o);
+  o.view = record::View{100.0, 140.0, 0.0, 7.5};  // empty stretch of road: no vehicles
+  const image::Image far = render_frame(run, 0, o);
   o.view.reset();
   EXPECT_FALSE(far == render_frame(run, 0, o));
 }

@@ -19,7 +19,7 @@ using namespace testing;
 TEST(GlBackend, DrawsWithoutADisplay) {
   ::unsetenv("DISPLAY");
   ::unsetenv("WAYLAND_DISPLAY");
-  const Image img = draw_gl(known_scene());
+  const image::Image img = draw_gl(known_scene());
   EXPECT_EQ(img.width, 200);
   EXPECT_EQ(img.height, 100);
 }
@@ -44,7 +44,7 @@ TEST(GlBackend, KnownPixelsHaveTheirColours) { expect_known_scene_pixels(draw_gl
 
 TEST(GlBackend, EdgesAreAntialiased) {
   // A disc's rim has pixels strictly between the disc and background colours.
-  const Image img = draw_gl(known_scene());
+  const image::Image img = draw_gl(known_scene());
   int partial = 0;
   for (int x = 140; x < 180; ++x) {
     for (int y = 15; y < 50; ++y) {
@@ -54,7 +54,7 @@ TEST(GlBackend, EdgesAreAntialiased) {
   }
   EXPECT_GT(partial, 20);
   // Without smooth edges or supersampling the rim is hard-edged.
-  const Image hard = draw_gl(known_scene(), GlOptions{1, false});
+  const image::Image hard = draw_gl(known_scene(), GlOptions{1, false});
   int hard_partial = 0;
   for (int x = 140; x < 180; ++x) {
     for (int y = 15; y < 50; ++y) {
@@ -71,7 +71,7 @@ TEST(GlBackend, EdgesAreAntialiased) {
 TEST(GlBackend, APixelAnEdgeCutsGetsTheShareItCovers) {
   Scene scene{40, 40, {255, 255, 255, 255}, {}};
   scene.items.push_back(FilledRect{{10.25, 5.0, 10.5, 20.5}, {0, 0, 0, 255}});
-  const Image img = draw_gl(scene);
+  const image::Image img = draw_gl(scene);
   const auto grey = [&](int x, int y) { return static_cast<int>(img.pixel(x, y)[0]); };
   EXPECT_NEAR(grey(10, 10), 64, 2);   // 0.75 of it black
   EXPECT_NEAR(grey(20, 10), 64, 2);   // [20, 20.75]
@@ -83,7 +83,7 @@ TEST(GlBackend, APixelAnEdgeCutsGetsTheShareItCovers) {
 
   Scene round{40, 40, {255, 255, 255, 255}, {}};
   round.items.push_back(Circle{{20.0, 20.0}, 10.25, std::nullopt, Rgba{0, 0, 0, 255}});
-  const Image disc = draw_gl(round);
+  const image::Image disc = draw_gl(round);
   const auto rim = [&](int x, int y) { return static_cast<int>(disc.pixel(x, y)[0]); };
   EXPECT_EQ(rim(29, 20), 0);         // pixel centre (9.5, 0.5) from the disc's
   EXPECT_NEAR(rim(30, 20), 194, 2);  // (10.5, 0.5), 10.512 from it: 0.238 inside the rim
@@ -94,8 +94,8 @@ TEST(GlBackend, APixelAnEdgeCutsGetsTheShareItCovers) {
 TEST(GlBackend, SameFrameTwiceGivesIdenticalPixels) {
   const auto run = two_mev_run();
   const Scene scene = compose(run, 2);
-  const Image a = draw_gl(scene);
-  const Image b = draw_gl(scene);
+  const image::Image a = draw_gl(scene);
+  const image::Image b = draw_gl(scene);
   EXPECT_TRUE(a == b);
   EXPECT_FALSE(draw_gl(compose(run, 0)) == a);
 }
@@ -113,8 +113,8 @@ TEST(GlBackend, SizeChangesBetweenFramesAreHandled) {
 TEST(GlBackend, ThreadsDrawTheSamePixelsInParallel) {
   // Each thread gets its own context (reports/ may render frames concurrently).
   const Scene scene = compose(two_mev_run(), 2);
-  const Image expected = draw_gl(scene);
-  std::vector<Image> got(3);
+  const image::Image expected = draw_gl(scene);
+  std::vector<image::Image> got(3);
   std::vector<std::thread> threads;
   for (auto& g : got) threads.emplace_back([&scene, &g] { g = draw_gl(scene); });
   for (auto& t : threads) t.join();

@@ -31,7 +31,7 @@ TEST(PaperFigures, Fig1IsSteps0To3WithLaneSpacingAndLengthInTheCaption) {
 TEST(PaperFigures, ScenarioViewIsTheFiguresWindow) {
   auto run = two_mev_run(10);
   EXPECT_FALSE(paper_figure_spec(1, run).view.has_value());
-  run.scenario.view = sim::View{-5.0, 40.0, -1.0, 8.5};
+  run.scenario.view = record::View{-5.0, 40.0, -1.0, 8.5};
   ASSERT_TRUE(paper_figure_spec(1, run).view.has_value());
   EXPECT_EQ(*paper_figure_spec(1, run).view, *run.scenario.view);
 }
@@ -60,7 +60,7 @@ TEST(PaperFigures, Fig4EndsWhenEveryMevIsPastTheObstacle) {
   auto run = two_mev_run(40);
   for (auto& s : run.steps) {  // both MEVs pass H1 (x 22) from step 30
     for (auto& v : s.vehicles) {
-      if (v.spec.kind == sim::VehicleKind::kMev) v.state.x = s.step * 1.0 - 6.0;
+      if (v.spec.kind == record::VehicleKind::kMev) v.state.x = s.step * 1.0 - 6.0;
     }
   }
   const auto spec = paper_figure_spec(4, run);

@@ -3,13 +3,13 @@
 // MEVs approaching an obstacle, each with planned and desired points.
 #include <string>
 
-#include "dvp/sim/record.hpp"
+#include "dvp/record/record.hpp"
 
 namespace dvp::render::testing {
 
-inline sim::VehicleRecord mev(const std::string& id, double x, double y, double heading = 0.0) {
-  sim::VehicleRecord v;
-  v.spec = {id, sim::VehicleKind::kMev, 4.0, 1.8};
+inline record::VehicleRecord mev(const std::string& id, double x, double y, double heading = 0.0) {
+  record::VehicleRecord v;
+  v.spec = {id, record::VehicleKind::kMev, 4.0, 1.8};
   v.state.x = x;
   v.state.y = y;
   v.state.heading = heading;
@@ -17,18 +17,18 @@ inline sim::VehicleRecord mev(const std::string& id, double x, double y, double 
   return v;
 }
 
-inline sim::VehicleRecord hdv(const std::string& id, double x, double y, double speed) {
-  sim::VehicleRecord v;
-  v.spec = {id, sim::VehicleKind::kHdv, 4.0, 1.8};
+inline record::VehicleRecord hdv(const std::string& id, double x, double y, double speed) {
+  record::VehicleRecord v;
+  v.spec = {id, record::VehicleKind::kHdv, 4.0, 1.8};
   v.state.x = x;
   v.state.y = y;
   v.state.speed = speed;
   return v;
 }
 
-inline sim::TrajectoryRecord straight(double x, double y, double dy_per_point, int n,
-                                      double dx = 1.05) {
-  sim::TrajectoryRecord t;
+inline record::TrajectoryRecord straight(double x, double y, double dy_per_point, int n,
+                                         double dx = 1.05) {
+  record::TrajectoryRecord t;
   for (int i = 1; i <= n; ++i) t.points.push_back({x + dx * i, y + dy_per_point * i});
   t.cost = 1.0;
   return t;
@@ -36,15 +36,15 @@ inline sim::TrajectoryRecord straight(double x, double y, double dy_per_point, i
 
 // steps: number of steps; M1 at lane 0 swerving in its desired trajectory, M2 lane 1,
 // obstacle O... named H1 22 m ahead of M1.
-inline sim::RunRecord two_mev_run(int steps = 4, int points = 23) {
-  sim::RunRecord run;
+inline record::RunRecord two_mev_run(int steps = 4, int points = 23) {
+  record::RunRecord run;
   run.scenario.name = "test_two_mevs";
   run.scenario.title = "Two MEVs";
   run.scenario.road.lanes = 3;
   run.scenario.road.lane_width_m = 2.5;
   run.scenario.prediction.points = points;
   for (int k = 0; k < steps; ++k) {
-    sim::StepRecord s;
+    record::StepRecord s;
     s.step = k;
     s.t_s = 0.04 * k;
     auto m1 = mev("M1", 0.6 * k, 1.25);
@@ -57,7 +57,7 @@ inline sim::RunRecord two_mev_run(int steps = 4, int points = 23) {
     run.steps.push_back(s);
   }
   // What the simulator would have written: the resolved weights and the vehicles at t = 0.
-  run.scenario.weights = sim::default_weights();
+  run.scenario.weights = record::default_weights();
   for (const auto& v : run.steps.front().vehicles)
     run.scenario.vehicles.push_back({v.spec, v.state});
   return run;

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "dvp/render/image.hpp"
+#include "dvp/image/image.hpp"
 #include "dvp/render/scene.hpp"
 
 namespace dvp::render::testing {
@@ -36,12 +36,12 @@ inline Scene known_scene() {
   return s;
 }
 
-inline Rgba at(const Image& img, int x, int y) {
+inline Rgba at(const image::Image& img, int x, int y) {
   const std::uint8_t* p = img.pixel(x, y);
   return {p[0], p[1], p[2], p[3]};
 }
 
-inline ::testing::AssertionResult near_colour(const Image& img, int x, int y, Rgba want,
+inline ::testing::AssertionResult near_colour(const image::Image& img, int x, int y, Rgba want,
                                               int tol = 0) {
   const Rgba got = at(img, x, y);
   const int d = std::max({std::abs(got.r - want.r), std::abs(got.g - want.g),
@@ -54,7 +54,7 @@ inline ::testing::AssertionResult near_colour(const Image& img, int x, int y, Rg
 }
 
 // Dark pixels (any channel below 128) inside a rectangle: shows text was drawn.
-inline int dark_pixels(const Image& img, int x0, int y0, int x1, int y1) {
+inline int dark_pixels(const image::Image& img, int x0, int y0, int x1, int y1) {
   int n = 0;
   for (int y = y0; y < y1; ++y) {
     for (int x = x0; x < x1; ++x) {
@@ -65,7 +65,7 @@ inline int dark_pixels(const Image& img, int x0, int y0, int x1, int y1) {
   return n;
 }
 
-inline void expect_known_scene_pixels(const Image& img) {
+inline void expect_known_scene_pixels(const image::Image& img) {
   ASSERT_EQ(img.width, 200);
   ASSERT_EQ(img.height, 100);
   EXPECT_TRUE(near_colour(img, 2, 2, kWhite));

@@ -14,16 +14,18 @@ using namespace dvp;
 
 namespace {
 
-sim::RunRecord two_vehicles(int steps) {
-  sim::RunRecord run;
+record::RunRecord two_vehicles(int steps) {
+  record::RunRecord run;
   run.scenario.name = std::string("t<&>");  // escaped in attributes
   run.scenario.dt_s = 0.04;
   run.scenario.road = {2, 3.5};
-  sim::VehicleSetup h{{"H1", sim::VehicleKind::kHdv, 4.0, 1.8}, {30.0, 1.75, 0.0, 0.0, 0.0, 0.0}};
-  sim::VehicleSetup m{{"M1", sim::VehicleKind::kMev, 4.0, 1.8}, {0.0, 5.25, 0.0, 10.0, 0.0, 0.0}};
+  record::VehicleSetup h{{"H1", record::VehicleKind::kHdv, 4.0, 1.8},
+                         {30.0, 1.75, 0.0, 0.0, 0.0, 0.0}};
+  record::VehicleSetup m{{"M1", record::VehicleKind::kMev, 4.0, 1.8},
+                         {0.0, 5.25, 0.0, 10.0, 0.0, 0.0}};
   run.scenario.vehicles = {h, m};
   for (int k = 0; k < steps; ++k) {
-    sim::StepRecord st{k, k * 0.04, {}};
+    record::StepRecord st{k, k * 0.04, {}};
     st.vehicles.push_back({h.spec, h.initial, false, {}, {}, 0.0, std::nullopt, {}});
     auto ms = m.initial;
     ms.x = 0.4 * k + 1e-9;  // a tiny fraction: fixed notation, never 1e-09

@@ -11,27 +11,27 @@ using namespace dvp;
 
 namespace {
 
-sim::VehicleRecord vehicle(const char* id, sim::VehicleKind kind, double x, double y,
-                           double speed) {
-  sim::VehicleRecord v;
+record::VehicleRecord vehicle(const char* id, record::VehicleKind kind, double x, double y,
+                              double speed) {
+  record::VehicleRecord v;
   v.spec = {id, kind, 4.0, 1.8};
   v.state = {x, y, 0.0, speed, 0.0, 0.0};
   return v;
 }
 
 // dt 1 s; M1 at 10 m/s behind H1 at 5 m/s in lane 0: gaps 20, 15, 10, 5 m.
-sim::RunRecord closing_in() {
-  sim::RunRecord run;
+record::RunRecord closing_in() {
+  record::RunRecord run;
   run.scenario.dt_s = 1.0;
   run.scenario.road = {2, 3.5};
   for (int k = 0; k < 4; ++k) {
-    sim::StepRecord st{k, k * 1.0, {}};
-    st.vehicles.push_back(vehicle("M1", sim::VehicleKind::kMev, 10.0 * k, 1.75, 10.0));
-    st.vehicles.push_back(vehicle("H1", sim::VehicleKind::kHdv, 24.0 + 5.0 * k, 1.75, 5.0));
+    record::StepRecord st{k, k * 1.0, {}};
+    st.vehicles.push_back(vehicle("M1", record::VehicleKind::kMev, 10.0 * k, 1.75, 10.0));
+    st.vehicles.push_back(vehicle("H1", record::VehicleKind::kHdv, 24.0 + 5.0 * k, 1.75, 5.0));
     st.vehicles.push_back(
-        vehicle("H2", sim::VehicleKind::kHdv, 10.0 * k + 1.0, 0.5, 0.0));  // alongside
+        vehicle("H2", record::VehicleKind::kHdv, 10.0 * k + 1.0, 0.5, 0.0));  // alongside
     st.vehicles.push_back(
-        vehicle("H3", sim::VehicleKind::kHdv, 10.0 * k + 6.0, 5.25, 0.0));  // lane 1
+        vehicle("H3", record::VehicleKind::kHdv, 10.0 * k + 6.0, 5.25, 0.0));  // lane 1
     run.steps.push_back(st);
   }
   return run;

@@ -19,7 +19,7 @@
 #include "dvp/reports/video_writer.hpp"
 
 using dvp::InputError;
-using dvp::render::Image;
+using dvp::image::Image;
 using dvp::reports::draw_ahead;
 
 namespace {

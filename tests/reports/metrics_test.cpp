@@ -12,9 +12,9 @@ using namespace dvp;
 
 namespace {
 
-sim::VehicleRecord vehicle(const std::string& id, sim::VehicleKind kind, double x, double y,
-                           double speed, double heading = 0.0) {
-  sim::VehicleRecord v;
+record::VehicleRecord vehicle(const std::string& id, record::VehicleKind kind, double x, double y,
+                              double speed, double heading = 0.0) {
+  record::VehicleRecord v;
   v.spec.id = id;
   v.spec.kind = kind;
   v.spec.length_m = 4.0;
@@ -26,17 +26,17 @@ sim::VehicleRecord vehicle(const std::string& id, sim::VehicleKind kind, double 
   return v;
 }
 
-sim::RunRecord two_step_run() {
-  sim::RunRecord run;
+record::RunRecord two_step_run() {
+  record::RunRecord run;
   run.scenario.name = "t";
   run.scenario.road.lanes = 3;
   run.scenario.road.lane_width_m = 2.5;
-  sim::StepRecord s0;
-  s0.vehicles = {vehicle("M1", sim::VehicleKind::kMev, 0, 1.25, 10.0),
-                 vehicle("M2", sim::VehicleKind::kMev, -20, 6.25, 8.0),
-                 vehicle("O1", sim::VehicleKind::kHdv, 30, 1.25, 0.0),
-                 vehicle("O2", sim::VehicleKind::kHdv, 34.5, 1.25, 0.0)};
-  sim::StepRecord s1 = s0;
+  record::StepRecord s0;
+  s0.vehicles = {vehicle("M1", record::VehicleKind::kMev, 0, 1.25, 10.0),
+                 vehicle("M2", record::VehicleKind::kMev, -20, 6.25, 8.0),
+                 vehicle("O1", record::VehicleKind::kHdv, 30, 1.25, 0.0),
+                 vehicle("O2", record::VehicleKind::kHdv, 34.5, 1.25, 0.0)};
+  record::StepRecord s1 = s0;
   s1.step = 1;
   s1.t_s = 0.04;
   s1.vehicles[0].state = {20.0, 3.75, 0.0, 7.5, 0.0, 0.0};  // M1 moved to lane 1
@@ -49,7 +49,7 @@ sim::RunRecord two_step_run() {
 }  // namespace
 
 TEST(Metrics, RectangleGapAxisAlignedDiagonalAndOverlap) {
-  using sim::VehicleKind;
+  using record::VehicleKind;
   // Bumper to bumper, 1 m apart along x (lengths 4 m: centres 5 m apart).
   EXPECT_NEAR(reports::rectangle_gap_m(vehicle("a", VehicleKind::kMev, 0, 0, 0),
                                        vehicle("b", VehicleKind::kHdv, 5, 0, 0)),
@@ -131,7 +131,7 @@ TEST(Metrics, MevStartingAtRestHasNoSpeedKept) {
 }
 
 TEST(Metrics, EmptyOrInconsistentRecordsAreInputErrors) {
-  sim::RunRecord empty;
+  record::RunRecord empty;
   EXPECT_THROW(reports::compute_metrics(empty), InputError);
   auto run = two_step_run();
   run.steps[1].vehicles.pop_back();
@@ -147,7 +147,7 @@ TEST(Metrics, PlanFlipsPassingAndLostMessages) {
   auto run = two_step_run();
   run.steps.push_back(run.steps[1]);
   run.steps.back().step = 2;
-  auto plan_to = [](double y) { return sim::TrajectoryRecord{{{1.0, y}}, 0.0}; };
+  auto plan_to = [](double y) { return record::TrajectoryRecord{{{1.0, y}}, 0.0}; };
   // M1: keep (ends in lane 0 while in lane 0), change (lane 2 while in lane 1), keep.
   run.steps[0].vehicles[0].planned = plan_to(1.25);
   run.steps[1].vehicles[0].planned = plan_to(6.25);

@@ -95,21 +95,21 @@ TEST(Plot, CategoriesLabelTheXTicks) {
 }
 
 TEST(Plot, RunPlotsHaveOneSeriesPerMev) {
-  sim::RunRecord run;
+  record::RunRecord run;
   for (int k = 0; k < 3; ++k) {
-    sim::StepRecord s;
+    record::StepRecord s;
     s.step = k;
     s.t_s = 0.04 * k;
     for (const char* id : {"M1", "M2", "H1"}) {
-      sim::VehicleRecord v;
+      record::VehicleRecord v;
       v.spec.id = id;
-      v.spec.kind = id[0] == 'H' ? sim::VehicleKind::kHdv : sim::VehicleKind::kMev;
+      v.spec.kind = id[0] == 'H' ? record::VehicleKind::kHdv : record::VehicleKind::kMev;
       v.state.x = id[0] == 'H' ? 30.0 : 1.0 * k;
       v.state.y = id[1] == '2' ? 3.75 : 1.25;
       v.state.speed = 15.0 - k;
-      if (v.spec.kind == sim::VehicleKind::kMev) {
-        v.planned = sim::TrajectoryRecord{{}, 10.0 + k};
-        v.desired = sim::TrajectoryRecord{{}, 5.0 + k};
+      if (v.spec.kind == record::VehicleKind::kMev) {
+        v.planned = record::TrajectoryRecord{{}, 10.0 + k};
+        v.desired = record::TrajectoryRecord{{}, 5.0 + k};
         v.importance = 0.5;
       }
       s.vehicles.push_back(v);

@@ -12,8 +12,8 @@
 namespace dvp::reports {
 namespace {
 
-sim::VehicleRecord vehicle(const std::string& id, sim::VehicleKind kind, double x) {
-  sim::VehicleRecord v;
+record::VehicleRecord vehicle(const std::string& id, record::VehicleKind kind, double x) {
+  record::VehicleRecord v;
   v.spec.id = id;
   v.spec.kind = kind;
   v.state.x = x;
@@ -23,20 +23,20 @@ sim::VehicleRecord vehicle(const std::string& id, sim::VehicleKind kind, double 
   return v;
 }
 
-sim::RunRecord small_run() {
-  sim::RunRecord run;
+record::RunRecord small_run() {
+  record::RunRecord run;
   run.scenario.dt_s = 0.04;
   for (int k = 0; k < 3; ++k) {
-    sim::StepRecord s;
+    record::StepRecord s;
     s.step = k;
     s.t_s = 0.04 * k;
-    auto m = vehicle("</script><script>alert(1)</script>", sim::VehicleKind::kMev, 1.0 + k);
-    m.planned = sim::TrajectoryRecord{{{2.0 + k, 1.25}, {3.0 + k, 1.25}}, 12.5};
+    auto m = vehicle("</script><script>alert(1)</script>", record::VehicleKind::kMev, 1.0 + k);
+    m.planned = record::TrajectoryRecord{{{2.0 + k, 1.25}, {3.0 + k, 1.25}}, 12.5};
     m.desired = m.planned;
     if (k == 2) m.desired->points.back().y += 1.0;  // desire differs at the last step
     m.desired->cost = 3.25;
     m.importance = 0.75;
-    s.vehicles = {m, vehicle("H1", sim::VehicleKind::kHdv, 20.0)};
+    s.vehicles = {m, vehicle("H1", record::VehicleKind::kHdv, 20.0)};
     s.vehicles.back().collided = k == 2;
     run.steps.push_back(s);
   }

@@ -21,29 +21,29 @@ std::vector<std::string> lines_of(const std::string& text) {
   return out;
 }
 
-sim::RunRecord small_run() {
-  sim::RunRecord run;
+record::RunRecord small_run() {
+  record::RunRecord run;
   run.scenario.name =
       std::string("t");  // not from a literal: GCC 12 warns falsely (-Wrestrict, PR 105651)
   run.scenario.prediction.points = 2;
   run.scenario.prediction.dt_s = 0.07;
-  sim::VehicleRecord mev;
+  record::VehicleRecord mev;
   mev.spec.id = "M,1";  // a comma: quoted
-  mev.spec.kind = sim::VehicleKind::kMev;
-  mev.spec.mode = sim::Mode::kNonCooperative;
+  mev.spec.kind = record::VehicleKind::kMev;
+  mev.spec.mode = record::Mode::kNonCooperative;
   mev.state = {0.1 + 0.2, 1.25, -0.015, 15.0, -2.5, 0.0};
   mev.importance = 0.75;
-  mev.planned = sim::TrajectoryRecord{{{1.0, 1.25}, {2.0, 1.5}}, 3.5};
-  mev.desired = sim::TrajectoryRecord{{{1.5, 1.25}, {3.0, 2.0}}, 1e-7};
-  sim::VehicleRecord hdv;
+  mev.planned = record::TrajectoryRecord{{{1.0, 1.25}, {2.0, 1.5}}, 3.5};
+  mev.desired = record::TrajectoryRecord{{{1.5, 1.25}, {3.0, 2.0}}, 1e-7};
+  record::VehicleRecord hdv;
   hdv.spec.id = "H1";
-  hdv.spec.kind = sim::VehicleKind::kHdv;
+  hdv.spec.kind = record::VehicleKind::kHdv;
   hdv.state = {22.0, 1.25, 0.0, 0.0, 0.0, 0.0};
   hdv.collided = true;
   hdv.forecast =
-      std::vector<sim::Point>{{22.0, 1.25}, {22.0, 1.25}};  // not a broadcast: not exported
-  sim::StepRecord s0{0, 0.0, {mev, hdv}};
-  sim::StepRecord s1{1, 0.04, {mev, hdv}};
+      std::vector<record::Point>{{22.0, 1.25}, {22.0, 1.25}};  // not a broadcast: not exported
+  record::StepRecord s0{0, 0.0, {mev, hdv}};
+  record::StepRecord s1{1, 0.04, {mev, hdv}};
   run.steps = {s0, s1};
   return run;
 }
@@ -75,7 +75,7 @@ TEST(TidyExport, PredictedPointsLongTable) {
 }
 
 TEST(TidyExport, EmptyRunHasTheHeaderOnly) {
-  sim::RunRecord run;
+  record::RunRecord run;
   EXPECT_EQ(reports::vehicle_steps_csv(run), std::string(reports::kVehicleStepsCsvHeader) + "\n");
   EXPECT_EQ(reports::predicted_points_csv(run),
             std::string(reports::kPredictedPointsCsvHeader) + "\n");

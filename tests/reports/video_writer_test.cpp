@@ -25,7 +25,7 @@ extern "C" {
 #include "dvp/reports/draw_ahead.hpp"
 
 namespace fs = std::filesystem;
-using dvp::render::Image;
+using dvp::image::Image;
 using dvp::reports::VideoCodec;
 using dvp::reports::VideoOptions;
 using dvp::reports::VideoWriter;

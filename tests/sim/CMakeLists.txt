@@ -1,6 +1,5 @@
 dvp_add_test(NAME dvp_sim_tests
   SOURCES
-    geometry_test.cpp
     prediction_test.cpp
     cost_overlap_test.cpp
     cost_collision_test.cpp
@@ -22,23 +21,12 @@ dvp_add_test(NAME dvp_sim_tests
     v2v_test.cpp
     cost_constraints_test.cpp
     twiddle_test.cpp
-    generate_test.cpp
-    collision_class_test.cpp
     planner_test.cpp
     cost_memo_test.cpp
     safe_default_test.cpp
     simulator_test.cpp
-    scenario_load_test.cpp
-    limits_test.cpp
-    overrides_test.cpp
-    record_json_test.cpp
-    states_csv_test.cpp
-    criteria_test.cpp
-    criteria_load_test.cpp
     paper_behaviour_test.cpp
     recorded_track_test.cpp
-    commonroad_test.cpp
-    commonroad_data_test.cpp
   LIBS dvp::sim nlohmann_json::nlohmann_json
   LABELS unit)
 target_include_directories(dvp_sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/src ${PROJECT_SOURCE_DIR}/sim/src/cost)

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-#include "dvp/sim/geometry.hpp"
+#include "dvp/record/geometry.hpp"
 #include "terms.hpp"
 #include "test_util.hpp"
 

@@ -10,7 +10,7 @@
 #include <random>
 #include <vector>
 
-#include "dvp/sim/scenario.hpp"
+#include "dvp/record/scenario.hpp"
 #include "test_util.hpp"
 #include "total.hpp"
 

@@ -10,8 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "dvp/sim/criteria.hpp"
+#include "dvp/record/criteria.hpp"
 #include "dvp/sim/simulator.hpp"
+#include "record_names.hpp"
 
 namespace dvp::sim {
 namespace {

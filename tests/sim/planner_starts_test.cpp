@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "dvp/sim/scenario.hpp"
+#include "dvp/record/scenario.hpp"
 #include "dvp/sim/simulator.hpp"
 #include "planner.hpp"
 #include "simulation.hpp"

@@ -5,8 +5,8 @@
 #include <bit>
 #include <cstdint>
 
-#include "dvp/sim/geometry.hpp"
-#include "dvp/sim/scenario.hpp"
+#include "dvp/record/geometry.hpp"
+#include "dvp/record/scenario.hpp"
 #include "test_util.hpp"
 
 namespace dvp::sim {

@@ -1,6 +1,6 @@
 // Recorded tracks: an HDV that replays one, how scenario files and run records carry it,
 // and the bad tracks the loader refuses.
-#include "dvp/sim/recorded_track.hpp"
+#include "dvp/record/recorded_track.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 #include <string>
 
 #include "dvp/base/error.hpp"
-#include "dvp/sim/record.hpp"
-#include "dvp/sim/scenario.hpp"
+#include "dvp/record/record.hpp"
+#include "dvp/record/scenario.hpp"
 #include "dvp/sim/simulator.hpp"
 #include "trajectory.hpp"
 

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "dvp/sim/scenario.hpp"
+#include "dvp/record/scenario.hpp"
 #include "test_util.hpp"
 
 namespace dvp::sim {

@@ -4,7 +4,8 @@
 
 #include <cmath>
 
-#include "dvp/sim/record.hpp"
+#include "dvp/record/record.hpp"
+#include "record_names.hpp"
 
 namespace dvp::sim {
 namespace {

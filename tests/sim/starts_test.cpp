@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "dvp/sim/scenario.hpp"
+#include "dvp/record/scenario.hpp"
 
 namespace dvp::sim {
 namespace {

@@ -1,7 +1,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "dvp/sim/geometry.hpp"
+#include "dvp/record/geometry.hpp"
+#include "record_names.hpp"
 #include "terms.hpp"
 
 namespace dvp::sim::cost {

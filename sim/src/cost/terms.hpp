@@ -10,8 +10,9 @@
 #include <cmath>
 #include <span>
 
-#include "dvp/sim/limits.hpp"
-#include "dvp/sim/scenario.hpp"
+#include "dvp/record/limits.hpp"
+#include "dvp/record/scenario.hpp"
+#include "record_names.hpp"
 #include "trajectory.hpp"
 
 namespace dvp::sim::cost {

@@ -11,11 +11,11 @@
 #include "dvp/golden/compare.hpp"
 #include "dvp/golden/manifest.hpp"
 #include "dvp/golden/versions.hpp"
-#include "dvp/render/image.hpp"
+#include "dvp/image/image.hpp"
 
 namespace dvp::golden {
 
-using FrameSource = std::function<render::Image(const GoldenCase&)>;
+using FrameSource = std::function<image::Image(const GoldenCase&)>;
 
 enum class CaseStatus { kPass, kFail, kMissing, kError };
 const char* to_string(CaseStatus status);
@@ -47,7 +47,7 @@ struct CheckOptions {
 
 // Compares one rendered picture with its baseline; writes the actual/diff/baseline
 // copies to `output_dir` (if not empty) when it does not pass.
-CaseOutcome check_case(const GoldenCase& golden_case, const render::Image& actual,
+CaseOutcome check_case(const GoldenCase& golden_case, const image::Image& actual,
                        const std::filesystem::path& output_dir);
 
 // Renders and checks every case (a rendering error fails that case only). Throws

@@ -20,7 +20,7 @@
 #include <optional>
 
 #include "dvp/base/error.hpp"
-#include "dvp/render/image.hpp"
+#include "dvp/image/image.hpp"
 
 namespace dvp::golden {
 
@@ -56,14 +56,14 @@ struct Region {
 struct Diff {
   int width = 0;
   int height = 0;
-  std::int64_t mismatched = 0;              // differing pixels that count against the budget
-  std::int64_t anti_aliased = 0;            // differing pixels excused as anti-aliasing
-  double max_delta = 0.0;                   // largest delta over all pixels, 0..kMaxYiqDelta
-  bool identical = false;                   // byte-identical RGBA buffers
-  std::int64_t budget = 0;                  // largest allowed `mismatched` (mismatch_budget())
-  bool within_budget = true;                // mismatched <= budget
-  std::optional<Region> mismatch_bounds;    // bounding box of the counted mismatches
-  std::optional<render::Image> diff_image;  // when CompareOptions::want_diff_image
+  std::int64_t mismatched = 0;             // differing pixels that count against the budget
+  std::int64_t anti_aliased = 0;           // differing pixels excused as anti-aliasing
+  double max_delta = 0.0;                  // largest delta over all pixels, 0..kMaxYiqDelta
+  bool identical = false;                  // byte-identical RGBA buffers
+  std::int64_t budget = 0;                 // largest allowed `mismatched` (mismatch_budget())
+  bool within_budget = true;               // mismatched <= budget
+  std::optional<Region> mismatch_bounds;   // bounding box of the counted mismatches
+  std::optional<image::Image> diff_image;  // when CompareOptions::want_diff_image
 
   std::int64_t pixel_count() const { return std::int64_t{width} * height; }
 };
@@ -80,12 +80,12 @@ class SizeMismatch : public InputError {
 // Throws SizeMismatch, InputError for options out of range (threshold or alpha outside
 // 0..1, a negative budget), std::invalid_argument for an Image whose buffer does not hold
 // width * height * 4 bytes.
-Diff compare(const render::Image& actual, const render::Image& baseline,
+Diff compare(const image::Image& actual, const image::Image& baseline,
              const CompareOptions& options = {});
 
 // The same, overwriting `result` and reusing its diff image's buffer when the size
 // matches (a fresh 35 MB buffer per 4K comparison costs more than the comparison).
-void compare(const render::Image& actual, const render::Image& baseline,
+void compare(const image::Image& actual, const image::Image& baseline,
              const CompareOptions& options, Diff& result);
 
 // The largest allowed mismatched count for an image of `pixel_count` pixels:

@@ -1,6 +1,6 @@
 #pragma once
 // `dvp generate` as a library call: random scenario files (IV.B.1, drawn by
-// sim::generate_scenario; the ranges are in sim/include/dvp/sim/generate.hpp), with the
+// record::generate_scenario; the ranges are in record/include/dvp/record/generate.hpp), with the
 // trivial ones skipped: "Scenarios which resulted in almost no cost overall at the first
 // attempt were skipped over, as they would not result in useful learning of cost
 // function weights."

@@ -9,8 +9,8 @@
 
 #include "dvp/golden/manifest.hpp"
 #include "dvp/golden/versions.hpp"
+#include "dvp/record/record.hpp"
 #include "dvp/render/frame.hpp"
-#include "dvp/sim/record.hpp"
 
 namespace dvp::pipeline {
 
@@ -19,7 +19,7 @@ class CaseRenderer {
   explicit CaseRenderer(const golden::Manifest& manifest);
 
   // The case's frame. Throws InputError for a bad scenario or a step past the run's end.
-  render::Image operator()(const golden::GoldenCase& golden_case);
+  image::Image operator()(const golden::GoldenCase& golden_case);
 
   // Throws InputError naming the manifest and the case when the case cannot be drawn (a
   // bad scenario, a step past the run's end, a figure its scenario does not make), so
@@ -27,19 +27,19 @@ class CaseRenderer {
   void validate(const golden::GoldenCase& golden_case);
 
   // The (cached) run of the case's scenario.
-  const sim::RunRecord& run_for(const golden::GoldenCase& golden_case);
+  const record::RunRecord& run_for(const golden::GoldenCase& golden_case);
   // Draws `run` as the case would be drawn (tests move a vehicle and redraw).
-  render::Image draw(const sim::RunRecord& run, const golden::GoldenCase& golden_case) const;
+  image::Image draw(const record::RunRecord& run, const golden::GoldenCase& golden_case) const;
 
   render::FrameOptions frame_options() const;
 
  private:
-  void check_case(const sim::RunRecord& run, const golden::GoldenCase& golden_case) const;
+  void check_case(const record::RunRecord& run, const golden::GoldenCase& golden_case) const;
 
   std::filesystem::path manifest_file_;
   int width_px_;
   int height_px_;
-  std::map<std::filesystem::path, sim::RunRecord> runs_;
+  std::map<std::filesystem::path, record::RunRecord> runs_;
 };
 
 // This machine's cairo, pixman, freetype and Mesa versions and the font file's name and

@@ -11,12 +11,12 @@
 #include <utility>
 #include <vector>
 
+#include "dvp/record/record.hpp"
+#include "dvp/record/scenario.hpp"
 #include "dvp/render/camera.hpp"
 #include "dvp/render/frame.hpp"
 #include "dvp/reports/html.hpp"
 #include "dvp/reports/video_writer.hpp"
-#include "dvp/sim/record.hpp"
-#include "dvp/sim/scenario.hpp"
 
 namespace dvp::pipeline {
 
@@ -29,7 +29,7 @@ struct GoldenOutcome {
   std::vector<reports::GoldenFrame> frames;
 };
 using GoldenChecker = std::function<GoldenOutcome(
-    const sim::RunRecord& run, const std::filesystem::path& scenario_file,
+    const record::RunRecord& run, const std::filesystem::path& scenario_file,
     const std::filesystem::path& asset_dir, const std::string& asset_rel)>;
 
 // The golden check of `dvp golden check` for one use-case: the manifest's cases whose
@@ -48,12 +48,12 @@ struct ReportOptions {
   // (follow keeps frame.width_px and fits the height to the road; fixed: camera_view).
   render::FrameOptions frame{1280, 480, std::nullopt, false, true, true};
   render::CameraMode camera = render::CameraMode::kFollow;
-  std::optional<sim::View> camera_view;
+  std::optional<record::View> camera_view;
   render::Backend backend = render::Backend::kCairo;
   reports::VideoOptions video;
-  bool webm = false;      // also encode VP9/WebM as a second <source>
-  int key_frames = 5;     // evenly spaced, first and last included
-  sim::LoadOptions load;  // the work budget and `--set` overrides, for every scenario
+  bool webm = false;         // also encode VP9/WebM as a second <source>
+  int key_frames = 5;        // evenly spaced, first and last included
+  record::LoadOptions load;  // the work budget and `--set` overrides, for every scenario
   int thumbnail_width_px = 400;
   // run_report: also run every scenario with every MEV non-cooperative (IV.A) and show
   // both on its page; that run's video is this wide (smaller: it is the second one).
@@ -106,10 +106,10 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
 // `non_cooperative`, when given, is the same scenario with every MEV non-cooperative
 // (its video and outcome go beside the run's).
 UseCaseResult report_use_case(
-    const sim::RunRecord& run, const std::string& scenario_file, const std::string& stem,
+    const record::RunRecord& run, const std::string& scenario_file, const std::string& stem,
     const ReportOptions& options,
     const std::function<void(const std::string& stage, double fraction)>& progress = {},
-    const sim::RunRecord* non_cooperative = nullptr);
+    const record::RunRecord* non_cooperative = nullptr);
 
 // What a use-case's page encodes: its run's frames in `shot`, and the encoder settings.
 // The report draws them; the video benchmark (bench/report_video.cpp) draws the same to
@@ -120,16 +120,16 @@ struct PageVideo {
   reports::VideoOptions video;
 };
 // The page's main video, of the cooperative run.
-PageVideo main_video(const sim::RunRecord& run, const ReportOptions& options);
+PageVideo main_video(const record::RunRecord& run, const ReportOptions& options);
 // The smaller second video, of the non-cooperative run, and the load that makes its
 // scenario (every MEV non-cooperative).
-PageVideo non_cooperative_video(const sim::RunRecord& nc, const ReportOptions& options);
-sim::LoadOptions non_cooperative_load(const ReportOptions& options);
+PageVideo non_cooperative_video(const record::RunRecord& nc, const ReportOptions& options);
+record::LoadOptions non_cooperative_load(const ReportOptions& options);
 
 // The index's overview moments of a run: the first step at which an MEV is in another
 // lane than at the start, the step of the hardest braking of an MEV (below -3 m/s^2), the
 // step of minimum separation, the last step; (label, step) in that order, a step once.
-std::vector<std::pair<std::string, int>> moment_steps(const sim::RunRecord& run,
+std::vector<std::pair<std::string, int>> moment_steps(const record::RunRecord& run,
                                                       const reports::RunMetrics& metrics);
 
 }  // namespace dvp::pipeline

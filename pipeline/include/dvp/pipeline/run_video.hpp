@@ -5,11 +5,11 @@
 // (bench/report_video.cpp) all encode through here.
 #include <filesystem>
 
+#include "dvp/record/record.hpp"
 #include "dvp/render/camera.hpp"
 #include "dvp/render/frame.hpp"
 #include "dvp/reports/draw_ahead.hpp"
 #include "dvp/reports/video_writer.hpp"
-#include "dvp/sim/record.hpp"
 
 namespace dvp::pipeline {
 
@@ -26,7 +26,7 @@ struct RunVideo {
 // from every step of `run`, drawn with `frame` in `shot`. A run without steps writes
 // nothing and returns 0 frames. Errors of drawing or encoding are rethrown as thrown,
 // with no file left behind.
-RunVideo write_run_video(const sim::RunRecord& run, const render::FrameOptions& frame,
+RunVideo write_run_video(const record::RunRecord& run, const render::FrameOptions& frame,
                          const render::CameraShot& shot, render::Backend backend,
                          const std::filesystem::path& file, const reports::VideoOptions& options,
                          int ahead = reports::kFramesAhead);

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "dvp/record/scenario.hpp"
 #include "dvp/reports/sweep.hpp"
-#include "dvp/sim/scenario.hpp"
 
 namespace dvp::pipeline {
 
@@ -49,8 +49,8 @@ struct SweepOptions {
   bool resume = false;
   std::size_t shard_index = 0;
   std::size_t shard_count = 1;
-  std::size_t worst = 5;  // runs shown as use-case pages (highest score first); 0: none
-  sim::LoadOptions load;  // --weights, --max-work, --set (before the variant's overrides)
+  std::size_t worst = 5;     // runs shown as use-case pages (highest score first); 0: none
+  record::LoadOptions load;  // --weights, --max-work, --set (before the variant's overrides)
 };
 
 struct SweepResult {

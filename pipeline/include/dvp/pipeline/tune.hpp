@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "dvp/sim/scenario.hpp"
+#include "dvp/record/scenario.hpp"
 
 namespace dvp::pipeline {
 
@@ -97,7 +97,8 @@ struct TuneOptions {
   std::optional<TuneMethod> method;   // --method: overrides the spec's
   std::optional<std::size_t> budget;  // --budget
   std::optional<std::uint64_t> seed;  // --seed
-  sim::LoadOptions load;  // --weights (the start point and the "shipped" column), --max-work, --set
+  record::LoadOptions
+      load;  // --weights (the start point and the "shipped" column), --max-work, --set
 };
 
 struct TuneProgress {
@@ -121,7 +122,7 @@ struct TuneOutcome {
   std::size_t checks_passed_best = 0, checks_passed_start = 0, checks_total = 0;
   bool converged = false;
   double wall_s = 0.0;
-  sim::Parameters best;
+  record::Parameters best;
 };
 
 TuneOutcome run_tune(const TuneSpec& spec, const TuneOptions& options,

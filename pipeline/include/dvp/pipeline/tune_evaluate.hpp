@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "dvp/pipeline/tune.hpp"
+#include "dvp/record/scenario.hpp"
 #include "dvp/reports/tune_page.hpp"
-#include "dvp/sim/scenario.hpp"
 
 namespace dvp::pipeline {
 
@@ -37,9 +37,9 @@ std::vector<double> parse_points_row(const std::string& line, const std::string&
 struct TuneEvaluateOptions {
   std::filesystem::path out_dir;  // generated scenarios go to out_dir/scenarios/<set>/
   int jobs = 0;
-  sim::LoadOptions load;    // --weights (the start values), --max-work, --set
-  bool unit = false;        // --unit
-  bool validation = false;  // --on validation
+  record::LoadOptions load;  // --weights (the start values), --max-work, --set
+  bool unit = false;         // --unit
+  bool validation = false;   // --on validation
 };
 
 class TuneEvaluator {

@@ -7,14 +7,14 @@
 #include <filesystem>
 #include <string>
 
-#include "dvp/render/image.hpp"
+#include "dvp/image/image.hpp"
 #include "dvp/render/scene.hpp"
 
 namespace dvp::render {
 
 enum class FileFormat { kPng, kSvg, kPdf };
 
-Image draw_cairo(const Scene& scene);
+image::Image draw_cairo(const Scene& scene);
 
 // The encoded bytes of `scene` as PNG, SVG or PDF (deterministic: fixed PDF dates).
 std::string encode_cairo(const Scene& scene, FileFormat format);

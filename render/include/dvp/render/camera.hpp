@@ -11,9 +11,9 @@
 #include <string_view>
 #include <vector>
 
+#include "dvp/record/record.hpp"
 #include "dvp/render/compose.hpp"
 #include "dvp/render/frame.hpp"
-#include "dvp/sim/record.hpp"
 
 namespace dvp::render {
 
@@ -25,8 +25,8 @@ std::optional<CameraMode> camera_named(std::string_view name);
 struct CameraShot {
   int width_px = 0;  // the frame every view was made for
   int height_px = 0;
-  double scale_px_per_m = 0.0;   // follow: the one scale of the whole run
-  std::vector<sim::View> views;  // one per entry of run.steps
+  double scale_px_per_m = 0.0;      // follow: the one scale of the whole run
+  std::vector<record::View> views;  // one per entry of run.steps
 };
 
 // The shortest MEV drawn at least this long, in pixels per 1280 pixels of frame width.
@@ -36,8 +36,8 @@ inline constexpr double kFollowMinVehiclePx = 64.0;
 // HUD band is drawn; for fit and fixed also the height, which follow chooses itself
 // (even, so a video needs no padding). kFixed needs `fixed` (throws InputError naming
 // --view otherwise). A run without steps gives no views.
-CameraShot camera_shot(const sim::RunRecord& run, CameraMode mode, const Style& style,
-                       const std::optional<sim::View>& fixed = std::nullopt);
+CameraShot camera_shot(const record::RunRecord& run, CameraMode mode, const Style& style,
+                       const std::optional<record::View>& fixed = std::nullopt);
 
 // `options` for the step at index `k` of the run: the shot's frame size and window.
 inline FrameOptions frame_at(FrameOptions options, const CameraShot& shot, std::size_t k) {
@@ -48,7 +48,7 @@ inline FrameOptions frame_at(FrameOptions options, const CameraShot& shot, std::
 }
 
 // The shot for `options` (its width, height, HUD and marks), as camera_shot.
-CameraShot camera_shot(const sim::RunRecord& run, CameraMode mode, const FrameOptions& options,
-                       const std::optional<sim::View>& fixed = std::nullopt);
+CameraShot camera_shot(const record::RunRecord& run, CameraMode mode, const FrameOptions& options,
+                       const std::optional<record::View>& fixed = std::nullopt);
 
 }  // namespace dvp::render

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "dvp/record/record.hpp"
 #include "dvp/render/scene.hpp"
-#include "dvp/sim/record.hpp"
 
 namespace dvp::render {
 
@@ -16,7 +16,7 @@ struct Style {
   int width_px = 1600;
   int height_px = 600;
   // Road window in metres. Absent: the scenario's [view], else fit_view(run).
-  std::optional<sim::View> view;
+  std::optional<record::View> view;
   bool show_hdv_predictions = false;
   bool show_title = true;   // the scenario title in the header line
   bool show_legend = true;  // "o planned  x desired"
@@ -30,11 +30,11 @@ struct Style {
 
 // A window covering every vehicle body and trajectory point of steps [first, last]
 // (all steps by default) and the whole road width, with a small margin.
-sim::View fit_view(const sim::RunRecord& run, int first_step = 0, int last_step = -1);
+record::View fit_view(const record::RunRecord& run, int first_step = 0, int last_step = -1);
 
 // The view a frame of `run` uses under `style`: style.view, else the scenario's view,
 // else fit_view(run).
-sim::View resolve_view(const sim::RunRecord& run, const Style& style);
+record::View resolve_view(const record::RunRecord& run, const Style& style);
 
 // World (metres, y up) -> pixel (y down) mapping with equal scale on both axes. The
 // requested view is widened along one axis so it fills `plot` exactly, centred.
@@ -43,11 +43,11 @@ struct ViewTransform {
   double scale_px_per_m = 1.0;
   double x0_m = 0.0;  // world x at plot.x
   double y1_m = 0.0;  // world y at plot.y (top edge)
-  static ViewTransform fit(const sim::View& view, const RectPx& plot);
+  static ViewTransform fit(const record::View& view, const RectPx& plot);
   Vec2 to_px(double x_m, double y_m) const {
     return {plot.x + (x_m - x0_m) * scale_px_per_m, plot.y + (y1_m - y_m) * scale_px_per_m};
   }
-  sim::View visible() const;  // the (widened) window actually shown
+  record::View visible() const;  // the (widened) window actually shown
 };
 
 // Okabe-Ito colour-blind-safe palette, in order for MEVs M1, M2, ...
@@ -59,17 +59,17 @@ RectPx plot_area(const RectPx& panel, const Style& style);
 
 // Appends one panel (step `step` of `run` drawn inside `panel`, using `view`) to
 // `scene`. compose() and compose_figure() both draw through this one function.
-void compose_panel(Scene& scene, const sim::RunRecord& run, int step, const sim::View& view,
+void compose_panel(Scene& scene, const record::RunRecord& run, int step, const record::View& view,
                    const RectPx& panel, const Style& style, const std::string& header);
 
 // One full frame: the Scene has style.width_px x style.height_px. Throws InputError if
 // `step` is not a step of `run`.
-Scene compose(const sim::RunRecord& run, int step, const Style& style = {});
+Scene compose(const record::RunRecord& run, int step, const Style& style = {});
 
 // A multi-panel figure: panels stacked top to bottom at a common scale (the legend in
 // the top one only), then the caption wrapped below.
 struct FigurePanel {
-  const sim::RunRecord* run = nullptr;
+  const record::RunRecord* run = nullptr;
   int step = 0;
   std::string header;  // e.g. "Step 2"
 };
@@ -79,7 +79,7 @@ struct FigureSpec {
   std::string caption;
   int width_px = 1200;
   // Common window for every panel; absent: fitted to all panels' steps.
-  std::optional<sim::View> view;
+  std::optional<record::View> view;
 };
 
 Scene compose_figure(const FigureSpec& figure, const Style& style = {});

@@ -7,8 +7,8 @@
 #include <string>
 #include <string_view>
 
-#include "dvp/render/image.hpp"
-#include "dvp/sim/record.hpp"
+#include "dvp/image/image.hpp"
+#include "dvp/record/record.hpp"
 
 namespace dvp::render {
 
@@ -36,7 +36,7 @@ struct FrameOptions {
   int height_px = 600;
   // Road window in metres; when absent the scenario's [view], else a window fitted to
   // the whole run (fixed for every step so videos do not jitter).
-  std::optional<sim::View> view;
+  std::optional<record::View> view;
   bool show_hdv_predictions = false;
   bool readable_marks = false;  // Style::readable_marks
   bool hud = false;             // Style::hud
@@ -47,18 +47,18 @@ struct Style;
 // The composer style a FrameOptions stands for (see compose.hpp).
 Style style_for(const FrameOptions& options);
 
-Image render_frame(const sim::RunRecord& run, int step, const FrameOptions& options,
-                   Backend backend = Backend::kCairo);
+image::Image render_frame(const record::RunRecord& run, int step, const FrameOptions& options,
+                          Backend backend = Backend::kCairo);
 
 // `options` with the road window resolved once for the whole run (the scenario's view,
 // else fitted to every step), so drawing every step does not refit the window each
 // time. The pixels are the same as with `options`.
-FrameOptions with_fixed_view(const sim::RunRecord& run, FrameOptions options);
+FrameOptions with_fixed_view(const record::RunRecord& run, FrameOptions options);
 
 // A small picture of `step` in the window of `frame` (with_fixed_view), `width_px` wide
 // at the frame's aspect: no title or legend line (they would not be legible), smaller
 // tick labels. The report's thumbnails.
-Image render_thumbnail(const sim::RunRecord& run, int step, const FrameOptions& frame, int width_px,
-                       Backend backend = Backend::kCairo);
+image::Image render_thumbnail(const record::RunRecord& run, int step, const FrameOptions& frame,
+                              int width_px, Backend backend = Backend::kCairo);
 
 }  // namespace dvp::render

@@ -6,7 +6,7 @@
 // FreeType glyph bitmaps as the Cairo backend, drawn as textures.
 #include <string>
 
-#include "dvp/render/image.hpp"
+#include "dvp/image/image.hpp"
 #include "dvp/render/scene.hpp"
 
 namespace dvp::render {
@@ -23,7 +23,7 @@ struct GlOptions {
 // (one line, "--backend gl: ...") if the driver cannot make a framebuffer of the scene's
 // size (beyond its limit, or out of memory).
 // Also InputError if the provider's plugin is missing beside dvp.
-Image draw_gl(const Scene& scene, const GlOptions& options = {});
+image::Image draw_gl(const Scene& scene, const GlOptions& options = {});
 
 // The provider draw_gl uses, "egl" or "osmesa": the build's default (EGL when libEGL was
 // present) unless the environment variable DVP_GL_PROVIDER names one. Loads nothing.

@@ -5,8 +5,8 @@
 #include <string_view>
 #include <vector>
 
+#include "dvp/record/record.hpp"
 #include "dvp/render/compose.hpp"
-#include "dvp/sim/record.hpp"
 
 namespace dvp::render {
 
@@ -32,10 +32,10 @@ const PaperFigure* paper_figure_for(std::string_view scenario_file);
 //          end-point flips direction most often (the alternation of IV.C.2).
 // The window is the scenario's [view] when it has one, else fitted to the panels.
 // Throws InputError if the run is too short for the figure or lacks M1.
-FigureSpec paper_figure_spec(int number, const sim::RunRecord& run);
+FigureSpec paper_figure_spec(int number, const record::RunRecord& run);
 
 // Fig. 3's rule on its own (exposed for tests): -1 when M1 is absent.
-int first_hard_braking_step(const sim::RunRecord& run, const std::string& id = "M1",
+int first_hard_braking_step(const record::RunRecord& run, const std::string& id = "M1",
                             double accel_mps2 = -6.0);
 
 }  // namespace dvp::render

@@ -15,12 +15,12 @@
 // trajectories, collisions and costs (a collided vehicle simply stops), the weights.
 #include <string>
 
-#include "dvp/sim/record.hpp"
+#include "dvp/record/record.hpp"
 
 namespace dvp::reports {
 
 // `date` is the scenario's date attribute (YYYY-MM-DD). InputError for a run of a single
 // step (a trajectory needs a state after the initial one).
-std::string commonroad_xml(const sim::RunRecord& run, const std::string& date);
+std::string commonroad_xml(const record::RunRecord& run, const std::string& date);
 
 }  // namespace dvp::reports

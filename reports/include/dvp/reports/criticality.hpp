@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "dvp/sim/record.hpp"
+#include "dvp/record/record.hpp"
 
 namespace dvp::reports {
 
@@ -34,7 +34,7 @@ struct MevCriticality {
 };
 
 // One entry per MEV, in scenario order.
-std::vector<MevCriticality> mev_criticality(const sim::RunRecord& run);
+std::vector<MevCriticality> mev_criticality(const record::RunRecord& run);
 // The smallest TTC and THW of any MEV, and the times below the threshold summed.
 Criticality run_criticality(const std::vector<MevCriticality>& mevs);
 

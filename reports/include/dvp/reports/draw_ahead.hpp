@@ -14,7 +14,7 @@
 // and its exception is the one rethrown (the drawing thread's, if any, is dropped).
 #include <functional>
 
-#include "dvp/render/image.hpp"
+#include "dvp/image/image.hpp"
 
 namespace dvp::reports {
 
@@ -32,8 +32,8 @@ struct DrawAheadTimes {
 // Calls draw(0) .. draw(count - 1) on a thread of its own and consume(k, frame) for each,
 // in order, on the calling thread. `ahead` < 1 draws on the calling thread, in turn (the
 // serial order the drawing-ahead path must match).
-DrawAheadTimes draw_ahead(int count, const std::function<render::Image(int)>& draw,
-                          const std::function<void(int, const render::Image&)>& consume,
+DrawAheadTimes draw_ahead(int count, const std::function<image::Image(int)>& draw,
+                          const std::function<void(int, const image::Image&)>& consume,
                           int ahead = kFramesAhead);
 
 }  // namespace dvp::reports

@@ -5,15 +5,15 @@
 #include <string>
 #include <vector>
 
+#include "dvp/record/record.hpp"
 #include "dvp/reports/criticality.hpp"
-#include "dvp/sim/record.hpp"
 
 namespace dvp::reports {
 
 // Gap between two vehicles' footprints: the smallest Euclidean distance between their
 // rotated rectangles (length along the heading, width across it, centred on x, y), in
 // metres; 0 when they touch or overlap.
-double rectangle_gap_m(const sim::VehicleRecord& a, const sim::VehicleRecord& b);
+double rectangle_gap_m(const record::VehicleRecord& a, const record::VehicleRecord& b);
 
 struct Separation {
   double gap_m = 0.0;  // rectangle_gap_m; +inf when no pair exists
@@ -24,10 +24,10 @@ struct Separation {
 
 // Minimum rectangle gap over the pairs of vehicles with at least one MEV (gaps between
 // two HDVs are not the planner's doing), at one step and over the whole run.
-Separation min_separation_at(const sim::StepRecord& step);
-Separation min_separation(const sim::RunRecord& run);
+Separation min_separation_at(const record::StepRecord& step);
+Separation min_separation(const record::RunRecord& run);
 // min_separation_at(step).gap_m for every step (the report's plot).
-std::vector<double> min_separation_series(const sim::RunRecord& run);
+std::vector<double> min_separation_series(const record::RunRecord& run);
 
 struct MevOutcome {
   std::string id;
@@ -69,11 +69,11 @@ struct RunMetrics {
 
 // Per step, whether `mev`'s planned trajectory ends in another lane than it is in (0 for
 // a step without a plan); and the number of changes between consecutive steps.
-std::vector<bool> lane_change_plans(const sim::RunRecord& run, std::size_t mev);
+std::vector<bool> lane_change_plans(const record::RunRecord& run, std::size_t mev);
 int plan_flips(const std::vector<bool>& plans);
 
 // Throws InputError if the record has no steps or vehicles change between steps.
-RunMetrics compute_metrics(const sim::RunRecord& run);
+RunMetrics compute_metrics(const record::RunRecord& run);
 
 // "fig1: 0 collisions, speed kept M1 0.93 M2 1.00, 1 lane change, min gap 1.42 m, score 4.10"
 std::string outcome_line(const std::string& name, const RunMetrics& metrics);

@@ -7,8 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "dvp/record/record.hpp"
 #include "dvp/render/scene.hpp"
-#include "dvp/sim/record.hpp"
 
 namespace dvp::reports {
 
@@ -58,6 +58,6 @@ struct NamedPlot {
   std::string stem;  // "speed", "y", "accel", "separation", "cost", "importance"
   PlotSpec spec;
 };
-std::vector<NamedPlot> run_plots(const sim::RunRecord& run);
+std::vector<NamedPlot> run_plots(const record::RunRecord& run);
 
 }  // namespace dvp::reports

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "dvp/base/staged_folder.hpp"
-#include "dvp/render/image.hpp"
+#include "dvp/image/image.hpp"
 
 namespace dvp::reports {
 
@@ -26,7 +26,7 @@ class PngSequenceWriter {
   explicit PngSequenceWriter(std::filesystem::path folder, int zlib_level = kFastPngLevel);
   // Writes the next frame; returns where it will be once finish() is done:
   // folder/frame-NNNNN.png.
-  std::filesystem::path push(const render::Image& frame);
+  std::filesystem::path push(const image::Image& frame);
   // Call after the last push(): moves the frames into the folder, then removes the
   // frame-NNNNN.png files (that name pattern only, nothing else in the folder) numbered
   // beyond this sequence, left by an earlier, longer one. Returns how many it removed.

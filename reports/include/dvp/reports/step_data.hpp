@@ -10,10 +10,10 @@
 // up in the page is made safe for a <script> element ("<" as \u003c).
 #include <string>
 
-#include "dvp/sim/record.hpp"
+#include "dvp/record/record.hpp"
 
 namespace dvp::reports {
 
-std::string step_data_json(const sim::RunRecord& run);
+std::string step_data_json(const record::RunRecord& run);
 
 }  // namespace dvp::reports

@@ -7,7 +7,7 @@
 // is an empty field (NaN in pandas).
 #include <string>
 
-#include "dvp/sim/record.hpp"
+#include "dvp/record/record.hpp"
 
 namespace dvp::reports {
 
@@ -17,7 +17,7 @@ inline constexpr const char* kVehicleStepsCsvHeader =
 // t + (k + 1) * prediction.dt_s, the time in column t.
 inline constexpr const char* kPredictedPointsCsvHeader = "step,id,trajectory,k,t,x,y";
 
-std::string vehicle_steps_csv(const sim::RunRecord& run);
-std::string predicted_points_csv(const sim::RunRecord& run);
+std::string vehicle_steps_csv(const record::RunRecord& run);
+std::string predicted_points_csv(const record::RunRecord& run);
 
 }  // namespace dvp::reports

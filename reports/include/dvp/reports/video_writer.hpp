@@ -30,7 +30,7 @@
 #include <string>
 #include <vector>
 
-#include "dvp/render/image.hpp"
+#include "dvp/image/image.hpp"
 
 namespace dvp::reports {
 
@@ -81,7 +81,7 @@ class VideoWriter {
 
   // Encodes one frame; it must have the size given at construction. Alpha is ignored
   // (frames are opaque renders).
-  void push(const render::Image& frame);
+  void push(const image::Image& frame);
   // Flushes the encoder, writes the trailer (moving the index to the front for MP4) and
   // renames the temporary file to the target. Throws InputError if no frame was pushed.
   void close();

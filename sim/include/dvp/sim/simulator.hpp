@@ -1,7 +1,7 @@
 #pragma once
 // Runs a scenario to its end and records every step (II.E two-phase stepping).
-#include "dvp/sim/record.hpp"
-#include "dvp/sim/scenario.hpp"
+#include "dvp/record/record.hpp"
+#include "dvp/record/scenario.hpp"
 
 namespace dvp::sim {
 
@@ -11,6 +11,6 @@ struct SimulatorOptions {
   int threads = 0;
 };
 
-RunRecord simulate(const Scenario& scenario, const SimulatorOptions& options = {});
+record::RunRecord simulate(const record::Scenario& scenario, const SimulatorOptions& options = {});
 
 }  // namespace dvp::sim

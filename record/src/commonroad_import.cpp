@@ -1,0 +1,237 @@
+// `dvp import commonroad`: commonroad_xml.cpp reads the file, commonroad_road.cpp finds
+// the road; this places the vehicles on it and writes the scenario file.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include "commonroad_model.hpp"
+#include "commonroad_road.hpp"
+#include "dvp/base/error.hpp"
+#include "dvp/base/printable.hpp"
+#include "dvp/record/commonroad.hpp"
+#include "dvp/record/limits.hpp"
+#include "toml_write.hpp"
+
+namespace dvp::record {
+namespace {
+
+using commonroad::Vec2;
+using detail::toml_float;
+using detail::toml_string;
+namespace lim = limits;
+
+// CommonRoad's default vehicle parameters (vehicle 2, a BMW 320i): the planning problem
+// gives no size.
+constexpr double kEgoLengthM = 4.508, kEgoWidthM = 1.610;
+
+// Obstacle types that are not road users.
+bool road_user(const std::string& type) {
+  return type != "roadBoundary" && type != "building" && type != "pillar" && type != "median_strip";
+}
+
+// Road coordinates to a micrometre: the files carry 0.1 mm at best, and short numbers
+// keep the scenario file readable.
+double rounded(double v) { return std::round(v * 1e6) / 1e6; }
+
+struct Placed {
+  std::string id;
+  bool mev = false;
+  bool omit = false;
+  double length_m = 0.0, width_m = 0.0;
+  VehicleState initial;
+  std::optional<RecordedTrack> track;  // dynamic obstacles
+};
+
+// The MEVs --mev asks for: the planning problems' vehicles, and every dynamic obstacle
+// ("all") or those listed.
+struct MevChoice {
+  bool none = false, all = false;
+  std::set<std::string> ids;
+};
+
+MevChoice parse_mev(const std::string& text) {
+  MevChoice c;
+  if (text == "ego") return c;
+  if (text == "none") return c.none = true, c;
+  if (text == "all") return c.all = true, c;
+  std::stringstream in(text);
+  for (std::string id; std::getline(in, id, ',');) {
+    if (id.empty())
+      throw InputError("--mev", fmt::format("'{}' has an empty id", escape_control(text)));
+    if (id != "ego") c.ids.insert(id);
+  }
+  if (c.ids.empty() && text != "ego")
+    throw InputError("--mev", "expected ego, all, none or a list of obstacle ids");
+  return c;
+}
+
+std::string vehicle_toml(const Placed& v) {
+  std::string t = fmt::format("\n[[vehicles]]\nid = {}\nkind = \"{}\"\n", toml_string(v.id),
+                              v.mev ? "mev" : "hdv");
+  if (v.omit) t += "omit = true\n";
+  t += fmt::format("length_m = {}\nwidth_m = {}\n", toml_float(v.length_m), toml_float(v.width_m));
+  if (!v.track) {
+    t += fmt::format("x = {}\ny = {}\nheading = {}\nspeed = {}\n", toml_float(v.initial.x),
+                     toml_float(v.initial.y), toml_float(v.initial.heading),
+                     toml_float(v.initial.speed));
+    return t;
+  }
+  const auto column = [&](const char* key, auto get) {
+    t += fmt::format("{} = [", key);
+    for (std::size_t i = 0; i < v.track->samples.size(); ++i)
+      t += (i ? ", " : "") + toml_float(get(v.track->samples[i]));
+    t += "]\n";
+  };
+  t += "[vehicles.track]\n";
+  column("t_s", [](const TrackSample& p) { return p.t_s; });
+  column("x", [](const TrackSample& p) { return p.x; });
+  column("y", [](const TrackSample& p) { return p.y; });
+  column("heading", [](const TrackSample& p) { return p.heading; });
+  column("speed", [](const TrackSample& p) { return p.speed; });
+  return t;
+}
+
+}  // namespace
+
+ImportedCommonRoad import_commonroad(const std::string& xml_text, const std::string& where,
+                                     const CommonRoadOptions& options) {
+  const MevChoice choice = parse_mev(options.mev);
+  const commonroad::File file = commonroad::parse_xml(xml_text, where);
+  const auto fail = [&](const std::string& what) { throw InputError(where, what); };
+  if (file.problems.empty())
+    fail("no planning problem: its initial state is what finds the road and the MEV");
+  const auto& ego = file.problems.front().initial;
+  const commonroad::Section road = commonroad::find_section(file, ego.position, ego.heading, where);
+  const double x0 = road.to_road(ego.position).x;
+  const double y_max = road.lanes * road.lane_width_m;
+  const double dt = file.time_step_s;
+
+  ImportedCommonRoad out;
+  CommonRoadSummary& sum = out.summary;
+  sum.version = file.version;
+  sum.time_step_s = dt;
+  sum.lanes = road.lanes;
+  sum.lane_width_m = road.lane_width_m;
+  sum.boundary_offset_m = road.boundary_offset_m;
+  sum.section_length_m = road.length_m;
+
+  // A state in road coordinates (ego at x = 0), with what is wrong with it named.
+  const auto on_road = [&](const commonroad::State& s, const std::string& what) {
+    const Vec2 p = road.to_road(s.position);
+    if (s.speed < 0)
+      fail(
+          fmt::format("{}: velocity {} is negative (reversing cannot be replayed)", what, s.speed));
+    return VehicleState{
+        rounded(p.x - x0), rounded(p.y), rounded(commonroad::wrapped(s.heading - road.heading)),
+        s.speed,           0.0,          0.0};
+  };
+  std::vector<Placed> placed;
+  for (std::size_t i = 0; i < file.problems.size(); ++i) {
+    const auto& p = file.problems[i];
+    Placed v{i == 0 ? "ego" : "ego_" + p.id,
+             true,
+             choice.none,
+             kEgoLengthM,
+             kEgoWidthM,
+             on_road(p.initial, fmt::format("planning problem {}", p.id)),
+             std::nullopt};
+    if (i > 0 && (v.initial.y < 0 || v.initial.y > y_max)) {
+      ++sum.off_section;
+      continue;
+    }
+    placed.push_back(v);
+  }
+  std::set<std::string> dynamic_ids;
+  double last_t = 0.0;
+  for (const auto& o : file.obstacles) {
+    const std::string what = fmt::format("obstacle {}", o.id);
+    if (!road_user(o.type)) {
+      ++sum.not_vehicles;
+      continue;
+    }
+    if (o.states.front().step != 0) {  // dvpsim's vehicles are all there from t = 0
+      ++sum.late;
+      continue;
+    }
+    const VehicleState start = on_road(o.states.front(), what);
+    if (start.y < 0 || start.y > y_max) {
+      ++sum.off_section;
+      continue;
+    }
+    if (!lim::kLengthM.contains(o.length_m) || !lim::kWidthM.contains(o.width_m))
+      fail(
+          fmt::format("{}: {} x {} m is outside the vehicle sizes dvpsim takes ({}..{} x {}..{} m)",
+                      what, o.length_m, o.width_m, lim::kLengthM.min, lim::kLengthM.max,
+                      lim::kWidthM.min, lim::kWidthM.max));
+    Placed v{o.id, false, false, o.length_m, o.width_m, start, std::nullopt};
+    if (o.dynamic) {
+      if (std::abs(start.heading) > std::numbers::pi / 2 && start.speed > 0.5)
+        fail(fmt::format("oncoming traffic cannot be represented: {} drives against the lanes",
+                         what));
+      dynamic_ids.insert(o.id);
+      RecordedTrack track;
+      for (std::size_t k = 0; k < o.states.size(); ++k) {
+        const VehicleState s = on_road(o.states[k], fmt::format("{} state {}", what, k));
+        track.samples.push_back(
+            {std::round(o.states[k].step * dt * 1e9) / 1e9, s.x, s.y, s.heading, s.speed});
+      }
+      std::size_t bad = 0;
+      if (auto problem = track_problem(track, bad); !problem.empty())
+        fail(fmt::format("{}: its trajectory {}", what, problem));
+      last_t = std::max(last_t, track.samples.back().t_s);
+      v.mev = choice.all || choice.ids.count(o.id);
+      v.track = std::move(track);
+      ++(v.mev ? sum.mevs : sum.replayed);
+    } else {  // a track of one sample at rest: stationary, and may straddle an edge line as
+              // recorded
+      v.initial.speed = 0.0;
+      v.track = RecordedTrack{{{0.0, start.x, start.y, start.heading, 0.0}}};
+      ++sum.stationary;
+    }
+    placed.push_back(std::move(v));
+  }
+  for (const auto& id : choice.ids) {
+    if (!dynamic_ids.count(id))
+      throw InputError("--mev", fmt::format("{} has no dynamic obstacle '{}' on the imported road",
+                                            where, escape_control(id)));
+  }
+  for (const auto& v : placed) sum.mevs += v.mev && !v.track && !v.omit ? 1 : 0;
+  sum.duration_s = options.duration_s.value_or(last_t > 0.0 ? last_t : 6.0);
+  if (!lim::kDurationS.contains(sum.duration_s))
+    fail(fmt::format("the recording lasts {} s, outside {}..{} s: give --duration", sum.duration_s,
+                     lim::kDurationS.min, lim::kDurationS.max));
+  // Steps that meet every sample time (the paper's 40 ms, or the largest step below it
+  // that divides timeStepSize).
+  const double step = dt / std::ceil(dt / 0.04 - 1e-9);
+
+  std::string name = options.name;
+  if (name.empty()) name = file.benchmark_id.empty() ? "commonroad" : file.benchmark_id;
+  std::string t;
+  t += fmt::format(
+      "# Converted by `dvp import commonroad` from {} (CommonRoad {}, timeStepSize {} s).\n",
+      escape_control(where), file.version, dt);
+  t += fmt::format(
+      "# Road: the straight section of {} lanes holding the planning problem, {:.1f} m long, "
+      "rotated\n"
+      "# by {:.6f} rad onto +x; every lanelet boundary within {:.2f} m of these lanes.\n",
+      road.lanes, road.length_m, -road.heading, road.boundary_offset_m);
+  t += fmt::format(
+      "# Left out: {} obstacles off the section, {} appearing after t = 0, {} not road users.\n",
+      sum.off_section, sum.late, sum.not_vehicles);
+  t += "# Weights and [prediction] are the defaults (scenarios/weights.toml).\n";
+  t += fmt::format("name = {}\n", toml_string(escape_control(name)));
+  t += fmt::format("title = {}\n", toml_string(fmt::format("CommonRoad {}", escape_control(name))));
+  t += fmt::format("duration_s = {}\ndt_s = {}\n", toml_float(sum.duration_s), toml_float(step));
+  t += fmt::format("\n[road]\nlanes = {}\nlane_width_m = {}\n", road.lanes,
+                   toml_float(rounded(road.lane_width_m)));
+  for (const auto& v : placed) t += vehicle_toml(v);
+  out.scenario = parse_scenario_text(t, fmt::format("{} (converted)", where));
+  out.toml_text = std::move(t);
+  return out;
+}
+
+}  // namespace dvp::record

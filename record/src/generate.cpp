@@ -1,0 +1,186 @@
+// IV.B.1 random scenarios (generate.hpp holds every range): sampled with splitmix64,
+// written as scenario TOML, parsed back by the loader.
+#include "dvp/record/generate.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "dvp/base/splitmix.hpp"
+#include "dvp/record/geometry.hpp"
+
+namespace dvp::record {
+namespace {
+
+namespace gr = generate_ranges;
+
+// The generator's stream (splitmix.hpp) with the draws the ranges need.
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : stream_(seed) {}
+  double unit() { return stream_.unit(); }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
+  double uniform(limits::Range r) { return uniform(r.min, r.max); }
+  // Uniform in lo..hi (inclusive); the ranges here are a few values wide.
+  int integer(int lo, int hi) { return lo + static_cast<int>(unit() * (hi - lo + 1)); }
+  bool chance(double p) { return unit() < p; }
+
+ private:
+  SplitMix64 stream_;
+};
+
+// To 0.01 (m or m/s), and never -0 (so "-0.0" is never written).
+double centi(double v) { return std::round(v * 100.0) / 100.0 + 0.0; }
+
+// A TOML float: fmt's shortest round-trip form, with ".0" when it would read as an integer.
+std::string toml_float(double v) {
+  std::string s = fmt::format("{}", v);
+  if (s.find_first_of(".en") == std::string::npos) s += ".0";
+  return s;
+}
+
+struct Drawn {
+  bool mev = true;
+  int lane = 0;
+  bool at_centre = true;
+  double x = 0.0;
+  double y = 0.0;
+  double speed = 0.0;
+};
+
+struct Layout {
+  int lanes = 0;
+  double lane_width_m = 0.0;
+  std::vector<Drawn> vehicles;  // MEVs first
+};
+
+OrientedBox box_of(const Drawn& d) { return {{d.x, d.y}, 0.0, gr::kLengthM / 2, gr::kWidthM / 2}; }
+
+// generate.hpp's safe start for one pair (both at heading 0, of the ranges' size).
+bool safe_start(const Drawn& a, const Drawn& b) {
+  if (std::abs(a.y - b.y) >= gr::kWidthM + gr::kSideClearanceM) return true;
+  const Drawn& behind = a.x <= b.x ? a : b;
+  const Drawn& ahead = a.x <= b.x ? b : a;
+  const double gap = ahead.x - behind.x - gr::kLengthM;
+  const double closing = std::max(0.0, behind.speed - ahead.speed);
+  // Two HDVs hold their speeds for the whole run.
+  if (!behind.mev && !ahead.mev) return gap >= closing * gr::kDurationS + gr::kMinGapM;
+  // The gap closes by the area under the relative speed, falling linearly to 0.
+  return gap >= closing * closing / (2 * gr::kSafeStartDecelMps2) + gr::kMinGapM;
+}
+
+void place_laterally(Drawn& d, const Road& road, Rng& rng) {
+  d.at_centre = !rng.chance(gr::kLateralOffsetChance);
+  const double centre = road.lane_centre_m(d.lane);
+  d.y =
+      d.at_centre ? centre : centi(centre + rng.uniform(-gr::kLateralOffsetM, gr::kLateralOffsetM));
+}
+
+// One full draw; false if some vehicle found no free place in kPlacementTries draws.
+bool draw_layout(Rng& rng, Layout& out) {
+  out = {};
+  out.lanes = rng.integer(gr::kMinLanes, gr::kMaxLanes);
+  out.lane_width_m = centi(rng.uniform(gr::kLaneWidthM));
+  const Road road{out.lanes, out.lane_width_m};
+  const int mevs = rng.integer(gr::kMinMevs, gr::kMaxMevs);
+  const int hdvs = rng.integer(0, gr::kMaxVehicles - mevs);
+  const auto free = [&out](const Drawn& d) {
+    for (const auto& other : out.vehicles) {
+      if (boxes_overlap(box_of(d), box_of(other)) || !safe_start(d, other)) return false;
+    }
+    return true;
+  };
+  for (int i = 0; i < mevs + hdvs; ++i) {
+    bool placed = false;
+    for (int attempt = 0; attempt < gr::kPlacementTries && !placed; ++attempt) {
+      Drawn d;
+      d.mev = i < mevs;
+      if (d.mev) {
+        d.lane = rng.integer(0, out.lanes - 1);
+        d.x = centi(rng.uniform(gr::kMevXM));
+        d.speed = centi(rng.uniform(gr::kMevSpeedMps));
+      } else {
+        const Drawn& ahead_of = out.vehicles[static_cast<std::size_t>(rng.integer(0, mevs - 1))];
+        d.lane = rng.integer(0, out.lanes - 1);
+        d.x = centi(ahead_of.x + centi(rng.uniform(gr::kHdvAheadM)));
+        d.speed = rng.chance(gr::kHdvStationaryChance) ? 0.0 : centi(rng.uniform(gr::kHdvSpeedMps));
+      }
+      place_laterally(d, road, rng);
+      if (free(d)) {
+        out.vehicles.push_back(d);
+        placed = true;
+      }
+    }
+    if (!placed) return false;
+  }
+  return true;
+}
+
+std::string to_toml(const Layout& layout, std::uint64_t seed, std::uint64_t index,
+                    std::uint64_t file_seed) {
+  int mevs = 0;
+  for (const auto& v : layout.vehicles) mevs += v.mev ? 1 : 0;
+  const int hdvs = static_cast<int>(layout.vehicles.size()) - mevs;
+  std::string t;
+  t += fmt::format("# A random scenario (paper IV.B.1), written by {}.\n", kGeneratorVersion);
+  t += fmt::format("# --seed {}, candidate {}, candidate seed {} (the `seed` key below).\n", seed,
+                   index, file_seed);
+  t += "# Ranges: record/include/dvp/record/generate.hpp. Weights: the defaults "
+       "(scenarios/weights.toml).\n";
+  t += fmt::format("name = \"{}\"\n", generated_name(seed, index));
+  t += fmt::format("title = \"Random scenario: {} lanes, {} MEV{}, {} HDV{}\"\n", layout.lanes,
+                   mevs, mevs == 1 ? "" : "s", hdvs, hdvs == 1 ? "" : "s");
+  t += fmt::format("duration_s = {}\n", toml_float(gr::kDurationS));
+  t += fmt::format("seed = {}\n", file_seed);
+  t += fmt::format("\n[road]\nlanes = {}\nlane_width_m = {}\n", layout.lanes,
+                   toml_float(layout.lane_width_m));
+  int m = 0, h = 0;
+  for (const auto& v : layout.vehicles) {
+    t += "\n[[vehicles]]\n";
+    t += fmt::format("id = \"{}{}\"\n", v.mev ? 'M' : 'H', v.mev ? ++m : ++h);
+    t += fmt::format("kind = \"{}\"\n", v.mev ? "mev" : "hdv");
+    if (v.at_centre)
+      t += fmt::format("lane = {}\n", v.lane);
+    else
+      t += fmt::format("y = {}  # lane {} centre {:+}\n", toml_float(v.y), v.lane,
+                       centi(v.y - Road{layout.lanes, layout.lane_width_m}.lane_centre_m(v.lane)));
+    t += fmt::format("x = {}\n", toml_float(v.x));
+    t += fmt::format("speed = {}\n", toml_float(v.speed));
+    t += fmt::format("length_m = {}\nwidth_m = {}\n", toml_float(gr::kLengthM),
+                     toml_float(gr::kWidthM));
+  }
+  return t;
+}
+
+}  // namespace
+
+std::uint64_t candidate_seed(std::uint64_t seed, std::uint64_t index) {
+  return mix64(mix64(seed + kGolden) ^ (index * kGolden + 0x632be59bd9b4e019ULL)) >> 1;
+}
+
+std::string generated_name(std::uint64_t seed, std::uint64_t index) {
+  return fmt::format("gen_{}_{:05}", seed, index);
+}
+
+GeneratedScenario generate_scenario(std::uint64_t seed, std::uint64_t index) {
+  GeneratedScenario g;
+  g.seed = seed;
+  g.index = index;
+  g.candidate_seed = candidate_seed(seed, index);
+  Rng rng(g.candidate_seed);
+  Layout layout;
+  // A free place is found at the first draw almost always; a crowded draw starts over.
+  constexpr int kLayoutTries = 1000;
+  int tries = 0;
+  while (!draw_layout(rng, layout)) {
+    if (++tries == kLayoutTries)
+      throw std::logic_error("generate_scenario: no layout without overlaps");
+  }
+  g.toml_text = to_toml(layout, seed, index, g.candidate_seed);
+  g.scenario = parse_scenario_text(g.toml_text, generated_name(seed, index) + ".toml");
+  return g;
+}
+
+}  // namespace dvp::record
