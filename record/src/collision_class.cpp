@@ -8,10 +8,6 @@
 namespace dvp::record {
 namespace {
 
-OrientedBox box_at(const VehicleSpec& spec, double x, double y, double heading) {
-  return {{x, y}, heading, spec.length_m / 2, spec.width_m / 2};
-}
-
 std::size_t index_of(const RunRecord& r, const std::string& id) {
   const auto& v = r.steps.front().vehicles;
   for (std::size_t i = 0; i < v.size(); ++i) {
@@ -42,15 +38,16 @@ bool clear(const RunRecord& r, std::size_t braking, std::size_t other, int colli
     const double t = std::min(step.t_s, stop_s);
     const double d = v0 * t - 0.5 * decel * t * t;
     const double x = b0.state.x + c * d, y = b0.state.y + s * d;
-    const OrientedBox mine = box_at(b0.spec, x, y, b0.state.heading);
-    if (boxes_overlap(mine, box_at(step.vehicles[other].spec, o.x, o.y, o.heading))) return false;
+    const OrientedBox mine = vehicle_box(b0.spec, x, y, b0.state.heading);
+    if (boxes_overlap(mine, vehicle_box(step.vehicles[other].spec, o.x, o.y, o.heading)))
+      return false;
     for (std::size_t j = 0; j < step.vehicles.size(); ++j) {
       const VehicleRecord& v = step.vehicles[j];
       const VehicleState& from = r.steps.front().vehicles[j].state;
       if (j == braking || j == other ||
           (from.x - b0.state.x) * c + (from.y - b0.state.y) * s <= 0.0)
         continue;
-      if (boxes_overlap(mine, box_at(v.spec, v.state.x, v.state.y, v.state.heading))) return false;
+      if (boxes_overlap(mine, vehicle_box(v.spec, v.state))) return false;
     }
   }
   return true;

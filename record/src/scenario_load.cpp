@@ -376,10 +376,6 @@ CriterionInput parse_criterion(const toml::table& t, const std::string& file, st
   return in;
 }
 
-OrientedBox box_of(const VehicleSetup& v) {
-  return {{v.initial.x, v.initial.y}, v.initial.heading, v.spec.length_m / 2, v.spec.width_m / 2};
-}
-
 // Places the vehicles on the road (lane or y), then refuses duplicates, vehicles off the
 // road and overlaps at t = 0.
 std::vector<VehicleSetup> place_vehicles(std::vector<VehicleInput>& inputs, const Road& road,
@@ -428,7 +424,8 @@ std::vector<VehicleSetup> place_vehicles(std::vector<VehicleInput>& inputs, cons
     for (std::size_t q = p + 1; q < order.size(); ++q) {
       const std::size_t j = order[q].second;
       if (order[q].first > out[i].initial.x + reach(i)) break;
-      if (boxes_overlap(box_of(out[i]), box_of(out[j]))) {
+      if (boxes_overlap(vehicle_box(out[i].spec, out[i].initial),
+                        vehicle_box(out[j].spec, out[j].initial))) {
         const auto [first, second] = std::minmax(i, j);
         fail_at(file, *placed[second]->node,
                 fmt::format("vehicles '{}' and '{}' overlap at t = 0", out[first].spec.id,

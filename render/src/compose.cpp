@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "dvp/base/error.hpp"
+#include "dvp/record/geometry.hpp"
 #include "dvp/render/hud.hpp"
 #include "dvp/render/ticks.hpp"
 #include "font.hpp"
@@ -52,17 +53,6 @@ const record::StepRecord& step_record(const record::RunRecord& run, int step) {
   throw InputError(fmt::format("step {}", step),
                    run.steps.empty() ? std::string("the run has no steps")
                                      : fmt::format("not in the run (steps 0..{})", last));
-}
-
-std::array<record::Point, 4> corners(const record::VehicleRecord& v) {
-  const double c = std::cos(v.state.heading), s = std::sin(v.state.heading);
-  const double hl = v.spec.length_m / 2.0, hw = v.spec.width_m / 2.0;
-  std::array<record::Point, 4> out;
-  const std::array<std::array<double, 2>, 4> k{{{hl, hw}, {-hl, hw}, {-hl, -hw}, {hl, -hw}}};
-  for (std::size_t i = 0; i < 4; ++i) {
-    out[i] = {v.state.x + c * k[i][0] - s * k[i][1], v.state.y + s * k[i][0] + c * k[i][1]};
-  }
-  return out;
 }
 
 bool is_stationary(const record::RunRecord& run, const std::string& id) {
@@ -116,7 +106,7 @@ record::View fit_view(const record::RunRecord& run, int first_step, int last_ste
   for (const auto& s : run.steps) {
     if (s.step < first_step || (last_step >= 0 && s.step > last_step)) continue;
     for (const auto& v : s.vehicles) {
-      for (const auto& c : corners(v)) add(c.x, c.y);
+      for (const auto& c : record::corners(record::vehicle_box(v.spec, v.state))) add(c.x(), c.y());
       for (const auto* t : {&v.planned, &v.desired}) {
         if (!t->has_value()) continue;
         for (const auto& p : (*t)->points) add(p.x, p.y);

@@ -10,83 +10,13 @@
 
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
+#include "dvp/record/geometry.hpp"
 
 namespace dvp::reports {
-namespace {
-
-struct Vec {
-  double x;
-  double y;
-};
-Vec operator-(Vec a, Vec b) { return {a.x - b.x, a.y - b.y}; }
-double dot(Vec a, Vec b) { return a.x * b.x + a.y * b.y; }
-
-using Corners = std::array<Vec, 4>;
-
-Corners corners_of(const record::VehicleRecord& v) {
-  const double c = std::cos(v.state.heading);
-  const double s = std::sin(v.state.heading);
-  const double hl = 0.5 * v.spec.length_m;
-  const double hw = 0.5 * v.spec.width_m;
-  const Vec centre{v.state.x, v.state.y};
-  const std::array<Vec, 4> local{{{hl, hw}, {-hl, hw}, {-hl, -hw}, {hl, -hw}}};
-  Corners out{};
-  for (std::size_t i = 0; i < 4; ++i) {
-    out[i] = {centre.x + c * local[i].x - s * local[i].y,
-              centre.y + s * local[i].x + c * local[i].y};
-  }
-  return out;
-}
-
-// Separating-axis test on the 4 edge normals of two rectangles.
-bool overlap(const Corners& a, const Corners& b) {
-  for (const Corners* poly : {&a, &b}) {
-    for (std::size_t i = 0; i < 2; ++i) {
-      const Vec edge = (*poly)[i + 1] - (*poly)[i];
-      const Vec axis{-edge.y, edge.x};
-      double a_min = std::numeric_limits<double>::infinity(), a_max = -a_min;
-      double b_min = a_min, b_max = -a_min;
-      for (const Vec& p : a) {
-        a_min = std::min(a_min, dot(p, axis));
-        a_max = std::max(a_max, dot(p, axis));
-      }
-      for (const Vec& p : b) {
-        b_min = std::min(b_min, dot(p, axis));
-        b_max = std::max(b_max, dot(p, axis));
-      }
-      if (a_max < b_min || b_max < a_min) return false;
-    }
-  }
-  return true;
-}
-
-double point_segment_distance(Vec p, Vec a, Vec b) {
-  const Vec ab = b - a;
-  const double len2 = dot(ab, ab);
-  double t = len2 > 0.0 ? dot(p - a, ab) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  const Vec d = p - Vec{a.x + t * ab.x, a.y + t * ab.y};
-  return std::sqrt(dot(d, d));
-}
-
-}  // namespace
 
 double rectangle_gap_m(const record::VehicleRecord& a, const record::VehicleRecord& b) {
-  const Corners ca = corners_of(a);
-  const Corners cb = corners_of(b);
-  if (overlap(ca, cb)) return 0.0;
-  // Two disjoint convex polygons: the closest pair has a vertex of one on an edge of
-  // the other.
-  double best = std::numeric_limits<double>::infinity();
-  for (int pass = 0; pass < 2; ++pass) {
-    const Corners& p = pass == 0 ? ca : cb;
-    const Corners& q = pass == 0 ? cb : ca;
-    for (const Vec& v : p) {
-      for (std::size_t i = 0; i < 4; ++i)
-        best = std::min(best, point_segment_distance(v, q[i], q[(i + 1) % 4]));
-    }
-  }
-  return best;
+  return record::box_gap_m(record::vehicle_box(a.spec, a.state),
+                           record::vehicle_box(b.spec, b.state));
 }
 
 Separation min_separation_at(const record::StepRecord& step) {

@@ -10,10 +10,6 @@
 namespace dvp::sim {
 namespace {
 
-OrientedBox box_of(const VehicleSpec& spec, const VehicleState& s) {
-  return {{s.x, s.y}, s.heading, spec.length_m / 2, spec.width_m / 2};
-}
-
 // The states a plan reaches, from where it starts (what a message holds).
 void broadcast_states(const VehicleState& start, const std::vector<TrajectoryPoint>& points,
                       std::vector<VehicleState>& out) {
@@ -402,7 +398,7 @@ void Simulation::commit(std::vector<CollisionRecord>& collisions) {
       auto& a = actors_[i];
       auto& b = actors_[j];
       if (std::abs(a.state.x - b.state.x) > radius_[i] + radius_[j] + kMarginM) continue;
-      if (!boxes_overlap(box_of(a.spec, a.state), box_of(b.spec, b.state))) continue;
+      if (!boxes_overlap(vehicle_box(a.spec, a.state), vehicle_box(b.spec, b.state))) continue;
       const bool seen = std::any_of(
           collisions.begin(), collisions.end(),
           [&](const CollisionRecord& c) { return c.a == a.spec.id && c.b == b.spec.id; });

@@ -47,5 +47,29 @@ TEST(Geometry, OverlapIsSymmetric) {
   EXPECT_EQ(boxes_overlap(a, b), boxes_overlap(b, a));
 }
 
+TEST(Geometry, VehicleBoxAndCorners) {
+  VehicleSpec spec;
+  spec.length_m = 4.0;
+  spec.width_m = 2.0;
+  const OrientedBox b = vehicle_box(spec, VehicleState{10.0, 5.0, std::numbers::pi / 2});
+  EXPECT_EQ(b.half_length, 2.0);
+  EXPECT_EQ(b.half_width, 1.0);
+  // Turned to +y: the front left corner is at +y (front) and -x (left of +y).
+  const auto c = corners(b);
+  EXPECT_NEAR(c[0].x(), 9.0, 1e-12);
+  EXPECT_NEAR(c[0].y(), 7.0, 1e-12);
+  EXPECT_NEAR(c[2].x(), 11.0, 1e-12);
+  EXPECT_NEAR(c[2].y(), 3.0, 1e-12);
+}
+
+TEST(Geometry, GapBetweenOutlines) {
+  // 4 x 2 boxes: bumper to bumper 1 m apart, corner to corner 3-4-5, overlapping 0.
+  EXPECT_NEAR(box_gap_m(box(0, 0, 0, 4, 2), box(5, 0, 0, 4, 2)), 1.0, 1e-12);
+  EXPECT_NEAR(box_gap_m(box(0, 0, 0, 4, 2), box(7, 6, 0, 4, 2)), 5.0, 1e-12);
+  EXPECT_EQ(box_gap_m(box(0, 0, 0, 4, 2), box(3, 1, 0, 4, 2)), 0.0);
+  EXPECT_EQ(box_gap_m(box(0, 0, 0.3), box(3.0, 1.5, -0.7)),
+            box_gap_m(box(3.0, 1.5, -0.7), box(0, 0, 0.3)));
+}
+
 }  // namespace
 }  // namespace dvp::record

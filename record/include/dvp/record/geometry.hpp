@@ -1,8 +1,12 @@
 #pragma once
 // Oriented-rectangle geometry for III.B collisions (vehicles as rectangles of their
-// length and width at their heading).
+// length and width at their heading): the loader's overlap check, the simulator's
+// collisions, the reports' gaps and the drawing code's extents all use these.
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
+
+#include "dvp/record/vehicle.hpp"
 
 namespace dvp::record {
 
@@ -12,6 +16,21 @@ struct OrientedBox {
   double half_length = 0.0;  // m
   double half_width = 0.0;   // m
 };
+
+// The rectangle a vehicle of `spec` covers at (x, y) with `heading`, and in `state`.
+inline OrientedBox vehicle_box(const VehicleSpec& spec, double x, double y, double heading) {
+  return {{x, y}, heading, spec.length_m / 2, spec.width_m / 2};
+}
+inline OrientedBox vehicle_box(const VehicleSpec& spec, const VehicleState& state) {
+  return vehicle_box(spec, state.x, state.y, state.heading);
+}
+
+// The four corners of `box`, counter-clockwise from the front left (front is along the
+// heading, left is +90 degrees from it).
+std::array<Eigen::Vector2d, 4> corners(const OrientedBox& box);
+
+// The distance between two boxes' outlines in m, 0 when they overlap.
+double box_gap_m(const OrientedBox& a, const OrientedBox& b);
 
 // True when the interiors intersect (separating-axis test on the four edge normals).
 // Boxes that only touch along an edge or at a corner do not overlap.
