@@ -1,9 +1,10 @@
 # dvp_base: the header-only helpers every layer shares (docs/design.md#layers): one-line input
-# errors, control-character escaping, whole-file reads, atomic writes, TOML parsing.
+# errors, control-character escaping, whole-file reads, atomic writes, TOML parsing,
+# the PRNG, the worker pool and parallel_for.
 add_library(dvp_base INTERFACE)
 add_library(dvp::base ALIAS dvp_base)
 target_include_directories(dvp_base INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(dvp_base INTERFACE fmt::fmt)
+target_link_libraries(dvp_base INTERFACE fmt::fmt Threads::Threads)
 
 # dvp_plugin: finds and opens the plugins (plugin.hpp). They are all written to
 # DVP_PLUGIN_DIR, the dvp executable's folder in the build tree.

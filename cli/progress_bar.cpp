@@ -46,6 +46,18 @@ void ProgressBar::finish_line() {
   open_ = false;
 }
 
+void ProgressBar::redraw(const std::string& line) {
+  // \r back to the start, \033[K clears what a longer previous line left.
+  fmt::print(stderr, "\r{}\033[K", line);
+  std::fflush(stderr);
+  open_ = true;
+}
+
+void ProgressBar::print_line(const std::string& line) {
+  fmt::print(stderr, "{}: {}\n", command_, line);
+  std::fflush(stderr);
+}
+
 void ProgressBar::update(const std::string& stage, std::size_t done, std::size_t total,
                          const std::string& item) {
   const auto now = std::chrono::steady_clock::now();
@@ -58,8 +70,7 @@ void ProgressBar::update(const std::string& stage, std::size_t done, std::size_t
   }
   const std::string what = escape_control(item);
   if (!terminal_) {
-    fmt::print(stderr, "{}: {} [{}/{}] {}\n", command_, stage, done, total, what);
-    std::fflush(stderr);
+    print_line(fmt::format("{} [{}/{}] {}", stage, done, total, what));
     return;
   }
   const bool last = done >= total;
@@ -74,10 +85,7 @@ void ProgressBar::update(const std::string& stage, std::size_t done, std::size_t
     if (!last) line += "  ETA " + format_duration(static_cast<double>(total - done) / rate);
   }
   line += "  " + what.substr(0, 40);
-  // \r back to the start, \033[K clears what a longer previous line left.
-  fmt::print(stderr, "\r{}\033[K", line);
-  std::fflush(stderr);
-  open_ = true;
+  redraw(line);
   if (last) finish_line();
 }
 

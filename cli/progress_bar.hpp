@@ -1,7 +1,9 @@
 #pragma once
-// Progress of a long command on stderr: on a terminal one line redrawn in place
-// ("run [#######.....] 120/2012  14.2/s  ETA 2m13s  gen_7_00012 dvp"), at most ten times
-// a second; otherwise (a pipe, a CI log, TERM=dumb) one plain line per step.
+// Progress of a long command on stderr, the one printer every command uses: on a
+// terminal one line redrawn in place ("run [#######.....] 120/2012  14.2/s  ETA 2m13s
+// gen_7_00012 dvp"), at most ten times a second; otherwise (a pipe, a CI log, TERM=dumb)
+// one plain line per step. A command that counts its progress otherwise (dvp report's
+// fractions of use-cases) draws its own lines through redraw() and print_line().
 #include <chrono>
 #include <cstddef>
 #include <string>
@@ -20,9 +22,16 @@ class ProgressBar {
   void update(const std::string& stage, std::size_t done, std::size_t total,
               const std::string& item);
 
- private:
+  // Whether stderr is a terminal that redraws.
+  bool terminal() const { return terminal_; }
+  // On a terminal: `line` in place of the one drawn last.
+  void redraw(const std::string& line);
+  // `line` on a line of its own, after "<command>: ".
+  void print_line(const std::string& line);
+  // Ends a line left open by redraw().
   void finish_line();
 
+ private:
   std::string command_;
   bool terminal_ = false;
   bool open_ = false;  // a bar is drawn without its newline

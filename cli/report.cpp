@@ -11,7 +11,6 @@
 #include "dvp/pipeline/report.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -35,11 +34,12 @@ namespace dvp::cli {
 namespace fs = std::filesystem;
 namespace {
 
-// Turns ProgressEvents into a redrawn bar (terminal) or one line per stage change.
+// Turns ProgressEvents into a redrawn bar of the use-cases' mean fraction (terminal) or
+// one line per stage change, through the commands' one ProgressBar.
 class ProgressPrinter {
  public:
   explicit ProgressPrinter(int total)
-      : tty_(::isatty(STDERR_FILENO) == 1),
+      : bar_("report"),
         fractions_(total, 0.0),
         stages_(total),
         start_(std::chrono::steady_clock::now()) {}
@@ -58,32 +58,25 @@ class ProgressPrinter {
     const double overall = done / static_cast<double>(fractions_.size());
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    if (tty_) {
+    if (bar_.terminal()) {
       const std::string eta =
           overall > 0.02 ? format_duration(elapsed * (1.0 - overall) / overall) : std::string("--");
-      std::string line =
-          fmt::format("\r{} {:3.0f}% {}/{} {}: {} ETA {}", bar_cells(overall, 28), 100.0 * overall,
-                      finished, e.total, escape_control(e.item), e.stage, eta);
-      if (line.size() < last_width_) line += std::string(last_width_ - line.size(), ' ');
-      last_width_ = line.size();
-      std::fputs(line.c_str(), stderr);
-      std::fflush(stderr);
+      bar_.redraw(fmt::format("{} {:3.0f}% {}/{} {}: {} ETA {}", bar_cells(overall, 28),
+                              100.0 * overall, finished, e.total, escape_control(e.item), e.stage,
+                              eta));
     } else if (stage_changed) {
-      fmt::print(stderr, "report: [{}/{}] {}: {} ({} elapsed)\n", e.index + 1, e.total,
-                 escape_control(e.item), e.stage, format_duration(elapsed));
+      bar_.print_line(fmt::format("[{}/{}] {}: {} ({} elapsed)", e.index + 1, e.total,
+                                  escape_control(e.item), e.stage, format_duration(elapsed)));
     }
   }
 
-  void finish() {
-    if (tty_ && last_width_ > 0) std::fputs("\n", stderr);
-  }
+  void finish() { bar_.finish_line(); }
 
  private:
-  bool tty_;
+  ProgressBar bar_;
   std::vector<double> fractions_;
   std::vector<std::string> stages_;
   std::chrono::steady_clock::time_point start_;
-  std::size_t last_width_ = 0;
 };
 
 void add_options(CLI::App* cmd) {

@@ -21,6 +21,7 @@ add_library(dvp_pipeline STATIC
   src/generate.cpp
   src/sweep.cpp
   src/batch.cpp
+  src/make_dir.cpp
   src/ranks.cpp
   src/tune_spec.cpp
   src/tune_objective.cpp

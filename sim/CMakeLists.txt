@@ -21,10 +21,9 @@ add_library(dvp_sim STATIC
   src/planner.cpp
   src/safe_default.cpp
   src/simulation.cpp
-  src/worker_pool.cpp
   src/simulator.cpp
   src/outcome.cpp)
 add_library(dvp::sim ALIAS dvp_sim)
 target_include_directories(dvp_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/src/cost)
-target_link_libraries(dvp_sim PUBLIC dvp::record PRIVATE dvp_options Threads::Threads)
+target_link_libraries(dvp_sim PUBLIC dvp::record PRIVATE dvp_options)

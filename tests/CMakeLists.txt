@@ -14,7 +14,7 @@ function(dvp_add_test)
   add_dependencies(dvp_tests ${T_NAME})
 endfunction()
 
-foreach(dir record sim tune render golden reports pipeline cli python fuzz bench docs)
+foreach(dir base record sim tune render golden reports pipeline cli python fuzz bench docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

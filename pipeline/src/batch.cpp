@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "dvp/base/error.hpp"
+#include "dvp/base/worker_pool.hpp"
 #include "dvp/pipeline/ranks.hpp"
 
 namespace dvp::pipeline {
@@ -58,33 +59,25 @@ std::vector<std::string> run_batch(
     if ((options.first + i) % size == static_cast<std::size_t>(me.rank)) mine.push_back(i);
   }
   std::vector<std::string> results(count);
-  std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
   std::mutex mutex;
   std::optional<ItemError> error;
-  auto worker = [&] {
-    while (!stop) {
-      const std::size_t k = next++;
-      if (k >= mine.size()) return;
-      const std::size_t i = mine[k];
-      try {
-        std::string result = work(i);
-        std::lock_guard lock(mutex);
-        if (done) done(i, result);
-        results[i] = std::move(result);
-      } catch (...) {
-        ItemError e = error_of(i, std::current_exception());
-        std::lock_guard lock(mutex);
-        if (!error || e.item < error->item) error = std::move(e);
-        stop = true;
-      }
+  // After an error the items left are skipped: the batch throws the first by item number.
+  parallel_for(mine.size(), worker_count(options.jobs, mine.size()), [&](int, std::size_t k) {
+    if (stop) return;
+    const std::size_t i = mine[k];
+    try {
+      std::string result = work(i);
+      std::lock_guard lock(mutex);
+      if (done) done(i, result);
+      results[i] = std::move(result);
+    } catch (...) {
+      ItemError e = error_of(i, std::current_exception());
+      std::lock_guard lock(mutex);
+      if (!error || e.item < error->item) error = std::move(e);
+      stop = true;
     }
-  };
-  const int threads = worker_count(options.jobs, mine.size());
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& th : pool) th.join();
+  });
   if (size == 1) {
     if (error) throw_error(*error);
     return results;

@@ -12,11 +12,11 @@
 #include <mutex>
 #include <set>
 #include <system_error>
-#include <thread>
 
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/staged_folder.hpp"
+#include "dvp/base/worker_pool.hpp"
 #include "dvp/image/png.hpp"
 #include "dvp/pipeline/golden_frames.hpp"
 #include "dvp/pipeline/run_video.hpp"
@@ -426,47 +426,39 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return scenarios[a].steps() > scenarios[b].steps();
   });
-  std::atomic<int> next{0};
   std::atomic<bool> stop{false};
   const int jobs = std::min(options.jobs, total);
   sim::SimulatorOptions sim_options;
   sim_options.threads = jobs > 1 ? 1 : 0;  // use-cases already occupy the cores
-  auto worker = [&] {
-    for (;;) {
-      const int n = next++;
-      if (n >= total || stop) return;
-      const std::size_t idx = order[static_cast<std::size_t>(n)];
-      const int i = static_cast<int>(idx);
-      try {
-        emit(i, "simulate", 0.0);
-        const auto t0 = Clock::now();
-        const record::RunRecord run = sim::simulate(scenarios[idx], sim_options);
-        const double sim_s = seconds_since(t0);
-        std::optional<record::RunRecord> nc;
-        double nc_s = 0.0;
-        if (options.non_cooperative) {
-          const auto t1 = Clock::now();
-          nc = sim::simulate(non_cooperative[idx], sim_options);
-          nc_s = seconds_since(t1);
-        }
-        UseCaseResult r = report_use_case(
-            run, options.scenarios[idx].string(), stems[idx], options,
-            [&](const std::string& stage, double f) { emit(i, stage, f); }, nc ? &*nc : nullptr);
-        r.times.insert(r.times.begin(), StageTime{"simulate", sim_s});
-        add_time(r.times, "non-cooperative", nc_s);
-        results[idx] = std::move(r);
-        emit(i, "done", 1.0);
-      } catch (...) {
-        errors[idx] = std::current_exception();
-        stop = true;
+  // After an error the use-cases left are skipped; the first failed one is rethrown.
+  parallel_for(order.size(), jobs, [&](int, std::size_t n) {
+    if (stop) return;
+    const std::size_t idx = order[n];
+    const int i = static_cast<int>(idx);
+    try {
+      emit(i, "simulate", 0.0);
+      const auto t0 = Clock::now();
+      const record::RunRecord run = sim::simulate(scenarios[idx], sim_options);
+      const double sim_s = seconds_since(t0);
+      std::optional<record::RunRecord> nc;
+      double nc_s = 0.0;
+      if (options.non_cooperative) {
+        const auto t1 = Clock::now();
+        nc = sim::simulate(non_cooperative[idx], sim_options);
+        nc_s = seconds_since(t1);
       }
+      UseCaseResult r = report_use_case(
+          run, options.scenarios[idx].string(), stems[idx], options,
+          [&](const std::string& stage, double f) { emit(i, stage, f); }, nc ? &*nc : nullptr);
+      r.times.insert(r.times.begin(), StageTime{"simulate", sim_s});
+      add_time(r.times, "non-cooperative", nc_s);
+      results[idx] = std::move(r);
+      emit(i, "done", 1.0);
+    } catch (...) {
+      errors[idx] = std::current_exception();
+      stop = true;
     }
-  };
-  {
-    std::vector<std::jthread> threads;
-    for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
-    worker();
-  }
+  });
   for (const auto& e : errors) {
     if (!e) continue;
     // A report folder this run made goes with it (the use-cases done before are of a

@@ -29,6 +29,7 @@
 #include "dvp/record/criteria.hpp"
 #include "dvp/reports/metrics.hpp"
 #include "dvp/sim/simulator.hpp"
+#include "make_dir.hpp"
 #include "run_inputs.hpp"
 #include "spec_files.hpp"
 
@@ -419,15 +420,6 @@ void write_outputs(const fs::path& dir, const std::string& name,
                         reports::halting_cost_svg(result.summary, result.rows));
   write_file_atomically(dir / "index.html",
                         reports::sweep_page(result.summary, result.rows, options.worst, links));
-}
-
-void make_dir(const fs::path& dir) {
-  std::error_code ec, status_ec;
-  fs::create_directories(dir, ec);
-  if (!fs::is_directory(dir, status_ec)) {
-    throw InputError(dir.string(), fmt::format("cannot create the output folder: {}",
-                                               ec ? ec.message() : "exists and is not a folder"));
-  }
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include "dvp/tune/genetic.hpp"
 #include "dvp/tune/random_search.hpp"
 #include "dvp/tune/twiddle.hpp"
+#include "make_dir.hpp"
 #include "run_inputs.hpp"
 #include "tune_objective.hpp"
 
@@ -37,15 +38,6 @@ using tune_objective::weight_of;
 // Version 3: with a digest of the entries (version 2: without; version 1: runs keyed by
 // the tuned weights' values only).
 constexpr const char* kCacheSchema = "dvpsim.tune-cache/3";
-
-void make_dir(const fs::path& dir) {
-  std::error_code ec;
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-    throw InputError(dir.string(), "exists and is not a folder");
-  fs::create_directories(dir, ec);
-  if (!fs::is_directory(dir, ec))
-    throw InputError(dir.string(), fmt::format("cannot create the folder: {}", ec.message()));
-}
 
 class Tuner {
  public:

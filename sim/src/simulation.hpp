@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "cost/opponents.hpp"
+#include "dvp/base/worker_pool.hpp"
 #include "dvp/record/record.hpp"
 #include "planner.hpp"
 #include "record_names.hpp"
-#include "worker_pool.hpp"
 
 namespace dvp::sim {
 

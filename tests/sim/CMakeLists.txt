@@ -6,7 +6,6 @@ dvp_add_test(NAME dvp_sim_tests
     cost_importance_test.cpp
     cost_opponents_test.cpp
     cost_total_test.cpp
-    worker_pool_test.cpp
     simulation_test.cpp
     cost_jerk_test.cpp
     cost_forward_accel_test.cpp
