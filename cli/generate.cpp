@@ -61,7 +61,7 @@ void add_options(CLI::App* cmd) {
     options.seed = args->seed;
     options.out_dir = args->out;
     options.keep_trivial = args->keep_trivial;
-    options.style = *sim::generator_style_named(args->style);
+    options.style = *record::generator_style_named(args->style);
     const bool quiet = pipeline::is_secondary_rank();  // under mpirun rank 0 speaks
     const auto summary =
         pipeline::generate_scenarios(options, [quiet](const pipeline::GeneratedFile& f) {

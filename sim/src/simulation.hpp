@@ -10,9 +10,10 @@
 #include <vector>
 
 #include "cost/opponents.hpp"
-#include "dvp/sim/record.hpp"
+#include "dvp/base/worker_pool.hpp"
+#include "dvp/record/record.hpp"
 #include "planner.hpp"
-#include "worker_pool.hpp"
+#include "record_names.hpp"
 
 namespace dvp::sim {
 

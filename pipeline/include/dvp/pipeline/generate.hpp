@@ -1,6 +1,6 @@
 #pragma once
 // `dvp generate` as a library call: random scenario files (IV.B.1, drawn by
-// sim::generate_scenario; the ranges are in sim/include/dvp/sim/generate.hpp), with the
+// record::generate_scenario; the ranges are in record/include/dvp/record/generate.hpp), with the
 // trivial ones skipped: "Scenarios which resulted in almost no cost overall at the first
 // attempt were skipped over, as they would not result in useful learning of cost
 // function weights."
@@ -16,7 +16,7 @@
 #include <functional>
 #include <string>
 
-#include "dvp/sim/generate.hpp"
+#include "dvp/record/generate.hpp"
 
 namespace dvp::pipeline {
 
@@ -42,7 +42,7 @@ struct GenerateOptions {
   std::uint64_t seed = 0;
   std::filesystem::path out_dir;
   bool keep_trivial = false;  // write the first `count` candidates without simulating
-  sim::GeneratorStyle style = sim::GeneratorStyle::kDefault;
+  record::GeneratorStyle style = record::GeneratorStyle::kDefault;
   int jobs = 0;  // candidates simulated at once (0: all cores)
   // `dvp generate` keeps these at their defaults; tests move them.
   double trivial_score = kTrivialScore;

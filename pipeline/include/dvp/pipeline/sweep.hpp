@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "dvp/record/scenario.hpp"
 #include "dvp/reports/sweep.hpp"
-#include "dvp/sim/generate.hpp"
-#include "dvp/sim/scenario.hpp"
+#include "dvp/record/generate.hpp"
 
 namespace dvp::pipeline {
 
@@ -35,7 +35,7 @@ struct SweepSpec {
   std::vector<std::filesystem::path> scenarios;  // the files and globs resolved, sorted
   std::optional<std::uint64_t> generate_count;
   std::uint64_t generate_seed = 0;
-  sim::GeneratorStyle generate_style = sim::GeneratorStyle::kDefault;  // [generate] style
+  record::GeneratorStyle generate_style = record::GeneratorStyle::kDefault;  // [generate] style
   std::vector<SweepVariant> variants;                                  // in spec order
 };
 
@@ -51,8 +51,8 @@ struct SweepOptions {
   bool resume = false;
   std::size_t shard_index = 0;
   std::size_t shard_count = 1;
-  std::size_t worst = 5;  // runs shown as use-case pages (highest score first); 0: none
-  sim::LoadOptions load;  // --weights, --max-work, --set (before the variant's overrides)
+  std::size_t worst = 5;     // runs shown as use-case pages (highest score first); 0: none
+  record::LoadOptions load;  // --weights, --max-work, --set (before the variant's overrides)
 };
 
 struct SweepResult {

@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "dvp/sim/generate.hpp"
-#include "dvp/sim/scenario.hpp"
+#include "dvp/record/generate.hpp"
+#include "dvp/record/scenario.hpp"
 
 namespace dvp::pipeline {
 
@@ -41,7 +41,7 @@ struct ScenarioSet {
   std::vector<std::filesystem::path> files;  // resolved, sorted
   std::optional<std::uint64_t> generate_count;
   std::uint64_t generate_seed = 0;
-  sim::GeneratorStyle generate_style = sim::GeneratorStyle::kDefault;  // [generate] style
+  record::GeneratorStyle generate_style = record::GeneratorStyle::kDefault;  // [generate] style
   std::vector<std::string> overrides;  // PATH=VALUE for every scenario of the set
 };
 
@@ -99,7 +99,8 @@ struct TuneOptions {
   std::optional<TuneMethod> method;   // --method: overrides the spec's
   std::optional<std::size_t> budget;  // --budget
   std::optional<std::uint64_t> seed;  // --seed
-  sim::LoadOptions load;  // --weights (the start point and the "shipped" column), --max-work, --set
+  record::LoadOptions
+      load;  // --weights (the start point and the "shipped" column), --max-work, --set
 };
 
 struct TuneProgress {
@@ -123,7 +124,7 @@ struct TuneOutcome {
   std::size_t checks_passed_best = 0, checks_passed_start = 0, checks_total = 0;
   bool converged = false;
   double wall_s = 0.0;
-  sim::Parameters best;
+  record::Parameters best;
 };
 
 TuneOutcome run_tune(const TuneSpec& spec, const TuneOptions& options,
