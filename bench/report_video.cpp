@@ -168,7 +168,7 @@ ReportFloor report_floor(const fs::path& work) {
     for (const bool cooperative : {true, false}) {
       const sim::RunRecord& r = cooperative ? run : nc;
       const pipeline::PageVideo v = cooperative ? pipeline::main_video(r, options)
-                                                : pipeline::non_cooperative_video(r, options);
+                                                : pipeline::non_cooperative_video(run, options);
       const auto draw = [&](std::size_t s) {
         return render::render_frame(r, static_cast<int>(s), render::frame_at(v.frame, v.shot, s),
                                     options.backend);

@@ -142,17 +142,14 @@ PageVideo main_video(const sim::RunRecord& run, const ReportOptions& options) {
           options.video};
 }
 
-PageVideo non_cooperative_video(const sim::RunRecord& nc, const ReportOptions& options) {
-  render::FrameOptions frame = options.frame;
-  frame.width_px = std::min(frame.width_px, options.non_cooperative_width_px);
-  frame.height_px =
-      std::max(2, frame.height_px * frame.width_px / std::max(1, options.frame.width_px));
-  frame.show_title = false;  // the title and the legend do not both fit at this width
+PageVideo non_cooperative_video(const sim::RunRecord& run, const ReportOptions& options) {
+  // The DVP video's frame, HUD and window at every step (its camera, made for the DVP
+  // run), so the two side by side show the same stretch of road at the same scale.
+  PageVideo v = main_video(run, options);
   // x264's veryfast preset (unless a faster one was asked for) keeps `dvp report` near
-  // its time without this video, at a quality a 640 px video shows.
-  reports::VideoOptions video = options.video;
-  if (video.preset != "ultrafast" && video.preset != "superfast") video.preset = "veryfast";
-  return {frame, render::camera_shot(nc, options.camera, frame, options.camera_view), video};
+  // its time with this second video.
+  if (v.video.preset != "ultrafast" && v.video.preset != "superfast") v.video.preset = "veryfast";
+  return v;
 }
 
 sim::LoadOptions non_cooperative_load(const ReportOptions& options) {
@@ -288,16 +285,17 @@ void write_plots(UseCaseWork& w) {
   for (const auto& plot : reports::run_plots(w.run)) {
     const std::string file = "plot-" + plot.stem + ".svg";
     write_file_atomically(w.asset_dir / file, reports::plot_svg(plot.spec));
-    w.page().plots.push_back({plot.spec.title, w.rel(file)});
+    w.page().plots.push_back({plot.spec.title, w.rel(file), reports::plot_window(plot.spec)});
   }
   add_time(w.result.times, "plots", seconds_since(t0));
 }
 
-// The non-cooperative run beside this one: its outcome and a smaller video, same camera.
+// The non-cooperative run beside this one: its outcome and a video in the DVP video's
+// frame and camera window.
 void encode_non_cooperative(UseCaseWork& w, const sim::RunRecord& nc) {
   const auto t0 = Clock::now();
   w.report("non-cooperative", 0.9);
-  const PageVideo v = non_cooperative_video(nc, w.options);
+  const PageVideo v = non_cooperative_video(w.run, w.options);
   write_run_video(nc, v.frame, v.shot, w.options.backend, w.asset_dir / "video-nc.mp4", v.video);
   sim::write_run(nc, w.asset_dir / "run-nc.json");
   w.page().non_cooperative = reports::Comparison{
@@ -327,7 +325,6 @@ UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scen
   // The cameras refuse a frame too large to draw (a tall road under the follow camera):
   // asked first, so a refused use-case leaves no folder and no run.json behind.
   (void)main_video(run, options);
-  if (non_cooperative != nullptr) (void)non_cooperative_video(*non_cooperative, options);
   // Its files are written into a staging folder that takes the place of DIR/<stem> once
   // all are there: a use-case that fails part-way (an encoder error, a full disk) leaves
   // no run.json or video of its own, and the folder of an earlier report as it was.

@@ -10,24 +10,36 @@ void keep_min(std::optional<double>& into, double v) {
   if (!into || v < *into) into = v;
 }
 
-}  // namespace
-
-std::vector<MevCriticality> mev_criticality(const sim::RunRecord& run) {
-  const auto& sc = run.scenario;
-  std::vector<MevCriticality> out;
-  std::vector<std::size_t> mev_index;
+// Indices into step.vehicles of the MEVs, in scenario order.
+std::vector<std::size_t> mev_indices(const sim::RunRecord& run) {
+  std::vector<std::size_t> out;
   if (run.steps.empty()) return out;
   const auto& first = run.steps.front().vehicles;  // what the steps hold, in scenario order
   for (std::size_t i = 0; i < first.size(); ++i) {
-    if (first[i].spec.kind != sim::VehicleKind::kMev) continue;
-    out.push_back({first[i].spec.id, {}});
-    mev_index.push_back(i);
+    if (first[i].spec.kind == sim::VehicleKind::kMev) out.push_back(i);
   }
-  if (out.empty()) return out;
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> mev_ids(const sim::RunRecord& run) {
+  std::vector<std::string> out;
+  for (const std::size_t i : mev_indices(run)) out.push_back(run.steps.front().vehicles[i].spec.id);
+  return out;
+}
+
+std::vector<std::vector<StepCriticality>> criticality_over_time(const sim::RunRecord& run) {
+  const auto& sc = run.scenario;
+  const std::vector<std::size_t> mev_index = mev_indices(run);
+  std::vector<std::vector<StepCriticality>> out;
+  out.reserve(run.steps.size());
   // Per step: every vehicle by (lane, x), so each MEV's leader is the next entry in its lane.
   std::vector<std::pair<std::pair<int, double>, std::size_t>> order;
   std::vector<std::size_t> rank;
   for (const auto& st : run.steps) {
+    auto& now = out.emplace_back(mev_index.size());
+    if (mev_index.empty()) continue;
     const auto& vs = st.vehicles;
     order.clear();
     for (std::size_t j = 0; j < vs.size(); ++j)
@@ -55,12 +67,23 @@ std::vector<MevCriticality> mev_criticality(const sim::RunRecord& run) {
       if (!ahead) continue;
       const double v = me.state.speed * std::cos(me.state.heading);
       const double v_ahead = ahead->state.speed * std::cos(ahead->state.heading);
+      if (v > 0) now[m].thw_s = gap / v;
+      if (v > v_ahead) now[m].ttc_s = gap / (v - v_ahead);
+    }
+  }
+  return out;
+}
+
+std::vector<MevCriticality> mev_criticality(const sim::RunRecord& run) {
+  std::vector<MevCriticality> out;
+  for (auto& id : mev_ids(run)) out.push_back({std::move(id), {}});
+  for (const auto& step : criticality_over_time(run)) {
+    for (std::size_t m = 0; m < step.size() && m < out.size(); ++m) {
       Criticality& c = out[m].measures;
-      if (v > 0) keep_min(c.min_thw_s, gap / v);
-      if (v > v_ahead) {
-        const double ttc = gap / (v - v_ahead);
-        keep_min(c.min_ttc_s, ttc);
-        if (ttc < kTtcThresholdS) c.ttc_below_s += sc.dt_s;
+      if (step[m].thw_s) keep_min(c.min_thw_s, *step[m].thw_s);
+      if (step[m].ttc_s) {
+        keep_min(c.min_ttc_s, *step[m].ttc_s);
+        if (*step[m].ttc_s < kTtcThresholdS) c.ttc_below_s += run.scenario.dt_s;
       }
     }
   }

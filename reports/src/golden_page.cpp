@@ -31,7 +31,8 @@ void write_golden_page(const golden::CheckReport& report, const golden::Manifest
     html += "</ul>\n";
   }
   html +=
-      "<table>\n<tr><th>case</th><th>result</th><th>mismatched</th><th>anti-aliased</"
+      "<table "
+      "class=\"sortable\">\n<tr><th>case</th><th>result</th><th>mismatched</th><th>anti-aliased</"
       "th><th>tolerance</th>"
       "<th>details</th></tr>\n";
   for (const auto& o : report.outcomes) {
@@ -62,13 +63,18 @@ void write_golden_page(const golden::CheckReport& report, const golden::Manifest
             esc(relative_to(file, dir)), caption);
       }
     };
+    html += "<div class=\"golden\">\n";
     figure(o.baseline_copy, "baseline");
     figure(o.actual_file, "actual");
     figure(o.diff_file, "diff");
+    html += "</div>\n";
+    if (!o.baseline_copy.empty() && !o.actual_file.empty())
+      html += image_compare(esc(relative_to(o.baseline_copy, dir)),
+                            esc(relative_to(o.actual_file, dir)));
     html += fmt::format("<p>If the change is intended: <code>dvp golden update {}</code></p>\n",
                         esc(o.golden_case.id));
   }
-  html += "</body>\n</html>\n";
+  html += page_end();
   write_file_atomically(dir / "golden.html", html);
 }
 

@@ -133,6 +133,24 @@ std::string scrubber(const UseCasePage& u) {
   return h;
 }
 
+// A plot and, over its data window, the scrubbed step's cursor: placed in percent of
+// the picture, so it stays on the step at any width the page shows the plot at.
+std::string plot_figure(const PlotLink& p, bool cursor) {
+  const std::string img =
+      fmt::format("<img src=\"{}\" alt=\"{}\">", html_escape(p.image), html_escape(p.title));
+  if (!cursor || !p.window || p.window->image_width_px <= 0 || p.window->image_height_px <= 0 ||
+      !(p.window->x1 > p.window->x0))
+    return "<figure class=\"plot\">" + img + "</figure>\n";
+  const PlotWindow& w = *p.window;
+  const double wide = w.image_width_px, high = w.image_height_px;
+  return fmt::format(
+      "<figure class=\"plot\" data-x0=\"{:.6g}\" data-x1=\"{:.6g}\" data-left=\"{:.4f}\" "
+      "data-width=\"{:.4f}\">{}<div class=\"cursor\" style=\"top:{:.4f}%;height:{:.4f}%\"></div>"
+      "<span class=\"hover\"></span></figure>\n",
+      w.x0, w.x1, 100 * w.left_px / wide, 100 * w.width_px / wide, img, 100 * w.top_px / high,
+      100 * w.height_px / high);
+}
+
 }  // namespace
 
 std::string file_stem_for(std::string_view name) {
@@ -157,14 +175,14 @@ std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTo
   h += fmt::format(
       "<p class=\"meta\">{} use-case{}; {} with collisions; {} golden failure{}.</p>\n",
       use_cases.size(), use_cases.size() == 1 ? "" : "s", collided, failed, failed == 1 ? "" : "s");
-  h +=
-      "<table id=\"use-cases\">\n<thead><tr><th>thumbnail</th><th>name</th><th>title</th><th>paper "
-      "figure</th>"
-      "<th>MEVs</th><th>HDVs</th><th>collisions</th><th>non-cooperative</th><th>minimum "
-      "separation</th>"
-      "<th>speed kept</th>"
-      "<th>lane changes</th><th>halting "
-      "cost</th><th>score</th><th>golden</th></tr></thead>\n<tbody>\n";
+  h += "<table id=\"use-cases\" "
+       "class=\"sortable\">\n<thead><tr><th>thumbnail</th><th>name</th><th>title</th><th>paper "
+       "figure</th>"
+       "<th>MEVs</th><th>HDVs</th><th>collisions</th><th>non-cooperative</th><th>minimum "
+       "separation</th>"
+       "<th>speed kept</th>"
+       "<th>lane changes</th><th>halting "
+       "cost</th><th>score</th><th>golden</th></tr></thead>\n<tbody>\n";
   for (const auto& u : use_cases) {
     const auto& m = u.metrics;
     h += fmt::format(
@@ -227,7 +245,7 @@ std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTo
   for (const auto& [lib, version] : totals.versions) {
     h += fmt::format("<tr><td>{}</td><td>{}</td></tr>\n", html_escape(lib), html_escape(version));
   }
-  h += "</tbody>\n</table>\n</body>\n</html>\n";
+  h += "</tbody>\n</table>\n" + page_end();
   return h;
 }
 
@@ -267,7 +285,8 @@ std::string use_case_html(const UseCasePage& u) {
                        : " <span class=\"meta\">" + html_escape(u.golden_note) + "</span>",
                    nc ? "<td>&ndash;</td>" : "");
   h += "</tbody></table>\n";
-  h += "<table id=\"mevs\"><thead><tr><th>MEV</th><th>initial speed</th><th>final "
+  h += "<table id=\"mevs\" class=\"sortable\"><thead><tr><th>MEV</th><th>initial "
+       "speed</th><th>final "
        "speed</th><th>speed kept</th>"
        "<th>lane start &rarr; end</th><th>collided</th></tr></thead><tbody>\n";
   for (const auto& o : m.mev) {
@@ -312,10 +331,12 @@ std::string use_case_html(const UseCasePage& u) {
     h += "</div>\n";
   }
   if (!u.plots.empty()) {
-    h += "<h2>Plots</h2>\n<div class=\"plots\">\n";
-    for (const auto& p : u.plots) {
-      h += fmt::format("<img src=\"{}\" alt=\"{}\">\n", html_escape(p.image), html_escape(p.title));
-    }
+    h += "<h2>Plots</h2>\n";
+    if (!u.step_data.empty())
+      h += "<p class=\"meta\">The red line is the slider's step; a click on a plot moves the "
+           "slider there.</p>\n";
+    h += "<div class=\"plots\">\n";
+    for (const auto& p : u.plots) h += plot_figure(p, !u.step_data.empty());
     h += "</div>\n";
   }
   if (!u.golden_frames.empty()) {
@@ -340,10 +361,12 @@ std::string use_case_html(const UseCasePage& u) {
                         html_escape(path), label, label);
       }
       h += "</div>\n";
+      if (!g.baseline.empty() && !g.actual.empty())
+        h += image_compare(html_escape(g.baseline), html_escape(g.actual));
     }
   }
   if (!u.step_data.empty()) h += std::string("<script>") + kScrubberJs + "</script>\n";
-  h += "</body>\n</html>\n";
+  h += page_end();
   return h;
 }
 

@@ -1,11 +1,14 @@
 #pragma once
-// What every page the project writes starts with (index.html, the use-case pages and
-// golden.html): one head, one style sheet, inline so a page needs no other file.
+// What every page the project writes starts and ends with (index.html, the use-case
+// pages, golden.html, the sweep and tune pages): one head, one style sheet and, at the
+// end, the script of the sortable tables, inline so a page needs no other file.
 #include <fmt/format.h>
 
 #include <string>
 
 #include "dvp/base/html_escape.hpp"
+#include "image_compare_js.hpp"
+#include "table_sort_js.hpp"
 
 namespace dvp::reports {
 
@@ -21,7 +24,9 @@ img.thumb{width:200px;height:auto;display:block}
 .strip{display:flex;flex-wrap:wrap;gap:.6em}.strip figure{margin:0}.strip img{width:300px;height:auto;border:1px solid #ccc}
 figcaption{font-size:.8em;color:#555}
 .plots{display:flex;flex-wrap:wrap;gap:.8em}.plots img{width:560px;max-width:100%;height:auto;border:1px solid #ddd}
-.golden{display:flex;gap:.6em}.golden figure{margin:0}.golden img{max-width:32vw;height:auto;border:1px solid #ccc}
+.golden{display:flex;gap:.6em;max-width:100%}.golden figure{margin:0;flex:1 1 0;min-width:0}.golden img{width:100%;height:auto;border:1px solid #ccc;box-sizing:border-box}
+.compare{margin:.4em 0 1em}.compare .stack{position:relative;display:inline-block;max-width:100%}.compare .stack img{display:block;max-width:100%;height:auto;image-rendering:pixelated}
+.compare .stack img.over{position:absolute;left:0;top:0;width:100%;height:100%}.compare label{font-size:.85em;margin-right:.6em}
 video{max-width:100%;height:auto;border:1px solid #ccc;background:#000}
 #video{width:100%}.scrubber{display:flex;align-items:center;gap:.8em;margin:.4em 0}
 #scrub{flex:1}#scrub-label{font-variant-numeric:tabular-nums;min-width:14em}.differs{color:#b00020}
@@ -29,7 +34,13 @@ video{max-width:100%;height:auto;border:1px solid #ccc;background:#000}
 img.moment{width:360px;height:auto;border:1px solid #ccc}
 img.figure{max-width:100%;height:auto;border:1px solid #ccc}
 .meta{color:#555;font-size:.9em}
-figure{display:inline-block;margin:.5em}img.golden{max-width:32vw;border:1px solid #999;image-rendering:pixelated}
+th.sort{cursor:pointer;user-select:none}th.sort::after{content:" \2195";color:#aaa}
+th[aria-sort=ascending]::after{content:" \2191";color:#222}th[aria-sort=descending]::after{content:" \2193";color:#222}
+input.filter{display:block;margin:.3em 0;font:inherit;font-size:.85em;padding:.15em .4em;width:16em}
+.plots figure.plot{position:relative;display:block;margin:0;width:560px;max-width:100%}.plots figure.plot img{width:100%;display:block}
+.plot .cursor{position:absolute;width:0;border-left:1.5px solid #b00020;pointer-events:none}
+.plot .hover{position:absolute;top:2px;right:4px;font-size:.75em;color:#555;background:#fffc;pointer-events:none}
+figure{display:inline-block;margin:.5em}img.golden{image-rendering:pixelated}
 )css";
 
 inline std::string head(const std::string& title) {
@@ -39,6 +50,24 @@ inline std::string head(const std::string& title) {
       "<title>{}</title>\n<link rel=\"icon\" "
       "href=\"data:,\">\n<style>{}</style>\n</head>\n<body>\n",
       html_escape(title), kCss);
+}
+
+// A golden case's baseline under its actual image, with the swipe / onion-skin slider of
+// image_compare_js.hpp; paths relative to the page, already escaped.
+inline std::string image_compare(const std::string& baseline, const std::string& actual) {
+  return fmt::format(
+      "<div class=\"compare\"><label>compare <select aria-label=\"comparison\"><option "
+      "value=\"swipe\">swipe</option><option value=\"onion\">onion skin</option></select></label>"
+      "<input type=\"range\" min=\"0\" max=\"100\" value=\"50\" aria-label=\"baseline to "
+      "actual\"><br><span class=\"stack\"><img src=\"{}\" alt=\"baseline\"><img class=\"over\" "
+      "src=\"{}\" alt=\"actual over the baseline\"></span></div>\n",
+      baseline, actual);
+}
+
+// The end of every page: the scripts after every element they drive.
+inline std::string page_end() {
+  return std::string("<script>") + kTableSortJs + "</script>\n<script>" + kImageCompareJs +
+         "</script>\n</body>\n</html>\n";
 }
 
 }  // namespace dvp::reports

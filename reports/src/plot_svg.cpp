@@ -10,6 +10,7 @@
 #include "dvp/render/cairo_backend.hpp"
 #include "dvp/render/compose.hpp"
 #include "dvp/render/ticks.hpp"
+#include "dvp/reports/criticality.hpp"
 #include "dvp/reports/metrics.hpp"
 #include "dvp/reports/plot.hpp"
 
@@ -211,6 +212,11 @@ void draw_legend(render::Scene& scene, const Frame& f, const PlotSpec& spec) {
 
 }  // namespace
 
+PlotWindow plot_window(const PlotSpec& spec) {
+  const Frame f = frame_for(spec);
+  return {spec.width_px, spec.height_px, f.plot.x, f.plot.y, f.plot.w, f.plot.h, f.x0, f.x1};
+}
+
 render::Scene compose_plot(const PlotSpec& spec) {
   const Frame f = frame_for(spec);
   render::Scene scene;
@@ -312,6 +318,47 @@ std::vector<NamedPlot> run_plots(const sim::RunRecord& run) {
     add("separation", "Minimum separation (rectangle gap, pairs with an MEV)", "m",
         std::move(series));
     plots.back().spec.y_min = 0.0;
+  }
+  {
+    // TTC and THW as the outcome table's minima take them (criticality_over_time); a gap
+    // where one is undefined. Above kCriticalityPlotMaxS (a slow approach has a TTC of
+    // minutes) the line leaves the top, so the seconds that matter keep the height.
+    const auto over_time = criticality_over_time(run);
+    auto measure_plot = [&](std::string stem, std::string title, auto measure, bool threshold) {
+      std::vector<Series> series;
+      double highest = 0.0;
+      for (std::size_t m = 0; m < mev_index.size(); ++m) {
+        Series s;
+        s.label = mev_id[m];
+        s.colour = render::mev_colour(static_cast<int>(m));
+        s.x = t;
+        for (const auto& step : over_time) {
+          const std::optional<double> v = m < step.size() ? measure(step[m]) : std::nullopt;
+          s.y.push_back(v ? *v : nan);
+          if (v) highest = std::max(highest, *v);
+        }
+        series.push_back(std::move(s));
+      }
+      if (threshold) {
+        Series s;
+        s.label = fmt::format("{:g} s", kTtcThresholdS);
+        s.colour = {120, 120, 120, 255};
+        s.dashed = true;
+        s.x = {t.empty() ? 0.0 : t.front(), t.empty() ? 1.0 : t.back()};
+        s.y = {kTtcThresholdS, kTtcThresholdS};
+        series.push_back(std::move(s));
+      }
+      add(std::move(stem), std::move(title), "s", std::move(series));
+      plots.back().spec.y_min = 0.0;
+      plots.back().spec.y_max =
+          std::min(kCriticalityPlotMaxS, std::max(highest, threshold ? 2 * kTtcThresholdS : 1.0));
+    };
+    measure_plot(
+        "ttc", "Time-to-collision to the vehicle ahead in the lane",
+        [](const StepCriticality& c) { return c.ttc_s; }, true);
+    measure_plot(
+        "thw", "Time headway to the vehicle ahead in the lane",
+        [](const StepCriticality& c) { return c.thw_s; }, false);
   }
   {
     // On log10(1 + cost): one collision in the prediction costs tens of thousands and

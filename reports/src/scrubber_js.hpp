@@ -1,8 +1,12 @@
 #pragma once
 // The step scrubber of a use-case page, inline so the page works from
 // file:// with no other file: a slider over every step (plus play/pause and the arrow
-// keys) seeks every <video class="scrub"> to the middle of that step's frame and fills
-// the step table from the page's <script id="step-data" type="application/json">.
+// keys) seeks every <video class="scrub"> to the middle of that step's frame, fills
+// the step table from the page's <script id="step-data" type="application/json"> and
+// moves the cursor of every plot (<figure class="plot" data-x0 data-x1 data-left
+// data-width>: its time range and, in percent of the picture, its data window) to the
+// step's time. Over a plot the pointer's time and step show; a click moves the slider
+// there.
 namespace dvp::reports {
 
 inline constexpr const char* kScrubberJs = R"js(
@@ -40,11 +44,48 @@ inline constexpr const char* kScrubberJs = R"js(
       body.appendChild(tr);
     }
   }
+  var plots = Array.prototype.slice.call(document.querySelectorAll('figure.plot[data-x0]')).map(function (f) {
+    return { fig: f, x0: parseFloat(f.dataset.x0), x1: parseFloat(f.dataset.x1),
+             left: parseFloat(f.dataset.left), width: parseFloat(f.dataset.width),
+             cursor: f.querySelector('.cursor'), hover: f.querySelector('.hover') };
+  });
+  function at(p, t) { return p.left + (t - p.x0) / (p.x1 - p.x0) * p.width; }
+  function cursors(k) {
+    var t = data.steps[k][0];
+    plots.forEach(function (p) {
+      var x = at(p, t);
+      p.cursor.hidden = x < p.left || x > p.left + p.width;
+      p.cursor.style.left = x.toFixed(3) + '%';
+    });
+  }
+  // The step nearest the pointer's time, or -1 outside the plot's data window.
+  function stepAt(p, e) {
+    var r = p.fig.getBoundingClientRect();
+    var pct = (e.clientX - r.left) / r.width * 100;
+    if (pct < p.left || pct > p.left + p.width) return -1;
+    var t = p.x0 + (pct - p.left) / p.width * (p.x1 - p.x0), best = 0;
+    for (var i = 1; i <= last; ++i) {
+      if (Math.abs(data.steps[i][0] - t) < Math.abs(data.steps[best][0] - t)) best = i;
+    }
+    return best;
+  }
+  plots.forEach(function (p) {
+    p.fig.addEventListener('mousemove', function (e) {
+      var k = stepAt(p, e);
+      p.hover.textContent = k < 0 ? '' : 't = ' + data.steps[k][0].toFixed(2) + ' s, step ' + k;
+    });
+    p.fig.addEventListener('mouseleave', function () { p.hover.textContent = ''; });
+    p.fig.addEventListener('click', function (e) {
+      var k = stepAt(p, e);
+      if (k >= 0) { stop(); show(k, true); }
+    });
+  });
   function show(k, seek) {
     k = Math.max(0, Math.min(last, k | 0));
     slider.value = String(k);
     label.textContent = 'step ' + k + ' of ' + last + ', t = ' + data.steps[k][0].toFixed(2) + ' s';
     table(k);
+    cursors(k);
     if (seek) videos.forEach(function (v) { v.currentTime = (k + 0.5) / fps; });
   }
   function stop() { if (timer !== null) { clearInterval(timer); timer = null; play.textContent = 'play'; } }

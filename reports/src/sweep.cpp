@@ -324,7 +324,8 @@ std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows,
       "(the runs and their overrides).</p>\n",
       html_escape(s.name), s.runs);
   out +=
-      "<h2>Variants</h2>\n<table>\n<tr><th>variant</th><th>runs</th><th>runs with an MEV "
+      "<h2>Variants</h2>\n<table class=\"sortable\">\n<tr><th>variant</th><th>runs</th><th>runs "
+      "with an MEV "
       "collision</th>"
       "<th>collision rate [95 %]</th><th>halting cost mean</th><th>halting cost median</th>"
       "<th>runs with a collision braking would have avoided [95 %]</th></tr>\n";
@@ -346,7 +347,7 @@ std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows,
       "it did, "
       "would have missed it. MEV-MEV and other: the rest, between two MEVs or with an HDV or "
       "obstacle.</p>\n"
-      "<table>\n<tr><th>variant</th><th>avoidable by "
+      "<table class=\"sortable\">\n<tr><th>variant</th><th>avoidable by "
       "braking</th><th>MEV-MEV</th><th>other</th></tr>\n";
   three_counts(out, s, [](const auto& v) {
     return std::array{v.avoidable_collisions, v.mev_mev_collisions, v.other_mev_collisions};
@@ -357,14 +358,16 @@ std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows,
       "([[expect]]; generated scenarios declare none), summed over the runs, and the MEVs "
       "stranded: "
       "below 0.1 m/s for 5 s with room to move on.</p>\n"
-      "<table>\n<tr><th>variant</th><th>criteria passed</th><th>criteria failed</th><th>stranded "
+      "<table class=\"sortable\">\n<tr><th>variant</th><th>criteria passed</th><th>criteria "
+      "failed</th><th>stranded "
       "MEVs</th></tr>\n";
   three_counts(out, s, [](const auto& v) {
     return std::array{v.criteria_passed, v.criteria_failed, v.stranded_mevs};
   });
   if (!s.pairs.empty()) {
     out +=
-        "<h2>Paired outcomes</h2>\n<table>\n<tr><th>A</th><th>B</th><th>A collides, B not</th>"
+        "<h2>Paired outcomes</h2>\n<table class=\"sortable\">\n<tr><th>A</th><th>B</th><th>A "
+        "collides, B not</th>"
         "<th>B collides, A not</th><th>both</th><th>neither</th></tr>\n";
     for (const auto& p : s.pairs) {
       out += fmt::format(
@@ -391,7 +394,8 @@ std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows,
   const std::vector<std::size_t> avoidable = avoidable_runs(rows, rows.size());
   if (!avoidable.empty()) {
     out += fmt::format(
-        "<h2>Runs with a collision braking straight would have avoided: {}</h2>\n<table>\n"
+        "<h2>Runs with a collision braking straight would have avoided: {}</h2>\n<table "
+        "class=\"sortable\">\n"
         "<tr><th>scenario</th><th>variant</th><th>avoidable</th><th>MEV-MEV</th><th>other</th>"
         "<th>score</th></tr>\n",
         avoidable.size());
@@ -410,7 +414,8 @@ std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows,
       const auto list = disagreements(rows, a, b);
       if (list.empty()) continue;
       out += fmt::format(
-          "<h2>{} collides, {} does not: {} scenarios</h2>\n<table>\n<tr><th>scenario</th>"
+          "<h2>{} collides, {} does not: {} scenarios</h2>\n<table "
+          "class=\"sortable\">\n<tr><th>scenario</th>"
           "<th>{}: score</th><th>{}: score</th></tr>\n",
           html_escape(a), html_escape(b), list.size(), html_escape(a), html_escape(b));
       for (std::size_t k = 0; k < list.size() && k < kListedRuns; ++k) {
@@ -427,7 +432,8 @@ std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows,
   const auto run_table = [&](const std::string& heading, const std::vector<std::size_t>& list,
                              std::size_t most) {
     out += fmt::format(
-        "<h2>{}</h2>\n<table>\n<tr><th>scenario</th><th>variant</th><th>score</th>"
+        "<h2>{}</h2>\n<table "
+        "class=\"sortable\">\n<tr><th>scenario</th><th>variant</th><th>score</th>"
         "<th>collision cost</th><th>halting cost</th><th>collisions</th><th>MEV collisions</th>"
         "<th>min gap (m)</th><th>speed kept</th><th>lane changes</th><th>stranded MEVs</th></tr>\n",
         html_escape(heading));
@@ -457,7 +463,7 @@ std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows,
   std::vector<std::size_t> all(rows.size());
   for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
   run_table(fmt::format("All {} runs", rows.size()), all, kListedAllRuns);
-  out += "</body>\n</html>\n";
+  out += page_end();
   return out;
 }
 

@@ -99,7 +99,7 @@ std::string tune_index_html(const TunePage& page) {
   std::string h = head(page.title);
   h += fmt::format("<h1>{}</h1>\n<p class=\"meta\">spec {}</p>\n<p>{}</p>\n",
                    html_escape(page.title), html_escape(page.spec), html_escape(page.summary));
-  h += "<h2>Validation set</h2>\n<table>\n<tr><th>weights</th><th>objective per "
+  h += "<h2>Validation set</h2>\n<table class=\"sortable\">\n<tr><th>weights</th><th>objective per "
        "run</th><th>runs</th>"
        "<th>MEV collision rate (95 % Wilson)</th><th>halting cost mean</th><th>paper checks "
        "passed</th></tr>\n";
@@ -120,14 +120,15 @@ std::string tune_index_html(const TunePage& page) {
     h += "<figure>" + plot_of(page.traces, false) + "</figure>\n";
     h += "<figure>" + plot_of(page.traces, true) + "</figure>\n";
   }
-  h += "<h2>Weights</h2>\n<table>\n<tr><th>weight</th><th>tuned</th><th>shipped</th><th>ratio</"
+  h += "<h2>Weights</h2>\n<table "
+       "class=\"sortable\">\n<tr><th>weight</th><th>tuned</th><th>shipped</th><th>ratio</"
        "th></tr>\n";
   for (const auto& [name, v] : page.weights) {
     h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", html_escape(name),
                      v.first, v.second,
                      v.second != 0.0 ? fmt::format("{:.3g}", v.first / v.second) : "");
   }
-  h += "</table>\n</body>\n</html>\n";
+  h += "</table>\n" + page_end();
   return h;
 }
 

@@ -182,7 +182,7 @@ TEST(ReportPipeline, EveryLinkedFileExistsAndScenarioTextIsEscaped) {
   // The page names the scenario by folder and file, never by a machine's absolute path.
   EXPECT_EQ(page.scenario_file, dir.filename().string() + "/xss.toml");
   EXPECT_EQ(page.key_frames.size(), 3u);
-  EXPECT_EQ(page.plots.size(), 6u);
+  EXPECT_EQ(page.plots.size(), 8u);
   // Not one of the paper's figure scenarios (render::paper_figure_for): no figure.png.
   EXPECT_TRUE(page.figure_image.empty());
   EXPECT_NEAR(page.duration_s, 11 / 25.0, 1e-9);  // step 0 plus 10 updates, one frame each
@@ -197,12 +197,13 @@ TEST(ReportPipeline, EveryLinkedFileExistsAndScenarioTextIsEscaped) {
   for (const auto& p : pages) {
     const std::string html = slurp(out / p);
     ASSERT_FALSE(html.empty()) << p;
-    // The index has no script; a use-case page its step scrubber only: the data and
-    // the inline script (reports/src/scrubber_js.hpp).
+    // Every page ends with the inline scripts of its sortable tables and image
+    // comparisons; a use-case page also has its step scrubber: the data and the inline
+    // script (reports/src/scrubber_js.hpp).
     std::size_t scripts = 0;
     for (auto at = html.find("<script"); at != std::string::npos; at = html.find("<script", at + 1))
       ++scripts;
-    EXPECT_EQ(scripts, p == "index.html" ? 0u : 2u) << p;
+    EXPECT_EQ(scripts, p == "index.html" ? 2u : 4u) << p;
     EXPECT_EQ(html.find("://"), std::string::npos) << p;  // no remote or absolute URLs
     for (const auto& link : linked_files(html)) {
       EXPECT_FALSE(fs::path(link).is_absolute()) << link;
@@ -272,7 +273,7 @@ TEST(ReportPipeline, FixedViewGivesTheSamePixels) {
   fs::remove_all(dir);
 }
 
-TEST(ReportPipeline, NonCooperativeVideoIsTheSmallerFasterOne) {
+TEST(ReportPipeline, NonCooperativeVideoHasTheMainFrameAndCameraAtAFasterPreset) {
   const fs::path dir = fresh_dir("nc-video");
   const fs::path file = write_scenario(dir, "nc", "NC", "");
   pipeline::ReportOptions options;
@@ -282,14 +283,20 @@ TEST(ReportPipeline, NonCooperativeVideoIsTheSmallerFasterOne) {
       EXPECT_EQ(v.spec.mode, sim::Mode::kNonCooperative) << v.spec.id;
     }
   }
-  const sim::RunRecord run = sim::simulate(nc);
+  const sim::RunRecord run = sim::simulate(sim::load_scenario(file, options.load));
   const pipeline::PageVideo main = pipeline::main_video(run, options);
   EXPECT_EQ(main.frame.width_px, 1280);
   EXPECT_EQ(main.video.preset, "medium");
+  // Side by side, the two show the same road window at the same size, title and HUD.
   const pipeline::PageVideo second = pipeline::non_cooperative_video(run, options);
-  EXPECT_EQ(second.frame.width_px, 640);
-  EXPECT_EQ(second.frame.height_px, 240);
-  EXPECT_FALSE(second.frame.show_title);
+  EXPECT_EQ(second.frame.width_px, main.frame.width_px);
+  EXPECT_EQ(second.frame.height_px, main.frame.height_px);
+  EXPECT_EQ(second.frame.show_title, main.frame.show_title);
+  EXPECT_EQ(second.frame.hud, main.frame.hud);
+  EXPECT_EQ(second.shot.width_px, main.shot.width_px);
+  EXPECT_EQ(second.shot.height_px, main.shot.height_px);
+  EXPECT_FALSE(main.shot.views.empty());
+  EXPECT_TRUE(second.shot.views == main.shot.views);
   EXPECT_EQ(second.video.preset, "veryfast");
   options.video.preset = "ultrafast";  // a faster preset asked for is kept
   EXPECT_EQ(pipeline::non_cooperative_video(run, options).video.preset, "ultrafast");

@@ -204,7 +204,14 @@ TEST(SweepSummary, NamesAreQuotedInCsvAndEscapedInHtml) {
       "s,\"a,\"\"b\"\"<script>\",0,0,0,6,0,0,0,1.5,0.25,0,1,2,3,4,5,7,8,9,1,1.25,0.75,0.08,0.5\n");
   const auto s = dvp::reports::summarize_sweep("x<y", {r.variant}, {r});
   const std::string page = dvp::reports::sweep_page(s, {r});
-  EXPECT_EQ(page.find("<script>"), std::string::npos);
+  // The page's own two scripts only (sortable tables, image comparison).
+  std::size_t scripts = 0, own = 0;
+  for (auto at = page.find("<script"); at != std::string::npos; at = page.find("<script", at + 1)) {
+    ++scripts;
+    if (page.compare(at, 23, "<script>\n(function () {") == 0) ++own;
+  }
+  EXPECT_EQ(scripts, 2u);
+  EXPECT_EQ(own, 2u);
   EXPECT_NE(page.find("a,&quot;b&quot;&lt;script&gt;"), std::string::npos);
   EXPECT_NE(dvp::reports::sweep_summary_json(s).find("\"variant\": \"a,\\\"b\\\"<script>\""),
             std::string::npos)

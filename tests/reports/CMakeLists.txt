@@ -35,3 +35,20 @@ set(DVP_BROWSER_SWEEP ${CMAKE_CURRENT_BINARY_DIR}/browser-sweep)
 dvp_browser_check(dvp_reports_browser_sweep ${DVP_BROWSER_SWEEP}
                   sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/browser_sweep.toml -o ${DVP_BROWSER_SWEEP}
                   --worst 1 --jobs 1)
+
+# golden.html of a failing case (golden_fixture.py: a blank baseline), opened at
+# 1440x900: baseline | actual | diff in one row and the swipe / onion-skin comparison.
+set(DVP_BROWSER_GOLDEN ${CMAKE_CURRENT_BINARY_DIR}/browser-golden)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME dvp_golden_browser_write
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/golden_fixture.py $<TARGET_FILE:dvp>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/browser_xss.toml ${DVP_BROWSER_GOLDEN})
+set_tests_properties(dvp_golden_browser_write PROPERTIES FIXTURES_SETUP dvp_golden_browser LABELS browser TIMEOUT 120)
+if(DVP_NODE)
+  add_test(NAME dvp_golden_browser
+           COMMAND ${DVP_NODE} check_golden.js ${DVP_BROWSER_GOLDEN}/out ${CMAKE_CURRENT_BINARY_DIR}/dvp_golden_browser-shots
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/browser)
+else()
+  add_test(NAME dvp_golden_browser COMMAND ${CMAKE_COMMAND} -E false)
+endif()
+set_tests_properties(dvp_golden_browser PROPERTIES FIXTURES_REQUIRED dvp_golden_browser LABELS browser TIMEOUT 180)

@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "dvp/reports/metrics.hpp"
+#include "dvp/reports/plot.hpp"
 
 using namespace dvp;
 
@@ -69,6 +72,47 @@ TEST(Criticality, ACollidedMevIsNotMeasuredAndTheRunTakesTheSmallest) {
   EXPECT_EQ(run_c.min_thw_s, 0.7);
   EXPECT_EQ(run_c.ttc_below_s, 2.5);
   EXPECT_EQ(reports::compute_metrics(closing_in()).criticality.min_ttc_s, 1.0);
+}
+
+TEST(Criticality, OverTimeIsWhatTheMinimaAndThePlotsAreTakenFrom) {
+  const auto run = closing_in();
+  const auto over_time = reports::criticality_over_time(run);
+  ASSERT_EQ(over_time.size(), 4u);
+  for (int k = 0; k < 4; ++k) {
+    ASSERT_EQ(over_time[k].size(), 1u);
+    EXPECT_EQ(over_time[k][0].ttc_s, 4.0 - k);              // gaps 20, 15, 10, 5 m at 5 m/s
+    EXPECT_EQ(over_time[k][0].thw_s, (20.0 - 5 * k) / 10);  // at 10 m/s
+  }
+  EXPECT_EQ(reports::mev_ids(run), std::vector<std::string>{"M1"});
+  // The use-case page's TTC and THW plots draw these values, the TTC one with its threshold.
+  const auto plots = reports::run_plots(run);
+  const auto find = [&](const std::string& stem) {
+    for (const auto& p : plots) {
+      if (p.stem == stem) return p.spec;
+    }
+    ADD_FAILURE() << "no plot " << stem;
+    return reports::PlotSpec{};
+  };
+  const auto ttc = find("ttc");
+  ASSERT_EQ(ttc.series.size(), 2u);
+  EXPECT_EQ(ttc.series[0].label, "M1");
+  EXPECT_EQ(ttc.series[0].y, (std::vector<double>{4.0, 3.0, 2.0, 1.0}));
+  EXPECT_EQ(ttc.series[1].y,
+            (std::vector<double>{reports::kTtcThresholdS, reports::kTtcThresholdS}));
+  EXPECT_TRUE(ttc.series[1].dashed);
+  EXPECT_EQ(ttc.y_min, 0.0);
+  EXPECT_EQ(ttc.y_max, 4.0);
+  const auto thw = find("thw");
+  ASSERT_EQ(thw.series.size(), 1u);
+  EXPECT_EQ(thw.series[0].y, (std::vector<double>{2.0, 1.5, 1.0, 0.5}));
+  // Undefined steps are gaps in the line.
+  auto pulling_away = run;
+  for (auto& st : pulling_away.steps) st.vehicles[1].state.speed = 20.0;
+  for (const auto& p : reports::run_plots(pulling_away)) {
+    if (p.stem == "ttc") {
+      EXPECT_TRUE(std::isnan(p.spec.series[0].y[0]));
+    }
+  }
 }
 
 }  // namespace

@@ -21,7 +21,7 @@ UseCasePage hostile_page() {
   u.metrics.mev.push_back({"<M1>", 10.0, 5.0, 0.5, 0, 1, false});
   u.metrics.min_separation = {1.5, 3, "<M1>", "H&1"};
   u.key_frames.push_back({0, 0.0, "t/key-00000.png"});
-  u.plots.push_back({"<plot>", "t/plot-speed.svg"});
+  u.plots.push_back({"<plot>", "t/plot-speed.svg", std::nullopt});
   u.golden = dvp::golden::CaseStatus::kFail;
   u.golden_note = "<note>";
   u.golden_frames.push_back(
@@ -55,7 +55,10 @@ TEST(HtmlPages, ScenarioTextIsEscapedEverywhere) {
   ReportTotals totals;
   totals.versions.push_back({"<lib>", "1.0"});
   for (const std::string& html : {index_html({u}, totals), use_case_html(u)}) {
-    EXPECT_EQ(html.find("<script"), std::string::npos);
+    // The only scripts are the pages' own: inline, each an IIFE, no scenario text in them.
+    const std::string own = "<script>\n(function () {";
+    for (auto at = html.find("<script"); at != std::string::npos; at = html.find("<script", at + 1))
+      EXPECT_EQ(html.compare(at, own.size(), own), 0) << html.substr(at, 60);
     EXPECT_EQ(html.find("<b>"), std::string::npos);
     EXPECT_EQ(html.find("<M1>"), std::string::npos);
     EXPECT_EQ(html.find("<note>"), std::string::npos);
@@ -116,6 +119,64 @@ TEST(HtmlPages, UseCasePageHasVideoStripPlotsAndGoldenTriplet) {
   // A passing frame shows no images.
   u.golden_frames[0].pass = true;
   EXPECT_EQ(use_case_html(u).find("t/b.png"), std::string::npos);
+}
+
+// Every table a reader compares rows of sorts and filters; the script that does it
+// ends the page, after every table.
+TEST(HtmlPages, TablesAreSortableAndThePageEndsWithTheirScript) {
+  const UseCasePage u = hostile_page();
+  const std::string index = index_html({u}, ReportTotals{});
+  EXPECT_NE(index.find("<table id=\"use-cases\" class=\"sortable\">"), std::string::npos);
+  const std::string page = use_case_html(u);
+  EXPECT_NE(page.find("<table id=\"mevs\" class=\"sortable\">"), std::string::npos);
+  for (const std::string& html : {index, page}) {
+    const auto script = html.find("table.sortable");
+    ASSERT_NE(script, std::string::npos);
+    EXPECT_GT(script, html.rfind("</table>"));
+    EXPECT_EQ(html.substr(html.size() - 16), "</body>\n</html>\n");
+  }
+}
+
+// A plot with a known data window gets a cursor for the scrubbed step, placed in percent
+// of its picture; without the scrubber there is nothing for it to follow.
+TEST(HtmlPages, PlotsCarryTheirDataWindowForTheStepCursor) {
+  UseCasePage u = hostile_page();
+  u.step_data = "{\"dt\":0.04,\"ids\":[],\"mev\":[],\"steps\":[]}";
+  PlotWindow w;
+  w.image_width_px = 500;
+  w.image_height_px = 200;
+  w.left_px = 50;
+  w.top_px = 20;
+  w.width_px = 400;
+  w.height_px = 150;
+  w.x0 = 0.0;
+  w.x1 = 8.0;
+  u.plots[0].window = w;
+  const std::string html = use_case_html(u);
+  EXPECT_NE(html.find("<figure class=\"plot\" data-x0=\"0\" data-x1=\"8\" data-left=\"10.0000\" "
+                      "data-width=\"80.0000\">"),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("<div class=\"cursor\" style=\"top:10.0000%;height:75.0000%\">"),
+            std::string::npos);
+  u.step_data.clear();
+  EXPECT_EQ(use_case_html(u).find("class=\"cursor\""), std::string::npos);
+}
+
+// A golden frame that failed: baseline | actual | diff in one row, and the actual over
+// the baseline with a swipe / onion-skin slider.
+TEST(HtmlPages, FailedGoldenFramesHaveASwipeAndOnionSkinComparison) {
+  UseCasePage u = hostile_page();
+  const std::string html = use_case_html(u);
+  const auto compare = html.find("<div class=\"compare\">");
+  ASSERT_NE(compare, std::string::npos);
+  EXPECT_NE(html.find("<option value=\"onion\">onion skin</option>", compare), std::string::npos);
+  EXPECT_NE(html.find("<img src=\"t/b.png\" alt=\"baseline\"><img class=\"over\" src=\"t/a.png\"",
+                      compare),
+            std::string::npos);
+  EXPECT_NE(html.find("div.compare"), std::string::npos);  // its script
+  u.golden_frames[0].pass = true;
+  EXPECT_EQ(use_case_html(u).find("<div class=\"compare\">"), std::string::npos);
 }
 
 // A sweep's pages: a run and its twin in another variant differ in title and say which

@@ -117,19 +117,19 @@ TEST(Plot, RunPlotsHaveOneSeriesPerMev) {
     run.steps.push_back(s);
   }
   const auto plots = run_plots(run);
-  ASSERT_EQ(plots.size(), 6u);
+  ASSERT_EQ(plots.size(), 8u);
   std::vector<std::string> stems;
   for (const auto& p : plots) stems.push_back(p.stem);
-  EXPECT_EQ(stems,
-            (std::vector<std::string>{"speed", "y", "accel", "separation", "cost", "importance"}));
+  EXPECT_EQ(stems, (std::vector<std::string>{"speed", "y", "accel", "separation", "ttc", "thw",
+                                             "cost", "importance"}));
   EXPECT_EQ(plots[0].spec.series.size(), 2u);
   EXPECT_EQ(plots[0].spec.series[1].label, "M2");
   EXPECT_DOUBLE_EQ(plots[0].spec.series[0].y[2], 13.0);
   EXPECT_EQ(plots[3].spec.series.size(), 1u);
-  ASSERT_EQ(plots[4].spec.series.size(), 4u);  // planned and desired per MEV
-  EXPECT_FALSE(plots[4].spec.series[0].dashed);
-  EXPECT_TRUE(plots[4].spec.series[1].dashed);
+  ASSERT_EQ(plots[6].spec.series.size(), 4u);  // planned and desired per MEV
+  EXPECT_FALSE(plots[6].spec.series[0].dashed);
+  EXPECT_TRUE(plots[6].spec.series[1].dashed);
   // Cost on log10(1 + cost), so a collision's spike leaves the other steps readable.
-  EXPECT_DOUBLE_EQ(plots[4].spec.series[1].y[1], std::log10(7.0));
-  EXPECT_EQ(plots[4].spec.y_label, "log10(1 + cost)");
+  EXPECT_DOUBLE_EQ(plots[6].spec.series[1].y[1], std::log10(7.0));
+  EXPECT_EQ(plots[6].spec.y_label, "log10(1 + cost)");
 }

@@ -92,14 +92,16 @@ TEST(StepData, UseCasePageEmbedsTheDataAndOneScriptAndShowsBothRuns) {
     for (auto p = html.find(what); p != std::string::npos; p = html.find(what, p + 1)) ++n;
     return n;
   };
-  EXPECT_EQ(count("<script"), 2u);  // the data and the scrubber, nothing else
+  // The data, the scrubber and every page's two (sortable tables, image comparison).
+  EXPECT_EQ(count("<script"), 4u);
+  EXPECT_EQ(count("<script>\n(function () {"), 3u);
   EXPECT_EQ(
       count("<script id=\"step-data\" type=\"application/json\">" + u.step_data + "</script>"), 1u);
   EXPECT_NE(html.find("id=\"scrub\" type=\"range\" min=\"0\" max=\"2\""), std::string::npos);
   EXPECT_NE(html.find("data-fps=\"25\""), std::string::npos);
   EXPECT_NE(html.find("id=\"step-table\""), std::string::npos);
   // The scrubber's script comes after the last video it drives.
-  EXPECT_GT(html.rfind("<script>"), html.rfind("<video"));
+  EXPECT_GT(html.find("<script>"), html.rfind("<video"));
   // Both runs: one outcome table with two columns, both videos.
   EXPECT_NE(html.find("<th>every MEV non-cooperative</th>"), std::string::npos);
   EXPECT_NE(html.find("<span class=\"fail\">2</span>"), std::string::npos);
@@ -115,9 +117,15 @@ TEST(StepData, UseCasePageEmbedsTheDataAndOneScriptAndShowsBothRuns) {
   EXPECT_NE(index.find("score 99.00"), std::string::npos);
   EXPECT_NE(index.find("src=\"case/key-00002.png\""), std::string::npos);
   EXPECT_NE(index.find("closest approach: step 2"), std::string::npos);
-  // Without step data (no run behind the page): no script at all.
+  // Without step data (no run behind the page): no scrubber, only every page's two.
   u.step_data.clear();
-  EXPECT_EQ(use_case_html(u).find("<script"), std::string::npos);
+  const std::string bare = use_case_html(u);
+  EXPECT_EQ(bare.find("step-data"), std::string::npos);
+  EXPECT_EQ(bare.find("getElementById('scrub')"), std::string::npos);
+  std::size_t scripts = 0;
+  for (auto p = bare.find("<script"); p != std::string::npos; p = bare.find("<script", p + 1))
+    ++scripts;
+  EXPECT_EQ(scripts, 2u);
 }
 
 }  // namespace

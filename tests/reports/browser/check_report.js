@@ -10,7 +10,13 @@
 //   - on a use-case page with a step scrubber: moving the slider seeks every
 //     video to that step (currentTime), changes the pixels of the video on screen and the
 //     step table; the arrow keys step; with a non-cooperative run beside it, the outcome
-//     table has both columns and the second video loads and follows the slider;
+//     table has both columns and the second video loads and follows the slider, and
+//     the two side-by-side videos have one frame size and show at one size;
+//   - every plot's cursor sits at the slider's step, and a click on a plot moves the
+//     slider to the step under the pointer;
+//   - every table.sortable sorts by a numeric column on a click on its header (numbers
+//     by value), the other way on a second click, and its filter box keeps only the
+//     rows holding its text;
 //   - a screenshot of each page is saved (and of a use-case page's first screen, its
 //     video frame after scrubbing).
 // Usage: node check_report.js REPORT_DIR SCREENSHOT_DIR
@@ -103,11 +109,93 @@ async function checkPage(context, file, shot) {
     if (await page.$('#scrub')) await checkScrubber(page, name, shot);
     else fail(`${name}: a use-case page without a step scrubber`);
   }
+  // After the first-screen checks: clicking headers scrolls the page.
+  await checkSortable(page, name);
   await page.screenshot({ path: shot, fullPage: true });
   console.log(`${name}: screenshot ${shot}`);
   const links = await page.evaluate(() => Array.from(document.querySelectorAll('a[href$=".html"]')).map((a) => a.getAttribute('href')));
   await page.close();
   return { links, hasVideo: !!video };
+}
+
+// Each sortable table with two rows or more: a click on the header of its column with the
+// most distinct numbers sorts by value, a second the other way; its filter box filters.
+async function checkSortable(page, name) {
+  const tables = await page.evaluate(() => Array.from(document.querySelectorAll('table.sortable')).map((t, i) => {
+    t.dataset.check = String(i);
+    return i;
+  }));
+  let sorted = 0;
+  for (const i of tables) {
+    const table = `table.sortable[data-check="${i}"]`;
+    const pick = await page.evaluate((sel) => {
+      const t = document.querySelector(sel);
+      const head = Array.from(t.rows).find((r) => r.cells.length && Array.from(r.cells).every((c) => c.tagName === 'TH'));
+      if (!head) return { error: 'no header row' };
+      const rows = Array.from(t.rows).filter((r) => r.rowIndex > head.rowIndex && r.parentNode !== t.tHead);
+      if (rows.length < 2) return { skip: true };
+      let best = -1, bestCount = 1;
+      for (let c = 0; c < head.cells.length; ++c) {
+        const vals = rows.map((r) => (r.cells[c] ? r.cells[c].textContent.trim() : ''));
+        if (!vals.every((v) => /^-?\d/.test(v))) continue;
+        const distinct = new Set(vals.map((v) => parseFloat(v))).size;
+        if (distinct > bestCount) { best = c; bestCount = distinct; }
+      }
+      return { col: best, rows: rows.length, first: rows[0].cells[0].textContent.trim() };
+    }, table);
+    if (pick.error) { fail(`${name}: ${table}: ${pick.error}`); continue; }
+    if (pick.skip) continue;
+    const column = () => page.evaluate(({ sel, col }) => {
+      const t = document.querySelector(sel);
+      const head = Array.from(t.rows).find((r) => Array.from(r.cells).every((c) => c.tagName === 'TH'));
+      return Array.from(t.rows).filter((r) => r.rowIndex > head.rowIndex && r.parentNode !== t.tHead && !r.hidden)
+        .map((r) => parseFloat(r.cells[col].textContent.trim()));
+    }, { sel: table, col: pick.col });
+    const header = page.locator(`${table} th`).nth(pick.col);
+    if (pick.col >= 0) {
+      await header.click();
+      const up = await column();
+      if (!up.every((v, k) => k === 0 || up[k - 1] <= v)) fail(`${name}: ${table}: not in ascending numeric order after a click: ${up.join(' ')}`);
+      await header.click();
+      const down = await column();
+      if (!down.every((v, k) => k === 0 || down[k - 1] >= v)) fail(`${name}: ${table}: not in descending numeric order after a second click: ${down.join(' ')}`);
+      ++sorted;
+    }
+    const filter = await page.evaluate(({ sel, text }) => {
+      const t = document.querySelector(sel);
+      const box = t.previousElementSibling;
+      if (!box || !box.classList.contains('filter')) return { error: 'no filter box before the table' };
+      box.value = text;
+      box.dispatchEvent(new Event('input'));
+      const shown = Array.from(t.querySelectorAll('tr')).filter((r) => !r.hidden && r.cells[0].tagName === 'TD');
+      const wrong = shown.filter((r) => r.textContent.toLowerCase().indexOf(text.toLowerCase()) < 0).length;
+      box.value = '';
+      box.dispatchEvent(new Event('input'));
+      const all = Array.from(t.querySelectorAll('tr')).filter((r) => !r.hidden && r.cells[0].tagName === 'TD').length;
+      return { shown: shown.length, wrong, all };
+    }, { sel: table, text: pick.first });
+    if (filter.error) fail(`${name}: ${table}: ${filter.error}`);
+    else if (filter.shown === 0 || filter.wrong > 0 || filter.all !== pick.rows) {
+      fail(`${name}: ${table}: filtering by "${pick.first}" showed ${filter.shown} rows (${filter.wrong} without it), ${filter.all} of ${pick.rows} after clearing`);
+    }
+  }
+  console.log(`${name}: ${tables.length} sortable tables, ${sorted} sorted by a numeric column`);
+}
+
+// Every plot's cursor at the slider's step k (its time t): left edge of the cursor at
+// data-left + (t - x0) / (x1 - x0) * data-width percent of the plot's picture.
+async function plotCursors(page, k) {
+  return page.evaluate((step) => {
+    const data = JSON.parse(document.getElementById('step-data').textContent);
+    const t = data.steps[step][0];
+    return Array.from(document.querySelectorAll('figure.plot[data-x0]')).map((f) => {
+      const img = f.querySelector('img').getBoundingClientRect();
+      const c = f.querySelector('.cursor').getBoundingClientRect();
+      const d = f.dataset;
+      const want = img.left + (parseFloat(d.left) + (t - parseFloat(d.x0)) / (parseFloat(d.x1) - parseFloat(d.x0)) * parseFloat(d.width)) / 100 * img.width;
+      return { got: c.left, want, height: c.height, src: f.querySelector('img').getAttribute('src') };
+    });
+  }, k);
 }
 
 async function checkScrubber(page, name, shot) {
@@ -169,6 +257,45 @@ async function checkScrubber(page, name, shot) {
   if (side.nc) {
     if (side.heads.length !== 3) fail(`${name}: the outcome table has ${side.heads.length} columns, expected 3`);
     if (side.ncReady < 2) fail(`${name}: the non-cooperative video has no frame (readyState ${side.ncReady})`);
+  }
+  if (side.nc) {
+    // Side by side: one frame size, shown at one size, so the two compare by eye.
+    const sizes = await page.evaluate(() => ['video-dvp', 'video-nc'].map((id) => {
+      const v = document.getElementById(id), r = v.getBoundingClientRect();
+      return { frame: `${v.videoWidth}x${v.videoHeight}`, shown: `${Math.round(r.width)}x${Math.round(r.height)}`, top: Math.round(r.top) };
+    }));
+    if (sizes[0].frame !== sizes[1].frame) fail(`${name}: side-by-side videos have frames ${sizes[0].frame} and ${sizes[1].frame}`);
+    if (sizes[0].shown !== sizes[1].shown || sizes[0].top !== sizes[1].top) {
+      fail(`${name}: side-by-side videos show at ${sizes[0].shown} (top ${sizes[0].top}) and ${sizes[1].shown} (top ${sizes[1].top})`);
+    }
+  }
+  // The plots' cursors follow the slider; a click on a plot moves the slider.
+  const cursors = await plotCursors(page, target);
+  if (cursors.length === 0) fail(`${name}: no plot with a cursor`);
+  for (const c of cursors) {
+    if (!(Math.abs(c.got - c.want) < 1.5 && c.height > 10)) fail(`${name}: ${c.src}: cursor at x ${c.got.toFixed(1)} px (height ${c.height}), expected ${c.want.toFixed(1)} px for step ${target}`);
+  }
+  if (cursors.length > 0) {
+    const plot = page.locator('figure.plot[data-x0]').first();
+    await plot.scrollIntoViewIfNeeded();
+    const aim = await plot.evaluate((f) => {
+      const r = f.getBoundingClientRect(), d = f.dataset;
+      // A quarter of the way along the data window.
+      const pct = parseFloat(d.left) + 0.25 * parseFloat(d.width);
+      const t = parseFloat(d.x0) + 0.25 * (parseFloat(d.x1) - parseFloat(d.x0));
+      const data = JSON.parse(document.getElementById('step-data').textContent);
+      let best = 0;
+      data.steps.forEach((s, i) => { if (Math.abs(s[0] - t) < Math.abs(data.steps[best][0] - t)) best = i; });
+      return { x: pct / 100 * r.width, y: r.height / 2, step: best };
+    });
+    await plot.click({ position: { x: aim.x, y: aim.y } });
+    const clicked = await state();
+    if (clicked.step !== aim.step) fail(`${name}: a click on a plot moved the slider to ${clicked.step}, expected ${aim.step}`);
+    const moved = await plotCursors(page, aim.step);
+    for (const c of moved) {
+      if (!(Math.abs(c.got - c.want) < 1.5)) fail(`${name}: ${c.src}: cursor not at step ${aim.step} after a click on a plot`);
+    }
+    await seekTo(target);
   }
   await page.locator('#video').screenshot({ path: shot.replace(/\.png$/, '-frame.png') });
   // What a reader sees first (the picture of docs/reports.md): the scrubber and its table.

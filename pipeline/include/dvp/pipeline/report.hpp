@@ -56,9 +56,8 @@ struct ReportOptions {
   sim::LoadOptions load;  // the work budget and `--set` overrides, for every scenario
   int thumbnail_width_px = 400;
   // run_report: also run every scenario with every MEV non-cooperative (IV.A) and show
-  // both on its page; that run's video is this wide (smaller: it is the second one).
+  // both on its page, the second video in the first one's frame and camera window.
   bool non_cooperative = true;
-  int non_cooperative_width_px = 640;
   GoldenChecker golden;                                       // empty: golden status "not checked"
   std::vector<std::pair<std::string, std::string>> versions;  // extra rows (e.g. dvpsim itself)
   // The page of one run of a sweep (reports::UseCasePage::variant, back_label).
@@ -121,9 +120,11 @@ struct PageVideo {
 };
 // The page's main video, of the cooperative run.
 PageVideo main_video(const sim::RunRecord& run, const ReportOptions& options);
-// The smaller second video, of the non-cooperative run, and the load that makes its
-// scenario (every MEV non-cooperative).
-PageVideo non_cooperative_video(const sim::RunRecord& nc, const ReportOptions& options);
+// The second video, of the non-cooperative run, drawn in the main video's frame and with
+// the camera made for the DVP `run` (same size, HUD and road window at every step, so
+// the two compare by eye) at a faster preset; and the load that makes its scenario
+// (every MEV non-cooperative).
+PageVideo non_cooperative_video(const sim::RunRecord& run, const ReportOptions& options);
 sim::LoadOptions non_cooperative_load(const ReportOptions& options);
 
 // The index's overview moments of a run: the first step at which an MEV is in another

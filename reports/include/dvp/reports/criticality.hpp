@@ -33,6 +33,21 @@ struct MevCriticality {
   Criticality measures;
 };
 
+// One MEV's TTC and THW at one step; none where they are undefined (as above: nothing
+// ahead in its lane, not closing in, not moving, or collided).
+struct StepCriticality {
+  std::optional<double> ttc_s;
+  std::optional<double> thw_s;
+  friend bool operator==(const StepCriticality&, const StepCriticality&) = default;
+};
+
+// The MEVs' ids in scenario order: the order of every per-MEV result here.
+std::vector<std::string> mev_ids(const sim::RunRecord& run);
+
+// Per entry of run.steps, one entry per MEV: the values the report's TTC and THW plots
+// draw, and from which mev_criticality takes its minima and times below the threshold.
+std::vector<std::vector<StepCriticality>> criticality_over_time(const sim::RunRecord& run);
+
 // One entry per MEV, in scenario order.
 std::vector<MevCriticality> mev_criticality(const sim::RunRecord& run);
 // The smallest TTC and THW of any MEV, and the times below the threshold summed.

@@ -1,9 +1,9 @@
 #pragma once
 // The report's HTML pages: index.html (one row per use-case plus run totals) and one
 // page per use-case. Pages are self-contained: inline CSS, no fonts or remote resources,
-// relative links only, so they open from file:// on an offline machine; the one script
-// is the use-case page's inline step scrubber (scrubber_js.hpp), which reads only data
-// embedded in the page.
+// relative links only, so they open from file:// on an offline machine; the scripts are
+// inline: the use-case page's step scrubber (scrubber_js.hpp), which reads only data
+// embedded in the page, and every page's sortable tables (table_sort_js.hpp).
 // Every text that comes from a scenario goes through html_escape().
 #include <cstdint>
 #include <optional>
@@ -16,6 +16,7 @@
 #include "dvp/golden/check.hpp"
 #include "dvp/golden/manifest.hpp"
 #include "dvp/reports/metrics.hpp"
+#include "dvp/reports/plot.hpp"
 
 namespace dvp::reports {
 
@@ -67,6 +68,9 @@ struct Moment {
 struct PlotLink {
   std::string title;
   std::string image;  // relative path to the SVG
+  // Its data window (plot_window), where the page draws the scrubbed step's cursor; an
+  // x range in seconds of the run. None: no cursor.
+  std::optional<PlotWindow> window;
 };
 
 // Everything a use-case contributes to the pages; paths are relative to the report

@@ -35,6 +35,23 @@ struct PlotSpec {
   std::vector<std::string> x_categories;
 };
 
+// Where a plot's data window sits in its image, so a page can draw over it (the
+// use-case page's cursor at the scrubbed step): pixels of the image_width_px x
+// image_height_px picture, and the x range the window's width spans.
+struct PlotWindow {
+  int image_width_px = 0;
+  int image_height_px = 0;
+  double left_px = 0.0;
+  double top_px = 0.0;
+  double width_px = 0.0;
+  double height_px = 0.0;
+  double x0 = 0.0;
+  double x1 = 1.0;
+};
+
+// The window compose_plot draws `spec`'s data in.
+PlotWindow plot_window(const PlotSpec& spec);
+
 // "Nice" tick values (1, 2, 2.5 or 5 times a power of ten) covering [lo, hi], about
 // `target` of them. lo == hi gives a small range around the value.
 std::vector<double> nice_ticks(double lo, double hi, int target = 5);
@@ -52,10 +69,14 @@ std::string plot_svg(const PlotSpec& spec);
 // to one starts with `id_prefix`, so one plot never draws with another's glyphs.
 std::string plot_svg_inline(const PlotSpec& spec, std::string_view id_prefix);
 
+// The highest value the TTC and THW plots show (s).
+inline constexpr double kCriticalityPlotMaxS = 10.0;
+
 // The report's plots of one run, each with a file stem: speed, y, acceleration,
-// minimum separation, planned vs desired cost and importance K, per MEV over time.
+// minimum separation, TTC (with the threshold of criticality.hpp) and THW to the vehicle
+// ahead, planned vs desired cost and importance K, per MEV over time.
 struct NamedPlot {
-  std::string stem;  // "speed", "y", "accel", "separation", "cost", "importance"
+  std::string stem;  // "speed", "y", "accel", "separation", "ttc", "thw", "cost", "importance"
   PlotSpec spec;
 };
 std::vector<NamedPlot> run_plots(const sim::RunRecord& run);
