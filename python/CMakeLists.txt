@@ -19,7 +19,7 @@ find_package(pybind11 2.10 CONFIG REQUIRED)
 
 # NO_EXTRAS: no link-time optimisation (its warnings would surface only at link time,
 # outside -Werror) and no stripping; the libraries are built as for dvp.
-pybind11_add_module(dvpsim NO_EXTRAS module.cpp record_arrays.cpp)
+pybind11_add_module(dvpsim NO_EXTRAS module.cpp record_arrays.cpp scenario_text.cpp numpy_check.cpp)
 target_link_libraries(dvpsim PRIVATE dvp::sim dvp::render dvp::golden dvp_options fmt::fmt)
 target_compile_definitions(dvpsim PRIVATE DVP_VERSION="${PROJECT_VERSION}")  # dvpsim.__version__
 set_target_properties(dvpsim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -21,12 +21,15 @@
 #include "dvp/base/error.hpp"
 #include "dvp/base/whole_file.hpp"
 #include "dvp/golden/compare.hpp"
+#include "dvp/render/camera.hpp"
 #include "dvp/render/frame.hpp"
 #include "dvp/render/png.hpp"
 #include "dvp/sim/record.hpp"
 #include "dvp/sim/scenario.hpp"
 #include "dvp/sim/simulator.hpp"
+#include "numpy_check.hpp"
 #include "record_arrays.hpp"
+#include "scenario_text.hpp"
 
 namespace py = pybind11;
 
@@ -61,9 +64,10 @@ std::string override_text(const std::string& path, const py::handle& value) {
   return path + "=" + text;
 }
 
-sim::Scenario load_scenario(const std::filesystem::path& file, const std::optional<py::dict>& set,
-                            const std::optional<std::filesystem::path>& weights, double max_work) {
-  // The same LoadOptions `dvp run --weights FILE --max-work N --set ...` builds.
+// The same LoadOptions `dvp run --weights FILE --max-work N --set ...` builds.
+sim::LoadOptions load_options(const std::optional<py::dict>& set,
+                              const std::optional<std::filesystem::path>& weights,
+                              double max_work) {
   sim::LoadOptions o;
   if (weights) {
     o.base = sim::parse_parameters(read_whole_file(*weights, "weight file", kMaxTomlFileBytes),
@@ -76,8 +80,32 @@ sim::Scenario load_scenario(const std::filesystem::path& file, const std::option
       o.overrides.push_back(override_text(k, value));
     }
   }
+  return o;
+}
+
+sim::Scenario load_scenario(const std::filesystem::path& file, const std::optional<py::dict>& set,
+                            const std::optional<std::filesystem::path>& weights, double max_work) {
+  const sim::LoadOptions o = load_options(set, weights, max_work);
   py::gil_scoped_release release;
   return sim::load_scenario(file, o);
+}
+
+// A scenario file's text, or a dict of its tables (scenario_text.hpp), checked as a file.
+using ScenarioSource = std::variant<std::string, py::dict>;
+
+sim::Scenario parse_scenario(const ScenarioSource& source, const std::optional<py::dict>& set,
+                             const std::optional<std::filesystem::path>& weights, double max_work,
+                             const std::string& where) {
+  const sim::LoadOptions o = load_options(set, weights, max_work);
+  const auto* text = std::get_if<std::string>(&source);
+  const std::string toml = text ? *text : toml_from_dict(std::get<py::dict>(source));
+  if (toml.size() > kMaxTomlFileBytes) {
+    throw InputError(where, fmt::format("the scenario text is {} bytes, more than a scenario "
+                                        "file may hold ({})",
+                                        toml.size(), kMaxTomlFileBytes));
+  }
+  py::gil_scoped_release release;
+  return sim::parse_scenario_text(toml, where, o);
 }
 
 Record run(const sim::Scenario& scenario, int threads) {
@@ -101,7 +129,8 @@ Record load_run(const std::filesystem::path& file) {
 }
 
 // An Image handed to numpy without a copy: the array owns it through a capsule.
-py::array to_array(render::Image image) {
+py::array to_array(render::Image image, const char* what) {
+  require_numpy(what);
   auto* owned = new render::Image(std::move(image));
   py::capsule owner(owned, [](void* p) { delete static_cast<render::Image*>(p); });
   return py::array_t<std::uint8_t>({owned->height, owned->width, 4}, owned->rgba.data(), owner);
@@ -139,9 +168,23 @@ std::string name_of(const ImageArg& arg, const char* fallback) {
   return file ? file->string() : fallback;
 }
 
+std::optional<sim::View> view_of(const std::optional<std::vector<double>>& view) {
+  if (!view) return std::nullopt;
+  const auto& v = *view;
+  if (v.size() != 4 || !(v[0] < v[1]) || !(v[2] < v[3]) || !is_finite(v[0] + v[1] + v[2] + v[3])) {
+    throw InputError("view", "expected (x0, x1, y0, y1) in metres with x0 < x1 and y0 < y1");
+  }
+  return sim::View{v[0], v[1], v[2], v[3]};
+}
+
+// No camera: `dvp render` (the figure style, view or the scenario's window). A camera:
+// `dvp frames --camera ... [--hud]` (readable marks, the camera's window of the step,
+// follow choosing the height itself).
 py::array render_step(const Record& record, int step, const std::string& backend_name,
                       std::pair<int, int> size, const std::optional<std::vector<double>>& view,
-                      bool hdv_predictions) {
+                      bool hdv_predictions, const std::optional<std::string>& camera_name,
+                      bool hud) {
+  require_numpy("dvpsim.render");
   const auto backend = render::backend_named(backend_name);
   if (!backend)
     throw InputError("backend",
@@ -157,25 +200,41 @@ py::array render_step(const Record& record, int step, const std::string& backend
   render::FrameOptions options;
   options.width_px = w;
   options.height_px = h;
-  if (view) {
-    const auto& v = *view;
-    if (v.size() != 4 || !(v[0] < v[1]) || !(v[2] < v[3]) ||
-        !is_finite(v[0] + v[1] + v[2] + v[3])) {
-      throw InputError("view", "expected (x0, x1, y0, y1) in metres with x0 < x1 and y0 < y1");
-    }
-    options.view = sim::View{v[0], v[1], v[2], v[3]};
-  }
   options.show_hdv_predictions = hdv_predictions;
+  options.hud = hud;
+  const std::optional<sim::View> window = view_of(view);
+  std::optional<render::CameraMode> camera;
+  if (camera_name) {
+    camera = render::camera_named(*camera_name);
+    if (!camera)
+      throw InputError("camera", fmt::format("unknown camera '{}' (expected follow, fit or fixed)",
+                                             *camera_name));
+    // As --camera and --view: a window is for the fixed camera, which needs one.
+    if (*camera == render::CameraMode::kFixed && !window)
+      throw InputError("camera", "fixed needs view=(x0, x1, y0, y1)");
+    if (*camera != render::CameraMode::kFixed && window)
+      throw InputError("view", "a window is for camera='fixed' only");
+    options.readable_marks = true;
+  } else {
+    options.view = window;
+  }
   render::Image image;
   {
     py::gil_scoped_release release;
-    image = render::render_frame(run, step, options, *backend);
+    if (camera) {
+      const render::CameraShot shot = render::camera_shot(run, *camera, options, window);
+      const auto k = static_cast<std::size_t>(step - run.steps.front().step);
+      image = render::render_frame(run, step, render::frame_at(options, shot, k), *backend);
+    } else {
+      image = render::render_frame(run, step, options, *backend);
+    }
   }
-  return to_array(std::move(image));
+  return to_array(std::move(image), "dvpsim.render");
 }
 
 // `dvp golden diff A B`: `a` is the baseline (faded into the diff image), `b` the actual.
 py::tuple compare(const ImageArg& a_arg, const ImageArg& b_arg, double threshold, bool include_aa) {
+  require_numpy("dvpsim.compare");
   const render::Image a = image_of(a_arg, "a");
   const render::Image b = image_of(b_arg, "b");
   golden::CompareOptions options;
@@ -191,26 +250,34 @@ py::tuple compare(const ImageArg& a_arg, const ImageArg& b_arg, double threshold
                      fmt::format("image sizes differ: {}x{} against {}x{}", e.baseline_width,
                                  e.baseline_height, e.actual_width, e.actual_height));
   }
-  return py::make_tuple(diff.mismatched, to_array(std::move(*diff.diff_image)));
+  return py::make_tuple(diff.mismatched, to_array(std::move(*diff.diff_image), "dvpsim.compare"));
 }
 
 void bind_scenario(py::module_& m) {
-  py::class_<sim::Scenario>(m, "Scenario", "A loaded, validated scenario (dvpsim.load_scenario)")
-      .def_readonly("name", &sim::Scenario::name)
-      .def_readonly("title", &sim::Scenario::title)
-      .def_readonly("duration_s", &sim::Scenario::duration_s)
-      .def_readonly("dt_s", &sim::Scenario::dt_s)
-      .def_readonly("overrides", &sim::Scenario::overrides)
-      .def_property_readonly("steps", &sim::Scenario::steps)
-      .def_property_readonly("lanes", [](const sim::Scenario& s) { return s.road.lanes; })
-      .def_property_readonly("lane_width_m",
-                             [](const sim::Scenario& s) { return s.road.lane_width_m; })
-      .def_property_readonly("ids",
-                             [](const sim::Scenario& s) {
-                               std::vector<std::string> ids;
-                               for (const auto& v : s.vehicles) ids.push_back(v.spec.id);
-                               return ids;
-                             })
+  py::class_<sim::Scenario>(m, "Scenario",
+                            "A loaded, validated scenario (dvpsim.load_scenario or "
+                            "dvpsim.parse_scenario), ready for dvpsim.run")
+      .def_readonly("name", &sim::Scenario::name, "The scenario's name (its file's name field)")
+      .def_readonly("title", &sim::Scenario::title, "The scenario's title, as pages show it")
+      .def_readonly("duration_s", &sim::Scenario::duration_s, "The simulated time in seconds")
+      .def_readonly("dt_s", &sim::Scenario::dt_s, "The time step in seconds")
+      .def_readonly("overrides", &sim::Scenario::overrides,
+                    "The set= overrides applied, as PATH=VALUE strings (--set)")
+      .def_property_readonly("steps", &sim::Scenario::steps,
+                             "The number of steps a run records (step 0 included)")
+      .def_property_readonly(
+          "lanes", [](const sim::Scenario& s) { return s.road.lanes; }, "The road's lane count")
+      .def_property_readonly(
+          "lane_width_m", [](const sim::Scenario& s) { return s.road.lane_width_m; },
+          "The width of each lane in metres")
+      .def_property_readonly(
+          "ids",
+          [](const sim::Scenario& s) {
+            std::vector<std::string> ids;
+            for (const auto& v : s.vehicles) ids.push_back(v.spec.id);
+            return ids;
+          },
+          "The vehicles' ids in scenario order")
       .def("__repr__", [](const sim::Scenario& s) {
         return fmt::format("<dvpsim.Scenario '{}': {} vehicles, {} s>", s.name, s.vehicles.size(),
                            s.duration_s);
@@ -230,6 +297,10 @@ PYBIND11_MODULE(dvpsim, m) {
   static auto* input_error = new py::exception<dvp::InputError>(m, "InputError", PyExc_ValueError);
   static auto* check_failed =
       new py::exception<dvp::CheckFailed>(m, "CheckFailed", PyExc_RuntimeError);
+  input_error->attr("__doc__") =
+      "Bad input, for which `dvp` exits 2: the CLI's one-line message (a ValueError)";
+  check_failed->attr("__doc__") =
+      "A check that ran and failed, for which `dvp` exits 1 (a RuntimeError)";
   // A missing file is an InputError with the CLI's line and a FileNotFoundError, so
   // either handler catches it.
   py::dict attributes;
@@ -261,10 +332,21 @@ PYBIND11_MODULE(dvpsim, m) {
   m.def("load_scenario", &dp::load_scenario, py::arg("path"), py::kw_only(),
         py::arg("set") = py::none(), py::arg("weights") = py::none(),
         py::arg("max_work") = dvp::sim::limits::kDefaultMaxWork,
-        "Load and check a scenario file as `dvp run` does; set={'vehicles.M1.speed': 12} is --set");
+        R"(Load and check a scenario file as `dvp run` does.
+
+set: {'vehicles.M1.speed': 12, ...}, each entry a --set PATH=VALUE override;
+weights: a weight file (--weights); max_work: the work budget (--max-work).
+Raises InputError with the CLI's line on bad input, MissingFileError for a missing file.)");
+  m.def("parse_scenario", &dp::parse_scenario, py::arg("source"), py::kw_only(),
+        py::arg("set") = py::none(), py::arg("weights") = py::none(),
+        py::arg("max_work") = dvp::sim::limits::kDefaultMaxWork, py::arg("name") = "<scenario>",
+        R"(A scenario from the text of a scenario file (a TOML str) or from a dict of its
+tables ({'name': ..., 'road': {...}, 'vehicles': [{...}, ...]}), checked exactly as a
+file is; name stands for the file in error messages. set, weights and max_work are
+load_scenario's.)");
   m.def("run", &dp::run, py::arg("scenario"), py::kw_only(), py::arg("threads") = 0,
-        "Simulate a scenario (threads: planning threads, 0 = all cores); the GIL is released "
-        "meanwhile");
+        "Simulate a scenario (threads: planning threads, 0 = all cores) into a Record; the "
+        "GIL is released meanwhile");
   m.def(
       "run",
       [](const std::filesystem::path& file, int threads) {
@@ -275,17 +357,27 @@ PYBIND11_MODULE(dvpsim, m) {
       py::arg("scenario"), py::kw_only(), py::arg("threads") = 0,
       "Load a scenario file as `dvp run` does (no overrides) and simulate it");
   m.def("load_run", &dp::load_run, py::arg("path"),
-        "Read a run.json written by `dvp run` or Record.to_json");
+        "Read a run.json written by `dvp run` or Record.to_json into a Record");
   m.def("render", &dp::render_step, py::arg("record"), py::arg("step"), py::kw_only(),
         py::arg("backend") = "cairo", py::arg("size") = std::pair<int, int>{1600, 600},
         py::arg("view") = py::none(), py::arg("hdv_predictions") = false,
-        "One step as `dvp render` draws it: an (h, w, 4) uint8 RGBA array; size=(w, h)");
+        py::arg("camera") = py::none(), py::arg("hud") = false,
+        R"(One step as an (h, w, 4) uint8 RGBA array; size=(w, h).
+
+Without camera, as `dvp render` draws it (the figure style; view=(x0, x1, y0, y1) in
+metres, else the scenario's window). With camera='follow', 'fit' or 'fixed' (which
+needs view), as `dvp frames --camera` draws it (readable marks, the camera's window of
+that step; follow keeps the width and chooses the height). hud=True adds the HUD band,
+as --hud.)");
   m.def("compare", &dp::compare, py::arg("a"), py::arg("b"), py::kw_only(),
         py::arg("threshold") = 0.1, py::arg("include_aa") = false,
         "`dvp golden diff a b`: (mismatched pixel count, diff image); a, b are PNG paths or RGBA "
-        "arrays");
+        "arrays, a the baseline");
   m.def(
       "read_png",
-      [](const std::filesystem::path& file) { return dp::to_array(dvp::render::read_png(file)); },
+      [](const std::filesystem::path& file) {
+        dp::require_numpy("dvpsim.read_png");  // before the file: the answer needs it either way
+        return dp::to_array(dvp::render::read_png(file), "dvpsim.read_png");
+      },
       py::arg("path"), "A PNG file as an (h, w, 4) uint8 RGBA array");
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dvp/sim/record.hpp"
+#include "numpy_check.hpp"
 
 namespace py = pybind11;
 
@@ -66,6 +67,7 @@ const std::vector<sim::Point>* points_of(const std::optional<sim::TrajectoryReco
 py::object Record::array(const std::string& name) {
   py::str key(name);
   if (cache_.contains(key)) return cache_[key];
+  require_numpy(("dvpsim.Record." + name).c_str());
   py::object a = build(name);
   cache_[key] = a;
   return a;
@@ -145,28 +147,57 @@ importance, costs and trajectories; an MEV's forecast):
   collided (S, V) bool, importance (S, V), planned_cost, desired_cost (S, V)
   planned, desired (S, V, P, 2): broadcast points (x, y), point k at t + (k + 1) * prediction dt
   forecast (S, V, P, 2): where the MEVs' planners predicted each HDV)");
-  for (const char* name :
-       {"step", "t", "states", "x", "y", "heading", "speed", "accel", "yaw_rate", "collided",
-        "importance", "planned_cost", "desired_cost", "planned", "desired", "forecast"}) {
-    c.def_property_readonly(name, [n = std::string(name)](Record& r) { return r.array(n); });
+  // Each array's docstring: shape, dtype and unit.
+  static constexpr std::array<std::pair<const char*, const char*>, 16> kArrays{{
+      {"step", "(S,) int64: the step numbers"},
+      {"t", "(S,) float64: each step's time in seconds"},
+      {"states",
+       "(S, V, 6) float64: x, y [m], heading [rad], speed [m/s], accel [m/s^2], "
+       "yaw_rate [rad/s] (state_fields)"},
+      {"x", "(S, V) float64: x along the road [m] (a view into states)"},
+      {"y", "(S, V) float64: y across the road [m] (a view into states)"},
+      {"heading", "(S, V) float64: heading [rad] (a view into states)"},
+      {"speed", "(S, V) float64: speed [m/s] (a view into states)"},
+      {"accel", "(S, V) float64: longitudinal acceleration [m/s^2] (a view into states)"},
+      {"yaw_rate", "(S, V) float64: yaw rate [rad/s] (a view into states)"},
+      {"collided", "(S, V) bool: whether the vehicle is in a collision at the step"},
+      {"importance", "(S, V) float64: importance K of each MEV (NaN for HDVs)"},
+      {"planned_cost", "(S, V) float64: cost of each MEV's planned trajectory (NaN for HDVs)"},
+      {"desired_cost", "(S, V) float64: cost of each MEV's desired trajectory (NaN for HDVs)"},
+      {"planned", "(S, V, P, 2) float64: each MEV's broadcast planned points (x, y) [m]"},
+      {"desired", "(S, V, P, 2) float64: each MEV's desired points (x, y) [m]"},
+      {"forecast", "(S, V, P, 2) float64: where the MEVs' planners predicted each HDV [m]"},
+  }};
+  for (const auto& [name, doc] : kArrays) {
+    c.def_property_readonly(
+        name, [n = std::string(name)](Record& r) { return r.array(n); }, doc);
   }
-  c.def_property_readonly_static("state_fields", [](const py::object&) {
-    py::tuple t(kStateFields.size());
-    for (std::size_t i = 0; i < kStateFields.size(); ++i) t[i] = kStateFields[i];
-    return t;
-  });
-  c.def_property_readonly("scenario", [](const Record& r) { return r.run().scenario; });
-  c.def_property_readonly("name", [](const Record& r) { return r.run().scenario.name; });
-  c.def_property_readonly("ids", [](const Record& r) {
-    py::list l;
-    for (const auto& v : r.run().scenario.vehicles) l.append(v.spec.id);
-    return l;
-  });
-  c.def_property_readonly("kinds", [](const Record& r) {
-    py::list l;
-    for (const auto& v : r.run().scenario.vehicles) l.append(sim::to_string(v.spec.kind));
-    return l;
-  });
+  // A constant, so a class attribute (a static property's docstring would be lost: a
+  // property subclass without a __dict__ drops it); the class docstring says what it is.
+  py::tuple fields(kStateFields.size());
+  for (std::size_t i = 0; i < kStateFields.size(); ++i) fields[i] = kStateFields[i];
+  c.attr("state_fields") = fields;
+  c.def_property_readonly(
+      "scenario", [](const Record& r) { return r.run().scenario; },
+      "The scenario the run was made from, as a dvpsim.Scenario");
+  c.def_property_readonly(
+      "name", [](const Record& r) { return r.run().scenario.name; }, "The scenario's name");
+  c.def_property_readonly(
+      "ids",
+      [](const Record& r) {
+        py::list l;
+        for (const auto& v : r.run().scenario.vehicles) l.append(v.spec.id);
+        return l;
+      },
+      "The vehicles' ids in scenario order: the V columns of the arrays");
+  c.def_property_readonly(
+      "kinds",
+      [](const Record& r) {
+        py::list l;
+        for (const auto& v : r.run().scenario.vehicles) l.append(sim::to_string(v.spec.kind));
+        return l;
+      },
+      "Each vehicle's kind, 'mev' or 'hdv'");
   c.def_property_readonly(
       "modes",
       [](const Record& r) {
@@ -190,20 +221,27 @@ importance, costs and trajectories; an MEV's forecast):
         return l;
       },
       "Column indices (into the (S, V) arrays) of the MEVs");
-  c.def_property_readonly("collisions", [](const Record& r) {
-    py::list l;
-    for (const auto& x : r.run().collisions) {
-      l.append(py::dict(py::arg("step") = x.step, py::arg("a") = x.a, py::arg("b") = x.b,
-                        py::arg("cost") = x.cost));
-    }
-    return l;
-  });
-  c.def_property_readonly("outcome", [](const Record& r) {
-    const auto& o = r.run().outcome;
-    return py::dict(py::arg("collision_cost") = o.collision_cost,
-                    py::arg("halting_cost") = o.halting_cost, py::arg("score") = o.score);
-  });
-  c.def("__len__", [](const Record& r) { return r.run().steps.size(); });
+  c.def_property_readonly(
+      "collisions",
+      [](const Record& r) {
+        py::list l;
+        for (const auto& x : r.run().collisions) {
+          l.append(py::dict(py::arg("step") = x.step, py::arg("a") = x.a, py::arg("b") = x.b,
+                            py::arg("cost") = x.cost));
+        }
+        return l;
+      },
+      "The run's collisions as dicts: step, a and b (vehicle ids) and cost");
+  c.def_property_readonly(
+      "outcome",
+      [](const Record& r) {
+        const auto& o = r.run().outcome;
+        return py::dict(py::arg("collision_cost") = o.collision_cost,
+                        py::arg("halting_cost") = o.halting_cost, py::arg("score") = o.score);
+      },
+      "The run's collision cost, halting cost and score, as run.json records them");
+  c.def(
+      "__len__", [](const Record& r) { return r.run().steps.size(); }, "The number of steps");
   c.def(
       "to_json",
       [](const Record& r, const std::string& path) {

@@ -1,6 +1,7 @@
-"""The notebook example of docs/python.md (python/example_speeds.py), run as a user would
-run it from the checkout (ctest dvp_python_docs_example). The page holds the file's text
-verbatim, so the two cannot drift apart.
+"""The notebook examples of docs/python.md (python/example_speeds.py and
+python/example_scenario_dict.py), run as a user would run them from the checkout (ctest
+dvp_python_docs_example). The page holds each file's text verbatim, so they cannot
+drift apart.
 
 Usage: docs_example_test.py SOURCE_DIR (PYTHONPATH holds the built module).
 """
@@ -35,4 +36,10 @@ with tempfile.TemporaryDirectory(prefix="dvpsim-example-") as d:
         want = [int(colour[i:i + 2], 16) for i in (1, 3, 5)]
         n = int((rgb == want).all(axis=2).sum())
         assert n > 200, f"line colour {colour}: {n} pixels"
-print("docs/python.md example: ok")
+with open(os.path.join(source, "python", "example_scenario_dict.py")) as f:
+    example = f.read()
+assert "```python\n" + example + "```\n" in page, "docs/python.md does not hold python/example_scenario_dict.py verbatim"
+out = subprocess.run([sys.executable, os.path.join(source, "python", "example_scenario_dict.py")],
+                     capture_output=True, text=True, check=True).stdout.splitlines()
+assert [line.split()[0] for line in out] == ["12.0", "15.0", "18.0"], out  # one run per speed
+print("docs/python.md examples: ok")

@@ -9,8 +9,10 @@ import os
 import re
 import subprocess
 import tempfile
+import sys
 import threading
 import time
+import tomllib
 import unittest
 
 import numpy as np
@@ -341,6 +343,146 @@ class Threads(Scratch):
             rec.to_json(self.path(f"t{i}.json"))
             with open(self.path(f"t{i}.json"), "rb") as f:
                 self.assertEqual(f.read(), expected, f"thread {i}")
+
+
+def text_of(doc, name):
+    """A pybind11 docstring without its signature lines: what it says beyond them."""
+    lines = []
+    for line in (doc or "").splitlines():
+        if re.match(rf"^(\d+\. )?{re.escape(name)}\(", line) or line == "Overloaded function.":
+            continue
+        lines.append(line)
+    return "\n".join(lines).strip()
+
+
+class Docs(unittest.TestCase):
+    def test_every_public_name_has_a_docstring(self):
+        missing = []
+        for name in dir(dvpsim):
+            if name.startswith("_"):
+                continue
+            obj = getattr(dvpsim, name)
+            if not text_of(obj.__doc__, name):
+                missing.append(name)
+            if isinstance(obj, type) and obj.__module__ == "dvpsim" and not issubclass(obj, BaseException):
+                for attr, member in vars(obj).items():
+                    if attr.startswith("_") and attr not in ("__len__",):
+                        continue
+                    if isinstance(member, tuple):  # a constant: the class docstring names it
+                        self.assertIn(attr, obj.__doc__)
+                        continue
+                    if not text_of(getattr(member, "__doc__", None), attr):
+                        missing.append(f"{name}.{attr}")
+        self.assertEqual(missing, [])
+
+
+class ScenarioSources(Scratch):
+    @classmethod
+    def setUpClass(cls):
+        with open(FIG1, encoding="utf-8") as f:
+            cls.text = f.read()
+        cls.short = {"duration_s": 0.6}
+        cls.expected = dvpsim.run(dvpsim.load_scenario(FIG1, set=cls.short), threads=1)
+
+    def same_run(self, scenario):
+        rec = dvpsim.run(scenario, threads=1)
+        self.assertEqual(rec.ids, self.expected.ids)
+        np.testing.assert_array_equal(rec.states, self.expected.states)
+        np.testing.assert_array_equal(rec.planned_cost, self.expected.planned_cost)
+        self.assertEqual(rec.outcome, self.expected.outcome)
+
+    def test_a_toml_string_is_read_as_the_file_is(self):
+        scenario = dvpsim.parse_scenario(self.text, set=self.short)
+        self.assertEqual(scenario.name, self.expected.name)
+        self.same_run(scenario)
+
+    def test_a_dict_is_read_as_the_file_is(self):
+        tables = tomllib.loads(self.text)
+        self.assertIsInstance(tables.get("vehicles"), list)
+        self.same_run(dvpsim.parse_scenario(tables, set=self.short))
+        tables["duration_s"] = 0.6
+        self.same_run(dvpsim.parse_scenario(tables))
+
+    def test_bad_text_and_values_are_named(self):
+        with self.assertRaises(dvpsim.InputError) as e:
+            dvpsim.parse_scenario("name = [", name="mine.toml")
+        self.assertIn("mine.toml", str(e.exception))
+        tables = tomllib.loads(self.text)
+        tables["road"]["lanes"] = 0
+        with self.assertRaises(dvpsim.InputError) as e:
+            dvpsim.parse_scenario(tables, name="from-a-dict")
+        self.assertIn("from-a-dict", str(e.exception))
+        tables = tomllib.loads(self.text)
+        tables["vehicles"][0]["speed"] = object()
+        with self.assertRaises(TypeError) as e:
+            dvpsim.parse_scenario(tables)
+        self.assertIn("vehicles", str(e.exception))
+        self.assertIn("speed", str(e.exception))
+
+
+class Cameras(Scratch):
+    @classmethod
+    def setUpClass(cls):
+        cls.rec = dvpsim.run(dvpsim.load_scenario(FIG1, set={"duration_s": 0.6}))
+
+    def cli_frames(self, *args):
+        self.rec.to_json(self.path("run.json"))
+        out = self.path("frames")
+        code, _, err = dvp("frames", self.path("run.json"), "-o", out, *args)
+        self.assertEqual(code, 0, err)
+        return out
+
+    def test_camera_and_hud_are_dvp_frames(self):
+        for args, kwargs in [(("--size", "640x240"), {"camera": "follow"}),
+                             (("--size", "640x240", "--camera", "fit", "--hud"), {"camera": "fit", "hud": True}),
+                             (("--size", "640x240", "--camera", "fixed", "--view", "-5,40,-1,8.5"),
+                              {"camera": "fixed", "view": (-5.0, 40.0, -1.0, 8.5)})]:
+            folder = self.cli_frames(*args)
+            for step in (0, 7):
+                img = dvpsim.render(self.rec, step, size=(640, 240), **kwargs)
+                png = os.path.join(folder, f"frame-{step:05d}.png")
+                np.testing.assert_array_equal(img, dvpsim.read_png(png), f"{args} step {step}")
+        self.assertFalse(np.array_equal(dvpsim.render(self.rec, 7, size=(640, 240), camera="fit"),
+                                        dvpsim.render(self.rec, 7, size=(640, 240), camera="fit", hud=True)))
+
+    def test_camera_errors_are_the_cli_rules(self):
+        with self.assertRaises(dvpsim.InputError) as e:
+            dvpsim.render(self.rec, 0, camera="fixed")
+        self.assertIn("view", str(e.exception))
+        with self.assertRaises(dvpsim.InputError):
+            dvpsim.render(self.rec, 0, camera="follow", view=(0.0, 10.0, 0.0, 5.0))
+        with self.assertRaises(dvpsim.InputError) as e:
+            dvpsim.render(self.rec, 0, camera="orbit")
+        self.assertIn("follow, fit or fixed", str(e.exception))
+
+
+class WithoutNumpy(Scratch):
+    def test_a_missing_numpy_is_one_clear_import_error(self):
+        # numpy made unimportable before dvpsim is imported: scenarios, runs and run.json
+        # work; what returns an array says it needs numpy and how to install it.
+        script = f"""
+import sys
+sys.modules["numpy"] = None
+import dvpsim
+rec = dvpsim.run(dvpsim.load_scenario({FIG1!r}, set={{"duration_s": 0.2}}), threads=1)
+rec.to_json({self.path("run.json")!r})
+assert len(rec) > 0 and rec.ids
+for call in (lambda: dvpsim.render(rec, 0), lambda: rec.speed, lambda: dvpsim.read_png("x.png")):
+    try:
+        call()
+    except ImportError as e:
+        print(type(e).__name__ + ": " + str(e))
+    else:
+        print("no error")
+"""
+        p = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        lines = p.stdout.splitlines()
+        self.assertEqual(len(lines), 3, p.stdout)
+        for line, what in zip(lines, ("dvpsim.render", "dvpsim.Record.speed", "dvpsim.read_png")):
+            self.assertTrue(line.startswith(f"ImportError: {what} needs numpy"), line)
+            self.assertIn("python3-numpy", line)
+        self.assertTrue(os.path.exists(self.path("run.json")))
 
 
 if __name__ == "__main__":
