@@ -30,6 +30,7 @@
 #include "dvp/reports/plot.hpp"
 #include "dvp/reports/png_sequence.hpp"
 #include "dvp/reports/step_data.hpp"
+#include "dvp/sim/criteria.hpp"
 #include "dvp/sim/simulator.hpp"
 
 namespace dvp::pipeline {
@@ -350,6 +351,8 @@ UseCaseResult report_use_case(const sim::RunRecord& run, const std::string& scen
     add_time(w.result.times, "write run.json", seconds_since(t0));
     page.metrics = reports::compute_metrics(run);
     page.step_data = reports::step_data_json(run);
+    for (const auto& c : sim::evaluate_criteria(run))
+      page.criteria.push_back({c.description, c.measured, c.pass, c.detail, c.paper, c.open});
 
     encode_videos(w);
     // Thumbnails show the whole run (a follow window at 400 px would be a sliver), no HUD.

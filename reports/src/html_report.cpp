@@ -133,6 +133,37 @@ std::string scrubber(const UseCasePage& u) {
   return h;
 }
 
+// "pass" / "FAIL", or for a known deviation "open" while it fails as expected and
+// "FIXED" once it holds, as `dvp check` prints them.
+std::string criterion_status(const CriterionRow& c) {
+  if (c.open.empty())
+    return c.pass ? "<span class=\"pass\">pass</span>" : "<span class=\"fail\">FAIL</span>";
+  return c.pass ? "<span class=\"fail\">FIXED</span>" : "<span class=\"none\">open</span>";
+}
+
+// The acceptance criteria as a sortable table, as CARLA ScenarioRunner lists its criteria.
+std::string criteria_table(const std::vector<CriterionRow>& criteria) {
+  int passed = 0;
+  for (const auto& c : criteria) passed += c.pass ? 1 : 0;
+  std::string h = fmt::format(
+      "<h2>Acceptance criteria</h2>\n<p class=\"meta\">The scenario's [[expect]] criteria on "
+      "the DVP run, as <code>dvp check</code> measures them: {} of {} pass.</p>\n"
+      "<table id=\"criteria\" class=\"sortable\"><thead><tr><th>result</th><th>criterion</th>"
+      "<th>measured</th><th>paper</th></tr></thead><tbody>\n",
+      passed, criteria.size());
+  for (const auto& c : criteria) {
+    std::string measured = num(c.measured, 3);
+    if (!c.detail.empty())
+      measured += "<br><span class=\"meta\">" + html_escape(c.detail) + "</span>";
+    std::string paper = c.paper.empty() ? std::string("&ndash;") : html_escape(c.paper);
+    if (!c.open.empty())
+      paper += "<br><span class=\"meta\">known deviation: " + html_escape(c.open) + "</span>";
+    h += fmt::format("<tr><td>{}</td><td>{}</td><td class=\"num\">{}</td><td>{}</td></tr>\n",
+                     criterion_status(c), html_escape(c.description), measured, paper);
+  }
+  return h + "</tbody></table>\n";
+}
+
 // A plot and, over its data window, the scrubbed step's cursor: placed in percent of
 // the picture, so it stays on the step at any width the page shows the plot at.
 std::string plot_figure(const PlotLink& p, bool cursor) {
@@ -279,6 +310,13 @@ std::string use_case_html(const UseCasePage& u) {
     h += fmt::format("<tr><th>{}</th><td>{}</td>{}</tr>\n", rows[i].first, rows[i].second,
                      nc ? "<td>" + nc_rows[i].second + "</td>" : std::string());
   }
+  if (!u.criteria.empty()) {
+    int passed = 0;
+    for (const auto& c : u.criteria) passed += c.pass ? 1 : 0;
+    h += fmt::format(
+        "<tr><th>acceptance criteria</th><td><a href=\"#criteria\">{} of {} pass</a></td>{}</tr>\n",
+        passed, u.criteria.size(), nc ? "<td>&ndash;</td>" : "");
+  }
   h += fmt::format("<tr><th>golden</th><td>{}{}</td>{}</tr>\n", golden_cell(u.golden),
                    u.golden_note.empty()
                        ? std::string()
@@ -299,6 +337,8 @@ std::string use_case_html(const UseCasePage& u) {
         o.collided ? "<span class=\"fail\">yes</span>" : "no");
   }
   h += "</tbody></table>\n";
+
+  if (!u.criteria.empty()) h += criteria_table(u.criteria);
 
   if (nc) {
     h += "<h2>Cooperation side by side</h2>\n<div class=\"side\">\n<figure>";

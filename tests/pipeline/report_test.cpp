@@ -233,6 +233,28 @@ TEST(ReportPipeline, EveryLinkedFileExistsAndScenarioTextIsEscaped) {
   fs::remove_all(dir);
 }
 
+// The scenario's [[expect]] criteria on the DVP run, as `dvp check` measures them.
+TEST(ReportPipeline, UseCasePageListsTheAcceptanceCriteria) {
+  const fs::path dir = fresh_dir("criteria");
+  const fs::path scenario = write_scenario(dir, "crit", "Criteria", "");
+  std::ofstream(scenario, std::ios::app)
+      << "\n[[expect]]\nkind = \"trajectory\"\npaper = \"<b>neither deviates</b>\"\n"
+         "vehicle = \"M1\"\nstep = 0\nof = \"planned\"\nmeasure = \"abs_dy\"\nmax = 0.3\n"
+         "\n[[expect]]\nkind = \"trajectory\"\npaper = \"none\"\nvehicle = \"M2\"\nstep = 0\n"
+         "of = \"planned\"\n"
+         "measure = \"abs_dy\"\nmax = -1.0\n";
+  const auto result = pipeline::run_report(small_options(dir / "out", {scenario}, 1));
+  const auto& criteria = result.use_cases.at(0).page.criteria;
+  ASSERT_EQ(criteria.size(), 2u);
+  EXPECT_TRUE(criteria[0].pass);
+  EXPECT_EQ(criteria[0].paper, "<b>neither deviates</b>");
+  EXPECT_FALSE(criteria[1].pass);  // |dy| is never below -1
+  const std::string html = slurp(dir / "out" / "crit.html");
+  EXPECT_NE(html.find("<a href=\"#criteria\">1 of 2 pass</a>"), std::string::npos);
+  EXPECT_NE(html.find("&lt;b&gt;neither deviates&lt;/b&gt;"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(ReportPipeline, JobsDoNotChangeTheOutput) {
   const fs::path dir = fresh_dir("jobs");
   const std::vector<fs::path> scenarios{write_scenario(dir, "one", "First", ""),

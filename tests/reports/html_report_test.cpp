@@ -179,6 +179,27 @@ TEST(HtmlPages, FailedGoldenFramesHaveASwipeAndOnionSkinComparison) {
   EXPECT_EQ(use_case_html(u).find("<div class=\"compare\">"), std::string::npos);
 }
 
+// The acceptance criteria: a count in the outcome table, then one row each with the
+// status `dvp check` prints (an open criterion failing as expected reads "open").
+TEST(HtmlPages, UseCasePageListsTheAcceptanceCriteriaWithPassOrFail) {
+  UseCasePage u = hostile_page();
+  EXPECT_EQ(use_case_html(u).find("id=\"criteria\""), std::string::npos);  // none declared
+  u.criteria.push_back({"step 0: <M1> planned |dy| <= 0.3", 0.01, true, "", "<p>II.A</p>", ""});
+  u.criteria.push_back({"step 9: M2 lane = 1", 0.0, false, "<never>", "", ""});
+  u.criteria.push_back({"end: M1 speed >= 10", 8.0, false, "", "", "<known>"});
+  const std::string html = use_case_html(u);
+  EXPECT_NE(html.find("<a href=\"#criteria\">1 of 3 pass</a>"), std::string::npos);
+  const auto table = html.find("<table id=\"criteria\" class=\"sortable\">");
+  ASSERT_NE(table, std::string::npos);
+  EXPECT_LT(html.find("<span class=\"pass\">pass</span></td><td>step 0: &lt;M1&gt;", table),
+            html.find("<span class=\"fail\">FAIL</span></td><td>step 9", table));
+  EXPECT_NE(html.find("<span class=\"none\">open</span></td><td>end: M1", table),
+            std::string::npos);
+  EXPECT_NE(html.find("known deviation: &lt;known&gt;", table), std::string::npos);
+  EXPECT_NE(html.find("&lt;never&gt;", table), std::string::npos);
+  EXPECT_NE(html.find("&lt;p&gt;II.A&lt;/p&gt;", table), std::string::npos);
+}
+
 // A sweep's pages: a run and its twin in another variant differ in title and say which
 // variant and overrides they show; the back link names the sweep it leads to.
 TEST(HtmlPages, SweepRunPageNamesItsVariantAndLeadsBackToTheSweep) {

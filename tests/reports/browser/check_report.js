@@ -14,6 +14,8 @@
 //     the two side-by-side videos have one frame size and show at one size;
 //   - every plot's cursor sits at the slider's step, and a click on a plot moves the
 //     slider to the step under the pointer;
+//   - the acceptance criteria table holds as many rows (and passes) as the outcome
+//     table's count says;
 //   - every table.sortable sorts by a numeric column on a click on its header (numbers
 //     by value), the other way on a second click, and its filter box keeps only the
 //     rows holding its text;
@@ -108,6 +110,21 @@ async function checkPage(context, file, shot) {
     if (fold.length > 0) fail(`${name}: not on the first screen at ${page.viewportSize().width}x${page.viewportSize().height}: ${fold.join('; ')}`);
     if (await page.$('#scrub')) await checkScrubber(page, name, shot);
     else fail(`${name}: a use-case page without a step scrubber`);
+  }
+  // The acceptance criteria: the outcome table's count matches the criteria's rows.
+  const criteria = await page.evaluate(() => {
+    const row = Array.from(document.querySelectorAll('#outcome th')).find((th) => th.textContent === 'acceptance criteria');
+    if (!row) return null;
+    const m = /(\d+) of (\d+) pass/.exec(row.nextElementSibling.textContent);
+    const rows = Array.from(document.querySelectorAll('#criteria tbody tr'));
+    return { passed: m ? +m[1] : -1, total: m ? +m[2] : -1, rows: rows.length,
+             passes: rows.filter((r) => r.cells[0].textContent === 'pass').length };
+  });
+  if (criteria) {
+    if (criteria.rows !== criteria.total || criteria.passes !== criteria.passed) {
+      fail(`${name}: outcome says ${criteria.passed} of ${criteria.total} criteria pass, the criteria table has ${criteria.passes} of ${criteria.rows}`);
+    }
+    console.log(`${name}: ${criteria.passed} of ${criteria.total} acceptance criteria pass`);
   }
   // After the first-screen checks: clicking headers scrolls the page.
   await checkSortable(page, name);

@@ -73,6 +73,17 @@ struct PlotLink {
   std::optional<PlotWindow> window;
 };
 
+// One of the scenario's acceptance criteria ([[expect]]) measured on the run, as
+// `dvp check` reports it (sim::CriterionResult, filled by the pipeline).
+struct CriterionRow {
+  std::string description;  // "step 1: M1 desired dy (m) >= 1"
+  double measured = 0.0;    // NaN: nothing could be measured (detail says why)
+  bool pass = false;
+  std::string detail;
+  std::string paper;  // the paper's statement it checks
+  std::string open;   // a known deviation, expected to fail
+};
+
 // Everything a use-case contributes to the pages; paths are relative to the report
 // folder (index.html's folder) with '/' separators.
 struct UseCasePage {
@@ -100,6 +111,8 @@ struct UseCasePage {
   std::string step_data;
   int fps = 25;
   std::optional<Comparison> non_cooperative;
+  // The scenario's acceptance criteria on the DVP run, in file order; empty: it has none.
+  std::vector<CriterionRow> criteria;
   // The worst verdict of its golden frames (kMissing: no baseline); none: not checked.
   std::optional<golden::CaseStatus> golden;
   std::string golden_note;
