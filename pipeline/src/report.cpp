@@ -286,7 +286,11 @@ void write_plots(UseCaseWork& w) {
   for (const auto& plot : reports::run_plots(w.run)) {
     const std::string file = "plot-" + plot.stem + ".svg";
     write_file_atomically(w.asset_dir / file, reports::plot_svg(plot.spec));
-    w.page().plots.push_back({plot.spec.title, w.rel(file), reports::plot_window(plot.spec)});
+    reports::PlotLink link{plot.spec.title, w.rel(file), reports::plot_window(plot.spec), {}};
+    for (const auto& series : plot.spec.series) {
+      if (series.y.size() == w.run.steps.size()) link.values.emplace_back(series.label, series.y);
+    }
+    w.page().plots.push_back(std::move(link));
   }
   add_time(w.result.times, "plots", seconds_since(t0));
 }

@@ -164,6 +164,23 @@ std::string criteria_table(const std::vector<CriterionRow>& criteria) {
   return h + "</tbody></table>\n";
 }
 
+// A label as the inside of a JSON string (the attribute it lands in is escaped after).
+std::string json_text(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20) {
+      out += fmt::format("\\u{:04x}", u);
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 // A plot and, over its data window, the scrubbed step's cursor: placed in percent of
 // the picture, so it stays on the step at any width the page shows the plot at.
 std::string plot_figure(const PlotLink& p, bool cursor) {
@@ -174,12 +191,24 @@ std::string plot_figure(const PlotLink& p, bool cursor) {
     return "<figure class=\"plot\">" + img + "</figure>\n";
   const PlotWindow& w = *p.window;
   const double wide = w.image_width_px, high = w.image_height_px;
+  // [["M1",[14.2,14.1,null,...]],...] at 4 significant digits: enough to read, and short.
+  std::string values = "[";
+  for (const auto& [label, ys] : p.values) {
+    if (values.size() > 1) values += ',';
+    values += "[\"" + json_text(label) + "\",[";
+    for (std::size_t k = 0; k < ys.size(); ++k) {
+      if (k > 0) values += ',';
+      values += std::isfinite(ys[k]) ? fmt::format("{:.4g}", ys[k]) : "null";
+    }
+    values += "]]";
+  }
+  values += "]";
   return fmt::format(
       "<figure class=\"plot\" data-x0=\"{:.6g}\" data-x1=\"{:.6g}\" data-left=\"{:.4f}\" "
-      "data-width=\"{:.4f}\">{}<div class=\"cursor\" style=\"top:{:.4f}%;height:{:.4f}%\"></div>"
-      "<span class=\"hover\"></span></figure>\n",
-      w.x0, w.x1, 100 * w.left_px / wide, 100 * w.width_px / wide, img, 100 * w.top_px / high,
-      100 * w.height_px / high);
+      "data-width=\"{:.4f}\" data-values=\"{}\">{}<div class=\"cursor\" "
+      "style=\"top:{:.4f}%;height:{:.4f}%\"></div><span class=\"hover\"></span></figure>\n",
+      w.x0, w.x1, 100 * w.left_px / wide, 100 * w.width_px / wide, html_escape(values), img,
+      100 * w.top_px / high, 100 * w.height_px / high);
 }
 
 }  // namespace

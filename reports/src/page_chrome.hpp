@@ -39,7 +39,7 @@ th[aria-sort=ascending]::after{content:" \2191";color:#222}th[aria-sort=descendi
 input.filter{display:block;margin:.3em 0;font:inherit;font-size:.85em;padding:.15em .4em;width:16em}
 .plots figure.plot{position:relative;display:block;margin:0;width:560px;max-width:100%}.plots figure.plot img{width:100%;display:block}
 .plot .cursor{position:absolute;width:0;border-left:1.5px solid #b00020;pointer-events:none}
-.plot .hover{position:absolute;top:2px;right:4px;font-size:.75em;color:#555;background:#fffc;pointer-events:none}
+.plot .hover{position:absolute;top:2px;right:4px;font-size:.75em;color:#333;background:#fffe;pointer-events:none;white-space:pre;text-align:right;line-height:1.25}
 figure{display:inline-block;margin:.5em}img.golden{image-rendering:pixelated}
 )css";
 

@@ -69,6 +69,39 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
 
 namespace {
 
+// Whether two series draw the same line: the same x and, where either is finite, the
+// same y (to a millionth of the larger magnitude).
+bool same_line(const Series& a, const Series& b) {
+  if (a.x != b.x || a.y.size() != b.y.size()) return false;
+  bool any = false;
+  for (std::size_t i = 0; i < a.y.size(); ++i) {
+    const bool fa = std::isfinite(a.y[i]), fb = std::isfinite(b.y[i]);
+    if (fa != fb) return false;
+    if (!fa) continue;
+    any = true;
+    if (std::abs(a.y[i] - b.y[i]) > 1e-6 * std::max({1.0, std::abs(a.y[i]), std::abs(b.y[i])}))
+      return false;
+  }
+  return any;
+}
+
+// Legend labels: a series drawn exactly over an earlier one is hidden by it, so its label
+// says which ("M2 (= M1)").
+std::vector<std::string> legend_labels(const PlotSpec& spec) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < spec.series.size(); ++i) {
+    std::string label = spec.series[i].label;
+    for (std::size_t j = 0; j < i; ++j) {
+      if (same_line(spec.series[i], spec.series[j])) {
+        label += " (= " + spec.series[j].label + ")";
+        break;
+      }
+    }
+    out.push_back(std::move(label));
+  }
+  return out;
+}
+
 // The data window and its pixel rectangle.
 struct Frame {
   render::RectPx plot;
@@ -116,7 +149,7 @@ Frame frame_for(const PlotSpec& spec) {
   f.y1 = spec.y_max ? *spec.y_max : f.yt.back();
   // The legend column widens for long labels (sweep variants), at about 0.62 em a glyph.
   std::size_t longest = 0;
-  for (const auto& s : spec.series) longest = std::max(longest, s.label.size());
+  for (const auto& label : legend_labels(spec)) longest = std::max(longest, label.size());
   const double right = std::max(kRight, 44.0 + 0.62 * kFont * static_cast<double>(longest));
   f.plot = {kLeft, kTop, spec.width_px - kLeft - right, spec.height_px - kTop - kBottom};
   return f;
@@ -201,11 +234,12 @@ void draw_series(render::Scene& scene, const Frame& f, const PlotSpec& spec) {
 void draw_legend(render::Scene& scene, const Frame& f, const PlotSpec& spec) {
   double ly = f.plot.y + 8;
   const double lx = f.plot.x + f.plot.w + 10;
-  for (const auto& s : spec.series) {
+  const std::vector<std::string> labels = legend_labels(spec);
+  for (std::size_t i = 0; i < spec.series.size(); ++i) {
     scene.items.emplace_back(
-        Polyline{{{lx, ly}, {lx + 22, ly}}, series_stroke(s), false, Role::kLegend});
+        Polyline{{{lx, ly}, {lx + 22, ly}}, series_stroke(spec.series[i]), false, Role::kLegend});
     scene.items.emplace_back(
-        label({lx + 27, ly}, s.label, HAlign::kLeft, VAlign::kMiddle, Role::kLegend));
+        label({lx + 27, ly}, labels[i], HAlign::kLeft, VAlign::kMiddle, Role::kLegend));
     ly += 16;
   }
 }

@@ -5,8 +5,9 @@
 // the step table from the page's <script id="step-data" type="application/json"> and
 // moves the cursor of every plot (<figure class="plot" data-x0 data-x1 data-left
 // data-width>: its time range and, in percent of the picture, its data window) to the
-// step's time. Over a plot the pointer's time and step show; a click moves the slider
-// there.
+// step's time. Over a plot the pointer's time and step show, with each series' value
+// there (the figure's data-values: [[label, [value per step]], ...]); a click moves the
+// slider there.
 namespace dvp::reports {
 
 inline constexpr const char* kScrubberJs = R"js(
@@ -47,6 +48,7 @@ inline constexpr const char* kScrubberJs = R"js(
   var plots = Array.prototype.slice.call(document.querySelectorAll('figure.plot[data-x0]')).map(function (f) {
     return { fig: f, x0: parseFloat(f.dataset.x0), x1: parseFloat(f.dataset.x1),
              left: parseFloat(f.dataset.left), width: parseFloat(f.dataset.width),
+             values: JSON.parse(f.dataset.values || '[]'),
              cursor: f.querySelector('.cursor'), hover: f.querySelector('.hover') };
   });
   function at(p, t) { return p.left + (t - p.x0) / (p.x1 - p.x0) * p.width; }
@@ -72,7 +74,13 @@ inline constexpr const char* kScrubberJs = R"js(
   plots.forEach(function (p) {
     p.fig.addEventListener('mousemove', function (e) {
       var k = stepAt(p, e);
-      p.hover.textContent = k < 0 ? '' : 't = ' + data.steps[k][0].toFixed(2) + ' s, step ' + k;
+      if (k < 0) { p.hover.textContent = ''; return; }
+      var text = 't = ' + data.steps[k][0].toFixed(2) + ' s, step ' + k;
+      p.values.forEach(function (s) {
+        var v = s[1][k];
+        text += '\n' + s[0] + ': ' + (v === null || v === undefined ? '\u2013' : String(v));
+      });
+      p.hover.textContent = text;
     });
     p.fig.addEventListener('mouseleave', function () { p.hover.textContent = ''; });
     p.fig.addEventListener('click', function (e) {

@@ -1,6 +1,8 @@
 // HTML pages: escaping and structure, on hand-made page data.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "dvp/reports/html.hpp"
 
 using namespace dvp::reports;
@@ -21,7 +23,7 @@ UseCasePage hostile_page() {
   u.metrics.mev.push_back({"<M1>", 10.0, 5.0, 0.5, 0, 1, false});
   u.metrics.min_separation = {1.5, 3, "<M1>", "H&1"};
   u.key_frames.push_back({0, 0.0, "t/key-00000.png"});
-  u.plots.push_back({"<plot>", "t/plot-speed.svg", std::nullopt});
+  u.plots.push_back({"<plot>", "t/plot-speed.svg", std::nullopt, {}});
   u.golden = dvp::golden::CaseStatus::kFail;
   u.golden_note = "<note>";
   u.golden_frames.push_back(
@@ -152,9 +154,13 @@ TEST(HtmlPages, PlotsCarryTheirDataWindowForTheStepCursor) {
   w.x0 = 0.0;
   w.x1 = 8.0;
   u.plots[0].window = w;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  u.plots[0].values = {{"<M1>", {14.25, nan, 1.0 / 3}}};
   const std::string html = use_case_html(u);
+  // The values under the pointer: JSON in an attribute, escaped.
   EXPECT_NE(html.find("<figure class=\"plot\" data-x0=\"0\" data-x1=\"8\" data-left=\"10.0000\" "
-                      "data-width=\"80.0000\">"),
+                      "data-width=\"80.0000\" data-values=\"[[&quot;&lt;M1&gt;&quot;,[14.25,null,"
+                      "0.3333]]]\">"),
             std::string::npos)
       << html;
   EXPECT_NE(html.find("<div class=\"cursor\" style=\"top:10.0000%;height:75.0000%\">"),

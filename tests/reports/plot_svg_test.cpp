@@ -133,3 +133,19 @@ TEST(Plot, RunPlotsHaveOneSeriesPerMev) {
   EXPECT_DOUBLE_EQ(plots[6].spec.series[1].y[1], std::log10(7.0));
   EXPECT_EQ(plots[6].spec.y_label, "log10(1 + cost)");
 }
+
+// Two MEVs at the same speed draw one line; the legend says the second is under the first.
+TEST(Plot, ASeriesHiddenUnderAnEarlierOneSaysSoInTheLegend) {
+  PlotSpec spec;
+  spec.title = "speed";
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  spec.series.push_back({"M1", {0, 1, 2}, {5, nan, 7}, {0, 0, 255, 255}, false});
+  spec.series.push_back({"M2", {0, 1, 2}, {5, nan, 7}, {255, 0, 0, 255}, false});
+  spec.series.push_back({"M3", {0, 1, 2}, {5, 6, 7}, {0, 255, 0, 255}, false});
+  std::vector<std::string> legend;
+  for (const auto& item : compose_plot(spec).items) {
+    const auto* t = std::get_if<render::Text>(&item);
+    if (t && t->role == render::Role::kLegend) legend.push_back(t->utf8);
+  }
+  EXPECT_EQ(legend, (std::vector<std::string>{"M1", "M2 (= M1)", "M3"}));
+}

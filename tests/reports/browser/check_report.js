@@ -12,8 +12,8 @@
 //     step table; the arrow keys step; with a non-cooperative run beside it, the outcome
 //     table has both columns and the second video loads and follows the slider, and
 //     the two side-by-side videos have one frame size and show at one size;
-//   - every plot's cursor sits at the slider's step, and a click on a plot moves the
-//     slider to the step under the pointer;
+//   - every plot's cursor sits at the slider's step; over a plot, the step under the
+//     pointer and each series' value there show; a click moves the slider to that step;
 //   - the acceptance criteria table holds as many rows (and passes) as the outcome
 //     table's count says;
 //   - every table.sortable sorts by a numeric column on a click on its header (numbers
@@ -305,6 +305,12 @@ async function checkScrubber(page, name, shot) {
       data.steps.forEach((s, i) => { if (Math.abs(s[0] - t) < Math.abs(data.steps[best][0] - t)) best = i; });
       return { x: pct / 100 * r.width, y: r.height / 2, step: best };
     });
+    await plot.hover({ position: { x: aim.x, y: aim.y } });
+    const hover = await plot.evaluate((f) => ({ text: f.querySelector('.hover').textContent, series: JSON.parse(f.dataset.values).length }));
+    const lines = hover.text.split('\n');
+    if (!lines[0].endsWith(`step ${aim.step}`) || lines.length !== 1 + hover.series || hover.series === 0) {
+      fail(`${name}: hovering a plot at step ${aim.step} shows "${hover.text}" (${hover.series} series)`);
+    }
     await plot.click({ position: { x: aim.x, y: aim.y } });
     const clicked = await state();
     if (clicked.step !== aim.step) fail(`${name}: a click on a plot moved the slider to ${clicked.step}, expected ${aim.step}`);

@@ -71,6 +71,9 @@ struct PlotLink {
   // Its data window (plot_window), where the page draws the scrubbed step's cursor; an
   // x range in seconds of the run. None: no cursor.
   std::optional<PlotWindow> window;
+  // Each series' value at every step (legend label, one value per step; NaN: none), what
+  // the page shows under the pointer; series not sampled at every step are left out.
+  std::vector<std::pair<std::string, std::vector<double>>> values;
 };
 
 // One of the scenario's acceptance criteria ([[expect]]) measured on the run, as

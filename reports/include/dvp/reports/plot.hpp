@@ -57,7 +57,9 @@ PlotWindow plot_window(const PlotSpec& spec);
 std::vector<double> nice_ticks(double lo, double hi, int target = 5);
 
 // Axes, ticks and labels as Role::kAxis, one Polyline (Role::kDecoration) per
-// contiguous finite run of each series, a legend (Role::kLegend) and the title.
+// contiguous finite run of each series, a legend (Role::kLegend) and the title. A series
+// that draws exactly over an earlier one (same points) is named in the legend as
+// "M2 (= M1)", since its line is hidden.
 // Throws InputError if a series' x and y differ in length.
 render::Scene compose_plot(const PlotSpec& spec);
 
