@@ -250,17 +250,21 @@ std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTo
         "thumbnail\"></a></td>"
         "<td><a href=\"{page}\">{name}</a></td><td>{title}</td><td>{figure}</td>"
         "<td class=\"num\">{mevs}</td><td class=\"num\">{hdvs}</td><td class=\"num\">{coll}</td>"
-        "<td class=\"num\">{nc}</td>"
+        "<td class=\"num\"{nc_key}>{nc}</td>"
         "<td class=\"num\">{gap}</td><td class=\"num\">{kept}</td><td class=\"num\">{lanes}</td>"
         "<td class=\"num\">{halt}</td><td class=\"num\">{score}</td><td>{golden}</td></tr>\n",
         fmt::arg("page", html_escape(u.page)), fmt::arg("thumb", html_escape(u.thumbnail)),
         fmt::arg("name", html_escape(u.name)), fmt::arg("title", html_escape(u.title)),
         fmt::arg("figure", u.figure.empty() ? std::string("&ndash;") : html_escape(u.figure)),
         fmt::arg("mevs", m.mevs), fmt::arg("hdvs", m.hdvs), fmt::arg("coll", collisions_cell(m)),
-        fmt::arg("nc", non_cooperative_cell(u)), fmt::arg("gap", min_gap_cell(m)),
-        fmt::arg("kept", speeds_kept(m)), fmt::arg("lanes", m.lane_changes),
-        fmt::arg("halt", num(m.halting_cost)), fmt::arg("score", num(m.score)),
-        fmt::arg("golden", golden_cell(u.golden)));
+        fmt::arg("nc", non_cooperative_cell(u)),
+        // Sorted by the non-cooperative run's collisions, not by the cell's first word.
+        fmt::arg("nc_key", u.non_cooperative ? fmt::format(" data-sort=\"{}\"",
+                                                           u.non_cooperative->metrics.collisions)
+                                             : std::string()),
+        fmt::arg("gap", min_gap_cell(m)), fmt::arg("kept", speeds_kept(m)),
+        fmt::arg("lanes", m.lane_changes), fmt::arg("halt", num(m.halting_cost)),
+        fmt::arg("score", num(m.score)), fmt::arg("golden", golden_cell(u.golden)));
   }
   h += "</tbody>\n</table>\n";
   h += "<p class=\"meta\">Minimum separation is the smallest gap between vehicle rectangles (pairs "

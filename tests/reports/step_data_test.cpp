@@ -115,6 +115,7 @@ TEST(StepData, UseCasePageEmbedsTheDataAndOneScriptAndShowsBothRuns) {
   const std::string index = index_html({u}, {});
   EXPECT_NE(index.find("<th>non-cooperative</th>"), std::string::npos);
   EXPECT_NE(index.find("score 99.00"), std::string::npos);
+  EXPECT_NE(index.find("<td class=\"num\" data-sort=\"2\">collisions"), std::string::npos);
   EXPECT_NE(index.find("src=\"case/key-00002.png\""), std::string::npos);
   EXPECT_NE(index.find("closest approach: step 2"), std::string::npos);
   // Without step data (no run behind the page): no scrubber, only every page's two.
