@@ -133,6 +133,84 @@ std::string scrubber(const UseCasePage& u) {
   return h;
 }
 
+// "pass" / "FAIL", or for a known deviation "open" while it fails as expected and
+// "FIXED" once it holds, as `dvp check` prints them.
+std::string criterion_status(const CriterionRow& c) {
+  if (c.open.empty())
+    return c.pass ? "<span class=\"pass\">pass</span>" : "<span class=\"fail\">FAIL</span>";
+  return c.pass ? "<span class=\"fail\">FIXED</span>" : "<span class=\"none\">open</span>";
+}
+
+// The acceptance criteria as a sortable table, as CARLA ScenarioRunner lists its criteria.
+std::string criteria_table(const std::vector<CriterionRow>& criteria) {
+  int passed = 0;
+  for (const auto& c : criteria) passed += c.pass ? 1 : 0;
+  std::string h = fmt::format(
+      "<h2>Acceptance criteria</h2>\n<p class=\"meta\">The scenario's [[expect]] criteria on "
+      "the DVP run, as <code>dvp check</code> measures them: {} of {} pass.</p>\n"
+      "<table id=\"criteria\" class=\"sortable\"><thead><tr><th>result</th><th>criterion</th>"
+      "<th>measured</th><th>paper</th></tr></thead><tbody>\n",
+      passed, criteria.size());
+  for (const auto& c : criteria) {
+    std::string measured = num(c.measured, 3);
+    if (!c.detail.empty())
+      measured += "<br><span class=\"meta\">" + html_escape(c.detail) + "</span>";
+    std::string paper = c.paper.empty() ? std::string("&ndash;") : html_escape(c.paper);
+    if (!c.open.empty())
+      paper += "<br><span class=\"meta\">known deviation: " + html_escape(c.open) + "</span>";
+    h += fmt::format("<tr><td>{}</td><td>{}</td><td class=\"num\">{}</td><td>{}</td></tr>\n",
+                     criterion_status(c), html_escape(c.description), measured, paper);
+  }
+  return h + "</tbody></table>\n";
+}
+
+// A label as the inside of a JSON string (the attribute it lands in is escaped after).
+std::string json_text(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20) {
+      out += fmt::format("\\u{:04x}", u);
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+// A plot and, over its data window, the scrubbed step's cursor: placed in percent of
+// the picture, so it stays on the step at any width the page shows the plot at.
+std::string plot_figure(const PlotLink& p, bool cursor) {
+  const std::string img =
+      fmt::format("<img src=\"{}\" alt=\"{}\">", html_escape(p.image), html_escape(p.title));
+  if (!cursor || !p.window || p.window->image_width_px <= 0 || p.window->image_height_px <= 0 ||
+      !(p.window->x1 > p.window->x0))
+    return "<figure class=\"plot\">" + img + "</figure>\n";
+  const PlotWindow& w = *p.window;
+  const double wide = w.image_width_px, high = w.image_height_px;
+  // [["M1",[14.2,14.1,null,...]],...] at 4 significant digits: enough to read, and short.
+  std::string values = "[";
+  for (const auto& [label, ys] : p.values) {
+    if (values.size() > 1) values += ',';
+    values += "[\"" + json_text(label) + "\",[";
+    for (std::size_t k = 0; k < ys.size(); ++k) {
+      if (k > 0) values += ',';
+      values += std::isfinite(ys[k]) ? fmt::format("{:.4g}", ys[k]) : "null";
+    }
+    values += "]]";
+  }
+  values += "]";
+  return fmt::format(
+      "<figure class=\"plot\" data-x0=\"{:.6g}\" data-x1=\"{:.6g}\" data-left=\"{:.4f}\" "
+      "data-width=\"{:.4f}\" data-values=\"{}\">{}<div class=\"cursor\" "
+      "style=\"top:{:.4f}%;height:{:.4f}%\"></div><span class=\"hover\"></span></figure>\n",
+      w.x0, w.x1, 100 * w.left_px / wide, 100 * w.width_px / wide, html_escape(values), img,
+      100 * w.top_px / high, 100 * w.height_px / high);
+}
+
 }  // namespace
 
 std::string file_stem_for(std::string_view name) {
@@ -157,14 +235,14 @@ std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTo
   h += fmt::format(
       "<p class=\"meta\">{} use-case{}; {} with collisions; {} golden failure{}.</p>\n",
       use_cases.size(), use_cases.size() == 1 ? "" : "s", collided, failed, failed == 1 ? "" : "s");
-  h +=
-      "<table id=\"use-cases\">\n<thead><tr><th>thumbnail</th><th>name</th><th>title</th><th>paper "
-      "figure</th>"
-      "<th>MEVs</th><th>HDVs</th><th>collisions</th><th>non-cooperative</th><th>minimum "
-      "separation</th>"
-      "<th>speed kept</th>"
-      "<th>lane changes</th><th>halting "
-      "cost</th><th>score</th><th>golden</th></tr></thead>\n<tbody>\n";
+  h += "<table id=\"use-cases\" "
+       "class=\"sortable\">\n<thead><tr><th>thumbnail</th><th>name</th><th>title</th><th>paper "
+       "figure</th>"
+       "<th>MEVs</th><th>HDVs</th><th>collisions</th><th>non-cooperative</th><th>minimum "
+       "separation</th>"
+       "<th>speed kept</th>"
+       "<th>lane changes</th><th>halting "
+       "cost</th><th>score</th><th>golden</th></tr></thead>\n<tbody>\n";
   for (const auto& u : use_cases) {
     const auto& m = u.metrics;
     h += fmt::format(
@@ -172,17 +250,21 @@ std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTo
         "thumbnail\"></a></td>"
         "<td><a href=\"{page}\">{name}</a></td><td>{title}</td><td>{figure}</td>"
         "<td class=\"num\">{mevs}</td><td class=\"num\">{hdvs}</td><td class=\"num\">{coll}</td>"
-        "<td class=\"num\">{nc}</td>"
+        "<td class=\"num\"{nc_key}>{nc}</td>"
         "<td class=\"num\">{gap}</td><td class=\"num\">{kept}</td><td class=\"num\">{lanes}</td>"
         "<td class=\"num\">{halt}</td><td class=\"num\">{score}</td><td>{golden}</td></tr>\n",
         fmt::arg("page", html_escape(u.page)), fmt::arg("thumb", html_escape(u.thumbnail)),
         fmt::arg("name", html_escape(u.name)), fmt::arg("title", html_escape(u.title)),
         fmt::arg("figure", u.figure.empty() ? std::string("&ndash;") : html_escape(u.figure)),
         fmt::arg("mevs", m.mevs), fmt::arg("hdvs", m.hdvs), fmt::arg("coll", collisions_cell(m)),
-        fmt::arg("nc", non_cooperative_cell(u)), fmt::arg("gap", min_gap_cell(m)),
-        fmt::arg("kept", speeds_kept(m)), fmt::arg("lanes", m.lane_changes),
-        fmt::arg("halt", num(m.halting_cost)), fmt::arg("score", num(m.score)),
-        fmt::arg("golden", golden_cell(u.golden)));
+        fmt::arg("nc", non_cooperative_cell(u)),
+        // Sorted by the non-cooperative run's collisions, not by the cell's first word.
+        fmt::arg("nc_key", u.non_cooperative ? fmt::format(" data-sort=\"{}\"",
+                                                           u.non_cooperative->metrics.collisions)
+                                             : std::string()),
+        fmt::arg("gap", min_gap_cell(m)), fmt::arg("kept", speeds_kept(m)),
+        fmt::arg("lanes", m.lane_changes), fmt::arg("halt", num(m.halting_cost)),
+        fmt::arg("score", num(m.score)), fmt::arg("golden", golden_cell(u.golden)));
   }
   h += "</tbody>\n</table>\n";
   h += "<p class=\"meta\">Minimum separation is the smallest gap between vehicle rectangles (pairs "
@@ -227,7 +309,7 @@ std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTo
   for (const auto& [lib, version] : totals.versions) {
     h += fmt::format("<tr><td>{}</td><td>{}</td></tr>\n", html_escape(lib), html_escape(version));
   }
-  h += "</tbody>\n</table>\n</body>\n</html>\n";
+  h += "</tbody>\n</table>\n" + page_end();
   return h;
 }
 
@@ -261,13 +343,21 @@ std::string use_case_html(const UseCasePage& u) {
     h += fmt::format("<tr><th>{}</th><td>{}</td>{}</tr>\n", rows[i].first, rows[i].second,
                      nc ? "<td>" + nc_rows[i].second + "</td>" : std::string());
   }
+  if (!u.criteria.empty()) {
+    int passed = 0;
+    for (const auto& c : u.criteria) passed += c.pass ? 1 : 0;
+    h += fmt::format(
+        "<tr><th>acceptance criteria</th><td><a href=\"#criteria\">{} of {} pass</a></td>{}</tr>\n",
+        passed, u.criteria.size(), nc ? "<td>&ndash;</td>" : "");
+  }
   h += fmt::format("<tr><th>golden</th><td>{}{}</td>{}</tr>\n", golden_cell(u.golden),
                    u.golden_note.empty()
                        ? std::string()
                        : " <span class=\"meta\">" + html_escape(u.golden_note) + "</span>",
                    nc ? "<td>&ndash;</td>" : "");
   h += "</tbody></table>\n";
-  h += "<table id=\"mevs\"><thead><tr><th>MEV</th><th>initial speed</th><th>final "
+  h += "<table id=\"mevs\" class=\"sortable\"><thead><tr><th>MEV</th><th>initial "
+       "speed</th><th>final "
        "speed</th><th>speed kept</th>"
        "<th>lane start &rarr; end</th><th>collided</th></tr></thead><tbody>\n";
   for (const auto& o : m.mev) {
@@ -280,6 +370,8 @@ std::string use_case_html(const UseCasePage& u) {
         o.collided ? "<span class=\"fail\">yes</span>" : "no");
   }
   h += "</tbody></table>\n";
+
+  if (!u.criteria.empty()) h += criteria_table(u.criteria);
 
   if (nc) {
     h += "<h2>Cooperation side by side</h2>\n<div class=\"side\">\n<figure>";
@@ -312,10 +404,12 @@ std::string use_case_html(const UseCasePage& u) {
     h += "</div>\n";
   }
   if (!u.plots.empty()) {
-    h += "<h2>Plots</h2>\n<div class=\"plots\">\n";
-    for (const auto& p : u.plots) {
-      h += fmt::format("<img src=\"{}\" alt=\"{}\">\n", html_escape(p.image), html_escape(p.title));
-    }
+    h += "<h2>Plots</h2>\n";
+    if (!u.step_data.empty())
+      h += "<p class=\"meta\">The red line is the slider's step; a click on a plot moves the "
+           "slider there.</p>\n";
+    h += "<div class=\"plots\">\n";
+    for (const auto& p : u.plots) h += plot_figure(p, !u.step_data.empty());
     h += "</div>\n";
   }
   if (!u.golden_frames.empty()) {
@@ -340,10 +434,12 @@ std::string use_case_html(const UseCasePage& u) {
                         html_escape(path), label, label);
       }
       h += "</div>\n";
+      if (!g.baseline.empty() && !g.actual.empty())
+        h += image_compare(html_escape(g.baseline), html_escape(g.actual));
     }
   }
   if (!u.step_data.empty()) h += std::string("<script>") + kScrubberJs + "</script>\n";
-  h += "</body>\n</html>\n";
+  h += page_end();
   return h;
 }
 

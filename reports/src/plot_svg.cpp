@@ -10,6 +10,7 @@
 #include "dvp/render/cairo_backend.hpp"
 #include "dvp/render/compose.hpp"
 #include "dvp/render/ticks.hpp"
+#include "dvp/reports/criticality.hpp"
 #include "dvp/reports/metrics.hpp"
 #include "dvp/reports/plot.hpp"
 
@@ -68,6 +69,39 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
 
 namespace {
 
+// Whether two series draw the same line: the same x and, where either is finite, the
+// same y (to a millionth of the larger magnitude).
+bool same_line(const Series& a, const Series& b) {
+  if (a.x != b.x || a.y.size() != b.y.size()) return false;
+  bool any = false;
+  for (std::size_t i = 0; i < a.y.size(); ++i) {
+    const bool fa = std::isfinite(a.y[i]), fb = std::isfinite(b.y[i]);
+    if (fa != fb) return false;
+    if (!fa) continue;
+    any = true;
+    if (std::abs(a.y[i] - b.y[i]) > 1e-6 * std::max({1.0, std::abs(a.y[i]), std::abs(b.y[i])}))
+      return false;
+  }
+  return any;
+}
+
+// Legend labels: a series drawn exactly over an earlier one is hidden by it, so its label
+// says which ("M2 (= M1)").
+std::vector<std::string> legend_labels(const PlotSpec& spec) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < spec.series.size(); ++i) {
+    std::string label = spec.series[i].label;
+    for (std::size_t j = 0; j < i; ++j) {
+      if (same_line(spec.series[i], spec.series[j])) {
+        label += " (= " + spec.series[j].label + ")";
+        break;
+      }
+    }
+    out.push_back(std::move(label));
+  }
+  return out;
+}
+
 // The data window and its pixel rectangle.
 struct Frame {
   render::RectPx plot;
@@ -115,7 +149,7 @@ Frame frame_for(const PlotSpec& spec) {
   f.y1 = spec.y_max ? *spec.y_max : f.yt.back();
   // The legend column widens for long labels (sweep variants), at about 0.62 em a glyph.
   std::size_t longest = 0;
-  for (const auto& s : spec.series) longest = std::max(longest, s.label.size());
+  for (const auto& label : legend_labels(spec)) longest = std::max(longest, label.size());
   const double right = std::max(kRight, 44.0 + 0.62 * kFont * static_cast<double>(longest));
   f.plot = {kLeft, kTop, spec.width_px - kLeft - right, spec.height_px - kTop - kBottom};
   return f;
@@ -200,16 +234,22 @@ void draw_series(render::Scene& scene, const Frame& f, const PlotSpec& spec) {
 void draw_legend(render::Scene& scene, const Frame& f, const PlotSpec& spec) {
   double ly = f.plot.y + 8;
   const double lx = f.plot.x + f.plot.w + 10;
-  for (const auto& s : spec.series) {
+  const std::vector<std::string> labels = legend_labels(spec);
+  for (std::size_t i = 0; i < spec.series.size(); ++i) {
     scene.items.emplace_back(
-        Polyline{{{lx, ly}, {lx + 22, ly}}, series_stroke(s), false, Role::kLegend});
+        Polyline{{{lx, ly}, {lx + 22, ly}}, series_stroke(spec.series[i]), false, Role::kLegend});
     scene.items.emplace_back(
-        label({lx + 27, ly}, s.label, HAlign::kLeft, VAlign::kMiddle, Role::kLegend));
+        label({lx + 27, ly}, labels[i], HAlign::kLeft, VAlign::kMiddle, Role::kLegend));
     ly += 16;
   }
 }
 
 }  // namespace
+
+PlotWindow plot_window(const PlotSpec& spec) {
+  const Frame f = frame_for(spec);
+  return {spec.width_px, spec.height_px, f.plot.x, f.plot.y, f.plot.w, f.plot.h, f.x0, f.x1};
+}
 
 render::Scene compose_plot(const PlotSpec& spec) {
   const Frame f = frame_for(spec);
@@ -313,6 +353,47 @@ std::vector<NamedPlot> run_plots(const record::RunRecord& run) {
     add("separation", "Minimum separation (rectangle gap, pairs with an MEV)", "m",
         std::move(series));
     plots.back().spec.y_min = 0.0;
+  }
+  {
+    // TTC and THW as the outcome table's minima take them (criticality_over_time); a gap
+    // where one is undefined. Above kCriticalityPlotMaxS (a slow approach has a TTC of
+    // minutes) the line leaves the top, so the seconds that matter keep the height.
+    const auto over_time = criticality_over_time(run);
+    auto measure_plot = [&](std::string stem, std::string title, auto measure, bool threshold) {
+      std::vector<Series> series;
+      double highest = 0.0;
+      for (std::size_t m = 0; m < mev_index.size(); ++m) {
+        Series s;
+        s.label = mev_id[m];
+        s.colour = render::mev_colour(static_cast<int>(m));
+        s.x = t;
+        for (const auto& step : over_time) {
+          const std::optional<double> v = m < step.size() ? measure(step[m]) : std::nullopt;
+          s.y.push_back(v ? *v : nan);
+          if (v) highest = std::max(highest, *v);
+        }
+        series.push_back(std::move(s));
+      }
+      if (threshold) {
+        Series s;
+        s.label = fmt::format("{:g} s", kTtcThresholdS);
+        s.colour = {120, 120, 120, 255};
+        s.dashed = true;
+        s.x = {t.empty() ? 0.0 : t.front(), t.empty() ? 1.0 : t.back()};
+        s.y = {kTtcThresholdS, kTtcThresholdS};
+        series.push_back(std::move(s));
+      }
+      add(std::move(stem), std::move(title), "s", std::move(series));
+      plots.back().spec.y_min = 0.0;
+      plots.back().spec.y_max =
+          std::min(kCriticalityPlotMaxS, std::max(highest, threshold ? 2 * kTtcThresholdS : 1.0));
+    };
+    measure_plot(
+        "ttc", "Time-to-collision to the vehicle ahead in the lane",
+        [](const StepCriticality& c) { return c.ttc_s; }, true);
+    measure_plot(
+        "thw", "Time headway to the vehicle ahead in the lane",
+        [](const StepCriticality& c) { return c.thw_s; }, false);
   }
   {
     // On log10(1 + cost): one collision in the prediction costs tens of thousands and

@@ -182,7 +182,7 @@ TEST(ReportPipeline, EveryLinkedFileExistsAndScenarioTextIsEscaped) {
   // The page names the scenario by folder and file, never by a machine's absolute path.
   EXPECT_EQ(page.scenario_file, dir.filename().string() + "/xss.toml");
   EXPECT_EQ(page.key_frames.size(), 3u);
-  EXPECT_EQ(page.plots.size(), 6u);
+  EXPECT_EQ(page.plots.size(), 8u);
   // Not one of the paper's figure scenarios (render::paper_figure_for): no figure.png.
   EXPECT_TRUE(page.figure_image.empty());
   EXPECT_NEAR(page.duration_s, 11 / 25.0, 1e-9);  // step 0 plus 10 updates, one frame each
@@ -197,12 +197,13 @@ TEST(ReportPipeline, EveryLinkedFileExistsAndScenarioTextIsEscaped) {
   for (const auto& p : pages) {
     const std::string html = slurp(out / p);
     ASSERT_FALSE(html.empty()) << p;
-    // The index has no script; a use-case page its step scrubber only: the data and
-    // the inline script (reports/src/scrubber_js.hpp).
+    // Every page ends with the inline scripts of its sortable tables and image
+    // comparisons; a use-case page also has its step scrubber: the data and the inline
+    // script (reports/src/scrubber_js.hpp).
     std::size_t scripts = 0;
     for (auto at = html.find("<script"); at != std::string::npos; at = html.find("<script", at + 1))
       ++scripts;
-    EXPECT_EQ(scripts, p == "index.html" ? 0u : 2u) << p;
+    EXPECT_EQ(scripts, p == "index.html" ? 2u : 4u) << p;
     EXPECT_EQ(html.find("://"), std::string::npos) << p;  // no remote or absolute URLs
     for (const auto& link : linked_files(html)) {
       EXPECT_FALSE(fs::path(link).is_absolute()) << link;
@@ -229,6 +230,28 @@ TEST(ReportPipeline, EveryLinkedFileExistsAndScenarioTextIsEscaped) {
   }
   EXPECT_FALSE(page.moments.empty());
   EXPECT_EQ(page.moments.back().frame.step, 10);  // the end (maybe also the closest approach)
+  fs::remove_all(dir);
+}
+
+// The scenario's [[expect]] criteria on the DVP run, as `dvp check` measures them.
+TEST(ReportPipeline, UseCasePageListsTheAcceptanceCriteria) {
+  const fs::path dir = fresh_dir("criteria");
+  const fs::path scenario = write_scenario(dir, "crit", "Criteria", "");
+  std::ofstream(scenario, std::ios::app)
+      << "\n[[expect]]\nkind = \"trajectory\"\npaper = \"<b>neither deviates</b>\"\n"
+         "vehicle = \"M1\"\nstep = 0\nof = \"planned\"\nmeasure = \"abs_dy\"\nmax = 0.3\n"
+         "\n[[expect]]\nkind = \"trajectory\"\npaper = \"none\"\nvehicle = \"M2\"\nstep = 0\n"
+         "of = \"planned\"\n"
+         "measure = \"abs_dy\"\nmax = -1.0\n";
+  const auto result = pipeline::run_report(small_options(dir / "out", {scenario}, 1));
+  const auto& criteria = result.use_cases.at(0).page.criteria;
+  ASSERT_EQ(criteria.size(), 2u);
+  EXPECT_TRUE(criteria[0].pass);
+  EXPECT_EQ(criteria[0].paper, "<b>neither deviates</b>");
+  EXPECT_FALSE(criteria[1].pass);  // |dy| is never below -1
+  const std::string html = slurp(dir / "out" / "crit.html");
+  EXPECT_NE(html.find("<a href=\"#criteria\">1 of 2 pass</a>"), std::string::npos);
+  EXPECT_NE(html.find("&lt;b&gt;neither deviates&lt;/b&gt;"), std::string::npos);
   fs::remove_all(dir);
 }
 
@@ -273,7 +296,7 @@ TEST(ReportPipeline, FixedViewGivesTheSamePixels) {
   fs::remove_all(dir);
 }
 
-TEST(ReportPipeline, NonCooperativeVideoIsTheSmallerFasterOne) {
+TEST(ReportPipeline, NonCooperativeVideoHasTheMainFrameAndCameraAtAFasterPreset) {
   const fs::path dir = fresh_dir("nc-video");
   const fs::path file = write_scenario(dir, "nc", "NC", "");
   pipeline::ReportOptions options;
@@ -283,14 +306,20 @@ TEST(ReportPipeline, NonCooperativeVideoIsTheSmallerFasterOne) {
       EXPECT_EQ(v.spec.mode, record::Mode::kNonCooperative) << v.spec.id;
     }
   }
-  const record::RunRecord run = sim::simulate(nc);
+  const record::RunRecord run = sim::simulate(record::load_scenario(file, options.load));
   const pipeline::PageVideo main = pipeline::main_video(run, options);
   EXPECT_EQ(main.frame.width_px, 1280);
   EXPECT_EQ(main.video.preset, "medium");
+  // Side by side, the two show the same road window at the same size, title and HUD.
   const pipeline::PageVideo second = pipeline::non_cooperative_video(run, options);
-  EXPECT_EQ(second.frame.width_px, 640);
-  EXPECT_EQ(second.frame.height_px, 240);
-  EXPECT_FALSE(second.frame.show_title);
+  EXPECT_EQ(second.frame.width_px, main.frame.width_px);
+  EXPECT_EQ(second.frame.height_px, main.frame.height_px);
+  EXPECT_EQ(second.frame.show_title, main.frame.show_title);
+  EXPECT_EQ(second.frame.hud, main.frame.hud);
+  EXPECT_EQ(second.shot.width_px, main.shot.width_px);
+  EXPECT_EQ(second.shot.height_px, main.shot.height_px);
+  EXPECT_FALSE(main.shot.views.empty());
+  EXPECT_TRUE(second.shot.views == main.shot.views);
   EXPECT_EQ(second.video.preset, "veryfast");
   options.video.preset = "ultrafast";  // a faster preset asked for is kept
   EXPECT_EQ(pipeline::non_cooperative_video(run, options).video.preset, "ultrafast");

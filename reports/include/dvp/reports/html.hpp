@@ -1,9 +1,9 @@
 #pragma once
 // The report's HTML pages: index.html (one row per use-case plus run totals) and one
 // page per use-case. Pages are self-contained: inline CSS, no fonts or remote resources,
-// relative links only, so they open from file:// on an offline machine; the one script
-// is the use-case page's inline step scrubber (scrubber_js.hpp), which reads only data
-// embedded in the page.
+// relative links only, so they open from file:// on an offline machine; the scripts are
+// inline: the use-case page's step scrubber (scrubber_js.hpp), which reads only data
+// embedded in the page, and every page's sortable tables (table_sort_js.hpp).
 // Every text that comes from a scenario goes through html_escape().
 #include <cstdint>
 #include <optional>
@@ -16,6 +16,7 @@
 #include "dvp/golden/check.hpp"
 #include "dvp/golden/manifest.hpp"
 #include "dvp/reports/metrics.hpp"
+#include "dvp/reports/plot.hpp"
 
 namespace dvp::reports {
 
@@ -67,6 +68,23 @@ struct Moment {
 struct PlotLink {
   std::string title;
   std::string image;  // relative path to the SVG
+  // Its data window (plot_window), where the page draws the scrubbed step's cursor; an
+  // x range in seconds of the run. None: no cursor.
+  std::optional<PlotWindow> window;
+  // Each series' value at every step (legend label, one value per step; NaN: none), what
+  // the page shows under the pointer; series not sampled at every step are left out.
+  std::vector<std::pair<std::string, std::vector<double>>> values;
+};
+
+// One of the scenario's acceptance criteria ([[expect]]) measured on the run, as
+// `dvp check` reports it (record::CriterionResult, filled by the pipeline).
+struct CriterionRow {
+  std::string description;  // "step 1: M1 desired dy (m) >= 1"
+  double measured = 0.0;    // NaN: nothing could be measured (detail says why)
+  bool pass = false;
+  std::string detail;
+  std::string paper;  // the paper's statement it checks
+  std::string open;   // a known deviation, expected to fail
 };
 
 // Everything a use-case contributes to the pages; paths are relative to the report
@@ -96,6 +114,8 @@ struct UseCasePage {
   std::string step_data;
   int fps = 25;
   std::optional<Comparison> non_cooperative;
+  // The scenario's acceptance criteria on the DVP run, in file order; empty: it has none.
+  std::vector<CriterionRow> criteria;
   // The worst verdict of its golden frames (kMissing: no baseline); none: not checked.
   std::optional<golden::CaseStatus> golden;
   std::string golden_note;
