@@ -66,8 +66,8 @@ std::string override_text(const std::string& path, const py::handle& value) {
 
 // The same LoadOptions `dvp run --weights FILE --max-work N --set ...` builds.
 record::LoadOptions load_options(const std::optional<py::dict>& set,
-                              const std::optional<std::filesystem::path>& weights,
-                              double max_work) {
+                                 const std::optional<std::filesystem::path>& weights,
+                                 double max_work) {
   record::LoadOptions o;
   if (weights) {
     o.base = record::parse_parameters(read_whole_file(*weights, "weight file", kMaxTomlFileBytes),
@@ -83,8 +83,10 @@ record::LoadOptions load_options(const std::optional<py::dict>& set,
   return o;
 }
 
-record::Scenario load_scenario(const std::filesystem::path& file, const std::optional<py::dict>& set,
-                            const std::optional<std::filesystem::path>& weights, double max_work) {
+record::Scenario load_scenario(const std::filesystem::path& file,
+                               const std::optional<py::dict>& set,
+                               const std::optional<std::filesystem::path>& weights,
+                               double max_work) {
   const record::LoadOptions o = load_options(set, weights, max_work);
   py::gil_scoped_release release;
   return record::load_scenario(file, o);
@@ -94,8 +96,8 @@ record::Scenario load_scenario(const std::filesystem::path& file, const std::opt
 using ScenarioSource = std::variant<std::string, py::dict>;
 
 record::Scenario parse_scenario(const ScenarioSource& source, const std::optional<py::dict>& set,
-                             const std::optional<std::filesystem::path>& weights, double max_work,
-                             const std::string& where) {
+                                const std::optional<std::filesystem::path>& weights,
+                                double max_work, const std::string& where) {
   const record::LoadOptions o = load_options(set, weights, max_work);
   const auto* text = std::get_if<std::string>(&source);
   const std::string toml = text ? *text : toml_from_dict(std::get<py::dict>(source));
@@ -255,8 +257,8 @@ py::tuple compare(const ImageArg& a_arg, const ImageArg& b_arg, double threshold
 
 void bind_scenario(py::module_& m) {
   py::class_<record::Scenario>(m, "Scenario",
-                            "A loaded, validated scenario (dvpsim.load_scenario or "
-                            "dvpsim.parse_scenario), ready for dvpsim.run")
+                               "A loaded, validated scenario (dvpsim.load_scenario or "
+                               "dvpsim.parse_scenario), ready for dvpsim.run")
       .def_readonly("name", &record::Scenario::name, "The scenario's name (its file's name field)")
       .def_readonly("title", &record::Scenario::title, "The scenario's title, as pages show it")
       .def_readonly("duration_s", &record::Scenario::duration_s, "The simulated time in seconds")

@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "dvp/record/record.hpp"
-#include "dvp/record/record.hpp"
 #include "numpy_check.hpp"
 
 namespace py = pybind11;

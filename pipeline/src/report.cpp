@@ -20,6 +20,7 @@
 #include "dvp/image/png.hpp"
 #include "dvp/pipeline/golden_frames.hpp"
 #include "dvp/pipeline/run_video.hpp"
+#include "dvp/record/criteria.hpp"
 #include "dvp/render/cairo_backend.hpp"
 #include "dvp/render/compose.hpp"
 #include "dvp/render/gl_backend.hpp"
@@ -30,7 +31,6 @@
 #include "dvp/reports/plot.hpp"
 #include "dvp/reports/png_sequence.hpp"
 #include "dvp/reports/step_data.hpp"
-#include "dvp/record/criteria.hpp"
 #include "dvp/sim/simulator.hpp"
 
 namespace dvp::pipeline {

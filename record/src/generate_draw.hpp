@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "dvp/base/splitmix.hpp"
 #include "dvp/record/generate.hpp"
 #include "dvp/record/geometry.hpp"
 #include "dvp/record/limits.hpp"
-#include "dvp/base/splitmix.hpp"
 
 namespace dvp::record::generate_draw {
 

@@ -93,7 +93,7 @@ TEST(SweepSpec, OneLineErrorsNamingTheFile) {
   EXPECT_EQ(error_of(ok_scenarios + "[generate]\ncount = 0\n[variants.a]\n"),
             f + ":3:9: 'count' must be an integer in 1..10000");
   EXPECT_EQ(error_of(ok_scenarios + "[generate]\ncount = 1\nsead = 1\n[variants.a]\n"),
-            f + ":4:1: unknown key 'generate.sead' (expected count, seed)");
+            f + ":4:1: unknown key 'generate.sead' (expected count, seed, style)");
   EXPECT_EQ(error_of(ok_scenarios + "name = 5\n[variants.a]\n"),
             f + ":2:8: 'name' must be a non-empty string");
   // 10000 generated and one file, 10 variants: a run too many.

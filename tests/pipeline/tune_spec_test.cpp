@@ -106,7 +106,7 @@ TEST(TuneSpec, TheShippedQuickSpecLoads) {
   EXPECT_EQ(s.weights.size(), 8u);
   EXPECT_EQ(*s.training.generate_count, 4u);
   EXPECT_NE(s.training.generate_seed, s.validation.generate_seed);  // separate sets
-  EXPECT_EQ(s.training.overrides, std::vector<std::string>{"duration_s=2"});
+  EXPECT_EQ(s.training.overrides, (std::vector<std::string>{"profile=paper", "duration_s=2"}));
   EXPECT_EQ(s.collision_penalty, 100.0);
 }
 

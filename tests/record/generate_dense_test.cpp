@@ -81,8 +81,9 @@ TEST(GenerateDense, NoHdvBehindAnMevInItsLaneAndHdvsNeverMeet) {
         ++hdv_pairs;
         for (double t = 0.0; t <= sc.duration_s; t += 0.04) {
           const VehicleState p = where(a, t), q = where(b, t);
-          ASSERT_FALSE(boxes_overlap({{p.x, p.y}, p.heading, a.spec.length_m / 2, a.spec.width_m / 2},
-                                     {{q.x, q.y}, q.heading, b.spec.length_m / 2, b.spec.width_m / 2}))
+          ASSERT_FALSE(
+              boxes_overlap({{p.x, p.y}, p.heading, a.spec.length_m / 2, a.spec.width_m / 2},
+                            {{q.x, q.y}, q.heading, b.spec.length_m / 2, b.spec.width_m / 2}))
               << sc.name << ": " << a.spec.id << " meets " << b.spec.id << " at " << t << " s";
         }
       }

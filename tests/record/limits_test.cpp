@@ -175,7 +175,8 @@ TEST(Limits, ThePlannerIsStoppedAtTheWorkBudget) {
   EXPECT_EQ(sim::simulate(plain, {1}),
             sim::simulate(parse_scenario_text(kGood, "case.toml", options), {1}));
   std::string many =
-      "name = \"many\"\nduration_s = 0.2\n[road]\nlanes = 3\n[prediction]\npoints = 200\n"
+      "name = \"many\"\nduration_s = 0.2\nprofile = \"paper\"\n[road]\nlanes = "
+      "3\n[prediction]\npoints = 200\n"
       "[planner]\nmax_evaluations = 1000000\n";
   for (int i = 0; i < 10; ++i) {
     many += "[[vehicles]]\nid = \"M" + std::to_string(i) +

@@ -43,8 +43,8 @@ TEST(Profile, ThePaperProfileChangesNothing) {
 
 TEST(Profile, TheFilesTablesAndSetGoOverTheProfile) {
   // [planner] sorts before `profile` in toml++'s table: the profile is still applied first.
-  const Scenario sc = load("profile = \"safe\"\n[planner]\nsafe_default_decel = 5.0",
-                           {"weights.collision_mev=3"});
+  const Scenario sc =
+      load("profile = \"safe\"\n[planner]\nsafe_default_decel = 5.0", {"weights.collision_mev=3"});
   EXPECT_EQ(sc.planner.safe_default_decel, 5.0);
   EXPECT_EQ(sc.planner.brake_start_decel, kSafeDecelMps2);
   EXPECT_EQ(sc.weights.collision_mev, 3.0);

@@ -72,7 +72,13 @@ TEST_F(ScenarioLoad, GoodFileResolvesLanesAndDefaults) {
   EXPECT_DOUBLE_EQ(sc.vehicles[0].initial.y, 1.25);
   EXPECT_EQ(sc.vehicles[1].spec.kind, VehicleKind::kHdv);
   EXPECT_DOUBLE_EQ(sc.vehicles[0].spec.length_m, 4.0);
-  EXPECT_EQ(sc.weights, default_weights());
+  // A file that names no profile gets the safe one over the defaults (profile.hpp).
+  EXPECT_EQ(sc.profile, Profile::kSafe);
+  Weights weights = default_weights();
+  PlannerSettings planner = default_planner();
+  apply_profile(Profile::kSafe, weights, planner);
+  EXPECT_EQ(sc.weights, weights);
+  EXPECT_EQ(sc.planner, planner);
   EXPECT_EQ(sc.steps(), 25);
 }
 

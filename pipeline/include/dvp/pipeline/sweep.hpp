@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "dvp/record/generate.hpp"
 #include "dvp/record/scenario.hpp"
 #include "dvp/reports/sweep.hpp"
-#include "dvp/record/generate.hpp"
 
 namespace dvp::pipeline {
 
@@ -36,7 +36,7 @@ struct SweepSpec {
   std::optional<std::uint64_t> generate_count;
   std::uint64_t generate_seed = 0;
   record::GeneratorStyle generate_style = record::GeneratorStyle::kDefault;  // [generate] style
-  std::vector<SweepVariant> variants;                                  // in spec order
+  std::vector<SweepVariant> variants;                                        // in spec order
 };
 
 // Reads and validates a spec; InputError ("SPEC:LINE:COL: problem") for bad TOML, unknown
