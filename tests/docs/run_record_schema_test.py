@@ -82,8 +82,14 @@ with tempfile.TemporaryDirectory(prefix="dvp-schema-") as tmp:
     r = subprocess.run([dvp, "generate", "--count", "3", "--seed", "7", "--keep-trivial", "-o", gen],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
+    # The dense style: cut-ins are recorded tracks.
+    r = subprocess.run([dvp, "generate", "--style", "dense", "--count", "3", "--seed", "7", "--keep-trivial",
+                        "-o", gen], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
     for p in sorted(glob.glob(os.path.join(gen, "*.toml"))):
         jobs.append((os.path.basename(p)[:-5], [p]))
+    # A recorded track from a CommonRoad import.
+    jobs.append(("commonroad", [os.path.join(source, "tests", "data", "commonroad", "USA_US101-3_3_T-1.toml")]))
 
     def run(job):
         name, args = job
@@ -113,6 +119,8 @@ with tempfile.TemporaryDirectory(prefix="dvp-schema-") as tmp:
         "collisions": any(rec["collisions"] for rec in records.values()),
         "speed_deficit": any("speed_deficit" in rec["scenario"]["weights"] for rec in records.values()),
         "safe_default_decel": any("safe_default_decel" in rec["scenario"]["planner"] for rec in records.values()),
+        "track": any("track" in v for rec in records.values() for v in rec["scenario"]["vehicles"]),
+        "profile safe": any(rec["scenario"].get("profile") == "safe" for rec in records.values()),
     }
     for key, found in seen.items():
         if not found:
