@@ -80,19 +80,7 @@ std::string vehicle_toml(const Placed& v) {
                      toml_float(v.initial.speed));
     return t;
   }
-  const auto column = [&](const char* key, auto get) {
-    t += fmt::format("{} = [", key);
-    for (std::size_t i = 0; i < v.track->samples.size(); ++i)
-      t += (i ? ", " : "") + toml_float(get(v.track->samples[i]));
-    t += "]\n";
-  };
-  t += "[vehicles.track]\n";
-  column("t_s", [](const TrackSample& p) { return p.t_s; });
-  column("x", [](const TrackSample& p) { return p.x; });
-  column("y", [](const TrackSample& p) { return p.y; });
-  column("heading", [](const TrackSample& p) { return p.heading; });
-  column("speed", [](const TrackSample& p) { return p.speed; });
-  return t;
+  return t + detail::track_toml(*v.track);
 }
 
 }  // namespace

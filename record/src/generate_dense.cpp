@@ -10,6 +10,7 @@
 
 #include "dvp/record/generate.hpp"
 #include "generate_draw.hpp"
+#include "toml_write.hpp"
 
 namespace dvp::record {
 namespace {
@@ -55,16 +56,27 @@ bool compatible(const Drawn& a, const Drawn& b, double t_s) {
          !hdv_behind_mev(a, b);
 }
 
-// The cut-in's lateral position and heading at time t (the cosine profile its track samples).
+// A cut-in's lateral position and speed a fraction f of the way through its change of
+// lane (the cosine profile).
+struct Lateral {
+  double y = 0.0, vy = 0.0;
+};
+Lateral lateral_at(const Vehicle& v, double f) {
+  const CutIn& c = *v.cut;
+  const double dy = c.to_y - v.d.y;
+  return {v.d.y + dy * (1 - std::cos(std::numbers::pi * f)) / 2,
+          dy * std::numbers::pi / (2 * c.takes_s) * std::sin(std::numbers::pi * f)};
+}
+
+// Its lateral position and heading at time t.
 double lateral_m(const Vehicle& v, double t_s, double& heading) {
   heading = 0.0;
   if (!v.cut || t_s <= v.cut->start_s) return v.d.y;
   const CutIn& c = *v.cut;
   if (t_s >= c.start_s + c.takes_s) return c.to_y;
-  const double f = (t_s - c.start_s) / c.takes_s, dy = c.to_y - v.d.y;
-  heading = std::atan2(dy * std::numbers::pi / (2 * c.takes_s) * std::sin(std::numbers::pi * f),
-                       v.d.speed);
-  return v.d.y + dy * (1 - std::cos(std::numbers::pi * f)) / 2;
+  const Lateral l = lateral_at(v, (t_s - c.start_s) / c.takes_s);
+  heading = std::atan2(l.vy, v.d.speed);
+  return l.y;
 }
 
 // Two HDVs hold their paths whatever happens (II.F), so they must never meet: checked
@@ -168,33 +180,20 @@ double milli(double v) { return std::round(v * 1000.0) / 1000.0 + 0.0; }
 
 // A cut-in's track: straight on at its speed, then a cosine-shaped change of lane, then
 // straight on again to the end of the run.
-std::string track_toml(const Vehicle& v) {
+RecordedTrack cut_in_track(const Vehicle& v) {
   const CutIn& c = *v.cut;
   std::vector<TrackSample> s;
   s.push_back({0.0, v.d.x, v.d.y, 0.0, v.d.speed});
-  const double dy = c.to_y - v.d.y;
   for (int k = 0; k < dr::kCutInSamples; ++k) {
     const double f = static_cast<double>(k) / (dr::kCutInSamples - 1);
     const double t = milli(c.start_s + f * c.takes_s);
-    const double vy = dy * std::numbers::pi / (2 * c.takes_s) * std::sin(std::numbers::pi * f);
-    s.push_back({t, milli(v.d.x + v.d.speed * t),
-                 milli(v.d.y + dy * (1 - std::cos(std::numbers::pi * f)) / 2),
-                 std::round(std::atan2(vy, v.d.speed) * 1e4) / 1e4 + 0.0,
-                 milli(std::hypot(v.d.speed, vy))});
+    const Lateral l = lateral_at(v, f);
+    s.push_back({t, milli(v.d.x + v.d.speed * t), milli(l.y),
+                 std::round(std::atan2(l.vy, v.d.speed) * 1e4) / 1e4 + 0.0,
+                 milli(std::hypot(v.d.speed, l.vy))});
   }
   s.push_back({dr::kDurationS, milli(v.d.x + v.d.speed * dr::kDurationS), c.to_y, 0.0, v.d.speed});
-  std::string t = "[vehicles.track]\n";
-  const auto column = [&](const char* key, auto get) {
-    t += fmt::format("{} = [", key);
-    for (std::size_t i = 0; i < s.size(); ++i) t += (i ? ", " : "") + toml_float(get(s[i]));
-    t += "]\n";
-  };
-  column("t_s", [](const TrackSample& p) { return p.t_s; });
-  column("x", [](const TrackSample& p) { return p.x; });
-  column("y", [](const TrackSample& p) { return p.y; });
-  column("heading", [](const TrackSample& p) { return p.heading; });
-  column("speed", [](const TrackSample& p) { return p.speed; });
-  return t;
+  return {s};
 }
 
 std::string to_toml(const DenseLayout& layout, std::uint64_t seed, std::uint64_t index,
@@ -224,7 +223,7 @@ std::string to_toml(const DenseLayout& layout, std::uint64_t seed, std::uint64_t
     t += fmt::format("length_m = {}\nwidth_m = {}\n", toml_float(gr::kLengthM),
                      toml_float(gr::kWidthM));
     if (v.cut) {
-      t += track_toml(v);
+      t += detail::track_toml(cut_in_track(v));
       continue;
     }
     if (v.d.at_centre)

@@ -12,6 +12,7 @@
 #include "dvp/record/generate.hpp"
 #include "dvp/record/geometry.hpp"
 #include "dvp/record/limits.hpp"
+#include "toml_write.hpp"
 
 namespace dvp::record::generate_draw {
 
@@ -33,12 +34,7 @@ class Rng {
 // To 0.01 (m or m/s), and never -0 (so "-0.0" is never written).
 inline double centi(double v) { return std::round(v * 100.0) / 100.0 + 0.0; }
 
-// A TOML float: fmt's shortest round-trip form, with ".0" when it would read as an integer.
-inline std::string toml_float(double v) {
-  std::string s = fmt::format("{}", v);
-  if (s.find_first_of(".en") == std::string::npos) s += ".0";
-  return s;
-}
+using detail::toml_float;
 
 struct Drawn {
   bool mev = true;
