@@ -81,15 +81,7 @@ std::string to_toml(const Layout& layout, std::uint64_t seed, std::uint64_t inde
     t += "\n[[vehicles]]\n";
     t += fmt::format("id = \"{}{}\"\n", v.mev ? 'M' : 'H', v.mev ? ++m : ++h);
     t += fmt::format("kind = \"{}\"\n", v.mev ? "mev" : "hdv");
-    if (v.at_centre)
-      t += fmt::format("lane = {}\n", v.lane);
-    else
-      t += fmt::format("y = {}  # lane {} centre {:+}\n", toml_float(v.y), v.lane,
-                       centi(v.y - Road{layout.lanes, layout.lane_width_m}.lane_centre_m(v.lane)));
-    t += fmt::format("x = {}\n", toml_float(v.x));
-    t += fmt::format("speed = {}\n", toml_float(v.speed));
-    t += fmt::format("length_m = {}\nwidth_m = {}\n", toml_float(gr::kLengthM),
-                     toml_float(gr::kWidthM));
+    t += drawn_toml(v, Road{layout.lanes, layout.lane_width_m});
   }
   return t;
 }

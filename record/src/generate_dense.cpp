@@ -205,7 +205,7 @@ std::string to_toml(const DenseLayout& layout, std::uint64_t seed, std::uint64_t
   t += fmt::format("# A dense random scenario, written by {}.\n", kDenseGeneratorVersion);
   t += fmt::format("# --seed {}, candidate {}, candidate seed {} (the `seed` key below).\n", seed,
                    index, file_seed);
-  t += "# Ranges: sim/include/dvp/record/generate.hpp (dense_ranges). Weights: the defaults "
+  t += "# Ranges: record/include/dvp/record/generate.hpp (dense_ranges). Weights: the defaults "
        "(scenarios/weights.toml).\n";
   t += fmt::format("name = \"{}\"\n", generated_name(seed, index, GeneratorStyle::kDense));
   t +=
@@ -220,17 +220,10 @@ std::string to_toml(const DenseLayout& layout, std::uint64_t seed, std::uint64_t
     t += "\n[[vehicles]]\n";
     t += fmt::format("id = \"{}{}\"\n", v.d.mev ? 'M' : 'H', v.d.mev ? ++m : ++h);
     t += fmt::format("kind = \"{}\"\n", v.d.mev ? "mev" : "hdv");
-    t += fmt::format("length_m = {}\nwidth_m = {}\n", toml_float(gr::kLengthM),
-                     toml_float(gr::kWidthM));
-    if (v.cut) {
-      t += detail::track_toml(cut_in_track(v));
-      continue;
-    }
-    if (v.d.at_centre)
-      t += fmt::format("lane = {}\n", v.d.lane);
+    if (v.cut)
+      t += size_toml() + detail::track_toml(cut_in_track(v));
     else
-      t += fmt::format("y = {}\n", toml_float(v.d.y));
-    t += fmt::format("x = {}\nspeed = {}\n", toml_float(v.d.x), toml_float(v.d.speed));
+      t += drawn_toml(v.d, layout.road);
   }
   return t;
 }

@@ -80,4 +80,19 @@ inline void place_laterally(Drawn& d, const Road& road, Rng& rng) {
                                                  generate_ranges::kLateralOffsetM));
 }
 
+// The `length_m` and `width_m` lines of every drawn vehicle.
+inline std::string size_toml() {
+  return fmt::format("length_m = {}\nwidth_m = {}\n", toml_float(generate_ranges::kLengthM),
+                     toml_float(generate_ranges::kWidthM));
+}
+
+// A drawn vehicle's `lane` (or `y`, with its offset from the lane centre), `x`, `speed`
+// and size.
+inline std::string drawn_toml(const Drawn& v, const Road& road) {
+  std::string t = v.at_centre ? fmt::format("lane = {}\n", v.lane)
+                              : fmt::format("y = {}  # lane {} centre {:+}\n", toml_float(v.y),
+                                            v.lane, centi(v.y - road.lane_centre_m(v.lane)));
+  t += fmt::format("x = {}\nspeed = {}\n", toml_float(v.x), toml_float(v.speed));
+  return t + size_toml();
+}
 }  // namespace dvp::record::generate_draw
