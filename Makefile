@@ -38,6 +38,7 @@ bench: build
 	$(BUILD)/bench/dvp_bench_optimality --json $(BUILD)/optimality_gap.json
 	bench/sweep_throughput.sh $(BUILD)
 	bench/tune_throughput.sh $(BUILD)
+	bench/peak_memory.sh $(BUILD)
 	bench/peers/tune_side_by_side.sh $(BUILD)
 
 # The whole ctest suite again, built by gcc with AddressSanitizer (leaks included) and

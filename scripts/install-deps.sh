@@ -21,7 +21,7 @@ build=(cmake g++ make pkg-config
 # `python3 -m pip install .` of the module.
 test=(ffmpeg chromium nodejs python3 libxml2-utils python3-numpy python3-pandas python3-matplotlib
       python3-jsonschema python3-pip)
-bench=(imagemagick hyperfine python3-cmaes)
+bench=(imagemagick hyperfine python3-cmaes time)
 fuzz=(clang libclang-rt-14-dev llvm)
 format=(clang-format-14)
 

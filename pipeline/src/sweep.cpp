@@ -31,6 +31,7 @@
 #include "dvp/sim/simulator.hpp"
 #include "make_dir.hpp"
 #include "run_inputs.hpp"
+#include "side_json.hpp"
 #include "spec_files.hpp"
 
 namespace dvp::pipeline {
@@ -237,7 +238,7 @@ void check_resumable(const fs::path& dir, const std::string& inputs) {
   if (!fs::exists(fs::symlink_status(file, ec))) return;
   nlohmann::json manifest;
   try {
-    manifest = nlohmann::json::parse(read_whole_file(file, "sweep manifest", kMaxSideJsonBytes));
+    manifest = read_side_json(file, "sweep manifest");
     (void)manifest.at("schema");
   } catch (const InputError&) {
     throw;
@@ -734,8 +735,7 @@ SweepResult merge_sweeps(const std::vector<fs::path>& dirs, const SweepOptions& 
     const fs::path manifest_file = dir / "sweep.json";
     nlohmann::json manifest;
     try {
-      manifest = nlohmann::json::parse(
-          read_whole_file(manifest_file, "sweep manifest", kMaxSideJsonBytes));
+      manifest = read_side_json(manifest_file, "sweep manifest");
       if (manifest.at("schema") != kManifestSchema || !manifest.at("runs").is_array() ||
           !manifest.at("sources").is_object() || !manifest.at("name").is_string() ||
           !manifest.at("variants").is_array() || !manifest.at("inputs").is_string()) {

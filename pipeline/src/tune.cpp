@@ -23,6 +23,7 @@
 #include "dvp/tune/twiddle.hpp"
 #include "make_dir.hpp"
 #include "run_inputs.hpp"
+#include "side_json.hpp"
 #include "tune_objective.hpp"
 
 namespace dvp::pipeline {
@@ -107,8 +108,7 @@ void Tuner::prepare(bool primary) {
     // Anything there but a regular file (a folder, a FIFO) is refused by read_whole_file.
     if (fs::exists(fs::symlink_status(cache_file, ec))) {
       try {
-        const auto j =
-            nlohmann::json::parse(read_whole_file(cache_file, "tune cache", kMaxSideJsonBytes));
+        const auto j = read_side_json(cache_file, "tune cache");
         if (j.at("schema") != kCacheSchema) {
           throw InputError(cache_file.string(),
                            fmt::format("schema {}, not {}: written by another dvp version; use a "

@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -43,9 +44,10 @@ inline bool has_raw_control(const std::string& s) {
   });
 }
 
-// Starts dvp with `args`, stdout and stderr to the given files. Default signal actions.
+// Starts dvp with `args`, stdout and stderr to the given files. Default signal actions;
+// an address-space limit (as `ulimit -v`) when `address_space_bytes` is not 0.
 inline pid_t spawn_dvp(const std::vector<std::string>& args, const fs::path& out_file,
-                       const fs::path& err_file) {
+                       const fs::path& err_file, rlim_t address_space_bytes = 0) {
   std::vector<std::string> argv_text{DVP_BINARY};
   argv_text.insert(argv_text.end(), args.begin(), args.end());
   const pid_t pid = ::fork();
@@ -56,6 +58,10 @@ inline pid_t spawn_dvp(const std::vector<std::string>& args, const fs::path& out
     ::dup2(out, 1);
     ::dup2(err, 2);
     for (const int s : {SIGINT, SIGTERM, SIGHUP}) ::signal(s, SIG_DFL);
+    if (address_space_bytes != 0) {
+      const rlimit limit{address_space_bytes, address_space_bytes};
+      if (::setrlimit(RLIMIT_AS, &limit) != 0) ::_exit(127);
+    }
     std::vector<char*> argv;
     for (auto& a : argv_text) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -78,12 +84,12 @@ inline DvpResult wait_dvp(pid_t pid, const fs::path& out_file, const fs::path& e
   return r;
 }
 
-inline DvpResult run_dvp(const std::vector<std::string>& args) {
+inline DvpResult run_dvp(const std::vector<std::string>& args, rlim_t address_space_bytes = 0) {
   static int counter = 0;
   const fs::path base = fs::temp_directory_path() / ("dvp-cli-test-" + std::to_string(::getpid()) +
                                                      "-" + std::to_string(counter++));
   const fs::path out = base.string() + ".out", err = base.string() + ".err";
-  return wait_dvp(spawn_dvp(args, out, err), out, err);
+  return wait_dvp(spawn_dvp(args, out, err, address_space_bytes), out, err);
 }
 
 // Expects exit 2, nothing on stdout and exactly `line` on stderr.
