@@ -9,6 +9,7 @@
 #include <exception>
 #include <filesystem>
 #include <iterator>
+#include <new>
 #include <string>
 
 #include "commands.hpp"
@@ -81,6 +82,13 @@ int main(int argc, char** argv) {
     // needed, no permission): bad input, said in one line.
     print_error(dvp::filesystem_error_line(e));
     return 2;
+  } catch (const std::bad_alloc&) {
+    // Past a memory limit the machine sets (ulimit -v, a container): the bounds each
+    // command keeps to are in docs/scenarios.md#memory.
+    print_error(
+        "out of memory: the limits and what each command holds within them are in "
+        "docs/scenarios.md#memory");
+    return 1;
   } catch (const std::exception& e) {
     print_error(fmt::format("internal error: {}", e.what()));
     return 1;

@@ -76,6 +76,14 @@ TEST(CliMemory, ARecordIsWrittenAndReadWithinItsBound) {
       run_dvp({"render", record.string(), "--step", "5000", "-o", (d / "a.png").string()},
               limit(kBaseBytes + 2.5 * r + 8.0 * 1280 * 480 + kOneThreadBytes));
   EXPECT_EQ(rendered.code, 0) << rendered.err;
+  // Below its bound, the command stops with one line that says so and where the bounds
+  // are, not an internal error.
+  const auto starved = run_dvp({"export", record.string(), "-o", (d / "t.csv").string()}, limit(r));
+  EXPECT_EQ(starved.code, 1) << starved.err;
+  EXPECT_EQ(starved.err,
+            "dvp: out of memory: the limits and what each command holds within them are in "
+            "docs/scenarios.md#memory\n");
+  EXPECT_FALSE(fs::exists(d / "t.csv"));
   fs::remove_all(d);
 }
 
