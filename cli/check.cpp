@@ -33,6 +33,8 @@ std::string criterion_line(const record::CriterionResult& r) {
 }
 
 void add_options(CLI::App* cmd) {
+  set_examples(cmd, {"dvp check scenarios/fig1_two_mevs.toml",
+                     "dvp check scenarios/fig*.toml scenarios/near_symmetric/*.toml"});
   struct Args {
     std::vector<std::string> scenarios;
     ScenarioArgs scenario_args;

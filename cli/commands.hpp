@@ -3,6 +3,8 @@
 // the line `dvp --help` shows, and add_options, which registers the options, any nested subcommands
 // and a callback that does the work; errors are thrown (InputError -> exit 2).
 #include <CLI/CLI.hpp>
+#include <initializer_list>
+#include <string>
 
 namespace dvp::cli {
 
@@ -11,6 +13,15 @@ struct Command {
   const char* description;
   void (*add_options)(CLI::App* cmd);
 };
+
+// The "Examples:" section that ends a command's --help: command lines run from the
+// checkout's root, each doing what a first-time user of the command does most often
+// (tests/cli/help_examples_test.cpp runs the quick ones).
+inline void set_examples(CLI::App* cmd, std::initializer_list<const char*> lines) {
+  std::string footer = "\nExamples:";
+  for (const char* line : lines) footer += std::string("\n  ") + line;
+  cmd->footer(footer);
+}
 
 extern const Command kRunCommand;
 extern const Command kCheckCommand;

@@ -22,6 +22,8 @@ namespace dvp::cli {
 namespace {
 
 void add_options(CLI::App* cmd) {
+  set_examples(cmd, {"dvp export run.json -o states.csv --points points.csv",
+                     "dvp export run.json --format commonroad -o run.xml"});
   struct Args {
     std::string run, format = "csv", output, points;
   };

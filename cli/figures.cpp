@@ -22,6 +22,7 @@ namespace fs = std::filesystem;
 namespace {
 
 void add_options(CLI::App* cmd) {
+  set_examples(cmd, {"dvp figures -o figures", "dvp figures --only 1,3 -o figures"});
   struct Args {
     std::string out = "out/figures";
     std::string scenarios;  // default: the tree's (tree_in_use)

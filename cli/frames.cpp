@@ -21,6 +21,7 @@ namespace dvp::cli {
 namespace {
 
 void add_options(CLI::App* cmd) {
+  set_examples(cmd, {"dvp frames run.json --hud -o frames"});
   struct Args {
     std::string run, output, backend = "cairo", size = "1280x480", camera = "follow", view;
     int level = reports::kFastPngLevel;

@@ -20,6 +20,8 @@ namespace dvp::cli {
 namespace {
 
 void add_options(CLI::App* cmd) {
+  set_examples(cmd, {"dvp generate --count 10 --seed 5 -o generated",
+                     "dvp generate --style dense --count 10 --seed 5 -o dense"});
   struct Args {
     std::uint64_t count = 10;
     std::uint64_t seed = 0;

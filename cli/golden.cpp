@@ -84,6 +84,8 @@ std::pair<image::Image, std::optional<image::Image>> decode_pair(const std::stri
 void add_golden_diff(CLI::App& golden_cmd) {
   auto* cmd =
       golden_cmd.add_subcommand("diff", "Compare two images; print the mismatched pixel count");
+  set_examples(cmd, {"dvp golden diff step40.png step40-gl.png -o diff.png",
+                     "dvp golden diff step40.png step40-gl.png --max-mismatched-fraction 0.01"});
   struct Args {
     std::string a, b, output;
     golden::CompareOptions options;
@@ -176,6 +178,7 @@ void add_manifest_options(CLI::App& cmd, ManifestArgs& args) {
 void add_golden_check(CLI::App& golden_cmd) {
   auto* cmd = golden_cmd.add_subcommand(
       "check", "Render every manifest case and compare it with its baseline");
+  set_examples(cmd, {"dvp golden check", "dvp golden check -o out/golden --junit out/golden.xml"});
   struct Args {
     ManifestArgs manifest;
     std::string output;
@@ -227,6 +230,7 @@ void add_golden_update(CLI::App& golden_cmd) {
   auto* cmd = golden_cmd.add_subcommand("update",
                                         "Re-bless baselines: write those that are missing or fail "
                                         "their tolerance (never the others)");
+  set_examples(cmd, {"dvp golden update", "dvp golden update --missing-only"});
   struct Args {
     ManifestArgs manifest;
     bool missing_only = false;
@@ -260,6 +264,7 @@ void add_golden_update(CLI::App& golden_cmd) {
 
 void add_options(CLI::App* cmd) {
   cmd->require_subcommand(1);
+  set_examples(cmd, {"dvp golden check", "dvp golden diff baseline.png actual.png -o diff.png"});
   add_golden_diff(*cmd);
   add_golden_check(*cmd);
   add_golden_update(*cmd);

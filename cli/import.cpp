@@ -29,6 +29,10 @@ void add_commonroad(CLI::App* import) {
   auto* cmd = import->add_subcommand(
       "commonroad",
       "A CommonRoad scenario (2018b, 2020a): its straight road, recorded vehicles replayed");
+  set_examples(cmd,
+               {"dvp import commonroad tests/data/commonroad/USA_US101-3_3_T-1.xml -o us101.toml",
+                "dvp import commonroad tests/data/commonroad/USA_US101-3_3_T-1.xml --mev all -o "
+                "us101-all.toml"});
   struct Args {
     std::string xml, output, name, mev = "ego";
     double duration_s = 0.0;
@@ -67,8 +71,12 @@ void add_commonroad(CLI::App* import) {
 
 void add_options(CLI::App* import) {
   import->require_subcommand(1);
+  set_examples(import,
+               {"dvp import commonroad tests/data/commonroad/USA_US101-3_3_T-1.xml -o us101.toml",
+                "dvp import csv states.csv --lanes 3 -o states.toml"});
   auto* cmd = import->add_subcommand(
       "csv", "Initial states (id, kind, x, speed, lane or y) as a scenario TOML");
+  set_examples(cmd, {"dvp import csv states.csv --lanes 3 -o states.toml"});
   struct Args {
     std::string csv, output, name;
     record::StatesCsvOptions options;

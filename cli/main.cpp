@@ -54,6 +54,10 @@ int main(int argc, char** argv) {
   dvp::install_temporary_file_cleanup();
   CLI::App app{"dvpsim: leaderless cooperative collision avoidance (desired vs planned)"};
   app.require_subcommand(1);
+  dvp::cli::set_examples(
+      &app, {"dvp run scenarios/fig1_two_mevs.toml -o run.json", "dvp video run.json -o run.mp4",
+             "dvp report -o out/report", "dvp golden check",
+             "dvp sweep experiments/quick.toml -o out/quick"});
   app.set_help_all_flag("--help-all");
   app.set_version_flag("--version", "dvp " DVP_VERSION " (run records dvpsim.run/1)");
   try {

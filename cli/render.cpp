@@ -24,6 +24,9 @@ namespace dvp::cli {
 namespace {
 
 void add_options(CLI::App* cmd) {
+  set_examples(cmd, {"dvp render run.json --step 40 -o step40.png",
+                     "dvp render run.json --step 40 --backend gl -o step40-gl.png",
+                     "dvp render run.json --step 40 -o step40.svg"});
   struct Args {
     std::string run, output, backend = "cairo", size = "1600x600", view;
     int step = 0;

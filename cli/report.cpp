@@ -80,6 +80,8 @@ class ProgressPrinter {
 };
 
 void add_options(CLI::App* cmd) {
+  set_examples(cmd, {"dvp report -o out/report",
+                     "dvp report scenarios/fig4_five_mevs.toml --no-non-cooperative -o out/fig4"});
   struct Args {
     std::vector<std::string> scenarios;
     std::string output = "out/report", backend = "cairo", size = "1280x480", preset = "medium",

@@ -13,6 +13,9 @@ namespace dvp::cli {
 namespace {
 
 void add_options(CLI::App* cmd) {
+  set_examples(cmd, {"dvp run scenarios/fig1_two_mevs.toml -o run.json",
+                     "dvp run scenarios/fig5_race_offset_5m.toml --set duration_s=8 --set "
+                     "weights.overlap_planned=500 -o race.json"});
   struct Args {
     std::string scenario, output;
     int threads = 0;

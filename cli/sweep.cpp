@@ -46,6 +46,10 @@ void print_summary(const pipeline::SweepResult& result, const std::string& out,
 }
 
 void add_options(CLI::App* cmd) {
+  set_examples(cmd, {"dvp sweep experiments/quick.toml -o out/quick",
+                     "dvp sweep experiments/safety.toml -o out/safety --jobs 2 --resume",
+                     "mpirun -np 4 dvp sweep experiments/safety.toml -o out/safety",
+                     "dvp sweep experiments/safety.toml -o out/shard-1 --shard 1/2"});
   struct Args {
     std::string spec;
     std::string out;
@@ -80,6 +84,7 @@ void add_options(CLI::App* cmd) {
   add_scenario_options(*cmd, args->scenario);
 
   auto* merge = cmd->add_subcommand("merge", "Combine shard folders of one sweep into one");
+  set_examples(merge, {"dvp sweep merge out/shard-1 out/shard-2 -o out/safety"});
   merge->add_option("dirs", args->merge_dirs, "Shard folders (written by dvp sweep --shard i/n)")
       ->required();
   merge->add_option("-o,--output", args->merge_out, "Folder for the combined results")->required();

@@ -99,6 +99,8 @@ void evaluate_points(const pipeline::TuneSpec& spec, pipeline::TuneEvaluateOptio
 }
 
 void add_options(CLI::App* cmd) {
+  set_examples(cmd, {"dvp tune experiments/tune_quick.toml -o out/tune",
+                     "dvp tune experiments/tune_quick.toml -o out/tune --resume"});
   struct Args {
     std::string spec;
     std::string out;

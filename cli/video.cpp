@@ -26,6 +26,8 @@ namespace dvp::cli {
 namespace {
 
 void add_options(CLI::App* cmd) {
+  set_examples(cmd, {"dvp video run.json -o run.mp4",
+                     "dvp video run.json --camera fit --preset veryfast -o run.webm"});
   struct Args {
     std::string run, output, backend = "cairo", size = "1280x480", preset = "medium",
                              camera = "follow", view;
