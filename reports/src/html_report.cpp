@@ -107,8 +107,9 @@ std::string video_element(const std::string& id, const std::string& mp4, const s
   return h;
 }
 
-// The slider, its buttons, the step table and the data they read; the script itself
-// goes at the end of the page, after every video it drives (scrubber_js.hpp).
+// The slider, its buttons and the data they read; the script itself goes at the end of
+// the page, after every video it drives (scrubber_js.hpp), and the table it fills is
+// step_table's.
 std::string scrubber(const UseCasePage& u) {
   std::string h = fmt::format(
       "<div class=\"scrubber\"><button id=\"scrub-play\" type=\"button\">play</button>\n"
@@ -116,21 +117,20 @@ std::string scrubber(const UseCasePage& u) {
       "data-fps=\"{}\" "
       "aria-label=\"step\">\n<span id=\"scrub-label\">step 0</span></div>\n",
       std::max(0, u.metrics.steps - 1), u.fps);
-  h += "<p class=\"meta\">Drag the slider or use the arrow keys (space plays and pauses); every "
-       "video on this "
-       "page shows the step. The table is the " +
+  h += "<p class=\"meta\">Drag the slider or use the arrow keys (space plays); every video on "
+       "this page follows. At the step: the " +
        std::string(u.non_cooperative ? "DVP run's" : "run's") +
-       " state at that step: position, speed, acceleration, the "
-       "cost of the planned and the desired trajectory, importance K, and whether the plan equals "
-       "the desire "
-       "(every point within 5 cm; the video then draws only the planned circles).</p>\n";
-  h += "<table id=\"step-table\"><thead><tr><th>vehicle</th><th>x [m]</th><th>y [m]</th><th>speed "
-       "[m/s]</th>"
-       "<th>accel. [m/s&sup2;]</th><th>planned cost</th><th>desired cost</th><th>K</th><th>plan = "
-       "desire</th>"
-       "<th>collided</th></tr></thead><tbody></tbody></table>\n";
+       " vehicles (plan = desire: every point within 5 cm, drawn as circles only).</p>\n";
   h += "<script id=\"step-data\" type=\"application/json\">" + u.step_data + "</script>\n";
   return h;
+}
+
+// The vehicles' state at the slider's step, filled by the scrubber's script.
+std::string step_table() {
+  return "<table id=\"step-table\"><thead><tr><th>vehicle</th><th>x [m]</th><th>y "
+         "[m]</th><th>speed<br>[m/s]</th><th>accel.<br>[m/s&sup2;]</th><th>planned<br>cost</th>"
+         "<th>desired<br>cost</th><th>K</th><th>plan =<br>desire</th><th>collided</th></tr></thead>"
+         "<tbody></tbody></table>\n";
 }
 
 // "pass" / "FAIL", or for a known deviation "open" while it fails as expected and
@@ -332,9 +332,14 @@ std::string use_case_html(const UseCasePage& u) {
   h += "<h2>Step by step</h2>\n";
   h += video_element("video", u.video_mp4, u.video_webm, u.duration_s, u.step_data.empty());
   if (!u.step_data.empty()) h += scrubber(u);
-  h += "<h2>Outcome</h2>\n<table id=\"outcome\">";
+  // The state at the step and the run's outcome side by side, so the first screen holds
+  // the video, its slider and what came of the run.
+  h += "<div class=\"beside\">\n";
+  if (!u.step_data.empty())
+    h += "<section>\n<h3>At the step</h3>\n" + step_table() + "</section>\n";
+  h += "<section>\n<h3>Outcome</h3>\n<table id=\"outcome\">";
   if (nc)
-    h += "<thead><tr><th></th><th>DVP (as the scenario says)</th><th>every MEV "
+    h += "<thead><tr><th></th><th>DVP<br>(as the scenario says)</th><th>every MEV<br>"
          "non-cooperative</th></tr></thead>";
   h += "<tbody>\n";
   const auto rows = outcome_rows(m);
@@ -355,8 +360,8 @@ std::string use_case_html(const UseCasePage& u) {
                        ? std::string()
                        : " <span class=\"meta\">" + html_escape(u.golden_note) + "</span>",
                    nc ? "<td>&ndash;</td>" : "");
-  h += "</tbody></table>\n";
-  h += "<table id=\"mevs\" class=\"sortable\"><thead><tr><th>MEV</th><th>initial "
+  h += "</tbody></table>\n</section>\n</div>\n";
+  h += "<h2>MEVs</h2>\n<table id=\"mevs\" class=\"sortable\"><thead><tr><th>MEV</th><th>initial "
        "speed</th><th>final "
        "speed</th><th>speed kept</th>"
        "<th>lane start &rarr; end</th><th>collided</th></tr></thead><tbody>\n";

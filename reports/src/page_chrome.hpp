@@ -30,6 +30,7 @@ figcaption{font-size:.8em;color:#555}
 video{max-width:100%;height:auto;border:1px solid #ccc;background:#000}
 #video{width:100%}.scrubber{display:flex;align-items:center;gap:.8em;margin:.4em 0}
 #scrub{flex:1}#scrub-label{font-variant-numeric:tabular-nums;min-width:14em}.differs{color:#b00020}
+.beside{display:flex;flex-wrap:wrap;gap:0 1.2em;align-items:flex-start}.beside h3{margin:.3em 0}.beside table{font-size:.82em}.beside th,.beside td{padding:.2em .4em}
 .side{display:flex;gap:.6em}.side figure{flex:1;margin:0}.side video{width:100%}
 img.moment{width:360px;height:auto;border:1px solid #ccc}
 img.figure{max-width:100%;height:auto;border:1px solid #ccc}

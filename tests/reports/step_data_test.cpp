@@ -103,7 +103,7 @@ TEST(StepData, UseCasePageEmbedsTheDataAndOneScriptAndShowsBothRuns) {
   // The scrubber's script comes after the last video it drives.
   EXPECT_GT(html.find("<script>"), html.rfind("<video"));
   // Both runs: one outcome table with two columns, both videos.
-  EXPECT_NE(html.find("<th>every MEV non-cooperative</th>"), std::string::npos);
+  EXPECT_NE(html.find("<th>every MEV<br>non-cooperative</th>"), std::string::npos);
   EXPECT_NE(html.find("<span class=\"fail\">2</span>"), std::string::npos);
   EXPECT_NE(html.find("src=\"case/video-nc.mp4\""), std::string::npos);
   EXPECT_NE(html.find("href=\"case/run-nc.json\""), std::string::npos);

@@ -108,6 +108,16 @@ async function checkPage(context, file, shot) {
       return r.top >= 0 && r.bottom <= window.innerHeight ? '' : `${sel} spans ${Math.round(r.top)}..${Math.round(r.bottom)} px`;
     }).filter((s) => s));
     if (fold.length > 0) fail(`${name}: not on the first screen at ${page.viewportSize().width}x${page.viewportSize().height}: ${fold.join('; ')}`);
+    // The outcome starts on the first screen too, beside the state at the step.
+    const beside = await page.evaluate(() => {
+      const o = document.querySelector('#outcome'), t = document.querySelector('#step-table');
+      if (!o || !t) return 'the outcome or the step table is missing';
+      const a = o.getBoundingClientRect(), b = t.getBoundingClientRect();
+      if (a.top >= window.innerHeight - 60) return `the outcome starts at ${Math.round(a.top)} px, below the first screen`;
+      if (a.left < b.right || Math.abs(a.top - b.top) > 5) return `the outcome (${Math.round(a.left)},${Math.round(a.top)}) is not beside the step table (right ${Math.round(b.right)}, top ${Math.round(b.top)})`;
+      return '';
+    });
+    if (beside) fail(`${name}: ${beside}`);
     if (await page.$('#scrub')) await checkScrubber(page, name, shot);
     else fail(`${name}: a use-case page without a step scrubber`);
   }
