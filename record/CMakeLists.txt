@@ -17,6 +17,7 @@ add_custom_command(
 add_library(dvp_record STATIC
   src/scenario_load.cpp
   src/overrides.cpp
+  src/parameter_registry.cpp
   src/weights_load.cpp
   src/profile.cpp
   src/record_json.cpp

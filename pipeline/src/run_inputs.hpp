@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include "dvp/record/parameter_registry.hpp"
 #include "dvp/record/record.hpp"
 #include "dvp/record/scenario.hpp"
 

@@ -33,8 +33,8 @@ namespace {
 
 using tune_objective::Objective;
 using tune_objective::RunScore;
+using tune_objective::tuned_value;
 using tune_objective::unit_of;
-using tune_objective::weight_of;
 
 // Version 3: with a digest of the entries (version 2: without; version 1: runs keyed by
 // the tuned weights' values only).
@@ -170,7 +170,7 @@ TuneOutcome Tuner::run() {
   search.start = tune::Point(static_cast<Eigen::Index>(spec_.weights.size()));
   for (std::size_t i = 0; i < spec_.weights.size(); ++i) {
     search.start[static_cast<Eigen::Index>(i)] =
-        unit_of(spec_.weights[i], weight_of(start_.weights, spec_.weights[i].name));
+        unit_of(spec_.weights[i], tuned_value(start_, spec_.weights[i].name));
   }
 
   std::vector<reports::TuneProgressRow> rows;
@@ -215,8 +215,7 @@ TuneOutcome Tuner::run() {
     if (b.batch == 0 && b.sample == 0) train_start = b.values.front();
     const auto params = parameters_at(b.best);
     std::string key;
-    for (const auto& w : spec_.weights)
-      key += fmt::format("{},", weight_of(params.weights, w.name));
+    for (const auto& w : spec_.weights) key += fmt::format("{},", tuned_value(params, w.name));
     const bool due = rows.empty() || r.runs >= validated_at + spec_.validation_every;
     if (!validation_of.count(key) && due) {
       validation_of[key] = mean_objective(objective_.on_set(params, true));
@@ -342,8 +341,7 @@ TuneOutcome Tuner::run() {
   }
   page.scores = {best_row, start_row};
   for (const auto& w : spec_.weights) {
-    page.weights.push_back(
-        {w.name, {weight_of(out.best.weights, w.name), weight_of(start_.weights, w.name)}});
+    page.weights.push_back({w.name, {tuned_value(out.best, w.name), tuned_value(start_, w.name)}});
   }
   write_file_atomically(options_.out_dir / "index.html", reports::tune_index_html(page));
   return out;

@@ -11,6 +11,7 @@
 
 #include "dvp/base/error.hpp"
 #include "dvp/record/limits.hpp"
+#include "dvp/record/parameter_registry.hpp"
 #include "tune_objective.hpp"
 
 namespace dvp::pipeline {
@@ -48,15 +49,15 @@ std::vector<std::string> parse_points_header(const std::string& line, const std:
                                              const TuneSpec& spec, bool unit) {
   const auto fail = [&](const std::string& problem) { throw InputError(where + ":1", problem); };
   std::set<std::string> known;
-  const record::Weights shipped = record::default_weights();
-  for_each_weight(shipped, [&](const char* key, const double&) { known.insert(key); });
+  for (const auto& p : record::parameter_registry())
+    if (p.tunable) known.insert(std::string(p.key));
   const std::vector<std::string> names = fields_of(line);
   if (trimmed(line).empty())
     fail("expected a header line of weight names, e.g. overlap_hdv,progress");
   std::set<std::string> seen;
   for (const auto& n : names) {
     if (n.empty()) fail("an empty column name in the header");
-    if (!known.count(n)) fail(fmt::format("'{}' is not a weight (scenarios/weights.toml)", n));
+    if (!known.count(n)) fail(fmt::format("'{}' is not a tunable weight (docs/parameters.md)", n));
     if (unit && !tuned(spec, n)) {
       fail(fmt::format("'{}' is not a tuned weight of {} (--unit takes the spec's weights)", n,
                        spec.file.string()));
@@ -93,7 +94,7 @@ std::vector<double> parse_points_row(const std::string& line, const std::string&
       fail(fmt::format("'{}': expected a finite number, got '{}'", names[i], f));
     }
     const auto range =
-        unit ? record::limits::Range{0.0, 1.0} : record::limits::weight_range(names[i]);
+        unit ? record::limits::Range{0.0, 1.0} : record::find_tunable(names[i])->range;
     if (!range.contains(v)) {
       fail(fmt::format("'{}' must be in {}..{}{}, got {}", names[i], range.min, range.max,
                        unit ? " (--unit)" : "", v));
@@ -131,7 +132,7 @@ std::vector<reports::TuneScore> TuneEvaluator::evaluate(
   for (const auto& row : rows) {
     record::Parameters p = impl_->options.load.base;
     for (std::size_t i = 0; i < names.size() && i < row.size(); ++i) {
-      double& w = tune_objective::weight_ref(p.weights, names[i]);
+      double& w = tune_objective::tuned_ref(p, names[i]);
       w = impl_->options.unit ? tune_objective::value_at(*tuned(spec, names[i]), row[i]) : row[i];
     }
     for (std::size_t c = 0; c < n; ++c) items.emplace_back(p, c);

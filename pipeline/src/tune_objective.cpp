@@ -13,6 +13,7 @@
 #include "dvp/pipeline/batch.hpp"
 #include "dvp/pipeline/generate.hpp"
 #include "dvp/record/criteria.hpp"
+#include "dvp/record/parameter_registry.hpp"
 #include "dvp/sim/simulator.hpp"
 
 namespace dvp::pipeline::tune_objective {
@@ -129,26 +130,25 @@ double unit_of(const TunedWeight& w, double v) {
   return (v - w.min) / (w.max - w.min);
 }
 
-double& weight_ref(record::Weights& w, const std::string& name) {
-  double* out = nullptr;
-  for_each_weight(w, [&](const char* key, double& v) {
-    if (name == key) out = &v;
-  });
-  if (!out) throw std::logic_error("tune: no weight " + name);
-  return *out;
+double& tuned_ref(record::Parameters& p, const std::string& name) {
+  if (const auto* info = record::find_tunable(name)) {
+    if (const auto* w = std::get_if<double record::Weights::*>(&info->field)) return p.weights.**w;
+    if (const auto* s = std::get_if<double record::PlannerSettings::*>(&info->field))
+      return p.planner.**s;
+  }
+  throw std::logic_error("tune: no tunable parameter " + name);
 }
 
-double weight_of(const record::Weights& w, const std::string& name) {
-  record::Weights copy = w;
-  return weight_ref(copy, name);
+double tuned_value(const record::Parameters& p, const std::string& name) {
+  record::Parameters copy = p;
+  return tuned_ref(copy, name);
 }
 
 record::Parameters parameters_at(const TuneSpec& spec, const record::Parameters& start,
                                  const tune::Point& u) {
   record::Parameters p = start;
   for (std::size_t i = 0; i < spec.weights.size(); ++i) {
-    weight_ref(p.weights, spec.weights[i].name) =
-        value_at(spec.weights[i], u[static_cast<Eigen::Index>(i)]);
+    tuned_ref(p, spec.weights[i].name) = value_at(spec.weights[i], u[static_cast<Eigen::Index>(i)]);
   }
   return p;
 }

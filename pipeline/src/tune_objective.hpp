@@ -54,9 +54,10 @@ reports::TuneScore score_row(const TuneSpec& spec, const std::string& label,
 // A tuned weight's value at unit coordinate u (clamped into [0, 1]), and back.
 double value_at(const TunedWeight& w, double u);
 double unit_of(const TunedWeight& w, double v);
-// The weight called `name` (a weights.toml key; std::logic_error for any other).
-double& weight_ref(record::Weights& w, const std::string& name);
-double weight_of(const record::Weights& w, const std::string& name);
+// The tunable parameter called `name` (parameter_registry.hpp: a weight, or a [planner]
+// setting such as stickiness; std::logic_error for any other).
+double& tuned_ref(record::Parameters& p, const std::string& name);
+double tuned_value(const record::Parameters& p, const std::string& name);
 // `start` with the spec's tuned weights at the unit point u.
 record::Parameters parameters_at(const TuneSpec& spec, const record::Parameters& start,
                                  const tune::Point& u);

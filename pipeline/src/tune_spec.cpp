@@ -11,7 +11,9 @@
 #include "dvp/base/whole_file.hpp"
 #include "dvp/pipeline/tune.hpp"
 #include "dvp/record/limits.hpp"
+#include "dvp/record/parameter_registry.hpp"
 #include "spec_files.hpp"
+#include "tune_objective.hpp"
 
 namespace dvp::pipeline {
 namespace fs = std::filesystem;
@@ -101,17 +103,18 @@ ScenarioSet parse_set(const fs::path& file, const toml::table& t, const std::str
   return set;
 }
 
-// The default tuned set: every III.A-III.I weight with a positive shipped value, on a log
-// scale from a tenth to ten times it (within its limits). halting is IV.B.2's scoring
-// weight, not a planner weight, and weights at 0 cannot be scaled.
-std::vector<TunedWeight> default_tuned(const record::Weights& shipped) {
+// The default tuned set: every tunable parameter (parameter_registry.hpp) with a positive
+// shipped value, on a log scale from a tenth to ten times it (within its range): the
+// III.A-III.H weights; a setting at 0 is off and cannot be scaled.
+std::vector<TunedWeight> default_tuned(const record::Parameters& shipped) {
   std::vector<TunedWeight> out;
-  for_each_weight(shipped, [&](const char* key, const double& v) {
-    if (std::string(key) == "halting" || v <= 0.0) return;
-    const auto range = record::limits::weight_range(key);
-    out.push_back(
-        {key, std::max(v / 10.0, std::max(range.min, 1e-9)), std::min(v * 10.0, range.max), true});
-  });
+  for (const auto& p : record::parameter_registry()) {
+    if (!p.tunable) continue;
+    const double v = tune_objective::tuned_value(shipped, std::string(p.key));
+    if (v <= 0.0) continue;
+    out.push_back({std::string(p.key), std::max(v / 10.0, std::max(p.range.min, 1e-9)),
+                   std::min(v * 10.0, p.range.max), true});
+  }
   return out;
 }
 
@@ -149,10 +152,10 @@ TuneSpec parse_tune_spec(const std::string& text, const fs::path& file) {
   s.file = file;
   s.text = text;
   s.name = file.stem().string();
-  const record::Weights shipped = record::default_weights();
-  s.collision_hdv = shipped.collision_hdv;
-  s.collision_mev = shipped.collision_mev;
-  s.halting = shipped.halting;
+  const record::Parameters shipped;
+  s.collision_hdv = shipped.weights.collision_hdv;
+  s.collision_mev = shipped.weights.collision_mev;
+  s.halting = shipped.weights.halting;
   if (const auto* n = t.get("name")) s.name = string_at(file, *n, "name");
   if (has_control_character(s.name)) fail_at(file, *t.get("name"), "'name': control characters");
   if (const auto* n = t.get("method")) {
@@ -172,20 +175,19 @@ TuneSpec parse_tune_spec(const std::string& text, const fs::path& file) {
   if (const auto* n = t.get("weights")) {
     const auto* w = n->as_table();
     if (!w) fail_at(file, *n, "'weights': expected a table of weight = { min, max, scale }");
-    std::set<std::string> known;
-    for_each_weight(shipped, [&](const char* key, const double&) { known.insert(key); });
-    std::vector<std::string> order;
-    for_each_weight(shipped, [&](const char* key, const double&) { order.push_back(key); });
+    std::vector<std::string> order;  // the registry's, which is weights.toml's
+    for (const auto& p : record::parameter_registry()) order.emplace_back(p.key);
     for (const auto& [key, node] : *w) {
       const std::string k(key.str());
-      if (!known.count(k))
-        fail_at(file, key, fmt::format("'{}' is not a weight (scenarios/weights.toml)", k));
+      const record::ParameterInfo* info = record::find_tunable(k);
+      if (!info)
+        fail_at(file, key, fmt::format("'{}' is not a tunable weight (docs/parameters.md)", k));
       const auto* b = node.as_table();
       if (!b)
         fail_at(file, node,
                 fmt::format("'{}': expected {{ min = ..., max = ..., scale = \"log\" }}", k));
       only_keys(file, *b, {"min", "max", "scale"}, "weight '" + k + "'");
-      const auto range = record::limits::weight_range(k);
+      const auto range = info->range;
       TunedWeight tw{k, 0.0, 0.0, true};
       if (!b->get("min") || !b->get("max"))
         fail_at(file, node, fmt::format("'{}': needs min and max", k));

@@ -17,6 +17,7 @@
 #include "dvp/base/atomic_file.hpp"
 #include "dvp/base/whole_file.hpp"
 #include "dvp/record/limits.hpp"
+#include "dvp/record/parameter_registry.hpp"
 #include "dvp/record/record.hpp"
 
 namespace dvp::record {
@@ -85,11 +86,11 @@ Json to_json(const RecordedTrack& t) {
 Json to_json(const Scenario& sc) {
   Json weights = Json::object();
   for_each_weight(sc.weights, [&](std::string_view k, double v) {
-    if (!weight_recorded_only_when_on(k) || v != 0) weights[std::string(k)] = v;
+    if (!find_parameter(k, false)->recorded_only_when_on || v != 0) weights[std::string(k)] = v;
   });
   Json planner = Json::object();
   for_each_planner_setting(sc.planner, [&](std::string_view k, auto v) {
-    if (!recorded_only_when_on(k) || v != 0) planner[std::string(k)] = v;
+    if (!find_parameter(k, true)->recorded_only_when_on || v != 0) planner[std::string(k)] = v;
   });
   Json vehicles = Json::array();
   for (const auto& v : sc.vehicles) {
@@ -335,20 +336,21 @@ struct Reader {
     sc.prediction.decimation = integer(pred, at(p, "prediction"), "decimation", lim::kDecimation);
     const auto& w = field(j, p, "weights");
     for_each_weight(sc.weights, [&](std::string_view k, double& v) {
-      if (weight_recorded_only_when_on(k) && !w.contains(std::string(k)))
+      if (find_parameter(k, false)->recorded_only_when_on && !w.contains(std::string(k)))
         v = 0.0;
       else
-        v = number(w, at(p, "weights"), std::string(k).c_str(), lim::weight_range(k));
+        v = number(w, at(p, "weights"), std::string(k).c_str(), find_parameter(k, false)->range);
     });
     const auto& pl = field(j, p, "planner");
     for_each_planner_setting(sc.planner, [&](std::string_view k, auto& v) {
       const std::string key(k);
-      if (recorded_only_when_on(k) && !pl.contains(key)) {
+      const ParameterInfo& info = *find_parameter(k, true);
+      if (info.recorded_only_when_on && !pl.contains(key)) {
         v = 0;
       } else if constexpr (std::is_same_v<std::remove_reference_t<decltype(v)>, int>) {
-        v = integer(pl, at(p, "planner"), key.c_str(), lim::planner_range(k));
+        v = integer(pl, at(p, "planner"), key.c_str(), info.range);
       } else {
-        v = number(pl, at(p, "planner"), key.c_str(), lim::planner_range(k));
+        v = number(pl, at(p, "planner"), key.c_str(), info.range);
       }
     });
     // Records written before [v2v] existed have none: the paper's link.

@@ -1,10 +1,12 @@
 // Weight files (scenarios/weights.toml, `--weights FILE`) and a scenario's [weights] and
-// [planner] tables: every key known, every value inside limits.hpp.
+// [planner] tables: every key known, every value inside its range
+// (parameter_registry.hpp).
 #include <toml++/toml.h>
 
 #include <string>
 
 #include "dvp/base/error.hpp"
+#include "dvp/record/parameter_registry.hpp"
 #include "dvp/record/scenario.hpp"
 #include "toml_util.hpp"
 
@@ -12,37 +14,6 @@ namespace dvp::record {
 namespace detail {
 std::string_view default_weights_text();  // generated from scenarios/weights.toml
 }
-
-namespace limits {
-Range weight_range(std::string_view key) {
-  // Distances (m): the epsilon floors 1/d^2 (III.A), so it must stay above zero.
-  if (key == "overlap_epsilon_m") return {1e-3, 100.0};
-  if (key == "overlap_max_distance_m" || key == "overlap_max_lateral_m" ||
-      key == "collision_tolerance_m")
-    return {0.0, 1000.0};
-  // III.I constraint limits, in their own units.
-  if (key == "max_forward_accel" || key == "max_braking_decel") return {0.0, 50.0};  // m/s^2
-  if (key == "min_speed") return kSpeedMps;                                          // m/s
-  if (key == "max_yaw_rate") return {0.0, 20.0};                                     // rad/s
-  return kWeight;
-}
-
-Range planner_range(std::string_view key) {
-  if (key == "jerk_unit") return {1e-3, 100.0};      // m/s^3
-  if (key == "yaw_accel_unit") return {1e-4, 10.0};  // rad/s^2
-  if (key == "tolerance") return {1e-6, 10.0};
-  if (key == "grow") return {1.0, 10.0};
-  if (key == "shrink") return {0.01, 0.99};
-  if (key == "brake_start_decel") return {0.0, 20.0};   // m/s^2, 0 = off
-  if (key == "safe_default_decel") return {0.0, 20.0};  // m/s^2, 0 = off
-  if (key == "manoeuvre_starts") return {0, 1};         // off or on
-  if (key == "safe_default_ahead") return {0, 200};  // prediction points, at most kPredictionPoints
-  if (key == "noise") return {0.0, 10.0};            // optimiser units
-  if (key == "stickiness") return kWeight;
-  if (key == "lane_priority") return {0.0, 100.0};  // factor on III.F's weight
-  return {10, 1e6};                                 // max_evaluations
-}
-}  // namespace limits
 
 namespace {
 
@@ -52,7 +23,8 @@ void apply_weight(std::string_view key, const toml::node& node, const std::strin
   for_each_weight(w, [&](std::string_view name, double& value) {
     if (name != key) return;
     known = true;
-    value = detail::require_in(node, where, std::string(name), limits::weight_range(name), "");
+    value =
+        detail::require_in(node, where, std::string(name), find_parameter(name, false)->range, "");
   });
   if (!known) detail::fail_at(where, node, fmt::format("unknown weight '{}'", key));
 }
@@ -74,7 +46,7 @@ PlannerSettings apply_planner_table(const toml::table& table, const std::string&
     for_each_planner_setting(p, [&](std::string_view name, auto& value) {
       if (name != key) return;
       known = true;
-      const auto range = limits::planner_range(name);
+      const auto range = find_parameter(name, true)->range;
       if constexpr (std::is_same_v<std::remove_reference_t<decltype(value)>, int>) {
         value = detail::require_int_in(node, where, std::string(name), range);
       } else {

@@ -67,6 +67,31 @@ TEST(TuneSpec, ReadsMethodWeightsAndObjective) {
   EXPECT_FALSE(s.twiddle_stochastic);
 }
 
+// What may be tuned comes from the parameter registry: the IV.C.2 remedies in [planner]
+// are, III.I's constraints and the optimiser's mechanics are not, and the default set
+// leaves them out too.
+TEST(TuneSpec, TunableParametersComeFromTheRegistry) {
+  const auto s = parse_tune_spec(
+      "[weights]\nstickiness = { min = 0.1, max = 10 }\nlane_priority = { min = 0, max = 4, "
+      "scale = \"linear\" }\nprogress = { min = 0.1, max = 10 }\n" +
+          sets(),
+      "t.toml");
+  ASSERT_EQ(s.weights.size(), 3u);
+  EXPECT_EQ(s.weights[0].name, "progress");  // the registry's (weights.toml's) order
+  EXPECT_EQ(s.weights[1].name, "stickiness");
+  EXPECT_EQ(s.weights[2].name, "lane_priority");
+  for (const char* fixed : {"max_braking_decel", "max_evaluations", "halting"}) {
+    EXPECT_NE(error_of(std::string("[weights]\n") + fixed + " = { min = 1, max = 2 }\n" + sets())
+                  .find(std::string("'") + fixed + "' is not a tunable weight"),
+              std::string::npos)
+        << fixed;
+  }
+  for (const auto& w : parse_tune_spec(sets(), "t.toml").weights) {
+    EXPECT_NE(w.name, "constraint_violation");
+    EXPECT_NE(w.name, "overlap_max_distance_m");
+  }
+}
+
 TEST(TuneSpec, BadInputIsOneLineNamingTheFile) {
   {
     const auto e = error_of("method = \"sgd\"\n" + sets());
@@ -74,7 +99,7 @@ TEST(TuneSpec, BadInputIsOneLineNamingTheFile) {
     EXPECT_NE(e.find("unknown method 'sgd'"), std::string::npos) << e;
   }
   EXPECT_NE(error_of("[weights]\nbogus = { min = 1, max = 2 }\n" + sets())
-                .find("'bogus' is not a weight"),
+                .find("'bogus' is not a tunable weight"),
             std::string::npos);
   EXPECT_NE(error_of("[weights]\nprogress = { min = 0, max = 2 }\n" + sets())
                 .find("log scale needs min > 0"),

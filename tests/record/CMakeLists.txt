@@ -17,6 +17,7 @@ dvp_add_test(NAME dvp_record_tests
     criteria_load_test.cpp
     commonroad_test.cpp
     commonroad_data_test.cpp
-  LIBS dvp::record dvp::sim nlohmann_json::nlohmann_json
+    parameter_registry_test.cpp
+  LIBS dvp::record dvp::sim nlohmann_json::nlohmann_json PkgConfig::TOMLPP
   LABELS unit)
 target_include_directories(dvp_record_tests PRIVATE ${PROJECT_SOURCE_DIR}/record/src)

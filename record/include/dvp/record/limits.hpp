@@ -50,10 +50,7 @@ inline constexpr Range kLoss{0.0, 1.0};
 // Weights (III): finite and non-negative; the cost terms multiply them by squared speeds
 // and reciprocal squared distances, so 1e9 keeps every total far from overflow.
 inline constexpr Range kWeight{0.0, 1e9};
-// The few weights that are physical quantities get their own ranges.
-Range weight_range(std::string_view key);
-// The optimiser's settings ([planner], planner_settings.hpp).
-Range planner_range(std::string_view key);
+// Each weight's and optimiser setting's own range is in parameter_registry.hpp.
 
 // The work budget. A unit is what one MEV's planning update costs per vehicle and per
 // prediction point at kEvaluationsPerWorkUnit cost evaluations (each evaluation sums the

@@ -2,10 +2,8 @@
 // The optimiser's settings (II.B): how Twiddle steps through the control changes and
 // when it stops. They change every plan, so they are parameters of a run like the
 // weights: defaults in scenarios/weights.toml's [planner] table, overridable per
-// scenario, written into run.json.
-#include <concepts>
-#include <string_view>
-#include <type_traits>
+// scenario, written into run.json; each is declared with its key and range in
+// parameter_registry.hpp.
 
 namespace dvp::record {
 
@@ -50,31 +48,5 @@ struct PlannerSettings {
   double lane_priority = 0.0;
   friend bool operator==(const PlannerSettings&, const PlannerSettings&) = default;
 };
-
-// Every setting with its key in [planner] / run.json, in file order (loader and writer).
-template <typename P, typename F>
-requires std::same_as<std::remove_const_t<P>, PlannerSettings>
-void for_each_planner_setting(P& p, F&& f) {
-  f("jerk_unit", p.jerk_unit);
-  f("yaw_accel_unit", p.yaw_accel_unit);
-  f("tolerance", p.tolerance);
-  f("grow", p.grow);
-  f("shrink", p.shrink);
-  f("max_evaluations", p.max_evaluations);
-  f("brake_start_decel", p.brake_start_decel);
-  f("manoeuvre_starts", p.manoeuvre_starts);
-  f("safe_default_decel", p.safe_default_decel);
-  f("safe_default_ahead", p.safe_default_ahead);
-  f("noise", p.noise);
-  f("stickiness", p.stickiness);
-  f("lane_priority", p.lane_priority);
-}
-
-// Settings added after run records froze their planner block: written into run.json
-// only when on, and read as off when absent, so the records of runs without them keep
-// their bytes.
-inline bool recorded_only_when_on(std::string_view key) {
-  return key == "safe_default_decel" || key == "safe_default_ahead" || key == "manoeuvre_starts";
-}
 
 }  // namespace dvp::record

@@ -1,10 +1,8 @@
 #pragma once
 // Cost-function weights and thresholds (paper III). Defaults live in
 // scenarios/weights.toml (embedded into the build); a scenario's [weights] table
-// overrides single keys. Every field is documented in that file.
-#include <concepts>
-#include <string_view>
-#include <type_traits>
+// overrides single keys. Every field is declared with its key, range and meaning in
+// parameter_registry.hpp.
 
 namespace dvp::record {
 
@@ -39,40 +37,5 @@ struct Weights {
   double halting = 0.0;
   friend bool operator==(const Weights&, const Weights&) = default;
 };
-
-// Every field with its key in weights.toml / run.json, in file order. Used by the
-// loader (unknown keys are errors) and the writer, so the list exists once.
-template <typename W, typename F>
-requires std::same_as<std::remove_const_t<W>, Weights>
-void for_each_weight(W& w, F&& f) {
-  f("overlap_hdv", w.overlap_hdv);
-  f("overlap_planned", w.overlap_planned);
-  f("overlap_desired", w.overlap_desired);
-  f("overlap_epsilon_m", w.overlap_epsilon_m);
-  f("overlap_max_distance_m", w.overlap_max_distance_m);
-  f("overlap_max_lateral_m", w.overlap_max_lateral_m);
-  f("collision_hdv", w.collision_hdv);
-  f("collision_mev", w.collision_mev);
-  f("collision_desired", w.collision_desired);
-  f("collision_tolerance_m", w.collision_tolerance_m);
-  f("long_jerk", w.long_jerk);
-  f("forward_accel", w.forward_accel);
-  f("lat_jerk", w.lat_jerk);
-  f("progress", w.progress);
-  f("speed_deficit", w.speed_deficit);
-  f("lane_keeping", w.lane_keeping);
-  f("road_keeping", w.road_keeping);
-  f("constraint_violation", w.constraint_violation);
-  f("max_forward_accel", w.max_forward_accel);
-  f("max_braking_decel", w.max_braking_decel);
-  f("min_speed", w.min_speed);
-  f("max_yaw_rate", w.max_yaw_rate);
-  f("halting", w.halting);
-}
-
-// Weights added after run records froze their weights block: written into run.json only
-// when on, and read as off when absent, so the records of runs without them keep their
-// bytes.
-inline bool weight_recorded_only_when_on(std::string_view key) { return key == "speed_deficit"; }
 
 }  // namespace dvp::record
