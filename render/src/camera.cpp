@@ -157,7 +157,10 @@ CameraShot camera_shot(const record::RunRecord& run, CameraMode mode, const Styl
   if (mode == CameraMode::kFixed) s.view = fixed;
   const record::View view = resolve_view(run, s);
   shot.views.assign(run.steps.size(), view);
-  const double panel_h = static_cast<double>(style.height_px) - hud_height_px(run, style);
+  // A fitted window keeps the whole run's x extent and gets a frame no higher than it
+  // needs, so the road fills the plot's height; a window given is kept at the size given.
+  if (view_is_fitted(run, s)) shot.height_px = fitted_height_px(run, view, s);
+  const double panel_h = static_cast<double>(shot.height_px) - hud_height_px(run, style);
   const RectPx plot = plot_area({0.0, 0.0, static_cast<double>(style.width_px), panel_h}, style);
   shot.scale_px_per_m = ViewTransform::fit(view, plot).scale_px_per_m;
   return shot;

@@ -29,6 +29,8 @@ constexpr Rgba kHdvFill{190, 190, 190, 255};
 constexpr Rgba kHdvStroke{85, 85, 85, 255};
 constexpr Rgba kHdvPrediction{150, 150, 150, 255};
 constexpr Rgba kCollisionRed{200, 0, 0, 255};  // readable marks only
+// Behind a label drawn outside any body ("collided"): marks passing under it are veiled.
+constexpr Rgba kLabelHalo{255, 255, 255, 220};
 
 // Lane markings: 3 m painted, 3 m gap, anchored to the road (x = 0), not the view.
 constexpr double kDashOn_m = 3.0;
@@ -153,6 +155,24 @@ RectPx plot_area(const RectPx& panel, const Style& style) {
 
 double text_width_px(const std::string& utf8, double size_px) {
   return font::layout(utf8, size_px).advance_px;
+}
+
+RectPx text_box_px(const Text& text) { return font::box(text); }
+
+bool view_is_fitted(const record::RunRecord& run, const Style& style) {
+  return !style.view && !run.scenario.view;
+}
+
+int fitted_height_px(const record::RunRecord& run, const record::View& view, const Style& style) {
+  constexpr double kProbe = 1000.0;
+  const RectPx plot = plot_area({0.0, 0.0, static_cast<double>(style.width_px), kProbe}, style);
+  const double w_m = std::max(view.x_max_m - view.x_min_m, 1e-6);
+  const double h_m = std::max(view.y_max_m - view.y_min_m, 1e-6);
+  const double plot_h = std::ceil(plot.w * h_m / w_m);
+  const double h = plot_h + (kProbe - plot.h) + hud_height_px(run, style);
+  // Even, so a video of such frames needs no padding.
+  const int even = std::max(2, static_cast<int>(std::ceil(h / 2.0)) * 2);
+  return std::min(style.height_px, even);
 }
 
 std::vector<std::string> wrap_text(const std::string& utf8, double size_px, double max_width_px) {
@@ -287,6 +307,36 @@ void draw_bodies(Panel& p, const std::vector<Body>& bodies) {
   }
 }
 
+// Which marks of one trajectory are drawn. None inside the vehicle's own rectangle: point 0
+// is the vehicle's centre and the first few lie on its body, over its label. None closer
+// than a mark's diameter to the last one drawn: a near-stopped vehicle's points all lie
+// on one spot, and drawn they would be a blob rather than a path.
+class MarkThinner {
+ public:
+  MarkThinner(const record::VehicleRecord& v, double diameter_px)
+      : v_(v),
+        cos_(std::cos(v.state.heading)),
+        sin_(std::sin(v.state.heading)),
+        min_px_(diameter_px) {}
+
+  bool keep(const record::Point& q, Vec2 px) {
+    const double dx = q.x - v_.state.x, dy = q.y - v_.state.y;
+    const double along = dx * cos_ + dy * sin_, across = -dx * sin_ + dy * cos_;
+    if (std::abs(along) <= v_.spec.length_m / 2.0 && std::abs(across) <= v_.spec.width_m / 2.0)
+      return false;
+    if (any_ && std::hypot(px.x - last_.x, px.y - last_.y) < min_px_) return false;
+    any_ = true;
+    last_ = px;
+    return true;
+  }
+
+ private:
+  const record::VehicleRecord& v_;
+  double cos_, sin_, min_px_;
+  bool any_ = false;  // a mark drawn yet, at last_
+  Vec2 last_;
+};
+
 // Predictions: when asked, each moving HDV's forecast as the planners used it (II.F,
 // recorded by the simulator), then each MEV's desired crosses and planned circles.
 void draw_predictions(Panel& p, const std::vector<Body>& bodies, const Style& style) {
@@ -294,9 +344,12 @@ void draw_predictions(Panel& p, const std::vector<Body>& bodies, const Style& st
     for (const auto& b : bodies) {
       const auto& v = *b.v;
       if (v.spec.kind != record::VehicleKind::kHdv || b.obstacle || !v.forecast) continue;
+      MarkThinner thin(v, 2.0 * p.marker_px * 0.6);
       for (const auto& q : *v.forecast) {
-        p.items.push_back(Circle{p.tf.to_px(q.x, q.y), p.marker_px * 0.6, std::nullopt,
-                                 kHdvPrediction, Role::kHdvPrediction});
+        const Vec2 at = p.tf.to_px(q.x, q.y);
+        if (!thin.keep(q, at)) continue;
+        p.items.push_back(
+            Circle{at, p.marker_px * 0.6, std::nullopt, kHdvPrediction, Role::kHdvPrediction});
       }
     }
   }
@@ -314,55 +367,109 @@ void draw_predictions(Panel& p, const std::vector<Body>& bodies, const Style& st
     }
     if (v.desired) {
       const auto& d = v.desired->points;
+      MarkThinner thin(v, 2.0 * p.cross_px);
       for (std::size_t i = 0; i < d.size(); ++i) {
         // Readable marks: where desire and plan coincide the circle alone stands for both.
         if (p.readable && v.planned && i < v.planned->points.size() &&
             same_mark(d[i], v.planned->points[i])) {
           continue;
         }
-        p.items.push_back(
-            Cross{p.tf.to_px(d[i].x, d[i].y), p.cross_px, stroke, Role::kDesiredPoint});
+        const Vec2 at = p.tf.to_px(d[i].x, d[i].y);
+        if (thin.keep(d[i], at))
+          p.items.push_back(Cross{at, p.cross_px, stroke, Role::kDesiredPoint});
       }
     }
     if (v.planned) {
+      MarkThinner thin(v, 2.0 * p.marker_px);
       for (const auto& q : v.planned->points) {
-        p.items.push_back(
-            Circle{p.tf.to_px(q.x, q.y), p.marker_px, stroke, std::nullopt, Role::kPlannedPoint});
+        const Vec2 at = p.tf.to_px(q.x, q.y);
+        if (thin.keep(q, at))
+          p.items.push_back(Circle{at, p.marker_px, stroke, std::nullopt, Role::kPlannedPoint});
       }
     }
   }
 }
 
-// Labels last so nothing covers them.
+// The background of a label: a box of `fill` a little larger than the text, so another
+// vehicle's marks passing under the label do not cross its letters. Every halo goes
+// before every label text, so a neighbour's halo never covers a label either.
+void push_halo(Panel& p, std::vector<Text>& texts, const Text& text, Rgba fill) {
+  const RectPx r = text_box_px(text);
+  const double pad = std::max(1.0, 0.15 * text.size_px);
+  Box halo;
+  halo.centre = {r.x + r.w / 2.0, r.y + r.h / 2.0};
+  halo.length_px = r.w + 2.0 * pad;
+  halo.width_px = r.h;
+  halo.fill = fill;
+  halo.role = Role::kVehicleLabel;
+  p.items.push_back(halo);
+  texts.push_back(text);
+}
+
+// Labels after every body and trajectory of the panel, each on its halo, so nothing
+// covers them.
 void draw_labels(Panel& p, const std::vector<Body>& bodies) {
+  std::vector<Text> texts;
   for (const auto& b : bodies) {
     const auto& v = *b.v;
     const Vec2 c = p.tf.to_px(v.state.x, v.state.y);
     const Rgba colour = b.obstacle ? kObstacleText : kBlack;
     const bool non_cooperative = v.spec.kind == record::VehicleKind::kMev && !v.spec.cooperating();
-    p.items.push_back(Text{c, non_cooperative ? v.spec.id + " nc" : v.spec.id, p.label_px, colour,
-                           HAlign::kCentre, VAlign::kMiddle, Role::kVehicleLabel});
+    // The body's own fill: the halo vanishes on the body and hides the marks beside it.
+    Rgba halo = v.spec.kind == record::VehicleKind::kMev ? tint(b.colour, 0.3)
+                : b.obstacle                             ? kObstacleFill
+                                                         : kHdvFill;
+    halo.a = 220;
+    push_halo(p, texts,
+              Text{c, non_cooperative ? v.spec.id + " nc" : v.spec.id, p.label_px, colour,
+                   HAlign::kCentre, VAlign::kMiddle, Role::kVehicleLabel},
+              halo);
     if (v.collided) {
       const double above = (std::max(v.spec.length_m, v.spec.width_m) / 2.0 + 0.6) * p.s;
-      p.items.push_back(Text{{c.x, c.y - above},
-                             "collided",
-                             p.label_px,
-                             p.readable ? kCollisionRed : kBlack,
-                             HAlign::kCentre,
-                             VAlign::kBottom,
-                             Role::kCollisionMark});
+      push_halo(p, texts,
+                Text{{c.x, c.y - above},
+                     "collided",
+                     p.label_px,
+                     p.readable ? kCollisionRed : kBlack,
+                     HAlign::kCentre,
+                     VAlign::kBottom,
+                     Role::kCollisionMark},
+                kLabelHalo);
     }
   }
+  for (auto& t : texts) p.items.push_back(std::move(t));
 }
 
-// Axes: frame, ticks in metres, unit labels.
+bool boxes_meet(const RectPx& a, const RectPx& b) {
+  return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+}
+
+// Axes: frame, ticks in metres, unit labels. "x [m]" sits at the right end of the tick
+// row and "y [m]" above the y tick column; a tick label that would touch either is left
+// out (its tick stays), so the unit never runs into a number.
 void draw_axes(Panel& p, const RectPx& panel, const Style& style) {
   const RectPx& plot = p.plot;
   const double f = style.font_px;
   const double tick_px = std::round(f * 0.35);
   const Stroke axis{kAxisColour, 1.0, {}};
+  auto axis_text = [&](Vec2 at, std::string label, HAlign h, VAlign v) {
+    return Text{at, std::move(label), f * 0.85, kAxisColour, h, v, Role::kAxis};
+  };
+  const Text x_unit = axis_text({plot.x + plot.w, plot.y + plot.h + tick_px + 1.0}, "x [m]",
+                                HAlign::kRight, VAlign::kTop);
+  const Text y_unit =
+      axis_text({panel.x + 2.0, plot.y - f * 0.45}, "y [m]", HAlign::kLeft, VAlign::kBaseline);
+  std::vector<RectPx> units;
+  for (const Text* t : {&x_unit, &y_unit}) {
+    RectPx r = text_box_px(*t);
+    const double gap = 0.3 * f;  // at least this much space between a unit and a number
+    units.push_back({r.x - gap, r.y, r.w + 2.0 * gap, r.h});
+  }
   auto tick_text = [&](Vec2 at, std::string label, HAlign h, VAlign v) {
-    p.items.push_back(Text{at, std::move(label), f * 0.85, kAxisColour, h, v, Role::kAxis});
+    const Text t = axis_text(at, std::move(label), h, v);
+    const RectPx r = text_box_px(t);
+    if (std::none_of(units.begin(), units.end(), [&](const RectPx& u) { return boxes_meet(r, u); }))
+      p.items.push_back(t);
   };
   p.items.push_back(Polyline{{{plot.x, plot.y},
                               {plot.x + plot.w, plot.y},
@@ -388,8 +495,8 @@ void draw_axes(Panel& p, const RectPx& panel, const Style& style) {
     tick_text({plot.x - tick_px - 2.0, q.y}, tick_label(y, ystep_m), HAlign::kRight,
               VAlign::kMiddle);
   }
-  tick_text({panel.x + 2.0, plot.y + plot.h + tick_px + 1.0}, "x [m]", HAlign::kLeft, VAlign::kTop);
-  tick_text({panel.x + 2.0, plot.y - f * 0.45}, "y [m]", HAlign::kLeft, VAlign::kBaseline);
+  p.items.push_back(x_unit);
+  p.items.push_back(y_unit);
 }
 
 // Header: step/time label at the left, legend at the right.
@@ -444,19 +551,22 @@ Scene compose(const record::RunRecord& run, int step, const Style& style) {
     throw InputError("size",
                      fmt::format("{}x{} is not a positive size", style.width_px, style.height_px));
   }
+  const record::View view = resolve_view(run, style);
+  Style frame = style;
+  if (view_is_fitted(run, style)) frame.height_px = fitted_height_px(run, view, style);
   Scene scene;
-  scene.width_px = style.width_px;
-  scene.height_px = style.height_px;
+  scene.width_px = frame.width_px;
+  scene.height_px = frame.height_px;
   const std::string& title = run.scenario.title.empty() ? run.scenario.name : run.scenario.title;
   std::string header = fmt::format("step {}   t = {:.2f} s", rec.step, rec.t_s);
   if (style.show_title && !title.empty()) header = title + "   " + header;
   const double hud_h =
-      std::min(hud_height_px(run, style), static_cast<double>(style.height_px) / 2.0);
-  const double panel_h = static_cast<double>(style.height_px) - hud_h;
-  compose_panel(scene, run, step, resolve_view(run, style),
-                {0.0, 0.0, static_cast<double>(style.width_px), panel_h}, style, header);
+      std::min(hud_height_px(run, frame), static_cast<double>(frame.height_px) / 2.0);
+  const double panel_h = static_cast<double>(frame.height_px) - hud_h;
+  compose_panel(scene, run, step, view, {0.0, 0.0, static_cast<double>(frame.width_px), panel_h},
+                frame, header);
   if (hud_h > 0.0)
-    compose_hud(scene, rec, {0.0, panel_h, static_cast<double>(style.width_px), hud_h}, style);
+    compose_hud(scene, rec, {0.0, panel_h, static_cast<double>(frame.width_px), hud_h}, frame);
   return scene;
 }
 

@@ -151,6 +151,20 @@ Vec2 origin(const Text& text, double advance_px) {
   return o;
 }
 
+RectPx box(const Text& text) {
+  const double advance = layout(text.utf8, text.size_px).advance_px;
+  const Vec2 o = origin(text, advance);
+  double ascender = 0.0;
+  double descender = 0.0;
+  {
+    auto& lib = library();
+    std::lock_guard lock(lib.mutex);
+    ascender = units_to_px(lib.face, lib.face->ascender, text.size_px);
+    descender = units_to_px(lib.face, lib.face->descender, text.size_px);  // negative
+  }
+  return {o.x, o.y - ascender, advance, ascender - descender};
+}
+
 Bitmap rasterize(const Text& text) {
   const Layout lay = layout(text.utf8, text.size_px);
   const Vec2 o = origin(text, lay.advance_px);

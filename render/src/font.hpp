@@ -37,6 +37,10 @@ Layout layout(const std::string& utf8, double size_px);
 // The baseline origin of `text` in pixels after applying its alignment.
 Vec2 origin(const Text& text, double advance_px);
 
+// The box `text` takes in pixels once aligned: its advance wide, from the font's ascender
+// to its descender (what a label's background has to cover).
+RectPx box(const Text& text);
+
 // An 8-bit coverage bitmap of the text run, positioned in pixel space: its top-left
 // pixel is (x0, y0). Glyph origins are rounded to whole pixels (as Cairo's image
 // backend does).

@@ -54,7 +54,11 @@ image::Image render_frame(const record::RunRecord& run, int step, const FrameOpt
 }
 
 FrameOptions with_fixed_view(const record::RunRecord& run, FrameOptions options) {
-  if (!options.view && !run.steps.empty()) options.view = resolve_view(run, style_for(options));
+  if (options.view || run.steps.empty()) return options;
+  const Style style = style_for(options);
+  options.view = resolve_view(run, style);
+  // The height compose() would give the fitted window, kept now that the view is fixed.
+  if (view_is_fitted(run, style)) options.height_px = fitted_height_px(run, *options.view, style);
   return options;
 }
 

@@ -186,7 +186,9 @@ class Frames(Scratch):
 
     def test_render_is_the_dvp_render_png(self):
         img = dvpsim.render(self.rec, 10)
-        self.assertEqual(img.shape, (600, 1600, 4))
+        # 1600 wide; a fitted window makes the frame no higher than it needs.
+        self.assertEqual(img.shape[1:], (1600, 4))
+        self.assertLessEqual(img.shape[0], 600)
         self.assertEqual(img.dtype, np.uint8)
         png = self.cli_frame(10)
         np.testing.assert_array_equal(img, dvpsim.read_png(png))
@@ -196,7 +198,8 @@ class Frames(Scratch):
 
     def test_render_size_and_backend(self):
         img = dvpsim.render(self.rec, 3, backend="gl", size=(800, 300))
-        self.assertEqual(img.shape, (300, 800, 4))
+        self.assertEqual(img.shape[1:], (800, 4))
+        self.assertLessEqual(img.shape[0], 300)
         np.testing.assert_array_equal(img, dvpsim.read_png(self.cli_frame(3, "--backend", "gl", "--size", "800x300")))
 
     def test_render_view_and_hdv_predictions(self):
@@ -221,7 +224,7 @@ class Frames(Scratch):
             np.testing.assert_array_equal(diff2, diff)
         same, diff = dvpsim.compare(a, a)
         self.assertEqual(same, 0)
-        self.assertEqual(diff.shape, (600, 1600, 4))
+        self.assertEqual(diff.shape, dvpsim.read_png(a).shape)
 
 
 class Errors(Scratch):

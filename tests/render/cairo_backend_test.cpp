@@ -94,7 +94,8 @@ TEST(CairoBackend, ComposedFrameShowsRoadAndVehicleColours) {
   const Scene scene = compose(run, 0, style);
   const image::Image img = draw_cairo(scene);
   const ViewTransform tf =
-      ViewTransform::fit(resolve_view(run, style), plot_area({0, 0, 1600, 600}, style));
+      ViewTransform::fit(resolve_view(run, style),
+                         plot_area({0, 0, 1600, static_cast<double>(scene.height_px)}, style));
   // Rear of M1's body: its light tint of Okabe-Ito blue.
   const Vec2 m1 = tf.to_px(-1.5, 1.25 - 0.4);
   const Rgba body = at(img, static_cast<int>(m1.x), static_cast<int>(m1.y));

@@ -116,11 +116,14 @@ TEST(CameraTest, FitAndFixedAreOneWindowForTheWholeRun) {
   const Style style = frame_style(800);
   const CameraShot fit = camera_shot(run, CameraMode::kFit, style);
   ASSERT_EQ(fit.views.size(), 20u);
-  EXPECT_EQ(fit.height_px, 480);
   const record::View whole = fit_view(run);
+  // A window much wider than 800x480's plot: the frame is only as high as it needs.
+  EXPECT_EQ(fit.height_px, fitted_height_px(run, whole, style));
+  EXPECT_LT(fit.height_px, 480);
   for (const auto& v : fit.views) EXPECT_EQ(v, whole);
   const record::View window{-5.0, 45.0, -1.0, 9.0};
   const CameraShot fixed = camera_shot(run, CameraMode::kFixed, style, window);
+  EXPECT_EQ(fixed.height_px, 480);  // a window given keeps the frame given
   for (const auto& v : fixed.views) EXPECT_EQ(v, window);
   EXPECT_THROW(camera_shot(run, CameraMode::kFixed, style), InputError);
   EXPECT_EQ(camera_named("follow"), CameraMode::kFollow);
@@ -149,7 +152,7 @@ TEST(CameraTest, ReadableMarksDrawACrossOnlyWhereDesireDiffersFromPlan) {
     }
   }
   EXPECT_EQ(crosses, 5);
-  EXPECT_EQ(circles, 2 * 23);
+  EXPECT_EQ(circles, 2 * 22);       // the first point of each lies on its own body
   EXPECT_GT(cross_half, circle_r);  // a cross over a circle shows both
   EXPECT_FALSE(plan_equals_desire(run.steps[2].vehicles[0]));
   EXPECT_TRUE(plan_equals_desire(run.steps[2].vehicles[1]));
@@ -159,7 +162,7 @@ TEST(CameraTest, ReadableMarksDrawACrossOnlyWhereDesireDiffersFromPlan) {
   for (const auto& item : compose(run, 2, style).items) {
     if (const auto* c = std::get_if<Cross>(&item); c && c->role == Role::kDesiredPoint) ++crosses;
   }
-  EXPECT_EQ(crosses, 2 * 23);
+  EXPECT_EQ(crosses, 2 * 22);
 }
 
 TEST(CameraTest, HudBandGivesEachMevItsSpeedAccelerationImportanceAndPlanVersusDesire) {
@@ -173,7 +176,8 @@ TEST(CameraTest, HudBandGivesEachMevItsSpeedAccelerationImportanceAndPlanVersusD
   ASSERT_GT(band, 0.0);
   std::vector<std::string> texts;
   double top = 1e9;
-  for (const auto& item : compose(run, 2, style).items) {
+  const Scene frame = compose(run, 2, style);
+  for (const auto& item : frame.items) {
     if (const auto* t = std::get_if<Text>(&item); t && t->role == Role::kHud)
       texts.push_back(t->utf8);
     if (const auto* b = std::get_if<FilledRect>(&item); b && b->role == Role::kHud)
@@ -182,7 +186,7 @@ TEST(CameraTest, HudBandGivesEachMevItsSpeedAccelerationImportanceAndPlanVersusD
   EXPECT_EQ(texts, (std::vector<std::string>{
                        "M1  15.00 m/s  -2.50 m/s\u00b2", "K 0.75  plan \u2260 desire",
                        "M2  15.00 m/s  +0.00 m/s\u00b2", "K 0.00  plan = desire"}));
-  EXPECT_DOUBLE_EQ(top, style.height_px - band);  // the band is the frame's bottom
+  EXPECT_DOUBLE_EQ(top, frame.height_px - band);  // the band is the frame's bottom
   style.hud = false;
   EXPECT_EQ(hud_height_px(run, style), 0.0);
   for (const auto& item : compose(run, 2, style).items) {

@@ -30,9 +30,12 @@ TEST(Compose, OneCirclePerPlannedPointOneCrossPerDesiredPointOneBoxPerVehicle) {
   const auto run = two_mev_run(4, 23);
   const Scene s = compose(run, 2);
   EXPECT_EQ(s.width_px, 1600);
-  EXPECT_EQ(s.height_px, 600);
-  EXPECT_EQ(of<Circle>(s, Role::kPlannedPoint).size(), 46u);
-  EXPECT_EQ(of<Cross>(s, Role::kDesiredPoint).size(), 46u);
+  // The fitted window is wider than 1600x600's plot: the frame is as high as it needs.
+  EXPECT_EQ(s.height_px, fitted_height_px(run, fit_view(run), Style{}));
+  EXPECT_LT(s.height_px, 600);
+  // Every point but the first, which lies on the vehicle's own body.
+  EXPECT_EQ(of<Circle>(s, Role::kPlannedPoint).size(), 44u);
+  EXPECT_EQ(of<Cross>(s, Role::kDesiredPoint).size(), 44u);
   EXPECT_EQ(of<Box>(s, Role::kVehicle).size(), 2u);
   EXPECT_EQ(of<Box>(s, Role::kObstacle).size(), 1u);  // H1 never moves
   EXPECT_EQ(of<Box>(s, Role::kCollisionMark).size(), 0u);
@@ -57,7 +60,7 @@ TEST(Compose, PointsAreInTheirVehiclesColours) {
   const auto run = two_mev_run();
   const Scene s = compose(run, 1);
   const auto circles = of<Circle>(s, Role::kPlannedPoint);
-  ASSERT_EQ(circles.size(), 46u);
+  ASSERT_EQ(circles.size(), 44u);
   EXPECT_EQ(circles.front().stroke->color, mev_colour(0));
   EXPECT_EQ(circles.back().stroke->color, mev_colour(1));
   EXPECT_NE(mev_colour(0), mev_colour(1));
@@ -70,7 +73,7 @@ TEST(Compose, LostBroadcastIsFaded) {
   run.steps[2].vehicles[1].lost_by = {"M1"};  // M2's broadcast, lost by its one receiver
   const Scene s = compose(run, 2);
   const auto circles = of<Circle>(s, Role::kPlannedPoint);
-  ASSERT_EQ(circles.size(), 46u);
+  ASSERT_EQ(circles.size(), 44u);
   EXPECT_EQ(circles.front().stroke->color, mev_colour(0));
   EXPECT_EQ(circles.back().stroke->color.a, std::lround(mev_colour(1).a * 0.25));
 }
@@ -118,8 +121,8 @@ TEST(Compose, MovingHdvIsAVehicleNotAnObstacle) {
   style.show_hdv_predictions = true;
   // Drawn from the record's forecast (what the planners used), none where it has none.
   EXPECT_EQ(of<Circle>(compose(run, 0, style), Role::kHdvPrediction).size(), 0u);
-  run.steps[1].vehicles[2].forecast =
-      std::vector<record::Point>{{23, 1.25}, {24, 1.25}, {25, 1.25}};
+  run.steps[1].vehicles[2].forecast =  // ahead of its body (20 to 24 m)
+      std::vector<record::Point>{{25, 1.25}, {26, 1.25}, {27, 1.25}};
   const auto marks = of<Circle>(compose(run, 1, style), Role::kHdvPrediction);
   ASSERT_EQ(marks.size(), 3u);
   EXPECT_LT(marks[0].centre.x, marks[2].centre.x);
@@ -204,7 +207,7 @@ TEST(ComposeFigure, StacksPanelsAtOneScaleWithCaptionBelow) {
   fig.width_px = 1000;
   const Scene s = compose_figure(fig);
   EXPECT_EQ(s.width_px, 1000);
-  EXPECT_EQ(of<Circle>(s, Role::kPlannedPoint).size(), 4u * 46u);
+  EXPECT_EQ(of<Circle>(s, Role::kPlannedPoint).size(), 4u * 44u);
   const auto headers = of<Text>(s, Role::kStepLabel);
   ASSERT_EQ(headers.size(), 4u);
   for (std::size_t i = 1; i < headers.size(); ++i)

@@ -18,12 +18,14 @@ TEST(RenderFrame, IsComposeThenBackend) {
   o.width_px = 800;
   o.height_px = 300;
   const image::Image img = render_frame(run, 2, o);
+  const Scene scene = compose(run, 2, style_for(o));
   EXPECT_EQ(img.width, 800);
-  EXPECT_EQ(img.height, 300);
-  EXPECT_TRUE(img == draw_cairo(compose(run, 2, style_for(o))));
+  EXPECT_EQ(img.height, scene.height_px);  // the fitted window's height, at most 300
+  EXPECT_LE(img.height, 300);
+  EXPECT_TRUE(img == draw_cairo(scene));
   const image::Image gl = render_frame(run, 2, o, Backend::kGl);
   EXPECT_EQ(gl.width, 800);
-  EXPECT_EQ(gl.rgba.size(), 800u * 300u * 4u);
+  EXPECT_EQ(gl.rgba.size(), 800u * static_cast<std::size_t>(scene.height_px) * 4u);
 }
 
 TEST(RenderFrame, ViewOptionIsHonoured) {

@@ -14,6 +14,9 @@ namespace dvp::render {
 
 struct Style {
   int width_px = 1600;
+  // With a fitted window (no view here or in the scenario), at most: a run much wider
+  // than the plot's aspect gets a lower frame (fitted_height_px), not empty metres above
+  // and below the road.
   int height_px = 600;
   // Road window in metres. Absent: the scenario's [view], else fit_view(run).
   std::optional<record::View> view;
@@ -35,6 +38,15 @@ record::View fit_view(const record::RunRecord& run, int first_step = 0, int last
 // The view a frame of `run` uses under `style`: style.view, else the scenario's view,
 // else fit_view(run).
 record::View resolve_view(const record::RunRecord& run, const Style& style);
+
+// The frame height at which `view` fills the plot at style.width_px in both directions
+// (HUD band included), never more than style.height_px: the height of a frame whose
+// window is fitted, so a long run's road fills the plot's height instead of a band of it.
+int fitted_height_px(const record::RunRecord& run, const record::View& view, const Style& style);
+
+// True when a frame of `run` under `style` has its window fitted (neither style.view nor
+// the scenario's view), so its height is fitted_height_px.
+bool view_is_fitted(const record::RunRecord& run, const Style& style);
 
 // World (metres, y up) -> pixel (y down) mapping with equal scale on both axes. The
 // requested view is widened along one axis so it fills `plot` exactly, centred.
@@ -86,6 +98,8 @@ Scene compose_figure(const FigureSpec& figure, const Style& style = {});
 
 // Text layout helpers shared with the backends (unhinted DejaVu Sans advances).
 double text_width_px(const std::string& utf8, double size_px);
+// The box a Text takes once aligned, from the font's ascender to its descender.
+RectPx text_box_px(const Text& text);
 std::vector<std::string> wrap_text(const std::string& utf8, double size_px, double max_width_px);
 
 }  // namespace dvp::render
