@@ -121,7 +121,8 @@ TEST_F(CliTuneEvaluate, MalformedPointsAreOneLineNamingFileAndLine) {
   const std::vector<Bad> bad = {
       {"empty.csv", "", "", "empty.csv: empty"},
       {"header_only.csv", "progress\n", "", "header_only.csv: no weight sets"},
-      {"unknown.csv", "progress,speedy\n1,2\n", "", "unknown.csv:1: 'speedy' is not a tunable weight"},
+      {"unknown.csv", "progress,speedy\n1,2\n", "",
+       "unknown.csv:1: 'speedy' is not a tunable weight"},
       {"twice.csv", "progress,progress\n1,2\n", "", "twice.csv:1: 'progress' is given twice"},
       {"short.csv", "progress,overlap_hdv\n1,80\n1\n", "", "short.csv:3: expected 2 values"},
       {"word.csv", "progress\n1\nfast\n", "",
