@@ -10,6 +10,7 @@
 
 #include "dvp/base/error.hpp"
 #include "dvp/record/limits.hpp"
+#include "option_checks.hpp"
 
 namespace dvp::cli {
 
@@ -86,6 +87,13 @@ void add_camera_options(CLI::App& cmd, std::string& camera, std::string& view) {
          "fit (the whole run) or fixed (--view)")
       ->capture_default_str();
   cmd.add_option("--view", view, "Road window x0,x1,y0,y1 in metres, with --camera fixed");
+}
+
+void add_trail_option(CLI::App& cmd, double& trail_s) {
+  cmd.add_option("--trail", trail_s,
+                 "Draw each vehicle's path over the last SECONDS, fading with age (0: none)")
+      ->check(finite_number(0.0, 600.0))
+      ->capture_default_str();
 }
 
 }  // namespace dvp::cli

@@ -21,6 +21,9 @@ record::View parse_view(const std::string& text);
 // for follow and fit; InputError when fixed has no --view or another camera has one.
 void add_camera_options(CLI::App& cmd, std::string& camera, std::string& view);
 render::CameraMode parse_frame_camera(const std::string& name);  // InputError on --camera
+// --trail SECONDS (render, video, frames): each vehicle's path up to the step, fading with
+// age (render::Style::trail_s).
+void add_trail_option(CLI::App& cmd, double& trail_s);
 std::optional<record::View> camera_window(render::CameraMode camera, const std::string& view);
 
 }  // namespace dvp::cli

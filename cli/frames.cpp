@@ -26,6 +26,7 @@ void add_options(CLI::App* cmd) {
     std::string run, output, backend = "cairo", size = "1280x480", camera = "follow", view;
     int level = reports::kFastPngLevel;
     bool hud = false;
+    double trail_s = 0.0;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("run", args->run, "Run record (run.json)")->required();
@@ -38,6 +39,7 @@ void add_options(CLI::App* cmd) {
                   "Frame WIDTHxHEIGHT in pixels (--camera follow keeps the width only)")
       ->capture_default_str();
   add_camera_options(*cmd, args->camera, args->view);
+  add_trail_option(*cmd, args->trail_s);
   cmd->add_flag("--hud", args->hud,
                 "Draw the per-MEV band (speed, acceleration, K, plan = desire) as videos do");
   cmd->add_option("--level", args->level, "zlib level 0..9 (1 is fast)")
@@ -54,6 +56,7 @@ void add_options(CLI::App* cmd) {
     const std::optional<record::View> window = camera_window(camera, args->view);
     frame.readable_marks = true;
     frame.hud = args->hud;
+    frame.trail_s = args->trail_s;
     const record::RunRecord run = record::read_run(args->run);
     const render::CameraShot shot = render::camera_shot(run, camera, frame, window);
     reports::PngSequenceWriter writer(args->output, args->level);

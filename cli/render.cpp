@@ -26,11 +26,13 @@ namespace {
 void add_options(CLI::App* cmd) {
   set_examples(cmd, {"dvp render run.json --step 40 -o step40.png",
                      "dvp render run.json --step 40 --backend gl -o step40-gl.png",
-                     "dvp render run.json --step 40 -o step40.svg"});
+                     "dvp render run.json --step 40 -o step40.svg",
+                     "dvp render run.json --step 80 --trail 3 -o step80-trail.png"});
   struct Args {
     std::string run, output, backend = "cairo", size = "1600x600", view;
     int step = 0;
     bool hdv_predictions = false;
+    double trail_s = 0.0;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("run", args->run, "Run record (run.json)")->required();
@@ -47,6 +49,7 @@ void add_options(CLI::App* cmd) {
       "Road window x0,x1,y0,y1 in metres (default: the scenario's, else fitted to the run)");
   cmd->add_flag("--hdv-predictions", args->hdv_predictions,
                 "Also draw HDVs' constant-velocity predictions");
+  add_trail_option(*cmd, args->trail_s);
   cmd->add_option("-o,--output", args->output, "Image to write: .png, .svg or .pdf")->required();
   cmd->callback([args] {
     const render::Backend backend = parse_frame_backend(args->backend);
@@ -55,6 +58,7 @@ void add_options(CLI::App* cmd) {
     parse_frame_size(args->size, options.width_px, options.height_px);
     if (!args->view.empty()) options.view = parse_view(args->view);
     options.show_hdv_predictions = args->hdv_predictions;
+    options.trail_s = args->trail_s;
     const record::RunRecord run = record::read_run(args->run);
     if (run.steps.empty() || args->step < 0 || args->step > run.steps.back().step) {
       throw InputError(

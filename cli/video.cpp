@@ -27,7 +27,8 @@ namespace {
 
 void add_options(CLI::App* cmd) {
   set_examples(cmd, {"dvp video run.json -o run.mp4",
-                     "dvp video run.json --camera fit --preset veryfast -o run.webm"});
+                     "dvp video run.json --camera fit --preset veryfast -o run.webm",
+                     "dvp video run.json --trail 2 -o trail.mp4"});
   struct Args {
     std::string run, output, backend = "cairo", size = "1280x480", preset = "medium",
                              camera = "follow", view;
@@ -35,6 +36,7 @@ void add_options(CLI::App* cmd) {
     int crf = 18;
     int threads = 0;
     bool verbose = false;
+    double trail_s = 0.0;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("run", args->run, "Run record (run.json)")->required();
@@ -56,6 +58,7 @@ void add_options(CLI::App* cmd) {
                   "width only)")
       ->capture_default_str();
   add_camera_options(*cmd, args->camera, args->view);
+  add_trail_option(*cmd, args->trail_s);
   cmd->add_option("--threads", args->threads,
                   "Encoder threads, 0 = 1.5 per core as x264 chooses (the bytes depend on the "
                   "count, not on the run)")
@@ -93,6 +96,7 @@ void add_options(CLI::App* cmd) {
     const std::optional<record::View> window = camera_window(camera, args->view);
     frame.readable_marks = true;
     frame.hud = true;
+    frame.trail_s = args->trail_s;
     const record::RunRecord run = record::read_run(args->run);
     if (run.steps.empty()) throw InputError(args->run, "the run has no steps");
     const render::CameraShot shot = render::camera_shot(run, camera, frame, window);

@@ -8,6 +8,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "dvp/base/error.hpp"
 #include "dvp/record/geometry.hpp"
@@ -270,6 +272,42 @@ void draw_road(Panel& p, const record::Road& road) {
 }
 
 // Bodies: oriented rectangles of real length and width, a dashed mark when collided.
+// Where each moving vehicle has been over the last trail_s seconds: its centre at every
+// recorded step, oldest first, cut into kTrailBands polylines by age, fainter the older,
+// under the bodies. A band ends at the next one's first point, so the trail is unbroken.
+// A stationary obstacle has no trail.
+void draw_trails(Panel& p, const record::RunRecord& run, int step, const std::vector<Body>& bodies,
+                 double trail_s) {
+  if (!(trail_s > 0.0)) return;
+  const double now = step_record(run, step).t_s;
+  for (const Body& body : bodies) {
+    if (body.obstacle) continue;
+    std::vector<std::pair<int, Vec2>> path;  // (age band, pixel), newest first
+    for (int i = step; i >= 0; --i) {
+      const record::StepRecord& rec = step_record(run, i);
+      const double age = now - rec.t_s;
+      if (age > trail_s * (1.0 + 1e-9)) break;
+      const auto it = std::find_if(
+          rec.vehicles.begin(), rec.vehicles.end(),
+          [&](const record::VehicleRecord& v) { return v.spec.id == body.v->spec.id; });
+      if (it == rec.vehicles.end()) break;
+      const int band = std::min(static_cast<int>(age / trail_s * kTrailBands), kTrailBands - 1);
+      path.emplace_back(band, p.tf.to_px(it->state.x, it->state.y));
+    }
+    std::reverse(path.begin(), path.end());
+    for (std::size_t i = 0; i < path.size();) {
+      const int band = path[i].first;
+      std::vector<Vec2> points;
+      for (; i < path.size() && path[i].first == band; ++i) points.push_back(path[i].second);
+      if (i < path.size()) points.push_back(path[i].second);
+      if (points.size() < 2) continue;
+      Rgba colour = body.colour;
+      colour.a = static_cast<std::uint8_t>(std::lround(255.0 * (1.0 - (band + 0.5) / kTrailBands)));
+      p.items.push_back(Polyline{std::move(points), Stroke{colour, 3.0, {}}, false, Role::kTrail});
+    }
+  }
+}
+
 void draw_bodies(Panel& p, const std::vector<Body>& bodies) {
   for (const auto& b : bodies) {
     const auto& v = *b.v;
@@ -537,6 +575,7 @@ void compose_panel(Scene& scene, const record::RunRecord& run, int step, const r
   const std::vector<Body> bodies = bodies_of(run, rec);
   p.items.push_back(Clip{p.plot});
   draw_road(p, run.scenario.road);
+  draw_trails(p, run, step, bodies, style.trail_s);
   draw_bodies(p, bodies);
   draw_predictions(p, bodies, style);
   draw_labels(p, bodies);

@@ -19,6 +19,7 @@ Style style_for(const FrameOptions& options) {
   style.show_hdv_predictions = options.show_hdv_predictions;
   style.readable_marks = options.readable_marks;
   style.hud = options.hud;
+  style.trail_s = options.trail_s;
   style.show_title = options.show_title;
   return style;
 }

@@ -323,7 +323,9 @@ class Threads(Scratch):
         self.assertGreater(length, 0.05)
         # Held, the GIL would keep this thread out for the whole run: no tick at all.
         self.assertGreater(ticks, 5, f"{ticks} ticks in a {length:.2f} s run")
-        length, ticks = self.ticks_during(lambda: dvpsim.render(out["rec"], 10, size=(8192, 4096)))
+        # A view of its own keeps the whole 8192x4096 frame (a fitted one would be lower).
+        length, ticks = self.ticks_during(
+            lambda: dvpsim.render(out["rec"], 10, size=(8192, 4096), view=(-20.0, 40.0, -10.0, 20.0)))
         self.assertGreater(length, 0.05)
         self.assertGreater(ticks, 5, f"{ticks} ticks in a {length:.2f} s render")
 

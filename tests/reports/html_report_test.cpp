@@ -227,5 +227,5 @@ TEST(HtmlPages, SweepRunPageNamesItsVariantAndLeadsBackToTheSweep) {
   EXPECT_NE(b.find("&larr; the sweep</a>"), std::string::npos);
   // No non-cooperative twin on the page: the step table is the run's own state.
   EXPECT_EQ(b.find("DVP run's state"), std::string::npos);
-  EXPECT_NE(b.find("The table is the run's state"), std::string::npos);
+  EXPECT_NE(b.find("At the step: the run's vehicles"), std::string::npos);
 }

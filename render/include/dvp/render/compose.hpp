@@ -29,7 +29,14 @@ struct Style {
   // kSameMarkM (hud.hpp) from the planned point, the legend saying so, collisions in red.
   bool readable_marks = false;
   bool hud = false;  // the per-MEV band under the plot (hud.hpp)
+  // Each moving vehicle's path over this many seconds up to the step, in its colour and
+  // fading with age (kTrailBands bands, oldest faintest); 0 = none.
+  double trail_s = 0.0;
 };
+
+// The bands a trail is drawn in: its age in trail_s / kTrailBands steps, each band one
+// polyline at its own opacity.
+inline constexpr int kTrailBands = 6;
 
 // A window covering every vehicle body and trajectory point of steps [first, last]
 // (all steps by default) and the whole road width, with a small margin.

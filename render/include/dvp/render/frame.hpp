@@ -40,6 +40,7 @@ struct FrameOptions {
   bool show_hdv_predictions = false;
   bool readable_marks = false;  // Style::readable_marks
   bool hud = false;             // Style::hud
+  double trail_s = 0.0;         // Style::trail_s
   bool show_title = true;       // Style::show_title
 };
 

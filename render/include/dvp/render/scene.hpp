@@ -52,7 +52,8 @@ enum class Role : std::uint8_t {
   kStepLabel,
   kTitle,
   kCaption,
-  kHud,  // the per-MEV band of review videos (hud.hpp)
+  kHud,    // the per-MEV band of review videos (hud.hpp)
+  kTrail,  // where a vehicle has been (Style::trail_s)
 };
 
 // Line style. An empty dash pattern is a solid line; otherwise alternating on/off
