@@ -184,8 +184,8 @@ std::optional<record::View> view_of(const std::optional<std::vector<double>>& vi
 // follow choosing the height itself).
 py::array render_step(const Record& record, int step, const std::string& backend_name,
                       std::pair<int, int> size, const std::optional<std::vector<double>>& view,
-                      bool hdv_predictions, const std::optional<std::string>& camera_name,
-                      bool hud) {
+                      bool hdv_predictions, const std::optional<std::string>& camera_name, bool hud,
+                      double trail_s) {
   require_numpy("dvpsim.render");
   const auto backend = render::backend_named(backend_name);
   if (!backend)
@@ -204,6 +204,9 @@ py::array render_step(const Record& record, int step, const std::string& backend
   options.height_px = h;
   options.show_hdv_predictions = hdv_predictions;
   options.hud = hud;
+  if (!(trail_s >= 0.0 && trail_s <= 600.0))
+    throw InputError("trail", fmt::format("expected seconds in 0..600, got {}", trail_s));
+  options.trail_s = trail_s;
   const std::optional<record::View> window = view_of(view);
   std::optional<render::CameraMode> camera;
   if (camera_name) {
@@ -363,14 +366,14 @@ load_scenario's.)");
   m.def("render", &dp::render_step, py::arg("record"), py::arg("step"), py::kw_only(),
         py::arg("backend") = "cairo", py::arg("size") = std::pair<int, int>{1600, 600},
         py::arg("view") = py::none(), py::arg("hdv_predictions") = false,
-        py::arg("camera") = py::none(), py::arg("hud") = false,
+        py::arg("camera") = py::none(), py::arg("hud") = false, py::arg("trail") = 0.0,
         R"(One step as an (h, w, 4) uint8 RGBA array; size=(w, h).
 
 Without camera, as `dvp render` draws it (the figure style; view=(x0, x1, y0, y1) in
 metres, else the scenario's window). With camera='follow', 'fit' or 'fixed' (which
 needs view), as `dvp frames --camera` draws it (readable marks, the camera's window of
 that step; follow keeps the width and chooses the height). hud=True adds the HUD band,
-as --hud.)");
+as --hud; trail=S each moving vehicle's path over the last S seconds, as --trail.)");
   m.def("compare", &dp::compare, py::arg("a"), py::arg("b"), py::kw_only(),
         py::arg("threshold") = 0.1, py::arg("include_aa") = false,
         "`dvp golden diff a b`: (mismatched pixel count, diff image); a, b are PNG paths or RGBA "

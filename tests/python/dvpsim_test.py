@@ -440,6 +440,7 @@ class Cameras(Scratch):
     def test_camera_and_hud_are_dvp_frames(self):
         for args, kwargs in [(("--size", "640x240"), {"camera": "follow"}),
                              (("--size", "640x240", "--camera", "fit", "--hud"), {"camera": "fit", "hud": True}),
+                             (("--size", "640x240", "--trail", "0.2"), {"camera": "follow", "trail": 0.2}),
                              (("--size", "640x240", "--camera", "fixed", "--view", "-5,40,-1,8.5"),
                               {"camera": "fixed", "view": (-5.0, 40.0, -1.0, 8.5)})]:
             folder = self.cli_frames(*args)
