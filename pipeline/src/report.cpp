@@ -251,12 +251,19 @@ void encode_videos(UseCaseWork& w) {
   add_time(w.result.times, "key frames", key_s);
 }
 
-// Thumbnail: the step of minimum separation (the moment that matters), else the middle.
-void write_thumbnail(UseCaseWork& w, const render::FrameOptions& frame_options) {
+// Thumbnail: the step of minimum separation (the moment that matters), else the middle,
+// in the window of that step's vehicles and plans (the scenario's [view] if it has one):
+// the whole run at 400 px would be a sliver of road.
+void write_thumbnail(UseCaseWork& w, render::FrameOptions frame_options) {
   const auto t0 = Clock::now();
   const int steps = static_cast<int>(w.run.steps.size());
   const int min_step = w.page().metrics.min_separation.step;
   const int step = min_step >= 0 ? min_step : steps / 2;
+  if (!frame_options.view && !w.run.scenario.view) {
+    frame_options.view = render::fit_view(w.run, step, step);
+    frame_options.height_px =
+        render::fitted_height_px(w.run, *frame_options.view, render::style_for(frame_options));
+  }
   image::write_png(render::render_thumbnail(w.run, step, frame_options,
                                             w.options.thumbnail_width_px, w.options.backend),
                    w.asset_dir / "thumb.png", reports::kFastPngLevel);
@@ -359,10 +366,9 @@ UseCaseResult report_use_case(const record::RunRecord& run, const std::string& s
       page.criteria.push_back({c.description, c.measured, c.pass, c.detail, c.paper, c.open});
 
     encode_videos(w);
-    // Thumbnails show the whole run (a follow window at 400 px would be a sliver), no HUD.
     render::FrameOptions thumb = options.frame;
     thumb.hud = false;
-    write_thumbnail(w, render::with_fixed_view(run, thumb));
+    write_thumbnail(w, thumb);
     write_figure(w, scenario_file);
     write_plots(w);
     check_golden(w, scenario_file);
