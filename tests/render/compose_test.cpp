@@ -11,16 +11,8 @@
 namespace dvp::render {
 namespace {
 
+using testing::of;
 using testing::two_mev_run;
-
-template <class T>
-std::vector<T> of(const Scene& s, Role role) {
-  std::vector<T> out;
-  for (const auto& item : s.items) {
-    if (const auto* p = std::get_if<T>(&item); p != nullptr && p->role == role) out.push_back(*p);
-  }
-  return out;
-}
 
 bool inside(const RectPx& r, Vec2 p) {
   return p.x >= r.x && p.x <= r.x + r.w && p.y >= r.y && p.y <= r.y + r.h;

@@ -17,16 +17,8 @@
 namespace dvp::render {
 namespace {
 
+using testing::of;
 using testing::two_mev_run;
-
-template <class T>
-std::vector<T> of(const Scene& s, Role role) {
-  std::vector<T> out;
-  for (const auto& item : s.items) {
-    if (const auto* p = std::get_if<T>(&item); p != nullptr && p->role == role) out.push_back(*p);
-  }
-  return out;
-}
 
 // Whether `p` lies inside the rotated rectangle `b` (pixels).
 bool in_box(const Box& b, Vec2 p) {

@@ -13,25 +13,20 @@ namespace {
 
 using testing::two_mev_run;
 
+// The trail bands of the vehicle drawn in `colour` (each band at its own opacity).
 std::vector<Polyline> trails_of(const Scene& s, Rgba colour) {
   std::vector<Polyline> out;
-  for (const auto& item : s.items) {
-    if (const auto* p = std::get_if<Polyline>(&item); p && p->role == Role::kTrail) {
-      Rgba opaque = p->stroke.color;
-      opaque.a = 255;
-      if (opaque == colour) out.push_back(*p);
-    }
+  for (const auto& p : testing::of<Polyline>(s, Role::kTrail)) {
+    Rgba opaque = p.stroke.color;
+    opaque.a = 255;
+    if (opaque == colour) out.push_back(p);
   }
   return out;
 }
 
 TEST(Trail, OffDrawsNoTrail) {
   const Scene s = compose(two_mev_run(8), 7);
-  for (const auto& item : s.items) {
-    if (const auto* p = std::get_if<Polyline>(&item)) {
-      EXPECT_NE(p->role, Role::kTrail);
-    }
-  }
+  EXPECT_TRUE(testing::of<Polyline>(s, Role::kTrail).empty());
 }
 
 TEST(Trail, FollowsEachMovingVehicleOverItsSecondsFadingWithAge) {
@@ -72,11 +67,8 @@ TEST(Trail, FollowsEachMovingVehicleOverItsSecondsFadingWithAge) {
     }
   }
   // H1 is parked: no trail in its colour or any other beyond the two MEVs'.
-  std::size_t all = 0;
-  for (const auto& item : s.items) {
-    if (const auto* p = std::get_if<Polyline>(&item); p && p->role == Role::kTrail) ++all;
-  }
-  EXPECT_EQ(all, trails_of(s, mev_colour(0)).size() + trails_of(s, mev_colour(1)).size());
+  EXPECT_EQ(testing::of<Polyline>(s, Role::kTrail).size(),
+            trails_of(s, mev_colour(0)).size() + trails_of(s, mev_colour(1)).size());
 }
 
 }  // namespace
