@@ -8,7 +8,8 @@
 #   render/  draws what the record holds: never the simulator, golden, reports or pipeline;
 #   sim/     the record and base only;
 #   record/  the contract every layer shares: base only;
-#   tune/    the optimisers of IV.B: nothing of the project (the pipeline supplies the objective).
+#   tune/    the optimisers of IV.B: base only (the one Twiddle); the pipeline supplies the
+#            objective.
 #   python/  the dvpsim module binds sim, render and golden as `dvp` uses them: never the
 #            pipeline or reports (a notebook chains the stages itself).
 # Only pipeline/ (and cli/, bench/, tests/) chain the stages.
@@ -24,7 +25,7 @@ set(dvp_layers
     "dvp_plugin:dvp_base"
     "dvp_record:dvp_base"
     "dvp_sim:dvp_record dvp_base"
-    "dvp_tune:"
+    "dvp_tune:dvp_base"
     "dvp_image:dvp_base"
     "dvp_render:dvp_record dvp_image dvp_base dvp_plugin"
     "dvp_golden:dvp_image dvp_base"
@@ -111,7 +112,7 @@ set(dvp_layering_probes
     "dvp_golden:dvp/reports/html.hpp"
     "dvp_reports:dvp/sim/simulator.hpp"
     "dvp_reports:dvp/pipeline/report.hpp"
-    "dvp_tune:dvp/base/error.hpp"
+    "dvp_tune:dvp/sim/simulator.hpp"
     "dvp_tune:dvp/record/record.hpp")
 set(dvp_layering_control "dvp_golden:dvp/image/image.hpp")
 set(probe_names "")

@@ -1,13 +1,10 @@
 #pragma once
-// The Twiddle solver (II.B, ref. [9]): step each variable in turn and re-evaluate the
-// whole cost; an improving step is kept and amplified, a failing one is undone, then
-// reversed and diminished. Converged when the sum of |step| falls below `tolerance`.
-// Needs no gradient, continuity or differentiability of the cost.
-#include <cmath>
-#include <limits>
+// The planner's Twiddle (II.B): the search of dvp/base/twiddle.hpp over a planning
+// update's control changes, stopped after max_evaluations cost evaluations.
 #include <span>
-#include <type_traits>
 #include <vector>
+
+#include "dvp/base/twiddle.hpp"
 
 namespace dvp::sim {
 
@@ -18,49 +15,29 @@ struct TwiddleOptions {
   int max_evaluations = 4000;  // a hard stop; a run that hits it is still usable
 };
 
-// Twiddles `x` in place from the values it holds; `step` holds each variable's first
-// step, sign included (the steering hint of II.B is a sign choice here), and is left at
-// the last steps. Returns the cost at the final `x` and adds the evaluations made to
-// `evaluations`. A template on the cost, so the planner's inner loop makes no indirect
-// call and allocates nothing.
-//
-// A cost callable as cost(x, bound) is told the cost to beat: a step is kept only when
-// its cost is below `bound`, so where the true cost is not, any value >= bound decides
-// the same (the planner stops summing once its non-negative terms reach it).
-// The first call's bound is +infinity, so the cost returned is always a true one.
+// Twiddles `x` in place (dvp::twiddle_passes) and adds the evaluations made to
+// `evaluations`; `step` holds each variable's first step, sign included (the steering
+// hint of II.B is a sign choice here).
 template <typename Cost>
 double twiddle_in_place(Cost&& cost, std::span<double> x, std::span<double> step,
                         const TwiddleOptions& options, int& evaluations) {
-  auto evaluate = [&](double bound) {
+  struct Capped : TwiddlePolicy {
+    int made = 0;
+    int max = 0;
+    bool more() const { return made < max; }
+  } policy;
+  policy.max = options.max_evaluations;
+  auto counted = [&](std::span<const double> at, double bound) {
+    ++policy.made;
     if constexpr (std::is_invocable_v<Cost&, std::span<const double>, double>) {
-      return cost(std::span<const double>(x), bound);
+      return cost(at, bound);
     } else {
-      return cost(std::span<const double>(x));
+      return cost(at);
     }
   };
-  double best = evaluate(std::numeric_limits<double>::infinity());
-  int made = 1;
-  auto total_step = [&] {
-    double s = 0.0;
-    for (double d : step) s += std::abs(d);
-    return s;
-  };
-  while (total_step() > options.tolerance && made < options.max_evaluations) {
-    for (std::size_t i = 0; i < x.size() && made < options.max_evaluations; ++i) {
-      const double kept = x[i];
-      x[i] = kept + step[i];
-      const double c = evaluate(best);
-      ++made;
-      if (c < best) {
-        best = c;
-        step[i] *= options.grow;
-      } else {
-        x[i] = kept;
-        step[i] *= -options.shrink;
-      }
-    }
-  }
-  evaluations += made;
+  const double best =
+      twiddle_passes(counted, x, step, {options.tolerance, options.grow, options.shrink}, policy);
+  evaluations += policy.made;
   return best;
 }
 

@@ -1,7 +1,10 @@
 #include "dvp/tune/twiddle.hpp"
 
 #include <algorithm>
-#include <cmath>
+#include <span>
+#include <vector>
+
+#include "dvp/base/twiddle.hpp"
 
 namespace dvp::tune {
 
@@ -11,45 +14,33 @@ SearchResult twiddle(const BatchObjective& objective, const SearchOptions& searc
   const auto n = static_cast<std::size_t>(search.start.size());
   Point x = clamp_unit(search.start);
   std::vector<double> step(n, options.initial_step);
-  auto total_step = [&] {
-    double s = 0.0;
-    for (double d : step) s += std::abs(d);
-    return s;
-  };
-  std::size_t pass = 0;
-  std::size_t sample = options.stochastic ? 1 : 0;
-  double value = history.evaluate({x}, sample, false).front();
-  history.report(x, value);
-  bool converged = total_step() <= options.tolerance;
-  while (!converged && history.left() > 0) {
-    if (options.stochastic && pass > 0) {
-      // IV.B.1: a new scenario after each pass; the current point is scored on it first.
+  // The budget, the unit cube, and in stochastic mode (IV.B.1) a new sample after each
+  // pass, on which the current point is scored first; every step is reported.
+  struct Budgeted : TwiddlePolicy {
+    History& history;
+    Point& x;
+    bool stochastic;
+    std::size_t sample;
+    bool more() const { return history.left() > 0; }
+    double land(double v) const { return std::clamp(v, 0.0, 1.0); }
+    void before_pass(std::size_t pass, double& best) {
+      if (!stochastic || pass == 0) return;
       sample = pass + 1;
-      value = history.evaluate({x}, sample, false).front();
-      history.report(x, value);
+      best = history.evaluate({x}, sample, false).front();
+      history.report(x, best);
     }
-    for (std::size_t i = 0; i < n && history.left() > 0; ++i) {
-      const double kept = x[static_cast<Eigen::Index>(i)];
-      Point trial = x;
-      trial[static_cast<Eigen::Index>(i)] = std::clamp(kept + step[i], 0.0, 1.0);
-      const double v = history.evaluate({trial}, sample, false).front();
-      if (v < value) {
-        x = trial;
-        value = v;
-        step[i] *= options.grow;
-      } else {
-        step[i] *= -options.shrink;
-      }
-      history.report(x, value);
-    }
-    ++pass;
-    converged = total_step() <= options.tolerance;
-  }
+    void after_step(double best) { history.report(x, best); }
+  } policy{{}, history, x, options.stochastic, options.stochastic ? 1u : 0u};
+  auto cost = [&](std::span<const double>) {
+    return history.evaluate({x}, policy.sample, false).front();
+  };
+  const double value = twiddle_passes(cost, std::span<double>(x.data(), n), step,
+                                      {options.tolerance, options.grow, options.shrink}, policy);
   SearchResult r = history.result();
   // The result is where Twiddle ended (in stochastic mode its value is on the last sample).
   r.best = x;
   r.best_value = value;
-  r.converged = converged;
+  r.converged = total_step(step) <= options.tolerance;
   return r;
 }
 
