@@ -143,8 +143,8 @@ PlanResult plan_update(const PlanInput& in, const PlannerSettings& settings,
                        r.evaluations);
   // Only the planned trajectory is executed, so only it falls back to the safe default.
   if (settings.safe_default_decel > 0.0) {
-    apply_safe_default(context, settings.safe_default_decel, settings.safe_default_ahead, scratch,
-                       r.planned, r.evaluations);
+    apply_safe_default(context, settings.safe_default_decel, settings.safe_default_ahead,
+                       settings.safe_default_behind_s, scratch, r.planned, r.evaluations);
   }
   if (in.desired_is_planned) {
     r.desired = r.planned;

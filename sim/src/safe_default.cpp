@@ -28,6 +28,21 @@ bool runs_into_any(std::span<const TrajectoryPoint> own, double own_half_length_
   return false;
 }
 
+bool faster_hdv_behind(const TrajectoryPoint& end, double own_half_length_m,
+                       double own_half_width_m, std::span<const cost::Opponent> opponents,
+                       double behind_s) {
+  const double own_vx = end.state.speed * end.cos_h;
+  for (const cost::Opponent& o : opponents) {
+    if (o.source != cost::Opponent::Source::kHdv || o.track->points.empty()) continue;
+    const TrackPoint& b = o.track->points.back();
+    if (std::abs(b.y - end.state.y) >= own_half_width_m + o.track->half_width_m) continue;
+    const double gap = (end.state.x - b.x) - (own_half_length_m + o.track->half_length_m);
+    const double closing = b.vx - own_vx;
+    if (gap >= 0.0 && closing > 0.0 && gap < closing * behind_s) return true;
+  }
+  return false;
+}
+
 void brake_after(const cost::CostContext& context, std::span<const Controls> plan, int ahead,
                  double decel, PlannerScratch& scratch) {
   const Prediction& p = context.prediction;
@@ -46,7 +61,7 @@ void brake_after(const cost::CostContext& context, std::span<const Controls> pla
 }
 
 bool apply_safe_default(const cost::CostContext& context, double max_decel, int ahead,
-                        PlannerScratch& scratch, Plan& planned, int& evaluations) {
+                        double behind_s, PlannerScratch& scratch, Plan& planned, int& evaluations) {
   // The rectangles as scored (III.B: the tolerance is for planning, not for judging an
   // outcome): with it, a pass the planner keeps a hair wider than the tolerance, as in
   // Fig. 1's cooperative swerve, would count as a collision.
@@ -54,6 +69,9 @@ bool apply_safe_default(const cost::CostContext& context, double max_decel, int 
   auto unsafe = [&](std::span<const Controls> blocks) {
     brake_after(context, blocks, 0, max_decel, scratch);
     if (runs_into_any(scratch.checked, hl, hw, context.opponents, inflation)) return true;
+    if (behind_s > 0.0 && !scratch.checked.empty() &&
+        faster_hdv_behind(scratch.checked.back(), hl, hw, context.opponents, behind_s))
+      return true;
     if (ahead <= 0) return false;
     brake_after(context, blocks, ahead, max_decel, scratch);
     return runs_into_any(scratch.checked, hl, hw, context.opponents, inflation);

@@ -23,6 +23,13 @@ bool runs_into_any(std::span<const TrajectoryPoint> own, double own_half_length_
                    double own_half_width_m, std::span<const cost::Opponent> opponents,
                    double inflation_m);
 
+// Whether an HDV of `opponents` behind `end` (the last point of a plan), overlapping it
+// across the road, closes in faster than it drives and would reach its rectangle within
+// `behind_s` seconds at the speeds of that point (II.F's constant velocity).
+bool faster_hdv_behind(const TrajectoryPoint& end, double own_half_length_m,
+                       double own_half_width_m, std::span<const cost::Opponent> opponents,
+                       double behind_s);
+
 // Into scratch.checked: the trajectory of `plan` for its first `ahead` prediction points,
 // then braking straight (brake_straight at `decel`) from the state it has reached, on
 // the plan's time grid; `plan` itself when `ahead` is 0 (or not below the points).
@@ -35,8 +42,9 @@ void brake_after(const cost::CostContext& context, std::span<const Controls> pla
 // longer there once that much of the plan has been driven). When `planned` is unsafe and
 // braking straight now (brake_straight) at max_decel / 4, / 2, 3/4 or all of it is not,
 // replaces it by the cheapest of those that is safe and returns true; otherwise leaves it
-// and returns false.
+// and returns false. With `behind_s` > 0 a plan is unsafe also when faster_hdv_behind
+// its last point.
 bool apply_safe_default(const cost::CostContext& context, double max_decel, int ahead,
-                        PlannerScratch& scratch, Plan& planned, int& evaluations);
+                        double behind_s, PlannerScratch& scratch, Plan& planned, int& evaluations);
 
 }  // namespace dvp::sim

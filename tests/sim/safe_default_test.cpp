@@ -53,6 +53,34 @@ TEST(SafeDefault, AnMevFromBehindIsTheOneToBrakeButAnHdvIsNot) {
                             std::vector<cost::Opponent>{{&behind, 1.0, 1.0, Source::kHdv}}, 0.0));
 }
 
+// An HDV behind, in the lane the plan ends in, that closes in faster than the plan drives:
+// unsafe when it would reach the plan's rectangle within the time given, whatever lies
+// beyond the horizon; not one that is slower, in another lane, or ahead.
+TEST(SafeDefault, AFasterHdvBehindThePlansEndIsAThreat) {
+  const auto pts = straight_at_15();
+  const TrajectoryPoint& end = pts.back();
+  const auto threat = [&](const VehicleState& hdv, double behind_s) {
+    const Track t = test::hdv_at(hdv);
+    return faster_hdv_behind(end, 2.0, 0.9,
+                             std::vector<cost::Opponent>{{&t, 1.0, 1.0, Source::kHdv}}, behind_s);
+  };
+  // 20 m/s from 40 m behind: at the plan's end the gap between the rectangles closes at
+  // 5 m/s, and the HDV reaches the plan's rectangle in gap / 5 s (about 5.6 s).
+  const Track far = test::hdv_at({-40, 1.25, 0, 20, 0, 0});
+  const double gap = end.state.x - far.points.back().x - 4.0;
+  const double reach_s = gap / (20.0 - 15.0);
+  EXPECT_NEAR(reach_s, 5.6, 0.2);
+  EXPECT_TRUE(threat({-40, 1.25, 0, 20, 0, 0}, reach_s + 0.1));
+  EXPECT_FALSE(threat({-40, 1.25, 0, 20, 0, 0}, reach_s - 0.1));
+  EXPECT_FALSE(threat({-40, 1.25, 0, 14, 0, 0}, 30.0));  // slower
+  EXPECT_FALSE(threat({-40, 3.75, 0, 20, 0, 0}, 30.0));  // the next lane
+  EXPECT_FALSE(threat({40, 1.25, 0, 20, 0, 0}, 30.0));   // ahead
+  // Another MEV's plan is not an HDV's forecast: it hears this plan and brakes.
+  const Track mev = test::hdv_at({-40, 1.25, 0, 20, 0, 0});
+  EXPECT_FALSE(faster_hdv_behind(
+      end, 2.0, 0.9, std::vector<cost::Opponent>{{&mev, 1.0, 1.0, Source::kPlanned}}, 30.0));
+}
+
 cost::CostContext context_at(const VehicleState& s, std::span<const cost::Opponent> opponents) {
   return {s, 0.0, 4.0, 1.8, Prediction{}, Road{3, 2.5}, default_weights(), opponents};
 }
@@ -67,7 +95,7 @@ TEST(SafeDefault, APlanIntoAnObstacleGivesWayToBrakingThatStaysShortOfIt) {
   PlannerScratch scratch;
   Plan plan{std::vector<Controls>(3), 123.0};
   int evaluations = 0;
-  ASSERT_TRUE(apply_safe_default(c, 8.0, 0, scratch, plan, evaluations));
+  ASSERT_TRUE(apply_safe_default(c, 8.0, 0, 0.0, scratch, plan, evaluations));
   std::vector<TrajectoryPoint> pts;
   predict(c.start, plan.controls, Prediction{}, 0.0, pts);
   EXPECT_FALSE(runs_into_any(pts, 2.0, 0.9, opp, 0.0));
@@ -84,15 +112,15 @@ TEST(SafeDefault, AClearPlanOrAHopelessOneIsLeftAsItIs) {
   const Track far = standing_at(60, 1.25);  // beyond the 1.61 s horizon at 15 m/s
   const std::vector<cost::Opponent> clear{{&far, 1.0, 1.0, Source::kHdv}};
   Plan plan{std::vector<Controls>(3), 7.0};
-  EXPECT_FALSE(apply_safe_default(context_at({0, 1.25, 0, 15, 0, 0}, clear), 8.0, 0, scratch, plan,
-                                  evaluations));
+  EXPECT_FALSE(apply_safe_default(context_at({0, 1.25, 0, 15, 0, 0}, clear), 8.0, 0, 0.0, scratch,
+                                  plan, evaluations));
   EXPECT_EQ(plan.controls, std::vector<Controls>(3));
   EXPECT_EQ(plan.cost, 7.0);
   // 8 m ahead at 15 m/s: no braking up to 8 m/s^2 stops short, so the plan stays.
   const Track near = standing_at(12, 1.25);
   const std::vector<cost::Opponent> hopeless{{&near, 1.0, 1.0, Source::kHdv}};
-  EXPECT_FALSE(apply_safe_default(context_at({0, 1.25, 0, 15, 0, 0}, hopeless), 8.0, 0, scratch,
-                                  plan, evaluations));
+  EXPECT_FALSE(apply_safe_default(context_at({0, 1.25, 0, 15, 0, 0}, hopeless), 8.0, 0, 0.0,
+                                  scratch, plan, evaluations));
   EXPECT_EQ(plan.cost, 7.0);
   EXPECT_EQ(evaluations, 0);
 }
@@ -128,9 +156,9 @@ TEST(SafeDefault, LookingAheadCatchesAPlanThatGivesTheSafeDefaultUp) {
   PlannerScratch scratch;
   int evaluations = 0;
   Plan plan{std::vector<Controls>(3), 1.0};
-  EXPECT_FALSE(apply_safe_default(c, 8.0, 0, scratch, plan, evaluations));
-  EXPECT_FALSE(apply_safe_default(c, 8.0, 1, scratch, plan, evaluations));
-  EXPECT_TRUE(apply_safe_default(c, 8.0, 8, scratch, plan, evaluations));
+  EXPECT_FALSE(apply_safe_default(c, 8.0, 0, 0.0, scratch, plan, evaluations));
+  EXPECT_FALSE(apply_safe_default(c, 8.0, 1, 0.0, scratch, plan, evaluations));
+  EXPECT_TRUE(apply_safe_default(c, 8.0, 8, 0.0, scratch, plan, evaluations));
   EXPECT_NE(plan.controls, std::vector<Controls>(3));
 }
 

@@ -44,9 +44,9 @@ inline constexpr limits::Range kDecelOffMps2{0.0, 20.0};  // 0 turns the extensi
 }  // namespace parameter_detail
 
 // In the order of scenarios/weights.toml: the weights, then the [planner] table.
-inline const std::array<ParameterInfo, 36>& parameter_registry() {
+inline const std::array<ParameterInfo, 37>& parameter_registry() {
   using namespace parameter_detail;
-  static const std::array<ParameterInfo, 36> registry{{
+  static const std::array<ParameterInfo, 37> registry{{
       {"overlap_hdv", &W::overlap_hdv, kWeight, "1/m^2", "III.A eq. (1)",
        "overlap with predicted HDV and obstacle trajectories"},
       {"overlap_planned", &W::overlap_planned, kWeight, "1/m^2", "III.A eq. (1)",
@@ -158,6 +158,14 @@ inline const std::array<ParameterInfo, 36>& parameter_registry() {
        "extension of II.A",
        "also when braking after this many points of the plan would run into something; 0 = "
        "the plan only",
+       false,
+       true},
+      {"safe_default_behind_s",
+       &P::safe_default_behind_s,
+       {0.0, 30.0},
+       "s",
+       "extension of II.A",
+       "also when an HDV behind the plan's end would reach it within this time; 0 = off",
        false,
        true},
       {"noise",

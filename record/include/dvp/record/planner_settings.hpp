@@ -36,6 +36,12 @@ struct PlannerSettings {
   // run into something (the plan gives up the safe default); 0 = only its own trajectory
   // is checked.
   int safe_default_ahead = 0;
+  // With the safe default on, a plan also falls back to it when at its end an HDV behind
+  // it, across the road within both half widths, closes in on it faster than it drives
+  // and would reach it within this many seconds at the speeds of the plan's last point
+  // (II.F's constant velocity): an HDV does not react, so a lane change ahead of a faster
+  // one is unsafe even when the contact lies beyond the horizon; 0 = off.
+  double safe_default_behind_s = 0.0;
   // The remedies IV.C.2 proposes for the symmetric race, all 0 = off:
   // noise: each Twiddle start is perturbed by a uniform draw in [-noise, +noise]
   //   optimiser units per variable, seeded by the scenario's seed, the step and the vehicle;
