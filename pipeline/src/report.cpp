@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <exception>
 #include <map>
 #include <mutex>
@@ -177,7 +178,11 @@ struct UseCaseWork {
   UseCasePage& page() { return result.page; }
 };
 
-// Every step drawn once and pushed to the encoders; key frames are those frames, saved.
+// The width key frames are drawn at: what the page shows them at, two in a row.
+constexpr int kKeyFrameWidthPx = 640;
+
+// Every step drawn once and pushed to the encoders; key frames are those steps, drawn
+// again at kKeyFrameWidthPx.
 void encode_videos(UseCaseWork& w) {
   const auto& run = w.run;
   const auto& options = w.options;
@@ -215,7 +220,21 @@ void encode_videos(UseCaseWork& w) {
         if (key_set.count(s)) {
           const auto t0 = Clock::now();
           const std::string file = fmt::format("key-{:05d}.png", s);
-          image::write_png(frame, w.asset_dir / file, reports::kFastPngLevel);
+          // Drawn again at the width the page shows it, so its text is the size it is
+          // in the video, not half of it: the same window of road, the height it needs
+          // at that width (HUD band included).
+          render::FrameOptions key_options =
+              render::frame_at(frame_options, shot, static_cast<std::size_t>(s));
+          const bool redraw = key_options.view && key_options.width_px > kKeyFrameWidthPx;
+          if (redraw) {
+            key_options.width_px = kKeyFrameWidthPx;
+            key_options.height_px = render::kMaxFrameSidePx;
+            key_options.height_px =
+                render::fitted_height_px(run, *key_options.view, render::style_for(key_options));
+          }
+          image::write_png(
+              redraw ? render::render_frame(run, s, key_options, options.backend) : frame,
+              w.asset_dir / file, reports::kFastPngLevel);
           const reports::KeyFrame key{s, run.steps[static_cast<std::size_t>(s)].t_s, w.rel(file)};
           if (std::find(keys.begin(), keys.end(), s) != keys.end())
             w.page().key_frames.push_back(key);

@@ -538,32 +538,50 @@ void draw_axes(Panel& p, const RectPx& panel, const Style& style) {
 }
 
 // Header: step/time label at the left, legend at the right.
+// The header line (title, step, time) at the top left and the legend at the top right.
+// Where both do not fit, the title goes first, then the legend: the step and time are
+// what a frame is read by.
 void draw_header(Panel& p, const Style& style, const std::string& header) {
   const RectPx& plot = p.plot;
   const double f = style.font_px;
   const double baseline = plot.y - f * 0.45;
-  p.items.push_back(Text{{plot.x + f * 0.5, baseline},
-                         header,
-                         f,
-                         kBlack,
-                         HAlign::kLeft,
-                         VAlign::kBaseline,
-                         Role::kStepLabel});
-  if (!style.show_legend) return;
   const double lf = f * 0.9;
   const double r = std::clamp(f * 0.3, 3.0, 6.0);
-  const Stroke mark{kAxisColour, 1.5, {}};
   const std::string desired = style.readable_marks ? "desired (where \u2260 planned)" : "desired";
-  double x = plot.x + plot.w - text_width_px(desired, lf);
+  // The legend, right to left: "desired", its cross, "planned", its circle.
+  const double desired_x = plot.x + plot.w - text_width_px(desired, lf);
+  const double cross_x = desired_x - (r + f * 0.35);
+  const double planned_x = cross_x - (r + f * 1.2 + text_width_px("planned", lf));
+  const double circle_x = planned_x - (r + f * 0.35);
+  const double header_x = plot.x + f * 0.5;
+  const double room = circle_x - r - f - header_x;
+  std::string text = header;
+  bool legend = style.show_legend;
+  if (legend && text_width_px(text, f) > room) {
+    const auto step_at = text.find("step ");
+    if (step_at != std::string::npos) text = text.substr(step_at);
+    legend = text_width_px(text, f) <= room;
+  }
   p.items.push_back(Text{
-      {x, baseline}, desired, lf, kAxisColour, HAlign::kLeft, VAlign::kBaseline, Role::kLegend});
-  x -= r + f * 0.35;
-  p.items.push_back(Cross{{x, baseline - lf * 0.36}, r, mark, Role::kLegend});
-  x -= r + f * 1.2 + text_width_px("planned", lf);
-  p.items.push_back(Text{
-      {x, baseline}, "planned", lf, kAxisColour, HAlign::kLeft, VAlign::kBaseline, Role::kLegend});
-  x -= r + f * 0.35;
-  p.items.push_back(Circle{{x, baseline - lf * 0.36}, r, mark, std::nullopt, Role::kLegend});
+      {header_x, baseline}, text, f, kBlack, HAlign::kLeft, VAlign::kBaseline, Role::kStepLabel});
+  if (!legend) return;
+  const Stroke mark{kAxisColour, 1.5, {}};
+  p.items.push_back(Text{{desired_x, baseline},
+                         desired,
+                         lf,
+                         kAxisColour,
+                         HAlign::kLeft,
+                         VAlign::kBaseline,
+                         Role::kLegend});
+  p.items.push_back(Cross{{cross_x, baseline - lf * 0.36}, r, mark, Role::kLegend});
+  p.items.push_back(Text{{planned_x, baseline},
+                         "planned",
+                         lf,
+                         kAxisColour,
+                         HAlign::kLeft,
+                         VAlign::kBaseline,
+                         Role::kLegend});
+  p.items.push_back(Circle{{circle_x, baseline - lf * 0.36}, r, mark, std::nullopt, Role::kLegend});
 }
 
 }  // namespace

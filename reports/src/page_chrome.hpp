@@ -21,7 +21,7 @@ th,td{border:1px solid #ccc;padding:.3em .5em;text-align:left;vertical-align:mid
 th{background:#f2f2f2}td.num{text-align:right;font-variant-numeric:tabular-nums}
 .pass{color:#176d17;font-weight:bold}.fail{color:#b00020;font-weight:bold}.none{color:#777}
 img.thumb{width:200px;height:auto;display:block}
-.strip{display:flex;flex-wrap:wrap;gap:.6em}.strip figure{margin:0}.strip img{width:300px;height:auto;border:1px solid #ccc}
+.strip{display:flex;flex-wrap:wrap;gap:.6em}.strip figure{margin:0}.strip img{width:640px;max-width:100%;height:auto;border:1px solid #ccc}
 figcaption{font-size:.8em;color:#555}
 .plots{display:flex;flex-wrap:wrap;gap:.8em}.plots img{width:560px;max-width:100%;height:auto;border:1px solid #ddd}
 .golden{display:flex;gap:.6em;max-width:100%}.golden figure{margin:0;flex:1 1 0;min-width:0}.golden img{width:100%;height:auto;border:1px solid #ccc;box-sizing:border-box}

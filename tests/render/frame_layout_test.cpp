@@ -161,6 +161,28 @@ TEST(FrameLayout, AxisUnitsDoNotTouchTickLabels) {
   }
 }
 
+// The header keeps clear of the legend: a title too long for the room loses the title
+// (the step and time stay), one that fits keeps it.
+TEST(FrameLayout, TheHeaderKeepsClearOfTheLegend) {
+  auto run = two_mev_run();
+  for (const bool long_title : {false, true}) {
+    run.scenario.title = long_title ? "Unwanted oscillatory behaviour emerging in symmetric "
+                                      "situation, drawn on a narrow frame"
+                                    : "Two MEVs";
+    Style style;
+    style.width_px = 800;
+    style.height_px = 300;
+    const Scene s = compose(run, 1, style);
+    const auto header = of<Text>(s, Role::kStepLabel);
+    ASSERT_EQ(header.size(), 1u);
+    EXPECT_EQ(header[0].utf8.find(run.scenario.title) != std::string::npos, !long_title);
+    EXPECT_NE(header[0].utf8.find("step 1"), std::string::npos);
+    const auto legend = of<Text>(s, Role::kLegend);
+    ASSERT_EQ(legend.size(), 2u);
+    for (const auto& l : legend) EXPECT_FALSE(meet(text_box_px(header[0]), text_box_px(l)));
+  }
+}
+
 // A run 200 m long on a 7.5 m road.
 record::RunRecord wide_run() {
   auto run = two_mev_run(4, 23);
