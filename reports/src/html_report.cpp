@@ -403,7 +403,7 @@ std::string use_case_html(const UseCasePage& u) {
       h += fmt::format(
           "<figure><a href=\"{0}\"><img src=\"{0}\" alt=\"step {1}\"></a><figcaption>step {1}, t = "
           "{2:.2f} "
-          "s (click for full size)</figcaption></figure>\n",
+          "s</figcaption></figure>\n",
           html_escape(k.image), k.step, k.t_s);
     }
     h += "</div>\n";
