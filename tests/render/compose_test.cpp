@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "dvp/base/error.hpp"
+#include "scene_items.hpp"
 #include "test_runs.hpp"
 
 namespace dvp::render {

@@ -12,6 +12,7 @@
 #include "dvp/render/camera.hpp"
 #include "dvp/render/compose.hpp"
 #include "dvp/render/frame.hpp"
+#include "scene_items.hpp"
 #include "test_runs.hpp"
 
 namespace dvp::render {

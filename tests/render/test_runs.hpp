@@ -2,11 +2,8 @@
 // Hand-built run records for renderer tests (no simulator needed): Fig. 1-like, two
 // MEVs approaching an obstacle, each with planned and desired points.
 #include <string>
-#include <variant>
-#include <vector>
 
 #include "dvp/record/record.hpp"
-#include "dvp/render/scene.hpp"
 
 namespace dvp::render::testing {
 
@@ -64,16 +61,6 @@ inline record::RunRecord two_mev_run(int steps = 4, int points = 23) {
   for (const auto& v : run.steps.front().vehicles)
     run.scenario.vehicles.push_back({v.spec, v.state});
   return run;
-}
-
-// The items of type T (Box, Circle, Polyline, ...) drawn in `role`, in drawing order.
-template <class T>
-std::vector<T> of(const Scene& s, Role role) {
-  std::vector<T> out;
-  for (const auto& item : s.items) {
-    if (const auto* p = std::get_if<T>(&item); p != nullptr && p->role == role) out.push_back(*p);
-  }
-  return out;
 }
 
 }  // namespace dvp::render::testing

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dvp/render/compose.hpp"
+#include "scene_items.hpp"
 #include "test_runs.hpp"
 
 namespace dvp::render {
