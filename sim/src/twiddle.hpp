@@ -21,22 +21,16 @@ struct TwiddleOptions {
 template <typename Cost>
 double twiddle_in_place(Cost&& cost, std::span<double> x, std::span<double> step,
                         const TwiddleOptions& options, int& evaluations) {
+  // Every evaluation is followed by after_step, so counting those counts evaluations.
   struct Capped : TwiddlePolicy {
     int made = 0;
     int max = 0;
     bool more() const { return made < max; }
+    void after_step(double) { ++made; }
   } policy;
   policy.max = options.max_evaluations;
-  auto counted = [&](std::span<const double> at, double bound) {
-    ++policy.made;
-    if constexpr (std::is_invocable_v<Cost&, std::span<const double>, double>) {
-      return cost(at, bound);
-    } else {
-      return cost(at);
-    }
-  };
   const double best =
-      twiddle_passes(counted, x, step, {options.tolerance, options.grow, options.shrink}, policy);
+      twiddle_passes(cost, x, step, {options.tolerance, options.grow, options.shrink}, policy);
   evaluations += policy.made;
   return best;
 }

@@ -29,7 +29,7 @@ struct TwiddlePolicy {
   bool more() const { return true; }                 // evaluations left
   double land(double value) const { return value; }  // where a trial step lands
   void before_pass(std::size_t /*pass*/, double& /*best*/) {}
-  void after_step(double /*best*/) {}
+  void after_step(double /*best*/) {}  // after the first evaluation and after each step's
 };
 
 inline double total_step(std::span<const double> step) {
