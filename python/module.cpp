@@ -289,19 +289,14 @@ void bind_scenario(py::module_& m) {
       });
 }
 
-}  // namespace
-}  // namespace dvp::python
-
-PYBIND11_MODULE(dvpsim, m) {
-  namespace dp = dvp::python;
-  m.doc() = "dvpsim: cooperative collision avoidance with desired vs planned trajectories";
-  m.attr("__version__") = DVP_VERSION;  // CMakeLists.txt's project version, as `dvp --version`
+// The exceptions: bad input, a failed check and a missing file, as the CLI tells them
+// apart (exit 2, exit 1).
+void bind_errors(py::module_& m) {
   // Bad input, which `dvp` exits 2 for, with the CLI's one-line message; a ValueError,
   // so generic handlers catch it too. A check that ran and failed (`dvp` exit 1) is a
   // CheckFailed. Never freed: they must outlive the interpreter's own teardown.
-  static auto* input_error = new py::exception<dvp::InputError>(m, "InputError", PyExc_ValueError);
-  static auto* check_failed =
-      new py::exception<dvp::CheckFailed>(m, "CheckFailed", PyExc_RuntimeError);
+  static auto* input_error = new py::exception<InputError>(m, "InputError", PyExc_ValueError);
+  static auto* check_failed = new py::exception<CheckFailed>(m, "CheckFailed", PyExc_RuntimeError);
   input_error->attr("__doc__") =
       "Bad input, for which `dvp` exits 2: the CLI's one-line message (a ValueError)";
   check_failed->attr("__doc__") =
@@ -321,49 +316,48 @@ PYBIND11_MODULE(dvpsim, m) {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
-    } catch (const dvp::MissingFile& e) {
+    } catch (const MissingFile& e) {
       PyErr_SetString(missing_file->ptr(), e.what());
-    } catch (const dvp::InputError& e) {
+    } catch (const InputError& e) {
       (*input_error)(e.what());
-    } catch (const dvp::CheckFailed& e) {
+    } catch (const CheckFailed& e) {
       (*check_failed)(e.what());
     } catch (const std::filesystem::filesystem_error& e) {
-      (*input_error)(dvp::filesystem_error_line(e).c_str());
+      (*input_error)(filesystem_error_line(e).c_str());
     }
   });
+}
 
-  dp::bind_scenario(m);
-  dp::bind_record(m);
-  m.def("load_scenario", &dp::load_scenario, py::arg("path"), py::kw_only(),
+void bind_functions(py::module_& m) {
+  m.def("load_scenario", &load_scenario, py::arg("path"), py::kw_only(),
         py::arg("set") = py::none(), py::arg("weights") = py::none(),
-        py::arg("max_work") = dvp::record::limits::kDefaultMaxWork,
+        py::arg("max_work") = record::limits::kDefaultMaxWork,
         R"(Load and check a scenario file as `dvp run` does.
 
 set: {'vehicles.M1.speed': 12, ...}, each entry a --set PATH=VALUE override;
 weights: a weight file (--weights); max_work: the work budget (--max-work).
 Raises InputError with the CLI's line on bad input, MissingFileError for a missing file.)");
-  m.def("parse_scenario", &dp::parse_scenario, py::arg("source"), py::kw_only(),
+  m.def("parse_scenario", &parse_scenario, py::arg("source"), py::kw_only(),
         py::arg("set") = py::none(), py::arg("weights") = py::none(),
-        py::arg("max_work") = dvp::record::limits::kDefaultMaxWork, py::arg("name") = "<scenario>",
+        py::arg("max_work") = record::limits::kDefaultMaxWork, py::arg("name") = "<scenario>",
         R"(A scenario from the text of a scenario file (a TOML str) or from a dict of its
 tables ({'name': ..., 'road': {...}, 'vehicles': [{...}, ...]}), checked exactly as a
 file is; name stands for the file in error messages. set, weights and max_work are
 load_scenario's.)");
-  m.def("run", &dp::run, py::arg("scenario"), py::kw_only(), py::arg("threads") = 0,
+  m.def("run", &run, py::arg("scenario"), py::kw_only(), py::arg("threads") = 0,
         "Simulate a scenario (threads: planning threads, 0 = all cores) into a Record; the "
         "GIL is released meanwhile");
   m.def(
       "run",
       [](const std::filesystem::path& file, int threads) {
-        return dp::run(dp::load_scenario(file, std::nullopt, std::nullopt,
-                                         dvp::record::limits::kDefaultMaxWork),
-                       threads);
+        return run(load_scenario(file, std::nullopt, std::nullopt, record::limits::kDefaultMaxWork),
+                   threads);
       },
       py::arg("scenario"), py::kw_only(), py::arg("threads") = 0,
       "Load a scenario file as `dvp run` does (no overrides) and simulate it");
-  m.def("load_run", &dp::load_run, py::arg("path"),
+  m.def("load_run", &load_run, py::arg("path"),
         "Read a run.json written by `dvp run` or Record.to_json into a Record");
-  m.def("render", &dp::render_step, py::arg("record"), py::arg("step"), py::kw_only(),
+  m.def("render", &render_step, py::arg("record"), py::arg("step"), py::kw_only(),
         py::arg("backend") = "cairo", py::arg("size") = std::pair<int, int>{1600, 600},
         py::arg("view") = py::none(), py::arg("hdv_predictions") = false,
         py::arg("camera") = py::none(), py::arg("hud") = false, py::arg("trail") = 0.0,
@@ -374,15 +368,28 @@ metres, else the scenario's window). With camera='follow', 'fit' or 'fixed' (whi
 needs view), as `dvp frames --camera` draws it (readable marks, the camera's window of
 that step; follow keeps the width and chooses the height). hud=True adds the HUD band,
 as --hud; trail=S each moving vehicle's path over the last S seconds, as --trail.)");
-  m.def("compare", &dp::compare, py::arg("a"), py::arg("b"), py::kw_only(),
-        py::arg("threshold") = 0.1, py::arg("include_aa") = false,
+  m.def("compare", &compare, py::arg("a"), py::arg("b"), py::kw_only(), py::arg("threshold") = 0.1,
+        py::arg("include_aa") = false,
         "`dvp golden diff a b`: (mismatched pixel count, diff image); a, b are PNG paths or RGBA "
         "arrays, a the baseline");
   m.def(
       "read_png",
       [](const std::filesystem::path& file) {
-        dp::require_numpy("dvpsim.read_png");  // before the file: the answer needs it either way
-        return dp::to_array(dvp::image::read_png(file), "dvpsim.read_png");
+        require_numpy("dvpsim.read_png");  // before the file: the answer needs it either way
+        return to_array(image::read_png(file), "dvpsim.read_png");
       },
       py::arg("path"), "A PNG file as an (h, w, 4) uint8 RGBA array");
+}
+
+}  // namespace
+}  // namespace dvp::python
+
+PYBIND11_MODULE(dvpsim, m) {
+  namespace dp = dvp::python;
+  m.doc() = "dvpsim: cooperative collision avoidance with desired vs planned trajectories";
+  m.attr("__version__") = DVP_VERSION;  // CMakeLists.txt's project version, as `dvp --version`
+  dp::bind_errors(m);
+  dp::bind_scenario(m);
+  dp::bind_record(m);
+  dp::bind_functions(m);
 }

@@ -135,39 +135,39 @@ py::object Record::build(const std::string& name) {
   throw std::logic_error("no record array named " + name);
 }
 
-void bind_record(py::module_& m) {
-  auto c = py::class_<Record>(m, "Record", R"(A run: dvpsim.run() or dvpsim.load_run().
+namespace {
 
-Per-step arrays (read-only numpy, built once on first access; S steps, V vehicles in
-scenario order, P prediction points). NaN where the record holds nothing (an HDV's
-importance, costs and trajectories; an MEV's forecast):
-  step (S,) int64, t (S,) seconds
-  states (S, V, 6): x, y, heading, speed, accel, yaw_rate (state_fields)
-  x, y, heading, speed, accel, yaw_rate (S, V): views into states
-  collided (S, V) bool, importance (S, V), planned_cost, desired_cost (S, V)
-  planned, desired (S, V, P, 2): broadcast points (x, y), point k at t + (k + 1) * prediction dt
-  forecast (S, V, P, 2): where the MEVs' planners predicted each HDV)");
-  // Each array's docstring: shape, dtype and unit.
-  static constexpr std::array<std::pair<const char*, const char*>, 16> kArrays{{
-      {"step", "(S,) int64: the step numbers"},
-      {"t", "(S,) float64: each step's time in seconds"},
-      {"states",
-       "(S, V, 6) float64: x, y [m], heading [rad], speed [m/s], accel [m/s^2], "
-       "yaw_rate [rad/s] (state_fields)"},
-      {"x", "(S, V) float64: x along the road [m] (a view into states)"},
-      {"y", "(S, V) float64: y across the road [m] (a view into states)"},
-      {"heading", "(S, V) float64: heading [rad] (a view into states)"},
-      {"speed", "(S, V) float64: speed [m/s] (a view into states)"},
-      {"accel", "(S, V) float64: longitudinal acceleration [m/s^2] (a view into states)"},
-      {"yaw_rate", "(S, V) float64: yaw rate [rad/s] (a view into states)"},
-      {"collided", "(S, V) bool: whether the vehicle is in a collision at the step"},
-      {"importance", "(S, V) float64: importance K of each MEV (NaN for HDVs)"},
-      {"planned_cost", "(S, V) float64: cost of each MEV's planned trajectory (NaN for HDVs)"},
-      {"desired_cost", "(S, V) float64: cost of each MEV's desired trajectory (NaN for HDVs)"},
-      {"planned", "(S, V, P, 2) float64: each MEV's broadcast planned points (x, y) [m]"},
-      {"desired", "(S, V, P, 2) float64: each MEV's desired points (x, y) [m]"},
-      {"forecast", "(S, V, P, 2) float64: where the MEVs' planners predicted each HDV [m]"},
-  }};
+// Each array's docstring: shape, dtype and unit.
+constexpr std::array<std::pair<const char*, const char*>, 16> kArrays{{
+    {"step", "(S,) int64: the step numbers"},
+    {"t", "(S,) float64: each step's time in seconds"},
+    {"states",
+     "(S, V, 6) float64: x, y [m], heading [rad], speed [m/s], accel [m/s^2], "
+     "yaw_rate [rad/s] (state_fields)"},
+    {"x", "(S, V) float64: x along the road [m] (a view into states)"},
+    {"y", "(S, V) float64: y across the road [m] (a view into states)"},
+    {"heading", "(S, V) float64: heading [rad] (a view into states)"},
+    {"speed", "(S, V) float64: speed [m/s] (a view into states)"},
+    {"accel", "(S, V) float64: longitudinal acceleration [m/s^2] (a view into states)"},
+    {"yaw_rate", "(S, V) float64: yaw rate [rad/s] (a view into states)"},
+    {"collided", "(S, V) bool: whether the vehicle is in a collision at the step"},
+    {"importance", "(S, V) float64: importance K of each MEV (NaN for HDVs)"},
+    {"planned_cost", "(S, V) float64: cost of each MEV's planned trajectory (NaN for HDVs)"},
+    {"desired_cost", "(S, V) float64: cost of each MEV's desired trajectory (NaN for HDVs)"},
+    {"planned", "(S, V, P, 2) float64: each MEV's broadcast planned points (x, y) [m]"},
+    {"desired", "(S, V, P, 2) float64: each MEV's desired points (x, y) [m]"},
+    {"forecast", "(S, V, P, 2) float64: where the MEVs' planners predicted each HDV [m]"},
+}};
+
+// One entry per vehicle in scenario order, f(vehicle) each.
+template <typename F>
+py::list per_vehicle(const Record& r, F&& f) {
+  py::list l;
+  for (const auto& v : r.run().scenario.vehicles) l.append(f(v));
+  return l;
+}
+
+void bind_arrays(py::class_<Record>& c) {
   for (const auto& [name, doc] : kArrays) {
     c.def_property_readonly(
         name, [n = std::string(name)](Record& r) { return r.array(n); }, doc);
@@ -177,6 +177,9 @@ importance, costs and trajectories; an MEV's forecast):
   py::tuple fields(kStateFields.size());
   for (std::size_t i = 0; i < kStateFields.size(); ++i) fields[i] = kStateFields[i];
   c.attr("state_fields") = fields;
+}
+
+void bind_vehicles(py::class_<Record>& c) {
   c.def_property_readonly(
       "scenario", [](const Record& r) { return r.run().scenario; },
       "The scenario the run was made from, as a dvpsim.Scenario");
@@ -185,30 +188,24 @@ importance, costs and trajectories; an MEV's forecast):
   c.def_property_readonly(
       "ids",
       [](const Record& r) {
-        py::list l;
-        for (const auto& v : r.run().scenario.vehicles) l.append(v.spec.id);
-        return l;
+        return per_vehicle(r, [](const record::VehicleSetup& v) { return py::str(v.spec.id); });
       },
       "The vehicles' ids in scenario order: the V columns of the arrays");
   c.def_property_readonly(
       "kinds",
       [](const Record& r) {
-        py::list l;
-        for (const auto& v : r.run().scenario.vehicles) l.append(record::to_string(v.spec.kind));
-        return l;
+        return per_vehicle(r, [](const record::VehicleSetup& v) {
+          return py::str(record::to_string(v.spec.kind));
+        });
       },
       "Each vehicle's kind, 'mev' or 'hdv'");
   c.def_property_readonly(
       "modes",
       [](const Record& r) {
-        py::list l;
-        for (const auto& v : r.run().scenario.vehicles) {
-          if (v.spec.kind == record::VehicleKind::kMev)
-            l.append(record::to_string(v.spec.mode));
-          else
-            l.append(py::none());
-        }
-        return l;
+        return per_vehicle(r, [](const record::VehicleSetup& v) -> py::object {
+          if (v.spec.kind != record::VehicleKind::kMev) return py::none();
+          return py::str(record::to_string(v.spec.mode));
+        });
       },
       "Each vehicle's mode (None for HDVs)");
   c.def_property_readonly(
@@ -221,6 +218,9 @@ importance, costs and trajectories; an MEV's forecast):
         return l;
       },
       "Column indices (into the (S, V) arrays) of the MEVs");
+}
+
+void bind_outcome(py::class_<Record>& c) {
   c.def_property_readonly(
       "collisions",
       [](const Record& r) {
@@ -254,6 +254,25 @@ importance, costs and trajectories; an MEV's forecast):
            "': " + std::to_string(r.run().steps.size()) + " steps, " +
            std::to_string(r.run().scenario.vehicles.size()) + " vehicles>";
   });
+}
+
+}  // namespace
+
+void bind_record(py::module_& m) {
+  auto c = py::class_<Record>(m, "Record", R"(A run: dvpsim.run() or dvpsim.load_run().
+
+Per-step arrays (read-only numpy, built once on first access; S steps, V vehicles in
+scenario order, P prediction points). NaN where the record holds nothing (an HDV's
+importance, costs and trajectories; an MEV's forecast):
+  step (S,) int64, t (S,) seconds
+  states (S, V, 6): x, y, heading, speed, accel, yaw_rate (state_fields)
+  x, y, heading, speed, accel, yaw_rate (S, V): views into states
+  collided (S, V) bool, importance (S, V), planned_cost, desired_cost (S, V)
+  planned, desired (S, V, P, 2): broadcast points (x, y), point k at t + (k + 1) * prediction dt
+  forecast (S, V, P, 2): where the MEVs' planners predicted each HDV)");
+  bind_arrays(c);
+  bind_vehicles(c);
+  bind_outcome(c);
 }
 
 }  // namespace dvp::python

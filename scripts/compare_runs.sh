@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Shows that two dvp binaries record byte-identical runs (the invariant of the cost's
 # shortcuts, docs/design.md#exact-shortcuts-in-the-cost): every
-# shipped use-case (scenarios/fig*.toml) and 30 generated scenarios (seed 7), each at
+# shipped scenario (scenarios/*.toml and scenarios/near_symmetric/*.toml) and 30
+# generated scenarios (seed 7), each at
 # --threads 1 and --threads 2, plus the generated scenario files themselves (their
 # skipping depends on simulated scores). Exits 1 on the first set with a difference.
 # Usage: scripts/compare_runs.sh OLD_DVP NEW_DVP [WORKDIR]
@@ -18,7 +19,7 @@ runs() {
   local dvp=$1 dir=$2
   mkdir -p "$dir"
   "$dvp" generate --count 30 --seed 7 -o "$dir/gen" >/dev/null
-  for s in "$root"/scenarios/fig*.toml "$dir"/gen/*.toml; do
+  for s in "$root"/scenarios/fig*.toml "$root"/scenarios/near_symmetric/*.toml "$dir"/gen/*.toml; do
     for t in 1 2; do
       "$dvp" run "$s" -o "$dir/$(basename "$s" .toml).t$t.json" --threads "$t" >/dev/null
     done

@@ -3,6 +3,7 @@
 add_library(dvp_sim STATIC
   src/prediction.cpp
   src/cost_memo.cpp
+  src/cost/pair_terms.cpp
   src/cost/overlap.cpp
   src/cost/collision.cpp
   src/cost/importance.cpp

@@ -145,8 +145,11 @@ Vec2 Section::to_road(Vec2 p) const {
   return {c * p.x + s * p.y, -s * p.x + c * p.y - right_edge};
 }
 
-Section find_section(const File& file, Vec2 start, double start_heading, const std::string& where) {
-  const Finder find(file, where);
+namespace {
+
+// The lanelet holding the start whose direction is nearest its heading.
+const Lanelet& starting_lanelet(const File& file, Vec2 start, double start_heading,
+                                const std::string& where) {
   const Lanelet* first = nullptr;
   double best = 0.0;
   for (const auto& l : file.lanelets) {
@@ -158,32 +161,35 @@ Section find_section(const File& file, Vec2 start, double start_heading, const s
     throw InputError(
         where, fmt::format("no lanelet holds the planning problem's initial position ({}, {})",
                            start.x, start.y));
-  Section sec;
-  std::set<const Lanelet*> seen;
-  std::vector<std::vector<const Lanelet*>> ahead, behind;
-  auto slice = find.side_by_side(*first);
-  seen.insert(slice.begin(), slice.end());
-  for (auto s = slice; ahead.size() + behind.size() < kMaxSlices;) {
-    auto n = find.next(s, true, seen);
-    if (!n) break;
-    seen.insert(n->begin(), n->end());
-    ahead.push_back(*n);
-    s = *n;
-  }
-  for (auto s = slice; ahead.size() + behind.size() < kMaxSlices;) {
-    auto n = find.next(s, false, seen);
-    if (!n) break;
-    seen.insert(n->begin(), n->end());
-    behind.push_back(*n);
-    s = *n;
-  }
-  sec.slices.assign(behind.rbegin(), behind.rend());
-  sec.slices.push_back(slice);
-  sec.slices.insert(sec.slices.end(), ahead.begin(), ahead.end());
-  sec.lanes = static_cast<int>(slice.size());
+  return *first;
+}
 
+// The slices of side-by-side lanelets from behind the start's `slice` to ahead of it, in
+// order.
+std::vector<std::vector<const Lanelet*>> slices_around(const Finder& find,
+                                                       const std::vector<const Lanelet*>& slice) {
+  std::set<const Lanelet*> seen(slice.begin(), slice.end());
+  std::vector<std::vector<const Lanelet*>> ahead, behind;
+  for (const bool forward : {true, false}) {
+    auto& out = forward ? ahead : behind;
+    for (auto s = slice; ahead.size() + behind.size() < kMaxSlices;) {
+      auto n = find.next(s, forward, seen);
+      if (!n) break;
+      seen.insert(n->begin(), n->end());
+      out.push_back(*n);
+      s = *n;
+    }
+  }
+  std::vector<std::vector<const Lanelet*>> slices(behind.rbegin(), behind.rend());
+  slices.push_back(slice);
+  slices.insert(slices.end(), ahead.begin(), ahead.end());
+  return slices;
+}
+
+// The mean direction of the section's lanelets, each weighted by its length.
+double section_heading(const std::vector<std::vector<const Lanelet*>>& slices) {
   double dx = 0.0, dy = 0.0;
-  for (const auto& s : sec.slices) {
+  for (const auto& s : slices) {
     for (const Lanelet* l : s) {
       const double d = direction_of(*l);
       const double len =
@@ -191,12 +197,13 @@ Section find_section(const File& file, Vec2 start, double start_heading, const s
       dx += len * std::cos(d), dy += len * std::sin(d);
     }
   }
-  sec.heading = std::atan2(dy, dx);
-  if (std::abs(wrapped(start_heading - sec.heading)) > std::numbers::pi / 2)
-    throw InputError(
-        where,
-        "oncoming traffic cannot be represented: the planning problem's vehicle drives against "
-        "the lanes that hold it");
+  return std::atan2(dy, dx);
+}
+
+// Fits straight lanes of one width to the section's lanelet boundaries (its right edge,
+// lane width, length and the worst boundary's offset), refusing a section that is not
+// such a road.
+void fit_lanes(Section& sec, const std::string& where) {
   // Boundary k is the right edge of lane k (k = lanes: the left edge of the road).
   std::vector<std::vector<std::pair<Vec2, const Lanelet*>>> bounds(
       static_cast<std::size_t>(sec.lanes) + 1);
@@ -241,6 +248,23 @@ Section find_section(const File& file, Vec2 start, double start_heading, const s
                     "put it (at most {} m; a curve, or a lane that merges or splits)",
                     worst->id, sec.boundary_offset_m, sec.lanes, sec.lane_width_m,
                     kCommonRoadMaxBoundaryOffsetM));
+}
+
+}  // namespace
+
+Section find_section(const File& file, Vec2 start, double start_heading, const std::string& where) {
+  const Finder find(file, where);
+  const auto slice = find.side_by_side(starting_lanelet(file, start, start_heading, where));
+  Section sec;
+  sec.slices = slices_around(find, slice);
+  sec.lanes = static_cast<int>(slice.size());
+  sec.heading = section_heading(sec.slices);
+  if (std::abs(wrapped(start_heading - sec.heading)) > std::numbers::pi / 2)
+    throw InputError(
+        where,
+        "oncoming traffic cannot be represented: the planning problem's vehicle drives against "
+        "the lanes that hold it");
+  fit_lanes(sec, where);
   return sec;
 }
 

@@ -111,22 +111,25 @@ RecordedTrack read_track_csv(const toml::node& n, const std::string& file, const
   return track;
 }
 
-VehicleInput parse_vehicle(const toml::table& t, const std::string& file) {
-  VehicleInput v;
-  v.node = &t;
-  bool has_id = false, has_kind = false, has_x = false, has_speed = false;
-  const toml::node* mode_node = nullptr;
-  const toml::node* track_node = nullptr;
+// What a [[vehicles]] table gave, beyond the values it set.
+struct VehicleKeys {
+  bool id = false, kind = false, x = false, speed = false;
+  const toml::node* mode = nullptr;
+  const toml::node* track = nullptr;
   std::vector<std::string> state_keys;  // the initial state's keys given, refused with a track
+};
+
+// Reads each key of a [[vehicles]] table into `v`, refusing unknown keys and bad values.
+VehicleKeys read_vehicle_keys(const toml::table& t, const std::string& file, VehicleInput& v) {
+  VehicleKeys seen;
   auto& spec = v.setup.spec;
   auto& s = v.setup.initial;
   // A handler that reads `key` into `out`, inside `range`.
-  auto number = [&file, &state_keys](double& out, const char* key, lim::Range range,
-                                     const char* unit) {
-    return [&out, &file, &state_keys, key, range, unit](const toml::node& n) {
+  auto number = [&file, &seen](double& out, const char* key, lim::Range range, const char* unit) {
+    return [&out, &file, &seen, key, range, unit](const toml::node& n) {
       out = require_in(n, file, key, range, unit);
       if (std::string_view(key) != "length_m" && std::string_view(key) != "width_m")
-        state_keys.emplace_back(key);
+        seen.state_keys.emplace_back(key);
     };
   };
   visit_keys(
@@ -135,7 +138,7 @@ VehicleInput parse_vehicle(const toml::table& t, const std::string& file) {
           {"id",
            [&](const toml::node& n) {
              spec.id = require_string(n, file, "id");
-             has_id = true;
+             seen.id = true;
              if (spec.id.empty()) fail_at(file, n, "'id' must not be empty");
            }},
           {"kind",
@@ -145,7 +148,7 @@ VehicleInput parse_vehicle(const toml::table& t, const std::string& file) {
              if (!kind)
                fail_at(file, n, fmt::format("'kind' must be \"mev\" or \"hdv\", got \"{}\"", k));
              spec.kind = *kind;
-             has_kind = true;
+             seen.kind = true;
            }},
           {"mode",
            [&](const toml::node& n) {
@@ -156,33 +159,33 @@ VehicleInput parse_vehicle(const toml::table& t, const std::string& file) {
                        fmt::format(
                            "'mode' must be \"cooperative\" or \"non_cooperative\", got \"{}\"", m));
              spec.mode = *mode;
-             mode_node = &n;
+             seen.mode = &n;
            }},
           // Checked against the road's lanes once the whole file is read.
           {"lane",
            [&](const toml::node& n) {
              v.lane = require_int_in(n, file, "lane", lim::kLaneIndex);
-             state_keys.emplace_back("lane");
+             seen.state_keys.emplace_back("lane");
            }},
           {"y",
            [&](const toml::node& n) {
              v.y = require_in(n, file, "y", lim::kPositionXM, " m");
-             state_keys.emplace_back("y");
+             seen.state_keys.emplace_back("y");
            }},
           {"x",
            [&](const toml::node& n) {
              s.x = require_in(n, file, "x", lim::kPositionXM, " m");
-             has_x = true;
-             state_keys.emplace_back("x");
+             seen.x = true;
+             seen.state_keys.emplace_back("x");
            }},
           {"speed",
            [&](const toml::node& n) {
              s.speed = require_in(n, file, "speed", lim::kSpeedMps, " m/s");
-             has_speed = true;
-             state_keys.emplace_back("speed");
+             seen.speed = true;
+             seen.state_keys.emplace_back("speed");
            }},
           // Read once the id is known, so its errors can name the vehicle.
-          {"track", [&](const toml::node& n) { track_node = &n; }},
+          {"track", [&](const toml::node& n) { seen.track = &n; }},
           {"omit",
            [&](const toml::node& n) {
              const auto b = n.value_exact<bool>();
@@ -195,26 +198,35 @@ VehicleInput parse_vehicle(const toml::table& t, const std::string& file) {
           {"length_m", number(spec.length_m, "length_m", lim::kLengthM, " m")},
           {"width_m", number(spec.width_m, "width_m", lim::kWidthM, " m")},
       });
-  if (!has_id) fail_at(file, t, "vehicle needs an 'id'");
-  if (!has_kind)
+  return seen;
+}
+
+VehicleInput parse_vehicle(const toml::table& t, const std::string& file) {
+  VehicleInput v;
+  v.node = &t;
+  const VehicleKeys seen = read_vehicle_keys(t, file, v);
+  auto& spec = v.setup.spec;
+  auto& s = v.setup.initial;
+  if (!seen.id) fail_at(file, t, "vehicle needs an 'id'");
+  if (!seen.kind)
     fail_at(file, t, fmt::format("vehicle '{}' needs a 'kind' (\"mev\" or \"hdv\")", spec.id));
-  if (mode_node != nullptr && spec.kind == VehicleKind::kHdv)
-    fail_at(file, *mode_node,
+  if (seen.mode != nullptr && spec.kind == VehicleKind::kHdv)
+    fail_at(file, *seen.mode,
             fmt::format("vehicle '{}': 'mode' is for MEVs (an HDV never cooperates)", spec.id));
-  if (track_node) {
-    if (!state_keys.empty())
+  if (seen.track) {
+    if (!seen.state_keys.empty())
       fail_at(file, t,
               fmt::format("vehicle '{}': '{}' comes from its track (its first sample)", spec.id,
-                          state_keys.front()));
-    v.setup.track = track_node->is_table()
-                        ? parse_track_table(*track_node->as_table(), file, spec.id)
-                        : read_track_csv(*track_node, file, spec.id);
+                          seen.state_keys.front()));
+    v.setup.track = seen.track->is_table()
+                        ? parse_track_table(*seen.track->as_table(), file, spec.id)
+                        : read_track_csv(*seen.track, file, spec.id);
     s = state_on_track(*v.setup.track, 0.0);
     v.y = s.y;
     return v;
   }
-  if (!has_x) fail_at(file, t, fmt::format("vehicle '{}' needs an 'x'", spec.id));
-  if (!has_speed) fail_at(file, t, fmt::format("vehicle '{}' needs a 'speed'", spec.id));
+  if (!seen.x) fail_at(file, t, fmt::format("vehicle '{}' needs an 'x'", spec.id));
+  if (!seen.speed) fail_at(file, t, fmt::format("vehicle '{}' needs a 'speed'", spec.id));
   if (v.lane.has_value() == v.y.has_value()) {
     fail_at(file, t, fmt::format("vehicle '{}' needs exactly one of 'lane' or 'y'", spec.id));
   }
@@ -477,32 +489,34 @@ void check_work(const Scenario& sc, const std::string& file, double max_work) {
   }
 }
 
-Scenario parse_scenario(const toml::table& root, const std::string& file, const Parameters& base,
-                        double max_work) {
-  Scenario sc;
-  sc.weights = base.weights;
-  sc.planner = base.planner;
-  // The profile first, whatever the key order: the file's own [weights] and [planner]
-  // tables go over it.
-  sc.profile = kDefaultProfile;
-  if (const toml::node* n = root.get("profile")) {
-    const std::string name = require_string(*n, file, "profile");
-    const auto profile = profile_named(name);
-    if (!profile)
-      fail_at(file, *n, fmt::format("'profile' must be \"paper\" or \"safe\", got \"{}\"", name));
-    sc.profile = *profile;
-  }
-  apply_profile(sc.profile, sc.weights, sc.planner);
-  bool has_name = false, has_duration = false, has_road = false, has_vehicles = false;
+// The file's profile, or the default for a file that names none.
+Profile read_profile(const toml::table& root, const std::string& file) {
+  const toml::node* n = root.get("profile");
+  if (!n) return kDefaultProfile;
+  const std::string name = require_string(*n, file, "profile");
+  const auto profile = profile_named(name);
+  if (!profile)
+    fail_at(file, *n, fmt::format("'profile' must be \"paper\" or \"safe\", got \"{}\"", name));
+  return *profile;
+}
+
+// What the scenario's top level gave, beyond the values it set.
+struct ScenarioKeys {
+  bool name = false, duration = false, road = false, vehicles = false;
   std::vector<VehicleInput> inputs;
   std::vector<CriterionInput> criteria;
+};
+
+// Reads each top-level key into `sc`, refusing unknown keys and bad values.
+ScenarioKeys read_scenario_keys(const toml::table& root, const std::string& file, Scenario& sc) {
+  ScenarioKeys seen;
   visit_keys(
       root, file, "the scenario",
       {
           {"name",
            [&](const toml::node& n) {
              sc.name = require_string(n, file, "name");
-             has_name = true;
+             seen.name = true;
            }},
           {"title", [&](const toml::node& n) { sc.title = require_string(n, file, "title"); }},
           {"profile", [](const toml::node&) {}},  // read above
@@ -510,7 +524,7 @@ Scenario parse_scenario(const toml::table& root, const std::string& file, const 
           {"duration_s",
            [&](const toml::node& n) {
              sc.duration_s = require_in(n, file, "duration_s", lim::kDurationS, " s");
-             has_duration = true;
+             seen.duration = true;
            }},
           {"dt_s",
            [&](const toml::node& n) { sc.dt_s = require_in(n, file, "dt_s", lim::kStepS, " s"); }},
@@ -522,7 +536,7 @@ Scenario parse_scenario(const toml::table& root, const std::string& file, const 
            }},
           {"road",
            [&](const toml::node& n) {
-             has_road = true;
+             seen.road = true;
              sc.road = parse_road(require_table(n, file, "road"), file);
            }},
           {"prediction",
@@ -551,25 +565,26 @@ Scenario parse_scenario(const toml::table& root, const std::string& file, const 
                fail_at(file, n,
                        fmt::format("at most {} vehicles, got {}", lim::kVehicles.max, arr->size()));
              for (const auto& e : *arr)
-               inputs.push_back(parse_vehicle(require_table(e, file, "vehicles"), file));
-             has_vehicles = true;
+               seen.inputs.push_back(parse_vehicle(require_table(e, file, "vehicles"), file));
+             seen.vehicles = true;
            }},
           {"expect",
            [&](const toml::node& n) {
              const auto* arr = n.as_array();
              if (!arr) fail_at(file, n, "'expect' must be an array of tables ([[expect]])");
              for (const auto& e : *arr)
-               criteria.push_back(
-                   parse_criterion(require_table(e, file, "expect"), file, criteria.size()));
+               seen.criteria.push_back(
+                   parse_criterion(require_table(e, file, "expect"), file, seen.criteria.size()));
            }},
       });
-  if (!has_name) throw InputError(file, "missing 'name'");
-  if (sc.name.empty()) throw InputError(file, "'name' must not be empty");
-  if (!has_duration) throw InputError(file, "missing 'duration_s'");
-  if (!has_road) throw InputError(file, "missing [road] table");
-  if (!has_vehicles || inputs.empty())
+  return seen;
+}
+
+// The vehicles placed on the road and the criteria checked against them.
+void add_vehicles_and_criteria(ScenarioKeys& seen, const std::string& file, Scenario& sc) {
+  if (!seen.vehicles || seen.inputs.empty())
     throw InputError(file, "no vehicles: add at least one [[vehicles]] table");
-  sc.vehicles = place_vehicles(inputs, sc.road, file);
+  sc.vehicles = place_vehicles(seen.inputs, sc.road, file);
   if (sc.vehicles.empty())
     throw InputError(file, "no vehicles: every [[vehicles]] table has omit = true");
   double samples = 0;
@@ -579,12 +594,30 @@ Scenario parse_scenario(const toml::table& root, const std::string& file, const 
     throw InputError(
         file, fmt::format("the tracks hold {} samples, more than the limit of {:g} in one scenario",
                           samples, lim::kTrackSamplesPerScenario));
-  for (std::size_t i = 0; i < criteria.size(); ++i) {
-    const auto& c = criteria[i].criterion;
+  for (std::size_t i = 0; i < seen.criteria.size(); ++i) {
+    const auto& c = seen.criteria[i].criterion;
     if (auto problem = criterion_problem(c, sc); !problem.empty())
-      fail_at(file, *criteria[i].node, fmt::format("{}: {}", criterion_name(i, c.kind), problem));
+      fail_at(file, *seen.criteria[i].node,
+              fmt::format("{}: {}", criterion_name(i, c.kind), problem));
     sc.expect.push_back(c);
   }
+}
+
+Scenario parse_scenario(const toml::table& root, const std::string& file, const Parameters& base,
+                        double max_work) {
+  Scenario sc;
+  sc.weights = base.weights;
+  sc.planner = base.planner;
+  // The profile first, whatever the key order: the file's own [weights] and [planner]
+  // tables go over it.
+  sc.profile = read_profile(root, file);
+  apply_profile(sc.profile, sc.weights, sc.planner);
+  ScenarioKeys seen = read_scenario_keys(root, file, sc);
+  if (!seen.name) throw InputError(file, "missing 'name'");
+  if (sc.name.empty()) throw InputError(file, "'name' must not be empty");
+  if (!seen.duration) throw InputError(file, "missing 'duration_s'");
+  if (!seen.road) throw InputError(file, "missing [road] table");
+  add_vehicles_and_criteria(seen, file, sc);
   if (sc.steps() < 1)
     throw InputError(file, fmt::format("duration_s {} is shorter than one step of {} s",
                                        sc.duration_s, sc.dt_s));

@@ -3,8 +3,9 @@
 #include <cmath>
 #include <random>
 
+#include "collision.hpp"
 #include "dvp/record/geometry.hpp"
-#include "terms.hpp"
+#include "pair_terms.hpp"
 #include "test_util.hpp"
 
 namespace dvp::sim::cost {

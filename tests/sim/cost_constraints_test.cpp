@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "terms.hpp"
+#include "constraints.hpp"
 #include "test_util.hpp"
 
 namespace dvp::sim::cost {

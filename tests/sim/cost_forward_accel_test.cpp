@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "terms.hpp"
+#include "forward_accel.hpp"
 #include "test_util.hpp"
 
 namespace dvp::sim::cost {

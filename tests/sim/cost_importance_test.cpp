@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "terms.hpp"
+#include "importance.hpp"
 
 namespace dvp::sim::cost {
 namespace {

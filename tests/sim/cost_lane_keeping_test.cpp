@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "terms.hpp"
+#include "lane_keeping.hpp"
 #include "test_util.hpp"
 
 namespace dvp::sim::cost {

@@ -2,7 +2,7 @@
 
 #include <numbers>
 
-#include "terms.hpp"
+#include "progress.hpp"
 #include "test_util.hpp"
 
 namespace dvp::sim::cost {

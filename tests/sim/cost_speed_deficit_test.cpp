@@ -2,7 +2,8 @@
 
 #include <numbers>
 
-#include "terms.hpp"
+#include "progress.hpp"
+#include "speed_deficit.hpp"
 #include "test_util.hpp"
 
 namespace dvp::sim::cost {

@@ -2,7 +2,7 @@
 // and as total() sums it.
 #include <gtest/gtest.h>
 
-#include "terms.hpp"
+#include "stickiness.hpp"
 #include "test_util.hpp"
 #include "total.hpp"
 

@@ -1,7 +1,9 @@
+#include "collision.hpp"
+
 #include <algorithm>
 #include <cmath>
 
-#include "terms.hpp"
+#include "pair_terms.hpp"
 
 namespace dvp::sim::cost {
 

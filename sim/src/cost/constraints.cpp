@@ -1,4 +1,4 @@
-#include "terms.hpp"
+#include "constraints.hpp"
 
 namespace dvp::sim::cost {
 

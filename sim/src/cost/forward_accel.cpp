@@ -1,4 +1,4 @@
-#include "terms.hpp"
+#include "forward_accel.hpp"
 
 namespace dvp::sim::cost {
 

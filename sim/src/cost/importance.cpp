@@ -1,6 +1,6 @@
-#include <algorithm>
+#include "importance.hpp"
 
-#include "terms.hpp"
+#include <algorithm>
 
 namespace dvp::sim::cost {
 

@@ -1,4 +1,4 @@
-#include "terms.hpp"
+#include "jerk.hpp"
 
 namespace dvp::sim::cost {
 

@@ -1,6 +1,6 @@
-#include <limits>
+#include "lane_keeping.hpp"
 
-#include "terms.hpp"
+#include <limits>
 
 namespace dvp::sim::cost {
 

@@ -1,4 +1,4 @@
-#include "terms.hpp"
+#include "progress.hpp"
 
 namespace dvp::sim::cost {
 

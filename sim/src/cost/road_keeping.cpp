@@ -1,4 +1,4 @@
-#include "terms.hpp"
+#include "road_keeping.hpp"
 
 namespace dvp::sim::cost {
 

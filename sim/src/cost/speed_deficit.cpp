@@ -1,4 +1,4 @@
-#include "terms.hpp"
+#include "speed_deficit.hpp"
 
 namespace dvp::sim::cost {
 

@@ -1,4 +1,4 @@
-#include "terms.hpp"
+#include "stickiness.hpp"
 
 namespace dvp::sim::cost {
 

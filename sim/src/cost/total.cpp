@@ -51,9 +51,9 @@ bool culled(const RunBounds& own, const RunBounds& other, double rx, double ry) 
 }
 
 // Opponent q's pair geometry and culling distances, once per optimisation.
-void ready(const CostContext& c, CostScratch& s, std::size_t q) {
-  if (s.ready[q] == s.generation) return;
-  s.ready[q] = s.generation;
+void prepare_opponent(const CostContext& c, CostScratch& s, std::size_t q) {
+  if (s.prepared[q] == s.generation) return;
+  s.prepared[q] = s.generation;
   const Weights& w = c.weights;
   const Opponent& op = c.opponents[q];
   const OverlapThresholds t{w.overlap_epsilon_m, w.overlap_max_distance_m, w.overlap_max_lateral_m};
@@ -69,7 +69,9 @@ void ready(const CostContext& c, CostScratch& s, std::size_t q) {
   s.reach_x[q] = std::max(ox, boxes) + kMarginM;
   s.lateral_y[q] = oy;
   s.circle_y[q] = boxes;
-  s.extent_y[q] = g.collision ? g.hlb * op.track->max_abs_sin + g.hwb * op.track->max_abs_cos : 0.0;
+  s.extent_y[q] = g.collision ? g.other_half_length_m * op.track->max_abs_sin +
+                                    g.other_half_width_m * op.track->max_abs_cos
+                              : 0.0;
 }
 
 bool inside(const Bounds& a, const Bounds& b) {
@@ -88,7 +90,7 @@ const std::vector<int>& near_opponents(const CostContext& c, const Bounds& box, 
   if (!std::isfinite(box.x_min)) {  // nothing can be culled against it
     s.window = Bounds{Bounds::kInf, -Bounds::kInf, Bounds::kInf, -Bounds::kInf};
     for (std::size_t q = 0; q < m; ++q) {
-      ready(c, s, q);
+      prepare_opponent(c, s, q);
       s.near.push_back(static_cast<int>(q));
     }
     return s.near;
@@ -96,7 +98,7 @@ const std::vector<int>& near_opponents(const CostContext& c, const Bounds& box, 
   s.window = {box.x_min - kSlackXM, box.x_max + kSlackXM, box.y_min - kSlackYM,
               box.y_max + kSlackYM};
   auto consider = [&](std::size_t q) {
-    ready(c, s, q);
+    prepare_opponent(c, s, q);
     // At its widest across the road: whatever the candidate's own extent.
     const double reach_y = std::max(s.lateral_y[q], s.circle_y[q]) + kMarginM;
     if (!culled(s.window, c.opponents[q].track->bounds, s.reach_x[q], reach_y))
@@ -122,8 +124,8 @@ void begin(const CostContext& c, CostScratch& s) {
   for (std::size_t i = 0; i < n; ++i)
     s.point_block[i] = c.prediction.block_of(c.phase_s, static_cast<int>(i));
   // Per-opponent state is sized up only and never cleared: what it holds is read only
-  // once made for this optimisation (ready, stamp), so begin() costs nothing per opponent
-  // when the context brings its cells.
+  // once made for this optimisation (prepare_opponent, stamp), so begin() costs nothing per
+  // opponent when the context brings its cells.
   auto at_least = [](auto& v, std::size_t size) {
     if (v.size() < size) v.resize(size);
   };
@@ -134,17 +136,18 @@ void begin(const CostContext& c, CostScratch& s) {
   at_least(s.hits, m);
   at_least(s.severity, m);
   at_least(s.stamp, m);
-  at_least(s.ready, m);
+  at_least(s.prepared, m);
   s.first_candidate = s.candidate;
   s.changed_from.clear();
   if (++s.generation == 0) {  // wrapped: nothing made before may pass for this optimisation's
-    std::fill(s.ready.begin(), s.ready.end(), 0);
+    std::fill(s.prepared.begin(), s.prepared.end(), 0);
     s.generation = 1;
   }
   s.window = Bounds{Bounds::kInf, -Bounds::kInf, Bounds::kInf, -Bounds::kInf};  // empty: none yet
   s.lanes = lane_centres(c.road);
-  s.own_hla = c.length_m / 2 + w.collision_tolerance_m / 2;  // as pair_geometry grows them
-  s.own_hwa = c.width_m / 2 + w.collision_tolerance_m / 2;
+  s.own_half_length_m =
+      c.length_m / 2 + w.collision_tolerance_m / 2;  // as pair_geometry grows them
+  s.own_half_width_m = c.width_m / 2 + w.collision_tolerance_m / 2;
   if (!c.cells) {
     s.boxes.resize(m);
     s.own_cells.widest_half_length_m = s.own_cells.widest_half_width_m = 0.0;
@@ -157,26 +160,25 @@ void begin(const CostContext& c, CostScratch& s) {
     }
     sort_into_cells(s.boxes, s.own_cells);
   }
-  // At least every opponent's reach_x (ready()): III.A's max distance, or the bounding
+  // At least every opponent's reach_x (prepare_opponent()): III.A's max distance, or the bounding
   // circles' reach, whose expression grows with the other's half sizes.
   const Cells& cells = c.cells ? *c.cells : s.own_cells;
-  const double hlb = cells.widest_half_length_m + w.collision_tolerance_m / 2;
-  const double hwb = cells.widest_half_width_m + w.collision_tolerance_m / 2;
-  const double ra = s.own_hla * s.own_hla + s.own_hwa * s.own_hwa, rb = hlb * hlb + hwb * hwb;
+  const double other_hl = cells.widest_half_length_m + w.collision_tolerance_m / 2;
+  const double other_hw = cells.widest_half_width_m + w.collision_tolerance_m / 2;
+  const double ra = s.own_half_length_m * s.own_half_length_m +
+                    s.own_half_width_m * s.own_half_width_m,
+               rb = other_hl * other_hl + other_hw * other_hw;
   s.max_reach_x =
       std::max(w.overlap_max_distance_m, std::sqrt(ra + rb + 2.0 * std::sqrt(ra * rb))) + kMarginM;
 }
 
-double total(const CostContext& c, std::span<const Controls> blocks, CostScratch& s, double bound) {
-  const std::size_t from = first_changed_point(blocks, s);
-  predict_from(c.start, blocks, s.point_block, c.prediction.dt_s, from, s.points);
-  s.blocks.assign(blocks.begin(), blocks.end());
-  ++s.candidate;
-  s.changed_from.push_back(static_cast<std::uint32_t>(from));
-  const std::span<const TrajectoryPoint> own(s.points);
-  const Weights& w = c.weights;
-  const std::size_t n = own.size();
+namespace {
 
+// III.D-III.I and IV.C.2's stickiness over points from..n-1, on from the sums kept after
+// point from - 1; returns their weighted sum.
+double own_terms(const CostContext& c, CostScratch& s, std::span<const TrajectoryPoint> own,
+                 std::size_t from) {
+  const Weights& w = c.weights;
   OwnSums o;
   if (from == 0) {
     o.progress_prev_vx = c.start.speed * std::cos(c.start.heading);
@@ -188,7 +190,7 @@ double total(const CostContext& c, std::span<const Controls> blocks, CostScratch
   const double road_lo = c.road.y_min_m() + c.width_m / 2,
                road_hi = c.road.y_max_m() - c.width_m / 2;
   const Track* previous = c.stickiness > 0.0 ? c.previous : nullptr;
-  for (std::size_t i = from; i < n; ++i) {
+  for (std::size_t i = from; i < own.size(); ++i) {
     const TrajectoryPoint& p = own[i];
     add_long_jerk(o, p);
     add_forward_accel(o, p);
@@ -201,15 +203,21 @@ double total(const CostContext& c, std::span<const Controls> blocks, CostScratch
     if (previous) add_stickiness(o, p, previous->points[i]);
     s.own[i] = o;
   }
-  // Term by term in the order and with the expressions of terms.hpp's functions.
+  // Term by term in the order and with the expressions of each term's own function.
   double sum = w.long_jerk * o.long_jerk + w.forward_accel * o.forward_accel +
                w.lat_jerk * o.lat_jerk + w.progress * o.progress_lost / c.prediction.dt_s +
                w.speed_deficit * o.speed_deficit + w.lane_keeping * o.lane_keeping +
                w.road_keeping * o.road_keeping + w.constraint_violation * o.violations;
   // Off (the paper's cost), nothing is added, so the sum keeps its bits.
   if (previous) sum += c.stickiness * o.stickiness;
-  if (sum >= bound) return sum;
+  return sum;
+}
 
+// III.A and III.B against every opponent not culled, added to `sum` in the opponents'
+// order; stops once the sum reaches `bound`.
+double opponent_terms(const CostContext& c, CostScratch& s, std::span<const TrajectoryPoint> own,
+                      double sum, double bound) {
+  const std::size_t n = own.size();
   RunBounds runs;
   const Bounds box = run_bounds_of(
       n, [&](std::size_t i) { return own[i].state.x; },
@@ -217,7 +225,7 @@ double total(const CostContext& c, std::span<const Controls> blocks, CostScratch
   // The candidate's rectangle's half extent across the road (Track::max_abs_sin).
   const HeadingMaxima h = heading_maxima(
       n, [&](std::size_t i) { return own[i].sin_h; }, [&](std::size_t i) { return own[i].cos_h; });
-  const double own_extent = s.own_hla * h.abs_sin + s.own_hwa * h.abs_cos;
+  const double own_extent = s.own_half_length_m * h.abs_sin + s.own_half_width_m * h.abs_cos;
   for (const int k : near_opponents(c, box, s)) {
     const auto q = static_cast<std::size_t>(k);
     const Opponent& op = c.opponents[q];
@@ -246,6 +254,20 @@ double total(const CostContext& c, std::span<const Controls> blocks, CostScratch
     if (sum >= bound) return sum;
   }
   return sum;
+}
+
+}  // namespace
+
+double total(const CostContext& c, std::span<const Controls> blocks, CostScratch& s, double bound) {
+  const std::size_t from = first_changed_point(blocks, s);
+  predict_from(c.start, blocks, s.point_block, c.prediction.dt_s, from, s.points);
+  s.blocks.assign(blocks.begin(), blocks.end());
+  ++s.candidate;
+  s.changed_from.push_back(static_cast<std::uint32_t>(from));
+  const std::span<const TrajectoryPoint> own(s.points);
+  const double sum = own_terms(c, s, own, from);
+  if (sum >= bound) return sum;
+  return opponent_terms(c, s, own, sum, bound);
 }
 
 }  // namespace dvp::sim::cost

@@ -75,20 +75,20 @@ struct CostScratch {
   // these since k: an opponent skipped (culled, or past a stop at the bound) is not
   // summed from the start again when it is next visited.
   std::vector<std::uint32_t> changed_from;
-  // Per opponent, made when a candidate first comes near it (ready[q] == generation):
+  // Per opponent, made when a candidate first comes near it (prepared[q] == generation):
   // pair geometry and culling distances, along x (margin included), across the road for
   // III.A, and for III.B its bounding circles' reach and its rectangle's half extent
   // across the road (Track::max_abs_sin); 0 where the term's weight is.
   std::uint32_t generation = 0;
-  std::vector<std::uint32_t> ready;
+  std::vector<std::uint32_t> prepared;
   std::vector<PairGeometry> geometry;
   std::vector<double> reach_x, lateral_y, circle_y, extent_y;
-  LaneCentres lanes;                    // the context's road's (III.G)
-  double own_hla = 0.0, own_hwa = 0.0;  // the planner's half sizes, inflated (III.B)
-  double max_reach_x = 0.0;             // at least every opponent's reach_x
-  Cells own_cells;                      // the opponents', when the context has none
-  std::vector<Bounds> boxes;            // their bounds, to sort them
-  std::vector<std::uint64_t> marks;     // one bit per cell entry
+  LaneCentres lanes;                                       // the context's road's (III.G)
+  double own_half_length_m = 0.0, own_half_width_m = 0.0;  // inflated (III.B)
+  double max_reach_x = 0.0;                                // at least every opponent's reach_x
+  Cells own_cells;                   // the opponents', when the context has none
+  std::vector<Bounds> boxes;         // their bounds, to sort them
+  std::vector<std::uint64_t> marks;  // one bit per cell entry
   // The opponents a candidate inside `window` may have to sum, in order (near_opponents).
   Bounds window;
   std::vector<int> near;
