@@ -77,29 +77,29 @@ void write_bytes(png_structp png, png_bytep data, std::size_t count) {
 
 void flush_bytes(png_structp) {}
 
-struct ReadHandles {
+// libpng's read or write struct with its info struct, destroyed together.
+template <bool kWrite>
+struct PngHandles {
   png_structp png = nullptr;
   png_infop info = nullptr;
-  ReadHandles(const ReadHandles&) = delete;
-  ReadHandles& operator=(const ReadHandles&) = delete;
-  explicit ReadHandles(IoContext* ctx) {
-    png = png_create_read_struct(PNG_LIBPNG_VER_STRING, ctx, on_error, on_warning);
+  PngHandles(const PngHandles&) = delete;
+  PngHandles& operator=(const PngHandles&) = delete;
+  explicit PngHandles(IoContext* ctx) {
+    png = kWrite ? png_create_write_struct(PNG_LIBPNG_VER_STRING, ctx, on_error, on_warning)
+                 : png_create_read_struct(PNG_LIBPNG_VER_STRING, ctx, on_error, on_warning);
     if (png != nullptr) info = png_create_info_struct(png);
   }
-  ~ReadHandles() { png_destroy_read_struct(&png, info != nullptr ? &info : nullptr, nullptr); }
-};
-
-struct WriteHandles {
-  png_structp png = nullptr;
-  png_infop info = nullptr;
-  WriteHandles(const WriteHandles&) = delete;
-  WriteHandles& operator=(const WriteHandles&) = delete;
-  explicit WriteHandles(IoContext* ctx) {
-    png = png_create_write_struct(PNG_LIBPNG_VER_STRING, ctx, on_error, on_warning);
-    if (png != nullptr) info = png_create_info_struct(png);
+  ~PngHandles() {
+    png_infopp i = info != nullptr ? &info : nullptr;
+    if constexpr (kWrite) {
+      png_destroy_write_struct(&png, i);
+    } else {
+      png_destroy_read_struct(&png, i, nullptr);
+    }
   }
-  ~WriteHandles() { png_destroy_write_struct(&png, info != nullptr ? &info : nullptr); }
 };
+using ReadHandles = PngHandles<false>;
+using WriteHandles = PngHandles<true>;
 
 struct Header {
   png_uint_32 width = 0;

@@ -39,6 +39,19 @@ void visit_keys(const toml::table& table, const std::string& file, const std::st
   }
 }
 
+// Handlers that read `key` into `out`, inside `range` (its unit in the message).
+using Handler = Handlers::mapped_type;
+Handler number_key(double& out, const std::string& file, const char* key, limits::Range range,
+                   const char* unit) {
+  return [&out, &file, key, range, unit](const toml::node& n) {
+    out = require_in(n, file, key, range, unit);
+  };
+}
+Handler integer_key(int& out, const std::string& file, const char* key, limits::Range range) {
+  return
+      [&out, &file, key, range](const toml::node& n) { out = require_int_in(n, file, key, range); };
+}
+
 namespace lim = limits;
 
 struct VehicleInput {
@@ -236,35 +249,18 @@ VehicleInput parse_vehicle(const toml::table& t, const std::string& file) {
 Road parse_road(const toml::table& t, const std::string& file) {
   Road road;
   visit_keys(t, file, "[road]",
-             {
-                 {"lanes",
-                  [&](const toml::node& m) {
-                    road.lanes = require_int_in(m, file, "lanes", lim::kLanes);
-                  }},
-                 {"lane_width_m",
-                  [&](const toml::node& m) {
-                    road.lane_width_m = require_in(m, file, "lane_width_m", lim::kLaneWidthM, " m");
-                  }},
-             });
+             {{"lanes", integer_key(road.lanes, file, "lanes", lim::kLanes)},
+              {"lane_width_m",
+               number_key(road.lane_width_m, file, "lane_width_m", lim::kLaneWidthM, " m")}});
   return road;
 }
 
 Prediction parse_prediction(const toml::table& t, const std::string& file) {
   Prediction p;
-  visit_keys(
-      t, file, "[prediction]",
-      {
-          {"points",
-           [&](const toml::node& m) {
-             p.points = require_int_in(m, file, "points", lim::kPredictionPoints);
-           }},
-          {"dt_s",
-           [&](const toml::node& m) { p.dt_s = require_in(m, file, "dt_s", lim::kStepS, " s"); }},
-          {"decimation",
-           [&](const toml::node& m) {
-             p.decimation = require_int_in(m, file, "decimation", lim::kDecimation);
-           }},
-      });
+  visit_keys(t, file, "[prediction]",
+             {{"points", integer_key(p.points, file, "points", lim::kPredictionPoints)},
+              {"dt_s", number_key(p.dt_s, file, "dt_s", lim::kStepS, " s")},
+              {"decimation", integer_key(p.decimation, file, "decimation", lim::kDecimation)}});
   return p;
 }
 
@@ -272,18 +268,9 @@ V2v parse_v2v(const toml::table& t, const std::string& file) {
   V2v v;
   visit_keys(
       t, file, "[v2v]",
-      {
-          {"latency_steps",
-           [&](const toml::node& m) {
-             v.latency_steps = require_int_in(m, file, "latency_steps", lim::kLatencySteps);
-           }},
-          {"loss",
-           [&](const toml::node& m) { v.loss = require_in(m, file, "loss", lim::kLoss, ""); }},
-          {"timeout_steps",
-           [&](const toml::node& m) {
-             v.timeout_steps = require_int_in(m, file, "timeout_steps", lim::kTimeoutSteps);
-           }},
-      });
+      {{"latency_steps", integer_key(v.latency_steps, file, "latency_steps", lim::kLatencySteps)},
+       {"loss", number_key(v.loss, file, "loss", lim::kLoss, "")},
+       {"timeout_steps", integer_key(v.timeout_steps, file, "timeout_steps", lim::kTimeoutSteps)}});
   // A message is at least latency_steps old when it arrives, so a shorter timeout would
   // never use one.
   if (v.timeout_steps < v.latency_steps) {
@@ -526,8 +513,7 @@ ScenarioKeys read_scenario_keys(const toml::table& root, const std::string& file
              sc.duration_s = require_in(n, file, "duration_s", lim::kDurationS, " s");
              seen.duration = true;
            }},
-          {"dt_s",
-           [&](const toml::node& n) { sc.dt_s = require_in(n, file, "dt_s", lim::kStepS, " s"); }},
+          {"dt_s", number_key(sc.dt_s, file, "dt_s", lim::kStepS, " s")},
           {"seed",
            [&](const toml::node& n) {
              const auto s = require_integer(n, file, "seed");
