@@ -21,6 +21,7 @@ add_library(dvp_record STATIC
   src/weights_load.cpp
   src/profile.cpp
   src/record_json.cpp
+  src/step_text.cpp
   src/geometry.cpp
   src/generate.cpp
   src/generate_dense.cpp

@@ -19,6 +19,7 @@
 #include "dvp/record/limits.hpp"
 #include "dvp/record/parameter_registry.hpp"
 #include "dvp/record/record.hpp"
+#include "step_text.hpp"
 
 namespace dvp::record {
 namespace {
@@ -132,16 +133,6 @@ Json to_json(const Scenario& sc) {
     j["expect"] = expect;
   }
   return j;
-}
-
-Json to_json(const std::vector<Point>& points) {
-  Json out = Json::array();
-  for (const auto& p : points) out.push_back(Json::array({p.x, p.y}));
-  return out;
-}
-
-Json to_json(const TrajectoryRecord& t) {
-  return Json{{"points", to_json(t.points)}, {"cost", t.cost}};
 }
 
 // --- reading: every value is checked against limits.hpp, and every error names its
@@ -488,43 +479,11 @@ struct Reader {
 
 }  // namespace
 
-namespace {
-
-Json step_json(const StepRecord& st) {
-  Json vehicles = Json::array();
-  for (const auto& v : st.vehicles) {
-    Json j = state_fields(spec_fields(v.spec), v.state);
-    j["collided"] = v.collided;
-    if (v.planned) j["planned"] = to_json(*v.planned);
-    if (v.desired) j["desired"] = to_json(*v.desired);
-    if (v.spec.kind == VehicleKind::kMev) j["importance"] = v.importance;
-    if (v.forecast) j["forecast"] = to_json(*v.forecast);
-    if (!v.lost_by.empty()) j["lost_by"] = v.lost_by;
-    vehicles.push_back(std::move(j));
-  }
-  return Json{{"step", st.step}, {"t_s", st.t_s}, {"vehicles", vehicles}};
-}
-
-// `text` (a value printed with indent 1) moved `depth` levels in: every line but the
-// first gets `depth` more spaces, as the value would have inside the whole document.
-void put_indented(std::ostream& out, const std::string& text, int depth) {
-  const std::string pad(static_cast<std::size_t>(depth), ' ');
-  std::size_t start = 0;
-  for (std::size_t nl = text.find('\n'); nl != std::string::npos; nl = text.find('\n', start)) {
-    out.write(text.data() + start, static_cast<std::streamsize>(nl + 1 - start));
-    out << pad;
-    start = nl + 1;
-  }
-  out.write(text.data() + start, static_cast<std::streamsize>(text.size() - start));
-}
-
-}  // namespace
-
-// The same bytes as the whole document printed with indent 1, one step's tree at a time:
-// the tree of a record is several times its text, and never whole in memory. The steps
-// are spliced in where an empty array stands in the rest of the document; that marker
-// (a line of one space and "steps": []) is unique, since no string value holds a raw
-// line feed.
+// The same bytes as the whole document printed with indent 1: the document but its steps
+// as a tree (the tree of a record is several times its text), the steps written as text
+// straight away (step_text.hpp) and spliced in where an empty array stands in the rest
+// of the document; that marker (a line of one space and "steps": []) is unique, since no
+// string value holds a raw line feed.
 void write_json(const RunRecord& r, std::ostream& out) {
   const auto& sc = r.scenario;
   Json collisions = Json::array();
@@ -553,10 +512,20 @@ void write_json(const RunRecord& r, std::ostream& out) {
   const std::size_t at = rest.find(marker);
   out.write(rest.data(), static_cast<std::streamsize>(at));
   out << "\n \"steps\": [";
+  // Written out in chunks of about a megabyte, so the buffer stays in the cache's reach.
+  constexpr std::size_t kChunk = std::size_t{1} << 20;
+  std::string text;
+  text.reserve(2 * kChunk);
+  detail::StepText steps;
   for (std::size_t k = 0; k < r.steps.size(); ++k) {
-    out << (k == 0 ? "\n  " : ",\n  ");
-    put_indented(out, step_json(r.steps[k]).dump(1), 2);
+    text += k == 0 ? "\n  " : ",\n  ";
+    steps.append(text, r.steps[k]);
+    if (text.size() >= kChunk) {
+      out.write(text.data(), static_cast<std::streamsize>(text.size()));
+      text.clear();
+    }
   }
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
   out << (r.steps.empty() ? "]" : "\n ]");
   const std::size_t after = at + marker.size();
   out.write(rest.data() + after, static_cast<std::streamsize>(rest.size() - after));

@@ -7,6 +7,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
@@ -19,21 +21,47 @@ double rectangle_gap_m(const record::VehicleRecord& a, const record::VehicleReco
                            record::vehicle_box(b.spec, b.state));
 }
 
+// The pair a scan of every pair in scenario order finds (the least gap, a tie to the
+// first pair i < j), without the gaps of pairs too far apart along the road to reach the
+// best so far: a gap is at least the centres' distance along x less both half diagonals,
+// and the margin is far above the rounding of box_gap_m's distances.
 Separation min_separation_at(const record::StepRecord& step) {
-  Separation out;
-  out.gap_m = std::numeric_limits<double>::infinity();
+  constexpr double kMarginM = 1e-6;
   const auto& v = step.vehicles;
+  std::vector<std::size_t> order(v.size());
+  std::vector<double> radius(v.size());
+  double widest = 0.0;
   for (std::size_t i = 0; i < v.size(); ++i) {
-    for (std::size_t j = i + 1; j < v.size(); ++j) {
+    order[i] = i;
+    radius[i] = std::hypot(v[i].spec.length_m / 2, v[i].spec.width_m / 2);
+    widest = std::max(widest, radius[i]);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return v[a].state.x < v[b].state.x; });
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t best_a = v.size(), best_b = v.size();
+  for (std::size_t p = 0; p < order.size(); ++p) {
+    const std::size_t i = order[p];
+    for (std::size_t q = p + 1; q < order.size(); ++q) {
+      const std::size_t j = order[q];
+      const double dx = v[j].state.x - v[i].state.x;
+      if (dx - radius[i] - widest > best + kMarginM) break;  // so is every later one
       if (v[i].spec.kind != record::VehicleKind::kMev &&
           v[j].spec.kind != record::VehicleKind::kMev)
         continue;
-      const double gap = rectangle_gap_m(v[i], v[j]);
-      if (gap < out.gap_m) {
-        out = {gap, step.step, v[i].spec.id, v[j].spec.id};
+      if (dx - radius[i] - radius[j] > best + kMarginM) continue;
+      const std::size_t a = std::min(i, j), b = std::max(i, j);
+      const double gap = rectangle_gap_m(v[a], v[b]);
+      if (gap < best || (gap == best && std::pair(a, b) < std::pair(best_a, best_b))) {
+        best = gap;
+        best_a = a;
+        best_b = b;
       }
     }
   }
+  Separation out;
+  out.gap_m = best;
+  if (best_a < v.size()) out = {best, step.step, v[best_a].spec.id, v[best_b].spec.id};
   return out;
 }
 

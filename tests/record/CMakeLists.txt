@@ -12,6 +12,7 @@ dvp_add_test(NAME dvp_record_tests
     limits_test.cpp
     overrides_test.cpp
     record_json_test.cpp
+    step_text_test.cpp
     states_csv_test.cpp
     criteria_test.cpp
     criteria_load_test.cpp

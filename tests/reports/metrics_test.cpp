@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <string>
 
 #include "dvp/base/error.hpp"
+#include "dvp/base/splitmix.hpp"
 
 using namespace dvp;
 
@@ -166,4 +169,46 @@ TEST(Metrics, PlanFlipsPassingAndLostMessages) {
   EXPECT_EQ(m.mevs_passed, 0);
   run.steps[2].vehicles[0].state.x = 40.0;
   EXPECT_TRUE(reports::compute_metrics(run).mev[0].passed);
+}
+
+// The pruned search finds the pair the scan of every pair does, ties included: random
+// traffic, vehicles of several sizes, headings, MEVs and HDVs, and rows of equal gaps.
+TEST(Metrics, MinSeparationIsTheScanOfEveryPair) {
+  dvp::SplitMix64 rng(11);
+  for (int trial = 0; trial < 200; ++trial) {
+    record::StepRecord step;
+    step.step = trial;
+    const int n = 2 + static_cast<int>(rng.next() % 40);
+    const bool grid = trial % 4 == 0;  // equal gaps everywhere
+    const auto name = [](int k) {
+      std::string id = "V";
+      id += std::to_string(k);
+      return id;
+    };
+    for (int k = 0; k < n; ++k) {
+      const auto kind = rng.next() % 3 == 0 ? record::VehicleKind::kHdv : record::VehicleKind::kMev;
+      auto v = grid ? vehicle(name(k), kind, 6.0 * (k / 3), 3.0 * (k % 3), 10.0)
+                    : vehicle(name(k), kind, 200.0 * rng.unit(), 12.0 * rng.unit(), 10.0,
+                              0.4 * (rng.unit() - 0.5));
+      if (!grid) v.spec.length_m = 3.0 + 10.0 * rng.unit();
+      step.vehicles.push_back(v);
+    }
+    reports::Separation scan;
+    scan.gap_m = std::numeric_limits<double>::infinity();
+    const auto& v = step.vehicles;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      for (std::size_t j = i + 1; j < v.size(); ++j) {
+        if (v[i].spec.kind != record::VehicleKind::kMev &&
+            v[j].spec.kind != record::VehicleKind::kMev)
+          continue;
+        const double gap = reports::rectangle_gap_m(v[i], v[j]);
+        if (gap < scan.gap_m) scan = {gap, step.step, v[i].spec.id, v[j].spec.id};
+      }
+    }
+    const reports::Separation found = reports::min_separation_at(step);
+    ASSERT_EQ(found.gap_m, scan.gap_m) << "trial " << trial;
+    ASSERT_EQ(found.a, scan.a) << "trial " << trial;
+    ASSERT_EQ(found.b, scan.b) << "trial " << trial;
+    ASSERT_EQ(found.step, scan.step) << "trial " << trial;
+  }
 }
