@@ -79,109 +79,126 @@ class ProgressPrinter {
   std::chrono::steady_clock::time_point start_;
 };
 
+struct Args {
+  std::vector<std::string> scenarios;
+  std::string output = "out/report", backend = "cairo", size = "1280x480", preset = "medium",
+              camera = "follow", view;
+  int jobs = 0, fps = 25, crf = 18, threads = 0;
+  std::string manifest;  // default: the tree's (tree_in_use)
+  bool webm = false, no_golden = false, no_non_cooperative = false, verbose = false;
+  ScenarioArgs scenario_args;
+};
+
+void add_report_options(CLI::App& cmd, Args& args) {
+  cmd.add_option("scenarios", args.scenarios,
+                 "Scenario files (default: the built-in suite in scenarios/)");
+  cmd.add_option("-o,--output", args.output, "Report folder (index.html and one page per use-case)")
+      ->capture_default_str();
+  cmd.add_option("--jobs", args.jobs,
+                 "Use-cases run in parallel, 0: one per core (the output does not depend on it)")
+      ->check(whole_number(0))
+      ->capture_default_str();
+  cmd.add_option("--size", args.size,
+                 "Video frame WIDTHxHEIGHT in pixels (--camera follow keeps the width only)")
+      ->capture_default_str();
+  add_camera_options(cmd, args.camera, args.view);
+  cmd.add_option("--backend", args.backend, "cairo or gl (Mesa llvmpipe through EGL or OSMesa)")
+      ->capture_default_str();
+  cmd.add_option("--fps", args.fps, "Video frames per second")
+      ->check(whole_number(1, 1000))
+      ->capture_default_str();
+  cmd.add_option("--crf", args.crf, "H.264 constant rate factor 0..51")
+      ->check(whole_number(0, 51))
+      ->capture_default_str();
+  cmd.add_option("--preset", args.preset, "x264 preset")->capture_default_str();
+  cmd.add_option("--threads", args.threads,
+                 "Threads of each video encoder, 0 = 1.5 per core as x264 chooses (the bytes "
+                 "depend on the count)")
+      ->check(whole_number(0, reports::kMaxEncoderThreads))
+      ->capture_default_str();
+  cmd.add_flag("--webm", args.webm, "Also encode VP9/WebM as a second <source>");
+  cmd.add_option("--manifest", args.manifest,
+                 "Golden manifest to check the use-cases against (default: golden/manifest.toml "
+                 "of the checkout "
+                 "around the current folder, else the built-in one)");
+  cmd.add_flag("--no-golden", args.no_golden, "Skip the golden check");
+  cmd.add_flag("--no-non-cooperative", args.no_non_cooperative,
+               "Skip the second run of each use-case with every MEV non-cooperative");
+  add_scenario_options(cmd, args.scenario_args);
+  cmd.add_flag("--verbose", args.verbose, "Show the encoder's (libav*, libx264) own log on stderr");
+}
+
+pipeline::ReportOptions report_options(const Args& args) {
+  pipeline::ReportOptions options;
+  if (args.scenarios.empty()) {
+    options.scenarios = pipeline::suite_scenarios(tree_in_use().scenarios_dir());
+  } else {
+    options.scenarios.assign(args.scenarios.begin(), args.scenarios.end());
+  }
+  options.out_dir = args.output;
+  options.jobs = args.jobs > 0
+                     ? args.jobs
+                     : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  parse_frame_size(args.size, options.frame.width_px, options.frame.height_px);
+  options.backend = parse_frame_backend(args.backend);
+  options.camera = parse_frame_camera(args.camera);
+  options.camera_view = camera_window(options.camera, args.view);
+  options.video.fps = args.fps;
+  options.video.crf = args.crf;
+  options.video.preset = args.preset;
+  options.video.threads = args.threads;
+  options.webm = args.webm;
+  options.non_cooperative = !args.no_non_cooperative;
+  options.load = args.scenario_args.load_options();
+  if (!args.no_golden) {
+    options.golden = pipeline::manifest_golden_checker(
+        args.manifest.empty() ? tree_in_use().manifest() : fs::path(args.manifest));
+  }
+  return options;
+}
+
+// Runs the report with the progress bar on stderr (closed however the report ends).
+pipeline::ReportResult run_with_progress(const pipeline::ReportOptions& options) {
+  ProgressPrinter printer(static_cast<int>(options.scenarios.size()));
+  pipeline::ReportResult result;
+  try {
+    result = pipeline::run_report(options, [&](const pipeline::ProgressEvent& e) { printer(e); });
+  } catch (...) {
+    printer.finish();
+    throw;
+  }
+  printer.finish();
+  return result;
+}
+
+// One outcome line per use-case, then the counts and the index; a golden drift fails.
+void print_report(const pipeline::ReportResult& result) {
+  int collided = 0, golden_failed = 0, lane_changes = 0;
+  for (const auto& u : result.use_cases) {
+    fmt::print("{}\n", escape_control(u.outcome_line));
+    collided += u.page.metrics.collisions > 0 ? 1 : 0;
+    golden_failed += u.page.golden == golden::CaseStatus::kFail ? 1 : 0;
+    lane_changes += u.page.metrics.lane_changes;
+  }
+  fmt::print(
+      "report: {} use-cases, {} with collisions, {} lane changes, {} golden failures, {:.1f} s "
+      "-> {}\n",
+      result.use_cases.size(), collided, lane_changes, golden_failed, result.totals.wall_s,
+      escape_control(result.index.string()));
+  if (golden_failed > 0) {
+    throw CheckFailed(fmt::format("{} use-case(s) drifted from their golden images; see {}",
+                                  golden_failed, result.index.string()));
+  }
+}
+
 void add_options(CLI::App* cmd) {
   set_examples(cmd, {"dvp report -o out/report",
                      "dvp report scenarios/fig4_five_mevs.toml --no-non-cooperative -o out/fig4"});
-  struct Args {
-    std::vector<std::string> scenarios;
-    std::string output = "out/report", backend = "cairo", size = "1280x480", preset = "medium",
-                camera = "follow", view;
-    int jobs = 0, fps = 25, crf = 18, threads = 0;
-    std::string manifest;  // default: the tree's (tree_in_use)
-    bool webm = false, no_golden = false, no_non_cooperative = false, verbose = false;
-    ScenarioArgs scenario_args;
-  };
   auto args = std::make_shared<Args>();
-  cmd->add_option("scenarios", args->scenarios,
-                  "Scenario files (default: the built-in suite in scenarios/)");
-  cmd->add_option("-o,--output", args->output,
-                  "Report folder (index.html and one page per use-case)")
-      ->capture_default_str();
-  cmd->add_option("--jobs", args->jobs,
-                  "Use-cases run in parallel, 0: one per core (the output does not depend on it)")
-      ->check(whole_number(0))
-      ->capture_default_str();
-  cmd->add_option("--size", args->size,
-                  "Video frame WIDTHxHEIGHT in pixels (--camera follow keeps the width only)")
-      ->capture_default_str();
-  add_camera_options(*cmd, args->camera, args->view);
-  cmd->add_option("--backend", args->backend, "cairo or gl (Mesa llvmpipe through EGL or OSMesa)")
-      ->capture_default_str();
-  cmd->add_option("--fps", args->fps, "Video frames per second")
-      ->check(whole_number(1, 1000))
-      ->capture_default_str();
-  cmd->add_option("--crf", args->crf, "H.264 constant rate factor 0..51")
-      ->check(whole_number(0, 51))
-      ->capture_default_str();
-  cmd->add_option("--preset", args->preset, "x264 preset")->capture_default_str();
-  cmd->add_option("--threads", args->threads,
-                  "Threads of each video encoder, 0 = 1.5 per core as x264 chooses (the bytes "
-                  "depend on the count)")
-      ->check(whole_number(0, reports::kMaxEncoderThreads))
-      ->capture_default_str();
-  cmd->add_flag("--webm", args->webm, "Also encode VP9/WebM as a second <source>");
-  cmd->add_option("--manifest", args->manifest,
-                  "Golden manifest to check the use-cases against (default: golden/manifest.toml "
-                  "of the checkout "
-                  "around the current folder, else the built-in one)");
-  cmd->add_flag("--no-golden", args->no_golden, "Skip the golden check");
-  cmd->add_flag("--no-non-cooperative", args->no_non_cooperative,
-                "Skip the second run of each use-case with every MEV non-cooperative");
-  add_scenario_options(*cmd, args->scenario_args);
-  cmd->add_flag("--verbose", args->verbose,
-                "Show the encoder's (libav*, libx264) own log on stderr");
+  add_report_options(*cmd, *args);
   cmd->callback([args] {
     reports::set_libav_logging(args->verbose);
-    pipeline::ReportOptions options;
-    if (args->scenarios.empty()) {
-      options.scenarios = pipeline::suite_scenarios(tree_in_use().scenarios_dir());
-    } else {
-      options.scenarios.assign(args->scenarios.begin(), args->scenarios.end());
-    }
-    options.out_dir = args->output;
-    options.jobs = args->jobs > 0
-                       ? args->jobs
-                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    parse_frame_size(args->size, options.frame.width_px, options.frame.height_px);
-    options.backend = parse_frame_backend(args->backend);
-    options.camera = parse_frame_camera(args->camera);
-    options.camera_view = camera_window(options.camera, args->view);
-    options.video.fps = args->fps;
-    options.video.crf = args->crf;
-    options.video.preset = args->preset;
-    options.video.threads = args->threads;
-    options.webm = args->webm;
-    options.non_cooperative = !args->no_non_cooperative;
-    options.load = args->scenario_args.load_options();
-    if (!args->no_golden) {
-      options.golden = pipeline::manifest_golden_checker(
-          args->manifest.empty() ? tree_in_use().manifest() : fs::path(args->manifest));
-    }
-    ProgressPrinter printer(static_cast<int>(options.scenarios.size()));
-    pipeline::ReportResult result;
-    try {
-      result = pipeline::run_report(options, [&](const pipeline::ProgressEvent& e) { printer(e); });
-    } catch (...) {
-      printer.finish();
-      throw;
-    }
-    printer.finish();
-    int collided = 0, golden_failed = 0, lane_changes = 0;
-    for (const auto& u : result.use_cases) {
-      fmt::print("{}\n", escape_control(u.outcome_line));
-      collided += u.page.metrics.collisions > 0 ? 1 : 0;
-      golden_failed += u.page.golden == golden::CaseStatus::kFail ? 1 : 0;
-      lane_changes += u.page.metrics.lane_changes;
-    }
-    fmt::print(
-        "report: {} use-cases, {} with collisions, {} lane changes, {} golden failures, {:.1f} s "
-        "-> {}\n",
-        result.use_cases.size(), collided, lane_changes, golden_failed, result.totals.wall_s,
-        escape_control(result.index.string()));
-    if (golden_failed > 0) {
-      throw CheckFailed(fmt::format("{} use-case(s) drifted from their golden images; see {}",
-                                    golden_failed, result.index.string()));
-    }
+    print_report(run_with_progress(report_options(*args)));
   });
 }
 

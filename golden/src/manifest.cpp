@@ -182,17 +182,11 @@ Manifest load_manifest(const fs::path& file) {
   return parse_manifest(read_whole_file(file, "golden manifest", kMaxTomlFileBytes), file);
 }
 
-Manifest parse_manifest(const std::string& text, const fs::path& file) {
-  std::error_code ec;
-  const toml::table root = parse_toml(text, file.string());
-  reject_unknown_keys(
-      file, root,
-      {"schema", "scenarios_dir", "baselines_dir", "width_px", "height_px", "backends", "entries"},
-      "the manifest");
-  Manifest m;
-  m.file = file;
-  const fs::path dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
+namespace {
 
+// The manifest's schema, folders and image size.
+void parse_header(const toml::table& root, const fs::path& file, Manifest& m) {
+  const fs::path dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
   const auto* schema = root.get("schema");
   if (schema == nullptr)
     throw InputError(file.string(), "missing 'schema' (expected \"dvpsim.golden/1\")");
@@ -216,7 +210,10 @@ Manifest parse_manifest(const std::string& text, const fs::path& file) {
       *value = static_cast<int>(v);
     }
   }
+}
 
+// The [backends.<name>] tables: the tolerance of each backend.
+void parse_backends(const toml::table& root, const fs::path& file, Manifest& m) {
   const auto* backends = root.get("backends");
   if (backends == nullptr || !backends->is_table()) {
     throw InputError(file.string(),
@@ -233,62 +230,79 @@ Manifest parse_manifest(const std::string& text, const fs::path& file) {
       throw InputError(where(file, value), fmt::format("[backends.{}] must be a table", name));
     m.backends[name] = parse_tolerance(file, *value.as_table(), name);
   }
+}
+
+// One [[entries]] table: its scenario (a file of scenarios_dir), steps, figures and
+// backends (each with a tolerance in `m`).
+ManifestEntry parse_entry(const fs::path& file, const toml::node& node, const Manifest& m) {
+  std::error_code ec;
+  const auto* t = node.as_table();
+  if (t == nullptr) throw InputError(where(file, node), "each [[entries]] must be a table");
+  reject_unknown_keys(file, *t, {"scenario", "steps", "figures", "backends"}, "[[entries]]");
+  ManifestEntry e;
+  const auto* scenario = t->get("scenario");
+  const auto* steps = t->get("steps");
+  const auto* figures = t->get("figures");
+  const auto* bes = t->get("backends");
+  if (scenario == nullptr || (steps == nullptr && figures == nullptr) || bes == nullptr) {
+    throw InputError(where(file, node),
+                     "each [[entries]] needs 'scenario', 'steps' and/or 'figures', and 'backends'");
+  }
+  e.scenario = string_of(file, *scenario, "scenario");
+  if (e.scenario.empty() || e.scenario.find('/') != std::string::npos ||
+      !e.scenario.ends_with(".toml")) {
+    throw InputError(where(file, *scenario),
+                     "'scenario' must be a file name in scenarios_dir ending in .toml");
+  }
+  if (!fs::is_regular_file(m.scenarios_dir / e.scenario, ec)) {
+    throw InputError(where(file, *scenario), fmt::format("scenario '{}' not found in {}",
+                                                         e.scenario, m.scenarios_dir.string()));
+  }
+  if (steps != nullptr) {
+    for (const auto& s : array_of(file, *steps, "steps")) {
+      const auto v = integer_of(file, s, "steps");
+      if (v < 0 || v > 1'000'000) throw InputError(where(file, s), "a step must be in 0..1000000");
+      e.steps.push_back(static_cast<int>(v));
+    }
+  }
+  if (figures != nullptr) {
+    for (const auto& f : array_of(file, *figures, "figures")) {
+      const auto v = integer_of(file, f, "figures");
+      if (v < 1 || v > 99) throw InputError(where(file, f), "a figure number must be in 1..99");
+      e.figures.push_back(static_cast<int>(v));
+    }
+  }
+  for (const auto& b : array_of(file, *bes, "backends")) {
+    const std::string name = string_of(file, b, "backends");
+    if (!m.backends.contains(name)) {
+      throw InputError(where(file, b),
+                       fmt::format("backend '{}' has no [backends.{}] tolerance", name, name));
+    }
+    e.backends.push_back(name);
+  }
+  return e;
+}
+
+}  // namespace
+
+Manifest parse_manifest(const std::string& text, const fs::path& file) {
+  const toml::table root = parse_toml(text, file.string());
+  reject_unknown_keys(
+      file, root,
+      {"schema", "scenarios_dir", "baselines_dir", "width_px", "height_px", "backends", "entries"},
+      "the manifest");
+  Manifest m;
+  m.file = file;
+  parse_header(root, file, m);
+  parse_backends(root, file, m);
 
   const auto* entries = root.get("entries");
   if (entries == nullptr) throw InputError(file.string(), "missing [[entries]]");
   const auto* list = entries->as_array();
   if (list == nullptr)
     throw InputError(where(file, *entries), "'entries' must be an array of tables ([[entries]])");
+  for (const auto& node : *list) m.entries.push_back(parse_entry(file, node, m));
   std::set<std::string> ids;
-  for (const auto& node : *list) {
-    const auto* t = node.as_table();
-    if (t == nullptr) throw InputError(where(file, node), "each [[entries]] must be a table");
-    reject_unknown_keys(file, *t, {"scenario", "steps", "figures", "backends"}, "[[entries]]");
-    ManifestEntry e;
-    const auto* scenario = t->get("scenario");
-    const auto* steps = t->get("steps");
-    const auto* figures = t->get("figures");
-    const auto* bes = t->get("backends");
-    if (scenario == nullptr || (steps == nullptr && figures == nullptr) || bes == nullptr) {
-      throw InputError(
-          where(file, node),
-          "each [[entries]] needs 'scenario', 'steps' and/or 'figures', and 'backends'");
-    }
-    e.scenario = string_of(file, *scenario, "scenario");
-    if (e.scenario.empty() || e.scenario.find('/') != std::string::npos ||
-        !e.scenario.ends_with(".toml")) {
-      throw InputError(where(file, *scenario),
-                       "'scenario' must be a file name in scenarios_dir ending in .toml");
-    }
-    if (!fs::is_regular_file(m.scenarios_dir / e.scenario, ec)) {
-      throw InputError(where(file, *scenario), fmt::format("scenario '{}' not found in {}",
-                                                           e.scenario, m.scenarios_dir.string()));
-    }
-    if (steps != nullptr) {
-      for (const auto& s : array_of(file, *steps, "steps")) {
-        const auto v = integer_of(file, s, "steps");
-        if (v < 0 || v > 1'000'000)
-          throw InputError(where(file, s), "a step must be in 0..1000000");
-        e.steps.push_back(static_cast<int>(v));
-      }
-    }
-    if (figures != nullptr) {
-      for (const auto& f : array_of(file, *figures, "figures")) {
-        const auto v = integer_of(file, f, "figures");
-        if (v < 1 || v > 99) throw InputError(where(file, f), "a figure number must be in 1..99");
-        e.figures.push_back(static_cast<int>(v));
-      }
-    }
-    for (const auto& b : array_of(file, *bes, "backends")) {
-      const std::string name = string_of(file, b, "backends");
-      if (!m.backends.contains(name)) {
-        throw InputError(where(file, b),
-                         fmt::format("backend '{}' has no [backends.{}] tolerance", name, name));
-      }
-      e.backends.push_back(name);
-    }
-    m.entries.push_back(std::move(e));
-  }
   for (const auto& c : m.cases()) {
     if (!ids.insert(c.id).second)
       throw InputError(file.string(), fmt::format("case '{}' is listed twice", c.id));

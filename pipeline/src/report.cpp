@@ -181,6 +181,50 @@ struct UseCaseWork {
 // The width key frames are drawn at: what the page shows them at, two in a row.
 constexpr int kKeyFrameWidthPx = 640;
 
+// A key frame (or moment) at step `s`, saved beside the video; returns the seconds it
+// took.
+double save_key_frame(UseCaseWork& w, int s, const image::Image& frame, const PageVideo& page_video,
+                      const std::vector<int>& keys,
+                      const std::vector<std::pair<std::string, int>>& moments) {
+  const auto& run = w.run;
+  const auto t0 = Clock::now();
+  const std::string file = fmt::format("key-{:05d}.png", s);
+  // Drawn again at the width the page shows it, so its text is the size it is
+  // in the video, not half of it: the same window of road, the height it needs
+  // at that width (HUD band included).
+  render::FrameOptions key_options =
+      render::frame_at(page_video.frame, page_video.shot, static_cast<std::size_t>(s));
+  const bool redraw = key_options.view && key_options.width_px > kKeyFrameWidthPx;
+  if (redraw) {
+    key_options.width_px = kKeyFrameWidthPx;
+    key_options.height_px = render::kMaxFrameSidePx;
+    key_options.height_px =
+        render::fitted_height_px(run, *key_options.view, render::style_for(key_options));
+  }
+  image::write_png(redraw ? render::render_frame(run, s, key_options, w.options.backend) : frame,
+                   w.asset_dir / file, reports::kFastPngLevel);
+  const reports::KeyFrame key{s, run.steps[static_cast<std::size_t>(s)].t_s, w.rel(file)};
+  if (std::find(keys.begin(), keys.end(), s) != keys.end()) w.page().key_frames.push_back(key);
+  for (const auto& m : moments) {
+    if (m.second == s) w.page().moments.push_back({m.first, key});
+  }
+  return seconds_since(t0);
+}
+
+// Moments in their order (first plan change, closest approach, end), not step order.
+void sort_moments(std::vector<reports::Moment>& page_moments,
+                  const std::vector<std::pair<std::string, int>>& moments) {
+  std::sort(page_moments.begin(), page_moments.end(), [&](const auto& a, const auto& b) {
+    auto rank = [&](const reports::Moment& m) {
+      for (std::size_t i = 0; i < moments.size(); ++i) {
+        if (moments[i].first == m.what) return i;
+      }
+      return moments.size();
+    };
+    return rank(a) < rank(b);
+  });
+}
+
 // Every step drawn once and pushed to the encoders; key frames are those steps, drawn
 // again at kKeyFrameWidthPx.
 void encode_videos(UseCaseWork& w) {
@@ -217,32 +261,7 @@ void encode_videos(UseCaseWork& w) {
         }
         mp4->push(frame);
         if (webm) webm->push(frame);
-        if (key_set.count(s)) {
-          const auto t0 = Clock::now();
-          const std::string file = fmt::format("key-{:05d}.png", s);
-          // Drawn again at the width the page shows it, so its text is the size it is
-          // in the video, not half of it: the same window of road, the height it needs
-          // at that width (HUD band included).
-          render::FrameOptions key_options =
-              render::frame_at(frame_options, shot, static_cast<std::size_t>(s));
-          const bool redraw = key_options.view && key_options.width_px > kKeyFrameWidthPx;
-          if (redraw) {
-            key_options.width_px = kKeyFrameWidthPx;
-            key_options.height_px = render::kMaxFrameSidePx;
-            key_options.height_px =
-                render::fitted_height_px(run, *key_options.view, render::style_for(key_options));
-          }
-          image::write_png(
-              redraw ? render::render_frame(run, s, key_options, options.backend) : frame,
-              w.asset_dir / file, reports::kFastPngLevel);
-          const reports::KeyFrame key{s, run.steps[static_cast<std::size_t>(s)].t_s, w.rel(file)};
-          if (std::find(keys.begin(), keys.end(), s) != keys.end())
-            w.page().key_frames.push_back(key);
-          for (const auto& m : moments) {
-            if (m.second == s) w.page().moments.push_back({m.first, key});
-          }
-          key_s += seconds_since(t0);
-        }
+        if (key_set.count(s)) key_s += save_key_frame(w, s, frame, page_video, keys, moments);
         w.report("render+encode", 0.8 * (s + 1) / steps);
       });
   const auto t0 = Clock::now();
@@ -255,16 +274,7 @@ void encode_videos(UseCaseWork& w) {
   if (options.webm) w.page().video_webm = w.rel("video.webm");
   w.page().duration_s = static_cast<double>(steps) / options.video.fps;
   w.page().fps = options.video.fps;
-  // Moments in their order (first plan change, closest approach, end), not step order.
-  std::sort(w.page().moments.begin(), w.page().moments.end(), [&](const auto& a, const auto& b) {
-    auto rank = [&](const reports::Moment& m) {
-      for (std::size_t i = 0; i < moments.size(); ++i) {
-        if (moments[i].first == m.what) return i;
-      }
-      return moments.size();
-    };
-    return rank(a) < rank(b);
-  });
+  sort_moments(w.page().moments, moments);
   add_time(w.result.times, "render", times.draw_s);
   add_time(w.result.times, "encode", encode_s);
   add_time(w.result.times, "key frames", key_s);
@@ -404,8 +414,9 @@ UseCaseResult report_use_case(const record::RunRecord& run, const std::string& s
   return std::move(w.result);
 }
 
-ReportResult run_report(const ReportOptions& options, const ProgressFn& progress) {
-  const auto wall0 = Clock::now();
+namespace {
+
+void validate_report_options(const ReportOptions& options) {
   reports::validate(options.video);
   if (options.jobs < 1)
     throw InputError("--jobs", fmt::format("expected at least 1, got {}", options.jobs));
@@ -414,47 +425,137 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
     throw InputError("--size", fmt::format("expected a positive size, got {}x{}",
                                            options.frame.width_px, options.frame.height_px));
   }
+}
 
-  // Load everything first: a bad scenario is reported before any work starts.
+// Every scenario loaded (and its non-cooperative twin), each with the unique file stem
+// of its page.
+struct LoadedScenarios {
   std::vector<record::Scenario> scenarios, non_cooperative;
-  const record::LoadOptions nc_load = non_cooperative_load(options);
   std::vector<std::string> stems;
+};
+
+LoadedScenarios load_scenarios(const ReportOptions& options) {
+  LoadedScenarios out;
+  const record::LoadOptions nc_load = non_cooperative_load(options);
   std::map<std::string, int> used;
   for (const auto& file : options.scenarios) {
-    scenarios.push_back(record::load_scenario(file, options.load));
-    if (options.non_cooperative) non_cooperative.push_back(record::load_scenario(file, nc_load));
-    std::string stem = file_stem_for(scenarios.back().name);
+    out.scenarios.push_back(record::load_scenario(file, options.load));
+    if (options.non_cooperative)
+      out.non_cooperative.push_back(record::load_scenario(file, nc_load));
+    std::string stem = file_stem_for(out.scenarios.back().name);
     if (stem == "index") stem += "_";
     const int n = ++used[stem];
     if (n > 1) stem += fmt::format("-{}", n);
-    stems.push_back(std::move(stem));
+    out.stems.push_back(std::move(stem));
   }
+  return out;
+}
+
+// Creates the report folder; returns whether it existed before.
+bool make_report_folder(const fs::path& out_dir) {
   std::error_code ec;
-  const bool existed = fs::exists(options.out_dir, ec);
-  fs::create_directories(options.out_dir, ec);
-  if (ec || !fs::is_directory(options.out_dir)) {
-    throw InputError(options.out_dir.string(), fmt::format("cannot create the report folder: {}",
-                                                           ec ? ec.message() : "not a folder"));
+  const bool existed = fs::exists(out_dir, ec);
+  fs::create_directories(out_dir, ec);
+  if (ec || !fs::is_directory(out_dir)) {
+    throw InputError(out_dir.string(), fmt::format("cannot create the report folder: {}",
+                                                   ec ? ec.message() : "not a folder"));
   }
+  return existed;
+}
 
-  const int total = static_cast<int>(scenarios.size());
-  std::mutex progress_mutex;
-  auto emit = [&](int index, const std::string& stage, double fraction) {
-    if (!progress) return;
-    std::lock_guard lock(progress_mutex);
-    progress({index, total, scenarios[static_cast<std::size_t>(index)].name, stage, fraction});
-  };
-
-  std::vector<std::optional<UseCaseResult>> results(scenarios.size());
-  std::vector<std::exception_ptr> errors(scenarios.size());
-  // Longest first (steps, the frames to draw and encode, are most of a use-case's cost):
-  // the last use-case to start is then a short one, and the jobs finish together. Pages
-  // are filed by index, so the order changes the wall time only.
+// Longest first (steps, the frames to draw and encode, are most of a use-case's cost):
+// the last use-case to start is then a short one, and the jobs finish together. Pages
+// are filed by index, so the order changes the wall time only.
+std::vector<std::size_t> longest_first(const std::vector<record::Scenario>& scenarios) {
   std::vector<std::size_t> order(scenarios.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return scenarios[a].steps() > scenarios[b].steps();
   });
+  return order;
+}
+
+using StageProgress = std::function<void(const std::string&, double)>;
+
+// One use-case of the report: simulated (and its non-cooperative twin), then its page.
+UseCaseResult simulate_use_case(const LoadedScenarios& loaded, std::size_t idx,
+                                const ReportOptions& options,
+                                const sim::SimulatorOptions& sim_options,
+                                const StageProgress& emit) {
+  emit("simulate", 0.0);
+  const auto t0 = Clock::now();
+  const record::RunRecord run = sim::simulate(loaded.scenarios[idx], sim_options);
+  const double sim_s = seconds_since(t0);
+  std::optional<record::RunRecord> nc;
+  double nc_s = 0.0;
+  if (options.non_cooperative) {
+    const auto t1 = Clock::now();
+    nc = sim::simulate(loaded.non_cooperative[idx], sim_options);
+    nc_s = seconds_since(t1);
+  }
+  UseCaseResult r = report_use_case(run, options.scenarios[idx].string(), loaded.stems[idx],
+                                    options, emit, nc ? &*nc : nullptr);
+  r.times.insert(r.times.begin(), StageTime{"simulate", sim_s});
+  add_time(r.times, "non-cooperative", nc_s);
+  emit("done", 1.0);
+  return r;
+}
+
+// The stages' times summed over the use-cases, in stage_order().
+std::vector<StageTime> stage_totals(const std::vector<UseCaseResult>& use_cases) {
+  std::vector<StageTime> stages;
+  for (const auto& stage : stage_order()) {
+    double sum = 0.0;
+    for (const auto& u : use_cases) {
+      for (const auto& t : u.times) sum += t.stage == stage ? t.seconds : 0.0;
+    }
+    stages.push_back({stage, sum});
+  }
+  return stages;
+}
+
+// The index's versions table: the caller's rows, then what made the pictures and videos.
+std::vector<std::pair<std::string, std::string>> report_versions(const ReportOptions& options) {
+  std::vector<std::pair<std::string, std::string>> versions = options.versions;
+  // Renderer libraries and the font (what golden/baselines/VERSIONS records).
+  for (const auto& [lib, version] : pipeline::machine_versions())
+    versions.emplace_back(lib, version);
+  // What drew the GL frames (the golden GL cases, or every frame with --backend gl).
+  if (options.backend == render::Backend::kGl || options.golden) {
+    versions.emplace_back("GL provider", render::gl_provider_description());
+  }
+  versions.emplace_back("FFmpeg", reports::libav_versions());
+  versions.emplace_back(
+      "video encoder",
+      fmt::format("{} (crf {}, preset {}, {} fps)", reports::encoder_name(options.video.codec),
+                  options.video.crf, options.video.preset, options.video.fps));
+  versions.emplace_back("fmt", fmt::format("{}.{}.{}", FMT_VERSION / 10000, FMT_VERSION / 100 % 100,
+                                           FMT_VERSION % 100));
+  versions.emplace_back("compiler", __VERSION__);
+  return versions;
+}
+
+}  // namespace
+
+ReportResult run_report(const ReportOptions& options, const ProgressFn& progress) {
+  const auto wall0 = Clock::now();
+  validate_report_options(options);
+  // Load everything first: a bad scenario is reported before any work starts.
+  const LoadedScenarios loaded = load_scenarios(options);
+  const bool existed = make_report_folder(options.out_dir);
+
+  const int total = static_cast<int>(loaded.scenarios.size());
+  std::mutex progress_mutex;
+  auto emit = [&](int index, const std::string& stage, double fraction) {
+    if (!progress) return;
+    std::lock_guard lock(progress_mutex);
+    progress(
+        {index, total, loaded.scenarios[static_cast<std::size_t>(index)].name, stage, fraction});
+  };
+
+  std::vector<std::optional<UseCaseResult>> results(loaded.scenarios.size());
+  std::vector<std::exception_ptr> errors(loaded.scenarios.size());
+  const std::vector<std::size_t> order = longest_first(loaded.scenarios);
   std::atomic<bool> stop{false};
   const int jobs = std::min(options.jobs, total);
   sim::SimulatorOptions sim_options;
@@ -465,24 +566,9 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
     const std::size_t idx = order[n];
     const int i = static_cast<int>(idx);
     try {
-      emit(i, "simulate", 0.0);
-      const auto t0 = Clock::now();
-      const record::RunRecord run = sim::simulate(scenarios[idx], sim_options);
-      const double sim_s = seconds_since(t0);
-      std::optional<record::RunRecord> nc;
-      double nc_s = 0.0;
-      if (options.non_cooperative) {
-        const auto t1 = Clock::now();
-        nc = sim::simulate(non_cooperative[idx], sim_options);
-        nc_s = seconds_since(t1);
-      }
-      UseCaseResult r = report_use_case(
-          run, options.scenarios[idx].string(), stems[idx], options,
-          [&](const std::string& stage, double f) { emit(i, stage, f); }, nc ? &*nc : nullptr);
-      r.times.insert(r.times.begin(), StageTime{"simulate", sim_s});
-      add_time(r.times, "non-cooperative", nc_s);
-      results[idx] = std::move(r);
-      emit(i, "done", 1.0);
+      results[idx] =
+          simulate_use_case(loaded, idx, options, sim_options,
+                            [&](const std::string& stage, double f) { emit(i, stage, f); });
     } catch (...) {
       errors[idx] = std::current_exception();
       stop = true;
@@ -492,6 +578,7 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
     if (!e) continue;
     // A report folder this run made goes with it (the use-cases done before are of a
     // report that never got its index).
+    std::error_code ec;
     if (!existed) fs::remove_all(options.out_dir, ec);
     std::rethrow_exception(e);
   }
@@ -502,30 +589,9 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
     pages.push_back(r->page);
     out.use_cases.push_back(std::move(*r));
   }
-  for (const auto& stage : stage_order()) {
-    double sum = 0.0;
-    for (const auto& u : out.use_cases) {
-      for (const auto& t : u.times) sum += t.stage == stage ? t.seconds : 0.0;
-    }
-    out.totals.stages.push_back({stage, sum});
-  }
+  out.totals.stages = stage_totals(out.use_cases);
   out.totals.jobs = jobs;
-  out.totals.versions = options.versions;
-  // Renderer libraries and the font (what golden/baselines/VERSIONS records).
-  for (const auto& [lib, version] : pipeline::machine_versions())
-    out.totals.versions.emplace_back(lib, version);
-  // What drew the GL frames (the golden GL cases, or every frame with --backend gl).
-  if (options.backend == render::Backend::kGl || options.golden) {
-    out.totals.versions.emplace_back("GL provider", render::gl_provider_description());
-  }
-  out.totals.versions.emplace_back("FFmpeg", reports::libav_versions());
-  out.totals.versions.emplace_back(
-      "video encoder",
-      fmt::format("{} (crf {}, preset {}, {} fps)", reports::encoder_name(options.video.codec),
-                  options.video.crf, options.video.preset, options.video.fps));
-  out.totals.versions.emplace_back("fmt", fmt::format("{}.{}.{}", FMT_VERSION / 10000,
-                                                      FMT_VERSION / 100 % 100, FMT_VERSION % 100));
-  out.totals.versions.emplace_back("compiler", __VERSION__);
+  out.totals.versions = report_versions(options);
   out.index = options.out_dir / "index.html";
   out.totals.wall_s = seconds_since(wall0);
   write_file_atomically(out.index, index_html(pages, out.totals));

@@ -84,6 +84,90 @@ int first_hard_braking_step(const record::RunRecord& run, const std::string& id,
   return strongest;
 }
 
+namespace {
+
+// Fig. 1: the first four steps; the caption gets the lane width and M1's length.
+void fig1_panels(const record::RunRecord& run, FigureSpec& spec) {
+  need_steps(run, 4, 1);
+  for (int k = 0; k < 4; ++k) spec.panels.push_back(panel(run, k));
+  double length = 4.0;
+  if (const auto* m1 = find(run.steps[0], "M1")) length = m1->spec.length_m;
+  const std::string lane = fmt::format("{:.1f}", run.scenario.road.lane_width_m);
+  const std::string len = fmt::format("{:.1f}", length);
+  auto replace = [&](const std::string& key, const std::string& value) {
+    const auto at = spec.caption.find(key);
+    if (at != std::string::npos) spec.caption.replace(at, key.size(), value);
+  };
+  replace("{lane}", lane);
+  replace("{length}", len);
+}
+
+// Fig. 3: the step M1 brakes hard (else brakes hardest), its braking in the header.
+void fig3_panels(const record::RunRecord& run, FigureSpec& spec) {
+  const int k = first_hard_braking_step(run);
+  if (k < 0) throw InputError(run.scenario.name, "Fig. 3 needs a vehicle M1");
+  spec.panels.push_back(panel(run, k));
+  if (const auto* m1 = find(run.steps[static_cast<std::size_t>(k)], "M1")) {
+    spec.panels.back().header +=
+        fmt::format("   M1 braking: a = {:.1f} m/s\u00b2", m1->state.accel);
+  }
+}
+
+// Fig. 4: four steps evenly from the start to when every MEV is past the obstacle or
+// halted.
+void fig4_panels(const record::RunRecord& run, FigureSpec& spec) {
+  need_steps(run, 4, 4);
+  // The obstacle: the first stationary HDV at step 0.
+  double obstacle_x = std::numeric_limits<double>::infinity();
+  for (const auto& v : run.steps[0].vehicles) {
+    if (v.spec.kind == record::VehicleKind::kHdv && std::abs(v.state.speed) < 0.01) {
+      obstacle_x = std::min(obstacle_x, v.state.x);
+    }
+  }
+  int end = static_cast<int>(run.steps.size()) - 1;
+  for (std::size_t i = 0; i < run.steps.size(); ++i) {
+    bool all_past = true;
+    for (const auto& v : run.steps[i].vehicles) {
+      const bool past = v.state.x - v.spec.length_m / 2.0 > obstacle_x;
+      const bool halted = std::abs(v.state.speed) < kHalted_mps;
+      if (v.spec.kind == record::VehicleKind::kMev && !past && !halted) all_past = false;
+    }
+    if (all_past) {
+      end = static_cast<int>(i);
+      break;
+    }
+  }
+  end = std::max(end, 3);
+  for (int k = 0; k < 4; ++k)
+    spec.panels.push_back(panel(run, static_cast<int>(std::lround(end * k / 3.0))));
+}
+
+// Fig. 5: the four steps whose planned swerves flip direction most often.
+void fig5_panels(const record::RunRecord& run, FigureSpec& spec) {
+  need_steps(run, 4, 5);
+  std::vector<double> d;
+  for (const auto& s : run.steps) {
+    const auto* m1 = find(s, "M1");
+    if (m1 == nullptr) throw InputError(run.scenario.name, "Fig. 5 needs a vehicle M1");
+    d.push_back(planned_swerve(*m1));
+  }
+  int best = 0, best_flips = -1;
+  for (std::size_t k = 0; k + 3 < d.size(); ++k) {
+    int flips = 0;
+    for (std::size_t j = k; j + 2 <= k + 3; ++j) {
+      const double a = d[j + 1] - d[j], b = d[j + 2] - d[j + 1];
+      if (a * b < 0.0 && std::abs(a) > 0.05 && std::abs(b) > 0.05) ++flips;
+    }
+    if (flips > best_flips) {
+      best_flips = flips;
+      best = static_cast<int>(k);
+    }
+  }
+  for (int k = 0; k < 4; ++k) spec.panels.push_back(panel(run, best + k));
+}
+
+}  // namespace
+
 FigureSpec paper_figure_spec(int number, const record::RunRecord& run) {
   const auto& figs = paper_figures();
   if (number < 1 || number > static_cast<int>(figs.size())) {
@@ -93,85 +177,22 @@ FigureSpec paper_figure_spec(int number, const record::RunRecord& run) {
   spec.caption = figs[static_cast<std::size_t>(number - 1)].caption;
   spec.view = run.scenario.view;  // the scenario's [view], else fitted to the panels
   switch (number) {
-    case 1: {
-      need_steps(run, 4, 1);
-      for (int k = 0; k < 4; ++k) spec.panels.push_back(panel(run, k));
-      double length = 4.0;
-      if (const auto* m1 = find(run.steps[0], "M1")) length = m1->spec.length_m;
-      const std::string lane = fmt::format("{:.1f}", run.scenario.road.lane_width_m);
-      const std::string len = fmt::format("{:.1f}", length);
-      auto replace = [&](const std::string& key, const std::string& value) {
-        const auto at = spec.caption.find(key);
-        if (at != std::string::npos) spec.caption.replace(at, key.size(), value);
-      };
-      replace("{lane}", lane);
-      replace("{length}", len);
+    case 1:
+      fig1_panels(run, spec);
       break;
-    }
     case 2:
       need_steps(run, 7, 2);
       spec.panels.push_back(panel(run, 6));
       break;
-    case 3: {
-      const int k = first_hard_braking_step(run);
-      if (k < 0) throw InputError(run.scenario.name, "Fig. 3 needs a vehicle M1");
-      spec.panels.push_back(panel(run, k));
-      if (const auto* m1 = find(run.steps[static_cast<std::size_t>(k)], "M1")) {
-        spec.panels.back().header +=
-            fmt::format("   M1 braking: a = {:.1f} m/s\u00b2", m1->state.accel);
-      }
+    case 3:
+      fig3_panels(run, spec);
       break;
-    }
-    case 4: {
-      need_steps(run, 4, 4);
-      // The obstacle: the first stationary HDV at step 0.
-      double obstacle_x = std::numeric_limits<double>::infinity();
-      for (const auto& v : run.steps[0].vehicles) {
-        if (v.spec.kind == record::VehicleKind::kHdv && std::abs(v.state.speed) < 0.01) {
-          obstacle_x = std::min(obstacle_x, v.state.x);
-        }
-      }
-      int end = static_cast<int>(run.steps.size()) - 1;
-      for (std::size_t i = 0; i < run.steps.size(); ++i) {
-        bool all_past = true;
-        for (const auto& v : run.steps[i].vehicles) {
-          const bool past = v.state.x - v.spec.length_m / 2.0 > obstacle_x;
-          const bool halted = std::abs(v.state.speed) < kHalted_mps;
-          if (v.spec.kind == record::VehicleKind::kMev && !past && !halted) all_past = false;
-        }
-        if (all_past) {
-          end = static_cast<int>(i);
-          break;
-        }
-      }
-      end = std::max(end, 3);
-      for (int k = 0; k < 4; ++k)
-        spec.panels.push_back(panel(run, static_cast<int>(std::lround(end * k / 3.0))));
+    case 4:
+      fig4_panels(run, spec);
       break;
-    }
-    case 5: {
-      need_steps(run, 4, 5);
-      std::vector<double> d;
-      for (const auto& s : run.steps) {
-        const auto* m1 = find(s, "M1");
-        if (m1 == nullptr) throw InputError(run.scenario.name, "Fig. 5 needs a vehicle M1");
-        d.push_back(planned_swerve(*m1));
-      }
-      int best = 0, best_flips = -1;
-      for (std::size_t k = 0; k + 3 < d.size(); ++k) {
-        int flips = 0;
-        for (std::size_t j = k; j + 2 <= k + 3; ++j) {
-          const double a = d[j + 1] - d[j], b = d[j + 2] - d[j + 1];
-          if (a * b < 0.0 && std::abs(a) > 0.05 && std::abs(b) > 0.05) ++flips;
-        }
-        if (flips > best_flips) {
-          best_flips = flips;
-          best = static_cast<int>(k);
-        }
-      }
-      for (int k = 0; k < 4; ++k) spec.panels.push_back(panel(run, best + k));
+    case 5:
+      fig5_panels(run, spec);
       break;
-    }
     default:
       break;
   }

@@ -224,25 +224,11 @@ std::string file_stem_for(std::string_view name) {
   return out;
 }
 
-std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTotals& totals) {
-  std::string h = head("dvpsim report");
-  int collided = 0, failed = 0;
-  for (const auto& u : use_cases) {
-    collided += u.metrics.collisions > 0 ? 1 : 0;
-    failed += u.golden == golden::CaseStatus::kFail ? 1 : 0;
-  }
-  h += "<h1>dvpsim report</h1>\n";
-  h += fmt::format(
-      "<p class=\"meta\">{} use-case{}; {} with collisions; {} golden failure{}.</p>\n",
-      use_cases.size(), use_cases.size() == 1 ? "" : "s", collided, failed, failed == 1 ? "" : "s");
-  h += "<table id=\"use-cases\" "
-       "class=\"sortable\">\n<thead><tr><th>thumbnail</th><th>name</th><th>title</th><th>paper "
-       "figure</th>"
-       "<th>MEVs</th><th>HDVs</th><th>collisions</th><th>non-cooperative</th><th>minimum "
-       "separation</th>"
-       "<th>speed kept</th>"
-       "<th>lane changes</th><th>halting "
-       "cost</th><th>score</th><th>golden</th></tr></thead>\n<tbody>\n";
+namespace {
+
+// One row of the index's table per use-case.
+std::string use_case_rows(const std::vector<UseCasePage>& use_cases) {
+  std::string h;
   for (const auto& u : use_cases) {
     const auto& m = u.metrics;
     h += fmt::format(
@@ -266,14 +252,12 @@ std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTo
         fmt::arg("lanes", m.lane_changes), fmt::arg("halt", num(m.halting_cost)),
         fmt::arg("score", num(m.score)), fmt::arg("golden", golden_cell(u.golden)));
   }
-  h += "</tbody>\n</table>\n";
-  h += "<p class=\"meta\">Minimum separation is the smallest gap between vehicle rectangles (pairs "
-       "with at least one "
-       "MEV). Speed kept is final over initial speed per MEV. A lane change is an MEV whose lane "
-       "(numbered from 0 at "
-       "the lowest y) differs between the first and the last step. Non-cooperative: the same "
-       "scenario with every MEV "
-       "non-cooperative (IV.A).</p>\n";
+  return h;
+}
+
+// The overview strip of each use-case's moments, when any has one.
+std::string moments_section(const std::vector<UseCasePage>& use_cases) {
+  std::string h;
   bool any_moments = false;
   for (const auto& u : use_cases) any_moments = any_moments || !u.moments.empty();
   if (any_moments) {
@@ -293,6 +277,12 @@ std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTo
     }
     h += "</tbody></table>\n";
   }
+  return h;
+}
+
+// The run totals (between the timing markers) and the versions table.
+std::string totals_section(const ReportTotals& totals) {
+  std::string h;
   h += "<!-- timing:begin -->\n<h2>Run totals</h2>\n<table "
        "id=\"totals\">\n<thead><tr><th>stage</th><th>time (s, "
        "summed over use-cases)</th></tr></thead>\n<tbody>\n";
@@ -309,14 +299,14 @@ std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTo
   for (const auto& [lib, version] : totals.versions) {
     h += fmt::format("<tr><td>{}</td><td>{}</td></tr>\n", html_escape(lib), html_escape(version));
   }
-  h += "</tbody>\n</table>\n" + page_end();
+  h += "</tbody>\n</table>\n";
   return h;
 }
 
-std::string use_case_html(const UseCasePage& u) {
+// The page's title lines: back link, name and title, variant, scenario and record.
+std::string use_case_header(const UseCasePage& u) {
   const auto& m = u.metrics;
-  const std::string variant = u.variant.empty() ? std::string() : " \u2014 " + u.variant;
-  std::string h = head(u.name + variant + " \u2014 dvpsim report");
+  std::string h;
   h += fmt::format("<p><a href=\"index.html\">&larr; {}</a></p>\n", html_escape(u.back_label));
   h += fmt::format("<h1>{}: {}</h1>\n", html_escape(u.name), html_escape(u.title));
   if (!u.variant.empty())
@@ -326,17 +316,14 @@ std::string use_case_html(const UseCasePage& u) {
       "href=\"{}\">run.json</a></p>\n",
       u.figure.empty() ? std::string() : "reproduces " + html_escape(u.figure) + "; ",
       html_escape(u.scenario_file), m.steps, html_escape(u.run_json));
+  return h;
+}
 
+// The run's outcome, beside the non-cooperative run's when there is one.
+std::string outcome_section(const UseCasePage& u) {
+  std::string h;
+  const auto& m = u.metrics;
   const std::optional<Comparison>& nc = u.non_cooperative;
-  // The video and its slider come first: at 1440x900 both are on the first screen.
-  h += "<h2>Step by step</h2>\n";
-  h += video_element("video", u.video_mp4, u.video_webm, u.duration_s, u.step_data.empty());
-  if (!u.step_data.empty()) h += scrubber(u);
-  // The state at the step and the run's outcome side by side, so the first screen holds
-  // the video, its slider and what came of the run.
-  h += "<div class=\"beside\">\n";
-  if (!u.step_data.empty())
-    h += "<section>\n<h3>At the step</h3>\n" + step_table() + "</section>\n";
   h += "<section>\n<h3>Outcome</h3>\n<table id=\"outcome\">";
   if (nc)
     h += "<thead><tr><th></th><th>DVP<br>(as the scenario says)</th><th>every MEV<br>"
@@ -360,7 +347,12 @@ std::string use_case_html(const UseCasePage& u) {
                        ? std::string()
                        : " <span class=\"meta\">" + html_escape(u.golden_note) + "</span>",
                    nc ? "<td>&ndash;</td>" : "");
-  h += "</tbody></table>\n</section>\n</div>\n";
+  h += "</tbody></table>\n</section>\n";
+  return h;
+}
+
+std::string mev_table(const RunMetrics& m) {
+  std::string h;
   h += "<h2>MEVs</h2>\n<table id=\"mevs\" class=\"sortable\"><thead><tr><th>MEV</th><th>initial "
        "speed</th><th>final "
        "speed</th><th>speed kept</th>"
@@ -375,23 +367,29 @@ std::string use_case_html(const UseCasePage& u) {
         o.collided ? "<span class=\"fail\">yes</span>" : "no");
   }
   h += "</tbody></table>\n";
+  return h;
+}
 
-  if (!u.criteria.empty()) h += criteria_table(u.criteria);
+// The DVP and the non-cooperative videos side by side.
+std::string side_by_side_section(const UseCasePage& u, const Comparison& nc) {
+  std::string h;
+  h += "<h2>Cooperation side by side</h2>\n<div class=\"side\">\n<figure>";
+  // The slider drives both; without it, the browser's own controls (which cover the
+  // bottom rows: the x axis and the HUD) are the only way to move them.
+  const bool controls = u.step_data.empty();
+  h += video_element("video-dvp", u.video_mp4, u.video_webm, u.duration_s, controls);
+  h += "<figcaption>DVP: the scenario as written</figcaption></figure>\n<figure>";
+  h += video_element("video-nc", nc.video_mp4, "", nc.duration_s, controls);
+  h += "<figcaption>every MEV non-cooperative (IV.A): no broadcasts, others predicted as HDVs";
+  if (!nc.run_json.empty())
+    h += fmt::format("; record <a href=\"{}\">run-nc.json</a>", html_escape(nc.run_json));
+  h += "</figcaption></figure>\n</div>\n";
+  return h;
+}
 
-  if (nc) {
-    h += "<h2>Cooperation side by side</h2>\n<div class=\"side\">\n<figure>";
-    // The slider drives both; without it, the browser's own controls (which cover the
-    // bottom rows: the x axis and the HUD) are the only way to move them.
-    const bool controls = u.step_data.empty();
-    h += video_element("video-dvp", u.video_mp4, u.video_webm, u.duration_s, controls);
-    h += "<figcaption>DVP: the scenario as written</figcaption></figure>\n<figure>";
-    h += video_element("video-nc", nc->video_mp4, "", nc->duration_s, controls);
-    h += "<figcaption>every MEV non-cooperative (IV.A): no broadcasts, others predicted as HDVs";
-    if (!nc->run_json.empty())
-      h += fmt::format("; record <a href=\"{}\">run-nc.json</a>", html_escape(nc->run_json));
-    h += "</figcaption></figure>\n</div>\n";
-  }
-
+// The paper figure and the key frames.
+std::string figure_section(const UseCasePage& u) {
+  std::string h;
   if (!u.figure_image.empty()) {
     h += fmt::format(
         "<h2>Paper figure: {}</h2>\n<img class=\"figure\" src=\"{}\" alt=\"{} reproduction\">\n",
@@ -408,6 +406,11 @@ std::string use_case_html(const UseCasePage& u) {
     }
     h += "</div>\n";
   }
+  return h;
+}
+
+std::string plots_section(const UseCasePage& u) {
+  std::string h;
   if (!u.plots.empty()) {
     h += "<h2>Plots</h2>\n";
     if (!u.step_data.empty())
@@ -417,6 +420,12 @@ std::string use_case_html(const UseCasePage& u) {
     for (const auto& p : u.plots) h += plot_figure(p, !u.step_data.empty());
     h += "</div>\n";
   }
+  return h;
+}
+
+// Each checked frame's verdict; a failing one's baseline, actual and diff images.
+std::string golden_section(const UseCasePage& u) {
+  std::string h;
   if (!u.golden_frames.empty()) {
     h += "<h2>Golden images</h2>\n";
     for (const auto& g : u.golden_frames) {
@@ -443,6 +452,68 @@ std::string use_case_html(const UseCasePage& u) {
         h += image_compare(html_escape(g.baseline), html_escape(g.actual));
     }
   }
+  return h;
+}
+
+}  // namespace
+
+std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTotals& totals) {
+  std::string h = head("dvpsim report");
+  int collided = 0, failed = 0;
+  for (const auto& u : use_cases) {
+    collided += u.metrics.collisions > 0 ? 1 : 0;
+    failed += u.golden == golden::CaseStatus::kFail ? 1 : 0;
+  }
+  h += "<h1>dvpsim report</h1>\n";
+  h += fmt::format(
+      "<p class=\"meta\">{} use-case{}; {} with collisions; {} golden failure{}.</p>\n",
+      use_cases.size(), use_cases.size() == 1 ? "" : "s", collided, failed, failed == 1 ? "" : "s");
+  h += "<table id=\"use-cases\" "
+       "class=\"sortable\">\n<thead><tr><th>thumbnail</th><th>name</th><th>title</th><th>paper "
+       "figure</th>"
+       "<th>MEVs</th><th>HDVs</th><th>collisions</th><th>non-cooperative</th><th>minimum "
+       "separation</th>"
+       "<th>speed kept</th>"
+       "<th>lane changes</th><th>halting "
+       "cost</th><th>score</th><th>golden</th></tr></thead>\n<tbody>\n";
+  h += use_case_rows(use_cases);
+  h += "</tbody>\n</table>\n";
+  h += "<p class=\"meta\">Minimum separation is the smallest gap between vehicle rectangles (pairs "
+       "with at least one "
+       "MEV). Speed kept is final over initial speed per MEV. A lane change is an MEV whose lane "
+       "(numbered from 0 at "
+       "the lowest y) differs between the first and the last step. Non-cooperative: the same "
+       "scenario with every MEV "
+       "non-cooperative (IV.A).</p>\n";
+  h += moments_section(use_cases);
+  h += totals_section(totals);
+  h += page_end();
+  return h;
+}
+
+std::string use_case_html(const UseCasePage& u) {
+  const auto& m = u.metrics;
+  const std::string variant = u.variant.empty() ? std::string() : " \u2014 " + u.variant;
+  std::string h = head(u.name + variant + " \u2014 dvpsim report");
+  h += use_case_header(u);
+  const std::optional<Comparison>& nc = u.non_cooperative;
+  // The video and its slider come first: at 1440x900 both are on the first screen.
+  h += "<h2>Step by step</h2>\n";
+  h += video_element("video", u.video_mp4, u.video_webm, u.duration_s, u.step_data.empty());
+  if (!u.step_data.empty()) h += scrubber(u);
+  // The state at the step and the run's outcome side by side, so the first screen holds
+  // the video, its slider and what came of the run.
+  h += "<div class=\"beside\">\n";
+  if (!u.step_data.empty())
+    h += "<section>\n<h3>At the step</h3>\n" + step_table() + "</section>\n";
+  h += outcome_section(u);
+  h += "</div>\n";
+  h += mev_table(m);
+  if (!u.criteria.empty()) h += criteria_table(u.criteria);
+  if (nc) h += side_by_side_section(u, *nc);
+  h += figure_section(u);
+  h += plots_section(u);
+  h += golden_section(u);
   if (!u.step_data.empty()) h += std::string("<script>") + kScrubberJs + "</script>\n";
   h += page_end();
   return h;

@@ -293,130 +293,167 @@ std::string plot_svg_inline(const PlotSpec& spec, std::string_view id_prefix) {
   return out;
 }
 
-std::vector<NamedPlot> run_plots(const record::RunRecord& run) {
+namespace {
+
+// What every plot of a run shares: the time axis and the MEVs in scenario order (index
+// into step.vehicles, palette colour by position).
+struct PlotAxes {
   std::vector<double> t;
-  t.reserve(run.steps.size());
-  for (const auto& s : run.steps) t.push_back(s.t_s);
-  // MEVs in scenario order (index into step.vehicles) with their palette colour.
   std::vector<std::size_t> mev_index;
   std::vector<std::string> mev_id;
+};
+
+PlotAxes plot_axes(const record::RunRecord& run) {
+  PlotAxes axes;
+  axes.t.reserve(run.steps.size());
+  for (const auto& s : run.steps) axes.t.push_back(s.t_s);
   if (!run.steps.empty()) {
     const auto& first = run.steps.front().vehicles;
     for (std::size_t i = 0; i < first.size(); ++i) {
       if (first[i].spec.kind == record::VehicleKind::kMev) {
-        mev_index.push_back(i);
-        mev_id.push_back(first[i].spec.id);
+        axes.mev_index.push_back(i);
+        axes.mev_id.push_back(first[i].spec.id);
       }
     }
   }
-  auto per_mev = [&](auto value, bool dashed = false, const std::string& suffix = "") {
-    std::vector<Series> out;
-    for (std::size_t m = 0; m < mev_index.size(); ++m) {
-      Series s;
-      s.label = mev_id[m] + suffix;
-      s.colour = render::mev_colour(static_cast<int>(m));
-      s.dashed = dashed;
-      s.x = t;
-      for (const auto& step : run.steps) {
-        const std::size_t i = mev_index[m];
-        s.y.push_back(i < step.vehicles.size() ? value(step.vehicles[i])
-                                               : std::numeric_limits<double>::quiet_NaN());
-      }
-      out.push_back(std::move(s));
-    }
-    return out;
-  };
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  std::vector<NamedPlot> plots;
-  auto add = [&](std::string stem, std::string title, std::string y_label,
-                 std::vector<Series> series) {
-    PlotSpec spec;
-    spec.title = std::move(title);
-    spec.x_label = "time (s)";
-    spec.y_label = std::move(y_label);
-    spec.series = std::move(series);
-    plots.push_back({std::move(stem), std::move(spec)});
-  };
-  add("speed", "Speed", "m/s",
-      per_mev([](const record::VehicleRecord& v) { return v.state.speed; }));
-  add("y", "Lateral position y", "m",
-      per_mev([](const record::VehicleRecord& v) { return v.state.y; }));
-  add("accel", "Longitudinal acceleration", "m/s\u00b2",
-      per_mev([](const record::VehicleRecord& v) { return v.state.accel; }));
-  {
+  return axes;
+}
+
+// One series per MEV of `value` of its vehicle at every step.
+template <typename Value>
+std::vector<Series> per_mev(const record::RunRecord& run, const PlotAxes& axes, Value value,
+                            bool dashed = false, const std::string& suffix = "") {
+  std::vector<Series> out;
+  for (std::size_t m = 0; m < axes.mev_index.size(); ++m) {
     Series s;
-    s.label = "min gap";
-    s.colour = {40, 40, 40, 255};
-    s.x = t;
-    s.y = min_separation_series(run);
-    std::vector<Series> series{std::move(s)};
-    add("separation", "Minimum separation (rectangle gap, pairs with an MEV)", "m",
-        std::move(series));
-    plots.back().spec.y_min = 0.0;
-  }
-  {
-    // TTC and THW as the outcome table's minima take them (criticality_over_time); a gap
-    // where one is undefined. Above kCriticalityPlotMaxS (a slow approach has a TTC of
-    // minutes) the line leaves the top, so the seconds that matter keep the height.
-    const auto over_time = criticality_over_time(run);
-    auto measure_plot = [&](std::string stem, std::string title, auto measure, bool threshold) {
-      std::vector<Series> series;
-      double highest = 0.0;
-      for (std::size_t m = 0; m < mev_index.size(); ++m) {
-        Series s;
-        s.label = mev_id[m];
-        s.colour = render::mev_colour(static_cast<int>(m));
-        s.x = t;
-        for (const auto& step : over_time) {
-          const std::optional<double> v = m < step.size() ? measure(step[m]) : std::nullopt;
-          s.y.push_back(v ? *v : nan);
-          if (v) highest = std::max(highest, *v);
-        }
-        series.push_back(std::move(s));
-      }
-      if (threshold) {
-        Series s;
-        s.label = fmt::format("{:g} s", kTtcThresholdS);
-        s.colour = {120, 120, 120, 255};
-        s.dashed = true;
-        s.x = {t.empty() ? 0.0 : t.front(), t.empty() ? 1.0 : t.back()};
-        s.y = {kTtcThresholdS, kTtcThresholdS};
-        series.push_back(std::move(s));
-      }
-      add(std::move(stem), std::move(title), "s", std::move(series));
-      plots.back().spec.y_min = 0.0;
-      plots.back().spec.y_max =
-          std::min(kCriticalityPlotMaxS, std::max(highest, threshold ? 2 * kTtcThresholdS : 1.0));
-    };
-    measure_plot(
-        "ttc", "Time-to-collision to the vehicle ahead in the lane",
-        [](const StepCriticality& c) { return c.ttc_s; }, true);
-    measure_plot(
-        "thw", "Time headway to the vehicle ahead in the lane",
-        [](const StepCriticality& c) { return c.thw_s; }, false);
-  }
-  {
-    // On log10(1 + cost): one collision in the prediction costs tens of thousands and
-    // would flatten every other step on a linear axis.
-    const auto log_cost = [](double c) {
-      return c >= 0.0 ? std::log10(1.0 + c) : std::numeric_limits<double>::quiet_NaN();
-    };
-    auto planned = per_mev(
-        [&](const record::VehicleRecord& v) { return v.planned ? log_cost(v.planned->cost) : nan; },
-        false, " planned");
-    auto desired = per_mev(
-        [&](const record::VehicleRecord& v) { return v.desired ? log_cost(v.desired->cost) : nan; },
-        true, " desired");
-    std::vector<Series> series;
-    for (std::size_t m = 0; m < planned.size(); ++m) {
-      series.push_back(std::move(planned[m]));
-      series.push_back(std::move(desired[m]));
+    s.label = axes.mev_id[m] + suffix;
+    s.colour = render::mev_colour(static_cast<int>(m));
+    s.dashed = dashed;
+    s.x = axes.t;
+    for (const auto& step : run.steps) {
+      const std::size_t i = axes.mev_index[m];
+      s.y.push_back(i < step.vehicles.size() ? value(step.vehicles[i])
+                                             : std::numeric_limits<double>::quiet_NaN());
     }
-    add("cost", "Planned (solid) vs desired (dashed) cost", "log10(1 + cost)", std::move(series));
-    plots.back().spec.y_min = 0.0;
+    out.push_back(std::move(s));
   }
-  add("importance", "Importance K", "K",
-      per_mev([](const record::VehicleRecord& v) { return v.importance; }));
+  return out;
+}
+
+NamedPlot named_plot(std::string stem, std::string title, std::string y_label,
+                     std::vector<Series> series) {
+  PlotSpec spec;
+  spec.title = std::move(title);
+  spec.x_label = "time (s)";
+  spec.y_label = std::move(y_label);
+  spec.series = std::move(series);
+  return {std::move(stem), std::move(spec)};
+}
+
+NamedPlot separation_plot(const record::RunRecord& run, const PlotAxes& axes) {
+  Series s;
+  s.label = "min gap";
+  s.colour = {40, 40, 40, 255};
+  s.x = axes.t;
+  s.y = min_separation_series(run);
+  std::vector<Series> series{std::move(s)};
+  NamedPlot plot = named_plot("separation", "Minimum separation (rectangle gap, pairs with an MEV)",
+                              "m", std::move(series));
+  plot.spec.y_min = 0.0;
+  return plot;
+}
+
+// TTC and THW as the outcome table's minima take them (criticality_over_time); a gap
+// where one is undefined. Above kCriticalityPlotMaxS (a slow approach has a TTC of
+// minutes) the line leaves the top, so the seconds that matter keep the height.
+template <typename Measure>
+NamedPlot criticality_plot(const PlotAxes& axes,
+                           const std::vector<std::vector<StepCriticality>>& over_time,
+                           std::string stem, std::string title, Measure measure, bool threshold) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto& t = axes.t;
+  std::vector<Series> series;
+  double highest = 0.0;
+  for (std::size_t m = 0; m < axes.mev_index.size(); ++m) {
+    Series s;
+    s.label = axes.mev_id[m];
+    s.colour = render::mev_colour(static_cast<int>(m));
+    s.x = t;
+    for (const auto& step : over_time) {
+      const std::optional<double> v = m < step.size() ? measure(step[m]) : std::nullopt;
+      s.y.push_back(v ? *v : nan);
+      if (v) highest = std::max(highest, *v);
+    }
+    series.push_back(std::move(s));
+  }
+  if (threshold) {
+    Series s;
+    s.label = fmt::format("{:g} s", kTtcThresholdS);
+    s.colour = {120, 120, 120, 255};
+    s.dashed = true;
+    s.x = {t.empty() ? 0.0 : t.front(), t.empty() ? 1.0 : t.back()};
+    s.y = {kTtcThresholdS, kTtcThresholdS};
+    series.push_back(std::move(s));
+  }
+  NamedPlot plot = named_plot(std::move(stem), std::move(title), "s", std::move(series));
+  plot.spec.y_min = 0.0;
+  plot.spec.y_max =
+      std::min(kCriticalityPlotMaxS, std::max(highest, threshold ? 2 * kTtcThresholdS : 1.0));
+  return plot;
+}
+
+NamedPlot cost_plot(const record::RunRecord& run, const PlotAxes& axes) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  // On log10(1 + cost): one collision in the prediction costs tens of thousands and
+  // would flatten every other step on a linear axis.
+  const auto log_cost = [](double c) {
+    return c >= 0.0 ? std::log10(1.0 + c) : std::numeric_limits<double>::quiet_NaN();
+  };
+  auto planned = per_mev(
+      run, axes,
+      [&](const record::VehicleRecord& v) { return v.planned ? log_cost(v.planned->cost) : nan; },
+      false, " planned");
+  auto desired = per_mev(
+      run, axes,
+      [&](const record::VehicleRecord& v) { return v.desired ? log_cost(v.desired->cost) : nan; },
+      true, " desired");
+  std::vector<Series> series;
+  for (std::size_t m = 0; m < planned.size(); ++m) {
+    series.push_back(std::move(planned[m]));
+    series.push_back(std::move(desired[m]));
+  }
+  NamedPlot plot = named_plot("cost", "Planned (solid) vs desired (dashed) cost", "log10(1 + cost)",
+                              std::move(series));
+  plot.spec.y_min = 0.0;
+  return plot;
+}
+
+}  // namespace
+
+std::vector<NamedPlot> run_plots(const record::RunRecord& run) {
+  const PlotAxes axes = plot_axes(run);
+  std::vector<NamedPlot> plots;
+  plots.push_back(
+      named_plot("speed", "Speed", "m/s",
+                 per_mev(run, axes, [](const record::VehicleRecord& v) { return v.state.speed; })));
+  plots.push_back(
+      named_plot("y", "Lateral position y", "m",
+                 per_mev(run, axes, [](const record::VehicleRecord& v) { return v.state.y; })));
+  plots.push_back(
+      named_plot("accel", "Longitudinal acceleration", "m/s\u00b2",
+                 per_mev(run, axes, [](const record::VehicleRecord& v) { return v.state.accel; })));
+  plots.push_back(separation_plot(run, axes));
+  const auto over_time = criticality_over_time(run);
+  plots.push_back(criticality_plot(
+      axes, over_time, "ttc", "Time-to-collision to the vehicle ahead in the lane",
+      [](const StepCriticality& c) { return c.ttc_s; }, true));
+  plots.push_back(criticality_plot(
+      axes, over_time, "thw", "Time headway to the vehicle ahead in the lane",
+      [](const StepCriticality& c) { return c.thw_s; }, false));
+  plots.push_back(cost_plot(run, axes));
+  plots.push_back(
+      named_plot("importance", "Importance K", "K",
+                 per_mev(run, axes, [](const record::VehicleRecord& v) { return v.importance; })));
   return plots;
 }
 
