@@ -2,6 +2,8 @@
 // [[expect]] tables declare (sim/criteria.hpp), one line per criterion with its measured
 // value, for tuning and for acceptance. Exit 1 if any criterion fails or a file declares
 // none; exit 2, before anything runs, for a file that does not load.
+#include "dvp/pipeline/check.hpp"
+
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -11,7 +13,6 @@
 #include "dvp/base/printable.hpp"
 #include "dvp/pipeline/report.hpp"
 #include "dvp/record/criteria.hpp"
-#include "dvp/sim/simulator.hpp"
 #include "scenario_args.hpp"
 
 namespace dvp::cli {
@@ -43,35 +44,26 @@ void add_options(CLI::App* cmd) {
   cmd->add_option("scenarios", args->scenarios, "Scenario files (default: the built-in suite)");
   add_scenario_options(*cmd, args->scenario_args);
   cmd->callback([args] {
-    const record::LoadOptions load = args->scenario_args.load_options();
-    std::vector<std::string> files = args->scenarios;
-    if (files.empty()) {
+    pipeline::CheckOptions options;
+    options.load = args->scenario_args.load_options();
+    options.files = args->scenarios;
+    if (options.files.empty()) {
       for (const auto& f : pipeline::suite_scenarios(tree_in_use().scenarios_dir()))
-        files.push_back(f.string());
+        options.files.push_back(f.string());
     }
-    std::vector<record::Scenario> scenarios;
-    for (const auto& f : files) scenarios.push_back(record::load_scenario(f, load));
-    // A file without criteria counts as one failure: it cannot pass acceptance.
-    int failed = 0, total = 0, empty = 0, open = 0;
-    for (std::size_t i = 0; i < files.size(); ++i) {
-      if (scenarios[i].expect.empty()) {
-        fmt::print("{}: no [[expect]] criteria\n", escape_control(files[i]));
-        ++empty;
-        ++failed;
-        ++total;
-        continue;
-      }
-      const auto run = sim::simulate(scenarios[i]);
-      fmt::print("{}\n", outcome_line(run));
-      for (const auto& r : record::evaluate_criteria(run)) {
-        fmt::print("{}\n", criterion_line(r));
-        failed += !r.accepted();
-        open += !r.open.empty() && !r.pass;
-        ++total;
-      }
-    }
+    const pipeline::CheckResult result =
+        pipeline::check_scenarios(options, [](const pipeline::ScenarioCheck& c) {
+          if (!c.declares_criteria) {
+            fmt::print("{}: no [[expect]] criteria\n", escape_control(c.file));
+            return;
+          }
+          fmt::print("{}\n", c.outcome_line);
+          for (const auto& r : c.criteria) fmt::print("{}\n", criterion_line(r));
+        });
+    const int failed = result.failed, total = result.total, empty = result.empty;
     // Open criteria that fail as expected are counted as skipped, not passed.
-    fmt::print("{} passed, {} failed, {} skipped\n", total - failed - open, failed, open);
+    fmt::print("{} passed, {} failed, {} skipped\n", total - failed - result.open, failed,
+               result.open);
     if (failed || empty) {
       throw CheckFailed(empty ? fmt::format("{} of {} criteria failed, {} file(s) declaring none",
                                             failed - empty, total - empty, empty)

@@ -2,6 +2,8 @@
 //            [--camera follow|fit|fixed] [--view x0,x1,y0,y1] [--hud]
 // Every step of the run as DIR/frame-00000.png, ... (fast zlib level by default), as
 // `dvp video` draws them (readable marks, the camera's window), the HUD on request.
+#include "dvp/pipeline/frames.hpp"
+
 #include <fmt/format.h>
 
 #include <memory>
@@ -10,9 +12,6 @@
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
-#include "dvp/pipeline/report.hpp"
-#include "dvp/record/record.hpp"
-#include "dvp/reports/png_sequence.hpp"
 #include "frame_args.hpp"
 #include "option_checks.hpp"
 
@@ -46,27 +45,24 @@ void add_options(CLI::App* cmd) {
       ->check(whole_number(0, 9))
       ->capture_default_str();
   cmd->callback([args] {
-    render::FrameOptions frame;
-    parse_frame_size(args->size, frame.width_px, frame.height_px);
-    const render::Backend backend = parse_frame_backend(args->backend);
+    pipeline::FramesOptions options;
+    options.run = args->run;
+    options.output = args->output;
+    parse_frame_size(args->size, options.frame.width_px, options.frame.height_px);
+    options.backend = parse_frame_backend(args->backend);
     if (args->level < 0 || args->level > 9) {
       throw InputError("--level", fmt::format("expected a zlib level 0..9, got {}", args->level));
     }
-    const render::CameraMode camera = parse_frame_camera(args->camera);
-    const std::optional<record::View> window = camera_window(camera, args->view);
-    frame.readable_marks = true;
-    frame.hud = args->hud;
-    frame.trail_s = args->trail_s;
-    const record::RunRecord run = record::read_run(args->run);
-    const render::CameraShot shot = render::camera_shot(run, camera, frame, window);
-    reports::PngSequenceWriter writer(args->output, args->level);
-    for (std::size_t s = 0; s < run.steps.size(); ++s) {
-      writer.push(render::render_frame(run, static_cast<int>(s), render::frame_at(frame, shot, s),
-                                       backend));
-    }
-    const int stale = writer.finish();
-    fmt::print("{}: {} frames ({}x{}){}\n", escape_control(writer.folder().string()),
-               writer.frames_written(), shot.width_px, shot.height_px,
+    options.camera = parse_frame_camera(args->camera);
+    options.window = camera_window(options.camera, args->view);
+    options.frame.readable_marks = true;
+    options.frame.hud = args->hud;
+    options.frame.trail_s = args->trail_s;
+    options.zlib_level = args->level;
+    const pipeline::FramesResult frames = pipeline::write_frames(options);
+    const int stale = frames.stale_removed;
+    fmt::print("{}: {} frames ({}x{}){}\n", escape_control(frames.folder.string()), frames.frames,
+               frames.width_px, frames.height_px,
                stale > 0 ? fmt::format(", removed {} stale frame{} of a longer run", stale,
                                        stale == 1 ? "" : "s")
                          : std::string());

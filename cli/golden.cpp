@@ -12,25 +12,17 @@
 //   --missing-only) fail their tolerance, lists what changed, never touches the rest.
 #include <fmt/format.h>
 
-#include <exception>
+#include <filesystem>
 #include <memory>
-#include <optional>
 #include <string>
-#include <thread>
-#include <utility>
 #include <vector>
 
 #include "commands.hpp"
-#include "dvp/base/atomic_file.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
 #include "dvp/golden/check.hpp"
 #include "dvp/golden/compare.hpp"
-#include "dvp/golden/manifest.hpp"
-#include "dvp/image/png.hpp"
-#include "dvp/pipeline/golden_frames.hpp"
-#include "dvp/reports/ci_summary.hpp"
-#include "dvp/reports/html.hpp"
+#include "dvp/pipeline/golden_run.hpp"
 #include "option_checks.hpp"
 #include "scenario_args.hpp"
 
@@ -48,37 +40,6 @@ std::string summary_line(const golden::Diff& diff, double threshold) {
       golden::threshold_of_delta(diff.max_delta), threshold, diff.budget);
   if (diff.identical) line += ", identical";
   return line;
-}
-
-// Two different files are decoded at once, the second on a thread of its own: decoding
-// is most of `dvp golden diff`'s time, and the two inflate independently. When both
-// files are bad, the first one's error is the one reported, as when decoding in turn.
-std::pair<image::Image, std::optional<image::Image>> decode_pair(const std::string& a_bytes,
-                                                                 const std::string& a_name,
-                                                                 const std::string& b_bytes,
-                                                                 const std::string& b_name) {
-  if (a_bytes == b_bytes) return {image::decode_png(a_bytes, a_name), std::nullopt};
-  std::optional<image::Image> b;
-  std::exception_ptr b_error;
-  std::exception_ptr a_error;
-  image::Image a;
-  {
-    std::jthread second([&] {
-      try {
-        b = image::decode_png(b_bytes, b_name);
-      } catch (...) {
-        b_error = std::current_exception();
-      }
-    });
-    try {
-      a = image::decode_png(a_bytes, a_name);
-    } catch (...) {
-      a_error = std::current_exception();
-    }
-  }  // joins the second decoder
-  if (a_error) std::rethrow_exception(a_error);
-  if (b_error) std::rethrow_exception(b_error);
-  return {std::move(a), std::move(b)};
 }
 
 void add_golden_diff(CLI::App& golden_cmd) {
@@ -109,29 +70,11 @@ void add_golden_diff(CLI::App& golden_cmd) {
                   "Fraction of all pixels allowed to mismatch")
       ->check(finite_number(0.0, 1.0));
   cmd->callback([args] {
-    golden::CompareOptions options = args->options;
-    if (args->max_mismatched >= 0) options.max_mismatched_pixels = args->max_mismatched;
-    if (args->max_fraction >= 0.0) options.max_mismatched_fraction = args->max_fraction;
-    options.want_diff_image = !args->output.empty();
-    if (!args->output.empty() && std::filesystem::path(args->output).extension() != ".png") {
-      throw InputError(args->output, "-o must name a .png file (the diff image is a PNG)");
-    }
-    // Byte-identical files hold identical pixels: the first is decoded (so every check
-    // on it runs) and stands for both, which halves the work of the common case.
-    const std::string a_bytes = image::read_png_bytes(args->a);
-    const std::string b_bytes = image::read_png_bytes(args->b);
-    const auto [a, b_decoded] = decode_pair(a_bytes, args->a, b_bytes, args->b);
-    const image::Image& b = b_decoded ? *b_decoded : a;
-    golden::Diff diff;
-    try {
-      diff = golden::compare(b, a, options);
-    } catch (const golden::SizeMismatch& e) {
-      throw InputError(fmt::format("{} vs {}", args->a, args->b),
-                       fmt::format("image sizes differ: {}x{} against {}x{}", e.baseline_width,
-                                   e.baseline_height, e.actual_width, e.actual_height));
-    }
-    if (diff.diff_image) image::write_png(*diff.diff_image, args->output);
-    fmt::print("{}\n", summary_line(diff, options.threshold));
+    pipeline::ImageDiffOptions options{args->a, args->b, args->output, args->options};
+    if (args->max_mismatched >= 0) options.compare.max_mismatched_pixels = args->max_mismatched;
+    if (args->max_fraction >= 0.0) options.compare.max_mismatched_fraction = args->max_fraction;
+    const golden::Diff diff = pipeline::diff_images(options);
+    fmt::print("{}\n", summary_line(diff, options.compare.threshold));
     if (!diff.within_budget) {
       throw CheckFailed(fmt::format("{} vs {}: {} mismatched pixels exceed the budget of {}",
                                     args->a, args->b, diff.mismatched, diff.budget));
@@ -144,26 +87,11 @@ struct ManifestArgs {
   std::vector<std::string> cases;
 };
 
-// What check and update both work on: the manifest, the cases chosen on the command
-// line, and a renderer that draws them.
-struct SelectedCases {
-  golden::Manifest manifest;
-  std::vector<golden::GoldenCase> cases;
-  pipeline::CaseRenderer renderer;
-
-  explicit SelectedCases(const ManifestArgs& args)
-      : manifest(golden::load_manifest(args.manifest.empty()
-                                           ? tree_in_use().manifest()
-                                           : std::filesystem::path(args.manifest))),
-        cases(manifest.select(args.cases)),
-        renderer(manifest) {
-    for (const auto& c : cases) renderer.validate(c);
-  }
-
-  golden::FrameSource frames() {
-    return [this](const golden::GoldenCase& c) { return renderer(c); };
-  }
-};
+// The manifest named by --manifest (default: the tree's) and the cases chosen.
+pipeline::CaseSelection case_selection(const ManifestArgs& args) {
+  return {args.manifest.empty() ? tree_in_use().manifest() : std::filesystem::path(args.manifest),
+          args.cases};
+}
 
 void add_manifest_options(CLI::App& cmd, ManifestArgs& args) {
   cmd.add_option("--manifest", args.manifest,
@@ -195,19 +123,9 @@ void add_golden_check(CLI::App& golden_cmd) {
       "--summary-md", args->summary_md,
       "Write a Markdown table (failing cases first, diff images inline) for a CI job summary");
   cmd->callback([args] {
-    SelectedCases selected(args->manifest);
-    golden::CheckOptions options;
-    options.output_dir = args->output;
-    options.machine_versions = pipeline::machine_versions();
-    const golden::CheckReport report =
-        golden::check(selected.manifest, selected.cases, selected.frames(), options);
-    if (!args->output.empty()) reports::write_golden_page(report, selected.manifest, args->output);
-    if (!args->junit.empty()) write_file_atomically(args->junit, reports::golden_junit(report));
-    if (!args->summary_md.empty()) {
-      write_file_atomically(args->summary_md,
-                            reports::golden_summary_markdown(
-                                report, std::filesystem::path(args->summary_md).parent_path()));
-    }
+    const pipeline::GoldenCheckResult checked = pipeline::run_golden_check(
+        {case_selection(args->manifest), args->output, args->junit, args->summary_md});
+    const golden::CheckReport& report = checked.report;
     for (const auto& o : report.outcomes) {
       if (o.status == golden::CaseStatus::kPass) {
         fmt::print("pass    {}  ({} mismatched, budget {})\n", escape_control(o.golden_case.id),
@@ -217,10 +135,7 @@ void add_golden_check(CLI::App& golden_cmd) {
       }
     }
     fmt::print("{}\n", report.summary());
-    if (!args->output.empty()) {
-      fmt::print("report: {}\n",
-                 escape_control((std::filesystem::path(args->output) / "golden.html").string()));
-    }
+    if (!checked.page.empty()) fmt::print("report: {}\n", escape_control(checked.page.string()));
     if (!report.passed())
       throw CheckFailed(fmt::format("golden check failed: {}", report.summary()));
   });
@@ -239,12 +154,9 @@ void add_golden_update(CLI::App& golden_cmd) {
   add_manifest_options(*cmd, args->manifest);
   cmd->add_flag("--missing-only", args->missing_only, "Only write baselines that do not exist yet");
   cmd->callback([args] {
-    SelectedCases selected(args->manifest);
-    golden::UpdateOptions options;
-    options.missing_only = args->missing_only;
-    options.machine_versions = pipeline::machine_versions();
-    const golden::UpdateReport report =
-        golden::update(selected.manifest, selected.cases, selected.frames(), options);
+    const pipeline::GoldenUpdateResult updated =
+        pipeline::run_golden_update({case_selection(args->manifest), args->missing_only});
+    const golden::UpdateReport& report = updated.report;
     for (const auto& c : report.changed) {
       fmt::print("wrote   {}  {}  ({})\n", escape_control(c.id),
                  escape_control(c.baseline.string()), escape_control(c.reason));
@@ -255,7 +167,7 @@ void add_golden_update(CLI::App& golden_cmd) {
                report.changed.empty()
                    ? ""
                    : fmt::format("; versions recorded in {}",
-                                 escape_control(selected.manifest.versions_file().string())));
+                                 escape_control(updated.versions_file.string())));
     if (!report.errors.empty())
       throw CheckFailed(
           fmt::format("golden update: {} cases failed to render", report.errors.size()));

@@ -11,10 +11,7 @@
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
-#include "dvp/record/record.hpp"
-#include "dvp/render/compose.hpp"
-#include "dvp/render/frame.hpp"
-#include "dvp/render/gl_backend.hpp"
+#include "dvp/pipeline/render_step.hpp"
 #include "dvp/render/output.hpp"
 #include "frame_args.hpp"
 #include "option_checks.hpp"
@@ -52,26 +49,22 @@ void add_options(CLI::App* cmd) {
   add_trail_option(*cmd, args->trail_s);
   cmd->add_option("-o,--output", args->output, "Image to write: .png, .svg or .pdf")->required();
   cmd->callback([args] {
-    const render::Backend backend = parse_frame_backend(args->backend);
-    render::check_output(args->output, backend);
-    render::FrameOptions options;
-    parse_frame_size(args->size, options.width_px, options.height_px);
-    if (!args->view.empty()) options.view = parse_view(args->view);
-    options.show_hdv_predictions = args->hdv_predictions;
-    options.trail_s = args->trail_s;
-    const record::RunRecord run = record::read_run(args->run);
-    if (run.steps.empty() || args->step < 0 || args->step > run.steps.back().step) {
-      throw InputError(
-          args->run, fmt::format("--step {} is out of range (the run has steps 0..{})", args->step,
-                                 run.steps.empty() ? -1 : run.steps.back().step));
-    }
-    const render::Scene scene = render::compose(run, args->step, render::style_for(options));
-    render::write_scene(scene, args->output, backend);
+    pipeline::RenderStepOptions options;
+    options.run = args->run;
+    options.output = args->output;
+    options.step = args->step;
+    options.backend = parse_frame_backend(args->backend);
+    render::check_output(args->output, options.backend);
+    parse_frame_size(args->size, options.frame.width_px, options.frame.height_px);
+    if (!args->view.empty()) options.frame.view = parse_view(args->view);
+    options.frame.show_hdv_predictions = args->hdv_predictions;
+    options.frame.trail_s = args->trail_s;
+    const pipeline::RenderStepResult drawn = pipeline::render_step(options);
     // Which GL provider drew it (EGL or OSMesa, the driver and its version): a GL frame
     // differs with the driver, so the user is told what made this one.
-    if (backend == render::Backend::kGl) {
+    if (options.backend == render::Backend::kGl) {
       fmt::print("{}: drawn by {}\n", escape_control(args->output),
-                 escape_control(render::gl_provider_description()));
+                 escape_control(drawn.gl_provider));
     }
   });
 }

@@ -28,6 +28,10 @@ add_library(dvp_pipeline STATIC
   src/tune.cpp
   src/tune_evaluate.cpp)
 add_library(dvp::pipeline ALIAS dvp_pipeline)
+# The chains behind `dvp frames`, `render`, `export`, `check`, `golden` and `video`: each
+# command parses its options and calls one of these.
+target_sources(dvp_pipeline PRIVATE src/frames.cpp src/render_step.cpp src/export_run.cpp
+               src/check.cpp src/golden_run.cpp)
 target_include_directories(dvp_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dvp_pipeline PUBLIC dvp::sim dvp::tune dvp::render dvp::golden dvp::reports
                       PRIVATE dvp_options PkgConfig::PIPELINE_LIBS PkgConfig::TOMLPP nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)

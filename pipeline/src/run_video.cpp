@@ -1,8 +1,10 @@
-// write_run_video (run_video.hpp).
+// write_run_video and write_run_video_file (run_video.hpp).
 #include "dvp/pipeline/run_video.hpp"
 
 #include <chrono>
 #include <optional>
+
+#include "dvp/base/error.hpp"
 
 namespace dvp::pipeline {
 
@@ -33,6 +35,14 @@ RunVideo write_run_video(const record::RunRecord& run, const render::FrameOption
   out.width = writer->encoded_width();
   out.height = writer->encoded_height();
   return out;
+}
+
+RunVideo write_run_video_file(const RunVideoFileOptions& options) {
+  const record::RunRecord run = record::read_run(options.run);
+  if (run.steps.empty()) throw InputError(options.run.string(), "the run has no steps");
+  const render::CameraShot shot =
+      render::camera_shot(run, options.camera, options.frame, options.window);
+  return write_run_video(run, options.frame, shot, options.backend, options.output, options.video);
 }
 
 }  // namespace dvp::pipeline

@@ -4,6 +4,7 @@
 // `dvp video`, the report's non-cooperative video and the video benchmark
 // (bench/report_video.cpp) all encode through here.
 #include <filesystem>
+#include <optional>
 
 #include "dvp/record/record.hpp"
 #include "dvp/render/camera.hpp"
@@ -30,5 +31,21 @@ RunVideo write_run_video(const record::RunRecord& run, const render::FrameOption
                          const render::CameraShot& shot, render::Backend backend,
                          const std::filesystem::path& file, const reports::VideoOptions& options,
                          int ahead = reports::kFramesAhead);
+
+// `dvp video` as a library call: the run record `run` read and written as a video in
+// the camera's shot.
+struct RunVideoFileOptions {
+  std::filesystem::path run;     // the run record (run.json)
+  std::filesystem::path output;  // the video (or a device such as /dev/null)
+  render::FrameOptions frame;    // size, marks, HUD and trail of every frame
+  render::Backend backend = render::Backend::kCairo;
+  render::CameraMode camera = render::CameraMode::kFollow;
+  std::optional<record::View> window;  // the window of CameraMode::kFixed
+  reports::VideoOptions video;
+};
+
+// Throws InputError for a bad record or one without steps, before anything is written;
+// otherwise as write_run_video.
+RunVideo write_run_video_file(const RunVideoFileOptions& options);
 
 }  // namespace dvp::pipeline
