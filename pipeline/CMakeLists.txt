@@ -19,12 +19,20 @@ add_library(dvp_pipeline STATIC
   src/run_video.cpp
   src/report_golden.cpp
   src/generate.cpp
-  src/sweep.cpp
+  src/sweep_spec.cpp
+  src/sweep_rows.cpp
+  src/sweep_plan.cpp
+  src/sweep_folder.cpp
+  src/sweep_outputs.cpp
+  src/sweep_run.cpp
+  src/sweep_merge.cpp
   src/batch.cpp
   src/make_dir.cpp
   src/ranks.cpp
   src/tune_spec.cpp
   src/tune_objective.cpp
+  src/tune_cache.cpp
+  src/tune_outputs.cpp
   src/tune.cpp
   src/tune_evaluate.cpp)
 add_library(dvp::pipeline ALIAS dvp_pipeline)

@@ -118,6 +118,123 @@ std::vector<TunedWeight> default_tuned(const record::Parameters& shipped) {
   return out;
 }
 
+TunedWeight parse_weight(const fs::path& file, const toml::key& key, const toml::node& node) {
+  const std::string k(key.str());
+  const record::ParameterInfo* info = record::find_tunable(k);
+  if (!info)
+    fail_at(file, key, fmt::format("'{}' is not a tunable weight (docs/parameters.md)", k));
+  const auto* b = node.as_table();
+  if (!b)
+    fail_at(file, node,
+            fmt::format("'{}': expected {{ min = ..., max = ..., scale = \"log\" }}", k));
+  only_keys(file, *b, {"min", "max", "scale"}, "weight '" + k + "'");
+  const auto range = info->range;
+  TunedWeight tw{k, 0.0, 0.0, true};
+  if (!b->get("min") || !b->get("max"))
+    fail_at(file, node, fmt::format("'{}': needs min and max", k));
+  tw.min = number_at(file, *b->get("min"), k + ".min", range.min, range.max);
+  tw.max = number_at(file, *b->get("max"), k + ".max", range.min, range.max);
+  if (const auto* sc = b->get("scale")) {
+    const std::string scale = string_at(file, *sc, k + ".scale");
+    if (scale != "log" && scale != "linear")
+      fail_at(file, *sc, fmt::format("'{}.scale': log or linear", k));
+    tw.log = scale == "log";
+  }
+  if (!(tw.max > tw.min)) fail_at(file, node, fmt::format("'{}': max must be above min", k));
+  if (tw.log && tw.min <= 0.0)
+    fail_at(file, node, fmt::format("'{}': a log scale needs min > 0", k));
+  return tw;
+}
+// [weights.NAME] = { min, max, scale }, in weights.toml order whatever the spec's.
+std::vector<TunedWeight> parse_weights(const fs::path& file, const toml::node& n) {
+  const auto* w = n.as_table();
+  if (!w) fail_at(file, n, "'weights': expected a table of weight = { min, max, scale }");
+  std::vector<std::string> order;  // the registry's, which is weights.toml's
+  for (const auto& p : record::parameter_registry()) order.emplace_back(p.key);
+  std::vector<TunedWeight> weights;
+  for (const auto& [key, node] : *w) weights.push_back(parse_weight(file, key, node));
+  std::sort(weights.begin(), weights.end(), [&](const TunedWeight& a, const TunedWeight& b) {
+    return std::find(order.begin(), order.end(), a.name) <
+           std::find(order.begin(), order.end(), b.name);
+  });
+  if (weights.empty()) fail_at(file, n, "'weights': no weight to tune");
+  return weights;
+}
+
+ScenarioSet parse_required_set(const fs::path& file, const toml::table& t, const char* name) {
+  const auto* n = t.get(name);
+  if (!n || !n->as_table())
+    throw InputError(file.string(), fmt::format("needs a [{}] table (scenarios, generate)", name));
+  return parse_set(file, *n->as_table(), name);
+}
+
+ChecksMode parse_checks(const fs::path& file, const toml::node& v) {
+  const std::string c = string_at(file, v, "checks");
+  if (c == "off") return ChecksMode::kOff;
+  if (c == "penalty") return ChecksMode::kPenalty;
+  if (c == "constraint") return ChecksMode::kConstraint;
+  fail_at(file, v, fmt::format("'checks': off, penalty or constraint, got '{}'", c));
+}
+
+// [objective]: the IV.B.2 scoring weights and the checks.
+void parse_objective(const fs::path& file, const toml::node& n, TuneSpec& s) {
+  const auto* o = n.as_table();
+  if (!o) fail_at(file, n, "'objective': expected a table");
+  only_keys(
+      file, *o,
+      {"collision_hdv", "collision_mev", "collision_penalty", "halting", "checks", "check_penalty"},
+      "[objective]");
+  for (auto [key, value] :
+       {std::pair{"collision_hdv", &s.collision_hdv}, std::pair{"collision_mev", &s.collision_mev},
+        std::pair{"collision_penalty", &s.collision_penalty}, std::pair{"halting", &s.halting},
+        std::pair{"check_penalty", &s.check_penalty}}) {
+    if (const auto* v = o->get(key)) *value = number_at(file, *v, key, 0, 1e9);
+  }
+  if (const auto* v = o->get("checks")) s.checks = parse_checks(file, *v);
+}
+
+// The table `name` of `t` with only `keys`, or null when there is none.
+const toml::table* optional_table(const fs::path& file, const toml::table& t, const char* name,
+                                  const std::set<std::string>& keys) {
+  const auto* n = t.get(name);
+  if (!n) return nullptr;
+  const auto* tt = n->as_table();
+  if (!tt) fail_at(file, *n, fmt::format("'{}': expected a table", name));
+  only_keys(file, *tt, keys, fmt::format("[{}]", name));
+  return tt;
+}
+
+// [twiddle], [ga], [cmaes] and [random]: each method's settings.
+void parse_method_settings(const fs::path& file, const toml::table& t, TuneSpec& s) {
+  if (const auto* tw = optional_table(file, t, "twiddle",
+                                      {"initial_step", "stochastic", "scenarios_per_pass"})) {
+    if (const auto* v = tw->get("initial_step"))
+      s.twiddle_step = number_at(file, *v, "initial_step", 1e-6, 1);
+    if (const auto* v = tw->get("stochastic"))
+      s.twiddle_stochastic = bool_at(file, *v, "stochastic");
+    if (const auto* v = tw->get("scenarios_per_pass"))
+      s.twiddle_scenarios_per_pass = whole_at(file, *v, "scenarios_per_pass", 1, 10000);
+  }
+  if (const auto* g = optional_table(file, t, "ga",
+                                     {"population", "niche_radius", "niches", "mutation_sigma"})) {
+    if (const auto* v = g->get("population"))
+      s.ga_population = whole_at(file, *v, "population", 2, 100000);
+    if (const auto* v = g->get("niche_radius"))
+      s.ga_niche_radius = number_at(file, *v, "niche_radius", 1e-6, 1);
+    if (const auto* v = g->get("niches")) s.ga_niches = whole_at(file, *v, "niches", 1, 100000);
+    if (const auto* v = g->get("mutation_sigma"))
+      s.ga_mutation_sigma = number_at(file, *v, "mutation_sigma", 0, 1);
+  }
+  if (const auto* c = optional_table(file, t, "cmaes", {"population", "sigma"})) {
+    if (const auto* v = c->get("population"))
+      s.cmaes_population = whole_at(file, *v, "population", 2, 100000);
+    if (const auto* v = c->get("sigma")) s.cmaes_sigma = number_at(file, *v, "sigma", 1e-6, 1);
+  }
+  if (const auto* r = optional_table(file, t, "random", {"batch"})) {
+    if (const auto* v = r->get("batch")) s.random_batch = whole_at(file, *v, "batch", 1, 100000);
+  }
+}
+
 }  // namespace
 
 std::string method_name(TuneMethod m) {
@@ -171,117 +288,12 @@ TuneSpec parse_tune_spec(const std::string& text, const fs::path& file) {
   if (const auto* n = t.get("budget")) s.budget = whole_at(file, *n, "budget", 1, 10000000);
   if (const auto* n = t.get("validation_every"))
     s.validation_every = whole_at(file, *n, "validation_every", 1, 10000000);
-  // [weights.NAME] = { min, max, scale }
-  if (const auto* n = t.get("weights")) {
-    const auto* w = n->as_table();
-    if (!w) fail_at(file, *n, "'weights': expected a table of weight = { min, max, scale }");
-    std::vector<std::string> order;  // the registry's, which is weights.toml's
-    for (const auto& p : record::parameter_registry()) order.emplace_back(p.key);
-    for (const auto& [key, node] : *w) {
-      const std::string k(key.str());
-      const record::ParameterInfo* info = record::find_tunable(k);
-      if (!info)
-        fail_at(file, key, fmt::format("'{}' is not a tunable weight (docs/parameters.md)", k));
-      const auto* b = node.as_table();
-      if (!b)
-        fail_at(file, node,
-                fmt::format("'{}': expected {{ min = ..., max = ..., scale = \"log\" }}", k));
-      only_keys(file, *b, {"min", "max", "scale"}, "weight '" + k + "'");
-      const auto range = info->range;
-      TunedWeight tw{k, 0.0, 0.0, true};
-      if (!b->get("min") || !b->get("max"))
-        fail_at(file, node, fmt::format("'{}': needs min and max", k));
-      tw.min = number_at(file, *b->get("min"), k + ".min", range.min, range.max);
-      tw.max = number_at(file, *b->get("max"), k + ".max", range.min, range.max);
-      if (const auto* sc = b->get("scale")) {
-        const std::string scale = string_at(file, *sc, k + ".scale");
-        if (scale != "log" && scale != "linear")
-          fail_at(file, *sc, fmt::format("'{}.scale': log or linear", k));
-        tw.log = scale == "log";
-      }
-      if (!(tw.max > tw.min)) fail_at(file, node, fmt::format("'{}': max must be above min", k));
-      if (tw.log && tw.min <= 0.0)
-        fail_at(file, node, fmt::format("'{}': a log scale needs min > 0", k));
-      s.weights.push_back(tw);
-    }
-    // In weights.toml order, whatever the spec's.
-    std::sort(s.weights.begin(), s.weights.end(), [&](const TunedWeight& a, const TunedWeight& b) {
-      return std::find(order.begin(), order.end(), a.name) <
-             std::find(order.begin(), order.end(), b.name);
-    });
-    if (s.weights.empty()) fail_at(file, *n, "'weights': no weight to tune");
-  } else {
-    s.weights = default_tuned(shipped);
-  }
-  const auto* tr = t.get("training");
-  if (!tr || !tr->as_table())
-    throw InputError(file.string(), "needs a [training] table (scenarios, generate)");
-  s.training = parse_set(file, *tr->as_table(), "training");
-  const auto* va = t.get("validation");
-  if (!va || !va->as_table())
-    throw InputError(file.string(), "needs a [validation] table (scenarios, generate)");
-  s.validation = parse_set(file, *va->as_table(), "validation");
-  if (const auto* n = t.get("objective")) {
-    const auto* o = n->as_table();
-    if (!o) fail_at(file, *n, "'objective': expected a table");
-    only_keys(file, *o,
-              {"collision_hdv", "collision_mev", "collision_penalty", "halting", "checks",
-               "check_penalty"},
-              "[objective]");
-    if (const auto* v = o->get("collision_hdv"))
-      s.collision_hdv = number_at(file, *v, "collision_hdv", 0, 1e9);
-    if (const auto* v = o->get("collision_mev"))
-      s.collision_mev = number_at(file, *v, "collision_mev", 0, 1e9);
-    if (const auto* v = o->get("collision_penalty"))
-      s.collision_penalty = number_at(file, *v, "collision_penalty", 0, 1e9);
-    if (const auto* v = o->get("halting")) s.halting = number_at(file, *v, "halting", 0, 1e9);
-    if (const auto* v = o->get("check_penalty"))
-      s.check_penalty = number_at(file, *v, "check_penalty", 0, 1e9);
-    if (const auto* v = o->get("checks")) {
-      const std::string c = string_at(file, *v, "checks");
-      if (c == "off")
-        s.checks = ChecksMode::kOff;
-      else if (c == "penalty")
-        s.checks = ChecksMode::kPenalty;
-      else if (c == "constraint")
-        s.checks = ChecksMode::kConstraint;
-      else
-        fail_at(file, *v, fmt::format("'checks': off, penalty or constraint, got '{}'", c));
-    }
-  }
-  auto table = [&](const char* name, const std::set<std::string>& keys) -> const toml::table* {
-    const auto* n = t.get(name);
-    if (!n) return nullptr;
-    const auto* tt = n->as_table();
-    if (!tt) fail_at(file, *n, fmt::format("'{}': expected a table", name));
-    only_keys(file, *tt, keys, fmt::format("[{}]", name));
-    return tt;
-  };
-  if (const auto* tw = table("twiddle", {"initial_step", "stochastic", "scenarios_per_pass"})) {
-    if (const auto* v = tw->get("initial_step"))
-      s.twiddle_step = number_at(file, *v, "initial_step", 1e-6, 1);
-    if (const auto* v = tw->get("stochastic"))
-      s.twiddle_stochastic = bool_at(file, *v, "stochastic");
-    if (const auto* v = tw->get("scenarios_per_pass"))
-      s.twiddle_scenarios_per_pass = whole_at(file, *v, "scenarios_per_pass", 1, 10000);
-  }
-  if (const auto* g = table("ga", {"population", "niche_radius", "niches", "mutation_sigma"})) {
-    if (const auto* v = g->get("population"))
-      s.ga_population = whole_at(file, *v, "population", 2, 100000);
-    if (const auto* v = g->get("niche_radius"))
-      s.ga_niche_radius = number_at(file, *v, "niche_radius", 1e-6, 1);
-    if (const auto* v = g->get("niches")) s.ga_niches = whole_at(file, *v, "niches", 1, 100000);
-    if (const auto* v = g->get("mutation_sigma"))
-      s.ga_mutation_sigma = number_at(file, *v, "mutation_sigma", 0, 1);
-  }
-  if (const auto* c = table("cmaes", {"population", "sigma"})) {
-    if (const auto* v = c->get("population"))
-      s.cmaes_population = whole_at(file, *v, "population", 2, 100000);
-    if (const auto* v = c->get("sigma")) s.cmaes_sigma = number_at(file, *v, "sigma", 1e-6, 1);
-  }
-  if (const auto* r = table("random", {"batch"})) {
-    if (const auto* v = r->get("batch")) s.random_batch = whole_at(file, *v, "batch", 1, 100000);
-  }
+  const auto* w = t.get("weights");
+  s.weights = w ? parse_weights(file, *w) : default_tuned(shipped);
+  s.training = parse_required_set(file, t, "training");
+  s.validation = parse_required_set(file, t, "validation");
+  if (const auto* n = t.get("objective")) parse_objective(file, *n, s);
+  parse_method_settings(file, t, s);
   return s;
 }
 

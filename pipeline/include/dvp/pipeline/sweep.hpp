@@ -75,6 +75,9 @@ using SweepProgressFn = std::function<void(const SweepProgress&)>;
 // `progress` is called on rank 0 only, one call at a time.
 SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options,
                       const SweepProgressFn& progress = {});
+// `dvp sweep SPEC.toml`: load_sweep_spec(spec_file), then run_sweep.
+SweepResult run_sweep_file(const std::filesystem::path& spec_file, const SweepOptions& options,
+                           const SweepProgressFn& progress = {});
 
 // Combines shard folders into options.out_dir (and draws the worst runs' pages with
 // options.load, which must be what the shards had); InputError when they are of

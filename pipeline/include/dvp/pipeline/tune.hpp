@@ -129,5 +129,8 @@ struct TuneOutcome {
 
 TuneOutcome run_tune(const TuneSpec& spec, const TuneOptions& options,
                      const std::function<void(const TuneProgress&)>& progress = {});
+// `dvp tune SPEC.toml`: load_tune_spec(spec_file), then run_tune.
+TuneOutcome run_tune_file(const std::filesystem::path& spec_file, const TuneOptions& options,
+                          const std::function<void(const TuneProgress&)>& progress = {});
 
 }  // namespace dvp::pipeline
