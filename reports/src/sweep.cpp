@@ -141,18 +141,173 @@ std::string more_in_csv(std::size_t rows) {
              : std::string("</table>\n");
 }
 
-// One row per variant: its name and three counts (cells of `counts(variant)`), and the
-// table's end.
+// A sortable table's start: the header row of `headings` (HTML).
+std::string table_start(const std::vector<std::string>& headings) {
+  std::string out = "<table class=\"sortable\">\n<tr>";
+  for (const auto& h : headings) out += "<th>" + h + "</th>";
+  return out + "</tr>\n";
+}
+
+// A table row of `cells` (HTML): the first `text_cells` text, the rest numbers.
+std::string table_row(const std::vector<std::string>& cells, std::size_t text_cells) {
+  std::string out = "<tr>";
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    out += (i < text_cells ? "<td>" : "<td class=\"num\">") + cells[i] + "</td>";
+  return out + "</tr>\n";
+}
+
+// `intro` (HTML), then a table of `headings` with one row per variant: its name and
+// three counts (cells of `counts(variant)`).
 template <typename Counts>
-void three_counts(std::string& out, const SweepSummary& s, Counts&& counts) {
+void three_counts(std::string& out, const SweepSummary& s, const std::string& intro,
+                  const std::vector<std::string>& headings, Counts&& counts) {
+  out += intro + table_start(headings);
   for (const auto& v : s.variants) {
     const auto c = counts(v);
-    out += fmt::format(
-        "<tr><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
-        "</tr>\n",
-        html_escape(v.variant), c[0], c[1], c[2]);
+    out += table_row({html_escape(v.variant), fmt::format("{}", c[0]), fmt::format("{}", c[1]),
+                      fmt::format("{}", c[2])},
+                     1);
   }
   out += "</table>\n";
+}
+
+// A run's name, linked to its page when it has one.
+struct RunLinks {
+  const std::vector<SweepRow>& rows;
+  const std::map<std::size_t, std::string>& links;
+  std::string operator()(std::size_t row, const std::string& text) const {
+    const auto link = links.find(rows[row].index);
+    return link == links.end()
+               ? html_escape(text)
+               : fmt::format("<a href=\"{}\">{}</a>", html_escape(link->second), html_escape(text));
+  }
+};
+
+std::string page_intro(const SweepSummary& s) {
+  return fmt::format(
+      "<h1>Sweep {}</h1>\n<p class=\"meta\">{} runs; a run counts as colliding when an MEV is in a "
+      "collision (with an MEV, an HDV or an obstacle). "
+      "Intervals: Wilson score, 95 %.</p>\n"
+      "<p class=\"meta\">Files: <a href=\"results.csv\">results.csv</a> (one row per run), "
+      "<a href=\"summary.json\">summary.json</a> (these tables), <a "
+      "href=\"sweep.json\">sweep.json</a> "
+      "(the runs and their overrides).</p>\n",
+      html_escape(s.name), s.runs);
+}
+
+void variants_table(std::string& out, const SweepSummary& s) {
+  out += "<h2>Variants</h2>\n" +
+         table_start({"variant", "runs", "runs with an MEV collision", "collision rate [95 %]",
+                      "halting cost mean", "halting cost median",
+                      "runs with a collision braking would have avoided [95 %]"});
+  for (const auto& v : s.variants) {
+    out += table_row({html_escape(v.variant), fmt::format("{}", v.runs),
+                      fmt::format("{}", v.mev_collision_runs), html_escape(format_rate(v)),
+                      fixed(v.halting_cost_mean, 2), fixed(v.halting_cost_median, 2),
+                      fmt::format("{} [{:.4f}, {:.4f}]", v.avoidable_runs, v.avoidable_interval.low,
+                                  v.avoidable_interval.high)},
+                     1);
+  }
+  out += "</table>\n";
+}
+
+// Each MEV collision by class (sim/collision_class.hpp), then the scenarios' own
+// [[expect]] criteria and the stranded MEVs (sim/criteria.hpp).
+void count_tables(std::string& out, const SweepSummary& s) {
+  three_counts(
+      out, s,
+      "<h2>MEV collisions by class</h2>\n<p class=\"meta\">Avoidable by braking: some MEV of it, "
+      "braking straight from t = 0 at no more than 80 % of its max_braking_decel while the other "
+      "drove as it did, would have missed it. MEV-MEV and other: the rest, between two MEVs or "
+      "with an HDV or obstacle.</p>\n",
+      {"variant", "avoidable by braking", "MEV-MEV", "other"}, [](const auto& v) {
+        return std::array{v.avoidable_collisions, v.mev_mev_collisions, v.other_mev_collisions};
+      });
+  three_counts(out, s,
+               "<h2>Acceptance criteria</h2>\n<p class=\"meta\">The criteria the scenario files "
+               "declare ([[expect]]; generated scenarios declare none), summed over the runs, and "
+               "the MEVs stranded: below 0.1 m/s for 5 s with room to move on.</p>\n",
+               {"variant", "criteria passed", "criteria failed", "stranded MEVs"},
+               [](const auto& v) {
+                 return std::array{v.criteria_passed, v.criteria_failed, v.stranded_mevs};
+               });
+}
+
+void pairs_table(std::string& out, const SweepSummary& s) {
+  if (s.pairs.empty()) return;
+  out += "<h2>Paired outcomes</h2>\n" +
+         table_start({"A", "B", "A collides, B not", "B collides, A not", "both", "neither"});
+  for (const auto& p : s.pairs) {
+    out += table_row(
+        {html_escape(p.a), html_escape(p.b), fmt::format("{}", p.a_only),
+         fmt::format("{}", p.b_only), fmt::format("{}", p.both), fmt::format("{}", p.neither)},
+        2);
+  }
+  out += "</table>\n";
+}
+
+void avoidable_table(std::string& out, const std::vector<SweepRow>& rows, const RunLinks& link) {
+  const std::vector<std::size_t> avoidable = avoidable_runs(rows, rows.size());
+  if (avoidable.empty()) return;
+  out += fmt::format("<h2>Runs with a collision braking straight would have avoided: {}</h2>\n",
+                     avoidable.size()) +
+         table_start({"scenario", "variant", "avoidable", "MEV-MEV", "other", "score"});
+  for (std::size_t k = 0; k < avoidable.size() && k < kListedRuns; ++k) {
+    const SweepRow& r = rows[avoidable[k]];
+    out += table_row(
+        {link(avoidable[k], r.scenario), html_escape(r.variant),
+         fmt::format("{}", r.avoidable_collisions), fmt::format("{}", r.mev_mev_collisions),
+         fmt::format("{}", r.other_mev_collisions), fixed(r.score, 2)},
+        2);
+  }
+  out += more_in_csv(avoidable.size());
+}
+
+// For each pair of variants, each way: the scenarios where one collides and the other not.
+void disagreement_tables(std::string& out, const SweepSummary& s, const std::vector<SweepRow>& rows,
+                         const RunLinks& link) {
+  for (const auto& p : s.pairs) {
+    for (const auto& [a, b] : {std::pair{p.a, p.b}, std::pair{p.b, p.a}}) {
+      const auto list = disagreements(rows, a, b);
+      if (list.empty()) continue;
+      out += fmt::format("<h2>{} collides, {} does not: {} scenarios</h2>\n", html_escape(a),
+                         html_escape(b), list.size()) +
+             table_start({"scenario", html_escape(a) + ": score", html_escape(b) + ": score"});
+      for (std::size_t k = 0; k < list.size() && k < kListedRuns; ++k) {
+        const auto& d = list[k];
+        out +=
+            table_row({html_escape(d.scenario), link(d.collided, fixed(rows[d.collided].score, 2)),
+                       link(d.avoided, fixed(rows[d.avoided].score, 2))},
+                      1);
+      }
+      out += more_in_csv(list.size());
+    }
+  }
+}
+
+// The first `most` runs of `list`, and how many more results.csv has.
+void run_table(std::string& out, const std::string& heading, const std::vector<SweepRow>& rows,
+               const std::vector<std::size_t>& list, std::size_t most, const RunLinks& link) {
+  out +=
+      fmt::format("<h2>{}</h2>\n", html_escape(heading)) +
+      table_start({"scenario", "variant", "score", "collision cost", "halting cost", "collisions",
+                   "MEV collisions", "min gap (m)", "speed kept", "lane changes", "stranded MEVs"});
+  for (std::size_t k = 0; k < list.size() && k < most; ++k) {
+    const SweepRow& r = rows[list[k]];
+    out += table_row(
+        {link(list[k], r.scenario), html_escape(r.variant), fixed(r.score, 2),
+         fixed(r.collision_cost, 2), fixed(r.halting_cost, 2), fmt::format("{}", r.collisions),
+         fmt::format("{}", r.mev_collisions), fixed(r.min_gap_m, 2),
+         r.mean_speed_kept ? fixed(*r.mean_speed_kept, 3) : std::string("-"),
+         fmt::format("{}", r.lane_changes), fmt::format("{}", r.stranded_mevs)},
+        2);
+  }
+  out += list.size() > most
+             ? fmt::format(
+                   "</table>\n<p class=\"meta\">and {} more in <a href=\"results.csv\">"
+                   "results.csv</a></p>\n",
+                   list.size() - most)
+             : std::string("</table>\n");
 }
 
 }  // namespace
@@ -313,156 +468,26 @@ std::string halting_cost_svg(const SweepSummary& s, const std::vector<SweepRow>&
 
 std::string sweep_page(const SweepSummary& s, const std::vector<SweepRow>& rows, std::size_t worst,
                        const std::map<std::size_t, std::string>& links) {
-  std::string out = head(fmt::format("sweep {}", s.name));
-  out += fmt::format(
-      "<h1>Sweep {}</h1>\n<p class=\"meta\">{} runs; a run counts as colliding when an MEV is in a "
-      "collision (with an MEV, an HDV or an obstacle). "
-      "Intervals: Wilson score, 95 %.</p>\n"
-      "<p class=\"meta\">Files: <a href=\"results.csv\">results.csv</a> (one row per run), "
-      "<a href=\"summary.json\">summary.json</a> (these tables), <a "
-      "href=\"sweep.json\">sweep.json</a> "
-      "(the runs and their overrides).</p>\n",
-      html_escape(s.name), s.runs);
-  out +=
-      "<h2>Variants</h2>\n<table class=\"sortable\">\n<tr><th>variant</th><th>runs</th><th>runs "
-      "with an MEV "
-      "collision</th>"
-      "<th>collision rate [95 %]</th><th>halting cost mean</th><th>halting cost median</th>"
-      "<th>runs with a collision braking would have avoided [95 %]</th></tr>\n";
-  for (const auto& v : s.variants) {
-    out += fmt::format(
-        "<tr><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
-        "<td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{} [{:.4f}, "
-        "{:.4f}]</td></tr>\n",
-        html_escape(v.variant), v.runs, v.mev_collision_runs, html_escape(format_rate(v)),
-        fixed(v.halting_cost_mean, 2), fixed(v.halting_cost_median, 2), v.avoidable_runs,
-        v.avoidable_interval.low, v.avoidable_interval.high);
-  }
-  out += "</table>\n";
-  // Each MEV collision by class (sim/collision_class.hpp).
-  out +=
-      "<h2>MEV collisions by class</h2>\n<p class=\"meta\">Avoidable by braking: some MEV of it, "
-      "braking "
-      "straight from t = 0 at no more than 80 % of its max_braking_decel while the other drove as "
-      "it did, "
-      "would have missed it. MEV-MEV and other: the rest, between two MEVs or with an HDV or "
-      "obstacle.</p>\n"
-      "<table class=\"sortable\">\n<tr><th>variant</th><th>avoidable by "
-      "braking</th><th>MEV-MEV</th><th>other</th></tr>\n";
-  three_counts(out, s, [](const auto& v) {
-    return std::array{v.avoidable_collisions, v.mev_mev_collisions, v.other_mev_collisions};
-  });
-  // The scenarios' own [[expect]] criteria and the stranded MEVs (sim/criteria.hpp).
-  out +=
-      "<h2>Acceptance criteria</h2>\n<p class=\"meta\">The criteria the scenario files declare "
-      "([[expect]]; generated scenarios declare none), summed over the runs, and the MEVs "
-      "stranded: "
-      "below 0.1 m/s for 5 s with room to move on.</p>\n"
-      "<table class=\"sortable\">\n<tr><th>variant</th><th>criteria passed</th><th>criteria "
-      "failed</th><th>stranded "
-      "MEVs</th></tr>\n";
-  three_counts(out, s, [](const auto& v) {
-    return std::array{v.criteria_passed, v.criteria_failed, v.stranded_mevs};
-  });
-  if (!s.pairs.empty()) {
-    out +=
-        "<h2>Paired outcomes</h2>\n<table class=\"sortable\">\n<tr><th>A</th><th>B</th><th>A "
-        "collides, B not</th>"
-        "<th>B collides, A not</th><th>both</th><th>neither</th></tr>\n";
-    for (const auto& p : s.pairs) {
-      out += fmt::format(
-          "<tr><td>{}</td><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td "
-          "class=\"num\">{}</td>"
-          "<td class=\"num\">{}</td></tr>\n",
-          html_escape(p.a), html_escape(p.b), p.a_only, p.b_only, p.both, p.neither);
-    }
-    out += "</table>\n";
-  }
+  std::string out = head(fmt::format("sweep {}", s.name)) + page_intro(s);
+  variants_table(out, s);
+  count_tables(out, s);
+  pairs_table(out, s);
   out += fmt::format(
       "<h2>Plots</h2>\n<div class=\"plots\">\n<img src=\"{}\" alt=\"collision rate per variant "
       "with "
       "its 95 % interval\">\n<img src=\"{}\" alt=\"distribution of halting cost per variant\">\n"
       "</div>\n",
       kCollisionRatePlot, kHaltingCostPlot);
-  // A run's name, linked to its page when it has one.
-  const auto run_link = [&](std::size_t row, const std::string& text) {
-    const auto link = links.find(rows[row].index);
-    return link == links.end()
-               ? html_escape(text)
-               : fmt::format("<a href=\"{}\">{}</a>", html_escape(link->second), html_escape(text));
-  };
-  const std::vector<std::size_t> avoidable = avoidable_runs(rows, rows.size());
-  if (!avoidable.empty()) {
-    out += fmt::format(
-        "<h2>Runs with a collision braking straight would have avoided: {}</h2>\n<table "
-        "class=\"sortable\">\n"
-        "<tr><th>scenario</th><th>variant</th><th>avoidable</th><th>MEV-MEV</th><th>other</th>"
-        "<th>score</th></tr>\n",
-        avoidable.size());
-    for (std::size_t k = 0; k < avoidable.size() && k < kListedRuns; ++k) {
-      const SweepRow& r = rows[avoidable[k]];
-      out += fmt::format(
-          "<tr><td>{}</td><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
-          "<td class=\"num\">{}</td><td class=\"num\">{}</td></tr>\n",
-          run_link(avoidable[k], r.scenario), html_escape(r.variant), r.avoidable_collisions,
-          r.mev_mev_collisions, r.other_mev_collisions, fixed(r.score, 2));
-    }
-    out += more_in_csv(avoidable.size());
-  }
-  for (const auto& p : s.pairs) {
-    for (const auto& [a, b] : {std::pair{p.a, p.b}, std::pair{p.b, p.a}}) {
-      const auto list = disagreements(rows, a, b);
-      if (list.empty()) continue;
-      out += fmt::format(
-          "<h2>{} collides, {} does not: {} scenarios</h2>\n<table "
-          "class=\"sortable\">\n<tr><th>scenario</th>"
-          "<th>{}: score</th><th>{}: score</th></tr>\n",
-          html_escape(a), html_escape(b), list.size(), html_escape(a), html_escape(b));
-      for (std::size_t k = 0; k < list.size() && k < kListedRuns; ++k) {
-        const auto& d = list[k];
-        out += fmt::format(
-            "<tr><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td></tr>\n",
-            html_escape(d.scenario), run_link(d.collided, fixed(rows[d.collided].score, 2)),
-            run_link(d.avoided, fixed(rows[d.avoided].score, 2)));
-      }
-      out += more_in_csv(list.size());
-    }
-  }
+  const RunLinks link{rows, links};
+  avoidable_table(out, rows, link);
+  disagreement_tables(out, s, rows, link);
   // The worst runs, then every run in the sweep's order (the first kListedAllRuns).
-  const auto run_table = [&](const std::string& heading, const std::vector<std::size_t>& list,
-                             std::size_t most) {
-    out += fmt::format(
-        "<h2>{}</h2>\n<table "
-        "class=\"sortable\">\n<tr><th>scenario</th><th>variant</th><th>score</th>"
-        "<th>collision cost</th><th>halting cost</th><th>collisions</th><th>MEV collisions</th>"
-        "<th>min gap (m)</th><th>speed kept</th><th>lane changes</th><th>stranded MEVs</th></tr>\n",
-        html_escape(heading));
-    for (std::size_t k = 0; k < list.size() && k < most; ++k) {
-      const SweepRow& r = rows[list[k]];
-      out += fmt::format(
-          "<tr><td>{}</td><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td "
-          "class=\"num\">{}</td>"
-          "<td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td "
-          "class=\"num\">{}</td>"
-          "<td class=\"num\">{}</td><td class=\"num\">{}</td></tr>\n",
-          run_link(list[k], r.scenario), html_escape(r.variant), fixed(r.score, 2),
-          fixed(r.collision_cost, 2), fixed(r.halting_cost, 2), r.collisions, r.mev_collisions,
-          fixed(r.min_gap_m, 2),
-          r.mean_speed_kept ? fixed(*r.mean_speed_kept, 3) : std::string("-"), r.lane_changes,
-          r.stranded_mevs);
-    }
-    out += list.size() > most
-               ? fmt::format(
-                     "</table>\n<p class=\"meta\">and {} more in <a href=\"results.csv\">"
-                     "results.csv</a></p>\n",
-                     list.size() - most)
-               : std::string("</table>\n");
-  };
   const std::vector<std::size_t> sorted = worst_runs(rows, worst);
-  run_table(fmt::format("The {} worst runs by score", sorted.size()), sorted, sorted.size());
+  run_table(out, fmt::format("The {} worst runs by score", sorted.size()), rows, sorted,
+            sorted.size(), link);
   std::vector<std::size_t> all(rows.size());
   for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
-  run_table(fmt::format("All {} runs", rows.size()), all, kListedAllRuns);
+  run_table(out, fmt::format("All {} runs", rows.size()), rows, all, kListedAllRuns, link);
   out += page_end();
   return out;
 }
