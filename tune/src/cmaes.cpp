@@ -17,6 +17,42 @@ Point reflect_unit(Point x) {
   return x;
 }
 
+namespace {
+
+// The recombination weights of the `mu` best of `lambda` samples and the learning
+// rates in `nd` dimensions.
+struct Rates {
+  std::size_t mu = 0;
+  Eigen::VectorXd w;
+  double mueff = 0.0;
+  double cs = 0.0, ds = 0.0, cc = 0.0, c1 = 0.0, cmu = 0.0, chi_n = 0.0;
+};
+
+Rates rates_for(std::size_t lambda, double nd) {
+  Rates r;
+  r.mu = lambda / 2;
+  // Recombination weights (tutorial eq. 49, positive part).
+  r.w = Eigen::VectorXd(static_cast<Eigen::Index>(r.mu));
+  for (std::size_t i = 0; i < r.mu; ++i) {
+    r.w[static_cast<Eigen::Index>(i)] =
+        std::log((static_cast<double>(lambda) + 1.0) / 2.0) - std::log(i + 1.0);
+  }
+  r.w /= r.w.sum();
+  r.mueff = 1.0 / r.w.squaredNorm();
+  const double mueff = r.mueff;
+  // Step-size control and covariance learning rates (tutorial Table 1).
+  r.cs = (mueff + 2.0) / (nd + mueff + 5.0);
+  r.ds = 1.0 + 2.0 * std::max(0.0, std::sqrt((mueff - 1.0) / (nd + 1.0)) - 1.0) + r.cs;
+  r.cc = (4.0 + mueff / nd) / (nd + 4.0 + 2.0 * mueff / nd);
+  r.c1 = 2.0 / ((nd + 1.3) * (nd + 1.3) + mueff);
+  r.cmu =
+      std::min(1.0 - r.c1, 2.0 * (mueff - 2.0 + 1.0 / mueff) / ((nd + 2.0) * (nd + 2.0) + mueff));
+  r.chi_n = std::sqrt(nd) * (1.0 - 1.0 / (4.0 * nd) + 1.0 / (21.0 * nd * nd));
+  return r;
+}
+
+}  // namespace
+
 SearchResult cmaes(const BatchObjective& objective, const SearchOptions& search,
                    const CmaesOptions& options) {
   History history(search, objective);
@@ -26,23 +62,7 @@ SearchResult cmaes(const BatchObjective& objective, const SearchOptions& search,
   const std::size_t lambda = options.population > 0
                                  ? options.population
                                  : 4 + static_cast<std::size_t>(std::floor(3.0 * std::log(nd)));
-  const std::size_t mu = lambda / 2;
-  // Recombination weights (tutorial eq. 49, positive part).
-  Eigen::VectorXd w(static_cast<Eigen::Index>(mu));
-  for (std::size_t i = 0; i < mu; ++i) {
-    w[static_cast<Eigen::Index>(i)] =
-        std::log((static_cast<double>(lambda) + 1.0) / 2.0) - std::log(i + 1.0);
-  }
-  w /= w.sum();
-  const double mueff = 1.0 / w.squaredNorm();
-  // Step-size control and covariance learning rates (tutorial Table 1).
-  const double cs = (mueff + 2.0) / (nd + mueff + 5.0);
-  const double ds = 1.0 + 2.0 * std::max(0.0, std::sqrt((mueff - 1.0) / (nd + 1.0)) - 1.0) + cs;
-  const double cc = (4.0 + mueff / nd) / (nd + 4.0 + 2.0 * mueff / nd);
-  const double c1 = 2.0 / ((nd + 1.3) * (nd + 1.3) + mueff);
-  const double cmu =
-      std::min(1.0 - c1, 2.0 * (mueff - 2.0 + 1.0 / mueff) / ((nd + 2.0) * (nd + 2.0) + mueff));
-  const double chi_n = std::sqrt(nd) * (1.0 - 1.0 / (4.0 * nd) + 1.0 / (21.0 * nd * nd));
+  const auto [mu, w, mueff, cs, ds, cc, c1, cmu, chi_n] = rates_for(lambda, nd);
 
   Point mean = clamp_unit(search.start);
   double sigma = options.sigma;
