@@ -6,20 +6,17 @@
 #include "dvp/pipeline/tune.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 
 #include "commands.hpp"
 #include "dvp/base/error.hpp"
 #include "dvp/base/printable.hpp"
-#include "dvp/base/whole_file.hpp"
 #include "dvp/pipeline/ranks.hpp"
 #include "dvp/pipeline/tune_evaluate.hpp"
 #include "dvp/reports/sweep.hpp"
@@ -30,73 +27,6 @@
 namespace dvp::cli {
 
 namespace {
-
-// A folder removed with everything in it when this goes out of scope: where --evaluate
-// without -o writes the spec's generated scenarios.
-struct ScratchFolder {
-  std::filesystem::path path;
-  ~ScratchFolder() {
-    std::error_code ec;
-    if (!path.empty()) std::filesystem::remove_all(path, ec);
-  }
-};
-
-// Scores each batch of `in` (a header line, then weight sets; a blank line ends a
-// batch) and prints its rows. From a file every line is read and checked before the
-// first run; from a pipe each batch is answered before the next one is read.
-void evaluate_points(const pipeline::TuneSpec& spec, pipeline::TuneEvaluateOptions options,
-                     const std::string& points) {
-  if (pipeline::ranks().size > 1) {
-    throw InputError("--evaluate", "scores in one process (use --jobs), not under mpirun");
-  }
-  const bool piped = points == "-";
-  const std::string where = piped ? "-" : points;
-  std::istringstream file_lines;
-  if (!piped) file_lines.str(read_whole_file(points, "points file"));
-  std::istream& in = piped ? std::cin : file_lines;
-  ScratchFolder scratch;
-  if (options.out_dir.empty()) {
-    scratch.path =
-        std::filesystem::temp_directory_path() / fmt::format("dvp-evaluate-{}", ::getpid());
-    options.out_dir = scratch.path;
-  }
-  pipeline::TuneEvaluator evaluator(spec, options);
-  std::string line;
-  std::size_t line_number = 0;
-  if (!std::getline(in, line))
-    throw InputError(where, "empty: expected a header line of weight names, then weight sets");
-  ++line_number;
-  const std::vector<std::string> names =
-      pipeline::parse_points_header(line, where, spec, options.unit);
-  std::vector<std::vector<std::vector<double>>> batches(1);
-  std::size_t point = 0, rows = 0;
-  bool header_printed = false;
-  const auto answer = [&](const std::vector<std::vector<double>>& batch) {
-    if (batch.empty()) return;
-    const auto scores = evaluator.evaluate(names, batch);
-    if (!header_printed) fmt::print("{}", pipeline::evaluation_csv_header());
-    header_printed = true;
-    for (const auto& s : scores) fmt::print("{}", pipeline::evaluation_csv_row(point++, s));
-    std::fflush(stdout);
-  };
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) {
-      if (piped) {
-        answer(batches.back());
-        batches.back().clear();
-      } else if (!batches.back().empty()) {
-        batches.emplace_back();
-      }
-      continue;
-    }
-    batches.back().push_back(
-        pipeline::parse_points_row(line, where, line_number, names, options.unit));
-    ++rows;
-  }
-  if (rows == 0) throw InputError(where, "no weight sets after the header line");
-  for (const auto& b : batches) answer(b);
-}
 
 struct TuneArgs {
   std::string spec;
@@ -155,7 +85,11 @@ void evaluate_command(const TuneArgs& args) {
   options.load = args.scenario.load_options();
   options.unit = args.unit;
   options.validation = args.on == "validation";
-  evaluate_points(pipeline::load_tune_spec(args.spec), options, args.evaluate);
+  pipeline::evaluate_points(args.spec, options, args.evaluate, std::cin,
+                            [](const std::string& rows) {
+                              fmt::print("{}", rows);
+                              std::fflush(stdout);
+                            });
 }
 
 void print_outcome(const pipeline::TuneOutcome& r, const std::string& out) {

@@ -34,7 +34,8 @@ add_library(dvp_pipeline STATIC
   src/tune_cache.cpp
   src/tune_outputs.cpp
   src/tune.cpp
-  src/tune_evaluate.cpp)
+  src/tune_evaluate.cpp
+  src/tune_points.cpp)
 add_library(dvp::pipeline ALIAS dvp_pipeline)
 target_include_directories(dvp_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dvp_pipeline PUBLIC dvp::sim dvp::tune dvp::render dvp::golden dvp::reports

@@ -13,6 +13,8 @@
 // answered before the next is read).
 #include <cstddef>
 #include <filesystem>
+#include <functional>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -66,5 +68,13 @@ class TuneEvaluator {
 // round-trip).
 std::string evaluation_csv_header();
 std::string evaluation_csv_row(std::size_t point, const reports::TuneScore& score);
+
+// `dvp tune SPEC.toml --evaluate POINTS`: scores each batch of `points` (a file, or "-"
+// for `piped_input`) and hands `print` its CSV rows, the header before the first. From
+// a file every line is read and checked before the first run; from a pipe each batch is
+// answered before the next one is read. InputError under mpirun (one process scores).
+void evaluate_points(const std::filesystem::path& spec_file, TuneEvaluateOptions options,
+                     const std::string& points, std::istream& piped_input,
+                     const std::function<void(const std::string&)>& print);
 
 }  // namespace dvp::pipeline
