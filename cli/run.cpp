@@ -31,7 +31,7 @@ void add_options(CLI::App* cmd) {
     const record::Scenario scenario =
         record::load_scenario(args->scenario, args->scenario_args.load_options());
     const record::RunRecord record = sim::simulate(scenario, {args->threads});
-    record::write_run(record, args->output);
+    record::write_run(record, args->output, args->threads);
     fmt::print("{}\n", outcome_line(record));
   });
 }

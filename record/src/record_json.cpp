@@ -484,7 +484,7 @@ struct Reader {
 // straight away (step_text.hpp) and spliced in where an empty array stands in the rest
 // of the document; that marker (a line of one space and "steps": []) is unique, since no
 // string value holds a raw line feed.
-void write_json(const RunRecord& r, std::ostream& out) {
+void write_json(const RunRecord& r, std::ostream& out, int threads) {
   const auto& sc = r.scenario;
   Json collisions = Json::array();
   for (const auto& c : r.collisions)
@@ -512,20 +512,7 @@ void write_json(const RunRecord& r, std::ostream& out) {
   const std::size_t at = rest.find(marker);
   out.write(rest.data(), static_cast<std::streamsize>(at));
   out << "\n \"steps\": [";
-  // Written out in chunks of about a megabyte, so the buffer stays in the cache's reach.
-  constexpr std::size_t kChunk = std::size_t{1} << 20;
-  std::string text;
-  text.reserve(2 * kChunk);
-  detail::StepText steps;
-  for (std::size_t k = 0; k < r.steps.size(); ++k) {
-    text += k == 0 ? "\n  " : ",\n  ";
-    steps.append(text, r.steps[k]);
-    if (text.size() >= kChunk) {
-      out.write(text.data(), static_cast<std::streamsize>(text.size()));
-      text.clear();
-    }
-  }
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  detail::write_steps(out, r.steps, threads);
   out << (r.steps.empty() ? "]" : "\n ]");
   const std::size_t after = at + marker.size();
   out.write(rest.data() + after, static_cast<std::streamsize>(rest.size() - after));
@@ -568,12 +555,12 @@ std::string to_json_text(const RunRecord& record) {
   return std::move(out).str();
 }
 
-void write_run(const RunRecord& record, const std::filesystem::path& file) {
+void write_run(const RunRecord& record, const std::filesystem::path& file, int threads) {
   write_atomically(file, [&](const std::filesystem::path& to) {
     errno = 0;
     std::ofstream out(to, std::ios::binary | std::ios::trunc);
     if (!out) throw_cannot_open(file);
-    write_json(record, out);
+    write_json(record, out, threads);
     out.close();
     if (!out) throw InputError(file.string(), "cannot write: write failed (disk full?)");
   });

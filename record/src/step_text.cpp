@@ -1,8 +1,12 @@
 #include "step_text.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <thread>
+
+#include "dvp/base/worker_pool.hpp"
 
 namespace dvp::record::detail {
 namespace {
@@ -169,6 +173,37 @@ void StepText::append(std::string& out, const StepRecord& st) {
   }
   newline(out, kStep);
   out += '}';
+}
+
+void write_steps(std::ostream& out, const std::vector<StepRecord>& steps, int threads) {
+  if (steps.empty()) return;
+  constexpr std::size_t kChunkBytes = std::size_t{1} << 20;
+  std::string first;
+  StepText().append(first, steps.front());
+  const std::size_t per_chunk =
+      std::clamp<std::size_t>(kChunkBytes / first.size(), 1, steps.size());
+  const std::size_t chunks = (steps.size() + per_chunk - 1) / per_chunk;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int workers = static_cast<int>(
+      std::min<std::size_t>(static_cast<std::size_t>(threads < 1 ? cores : threads), chunks));
+  WorkerPool pool(workers);
+  // Two chunks per worker at a time: the text of a batch is what is held in memory.
+  std::vector<std::string> texts(2 * static_cast<std::size_t>(workers));
+  for (std::size_t c0 = 0; c0 < chunks; c0 += texts.size()) {
+    const std::size_t n = std::min(texts.size(), chunks - c0);
+    pool.run(n, [&](int, std::size_t i) {
+      std::string& t = texts[i];
+      t.clear();
+      StepText text;
+      const std::size_t from = (c0 + i) * per_chunk;
+      for (std::size_t k = from; k < std::min(from + per_chunk, steps.size()); ++k) {
+        t += k == 0 ? "\n  " : ",\n  ";
+        text.append(t, steps[k]);
+      }
+    });
+    for (std::size_t i = 0; i < n; ++i)
+      out.write(texts[i].data(), static_cast<std::streamsize>(texts[i].size()));
+  }
 }
 
 }  // namespace dvp::record::detail

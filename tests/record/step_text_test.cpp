@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "dvp/base/splitmix.hpp"
 #include "dvp/record/record.hpp"
@@ -94,6 +95,37 @@ TEST(StepText, NoStepsAndNoVehicles) {
   r.steps.clear();
   text = to_json_text(r);
   EXPECT_EQ(text, as_nlohmann_prints(text));
+}
+
+}  // namespace
+}  // namespace dvp::record
+
+namespace dvp::record {
+namespace {
+
+// Steps made on several threads in chunks of about a megabyte: the same bytes as on one,
+// for a record of many chunks and for one of fewer steps than threads.
+TEST(StepText, SameBytesOnAnyThreadCount) {
+  RunRecord r = simulated();
+  const std::vector<StepRecord> few = r.steps;
+  while (r.steps.size() < 6000) r.steps.insert(r.steps.end(), few.begin(), few.end());
+  const std::string one = [&] {
+    std::ostringstream out;
+    write_json(r, out, 1);
+    return out.str();
+  }();
+  ASSERT_GT(one.size(), std::size_t{4} << 20);
+  EXPECT_EQ(one, to_json_text(r));
+  for (const int threads : {2, 3, 0}) {
+    std::ostringstream out;
+    write_json(r, out, threads);
+    EXPECT_EQ(out.str(), one) << threads << " threads";
+  }
+  r.steps.resize(1);
+  std::ostringstream a, b;
+  write_json(r, a, 1);
+  write_json(r, b, 4);
+  EXPECT_EQ(a.str(), b.str());
 }
 
 }  // namespace

@@ -79,15 +79,16 @@ struct RunRecord {
 // Serialises with a fixed key order and shortest round-trip number formatting, so the
 // same record always gives the same bytes.
 std::string to_json_text(const RunRecord& record);
-// The same text into `out`, a step at a time (no tree of the whole record is built).
-void write_json(const RunRecord& record, std::ostream& out);
+// The same text into `out`, a step at a time (no tree of the whole record is built); the
+// steps' text is made on `threads` threads (0: every core), the same bytes for any count.
+void write_json(const RunRecord& record, std::ostream& out, int threads = 1);
 // The most bytes the record of a run of `sc` can take (every number at its longest,
 // every optional trajectory there, every pair of vehicles collided). The loader refuses a
 // scenario whose bound is above the input limit (kMaxInputFileBytes, 1 GiB), whatever
 // --max-work says, so every record dvp writes it can read back.
 std::uint64_t record_bytes_bound(const Scenario& sc);
-// Writes atomically (temporary name, then rename).
-void write_run(const RunRecord& record, const std::filesystem::path& file);
+// Writes atomically (temporary name, then rename); `threads` as write_json's.
+void write_run(const RunRecord& record, const std::filesystem::path& file, int threads = 1);
 // Reads and validates; throws InputError naming the file and the offending field for a
 // missing file, bad JSON, a wrong schema, missing or non-finite fields.
 RunRecord read_run(const std::filesystem::path& file);
