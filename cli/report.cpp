@@ -85,7 +85,7 @@ struct Args {
               camera = "follow", view;
   int jobs = 0, fps = 25, crf = 18, threads = 0;
   std::string manifest;  // default: the tree's (tree_in_use)
-  bool webm = false, no_golden = false, no_non_cooperative = false, verbose = false;
+  bool webm = false, no_golden = false, no_non_cooperative = false, verbose = false, fresh = false;
   ScenarioArgs scenario_args;
 };
 
@@ -124,6 +124,9 @@ void add_report_options(CLI::App& cmd, Args& args) {
   cmd.add_flag("--no-golden", args.no_golden, "Skip the golden check");
   cmd.add_flag("--no-non-cooperative", args.no_non_cooperative,
                "Skip the second run of each use-case with every MEV non-cooperative");
+  cmd.add_flag("--fresh", args.fresh,
+               "Make every use-case anew, also those unchanged since the last report in the "
+               "folder (by default they are reused)");
   add_scenario_options(cmd, args.scenario_args);
   cmd.add_flag("--verbose", args.verbose, "Show the encoder's (libav*, libx264) own log on stderr");
 }
@@ -149,10 +152,13 @@ pipeline::ReportOptions report_options(const Args& args) {
   options.video.threads = args.threads;
   options.webm = args.webm;
   options.non_cooperative = !args.no_non_cooperative;
+  options.reuse = !args.fresh;
   options.load = args.scenario_args.load_options();
   if (!args.no_golden) {
-    options.golden = pipeline::manifest_golden_checker(
-        args.manifest.empty() ? tree_in_use().manifest() : fs::path(args.manifest));
+    const fs::path manifest =
+        args.manifest.empty() ? tree_in_use().manifest() : fs::path(args.manifest);
+    options.golden = pipeline::manifest_golden_checker(manifest);
+    options.golden_inputs = pipeline::manifest_golden_inputs(manifest);
   }
   return options;
 }
@@ -176,9 +182,9 @@ void print_report(const pipeline::ReportResult& result) {
   int collided = 0, golden_failed = 0, lane_changes = 0;
   for (const auto& u : result.use_cases) {
     fmt::print("{}\n", escape_control(u.outcome_line));
-    collided += u.page.metrics.collisions > 0 ? 1 : 0;
-    golden_failed += u.page.golden == golden::CaseStatus::kFail ? 1 : 0;
-    lane_changes += u.page.metrics.lane_changes;
+    collided += u.index.collisions > 0 ? 1 : 0;
+    golden_failed += u.index.golden_failed ? 1 : 0;
+    lane_changes += u.index.lane_changes;
   }
   fmt::print(
       "report: {} use-cases, {} with collisions, {} lane changes, {} golden failures, {:.1f} s "

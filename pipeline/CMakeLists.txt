@@ -18,6 +18,7 @@ add_library(dvp_pipeline STATIC
   src/report.cpp
   src/run_video.cpp
   src/report_golden.cpp
+  src/report_cache.cpp
   src/generate.cpp
   src/sweep_spec.cpp
   src/sweep_rows.cpp

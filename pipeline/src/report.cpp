@@ -33,6 +33,7 @@
 #include "dvp/reports/png_sequence.hpp"
 #include "dvp/reports/step_data.hpp"
 #include "dvp/sim/simulator.hpp"
+#include "report_cache.hpp"
 
 namespace dvp::pipeline {
 namespace fs = std::filesystem;
@@ -411,6 +412,7 @@ UseCaseResult report_use_case(const record::RunRecord& run, const std::string& s
   write_file_atomically(options.out_dir / page.page, reports::use_case_html(page));
   add_time(w.result.times, "page", seconds_since(t0));
   w.result.outcome_line = reports::outcome_line(page.name, page.metrics);
+  w.result.index = reports::index_entry(page);
   return std::move(w.result);
 }
 
@@ -558,6 +560,7 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
   const std::vector<std::size_t> order = longest_first(loaded.scenarios);
   std::atomic<bool> stop{false};
   const int jobs = std::min(options.jobs, total);
+  const auto versions = report_versions(options);
   sim::SimulatorOptions sim_options;
   sim_options.threads = jobs > 1 ? 1 : 0;  // use-cases already occupy the cores
   // After an error the use-cases left are skipped; the first failed one is rethrown.
@@ -566,9 +569,19 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
     const std::size_t idx = order[n];
     const int i = static_cast<int>(idx);
     try {
+      const std::string& stem = loaded.stems[idx];
+      const std::string key = use_case_key(
+          loaded.scenarios[idx], options.non_cooperative ? &loaded.non_cooperative[idx] : nullptr,
+          options.scenarios[idx], stem, options, versions);
+      if (options.reuse) results[idx] = reused_use_case(options.out_dir, stem, key);
+      if (results[idx]) {
+        emit(i, kReused, 1.0);
+        return;
+      }
       results[idx] =
           simulate_use_case(loaded, idx, options, sim_options,
                             [&](const std::string& stage, double f) { emit(i, stage, f); });
+      keep_use_case(options.out_dir, stem, key, *results[idx]);
     } catch (...) {
       errors[idx] = std::current_exception();
       stop = true;
@@ -584,17 +597,17 @@ ReportResult run_report(const ReportOptions& options, const ProgressFn& progress
   }
 
   ReportResult out;
-  std::vector<UseCasePage> pages;
+  std::vector<reports::IndexEntry> entries;
   for (auto& r : results) {
-    pages.push_back(r->page);
+    entries.push_back(r->index);
     out.use_cases.push_back(std::move(*r));
   }
   out.totals.stages = stage_totals(out.use_cases);
   out.totals.jobs = jobs;
-  out.totals.versions = report_versions(options);
+  out.totals.versions = versions;
   out.index = options.out_dir / "index.html";
   out.totals.wall_s = seconds_since(wall0);
-  write_file_atomically(out.index, index_html(pages, out.totals));
+  write_file_atomically(out.index, index_html(entries, out.totals));
   return out;
 }
 

@@ -1,8 +1,12 @@
 // The report's golden check: golden::check_case on frames drawn from the use-case's run.
 #include <fmt/format.h>
 
+#include <fstream>
+#include <iterator>
 #include <system_error>
 
+#include "dvp/base/digest.hpp"
+#include "dvp/base/whole_file.hpp"
 #include "dvp/golden/check.hpp"
 #include "dvp/golden/manifest.hpp"
 #include "dvp/pipeline/golden_frames.hpp"
@@ -66,6 +70,22 @@ GoldenChecker manifest_golden_checker(const fs::path& manifest_file) {
     out.note = fmt::format("{} of {} frames pass", passed, cases.size());
     if (missing > 0)
       out.note += fmt::format(", {} without a baseline (dvp golden update)", missing);
+    return out;
+  };
+}
+
+GoldenInputs manifest_golden_inputs(const fs::path& manifest_file) {
+  const golden::Manifest manifest = golden::load_manifest(manifest_file);
+  const std::string text = read_whole_file(manifest_file, "golden manifest");
+  return [manifest, text](const fs::path& scenario_file) {
+    std::string out = "manifest " + digest_hex(text) + "\n";
+    for (const auto& c : manifest.cases_for_file(scenario_file)) {
+      std::ifstream in(c.baseline, std::ios::binary);
+      const std::string bytes((std::istreambuf_iterator<char>(in)),
+                              std::istreambuf_iterator<char>());
+      out += fmt::format("{} {}\n", c.baseline.generic_string(),
+                         in ? digest_hex(bytes) : std::string("missing"));
+    }
     return out;
   };
 }

@@ -227,57 +227,54 @@ std::string file_stem_for(std::string_view name) {
 namespace {
 
 // One row of the index's table per use-case.
-std::string use_case_rows(const std::vector<UseCasePage>& use_cases) {
-  std::string h;
-  for (const auto& u : use_cases) {
-    const auto& m = u.metrics;
+// One row of the use-case table.
+std::string use_case_row(const UseCasePage& u) {
+  const auto& m = u.metrics;
+  return fmt::format(
+      "<tr><td><a href=\"{page}\"><img class=\"thumb\" src=\"{thumb}\" alt=\"{name} "
+      "thumbnail\"></a></td>"
+      "<td><a href=\"{page}\">{name}</a></td><td>{title}</td><td>{figure}</td>"
+      "<td class=\"num\">{mevs}</td><td class=\"num\">{hdvs}</td><td class=\"num\">{coll}</td>"
+      "<td class=\"num\"{nc_key}>{nc}</td>"
+      "<td class=\"num\">{gap}</td><td class=\"num\">{kept}</td><td class=\"num\">{lanes}</td>"
+      "<td class=\"num\">{halt}</td><td class=\"num\">{score}</td><td>{golden}</td></tr>\n",
+      fmt::arg("page", html_escape(u.page)), fmt::arg("thumb", html_escape(u.thumbnail)),
+      fmt::arg("name", html_escape(u.name)), fmt::arg("title", html_escape(u.title)),
+      fmt::arg("figure", u.figure.empty() ? std::string("&ndash;") : html_escape(u.figure)),
+      fmt::arg("mevs", m.mevs), fmt::arg("hdvs", m.hdvs), fmt::arg("coll", collisions_cell(m)),
+      fmt::arg("nc", non_cooperative_cell(u)),
+      // Sorted by the non-cooperative run's collisions, not by the cell's first word.
+      fmt::arg("nc_key", u.non_cooperative ? fmt::format(" data-sort=\"{}\"",
+                                                         u.non_cooperative->metrics.collisions)
+                                           : std::string()),
+      fmt::arg("gap", min_gap_cell(m)), fmt::arg("kept", speeds_kept(m)),
+      fmt::arg("lanes", m.lane_changes), fmt::arg("halt", num(m.halting_cost)),
+      fmt::arg("score", num(m.score)), fmt::arg("golden", golden_cell(u.golden)));
+}
+
+// One row of the overview strip: the use-case's moments.
+std::string moments_row(const UseCasePage& u) {
+  std::string h = fmt::format("<tr><th><a href=\"{}\">{}</a></th><td><div class=\"strip\">\n",
+                              html_escape(u.page), html_escape(u.name));
+  for (const auto& mo : u.moments) {
     h += fmt::format(
-        "<tr><td><a href=\"{page}\"><img class=\"thumb\" src=\"{thumb}\" alt=\"{name} "
-        "thumbnail\"></a></td>"
-        "<td><a href=\"{page}\">{name}</a></td><td>{title}</td><td>{figure}</td>"
-        "<td class=\"num\">{mevs}</td><td class=\"num\">{hdvs}</td><td class=\"num\">{coll}</td>"
-        "<td class=\"num\"{nc_key}>{nc}</td>"
-        "<td class=\"num\">{gap}</td><td class=\"num\">{kept}</td><td class=\"num\">{lanes}</td>"
-        "<td class=\"num\">{halt}</td><td class=\"num\">{score}</td><td>{golden}</td></tr>\n",
-        fmt::arg("page", html_escape(u.page)), fmt::arg("thumb", html_escape(u.thumbnail)),
-        fmt::arg("name", html_escape(u.name)), fmt::arg("title", html_escape(u.title)),
-        fmt::arg("figure", u.figure.empty() ? std::string("&ndash;") : html_escape(u.figure)),
-        fmt::arg("mevs", m.mevs), fmt::arg("hdvs", m.hdvs), fmt::arg("coll", collisions_cell(m)),
-        fmt::arg("nc", non_cooperative_cell(u)),
-        // Sorted by the non-cooperative run's collisions, not by the cell's first word.
-        fmt::arg("nc_key", u.non_cooperative ? fmt::format(" data-sort=\"{}\"",
-                                                           u.non_cooperative->metrics.collisions)
-                                             : std::string()),
-        fmt::arg("gap", min_gap_cell(m)), fmt::arg("kept", speeds_kept(m)),
-        fmt::arg("lanes", m.lane_changes), fmt::arg("halt", num(m.halting_cost)),
-        fmt::arg("score", num(m.score)), fmt::arg("golden", golden_cell(u.golden)));
+        "<figure><a href=\"{}\"><img class=\"moment\" src=\"{}\" alt=\"{} "
+        "{}\"></a><figcaption>{}: step {}, "
+        "t = {:.2f} s</figcaption></figure>\n",
+        html_escape(u.page), html_escape(mo.frame.image), html_escape(u.name), html_escape(mo.what),
+        html_escape(mo.what), mo.frame.step, mo.frame.t_s);
   }
-  return h;
+  return h + "</div></td></tr>\n";
 }
 
 // The overview strip of each use-case's moments, when any has one.
-std::string moments_section(const std::vector<UseCasePage>& use_cases) {
-  std::string h;
+std::string moments_section(const std::vector<IndexEntry>& use_cases) {
   bool any_moments = false;
-  for (const auto& u : use_cases) any_moments = any_moments || !u.moments.empty();
-  if (any_moments) {
-    h += "<h2>Moments that matter</h2>\n<table id=\"overview\"><tbody>\n";
-    for (const auto& u : use_cases) {
-      h += fmt::format("<tr><th><a href=\"{}\">{}</a></th><td><div class=\"strip\">\n",
-                       html_escape(u.page), html_escape(u.name));
-      for (const auto& mo : u.moments) {
-        h += fmt::format(
-            "<figure><a href=\"{}\"><img class=\"moment\" src=\"{}\" alt=\"{} "
-            "{}\"></a><figcaption>{}: step {}, "
-            "t = {:.2f} s</figcaption></figure>\n",
-            html_escape(u.page), html_escape(mo.frame.image), html_escape(u.name),
-            html_escape(mo.what), html_escape(mo.what), mo.frame.step, mo.frame.t_s);
-      }
-      h += "</div></td></tr>\n";
-    }
-    h += "</tbody></table>\n";
-  }
-  return h;
+  for (const auto& u : use_cases) any_moments = any_moments || u.has_moments;
+  if (!any_moments) return {};
+  std::string h = "<h2>Moments that matter</h2>\n<table id=\"overview\"><tbody>\n";
+  for (const auto& u : use_cases) h += u.moments;
+  return h + "</tbody></table>\n";
 }
 
 // The run totals (between the timing markers) and the versions table.
@@ -457,12 +454,23 @@ std::string golden_section(const UseCasePage& u) {
 
 }  // namespace
 
+IndexEntry index_entry(const UseCasePage& u) {
+  return {use_case_row(u),      moments_row(u),         !u.moments.empty(),
+          u.metrics.collisions, u.metrics.lane_changes, u.golden == golden::CaseStatus::kFail};
+}
+
 std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTotals& totals) {
+  std::vector<IndexEntry> entries;
+  for (const auto& u : use_cases) entries.push_back(index_entry(u));
+  return index_html(entries, totals);
+}
+
+std::string index_html(const std::vector<IndexEntry>& use_cases, const ReportTotals& totals) {
   std::string h = head("dvpsim report");
   int collided = 0, failed = 0;
   for (const auto& u : use_cases) {
-    collided += u.metrics.collisions > 0 ? 1 : 0;
-    failed += u.golden == golden::CaseStatus::kFail ? 1 : 0;
+    collided += u.collisions > 0 ? 1 : 0;
+    failed += u.golden_failed ? 1 : 0;
   }
   h += "<h1>dvpsim report</h1>\n";
   h += fmt::format(
@@ -476,7 +484,7 @@ std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTo
        "<th>speed kept</th>"
        "<th>lane changes</th><th>halting "
        "cost</th><th>score</th><th>golden</th></tr></thead>\n<tbody>\n";
-  h += use_case_rows(use_cases);
+  for (const auto& u : use_cases) h += u.row;
   h += "</tbody>\n</table>\n";
   h += "<p class=\"meta\">Minimum separation is the smallest gap between vehicle rectangles (pairs "
        "with at least one "

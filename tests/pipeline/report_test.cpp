@@ -335,3 +335,55 @@ TEST(ReportPipeline, BadScenarioIsInputErrorBeforeAnyWork) {
   EXPECT_FALSE(fs::exists(dir / "out"));
   fs::remove_all(dir);
 }
+
+namespace {
+
+// The use-cases a report reused, by scenario name.
+std::set<std::string> reused_in(const pipeline::ReportOptions& options) {
+  std::set<std::string> reused;
+  pipeline::run_report(options, [&](const pipeline::ProgressEvent& e) {
+    if (e.stage == pipeline::kReused) reused.insert(e.item);
+  });
+  return reused;
+}
+
+}  // namespace
+
+// A second report with nothing changed reuses every use-case and writes the same files; a
+// changed scenario, a deleted asset or an edited page is made anew, alone; --fresh makes
+// everything anew.
+TEST(ReportPipeline, ReusesOnlyWhatDidNotChange) {
+  const fs::path dir = fresh_dir("reuse");
+  const fs::path one = write_scenario(dir, "one", "First", "");
+  const std::vector<fs::path> scenarios{one, write_scenario(dir, "two", "Second", "Fig. 2")};
+  const pipeline::ReportOptions options = small_options(dir / "out", scenarios, 2);
+  EXPECT_TRUE(reused_in(options).empty());
+  const auto first = tree(dir / "out");
+  const auto result = pipeline::run_report(options);
+  for (const auto& u : result.use_cases) EXPECT_TRUE(u.reused) << u.outcome_line;
+  EXPECT_EQ(tree(dir / "out"), first);
+  EXPECT_EQ(reused_in(options), (std::set<std::string>{"one", "two"}));
+
+  // The scenario's text changes what it runs: only it is made anew.
+  std::string text = slurp(one);
+  text.replace(text.find("speed = 15.0"), 12, "speed = 14.0");
+  std::ofstream(one) << text;
+  EXPECT_EQ(reused_in(options), (std::set<std::string>{"two"}));
+  EXPECT_NE(tree(dir / "out").at("one/run.json"), first.at("one/run.json"));
+  EXPECT_EQ(reused_in(options), (std::set<std::string>{"one", "two"}));
+
+  // A folder or page no longer as the report left it.
+  fs::remove(dir / "out" / "two" / "run.json");
+  EXPECT_EQ(reused_in(options), (std::set<std::string>{"one"}));
+  std::ofstream(dir / "out" / "one.html", std::ios::app) << "<!-- edited -->";
+  EXPECT_EQ(reused_in(options), (std::set<std::string>{"two"}));
+  EXPECT_TRUE(fs::exists(dir / "out" / "two" / "run.json"));
+
+  // Another option is another key; and --fresh reuses nothing.
+  pipeline::ReportOptions other = options;
+  other.key_frames = 2;
+  EXPECT_TRUE(reused_in(other).empty());
+  other.reuse = false;
+  EXPECT_TRUE(reused_in(other).empty());
+  fs::remove_all(dir);
+}

@@ -40,6 +40,12 @@ using GoldenChecker = std::function<GoldenOutcome(
 // manifest cannot be read.
 GoldenChecker manifest_golden_checker(const std::filesystem::path& manifest_file);
 
+// What a golden check of one use-case reads, as text: for a report's cache key
+// (report_cache.hpp), so a changed manifest or baseline redoes the use-cases it concerns.
+using GoldenInputs = std::function<std::string(const std::filesystem::path& scenario_file)>;
+// The manifest's text and, for each of the use-case's cases, its baseline's digest.
+GoldenInputs manifest_golden_inputs(const std::filesystem::path& manifest_file);
+
 struct ReportOptions {
   std::vector<std::filesystem::path> scenarios;
   std::filesystem::path out_dir = "out/report";
@@ -58,7 +64,11 @@ struct ReportOptions {
   // run_report: also run every scenario with every MEV non-cooperative (IV.A) and show
   // both on its page, the second video in the first one's frame and camera window.
   bool non_cooperative = true;
-  GoldenChecker golden;                                       // empty: golden status "not checked"
+  GoldenChecker golden;        // empty: golden status "not checked"
+  GoldenInputs golden_inputs;  // what `golden` reads; empty: a checked use-case is never reused
+  // run_report: reuse a use-case whose folder a report with the same inputs left
+  // (report_cache.hpp); false makes every use-case anew.
+  bool reuse = true;
   std::vector<std::pair<std::string, std::string>> versions;  // extra rows (e.g. dvpsim itself)
   // The page of one run of a sweep (reports::UseCasePage::variant, back_label).
   std::string variant;
@@ -70,15 +80,19 @@ struct ProgressEvent {
   int index = 0;  // into ReportOptions::scenarios
   int total = 0;
   std::string item;       // scenario name
-  std::string stage;      // "simulate", "render+encode", "plots", "golden", "done"
+  std::string stage;      // "simulate", "render+encode", "plots", "golden", "done", or kReused
   double fraction = 0.0;  // of this use-case, 0..1
 };
+// The stage of a use-case reused from an earlier report (its one event, fraction 1).
+inline constexpr const char* kReused = "reused (unchanged since the last report)";
 using ProgressFn = std::function<void(const ProgressEvent&)>;
 
 struct UseCaseResult {
-  reports::UseCasePage page;
-  std::string outcome_line;  // outcome_line(name, metrics)
+  reports::UseCasePage page;  // empty when reused
+  reports::IndexEntry index;  // what index.html shows of it
+  std::string outcome_line;   // outcome_line(name, metrics)
   std::vector<reports::StageTime> times;
+  bool reused = false;  // its folder and page are those of an earlier report (nothing redone)
 };
 
 struct ReportResult {

@@ -134,8 +134,22 @@ struct ReportTotals {
   std::vector<std::pair<std::string, std::string>> versions;  // library, version
 };
 
+// What one use-case gives index.html: its row of the table, its row of the moments strip,
+// and what the summary line counts. Plain text, so a report that reuses a use-case's
+// folder (pipeline/src/report_cache.hpp) keeps it without the whole page.
+struct IndexEntry {
+  std::string row;
+  std::string moments;
+  bool has_moments = false;
+  int collisions = 0;
+  int lane_changes = 0;
+  bool golden_failed = false;
+};
+IndexEntry index_entry(const UseCasePage& use_case);
+
 // The run-totals table sits between "<!-- timing:begin -->" and "<!-- timing:end -->":
 // it is the only part of the output that differs between two runs of the same input.
+std::string index_html(const std::vector<IndexEntry>& use_cases, const ReportTotals& totals);
 std::string index_html(const std::vector<UseCasePage>& use_cases, const ReportTotals& totals);
 std::string use_case_html(const UseCasePage& use_case);
 
