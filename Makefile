@@ -36,6 +36,7 @@ bench: build
 	$(BUILD)/bench/dvp_bench_dense 2 8 32 128 256 1022
 	$(BUILD)/bench/dvp_bench_dense --threads 2 128
 	bench/run_threads.sh $(BUILD)
+	bench/report_reuse.sh $(BUILD)
 	$(BUILD)/bench/dvp_bench_optimality --json $(BUILD)/optimality_gap.json
 	bench/sweep_throughput.sh $(BUILD)
 	bench/tune_throughput.sh $(BUILD)
