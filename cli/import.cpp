@@ -11,9 +11,8 @@
 #include <string>
 
 #include "commands.hpp"
-#include "dvp/base/atomic_file.hpp"
 #include "dvp/base/printable.hpp"
-#include "dvp/base/whole_file.hpp"
+#include "dvp/pipeline/run_file.hpp"
 #include "dvp/record/commonroad.hpp"
 #include "dvp/record/limits.hpp"
 #include "dvp/record/states_csv.hpp"
@@ -52,12 +51,9 @@ void add_commonroad(CLI::App* import) {
           ->check(finite_number(record::limits::kDurationS.min, record::limits::kDurationS.max));
   cmd->add_option("--name", args->name, "Scenario name (default: the file's benchmarkID)");
   cmd->callback([args, duration] {
-    resolve_output(args->output);
     record::CommonRoadOptions options{args->name, args->mev, std::nullopt};
     if (duration->count() > 0) options.duration_s = args->duration_s;
-    const auto imported = record::import_commonroad(
-        read_whole_file(args->xml, "CommonRoad scenario"), args->xml, options);
-    write_file_atomically(args->output, imported.toml_text);
+    const auto imported = pipeline::import_commonroad_file(args->xml, args->output, options);
     const auto& s = imported.summary;
     fmt::print(
         "{}: {} lanes of {:.2f} m (straight within {:.2f} m over {:.0f} m), {} MEVs, {} replayed, "
@@ -100,13 +96,10 @@ void add_options(CLI::App* import) {
       ->check(finite_number(lim::kDurationS.min, lim::kDurationS.max))
       ->capture_default_str();
   cmd->callback([args] {
-    resolve_output(args->output);
     record::StatesCsvOptions options = args->options;
     options.name =
         args->name.empty() ? std::filesystem::path(args->csv).stem().string() : args->name;
-    const auto converted =
-        record::convert_states_csv(read_whole_file(args->csv, "states CSV"), args->csv, options);
-    write_file_atomically(args->output, converted.toml_text);
+    const auto converted = pipeline::import_states_csv_file(args->csv, args->output, options);
     fmt::print("{}: {} vehicles, {} lanes of {} m, {} s\n", escape_control(args->output),
                converted.scenario.vehicles.size(), options.lanes, options.lane_width_m,
                options.duration_s);

@@ -3,8 +3,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "dvp/record/record.hpp"
-#include "dvp/sim/simulator.hpp"
+#include "dvp/pipeline/run_file.hpp"
 #include "option_checks.hpp"
 #include "scenario_args.hpp"
 
@@ -28,10 +27,8 @@ void add_options(CLI::App* cmd) {
       ->check(whole_number(0));
   add_scenario_options(*cmd, args->scenario_args);
   cmd->callback([args] {
-    const record::Scenario scenario =
-        record::load_scenario(args->scenario, args->scenario_args.load_options());
-    const record::RunRecord record = sim::simulate(scenario, {args->threads});
-    record::write_run(record, args->output, args->threads);
+    const record::RunRecord record = pipeline::run_scenario_file(
+        {args->scenario, args->output, args->threads, args->scenario_args.load_options()});
     fmt::print("{}\n", outcome_line(record));
   });
 }

@@ -17,6 +17,7 @@ add_library(dvp_pipeline STATIC
   src/golden_frames.cpp
   src/report.cpp
   src/run_video.cpp
+  src/run_file.cpp
   src/report_golden.cpp
   src/report_cache.cpp
   src/generate.cpp
