@@ -176,6 +176,10 @@ void LibavEncoder::set_up(const std::string& file, int width, int height,
   if (options.codec == VideoCodec::kH264) {
     av_opt_set(e->priv_data, "preset", options.preset.c_str(), 0);
     av_opt_set_double(e->priv_data, "crf", options.crf, 0);
+    // x264's AVX-512 code makes the bytes depend on what the process did before (two
+    // encodes of the same frames in one process differ, whatever the thread count): on a
+    // CPU that has it, x264 is held to AVX2, which such a CPU always has.
+    if (__builtin_cpu_supports("avx512f")) av_opt_set(e->priv_data, "x264-params", "asm=AVX2", 0);
   } else {
     e->bit_rate = 0;  // constant quality
     av_opt_set_int(e->priv_data, "crf", options.crf, 0);

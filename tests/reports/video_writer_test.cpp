@@ -273,6 +273,31 @@ TEST(VideoWriter, IdenticalInputGivesIdenticalBytesAtEachThreadCount) {
   fs::remove_all(dir);
 }
 
+// The bytes of a video do not depend on what the process encoded before: a report
+// encodes many videos in one process (x264's AVX-512 code broke this, video_encoder.cpp).
+TEST(VideoWriter, EarlierVideosInTheProcessDoNotChangeTheBytes) {
+  const fs::path dir = fresh_dir("process-history");
+  encode(dir / "first.mp4", 320, 240, 20);
+  encode(dir / "first.mp4", 320, 240, 20);
+  VideoOptions options;
+  options.preset = "veryfast";
+  for (const int threads : {1, 2, 4}) {
+    options.threads = threads;
+    encode(dir / "other.mp4", 320, 240, 40, options);
+    encode(dir / "other.mp4", 320, 240, 40, options);
+  }
+  options.threads = 3;
+  for (const int ahead : {0, 2}) {
+    VideoWriter writer(dir / fmt::format("ahead{}.mp4", ahead), 160, 96, options);
+    dvp::reports::draw_ahead(
+        30, [](int k) { return synthetic_frame(160, 96, k); },
+        [&](int, const Image& frame) { writer.push(frame); }, ahead);
+    writer.close();
+  }
+  expect_same_bytes(dir / "ahead0.mp4", dir / "ahead2.mp4");
+  fs::remove_all(dir);
+}
+
 // Drawing ahead (draw_ahead.hpp) hands the encoder the same frames in the same order as
 // drawing in turn, so the bytes are those of the serial path, at a fixed thread count.
 TEST(VideoWriter, FramesDrawnAheadGiveTheBytesOfFramesDrawnInTurn) {

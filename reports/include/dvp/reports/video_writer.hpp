@@ -21,10 +21,11 @@
 // byte-identical files; the default, 1.5 threads per core, gives the same bytes on any
 // machine with that many cores. VP9 (libvpx) encodes tile columns on the threads, also
 // fixed by the count. The muxer writes no creation time.
-// Not guaranteed: the same bytes for a video encoded after others in one process (as
-// `dvp report` does). x264's AVX code reads bytes of its own buffers that it never
-// wrote, so what earlier videos left on the heap can change a later one; glibc's
-// M_PERTURB removed that, but made Mesa's llvmpipe crash in the report's GL frames.
+// A video encoded after others in one process (as `dvp report` does) has the same bytes
+// too: x264's AVX-512 code reads bytes of its own buffers that it never wrote, so what
+// earlier videos left on the heap changed a later one, and on a CPU with AVX-512 x264 is
+// held to AVX2 (video_encoder.cpp; VideoWriter.EarlierVideosInTheProcessDoNotChangeTheBytes
+// fails without it there, the speed of `dvp video` is the same).
 #include <filesystem>
 #include <memory>
 #include <string>
