@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <fstream>
-#include <iterator>
 #include <nlohmann/json.hpp>
 #include <system_error>
 
@@ -27,9 +26,7 @@ const std::string& binary_digest() {
     Dl_info info{};
     if (dladdr(reinterpret_cast<void*>(&binary_digest), &info) == 0 || !info.dli_fname)
       return std::string();
-    std::ifstream in(info.dli_fname, std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    return in.bad() || bytes.empty() ? std::string() : digest_hex(bytes);
+    return file_digest_hex(info.dli_fname);
   }();
   return digest;
 }
@@ -74,13 +71,6 @@ nlohmann::json folder_files(const fs::path& folder) {
   return out;
 }
 
-std::string page_digest(const fs::path& page) {
-  std::ifstream in(page, std::ios::binary);
-  if (!in) return {};
-  return digest_hex(
-      std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
-}
-
 }  // namespace
 
 std::string use_case_key(const record::Scenario& scenario, const record::Scenario* non_cooperative,
@@ -109,7 +99,7 @@ std::optional<UseCaseResult> reused_use_case(const fs::path& out_dir, const std:
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
   try {
     if (j.is_discarded() || j.at("key") != key || j.at("files") != folder_files(folder) ||
-        j.at("page") != page_digest(out_dir / (stem + ".html")))
+        j.at("page") != file_digest_hex(out_dir / (stem + ".html")))
       return std::nullopt;
     UseCaseResult r;
     const auto& e = j.at("index");
@@ -129,7 +119,7 @@ void keep_use_case(const fs::path& out_dir, const std::string& stem, const std::
   const reports::IndexEntry& e = result.index;
   const nlohmann::json j{{"key", key},
                          {"files", folder_files(out_dir / stem)},
-                         {"page", page_digest(out_dir / (stem + ".html"))},
+                         {"page", file_digest_hex(out_dir / (stem + ".html"))},
                          {"index",
                           {{"row", e.row},
                            {"moments", e.moments},

@@ -1,8 +1,6 @@
 // The report's golden check: golden::check_case on frames drawn from the use-case's run.
 #include <fmt/format.h>
 
-#include <fstream>
-#include <iterator>
 #include <system_error>
 
 #include "dvp/base/digest.hpp"
@@ -80,11 +78,9 @@ GoldenInputs manifest_golden_inputs(const fs::path& manifest_file) {
   return [manifest, text](const fs::path& scenario_file) {
     std::string out = "manifest " + digest_hex(text) + "\n";
     for (const auto& c : manifest.cases_for_file(scenario_file)) {
-      std::ifstream in(c.baseline, std::ios::binary);
-      const std::string bytes((std::istreambuf_iterator<char>(in)),
-                              std::istreambuf_iterator<char>());
-      out += fmt::format("{} {}\n", c.baseline.generic_string(),
-                         in ? digest_hex(bytes) : std::string("missing"));
+      const std::string digest = file_digest_hex(c.baseline);
+      out +=
+          fmt::format("{} {}\n", c.baseline.generic_string(), digest.empty() ? "missing" : digest);
     }
     return out;
   };

@@ -13,24 +13,37 @@ record::RunRecord run_scenario_file(const RunFileOptions& options) {
   return run;
 }
 
+namespace {
+
+// Reads `input` (a `what`), converts it and writes the scenario file it gives to `output`,
+// whose folder is checked first.
+template <typename Convert>
+auto converted_file(const std::filesystem::path& input, const std::filesystem::path& output,
+                    std::string_view what, Convert&& convert) {
+  resolve_output(output);
+  auto converted = convert(read_whole_file(input, what), input.string());
+  write_file_atomically(output, converted.toml_text);
+  return converted;
+}
+
+}  // namespace
+
 record::ImportedCommonRoad import_commonroad_file(const std::filesystem::path& xml,
                                                   const std::filesystem::path& output,
                                                   const record::CommonRoadOptions& options) {
-  resolve_output(output);
-  auto imported =
-      record::import_commonroad(read_whole_file(xml, "CommonRoad scenario"), xml.string(), options);
-  write_file_atomically(output, imported.toml_text);
-  return imported;
+  return converted_file(xml, output, "CommonRoad scenario",
+                        [&](const std::string& text, const std::string& where) {
+                          return record::import_commonroad(text, where, options);
+                        });
 }
 
 record::ConvertedScenario import_states_csv_file(const std::filesystem::path& csv,
                                                  const std::filesystem::path& output,
                                                  const record::StatesCsvOptions& options) {
-  resolve_output(output);
-  auto converted =
-      record::convert_states_csv(read_whole_file(csv, "states CSV"), csv.string(), options);
-  write_file_atomically(output, converted.toml_text);
-  return converted;
+  return converted_file(csv, output, "states CSV",
+                        [&](const std::string& text, const std::string& where) {
+                          return record::convert_states_csv(text, where, options);
+                        });
 }
 
 }  // namespace dvp::pipeline

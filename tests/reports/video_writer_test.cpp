@@ -246,6 +246,19 @@ TEST(VideoWriter, OddSizesArePaddedToEven) {
   fs::remove_all(dir);
 }
 
+// 30 frames of 160x96 drawn in turn and drawn 2 ahead (draw_ahead.hpp), each encoded
+// into DIR/aheadN.mp4 with `options`: the same bytes.
+void expect_drawn_ahead_gives_the_bytes_in_turn(const fs::path& dir, const VideoOptions& options) {
+  for (const int ahead : {0, 2}) {
+    VideoWriter writer(dir / fmt::format("ahead{}.mp4", ahead), 160, 96, options);
+    dvp::reports::draw_ahead(
+        30, [](int k) { return synthetic_frame(160, 96, k); },
+        [&](int, const Image& frame) { writer.push(frame); }, ahead);
+    writer.close();
+  }
+  expect_same_bytes(dir / "ahead0.mp4", dir / "ahead2.mp4");
+}
+
 TEST(VideoWriter, IdenticalInputGivesIdenticalBytes) {
   const fs::path dir = fresh_dir("determinism");
   encode(dir / "a.mp4", 320, 240, 20);
@@ -287,14 +300,7 @@ TEST(VideoWriter, EarlierVideosInTheProcessDoNotChangeTheBytes) {
     encode(dir / "other.mp4", 320, 240, 40, options);
   }
   options.threads = 3;
-  for (const int ahead : {0, 2}) {
-    VideoWriter writer(dir / fmt::format("ahead{}.mp4", ahead), 160, 96, options);
-    dvp::reports::draw_ahead(
-        30, [](int k) { return synthetic_frame(160, 96, k); },
-        [&](int, const Image& frame) { writer.push(frame); }, ahead);
-    writer.close();
-  }
-  expect_same_bytes(dir / "ahead0.mp4", dir / "ahead2.mp4");
+  expect_drawn_ahead_gives_the_bytes_in_turn(dir, options);
   fs::remove_all(dir);
 }
 
@@ -305,14 +311,7 @@ TEST(VideoWriter, FramesDrawnAheadGiveTheBytesOfFramesDrawnInTurn) {
   VideoOptions options;
   options.threads = 3;
   options.preset = "veryfast";
-  for (const int ahead : {0, 2}) {
-    VideoWriter writer(dir / fmt::format("ahead{}.mp4", ahead), 160, 96, options);
-    dvp::reports::draw_ahead(
-        30, [](int k) { return synthetic_frame(160, 96, k); },
-        [&](int, const Image& frame) { writer.push(frame); }, ahead);
-    writer.close();
-  }
-  expect_same_bytes(dir / "ahead0.mp4", dir / "ahead2.mp4");
+  expect_drawn_ahead_gives_the_bytes_in_turn(dir, options);
   fs::remove_all(dir);
 }
 

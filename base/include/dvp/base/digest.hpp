@@ -5,6 +5,9 @@
 #include <fmt/format.h>
 
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <string_view>
 
@@ -21,6 +24,14 @@ inline std::uint64_t fnv1a64(std::string_view text) {
 
 inline std::string digest_hex(std::string_view text) {
   return fmt::format("{:016x}", fnv1a64(text));
+}
+
+// digest_hex of a file's bytes; empty when it cannot be read.
+inline std::string file_digest_hex(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return {};
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return in.bad() ? std::string() : digest_hex(bytes);
 }
 
 }  // namespace dvp
